@@ -144,18 +144,24 @@ void BM_Loopback100Hz(benchmark::State& state) {
     std::mutex mu;
     std::vector<double> lateness;
     bool running = false;
-    ctl.set_cycle_callback([&](const Snapshot& s) {
+    struct Obs : ControllerObserver {
+      std::function<void(const Snapshot&)> f;
+      void on_snapshot(const Snapshot& s) override { f(s); }
+    };
+    auto obs = std::make_shared<Obs>();
+    obs->f = [&](const Snapshot& s) {
       std::lock_guard lk(mu);
       if (s.state == ControllerState::Running) {
         running = true;
         lateness.push_back(s.cycle_lateness_ms);
       }
-    });
+    };
+    ctl.set_observer(obs);
     arm(ctl);
     for (auto& m : srv.models) m->record_setpoint_times(true);
     auto run = ctl.start(plan_from(srv));
     const auto summary = wait(run);
-    ctl.set_cycle_callback({});
+    ctl.set_observer(nullptr);
     const auto t1 = srv.models[0]->setpoint_times();
     const auto t2 = srv.models[1]->setpoint_times();
 

@@ -94,7 +94,12 @@ bool DriveAdapter::ensureController() {
     emit commandFinished(QStringLiteral("connect"), false, why);
     return false;
   }
-  controller_->set_cycle_callback([weak](const Snapshot& s) {
+  struct SampleObserver : drivers::ControllerObserver {
+    std::function<void(const Snapshot&)> f;
+    void on_snapshot(const Snapshot& s) override { f(s); }
+  };
+  auto obs = std::make_shared<SampleObserver>();
+  obs->f = [weak](const Snapshot& s) {
     if (!moving(s.state)) return;
     auto sh = weak.lock();
     if (!sh) return;
@@ -107,7 +112,8 @@ bool DriveAdapter::ensureController() {
     d.spacing_error_m = s.spacing_error_m;
     const std::lock_guard lock(sh->mu);
     if (sh->inbox.size() < kMaxInbox) sh->inbox.push_back(d);
-  });
+  };
+  controller_->set_observer(obs);
   return true;
 }
 

@@ -95,6 +95,10 @@ const char* to_string(StopReason r) {
       return "stop_timeout";
     case StopReason::SettleTimeout:
       return "settle_timeout";
+    case StopReason::LogFailed:
+      return "log_failed";
+    case StopReason::ForeignMaster:
+      return "foreign_master";
     case StopReason::Internal:
       return "internal";
   }
@@ -185,8 +189,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
   mutable std::mutex mu;
   Snapshot snap;
   std::deque<Event> pending_events, all_events;
-  std::function<void(const Event&)> on_event;
-  std::function<void(const Snapshot&)> on_cycle;
+  std::shared_ptr<ControllerObserver> observer;
 
   Impl(DrivesConfig c, ControllerOptions o) : cfg(std::move(c)), opt(std::move(o)) {
     period = std::chrono::duration_cast<Clock::duration>(
@@ -206,16 +209,16 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     Event e{now_s(), kind, drive, msg};
     if (!row_events.empty()) row_events += "; ";
     row_events += std::string(to_string(kind)) + ": " + msg;
-    std::function<void(const Event&)> cb;
+    std::shared_ptr<ControllerObserver> cb;
     {
       std::lock_guard lk(mu);
       pending_events.push_back(e);
       all_events.push_back(e);
       while (pending_events.size() > kMaxEvents) pending_events.pop_front();
       while (all_events.size() > kMaxEvents) all_events.pop_front();
-      cb = on_event;
+      cb = observer;
     }
-    if (cb) cb(e);
+    if (cb) cb->on_event(e);
   }
 
   void set_state(ControllerState s) {
@@ -258,13 +261,13 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     s.estop_latched = estop_latched;
     s.cycle_lateness_ms = lateness_ms;
     s.total_cycles = total_cycles;
-    std::function<void(const Snapshot&)> cb;
+    std::shared_ptr<ControllerObserver> cb;
     {
       std::lock_guard lk(mu);
       snap = s;
-      cb = on_cycle;
+      cb = observer;
     }
-    if (cb) cb(s);
+    if (cb) cb->on_snapshot(s);
   }
 
   bool moving_states() const {
@@ -1172,14 +1175,9 @@ Snapshot DualDriveController::snapshot() const {
   return impl_->snap;
 }
 
-void DualDriveController::set_event_callback(std::function<void(const Event&)> cb) {
+void DualDriveController::set_observer(std::shared_ptr<ControllerObserver> obs) {
   std::lock_guard lk(impl_->mu);
-  impl_->on_event = std::move(cb);
-}
-
-void DualDriveController::set_cycle_callback(std::function<void(const Snapshot&)> cb) {
-  std::lock_guard lk(impl_->mu);
-  impl_->on_cycle = std::move(cb);
+  impl_->observer = std::move(obs);
 }
 
 std::vector<Event> DualDriveController::drain_events() {

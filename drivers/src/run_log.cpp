@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dualcrane/drivers/run_log.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -18,16 +19,48 @@ const char* RunLog::header() {
          "v2_act_m_s,status1,status2,spacing_error_m,late,events";
 }
 
-void RunLog::open(const std::string& path) {
+std::string RunLog::path_problem(const std::string& path,
+                                 const std::vector<std::string>& protected_paths) {
+  if (path.empty()) return "run log path is empty";
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return "";  // a new file; whether its folder is writable, open() says
+    return "cannot use \"" + path + "\" as run log: " + std::strerror(errno);
+  }
+  if (!S_ISREG(st.st_mode)) {
+    return "run log \"" + path + "\" exists and is not a regular file (" +
+           (S_ISDIR(st.st_mode)    ? "a directory"
+            : S_ISCHR(st.st_mode)  ? "a character device"
+            : S_ISBLK(st.st_mode)  ? "a block device"
+            : S_ISFIFO(st.st_mode) ? "a FIFO"
+                                   : "a socket or special file") +
+           "); choose a new file or an existing log";
+  }
+  for (const auto& p : protected_paths) {
+    struct stat ps {};
+    if (!p.empty() && ::stat(p.c_str(), &ps) == 0 && ps.st_dev == st.st_dev &&
+        ps.st_ino == st.st_ino) {
+      return "run log \"" + path + "\" is the input file \"" + p + "\"; it would be overwritten";
+    }
+  }
+  return "";
+}
+
+void RunLog::open(const std::string& path, const std::vector<std::string>& protected_paths) {
   close();
+  if (auto why = path_problem(path, protected_paths); !why.empty()) throw std::runtime_error(why);
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) {
     throw std::runtime_error("cannot write run log \"" + path + "\": " + std::strerror(errno));
   }
   f_ = f;
   path_ = path;
-  std::fprintf(f_, "%s\n", header());
-  std::fflush(f_);
+  if (std::fprintf(f_, "%s\n", header()) < 0 || std::fflush(f_) != 0) {
+    const int err = errno;
+    std::fclose(f_);
+    f_ = nullptr;
+    throw std::runtime_error("cannot write run log \"" + path + "\": " + std::strerror(err));
+  }
 }
 
 void RunLog::write(const LogRow& r) {
@@ -42,14 +75,18 @@ void RunLog::write(const LogRow& r) {
     else
       ev += c;
   }
-  std::fprintf(f_,
+  const int n = std::fprintf(f_,
                "%.6f,%llu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,0x%04X,0x%04X,%.6f,%d,\"%s\"\n",
                r.t_s, static_cast<unsigned long long>(r.cycle), r.cmd_m[0], r.act_m[0], r.cmd_m[1],
                r.act_m[1], r.cmd_v_m_s[0], r.act_v_m_s[0], r.cmd_v_m_s[1], r.act_v_m_s[1],
                static_cast<unsigned>(r.status[0]), static_cast<unsigned>(r.status[1]),
                r.spacing_error_m, r.late ? 1 : 0, ev.c_str());
   // Into the kernel every cycle: a crash, an exception or a kill -9 loses nothing written so far.
-  std::fflush(f_);
+  if (n < 0 || std::fflush(f_) != 0 || std::ferror(f_)) {
+    const int err = errno;
+    std::clearerr(f_);
+    throw std::runtime_error("run log \"" + path_ + "\": write failed: " + std::strerror(err));
+  }
 }
 
 void RunLog::sync() {

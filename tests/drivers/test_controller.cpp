@@ -266,11 +266,19 @@ TEST(Controller, SnapshotsAndEventsReachAnotherThread) {
   std::mutex mu;
   std::vector<std::string> seen;
   std::atomic<int> cycles{0};
-  rig.ctl->set_event_callback([&](const Event& e) {
+  struct Obs : ControllerObserver {
+    std::function<void(const Event&)> ev;
+    std::function<void()> cyc;
+    void on_event(const Event& e) override { ev(e); }
+    void on_snapshot(const Snapshot&) override { cyc(); }
+  };
+  auto obs = std::make_shared<Obs>();
+  obs->ev = [&](const Event& e) {
     std::lock_guard lk(mu);
     seen.push_back(e.message);
-  });
-  rig.ctl->set_cycle_callback([&](const Snapshot&) { ++cycles; });
+  };
+  obs->cyc = [&] { ++cycles; };
+  rig.ctl->set_observer(obs);
   rig.connect_and_arm();
   const auto s = rig.run(rig.tandem(0.1, 0.5, 1.0));
   EXPECT_TRUE(s.completed) << s.stop_message;

@@ -50,12 +50,28 @@ enum class StopReason {
   SpacingError,    // |(x2 - x1) - (x2_cmd - x1_cmd)| over spacing_error_limit_m
   StopTimeout,     // both trolleys not at standstill within stop_timeout_ms
   SettleTimeout,   // the plan ended but the trolleys did not come to rest on target in time
+  LogFailed,       // the run log could not be written: no move runs unrecorded
+  ForeignMaster,   // another master writes setpoints to, or enabled, one of our drives
   Internal,
 };
 // Stable identifiers for JSON and logs: "none", "operator_stop", "estop", "drive_fault",
 // "drive_state_lost", "reply_timeout", "link_lost", "tracking_error", "spacing_error",
-// "stop_timeout", "settle_timeout", "internal".
+// "stop_timeout", "settle_timeout", "log_failed", "foreign_master", "internal".
 const char* to_string(StopReason r);
+
+// What an operator (GUI or CLI) can ask of the controller.
+enum class Command { Connect, Disconnect, Arm, Disarm, Start, Stop, EStop, FaultReset };
+const char* to_string(Command c);  // "connect", "disconnect", "arm", ...
+
+// The one state/command table: whether `c` is accepted in state `s` (with a stop latched or
+// not), and if not, why, in words for the operator ("stopped (estop): fault reset first").
+// Stop and EStop are accepted in every state. The GUI enables its buttons from this and the
+// controller refuses with the same words, so the two cannot disagree.
+struct Permission {
+  bool ok = false;
+  std::string why;  // empty when ok
+};
+Permission allowed(ControllerState s, bool stop_latched, Command c);
 
 struct DriveSnapshot {
   std::string name;
@@ -84,7 +100,16 @@ struct Snapshot {
   std::uint64_t late_cycles = 0;
   StopReason stop_reason = StopReason::None;
   std::string stop_message;  // full sentence naming drive, value and limit
+  // A stop latches until a fault reset confirmed by both drives' status words; the latch
+  // survives disconnect/connect. estop_latched: the latched stop was an E-STOP.
+  bool stop_latched = false;
   bool estop_latched = false;
+  // Tracking and spacing errors mean something only against our own setpoints: false until
+  // armed (the GUI shows "—"), true while armed, running and stopping after a move.
+  bool tracking_valid = false;
+  // Empty when arm() would be accepted now; else why not, e.g. "trolley 1: quick stop active
+  // (a stop not yet reset)", "trolley 2 is enabled by another master".
+  std::string not_ready_to_arm;
   double cycle_lateness_ms = 0;    // how late the latest cycle woke up against its schedule
   std::uint64_t total_cycles = 0;  // since connect, idle polling included
 };
@@ -116,8 +141,27 @@ struct RunSummary {
   std::string log_path;
 };
 
+// Everything the controller tells: called on the controller thread with no lock held. Keep it
+// short, never block and never wait on a future of the same controller from inside; a Qt
+// adapter forwards each call to its own thread with a queued invokeMethod.
+class ControllerObserver {
+ public:
+  virtual ~ControllerObserver() = default;
+  virtual void on_event(const Event&) {}
+  // Every cycle (idle polling included) and on each state change.
+  virtual void on_snapshot(const Snapshot&) {}
+  // The outcome of connect/disconnect/arm/disarm/fault_reset, also when refused at once.
+  virtual void on_command_done(Command, const CommandResult&) {}
+  // start()'s outcome: completed, stopped or refused.
+  virtual void on_run_done(const RunSummary&) {}
+};
+
 struct ControllerOptions {
-  std::string log_path;  // run log CSV (empty = none); rewritten by each start()
+  // Run log CSV (empty = none); rewritten by each start(), which is refused when the log cannot
+  // be opened (see RunLog::open). A write error during the move stops both (log_failed).
+  std::string log_path;
+  // Files the run log must never overwrite (the config and drives files of this run).
+  std::vector<std::string> protected_paths;
   // Builds the drives; default: DriveFactory (sim / Modbus TCP / Modbus RTU per config). Tests
   // pass their own to hold on to simulated drive models. Called on the controller thread.
   std::function<std::shared_ptr<TrolleyDrive>(int index, const DriveConfig&,
@@ -140,40 +184,49 @@ class DualDriveController {
   const DrivesConfig& config() const;
 
   // Every command returns at once; the future is ready when the command has finished (or was
-  // refused, with the reason in words). Progress is also visible through events and snapshots.
+  // refused, with the reason in words: the same words as allowed()). Outcomes also reach the
+  // observer. Progress is visible through events and snapshots.
   //
   // connect(): opens both links (also the explicit reconnect after a link loss; nothing
-  // reconnects by itself). From then on both drives are polled every cycle.
+  // reconnects by itself). From then on both drives are polled every cycle. A latched stop
+  // survives disconnect/connect, and a drive found in fault or quick stop active on connect
+  // latches one: the state after connecting is then Stopped. stop()/estop() cancel a connect
+  // in progress at once (links closed, future ready).
   std::future<CommandResult> connect();
   std::future<CommandResult> disconnect();  // refused while armed or moving
-  // Writes each drive's communication-loss watchdog, then walks both to operation enabled,
-  // holding the position they stand at. Both, or neither: when one fails the other is disabled
-  // again before the future is ready. Refused after a stop until fault_reset().
+  // Only from Connected, with no stop latched and both drives disabled, at standstill and
+  // answering: writes each drive's communication-loss watchdog, then walks both through the
+  // CiA 402 enable sequence one step per cycle, holding the position they stand at. Both, or
+  // neither: when one fails the other is disabled again before the future is ready. A stop
+  // during arming sends no further enable step (quick stop of both instead).
   std::future<CommandResult> arm();
-  std::future<CommandResult> disarm();  // Armed only: both back to ready to switch on
+  // Armed only: both back to ready to switch on (shutdown, no quick stop), confirmed by both
+  // status words.
+  std::future<CommandResult> disarm();
   // Validates against limits without sending anything; also checks the start positions against
   // the drives' actual positions when connected. Thread-safe, does not touch the drives.
   std::vector<Violation> check_plan(const MotionPlan& plan) const;
   // Refuses (future ready at once, RunSummary::violations and stop_message filled, nothing
-  // written) unless the plan passes check_plan and the controller is armed. Otherwise the move
-  // begins on the next cycle and the future is ready when it has completed (the controller then
-  // stays Armed, holding the end positions) or was stopped (state Stopped).
+  // written) unless the plan passes check_plan, the controller is armed and the run log opens.
+  // Otherwise the move begins on the next cycle and the future is ready when it has completed
+  // (the controller then stays Armed, holding the end positions) or was stopped (Stopped).
   std::future<RunSummary> start(const MotionPlan& plan);
-  // Quick stop of both trolleys, whatever the state. stop() is the operator stop; estop() also
-  // latches: arm() is refused until fault_reset().
+  // Quick stop of both trolleys, whatever the state. Any stop of armed, arming or moving
+  // drives latches (state Stopped until fault_reset()); estop() latches in every state, also
+  // when nothing is connected (the latch then holds for the next connect). Both cancel a
+  // connect or an arm in progress at once.
   void stop(const std::string& reason = "operator stop");
   void estop(const std::string& reason = "emergency stop");
-  // Both drives through 0x00, 0x80 (rising edge), 0x00: faults cleared, quick stop active left
-  // for switch on disabled. Clears the latched e-stop and the Stopped state (back to Connected,
-  // disarmed). Refused while armed or moving.
+  // Both drives through 0x00, 0x80 (rising edge), 0x00, one step per cycle; the latch clears
+  // only when both drives' status words then show neither fault nor quick stop active nor
+  // operation enabled. Needs both links up; refused while armed or moving.
   std::future<CommandResult> fault_reset();
 
   Snapshot snapshot() const;
-  // Called on the controller thread with no lock held: keep it short, never block or wait on a
-  // future of this controller from inside (a Qt adapter re-emits them as queued signals). The
-  // cycle callback runs every cycle (50 Hz at 20 ms) and on each state change.
-  void set_event_callback(std::function<void(const Event&)> cb);
-  void set_cycle_callback(std::function<void(const Snapshot&)> cb);
+  // The one push channel: set_observer(nullptr) returns only once no callback is running, so
+  // an observer can be destroyed right after; the destructor detaches it before shutting down
+  // and never calls it.
+  void set_observer(std::shared_ptr<ControllerObserver> obs);
   // Events since the last call (bounded queue of 10000; the oldest are dropped first).
   std::vector<Event> drain_events();
   // The whole session's event log so far (bounded likewise).

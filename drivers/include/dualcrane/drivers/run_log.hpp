@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 // The per-cycle run log (CSV). Flushed to the OS after every row so that whatever stops the
 // move, or kills the process, leaves every completed cycle on disk.
@@ -27,11 +28,19 @@ class RunLog {
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;
 
-  // Creates/truncates `path` and writes the header. Throws std::runtime_error naming the path.
-  void open(const std::string& path);
+  // Why `path` cannot be a run log, or "" when it can: it must not be one of `protected_paths`
+  // (the run's input files, compared by inode) and, if it exists, must be a regular file (never
+  // a device, FIFO, socket or directory; symlinks are followed to what they name).
+  static std::string path_problem(const std::string& path,
+                                  const std::vector<std::string>& protected_paths = {});
+  // Checks path_problem(), then creates/truncates `path` and writes the header. Throws
+  // std::runtime_error naming the path.
+  void open(const std::string& path, const std::vector<std::string>& protected_paths = {});
   bool is_open() const { return f_ != nullptr; }
   const std::string& path() const { return path_; }
-  void write(const LogRow& row);  // flushed to the kernel after each row
+  // Flushed to the kernel after each row. Throws std::runtime_error on any write error (disk
+  // full, file size limit, I/O error): a run log that silently loses rows is worse than none.
+  void write(const LogRow& row);
   // Also to the disk (fdatasync): called on stops and at the end, not every cycle, to keep
   // disk latency out of the control loop.
   void sync();
