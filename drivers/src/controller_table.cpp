@@ -7,6 +7,80 @@
 
 namespace dualcrane::drivers {
 
+const char* to_string(ControllerState s) {
+  switch (s) {
+    case ControllerState::Disconnected:
+      return "disconnected";
+    case ControllerState::Connecting:
+      return "connecting";
+    case ControllerState::Connected:
+      return "connected";
+    case ControllerState::Arming:
+      return "arming";
+    case ControllerState::Armed:
+      return "armed";
+    case ControllerState::Running:
+      return "running";
+    case ControllerState::Stopping:
+      return "stopping";
+    case ControllerState::Stopped:
+      return "stopped";
+  }
+  return "?";
+}
+
+const char* to_string(StopReason r) {
+  switch (r) {
+    case StopReason::None:
+      return "none";
+    case StopReason::OperatorStop:
+      return "operator_stop";
+    case StopReason::EStop:
+      return "estop";
+    case StopReason::DriveFault:
+      return "drive_fault";
+    case StopReason::DriveStateLost:
+      return "drive_state_lost";
+    case StopReason::ReplyTimeout:
+      return "reply_timeout";
+    case StopReason::LinkLost:
+      return "link_lost";
+    case StopReason::TrackingError:
+      return "tracking_error";
+    case StopReason::SpacingError:
+      return "spacing_error";
+    case StopReason::StopTimeout:
+      return "stop_timeout";
+    case StopReason::SettleTimeout:
+      return "settle_timeout";
+    case StopReason::LogFailed:
+      return "log_failed";
+    case StopReason::ForeignMaster:
+      return "foreign_master";
+    case StopReason::Internal:
+      return "internal";
+  }
+  return "?";
+}
+
+const char* to_string(EventKind k) {
+  switch (k) {
+    case EventKind::Info:
+      return "info";
+    case EventKind::Warning:
+      return "warning";
+    case EventKind::Fault:
+      return "fault";
+    case EventKind::Stop:
+      return "stop";
+    case EventKind::StateChange:
+      return "state";
+    case EventKind::MoveCompleted:
+      return "completed";
+  }
+  return "?";
+}
+
 const char* to_string(Command c) {
   switch (c) {
     case Command::Connect:

@@ -87,6 +87,10 @@ class ModbusDrive final : public TrolleyDrive {
       fb.fault_code = raw(m.fault_code);
       fb.position_m = value(m.actual_position);
       fb.velocity_m_s = value(m.actual_velocity);
+      if (regs->count(m.target_position.address) &&
+          (m.target_position.width != 32 || regs->count(m.target_position.address + 1u))) {
+        fb.target_position_m = value(m.target_position);
+      }
       h({}, fb);
     };
     for (const auto& b : read_blocks_) {

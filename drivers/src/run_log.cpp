@@ -75,12 +75,12 @@ void RunLog::write(const LogRow& r) {
     else
       ev += c;
   }
-  const int n = std::fprintf(f_,
-               "%.6f,%llu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,0x%04X,0x%04X,%.6f,%d,\"%s\"\n",
-               r.t_s, static_cast<unsigned long long>(r.cycle), r.cmd_m[0], r.act_m[0], r.cmd_m[1],
-               r.act_m[1], r.cmd_v_m_s[0], r.act_v_m_s[0], r.cmd_v_m_s[1], r.act_v_m_s[1],
-               static_cast<unsigned>(r.status[0]), static_cast<unsigned>(r.status[1]),
-               r.spacing_error_m, r.late ? 1 : 0, ev.c_str());
+  const int n = std::fprintf(
+      f_, "%.6f,%llu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,0x%04X,0x%04X,%.6f,%d,\"%s\"\n", r.t_s,
+      static_cast<unsigned long long>(r.cycle), r.cmd_m[0], r.act_m[0], r.cmd_m[1], r.act_m[1],
+      r.cmd_v_m_s[0], r.act_v_m_s[0], r.cmd_v_m_s[1], r.act_v_m_s[1],
+      static_cast<unsigned>(r.status[0]), static_cast<unsigned>(r.status[1]), r.spacing_error_m,
+      r.late ? 1 : 0, ev.c_str());
   // Into the kernel every cycle: a crash, an exception or a kill -9 loses nothing written so far.
   if (n < 0 || std::fflush(f_) != 0 || std::ferror(f_)) {
     const int err = errno;

@@ -125,6 +125,7 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
       fb.fault_code = s.fault_code;
       fb.position_m = s.position_m;
       fb.velocity_m_s = s.velocity_m_s;
+      fb.target_position_m = s.target_position_m;
     }
     return [h = std::move(h), fb](const DriveResult& r) { h(r, r.ok() ? fb : DriveFeedback{}); };
   });

@@ -192,7 +192,7 @@ TEST(Controller, OperatorStopAndEStopLatch) {
   auto a3 = rig.ctl->arm();
   const auto r3 = test::get_within(a3, 2s);
   EXPECT_FALSE(r3.ok);
-  EXPECT_NE(r3.message.find("emergency stop latched"), std::string::npos) << r3.message;
+  EXPECT_NE(r3.message.find("latched by estop"), std::string::npos) << r3.message;
   auto r4 = rig.ctl->fault_reset();
   EXPECT_TRUE(test::get_within(r4, 2s).ok);
   EXPECT_FALSE(rig.ctl->snapshot().estop_latched);
@@ -252,7 +252,8 @@ TEST(Controller, ArmIsBothOrNeither) {
   EXPECT_NE(r.message.find("0x4310"), std::string::npos) << r.message;
   EXPECT_TRUE(test::wait_until(
       [&] { return rig.models[0]->status(now_s()).state != State::OperationEnabled; }, 1s));
-  EXPECT_EQ(rig.ctl->snapshot().state, ControllerState::Connected);
+  // Refused (or stopped after its first step): the fault latches until the reset.
+  EXPECT_NE(rig.ctl->snapshot().state, ControllerState::Armed);
   // Reset clears it and then both arm.
   auto fr = rig.ctl->fault_reset();
   EXPECT_TRUE(test::get_within(fr, 2s).ok);

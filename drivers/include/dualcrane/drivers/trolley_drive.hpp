@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dualcrane/drivers/cia402.hpp"
@@ -41,6 +42,9 @@ struct DriveFeedback {
   std::uint16_t fault_code = 0;
   double position_m = 0;
   double velocity_m_s = 0;
+  // The target position the drive holds, read back when the register map puts it in the
+  // feedback read (the default map does): a target we did not write means another master.
+  std::optional<double> target_position_m;
 };
 
 using DoneHandler = std::function<void(const DriveResult&)>;

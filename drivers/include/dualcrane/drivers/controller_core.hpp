@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The dual-drive controller's stepped core: state machine, arm/disarm/reset sequencing and
+// fault supervisor, with no I/O and no clock of its own. Whoever drives it (the Asio shell in
+// controller.cpp, or a test in simulated time) passes the time into every call, performs the
+// drive requests it asks for, and hands their replies back:
+//
+//        operator ──command(now)──▶ ┌──────────────┐ ──requests──▶ drives (TCP / RTU / sim)
+//        schedule ───tick(now)────▶ │ControllerCore│ ◀──replies──── (reply(now, …))
+//                                   └──────────────┘ ──output────▶ events, outcomes, log rows
+//
+// States (ControllerState) and what moves between them; every arrow into Stopping sends a
+// quick stop to both drives, and Stopped is left only by a fault reset confirmed by both
+// drives' status words (the latch also survives Disconnected):
+//
+//   Disconnected ─connect─▶ Connecting ─both links up─▶ Connected ──arm──▶ Arming
+//        ▲  ▲                   │ stop / link error         ▲  ▲             │ both operation
+//        │  └───────────────────┘                           │  │ disarm      │ enabled
+//        │ disconnect                    fault reset ───────┘  │ confirmed   ▼
+//        └────────── Stopped ◀── standstill ── Stopping ◀──── Armed ◀─completed─ Running
+//                      ▲   (or stop_timeout)      ▲  ▲ any     │ start            │
+//                      │                          │  └─────────┴──────────────────┘
+//                      └ drive in fault / quick   └ stop, fault, link loss, log failure,
+//                        stop active on connect     foreign master (also from Arming)
+//
+// Each cycle (tick) the core asks for, per drive: at most one setpoint write (Armed, Running),
+// at most one control-word step (Arming, disarm, fault reset, quick stop repeats), and one
+// feedback read. A control step is taken only on feedback read after the previous step, so
+// the enable sequence can be cancelled between any two steps and nothing moves after a stop.
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dualcrane/drivers/controller.hpp"
+#include "dualcrane/drivers/run_log.hpp"
+#include "dualcrane/drivers/trolley_drive.hpp"
+
+namespace dualcrane::drivers {
+
+enum class RequestKind { Connect, Close, WriteControl, WriteSetpoint, WriteCommTimeout, Read };
+
+struct DriveRequest {
+  int drive = 0;
+  RequestKind kind = RequestKind::Read;
+  std::uint64_t id = 0;  // echoed in the reply (Close has no reply)
+  std::uint16_t control_word = 0;
+  bool urgent = false;  // quick stops jump the queue of a shared link
+  double position_m = 0, velocity_m_s = 0;
+  double timeout_s = 0;  // WriteCommTimeout
+};
+
+struct DriveReply {
+  int drive = 0;
+  std::uint64_t id = 0;
+  DriveResult result;
+  DriveFeedback feedback;  // Read only
+};
+
+// What a call produced, for the caller to act on.
+struct CoreOutput {
+  std::vector<DriveRequest> requests;  // in order; per drive the order matters
+  std::vector<Event> events;
+  struct Done {
+    std::uint64_t ticket = 0;
+    Command command = Command::Connect;
+    CommandResult result;
+  };
+  std::vector<Done> done;
+  std::optional<RunSummary> run_done;  // log_path left for the shell to fill
+  std::vector<LogRow> log_rows;        // to the run log, in order
+  bool sync_log = false;               // a stop began: flush the log to disk now
+  bool close_log = false;              // the run ended: sync and close
+  bool snapshot_changed = false;       // state changed or a cycle ran
+};
+
+class ControllerCore {
+ public:
+  // `cfg` must pass require_consistent(); reply timeouts given as "auto" are resolved here.
+  explicit ControllerCore(DrivesConfig cfg);
+  const DrivesConfig& config() const { return cfg_; }
+
+  // Operator commands, at time `now` [s]; each outcome arrives in output().done with its ticket
+  // (at once when refused). stop() is Stop, EStop or a shell's own reason (Internal).
+  void connect(double now, std::uint64_t ticket);
+  void disconnect(double now, std::uint64_t ticket);
+  void arm(double now, std::uint64_t ticket);
+  void disarm(double now, std::uint64_t ticket);
+  void fault_reset(double now, std::uint64_t ticket);
+  // The run's outcome arrives as output().run_done (at once when refused, with violations).
+  // `log_ok` = the shell opened the run log (or none is configured).
+  void start(double now, MotionPlan plan);
+  void stop(double now, StopReason reason, const std::string& why);
+  // The shell could not write the run log: both stop (log_failed) if a move is on.
+  void log_failed(double now, const std::string& why);
+
+  // One control cycle: `scheduled` is when the cycle was due, `now` when it runs.
+  void tick(double now, double scheduled);
+  void reply(double now, const DriveReply& r);
+
+  CoreOutput take_output();
+  Snapshot snapshot() const;
+  ControllerState state() const { return state_; }
+  bool stop_latched() const { return latched_; }
+  // Limits, plus the start against the drives' actual positions once both have answered.
+  std::vector<Violation> violations_for(const MotionPlan& plan) const;
+  // True while quick stops are queued or in flight (the shell waits for them before closing).
+  bool quick_stop_in_flight() const;
+
+ private:
+  struct DriveRt {
+    bool link_up = false;
+    bool connecting = false;
+    DriveFeedback fb;
+    bool have_fb = false;
+    std::uint64_t fb_seq = 0;  // request sequence number of the read whose reply is in fb
+    int missed = 0;
+    bool reported_silent = false;
+    bool read_pending = false;
+    int writes_pending = 0;
+    std::uint64_t seq = 0;            // requests issued to this drive
+    std::uint64_t last_step_seq = 0;  // the latest control step (or quick stop) issued
+    std::uint64_t qs_seq = 0;         // the latest quick stop issued
+    int qs_pending = 0;
+    double cmd_x = 0, cmd_v = 0, hold_x = 0;
+    double err = 0;
+    std::uint64_t setpoint_writes = 0;
+    std::deque<double> recent_targets;  // the last targets we wrote (foreign-master check)
+    double last_write_ok_t = -1;        // last acknowledged setpoint (watchdog warning)
+    bool arm_done = false;
+    bool foreign_warned = false;
+    int reset_step = 0;
+  };
+  struct Pending {
+    int drive;
+    RequestKind kind;
+    std::uint64_t seq;
+    bool quick_stop = false;
+  };
+  enum class Phase { None, Arming, ArmBackingOut, Disarming, Resetting };
+
+  DriveRequest& request(int i, RequestKind kind);
+  void control(int i, std::uint16_t cw, bool urgent = false);
+  void read(int i);
+  void setpoint(int i, double x, double v);
+  void emit(double now, EventKind k, int drive, const std::string& msg);
+  void set_state(double now, ControllerState s);
+  void finish(std::uint64_t& ticket, Command c, bool ok, const std::string& msg);
+  void close_links();
+  bool fresh(int i) const { return d_[i].have_fb && d_[i].fb_seq > d_[i].last_step_seq; }
+  bool reachable(int i) const;
+  std::string not_ready_to_arm() const;
+  std::string drive_not_ready(int i, bool* answered) const;
+  const std::string& name(int i) const { return cfg_.drives[static_cast<std::size_t>(i)].name; }
+
+  void on_connect_reply(double now, int i, const DriveResult& r);
+  void on_read(double now, int i, const DriveFeedback& fb);
+  void on_failure(double now, int i, RequestKind kind, const DriveResult& r);
+  void supervise(double now, int i);
+  void after_both_read(double now);
+  void check_completed(double now);
+  void trigger_stop(double now, StopReason reason, const std::string& why, int drive);
+  void check_stopped(double now);
+  void finish_stop(double now, bool timed_out);
+  void finish_run(double now, bool completed);
+  void latch_from_drives(double now);
+  void step_arming(double now);
+  void step_back_out(double now, Phase phase);
+  void step_reset(double now);
+  void log_row();
+  void warn_late(double now, double lateness_s);
+
+  DrivesConfig cfg_;
+  std::array<DriveRt, 2> d_;
+  ControllerState state_ = ControllerState::Disconnected;
+  Phase phase_ = Phase::None;
+  double phase_deadline_ = 0;
+  std::string phase_error_;
+  std::uint64_t next_id_ = 1;
+  std::map<std::uint64_t, Pending> pending_;
+  CoreOutput out_;
+
+  std::uint64_t connect_ticket_ = 0, arm_ticket_ = 0, disarm_ticket_ = 0, reset_ticket_ = 0;
+  int connect_remaining_ = 0;
+  bool arm_checked_ = false;  // the drives' states were checked and the first writes sent
+  std::string connect_errors_;
+
+  // The latch: set by every stop of armed or moving drives, by an E-STOP in any state and by
+  // a drive found in fault or quick stop active; cleared only by a confirmed fault reset.
+  bool latched_ = false;
+  bool estop_latched_ = false;
+  StopReason stop_reason_ = StopReason::None;
+  std::string stop_message_;
+  double stop_deadline_ = 0;
+  bool tracking_valid_ = false;
+
+  // The move.
+  std::optional<MotionPlan> plan_;
+  bool run_active_ = false;  // a start() whose outcome is not yet out
+  bool plan_started_ = false;
+  double plan_t0_ = 0, plan_t_ = 0;
+  bool plan_done_ = false;
+  double settle_deadline_ = 0;
+  std::uint64_t run_cycles_ = 0, late_cycles_ = 0, total_cycles_ = 0;
+  double max_track_ = 0, max_spacing_ = 0, spacing_err_ = 0;
+  double lateness_ms_ = 0;
+  bool cycle_late_ = false;
+  double last_late_warning_t_ = -1e9;
+  std::string row_events_;
+  double now_ = 0;
+};
+
+}  // namespace dualcrane::drivers

@@ -1,0 +1,1120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The stepped core of the dual-drive controller; the state diagram heads controller_core.hpp.
+#include "dualcrane/drivers/controller_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "input_messages.hpp"
+
+namespace dualcrane::drivers {
+
+using cia402::State;
+using detail::number_text;
+
+namespace {
+
+constexpr std::size_t kRecentTargets = 8;
+// A target read back further than this from every target we wrote was written by someone
+// else (the default map resolves 1 µm; a real second master differs by far more).
+constexpr double kForeignTargetTolerance_m = 1e-4;
+// Disarm and the back-out of a failed arm wait this long for both drives to confirm.
+constexpr double kDisableConfirm_s = 1.0;
+constexpr double kLateWarningInterval_s = 1.0;
+
+std::string mm(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f mm", m * 1e3);
+  return buf;
+}
+
+std::string ms(double s) {
+  return number_text(std::round(s * 1e4) / 10) + " ms";
+}
+
+bool in_fault(State s) {
+  return s == State::Fault || s == State::FaultReactionActive;
+}
+
+// Stopped by an earlier stop nobody has reset yet (quick-stop option code 6 keeps it there).
+bool latched_state(State s) {
+  return in_fault(s) || s == State::QuickStopActive;
+}
+
+bool disabled_state(State s) {
+  return s == State::SwitchOnDisabled || s == State::ReadyToSwitchOn || s == State::SwitchedOn ||
+         s == State::NotReadyToSwitchOn;
+}
+
+}  // namespace
+
+ControllerCore::ControllerCore(DrivesConfig cfg) : cfg_(std::move(cfg)) {
+  for (int i = 0; i < 2; ++i) {
+    auto& dc = cfg_.drives[static_cast<std::size_t>(i)];
+    // Resolve "auto" once so every transport applies the same deadline.
+    dc.reply_timeout_ms = cfg_.reply_timeout_s(i) * 1e3;
+  }
+}
+
+// ---- output -------------------------------------------------------------------------------
+
+CoreOutput ControllerCore::take_output() {
+  CoreOutput o = std::move(out_);
+  out_ = CoreOutput{};
+  return o;
+}
+
+void ControllerCore::emit(double now, EventKind k, int drive, const std::string& msg) {
+  out_.events.push_back({now, k, drive, msg});
+  if (!row_events_.empty()) row_events_ += "; ";
+  row_events_ += std::string(to_string(k)) + ": " + msg;
+}
+
+void ControllerCore::set_state(double now, ControllerState s) {
+  if (s == state_) return;
+  state_ = s;
+  out_.snapshot_changed = true;
+  emit(now, EventKind::StateChange, -1, std::string("controller ") + to_string(s));
+}
+
+void ControllerCore::finish(std::uint64_t& ticket, Command c, bool ok, const std::string& msg) {
+  out_.done.push_back({ticket, c, {ok, msg, {}}});
+  ticket = 0;
+}
+
+DriveRequest& ControllerCore::request(int i, RequestKind kind) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  DriveRequest q;
+  q.drive = i;
+  q.kind = kind;
+  if (kind != RequestKind::Close) {
+    q.id = next_id_++;
+    pending_[q.id] = {i, kind, ++r.seq};
+  }
+  out_.requests.push_back(q);
+  return out_.requests.back();
+}
+
+void ControllerCore::control(int i, std::uint16_t cw, bool urgent) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  if (!r.link_up) return;
+  auto& q = request(i, RequestKind::WriteControl);
+  q.control_word = cw;
+  q.urgent = urgent;
+  ++r.writes_pending;
+  r.last_step_seq = r.seq;
+  if (cw == cia402::kQuickStop) {
+    r.qs_seq = r.seq;
+    ++r.qs_pending;
+    pending_[q.id].quick_stop = true;
+  }
+}
+
+void ControllerCore::setpoint(int i, double x, double v) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  if (!r.link_up) return;
+  auto& q = request(i, RequestKind::WriteSetpoint);
+  q.position_m = x;
+  q.velocity_m_s = v;
+  ++r.writes_pending;
+  r.recent_targets.push_back(x);
+  while (r.recent_targets.size() > kRecentTargets) r.recent_targets.pop_front();
+}
+
+void ControllerCore::read(int i) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  // A read still outstanding from an earlier cycle: do not pile up more behind it.
+  if (!r.link_up || r.read_pending) return;
+  r.read_pending = true;
+  request(i, RequestKind::Read);
+}
+
+void ControllerCore::close_links() {
+  for (int i = 0; i < 2; ++i) {
+    auto& r = d_[static_cast<std::size_t>(i)];
+    request(i, RequestKind::Close);
+    r.link_up = false;
+    r.connecting = false;
+    r.have_fb = false;
+    r.read_pending = false;
+    r.writes_pending = 0;
+    r.qs_pending = 0;
+    r.missed = 0;
+  }
+  // Replies still on their way belong to the closed links.
+  pending_.clear();
+}
+
+bool ControllerCore::reachable(int i) const {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  return r.link_up && r.missed < cfg_.missed_reply_cycles;
+}
+
+bool ControllerCore::quick_stop_in_flight() const {
+  return d_[0].qs_pending > 0 || d_[1].qs_pending > 0;
+}
+
+// ---- snapshot ------------------------------------------------------------------------------
+
+// Why drive `i` cannot be armed now ("" = it can); `answered` is false when it has not yet
+// sent a fresh reply, which arm() waits for rather than refuses.
+std::string ControllerCore::drive_not_ready(int i, bool* answered) const {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  if (answered) *answered = true;
+  if (!r.link_up) return name(i) + ": link is down";
+  if (!r.have_fb || r.missed > 0) {
+    if (answered) *answered = false;
+    return name(i) + ": no fresh reply yet";
+  }
+  if (r.fb.state == State::OperationEnabled && phase_ != Phase::Disarming) {
+    return name(i) + " is operation enabled by another master";
+  }
+  if (latched_state(r.fb.state)) {
+    return name(i) + " reports " + cia402::describe_status(r.fb.status_word) +
+           ": fault reset first";
+  }
+  if (!disabled_state(r.fb.state)) {
+    return name(i) + " reports " + cia402::describe_status(r.fb.status_word);
+  }
+  if (std::fabs(r.fb.velocity_m_s) > cfg_.standstill_speed_m_s) {
+    return name(i) + " is moving (" + number_text(r.fb.velocity_m_s) +
+           " m/s); arm only at standstill";
+  }
+  return "";
+}
+
+std::string ControllerCore::not_ready_to_arm() const {
+  const auto p = allowed(state_, latched_, Command::Arm);
+  if (!p.ok) return p.why;
+  if (phase_ != Phase::None) return "a disarm or fault reset is in progress";
+  for (int i = 0; i < 2; ++i) {
+    if (auto why = drive_not_ready(i, nullptr); !why.empty()) return why;
+  }
+  return "";
+}
+
+Snapshot ControllerCore::snapshot() const {
+  Snapshot s;
+  s.state = state_;
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto& o = s.drives[i];
+    const auto& r = d_[i];
+    o.name = cfg_.drives[i].name;
+    o.link_up = r.link_up;
+    o.status_word = r.have_fb ? r.fb.status_word : 0;
+    o.state = r.have_fb ? r.fb.state : State::Unknown;
+    o.state_text = r.have_fb ? cia402::describe_status(r.fb.status_word) : "no reply yet";
+    o.fault_code = r.have_fb ? r.fb.fault_code : 0;
+    o.fault_text = cia402::fault_code_name(o.fault_code);
+    o.commanded_position_m = r.cmd_x;
+    o.commanded_velocity_m_s = r.cmd_v;
+    o.actual_position_m = r.fb.position_m;
+    o.actual_velocity_m_s = r.fb.velocity_m_s;
+    o.tracking_error_m = tracking_valid_ ? r.err : 0;
+    o.missed_replies = r.missed;
+    o.setpoint_writes = r.setpoint_writes;
+  }
+  s.plan_time_s = plan_t_;
+  s.plan_duration_s = plan_ ? plan_->duration_s() : 0;
+  s.spacing_error_m = tracking_valid_ ? spacing_err_ : 0;
+  s.max_tracking_error_m = max_track_;
+  s.max_spacing_error_m = max_spacing_;
+  s.cycles = run_cycles_;
+  s.late_cycles = late_cycles_;
+  s.stop_reason = stop_reason_;
+  s.stop_message = stop_message_;
+  s.stop_latched = latched_;
+  s.estop_latched = estop_latched_;
+  s.tracking_valid = tracking_valid_;
+  s.not_ready_to_arm = not_ready_to_arm();
+  s.cycle_lateness_ms = lateness_ms_;
+  s.total_cycles = total_cycles_;
+  return s;
+}
+
+std::vector<Violation> ControllerCore::violations_for(const MotionPlan& plan) const {
+  auto v = drivers::check_plan(cfg_, plan);
+  if (d_[0].have_fb && d_[1].have_fb && d_[0].link_up && d_[1].link_up) {
+    for (auto& s : check_start(cfg_, plan, {d_[0].fb.position_m, d_[1].fb.position_m})) {
+      v.push_back(s);
+    }
+  }
+  return v;
+}
+
+// ---- commands ------------------------------------------------------------------------------
+
+void ControllerCore::connect(double now, std::uint64_t ticket) {
+  now_ = now;
+  if (const auto p = allowed(state_, latched_, Command::Connect); !p.ok) {
+    return finish(ticket, Command::Connect, false, "cannot connect: " + p.why);
+  }
+  if (d_[0].link_up && d_[1].link_up) {
+    return finish(ticket, Command::Connect, true, "already connected");
+  }
+  if (connect_ticket_) return finish(ticket, Command::Connect, false, "connect already running");
+  connect_ticket_ = ticket;
+  connect_errors_.clear();
+  connect_remaining_ = 0;
+  set_state(now, ControllerState::Connecting);
+  for (int i = 0; i < 2; ++i) {
+    auto& r = d_[static_cast<std::size_t>(i)];
+    if (r.link_up) continue;
+    r.connecting = true;
+    ++connect_remaining_;
+    request(i, RequestKind::Connect);
+  }
+}
+
+void ControllerCore::disconnect(double now, std::uint64_t ticket) {
+  now_ = now;
+  if (const auto p = allowed(state_, latched_, Command::Disconnect); !p.ok) {
+    return finish(ticket, Command::Disconnect, false, "cannot disconnect: " + p.why);
+  }
+  if (connect_ticket_) finish(connect_ticket_, Command::Connect, false, "disconnected");
+  if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, false, "disconnected");
+  phase_ = Phase::None;
+  close_links();
+  tracking_valid_ = false;
+  set_state(now, ControllerState::Disconnected);
+  out_.snapshot_changed = true;
+  finish(ticket, Command::Disconnect, true, "");
+}
+
+void ControllerCore::arm(double now, std::uint64_t ticket) {
+  now_ = now;
+  if (arm_ticket_) return finish(ticket, Command::Arm, false, "arm already running");
+  if (const auto p = allowed(state_, latched_, Command::Arm); !p.ok) {
+    return finish(ticket, Command::Arm, false,
+                  "not ready to arm: " + p.why +
+                      (latched_ ? std::string(" (latched by ") + to_string(stop_reason_) +
+                                      (stop_message_.empty() ? "" : ": " + stop_message_) + ")"
+                                : std::string()));
+  }
+  if (phase_ != Phase::None) {
+    return finish(ticket, Command::Arm, false,
+                  "not ready to arm: a disarm or fault reset is in progress");
+  }
+  for (int i = 0; i < 2; ++i) {
+    bool answered = true;
+    // Right after connecting the first replies may still be on their way: wait for them
+    // (within arm_timeout_ms) rather than refuse.
+    if (auto why = drive_not_ready(i, &answered); !why.empty() && answered) {
+      return finish(ticket, Command::Arm, false, "not ready to arm: " + why);
+    }
+  }
+  arm_ticket_ = ticket;
+  arm_checked_ = false;
+  phase_ = Phase::Arming;
+  phase_deadline_ = now + cfg_.arm_timeout_ms * 1e-3;
+  phase_error_.clear();
+  for (auto& r : d_) {
+    r.arm_done = false;
+    r.recent_targets.clear();
+  }
+  stop_reason_ = StopReason::None;
+  stop_message_.clear();
+  set_state(now, ControllerState::Arming);
+  step_arming(now);
+}
+
+void ControllerCore::disarm(double now, std::uint64_t ticket) {
+  now_ = now;
+  if (const auto p = allowed(state_, latched_, Command::Disarm); !p.ok) {
+    return finish(ticket, Command::Disarm, false, "cannot disarm: " + p.why);
+  }
+  disarm_ticket_ = ticket;
+  phase_ = Phase::Disarming;
+  phase_deadline_ = now + kDisableConfirm_s;
+  tracking_valid_ = false;
+  // Shutdown (0x06), no quick stop: the trolleys stand still, the drives hold them on their
+  // brakes in ready to switch on.
+  for (int i = 0; i < 2; ++i) control(i, cia402::kShutdown);
+  for (int i = 0; i < 2; ++i) read(i);
+  set_state(now, ControllerState::Connected);
+}
+
+void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
+  now_ = now;
+  if (reset_ticket_) return finish(ticket, Command::FaultReset, false, "reset already running");
+  if (const auto p = allowed(state_, latched_, Command::FaultReset); !p.ok) {
+    return finish(ticket, Command::FaultReset, false, "cannot reset: " + p.why);
+  }
+  if (phase_ != Phase::None) {
+    return finish(ticket, Command::FaultReset, false, "cannot reset: a disarm is in progress");
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (!reachable(i)) {
+      return finish(ticket, Command::FaultReset, false,
+                    "cannot reset: " + name(i) +
+                        " does not answer; the reset must be confirmed by both drives");
+    }
+  }
+  reset_ticket_ = ticket;
+  phase_ = Phase::Resetting;
+  phase_deadline_ = now + std::max(1.0, cfg_.arm_timeout_ms * 1e-3);
+  phase_error_.clear();
+  for (auto& r : d_) r.reset_step = 0;
+  step_reset(now);
+}
+
+void ControllerCore::start(double now, MotionPlan plan) {
+  now_ = now;
+  RunSummary refused;
+  refused.violations = violations_for(plan);
+  if (!refused.violations.empty()) {
+    refused.stop_message =
+        "plan refused: " + refused.violations.front().message +
+        (refused.violations.size() > 1
+             ? " (and " + std::to_string(refused.violations.size() - 1) + " more)"
+             : "");
+    emit(now, EventKind::Warning, -1, refused.stop_message);
+    out_.run_done = refused;
+    return;
+  }
+  if (const auto p = allowed(state_, latched_, Command::Start); !p.ok || run_active_) {
+    refused.stop_message = "cannot start: " + (p.ok ? std::string("a move is running") : p.why);
+    out_.run_done = refused;
+    return;
+  }
+  plan_ = std::move(plan);
+  run_active_ = true;
+  plan_started_ = false;  // the move starts on the next cycle, so it shares the schedule
+  plan_t_ = 0;
+  run_cycles_ = late_cycles_ = 0;
+  max_track_ = max_spacing_ = 0;
+  plan_done_ = false;
+  stop_reason_ = StopReason::None;
+  stop_message_.clear();
+  row_events_.clear();
+  emit(now, EventKind::Info, -1, "move started: " + plan_->describe());
+  set_state(now, ControllerState::Running);
+}
+
+void ControllerCore::stop(double now, StopReason reason, const std::string& why) {
+  now_ = now;
+  trigger_stop(now, reason, why, -1);
+}
+
+void ControllerCore::log_failed(double now, const std::string& why) {
+  now_ = now;
+  emit(now, EventKind::Fault, -1, "run log: " + why);
+  if (state_ == ControllerState::Running || state_ == ControllerState::Armed) {
+    trigger_stop(now, StopReason::LogFailed, "run log write failed: " + why, -1);
+  }
+}
+
+// ---- stopping ------------------------------------------------------------------------------
+
+void ControllerCore::trigger_stop(double now, StopReason reason, const std::string& why,
+                                  int drive) {
+  if (reason == StopReason::EStop) {
+    estop_latched_ = true;
+    latched_ = true;
+  }
+  // Both trolleys, always, whichever one misbehaved: a tandem lift cannot continue on one.
+  const bool any_link = d_[0].link_up || d_[1].link_up;
+  for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
+  for (int i = 0; i < 2; ++i) read(i);
+  switch (state_) {
+    case ControllerState::Stopping:
+    case ControllerState::Stopped:
+      emit(now, EventKind::Stop, drive,
+           std::string("quick stop of both trolleys repeated (") + to_string(reason) + "): " + why);
+      out_.snapshot_changed = true;
+      return;
+    case ControllerState::Disconnected:
+      emit(now, reason == StopReason::EStop ? EventKind::Stop : EventKind::Info, drive,
+           reason == StopReason::EStop
+               ? "E-STOP latched; nothing connected, nothing sent (" + why + ")"
+               : "stop: nothing connected (" + why + ")");
+      if (reason == StopReason::EStop) {
+        stop_reason_ = reason;
+        stop_message_ = why;
+      }
+      out_.snapshot_changed = true;
+      return;
+    case ControllerState::Connecting:
+      // Cancelled at once: nothing is enabled yet, so closing the links is the whole stop.
+      emit(now, EventKind::Stop, drive,
+           std::string("connect cancelled (") + to_string(reason) + "): " + why);
+      if (reason == StopReason::EStop) {
+        stop_reason_ = reason;
+        stop_message_ = why;
+      }
+      close_links();
+      if (connect_ticket_) {
+        finish(connect_ticket_, Command::Connect, false, "connect cancelled: " + why);
+      }
+      set_state(now, ControllerState::Disconnected);
+      return;
+    case ControllerState::Connected:
+      emit(now, EventKind::Stop, drive,
+           std::string("quick stop of both trolleys (") + to_string(reason) + "): " + why +
+               (any_link ? "" : "; no link is up"));
+      if (phase_ == Phase::Disarming && disarm_ticket_) {
+        finish(disarm_ticket_, Command::Disarm, false, "disarm interrupted: " + why);
+      }
+      if (phase_ == Phase::Resetting && reset_ticket_) {
+        finish(reset_ticket_, Command::FaultReset, false, "reset interrupted: " + why);
+      }
+      phase_ = Phase::None;
+      if (reason == StopReason::EStop) {
+        stop_reason_ = reason;
+        stop_message_ = why;
+        set_state(now, ControllerState::Stopped);
+      }
+      out_.snapshot_changed = true;
+      return;
+    case ControllerState::Arming:
+    case ControllerState::Armed:
+    case ControllerState::Running:
+      break;
+  }
+  // Armed, arming or moving: this stop latches.
+  emit(now, EventKind::Stop, drive,
+       std::string("quick stop of both trolleys (") + to_string(reason) + "): " + why);
+  if (state_ == ControllerState::Arming && arm_ticket_) {
+    finish(arm_ticket_, Command::Arm, false, "arming interrupted: " + why);
+  }
+  phase_ = Phase::None;
+  latched_ = true;
+  stop_reason_ = reason;
+  stop_message_ = why;
+  stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
+  set_state(now, ControllerState::Stopping);
+  out_.sync_log = true;
+  check_stopped(now);
+}
+
+void ControllerCore::check_stopped(double now) {
+  if (state_ != ControllerState::Stopping) return;
+  for (int i = 0; i < 2; ++i) {
+    const auto& r = d_[static_cast<std::size_t>(i)];
+    // A drive we cannot hear from is left to its own watchdog; waiting longer helps nobody.
+    if (!reachable(i)) continue;
+    // Standstill only counts from a reply to a read issued after our latest quick stop.
+    if (!r.have_fb || r.fb_seq < r.qs_seq) return;
+    if (r.fb.state == State::OperationEnabled ||
+        std::fabs(r.fb.velocity_m_s) > cfg_.standstill_speed_m_s)
+      return;
+  }
+  finish_stop(now, false);
+}
+
+void ControllerCore::finish_stop(double now, bool timed_out) {
+  if (state_ != ControllerState::Stopping) return;
+  if (timed_out) {
+    emit(now, EventKind::Warning, -1,
+         "standstill of both trolleys not confirmed within stop_timeout_ms = " +
+             number_text(cfg_.stop_timeout_ms) + " ms");
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (!reachable(i)) {
+      emit(now, EventKind::Warning, i,
+           name(i) +
+               ": standstill not confirmed (no reply); relying on its communication-loss "
+               "watchdog");
+    }
+  }
+  if (run_active_) log_row();
+  set_state(now, ControllerState::Stopped);
+  if (run_active_) finish_run(now, false);
+}
+
+void ControllerCore::finish_run(double /*now*/, bool completed) {
+  if (!run_active_) return;
+  run_active_ = false;
+  RunSummary s;
+  s.completed = completed;
+  s.stop_reason = completed ? StopReason::None : stop_reason_;
+  s.stop_message = completed ? "" : stop_message_;
+  s.max_tracking_error_m = max_track_;
+  s.max_spacing_error_m = max_spacing_;
+  s.cycles = run_cycles_;
+  s.late_cycles = late_cycles_;
+  out_.run_done = s;
+  out_.close_log = true;
+  out_.snapshot_changed = true;
+}
+
+void ControllerCore::log_row() {
+  LogRow row;
+  row.t_s = plan_t_;
+  row.cycle = run_cycles_;
+  for (std::size_t i = 0; i < 2; ++i) {
+    row.cmd_m[i] = d_[i].cmd_x;
+    row.act_m[i] = d_[i].fb.position_m;
+    row.cmd_v_m_s[i] = d_[i].cmd_v;
+    row.act_v_m_s[i] = d_[i].fb.velocity_m_s;
+    row.status[i] = d_[i].fb.status_word;
+  }
+  row.spacing_error_m = spacing_err_;
+  row.late = cycle_late_;
+  row.events = std::move(row_events_);
+  row_events_.clear();
+  out_.log_rows.push_back(std::move(row));
+}
+
+// ---- cycle ---------------------------------------------------------------------------------
+
+void ControllerCore::warn_late(double now, double lateness_s) {
+  const double period = cfg_.cycle_period_s();
+  std::string why;
+  if (lateness_s > period) {
+    why = "controller cycle ran " + ms(lateness_s) + " late (cycle " +
+          number_text(cfg_.cycle_period_ms) + " ms)";
+  }
+  for (int i = 0; i < 2; ++i) {
+    const auto& r = d_[static_cast<std::size_t>(i)];
+    const double wd = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
+    if (wd > 0 && r.last_write_ok_t >= 0 && now - r.last_write_ok_t > 0.5 * wd) {
+      why += (why.empty() ? "" : "; ") + name(i) + ": no setpoint acknowledged for " +
+             ms(now - r.last_write_ok_t) + ", its watchdog trips at " + ms(wd);
+    }
+  }
+  if (why.empty() || now - last_late_warning_t_ < kLateWarningInterval_s) return;
+  last_late_warning_t_ = now;
+  emit(now, EventKind::Warning, -1, why);
+}
+
+void ControllerCore::tick(double now, double scheduled) {
+  now_ = now;
+  const double lateness = std::max(0.0, now - scheduled);
+  lateness_ms_ = lateness * 1e3;
+  if (state_ == ControllerState::Disconnected || state_ == ControllerState::Connecting) return;
+  ++total_cycles_;
+  out_.snapshot_changed = true;
+  const bool moving = state_ == ControllerState::Armed || state_ == ControllerState::Running;
+  if (moving) warn_late(now, lateness);
+
+  // The previous cycle goes to the log before this one starts.
+  if (run_active_ && plan_started_ &&
+      (state_ == ControllerState::Running || state_ == ControllerState::Stopping)) {
+    log_row();
+  }
+  const double period = cfg_.cycle_period_s();
+  cycle_late_ = lateness > std::max(1e-3, 0.1 * period) || d_[0].read_pending ||
+                d_[1].read_pending || d_[0].writes_pending > 0 || d_[1].writes_pending > 0;
+
+  switch (state_) {
+    case ControllerState::Running: {
+      if (!plan_started_) {
+        plan_started_ = true;
+        plan_t0_ = scheduled;
+      }
+      // The setpoint is for the instant it is sent: a cycle that wakes late commands where the
+      // trolleys should be now, which the drives (extrapolating meanwhile) already are.
+      plan_t_ = std::max(0.0, now - plan_t0_);
+      ++run_cycles_;
+      if (cycle_late_) ++late_cycles_;
+      for (int i = 0; i < 2; ++i) {
+        auto& r = d_[static_cast<std::size_t>(i)];
+        r.cmd_x = plan_->commanded_position(i, plan_t_);
+        r.cmd_v = plan_t_ >= plan_->duration_s() ? 0.0 : plan_->commanded_velocity(i, plan_t_);
+      }
+      break;
+    }
+    case ControllerState::Armed:
+      for (auto& r : d_) {
+        r.cmd_x = r.hold_x;
+        r.cmd_v = 0;
+      }
+      break;
+    case ControllerState::Stopping:
+      if (run_active_) {
+        ++run_cycles_;
+        // The log's clock keeps running through the stop; the commanded positions stay frozen.
+        plan_t_ = std::max(0.0, now - plan_t0_);
+      }
+      if (now >= stop_deadline_) finish_stop(now, true);
+      break;
+    case ControllerState::Arming:
+      if (now >= phase_deadline_) {
+        phase_error_ = "both drives did not reach operation enabled within arm_timeout_ms = " +
+                       number_text(cfg_.arm_timeout_ms) + " ms";
+        for (int i = 0; i < 2; ++i) {
+          const auto& r = d_[static_cast<std::size_t>(i)];
+          if (!r.arm_done) {
+            phase_error_ +=
+                "; " + name(i) + " reports " +
+                (r.have_fb ? cia402::describe_status(r.fb.status_word) : std::string("nothing"));
+          }
+        }
+        step_back_out(now, Phase::ArmBackingOut);
+      } else {
+        step_arming(now);
+      }
+      break;
+    default:
+      break;
+  }
+  if (state_ == ControllerState::Connected && phase_ == Phase::Disarming) {
+    step_back_out(now, Phase::Disarming);
+  }
+  if (state_ == ControllerState::Arming && phase_ == Phase::ArmBackingOut) {
+    step_back_out(now, Phase::ArmBackingOut);
+  }
+  if (phase_ == Phase::Resetting) step_reset(now);
+
+  // Setpoints of both drives first, back to back, then both reads: the two writes leave
+  // within microseconds of each other on separate links, and first on a shared bus.
+  if (state_ == ControllerState::Armed || state_ == ControllerState::Running) {
+    for (int i = 0; i < 2; ++i) {
+      auto& r = d_[static_cast<std::size_t>(i)];
+      // A write still outstanding: send no more behind it (the drive extrapolates meanwhile).
+      if (r.writes_pending == 0 && !r.read_pending) setpoint(i, r.cmd_x, r.cmd_v);
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    auto& r = d_[static_cast<std::size_t>(i)];
+    if (state_ == ControllerState::Stopping && r.link_up && r.qs_pending == 0 && r.have_fb &&
+        r.fb_seq > r.qs_seq && r.fb.state == State::OperationEnabled) {
+      // The drive answered after the quick stop and is still enabled: say it again.
+      control(i, cia402::kQuickStop, true);
+    }
+    read(i);
+  }
+}
+
+// A step of the enable sequence for each drive that answered since its previous step.
+void ControllerCore::step_arming(double now) {
+  if (!arm_checked_) {
+    for (int i = 0; i < 2; ++i) {
+      bool answered = true;
+      const auto why = drive_not_ready(i, &answered);
+      if (!answered) return;  // the next reply, or the arm timeout
+      if (!why.empty()) {
+        // Nothing was written yet: refuse as arm() would have.
+        phase_ = Phase::None;
+        set_state(now, ControllerState::Connected);
+        if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, "not ready to arm: " + why);
+        return;
+      }
+    }
+    arm_checked_ = true;
+    for (int i = 0; i < 2; ++i) {
+      auto& r = d_[static_cast<std::size_t>(i)];
+      // The watchdog first, then the target the drive will follow the instant it is enabled:
+      // where it stands now. The first state step follows on the next fresh reply.
+      auto& q = request(i, RequestKind::WriteCommTimeout);
+      q.timeout_s = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
+      ++r.writes_pending;
+      setpoint(i, r.fb.position_m, 0.0);
+      r.last_step_seq = r.seq;
+    }
+    return;
+  }
+  for (int i = 0; i < 2; ++i) {
+    auto& r = d_[static_cast<std::size_t>(i)];
+    if (r.arm_done || !fresh(i)) continue;
+    switch (r.fb.state) {
+      case State::OperationEnabled:
+        r.arm_done = true;
+        break;
+      case State::Fault:
+      case State::FaultReactionActive:
+      case State::QuickStopActive:
+        phase_error_ =
+            name(i) + " reports " + cia402::describe_status(r.fb.status_word) + " while arming";
+        return step_back_out(now, Phase::ArmBackingOut);
+      case State::ReadyToSwitchOn:
+        control(i, cia402::kSwitchOn);
+        break;
+      case State::SwitchedOn:
+        // The target it follows the instant it is enabled: where it stands now.
+        setpoint(i, r.fb.position_m, 0.0);
+        control(i, cia402::kEnableOperation);
+        break;
+      default:
+        control(i, cia402::kShutdown);
+        break;
+    }
+  }
+  if (!d_[0].arm_done || !d_[1].arm_done) return;
+  for (auto& r : d_) {
+    r.hold_x = r.fb.position_m;
+    r.cmd_x = r.hold_x;
+    r.cmd_v = 0;
+    r.err = 0;
+    r.last_write_ok_t = now;
+  }
+  spacing_err_ = 0;
+  tracking_valid_ = true;
+  phase_ = Phase::None;
+  set_state(now, ControllerState::Armed);
+  emit(now, EventKind::Info, -1,
+       "both drives operation enabled, holding at x1 = " + number_text(d_[0].hold_x) +
+           " m, x2 = " + number_text(d_[1].hold_x) + " m");
+  if (arm_ticket_) finish(arm_ticket_, Command::Arm, true, "");
+}
+
+// Both drives back to ready to switch on (shutdown), confirmed by fresh status words: the
+// back-out of a failed arm ("both or neither") and the operator's disarm.
+void ControllerCore::step_back_out(double now, Phase phase) {
+  if (phase_ != phase) {
+    phase_ = phase;
+    phase_deadline_ = now + kDisableConfirm_s;
+    for (int i = 0; i < 2; ++i) control(i, cia402::kShutdown);
+    return;
+  }
+  bool confirmed = true;
+  for (int i = 0; i < 2; ++i) {
+    const auto& r = d_[static_cast<std::size_t>(i)];
+    if (!reachable(i)) continue;  // its link loss is reported; its watchdog disables it
+    if (!fresh(i)) {
+      confirmed = false;
+    } else if (r.fb.state == State::OperationEnabled) {
+      control(i, cia402::kShutdown);  // not yet: say it again
+      confirmed = false;
+    }
+  }
+  const bool arm = phase == Phase::ArmBackingOut;
+  if (confirmed) {
+    phase_ = Phase::None;
+    tracking_valid_ = false;
+    if (arm) {
+      set_state(now, ControllerState::Connected);
+      emit(now, EventKind::Fault, -1, "arm failed, both drives disabled again: " + phase_error_);
+      if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, phase_error_);
+    } else {
+      emit(now, EventKind::Info, -1, "disarmed: both drives ready to switch on");
+      if (disarm_ticket_) finish(disarm_ticket_, Command::Disarm, true, "");
+    }
+    return;
+  }
+  if (now < phase_deadline_) return;
+  // A drive that will not disable on request is stopped the hard way.
+  const std::string why =
+      std::string(arm ? "after the failed arm (" + phase_error_ + ")" : "on disarm") +
+      ", a drive stayed operation enabled";
+  if (arm) {
+    if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, why);
+    state_ = ControllerState::Armed;  // so the stop below latches and waits for standstill
+  } else if (disarm_ticket_) {
+    finish(disarm_ticket_, Command::Disarm, false, why);
+  }
+  phase_ = Phase::None;
+  if (!arm) state_ = ControllerState::Armed;
+  trigger_stop(now, StopReason::DriveStateLost, why, -1);
+}
+
+// Fault reset, one step per drive per fresh reply: 0x00, then the 0x80 edge, then 0x00, then
+// the confirmation that neither drive is in fault, quick stop active or enabled.
+void ControllerCore::step_reset(double now) {
+  bool all_confirmed = true;
+  for (int i = 0; i < 2; ++i) {
+    auto& r = d_[static_cast<std::size_t>(i)];
+    if (!r.link_up) {
+      phase_error_ = name(i) + ": link lost during the reset";
+      all_confirmed = false;
+      phase_deadline_ = now;
+      continue;
+    }
+    if (r.reset_step < 3) {
+      if (r.reset_step > 0 && !fresh(i)) {
+        all_confirmed = false;
+        continue;
+      }
+      control(i, r.reset_step == 1 ? cia402::kFaultReset : cia402::kDisableVoltage);
+      ++r.reset_step;
+      all_confirmed = false;
+      continue;
+    }
+    if (!fresh(i)) {
+      all_confirmed = false;
+      continue;
+    }
+    if (latched_state(r.fb.state) || r.fb.state == State::OperationEnabled) {
+      phase_error_ = name(i) + " still reports " + cia402::describe_status(r.fb.status_word) +
+                     (in_fault(r.fb.state) ? " (" + cia402::fault_code_name(r.fb.fault_code) + ")"
+                                           : std::string());
+      all_confirmed = false;
+      // Another edge: some drives clear a fault only once its cause has gone.
+      if (in_fault(r.fb.state)) r.reset_step = 1;
+    }
+  }
+  if (all_confirmed) {
+    phase_ = Phase::None;
+    const bool was = latched_;
+    latched_ = false;
+    estop_latched_ = false;
+    stop_reason_ = StopReason::None;
+    stop_message_.clear();
+    if (state_ == ControllerState::Stopped) set_state(now, ControllerState::Connected);
+    emit(now, EventKind::Info, -1,
+         std::string(was ? "stop latch cleared: " : "fault reset: ") + "both drives confirm " +
+             cia402::describe_status(d_[0].fb.status_word) + " / " +
+             cia402::describe_status(d_[1].fb.status_word));
+    out_.snapshot_changed = true;
+    if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, true, "");
+    return;
+  }
+  if (now < phase_deadline_) return;
+  phase_ = Phase::None;
+  const std::string why =
+      "fault reset not confirmed" + (phase_error_.empty() ? std::string() : ": " + phase_error_);
+  emit(now, EventKind::Fault, -1, why + "; the stop stays latched");
+  if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, false, why);
+}
+
+// ---- replies -------------------------------------------------------------------------------
+
+void ControllerCore::reply(double now, const DriveReply& rep) {
+  now_ = now;
+  const auto it = pending_.find(rep.id);
+  if (it == pending_.end()) return;  // for a link closed since
+  const Pending p = it->second;
+  pending_.erase(it);
+  auto& r = d_[static_cast<std::size_t>(p.drive)];
+  switch (p.kind) {
+    case RequestKind::Connect:
+      return on_connect_reply(now, p.drive, rep.result);
+    case RequestKind::Read:
+      r.read_pending = false;
+      if (!rep.result.ok()) return on_failure(now, p.drive, p.kind, rep.result);
+      r.fb_seq = p.seq;
+      return on_read(now, p.drive, rep.feedback);
+    case RequestKind::WriteControl:
+    case RequestKind::WriteSetpoint:
+    case RequestKind::WriteCommTimeout:
+      r.writes_pending = std::max(0, r.writes_pending - 1);
+      if (p.quick_stop) r.qs_pending = std::max(0, r.qs_pending - 1);
+      if (!rep.result.ok()) return on_failure(now, p.drive, p.kind, rep.result);
+      if (p.kind == RequestKind::WriteSetpoint) {
+        ++r.setpoint_writes;
+        r.last_write_ok_t = now;
+      }
+      return;
+    case RequestKind::Close:
+      return;
+  }
+}
+
+void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  r.connecting = false;
+  if (res.ok()) {
+    r.link_up = true;
+    r.missed = 0;
+    r.have_fb = false;
+    emit(now, EventKind::Info, i, name(i) + ": link up");
+  } else {
+    connect_errors_ += (connect_errors_.empty() ? "" : "; ") + res.message;
+    emit(now, EventKind::Fault, i, res.message);
+  }
+  if (--connect_remaining_ > 0) return;
+  if (state_ != ControllerState::Connecting) return;
+  if (!connect_errors_.empty()) {
+    close_links();
+    set_state(now, ControllerState::Disconnected);
+    if (connect_ticket_) finish(connect_ticket_, Command::Connect, false, connect_errors_);
+    return;
+  }
+  // A stop latched before (or across) the disconnect still holds.
+  set_state(now, latched_ ? ControllerState::Stopped : ControllerState::Connected);
+  for (int k = 0; k < 2; ++k) read(k);
+  if (connect_ticket_) finish(connect_ticket_, Command::Connect, true, "");
+}
+
+void ControllerCore::on_failure(double now, int i, RequestKind kind, const DriveResult& res) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  const bool active = state_ == ControllerState::Armed || state_ == ControllerState::Running;
+  if (res.code == DriveErrc::Cancelled) return;
+  if (res.code == DriveErrc::LinkDown || res.code == DriveErrc::NotConnected) {
+    if (!r.link_up) return;
+    r.link_up = false;
+    r.read_pending = false;
+    r.writes_pending = 0;
+    r.qs_pending = 0;
+    emit(now, EventKind::Fault, i, name(i) + ": link lost (" + res.message + ")");
+    if (active || state_ == ControllerState::Arming) {
+      trigger_stop(now, StopReason::LinkLost, name(i) + ": link lost: " + res.message, i);
+    }
+    // Nothing reconnects by itself: the operator asks for it with connect().
+    check_stopped(now);
+    out_.snapshot_changed = true;
+    return;
+  }
+  if (kind != RequestKind::Read) {
+    // A late write shows up as a late read of the same cycle; count cycles once, by reads.
+    if (res.code == DriveErrc::Timeout) return;
+    emit(now, EventKind::Warning, i, name(i) + ": write failed: " + res.message);
+    if (active || state_ == ControllerState::Arming) {
+      trigger_stop(now, StopReason::DriveFault, name(i) + " rejected a write: " + res.message, i);
+    }
+    return;
+  }
+  ++r.missed;
+  if (res.code != DriveErrc::Timeout)
+    emit(now, EventKind::Warning, i, name(i) + ": " + res.message);
+  if (r.missed < cfg_.missed_reply_cycles) return;
+  if (!r.reported_silent) {
+    r.reported_silent = true;
+    emit(now, EventKind::Fault, i,
+         name(i) + ": no valid reply for " + std::to_string(r.missed) +
+             " cycles (missed_reply_cycles = " + std::to_string(cfg_.missed_reply_cycles) + ")");
+  }
+  if (active || state_ == ControllerState::Arming) {
+    trigger_stop(now, StopReason::ReplyTimeout,
+                 name(i) + " missed its reply deadline (" +
+                     number_text(cfg_.reply_timeout_s(i) * 1e3) + " ms) in " +
+                     std::to_string(r.missed) +
+                     " consecutive cycles (allowed: fewer than missed_reply_cycles = " +
+                     std::to_string(cfg_.missed_reply_cycles) + "); last: " + res.message,
+                 i);
+  }
+  check_stopped(now);
+}
+
+void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  if (r.missed >= cfg_.missed_reply_cycles)
+    emit(now, EventKind::Info, i, name(i) + " answers again");
+  r.missed = 0;
+  r.reported_silent = false;
+  const bool first = !r.have_fb;
+  r.fb = fb;
+  r.have_fb = true;
+  if (state_ == ControllerState::Running && plan_ && plan_started_) {
+    // Against where the plan is now: on a slow bus the reply comes well after the tick and
+    // the trolley has moved on by v * delay meanwhile.
+    r.err =
+        fb.position_m - plan_->commanded_position(i, std::min(now - plan_t0_, plan_->duration_s()));
+  } else {
+    r.err = fb.position_m - r.cmd_x;
+  }
+  if (first) latch_from_drives(now);
+  supervise(now, i);
+  if (state_ == ControllerState::Arming && phase_ == Phase::Arming) step_arming(now);
+  if (d_[0].have_fb && d_[1].have_fb && d_[0].fb_seq > 0 && d_[1].fb_seq > 0) after_both_read(now);
+  check_stopped(now);
+}
+
+// A drive found in fault or still in quick stop active when we (re)connect means a stop nobody
+// reset: it latches, whoever stopped it (another session, the drive itself).
+void ControllerCore::latch_from_drives(double now) {
+  if (state_ != ControllerState::Connected && state_ != ControllerState::Stopped) return;
+  for (int i = 0; i < 2; ++i) {
+    const auto& r = d_[static_cast<std::size_t>(i)];
+    if (!r.have_fb || !latched_state(r.fb.state)) continue;
+    if (!latched_) {
+      latched_ = true;
+      stop_reason_ = in_fault(r.fb.state) ? StopReason::DriveFault : StopReason::OperatorStop;
+      stop_message_ = name(i) + " reports " + cia402::describe_status(r.fb.status_word) +
+                      (in_fault(r.fb.state) ? " (" + cia402::fault_code_name(r.fb.fault_code) + ")"
+                                            : std::string(" (a stop not yet reset)")) +
+                      ": fault reset first";
+      emit(now, EventKind::Stop, i, "stop latched: " + stop_message_);
+    }
+    set_state(now, ControllerState::Stopped);
+  }
+}
+
+void ControllerCore::supervise(double now, int i) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  const auto& fb = r.fb;
+  const bool active = state_ == ControllerState::Armed || state_ == ControllerState::Running;
+  if (in_fault(fb.state)) {
+    // Before the arm's first write, its check refuses instead: nothing was enabled to stop.
+    if (active || (state_ == ControllerState::Arming && arm_checked_)) {
+      return trigger_stop(now, StopReason::DriveFault,
+                          name(i) + " reports fault " + cia402::fault_code_name(fb.fault_code) +
+                              " (status " + cia402::describe_status(fb.status_word) + ")",
+                          i);
+    }
+    if (state_ == ControllerState::Connected && phase_ != Phase::Resetting) {
+      // A fault while idle latches too: it must be seen and reset before the next arm.
+      latch_from_drives(now);
+    }
+    return;
+  }
+  if (active && fb.state != State::OperationEnabled) {
+    return trigger_stop(now, StopReason::DriveStateLost,
+                        name(i) + " left operation enabled on its own: status " +
+                            cia402::describe_status(fb.status_word),
+                        i);
+  }
+  if (state_ == ControllerState::Connected && phase_ == Phase::None &&
+      fb.state == State::OperationEnabled && !r.foreign_warned) {
+    r.foreign_warned = true;
+    emit(now, EventKind::Warning, i, name(i) + " is operation enabled by another master");
+  }
+  if (fb.state != State::OperationEnabled) r.foreign_warned = false;
+  if (!active) return;
+  if (fb.target_position_m && !r.recent_targets.empty()) {
+    double nearest = 1e300;
+    for (double x : r.recent_targets)
+      nearest = std::min(nearest, std::fabs(*fb.target_position_m - x));
+    if (nearest > kForeignTargetTolerance_m) {
+      return trigger_stop(now, StopReason::ForeignMaster,
+                          name(i) + " holds target " + number_text(*fb.target_position_m) +
+                              " m, which this controller did not write (nearest of ours " +
+                              mm(nearest) + " away): another master is writing to it",
+                          i);
+    }
+  }
+  const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
+  if (state_ == ControllerState::Running) max_track_ = std::max(max_track_, std::fabs(r.err));
+  if (std::fabs(r.err) > lim) {
+    trigger_stop(now, StopReason::TrackingError,
+                 name(i) + ": tracking error " + mm(r.err) + " (actual " +
+                     number_text(fb.position_m) + " m, commanded " + number_text(r.cmd_x) +
+                     " m) exceeds drives[" + std::to_string(i) +
+                     "].limits.tracking_error_limit_m = " + mm(lim),
+                 i);
+  }
+}
+
+void ControllerCore::after_both_read(double now) {
+  if (!tracking_valid_) return;
+  // (x2 - x1) - (x2_cmd - x1_cmd), each side at its own sampling instant.
+  spacing_err_ = d_[1].err - d_[0].err;
+  if (state_ != ControllerState::Running && state_ != ControllerState::Armed) return;
+  if (state_ == ControllerState::Running)
+    max_spacing_ = std::max(max_spacing_, std::fabs(spacing_err_));
+  if (std::fabs(spacing_err_) > cfg_.spacing_error_limit_m) {
+    const double act = d_[1].fb.position_m - d_[0].fb.position_m;
+    return trigger_stop(now, StopReason::SpacingError,
+                        "spacing error (x2 - x1) - (x2_cmd - x1_cmd) = " + mm(spacing_err_) +
+                            " (x2 - x1 = " + number_text(act) +
+                            " m) exceeds spacing_error_limit_m = " + mm(cfg_.spacing_error_limit_m),
+                        -1);
+  }
+  if (state_ == ControllerState::Running && plan_started_) check_completed(now);
+}
+
+void ControllerCore::check_completed(double now) {
+  if (plan_t_ < plan_->duration_s()) return;
+  if (!plan_done_) {
+    plan_done_ = true;
+    settle_deadline_ = now + cfg_.settle_timeout_ms * 1e-3;
+  }
+  bool settled = true;
+  for (std::size_t i = 0; i < 2; ++i) {
+    settled = settled && std::fabs(d_[i].fb.velocity_m_s) <= cfg_.standstill_speed_m_s &&
+              std::fabs(d_[i].fb.position_m - d_[i].cmd_x) <=
+                  std::min(cfg_.drives[i].limits.tracking_error_limit_m, 0.005);
+  }
+  if (settled) {
+    for (auto& r : d_) r.hold_x = r.cmd_x;
+    log_row();
+    emit(now, EventKind::MoveCompleted, -1,
+         "move completed in " + number_text(std::round(plan_t_ * 1000) / 1000) +
+             " s; max tracking error " + mm(max_track_) + ", max spacing error " +
+             mm(max_spacing_));
+    set_state(now, ControllerState::Armed);
+    finish_run(now, true);
+    return;
+  }
+  if (now >= settle_deadline_) {
+    trigger_stop(now, StopReason::SettleTimeout,
+                 "the trolleys did not come to rest at their end positions within "
+                 "settle_timeout_ms = " +
+                     number_text(cfg_.settle_timeout_ms) + " ms",
+                 -1);
+  }
+}
+
+}  // namespace dualcrane::drivers
