@@ -128,8 +128,8 @@ Permission allowed(ControllerState s, bool stop_latched, Command c) {
       if (s == S::Running) return no("not while running; stop first");
       return no("not armed");
     case Command::Start:
-      if (s == S::Armed) return {true, ""};
       if (stop_latched || s == S::Stopped) return no("stop latched: fault reset first");
+      if (s == S::Armed) return {true, ""};
       if (s == S::Connected) return no("not armed; arm first");
       if (s == S::Disconnected) return no("not connected");
       return no(in);
