@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add_reproduce_command(app, ctx);
 #ifdef DUALCRANE_HAVE_DRIVERS
   add_run_command(app, ctx);
+  add_reset_command(app, ctx);
 #endif
 
   try {

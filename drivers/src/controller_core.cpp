@@ -1004,8 +1004,7 @@ void ControllerCore::latch_from_drives(double now) {
       stop_reason_ = in_fault(r.fb.state) ? StopReason::DriveFault : StopReason::OperatorStop;
       stop_message_ = name(i) + " reports " + cia402::describe_status(r.fb.status_word) +
                       (in_fault(r.fb.state) ? " (" + cia402::fault_code_name(r.fb.fault_code) + ")"
-                                            : std::string(" (a stop not yet reset)")) +
-                      ": fault reset first";
+                                            : std::string(" (a stop not yet reset)"));
       emit(now, EventKind::Stop, i, "stop latched: " + stop_message_);
     }
     set_state(now, ControllerState::Stopped);
