@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   unsigned baud = 115200, data_bits = 8, stop_bits = 1;
   std::vector<std::string> faults, stalls;
   double drop_at = -1, delay_ms = 0, x1 = 0, x2 = 6, vmax = 4, amax = 4, qs = 3, watchdog_ms = 0;
-  bool quiet = false, no_tcp = false;
+  bool quiet = false, no_tcp = false, single_master = false;
   app.add_option("--listen", listen, "Modbus TCP address HOST:PORT (loopback unless told)")
       ->capture_default_str();
   app.add_flag("--no-tcp", no_tcp, "Serve RTU only");
@@ -123,6 +123,10 @@ int main(int argc, char** argv) {
          "Power-on communication-loss timeout (0 = off until the master writes register 11)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 60000.0));
+  app.add_flag("--single-master", single_master,
+               "Modbus TCP: each drive accepts writes from one connection only, the first that "
+               "writes to it, until that connection closes; writes from any other connection get "
+               "exception 06 SERVER DEVICE BUSY (reads are answered for all)");
   app.add_flag("--quiet", quiet, "Do not print drive state changes");
   try {
     app.parse(argc, argv);
@@ -176,9 +180,16 @@ int main(int argc, char** argv) {
         std::cerr << "dualcrane-drivesim: warning: listening on " << host
                   << ", reachable from the network\n";
       }
-      tcp = std::make_unique<ModbusTcpServer>(io, host, port, units);
+      TcpServerOptions opt;
+      opt.single_master = single_master;
+      if (!quiet) {
+        opt.log = [](const std::string& text) {
+          std::cerr << "dualcrane-drivesim: " << text << "\n";
+        };
+      }
+      tcp = std::make_unique<ModbusTcpServer>(io, host, port, units, ClockFn{}, std::move(opt));
       std::cerr << "dualcrane-drivesim: Modbus TCP on " << host << ":" << tcp->port()
-                << ", unit ids 1 and 2\n";
+                << (single_master ? " (single master)" : "") << ", unit ids 1 and 2\n";
     }
     if (!rtu_device.empty()) {
       modbus::SerialFormat f;

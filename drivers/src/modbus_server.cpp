@@ -8,7 +8,9 @@
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/write.hpp>
 #include <list>
+#include <map>
 #include <mutex>
+#include <set>
 
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "serial_setup.hpp"
@@ -27,9 +29,12 @@ struct Outcome {
   double delay_s = 0;
 };
 
+// Whether the connection asking may write to `unit` (single master); empty: anyone may.
+using MayWrite = std::function<bool(std::uint8_t unit)>;
+
 // The drive-side meaning of one request PDU for one unit.
 Outcome serve(const UnitMap& units, std::uint8_t unit, std::span<const std::uint8_t> pdu, double t,
-              ServerStats& stats, std::mutex& mu) {
+              ServerStats& stats, std::mutex& mu, const MayWrite& may_write = {}) {
   Outcome o;
   {
     std::lock_guard lk(mu);
@@ -73,6 +78,14 @@ Outcome serve(const UnitMap& units, std::uint8_t unit, std::span<const std::uint
     // Input registers mirror the holding registers: some masters poll status with FC04.
     code = m.read_registers(t, req.address, req.count, values);
   } else {
+    if (may_write && !may_write(unit)) {
+      {
+        std::lock_guard lk(mu);
+        ++stats.busy;
+      }
+      exception(modbus::Exception::ServerDeviceBusy);
+      return o;
+    }
     code = m.write_registers(t, req.address, req.values);
   }
   if (code != 0) {
@@ -98,8 +111,16 @@ struct ModbusTcpServer::Impl : std::enable_shared_from_this<ModbusTcpServer::Imp
     asio::steady_timer delay;
     std::array<std::uint8_t, modbus::kMbapSize> header{};
     modbus::Bytes body;
+    std::string peer;                     // "127.0.0.1:40312", for the ownership messages
+    std::set<std::uint8_t> refusal_told;  // units whose refused write was already reported
     Session(std::shared_ptr<Impl> s, tcp::socket sock)
-        : server(std::move(s)), socket(std::move(sock)), delay(socket.get_executor()) {}
+        : server(std::move(s)), socket(std::move(sock)), delay(socket.get_executor()) {
+      error_code ec;
+      const auto ep = socket.remote_endpoint(ec);
+      peer =
+          ec ? std::string("a client") : ep.address().to_string() + ":" + std::to_string(ep.port());
+    }
+    ~Session() { server->release(this); }
 
     void read() {
       auto self = shared_from_this();
@@ -121,7 +142,11 @@ struct ModbusTcpServer::Impl : std::enable_shared_from_this<ModbusTcpServer::Imp
     }
     void handle(const modbus::MbapHeader& h) {
       const double t = server->clock();
-      Outcome o = serve(server->units, h.unit, body, t, server->stats, server->mu);
+      MayWrite may_write;
+      if (server->options.single_master) {
+        may_write = [this](std::uint8_t unit) { return server->claim(this, unit); };
+      }
+      Outcome o = serve(server->units, h.unit, body, t, server->stats, server->mu, may_write);
       if (o.drop) {
         // This unit's link "breaks": the connection dies. When every unit is gone the whole
         // simulator is off the network, and connecting is refused as with a pulled cable.
@@ -149,6 +174,7 @@ struct ModbusTcpServer::Impl : std::enable_shared_from_this<ModbusTcpServer::Imp
       socket.shutdown(tcp::socket::shutdown_both, ignored);
       socket.close(ignored);
       delay.cancel();
+      server->release(this);
     }
   };
 
@@ -156,16 +182,20 @@ struct ModbusTcpServer::Impl : std::enable_shared_from_this<ModbusTcpServer::Imp
   tcp::acceptor acceptor;
   UnitMap units;
   ClockFn clock;
+  TcpServerOptions options;
   std::mutex mu;
   ServerStats stats;
   bool closed = false;
   std::list<std::weak_ptr<Session>> sessions;
+  // Single master: the connection that owns each unit's writes (io thread only).
+  std::map<std::uint8_t, const Session*> owners;
 
-  Impl(asio::io_context& ctx, const tcp::endpoint& ep, UnitMap u, ClockFn c)
+  Impl(asio::io_context& ctx, const tcp::endpoint& ep, UnitMap u, ClockFn c, TcpServerOptions o)
       : io(ctx),
         acceptor(ctx),
         units(std::move(u)),
-        clock(c ? std::move(c) : ClockFn(default_clock)) {
+        clock(c ? std::move(c) : ClockFn(default_clock)),
+        options(std::move(o)) {
     acceptor.open(ep.protocol());
     acceptor.set_option(tcp::acceptor::reuse_address(true));
     acceptor.bind(ep);
@@ -195,6 +225,38 @@ struct ModbusTcpServer::Impl : std::enable_shared_from_this<ModbusTcpServer::Imp
     });
   }
 
+  void say(const std::string& text) const {
+    if (options.log) options.log(text);
+  }
+
+  // Single master: true when `s` owns `unit` or takes it now (nobody does).
+  bool claim(Session* s, std::uint8_t unit) {
+    const auto it = owners.find(unit);
+    if (it == owners.end()) {
+      owners.emplace(unit, s);
+      say("unit " + std::to_string(unit) + ": writes owned by " + s->peer);
+      return true;
+    }
+    if (it->second == s) return true;
+    if (s->refusal_told.insert(unit).second) {
+      say("unit " + std::to_string(unit) + ": write from " + s->peer +
+          " refused (exception 06 SERVER DEVICE BUSY): owned by " + it->second->peer);
+    }
+    return false;
+  }
+
+  void release(const Session* s) {
+    for (auto it = owners.begin(); it != owners.end();) {
+      if (it->second != s) {
+        ++it;
+        continue;
+      }
+      say("unit " + std::to_string(it->first) + ": " + s->peer +
+          " closed; writes open to the next master");
+      it = owners.erase(it);
+    }
+  }
+
   bool all_dropped() {
     const double t = clock();
     for (const auto& [unit, m] : units) {
@@ -215,9 +277,9 @@ struct ModbusTcpServer::Impl : std::enable_shared_from_this<ModbusTcpServer::Imp
 };
 
 ModbusTcpServer::ModbusTcpServer(asio::io_context& io, const std::string& host, std::uint16_t port,
-                                 UnitMap units, ClockFn clock) {
+                                 UnitMap units, ClockFn clock, TcpServerOptions options) {
   const tcp::endpoint ep(asio::ip::make_address(host), port);
-  impl_ = std::make_shared<Impl>(io, ep, std::move(units), std::move(clock));
+  impl_ = std::make_shared<Impl>(io, ep, std::move(units), std::move(clock), std::move(options));
   impl_->accept();
 }
 

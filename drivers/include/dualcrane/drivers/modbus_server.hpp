@@ -21,13 +21,23 @@ using ClockFn = std::function<double()>;
 
 struct ServerStats {
   std::uint64_t connections = 0, requests = 0, exceptions = 0, dropped = 0;
+  std::uint64_t busy = 0;  // writes refused with exception 06 (single master)
+};
+
+struct TcpServerOptions {
+  // Each unit accepts writes (FC06, FC16) from one connection only: the first connection that
+  // writes to it owns it until that connection closes. Writes from any other connection get
+  // exception 06 SERVER DEVICE BUSY; reads are answered for every connection.
+  bool single_master = false;
+  // Ownership changes and refused writes in words (called on the io thread); none when empty.
+  std::function<void(const std::string&)> log;
 };
 
 class ModbusTcpServer {
  public:
   // Binds at once (throws boost::system::system_error when it cannot); port 0 picks a free one.
   ModbusTcpServer(boost::asio::io_context& io, const std::string& host, std::uint16_t port,
-                  UnitMap units, ClockFn clock = {});
+                  UnitMap units, ClockFn clock = {}, TcpServerOptions options = {});
   ~ModbusTcpServer();
   std::uint16_t port() const;  // the bound port
   void close();                // stop accepting and drop every connection
