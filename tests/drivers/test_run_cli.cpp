@@ -1,19 +1,36 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Black-box: `dualcrane run` against the in-process simulated drives and against
 // dualcrane-drivesim over loopback TCP; exit codes, JSON summary, run log, fault flags.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <thread>
 
 #include "process.hpp"
 
 using dualcrane::drivers::test::Background;
+using dualcrane::drivers::test::Child;
+using dualcrane::drivers::test::ProcessResult;
 using dualcrane::drivers::test::run_process;
+using dualcrane::drivers::test::SpawnOptions;
 using nlohmann::json;
+using namespace std::chrono_literals;
 
 namespace {
 
@@ -85,6 +102,252 @@ void expect_summary_keys(const json& j) {
     EXPECT_TRUE(j.contains(k)) << k << " missing in " << j.dump();
   }
 }
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+// The experiment preset with a trapezoid of `distance` m: 3 m at 0.5 m/s is a ~8 s shaped
+// move, long enough to be interrupted (or overlapped) in the middle.
+std::string move_config(const std::string& name, double distance, double velocity = 0.5,
+                        double acceleration = 0.5) {
+  json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
+  c["move"] = {{"profile", "trapezoid"},
+               {"distance", distance},
+               {"max_velocity", velocity},
+               {"max_acceleration", acceleration}};
+  const auto p = temp(name);
+  std::ofstream(p) << c.dump(2);
+  return p;
+}
+
+// A drives file for dualcrane-drivesim on `port`, both trolleys on -1..10 m, with `edit`
+// applied last.
+std::string drives_file(int port, const std::string& name,
+                        const std::function<void(json&)>& edit = {}) {
+  json d = json::parse(std::ifstream(kDrives + "/drivesim-tcp.json"));
+  for (auto& x : d["drives"]) {
+    x["port"] = port;
+    x["limits"]["travel_min_m"] = -1;
+    x["limits"]["travel_max_m"] = 10;
+  }
+  if (edit) edit(d);
+  const auto path = temp(name);
+  std::ofstream(path) << d.dump(2);
+  return path;
+}
+
+// Files a test made, removed when it ends however it ends.
+struct TempFiles {
+  std::deque<std::string> paths;  // add()'s references stay valid
+  const std::string& add(const std::string& p) { return paths.emplace_back(p); }
+  ~TempFiles() {
+    for (const auto& p : paths) {
+      std::error_code ec;
+      std::filesystem::remove_all(p, ec);
+    }
+  }
+};
+
+json parse_summary(const std::string& out) {
+  try {
+    return json::parse(out);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "stdout is not one JSON object (" << e.what() << "):\n" << out;
+    return json::object();
+  }
+}
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// A tiny Modbus TCP client of its own (no project code), so the tests see the drives as the
+// simulator has them: status word, fault code, position and speed.
+class ModbusProbe {
+ public:
+  struct Drive {
+    bool ok = false;
+    std::uint16_t control = 0, status = 0, fault = 0;
+    double target_m = 0, target_m_s = 0, x_m = 0, v_m_s = 0;
+    bool operation_enabled() const { return (status & 0x6F) == 0x27; }
+    bool quick_stop_active() const { return (status & 0x6F) == 0x07; }
+    bool in_fault() const { return (status & 0x4F) == 0x08 || (status & 0x4F) == 0x0F; }
+  };
+
+  explicit ModbusProbe(int port) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+    }
+  }
+  ~ModbusProbe() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  ModbusProbe(const ModbusProbe&) = delete;
+  ModbusProbe& operator=(const ModbusProbe&) = delete;
+  bool ok() const { return fd_ >= 0; }
+
+  // FC03, registers 0..11 of the default map.
+  Drive read(std::uint8_t unit) {
+    Drive d;
+    std::vector<std::uint8_t> reply;
+    if (!transact(unit, {0x03, 0x00, 0x00, 0x00, 0x0C}, reply)) return d;
+    if (reply.size() != 2 + 24 || reply[0] != 0x03) return d;
+    std::uint16_t r[12];
+    for (int i = 0; i < 12; ++i) {
+      r[i] = static_cast<std::uint16_t>(reply[static_cast<std::size_t>(2 + 2 * i)] << 8 |
+                                        reply[static_cast<std::size_t>(3 + 2 * i)]);
+    }
+    const auto s32 = [&](int hi) {
+      const auto u = static_cast<std::uint32_t>(r[hi]) << 16 | r[hi + 1];
+      return static_cast<double>(static_cast<std::int32_t>(u)) * 1e-6;
+    };
+    d.ok = true;
+    d.control = r[0];
+    d.status = r[1];
+    d.target_m = s32(2);
+    d.target_m_s = s32(4);
+    d.x_m = s32(6);
+    d.v_m_s = s32(8);
+    d.fault = r[10];
+    return d;
+  }
+
+  // FC06: 0 when written, else the exception code (-1: no reply).
+  int write_register(std::uint8_t unit, std::uint16_t address, std::uint16_t value) {
+    std::vector<std::uint8_t> reply;
+    if (!transact(unit,
+                  {0x06, static_cast<std::uint8_t>(address >> 8),
+                   static_cast<std::uint8_t>(address & 0xFF), static_cast<std::uint8_t>(value >> 8),
+                   static_cast<std::uint8_t>(value & 0xFF)},
+                  reply)) {
+      return -1;
+    }
+    if (reply.size() == 2 && reply[0] == 0x86) return reply[1];
+    return reply.size() == 5 && reply[0] == 0x06 ? 0 : -1;
+  }
+
+ private:
+  bool transact(std::uint8_t unit, const std::vector<std::uint8_t>& pdu,
+                std::vector<std::uint8_t>& reply) {
+    if (fd_ < 0) return false;
+    ++tid_;
+    std::vector<std::uint8_t> f = {static_cast<std::uint8_t>(tid_ >> 8),
+                                   static_cast<std::uint8_t>(tid_ & 0xFF),
+                                   0,
+                                   0,
+                                   0,
+                                   static_cast<std::uint8_t>(pdu.size() + 1),
+                                   unit};
+    f.insert(f.end(), pdu.begin(), pdu.end());
+    if (::send(fd_, f.data(), f.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(f.size())) {
+      return false;
+    }
+    std::uint8_t h[7];
+    if (!recv_all(h, sizeof h)) return false;
+    const std::size_t len = static_cast<std::size_t>(h[4] << 8 | h[5]);
+    if (len < 2 || (h[0] << 8 | h[1]) != tid_) return false;
+    reply.resize(len - 1);
+    return recv_all(reply.data(), reply.size());
+  }
+  bool recv_all(std::uint8_t* p, std::size_t n) {
+    while (n > 0) {
+      pollfd pf{fd_, POLLIN, 0};
+      if (::poll(&pf, 1, 2000) <= 0) return false;
+      const auto got = ::recv(fd_, p, n, 0);
+      if (got <= 0) return false;
+      p += got;
+      n -= static_cast<std::size_t>(got);
+    }
+    return true;
+  }
+
+  int fd_ = -1;
+  std::uint16_t tid_ = 0;
+};
+
+bool wait_until(const std::function<bool()>& pred, int timeout_ms) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (Clock::now() < deadline) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return pred();
+}
+
+// Until both drives are enabled and trolley 1 moves: the move is under way.
+bool wait_moving(ModbusProbe& probe, int timeout_ms = 20000) {
+  return wait_until(
+      [&] {
+        const auto a = probe.read(1), b = probe.read(2);
+        return a.ok && b.ok && a.operation_enabled() && b.operation_enabled() &&
+               std::fabs(a.v_m_s) > 0.05;
+      },
+      timeout_ms);
+}
+
+// Both trolleys at rest, stopped by the master's quick stop (or disabled after it) rather than
+// by their own communication-loss watchdog (fault 0x8130) or anything else.
+void expect_quick_stopped_by_the_master(ModbusProbe& probe) {
+  for (const int unit : {1, 2}) {
+    const auto d = probe.read(static_cast<std::uint8_t>(unit));
+    ASSERT_TRUE(d.ok) << "drive " << unit << " does not answer";
+    EXPECT_LT(std::fabs(d.v_m_s), 0.002) << "drive " << unit << " still moving";
+    EXPECT_FALSE(d.operation_enabled()) << "drive " << unit << " status 0x" << std::hex << d.status;
+    EXPECT_FALSE(d.in_fault()) << "drive " << unit << " status 0x" << std::hex << d.status
+                               << " fault 0x" << d.fault;
+    EXPECT_EQ(d.fault, 0) << "drive " << unit << ": fault 0x" << std::hex << d.fault
+                          << " (0x8130 = its own watchdog stopped it)";
+  }
+}
+
+// A TCP listener of the test's own that never answers. fill(): its accept queue is full, so
+// the kernel drops every further SYN and a connect to it hangs (no RST, no timeout soon).
+class SilentListener {
+ public:
+  explicit SilentListener(bool fill) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    ::listen(fd_, fill ? 0 : 8);
+    socklen_t len = sizeof a;
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
+    port_ = ntohs(a.sin_port);
+    if (fill) {
+      filler_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+      ::connect(filler_, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    }
+  }
+  ~SilentListener() {
+    if (filler_ >= 0) ::close(filler_);
+    ::close(fd_);
+  }
+  SilentListener(const SilentListener&) = delete;
+  SilentListener& operator=(const SilentListener&) = delete;
+  int port() const { return port_; }
+  // Whether anybody connected (a connection waits in the accept queue); takes it.
+  bool connected() {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, 0) <= 0) return false;
+    const int c = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
+    if (c >= 0) ::close(c);
+    return true;
+  }
+
+ private:
+  int fd_ = -1, filler_ = -1, port_ = 0;
+};
 
 }  // namespace
 
@@ -188,4 +451,348 @@ TEST(Drivesim, RejectsBadFaultFlags) {
   const auto h = run_process({kSim, "--help"}, 5000);
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_NE(h.out.find("--drop-link-at"), std::string::npos);
+}
+
+TEST(RunCli, HelpListsTheShippedDrivesFiles) {
+  const auto r = run_process({kCli, "run", "--help"}, 10000);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kDrives)) {
+    if (e.path().extension() != ".json") continue;
+    ++n;
+    EXPECT_NE(r.out.find(e.path().filename().string()), std::string::npos)
+        << e.path().filename() << " is shipped but not offered in `run --help`:\n"
+        << r.out;
+  }
+  EXPECT_GT(n, 0u);
+}
+
+// ---- every catchable end is a quick stop of both --------------------------------------------
+
+class RunCliStopSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
+  const int sig = GetParam();
+  TempFiles files;
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& config = files.add(move_config("long-move.json", 3.0));
+  const auto& drives = files.add(drives_file(port, "signal.json"));
+  const auto& log = files.add(temp("signal.csv"));
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+
+  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"});
+  ASSERT_TRUE(wait_moving(probe)) << run.finish(1000).err;
+  const double x1_moving = probe.read(1).x_m;
+  const auto t_signal = Clock::now();
+  run.signal(sig);
+  const auto r = run.wait(20000);
+  ASSERT_TRUE(r) << strsignal(sig) << ": still running 20 s later\n" << run.err();
+  // Quick stop from 0.5 m/s takes ~0.2 s; the rest is margin for a loaded machine.
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 1.5);
+  EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
+  EXPECT_EQ(r->exit_code, 3) << r->err;
+  // Standstill was confirmed before the process ended, and the simulator agrees.
+  expect_quick_stopped_by_the_master(probe);
+  const auto d1 = probe.read(1);
+  EXPECT_LT(d1.x_m, x1_moving + 0.2) << "trolley 1 went on after the signal";
+  EXPECT_LT(d1.x_m, 2.5) << "the move was not stopped";
+  // The summary is printed.
+  const auto j = parse_summary(r->out);
+  expect_summary_keys(j);
+  EXPECT_FALSE(j.value("completed", true));
+  EXPECT_EQ(j.value("stop_reason", json()), "operator_stop") << r->out;
+  const std::string name = sigabbrev_np(sig);
+  EXPECT_NE(j.value("stop_message", std::string()).find("SIG" + name), std::string::npos) << r->out;
+  EXPECT_EQ(j.value("log", json()), log);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, RunCliStopSignal,
+                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT),
+                         [](const ::testing::TestParamInfo<int>& i) {
+                           return std::string("SIG") + sigabbrev_np(i.param);
+                         });
+
+// `dualcrane run ... 2>&1 | tee run.txt`, then Ctrl-C: tee dies with the same SIGINT, and every
+// later write of the run goes to a pipe nobody reads.
+TEST(RunCli, CtrlCWithItsOutputPipeClosedStillQuickStops) {
+  TempFiles files;
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& config = files.add(move_config("tee-move.json", 3.0));
+  const auto& drives = files.add(drives_file(port, "tee.json"));
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+  SpawnOptions o;
+  o.merge_err_into_out = true;
+  Child run({kCli, "run", config, "--drives", drives}, o);
+  ASSERT_TRUE(wait_moving(probe)) << run.finish(1000).out;
+  run.close_output();
+  const auto t_signal = Clock::now();
+  run.signal(SIGINT);
+  const auto r = run.wait(20000);
+  ASSERT_TRUE(r) << "still running 20 s after SIGINT";
+  EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
+  EXPECT_EQ(r->exit_code, 3);
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 1.5);
+  expect_quick_stopped_by_the_master(probe);
+}
+
+// ---- connecting and arming are cancelled at once ---------------------------------------------
+
+TEST(RunCli, SigintWhileConnectingEndsAtOnce) {
+  TempFiles files;
+  SilentListener nobody(true);  // connects to it hang
+  const auto& config = files.add(move_config("connect-move.json", 0.3, 0.4, 0.5));
+  const auto& drives = files.add(drives_file(nobody.port(), "connect.json", [](json& d) {
+    for (auto& x : d["drives"]) x["connect_timeout_ms"] = 30000;
+  }));
+  Child run({kCli, "run", config, "--drives", drives, "--json"});
+  ASSERT_TRUE(run.wait_for_err("connecting", 10000)) << run.err();
+  std::this_thread::sleep_for(300ms);  // well inside the 30 s connect
+  ASSERT_FALSE(run.wait(0)) << "ended by itself: " << run.err();
+  const auto t_signal = Clock::now();
+  run.signal(SIGINT);
+  const auto r = run.wait(40000);
+  ASSERT_TRUE(r);
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 1.5)
+      << "SIGINT while connecting waited for the connect timeout";
+  EXPECT_EQ(r->signal, 0);
+  EXPECT_EQ(r->exit_code, 3) << r->err;
+  const auto j = parse_summary(r->out);
+  EXPECT_EQ(j.value("stop_reason", json()), "operator_stop") << r->out;
+  EXPECT_NE(j.value("stop_message", std::string()).find("SIGINT"), std::string::npos) << r->out;
+}
+
+TEST(RunCli, SigintWhileArmingStartsNothing) {
+  TempFiles files;
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+  const auto a0 = probe.read(1), b0 = probe.read(2);
+  ASSERT_TRUE(a0.ok && b0.ok);
+  // 100 ms cycles: the enable sequence (watchdog, 0x06, 0x07, 0x0F, one step per cycle) takes
+  // several hundred ms, and the signal comes as it begins.
+  const auto& config = files.add(move_config("arm-move.json", 1.0, 0.5, 1.0));
+  const auto& drives = files.add(drives_file(port, "arm.json", [](json& d) {
+    d["cycle_period_ms"] = 100;
+    for (auto& x : d["drives"]) {
+      x["comm_loss_timeout_ms"] = 1000;
+      x["reply_timeout_ms"] = 80;
+    }
+  }));
+  Child run({kCli, "run", config, "--drives", drives, "--json"});
+  ASSERT_TRUE(run.wait_for_err("arming", 20000)) << run.err();
+  // Into the enable sequence: a drive has left switch on disabled (0x06 shutdown arrived). On a
+  // slow machine the window may be missed; the signal then comes later in arming, or after it.
+  wait_until(
+      [&] {
+        const auto a = probe.read(1), b = probe.read(2);
+        return (a.ok && (a.status & 0x4F) != 0x40) || (b.ok && (b.status & 0x4F) != 0x40);
+      },
+      3000);
+  const auto t_signal = Clock::now();
+  run.signal(SIGINT);
+  const auto r = run.wait(20000);
+  ASSERT_TRUE(r) << run.err();
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 1.5);
+  EXPECT_EQ(r->signal, 0);
+  EXPECT_EQ(r->exit_code, 3) << r->err;
+  const auto j = parse_summary(r->out);
+  EXPECT_FALSE(j.value("completed", true));
+  EXPECT_EQ(j.value("stop_reason", json()), "operator_stop") << r->out;
+  // No setpoint moved either trolley: they stand where they stood.
+  const auto a1 = probe.read(1), b1 = probe.read(2);
+  ASSERT_TRUE(a1.ok && b1.ok);
+  EXPECT_NEAR(a1.x_m, a0.x_m, 1e-4);
+  EXPECT_NEAR(b1.x_m, b0.x_m, 1e-4);
+  EXPECT_FALSE(a1.operation_enabled());
+  EXPECT_FALSE(b1.operation_enabled());
+}
+
+// ---- the run log is settled before any drive is touched ---------------------------------------
+
+TEST(RunCli, BadLogPathIsBadInputAndNothingIsConnected) {
+  TempFiles files;
+  SilentListener drives_host(false);  // counts connections, answers nothing
+  const auto& config = files.add(move_config("log-move.json", 0.3, 0.4, 0.5));
+  const auto& drives = files.add(drives_file(drives_host.port(), "log-drives.json"));
+  const auto& folder = files.add(temp("log-folder"));
+  std::filesystem::create_directory(folder);
+  const auto& fifo = files.add(temp("log.fifo"));
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto& link = files.add(temp("config-link.csv"));
+  std::filesystem::create_symlink(config, link);
+  const std::string config_text = [&] {
+    std::ifstream in(config);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }();
+  const std::string missing = temp("no-such-folder") + "/run.csv";
+  for (const std::string& bad :
+       {std::string("/dev/full"), folder, fifo, config, drives, link, missing}) {
+    SCOPED_TRACE("--log " + bad);
+    const auto r = run_process({kCli, "run", config, "--drives", drives, "--log", bad}, 15000);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << "the message must name the path:\n" << r.err;
+    EXPECT_FALSE(drives_host.connected()) << "connected to the drives before refusing the log";
+  }
+  std::ifstream in(config);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()),
+            config_text)
+      << "the config file was overwritten";
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+}
+
+TEST(RunCli, LogWriteErrorDuringTheMoveStopsBoth) {
+  TempFiles files;
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& config = files.add(move_config("fsize-move.json", 3.0));
+  const auto& drives = files.add(drives_file(port, "fsize.json"));
+  const auto& log = files.add(temp("fsize.csv"));
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+  // Room for the header and ~100 rows (~2 s of the ~8 s move), then EFBIG.
+  SpawnOptions o;
+  o.file_size_limit = 16 * 1024;
+  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"}, o);
+  const auto r = run.wait(40000);
+  ASSERT_TRUE(r) << run.err();
+  EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
+  EXPECT_EQ(r->exit_code, 3) << r->out << r->err;
+  const auto j = parse_summary(r->out);
+  EXPECT_EQ(j.value("stop_reason", json()), "log_failed") << r->out;
+  expect_quick_stopped_by_the_master(probe);
+  EXPECT_LT(probe.read(1).x_m, 2.9) << "the move ran to its end";
+  EXPECT_LE(std::filesystem::file_size(log), 16u * 1024u);
+}
+
+// ---- one master at a time ---------------------------------------------------------------------
+
+TEST(Drivesim, SingleMasterRefusesWritesFromASecondConnection) {
+  auto sim = start_sim({"--single-master"});
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  auto first = std::make_unique<ModbusProbe>(port);
+  ModbusProbe second(port);
+  ASSERT_TRUE(first->ok() && second.ok());
+  EXPECT_EQ(first->write_register(1, 11, 500), 0);
+  EXPECT_EQ(second.write_register(1, 11, 700), 0x06) << "SERVER DEVICE BUSY expected";
+  EXPECT_TRUE(second.read(1).ok) << "reads are for everybody";
+  EXPECT_EQ(second.write_register(2, 11, 700), 0) << "unit 2 had no master yet";
+  EXPECT_EQ(first->write_register(2, 11, 500), 0x06);
+  {
+    ModbusProbe third(port);
+    EXPECT_EQ(third.write_register(1, 11, 900), 0x06);
+  }
+  // The owner hangs up: the next connection that writes takes over.
+  first = std::make_unique<ModbusProbe>(port);
+  ASSERT_TRUE(wait_until([&] { return second.write_register(1, 11, 800) == 0; }, 5000));
+  EXPECT_EQ(first->write_register(1, 11, 500), 0x06);
+}
+
+TEST(Drivesim, WithoutSingleMasterEveryConnectionMayWrite) {
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  ModbusProbe first(port), second(port);
+  EXPECT_EQ(first.write_register(1, 11, 500), 0);
+  EXPECT_EQ(second.write_register(1, 11, 700), 0);
+}
+
+// A second `dualcrane run` started while the first moves the trolleys.
+struct TwoRuns {
+  ProcessResult first, second;
+};
+TwoRuns second_run_during_a_move(const std::vector<std::string>& sim_flags) {
+  TempFiles files;
+  auto sim = start_sim(sim_flags);
+  EXPECT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& config = files.add(move_config("two-move.json", 3.0));
+  const auto& drives = files.add(drives_file(port, "two.json"));
+  ModbusProbe probe(port);
+  Child first({kCli, "run", config, "--drives", drives, "--json"});
+  TwoRuns out;
+  if (!wait_moving(probe)) {
+    ADD_FAILURE() << "the first run did not start moving";
+    out.first = first.finish(1000);
+    return out;
+  }
+  out.second = run_process({kCli, "run", config, "--drives", drives, "--json"}, 30000);
+  out.first = first.finish(40000);
+  return out;
+}
+
+TEST(RunCli, SingleMasterSecondRunIsRefusedWhileTheFirstCompletes) {
+  const auto r = second_run_during_a_move({"--single-master"});
+  EXPECT_EQ(r.second.exit_code, 3) << r.second.out << r.second.err;
+  const auto j2 = parse_summary(r.second.out);
+  EXPECT_FALSE(j2.value("completed", true));
+  const auto why = lower(j2.value("stop_message", std::string()));
+  EXPECT_TRUE(why.find("busy") != std::string::npos ||
+              why.find("another master") != std::string::npos)
+      << r.second.out;
+  EXPECT_EQ(r.first.exit_code, 0) << r.first.out << r.first.err;
+  EXPECT_TRUE(parse_summary(r.first.out).value("completed", false)) << r.first.out;
+}
+
+// Without --single-master the drives take anybody's writes: the controllers must see each other.
+// At most one run completes; each other run exits 3, and at least one of them says why: refused
+// at arm (a drive enabled by another master) or stopped with foreign_master. With `strict`, every
+// run that did not complete says so (when one run was already moving, the other's refusal is
+// the only thing that happens); started together, the second to notice may instead see the
+// first one's quick stop (drive_state_lost).
+void expect_at_most_one_master(const TwoRuns& r, bool strict) {
+  int completed = 0, recognised = 0, stopped = 0;
+  for (const auto* p : {&r.first, &r.second}) {
+    const auto j = parse_summary(p->out);
+    if (j.value("completed", false)) {
+      ++completed;
+      EXPECT_EQ(p->exit_code, 0);
+      continue;
+    }
+    ++stopped;
+    EXPECT_EQ(p->exit_code, 3) << p->out << p->err;
+    const auto reason = j.value("stop_reason", json());
+    const auto why = lower(j.value("stop_message", std::string()));
+    const bool named = reason == "foreign_master" ||
+                       (reason == "arm_refused" && why.find("another master") != std::string::npos);
+    if (named) ++recognised;
+    if (strict) {
+      EXPECT_TRUE(named) << p->out;
+    }
+  }
+  EXPECT_LE(completed, 1) << r.first.out << r.second.out;
+  if (stopped > 0) {
+    EXPECT_GE(recognised, 1) << "no run recognised the other master:\n"
+                             << r.first.out << r.second.out;
+  }
+}
+
+TEST(RunCli, TwoMastersOneStartedDuringTheOthersMove) {
+  expect_at_most_one_master(second_run_during_a_move({}), true);
+}
+
+TEST(RunCli, TwoMastersStartedTogether) {
+  TempFiles files;
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  // Different moves, so their setpoints part within the first second.
+  const auto& c1 = files.add(move_config("together-1.json", 1.5));
+  const auto& c2 = files.add(move_config("together-2.json", 2.5, 0.7, 0.8));
+  const auto& drives = files.add(drives_file(port, "together.json"));
+  Child a({kCli, "run", c1, "--drives", drives, "--json"});
+  Child b({kCli, "run", c2, "--drives", drives, "--json"});
+  TwoRuns r;
+  r.first = a.finish(40000);
+  r.second = b.finish(40000);
+  expect_at_most_one_master(r, false);
 }
