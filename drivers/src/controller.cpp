@@ -302,40 +302,42 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     // acknowledged before the links close; bounded, since a dead link never acknowledges.
     auto t = std::make_shared<asio::steady_timer>(io);
     const auto deadline = Clock::now() + std::chrono::milliseconds(moving ? 300 : 0);
-    auto self = shared_from_this();
-    auto wait = std::make_shared<std::function<void()>>();
-    *wait = [self, t, deadline, wait, &stopped] {
-      if (self->core.quick_stop_in_flight() && Clock::now() < deadline) {
-        t->expires_after(std::chrono::milliseconds(2));
-        t->async_wait([wait](const boost::system::error_code&) { (*wait)(); });
-        return;
-      }
-      self->cycling = false;
-      self->cycle_timer.cancel();
-      if (self->run_promise) {
-        const auto s = self->core.snapshot();
-        RunSummary r;
-        r.stop_reason = s.stop_reason == StopReason::None ? StopReason::Internal : s.stop_reason;
-        r.stop_message = s.stop_message.empty() ? "controller shut down" : s.stop_message;
-        r.max_tracking_error_m = s.max_tracking_error_m;
-        r.max_spacing_error_m = s.max_spacing_error_m;
-        r.cycles = s.cycles;
-        r.late_cycles = s.late_cycles;
-        r.log_path = self->log.is_open() ? self->log.path() : "";
-        auto p = std::move(self->run_promise);
-        self->run_promise.reset();
-        p->set_value(r);
-      }
-      for (auto& [ticket, p] : self->promises) p->set_value({false, "controller shut down", {}});
-      self->promises.clear();
-      for (auto& d : self->drives) {
-        if (d) d->close();
-      }
-      self->log.close();
-      *wait = nullptr;  // break the self-reference
-      stopped.set_value();
-    };
-    (*wait)();
+    finish_shutdown(t, deadline, &stopped);
+  }
+
+  void finish_shutdown(std::shared_ptr<asio::steady_timer> t, Clock::time_point deadline,
+                       std::promise<void>* stopped) {
+    if (core.quick_stop_in_flight() && Clock::now() < deadline) {
+      auto self = shared_from_this();
+      t->expires_after(std::chrono::milliseconds(2));
+      t->async_wait([self, t, deadline, stopped](const boost::system::error_code&) {
+        self->finish_shutdown(t, deadline, stopped);
+      });
+      return;
+    }
+    cycling = false;
+    cycle_timer.cancel();
+    if (run_promise) {
+      const auto s = core.snapshot();
+      RunSummary r;
+      r.stop_reason = s.stop_reason == StopReason::None ? StopReason::Internal : s.stop_reason;
+      r.stop_message = s.stop_message.empty() ? "controller shut down" : s.stop_message;
+      r.max_tracking_error_m = s.max_tracking_error_m;
+      r.max_spacing_error_m = s.max_spacing_error_m;
+      r.cycles = s.cycles;
+      r.late_cycles = s.late_cycles;
+      r.log_path = log.is_open() ? log.path() : "";
+      auto p = std::move(run_promise);
+      run_promise.reset();
+      p->set_value(r);
+    }
+    for (auto& [ticket, p] : promises) p->set_value({false, "controller shut down", {}});
+    promises.clear();
+    for (auto& d : drives) {
+      if (d) d->close();
+    }
+    log.close();
+    stopped->set_value();
   }
 };
 
