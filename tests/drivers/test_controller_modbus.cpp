@@ -81,7 +81,9 @@ TEST(ControllerTcp, CompletesAMoveOverLoopback) {
   EXPECT_TRUE(r.summary.completed) << r.summary.stop_message;
   EXPECT_NEAR(srv.models[0]->status(now_s()).position_m, 0.3, 0.005);
   EXPECT_NEAR(srv.models[1]->status(now_s()).position_m, 6.3, 0.005);
-  EXPECT_GE(srv.models[0]->counters().setpoint_writes, r.summary.cycles);
+  // A cycle sends no setpoint behind one still outstanding, and counts itself late: every cycle
+  // either reached the drive or is in late_cycles, however loaded the machine.
+  EXPECT_GE(srv.models[0]->counters().setpoint_writes + r.summary.late_cycles, r.summary.cycles);
   EXPECT_EQ(srv.tcp->stats().exceptions, 0u);
 }
 
