@@ -6,7 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset dev
-cmake --build --preset dev -j "$(nproc)"
+# Only what the window needs (the studio, and the CLI for the fallback below): tests and
+# benchmarks are scripts/test.sh's business, and building them first kept the window away for
+# about ten minutes on a 2-core machine.
+cmake --build --preset dev -j "$(nproc)" --target dualcrane-studio dualcrane
 studio=build/dev/app/studio/dualcrane-studio
 if [ ! -x "$studio" ]; then
   exec build/dev/app/cli/dualcrane reproduce-paper
