@@ -2,14 +2,15 @@
 #include "config_checks.hpp"
 
 #include "range_messages.hpp"
+#include "shaper_limits.hpp"
 
 namespace dualcrane::config_checks {
 
 namespace rm = range_messages;
 
 void validate_shaper(const ShaperSpec& s) {
-  rm::require_in("shaper.damping", s.damping, 0, true, 1, false);
-  rm::require_in("shaper.vtol", s.vtol, 0, false, 1, false);
+  shaper_limits::require_damping(s.damping);
+  shaper_limits::require_vtol(s.vtol);
 }
 
 void validate_simulation(const SimOptions& s) {

@@ -3,11 +3,14 @@
 // overrides applied to the JSON tree, validation, and pretty output that parses back.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "config_checks.hpp"
 #include "dualcrane/config.hpp"
+#include "dualcrane/messages.hpp"
 
 namespace dualcrane {
 namespace {
@@ -29,6 +32,11 @@ constexpr CraneScalar kCraneScalars[] = {
     {"gravity", &CraneParams::gravity},
 };
 constexpr const char* kTrolleyMasses = "trolley_masses";
+
+// Limits on what a config text may be, checked before anything is built from it.
+constexpr std::size_t kMaxConfigBytes = 4u << 20;
+constexpr std::size_t kMaxConfigDepth = 64;
+constexpr std::size_t kListedUnknownKeys = 10;
 
 using Keys = std::vector<std::string>;
 const Keys kTopKeys = {"crane", "design", "move", "shaper", "simulation"};
@@ -68,8 +76,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 std::string short_dump(const json& j) {
-  std::string s = j.dump();
-  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+  return clipped(j.dump());
 }
 
 // Where nlohmann reports a byte offset, users want an editor position.
@@ -85,6 +92,134 @@ std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::si
   return {line, pos - line_start + 1};
 }
 
+// Byte checks nlohmann's parser does not make, in one pass before it runs: its recursion-free
+// parser builds any depth, but dumping or destroying such a tree recurses (100 000 nested "["
+// crashed every command), and it takes a NUL byte for the end of the text, so whatever
+// followed one was silently ignored.
+struct TextProblem {
+  std::size_t byte;  // 1-based, like nlohmann's parse_error::byte
+  std::string what;
+};
+
+std::optional<TextProblem> scan_text(const std::string& text) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '\0')
+      return TextProblem{i + 1, "a NUL byte; a config is text and ends after its closing brace"};
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (ch == '\\')
+        escaped = true;
+      else if (ch == '"')
+        in_string = false;
+    } else if (ch == '"') {
+      in_string = true;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxConfigDepth)
+        return TextProblem{
+            i + 1, "more than " + std::to_string(kMaxConfigDepth) + " nested arrays and objects"};
+    } else if ((ch == ']' || ch == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
+// Builds the tree from nlohmann's SAX events, knowing at every moment the dotted path being
+// read, so a duplicate key or a number beyond double range (1e309) is reported for its field.
+class TreeBuilder {
+ public:
+  struct Error {
+    std::size_t position = 0;  // bytes read when the error was found
+    std::string token;         // the offending token, as nlohmann read it
+    int id = 0;                // nlohmann's exception id: 101.. parse errors, 406 overflow
+    std::string what;
+    std::string path;
+  };
+
+  bool null() { return add(nullptr); }
+  bool boolean(bool v) { return add(v); }
+  bool number_integer(json::number_integer_t v) { return add(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return add(v); }
+  bool number_float(json::number_float_t v, const json::string_t&) { return add(v); }
+  bool string(json::string_t& v) { return add(std::move(v)); }
+  bool binary(json::binary_t& v) { return add(json::binary(std::move(v))); }
+  bool start_object(std::size_t) { return open(json::object()); }
+  bool start_array(std::size_t) { return open(json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(json::string_t& k) {
+    Frame& f = frames_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second && duplicate_.empty()) duplicate_ = path();
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& token, const json::exception& e) {
+    error_ = Error{position, token, e.id, e.what(), path()};
+    return false;
+  }
+
+  json& root() { return root_; }
+  const std::optional<Error>& error() const { return error_; }
+  const std::string& duplicate() const { return duplicate_; }
+
+ private:
+  struct Frame {
+    json* node;
+    std::string key;  // the member being read, in an object
+    std::set<std::string> keys;
+  };
+
+  json* slot() {
+    if (frames_.empty()) return &root_;
+    Frame& f = frames_.back();
+    if (f.node->is_array()) {
+      f.node->push_back(nullptr);
+      return &f.node->back();
+    }
+    return &(*f.node)[f.key];
+  }
+  bool add(json v) {
+    *slot() = std::move(v);
+    return true;
+  }
+  bool open(json v) {
+    json* s = slot();
+    *s = std::move(v);
+    frames_.push_back({s, {}, {}});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  // "crane.trolley_masses.1": keys of the open objects, indexes of the open arrays (an open
+  // array's last element is the open child, except in the innermost one, where the element
+  // being read is the next).
+  std::string path() const {
+    std::string p;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      std::string part = f.key;
+      if (f.node->is_array()) {
+        const std::size_t n = f.node->size();
+        part = std::to_string(i + 1 == frames_.size() ? n : (n > 0 ? n - 1 : 0));
+      }
+      p = child(p, clipped(part));
+    }
+    return p;
+  }
+
+  json root_;
+  std::vector<Frame> frames_;
+  std::optional<Error> error_;
+  std::string duplicate_;
+};
+
 class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}
@@ -93,47 +228,62 @@ class Reader {
     throw InputError(field, source_ + ": " + message);
   }
 
+  [[noreturn]] void malformed(const std::string& text, std::size_t byte,
+                              const std::string& what) const {
+    const auto [line, col] = line_column(text, byte);
+    fail("config", "malformed JSON at line " + std::to_string(line) + ", column " +
+                       std::to_string(col) + ": " + what);
+  }
+
   json parse(const std::string& text) const {
-    // nlohmann keeps the last of duplicate keys silently; a duplicated key is almost always an
-    // editing mistake, so report it like any other malformed input.
-    std::vector<std::set<std::string>> seen;
-    std::vector<std::string> keys;
-    std::string duplicate;
-    const json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
-      if (ev == json::parse_event_t::object_start) {
-        seen.emplace_back();
-        keys.emplace_back();
-      } else if (ev == json::parse_event_t::object_end) {
-        seen.pop_back();
-        keys.pop_back();
-      } else if (ev == json::parse_event_t::key && !seen.empty()) {
-        const std::string k = parsed.get<std::string>();
-        keys.back() = k;
-        if (!seen.back().insert(k).second && duplicate.empty()) {
-          for (const auto& part : keys) duplicate = child(duplicate, part);
-        }
+    if (text.size() > kMaxConfigBytes)
+      fail("config", "is " + std::to_string(text.size()) + " bytes, more than the " +
+                         std::to_string(kMaxConfigBytes) + " bytes (4 MiB) a config may have");
+    if (const auto problem = scan_text(text)) malformed(text, problem->byte, problem->what);
+    TreeBuilder b;
+    if (!json::sax_parse(text, &b)) {
+      const auto& e = b.error();
+      if (!e) malformed(text, text.size(), "the parser stopped");  // not reached
+      const std::size_t start = e->position >= e->token.size() ? e->position - e->token.size() : 0;
+      if (e->id == 406) {
+        // A number beyond double range: nlohmann reports it without its place.
+        const std::string field = e->path.empty() ? "config" : e->path;
+        const auto [line, col] = line_column(text, start + 1);
+        fail(field, field + " = " + clipped(e->token) + " (line " + std::to_string(line) +
+                        ", column " + std::to_string(col) +
+                        ") is out of range: must be a finite number, at most " +
+                        number_text(std::numeric_limits<double>::max()) + " in magnitude");
       }
-      return true;
-    };
-    json j;
-    try {
-      j = json::parse(text, cb);
-    } catch (const json::parse_error& e) {
-      const auto [line, col] = line_column(text, e.byte);
-      std::string what = e.what();
-      // Keep nlohmann's description, drop its own "[json.exception...] parse error at ...:".
+      std::string what = e->what;
+      // Keep nlohmann's description, drop its own "[json.exception...] parse error at ...:",
+      // and shorten the token it quotes (a malformed 4-MB string would be quoted whole).
       const auto colon = what.find(": ", what.find("parse error"));
       if (colon != std::string::npos) what = what.substr(colon + 2);
-      fail("config", "malformed JSON at line " + std::to_string(line) + ", column " +
-                         std::to_string(col) + ": " + what);
+      if (e->token.size() > 40) {
+        const auto at = what.find(e->token);
+        if (at != std::string::npos) what.replace(at, e->token.size(), clipped(e->token));
+      }
+      malformed(text, e->position, clipped(what, 300));
     }
-    if (!duplicate.empty()) fail(duplicate, "duplicate key \"" + duplicate + "\"");
-    return j;
+    if (!b.duplicate().empty()) fail(b.duplicate(), "duplicate key \"" + b.duplicate() + "\"");
+    return std::move(b.root());
+  }
+
+  // An override's value: JSON when it parses as JSON, else the text itself (so shaper.type=ei
+  // works without quotes); a number beyond double range is an error for the key.
+  json override_value(const std::string& key, const std::string& text) const {
+    if (scan_text(text)) return text;
+    TreeBuilder b;
+    if (json::sax_parse(text, &b)) return std::move(b.root());
+    if (b.error() && b.error()->id == 406)
+      fail(key, "--set " + clipped(key) + "=" + clipped(text) +
+                    " is out of range: must be a finite number, at most " +
+                    number_text(std::numeric_limits<double>::max()) + " in magnitude");
+    return text;
   }
 
   void apply(json& root, const std::string& key, const std::string& text) const {
-    json value = json::parse(text, nullptr, false);
-    if (value.is_discarded()) value = text;  // lets shaper.type=ei work without quotes
+    const json value = override_value(key, text);
     json* node = &root;
     std::string path;
     std::size_t start = 0;
@@ -160,9 +310,10 @@ class Reader {
         }
         node = &next;
       } else {
-        fail(key, "--set " + key + "=" + text + ": \"" +
-                      path.substr(0, path.size() - part.size() - 1) + "\" is " + node->type_name() +
-                      " " + short_dump(*node) + ", which has no \"" + part + "\"");
+        fail(key, "--set " + clipped(key) + "=" + clipped(text) + ": \"" +
+                      clipped(path.substr(0, path.size() - part.size() - 1)) + "\" is " +
+                      node->type_name() + " " + short_dump(*node) + ", which has no \"" +
+                      clipped(part) + "\"");
       }
       start = dot + 1;
     }
@@ -177,8 +328,13 @@ class Reader {
       if (!obj.is_object()) return;
       for (const auto& [k, v] : obj.items()) {
         if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
-        const std::string full = child(path, k);
+        const std::string full = child(path, clipped(k));
         if (first.empty()) first = full;
+        // Past the listed ones only the count is reported: no need to rank their spellings.
+        if (problems.size() >= kListedUnknownKeys) {
+          problems.emplace_back();
+          continue;
+        }
         std::string hint;
         for (const auto& a : allowed)
           if (edit_distance(k, a) <= std::max<std::size_t>(2, a.size() / 4))
@@ -213,8 +369,7 @@ class Reader {
     }
     if (problems.empty()) return;
     std::string msg = problems.size() == 1 ? "unknown key " : "unknown keys ";
-    for (std::size_t i = 0; i < problems.size(); ++i) msg += (i ? "; " : "") + problems[i];
-    fail(first, msg);
+    fail(first, msg + bounded_list(problems, "; ", kListedUnknownKeys));
   }
 
   const json& object(const json& parent, const std::string& key, const std::string& path) const {
@@ -289,9 +444,8 @@ MoveProfile profile_from(const Reader& r, const std::string& name) {
   if (name == "exponential") return MoveProfile::Exponential;
   if (name == "trapezoid") return MoveProfile::Trapezoid;
   if (name == "scurve") return MoveProfile::SCurve;
-  r.fail("move.profile", "move.profile = \"" + name +
-                             "\" is not a move profile: must be one of exponential, trapezoid, "
-                             "scurve");
+  r.fail("move.profile", not_allowed_text("move.profile", name, "is not a move profile",
+                                          "one of exponential, trapezoid, scurve"));
 }
 
 ojson crane_json(const CraneParams& p) {

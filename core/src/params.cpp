@@ -3,8 +3,9 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
-#include "number_text.hpp"
+#include "dualcrane/messages.hpp"
 #include "small_swing.hpp"
 
 namespace dualcrane {
@@ -36,6 +37,25 @@ const std::vector<ParamInfo> kTable = {
     {"gravity", "Gravity", "g", "m/s^2", 0.0, 100.0, true, 9.8, 3, "Gravitational acceleration."},
 };
 
+// The move: signed distances (a move to the left is negative, zero is no move) and positive
+// rates. The upper bounds are sanity limits like the crane's: a crane runway is well inside
+// 1 km, a trolley well inside 20 m/s and 20 m/s^2; they catch a typo of a few orders of
+// magnitude (1e300) with a message for the field instead of a failure deep in the simulation.
+const std::vector<ParamInfo> kMoveTable = {
+    {"alpha", "Move distance", "alpha", "m", -1000.0, 1000.0, false, 10.0, 3,
+     "End position of the exponential move x(t) = alpha (1 - exp(-beta t^2)); signed, non-zero."},
+    {"beta", "Move rate", "beta", "1/s^2", 0.0, 10.0, true, 0.08, 4,
+     "Rate of the exponential move; it starts with acceleration 2 alpha beta."},
+    {"distance", "Move distance", "d", "m", -1000.0, 1000.0, false, 8.0, 3,
+     "Length of the trapezoid or S-curve move; signed, non-zero."},
+    {"max_velocity", "Maximum velocity", "v_max", "m/s", 0.0, 20.0, true, 0.8, 3,
+     "Cruise speed of the trapezoid or S-curve move."},
+    {"max_acceleration", "Maximum acceleration", "a_max", "m/s^2", 0.0, 20.0, true, 0.4, 3,
+     "Acceleration limit of the trapezoid or S-curve move."},
+    {"max_jerk", "Maximum jerk", "j_max", "m/s^3", 0.0, 1000.0, true, 1.0, 3,
+     "Jerk limit of the S-curve move."},
+};
+
 double* field_ptr(CraneParams& p, const std::string& key) {
   if (key == "rope_length") return &p.rope_length;
   if (key == "attachment_half_span") return &p.attachment_half_span;
@@ -52,39 +72,60 @@ double* field_ptr(CraneParams& p, const std::string& key) {
 [[noreturn]] void unknown_key(const std::string& key) {
   std::string known;
   for (const auto& info : kTable) known += (known.empty() ? "" : ", ") + info.key;
-  throw InputError(key, "unknown crane parameter '" + key + "': known are " + known);
+  throw InputError(key, "unknown crane parameter '" + clipped(key) + "': known are " + known);
 }
 
 std::string with_unit(double v, const std::string& unit) {
-  return detail::number_text(v) + (unit.empty() ? "" : " " + unit);
+  return number_text(v, unit);
 }
 
-std::string range_text(const ParamInfo& info) {
-  return std::string("must be ") + (info.min_exclusive ? "> " : ">= ") +
-         with_unit(info.min, info.unit) + " and <= " + with_unit(info.max, info.unit);
+}  // namespace
+
+std::string allowed_text(const ParamInfo& info) {
+  return bounds_text(info.min, !info.min_exclusive, info.max, true, info.unit);
 }
+
+std::optional<ValidationIssue> range_issue(const ParamInfo& info, double v,
+                                           const std::string& prefix) {
+  const std::string field = prefix + info.key;
+  const bool below = info.min_exclusive ? !(v > info.min) : !(v >= info.min);
+  if (std::isfinite(v) && !below && !(v > info.max)) return std::nullopt;
+  return ValidationIssue{field, v, out_of_range_text(field, v, info.unit, allowed_text(info))};
+}
+
+namespace {
 
 void check_range(const ParamInfo& info, double v, const std::string& prefix,
                  std::vector<ValidationIssue>& out) {
-  const std::string field = prefix + info.key;
-  if (!std::isfinite(v)) {
-    out.push_back(
-        {field, v,
-         field + " = " + detail::number_text(v) + " is not a finite number: " + range_text(info)});
-    return;
-  }
-  const bool below = info.min_exclusive ? !(v > info.min) : !(v >= info.min);
-  if (below || v > info.max) {
-    out.push_back(
-        {field, v,
-         field + " = " + with_unit(v, info.unit) + " is out of range: " + range_text(info)});
-  }
+  if (auto issue = range_issue(info, v, prefix)) out.push_back(std::move(*issue));
 }
 
 }  // namespace
 
 const std::vector<ParamInfo>& crane_param_table() {
   return kTable;
+}
+
+const std::vector<ParamInfo>& move_param_table() {
+  return kMoveTable;
+}
+
+const ParamInfo* find_move_param_info(const std::string& key) {
+  for (const auto& info : kMoveTable) {
+    if (info.key == key) return &info;
+  }
+  return nullptr;
+}
+
+void require_move_param(const std::string& key, double value) {
+  const ParamInfo* info = find_move_param_info(key);
+  if (info == nullptr) throw std::logic_error("require_move_param: unknown key " + key);
+  const std::string field = "move." + key;
+  if (auto issue = range_issue(*info, value, "move.")) throw InputError(field, issue->message);
+  // Signed distances: the range includes zero, which is no move at all.
+  if (info->min < 0 && value == 0)
+    throw InputError(
+        field, out_of_range_text(field, value, info->unit, "non-zero, " + allowed_text(*info)));
 }
 
 const ParamInfo* find_param_info(const std::string& key) {
@@ -132,7 +173,7 @@ std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& p
     msg << b_field << " = " << with_unit(p.com_offset, "m")
         << " makes the level-payload equilibrium unstable: the potential energy's second "
            "derivative along the rope/payload linkage is "
-        << detail::number_text(s.stiffness) << " N m/rad^2 <= 0 (for l = " << with_unit(l, "m")
+        << figure_text(s.stiffness) << " N m/rad^2 <= 0 (for l = " << with_unit(l, "m")
         << ", a = " << with_unit(a, "m") << ", D = " << with_unit(D, "m") << ")";
     if (s.stiffness_per_offset > 0) {
       msg << "; the centre of mass must sit lower: b must be > "

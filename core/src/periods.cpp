@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "number_text.hpp"
+#include "dualcrane/messages.hpp"
 #include "small_swing.hpp"
 
 namespace dualcrane {
@@ -47,9 +47,8 @@ PeriodModel period_model_from_string(const std::string& s) {
     if (s == to_string(m)) return m;
   }
   throw InputError("shaper.period_model",
-                   "shaper.period_model = '" + s +
-                       "' is not a period model: must be one of linearized, formula16, "
-                       "single_pendulum");
+                   not_allowed_text("shaper.period_model", s, "is not a period model",
+                                    "one of linearized, formula16, single_pendulum"));
 }
 
 Periods compute_periods(const CraneParams& p) {
@@ -74,8 +73,8 @@ Periods compute_periods(const CraneParams& p) {
     append(out.formula16_note,
            "eq. 16 takes the square root of a negative number here (l^2 - "
            "(d-a)^2 = " +
-               detail::number_text(root_arg) +
-               " m^2, g (l + ((d-a)/a)^2 b) = " + detail::number_text(stiff_arg) + " m^2/s^2)");
+               figure_text(root_arg) + " m^2, g (l + ((d-a)/a)^2 b) = " + figure_text(stiff_arg) +
+               " m^2/s^2)");
     return out;
   }
   const double numer = std::sqrt(root_arg) - u * b / a;
@@ -83,7 +82,7 @@ Periods compute_periods(const CraneParams& p) {
     out.formula16_valid = false;
     out.formula16_s = std::nan("");
     append(out.formula16_note,
-           "eq. 16's numerator sqrt(l^2 - (d-a)^2) - (d-a) b/a = " + detail::number_text(numer) +
+           "eq. 16's numerator sqrt(l^2 - (d-a)^2) - (d-a) b/a = " + figure_text(numer) +
                " m is <= 0: the centre of mass lies at or beyond the payload's instantaneous "
                "centre of rotation, where the formula has no meaning (use the linearised "
                "period)");
@@ -93,21 +92,20 @@ Periods compute_periods(const CraneParams& p) {
 
   const double deg = 180.0 / std::numbers::pi;
   if (std::abs(s.theta1d) > kLargeAngleRad) {
-    append(out.formula16_note, "eq. 16 assumes small rope angles, but theta1d = " +
-                                   detail::number_text(s.theta1d * deg) +
-                                   " deg (|D - 2a| = " + detail::number_text(std::abs(2 * u)) +
-                                   " m against 2l = " + detail::number_text(2 * l) + " m)");
+    append(out.formula16_note,
+           "eq. 16 assumes small rope angles, but theta1d = " + figure_text(s.theta1d * deg) +
+               " deg (|D - 2a| = " + figure_text(std::abs(2 * u)) +
+               " m against 2l = " + figure_text(2 * l) + " m)");
   }
   if (p.payload_inertia > 0) {
     append(out.formula16_note, "eq. 16 ignores the payload's moment of inertia J = " +
-                                   detail::number_text(p.payload_inertia) + " kg m^2");
+                                   number_text(p.payload_inertia) + " kg m^2");
   }
   const double rel = out.formula16_s / out.linearized_s - 1;
   if (std::abs(rel) > kNotableDeviation) {
-    append(out.formula16_note, "eq. 16 gives " + detail::number_text(out.formula16_s) +
-                                   " s, the exact linearised model " +
-                                   detail::number_text(out.linearized_s) + " s (" +
-                                   percent_text(rel) + ")");
+    append(out.formula16_note,
+           "eq. 16 gives " + figure_text(out.formula16_s) + " s, the exact linearised model " +
+               figure_text(out.linearized_s) + " s (" + percent_text(rel) + ")");
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include "dualcrane/shaper.hpp"
 #include "range_messages.hpp"
+#include "shaper_limits.hpp"
 
 namespace dualcrane {
 namespace {
@@ -21,7 +22,7 @@ constexpr double kMaxRatio = 10.0;
 }  // namespace
 
 double residual_vibration(const Shaper& s, double omega, double zeta) {
-  range_messages::require_in("shaper.damping", zeta, 0, true, 1, false);
+  shaper_limits::require_damping(zeta);
   if (s.impulses.empty()) return 0;
   const double tn = s.impulses.back().time;
   const double wd = omega * std::sqrt(1 - zeta * zeta);
@@ -56,7 +57,7 @@ std::vector<SensitivityPoint> sensitivity_curve(const Shaper& s, double omega_de
 double insensitivity(const Shaper& s, double omega_design, double zeta, double vtol) {
   namespace rm = range_messages;
   rm::require_positive("omega_design", omega_design);
-  rm::require_in("shaper.vtol", vtol, 0, false, 1, false);
+  shaper_limits::require_vtol(vtol);
   const auto v = [&](double r) { return residual_vibration(s, r * omega_design, zeta); };
   if (!within(v(1.0), vtol)) return 0;
 

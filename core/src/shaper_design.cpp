@@ -26,6 +26,7 @@
 #include "dualcrane/shaper.hpp"
 #include "range_messages.hpp"
 #include "shaper_ei_solver.hpp"
+#include "shaper_limits.hpp"
 
 namespace dualcrane {
 namespace {
@@ -80,7 +81,7 @@ ShaperType shaper_type_from_string(const std::string& s) {
     allowed += (allowed.empty() ? "" : ", ") + std::string(n.name);
   }
   throw InputError("shaper.type",
-                   "shaper.type = \"" + s + "\" is not a shaper (allowed: " + allowed + ")");
+                   not_allowed_text("shaper.type", s, "is not a shaper", "one of " + allowed));
 }
 
 std::vector<ShaperType> all_shaper_types() {
@@ -99,8 +100,8 @@ bool shaper_uses_damping(ShaperType t) {
 Shaper design_shaper(ShaperType type, double period_s, const ShaperOptions& opt) {
   namespace rm = range_messages;
   rm::require_positive("shaper.period", period_s);
-  rm::require_in("shaper.damping", opt.damping, 0, true, 1, false);
-  if (shaper_uses_vtol(type)) rm::require_in("shaper.vtol", opt.vtol, 0, false, 1, false);
+  shaper_limits::require_damping(opt.damping);
+  if (shaper_uses_vtol(type)) shaper_limits::require_vtol(opt.vtol);
   const double z = opt.damping;
   const double r2 = std::sqrt(2.0);
   switch (type) {

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "drive_pair.hpp"
+#include "dualcrane/messages.hpp"
 #include "dynamics.hpp"
-#include "number_text.hpp"
 #include "ode.hpp"
 #include "sim_metrics.hpp"
 #include "small_swing.hpp"
@@ -20,7 +20,7 @@ namespace dualcrane {
 
 namespace {
 
-using detail::number_text;
+using dualcrane::number_text;
 
 constexpr double kPi = std::numbers::pi;
 // "Stopped" as the paper's residual-swing index defines it (MODEL.md).
@@ -30,7 +30,8 @@ constexpr double kMaxGridPoints = 1e8;
 
 void check_options(const SimOptions& opt) {
   auto bad = [](const std::string& field, double v, const std::string& range) {
-    throw InputError(field, field + " = " + number_text(v) + " is out of range: must be " + range);
+    throw InputError(
+        field, out_of_range_text(field, v, field == "simulation.tolerance" ? "rad" : "s", range));
   };
   if (!std::isfinite(opt.duration) || !(opt.duration > 0) || opt.duration > 1e7) {
     bad("simulation.duration", opt.duration, "> 0 s and <= 1e+07 s");
@@ -70,9 +71,9 @@ std::vector<double> segment_bounds(const Trajectory& a, const Trajectory& b, dou
 [[noreturn]] void cannot_assemble(const CraneParams& p, double t, double spacing, double th1) {
   const double deg = 180.0 / kPi;
   throw std::runtime_error(
-      "the rope/payload linkage cannot assemble at t = " + number_text(t) +
-      " s (trolley spacing x2 - x1 = " + number_text(spacing) + " m, theta1 = " +
-      number_text(th1 * deg) + " deg): two ropes of l = " + number_text(p.rope_length) +
+      "the rope/payload linkage cannot assemble at t = " + figure_text(t) +
+      " s (trolley spacing x2 - x1 = " + figure_text(spacing) + " m, theta1 = " +
+      figure_text(th1 * deg) + " deg): two ropes of l = " + number_text(p.rope_length) +
       " m cannot hold attachment points 2a = " + number_text(2 * p.attachment_half_span) +
       " m apart there; the trolleys' motions must keep |x2 - x1 - 2a| well below 2l");
 }
@@ -80,9 +81,9 @@ std::vector<double> segment_bounds(const Trajectory& a, const Trajectory& b, dou
 [[noreturn]] void cannot_follow(const CraneParams& p, double t, double spacing, double th1) {
   const double deg = 180.0 / kPi;
   throw std::runtime_error(
-      "the rope/payload linkage cannot follow the trolleys beyond t = " + number_text(t) +
-      " s (trolley spacing x2 - x1 = " + number_text(spacing) +
-      " m, theta1 = " + number_text(th1 * deg) +
+      "the rope/payload linkage cannot follow the trolleys beyond t = " + figure_text(t) +
+      " s (trolley spacing x2 - x1 = " + figure_text(spacing) +
+      " m, theta1 = " + figure_text(th1 * deg) +
       " deg): the integrator's step collapsed as the loop approached a configuration where it "
       "cannot assemble or locks (|x2 - x1 - 2a| near 2l = " +
       number_text(2 * p.rope_length) + " m, or a rope in line with the payload)");

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <cmath>
 
+#include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
 #include "range_messages.hpp"
 
@@ -44,8 +45,8 @@ class Exponential final : public Trajectory {
 }  // namespace
 
 TrajectoryPtr make_exponential(double alpha, double beta) {
-  range_messages::require_nonzero("move.alpha", alpha);
-  range_messages::require_positive("move.beta", beta);
+  require_move_param("alpha", alpha);
+  require_move_param("beta", beta);
   return std::make_shared<Exponential>(alpha, beta);
 }
 

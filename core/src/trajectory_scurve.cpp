@@ -2,6 +2,7 @@
 #include <cmath>
 #include <vector>
 
+#include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
 #include "range_messages.hpp"
 #include "trajectory_segments.hpp"
@@ -35,10 +36,10 @@ double peak_speed_without_cruise(double len, double a_max, double j_max) {
 TrajectoryPtr make_scurve(double distance, double max_velocity, double max_acceleration,
                           double max_jerk) {
   namespace rm = range_messages;
-  rm::require_nonzero("move.distance", distance);
-  rm::require_positive("move.max_velocity", max_velocity);
-  rm::require_positive("move.max_acceleration", max_acceleration);
-  rm::require_positive("move.max_jerk", max_jerk);
+  require_move_param("distance", distance);
+  require_move_param("max_velocity", max_velocity);
+  require_move_param("max_acceleration", max_acceleration);
+  require_move_param("max_jerk", max_jerk);
 
   const double len = std::abs(distance);
   double v_peak = max_velocity;

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <vector>
 
+#include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
 #include "range_messages.hpp"
 #include "trajectory_segments.hpp"
@@ -10,9 +11,9 @@ namespace dualcrane {
 
 TrajectoryPtr make_trapezoid(double distance, double max_velocity, double max_acceleration) {
   namespace rm = range_messages;
-  rm::require_nonzero("move.distance", distance);
-  rm::require_positive("move.max_velocity", max_velocity);
-  rm::require_positive("move.max_acceleration", max_acceleration);
+  require_move_param("distance", distance);
+  require_move_param("max_velocity", max_velocity);
+  require_move_param("max_acceleration", max_acceleration);
 
   const double len = std::abs(distance);
   // Triangular when the ramp up and down alone would overshoot the distance.

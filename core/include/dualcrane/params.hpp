@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,49 +12,57 @@ namespace dualcrane {
 // Bad input from a user (config file, flag, GUI field). `field` names what was wrong so every
 // front end can point at it; the message already contains field, value and allowed range.
 class InputError : public std::runtime_error {
-public:
+ public:
   InputError(std::string field, const std::string& message)
       : std::runtime_error(message), field_(std::move(field)) {}
   const std::string& field() const noexcept { return field_; }
 
-private:
+ private:
   std::string field_;
 };
 
 // SI units throughout. Names match the "crane" object of the JSON config.
 struct CraneParams {
-  double rope_length = 10.0;          // l [m]
-  double attachment_half_span = 1.0;  // a [m], |A1A2| = 2a
-  double com_offset = 1.0;            // b [m], centre of mass below line A1A2
-  double trolley_spacing = 6.0;       // D = x2 - x1 [m] at rest
-  double payload_mass = 1000.0;       // m [kg]
-  double payload_inertia = 0.0;       // J about the centre of mass [kg m^2]
+  double rope_length = 10.0;                           // l [m]
+  double attachment_half_span = 1.0;                   // a [m], |A1A2| = 2a
+  double com_offset = 1.0;                             // b [m], centre of mass below line A1A2
+  double trolley_spacing = 6.0;                        // D = x2 - x1 [m] at rest
+  double payload_mass = 1000.0;                        // m [kg]
+  double payload_inertia = 0.0;                        // J about the centre of mass [kg m^2]
   std::array<double, 2> trolley_masses{500.0, 500.0};  // [kg], only for drive forces
-  double gravity = 9.8;               // [m/s^2]
+  double gravity = 9.8;                                // [m/s^2]
 };
 
 // FactSystem-style metadata: GUI editors, CLI validation and docs all read this one table.
 struct ParamInfo {
-  std::string key;       // JSON key inside "crane", e.g. "rope_length"
-  std::string label;     // human label, e.g. "Rope length"
-  std::string symbol;    // paper symbol, e.g. "l"
-  std::string unit;      // e.g. "m"
-  double min;            // allowed range (inclusive unless min_exclusive)
+  std::string key;     // JSON key inside "crane", e.g. "rope_length"
+  std::string label;   // human label, e.g. "Rope length"
+  std::string symbol;  // paper symbol, e.g. "l"
+  std::string unit;    // e.g. "m"
+  double min;          // allowed range (inclusive unless min_exclusive)
   double max;
-  bool min_exclusive;    // true for strictly positive quantities
+  bool min_exclusive;  // true for strictly positive quantities
   double default_value;
   int decimals;
   std::string description;
 };
 const std::vector<ParamInfo>& crane_param_table();
 const ParamInfo* find_param_info(const std::string& key);
+// The move's numbers, keys as in the "move" object ("alpha", "distance", ...). A signed entry
+// (min < 0: alpha, distance) must also be non-zero.
+const std::vector<ParamInfo>& move_param_table();
+const ParamInfo* find_move_param_info(const std::string& key);
+// Throws InputError("move.<key>") when value is outside the table's range (or zero for a
+// signed distance).
+void require_move_param(const std::string& key, double value);
 
 // Read/write a parameter by its JSON key ("rope_length", "trolley_masses.0", ...).
 double get_param(const CraneParams& p, const std::string& key);
-void set_param(CraneParams& p, const std::string& key, double value);  // throws InputError on unknown key
+// Throws InputError on unknown key.
+void set_param(CraneParams& p, const std::string& key, double value);
 
 struct ValidationIssue {
-  std::string field;    // e.g. "crane.trolley_spacing"
+  std::string field;  // e.g. "crane.trolley_spacing"
   double value;
   std::string message;  // full sentence with field, value and allowed range
 };
@@ -63,5 +72,11 @@ struct ValidationIssue {
 std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& prefix = "crane.");
 // Throws InputError for the first issue.
 void require_valid(const CraneParams& p, const std::string& prefix = "crane.");
+
+// One table entry's range, in the sentence shape of dualcrane/messages.hpp:
+// allowed_text = "> 0 m and <= 500 m"; range_issue = nullopt when finite and inside.
+std::string allowed_text(const ParamInfo& info);
+std::optional<ValidationIssue> range_issue(const ParamInfo& info, double value,
+                                           const std::string& prefix);
 
 }  // namespace dualcrane

@@ -27,8 +27,14 @@ struct Shaper {
   double duration() const { return impulses.empty() ? 0.0 : impulses.back().time; }
 };
 
+// Largest damping ratio a shaper is designed or analysed for (0 <= zeta <= this). The shaper's
+// length grows like 1/sqrt(1 - zeta^2), and the work of analysing it with it: 0.9999999 took
+// seconds, closer to 1 minutes and more. Up to this bound every design and analysis here takes
+// well under a second; a swing damped that much barely oscillates anyway.
+inline constexpr double kMaxShaperDamping = 0.999;
+
 struct ShaperOptions {
-  double damping = 0.0;  // zeta, 0 <= zeta < 1
+  double damping = 0.0;  // zeta, 0 <= zeta <= kMaxShaperDamping
   double vtol = 0.05;    // tolerable vibration for EI families, 0 < vtol < 1
 };
 
