@@ -284,13 +284,13 @@ bool wait_until(const std::function<bool()>& pred, int timeout_ms) {
   return pred();
 }
 
-// Until both drives are enabled and trolley 1 moves: the move is under way.
-bool wait_moving(ModbusProbe& probe, int timeout_ms = 20000) {
+// Until both drives are enabled and trolley 1 moves faster than `speed`: the move is under way.
+bool wait_moving(ModbusProbe& probe, double speed = 0.05, int timeout_ms = 20000) {
   return wait_until(
       [&] {
         const auto a = probe.read(1), b = probe.read(2);
         return a.ok && b.ok && a.operation_enabled() && b.operation_enabled() &&
-               std::fabs(a.v_m_s) > 0.05;
+               std::fabs(a.v_m_s) > speed;
       },
       timeout_ms);
 }
@@ -484,7 +484,8 @@ TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
   ASSERT_TRUE(probe.ok());
 
   Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"});
-  ASSERT_TRUE(wait_moving(probe)) << run.finish(1000).err;
+  // Near the 0.5 m/s cruise, not in the first millimetres.
+  ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
   const double x1_moving = probe.read(1).x_m;
   const auto t_signal = Clock::now();
   run.signal(sig);
@@ -529,7 +530,7 @@ TEST(RunCli, CtrlCWithItsOutputPipeClosedStillQuickStops) {
   SpawnOptions o;
   o.merge_err_into_out = true;
   Child run({kCli, "run", config, "--drives", drives}, o);
-  ASSERT_TRUE(wait_moving(probe)) << run.finish(1000).out;
+  ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).out;
   run.close_output();
   const auto t_signal = Clock::now();
   run.signal(SIGINT);
