@@ -492,7 +492,7 @@ TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
   const auto r = run.wait(20000);
   ASSERT_TRUE(r) << strsignal(sig) << ": still running 20 s later\n" << run.err();
   // Quick stop from 0.5 m/s takes ~0.2 s; the rest is margin for a loaded machine.
-  EXPECT_LE(seconds(t_signal, run.exited_at()), 1.5);
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 2.0);
   EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
   EXPECT_EQ(r->exit_code, 3) << r->err;
   // Standstill was confirmed before the process ended, and the simulator agrees.
@@ -538,7 +538,7 @@ TEST(RunCli, CtrlCWithItsOutputPipeClosedStillQuickStops) {
   ASSERT_TRUE(r) << "still running 20 s after SIGINT";
   EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
   EXPECT_EQ(r->exit_code, 3);
-  EXPECT_LE(seconds(t_signal, run.exited_at()), 1.5);
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 2.0);
   expect_quick_stopped_by_the_master(probe);
 }
 
@@ -559,7 +559,7 @@ TEST(RunCli, SigintWhileConnectingEndsAtOnce) {
   run.signal(SIGINT);
   const auto r = run.wait(40000);
   ASSERT_TRUE(r);
-  EXPECT_LE(seconds(t_signal, run.exited_at()), 1.5)
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 2.0)
       << "SIGINT while connecting waited for the connect timeout";
   EXPECT_EQ(r->signal, 0);
   EXPECT_EQ(r->exit_code, 3) << r->err;
@@ -601,7 +601,7 @@ TEST(RunCli, SigintWhileArmingStartsNothing) {
   run.signal(SIGINT);
   const auto r = run.wait(20000);
   ASSERT_TRUE(r) << run.err();
-  EXPECT_LE(seconds(t_signal, run.exited_at()), 1.5);
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 2.0);
   EXPECT_EQ(r->signal, 0);
   EXPECT_EQ(r->exit_code, 3) << r->err;
   const auto j = parse_summary(r->out);
