@@ -41,8 +41,10 @@ struct RunArgs {
 // ---- stop requests ------------------------------------------------------------------------
 //
 // Whatever ends this process while it streams to the drives must stop both trolleys first:
-// SIGINT (Ctrl-C), SIGTERM, SIGHUP (terminal gone) and SIGQUIT (Ctrl-\) become stop requests.
-// SIGPIPE is ignored (a closed stdout/stderr pipe, `... 2>&1 | tee` then Ctrl-C, gives EPIPE
+// SIGINT (Ctrl-C), SIGTERM, SIGHUP (terminal gone), SIGQUIT (Ctrl-\) and SIGTSTP (Ctrl-Z,
+// which would otherwise suspend the stream mid-move until the drives' watchdogs trip) become
+// stop requests. SIGTTOU/SIGTTIN are ignored so a backgrounded run writing to its terminal is
+// not suspended either. SIGPIPE is ignored (a closed stdout/stderr pipe, `... 2>&1 | tee` then Ctrl-C, gives EPIPE
 // write errors, which nothing here acts on) and so is SIGXFSZ (a file size limit gives a write
 // error, which the controller turns into a log_failed stop).
 //
@@ -50,8 +52,8 @@ struct RunArgs {
 // calls ctl.stop() at once, whatever the main thread is waiting for; the main thread is woken
 // through a condition variable and checks the request before each further command.
 
-constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
-constexpr int kIgnoredSignals[] = {SIGPIPE, SIGXFSZ};
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGTSTP};
+constexpr int kIgnoredSignals[] = {SIGPIPE, SIGXFSZ, SIGTTOU, SIGTTIN};
 
 int g_signal_pipe = -1;  // write end, used by the handler only
 
@@ -74,6 +76,8 @@ const char* signal_words(int sig) {
       return "hangup, terminal closed (SIGHUP)";
     case SIGQUIT:
       return "quit (SIGQUIT)";
+    case SIGTSTP:
+      return "suspend requested, refused while the drives are live (SIGTSTP)";
     default:
       return "signal";
   }
@@ -586,8 +590,10 @@ constexpr const char* kShippedDrivesFiles =
     "  drivesim-tcp.json  dualcrane-drivesim over Modbus TCP on 127.0.0.1:1502\n"
     "  drivesim-rtu.json  dualcrane-drivesim over Modbus RTU on /tmp/dualcrane-master (a socat\n"
     "                     pty pair), 115200 8E1, 40 ms cycle\n\n"
-    "SIGINT (Ctrl-C), SIGTERM, SIGHUP and SIGQUIT quick-stop both trolleys and end with exit 3\n"
-    "once both stand still; a closed stdout or stderr pipe does not end the run.";
+    "SIGINT (Ctrl-C), SIGTERM, SIGHUP, SIGQUIT and SIGTSTP (Ctrl-Z) quick-stop both trolleys and\n"
+    "end with exit 3 once both stand still; a closed stdout or stderr pipe does not end the run.\n"
+    "After any stop the drives stay latched (quick stop active): `dualcrane reset --drives FILE`\n"
+    "clears the latch once both drives confirm it.";
 
 }  // namespace
 

@@ -658,23 +658,28 @@ void ControllerCore::tick(double now, double scheduled) {
   }
   if (phase_ == Phase::Resetting) step_reset(now);
 
-  // Setpoints of both drives first, back to back, then both reads: the two writes leave
-  // within microseconds of each other on separate links, and first on a shared bus.
-  if (state_ == ControllerState::Armed || state_ == ControllerState::Running) {
-    for (int i = 0; i < 2; ++i) {
-      auto& r = d_[static_cast<std::size_t>(i)];
-      // A write still outstanding: send no more behind it (the drive extrapolates meanwhile).
-      if (r.writes_pending == 0 && !r.read_pending) setpoint(i, r.cmd_x, r.cmd_v);
-    }
-  }
+  // Both reads first, then both setpoints back to back (the two writes leave within
+  // microseconds of each other on separate links, and one right after the other on a shared
+  // bus). Reading before writing makes the target read back the one this controller wrote a
+  // whole cycle earlier, so another master writing in between is seen, not just one that hits
+  // the microseconds between our write and our read.
+  std::array<bool, 2> busy{};
   for (int i = 0; i < 2; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
+    // Still outstanding from an earlier cycle: send no more behind it (the drive extrapolates).
+    busy[static_cast<std::size_t>(i)] = r.read_pending || r.writes_pending > 0;
     if (state_ == ControllerState::Stopping && r.link_up && r.qs_pending == 0 && r.have_fb &&
         r.fb_seq > r.qs_seq && r.fb.state == State::OperationEnabled) {
       // The drive answered after the quick stop and is still enabled: say it again.
       control(i, cia402::kQuickStop, true);
     }
     read(i);
+  }
+  if (state_ == ControllerState::Armed || state_ == ControllerState::Running) {
+    for (int i = 0; i < 2; ++i) {
+      auto& r = d_[static_cast<std::size_t>(i)];
+      if (!busy[static_cast<std::size_t>(i)]) setpoint(i, r.cmd_x, r.cmd_v);
+    }
   }
 }
 

@@ -5,10 +5,53 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace dualcrane::drivers {
+
+// One thread that fdatasyncs (duplicated) descriptors handed to it, so no caller ever waits for
+// the disk. Joined when the log goes, after the syncs queued so far.
+struct LogSyncer {
+  std::mutex mu;
+  std::condition_variable cv;
+  std::deque<int> fds;
+  bool quit = false;
+  std::thread thread{[this] { run(); }};
+
+  ~LogSyncer() {
+    {
+      std::lock_guard lk(mu);
+      quit = true;
+    }
+    cv.notify_all();
+    thread.join();
+  }
+  void push(int fd) {
+    {
+      std::lock_guard lk(mu);
+      fds.push_back(fd);
+    }
+    cv.notify_one();
+  }
+  void run() {
+    std::unique_lock lk(mu);
+    for (;;) {
+      cv.wait(lk, [this] { return quit || !fds.empty(); });
+      if (fds.empty()) return;
+      const int fd = fds.front();
+      fds.pop_front();
+      lk.unlock();
+      ::fdatasync(fd);
+      ::close(fd);
+      lk.lock();
+    }
+  }
+};
 
 RunLog::~RunLog() {
   close();
@@ -89,10 +132,16 @@ void RunLog::write(const LogRow& r) {
   }
 }
 
+void RunLog::sync_in_background(int fd) {
+  if (fd < 0) return;
+  if (!syncer_) syncer_ = std::make_shared<LogSyncer>();
+  syncer_->push(fd);
+}
+
 void RunLog::sync() {
   if (f_) {
     std::fflush(f_);
-    ::fdatasync(::fileno(f_));
+    sync_in_background(::dup(::fileno(f_)));
   }
 }
 

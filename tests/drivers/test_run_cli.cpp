@@ -511,7 +511,7 @@ TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, RunCliStopSignal,
-                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT),
+                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGTSTP),
                          [](const ::testing::TestParamInfo<int>& i) {
                            return std::string("SIG") + sigabbrev_np(i.param);
                          });

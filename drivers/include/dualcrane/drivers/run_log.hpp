@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,16 +42,20 @@ class RunLog {
   // Flushed to the kernel after each row. Throws std::runtime_error on any write error (disk
   // full, file size limit, I/O error): a run log that silently loses rows is worse than none.
   void write(const LogRow& row);
-  // Also to the disk (fdatasync): called on stops and at the end, not every cycle, to keep
-  // disk latency out of the control loop.
+  // Also to the disk (fdatasync), on a thread of the log's own: the controller calls it on
+  // every stop and at the end of a run, and a disk that takes seconds to sync must never delay
+  // the quick stops or the setpoints that follow (a drive watchdog would trip first).
   void sync();
-  void close();
+  void close();  // flushed to the kernel now, synced to the disk in the background
 
   static const char* header();
 
  private:
+  void sync_in_background(int fd);
+
   std::FILE* f_ = nullptr;
   std::string path_;
+  std::shared_ptr<struct LogSyncer> syncer_;
 };
 
 }  // namespace dualcrane::drivers
