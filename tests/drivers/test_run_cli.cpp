@@ -797,3 +797,47 @@ TEST(RunCli, TwoMastersStartedTogether) {
   r.second = b.finish(40000);
   expect_at_most_one_master(r, false);
 }
+
+// A stop latches in the drives: the next run refuses to arm, until `dualcrane reset` has been
+// confirmed by both drives; then a run completes.
+TEST(RunCli, AStopLatchesUntilAConfirmedReset) {
+  TempFiles files;
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& config = files.add(move_config("latch-move.json", 3.0));
+  const auto& drives = files.add(drives_file(port, "latch.json"));
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+  {
+    Child run({kCli, "run", config, "--drives", drives, "--json"});
+    ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
+    run.signal(SIGINT);
+    const auto r = run.wait(20000);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->exit_code, 3) << r->err;
+  }
+  const auto x_stopped = probe.read(1).x_m;
+  const auto refused = run_process({kCli, "run", config, "--drives", drives, "--json"}, 30000);
+  EXPECT_EQ(refused.exit_code, 3) << refused.err;
+  EXPECT_NE(refused.err.find("fault reset first"), std::string::npos) << refused.err;
+  EXPECT_NEAR(probe.read(1).x_m, x_stopped, 1e-4) << "a latched drive moved";
+
+  const auto reset = run_process({kCli, "reset", "--drives", drives, "--json"}, 30000);
+  EXPECT_EQ(reset.exit_code, 0) << reset.err;
+  const auto j = parse_summary(reset.out);
+  EXPECT_TRUE(j.value("reset", false)) << reset.out;
+
+  const auto& short_config = files.add(move_config("latch-short.json", 0.2));
+  const auto ok = run_process({kCli, "run", short_config, "--drives", drives, "--json"}, 60000);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(parse_summary(ok.out).value("completed", false)) << ok.out;
+}
+
+TEST(RunCli, ResetIsNotConfirmedWithoutBothDrives) {
+  TempFiles files;
+  const auto& drives = files.add(drives_file(1, "nobody.json"));  // nothing listens on port 1
+  const auto r = run_process({kCli, "reset", "--drives", drives}, 30000);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("NOT confirmed"), std::string::npos) << r.out;
+}
