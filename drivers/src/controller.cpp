@@ -318,14 +318,9 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     cycling = false;
     cycle_timer.cancel();
     if (run_promise) {
-      const auto s = core.snapshot();
-      RunSummary r;
-      r.stop_reason = s.stop_reason == StopReason::None ? StopReason::Internal : s.stop_reason;
-      r.stop_message = s.stop_message.empty() ? "controller shut down" : s.stop_message;
-      r.max_tracking_error_m = s.max_tracking_error_m;
-      r.max_spacing_error_m = s.max_spacing_error_m;
-      r.cycles = s.cycles;
-      r.late_cycles = s.late_cycles;
+      RunSummary r = core.summary(false);
+      if (r.stop_reason == StopReason::None) r.stop_reason = StopReason::Internal;
+      if (r.stop_message.empty()) r.stop_message = "controller shut down";
       r.log_path = log.is_open() ? log.path() : "";
       auto p = std::move(run_promise);
       run_promise.reset();

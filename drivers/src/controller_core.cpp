@@ -526,6 +526,12 @@ void ControllerCore::finish_stop(double now, bool timed_out) {
 void ControllerCore::finish_run(double /*now*/, bool completed) {
   if (!run_active_) return;
   run_active_ = false;
+  out_.run_done = summary(completed);
+  out_.close_log = true;
+  out_.snapshot_changed = true;
+}
+
+RunSummary ControllerCore::summary(bool completed) const {
   RunSummary s;
   s.completed = completed;
   s.stop_reason = completed ? StopReason::None : stop_reason_;
@@ -534,9 +540,7 @@ void ControllerCore::finish_run(double /*now*/, bool completed) {
   s.max_spacing_error_m = max_spacing_;
   s.cycles = run_cycles_;
   s.late_cycles = late_cycles_;
-  out_.run_done = s;
-  out_.close_log = true;
-  out_.snapshot_changed = true;
+  return s;
 }
 
 void ControllerCore::log_row() {

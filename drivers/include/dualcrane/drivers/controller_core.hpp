@@ -108,6 +108,8 @@ class ControllerCore {
   bool stop_latched() const { return latched_; }
   // Limits, plus the start against the drives' actual positions once both have answered.
   std::vector<Violation> violations_for(const MotionPlan& plan) const;
+  // The current (or last) move's figures, as a run that ended now would report them.
+  RunSummary summary(bool completed) const;
   // True while quick stops are queued or in flight (the shell waits for them before closing).
   bool quick_stop_in_flight() const;
 
