@@ -31,9 +31,12 @@ void add_simulate_command(CLI::App& app, Context& ctx) {
     if (!a->shaper.empty()) extra.emplace_back("shaper.type", a->shaper);
     if (!a->period_model.empty()) extra.emplace_back("shaper.period_model", a->period_model);
     Config c = load_with_overrides(a->config, extra);
+    // A bad --csv is refused before the simulation, not after it.
+    const OutputFile csv_file{"--csv", {a->config.path}};
+    if (!a->csv.empty()) check_output_file(a->csv, csv_file);
     c.simulation.record_samples = true;
     const CaseResult r = run_case(c);
-    if (!a->csv.empty()) write_samples_csv(a->csv, r.sim.samples);
+    if (!a->csv.empty()) write_samples_csv(a->csv, r.sim.samples, csv_file);
 
     nlohmann::json j = metrics_json(r.sim.metrics);
     j["design_period_s"] = r.design_period_s;

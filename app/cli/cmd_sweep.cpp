@@ -62,8 +62,7 @@ void add_sweep_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--to2", a->a2.to, "Last value of --param2")->needs(p2);
   cmd->add_option("--steps2", a->a2.steps, "Number of values of --param2")->needs(p2);
   cmd->add_option("--csv", a->csv, "Write every point to this CSV file");
-  cmd->add_option("--threads", a->threads, "Worker threads (0 = all cores)")
-      ->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->callback([a, &ctx] {
     check_axis(a->a1, "");
     std::optional<SweepAxis> axis2;
@@ -74,6 +73,9 @@ void add_sweep_command(CLI::App& app, Context& ctx) {
     Overrides extra;
     if (!a->shaper.empty()) extra.emplace_back("shaper.type", a->shaper);
     const Config c = load_with_overrides(a->config, extra);
+    // A bad --csv is refused before the sweep, which may run for minutes, not after it.
+    const OutputFile csv_file{"--csv", {a->config.path}};
+    if (!a->csv.empty()) check_output_file(a->csv, csv_file);
 
     std::unique_ptr<ProgressBar> bar;
     std::function<void(std::size_t, std::size_t)> progress;
@@ -83,7 +85,7 @@ void add_sweep_command(CLI::App& app, Context& ctx) {
     }
     const SweepResult r = sweep(c, a->a1, axis2, progress, nullptr, a->threads);
     if (bar) bar->finish();
-    if (!a->csv.empty()) write_file_atomically(a->csv, sweep_csv(r));
+    if (!a->csv.empty()) write_file_atomically(a->csv, sweep_csv(r), csv_file);
 
     if (a->config.json) {
       nlohmann::json pts = nlohmann::json::array();
@@ -96,8 +98,8 @@ void add_sweep_command(CLI::App& app, Context& ctx) {
         if (!p.ok) jp["error"] = p.error;
         pts.push_back(jp);
       }
-      nlohmann::json j{{"param", a->a1.param}, {"shaper", to_string(c.shaper.type)},
-                       {"points", pts}};
+      nlohmann::json j{
+          {"param", a->a1.param}, {"shaper", to_string(c.shaper.type)}, {"points", pts}};
       if (axis2) j["param2"] = axis2->param;
       if (!a->csv.empty()) j["csv"] = a->csv;
       print_json(j);
@@ -123,8 +125,10 @@ void add_sweep_command(CLI::App& app, Context& ctx) {
         }
       std::printf("%zu points (%zu simulated, %zu without an assembly); worst theta1res %.4f deg\n",
                   r.points.size(), ok, r.points.size() - ok, worst * kRadToDeg);
-      if (a->csv.empty()) std::printf("use --csv FILE to save the map\n");
-      else std::printf("map written to %s\n", a->csv.c_str());
+      if (a->csv.empty())
+        std::printf("use --csv FILE to save the map\n");
+      else
+        std::printf("map written to %s\n", a->csv.c_str());
     }
     ctx.exit_code = kOk;
   });

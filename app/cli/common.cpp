@@ -38,7 +38,8 @@ nlohmann::json metrics_json(const SimMetrics& m) {
           {"constraint_residual_max", m.residual_max}};
 }
 
-void write_samples_csv(const std::string& path, const std::vector<SimSample>& samples) {
+void write_samples_csv(const std::string& path, const std::vector<SimSample>& samples,
+                       const OutputFile& out_file) {
   std::ostringstream out;
   out.precision(10);
   out << "t_s,x1_m,x2_m,v1_mps,v2_mps,a1_mps2,a2_mps2,theta1_rad,theta2_rad,theta3_rad,"
@@ -50,7 +51,7 @@ void write_samples_csv(const std::string& path, const std::vector<SimSample>& sa
         << ',' << s.payload_x << ',' << s.payload_y << ',' << s.tension1 << ',' << s.tension2
         << ',' << s.force1 << ',' << s.force2 << ',' << s.residual << '\n';
   }
-  write_file_atomically(path, out.str());
+  write_file_atomically(path, out.str(), out_file);
 }
 
 void ProgressBar::update(std::size_t done, std::size_t total) {

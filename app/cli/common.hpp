@@ -22,8 +22,9 @@ void add_config_options(CLI::App* cmd, ConfigOptions& o);
 Config load_with_overrides(const ConfigOptions& o, const Overrides& extra = {});
 
 nlohmann::json metrics_json(const SimMetrics& m);
-// Writes one row per sample, atomically.
-void write_samples_csv(const std::string& path, const std::vector<SimSample>& samples);
+// Writes one row per sample, atomically, where `out` allows (dualcrane/files.hpp).
+void write_samples_csv(const std::string& path, const std::vector<SimSample>& samples,
+                       const OutputFile& out = {});
 
 // A single-line progress bar on stderr, redrawn in place.
 class ProgressBar {

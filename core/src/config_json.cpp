@@ -33,9 +33,7 @@ constexpr CraneScalar kCraneScalars[] = {
 };
 constexpr const char* kTrolleyMasses = "trolley_masses";
 
-// Limits on what a config text may be, checked before anything is built from it.
-constexpr std::size_t kMaxConfigBytes = 4u << 20;
-constexpr std::size_t kMaxConfigDepth = 64;
+// Past this many unknown keys a message gives only their number.
 constexpr std::size_t kListedUnknownKeys = 10;
 
 using Keys = std::vector<std::string>;
@@ -251,8 +249,8 @@ class Reader {
         const auto [line, col] = line_column(text, start + 1);
         fail(field, field + " = " + clipped(e->token) + " (line " + std::to_string(line) +
                         ", column " + std::to_string(col) +
-                        ") is out of range: must be a finite number, at most " +
-                        number_text(std::numeric_limits<double>::max()) + " in magnitude");
+                        ") is out of range (allowed: a finite number, |value| <= " +
+                        number_text(std::numeric_limits<double>::max()) + ")");
       }
       std::string what = e->what;
       // Keep nlohmann's description, drop its own "[json.exception...] parse error at ...:",
@@ -277,8 +275,8 @@ class Reader {
     if (json::sax_parse(text, &b)) return std::move(b.root());
     if (b.error() && b.error()->id == 406)
       fail(key, "--set " + clipped(key) + "=" + clipped(text) +
-                    " is out of range: must be a finite number, at most " +
-                    number_text(std::numeric_limits<double>::max()) + " in magnitude");
+                    " is out of range (allowed: a finite number, |value| <= " +
+                    number_text(std::numeric_limits<double>::max()) + ")");
     return text;
   }
 

@@ -48,20 +48,21 @@ std::string clipped(std::string_view text, std::size_t max_chars) {
 
 std::string bounds_text(double lo, bool lo_inclusive, double hi, bool hi_inclusive,
                         std::string_view unit) {
-  return std::string(lo_inclusive ? ">= " : "> ") + number_text(lo, unit) +
-         (hi_inclusive ? " and <= " : " and < ") + number_text(hi, unit);
+  return number_text(lo) + (lo_inclusive ? " <= value" : " < value") +
+         (hi_inclusive ? " <= " : " < ") + number_text(hi, unit);
 }
 
 std::string out_of_range_text(const std::string& field, double value, std::string_view unit,
                               const std::string& allowed) {
   if (!std::isfinite(value))
-    return field + " = " + number_text(value) + " is not a finite number: must be " + allowed;
-  return field + " = " + number_text(value, unit) + " is out of range: must be " + allowed;
+    return field + " = " + number_text(value) + " is not a finite number (allowed: " + allowed +
+           ")";
+  return field + " = " + number_text(value, unit) + " is out of range (allowed: " + allowed + ")";
 }
 
 std::string not_allowed_text(const std::string& field, std::string_view value,
                              const std::string& problem, const std::string& allowed) {
-  return field + " = \"" + clipped(value) + "\" " + problem + ": must be " + allowed;
+  return field + " = \"" + clipped(value) + "\" " + problem + " (allowed: " + allowed + ")";
 }
 
 }  // namespace dualcrane

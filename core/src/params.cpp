@@ -125,7 +125,7 @@ void require_move_param(const std::string& key, double value) {
   // Signed distances: the range includes zero, which is no move at all.
   if (info->min < 0 && value == 0)
     throw InputError(
-        field, out_of_range_text(field, value, info->unit, "non-zero, " + allowed_text(*info)));
+        field, out_of_range_text(field, value, info->unit, "non-zero and " + allowed_text(*info)));
 }
 
 const ParamInfo* find_param_info(const std::string& key) {

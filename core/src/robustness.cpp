@@ -25,7 +25,7 @@ void check_axis(const Config& base, const SweepAxis& a, const std::string& name)
   }
   rm::require_finite("sweep.from", a.from, "a finite number");
   rm::require_finite("sweep.to", a.to, "a finite number");
-  if (a.steps < 1 || a.steps > 100000) rm::fail("sweep.steps", a.steps, ">= 1 and <= 100000");
+  if (a.steps < 1 || a.steps > 100000) rm::fail("sweep.steps", a.steps, "1 <= value <= 100000");
 }
 
 // What stays fixed across the sweep: computed once unless a swept parameter changes it.

@@ -34,7 +34,7 @@ void check_options(const SimOptions& opt) {
         field, out_of_range_text(field, v, field == "simulation.tolerance" ? "rad" : "s", range));
   };
   if (!std::isfinite(opt.duration) || !(opt.duration > 0) || opt.duration > 1e7) {
-    bad("simulation.duration", opt.duration, "> 0 s and <= 1e+07 s");
+    bad("simulation.duration", opt.duration, "0 < value <= 1e+07 s");
   }
   if (!std::isfinite(opt.output_step) || !(opt.output_step > 0) ||
       opt.duration / opt.output_step > kMaxGridPoints) {
@@ -42,7 +42,7 @@ void check_options(const SimOptions& opt) {
         "> 0 s, with at most 1e+08 samples over the duration");
   }
   if (!std::isfinite(opt.tolerance) || !(opt.tolerance >= 1e-14) || opt.tolerance > 1e-2) {
-    bad("simulation.tolerance", opt.tolerance, ">= 1e-14 rad and <= 0.01 rad");
+    bad("simulation.tolerance", opt.tolerance, "1e-14 <= value <= 0.01 rad");
   }
   if (!std::isfinite(opt.fixed_step) || opt.fixed_step < 0) {
     bad("simulation.fixed_step", opt.fixed_step, ">= 0 s (0 = adaptive)");

@@ -89,10 +89,10 @@ class Obj {
       if (!known_.count(it.key())) unknown.push_back(at(it.key()));
     }
     if (unknown.empty()) return;
-    std::string list;
-    for (const auto& u : unknown) list += (list.empty() ? "" : ", ") + u;
+    std::vector<std::string> shown;
+    for (const auto& u : unknown) shown.push_back(clipped(u));
     throw InputError(unknown.front(), "unknown key" + std::string(unknown.size() > 1 ? "s" : "") +
-                                          " in the drives file: " + list);
+                                          " in the drives file: " + bounded_list(shown));
   }
 
  private:
@@ -194,7 +194,7 @@ void read_limits(Obj& d, DriveLimits& l) {
   o.finish();
   if (!(l.travel_min_m < l.travel_max_m)) {
     detail::fail_range(o.at("travel_max_m"), l.travel_max_m,
-                       "greater than travel_min_m = " + number_text(l.travel_min_m));
+                       "> travel_min_m = " + number_text(l.travel_min_m, "m"), "m");
   }
 }
 
@@ -455,39 +455,38 @@ double rtu_bus_time_per_cycle_ms(const DrivesConfig& c, int i) {
 
 std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
   std::vector<ConfigIssue> out;
-  const auto range = [&](const std::string& field, double v, const std::string& allowed) {
-    out.push_back(
-        {field, field + " = " + number_text(v) + " is out of range (allowed: " + allowed + ")"});
+  const auto range = [&](const std::string& field, double v, const std::string& unit,
+                         const std::string& allowed) {
+    out.push_back({field, out_of_range_text(field, v, unit, allowed)});
   };
   if (!(c.cycle_period_ms >= 5 && c.cycle_period_ms <= 100)) {
-    range("cycle_period_ms", c.cycle_period_ms, "5 <= value <= 100 ms");
+    range("cycle_period_ms", c.cycle_period_ms, "ms", bounds_text(5, true, 100, true, "ms"));
   }
   for (int i = 0; i < 2; ++i) {
     const auto& d = c.drives[static_cast<std::size_t>(i)];
     const std::string p = "drives[" + std::to_string(i) + "]";
     if (!(d.limits.travel_min_m < d.limits.travel_max_m)) {
-      range(p + ".limits.travel_max_m", d.limits.travel_max_m,
-            "greater than travel_min_m = " + number_text(d.limits.travel_min_m));
+      range(p + ".limits.travel_max_m", d.limits.travel_max_m, "m",
+            "> travel_min_m = " + number_text(d.limits.travel_min_m, "m"));
     }
     // The watchdog must outlast the missed-reply budget, or the drive would trip itself before
     // the controller had decided anything.
     const double min_watchdog = c.cycle_period_ms * (c.missed_reply_cycles + 1);
     if (d.comm_loss_timeout_ms < min_watchdog) {
-      range(
-          p + ".comm_loss_timeout_ms", d.comm_loss_timeout_ms,
-          ">= cycle_period_ms x (missed_reply_cycles + 1) = " + number_text(min_watchdog) + " ms");
+      range(p + ".comm_loss_timeout_ms", d.comm_loss_timeout_ms, "ms",
+            ">= cycle_period_ms x (missed_reply_cycles + 1) = " + number_text(min_watchdog, "ms"));
     }
     if (d.reply_timeout_ms > c.cycle_period_ms) {
-      range(p + ".reply_timeout_ms", d.reply_timeout_ms,
-            "0 (auto) or <= cycle_period_ms = " + number_text(c.cycle_period_ms) + " ms");
+      range(p + ".reply_timeout_ms", d.reply_timeout_ms, "ms",
+            "0 (auto) or <= cycle_period_ms = " + number_text(c.cycle_period_ms, "ms"));
     }
     for (const auto& msg : d.registers.problems(p + ".registers"))
       out.push_back({p + ".registers", msg});
     if (d.transport == Transport::Rtu) {
       const double need = rtu_bus_time_per_cycle_ms(c, i);
       if (need > c.cycle_period_ms) {
-        range("cycle_period_ms", c.cycle_period_ms,
-              ">= " + number_text(std::ceil(need * 10) / 10) + " ms: the RTU bus " +
+        range("cycle_period_ms", c.cycle_period_ms, "ms",
+              ">= " + number_text(std::ceil(need * 10) / 10, "ms") + ": the RTU bus " +
                   d.serial.device + " at " + std::to_string(d.serial.format.baud) +
                   " baud needs that long for one setpoint write and one feedback read per drive");
       }
@@ -496,17 +495,16 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
   const auto& a = c.drives[0];
   const auto& b = c.drives[1];
   if (a.name == b.name) {
-    out.push_back(
-        {"drives[1].name", "drives[1].name = \"" + b.name +
-                               "\" is not allowed (allowed: a name different from drives[0])"});
+    out.push_back({"drives[1].name", not_allowed_text("drives[1].name", b.name, "is not allowed",
+                                                      "a name different from drives[0]")});
   }
   if (a.transport == b.transport && a.unit_id == b.unit_id &&
       ((a.transport == Transport::Tcp && a.tcp.host == b.tcp.host && a.tcp.port == b.tcp.port) ||
        (a.transport == Transport::Rtu && a.serial.device == b.serial.device))) {
     out.push_back({"drives[1].unit_id", "drives[1].unit_id = " + std::to_string(b.unit_id) +
-                                            " is not allowed (allowed: a unit id different from "
+                                            " is not allowed: must be a unit id different from "
                                             "drives[0] on the same link, or both would command "
-                                            "one drive)"});
+                                            "one drive"});
   }
   if (a.transport == Transport::Rtu && b.transport == Transport::Rtu &&
       a.serial.device == b.serial.device &&
@@ -516,7 +514,7 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
        a.serial.format.stop_bits != b.serial.format.stop_bits)) {
     out.push_back({"drives[1].baud", "drives[1] shares RTU device " + b.serial.device +
                                          " with drives[0] but not its baud/parity/data/stop "
-                                         "bits (allowed: the same serial format on one bus)"});
+                                         "bits: must be the same serial format on one bus"});
   }
   return out;
 }

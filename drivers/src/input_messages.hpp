@@ -1,15 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-// One sentence shape for bad drive-layer input, matching the core's
-// "<field> = <value> is out of range (allowed: ...)".
+// Bad drive-layer input, in the core's sentence shapes (dualcrane/messages.hpp):
+// "<field> = <value>[ unit] is out of range: must be <allowed>" and
+// "<field> = \"<value>\" is not allowed: must be <allowed>".
 
 #include <string>
 
+#include "dualcrane/messages.hpp"
+
 namespace dualcrane::drivers::detail {
 
-std::string number_text(double v);
-[[noreturn]] void fail_range(const std::string& field, double value, const std::string& allowed);
+// The core's formatter: the shortest text that reads back as the same double.
+using dualcrane::number_text;
+
+[[noreturn]] void fail_range(const std::string& field, double value, const std::string& allowed,
+                             const std::string& unit = "");
 void require_in(const std::string& field, double value, double lo, bool lo_inclusive, double hi,
                 bool hi_inclusive, const std::string& unit = "");
 [[noreturn]] void fail_text(const std::string& field, const std::string& value,

@@ -1,14 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_runner.hpp"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace clitest {
 Run run_cli(const std::vector<std::string>& args) {
@@ -23,8 +27,8 @@ Run run_cli(const std::vector<std::string>& args) {
     std::vector<std::string> copy = args;
     for (auto& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
-    if (!std::freopen(out_path.c_str(), "w", stdout) || !std::freopen(err_path.c_str(), "w", stderr) ||
-        !std::freopen("/dev/null", "r", stdin))
+    if (!std::freopen(out_path.c_str(), "w", stdout) ||
+        !std::freopen(err_path.c_str(), "w", stderr) || !std::freopen("/dev/null", "r", stdin))
       ::_exit(127);
     ::execv(exe.c_str(), argv.data());
     ::_exit(127);
@@ -40,14 +44,58 @@ Run run_cli(const std::vector<std::string>& args) {
   return r;
 }
 
+GuardedRun run_cli_guarded(const std::vector<std::string>& args, int timeout_s,
+                           unsigned long long max_address_bytes) {
+  const std::string out_path = temp_path("stdout"), err_path = temp_path("stderr");
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    if (max_address_bytes > 0) {
+      const rlimit lim{max_address_bytes, max_address_bytes};
+      if (::setrlimit(RLIMIT_AS, &lim) != 0) ::_exit(126);
+    }
+    std::vector<char*> argv;
+    std::string exe = DUALCRANE_CLI;
+    argv.push_back(exe.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (!std::freopen(out_path.c_str(), "w", stdout) ||
+        !std::freopen(err_path.c_str(), "w", stderr) || !std::freopen("/dev/null", "r", stdin))
+      ::_exit(127);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  GuardedRun r;
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      r.timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  r.exit_code = r.timed_out ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_file(out_path);
+  r.err = read_file(err_path);
+  std::filesystem::remove(out_path);
+  std::filesystem::remove(err_path);
+  return r;
+}
+
 std::string preset(const std::string& name) {
   return std::string(DUALCRANE_PRESETS_DIR) + "/" + name;
 }
 
 std::string temp_path(const std::string& name) {
   static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("dualcrane-cli-test-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dualcrane-cli-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / (std::to_string(counter++) + "-" + name)).string();
 }

@@ -103,7 +103,7 @@ TEST(Validate, MessageNamesFieldValueAndRange) {
   EXPECT_EQ(issues[0].field, "crane.rope_length");
   EXPECT_EQ(issues[0].value, -2);
   EXPECT_EQ(issues[0].message,
-            "crane.rope_length = -2 m is out of range: must be > 0 m and <= 500 m");
+            "crane.rope_length = -2 m is out of range (allowed: 0 < value <= 500 m)");
 }
 
 TEST(Validate, EveryFieldBelowAndAboveItsRange) {
@@ -113,7 +113,7 @@ TEST(Validate, EveryFieldBelowAndAboveItsRange) {
       CraneParams p;
       set_param(p, info.key, v);
       SCOPED_TRACE(info.key + " = " + std::to_string(v));
-      expect_issue(p, "crane." + info.key, "is out of range: must be");
+      expect_issue(p, "crane." + info.key, "is out of range (allowed: ");
     }
   }
 }

@@ -421,7 +421,7 @@ TEST(Shaper, RejectsBadInputNamingTheField) {
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("shaper.damping = 1"), std::string::npos) << m;
-    EXPECT_NE(m.find(">= 0 and <= 0.999"), std::string::npos) << m;
+    EXPECT_NE(m.find("(allowed: 0 <= value <= 0.999)"), std::string::npos) << m;
   }
 }
 

@@ -124,7 +124,7 @@ TEST(TrajectoryExponential, RejectsBadParametersNamingThem) {
     const std::string m = e.what();
     EXPECT_NE(m.find("move.beta"), std::string::npos) << m;
     EXPECT_NE(m.find("-1"), std::string::npos) << m;
-    EXPECT_NE(m.find("> 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("(allowed: 0 < value <= 10 1/s^2)"), std::string::npos) << m;
   }
 }
 

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "dualcrane/files.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/shaper.hpp"
@@ -19,9 +21,9 @@ const char* to_string(MoveProfile p);  // "exponential", "trapezoid", "scurve"
 
 struct MoveSpec {
   MoveProfile profile = MoveProfile::Exponential;
-  double alpha = 10.0, beta = 0.08;                      // exponential
+  double alpha = 10.0, beta = 0.08;                                   // exponential
   double distance = 8.0, max_velocity = 0.8, max_acceleration = 0.4;  // trapezoid, scurve
-  double max_jerk = 1.0;                                 // scurve
+  double max_jerk = 1.0;                                              // scurve
 };
 TrajectoryPtr make_trajectory(const MoveSpec& m);  // throws InputError("move.*")
 
@@ -45,18 +47,28 @@ struct Config {
 // "KEY=VALUE" overrides with dotted paths (e.g. "crane.trolley_spacing=4.5",
 // "design.trolley_spacing=6", "shaper.type=ei"). Values are parsed as JSON, else as a string.
 using Overrides = std::vector<std::pair<std::string, std::string>>;
-std::pair<std::string, std::string> parse_override(const std::string& key_eq_value);  // throws InputError
+std::pair<std::string, std::string> parse_override(
+    const std::string& key_eq_value);  // throws InputError
 
-// Parses JSON text. Errors (InputError) name the source, line and column for malformed JSON,
-// the unknown key(s), or the field, value and allowed range. Overrides apply before validation;
-// a "design.*" override creates "design" from the plant values when the file has none.
+// What a config text may be: at most this many bytes, and arrays and objects nested at most
+// this deep (the format itself needs 3).
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{4} << 20;  // 4 MiB
+inline constexpr std::size_t kMaxConfigDepth = 64;
+
+// Parses JSON text. Errors (InputError) name the source, line and column for malformed JSON
+// (including text past the closing brace, a NUL byte, nesting deeper than kMaxConfigDepth),
+// the unknown key(s) (the first 10, then how many more), or the field, value and allowed range
+// (a number beyond double range, 1e309, included). Overrides apply before validation; a
+// "design.*" override creates "design" from the plant values when the file has none.
+// User text echoed in messages is clipped (dualcrane/messages.hpp).
 Config parse_config(const std::string& json_text, const std::string& source_name = "config",
                     const Overrides& overrides = {});
+// Reads a regular file of at most kMaxConfigBytes (read_regular_file: a FIFO, device or
+// directory is refused without blocking) and parses it. InputError("config") when unreadable.
 Config load_config(const std::string& path, const Overrides& overrides = {});
 std::string to_json_text(const Config& c);  // pretty, round-trips through parse_config
-// Writes atomically (temp file in the same directory + rename). Throws std::runtime_error.
+// Writes atomically (write_file_atomically). Throws InputError("output").
 void save_config(const std::string& path, const Config& c);
-void write_file_atomically(const std::string& path, const std::string& contents);
 
 // Applies a numeric dotted path ("crane.rope_length", "design.trolley_spacing", "move.alpha",
 // "shaper.damping", ...). Throws InputError on unknown path.

@@ -5,10 +5,10 @@
 // value rejected anywhere is reported the same way.
 //
 // One sentence shape for a number outside its range:
-//   "<field> = <value>[ <unit>] is out of range: must be <allowed>"
-//   "<field> = <value> is not a finite number: must be <allowed>"
-// and one for a text value that is not allowed:
-//   "<field> = \"<value>\" <problem>: must be <allowed>"
+//   "<field> = <value>[ <unit>] is out of range (allowed: <allowed>)"
+//   "<field> = <value> is not a finite number (allowed: <allowed>)"
+// with <allowed> typically bounds_text(): "0 < value <= 500 m"; and one for a text value:
+//   "<field> = \"<value>\" <problem> (allowed: <allowed>)"
 
 #include <cstddef>
 #include <string>
@@ -31,7 +31,7 @@ std::string figure_text(double v, int significant = 6);
 // 5-MB token never becomes a 5-MB message. Control characters are shown as \xNN.
 std::string clipped(std::string_view text, std::size_t max_chars = 40);
 
-// "> 0 m and <= 500 m", ">= -1000 m and <= 1000 m": the <allowed> part of a range message.
+// "0 < value <= 500 m", "-1000 <= value <= 1000 m": the <allowed> part of a range message.
 std::string bounds_text(double lo, bool lo_inclusive, double hi, bool hi_inclusive,
                         std::string_view unit = {});
 
