@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "dualcrane/messages.hpp"
 #include "dualcrane/robustness.hpp"
 
 namespace dualcrane::cli {
@@ -20,8 +21,8 @@ struct SweepArgs {
 
 void check_axis(const SweepAxis& a, const std::string& suffix) {
   if (a.steps < 1 || a.steps > 1000)
-    throw InputError("--steps" + suffix, "--steps" + suffix + " = " + std::to_string(a.steps) +
-                                             " is out of range: must be 1 .. 1000");
+    throw InputError("--steps" + suffix, out_of_range_text("--steps" + suffix, a.steps, "",
+                                                           bounds_text(1, true, 1000, true)));
 }
 
 std::string sweep_csv(const SweepResult& r) {

@@ -2,6 +2,7 @@
 // Config pieces that need no JSON: move construction, overrides, numeric dotted paths.
 #include "dualcrane/config.hpp"
 
+#include "dualcrane/messages.hpp"
 #include "range_messages.hpp"
 
 namespace dualcrane {
@@ -36,7 +37,7 @@ auto simulation_field(S& s, const std::string& key) -> decltype(&s.duration) {
 
 [[noreturn]] void unknown_path(const std::string& dotted) {
   throw InputError(dotted,
-                   "unknown numeric parameter \"" + dotted +
+                   "unknown numeric parameter \"" + clipped(dotted) +
                        "\" (allowed: crane.<key>, design.<key> with <key> one of the crane "
                        "parameters, move.alpha, move.beta, move.distance, move.max_velocity, "
                        "move.max_acceleration, move.max_jerk, shaper.damping, shaper.vtol, "
@@ -101,7 +102,7 @@ std::pair<std::string, std::string> parse_override(const std::string& key_eq_val
                      key.back() != '.' && key.find("..") == std::string::npos &&
                      key.find_first_of(" \t") == std::string::npos;
   if (!well_formed)
-    throw InputError("--set", "--set \"" + key_eq_value +
+    throw InputError("--set", "--set \"" + clipped(key_eq_value) +
                                   "\" is not KEY=VALUE with a dotted KEY (e.g. "
                                   "crane.trolley_spacing=4.5 or shaper.type=ei)");
   return {key, key_eq_value.substr(eq + 1)};
