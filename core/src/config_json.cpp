@@ -334,9 +334,13 @@ class Reader {
           continue;
         }
         std::string hint;
-        for (const auto& a : allowed)
-          if (edit_distance(k, a) <= std::max<std::size_t>(2, a.size() / 4))
-            hint = "did you mean \"" + child(path, a) + "\"? ";
+        for (const auto& a : allowed) {
+          const std::size_t near = std::max<std::size_t>(2, a.size() / 4);
+          // The distance is at least the difference in length: a 4-MB key is no typo.
+          const std::size_t longer = std::max(k.size(), a.size());
+          if (longer - std::min(k.size(), a.size()) > near) continue;
+          if (edit_distance(k, a) <= near) hint = "did you mean \"" + child(path, a) + "\"? ";
+        }
         problems.push_back("\"" + full + "\" (" + hint + "allowed" +
                            (path.empty() ? "" : " in \"" + path + "\"") + ": " + join(allowed) +
                            ")");
