@@ -6,10 +6,13 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <cmath>
 #include <limits>
+
+#include "number_text.hpp"
 
 namespace dualcrane {
 
@@ -18,22 +21,6 @@ namespace {
 constexpr int kMaxDecimals = 9;
 const QColor kInvalidBase(0xfd, 0xe8, 0xe6);
 const QColor kErrorText(0xb3, 0x26, 0x1e);
-
-// A wheel over a scrolled form should scroll the form, not change whatever field passes under
-// the pointer; a focused field still takes the wheel.
-class ValueSpinBox : public QDoubleSpinBox {
- public:
-  using QDoubleSpinBox::QDoubleSpinBox;
-
- protected:
-  void wheelEvent(QWheelEvent* e) override {
-    if (hasFocus()) {
-      QDoubleSpinBox::wheelEvent(e);
-    } else {
-      e->ignore();
-    }
-  }
-};
 
 // Enough decimals to show `v` exactly (up to kMaxDecimals), never fewer than the table asks
 // for: rounding a loaded 0.105 m to 0.11 m would change the physics behind the user's back.
@@ -67,6 +54,53 @@ QString pretty_unit(QString u) {
 
 }  // namespace
 
+// The spin box of a FieldEditor. It reads typed text with parse_number_text() instead of the
+// locale's rules (which take "12,5" for 125 and drop the "e" of "1e1"), shows a value with as
+// many decimals as it needs (never fewer than the table asks for), and lets a wheel over a
+// scrolled form scroll the form rather than change whatever field passes under the pointer.
+class ValueSpinBox : public QDoubleSpinBox {
+ public:
+  ValueSpinBox(int min_decimals, QWidget* parent)
+      : QDoubleSpinBox(parent), min_decimals_(min_decimals) {
+    // Rounding happens at the 9th decimal only; what is shown is up to textFromValue().
+    setDecimals(kMaxDecimals);
+  }
+  QLineEdit* edit() const { return lineEdit(); }
+  QString stripped(QString text) const {
+    if (!prefix().isEmpty() && text.startsWith(prefix())) text.remove(0, prefix().size());
+    if (!suffix().isEmpty() && text.endsWith(suffix())) text.chop(suffix().size());
+    return text.trimmed();
+  }
+
+ protected:
+  void wheelEvent(QWheelEvent* e) override {
+    if (hasFocus()) {
+      QDoubleSpinBox::wheelEvent(e);
+    } else {
+      e->ignore();
+    }
+  }
+  // Anything may be typed (a keystroke refused here would silently change the number being
+  // typed); only a text that is one number in range is acceptable, the rest is refused at
+  // the field when committed.
+  QValidator::State validate(QString& text, int&) const override {
+    const NumberText r = parse_number_text(stripped(text));
+    if (r.value && *r.value >= minimum() && *r.value <= maximum()) return QValidator::Acceptable;
+    return QValidator::Intermediate;
+  }
+  void fixup(QString&) const override {}
+  double valueFromText(const QString& text) const override {
+    const NumberText r = parse_number_text(stripped(text));
+    return r.value ? *r.value : value();
+  }
+  QString textFromValue(double v) const override {
+    return QString::number(v, 'f', decimals_for(v, min_decimals_));
+  }
+
+ private:
+  int min_decimals_;
+};
+
 FieldSpec field_spec_from(const ParamInfo& info, const QString& prefix) {
   FieldSpec s;
   s.key = prefix + QString::fromStdString(info.key);
@@ -99,12 +133,12 @@ QString range_text(const FieldSpec& s) {
 FieldEditor::FieldEditor(FieldSpec spec, QWidget* parent)
     : QWidget(parent), spec_(std::move(spec)) {
   label_ = new QLabel(this);
-  spin_ = new ValueSpinBox(this);
+  spin_ = new ValueSpinBox(spec_.decimals, this);
   spin_->setObjectName(spec_.key);
   // Wide enough for any typed value: the core decides what is allowed and says why.
   spin_->setRange(-1e12, 1e12);
-  spin_->setDecimals(spec_.decimals);
-  spin_->setKeyboardTracking(true);
+  // valueChanged() only when the text is committed (Enter, focus out, arrow keys).
+  spin_->setKeyboardTracking(false);
   spin_->setAccelerated(true);
   spin_->setFocusPolicy(Qt::StrongFocus);
   spin_->setAlignment(Qt::AlignRight);
@@ -133,9 +167,54 @@ FieldEditor::FieldEditor(FieldSpec spec, QWidget* parent)
   col->addLayout(row_);
   col->addWidget(error_);
 
-  connect(spin_, &QDoubleSpinBox::valueChanged, this,
-          [this](double) { emit edited(spec_.key, value()); });
+  connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double) {
+    setInputState(false, {});
+    emit edited(spec_.key, value());
+  });
+  connect(spin_->edit(), &QLineEdit::textEdited, this, &FieldEditor::onTextEdited);
+  connect(spin_, &QAbstractSpinBox::editingFinished, this, &FieldEditor::onEditingFinished);
   retranslate();
+}
+
+QDoubleSpinBox* FieldEditor::spinBox() const {
+  return spin_;
+}
+
+void FieldEditor::onTextEdited(const QString& text) {
+  typed_ = text;
+  setInputState(true, {});
+}
+
+void FieldEditor::onEditingFinished() {
+  if (!pending_) return;
+  // A committed number arrives through valueChanged(); still pending here means the text was
+  // the value already shown, or was refused and the field kept its value.
+  const NumberText r = parse_number_text(spin_->stripped(typed_));
+  const double kept = spin_->value();
+  if (r.value && std::abs(*r.value - kept) <= 1e-9 * std::max(1.0, std::abs(kept))) {
+    setInputState(false, {});
+    return;
+  }
+  const QString what = spin_->stripped(typed_);
+  QString why = r.problem;
+  if (why.isEmpty() && r.value) {
+    why = tr("“%1” is outside what the field can hold").arg(what);
+  } else if (why.isEmpty()) {
+    why = what.isEmpty() ? tr("the field was left empty") : tr("“%1” is not a number").arg(what);
+  }
+  setInputState(false, tr("%1; the field keeps %2").arg(why, spin_->text().trimmed()));
+}
+
+void FieldEditor::setInputState(bool pending, const QString& problem) {
+  if (pending == pending_ && problem == input_problem_) return;
+  pending_ = pending;
+  input_problem_ = problem;
+  updateMessage();
+  emit inputStateChanged();
+}
+
+QString FieldEditor::labelText() const {
+  return QCoreApplication::translate(spec_.context, spec_.label.constData());
 }
 
 double FieldEditor::value() const {
@@ -144,10 +223,12 @@ double FieldEditor::value() const {
 
 void FieldEditor::setValue(double v) {
   const double shown = v * spec_.display_scale;
-  const QSignalBlocker block(spin_);
-  spin_->setDecimals(decimals_for(shown, spec_.decimals));
-  spin_->setSingleStep(step_for(shown, spec_.decimals));
-  spin_->setValue(shown);
+  {
+    const QSignalBlocker block(spin_);
+    spin_->setSingleStep(step_for(shown, spec_.decimals));
+    spin_->setValue(shown);
+  }
+  setInputState(false, {});
 }
 
 void FieldEditor::addTrailingWidget(QWidget* w) {
@@ -157,18 +238,25 @@ void FieldEditor::addTrailingWidget(QWidget* w) {
 void FieldEditor::setIssue(const QString& message) {
   if (message == issue_) return;
   issue_ = message;
+  updateMessage();
+}
+
+void FieldEditor::updateMessage() {
+  QStringList lines;
+  if (!input_problem_.isEmpty()) lines << input_problem_;
+  if (!issue_.isEmpty()) lines << issue_;
   QPalette p = spin_->palette();
-  if (issue_.isEmpty()) {
+  if (lines.isEmpty()) {
     p = QPalette();
     error_->clear();
     error_->setVisible(false);
   } else {
     p.setColor(QPalette::Base, kInvalidBase);
-    error_->setText(QStringLiteral("⚠ ") + issue_);
+    error_->setText(QStringLiteral("⚠ ") + lines.join(QStringLiteral("\n⚠ ")));
     error_->setVisible(true);
   }
   spin_->setPalette(p);
-  spin_->setAccessibleDescription(issue_);
+  spin_->setAccessibleDescription(lines.join(QLatin1Char('\n')));
   updateToolTip();
 }
 
@@ -195,8 +283,12 @@ void FieldEditor::updateToolTip() {
                  .arg(range.toHtmlEscaped());
   }
   lines << QStringLiteral("<tt>%1</tt>").arg(spec_.key);
-  if (!issue_.isEmpty()) {
-    lines << QStringLiteral("<span style='color:#b3261e'>%1</span>").arg(issue_.toHtmlEscaped());
+  lines << QCoreApplication::translate("dualcrane::FieldEditor",
+                                       "Enter or leaving the field applies a typed value; a "
+                                       "decimal comma is read as a point.");
+  for (const QString& m : {input_problem_, issue_}) {
+    if (!m.isEmpty())
+      lines << QStringLiteral("<span style='color:#b3261e'>%1</span>").arg(m.toHtmlEscaped());
   }
   const QString tip = lines.join(QStringLiteral("<br>"));
   spin_->setToolTip(tip);

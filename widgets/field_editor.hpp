@@ -32,9 +32,16 @@ struct FieldSpec {
 FieldSpec field_spec_from(const ParamInfo& info, const QString& prefix);
 QString range_text(const FieldSpec& s);  // "0 < l ≤ 100 m"
 
+class ValueSpinBox;  // field_editor.cpp
+
 // One number: its label, a spin box with the unit, and the reason when the value is refused.
 // The spin box accepts anything finite so that a bad value can be typed, then refused *here*
 // with the core's message, rather than clamped silently.
+//
+// Typing changes nothing until the text is committed by Enter or by leaving the field (the
+// arrow keys and PgUp/PgDn commit at once): "30" never passes through 3. The text is read by
+// parse_number_text(): "12,5" is 12.5, "1e1" is 10, and a text that is not one number is
+// refused at the field, which keeps its last value and says so.
 class FieldEditor : public QWidget {
   Q_OBJECT
 
@@ -44,7 +51,7 @@ class FieldEditor : public QWidget {
   const FieldSpec& spec() const { return spec_; }
   QString key() const { return spec_.key; }
   QLabel* label() const { return label_; }  // placed by the owning form
-  QDoubleSpinBox* spinBox() const { return spin_; }
+  QDoubleSpinBox* spinBox() const;
 
   double value() const;         // in config units
   void setValue(double value);  // in config units; emits nothing
@@ -55,23 +62,40 @@ class FieldEditor : public QWidget {
   QString issue() const { return issue_; }
   bool hasIssue() const { return !issue_.isEmpty(); }
 
+  // Text typed but not committed yet (Enter or leaving the field commits it).
+  bool hasPendingEdit() const { return pending_; }
+  // The last committed text was not a number; the field kept its value. Cleared by the next
+  // edit of the field.
+  QString inputProblem() const { return input_problem_; }
+  // The translated label, for messages that name the field.
+  QString labelText() const;
+
   void retranslate();
 
  signals:
   void edited(const QString& key, double value);
+  // hasPendingEdit() or inputProblem() changed.
+  void inputStateChanged();
 
  protected:
   void changeEvent(QEvent* e) override;
 
  private:
   void updateToolTip();
+  void updateMessage();
+  void onTextEdited(const QString& text);
+  void onEditingFinished();
+  void setInputState(bool pending, const QString& problem);
 
   FieldSpec spec_;
   QLabel* label_ = nullptr;
-  QDoubleSpinBox* spin_ = nullptr;
+  ValueSpinBox* spin_ = nullptr;
   QLabel* error_ = nullptr;
   QHBoxLayout* row_ = nullptr;
   QString issue_;
+  bool pending_ = false;
+  QString typed_;  // the text of the pending edit
+  QString input_problem_;
 };
 
 }  // namespace dualcrane

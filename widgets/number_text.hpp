@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QString>
+#include <optional>
+
+namespace dualcrane {
+
+// What an operator typed into a number field, read strictly: a sign, digits, one decimal
+// separator and an optional exponent ("12.5", "-0.3", "1e1" = 10, "2.5E-3"). A decimal comma
+// is read as a point ("12,5" = 12.5) unless it could also be a thousands separator ("1,000"
+// is refused: 1 or 1000?). Group separators, two separators, letters and non-finite values are
+// refused. Nothing is ever dropped or merged: a text is either this one number or refused.
+struct NumberText {
+  std::optional<double> value;  // set when the text is a number
+  // Why not, when the text is complete but not a number; empty while the text could still
+  // become one (e.g. "", "-", "1e", "12,").
+  QString problem;
+  bool incomplete() const { return !value && problem.isEmpty(); }
+};
+
+NumberText parse_number_text(const QString& text);
+
+}  // namespace dualcrane
