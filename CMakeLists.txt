@@ -51,6 +51,9 @@ endif()
 include(GNUInstallDirs)
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY resources/presets DESTINATION ${CMAKE_INSTALL_DATADIR}/dualcrane)
+# The example drives files beside the presets (/usr/share/dualcrane/drives), which
+# `dualcrane run --help` and the studio name.
+install(DIRECTORY resources/drives DESTINATION ${CMAKE_INSTALL_DATADIR}/dualcrane)
 
 set(CPACK_PACKAGE_NAME dualcrane)
 set(CPACK_PACKAGE_CONTACT "dualcrane developers <dualcrane@localhost>")
