@@ -585,7 +585,7 @@ void run_command(const RunArgs& a, Context& ctx) {
 }
 
 constexpr const char* kShippedDrivesFiles =
-    "Drives files shipped in resources/drives/:\n"
+    "Drives files shipped in resources/drives/ (installed in /usr/share/dualcrane/drives/):\n"
     "  sim.json           the built-in simulated drives, no hardware\n"
     "  drivesim-tcp.json  dualcrane-drivesim over Modbus TCP on 127.0.0.1:1502\n"
     "  drivesim-rtu.json  dualcrane-drivesim over Modbus RTU on /tmp/dualcrane-master (a socat\n"
