@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "dualcrane/config.hpp"
+#include "dualcrane/files.hpp"
 #include "dualcrane/params.hpp"
 #include "input_messages.hpp"
 
@@ -342,11 +344,9 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
 }
 
 DrivesConfig load_drives_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("drives", "cannot open drives file \"" + path + "\"");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_drives_config(ss.str(), path);
+  // Regular files of at most 4 MiB only: a FIFO must not block, /dev/zero must not eat memory.
+  return parse_drives_config(read_regular_file(path, kMaxConfigBytes, "drives", "drives file"),
+                             path);
 }
 
 std::string to_json_text(const DrivesConfig& c) {

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/params.hpp"
@@ -160,4 +162,21 @@ TEST(DrivesConfig, MissingFileNamesThePath) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/drives.json"), std::string::npos);
   }
+}
+
+// A FIFO would block the reader forever and /dev/zero would be read until memory ran out: both
+// are refused by what they are, before any read.
+TEST(DrivesConfigFile, OnlyRegularFilesAreRead) {
+  const std::string fifo = ::testing::TempDir() + "dualcrane-drives-fifo";
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string p : {fifo, std::string("/dev/zero"), ::testing::TempDir()}) {
+    try {
+      (void)dualcrane::drivers::load_drives_config(p);
+      ADD_FAILURE() << p << " was read";
+    } catch (const dualcrane::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  ::unlink(fifo.c_str());
 }
