@@ -170,7 +170,7 @@ TEST(DrivesConfigFile, OnlyRegularFilesAreRead) {
   const std::string fifo = ::testing::TempDir() + "dualcrane-drives-fifo";
   ::unlink(fifo.c_str());
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  for (const std::string p : {fifo, std::string("/dev/zero"), ::testing::TempDir()}) {
+  for (const std::string& p : {fifo, std::string("/dev/zero"), ::testing::TempDir()}) {
     try {
       (void)dualcrane::drivers::load_drives_config(p);
       ADD_FAILURE() << p << " was read";
