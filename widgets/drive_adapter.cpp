@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "drive_adapter.hpp"
 
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QStandardPaths>
 #include <boost/asio/io_context.hpp>
-#include <chrono>
 #include <mutex>
 #include <optional>
 
@@ -14,26 +19,127 @@ namespace dualcrane {
 
 using namespace drivers;
 
-struct DriveAdapter::Shared {
-  std::mutex mu;
-  QVector<DriveSample> inbox;
-  std::array<std::shared_ptr<DriveModel>, 2> models;
-  std::optional<DriveFactory> factory;  // one per controller, so two RTU drives share a bus
-};
-
 namespace {
 
 // A move at 100 Hz for a minute is 6000 samples; beyond that the plot has stopped reading them.
 constexpr int kMaxInbox = 20000;
+constexpr std::size_t kMaxEvents = 10000;
 
 bool moving(ControllerState s) {
   return s == ControllerState::Running || s == ControllerState::Stopping;
 }
 
+// What a simulated drive's model is made of: a model is kept (position, state, faults) for as
+// long as these stay the same, whatever else of the drive settings changes.
+std::string model_fingerprint(const DriveConfig& d) {
+  DrivesConfig c;
+  for (auto& x : c.drives) {
+    x.transport = Transport::Sim;
+    x.sim = d.sim;
+    x.registers = d.registers;
+  }
+  return to_json_text(c);
+}
+
+QString command_name(Command c) {
+  switch (c) {
+    case Command::Connect:
+      return DriveAdapter::tr("Connect");
+    case Command::Disconnect:
+      return DriveAdapter::tr("Disconnect");
+    case Command::Arm:
+      return DriveAdapter::tr("Arm");
+    case Command::Disarm:
+      return DriveAdapter::tr("Disarm");
+    case Command::Start:
+      return DriveAdapter::tr("Start");
+    case Command::Stop:
+      return DriveAdapter::tr("Stop");
+    case Command::EStop:
+      return DriveAdapter::tr("E-STOP");
+    case Command::FaultReset:
+      return DriveAdapter::tr("Fault reset");
+  }
+  return {};
+}
+
 }  // namespace
 
+struct DriveAdapter::Shared {
+  std::mutex mu;
+  DriveAdapter* target = nullptr;  // nulled (under mu) before the adapter goes
+  std::uint64_t epoch = 0;         // of the controller whose observer may file here
+  bool posted = false;             // a deliver() is queued and has not run yet
+  std::optional<Snapshot> snapshot;
+  std::vector<Event> events;
+  QVector<DriveSample> samples;
+  std::vector<std::pair<Command, CommandResult>> done;
+  std::vector<RunSummary> runs;
+  // The built-in simulated trolleys, kept across controllers while their settings stay.
+  std::array<std::shared_ptr<DriveModel>, 2> models;
+  std::array<std::string, 2> model_cfg;
+  std::optional<DriveFactory> factory;  // one per controller, so two RTU drives share a bus
+
+  void post_locked() {
+    if (posted || !target) return;
+    posted = true;
+    DriveAdapter* t = target;
+    QMetaObject::invokeMethod(
+        t, [t] { t->deliver(); }, Qt::QueuedConnection);
+  }
+};
+
+// Called on the controller thread: files what it gets and asks for one deliver() on the GUI
+// thread. Never blocks beyond the inbox mutex, never touches the adapter itself.
+class DriveAdapter::Observer : public ControllerObserver {
+ public:
+  Observer(std::shared_ptr<Shared> s, std::uint64_t epoch) : s_(std::move(s)), epoch_(epoch) {}
+
+  void on_event(const Event& e) override {
+    const std::lock_guard lock(s_->mu);
+    if (s_->epoch != epoch_) return;
+    if (s_->events.size() < kMaxEvents) s_->events.push_back(e);
+    s_->post_locked();
+  }
+  void on_snapshot(const Snapshot& snap) override {
+    const std::lock_guard lock(s_->mu);
+    if (s_->epoch != epoch_) return;
+    s_->snapshot = snap;
+    if (moving(snap.state) && s_->samples.size() < kMaxInbox) {
+      DriveSample d;
+      d.t_s = snap.plan_time_s;
+      for (std::size_t i = 0; i < 2; ++i) {
+        d.commanded_m[i] = snap.drives[i].commanded_position_m;
+        d.actual_m[i] = snap.drives[i].actual_position_m;
+      }
+      d.spacing_error_m = snap.spacing_error_m;
+      s_->samples.push_back(d);
+    }
+    s_->post_locked();
+  }
+  void on_command_done(Command c, const CommandResult& r) override {
+    const std::lock_guard lock(s_->mu);
+    if (s_->epoch != epoch_) return;
+    s_->done.emplace_back(c, r);
+    s_->post_locked();
+  }
+  void on_run_done(const RunSummary& r) override {
+    const std::lock_guard lock(s_->mu);
+    if (s_->epoch != epoch_) return;
+    s_->runs.push_back(r);
+    s_->post_locked();
+  }
+
+ private:
+  std::shared_ptr<Shared> s_;
+  std::uint64_t epoch_;
+};
+
 DriveAdapter::DriveAdapter(QObject* parent)
-    : QObject(parent), cfg_(default_sim_config()), shared_(std::make_shared<Shared>()) {
+    : QObject(parent),
+      cfg_(default_sim_config()),
+      shared_(std::make_shared<Shared>()),
+      log_dir_(defaultRunLogDirectory()) {
   qRegisterMetaType<DriveSample>();
   qRegisterMetaType<QVector<DriveSample>>();
   qRegisterMetaType<Snapshot>();
@@ -42,21 +148,81 @@ DriveAdapter::DriveAdapter(QObject* parent)
   qRegisterMetaType<MotionPlan>();
   qRegisterMetaType<ControllerState>();
   qRegisterMetaType<StopReason>();
-  poll_.setInterval(50);
-  connect(&poll_, &QTimer::timeout, this, &DriveAdapter::poll);
-  poll_.start();
+  const std::lock_guard lock(shared_->mu);
+  shared_->target = this;
 }
 
-DriveAdapter::~DriveAdapter() = default;
+DriveAdapter::~DriveAdapter() {
+  {
+    const std::lock_guard lock(shared_->mu);
+    shared_->target = nullptr;
+  }
+  dropController(false);
+}
+
+QString DriveAdapter::defaultRunLogDirectory() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+         QStringLiteral("/runs");
+}
+
+bool DriveAdapter::stopLatched() const {
+  // estop_latched implies stop_latched; both are read so neither alone can be missed.
+  return carry_latch_ || snapshot_.stop_latched || snapshot_.estop_latched;
+}
+
+Permission DriveAdapter::permission(Command c) const {
+  return allowed(snapshot_.state, stopLatched(), c);
+}
+
+bool DriveAdapter::refuse(Command c) {
+  const Permission p = permission(c);
+  if (p.ok) return false;
+  emit message(tr("%1 refused: %2").arg(command_name(c), QString::fromStdString(p.why)), true);
+  emit commandFinished(QString::fromLatin1(to_string(c)), false, QString::fromStdString(p.why));
+  return true;
+}
 
 bool DriveAdapter::setDrivesConfig(const DrivesConfig& cfg, QString* error) {
   if (controller_ && snapshot_.state != ControllerState::Disconnected) {
     if (error) *error = tr("Disconnect the drives before changing their settings.");
     return false;
   }
-  controller_.reset();
   cfg_ = cfg;
+  if (controller_ && to_json_text(cfg_) != controller_cfg_) {
+    // Different drives: a new controller at the next connect. What the old one latched is not
+    // forgotten with it.
+    if (stopLatched()) {
+      carry_latch_ = true;
+      carried_why_ = snapshot_.stop_message.empty()
+                         ? tr("a stop latched before the drive settings changed")
+                         : tr("a stop latched before the drive settings changed (%1)")
+                               .arg(QString::fromStdString(snapshot_.stop_message));
+    }
+    dropController(true);
+  }
   return true;
+}
+
+void DriveAdapter::dropController(bool notify) {
+  if (!controller_) return;
+  controller_->set_observer(nullptr);
+  {
+    const std::lock_guard lock(shared_->mu);
+    ++shared_->epoch;  // anything the old observer still files is dropped
+    shared_->snapshot.reset();
+    shared_->events.clear();
+    shared_->samples.clear();
+    shared_->done.clear();
+    shared_->runs.clear();
+    // Links made by the factory belong to the old controller's io_context: they go first.
+    shared_->factory.reset();
+  }
+  controller_.reset();
+  controller_cfg_.clear();
+  snapshot_ = Snapshot{};
+  if (!notify) return;
+  emit stateChanged(snapshot_);
+  emit controllerStateChanged(snapshot_.state);
 }
 
 bool DriveAdapter::ensureController() {
@@ -64,20 +230,27 @@ bool DriveAdapter::ensureController() {
   // The controller thread builds the drives through this hook; it captures only the shared
   // block, never `this`, so nothing on that thread outlives or races this QObject.
   ControllerOptions opt;
-  std::weak_ptr<Shared> weak = shared_;
-  {
-    const std::lock_guard lock(shared_->mu);
-    shared_->models = {};
-    shared_->factory.reset();
+  if (!log_dir_.isEmpty()) {
+    QDir().mkpath(log_dir_);
+    live_log_ = QDir(log_dir_).filePath(
+        QStringLiteral("in-progress-%1.csv").arg(QCoreApplication::applicationPid()));
+    opt.log_path = QDir::toNativeSeparators(live_log_).toStdString();
   }
+  std::weak_ptr<Shared> weak = shared_;
   opt.make_drive = [weak](int index, const DriveConfig& dc,
                           boost::asio::io_context& io) -> std::shared_ptr<TrolleyDrive> {
     auto sh = weak.lock();
     if (dc.transport == Transport::Sim) {
-      auto model = std::make_shared<DriveModel>(dc.sim, dc.registers);
+      std::shared_ptr<DriveModel> model;
       if (sh) {
         const std::lock_guard lock(sh->mu);
-        sh->models[static_cast<std::size_t>(index)] = model;
+        const auto i = static_cast<std::size_t>(index);
+        const std::string fp = model_fingerprint(dc);
+        if (!sh->models[i] || sh->model_cfg[i] != fp) {
+          sh->models[i] = std::make_shared<DriveModel>(dc.sim, dc.registers);
+          sh->model_cfg[i] = fp;
+        }
+        model = sh->models[i];
       }
       return std::make_shared<SimulatedDrive>(io.get_executor(), dc, model);
     }
@@ -86,34 +259,29 @@ bool DriveAdapter::ensureController() {
     if (!sh->factory) sh->factory.emplace(io.get_executor());
     return sh->factory->make(dc);
   };
+  std::uint64_t epoch = 0;
+  {
+    const std::lock_guard lock(shared_->mu);
+    epoch = ++shared_->epoch;
+  }
   try {
     controller_ = std::make_unique<DualDriveController>(cfg_, std::move(opt));
   } catch (const std::exception& e) {
     const QString why = QString::fromStdString(e.what());
     emit message(tr("Drive settings refused: %1").arg(why), true);
-    emit commandFinished(QStringLiteral("connect"), false, why);
     return false;
   }
-  struct SampleObserver : drivers::ControllerObserver {
-    std::function<void(const Snapshot&)> f;
-    void on_snapshot(const Snapshot& s) override { f(s); }
-  };
-  auto obs = std::make_shared<SampleObserver>();
-  obs->f = [weak](const Snapshot& s) {
-    if (!moving(s.state)) return;
-    auto sh = weak.lock();
-    if (!sh) return;
-    DriveSample d;
-    d.t_s = s.plan_time_s;
-    for (std::size_t i = 0; i < 2; ++i) {
-      d.commanded_m[i] = s.drives[i].commanded_position_m;
-      d.actual_m[i] = s.drives[i].actual_position_m;
-    }
-    d.spacing_error_m = s.spacing_error_m;
-    const std::lock_guard lock(sh->mu);
-    if (sh->inbox.size() < kMaxInbox) sh->inbox.push_back(d);
-  };
-  controller_->set_observer(obs);
+  controller_cfg_ = to_json_text(cfg_);
+  controller_->set_observer(std::make_shared<Observer>(shared_, epoch));
+  if (carry_latch_) {
+    // estop() latches in every state, also with nothing connected: the next connect is
+    // Stopped and arming waits for a fault reset, as it would have with the old controller.
+    controller_->estop(carried_why_.toStdString());
+    carry_latch_ = false;
+    emit message(tr("New drive settings: %1 is carried over; fault reset after connecting.")
+                     .arg(carried_why_),
+                 true);
+  }
   return true;
 }
 
@@ -124,8 +292,12 @@ std::vector<Violation> DriveAdapter::checkPlan(const MotionPlan& plan) const {
 
 std::shared_ptr<DriveModel> DriveAdapter::simModel(int drive) const {
   if (drive < 0 || drive > 1) return nullptr;
+  const auto i = static_cast<std::size_t>(drive);
+  if (cfg_.drives[i].transport != Transport::Sim) return nullptr;
   const std::lock_guard lock(shared_->mu);
-  return shared_->models[static_cast<std::size_t>(drive)];
+  // A model made for other settings is not the trolley the next connect will talk to.
+  if (shared_->model_cfg[i] != model_fingerprint(cfg_.drives[i])) return nullptr;
+  return shared_->models[i];
 }
 
 bool DriveAdapter::injectFault(int drive, std::uint16_t code) {
@@ -168,145 +340,149 @@ bool DriveAdapter::stall(int drive) {
   return true;
 }
 
-void DriveAdapter::track(const QString& command, std::future<CommandResult> f) {
-  pending_.push_back({command, std::move(f)});
-  QTimer::singleShot(0, this, &DriveAdapter::poll);
-}
-
 void DriveAdapter::connectDrives() {
-  if (!ensureController()) return;
+  if (refuse(Command::Connect) || !ensureController()) return;
+  // A dropped link of a simulated drive is a fault of the session that saw it, not of the
+  // trolley: reconnecting picks the wire up again.
+  for (int i = 0; i < 2; ++i) {
+    if (auto m = simModel(i)) m->set_link_dropped(false);
+  }
   emit message(tr("Connecting both drives…"), false);
-  track(QStringLiteral("connect"), controller_->connect());
+  controller_->connect();
 }
 
 void DriveAdapter::disconnectDrives() {
-  if (!controller_) return;
-  track(QStringLiteral("disconnect"), controller_->disconnect());
+  if (!controller_ || refuse(Command::Disconnect)) return;
+  controller_->disconnect();
 }
 
 void DriveAdapter::arm() {
-  if (!controller_) {
-    emit message(tr("Arm refused: connect the drives first."), true);
+  if (refuse(Command::Arm)) return;
+  if (!snapshot_.not_ready_to_arm.empty()) {
+    const QString why = QString::fromStdString(snapshot_.not_ready_to_arm);
+    emit message(tr("Arm refused: %1").arg(why), true);
+    emit commandFinished(QString::fromLatin1(to_string(Command::Arm)), false, why);
     return;
   }
   emit message(tr("Arming both drives…"), false);
-  track(QStringLiteral("arm"), controller_->arm());
+  controller_->arm();
 }
 
 void DriveAdapter::disarm() {
-  if (controller_) track(QStringLiteral("disarm"), controller_->disarm());
+  if (!controller_ || refuse(Command::Disarm)) return;
+  emit message(tr("Disarming both drives (no quick stop)…"), false);
+  controller_->disarm();
 }
 
 void DriveAdapter::start(const MotionPlan& plan) {
-  if (!controller_) {
-    emit message(tr("Start refused: no drives connected."), true);
+  if (!controller_ || permission(Command::Start).ok == false) {
+    const Permission p = permission(Command::Start);
+    const QString why = controller_ ? QString::fromStdString(p.why) : tr("no drives connected");
+    emit message(tr("Start refused: %1").arg(why), true);
     RunSummary s;
-    s.stop_message = "no drives connected";
+    s.stop_message = why.toStdString();
     emit moveFinished(s);
-    return;
-  }
-  if (run_.valid()) {
-    emit message(tr("Start refused: a move is already running."), true);
     return;
   }
   {
     const std::lock_guard lock(shared_->mu);
-    shared_->inbox.clear();
+    shared_->samples.clear();
   }
-  run_ = controller_->start(plan);
-  QTimer::singleShot(0, this, &DriveAdapter::poll);
+  if (!live_log_.isEmpty()) {
+    QDir().mkpath(log_dir_);
+    // Named when it starts, so two moves in one second still get a file each.
+    const QString stamp =
+        QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd'T'HH-mm-ss"));
+    QString name = QDir(log_dir_).filePath(stamp + QStringLiteral(".csv"));
+    for (int n = 2; QFileInfo::exists(name); ++n)
+      name = QDir(log_dir_).filePath(QStringLiteral("%1-%2.csv").arg(stamp).arg(n));
+    next_log_ = name;
+    emit message(tr("Run log: %1 (kept as %2 when the move ends)")
+                     .arg(QDir::toNativeSeparators(live_log_), QDir::toNativeSeparators(next_log_)),
+                 false);
+  }
+  controller_->start(plan);
 }
 
 void DriveAdapter::stop() {
-  if (!controller_) return;
+  if (!controller_) {
+    emit message(tr("Stop: nothing connected, nothing to stop."), false);
+    return;
+  }
   controller_->stop("operator stop (Stop button)");
   emit message(tr("Stop: quick stop sent to both drives."), false);
 }
 
 void DriveAdapter::emergencyStop() {
-  if (!controller_) {
-    emit message(tr("E-STOP pressed: no drives connected, nothing to stop."), true);
+  const ControllerState before = snapshot_.state;
+  if (!ensureController()) {
+    emit message(tr("E-STOP pressed: the drive settings are invalid, so nothing is connected "
+                    "and nothing can move."),
+                 true);
     return;
   }
   // Before anything else, even the log line: the call only queues urgent quick stops.
   controller_->estop("E-STOP pressed by the operator");
-  emit message(tr("E-STOP pressed by the operator: quick stop sent to both drives; "
-                  "arming is locked until Fault reset."),
-               true);
-  QTimer::singleShot(0, this, &DriveAdapter::poll);
+  QString what;
+  if (before == ControllerState::Disconnected) {
+    what =
+        tr("E-STOP pressed: nothing is connected, so nothing was moving. The stop is "
+           "latched: after connecting, Fault reset before arming.");
+  } else if (before == ControllerState::Connecting) {
+    what = tr("E-STOP pressed: connecting cancelled; the stop is latched until Fault reset.");
+  } else {
+    QStringList down;
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (!snapshot_.drives[i].link_up) down << tr("trolley %1").arg(i + 1);
+    }
+    if (down.isEmpty()) {
+      what =
+          tr("E-STOP pressed by the operator: quick stop sent to both drives; arming is "
+             "locked until Fault reset.");
+    } else if (down.size() == 1) {
+      what = tr("E-STOP pressed by the operator: quick stop sent; %1 does not answer (its link "
+                "is down), its own watchdog has to stop it. Arming is locked until Fault reset.")
+                 .arg(down.front());
+    } else {
+      what =
+          tr("E-STOP pressed by the operator: neither drive answers (links down); only "
+             "their own watchdogs can stop them. Arming is locked until Fault reset.");
+    }
+  }
+  emit message(what, true);
 }
 
 void DriveAdapter::faultReset() {
-  if (!controller_) return;
-  track(QStringLiteral("fault reset"), controller_->fault_reset());
+  if (!controller_ || refuse(Command::FaultReset)) return;
+  emit message(tr("Fault reset of both drives…"), false);
+  controller_->fault_reset();
 }
 
-void DriveAdapter::checkFutures() {
-  using namespace std::chrono_literals;
-  for (auto it = pending_.begin(); it != pending_.end();) {
-    if (it->result.wait_for(0s) != std::future_status::ready) {
-      ++it;
-      continue;
-    }
-    CommandResult r;
-    try {
-      r = it->result.get();
-    } catch (const std::exception& e) {
-      r.ok = false;
-      r.message = e.what();
-    }
-    const QString cmd = it->command;
-    it = pending_.erase(it);
-    QString text = QString::fromStdString(r.message);
-    for (const Violation& v : r.violations)
-      text += QLatin1String("\n  ") + QString::fromStdString(v.message);
-    emit message(r.ok ? tr("%1: done.").arg(cmd) : tr("%1 refused: %2").arg(cmd, text), !r.ok);
-    emit commandFinished(cmd, r.ok, text);
-  }
-  if (run_.valid() && run_.wait_for(0s) == std::future_status::ready) {
-    RunSummary s;
-    try {
-      s = run_.get();
-    } catch (const std::exception& e) {
-      s.stop_reason = StopReason::Internal;
-      s.stop_message = e.what();
-    }
-    run_ = {};
-    if (s.completed) {
-      emit message(tr("Move completed: max tracking error %1 mm, max spacing error %2 mm, "
-                      "%3 cycles (%4 late).")
-                       .arg(s.max_tracking_error_m * 1e3, 0, 'f', 1)
-                       .arg(s.max_spacing_error_m * 1e3, 0, 'f', 1)
-                       .arg(s.cycles)
-                       .arg(s.late_cycles),
-                   false);
-    } else if (!s.violations.empty()) {
-      QString text = tr("Start refused by the limit check, nothing was sent:");
-      for (const Violation& v : s.violations)
-        text += QLatin1String("\n  ") + QString::fromStdString(v.message);
-      emit message(text, true);
-    } else {
-      emit message(tr("Move not completed (%1): %2")
-                       .arg(QString::fromLatin1(to_string(s.stop_reason)),
-                            QString::fromStdString(s.stop_message)),
-                   true);
-    }
-    emit moveFinished(s);
-  }
-}
-
-void DriveAdapter::poll() {
-  if (!controller_) return;
-  for (const Event& e : controller_->drain_events()) emit driveEvent(e);
-  const Snapshot s = controller_->snapshot();
-  const ControllerState before = snapshot_.state;
-  snapshot_ = s;
+void DriveAdapter::deliver() {
+  std::optional<Snapshot> snap;
+  std::vector<Event> events;
   QVector<DriveSample> batch;
+  std::vector<std::pair<Command, CommandResult>> done;
+  std::vector<RunSummary> runs;
   {
     const std::lock_guard lock(shared_->mu);
-    batch.swap(shared_->inbox);
+    shared_->posted = false;
+    snap.swap(shared_->snapshot);
+    events.swap(shared_->events);
+    batch.swap(shared_->samples);
+    done.swap(shared_->done);
+    runs.swap(shared_->runs);
   }
+  for (const Event& e : events) emit driveEvent(e);
+  if (snap) applySnapshot(*snap);
   if (!batch.isEmpty()) emit samples(batch);
+  for (const auto& [c, r] : done) commandDone(c, r);
+  for (RunSummary& r : runs) runDone(std::move(r));
+}
+
+void DriveAdapter::applySnapshot(const Snapshot& s) {
+  const ControllerState before = snapshot_.state;
+  snapshot_ = s;
   emit stateChanged(s);
   if (s.state != before) emit controllerStateChanged(s.state);
   const bool stoppedNow =
@@ -318,7 +494,54 @@ void DriveAdapter::poll() {
   } else if (!stoppedNow) {
     stopReported_ = false;
   }
-  checkFutures();
+}
+
+void DriveAdapter::commandDone(Command c, const CommandResult& r) {
+  QString text = QString::fromStdString(r.message);
+  for (const Violation& v : r.violations)
+    text += QLatin1String("\n  ") + QString::fromStdString(v.message);
+  emit message(
+      r.ok ? tr("%1: done.").arg(command_name(c)) : tr("%1 refused: %2").arg(command_name(c), text),
+      !r.ok);
+  emit commandFinished(QString::fromLatin1(to_string(c)), r.ok, text);
+}
+
+void DriveAdapter::runDone(RunSummary s) {
+  if (s.completed) {
+    emit message(tr("Move completed: max tracking error %1 mm, max spacing error %2 mm, "
+                    "%3 cycles (%4 late).")
+                     .arg(s.max_tracking_error_m * 1e3, 0, 'f', 1)
+                     .arg(s.max_spacing_error_m * 1e3, 0, 'f', 1)
+                     .arg(s.cycles)
+                     .arg(s.late_cycles),
+                 false);
+  } else if (!s.violations.empty()) {
+    QString text = tr("Start refused by the limit check, nothing was sent:");
+    for (const Violation& v : s.violations)
+      text += QLatin1String("\n  ") + QString::fromStdString(v.message);
+    emit message(text, true);
+  } else if (s.stop_reason == StopReason::None) {
+    emit message(tr("Start refused: %1").arg(QString::fromStdString(s.stop_message)), true);
+  } else {
+    emit message(tr("Move not completed (%1): %2")
+                     .arg(QString::fromLatin1(to_string(s.stop_reason)),
+                          QString::fromStdString(s.stop_message)),
+                 true);
+  }
+  // The controller rewrites its log file at the next start: the finished one is kept under
+  // the name it was given when the move started.
+  if (!s.log_path.empty()) {
+    const QString written = QString::fromStdString(s.log_path);
+    QString kept = written;
+    if (!next_log_.isEmpty() && QFile::rename(written, next_log_)) kept = next_log_;
+    s.log_path = QDir::toNativeSeparators(kept).toStdString();
+    last_log_ = kept;
+    emit message(kept == written ? tr("Run log written: %1").arg(QDir::toNativeSeparators(kept))
+                                 : tr("Run log kept: %1").arg(QDir::toNativeSeparators(kept)),
+                 kept == written && !next_log_.isEmpty());
+  }
+  next_log_.clear();
+  emit moveFinished(s);
 }
 
 }  // namespace dualcrane

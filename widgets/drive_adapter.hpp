@@ -4,11 +4,9 @@
 #include <QMetaType>
 #include <QObject>
 #include <QString>
-#include <QTimer>
 #include <QVector>
 #include <array>
 #include <cstdint>
-#include <future>
 #include <memory>
 #include <vector>
 
@@ -26,10 +24,19 @@ struct DriveSample {
   double spacing_error_m = 0;
 };
 
-// The bridge from the drive layer (its own Asio thread) to Qt's GUI thread. The controller's
-// commands are non-blocking and return futures; this object polls them, the snapshot and the
-// event queue on a timer and re-emits everything as signals on the GUI thread, so no Qt type
-// reaches drivers/ and no drive I/O ever runs on the GUI thread.
+// The bridge from the drive layer (its own Asio thread) to Qt's GUI thread. The controller
+// pushes everything through its one observer (events, snapshots, command outcomes, the run's
+// outcome); the observer only files what it gets and posts one queued call to this object,
+// which re-emits it as signals on the GUI thread. No timer, no polling, no drive I/O on the
+// GUI thread, no Qt type in drivers/.
+//
+// One controller lives across Disconnect -> Connect, so a stop it latched (an E-STOP, a fault)
+// holds until a fault reset, and the built-in simulated trolleys keep their state: they stand
+// where the last move or stop left them. Changed drive settings build a new controller (only
+// while disconnected); a stop latched in the old one is carried over to the new one.
+//
+// Every move writes a run log like `dualcrane run --log` does: into runLogDirectory() while
+// the move runs, then kept there as <date>-<time>.csv; both paths reach the event log.
 class DriveAdapter : public QObject {
   Q_OBJECT
 
@@ -37,69 +44,86 @@ class DriveAdapter : public QObject {
   explicit DriveAdapter(QObject* parent = nullptr);
   ~DriveAdapter() override;  // the controller quick-stops a moving rig and joins its thread
 
-  // Takes effect at the next connectDrives(); refused while a controller is connected.
+  // Takes effect at the next connectDrives(); refused while connected. The same settings
+  // again change nothing (the controller, its latch and the simulated trolleys stay).
   bool setDrivesConfig(const drivers::DrivesConfig& cfg, QString* error = nullptr);
   const drivers::DrivesConfig& drivesConfig() const { return cfg_; }
   bool hasController() const { return controller_ != nullptr; }
-  // The last polled snapshot (state Disconnected before the first connect).
+  // The latest snapshot the controller pushed (state Disconnected before the first connect).
   const drivers::Snapshot& snapshot() const { return snapshot_; }
+  // A stop (or E-STOP) is latched: nothing arms until a fault reset.
+  bool stopLatched() const;
+  // The controller's state/command table for the state shown now.
+  drivers::Permission permission(drivers::Command c) const;
   // Limit check of `plan`: the controller's when it exists (it also compares the start with
   // the drives' actual positions), else the drives file's limits alone. Sends nothing.
   std::vector<drivers::Violation> checkPlan(const drivers::MotionPlan& plan) const;
 
-  // The simulated drives' models while connected (null for a drive on a real transport), for
-  // fault injection in tests and commissioning training.
+  // Where run logs go; default defaultRunLogDirectory(). Used by the next controller built
+  // (set it before the first connect).
+  void setRunLogDirectory(const QString& dir) { log_dir_ = dir; }
+  QString runLogDirectory() const { return log_dir_; }
+  static QString defaultRunLogDirectory();          // <AppDataLocation>/runs
+  QString lastRunLog() const { return last_log_; }  // the latest move's kept log, if any
+
+  // The built-in simulated drives' models (null for a drive on a real transport), for fault
+  // injection in tests and commissioning training. They outlive a disconnect.
   std::shared_ptr<drivers::DriveModel> simModel(int drive) const;
   bool injectFault(int drive, std::uint16_t code);
   bool dropLink(int drive);
   bool stall(int drive);
 
-  void setPollInterval(int ms) { poll_.setInterval(ms); }
-
  public slots:
   void connectDrives();
   void disconnectDrives();
   void arm();
+  // Both drives back to ready to switch on, without a quick stop (a normal stop of an idle,
+  // armed rig; nothing is latched).
   void disarm();
   void start(const dualcrane::drivers::MotionPlan& plan);
   void stop();
   // Quick stop of both trolleys and a latch that refuses arm() until faultReset(): callable
-  // in any state, never waits.
+  // in any state (with nothing connected the latch holds for the next connect), never waits.
   void emergencyStop();
   void faultReset();
-  void poll();
 
  signals:
-  void stateChanged(const dualcrane::drivers::Snapshot& snapshot);  // every poll with a controller
+  void stateChanged(const dualcrane::drivers::Snapshot& snapshot);  // every pushed snapshot
   void controllerStateChanged(dualcrane::drivers::ControllerState state);
   void driveEvent(const dualcrane::drivers::Event& event);
-  // The adapter's own words for the log (command results, refusals, E-STOP).
+  // The adapter's own words for the log (command results, refusals, E-STOP, run logs).
   void message(const QString& text, bool problem);
   // Once per stop, with the controller's reason and its full sentence.
   void stopped(dualcrane::drivers::StopReason reason, const QString& why);
+  // The outcome of connect/disconnect/arm/disarm/fault reset (command: to_string(Command)).
   void commandFinished(const QString& command, bool ok, const QString& message);
   // start()'s outcome: completed, stopped (reason) or refused (violations, nothing written).
   void moveFinished(const dualcrane::drivers::RunSummary& summary);
   void samples(const QVector<dualcrane::DriveSample>& batch);
 
  private:
-  struct Shared;  // what the controller thread may touch: the sample inbox and sim models
-  struct Pending {
-    QString command;
-    std::future<drivers::CommandResult> result;
-  };
+  struct Shared;  // what the controller thread may touch: the inbox and the sim models
+  class Observer;
   bool ensureController();
-  void track(const QString& command, std::future<drivers::CommandResult> f);
-  void checkFutures();
+  void dropController(bool notify);  // notify = emit the Disconnected state
+  void deliver();  // on the GUI thread: everything the observer filed since the last call
+  void applySnapshot(const drivers::Snapshot& s);
+  void commandDone(drivers::Command c, const drivers::CommandResult& r);
+  void runDone(drivers::RunSummary s);
+  bool refuse(drivers::Command c);  // says why and returns true when the table refuses it
 
   drivers::DrivesConfig cfg_;
   std::shared_ptr<Shared> shared_;
   std::unique_ptr<drivers::DualDriveController> controller_;
+  std::string controller_cfg_;  // to_json_text() of the settings controller_ was built with
   drivers::Snapshot snapshot_;
+  bool carry_latch_ = false;  // a latch of a replaced controller, for the next one
+  QString carried_why_;
   bool stopReported_ = false;
-  std::vector<Pending> pending_;
-  std::future<drivers::RunSummary> run_;
-  QTimer poll_;
+  QString log_dir_;
+  QString live_log_;  // the file the controller writes during a move
+  QString next_log_;  // where the current move's log is kept when it ends
+  QString last_log_;
 };
 
 }  // namespace dualcrane

@@ -5,8 +5,8 @@
 
 #include <QComboBox>
 #include <QDateTime>
+#include <QDir>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFontDatabase>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -21,8 +21,14 @@
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QVBoxLayout>
+#include <cmath>
 
+#include "data_export.hpp"
+#include "display_names.hpp"
+#include "drive_names.hpp"
 #include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/simulated_drive.hpp"
+#include "soft_modal.hpp"
 
 namespace dualcrane {
 
@@ -30,8 +36,12 @@ using namespace drivers;
 
 namespace {
 
-const char* const kLimitLabels[5] = {"Travel min [m]", "Travel max [m]", "Max speed [m/s]",
-                                     "Max accel. [m/s²]", "Tracking limit [m]"};
+const char* const kLimitLabels[5] = {
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Travel min [m]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Travel max [m]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Max speed [m/s]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Max accel. [m/s²]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Tracking limit [m]")};
 
 double* limitField(DriveLimits& l, std::size_t i) {
   switch (i) {
@@ -62,12 +72,21 @@ QString stateColor(cia402::State s) {
   }
 }
 
-ControllerState currentState(const DriveAdapter* a) {
-  return a->hasController() ? a->snapshot().state : ControllerState::Disconnected;
+// Three significant digits: 0.0061° and 0.014° must not both read 0.01.
+QString sig(double v) {
+  if (!std::isfinite(v)) return QStringLiteral("—");
+  const double a = std::abs(v);
+  if (a == 0) return QStringLiteral("0");
+  const int decimals = std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 6);
+  return QString::number(v, 'f', decimals);
 }
 
-bool faulted(const DriveSnapshot& d) {
-  return d.state == cia402::State::Fault || d.state == cia402::State::FaultReactionActive;
+QString deg(double rad) {
+  return sig(rad * 180.0 / M_PI) + QStringLiteral("°");
+}
+
+QString fromStd(const std::string& s) {
+  return QString::fromStdString(s);
 }
 
 }  // namespace
@@ -77,11 +96,13 @@ DriveConsole::DriveConsole(QWidget* parent)
   auto* left = new QWidget(this);
   auto* leftLay = new QVBoxLayout(left);
   leftLay->setContentsMargins(0, 0, 0, 0);
-  leftLay->addWidget(buildSettings());
+  // What the operator acts on first; the settings (edited while disconnected) below.
   leftLay->addWidget(buildControls());
+  leftLay->addWidget(buildSettings());
   leftLay->addWidget(buildSimFaults());
   leftLay->addStretch(1);
   auto* scroll = new QScrollArea(this);
+  scroll->setObjectName(QStringLiteral("consoleScroll"));
   scroll->setWidget(left);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -90,25 +111,38 @@ DriveConsole::DriveConsole(QWidget* parent)
 
   plot_ = new QCustomPlot(this);
   plot_->setObjectName("livePlot");
-  plot_->setMinimumHeight(220);
+  plot_->setMinimumHeight(160);
   setupPlot();
   log_ = new QPlainTextEdit(this);
   log_->setObjectName("eventLog");
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
   log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  log_->setMinimumHeight(80);
+  auto* saveLog = new QPushButton(tr("Save event log…"), this);
+  saveLog->setObjectName(QStringLiteral("saveLogButton"));
+  saveLog->setToolTip(tr("Write the whole event log to a text file"));
+  connect(saveLog, &QPushButton::clicked, this, &DriveConsole::saveLogDialog);
+  auto* logHeader = new QHBoxLayout;
+  logHeader->addWidget(new QLabel(tr("Event log"), this), 1);
+  logHeader->addWidget(saveLog);
 
   auto* right = new QVBoxLayout;
-  right->addWidget(buildStatus());
   right->addWidget(plot_, 3);
-  right->addWidget(new QLabel(tr("Event log"), this));
+  right->addLayout(logHeader);
   right->addWidget(log_, 2);
 
-  auto* lay = new QHBoxLayout(this);
-  lay->addWidget(scroll, 0);
-  lay->addLayout(right, 1);
+  auto* body = new QHBoxLayout;
+  body->addWidget(scroll, 0);
+  body->addLayout(right, 1);
 
-  // Bursts of samples arrive every 50 ms; replotting at most every 40 ms keeps the GUI idle.
+  // The state of both drives, the controller's and why it stopped: always on top, never
+  // scrolled away.
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(4, 4, 4, 4);
+  lay->addWidget(buildStatus(), 0);
+  lay->addLayout(body, 1);
+
   replot_.setSingleShot(true);
   replot_.setInterval(40);
   connect(&replot_, &QTimer::timeout, this, [this] {
@@ -128,7 +162,7 @@ DriveConsole::DriveConsole(QWidget* parent)
     appendLog(tr("STOPPED (%1): %2").arg(QString::fromLatin1(to_string(r)), why), true);
   });
   connect(adapter_, &DriveAdapter::commandFinished, this, [this] { recheck(); });
-  connect(adapter_, &DriveAdapter::moveFinished, this, [this] { refresh(); });
+  connect(adapter_, &DriveAdapter::moveFinished, this, [this] { recheck(); });
 
   loadIntoUi(base_);
   recheck();
@@ -234,8 +268,8 @@ QWidget* DriveConsole::buildSettings() {
   grid->addWidget(load, row, 1);
   grid->addWidget(save, row++, 2);
   connect(load, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load drives file"), QString(),
-                                                      tr("Drives files (*.json)"));
+    const QString path =
+        open_file_name(this, tr("Load drives file"), QString(), tr("Drives files (*.json)"));
     if (path.isEmpty()) return;
     try {
       QString error;
@@ -249,8 +283,9 @@ QWidget* DriveConsole::buildSettings() {
     }
   });
   connect(save, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save drives file"), QString(),
-                                                      tr("Drives files (*.json)"));
+    const QString path =
+        save_file_name(this, tr("Save drives file"), QString(), tr("Drives files (*.json)"),
+                       nullptr, QStringLiteral("json"));
     if (path.isEmpty()) return;
     try {
       write_file_atomically(path.toStdString(), to_json_text(drivesConfig()));
@@ -273,39 +308,61 @@ QWidget* DriveConsole::buildControls() {
   auto button = [this](const QString& text, const char* name) {
     auto* b = new QPushButton(text, this);
     b->setObjectName(QString::fromLatin1(name));
+    // A click does not take the focus: disabling the button afterwards must not throw the
+    // focus somewhere else (a field that would then scroll into view under the mouse).
+    b->setFocusPolicy(Qt::TabFocus);
     return b;
   };
   connectButton_ = button(tr("Connect"), "connectButton");
   disconnectButton_ = button(tr("Disconnect"), "disconnectButton");
   armButton_ = button(tr("Arm"), "armButton");
+  disarmButton_ = button(tr("Disarm"), "disarmButton");
   startButton_ = button(tr("Start move"), "startButton");
   stopButton_ = button(tr("Stop"), "stopButton");
   resetButton_ = button(tr("Fault reset"), "faultResetButton");
   startButton_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
+  disarmButton_->setToolTip(
+      tr("Both drives back to ready to switch on, without a quick stop (nothing is latched)"));
+  stopButton_->setToolTip(
+      tr("Quick stop of both trolleys (a controlled stop, category 1); latches until Fault "
+         "reset when the drives were armed"));
+  resetButton_->setToolTip(
+      tr("Clears a latched stop: both drives through fault reset, confirmed by their status "
+         "words"));
   auto* grid = new QGridLayout;
   grid->addWidget(connectButton_, 0, 0);
   grid->addWidget(disconnectButton_, 0, 1);
-  grid->addWidget(armButton_, 0, 2);
-  grid->addWidget(startButton_, 1, 0);
-  grid->addWidget(stopButton_, 1, 1);
-  grid->addWidget(resetButton_, 1, 2);
+  grid->addWidget(resetButton_, 0, 2);
+  grid->addWidget(armButton_, 1, 0);
+  grid->addWidget(disarmButton_, 1, 1);
+  grid->addWidget(startButton_, 2, 0);
+  grid->addWidget(stopButton_, 2, 1);
   lay->addLayout(grid);
+  readinessLabel_ = new QLabel(this);
+  readinessLabel_->setObjectName("readinessLabel");
+  readinessLabel_->setWordWrap(true);
   planLabel_ = new QLabel(this);
   planLabel_->setWordWrap(true);
   verdictLabel_ = new QLabel(this);
   verdictLabel_->setObjectName("verdictLabel");
   verdictLabel_->setWordWrap(true);
+  predictionLabel_ = new QLabel(this);
+  predictionLabel_->setObjectName("predictionLabel");
+  predictionLabel_->setWordWrap(true);
   violationList_ = new QListWidget(this);
   violationList_->setObjectName("violationList");
   violationList_->setWordWrap(true);
   violationList_->setMaximumHeight(110);
   violationList_->setStyleSheet(QStringLiteral("color: #b00020;"));
+  lay->addWidget(readinessLabel_);
   lay->addWidget(planLabel_);
   lay->addWidget(verdictLabel_);
+  lay->addWidget(predictionLabel_);
   lay->addWidget(violationList_);
   connect(connectButton_, &QPushButton::clicked, this, &DriveConsole::connectDrives);
   connect(disconnectButton_, &QPushButton::clicked, this, &DriveConsole::disconnectDrives);
   connect(armButton_, &QPushButton::clicked, this, &DriveConsole::arm);
+  connect(disarmButton_, &QPushButton::clicked, this, &DriveConsole::disarm);
   connect(startButton_, &QPushButton::clicked, this, &DriveConsole::startMove);
   connect(stopButton_, &QPushButton::clicked, this, &DriveConsole::stop);
   connect(resetButton_, &QPushButton::clicked, this, &DriveConsole::faultReset);
@@ -324,12 +381,14 @@ QWidget* DriveConsole::buildSimFaults() {
       tr("CiA 402 error code the drive reports (0x2310 continuous over-current)"));
   grid->addWidget(new QLabel(tr("Fault code"), this), 0, 0);
   grid->addWidget(faultCode_, 0, 1, 1, 2);
-  const char* const actions[3] = {"Inject fault", "Drop link", "Stall"};
+  const char* const actions[3] = {QT_TR_NOOP("Inject fault"), QT_TR_NOOP("Drop link"),
+                                  QT_TR_NOOP("Stall")};
   for (int a = 0; a < 3; ++a) {
     grid->addWidget(new QLabel(tr(actions[a]), this), a + 1, 0);
     for (int d = 0; d < 2; ++d) {
       auto* b = new QPushButton(tr("Trolley %1").arg(d + 1), this);
       b->setObjectName(QStringLiteral("sim%1_%2").arg(a).arg(d + 1));
+      b->setFocusPolicy(Qt::TabFocus);
       grid->addWidget(b, a + 1, d + 1);
       connect(b, &QPushButton::clicked, this, [this, a, d] {
         a == 0 ? injectFault(d) : a == 1 ? dropLink(d) : stall(d);
@@ -340,29 +399,50 @@ QWidget* DriveConsole::buildSimFaults() {
 }
 
 QWidget* DriveConsole::buildStatus() {
-  auto* w = new QWidget(this);
+  auto* w = new QFrame(this);
+  w->setObjectName(QStringLiteral("driveStatusStrip"));
   auto* lay = new QHBoxLayout(w);
   lay->setContentsMargins(0, 0, 0, 0);
-  for (std::size_t i = 0; i < 2; ++i) {
-    auto* box = new QGroupBox(tr("Trolley %1").arg(i + 1), this);
-    auto* v = new QVBoxLayout(box);
-    rows_[i].state = new QLabel(this);
-    rows_[i].state->setObjectName(QStringLiteral("state%1").arg(i + 1));
-    QFont f = rows_[i].state->font();
-    f.setPointSizeF(f.pointSizeF() * 1.3);
-    f.setBold(true);
-    rows_[i].state->setFont(f);
-    rows_[i].detail = new QLabel(this);
-    rows_[i].detail->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    v->addWidget(rows_[i].state);
-    v->addWidget(rows_[i].detail);
-    lay->addWidget(box, 1);
-  }
+  auto* cbox = new QGroupBox(tr("Controller"), this);
+  auto* cv = new QVBoxLayout(cbox);
+  cv->setSpacing(2);
   controllerLabel_ = new QLabel(this);
   controllerLabel_->setObjectName("controllerLabel");
   controllerLabel_->setWordWrap(true);
-  controllerLabel_->setMinimumWidth(200);
-  lay->addWidget(controllerLabel_, 1);
+  stopLabel_ = new QLabel(this);
+  stopLabel_->setObjectName("stopReasonLabel");
+  stopLabel_->setWordWrap(true);
+  stopLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  lateLabel_ = new QLabel(this);
+  lateLabel_->setObjectName("lateCycleLabel");
+  lateLabel_->setWordWrap(true);
+  cv->addWidget(controllerLabel_);
+  cv->addWidget(stopLabel_);
+  cv->addWidget(lateLabel_);
+  cv->addStretch(1);
+  lay->addWidget(cbox, 4);
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto* box = new QGroupBox(tr("Trolley %1").arg(i + 1), this);
+    auto* v = new QVBoxLayout(box);
+    v->setSpacing(2);
+    rows_[i].state = new QLabel(this);
+    rows_[i].state->setObjectName(QStringLiteral("state%1").arg(i + 1));
+    QFont f = rows_[i].state->font();
+    f.setPointSizeF(f.pointSizeF() * 1.2);
+    f.setBold(true);
+    rows_[i].state->setFont(f);
+    rows_[i].detail = new QLabel(this);
+    rows_[i].detail->setObjectName(QStringLiteral("detail%1").arg(i + 1));
+    rows_[i].detail->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    rows_[i].detail->setWordWrap(true);
+    QFont df = rows_[i].detail->font();
+    df.setPointSizeF(df.pointSizeF() * 0.9);
+    rows_[i].detail->setFont(df);
+    v->addWidget(rows_[i].state);
+    v->addWidget(rows_[i].detail);
+    v->addStretch(1);
+    lay->addWidget(box, 3);
+  }
   return w;
 }
 
@@ -442,7 +522,7 @@ DrivesConfig DriveConsole::drivesConfig() const {
 }
 
 bool DriveConsole::setDrivesConfig(const DrivesConfig& cfg, QString* error) {
-  if (adapter_->hasController() && adapter_->snapshot().state != ControllerState::Disconnected) {
+  if (adapter_->snapshot().state != ControllerState::Disconnected) {
     if (error) *error = tr("Disconnect the drives before changing their settings.");
     return false;
   }
@@ -458,14 +538,14 @@ void DriveConsole::settingsEdited() {
   recheck();
 }
 
-void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement) {
+void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
+                           const SimMetrics& predicted) {
   config_ = c;
   shaped_ = std::move(shaped_displacement);
-  const bool idle =
-      !adapter_->hasController() || adapter_->snapshot().state == ControllerState::Disconnected;
-  // The built-in rig is rebuilt to the crane's spacing so trolley 2 stands where the plan
+  predicted_ = predicted;
+  // The built-in rig is set up for the crane's spacing so trolley 2 stands where the plan
   // expects it; a drives file describes a real rig and is never moved.
-  if (defaults_ && idle) {
+  if (defaults_ && adapter_->snapshot().state == ControllerState::Disconnected) {
     DrivesConfig d = drivesConfig();
     const DrivesConfig fresh = default_sim_config(c.crane.trolley_spacing);
     for (std::size_t i = 0; i < 2; ++i) {
@@ -477,31 +557,45 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement) {
   recheck();
 }
 
+void DriveConsole::setCaseReadiness(const QStringList& reasons) {
+  if (reasons == case_reasons_) return;
+  case_reasons_ = reasons;
+  refresh();
+}
+
 std::optional<MotionPlan> DriveConsole::currentPlan() const {
   if (!config_ || !shaped_) return std::nullopt;
   const Snapshot& s = adapter_->snapshot();
-  const bool live =
-      adapter_->hasController() && s.state != ControllerState::Disconnected && s.drives[0].link_up;
-  const DriveConfig& d1 = base_.drives[0];
-  const double x1 = live ? s.drives[0].actual_position_m
-                         : (d1.transport == Transport::Sim ? d1.sim.initial_position_m : 0.0);
+  double x1 = 0.0;
+  if (s.state != ControllerState::Disconnected && s.drives[0].link_up) {
+    x1 = s.drives[0].actual_position_m;
+  } else if (auto m = adapter_->simModel(0)) {
+    // The built-in trolley stands where the last move left it, connected or not.
+    x1 = m->status(sim_clock_now()).position_m;
+  } else if (base_.drives[0].transport == Transport::Sim) {
+    x1 = base_.drives[0].sim.initial_position_m;
+  }
   return make_tandem_plan(shaped_, x1, config_->crane.trolley_spacing);
 }
 
 void DriveConsole::recheck() {
   violations_.clear();
   planProblem_.clear();
+  load_refusals_.clear();
   const auto plan = currentPlan();
   if (!plan) {
     planProblem_ = tr("No plan yet: a valid preview provides one.");
   } else {
     try {
-      const bool idle =
-          !adapter_->hasController() || adapter_->snapshot().state == ControllerState::Disconnected;
+      const bool idle = adapter_->snapshot().state == ControllerState::Disconnected;
       violations_ = idle ? check_plan(drivesConfig(), *plan) : adapter_->checkPlan(*plan);
     } catch (const std::exception& e) {
-      planProblem_ = tr("The plan cannot be checked: %1").arg(QString::fromStdString(e.what()));
+      planProblem_ = tr("The plan cannot be checked: %1").arg(fromStd(e.what()));
     }
+  }
+  if (predicted_ && (predicted_->slack_rope || predicted_->tension_min <= 0)) {
+    load_refusals_ << tr("the preview predicts a slack rope (a hook load falls to %1 kN)")
+                          .arg(sig(predicted_->tension_min * 1e-3));
   }
   showVerdict();
   refresh();
@@ -515,6 +609,20 @@ QString DriveConsole::planSummary(const MotionPlan& plan) {
       .arg(plan.commanded_position(1, 0.0), 0, 'f', 3)
       .arg(plan.commanded_position(1, dur), 0, 'f', 3)
       .arg(dur, 0, 'f', 1);
+}
+
+QString DriveConsole::predictionText() const {
+  if (!predicted_ || !config_) return tr("Predicted swing and hook loads: no preview yet.");
+  const SimMetrics& m = *predicted_;
+  const QString numbers = tr("θ1max %1, residual %2, hook load %3 … %4 kN")
+                              .arg(deg(m.theta1_max), deg(m.theta1_res), sig(m.tension_min * 1e-3),
+                                   sig(m.tension_max * 1e-3));
+  const QString shaper = shaper_display_name(config_->shaper.type);
+  if (!load_refusals_.isEmpty()) {
+    return tr("Load check (%1): REFUSED, predicted slack rope. %2. Start is locked.")
+        .arg(shaper, numbers);
+  }
+  return tr("Load check (%1): passed, no slack rope. %2.").arg(shaper, numbers);
 }
 
 void DriveConsole::showVerdict() {
@@ -537,59 +645,118 @@ void DriveConsole::showVerdict() {
     verdictLabel_->setText(tr("Limit check: REFUSED, %n violation(s). Start is locked.", nullptr,
                               static_cast<int>(violations_.size())));
     verdictLabel_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
-    for (const Violation& v : violations_)
-      violationList_->addItem(QString::fromStdString(v.message));
+    for (const Violation& v : violations_) violationList_->addItem(fromStd(v.message));
   }
   violationList_->setVisible(!violations_.empty());
+  predictionLabel_->setText(predictionText());
+  predictionLabel_->setStyleSheet(!predicted_ ? QStringLiteral("color: #c25e00;")
+                                  : load_refusals_.isEmpty()
+                                      ? QStringLiteral("color: #1b7f3b; font-weight: bold;")
+                                      : QStringLiteral("color: #b00020; font-weight: bold;"));
 }
 
 bool DriveConsole::canConnect() const {
-  return currentState(adapter_) == ControllerState::Disconnected;
+  return adapter_->permission(Command::Connect).ok;
 }
 
-bool DriveConsole::canArm() const {
-  return currentState(adapter_) == ControllerState::Connected &&
-         !adapter_->snapshot().estop_latched;
+bool DriveConsole::canDisconnect() const {
+  return adapter_->permission(Command::Disconnect).ok;
+}
+
+bool DriveConsole::canArm(QString* whyNot) const {
+  QStringList why;
+  const Permission p = adapter_->permission(Command::Arm);
+  const QString nr = fromStd(adapter_->snapshot().not_ready_to_arm);
+  if (!p.ok) why << fromStd(p.why);
+  if (!nr.isEmpty() && nr != fromStd(p.why)) why << nr;
+  why << case_reasons_;
+  if (whyNot) *whyNot = why.join(QStringLiteral("; "));
+  return why.isEmpty();
+}
+
+bool DriveConsole::canDisarm() const {
+  return adapter_->permission(Command::Disarm).ok;
 }
 
 bool DriveConsole::canStart(QString* whyNot) const {
-  const Snapshot& s = adapter_->snapshot();
-  QString why;
-  if (currentState(adapter_) != ControllerState::Armed) {
-    why = tr("both drives must be armed first (controller is %1)")
-              .arg(QString::fromLatin1(to_string(currentState(adapter_))));
-  } else if (s.drives[0].state != cia402::State::OperationEnabled ||
-             s.drives[1].state != cia402::State::OperationEnabled) {
-    why = tr("both drives must report operation enabled");
-  } else if (!planProblem_.isEmpty()) {
-    why = planProblem_;
+  QStringList why;
+  const Permission p = adapter_->permission(Command::Start);
+  if (!p.ok) why << fromStd(p.why);
+  why << case_reasons_;
+  if (!planProblem_.isEmpty()) {
+    why << planProblem_;
   } else if (!violations_.empty()) {
-    why = tr("the plan fails its limit check (%n violation(s))", nullptr,
-             static_cast<int>(violations_.size()));
+    why << tr("the plan fails its limit check (%n violation(s))", nullptr,
+              static_cast<int>(violations_.size()));
   }
-  if (whyNot) *whyNot = why;
+  why << load_refusals_;
+  if (whyNot) *whyNot = why.join(QStringLiteral("; "));
   return why.isEmpty();
 }
 
 bool DriveConsole::canStop() const {
-  const ControllerState st = currentState(adapter_);
-  return st == ControllerState::Arming || st == ControllerState::Armed ||
-         st == ControllerState::Running;
+  return adapter_->permission(Command::Stop).ok;
 }
 
 bool DriveConsole::canFaultReset() const {
-  if (!adapter_->hasController()) return false;
-  const Snapshot& s = adapter_->snapshot();
-  return s.state == ControllerState::Stopped || s.estop_latched || faulted(s.drives[0]) ||
-         faulted(s.drives[1]);
+  return adapter_->permission(Command::FaultReset).ok;
+}
+
+bool DriveConsole::operating() const {
+  const ControllerState st = adapter_->snapshot().state;
+  return st == ControllerState::Arming || st == ControllerState::Armed ||
+         st == ControllerState::Running || st == ControllerState::Stopping;
+}
+
+QString DriveConsole::readinessText() const {
+  QString why;
+  switch (adapter_->snapshot().state) {
+    case ControllerState::Arming:
+      return tr("Arming both drives…");
+    case ControllerState::Running:
+      return tr("Moving: the drives follow the plan shown.");
+    case ControllerState::Stopping:
+      return tr("Stopping both trolleys…");
+    case ControllerState::Armed:
+      return canStart(&why) ? tr("Ready to start") : tr("Not ready to start: %1").arg(why);
+    default:
+      return canArm(&why) ? tr("Ready to arm") : tr("Not ready to arm: %1").arg(why);
+  }
+}
+
+QString DriveConsole::lateCycleText() const {
+  const Snapshot& s = snap_;
+  const DrivesConfig& cfg = adapter_->drivesConfig();
+  const double watchdog =
+      std::min(cfg.drives[0].comm_loss_timeout_ms, cfg.drives[1].comm_loss_timeout_ms);
+  QStringList parts;
+  if (s.late_cycles > 0) {
+    parts << tr("%1 of %2 cycles of this move ran late").arg(s.late_cycles).arg(s.cycles);
+  }
+  // Idle polling may wake late harmlessly; with the drives enabled their watchdog counts.
+  const double threshold = std::max(2.0, 0.25 * cfg.cycle_period_ms);
+  if (operating() && s.cycle_lateness_ms > threshold) {
+    parts << tr("the latest cycle woke %1 ms late").arg(s.cycle_lateness_ms, 0, 'f', 1);
+  }
+  if (parts.isEmpty()) return {};
+  return tr("⚠ Controller cycles late: %1. A drive quick-stops itself when no setpoint arrives "
+            "for %2 ms (its watchdog).")
+      .arg(parts.join(QStringLiteral("; ")))
+      .arg(watchdog, 0, 'f', 0);
 }
 
 void DriveConsole::refresh() {
-  const ControllerState st = currentState(adapter_);
-  connectButton_->setEnabled(canConnect());
-  disconnectButton_->setEnabled(st == ControllerState::Connected || st == ControllerState::Stopped);
-  armButton_->setEnabled(canArm());
+  const Snapshot& s = snap_;
+  const ControllerState st = s.state;
   QString why;
+  connectButton_->setEnabled(canConnect());
+  connectButton_->setToolTip(fromStd(adapter_->permission(Command::Connect).why));
+  disconnectButton_->setEnabled(canDisconnect());
+  disconnectButton_->setToolTip(fromStd(adapter_->permission(Command::Disconnect).why));
+  armButton_->setEnabled(canArm(&why));
+  armButton_->setToolTip(why.isEmpty() ? tr("Enable both drives; they hold where they stand")
+                                       : tr("Locked: %1").arg(why));
+  disarmButton_->setEnabled(canDisarm());
   startButton_->setEnabled(canStart(&why));
   startButton_->setToolTip(why.isEmpty() ? tr("Send the plan to both drives")
                                          : tr("Locked: %1").arg(why));
@@ -597,56 +764,110 @@ void DriveConsole::refresh() {
   resetButton_->setEnabled(canFaultReset());
   settingsBox_->setEnabled(st == ControllerState::Disconnected);
   bool anySim = false;
-  for (std::size_t i = 0; i < 2; ++i) anySim = anySim || adapter_->simModel(static_cast<int>(i));
+  for (int i = 0; i < 2; ++i) anySim = anySim || adapter_->simModel(i);
   simBox_->setEnabled(anySim && st != ControllerState::Disconnected);
 
-  const Snapshot& s = adapter_->snapshot();
+  const QString ready = readinessText();
+  readinessLabel_->setText(ready);
+  const bool blocked = st == ControllerState::Armed ? !canStart()
+                       : st == ControllerState::Arming || st == ControllerState::Running ||
+                               st == ControllerState::Stopping
+                           ? false
+                           : !canArm();
+  readinessLabel_->setStyleSheet(blocked ? QStringLiteral("color: #c25e00; font-weight: bold;")
+                                         : QStringLiteral("color: #1b7f3b; font-weight: bold;"));
+  refreshDrives(s);
+  refreshController(s);
+
+  const bool op = operating();
+  if (op != operating_) {
+    operating_ = op;
+    emit operatingChanged(op);
+  }
+}
+
+void DriveConsole::refreshDrives(const Snapshot& s) {
+  const ControllerState st = s.state;
   for (std::size_t i = 0; i < 2; ++i) {
     const DriveSnapshot& d = s.drives[i];
     DriveRow& r = rows_[i];
-    if (st == ControllerState::Disconnected || !adapter_->hasController()) {
+    if (st == ControllerState::Disconnected) {
       r.state->setText(tr("Not connected"));
       r.state->setStyleSheet(QStringLiteral("color: #606870;"));
       r.detail->setText(tr("%1 drive").arg(r.transport->currentText()));
       continue;
     }
-    QString words = d.link_up ? QString::fromLatin1(cia402::to_label(d.state)) : tr("LINK DOWN");
+    QString words = d.link_up ? drive_state_name(d.state) : tr("LINK DOWN");
     if (d.fault_code != 0) words = tr("Fault 0x%1").arg(d.fault_code, 4, 16, QLatin1Char('0'));
     r.state->setText(words);
     r.state->setStyleSheet(QStringLiteral("color: %1;")
                                .arg(d.link_up ? stateColor(d.state) : QStringLiteral("#b00020")));
     QStringList lines;
-    lines << tr("status word %1").arg(QString::fromStdString(d.state_text));
-    if (d.fault_code != 0) lines << QString::fromStdString(d.fault_text);
+    lines << tr("status word %1").arg(fromStd(d.state_text));
+    if (d.fault_code != 0) lines << fromStd(d.fault_text);
     lines << tr("actual %1 m, commanded %2 m")
                  .arg(d.actual_position_m, 0, 'f', 4)
                  .arg(d.commanded_position_m, 0, 'f', 4);
-    lines << tr("tracking error %1 mm, speed %2 m/s")
-                 .arg(d.tracking_error_m * 1e3, 0, 'f', 1)
+    // Against our own setpoints only: before arming there are none to be off from.
+    const QString tracking = s.tracking_valid ? tr("%1 mm").arg(d.tracking_error_m * 1e3, 0, 'f', 1)
+                                              : QStringLiteral("—");
+    lines << tr("tracking error %1, speed %2 m/s")
+                 .arg(tracking)
                  .arg(d.actual_velocity_m_s, 0, 'f', 3);
     if (d.missed_replies > 0) lines << tr("missed replies: %1").arg(d.missed_replies);
     r.detail->setText(lines.join(QLatin1Char('\n')));
   }
+}
+
+void DriveConsole::refreshController(const Snapshot& s) {
+  const ControllerState st = s.state;
   QStringList c;
-  c << tr("<b>Controller: %1</b>").arg(QString::fromLatin1(to_string(st)));
-  if (s.estop_latched)
-    c << tr("<span style='color:#b00020'><b>E-STOP latched</b>: fault reset to go on</span>");
+  c << tr("<b>%1</b>").arg(controller_state_name(st).toHtmlEscaped());
+  if (adapter_->stopLatched()) {
+    c << tr("<span style='color:#b00020'><b>%1 latched</b>: Fault reset to go on</span>")
+             .arg(s.estop_latched ? tr("E-STOP") : tr("Stop"));
+  }
   if (st == ControllerState::Running || st == ControllerState::Stopping) {
     c << tr("t = %1 / %2 s").arg(s.plan_time_s, 0, 'f', 1).arg(s.plan_duration_s, 0, 'f', 1);
   }
   if (st != ControllerState::Disconnected) {
-    c << tr("spacing error %1 mm (max %2)")
-             .arg(s.spacing_error_m * 1e3, 0, 'f', 1)
-             .arg(s.max_spacing_error_m * 1e3, 0, 'f', 1);
+    c << (s.tracking_valid ? tr("spacing error %1 mm (max %2)")
+                                 .arg(s.spacing_error_m * 1e3, 0, 'f', 1)
+                                 .arg(s.max_spacing_error_m * 1e3, 0, 'f', 1)
+                           : tr("spacing error —"));
   }
+  controllerLabel_->setText(c.join(QStringLiteral(" · ")));
   if (s.stop_reason != StopReason::None) {
-    c << tr("<span style='color:#b00020'>stopped: %1</span>")
-             .arg(QString::fromStdString(s.stop_message).toHtmlEscaped());
+    stopLabel_->setText(
+        tr("Stop reason: %1. %2").arg(stop_reason_name(s.stop_reason), fromStd(s.stop_message)));
+    stopLabel_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+    stopLabel_->setVisible(true);
+  } else {
+    stopLabel_->clear();
+    stopLabel_->setVisible(false);
   }
-  controllerLabel_->setText(c.join(QStringLiteral("<br>")));
+  const QString late = lateCycleText();
+  lateLabel_->setText(late);
+  lateLabel_->setVisible(!late.isEmpty());
+  lateLabel_->setStyleSheet(QStringLiteral("color: #c25e00; font-weight: bold;"));
 }
 
-void DriveConsole::onSnapshot(const Snapshot&) {
+void DriveConsole::onSnapshot(const Snapshot& s) {
+  snap_ = s;
+  // A new move counts from zero again.
+  if (s.late_cycles < late_seen_) late_logged_ = 0;
+  late_seen_ = s.late_cycles;
+  worst_lateness_ms_ = std::max(worst_lateness_ms_, s.cycle_lateness_ms);
+  const std::uint64_t next = late_logged_ == 0 ? 1 : late_logged_ * 10;
+  if (s.late_cycles >= next) {
+    late_logged_ = next;
+    appendLog(tr("Warning: %1 controller cycles late so far in this move (latest %2 ms late). "
+                 "Late cycles delay setpoints; a drive's watchdog stops it when they stay away "
+                 "too long.")
+                  .arg(s.late_cycles)
+                  .arg(s.cycle_lateness_ms, 0, 'f', 1),
+              true);
+  }
   refresh();
 }
 
@@ -666,8 +887,7 @@ void DriveConsole::onEvent(const Event& e) {
   const bool problem =
       e.kind == EventKind::Fault || e.kind == EventKind::Stop || e.kind == EventKind::Warning;
   appendLog(QStringLiteral("[%1] %2%3")
-                .arg(QString::fromLatin1(to_string(e.kind)).toUpper(), who,
-                     QString::fromStdString(e.message)),
+                .arg(QString::fromLatin1(to_string(e.kind)).toUpper(), who, fromStd(e.message)),
             problem);
 }
 
@@ -683,9 +903,36 @@ QString DriveConsole::logText() const {
   return log_->toPlainText();
 }
 
+bool DriveConsole::saveLog(const QString& path, QString* error) const {
+  try {
+    write_text_atomically(path, (logText() + QLatin1Char('\n')).toStdString());
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+}
+
+void DriveConsole::saveLogDialog() {
+  const QString stamp =
+      QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd'T'HH-mm-ss"));
+  const QString path = save_file_name(
+      this, tr("Save event log"),
+      QDir(adapter_->runLogDirectory()).filePath(QStringLiteral("events-%1.txt").arg(stamp)),
+      tr("Text files (*.txt);;All files (*)"), nullptr, QStringLiteral("txt"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (saveLog(path, &error)) {
+    appendLog(tr("Event log saved: %1").arg(QDir::toNativeSeparators(path)));
+  } else {
+    appendLog(tr("Event log not saved: %1").arg(error), true);
+  }
+}
+
 void DriveConsole::connectDrives() {
   if (!canConnect()) {
-    appendLog(tr("Connect refused: already connected."), true);
+    appendLog(tr("Connect refused: %1").arg(fromStd(adapter_->permission(Command::Connect).why)),
+              true);
     return;
   }
   QString error;
@@ -693,6 +940,7 @@ void DriveConsole::connectDrives() {
     appendLog(tr("Connect refused: %1").arg(error), true);
     return;
   }
+  worst_lateness_ms_ = 0;
   adapter_->connectDrives();
   refresh();
 }
@@ -702,12 +950,16 @@ void DriveConsole::disconnectDrives() {
 }
 
 void DriveConsole::arm() {
-  if (!canArm()) {
-    appendLog(tr("Arm refused: the drives must be connected, idle and without a latched E-STOP."),
-              true);
+  QString why;
+  if (!canArm(&why)) {
+    appendLog(tr("Arm refused: %1.").arg(why), true);
     return;
   }
   adapter_->arm();
+}
+
+void DriveConsole::disarm() {
+  adapter_->disarm();
 }
 
 void DriveConsole::startMove() {
@@ -716,7 +968,7 @@ void DriveConsole::startMove() {
   if (!canStart(&why)) {
     appendLog(tr("Start refused: %1.").arg(why), true);
     for (const Violation& v : violations_)
-      appendLog(QStringLiteral("    ") + QString::fromStdString(v.message), true);
+      appendLog(QStringLiteral("    ") + fromStd(v.message), true);
     return;
   }
   const MotionPlan plan = *currentPlan();

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 #include <QWidget>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -12,10 +14,12 @@
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
+#include "dualcrane/simulation.hpp"
 
 class QComboBox;
 class QCustomPlot;
 class QDoubleSpinBox;
+class QFrame;
 class QGroupBox;
 class QLabel;
 class QLineEdit;
@@ -28,10 +32,12 @@ class QStackedWidget;
 namespace dualcrane {
 
 // The operator's console for the two trolley drives: connection settings (the built-in
-// simulated drives by default), connect / arm / start / stop / fault reset enabled only when
-// legal, the plan's limit-check verdict, both status words in words, a live plot of commanded vs
-// actual positions and the spacing error, and a timestamped event log. Nothing moves until both
-// drives are armed and the plan passes its limit check.
+// simulated drives by default), connect / arm / disarm / start / stop / fault reset enabled
+// from the controller's own state/command table (drivers::allowed) and what the case needs, a
+// line that says why not ("Not ready to arm: …"), the plan's check (limits, and the predicted
+// swing and hook loads of the previewed move: a slack rope refuses the start), both drives'
+// state in words, a live plot of commanded vs actual positions and the spacing error, and a
+// timestamped event log that can be saved.
 class DriveConsole : public QWidget {
   Q_OBJECT
 
@@ -40,29 +46,47 @@ class DriveConsole : public QWidget {
   ~DriveConsole() override;
 
   // The plan after a successful preview: x1 = x1_start + traj, x2 = x1_start + D + traj, with
-  // x1_start trolley 1's actual position when connected. Re-runs the limit check.
-  void setPlan(const Config& c, TrajectoryPtr shaped_displacement);
+  // x1_start trolley 1's actual position when known; `predicted` is what the preview's
+  // simulation of this move gives (the chosen shaper's run). Re-runs the plan check.
+  void setPlan(const Config& c, TrajectoryPtr shaped_displacement, const SimMetrics& predicted);
+  // Why the case behind the plan is not the one the operator committed (a refused field, an
+  // edit not applied yet, a preview not computed yet), one reason per entry; empty = it is.
+  // Arm and Start stay locked while there is any.
+  void setCaseReadiness(const QStringList& reasons);
   // Replaces every drive setting (e.g. a drives file); refused while connected.
   bool setDrivesConfig(const drivers::DrivesConfig& cfg, QString* error = nullptr);
   drivers::DrivesConfig drivesConfig() const;  // as currently edited
 
   DriveAdapter* adapter() const { return adapter_; }
-  // The plan Start would send now and the limit-check verdict shown for it.
+  // The plan Start would send now and the check shown for it.
   std::optional<drivers::MotionPlan> currentPlan() const;
   const std::vector<drivers::Violation>& violations() const { return violations_; }
+  // What the predicted swing and hook loads refuse (e.g. a slack rope), in words.
+  const QStringList& loadRefusals() const { return load_refusals_; }
   QString logText() const;
+  bool saveLog(const QString& path, QString* error = nullptr) const;
+  // The line under the buttons: "Ready to arm", "Not ready to arm: …", "Not ready to start: …".
+  QString readinessText() const;
+  QString predictionText() const;
+  QString lateCycleText() const;  // empty while the controller keeps its schedule
 
   // Whether each button is enabled right now (the same rules the buttons follow).
   bool canConnect() const;
-  bool canArm() const;
+  bool canDisconnect() const;
+  bool canArm(QString* whyNot = nullptr) const;
+  bool canDisarm() const;
   bool canStart(QString* whyNot = nullptr) const;
   bool canStop() const;
   bool canFaultReset() const;
+  // Arming, armed, moving or stopping: the drives follow this plan, so the case behind it
+  // must not change (the main window locks case edits and file opening meanwhile).
+  bool operating() const;
 
  public slots:
   void connectDrives();
   void disconnectDrives();
   void arm();
+  void disarm();
   void startMove();
   void stop();
   // Quick stop of both drives at once, from any state (the main window's E-STOP).
@@ -72,9 +96,12 @@ class DriveConsole : public QWidget {
   void injectFault(int drive);
   void dropLink(int drive);
   void stall(int drive);
+  // A line for the event log from elsewhere in the studio.
+  void note(const QString& text, bool problem = false) { appendLog(text, problem); }
 
  signals:
   void logMessage(const QString& line);  // every line the event log gets, with its timestamp
+  void operatingChanged(bool operating);
 
  private:
   struct DriveRow {
@@ -100,7 +127,10 @@ class DriveConsole : public QWidget {
   void settingsEdited();
   void recheck();
   void refresh();
+  void refreshDrives(const drivers::Snapshot& s);
+  void refreshController(const drivers::Snapshot& s);
   void showVerdict();
+  void saveLogDialog();
   static QString planSummary(const drivers::MotionPlan& plan);
   void appendLog(const QString& text, bool problem = false);
   void onSnapshot(const drivers::Snapshot& s);
@@ -113,8 +143,17 @@ class DriveConsole : public QWidget {
   bool loading_ = false;
   std::optional<Config> config_;
   TrajectoryPtr shaped_;
+  std::optional<SimMetrics> predicted_;
   std::vector<drivers::Violation> violations_;
+  QStringList load_refusals_;
   QString planProblem_;  // why no plan could be made, when that is the case
+  QStringList case_reasons_;
+  drivers::Snapshot snap_;  // the latest the adapter pushed: what the labels show
+  bool operating_ = false;
+  // Late controller cycles, as the snapshots report them.
+  std::uint64_t late_seen_ = 0;    // late cycles of the current move already reported
+  std::uint64_t late_logged_ = 0;  // the count at the last log line (1, 10, 100, ...)
+  double worst_lateness_ms_ = 0;   // since connect
 
   std::array<DriveRow, 2> rows_;
   QSpinBox* cycle_ = nullptr;
@@ -125,13 +164,18 @@ class DriveConsole : public QWidget {
   QPushButton* connectButton_ = nullptr;
   QPushButton* disconnectButton_ = nullptr;
   QPushButton* armButton_ = nullptr;
+  QPushButton* disarmButton_ = nullptr;
   QPushButton* startButton_ = nullptr;
   QPushButton* stopButton_ = nullptr;
   QPushButton* resetButton_ = nullptr;
+  QLabel* readinessLabel_ = nullptr;
   QLabel* planLabel_ = nullptr;
   QLabel* verdictLabel_ = nullptr;
+  QLabel* predictionLabel_ = nullptr;
   QListWidget* violationList_ = nullptr;
   QLabel* controllerLabel_ = nullptr;
+  QLabel* stopLabel_ = nullptr;
+  QLabel* lateLabel_ = nullptr;
   QCustomPlot* plot_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QTimer replot_;

@@ -3,27 +3,30 @@
 
 #include <QEvent>
 
+#include "drive_names.hpp"
+
 namespace dualcrane {
 
 using drivers::ControllerState;
+using drivers::StopReason;
 
 DriveStateChip::DriveStateChip(QWidget* parent) : QToolButton(parent) {
   setObjectName(QStringLiteral("driveStateChip"));
   setAutoRaise(false);
   setFocusPolicy(Qt::NoFocus);
+  setToolButtonStyle(Qt::ToolButtonTextOnly);
   restyle();
 }
 
 void DriveStateChip::setSnapshot(const drivers::Snapshot& s) {
-  if (s.state == state_ && s.estop_latched == latched_) return;
-  state_ = s.state;
-  latched_ = s.estop_latched;
+  snap_ = s;
   restyle();
 }
 
 void DriveStateChip::restyle() {
   QString text, colour;
-  switch (state_) {
+  const drivers::Snapshot& s = snap_;
+  switch (s.state) {
     case ControllerState::Disconnected:
       text = tr("Drives: not connected");
       colour = QStringLiteral("#5f6368");
@@ -57,15 +60,39 @@ void DriveStateChip::restyle() {
       colour = QStringLiteral("#c5221f");
       break;
   }
-  if (latched_) {
+  if (s.estop_latched) {
     text = tr("Drives: E-STOP latched");
     colour = QStringLiteral("#c5221f");
+  } else if (s.stop_latched && s.state != ControllerState::Stopped) {
+    text = tr("Drives: stop latched");
+    colour = QStringLiteral("#c5221f");
   }
-  setText(text);
-  setToolTip(tr("State of both trolley drives. Click for the drive console."));
-  setStyleSheet(QStringLiteral("QToolButton { color: white; background: %1; font-weight: bold;"
-                               " border-radius: 4px; padding: 4px 10px; margin-right: 8px; }")
-                    .arg(colour));
+  if (s.stop_reason != StopReason::None) {
+    text += QStringLiteral(" · ") + stop_reason_name(s.stop_reason);
+  }
+  QString drives;
+  if (s.state == ControllerState::Disconnected) {
+    drives = tr("trolley 1, 2: not connected");
+  } else {
+    QStringList parts;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const auto& d = s.drives[i];
+      parts << tr("T%1 %2").arg(i + 1).arg(d.link_up ? drive_state_name(d.state) : tr("LINK DOWN"));
+    }
+    drives = parts.join(QStringLiteral(" · "));
+  }
+  const QString full = text + QLatin1Char('\n') + drives;
+  if (full != this->text()) setText(full);
+  QString tip = tr("State of both trolley drives. Click for the drive console.");
+  if (!s.stop_message.empty())
+    tip += QLatin1Char('\n') + tr("Stop: %1").arg(QString::fromStdString(s.stop_message));
+  if (tip != toolTip()) setToolTip(tip);
+  if (colour != colour_) {
+    colour_ = colour;
+    setStyleSheet(QStringLiteral("QToolButton { color: white; background: %1; font-weight: bold;"
+                                 " border-radius: 4px; padding: 2px 10px; margin-right: 8px; }")
+                      .arg(colour));
+  }
 }
 
 void DriveStateChip::changeEvent(QEvent* e) {

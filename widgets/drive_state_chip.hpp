@@ -7,8 +7,9 @@
 
 namespace dualcrane {
 
-// The drives' state in one coloured word next to the E-STOP, visible from every tab: an
-// operator must never have to look for whether the trolleys can move. Clicking it opens the
+// The drives' state next to the E-STOP, visible from every tab: an operator must never have
+// to look for whether the trolleys can move. First line: the controller's state (and a latched
+// stop) with the stop reason; second line: each trolley's drive state. Clicking it opens the
 // drive console.
 class DriveStateChip : public QToolButton {
   Q_OBJECT
@@ -16,15 +17,15 @@ class DriveStateChip : public QToolButton {
  public:
   explicit DriveStateChip(QWidget* parent = nullptr);
   void setSnapshot(const drivers::Snapshot& s);
-  drivers::ControllerState state() const { return state_; }
+  drivers::ControllerState state() const { return snap_.state; }
 
  protected:
   void changeEvent(QEvent* e) override;
 
  private:
   void restyle();
-  drivers::ControllerState state_ = drivers::ControllerState::Disconnected;
-  bool latched_ = false;
+  drivers::Snapshot snap_;
+  QString colour_;
 };
 
 }  // namespace dualcrane

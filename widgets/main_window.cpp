@@ -13,9 +13,11 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -41,6 +43,7 @@
 #include "recent_files.hpp"
 #include "robustness_panel.hpp"
 #include "sensitivity_plot.hpp"
+#include "soft_modal.hpp"
 #include "swing_plot.hpp"
 #include "tension_plot.hpp"
 #include "trolley_plot.hpp"
@@ -98,18 +101,35 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   connect(preview_, &PreviewController::resultReady, this, &MainWindow::showPreview);
   connect(preview_, &PreviewController::failed, this, &MainWindow::onPreviewFailed);
   connect(preview_, &PreviewController::busyChanged, this, [this](bool) { updateStatus(); });
-  connect(comparison_, &ComparisonTable::shaperActivated, design_panel_,
-          &DesignPanel::setShaperType);
+  // A table row changes the case: not while the drives follow it.
+  connect(comparison_, &ComparisonTable::shaperActivated, this, [this](ShaperType t) {
+    if (case_locked_) {
+      statusBar()->showMessage(tr("The case is locked while the drives are armed or moving."),
+                               5000);
+      return;
+    }
+    design_panel_->setShaperType(t);
+  });
+  connect(preview_, &PreviewController::busyChanged, this, [this](bool) { updateReadiness(); });
+  for (FieldEditor* e : case_dock_->findChildren<FieldEditor*>()) {
+    connect(e, &FieldEditor::inputStateChanged, this, &MainWindow::updateReadiness);
+  }
+  connect(drives_, &DriveConsole::operatingChanged, this, &MainWindow::setCaseLocked);
   connect(tabs_, &QTabWidget::currentChanged, this, &MainWindow::onTabChanged);
 
   estop_keys_ = new EmergencyKeyFilter(this);
   qApp->installEventFilter(estop_keys_);
   connect(estop_keys_, &EmergencyKeyFilter::triggered, this, &MainWindow::emergencyStop);
 
+  // Roomy where the screen allows it, never larger than the screen (1366×768 and 1280×720 are
+  // common on operator panels): the E-STOP must be on screen.
   resize(1600, 1000);
+  clampToScreen();
+  initial_size_ = size();
   default_state_ = saveState();
   retranslate();
   restoreSession();
+  updateReadiness();
 }
 
 MainWindow::~MainWindow() {
@@ -118,6 +138,7 @@ MainWindow::~MainWindow() {
 
 void MainWindow::buildActions() {
   open_action_ = new QAction(this);
+  open_action_->setObjectName(QStringLiteral("openAction"));
   open_action_->setShortcut(QKeySequence::Open);
   connect(open_action_, &QAction::triggered, this, &MainWindow::openDialog);
   save_action_ = new QAction(this);
@@ -181,8 +202,8 @@ void MainWindow::buildActions() {
   }
   connect(language_group_, &QActionGroup::triggered, this, [this](QAction* a) {
     if (!setLanguage(a->data().toString())) {
-      QMessageBox::warning(this, windowTitle(),
-                           tr("The translation for %1 is not available.").arg(a->text()));
+      show_warning(this, windowTitle(),
+                   tr("The translation for %1 is not available.").arg(a->text()));
     }
   });
 }
@@ -242,6 +263,14 @@ void MainWindow::buildDocks() {
   crane_group_ = group(crane_panel_, case_content);
   move_group_ = group(move_panel_, case_content);
   design_group_ = group(design_panel_, case_content);
+  lock_label_ = new QLabel(case_content);
+  lock_label_->setObjectName(QStringLiteral("caseLockLabel"));
+  lock_label_->setWordWrap(true);
+  lock_label_->setVisible(false);
+  lock_label_->setStyleSheet(
+      QStringLiteral("QLabel { background: #fef7e0; color: #7a4f00; border: 1px solid #f9e0a0;"
+                     " border-radius: 4px; padding: 6px; font-weight: bold; }"));
+  case_layout->addWidget(lock_label_);
   case_layout->addWidget(banner_);
   case_layout->addWidget(crane_group_);
   case_layout->addWidget(design_group_);
@@ -323,11 +352,6 @@ void MainWindow::buildToolBar() {
   connect(drive_chip_, &QToolButton::clicked, this, [this] { tabs_->setCurrentIndex(kDrivesTab); });
   connect(drives_->adapter(), &DriveAdapter::stateChanged, drive_chip_,
           &DriveStateChip::setSnapshot);
-  // A disconnect stops the polling, so the last "stateChanged" may predate it.
-  connect(drives_->adapter(), &DriveAdapter::controllerStateChanged, drive_chip_,
-          [this](drivers::ControllerState) {
-            drive_chip_->setSnapshot(drives_->adapter()->snapshot());
-          });
   toolbar_->addWidget(drive_chip_);
   estop_button_ = new QToolButton(toolbar_);
   estop_button_->setObjectName(QStringLiteral("estopButton"));
@@ -336,6 +360,9 @@ void MainWindow::buildToolBar() {
   estop_button_->setMinimumSize(170, 42);
   estop_button_->setFocusPolicy(Qt::NoFocus);
   estop_button_->setStyleSheet(QString::fromLatin1(kEstopStyle));
+  // Takes clicks while a dialog is open (soft_modal.hpp) and is never disabled.
+  set_always_live(estop_button_);
+  set_always_live(estop_action_);
   toolbar_->addWidget(estop_button_);
   addToolBar(Qt::TopToolBarArea, toolbar_);
 }
@@ -344,14 +371,16 @@ void MainWindow::buildMenus() {
   file_menu_ = menuBar()->addMenu(QString());
   file_menu_->addAction(open_action_);
   presets_menu_ = file_menu_->addMenu(QString());
+  presets_menu_->setObjectName(QStringLiteral("presetsMenu"));
   recent_menu_ = file_menu_->addMenu(QString());
+  recent_menu_->setObjectName(QStringLiteral("recentMenu"));
   recent_ = new RecentFiles(settings_, recent_menu_, this);
   connect(recent_, &RecentFiles::openRequested, this, [this](const QString& path) {
-    if (!maybeDiscard()) return;
+    if (case_locked_ || !maybeDiscard()) return;
     QString error;
     if (!openConfig(path, &error)) {
-      QMessageBox::warning(this, tr("Open configuration"), error);
-      recent_->remove(path);
+      show_warning(this, tr("Open configuration"), error);
+      if (!case_locked_) recent_->remove(path);
     }
   });
   file_menu_->addSeparator();
@@ -443,11 +472,105 @@ QString MainWindow::periodsText() const {
 }
 
 void MainWindow::emergencyStop() {
+  const drivers::Snapshot before = drives_->adapter()->snapshot();
   drives_->emergencyStop();
-  statusBar()->showMessage(tr("E-STOP: stop sent to both drives (%1)")
-                               .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss"))),
-                           10000);
+  const QString at = QTime::currentTime().toString(QStringLiteral("HH:mm:ss"));
+  QString text;
+  if (before.state == drivers::ControllerState::Disconnected) {
+    text = tr("E-STOP (%1): nothing connected, nothing was moving; latched for the next connect")
+               .arg(at);
+  } else if (!before.drives[0].link_up || !before.drives[1].link_up) {
+    text = tr("E-STOP (%1): quick stop sent; a drive whose link is down is left to its own "
+              "watchdog")
+               .arg(at);
+  } else {
+    text = tr("E-STOP (%1): quick stop sent to both drives").arg(at);
+  }
+  statusBar()->showMessage(text, 10000);
   emit emergencyStopTriggered();
+}
+
+QStringList MainWindow::caseReadiness() const {
+  QStringList why;
+  const auto name = [](const FieldEditor* e) {
+    return e->key().startsWith(QLatin1String("design.")) ? tr("%1 (design)").arg(e->labelText())
+                                                         : e->labelText();
+  };
+  const auto editors = case_dock_->findChildren<FieldEditor*>();
+  for (const FieldEditor* e : editors) {
+    if (e->hasPendingEdit()) {
+      why << tr("%1: typed value not applied yet (Enter applies it)").arg(name(e));
+    } else if (!e->inputProblem().isEmpty()) {
+      why << tr("%1: typed text refused").arg(name(e));
+    }
+  }
+  for (const ValidationIssue& i : issues_) {
+    const QString key = QString::fromStdString(i.field);
+    const FieldEditor* e = fieldEditor(key);
+    const QString item = tr("%1 refused").arg(e ? name(e) : key);
+    if (!why.contains(item)) why << item;
+  }
+  if (!preview_error_.isEmpty()) {
+    why << tr("the preview failed");
+  } else if (!shown_) {
+    why << tr("no preview yet");
+  } else if (issues_.empty() && shown_->generation != preview_->requestedGeneration()) {
+    why << tr("the preview of the edited case is still being computed");
+  }
+  return why;
+}
+
+void MainWindow::updateReadiness() {
+  if (!drives_ || !case_dock_) return;
+  drives_->setCaseReadiness(caseReadiness());
+}
+
+void MainWindow::setCaseLocked(bool locked) {
+  if (locked == case_locked_) return;
+  case_locked_ = locked;
+  // What the drives follow was previewed from this case: it stays as it is until they are
+  // disarmed or stopped. Opening a file, a preset or a recent file would replace it.
+  for (QWidget* w : {static_cast<QWidget*>(crane_group_), static_cast<QWidget*>(design_group_),
+                     static_cast<QWidget*>(move_group_)}) {
+    w->setEnabled(!locked);
+  }
+  open_action_->setEnabled(!locked);
+  presets_menu_->setEnabled(!locked);
+  recent_menu_->setEnabled(!locked);
+  lock_label_->setVisible(locked);
+}
+
+void MainWindow::clampToScreen() {
+  const QScreen* sc = screen();
+  if (!sc) return;
+  const QRect avail = sc->availableGeometry();
+  // Room for the window manager's frame, which is not known before the first show.
+  const QMargins frame = isVisible() ? QMargins(geometry().left() - frameGeometry().left(),
+                                                geometry().top() - frameGeometry().top(),
+                                                frameGeometry().right() - geometry().right(),
+                                                frameGeometry().bottom() - geometry().bottom())
+                                     : QMargins(4, 30, 4, 4);
+  const QSize room(avail.width() - frame.left() - frame.right(),
+                   avail.height() - frame.top() - frame.bottom());
+  const QSize size = this->size().boundedTo(room).expandedTo(minimumSizeHint().boundedTo(room));
+  if (size != this->size()) resize(size);
+  QRect f(frameGeometry().topLeft(), size.grownBy(frame));
+  if (!avail.contains(f)) {
+    f.moveLeft(
+        std::clamp(f.left(), avail.left(), std::max(avail.left(), avail.right() - f.width() + 1)));
+    f.moveTop(
+        std::clamp(f.top(), avail.top(), std::max(avail.top(), avail.bottom() - f.height() + 1)));
+    move(f.topLeft());
+  }
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  // Once the window manager's frame is known; a size set by the caller stays as it is.
+  if (!clamped_once_) {
+    clamped_once_ = true;
+    if (size() == initial_size_) clampToScreen();
+  }
 }
 
 bool MainWindow::setLanguage(const QString& code) {
@@ -497,6 +620,9 @@ void MainWindow::retranslate() {
   about_action_->setText(tr("&About dualcrane studio"));
 
   case_dock_->setWindowTitle(tr("Case"));
+  lock_label_->setText(
+      tr("Case locked while the drives are armed or moving: the preview is "
+         "what they follow. Disarm, or stop, to edit."));
   results_dock_->setWindowTitle(tr("Results"));
   crane_group_->setTitle(tr("Crane (plant)"));
   design_group_->setTitle(tr("Shaper design"));
@@ -551,13 +677,11 @@ void MainWindow::showShortcuts() {
          "(drag)</td></tr>"
          "<tr><td><b>F1</b></td><td>This list</td></tr>"
          "</table>");
-  QMessageBox box(QMessageBox::NoIcon, tr("Keyboard shortcuts"), rows, QMessageBox::Close, this);
-  box.setTextFormat(Qt::RichText);
-  box.exec();
+  show_rich_text(this, tr("Keyboard shortcuts"), rows);
 }
 
 void MainWindow::showAbout() {
-  QMessageBox::about(
+  show_rich_text(
       this, tr("About dualcrane studio"),
       tr("<h3>dualcrane studio %1</h3><p>Moves one heavy payload with two overhead cranes, "
          "with input shaping after Lu, Wu, Fang and Sun (2018).</p><p>Licensed under the GNU "
@@ -566,6 +690,17 @@ void MainWindow::showAbout() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (drives_->operating()) {
+    // Closing would quick-stop a moving rig behind the operator's back; an armed one should be
+    // disarmed on purpose.
+    e->ignore();
+    const QString why =
+        tr("Not closed: the drives are armed or moving. Stop or disarm them "
+           "first.");
+    statusBar()->showMessage(why, 10000);
+    drives_->note(why, true);
+    return;
+  }
   if (!maybeDiscard()) {
     e->ignore();
     return;

@@ -107,6 +107,13 @@ class MainWindow : public QMainWindow {
   QString language() const;
   QMenu* createPopupMenu() override;
 
+  // Why the case shown is not what the drives may be armed for (refused fields, typed values
+  // not applied yet, a preview not computed yet), one reason per entry; empty when it is.
+  QStringList caseReadiness() const;
+  // While the drives are armed or moving the case and the files are locked: what is previewed
+  // is what moves.
+  bool caseLocked() const { return case_locked_; }
+
  public slots:
   void emergencyStop();
 
@@ -118,6 +125,7 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* e) override;
   void changeEvent(QEvent* e) override;
+  void showEvent(QShowEvent* e) override;
 
  private:
   // main_window.cpp: layout, actions, language
@@ -129,6 +137,9 @@ class MainWindow : public QMainWindow {
   void buildStatusBar();
   void fitDocks();
   void onTabChanged(int index);
+  void clampToScreen();
+  void updateReadiness();
+  void setCaseLocked(bool locked);
   void retranslate();
   void showShortcuts();
   void showAbout();
@@ -173,6 +184,9 @@ class MainWindow : public QMainWindow {
   bool animation_dirty_ = false;
   bool drives_dirty_ = false;
   bool results_folded_ = false;  // hidden by the Drives tab, not by the user
+  bool case_locked_ = false;
+  bool clamped_once_ = false;
+  QSize initial_size_;  // what the window chose for itself (not a caller's resize)
 
   // Layout
   QDockWidget* case_dock_ = nullptr;
@@ -183,6 +197,7 @@ class MainWindow : public QMainWindow {
   QGroupBox* metrics_group_ = nullptr;
   QGroupBox* table_group_ = nullptr;
   QLabel* banner_ = nullptr;
+  QLabel* lock_label_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   TrolleyPlot* trolley_plot_ = nullptr;
   SwingPlot* swing_plot_ = nullptr;

@@ -22,6 +22,7 @@
 #include "data_export.hpp"
 #include "main_window.hpp"
 #include "recent_files.hpp"
+#include "soft_modal.hpp"
 
 namespace dualcrane {
 
@@ -39,6 +40,13 @@ const QString kDefaultPreset = QStringLiteral(":/presets/paper-simulation.json")
 }  // namespace
 
 bool MainWindow::openConfig(const QString& path, QString* error) {
+  if (case_locked_) {
+    if (error)
+      *error =
+          tr("Not opened: the drives are armed or moving and follow the case shown. "
+             "Stop or disarm them first.");
+    return false;
+  }
   try {
     const Config c = load_config_file(path);
     setConfig(c);
@@ -129,7 +137,7 @@ bool MainWindow::exportComparison(const QString& path, QString* error) {
 
 bool MainWindow::maybeDiscard() {
   if (!isWindowModified()) return true;
-  const auto answer = QMessageBox::question(
+  const auto answer = ask_question(
       this, tr("Unsaved changes"), tr("The configuration has unsaved changes. Save them first?"),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   if (answer == QMessageBox::Cancel) return false;
@@ -138,28 +146,27 @@ bool MainWindow::maybeDiscard() {
 }
 
 void MainWindow::openDialog() {
-  if (!maybeDiscard()) return;
+  if (case_locked_ || !maybeDiscard()) return;
   const QString dir = settings_->value(kLastDir, QDir::homePath()).toString();
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open configuration"), dir,
-                                                    tr("Configurations (*.json);;All files (*)"));
+  const QString path = open_file_name(this, tr("Open configuration"), dir,
+                                      tr("Configurations (*.json);;All files (*)"));
   if (path.isEmpty()) return;
   QString error;
-  if (!openConfig(path, &error)) QMessageBox::warning(this, tr("Open configuration"), error);
+  if (!openConfig(path, &error)) show_warning(this, tr("Open configuration"), error);
 }
 
 bool MainWindow::saveDialog(bool save_as) {
   QString path = file_;
   if (save_as || path.isEmpty()) {
     const QString dir = settings_->value(kLastDir, QDir::homePath()).toString();
-    path = QFileDialog::getSaveFileName(this, tr("Save configuration"),
-                                        dir + QStringLiteral("/dualcrane.json"),
-                                        tr("Configurations (*.json)"));
+    path = save_file_name(this, tr("Save configuration"), dir + QStringLiteral("/dualcrane.json"),
+                          tr("Configurations (*.json)"), nullptr, QStringLiteral("json"));
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
   }
   QString error;
   if (!saveConfig(path, &error)) {
-    QMessageBox::warning(this, tr("Save configuration"), error);
+    show_warning(this, tr("Save configuration"), error);
     return false;
   }
   return true;
@@ -168,13 +175,13 @@ bool MainWindow::saveDialog(bool save_as) {
 void MainWindow::exportPlotDialog() {
   QCustomPlot* plot = currentPlot();
   if (!plot) {
-    QMessageBox::information(this, tr("Export plot"),
-                             tr("Choose a tab with a plot first (Ctrl+1 … Ctrl+4)."));
+    show_information(this, tr("Export plot"),
+                     tr("Choose a tab with a plot first (Ctrl+1 … Ctrl+4)."));
     return;
   }
   const QString dir = settings_->value(kLastDir, QDir::homePath()).toString();
   QString selected;
-  QString path = QFileDialog::getSaveFileName(
+  QString path = save_file_name(
       this, tr("Export plot"), dir + QLatin1Char('/') + plot->objectName() + QStringLiteral(".png"),
       tr("PNG image (*.png);;PDF document (*.pdf)"), &selected);
   if (path.isEmpty()) return;
@@ -185,36 +192,37 @@ void MainWindow::exportPlotDialog() {
   if (exportPlot(plot, path, &error)) {
     statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
   } else {
-    QMessageBox::warning(this, tr("Export plot"), error);
+    show_warning(this, tr("Export plot"), error);
   }
 }
 
 void MainWindow::exportDataDialog() {
   const QString dir = settings_->value(kLastDir, QDir::homePath()).toString();
-  QString path = QFileDialog::getSaveFileName(
-      this, tr("Export data"), dir + QStringLiteral("/dualcrane-preview.csv"), tr("CSV (*.csv)"));
+  QString path =
+      save_file_name(this, tr("Export data"), dir + QStringLiteral("/dualcrane-preview.csv"),
+                     tr("CSV (*.csv)"), nullptr, QStringLiteral("csv"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".csv");
   QString error;
   if (exportData(path, &error)) {
     statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
   } else {
-    QMessageBox::warning(this, tr("Export data"), error);
+    show_warning(this, tr("Export data"), error);
   }
 }
 
 void MainWindow::exportComparisonDialog() {
   const QString dir = settings_->value(kLastDir, QDir::homePath()).toString();
-  QString path = QFileDialog::getSaveFileName(this, tr("Export comparison table"),
-                                              dir + QStringLiteral("/dualcrane-comparison.csv"),
-                                              tr("CSV (*.csv)"));
+  QString path = save_file_name(this, tr("Export comparison table"),
+                                dir + QStringLiteral("/dualcrane-comparison.csv"),
+                                tr("CSV (*.csv)"), nullptr, QStringLiteral("csv"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".csv");
   QString error;
   if (exportComparison(path, &error)) {
     statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
   } else {
-    QMessageBox::warning(this, tr("Export comparison table"), error);
+    show_warning(this, tr("Export comparison table"), error);
   }
 }
 
@@ -225,9 +233,9 @@ void MainWindow::rebuildPresetsMenu() {
     a->setStatusTip(p.path);
     const QString path = p.path;
     connect(a, &QAction::triggered, this, [this, path] {
-      if (!maybeDiscard()) return;
+      if (case_locked_ || !maybeDiscard()) return;
       QString error;
-      if (!openConfig(path, &error)) QMessageBox::warning(this, tr("Open preset"), error);
+      if (!openConfig(path, &error)) show_warning(this, tr("Open preset"), error);
     });
   }
   if (presets_menu_->isEmpty()) presets_menu_->addAction(tr("(none embedded)"))->setEnabled(false);
@@ -253,6 +261,8 @@ void MainWindow::restoreSession() {
     return;
   }
   restoreGeometry(settings_->value(kGeometry).toByteArray());
+  clampToScreen();  // a layout saved on a larger screen must not put the E-STOP off this one
+  initial_size_ = size();
   restoreState(state);
   tabs_->setCurrentIndex(settings_->value(kTab, 0).toInt());
 

@@ -43,6 +43,8 @@ Config MainWindow::editedConfig() const {
 }
 
 void MainWindow::setConfig(const Config& c) {
+  // The drives follow the case shown: it does not change under them.
+  if (case_locked_) return;
   base_ = c;
   crane_panel_->setParams(c.crane);
   move_panel_->setConfig(c);
@@ -64,6 +66,7 @@ void MainWindow::onEdited() {
   metrics_->setStale(!issues_.empty());
   setWindowModified(true);
   updateStatus();
+  updateReadiness();
 }
 
 void MainWindow::applyIssues() {
@@ -121,6 +124,7 @@ void MainWindow::showPreview(const PreviewPtr& r) {
     applyIssues();
   }
   updateStatus();
+  updateReadiness();
   emit previewShown(r->generation);
 }
 
@@ -134,7 +138,7 @@ void MainWindow::updateHiddenTabs() {
   }
   if (drives_dirty_ && current && current->isAncestorOf(drives_)) {
     drives_dirty_ = false;
-    drives_->setPlan(shown_->config, shown_->shaped.shaped);
+    drives_->setPlan(shown_->config, shown_->shaped.shaped, shown_->shaped.sim.metrics);
   }
 }
 
@@ -157,6 +161,7 @@ void MainWindow::onPreviewFailed(const QString& field, const QString& message) {
   }
   metrics_->setStale(true);
   updateStatus();
+  updateReadiness();
 }
 
 void MainWindow::updateStatus() {

@@ -8,6 +8,7 @@
 
 #include "field_editor.hpp"
 #include "inertia_dialog.hpp"
+#include "soft_modal.hpp"
 
 namespace dualcrane {
 
@@ -72,7 +73,7 @@ bool ParameterPanel::showIssue(const QString& field, const QString& message) {
 void ParameterPanel::openInertiaHelper() {
   InertiaDialog dlg(params_.payload_mass, 2.0 * params_.attachment_half_span,
                     2.0 * params_.com_offset, this);
-  if (dlg.exec() != QDialog::Accepted) return;
+  if (run_dialog(dlg) != QDialog::Accepted) return;
   FieldEditor* e = editor(prefix_ + kInertiaKey);
   if (!e) return;
   params_.payload_inertia = dlg.inertia();

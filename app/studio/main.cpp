@@ -3,13 +3,13 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
-#include <QMessageBox>
 #include <QRegularExpression>
 #include <QTextStream>
 #include <cstdio>
 
 #include "widgets/main_window.hpp"
 #include "widgets/screenshot.hpp"
+#include "widgets/soft_modal.hpp"
 
 namespace {
 
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     if (!window.openConfig(config, &error)) {
       err << "dualcrane-studio: " << error << "\n";
       err.flush();
-      QMessageBox::warning(&window, QStringLiteral("dualcrane studio"), error);
+      dualcrane::show_warning(&window, QStringLiteral("dualcrane studio"), error);
     }
   }
   return app.exec();

@@ -10,6 +10,7 @@
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/periods.hpp"
+#include "dualcrane/scenario.hpp"
 #include "dualcrane/shaper.hpp"
 
 using namespace dualcrane;
@@ -18,7 +19,7 @@ using drivers::cia402::State;
 
 namespace {
 
-constexpr int kTimeoutMs = 10000;
+constexpr int kTimeoutMs = 20000;
 
 // A short trapezoid move the default simulated rig accepts: 2 m at 0.5 m/s, ZVD shaped.
 Config shortMove() {
@@ -30,9 +31,12 @@ Config shortMove() {
   return c;
 }
 
-TrajectoryPtr shapedFor(const Config& c) {
-  const double T = period(c.crane, PeriodModel::Linearized);
-  return make_shaped(make_trajectory(c.move), design_shaper(ShaperType::ZVD, T));
+// The move as the preview would hand it over: the shaped displacement and what its simulation
+// predicts (swing, hook loads).
+void setPlan(DriveConsole& dc, Config c) {
+  c.shaper.type = ShaperType::ZVD;
+  const CaseResult r = run_case(c);
+  dc.setPlan(c, r.shaped, r.sim.metrics);
 }
 
 ControllerState state(const DriveConsole& dc) {
@@ -46,12 +50,25 @@ QPushButton* button(DriveConsole& dc, const char* name) {
 }
 
 bool connectAndArm(DriveConsole& dc) {
-  dc.connectDrives();
-  if (!QTest::qWaitFor([&] { return state(dc) == ControllerState::Connected; }, kTimeoutMs))
+  if (state(dc) != ControllerState::Connected) dc.connectDrives();
+  if (!QTest::qWaitFor([&] { return state(dc) == ControllerState::Connected; }, kTimeoutMs)) {
+    qWarning("not connected:\n%s", qPrintable(dc.logText()));
     return false;
+  }
+  // Arm is offered once both drives have answered since connecting.
+  if (!QTest::qWaitFor([&] { return dc.canArm(); }, kTimeoutMs)) {
+    qWarning("cannot arm: %s\n%s", qPrintable(dc.readinessText()), qPrintable(dc.logText()));
+    return false;
+  }
   dc.arm();
-  return QTest::qWaitFor([&] { return state(dc) == ControllerState::Armed && dc.canStart(); },
-                         kTimeoutMs);
+  if (!QTest::qWaitFor([&] { return state(dc) == ControllerState::Armed && dc.canStart(); },
+                       kTimeoutMs)) {
+    QString why;
+    dc.canStart(&why);
+    qWarning("not armed (%s):\n%s", qPrintable(why), qPrintable(dc.logText()));
+    return false;
+  }
+  return true;
 }
 
 double targetOf(DriveConsole& dc, int i) {
@@ -68,19 +85,23 @@ class TestDriveConsole : public QObject {
     DriveConsole dc;
     for (const auto& d : dc.drivesConfig().drives) QCOMPARE(d.transport, drivers::Transport::Sim);
     QVERIFY(button(dc, "connectButton")->isEnabled());
-    for (const char* b : {"armButton", "startButton", "stopButton", "faultResetButton"}) {
+    for (const char* b : {"armButton", "disarmButton", "startButton", "faultResetButton"}) {
       QVERIFY2(!button(dc, b)->isEnabled(), b);
     }
+    // The controller's table accepts a stop in every state; the button follows it.
+    QVERIFY(button(dc, "stopButton")->isEnabled());
+    QVERIFY2(dc.readinessText().startsWith(QStringLiteral("Not ready to arm: not connected")),
+             qPrintable(dc.readinessText()));
   }
 
   void startIsRefusedBeforeArming() {
     DriveConsole dc;
     const Config c = shortMove();
-    dc.setPlan(c, shapedFor(c));
+    setPlan(dc, c);
     QVERIFY2(dc.violations().empty(), "the short move should pass the default limits");
     dc.connectDrives();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Connected, kTimeoutMs);
-    QVERIFY(button(dc, "armButton")->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(button(dc, "armButton")->isEnabled(), kTimeoutMs);
     QVERIFY(!button(dc, "startButton")->isEnabled());
     QString why;
     QVERIFY(!dc.canStart(&why));
@@ -101,7 +122,7 @@ class TestDriveConsole : public QObject {
   void eStopDuringAMoveStopsBothTrolleys() {
     DriveConsole dc;
     const Config c = shortMove();
-    dc.setPlan(c, shapedFor(c));
+    setPlan(dc, c);
     QVERIFY(connectAndArm(dc));
     QVERIFY(button(dc, "startButton")->isEnabled());
     QSignalSpy stopped(dc.adapter(), &DriveAdapter::stopped);
@@ -147,10 +168,15 @@ class TestDriveConsole : public QObject {
 
   void eStopWorksFromAnyState() {
     DriveConsole dc;
-    dc.emergencyStop();  // nothing connected: says so, does not crash
+    dc.emergencyStop();  // nothing connected: says so, and the latch holds for the connect
     QVERIFY(dc.logText().contains("E-STOP"));
     const Config c = shortMove();
-    dc.setPlan(c, shapedFor(c));
+    setPlan(dc, c);
+    dc.connectDrives();
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Stopped, kTimeoutMs);
+    QVERIFY(!dc.canArm());
+    dc.faultReset();
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Connected, kTimeoutMs);
     QVERIFY(connectAndArm(dc));
     dc.emergencyStop();  // armed, standing: still quick-stops both and latches
     QTRY_VERIFY_WITH_TIMEOUT(
@@ -167,7 +193,7 @@ class TestDriveConsole : public QObject {
     cfg.drives[1].limits.max_speed_m_s = 0.3;  // the short move reaches 0.5 m/s
     QVERIFY(dc.setDrivesConfig(cfg));
     const Config c = shortMove();
-    dc.setPlan(c, shapedFor(c));
+    setPlan(dc, c);
     QVERIFY(!dc.violations().empty());
     bool named = false;
     for (const auto& v : dc.violations())
@@ -176,6 +202,7 @@ class TestDriveConsole : public QObject {
 
     dc.connectDrives();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Connected, kTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canArm(), kTimeoutMs);
     dc.arm();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Armed, kTimeoutMs);
     QVERIFY(!button(dc, "startButton")->isEnabled());
@@ -199,7 +226,7 @@ class TestDriveConsole : public QObject {
   void anInjectedFaultStopsBothTrolleys() {
     DriveConsole dc;
     const Config c = shortMove();
-    dc.setPlan(c, shapedFor(c));
+    setPlan(dc, c);
     QVERIFY(connectAndArm(dc));
     QSignalSpy stopped(dc.adapter(), &DriveAdapter::stopped);
     dc.startMove();

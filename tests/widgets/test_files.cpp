@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QImage>
 #include <QMenu>
+#include <QScreen>
 #include <QSettings>
 #include <QtTest>
 
@@ -187,9 +188,14 @@ class TestFiles : public QObject {
     QTemporaryDir dir;
     MainWindowOptions o;
     o.settings_path = dir.filePath(QStringLiteral("session.ini"));
+    QSize size;
     {
       MainWindow w(o);
-      w.resize(1234, 876);
+      // A size the test screen can hold (a larger one comes back clamped: test_small_screen).
+      size = QSize(1234, 876)
+                 .boundedTo(w.screen()->availableGeometry().size() - QSize(40, 60))
+                 .expandedTo(w.minimumSizeHint());
+      w.resize(size);
       w.show();
       QVERIFY(QTest::qWaitFor([&] { return w.shownPreview() != nullptr; }, 30000));
       w.fieldEditor(QStringLiteral("crane.rope_length"))->spinBox()->setValue(12.5);
@@ -200,7 +206,7 @@ class TestFiles : public QObject {
     MainWindow w(o);
     QCOMPARE(w.editedConfig().crane.rope_length, 12.5);
     QCOMPARE(w.tabs()->currentIndex(), 3);
-    QCOMPARE(w.size(), QSize(1234, 876));
+    QCOMPARE(w.size(), size);
   }
 };
 

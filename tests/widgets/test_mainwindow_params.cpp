@@ -15,6 +15,7 @@
 #include "widgets/inertia_dialog.hpp"
 #include "widgets/move_panel.hpp"
 #include "widgets/parameter_panel.hpp"
+#include "widgets/soft_modal.hpp"
 
 using namespace dualcrane;
 
@@ -104,9 +105,10 @@ class TestParameterPanel : public QObject {
     c.com_offset = 0.5;
     p.setParams(c);
     QSignalSpy edited(&p, &ParameterPanel::edited);
+    // The dialog runs without Qt's modality (the E-STOP stays clickable): find it by name.
     QTimer::singleShot(0, [] {
-      auto* d = qobject_cast<QDialog*>(QApplication::activeModalWidget());
-      if (d) d->accept();
+      const auto open = open_dialogs();
+      if (!open.isEmpty()) open.last()->accept();
     });
     p.openInertiaHelper();
     QCOMPARE(edited.count(), 1);

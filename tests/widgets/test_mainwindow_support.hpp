@@ -8,6 +8,8 @@
 #include <QTest>
 #include <memory>
 
+#include "widgets/drive_adapter.hpp"
+#include "widgets/drive_console.hpp"
 #include "widgets/field_editor.hpp"
 #include "widgets/main_window.hpp"
 #include "widgets/preview_controller.hpp"
@@ -27,6 +29,8 @@ struct Studio {
     o.persist = false;
     o.translation_paths << QStringLiteral(DUALCRANE_I18N_DIR);
     window = std::make_unique<MainWindow>(o);
+    // Run logs of test moves stay in the throwaway directory.
+    window->driveConsole()->adapter()->setRunLogDirectory(dir.filePath(QStringLiteral("runs")));
     window->resize(1400, 900);
     if (show) window->show();
   }

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "drive_names.hpp"
+
+#include <QCoreApplication>
+
+namespace dualcrane {
+
+using drivers::ControllerState;
+using drivers::StopReason;
+using drivers::cia402::State;
+
+// Literal translate() calls, not a helper: lupdate reads the context from each call site.
+QString drive_state_name(State s) {
+  switch (s) {
+    case State::NotReadyToSwitchOn:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Not ready to switch on");
+    case State::SwitchOnDisabled:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Switch on disabled");
+    case State::ReadyToSwitchOn:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Ready to switch on");
+    case State::SwitchedOn:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Switched on");
+    case State::OperationEnabled:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Operation enabled");
+    case State::QuickStopActive:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Quick stop active");
+    case State::FaultReactionActive:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Fault reaction active");
+    case State::Fault:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Fault");
+    case State::Unknown:
+      break;
+  }
+  return QCoreApplication::translate("dualcrane::DriveNames", "Unknown state");
+}
+
+QString controller_state_name(ControllerState s) {
+  switch (s) {
+    case ControllerState::Disconnected:
+      return QCoreApplication::translate("dualcrane::DriveNames", "disconnected");
+    case ControllerState::Connecting:
+      return QCoreApplication::translate("dualcrane::DriveNames", "connecting");
+    case ControllerState::Connected:
+      return QCoreApplication::translate("dualcrane::DriveNames", "connected");
+    case ControllerState::Arming:
+      return QCoreApplication::translate("dualcrane::DriveNames", "arming");
+    case ControllerState::Armed:
+      return QCoreApplication::translate("dualcrane::DriveNames", "armed");
+    case ControllerState::Running:
+      return QCoreApplication::translate("dualcrane::DriveNames", "running");
+    case ControllerState::Stopping:
+      return QCoreApplication::translate("dualcrane::DriveNames", "stopping");
+    case ControllerState::Stopped:
+      return QCoreApplication::translate("dualcrane::DriveNames", "stopped");
+  }
+  return QString::fromLatin1(to_string(s));
+}
+
+QString stop_reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::None:
+      return QCoreApplication::translate("dualcrane::DriveNames", "none");
+    case StopReason::OperatorStop:
+      return QCoreApplication::translate("dualcrane::DriveNames", "operator stop");
+    case StopReason::EStop:
+      return QCoreApplication::translate("dualcrane::DriveNames", "E-STOP");
+    case StopReason::DriveFault:
+      return QCoreApplication::translate("dualcrane::DriveNames", "drive fault");
+    case StopReason::DriveStateLost:
+      return QCoreApplication::translate("dualcrane::DriveNames", "drive left operation");
+    case StopReason::ReplyTimeout:
+      return QCoreApplication::translate("dualcrane::DriveNames", "reply timeout");
+    case StopReason::LinkLost:
+      return QCoreApplication::translate("dualcrane::DriveNames", "link lost");
+    case StopReason::TrackingError:
+      return QCoreApplication::translate("dualcrane::DriveNames", "tracking error");
+    case StopReason::SpacingError:
+      return QCoreApplication::translate("dualcrane::DriveNames", "spacing error");
+    case StopReason::StopTimeout:
+      return QCoreApplication::translate("dualcrane::DriveNames", "stop timeout");
+    case StopReason::SettleTimeout:
+      return QCoreApplication::translate("dualcrane::DriveNames", "settle timeout");
+    case StopReason::LogFailed:
+      return QCoreApplication::translate("dualcrane::DriveNames", "run log failed");
+    case StopReason::ForeignMaster:
+      return QCoreApplication::translate("dualcrane::DriveNames", "another master");
+    case StopReason::Internal:
+      return QCoreApplication::translate("dualcrane::DriveNames", "internal");
+  }
+  return QString::fromLatin1(to_string(r));
+}
+
+}  // namespace dualcrane

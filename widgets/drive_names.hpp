@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QString>
+
+#include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/controller.hpp"
+
+namespace dualcrane {
+
+// Operator-facing, translated names of the drive layer's states and stop reasons; the
+// drivers' to_string() identifiers stay what logs and JSON carry.
+QString drive_state_name(drivers::cia402::State s);
+QString controller_state_name(drivers::ControllerState s);
+QString stop_reason_name(drivers::StopReason r);
+
+}  // namespace dualcrane
