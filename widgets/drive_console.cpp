@@ -7,6 +7,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFontDatabase>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -113,18 +114,19 @@ DriveConsole::DriveConsole(QWidget* parent)
   plot_->setObjectName("livePlot");
   plot_->setMinimumHeight(160);
   setupPlot();
+  retranslatePlot();
   log_ = new QPlainTextEdit(this);
   log_->setObjectName("eventLog");
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
   log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   log_->setMinimumHeight(80);
-  auto* saveLog = new QPushButton(tr("Save event log…"), this);
+  auto* saveLog = push(QT_TR_NOOP("Save event log…"));
   saveLog->setObjectName(QStringLiteral("saveLogButton"));
-  saveLog->setToolTip(tr("Write the whole event log to a text file"));
+  tip(saveLog, QT_TR_NOOP("Write the whole event log to a text file"));
   connect(saveLog, &QPushButton::clicked, this, &DriveConsole::saveLogDialog);
   auto* logHeader = new QHBoxLayout;
-  logHeader->addWidget(new QLabel(tr("Event log"), this), 1);
+  logHeader->addWidget(label(QT_TR_NOOP("Event log")), 1);
   logHeader->addWidget(saveLog);
 
   auto* right = new QVBoxLayout;
@@ -171,7 +173,7 @@ DriveConsole::DriveConsole(QWidget* parent)
 DriveConsole::~DriveConsole() = default;
 
 QWidget* DriveConsole::buildSettings() {
-  settingsBox_ = new QGroupBox(tr("Drives"), this);
+  settingsBox_ = group(QT_TR_NOOP("Drives"));
   auto* grid = new QGridLayout(settingsBox_);
   int row = 0;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -179,17 +181,17 @@ QWidget* DriveConsole::buildSettings() {
     const QString n = QString::number(i + 1);
     r.transport = new QComboBox(this);
     r.transport->setObjectName("transport" + n);
-    r.transport->addItem(tr("Simulated (built-in)"), static_cast<int>(Transport::Sim));
-    r.transport->addItem(tr("Modbus TCP"), static_cast<int>(Transport::Tcp));
-    r.transport->addItem(tr("Modbus RTU"), static_cast<int>(Transport::Rtu));
+    comboItem(r.transport, QT_TR_NOOP("Simulated (built-in)"), static_cast<int>(Transport::Sim));
+    comboItem(r.transport, QT_TR_NOOP("Modbus TCP"), static_cast<int>(Transport::Tcp));
+    comboItem(r.transport, QT_TR_NOOP("Modbus RTU"), static_cast<int>(Transport::Rtu));
     r.page = new QStackedWidget(this);
-    auto* sim = new QLabel(tr("In-process simulator, no hardware"), this);
+    auto* sim = label(QT_TR_NOOP("In-process simulator, no hardware"));
     sim->setStyleSheet(QStringLiteral("color: #606870;"));
     auto* tcp = new QWidget(this);
     auto* tcpLay = new QHBoxLayout(tcp);
     tcpLay->setContentsMargins(0, 0, 0, 0);
     r.host = new QLineEdit(this);
-    r.host->setPlaceholderText(tr("host"));
+    remember(r.host, QT_TR_NOOP("host"), Kind::Placeholder);
     r.port = new QSpinBox(this);
     r.port->setRange(1, 65535);
     tcpLay->addWidget(r.host, 1);
@@ -202,9 +204,9 @@ QWidget* DriveConsole::buildSettings() {
     r.baud = new QComboBox(this);
     for (int b : {9600, 19200, 38400, 57600, 115200}) r.baud->addItem(QString::number(b), b);
     r.parity = new QComboBox(this);
-    r.parity->addItem(tr("None"), QStringLiteral("N"));
-    r.parity->addItem(tr("Even"), QStringLiteral("E"));
-    r.parity->addItem(tr("Odd"), QStringLiteral("O"));
+    comboItem(r.parity, QT_TR_NOOP("None"), QStringLiteral("N"));
+    comboItem(r.parity, QT_TR_NOOP("Even"), QStringLiteral("E"));
+    comboItem(r.parity, QT_TR_NOOP("Odd"), QStringLiteral("O"));
     rtuLay->addWidget(r.device, 1);
     rtuLay->addWidget(r.baud);
     rtuLay->addWidget(r.parity);
@@ -213,8 +215,8 @@ QWidget* DriveConsole::buildSettings() {
     r.page->addWidget(rtu);
     r.unit = new QSpinBox(this);
     r.unit->setRange(1, 247);
-    r.unit->setPrefix(tr("unit "));
-    grid->addWidget(new QLabel(tr("<b>Trolley %1</b>").arg(n), this), row, 0);
+    remember(r.unit, QT_TR_NOOP("unit "), Kind::Prefix);
+    grid->addWidget(label(QT_TR_NOOP("<b>Trolley %1</b>"), n), row, 0);
     grid->addWidget(r.transport, row, 1, 1, 2);
     grid->addWidget(r.unit, row++, 3);
     grid->addWidget(r.page, row++, 1, 1, 3);
@@ -231,11 +233,11 @@ QWidget* DriveConsole::buildSettings() {
       connect(c, &QComboBox::currentIndexChanged, this, [this] { settingsEdited(); });
   }
 
-  grid->addWidget(new QLabel(tr("Limits"), this), row, 0);
-  grid->addWidget(new QLabel(tr("Trolley 1"), this), row, 1);
-  grid->addWidget(new QLabel(tr("Trolley 2"), this), row++, 2);
+  grid->addWidget(label(QT_TR_NOOP("Limits")), row, 0);
+  grid->addWidget(label(QT_TR_NOOP("Trolley 1")), row, 1);
+  grid->addWidget(label(QT_TR_NOOP("Trolley 2")), row++, 2);
   for (std::size_t k = 0; k < 5; ++k) {
-    grid->addWidget(new QLabel(tr(kLimitLabels[k]), this), row, 0);
+    grid->addWidget(label(kLimitLabels[k]), row, 0);
     for (std::size_t i = 0; i < 2; ++i) {
       auto* sb = new QDoubleSpinBox(this);
       sb->setObjectName(QStringLiteral("limit%1_%2").arg(k).arg(i + 1));
@@ -259,12 +261,12 @@ QWidget* DriveConsole::buildSettings() {
   cycle_ = new QSpinBox(this);
   cycle_->setRange(5, 100);
   cycle_->setSuffix(QStringLiteral(" ms"));
-  grid->addWidget(new QLabel(tr("Spacing error limit"), this), row, 0);
+  grid->addWidget(label(QT_TR_NOOP("Spacing error limit")), row, 0);
   grid->addWidget(spacingLimit_, row++, 1);
-  grid->addWidget(new QLabel(tr("Cycle period"), this), row, 0);
+  grid->addWidget(label(QT_TR_NOOP("Cycle period")), row, 0);
   grid->addWidget(cycle_, row++, 1);
-  auto* load = new QPushButton(tr("Load drives file…"), this);
-  auto* save = new QPushButton(tr("Save drives file…"), this);
+  auto* load = push(QT_TR_NOOP("Load drives file…"));
+  auto* save = push(QT_TR_NOOP("Save drives file…"));
   grid->addWidget(load, row, 1);
   grid->addWidget(save, row++, 2);
   connect(load, &QPushButton::clicked, this, [this] {
@@ -303,32 +305,34 @@ QWidget* DriveConsole::buildSettings() {
 }
 
 QWidget* DriveConsole::buildControls() {
-  auto* box = new QGroupBox(tr("Move"), this);
+  auto* box = group(QT_TR_NOOP("Move"));
   auto* lay = new QVBoxLayout(box);
-  auto button = [this](const QString& text, const char* name) {
-    auto* b = new QPushButton(text, this);
+  auto button = [this](const char* text, const char* name) {
+    auto* b = push(text);
     b->setObjectName(QString::fromLatin1(name));
     // A click does not take the focus: disabling the button afterwards must not throw the
     // focus somewhere else (a field that would then scroll into view under the mouse).
     b->setFocusPolicy(Qt::TabFocus);
     return b;
   };
-  connectButton_ = button(tr("Connect"), "connectButton");
-  disconnectButton_ = button(tr("Disconnect"), "disconnectButton");
-  armButton_ = button(tr("Arm"), "armButton");
-  disarmButton_ = button(tr("Disarm"), "disarmButton");
-  startButton_ = button(tr("Start move"), "startButton");
-  stopButton_ = button(tr("Stop"), "stopButton");
-  resetButton_ = button(tr("Fault reset"), "faultResetButton");
+  connectButton_ = button(QT_TR_NOOP("Connect"), "connectButton");
+  disconnectButton_ = button(QT_TR_NOOP("Disconnect"), "disconnectButton");
+  armButton_ = button(QT_TR_NOOP("Arm"), "armButton");
+  disarmButton_ = button(QT_TR_NOOP("Disarm"), "disarmButton");
+  startButton_ = button(QT_TR_NOOP("Start move"), "startButton");
+  stopButton_ = button(QT_TR_NOOP("Stop"), "stopButton");
+  resetButton_ = button(QT_TR_NOOP("Fault reset"), "faultResetButton");
   startButton_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
-  disarmButton_->setToolTip(
-      tr("Both drives back to ready to switch on, without a quick stop (nothing is latched)"));
-  stopButton_->setToolTip(
-      tr("Quick stop of both trolleys (a controlled stop, category 1); latches until Fault "
-         "reset when the drives were armed"));
-  resetButton_->setToolTip(
-      tr("Clears a latched stop: both drives through fault reset, confirmed by their status "
-         "words"));
+  tip(disarmButton_,
+      QT_TR_NOOP(
+          "Both drives back to ready to switch on, without a quick stop (nothing is latched)"));
+  tip(stopButton_,
+      QT_TR_NOOP("Quick stop of both trolleys (a controlled stop, category 1); latches until Fault "
+                 "reset when the drives were armed"));
+  tip(resetButton_,
+      QT_TR_NOOP(
+          "Clears a latched stop: both drives through fault reset, confirmed by their status "
+          "words"));
   auto* grid = new QGridLayout;
   grid->addWidget(connectButton_, 0, 0);
   grid->addWidget(disconnectButton_, 0, 1);
@@ -370,23 +374,23 @@ QWidget* DriveConsole::buildControls() {
 }
 
 QWidget* DriveConsole::buildSimFaults() {
-  simBox_ = new QGroupBox(tr("Simulator faults (simulated drives, while connected)"), this);
+  simBox_ = group(QT_TR_NOOP("Simulator faults (simulated drives, while connected)"));
   auto* grid = new QGridLayout(simBox_);
   faultCode_ = new QSpinBox(this);
   faultCode_->setDisplayIntegerBase(16);
   faultCode_->setPrefix(QStringLiteral("0x"));
   faultCode_->setRange(0, 0xFFFF);
   faultCode_->setValue(0x2310);
-  faultCode_->setToolTip(
-      tr("CiA 402 error code the drive reports (0x2310 continuous over-current)"));
-  grid->addWidget(new QLabel(tr("Fault code"), this), 0, 0);
+  tip(faultCode_,
+      QT_TR_NOOP("CiA 402 error code the drive reports (0x2310 continuous over-current)"));
+  grid->addWidget(label(QT_TR_NOOP("Fault code")), 0, 0);
   grid->addWidget(faultCode_, 0, 1, 1, 2);
   const char* const actions[3] = {QT_TR_NOOP("Inject fault"), QT_TR_NOOP("Drop link"),
                                   QT_TR_NOOP("Stall")};
   for (int a = 0; a < 3; ++a) {
-    grid->addWidget(new QLabel(tr(actions[a]), this), a + 1, 0);
+    grid->addWidget(label(actions[a]), a + 1, 0);
     for (int d = 0; d < 2; ++d) {
-      auto* b = new QPushButton(tr("Trolley %1").arg(d + 1), this);
+      auto* b = push(QT_TR_NOOP("Trolley %1"), QString::number(d + 1));
       b->setObjectName(QStringLiteral("sim%1_%2").arg(a).arg(d + 1));
       b->setFocusPolicy(Qt::TabFocus);
       grid->addWidget(b, a + 1, d + 1);
@@ -403,7 +407,7 @@ QWidget* DriveConsole::buildStatus() {
   w->setObjectName(QStringLiteral("driveStatusStrip"));
   auto* lay = new QHBoxLayout(w);
   lay->setContentsMargins(0, 0, 0, 0);
-  auto* cbox = new QGroupBox(tr("Controller"), this);
+  auto* cbox = group(QT_TR_NOOP("Controller"));
   auto* cv = new QVBoxLayout(cbox);
   cv->setSpacing(2);
   controllerLabel_ = new QLabel(this);
@@ -422,7 +426,7 @@ QWidget* DriveConsole::buildStatus() {
   cv->addStretch(1);
   lay->addWidget(cbox, 4);
   for (std::size_t i = 0; i < 2; ++i) {
-    auto* box = new QGroupBox(tr("Trolley %1").arg(i + 1), this);
+    auto* box = group(QT_TR_NOOP("Trolley %1"), QString::number(i + 1));
     auto* v = new QVBoxLayout(box);
     v->setSpacing(2);
     rows_[i].state = new QLabel(this);
@@ -450,18 +454,12 @@ void DriveConsole::setupPlot() {
   const std::array<QColor, 2> colors{QColor(0x1f, 0x5f, 0xa8), QColor(0x2c, 0x8c, 0x3c)};
   for (int i = 0; i < 2; ++i) {
     QCPGraph* cmd = plot_->addGraph();
-    cmd->setName(tr("x%1 commanded").arg(i + 1));
     cmd->setPen(QPen(colors[static_cast<std::size_t>(i)], 1.5, Qt::DashLine));
     QCPGraph* act = plot_->addGraph();
-    act->setName(tr("x%1 actual").arg(i + 1));
     act->setPen(QPen(colors[static_cast<std::size_t>(i)], 2));
   }
   QCPGraph* sp = plot_->addGraph(plot_->xAxis, plot_->yAxis2);
-  sp->setName(tr("spacing error"));
   sp->setPen(QPen(QColor(0xc2, 0x3b, 0x22), 1.5));
-  plot_->xAxis->setLabel(tr("time into the move [s]"));
-  plot_->yAxis->setLabel(tr("trolley position [m]"));
-  plot_->yAxis2->setLabel(tr("spacing error [mm]"));
   plot_->yAxis2->setVisible(true);
   plot_->legend->setVisible(true);
   QFont lf = font();
@@ -472,6 +470,85 @@ void DriveConsole::setupPlot() {
   plot_->xAxis->setRange(0, 10);
   plot_->yAxis->setRange(0, 10);
   plot_->yAxis2->setRange(-1, 1);
+}
+
+void DriveConsole::retranslatePlot() {
+  for (int i = 0; i < 2; ++i) {
+    plot_->graph(2 * i)->setName(tr("x%1 commanded").arg(i + 1));
+    plot_->graph(2 * i + 1)->setName(tr("x%1 actual").arg(i + 1));
+  }
+  plot_->graph(4)->setName(tr("spacing error"));
+  plot_->xAxis->setLabel(tr("time into the move [s]"));
+  plot_->yAxis->setLabel(tr("trolley position [m]"));
+  plot_->yAxis2->setLabel(tr("spacing error [mm]"));
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+QLabel* DriveConsole::label(const char* text, const QString& arg) {
+  auto* l = new QLabel(this);
+  remember(l, text, Kind::Text, arg);
+  return l;
+}
+
+QPushButton* DriveConsole::push(const char* text, const QString& arg) {
+  auto* b = new QPushButton(this);
+  remember(b, text, Kind::Text, arg);
+  return b;
+}
+
+QGroupBox* DriveConsole::group(const char* title, const QString& arg) {
+  auto* g = new QGroupBox(this);
+  remember(g, title, Kind::Title, arg);
+  return g;
+}
+
+void DriveConsole::tip(QWidget* w, const char* text) {
+  remember(w, text, Kind::ToolTip);
+}
+
+void DriveConsole::comboItem(QComboBox* c, const char* text, const QVariant& value) {
+  c->addItem(tr(text), value);
+  texts_.push_back({c, text, QString(), Kind::ComboItem, c->count() - 1});
+}
+
+void DriveConsole::remember(QObject* o, const char* text, Kind kind, const QString& arg) {
+  texts_.push_back({o, text, arg, kind, -1});
+  applyText(texts_.back());
+}
+
+void DriveConsole::applyText(const Text& t) {
+  if (!t.object) return;
+  const QString text = t.arg.isEmpty() ? tr(t.source) : tr(t.source).arg(t.arg);
+  switch (t.kind) {
+    case Kind::Text:
+      if (auto* l = qobject_cast<QLabel*>(t.object)) l->setText(text);
+      if (auto* b = qobject_cast<QAbstractButton*>(t.object)) b->setText(text);
+      break;
+    case Kind::Title:
+      static_cast<QGroupBox*>(t.object.data())->setTitle(text);
+      break;
+    case Kind::ToolTip:
+      static_cast<QWidget*>(t.object.data())->setToolTip(text);
+      break;
+    case Kind::Placeholder:
+      static_cast<QLineEdit*>(t.object.data())->setPlaceholderText(text);
+      break;
+    case Kind::Prefix:
+      static_cast<QSpinBox*>(t.object.data())->setPrefix(text);
+      break;
+    case Kind::ComboItem:
+      static_cast<QComboBox*>(t.object.data())->setItemText(t.index, text);
+      break;
+  }
+}
+
+void DriveConsole::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) {
+    for (const Text& t : texts_) applyText(t);
+    retranslatePlot();
+    recheck();  // every text made from the state: verdict, readiness, drives, controller
+  }
+  QWidget::changeEvent(e);
 }
 
 void DriveConsole::loadIntoUi(const DrivesConfig& cfg) {
@@ -730,13 +807,21 @@ QString DriveConsole::lateCycleText() const {
   const double watchdog =
       std::min(cfg.drives[0].comm_loss_timeout_ms, cfg.drives[1].comm_loss_timeout_ms);
   QStringList parts;
-  if (s.late_cycles > 0) {
+  // A late cycle now and then is harmless (the drives extrapolate the last setpoint); one in a
+  // hundred is a machine too busy for its control loop.
+  if (s.late_cycles >= 5 && s.late_cycles * 100 >= s.cycles) {
     parts << tr("%1 of %2 cycles of this move ran late").arg(s.late_cycles).arg(s.cycles);
   }
   // Idle polling may wake late harmlessly; with the drives enabled their watchdog counts.
-  const double threshold = std::max(2.0, 0.25 * cfg.cycle_period_ms);
+  const double threshold = std::max(cfg.cycle_period_ms, 0.25 * watchdog);
   if (operating() && s.cycle_lateness_ms > threshold) {
     parts << tr("the latest cycle woke %1 ms late").arg(s.cycle_lateness_ms, 0, 'f', 1);
+  }
+  // The controller's own warning (a cycle a period late, a watchdog half-way to tripping),
+  // shown for a while after it came.
+  if (!late_warning_.isEmpty() && late_warning_at_.isValid() &&
+      late_warning_at_.secsTo(QDateTime::currentDateTime()) < 15) {
+    parts << late_warning_;
   }
   if (parts.isEmpty()) return {};
   return tr("⚠ Controller cycles late: %1. A drive quick-stops itself when no setpoint arrives "
@@ -858,9 +943,10 @@ void DriveConsole::onSnapshot(const Snapshot& s) {
   if (s.late_cycles < late_seen_) late_logged_ = 0;
   late_seen_ = s.late_cycles;
   worst_lateness_ms_ = std::max(worst_lateness_ms_, s.cycle_lateness_ms);
-  const std::uint64_t next = late_logged_ == 0 ? 1 : late_logged_ * 10;
-  if (s.late_cycles >= next) {
-    late_logged_ = next;
+  // Logged once the label shows it, then again at ten times as many.
+  const bool many = s.late_cycles >= 5 && s.late_cycles * 100 >= s.cycles;
+  if (many && s.late_cycles >= std::max<std::uint64_t>(1, late_logged_ * 10)) {
+    late_logged_ = s.late_cycles;
     appendLog(tr("Warning: %1 controller cycles late so far in this move (latest %2 ms late). "
                  "Late cycles delay setpoints; a drive's watchdog stops it when they stay away "
                  "too long.")
@@ -884,6 +970,13 @@ void DriveConsole::onSamples(const QVector<DriveSample>& batch) {
 
 void DriveConsole::onEvent(const Event& e) {
   const QString who = e.drive >= 0 ? tr("trolley %1: ").arg(e.drive + 1) : QString();
+  if (e.kind == EventKind::Warning) {
+    const QString m = fromStd(e.message);
+    if (m.contains(QLatin1String(" late")) || m.contains(QLatin1String("watchdog"))) {
+      late_warning_ = m;
+      late_warning_at_ = QDateTime::currentDateTime();
+    }
+  }
   const bool problem =
       e.kind == EventKind::Fault || e.kind == EventKind::Stop || e.kind == EventKind::Warning;
   appendLog(QStringLiteral("[%1] %2%3")

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QDateTime>
+#include <QPointer>
 #include <QString>
 #include <QStringList>
 #include <QTimer>
+#include <QVariant>
 #include <QWidget>
 #include <array>
 #include <cstdint>
@@ -118,6 +121,25 @@ class DriveConsole : public QWidget {
     QLabel* detail = nullptr;
   };
 
+  // Texts that follow a language switch: the source text (translated in this class's
+  // context) and where it goes.
+  enum class Kind { Text, Title, ToolTip, Placeholder, Prefix, ComboItem };
+  struct Text {
+    QPointer<QObject> object;
+    const char* source = nullptr;
+    QString arg;  // for "%1"
+    Kind kind = Kind::Text;
+    int index = -1;  // ComboItem
+  };
+  QLabel* label(const char* text, const QString& arg = {});
+  QPushButton* push(const char* text, const QString& arg = {});
+  QGroupBox* group(const char* title, const QString& arg = {});
+  void tip(QWidget* w, const char* text);
+  void comboItem(QComboBox* c, const char* text, const QVariant& value);
+  void remember(QObject* o, const char* text, Kind kind, const QString& arg = {});
+  void applyText(const Text& t);
+  void retranslatePlot();
+
   QWidget* buildSettings();
   QWidget* buildControls();
   QWidget* buildStatus();
@@ -137,6 +159,11 @@ class DriveConsole : public QWidget {
   void onSamples(const QVector<DriveSample>& batch);
   void onEvent(const drivers::Event& e);
 
+ protected:
+  void changeEvent(QEvent* e) override;
+
+ private:
+  std::vector<Text> texts_;
   DriveAdapter* adapter_ = nullptr;
   drivers::DrivesConfig base_;  // what the form does not show: register maps, timeouts, sim
   bool defaults_ = true;        // still the built-in simulated rig, so it follows D
@@ -154,6 +181,8 @@ class DriveConsole : public QWidget {
   std::uint64_t late_seen_ = 0;    // late cycles of the current move already reported
   std::uint64_t late_logged_ = 0;  // the count at the last log line (1, 10, 100, ...)
   double worst_lateness_ms_ = 0;   // since connect
+  QString late_warning_;           // the controller's latest warning about timing
+  QDateTime late_warning_at_;
 
   std::array<DriveRow, 2> rows_;
   QSpinBox* cycle_ = nullptr;

@@ -60,19 +60,19 @@ void DriveStateChip::restyle() {
       colour = QStringLiteral("#c5221f");
       break;
   }
-  if (s.estop_latched) {
-    text = tr("Drives: E-STOP latched");
-    colour = QStringLiteral("#c5221f");
-  } else if (s.stop_latched && s.state != ControllerState::Stopped) {
-    text = tr("Drives: stop latched");
+  const bool stopped = s.state == ControllerState::Stopped || s.state == ControllerState::Stopping;
+  const bool latched = s.stop_latched || s.estop_latched;
+  if (latched && !stopped) {
+    // Disconnected (or connecting) with a stop still latched for the next connect.
+    text = s.estop_latched ? tr("Drives: E-STOP latched") : tr("Drives: stop latched");
     colour = QStringLiteral("#c5221f");
   }
-  if (s.stop_reason != StopReason::None) {
+  if (s.stop_reason != StopReason::None && (stopped || latched)) {
     text += QStringLiteral(" · ") + stop_reason_name(s.stop_reason);
   }
   QString drives;
   if (s.state == ControllerState::Disconnected) {
-    drives = tr("trolley 1, 2: not connected");
+    drives = tr("T1 · T2 not connected");
   } else {
     QStringList parts;
     for (std::size_t i = 0; i < 2; ++i) {

@@ -326,9 +326,12 @@ void MainWindow::fitDocks() {
   auto* scroll = static_cast<QScrollArea*>(case_dock_->widget());
   const int left = scroll->widget()->minimumSizeHint().width() +
                    scroll->verticalScrollBar()->sizeHint().width() + 8;
-  // Every column of the comparison table visible.
-  const int right = std::max(results_dock_->widget()->minimumSizeHint().width(),
-                             comparison_->preferredWidth() + 40);
+  // Every column of the comparison table visible, where the window is wide enough; on a small
+  // screen the editors keep their width and the table scrolls.
+  const int results_min = results_dock_->widget()->minimumSizeHint().width();
+  const int room = width() - left - tabs_->minimumSizeHint().width() - 24;
+  const int right =
+      std::clamp(comparison_->preferredWidth() + 40, results_min, std::max(results_min, room));
   resizeDocks({case_dock_, results_dock_}, {left, right}, Qt::Horizontal);
 }
 

@@ -10,10 +10,6 @@ namespace dualcrane {
 
 namespace {
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("dualcrane::NumberText", text);
-}
-
 bool digit(QChar c) {
   return c >= QLatin1Char('0') && c <= QLatin1Char('9');
 }
@@ -46,18 +42,23 @@ NumberText parse_number_text(const QString& typed) {
     const QChar c = t[i];
     if (c == QLatin1Char(',') || c == QLatin1Char('.') || c.isSpace() || c == QChar(0x2009) ||
         c == QChar(0x00a0) || c == QLatin1Char('\'')) {
-      out.problem = tr("“%1” has more than one separator: type the number without thousands "
-                       "separators, with one decimal point (e.g. 1234.5)")
+      out.problem = QCoreApplication::translate(
+                        "dualcrane::NumberText",
+                        "“%1” has more than one separator: type the number without thousands "
+                        "separators, with one decimal point (e.g. 1234.5)")
                         .arg(t);
     } else {
-      out.problem = tr("“%1” is not a number").arg(t);
+      out.problem =
+          QCoreApplication::translate("dualcrane::NumberText", "“%1” is not a number").arg(t);
     }
     return out;
   }
   if (int_digits + frac_digits == 0 || (has_exp && exp_digits == 0)) return out;  // incomplete
   if (sep == QLatin1Char(',') && frac_digits == 3) {
-    out.problem = tr("“%1” is ambiguous: is the comma a decimal point or a thousands separator? "
-                     "Type it with a point (e.g. %2) or without separators (e.g. %3)")
+    out.problem = QCoreApplication::translate(
+                      "dualcrane::NumberText",
+                      "“%1” is ambiguous: is the comma a decimal point or a thousands separator? "
+                      "Type it with a point (e.g. %2) or without separators (e.g. %3)")
                       .arg(t, QString(t).replace(QLatin1Char(','), QLatin1Char('.')),
                            QString(t).remove(QLatin1Char(',')));
     return out;
@@ -68,7 +69,8 @@ NumberText parse_number_text(const QString& typed) {
   double v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
-    out.problem = tr("“%1” is out of range").arg(t);
+    out.problem =
+        QCoreApplication::translate("dualcrane::NumberText", "“%1” is out of range").arg(t);
     return out;
   }
   out.value = v;

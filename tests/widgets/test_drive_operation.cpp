@@ -289,6 +289,18 @@ class TestDriveOperation : public QObject {
     s.cycle_lateness_ms = 0.2;
     emit dc.adapter()->stateChanged(s);
     QVERIFY(late->text().isEmpty());
+    // A late cycle now and then is no warning.
+    s.late_cycles = 2;
+    emit dc.adapter()->stateChanged(s);
+    QVERIFY(late->text().isEmpty());
+    // The controller's own warning (a drive's watchdog half-way) is shown as well as logged.
+    drivers::Event e;
+    e.kind = drivers::EventKind::Warning;
+    e.message = "trolley2: no setpoint acknowledged for 120 ms, its watchdog trips at 200 ms";
+    emit dc.adapter()->driveEvent(e);
+    emit dc.adapter()->stateChanged(s);
+    QVERIFY2(late->text().contains(QStringLiteral("no setpoint acknowledged for 120 ms")),
+             qPrintable(late->text()));
   }
 
   void everyMoveWritesARunLogNamedInTheEventLog() {
