@@ -207,27 +207,11 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Arm refused: connect the drives first.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Arming both drives…</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Start refused: no drives connected.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Start refused: a move is already running.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Stop: quick stop sent to both drives.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>E-STOP pressed: no drives connected, nothing to stop.</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -252,6 +236,110 @@
         </message>
         <message>
             <source>Move not completed (%1): %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Connect</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Disconnect</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Arm</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Disarm</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Start</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Stop</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Fault reset</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a stop latched before the drive settings changed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a stop latched before the drive settings changed (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>New drive settings: %1 is carried over; fault reset after connecting.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Arm refused: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Disarming both drives (no quick stop)…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no drives connected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Start refused: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Run log: %1 (kept as %2 when the move ends)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Stop: nothing connected, nothing to stop.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP pressed: the drive settings are invalid, so nothing is connected and nothing can move.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP pressed: nothing is connected, so nothing was moving. The stop is latched: after connecting, Fault reset before arming.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP pressed: connecting cancelled; the stop is latched until Fault reset.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>trolley %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP pressed by the operator: quick stop sent; %1 does not answer (its link is down), its own watchdog has to stop it. Arming is locked until Fault reset.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP pressed by the operator: neither drive answers (links down); only their own watchdogs can stop them. Arming is locked until Fault reset.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Fault reset of both drives…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Run log written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Run log kept: %1</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -472,14 +560,6 @@
                 <numerusform>Limit check: REFUSED, %n violations. Start is locked.</numerusform>
             </translation>
         </message>
-        <message>
-            <source>both drives must be armed first (controller is %1)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>both drives must report operation enabled</source>
-            <translation type="unfinished" />
-        </message>
         <message numerus="yes">
             <source>the plan fails its limit check (%n violation(s))</source>
             <translation>
@@ -520,19 +600,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>tracking error %1 mm, speed %2 m/s</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>missed replies: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>&lt;b&gt;Controller: %1&lt;/b&gt;</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>&lt;span style='color:#b00020'&gt;&lt;b&gt;E-STOP latched&lt;/b&gt;: fault reset to go on&lt;/span&gt;</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -544,23 +612,11 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>&lt;span style='color:#b00020'&gt;stopped: %1&lt;/span&gt;</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>trolley %1: </source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Connect refused: already connected.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Connect refused: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Arm refused: the drives must be connected, idle and without a latched E-STOP.</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -569,6 +625,309 @@
         </message>
         <message>
             <source>Start: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Travel min [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Travel max [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Max speed [m/s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Max accel. [m/s²]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Tracking limit [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Save event log…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Write the whole event log to a text file</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Disarm</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Both drives back to ready to switch on, without a quick stop (nothing is latched)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Quick stop of both trolleys (a controlled stop, category 1); latches until Fault reset when the drives were armed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Clears a latched stop: both drives through fault reset, confirmed by their status words</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Inject fault</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Drop link</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Stall</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Controller</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the preview predicts a slack rope (a hook load falls to %1 kN)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Predicted swing and hook loads: no preview yet.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1max %1, residual %2, hook load %3 … %4 kN</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Load check (%1): REFUSED, predicted slack rope. %2. Start is locked.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Load check (%1): passed, no slack rope. %2.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Arming both drives…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Moving: the drives follow the plan shown.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Stopping both trolleys…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Ready to start</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Not ready to start: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Ready to arm</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Not ready to arm: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 of %2 cycles of this move ran late</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the latest cycle woke %1 ms late</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>⚠ Controller cycles late: %1. A drive quick-stops itself when no setpoint arrives for %2 ms (its watchdog).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Enable both drives; they hold where they stand</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 mm</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>tracking error %1, speed %2 m/s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;%1&lt;/b&gt;</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;span style='color:#b00020'&gt;&lt;b&gt;%1 latched&lt;/b&gt;: Fault reset to go on&lt;/span&gt;</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>spacing error —</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Stop reason: %1. %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Warning: %1 controller cycles late so far in this move (latest %2 ms late). Late cycles delay setpoints; a drive's watchdog stops it when they stay away too long.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Save event log</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Text files (*.txt);;All files (*)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Event log saved: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Event log not saved: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Arm refused: %1.</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::DriveNames</name>
+        <message>
+            <source>Not ready to switch on</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Switch on disabled</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Ready to switch on</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Switched on</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Operation enabled</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Quick stop active</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Fault reaction active</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Fault</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Unknown state</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>disconnected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>connecting</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>connected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>arming</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>armed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>running</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stopping</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stopped</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>none</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>operator stop</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>drive fault</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>drive left operation</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>reply timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>link lost</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>tracking error</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>spacing error</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stop timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>settle timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>run log failed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>another master</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>internal</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -614,6 +973,26 @@
             <source>State of both trolley drives. Click for the drive console.</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Drives: stop latched</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>T1 · T2 not connected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>T%1 %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>LINK DOWN</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Stop: %1</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::Export</name>
@@ -630,6 +1009,26 @@
         <name>dualcrane::FieldEditor</name>
         <message>
             <source>Allowed: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>“%1” is outside what the field can hold</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the field was left empty</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>“%1” is not a number</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1; the field keeps %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Enter or leaving the field applies a typed value; a decimal comma is read as a point.</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -690,10 +1089,6 @@
         </message>
         <message>
             <source>Open configuration</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>E-STOP: stop sent to both drives (%1)</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1047,6 +1442,62 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Impulses of the chosen shaper</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>The case is locked while the drives are armed or moving.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP (%1): nothing connected, nothing was moving; latched for the next connect</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP (%1): quick stop sent; a drive whose link is down is left to its own watchdog</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP (%1): quick stop sent to both drives</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 (design)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: typed value not applied yet (Enter applies it)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: typed text refused</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 refused</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the preview failed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no preview yet</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the preview of the edited case is still being computed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Case locked while the drives are armed or moving: the preview is what they follow. Disarm, or stop, to edit.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Not closed: the drives are armed or moving. Stop or disarm them first.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Not opened: the drives are armed or moving and follow the case shown. Stop or disarm them first.</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::MetricsPanel</name>
@@ -1294,6 +1745,25 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>S-curve (jerk-limited)</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::NumberText</name>
+        <message>
+            <source>“%1” has more than one separator: type the number without thousands separators, with one decimal point (e.g. 1234.5)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>“%1” is not a number</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>“%1” is ambiguous: is the comma a decimal point or a thousands separator? Type it with a point (e.g. %2) or without separators (e.g. %3)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>“%1” is out of range</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1621,6 +2091,13 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>ω/ωd = %1, V = %2 %</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::SoftModal</name>
+        <message>
+            <source>%1 already exists. Replace it?</source>
             <translation type="unfinished" />
         </message>
     </context>

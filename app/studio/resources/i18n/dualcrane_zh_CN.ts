@@ -213,28 +213,12 @@
             <translation>正在连接两台驱动器…</translation>
         </message>
         <message>
-            <source>Arm refused: connect the drives first.</source>
-            <translation>使能被拒绝：请先连接驱动器。</translation>
-        </message>
-        <message>
             <source>Arming both drives…</source>
             <translation>正在使能两台驱动器…</translation>
         </message>
         <message>
-            <source>Start refused: no drives connected.</source>
-            <translation>启动被拒绝：未连接驱动器。</translation>
-        </message>
-        <message>
-            <source>Start refused: a move is already running.</source>
-            <translation>启动被拒绝：已有运动在进行。</translation>
-        </message>
-        <message>
             <source>Stop: quick stop sent to both drives.</source>
             <translation>停止：已向两台驱动器发送快速停止。</translation>
-        </message>
-        <message>
-            <source>E-STOP pressed: no drives connected, nothing to stop.</source>
-            <translation>已按下急停：未连接驱动器，无需停止。</translation>
         </message>
         <message>
             <source>E-STOP pressed by the operator: quick stop sent to both drives; arming is locked until Fault reset.</source>
@@ -259,6 +243,110 @@
         <message>
             <source>Move not completed (%1): %2</source>
             <translation>运动未完成（%1）：%2</translation>
+        </message>
+        <message>
+            <source>Connect</source>
+            <translation>连接</translation>
+        </message>
+        <message>
+            <source>Disconnect</source>
+            <translation>断开</translation>
+        </message>
+        <message>
+            <source>Arm</source>
+            <translation>使能</translation>
+        </message>
+        <message>
+            <source>Disarm</source>
+            <translation>解除使能</translation>
+        </message>
+        <message>
+            <source>Start</source>
+            <translation>启动</translation>
+        </message>
+        <message>
+            <source>Stop</source>
+            <translation>停止</translation>
+        </message>
+        <message>
+            <source>E-STOP</source>
+            <translation>急停</translation>
+        </message>
+        <message>
+            <source>Fault reset</source>
+            <translation>故障复位</translation>
+        </message>
+        <message>
+            <source>a stop latched before the drive settings changed</source>
+            <translation>驱动器设置更改前已锁存的停止</translation>
+        </message>
+        <message>
+            <source>a stop latched before the drive settings changed (%1)</source>
+            <translation>驱动器设置更改前已锁存的停止（%1）</translation>
+        </message>
+        <message>
+            <source>New drive settings: %1 is carried over; fault reset after connecting.</source>
+            <translation>新的驱动器设置：%1 被保留；连接后请进行故障复位。</translation>
+        </message>
+        <message>
+            <source>Arm refused: %1</source>
+            <translation>使能被拒绝：%1</translation>
+        </message>
+        <message>
+            <source>Disarming both drives (no quick stop)…</source>
+            <translation>正在解除两台驱动器的使能（不快速停止）…</translation>
+        </message>
+        <message>
+            <source>no drives connected</source>
+            <translation>未连接驱动器</translation>
+        </message>
+        <message>
+            <source>Start refused: %1</source>
+            <translation>启动被拒绝：%1</translation>
+        </message>
+        <message>
+            <source>Run log: %1 (kept as %2 when the move ends)</source>
+            <translation>运行日志：%1（运动结束后保存为 %2）</translation>
+        </message>
+        <message>
+            <source>Stop: nothing connected, nothing to stop.</source>
+            <translation>停止：未连接任何设备，无需停止。</translation>
+        </message>
+        <message>
+            <source>E-STOP pressed: the drive settings are invalid, so nothing is connected and nothing can move.</source>
+            <translation>已按下急停：驱动器设置无效，因此未连接任何设备，也没有任何设备可以运动。</translation>
+        </message>
+        <message>
+            <source>E-STOP pressed: nothing is connected, so nothing was moving. The stop is latched: after connecting, Fault reset before arming.</source>
+            <translation>已按下急停：未连接任何设备，因此没有设备在运动。停止已锁存：连接后须先故障复位才能使能。</translation>
+        </message>
+        <message>
+            <source>E-STOP pressed: connecting cancelled; the stop is latched until Fault reset.</source>
+            <translation>已按下急停：连接已取消；停止锁存至故障复位。</translation>
+        </message>
+        <message>
+            <source>trolley %1</source>
+            <translation>小车 %1</translation>
+        </message>
+        <message>
+            <source>E-STOP pressed by the operator: quick stop sent; %1 does not answer (its link is down), its own watchdog has to stop it. Arming is locked until Fault reset.</source>
+            <translation>操作员按下急停：已发送快速停止；%1 无应答（链路中断），只能由其自身的看门狗停止。在故障复位之前禁止使能。</translation>
+        </message>
+        <message>
+            <source>E-STOP pressed by the operator: neither drive answers (links down); only their own watchdogs can stop them. Arming is locked until Fault reset.</source>
+            <translation>操作员按下急停：两台驱动器均无应答（链路中断）；只能由其自身的看门狗停止。在故障复位之前禁止使能。</translation>
+        </message>
+        <message>
+            <source>Fault reset of both drives…</source>
+            <translation>正在对两台驱动器进行故障复位…</translation>
+        </message>
+        <message>
+            <source>Run log written: %1</source>
+            <translation>运行日志已写入：%1</translation>
+        </message>
+        <message>
+            <source>Run log kept: %1</source>
+            <translation>运行日志已保存：%1</translation>
         </message>
     </context>
     <context>
@@ -477,14 +565,6 @@
                 <numerusform>限值检查：拒绝，%n 处违规。启动已锁定。</numerusform>
             </translation>
         </message>
-        <message>
-            <source>both drives must be armed first (controller is %1)</source>
-            <translation>必须先使能两台驱动器（控制器状态：%1）</translation>
-        </message>
-        <message>
-            <source>both drives must report operation enabled</source>
-            <translation>两台驱动器都必须报告“运行使能”</translation>
-        </message>
         <message numerus="yes">
             <source>the plan fails its limit check (%n violation(s))</source>
             <translation>
@@ -524,20 +604,8 @@
             <translation>实际 %1 m，指令 %2 m</translation>
         </message>
         <message>
-            <source>tracking error %1 mm, speed %2 m/s</source>
-            <translation>跟踪误差 %1 mm，速度 %2 m/s</translation>
-        </message>
-        <message>
             <source>missed replies: %1</source>
             <translation>未应答次数：%1</translation>
-        </message>
-        <message>
-            <source>&lt;b&gt;Controller: %1&lt;/b&gt;</source>
-            <translation>&lt;b&gt;控制器：%1&lt;/b&gt;</translation>
-        </message>
-        <message>
-            <source>&lt;span style='color:#b00020'&gt;&lt;b&gt;E-STOP latched&lt;/b&gt;: fault reset to go on&lt;/span&gt;</source>
-            <translation>&lt;span style='color:#b00020'&gt;&lt;b&gt;急停已锁存&lt;/b&gt;：故障复位后才能继续&lt;/span&gt;</translation>
         </message>
         <message>
             <source>t = %1 / %2 s</source>
@@ -548,24 +616,12 @@
             <translation>间距误差 %1 mm（最大 %2）</translation>
         </message>
         <message>
-            <source>&lt;span style='color:#b00020'&gt;stopped: %1&lt;/span&gt;</source>
-            <translation>&lt;span style='color:#b00020'&gt;已停止：%1&lt;/span&gt;</translation>
-        </message>
-        <message>
             <source>trolley %1: </source>
             <translation>小车 %1：</translation>
         </message>
         <message>
-            <source>Connect refused: already connected.</source>
-            <translation>连接被拒绝：已经连接。</translation>
-        </message>
-        <message>
             <source>Connect refused: %1</source>
             <translation>连接被拒绝：%1</translation>
-        </message>
-        <message>
-            <source>Arm refused: the drives must be connected, idle and without a latched E-STOP.</source>
-            <translation>使能被拒绝：驱动器必须已连接、空闲且没有锁存的急停。</translation>
         </message>
         <message>
             <source>Start refused: %1.</source>
@@ -574,6 +630,309 @@
         <message>
             <source>Start: %1</source>
             <translation>启动：%1</translation>
+        </message>
+        <message>
+            <source>Travel min [m]</source>
+            <translation>行程下限 [m]</translation>
+        </message>
+        <message>
+            <source>Travel max [m]</source>
+            <translation>行程上限 [m]</translation>
+        </message>
+        <message>
+            <source>Max speed [m/s]</source>
+            <translation>最大速度 [m/s]</translation>
+        </message>
+        <message>
+            <source>Max accel. [m/s²]</source>
+            <translation>最大加速度 [m/s²]</translation>
+        </message>
+        <message>
+            <source>Tracking limit [m]</source>
+            <translation>跟踪误差限值 [m]</translation>
+        </message>
+        <message>
+            <source>Save event log…</source>
+            <translation>保存事件日志…</translation>
+        </message>
+        <message>
+            <source>Write the whole event log to a text file</source>
+            <translation>将完整的事件日志写入文本文件</translation>
+        </message>
+        <message>
+            <source>Disarm</source>
+            <translation>解除使能</translation>
+        </message>
+        <message>
+            <source>Both drives back to ready to switch on, without a quick stop (nothing is latched)</source>
+            <translation>两台驱动器回到“准备接通”状态，不快速停止（不锁存任何停止）</translation>
+        </message>
+        <message>
+            <source>Quick stop of both trolleys (a controlled stop, category 1); latches until Fault reset when the drives were armed</source>
+            <translation>两台小车快速停止（受控停止，类别 1）；若驱动器已使能，则锁存至故障复位</translation>
+        </message>
+        <message>
+            <source>Clears a latched stop: both drives through fault reset, confirmed by their status words</source>
+            <translation>清除已锁存的停止：两台驱动器执行故障复位，并由其状态字确认</translation>
+        </message>
+        <message>
+            <source>Inject fault</source>
+            <translation>注入故障</translation>
+        </message>
+        <message>
+            <source>Drop link</source>
+            <translation>断开链路</translation>
+        </message>
+        <message>
+            <source>Stall</source>
+            <translation>堵转</translation>
+        </message>
+        <message>
+            <source>Controller</source>
+            <translation>控制器</translation>
+        </message>
+        <message>
+            <source>the preview predicts a slack rope (a hook load falls to %1 kN)</source>
+            <translation>预览预测会出现松绳（吊钩载荷降至 %1 kN）</translation>
+        </message>
+        <message>
+            <source>Predicted swing and hook loads: no preview yet.</source>
+            <translation>预测摆动与吊钩载荷：尚无预览。</translation>
+        </message>
+        <message>
+            <source>θ1max %1, residual %2, hook load %3 … %4 kN</source>
+            <translation>θ1max %1，残余 %2，吊钩载荷 %3 … %4 kN</translation>
+        </message>
+        <message>
+            <source>Load check (%1): REFUSED, predicted slack rope. %2. Start is locked.</source>
+            <translation>载荷检查（%1）：拒绝，预测会出现松绳。%2。启动已锁定。</translation>
+        </message>
+        <message>
+            <source>Load check (%1): passed, no slack rope. %2.</source>
+            <translation>载荷检查（%1）：通过，无松绳。%2。</translation>
+        </message>
+        <message>
+            <source>Arming both drives…</source>
+            <translation>正在使能两台驱动器…</translation>
+        </message>
+        <message>
+            <source>Moving: the drives follow the plan shown.</source>
+            <translation>运动中：驱动器按所示计划运行。</translation>
+        </message>
+        <message>
+            <source>Stopping both trolleys…</source>
+            <translation>正在停止两台小车…</translation>
+        </message>
+        <message>
+            <source>Ready to start</source>
+            <translation>可以启动</translation>
+        </message>
+        <message>
+            <source>Not ready to start: %1</source>
+            <translation>无法启动：%1</translation>
+        </message>
+        <message>
+            <source>Ready to arm</source>
+            <translation>可以使能</translation>
+        </message>
+        <message>
+            <source>Not ready to arm: %1</source>
+            <translation>无法使能：%1</translation>
+        </message>
+        <message>
+            <source>%1 of %2 cycles of this move ran late</source>
+            <translation>本次运动 %2 个周期中有 %1 个延迟</translation>
+        </message>
+        <message>
+            <source>the latest cycle woke %1 ms late</source>
+            <translation>最近一个周期延迟了 %1 ms</translation>
+        </message>
+        <message>
+            <source>⚠ Controller cycles late: %1. A drive quick-stops itself when no setpoint arrives for %2 ms (its watchdog).</source>
+            <translation>⚠ 控制器周期延迟：%1。驱动器在 %2 ms 内收不到设定点时会自行快速停止（其看门狗）。</translation>
+        </message>
+        <message>
+            <source>Enable both drives; they hold where they stand</source>
+            <translation>使能两台驱动器；小车保持在当前位置</translation>
+        </message>
+        <message>
+            <source>%1 mm</source>
+            <translation>%1 mm</translation>
+        </message>
+        <message>
+            <source>tracking error %1, speed %2 m/s</source>
+            <translation>跟踪误差 %1，速度 %2 m/s</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;%1&lt;/b&gt;</source>
+            <translation>&lt;b&gt;%1&lt;/b&gt;</translation>
+        </message>
+        <message>
+            <source>&lt;span style='color:#b00020'&gt;&lt;b&gt;%1 latched&lt;/b&gt;: Fault reset to go on&lt;/span&gt;</source>
+            <translation>&lt;span style='color:#b00020'&gt;&lt;b&gt;%1 已锁存&lt;/b&gt;：故障复位后才能继续&lt;/span&gt;</translation>
+        </message>
+        <message>
+            <source>E-STOP</source>
+            <translation>急停</translation>
+        </message>
+        <message>
+            <source>spacing error —</source>
+            <translation>间距误差 —</translation>
+        </message>
+        <message>
+            <source>Stop reason: %1. %2</source>
+            <translation>停止原因：%1。%2</translation>
+        </message>
+        <message>
+            <source>Warning: %1 controller cycles late so far in this move (latest %2 ms late). Late cycles delay setpoints; a drive's watchdog stops it when they stay away too long.</source>
+            <translation>警告：本次运动至今已有 %1 个控制器周期延迟（最近一次延迟 %2 ms）。周期延迟会推迟设定点；设定点中断过久时驱动器的看门狗会使其停止。</translation>
+        </message>
+        <message>
+            <source>Save event log</source>
+            <translation>保存事件日志</translation>
+        </message>
+        <message>
+            <source>Text files (*.txt);;All files (*)</source>
+            <translation>文本文件 (*.txt);;所有文件 (*)</translation>
+        </message>
+        <message>
+            <source>Event log saved: %1</source>
+            <translation>事件日志已保存：%1</translation>
+        </message>
+        <message>
+            <source>Event log not saved: %1</source>
+            <translation>事件日志未保存：%1</translation>
+        </message>
+        <message>
+            <source>Arm refused: %1.</source>
+            <translation>使能被拒绝：%1。</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::DriveNames</name>
+        <message>
+            <source>Not ready to switch on</source>
+            <translation>未准备好接通</translation>
+        </message>
+        <message>
+            <source>Switch on disabled</source>
+            <translation>禁止接通</translation>
+        </message>
+        <message>
+            <source>Ready to switch on</source>
+            <translation>准备接通</translation>
+        </message>
+        <message>
+            <source>Switched on</source>
+            <translation>已接通</translation>
+        </message>
+        <message>
+            <source>Operation enabled</source>
+            <translation>运行已使能</translation>
+        </message>
+        <message>
+            <source>Quick stop active</source>
+            <translation>快速停止激活</translation>
+        </message>
+        <message>
+            <source>Fault reaction active</source>
+            <translation>故障响应激活</translation>
+        </message>
+        <message>
+            <source>Fault</source>
+            <translation>故障</translation>
+        </message>
+        <message>
+            <source>Unknown state</source>
+            <translation>未知状态</translation>
+        </message>
+        <message>
+            <source>disconnected</source>
+            <translation>未连接</translation>
+        </message>
+        <message>
+            <source>connecting</source>
+            <translation>连接中</translation>
+        </message>
+        <message>
+            <source>connected</source>
+            <translation>已连接</translation>
+        </message>
+        <message>
+            <source>arming</source>
+            <translation>使能中</translation>
+        </message>
+        <message>
+            <source>armed</source>
+            <translation>已使能</translation>
+        </message>
+        <message>
+            <source>running</source>
+            <translation>运动中</translation>
+        </message>
+        <message>
+            <source>stopping</source>
+            <translation>停止中</translation>
+        </message>
+        <message>
+            <source>stopped</source>
+            <translation>已停止</translation>
+        </message>
+        <message>
+            <source>none</source>
+            <translation>无</translation>
+        </message>
+        <message>
+            <source>operator stop</source>
+            <translation>操作员停止</translation>
+        </message>
+        <message>
+            <source>E-STOP</source>
+            <translation>急停</translation>
+        </message>
+        <message>
+            <source>drive fault</source>
+            <translation>驱动器故障</translation>
+        </message>
+        <message>
+            <source>drive left operation</source>
+            <translation>驱动器退出运行</translation>
+        </message>
+        <message>
+            <source>reply timeout</source>
+            <translation>应答超时</translation>
+        </message>
+        <message>
+            <source>link lost</source>
+            <translation>链路丢失</translation>
+        </message>
+        <message>
+            <source>tracking error</source>
+            <translation>跟踪误差</translation>
+        </message>
+        <message>
+            <source>spacing error</source>
+            <translation>间距误差</translation>
+        </message>
+        <message>
+            <source>stop timeout</source>
+            <translation>停止超时</translation>
+        </message>
+        <message>
+            <source>settle timeout</source>
+            <translation>稳定超时</translation>
+        </message>
+        <message>
+            <source>run log failed</source>
+            <translation>运行日志写入失败</translation>
+        </message>
+        <message>
+            <source>another master</source>
+            <translation>另一主站</translation>
+        </message>
+        <message>
+            <source>internal</source>
+            <translation>内部错误</translation>
         </message>
     </context>
     <context>
@@ -618,6 +977,26 @@
             <source>State of both trolley drives. Click for the drive console.</source>
             <translation>两台小车驱动器的状态。点击打开驱动器控制台。</translation>
         </message>
+        <message>
+            <source>Drives: stop latched</source>
+            <translation>驱动器：停止已锁存</translation>
+        </message>
+        <message>
+            <source>T1 · T2 not connected</source>
+            <translation>T1 · T2 未连接</translation>
+        </message>
+        <message>
+            <source>T%1 %2</source>
+            <translation>T%1 %2</translation>
+        </message>
+        <message>
+            <source>LINK DOWN</source>
+            <translation>链路中断</translation>
+        </message>
+        <message>
+            <source>Stop: %1</source>
+            <translation>停止：%1</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::Export</name>
@@ -635,6 +1014,26 @@
         <message>
             <source>Allowed: %1</source>
             <translation>允许范围：%1</translation>
+        </message>
+        <message>
+            <source>“%1” is outside what the field can hold</source>
+            <translation>“%1”超出了该字段能容纳的范围</translation>
+        </message>
+        <message>
+            <source>the field was left empty</source>
+            <translation>该字段为空</translation>
+        </message>
+        <message>
+            <source>“%1” is not a number</source>
+            <translation>“%1”不是数字</translation>
+        </message>
+        <message>
+            <source>%1; the field keeps %2</source>
+            <translation>%1；该字段保持 %2</translation>
+        </message>
+        <message>
+            <source>Enter or leaving the field applies a typed value; a decimal comma is read as a point.</source>
+            <translation>按回车或离开字段后输入的数值才生效；小数逗号按小数点处理。</translation>
         </message>
     </context>
     <context>
@@ -694,10 +1093,6 @@
         <message>
             <source>Open configuration</source>
             <translation>打开配置</translation>
-        </message>
-        <message>
-            <source>E-STOP: stop sent to both drives (%1)</source>
-            <translation>急停：已向两台驱动器发送停止命令（%1）</translation>
         </message>
         <message>
             <source>&amp;File</source>
@@ -1053,6 +1448,62 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Impulses of the chosen shaper</source>
             <translation>所选整形器的脉冲</translation>
         </message>
+        <message>
+            <source>The case is locked while the drives are armed or moving.</source>
+            <translation>驱动器使能或运动期间，工况已锁定。</translation>
+        </message>
+        <message>
+            <source>E-STOP (%1): nothing connected, nothing was moving; latched for the next connect</source>
+            <translation>急停（%1）：未连接任何设备，没有设备在运动；已锁存至下次连接</translation>
+        </message>
+        <message>
+            <source>E-STOP (%1): quick stop sent; a drive whose link is down is left to its own watchdog</source>
+            <translation>急停（%1）：已发送快速停止；链路中断的驱动器只能由其自身的看门狗停止</translation>
+        </message>
+        <message>
+            <source>E-STOP (%1): quick stop sent to both drives</source>
+            <translation>急停（%1）：已向两台驱动器发送快速停止</translation>
+        </message>
+        <message>
+            <source>%1 (design)</source>
+            <translation>%1（设计）</translation>
+        </message>
+        <message>
+            <source>%1: typed value not applied yet (Enter applies it)</source>
+            <translation>%1：输入的数值尚未生效（按回车生效）</translation>
+        </message>
+        <message>
+            <source>%1: typed text refused</source>
+            <translation>%1：输入的文本被拒绝</translation>
+        </message>
+        <message>
+            <source>%1 refused</source>
+            <translation>%1 被拒绝</translation>
+        </message>
+        <message>
+            <source>the preview failed</source>
+            <translation>预览失败</translation>
+        </message>
+        <message>
+            <source>no preview yet</source>
+            <translation>尚无预览</translation>
+        </message>
+        <message>
+            <source>the preview of the edited case is still being computed</source>
+            <translation>修改后工况的预览仍在计算中</translation>
+        </message>
+        <message>
+            <source>Case locked while the drives are armed or moving: the preview is what they follow. Disarm, or stop, to edit.</source>
+            <translation>驱动器使能或运动期间工况已锁定：驱动器按此预览运行。解除使能或停止后才能编辑。</translation>
+        </message>
+        <message>
+            <source>Not closed: the drives are armed or moving. Stop or disarm them first.</source>
+            <translation>未关闭：驱动器已使能或正在运动。请先停止或解除使能。</translation>
+        </message>
+        <message>
+            <source>Not opened: the drives are armed or moving and follow the case shown. Stop or disarm them first.</source>
+            <translation>未打开：驱动器已使能或正在运动，并按所示工况运行。请先停止或解除使能。</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::MetricsPanel</name>
@@ -1301,6 +1752,25 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>S-curve (jerk-limited)</source>
             <translation>S 曲线（限加加速度）</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::NumberText</name>
+        <message>
+            <source>“%1” has more than one separator: type the number without thousands separators, with one decimal point (e.g. 1234.5)</source>
+            <translation>“%1”含有多个分隔符：请输入不带千位分隔符、只有一个小数点的数字（例如 1234.5）</translation>
+        </message>
+        <message>
+            <source>“%1” is not a number</source>
+            <translation>“%1”不是数字</translation>
+        </message>
+        <message>
+            <source>“%1” is ambiguous: is the comma a decimal point or a thousands separator? Type it with a point (e.g. %2) or without separators (e.g. %3)</source>
+            <translation>“%1”有歧义：逗号是小数点还是千位分隔符？请用小数点输入（例如 %2）或不带分隔符输入（例如 %3）</translation>
+        </message>
+        <message>
+            <source>“%1” is out of range</source>
+            <translation>“%1”超出范围</translation>
         </message>
     </context>
     <context>
@@ -1626,6 +2096,13 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>ω/ωd = %1, V = %2 %</source>
             <translation>ω/ωd = %1，V = %2 %</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::SoftModal</name>
+        <message>
+            <source>%1 already exists. Replace it?</source>
+            <translation>%1 已存在。是否替换？</translation>
         </message>
     </context>
     <context>

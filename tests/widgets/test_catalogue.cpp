@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Simplified Chinese catalogue is complete: every text of the studio has a translation
+// (lupdate marks new ones "unfinished"; none may stay so), and the compiled catalogue carries
+// the operator's drive texts.
+#include <QFile>
+#include <QTranslator>
+#include <QXmlStreamReader>
+#include <QtTest>
+
+class TestCatalogue : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void everySourceTextHasAChineseTranslation() {
+    QFile f(QStringLiteral(QT_TESTCASE_SOURCEDIR
+                           "/../../app/studio/resources/i18n/dualcrane_zh_CN.ts"));
+    QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(f.fileName()));
+    QXmlStreamReader xml(&f);
+    QString context, source;
+    QStringList untranslated;
+    int messages = 0;
+    while (!xml.atEnd()) {
+      xml.readNext();
+      if (!xml.isStartElement()) continue;
+      if (xml.name() == QLatin1String("name")) {
+        context = xml.readElementText();
+      } else if (xml.name() == QLatin1String("source")) {
+        source = xml.readElementText();
+        ++messages;
+      } else if (xml.name() == QLatin1String("translation")) {
+        const bool unfinished =
+            xml.attributes().value(QLatin1String("type")) == QLatin1String("unfinished");
+        const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+        if (unfinished || text.trimmed().isEmpty()) untranslated << context + ": " + source;
+      }
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QVERIFY(messages > 400);
+    QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(QLatin1Char('\n'))));
+  }
+
+  void theCompiledCatalogueHasTheDriveTexts() {
+    QTranslator t;
+    QVERIFY(t.load(QStringLiteral("dualcrane_zh_CN"), QStringLiteral(DUALCRANE_I18N_DIR)));
+    QCOMPARE(t.translate("dualcrane::DriveConsole", "Not ready to arm: %1"),
+             QStringLiteral("无法使能：%1"));
+    QCOMPARE(t.translate("dualcrane::DriveNames", "Quick stop active"),
+             QStringLiteral("快速停止激活"));
+    QCOMPARE(t.translate("dualcrane::DriveConsole", "Disarm"), QStringLiteral("解除使能"));
+  }
+};
+
+QTEST_MAIN(TestCatalogue)
+#include "test_catalogue.moc"
