@@ -236,6 +236,35 @@ bool DriveAdapter::ensureController() {
         QStringLiteral("in-progress-%1.csv").arg(QCoreApplication::applicationPid()));
     opt.log_path = QDir::toNativeSeparators(live_log_).toStdString();
   }
+  // The built-in trolleys are one rig: a model made for other settings (another spacing, say)
+  // means a new rig, both trolleys at their initial positions, not one kept and one new.
+  {
+    const std::lock_guard lock(shared_->mu);
+    bool same = true, any = false;
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (cfg_.drives[i].transport != Transport::Sim) continue;
+      any = any || shared_->models[i];
+      same =
+          same && shared_->models[i] && shared_->model_cfg[i] == model_fingerprint(cfg_.drives[i]);
+    }
+    if (!same) {
+      shared_->models = {};
+      shared_->model_cfg = {};
+      if (any) {
+        QMetaObject::invokeMethod(
+            this,
+            [this, x1 = cfg_.drives[0].sim.initial_position_m,
+             x2 = cfg_.drives[1].sim.initial_position_m] {
+              emit message(tr("New simulated rig for the new settings: trolley 1 at %1 m, "
+                              "trolley 2 at %2 m.")
+                               .arg(x1)
+                               .arg(x2),
+                           false);
+            },
+            Qt::QueuedConnection);
+      }
+    }
+  }
   std::weak_ptr<Shared> weak = shared_;
   opt.make_drive = [weak](int index, const DriveConfig& dc,
                           boost::asio::io_context& io) -> std::shared_ptr<TrolleyDrive> {

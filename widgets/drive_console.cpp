@@ -327,8 +327,8 @@ QWidget* DriveConsole::buildControls() {
       QT_TR_NOOP(
           "Both drives back to ready to switch on, without a quick stop (nothing is latched)"));
   tip(stopButton_,
-      QT_TR_NOOP("Quick stop of both trolleys (a controlled stop, category 1); latches until Fault "
-                 "reset when the drives were armed"));
+      QT_TR_NOOP("Quick stop of both trolleys (a controlled stop, category 2: they decelerate "
+                 "and hold); latches until Fault reset when the drives were armed"));
   tip(resetButton_,
       QT_TR_NOOP(
           "Clears a latched stop: both drives through fault reset, confirmed by their status "
@@ -369,7 +369,7 @@ QWidget* DriveConsole::buildControls() {
   connect(disarmButton_, &QPushButton::clicked, this, &DriveConsole::disarm);
   connect(startButton_, &QPushButton::clicked, this, &DriveConsole::startMove);
   connect(stopButton_, &QPushButton::clicked, this, &DriveConsole::stop);
-  connect(resetButton_, &QPushButton::clicked, this, &DriveConsole::faultReset);
+  connect(resetButton_, &QPushButton::clicked, this, &DriveConsole::confirmFaultReset);
   return box;
 }
 
@@ -1028,8 +1028,11 @@ void DriveConsole::connectDrives() {
               true);
     return;
   }
+  // The form's settings apply to a connect from Disconnected; a reconnect (after a link loss)
+  // keeps the drives it has.
   QString error;
-  if (!adapter_->setDrivesConfig(drivesConfig(), &error)) {
+  if (adapter_->snapshot().state == ControllerState::Disconnected &&
+      !adapter_->setDrivesConfig(drivesConfig(), &error)) {
     appendLog(tr("Connect refused: %1").arg(error), true);
     return;
   }
@@ -1083,6 +1086,25 @@ void DriveConsole::emergencyStop() {
 
 void DriveConsole::faultReset() {
   adapter_->faultReset();
+}
+
+void DriveConsole::confirmFaultReset() {
+  // Clearing a latched stop is the step back towards motion: asked, never by accident. The
+  // question is no modal dialog; the E-STOP stays live meanwhile.
+  if (adapter_->stopLatched()) {
+    const Snapshot& s = adapter_->snapshot();
+    const QString what = s.stop_reason != StopReason::None ? stop_reason_name(s.stop_reason)
+                         : s.estop_latched                 ? stop_reason_name(StopReason::EStop)
+                                                           : tr("stop");
+    const auto answer =
+        ask_question(this, tr("Fault reset"),
+                     tr("Clear the latched stop (%1) of both drives? Arming is possible again "
+                        "afterwards: make sure the cause is gone and nobody is under the load.")
+                         .arg(what),
+                     QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer != QMessageBox::Yes) return;
+  }
+  faultReset();
 }
 
 void DriveConsole::injectFault(int drive) {

@@ -95,6 +95,8 @@ class DriveConsole : public QWidget {
   // Quick stop of both drives at once, from any state (the main window's E-STOP).
   void emergencyStop();
   void faultReset();
+  // The Fault reset button: asks first when a stop is latched, then faultReset().
+  void confirmFaultReset();
   // Simulator faults (simulated drives only), drive = 0 or 1.
   void injectFault(int drive);
   void dropLink(int drive);

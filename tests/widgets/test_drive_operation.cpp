@@ -6,9 +6,11 @@
 #include <QDir>
 #include <QFile>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 #include <cmath>
 
@@ -18,6 +20,7 @@
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/scenario.hpp"
+#include "soft_modal.hpp"
 
 using namespace dualcrane;
 using drivers::ControllerState;
@@ -140,9 +143,30 @@ class TestDriveOperation : public QObject {
     // The plan now starts where trolley 1 stands.
     QVERIFY(std::abs(dc.currentPlan()->commanded_position(0, 0.0) - x1) < 1e-3);
 
-    // Only an explicit fault reset clears it; then arming is possible again.
+    // Only an explicit fault reset clears it, and the button asks first (no modal dialog: the
+    // E-STOP stays live). Cancel keeps the latch.
     QVERIFY(button(dc, "faultResetButton")->isEnabled());
-    dc.faultReset();
+    const auto answer = [](QMessageBox::StandardButton b) {
+      QTimer::singleShot(0, [b] {
+        QMessageBox* box = nullptr;
+        if (!QTest::qWaitFor(
+                [&] {
+                  for (QDialog* d : open_dialogs())
+                    if ((box = qobject_cast<QMessageBox*>(d))) return true;
+                  return false;
+                },
+                kTimeoutMs))
+          return;
+        box->button(b)->click();
+      });
+    };
+    answer(QMessageBox::Cancel);
+    button(dc, "faultResetButton")->click();
+    QTest::qWait(300);
+    QVERIFY(dc.adapter()->stopLatched());
+    QCOMPARE(state(dc), ControllerState::Stopped);
+    answer(QMessageBox::Yes);
+    button(dc, "faultResetButton")->click();
     QTRY_VERIFY_WITH_TIMEOUT(
         state(dc) == ControllerState::Connected && !dc.adapter()->stopLatched(), kTimeoutMs);
     QVERIFY(arm(dc));
@@ -167,6 +191,34 @@ class TestDriveOperation : public QObject {
     QVERIFY(dc.adapter()->stopLatched());
     QVERIFY(!dc.canArm());
     QVERIFY(dc.logText().contains(QStringLiteral("carried over")));
+  }
+
+  void aNewSpacingMakesANewSimulatedRigNotHalfOfOne() {
+    Console c;
+    DriveConsole& dc = c.dc;
+    setPlan(dc, shortMove());
+    QVERIFY(connectDrives(dc));
+    QVERIFY(arm(dc));
+    QSignalSpy finished(dc.adapter(), &DriveAdapter::moveFinished);
+    dc.startMove();
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+    QVERIFY(std::abs(position(dc, 0) - 2.0) < 0.01);
+    dc.disarm();
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Connected, kTimeoutMs);
+    dc.disconnectDrives();
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Disconnected, kTimeoutMs);
+    // Same settings: the trolleys stay where the move left them, connected or not.
+    QVERIFY(std::abs(dc.currentPlan()->commanded_position(0, 0.0) - 2.0) < 0.01);
+    // The built-in rig follows the crane's spacing: both trolleys anew, 0 m and 5 m.
+    Config narrower = shortMove();
+    narrower.crane.trolley_spacing = 5.0;
+    setPlan(dc, narrower);
+    QVERIFY(connectDrives(dc));
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canArm(), kTimeoutMs);
+    QVERIFY(std::abs(position(dc, 0)) < 1e-6);
+    QVERIFY(std::abs(position(dc, 1) - 5.0) < 1e-6);
+    QVERIFY2(dc.violations().empty(),
+             dc.violations().empty() ? "" : dc.violations().front().message.c_str());
   }
 
   void disarmDisablesBothWithoutAQuickStop() {

@@ -342,6 +342,10 @@
             <source>Run log kept: %1</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>New simulated rig for the new settings: trolley 1 at %1 m, trolley 2 at %2 m.</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveConsole</name>
@@ -664,10 +668,6 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Quick stop of both trolleys (a controlled stop, category 1); latches until Fault reset when the drives were armed</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Clears a latched stop: both drives through fault reset, confirmed by their status words</source>
             <translation type="unfinished" />
         </message>
@@ -801,6 +801,18 @@
         </message>
         <message>
             <source>Arm refused: %1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Quick stop of both trolleys (a controlled stop, category 2: they decelerate and hold); latches until Fault reset when the drives were armed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stop</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Clear the latched stop (%1) of both drives? Arming is possible again afterwards: make sure the cause is gone and nobody is under the load.</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -348,6 +348,10 @@
             <source>Run log kept: %1</source>
             <translation>运行日志已保存：%1</translation>
         </message>
+        <message>
+            <source>New simulated rig for the new settings: trolley 1 at %1 m, trolley 2 at %2 m.</source>
+            <translation>按新设置建立新的仿真设备：小车 1 位于 %1 m，小车 2 位于 %2 m。</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveConsole</name>
@@ -668,10 +672,6 @@
             <translation>两台驱动器回到“准备接通”状态，不快速停止（不锁存任何停止）</translation>
         </message>
         <message>
-            <source>Quick stop of both trolleys (a controlled stop, category 1); latches until Fault reset when the drives were armed</source>
-            <translation>两台小车快速停止（受控停止，类别 1）；若驱动器已使能，则锁存至故障复位</translation>
-        </message>
-        <message>
             <source>Clears a latched stop: both drives through fault reset, confirmed by their status words</source>
             <translation>清除已锁存的停止：两台驱动器执行故障复位，并由其状态字确认</translation>
         </message>
@@ -806,6 +806,18 @@
         <message>
             <source>Arm refused: %1.</source>
             <translation>使能被拒绝：%1。</translation>
+        </message>
+        <message>
+            <source>Quick stop of both trolleys (a controlled stop, category 2: they decelerate and hold); latches until Fault reset when the drives were armed</source>
+            <translation>两台小车快速停止（受控停止，类别 2：减速并保持）；若驱动器已使能，则锁存至故障复位</translation>
+        </message>
+        <message>
+            <source>stop</source>
+            <translation>停止</translation>
+        </message>
+        <message>
+            <source>Clear the latched stop (%1) of both drives? Arming is possible again afterwards: make sure the cause is gone and nobody is under the load.</source>
+            <translation>清除两台驱动器已锁存的停止（%1）？清除后即可再次使能：请确认原因已排除且负载下方无人。</translation>
         </message>
     </context>
     <context>
