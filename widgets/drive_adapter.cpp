@@ -11,6 +11,7 @@
 #include <mutex>
 #include <optional>
 
+#include "drive_names.hpp"
 #include "dualcrane/drivers/modbus_client.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/params.hpp"
@@ -177,7 +178,7 @@ Permission DriveAdapter::permission(Command c) const {
 bool DriveAdapter::refuse(Command c) {
   const Permission p = permission(c);
   if (p.ok) return false;
-  emit message(tr("%1 refused: %2").arg(command_name(c), QString::fromStdString(p.why)), true);
+  emit message(tr("%1 refused: %2").arg(command_name(c), permission_text(p.why)), true);
   emit commandFinished(QString::fromLatin1(to_string(c)), false, QString::fromStdString(p.why));
   return true;
 }
@@ -406,10 +407,10 @@ void DriveAdapter::disarm() {
 void DriveAdapter::start(const MotionPlan& plan) {
   if (!controller_ || permission(Command::Start).ok == false) {
     const Permission p = permission(Command::Start);
-    const QString why = controller_ ? QString::fromStdString(p.why) : tr("no drives connected");
+    const QString why = controller_ ? permission_text(p.why) : tr("no drives connected");
     emit message(tr("Start refused: %1").arg(why), true);
     RunSummary s;
-    s.stop_message = why.toStdString();
+    s.stop_message = controller_ ? p.why : "no drives connected";
     emit moveFinished(s);
     return;
   }

@@ -744,7 +744,7 @@ bool DriveConsole::canArm(QString* whyNot) const {
   QStringList why;
   const Permission p = adapter_->permission(Command::Arm);
   const QString nr = fromStd(adapter_->snapshot().not_ready_to_arm);
-  if (!p.ok) why << fromStd(p.why);
+  if (!p.ok) why << permission_text(p.why);
   if (!nr.isEmpty() && nr != fromStd(p.why)) why << nr;
   why << case_reasons_;
   if (whyNot) *whyNot = why.join(QStringLiteral("; "));
@@ -758,7 +758,7 @@ bool DriveConsole::canDisarm() const {
 bool DriveConsole::canStart(QString* whyNot) const {
   QStringList why;
   const Permission p = adapter_->permission(Command::Start);
-  if (!p.ok) why << fromStd(p.why);
+  if (!p.ok) why << permission_text(p.why);
   why << case_reasons_;
   if (!planProblem_.isEmpty()) {
     why << planProblem_;
@@ -835,9 +835,9 @@ void DriveConsole::refresh() {
   const ControllerState st = s.state;
   QString why;
   connectButton_->setEnabled(canConnect());
-  connectButton_->setToolTip(fromStd(adapter_->permission(Command::Connect).why));
+  connectButton_->setToolTip(permission_text(adapter_->permission(Command::Connect).why));
   disconnectButton_->setEnabled(canDisconnect());
-  disconnectButton_->setToolTip(fromStd(adapter_->permission(Command::Disconnect).why));
+  disconnectButton_->setToolTip(permission_text(adapter_->permission(Command::Disconnect).why));
   armButton_->setEnabled(canArm(&why));
   armButton_->setToolTip(why.isEmpty() ? tr("Enable both drives; they hold where they stand")
                                        : tr("Locked: %1").arg(why));
@@ -1024,8 +1024,9 @@ void DriveConsole::saveLogDialog() {
 
 void DriveConsole::connectDrives() {
   if (!canConnect()) {
-    appendLog(tr("Connect refused: %1").arg(fromStd(adapter_->permission(Command::Connect).why)),
-              true);
+    appendLog(
+        tr("Connect refused: %1").arg(permission_text(adapter_->permission(Command::Connect).why)),
+        true);
     return;
   }
   // The form's settings apply to a connect from Disconnected; a reconnect (after a link loss)

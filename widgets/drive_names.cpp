@@ -90,4 +90,42 @@ QString stop_reason_name(StopReason r) {
   return QString::fromLatin1(to_string(r));
 }
 
+QString permission_text(const std::string& why) {
+  const QString w = QString::fromStdString(why);
+  if (w == QLatin1String("nothing connected"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "nothing connected");
+  if (w == QLatin1String("stop latched: fault reset first"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "stop latched: fault reset first");
+  if (w == QLatin1String("not connected"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "not connected");
+  if (w == QLatin1String("not while running; stop first"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "not while running; stop first");
+  if (w == QLatin1String("not armed"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "not armed");
+  if (w == QLatin1String("not armed; arm first"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "not armed; arm first");
+  if (w == QLatin1String("not connected: the reset needs both drives to answer")) {
+    return QCoreApplication::translate("dualcrane::DriveNames",
+                                       "not connected: the reset needs both drives to answer");
+  }
+  // "not while <state>" and "not while <state>; stop or disarm first"
+  static const QString kWhile = QStringLiteral("not while ");
+  static const QString kFirst = QStringLiteral("; stop or disarm first");
+  if (w.startsWith(kWhile)) {
+    const bool first = w.endsWith(kFirst);
+    const QString state =
+        w.mid(kWhile.size(), w.size() - kWhile.size() - (first ? kFirst.size() : 0));
+    for (int i = 0; i <= static_cast<int>(ControllerState::Stopped); ++i) {
+      const auto s = static_cast<ControllerState>(i);
+      if (state != QLatin1String(to_string(s))) continue;
+      return first ? QCoreApplication::translate("dualcrane::DriveNames",
+                                                 "not while %1; stop or disarm first")
+                         .arg(controller_state_name(s))
+                   : QCoreApplication::translate("dualcrane::DriveNames", "not while %1")
+                         .arg(controller_state_name(s));
+    }
+  }
+  return w;
+}
+
 }  // namespace dualcrane

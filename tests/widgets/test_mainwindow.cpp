@@ -243,6 +243,7 @@ class TestMainWindow : public QObject {
     using drivers::ControllerState;
     dc->connectDrives();
     QTRY_COMPARE_WITH_TIMEOUT(a->snapshot().state, ControllerState::Connected, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(dc->canArm(), 20000);  // both drives answered since connecting
     dc->arm();
     QTRY_VERIFY_WITH_TIMEOUT(a->snapshot().state == ControllerState::Armed && dc->canStart(),
                              10000);

@@ -942,6 +942,42 @@
             <source>internal</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>nothing connected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stop latched: fault reset first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not connected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not while running; stop first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not armed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not armed; arm first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not connected: the reset needs both drives to answer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not while %1; stop or disarm first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not while %1</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveStateChip</name>

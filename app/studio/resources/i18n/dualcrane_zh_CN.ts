@@ -946,6 +946,42 @@
             <source>internal</source>
             <translation>内部错误</translation>
         </message>
+        <message>
+            <source>nothing connected</source>
+            <translation>未连接任何设备</translation>
+        </message>
+        <message>
+            <source>stop latched: fault reset first</source>
+            <translation>停止已锁存：请先故障复位</translation>
+        </message>
+        <message>
+            <source>not connected</source>
+            <translation>未连接</translation>
+        </message>
+        <message>
+            <source>not while running; stop first</source>
+            <translation>运动中不可；请先停止</translation>
+        </message>
+        <message>
+            <source>not armed</source>
+            <translation>未使能</translation>
+        </message>
+        <message>
+            <source>not armed; arm first</source>
+            <translation>未使能；请先使能</translation>
+        </message>
+        <message>
+            <source>not connected: the reset needs both drives to answer</source>
+            <translation>未连接：复位需要两台驱动器都应答</translation>
+        </message>
+        <message>
+            <source>not while %1; stop or disarm first</source>
+            <translation>%1时不可；请先停止或解除使能</translation>
+        </message>
+        <message>
+            <source>not while %1</source>
+            <translation>%1时不可</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveStateChip</name>
