@@ -519,6 +519,8 @@ void ControllerCore::finish_stop(double now, bool timed_out) {
     }
   }
   if (run_active_) log_row();
+  // Stopped, the frozen setpoints are no reference: a coasting trolley is not a tracking error.
+  tracking_valid_ = false;
   set_state(now, ControllerState::Stopped);
   if (run_active_) finish_run(now, false);
 }

@@ -63,6 +63,7 @@ TEST(ControllerCore, EStopLatchSurvivesDisconnectAndConnect) {
   rig.stop(StopReason::EStop, "E-STOP button");
   ASSERT_TRUE(rig.run_until([&] { return rig.snapshot().state == ControllerState::Stopped; }, 3));
   expect_both_quick_stopped(rig);
+  EXPECT_FALSE(rig.snapshot().tracking_valid) << "stopped: no setpoint to track";
   ASSERT_TRUE(rig.wait(rig.disconnect()).ok);
   EXPECT_TRUE(rig.snapshot().stop_latched);
   EXPECT_TRUE(rig.snapshot().estop_latched);

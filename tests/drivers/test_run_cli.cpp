@@ -71,7 +71,12 @@ std::vector<std::string> short_move(std::vector<std::string> args) {
 
 std::string tcp_drives_file(int port, const std::string& name) {
   json d = json::parse(std::ifstream(kDrives + "/drivesim-tcp.json"));
+  // Margins for a machine loaded by other test suites (the shipped 15 ms deadline and 3 missed
+  // cycles are for a quiet control PC): these tests are about outcomes, not timing.
+  d["missed_reply_cycles"] = 8;
   for (auto& x : d["drives"]) {
+    x["reply_timeout_ms"] = d.value("cycle_period_ms", 20);
+    x["comm_loss_timeout_ms"] = 1000;
     x["port"] = port;
     x["limits"]["travel_min_m"] = -1;
     x["limits"]["travel_max_m"] = 5;
