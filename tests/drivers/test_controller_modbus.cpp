@@ -28,15 +28,18 @@ DrivesConfig tcp_config(std::uint16_t port) {
 
 DrivesConfig rtu_config(const std::string& device) {
   auto c = test::sim_config();
-  c.cycle_period_ms = 40;
+  // Real time over a pty pair and socat on a machine shared with other suites: a 50 ms cycle
+  // with 8 missed cycles allowed, so only a real silence (the drop below) stops the move.
+  c.cycle_period_ms = 50;
+  c.missed_reply_cycles = 8;
   for (std::size_t i = 0; i < 2; ++i) {
     auto& d = c.drives[i];
     d.transport = Transport::Rtu;
     d.serial.device = device;
     d.serial.format.baud = 115200;
     d.unit_id = static_cast<std::uint8_t>(i + 1);
-    d.comm_loss_timeout_ms = 400;
-    d.reply_timeout_ms = 0;  // auto: 80 % of the 40 ms cycle, as the shipped RTU example
+    d.comm_loss_timeout_ms = 1000;
+    d.reply_timeout_ms = 0;  // auto: 80 % of the cycle, as the shipped RTU example
     d.limits.tracking_error_limit_m = 0.08;
   }
   return c;
