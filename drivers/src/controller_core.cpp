@@ -127,7 +127,8 @@ void ControllerCore::read(int i) {
   // A read still outstanding from an earlier cycle: do not pile up more behind it.
   if (!r.link_up || r.read_pending) return;
   r.read_pending = true;
-  request(i, RequestKind::Read);
+  const auto& q = request(i, RequestKind::Read);
+  pending_[q.id].cycle = total_cycles_;
 }
 
 void ControllerCore::close_links() {
@@ -886,6 +887,7 @@ void ControllerCore::reply(double now, const DriveReply& rep) {
       r.read_pending = false;
       if (!rep.result.ok()) return on_failure(now, p.drive, p.kind, rep.result);
       r.fb_seq = p.seq;
+      r.fb_cycle = p.cycle;
       return on_read(now, p.drive, rep.feedback);
     case RequestKind::WriteControl:
     case RequestKind::WriteSetpoint:
@@ -1079,6 +1081,10 @@ void ControllerCore::supervise(double now, int i) {
 
 void ControllerCore::after_both_read(double now) {
   if (!tracking_valid_) return;
+  // Only two readings of the same cycle make a spacing: a silent drive's last reading against
+  // the other's fresh one would report its silence as a spacing error (its own reason,
+  // reply_timeout, follows after missed_reply_cycles).
+  if (d_[0].fb_cycle != d_[1].fb_cycle) return;
   // (x2 - x1) - (x2_cmd - x1_cmd), each side at its own sampling instant.
   spacing_err_ = d_[1].err - d_[0].err;
   if (state_ != ControllerState::Running && state_ != ControllerState::Armed) return;

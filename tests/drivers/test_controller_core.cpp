@@ -314,6 +314,28 @@ TEST(ControllerCore, EveryStopReasonStopsBothAndLatches) {
   }
 }
 
+// A silent drive's last reading against the other's fresh ones is no spacing: the stop is for
+// what happened (reply_timeout), even when the other trolley moves far in the meantime.
+TEST(ControllerCore, ASilentDriveIsAReplyTimeoutNotASpacingError) {
+  auto cfg = test::sim_config();
+  cfg.missed_reply_cycles = 12;  // 120 ms at 10 ms
+  for (auto& d : cfg.drives) {
+    d.comm_loss_timeout_ms = 1000;
+    d.limits.tracking_error_limit_m = 0.5;
+  }
+  CoreRig rig(cfg);
+  rig.connect_and_arm();
+  rig.start(rig.tandem(3.0, 1.0, 2.0));
+  rig.run_for(1.0);
+  // Trolley 2 goes silent while trolley 1 falls behind (on a shared RTU bus the silent drive's
+  // timeouts delay the other's setpoints): trolley 1's fresh error against trolley 2's last
+  // one would pass the 50 mm spacing limit within about 50 ms.
+  rig.silent[1] = true;
+  rig.models[0]->set_stalled(true);
+  ASSERT_TRUE(rig.run_until([&] { return !rig.runs.empty(); }, 5));
+  EXPECT_EQ(rig.runs.back().stop_reason, StopReason::ReplyTimeout) << rig.runs.back().stop_message;
+}
+
 TEST(ControllerCore, LateCyclesAreWarnedBeforeTheWatchdogTrips) {
   auto cfg = test::sim_config();
   for (auto& d : cfg.drives) d.comm_loss_timeout_ms = 200;

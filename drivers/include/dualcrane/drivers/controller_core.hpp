@@ -119,7 +119,8 @@ class ControllerCore {
     bool connecting = false;
     DriveFeedback fb;
     bool have_fb = false;
-    std::uint64_t fb_seq = 0;  // request sequence number of the read whose reply is in fb
+    std::uint64_t fb_seq = 0;    // request sequence number of the read whose reply is in fb
+    std::uint64_t fb_cycle = 0;  // the cycle that read was issued in
     int missed = 0;
     bool reported_silent = false;
     bool read_pending = false;
@@ -142,6 +143,7 @@ class ControllerCore {
     RequestKind kind;
     std::uint64_t seq;
     bool quick_stop = false;
+    std::uint64_t cycle = 0;  // total_cycles_ when issued
   };
   enum class Phase { None, Arming, ArmBackingOut, Disarming, Resetting };
 
