@@ -145,7 +145,10 @@ void MainWindow::buildActions() {
   save_action_->setShortcut(QKeySequence::Save);
   connect(save_action_, &QAction::triggered, this, [this] { saveDialog(false); });
   save_as_action_ = new QAction(this);
-  save_as_action_->setShortcut(QKeySequence::SaveAs);
+  save_as_action_->setObjectName(QStringLiteral("saveAsAction"));
+  // Spelled out: QKeySequence::SaveAs is empty outside KDE/GNOME (offscreen, bare X11 window
+  // managers), where Ctrl+Shift+S then did nothing although F1 and the README list it.
+  save_as_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
   connect(save_as_action_, &QAction::triggered, this, [this] { saveDialog(true); });
   export_plot_action_ = new QAction(this);
   export_plot_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));

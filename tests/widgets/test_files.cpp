@@ -2,6 +2,7 @@
 // Files: save -> open round-trips through the CLI's JSON format, writes are atomic, the presets
 // are embedded, broken files are refused with the place of the error, exports are real files,
 // and the session (layout, case, recent files) comes back.
+#include <QAction>
 #include <QDir>
 #include <QFile>
 #include <QImage>
@@ -40,6 +41,19 @@ class TestFiles : public QObject {
   Q_OBJECT
 
  private slots:
+  // QKeySequence::SaveAs is empty outside KDE/GNOME: the key the README and F1 list must be
+  // bound here too, and to nothing else.
+  void ctrlShiftSIsSaveAsOnEveryPlatform() {
+    Studio a;
+    auto* save_as = a->findChild<QAction*>(QStringLiteral("saveAsAction"));
+    QVERIFY(save_as);
+    const QKeySequence key(Qt::CTRL | Qt::SHIFT | Qt::Key_S);
+    QCOMPARE(save_as->shortcut(), key);
+    int bound = 0;
+    for (auto* act : a->findChildren<QAction*>()) bound += act->shortcuts().contains(key) ? 1 : 0;
+    QCOMPARE(bound, 1);
+  }
+
   void saveThenOpenRoundTrips() {
     Studio a;
     QVERIFY(a.waitSettled());
