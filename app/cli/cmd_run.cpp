@@ -44,9 +44,9 @@ struct RunArgs {
 // SIGINT (Ctrl-C), SIGTERM, SIGHUP (terminal gone), SIGQUIT (Ctrl-\) and SIGTSTP (Ctrl-Z,
 // which would otherwise suspend the stream mid-move until the drives' watchdogs trip) become
 // stop requests. SIGTTOU/SIGTTIN are ignored so a backgrounded run writing to its terminal is
-// not suspended either. SIGPIPE is ignored (a closed stdout/stderr pipe, `... 2>&1 | tee` then Ctrl-C, gives EPIPE
-// write errors, which nothing here acts on) and so is SIGXFSZ (a file size limit gives a write
-// error, which the controller turns into a log_failed stop).
+// not suspended either. SIGPIPE is ignored (a closed stdout/stderr pipe, `... 2>&1 | tee` then
+// Ctrl-C, gives EPIPE write errors, which nothing here acts on) and so is SIGXFSZ (a file size
+// limit gives a write error, which the controller turns into a log_failed stop).
 //
 // The handler only writes the signal number into a self-pipe. A watcher thread reads it and
 // calls ctl.stop() at once, whatever the main thread is waiting for; the main thread is woken
@@ -248,28 +248,13 @@ class Wakeup : public drv::ControllerObserver {
 // ---- run log ------------------------------------------------------------------------------
 
 // Why `path` cannot be this run's log, "" when it can. Checked, and the file created with its
-// header, before anything is connected: never an input file or a device, FIFO or folder (the
-// run log's own rules), the folder must exist and be writable, and the header must go to disk
+// header, before anything is connected: the run log's own rules (never an input file, a
+// device, FIFO or folder; a folder that takes a new file), and the header must reach the file
 // (a full disk or a file size limit shows here, not after the drives are enabled).
 std::string log_problem(const std::string& path, const std::vector<std::string>& inputs) {
-  if (auto why = drv::RunLog::path_problem(path, inputs); !why.empty()) return why;
-  namespace fs = std::filesystem;
-  const fs::path folder = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
-  struct stat st {};
-  if (::stat(folder.c_str(), &st) != 0) {
-    return "run log \"" + path + "\": folder \"" + folder.string() +
-           "\" cannot be used: " + std::strerror(errno);
-  }
-  if (!S_ISDIR(st.st_mode)) {
-    return "run log \"" + path + "\": \"" + folder.string() + "\" is not a folder";
-  }
-  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
-    return "run log \"" + path + "\": folder \"" + folder.string() +
-           "\" is not writable: " + std::strerror(errno);
-  }
   try {
     drv::RunLog log;
-    log.open(path, inputs);
+    log.open(path, inputs);  // RunLog::path_problem first, then the header to disk
     log.close();
   } catch (const std::exception& e) {
     return e.what();

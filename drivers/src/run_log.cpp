@@ -12,6 +12,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "dualcrane/files.hpp"
+#include "dualcrane/params.hpp"
+
 namespace dualcrane::drivers {
 
 // One thread that fdatasyncs (duplicated) descriptors handed to it, so no caller ever waits for
@@ -64,27 +67,12 @@ const char* RunLog::header() {
 
 std::string RunLog::path_problem(const std::string& path,
                                  const std::vector<std::string>& protected_paths) {
-  if (path.empty()) return "run log path is empty";
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    if (errno == ENOENT) return "";  // a new file; whether its folder is writable, open() says
-    return "cannot use \"" + path + "\" as run log: " + std::strerror(errno);
-  }
-  if (!S_ISREG(st.st_mode)) {
-    return "run log \"" + path + "\" exists and is not a regular file (" +
-           (S_ISDIR(st.st_mode)    ? "a directory"
-            : S_ISCHR(st.st_mode)  ? "a character device"
-            : S_ISBLK(st.st_mode)  ? "a block device"
-            : S_ISFIFO(st.st_mode) ? "a FIFO"
-                                   : "a socket or special file") +
-           "); choose a new file or an existing log";
-  }
-  for (const auto& p : protected_paths) {
-    struct stat ps {};
-    if (!p.empty() && ::stat(p.c_str(), &ps) == 0 && ps.st_dev == st.st_dev &&
-        ps.st_ino == st.st_ino) {
-      return "run log \"" + path + "\" is the input file \"" + p + "\"; it would be overwritten";
-    }
+  // The core's one rule for outputs: a new or regular file, never an input, a device, FIFO or
+  // folder, in a folder that takes a new file.
+  try {
+    check_output_file(path, OutputFile{"run log", protected_paths});
+  } catch (const InputError& e) {
+    return e.what();
   }
   return "";
 }
