@@ -136,7 +136,6 @@ void ControllerCore::close_links() {
     auto& r = d_[static_cast<std::size_t>(i)];
     request(i, RequestKind::Close);
     r.link_up = false;
-    r.connecting = false;
     r.have_fb = false;
     r.read_pending = false;
     r.writes_pending = 0;
@@ -247,7 +246,6 @@ std::vector<Violation> ControllerCore::violations_for(const MotionPlan& plan) co
 // ---- commands ------------------------------------------------------------------------------
 
 void ControllerCore::connect(double now, std::uint64_t ticket) {
-  now_ = now;
   if (const auto p = allowed(state_, latched_, Command::Connect); !p.ok) {
     return finish(ticket, Command::Connect, false, "cannot connect: " + p.why);
   }
@@ -262,14 +260,12 @@ void ControllerCore::connect(double now, std::uint64_t ticket) {
   for (int i = 0; i < 2; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     if (r.link_up) continue;
-    r.connecting = true;
     ++connect_remaining_;
     request(i, RequestKind::Connect);
   }
 }
 
 void ControllerCore::disconnect(double now, std::uint64_t ticket) {
-  now_ = now;
   if (const auto p = allowed(state_, latched_, Command::Disconnect); !p.ok) {
     return finish(ticket, Command::Disconnect, false, "cannot disconnect: " + p.why);
   }
@@ -284,7 +280,6 @@ void ControllerCore::disconnect(double now, std::uint64_t ticket) {
 }
 
 void ControllerCore::arm(double now, std::uint64_t ticket) {
-  now_ = now;
   if (arm_ticket_) return finish(ticket, Command::Arm, false, "arm already running");
   if (const auto p = allowed(state_, latched_, Command::Arm); !p.ok) {
     return finish(ticket, Command::Arm, false,
@@ -321,7 +316,6 @@ void ControllerCore::arm(double now, std::uint64_t ticket) {
 }
 
 void ControllerCore::disarm(double now, std::uint64_t ticket) {
-  now_ = now;
   if (const auto p = allowed(state_, latched_, Command::Disarm); !p.ok) {
     return finish(ticket, Command::Disarm, false, "cannot disarm: " + p.why);
   }
@@ -337,7 +331,6 @@ void ControllerCore::disarm(double now, std::uint64_t ticket) {
 }
 
 void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
-  now_ = now;
   if (reset_ticket_) return finish(ticket, Command::FaultReset, false, "reset already running");
   if (const auto p = allowed(state_, latched_, Command::FaultReset); !p.ok) {
     return finish(ticket, Command::FaultReset, false, "cannot reset: " + p.why);
@@ -361,7 +354,6 @@ void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
 }
 
 void ControllerCore::start(double now, MotionPlan plan) {
-  now_ = now;
   RunSummary refused;
   refused.violations = violations_for(plan);
   if (!refused.violations.empty()) {
@@ -394,12 +386,10 @@ void ControllerCore::start(double now, MotionPlan plan) {
 }
 
 void ControllerCore::stop(double now, StopReason reason, const std::string& why) {
-  now_ = now;
   trigger_stop(now, reason, why, -1);
 }
 
 void ControllerCore::log_failed(double now, const std::string& why) {
-  now_ = now;
   emit(now, EventKind::Fault, -1, "run log: " + why);
   if (state_ == ControllerState::Running || state_ == ControllerState::Armed) {
     trigger_stop(now, StopReason::LogFailed, "run log write failed: " + why, -1);
@@ -587,7 +577,6 @@ void ControllerCore::warn_late(double now, double lateness_s) {
 }
 
 void ControllerCore::tick(double now, double scheduled) {
-  now_ = now;
   const double lateness = std::max(0.0, now - scheduled);
   lateness_ms_ = lateness * 1e3;
   if (state_ == ControllerState::Disconnected || state_ == ControllerState::Connecting) return;
@@ -874,7 +863,6 @@ void ControllerCore::step_reset(double now) {
 // ---- replies -------------------------------------------------------------------------------
 
 void ControllerCore::reply(double now, const DriveReply& rep) {
-  now_ = now;
   const auto it = pending_.find(rep.id);
   if (it == pending_.end()) return;  // for a link closed since
   const Pending p = it->second;
@@ -907,7 +895,6 @@ void ControllerCore::reply(double now, const DriveReply& rep) {
 
 void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res) {
   auto& r = d_[static_cast<std::size_t>(i)];
-  r.connecting = false;
   if (res.ok()) {
     r.link_up = true;
     r.missed = 0;

@@ -116,7 +116,6 @@ class ControllerCore {
  private:
   struct DriveRt {
     bool link_up = false;
-    bool connecting = false;
     DriveFeedback fb;
     bool have_fb = false;
     std::uint64_t fb_seq = 0;    // request sequence number of the read whose reply is in fb
@@ -215,7 +214,6 @@ class ControllerCore {
   bool cycle_late_ = false;
   double last_late_warning_t_ = -1e9;
   std::string row_events_;
-  double now_ = 0;
 };
 
 }  // namespace dualcrane::drivers
