@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "dualcrane/params.hpp"
+
+// The payload behind real (or simulated) trolley drives: the same nonlinear model as
+// simulate(), but stepped by the caller with the trolleys' *actual* positions and velocities as
+// they happen, instead of prescribed trajectories. The simulated drives use it to stand in for
+// the crane (a stall, a lag or a quick stop swings the load as it would), so the swing sensors
+// have something true to measure.
+namespace dualcrane {
+
+struct PlantOptions {
+  // Viscous damping of the swing mode as a damping ratio zeta (0 = the paper's undamped model).
+  // Acts on theta1's rate relative to the trolleys: theta1'' gains -2 zeta omega_n theta1',
+  // omega_n being the exact linearised swing frequency of the plant.
+  double swing_damping = 0;
+  // Longest integration step [s]; advance() splits longer intervals.
+  double max_step = 0.0005;
+};
+// Allowed ranges, checked by the constructor (InputError naming the field):
+inline constexpr double kMaxSwingDamping = 0.5;  // 0 <= zeta <= 0.5
+
+struct PlantState {
+  double t = 0;                                   // [s], the caller's clock
+  double x1 = 0, x2 = 0, v1 = 0, v2 = 0;          // trolleys as last given
+  double theta1 = 0, theta2 = 0, theta3 = 0;      // rope 1, rope 2 from the vertical; tilt [rad]
+  double theta1_dot = 0;                          // [rad/s]
+  double theta1_eq = 0;                           // static equilibrium of theta1 at this spacing
+  double tension1 = 0, tension2 = 0;              // hook loads [N]
+};
+
+class PayloadPlant {
+ public:
+  // At rest in the static equilibrium for spacing x2 - x1, at time t0. Throws InputError for
+  // invalid parameters or options, std::runtime_error when the linkage cannot assemble there.
+  PayloadPlant(const CraneParams& p, double t0, double x1, double x2, PlantOptions opt = {});
+
+  // Advances to `t`: over (state().t, t] each trolley moves with the constant acceleration
+  // that takes it from its previous velocity to `v` (a drive's integration substep), ending at
+  // `x`. t <= state().t changes nothing. Throws std::runtime_error in words when the linkage
+  // cannot follow (spacing out of reach); the plant then keeps its last good state.
+  void advance(double t, double x1, double v1, double x2, double v2);
+
+  const PlantState& state() const { return s_; }
+  const CraneParams& params() const { return p_; }
+  const PlantOptions& options() const { return opt_; }
+  double natural_frequency() const { return omega_n_; }  // [rad/s]
+
+ private:
+  CraneParams p_;
+  PlantOptions opt_;
+  PlantState s_;
+  double omega_n_ = 0;
+};
+
+}  // namespace dualcrane
