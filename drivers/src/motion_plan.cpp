@@ -60,12 +60,16 @@ class Worst {
 
 }  // namespace
 
-double MotionPlan::duration_s() const {
+double MotionPlan::motion_end_s() const {
   double d = 0;
   for (const auto& t : displacement) {
     if (t) d = std::max(d, t->duration());
   }
   return d;
+}
+
+double MotionPlan::duration_s() const {
+  return motion_end_s() + (std::isfinite(hold_s) && hold_s > 0 ? hold_s : 0.0);
 }
 
 double MotionPlan::commanded_position(int i, double t) const {
@@ -93,6 +97,8 @@ std::string MotionPlan::describe() const {
   }
   o << "spacing D = " << fixed(nominal_spacing_m) << " m, duration " << fixed(duration_s(), 2)
     << " s";
+  if (hold_s > 0)
+    o << " (motion " << fixed(motion_end_s(), 2) << " s, then held " << fixed(hold_s, 2) << " s)";
   return o.str();
 }
 
@@ -127,6 +133,12 @@ std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& pla
                          " m is not finite",
                      plan.start_m[static_cast<std::size_t>(i)]);
     }
+  }
+  if (!std::isfinite(plan.hold_s) || plan.hold_s < 0 || plan.hold_s > 600) {
+    plan_violation(-1,
+                   "hold after the motion " + number_text(plan.hold_s) +
+                       " s is out of range (allowed: 0 <= value <= 600 s)",
+                   plan.hold_s);
   }
   if (!out.empty()) return out;
   const double duration = plan.duration_s();

@@ -17,8 +17,13 @@ struct MotionPlan {
   std::array<TrajectoryPtr, 2> displacement;  // shaped trajectories (may differ)
   std::array<double, 2> start_m{0.0, 0.0};    // where each trolley is when the move begins
   double nominal_spacing_m = 0;               // D of the tandem lift (informative, checked at t=0)
+  // After both motions end the trolleys hold their final positions this long, still under
+  // control and logged every cycle, so the swing they leave behind is recorded (calibration,
+  // measured residual swing). 0 = the run completes once both stand still.
+  double hold_s = 0;
 
-  double duration_s() const;  // max of both displacements' durations
+  double motion_end_s() const;  // max of both displacements' durations
+  double duration_s() const;    // motion_end_s() + hold_s
   double commanded_position(int drive, double t) const;
   double commanded_velocity(int drive, double t) const;
   double commanded_acceleration(int drive, double t) const;
