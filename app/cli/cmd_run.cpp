@@ -18,9 +18,9 @@
 #include <optional>
 #include <thread>
 
+#include "cmd_run_session.hpp"
 #include "common.hpp"
 #include "dualcrane/drivers/controller.hpp"
-#include "dualcrane/drivers/run_log.hpp"
 #include "dualcrane/scenario.hpp"
 
 namespace dualcrane::cli {
@@ -36,257 +36,8 @@ struct RunArgs {
   std::string log;
   bool dry_run = false;
   std::optional<double> x1;
+  double hold_s = 0;
 };
-
-// ---- stop requests ------------------------------------------------------------------------
-//
-// Whatever ends this process while it streams to the drives must stop both trolleys first:
-// SIGINT (Ctrl-C), SIGTERM, SIGHUP (terminal gone), SIGQUIT (Ctrl-\) and SIGTSTP (Ctrl-Z,
-// which would otherwise suspend the stream mid-move until the drives' watchdogs trip) become
-// stop requests. SIGTTOU/SIGTTIN are ignored so a backgrounded run writing to its terminal is
-// not suspended either. SIGPIPE is ignored (a closed stdout/stderr pipe, `... 2>&1 | tee` then
-// Ctrl-C, gives EPIPE write errors, which nothing here acts on) and so is SIGXFSZ (a file size
-// limit gives a write error, which the controller turns into a log_failed stop).
-//
-// The handler only writes the signal number into a self-pipe. A watcher thread reads it and
-// calls ctl.stop() at once, whatever the main thread is waiting for; the main thread is woken
-// through a condition variable and checks the request before each further command.
-
-constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGTSTP};
-constexpr int kIgnoredSignals[] = {SIGPIPE, SIGXFSZ, SIGTTOU, SIGTTIN};
-
-int g_signal_pipe = -1;  // write end, used by the handler only
-
-extern "C" void on_stop_signal(int sig) {
-  const int saved = errno;
-  const unsigned char b = static_cast<unsigned char>(sig);
-  if (g_signal_pipe >= 0) {
-    [[maybe_unused]] const auto n = ::write(g_signal_pipe, &b, 1);
-  }
-  errno = saved;
-}
-
-const char* signal_words(int sig) {
-  switch (sig) {
-    case SIGINT:
-      return "operator interrupt (SIGINT)";
-    case SIGTERM:
-      return "terminated (SIGTERM)";
-    case SIGHUP:
-      return "hangup, terminal closed (SIGHUP)";
-    case SIGQUIT:
-      return "quit (SIGQUIT)";
-    case SIGTSTP:
-      return "suspend requested, refused while the drives are live (SIGTSTP)";
-    default:
-      return "signal";
-  }
-}
-
-class StopRequests {
- public:
-  StopRequests() {
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC | O_NONBLOCK) != 0) {
-      throw std::runtime_error(std::string("cannot make the signal pipe: ") + std::strerror(errno));
-    }
-    read_fd_ = fds[0];
-    write_fd_ = fds[1];
-    g_signal_pipe = write_fd_;
-    for (std::size_t i = 0; i < std::size(kStopSignals); ++i) {
-      struct sigaction sa {};
-      sa.sa_handler = on_stop_signal;
-      sigemptyset(&sa.sa_mask);
-      sa.sa_flags = SA_RESTART;
-      ::sigaction(kStopSignals[i], &sa, &old_stop_[i]);
-    }
-    for (std::size_t i = 0; i < std::size(kIgnoredSignals); ++i) {
-      struct sigaction sa {};
-      sa.sa_handler = SIG_IGN;
-      sigemptyset(&sa.sa_mask);
-      ::sigaction(kIgnoredSignals[i], &sa, &old_ignored_[i]);
-    }
-    watcher_ = std::thread([this] { watch(); });
-  }
-
-  ~StopRequests() {
-    {
-      std::lock_guard lk(mu_);
-      ctl_ = nullptr;
-      quit_ = true;
-    }
-    const unsigned char wake = 0;
-    [[maybe_unused]] const auto n = ::write(write_fd_, &wake, 1);
-    watcher_.join();
-    // The old dispositions come back only now: a signal from here on finds nothing moving.
-    for (std::size_t i = 0; i < std::size(kStopSignals); ++i) {
-      ::sigaction(kStopSignals[i], &old_stop_[i], nullptr);
-    }
-    for (std::size_t i = 0; i < std::size(kIgnoredSignals); ++i) {
-      ::sigaction(kIgnoredSignals[i], &old_ignored_[i], nullptr);
-    }
-    g_signal_pipe = -1;
-    ::close(read_fd_);
-    ::close(write_fd_);
-  }
-  StopRequests(const StopRequests&) = delete;
-  StopRequests& operator=(const StopRequests&) = delete;
-
-  // The controller a stop request goes to (nullptr: none any more).
-  void attach(drv::DualDriveController* ctl) {
-    std::lock_guard lk(mu_);
-    ctl_ = ctl;
-  }
-
-  int signal() const {
-    std::lock_guard lk(mu_);
-    return signal_;
-  }
-  std::string words() const { return signal_words(signal()); }
-
-  // Runs `issue` (a controller command, which returns at once) unless a stop was requested.
-  // Serialised with the watcher: a signal that comes while a command is issued is followed by
-  // its stop, never overtaken by the command.
-  template <class F>
-  bool unless_stopped(F&& issue) {
-    std::lock_guard lk(mu_);
-    if (signal_ != 0) return false;
-    issue();
-    return true;
-  }
-
-  // Wakes the waiting main thread (the controller observer calls this on every report).
-  void poke() { cv_.notify_all(); }
-
-  // Waits until `ready()` holds, the deadline passes, or `grace` after a stop request. Woken by
-  // the signal watcher and the controller's reports; `ready` is looked at least every 20 ms
-  // as well, for a future that got its value after the report that woke us.
-  // kIgnore as the grace: a stop request does not end the wait.
-  static constexpr Clock::duration kIgnore = Clock::duration::max();
-  template <class Pred>
-  bool wait(Pred ready, Clock::time_point deadline, Clock::duration grace = 0s) {
-    std::unique_lock lk(mu_);
-    for (;;) {
-      if (ready()) return true;
-      const auto now = Clock::now();
-      if (now >= deadline) return false;
-      auto until = std::min(deadline, now + 20ms);
-      if (signal_ != 0 && grace != kIgnore) {
-        if (now >= signal_at_ + grace) return false;
-        until = std::min(until, signal_at_ + grace);
-      }
-      cv_.wait_until(lk, until);
-    }
-  }
-  template <class T>
-  bool wait_future(std::future<T>& f, Clock::time_point deadline, Clock::duration grace = 0s) {
-    return wait([&] { return f.wait_for(0s) == std::future_status::ready; }, deadline, grace);
-  }
-
- private:
-  void watch() {
-    for (;;) {
-      pollfd p{read_fd_, POLLIN, 0};
-      if (::poll(&p, 1, -1) < 0 && errno != EINTR) return;
-      unsigned char buf[16];
-      const auto n = ::read(read_fd_, buf, sizeof buf);
-      std::lock_guard lk(mu_);
-      if (quit_) return;
-      for (ssize_t i = 0; i < n; ++i) {
-        const int sig = buf[i];
-        if (sig == 0) continue;
-        if (signal_ == 0) {
-          signal_ = sig;
-          signal_at_ = Clock::now();
-        }
-        // stop() is thread-safe and returns at once; it quick-stops both drives whatever the
-        // controller is doing, and cancels a connect or an arm in progress.
-        if (ctl_) ctl_->stop(signal_words(sig));
-      }
-      cv_.notify_all();
-    }
-  }
-
-  int read_fd_ = -1, write_fd_ = -1;
-  struct sigaction old_stop_[std::size(kStopSignals)]{};
-  struct sigaction old_ignored_[std::size(kIgnoredSignals)]{};
-  mutable std::mutex mu_;
-  std::condition_variable cv_;
-  drv::DualDriveController* ctl_ = nullptr;
-  int signal_ = 0;
-  Clock::time_point signal_at_{};
-  bool quit_ = false;
-  std::thread watcher_;
-};
-
-// Connects a controller to the stop requests for its lifetime (declared after it, so it lets go
-// before the controller is destroyed).
-class Attach {
- public:
-  Attach(StopRequests& s, drv::DualDriveController& ctl) : s_(s) { s_.attach(&ctl); }
-  ~Attach() { s_.attach(nullptr); }
-  Attach(const Attach&) = delete;
-  Attach& operator=(const Attach&) = delete;
-
- private:
-  StopRequests& s_;
-};
-
-// The controller's reports wake the main thread; nothing else is done on its thread.
-class Wakeup : public drv::ControllerObserver {
- public:
-  explicit Wakeup(StopRequests& s) : s_(s) {}
-  void on_event(const drv::Event&) override { s_.poke(); }
-  void on_snapshot(const drv::Snapshot&) override { s_.poke(); }
-  void on_command_done(drv::Command, const drv::CommandResult&) override { s_.poke(); }
-  void on_run_done(const drv::RunSummary&) override { s_.poke(); }
-
- private:
-  StopRequests& s_;
-};
-
-// ---- run log ------------------------------------------------------------------------------
-
-// Why `path` cannot be this run's log, "" when it can. Checked, and the file created with its
-// header, before anything is connected: the run log's own rules (never an input file, a
-// device, FIFO or folder; a folder that takes a new file), and the header must reach the file
-// (a full disk or a file size limit shows here, not after the drives are enabled).
-std::string log_problem(const std::string& path, const std::vector<std::string>& inputs) {
-  try {
-    drv::RunLog log;
-    log.open(path, inputs);  // RunLog::path_problem first, then the header to disk
-    log.close();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string describe_link(const drv::DriveConfig& d) {
-  switch (d.transport) {
-    case drv::Transport::Tcp:
-      return d.name + " (tcp " + d.tcp.host + ":" + std::to_string(d.tcp.port) + " unit " +
-             std::to_string(d.unit_id) + ")";
-    case drv::Transport::Rtu:
-      return d.name + " (rtu " + d.serial.device + " unit " + std::to_string(d.unit_id) + ")";
-    case drv::Transport::Sim:
-      break;
-  }
-  return d.name + " (built-in simulator)";
-}
-
-nlohmann::json violations_json(const std::vector<drv::Violation>& v) {
-  auto a = nlohmann::json::array();
-  for (const auto& x : v) {
-    a.push_back({{"drive", x.drive},
-                 {"field", x.field},
-                 {"value", x.value},
-                 {"limit", x.limit},
-                 {"at_s", x.at_s},
-                 {"message", x.message}});
-  }
-  return a;
-}
 
 nlohmann::json summary_json(bool completed, const std::string& reason, const drv::RunSummary& s,
                             const std::string& log) {
@@ -299,40 +50,6 @@ nlohmann::json summary_json(bool completed, const std::string& reason, const drv
           {"late_cycles", s.late_cycles},
           {"log", log.empty() ? nlohmann::json(nullptr) : nlohmann::json(log)}};
 }
-
-void print_violations(const std::vector<drv::Violation>& v) {
-  for (const auto& x : v) std::fprintf(stderr, "  limit: %s\n", x.message.c_str());
-}
-
-// One line on stderr, redrawn in place on a terminal, every few seconds otherwise.
-class Progress {
- public:
-  explicit Progress(bool enabled) : enabled_(enabled), tty_(::isatty(2) != 0) {}
-  void show(const drv::Snapshot& s) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (!tty_ && now - last_ < 2s) return;
-    last_ = now;
-    std::fprintf(stderr,
-                 "%s[%-8s] t %6.2f / %6.2f s  x1 %8.4f m  x2 %8.4f m  track %6.1f mm  spacing "
-                 "%6.1f mm%s",
-                 tty_ ? "\r" : "", drv::to_string(s.state), s.plan_time_s, s.plan_duration_s,
-                 s.drives[0].actual_position_m, s.drives[1].actual_position_m,
-                 1e3 * std::max(std::fabs(s.drives[0].tracking_error_m),
-                                std::fabs(s.drives[1].tracking_error_m)),
-                 1e3 * s.spacing_error_m, tty_ ? "" : "\n");
-    std::fflush(stderr);
-    drawn_ = true;
-  }
-  void done() {
-    if (enabled_ && tty_ && drawn_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_, tty_;
-  bool drawn_ = false;
-  std::chrono::steady_clock::time_point last_{};
-};
 
 // The x1 the plan starts from when the drives are not asked: the simulated start, else 0.
 double assumed_x1(const drv::DrivesConfig& d) {
@@ -359,7 +76,8 @@ void run_command(const RunArgs& a, Context& ctx) {
 
   if (a.dry_run) {
     const double x1 = a.x1 ? *a.x1 : assumed_x1(drives);
-    const auto plan = drv::make_tandem_plan(shaped, x1, spacing);
+    auto plan = drv::make_tandem_plan(shaped, x1, spacing);
+    plan.hold_s = a.hold_s;
     const auto v = drv::check_plan(drives, plan);
     if (json) {
       drv::RunSummary none;
@@ -392,157 +110,32 @@ void run_command(const RunArgs& a, Context& ctx) {
     return;
   }
 
-  // From here on every catchable signal is a stop request (also during the checks below:
-  // nothing is connected yet then, and the run ends before connecting).
-  StopRequests stops;
-  const std::vector<std::string> inputs = {a.config.path, a.drives};
-  // The run log is checked and created before any drive is connected, let alone enabled.
-  if (!a.log.empty()) {
-    if (auto why = log_problem(a.log, inputs); !why.empty()) throw InputError("--log", why);
-  }
-
-  drv::ControllerOptions opt;
-  opt.log_path = a.log;
-  opt.protected_paths = inputs;
-  drv::DualDriveController ctl(drives, opt);
-  ctl.set_observer(std::make_shared<Wakeup>(stops));
-  const Attach attach(stops, ctl);  // lets go before ctl is destroyed
-  Progress progress(!json);
-  const auto fail = [&](int code, const std::string& reason, const std::string& message,
-                        const std::vector<drv::Violation>& v = {}) {
-    progress.done();
-    drv::RunSummary s;
-    s.stop_message = message;
+  RunRequest req;
+  req.drives = drives;
+  req.inputs = {a.config.path, a.drives};
+  req.log = a.log;
+  req.print_plan = !json;
+  req.progress = !json;
+  req.make_plan = [&](const drv::Snapshot& s0) {
+    const double x1 = a.x1 ? *a.x1 : s0.drives[0].actual_position_m;
+    auto plan = drv::make_tandem_plan(shaped, x1, spacing);
+    plan.hold_s = a.hold_s;
+    return plan;
+  };
+  const RunOutcome o = perform_run(req);
+  const drv::RunSummary& s = o.summary;
+  if (!o.run_finished || !o.violations.empty()) {
+    // Ended before the move's own end (refused, interrupted, link lost, standstill not
+    // confirmed): said on stderr already.
     if (json) {
-      auto j = summary_json(false, reason, s, "");
-      if (!v.empty()) j["violations"] = violations_json(v);
+      drv::RunSummary none;
+      none.stop_message = o.message;
+      auto j = summary_json(false, o.reason, none, "");
+      if (!o.violations.empty()) j["violations"] = violations_json(o.violations);
       print_json(j);
     }
-    std::fprintf(stderr, "dualcrane run: %s: %s\n", reason.c_str(), message.c_str());
-    print_violations(v);
-    ctx.exit_code = code;
-  };
-  const auto cfg_ms = [](double ms) {
-    return std::chrono::milliseconds(static_cast<long long>(std::ceil(ms)));
-  };
-  // After a stop request while connecting or arming: the quick stop has been sent by the
-  // watcher; wait (bounded) until the controller has left every enabled state.
-  const auto settle = [&] {
-    ctl.stop(stops.words());
-    stops.wait(
-        [&] {
-          const auto st = ctl.snapshot().state;
-          return st != drv::ControllerState::Connecting && st != drv::ControllerState::Arming &&
-                 st != drv::ControllerState::Armed && st != drv::ControllerState::Running &&
-                 st != drv::ControllerState::Stopping;
-        },
-        Clock::now() + cfg_ms(drives.stop_timeout_ms) + 1s, StopRequests::kIgnore);
-  };
-  const auto interrupted = [&](const std::string& when) {
-    return fail(kStoppedByFault, "operator_stop", stops.words() + " " + when);
-  };
-
-  double connect_ms = 0;
-  for (const auto& d : drives.drives) connect_ms = std::max(connect_ms, d.connect_timeout_ms);
-  std::fprintf(stderr, "dualcrane run: connecting to %s and %s\n",
-               describe_link(drives.drives[0]).c_str(), describe_link(drives.drives[1]).c_str());
-  std::future<drv::CommandResult> connected;
-  if (!stops.unless_stopped([&] { connected = ctl.connect(); })) {
-    return interrupted("before connecting; nothing was sent to the drives");
-  }
-  // A stop request cancels the connect at once; the grace is for the controller to say so.
-  // Nothing is enabled while connecting: the links close with the controller.
-  if (!stops.wait_future(connected, Clock::now() + cfg_ms(connect_ms) + 5s, 500ms)) {
-    if (stops.signal()) return interrupted("while connecting; the drives were not enabled");
-    return fail(kStoppedByFault, "link_lost", "connecting to the drives did not finish");
-  }
-  const auto cr = connected.get();
-  if (stops.signal()) return interrupted("while connecting; the drives were not enabled");
-  if (!cr.ok) return fail(kStoppedByFault, "link_lost", cr.message);
-  // The first cyclic read tells where the trolleys stand; the plan starts there.
-  stops.wait(
-      [&] {
-        const auto s = ctl.snapshot();
-        return s.drives[0].state != drv::cia402::State::Unknown &&
-               s.drives[1].state != drv::cia402::State::Unknown;
-      },
-      Clock::now() + 5s);
-  if (stops.signal()) {
-    settle();
-    return interrupted("before arming; the drives were not enabled");
-  }
-  const auto s0 = ctl.snapshot();
-  const double x1 = a.x1 ? *a.x1 : s0.drives[0].actual_position_m;
-  const auto plan = drv::make_tandem_plan(shaped, x1, spacing);
-  if (!json) std::printf("plan:\n%s\n", plan.describe().c_str());
-  // Everything is checked before the drives are even enabled.
-  if (auto v = ctl.check_plan(plan); !v.empty()) {
-    return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
-  }
-  std::fprintf(stderr, "dualcrane run: arming both drives\n");
-  std::future<drv::CommandResult> armed;
-  if (!stops.unless_stopped([&] { armed = ctl.arm(); })) {
-    settle();
-    return interrupted("before arming; the drives were not enabled");
-  }
-  // A stop request during arming sends no further enable step; the controller answers at once.
-  if (!stops.wait_future(armed, Clock::now() + cfg_ms(drives.arm_timeout_ms) + 5s,
-                         cfg_ms(drives.stop_timeout_ms) + 1s)) {
-    if (stops.signal()) {
-      settle();
-      return interrupted(
-          "while arming; arming cancelled, quick stop sent to both, the move was not started");
-    }
-    ctl.stop("arming did not finish");
-    return fail(kStoppedByFault, "arm_refused", "arming did not finish");
-  }
-  const auto ar = armed.get();
-  if (stops.signal()) {
-    // Armed or not, nothing moves after a stop request.
-    settle();
-    return interrupted(
-        "while arming; arming cancelled, quick stop sent to both, the move was not started");
-  }
-  if (!ar.ok) return fail(kStoppedByFault, "arm_refused", ar.message);
-
-  std::future<drv::RunSummary> run;
-  if (!stops.unless_stopped([&] { run = ctl.start(plan); })) {
-    settle();
-    return interrupted("before the move started; quick stop sent to both, nothing moved");
-  }
-  std::fprintf(stderr, "dualcrane run: moving\n");
-  // A stop request reaches the controller from the watcher at once; here the run's end is
-  // awaited (standstill of both confirmed), with the progress line redrawn meanwhile.
-  const auto redraw = ::isatty(2) ? 100ms : 1000ms;
-  std::optional<Clock::time_point> give_up;
-  while (!stops.wait_future(run, Clock::now() + redraw, StopRequests::kIgnore)) {
-    if (!stops.signal()) {
-      progress.show(ctl.snapshot());
-      continue;
-    }
-    if (!give_up) {
-      // The controller confirms standstill within its stop_timeout_ms or says it did not.
-      give_up = Clock::now() + cfg_ms(drives.stop_timeout_ms) + 5s;
-      progress.done();
-      std::fprintf(stderr, "dualcrane run: %s: quick stop of both trolleys\n",
-                   stops.words().c_str());
-    } else if (Clock::now() > *give_up) {
-      return fail(kStoppedByFault, "stop_timeout",
-                  stops.words() +
-                      ": quick stop sent to both, the controller did not confirm "
-                      "standstill; check both trolleys");
-    }
-  }
-  progress.done();
-  const drv::RunSummary s = run.get();
-  if (!s.violations.empty()) {
-    return fail(kBadInput, "plan_refused", s.stop_message, s.violations);
-  }
-  if (s.completed) {
-    // Leave the drives disabled: the trolleys hold on their brakes, not on a stream of setpoints
-    // that ends with this process.
-    auto d = ctl.disarm();
-    if (stops.wait_future(d, Clock::now() + 5s)) (void)d.get();
+    ctx.exit_code = o.exit_code;
+    return;
   }
   const std::string reason = drv::to_string(s.stop_reason);
   if (json) {
@@ -603,6 +196,10 @@ void add_run_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--x1", a->x1,
                   "Trolley 1 start position [m] (default: where it stands; for --dry-run the "
                   "simulated start or 0)");
+  cmd->add_option("--hold", a->hold_s,
+                  "After the move, hold both trolleys still under control this long [s], still "
+                  "logging every cycle, so the swing the move leaves is recorded")
+      ->check(CLI::Range(0.0, 600.0));
   cmd->footer(kShippedDrivesFiles);
   cmd->callback([a, &ctx] { run_command(*a, ctx); });
 }

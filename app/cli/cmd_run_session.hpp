@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "dualcrane/drivers/controller.hpp"
+
+// One supervised run on the two drives, shared by `run` and `calibrate`: stop requests from
+// signals, connect, the first reading (the plan starts where the trolleys stand), the limit
+// check, arm, the move with its progress line, and disarm after a completed move. Whatever ends
+// it stops both trolleys first (see the signal notes in cmd_run_session.cpp).
+namespace dualcrane::cli {
+
+struct RunRequest {
+  drivers::DrivesConfig drives;
+  std::vector<std::string> inputs;  // the run's input files: never overwritten by the log
+  std::string log;                  // run log path ("" = none)
+  drivers::ControllerOptions options;
+  // Builds the plan from the first reading of both drives (where they stand). May throw
+  // InputError, which ends the run before arming.
+  std::function<drivers::MotionPlan(const drivers::Snapshot&)> make_plan;
+  bool print_plan = true;   // the plan on stdout before arming
+  bool progress = true;     // the progress line on stderr
+  std::string who = "run";  // "dualcrane <who>:" prefixes the stderr lines
+};
+
+struct RunOutcome {
+  int exit_code = kOk;
+  bool completed = false;
+  std::string reason = "none";  // stop_reason identifier
+  std::string message;
+  bool run_finished = false;    // the controller reported the move's end (completed or stopped)
+  drivers::RunSummary summary;  // the controller's, when run_finished
+  std::vector<drivers::Violation> violations;
+  std::optional<drivers::MotionPlan> plan;  // as started
+};
+
+// Runs the request to its end. Never prints JSON; failures are also said on stderr.
+RunOutcome perform_run(const RunRequest& r);
+
+nlohmann::json violations_json(const std::vector<drivers::Violation>& v);
+std::string describe_link(const drivers::DriveConfig& d);
+
+}  // namespace dualcrane::cli
