@@ -57,6 +57,7 @@ double assumed_x1(const drv::DrivesConfig& d) {
 }
 
 void run_command(const RunArgs& a, Context& ctx) {
+  ignore_broken_pipes();
   const Config c = load_with_overrides(a.config);
   const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
   double design_period = 0;

@@ -316,6 +316,13 @@ nlohmann::json violations_json(const std::vector<drv::Violation>& v) {
   return a;
 }
 
+void ignore_broken_pipes() {
+  struct sigaction sa {};
+  sa.sa_handler = SIG_IGN;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGPIPE, &sa, nullptr);
+}
+
 RunOutcome perform_run(const RunRequest& r) {
   // From here on every catchable signal is a stop request (also during the checks below:
   // nothing is connected yet then, and the run ends before connecting).

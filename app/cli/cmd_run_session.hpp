@@ -39,6 +39,11 @@ struct RunOutcome {
   std::optional<drivers::MotionPlan> plan;  // as started
 };
 
+// SIGPIPE ignored for the rest of the process: a command that drives the trolleys reports
+// what happened after the run too, and a closed stdout pipe (`... | head`, then Ctrl-C) must
+// not kill it between the stop and that report. Call first thing in such a command.
+void ignore_broken_pipes();
+
 // Runs the request to its end. Never prints JSON; failures are also said on stderr.
 RunOutcome perform_run(const RunRequest& r);
 
