@@ -13,21 +13,27 @@ namespace dualcrane {
 struct PlantOptions {
   // Viscous damping of the swing mode as a damping ratio zeta (0 = the paper's undamped model).
   // Acts on theta1's rate relative to the trolleys: theta1'' gains -2 zeta omega_n theta1',
-  // omega_n being the exact linearised swing frequency of the plant.
+  // omega_n being the exact linearised swing frequency of the plant at its starting spacing
+  // (2 pi / compute_periods().linearized_s). It stands for the losses the model leaves out (air
+  // drag, rope friction), so a long simulator session settles after a stall. The tensions are
+  // the undamped model's at the current state. See docs/model.md.
   double swing_damping = 0;
-  // Longest integration step [s]; advance() splits longer intervals.
+  // Longest integration step [s]; advance() splits longer intervals (classical RK4).
   double max_step = 0.0005;
 };
 // Allowed ranges, checked by the constructor (InputError naming the field):
 inline constexpr double kMaxSwingDamping = 0.5;  // 0 <= zeta <= 0.5
+// 0 < max_step <= 0.01 s: a longer RK4 step would no longer resolve a stall (thousands of m/s^2
+// for one drive cycle) to the accuracy the swing sensors are compared at.
+inline constexpr double kMaxPlantStep = 0.01;
 
 struct PlantState {
-  double t = 0;                                   // [s], the caller's clock
-  double x1 = 0, x2 = 0, v1 = 0, v2 = 0;          // trolleys as last given
-  double theta1 = 0, theta2 = 0, theta3 = 0;      // rope 1, rope 2 from the vertical; tilt [rad]
-  double theta1_dot = 0;                          // [rad/s]
-  double theta1_eq = 0;                           // static equilibrium of theta1 at this spacing
-  double tension1 = 0, tension2 = 0;              // hook loads [N]
+  double t = 0;                               // [s], the caller's clock
+  double x1 = 0, x2 = 0, v1 = 0, v2 = 0;      // trolleys as last given
+  double theta1 = 0, theta2 = 0, theta3 = 0;  // rope 1, rope 2 from the vertical; tilt [rad]
+  double theta1_dot = 0;                      // [rad/s]
+  double theta1_eq = 0;                       // static equilibrium of theta1 at this spacing
+  double tension1 = 0, tension2 = 0;          // hook loads [N]
 };
 
 class PayloadPlant {
@@ -38,8 +44,12 @@ class PayloadPlant {
 
   // Advances to `t`: over (state().t, t] each trolley moves with the constant acceleration
   // that takes it from its previous velocity to `v` (a drive's integration substep), ending at
-  // `x`. t <= state().t changes nothing. Throws std::runtime_error in words when the linkage
-  // cannot follow (spacing out of reach); the plant then keeps its last good state.
+  // `x`. t <= state().t changes nothing. The spacing and relative velocity at the integrator's
+  // stage times follow those kinematics; at `t` the given x, v are stored as they are (the
+  // caller's integrator is the truth for the trolleys), and theta2, theta3, the tensions and
+  // theta1_eq are those of the loop closed there. Throws std::invalid_argument for a non-finite
+  // argument and std::runtime_error in words when the linkage cannot follow (spacing out of
+  // reach); the plant then keeps its state from before the call.
   void advance(double t, double x1, double v1, double x2, double v2);
 
   const PlantState& state() const { return s_; }
