@@ -33,5 +33,12 @@ TrajectoryPtr make_scurve(double distance, double max_velocity, double max_accel
                           double max_jerk);
 // A trajectory that stays at 0 (trolley at rest).
 TrajectoryPtr make_stationary();
+// A recorded motion: the cubic Hermite curve through the samples (t_k, x_k, v_k), as a
+// displacement from x_0 with time counted from t_0. Before t_0 it is 0, after the last sample at
+// rest at x_N - x_0 (a record that ends moving stops there); the acceleration is piecewise linear
+// with a breakpoint at every sample. Throws InputError(field) for fewer than 2 samples, vectors
+// of different lengths, a non-finite value or times that do not increase.
+TrajectoryPtr make_sampled(std::vector<double> t, std::vector<double> x, std::vector<double> v,
+                           const std::string& field = "trajectory.samples");
 
 }  // namespace dualcrane
