@@ -13,6 +13,7 @@
 
 #include "drive_names.hpp"
 #include "dualcrane/drivers/modbus_client.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/params.hpp"
 
@@ -79,6 +80,9 @@ struct DriveAdapter::Shared {
   // The built-in simulated trolleys, kept across controllers while their settings stay.
   std::array<std::shared_ptr<DriveModel>, 2> models;
   std::array<std::string, 2> model_cfg;
+  // The crane behind the two models, kept (through their hooks) while both are; remade when
+  // either model is. The paper's crane until the studio offers a plant of its own.
+  std::array<std::weak_ptr<DriveModel>, 2> crane_models;
   std::optional<DriveFactory> factory;  // one per controller, so two RTU drives share a bus
 
   void post_locked() {
@@ -281,6 +285,12 @@ bool DriveAdapter::ensureController() {
           sh->model_cfg[i] = fp;
         }
         model = sh->models[i];
+        const auto& m = sh->models;
+        if (m[0] && m[1] &&
+            (sh->crane_models[0].lock() != m[0] || sh->crane_models[1].lock() != m[1])) {
+          SimulatedCrane::bind(SimPlant{}, m[0], m[1]);
+          sh->crane_models = {m[0], m[1]};
+        }
       }
       return std::make_shared<SimulatedDrive>(io.get_executor(), dc, model);
     }

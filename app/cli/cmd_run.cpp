@@ -359,7 +359,7 @@ void run_command(const RunArgs& a, Context& ctx) {
 
   if (a.dry_run) {
     const double x1 = a.x1 ? *a.x1 : assumed_x1(drives);
-    const auto plan = drv::make_tandem_plan(shaped, x1, spacing);
+    const auto plan = drv::make_tandem_plan(shaped, x1, spacing, c.crane);
     const auto v = drv::check_plan(drives, plan);
     if (json) {
       drv::RunSummary none;
@@ -404,6 +404,9 @@ void run_command(const RunArgs& a, Context& ctx) {
   drv::ControllerOptions opt;
   opt.log_path = a.log;
   opt.protected_paths = inputs;
+  // Simulated drives hang the config's crane (dualcrane-drivesim takes its own --plant).
+  opt.sim_plant.emplace();
+  opt.sim_plant->crane = c.crane;
   drv::DualDriveController ctl(drives, opt);
   ctl.set_observer(std::make_shared<Wakeup>(stops));
   const Attach attach(stops, ctl);  // lets go before ctl is destroyed
@@ -473,7 +476,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   }
   const auto s0 = ctl.snapshot();
   const double x1 = a.x1 ? *a.x1 : s0.drives[0].actual_position_m;
-  const auto plan = drv::make_tandem_plan(shaped, x1, spacing);
+  const auto plan = drv::make_tandem_plan(shaped, x1, spacing, c.crane);
   if (!json) std::printf("plan:\n%s\n", plan.describe().c_str());
   // Everything is checked before the drives are even enabled.
   if (auto v = ctl.check_plan(plan); !v.empty()) {
@@ -574,7 +577,7 @@ constexpr const char* kShippedDrivesFiles =
     "  sim.json           the built-in simulated drives, no hardware\n"
     "  drivesim-tcp.json  dualcrane-drivesim over Modbus TCP on 127.0.0.1:1502\n"
     "  drivesim-rtu.json  dualcrane-drivesim over Modbus RTU on /tmp/dualcrane-master (a socat\n"
-    "                     pty pair), 115200 8E1, 40 ms cycle\n\n"
+    "                     pty pair), 115200 8E1, 50 ms cycle\n\n"
     "SIGINT (Ctrl-C), SIGTERM, SIGHUP, SIGQUIT and SIGTSTP (Ctrl-Z) quick-stop both trolleys and\n"
     "end with exit 3 once both stand still; a closed stdout or stderr pipe does not end the run.\n"
     "After any stop the drives stay latched (quick stop active): `dualcrane reset --drives FILE`\n"

@@ -10,9 +10,11 @@
 #include <iostream>
 
 #include "dualcrane/drivers/modbus_server.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/params.hpp"
 #include "fault_flags.hpp"
+#include "plant_flags.hpp"
 
 namespace asio = boost::asio;
 using namespace dualcrane;
@@ -72,8 +74,11 @@ int main(int argc, char** argv) {
       "dualcrane-drivesim: two simulated CiA 402 trolley drives (Modbus unit ids 1 and 2) on a "
       "Modbus TCP server, optionally also a Modbus RTU slave. Default register map: 0 control "
       "word, 1 status word, 2-3 target position int32 um, 4-5 target velocity int32 um/s, 6-7 "
-      "actual position, 8-9 actual velocity, 10 fault code, 11 comm-loss timeout ms. Fault times "
-      "count from the moment a drive is first enabled."};
+      "actual position, 8-9 actual velocity, 10 fault code, 11 comm-loss timeout ms, 12-13 swing "
+      "sensor: this trolley's rope angle from the vertical int32 urad (unit 1 theta1, unit 2 "
+      "theta2), 14-15 payload tilt theta3 int32 urad. A simulated crane (--plant, --set) hangs "
+      "from the trolleys' actual positions. Fault times count from the moment a drive is first "
+      "enabled."};
   app.name("dualcrane-drivesim");
   std::string listen = "127.0.0.1:1502";
   std::string rtu_device, parity = "E";
@@ -128,6 +133,8 @@ int main(int argc, char** argv) {
                "writes to it, until that connection closes; writes from any other connection get "
                "exception 06 SERVER DEVICE BUSY (reads are answered for all)");
   app.add_flag("--quiet", quiet, "Do not print drive state changes");
+  drivesim::PlantFlags plant_flags;
+  drivesim::add_plant_flags(app, plant_flags);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -136,6 +143,7 @@ int main(int argc, char** argv) {
   }
 
   std::array<SimDriveParams, 2> params;
+  drivesim::ChosenPlant plant;
   std::string host;
   std::uint16_t port = 0;
   try {
@@ -152,6 +160,7 @@ int main(int argc, char** argv) {
     for (const auto& f : faults) drivesim::apply_fault_flag(f, params);
     for (const auto& s : stalls) drivesim::apply_stall_flag(s, params);
     if (!no_tcp) std::tie(host, port) = drivesim::parse_listen(listen);
+    plant = drivesim::make_sim_plant(plant_flags, x1, x2);
     if (no_tcp && rtu_device.empty()) {
       throw InputError("--no-tcp", "--no-tcp needs --rtu DEVICE, or there is nothing to serve");
     }
@@ -165,6 +174,8 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < 2; ++i) {
     units[static_cast<std::uint8_t>(i + 1)] = std::make_shared<DriveModel>(params[i]);
   }
+  SimulatedCrane::bind(plant.plant, units[1], units[2]);
+  std::cerr << "dualcrane-drivesim: " << drivesim::describe_plant(plant_flags, plant) << "\n";
   std::unique_ptr<ModbusTcpServer> tcp;
   std::unique_ptr<ModbusRtuServer> rtu;
   try {

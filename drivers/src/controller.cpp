@@ -246,8 +246,8 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
       try {
         r = opt.make_drive ? opt.make_drive(i, dc, io) : nullptr;
         if (!r) {
-          if (!factory) factory = std::make_unique<DriveFactory>(io.get_executor());
-          r = factory->make(dc);
+          if (!factory) factory = std::make_unique<DriveFactory>(io.get_executor(), opt.sim_plant);
+          r = factory->make(dc, i);
         }
       } catch (const std::exception& e) {
         error = dc.name + ": " + e.what();
@@ -338,6 +338,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
 
 DualDriveController::DualDriveController(DrivesConfig cfg, ControllerOptions opt) {
   require_consistent(cfg);
+  if (opt.sim_plant) require_valid(*opt.sim_plant);
   impl_ = std::make_shared<Impl>(std::move(cfg), std::move(opt));
   auto impl = impl_;
   impl_->thread = std::thread([impl] {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "dualcrane/linkage.hpp"
 #include "input_messages.hpp"
 
 namespace dualcrane::drivers {
@@ -22,6 +23,13 @@ constexpr double kForeignTargetTolerance_m = 1e-4;
 // Disarm and the back-out of a failed arm wait this long for both drives to confirm.
 constexpr double kDisableConfirm_s = 1.0;
 constexpr double kLateWarningInterval_s = 1.0;
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+std::string deg(double rad) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f deg", rad * kDegPerRad);
+  return buf;
+}
 
 std::string mm(double m) {
   char buf[32];
@@ -214,6 +222,7 @@ Snapshot ControllerCore::snapshot() const {
     o.tracking_error_m = tracking_valid_ ? r.err : 0;
     o.missed_replies = r.missed;
     o.setpoint_writes = r.setpoint_writes;
+    if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
   }
   s.plan_time_s = plan_t_;
   s.plan_duration_s = plan_ ? plan_->duration_s() : 0;
@@ -546,6 +555,8 @@ void ControllerCore::log_row() {
     row.cmd_v_m_s[i] = d_[i].cmd_v;
     row.act_v_m_s[i] = d_[i].fb.velocity_m_s;
     row.status[i] = d_[i].fb.status_word;
+    if (d_[i].have_fb && d_[i].fb.swing_rad)
+      row.theta_meas_deg[i] = *d_[i].fb.swing_rad * kDegPerRad;
   }
   row.spacing_error_m = spacing_err_;
   row.late = cycle_late_;
@@ -977,6 +988,7 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
   const bool first = !r.have_fb;
   r.fb = fb;
   r.have_fb = true;
+  if (fb.swing_rad) r.theta_meas_rad = fb.swing_rad;
   if (state_ == ControllerState::Running && plan_ && plan_started_) {
     // Against where the plan is now: on a slow bus the reply comes well after the tick and
     // the trolley has moved on by v * delay meanwhile.
@@ -1057,13 +1069,36 @@ void ControllerCore::supervise(double now, int i) {
   const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
   if (state_ == ControllerState::Running) max_track_ = std::max(max_track_, std::fabs(r.err));
   if (std::fabs(r.err) > lim) {
-    trigger_stop(now, StopReason::TrackingError,
-                 name(i) + ": tracking error " + mm(r.err) + " (actual " +
-                     number_text(fb.position_m) + " m, commanded " + number_text(r.cmd_x) +
-                     " m) exceeds drives[" + std::to_string(i) +
-                     "].limits.tracking_error_limit_m = " + mm(lim),
-                 i);
+    return trigger_stop(now, StopReason::TrackingError,
+                        name(i) + ": tracking error " + mm(r.err) + " (actual " +
+                            number_text(fb.position_m) + " m, commanded " + number_text(r.cmd_x) +
+                            " m) exceeds drives[" + std::to_string(i) +
+                            "].limits.tracking_error_limit_m = " + mm(lim),
+                        i);
   }
+  check_swing(now, i);
+}
+
+// The swing is the measured rope angle minus where that rope hangs at rest for the trolleys'
+// actual spacing (the plan's crane; rope 2 leans the other way, theta2_eq = -theta1_eq), so a
+// tandem lift at a wide spacing is not mistaken for a swinging one.
+void ControllerCore::check_swing(double now, int i) {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  if (!cfg_.swing_limit_deg || !r.fb.swing_rad || !plan_ || !plan_->crane) return;
+  if (!d_[0].have_fb || !d_[1].have_fb) return;
+  CraneParams p = *plan_->crane;
+  p.trolley_spacing = d_[1].fb.position_m - d_[0].fb.position_m;
+  const Angles eq = Linkage::equilibrium(p);
+  const double rest = i == 0 ? eq.theta1 : eq.theta2;
+  if (!std::isfinite(rest)) return;  // no assembly at this spacing: the spacing error says so
+  const double swing = *r.fb.swing_rad - rest;
+  const double limit = *cfg_.swing_limit_deg / kDegPerRad;
+  if (std::fabs(swing) <= limit) return;
+  trigger_stop(now, StopReason::SwingLimit,
+               name(i) + ": swing " + deg(swing) + " (rope at " + deg(*r.fb.swing_rad) +
+                   ", at rest " + deg(rest) + " for x2 - x1 = " + number_text(p.trolley_spacing) +
+                   " m) exceeds swing_limit_deg = " + number_text(*cfg_.swing_limit_deg) + " deg",
+               i);
 }
 
 void ControllerCore::after_both_read(double now) {

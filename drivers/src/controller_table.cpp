@@ -57,6 +57,8 @@ const char* to_string(StopReason r) {
       return "log_failed";
     case StopReason::ForeignMaster:
       return "foreign_master";
+    case StopReason::SwingLimit:
+      return "swing_limit";
     case StopReason::Internal:
       return "internal";
   }

@@ -52,6 +52,7 @@ void DriveModel::advance_locked(double t) {
     t_ = t;
     t_valid_ = true;
     last_write_t_ = t;
+    if (tap_) tap_(t_, x_, v_);
     return;
   }
   while (t_ < t) {
@@ -97,6 +98,7 @@ void DriveModel::advance_locked(double t) {
     x_ += v_ * dt;
     t_ = now;
     if (state_ == State::FaultReactionActive && std::fabs(v_) < 1e-9) state_ = State::Fault;
+    if (tap_) tap_(t_, x_, v_);
   }
 }
 
@@ -222,6 +224,24 @@ DriveModel::Status DriveModel::status(double t) {
 
 std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::uint16_t count,
                                         std::vector<std::uint16_t>& out) {
+  const unsigned end = unsigned{address} + count;
+  const auto touches = [&](const RegisterField& f) {
+    return f.address<end&& unsigned{f.address} + f.registers()> address;
+  };
+  const auto sensors = swing_sensor_registers(map_);
+  SwingSource source;
+  {
+    std::lock_guard lk(mu_);
+    source = swing_;
+  }
+  // Asked without our lock: the crane advances both drives to `t` before it answers, and the
+  // other drive may be asking it the same about us at this moment.
+  SwingReading swing;
+  const bool wants_swing = source && (touches(sensors.rope_angle) || touches(sensors.payload_tilt));
+  if (wants_swing) {
+    swing = source(t);
+    if (!swing.ok) return 0x04;
+  }
   const Status s = status(t);
   std::lock_guard lk(mu_);
   ++counters_.reads;
@@ -236,22 +256,30 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
     }
     for (std::size_t i = 0; i < regs.size(); ++i) {
       const unsigned a = f.address + static_cast<unsigned>(i);
-      if (a >= address && a < unsigned{address} + count) out[a - address] = regs[i];
+      if (a >= address && a < end) out[a - address] = regs[i];
     }
     return true;
   };
-  // Every register asked for must belong to a mapped field (02 otherwise).
-  for (unsigned a = address; a < unsigned{address} + count; ++a) {
+  // Every register asked for must belong to a mapped field (02 otherwise); the swing sensors
+  // count only while a crane stands behind this drive.
+  for (unsigned a = address; a < end; ++a) {
     bool mapped = false;
     for (const auto& [name, f] : map_.fields()) {
       if (a >= f.address && a < unsigned{f.address} + f.registers()) mapped = true;
     }
+    for (const auto* f : {&sensors.rope_angle, &sensors.payload_tilt}) {
+      if (swing_ && a >= f->address && a < unsigned{f->address} + f->registers()) mapped = true;
+    }
     if (!mapped) return 0x02;
   }
-  bool ok = put(map_.control_word, last_control_) && put(map_.status_word, s.status_word) &&
-            put(map_.target_position, target_x_) && put(map_.target_velocity, target_v_) &&
-            put(map_.actual_position, s.position_m) && put(map_.actual_velocity, s.velocity_m_s) &&
-            put(map_.fault_code, s.fault_code);
+  bool ok = true;
+  if (wants_swing)
+    ok = put(sensors.rope_angle, swing.rope_rad) && put(sensors.payload_tilt, swing.tilt_rad);
+  // The map's own fields last: where a custom map puts one of them on 12..15, it wins.
+  ok = ok && put(map_.control_word, last_control_) && put(map_.status_word, s.status_word) &&
+       put(map_.target_position, target_x_) && put(map_.target_velocity, target_v_) &&
+       put(map_.actual_position, s.position_m) && put(map_.actual_velocity, s.velocity_m_s) &&
+       put(map_.fault_code, s.fault_code);
   if (map_.comm_timeout) ok = ok && put(*map_.comm_timeout, comm_timeout_s_);
   return ok ? 0 : 0x04;
 }
@@ -363,6 +391,22 @@ void DriveModel::inject_fault(double t, std::uint16_t code) {
   std::lock_guard lk(mu_);
   advance_locked(t);
   fault_locked(t, code);
+}
+
+void DriveModel::set_motion_tap(MotionTap tap) {
+  std::lock_guard lk(mu_);
+  tap_ = std::move(tap);
+  if (tap_ && t_valid_) tap_(t_, x_, v_);
+}
+
+void DriveModel::set_swing_source(SwingSource source) {
+  std::lock_guard lk(mu_);
+  swing_ = std::move(source);
+}
+
+bool DriveModel::has_swing_source() {
+  std::lock_guard lk(mu_);
+  return static_cast<bool>(swing_);
 }
 
 void DriveModel::set_stalled(bool stalled) {

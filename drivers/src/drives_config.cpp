@@ -200,6 +200,34 @@ void read_limits(Obj& d, DriveLimits& l) {
   }
 }
 
+void read_sensor(Obj& d, DriveConfig& c) {
+  if (!d.has("sensor")) return;
+  Obj o(d.raw("sensor"), d.at("sensor"));
+  SwingSensor s;
+  if (o.has("unit_id")) {
+    std::uint8_t unit = 0;
+    o.integer("unit_id", unit, 0, 255);
+    s.unit_id = unit;
+  }
+  if (!o.has("register")) {
+    throw InputError(o.at("register"), o.at("register") +
+                                           " is required: the holding register of the angle "
+                                           "(the simulator's is " +
+                                           std::to_string(kSwingAngleRegister) + ")");
+  }
+  o.integer("register", s.register_address, 0, 65534);
+  if (o.has("scale")) {
+    const json& v = o.raw("scale");
+    if (!v.is_number()) throw InputError(o.at("scale"), o.at("scale") + " must be a number");
+    s.scale = v.get<double>();
+    if (!std::isfinite(s.scale) || s.scale == 0.0) {
+      detail::fail_range(o.at("scale"), s.scale, "finite and non-zero", "rad per count");
+    }
+  }
+  o.finish();
+  c.sensor = s;
+}
+
 DriveConfig read_drive(const json& j, int i) {
   DriveConfig c;
   c.name = "trolley" + std::to_string(i + 1);
@@ -255,6 +283,7 @@ DriveConfig read_drive(const json& j, int i) {
   read_limits(d, c.limits);
   read_registers(d, c.registers);
   read_sim(d, c.sim);
+  read_sensor(d, c);
   d.finish();
   return c;
 }
@@ -291,10 +320,16 @@ BusUse bus_use(const DriveConfig& d) {
   for (const auto& b : cover_blocks({m.target_position, m.target_velocity}))
     u.write_regs += b.count;
   u.read_blocks = m.feedback_blocks();
+  if (d.sensor) u.read_blocks.push_back({d.sensor->register_address, 2});
   return u;
 }
 
 }  // namespace
+
+RegisterField DriveConfig::sensor_field() const {
+  const SwingSensor s = sensor.value_or(SwingSensor{});
+  return RegisterField{s.register_address, 32, true, registers.actual_position.word_order, s.scale};
+}
 
 const char* to_string(Transport t) {
   switch (t) {
@@ -330,6 +365,11 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
   top.number("stop_timeout_ms", c.stop_timeout_ms, 10, true, 120000, true, "ms");
   top.number("settle_timeout_ms", c.settle_timeout_ms, 0, true, 120000, true, "ms");
   top.number("standstill_speed_m_s", c.standstill_speed_m_s, 0, false, 1, true, "m/s");
+  if (top.has("swing_limit_deg")) {
+    double limit = 0;
+    top.number("swing_limit_deg", limit, 0, false, kMaxSwingLimitDeg, true, "deg");
+    c.swing_limit_deg = limit;
+  }
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
   const json& arr = top.raw("drives");
   if (!arr.is_array() || arr.size() != 2) {
@@ -358,6 +398,7 @@ std::string to_json_text(const DrivesConfig& c) {
   top["stop_timeout_ms"] = c.stop_timeout_ms;
   top["settle_timeout_ms"] = c.settle_timeout_ms;
   top["standstill_speed_m_s"] = c.standstill_speed_m_s;
+  if (c.swing_limit_deg) top["swing_limit_deg"] = *c.swing_limit_deg;
   json arr = json::array();
   for (const auto& d : c.drives) {
     json o;
@@ -387,6 +428,11 @@ std::string to_json_text(const DrivesConfig& c) {
     for (const auto& [name, f] : d.registers.fields()) regs[name] = field_json(f);
     if (!d.registers.comm_timeout) regs["comm_timeout"] = nullptr;
     o["registers"] = regs;
+    if (d.sensor) {
+      json sj = {{"register", d.sensor->register_address}, {"scale", d.sensor->scale}};
+      if (d.sensor->unit_id) sj["unit_id"] = *d.sensor->unit_id;
+      o["sensor"] = sj;
+    }
     if (d.transport == Transport::Sim) {
       const auto& s = d.sim;
       o["sim"] = {{"initial_position_m", s.initial_position_m},
@@ -482,13 +528,22 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
     }
     for (const auto& msg : d.registers.problems(p + ".registers"))
       out.push_back({p + ".registers", msg});
+    // A simulated drive serves only its own crane's angle: another unit is nowhere to be read.
+    if (d.sensor && d.transport == Transport::Sim && d.sensor->unit_id &&
+        *d.sensor->unit_id != d.unit_id) {
+      out.push_back({p + ".sensor.unit_id",
+                     out_of_range_text(p + ".sensor.unit_id", *d.sensor->unit_id, "",
+                                       "the drive's own unit_id " + std::to_string(d.unit_id) +
+                                           " for transport \"sim\"")});
+    }
     if (d.transport == Transport::Rtu) {
       const double need = rtu_bus_time_per_cycle_ms(c, i);
       if (need > c.cycle_period_ms) {
         range("cycle_period_ms", c.cycle_period_ms, "ms",
               ">= " + number_text(std::ceil(need * 10) / 10, "ms") + ": the RTU bus " +
                   d.serial.device + " at " + std::to_string(d.serial.format.baud) +
-                  " baud needs that long for one setpoint write and one feedback read per drive");
+                  " baud needs that long for one setpoint write, one feedback read and (where "
+                      "configured) one swing sensor read per drive");
       }
     }
   }

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "dualcrane/drivers/modbus_client.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 
 namespace dualcrane::drivers {
@@ -27,6 +28,7 @@ class ModbusDrive final : public TrolleyDrive {
   ModbusDrive(asio::any_io_executor ex, DriveConfig cfg, ModbusLinkPtr link)
       : TrolleyDrive(std::move(ex)), cfg_(std::move(cfg)), link_(std::move(link)) {
     read_blocks_ = cfg_.registers.feedback_blocks();
+    if (cfg_.sensor) sensor_ = cfg_.sensor_field();
     const double ms = cfg_.reply_timeout_ms > 0 ? cfg_.reply_timeout_ms : 16.0;
     timeout_ = std::chrono::milliseconds(static_cast<long long>(std::max(1.0, ms)));
   }
@@ -67,9 +69,10 @@ class ModbusDrive final : public TrolleyDrive {
 
   void async_read_feedback(FeedbackHandler h) override {
     auto regs = std::make_shared<std::map<unsigned, std::uint16_t>>();
+    auto sensor_regs = std::make_shared<std::vector<std::uint16_t>>();
     auto join = std::make_shared<Join>();
-    join->remaining = static_cast<int>(read_blocks_.size());
-    join->done = [this, regs, h = std::move(h)](const DriveResult& r) {
+    join->remaining = static_cast<int>(read_blocks_.size()) + (sensor_ ? 1 : 0);
+    join->done = [this, regs, sensor_regs, h = std::move(h)](const DriveResult& r) {
       if (!r.ok()) return h({r.code, name() + ": " + r.message, r.exception_code}, {});
       const auto& m = cfg_.registers;
       const auto value = [&](const RegisterField& f) {
@@ -91,6 +94,15 @@ class ModbusDrive final : public TrolleyDrive {
           (m.target_position.width != 32 || regs->count(m.target_position.address + 1u))) {
         fb.target_position_m = value(m.target_position);
       }
+      if (sensor_) {
+        if (sensor_regs->size() != sensor_->registers()) {
+          return h({DriveErrc::Protocol, name() + ": swing sensor reply has " +
+                                             std::to_string(sensor_regs->size()) +
+                                             " registers, expected 2"},
+                   {});
+        }
+        fb.swing_rad = sensor_->decode(sensor_regs->data());
+      }
       h({}, fb);
     };
     for (const auto& b : read_blocks_) {
@@ -102,6 +114,17 @@ class ModbusDrive final : public TrolleyDrive {
                                  (*regs)[b.address + static_cast<unsigned>(i)] = resp.registers[i];
                                }
                              }
+                             join->part(r);
+                           });
+    }
+    // Queued behind the feedback blocks, so it goes out in the same cycle; a sensor on a unit
+    // of its own (a separate inclinometer) is addressed there.
+    if (sensor_) {
+      modbus::Request req{
+          Function::ReadHoldingRegisters, sensor_->address, sensor_->registers(), {}};
+      link_->async_request(cfg_.sensor_unit(), req, timeout_,
+                           [sensor_regs, join](const DriveResult& r, const modbus::Response& resp) {
+                             if (r.ok()) *sensor_regs = resp.registers;
                              join->part(r);
                            });
     }
@@ -163,6 +186,7 @@ class ModbusDrive final : public TrolleyDrive {
   DriveConfig cfg_;
   ModbusLinkPtr link_;
   std::vector<RegisterBlock> read_blocks_;
+  std::optional<RegisterField> sensor_;
   std::chrono::milliseconds timeout_{16};
 };
 
@@ -172,10 +196,20 @@ TrolleyDrivePtr make_modbus_drive(asio::any_io_executor ex, DriveConfig cfg, Mod
   return std::make_shared<ModbusDrive>(std::move(ex), std::move(cfg), std::move(link));
 }
 
-TrolleyDrivePtr DriveFactory::make(const DriveConfig& cfg) {
+TrolleyDrivePtr DriveFactory::make(const DriveConfig& cfg, int index) {
   switch (cfg.transport) {
-    case Transport::Sim:
-      return std::make_shared<SimulatedDrive>(ex_, cfg);
+    case Transport::Sim: {
+      auto model = std::make_shared<DriveModel>(cfg.sim, cfg.registers);
+      if (index == 0 || index == 1) {
+        // Both trolleys of this controller hang one payload: once the second is made, one
+        // crane goes behind the pair.
+        sim_models_[static_cast<std::size_t>(index)] = model;
+        if (sim_models_[0] && sim_models_[1]) {
+          SimulatedCrane::bind(sim_plant_.value_or(SimPlant{}), sim_models_[0], sim_models_[1]);
+        }
+      }
+      return std::make_shared<SimulatedDrive>(ex_, cfg, model);
+    }
     case Transport::Tcp:
       return make_modbus_drive(ex_, cfg, make_tcp_link(ex_, cfg.tcp));
     case Transport::Rtu: {

@@ -96,8 +96,10 @@ std::string MotionPlan::describe() const {
   return o.str();
 }
 
-MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spacing_m) {
+MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spacing_m,
+                            std::optional<CraneParams> crane) {
   MotionPlan p;
+  p.crane = std::move(crane);
   p.displacement = {shaped, shaped};
   p.start_m = {x1_start_m, x1_start_m + spacing_m};
   p.nominal_spacing_m = spacing_m;

@@ -126,6 +126,12 @@ std::vector<RegisterBlock> cover_blocks(const std::vector<RegisterField>& fields
   return out;
 }
 
+SwingSensorRegisters swing_sensor_registers(const RegisterMap& m) {
+  const WordOrder w = m.actual_position.word_order;
+  return {RegisterField{kSwingAngleRegister, 32, true, w, kSwingSensorScale},
+          RegisterField{kPayloadTiltRegister, 32, true, w, kSwingSensorScale}};
+}
+
 std::vector<RegisterBlock> RegisterMap::feedback_blocks() const {
   auto blocks = cover_blocks({status_word, fault_code, actual_position, actual_velocity});
   const auto mapped = [&](unsigned a) {

@@ -4,6 +4,8 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 
+#include "link_queue.hpp"
+
 namespace dualcrane::drivers {
 namespace {
 
@@ -116,18 +118,41 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
     });
   }
   auto m = model_;
-  reply([m, h = std::move(h)](bool apply) mutable {
+  std::optional<RegisterField> sensor;
+  if (cfg_.sensor) sensor = cfg_.sensor_field();
+  reply([m, sensor, name = name(), h = std::move(h)](bool apply) mutable {
     DriveFeedback fb;
+    std::optional<DriveResult> failed;
     if (apply) {
-      const auto s = m->status(sim_clock_now());
+      const double now = sim_clock_now();
+      const auto s = m->status(now);
       fb.status_word = s.status_word;
       fb.state = s.state;
       fb.fault_code = s.fault_code;
       fb.position_m = s.position_m;
       fb.velocity_m_s = s.velocity_m_s;
       fb.target_position_m = s.target_position_m;
+      if (sensor) {
+        // Through the model's registers, as a Modbus master would read them.
+        std::vector<std::uint16_t> regs;
+        if (const auto ex = m->read_registers(now, sensor->address, sensor->registers(), regs)) {
+          failed =
+              DriveResult{DriveErrc::Exception,
+                          name + ": swing sensor: " +
+                              detail::exception_message(ex, {modbus::Function::ReadHoldingRegisters,
+                                                             sensor->address,
+                                                             sensor->registers(),
+                                                             {}}),
+                          ex};
+        } else {
+          fb.swing_rad = sensor->decode(regs.data());
+        }
+      }
     }
-    return [h = std::move(h), fb](const DriveResult& r) { h(r, r.ok() ? fb : DriveFeedback{}); };
+    return [h = std::move(h), fb, failed](const DriveResult& r) {
+      if (r.ok() && failed) return h(*failed, DriveFeedback{});
+      h(r, r.ok() ? fb : DriveFeedback{});
+    };
   });
 }
 

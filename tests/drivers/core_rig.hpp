@@ -14,6 +14,7 @@
 
 #include "dualcrane/drivers/controller_core.hpp"
 #include "dualcrane/drivers/drive_model.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
 #include "test_support.hpp"
 
 namespace dualcrane::drivers::test {
@@ -26,6 +27,13 @@ class CoreRig {
       models[i] = std::make_shared<DriveModel>(cfg.drives[i].sim, cfg.drives[i].registers);
     }
     next_tick = cfg.cycle_period_s();
+  }
+
+  // A crane behind both drive models (as DriveFactory puts one behind sim drives); drives with
+  // a "sensor" in cfg then read its angle with every feedback read.
+  std::shared_ptr<SimulatedCrane> bind_crane(const SimPlant& plant = {}) {
+    crane = SimulatedCrane::bind(plant, models[0], models[1]);
+    return crane;
   }
 
   // A new core on the same drives, as when the console or the CLI restarts.
@@ -87,7 +95,10 @@ class CoreRig {
   MotionPlan tandem(double distance = 0.3, double v = 0.5, double a = 1.0) const {
     const double x1 = models[0]->status(now).position_m;
     const double x2 = models[1]->status(now).position_m;
-    return make_tandem_plan(trapezoid(distance, v, a), x1, x2 - x1);
+    // The plan carries the crane it is made for (the swing limit's equilibrium).
+    std::optional<CraneParams> p;
+    if (crane) p = crane->plant().crane;
+    return make_tandem_plan(trapezoid(distance, v, a), x1, x2 - x1, p);
   }
 
   // ---- time ---------------------------------------------------------------------------------
@@ -127,6 +138,7 @@ class CoreRig {
   DrivesConfig cfg;
   std::unique_ptr<ControllerCore> core;
   std::array<std::shared_ptr<DriveModel>, 2> models;
+  std::shared_ptr<SimulatedCrane> crane;
   double now = 0;
   double latency = 0.002;
   std::array<bool, 2> connected{false, false};
@@ -217,8 +229,20 @@ class CoreRig {
           break;
         case RequestKind::Read: {
           const auto s = m.status(now);
-          r.feedback = {s.status_word, s.state,        s.fault_code,
-                        s.position_m,  s.velocity_m_s, s.target_position_m};
+          r.feedback = {s.status_word,       s.state, s.fault_code, s.position_m, s.velocity_m_s,
+                        s.target_position_m, {}};
+          if (cfg.drives[i].sensor) {
+            // As SimulatedDrive reads it: through the model's registers.
+            const auto f = cfg.drives[i].sensor_field();
+            std::vector<std::uint16_t> regs;
+            if (const auto ex = m.read_registers(now, f.address, f.registers(), regs)) {
+              r.result = {DriveErrc::Exception, cfg.drives[i].name + ": swing sensor exception",
+                          ex};
+              r.feedback = {};
+            } else {
+              r.feedback.swing_rad = f.decode(regs.data());
+            }
+          }
           break;
         }
         default:

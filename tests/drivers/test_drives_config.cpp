@@ -180,3 +180,67 @@ TEST(DrivesConfigFile, OnlyRegularFilesAreRead) {
   }
   ::unlink(fifo.c_str());
 }
+
+// ---- swing sensors and the swing limit --------------------------------------------------
+
+TEST(DrivesConfigSensor, ParsesWithDefaultsAndRoundTrips) {
+  const auto c = parse_drives_config(
+      R"({ "swing_limit_deg": 4.5, "drives": [
+           { "transport": "tcp", "unit_id": 3, "sensor": { "register": 12 } },
+           { "transport": "tcp", "unit_id": 4,
+             "sensor": { "unit_id": 9, "register": "0x20", "scale": -1e-5 } } ] })");
+  ASSERT_TRUE(c.swing_limit_deg);
+  EXPECT_EQ(*c.swing_limit_deg, 4.5);
+  ASSERT_TRUE(c.drives[0].sensor && c.drives[1].sensor);
+  EXPECT_FALSE(c.drives[0].sensor->unit_id);
+  EXPECT_EQ(c.drives[0].sensor_unit(), 3);  // the drive's own unit
+  EXPECT_EQ(c.drives[0].sensor->scale, 1e-6);
+  EXPECT_EQ(c.drives[1].sensor_unit(), 9);  // a separate inclinometer
+  EXPECT_EQ(c.drives[1].sensor->register_address, 0x20);
+  const auto f = c.drives[1].sensor_field();
+  EXPECT_EQ(f.width, 32u);
+  EXPECT_TRUE(f.is_signed);
+  EXPECT_EQ(f.scale, -1e-5);
+  const auto back = parse_drives_config(to_json_text(c));
+  EXPECT_EQ(to_json_text(back), to_json_text(c));
+  ASSERT_TRUE(back.drives[1].sensor && back.drives[1].sensor->unit_id);
+  EXPECT_EQ(*back.drives[1].sensor->unit_id, 9);
+  EXPECT_FALSE(back.drives[0].sensor->unit_id);
+  EXPECT_EQ(back.swing_limit_deg, c.swing_limit_deg);
+  // None configured: none written, none read back.
+  const auto plain = parse_drives_config(kMinimal);
+  EXPECT_FALSE(plain.swing_limit_deg);
+  EXPECT_FALSE(plain.drives[0].sensor);
+  EXPECT_EQ(to_json_text(plain).find("sensor"), std::string::npos);
+  EXPECT_EQ(to_json_text(plain).find("swing_limit_deg"), std::string::npos);
+}
+
+TEST(DrivesConfigSensor, BadValuesNameFieldAndRange) {
+  expect_error(R"({ "swing_limit_deg": 0, "drives": [ {}, {} ] })", "swing_limit_deg",
+               {"swing_limit_deg = 0", "45"});
+  expect_error(R"({ "swing_limit_deg": 46, "drives": [ {}, {} ] })", "swing_limit_deg",
+               {"46", "45"});
+  expect_error(with_drive0(R"("sensor": { "register": 12, "scale": 0 })"), "drives[0].sensor.scale",
+               {"finite and non-zero"});
+  expect_error(with_drive0(R"("sensor": { "register": 70000 })"), "drives[0].sensor.register",
+               {"70000", "65534"});
+  expect_error(with_drive0(R"("sensor": { "scale": 1e-6 })"), "drives[0].sensor.register",
+               {"required"});
+  expect_error(with_drive0(R"("sensor": { "register": 12, "regsiter": 12 })"),
+               "drives[0].sensor.regsiter", {"unknown key"});
+  // A simulated drive serves its own crane's angle only.
+  expect_error(with_drive0(R"("sensor": { "register": 12, "unit_id": 5 })"),
+               "drives[0].sensor.unit_id", {"5", "own unit_id 1"});
+}
+
+// The sensor read shares the bus: it is counted in the RTU cycle budget.
+TEST(DrivesConfigSensor, SensorReadsAreInTheRtuBudget) {
+  auto c = load_drives_config(std::string(DUALCRANE_DRIVES_DIR) + "/drivesim-rtu.json");
+  const double with = rtu_bus_time_per_cycle_ms(c, 0);
+  for (auto& d : c.drives) d.sensor.reset();
+  const double without = rtu_bus_time_per_cycle_ms(c, 0);
+  // Two reads of 2 registers at 115200 baud 8E1: 8 + 9 bytes of 11 bits, two 3.5-character
+  // silences (1.75 ms each above 19200 baud) and the turnaround, per drive.
+  EXPECT_GT(with - without, 2 * (17 * 11 / 115.2 + 2 * 1.75));
+  EXPECT_LT(with, c.cycle_period_ms);
+}

@@ -846,3 +846,83 @@ TEST(RunCli, ResetIsNotConfirmedWithoutBothDrives) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.out.find("NOT confirmed"), std::string::npos) << r.out;
 }
+
+namespace {
+
+// The last two cells of a run log line: the measured rope angles (the events cell before them
+// may hold commas of its own).
+std::pair<std::string, std::string> theta_cells(const std::string& line) {
+  const auto b = line.rfind(',');
+  const auto a = line.rfind(',', b - 1);
+  return {line.substr(a + 1, b - a - 1), line.substr(b + 1)};
+}
+
+}  // namespace
+
+// A plant that differs from the run's config (rope 10.7 m, the config says 10 m) serves its own
+// swing: a run against it records the rope hanging where 10.7 m ropes hang.
+TEST(Drivesim, AMismatchedPlantServesItsSwingToARun) {
+  Background sim({kSim, "--listen", "127.0.0.1:0", "--quiet", "--set", "crane.rope_length=10.7",
+                  "--swing-damping", "0.01", "--sensor-noise-deg", "0.05", "--seed", "3"},
+                 "unit ids 1 and 2", 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  EXPECT_NE(sim.log().find("rope 10.7 m"), std::string::npos) << sim.log();
+  EXPECT_NE(sim.log().find("linearised period"), std::string::npos) << sim.log();
+  const auto drives = tcp_drives_file(sim_port(sim.log()), "plant.json");
+  json c = json::parse(std::ifstream(kPresets + "/paper-simulation.json"));
+  c["move"] = {{"profile", "trapezoid"},
+               {"distance", 0.3},
+               {"max_velocity", 0.3},
+               {"max_acceleration", 0.5}};
+  const auto config = temp("plant-config.json");
+  std::ofstream(config) << c.dump(2);
+  const auto log = temp("plant.csv");
+  const auto r =
+      run_process({kCli, "run", config, "--drives", drives, "--log", log, "--json"}, 60000);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::ifstream in(log);
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  EXPECT_EQ(theta_cells(header),
+            std::make_pair(std::string("theta1_meas_deg"), std::string("theta2_meas_deg")));
+  // At rest before the move: asin((D - 2a) / 2l) for D = 6 m, a = 1 m, l = 10.7 m (10 m would
+  // give 11.54 deg), within the sensor noise.
+  const double eq = std::asin(4.0 / 21.4) * 180.0 / M_PI;
+  const auto [t1, t2] = theta_cells(first);
+  ASSERT_FALSE(t1.empty()) << first;
+  EXPECT_NEAR(std::stod(t1), eq, 0.3) << first;
+  EXPECT_NEAR(std::stod(t2), -eq, 0.3) << first;
+  std::size_t rows = 1;
+  for (std::string line; std::getline(in, line); ++rows) {
+    ASSERT_FALSE(theta_cells(line).first.empty()) << "row " << rows << ": " << line;
+  }
+  EXPECT_GT(rows, 10u);
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  ::unlink(drives.c_str());
+  ::unlink(config.c_str());
+  ::unlink(log.c_str());
+}
+
+TEST(Drivesim, BadPlantFlagsAreBadInput) {
+  const auto key = run_process({kSim, "--set", "crane.rope_lenght=10"}, 5000);
+  EXPECT_EQ(key.exit_code, 2) << key.err;
+  EXPECT_NE(key.err.find("--set crane.rope_lenght"), std::string::npos) << key.err;
+  EXPECT_NE(key.err.find("crane.rope_length"), std::string::npos) << "allowed keys: " << key.err;
+  const auto value = run_process({kSim, "--set", "crane.rope_length=-1"}, 5000);
+  EXPECT_EQ(value.exit_code, 2) << value.err;
+  EXPECT_NE(value.err.find("crane.rope_length = -1"), std::string::npos) << value.err;
+  EXPECT_NE(value.err.find("allowed"), std::string::npos) << value.err;
+  const auto other = run_process({kSim, "--set", "move.alpha=3"}, 5000);
+  EXPECT_EQ(other.exit_code, 2) << other.err;
+  const auto damping = run_process({kSim, "--swing-damping", "0.9"}, 5000);
+  EXPECT_EQ(damping.exit_code, 2) << damping.err;
+  EXPECT_NE(damping.err.find("--swing-damping = 0.9"), std::string::npos) << damping.err;
+  // Trolleys 30 m apart: the paper's 10 m ropes cannot hold the payload there.
+  const auto reach = run_process({kSim, "--x2", "30"}, 5000);
+  EXPECT_EQ(reach.exit_code, 2) << reach.err;
+  EXPECT_NE(reach.err.find("--x2 30 m"), std::string::npos) << reach.err;
+  const auto help = run_process({kSim, "--help"}, 5000);
+  EXPECT_NE(help.out.find("12-13 swing"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--sensor-noise-deg"), std::string::npos);
+}

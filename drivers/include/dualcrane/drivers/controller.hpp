@@ -13,6 +13,7 @@
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
 
 namespace boost::asio {
 class io_context;
@@ -52,11 +53,12 @@ enum class StopReason {
   SettleTimeout,   // the plan ended but the trolleys did not come to rest on target in time
   LogFailed,       // the run log could not be written: no move runs unrecorded
   ForeignMaster,   // another master writes setpoints to, or enabled, one of our drives
+  SwingLimit,      // a measured swing beyond swing_limit_deg
   Internal,
 };
 // Stable identifiers for JSON and logs: "none", "operator_stop", "estop", "drive_fault",
 // "drive_state_lost", "reply_timeout", "link_lost", "tracking_error", "spacing_error",
-// "stop_timeout", "settle_timeout", "log_failed", "foreign_master", "internal".
+// "stop_timeout", "settle_timeout", "log_failed", "foreign_master", "swing_limit", "internal".
 const char* to_string(StopReason r);
 
 // What an operator (GUI or CLI) can ask of the controller.
@@ -86,6 +88,9 @@ struct DriveSnapshot {
   double tracking_error_m = 0;  // actual - commanded
   int missed_replies = 0;       // consecutive cycles without a reply
   std::uint64_t setpoint_writes = 0;
+  // The rope angle from the vertical its swing sensor read last [deg]; none without a sensor
+  // (or before its first reading).
+  std::optional<double> theta_meas_deg;
 };
 
 struct Snapshot {
@@ -167,6 +172,9 @@ struct ControllerOptions {
   std::function<std::shared_ptr<TrolleyDrive>(int index, const DriveConfig&,
                                               boost::asio::io_context&)>
       make_drive;
+  // The crane behind drives on transport "sim" (the truth their swing sensors measure); none:
+  // the paper's crane. `dualcrane run` hands its config's crane.
+  std::optional<SimPlant> sim_plant;
   // SCHED_FIFO priority (1..99) for the controller thread, so compilers and GUIs on the same
   // machine cannot delay a cycle; 0 = normal scheduling. Needs CAP_SYS_NICE; when refused the
   // controller runs normally and says so in a warning event.

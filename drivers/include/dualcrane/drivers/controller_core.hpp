@@ -130,6 +130,7 @@ class ControllerCore {
     int qs_pending = 0;
     double cmd_x = 0, cmd_v = 0, hold_x = 0;
     double err = 0;
+    std::optional<double> theta_meas_rad;  // the swing sensor's latest reading
     std::uint64_t setpoint_writes = 0;
     std::deque<double> recent_targets;  // the last targets we wrote (foreign-master check)
     double last_write_ok_t = -1;        // last acknowledged setpoint (watchdog warning)
@@ -164,6 +165,7 @@ class ControllerCore {
   void on_read(double now, int i, const DriveFeedback& fb);
   void on_failure(double now, int i, RequestKind kind, const DriveResult& r);
   void supervise(double now, int i);
+  void check_swing(double now, int i);
   void after_both_read(double now);
   void check_completed(double now);
   void trigger_stop(double now, StopReason reason, const std::string& why, int drive);

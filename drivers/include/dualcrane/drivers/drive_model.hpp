@@ -2,9 +2,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "dualcrane/drivers/cia402.hpp"
@@ -50,12 +52,31 @@ class DriveModel {
   void advance(double t);
 
   // Register access for the Modbus server. Returns the Modbus exception code (0 = ok): 02 for
-  // addresses outside the map, 03 for values the register cannot take. Writes count as
-  // communication for the watchdog.
+  // addresses outside the map, 03 for values the register cannot take, 04 when the swing
+  // sensors cannot be read (the simulated crane failed). Writes count as communication for the
+  // watchdog. With a swing source set, the swing sensor registers (swing_sensor_registers())
+  // are served too; a read touching them asks the source first, without this drive's lock.
   std::uint8_t read_registers(double t, std::uint16_t address, std::uint16_t count,
                               std::vector<std::uint16_t>& out);
   std::uint8_t write_registers(double t, std::uint16_t address,
                                std::span<const std::uint16_t> values);
+
+  // The crane behind the trolley (SimulatedCrane::bind sets both).
+  // The motion tap is called after every integration substep with the trolley's time, position
+  // and velocity, under this drive's lock (so it must never call back into a drive), and once
+  // at once on being set when the drive has a time already.
+  using MotionTap = std::function<void(double t, double x_m, double v_m_s)>;
+  void set_motion_tap(MotionTap tap);
+  struct SwingReading {
+    bool ok = false;
+    double rope_rad = 0;  // this trolley's rope from the vertical
+    double tilt_rad = 0;  // the payload's tilt theta3
+    std::string error;    // why not, when !ok
+  };
+  // Called without this drive's lock, so the source may advance both drives to `t` first.
+  using SwingSource = std::function<SwingReading(double t)>;
+  void set_swing_source(SwingSource source);
+  bool has_swing_source();
 
   // Typed access for the in-process simulated drive.
   void write_control(double t, std::uint16_t control_word);
@@ -123,6 +144,8 @@ class DriveModel {
   bool link_dropped_ = false;
   double reply_delay_ms_ = 0;
   Counters counters_;
+  MotionTap tap_;
+  SwingSource swing_;
   bool record_times_ = false;
   std::vector<double> setpoint_times_;
 };

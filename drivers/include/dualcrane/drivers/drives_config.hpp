@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,16 @@ struct DriveLimits {
   double tracking_error_limit_m = 0.05;  // |commanded - actual| above this stops both
 };
 
+// Where the controller reads this trolley's rope angle from the vertical (an inclinometer or
+// encoder at the trolley; the simulator serves one at register 12 of each unit): an int32,
+// signed, in the word order of the drive's map (that of actual_position), read every cycle
+// after the feedback.
+struct SwingSensor {
+  std::optional<std::uint8_t> unit_id;  // nullopt = the drive's own unit
+  std::uint16_t register_address = kSwingAngleRegister;
+  double scale = kSwingSensorScale;  // rad per count
+};
+
 struct DriveConfig {
   std::string name;  // "trolley1" by default; used in messages and the log
   Transport transport = Transport::Sim;
@@ -49,8 +60,17 @@ struct DriveConfig {
   // Written to the drive's watchdog register at arm: the drive quick-stops itself when no write
   // arrives for this long (the controller process dying must not leave a trolley running).
   double comm_loss_timeout_ms = 200;
-  SimDriveParams sim;  // transport "sim": the simulated trolley and its faults
+  SimDriveParams sim;                 // transport "sim": the simulated trolley and its faults
+  std::optional<SwingSensor> sensor;  // none: the swing is not measured
+
+  std::uint8_t sensor_unit() const {
+    return sensor && sensor->unit_id ? *sensor->unit_id : unit_id;
+  }
+  // The sensor as a register field (requires `sensor`).
+  RegisterField sensor_field() const;
 };
+
+inline constexpr double kMaxSwingLimitDeg = 45;  // 0 < swing_limit_deg <= 45
 
 struct DrivesConfig {
   std::array<DriveConfig, 2> drives;    // [0] = trolley 1 (x1), [1] = trolley 2 (x2)
@@ -61,6 +81,9 @@ struct DrivesConfig {
   double stop_timeout_ms = 5000;        // quick stop must bring both to standstill in time
   double settle_timeout_ms = 3000;      // after the plan ends, time to come within tracking
   double standstill_speed_m_s = 0.001;  // below this a trolley counts as stopped
+  // A measured swing (rope angle minus its static equilibrium) beyond this stops both
+  // (swing_limit); none: the swing is recorded, not supervised. 0 < X <= 45.
+  std::optional<double> swing_limit_deg;
 
   double cycle_period_s() const { return cycle_period_ms * 1e-3; }
   double reply_timeout_s(int drive) const;
@@ -72,10 +95,12 @@ struct DrivesConfig {
 //
 // {
 //   "cycle_period_ms": 20, "missed_reply_cycles": 3, "spacing_error_limit_m": 0.05,
+//   "swing_limit_deg": 5,
 //   "drives": [
 //     { "name": "trolley1", "transport": "tcp", "host": "127.0.0.1", "port": 1502, "unit_id": 1,
 //       "limits": { "travel_min_m": -1, "travel_max_m": 20, "max_speed_m_s": 1,
 //                   "max_acceleration_m_s2": 0.5, "tracking_error_limit_m": 0.05 },
+//       "sensor": { "unit_id": 1, "register": 12, "scale": 1e-6 },
 //       "registers": { "target_position": { "address": 2, "width": 32, "signed": true,
 //                                           "word_order": "high_first", "scale": 1e-6 } } },
 //     { "name": "trolley2", "transport": "rtu", "device": "/dev/ttyUSB0", "baud": 115200,
@@ -100,7 +125,8 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c);
 void require_consistent(const DrivesConfig& c);
 
 // Estimated bus time per cycle for the drives sharing the RTU device of drive `i` (one setpoint
-// write and one feedback read per drive per cycle). Zero for other transports.
+// write, one feedback read and the swing sensor's read, where configured, per drive per
+// cycle). Zero for other transports.
 double rtu_bus_time_per_cycle_ms(const DrivesConfig& c, int i);
 
 }  // namespace dualcrane::drivers

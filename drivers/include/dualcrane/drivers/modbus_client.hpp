@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <array>
 #include <boost/asio/any_io_executor.hpp>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/modbus.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/trolley_drive.hpp"
 
 // A Modbus client link over Boost.Asio: one TCP connection or one serial port, one request in
@@ -53,11 +56,18 @@ TrolleyDrivePtr make_modbus_drive(boost::asio::any_io_executor ex, DriveConfig c
 // link shared with the other drive when both name the same device.
 class DriveFactory {
  public:
-  explicit DriveFactory(boost::asio::any_io_executor ex) : ex_(std::move(ex)) {}
-  TrolleyDrivePtr make(const DriveConfig& cfg);
+  // `plant`: the crane behind simulated drives (default: the paper's crane, SimPlant{}).
+  explicit DriveFactory(boost::asio::any_io_executor ex, std::optional<SimPlant> plant = {})
+      : ex_(std::move(ex)), sim_plant_(std::move(plant)) {}
+  // `index` 0 or 1 (trolley 1 or 2): two simulated drives of one factory get one simulated
+  // crane behind them once both are made; -1 makes a drive on its own (no crane: its swing
+  // registers answer exception 02).
+  TrolleyDrivePtr make(const DriveConfig& cfg, int index = -1);
 
  private:
   boost::asio::any_io_executor ex_;
+  std::optional<SimPlant> sim_plant_;
+  std::array<std::shared_ptr<DriveModel>, 2> sim_models_;
   std::vector<std::pair<std::string, ModbusLinkPtr>> rtu_links_;
 };
 

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
 
 // What the dual-drive controller executes: x_i(t) = start_i + displacement_i(t) for both
@@ -17,6 +19,9 @@ struct MotionPlan {
   std::array<TrajectoryPtr, 2> displacement;  // shaped trajectories (may differ)
   std::array<double, 2> start_m{0.0, 0.0};    // where each trolley is when the move begins
   double nominal_spacing_m = 0;               // D of the tandem lift (informative, checked at t=0)
+  // The crane the plan was made for: swing_limit_deg measures the swing from its static
+  // equilibrium at the trolleys' actual spacing. None: the swing is recorded, not supervised.
+  std::optional<CraneParams> crane;
 
   double duration_s() const;  // max of both displacements' durations
   double commanded_position(int drive, double t) const;
@@ -26,7 +31,8 @@ struct MotionPlan {
 };
 
 // The paper's case: both trolleys follow the same shaped displacement, x2 = x1 + D.
-MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spacing_m);
+MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spacing_m,
+                            std::optional<CraneParams> crane = {});
 
 struct Violation {
   int drive = -1;       // 0 or 1; -1 for both / the pair

@@ -42,7 +42,8 @@ struct RegisterBlock {
 // Default map (holding registers, 32-bit values high word first):
 //   0 control word, 1 status word, 2-3 target position int32 um, 4-5 target velocity int32 um/s,
 //   6-7 actual position int32 um, 8-9 actual velocity int32 um/s, 10 fault code,
-//   11 communication-loss timeout ms.
+//   11 communication-loss timeout ms. A simulated drive with a crane behind it also serves the
+//   swing sensors at 12-15 (swing_sensor_registers below).
 struct RegisterMap {
   RegisterField control_word{0, 16, false, WordOrder::HighFirst, 1.0};
   RegisterField status_word{1, 16, false, WordOrder::HighFirst, 1.0};
@@ -69,6 +70,21 @@ struct RegisterMap {
   // or a zero/non-finite scale.
   std::vector<std::string> problems(const std::string& prefix = "registers") const;
 };
+
+// The swing sensors a simulated drive serves while a simulated crane stands behind it
+// (SimulatedCrane; exception 02 otherwise), in `m`'s 32-bit word order (that of
+// actual_position):
+//   12-13 this trolley's rope angle from the vertical, int32 urad (unit 1: theta1, unit 2:
+//   theta2), 14-15 the payload tilt theta3, int32 urad.
+// A drives file reads them (or a real inclinometer anywhere else) through a drive's "sensor".
+struct SwingSensorRegisters {
+  RegisterField rope_angle;
+  RegisterField payload_tilt;
+};
+SwingSensorRegisters swing_sensor_registers(const RegisterMap& m);
+inline constexpr std::uint16_t kSwingAngleRegister = 12;
+inline constexpr std::uint16_t kPayloadTiltRegister = 14;
+inline constexpr double kSwingSensorScale = 1e-6;  // rad per count
 
 // Smallest set of contiguous register blocks (each <= `max_block` registers) covering `fields`,
 // so the client reads status, positions and fault code with as few requests as the map allows.

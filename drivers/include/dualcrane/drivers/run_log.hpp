@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct LogRow {
   double spacing_error_m = 0;
   bool late = false;
   std::string events;  // "; "-separated, quotes escaped
+  // Measured rope angles from the vertical [deg], an empty cell when there was no reading.
+  std::array<std::optional<double>, 2> theta_meas_deg{};
 };
 
 class RunLog {

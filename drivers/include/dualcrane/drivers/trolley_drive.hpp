@@ -45,6 +45,8 @@ struct DriveFeedback {
   // The target position the drive holds, read back when the register map puts it in the
   // feedback read (the default map does): a target we did not write means another master.
   std::optional<double> target_position_m;
+  // The rope's angle from the vertical [rad], when the drive has a swing sensor configured.
+  std::optional<double> swing_rad;
 };
 
 using DoneHandler = std::function<void(const DriveResult&)>;
@@ -78,7 +80,8 @@ class TrolleyDrive {
   virtual void async_write_setpoint(double position_m, double velocity_m_s, DoneHandler h) = 0;
   // The drive's communication-loss watchdog [s]; completes Ok at once when the map has none.
   virtual void async_write_comm_timeout(double timeout_s, DoneHandler h) = 0;
-  // Status word (decoded), fault code, actual position and velocity.
+  // Status word (decoded), fault code, actual position and velocity; then, when the drive has a
+  // swing sensor, its angle (a failed sensor read fails the whole feedback read).
   virtual void async_read_feedback(FeedbackHandler h) = 0;
 
   // Composed operations on top of the primitives.

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "plant_flags.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "dualcrane/config.hpp"
+#include "dualcrane/messages.hpp"
+#include "dualcrane/periods.hpp"
+
+namespace dualcrane::drivesim {
+namespace {
+
+constexpr const char* kCranePrefix = "crane.";
+
+double set_number(const std::string& key, const std::string& text) {
+  double v = NAN;
+  try {
+    std::size_t used = 0;
+    v = std::stod(text, &used);
+    if (used != text.size()) v = NAN;
+  } catch (const std::exception&) {
+  }
+  if (!std::isfinite(v)) {
+    throw InputError("--set", not_allowed_text("--set " + key, clipped(text), "is not a number",
+                                               "a finite number"));
+  }
+  return v;
+}
+
+std::string known_keys() {
+  std::vector<std::string> keys;
+  for (const auto& info : crane_param_table()) keys.push_back(kCranePrefix + info.key);
+  return bounded_list(keys, ", ", keys.size());
+}
+
+void apply_set(CraneParams& crane, const std::string& kv) {
+  const auto [key, text] = parse_override(kv);
+  if (key.rfind(kCranePrefix, 0) != 0) {
+    throw InputError("--set", "--set " + clipped(key) +
+                                  ": only the plant's crane can be set (allowed: " + known_keys() +
+                                  ")");
+  }
+  const std::string name = key.substr(std::char_traits<char>::length(kCranePrefix));
+  const ParamInfo* info = find_param_info(name);
+  if (!info) {
+    throw InputError("--set", "--set " + clipped(key) +
+                                  ": unknown crane parameter (allowed: " + known_keys() + ")");
+  }
+  const double v = set_number(key, text);
+  if (auto issue = range_issue(*info, v, kCranePrefix)) {
+    throw InputError("--set", "--set " + issue->message);
+  }
+  set_param(crane, name, v);
+}
+
+}  // namespace
+
+void add_plant_flags(CLI::App& app, PlantFlags& f) {
+  app.add_option("--plant", f.config,
+                 "The simulated crane: a dualcrane config whose \"crane\" block is the truth the "
+                 "swing sensors measure (default: the paper's crane, rope 10 m)");
+  app.add_option("--set", f.sets,
+                 "Change the plant: crane.KEY=VALUE (repeatable, after --plant), e.g. "
+                 "crane.rope_length=10.7");
+  app.add_option("--swing-damping", f.swing_damping,
+                 "Viscous damping ratio of the plant's swing (0 <= ZETA <= " +
+                     number_text(kMaxSwingDamping) + ")")
+      ->capture_default_str();
+  app.add_option("--sensor-noise-deg", f.noise_deg,
+                 "Gaussian noise (sigma) of every swing sensor read [deg]")
+      ->capture_default_str();
+  app.add_option("--sensor-bias-deg", f.bias_deg, "Offset added to every swing sensor read [deg]")
+      ->capture_default_str();
+  app.add_option("--seed", f.seed, "Seed of the sensor noise (the same seed, the same noise)")
+      ->capture_default_str();
+}
+
+ChosenPlant make_sim_plant(const PlantFlags& f, double x1, double x2) {
+  ChosenPlant c;
+  drivers::SimPlant& p = c.plant;
+  if (!f.config.empty()) p.crane = load_config(f.config).crane;
+  for (const auto& s : f.sets) apply_set(p.crane, s);
+  // The flags' own names in the messages, in the core's sentence shape.
+  const auto in = [](const char* flag, double v, double lo, double hi, const char* unit) {
+    if (v >= lo && v <= hi) return;
+    throw InputError(flag, out_of_range_text(flag, v, unit, bounds_text(lo, true, hi, true, unit)));
+  };
+  in("--swing-damping", f.swing_damping, 0, kMaxSwingDamping, "");
+  in("--sensor-noise-deg", f.noise_deg, 0, drivers::kMaxSensorNoiseDeg, "deg");
+  in("--sensor-bias-deg", f.bias_deg, -drivers::kMaxSensorBiasDeg, drivers::kMaxSensorBiasDeg,
+     "deg");
+  p.options.swing_damping = f.swing_damping;
+  p.sensor_noise_deg = f.noise_deg;
+  p.sensor_bias_deg = f.bias_deg;
+  p.seed = f.seed;
+  c.configured_spacing_m = p.crane.trolley_spacing;
+  // The plant hangs from where the trolleys are; a crane that cannot hang there is refused
+  // now, not found out at the first sensor read.
+  p.crane.trolley_spacing = x2 - x1;
+  try {
+    drivers::require_valid(p);
+  } catch (const InputError& e) {
+    throw InputError(e.field(), std::string(e.what()) + " (the trolleys start at --x1 " +
+                                    number_text(x1, "m") + " and --x2 " + number_text(x2, "m") +
+                                    ")");
+  }
+  return c;
+}
+
+std::string describe_plant(const PlantFlags& f, const ChosenPlant& c) {
+  const drivers::SimPlant& p = c.plant;
+  const Periods per = compute_periods(p.crane);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "plant %s: rope %s, spacing %s, attachment span %s, linearised period %.4f s, "
+                "swing damping %s; swing sensors on registers 12-15 (noise %s deg, bias %s deg, "
+                "seed %llu)",
+                f.config.empty() ? "the paper's crane" : f.config.c_str(),
+                number_text(p.crane.rope_length, "m").c_str(),
+                number_text(p.crane.trolley_spacing, "m").c_str(),
+                number_text(2 * p.crane.attachment_half_span, "m").c_str(), per.linearized_s,
+                number_text(p.options.swing_damping).c_str(),
+                number_text(p.sensor_noise_deg).c_str(), number_text(p.sensor_bias_deg).c_str(),
+                static_cast<unsigned long long>(p.seed));
+  std::string out = buf;
+  if (std::fabs(c.configured_spacing_m - p.crane.trolley_spacing) > 1e-9) {
+    out += "\nnote: the plant's trolley_spacing " + number_text(c.configured_spacing_m, "m") +
+           " is replaced by x2 - x1 = " + number_text(p.crane.trolley_spacing, "m") +
+           ", where the trolleys really are";
+  }
+  return out;
+}
+
+}  // namespace dualcrane::drivesim

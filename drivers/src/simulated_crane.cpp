@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dualcrane/drivers/simulated_crane.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "dualcrane/messages.hpp"
+
+namespace dualcrane::drivers {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Substeps of the two drives closer than this are taken as one instant of the merged grid: the
+// drives advance at unrelated times, and a sliver of a step between them carries nothing but
+// rounding into the plant's constant-acceleration interval (1 us at 4 m/s is 4 um).
+constexpr double kSameInstant_s = 1e-6;
+
+}  // namespace
+
+void require_valid(const SimPlant& p) {
+  require_valid(p.crane, "crane.");
+  if (!(p.options.swing_damping >= 0 && p.options.swing_damping <= kMaxSwingDamping)) {
+    throw InputError("swing_damping",
+                     out_of_range_text("swing_damping", p.options.swing_damping, "",
+                                       bounds_text(0, true, kMaxSwingDamping, true, "")));
+  }
+  if (!(p.sensor_noise_deg >= 0 && p.sensor_noise_deg <= kMaxSensorNoiseDeg)) {
+    throw InputError("sensor_noise_deg",
+                     out_of_range_text("sensor_noise_deg", p.sensor_noise_deg, "deg",
+                                       bounds_text(0, true, kMaxSensorNoiseDeg, true, "deg")));
+  }
+  if (!(std::fabs(p.sensor_bias_deg) <= kMaxSensorBiasDeg)) {
+    throw InputError(
+        "sensor_bias_deg",
+        out_of_range_text("sensor_bias_deg", p.sensor_bias_deg, "deg",
+                          bounds_text(-kMaxSensorBiasDeg, true, kMaxSensorBiasDeg, true, "deg")));
+  }
+}
+
+SimulatedCrane::SimulatedCrane(const SimPlant& plant, const std::shared_ptr<DriveModel>& a,
+                               const std::shared_ptr<DriveModel>& b)
+    : plant_(plant), drives_{a, b}, rng_(plant.seed) {}
+
+std::shared_ptr<SimulatedCrane> SimulatedCrane::bind(const SimPlant& plant,
+                                                     const std::shared_ptr<DriveModel>& trolley1,
+                                                     const std::shared_ptr<DriveModel>& trolley2) {
+  require_valid(plant);
+  if (!trolley1 || !trolley2 || trolley1 == trolley2) {
+    throw std::invalid_argument("SimulatedCrane::bind needs two distinct drive models");
+  }
+  std::shared_ptr<SimulatedCrane> crane(new SimulatedCrane(plant, trolley1, trolley2));
+  const std::array<std::shared_ptr<DriveModel>, 2> models{trolley1, trolley2};
+  for (int i = 0; i < 2; ++i) {
+    auto& m = *models[static_cast<std::size_t>(i)];
+    m.set_swing_source([crane, i](double t) { return crane->read_sensors(i, t); });
+    m.set_motion_tap([crane, i](double t, double x, double v) { crane->on_motion(i, t, x, v); });
+  }
+  return crane;
+}
+
+std::string SimulatedCrane::error() const {
+  std::lock_guard lk(mu_);
+  return error_;
+}
+
+void SimulatedCrane::advance_drives(double t) {
+  // Without our lock: each advance reports its substeps through on_motion, which takes it.
+  for (const auto& w : drives_) {
+    if (auto d = w.lock()) d->advance(t);
+  }
+}
+
+void SimulatedCrane::on_motion(int drive, double t, double x, double v) {
+  std::lock_guard lk(mu_);
+  if (!error_.empty()) return;
+  auto& q = pending_[static_cast<std::size_t>(drive)];
+  const double last = !q.empty() ? q.back().t
+                      : payload_ ? at_plant_[static_cast<std::size_t>(drive)].t
+                                 : -1e300;
+  if (!(t > last)) return;  // a drive's clock only moves on; the same instant again adds nothing
+  q.push_back({t, x, v});
+  if (!payload_) start_locked();
+  follow_locked();
+}
+
+// The plant starts at rest in its equilibrium once both drives have a time, at the later of
+// their first instants, hanging from where the trolleys are then.
+void SimulatedCrane::start_locked() {
+  if (pending_[0].empty() || pending_[1].empty()) return;
+  const double t0 = std::max(pending_[0].front().t, pending_[1].front().t);
+  for (std::size_t k = 0; k < 2; ++k) {
+    auto& q = pending_[k];
+    Sample at = q.front();
+    while (!q.empty() && q.front().t <= t0) {
+      at = q.front();
+      q.pop_front();
+    }
+    at_plant_[k] = {t0, at.x, at.v};
+  }
+  CraneParams p = plant_.crane;
+  p.trolley_spacing = at_plant_[1].x - at_plant_[0].x;
+  try {
+    payload_.emplace(p, t0, at_plant_[0].x, at_plant_[1].x, plant_.options);
+  } catch (const std::exception& e) {
+    error_ = std::string("the simulated crane cannot hang from trolleys at x1 = ") +
+             number_text(at_plant_[0].x, "m") + ", x2 = " + number_text(at_plant_[1].x, "m") +
+             ": " + e.what();
+  }
+}
+
+// Takes the plant over the merged grid of both drives' substeps, as far as both have gone; at a
+// substep of one drive the other's state is interpolated linearly within its own substep.
+void SimulatedCrane::follow_locked() {
+  if (!payload_ || !error_.empty()) return;
+  while (!pending_[0].empty() && !pending_[1].empty()) {
+    const double tg = std::min(pending_[0].front().t, pending_[1].front().t);
+    std::array<Sample, 2> s{};
+    for (std::size_t k = 0; k < 2; ++k) {
+      auto& q = pending_[k];
+      const Sample& next = q.front();
+      if (next.t <= tg + kSameInstant_s) {
+        s[k] = {tg, next.x, next.v};
+        q.pop_front();
+      } else {
+        const Sample& prev = at_plant_[k];
+        const double f = (tg - prev.t) / (next.t - prev.t);
+        s[k] = {tg, prev.x + f * (next.x - prev.x), prev.v + f * (next.v - prev.v)};
+      }
+    }
+    try {
+      payload_->advance(tg, s[0].x, s[0].v, s[1].x, s[1].v);
+    } catch (const std::exception& e) {
+      error_ = std::string("the simulated crane cannot follow the trolleys at x1 = ") +
+               number_text(s[0].x, "m") + ", x2 = " + number_text(s[1].x, "m") + ": " + e.what();
+      pending_[0].clear();
+      pending_[1].clear();
+      return;
+    }
+    at_plant_ = s;
+  }
+}
+
+PlantState SimulatedCrane::state(double t) {
+  advance_drives(t);
+  std::lock_guard lk(mu_);
+  if (!error_.empty()) throw std::runtime_error(error_);
+  if (!payload_) throw std::runtime_error("the simulated crane has not started: no drive time");
+  return payload_->state();
+}
+
+DriveModel::SwingReading SimulatedCrane::read_sensors(int drive, double t) {
+  advance_drives(t);
+  std::lock_guard lk(mu_);
+  DriveModel::SwingReading r;
+  if (!error_.empty()) {
+    r.error = error_;
+    return r;
+  }
+  if (!payload_) {
+    r.error = "the simulated crane has not started: no drive time";
+    return r;
+  }
+  const PlantState& s = payload_->state();
+  const double sigma = plant_.sensor_noise_deg * kDeg;
+  const double bias = plant_.sensor_bias_deg * kDeg;
+  const auto measured = [&](double truth) {
+    if (sigma <= 0) return truth + bias;
+    std::normal_distribution<double> noise(0.0, sigma);
+    return truth + bias + noise(rng_);
+  };
+  r.ok = true;
+  r.rope_rad = measured(drive == 0 ? s.theta1 : s.theta2);
+  r.tilt_rad = measured(s.theta3);
+  return r;
+}
+
+}  // namespace dualcrane::drivers
