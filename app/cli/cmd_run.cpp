@@ -77,7 +77,7 @@ void run_command(const RunArgs& a, Context& ctx) {
 
   if (a.dry_run) {
     const double x1 = a.x1 ? *a.x1 : assumed_x1(drives);
-    auto plan = drv::make_tandem_plan(shaped, x1, spacing);
+    auto plan = drv::make_tandem_plan(shaped, x1, spacing, c.crane);
     plan.hold_s = a.hold_s;
     const auto v = drv::check_plan(drives, plan);
     if (json) {
@@ -117,9 +117,12 @@ void run_command(const RunArgs& a, Context& ctx) {
   req.log = a.log;
   req.print_plan = !json;
   req.progress = !json;
+  // Simulated drives hang the config's crane (dualcrane-drivesim takes its own --plant).
+  req.options.sim_plant.emplace();
+  req.options.sim_plant->crane = c.crane;
   req.make_plan = [&](const drv::Snapshot& s0) {
     const double x1 = a.x1 ? *a.x1 : s0.drives[0].actual_position_m;
-    auto plan = drv::make_tandem_plan(shaped, x1, spacing);
+    auto plan = drv::make_tandem_plan(shaped, x1, spacing, c.crane);
     plan.hold_s = a.hold_s;
     return plan;
   };
@@ -168,7 +171,7 @@ constexpr const char* kShippedDrivesFiles =
     "  sim.json           the built-in simulated drives, no hardware\n"
     "  drivesim-tcp.json  dualcrane-drivesim over Modbus TCP on 127.0.0.1:1502\n"
     "  drivesim-rtu.json  dualcrane-drivesim over Modbus RTU on /tmp/dualcrane-master (a socat\n"
-    "                     pty pair), 115200 8E1, 40 ms cycle\n\n"
+    "                     pty pair), 115200 8E1, 50 ms cycle\n\n"
     "SIGINT (Ctrl-C), SIGTERM, SIGHUP, SIGQUIT and SIGTSTP (Ctrl-Z) quick-stop both trolleys and\n"
     "end with exit 3 once both stand still; a closed stdout or stderr pipe does not end the run.\n"
     "After any stop the drives stay latched (quick stop active): `dualcrane reset --drives FILE`\n"

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
 
 // What the dual-drive controller executes: x_i(t) = start_i + displacement_i(t) for both
@@ -21,6 +23,9 @@ struct MotionPlan {
   // control and logged every cycle, so the swing they leave behind is recorded (calibration,
   // measured residual swing). 0 = the run completes once both stand still.
   double hold_s = 0;
+  // The crane the plan was made for: swing_limit_deg measures the swing from its static
+  // equilibrium at the trolleys' actual spacing. None: the swing is recorded, not supervised.
+  std::optional<CraneParams> crane;
 
   double motion_end_s() const;  // max of both displacements' durations
   double duration_s() const;    // motion_end_s() + hold_s
@@ -31,7 +36,8 @@ struct MotionPlan {
 };
 
 // The paper's case: both trolleys follow the same shaped displacement, x2 = x1 + D.
-MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spacing_m);
+MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spacing_m,
+                            std::optional<CraneParams> crane = {});
 
 struct Violation {
   int drive = -1;       // 0 or 1; -1 for both / the pair
