@@ -6,6 +6,7 @@
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> faults, stalls;
   double drop_at = -1, delay_ms = 0, x1 = 0, x2 = 6, vmax = 4, amax = 4, qs = 3, watchdog_ms = 0;
   bool quiet = false, no_tcp = false, single_master = false;
+  double idle_timeout_s = 60;
+  unsigned max_connections = 32;
   app.add_option("--listen", listen, "Modbus TCP address HOST:PORT (loopback unless told)")
       ->capture_default_str();
   app.add_flag("--no-tcp", no_tcp, "Serve RTU only");
@@ -127,7 +130,16 @@ int main(int argc, char** argv) {
                "Modbus TCP: each drive accepts writes from one connection only, the first that "
                "writes to it, until that connection closes; writes from any other connection get "
                "exception 06 SERVER DEVICE BUSY (reads are answered for all)");
-  app.add_flag("--quiet", quiet, "Do not print drive state changes");
+  app.add_option("--idle-timeout-s", idle_timeout_s,
+                 "Modbus TCP: close a connection that sends no complete request for SECONDS "
+                 "(0 = never); a frame begun and not finished within 2 s is closed earlier")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--max-connections", max_connections,
+                 "Modbus TCP: connections open at once; one more is accepted and closed at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 10000u));
+  app.add_flag("--quiet", quiet, "Do not print drive state changes or connection events");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -167,6 +179,9 @@ int main(int argc, char** argv) {
   }
   std::unique_ptr<ModbusTcpServer> tcp;
   std::unique_ptr<ModbusRtuServer> rtu;
+  std::function<void(const std::string&)> log;
+  if (!quiet)
+    log = [](const std::string& text) { std::cerr << "dualcrane-drivesim: " << text << "\n"; };
   try {
     if (!no_tcp) {
       boost::system::error_code ec;
@@ -182,11 +197,9 @@ int main(int argc, char** argv) {
       }
       TcpServerOptions opt;
       opt.single_master = single_master;
-      if (!quiet) {
-        opt.log = [](const std::string& text) {
-          std::cerr << "dualcrane-drivesim: " << text << "\n";
-        };
-      }
+      opt.max_connections = max_connections;
+      opt.idle_timeout = std::chrono::milliseconds(std::llround(idle_timeout_s * 1e3));
+      opt.log = log;
       tcp = std::make_unique<ModbusTcpServer>(io, host, port, units, ClockFn{}, std::move(opt));
       std::cerr << "dualcrane-drivesim: Modbus TCP on " << host << ":" << tcp->port()
                 << (single_master ? " (single master)" : "") << ", unit ids 1 and 2\n";
@@ -197,7 +210,7 @@ int main(int argc, char** argv) {
       f.parity = parity[0];
       f.data_bits = data_bits;
       f.stop_bits = stop_bits;
-      rtu = std::make_unique<ModbusRtuServer>(io, rtu_device, f, units);
+      rtu = std::make_unique<ModbusRtuServer>(io, rtu_device, f, units, ClockFn{}, log);
       std::cerr << "dualcrane-drivesim: Modbus RTU on " << rtu_device << " " << baud << " "
                 << data_bits << parity << stop_bits << ", unit ids 1 and 2\n";
     }

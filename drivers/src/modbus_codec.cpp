@@ -22,6 +22,9 @@ std::string hex2(unsigned v) {
 void require(bool ok, const std::string& what) {
   if (!ok) throw FrameError(what);
 }
+void require_block(const Request& r) {
+  if (auto f = check_block(r.function, r.address, r.count)) throw RangeError(f->message, f->code);
+}
 bool is_supported(std::uint8_t fc) {
   return fc == 0x03 || fc == 0x04 || fc == 0x06 || fc == 0x10;
 }
@@ -67,12 +70,40 @@ std::string exception_name(std::uint8_t code) {
   }
 }
 
+std::optional<BlockFault> check_block(Function fc, std::uint16_t address, std::size_t count) {
+  std::size_t max = 1;
+  const char* what = "write";
+  switch (fc) {
+    case Function::ReadHoldingRegisters:
+    case Function::ReadInputRegisters:
+      max = kMaxReadRegisters;
+      what = "read";
+      break;
+    case Function::WriteMultipleRegisters:
+      max = kMaxWriteRegisters;
+      break;
+    case Function::WriteSingleRegister:
+      break;
+  }
+  if (count < 1 || count > max) {
+    return BlockFault{std::string(what) + " quantity " + std::to_string(count) + " outside 1.." +
+                          std::to_string(max),
+                      Exception::IllegalDataValue};
+  }
+  // Register addresses are 16 bits: the last register of the block must exist.
+  if (address + count > 0x10000) {
+    return BlockFault{std::string(what) + " of " + std::to_string(count) + " registers at " +
+                          std::to_string(address) +
+                          " runs past register 65535 (allowed: " + "address + quantity <= 65536)",
+                      Exception::IllegalDataAddress};
+  }
+  return std::nullopt;
+}
+
 Bytes encode_read(Function fc, std::uint16_t address, std::uint16_t count) {
   if (fc != Function::ReadHoldingRegisters && fc != Function::ReadInputRegisters)
     throw std::invalid_argument("encode_read: function must be 03 or 04");
-  if (count < 1 || count > kMaxReadRegisters)
-    throw std::invalid_argument("read count " + std::to_string(count) + " outside 1..125");
-  if (address + count > 0x10000) throw std::invalid_argument("read block past register 65535");
+  if (auto f = check_block(fc, address, count)) throw std::invalid_argument(f->message);
   Bytes b{static_cast<std::uint8_t>(fc)};
   put16(b, address);
   put16(b, count);
@@ -87,10 +118,8 @@ Bytes encode_write_single(std::uint16_t address, std::uint16_t value) {
 }
 
 Bytes encode_write_multiple(std::uint16_t address, std::span<const std::uint16_t> values) {
-  if (values.empty() || values.size() > kMaxWriteRegisters)
-    throw std::invalid_argument("write count " + std::to_string(values.size()) + " outside 1..123");
-  if (address + values.size() > 0x10000)
-    throw std::invalid_argument("write block past register 65535");
+  if (auto f = check_block(Function::WriteMultipleRegisters, address, values.size()))
+    throw std::invalid_argument(f->message);
   Bytes b{0x10};
   put16(b, address);
   put16(b, static_cast<std::uint16_t>(values.size()));
@@ -124,8 +153,7 @@ Request decode_request(std::span<const std::uint8_t> pdu) {
       require(pdu.size() == 5, "read request length " + std::to_string(pdu.size()) + " != 5");
       r.address = get16(pdu, 1);
       r.count = get16(pdu, 3);
-      require(r.count >= 1 && r.count <= kMaxReadRegisters,
-              "read quantity " + std::to_string(r.count) + " outside 1..125");
+      require_block(r);
       break;
     case Function::WriteSingleRegister:
       require(pdu.size() == 5, "write single length " + std::to_string(pdu.size()) + " != 5");
@@ -138,8 +166,7 @@ Request decode_request(std::span<const std::uint8_t> pdu) {
       r.address = get16(pdu, 1);
       r.count = get16(pdu, 3);
       const std::size_t bytes = pdu[5];
-      require(r.count >= 1 && r.count <= kMaxWriteRegisters,
-              "write quantity " + std::to_string(r.count) + " outside 1..123");
+      require_block(r);
       require(bytes == 2u * r.count, "byte count " + std::to_string(bytes) + " != 2 x quantity");
       require(pdu.size() == 6 + bytes, "write multiple length mismatch");
       for (std::size_t i = 0; i < r.count; ++i) r.values.push_back(get16(pdu, 6 + 2 * i));

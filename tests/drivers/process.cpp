@@ -45,6 +45,11 @@ int spawn(const std::vector<std::string>& argv, int out_fd, int err_fd, const Sp
                      static_cast<rlim_t>(*opt.file_size_limit)};
     if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) ::_exit(126);
   }
+  if (opt.open_files_limit) {
+    const rlimit lim{static_cast<rlim_t>(*opt.open_files_limit),
+                     static_cast<rlim_t>(*opt.open_files_limit)};
+    if (::setrlimit(RLIMIT_NOFILE, &lim) != 0) ::_exit(126);
+  }
   if (out_fd >= 0) ::dup2(out_fd, 1);
   if (err_fd >= 0) ::dup2(err_fd, 2);  // the pipes themselves are close-on-exec
   ::execve(args[0], args.data(), environ);

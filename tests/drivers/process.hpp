@@ -24,6 +24,8 @@ struct SpawnOptions {
   bool merge_err_into_out = false;
   // RLIMIT_FSIZE of the child in bytes (writes past it fail with EFBIG, after SIGXFSZ).
   std::optional<long> file_size_limit;
+  // RLIMIT_NOFILE of the child (descriptors it may hold open), e.g. to exhaust it on purpose.
+  std::optional<long> open_files_limit;
 };
 
 // A child with stdout and stderr on pipes, read while waiting. Every signal starts at its

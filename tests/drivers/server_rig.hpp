@@ -20,9 +20,13 @@ class ServerRig {
     }
     ticker = std::make_unique<ModelTicker>(io, units, std::chrono::milliseconds(1));
   }
-  void listen_tcp() { tcp = std::make_unique<ModbusTcpServer>(io, "127.0.0.1", 0, units); }
-  void listen_rtu(const std::string& device, const modbus::SerialFormat& f) {
-    rtu = std::make_unique<ModbusRtuServer>(io, device, f, units);
+  void listen_tcp(TcpServerOptions options = {}) {
+    tcp =
+        std::make_unique<ModbusTcpServer>(io, "127.0.0.1", 0, units, ClockFn{}, std::move(options));
+  }
+  void listen_rtu(const std::string& device, const modbus::SerialFormat& f,
+                  std::function<void(const std::string&)> log = {}) {
+    rtu = std::make_unique<ModbusRtuServer>(io, device, f, units, ClockFn{}, std::move(log));
   }
   void run() {
     thread = std::thread([this] { io.run(); });

@@ -175,3 +175,51 @@ TEST(Codec, RtuExchangeBudget) {
 TEST(Codec, Hex) {
   EXPECT_EQ(mb::hex(Bytes{0x01, 0xAB, 0x00}), "01 AB 00");
 }
+
+// One rule for both directions (address + quantity <= 0x10000; 1..125 registers read, 1..123
+// written): what the decoder accepts is exactly what the encoder produces.
+TEST(Codec, RegisterBlockRuleIsTheSameForEncoderAndDecoder) {
+  const auto read_pdu = [](std::uint16_t address, std::uint16_t count) {
+    return Bytes{0x03, static_cast<std::uint8_t>(address >> 8),
+                 static_cast<std::uint8_t>(address & 0xFF), static_cast<std::uint8_t>(count >> 8),
+                 static_cast<std::uint8_t>(count & 0xFF)};
+  };
+  // FC03 at 0xFFFF for 125 registers ends at 0x1007B: refused both ways.
+  EXPECT_THROW(mb::encode_read(Function::ReadHoldingRegisters, 0xFFFF, 125), std::invalid_argument);
+  try {
+    mb::decode_request(read_pdu(0xFFFF, 125));
+    ADD_FAILURE() << "decoded a read past register 65535";
+  } catch (const mb::RangeError& e) {
+    EXPECT_EQ(e.code, mb::Exception::IllegalDataAddress);
+  }
+  // The last block that fits: 125 registers ending at 0xFFFF, and 1 register at 0xFFFF.
+  for (const auto& [address, count] :
+       {std::pair<std::uint16_t, std::uint16_t>{0xFF83, 125}, {0xFFFF, 1}}) {
+    const auto pdu = mb::encode_read(Function::ReadHoldingRegisters, address, count);
+    EXPECT_EQ(pdu, read_pdu(address, count));
+    const auto r = mb::decode_request(pdu);
+    EXPECT_EQ(r.address, address);
+    EXPECT_EQ(r.count, count);
+  }
+  // One more register and both refuse.
+  EXPECT_THROW(mb::encode_read(Function::ReadInputRegisters, 0xFF84, 125), std::invalid_argument);
+  EXPECT_THROW(mb::decode_request(read_pdu(0xFF84, 125)), mb::RangeError);
+  // A quantity outside 1..125 is a value fault, not an address one.
+  try {
+    mb::decode_request(read_pdu(0, 126));
+    ADD_FAILURE() << "decoded a read of 126 registers";
+  } catch (const mb::RangeError& e) {
+    EXPECT_EQ(e.code, mb::Exception::IllegalDataValue);
+  }
+
+  // FC16: 123 registers ending at 0xFFFF fit, at 0xFF86 they do not.
+  const std::vector<std::uint16_t> values(123, 0x1234);
+  const auto ok = mb::encode_write_multiple(0xFF85, values);
+  EXPECT_EQ(mb::decode_request(ok).values, values);
+  EXPECT_THROW(mb::encode_write_multiple(0xFF86, values), std::invalid_argument);
+  Bytes past = ok;
+  past[2] = 0x86;  // the same frame, one register further up
+  EXPECT_THROW(mb::decode_request(past), mb::RangeError);
+  EXPECT_FALSE(mb::check_block(Function::WriteMultipleRegisters, 0xFF85, 123).has_value());
+  EXPECT_TRUE(mb::check_block(Function::WriteMultipleRegisters, 0, 124).has_value());
+}

@@ -66,15 +66,35 @@ class FrameError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A request that parses but asks for a register block outside the protocol's range; `code` is
+// the exception a server answers with (spec 6.3 flowcharts: 03 for the quantity, 02 for the
+// address).
+class RangeError : public FrameError {
+ public:
+  RangeError(const std::string& what, Exception answer) : FrameError(what), code(answer) {}
+  Exception code;
+};
+
+// The one register-block rule, for the encoder and the decoder alike: `count` registers from
+// `address` for `fc` (FC03/FC04: 1..125, FC16: 1..123, FC06: 1) and the block inside
+// 0..65535 (address + count <= 0x10000). Empty when the block is allowed; else the reason in
+// words and the exception a server answers with.
+struct BlockFault {
+  std::string message;
+  Exception code = Exception::IllegalDataValue;
+};
+std::optional<BlockFault> check_block(Function fc, std::uint16_t address, std::size_t count);
+
 // ---- PDU ---------------------------------------------------------------------------------
-// Throw std::invalid_argument for counts outside the protocol limits.
+// Throw std::invalid_argument for a block check_block() refuses.
 Bytes encode_read(Function fc, std::uint16_t address, std::uint16_t count);  // FC03 / FC04
 Bytes encode_write_single(std::uint16_t address, std::uint16_t value);       // FC06
 Bytes encode_write_multiple(std::uint16_t address, std::span<const std::uint16_t> values);  // FC16
 Bytes encode_request(const Request& r);
 
 // Server side.
-Request decode_request(std::span<const std::uint8_t> pdu);  // throws FrameError
+// Throws FrameError; RangeError for a block check_block() refuses.
+Request decode_request(std::span<const std::uint8_t> pdu);
 // `read_values` for FC03/FC04; echoes for FC06/FC16.
 Bytes encode_response(const Request& r, std::span<const std::uint16_t> read_values = {});
 Bytes encode_exception(std::uint8_t function_code, Exception e);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <boost/asio/io_context.hpp>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -21,7 +22,11 @@ using ClockFn = std::function<double()>;
 
 struct ServerStats {
   std::uint64_t connections = 0, requests = 0, exceptions = 0, dropped = 0;
-  std::uint64_t busy = 0;  // writes refused with exception 06 (single master)
+  std::uint64_t busy = 0;           // writes refused with exception 06 (single master)
+  std::uint64_t refused = 0;        // TCP connections closed at once: max_connections were open
+  std::uint64_t timed_out = 0;      // TCP connections closed by the idle or the frame timeout
+  std::uint64_t accept_errors = 0;  // failed accepts (EMFILE...), each retried after a backoff
+  std::uint64_t read_errors = 0;    // RTU: failed serial reads and reopens, each retried
 };
 
 struct TcpServerOptions {
@@ -29,7 +34,18 @@ struct TcpServerOptions {
   // writes to it owns it until that connection closes. Writes from any other connection get
   // exception 06 SERVER DEVICE BUSY; reads are answered for every connection.
   bool single_master = false;
-  // Ownership changes and refused writes in words (called on the io thread); none when empty.
+  // Connections open at once; one more is accepted and closed at once (stats().refused), so
+  // idle clients cannot use up the process's file descriptors. 0: no cap.
+  std::size_t max_connections = 32;
+  // A connection that sends no complete request for this long is closed (measured from the
+  // connection or the last reply; a peer that does not read its reply counts as idle too).
+  // 0: never.
+  std::chrono::milliseconds idle_timeout{60'000};
+  // A frame begun (MBAP header or body partly received) and not finished within this is closed:
+  // a client trickling bytes cannot hold a connection for the whole idle timeout. 0: never.
+  std::chrono::milliseconds frame_timeout{2'000};
+  // Ownership changes, refused writes and refused or timed-out connections in words (called on
+  // the io thread); none when empty.
   std::function<void(const std::string&)> log;
 };
 
@@ -51,9 +67,12 @@ class ModbusTcpServer {
 
 class ModbusRtuServer {
  public:
-  // Opens the serial device (throws when it cannot).
+  // Opens the serial device (throws when it cannot). A read error later (the device unplugged,
+  // the pty's other side gone) does not end serving: it is reported once through `log`, then
+  // the device is reopened after a backoff (100 ms doubling to 1 s) until it reads again.
   ModbusRtuServer(boost::asio::io_context& io, const std::string& device,
-                  const modbus::SerialFormat& format, UnitMap units, ClockFn clock = {});
+                  const modbus::SerialFormat& format, UnitMap units, ClockFn clock = {},
+                  std::function<void(const std::string&)> log = {});
   ~ModbusRtuServer();
   void close();
   ServerStats stats() const;
