@@ -198,7 +198,9 @@ int main(int argc, char** argv) {
       TcpServerOptions opt;
       opt.single_master = single_master;
       opt.max_connections = max_connections;
-      opt.idle_timeout = std::chrono::milliseconds(std::llround(idle_timeout_s * 1e3));
+      // Rounded up: a positive timeout never becomes 0, which means "never".
+      opt.idle_timeout =
+          std::chrono::milliseconds(static_cast<long long>(std::ceil(idle_timeout_s * 1e3)));
       opt.log = log;
       tcp = std::make_unique<ModbusTcpServer>(io, host, port, units, ClockFn{}, std::move(opt));
       std::cerr << "dualcrane-drivesim: Modbus TCP on " << host << ":" << tcp->port()

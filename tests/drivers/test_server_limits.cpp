@@ -201,6 +201,50 @@ TEST(ServerLimits, DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptor
 #endif
 }
 
+// The simulator's own flags: the cap and the idle timeout as an operator sets them.
+TEST(ServerLimits, DrivesimFlagsCapConnectionsAndCloseIdleOnes) {
+#ifndef DUALCRANE_DRIVESIM
+  GTEST_SKIP() << "dualcrane-drivesim is not built";
+#else
+  const auto help = test::run_process({DUALCRANE_DRIVESIM, "--help"}, kEventuallyMs);
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--idle-timeout-s"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--max-connections"), std::string::npos) << help.out;
+  EXPECT_EQ(
+      test::run_process({DUALCRANE_DRIVESIM, "--max-connections", "0"}, kEventuallyMs).exit_code,
+      2);
+  EXPECT_EQ(
+      test::run_process({DUALCRANE_DRIVESIM, "--idle-timeout-s", "-1"}, kEventuallyMs).exit_code,
+      2);
+
+  test::Child sim({DUALCRANE_DRIVESIM, "--listen", "127.0.0.1:0", "--max-connections", "1",
+                   "--idle-timeout-s", "3"});
+  ASSERT_TRUE(sim.wait_for_err("unit ids 1 and 2", kEventuallyMs)) << sim.err();
+  std::smatch m;
+  const std::string err = sim.err();
+  ASSERT_TRUE(std::regex_search(err, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)")));
+  const auto port = static_cast<std::uint16_t>(std::stoi(m[1]));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  Conn first(port);
+  ASSERT_TRUE(switch_on_disabled(read_status(first, 1, kEventuallyMs)));
+  Conn second(port);
+  ASSERT_TRUE(second.ok());
+  EXPECT_TRUE(second.closed_by_peer(kEventuallyMs));
+  EXPECT_TRUE(sim.wait_for_err("refusing connections", kEventuallyMs)) << sim.err();
+  // `first` now says nothing: closed by the idle timeout, never before 3 s after it connected (a
+  // slow machine can only make that later; 3 s, not less, so that a stall of the test between
+  // `first`'s reply and `second`'s connect does not free the place before `second` asks).
+  EXPECT_TRUE(first.closed_by_peer(kEventuallyMs));
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 3s);
+  EXPECT_TRUE(sim.wait_for_err("no request for", kEventuallyMs)) << sim.err();
+  Conn third(port);
+  EXPECT_TRUE(switch_on_disabled(read_status(third, 1, kEventuallyMs))) << sim.err();
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.finish(kEventuallyMs).exit_code, 0);
+#endif
+}
+
 // ---- connection cap -------------------------------------------------------------------
 
 TEST(ServerLimits, ConnectionBeyondTheCapIsClosedAndTheOthersAreServed) {
