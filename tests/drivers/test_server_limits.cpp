@@ -188,14 +188,17 @@ TEST(ServerLimits, DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptor
   EXPECT_TRUE(switch_on_disabled(read_status(client, 1, kEventuallyMs))) << sim.err();
   EXPECT_TRUE(switch_on_disabled(read_status(client, 2, kEventuallyMs)));
   EXPECT_TRUE(sim.wait_for_err("accepting connections again", kEventuallyMs)) << sim.err();
-  // Reported once per outage, not once per retry.
+  // Reported once per outage (failure, then recovery), not once per retry. Closing the idle
+  // ones may bring a short second outage: the server accepts the backlog faster than it sees
+  // its sessions end.
   const std::string log = sim.err();
-  std::size_t reports = 0;
-  for (auto at = log.find("accepting a connection failed"); at != std::string::npos;
-       at = log.find("accepting a connection failed", at + 1)) {
-    ++reports;
-  }
-  EXPECT_EQ(reports, 1u) << log;
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = log.find(what); at != std::string::npos; at = log.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_GE(count("accepting a connection failed"), 1u) << log;
+  EXPECT_EQ(count("accepting a connection failed"), count("accepting connections again")) << log;
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.finish(kEventuallyMs).exit_code, 0);
 #endif
