@@ -152,7 +152,10 @@ Eigen::Vector3d linear_start(const Series& d, double t0, double s, double wd) {
     a(i, 2) = e * std::sin(wd * tau);
     b[i] = d.y[k];
   }
-  return (a.transpose() * a).ldlt().solve(a.transpose() * b);
+  const Eigen::Matrix3d ata = a.transpose() * a;
+  const Eigen::Vector3d atb = a.transpose() * b;
+  const Eigen::Vector3d cpq = ata.ldlt().solve(atb);
+  return cpq;
 }
 
 std::string seconds(double v) {

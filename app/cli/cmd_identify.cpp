@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "common.hpp"
+#include "dualcrane/identify.hpp"
+#include "dualcrane/messages.hpp"
+#include "dualcrane/periods.hpp"
+#include "dualcrane/run_record.hpp"
+
+namespace dualcrane::cli {
+namespace {
+
+struct IdentifyArgs {
+  std::string log;
+  std::string config;
+  std::string window;
+  bool json = false;
+};
+
+// One bound of --window; empty = automatic.
+std::optional<double> window_bound(const std::string& text, const std::string& whole) {
+  if (text.empty()) return std::nullopt;
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v)) {
+    throw InputError("--window", not_allowed_text("--window", whole, "is not START:END",
+                                                  "seconds of the log's t_s, either may be "
+                                                  "left out: 20:80, 20:, :80"));
+  }
+  return v;
+}
+
+void parse_window(const std::string& s, IdentifyOptions& o) {
+  if (s.empty()) return;
+  const auto colon = s.find(':');
+  if (colon == std::string::npos || s.find(':', colon + 1) != std::string::npos) {
+    throw InputError("--window", not_allowed_text("--window", s, "is not START:END",
+                                                  "seconds of the log's t_s, either may be "
+                                                  "left out: 20:80, 20:, :80"));
+  }
+  if (const auto a = window_bound(s.substr(0, colon), s)) o.window_start_s = *a;
+  if (const auto b = window_bound(s.substr(colon + 1), s)) o.window_end_s = *b;
+}
+
+}  // namespace
+
+void add_identify_command(CLI::App& app, Context& ctx) {
+  auto a = std::make_shared<IdentifyArgs>();
+  auto* cmd = app.add_subcommand(
+      "identify",
+      "Swing period and damping from a run log's measured angle (theta1_meas_deg): a damped-cosine "
+      "fit of the free swing after the move, cross-checked by zero crossings");
+  cmd->add_option("LOG", a->log, "Run log CSV (dualcrane run --log) with theta1_meas_deg")
+      ->required();
+  cmd->add_option("--config", a->config,
+                  "Config file: also report the rope length whose linearised period matches");
+  cmd->add_option("--window", a->window,
+                  "Analysed time span of t_s [s]; default: from the trolleys' stop to the end")
+      ->type_name("START:END");
+  cmd->add_flag("--json", a->json, "Print one JSON object on stdout");
+  cmd->callback([a, &ctx] {
+    IdentifyOptions o;
+    parse_window(a->window, o);
+    // The config is read first: a bad config is refused before the log is analysed.
+    std::optional<Config> config;
+    if (!a->config.empty()) config = load_config(a->config);
+    const RunRecord rec = read_run_record(a->log, "LOG");
+    const SwingIdentification id = identify_swing(rec, o, "LOG");
+
+    double rope = NAN, config_period = NAN;
+    if (config) {
+      rope = rope_length_for_period(config->crane, id.natural_period_s);
+      config_period = compute_periods(config->crane).linearized_s;
+    }
+    for (const std::string& w : id.warnings) std::cerr << "dualcrane: warning: " << w << "\n";
+
+    if (a->json) {
+      nlohmann::json j{{"period_s", id.period_s},
+                       {"period_uncertainty_s", id.period_uncertainty_s},
+                       {"damping", id.damping},
+                       {"damping_uncertainty", id.damping_uncertainty},
+                       {"amplitude_deg", id.amplitude_deg},
+                       {"fit_rms_deg", id.fit_rms_deg},
+                       {"samples", id.samples},
+                       {"window_s", {id.window_start_s, id.window_end_s}},
+                       {"natural_period_s", id.natural_period_s},
+                       {"crossing_period_s", id.crossing_period_s},
+                       {"warnings", id.warnings}};
+      if (config) j["rope_length_m"] = rope;
+      print_json(j);
+    } else {
+      std::printf("period        %9.4f +- %.4f s (damped; undamped %.4f s)\n", id.period_s,
+                  id.period_uncertainty_s, id.natural_period_s);
+      std::printf("damping       %9.5f +- %.5f\n", id.damping, id.damping_uncertainty);
+      std::printf("amplitude     %9.3f deg at the window's start, offset %.3f deg\n",
+                  id.amplitude_deg, id.offset_deg);
+      std::printf("fit rms       %9.4f deg\n", id.fit_rms_deg);
+      std::printf("samples       %9zu (%zu rows without a reading skipped)\n", id.samples,
+                  id.skipped_rows);
+      std::printf("window        %9.3f .. %.3f s\n", id.window_start_s, id.window_end_s);
+      std::printf("cross-check   %9.4f s from %zu zero crossings\n", id.crossing_period_s,
+                  id.crossings);
+      if (config) {
+        std::printf(
+            "rope length   %9.3f m gives this period (config: %.3f m, linearised period "
+            "%.4f s; measured %+.2f %%)\n",
+            rope, config->crane.rope_length, config_period,
+            100.0 * (id.natural_period_s / config_period - 1.0));
+      }
+    }
+    ctx.exit_code = kOk;
+  });
+}
+
+}  // namespace dualcrane::cli
