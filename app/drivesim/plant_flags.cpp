@@ -113,7 +113,7 @@ std::string describe_plant(const PlantFlags& f, const ChosenPlant& c) {
   const Periods per = compute_periods(p.crane);
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "plant %s: rope %s, spacing %s, attachment span %s, linearised period %.4f s, "
+                "plant (%s): rope %s, spacing %s, attachment span %s, linearised period %.4f s, "
                 "swing damping %s; swing sensors on registers 12-15 (noise %s deg, bias %s deg, "
                 "seed %llu)",
                 f.config.empty() ? "the paper's crane" : f.config.c_str(),
@@ -125,7 +125,8 @@ std::string describe_plant(const PlantFlags& f, const ChosenPlant& c) {
                 static_cast<unsigned long long>(p.seed));
   std::string out = buf;
   if (std::fabs(c.configured_spacing_m - p.crane.trolley_spacing) > 1e-9) {
-    out += "\nnote: the plant's trolley_spacing " + number_text(c.configured_spacing_m, "m") +
+    out += "\ndualcrane-drivesim: note: the plant's trolley_spacing " +
+           number_text(c.configured_spacing_m, "m") +
            " is replaced by x2 - x1 = " + number_text(p.crane.trolley_spacing, "m") +
            ", where the trolleys really are";
   }

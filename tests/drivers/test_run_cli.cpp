@@ -868,7 +868,14 @@ TEST(Drivesim, AMismatchedPlantServesItsSwingToARun) {
   ASSERT_TRUE(sim.ok()) << sim.log();
   EXPECT_NE(sim.log().find("rope 10.7 m"), std::string::npos) << sim.log();
   EXPECT_NE(sim.log().find("linearised period"), std::string::npos) << sim.log();
-  const auto drives = tcp_drives_file(sim_port(sim.log()), "plant.json");
+  // Travel for the move, and tcp_drives_file's margins for a loaded machine.
+  const auto drives = drives_file(sim_port(sim.log()), "plant.json", [](json& d) {
+    d["missed_reply_cycles"] = 8;
+    for (auto& x : d["drives"]) {
+      x["reply_timeout_ms"] = 20;
+      x["comm_loss_timeout_ms"] = 1000;
+    }
+  });
   json c = json::parse(std::ifstream(kPresets + "/paper-simulation.json"));
   c["move"] = {{"profile", "trapezoid"},
                {"distance", 0.3},
