@@ -84,6 +84,8 @@ QString stop_reason_name(StopReason r) {
       return QCoreApplication::translate("dualcrane::DriveNames", "run log failed");
     case StopReason::ForeignMaster:
       return QCoreApplication::translate("dualcrane::DriveNames", "another master");
+    case StopReason::SwingLimit:
+      return QCoreApplication::translate("dualcrane::DriveNames", "swing limit");
     case StopReason::Internal:
       return QCoreApplication::translate("dualcrane::DriveNames", "internal");
   }

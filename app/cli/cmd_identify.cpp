@@ -11,6 +11,7 @@
 #include "dualcrane/messages.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/run_record.hpp"
+#include "identify_json.hpp"
 
 namespace dualcrane::cli {
 namespace {
@@ -80,31 +81,11 @@ void add_identify_command(CLI::App& app, Context& ctx) {
     for (const std::string& w : id.warnings) std::cerr << "dualcrane: warning: " << w << "\n";
 
     if (a->json) {
-      nlohmann::json j{{"period_s", id.period_s},
-                       {"period_uncertainty_s", id.period_uncertainty_s},
-                       {"damping", id.damping},
-                       {"damping_uncertainty", id.damping_uncertainty},
-                       {"amplitude_deg", id.amplitude_deg},
-                       {"fit_rms_deg", id.fit_rms_deg},
-                       {"samples", id.samples},
-                       {"window_s", {id.window_start_s, id.window_end_s}},
-                       {"natural_period_s", id.natural_period_s},
-                       {"crossing_period_s", id.crossing_period_s},
-                       {"warnings", id.warnings}};
+      nlohmann::json j = identification_json(id);
       if (config) j["rope_length_m"] = rope;
       print_json(j);
     } else {
-      std::printf("period        %9.4f +- %.4f s (damped; undamped %.4f s)\n", id.period_s,
-                  id.period_uncertainty_s, id.natural_period_s);
-      std::printf("damping       %9.5f +- %.5f\n", id.damping, id.damping_uncertainty);
-      std::printf("amplitude     %9.3f deg at the window's start, offset %.3f deg\n",
-                  id.amplitude_deg, id.offset_deg);
-      std::printf("fit rms       %9.4f deg\n", id.fit_rms_deg);
-      std::printf("samples       %9zu (%zu rows without a reading skipped)\n", id.samples,
-                  id.skipped_rows);
-      std::printf("window        %9.3f .. %.3f s\n", id.window_start_s, id.window_end_s);
-      std::printf("cross-check   %9.4f s from %zu zero crossings\n", id.crossing_period_s,
-                  id.crossings);
+      print_identification(id);
       if (config) {
         std::printf(
             "rope length   %9.3f m gives this period (config: %.3f m, linearised period "

@@ -21,6 +21,7 @@
 #include "cmd_run_session.hpp"
 #include "common.hpp"
 #include "dualcrane/drivers/controller.hpp"
+#include "dualcrane/messages.hpp"
 #include "dualcrane/scenario.hpp"
 
 namespace dualcrane::cli {
@@ -39,6 +40,10 @@ struct RunArgs {
   double hold_s = 0;
 };
 
+nlohmann::json opt_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json summary_json(bool completed, const std::string& reason, const drv::RunSummary& s,
                             const std::string& log) {
   return {{"completed", completed},
@@ -48,6 +53,9 @@ nlohmann::json summary_json(bool completed, const std::string& reason, const drv
           {"max_spacing_error_m", s.max_spacing_error_m},
           {"cycles", s.cycles},
           {"late_cycles", s.late_cycles},
+          {"max_swing_deg", opt_json(s.max_swing_deg)},
+          {"residual_swing_deg", opt_json(s.residual_swing_deg)},
+          {"residual_window_s", s.residual_window_s},
           {"log", log.empty() ? nlohmann::json(nullptr) : nlohmann::json(log)}};
 }
 
@@ -158,6 +166,15 @@ void run_command(const RunArgs& a, Context& ctx) {
           "%.2f mm\n",
           static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.late_cycles),
           s.max_tracking_error_m * 1e3, s.max_spacing_error_m * 1e3);
+    }
+    if (s.max_swing_deg) {
+      std::printf("measured swing: max %s deg", figure_text(*s.max_swing_deg, 3).c_str());
+      if (s.residual_swing_deg) {
+        std::printf(", residual %s deg over the %s s after the trolleys stopped",
+                    figure_text(*s.residual_swing_deg, 3).c_str(),
+                    figure_text(s.residual_window_s, 3).c_str());
+      }
+      std::printf("\n");
     }
     if (!s.log_path.empty()) std::printf("run log: %s\n", s.log_path.c_str());
   }

@@ -407,7 +407,10 @@ RunOutcome perform_run(const RunRequest& r) {
   const auto s0 = ctl.snapshot();
   const drv::MotionPlan plan = r.make_plan(s0);
   out.plan = plan;
-  if (r.print_plan) std::printf("plan:\n%s\n", plan.describe().c_str());
+  if (r.print_plan) {
+    std::printf("plan:\n%s\n", plan.describe().c_str());
+    std::fflush(stdout);  // before the stderr lines that follow
+  }
   // Everything is checked before the drives are even enabled.
   if (auto v = ctl.check_plan(plan); !v.empty()) {
     return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
 #ifdef DUALCRANE_HAVE_DRIVERS
   add_run_command(app, ctx);
   add_reset_command(app, ctx);
+  add_calibrate_command(app, ctx);
 #endif
 
   try {

@@ -386,6 +386,7 @@ void ControllerCore::start(double now, MotionPlan plan) {
   plan_t_ = 0;
   run_cycles_ = late_cycles_ = 0;
   max_track_ = max_spacing_ = 0;
+  swing_ = {};
   plan_done_ = false;
   stop_reason_ = StopReason::None;
   stop_message_.clear();
@@ -542,6 +543,15 @@ RunSummary ControllerCore::summary(bool completed) const {
   s.max_spacing_error_m = max_spacing_;
   s.cycles = run_cycles_;
   s.late_cycles = late_cycles_;
+  for (const SwingMeter& m : swing_) {
+    if (m.readings() == 0) continue;
+    s.max_swing_deg = std::max(s.max_swing_deg.value_or(0.0), m.max_swing_deg());
+    const double res = m.residual_swing_deg();
+    if (std::isfinite(res)) {
+      s.residual_swing_deg = std::max(s.residual_swing_deg.value_or(0.0), res);
+      s.residual_window_s = m.residual_window_s();
+    }
+  }
   return s;
 }
 
@@ -557,6 +567,12 @@ void ControllerCore::log_row() {
     row.status[i] = d_[i].fb.status_word;
     if (d_[i].have_fb && d_[i].fb.swing_rad)
       row.theta_meas_deg[i] = *d_[i].fb.swing_rad * kDegPerRad;
+  }
+  // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels).
+  const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||
+                      std::fabs(d_[1].fb.velocity_m_s) > cfg_.standstill_speed_m_s;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (row.theta_meas_deg[i]) swing_[i].add(plan_t_, *row.theta_meas_deg[i], moving);
   }
   row.spacing_error_m = spacing_err_;
   row.late = cycle_late_;

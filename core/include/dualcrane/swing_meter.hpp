@@ -7,9 +7,14 @@
 // The swing a run leaves, measured from the rope-angle readings as they arrive (one per
 // controller cycle): no model, no knowledge of the equilibrium angle or of the sensor's bias.
 // The reference is the first reading, taken with the load hanging still before the move; the
-// residual is half the peak-to-peak of the readings since the trolleys last moved, i.e. the
-// amplitude of the free swing about wherever it settles (the equilibrium angle changes with the
-// spacing, and a sensor's bias cancels).
+// residual is the amplitude of the free swing since the trolleys last moved, about wherever it
+// settles (the equilibrium angle changes with the spacing, and a sensor's bias cancels).
+//
+// The amplitude comes from the variance of the readings, not their peak-to-peak: a sinusoid of
+// amplitude A has variance A^2/2, white sensor noise of sigma adds sigma^2, and the variance of
+// successive differences measures that noise (2 sigma^2; the swing itself, sampled at many
+// readings per period, adds almost nothing to it). So A = sqrt(2 (var - var_diff / 2)). Half
+// the peak-to-peak would report ~3 sigma of noise as swing: 0.15 deg for a 0.05 deg sensor.
 namespace dualcrane {
 
 class SwingMeter {
@@ -20,9 +25,11 @@ class SwingMeter {
   std::size_t readings() const { return readings_; }
   // max |theta - first reading| over the run [deg]; 0 before two readings.
   double max_swing_deg() const { return max_swing_; }
-  // Half peak-to-peak since the trolleys last moved [deg]; NaN while they move or before any
-  // reading at rest.
+  // Swing amplitude since the trolleys last moved [deg], noise removed (see above); NaN while
+  // they move or before two readings at rest.
   double residual_swing_deg() const;
+  // Half the peak-to-peak over the same readings, noise included [deg].
+  double residual_peak_deg() const;
   // How long the residual has been observed [s] (it is an amplitude only once this covers a
   // swing period or more).
   double residual_window_s() const;
@@ -35,6 +42,11 @@ class SwingMeter {
   double reference_ = kNaN, max_swing_ = 0;
   double last_moving_ = kNaN;
   double rest_lo_ = kNaN, rest_hi_ = kNaN, rest_from_ = kNaN, rest_to_ = kNaN;
+  // Since the trolleys stopped: readings, their sum and squares about the first one (shifted
+  // sums keep the variance exact when the angle is large and the swing small), and the squares
+  // of successive differences.
+  std::size_t rest_n_ = 0;
+  double rest_first_ = 0, rest_sum_ = 0, rest_sq_ = 0, rest_prev_ = 0, rest_dsq_ = 0;
 };
 
 }  // namespace dualcrane

@@ -144,6 +144,11 @@ struct RunSummary {
   std::uint64_t late_cycles = 0;
   std::vector<Violation> violations;  // when start() refused the plan
   std::string log_path;
+  // Measured by the swing sensors (none without readings), the larger of the two ropes:
+  // max |theta - theta at the start| over the run, and half the peak-to-peak since the trolleys
+  // last moved, observed over residual_window_s (an amplitude once that spans a period).
+  std::optional<double> max_swing_deg, residual_swing_deg;
+  double residual_window_s = 0;
 };
 
 // Everything the controller tells: called on the controller thread with no lock held. Keep it

@@ -39,6 +39,7 @@
 #include "dualcrane/drivers/controller.hpp"
 #include "dualcrane/drivers/run_log.hpp"
 #include "dualcrane/drivers/trolley_drive.hpp"
+#include "dualcrane/swing_meter.hpp"
 
 namespace dualcrane::drivers {
 
@@ -212,6 +213,7 @@ class ControllerCore {
   double settle_deadline_ = 0;
   std::uint64_t run_cycles_ = 0, late_cycles_ = 0, total_cycles_ = 0;
   double max_track_ = 0, max_spacing_ = 0, spacing_err_ = 0;
+  std::array<SwingMeter, 2> swing_{};  // per rope, this run's readings
   double lateness_ms_ = 0;
   bool cycle_late_ = false;
   double last_late_warning_t_ = -1e9;

@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// dualcrane calibrate: the commissioning procedure. A short unshaped test move excites the
+// swing, the record of the free swing after it gives the crane's real period and damping, and
+// every shaper is ranked on the plant that explains them (cf. Klipper's SHAPER_CALIBRATE and
+// SEW's "parameter determination from measurement").
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cmd_run_session.hpp"
+#include "common.hpp"
+#include "dualcrane/identify.hpp"
+#include "dualcrane/messages.hpp"
+#include "dualcrane/run_record.hpp"
+#include "dualcrane/scenario.hpp"
+#include "dualcrane/shaper_ranking.hpp"
+#include "identify_json.hpp"
+
+namespace dualcrane::cli {
+namespace {
+
+namespace drv = dualcrane::drivers;
+
+struct CalibrateArgs {
+  ConfigOptions config;
+  std::string drives;
+  std::string log;
+  std::string write;
+  std::optional<double> distance;
+  std::optional<double> record_s;
+  double threshold_deg = 0.1;
+  double min_swing_deg = 1.0;
+};
+
+// The test move: unshaped trapezoid at a fraction of the slower drive's limits, so the swing it
+// excites comes from the move and the drives follow it without hitting a limit.
+constexpr double kLimitFraction = 0.6;
+
+MoveSpec test_move(const drv::DrivesConfig& d, double distance) {
+  MoveSpec m;
+  m.profile = MoveProfile::Trapezoid;
+  m.distance = distance;
+  m.max_velocity =
+      kLimitFraction * std::min(d.drives[0].limits.max_speed_m_s, d.drives[1].limits.max_speed_m_s);
+  m.max_acceleration = kLimitFraction * std::min(d.drives[0].limits.max_acceleration_m_s2,
+                                                 d.drives[1].limits.max_acceleration_m_s2);
+  return m;
+}
+
+// The residual swing the config's model predicts for an unshaped test move [deg].
+double predicted_residual_deg(const Config& c, const MoveSpec& m) {
+  Config e = c;
+  e.move = m;
+  e.shaper.type = ShaperType::Unshaped;
+  e.design.reset();
+  e.simulation.record_samples = false;
+  return run_case(e).sim.metrics.theta1_res * kRadToDeg;
+}
+
+struct Room {
+  double plus = 0, minus = 0;  // how far both trolleys may travel each way [m]
+};
+Room travel_room(const drv::DrivesConfig& d, const std::array<double, 2>& x) {
+  Room r{1e300, 1e300};
+  for (std::size_t i = 0; i < 2; ++i) {
+    r.plus = std::min(r.plus, d.drives[i].limits.travel_max_m - x[i]);
+    r.minus = std::min(r.minus, x[i] - d.drives[i].limits.travel_min_m);
+  }
+  return r;
+}
+
+// The shortest test distance (toward the side with more room) whose predicted residual swing is
+// at least `min_swing_deg`: the residual of an unshaped move oscillates with its length, so a
+// grid is scanned rather than a formula trusted.
+double choose_distance(const Config& c, const drv::DrivesConfig& d, const std::array<double, 2>& x,
+                       double min_swing_deg) {
+  const Room room = travel_room(d, x);
+  const double sign = room.plus >= room.minus ? 1.0 : -1.0;
+  const double span = 0.9 * std::max(room.plus, room.minus);
+  if (!(span > 0.05)) {
+    throw InputError("--distance", "the trolleys stand at their travel limits (room " +
+                                       figure_text(room.plus, 3) + " m forward, " +
+                                       figure_text(room.minus, 3) +
+                                       " m back): move them inward, or give --distance");
+  }
+  constexpr int kSteps = 60;
+  double best = span, best_res = -1;
+  for (int k = 1; k <= kSteps; ++k) {
+    const double dist = span * k / kSteps;
+    const double res = predicted_residual_deg(c, test_move(d, sign * dist));
+    if (res >= min_swing_deg) return sign * dist;
+    if (res > best_res) {
+      best_res = res;
+      best = dist;
+    }
+  }
+  std::fprintf(stderr,
+               "dualcrane calibrate: warning: no test move within the travel excites %s deg; "
+               "using %s m (predicted %s deg)\n",
+               number_text(min_swing_deg).c_str(), figure_text(best, 3).c_str(),
+               figure_text(best_res, 3).c_str());
+  return sign * best;
+}
+
+std::string default_log_path() {
+  const char* tmp = std::getenv("TMPDIR");
+  const std::filesystem::path dir = tmp && *tmp ? tmp : "/tmp";
+  return (dir / ("dualcrane-calibrate-" + std::to_string(::getpid()) + ".csv")).string();
+}
+
+void calibrate_command(const CalibrateArgs& a, Context& ctx) {
+  ignore_broken_pipes();
+  const Config c = load_with_overrides(a.config);
+  const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
+  const bool json = a.config.json;
+  const std::vector<std::string> inputs = {a.config.path, a.drives};
+  if (!a.write.empty()) check_output_file(a.write, OutputFile{"--write", inputs});
+  const std::string log = a.log.empty() ? default_log_path() : a.log;
+  const double period = compute_periods(c.crane).linearized_s;
+  // Free swing after the move: enough periods for the fit to separate period from damping.
+  const double record_s = a.record_s ? *a.record_s : std::max(30.0, 6 * period);
+
+  RunRequest req;
+  req.who = "calibrate";
+  req.drives = drives;
+  req.inputs = inputs;
+  req.log = log;
+  req.print_plan = !json;
+  req.progress = !json;
+  // Simulated drives hang the config's crane, as `run` does (dualcrane-drivesim has its own).
+  req.options.sim_plant.emplace();
+  req.options.sim_plant->crane = c.crane;
+  std::optional<MoveSpec> move;
+  req.make_plan = [&](const drv::Snapshot& s0) {
+    const std::array<double, 2> x{s0.drives[0].actual_position_m, s0.drives[1].actual_position_m};
+    const double dist = a.distance ? *a.distance : choose_distance(c, drives, x, a.min_swing_deg);
+    move = test_move(drives, dist);
+    if (!json) {
+      std::printf(
+          "test move: unshaped trapezoid, %s m at %s m/s, %s m/s^2; then %s s of free "
+          "swing recorded\n",
+          figure_text(dist, 4).c_str(), figure_text(move->max_velocity, 3).c_str(),
+          figure_text(move->max_acceleration, 3).c_str(), figure_text(record_s, 3).c_str());
+      std::fflush(stdout);
+    }
+    auto plan = drv::make_tandem_plan(make_trajectory(*move), x[0], x[1] - x[0], c.crane);
+    plan.hold_s = record_s;
+    return plan;
+  };
+  const RunOutcome o = perform_run(req);
+  if (!o.completed) {
+    if (json) {
+      print_json({{"completed", false},
+                  {"stop_reason", o.reason},
+                  {"stop_message", o.message},
+                  {"log", log}});
+    }
+    std::fprintf(stderr,
+                 "dualcrane calibrate: the test move did not complete (%s); nothing "
+                 "identified\n",
+                 o.reason.c_str());
+    ctx.exit_code = o.exit_code;
+    return;
+  }
+
+  const RunRecord rec = read_run_record(log, "log");
+  if (!rec.has_theta1()) {
+    throw InputError(
+        "--drives", "the run log has no sensor columns: configure a \"sensor\" for each drive in " +
+                        a.drives + " (the shipped drivesim files do)");
+  }
+  const SwingIdentification id = identify_swing(rec, IdentifyOptions{}, "log");
+  CraneParams plant = c.crane;
+  plant.rope_length = rope_length_for_period(c.crane, id.natural_period_s);
+  ShaperRankOptions ro;
+  ro.threshold_deg = a.threshold_deg;
+  const ShaperRanking rank = rank_shapers(c, plant, id.period_uncertainty_s, ro);
+  for (const std::string& w : id.warnings)
+    std::cerr << "dualcrane calibrate: warning: " << w << "\n";
+
+  if (!a.write.empty() && rank.recommended) {
+    Config w = c;
+    w.design = plant;
+    w.shaper.type = *rank.recommended;
+    save_config(a.write, w);
+  }
+
+  if (json) {
+    nlohmann::json j;
+    j["completed"] = true;
+    j["identified"] = identification_json(id);
+    j["identified"]["rope_length_m"] = plant.rope_length;
+    auto arr = nlohmann::json::array();
+    for (const auto& s : rank.shapers) {
+      nlohmann::json r{{"type", to_string(s.type)}, {"ok", s.ok}};
+      if (s.ok) {
+        r["residual_deg"] = s.residual_deg;
+        r["worst_residual_deg"] = s.worst_residual_deg;
+        r["delay_s"] = s.delay_s;
+      } else {
+        r["error"] = s.error;
+      }
+      arr.push_back(r);
+    }
+    j["shapers"] = arr;
+    j["recommended"] =
+        rank.recommended ? nlohmann::json(to_string(*rank.recommended)) : nlohmann::json(nullptr);
+    j["recommendation"] = rank.recommendation;
+    j["test_move"] = {{"distance_m", move ? move->distance : 0.0},
+                      {"max_velocity_m_s", move ? move->max_velocity : 0.0},
+                      {"max_acceleration_m_s2", move ? move->max_acceleration : 0.0},
+                      {"record_s", record_s}};
+    j["log"] = log;
+    j["written"] =
+        a.write.empty() || !rank.recommended ? nlohmann::json(nullptr) : nlohmann::json(a.write);
+    print_json(j);
+  } else {
+    print_identification(id);
+    std::printf("plant         rope length %s m explains it (config %s m); period %s s\n",
+                figure_text(plant.rope_length, 5).c_str(), number_text(c.crane.rope_length).c_str(),
+                figure_text(rank.period_s, 5).c_str());
+    std::printf("\nshapers on the identified plant, the config's move (worst over %s .. %s s):\n",
+                figure_text(rank.period_lo_s, 5).c_str(), figure_text(rank.period_hi_s, 5).c_str());
+    std::printf("  %-12s %12s %12s %10s\n", "shaper", "residual", "worst", "delay");
+    for (const auto& s : rank.shapers) {
+      if (!s.ok) {
+        std::printf("  %-12s %s\n", to_string(s.type), s.error.c_str());
+        continue;
+      }
+      const bool rec_row = rank.recommended && *rank.recommended == s.type;
+      std::printf("  %-12s %8s deg %8s deg %8s s%s\n", to_string(s.type),
+                  figure_text(s.residual_deg, 3).c_str(),
+                  figure_text(s.worst_residual_deg, 3).c_str(), figure_text(s.delay_s, 4).c_str(),
+                  rec_row ? "  <- recommended" : "");
+    }
+    std::printf("recommended: %s\n", rank.recommendation.c_str());
+    std::printf("run log: %s\n", log.c_str());
+    if (!a.write.empty() && rank.recommended) {
+      std::printf("wrote %s: design = the identified plant, shaper = %s\n", a.write.c_str(),
+                  to_string(*rank.recommended));
+    }
+  }
+  ctx.exit_code = kOk;
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app, Context& ctx) {
+  auto a = std::make_shared<CalibrateArgs>();
+  auto* cmd = app.add_subcommand(
+      "calibrate",
+      "Commissioning: an unshaped test move on both drives, the free swing after it recorded by "
+      "the swing sensors, the period and damping identified, and every shaper ranked on the "
+      "plant that explains them. Exit 0 done, 2 bad input or too little swing, 3 the move was "
+      "stopped.");
+  add_config_options(cmd, a->config);
+  cmd->add_option("--drives", a->drives, "Drives file with a swing sensor for trolley 1")
+      ->required();
+  cmd->add_option("--distance", a->distance,
+                  "Test move distance [m], signed (default: the shortest that the config's "
+                  "model predicts to leave >= 1 deg of swing, toward the side with more room)");
+  cmd->add_option("--record", a->record_s,
+                  "Free swing recorded after the move [s] (default: 6 periods, at least 30 s)")
+      ->check(CLI::Range(5.0, 600.0));
+  cmd->add_option("--threshold", a->threshold_deg,
+                  "Recommend the shortest shaper whose worst-case residual is within this [deg]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 10.0));
+  cmd->add_option("--log", a->log, "Keep the record here (default: a file in $TMPDIR, printed)");
+  cmd->add_option("--write", a->write,
+                  "Save the config with design = the identified plant and the recommended "
+                  "shaper (atomically; never over an input)");
+  cmd->callback([a, &ctx] { calibrate_command(*a, ctx); });
+}
+
+}  // namespace dualcrane::cli
