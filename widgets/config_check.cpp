@@ -55,7 +55,10 @@ std::vector<ValidationIssue> check_config(const Config& c) {
   // A unit period isolates the options from the crane: a bad zeta is reported even while the
   // geometry is being fixed.
   try {
-    (void)design_shaper(c.shaper.type, 1.0, ShaperOptions{c.shaper.damping, c.shaper.vtol});
+    if (c.shaper.type == ShaperType::Custom)
+      (void)custom_shaper(c.shaper.times, c.shaper.amplitudes);
+    else
+      (void)design_shaper(c.shaper.type, 1.0, ShaperOptions{c.shaper.damping, c.shaper.vtol});
   } catch (const InputError& e) {
     add(e);
   }

@@ -24,6 +24,8 @@ constexpr std::array<PeriodModel, 3> kModels{PeriodModel::Linearized, PeriodMode
 std::vector<ShaperType> combo_types() {
   std::vector<ShaperType> v = all_shaper_types();
   v.push_back(ShaperType::Unshaped);
+  // Shown so a file with a designed sequence keeps its type; its impulses come from the file.
+  v.push_back(ShaperType::Custom);
   return v;
 }
 

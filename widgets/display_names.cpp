@@ -26,6 +26,8 @@ QString shaper_display_name(ShaperType t) {
       return QCoreApplication::translate("dualcrane::Names", "MZV");
     case ShaperType::ThreeEqual:
       return QCoreApplication::translate("dualcrane::Names", "Three-equal");
+    case ShaperType::Custom:
+      return QCoreApplication::translate("dualcrane::Names", "Custom");
   }
   return QString::fromUtf8(to_string(t));
 }
@@ -64,6 +66,11 @@ QString shaper_tooltip(ShaperType t) {
       return QCoreApplication::translate(
           "dualcrane::Names",
           "The paper's \"complex\" shaper: three equal impulses at 0, T/3 and 2T/3.");
+    case ShaperType::Custom:
+      return QCoreApplication::translate(
+          "dualcrane::Names",
+          "Impulses given in the config (shaper.times, shaper.amplitudes), e.g. from "
+          "dualcrane design.");
   }
   return {};
 }

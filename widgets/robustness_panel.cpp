@@ -62,6 +62,8 @@ QString shaperName(ShaperType t) {
       return QStringLiteral("MZV");
     case ShaperType::ThreeEqual:
       return RobustnessPanel::tr("Three equal (paper)");
+    case ShaperType::Custom:
+      return RobustnessPanel::tr("Custom");
   }
   return QString::fromLatin1(to_string(t));
 }

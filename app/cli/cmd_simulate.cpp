@@ -135,9 +135,13 @@ void add_simulate_command(CLI::App& app, Context& ctx) {
     if (a->config.json) {
       print_json(j);
     } else {
-      std::printf("shaper %s, designed for T = %.4f s (%s), added delay %.3f s\n",
-                  to_string(r.shaper.type), r.design_period_s, to_string(c.shaper.period_model),
-                  r.shaper.duration());
+      if (r.shaper.type == ShaperType::Custom)
+        std::printf("shaper custom, %zu impulses, added delay %.3f s\n", r.shaper.impulses.size(),
+                    r.shaper.duration());
+      else
+        std::printf("shaper %s, designed for T = %.4f s (%s), added delay %.3f s\n",
+                    to_string(r.shaper.type), r.design_period_s, to_string(c.shaper.period_model),
+                    r.shaper.duration());
       print_metrics(r.sim.metrics);
       if (!a->csv.empty()) std::printf("samples written to %s\n", a->csv.c_str());
     }

@@ -22,6 +22,7 @@ void add_shaper_command(CLI::App& app, Context& ctx);
 void add_simulate_command(CLI::App& app, Context& ctx);
 void add_sweep_command(CLI::App& app, Context& ctx);
 void add_reproduce_command(CLI::App& app, Context& ctx);
+void add_design_command(CLI::App& app, Context& ctx);
 void add_run_command(CLI::App& app, Context& ctx);    // drive layer, cmd_run.cpp
 void add_reset_command(CLI::App& app, Context& ctx);  // drive layer, cmd_run_reset.cpp
 

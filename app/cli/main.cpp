@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add_simulate_command(app, ctx);
   add_sweep_command(app, ctx);
   add_reproduce_command(app, ctx);
+  add_design_command(app, ctx);
 #ifdef DUALCRANE_HAVE_DRIVERS
   add_run_command(app, ctx);
   add_reset_command(app, ctx);

@@ -11,6 +11,9 @@ namespace rm = range_messages;
 void validate_shaper(const ShaperSpec& s) {
   shaper_limits::require_damping(s.damping);
   shaper_limits::require_vtol(s.vtol);
+  // Impulses kept beside another type are checked too: they come back with the type.
+  if (s.type == ShaperType::Custom || !s.times.empty() || !s.amplitudes.empty())
+    (void)custom_shaper(s.times, s.amplitudes);
 }
 
 void validate_simulation(const SimOptions& s) {

@@ -5,8 +5,8 @@
 
 namespace dualcrane {
 
-void save_config(const std::string& path, const Config& c) {
-  write_file_atomically(path, to_json_text(c));
+void save_config(const std::string& path, const Config& c, const OutputFile& o) {
+  write_file_atomically(path, to_json_text(c), o);
 }
 
 Config load_config(const std::string& path, const Overrides& overrides) {

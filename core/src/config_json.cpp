@@ -41,7 +41,7 @@ const Keys kTopKeys = {"crane", "design", "move", "shaper", "simulation"};
 const Keys kCraneKeys = {
     "rope_length",  "attachment_half_span", "com_offset",     "trolley_spacing",
     "payload_mass", "payload_inertia",      "trolley_masses", "gravity"};
-const Keys kShaperKeys = {"type", "period_model", "damping", "vtol"};
+const Keys kShaperKeys = {"type", "period_model", "damping", "vtol", "times", "amplitudes"};
 const Keys kSimulationKeys = {"duration", "output_step", "tolerance"};
 const Keys kExponentialKeys = {"alpha", "beta"};
 const Keys kTrapezoidKeys = {"distance", "max_velocity", "max_acceleration"};
@@ -422,6 +422,22 @@ class Reader {
       p.trolley_masses[i] = to_number(m[i], full + "." + std::to_string(i));
   }
 
+  // An array of numbers (shaper.times); absent = empty. Its length is checked with its values.
+  std::vector<double> numbers_or_empty(const json& obj, const std::string& key,
+                                       const std::string& path) const {
+    std::vector<double> out;
+    if (!obj.contains(key)) return out;
+    const std::string full = child(path, key);
+    const json& a = obj[key];
+    if (!a.is_array())
+      fail(full, "\"" + full + "\" must be an array of numbers, got " + a.type_name() + " " +
+                     short_dump(a));
+    out.reserve(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      out.push_back(to_number(a[i], full + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
   // InputErrors from the core's own validators carry their field; prefix the source name.
   template <class F>
   void validating(F&& f) const {
@@ -506,6 +522,8 @@ Config parse_config(const std::string& json_text, const std::string& source_name
     });
     c.shaper.damping = r.number_or(s, "damping", "shaper", c.shaper.damping);
     c.shaper.vtol = r.number_or(s, "vtol", "shaper", c.shaper.vtol);
+    c.shaper.times = r.numbers_or_empty(s, "times", "shaper");
+    c.shaper.amplitudes = r.numbers_or_empty(s, "amplitudes", "shaper");
   }
   if (root.contains("simulation")) {
     const json& s = r.object(root, "simulation", "");
@@ -545,6 +563,9 @@ std::string to_json_text(const Config& c) {
                  {"period_model", to_string(c.shaper.period_model)},
                  {"damping", c.shaper.damping},
                  {"vtol", c.shaper.vtol}};
+  // Written only when there are impulses, so other files keep the four-key form.
+  if (!c.shaper.times.empty()) j["shaper"]["times"] = c.shaper.times;
+  if (!c.shaper.amplitudes.empty()) j["shaper"]["amplitudes"] = c.shaper.amplitudes;
   ojson s = {{"duration", c.simulation.duration}, {"output_step", c.simulation.output_step}};
   // Written only when changed, so saved files keep the two-key form of the documented format.
   if (c.simulation.tolerance != SimOptions{}.tolerance) s["tolerance"] = c.simulation.tolerance;

@@ -27,6 +27,8 @@ double design_period(const Periods& p, const Config& c) {
   if (c.shaper.period_model == PeriodModel::SinglePendulum) t = p.single_pendulum_s;
   const bool usable = std::isfinite(t) && t > 0 &&
                       (c.shaper.period_model != PeriodModel::Formula16 || p.formula16_valid);
+  // A custom sequence was not designed for any period of these values.
+  if (c.shaper.type == ShaperType::Custom) return 0;
   if (usable) return t;
   if (c.shaper.type == ShaperType::Unshaped) return 0;
   throw InputError("shaper.period_model",
@@ -38,6 +40,8 @@ double design_period(const Periods& p, const Config& c) {
 
 Shaper shaper_from(const Config& c, double period_s) {
   if (c.shaper.type == ShaperType::Unshaped) return Shaper{};
+  if (c.shaper.type == ShaperType::Custom)
+    return custom_shaper(c.shaper.times, c.shaper.amplitudes);
   return design_shaper(c.shaper.type, period_s, {c.shaper.damping, c.shaper.vtol});
 }
 

@@ -21,7 +21,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
+#include "dualcrane/messages.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
 #include "range_messages.hpp"
@@ -47,6 +49,7 @@ constexpr NameOf kNames[] = {
     {ShaperType::EI3, "ei3"},
     {ShaperType::MZV, "mzv"},
     {ShaperType::ThreeEqual, "three_equal"},
+    {ShaperType::Custom, "custom"},
 };
 
 // phase: radians of damped oscillation between impulses; undamped: amplitudes for zeta = 0.
@@ -94,7 +97,56 @@ bool shaper_uses_vtol(ShaperType t) {
 }
 
 bool shaper_uses_damping(ShaperType t) {
-  return t != ShaperType::Unshaped;
+  // A custom sequence is used as given: nothing in it is derived from a damping ratio.
+  return t != ShaperType::Unshaped && t != ShaperType::Custom;
+}
+
+Shaper custom_shaper(const std::vector<double>& times, const std::vector<double>& amplitudes) {
+  namespace rm = range_messages;
+  const auto element = [](const char* name, std::size_t i) {
+    return std::string(name) + "[" + std::to_string(i) + "]";
+  };
+  if (times.empty() || times.size() > kMaxCustomImpulses)
+    throw InputError("shaper.times", "shaper.times has " + std::to_string(times.size()) +
+                                         " impulse times (allowed: 1 to " +
+                                         std::to_string(kMaxCustomImpulses) +
+                                         " for shaper.type \"custom\")");
+  if (amplitudes.size() != times.size())
+    throw InputError("shaper.amplitudes",
+                     "shaper.amplitudes has " + std::to_string(amplitudes.size()) +
+                         " values (allowed: one per impulse time, shaper.times has " +
+                         std::to_string(times.size()) + ")");
+  Shaper s{ShaperType::Custom, {}};
+  double sum = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
+    if (i == 0) {
+      if (t != 0)
+        throw InputError("shaper.times",
+                         out_of_range_text(element("shaper.times", 0), t, "s",
+                                           "0 s, the first impulse starts the move"));
+    } else {
+      const double prev = times[i - 1];
+      if (!std::isfinite(t) || !(t > prev) || t > kMaxCustomDuration)
+        throw InputError(
+            "shaper.times",
+            out_of_range_text(element("shaper.times", i), t, "s",
+                              bounds_text(prev, false, kMaxCustomDuration, true, "s") +
+                                  ", after shaper.times[" + std::to_string(i - 1) + "]"));
+    }
+    const double a = amplitudes[i];
+    if (!std::isfinite(a) || !(a > 0) || a > 1)
+      throw InputError("shaper.amplitudes", out_of_range_text(element("shaper.amplitudes", i), a,
+                                                              "", bounds_text(0, false, 1, true)));
+    sum += a;
+    s.impulses.push_back({t, a});
+  }
+  if (std::abs(sum - 1) > kCustomAmplitudeSumTolerance)
+    throw InputError("shaper.amplitudes", "shaper.amplitudes sum to " + rm::number_text(sum) +
+                                              ", which is out of range (allowed: 1 within " +
+                                              rm::number_text(kCustomAmplitudeSumTolerance) +
+                                              ", so the move still ends where it should)");
+  return s;
 }
 
 Shaper design_shaper(ShaperType type, double period_s, const ShaperOptions& opt) {
@@ -126,6 +178,10 @@ Shaper design_shaper(ShaperType type, double period_s, const ShaperOptions& opt)
       for (auto& imp : s.impulses) imp.time /= omega_n;
       return s;
     }
+    case ShaperType::Custom:
+      throw InputError("shaper.type",
+                       "shaper.type = \"custom\" is not designed from a period: its impulses are "
+                       "shaper.times and shaper.amplitudes");
   }
   throw InputError("shaper.type", "shaper.type has an unknown value");
 }

@@ -361,9 +361,19 @@ TEST(Config, TextRoundTripsExactly) {
   c.crane.payload_inertia = 1.0 / 3.0 * 1000;
   c.design = c.crane;
   c.design->trolley_spacing = 4.5;
-  c.shaper = {ShaperType::EI3, PeriodModel::Formula16, 0.05, 0.07};
+  c.shaper = {ShaperType::EI3, PeriodModel::Formula16, 0.05, 0.07, {}, {}};
   c.simulation.tolerance = 1e-7;
   expect_same(parse_config(to_json_text(c)), c);
+  // A custom sequence with times and amplitudes that are not short decimals.
+  Config k = c;
+  k.shaper.type = ShaperType::Custom;
+  k.shaper.times = {0, 1.0 / 3 * 4.1, 0.1 + 0.2 + 3.7};
+  k.shaper.amplitudes = {0.3 - 0.1 / 3, 0.4 + 0.1 / 3, 0.3};
+  k.shaper.amplitudes[2] = 1 - k.shaper.amplitudes[0] - k.shaper.amplitudes[1];
+  const Config kb = parse_config(to_json_text(k));
+  expect_same(kb, k);
+  EXPECT_EQ(kb.shaper.times, k.shaper.times);
+  EXPECT_EQ(kb.shaper.amplitudes, k.shaper.amplitudes);
   for (MoveProfile p : {MoveProfile::Trapezoid, MoveProfile::SCurve}) {
     c.move.profile = p;
     c.move.distance = -7.25;

@@ -32,6 +32,10 @@ struct ShaperSpec {
   PeriodModel period_model = PeriodModel::Linearized;
   double damping = 0.0;
   double vtol = 0.05;
+  // The impulses of ShaperType::Custom (config keys shaper.times [s], shaper.amplitudes); kept
+  // and checked whenever present, so switching the type and back loses nothing.
+  std::vector<double> times;
+  std::vector<double> amplitudes;
 };
 
 struct Config {
@@ -67,8 +71,9 @@ Config parse_config(const std::string& json_text, const std::string& source_name
 // directory is refused without blocking) and parses it. InputError("config") when unreadable.
 Config load_config(const std::string& path, const Overrides& overrides = {});
 std::string to_json_text(const Config& c);  // pretty, round-trips through parse_config
-// Writes atomically (write_file_atomically). Throws InputError("output").
-void save_config(const std::string& path, const Config& c);
+// Writes atomically (write_file_atomically), never over one of o.inputs. Throws
+// InputError(o.field).
+void save_config(const std::string& path, const Config& c, const OutputFile& o = {});
 
 // Applies a numeric dotted path ("crane.rope_length", "design.trolley_spacing", "move.alpha",
 // "shaper.damping", ...). Throws InputError on unknown path.

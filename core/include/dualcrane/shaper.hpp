@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -8,11 +9,14 @@
 
 namespace dualcrane {
 
-enum class ShaperType { Unshaped, ZV, ZVD, ZVDD, EI, EI2, EI3, MZV, ThreeEqual };
-// "unshaped","zv","zvd","zvdd","ei","ei2","ei3","mzv","three_equal"
+// Custom: impulses given as numbers (shaper.times, shaper.amplitudes), e.g. from
+// `dualcrane design`; not designed from a period. Last, so the others keep their values.
+enum class ShaperType { Unshaped, ZV, ZVD, ZVDD, EI, EI2, EI3, MZV, ThreeEqual, Custom };
+// "unshaped","zv","zvd","zvdd","ei","ei2","ei3","mzv","three_equal","custom"
 const char* to_string(ShaperType t);
 ShaperType shaper_type_from_string(const std::string& s);  // throws InputError("shaper.type")
-std::vector<ShaperType> all_shaper_types();                // without Unshaped
+// The classical shapers designed from a period: without Unshaped and without Custom.
+std::vector<ShaperType> all_shaper_types();
 bool shaper_uses_vtol(ShaperType t);
 bool shaper_uses_damping(ShaperType t);
 
@@ -39,8 +43,21 @@ struct ShaperOptions {
 };
 
 // Designs a shaper for the oscillation period `period_s` (undamped natural period 2pi/omega_n).
-// Throws InputError naming "shaper.period", "shaper.damping" or "shaper.vtol" on bad input.
+// Throws InputError naming "shaper.period", "shaper.damping" or "shaper.vtol" on bad input, and
+// "shaper.type" for Custom (its impulses are given, see custom_shaper).
 Shaper design_shaper(ShaperType type, double period_s, const ShaperOptions& opt = {});
+
+// What a custom impulse sequence may be: enough for any convolution of the classical shapers
+// a crane needs, and no longer than a move is ever delayed.
+inline constexpr std::size_t kMaxCustomImpulses = 32;
+inline constexpr double kMaxCustomDuration = 600.0;  // [s]
+inline constexpr double kCustomAmplitudeSumTolerance = 1e-9;
+
+// The one check of a given impulse sequence: 1..kMaxCustomImpulses impulses, times finite,
+// starting at 0 and strictly ascending up to kMaxCustomDuration, amplitudes finite and > 0
+// summing to 1 within kCustomAmplitudeSumTolerance, as many amplitudes as times. Throws
+// InputError("shaper.times" / "shaper.amplitudes") naming the element, its value and the range.
+Shaper custom_shaper(const std::vector<double>& times, const std::vector<double>& amplitudes);
 
 // Percentage residual vibration (0..1, relative to an unshaped step) at natural frequency
 // omega [rad/s] with damping ratio zeta.
