@@ -26,7 +26,7 @@ void design_paper_box(benchmark::State& state) {
   const std::clock_t cpu0 = std::clock();
   for (auto _ : state) {
     d = design_robust_shaper(c, box, opt);
-    benchmark::DoNotOptimize(d.result.duration_s);
+    benchmark::ClobberMemory();
   }
   const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC /
                        static_cast<double>(state.iterations());
