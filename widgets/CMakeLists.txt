@@ -20,3 +20,12 @@ dualcrane_warnings(dualcrane_widgets)
 file(GLOB DUALCRANE_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
 qt_add_resources(dualcrane_widgets "dualcrane_presets" PREFIX "/presets"
                  BASE ${PROJECT_SOURCE_DIR}/resources/presets FILES ${DUALCRANE_PRESET_FILES})
+
+# The example drives files likewise, so the console offers them wherever the studio runs; the
+# file dialog starts where they are installed (/usr/share/dualcrane/drives), or in the source
+# tree for a build that is not installed.
+file(GLOB DUALCRANE_DRIVES_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/drives/*.json)
+qt_add_resources(dualcrane_widgets "dualcrane_drives" PREFIX "/drives"
+                 BASE ${PROJECT_SOURCE_DIR}/resources/drives FILES ${DUALCRANE_DRIVES_FILES})
+target_compile_definitions(dualcrane_widgets PRIVATE
+  DUALCRANE_SOURCE_DRIVES_DIR="${PROJECT_SOURCE_DIR}/resources/drives")

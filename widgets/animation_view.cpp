@@ -15,6 +15,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "theme.hpp"
+
 namespace dualcrane {
 
 namespace {
@@ -119,16 +121,19 @@ AnimationView::AnimationView(QWidget* parent) : QWidget(parent) {
       fontMetrics().horizontalAdvance(QStringLiteral("000.00 s / 000.00 s")));
   timeLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
 
+  // The time slider has the whole width to itself: beside the buttons, between two docks on a
+  // 1366×768 screen, it was left about 30 px.
   auto* bar = new QHBoxLayout;
   bar->addWidget(playButton_);
   bar->addWidget(rewindButton_);
-  bar->addWidget(slider_, 1);
+  bar->addStretch(1);
   bar->addWidget(timeLabel_);
   bar->addWidget(speedBox_);
   bar->addWidget(overlayBox_);
   auto* lay = new QVBoxLayout(this);
   lay->setContentsMargins(0, 0, 0, 0);
   lay->addWidget(canvas_, 1);
+  lay->addWidget(slider_);
   lay->addLayout(bar);
 
   // A precise timer keeps 0.25x playback from stuttering; time comes from the clock, not the
@@ -376,15 +381,15 @@ std::optional<QPointF> AnimationView::payloadPosition(Run r) const {
 }
 
 QColor AnimationView::runColor(Run r) {
-  return r == Run::Shaped ? QColor(0x1f, 0x5f, 0xa8) : QColor(0xc8, 0x5a, 0x12);
+  return r == Run::Shaped ? theme::kShapedRig : theme::kUnshapedRig;
 }
 
 QColor AnimationView::payloadFill(Run r) {
-  return r == Run::Shaped ? QColor(0x8f, 0xb8, 0xe6) : QColor(0xf2, 0xb0, 0x74);
+  return r == Run::Shaped ? theme::kShapedFill : theme::kUnshapedFill;
 }
 
 void AnimationView::paintScene(QPainter& p, const QRectF& area) const {
-  p.fillRect(area, QColor(0xfb, 0xfc, 0xfd));
+  p.fillRect(area, theme::kSceneBack);
   if (world_.isNull()) {
     p.setPen(palette().color(QPalette::PlaceholderText));
     p.drawText(area, Qt::AlignCenter, tr("No valid crane geometry to draw"));
@@ -409,7 +414,7 @@ void AnimationView::paintScene(QPainter& p, const QRectF& area) const {
       paintRig(p, ps[i], poseAt(tr, time_), order[i], false);
       paintReadout(p, ps[i], {order[i]});
     }
-    p.setPen(QPen(QColor(0xc0, 0xc6, 0xce), 1));
+    p.setPen(QPen(theme::kSceneRule, 1));
     if (ps[0].rect.top() == ps[1].rect.top()) {
       p.drawLine(QPointF(ps[1].rect.left(), area.top() + 6),
                  QPointF(ps[1].rect.left(), area.bottom() - 6));
@@ -449,23 +454,23 @@ void AnimationView::paintBackdrop(QPainter& p, const Panel& pn) const {
   // Floor below the lowest payload excursion, hatched.
   const QPointF g0 = pn.map(left, world_.bottom());
   const QPointF g1 = pn.map(right, world_.bottom());
-  p.setPen(QPen(QColor(0x6b, 0x72, 0x7c), 1.5));
+  p.setPen(QPen(theme::kRail, 1.5));
   p.drawLine(g0, g1);
-  p.setPen(QPen(QColor(0xb4, 0xba, 0xc2), 1));
+  p.setPen(QPen(theme::kRailShadow, 1));
   for (double x = g0.x(); x < g1.x(); x += 9.0)
     p.drawLine(QPointF(x, g0.y() + 1), QPointF(x - 6, g0.y() + 7));
 
   // Rail girder just above the trolleys.
   const double gTop = -0.85 * tw, gBot = -0.45 * tw - 0.07 * tw;
   const QRectF girder(pn.map(left, gTop), pn.map(right, gBot));
-  p.fillRect(girder, QColor(0x5a, 0x63, 0x70));
-  p.setPen(QPen(QColor(0x3a, 0x41, 0x4b), 1));
+  p.fillRect(girder, theme::kSteel);
+  p.setPen(QPen(theme::kSteelDark, 1));
   p.drawLine(girder.bottomLeft(), girder.bottomRight());
 
   // Rail ruler in metres along the floor, from the same origin as x1.
   const double step = niceStep(70.0 / pn.scale);
   const int dec = decimalsFor(step);
-  p.setPen(QPen(QColor(0x4a, 0x50, 0x58), 1));
+  p.setPen(QPen(theme::kSteelText, 1));
   for (double x = std::ceil(left / step) * step; x <= right + 1e-9; x += step) {
     const QPointF a = pn.map(x, world_.bottom());
     p.drawLine(a, a + QPointF(0, 5));
@@ -524,11 +529,11 @@ void AnimationView::paintRig(QPainter& p, const Panel& pn, const Pose& pose, Run
   // Trolleys: a body under the girder on two wheels, the rope anchor at the body's bottom.
   for (const QPointF& hook : {g.hook1, g.hook2}) {
     const QRectF body(pn.map(hook.x() - tw / 2, -0.45 * tw), pn.map(hook.x() + tw / 2, 0.0));
-    p.setPen(QPen(ghosted(QColor(0x2b, 0x31, 0x3a), ghost), 1.2));
-    p.setBrush(ghosted(QColor(0xe3, 0xa9, 0x1e), ghost));
+    p.setPen(QPen(ghosted(theme::kTrolleyEdge, ghost), 1.2));
+    p.setBrush(ghosted(theme::kTrolleyBody, ghost));
     p.drawRoundedRect(body, 2, 2);
     const double r = std::max(2.0, 0.07 * tw * px);
-    p.setBrush(ghosted(QColor(0x3a, 0x41, 0x4b), ghost));
+    p.setBrush(ghosted(theme::kSteelDark, ghost));
     for (double fx : {0.25, 0.75}) {
       const QPointF c(body.left() + fx * body.width(), body.top());
       p.drawEllipse(c, r, r);
@@ -536,7 +541,7 @@ void AnimationView::paintRig(QPainter& p, const Panel& pn, const Pose& pose, Run
   }
 
   // Ropes.
-  p.setPen(QPen(ghosted(QColor(0x30, 0x30, 0x30), ghost), std::clamp(0.01 * tw * px, 1.2, 2.5)));
+  p.setPen(QPen(ghosted(theme::kRope, ghost), std::clamp(0.01 * tw * px, 1.2, 2.5)));
   p.drawLine(pn.map(g.hook1.x(), g.hook1.y()), pn.map(g.a1.x(), g.a1.y()));
   p.drawLine(pn.map(g.hook2.x(), g.hook2.y()), pn.map(g.a2.x(), g.a2.y()));
 
@@ -566,7 +571,7 @@ void AnimationView::paintRig(QPainter& p, const Panel& pn, const Pose& pose, Run
     QFont f = font();
     f.setPointSizeF(f.pointSizeF() * 0.8);
     p.setFont(f);
-    p.setPen(QColor(0x30, 0x36, 0x3e));
+    p.setPen(theme::kInk);
     const QPointF up(0, -ra - 3);
     p.drawText(pn.map(g.a1.x(), g.a1.y()) + up + QPointF(-16, 0), QStringLiteral("A1"));
     p.drawText(pn.map(g.a2.x(), g.a2.y()) + up + QPointF(4, 0), QStringLiteral("A2"));
@@ -599,7 +604,7 @@ void AnimationView::paintReadout(QPainter& p, const Panel& pn, const std::vector
     const double nameW = QFontMetricsF(bold).horizontalAdvance(name);
     p.drawText(QRectF(left, y, nameW + 2, fm.height()), Qt::AlignLeft | Qt::AlignVCenter, name);
     p.setFont(normal);
-    p.setPen(QColor(0x30, 0x36, 0x3e));
+    p.setPen(theme::kInk);
     // Narrow panels lose the numbers before the run's name.
     const double room = pn.rect.right() - 6 - (left + nameW + 10);
     p.drawText(QRectF(left + nameW + 10, y, std::max(0.0, room), fm.height()),

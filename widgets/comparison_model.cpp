@@ -2,7 +2,6 @@
 #include "comparison_model.hpp"
 
 #include <QBrush>
-#include <QColor>
 #include <QFont>
 #include <cmath>
 #include <iomanip>
@@ -10,17 +9,16 @@
 #include <sstream>
 
 #include "display_names.hpp"
+#include "number_text.hpp"
 #include "run_series.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
 namespace {
 constexpr double kKiloNewton = 1e-3;
-const QColor kBest(0x18, 0x80, 0x38);
-const QColor kCurrentRow(0xe8, 0xf0, 0xfe);
-
-// Tenths of a degree matter for θres; hundredths keep the paper's 0.03° visible.
-constexpr int kDecimals = 2;
+// Significant digits, not decimals: with two decimals 0.006° and 0.014° both read 0.01.
+constexpr int kDigits = 3;
 }  // namespace
 
 ComparisonModel::ComparisonModel(QObject* parent) : QAbstractTableModel(parent) {}
@@ -28,14 +26,26 @@ ComparisonModel::ComparisonModel(QObject* parent) : QAbstractTableModel(parent) 
 void ComparisonModel::setPreview(PreviewPtr r) {
   beginResetModel();
   preview_ = std::move(r);
-  best_.assign(kColumns, std::numeric_limits<double>::infinity());
+  best_.assign(kColumns, -1);
   if (preview_) {
-    for (const ComparisonRow& row : preview_->comparison) {
-      if (!row.ok) continue;
-      for (int c : {kTheta1Max, kTheta1Res, kTheta3Max}) {
-        best_[static_cast<std::size_t>(c)] =
-            std::min(best_[static_cast<std::size_t>(c)], value(row, c));
+    // Best is what the operator can see is best: the one smallest figure as shown. Rows that
+    // read alike are alike to the reader, so a tie marks none of them.
+    for (int c : {kTheta1Max, kTheta1Res, kTheta3Max}) {
+      double smallest = std::numeric_limits<double>::infinity();
+      int at = -1, count = 0;
+      for (std::size_t i = 0; i < preview_->comparison.size(); ++i) {
+        const ComparisonRow& row = preview_->comparison[i];
+        if (!row.ok) continue;
+        const double shown = shown_number(value(row, c), kDigits).toDouble();
+        if (shown < smallest) {
+          smallest = shown;
+          at = static_cast<int>(i);
+          count = 1;
+        } else if (shown == smallest) {
+          ++count;
+        }
       }
+      if (count == 1) best_[static_cast<std::size_t>(c)] = at;
     }
   }
   endResetModel();
@@ -47,6 +57,14 @@ int ComparisonModel::rowOf(ShaperType t) const {
     if (preview_->comparison[i].type == t) return static_cast<int>(i);
   }
   return -1;
+}
+
+bool ComparisonModel::isBest(int row, int column) const {
+  if (column < 0 || column >= kColumns || !preview_) return false;
+  const int at = best_[static_cast<std::size_t>(column)];
+  // The unshaped move is the yardstick, not a candidate.
+  return at >= 0 && at == row &&
+         preview_->comparison.at(static_cast<std::size_t>(row)).type != ShaperType::Unshaped;
 }
 
 int ComparisonModel::rowCount(const QModelIndex& parent) const {
@@ -86,7 +104,7 @@ QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
     case Qt::DisplayRole:
       if (col == kShaper) return shaper_display_name(row.type);
       if (!row.ok && col != kDelay) return QStringLiteral("—");
-      return QString::number(value(row, col), 'f', kDecimals);
+      return shown_number(value(row, col), kDigits);
     case SortRole:
       if (col == kShaper) return index.row();
       return row.ok || col == kDelay ? value(row, col) : std::numeric_limits<double>::infinity();
@@ -103,16 +121,11 @@ QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
       }
       return {};
     case Qt::BackgroundRole:
-      if (current) return QBrush(kCurrentRow);
+      if (current) return QBrush(theme::kSelectedBack);
       return {};
     case Qt::ForegroundRole:
-      if (row.ok && (col == kTheta1Max || col == kTheta1Res || col == kTheta3Max) &&
-          row.type != ShaperType::Unshaped &&
-          value(row, col) <= best_[static_cast<std::size_t>(col)] * (1 + 1e-9)) {
-        return QBrush(kBest);
-      }
-      if (row.ok && row.metrics.slack_rope && (col == kLoadMin))
-        return QBrush(QColor(0xb3, 0x26, 0x1e));
+      if (isBest(index.row(), col)) return QBrush(theme::kOk);
+      if (row.ok && row.metrics.slack_rope && (col == kLoadMin)) return QBrush(theme::kError);
       return {};
     case Qt::ToolTipRole:
       if (!row.ok) return tr("Could not be simulated: %1").arg(QString::fromStdString(row.error));

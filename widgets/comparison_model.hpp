@@ -8,8 +8,8 @@
 namespace dualcrane {
 
 // Every shaper for the current case, like the paper's Table 1: swing, residual swing, payload
-// tilt, the delay shaping adds, and the hook loads. Display role shows rounded values with the
-// unit in the header; SortRole holds the exact number.
+// tilt, the delay shaping adds, and the hook loads. Display role shows three significant digits
+// with the unit in the header; SortRole holds the exact number.
 class ComparisonModel : public QAbstractTableModel {
   Q_OBJECT
 
@@ -23,6 +23,9 @@ class ComparisonModel : public QAbstractTableModel {
   void setPreview(PreviewPtr r);
   PreviewPtr preview() const { return preview_; }
   int rowOf(ShaperType t) const;
+  // Marked green: the one shaper whose shown swing figure is strictly the smallest (θ1max,
+  // θ1res, θ3max); false on a tie at the shown precision and for the unshaped row.
+  bool isBest(int row, int column) const;
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
@@ -35,7 +38,7 @@ class ComparisonModel : public QAbstractTableModel {
  private:
   double value(const ComparisonRow& row, int column) const;
   PreviewPtr preview_;
-  std::vector<double> best_;  // per column, the smallest swing among rows that ran
+  std::vector<int> best_;  // per column, the row whose shown figure alone is smallest; -1: none
 };
 
 }  // namespace dualcrane

@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QStandardPaths>
 #include <stdexcept>
 
 namespace dualcrane {
@@ -37,6 +38,54 @@ QString preset_title(const QString& base_name) {
   t.replace(QLatin1Char('-'), QLatin1Char(' '));
   if (!t.isEmpty()) t[0] = t[0].toUpper();
   return t;
+}
+
+QString drives_file_title(const QString& base_name) {
+  const QString file = base_name + QStringLiteral(".json");
+  if (base_name == QLatin1String("sim")) {
+    return QCoreApplication::translate("dualcrane::Presets", "Simulated drives, in-process (%1)")
+        .arg(file);
+  }
+  if (base_name == QLatin1String("drivesim-tcp")) {
+    return QCoreApplication::translate("dualcrane::Presets", "Drive simulator over Modbus TCP (%1)")
+        .arg(file);
+  }
+  if (base_name == QLatin1String("drivesim-rtu")) {
+    return QCoreApplication::translate("dualcrane::Presets", "Drive simulator over Modbus RTU (%1)")
+        .arg(file);
+  }
+  return file;
+}
+
+QList<Preset> builtin_drives_files() {
+  QList<Preset> out;
+  const QDir dir(QStringLiteral(":/drives"));
+  for (const QFileInfo& fi :
+       dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
+    out.append({fi.absoluteFilePath(), drives_file_title(fi.completeBaseName())});
+  }
+  return out;
+}
+
+QString drives_files_folder() {
+  const QString installed =
+      QStandardPaths::locate(QStandardPaths::GenericDataLocation,
+                             QStringLiteral("dualcrane/drives"), QStandardPaths::LocateDirectory);
+  if (!installed.isEmpty()) return installed;
+#ifdef DUALCRANE_SOURCE_DRIVES_DIR
+  if (QFileInfo(QStringLiteral(DUALCRANE_SOURCE_DRIVES_DIR)).isDir())
+    return QStringLiteral(DUALCRANE_SOURCE_DRIVES_DIR);
+#endif
+  return QDir::homePath();
+}
+
+QString read_text_file(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) {
+    throw std::runtime_error("cannot read " + path.toStdString() + ": " +
+                             f.errorString().toStdString());
+  }
+  return QString::fromUtf8(f.readAll());
 }
 
 QList<Preset> builtin_presets() {

@@ -13,6 +13,7 @@
 #include "field_editor.hpp"
 #include "parameter_panel.hpp"
 #include "period_display.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -93,7 +94,7 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent) {
   combo_issue_->setWordWrap(true);
   combo_issue_->setVisible(false);
   QPalette ep = combo_issue_->palette();
-  ep.setColor(QPalette::WindowText, QColor(0xb3, 0x26, 0x1e));
+  ep.setColor(QPalette::WindowText, theme::kError);
   combo_issue_->setPalette(ep);
 
   periods_label_ = new QLabel(this);

@@ -8,6 +8,8 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFile>
+#include <QFileInfo>
 #include <QFontDatabase>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -16,6 +18,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScrollArea>
@@ -24,12 +27,15 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "config_files.hpp"
 #include "data_export.hpp"
 #include "display_names.hpp"
 #include "drive_names.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
+#include "number_text.hpp"
 #include "soft_modal.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -59,31 +65,22 @@ double* limitField(DriveLimits& l, std::size_t i) {
   }
 }
 
-QString stateColor(cia402::State s) {
+QColor stateColor(cia402::State s) {
   switch (s) {
     case cia402::State::OperationEnabled:
-      return QStringLiteral("#1b7f3b");
+      return theme::kOk;
     case cia402::State::Fault:
     case cia402::State::FaultReactionActive:
-      return QStringLiteral("#b00020");
+      return theme::kError;
     case cia402::State::QuickStopActive:
-      return QStringLiteral("#c25e00");
+      return theme::kWarning;
     default:
-      return QStringLiteral("#404850");
+      return theme::kMuted;
   }
 }
 
-// Three significant digits: 0.0061° and 0.014° must not both read 0.01.
-QString sig(double v) {
-  if (!std::isfinite(v)) return QStringLiteral("—");
-  const double a = std::abs(v);
-  if (a == 0) return QStringLiteral("0");
-  const int decimals = std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 6);
-  return QString::number(v, 'f', decimals);
-}
-
 QString deg(double rad) {
-  return sig(rad * 180.0 / M_PI) + QStringLiteral("°");
+  return shown_number(rad * 180.0 / M_PI) + QStringLiteral("°");
 }
 
 QString fromStd(const std::string& s) {
@@ -186,7 +183,7 @@ QWidget* DriveConsole::buildSettings() {
     comboItem(r.transport, QT_TR_NOOP("Modbus RTU"), static_cast<int>(Transport::Rtu));
     r.page = new QStackedWidget(this);
     auto* sim = label(QT_TR_NOOP("In-process simulator, no hardware"));
-    sim->setStyleSheet(QStringLiteral("color: #606870;"));
+    sim->setStyleSheet(theme::text_style(theme::kMuted));
     auto* tcp = new QWidget(this);
     auto* tcpLay = new QHBoxLayout(tcp);
     tcpLay->setContentsMargins(0, 0, 0, 0);
@@ -269,21 +266,12 @@ QWidget* DriveConsole::buildSettings() {
   auto* save = push(QT_TR_NOOP("Save drives file…"));
   grid->addWidget(load, row, 1);
   grid->addWidget(save, row++, 2);
-  connect(load, &QPushButton::clicked, this, [this] {
-    const QString path =
-        open_file_name(this, tr("Load drives file"), QString(), tr("Drives files (*.json)"));
-    if (path.isEmpty()) return;
-    try {
-      QString error;
-      if (!setDrivesConfig(load_drives_config(path.toStdString()), &error)) {
-        appendLog(tr("Drives file not loaded: %1").arg(error), true);
-      } else {
-        appendLog(tr("Drives file loaded: %1").arg(path));
-      }
-    } catch (const std::exception& e) {
-      appendLog(tr("Drives file not loaded: %1").arg(QString::fromStdString(e.what())), true);
-    }
-  });
+  // The shipped examples one click away; a file of one's own from where they are installed,
+  // not from whatever folder the studio was started in.
+  loadMenu_ = new QMenu(load);
+  loadMenu_->setObjectName(QStringLiteral("drivesFilesMenu"));
+  load->setMenu(loadMenu_);
+  rebuildLoadMenu();
   connect(save, &QPushButton::clicked, this, [this] {
     const QString path =
         save_file_name(this, tr("Save drives file"), QString(), tr("Drives files (*.json)"),
@@ -357,7 +345,7 @@ QWidget* DriveConsole::buildControls() {
   violationList_->setObjectName("violationList");
   violationList_->setWordWrap(true);
   violationList_->setMaximumHeight(110);
-  violationList_->setStyleSheet(QStringLiteral("color: #b00020;"));
+  violationList_->setStyleSheet(theme::text_style(theme::kError));
   lay->addWidget(readinessLabel_);
   lay->addWidget(planLabel_);
   lay->addWidget(verdictLabel_);
@@ -451,22 +439,31 @@ QWidget* DriveConsole::buildStatus() {
 }
 
 void DriveConsole::setupPlot() {
-  const std::array<QColor, 2> colors{QColor(0x1f, 0x5f, 0xa8), QColor(0x2c, 0x8c, 0x3c)};
+  const std::array<QColor, 2> colors{theme::kTrolley1, theme::kTrolley2};
   for (int i = 0; i < 2; ++i) {
     QCPGraph* cmd = plot_->addGraph();
-    cmd->setPen(QPen(colors[static_cast<std::size_t>(i)], 1.5, Qt::DashLine));
+    cmd->setPen(QPen(colors[static_cast<std::size_t>(i)], 1.5, theme::kPredictionStyle));
     QCPGraph* act = plot_->addGraph();
-    act->setPen(QPen(colors[static_cast<std::size_t>(i)], 2));
+    act->setPen(QPen(colors[static_cast<std::size_t>(i)], 2, theme::kMeasuredStyle));
   }
   QCPGraph* sp = plot_->addGraph(plot_->xAxis, plot_->yAxis2);
-  sp->setPen(QPen(QColor(0xc2, 0x3b, 0x22), 1.5));
+  sp->setPen(QPen(theme::kSpacingError, 1.5));
   plot_->yAxis2->setVisible(true);
   plot_->legend->setVisible(true);
   QFont lf = font();
   lf.setPointSizeF(lf.pointSizeF() * 0.85);
   plot_->legend->setFont(lf);
-  plot_->legend->setBrush(QColor(255, 255, 255, 210));
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  plot_->legend->setBrush(theme::kLegendBack);
+  // Below the axes, in one row: inside the data area every corner is crossed by a trace (x2
+  // starts high on the left, x1 ends low on the right, the spacing error wanders).
+  plot_->axisRect()->insetLayout()->take(plot_->legend);
+  auto* below = new QCPLayoutGrid;
+  plot_->plotLayout()->addElement(1, 0, below);
+  below->setMargins(QMargins(5, 0, 5, 4));
+  below->addElement(0, 0, plot_->legend);
+  plot_->legend->setFillOrder(QCPLegend::foColumnsFirst);
+  plot_->legend->setBorderPen(Qt::NoPen);
+  plot_->plotLayout()->setRowStretchFactor(1, 0.001);
   plot_->xAxis->setRange(0, 10);
   plot_->yAxis->setRange(0, 10);
   plot_->yAxis2->setRange(-1, 1);
@@ -542,8 +539,48 @@ void DriveConsole::applyText(const Text& t) {
   }
 }
 
+bool DriveConsole::loadDrivesFile(const QString& path) {
+  const bool embedded = path.startsWith(QLatin1String(":/"));
+  const QString shown = embedded ? QFileInfo(path).fileName() : QDir::toNativeSeparators(path);
+  try {
+    const DrivesConfig cfg = embedded
+                                 ? parse_drives_config(read_text_file(path).toStdString(),
+                                                       QFileInfo(path).fileName().toStdString())
+                                 : load_drives_config(QFile::encodeName(path).toStdString());
+    QString error;
+    if (!setDrivesConfig(cfg, &error)) {
+      appendLog(tr("Drives file not loaded: %1").arg(error), true);
+      return false;
+    }
+    appendLog(tr("Drives file loaded: %1").arg(shown));
+    return true;
+  } catch (const std::exception& e) {
+    appendLog(tr("Drives file not loaded: %1").arg(QString::fromStdString(e.what())), true);
+    return false;
+  }
+}
+
+void DriveConsole::rebuildLoadMenu() {
+  loadMenu_->clear();
+  for (const Preset& p : builtin_drives_files()) {
+    QAction* a = loadMenu_->addAction(p.title);
+    a->setData(p.path);
+    const QString path = p.path;
+    connect(a, &QAction::triggered, this, [this, path] { loadDrivesFile(path); });
+  }
+  loadMenu_->addSeparator();
+  QAction* other = loadMenu_->addAction(tr("&Other drives file…"));
+  other->setObjectName(QStringLiteral("otherDrivesFile"));
+  connect(other, &QAction::triggered, this, [this] {
+    const QString path = open_file_name(this, tr("Load drives file"), drives_files_folder(),
+                                        tr("Drives files (*.json)"));
+    if (!path.isEmpty()) loadDrivesFile(path);
+  });
+}
+
 void DriveConsole::changeEvent(QEvent* e) {
   if (e->type() == QEvent::LanguageChange) {
+    rebuildLoadMenu();
     for (const Text& t : texts_) applyText(t);
     retranslatePlot();
     recheck();  // every text made from the state: verdict, readiness, drives, controller
@@ -672,7 +709,7 @@ void DriveConsole::recheck() {
   }
   if (predicted_ && (predicted_->slack_rope || predicted_->tension_min <= 0)) {
     load_refusals_ << tr("the preview predicts a slack rope (a hook load falls to %1 kN)")
-                          .arg(sig(predicted_->tension_min * 1e-3));
+                          .arg(shown_number(predicted_->tension_min * 1e-3));
   }
   showVerdict();
   refresh();
@@ -691,9 +728,10 @@ QString DriveConsole::planSummary(const MotionPlan& plan) {
 QString DriveConsole::predictionText() const {
   if (!predicted_ || !config_) return tr("Predicted swing and hook loads: no preview yet.");
   const SimMetrics& m = *predicted_;
-  const QString numbers = tr("θ1max %1, residual %2, hook load %3 … %4 kN")
-                              .arg(deg(m.theta1_max), deg(m.theta1_res), sig(m.tension_min * 1e-3),
-                                   sig(m.tension_max * 1e-3));
+  const QString numbers =
+      tr("θ1max %1, residual %2, hook load %3 … %4 kN")
+          .arg(deg(m.theta1_max), deg(m.theta1_res), shown_number(m.tension_min * 1e-3),
+               shown_number(m.tension_max * 1e-3));
   const QString shaper = shaper_display_name(config_->shaper.type);
   if (!load_refusals_.isEmpty()) {
     return tr("Load check (%1): REFUSED, predicted slack rope. %2. Start is locked.")
@@ -712,24 +750,24 @@ void DriveConsole::showVerdict() {
   }
   if (!planProblem_.isEmpty()) {
     verdictLabel_->setText(tr("Limit check: not possible. %1").arg(planProblem_));
-    verdictLabel_->setStyleSheet(QStringLiteral("color: #c25e00;"));
+    verdictLabel_->setStyleSheet(theme::text_style(theme::kWarning));
   } else if (violations_.empty()) {
     verdictLabel_->setText(
         tr("Limit check: passed. Every setpoint is within travel, speed "
            "and acceleration limits."));
-    verdictLabel_->setStyleSheet(QStringLiteral("color: #1b7f3b; font-weight: bold;"));
+    verdictLabel_->setStyleSheet(theme::text_style(theme::kOk, true));
   } else {
     verdictLabel_->setText(tr("Limit check: REFUSED, %n violation(s). Start is locked.", nullptr,
                               static_cast<int>(violations_.size())));
-    verdictLabel_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+    verdictLabel_->setStyleSheet(theme::text_style(theme::kError, true));
     for (const Violation& v : violations_) violationList_->addItem(fromStd(v.message));
   }
   violationList_->setVisible(!violations_.empty());
   predictionLabel_->setText(predictionText());
-  predictionLabel_->setStyleSheet(!predicted_ ? QStringLiteral("color: #c25e00;")
+  predictionLabel_->setStyleSheet(!predicted_ ? theme::text_style(theme::kWarning)
                                   : load_refusals_.isEmpty()
-                                      ? QStringLiteral("color: #1b7f3b; font-weight: bold;")
-                                      : QStringLiteral("color: #b00020; font-weight: bold;"));
+                                      ? theme::text_style(theme::kOk, true)
+                                      : theme::text_style(theme::kError, true));
 }
 
 bool DriveConsole::canConnect() const {
@@ -859,8 +897,7 @@ void DriveConsole::refresh() {
                                st == ControllerState::Stopping
                            ? false
                            : !canArm();
-  readinessLabel_->setStyleSheet(blocked ? QStringLiteral("color: #c25e00; font-weight: bold;")
-                                         : QStringLiteral("color: #1b7f3b; font-weight: bold;"));
+  readinessLabel_->setStyleSheet(theme::text_style(blocked ? theme::kWarning : theme::kOk, true));
   refreshDrives(s);
   refreshController(s);
 
@@ -878,15 +915,14 @@ void DriveConsole::refreshDrives(const Snapshot& s) {
     DriveRow& r = rows_[i];
     if (st == ControllerState::Disconnected) {
       r.state->setText(tr("Not connected"));
-      r.state->setStyleSheet(QStringLiteral("color: #606870;"));
+      r.state->setStyleSheet(theme::text_style(theme::kMuted));
       r.detail->setText(tr("%1 drive").arg(r.transport->currentText()));
       continue;
     }
     QString words = d.link_up ? drive_state_name(d.state) : tr("LINK DOWN");
     if (d.fault_code != 0) words = tr("Fault 0x%1").arg(d.fault_code, 4, 16, QLatin1Char('0'));
     r.state->setText(words);
-    r.state->setStyleSheet(QStringLiteral("color: %1;")
-                               .arg(d.link_up ? stateColor(d.state) : QStringLiteral("#b00020")));
+    r.state->setStyleSheet(theme::text_style(d.link_up ? stateColor(d.state) : theme::kError));
     QStringList lines;
     lines << tr("status word %1").arg(fromStd(d.state_text));
     if (d.fault_code != 0) lines << fromStd(d.fault_text);
@@ -909,8 +945,9 @@ void DriveConsole::refreshController(const Snapshot& s) {
   QStringList c;
   c << tr("<b>%1</b>").arg(controller_state_name(st).toHtmlEscaped());
   if (adapter_->stopLatched()) {
-    c << tr("<span style='color:#b00020'><b>%1 latched</b>: Fault reset to go on</span>")
-             .arg(s.estop_latched ? tr("E-STOP") : tr("Stop"));
+    c << theme::coloured(tr("<b>%1 latched</b>: Fault reset to go on")
+                             .arg(s.estop_latched ? tr("E-STOP") : tr("Stop")),
+                         theme::kError);
   }
   if (st == ControllerState::Running || st == ControllerState::Stopping) {
     c << tr("t = %1 / %2 s").arg(s.plan_time_s, 0, 'f', 1).arg(s.plan_duration_s, 0, 'f', 1);
@@ -925,7 +962,7 @@ void DriveConsole::refreshController(const Snapshot& s) {
   if (s.stop_reason != StopReason::None) {
     stopLabel_->setText(
         tr("Stop reason: %1. %2").arg(stop_reason_name(s.stop_reason), fromStd(s.stop_message)));
-    stopLabel_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+    stopLabel_->setStyleSheet(theme::text_style(theme::kError, true));
     stopLabel_->setVisible(true);
   } else {
     stopLabel_->clear();
@@ -934,7 +971,7 @@ void DriveConsole::refreshController(const Snapshot& s) {
   const QString late = lateCycleText();
   lateLabel_->setText(late);
   lateLabel_->setVisible(!late.isEmpty());
-  lateLabel_->setStyleSheet(QStringLiteral("color: #c25e00; font-weight: bold;"));
+  lateLabel_->setStyleSheet(theme::text_style(theme::kWarning, true));
 }
 
 void DriveConsole::onSnapshot(const Snapshot& s) {

@@ -25,6 +25,7 @@ class QDoubleSpinBox;
 class QFrame;
 class QGroupBox;
 class QLabel;
+class QMenu;
 class QLineEdit;
 class QListWidget;
 class QPlainTextEdit;
@@ -58,6 +59,11 @@ class DriveConsole : public QWidget {
   void setCaseReadiness(const QStringList& reasons);
   // Replaces every drive setting (e.g. a drives file); refused while connected.
   bool setDrivesConfig(const drivers::DrivesConfig& cfg, QString* error = nullptr);
+  // Reads and applies a drives file (on disk or one of the embedded ":/drives/…" examples),
+  // saying in the event log what came of it. False when it was not applied.
+  bool loadDrivesFile(const QString& path);
+  // The "Load drives file" button's menu: the shipped examples, then "Other file…".
+  QMenu* loadMenu() const { return loadMenu_; }
   drivers::DrivesConfig drivesConfig() const;  // as currently edited
 
   DriveAdapter* adapter() const { return adapter_; }
@@ -141,6 +147,7 @@ class DriveConsole : public QWidget {
   void remember(QObject* o, const char* text, Kind kind, const QString& arg = {});
   void applyText(const Text& t);
   void retranslatePlot();
+  void rebuildLoadMenu();
 
   QWidget* buildSettings();
   QWidget* buildControls();
@@ -192,6 +199,7 @@ class DriveConsole : public QWidget {
   QGroupBox* settingsBox_ = nullptr;
   QGroupBox* simBox_ = nullptr;
   QSpinBox* faultCode_ = nullptr;
+  QMenu* loadMenu_ = nullptr;
   QPushButton* connectButton_ = nullptr;
   QPushButton* disconnectButton_ = nullptr;
   QPushButton* armButton_ = nullptr;

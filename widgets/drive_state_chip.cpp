@@ -4,6 +4,7 @@
 #include <QEvent>
 
 #include "drive_names.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -29,35 +30,35 @@ void DriveStateChip::restyle() {
   switch (s.state) {
     case ControllerState::Disconnected:
       text = tr("Drives: not connected");
-      colour = QStringLiteral("#5f6368");
+      colour = theme::css(theme::kMuted);
       break;
     case ControllerState::Connecting:
       text = tr("Drives: connecting…");
-      colour = QStringLiteral("#5f6368");
+      colour = theme::css(theme::kMuted);
       break;
     case ControllerState::Connected:
       text = tr("Drives: connected, not armed");
-      colour = QStringLiteral("#1a73e8");
+      colour = theme::css(theme::kInfo);
       break;
     case ControllerState::Arming:
       text = tr("Drives: arming…");
-      colour = QStringLiteral("#b06000");
+      colour = theme::css(theme::kWarning);
       break;
     case ControllerState::Armed:
       text = tr("Drives: ARMED");
-      colour = QStringLiteral("#b06000");
+      colour = theme::css(theme::kWarning);
       break;
     case ControllerState::Running:
       text = tr("Drives: MOVING");
-      colour = QStringLiteral("#188038");
+      colour = theme::css(theme::kOk);
       break;
     case ControllerState::Stopping:
       text = tr("Drives: stopping…");
-      colour = QStringLiteral("#c5221f");
+      colour = theme::css(theme::kError);
       break;
     case ControllerState::Stopped:
       text = tr("Drives: STOPPED");
-      colour = QStringLiteral("#c5221f");
+      colour = theme::css(theme::kError);
       break;
   }
   const bool stopped = s.state == ControllerState::Stopped || s.state == ControllerState::Stopping;
@@ -65,7 +66,7 @@ void DriveStateChip::restyle() {
   if (latched && !stopped) {
     // Disconnected (or connecting) with a stop still latched for the next connect.
     text = s.estop_latched ? tr("Drives: E-STOP latched") : tr("Drives: stop latched");
-    colour = QStringLiteral("#c5221f");
+    colour = theme::css(theme::kError);
   }
   if (s.stop_reason != StopReason::None && (stopped || latched)) {
     text += QStringLiteral(" · ") + stop_reason_name(s.stop_reason);

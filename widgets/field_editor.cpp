@@ -13,14 +13,13 @@
 #include <limits>
 
 #include "number_text.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
 namespace {
 
 constexpr int kMaxDecimals = 9;
-const QColor kInvalidBase(0xfd, 0xe8, 0xe6);
-const QColor kErrorText(0xb3, 0x26, 0x1e);
 
 // Enough decimals to show `v` exactly (up to kMaxDecimals), never fewer than the table asks
 // for: rounding a loaded 0.105 m to 0.11 m would change the physics behind the user's back.
@@ -151,7 +150,7 @@ FieldEditor::FieldEditor(FieldSpec spec, QWidget* parent)
   error_->setVisible(false);
   error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   QPalette ep = error_->palette();
-  ep.setColor(QPalette::WindowText, kErrorText);
+  ep.setColor(QPalette::WindowText, theme::kError);
   error_->setPalette(ep);
   QFont ef = error_->font();
   ef.setPointSizeF(ef.pointSizeF() * 0.9);
@@ -251,7 +250,7 @@ void FieldEditor::updateMessage() {
     error_->clear();
     error_->setVisible(false);
   } else {
-    p.setColor(QPalette::Base, kInvalidBase);
+    p.setColor(QPalette::Base, theme::kErrorBack);
     error_->setText(QStringLiteral("⚠ ") + lines.join(QStringLiteral("\n⚠ ")));
     error_->setVisible(true);
   }
@@ -287,8 +286,7 @@ void FieldEditor::updateToolTip() {
                                        "Enter or leaving the field applies a typed value; a "
                                        "decimal comma is read as a point.");
   for (const QString& m : {input_problem_, issue_}) {
-    if (!m.isEmpty())
-      lines << QStringLiteral("<span style='color:#b3261e'>%1</span>").arg(m.toHtmlEscaped());
+    if (!m.isEmpty()) lines << theme::coloured(m.toHtmlEscaped(), theme::kError);
   }
   const QString tip = lines.join(QStringLiteral("<br>"));
   spin_->setToolTip(tip);

@@ -8,8 +8,15 @@
 #include <QVBoxLayout>
 
 #include "block_inertia.hpp"
+#include "dualcrane/messages.hpp"
+#include "number_text.hpp"
 
 namespace dualcrane {
+
+namespace {
+// Widths and heights come in millimetres at best: six digits of J are more than they carry.
+constexpr int kDigits = 6;
+}  // namespace
 
 InertiaDialog::InertiaDialog(double mass, double width, double height, QWidget* parent)
     : QDialog(parent), mass_(mass) {
@@ -28,7 +35,7 @@ InertiaDialog::InertiaDialog(double mass, double width, double height, QWidget* 
   width_ = make(width);
   height_ = make(height);
   form->addRow(tr("Mass <i>m</i>"),
-               new QLabel(QStringLiteral("%1 kg").arg(mass_, 0, 'g', 6), this));
+               new QLabel(QString::fromStdString(number_text(mass_, "kg")), this));
   form->addRow(tr("&Width <i>w</i> (along the rail)"), width_);
   form->addRow(tr("&Height <i>h</i>"), height_);
   result_ = new QLabel(this);
@@ -60,9 +67,13 @@ double InertiaDialog::height() const {
 double InertiaDialog::inertia() const {
   return block_inertia(mass_, width(), height());
 }
+double InertiaDialog::shownInertia() const {
+  return shown_number(inertia(), kDigits).toDouble();
+}
 
 void InertiaDialog::update() {
-  result_->setText(QStringLiteral("<b>%1 kg·m²</b>").arg(inertia(), 0, 'g', 6));
+  result_->setText(
+      QStringLiteral("<b>%1</b>").arg(shown_number(inertia(), QStringLiteral("kg·m²"), kDigits)));
 }
 
 }  // namespace dualcrane

@@ -15,6 +15,8 @@ class InertiaDialog : public QDialog {
  public:
   InertiaDialog(double mass, double width, double height, QWidget* parent = nullptr);
   double inertia() const;
+  // inertia() to the digits the dialog shows: what the J field receives.
+  double shownInertia() const;
   double width() const;
   double height() const;
 

@@ -46,6 +46,7 @@
 #include "soft_modal.hpp"
 #include "swing_plot.hpp"
 #include "tension_plot.hpp"
+#include "theme.hpp"
 #include "trolley_plot.hpp"
 
 namespace dualcrane {
@@ -62,11 +63,15 @@ enum Tab {
   kDrivesTab
 };
 
-const char* const kEstopStyle =
-    "QToolButton { background: #c5221f; color: white; font-weight: bold; font-size: 15px;"
-    " border: 2px solid #8c1d18; border-radius: 6px; padding: 6px 18px; }"
-    "QToolButton:hover { background: #d93025; }"
-    "QToolButton:pressed { background: #8c1d18; }";
+QString estopStyle() {
+  return QStringLiteral(
+             "QToolButton { background: %1; color: white; font-weight: bold; font-size: 15px;"
+             " border: 2px solid %3; border-radius: 6px; padding: 6px 18px; }"
+             "QToolButton:hover { background: %2; }"
+             "QToolButton:pressed { background: %3; }")
+      .arg(theme::css(theme::kEstop), theme::css(theme::kEstopHover),
+           theme::css(theme::kEstopDark));
+}
 
 QGroupBox* group(QWidget* content, QWidget* parent) {
   auto* g = new QGroupBox(parent);
@@ -256,9 +261,10 @@ void MainWindow::buildDocks() {
   banner_->setWordWrap(true);
   banner_->setVisible(false);
   banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  banner_->setStyleSheet(
-      QStringLiteral("QLabel { background: #fce8e6; color: #8c1d18; border: 1px solid #f4c7c3;"
-                     " border-radius: 4px; padding: 6px; }"));
+  banner_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
+                                        " border-radius: 4px; padding: 6px; }")
+                             .arg(theme::css(theme::kErrorBack), theme::css(theme::kError),
+                                  theme::css(theme::kErrorEdge)));
   crane_panel_ = new ParameterPanel(QStringLiteral("crane."), case_content);
   // Created in the order they are shown: Tab walks crane, shaper design, move.
   design_panel_ = new DesignPanel(case_content);
@@ -271,8 +277,22 @@ void MainWindow::buildDocks() {
   lock_label_->setWordWrap(true);
   lock_label_->setVisible(false);
   lock_label_->setStyleSheet(
-      QStringLiteral("QLabel { background: #fef7e0; color: #7a4f00; border: 1px solid #f9e0a0;"
-                     " border-radius: 4px; padding: 6px; font-weight: bold; }"));
+      QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
+                     " border-radius: 4px; padding: 6px; font-weight: bold; }")
+          .arg(theme::css(theme::kWarningBack), theme::css(theme::kWarning),
+               theme::css(theme::kWarningEdge)));
+  // A first start says what to do: until a file or preset is opened or a case saved. It stays
+  // while the operator edits, so no field moves under the pointer.
+  hint_label_ = new QLabel(case_content);
+  hint_label_->setObjectName(QStringLiteral("firstStartHint"));
+  hint_label_->setWordWrap(true);
+  hint_label_->setVisible(false);
+  hint_label_->setStyleSheet(
+      QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
+                     " border-radius: 4px; padding: 6px; }")
+          .arg(theme::css(theme::kSelectedBack), theme::css(theme::kInk),
+               theme::css(theme::kInfo)));
+  case_layout->addWidget(hint_label_);
   case_layout->addWidget(lock_label_);
   case_layout->addWidget(banner_);
   case_layout->addWidget(crane_group_);
@@ -365,7 +385,7 @@ void MainWindow::buildToolBar() {
   estop_button_->setToolButtonStyle(Qt::ToolButtonTextOnly);
   estop_button_->setMinimumSize(170, 42);
   estop_button_->setFocusPolicy(Qt::NoFocus);
-  estop_button_->setStyleSheet(QString::fromLatin1(kEstopStyle));
+  estop_button_->setStyleSheet(estopStyle());
   // Takes clicks while a dialog is open (soft_modal.hpp) and is never disabled.
   set_always_live(estop_button_);
   set_always_live(estop_action_);
@@ -616,20 +636,27 @@ void MainWindow::retranslate() {
   export_data_action_->setToolTip(tr("Save both simulated runs sample by sample as CSV"));
   export_table_action_->setText(tr("Export comparison &table (CSV)…"));
   quit_action_->setText(tr("&Quit"));
-  estop_action_->setText(tr("E-STOP   Esc · F12"));
+  // The menu shows the first shortcut (Esc) beside the text itself; the button has no such
+  // column and spells both keys.
+  estop_action_->setText(tr("&E-STOP (F12 works anywhere)"));
+  estop_action_->setIconText(tr("E-STOP   Esc · F12"));
   estop_action_->setToolTip(
       tr("Emergency stop: quick-stops both trolleys at once.\nEsc in this window, F12 anywhere "
          "in the application (also in dialogs)."));
   focus_case_action_->setText(tr("Go to the &parameters"));
-  reset_layout_action_->setText(tr("&Reset layout"));
+  reset_layout_action_->setText(tr("Reset la&yout"));
   shortcuts_action_->setText(tr("&Keyboard shortcuts"));
   about_action_->setText(tr("&About dualcrane studio"));
 
   case_dock_->setWindowTitle(tr("Case"));
+  // After the title, which the dock copies into its action: the menu entry gets a mnemonic.
+  case_dock_->toggleViewAction()->setText(tr("&Case"));
   lock_label_->setText(
       tr("Case locked while the drives are armed or moving: the preview is "
          "what they follow. Disarm, or stop, to edit."));
+  hint_label_->setText(firstStartHint());
   results_dock_->setWindowTitle(tr("Results"));
+  results_dock_->toggleViewAction()->setText(tr("R&esults"));
   crane_group_->setTitle(tr("Crane (plant)"));
   design_group_->setTitle(tr("Shaper design"));
   move_group_->setTitle(tr("Move and simulation"));
@@ -638,9 +665,11 @@ void MainWindow::retranslate() {
   impulses_group_->setTitle(tr("Impulses of the chosen shaper"));
   comparison_->setToolTip(tr("Double-click or press Enter on a row to use that shaper."));
 
-  const QString tab_names[] = {tr("&Trolley"),     tr("&Swing"),     tr("&Hook loads"),
+  // Mnemonics unique across the tabs, the menu bar (Alt+D is the Drives menu, Alt+H Help) and
+  // the View menu, which lists the tabs too.
+  const QString tab_names[] = {tr("&Trolley"),     tr("&Swing"),     tr("Hoo&k loads"),
                                tr("Se&nsitivity"), tr("&Animation"), tr("&Robustness"),
-                               tr("D&rives")};
+                               tr("Dr&ives")};
   for (int i = 0; i < tabs_->count(); ++i) {
     tabs_->setTabText(i, tab_names[i]);
     tab_actions_[i]->setText(tab_names[i]);

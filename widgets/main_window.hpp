@@ -78,6 +78,11 @@ class MainWindow : public QMainWindow {
   const std::vector<ValidationIssue>& issues() const { return issues_; }
   std::optional<Config> lastValidConfig() const { return last_valid_; }
   QString currentFile() const { return file_; }
+  // The preset the case was opened from (":/presets/…"), empty once it is saved to a file.
+  QString currentPreset() const { return preset_; }
+  // What a first start says above the case while no file was ever opened or saved.
+  static QString firstStartHint();
+  bool firstStartHintShown() const;
 
   PreviewController* previewController() const { return preview_; }
   PreviewPtr shownPreview() const { return shown_; }  // what plots and tables show now
@@ -159,6 +164,7 @@ class MainWindow : public QMainWindow {
   bool maybeDiscard();
   void rebuildPresetsMenu();
   void updateTitle();
+  void showFirstStartHint();
   void restoreSession();
   void saveSession();
 
@@ -177,6 +183,7 @@ class MainWindow : public QMainWindow {
   std::optional<Config> last_valid_;
   QString preview_error_;
   QString file_;
+  QString preset_;
 
   // Preview
   PreviewController* preview_ = nullptr;
@@ -198,6 +205,7 @@ class MainWindow : public QMainWindow {
   QGroupBox* table_group_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* lock_label_ = nullptr;
+  QLabel* hint_label_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   TrolleyPlot* trolley_plot_ = nullptr;
   SwingPlot* swing_plot_ = nullptr;

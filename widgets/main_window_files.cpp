@@ -34,6 +34,7 @@ const QString kTab = QStringLiteral("window/tab");
 const QString kLanguage = QStringLiteral("ui/language");
 const QString kSessionConfig = QStringLiteral("session/config");
 const QString kSessionFile = QStringLiteral("session/file");
+const QString kSessionPreset = QStringLiteral("session/preset");
 const QString kLastDir = QStringLiteral("files/last_dir");
 const QString kDefaultPreset = QStringLiteral(":/presets/paper-simulation.json");
 
@@ -51,11 +52,13 @@ bool MainWindow::openConfig(const QString& path, QString* error) {
     const Config c = load_config_file(path);
     setConfig(c);
     file_ = path.startsWith(QLatin1String(":/")) ? QString() : QFileInfo(path).absoluteFilePath();
+    preset_ = path.startsWith(QLatin1String(":/presets/")) ? path : QString();
     setWindowModified(false);
     if (!file_.isEmpty()) {
       recent_->add(file_);
       settings_->setValue(kLastDir, QFileInfo(file_).absolutePath());
     }
+    hint_label_->hide();  // done what it said
     updateTitle();
     const QString shown = path.startsWith(QLatin1String(":/presets/"))
                               ? preset_title(QFileInfo(path).completeBaseName())
@@ -90,10 +93,12 @@ bool MainWindow::saveConfig(const QString& path, QString* error) {
     return false;
   }
   file_ = QFileInfo(path).absoluteFilePath();
+  preset_.clear();
   base_ = c;
   setWindowModified(false);
   recent_->add(file_);
   settings_->setValue(kLastDir, QFileInfo(file_).absolutePath());
+  hint_label_->hide();
   updateTitle();
   statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(file_)), 5000);
   return true;
@@ -242,8 +247,27 @@ void MainWindow::rebuildPresetsMenu() {
 }
 
 void MainWindow::updateTitle() {
-  const QString name = file_.isEmpty() ? tr("untitled") : QFileInfo(file_).fileName();
+  // What the case came from: its file, else the preset it was opened from (edits mark it
+  // modified, "[*]"), else nothing yet.
+  const QString name = !file_.isEmpty()     ? QFileInfo(file_).fileName()
+                       : !preset_.isEmpty() ? preset_title(QFileInfo(preset_).completeBaseName())
+                                            : tr("untitled");
   setWindowTitle(tr("%1[*] — dualcrane studio").arg(name));
+}
+
+QString MainWindow::firstStartHint() {
+  return tr(
+      "Pick a preset (File ▸ Open preset) or open a case; the preview updates as you "
+      "edit; the Drives tab runs the simulated crane.");
+}
+
+void MainWindow::showFirstStartHint() {
+  // Until the first file is opened or saved: afterwards the recent files say where to go on.
+  hint_label_->setVisible(recent_->files().isEmpty());
+}
+
+bool MainWindow::firstStartHintShown() const {
+  return !hint_label_->isHidden();
 }
 
 void MainWindow::restoreSession() {
@@ -258,6 +282,7 @@ void MainWindow::restoreSession() {
   if (!setLanguage(lang)) setLanguage(QStringLiteral("en"));
   if (!options_.restore_session) {
     openConfig(kDefaultPreset);
+    showFirstStartHint();
     return;
   }
   restoreGeometry(settings_->value(kGeometry).toByteArray());
@@ -274,12 +299,14 @@ void MainWindow::restoreSession() {
     try {
       setConfig(parse_config(text.toStdString(), "session"));
       file_ = file;
+      preset_ = file.isEmpty() ? settings_->value(kSessionPreset).toString() : QString();
       restored = true;
     } catch (const std::exception&) {
     }
   }
   if (!restored) openConfig(kDefaultPreset);
   updateTitle();
+  showFirstStartHint();
 }
 
 void MainWindow::saveSession() {
@@ -293,6 +320,7 @@ void MainWindow::saveSession() {
     settings_->setValue(kSessionConfig, QString::fromStdString(to_json_text(*last_valid_)));
   }
   settings_->setValue(kSessionFile, file_);
+  settings_->setValue(kSessionPreset, preset_);
   settings_->sync();
 }
 

@@ -22,6 +22,7 @@
 #include "sensitivity_plot.hpp"
 #include "swing_plot.hpp"
 #include "tension_plot.hpp"
+#include "theme.hpp"
 #include "trolley_plot.hpp"
 
 namespace dualcrane {
@@ -171,16 +172,16 @@ void MainWindow::updateStatus() {
   if (!issues_.empty()) {
     validity = tr("✖ %n value(s) refused — showing the last valid case", nullptr,
                   static_cast<int>(issues_.size()));
-    style = QStringLiteral("color: #b3261e; font-weight: bold;");
+    style = theme::text_style(theme::kError, true);
   } else if (!preview_error_.isEmpty()) {
     validity = tr("✖ Preview failed — showing the last valid case");
-    style = QStringLiteral("color: #b3261e; font-weight: bold;");
+    style = theme::text_style(theme::kError, true);
   } else if (preview_->isBusy()) {
     validity = tr("● Computing…");
-    style = QStringLiteral("color: #8a5a00;");
+    style = theme::text_style(theme::kWarning);
   } else {
     validity = tr("✔ Valid");
-    style = QStringLiteral("color: #188038; font-weight: bold;");
+    style = theme::text_style(theme::kOk, true);
   }
   validity_label_->setText(validity);
   validity_label_->setStyleSheet(style);

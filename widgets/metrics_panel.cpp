@@ -8,7 +8,9 @@
 #include <cmath>
 
 #include "display_names.hpp"
+#include "number_text.hpp"
 #include "run_series.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -100,7 +102,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   stale_->setWordWrap(true);
   stale_->setVisible(false);
   QPalette sp = stale_->palette();
-  sp.setColor(QPalette::WindowText, QColor(0x8a, 0x5a, 0x00));
+  sp.setColor(QPalette::WindowText, theme::kWarning);
   stale_->setPalette(sp);
 
   auto* layout = new QVBoxLayout(this);
@@ -122,32 +124,34 @@ void MetricsPanel::showPreview(const PreviewResult& r) {
   for (int i = 0; i < kCount; ++i) {
     Row& row = rows_[static_cast<std::size_t>(i)];
     const double vu = metric_value(u, i), vs = metric_value(s, i);
-    constexpr int d = 2;
-    row.unshaped->setText(QString::number(vu, 'f', d) + unit(i));
-    row.shaped->setText(QString::number(vs, 'f', d) + unit(i));
+    // Significant digits: with fixed decimals a residual of 0.006° and one of 0.014° read
+    // alike. Times to the hundredth of a second over a move of tens of seconds.
+    const int digits = i == kMoveEnd ? 4 : 3;
+    row.unshaped->setText(shown_number(vu, digits) + unit(i));
+    row.shaped->setText(shown_number(vs, digits) + unit(i));
     QString change;
     if (i <= kTheta3Res && vu > 0) {
       change = QStringLiteral("%1 %").arg(100.0 * (vs - vu) / vu, 0, 'f', 0);
     } else if (i == kMoveEnd) {
-      change = QStringLiteral("%1%2 s").arg(vs >= vu ? "+" : "").arg(vs - vu, 0, 'f', 2);
+      change = (vs >= vu ? QStringLiteral("+") : QString()) + shown_number(vs - vu, 3) +
+               QStringLiteral(" s");
     }
     row.change->setText(change);
   }
 
   QStringList w;
   const auto warn = [&w](const QString& text) {
-    w << QStringLiteral("<span style='color:#b3261e'>⚠ %1</span>").arg(text.toHtmlEscaped());
+    w << theme::coloured(QStringLiteral("⚠ ") + text.toHtmlEscaped(), theme::kError);
   };
   if (s.slack_rope || u.slack_rope)
     warn(tr("A rope goes slack (tension ≤ 0): the model no longer holds."));
   const double residual = std::max(s.residual_max, u.residual_max);
   if (residual > kResidualWarning) {
     warn(tr("Constraint residual %1 m: the simulation is not trustworthy.")
-             .arg(residual, 0, 'g', 3));
+             .arg(shown_number(residual)));
   }
   w << tr("Max constraint residual %1 m · shaper adds %2 s · preview %3 ms")
-           .arg(residual, 0, 'g', 2)
-           .arg(r.shaped.shaper.duration(), 0, 'f', 2)
+           .arg(shown_number(residual, 2), shown_number(r.shaped.shaper.duration()))
            .arg(r.compute_ms, 0, 'f', 0);
   warnings_->setText(w.join(QStringLiteral("<br>")));
   retranslate();

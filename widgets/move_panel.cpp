@@ -9,6 +9,7 @@
 
 #include "display_names.hpp"
 #include "field_editor.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -77,7 +78,7 @@ MovePanel::MovePanel(QWidget* parent) : QWidget(parent) {
   profile_issue_ = new QLabel(this);
   profile_issue_->setWordWrap(true);
   QPalette ep = profile_issue_->palette();
-  ep.setColor(QPalette::WindowText, QColor(0xb3, 0x26, 0x1e));
+  ep.setColor(QPalette::WindowText, theme::kError);
   profile_issue_->setPalette(ep);
   form_->addRow(profile_issue_);
   form_->setRowVisible(profile_issue_, false);

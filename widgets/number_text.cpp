@@ -2,8 +2,12 @@
 #include "number_text.hpp"
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 
 namespace dualcrane {
@@ -75,6 +79,25 @@ NumberText parse_number_text(const QString& typed) {
   }
   out.value = v;
   return out;
+}
+
+QString shown_number(double v, int significant) {
+  if (!std::isfinite(v)) return QStringLiteral("—");
+  if (v == 0.0) return QStringLiteral("0");
+  significant = std::clamp(significant, 1, 15);
+  const double a = std::abs(v);
+  if (a < 1e-9 || a >= 1e15) return QString::number(v, 'e', significant - 1);
+  // The exponent after rounding to `significant` digits: 9.996 at 3 digits is 10.0, not 9.996.
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*e", significant - 1, v);
+  const char* e = std::strchr(buf, 'e');
+  const int exponent = e ? std::atoi(e + 1) : 0;
+  return QString::number(v, 'f', std::max(0, significant - 1 - exponent));
+}
+
+QString shown_number(double v, const QString& unit, int significant) {
+  const QString n = shown_number(v, significant);
+  return unit.isEmpty() ? n : n + QLatin1Char(' ') + unit;
 }
 
 }  // namespace dualcrane

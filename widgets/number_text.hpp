@@ -21,4 +21,12 @@ struct NumberText {
 
 NumberText parse_number_text(const QString& text);
 
+// How the studio shows a computed figure (a metric, a time, a tension): `significant` digits in
+// plain decimal notation, trailing zeros kept so a column reads at one precision ("0.00614",
+// "0.0140", "46.8", "1230"). Below 1e-9 and from 1e15 on it switches to an exponent. "—" for
+// nan or inf. Not for values the user typed or for limits: those are shown exactly.
+QString shown_number(double v, int significant = 3);
+// shown_number(v) followed by " unit" when `unit` is not empty.
+QString shown_number(double v, const QString& unit, int significant = 3);
+
 }  // namespace dualcrane

@@ -31,7 +31,7 @@ ParameterPanel::ParameterPanel(const QString& prefix, QWidget* parent)
     });
     if (QString::fromStdString(info.key) == kInertiaKey) {
       inertia_button_ = new QToolButton(e);
-      inertia_button_->setText(QStringLiteral("▭…"));
+      inertia_button_->setObjectName(QStringLiteral("inertiaBlockButton"));
       connect(inertia_button_, &QToolButton::clicked, this, &ParameterPanel::openInertiaHelper);
       e->addTrailingWidget(inertia_button_);
     }
@@ -76,13 +76,16 @@ void ParameterPanel::openInertiaHelper() {
   if (run_dialog(dlg) != QDialog::Accepted) return;
   FieldEditor* e = editor(prefix_ + kInertiaKey);
   if (!e) return;
-  params_.payload_inertia = dlg.inertia();
+  // The figure the dialog showed, not the 12 digits behind it: "666.666666667 kg·m²" is no
+  // more true to a block measured in centimetres and does not fit the field.
+  params_.payload_inertia = dlg.shownInertia();
   e->setValue(params_.payload_inertia);
   emit edited();
 }
 
 void ParameterPanel::retranslate() {
   if (inertia_button_) {
+    inertia_button_->setText(tr("Block…"));
     inertia_button_->setToolTip(tr("Compute J for a rectangular block: J = m (w² + h²) / 12"));
     inertia_button_->setAccessibleName(tr("Inertia of a rectangular block"));
   }

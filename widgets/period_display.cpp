@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "display_names.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -75,7 +76,7 @@ PeriodDisplay::PeriodDisplay(QWidget* parent) : QWidget(parent) {
   note_->setWordWrap(true);
   note_->setVisible(false);
   QPalette np = note_->palette();
-  np.setColor(QPalette::WindowText, QColor(0x8a, 0x5a, 0x00));
+  np.setColor(QPalette::WindowText, theme::kWarning);
   note_->setPalette(np);
   outer->addWidget(note_);
   retranslate();
@@ -117,10 +118,11 @@ void PeriodDisplay::restyle() {
     Card& c = cards_[slot(m)];
     const bool on = m == selected_;
     c.frame->setStyleSheet(
-        on ? QStringLiteral("QFrame#periodCard { border: 2px solid #1a73e8; border-radius: 4px;"
-                            " background: #eef4fe; }")
-           : QStringLiteral(
-                 "QFrame#periodCard { border: 1px solid #c4c7c5; border-radius: 4px; }"));
+        on ? QStringLiteral("QFrame#periodCard { border: 2px solid %1; border-radius: 4px;"
+                            " background: %2; }")
+                 .arg(theme::css(theme::kInfo), theme::css(theme::kSelectedBack))
+           : QStringLiteral("QFrame#periodCard { border: 1px solid %1; border-radius: 4px; }")
+                 .arg(theme::css(theme::kEdge)));
   }
 }
 

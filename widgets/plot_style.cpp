@@ -27,7 +27,7 @@ void style_axis(QCPAxis* axis) {
 }
 
 void style_plot(QCustomPlot* plot) {
-  plot->setBackground(Qt::white);
+  plot->setBackground(theme::kPlotBack);
   plot->setNoAntialiasingOnDrag(true);
   // One polyline per curve instead of a segment per sample pair: several times faster for the
   // 2 px antialiased pens, and the edit -> preview budget is mostly spent drawing.

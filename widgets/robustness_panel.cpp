@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -20,6 +21,8 @@
 #include <numbers>
 
 #include "dualcrane/params.hpp"
+#include "number_text.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -33,6 +36,9 @@ struct MetricInfo {
 };
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
+// Tall enough to read the curves and the legend, short enough to leave its form on a 720 px
+// screen.
+constexpr int kMinPlotHeight = 260;
 const MetricInfo kMetrics[] = {
     {"theta1_res", "Residual swing θ1res", "°", kDeg},
     {"theta1_max", "Peak swing θ1max", "°", kDeg},
@@ -67,11 +73,8 @@ QString shaperName(ShaperType t) {
 }
 
 QColor shaperColor(ShaperType t) {
-  static const QColor palette[] = {
-      QColor(0x80, 0x80, 0x80), QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28),
-      QColor(0x2c, 0xa0, 0x2c), QColor(0xff, 0x7f, 0x0e), QColor(0x94, 0x67, 0xbd),
-      QColor(0x8c, 0x56, 0x4b), QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf)};
-  return palette[static_cast<int>(t) % 9];
+  constexpr int n = static_cast<int>(std::size(theme::kShaperColours));
+  return theme::kShaperColours[static_cast<int>(t) % n];
 }
 
 // Trolley masses only change drive forces, never the swing, so a sweep over them is noise.
@@ -79,21 +82,31 @@ bool sweepable(const ParamInfo& info) {
   return info.key.rfind("trolley_masses", 0) != 0;
 }
 
+// Plot titles do not wrap by themselves, and the plot may be only 300 px wide between the
+// docks: a long title goes on two lines, split at the space nearest its middle.
+QString twoLines(QString t) {
+  if (t.size() <= 40) return t;
+  const int mid = static_cast<int>(t.size()) / 2;
+  const int before = static_cast<int>(t.lastIndexOf(QLatin1Char(' '), mid));
+  const int after = static_cast<int>(t.indexOf(QLatin1Char(' '), mid));
+  const int at = before < 0  ? after
+                 : after < 0 ? before
+                             : (mid - before <= after - mid ? before : after);
+  if (at > 0) t[at] = QLatin1Char('\n');
+  return t;
+}
+
 QString cranePath(const QString& p) {
   return p.startsWith(QLatin1String("crane.")) ? p : QStringLiteral("crane.") + p;
 }
 
-// Viridis: perceptually uniform and readable in greyscale prints.
-QCPColorGradient viridis() {
+QCPColorGradient colourMap() {
   QCPColorGradient g;
   g.clearColorStops();
-  g.setColorStopAt(0.00, QColor(0x44, 0x01, 0x54));
-  g.setColorStopAt(0.25, QColor(0x3b, 0x52, 0x8b));
-  g.setColorStopAt(0.50, QColor(0x21, 0x91, 0x8c));
-  g.setColorStopAt(0.75, QColor(0x5e, 0xc9, 0x62));
-  g.setColorStopAt(1.00, QColor(0xfd, 0xe7, 0x25));
+  constexpr int n = static_cast<int>(std::size(theme::kMapStops));
+  for (int i = 0; i < n; ++i) g.setColorStopAt(i / double(n - 1), theme::kMapStops[i]);
   g.setNanHandling(QCPColorGradient::nhNanColor);
-  g.setNanColor(QColor(0xd0, 0xd0, 0xd0));
+  g.setNanColor(theme::kMapMissing);
   return g;
 }
 
@@ -106,13 +119,21 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   buildAxisControls(ax2_, 0, 21);
   ax1_.param->setObjectName("param1");
   ax2_.param->setObjectName("param2");
+  // Narrow enough for the space between the two docks of a 1280 px screen: the steps wrap
+  // below the range there rather than push the plot sideways out of view.
   auto rangeRow = [this](AxisControls& ax) {
-    auto* row = new QHBoxLayout;
-    row->addWidget(ax.from, 1);
-    row->addWidget(new QLabel(tr("to"), this));
-    row->addWidget(ax.to, 1);
-    row->addWidget(new QLabel(tr("steps"), this));
-    row->addWidget(ax.steps);
+    auto* row = new QGridLayout;
+    row->setContentsMargins(0, 0, 0, 0);
+    auto* span = new QHBoxLayout;
+    span->addWidget(ax.from, 1);
+    span->addWidget(new QLabel(tr("to"), this));
+    span->addWidget(ax.to, 1);
+    row->addLayout(span, 0, 0);
+    auto* steps = new QHBoxLayout;
+    steps->addWidget(new QLabel(tr("steps"), this));
+    steps->addWidget(ax.steps);
+    steps->addStretch(1);
+    row->addLayout(steps, 1, 0);
     return row;
   };
   form->addRow(tr("Parameter"), ax1_.param);
@@ -129,12 +150,16 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
     metric_->addItem(QStringLiteral("%1 [%2]").arg(tr(m.label), QString::fromUtf8(m.unit)),
                      QString::fromLatin1(m.key));
   }
+  metric_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  metric_->setMinimumContentsLength(12);
   form->addRow(tr("Metric"), metric_);
   shaper_ = new QComboBox(this);
   shaper_->setObjectName("shaper");
   shaper_->addItem(tr("All shapers (1-D)"), -1);
   shaper_->addItem(shaperName(ShaperType::Unshaped), static_cast<int>(ShaperType::Unshaped));
   for (ShaperType t : all_shaper_types()) shaper_->addItem(shaperName(t), static_cast<int>(t));
+  shaper_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  shaper_->setMinimumContentsLength(12);
   form->addRow(tr("Shaper"), shaper_);
 
   runButton_ = new QPushButton(tr("Run sweep"), this);
@@ -152,12 +177,6 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(cancelButton_);
   buttons->addWidget(progress_, 1);
 
-  auto* left = new QVBoxLayout;
-  left->addWidget(sweepBox);
-  left->addLayout(buttons);
-  left->addWidget(status_);
-  left->addStretch(1);
-
   tabs_ = new QTabWidget(this);
   plot1_ = new QCustomPlot(this);
   plot2_ = new QCustomPlot(this);
@@ -167,9 +186,14 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   tabs_->addTab(plot2_, tr("2-D map"));
   setupPlots();
 
-  auto* lay = new QHBoxLayout(this);
-  lay->addLayout(left, 0);
+  // Run and its outcome on top, the plot under them with the height, the form last: beside
+  // the form the plot was pushed off the right edge between the two docks of a 1280×720 or
+  // 1366×768 screen. Where the form does not fit below, it scrolls; the plot does not.
+  auto* lay = new QVBoxLayout(this);
+  lay->addLayout(buttons);
+  lay->addWidget(status_);
   lay->addWidget(tabs_, 1);
+  lay->addWidget(sweepBox, 0);
 
   auto enable2 = [this](bool on) {
     for (QWidget* w : {static_cast<QWidget*>(ax2_.param), static_cast<QWidget*>(ax2_.from),
@@ -204,6 +228,8 @@ void RobustnessPanel::buildAxisControls(AxisControls& ax, int defaultIndex, int 
         QStringLiteral("crane.") + QString::fromStdString(info.key));
   }
   ax.param->setCurrentIndex(std::min(defaultIndex, ax.param->count() - 1));
+  ax.param->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  ax.param->setMinimumContentsLength(12);
   ax.from = new QDoubleSpinBox(this);
   ax.to = new QDoubleSpinBox(this);
   ax.steps = new QSpinBox(this);
@@ -478,7 +504,7 @@ void RobustnessPanel::setBusy(bool busy) {
 
 void RobustnessPanel::setStatus(const QString& text, bool error) {
   status_->setText(text);
-  status_->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+  status_->setStyleSheet(error ? theme::text_style(theme::kError) : QString());
 }
 
 QString RobustnessPanel::axisLabel(const QString& path) const {
@@ -511,23 +537,23 @@ double RobustnessPanel::metricValue(const SweepPoint& pt) const {
 
 void RobustnessPanel::setupPlots() {
   for (QCustomPlot* plot : {plot1_, plot2_}) {
-    plot->setMinimumSize(360, 260);
+    plot->setMinimumSize(280, kMinPlotHeight);
     plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     plot->plotLayout()->insertRow(0);
     auto* title = new QCPTextElement(plot, QString(), QFont(font().family(), 10, QFont::Bold));
     plot->plotLayout()->addElement(0, 0, title);
     (plot == plot1_ ? title1_ : title2_) = title;
   }
-  title1_->setText(tr("Run a sweep to see how each shaper copes with plant errors"));
-  title2_->setText(tr("Tick “Second parameter” and run a sweep for a 2-D map"));
+  title1_->setText(twoLines(tr("Run a sweep to see how each shaper copes with plant errors")));
+  title2_->setText(twoLines(tr("Tick “Second parameter” and run a sweep for a 2-D map")));
   plot1_->legend->setVisible(false);
-  plot1_->legend->setBrush(QColor(255, 255, 255, 220));
+  plot1_->legend->setBrush(theme::kLegendBack);
   plot1_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 
   scale2_ = new QCPColorScale(plot2_);
   plot2_->plotLayout()->addElement(1, 1, scale2_);
   scale2_->setType(QCPAxis::atRight);
-  scale2_->setGradient(viridis());
+  scale2_->setGradient(colourMap());
   // Keeps the colour scale exactly as tall as the map it explains.
   auto* group = new QCPMarginGroup(plot2_);
   plot2_->axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
@@ -572,7 +598,7 @@ void RobustnessPanel::plot1D(const Outcome& out) {
   auto* line = new QCPItemStraightLine(plot1_);
   line->point1->setCoords(nom, 0.0);
   line->point2->setCoords(nom, 1.0);
-  line->setPen(QPen(QColor(0x40, 0x40, 0x40), 1, Qt::DashLine));
+  line->setPen(QPen(theme::kReference, 1, Qt::DashLine));
   auto* label = new QCPItemText(plot1_);
   label->position->setTypeX(QCPItemPosition::ptPlotCoords);
   label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
@@ -580,11 +606,11 @@ void RobustnessPanel::plot1D(const Outcome& out) {
   label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
   label->setPadding(QMargins(4, 2, 4, 2));
   label->setText(tr("nominal %1").arg(nom));
-  label->setColor(QColor(0x40, 0x40, 0x40));
+  label->setColor(theme::kReference);
 
   plot1_->legend->setVisible(true);
-  title1_->setText(tr("%1 vs %2 (design at nominal)")
-                       .arg(metricLabel(), axisLabel(QString::fromStdString(a1.param))));
+  title1_->setText(twoLines(tr("%1 vs %2 (design at nominal)")
+                                .arg(metricLabel(), axisLabel(QString::fromStdString(a1.param)))));
   plot1_->replot();
 }
 
@@ -605,7 +631,7 @@ void RobustnessPanel::plot2D(const Outcome& out) {
     }
   }
   map->setInterpolate(false);  // one cell per simulated point: no invented detail between them
-  map->setGradient(viridis());
+  map->setGradient(colourMap());
   map->setColorScale(scale2_);
   map->rescaleDataRange(true);
   scale2_->setVisible(true);
@@ -632,8 +658,8 @@ void RobustnessPanel::plot2D(const Outcome& out) {
   plot2_->xAxis->setLabel(axisLabel(QString::fromStdString(a1.param)));
   plot2_->yAxis->setLabel(axisLabel(QString::fromStdString(a2.param)));
   plot2_->rescaleAxes();
-  title2_->setText(
-      tr("%1, %2 shaper (design at nominal)").arg(metricLabel(), shaperName(out.types.front())));
+  title2_->setText(twoLines(
+      tr("%1, %2 shaper (design at nominal)").arg(metricLabel(), shaperName(out.types.front()))));
   plot2_->replot();
 }
 

@@ -5,7 +5,9 @@
 #include <algorithm>
 
 #include "display_names.hpp"
+#include "number_text.hpp"
 #include "plot_style.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -13,7 +15,6 @@ using namespace plot_style;
 
 namespace {
 constexpr double kPercent = 100.0;
-const QColor kOther{0xbd, 0xc1, 0xc6};
 }  // namespace
 
 SensitivityPlot::SensitivityPlot(QWidget* parent) : QCustomPlot(parent) {
@@ -27,12 +28,12 @@ SensitivityPlot::SensitivityPlot(QWidget* parent) : QCustomPlot(parent) {
   setAutoAddPlottableToLegend(false);
   legend->setVisible(true);
   legend->setBorderPen(pen(kGrid.darker(120), 1));
-  legend->setBrush(QColor(255, 255, 255, 230));
+  legend->setBrush(theme::kLegendBack);
   legend->setFont(QFont(font().family(), 9));
   axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 
   others_legend_ = addGraph();
-  others_legend_->setPen(pen(kOther, 1.2));
+  others_legend_->setPen(pen(theme::kOtherShapers, 1.2));
   others_legend_->addToLegend();
   chosen_ = addGraph();
   chosen_->setPen(pen(kShaped, 2.4));
@@ -52,7 +53,7 @@ SensitivityPlot::SensitivityPlot(QWidget* parent) : QCustomPlot(parent) {
   label_->setColor(kMarker.darker(120));
   label_->setFont(QFont(font().family(), 9));
   label_->setPadding(QMargins(6, 2, 6, 4));
-  label_->setBrush(QColor(255, 255, 255, 220));
+  label_->setBrush(theme::kLegendBack);
 
   xAxis->setRange(0, 2);
   yAxis->setRange(-4, 105);
@@ -70,6 +71,7 @@ void SensitivityPlot::showPreview(const PreviewResult& r) {
   vibration_ = r.vibration_at_operating_point;
 
   int other = 0;
+  other_types_.clear();
   double x_max = 2.0;
   chosen_->data()->clear();
   for (const ComparisonRow& row : r.comparison) {
@@ -86,17 +88,30 @@ void SensitivityPlot::showPreview(const PreviewResult& r) {
     } else {
       if (other >= others_.size()) {
         auto* extra = addGraph();
-        extra->setPen(pen(kOther, 1.2));
+        extra->setPen(pen(theme::kOtherShapers, 1.2));
         // Behind the chosen curve.
         extra->setLayer(QStringLiteral("grid"));
         others_.append(extra);
+        auto* text = new QCPItemText(this);
+        text->setFont(QFont(font().family(), 8));
+        text->setColor(theme::kOtherShapers.darker(160));
+        text->setPadding(QMargins(2, 0, 2, 0));
+        text->setClipToAxisRect(true);
+        other_labels_.append(text);
       }
-      g = others_[other++];
+      g = others_[other];
       g->setVisible(true);
+      other_types_.resize(static_cast<std::size_t>(other + 1));
+      other_types_[static_cast<std::size_t>(other)] = row.type;
+      ++other;
     }
     g->data()->set(d, true);
   }
-  for (int i = other; i < others_.size(); ++i) others_[i]->setVisible(false);
+  for (int i = other; i < others_.size(); ++i) {
+    others_[i]->setVisible(false);
+    other_labels_[i]->setVisible(false);
+  }
+  placeOtherLabels(other);
 
   point_->data()->clear();
   const bool shaped = shaper_ != ShaperType::Unshaped && std::isfinite(ratio_);
@@ -114,7 +129,48 @@ void SensitivityPlot::showPreview(const PreviewResult& r) {
   retranslate();
 }
 
+// Each grey curve named where it is alone: curve k of n where it first climbs through its own
+// level (15 % … 85 %) above ω/ωd = 1, so the names sit on different heights and, since the
+// shapers differ in how wide their notch is, mostly at different ratios too. A curve that
+// never crosses its level (the unshaped 100 %) is named at its middle.
+void SensitivityPlot::placeOtherLabels(int count) {
+  for (int k = 0; k < count; ++k) {
+    const QCPGraph* g = others_[k];
+    QCPItemText* text = other_labels_[k];
+    const double level = count > 1 ? 15.0 + 70.0 * k / (count - 1) : 50.0;
+    double x = std::nan(""), y = std::nan("");
+    double py = std::nan("");
+    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
+      if (it->key > 1.0 && std::isfinite(py) && py < level && it->value >= level) {
+        x = it->key;
+        y = level;
+        break;
+      }
+      py = it->value;
+    }
+    if (!std::isfinite(x) && !g->data()->isEmpty()) {
+      const auto mid = g->data()->constBegin() + g->data()->size() / 2;
+      x = mid->key;
+      y = mid->value;
+    }
+    text->position->setCoords(x, y);
+    text->setPositionAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+    text->setVisible(std::isfinite(x));
+  }
+}
+
+QList<QCPItemText*> SensitivityPlot::otherLabels() const {
+  QList<QCPItemText*> out;
+  for (int i = 0; i < static_cast<int>(other_types_.size()) && i < other_labels_.size(); ++i) {
+    if (other_labels_[i]->visible()) out << other_labels_[i];
+  }
+  return out;
+}
+
 void SensitivityPlot::retranslate() {
+  for (std::size_t i = 0; i < other_types_.size(); ++i) {
+    other_labels_[static_cast<int>(i)]->setText(shaper_display_name(other_types_[i]));
+  }
   title_->setText(tr("Sensitivity of the %1 shaper: residual vibration against frequency error")
                       .arg(shaper_display_name(shaper_)));
   xAxis->setLabel(tr("Frequency ratio ω / ωd (plant / design)"));
@@ -123,8 +179,8 @@ void SensitivityPlot::retranslate() {
   others_legend_->setName(tr("Other shapers"));
   point_->setName(tr("Operating point"));
   if (std::isfinite(ratio_)) {
-    label_->setText(
-        tr("ω/ωd = %1, V = %2 %").arg(ratio_, 0, 'f', 3).arg(vibration_ * kPercent, 0, 'f', 2));
+    label_->setText(tr("ω/ωd = %1, V = %2 %")
+                        .arg(shown_number(ratio_, 4), shown_number(vibration_ * kPercent)));
   }
 }
 

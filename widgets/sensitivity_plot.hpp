@@ -4,6 +4,7 @@
 #include <qcustomplot.h>
 
 #include <cmath>
+#include <vector>
 
 #include "preview_result.hpp"
 
@@ -23,18 +24,23 @@ class SensitivityPlot : public QCustomPlot {
   double operatingVibration() const { return vibration_; }  // 0..1
   QCPGraph* chosenCurve() const { return chosen_; }
   QCPGraph* operatingPoint() const { return point_; }
+  // The names written on the faint curves of the other shapers, one per visible curve.
+  QList<QCPItemText*> otherLabels() const;
 
  protected:
   void changeEvent(QEvent* e) override;
 
  private:
   void retranslate();
+  void placeOtherLabels(int count);
 
   QCPTextElement* title_ = nullptr;
   QCPGraph* chosen_ = nullptr;
   QCPGraph* point_ = nullptr;
   QCPGraph* others_legend_ = nullptr;
   QList<QCPGraph*> others_;
+  QList<QCPItemText*> other_labels_;  // beside others_, same index
+  std::vector<ShaperType> other_types_;
   QCPItemStraightLine* operating_line_ = nullptr;
   QCPItemStraightLine* vtol_line_ = nullptr;
   QCPItemText* label_ = nullptr;

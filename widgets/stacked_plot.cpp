@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "plot_style.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -150,7 +151,7 @@ void StackedPlot::setMarkerLine(int id, double t, const QPen& pen, const QString
     text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
     text->setPadding(QMargins(4, 2, 4, 2));
     text->setFont(QFont(font().family(), 8));
-    text->setBrush(QColor(255, 255, 255, 210));
+    text->setBrush(theme::kLegendBack);
     marker_labels_[id] = text;
   }
   const bool on = std::isfinite(t);

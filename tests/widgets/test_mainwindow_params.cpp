@@ -112,10 +112,11 @@ class TestParameterPanel : public QObject {
     });
     p.openInertiaHelper();
     QCOMPARE(edited.count(), 1);
-    // Ropes at the block's top corners: w = 2a = 2 m, h = 2b = 1 m.
-    QCOMPARE(p.params().payload_inertia, block_inertia(1000, 2.0, 1.0));
-    QCOMPARE(p.editor(QStringLiteral("crane.payload_inertia"))->value(),
-             block_inertia(1000, 2.0, 1.0));
+    // Ropes at the block's top corners: w = 2a = 2 m, h = 2b = 1 m; J = 416.67 kg·m², taken
+    // to the six digits the dialog shows.
+    const double j = block_inertia(1000, 2.0, 1.0);
+    QVERIFY(std::abs(p.params().payload_inertia - j) <= 1e-6 * j);
+    QCOMPARE(p.editor(QStringLiteral("crane.payload_inertia"))->value(), 416.667);
   }
 
   void moveFieldsFollowTheProfile() {

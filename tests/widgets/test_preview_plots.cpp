@@ -10,6 +10,7 @@
 #include "widgets/config_files.hpp"
 #include "widgets/impulse_table.hpp"
 #include "widgets/metrics_panel.hpp"
+#include "widgets/number_text.hpp"
 #include "widgets/preview_compute.hpp"
 #include "widgets/sensitivity_plot.hpp"
 #include "widgets/swing_plot.hpp"
@@ -127,9 +128,9 @@ class TestPreviewPlots : public QObject {
              0.0);
     QCOMPARE(m.data(m.index(u, ComparisonModel::kTheta1Max), ComparisonModel::SortRole).toDouble(),
              r_->unshaped.sim.metrics.theta1_max * kDeg);
-    // Displayed with the table's two decimals.
+    // Displayed with the table's three significant digits.
     QCOMPARE(m.data(m.index(u, ComparisonModel::kTheta1Max), Qt::DisplayRole).toString(),
-             QString::number(r_->unshaped.sim.metrics.theta1_max * kDeg, 'f', 2));
+             shown_number(r_->unshaped.sim.metrics.theta1_max * kDeg, 3));
     const int z = m.rowOf(ShaperType::ZVD);
     QCOMPARE(m.data(m.index(z, ComparisonModel::kLoadMax), ComparisonModel::SortRole).toDouble(),
              r_->shaped.sim.metrics.tension_max / 1000);
@@ -157,12 +158,10 @@ class TestPreviewPlots : public QObject {
   void metricsPanelComparesShapedWithUnshaped() {
     MetricsPanel p;
     p.showPreview(*r_);
-    QCOMPARE(
-        p.unshapedText(MetricsPanel::kTheta1Max),
-        QString::number(r_->unshaped.sim.metrics.theta1_max * kDeg, 'f', 2) + QStringLiteral("°"));
-    QCOMPARE(
-        p.shapedText(MetricsPanel::kLoadMin),
-        QString::number(r_->shaped.sim.metrics.tension_min / 1000, 'f', 2) + QStringLiteral(" kN"));
+    QCOMPARE(p.unshapedText(MetricsPanel::kTheta1Max),
+             shown_number(r_->unshaped.sim.metrics.theta1_max * kDeg, 3) + QStringLiteral("°"));
+    QCOMPARE(p.shapedText(MetricsPanel::kLoadMin),
+             shown_number(r_->shaped.sim.metrics.tension_min / 1000, 3) + QStringLiteral(" kN"));
     QVERIFY(!p.warningsText().contains(QStringLiteral("slack")));
   }
 };

@@ -764,10 +764,6 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>&lt;span style='color:#b00020'&gt;&lt;b&gt;%1 latched&lt;/b&gt;: Fault reset to go on&lt;/span&gt;</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>E-STOP</source>
             <translation type="unfinished" />
         </message>
@@ -813,6 +809,14 @@
         </message>
         <message>
             <source>Clear the latched stop (%1) of both drives? Arming is possible again afterwards: make sure the cause is gone and nobody is under the load.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&amp;Other drives file…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;%1 latched&lt;/b&gt;: Fault reset to go on</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1229,10 +1233,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>&amp;Reset layout</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>&amp;Keyboard shortcuts</source>
             <translation type="unfinished" />
         </message>
@@ -1281,10 +1281,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>&amp;Hook loads</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Se&amp;nsitivity</source>
             <translation type="unfinished" />
         </message>
@@ -1294,10 +1290,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>&amp;Robustness</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>D&amp;rives</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1544,6 +1536,34 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>Not opened: the drives are armed or moving and follow the case shown. Stop or disarm them first.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&amp;E-STOP (F12 works anywhere)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Reset la&amp;yout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&amp;Case</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>R&amp;esults</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoo&amp;k loads</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Dr&amp;ives</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Pick a preset (File ▸ Open preset) or open a case; the preview updates as you edit; the Drives tab runs the simulated crane.</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1900,6 +1920,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Inertia of a rectangular block</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Block…</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::PeriodDisplay</name>
@@ -1940,6 +1964,18 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>Paper experiment (§4.2: l = 1 m, D = 0.63 m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Simulated drives, in-process (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Drive simulator over Modbus TCP (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Drive simulator over Modbus RTU (%1)</source>
             <translation type="unfinished" />
         </message>
     </context>

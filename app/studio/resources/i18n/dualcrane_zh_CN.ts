@@ -768,10 +768,6 @@
             <translation>&lt;b&gt;%1&lt;/b&gt;</translation>
         </message>
         <message>
-            <source>&lt;span style='color:#b00020'&gt;&lt;b&gt;%1 latched&lt;/b&gt;: Fault reset to go on&lt;/span&gt;</source>
-            <translation>&lt;span style='color:#b00020'&gt;&lt;b&gt;%1 已锁存&lt;/b&gt;：故障复位后才能继续&lt;/span&gt;</translation>
-        </message>
-        <message>
             <source>E-STOP</source>
             <translation>急停</translation>
         </message>
@@ -818,6 +814,14 @@
         <message>
             <source>Clear the latched stop (%1) of both drives? Arming is possible again afterwards: make sure the cause is gone and nobody is under the load.</source>
             <translation>清除两台驱动器已锁存的停止（%1）？清除后即可再次使能：请确认原因已排除且负载下方无人。</translation>
+        </message>
+        <message>
+            <source>&amp;Other drives file…</source>
+            <translation>其他驱动器文件(&amp;O)…</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;%1 latched&lt;/b&gt;: Fault reset to go on</source>
+            <translation>&lt;b&gt;%1 已锁存&lt;/b&gt;：故障复位后才能继续</translation>
         </message>
     </context>
     <context>
@@ -1233,10 +1237,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>转到参数(&amp;P)</translation>
         </message>
         <message>
-            <source>&amp;Reset layout</source>
-            <translation>重置布局(&amp;R)</translation>
-        </message>
-        <message>
             <source>&amp;Keyboard shortcuts</source>
             <translation>键盘快捷键(&amp;K)</translation>
         </message>
@@ -1285,10 +1285,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>摆动(&amp;S)</translation>
         </message>
         <message>
-            <source>&amp;Hook loads</source>
-            <translation>吊钩载荷(&amp;H)</translation>
-        </message>
-        <message>
             <source>Se&amp;nsitivity</source>
             <translation>灵敏度(&amp;N)</translation>
         </message>
@@ -1299,10 +1295,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>&amp;Robustness</source>
             <translation>鲁棒性(&amp;R)</translation>
-        </message>
-        <message>
-            <source>D&amp;rives</source>
-            <translation>驱动器(&amp;R)</translation>
         </message>
         <message>
             <source>Trolley position, velocity and acceleration, unshaped and shaped</source>
@@ -1551,6 +1543,34 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Not opened: the drives are armed or moving and follow the case shown. Stop or disarm them first.</source>
             <translation>未打开：驱动器已使能或正在运动，并按所示工况运行。请先停止或解除使能。</translation>
+        </message>
+        <message>
+            <source>&amp;E-STOP (F12 works anywhere)</source>
+            <translation>急停（F12 全局有效）(&amp;E)</translation>
+        </message>
+        <message>
+            <source>Reset la&amp;yout</source>
+            <translation>重置布局(&amp;Y)</translation>
+        </message>
+        <message>
+            <source>&amp;Case</source>
+            <translation>工况(&amp;C)</translation>
+        </message>
+        <message>
+            <source>R&amp;esults</source>
+            <translation>结果(&amp;E)</translation>
+        </message>
+        <message>
+            <source>Hoo&amp;k loads</source>
+            <translation>吊钩载荷(&amp;K)</translation>
+        </message>
+        <message>
+            <source>Dr&amp;ives</source>
+            <translation>驱动器(&amp;I)</translation>
+        </message>
+        <message>
+            <source>Pick a preset (File ▸ Open preset) or open a case; the preview updates as you edit; the Drives tab runs the simulated crane.</source>
+            <translation>选择一个预设（文件 ▸ 打开预设）或打开一个工况；预览随编辑实时更新；在“驱动器”选项卡中运行模拟吊车。</translation>
         </message>
     </context>
     <context>
@@ -1906,6 +1926,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Inertia of a rectangular block</source>
             <translation>长方体的转动惯量</translation>
         </message>
+        <message>
+            <source>Block…</source>
+            <translation>矩形块…</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::PeriodDisplay</name>
@@ -1947,6 +1971,18 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Paper experiment (§4.2: l = 1 m, D = 0.63 m)</source>
             <translation>论文实验（§4.2：l = 1 m，D = 0.63 m）</translation>
+        </message>
+        <message>
+            <source>Simulated drives, in-process (%1)</source>
+            <translation>进程内模拟驱动器（%1）</translation>
+        </message>
+        <message>
+            <source>Drive simulator over Modbus TCP (%1)</source>
+            <translation>经 Modbus TCP 连接的驱动器模拟器（%1）</translation>
+        </message>
+        <message>
+            <source>Drive simulator over Modbus RTU (%1)</source>
+            <translation>经 Modbus RTU 连接的驱动器模拟器（%1）</translation>
         </message>
     </context>
     <context>
