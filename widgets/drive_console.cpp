@@ -461,6 +461,8 @@ void DriveConsole::setupPlot() {
   plot_->plotLayout()->addElement(1, 0, below);
   below->setMargins(QMargins(5, 0, 5, 4));
   below->addElement(0, 0, plot_->legend);
+  // Two to a row: in one row the legend alone would widen the console past a 1280 px screen.
+  plot_->legend->setWrap(2);
   plot_->legend->setFillOrder(QCPLegend::foColumnsFirst);
   plot_->legend->setBorderPen(Qt::NoPen);
   plot_->plotLayout()->setRowStretchFactor(1, 0.001);
