@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
 #include <boost/asio/post.hpp>
 #include <map>
 
@@ -28,7 +29,10 @@ class ModbusDrive final : public TrolleyDrive {
   ModbusDrive(asio::any_io_executor ex, DriveConfig cfg, ModbusLinkPtr link)
       : TrolleyDrive(std::move(ex)), cfg_(std::move(cfg)), link_(std::move(link)) {
     read_blocks_ = cfg_.registers.feedback_blocks();
-    if (cfg_.sensor) sensor_ = cfg_.sensor_field();
+    if (cfg_.sensor) {
+      sensor_ = cfg_.sensor_field();
+      sensor_in_block_ = join_sensor_to_feedback();
+    }
     const double ms = cfg_.reply_timeout_ms > 0 ? cfg_.reply_timeout_ms : 16.0;
     timeout_ = std::chrono::milliseconds(static_cast<long long>(std::max(1.0, ms)));
   }
@@ -71,7 +75,8 @@ class ModbusDrive final : public TrolleyDrive {
     auto regs = std::make_shared<std::map<unsigned, std::uint16_t>>();
     auto sensor_regs = std::make_shared<std::vector<std::uint16_t>>();
     auto join = std::make_shared<Join>();
-    join->remaining = static_cast<int>(read_blocks_.size()) + (sensor_ ? 1 : 0);
+    const bool sensor_request = sensor_ && !sensor_in_block_;
+    join->remaining = static_cast<int>(read_blocks_.size()) + (sensor_request ? 1 : 0);
     join->done = [this, regs, sensor_regs, h = std::move(h)](const DriveResult& r) {
       if (!r.ok()) return h({r.code, name() + ": " + r.message, r.exception_code}, {});
       const auto& m = cfg_.registers;
@@ -94,7 +99,9 @@ class ModbusDrive final : public TrolleyDrive {
           (m.target_position.width != 32 || regs->count(m.target_position.address + 1u))) {
         fb.target_position_m = value(m.target_position);
       }
-      if (sensor_) {
+      if (sensor_ && sensor_in_block_) {
+        fb.swing_rad = value(*sensor_);
+      } else if (sensor_) {
         if (sensor_regs->size() != sensor_->registers()) {
           return h({DriveErrc::Protocol, name() + ": swing sensor reply has " +
                                              std::to_string(sensor_regs->size()) +
@@ -119,7 +126,7 @@ class ModbusDrive final : public TrolleyDrive {
     }
     // Queued behind the feedback blocks, so it goes out in the same cycle; a sensor on a unit
     // of its own (a separate inclinometer) is addressed there.
-    if (sensor_) {
+    if (sensor_request) {
       modbus::Request req{
           Function::ReadHoldingRegisters, sensor_->address, sensor_->registers(), {}};
       link_->async_request(cfg_.sensor_unit(), req, timeout_,
@@ -131,6 +138,32 @@ class ModbusDrive final : public TrolleyDrive {
   }
 
  private:
+  // A sensor on the drive's own unit just past a feedback block (only mapped registers in
+  // between) is read in that block: one request, so the angle and the trolley position are
+  // sampled at the same instant (the model replays a run from them), and one reply less per
+  // cycle on the bus.
+  bool join_sensor_to_feedback() {
+    if (cfg_.sensor_unit() != cfg_.unit_id) return false;
+    const auto fields = cfg_.registers.fields();
+    const auto mapped = [&](unsigned a) {
+      for (const auto& [name, f] : fields) {
+        if (a >= f.address && a < unsigned{f.address} + f.registers()) return true;
+      }
+      return false;
+    };
+    const unsigned s_from = sensor_->address, s_end = s_from + sensor_->registers();
+    for (auto& b : read_blocks_) {
+      const unsigned b_end = unsigned{b.address} + b.count;
+      if (s_from < b.address || s_end - b.address > 125) continue;
+      bool bridge = true;
+      for (unsigned a = b_end; bridge && a < s_from; ++a) bridge = mapped(a);
+      if (!bridge) continue;
+      b.count = static_cast<std::uint16_t>(std::max(b_end, s_end) - b.address);
+      return true;
+    }
+    return false;
+  }
+
   void fail(DoneHandler h, DriveResult r) {
     asio::post(executor(), [h = std::move(h), r] { h(r); });
   }
@@ -187,6 +220,7 @@ class ModbusDrive final : public TrolleyDrive {
   ModbusLinkPtr link_;
   std::vector<RegisterBlock> read_blocks_;
   std::optional<RegisterField> sensor_;
+  bool sensor_in_block_ = false;  // read with the feedback (join_sensor_to_feedback)
   std::chrono::milliseconds timeout_{16};
 };
 

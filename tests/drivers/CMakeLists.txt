@@ -49,4 +49,16 @@ if(TARGET dualcrane AND TARGET dualcrane-drivesim)
   dualcrane_warnings(test_drivers_cli)
   gtest_discover_tests(test_drivers_cli DISCOVERY_MODE PRE_TEST PROPERTIES LABELS drivers
                        TIMEOUT 60)
+  # Commissioning end to end (real-time runs of a minute or more each).
+  add_executable(test_drivers_calibrate test_calibrate_cli.cpp process.cpp)
+  target_link_libraries(test_drivers_calibrate PRIVATE GTest::gtest GTest::gtest_main
+                                                       nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_drivers_calibrate PRIVATE ${_defs}
+    DUALCRANE_CLI="$<TARGET_FILE:dualcrane>"
+    DUALCRANE_DRIVESIM="$<TARGET_FILE:dualcrane-drivesim>"
+    DUALCRANE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
+  add_dependencies(test_drivers_calibrate dualcrane dualcrane-drivesim)
+  dualcrane_warnings(test_drivers_calibrate)
+  gtest_discover_tests(test_drivers_calibrate DISCOVERY_MODE PRE_TEST PROPERTIES LABELS drivers
+                       TIMEOUT 400)
 endif()

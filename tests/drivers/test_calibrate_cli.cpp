@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Commissioning against dualcrane-drivesim standing in for a crane that is not what the config
+// says (rope 10.7 m where the config has 10 m, a damped swing, a noisy sensor): calibrate
+// identifies the real plant, and its shaper leaves far less swing than the config's; a run's
+// measured swing is what the model replays from the run's own record.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "process.hpp"
+
+using dualcrane::drivers::test::Background;
+using dualcrane::drivers::test::run_process;
+using nlohmann::json;
+
+namespace {
+
+const std::string kCli = DUALCRANE_CLI;
+const std::string kSim = DUALCRANE_DRIVESIM;
+const std::string kPresets = DUALCRANE_PRESETS_DIR;
+const std::string kDrives = DUALCRANE_DRIVES_DIR;
+
+std::string temp(const std::string& name) {
+  return "/tmp/dualcrane-calibrate-test-" + std::to_string(::getpid()) + "-" + name;
+}
+
+int sim_port(const std::string& log) {
+  std::smatch m;
+  if (std::regex_search(log, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)"))) {
+    return std::stoi(m[1]);
+  }
+  return -1;
+}
+
+// The shipped drivesim file on this test's port, with margins for a loaded machine (outcomes
+// are tested here, not timing).
+std::string drives_file(int port) {
+  json d = json::parse(std::ifstream(kDrives + "/drivesim-tcp.json"));
+  d["missed_reply_cycles"] = 8;
+  for (auto& x : d["drives"]) {
+    x["port"] = port;
+    x["reply_timeout_ms"] = 20;
+    x["comm_loss_timeout_ms"] = 1000;
+  }
+  const auto path = temp("drives.json");
+  std::ofstream(path) << d.dump(2);
+  return path;
+}
+
+// The paper's crane (the config believes 10 m) with a short, brisk move shaped by ZV, which
+// a wrong period hurts most.
+std::string short_zv_config() {
+  json c = json::parse(std::ifstream(kPresets + "/paper-simulation.json"));
+  c["move"] = {{"profile", "trapezoid"},
+               {"distance", 2.0},
+               {"max_velocity", 1.0},
+               {"max_acceleration", 1.0}};
+  c["shaper"]["type"] = "zv";
+  const auto path = temp("config.json");
+  std::ofstream(path) << c.dump(2);
+  return path;
+}
+
+// A fresh crane, hanging still: each run starts from rest (a load still swinging from the
+// previous run would be measured as this one's swing).
+Background mismatched_crane(const std::string& noise_deg, const std::string& damping) {
+  return Background({kSim, "--listen", "127.0.0.1:0", "--quiet", "--set", "crane.rope_length=10.7",
+                     "--swing-damping", damping, "--sensor-noise-deg", noise_deg, "--seed", "5"},
+                    "unit ids 1 and 2", 5000);
+}
+
+double linearised_period(const std::string& config, const std::string& set) {
+  const auto r = run_process({kCli, "period", config, "--set", set, "--json"}, 30000);
+  return json::parse(r.out).at("linearized_s").get<double>();
+}
+
+json run_json(const std::string& config, const std::string& drives, const std::string& log) {
+  const auto r = run_process(
+      {kCli, "run", config, "--drives", drives, "--hold", "20", "--log", log, "--json"}, 120000);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  return json::parse(r.out);
+}
+
+TEST(Calibrate, IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing) {
+  const auto config = short_zv_config();
+  // The config's own shaper on the real crane, measured by the swing sensors.
+  json before;
+  {
+    Background sim = mismatched_crane("0.05", "0.01");
+    ASSERT_TRUE(sim.ok()) << sim.log();
+    before = run_json(config, drives_file(sim_port(sim.log())), temp("before.csv"));
+    EXPECT_EQ(sim.stop(SIGTERM), 0);
+  }
+  ASSERT_TRUE(before.at("residual_swing_deg").is_number()) << before.dump();
+  const double residual_before = before.at("residual_swing_deg").get<double>();
+  EXPECT_GT(residual_before, 0.2) << "the mismatch should leave a visible swing";
+
+  Background sim = mismatched_crane("0.05", "0.01");
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const auto drives = drives_file(sim_port(sim.log()));
+  const auto written = temp("calibrated.json");
+  const auto cal_log = temp("calibrate.csv");
+  const auto r = run_process({kCli, "calibrate", config, "--drives", drives, "--record", "30",
+                              "--log", cal_log, "--write", written, "--json"},
+                             180000);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const json j = json::parse(r.out);
+  const json& id = j.at("identified");
+  for (const char* k : {"period_s", "period_uncertainty_s", "damping", "damping_uncertainty",
+                        "amplitude_deg", "fit_rms_deg", "samples", "window_s"}) {
+    EXPECT_TRUE(id.contains(k)) << k;
+  }
+  // The truth: the exact linearised period of the 10.7 m crane, damping 0.01.
+  const double truth = linearised_period(config, "crane.rope_length=10.7");
+  EXPECT_NEAR(id.at("natural_period_s").get<double>(), truth, 0.005 * truth);
+  EXPECT_NEAR(id.at("damping").get<double>(), 0.01, 0.005);
+  EXPECT_NEAR(id.at("rope_length_m").get<double>(), 10.7, 0.1);
+  EXPECT_GE(id.at("amplitude_deg").get<double>(), 1.0) << "the test move excites >= 1 deg";
+  ASSERT_EQ(j.at("shapers").size(), 9u);
+  for (const auto& s : j.at("shapers")) {
+    for (const char* k : {"type", "residual_deg", "worst_residual_deg", "delay_s"}) {
+      EXPECT_TRUE(s.contains(k)) << k << " in " << s.dump();
+    }
+  }
+  ASSERT_TRUE(j.at("recommended").is_string()) << j.dump();
+  const json cfg = json::parse(std::ifstream(written));
+  EXPECT_EQ(cfg.at("shaper").at("type"), j.at("recommended"));
+  EXPECT_NEAR(cfg.at("design").at("rope_length").get<double>(),
+              id.at("rope_length_m").get<double>(), 1e-9);
+
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+
+  // The same move with the calibrated design, on the same crane at rest again, leaves at least
+  // 5x less measured swing.
+  Background again = mismatched_crane("0.05", "0.01");
+  ASSERT_TRUE(again.ok()) << again.log();
+  const json after = run_json(written, drives_file(sim_port(again.log())), temp("after.csv"));
+  const double residual_after = after.at("residual_swing_deg").get<double>();
+  EXPECT_LE(5 * residual_after, residual_before)
+      << "before " << residual_before << " deg, after " << residual_after << " deg";
+  EXPECT_EQ(again.stop(SIGTERM), 0);
+  for (const auto& f : {drives, config, written, cal_log, temp("before.csv"), temp("after.csv")}) {
+    ::unlink(f.c_str());
+  }
+}
+
+// With the sensor noise off, the swing the simulated crane served during a run is what the
+// model makes of the run's own record of the trolleys (simulate --replay).
+TEST(Calibrate, TheMeasuredSwingOfARunIsWhatTheModelReplaysFromItsRecord) {
+  // Noise and damping off: the model has neither.
+  Background sim = mismatched_crane("0", "0");
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const auto drives = drives_file(sim_port(sim.log()));
+  const auto config = short_zv_config();
+  const auto log = temp("replay.csv");
+  const auto r = run_process(
+      {kCli, "run", config, "--drives", drives, "--hold", "5", "--log", log, "--json"}, 120000);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto rep = run_process(
+      {kCli, "simulate", config, "--set", "crane.rope_length=10.7", "--replay", log, "--json"},
+      60000);
+  ASSERT_EQ(rep.exit_code, 0) << rep.out << rep.err;
+  const json j = json::parse(rep.out).at("replay");
+  EXPECT_GT(j.at("rows").get<int>(), 100);
+  EXPECT_LE(j.at("max_deviation_deg").get<double>(), 0.02) << j.dump();
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  for (const auto& f : {drives, config, log}) ::unlink(f.c_str());
+}
+
+// What calibration cannot work with is refused before or instead of a guess, in words.
+TEST(Calibrate, DrivesWithoutSensorsAreRefusedWithWhatToDo) {
+  Background sim = mismatched_crane("0", "0");
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  json d = json::parse(std::ifstream(drives_file(sim_port(sim.log()))));
+  for (auto& x : d["drives"]) x.erase("sensor");
+  const auto drives = temp("nosensor.json");
+  std::ofstream(drives) << d.dump(2);
+  const auto config = short_zv_config();
+  const auto r =
+      run_process({kCli, "calibrate", config, "--drives", drives, "--record", "6"}, 120000);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("sensor"), std::string::npos) << r.err;
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  for (const auto& f : {drives, config}) ::unlink(f.c_str());
+}
+
+}  // namespace
