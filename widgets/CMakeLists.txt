@@ -10,10 +10,8 @@ set_target_properties(dualcrane_widgets PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(dualcrane_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(dualcrane_widgets PUBLIC dualcrane_core Qt6::Widgets Qt6::PrintSupport
                                         QCustomPlotQt6::QCustomPlotQt6)
-if(TARGET dualcrane_drivers)
-  target_link_libraries(dualcrane_widgets PUBLIC dualcrane_drivers)
-  target_compile_definitions(dualcrane_widgets PUBLIC DUALCRANE_HAVE_DRIVERS=1)
-endif()
+# The Drives tab talks to the drive layer (always built: Boost is a hard dependency).
+target_link_libraries(dualcrane_widgets PUBLIC dualcrane_drivers)
 dualcrane_warnings(dualcrane_widgets)
 
 # The presets ship inside the binary so the Presets menu works from any install location.
