@@ -80,9 +80,12 @@ struct DriveAdapter::Shared {
   // The built-in simulated trolleys, kept across controllers while their settings stay.
   std::array<std::shared_ptr<DriveModel>, 2> models;
   std::array<std::string, 2> model_cfg;
-  // The crane behind the two models, kept (through their hooks) while both are; remade when
-  // either model is. The paper's crane until the studio offers a plant of its own.
+  // The crane behind the two models, kept (through their hooks) while both are and the plant
+  // stays; remade when either model or the plant is.
   std::array<std::weak_ptr<DriveModel>, 2> crane_models;
+  SimPlant plant;
+  std::string plant_key;                // of `plant`
+  std::string crane_plant_key;          // of the plant the current crane was made with
   std::optional<DriveFactory> factory;  // one per controller, so two RTU drives share a bus
 
   void post_locked() {
@@ -118,6 +121,9 @@ class DriveAdapter::Observer : public ControllerObserver {
         d.actual_m[i] = snap.drives[i].actual_position_m;
       }
       d.spacing_error_m = snap.spacing_error_m;
+      for (std::size_t i = 0; i < 2; ++i) {
+        if (snap.drives[i].theta_meas_deg) d.theta_meas_deg[i] = *snap.drives[i].theta_meas_deg;
+      }
       s_->samples.push_back(d);
     }
     s_->post_locked();
@@ -287,9 +293,11 @@ bool DriveAdapter::ensureController() {
         model = sh->models[i];
         const auto& m = sh->models;
         if (m[0] && m[1] &&
-            (sh->crane_models[0].lock() != m[0] || sh->crane_models[1].lock() != m[1])) {
-          SimulatedCrane::bind(SimPlant{}, m[0], m[1]);
+            (sh->crane_models[0].lock() != m[0] || sh->crane_models[1].lock() != m[1] ||
+             sh->crane_plant_key != sh->plant_key)) {
+          SimulatedCrane::bind(sh->plant, m[0], m[1]);
           sh->crane_models = {m[0], m[1]};
+          sh->crane_plant_key = sh->plant_key;
         }
       }
       return std::make_shared<SimulatedDrive>(io.get_executor(), dc, model);
@@ -328,6 +336,28 @@ bool DriveAdapter::ensureController() {
 std::vector<Violation> DriveAdapter::checkPlan(const MotionPlan& plan) const {
   if (controller_) return controller_->check_plan(plan);
   return drivers::check_plan(cfg_, plan);
+}
+
+namespace {
+// One text per plant: what a rebuilt crane would differ in.
+std::string plant_key(const SimPlant& p) {
+  std::string k;
+  for (const ParamInfo& info : crane_param_table())
+    k += std::to_string(get_param(p.crane, info.key)) + ";";
+  k += std::to_string(p.options.swing_damping) + ";" + std::to_string(p.sensor_noise_deg) + ";" +
+       std::to_string(p.sensor_bias_deg) + ";" + std::to_string(p.seed);
+  return k;
+}
+}  // namespace
+
+void DriveAdapter::setSimPlant(const SimPlant& plant) {
+  require_valid(plant);
+  plant_ = plant;
+  const std::string key = plant_key(plant);
+  const std::lock_guard lock(shared_->mu);
+  // Read by the controller thread when it builds the drives, i.e. at the next connect.
+  shared_->plant = plant;
+  shared_->plant_key = key;
 }
 
 std::shared_ptr<DriveModel> DriveAdapter::simModel(int drive) const {

@@ -7,6 +7,7 @@
 #include <QVector>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "dualcrane/drivers/drive_model.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
 
 namespace dualcrane {
 
@@ -22,6 +24,9 @@ struct DriveSample {
   double t_s = 0;  // time into the plan
   std::array<double, 2> commanded_m{}, actual_m{};
   double spacing_error_m = 0;
+  // What each trolley's swing sensor read [deg]; NaN without a sensor or a reading.
+  std::array<double, 2> theta_meas_deg{std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN()};
 };
 
 // The bridge from the drive layer (its own Asio thread) to Qt's GUI thread. The controller
@@ -69,6 +74,12 @@ class DriveAdapter : public QObject {
   // The built-in simulated drives' models (null for a drive on a real transport), for fault
   // injection in tests and commissioning training. They outlive a disconnect.
   std::shared_ptr<drivers::DriveModel> simModel(int drive) const;
+  // The crane behind the built-in simulated trolleys (what their swing sensors measure): takes
+  // effect at the next connect from Disconnected, when the rig's crane is hung anew from where
+  // the trolleys stand; the same plant again changes nothing. Throws what
+  // drivers::require_valid throws. Default: the paper's crane.
+  void setSimPlant(const drivers::SimPlant& plant);
+  const drivers::SimPlant& simPlant() const { return plant_; }
   bool injectFault(int drive, std::uint16_t code);
   bool dropLink(int drive);
   bool stall(int drive);
@@ -113,6 +124,7 @@ class DriveAdapter : public QObject {
   bool refuse(drivers::Command c);  // says why and returns true when the table refuses it
 
   drivers::DrivesConfig cfg_;
+  drivers::SimPlant plant_;
   std::shared_ptr<Shared> shared_;
   std::unique_ptr<drivers::DualDriveController> controller_;
   std::string controller_cfg_;  // to_json_text() of the settings controller_ was built with

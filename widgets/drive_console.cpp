@@ -3,6 +3,7 @@
 
 #include <qcustomplot.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDir>
@@ -24,15 +25,19 @@
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QStackedWidget>
+#include <QTabWidget>
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "calibration_page.hpp"
 #include "config_files.hpp"
 #include "data_export.hpp"
 #include "display_names.hpp"
 #include "drive_names.hpp"
 #include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
+#include "dualcrane/plant.hpp"
 #include "number_text.hpp"
 #include "soft_modal.hpp"
 #include "theme.hpp"
@@ -87,10 +92,26 @@ QString fromStd(const std::string& s) {
   return QString::fromStdString(s);
 }
 
+// The built-in simulated drives carry swing sensors (as the shipped sim.json does), so moves
+// on them record the swing and the calibration can run.
+DrivesConfig with_sensors(DrivesConfig c) {
+  for (auto& d : c.drives) {
+    if (d.transport == Transport::Sim && !d.sensor) d.sensor = SwingSensor{};
+  }
+  return c;
+}
+
+const char* const kPlantLabels[5] = {
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Rope length [m]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Spacing offset [m]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Swing damping ζ"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Sensor noise σ [deg]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Sensor bias [deg]")};
+
 }  // namespace
 
 DriveConsole::DriveConsole(QWidget* parent)
-    : QWidget(parent), adapter_(new DriveAdapter(this)), base_(default_sim_config()) {
+    : QWidget(parent), adapter_(new DriveAdapter(this)), base_(with_sensors(default_sim_config())) {
   auto* left = new QWidget(this);
   auto* leftLay = new QVBoxLayout(left);
   leftLay->setContentsMargins(0, 0, 0, 0);
@@ -98,6 +119,7 @@ DriveConsole::DriveConsole(QWidget* parent)
   leftLay->addWidget(buildControls());
   leftLay->addWidget(buildSettings());
   leftLay->addWidget(buildSimFaults());
+  leftLay->addWidget(buildSimPlant());
   leftLay->addStretch(1);
   auto* scroll = new QScrollArea(this);
   scroll->setObjectName(QStringLiteral("consoleScroll"));
@@ -126,8 +148,18 @@ DriveConsole::DriveConsole(QWidget* parent)
   logHeader->addWidget(label(QT_TR_NOOP("Event log")), 1);
   logHeader->addWidget(saveLog);
 
+  calibrate_ = new CalibrationPage(adapter_, this);
+  views_ = new QTabWidget(this);
+  views_->setObjectName(QStringLiteral("driveViews"));
+  views_->setDocumentMode(true);
+  views_->addTab(plot_, QString());
+  views_->addTab(calibrate_, QString());
+  connect(calibrate_, &CalibrationPage::startRequested, this, &DriveConsole::startPlan);
+  connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
+  retranslatePlot();
+
   auto* right = new QVBoxLayout;
-  right->addWidget(plot_, 3);
+  right->addWidget(views_, 3);
   right->addLayout(logHeader);
   right->addWidget(log_, 2);
 
@@ -149,6 +181,8 @@ DriveConsole::DriveConsole(QWidget* parent)
     plot_->yAxis2->rescale(true);
     plot_->yAxis->scaleRange(1.08);
     plot_->yAxis2->scaleRange(1.2);
+    swingRect_->axis(QCPAxis::atLeft)->rescale(true);
+    swingRect_->axis(QCPAxis::atLeft)->scaleRange(1.15);
     plot_->replot(QCustomPlot::rpQueuedReplot);
   });
 
@@ -448,6 +482,24 @@ void DriveConsole::setupPlot() {
   }
   QCPGraph* sp = plot_->addGraph(plot_->xAxis, plot_->yAxis2);
   sp->setPen(QPen(theme::kSpacingError, 1.5));
+  // Below the positions, on the same time axis: trolley 1's rope swing, the preview's
+  // prediction and what its sensor measures (drives with a sensor only).
+  swingRect_ = new QCPAxisRect(plot_);
+  plot_->plotLayout()->addElement(1, 0, swingRect_);
+  swingRect_->setRangeDrag(Qt::Horizontal);
+  connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged),
+          swingRect_->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
+  QCPGraph* pred =
+      plot_->addGraph(swingRect_->axis(QCPAxis::atBottom), swingRect_->axis(QCPAxis::atLeft));
+  pred->setPen(QPen(theme::kTrolley1, 1.5, theme::kPredictionStyle));
+  QCPGraph* meas =
+      plot_->addGraph(swingRect_->axis(QCPAxis::atBottom), swingRect_->axis(QCPAxis::atLeft));
+  meas->setPen(QPen(theme::kMarker, 2, theme::kMeasuredStyle));
+  auto* margins = new QCPMarginGroup(plot_);
+  plot_->axisRect()->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+  swingRect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+  swingRect_->axis(QCPAxis::atRight)->setVisible(true);
+  swingRect_->axis(QCPAxis::atRight)->setTickLabels(false);
   plot_->yAxis2->setVisible(true);
   plot_->legend->setVisible(true);
   QFont lf = font();
@@ -458,14 +510,15 @@ void DriveConsole::setupPlot() {
   // starts high on the left, x1 ends low on the right, the spacing error wanders).
   plot_->axisRect()->insetLayout()->take(plot_->legend);
   auto* below = new QCPLayoutGrid;
-  plot_->plotLayout()->addElement(1, 0, below);
+  plot_->plotLayout()->addElement(2, 0, below);
   below->setMargins(QMargins(5, 0, 5, 4));
   below->addElement(0, 0, plot_->legend);
   // Two to a row: in one row the legend alone would widen the console past a 1280 px screen.
   plot_->legend->setWrap(2);
   plot_->legend->setFillOrder(QCPLegend::foColumnsFirst);
   plot_->legend->setBorderPen(Qt::NoPen);
-  plot_->plotLayout()->setRowStretchFactor(1, 0.001);
+  plot_->plotLayout()->setRowStretchFactor(1, 0.6);
+  plot_->plotLayout()->setRowStretchFactor(2, 0.001);
   plot_->xAxis->setRange(0, 10);
   plot_->yAxis->setRange(0, 10);
   plot_->yAxis2->setRange(-1, 1);
@@ -480,6 +533,15 @@ void DriveConsole::retranslatePlot() {
   plot_->xAxis->setLabel(tr("time into the move [s]"));
   plot_->yAxis->setLabel(tr("trolley position [m]"));
   plot_->yAxis2->setLabel(tr("spacing error [mm]"));
+  plot_->graph(predictedSwingGraph())->setName(tr("θ1 predicted"));
+  plot_->graph(measuredSwingGraph())->setName(tr("θ1 measured"));
+  swingRect_->axis(QCPAxis::atLeft)->setLabel(tr("θ1 swing [deg]"));
+  if (views_) {
+    views_->setTabText(0, tr("Live plot"));
+    views_->setTabText(1, tr("Calibrate"));
+    views_->setTabToolTip(1, tr("Commissioning: a test move, the free swing identified, every "
+                                "shaper ranked on the crane as it is"));
+  }
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -657,6 +719,9 @@ void DriveConsole::settingsEdited() {
 void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
                            const SimMetrics& predicted) {
   config_ = c;
+  calibrate_->setCase(c);
+  // Unchecked, the plant is the case's crane: the fields show it.
+  if (!plantDiffers_->isChecked()) plantFields_[0]->setValue(c.crane.rope_length);
   shaped_ = std::move(shaped_displacement);
   predicted_ = predicted;
   // The built-in rig is set up for the crane's spacing so trolley 2 stands where the plan
@@ -676,6 +741,7 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
 void DriveConsole::setCaseReadiness(const QStringList& reasons) {
   if (reasons == case_reasons_) return;
   case_reasons_ = reasons;
+  calibrate_->setCaseReadiness(reasons);
   refresh();
 }
 
@@ -888,6 +954,7 @@ void DriveConsole::refresh() {
   stopButton_->setEnabled(canStop());
   resetButton_->setEnabled(canFaultReset());
   settingsBox_->setEnabled(st == ControllerState::Disconnected);
+  plantBox_->setEnabled(st == ControllerState::Disconnected);
   bool anySim = false;
   for (int i = 0; i < 2; ++i) anySim = anySim || adapter_->simModel(i);
   simBox_->setEnabled(anySim && st != ControllerState::Disconnected);
@@ -1003,6 +1070,16 @@ void DriveConsole::onSamples(const QVector<DriveSample>& batch) {
       plot_->graph(2 * i + 1)->addData(d.t_s, d.actual_m[static_cast<std::size_t>(i)]);
     }
     plot_->graph(4)->addData(d.t_s, d.spacing_error_m * 1e3);
+    // From the first reading of the move, as the prediction is from rest: a sensor's bias and
+    // the rope's inclination at rest drop out.
+    const double th = d.theta_meas_deg[0];
+    if (std::isfinite(th)) {
+      if (!have_theta0_) {
+        theta0_ = th;
+        have_theta0_ = true;
+      }
+      plot_->graph(measuredSwingGraph())->addData(d.t_s, th - theta0_);
+    }
   }
   if (!replot_.isActive()) replot_.start();
 }
@@ -1071,10 +1148,22 @@ void DriveConsole::connectDrives() {
   // The form's settings apply to a connect from Disconnected; a reconnect (after a link loss)
   // keeps the drives it has.
   QString error;
-  if (adapter_->snapshot().state == ControllerState::Disconnected &&
-      !adapter_->setDrivesConfig(drivesConfig(), &error)) {
-    appendLog(tr("Connect refused: %1").arg(error), true);
-    return;
+  if (adapter_->snapshot().state == ControllerState::Disconnected) {
+    DrivesConfig cfg = drivesConfig();
+    // A plant whose trolleys hang at another spacing than the case's: trolley 2 of the
+    // built-in rig stands that much further out.
+    if (plantDiffers_->isChecked() && cfg.drives[1].transport == Transport::Sim)
+      cfg.drives[1].sim.initial_position_m += plantFields_[1]->value();
+    try {
+      adapter_->setSimPlant(simPlant());
+    } catch (const std::exception& e) {
+      appendLog(tr("Connect refused: the simulated plant: %1").arg(fromStd(e.what())), true);
+      return;
+    }
+    if (!adapter_->setDrivesConfig(cfg, &error)) {
+      appendLog(tr("Connect refused: %1").arg(error), true);
+      return;
+    }
   }
   worst_lateness_ms_ = 0;
   adapter_->connectDrives();
@@ -1108,11 +1197,77 @@ void DriveConsole::startMove() {
     return;
   }
   const MotionPlan plan = *currentPlan();
+  startPlan(plan, predicted_t_, predicted_theta_);
+}
+
+void DriveConsole::startPlan(const MotionPlan& plan, const QVector<double>& t_s,
+                             const QVector<double>& theta1_deg) {
   for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
+  plot_->graph(predictedSwingGraph())->setData(t_s, theta1_deg);
+  have_theta0_ = false;
   plot_->xAxis->setRange(0, std::max(1.0, plan.duration_s()));
+  swingRect_->axis(QCPAxis::atLeft)->rescale(true);
   plot_->replot();
   appendLog(tr("Start: %1").arg(planSummary(plan)));
   adapter_->start(plan);
+}
+
+void DriveConsole::setPredictedSwing(const QVector<double>& t_s,
+                                     const QVector<double>& theta1_deg) {
+  predicted_t_ = t_s;
+  predicted_theta_ = theta1_deg;
+}
+
+QWidget* DriveConsole::buildSimPlant() {
+  plantBox_ = group(QT_TR_NOOP("Simulated plant (applied at the next connect)"));
+  plantBox_->setObjectName(QStringLiteral("simPlantBox"));
+  auto* grid = new QGridLayout(plantBox_);
+  plantDiffers_ = new QCheckBox(this);
+  plantDiffers_->setObjectName(QStringLiteral("plantDiffersCheck"));
+  remember(plantDiffers_, QT_TR_NOOP("Plant differs from the case"), Kind::Text);
+  tip(plantDiffers_,
+      QT_TR_NOOP("The built-in simulated crane as it really is, unlike the case (as "
+                 "dualcrane-drivesim's --set, --swing-damping, --sensor-noise-deg and "
+                 "--sensor-bias-deg): what a calibration should find"));
+  grid->addWidget(plantDiffers_, 0, 0, 1, 2);
+  struct Range {
+    double lo, hi, step;
+    int decimals;
+  };
+  const Range ranges[5] = {{0.5, 100.0, 0.1, 3},
+                           {-5.0, 5.0, 0.05, 3},
+                           {0.0, kMaxSwingDamping, 0.005, 3},
+                           {0.0, kMaxSensorNoiseDeg, 0.01, 3},
+                           {-kMaxSensorBiasDeg, kMaxSensorBiasDeg, 0.1, 3}};
+  for (std::size_t k = 0; k < 5; ++k) {
+    auto* sb = new QDoubleSpinBox(this);
+    sb->setObjectName(QStringLiteral("plantField%1").arg(k));
+    sb->setRange(ranges[k].lo, ranges[k].hi);
+    sb->setSingleStep(ranges[k].step);
+    sb->setDecimals(ranges[k].decimals);
+    sb->setValue(k == 0 ? CraneParams{}.rope_length : 0.0);
+    plantFields_[k] = sb;
+    grid->addWidget(label(kPlantLabels[k]), static_cast<int>(k) + 1, 0);
+    grid->addWidget(sb, static_cast<int>(k) + 1, 1);
+  }
+  auto enable = [this] {
+    for (QDoubleSpinBox* sb : plantFields_) sb->setEnabled(plantDiffers_->isChecked());
+  };
+  connect(plantDiffers_, &QCheckBox::toggled, this, enable);
+  enable();
+  return plantBox_;
+}
+
+SimPlant DriveConsole::simPlant() const {
+  SimPlant p;
+  if (config_) p.crane = config_->crane;
+  if (plantDiffers_->isChecked()) {
+    p.crane.rope_length = plantFields_[0]->value();
+    p.options.swing_damping = plantFields_[2]->value();
+    p.sensor_noise_deg = plantFields_[3]->value();
+    p.sensor_bias_deg = plantFields_[4]->value();
+  }
+  return p;
 }
 
 void DriveConsole::stop() {

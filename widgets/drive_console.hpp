@@ -21,6 +21,7 @@
 
 class QComboBox;
 class QCustomPlot;
+class QCPAxisRect;
 class QDoubleSpinBox;
 class QFrame;
 class QGroupBox;
@@ -32,8 +33,12 @@ class QPlainTextEdit;
 class QPushButton;
 class QSpinBox;
 class QStackedWidget;
+class QTabWidget;
+class QCheckBox;
 
 namespace dualcrane {
+
+class CalibrationPage;
 
 // The operator's console for the two trolley drives: connection settings (the built-in
 // simulated drives by default), connect / arm / disarm / start / stop / fault reset enabled
@@ -53,6 +58,9 @@ class DriveConsole : public QWidget {
   // x1_start trolley 1's actual position when known; `predicted` is what the preview's
   // simulation of this move gives (the chosen shaper's run). Re-runs the plan check.
   void setPlan(const Config& c, TrajectoryPtr shaped_displacement, const SimMetrics& predicted);
+  // The preview's θ1 swing for the plan [deg, from rest] over the plan's time: the live plot
+  // overlays the measured swing on it during a move.
+  void setPredictedSwing(const QVector<double>& t_s, const QVector<double>& theta1_deg);
   // Why the case behind the plan is not the one the operator committed (a refused field, an
   // edit not applied yet, a preview not computed yet), one reason per entry; empty = it is.
   // Arm and Start stay locked while there is any.
@@ -67,6 +75,17 @@ class DriveConsole : public QWidget {
   drivers::DrivesConfig drivesConfig() const;  // as currently edited
 
   DriveAdapter* adapter() const { return adapter_; }
+  CalibrationPage* calibrationPage() const { return calibrate_; }
+  QTabWidget* viewTabs() const { return views_; }
+  QCustomPlot* livePlot() const { return plot_; }
+  // The live plot's θ1 swing graphs: the prediction and what trolley 1's sensor measured.
+  int predictedSwingGraph() const { return 5; }
+  int measuredSwingGraph() const { return 6; }
+  // The crane the built-in simulated drives hang at the next connect: the case's crane, or
+  // with the "plant differs" panel's values when it is checked.
+  drivers::SimPlant simPlant() const;
+  QCheckBox* plantDiffersCheck() const { return plantDiffers_; }
+  QDoubleSpinBox* plantField(int i) const { return plantFields_[static_cast<std::size_t>(i)]; }
   // The plan Start would send now and the check shown for it.
   std::optional<drivers::MotionPlan> currentPlan() const;
   const std::vector<drivers::Violation>& violations() const { return violations_; }
@@ -97,6 +116,10 @@ class DriveConsole : public QWidget {
   void arm();
   void disarm();
   void startMove();
+  // Starts a plan that is not the case's (the calibration's test move), the live plot
+  // following it over `predicted` θ1 swing.
+  void startPlan(const dualcrane::drivers::MotionPlan& plan, const QVector<double>& t_s,
+                 const QVector<double>& theta1_deg);
   void stop();
   // Quick stop of both drives at once, from any state (the main window's E-STOP).
   void emergencyStop();
@@ -153,6 +176,7 @@ class DriveConsole : public QWidget {
   QWidget* buildControls();
   QWidget* buildStatus();
   QWidget* buildSimFaults();
+  QWidget* buildSimPlant();
   void setupPlot();
   void loadIntoUi(const drivers::DrivesConfig& cfg);
   void settingsEdited();
@@ -216,6 +240,16 @@ class DriveConsole : public QWidget {
   QLabel* stopLabel_ = nullptr;
   QLabel* lateLabel_ = nullptr;
   QCustomPlot* plot_ = nullptr;
+  QCPAxisRect* swingRect_ = nullptr;
+  QTabWidget* views_ = nullptr;
+  CalibrationPage* calibrate_ = nullptr;
+  QGroupBox* plantBox_ = nullptr;
+  QCheckBox* plantDiffers_ = nullptr;
+  // rope length [m], spacing offset [m], swing damping, sensor noise [deg], sensor bias [deg]
+  std::array<QDoubleSpinBox*, 5> plantFields_{};
+  QVector<double> predicted_t_, predicted_theta_;
+  double theta0_ = 0;
+  bool have_theta0_ = false;
   QPlainTextEdit* log_ = nullptr;
   QTimer replot_;
 };

@@ -27,6 +27,7 @@
 #include <QVBoxLayout>
 
 #include "animation_view.hpp"
+#include "calibration_page.hpp"
 #include "comparison_table.hpp"
 #include "design_panel.hpp"
 #include "drive_adapter.hpp"
@@ -120,6 +121,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     connect(e, &FieldEditor::inputStateChanged, this, &MainWindow::updateReadiness);
   }
   connect(drives_, &DriveConsole::operatingChanged, this, &MainWindow::setCaseLocked);
+  connect(drives_->calibrationPage(), &CalibrationPage::applyRequested, this,
+          &MainWindow::applyCalibration);
   connect(tabs_, &QTabWidget::currentChanged, this, &MainWindow::onTabChanged);
 
   estop_keys_ = new EmergencyKeyFilter(this);

@@ -150,6 +150,7 @@ class MainWindow : public QMainWindow {
   void showAbout();
   // main_window_preview.cpp: edit -> check -> preview -> show
   void onEdited();
+  void applyCalibration(const CraneParams& plant, ShaperType shaper);
   void applyIssues();
   void showPreview(const PreviewPtr& r);
   void onPreviewFailed(const QString& field, const QString& message);

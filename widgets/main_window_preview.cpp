@@ -19,6 +19,7 @@
 #include "parameter_panel.hpp"
 #include "preview_controller.hpp"
 #include "robustness_panel.hpp"
+#include "run_series.hpp"
 #include "sensitivity_plot.hpp"
 #include "swing_plot.hpp"
 #include "tension_plot.hpp"
@@ -68,6 +69,25 @@ void MainWindow::onEdited() {
   setWindowModified(true);
   updateStatus();
   updateReadiness();
+}
+
+void MainWindow::applyCalibration(const CraneParams& plant, ShaperType shaper) {
+  // The editors' own path: the design panel takes the plant and the shaper as if typed, then
+  // the edit is checked, previewed and marks the case modified.
+  if (case_locked_) {
+    drives_->note(tr("Calibration not applied: the case is locked while the drives are armed; "
+                     "disarm first."),
+                  true);
+    return;
+  }
+  Config c = editedConfig();
+  c.design = plant;
+  c.shaper.type = shaper;
+  design_panel_->setConfig(c);
+  onEdited();
+  drives_->note(tr("Calibration applied: design for rope length %1 m, shaper %2.")
+                    .arg(plant.rope_length, 0, 'f', 3)
+                    .arg(shaper_display_name(shaper)));
 }
 
 void MainWindow::applyIssues() {
@@ -140,6 +160,11 @@ void MainWindow::updateHiddenTabs() {
   if (drives_dirty_ && current && current->isAncestorOf(drives_)) {
     drives_dirty_ = false;
     drives_->setPlan(shown_->config, shown_->shaped.shaped, shown_->shaped.sim.metrics);
+    const SimResult& sim = shown_->shaped.sim;
+    const double eq = sim.equilibrium.theta1;
+    drives_->setPredictedSwing(run_times(sim), run_column(sim, [eq](const SimSample& k) {
+                                 return (k.theta1 - eq) * kDegPerRad;
+                               }));
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include "cmd_run_session.hpp"
 #include "common.hpp"
+#include "dualcrane/drivers/calibration.hpp"
 #include "dualcrane/identify.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/run_record.hpp"
@@ -38,74 +39,24 @@ struct CalibrateArgs {
   double min_swing_deg = 1.0;
 };
 
-// The test move: unshaped trapezoid at a fraction of the slower drive's limits, so the swing it
-// excites comes from the move and the drives follow it without hitting a limit.
-constexpr double kLimitFraction = 0.6;
-
-MoveSpec test_move(const drv::DrivesConfig& d, double distance) {
-  MoveSpec m;
-  m.profile = MoveProfile::Trapezoid;
-  m.distance = distance;
-  m.max_velocity =
-      kLimitFraction * std::min(d.drives[0].limits.max_speed_m_s, d.drives[1].limits.max_speed_m_s);
-  m.max_acceleration = kLimitFraction * std::min(d.drives[0].limits.max_acceleration_m_s2,
-                                                 d.drives[1].limits.max_acceleration_m_s2);
-  return m;
-}
-
-// The residual swing the config's model predicts for an unshaped test move [deg].
-double predicted_residual_deg(const Config& c, const MoveSpec& m) {
-  Config e = c;
-  e.move = m;
-  e.shaper.type = ShaperType::Unshaped;
-  e.design.reset();
-  e.simulation.record_samples = false;
-  return run_case(e).sim.metrics.theta1_res * kRadToDeg;
-}
-
-struct Room {
-  double plus = 0, minus = 0;  // how far both trolleys may travel each way [m]
-};
-Room travel_room(const drv::DrivesConfig& d, const std::array<double, 2>& x) {
-  Room r{1e300, 1e300};
-  for (std::size_t i = 0; i < 2; ++i) {
-    r.plus = std::min(r.plus, d.drives[i].limits.travel_max_m - x[i]);
-    r.minus = std::min(r.minus, x[i] - d.drives[i].limits.travel_min_m);
-  }
-  return r;
-}
-
-// The shortest test distance (toward the side with more room) whose predicted residual swing is
-// at least `min_swing_deg`: the residual of an unshaped move oscillates with its length, so a
-// grid is scanned rather than a formula trusted.
+// The test move and its distance are the studio's too (drivers/calibration.hpp); here a
+// distance that excites too little is a warning on stderr.
 double choose_distance(const Config& c, const drv::DrivesConfig& d, const std::array<double, 2>& x,
                        double min_swing_deg) {
-  const Room room = travel_room(d, x);
-  const double sign = room.plus >= room.minus ? 1.0 : -1.0;
-  const double span = 0.9 * std::max(room.plus, room.minus);
-  if (!(span > 0.05)) {
-    throw InputError("--distance", "the trolleys stand at their travel limits (room " +
-                                       figure_text(room.plus, 3) + " m forward, " +
-                                       figure_text(room.minus, 3) +
-                                       " m back): move them inward, or give --distance");
-  }
-  constexpr int kSteps = 60;
-  double best = span, best_res = -1;
-  for (int k = 1; k <= kSteps; ++k) {
-    const double dist = span * k / kSteps;
-    const double res = predicted_residual_deg(c, test_move(d, sign * dist));
-    if (res >= min_swing_deg) return sign * dist;
-    if (res > best_res) {
-      best_res = res;
-      best = dist;
+  try {
+    const drv::TestDistance t = drv::choose_test_distance(c, d, x, min_swing_deg);
+    if (!t.reaches_min_swing) {
+      std::fprintf(stderr,
+                   "dualcrane calibrate: warning: no test move within the travel excites %s deg; "
+                   "using %s m (predicted %s deg)\n",
+                   number_text(min_swing_deg).c_str(),
+                   figure_text(std::abs(t.distance_m), 3).c_str(),
+                   figure_text(t.predicted_residual_deg, 3).c_str());
     }
+    return t.distance_m;
+  } catch (const InputError& e) {
+    throw InputError(e.field(), std::string(e.what()) + ", or give --distance");
   }
-  std::fprintf(stderr,
-               "dualcrane calibrate: warning: no test move within the travel excites %s deg; "
-               "using %s m (predicted %s deg)\n",
-               number_text(min_swing_deg).c_str(), figure_text(best, 3).c_str(),
-               figure_text(best_res, 3).c_str());
-  return sign * best;
 }
 
 std::string default_log_path() {
@@ -122,9 +73,8 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
   const std::vector<std::string> inputs = {a.config.path, a.drives};
   if (!a.write.empty()) check_output_file(a.write, OutputFile{"--write", inputs});
   const std::string log = a.log.empty() ? default_log_path() : a.log;
-  const double period = compute_periods(c.crane).linearized_s;
   // Free swing after the move: enough periods for the fit to separate period from damping.
-  const double record_s = a.record_s ? *a.record_s : std::max(30.0, 6 * period);
+  const double record_s = a.record_s ? *a.record_s : drv::calibration_record_s(c.crane);
 
   RunRequest req;
   req.who = "calibrate";
@@ -140,7 +90,7 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
   req.make_plan = [&](const drv::Snapshot& s0) {
     const std::array<double, 2> x{s0.drives[0].actual_position_m, s0.drives[1].actual_position_m};
     const double dist = a.distance ? *a.distance : choose_distance(c, drives, x, a.min_swing_deg);
-    move = test_move(drives, dist);
+    move = drv::test_move(drives, dist);
     if (!json) {
       std::printf(
           "test move: unshaped trapezoid, %s m at %s m/s, %s m/s^2; then %s s of free "
@@ -149,9 +99,7 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
           figure_text(move->max_acceleration, 3).c_str(), figure_text(record_s, 3).c_str());
       std::fflush(stdout);
     }
-    auto plan = drv::make_tandem_plan(make_trajectory(*move), x[0], x[1] - x[0], c.crane);
-    plan.hold_s = record_s;
-    return plan;
+    return drv::calibration_plan(*move, x, c.crane, record_s);
   };
   const RunOutcome o = perform_run(req);
   if (!o.completed) {

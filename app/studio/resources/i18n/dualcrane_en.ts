@@ -819,6 +819,66 @@
             <source>&lt;b&gt;%1 latched&lt;/b&gt;: Fault reset to go on</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Rope length [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Spacing offset [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Swing damping ζ</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Sensor noise σ [deg]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Sensor bias [deg]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 predicted</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 measured</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 swing [deg]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Live plot</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibrate</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Commissioning: a test move, the free swing identified, every shaper ranked on the crane as it is</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Connect refused: the simulated plant: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Simulated plant (applied at the next connect)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plant differs from the case</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The built-in simulated crane as it really is, unlike the case (as dualcrane-drivesim&apos;s --set, --swing-damping, --sensor-noise-deg and --sensor-bias-deg): what a calibration should find</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>
@@ -980,6 +1040,10 @@
         </message>
         <message>
             <source>not while %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>swing limit</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1566,6 +1630,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Pick a preset (File ▸ Open preset) or open a case; the preview updates as you edit; the Drives tab runs the simulated crane.</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Calibration not applied: the case is locked while the drives are armed; disarm first.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration applied: design for rope length %1 m, shaper %2.</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::MetricsPanel</name>
@@ -1813,6 +1885,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>S-curve (jerk-limited)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Custom</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Impulses given in the config (shaper.times, shaper.amplitudes), e.g. from dualcrane design.</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -2150,6 +2230,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>%1, %2 shaper (design at nominal)</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Custom</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::SensitivityPlot</name>
@@ -2291,6 +2375,237 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>unshaped ends %1 s</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::CalibrationPage</name>
+        <message>
+            <source>a calibration is in progress</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the drives must be armed (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no valid case yet</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>trolley 1 has no swing sensor configured, so the swing cannot be measured (the built-in simulated drives and the shipped drivesim files have one)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>An unshaped test move, then the free swing recorded and identified</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Locked: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The case is locked while the drives are armed: disarm first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Design for the identified plant with the recommended shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Ready: the test move can run.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Not ready to calibrate: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not started: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Choosing the test move…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no test move: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not started: the drives are no longer armed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>(no test move within the travel is predicted to leave %1°; the identification may refuse)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the test move did not complete (%1): nothing identified</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the test move wrote no run log: nothing to identify</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Identifying the swing and ranking the shapers…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>nothing identified: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Identified. Recommended: %1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Identified; no shaper meets the threshold.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;Period&lt;/b&gt; %1 ± %2 s (natural %3 s; the case&apos;s model: %4 s)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;Damping&lt;/b&gt; ζ = %1 ± %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;Rope length&lt;/b&gt; %1 m explains it (the case: %2 m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Amplitude %1°, fit RMS %2°, %3 readings from %4 s to %5 s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 ✔ recommended</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>nothing to apply: no calibration with a recommended shaper yet</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Run test move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Apply to the case</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export CSV…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export report…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Residual</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Worst over ± period</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Delay</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 predicted by the case&apos;s model</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 measured</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 fitted (free swing)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>time into the test move [s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 swing [deg]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>There is no calibration result to export yet.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration report</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Case: rope length %1 m, trolley spacing %2 m, period %3 s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Identified: period %1 ± %2 s, damping %3 ± %4</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plant: rope length %1 m explains the natural period %2 s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export calibration CSV</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>CSV files (*.csv)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration CSV written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration CSV not written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export calibration report</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>PDF document (*.pdf);;PNG image (*.png)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration report written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration report not written: %1</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -823,6 +823,66 @@
             <source>&lt;b&gt;%1 latched&lt;/b&gt;: Fault reset to go on</source>
             <translation>&lt;b&gt;%1 已锁存&lt;/b&gt;：故障复位后才能继续</translation>
         </message>
+        <message>
+            <source>Rope length [m]</source>
+            <translation>绳长 [m]</translation>
+        </message>
+        <message>
+            <source>Spacing offset [m]</source>
+            <translation>间距偏差 [m]</translation>
+        </message>
+        <message>
+            <source>Swing damping ζ</source>
+            <translation>摆动阻尼 ζ</translation>
+        </message>
+        <message>
+            <source>Sensor noise σ [deg]</source>
+            <translation>传感器噪声 σ [deg]</translation>
+        </message>
+        <message>
+            <source>Sensor bias [deg]</source>
+            <translation>传感器偏置 [deg]</translation>
+        </message>
+        <message>
+            <source>θ1 predicted</source>
+            <translation>θ1 预测</translation>
+        </message>
+        <message>
+            <source>θ1 measured</source>
+            <translation>θ1 实测</translation>
+        </message>
+        <message>
+            <source>θ1 swing [deg]</source>
+            <translation>θ1 摆角 [deg]</translation>
+        </message>
+        <message>
+            <source>Live plot</source>
+            <translation>实时曲线</translation>
+        </message>
+        <message>
+            <source>Calibrate</source>
+            <translation>标定</translation>
+        </message>
+        <message>
+            <source>Commissioning: a test move, the free swing identified, every shaper ranked on the crane as it is</source>
+            <translation>调试：一次试验运动，辨识自由摆动，在实际起重机上对每个整形器排序</translation>
+        </message>
+        <message>
+            <source>Connect refused: the simulated plant: %1</source>
+            <translation>连接被拒绝：仿真对象：%1</translation>
+        </message>
+        <message>
+            <source>Simulated plant (applied at the next connect)</source>
+            <translation>仿真对象（下次连接时生效）</translation>
+        </message>
+        <message>
+            <source>Plant differs from the case</source>
+            <translation>对象与工况不同</translation>
+        </message>
+        <message>
+            <source>The built-in simulated crane as it really is, unlike the case (as dualcrane-drivesim&apos;s --set, --swing-damping, --sensor-noise-deg and --sensor-bias-deg): what a calibration should find</source>
+            <translation>内置仿真起重机的真实参数，与工况不同（相当于 dualcrane-drivesim 的 --set、--swing-damping、--sensor-noise-deg 和 --sensor-bias-deg）：标定应当找出的结果</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>
@@ -985,6 +1045,10 @@
         <message>
             <source>not while %1</source>
             <translation>%1时不可</translation>
+        </message>
+        <message>
+            <source>swing limit</source>
+            <translation>摆角限值</translation>
         </message>
     </context>
     <context>
@@ -1572,6 +1636,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Pick a preset (File ▸ Open preset) or open a case; the preview updates as you edit; the Drives tab runs the simulated crane.</source>
             <translation>选择一个预设（文件 ▸ 打开预设）或打开一个工况；预览随编辑实时更新；在“驱动器”选项卡中运行模拟吊车。</translation>
         </message>
+        <message>
+            <source>Calibration not applied: the case is locked while the drives are armed; disarm first.</source>
+            <translation>标定未应用：驱动器使能期间工况被锁定；请先解除使能。</translation>
+        </message>
+        <message>
+            <source>Calibration applied: design for rope length %1 m, shaper %2.</source>
+            <translation>标定已应用：按绳长 %1 m 设计，整形器 %2。</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::MetricsPanel</name>
@@ -1820,6 +1892,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>S-curve (jerk-limited)</source>
             <translation>S 曲线（限加加速度）</translation>
+        </message>
+        <message>
+            <source>Custom</source>
+            <translation>自定义</translation>
+        </message>
+        <message>
+            <source>Impulses given in the config (shaper.times, shaper.amplitudes), e.g. from dualcrane design.</source>
+            <translation>配置中给出的脉冲（shaper.times、shaper.amplitudes），例如来自 dualcrane design。</translation>
         </message>
     </context>
     <context>
@@ -2154,6 +2234,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>%1, %2 shaper (design at nominal)</source>
             <translation>%1，%2 整形器（设计为标称值）</translation>
         </message>
+        <message>
+            <source>Custom</source>
+            <translation>自定义</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::SensitivityPlot</name>
@@ -2296,6 +2380,237 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>unshaped ends %1 s</source>
             <translation>未整形运动于 %1 s 结束</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::CalibrationPage</name>
+        <message>
+            <source>a calibration is in progress</source>
+            <translation>标定正在进行</translation>
+        </message>
+        <message>
+            <source>the drives must be armed (%1)</source>
+            <translation>驱动器必须已使能（%1）</translation>
+        </message>
+        <message>
+            <source>no valid case yet</source>
+            <translation>尚无有效工况</translation>
+        </message>
+        <message>
+            <source>trolley 1 has no swing sensor configured, so the swing cannot be measured (the built-in simulated drives and the shipped drivesim files have one)</source>
+            <translation>小车 1 未配置摆角传感器，无法测量摆动（内置仿真驱动器和随附的 drivesim 文件都有）</translation>
+        </message>
+        <message>
+            <source>An unshaped test move, then the free swing recorded and identified</source>
+            <translation>一次未整形的试验运动，随后记录并辨识自由摆动</translation>
+        </message>
+        <message>
+            <source>Locked: %1</source>
+            <translation>已锁定：%1</translation>
+        </message>
+        <message>
+            <source>The case is locked while the drives are armed: disarm first</source>
+            <translation>驱动器使能期间工况被锁定：请先解除使能</translation>
+        </message>
+        <message>
+            <source>Design for the identified plant with the recommended shaper</source>
+            <translation>按辨识出的对象和推荐的整形器设计</translation>
+        </message>
+        <message>
+            <source>Ready: the test move can run.</source>
+            <translation>就绪：可以运行试验运动。</translation>
+        </message>
+        <message>
+            <source>Not ready to calibrate: %1</source>
+            <translation>无法标定：%1</translation>
+        </message>
+        <message>
+            <source>Calibration: %1</source>
+            <translation>标定：%1</translation>
+        </message>
+        <message>
+            <source>not started: %1</source>
+            <translation>未启动：%1</translation>
+        </message>
+        <message>
+            <source>Choosing the test move…</source>
+            <translation>正在选择试验运动…</translation>
+        </message>
+        <message>
+            <source>no test move: %1</source>
+            <translation>无试验运动：%1</translation>
+        </message>
+        <message>
+            <source>not started: the drives are no longer armed</source>
+            <translation>未启动：驱动器已不再使能</translation>
+        </message>
+        <message>
+            <source>Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded…</source>
+            <translation>试验运动：未整形梯形，%1 m，%2 m/s，%3 m/s²；随后记录 %4 s 自由摆动…</translation>
+        </message>
+        <message>
+            <source>(no test move within the travel is predicted to leave %1°; the identification may refuse)</source>
+            <translation>（行程内没有预计能留下 %1° 摆动的试验运动；辨识可能被拒绝）</translation>
+        </message>
+        <message>
+            <source>the test move did not complete (%1): nothing identified</source>
+            <translation>试验运动未完成（%1）：未辨识任何结果</translation>
+        </message>
+        <message>
+            <source>the test move wrote no run log: nothing to identify</source>
+            <translation>试验运动未写入运行日志：无可辨识内容</translation>
+        </message>
+        <message>
+            <source>Identifying the swing and ranking the shapers…</source>
+            <translation>正在辨识摆动并对整形器排序…</translation>
+        </message>
+        <message>
+            <source>nothing identified: %1</source>
+            <translation>未辨识：%1</translation>
+        </message>
+        <message>
+            <source>Identified. Recommended: %1.</source>
+            <translation>已辨识。推荐：%1。</translation>
+        </message>
+        <message>
+            <source>Identified; no shaper meets the threshold.</source>
+            <translation>已辨识；没有整形器满足阈值。</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Period&lt;/b&gt; %1 ± %2 s (natural %3 s; the case&apos;s model: %4 s)</source>
+            <translation>&lt;b&gt;周期&lt;/b&gt; %1 ± %2 s（固有 %3 s；工况模型：%4 s）</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Damping&lt;/b&gt; ζ = %1 ± %2</source>
+            <translation>&lt;b&gt;阻尼&lt;/b&gt; ζ = %1 ± %2</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Rope length&lt;/b&gt; %1 m explains it (the case: %2 m)</source>
+            <translation>&lt;b&gt;绳长&lt;/b&gt; %1 m 可解释该周期（工况：%2 m）</translation>
+        </message>
+        <message>
+            <source>Amplitude %1°, fit RMS %2°, %3 readings from %4 s to %5 s</source>
+            <translation>幅值 %1°，拟合均方根 %2°，%3 个读数，%4 s 至 %5 s</translation>
+        </message>
+        <message>
+            <source>%1 ✔ recommended</source>
+            <translation>%1 ✔ 推荐</translation>
+        </message>
+        <message>
+            <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
+            <translation>标定：%1 绳长 %2 m 可解释周期 %3 s。</translation>
+        </message>
+        <message>
+            <source>nothing to apply: no calibration with a recommended shaper yet</source>
+            <translation>无可应用内容：尚无带推荐整形器的标定结果</translation>
+        </message>
+        <message>
+            <source>Run test move</source>
+            <translation>运行试验运动</translation>
+        </message>
+        <message>
+            <source>Apply to the case</source>
+            <translation>应用到工况</translation>
+        </message>
+        <message>
+            <source>Export CSV…</source>
+            <translation>导出 CSV…</translation>
+        </message>
+        <message>
+            <source>Export report…</source>
+            <translation>导出报告…</translation>
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation>整形器</translation>
+        </message>
+        <message>
+            <source>Residual</source>
+            <translation>残余</translation>
+        </message>
+        <message>
+            <source>Worst over ± period</source>
+            <translation>周期 ± 范围内最差</translation>
+        </message>
+        <message>
+            <source>Delay</source>
+            <translation>延迟</translation>
+        </message>
+        <message>
+            <source>θ1 predicted by the case&apos;s model</source>
+            <translation>工况模型预测的 θ1</translation>
+        </message>
+        <message>
+            <source>θ1 measured</source>
+            <translation>θ1 实测</translation>
+        </message>
+        <message>
+            <source>θ1 fitted (free swing)</source>
+            <translation>θ1 拟合（自由摆动）</translation>
+        </message>
+        <message>
+            <source>time into the test move [s]</source>
+            <translation>试验运动时间 [s]</translation>
+        </message>
+        <message>
+            <source>θ1 swing [deg]</source>
+            <translation>θ1 摆角 [deg]</translation>
+        </message>
+        <message>
+            <source>There is no calibration result to export yet.</source>
+            <translation>尚无可导出的标定结果。</translation>
+        </message>
+        <message>
+            <source>Calibration report</source>
+            <translation>标定报告</translation>
+        </message>
+        <message>
+            <source>Case: rope length %1 m, trolley spacing %2 m, period %3 s</source>
+            <translation>工况：绳长 %1 m，小车间距 %2 m，周期 %3 s</translation>
+        </message>
+        <message>
+            <source>Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing</source>
+            <translation>试验运动：%1 m，%2 m/s，%3 m/s²，随后 %4 s 自由摆动</translation>
+        </message>
+        <message>
+            <source>Identified: period %1 ± %2 s, damping %3 ± %4</source>
+            <translation>辨识结果：周期 %1 ± %2 s，阻尼 %3 ± %4</translation>
+        </message>
+        <message>
+            <source>Plant: rope length %1 m explains the natural period %2 s</source>
+            <translation>对象：绳长 %1 m 可解释固有周期 %2 s</translation>
+        </message>
+        <message>
+            <source>Export calibration CSV</source>
+            <translation>导出标定 CSV</translation>
+        </message>
+        <message>
+            <source>CSV files (*.csv)</source>
+            <translation>CSV 文件 (*.csv)</translation>
+        </message>
+        <message>
+            <source>Calibration CSV written: %1</source>
+            <translation>标定 CSV 已写入：%1</translation>
+        </message>
+        <message>
+            <source>Calibration CSV not written: %1</source>
+            <translation>标定 CSV 未写入：%1</translation>
+        </message>
+        <message>
+            <source>Export calibration report</source>
+            <translation>导出标定报告</translation>
+        </message>
+        <message>
+            <source>PDF document (*.pdf);;PNG image (*.png)</source>
+            <translation>PDF 文档 (*.pdf);;PNG 图像 (*.png)</translation>
+        </message>
+        <message>
+            <source>Calibration report written: %1</source>
+            <translation>标定报告已写入：%1</translation>
+        </message>
+        <message>
+            <source>Calibration report not written: %1</source>
+            <translation>标定报告未写入：%1</translation>
         </message>
     </context>
 </TS>

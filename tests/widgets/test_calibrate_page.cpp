@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The studio's side of "crane in the loop" (issue 8): the Calibrate page finds the rope the
+// built-in simulated crane really has (10.7 m while the case says 10 m), Apply hands it and the
+// recommended shaper to the case's editors, the live plot overlays the measured swing on the
+// predicted one, the result exports as CSV and a one-page report, and a drive without a
+// swing sensor is refused in words.
+#include <qcustomplot.h>
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QtTest>
+#include <cmath>
+
+#include "dualcrane/scenario.hpp"
+#include "test_mainwindow_support.hpp"
+#include "widgets/calibration_page.hpp"
+#include "widgets/design_panel.hpp"
+
+using namespace dualcrane;
+using drivers::ControllerState;
+using dualcrane::testing::Studio;
+
+namespace {
+
+constexpr int kDrivesTab = 6;
+constexpr int kTimeoutMs = 20000;
+// The test move (a few seconds), six periods of free swing (about 38 s) and the ranking of
+// every shaper, on a loaded two-core machine.
+constexpr int kCalibrationTimeoutMs = 180000;
+
+ControllerState state(const DriveConsole& dc) {
+  return dc.adapter()->snapshot().state;
+}
+
+[[nodiscard]] bool connectAndArm(DriveConsole& dc) {
+  dc.connectDrives();
+  if (!QTest::qWaitFor([&] { return state(dc) == ControllerState::Connected; }, kTimeoutMs))
+    return false;
+  if (!QTest::qWaitFor([&] { return dc.canArm(); }, kTimeoutMs)) {
+    qWarning("cannot arm: %s", qPrintable(dc.readinessText()));
+    return false;
+  }
+  dc.arm();
+  return QTest::qWaitFor([&] { return state(dc) == ControllerState::Armed; }, kTimeoutMs);
+}
+
+}  // namespace
+
+class TestCalibratePage : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void findsTheRealRopeAppliesItAndExports() {
+    Studio s;
+    QVERIFY(s.waitSettled());
+    s->tabs()->setCurrentIndex(kDrivesTab);
+    DriveConsole& dc = *s->driveConsole();
+    CalibrationPage& page = *dc.calibrationPage();
+    QTRY_VERIFY_WITH_TIMEOUT(dc.currentPlan().has_value(), kTimeoutMs);
+    const Config before = s->editedConfig();
+    QCOMPARE(before.crane.rope_length, 10.0);
+    QVERIFY(!before.design);
+
+    // The crane really has 10.7 m of rope.
+    dc.plantDiffersCheck()->setChecked(true);
+    dc.plantField(0)->setValue(10.7);
+    QCOMPARE(dc.simPlant().crane.rope_length, 10.7);
+    QVERIFY(!page.canRun());  // not armed yet
+    QVERIFY(connectAndArm(dc));
+    QTRY_VERIFY_WITH_TIMEOUT(page.canRun(), kTimeoutMs);
+
+    QSignalSpy done(&page, &CalibrationPage::finished);
+    dc.viewTabs()->setCurrentIndex(1);
+    page.runTestMove();
+    // The live plot's overlay: the measured swing during the move, over the prediction.
+    QCPGraph* measured = dc.livePlot()->graph(dc.measuredSwingGraph());
+    QCPGraph* predicted = dc.livePlot()->graph(dc.predictedSwingGraph());
+    QTRY_VERIFY_WITH_TIMEOUT(measured->dataCount() > 50, kTimeoutMs);
+    QVERIFY(predicted->dataCount() > 50);
+    QVERIFY(page.plot()->graph(1)->dataCount() > 0);
+    QVERIFY(done.wait(kCalibrationTimeoutMs) || done.count() > 0);
+    QVERIFY2(done.at(0).at(0).toBool(), qPrintable(page.statusText()));
+    const CalibrationResult& r = *page.result();
+    // A 10.7 m rope swings at 2 pi sqrt(10.7/9.81) ~ 6.6 s, not 10 m's 6.3 s: the rope
+    // length that explains the measured period is the plant's.
+    QVERIFY2(std::abs(r.plant.rope_length - 10.7) < 0.1,
+             qPrintable(QString::number(r.plant.rope_length)));
+    QVERIFY(r.id.period_s > 6.3);
+    QVERIFY(r.ranking.recommended.has_value());
+    QVERIFY(page.shaperTable()->rowCount() >= 2);
+    QVERIFY(page.plot()->graph(2)->dataCount() > 100);  // the fit drawn on the record
+
+    // Export: the numbers as CSV, the one-page report as PDF and PNG.
+    const QString csv = s.dir.filePath(QStringLiteral("calibration.csv"));
+    const QString pdf = s.dir.filePath(QStringLiteral("calibration.pdf"));
+    const QString png = s.dir.filePath(QStringLiteral("calibration.png"));
+    QString error;
+    QVERIFY2(page.exportCsv(csv, &error), qPrintable(error));
+    QVERIFY2(page.exportReport(pdf, &error), qPrintable(error));
+    QVERIFY2(page.exportReport(png, &error), qPrintable(error));
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(f.readAll());
+    QVERIFY(text.contains(QStringLiteral("identified,rope_length_m,")));
+    QVERIFY(text.contains(QStringLiteral("case,crane.rope_length,10\n")));
+    QFile p(pdf);
+    QVERIFY(p.open(QIODevice::ReadOnly));
+    QVERIFY(p.read(5) == "%PDF-");
+    QImage img(png);
+    QVERIFY(!img.isNull());
+    QCOMPARE(img.width(), 1240);
+    // A path the record is read from is never overwritten.
+    QVERIFY(!page.exportCsv(r.log_path, &error));
+
+    // Apply: refused while armed (the case is locked), done through the editors once disarmed.
+    page.apply();
+    QVERIFY(!s->editedConfig().design);
+    dc.disarm();
+    QTRY_VERIFY_WITH_TIMEOUT(!dc.operating(), kTimeoutMs);
+    s->setWindowModified(false);
+    page.apply();
+    const Config after = s->editedConfig();
+    QVERIFY(after.design.has_value());
+    QCOMPARE(after.design->rope_length, r.plant.rope_length);
+    QCOMPARE(after.shaper.type, *r.ranking.recommended);
+    QCOMPARE(after.crane.rope_length, 10.0);  // the plant editor is the case's crane still
+    QVERIFY(s->isWindowModified());
+    QVERIFY(s->designPanel()->designCheck()->isChecked());
+    QVERIFY(s->waitSettled());
+    QVERIFY(s->editedConfigValid());
+  }
+
+  void aDriveWithoutASwingSensorIsRefusedInWords() {
+    QTemporaryDir dir;
+    DriveConsole dc;
+    dc.adapter()->setRunLogDirectory(dir.filePath(QStringLiteral("runs")));
+    Config c;
+    const CaseResult r = run_case(c);
+    dc.setPlan(c, r.shaped, r.sim.metrics);
+    QVERIFY(dc.setDrivesConfig(drivers::default_sim_config(c.crane.trolley_spacing)));
+    QVERIFY(connectAndArm(dc));
+    CalibrationPage& page = *dc.calibrationPage();
+    QString why;
+    QVERIFY(!page.canRun(&why));
+    QVERIFY2(why.contains(QStringLiteral("no swing sensor")), qPrintable(why));
+    QSignalSpy done(&page, &CalibrationPage::finished);
+    page.runTestMove();
+    QCOMPARE(done.count(), 1);
+    QVERIFY(!done.at(0).at(0).toBool());
+    QVERIFY2(page.statusText().contains(QStringLiteral("no swing sensor")),
+             qPrintable(page.statusText()));
+    QCOMPARE(state(dc), ControllerState::Armed);  // nothing moved
+  }
+};
+
+QTEST_MAIN(TestCalibratePage)
+#include "test_calibrate_page.moc"
