@@ -15,6 +15,28 @@ option(DUALCRANE_WERROR "Treat compiler warnings as errors" OFF)
 option(DUALCRANE_BUILD_GUI "Build the Qt 6 studio (widgets/, app/studio)" ON)
 option(DUALCRANE_BUILD_TESTS "Build the test suites" ON)
 option(DUALCRANE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(DUALCRANE_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, a list such as address;undefined or thread (empty: none)")
+option(DUALCRANE_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
+
+# Sanitizers and fuzzing instrumentation in one place, for every target alike: a sanitizer
+# only sees what was compiled with it, and a fuzzer only steers by code built with coverage.
+if(DUALCRANE_SANITIZE)
+  list(JOIN DUALCRANE_SANITIZE "," _dualcrane_sanitize)
+  add_compile_options(-fsanitize=${_dualcrane_sanitize} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${_dualcrane_sanitize})
+  if("undefined" IN_LIST DUALCRANE_SANITIZE)
+    # UB aborts the test that hit it instead of printing a line and carrying on.
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+if(DUALCRANE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DUALCRANE_FUZZ needs clang (libFuzzer), e.g. "
+                        "-DCMAKE_CXX_COMPILER=clang++-14; this is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -46,6 +68,9 @@ if(DUALCRANE_BUILD_TESTS)
 endif()
 if(DUALCRANE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(DUALCRANE_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(GNUInstallDirs)

@@ -263,10 +263,13 @@ TEST(Controller, ArmIsBothOrNeither) {
 }
 
 TEST(Controller, SnapshotsAndEventsReachAnotherThread) {
-  SimRig rig(test::sim_config());
+  // What the callbacks touch is declared before the rig, so it outlives the controller: its
+  // thread calls them until the destructor detaches the observer (ASan found a
+  // heap-use-after-free on `seen` when the rig came first).
   std::mutex mu;
   std::vector<std::string> seen;
   std::atomic<int> cycles{0};
+  SimRig rig(test::sim_config());
   struct Obs : ControllerObserver {
     std::function<void(const Event&)> ev;
     std::function<void()> cyc;
@@ -293,6 +296,37 @@ TEST(Controller, SnapshotsAndEventsReachAnotherThread) {
   EXPECT_TRUE(rig.ctl->drain_events().empty());
   std::lock_guard lk(mu);
   EXPECT_EQ(seen.size(), rig.ctl->event_log().size());
+}
+
+TEST(Controller, DestructorNeverCallsTheObserver) {
+  // The destructor quick-stops a moving pair, which publishes a stop event and ends the run;
+  // neither may reach the observer, whose owner may be half destroyed by then.
+  struct Obs : ControllerObserver {
+    std::mutex mu;
+    std::vector<std::string> events;
+    int runs_done = 0;
+    void on_event(const Event& e) override {
+      std::lock_guard lk(mu);
+      events.push_back(e.message);
+    }
+    void on_run_done(const RunSummary&) override {
+      std::lock_guard lk(mu);
+      ++runs_done;
+    }
+  };
+  auto obs = std::make_shared<Obs>();
+  auto rig = std::make_unique<SimRig>(test::sim_config());
+  rig->ctl->set_observer(obs);
+  rig->connect_and_arm();
+  auto f = rig->ctl->start(rig->tandem(0.6, 0.5, 1.0));
+  ASSERT_TRUE(
+      test::wait_until([&] { return rig->ctl->snapshot().drives[1].setpoint_writes > 3; }, 5s));
+  rig->ctl.reset();
+  EXPECT_FALSE(test::get_within(f, 1s).completed);  // the move did end, by the shutdown stop
+  std::lock_guard lk(obs->mu);
+  EXPECT_EQ(obs->runs_done, 0);
+  for (const auto& m : obs->events) EXPECT_EQ(m.find("shut down"), std::string::npos) << m;
+  EXPECT_FALSE(obs->events.empty());  // it was attached: connect and arm reached it
 }
 
 TEST(Controller, DestroyingWhileMovingQuickStopsBoth) {

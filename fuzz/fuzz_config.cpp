@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// libFuzzer harness for the config parser (parse_config, core/src/config_*.cpp).
+//
+// Input: the text of a config file. Properties:
+//   - nothing crashes, reads out of bounds or hits undefined behaviour (ASan, UBSan), however
+//     deep, long or malformed the text;
+//   - bad input throws InputError and nothing else (anything else leaves the CLI with exit 1
+//     and an internal message instead of exit 2 naming the field), with a message that stays
+//     short whatever the input's size;
+//   - a config that parses writes out (to_json_text) as text that parses back to the same
+//     config: writing it once more gives the same text.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "dualcrane/config.hpp"
+#include "dualcrane/params.hpp"
+#include "fuzz_check.hpp"
+
+// Room for the longest sentence (ten clipped unknown keys, a clipped value, a JSON position).
+constexpr std::size_t kMaxMessageBytes = 2048;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  dualcrane::Config c;
+  try {
+    c = dualcrane::parse_config(text, "fuzz");
+  } catch (const dualcrane::InputError& e) {
+    const std::string what = e.what();
+    FUZZ_CHECK(!what.empty(), "InputError without a message");
+    FUZZ_CHECK(what.size() <= kMaxMessageBytes, "InputError message not bounded");
+    return 0;
+  }
+  const std::string once = dualcrane::to_json_text(c);
+  std::string twice;
+  try {
+    twice = dualcrane::to_json_text(dualcrane::parse_config(once, "round trip"));
+  } catch (const dualcrane::InputError& e) {
+    std::fprintf(stderr, "%s\n%s\n", once.c_str(), e.what());
+    FUZZ_CHECK(false, "to_json_text wrote a config parse_config refuses");
+  }
+  FUZZ_CHECK(twice == once, "parse_config(to_json_text(c)) is not c");
+  return 0;
+}

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// libFuzzer harness for the drives-file parser (parse_drives_config,
+// drivers/src/drives_config.cpp).
+//
+// Input: the text of a drives file. Properties:
+//   - nothing crashes, reads out of bounds or hits undefined behaviour (ASan, UBSan);
+//   - bad input throws InputError and nothing else, with a message that stays short whatever
+//     the input's size;
+//   - a drives file that parses writes out (to_json_text) as text that parses back to the same
+//     configuration: writing it once more gives the same text; the cross-drive checks run on it
+//     without throwing.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/params.hpp"
+#include "fuzz_check.hpp"
+
+// Room for the longest sentence (ten clipped unknown keys, a clipped value, a JSON position).
+constexpr std::size_t kMaxMessageBytes = 2048;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  namespace dd = dualcrane::drivers;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  dd::DrivesConfig c;
+  try {
+    c = dd::parse_drives_config(text, "fuzz");
+  } catch (const dualcrane::InputError& e) {
+    const std::string what = e.what();
+    FUZZ_CHECK(!what.empty(), "InputError without a message");
+    FUZZ_CHECK(what.size() <= kMaxMessageBytes, "InputError message not bounded");
+    return 0;
+  }
+  for (const auto& issue : dd::cross_check(c)) {
+    FUZZ_CHECK(!issue.field.empty() && !issue.message.empty(), "cross_check issue without text");
+  }
+  const std::string once = dd::to_json_text(c);
+  std::string twice;
+  try {
+    twice = dd::to_json_text(dd::parse_drives_config(once, "round trip"));
+  } catch (const dualcrane::InputError& e) {
+    std::fprintf(stderr, "%s\n%s\n", once.c_str(), e.what());
+    FUZZ_CHECK(false, "to_json_text wrote a drives file parse_drives_config refuses");
+  }
+  FUZZ_CHECK(twice == once, "parse_drives_config(to_json_text(c)) is not c");
+  return 0;
+}

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Builds the libFuzzer harnesses (fuzz/, clang-14, ASan + UBSan) and runs each for a bounded
+# time from its seed corpus in fuzz/corpus/<name>/. CI (.ci/run) runs this after
+# scripts/sanitize.sh with the default 60 s each.
+#   bash scripts/fuzz.sh                          # modbus, config, drives_config, 60 s each
+#   FUZZ_SECONDS=3600 bash scripts/fuzz.sh modbus # one harness, longer, by hand
+# New inputs go to build/fuzz/corpus/<name>/ (kept between runs, so a long run picks up where the
+# last stopped), crashes to build/fuzz/artifacts/. A crash found becomes a regression test in
+# the normal suites and its input a file in fuzz/corpus/<name>/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${FUZZ_SECONDS:-60}"
+names=("${@:-modbus config drives_config}")
+read -r -a names <<<"${names[*]}"
+
+# The one compiler with libFuzzer in Debian 12; the runtime is a separate package.
+packages=(clang-14 libclang-rt-14-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "fuzz: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+stage() {
+  local name="$1" t0="$SECONDS"
+  shift
+  "$@"
+  echo "fuzz: ${name} took $((SECONDS - t0)) s" >&2
+}
+
+targets=()
+for n in "${names[@]}"; do
+  [ -d "fuzz/corpus/$n" ] || {
+    echo "fuzz.sh: no harness '$n' (allowed: modbus, config, drives_config)" >&2
+    exit 2
+  }
+  targets+=("fuzz_$n")
+done
+stage "configure" cmake --preset fuzz
+stage "build" cmake --build --preset fuzz -j "$(nproc)" --target "${targets[@]}"
+
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_stack_use_after_return=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+mkdir -p build/fuzz/artifacts
+failed=()
+for n in "${names[@]}"; do
+  mkdir -p "build/fuzz/corpus/$n"
+  # -timeout: one input taking this long is a hang worth reporting; -rss_limit_mb likewise
+  # for memory. The writable corpus comes first; the committed seeds are only read.
+  if ! stage "$n (${seconds} s)" "build/fuzz/fuzz/fuzz_$n" -max_total_time="$seconds" \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="build/fuzz/artifacts/$n-" "build/fuzz/corpus/$n" "fuzz/corpus/$n"; then
+    failed+=("$n")
+  fi
+done
+if ((${#failed[@]})); then
+  echo "fuzz: ${failed[*]} found a failing input (build/fuzz/artifacts/)" >&2
+  exit 1
+fi
