@@ -18,6 +18,14 @@ EXCHANGES = {
     "fc16_max": ("10 0000 007B F6 " + "ABCD " * 123, "10 0000 007B"),
 }
 
+# Inputs the fuzzer found failing, kept as seeds so every run tries them first (each is also a
+# test in the normal suites). Requests only: the server's decoder accepted reads and writes
+# past register 65535 that the client's encoder refuses.
+REGRESSIONS = {
+    "fc03_past_65535": "03 FFFF 007D",
+    "fc16_past_65535": "10 FFFF 007B F6 " + "ABCD " * 123,
+}
+
 
 def pdu(text):
     return bytes.fromhex(text.replace(" ", ""))
@@ -48,6 +56,9 @@ def main():
         q, r = pdu(req), pdu(resp)
         (out / f"tcp_{name}").write_bytes(b"\x00" + tcp(i + 1, 1, q) + tcp(i + 1, 1, r))
         (out / f"rtu_{name}").write_bytes(b"\x01" + rtu(2, q) + rtu(2, r))
+    for name, req in REGRESSIONS.items():
+        (out / f"regress_tcp_{name}").write_bytes(b"\x00" + tcp(1, 1, pdu(req)))
+        (out / f"regress_rtu_{name}").write_bytes(b"\x01" + rtu(2, pdu(req)))
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -318,8 +319,15 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InputError(
-        "drives", source_name + ": malformed JSON at " + line_col(text, e.byte) + ": " + e.what());
+    // nlohmann quotes the offending token whole; a 4-MB bad string must not become the message.
+    throw InputError("drives", source_name + ": malformed JSON at " + line_col(text, e.byte) +
+                                   ": " + clipped(e.what(), 300));
+  } catch (const json::out_of_range& e) {
+    // A number beyond double range (1e309): nlohmann throws out_of_range.406, not a parse
+    // error, and says neither where nor in which field (fuzz_drives_config found it escaping).
+    throw InputError("drives", source_name + ": " + clipped(e.what(), 120) +
+                                   " is out of range (allowed: a finite number, |value| <= " +
+                                   number_text(std::numeric_limits<double>::max()) + ")");
   }
   DrivesConfig c;
   Obj top(j, "");

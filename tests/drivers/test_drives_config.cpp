@@ -106,6 +106,28 @@ TEST(DrivesConfig, MalformedJsonHasLineAndColumn) {
   expect_error(R"({ "drives": [ {} ] })", "drives", {"exactly 2"});
 }
 
+TEST(DrivesConfig, NumberBeyondDoubleRangeIsAnInputError) {
+  // fuzz_drives_config: nlohmann's out_of_range.406 escaped parse_drives_config, which the CLI
+  // reports as an internal error (exit 1) instead of bad input (exit 2).
+  expect_error(R"({ "cycle_period_ms": 1e309, "drives": [ {}, {} ] })", "drives",
+               {"test.json", "1e309", "out of range", "finite"});
+  expect_error(with_drive0(R"("limits": { "max_speed_m_s": -6666666666e6666 })"), "drives",
+               {"out of range"});
+}
+
+TEST(DrivesConfig, MalformedJsonMessageIsBounded) {
+  // nlohmann quotes the token it stopped at; a long one is clipped, not echoed whole.
+  const std::string huge = "{ \"drives\": \"" + std::string(100000, 'a') + "\x01\" }";
+  try {
+    (void)parse_drives_config(huge, "test.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "drives");
+    EXPECT_NE(std::string(e.what()).find("line 1"), std::string::npos) << e.what();
+    EXPECT_LT(std::string(e.what()).size(), 1000u);
+  }
+}
+
 TEST(DrivesConfig, CrossChecks) {
   // Both entries pointing at one drive.
   expect_error(R"({ "drives": [ { "transport": "tcp", "unit_id": 1 },
