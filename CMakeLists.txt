@@ -22,7 +22,8 @@ option(DUALCRANE_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
 # Sanitizers and fuzzing instrumentation in one place, for every target alike: a sanitizer
 # only sees what was compiled with it, and a fuzzer only steers by code built with coverage.
 # The asan and tsan presets leave DUALCRANE_WERROR off: instrumented code gives GCC 12 false
-# -Wmaybe-uninitialized reports (inside std::regex); the ci preset keeps warnings as errors.
+# -Wmaybe-uninitialized reports (inside std::regex) and -Wtsan ones (std::atomic_thread_fence in
+# Boost.Asio); the ci preset keeps warnings as errors.
 if(DUALCRANE_SANITIZE)
   list(JOIN DUALCRANE_SANITIZE "," _dualcrane_sanitize)
   add_compile_options(-fsanitize=${_dualcrane_sanitize} -fno-omit-frame-pointer)

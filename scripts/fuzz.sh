@@ -32,8 +32,10 @@ fi
 stage() {
   local name="$1" t0="$SECONDS"
   shift
-  "$@"
-  echo "fuzz: ${name} took $((SECONDS - t0)) s" >&2
+  local rc=0
+  "$@" || rc=$?
+  echo "fuzz: ${name} took $((SECONDS - t0)) s$([ "$rc" -eq 0 ] || echo ", FAILED (exit $rc)")" >&2
+  return "$rc"
 }
 
 targets=()

@@ -17,8 +17,10 @@ read -r -a stages <<<"${stages[*]}"
 stage() {
   local name="$1" t0="$SECONDS"
   shift
-  "$@"
-  echo "sanitize: ${name} took $((SECONDS - t0)) s" >&2
+  local rc=0
+  "$@" || rc=$?
+  echo "sanitize: ${name} took $((SECONDS - t0)) s$([ "$rc" -eq 0 ] || echo ", FAILED (exit $rc)")" >&2
+  return "$rc"
 }
 
 # Tests that cannot work under a sanitizer, and why (exclude as few as possible):
