@@ -14,6 +14,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
 #include "test_mainwindow_support.hpp"
 #include "widgets/calibration_page.hpp"
@@ -84,11 +85,12 @@ class TestCalibratePage : public QObject {
     QVERIFY(done.wait(kCalibrationTimeoutMs) || done.count() > 0);
     QVERIFY2(done.at(0).at(0).toBool(), qPrintable(page.statusText()));
     const CalibrationResult& r = *page.result();
-    // A 10.7 m rope swings at 2 pi sqrt(10.7/9.81) ~ 6.6 s, not 10 m's 6.3 s: the rope
-    // length that explains the measured period is the plant's.
+    // A longer rope swings slower: the measured period is well above the case's model (10 m),
+    // and the rope that explains it is the plant's.
+    const double ratio = r.id.natural_period_s / compute_periods(before.crane).linearized_s;
+    QVERIFY2(ratio > 1.02, qPrintable(QString::number(ratio)));
     QVERIFY2(std::abs(r.plant.rope_length - 10.7) < 0.1,
              qPrintable(QString::number(r.plant.rope_length)));
-    QVERIFY(r.id.period_s > 6.3);
     QVERIFY(r.ranking.recommended.has_value());
     QVERIFY(page.shaperTable()->rowCount() >= 2);
     QVERIFY(page.plot()->graph(2)->dataCount() > 100);  // the fit drawn on the record
@@ -129,7 +131,7 @@ class TestCalibratePage : public QObject {
     QCOMPARE(after.crane.rope_length, 10.0);  // the plant editor is the case's crane still
     QVERIFY(s->isWindowModified());
     QVERIFY(s->designPanel()->designCheck()->isChecked());
-    QVERIFY(s->waitSettled());
+    QVERIFY(s.waitSettled());
     QVERIFY(s->editedConfigValid());
   }
 
