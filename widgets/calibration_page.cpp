@@ -6,7 +6,7 @@
 #include <QBuffer>
 #include <QEvent>
 #include <QFileInfo>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QImage>
 #include <QLabel>
@@ -108,21 +108,23 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   plot_->legend->setBrush(theme::kLegendBack);
   plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(run_);
-  buttons->addWidget(apply_);
-  buttons->addStretch(1);
-  buttons->addWidget(csv_);
-  buttons->addWidget(report_);
-  auto* lower = new QHBoxLayout;
-  lower->addWidget(result_label_, 1);
-  lower->addWidget(table_, 1);
+  // Narrow: it shares the console's right column with the live plot on a 1280 px screen.
+  auto* buttons = new QGridLayout;
+  buttons->addWidget(run_, 0, 0);
+  buttons->addWidget(apply_, 0, 1);
+  buttons->addWidget(csv_, 1, 0);
+  buttons->addWidget(report_, 1, 1);
+  for (QLabel* l : {status_label_, result_label_})
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  table_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+  plot_->setMinimumWidth(200);
   auto* lay = new QVBoxLayout(this);
   lay->setContentsMargins(4, 4, 4, 4);
   lay->addLayout(buttons);
   lay->addWidget(status_label_);
   lay->addWidget(plot_, 3);
-  lay->addLayout(lower, 2);
+  lay->addWidget(result_label_);
+  lay->addWidget(table_, 2);
 
   connect(run_, &QPushButton::clicked, this, &CalibrationPage::runTestMove);
   connect(apply_, &QPushButton::clicked, this, &CalibrationPage::apply);
