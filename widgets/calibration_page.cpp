@@ -384,7 +384,7 @@ void CalibrationPage::showResult() {
     }
   }
   plot_->graph(2)->setData(ft, fy);
-  plot_->graph(0)->data()->clear();  // the prediction was for the case's plant: the fit now
+  // The prediction stays: against the record it shows how far the case's model is off.
   plot_->rescaleAxes();
   plot_->yAxis->scaleRange(1.1);
   plot_->replot();
