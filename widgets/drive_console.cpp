@@ -112,6 +112,9 @@ const char* const kPlantLabels[5] = {
 
 DriveConsole::DriveConsole(QWidget* parent)
     : QWidget(parent), adapter_(new DriveAdapter(this)), base_(with_sensors(default_sim_config())) {
+  // The adapter starts from the same rig the form shows, so a controller an early E-STOP
+  // builds is the one the first connect keeps (with its latch).
+  adapter_->setDrivesConfig(base_);
   auto* left = new QWidget(this);
   auto* leftLay = new QVBoxLayout(left);
   leftLay->setContentsMargins(0, 0, 0, 0);
