@@ -7,6 +7,7 @@
 
 #include "dualcrane/drivers/calibration.hpp"
 #include "dualcrane/params.hpp"
+#include "dualcrane/periods.hpp"
 
 namespace dualcrane::drivers {
 namespace {
@@ -60,13 +61,20 @@ TEST(Calibration, TrolleysAtTheirLimitsAreRefusedNamingTheRoom) {
 }
 
 TEST(Calibration, RecordsSixPeriodsOfFreeSwingAtLeastThirtySeconds) {
+  // The tandem's own swing period (the exact linearised one, not a single pendulum's: at 6 m
+  // spacing the paper's 10 m crane swings in 4.04 s, so six periods are 24 s and the 30 s
+  // floor holds).
   CraneParams crane;
-  crane.rope_length = 10.0;
-  // A 10 m pendulum swings at about 2 pi sqrt(l/g) = 6.3 s: six periods exceed 30 s.
-  const double pendulum = 2 * std::numbers::pi * std::sqrt(10.0 / 9.81);
-  EXPECT_GT(calibration_record_s(crane), 5.0 * pendulum);
-  crane.rope_length = 2.0;  // 2.8 s: six are 17 s, the 30 s floor holds
+  const double t_paper = compute_periods(crane).linearized_s;
+  EXPECT_NEAR(t_paper, 4.038, 0.01);
   EXPECT_DOUBLE_EQ(calibration_record_s(crane), kMinRecordS);
+  // Long ropes, ropes nearly parallel: a slow swing, six periods of it.
+  crane.rope_length = 40.0;
+  crane.trolley_spacing = 2.5;
+  const double t_long = compute_periods(crane).linearized_s;
+  ASSERT_GT(6 * t_long, kMinRecordS);
+  EXPECT_NEAR(calibration_record_s(crane), 6 * t_long, 1e-9);
+  crane = CraneParams{};
   const MotionPlan p =
       calibration_plan(test_move(default_sim_config(6.0), 2.0), {1.0, 7.5}, crane, 30.0);
   EXPECT_DOUBLE_EQ(p.hold_s, 30.0);
