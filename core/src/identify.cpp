@@ -10,13 +10,12 @@
 
 #include "dualcrane/messages.hpp"
 #include "dualcrane/periods.hpp"
+#include "dualcrane/simulation.hpp"
 
 namespace dualcrane {
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
-// A trolley slower than this stands still; the same threshold as SimMetrics::move_end.
-constexpr double kStandstillSpeed = 1e-3;  // [m/s]
 // Zero crossings count only once the signal has gone beyond this many noise standard
 // deviations on the other side: a noise spike near the mean level is then never a crossing
 // (at 5 sigma one in ~3 million samples would be).
@@ -385,8 +384,7 @@ double free_swing_start(const RunRecord& r, const std::string& field) {
   if (!r.has_motion() || r.v1.empty() || r.v2.empty())
     throw InputError(field, r.source + " has no trolley motion columns (v1_act_m_s, v2_act_m_s)");
   std::size_t k = r.rows();
-  while (k > 0 && std::abs(r.v1[k - 1]) <= kStandstillSpeed &&
-         std::abs(r.v2[k - 1]) <= kStandstillSpeed)
+  while (k > 0 && std::abs(r.v1[k - 1]) <= kStoppedSpeed && std::abs(r.v2[k - 1]) <= kStoppedSpeed)
     --k;
   if (k == r.rows()) {
     throw InputError(field, "record at least " + figure_text(kMinWindowPeriods, 2) +
@@ -410,7 +408,7 @@ SwingIdentification identify_swing(const RunRecord& r, const IdentifyOptions& op
   if (r.has_motion() && !std::isnan(options.window_start_s)) {
     for (std::size_t k = 0; k < r.rows(); ++k) {
       if (r.t_s[k] < out.window_start_s || r.t_s[k] > out.window_end_s) continue;
-      if (std::abs(r.v1[k]) > kStandstillSpeed || std::abs(r.v2[k]) > kStandstillSpeed) {
+      if (std::abs(r.v1[k]) > kStoppedSpeed || std::abs(r.v2[k]) > kStoppedSpeed) {
         out.warnings.push_back(
             "the trolleys move inside the window (t = " + number_text(r.t_s[k], "s") +
             "): the swing is then not free and its period is biased");

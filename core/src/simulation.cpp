@@ -23,8 +23,6 @@ namespace {
 using dualcrane::number_text;
 
 constexpr double kPi = std::numbers::pi;
-// "Stopped" as the paper's residual-swing index defines it (MODEL.md).
-constexpr double kStoppedSpeed = 1e-3;
 // A sweep may ask for fine grids, but not for more samples than memory holds.
 constexpr double kMaxGridPoints = 1e8;
 

@@ -144,19 +144,12 @@ class ModbusDrive final : public TrolleyDrive {
   // cycle on the bus.
   bool join_sensor_to_feedback() {
     if (cfg_.sensor_unit() != cfg_.unit_id) return false;
-    const auto fields = cfg_.registers.fields();
-    const auto mapped = [&](unsigned a) {
-      for (const auto& [name, f] : fields) {
-        if (a >= f.address && a < unsigned{f.address} + f.registers()) return true;
-      }
-      return false;
-    };
     const unsigned s_from = sensor_->address, s_end = s_from + sensor_->registers();
     for (auto& b : read_blocks_) {
       const unsigned b_end = unsigned{b.address} + b.count;
       if (s_from < b.address || s_end - b.address > 125) continue;
       bool bridge = true;
-      for (unsigned a = b_end; bridge && a < s_from; ++a) bridge = mapped(a);
+      for (unsigned a = b_end; bridge && a < s_from; ++a) bridge = cfg_.registers.maps(a);
       if (!bridge) continue;
       b.count = static_cast<std::uint16_t>(std::max(b_end, s_end) - b.address);
       return true;

@@ -132,21 +132,22 @@ SwingSensorRegisters swing_sensor_registers(const RegisterMap& m) {
           RegisterField{kPayloadTiltRegister, 32, true, w, kSwingSensorScale}};
 }
 
+bool RegisterMap::maps(unsigned address) const {
+  for (const auto& [name, f] : fields()) {
+    if (address >= f.address && address < unsigned{f.address} + f.registers()) return true;
+  }
+  return false;
+}
+
 std::vector<RegisterBlock> RegisterMap::feedback_blocks() const {
   auto blocks = cover_blocks({status_word, fault_code, actual_position, actual_velocity});
-  const auto mapped = [&](unsigned a) {
-    for (const auto& [name, f] : fields()) {
-      if (a >= f.address && a < unsigned{f.address} + f.registers()) return true;
-    }
-    return false;
-  };
   std::vector<RegisterBlock> out;
   for (const auto& b : blocks) {
     if (!out.empty()) {
       auto& last = out.back();
       const unsigned gap_from = unsigned{last.address} + last.count;
       bool bridge = unsigned{b.address} + b.count - last.address <= kMaxReadBlock;
-      for (unsigned a = gap_from; bridge && a < b.address; ++a) bridge = mapped(a);
+      for (unsigned a = gap_from; bridge && a < b.address; ++a) bridge = maps(a);
       if (bridge) {
         last.count = static_cast<std::uint16_t>(unsigned{b.address} + b.count - last.address);
         continue;

@@ -30,6 +30,11 @@ struct SimSample {
   double residual;              // max |constraint residual| [m]
 };
 
+// A trolley slower than this stands still: "stopped" as the paper's residual-swing index
+// defines it (MODEL.md). SimMetrics::move_end and the identification's free-swing window both
+// use it.
+inline constexpr double kStoppedSpeed = 1e-3;  // [m/s]
+
 struct SimMetrics {
   double theta1_max = 0;    // max |theta1 - theta1d| [rad]
   double theta1_res = 0;    // same after both trolleys have stopped [rad]

@@ -62,6 +62,8 @@ struct RegisterMap {
   std::vector<std::pair<std::string, RegisterField>> fields() const;
   // One past the highest mapped register.
   std::uint16_t end_address() const;
+  // Whether some mapped field covers `address` (a read may bridge a gap of such registers).
+  bool maps(unsigned address) const;
   // Blocks the controller reads every cycle: status word, fault code, actual position and
   // velocity, with gaps bridged only where every register in between is mapped (default map:
   // one read of registers 1..10).
