@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "dualcrane/drivers/modbus_server.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
@@ -68,19 +69,8 @@ class Monitor {
   std::map<std::uint8_t, Seen> last_;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "dualcrane-drivesim: two simulated CiA 402 trolley drives (Modbus unit ids 1 and 2) on a "
-      "Modbus TCP server, optionally also a Modbus RTU slave. Default register map: 0 control "
-      "word, 1 status word, 2-3 target position int32 um, 4-5 target velocity int32 um/s, 6-7 "
-      "actual position, 8-9 actual velocity, 10 fault code, 11 comm-loss timeout ms, 12-13 swing "
-      "sensor: this trolley's rope angle from the vertical int32 urad (unit 1 theta1, unit 2 "
-      "theta2), 14-15 payload tilt theta3 int32 urad. A simulated crane (--plant, --set) hangs "
-      "from the trolleys' actual positions. Fault times count from the moment a drive is first "
-      "enabled."};
-  app.name("dualcrane-drivesim");
+// Every command-line setting, parsed once; the helpers below each read what they need.
+struct Flags {
   std::string listen = "127.0.0.1:1502";
   std::string rtu_device, parity = "E";
   unsigned baud = 115200, data_bits = 8, stop_bits = 1;
@@ -89,64 +79,161 @@ int main(int argc, char** argv) {
   bool quiet = false, no_tcp = false, single_master = false;
   double idle_timeout_s = 60;
   unsigned max_connections = 32;
-  app.add_option("--listen", listen, "Modbus TCP address HOST:PORT (loopback unless told)")
+  drivesim::PlantFlags plant;
+};
+
+constexpr const char* kDescription =
+    "dualcrane-drivesim: two simulated CiA 402 trolley drives (Modbus unit ids 1 and 2) on a "
+    "Modbus TCP server, optionally also a Modbus RTU slave. Default register map: 0 control "
+    "word, 1 status word, 2-3 target position int32 um, 4-5 target velocity int32 um/s, 6-7 "
+    "actual position, 8-9 actual velocity, 10 fault code, 11 comm-loss timeout ms, 12-13 swing "
+    "sensor: this trolley's rope angle from the vertical int32 urad (unit 1 theta1, unit 2 "
+    "theta2), 14-15 payload tilt theta3 int32 urad. A simulated crane (--plant, --set) hangs "
+    "from the trolleys' actual positions. Fault times count from the moment a drive is first "
+    "enabled.";
+
+void add_transport_flags(CLI::App& app, Flags& f) {
+  app.add_option("--listen", f.listen, "Modbus TCP address HOST:PORT (loopback unless told)")
       ->capture_default_str();
-  app.add_flag("--no-tcp", no_tcp, "Serve RTU only");
-  app.add_option("--rtu", rtu_device,
+  app.add_flag("--no-tcp", f.no_tcp, "Serve RTU only");
+  app.add_option("--rtu", f.rtu_device,
                  "Also serve Modbus RTU on this serial device (e.g. /dev/pts/3)");
-  app.add_option("--baud", baud, "RTU baud rate")
+  app.add_option("--baud", f.baud, "RTU baud rate")
       ->capture_default_str()
       ->check(CLI::Range(300u, 4000000u));
-  app.add_option("--parity", parity, "RTU parity N, E or O")
+  app.add_option("--parity", f.parity, "RTU parity N, E or O")
       ->capture_default_str()
       ->check(CLI::IsMember({"N", "E", "O"}));
-  app.add_option("--data-bits", data_bits, "RTU data bits")
+  app.add_option("--data-bits", f.data_bits, "RTU data bits")
       ->capture_default_str()
       ->check(CLI::Range(7u, 8u));
-  app.add_option("--stop-bits", stop_bits, "RTU stop bits")
+  app.add_option("--stop-bits", f.stop_bits, "RTU stop bits")
       ->capture_default_str()
       ->check(CLI::Range(1u, 2u));
-  app.add_option("--fault", faults,
-                 "Inject a drive fault: drive=1|2,at=SECONDS[,code=0xNNNN] (default code 0x2310)");
-  app.add_option("--drop-link-at", drop_at,
-                 "Both drives go silent and the server drops off the network at SECONDS")
-      ->check(CLI::Range(0.0, 1e6));
-  app.add_option("--reply-delay-ms", delay_ms, "Delay every reply by MS milliseconds")
-      ->check(CLI::Range(0.0, 10000.0));
-  app.add_option("--stall", stalls,
-                 "Block a trolley mechanically: drive=1|2,at=SECONDS (no fault raised)");
-  app.add_option("--x1", x1, "Trolley 1 start position [m]")->capture_default_str();
-  app.add_option("--x2", x2, "Trolley 2 start position [m]")->capture_default_str();
-  app.add_option("--max-speed", vmax, "Simulated trolleys' speed limit [m/s]")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 100.0));
-  app.add_option("--max-accel", amax, "Simulated trolleys' acceleration limit [m/s^2]")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 100.0));
-  app.add_option("--quick-stop-decel", qs, "Quick-stop deceleration [m/s^2]")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 100.0));
-  app.add_option(
-         "--comm-timeout-ms", watchdog_ms,
-         "Power-on communication-loss timeout (0 = off until the master writes register 11)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 60000.0));
-  app.add_flag("--single-master", single_master,
+  app.add_flag("--single-master", f.single_master,
                "Modbus TCP: each drive accepts writes from one connection only, the first that "
                "writes to it, until that connection closes; writes from any other connection get "
                "exception 06 SERVER DEVICE BUSY (reads are answered for all)");
-  app.add_option("--idle-timeout-s", idle_timeout_s,
+  app.add_option("--idle-timeout-s", f.idle_timeout_s,
                  "Modbus TCP: close a connection that sends no complete request for SECONDS "
                  "(0 = never); a frame begun and not finished within 2 s is closed earlier")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 86400.0));
-  app.add_option("--max-connections", max_connections,
+  app.add_option("--max-connections", f.max_connections,
                  "Modbus TCP: connections open at once; one more is accepted and closed at once")
       ->capture_default_str()
       ->check(CLI::Range(1u, 10000u));
-  app.add_flag("--quiet", quiet, "Do not print drive state changes or connection events");
-  drivesim::PlantFlags plant_flags;
-  drivesim::add_plant_flags(app, plant_flags);
+}
+
+void add_drive_flags(CLI::App& app, Flags& f) {
+  app.add_option("--fault", f.faults,
+                 "Inject a drive fault: drive=1|2,at=SECONDS[,code=0xNNNN] (default code 0x2310)");
+  app.add_option("--drop-link-at", f.drop_at,
+                 "Both drives go silent and the server drops off the network at SECONDS")
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--reply-delay-ms", f.delay_ms, "Delay every reply by MS milliseconds")
+      ->check(CLI::Range(0.0, 10000.0));
+  app.add_option("--stall", f.stalls,
+                 "Block a trolley mechanically: drive=1|2,at=SECONDS (no fault raised)");
+  app.add_option("--x1", f.x1, "Trolley 1 start position [m]")->capture_default_str();
+  app.add_option("--x2", f.x2, "Trolley 2 start position [m]")->capture_default_str();
+  app.add_option("--max-speed", f.vmax, "Simulated trolleys' speed limit [m/s]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
+  app.add_option("--max-accel", f.amax, "Simulated trolleys' acceleration limit [m/s^2]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
+  app.add_option("--quick-stop-decel", f.qs, "Quick-stop deceleration [m/s^2]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
+  app.add_option(
+         "--comm-timeout-ms", f.watchdog_ms,
+         "Power-on communication-loss timeout (0 = off until the master writes register 11)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 60000.0));
+  app.add_flag("--quiet", f.quiet, "Do not print drive state changes or connection events");
+}
+
+// The two drives' parameters from the flags; throws InputError naming a bad fault/stall flag.
+std::array<SimDriveParams, 2> drive_params(const Flags& f) {
+  std::array<SimDriveParams, 2> params;
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto& p = params[i];
+    p.initial_position_m = i == 0 ? f.x1 : f.x2;
+    p.max_speed_m_s = f.vmax;
+    p.max_acceleration_m_s2 = f.amax;
+    p.quick_stop_deceleration_m_s2 = f.qs;
+    p.comm_loss_timeout_s = f.watchdog_ms * 1e-3;
+    p.faults.drop_link_at_s = f.drop_at;
+    p.faults.reply_delay_ms = f.delay_ms;
+  }
+  for (const auto& s : f.faults) drivesim::apply_fault_flag(s, params);
+  for (const auto& s : f.stalls) drivesim::apply_stall_flag(s, params);
+  return params;
+}
+
+struct Servers {
+  std::unique_ptr<ModbusTcpServer> tcp;
+  std::unique_ptr<ModbusRtuServer> rtu;
+};
+
+// Opens the TCP server and/or the RTU slave. Returns the exit code on failure (2: a bad
+// --listen host; 1: the port or device could not be opened).
+std::optional<int> start_servers(asio::io_context& io, const Flags& f, const std::string& host,
+                                 std::uint16_t port, const UnitMap& units, Servers& out) {
+  std::function<void(const std::string&)> log;
+  if (!f.quiet)
+    log = [](const std::string& text) { std::cerr << "dualcrane-drivesim: " << text << "\n"; };
+  try {
+    if (!f.no_tcp) {
+      boost::system::error_code ec;
+      const auto addr = asio::ip::make_address(host, ec);
+      if (ec) {
+        std::cerr << "dualcrane-drivesim: --listen host \"" << host
+                  << "\" is not an IP address (allowed: e.g. 127.0.0.1 or ::1)\n";
+        return 2;
+      }
+      if (!addr.is_loopback()) {
+        std::cerr << "dualcrane-drivesim: warning: listening on " << host
+                  << ", reachable from the network\n";
+      }
+      TcpServerOptions opt;
+      opt.single_master = f.single_master;
+      opt.max_connections = f.max_connections;
+      // Rounded up: a positive timeout never becomes 0, which means "never".
+      opt.idle_timeout =
+          std::chrono::milliseconds(static_cast<long long>(std::ceil(f.idle_timeout_s * 1e3)));
+      opt.log = log;
+      out.tcp = std::make_unique<ModbusTcpServer>(io, host, port, units, ClockFn{}, std::move(opt));
+      std::cerr << "dualcrane-drivesim: Modbus TCP on " << host << ":" << out.tcp->port()
+                << (f.single_master ? " (single master)" : "") << ", unit ids 1 and 2\n";
+    }
+    if (!f.rtu_device.empty()) {
+      modbus::SerialFormat sf;
+      sf.baud = f.baud;
+      sf.parity = f.parity[0];
+      sf.data_bits = f.data_bits;
+      sf.stop_bits = f.stop_bits;
+      out.rtu = std::make_unique<ModbusRtuServer>(io, f.rtu_device, sf, units, ClockFn{}, log);
+      std::cerr << "dualcrane-drivesim: Modbus RTU on " << f.rtu_device << " " << f.baud << " "
+                << f.data_bits << f.parity << f.stop_bits << ", unit ids 1 and 2\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "dualcrane-drivesim: " << e.what() << "\n";
+    return 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{kDescription};
+  app.name("dualcrane-drivesim");
+  Flags f;
+  add_transport_flags(app, f);
+  add_drive_flags(app, f);
+  drivesim::add_plant_flags(app, f.plant);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -159,21 +246,10 @@ int main(int argc, char** argv) {
   std::string host;
   std::uint16_t port = 0;
   try {
-    for (std::size_t i = 0; i < 2; ++i) {
-      auto& p = params[i];
-      p.initial_position_m = i == 0 ? x1 : x2;
-      p.max_speed_m_s = vmax;
-      p.max_acceleration_m_s2 = amax;
-      p.quick_stop_deceleration_m_s2 = qs;
-      p.comm_loss_timeout_s = watchdog_ms * 1e-3;
-      p.faults.drop_link_at_s = drop_at;
-      p.faults.reply_delay_ms = delay_ms;
-    }
-    for (const auto& f : faults) drivesim::apply_fault_flag(f, params);
-    for (const auto& s : stalls) drivesim::apply_stall_flag(s, params);
-    if (!no_tcp) std::tie(host, port) = drivesim::parse_listen(listen);
-    plant = drivesim::make_sim_plant(plant_flags, x1, x2);
-    if (no_tcp && rtu_device.empty()) {
+    params = drive_params(f);
+    if (!f.no_tcp) std::tie(host, port) = drivesim::parse_listen(f.listen);
+    plant = drivesim::make_sim_plant(f.plant, f.x1, f.x2);
+    if (f.no_tcp && f.rtu_device.empty()) {
       throw InputError("--no-tcp", "--no-tcp needs --rtu DEVICE, or there is nothing to serve");
     }
   } catch (const InputError& e) {
@@ -187,61 +263,20 @@ int main(int argc, char** argv) {
     units[static_cast<std::uint8_t>(i + 1)] = std::make_shared<DriveModel>(params[i]);
   }
   SimulatedCrane::bind(plant.plant, units[1], units[2]);
-  std::cerr << "dualcrane-drivesim: " << drivesim::describe_plant(plant_flags, plant) << "\n";
-  std::unique_ptr<ModbusTcpServer> tcp;
-  std::unique_ptr<ModbusRtuServer> rtu;
-  std::function<void(const std::string&)> log;
-  if (!quiet)
-    log = [](const std::string& text) { std::cerr << "dualcrane-drivesim: " << text << "\n"; };
-  try {
-    if (!no_tcp) {
-      boost::system::error_code ec;
-      const auto addr = asio::ip::make_address(host, ec);
-      if (ec) {
-        std::cerr << "dualcrane-drivesim: --listen host \"" << host
-                  << "\" is not an IP address (allowed: e.g. 127.0.0.1 or ::1)\n";
-        return 2;
-      }
-      if (!addr.is_loopback()) {
-        std::cerr << "dualcrane-drivesim: warning: listening on " << host
-                  << ", reachable from the network\n";
-      }
-      TcpServerOptions opt;
-      opt.single_master = single_master;
-      opt.max_connections = max_connections;
-      // Rounded up: a positive timeout never becomes 0, which means "never".
-      opt.idle_timeout =
-          std::chrono::milliseconds(static_cast<long long>(std::ceil(idle_timeout_s * 1e3)));
-      opt.log = log;
-      tcp = std::make_unique<ModbusTcpServer>(io, host, port, units, ClockFn{}, std::move(opt));
-      std::cerr << "dualcrane-drivesim: Modbus TCP on " << host << ":" << tcp->port()
-                << (single_master ? " (single master)" : "") << ", unit ids 1 and 2\n";
-    }
-    if (!rtu_device.empty()) {
-      modbus::SerialFormat f;
-      f.baud = baud;
-      f.parity = parity[0];
-      f.data_bits = data_bits;
-      f.stop_bits = stop_bits;
-      rtu = std::make_unique<ModbusRtuServer>(io, rtu_device, f, units, ClockFn{}, log);
-      std::cerr << "dualcrane-drivesim: Modbus RTU on " << rtu_device << " " << baud << " "
-                << data_bits << parity << stop_bits << ", unit ids 1 and 2\n";
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "dualcrane-drivesim: " << e.what() << "\n";
-    return 1;
-  }
+  std::cerr << "dualcrane-drivesim: " << drivesim::describe_plant(f.plant, plant) << "\n";
+  Servers servers;
+  if (auto rc = start_servers(io, f, host, port, units, servers)) return *rc;
 
   ModelTicker ticker(io, units, std::chrono::milliseconds(1));
-  Monitor monitor(io, units, quiet);
+  Monitor monitor(io, units, f.quiet);
   monitor.start();
   asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code& ec, int sig) {
     if (ec) return;
     std::cerr << "dualcrane-drivesim: " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
               << ", shutting down\n";
-    if (tcp) tcp->close();
-    if (rtu) rtu->close();
+    if (servers.tcp) servers.tcp->close();
+    if (servers.rtu) servers.rtu->close();
     ticker.stop();
     monitor.stop();
   });
