@@ -32,6 +32,8 @@ constexpr CraneScalar kCraneScalars[] = {
     {"gravity", &CraneParams::gravity},
 };
 constexpr const char* kTrolleyMasses = "trolley_masses";
+constexpr const char* kRatedLoads = "rated_loads";
+constexpr const char* kTandemDerating = "tandem_derating";
 
 // Past this many unknown keys a message gives only their number.
 constexpr std::size_t kListedUnknownKeys = 10;
@@ -41,6 +43,12 @@ const Keys kTopKeys = {"crane", "design", "move", "shaper", "simulation"};
 const Keys kCraneKeys = {
     "rope_length",  "attachment_half_span", "com_offset",     "trolley_spacing",
     "payload_mass", "payload_inertia",      "trolley_masses", "gravity"};
+// The plant's crane also carries its rating (the design is a model, it carries no load).
+const Keys kPlantCraneKeys = [] {
+  Keys k = kCraneKeys;
+  k.insert(k.end(), {kRatedLoads, kTandemDerating});
+  return k;
+}();
 const Keys kShaperKeys = {"type", "period_model", "damping", "vtol", "times", "amplitudes"};
 const Keys kSimulationKeys = {"duration", "output_step", "tolerance"};
 const Keys kExponentialKeys = {"alpha", "beta"};
@@ -347,7 +355,7 @@ class Reader {
       }
     };
     check(root, "", kTopKeys);
-    if (root.contains("crane")) check(root["crane"], "crane", kCraneKeys);
+    if (root.contains("crane")) check(root["crane"], "crane", kPlantCraneKeys);
     if (root.contains("design")) check(root["design"], "design", kCraneKeys);
     if (root.contains("shaper")) check(root["shaper"], "shaper", kShaperKeys);
     if (root.contains("simulation")) check(root["simulation"], "simulation", kSimulationKeys);
@@ -422,6 +430,19 @@ class Reader {
       p.trolley_masses[i] = to_number(m[i], full + "." + std::to_string(i));
   }
 
+  // crane.rated_loads (optional pair) and crane.tandem_derating (default kept when absent).
+  void rating(const json& obj, const std::string& path, CraneRating& r) const {
+    r.tandem_derating = number_or(obj, kTandemDerating, path, r.tandem_derating);
+    if (!obj.contains(kRatedLoads)) return;
+    const std::string full = child(path, kRatedLoads);
+    const json& m = obj[kRatedLoads];
+    if (!m.is_array() || m.size() != 2)
+      fail(full, "\"" + full + "\" must be an array of two numbers [R1, R2] in N, got " +
+                     m.type_name() + " " + short_dump(m));
+    r.rated_loads = std::array<double, 2>{to_number(m[0], full + ".0"),
+                                          to_number(m[1], full + ".1")};
+  }
+
   // An array of numbers (shaper.times); absent = empty. Its length is checked with its values.
   std::vector<double> numbers_or_empty(const json& obj, const std::string& key,
                                        const std::string& path) const {
@@ -493,6 +514,7 @@ Config parse_config(const std::string& json_text, const std::string& source_name
 
   Config c;
   r.crane(r.object(root, "crane", ""), "crane", c.crane, true);
+  r.rating(root["crane"], "crane", c.crane.rating);
   if (root.contains("design")) {
     c.design = c.crane;  // absent design keys are the plant's values
     r.crane(r.object(root, "design", ""), "design", *c.design, false);
@@ -546,6 +568,12 @@ Config parse_config(const std::string& json_text, const std::string& source_name
 std::string to_json_text(const Config& c) {
   ojson j;
   j["crane"] = crane_json(c.crane);
+  // Written only when rated or changed, so other files keep the documented crane keys.
+  if (c.crane.rating.rated_loads)
+    j["crane"][kRatedLoads] = ojson::array({(*c.crane.rating.rated_loads)[0],
+                                            (*c.crane.rating.rated_loads)[1]});
+  if (c.crane.rating.rated_loads || c.crane.rating.tandem_derating != CraneRating{}.tandem_derating)
+    j["crane"][kTandemDerating] = c.crane.rating.tandem_derating;
   if (c.design) j["design"] = crane_json(*c.design);
   ojson m;
   m["profile"] = to_string(c.move.profile);

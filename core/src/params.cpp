@@ -37,6 +37,17 @@ const std::vector<ParamInfo> kTable = {
     {"gravity", "Gravity", "g", "m/s^2", 0.0, 100.0, true, 9.8, 3, "Gravitational acceleration."},
 };
 
+// Ratings up to 2e8 N (about 20 000 t, the largest crane ever built) as a sanity bound like the
+// crane's; the derating is a fraction of the rating, 1 meaning none.
+const std::vector<ParamInfo> kRatingTable = {
+    {"rated_loads.0", "Crane 1 rated load", "R1", "N", 0.0, 2e8, true, 1e5, 0,
+     "Rated load of crane 1 (its hook); with tandem_derating the limit of its hook load."},
+    {"rated_loads.1", "Crane 2 rated load", "R2", "N", 0.0, 2e8, true, 1e5, 0,
+     "Rated load of crane 2 (its hook); with tandem_derating the limit of its hook load."},
+    {"tandem_derating", "Tandem derating", "k", "", 0.0, 1.0, true, 0.8, 2,
+     "Fraction of its rating each crane may carry in the tandem lift (0.75-0.8 is common)."},
+};
+
 // The move: signed distances (a move to the left is negative, zero is no move) and positive
 // rates. The upper bounds are sanity limits like the crane's: a crane runway is well inside
 // 1 km, a trolley well inside 20 m/s and 20 m/s^2; they catch a typo of a few orders of
@@ -106,6 +117,22 @@ const std::vector<ParamInfo>& crane_param_table() {
   return kTable;
 }
 
+const std::vector<ParamInfo>& crane_rating_table() {
+  return kRatingTable;
+}
+
+const ParamInfo* find_rating_info(const std::string& key) {
+  for (const auto& info : kRatingTable) {
+    if (info.key == key) return &info;
+  }
+  return nullptr;
+}
+
+std::optional<double> hook_load_limit(const CraneRating& r, int i) {
+  if (!r.rated_loads || (i != 0 && i != 1)) return std::nullopt;
+  return (*r.rated_loads)[static_cast<std::size_t>(i)] * r.tandem_derating;
+}
+
 const std::vector<ParamInfo>& move_param_table() {
   return kMoveTable;
 }
@@ -151,6 +178,12 @@ void set_param(CraneParams& p, const std::string& key, double value) {
 std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& prefix) {
   std::vector<ValidationIssue> issues;
   for (const auto& info : kTable) check_range(info, get_param(p, info.key), prefix, issues);
+  check_range(*find_rating_info("tandem_derating"), p.rating.tandem_derating, prefix, issues);
+  if (p.rating.rated_loads) {
+    for (std::size_t i = 0; i < 2; ++i)
+      check_range(*find_rating_info("rated_loads." + std::to_string(i)),
+                  (*p.rating.rated_loads)[i], prefix, issues);
+  }
   if (!issues.empty()) return issues;  // geometry checks below need sane numbers
 
   const double l = p.rope_length, a = p.attachment_half_span, D = p.trolley_spacing;

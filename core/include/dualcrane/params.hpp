@@ -21,6 +21,19 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
+// What each crane may carry in the tandem lift. Not part of the dynamics: it bounds the hook
+// loads (rope tensions) the model predicts. JSON: crane.rated_loads [R1, R2] (optional) and
+// crane.tandem_derating; ranges in crane_rating_table().
+struct CraneRating {
+  std::optional<std::array<double, 2>> rated_loads;  // [N], crane 1 and 2; none = not checked
+  // Each crane is held to rating x derating in a tandem lift (common practice: 75-80 %), for
+  // what the model leaves out: the share of the load moving with an unlevel payload, dynamic
+  // amplification of the hoist, the two cranes' hoists not running in step.
+  double tandem_derating = 0.8;
+};
+// The hook-load limit of crane `i` (0 or 1): rated load x derating; none when unrated.
+std::optional<double> hook_load_limit(const CraneRating& r, int i);
+
 // SI units throughout. Names match the "crane" object of the JSON config.
 struct CraneParams {
   double rope_length = 10.0;                           // l [m]
@@ -31,6 +44,7 @@ struct CraneParams {
   double payload_inertia = 0.0;                        // J about the centre of mass [kg m^2]
   std::array<double, 2> trolley_masses{500.0, 500.0};  // [kg], only for drive forces
   double gravity = 9.8;                                // [m/s^2]
+  CraneRating rating;  // read from the plant's "crane" only; a design's copy is not used
 };
 
 // FactSystem-style metadata: GUI editors, CLI validation and docs all read this one table.
@@ -48,6 +62,11 @@ struct ParamInfo {
 };
 const std::vector<ParamInfo>& crane_param_table();
 const ParamInfo* find_param_info(const std::string& key);
+// The rating's keys inside "crane" ("rated_loads.0", "rated_loads.1", "tandem_derating"): a
+// table of their own because they are limits, not plant parameters (nothing sweeps, designs
+// for or identifies them, and rated_loads may be absent). validate() checks them from here.
+const std::vector<ParamInfo>& crane_rating_table();
+const ParamInfo* find_rating_info(const std::string& key);
 // The move's numbers, keys as in the "move" object ("alpha", "distance", ...). A signed entry
 // (min < 0: alpha, distance) must also be non-zero.
 const std::vector<ParamInfo>& move_param_table();

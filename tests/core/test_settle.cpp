@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "dualcrane/periods.hpp"
+#include "dualcrane/settle.hpp"
+#include "dualcrane/simulation.hpp"
+#include "test_motions.hpp"
+
+namespace dualcrane {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+TEST(Settle, TheFitRecoversAmplitudePhaseAndOffsetOfASwing) {
+  const double T = 4.0, w = 2 * std::numbers::pi / T;
+  std::vector<double> t, y;
+  for (int k = 0; k <= 600; ++k) {
+    t.push_back(0.01 * k);
+    // 1.5 deg about 11.5 deg, a phase of 0.7 rad, and the trolleys still before t = 2 s did
+    // something else (outside the 5 s window the fit looks at).
+    y.push_back(t.back() < 0.9 ? 0.0 : 11.5 + 1.5 * std::cos(w * t.back() + 0.7));
+  }
+  const SwingEstimate e = estimate_swing(t, y, T, 5.0);
+  EXPECT_NEAR(e.offset_deg, 11.5, 1e-9);
+  EXPECT_NEAR(e.amplitude_deg, 1.5, 1e-9);
+  EXPECT_NEAR(e.state.dtheta1, 1.5 * kDeg * std::cos(w * 6.0 + 0.7), 1e-9);
+  EXPECT_NEAR(e.state.theta1_dot, -1.5 * kDeg * w * std::sin(w * 6.0 + 0.7), 1e-9);
+  EXPECT_LT(e.fit_rms_deg, 1e-9);
+  // Carried on by a quarter period: the angle's part becomes the rate's.
+  const SwingStart q = e.at(6.0 + T / 4);
+  EXPECT_NEAR(q.dtheta1, 1.5 * kDeg * std::cos(w * 7.0 + 0.7), 1e-9);
+  // Too short a window, too few readings: refused.
+  EXPECT_THROW(estimate_swing(t, y, T, 1.0), InputError);
+  EXPECT_THROW(estimate_swing({0, 1, 2}, {0, 1, 0}, T, 5.0), InputError);
+}
+
+// The designed move, simulated on its own with the full model from the swing it was designed
+// for (AtRest before and after, so nothing but the move acts), leaves a fraction of the swing.
+TEST(Settle, TheDesignedMoveCancelsTheSwingOnTheFullModel) {
+  const CraneParams p;
+  const double T = compute_periods(p).linearized_s, w = 2 * std::numbers::pi / T;
+  SettleLimits lim{1.0, 1.0, -5.0, 5.0};
+  for (double phase : {0.0, 1.0, 2.5, 4.0}) {
+    const double A = 2.0 * kDeg;
+    const SwingStart s{A * std::cos(phase), -A * w * std::sin(phase)};
+    const SettleDesign d = design_settle(p, s, lim);
+    EXPECT_NEAR(d.initial_amplitude_deg, 2.0, 1e-9);
+    EXPECT_LT(d.delay_s, T);
+    EXPECT_GT(std::fabs(d.distance_m), 0.01);
+    SimOptions o;
+    o.duration = d.displacement->duration() + 2 * T;
+    const SimResult r = simulate_from(p, *d.displacement, *d.displacement, s.dtheta1,
+                                      s.theta1_dot, o);
+    double after = 0;
+    for (const auto& x : r.samples) {
+      if (x.t > d.displacement->duration())
+        after = std::max(after, std::fabs(x.theta1 - r.equilibrium.theta1));
+    }
+    EXPECT_LT(after, 0.02 * A) << "phase " << phase << ": " << after / kDeg << " deg left";
+    // Within the limits it was given.
+    double vmax = 0, amax = 0;
+    for (double t = 0; t < d.displacement->duration(); t += 0.001) {
+      vmax = std::max(vmax, std::fabs(d.displacement->velocity(t)));
+      amax = std::max(amax, std::fabs(d.displacement->acceleration(t)));
+    }
+    EXPECT_LE(vmax, lim.max_speed_m_s);
+    EXPECT_LE(amax, lim.max_acceleration_m_s2);
+  }
+}
+
+TEST(Settle, NoSwingNoRoomOrNoPowerIsRefused) {
+  const CraneParams p;
+  EXPECT_THROW(design_settle(p, {0.0, 0.0}, {1.0, 1.0, -5.0, 5.0}), InputError);
+  const SwingStart big{3.0 * kDeg, 0.0};
+  try {
+    design_settle(p, big, {1.0, 1.0, -0.01, 0.01});
+    ADD_FAILURE() << "no travel, yet designed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "settle");
+    EXPECT_NE(std::string(e.what()).find("travel"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(design_settle(p, big, {1e-4, 1e-4, -5.0, 5.0}), InputError);
+}
+
+}  // namespace
+}  // namespace dualcrane
