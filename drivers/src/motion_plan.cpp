@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "dualcrane/periods.hpp"
 #include "input_messages.hpp"
 
 namespace dualcrane::drivers {
@@ -112,54 +113,63 @@ MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spac
   return p;
 }
 
-std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& plan,
-                                  const CheckOptions& opt) {
+namespace {
+
+Violation plan_violation(int drive, const std::string& msg, double value, double t = 0) {
+  Violation v;
+  v.drive = drive;
+  v.field = "plan";
+  v.value = value;
+  v.at_s = t;
+  v.message = msg;
+  return v;
+}
+
+// What must hold before the plan can be sampled at all: trajectories, finite starts, a hold
+// and a duration in range.
+std::vector<Violation> check_shape(const DrivesConfig& cfg, const MotionPlan& plan) {
   std::vector<Violation> out;
-  const auto plan_violation = [&](int drive, const std::string& msg, double value, double t = 0) {
-    Violation v;
-    v.drive = drive;
-    v.field = "plan";
-    v.value = value;
-    v.at_s = t;
-    v.message = msg;
-    out.push_back(v);
-  };
   for (int i = 0; i < 2; ++i) {
-    if (!plan.displacement[static_cast<std::size_t>(i)]) {
-      plan_violation(i, drive_label(cfg, i) + ": the plan has no trajectory for this trolley", 0);
+    const auto k = static_cast<std::size_t>(i);
+    if (!plan.displacement[k]) {
+      out.push_back(plan_violation(
+          i, drive_label(cfg, i) + ": the plan has no trajectory for this trolley", 0));
     }
-    if (!std::isfinite(plan.start_m[static_cast<std::size_t>(i)])) {
-      plan_violation(i,
-                     drive_label(cfg, i) + ": start position " +
-                         number_text(plan.start_m[static_cast<std::size_t>(i)]) +
-                         " m is not finite",
-                     plan.start_m[static_cast<std::size_t>(i)]);
+    if (!std::isfinite(plan.start_m[k])) {
+      out.push_back(plan_violation(i,
+                                   drive_label(cfg, i) + ": start position " +
+                                       number_text(plan.start_m[k]) + " m is not finite",
+                                   plan.start_m[k]));
     }
   }
   if (!std::isfinite(plan.hold_s) || plan.hold_s < 0 || plan.hold_s > 600) {
-    plan_violation(-1,
-                   "hold after the motion " + number_text(plan.hold_s) +
-                       " s is out of range (allowed: 0 <= value <= 600 s)",
-                   plan.hold_s);
+    out.push_back(plan_violation(-1,
+                                 "hold after the motion " + number_text(plan.hold_s) +
+                                     " s is out of range (allowed: 0 <= value <= 600 s)",
+                                 plan.hold_s));
   }
   if (!out.empty()) return out;
   const double duration = plan.duration_s();
   constexpr double kMaxDuration = 3600;
   if (!std::isfinite(duration) || duration < 0 || duration > kMaxDuration) {
-    plan_violation(-1,
-                   "plan duration " + number_text(duration) +
-                       " s is out of range (allowed: 0 <= value <= 3600 s)",
-                   duration);
-    return out;
+    out.push_back(plan_violation(-1,
+                                 "plan duration " + number_text(duration) +
+                                     " s is out of range (allowed: 0 <= value <= 3600 s)",
+                                 duration));
   }
+  return out;
+}
 
+// Fine samples over the plan, plus both sides of every breakpoint: limits are most likely
+// crossed right at one, on either side of a jump.
+std::vector<double> sample_times(const MotionPlan& plan, const CheckOptions& opt) {
+  const double duration = plan.duration_s();
   std::vector<double> times;
   const double step = opt.sample_step_s > 0 ? opt.sample_step_s : 0.001;
   const auto n = static_cast<std::size_t>(std::ceil(duration / step));
   times.reserve(n + 64);
   for (std::size_t k = 0; k <= n; ++k)
     times.push_back(std::min(duration, static_cast<double>(k) * step));
-  // Limits are most likely crossed right at a breakpoint, on either side of a jump.
   for (const auto& d : plan.displacement) {
     for (double b : d->breakpoints()) {
       for (double t : {b - 1e-7, b, b + 1e-7}) {
@@ -168,45 +178,52 @@ std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& pla
     }
   }
   std::sort(times.begin(), times.end());
+  return times;
+}
 
-  Worst worst;
-  const double tol = opt.tolerance;
-  for (int i = 0; i < 2; ++i) {
-    const auto& lim = cfg.drives[static_cast<std::size_t>(i)].limits;
-    const std::string p = "drives[" + std::to_string(i) + "].limits.";
-    const std::string who = drive_label(cfg, i);
-    for (double t : times) {
-      const double x = plan.commanded_position(i, t);
-      const double v = plan.commanded_velocity(i, t);
-      const double a = plan.commanded_acceleration(i, t);
-      if (!std::isfinite(x) || !std::isfinite(v) || !std::isfinite(a)) {
-        plan_violation(i, who + ": the trajectory is not finite at t = " + fixed(t) + " s", x, t);
-        return out;
-      }
-      const std::string travel =
-          number_text(lim.travel_min_m) + " <= x <= " + number_text(lim.travel_max_m) + " m";
-      if (x > lim.travel_max_m + tol) {
-        worst.offer(i, p + "travel_max_m", x, lim.travel_max_m, x - lim.travel_max_m, t, "position",
-                    "m", who, travel);
-      }
-      if (x < lim.travel_min_m - tol) {
-        worst.offer(i, p + "travel_min_m", x, lim.travel_min_m, lim.travel_min_m - x, t, "position",
-                    "m", who, travel);
-      }
-      if (std::fabs(v) > lim.max_speed_m_s + tol) {
-        worst.offer(i, p + "max_speed_m_s", v, lim.max_speed_m_s, std::fabs(v) - lim.max_speed_m_s,
-                    t, "velocity", "m/s", who, "|v| <= " + number_text(lim.max_speed_m_s) + " m/s");
-      }
-      if (std::fabs(a) > lim.max_acceleration_m_s2 + tol) {
-        worst.offer(i, p + "max_acceleration_m_s2", a, lim.max_acceleration_m_s2,
-                    std::fabs(a) - lim.max_acceleration_m_s2, t, "acceleration", "m/s^2", who,
-                    "|a| <= " + number_text(lim.max_acceleration_m_s2) + " m/s^2");
-      }
+// Travel, speed and acceleration of one drive; false (and a violation) when the trajectory is
+// not finite somewhere.
+bool check_drive(const DrivesConfig& cfg, const MotionPlan& plan, int i,
+                 const std::vector<double>& times, double tol, Worst& worst,
+                 std::vector<Violation>& out) {
+  const auto& lim = cfg.drives[static_cast<std::size_t>(i)].limits;
+  const std::string p = "drives[" + std::to_string(i) + "].limits.";
+  const std::string who = drive_label(cfg, i);
+  const std::string travel =
+      number_text(lim.travel_min_m) + " <= x <= " + number_text(lim.travel_max_m) + " m";
+  for (double t : times) {
+    const double x = plan.commanded_position(i, t);
+    const double v = plan.commanded_velocity(i, t);
+    const double a = plan.commanded_acceleration(i, t);
+    if (!std::isfinite(x) || !std::isfinite(v) || !std::isfinite(a)) {
+      out.push_back(plan_violation(
+          i, who + ": the trajectory is not finite at t = " + fixed(t) + " s", x, t));
+      return false;
+    }
+    if (x > lim.travel_max_m + tol) {
+      worst.offer(i, p + "travel_max_m", x, lim.travel_max_m, x - lim.travel_max_m, t, "position",
+                  "m", who, travel);
+    }
+    if (x < lim.travel_min_m - tol) {
+      worst.offer(i, p + "travel_min_m", x, lim.travel_min_m, lim.travel_min_m - x, t, "position",
+                  "m", who, travel);
+    }
+    if (std::fabs(v) > lim.max_speed_m_s + tol) {
+      worst.offer(i, p + "max_speed_m_s", v, lim.max_speed_m_s, std::fabs(v) - lim.max_speed_m_s, t,
+                  "velocity", "m/s", who, "|v| <= " + number_text(lim.max_speed_m_s) + " m/s");
+    }
+    if (std::fabs(a) > lim.max_acceleration_m_s2 + tol) {
+      worst.offer(i, p + "max_acceleration_m_s2", a, lim.max_acceleration_m_s2,
+                  std::fabs(a) - lim.max_acceleration_m_s2, t, "acceleration", "m/s^2", who,
+                  "|a| <= " + number_text(lim.max_acceleration_m_s2) + " m/s^2");
     }
   }
-  for (auto& v : worst.take()) out.push_back(v);
+  return true;
+}
 
-  // Two trolleys on one rail: the plan must never drive trolley 2 onto or behind trolley 1.
+// Two trolleys on one rail: the plan must never drive trolley 2 onto or behind trolley 1.
+void check_gap(const MotionPlan& plan, const std::vector<double>& times,
+               std::vector<Violation>& out) {
   double min_gap = INFINITY, min_gap_t = 0;
   for (double t : times) {
     const double gap = plan.commanded_position(1, t) - plan.commanded_position(0, t);
@@ -216,35 +233,99 @@ std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& pla
     }
   }
   if (!(min_gap > 0)) {
-    plan_violation(-1,
-                   "commanded spacing x2 - x1 = " + number_text(min_gap) + " m at t = " +
-                       fixed(min_gap_t) + " s: the trolleys would collide (allowed: x2 - x1 > 0)",
-                   min_gap, min_gap_t);
+    out.push_back(plan_violation(-1,
+                                 "commanded spacing x2 - x1 = " + number_text(min_gap) +
+                                     " m at t = " + fixed(min_gap_t) +
+                                     " s: the trolleys would collide (allowed: x2 - x1 > 0)",
+                                 min_gap, min_gap_t));
   }
+}
+
+void check_start_spacing(const DrivesConfig& cfg, const MotionPlan& plan,
+                         std::vector<Violation>& out) {
   const double spacing0 = plan.start_m[1] - plan.start_m[0] - plan.nominal_spacing_m;
-  if (std::fabs(spacing0) > cfg.spacing_error_limit_m) {
-    Violation v;
-    v.field = "spacing_error_limit_m";
-    v.value = spacing0;
-    v.limit = cfg.spacing_error_limit_m;
-    v.message = "start spacing x2 - x1 = " + number_text(plan.start_m[1] - plan.start_m[0]) +
-                " m differs from D = " + number_text(plan.nominal_spacing_m) + " m by " +
-                number_text(spacing0) + " m (allowed: |(x2 - x1) - D| <= spacing_error_limit_m = " +
-                number_text(cfg.spacing_error_limit_m) + " m)";
-    out.push_back(v);
-  }
-  // A plan must end at rest, or the last setpoint would leave a drive running on.
+  if (std::fabs(spacing0) <= cfg.spacing_error_limit_m) return;
+  Violation v;
+  v.field = "spacing_error_limit_m";
+  v.value = spacing0;
+  v.limit = cfg.spacing_error_limit_m;
+  v.message = "start spacing x2 - x1 = " + number_text(plan.start_m[1] - plan.start_m[0]) +
+              " m differs from D = " + number_text(plan.nominal_spacing_m) + " m by " +
+              number_text(spacing0) + " m (allowed: |(x2 - x1) - D| <= spacing_error_limit_m = " +
+              number_text(cfg.spacing_error_limit_m) + " m)";
+  out.push_back(v);
+}
+
+// A plan must end at rest, or the last setpoint would leave a drive running on.
+void check_end_at_rest(const DrivesConfig& cfg, const MotionPlan& plan,
+                       std::vector<Violation>& out) {
+  const double duration = plan.duration_s();
   for (int i = 0; i < 2; ++i) {
     const double v_end = plan.commanded_velocity(i, duration);
     if (std::fabs(v_end) > cfg.standstill_speed_m_s) {
-      plan_violation(i,
-                     drive_label(cfg, i) + ": commanded velocity " + number_text(v_end) +
-                         " m/s at the end of the plan (t = " + fixed(duration) +
-                         " s) is not standstill (allowed: |v| <= standstill_speed_m_s = " +
-                         number_text(cfg.standstill_speed_m_s) + " m/s)",
-                     v_end, duration);
+      out.push_back(plan_violation(i,
+                                   drive_label(cfg, i) + ": commanded velocity " +
+                                       number_text(v_end) +
+                                       " m/s at the end of the plan (t = " + fixed(duration) +
+                                       " s) is not standstill (allowed: |v| <= "
+                                       "standstill_speed_m_s = " +
+                                       number_text(cfg.standstill_speed_m_s) + " m/s)",
+                                   v_end, duration));
     }
   }
+}
+
+// Each rated crane's predicted hook load within rated load x derating.
+void check_hook_loads(const MotionPlan& plan, std::vector<Violation>& out) {
+  if (!plan.crane || !plan.crane->rating.rated_loads) return;
+  HookLoadSeries s;
+  try {
+    s = predict_plan_hook_loads(plan);
+  } catch (const std::exception& e) {
+    out.push_back(plan_violation(
+        -1, std::string("the hook loads cannot be predicted for this plan: ") + e.what(), 0));
+    return;
+  }
+  for (const HookLoadExcess& e : hook_load_excesses(s)) {
+    Violation v;
+    v.drive = e.crane;
+    v.field = e.field;
+    v.value = e.load;
+    v.limit = e.limit;
+    v.at_s = e.at_s;
+    v.message = e.message;
+    out.push_back(v);
+  }
+}
+
+}  // namespace
+
+HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan) {
+  if (!plan.crane || !plan.displacement[0] || !plan.displacement[1])
+    throw std::invalid_argument("predict_plan_hook_loads: the plan has no crane or trajectory");
+  CraneParams p = *plan.crane;
+  p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
+  // The loads swing on after the motion: one period past it shows their largest swing.
+  const double after = compute_periods(p).linearized_s;
+  return predict_hook_loads(p, *plan.displacement[0], *plan.displacement[1],
+                            std::max(plan.duration_s(), plan.motion_end_s() + after),
+                            plan.initial_swing);
+}
+
+std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& plan,
+                                  const CheckOptions& opt) {
+  std::vector<Violation> out = check_shape(cfg, plan);
+  if (!out.empty()) return out;
+  const std::vector<double> times = sample_times(plan, opt);
+  Worst worst;
+  for (int i = 0; i < 2; ++i) {
+    if (!check_drive(cfg, plan, i, times, opt.tolerance, worst, out)) return out;
+  }
+  for (auto& v : worst.take()) out.push_back(v);
+  check_gap(plan, times, out);
+  check_start_spacing(cfg, plan, out);
+  check_end_at_rest(cfg, plan, out);
+  check_hook_loads(plan, out);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/hook_loads.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
 
@@ -25,7 +26,12 @@ struct MotionPlan {
   double hold_s = 0;
   // The crane the plan was made for: swing_limit_deg measures the swing from its static
   // equilibrium at the trolleys' actual spacing. None: the swing is recorded, not supervised.
+  // With crane.rating.rated_loads, check_plan also refuses a plan whose predicted hook load
+  // (the model's rope tension, from the trolleys' spacing at the start) exceeds a crane's limit.
   std::optional<CraneParams> crane;
+  // The swing the payload has when the plan starts (a settle move starts from a swinging
+  // load); the hook-load prediction starts from it. Default: hanging still.
+  SwingStart initial_swing;
 
   double motion_end_s() const;  // max of both displacements' durations
   double duration_s() const;    // motion_end_s() + hold_s
@@ -55,13 +61,20 @@ struct CheckOptions {
 };
 
 // Checks the whole plan against each drive's travel, speed and acceleration limits, that the
-// plan is finite and has trajectories, and that the commanded spacing at t = 0 matches D within
-// the spacing limit. Worst violation per (drive, limit), empty when the plan is allowed.
+// plan is finite and has trajectories, that the commanded spacing at t = 0 matches D within
+// the spacing limit, and (when plan.crane is rated) each crane's predicted hook load against
+// rated load x tandem derating (field "crane.rated_loads.<i>", drive = the crane). Worst
+// violation per (drive, limit), empty when the plan is allowed.
 std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& plan,
                                   const CheckOptions& opt = {});
 
 // Also requires each trolley to stand within its tracking limit of the plan's start, so the
 // first setpoint cannot make it jump (actual positions as read from the drives).
+// The hook-load part of check_plan alone (also what a studio plots): each crane's predicted
+// hook load over the plan and one swing period past its motion, from plan.initial_swing. Needs
+// plan.crane and both trajectories. Throws what predict_hook_loads throws.
+HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan);
+
 std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& plan,
                                    const std::array<double, 2>& actual_m);
 
