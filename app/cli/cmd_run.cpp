@@ -21,7 +21,9 @@
 #include "cmd_run_session.hpp"
 #include "common.hpp"
 #include "dualcrane/drivers/controller.hpp"
+#include "dualcrane/drivers/motion_target.hpp"
 #include "dualcrane/messages.hpp"
+#include "dualcrane/run_record.hpp"
 #include "dualcrane/scenario.hpp"
 
 namespace dualcrane::cli {
@@ -37,8 +39,39 @@ struct RunArgs {
   std::string log;
   bool dry_run = false;
   std::optional<double> x1;
+  std::optional<double> to;  // trolley 1's absolute target
+  std::string return_log;    // --return: back to where the run in this log started
+  bool settle = false;
   double hold_s = 0;
 };
+
+// Where --to / --return send trolley 1 (none: the config's relative move). Checked against
+// the travel at the config's spacing before anything is connected; the plan checks it again
+// from the spacing the trolleys have.
+std::optional<double> target_x1(const RunArgs& a, const drv::DrivesConfig& d, double spacing) {
+  if (a.to) {
+    drv::require_x1_target(d, *a.to, spacing, "--to");
+    return a.to;
+  }
+  if (a.return_log.empty()) return std::nullopt;
+  const RunRecord r = read_run_record(a.return_log, "--return");
+  if (!r.has_motion() || r.x1.empty() || !std::isfinite(r.x1.front()))
+    throw InputError("--return", "--return " + a.return_log +
+                                     ": the log has no x1_act_m column (a run log of dualcrane "
+                                     "run or the studio has one)");
+  drv::require_x1_target(d, r.x1.front(), spacing, "--return");
+  return r.x1.front();
+}
+
+nlohmann::json settle_json(const drv::SettlePlan& p) {
+  return {{"measured_amplitude_deg", p.swing.amplitude_deg},
+          {"fit_rms_deg", p.swing.fit_rms_deg},
+          {"amplitude_at_start_deg", p.design.initial_amplitude_deg},
+          {"distance_m", p.design.distance_m},
+          {"delay_s", p.design.delay_s},
+          {"move_s", p.design.move_s},
+          {"predicted_residual_deg", p.design.predicted_residual_deg}};
+}
 
 nlohmann::json opt_json(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -59,11 +92,6 @@ nlohmann::json summary_json(bool completed, const std::string& reason, const drv
           {"log", log.empty() ? nlohmann::json(nullptr) : nlohmann::json(log)}};
 }
 
-// The x1 the plan starts from when the drives are not asked: the simulated start, else 0.
-double assumed_x1(const drv::DrivesConfig& d) {
-  return d.drives[0].transport == drv::Transport::Sim ? d.drives[0].sim.initial_position_m : 0.0;
-}
-
 void run_command(const RunArgs& a, Context& ctx) {
   ignore_broken_pipes();
   const Config c = load_with_overrides(a.config);
@@ -73,6 +101,22 @@ void run_command(const RunArgs& a, Context& ctx) {
   const TrajectoryPtr shaped = make_shaped(make_trajectory(c.move), shaper);
   const double spacing = c.crane.trolley_spacing;
   const bool json = a.config.json;
+  const std::optional<double> target = target_x1(a, drives, spacing);
+  if (a.settle && !drives.drives[0].sensor)
+    throw InputError("--settle", "--settle measures the swing: " + a.drives +
+                                     " has no swing sensor on " + drives.drives[0].name +
+                                     " (drives[0].sensor)");
+  if (a.settle && a.dry_run)
+    throw InputError("--settle",
+                     "--settle plans from the swing measured on the drives; "
+                     "--dry-run connects to nothing");
+  // The plan from where the trolleys stand (from[0] = x1, from[1] = x2).
+  const auto make_plan = [&](const std::array<double, 2>& from) {
+    auto plan = target ? drv::plan_to_target(from, *target, c.move, shaper, c.crane)
+                       : drv::make_tandem_plan(shaped, a.x1 ? *a.x1 : from[0], spacing, c.crane);
+    plan.hold_s = a.hold_s;
+    return plan;
+  };
 
   if (!json) {
     std::printf("shaper %s designed for T = %.4f s (%s), %zu impulses, adds %.3f s\n",
@@ -84,9 +128,8 @@ void run_command(const RunArgs& a, Context& ctx) {
   }
 
   if (a.dry_run) {
-    const double x1 = a.x1 ? *a.x1 : assumed_x1(drives);
-    auto plan = drv::make_tandem_plan(shaped, x1, spacing, c.crane);
-    plan.hold_s = a.hold_s;
+    const auto plan = make_plan(drv::where_trolleys_stand(drives, spacing));
+    const double x1 = plan.start_m[0];
     const auto v = drv::check_plan(drives, plan);
     if (json) {
       drv::RunSummary none;
@@ -97,7 +140,8 @@ void run_command(const RunArgs& a, Context& ctx) {
                    {"x2_start_m", plan.start_m[1]},
                    {"spacing_m", spacing},
                    {"duration_s", plan.duration_s()},
-                   {"distance_m", shaped->final_position()},
+                   {"distance_m", plan.displacement[0]->final_position()},
+                   {"target_x1_m", target ? nlohmann::json(*target) : nlohmann::json(nullptr)},
                    {"shaper", to_string(shaper.type)},
                    {"design_period_s", design_period}};
       j["violations"] = violations_json(v);
@@ -129,12 +173,31 @@ void run_command(const RunArgs& a, Context& ctx) {
   req.options.sim_plant.emplace();
   req.options.sim_plant->crane = c.crane;
   req.make_plan = [&](const drv::Snapshot& s0) {
-    const double x1 = a.x1 ? *a.x1 : s0.drives[0].actual_position_m;
-    auto plan = drv::make_tandem_plan(shaped, x1, spacing, c.crane);
-    plan.hold_s = a.hold_s;
-    return plan;
+    return make_plan({s0.drives[0].actual_position_m, s0.drives[1].actual_position_m});
   };
+  std::optional<drv::SettlePlan> settled;
+  if (a.settle) {
+    // 1.5 swing periods of readings at the trolleys' spacing, and a cycle to spare.
+    req.observe_s = 1.5 * compute_periods(c.crane).linearized_s + 2 * drives.cycle_period_s();
+    req.make_swing_plan = [&](const drv::Snapshot& s, const SwingReadings& r) {
+      const std::array<double, 2> at{s.drives[0].actual_position_m, s.drives[1].actual_position_m};
+      settled = drv::plan_settle(drives, c.crane, at, r.t_s, r.theta1_deg, r.next_cycle_s);
+      settled->plan.hold_s = a.hold_s;
+      return settled->plan;
+    };
+  }
   const RunOutcome o = perform_run(req);
+  if (settled && !json) {
+    std::printf(
+        "settle: measured swing %s deg (fit RMS %s deg); move %s m in %s s after %s s, "
+        "predicted residual %s deg\n",
+        figure_text(settled->swing.amplitude_deg, 3).c_str(),
+        figure_text(settled->swing.fit_rms_deg, 2).c_str(),
+        figure_text(settled->design.distance_m, 4).c_str(),
+        figure_text(settled->design.move_s, 3).c_str(),
+        figure_text(settled->design.delay_s, 3).c_str(),
+        figure_text(settled->design.predicted_residual_deg, 2).c_str());
+  }
   const drv::RunSummary& s = o.summary;
   if (!o.run_finished || !o.violations.empty()) {
     // Ended before the move's own end (refused, interrupted, link lost, standstill not
@@ -144,6 +207,7 @@ void run_command(const RunArgs& a, Context& ctx) {
       none.stop_message = o.message;
       auto j = summary_json(false, o.reason, none, "");
       if (!o.violations.empty()) j["violations"] = violations_json(o.violations);
+      if (settled) j["settle"] = settle_json(*settled);
       print_json(j);
     }
     ctx.exit_code = o.exit_code;
@@ -151,7 +215,9 @@ void run_command(const RunArgs& a, Context& ctx) {
   }
   const std::string reason = drv::to_string(s.stop_reason);
   if (json) {
-    print_json(summary_json(s.completed, reason, s, s.log_path));
+    auto j = summary_json(s.completed, reason, s, s.log_path);
+    if (settled) j["settle"] = settle_json(*settled);
+    print_json(j);
   } else {
     if (s.completed) {
       std::printf(
@@ -214,9 +280,24 @@ void add_run_command(CLI::App& app, Context& ctx) {
                   "Run log CSV, one row per cycle, flushed every cycle. Checked and created "
                   "before anything is connected; never an input file, a device, FIFO or "
                   "folder. A write error during the move stops both (log_failed)");
-  cmd->add_option("--x1", a->x1,
-                  "Trolley 1 start position [m] (default: where it stands; for --dry-run the "
-                  "simulated start or 0)");
+  auto* x1 = cmd->add_option("--x1", a->x1,
+                             "Trolley 1 start position [m] (default: where it stands; for "
+                             "--dry-run the simulated start or 0)");
+  auto* to = cmd->add_option(
+      "--to", a->to,
+      "Absolute target of trolley 1 [m]: the config's move profile over the distance from where "
+      "the trolleys stand, both trolleys together (the spacing they have is kept). Refused "
+      "(exit 2) outside the travel of either trolley");
+  auto* ret = cmd->add_option(
+      "--return", a->return_log,
+      "Back to where the run recorded in this run log started (its first x1_act_m), as --to");
+  auto* settle = cmd->add_flag(
+      "--settle", a->settle,
+      "Settle a swinging load: measure the swing (trolley 1's sensor, 1.5 periods, trolleys "
+      "still), then one short move of both that cancels it (needs drives[0].sensor)");
+  to->excludes(x1);
+  ret->excludes(x1)->excludes(to);
+  settle->excludes(x1)->excludes(to)->excludes(ret);
   cmd->add_option("--hold", a->hold_s,
                   "After the move, hold both trolleys still under control this long [s], still "
                   "logging every cycle, so the swing the move leaves is recorded")

@@ -224,17 +224,46 @@ class Attach {
   StopRequests& s_;
 };
 
-// The controller's reports wake the main thread; nothing else is done on its thread.
+// Trolley 1's readings, one per polled cycle, for a plan made from the swing.
+class ReadingLog {
+ public:
+  explicit ReadingLog(double cycle_s) : cycle_s_(cycle_s) {}
+  void add(const drv::Snapshot& s) {
+    std::lock_guard lk(mu_);
+    const double t = static_cast<double>(s.total_cycles) * cycle_s_;
+    if (!r_.t_s.empty() && t <= r_.t_s.back()) return;  // a state change, not a new cycle
+    r_.t_s.push_back(t);
+    r_.theta1_deg.push_back(s.drives[0].theta_meas_deg ? *s.drives[0].theta_meas_deg : NAN);
+    r_.next_cycle_s = t + cycle_s_;
+  }
+  SwingReadings take_copy() const {
+    std::lock_guard lk(mu_);
+    return r_;
+  }
+
+ private:
+  double cycle_s_;
+  mutable std::mutex mu_;
+  SwingReadings r_;
+};
+
+// The controller's reports wake the main thread; nothing else is done on its thread (but
+// keeping the readings).
 class Wakeup : public drv::ControllerObserver {
  public:
-  explicit Wakeup(StopRequests& s) : s_(s) {}
+  Wakeup(StopRequests& s, std::shared_ptr<ReadingLog> readings)
+      : s_(s), readings_(std::move(readings)) {}
   void on_event(const drv::Event&) override { s_.poke(); }
-  void on_snapshot(const drv::Snapshot&) override { s_.poke(); }
+  void on_snapshot(const drv::Snapshot& snap) override {
+    if (readings_) readings_->add(snap);
+    s_.poke();
+  }
   void on_command_done(drv::Command, const drv::CommandResult&) override { s_.poke(); }
   void on_run_done(const drv::RunSummary&) override { s_.poke(); }
 
  private:
   StopRequests& s_;
+  std::shared_ptr<ReadingLog> readings_;
 };
 
 // ---- run log ------------------------------------------------------------------------------
@@ -339,7 +368,9 @@ RunOutcome perform_run(const RunRequest& r) {
   opt.log_path = r.log;
   opt.protected_paths = r.inputs;
   drv::DualDriveController ctl(drives, opt);
-  ctl.set_observer(std::make_shared<Wakeup>(stops));
+  const auto readings =
+      r.make_swing_plan ? std::make_shared<ReadingLog>(drives.cycle_period_s()) : nullptr;
+  ctl.set_observer(std::make_shared<Wakeup>(stops, readings));
   const Attach attach(stops, ctl);  // lets go before ctl is destroyed
   Progress progress(r.progress);
   const auto fail = [&](int code, const std::string& reason, const std::string& message,
@@ -404,8 +435,19 @@ RunOutcome perform_run(const RunRequest& r) {
     settle();
     return interrupted("before arming; the drives were not enabled");
   }
+  if (r.make_swing_plan && r.observe_s > 0) {
+    std::fprintf(stderr, "dualcrane %s: measuring the swing for %.1f s\n", who, r.observe_s);
+    const auto until = Clock::now() + std::chrono::milliseconds(
+                                          static_cast<long long>(std::ceil(r.observe_s * 1e3)));
+    stops.wait([&] { return ctl.snapshot().state == drv::ControllerState::Stopped; }, until);
+    if (stops.signal()) {
+      settle();
+      return interrupted("while measuring the swing; the drives were not enabled");
+    }
+  }
   const auto s0 = ctl.snapshot();
-  const drv::MotionPlan plan = r.make_plan(s0);
+  drv::MotionPlan plan =
+      r.make_swing_plan ? r.make_swing_plan(s0, readings->take_copy()) : r.make_plan(s0);
   out.plan = plan;
   if (r.print_plan) {
     std::printf("plan:\n%s\n", plan.describe().c_str());
@@ -440,6 +482,25 @@ RunOutcome perform_run(const RunRequest& r) {
         "while arming; arming cancelled, quick stop sent to both, the move was not started");
   }
   if (!ar.ok) return fail(kStoppedByFault, "arm_refused", ar.message);
+  if (r.make_swing_plan) {
+    // The swing has moved on while arming: the plan that starts is made from it now. Whatever
+    // refuses it leaves both drives disarmed, nothing having moved.
+    const auto disarm = [&] {
+      auto d = ctl.disarm();
+      if (stops.wait_future(d, Clock::now() + 5s)) (void)d.get();
+    };
+    try {
+      plan = r.make_swing_plan(ctl.snapshot(), readings->take_copy());
+    } catch (...) {
+      disarm();
+      throw;
+    }
+    out.plan = plan;
+    if (auto v = ctl.check_plan(plan); !v.empty()) {
+      disarm();
+      return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
+    }
+  }
 
   std::future<drv::RunSummary> run;
   if (!stops.unless_stopped([&] { run = ctl.start(plan); })) {

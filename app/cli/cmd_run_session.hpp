@@ -15,6 +15,14 @@
 // it stops both trolleys first (see the signal notes in cmd_run_session.cpp).
 namespace dualcrane::cli {
 
+// Trolley 1's swing readings as the controller polled them, one per cycle, on the controller's
+// cycle clock (total_cycles x cycle period, from connecting), and the time the next cycle is
+// due: a plan started now begins then.
+struct SwingReadings {
+  std::vector<double> t_s, theta1_deg;  // NaN: no reading that cycle
+  double next_cycle_s = 0;
+};
+
 struct RunRequest {
   drivers::DrivesConfig drives;
   std::vector<std::string> inputs;  // the run's input files: never overwritten by the log
@@ -23,6 +31,13 @@ struct RunRequest {
   // Builds the plan from the first reading of both drives (where they stand). May throw
   // InputError, which ends the run before arming.
   std::function<drivers::MotionPlan(const drivers::Snapshot&)> make_plan;
+  // For a plan made from the swing (settle), instead of make_plan: called after observe_s
+  // seconds of readings (the plan checked before arming), and once more right after arming
+  // with the readings up to then; that plan is checked again and started at once, so the swing
+  // it was made for is the one there is. A refusal then disarms both (nothing moved).
+  std::function<drivers::MotionPlan(const drivers::Snapshot&, const SwingReadings&)>
+      make_swing_plan;
+  double observe_s = 0;
   bool print_plan = true;   // the plan on stdout before arming
   bool progress = true;     // the progress line on stderr
   std::string who = "run";  // "dualcrane <who>:" prefixes the stderr lines

@@ -439,8 +439,8 @@ class Reader {
     if (!m.is_array() || m.size() != 2)
       fail(full, "\"" + full + "\" must be an array of two numbers [R1, R2] in N, got " +
                      m.type_name() + " " + short_dump(m));
-    r.rated_loads = std::array<double, 2>{to_number(m[0], full + ".0"),
-                                          to_number(m[1], full + ".1")};
+    r.rated_loads =
+        std::array<double, 2>{to_number(m[0], full + ".0"), to_number(m[1], full + ".1")};
   }
 
   // An array of numbers (shaper.times); absent = empty. Its length is checked with its values.
@@ -570,8 +570,8 @@ std::string to_json_text(const Config& c) {
   j["crane"] = crane_json(c.crane);
   // Written only when rated or changed, so other files keep the documented crane keys.
   if (c.crane.rating.rated_loads)
-    j["crane"][kRatedLoads] = ojson::array({(*c.crane.rating.rated_loads)[0],
-                                            (*c.crane.rating.rated_loads)[1]});
+    j["crane"][kRatedLoads] =
+        ojson::array({(*c.crane.rating.rated_loads)[0], (*c.crane.rating.rated_loads)[1]});
   if (c.crane.rating.rated_loads || c.crane.rating.tandem_derating != CraneRating{}.tandem_derating)
     j["crane"][kTandemDerating] = c.crane.rating.tandem_derating;
   if (c.design) j["design"] = crane_json(*c.design);

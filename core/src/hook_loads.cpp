@@ -15,8 +15,7 @@ HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_tra
   SimOptions opt;
   opt.duration = duration_s;
   opt.output_step = step_s;
-  const SimResult r =
-      simulate_from(p, x1_traj, x2_traj, start.dtheta1, start.theta1_dot, opt);
+  const SimResult r = simulate_from(p, x1_traj, x2_traj, start.dtheta1, start.theta1_dot, opt);
   HookLoadSeries s;
   s.rating = p.rating;
   for (int i = 0; i < 2; ++i) s.limit[static_cast<std::size_t>(i)] = hook_load_limit(p.rating, i);
@@ -48,8 +47,8 @@ std::vector<HookLoadExcess> hook_load_excesses(const HookLoadSeries& s) {
     e.field = "crane.rated_loads." + std::to_string(c);
     const auto kn = [](double n) { return figure_text(n * 1e-3, 4) + " kN"; };
     std::ostringstream m;
-    m << "crane " << c + 1 << ": predicted hook load " << kn(e.load) << " at t = "
-      << figure_text(e.at_s, 4) << " s exceeds its limit " << kn(limit) << " ("
+    m << "crane " << c + 1 << ": predicted hook load " << kn(e.load)
+      << " at t = " << figure_text(e.at_s, 4) << " s exceeds its limit " << kn(limit) << " ("
       << e.field << " = " << kn((*s.rating.rated_loads)[c])
       << " x crane.tandem_derating = " << figure_text(s.rating.tandem_derating) << ") by "
       << kn(-e.margin) << " (margin " << kn(e.margin) << ")";

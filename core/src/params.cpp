@@ -181,8 +181,8 @@ std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& p
   check_range(*find_rating_info("tandem_derating"), p.rating.tandem_derating, prefix, issues);
   if (p.rating.rated_loads) {
     for (std::size_t i = 0; i < 2; ++i)
-      check_range(*find_rating_info("rated_loads." + std::to_string(i)),
-                  (*p.rating.rated_loads)[i], prefix, issues);
+      check_range(*find_rating_info("rated_loads." + std::to_string(i)), (*p.rating.rated_loads)[i],
+                  prefix, issues);
   }
   if (!issues.empty()) return issues;  // geometry checks below need sane numbers
 

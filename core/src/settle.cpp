@@ -24,7 +24,9 @@ constexpr double kLimitShare = 0.9;
 
 // The swing as one complex number z = dtheta + i theta_dot / w: the free swing turns it,
 // z(t) = z(t0) exp(-i w (t - t0)), and |z| is its amplitude.
-cplx to_z(const SwingStart& s, double w) { return {s.dtheta1, s.theta1_dot / w}; }
+cplx to_z(const SwingStart& s, double w) {
+  return {s.dtheta1, s.theta1_dot / w};
+}
 
 // The swing state after a simulation, referred back to t = 0 of its run (undone rotation).
 cplx residual_at_zero(const SimResult& r, double w) {
@@ -135,7 +137,8 @@ SettleDesign design_settle(const CraneParams& p, const SwingStart& start, const 
     throw InputError("settle", "the load swings " + figure_text(out.initial_amplitude_deg, 3) +
                                    " deg: nothing to settle (allowed: at least " +
                                    figure_text(kMinSwingDeg) + " deg)");
-  const double v_lim = kLimitShare * lim.max_speed_m_s, a_lim = kLimitShare * lim.max_acceleration_m_s2;
+  const double v_lim = kLimitShare * lim.max_speed_m_s,
+               a_lim = kLimitShare * lim.max_acceleration_m_s2;
   // The swing of a unit move of duration tau, referred to its start: linear in the distance
   // for the small moves that settle a swing.
   constexpr double kUnit = 0.01;  // [m]
@@ -147,12 +150,13 @@ SettleDesign design_settle(const CraneParams& p, const SwingStart& start, const 
     d_abs = std::abs(z0) / std::abs(g);
     if (4 * d_abs / (tau * tau) <= a_lim && 2 * d_abs / tau <= v_lim) break;
     if (tries == 12)
-      throw InputError("settle",
-                       "a swing of " + figure_text(out.initial_amplitude_deg, 3) +
-                           " deg needs a settle move of " + figure_text(d_abs, 3) + " m in " +
-                           figure_text(tau, 3) + " s, beyond the drives' speed and "
-                           "acceleration limits (" + figure_text(lim.max_speed_m_s) + " m/s, " +
-                           figure_text(lim.max_acceleration_m_s2) + " m/s^2)");
+      throw InputError("settle", "a swing of " + figure_text(out.initial_amplitude_deg, 3) +
+                                     " deg needs a settle move of " + figure_text(d_abs, 3) +
+                                     " m in " + figure_text(tau, 3) +
+                                     " s, beyond the drives' speed and "
+                                     "acceleration limits (" +
+                                     figure_text(lim.max_speed_m_s) + " m/s, " +
+                                     figure_text(lim.max_acceleration_m_s2) + " m/s^2)");
     tau *= 1.25;
   }
   // Both directions: d and -d land on -z0 half a period apart.

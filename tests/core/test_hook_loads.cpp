@@ -16,7 +16,9 @@ using testing::AtRest;
 using testing::ExponentialMove;
 
 // The paper's crane (l = 10 m, a = b = 1 m, D = 6 m, m = 1000 kg, g = 9.8).
-CraneParams paper() { return CraneParams{}; }
+CraneParams paper() {
+  return CraneParams{};
+}
 
 // Statics of a level payload hanging still on two ropes: symmetric geometry puts each rope at
 // sin(theta) = (D - 2a) / (2l) from the vertical; the horizontal pulls cancel and the vertical
@@ -116,7 +118,8 @@ TEST(HookLoads, TheConfigReadsValidatesAndWritesTheRating) {
   EXPECT_DOUBLE_EQ(plain.crane.rating.tandem_derating, 0.8);
   EXPECT_EQ(to_json_text(plain).find("rated_loads"), std::string::npos);
 
-  const Config c = parse_config(with(R"(, "rated_loads": [50000, 40000], "tandem_derating": 0.75)"));
+  const Config c =
+      parse_config(with(R"(, "rated_loads": [50000, 40000], "tandem_derating": 0.75)"));
   ASSERT_TRUE(c.crane.rating.rated_loads);
   EXPECT_DOUBLE_EQ((*c.crane.rating.rated_loads)[1], 40000);
   EXPECT_DOUBLE_EQ(*hook_load_limit(c.crane.rating, 1), 30000);

@@ -53,8 +53,8 @@ TEST(Settle, TheDesignedMoveCancelsTheSwingOnTheFullModel) {
     EXPECT_GT(std::fabs(d.distance_m), 0.01);
     SimOptions o;
     o.duration = d.displacement->duration() + 2 * T;
-    const SimResult r = simulate_from(p, *d.displacement, *d.displacement, s.dtheta1,
-                                      s.theta1_dot, o);
+    const SimResult r =
+        simulate_from(p, *d.displacement, *d.displacement, s.dtheta1, s.theta1_dot, o);
     double after = 0;
     for (const auto& x : r.samples) {
       if (x.t > d.displacement->duration())

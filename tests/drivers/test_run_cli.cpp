@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -932,4 +933,106 @@ TEST(Drivesim, BadPlantFlagsAreBadInput) {
   const auto help = run_process({kSim, "--help"}, 5000);
   EXPECT_NE(help.out.find("12-13 swing"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("--sensor-noise-deg"), std::string::npos);
+}
+
+// ---- absolute targets, return, hook loads ---------------------------------------------------
+
+TEST(RunCli, ATargetOutsideTheTravelIsRefusedBeforeAnythingIsConnected) {
+  const auto r = run_process({kCli, "run", kPresets + "/paper-simulation.json", "--drives",
+                              kDrives + "/sim.json", "--to", "30"},
+                             30000);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--to = 30 m is out of range (allowed: -1 <= value <= 20 m"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("connecting"), std::string::npos) << r.err;
+}
+
+TEST(RunCli, DryRunToATargetPlansFromWhereTheTrolleysStand) {
+  const auto r = run_process({kCli, "run", kPresets + "/paper-simulation.json", "--drives",
+                              kDrives + "/sim.json", "--to", "-0.5", "--dry-run", "--json"},
+                             30000);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = json::parse(r.out);
+  EXPECT_TRUE(j["plan_ok"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["plan"]["x1_start_m"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["plan"]["target_x1_m"].get<double>(), -0.5);
+  EXPECT_NEAR(j["plan"]["distance_m"].get<double>(), -0.5, 1e-5);
+}
+
+TEST(RunCli, ReturnGoesBackToWhereTheLoggedRunStarted) {
+  // A log whose run started at x1 = 1.25 m: --return plans the move there.
+  const auto log = temp("previous.csv");
+  std::ofstream(log) << "t_s,x1_act_m,x2_act_m,v1_act_m_s,v2_act_m_s\n"
+                        "0,1.25,7.25,0,0\n0.02,1.26,7.26,0.5,0.5\n";
+  auto r = run_process({kCli, "run", kPresets + "/paper-simulation.json", "--drives",
+                        kDrives + "/sim.json", "--return", log, "--dry-run", "--json"},
+                       30000);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_DOUBLE_EQ(json::parse(r.out)["plan"]["target_x1_m"].get<double>(), 1.25);
+  std::ofstream(log) << "t_s,theta1_meas_deg\n0,11.5\n0.02,11.6\n";
+  r = run_process({kCli, "run", kPresets + "/paper-simulation.json", "--drives",
+                   kDrives + "/sim.json", "--return", log, "--dry-run"},
+                  30000);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no x1_act_m column"), std::string::npos) << r.err;
+  ::unlink(log.c_str());
+}
+
+TEST(RunCli, AMoveOverACranesRatedLoadIsRefusedBeforeAnythingIsEnabled) {
+  // The paper's 1000 kg on two ropes at 11.5 deg: 5.0 kN each when still; crane 2 rated 6 kN,
+  // x 0.8 = 4.8 kN. Every other limit holds (the dry run of the same move passes).
+  const auto r =
+      run_process({kCli, "run", kPresets + "/paper-simulation.json", "--drives",
+                   kDrives + "/sim.json", "--set", "crane.rated_loads=[20000,6000]", "--json"},
+                  30000);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const auto j = json::parse(r.out);
+  EXPECT_EQ(j["stop_reason"], "plan_refused");
+  ASSERT_EQ(j["violations"].size(), 1u) << r.out;
+  EXPECT_EQ(j["violations"][0]["field"], "crane.rated_loads.1");
+  EXPECT_EQ(j["violations"][0]["drive"], 1);
+  EXPECT_NE(j["violations"][0]["message"].get<std::string>().find("crane 2"), std::string::npos);
+  EXPECT_EQ(r.err.find("arming"), std::string::npos) << r.err;
+}
+
+// On dualcrane-drivesim with the experiment's crane (the config's): a move stopped mid-way
+// (SIGINT: the drives' quick stop) leaves the load swinging; after a confirmed reset,
+// `run --settle` measures the swing and cancels it with one short move.
+TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
+  TempFiles files;
+  auto sim = start_sim({"--set", "crane.rope_length=1", "--set", "crane.attachment_half_span=0.13",
+                        "--set", "crane.com_offset=0.105", "--set", "crane.trolley_spacing=0.63"});
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& config = files.add(move_config("settle-move.json", 3.0, 0.3, 0.5));
+  const auto& drives = files.add(drives_file(port, "settle.json", [](json& d) {
+    d["missed_reply_cycles"] = 8;
+    for (auto& x : d["drives"]) {
+      x["reply_timeout_ms"] = 20;
+      x["comm_loss_timeout_ms"] = 1000;
+    }
+  }));
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+  {
+    Child run({kCli, "run", config, "--drives", drives, "--json"});
+    ASSERT_TRUE(wait_moving(probe, 0.25)) << run.finish(1000).err;
+    run.signal(SIGINT);
+    const auto r = run.wait(20000);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->exit_code, 3) << r->err;
+  }
+  ASSERT_EQ(run_process({kCli, "reset", "--drives", drives, "--json"}, 30000).exit_code, 0);
+  const auto r = run_process(
+      {kCli, "run", config, "--drives", drives, "--settle", "--hold", "4", "--json"}, 60000);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = parse_summary(r.out);
+  ASSERT_TRUE(j.contains("settle")) << r.out;
+  const double before = j["settle"]["measured_amplitude_deg"].get<double>();
+  const double after = j["residual_swing_deg"].get<double>();
+  std::cout << "[ settle cli ] measured " << before << " deg, residual " << after << " deg over "
+            << j["residual_window_s"] << " s, ratio " << before / after << "\n";
+  EXPECT_GT(before, 1.0);
+  EXPECT_GE(before / after, 5.0) << r.out;
 }

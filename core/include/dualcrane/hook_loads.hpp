@@ -22,8 +22,8 @@ struct SwingStart {
 };
 
 struct HookLoadSeries {
-  std::vector<double> t_s;                  // from the move's start
-  std::array<std::vector<double>, 2> load;  // rope tension of crane 1, crane 2 [N]
+  std::vector<double> t_s;                     // from the move's start
+  std::array<std::vector<double>, 2> load;     // rope tension of crane 1, crane 2 [N]
   std::array<std::optional<double>, 2> limit;  // rated load x derating [N]; none when unrated
   CraneRating rating;                          // the limits' origin, for messages
 };
@@ -39,12 +39,12 @@ HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_tra
 
 // The worst instant of one crane whose hook load exceeds its limit.
 struct HookLoadExcess {
-  int crane = 0;      // 0 or 1
-  double at_s = 0;    // when in the move
-  double load = 0;    // predicted hook load there [N]
-  double limit = 0;   // rated load x derating [N]
-  double margin = 0;  // limit - load [N], negative
-  std::string field;  // "crane.rated_loads.0"
+  int crane = 0;        // 0 or 1
+  double at_s = 0;      // when in the move
+  double load = 0;      // predicted hook load there [N]
+  double limit = 0;     // rated load x derating [N]
+  double margin = 0;    // limit - load [N], negative
+  std::string field;    // "crane.rated_loads.0"
   std::string message;  // "crane 1: predicted hook load ... exceeds ... by ..."
 };
 

@@ -18,9 +18,9 @@ namespace dualcrane {
 // so only the amplitude, phase and the angle the rope settles at, c, are fitted: the sensor's
 // bias and the equilibrium angle both go into c).
 struct SwingEstimate {
-  double t_ref_s = 0;     // the time the state refers to (the last reading used)
-  double omega = 0;       // [rad/s]
-  SwingStart state;       // theta1 - c and its rate at t_ref [rad, rad/s]
+  double t_ref_s = 0;  // the time the state refers to (the last reading used)
+  double omega = 0;    // [rad/s]
+  SwingStart state;    // theta1 - c and its rate at t_ref [rad, rad/s]
   double amplitude_deg = 0;
   double offset_deg = 0;  // c
   double fit_rms_deg = 0;
@@ -36,19 +36,19 @@ SwingEstimate estimate_swing(const std::vector<double>& t_s, const std::vector<d
                              double period_s, double window_s);
 
 struct SettleLimits {
-  double max_speed_m_s = 0;         // of the move (both trolleys)
+  double max_speed_m_s = 0;  // of the move (both trolleys)
   double max_acceleration_m_s2 = 0;
-  double min_displacement_m = 0;    // travel available from where the trolleys stand
+  double min_displacement_m = 0;  // travel available from where the trolleys stand
   double max_displacement_m = 0;
 };
 
 struct SettleDesign {
-  TrajectoryPtr displacement;  // of both trolleys from the plan's start, the delay included
-  double delay_s = 0;          // standing still until the move starts (phase)
-  double move_s = 0;           // the move's own duration
-  double distance_m = 0;       // signed
-  double initial_amplitude_deg = 0;    // of the swing at the plan's start
-  double predicted_residual_deg = 0;   // after the move, full model from `start`
+  TrajectoryPtr displacement;         // of both trolleys from the plan's start, the delay included
+  double delay_s = 0;                 // standing still until the move starts (phase)
+  double move_s = 0;                  // the move's own duration
+  double distance_m = 0;              // signed
+  double initial_amplitude_deg = 0;   // of the swing at the plan's start
+  double predicted_residual_deg = 0;  // after the move, full model from `start`
 };
 
 // Designs the move for the crane `p` (trolley_spacing = the trolleys' spacing now) and the
