@@ -26,25 +26,15 @@ class DrivePair {
       const double acc = t1_.acceleration(t);
       return {spacing_, 0.0, acc, acc};
     }
-    return {spacing_ + t2_.position(t) - t1_.position(t), t1_.velocity(t) - t2_.velocity(t),
-            t1_.acceleration(t), t2_.acceleration(t)};
+    const Kinematics k1 = t1_.state(t), k2 = t2_.state(t);
+    return {spacing_ + k2.x - k1.x, k1.v - k2.v, k1.a, k2.a};
   }
 
   DriveSample sample(double t) const {
-    DriveSample s;
-    s.x1 = t1_.position(t);
-    s.v1 = t1_.velocity(t);
-    s.a1 = t1_.acceleration(t);
-    if (same_) {
-      s.x2 = spacing_ + s.x1;
-      s.v2 = s.v1;
-      s.a2 = s.a1;
-    } else {
-      s.x2 = spacing_ + t2_.position(t);
-      s.v2 = t2_.velocity(t);
-      s.a2 = t2_.acceleration(t);
-    }
-    return s;
+    const Kinematics k1 = t1_.state(t);
+    if (same_) return {k1.x, spacing_ + k1.x, k1.v, k1.v, k1.a, k1.a};
+    const Kinematics k2 = t2_.state(t);
+    return {k1.x, spacing_ + k2.x, k1.v, k2.v, k1.a, k2.a};
   }
 
   double max_speed(double t) const {

@@ -173,6 +173,10 @@ struct QuinticHermite {
   double velocity(double s) const {
     return (v0 + s * (2 * acc0 + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / h;
   }
+  // d position / ds: the velocity times h, for sign tests without the division.
+  double slope(double s) const {
+    return v0 + s * (2 * acc0 + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)));
+  }
 };
 
 }  // namespace dualcrane::detail

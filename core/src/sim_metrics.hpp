@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numbers>
 
@@ -80,5 +81,82 @@ class MetricAccumulator {
   double energy0_ = 0, drift_ = 0;
   bool prev_moving_ = false, first_ = true;
 };
+
+// The same metrics from output instants in any order (the Extrema sampling evaluates a subset,
+// partly out of time order): every index is a maximum over a set, and the residual-swing window
+// (instants from `res_from` on) is known before the run from the trajectories alone. The
+// instants at the integrator's step ends add to the residual and energy checks only.
+class ExtremaAccumulator {
+ public:
+  explicit ExtremaAccumulator(std::size_t res_from) : res_from_(res_from) {}
+
+  void add(std::size_t k, double dth1, double s3, double c3, double ten1, double ten2,
+           double residual, double energy) {
+    const double a1 = std::abs(dth1);
+    m_.theta1_max = std::max(m_.theta1_max, a1);
+    th3_max_.add(s3, c3);
+    if (k >= res_from_) {
+      m_.theta1_res = std::max(m_.theta1_res, a1);
+      th3_res_.add(s3, c3);
+    }
+    if (k == 0) energy0_ = energy;
+    tmin_ = std::min({tmin_, ten1, ten2});
+    tmax_ = std::max({tmax_, ten1, ten2});
+    add_check(residual, energy);
+  }
+  void add_check(double residual, double energy) {
+    m_.residual_max = std::max(m_.residual_max, residual);
+    emin_ = std::min(emin_, energy);
+    emax_ = std::max(emax_, energy);
+  }
+
+  SimMetrics finish(double move_end, double energy_scale) const {
+    SimMetrics out = m_;
+    out.theta3_max = th3_max_.value();
+    out.theta3_res = th3_res_.value();
+    out.tension_min = tmin_;
+    out.tension_max = tmax_;
+    out.slack_rope = tmin_ <= 0;
+    // max |E - E0| over the set, from its extremes.
+    out.energy_drift = std::max({0.0, emax_ - energy0_, energy0_ - emin_}) / energy_scale;
+    out.move_end = move_end;
+    return out;
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::size_t res_from_;
+  SimMetrics m_{};
+  AbsAngleMax th3_max_, th3_res_;
+  double tmin_ = kInf, tmax_ = -kInf, emin_ = kInf, emax_ = -kInf;
+  double energy0_ = 0;
+};
+
+// Sign changes of a step's slope polynomial g(s), s in [0, 1], looked for at quarter steps and
+// narrowed by bisection until a bracket spans at most `width` (in s): each bracket holds a
+// stationary point of the curve. Calls found(lo, hi) per bracket. A pair of extrema closer than
+// a quarter step cannot hide between the checks: the step controller keeps steps to a small
+// part of a swing, and an acceleration jump ends a step.
+template <class G, class Found>
+void stationary_brackets(const G& g, double width, Found&& found) {
+  double a = 0, ga = g(0.0);
+  for (int q = 1; q <= 4; ++q) {
+    const double b = 0.25 * q, gb = g(b);
+    if (ga == 0) {
+      found(a, a);
+    } else if ((ga < 0) != (gb < 0)) {
+      double lo = a, hi = b;
+      const bool neg_lo = ga < 0;
+      while (hi - lo > width) {
+        const double mid = 0.5 * (lo + hi);
+        ((g(mid) < 0) == neg_lo ? lo : hi) = mid;
+      }
+      found(lo, hi);
+    }
+    a = b;
+    ga = gb;
+  }
+  if (ga == 0) found(1.0, 1.0);
+}
 
 }  // namespace dualcrane::detail

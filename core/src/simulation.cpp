@@ -118,6 +118,17 @@ MotionEnd find_motion_end(const detail::DrivePair& drives, GridTime&& grid_time,
   return {k, lo};
 }
 
+// Margins around a located extremum, in output steps: the grid instants within them are
+// evaluated. theta1's dense output is exactly what the grid samples, so one step (the instants
+// either side) suffices; theta3's and the tensions' curves per step are approximations (a Hermite
+// from the step's ends, a cubic through four of its instants) whose extremum may sit a little
+// off, and a wider margin absorbs that.
+constexpr double kTheta1Margin = 1.0;
+constexpr double kTheta3Margin = 1.5;
+constexpr double kTensionMargin = 2.0;
+// Steps with fewer output instants than this are evaluated at all of them.
+constexpr std::size_t kMinAnalysedInstants = 5;
+
 class Run {
  public:
   Run(const CraneParams& p, const Trajectory& x1, const Trajectory& x2, const SimOptions& opt,
@@ -127,14 +138,16 @@ class Run {
         drives_(x1, x2, p.trolley_spacing),
         opt_(opt),
         out_(out),
-        theta1d_(out.equilibrium.theta1) {}
+        theta1d_(out.equilibrium.theta1),
+        every_(opt.metric_sampling == MetricSampling::EveryInstant) {}
 
-  // Output instants are queued and evaluated a batch at a time (see lanes.hpp); metrics and
-  // samples still see them in time order.
+  // Output instants are queued and evaluated a batch at a time (see lanes.hpp). `metric`: the
+  // instant counts for the metrics; `rec`: it is recorded as a sample (recorded instants arrive
+  // in time order); `node` >= 0: its tensions feed a step's tension curve (see TensionStep).
   // (ref_th1, ref_s1, ref_c1): a nearby angle with its sine and cosine, from which the sample's
   // own are rotated (see sincos_near) instead of evaluated afresh.
   void observe(std::size_t k, double t, double th1, double th1_dot, double ref_th1, double ref_s1,
-               double ref_c1) {
+               double ref_c1, bool metric = true, bool rec = true, int node = -1) {
     bref_th1_[n_] = ref_th1;
     bref_s1_[n_] = ref_s1;
     bref_c1_[n_] = ref_c1;
@@ -142,11 +155,15 @@ class Run {
     bt_[n_] = t;
     bth1_[n_] = th1;
     bth1_dot_[n_] = th1_dot;
+    bmetric_[n_] = metric;
+    brec_[n_] = rec && opt_.record_samples;
+    bnode_[n_] = node;
     if (++n_ == detail::kLanes) flush();
   }
 
   void flush() {
     if (n_ == 0) return;
+    out_.instants_evaluated += static_cast<std::size_t>(n_);
     detail::BasicLoopDrive<detail::Lanes> ld;
     detail::Lanes th1, ref_th1, ref_s1, ref_c1, th1_dot;
     for (int i = 0; i < detail::kLanes; ++i) {
@@ -192,13 +209,28 @@ class Run {
     const detail::Lanes frame_velocity = -0.5 * ld.rel_velocity;
     const detail::Lanes energy = detail::payload_energy(md_, mo, frame_velocity);
     const detail::Lanes residual = detail::pose_residual(md_, ld.spacing, mo.pose);
+    std::array<int, detail::kLanes> completed{};
+    int n_completed = 0;
     for (int i = 0; i < n_; ++i) {
-      const bool moving = motion_.last_moving && bk_[i] <= *motion_.last_moving;
-      acc_.add(bth1_[i] - theta1d_, mo.pose.s3[i], mo.pose.c3[i], ten1[i], ten2[i], residual[i],
-               energy[i], moving);
-      if (opt_.record_samples) record(i, ld.spacing[i], mo, ten1[i], ten2[i]);
+      if (every_) {
+        const bool moving = motion_.last_moving && bk_[i] <= *motion_.last_moving;
+        acc_.add(bth1_[i] - theta1d_, mo.pose.s3[i], mo.pose.c3[i], ten1[i], ten2[i], residual[i],
+                 energy[i], moving);
+      } else if (bmetric_[i]) {
+        ext_.add(bk_[i], bth1_[i] - theta1d_, mo.pose.s3[i], mo.pose.c3[i], ten1[i], ten2[i],
+                 residual[i], energy[i]);
+      }
+      if (brec_[i]) record(i, ld.spacing[i], mo, ten1[i], ten2[i]);
+      if (bnode_[i] >= 0) {
+        TensionStep& st = steps_[static_cast<std::size_t>(bnode_[i] / 2)];
+        const int at = 1 + bnode_[i] % 2;  // nodes 1 and 2: the step's first and last instant
+        st.ten1[at] = ten1[i];
+        st.ten2[at] = ten2[i];
+        if (--st.pending == 0) completed[n_completed++] = bnode_[i] / 2;
+      }
     }
     n_ = 0;
+    for (int c = 0; c < n_completed; ++c) analyse_tensions(completed[c]);
   }
 
   static void set_lane(detail::BasicLoopMotion<detail::Lanes>& mo, int i,
@@ -248,11 +280,8 @@ class Run {
 
   void integrate(double th1_0, double th1_dot_0) {
     const double step = opt_.output_step;
-    const auto n_grid = static_cast<std::size_t>(std::floor(opt_.duration / step + 1e-9));
-    auto grid_time = [&](std::size_t k) {
-      return std::min(static_cast<double>(k) * step, opt_.duration);
-    };
-    if (opt_.record_samples) out_.samples.reserve(n_grid + 1);
+    n_grid_ = static_cast<std::size_t>(std::floor(opt_.duration / step + 1e-9));
+    if (opt_.record_samples) out_.samples.reserve(n_grid_ + 1);
 
     const detail::SmallSwing sw = detail::small_swing(p_);
     const double omega = std::sqrt(std::max(sw.omega2, 1e-12));
@@ -265,7 +294,12 @@ class Run {
     ctl.max_step = kPi / (4 * omega);
     detail::OdeStats stats;
 
-    motion_ = find_motion_end(drives_, grid_time, n_grid);
+    motion_ = find_motion_end(
+        drives_, [&](std::size_t k) { return grid_time(k); }, n_grid_);
+    // The residual-swing window: the instants after the last one at which a trolley moves (the
+    // last instant, if they never stop).
+    res_from_ = motion_.last_moving ? std::min(*motion_.last_moving + 1, n_grid_) : 0;
+    ext_ = detail::ExtremaAccumulator(res_from_);
     detail::LoopMotion start;
     const detail::LoopDrive d0 = drives_.loop(0.0);
     if (!detail::loop_motion_at(md_, d0, th1_0, th1_dot_0, start)) {
@@ -275,7 +309,7 @@ class Run {
                            number_text(d0.spacing) + " m (the initial swing is out of reach)");
     }
     observe(0, 0.0, th1_0, th1_dot_0, th1_0, std::sin(th1_0), std::cos(th1_0));
-    std::size_t k = 1;
+    k_ = 1;
     detail::OdeVec<2> y{th1_0, th1_dot_0}, f{};
     double h = 0.04 * kPi / omega;  // a fiftieth of a period; the controller adapts it
     double fail_t = 0, fail_spacing = 0, fail_th1 = th1_0;
@@ -287,33 +321,39 @@ class Run {
       // a bound is seen from the segment's own side whatever the trajectory does at the jump.
       const double lo = std::nextafter(ta, tb), hi = std::nextafter(tb, ta);
       auto rhs = [&](double t, const detail::OdeVec<2>& yy, detail::OdeVec<2>& ff) {
-        const detail::LoopDrive ld = drives_.loop(std::clamp(t, lo, hi));
-        detail::LoopMotion mo;
-        last_s1_ = std::sin(yy[0]);
-        last_c1_ = std::cos(yy[0]);
-        if (!detail::loop_motion(md_, ld, last_s1_, last_c1_, yy[1], mo)) {
+        stage_ld_ = drives_.loop(std::clamp(t, lo, hi));
+        // A stage's angle lies near the step's start, whose sine and cosine are known: rotating
+        // them costs less than evaluating sin and cos afresh at every stage.
+        detail::sincos_near(yy[0], ref_th1_, ref_s1_, ref_c1_, last_s1_, last_c1_);
+        if (!detail::loop_motion(md_, stage_ld_, last_s1_, last_c1_, yy[1], stage_mo_)) {
           fail_t = t;
-          fail_spacing = ld.spacing;
+          fail_spacing = stage_ld_.spacing;
           fail_th1 = yy[0];
           return false;
         }
         ff[0] = yy[1];
-        ff[1] = mo.th1_ddot;
+        ff[1] = stage_mo_.th1_ddot;
         return true;
       };
+      set_reference(y[0]);
       ++stats.rhs_evaluations;
       if (!rhs(ta, y, f)) cannot_assemble(p_, fail_t, fail_spacing, fail_th1);
+      if (!every_) start_ = step_end(std::atan2(stage_mo_.pose.s3, stage_mo_.pose.c3));
 
       auto on_step = [&](double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0,
                          double t1, const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
-        if (k > n_grid || grid_time(k) > t1) return;
-        const detail::QuinticHermite dense(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], t1 - t0);
-        for (; k <= n_grid && grid_time(k) <= t1; ++k) {
-          const double tk = grid_time(k);
-          const double s = (tk - t0) / (t1 - t0);
-          // The last right-hand side evaluated was the FSAL stage at (t1, y1).
-          observe(k, tk, dense.position(s), dense.velocity(s), y1[0], last_s1_, last_c1_);
+        set_reference(y1[0]);
+        if (every_) {
+          if (k_ > n_grid_ || grid_time(k_) > t1) return;
+          const detail::QuinticHermite dense(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], t1 - t0);
+          for (; k_ <= n_grid_ && grid_time(k_) <= t1; ++k_) {
+            const double tk = grid_time(k_);
+            const double s = (tk - t0) / (t1 - t0);
+            observe(k_, tk, dense.position(s), dense.velocity(s), y1[0], ref_s1_, ref_c1_);
+          }
+          return;
         }
+        on_step_extrema(t0, y0, f0, t1, y1, f1);
       };
       const detail::OdeStatus st =
           detail::integrate_dp54<2>(rhs, ta, tb, y, f, h, tol, ctl, on_step, stats);
@@ -324,17 +364,201 @@ class Run {
         cannot_follow(p_, stats.t_reached, drives_.loop(stats.t_reached).spacing, y[0]);
       }
     }
-    for (; k <= n_grid; ++k) {
-      observe(k, grid_time(k), y[0], y[1], y[0], std::sin(y[0]), std::cos(y[0]));
+    for (; k_ <= n_grid_; ++k_) {
+      observe(k_, grid_time(k_), y[0], y[1], y[0], std::sin(y[0]), std::cos(y[0]));
     }
     flush();
     out_.rhs_evaluations = stats.rhs_evaluations;
 
     const double scale = p_.payload_mass * p_.gravity * p_.rope_length;
-    out_.metrics = acc_.finish(motion_.time, scale);
+    out_.metrics = every_ ? acc_.finish(motion_.time, scale) : ext_.finish(motion_.time, scale);
   }
 
  private:
+  // What a step's end contributes beyond theta1: theta3 with its rates and the tensions, from
+  // the FSAL stage the integrator evaluated there (stage_mo_), and that stage's own residual and
+  // energy as checks.
+  struct StepEnd {
+    double th3 = 0, th3_dot = 0, th3_ddot = 0, ten1 = 0, ten2 = 0;
+  };
+  StepEnd step_end(double th3) {
+    StepEnd e{th3, stage_mo_.th3_dot, stage_mo_.th3_ddot, 0, 0};
+    detail::rope_tensions(md_, stage_mo_, e.ten1, e.ten2);
+    ext_.add_check(detail::pose_residual(md_, stage_ld_.spacing, stage_mo_.pose),
+                   detail::payload_energy(md_, stage_mo_, -0.5 * stage_ld_.rel_velocity));
+    return e;
+  }
+
+  // A step's tension curves: a cubic in s per rope through the tensions at the step's ends and
+  // at its first and last output instant (nodes 0..3), known once those instants are evaluated.
+  struct TensionStep {
+    detail::QuinticHermite dense{0, 0, 0, 0, 0, 0, 1};
+    double t0 = 0, t1 = 0, ref_th1 = 0, ref_s1 = 0, ref_c1 = 1;
+    std::size_t kf = 0, kl = 0;
+    std::array<double, 4> ten1{}, ten2{};
+    int pending = 0;  // nodes not yet evaluated; the slot is free at 0
+  };
+
+  // The next step starts at th1: its sine and cosine afresh, for the stages to rotate from (so
+  // rounding cannot accumulate from step to step) and for the output instants in the step.
+  void set_reference(double th1) {
+    ref_th1_ = th1;
+    ref_s1_ = std::sin(th1);
+    ref_c1_ = std::cos(th1);
+  }
+
+  double grid_time(std::size_t k) const {
+    return std::min(static_cast<double>(k) * opt_.output_step, opt_.duration);
+  }
+
+  // The output instants of [kf, kl] within `margin` output steps of the times t0 + h [lo, hi].
+  template <class Add>
+  void instants_near(double t0, double h, double lo, double hi, double margin, std::size_t kf,
+                     std::size_t kl, Add&& add) const {
+    const double dt = opt_.output_step;
+    const double a = std::ceil((t0 + lo * h) / dt - margin - 1e-9);
+    const double b = std::floor((t0 + hi * h) / dt + margin + 1e-9);
+    const double first = std::max(a, static_cast<double>(kf));
+    const double last = std::min(b, static_cast<double>(kl));
+    if (!(first <= last)) return;
+    for (auto k = static_cast<std::size_t>(first); k <= static_cast<std::size_t>(last); ++k) add(k);
+  }
+
+  void on_step_extrema(double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0,
+                       double t1, const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
+    const StepEnd start = start_;
+    start_ = step_end(std::atan2(stage_mo_.pose.s3, stage_mo_.pose.c3));
+    const StepEnd& end = start_;
+    if (k_ > n_grid_ || grid_time(k_) > t1) return;
+    const std::size_t kf = k_;
+    // The last instant <= t1, from a first guess by division instead of a walk over the grid.
+    std::size_t kl = std::clamp<std::size_t>(
+        static_cast<std::size_t>(std::max(0.0, std::floor(t1 / opt_.output_step))), kf, n_grid_);
+    while (kl < n_grid_ && grid_time(kl + 1) <= t1) ++kl;
+    while (kl > kf && grid_time(kl) > t1) --kl;
+    k_ = kl + 1;
+    const double h = t1 - t0;
+    const detail::QuinticHermite dense(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], h);
+    const double ref_th1 = y1[0], ref_s1 = ref_s1_, ref_c1 = ref_c1_;
+    auto at = [&](std::size_t k, bool metric, int node) {
+      const double tk = grid_time(k);
+      const double s = (tk - t0) / (t1 - t0);
+      observe(k, tk, dense.position(s), dense.velocity(s), ref_th1, ref_s1, ref_c1, metric, true,
+              node);
+    };
+    if (kl - kf + 1 < kMinAnalysedInstants) {
+      for (std::size_t k = kf; k <= kl; ++k) at(k, true, -1);
+      return;
+    }
+    // The instants the metrics need: the step's first and last (an extremum of a neighbouring
+    // step's may lie just beyond its end, and at a segment's end a tension jumps), the start of
+    // the residual window, and those next to theta1's and theta3's extrema.
+    std::array<std::size_t, 48> pick;  // NOLINT: filled before use
+    std::size_t n = 0;
+    bool overflow = false;
+    auto add = [&](std::size_t k) {
+      if (n < pick.size()) {
+        pick[n++] = k;
+      } else {
+        overflow = true;
+      }
+    };
+    add(kf);
+    add(kl);
+    if (res_from_ > kf && res_from_ < kl) add(res_from_);
+    const double dt = opt_.output_step;
+    const double width = 0.25 * dt / h;
+    detail::stationary_brackets(
+        [&](double s) { return dense.slope(s); }, width,
+        [&](double lo, double hi) { instants_near(t0, h, lo, hi, kTheta1Margin, kf, kl, add); });
+    const detail::QuinticHermite th3(start.th3, start.th3_dot, start.th3_ddot, end.th3, end.th3_dot,
+                                     end.th3_ddot, h);
+    detail::stationary_brackets(
+        [&](double s) { return th3.slope(s); }, width,
+        [&](double lo, double hi) { instants_near(t0, h, lo, hi, kTheta3Margin, kf, kl, add); });
+    std::sort(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n));
+    n = static_cast<std::size_t>(
+        std::unique(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n)) - pick.begin());
+
+    const int slot = claim_step();
+    TensionStep& ts = steps_[static_cast<std::size_t>(slot)];
+    ts = TensionStep{dense, t0, t1, ref_th1, ref_s1, ref_c1, kf, kl, {}, {}, 2};
+    ts.ten1[0] = start.ten1;
+    ts.ten2[0] = start.ten2;
+    ts.ten1[3] = end.ten1;
+    ts.ten2[3] = end.ten2;
+    auto node = [&](std::size_t k) { return k == kf ? 2 * slot : k == kl ? 2 * slot + 1 : -1; };
+    if (opt_.record_samples || overflow) {
+      std::size_t next = 0;
+      for (std::size_t k = kf; k <= kl; ++k) {
+        const bool picked = overflow || (next < n && pick[next] == k);
+        if (picked && !overflow) ++next;
+        at(k, picked, node(k));
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) at(pick[i], true, node(pick[i]));
+    }
+  }
+
+  int claim_step() {
+    for (;;) {
+      for (std::size_t i = 0; i < steps_.size(); ++i) {
+        const std::size_t j = (next_step_ + i) % steps_.size();
+        if (steps_[j].pending == 0) {
+          next_step_ = j + 1;
+          return static_cast<int>(j);
+        }
+      }
+      flush();  // every pending step has its nodes in the batch: evaluating it frees them
+    }
+  }
+
+  // Once a step's first and last instants are known: the instants next to each rope's tension
+  // extrema, located on the cubic through the four nodes.
+  void analyse_tensions(int slot) {
+    const TensionStep ts = steps_[static_cast<std::size_t>(slot)];
+    const double h = ts.t1 - ts.t0;
+    const double s1 = (grid_time(ts.kf) - ts.t0) / h, s2 = (grid_time(ts.kl) - ts.t0) / h;
+    const double dt = opt_.output_step;
+    const double width = 0.25 * dt / h;
+    std::array<std::size_t, 32> pick;  // NOLINT: filled before use
+    std::size_t n = 0;
+    auto add = [&](std::size_t k) {
+      if (k != ts.kf && k != ts.kl && n < pick.size()) pick[n++] = k;
+    };
+    for (const std::array<double, 4>* ten : {&ts.ten1, &ts.ten2}) {
+      const std::array<double, 4>& v = *ten;
+      // Newton's divided differences on s = 0, s1, s2, 1; without a distinct last node (the
+      // last instant is the step's end) the curve is the quadratic through the first three.
+      const double f01 = (v[1] - v[0]) / s1, f12 = (v[2] - v[1]) / (s2 - s1);
+      const double f012 = (f12 - f01) / s2;
+      double d3 = 0;
+      if (1 - s2 > 1e-9) {
+        const double f23 = (v[3] - v[2]) / (1 - s2);
+        d3 = ((f23 - f12) / (1 - s1) - f012);
+      }
+      // p(s) = v0 + f01 s + f012 s (s - s1) + d3 s (s - s1) (s - s2); its slope:
+      const double c0 = f01 - f012 * s1 + d3 * s1 * s2;
+      const double c1 = 2 * f012 - 2 * d3 * (s1 + s2);
+      const double c2 = 3 * d3;
+      detail::stationary_brackets([&](double s) { return c0 + s * (c1 + s * c2); }, width,
+                                  [&](double lo, double hi) {
+                                    instants_near(ts.t0, h, lo, hi, kTensionMargin, ts.kf, ts.kl,
+                                                  add);
+                                  });
+    }
+    std::sort(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n));
+    n = static_cast<std::size_t>(
+        std::unique(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n)) - pick.begin());
+    for (std::size_t i = 0; i < n; ++i) {
+      const double tk = grid_time(pick[i]);
+      const double s = (tk - ts.t0) / (ts.t1 - ts.t0);
+      // Already recorded if samples are: counted for the metrics only.
+      observe(pick[i], tk, ts.dense.position(s), ts.dense.velocity(s), ts.ref_th1, ts.ref_s1,
+              ts.ref_c1, true, false);
+    }
+  }
+
   const Trajectory& x1_() const { return drives_.first(); }
   const Trajectory& x2_() const { return drives_.second(); }
 
@@ -344,12 +568,23 @@ class Run {
   const SimOptions& opt_;
   SimResult& out_;
   double theta1d_;
+  bool every_;
   detail::MetricAccumulator acc_;
+  detail::ExtremaAccumulator ext_{0};
   std::array<std::size_t, detail::kLanes> bk_{};
   std::array<double, detail::kLanes> bt_{}, bth1_{}, bth1_dot_{}, bref_th1_{}, bref_s1_{},
       bref_c1_{};
+  std::array<bool, detail::kLanes> bmetric_{}, brec_{};
+  std::array<int, detail::kLanes> bnode_{};
+  std::array<TensionStep, 16> steps_{};
+  std::size_t next_step_ = 0;
+  detail::LoopMotion stage_mo_;
+  detail::LoopDrive stage_ld_;
+  StepEnd start_;
   double last_s1_ = 0, last_c1_ = 1;
+  double ref_th1_ = 0, ref_s1_ = 0, ref_c1_ = 1;
   MotionEnd motion_;
+  std::size_t n_grid_ = 0, k_ = 0, res_from_ = 0;
   int n_ = 0;
 };
 

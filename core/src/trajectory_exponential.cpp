@@ -27,6 +27,13 @@ class Exponential final : public Trajectory {
     const double bt2 = beta_ * t * t;
     return 2 * alpha_ * beta_ * std::exp(-bt2) * (1 - 2 * bt2);
   }
+  Kinematics state(double t) const override {
+    if (t < 0) return {};
+    const double bt2 = beta_ * t * t;
+    const double e = std::exp(-bt2);  // shared by velocity and acceleration
+    return {-alpha_ * std::expm1(-bt2), 2 * alpha_ * beta_ * t * e,
+            2 * alpha_ * beta_ * e * (1 - 2 * bt2)};
+  }
   double duration() const override {
     const double ratio = std::abs(alpha_) / kSettledDistance;
     return ratio <= 1 ? 0.0 : std::sqrt(std::log(ratio) / beta_);

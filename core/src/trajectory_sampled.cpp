@@ -32,6 +32,17 @@ class Sampled final : public Trajectory {
     const Cubic c = at(t);
     return (2 * c.c2 + 6 * c.s * c.c3) / c.h;
   }
+  // One interval search for all three; at t = 0 exactly, as above, only the acceleration is the
+  // curve's (the motion starts at rest there).
+  Kinematics state(double t) const override {
+    if (t < 0) return {};
+    if (t >= duration()) return {x_.back() - x0_, 0, 0};
+    const Cubic c = at(t);
+    const double a = (2 * c.c2 + 6 * c.s * c.c3) / c.h;
+    if (t <= 0) return {0, 0, a};
+    return {c.x0 - x0_ + c.s * c.h * (c.v0 + c.s * (c.c2 + c.s * c.c3)),
+            c.v0 + c.s * (2 * c.c2 + 3 * c.s * c.c3), a};
+  }
   double duration() const override { return t_.back() - t0_; }
   double final_position() const override { return x_.back() - x0_; }
   std::vector<double> breakpoints() const override {

@@ -44,6 +44,14 @@ class PiecewiseJerk final : public Trajectory {
     const State& s = at(t);
     return sign_ * (s.a0 + (t - s.t0) * s.jerk);
   }
+  Kinematics state(double t) const override {
+    if (t < 0) return {};
+    if (t >= end_) return {sign_ * distance_, 0, 0};
+    const State& s = at(t);  // one segment search for all three
+    const double u = t - s.t0;
+    return {sign_ * (s.x0 + u * (s.v0 + u * (s.a0 / 2 + u * s.jerk / 6))),
+            sign_ * (s.v0 + u * (s.a0 + u * s.jerk / 2)), sign_ * (s.a0 + u * s.jerk)};
+  }
   double duration() const override { return end_; }
   double final_position() const override { return sign_ * distance_; }
   std::vector<double> breakpoints() const override {

@@ -31,6 +31,18 @@ class Shaped final : public Trajectory {
     for (const auto& imp : shaper_.impulses) a += imp.amplitude * base_->acceleration(t - imp.time);
     return a;
   }
+  // One base evaluation per impulse for all three quantities, summed in the same order as
+  // the three functions above, so the values are theirs to the last bit.
+  Kinematics state(double t) const override {
+    Kinematics k;
+    for (const auto& imp : shaper_.impulses) {
+      const Kinematics b = base_->state(t - imp.time);
+      k.x += imp.amplitude * b.x;
+      k.v += imp.amplitude * b.v;
+      k.a += imp.amplitude * b.a;
+    }
+    return k;
+  }
   double duration() const override { return base_->duration() + shaper_.duration(); }
   double final_position() const override {
     double sum = 0;

@@ -9,6 +9,7 @@ class Stationary final : public Trajectory {
   double position(double) const override { return 0; }
   double velocity(double) const override { return 0; }
   double acceleration(double) const override { return 0; }
+  Kinematics state(double) const override { return {}; }
   double duration() const override { return 0; }
   double final_position() const override { return 0; }
   std::vector<double> breakpoints() const override { return {}; }

@@ -9,6 +9,18 @@
 
 namespace dualcrane {
 
+// Where the metrics look. Both give the same maxima of theta1, theta3 and the tensions over the
+// output instants (the grid max of a smooth curve sits next to one of its extrema).
+enum class MetricSampling {
+  // The full model only at the output instants next to an extremum located on the integrator's
+  // dense output per step, plus each step's first and last instant: a few per swing, not every
+  // one. residual_max and energy_drift are then taken at those instants and at the steps' ends.
+  Extrema,
+  // The full model at every output instant: the previous core, kept as the reference the
+  // benchmarks and tests compare against.
+  EveryInstant,
+};
+
 struct SimOptions {
   double duration = 40.0;      // [s]
   double output_step = 0.01;   // [s]; samples at k*output_step
@@ -16,6 +28,7 @@ struct SimOptions {
                                // keeps theta1 within 1e-6 rad over the paper's 40 s move
   bool record_samples = true;  // false: metrics only (faster, used by sweeps)
   double fixed_step = 0;       // > 0: fixed integrator step [s] instead of `tolerance` (studies)
+  MetricSampling metric_sampling = MetricSampling::Extrema;
   // Initial state: at the static equilibrium for spacing D, at rest.
 };
 
@@ -54,6 +67,7 @@ struct SimResult {
   std::vector<SimSample> samples;
   SimMetrics metrics;
   std::size_t rhs_evaluations = 0;
+  std::size_t instants_evaluated = 0;  // output instants at which the full model was evaluated
 };
 
 // Full nonlinear simulation of the payload under prescribed trolley motions:

@@ -7,18 +7,28 @@
 
 namespace dualcrane {
 
+// A trolley's position [m], velocity [m/s] and acceleration [m/s^2] at one instant.
+struct Kinematics {
+  double x = 0, v = 0, a = 0;
+};
+
 // A prescribed trolley displacement from its start position, x(t) for t >= 0 (x = 0 for t <= 0).
 class Trajectory {
-public:
+ public:
   virtual ~Trajectory() = default;
   virtual double position(double t) const = 0;
   virtual double velocity(double t) const = 0;
   virtual double acceleration(double t) const = 0;
+  // All three at once, equal to the three functions' values: profiles override it to evaluate
+  // what the three share (an exp(), a segment search) once. A simulation asks for it per
+  // integrator stage and per output sample.
+  virtual Kinematics state(double t) const { return {position(t), velocity(t), acceleration(t)}; }
   // Time after which the motion is complete (exactly, or for the exponential profile within
   // 1 um of its end position).
   virtual double duration() const = 0;
   virtual double final_position() const = 0;
-  // Times where the acceleration (or a lower derivative) is not smooth; an ODE solver restarts there.
+  // Times where the acceleration (or a lower derivative) is not smooth; an ODE solver restarts
+  // there.
   virtual std::vector<double> breakpoints() const = 0;
   virtual std::string describe() const = 0;
 };
