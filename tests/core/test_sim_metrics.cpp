@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The metrics from the extrema of the dense output (the default) against the same metrics from
+// every output instant (the previous core), and the metrics-only run against a tight-tolerance
+// reference.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "dualcrane/periods.hpp"
+#include "dualcrane/shaper.hpp"
+#include "dualcrane/simulation.hpp"
+#include "dualcrane/trajectory.hpp"
+#include "test_motions.hpp"
+
+namespace dualcrane {
+namespace {
+
+using testing::AtRest;
+using testing::CosineMove;
+using testing::ExponentialMove;
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+SimOptions options(double duration, double step, MetricSampling sampling) {
+  SimOptions o;
+  o.duration = duration;
+  o.output_step = step;
+  o.record_samples = false;
+  o.metric_sampling = sampling;
+  return o;
+}
+
+struct Case {
+  std::string name;
+  CraneParams p;
+  TrajectoryPtr x1, x2;
+  double duration, step;
+  double dtheta1 = 0;
+  double fixed_step = 0;
+  double tolerance = SimOptions{}.tolerance;
+};
+
+std::vector<Case> cases() {
+  const CraneParams paper;
+  const double T = compute_periods(paper).linearized_s;
+  const TrajectoryPtr exp_move = make_exponential(10, 0.08);
+  const TrajectoryPtr zvd = make_shaped(exp_move, design_shaper(ShaperType::ZVD, T));
+  const TrajectoryPtr ei3 = make_shaped(exp_move, design_shaper(ShaperType::EI3, T));
+  const auto first = std::make_shared<CosineMove>(8, 10);
+  const auto second = std::make_shared<CosineMove>(6, 7);
+  const TrajectoryPtr trap = make_trapezoid(10, 1.0, 0.5);
+  const TrajectoryPtr scurve = make_scurve(10, 1.0, 0.5, 0.4);
+  const auto jerk = std::make_shared<CosineMove>(10, 1.0);  // slacks a rope
+  const auto rest = std::make_shared<AtRest>();
+  CraneParams turning;
+  turning.payload_inertia = 600;
+  turning.trolley_spacing = 4.5;
+  CraneParams parallel;
+  parallel.trolley_spacing = 2;
+  return {
+      {"paper unshaped", paper, exp_move, exp_move, 40, 0.01},
+      {"paper ZVD", paper, zvd, zvd, 40, 0.01},
+      {"paper 3-hump EI, 2 ms output", paper, ei3, ei3, 40, 0.002},
+      {"paper ZVD, 50 ms output", paper, zvd, zvd, 40, 0.05},
+      {"unequal cosine moves", turning, first, second, 30, 0.01},
+      {"trapezoid", parallel, trap, trap, 40, 0.01},
+      {"S-curve, fixed 20 ms steps", paper, scurve, scurve, 40, 0.01, 0, 0.02},
+      {"violent move", paper, jerk, jerk, 10, 0.01},
+      {"free swing, loose tolerance", turning, rest, rest, 60, 0.01, 5 * kDeg, 0, 1e-5},
+      {"ends while moving", paper, zvd, zvd, 9, 0.01},
+  };
+}
+
+TEST(SimMetrics, ExtremaGiveTheMaximaOfEveryOutputInstant) {
+  for (const Case& c : cases()) {
+    SimOptions fast = options(c.duration, c.step, MetricSampling::Extrema);
+    fast.fixed_step = c.fixed_step;
+    fast.tolerance = c.tolerance;
+    SimOptions every = fast;
+    every.metric_sampling = MetricSampling::EveryInstant;
+    const SimResult a = simulate_from(c.p, *c.x1, *c.x2, c.dtheta1, 0, fast);
+    const SimResult b = simulate_from(c.p, *c.x1, *c.x2, c.dtheta1, 0, every);
+    const SimMetrics &m = a.metrics, &r = b.metrics;
+    EXPECT_EQ(a.rhs_evaluations, b.rhs_evaluations) << c.name;  // the same integration
+    EXPECT_EQ(m.theta1_max, r.theta1_max) << c.name;
+    EXPECT_EQ(m.theta1_res, r.theta1_res) << c.name;
+    EXPECT_NEAR(m.theta3_max, r.theta3_max, 1e-15) << c.name;
+    EXPECT_NEAR(m.theta3_res, r.theta3_res, 1e-15) << c.name;
+    EXPECT_EQ(m.tension_min, r.tension_min) << c.name;
+    EXPECT_EQ(m.tension_max, r.tension_max) << c.name;
+    EXPECT_EQ(m.slack_rope, r.slack_rope) << c.name;
+    EXPECT_EQ(m.move_end, r.move_end) << c.name;
+    // Rounding checks, taken at other instants: the same order of magnitude.
+    EXPECT_LE(m.residual_max, 1e-9) << c.name;
+    EXPECT_LE(r.residual_max, 1e-9) << c.name;
+    // The work saved is the point: far fewer instants than the grid has.
+    if (c.step <= 0.01 && c.fixed_step == 0 && c.dtheta1 == 0 && c.duration >= 30) {
+      EXPECT_LT(a.instants_evaluated * 4, b.instants_evaluated) << c.name;
+    }
+  }
+}
+
+// The free swing's energy drift measures the integrator's error; the steps' ends carry it just
+// as the output instants do.
+TEST(SimMetrics, EnergyDriftOfAFreeSwingMatchesEveryInstant) {
+  CraneParams p;
+  p.payload_inertia = 400;
+  const AtRest rest;
+  const SimOptions fast = options(60, 0.01, MetricSampling::Extrema);
+  SimOptions every = fast;
+  every.metric_sampling = MetricSampling::EveryInstant;
+  const double a = simulate_from(p, rest, rest, 5 * kDeg, 0, fast).metrics.energy_drift;
+  const double b = simulate_from(p, rest, rest, 5 * kDeg, 0, every).metrics.energy_drift;
+  EXPECT_GT(a, 0.0);
+  EXPECT_GT(a, 0.3 * b);
+  EXPECT_LT(a, 3 * b);
+}
+
+// The accuracy target: a metrics-only paper move at the default tolerance has theta1max
+// and theta1res within 1e-6 rad of a 1e-13 rad reference.
+TEST(SimMetrics, MetricsOnlyPaperMoveIsWithin1e6RadianOfATightReference) {
+  const CraneParams p;
+  const double T = compute_periods(p).linearized_s;
+  const TrajectoryPtr base = make_exponential(10, 0.08);
+  for (const TrajectoryPtr& move : {base, make_shaped(base, design_shaper(ShaperType::ZVD, T)),
+                                    make_shaped(base, design_shaper(ShaperType::EI, T))}) {
+    SimOptions ref = options(40, 0.01, MetricSampling::EveryInstant);
+    ref.tolerance = 1e-13;
+    const SimMetrics exact = simulate(p, *move, *move, ref).metrics;
+    const SimMetrics m =
+        simulate(p, *move, *move, options(40, 0.01, MetricSampling::Extrema)).metrics;
+    EXPECT_NEAR(m.theta1_max, exact.theta1_max, 1e-6) << move->describe();
+    EXPECT_NEAR(m.theta1_res, exact.theta1_res, 1e-6) << move->describe();
+    EXPECT_GT(exact.theta1_res, 1e-5) << move->describe();  // a residual to measure
+  }
+}
+
+}  // namespace
+}  // namespace dualcrane
