@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The robustness-map target: 50 x 50 full simulations (rope length x trolley spacing
-// around the paper's case, one ZVD shaper designed for the nominal plant) in <= 1 s on all cores.
+// around the paper's case, one ZVD shaper designed for the nominal plant) in <= 0.2 s on 2 cores.
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -15,8 +15,9 @@ using dualcrane::SweepAxis;
 
 // The defaults of Config are the paper's simulation case (l = 10 m, a = b = 1 m, D = 6 m,
 // x = 10 (1 - exp(-0.08 t^2)), ZVD on the linearised period, 40 s at 10 ms).
-void map_50x50(benchmark::State& state) {
-  const Config base;
+void map(benchmark::State& state, dualcrane::MetricSampling sampling) {
+  Config base;
+  base.simulation.metric_sampling = sampling;
   const auto threads = static_cast<unsigned>(state.range(0));
   std::size_t failed = 0;
   // Process CPU time over all workers: on a shared machine wall time includes waiting for a
@@ -38,7 +39,19 @@ void map_50x50(benchmark::State& state) {
   state.counters["cpu_ms_per_sim"] = cpu_s / 2500 * 1e3;
   state.SetItemsProcessed(state.iterations() * 2500);
 }
+void map_50x50(benchmark::State& state) {
+  map(state, dualcrane::MetricSampling::Extrema);
+}
+// The previous core's metrics (every output instant), for the ratio in the same run.
+void map_50x50_every_instant(benchmark::State& state) {
+  map(state, dualcrane::MetricSampling::EveryInstant);
+}
 // 0 = all cores (the target); 1 = the serial cost, to see how well the pool scales.
 BENCHMARK(map_50x50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(map_50x50_every_instant)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 }  // namespace
