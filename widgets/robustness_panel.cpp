@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -15,11 +16,15 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 
+#include "data_export.hpp"
+#include "dualcrane/messages.hpp"
 #include "dualcrane/params.hpp"
 #include "number_text.hpp"
 #include "theme.hpp"
@@ -174,10 +179,31 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  live_ = new QCheckBox(tr("Live"), this);
+  live_->setObjectName("live");
+  live_->setChecked(true);
+  live_->setToolTip(
+      tr("Recompute with every edit of the case or the sweep: a coarse grid "
+         "at once, the full grid when you pause"));
+  exportCsvButton_ = new QPushButton(tr("Export CSV…"), this);
+  exportCsvButton_->setObjectName("exportCsvButton");
+  exportImageButton_ = new QPushButton(tr("Export image…"), this);
+  exportImageButton_->setObjectName("exportImageButton");
   auto* buttons = new QHBoxLayout;
+  buttons->addWidget(live_);
   buttons->addWidget(runButton_);
   buttons->addWidget(cancelButton_);
   buttons->addWidget(progress_, 1);
+  auto* exports = new QHBoxLayout;
+  exports->addStretch(1);
+  exports->addWidget(exportCsvButton_);
+  exports->addWidget(exportImageButton_);
+  refine_ = new QTimer(this);
+  refine_->setSingleShot(true);
+  refine_->setInterval(400);
+  connect(refine_, &QTimer::timeout, this, [this] {
+    if (live_->isChecked() && haveConfig_) startRun(false);
+  });
 
   tabs_ = new QTabWidget(this);
   plot1_ = new QCustomPlot(this);
@@ -195,6 +221,7 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   lay->addLayout(buttons);
   lay->addWidget(status_);
   lay->addWidget(tabs_, 1);
+  lay->addLayout(exports);
   lay->addWidget(sweepBox, 0);
 
   auto enable2 = [this](bool on) {
@@ -208,6 +235,31 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   connect(metric_, &QComboBox::currentIndexChanged, this, [this] { replot(); });
   connect(runButton_, &QPushButton::clicked, this, &RobustnessPanel::run);
   connect(cancelButton_, &QPushButton::clicked, this, &RobustnessPanel::cancel);
+  // Live: what the sweep covers is as much an edit as the case itself.
+  for (AxisControls* ax : {&ax1_, &ax2_}) {
+    connect(ax->param, &QComboBox::currentIndexChanged, this, [this] { scheduleLive(); });
+    connect(ax->from, &QDoubleSpinBox::valueChanged, this, [this] { scheduleLive(); });
+    connect(ax->to, &QDoubleSpinBox::valueChanged, this, [this] { scheduleLive(); });
+    connect(ax->steps, &QSpinBox::valueChanged, this, [this] { scheduleLive(); });
+  }
+  connect(twoD_, &QCheckBox::toggled, this, [this] { scheduleLive(); });
+  connect(shaper_, &QComboBox::currentIndexChanged, this, [this] { scheduleLive(); });
+  connect(live_, &QCheckBox::toggled, this, [this](bool on) {
+    if (on) scheduleLive();
+    if (!on) refine_->stop();
+  });
+  connect(exportCsvButton_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export sweep as CSV"), QStringLiteral("sweep.csv"), tr("CSV files (*.csv)"));
+    QString error;
+    if (!path.isEmpty() && !exportCsv(path, &error)) setStatus(error, true);
+  });
+  connect(exportImageButton_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export plot"), QStringLiteral("sweep.png"), tr("PNG or PDF (*.png *.pdf)"));
+    QString error;
+    if (!path.isEmpty() && !exportImage(path, &error)) setStatus(error, true);
+  });
   setBusy(false);
   setStatus(tr("Choose what to sweep and press Run."));
 }
@@ -293,7 +345,49 @@ void RobustnessPanel::setConfig(const Config& c) {
   for (AxisControls* ax : {&ax1_, &ax2_}) {
     if (ax->autoRange) resetAutoRange(*ax);
   }
-  if (last_ && !running_) setStatus(tr("The configuration changed: press Run to sweep it."));
+  if (live_->isChecked()) {
+    scheduleLive();
+  } else if (last_ && !running_) {
+    setStatus(tr("The configuration changed: press Run to sweep it."));
+  }
+}
+
+void RobustnessPanel::showEvent(QShowEvent* e) {
+  QWidget::showEvent(e);
+  if (liveStale_) scheduleLive();
+}
+
+void RobustnessPanel::setLive(bool on) {
+  live_->setChecked(on);
+}
+
+bool RobustnessPanel::isLive() const {
+  return live_->isChecked();
+}
+
+void RobustnessPanel::setRefineDelay(int ms) {
+  refine_->setInterval(ms);
+}
+
+int RobustnessPanel::refineDelay() const {
+  return refine_->interval();
+}
+
+void RobustnessPanel::scheduleLive() {
+  if (!live_ || !live_->isChecked() || !haveConfig_) return;
+  refine_->stop();
+  // Hidden, the panel only notes the edit: the sweep costs the previews' cores for nothing
+  // nobody sees, and it runs when the panel is shown.
+  if (!isVisible()) {
+    liveStale_ = true;
+    return;
+  }
+  liveStale_ = false;
+  if (running_ && runningCoarse_) {
+    livePending_ = true;  // the latest config starts when this coarse pass ends
+    return;
+  }
+  startRun(true);  // a full-grid run in flight is superseded (its results dropped)
 }
 
 bool RobustnessPanel::setAxis1(const QString& param, double from, double to, int steps) {
@@ -305,6 +399,7 @@ bool RobustnessPanel::setAxis1(const QString& param, double from, double to, int
   ax1_.to->setValue(to);
   ax1_.steps->setValue(steps);
   ax1_.autoRange = false;
+  scheduleLive();
   return true;
 }
 
@@ -317,6 +412,7 @@ bool RobustnessPanel::setAxis2(const QString& param, double from, double to, int
   ax2_.to->setValue(to);
   ax2_.steps->setValue(steps);
   ax2_.autoRange = false;
+  scheduleLive();
   return true;
 }
 
@@ -362,6 +458,12 @@ std::optional<SweepAxis> RobustnessPanel::axisFrom(const AxisControls& ax, QStri
 }
 
 void RobustnessPanel::run() {
+  refine_->stop();
+  livePending_ = false;
+  startRun(false);
+}
+
+void RobustnessPanel::startRun(bool coarse) {
   if (!haveConfig_) {
     setStatus(tr("No valid configuration yet: nothing to sweep."), true);
     emit sweepFinished(false, statusText());
@@ -383,6 +485,13 @@ void RobustnessPanel::run() {
     emit sweepFinished(false, error);
     return;
   }
+  std::optional<SweepAxis> c1 = a1, c2 = a2;
+  if (coarse) {
+    c1->steps = std::min(c1->steps, kCoarseSteps);
+    if (c2) c2->steps = std::min(c2->steps, kCoarseSteps);
+    // A coarse pass that would be the full grid anyway is the full grid.
+    coarse = c1->steps != a1->steps || (c2 && c2->steps != a2->steps);
+  }
 
   std::vector<ShaperType> types;
   const int choice = shaper_->currentData().toInt();
@@ -399,14 +508,20 @@ void RobustnessPanel::run() {
   auto job = std::make_shared<Job>();
   job_ = job;
   setBusy(true);
+  runningCoarse_ = coarse;
   progress_->setValue(0);
-  setStatus(tr("Sweeping %1 point(s)…").arg(types.size() * a1->steps * (a2 ? a2->steps : 1)));
+  const auto n_points = types.size() * static_cast<std::size_t>(c1->steps) *
+                        static_cast<std::size_t>(c2 ? c2->steps : 1);
+  setStatus(coarse ? tr("Sweeping a coarse grid of %1 point(s)…").arg(n_points)
+                   : tr("Sweeping %1 point(s)…").arg(n_points));
   emit sweepStarted();
   emit progressChanged(0);
 
   const Config base = config_;
-  threads_[gen] = std::thread([this, gen, job, base, a1 = *a1, a2, types] {
+  threads_[gen] = std::thread([this, gen, job, base, a1 = *c1, a2 = c2, types, coarse] {
     auto out = std::make_shared<Outcome>();
+    out->config = base;
+    out->refined = !coarse;
     out->types = types;
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t k_total = types.size();
@@ -460,16 +575,28 @@ void RobustnessPanel::onFinished(quint64 gen, const std::shared_ptr<Outcome>& ou
   if (gen != generation_) return;
   setBusy(false);
   job_.reset();
+  // Live: the latest edit's coarse pass, else the full grid once the edits pause.
+  auto continueLive = [this, out] {
+    if (!live_->isChecked()) return;
+    if (livePending_) {
+      livePending_ = false;
+      startRun(true);
+    } else if (!out->refined && out->error.isEmpty() && !out->cancelled) {
+      refine_->start();
+    }
+  };
   if (!out->error.isEmpty()) {
     progress_->setValue(0);
     setStatus(tr("Sweep failed: %1").arg(out->error), true);
     emit sweepFinished(false, statusText());
+    continueLive();
     return;
   }
   if (out->cancelled) {
     progress_->setValue(0);
     setStatus(tr("Cancelled. The plots still show the previous sweep."));
     emit sweepFinished(false, statusText());
+    continueLive();
     return;
   }
   progress_->setValue(100);
@@ -489,6 +616,8 @@ void RobustnessPanel::onFinished(quint64 gen, const std::shared_ptr<Outcome>& ou
   for (const SweepResult& r : out->results) points += r.points.size();
   QString msg =
       tr("%n point(s) in %1 s.", nullptr, static_cast<int>(points)).arg(out->seconds, 0, 'f', 2);
+  if (!out->refined)
+    msg += QLatin1Char(' ') + tr("Coarse grid: the full grid follows when you pause.");
   if (failed > 0) {
     msg += QLatin1Char(' ') +
            tr("%n point(s) could not be simulated (left blank), e.g.: %1", nullptr, failed)
@@ -496,6 +625,8 @@ void RobustnessPanel::onFinished(quint64 gen, const std::shared_ptr<Outcome>& ou
   }
   setStatus(msg, failed > 0);
   emit sweepFinished(true, msg);
+  if (live_->isChecked()) emit liveResultShown(out->refined);
+  continueLive();
 }
 
 void RobustnessPanel::setBusy(bool busy) {
@@ -507,6 +638,94 @@ void RobustnessPanel::setBusy(bool busy) {
 void RobustnessPanel::setStatus(const QString& text, bool error) {
   status_->setText(text);
   status_->setStyleSheet(error ? theme::text_style(theme::kError) : QString());
+}
+
+double RobustnessPanel::plantValue(const Config& c, const QString& path) const {
+  try {
+    return get_param(c.crane, path.mid(6).toStdString());
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+}
+
+QString RobustnessPanel::caseStamp(const Config& c) {
+  auto params = [](const CraneParams& p) {
+    QStringList parts;
+    for (const ParamInfo& info : crane_param_table()) {
+      if (!sweepable(info)) continue;
+      parts << QStringLiteral("%1 = %2 %3")
+                   .arg(QString::fromStdString(info.symbol))
+                   .arg(get_param(p, info.key))
+                   .arg(QString::fromStdString(info.unit));
+    }
+    return parts.join(QStringLiteral(", "));
+  };
+  QString move;
+  try {
+    move = QString::fromStdString(make_trajectory(c.move)->describe());
+  } catch (const std::exception& e) {
+    move = QString::fromStdString(e.what());
+  }
+  QString text = tr("Plant: %1").arg(params(c.crane));
+  if (c.design) text += QStringLiteral("; ") + tr("design: %1").arg(params(*c.design));
+  text += QStringLiteral("; ") + tr("move: %1; shaper: %2").arg(move, shaperName(c.shaper.type));
+  return text;
+}
+
+bool RobustnessPanel::exportCsv(const QString& path, QString* error) const {
+  if (!last_) {
+    *error = tr("Nothing to export yet: no sweep has finished.");
+    return false;
+  }
+  const SweepResult& first = last_->results.front();
+  std::string csv = "# dualcrane robustness sweep (design fixed at nominal)\n# case: " +
+                    caseStamp(last_->config).toStdString() + "\n";
+  csv += first.axis1.param;
+  if (first.axis2) csv += "," + first.axis2->param;
+  csv += ",shaper,ok";
+  for (const MetricInfo& m : kMetrics) {
+    csv += std::string(",") + m.key + "_" + (m.scale == 1e-3 ? "kN" : "deg");
+  }
+  csv += ",error\n";
+  for (std::size_t k = 0; k < last_->results.size(); ++k) {
+    const std::string shaper = to_string(last_->types[k]);
+    for (const SweepPoint& pt : last_->results[k].points) {
+      csv += number_text(pt.value1);
+      if (first.axis2) csv += "," + number_text(pt.value2);
+      csv += "," + shaper + (pt.ok ? ",1" : ",0");
+      const SimMetrics& m = pt.metrics;
+      for (double v : {m.theta1_res * kDeg, m.theta1_max * kDeg, m.theta3_res * kDeg,
+                       m.theta3_max * kDeg, m.tension_max * 1e-3, m.tension_min * 1e-3}) {
+        csv += "," + (pt.ok ? number_text(v) : std::string());
+      }
+      std::string why = pt.error;
+      std::replace(why.begin(), why.end(), '"', '\'');
+      csv += ",\"" + why + "\"\n";
+    }
+  }
+  try {
+    write_text_atomically(path, csv);
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
+bool RobustnessPanel::exportImage(const QString& path, QString* error) {
+  if (!last_) {
+    *error = tr("Nothing to export yet: no sweep has finished.");
+    return false;
+  }
+  return export_plot(isMap(*last_) ? plot2_ : plot1_, path, error);
+}
+
+void RobustnessPanel::addStamp(QCustomPlot* plot, QCPTextElement*& stamp) {
+  // Under the axes: the case a plot shows travels with it into every export.
+  plot->plotLayout()->insertRow(plot->plotLayout()->rowCount());
+  stamp = new QCPTextElement(plot, QString(), QFont(font().family(), 7));
+  stamp->setTextColor(theme::kReference);
+  plot->plotLayout()->addElement(plot->plotLayout()->rowCount() - 1, 0, stamp);
 }
 
 QString RobustnessPanel::axisLabel(const QString& path) const {
@@ -552,6 +771,8 @@ void RobustnessPanel::setupPlots() {
   plot1_->legend->setBrush(theme::kLegendBack);
   plot1_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 
+  addStamp(plot1_, stamp1_);
+  addStamp(plot2_, stamp2_);
   scale2_ = new QCPColorScale(plot2_);
   plot2_->plotLayout()->addElement(1, 1, scale2_);
   scale2_->setType(QCPAxis::atRight);
@@ -607,8 +828,25 @@ void RobustnessPanel::plot1D(const Outcome& out) {
   label->position->setCoords(nom, 0.0);
   label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
   label->setPadding(QMargins(4, 2, 4, 2));
-  label->setText(tr("nominal %1").arg(nom));
+  const double plant = plantValue(out.config, QString::fromStdString(a1.param));
+  const bool same = std::abs(plant - nom) <= 1e-12 * std::max(1.0, std::abs(nom));
+  label->setText(same ? tr("design = plant %1").arg(nom) : tr("design %1").arg(nom));
   label->setColor(theme::kReference);
+  if (!same) {  // the actual plant: where the crane really is on this curve
+    auto* real = new QCPItemStraightLine(plot1_);
+    real->point1->setCoords(plant, 0.0);
+    real->point2->setCoords(plant, 1.0);
+    real->setPen(QPen(theme::kError, 1.5, Qt::DotLine));
+    auto* tag = new QCPItemText(plot1_);
+    tag->position->setTypeX(QCPItemPosition::ptPlotCoords);
+    tag->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    tag->position->setCoords(plant, 0.08);
+    tag->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+    tag->setPadding(QMargins(4, 2, 4, 2));
+    tag->setText(tr("plant %1").arg(plant));
+    tag->setColor(theme::kError);
+  }
+  stamp1_->setText(twoLines(caseStamp(out.config)));
 
   plot1_->legend->setVisible(true);
   title1_->setText(twoLines(tr("%1 vs %2 (design at nominal)")
@@ -641,19 +879,42 @@ void RobustnessPanel::plot2D(const Outcome& out) {
 
   const double n1 = nominal(QString::fromStdString(a1.param));
   const double n2 = nominal(QString::fromStdString(a2.param));
+  const double p1 = plantValue(out.config, QString::fromStdString(a1.param));
+  const double p2 = plantValue(out.config, QString::fromStdString(a2.param));
+  const bool same = std::abs(p1 - n1) <= 1e-12 * std::max(1.0, std::abs(n1)) &&
+                    std::abs(p2 - n2) <= 1e-12 * std::max(1.0, std::abs(n2));
+  if (!same) {  // the actual plant, drawn first so the design's mark stays on top
+    for (const auto& [color, width] :
+         {std::pair{QColor(Qt::black), 3.5}, {QColor(Qt::white), 1.5}}) {
+      QCPGraph* real = plot2_->addGraph();
+      real->setName(tr("plant"));
+      real->setLineStyle(QCPGraph::lsNone);
+      real->setScatterStyle(
+          QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(color, width), Qt::NoBrush, 12));
+      real->setData({p1}, {p2});
+    }
+    auto* tag = new QCPItemText(plot2_);
+    tag->position->setCoords(p1, p2);
+    tag->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+    tag->setPadding(QMargins(10, 8, 0, 0));
+    tag->setText(tr("plant"));
+    tag->setColor(Qt::white);
+    tag->setFont(QFont(font().family(), 9, QFont::Bold));
+  }
   // Two strokes so the mark stays visible on both ends of the colour scale.
   for (const auto& [color, width] : {std::pair{QColor(Qt::black), 3.5}, {QColor(Qt::white), 1.5}}) {
     QCPGraph* mark = plot2_->addGraph();
     mark->setLineStyle(QCPGraph::lsNone);
     mark->setScatterStyle(
         QCPScatterStyle(QCPScatterStyle::ssCrossCircle, QPen(color, width), Qt::NoBrush, 14));
+    mark->setName(tr("design"));
     mark->setData({n1}, {n2});
   }
   auto* label = new QCPItemText(plot2_);
   label->position->setCoords(n1, n2);
   label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
   label->setPadding(QMargins(10, 0, 0, 8));
-  label->setText(tr("nominal"));
+  label->setText(same ? tr("design = plant") : tr("design"));
   label->setColor(Qt::white);
   label->setFont(QFont(font().family(), 9, QFont::Bold));
 
@@ -662,6 +923,7 @@ void RobustnessPanel::plot2D(const Outcome& out) {
   plot2_->rescaleAxes();
   title2_->setText(twoLines(
       tr("%1, %2 shaper (design at nominal)").arg(metricLabel(), shaperName(out.types.front()))));
+  stamp2_->setText(twoLines(caseStamp(out.config)));
   plot2_->replot();
 }
 

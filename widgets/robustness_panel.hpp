@@ -25,12 +25,20 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTabWidget;
+class QTimer;
 
 namespace dualcrane {
 
 // How far a shaper designed for the nominal crane keeps its promise when the real plant
 // differs: sweeps one plant parameter (1-D curves, one per shaper) or two (a colour map) in the
 // background, the design frozen at the nominal values (see core robustness.hpp).
+//
+// Live (the default): every setConfig() and every change of the sweep's controls recomputes,
+// off the GUI thread. Bursts coalesce: while a run is in flight an edit only marks the latest
+// config pending, and the pending one starts when the run ends; results of a run that is no
+// longer the latest are dropped by generation. Each edit first gets a coarse grid (at most
+// kCoarseSteps per axis); once edits pause for refineDelay() ms the full grid follows. While
+// the panel is hidden, edits wait for it to be shown.
 class RobustnessPanel : public QWidget {
   Q_OBJECT
 
@@ -49,6 +57,20 @@ class RobustnessPanel : public QWidget {
   // nullopt = one curve per shaper type (1-D); a 2-D map then uses the config's shaper.
   void setShaper(std::optional<ShaperType> type);
 
+  void setLive(bool on);
+  bool isLive() const;
+  void setRefineDelay(int ms);
+  int refineDelay() const;
+  static constexpr int kCoarseSteps = 9;
+  // Whether the plotted sweep is the full grid (false: a live run's coarse first pass).
+  bool shownSweepRefined() const { return last_ && last_->refined; }
+  // The plotted sweep: every metric per point and shaper as CSV, the case in its header;
+  // the visible plot as PNG or PDF (by suffix), the case stamped under it. False + message.
+  bool exportCsv(const QString& path, QString* error) const;
+  bool exportImage(const QString& path, QString* error);
+  // One line naming the case a sweep ran on: plant, design (when separate), move and shaper.
+  static QString caseStamp(const Config& c);
+
   static QStringList metricKeys();  // "theta1_res", "theta1_max", "theta3_res", ...
   bool isRunning() const { return running_; }
   QCustomPlot* sweepPlot() const { return plot1_; }
@@ -64,6 +86,11 @@ class RobustnessPanel : public QWidget {
   void progressChanged(int percent);
   // completed = false when cancelled or failed; `message` says what was done or what went wrong.
   void sweepFinished(bool completed, const QString& message);
+  // A live run's result is on screen; refined = the full grid.
+  void liveResultShown(bool refined);
+
+ protected:
+  void showEvent(QShowEvent* e) override;
 
  private:
   struct Job {
@@ -71,6 +98,8 @@ class RobustnessPanel : public QWidget {
     std::atomic<int> percent{-1};
   };
   struct Outcome {
+    Config config;  // the case swept
+    bool refined = true;
     std::vector<ShaperType> types;
     std::vector<SweepResult> results;  // one per type
     QString error;
@@ -85,6 +114,10 @@ class RobustnessPanel : public QWidget {
     bool autoRange = true;  // follows the nominal value until the operator edits it
   };
 
+  void startRun(bool coarse);
+  void scheduleLive();
+  double plantValue(const Config& c, const QString& path) const;
+  void addStamp(QCustomPlot* plot, QCPTextElement*& stamp);
   void buildAxisControls(AxisControls& ax, int defaultIndex, int defaultSteps);
   void applyParamLimits(AxisControls& ax);
   void resetAutoRange(AxisControls& ax);
@@ -119,6 +152,15 @@ class RobustnessPanel : public QWidget {
   QCPTextElement* title1_ = nullptr;
   QCPTextElement* title2_ = nullptr;
   QCPColorScale* scale2_ = nullptr;
+  QCPTextElement* stamp1_ = nullptr;
+  QCPTextElement* stamp2_ = nullptr;
+  QCheckBox* live_ = nullptr;
+  QPushButton* exportCsvButton_ = nullptr;
+  QPushButton* exportImageButton_ = nullptr;
+  QTimer* refine_ = nullptr;
+  bool runningCoarse_ = false;
+  bool livePending_ = false;
+  bool liveStale_ = false;               // an edit arrived while hidden
   std::shared_ptr<const Outcome> last_;  // the plotted sweep, replotted when the metric changes
 
   quint64 generation_ = 0;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <qcustomplot.h>
 
+#include <QFile>
 #include <QProgressBar>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
 
@@ -26,6 +28,15 @@ QVector<double> values(const QCPGraph* g) {
   QVector<double> v;
   for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) v << it->value;
   return v;
+}
+
+// The x of every vertical marker line on a 1-D plot.
+QVector<double> markerLines(QCustomPlot* plot) {
+  QVector<double> xs;
+  for (int i = 0; i < plot->itemCount(); ++i) {
+    if (auto* l = qobject_cast<QCPItemStraightLine*>(plot->item(i))) xs << l->point1->coords().x();
+  }
+  return xs;
 }
 
 }  // namespace
@@ -150,6 +161,9 @@ class TestRobustnessPanel : public QObject {
     QCOMPARE(p.sweepPlot()->graph(0)->dataCount(), 5);
   }
 
+  void liveEditsGiveACoarseThenTheFullGrid();
+  void exportsCarryTheCase();
+
   void badRangeIsRefusedWithAReason() {
     RobustnessPanel p;
     p.setConfig(paperCase());
@@ -163,6 +177,72 @@ class TestRobustnessPanel : public QObject {
     QVERIFY(!p.setAxis1("no_such_parameter", 0, 1, 2));
   }
 };
+
+// Live: an edit gets a coarse grid at once and the full grid after the pause; a burst of edits
+// ends with the last one's plant on the plot. Stepped on signals, never on sleeps.
+void TestRobustnessPanel::liveEditsGiveACoarseThenTheFullGrid() {
+  RobustnessPanel p;
+  p.setRefineDelay(50);
+  p.show();
+  QSignalSpy shown(&p, &RobustnessPanel::liveResultShown);
+  QVERIFY(p.setAxis1("trolley_spacing", 4.5, 7.5, 21));
+  p.setShaper(ShaperType::ZVD);
+  dualcrane::Config c = paperCase();
+  c.design = c.crane;             // designed for D = 6 m ...
+  c.crane.trolley_spacing = 6.5;  // ... the crane really has 6.5 m
+  p.setConfig(c);
+  QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1, 60000);
+  QCOMPARE(shown.first().at(0).toBool(), false);  // the coarse pass comes first
+  QCOMPARE(p.sweepPlot()->graph(0)->dataCount(), RobustnessPanel::kCoarseSteps);
+  QTRY_VERIFY_WITH_TIMEOUT(p.shownSweepRefined(), 60000);
+  QCOMPARE(shown.last().at(0).toBool(), true);
+  QCOMPARE(p.sweepPlot()->graph(0)->dataCount(), 21);
+  const QVector<double> lines = markerLines(p.sweepPlot());
+  QVERIFY2(lines.contains(6.0) && lines.contains(6.5), "design and plant are both marked");
+
+  // A burst: three edits while the first one's run is in flight.
+  shown.clear();
+  for (double d : {5.2, 5.6, 7.1}) {
+    c.crane.trolley_spacing = d;
+    p.setConfig(c);
+  }
+  QTRY_VERIFY_WITH_TIMEOUT(!shown.isEmpty() && shown.last().at(0).toBool() && !p.isRunning(),
+                           60000);
+  QVERIFY(markerLines(p.sweepPlot()).contains(7.1));
+  QVERIFY(!markerLines(p.sweepPlot()).contains(5.2));
+  QVERIFY(shown.count() <= 4);  // coalesced: not a run per edit and grid
+}
+
+void TestRobustnessPanel::exportsCarryTheCase() {
+  RobustnessPanel p;
+  p.setLive(false);
+  p.setConfig(paperCase());
+  QVERIFY(p.setAxis1("rope_length", 9.0, 11.0, 3));
+  QVERIFY(p.setAxis2("trolley_spacing", 5.0, 7.0, 2));
+  p.setTwoDimensional(true);
+  p.setShaper(ShaperType::ZV);
+  QString error;
+  QTemporaryDir dir;
+  QVERIFY(!p.exportCsv(dir.filePath("none.csv"), &error));  // nothing swept yet
+  QVERIFY(error.contains("no sweep"));
+  QSignalSpy done(&p, &RobustnessPanel::sweepFinished);
+  p.run();
+  QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+  QVERIFY(done.at(0).at(0).toBool());
+  QVERIFY2(p.exportCsv(dir.filePath("map.csv"), &error), qPrintable(error));
+  QFile f(dir.filePath("map.csv"));
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+  QCOMPARE(lines.size(), 2 + 1 + 6);  // two comment lines, the header, 3 x 2 points
+  QVERIFY(lines[1].startsWith("# case: Plant: l = 10 m"));
+  QVERIFY(lines[1].contains("shaper: ZV"));
+  QVERIFY(lines[2].startsWith("crane.rope_length,crane.trolley_spacing,shaper,ok,theta1_res_deg"));
+  QVERIFY(lines[3].startsWith("9,5,zv,1,"));
+  for (const char* name : {"map.png", "map.pdf"}) {
+    QVERIFY2(p.exportImage(dir.filePath(name), &error), qPrintable(error));
+    QVERIFY(QFileInfo(dir.filePath(name)).size() > 1000);
+  }
+}
 
 QTEST_MAIN(TestRobustnessPanel)
 #include "test_robustness_panel.moc"

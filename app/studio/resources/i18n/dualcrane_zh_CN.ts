@@ -2238,6 +2238,86 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Custom</source>
             <translation>自定义</translation>
         </message>
+        <message>
+            <source>Live</source>
+            <translation>实时</translation>
+        </message>
+        <message>
+            <source>Recompute with every edit of the case or the sweep: a coarse grid at once, the full grid when you pause</source>
+            <translation>每次编辑工况或扫描设置都重新计算：立即给出粗网格，停顿时再算完整网格</translation>
+        </message>
+        <message>
+            <source>Export CSV…</source>
+            <translation>导出 CSV…</translation>
+        </message>
+        <message>
+            <source>Export image…</source>
+            <translation>导出图像…</translation>
+        </message>
+        <message>
+            <source>Export sweep as CSV</source>
+            <translation>将扫描导出为 CSV</translation>
+        </message>
+        <message>
+            <source>CSV files (*.csv)</source>
+            <translation>CSV 文件 (*.csv)</translation>
+        </message>
+        <message>
+            <source>Export plot</source>
+            <translation>导出图表</translation>
+        </message>
+        <message>
+            <source>PNG or PDF (*.png *.pdf)</source>
+            <translation>PNG 或 PDF (*.png *.pdf)</translation>
+        </message>
+        <message>
+            <source>Sweeping a coarse grid of %1 point(s)…</source>
+            <translation>正在扫描 %1 个点的粗网格…</translation>
+        </message>
+        <message>
+            <source>Coarse grid: the full grid follows when you pause.</source>
+            <translation>粗网格：停顿后计算完整网格。</translation>
+        </message>
+        <message>
+            <source>Plant: %1</source>
+            <translation>对象：%1</translation>
+        </message>
+        <message>
+            <source>design: %1</source>
+            <translation>设计：%1</translation>
+        </message>
+        <message>
+            <source>move: %1; shaper: %2</source>
+            <translation>运动：%1；整形器：%2</translation>
+        </message>
+        <message>
+            <source>Nothing to export yet: no sweep has finished.</source>
+            <translation>尚无可导出的内容：还没有完成的扫描。</translation>
+        </message>
+        <message>
+            <source>design = plant %1</source>
+            <translation>设计 = 对象 %1</translation>
+        </message>
+        <message>
+            <source>design %1</source>
+            <translation>设计 %1</translation>
+        </message>
+        <message>
+            <source>plant %1</source>
+            <translation>对象 %1</translation>
+        </message>
+        <message>
+            <source>plant</source>
+            <translation>对象</translation>
+        </message>
+        <message>
+            <source>design = plant</source>
+            <translation>设计 = 对象</translation>
+        </message>
+        <message>
+            <source>design</source>
+            <translation>设计</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::SensitivityPlot</name>
