@@ -44,6 +44,52 @@ namespace {
 // The smallest predicted residual swing a test move is chosen for [deg], as the CLI's default.
 constexpr double kMinSwingDeg = 1.0;
 
+// The core's cautions and recommendation in the studio's words, from their figures.
+QString cautionText(const SwingWarning& w) {
+  switch (w.kind) {
+    case SwingCaution::SkippedRows:
+      return CalibrationPage::tr("%n row(s) without an angle reading skipped", nullptr,
+                                 static_cast<int>(w.value));
+    case SwingCaution::UnmodelledMotion:
+      return CalibrationPage::tr(
+                 "the fit leaves %1 times the sensor noise: another motion is mixed into the "
+                 "swing")
+          .arg(shown_number(w.value));
+    case SwingCaution::PeriodsDisagree:
+      return CalibrationPage::tr(
+                 "the fitted and the zero-crossing periods differ by %1 %: the swing is not one "
+                 "damped oscillation (two modes, sensor spikes, a disturbance or the move inside "
+                 "the window)")
+          .arg(shown_number(w.value));
+    case SwingCaution::TrolleysMoveInside:
+      return CalibrationPage::tr(
+                 "the trolleys move inside the window (t = %1): the swing is not free there and "
+                 "its period is biased")
+          .arg(shown_number(w.value, QStringLiteral("s")));
+  }
+  return {};
+}
+
+QString recommendationText(const ShaperRanking& r) {
+  if (!r.recommended) return CalibrationPage::tr("No shaper could be evaluated on this plant.");
+  const RankedShaper* pick = nullptr;
+  for (const RankedShaper& s : r.shapers) {
+    if (s.type == *r.recommended) pick = &s;
+  }
+  const QString name = shaper_display_name(*r.recommended);
+  const QString worst = shown_number(pick ? pick->worst_residual_deg : NAN) + QStringLiteral("°");
+  const QString bound = shown_number(r.threshold_deg) + QStringLiteral("°");
+  if (r.within_threshold) {
+    return CalibrationPage::tr(
+               "%1: the shortest delay (%2) whose worst-case residual (%3) is within %4.")
+        .arg(name, shown_number(pick ? pick->delay_s : NAN, QStringLiteral("s"), 4), worst, bound);
+  }
+  return CalibrationPage::tr(
+             "No shaper keeps the worst case within %1; %2 leaves the least (%3): measure "
+             "longer to narrow the period, or slow the move.")
+      .arg(bound, name, worst);
+}
+
 }  // namespace
 
 // Lets a worker post back to the page only while it exists.
@@ -368,7 +414,7 @@ void CalibrationPage::showResult() {
   const CalibrationResult& r = *result_;
   const SwingIdentification& id = r.id;
   status_ =
-      r.ranking.recommended
+      r.ranking.recommended && r.ranking.within_threshold
           ? tr("Identified. Recommended: %1.").arg(shaper_display_name(*r.ranking.recommended))
           : tr("Identified; no shaper meets the threshold.");
   // The record over the fit, from the free swing's start.
@@ -403,9 +449,9 @@ void CalibrationPage::showResult() {
                .arg(shown_number(id.amplitude_deg), shown_number(id.fit_rms_deg, 2))
                .arg(id.samples)
                .arg(shown_number(id.window_start_s), shown_number(id.window_end_s));
-  for (const std::string& w : id.warnings)
-    lines << theme::coloured(QString::fromStdString(w).toHtmlEscaped(), theme::kWarning);
-  lines << QString::fromStdString(r.ranking.recommendation).toHtmlEscaped();
+  for (const SwingWarning& w : id.cautions)
+    lines << theme::coloured(cautionText(w).toHtmlEscaped(), theme::kWarning);
+  lines << recommendationText(r.ranking).toHtmlEscaped();
   result_label_->setText(lines.join(QStringLiteral("<br>")));
 
   table_->setRowCount(static_cast<int>(r.ranking.shapers.size()));
@@ -601,7 +647,7 @@ bool CalibrationPage::exportReport(const QString& path, QString* error) const {
       p.setFont(body);
       y += 10;
       p.drawText(QRect(60, y, w - 120, h - y - 40), Qt::TextWordWrap | Qt::AlignLeft,
-                 QString::fromStdString(r.ranking.recommendation));
+                 recommendationText(r.ranking));
     };
     if (pdf) {
       QPdfWriter writer(&buf);

@@ -568,8 +568,7 @@ void DriveAdapter::applySnapshot(const Snapshot& s) {
 
 void DriveAdapter::commandDone(Command c, const CommandResult& r) {
   QString text = QString::fromStdString(r.message);
-  for (const Violation& v : r.violations)
-    text += QLatin1String("\n  ") + QString::fromStdString(v.message);
+  for (const Violation& v : r.violations) text += QLatin1String("\n  ") + violation_text(v);
   emit message(
       r.ok ? tr("%1: done.").arg(command_name(c)) : tr("%1 refused: %2").arg(command_name(c), text),
       !r.ok);
@@ -587,15 +586,13 @@ void DriveAdapter::runDone(RunSummary s) {
                  false);
   } else if (!s.violations.empty()) {
     QString text = tr("Start refused by the limit check, nothing was sent:");
-    for (const Violation& v : s.violations)
-      text += QLatin1String("\n  ") + QString::fromStdString(v.message);
+    for (const Violation& v : s.violations) text += QLatin1String("\n  ") + violation_text(v);
     emit message(text, true);
   } else if (s.stop_reason == StopReason::None) {
     emit message(tr("Start refused: %1").arg(QString::fromStdString(s.stop_message)), true);
   } else {
     emit message(tr("Move not completed (%1): %2")
-                     .arg(QString::fromLatin1(to_string(s.stop_reason)),
-                          QString::fromStdString(s.stop_message)),
+                     .arg(stop_reason_name(s.stop_reason), QString::fromStdString(s.stop_message)),
                  true);
   }
   // The controller rewrites its log file at the next start: the finished one is kept under

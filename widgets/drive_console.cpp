@@ -195,7 +195,7 @@ DriveConsole::DriveConsole(QWidget* parent)
   connect(adapter_, &DriveAdapter::driveEvent, this, &DriveConsole::onEvent);
   connect(adapter_, &DriveAdapter::message, this, &DriveConsole::appendLog);
   connect(adapter_, &DriveAdapter::stopped, this, [this](StopReason r, const QString& why) {
-    appendLog(tr("STOPPED (%1): %2").arg(QString::fromLatin1(to_string(r)), why), true);
+    appendLog(tr("STOPPED (%1): %2").arg(stop_reason_name(r), why), true);
   });
   connect(adapter_, &DriveAdapter::commandFinished, this, [this] { recheck(); });
   connect(adapter_, &DriveAdapter::moveFinished, this, [this] { recheck(); });
@@ -831,7 +831,7 @@ void DriveConsole::showVerdict() {
     verdictLabel_->setText(tr("Limit check: REFUSED, %n violation(s). Start is locked.", nullptr,
                               static_cast<int>(violations_.size())));
     verdictLabel_->setStyleSheet(theme::text_style(theme::kError, true));
-    for (const Violation& v : violations_) violationList_->addItem(fromStd(v.message));
+    for (const Violation& v : violations_) violationList_->addItem(violation_text(v));
   }
   violationList_->setVisible(!violations_.empty());
   predictionLabel_->setText(predictionText());
@@ -1196,7 +1196,7 @@ void DriveConsole::startMove() {
   if (!canStart(&why)) {
     appendLog(tr("Start refused: %1.").arg(why), true);
     for (const Violation& v : violations_)
-      appendLog(QStringLiteral("    ") + fromStd(v.message), true);
+      appendLog(QStringLiteral("    ") + violation_text(v), true);
     return;
   }
   const MotionPlan plan = *currentPlan();

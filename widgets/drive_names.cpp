@@ -3,6 +3,8 @@
 
 #include <QCoreApplication>
 
+#include "number_text.hpp"
+
 namespace dualcrane {
 
 using drivers::ControllerState;
@@ -128,6 +130,60 @@ QString permission_text(const std::string& why) {
     }
   }
   return w;
+}
+
+QString violation_text(const drivers::Violation& v) {
+  const QString who =
+      v.drive < 0
+          ? QCoreApplication::translate("dualcrane::DriveNames", "Both trolleys")
+          : QCoreApplication::translate("dualcrane::DriveNames", "Trolley %1").arg(v.drive + 1);
+  const QString at = shown_number(v.at_s, QStringLiteral("s"), 4);
+  const QString field = QString::fromStdString(v.field);
+  const auto limit = [&](const char* text, const QString& unit) {
+    return QCoreApplication::translate("dualcrane::DriveNames", text)
+        .arg(who, shown_number(v.value, unit), at, shown_number(v.limit, unit));
+  };
+  if (field.endsWith(QLatin1String(".travel_max_m")))
+    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                   "%1: position %2 at t = %3 is beyond the travel maximum %4"),
+                 QStringLiteral("m"));
+  if (field.endsWith(QLatin1String(".travel_min_m")))
+    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                   "%1: position %2 at t = %3 is below the travel minimum %4"),
+                 QStringLiteral("m"));
+  if (field.endsWith(QLatin1String(".max_speed_m_s")))
+    return limit(
+        QT_TRANSLATE_NOOP("dualcrane::DriveNames", "%1: speed %2 at t = %3 exceeds the maximum %4"),
+        QStringLiteral("m/s"));
+  if (field.endsWith(QLatin1String(".max_acceleration_m_s2")))
+    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                   "%1: acceleration %2 at t = %3 exceeds the maximum %4"),
+                 QStringLiteral("m/s²"));
+  if (field.endsWith(QLatin1String(".tracking_error_limit_m"))) {
+    return QCoreApplication::translate(
+               "dualcrane::DriveNames",
+               "%1: the trolley stands %2 from where the plan starts (allowed: within %3)")
+        .arg(who, shown_number(v.value, QStringLiteral("m")),
+             shown_number(v.limit, QStringLiteral("m")));
+  }
+  if (field == QLatin1String("spacing_error_limit_m")) {
+    return QCoreApplication::translate(
+               "dualcrane::DriveNames",
+               "The start spacing differs from D by %1 (allowed: within %2)")
+        .arg(shown_number(v.value, QStringLiteral("m")),
+             shown_number(v.limit, QStringLiteral("m")));
+  }
+  if (v.drive < 0) {
+    return QCoreApplication::translate(
+               "dualcrane::DriveNames",
+               "The commanded spacing x2 − x1 = %1 at t = %2: the trolleys would collide")
+        .arg(shown_number(v.value, QStringLiteral("m")), at);
+  }
+  return QCoreApplication::translate(
+             "dualcrane::DriveNames",
+             "%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at "
+             "its end)")
+      .arg(who, at);
 }
 
 }  // namespace dualcrane

@@ -16,5 +16,8 @@ QString stop_reason_name(drivers::StopReason r);
 // drivers::allowed()'s reason in the operator's language (the English words unchanged); a
 // reason this does not know is shown as the controller gave it.
 QString permission_text(const std::string& why);
+// A limit check's violation in the operator's language, from its drive, field, value, limit and
+// time (the drivers' English sentence stays in the logs).
+QString violation_text(const drivers::Violation& v);
 
 }  // namespace dualcrane

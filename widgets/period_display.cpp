@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "display_names.hpp"
+#include "number_text.hpp"
 #include "theme.hpp"
 
 namespace dualcrane {
@@ -38,7 +39,8 @@ double pick(const Periods& p, PeriodModel m) {
 }
 
 QString seconds(double v) {
-  return std::isfinite(v) ? QStringLiteral("%1 s").arg(v, 0, 'f', 3) : QStringLiteral("n/a");
+  return std::isfinite(v) ? QStringLiteral("%1 s").arg(v, 0, 'f', 3)
+                          : PeriodDisplay::tr("n/a", "no period");
 }
 
 }  // namespace
@@ -83,22 +85,63 @@ PeriodDisplay::PeriodDisplay(QWidget* parent) : QWidget(parent) {
   restyle();
 }
 
+QString PeriodDisplay::noteText(const Periods& p) {
+  QStringList parts;
+  for (const Formula16Note& n : p.formula16_notes) {
+    switch (n.kind) {
+      case Formula16Caveat::NoRealRoot:
+        parts << tr("eq. 16 has no real value here (a square root of a negative number)");
+        break;
+      case Formula16Caveat::CentreBeyondRotation:
+        parts << tr("eq. 16 has no meaning here: its numerator is %1 m ≤ 0 (the centre of mass "
+                    "is at or beyond the payload's centre of rotation); use the exact period")
+                     .arg(shown_number(n.value));
+        break;
+      case Formula16Caveat::LargeAngle:
+        parts << tr("eq. 16 assumes small rope angles, but θ1 = %1° at rest")
+                     .arg(shown_number(n.value));
+        break;
+      case Formula16Caveat::IgnoresInertia:
+        parts << tr("eq. 16 ignores the payload inertia J = %1")
+                     .arg(shown_number(n.value, QStringLiteral("kg·m²")));
+        break;
+      case Formula16Caveat::Deviates:
+        parts << tr("eq. 16 gives %1, the exact period %2 (%3 %)")
+                     .arg(shown_number(p.formula16_s, QStringLiteral("s"), 4),
+                          shown_number(p.linearized_s, QStringLiteral("s"), 4),
+                          QString::asprintf("%+.2f", 100 * n.value));
+        break;
+    }
+  }
+  return parts.join(tr("; ", "between the reasons of the eq. 16 note"));
+}
+
 void PeriodDisplay::setPeriods(const Periods& plant, const std::optional<Periods>& design) {
+  plant_ = plant;
+  design_ = design;
+  showPeriods();
+}
+
+void PeriodDisplay::showPeriods() {
+  if (!plant_) return;
+  const Periods& plant = *plant_;
   for (PeriodModel m : kModels) {
     Card& c = cards_[slot(m)];
     QString text = seconds(pick(plant, m));
-    if (design) text += QStringLiteral("\n") + tr("design %1").arg(seconds(pick(*design, m)));
+    if (design_) text += QStringLiteral("\n") + tr("design %1").arg(seconds(pick(*design_, m)));
     c.value->setText(text);
   }
-  const Periods& shown = design ? *design : plant;
-  QString note = QString::fromStdString(shown.formula16_note);
-  if (note.isEmpty() && !plant.formula16_valid) note = QString::fromStdString(plant.formula16_note);
+  const Periods& shown = design_ ? *design_ : plant;
+  QString note = noteText(shown);
+  if (note.isEmpty() && !plant.formula16_valid) note = noteText(plant);
   note_->setText(note);
   note_->setVisible(!note.isEmpty());
   cards_[slot(PeriodModel::Formula16)].value->setToolTip(note);
 }
 
 void PeriodDisplay::clear() {
+  plant_.reset();
+  design_.reset();
   for (Card& c : cards_) c.value->setText(QStringLiteral("—"));
   note_->clear();
   note_->setVisible(false);
@@ -137,6 +180,7 @@ void PeriodDisplay::retranslate() {
       tr("The paper's approximation (eq. 16): equal trolley speeds, θ1 ≈ −θ2, θ3 ≈ 0, J = 0."));
   cards_[slot(PeriodModel::SinglePendulum)].frame->setToolTip(
       tr("2π √(l/g): what a single-crane shaper would assume."));
+  showPeriods();  // the values' "design" line and the note
 }
 
 void PeriodDisplay::changeEvent(QEvent* e) {

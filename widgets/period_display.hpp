@@ -25,6 +25,8 @@ class PeriodDisplay : public QWidget {
   void setSelected(PeriodModel m);
   void clear();  // values unknown (invalid input): dashes, never stale numbers
   QString valueText(PeriodModel m) const;
+  // Why eq. 16 should not be trusted for `p`, in the studio's words (empty when it can be).
+  static QString noteText(const Periods& p);
 
  protected:
   void changeEvent(QEvent* e) override;
@@ -37,10 +39,12 @@ class PeriodDisplay : public QWidget {
   };
   void retranslate();
   void restyle();
+  void showPeriods();  // the values and the note of the periods last set, in the current language
 
   std::array<Card, 3> cards_;
   QLabel* note_ = nullptr;
   PeriodModel selected_ = PeriodModel::Linearized;
+  std::optional<Periods> plant_, design_;
 };
 
 }  // namespace dualcrane

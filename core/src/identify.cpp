@@ -15,6 +15,12 @@
 namespace dualcrane {
 namespace {
 
+// The caution both ways: structured for the studio, in words for the CLI.
+void warn(SwingIdentification& r, SwingCaution kind, double value, std::string text) {
+  r.cautions.push_back({kind, value});
+  r.warnings.push_back(std::move(text));
+}
+
 constexpr double kTwoPi = 2 * std::numbers::pi;
 // Zero crossings count only once the signal has gone beyond this many noise standard
 // deviations on the other side: a noise spike near the mean level is then never a crossing
@@ -218,7 +224,8 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
                                 " %): check the sensor's connection and read-out");
   }
   if (r.skipped_rows > 0)
-    r.warnings.push_back(std::to_string(r.skipped_rows) + " rows without an angle reading skipped");
+    warn(r, SwingCaution::SkippedRows, static_cast<double>(r.skipped_rows),
+         std::to_string(r.skipped_rows) + " rows without an angle reading skipped");
   r.samples = d.t.size();
   if (r.samples < kMinReadings)
     too_short(field, NAN, span, "the window has only " + std::to_string(r.samples) + " readings");
@@ -358,9 +365,10 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
                                 number_text(o.noise_floor_deg, "deg"));
   }
   if (unmodelled) {
-    r.warnings.push_back("the fit leaves " + figure_text(r.fit_rms_deg, 3) + " deg rms, " +
-                         figure_text(r.fit_rms_deg / sigma, 3) +
-                         " times the sensor noise: another motion is mixed into the swing");
+    warn(r, SwingCaution::UnmodelledMotion, r.fit_rms_deg / sigma,
+         "the fit leaves " + figure_text(r.fit_rms_deg, 3) + " deg rms, " +
+             figure_text(r.fit_rms_deg / sigma, 3) +
+             " times the sensor noise: another motion is mixed into the swing");
   }
 
   const double diff = std::abs(r.period_s - r.crossing_period_s);
@@ -371,11 +379,12 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
   // from raising the flag when the difference is within their scatter.
   if (diff > kPeriodAgreement * r.period_s && diff > 3 * combined) {
     r.estimates_disagree = true;
-    r.warnings.push_back("the fitted period " + seconds(r.period_s) +
-                         " and the zero-crossing period " + seconds(r.crossing_period_s) +
-                         " differ by " + figure_text(100 * diff / r.period_s, 3) +
-                         " %: the swing is not a single damped oscillation (two modes, sensor "
-                         "spikes, a disturbance or the move inside the window); check the window");
+    warn(r, SwingCaution::PeriodsDisagree, 100 * diff / r.period_s,
+         "the fitted period " + seconds(r.period_s) + " and the zero-crossing period " +
+             seconds(r.crossing_period_s) + " differ by " +
+             figure_text(100 * diff / r.period_s, 3) +
+             " %: the swing is not a single damped oscillation (two modes, sensor "
+             "spikes, a disturbance or the move inside the window); check the window");
   }
   return r;
 }
@@ -409,9 +418,9 @@ SwingIdentification identify_swing(const RunRecord& r, const IdentifyOptions& op
     for (std::size_t k = 0; k < r.rows(); ++k) {
       if (r.t_s[k] < out.window_start_s || r.t_s[k] > out.window_end_s) continue;
       if (std::abs(r.v1[k]) > kStoppedSpeed || std::abs(r.v2[k]) > kStoppedSpeed) {
-        out.warnings.push_back(
-            "the trolleys move inside the window (t = " + number_text(r.t_s[k], "s") +
-            "): the swing is then not free and its period is biased");
+        warn(out, SwingCaution::TrolleysMoveInside, r.t_s[k],
+             "the trolleys move inside the window (t = " + number_text(r.t_s[k], "s") +
+                 "): the swing is then not free and its period is biased");
         break;
       }
     }

@@ -23,8 +23,10 @@ std::string percent_text(double fraction) {
   return buf;
 }
 
-void append(std::string& note, const std::string& part) {
-  note += (note.empty() ? "" : "; ") + part;
+// The reason both ways: structured for the studio, in words for the CLI.
+void append(Periods& out, Formula16Caveat kind, double value, const std::string& part) {
+  out.formula16_notes.push_back({kind, value});
+  out.formula16_note += (out.formula16_note.empty() ? "" : "; ") + part;
 }
 
 }  // namespace
@@ -70,7 +72,7 @@ Periods compute_periods(const CraneParams& p) {
   if (root_arg < 0 || stiff_arg <= 0) {
     out.formula16_valid = false;
     out.formula16_s = std::nan("");
-    append(out.formula16_note,
+    append(out, Formula16Caveat::NoRealRoot, 0,
            "eq. 16 takes the square root of a negative number here (l^2 - "
            "(d-a)^2 = " +
                figure_text(root_arg) + " m^2, g (l + ((d-a)/a)^2 b) = " + figure_text(stiff_arg) +
@@ -81,7 +83,7 @@ Periods compute_periods(const CraneParams& p) {
   if (numer <= 0) {
     out.formula16_valid = false;
     out.formula16_s = std::nan("");
-    append(out.formula16_note,
+    append(out, Formula16Caveat::CentreBeyondRotation, numer,
            "eq. 16's numerator sqrt(l^2 - (d-a)^2) - (d-a) b/a = " + figure_text(numer) +
                " m is <= 0: the centre of mass lies at or beyond the payload's instantaneous "
                "centre of rotation, where the formula has no meaning (use the linearised "
@@ -92,18 +94,19 @@ Periods compute_periods(const CraneParams& p) {
 
   const double deg = 180.0 / std::numbers::pi;
   if (std::abs(s.theta1d) > kLargeAngleRad) {
-    append(out.formula16_note,
+    append(out, Formula16Caveat::LargeAngle, s.theta1d * deg,
            "eq. 16 assumes small rope angles, but theta1d = " + figure_text(s.theta1d * deg) +
                " deg (|D - 2a| = " + figure_text(std::abs(2 * u)) +
                " m against 2l = " + figure_text(2 * l) + " m)");
   }
   if (p.payload_inertia > 0) {
-    append(out.formula16_note, "eq. 16 ignores the payload's moment of inertia J = " +
-                                   number_text(p.payload_inertia) + " kg m^2");
+    append(out, Formula16Caveat::IgnoresInertia, p.payload_inertia,
+           "eq. 16 ignores the payload's moment of inertia J = " + number_text(p.payload_inertia) +
+               " kg m^2");
   }
   const double rel = out.formula16_s / out.linearized_s - 1;
   if (std::abs(rel) > kNotableDeviation) {
-    append(out.formula16_note,
+    append(out, Formula16Caveat::Deviates, rel,
            "eq. 16 gives " + figure_text(out.formula16_s) + " s, the exact linearised model " +
                figure_text(out.linearized_s) + " s (" + percent_text(rel) + ")");
   }

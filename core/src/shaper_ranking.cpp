@@ -95,8 +95,10 @@ ShaperRanking rank_shapers(const Config& c, const CraneParams& plant, double per
       best = &r;
     }
   }
+  out.threshold_deg = opt.threshold_deg;
   if (best) {
     out.recommended = best->type;
+    out.within_threshold = true;
     out.recommendation = std::string(to_string(best->type)) + ": the shortest delay (" +
                          figure_text(best->delay_s, 4) + " s) whose worst-case residual (" +
                          figure_text(best->worst_residual_deg, 3) + " deg) is within " +

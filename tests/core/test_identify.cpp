@@ -117,6 +117,9 @@ TEST(Identify, RowsWithoutReadingAreSkippedUpToAFifth) {
   EXPECT_EQ(id.samples + id.skipped_rows, rec.y.size());
   ASSERT_EQ(id.warnings.size(), 1u);
   EXPECT_NE(id.warnings[0].find("skipped"), std::string::npos);
+  ASSERT_EQ(id.cautions.size(), 1u);
+  EXPECT_EQ(id.cautions[0].kind, SwingCaution::SkippedRows);
+  EXPECT_EQ(id.cautions[0].value, static_cast<double>(id.skipped_rows));
 
   for (std::size_t k = 0; k < rec.y.size(); k += 4) rec.y[k] = kNaN;  // 14 % + 25 % - overlap
   expect_refused([&] { identify_swing(rec.t, rec.y); }, "no angle reading");
@@ -163,6 +166,10 @@ TEST(Identify, SensorSpikesMakeTheCrossCheckDisagree) {
   EXPECT_TRUE(id.estimates_disagree);
   ASSERT_FALSE(id.warnings.empty());
   EXPECT_NE(id.warnings.back().find("differ by"), std::string::npos) << id.warnings.back();
+  ASSERT_EQ(id.cautions.size(), id.warnings.size());
+  EXPECT_EQ(id.cautions.back().kind, SwingCaution::PeriodsDisagree);
+  EXPECT_NEAR(id.cautions.back().value,
+              100 * std::abs(id.period_s - id.crossing_period_s) / id.period_s, 1e-9);
   // Without the spikes the same record passes clean.
   const SwingIdentification clean = identify_swing(synthetic(tr, 1).t, synthetic(tr, 1).y);
   EXPECT_FALSE(clean.estimates_disagree);
@@ -237,6 +244,8 @@ TEST(Identify, TheFreeSwingStartsWhereTheTrolleysStop) {
   const SwingIdentification e = identify_swing(r, early);
   ASSERT_FALSE(e.warnings.empty());
   EXPECT_NE(e.warnings.back().find("trolleys move inside the window"), std::string::npos);
+  ASSERT_EQ(e.cautions.size(), e.warnings.size());
+  EXPECT_EQ(e.cautions.back().kind, SwingCaution::TrolleysMoveInside);
 
   // Still moving at the end: no free swing.
   RunRecord moving = r;

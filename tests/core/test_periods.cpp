@@ -122,6 +122,12 @@ TEST(Periods, ExactPeriodOfThePaperCasesIsShorterThanEq16) {
   EXPECT_FALSE(sim.formula16_note.empty());
   EXPECT_TRUE(contains(sim.formula16_note, "theta1d = 11.537 deg")) << sim.formula16_note;
   EXPECT_TRUE(contains(sim.formula16_note, "+3.59 %")) << sim.formula16_note;
+  // The same two reasons, structured (what the studio puts in its own words).
+  ASSERT_EQ(sim.formula16_notes.size(), 2u);
+  EXPECT_EQ(sim.formula16_notes[0].kind, Formula16Caveat::LargeAngle);
+  EXPECT_NEAR(sim.formula16_notes[0].value, sim.theta1_eq_rad * 180 / std::numbers::pi, 1e-12);
+  EXPECT_EQ(sim.formula16_notes[1].kind, Formula16Caveat::Deviates);
+  EXPECT_NEAR(sim.formula16_notes[1].value, sim.formula16_s / sim.linearized_s - 1, 1e-15);
 }
 
 TEST(Periods, ParallelRopesSwingAsASimplePendulumWhateverTheBody) {
@@ -163,6 +169,10 @@ TEST(Periods, Formula16IsFlaggedWhereItsNumeratorIsNotPositive) {
   EXPECT_FALSE(ps.formula16_valid);
   EXPECT_TRUE(std::isnan(ps.formula16_s));
   EXPECT_TRUE(contains(ps.formula16_note, "numerator")) << ps.formula16_note;
+  ASSERT_EQ(ps.formula16_notes.size(), 1u);
+  EXPECT_EQ(ps.formula16_notes[0].kind, Formula16Caveat::CentreBeyondRotation);
+  EXPECT_NEAR(ps.formula16_notes[0].value, std::sqrt(10.0 * 10.0 - 2.0 * 2.0) - 2.0 * 6.0 / 1.0,
+              1e-9);
   EXPECT_NEAR(ps.linearized_s, hand_derived_period(p), 1e-12);
   EXPECT_GT(ps.linearized_s, 0);
   try {
@@ -181,9 +191,14 @@ TEST(Periods, NotesStayQuietWhereEq16IsFine) {
   const Periods ps = compute_periods(p);
   EXPECT_TRUE(ps.formula16_valid);
   EXPECT_TRUE(ps.formula16_note.empty()) << ps.formula16_note;
+  EXPECT_TRUE(ps.formula16_notes.empty());
   EXPECT_NEAR(ps.formula16_s, ps.linearized_s, 1e-3 * ps.linearized_s);
   p.payload_inertia = 100;
-  EXPECT_TRUE(contains(compute_periods(p).formula16_note, "moment of inertia"));
+  const Periods with_j = compute_periods(p);
+  EXPECT_TRUE(contains(with_j.formula16_note, "moment of inertia"));
+  ASSERT_EQ(with_j.formula16_notes.size(), 1u);
+  EXPECT_EQ(with_j.formula16_notes[0].kind, Formula16Caveat::IgnoresInertia);
+  EXPECT_EQ(with_j.formula16_notes[0].value, 100.0);
 }
 
 TEST(Periods, PeriodSelectsTheModel) {

@@ -44,6 +44,8 @@ TEST(ShaperRanking, EveryShaperIsEvaluatedAndTheRecommendationIsTheShortestThatH
   ASSERT_TRUE(r.recommended);
   const RankedShaper& rec = row(r, *r.recommended);
   EXPECT_LE(rec.worst_residual_deg, 0.1);
+  EXPECT_TRUE(r.within_threshold);
+  EXPECT_EQ(r.threshold_deg, 0.1);
   for (const auto& s : r.shapers) {
     if (s.type == ShaperType::Unshaped || s.worst_residual_deg > 0.1) continue;
     EXPECT_GE(s.delay_s, rec.delay_s) << to_string(s.type) << " is shorter and also holds";
@@ -63,6 +65,16 @@ TEST(ShaperRanking, AWiderPeriodUncertaintyFavoursTheRobustShapers) {
   EXPECT_GT(zv_growth, 3.0);
   ASSERT_TRUE(narrow.recommended && wide.recommended);
   EXPECT_GE(row(wide, *wide.recommended).delay_s, row(narrow, *narrow.recommended).delay_s);
+  // So tight a bound that no shaper holds it: the least residual is named, not "within".
+  ShaperRankOptions tight;
+  tight.threshold_deg = 1e-9;
+  const ShaperRanking none = rank_shapers(c, c.crane, 0.25, tight);
+  ASSERT_TRUE(none.recommended);
+  EXPECT_FALSE(none.within_threshold);
+  for (const auto& s : none.shapers) {
+    if (s.ok && s.type != ShaperType::Unshaped)
+      EXPECT_GE(s.worst_residual_deg, row(none, *none.recommended).worst_residual_deg);
+  }
 }
 
 TEST(ShaperRanking, BadOptionsNameTheField) {

@@ -37,6 +37,19 @@ struct SwingModel {
   }
 };
 
+// One caution about an identification, for a UI to say in its own words; `value` is the
+// figure it turns on.
+enum class SwingCaution {
+  SkippedRows,        // value: rows in the window without an angle reading
+  UnmodelledMotion,   // value: the fit's rms over the sensor noise (another motion is mixed in)
+  PeriodsDisagree,    // value: |fitted - crossing period| / fitted period, in %
+  TrolleysMoveInside  // value: the time [s] a trolley moves inside the window
+};
+struct SwingWarning {
+  SwingCaution kind = SwingCaution::SkippedRows;
+  double value = 0;
+};
+
 struct SwingIdentification {
   double period_s = 0;              // damped period 2 pi / omega_d (what a stopwatch measures)
   double natural_period_s = 0;      // undamped 2 pi / omega: compare with compute_periods()
@@ -58,7 +71,8 @@ struct SwingIdentification {
   // The two period estimates differ by more than kPeriodAgreement and by more than three
   // combined standard errors; the reason is in `warnings`.
   bool estimates_disagree = false;
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings;   // in words (the CLI's)
+  std::vector<SwingWarning> cautions;  // the same, one entry each, in order
   SwingModel model;
   double fitted(double t_s) const { return model(t_s); }  // the fitted angle [deg] at t_s
 };

@@ -37,6 +37,10 @@ struct ShaperRanking {
   double period_lo_s = 0, period_hi_s = 0;  // the range the worst case is taken over
   std::vector<RankedShaper> shapers;        // unshaped first, then all_shaper_types() order
   std::optional<ShaperType> recommended;
+  // Whether `recommended` keeps the worst case within `threshold_deg` (the shortest such delay);
+  // false: none does and it is the one that leaves the least (or none could be evaluated).
+  bool within_threshold = false;
+  double threshold_deg = 0;    // the options' bound, for a UI to state the recommendation
   std::string recommendation;  // one sentence: why this one (or why none meets the threshold)
 };
 
