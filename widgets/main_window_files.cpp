@@ -257,13 +257,15 @@ void MainWindow::updateTitle() {
 
 QString MainWindow::firstStartHint() {
   return tr(
-      "Pick a preset (File ▸ Open preset) or open a case; the preview updates as you "
-      "edit; the Drives tab runs the simulated crane.");
+      "A preset is loaded to start from: edit it, pick another (File ▸ Open preset) or open a "
+      "case; the preview follows every edit, and the Drives tab runs it on the simulated "
+      "crane.");
 }
 
 void MainWindow::showFirstStartHint() {
-  // Until the first file is opened or saved: afterwards the recent files say where to go on.
-  hint_label_->setVisible(recent_->files().isEmpty());
+  // Over the preset a first start loads, until the first file is opened or saved: afterwards
+  // the recent files say where to go on. A case restored from the last session needs no hint.
+  hint_label_->setVisible(recent_->files().isEmpty() && !preset_.isEmpty());
 }
 
 bool MainWindow::firstStartHintShown() const {

@@ -57,6 +57,268 @@
         </message>
     </context>
     <context>
+        <name>dualcrane::CalibrationPage</name>
+        <message>
+            <source>a calibration is in progress</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the drives must be armed (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no valid case yet</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>trolley 1 has no swing sensor configured, so the swing cannot be measured (the built-in simulated drives and the shipped drivesim files have one)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>An unshaped test move, then the free swing recorded and identified</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Locked: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The case is locked while the drives are armed: disarm first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Design for the identified plant with the recommended shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Ready: the test move can run.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Not ready to calibrate: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not started: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Choosing the test move…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no test move: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not started: the drives are no longer armed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>(no test move within the travel is predicted to leave %1°; the identification may refuse)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the test move did not complete (%1): nothing identified</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the test move wrote no run log: nothing to identify</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Identifying the swing and ranking the shapers…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>nothing identified: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Identified. Recommended: %1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Identified; no shaper meets the threshold.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;Period&lt;/b&gt; %1 ± %2 s (natural %3 s; the case&apos;s model: %4 s)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;Damping&lt;/b&gt; ζ = %1 ± %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;Rope length&lt;/b&gt; %1 m explains it (the case: %2 m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Amplitude %1°, fit RMS %2°, %3 readings from %4 s to %5 s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 ✔ recommended</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>nothing to apply: no calibration with a recommended shaper yet</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Run test move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Apply to the case</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export CSV…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export report…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Residual</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Worst over ± period</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Delay</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 predicted by the case&apos;s model</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 measured</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 fitted (free swing)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>time into the test move [s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 swing [deg]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>There is no calibration result to export yet.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration report</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Case: rope length %1 m, trolley spacing %2 m, period %3 s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Identified: period %1 ± %2 s, damping %3 ± %4</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plant: rope length %1 m explains the natural period %2 s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export calibration CSV</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>CSV files (*.csv)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration CSV written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration CSV not written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export calibration report</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>PDF document (*.pdf);;PNG image (*.png)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration report written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration report not written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message numerus="yes">
+            <source>%n row(s) without an angle reading skipped</source>
+            <translation>
+                <numerusform>%n row without an angle reading skipped</numerusform>
+                <numerusform>%n rows without an angle reading skipped</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>the fit leaves %1 times the sensor noise: another motion is mixed into the swing</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the fitted and the zero-crossing periods differ by %1 %: the swing is not one damped oscillation (two modes, sensor spikes, a disturbance or the move inside the window)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the trolleys move inside the window (t = %1): the swing is not free there and its period is biased</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>No shaper could be evaluated on this plant.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: the shortest delay (%2) whose worst-case residual (%3) is within %4.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>No shaper keeps the worst case within %1; %2 leaves the least (%3): measure longer to narrow the period, or slow the move.</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
         <name>dualcrane::ComparisonModel</name>
         <message>
             <source>Could not be simulated: %1</source>
@@ -156,7 +418,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Input shaper applied to both trolleys' reference trajectory.</source>
+            <source>Input shaper applied to both trolleys&apos; reference trajectory.</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -168,7 +430,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Design the shaper for these crane values while simulating the plant above, to see how robust the shaper is to parameter errors (the paper's Table 2).</source>
+            <source>Design the shaper for these crane values while simulating the plant above, to see how robust the shaper is to parameter errors (the paper&apos;s Table 2).</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -195,7 +457,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Simulator: trolley %1's link dropped (it stops answering).</source>
+            <source>Simulator: trolley %1&apos;s link dropped (it stops answering).</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -776,7 +1038,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Warning: %1 controller cycles late so far in this move (latest %2 ms late). Late cycles delay setpoints; a drive's watchdog stops it when they stay away too long.</source>
+            <source>Warning: %1 controller cycles late so far in this move (latest %2 ms late). Late cycles delay setpoints; a drive&apos;s watchdog stops it when they stay away too long.</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1046,6 +1308,46 @@
             <source>swing limit</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Both trolleys</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Trolley %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: position %2 at t = %3 is beyond the travel maximum %4</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: position %2 at t = %3 is below the travel minimum %4</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: speed %2 at t = %3 exceeds the maximum %4</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: acceleration %2 at t = %3 exceeds the maximum %4</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: the trolley stands %2 from where the plan starts (allowed: within %3)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The start spacing differs from D by %1 (allowed: within %2)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The commanded spacing x2 − x1 = %1 at t = %2: the trolleys would collide</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at its end)</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveStateChip</name>
@@ -1113,7 +1415,7 @@
     <context>
         <name>dualcrane::Export</name>
         <message>
-            <source>Unknown image type "%1": use .png or .pdf.</source>
+            <source>Unknown image type &quot;%1&quot;: use .png or .pdf.</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1193,7 +1495,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Proposed: ropes fastened at the block's top corners, so w = 2a and h = 2b.</source>
+            <source>Proposed: ropes fastened at the block&apos;s top corners, so w = 2a and h = 2b.</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1244,7 +1546,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Open a configuration (the CLI's JSON format) — %1</source>
+            <source>Open a configuration (the CLI&apos;s JSON format) — %1</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1365,7 +1667,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Rope tensions: each crane's hook load</source>
+            <source>Rope tensions: each crane&apos;s hook load</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1385,7 +1687,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>&lt;table cellpadding='3'&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Esc&lt;/b&gt;, &lt;b&gt;F12&lt;/b&gt;&lt;/td&gt;&lt;td&gt;E-STOP: quick-stop both trolleys (F12 works in dialogs too)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+O&lt;/b&gt; / &lt;b&gt;Ctrl+S&lt;/b&gt; / &lt;b&gt;Ctrl+Shift+S&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Open / save / save as&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Export the current plot (PNG, PDF)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Export the data (CSV)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+1&lt;/b&gt; … &lt;b&gt;Ctrl+7&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Trolley, swing, hook loads, sensitivity, animation, robustness, drives&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+L&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Go to the parameters&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tab&lt;/b&gt;, &lt;b&gt;↑&lt;/b&gt;/&lt;b&gt;↓&lt;/b&gt;, &lt;b&gt;PgUp&lt;/b&gt;/&lt;b&gt;PgDn&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Next field, step the value, step ×10&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Enter&lt;/b&gt; on a table row&lt;/td&gt;&lt;td&gt;Use that shaper&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Double-click a plot&lt;/td&gt;&lt;td&gt;Fit it again after zooming (wheel) or panning (drag)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F1&lt;/b&gt;&lt;/td&gt;&lt;td&gt;This list&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+            <source>&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Esc&lt;/b&gt;, &lt;b&gt;F12&lt;/b&gt;&lt;/td&gt;&lt;td&gt;E-STOP: quick-stop both trolleys (F12 works in dialogs too)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+O&lt;/b&gt; / &lt;b&gt;Ctrl+S&lt;/b&gt; / &lt;b&gt;Ctrl+Shift+S&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Open / save / save as&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Export the current plot (PNG, PDF)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Export the data (CSV)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+1&lt;/b&gt; … &lt;b&gt;Ctrl+7&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Trolley, swing, hook loads, sensitivity, animation, robustness, drives&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+L&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Go to the parameters&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tab&lt;/b&gt;, &lt;b&gt;↑&lt;/b&gt;/&lt;b&gt;↓&lt;/b&gt;, &lt;b&gt;PgUp&lt;/b&gt;/&lt;b&gt;PgDn&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Next field, step the value, step ×10&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Enter&lt;/b&gt; on a table row&lt;/td&gt;&lt;td&gt;Use that shaper&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Double-click a plot&lt;/td&gt;&lt;td&gt;Fit it again after zooming (wheel) or panning (drag)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F1&lt;/b&gt;&lt;/td&gt;&lt;td&gt;This list&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1627,15 +1929,15 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Pick a preset (File ▸ Open preset) or open a case; the preview updates as you edit; the Drives tab runs the simulated crane.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Calibration not applied: the case is locked while the drives are armed; disarm first.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <source>Calibration applied: design for rope length %1 m, shaper %2.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>A preset is loaded to start from: edit it, pick another (File ▸ Open preset) or open a case; the preview follows every edit, and the Drives tab runs it on the simulated crane.</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1848,7 +2150,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>The paper's "complex" shaper: three equal impulses at 0, T/3 and 2T/3.</source>
+            <source>The paper&apos;s &quot;complex&quot; shaper: three equal impulses at 0, T/3 and 2T/3.</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1938,7 +2240,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Distance of the payload's centre of mass from the line A1A2, positive away from the trolleys (below the line when the payload is level).</source>
+            <source>Distance of the payload&apos;s centre of mass from the line A1A2, positive away from the trolleys (below the line when the payload is level).</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1962,7 +2264,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Moment of inertia of the payload about its centre of mass (the paper's model has J = 0).</source>
+            <source>Moment of inertia of the payload about its centre of mass (the paper&apos;s model has J = 0).</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -2028,11 +2330,41 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>The paper's approximation (eq. 16): equal trolley speeds, θ1 ≈ −θ2, θ3 ≈ 0, J = 0.</source>
+            <source>The paper&apos;s approximation (eq. 16): equal trolley speeds, θ1 ≈ −θ2, θ3 ≈ 0, J = 0.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <source>2π √(l/g): what a single-crane shaper would assume.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>n/a</source>
+            <comment>no period</comment>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>eq. 16 has no real value here (a square root of a negative number)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>eq. 16 has no meaning here: its numerator is %1 m ≤ 0 (the centre of mass is at or beyond the payload&apos;s centre of rotation); use the exact period</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>eq. 16 assumes small rope angles, but θ1 = %1° at rest</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>eq. 16 ignores the payload inertia J = %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>eq. 16 gives %1, the exact period %2 (%3 %)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>; </source>
+            <comment>between the reasons of the eq. 16 note</comment>
             <translation type="unfinished" />
         </message>
     </context>
@@ -2375,237 +2707,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>unshaped ends %1 s</source>
-            <translation type="unfinished" />
-        </message>
-    </context>
-    <context>
-        <name>dualcrane::CalibrationPage</name>
-        <message>
-            <source>a calibration is in progress</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>the drives must be armed (%1)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>no valid case yet</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>trolley 1 has no swing sensor configured, so the swing cannot be measured (the built-in simulated drives and the shipped drivesim files have one)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>An unshaped test move, then the free swing recorded and identified</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Locked: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>The case is locked while the drives are armed: disarm first</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Design for the identified plant with the recommended shaper</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Ready: the test move can run.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Not ready to calibrate: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Calibration: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>not started: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Choosing the test move…</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>no test move: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>not started: the drives are no longer armed</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded…</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>(no test move within the travel is predicted to leave %1°; the identification may refuse)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>the test move did not complete (%1): nothing identified</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>the test move wrote no run log: nothing to identify</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Identifying the swing and ranking the shapers…</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>nothing identified: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Identified. Recommended: %1.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Identified; no shaper meets the threshold.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>&lt;b&gt;Period&lt;/b&gt; %1 ± %2 s (natural %3 s; the case&apos;s model: %4 s)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>&lt;b&gt;Damping&lt;/b&gt; ζ = %1 ± %2</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>&lt;b&gt;Rope length&lt;/b&gt; %1 m explains it (the case: %2 m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Amplitude %1°, fit RMS %2°, %3 readings from %4 s to %5 s</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>%1 ✔ recommended</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>nothing to apply: no calibration with a recommended shaper yet</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Run test move</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Apply to the case</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Export CSV…</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Export report…</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Shaper</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Residual</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Worst over ± period</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Delay</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>θ1 predicted by the case&apos;s model</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>θ1 measured</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>θ1 fitted (free swing)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>time into the test move [s]</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>θ1 swing [deg]</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>There is no calibration result to export yet.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Calibration report</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Case: rope length %1 m, trolley spacing %2 m, period %3 s</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Identified: period %1 ± %2 s, damping %3 ± %4</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Plant: rope length %1 m explains the natural period %2 s</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Export calibration CSV</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>CSV files (*.csv)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Calibration CSV written: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Calibration CSV not written: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Export calibration report</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>PDF document (*.pdf);;PNG image (*.png)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Calibration report written: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Calibration report not written: %1</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -57,6 +57,267 @@
         </message>
     </context>
     <context>
+        <name>dualcrane::CalibrationPage</name>
+        <message>
+            <source>a calibration is in progress</source>
+            <translation>标定正在进行</translation>
+        </message>
+        <message>
+            <source>the drives must be armed (%1)</source>
+            <translation>驱动器必须已使能（%1）</translation>
+        </message>
+        <message>
+            <source>no valid case yet</source>
+            <translation>尚无有效工况</translation>
+        </message>
+        <message>
+            <source>trolley 1 has no swing sensor configured, so the swing cannot be measured (the built-in simulated drives and the shipped drivesim files have one)</source>
+            <translation>小车 1 未配置摆角传感器，无法测量摆动（内置仿真驱动器和随附的 drivesim 文件都有）</translation>
+        </message>
+        <message>
+            <source>An unshaped test move, then the free swing recorded and identified</source>
+            <translation>一次未整形的试验运动，随后记录并辨识自由摆动</translation>
+        </message>
+        <message>
+            <source>Locked: %1</source>
+            <translation>已锁定：%1</translation>
+        </message>
+        <message>
+            <source>The case is locked while the drives are armed: disarm first</source>
+            <translation>驱动器使能期间工况被锁定：请先解除使能</translation>
+        </message>
+        <message>
+            <source>Design for the identified plant with the recommended shaper</source>
+            <translation>按辨识出的对象和推荐的整形器设计</translation>
+        </message>
+        <message>
+            <source>Ready: the test move can run.</source>
+            <translation>就绪：可以运行试验运动。</translation>
+        </message>
+        <message>
+            <source>Not ready to calibrate: %1</source>
+            <translation>无法标定：%1</translation>
+        </message>
+        <message>
+            <source>Calibration: %1</source>
+            <translation>标定：%1</translation>
+        </message>
+        <message>
+            <source>not started: %1</source>
+            <translation>未启动：%1</translation>
+        </message>
+        <message>
+            <source>Choosing the test move…</source>
+            <translation>正在选择试验运动…</translation>
+        </message>
+        <message>
+            <source>no test move: %1</source>
+            <translation>无试验运动：%1</translation>
+        </message>
+        <message>
+            <source>not started: the drives are no longer armed</source>
+            <translation>未启动：驱动器已不再使能</translation>
+        </message>
+        <message>
+            <source>Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded…</source>
+            <translation>试验运动：未整形梯形，%1 m，%2 m/s，%3 m/s²；随后记录 %4 s 自由摆动…</translation>
+        </message>
+        <message>
+            <source>(no test move within the travel is predicted to leave %1°; the identification may refuse)</source>
+            <translation>（行程内没有预计能留下 %1° 摆动的试验运动；辨识可能被拒绝）</translation>
+        </message>
+        <message>
+            <source>the test move did not complete (%1): nothing identified</source>
+            <translation>试验运动未完成（%1）：未辨识任何结果</translation>
+        </message>
+        <message>
+            <source>the test move wrote no run log: nothing to identify</source>
+            <translation>试验运动未写入运行日志：无可辨识内容</translation>
+        </message>
+        <message>
+            <source>Identifying the swing and ranking the shapers…</source>
+            <translation>正在辨识摆动并对整形器排序…</translation>
+        </message>
+        <message>
+            <source>nothing identified: %1</source>
+            <translation>未辨识：%1</translation>
+        </message>
+        <message>
+            <source>Identified. Recommended: %1.</source>
+            <translation>已辨识。推荐：%1。</translation>
+        </message>
+        <message>
+            <source>Identified; no shaper meets the threshold.</source>
+            <translation>已辨识；没有整形器满足阈值。</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Period&lt;/b&gt; %1 ± %2 s (natural %3 s; the case&apos;s model: %4 s)</source>
+            <translation>&lt;b&gt;周期&lt;/b&gt; %1 ± %2 s（固有 %3 s；工况模型：%4 s）</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Damping&lt;/b&gt; ζ = %1 ± %2</source>
+            <translation>&lt;b&gt;阻尼&lt;/b&gt; ζ = %1 ± %2</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Rope length&lt;/b&gt; %1 m explains it (the case: %2 m)</source>
+            <translation>&lt;b&gt;绳长&lt;/b&gt; %1 m 可解释该周期（工况：%2 m）</translation>
+        </message>
+        <message>
+            <source>Amplitude %1°, fit RMS %2°, %3 readings from %4 s to %5 s</source>
+            <translation>幅值 %1°，拟合均方根 %2°，%3 个读数，%4 s 至 %5 s</translation>
+        </message>
+        <message>
+            <source>%1 ✔ recommended</source>
+            <translation>%1 ✔ 推荐</translation>
+        </message>
+        <message>
+            <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
+            <translation>标定：%1 绳长 %2 m 可解释周期 %3 s。</translation>
+        </message>
+        <message>
+            <source>nothing to apply: no calibration with a recommended shaper yet</source>
+            <translation>无可应用内容：尚无带推荐整形器的标定结果</translation>
+        </message>
+        <message>
+            <source>Run test move</source>
+            <translation>运行试验运动</translation>
+        </message>
+        <message>
+            <source>Apply to the case</source>
+            <translation>应用到工况</translation>
+        </message>
+        <message>
+            <source>Export CSV…</source>
+            <translation>导出 CSV…</translation>
+        </message>
+        <message>
+            <source>Export report…</source>
+            <translation>导出报告…</translation>
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation>整形器</translation>
+        </message>
+        <message>
+            <source>Residual</source>
+            <translation>残余</translation>
+        </message>
+        <message>
+            <source>Worst over ± period</source>
+            <translation>周期 ± 范围内最差</translation>
+        </message>
+        <message>
+            <source>Delay</source>
+            <translation>延迟</translation>
+        </message>
+        <message>
+            <source>θ1 predicted by the case&apos;s model</source>
+            <translation>工况模型预测的 θ1</translation>
+        </message>
+        <message>
+            <source>θ1 measured</source>
+            <translation>θ1 实测</translation>
+        </message>
+        <message>
+            <source>θ1 fitted (free swing)</source>
+            <translation>θ1 拟合（自由摆动）</translation>
+        </message>
+        <message>
+            <source>time into the test move [s]</source>
+            <translation>试验运动时间 [s]</translation>
+        </message>
+        <message>
+            <source>θ1 swing [deg]</source>
+            <translation>θ1 摆角 [deg]</translation>
+        </message>
+        <message>
+            <source>There is no calibration result to export yet.</source>
+            <translation>尚无可导出的标定结果。</translation>
+        </message>
+        <message>
+            <source>Calibration report</source>
+            <translation>标定报告</translation>
+        </message>
+        <message>
+            <source>Case: rope length %1 m, trolley spacing %2 m, period %3 s</source>
+            <translation>工况：绳长 %1 m，小车间距 %2 m，周期 %3 s</translation>
+        </message>
+        <message>
+            <source>Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing</source>
+            <translation>试验运动：%1 m，%2 m/s，%3 m/s²，随后 %4 s 自由摆动</translation>
+        </message>
+        <message>
+            <source>Identified: period %1 ± %2 s, damping %3 ± %4</source>
+            <translation>辨识结果：周期 %1 ± %2 s，阻尼 %3 ± %4</translation>
+        </message>
+        <message>
+            <source>Plant: rope length %1 m explains the natural period %2 s</source>
+            <translation>对象：绳长 %1 m 可解释固有周期 %2 s</translation>
+        </message>
+        <message>
+            <source>Export calibration CSV</source>
+            <translation>导出标定 CSV</translation>
+        </message>
+        <message>
+            <source>CSV files (*.csv)</source>
+            <translation>CSV 文件 (*.csv)</translation>
+        </message>
+        <message>
+            <source>Calibration CSV written: %1</source>
+            <translation>标定 CSV 已写入：%1</translation>
+        </message>
+        <message>
+            <source>Calibration CSV not written: %1</source>
+            <translation>标定 CSV 未写入：%1</translation>
+        </message>
+        <message>
+            <source>Export calibration report</source>
+            <translation>导出标定报告</translation>
+        </message>
+        <message>
+            <source>PDF document (*.pdf);;PNG image (*.png)</source>
+            <translation>PDF 文档 (*.pdf);;PNG 图像 (*.png)</translation>
+        </message>
+        <message>
+            <source>Calibration report written: %1</source>
+            <translation>标定报告已写入：%1</translation>
+        </message>
+        <message>
+            <source>Calibration report not written: %1</source>
+            <translation>标定报告未写入：%1</translation>
+        </message>
+        <message numerus="yes">
+            <source>%n row(s) without an angle reading skipped</source>
+            <translation>
+                <numerusform>跳过了 %n 行没有摆角读数的数据</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>the fit leaves %1 times the sensor noise: another motion is mixed into the swing</source>
+            <translation>拟合残差是传感器噪声的 %1 倍：摆动中混入了其他运动</translation>
+        </message>
+        <message>
+            <source>the fitted and the zero-crossing periods differ by %1 %: the swing is not one damped oscillation (two modes, sensor spikes, a disturbance or the move inside the window)</source>
+            <translation>拟合周期与过零周期相差 %1 %：摆动不是单一的阻尼振荡（两个模态、传感器尖峰、扰动或窗口内有运动）</translation>
+        </message>
+        <message>
+            <source>the trolleys move inside the window (t = %1): the swing is not free there and its period is biased</source>
+            <translation>小车在窗口内运动（t = %1）：此处摆动不是自由摆动，周期有偏差</translation>
+        </message>
+        <message>
+            <source>No shaper could be evaluated on this plant.</source>
+            <translation>在该对象上无法评估任何整形器。</translation>
+        </message>
+        <message>
+            <source>%1: the shortest delay (%2) whose worst-case residual (%3) is within %4.</source>
+            <translation>%1：最坏情况残余摆角（%3）不超过 %4 的整形器中延时最短（%2）。</translation>
+        </message>
+        <message>
+            <source>No shaper keeps the worst case within %1; %2 leaves the least (%3): measure longer to narrow the period, or slow the move.</source>
+            <translation>没有整形器能把最坏情况保持在 %1 以内；%2 残余最小（%3）：请延长测量以缩小周期范围，或放慢运动。</translation>
+        </message>
+    </context>
+    <context>
         <name>dualcrane::ComparisonModel</name>
         <message>
             <source>Could not be simulated: %1</source>
@@ -162,7 +423,7 @@
             <translation>摆动周期（被控对象）：</translation>
         </message>
         <message>
-            <source>Input shaper applied to both trolleys' reference trajectory.</source>
+            <source>Input shaper applied to both trolleys&apos; reference trajectory.</source>
             <translation>作用于两台小车参考轨迹的输入整形器。</translation>
         </message>
         <message>
@@ -174,7 +435,7 @@
             <translation>按不同于被控对象的标称值设计(&amp;D)</translation>
         </message>
         <message>
-            <source>Design the shaper for these crane values while simulating the plant above, to see how robust the shaper is to parameter errors (the paper's Table 2).</source>
+            <source>Design the shaper for these crane values while simulating the plant above, to see how robust the shaper is to parameter errors (the paper&apos;s Table 2).</source>
             <translation>按这些吊车参数设计整形器，同时仿真上面的被控对象，以观察整形器对参数误差的鲁棒性（论文表 2）。</translation>
         </message>
     </context>
@@ -201,7 +462,7 @@
             <translation>小车 %1 不是已连接的仿真驱动器。</translation>
         </message>
         <message>
-            <source>Simulator: trolley %1's link dropped (it stops answering).</source>
+            <source>Simulator: trolley %1&apos;s link dropped (it stops answering).</source>
             <translation>仿真器：小车 %1 的链路已断开（不再应答）。</translation>
         </message>
         <message>
@@ -780,7 +1041,7 @@
             <translation>停止原因：%1。%2</translation>
         </message>
         <message>
-            <source>Warning: %1 controller cycles late so far in this move (latest %2 ms late). Late cycles delay setpoints; a drive's watchdog stops it when they stay away too long.</source>
+            <source>Warning: %1 controller cycles late so far in this move (latest %2 ms late). Late cycles delay setpoints; a drive&apos;s watchdog stops it when they stay away too long.</source>
             <translation>警告：本次运动至今已有 %1 个控制器周期延迟（最近一次延迟 %2 ms）。周期延迟会推迟设定点；设定点中断过久时驱动器的看门狗会使其停止。</translation>
         </message>
         <message>
@@ -1050,6 +1311,46 @@
             <source>swing limit</source>
             <translation>摆角限值</translation>
         </message>
+        <message>
+            <source>Both trolleys</source>
+            <translation>两台小车</translation>
+        </message>
+        <message>
+            <source>Trolley %1</source>
+            <translation>小车 %1</translation>
+        </message>
+        <message>
+            <source>%1: position %2 at t = %3 is beyond the travel maximum %4</source>
+            <translation>%1：t = %3 时位置 %2 超出行程上限 %4</translation>
+        </message>
+        <message>
+            <source>%1: position %2 at t = %3 is below the travel minimum %4</source>
+            <translation>%1：t = %3 时位置 %2 低于行程下限 %4</translation>
+        </message>
+        <message>
+            <source>%1: speed %2 at t = %3 exceeds the maximum %4</source>
+            <translation>%1：t = %3 时速度 %2 超过最大值 %4</translation>
+        </message>
+        <message>
+            <source>%1: acceleration %2 at t = %3 exceeds the maximum %4</source>
+            <translation>%1：t = %3 时加速度 %2 超过最大值 %4</translation>
+        </message>
+        <message>
+            <source>%1: the trolley stands %2 from where the plan starts (allowed: within %3)</source>
+            <translation>%1：小车距计划起点 %2（允许：%3 以内）</translation>
+        </message>
+        <message>
+            <source>The start spacing differs from D by %1 (allowed: within %2)</source>
+            <translation>起始间距与 D 相差 %1（允许：%2 以内）</translation>
+        </message>
+        <message>
+            <source>The commanded spacing x2 − x1 = %1 at t = %2: the trolleys would collide</source>
+            <translation>t = %2 时指令间距 x2 − x1 = %1：两台小车会相撞</translation>
+        </message>
+        <message>
+            <source>%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at its end)</source>
+            <translation>%1：计划在 t = %2 无法执行（没有轨迹、数值无穷，或结束时未静止）</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveStateChip</name>
@@ -1117,7 +1418,7 @@
     <context>
         <name>dualcrane::Export</name>
         <message>
-            <source>Unknown image type "%1": use .png or .pdf.</source>
+            <source>Unknown image type &quot;%1&quot;: use .png or .pdf.</source>
             <translation>未知的图像类型“%1”：请使用 .png 或 .pdf。</translation>
         </message>
         <message>
@@ -1196,7 +1497,7 @@
             <translation>&lt;i&gt;J&lt;/i&gt; = &lt;i&gt;m&lt;/i&gt;(&lt;i&gt;w&lt;/i&gt;² + &lt;i&gt;h&lt;/i&gt;²)/12</translation>
         </message>
         <message>
-            <source>Proposed: ropes fastened at the block's top corners, so w = 2a and h = 2b.</source>
+            <source>Proposed: ropes fastened at the block&apos;s top corners, so w = 2a and h = 2b.</source>
             <translation>建议值：绳索固定在块体顶部两角，因此 w = 2a，h = 2b。</translation>
         </message>
     </context>
@@ -1247,7 +1548,7 @@
             <translation>打开(&amp;O)…</translation>
         </message>
         <message>
-            <source>Open a configuration (the CLI's JSON format) — %1</source>
+            <source>Open a configuration (the CLI&apos;s JSON format) — %1</source>
             <translation>打开配置（命令行工具的 JSON 格式）— %1</translation>
         </message>
         <message>
@@ -1369,7 +1670,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>绳索摆角与负载倾角（相对平衡位置的偏差）</translation>
         </message>
         <message>
-            <source>Rope tensions: each crane's hook load</source>
+            <source>Rope tensions: each crane&apos;s hook load</source>
             <translation>绳索张力：各吊车的吊钩载荷</translation>
         </message>
         <message>
@@ -1389,8 +1690,8 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>连接、使能驱动器并执行运动（默认使用仿真驱动器）</translation>
         </message>
         <message>
-            <source>&lt;table cellpadding='3'&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Esc&lt;/b&gt;, &lt;b&gt;F12&lt;/b&gt;&lt;/td&gt;&lt;td&gt;E-STOP: quick-stop both trolleys (F12 works in dialogs too)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+O&lt;/b&gt; / &lt;b&gt;Ctrl+S&lt;/b&gt; / &lt;b&gt;Ctrl+Shift+S&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Open / save / save as&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Export the current plot (PNG, PDF)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Export the data (CSV)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+1&lt;/b&gt; … &lt;b&gt;Ctrl+7&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Trolley, swing, hook loads, sensitivity, animation, robustness, drives&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+L&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Go to the parameters&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tab&lt;/b&gt;, &lt;b&gt;↑&lt;/b&gt;/&lt;b&gt;↓&lt;/b&gt;, &lt;b&gt;PgUp&lt;/b&gt;/&lt;b&gt;PgDn&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Next field, step the value, step ×10&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Enter&lt;/b&gt; on a table row&lt;/td&gt;&lt;td&gt;Use that shaper&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Double-click a plot&lt;/td&gt;&lt;td&gt;Fit it again after zooming (wheel) or panning (drag)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F1&lt;/b&gt;&lt;/td&gt;&lt;td&gt;This list&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
-            <translation>&lt;table cellpadding='3'&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Esc&lt;/b&gt;, &lt;b&gt;F12&lt;/b&gt;&lt;/td&gt;&lt;td&gt;急停：快速停止两台小车（F12 在对话框中同样有效）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+O&lt;/b&gt; / &lt;b&gt;Ctrl+S&lt;/b&gt; / &lt;b&gt;Ctrl+Shift+S&lt;/b&gt;&lt;/td&gt;&lt;td&gt;打开 / 保存 / 另存为&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;导出当前图表（PNG、PDF）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;导出数据（CSV）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+1&lt;/b&gt; … &lt;b&gt;Ctrl+7&lt;/b&gt;&lt;/td&gt;&lt;td&gt;小车、摆动、吊钩载荷、灵敏度、动画、鲁棒性、驱动器&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+L&lt;/b&gt;&lt;/td&gt;&lt;td&gt;转到参数&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tab&lt;/b&gt;、&lt;b&gt;↑&lt;/b&gt;/&lt;b&gt;↓&lt;/b&gt;、&lt;b&gt;PgUp&lt;/b&gt;/&lt;b&gt;PgDn&lt;/b&gt;&lt;/td&gt;&lt;td&gt;下一字段、步进数值、步进 ×10&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;表格行上按 &lt;b&gt;Enter&lt;/b&gt;&lt;/td&gt;&lt;td&gt;使用该整形器&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;双击图表&lt;/td&gt;&lt;td&gt;缩放（滚轮）或平移（拖动）后重新适配&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F1&lt;/b&gt;&lt;/td&gt;&lt;td&gt;本列表&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+            <source>&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Esc&lt;/b&gt;, &lt;b&gt;F12&lt;/b&gt;&lt;/td&gt;&lt;td&gt;E-STOP: quick-stop both trolleys (F12 works in dialogs too)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+O&lt;/b&gt; / &lt;b&gt;Ctrl+S&lt;/b&gt; / &lt;b&gt;Ctrl+Shift+S&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Open / save / save as&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Export the current plot (PNG, PDF)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Export the data (CSV)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+1&lt;/b&gt; … &lt;b&gt;Ctrl+7&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Trolley, swing, hook loads, sensitivity, animation, robustness, drives&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+L&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Go to the parameters&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tab&lt;/b&gt;, &lt;b&gt;↑&lt;/b&gt;/&lt;b&gt;↓&lt;/b&gt;, &lt;b&gt;PgUp&lt;/b&gt;/&lt;b&gt;PgDn&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Next field, step the value, step ×10&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Enter&lt;/b&gt; on a table row&lt;/td&gt;&lt;td&gt;Use that shaper&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Double-click a plot&lt;/td&gt;&lt;td&gt;Fit it again after zooming (wheel) or panning (drag)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F1&lt;/b&gt;&lt;/td&gt;&lt;td&gt;This list&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+            <translation>&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Esc&lt;/b&gt;, &lt;b&gt;F12&lt;/b&gt;&lt;/td&gt;&lt;td&gt;急停：快速停止两台小车（F12 在对话框中同样有效）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+O&lt;/b&gt; / &lt;b&gt;Ctrl+S&lt;/b&gt; / &lt;b&gt;Ctrl+Shift+S&lt;/b&gt;&lt;/td&gt;&lt;td&gt;打开 / 保存 / 另存为&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;导出当前图表（PNG、PDF）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+E&lt;/b&gt;&lt;/td&gt;&lt;td&gt;导出数据（CSV）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+1&lt;/b&gt; … &lt;b&gt;Ctrl+7&lt;/b&gt;&lt;/td&gt;&lt;td&gt;小车、摆动、吊钩载荷、灵敏度、动画、鲁棒性、驱动器&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+L&lt;/b&gt;&lt;/td&gt;&lt;td&gt;转到参数&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tab&lt;/b&gt;、&lt;b&gt;↑&lt;/b&gt;/&lt;b&gt;↓&lt;/b&gt;、&lt;b&gt;PgUp&lt;/b&gt;/&lt;b&gt;PgDn&lt;/b&gt;&lt;/td&gt;&lt;td&gt;下一字段、步进数值、步进 ×10&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;表格行上按 &lt;b&gt;Enter&lt;/b&gt;&lt;/td&gt;&lt;td&gt;使用该整形器&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;双击图表&lt;/td&gt;&lt;td&gt;缩放（滚轮）或平移（拖动）后重新适配&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F1&lt;/b&gt;&lt;/td&gt;&lt;td&gt;本列表&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
         </message>
         <message>
             <source>Keyboard shortcuts</source>
@@ -1633,16 +1934,16 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>驱动器(&amp;I)</translation>
         </message>
         <message>
-            <source>Pick a preset (File ▸ Open preset) or open a case; the preview updates as you edit; the Drives tab runs the simulated crane.</source>
-            <translation>选择一个预设（文件 ▸ 打开预设）或打开一个工况；预览随编辑实时更新；在“驱动器”选项卡中运行模拟吊车。</translation>
-        </message>
-        <message>
             <source>Calibration not applied: the case is locked while the drives are armed; disarm first.</source>
             <translation>标定未应用：驱动器使能期间工况被锁定；请先解除使能。</translation>
         </message>
         <message>
             <source>Calibration applied: design for rope length %1 m, shaper %2.</source>
             <translation>标定已应用：按绳长 %1 m 设计，整形器 %2。</translation>
+        </message>
+        <message>
+            <source>A preset is loaded to start from: edit it, pick another (File ▸ Open preset) or open a case; the preview follows every edit, and the Drives tab runs it on the simulated crane.</source>
+            <translation>已载入一个预设作为起点：可直接编辑，也可另选预设（文件 ▸ 打开预设）或打开一个工况；预览随每次编辑更新，“驱动器”选项卡在模拟吊车上运行它。</translation>
         </message>
     </context>
     <context>
@@ -1854,7 +2155,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>改进零振动：三个脉冲，比 ZVD 短，鲁棒性较差。</translation>
         </message>
         <message>
-            <source>The paper's "complex" shaper: three equal impulses at 0, T/3 and 2T/3.</source>
+            <source>The paper&apos;s &quot;complex&quot; shaper: three equal impulses at 0, T/3 and 2T/3.</source>
             <translation>论文中的“复合”整形器：在 0、T/3 和 2T/3 处的三个等幅脉冲。</translation>
         </message>
         <message>
@@ -1944,7 +2245,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>质心偏距</translation>
         </message>
         <message>
-            <source>Distance of the payload's centre of mass from the line A1A2, positive away from the trolleys (below the line when the payload is level).</source>
+            <source>Distance of the payload&apos;s centre of mass from the line A1A2, positive away from the trolleys (below the line when the payload is level).</source>
             <translation>负载质心到直线 A1A2 的距离，远离小车方向为正（负载水平时位于该线下方）。</translation>
         </message>
         <message>
@@ -1968,7 +2269,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>负载转动惯量</translation>
         </message>
         <message>
-            <source>Moment of inertia of the payload about its centre of mass (the paper's model has J = 0).</source>
+            <source>Moment of inertia of the payload about its centre of mass (the paper&apos;s model has J = 0).</source>
             <translation>负载绕其质心的转动惯量（论文模型中 J = 0）。</translation>
         </message>
         <message>
@@ -2034,12 +2335,42 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>完整单自由度模型在平衡点线性化后的小摆幅周期；包含负载转动惯量 J。</translation>
         </message>
         <message>
-            <source>The paper's approximation (eq. 16): equal trolley speeds, θ1 ≈ −θ2, θ3 ≈ 0, J = 0.</source>
+            <source>The paper&apos;s approximation (eq. 16): equal trolley speeds, θ1 ≈ −θ2, θ3 ≈ 0, J = 0.</source>
             <translation>论文的近似（式 16）：两车速度相同，θ1 ≈ −θ2，θ3 ≈ 0，J = 0。</translation>
         </message>
         <message>
             <source>2π √(l/g): what a single-crane shaper would assume.</source>
             <translation>2π √(l/g)：单吊车整形器所采用的假设。</translation>
+        </message>
+        <message>
+            <source>n/a</source>
+            <comment>no period</comment>
+            <translation>不适用</translation>
+        </message>
+        <message>
+            <source>eq. 16 has no real value here (a square root of a negative number)</source>
+            <translation>式 (16) 在此没有实数值（负数开平方）</translation>
+        </message>
+        <message>
+            <source>eq. 16 has no meaning here: its numerator is %1 m ≤ 0 (the centre of mass is at or beyond the payload&apos;s centre of rotation); use the exact period</source>
+            <translation>式 (16) 在此没有意义：其分子为 %1 m ≤ 0（质心位于负载瞬时转动中心处或以外）；请使用精确周期</translation>
+        </message>
+        <message>
+            <source>eq. 16 assumes small rope angles, but θ1 = %1° at rest</source>
+            <translation>式 (16) 假设绳索摆角很小，但静止时 θ1 = %1°</translation>
+        </message>
+        <message>
+            <source>eq. 16 ignores the payload inertia J = %1</source>
+            <translation>式 (16) 忽略了负载转动惯量 J = %1</translation>
+        </message>
+        <message>
+            <source>eq. 16 gives %1, the exact period %2 (%3 %)</source>
+            <translation>式 (16) 给出 %1，精确周期为 %2（%3 %）</translation>
+        </message>
+        <message>
+            <source>; </source>
+            <comment>between the reasons of the eq. 16 note</comment>
+            <translation>；</translation>
         </message>
     </context>
     <context>
@@ -2380,237 +2711,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>unshaped ends %1 s</source>
             <translation>未整形运动于 %1 s 结束</translation>
-        </message>
-    </context>
-    <context>
-        <name>dualcrane::CalibrationPage</name>
-        <message>
-            <source>a calibration is in progress</source>
-            <translation>标定正在进行</translation>
-        </message>
-        <message>
-            <source>the drives must be armed (%1)</source>
-            <translation>驱动器必须已使能（%1）</translation>
-        </message>
-        <message>
-            <source>no valid case yet</source>
-            <translation>尚无有效工况</translation>
-        </message>
-        <message>
-            <source>trolley 1 has no swing sensor configured, so the swing cannot be measured (the built-in simulated drives and the shipped drivesim files have one)</source>
-            <translation>小车 1 未配置摆角传感器，无法测量摆动（内置仿真驱动器和随附的 drivesim 文件都有）</translation>
-        </message>
-        <message>
-            <source>An unshaped test move, then the free swing recorded and identified</source>
-            <translation>一次未整形的试验运动，随后记录并辨识自由摆动</translation>
-        </message>
-        <message>
-            <source>Locked: %1</source>
-            <translation>已锁定：%1</translation>
-        </message>
-        <message>
-            <source>The case is locked while the drives are armed: disarm first</source>
-            <translation>驱动器使能期间工况被锁定：请先解除使能</translation>
-        </message>
-        <message>
-            <source>Design for the identified plant with the recommended shaper</source>
-            <translation>按辨识出的对象和推荐的整形器设计</translation>
-        </message>
-        <message>
-            <source>Ready: the test move can run.</source>
-            <translation>就绪：可以运行试验运动。</translation>
-        </message>
-        <message>
-            <source>Not ready to calibrate: %1</source>
-            <translation>无法标定：%1</translation>
-        </message>
-        <message>
-            <source>Calibration: %1</source>
-            <translation>标定：%1</translation>
-        </message>
-        <message>
-            <source>not started: %1</source>
-            <translation>未启动：%1</translation>
-        </message>
-        <message>
-            <source>Choosing the test move…</source>
-            <translation>正在选择试验运动…</translation>
-        </message>
-        <message>
-            <source>no test move: %1</source>
-            <translation>无试验运动：%1</translation>
-        </message>
-        <message>
-            <source>not started: the drives are no longer armed</source>
-            <translation>未启动：驱动器已不再使能</translation>
-        </message>
-        <message>
-            <source>Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded…</source>
-            <translation>试验运动：未整形梯形，%1 m，%2 m/s，%3 m/s²；随后记录 %4 s 自由摆动…</translation>
-        </message>
-        <message>
-            <source>(no test move within the travel is predicted to leave %1°; the identification may refuse)</source>
-            <translation>（行程内没有预计能留下 %1° 摆动的试验运动；辨识可能被拒绝）</translation>
-        </message>
-        <message>
-            <source>the test move did not complete (%1): nothing identified</source>
-            <translation>试验运动未完成（%1）：未辨识任何结果</translation>
-        </message>
-        <message>
-            <source>the test move wrote no run log: nothing to identify</source>
-            <translation>试验运动未写入运行日志：无可辨识内容</translation>
-        </message>
-        <message>
-            <source>Identifying the swing and ranking the shapers…</source>
-            <translation>正在辨识摆动并对整形器排序…</translation>
-        </message>
-        <message>
-            <source>nothing identified: %1</source>
-            <translation>未辨识：%1</translation>
-        </message>
-        <message>
-            <source>Identified. Recommended: %1.</source>
-            <translation>已辨识。推荐：%1。</translation>
-        </message>
-        <message>
-            <source>Identified; no shaper meets the threshold.</source>
-            <translation>已辨识；没有整形器满足阈值。</translation>
-        </message>
-        <message>
-            <source>&lt;b&gt;Period&lt;/b&gt; %1 ± %2 s (natural %3 s; the case&apos;s model: %4 s)</source>
-            <translation>&lt;b&gt;周期&lt;/b&gt; %1 ± %2 s（固有 %3 s；工况模型：%4 s）</translation>
-        </message>
-        <message>
-            <source>&lt;b&gt;Damping&lt;/b&gt; ζ = %1 ± %2</source>
-            <translation>&lt;b&gt;阻尼&lt;/b&gt; ζ = %1 ± %2</translation>
-        </message>
-        <message>
-            <source>&lt;b&gt;Rope length&lt;/b&gt; %1 m explains it (the case: %2 m)</source>
-            <translation>&lt;b&gt;绳长&lt;/b&gt; %1 m 可解释该周期（工况：%2 m）</translation>
-        </message>
-        <message>
-            <source>Amplitude %1°, fit RMS %2°, %3 readings from %4 s to %5 s</source>
-            <translation>幅值 %1°，拟合均方根 %2°，%3 个读数，%4 s 至 %5 s</translation>
-        </message>
-        <message>
-            <source>%1 ✔ recommended</source>
-            <translation>%1 ✔ 推荐</translation>
-        </message>
-        <message>
-            <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
-            <translation>标定：%1 绳长 %2 m 可解释周期 %3 s。</translation>
-        </message>
-        <message>
-            <source>nothing to apply: no calibration with a recommended shaper yet</source>
-            <translation>无可应用内容：尚无带推荐整形器的标定结果</translation>
-        </message>
-        <message>
-            <source>Run test move</source>
-            <translation>运行试验运动</translation>
-        </message>
-        <message>
-            <source>Apply to the case</source>
-            <translation>应用到工况</translation>
-        </message>
-        <message>
-            <source>Export CSV…</source>
-            <translation>导出 CSV…</translation>
-        </message>
-        <message>
-            <source>Export report…</source>
-            <translation>导出报告…</translation>
-        </message>
-        <message>
-            <source>Shaper</source>
-            <translation>整形器</translation>
-        </message>
-        <message>
-            <source>Residual</source>
-            <translation>残余</translation>
-        </message>
-        <message>
-            <source>Worst over ± period</source>
-            <translation>周期 ± 范围内最差</translation>
-        </message>
-        <message>
-            <source>Delay</source>
-            <translation>延迟</translation>
-        </message>
-        <message>
-            <source>θ1 predicted by the case&apos;s model</source>
-            <translation>工况模型预测的 θ1</translation>
-        </message>
-        <message>
-            <source>θ1 measured</source>
-            <translation>θ1 实测</translation>
-        </message>
-        <message>
-            <source>θ1 fitted (free swing)</source>
-            <translation>θ1 拟合（自由摆动）</translation>
-        </message>
-        <message>
-            <source>time into the test move [s]</source>
-            <translation>试验运动时间 [s]</translation>
-        </message>
-        <message>
-            <source>θ1 swing [deg]</source>
-            <translation>θ1 摆角 [deg]</translation>
-        </message>
-        <message>
-            <source>There is no calibration result to export yet.</source>
-            <translation>尚无可导出的标定结果。</translation>
-        </message>
-        <message>
-            <source>Calibration report</source>
-            <translation>标定报告</translation>
-        </message>
-        <message>
-            <source>Case: rope length %1 m, trolley spacing %2 m, period %3 s</source>
-            <translation>工况：绳长 %1 m，小车间距 %2 m，周期 %3 s</translation>
-        </message>
-        <message>
-            <source>Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing</source>
-            <translation>试验运动：%1 m，%2 m/s，%3 m/s²，随后 %4 s 自由摆动</translation>
-        </message>
-        <message>
-            <source>Identified: period %1 ± %2 s, damping %3 ± %4</source>
-            <translation>辨识结果：周期 %1 ± %2 s，阻尼 %3 ± %4</translation>
-        </message>
-        <message>
-            <source>Plant: rope length %1 m explains the natural period %2 s</source>
-            <translation>对象：绳长 %1 m 可解释固有周期 %2 s</translation>
-        </message>
-        <message>
-            <source>Export calibration CSV</source>
-            <translation>导出标定 CSV</translation>
-        </message>
-        <message>
-            <source>CSV files (*.csv)</source>
-            <translation>CSV 文件 (*.csv)</translation>
-        </message>
-        <message>
-            <source>Calibration CSV written: %1</source>
-            <translation>标定 CSV 已写入：%1</translation>
-        </message>
-        <message>
-            <source>Calibration CSV not written: %1</source>
-            <translation>标定 CSV 未写入：%1</translation>
-        </message>
-        <message>
-            <source>Export calibration report</source>
-            <translation>导出标定报告</translation>
-        </message>
-        <message>
-            <source>PDF document (*.pdf);;PNG image (*.png)</source>
-            <translation>PDF 文档 (*.pdf);;PNG 图像 (*.png)</translation>
-        </message>
-        <message>
-            <source>Calibration report written: %1</source>
-            <translation>标定报告已写入：%1</translation>
-        </message>
-        <message>
-            <source>Calibration report not written: %1</source>
-            <translation>标定报告未写入：%1</translation>
         </message>
     </context>
 </TS>
