@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The JSON config format of issue 2: parsing with errors that name the source and the field,
-// overrides applied to the JSON tree, validation, and pretty output that parses back.
+// The JSON config format (README, "Config files"): parsing with errors that name the source
+// and the field, overrides applied to the JSON tree, validation, and pretty output that parses
+// back.
 #include <algorithm>
 #include <cmath>
 #include <limits>

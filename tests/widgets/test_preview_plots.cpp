@@ -144,7 +144,7 @@ class TestPreviewPlots : public QObject {
     t.showPreview(*r_);
     const auto& imp = r_->shaped.shaper.impulses;
     QCOMPARE(t.table()->rowCount(), static_cast<int>(imp.size()));
-    // ZVD for period T: 0, T/2, T with 1/4, 1/2, 1/4 (MODEL.md), as shown to six decimals.
+    // ZVD for period T: 0, T/2, T with 1/4, 1/2, 1/4 (Singhose's ZVD), as shown to six decimals.
     QCOMPARE(imp.size(), 3u);
     const double T = r_->shaped.design_period_s;
     QCOMPARE(t.table()->item(1, 0)->text(), QString::number(T / 2, 'f', 4));
