@@ -3,6 +3,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
@@ -104,17 +105,15 @@ AnimationView::AnimationView(QWidget* parent) : QWidget(parent) {
   playButton_->setObjectName("playButton");
   rewindButton_ = new QToolButton(this);
   rewindButton_->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
-  rewindButton_->setToolTip(tr("Back to the start"));
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName("timeSlider");
   speedBox_ = new QComboBox(this);
   speedBox_->setObjectName("speedBox");
-  speedBox_->setToolTip(tr("Playback speed"));
   for (double s : kSpeeds) speedBox_->addItem(QStringLiteral("%1×").arg(s), s);
   speedBox_->setCurrentIndex(2);
-  overlayBox_ = new QCheckBox(tr("Overlay"), this);
+  overlayBox_ = new QCheckBox(this);
   overlayBox_->setObjectName("overlayBox");
-  overlayBox_->setToolTip(tr("Draw both runs in one view: shaped solid, unshaped as a ghost"));
+  retranslate();
   timeLabel_ = new QLabel(this);
   timeLabel_->setObjectName("timeLabel");
   timeLabel_->setMinimumWidth(
@@ -612,6 +611,22 @@ void AnimationView::paintReadout(QPainter& p, const Panel& pn, const std::vector
     y += fm.height() + 2;
   }
   p.restore();
+}
+
+void AnimationView::retranslate() {
+  rewindButton_->setToolTip(tr("Back to the start"));
+  speedBox_->setToolTip(tr("Playback speed"));
+  overlayBox_->setText(tr("Overlay"));
+  overlayBox_->setToolTip(tr("Draw both runs in one view: shaped solid, unshaped as a ghost"));
+}
+
+void AnimationView::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) {
+    retranslate();
+    playButton_->setText(isPlaying() ? tr("Pause") : tr("Play"));
+    canvas_->update();  // its own words: the run names, the axis units
+  }
+  QWidget::changeEvent(e);
 }
 
 }  // namespace dualcrane

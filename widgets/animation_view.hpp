@@ -64,8 +64,12 @@ class AnimationView : public QWidget {
   void timeChanged(double t);
   void playingChanged(bool playing);
 
+ protected:
+  void changeEvent(QEvent* e) override;
+
  private:
   class Canvas;
+  void retranslate();
   struct Pose {
     double x1 = 0, x2 = 0, th1 = 0, th2 = 0, th3 = 0, px = 0, py = 0;
   };

@@ -24,6 +24,7 @@
 #include "data_export.hpp"
 #include "display_names.hpp"
 #include "drive_adapter.hpp"
+#include "drive_names.hpp"
 #include "dualcrane/drivers/calibration.hpp"
 #include "dualcrane/files.hpp"
 #include "dualcrane/messages.hpp"
@@ -208,7 +209,7 @@ bool CalibrationPage::canRun(QString* whyNot) const {
   QStringList why;
   if (busy()) why << tr("a calibration is in progress");
   const Permission p = adapter_->permission(Command::Start);
-  if (!p.ok) why << tr("the drives must be armed (%1)").arg(QString::fromStdString(p.why));
+  if (!p.ok) why << tr("the drives must be armed (%1)").arg(permission_text(p.why));
   if (!case_) why << tr("no valid case yet");
   why << case_reasons_;
   const DrivesConfig& d = adapter_->drivesConfig();

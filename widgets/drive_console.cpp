@@ -1098,9 +1098,16 @@ void DriveConsole::onEvent(const Event& e) {
   }
   const bool problem =
       e.kind == EventKind::Fault || e.kind == EventKind::Stop || e.kind == EventKind::Warning;
-  appendLog(QStringLiteral("[%1] %2%3")
-                .arg(QString::fromLatin1(to_string(e.kind)).toUpper(), who, fromStd(e.message)),
-            problem);
+  // A state change in the operator's words; the other events' details are the drives' own.
+  QString what = fromStd(e.message);
+  if (e.kind == EventKind::StateChange) {
+    for (int i = 0; i <= static_cast<int>(ControllerState::Stopped); ++i) {
+      const auto st = static_cast<ControllerState>(i);
+      if (what == QLatin1String("controller ") + QLatin1String(to_string(st)))
+        what = tr("controller %1").arg(controller_state_name(st));
+    }
+  }
+  appendLog(QStringLiteral("[%1] %2%3").arg(event_kind_name(e.kind), who, what), problem);
 }
 
 void DriveConsole::appendLog(const QString& text, bool problem) {

@@ -132,6 +132,25 @@ QString permission_text(const std::string& why) {
   return w;
 }
 
+QString event_kind_name(drivers::EventKind k) {
+  using drivers::EventKind;
+  switch (k) {
+    case EventKind::Info:
+      return QCoreApplication::translate("dualcrane::DriveNames", "INFO", "event log tag");
+    case EventKind::Warning:
+      return QCoreApplication::translate("dualcrane::DriveNames", "WARNING", "event log tag");
+    case EventKind::Fault:
+      return QCoreApplication::translate("dualcrane::DriveNames", "FAULT", "event log tag");
+    case EventKind::Stop:
+      return QCoreApplication::translate("dualcrane::DriveNames", "STOP", "event log tag");
+    case EventKind::StateChange:
+      return QCoreApplication::translate("dualcrane::DriveNames", "STATE", "event log tag");
+    case EventKind::MoveCompleted:
+      return QCoreApplication::translate("dualcrane::DriveNames", "COMPLETED", "event log tag");
+  }
+  return QString::fromLatin1(to_string(k)).toUpper();
+}
+
 QString violation_text(const drivers::Violation& v) {
   const QString who =
       v.drive < 0

@@ -13,6 +13,7 @@ namespace dualcrane {
 QString drive_state_name(drivers::cia402::State s);
 QString controller_state_name(drivers::ControllerState s);
 QString stop_reason_name(drivers::StopReason r);
+QString event_kind_name(drivers::EventKind k);  // the event log's tag: "INFO", "信息", …
 // drivers::allowed()'s reason in the operator's language (the English words unchanged); a
 // reason this does not know is shown as the controller gave it.
 QString permission_text(const std::string& why);

@@ -618,6 +618,8 @@ void MainWindow::changeEvent(QEvent* e) {
 }
 
 void MainWindow::retranslate() {
+  // A transient message ("Opened …") in the language just left would stay until it times out.
+  statusBar()->clearMessage();
   file_menu_->setTitle(tr("&File"));
   presets_menu_->setTitle(tr("Open &preset"));
   recent_menu_->setTitle(tr("Open &recent"));

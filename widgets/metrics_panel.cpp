@@ -139,22 +139,26 @@ void MetricsPanel::showPreview(const PreviewResult& r) {
     row.change->setText(change);
   }
 
+  footer_ = Footer{s.slack_rope || u.slack_rope, std::max(s.residual_max, u.residual_max),
+                   r.shaped.shaper.duration(), r.compute_ms};
+  retranslate();
+}
+
+void MetricsPanel::showFooter() {
+  if (!footer_) return;
   QStringList w;
   const auto warn = [&w](const QString& text) {
     w << theme::coloured(QStringLiteral("⚠ ") + text.toHtmlEscaped(), theme::kError);
   };
-  if (s.slack_rope || u.slack_rope)
-    warn(tr("A rope goes slack (tension ≤ 0): the model no longer holds."));
-  const double residual = std::max(s.residual_max, u.residual_max);
-  if (residual > kResidualWarning) {
+  if (footer_->slack) warn(tr("A rope goes slack (tension ≤ 0): the model no longer holds."));
+  if (footer_->residual_m > kResidualWarning) {
     warn(tr("Constraint residual %1 m: the simulation is not trustworthy.")
-             .arg(shown_number(residual)));
+             .arg(shown_number(footer_->residual_m)));
   }
   w << tr("Max constraint residual %1 m · shaper adds %2 s · preview %3 ms")
-           .arg(shown_number(residual, 2), shown_number(r.shaped.shaper.duration()))
-           .arg(r.compute_ms, 0, 'f', 0);
+           .arg(shown_number(footer_->residual_m, 2), shown_number(footer_->shaper_s))
+           .arg(footer_->compute_ms, 0, 'f', 0);
   warnings_->setText(w.join(QStringLiteral("<br>")));
-  retranslate();
 }
 
 void MetricsPanel::setStale(bool stale) {
@@ -181,6 +185,7 @@ void MetricsPanel::retranslate() {
   for (int i = 0; i < kCount; ++i) rows_[static_cast<std::size_t>(i)].name->setText(names[i]);
   stale_->setText(
       tr("Showing the last valid input: the edited values are refused (see the marked fields)."));
+  showFooter();
 }
 
 void MetricsPanel::changeEvent(QEvent* e) {

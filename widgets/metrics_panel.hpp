@@ -3,6 +3,7 @@
 
 #include <QWidget>
 #include <array>
+#include <optional>
 
 #include "preview_result.hpp"
 
@@ -42,6 +43,15 @@ class MetricsPanel : public QWidget {
 
  private:
   void retranslate();
+  void showFooter();  // the warnings and the figures under the table, in the current language
+  // What the footer says, kept so a language switch can say it again.
+  struct Footer {
+    bool slack = false;
+    double residual_m = 0;
+    double shaper_s = 0;
+    double compute_ms = 0;
+  };
+  std::optional<Footer> footer_;
   struct Row {
     QLabel* name = nullptr;
     QLabel* unshaped = nullptr;

@@ -75,9 +75,11 @@ QList<ShownText> walk(Studio& s) {
   if (!s.waitSettled()) texts.append({QStringLiteral("preview"), QStringLiteral("timed out")});
   DriveConsole* dc = s->driveConsole();
   dc->connectDrives();
-  QTest::qWaitFor([&] { return dc->canDisconnect(); }, kTimeoutMs);
+  if (!QTest::qWaitFor([&] { return dc->canDisconnect(); }, kTimeoutMs))
+    texts.append({QStringLiteral("connect"), QStringLiteral("timed out")});
   dc->disconnectDrives();
-  QTest::qWaitFor([&] { return dc->canConnect(); }, kTimeoutMs);
+  if (!QTest::qWaitFor([&] { return dc->canConnect(); }, kTimeoutMs))
+    texts.append({QStringLiteral("disconnect"), QStringLiteral("timed out")});
   if (!s->openConfig(QStringLiteral(":/presets/paper-experiment.json")))
     texts.append({QStringLiteral("open preset"), QStringLiteral("failed")});
   if (!s.waitSettled()) texts.append({QStringLiteral("preview"), QStringLiteral("timed out")});
@@ -95,11 +97,14 @@ QList<ShownText> walk(Studio& s) {
   return texts;
 }
 
+// The whole list goes to the log (a failure message is cut short); the first lines also into
+// the failure.
 QString listed(const QList<ShownText>& bad) {
   QStringList lines;
   for (const ShownText& t : bad) lines << t.where + QStringLiteral(": ") + t.text;
   lines.removeDuplicates();
-  return lines.join(QLatin1Char('\n'));
+  for (const QString& l : lines) qInfo().noquote() << l;
+  return lines.mid(0, 8).join(QLatin1Char('\n'));
 }
 
 QList<ShownText> english(const QList<ShownText>& texts) {
@@ -111,9 +116,11 @@ QList<ShownText> english(const QList<ShownText>& texts) {
   return bad;
 }
 
+// The event log is a history: its lines stay in the language they were written in.
 QList<ShownText> chinese(const QList<ShownText>& texts) {
   QList<ShownText> bad;
   for (const ShownText& t : texts) {
+    if (t.where.contains(QLatin1String("#eventLog"))) continue;
     if (dualcrane::testing::hasChinese(t.text)) bad << t;
   }
   return bad;
@@ -129,7 +136,8 @@ class TestUiLanguage : public QObject {
     // The checks the two tests rest on: English words are found, names and units are not.
     QCOMPARE(dualcrane::testing::englishWords(QStringLiteral("Opened paper.json")),
              QStringList{QStringLiteral("Opened")});
-    QVERIFY(dualcrane::testing::englishWords(QStringLiteral("绳长 l [m] 11.54 s, ZVD, crane.rope_length"))
+    QVERIFY(dualcrane::testing::englishWords(
+                QStringLiteral("绳长 l [m] 11.54 s, ZVD, crane.rope_length"))
                 .isEmpty());
     QVERIFY(!dualcrane::testing::englishWords(QStringLiteral("残余 swing")).isEmpty());
     QVERIFY(dualcrane::testing::hasChinese(QStringLiteral("E-STOP 急停")));
@@ -140,9 +148,10 @@ class TestUiLanguage : public QObject {
     Studio s;
     QVERIFY(s->setLanguage(QStringLiteral("zh_CN")));
     const QList<ShownText> bad = english(walk(s));
-    QVERIFY2(bad.isEmpty(), qPrintable(QStringLiteral("%1 English texts in 简体中文:\n%2")
-                                           .arg(bad.size())
-                                           .arg(listed(bad))));
+    QVERIFY2(
+        bad.isEmpty(),
+        qPrintable(
+            QStringLiteral("%1 English texts in 简体中文:\n%2").arg(bad.size()).arg(listed(bad))));
   }
 
   void switchingBothWaysLeavesNothingOfTheOtherLanguage() {

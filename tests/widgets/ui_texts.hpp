@@ -66,8 +66,7 @@ inline void collectMenu(const QMenu* m, const QString& where, QList<ShownText>& 
     if (a->isSeparator() || !a->isVisible()) continue;
     addText(out, where + QStringLiteral(" ▸ ") + m->title(), a->text());
     addText(out, where + QStringLiteral(" ▸ ") + m->title() + QStringLiteral(" (tooltip)"),
-            a->toolTip() == QString(a->text()).remove(QLatin1Char('&')) ? QString()
-                                                                         : a->toolTip());
+            a->toolTip() == QString(a->text()).remove(QLatin1Char('&')) ? QString() : a->toolTip());
     collectMenu(a->menu(), where, out, seen);
   }
 }
@@ -91,7 +90,8 @@ inline void collectModel(const QAbstractItemView* v, QList<ShownText>& out) {
   }
 }
 
-inline void collectPlot(const QCustomPlot* p, QList<ShownText>& out) {
+inline void collectPlot(const QCustomPlot* cp, QList<ShownText>& out) {
+  auto* p = const_cast<QCustomPlot*>(cp);  // QCustomPlot's getters are not const
   const QString where = whereOf(p);
   for (const QCPAxisRect* r : p->axisRects()) {
     for (const QCPAxis* a : r->axes()) {
@@ -122,18 +122,22 @@ inline QList<ShownText> shownTexts(const QWidget* root) {
   for (const QWidget* w : all) {
     const QString where = whereOf(w);
     // A QLineEdit's text is what was typed (a host, a device) or a spin box's number.
-    if (!qobject_cast<const QMenu*>(w)) addText(out, where + QStringLiteral(" (tooltip)"),
-                                                w->toolTip());
+    if (!qobject_cast<const QMenu*>(w))
+      addText(out, where + QStringLiteral(" (tooltip)"), w->toolTip());
     if (w->isWindow()) addText(out, where + QStringLiteral(" (title)"), w->windowTitle());
     if (const auto* l = qobject_cast<const QLabel*>(w)) addText(out, where, l->text());
     if (const auto* b = qobject_cast<const QAbstractButton*>(w)) addText(out, where, b->text());
-    if (const auto* b = qobject_cast<const QPushButton*>(w)) collectMenu(b->menu(), where, out, menus);
-    if (const auto* b = qobject_cast<const QToolButton*>(w)) collectMenu(b->menu(), where, out, menus);
+    if (const auto* b = qobject_cast<const QPushButton*>(w))
+      collectMenu(b->menu(), where, out, menus);
+    if (const auto* b = qobject_cast<const QToolButton*>(w))
+      collectMenu(b->menu(), where, out, menus);
     if (const auto* g = qobject_cast<const QGroupBox*>(w)) addText(out, where, g->title());
     if (const auto* d = qobject_cast<const QDockWidget*>(w)) addText(out, where, d->windowTitle());
-    if (const auto* e = qobject_cast<const QLineEdit*>(w)) addText(out, where, e->placeholderText());
+    if (const auto* e = qobject_cast<const QLineEdit*>(w))
+      addText(out, where, e->placeholderText());
     if (const auto* e = qobject_cast<const QPlainTextEdit*>(w)) {
-      for (const QString& line : e->toPlainText().split(QLatin1Char('\n'))) addText(out, where, line);
+      for (const QString& line : e->toPlainText().split(QLatin1Char('\n')))
+        addText(out, where, line);
     }
     if (const auto* t = qobject_cast<const QTabBar*>(w)) {
       for (int i = 0; i < t->count(); ++i) {
@@ -147,7 +151,8 @@ inline QList<ShownText> shownTexts(const QWidget* root) {
     if (const auto* v = qobject_cast<const QAbstractItemView*>(w)) collectModel(v, out);
     if (const auto* p = qobject_cast<const QCustomPlot*>(w)) collectPlot(p, out);
     if (const auto* mb = qobject_cast<const QMenuBar*>(w)) {
-      for (const QAction* a : mb->actions()) collectMenu(a->menu(), QStringLiteral("menu"), out, menus);
+      for (const QAction* a : mb->actions())
+        collectMenu(a->menu(), QStringLiteral("menu"), out, menus);
     }
   }
   return out;
@@ -161,19 +166,22 @@ inline QStringList englishWords(const QString& text) {
       // Shaper and method names, and the paper's authors
       "ZV", "ZVD", "ZVDD", "EI", "MZV", "Lu", "Wu", "Fang", "Sun",
       // Units and symbols
-      "kg", "mm", "ms", "Hz", "rad", "deg", "kN", "Vtol", "res", "max", "min", "cos", "sin",
-      "exp", "res", "dB", "kg·m²",
+      "kg", "mm", "ms", "Hz", "rad", "deg", "kN", "Vtol", "res", "max", "min", "cos", "sin", "exp",
+      "res", "dB", "kg·m²",
       // Protocols, file formats, keys and programs
-      "Modbus", "TCP", "RTU", "CiA", "CSV", "PNG", "PDF", "JSON", "Esc", "Ctrl", "Shift",
-      "Enter", "Tab", "PgUp", "PgDn", "Alt", "F1", "F12", "E-STOP", "STOP", "dualcrane",
-      "GNU", "GPL", "Qt", "IP", "ID", "USB", "tty", "ttyUSB", "dev", "localhost", "baud", "Baud",
-      "CW", "SW", "ESTOP"};
+      "Modbus", "TCP", "RTU", "CiA", "CSV", "PNG", "PDF", "JSON", "Esc", "Ctrl", "Shift", "Enter",
+      "Tab", "PgUp", "PgDn", "Alt", "F1", "F12", "E-STOP", "STOP", "dualcrane", "GNU", "GPL", "Qt",
+      "IP", "ID", "USB", "tty", "ttyUSB", "dev", "localhost", "baud", "Baud", "CW", "SW", "ESTOP",
+      // A language's own name in the language menu
+      "English"};
   QString t = text;
   t.remove(QLatin1Char('&'));
+  t.remove(QStringLiteral("dualcrane studio"));  // the program's name
   // Files, paths, dotted config keys and identifiers with underscores are names, not words.
   static const QRegularExpression names(
       QStringLiteral("[\\w/.~-]*\\.(json|csv|txt|png|pdf)\\b|(/[\\w.-]+)+|"
-                     "\\b[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)+\\b|\\b\\w*_\\w*\\b|0x[0-9A-Fa-f]+"));
+                     "\\b[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)+\\b|\\b\\w*_\\w*\\b|0x[0-9A-Fa-f]+|"
+                     "--[\\w-]+|\\bdualcrane-\\w+"));
   t.replace(names, QStringLiteral(" "));
   static const QRegularExpression word(QStringLiteral("[A-Za-z][A-Za-z'’-]*[A-Za-z]"));
   QStringList found;
@@ -184,7 +192,9 @@ inline QStringList englishWords(const QString& text) {
   return found;
 }
 
-inline bool hasChinese(const QString& text) {
+inline bool hasChinese(const QString& raw) {
+  QString text = raw;
+  text.remove(QStringLiteral("简体中文"));  // the language menu names each language in itself
   for (const QChar c : text) {
     if (c.unicode() >= 0x4E00 && c.unicode() <= 0x9FFF) return true;
   }

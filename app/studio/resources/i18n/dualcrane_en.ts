@@ -1141,6 +1141,10 @@
             <source>The built-in simulated crane as it really is, unlike the case (as dualcrane-drivesim&apos;s --set, --swing-damping, --sensor-noise-deg and --sensor-bias-deg): what a calibration should find</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>controller %1</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>
@@ -1346,6 +1350,36 @@
         </message>
         <message>
             <source>%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at its end)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>INFO</source>
+            <comment>event log tag</comment>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>WARNING</source>
+            <comment>event log tag</comment>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>FAULT</source>
+            <comment>event log tag</comment>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>STOP</source>
+            <comment>event log tag</comment>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>STATE</source>
+            <comment>event log tag</comment>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>COMPLETED</source>
+            <comment>event log tag</comment>
             <translation type="unfinished" />
         </message>
     </context>

@@ -1144,6 +1144,10 @@
             <source>The built-in simulated crane as it really is, unlike the case (as dualcrane-drivesim&apos;s --set, --swing-damping, --sensor-noise-deg and --sensor-bias-deg): what a calibration should find</source>
             <translation>内置仿真起重机的真实参数，与工况不同（相当于 dualcrane-drivesim 的 --set、--swing-damping、--sensor-noise-deg 和 --sensor-bias-deg）：标定应当找出的结果</translation>
         </message>
+        <message>
+            <source>controller %1</source>
+            <translation>控制器 %1</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>
@@ -1350,6 +1354,36 @@
         <message>
             <source>%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at its end)</source>
             <translation>%1：计划在 t = %2 无法执行（没有轨迹、数值无穷，或结束时未静止）</translation>
+        </message>
+        <message>
+            <source>INFO</source>
+            <comment>event log tag</comment>
+            <translation>信息</translation>
+        </message>
+        <message>
+            <source>WARNING</source>
+            <comment>event log tag</comment>
+            <translation>警告</translation>
+        </message>
+        <message>
+            <source>FAULT</source>
+            <comment>event log tag</comment>
+            <translation>故障</translation>
+        </message>
+        <message>
+            <source>STOP</source>
+            <comment>event log tag</comment>
+            <translation>停止</translation>
+        </message>
+        <message>
+            <source>STATE</source>
+            <comment>event log tag</comment>
+            <translation>状态</translation>
+        </message>
+        <message>
+            <source>COMPLETED</source>
+            <comment>event log tag</comment>
+            <translation>完成</translation>
         </message>
     </context>
     <context>
