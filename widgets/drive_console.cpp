@@ -1098,8 +1098,12 @@ void DriveConsole::onEvent(const Event& e) {
   }
   const bool problem =
       e.kind == EventKind::Fault || e.kind == EventKind::Stop || e.kind == EventKind::Warning;
-  // A state change in the operator's words; the other events' details are the drives' own.
+  // A state change and a link coming up in the operator's words (the controller's event has
+  // no more structure than kind, drive and sentence); the other events' details are the
+  // drives' own.
   QString what = fromStd(e.message);
+  if (e.kind == EventKind::Info && e.drive >= 0 && what.endsWith(QLatin1String(": link up")))
+    what = tr("link up");
   if (e.kind == EventKind::StateChange) {
     for (int i = 0; i <= static_cast<int>(ControllerState::Stopped); ++i) {
       const auto st = static_cast<ControllerState>(i);

@@ -72,8 +72,9 @@ TEST(ShaperRanking, AWiderPeriodUncertaintyFavoursTheRobustShapers) {
   ASSERT_TRUE(none.recommended);
   EXPECT_FALSE(none.within_threshold);
   for (const auto& s : none.shapers) {
-    if (s.ok && s.type != ShaperType::Unshaped)
+    if (s.ok && s.type != ShaperType::Unshaped) {
       EXPECT_GE(s.worst_residual_deg, row(none, *none.recommended).worst_residual_deg);
+    }
   }
 }
 

@@ -1145,6 +1145,10 @@
             <source>controller %1</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>link up</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>

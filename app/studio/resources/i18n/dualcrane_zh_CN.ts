@@ -1148,6 +1148,10 @@
             <source>controller %1</source>
             <translation>控制器 %1</translation>
         </message>
+        <message>
+            <source>link up</source>
+            <translation>链路已建立</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>
