@@ -195,7 +195,7 @@ DriveConsole::DriveConsole(QWidget* parent)
   connect(adapter_, &DriveAdapter::driveEvent, this, &DriveConsole::onEvent);
   connect(adapter_, &DriveAdapter::message, this, &DriveConsole::appendLog);
   connect(adapter_, &DriveAdapter::stopped, this, [this](StopReason r, const QString& why) {
-    appendLog(tr("STOPPED (%1): %2").arg(QString::fromLatin1(to_string(r)), why), true);
+    appendLog(tr("STOPPED (%1): %2").arg(stop_reason_name(r), why), true);
   });
   connect(adapter_, &DriveAdapter::commandFinished, this, [this] { recheck(); });
   connect(adapter_, &DriveAdapter::moveFinished, this, [this] { recheck(); });
@@ -831,7 +831,7 @@ void DriveConsole::showVerdict() {
     verdictLabel_->setText(tr("Limit check: REFUSED, %n violation(s). Start is locked.", nullptr,
                               static_cast<int>(violations_.size())));
     verdictLabel_->setStyleSheet(theme::text_style(theme::kError, true));
-    for (const Violation& v : violations_) violationList_->addItem(fromStd(v.message));
+    for (const Violation& v : violations_) violationList_->addItem(violation_text(v));
   }
   violationList_->setVisible(!violations_.empty());
   predictionLabel_->setText(predictionText());
@@ -1098,9 +1098,20 @@ void DriveConsole::onEvent(const Event& e) {
   }
   const bool problem =
       e.kind == EventKind::Fault || e.kind == EventKind::Stop || e.kind == EventKind::Warning;
-  appendLog(QStringLiteral("[%1] %2%3")
-                .arg(QString::fromLatin1(to_string(e.kind)).toUpper(), who, fromStd(e.message)),
-            problem);
+  // A state change and a link coming up in the operator's words (the controller's event has
+  // no more structure than kind, drive and sentence); the other events' details are the
+  // drives' own.
+  QString what = fromStd(e.message);
+  if (e.kind == EventKind::Info && e.drive >= 0 && what.endsWith(QLatin1String(": link up")))
+    what = tr("link up");
+  if (e.kind == EventKind::StateChange) {
+    for (int i = 0; i <= static_cast<int>(ControllerState::Stopped); ++i) {
+      const auto st = static_cast<ControllerState>(i);
+      if (what == QLatin1String("controller ") + QLatin1String(to_string(st)))
+        what = tr("controller %1").arg(controller_state_name(st));
+    }
+  }
+  appendLog(QStringLiteral("[%1] %2%3").arg(event_kind_name(e.kind), who, what), problem);
 }
 
 void DriveConsole::appendLog(const QString& text, bool problem) {
@@ -1196,7 +1207,7 @@ void DriveConsole::startMove() {
   if (!canStart(&why)) {
     appendLog(tr("Start refused: %1.").arg(why), true);
     for (const Violation& v : violations_)
-      appendLog(QStringLiteral("    ") + fromStd(v.message), true);
+      appendLog(QStringLiteral("    ") + violation_text(v), true);
     return;
   }
   const MotionPlan plan = *currentPlan();
