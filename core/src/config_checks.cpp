@@ -1,12 +1,86 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// Every rule a config must satisfy, in one place: validate(Config) and validate(SimOptions),
+// used by parse_config, run_case, sweeps, simulate() and the studio's editors and save.
 #include "config_checks.hpp"
+
+#include <cmath>
 
 #include "range_messages.hpp"
 #include "shaper_limits.hpp"
 
-namespace dualcrane::config_checks {
+namespace dualcrane {
 
 namespace rm = range_messages;
+
+namespace {
+
+// Runs one throwing check and keeps its error as an issue, so every field is reported at once.
+template <class F>
+void collect(std::vector<ValidationIssue>& out, F&& check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    out.push_back(issue_of(e));
+  }
+}
+
+void append(std::vector<ValidationIssue>& out, std::vector<ValidationIssue> more) {
+  for (auto& i : more) out.push_back(std::move(i));
+}
+
+[[noreturn]] void raise(const ValidationIssue& i) {
+  throw InputError(i.field, i.message, i.value, i.unit, i.allowed);
+}
+
+}  // namespace
+
+std::vector<ValidationIssue> validate(const SimOptions& s) {
+  std::vector<ValidationIssue> out;
+  collect(out, [&] {
+    rm::require_in("simulation.duration", s.duration, 0, false, kMaxSimDuration, true, "s");
+  });
+  if (out.empty()) {
+    collect(out, [&] {
+      rm::require_in("simulation.output_step", s.output_step, 0, false, s.duration, true, "s");
+      // Sample storage is what runs out first (see kMaxSimSamples).
+      if (s.duration / s.output_step > kMaxSimSamples)
+        rm::fail("simulation.output_step", s.output_step,
+                 ">= duration / " + rm::number_text(kMaxSimSamples) + " = " +
+                     rm::number_text(s.duration / kMaxSimSamples, "s") + " (at most " +
+                     rm::number_text(kMaxSimSamples) + " samples)",
+                 "s");
+    });
+  }
+  collect(out, [&] {
+    rm::require_in("simulation.tolerance", s.tolerance, 1e-14, true, 1e-3, true, "rad");
+  });
+  collect(out, [&] {
+    if (!std::isfinite(s.fixed_step) || s.fixed_step < 0)
+      rm::fail("simulation.fixed_step", s.fixed_step, ">= 0 s (0 = adaptive)", "s");
+  });
+  return out;
+}
+
+void require_valid(const SimOptions& s) {
+  const auto issues = validate(s);
+  if (!issues.empty()) raise(issues.front());
+}
+
+std::vector<ValidationIssue> validate(const Config& c) {
+  std::vector<ValidationIssue> out = validate(c.crane, "crane.");
+  if (c.design) append(out, validate(*c.design, "design."));
+  collect(out, [&] { (void)make_trajectory(c.move); });
+  collect(out, [&] { config_checks::validate_shaper(c.shaper); });
+  append(out, validate(c.simulation));
+  return out;
+}
+
+void require_valid(const Config& c) {
+  const auto issues = validate(c);
+  if (!issues.empty()) raise(issues.front());
+}
+
+namespace config_checks {
 
 void validate_shaper(const ShaperSpec& s) {
   shaper_limits::require_damping(s.damping);
@@ -16,25 +90,15 @@ void validate_shaper(const ShaperSpec& s) {
     (void)custom_shaper(s.times, s.amplitudes);
 }
 
-void validate_simulation(const SimOptions& s) {
-  rm::require_in("simulation.duration", s.duration, 0, false, 3600, true);
-  rm::require_in("simulation.output_step", s.output_step, 0, false, s.duration, true);
-  // Sample storage is what runs out first; 1e7 samples of SimSample is about 1.5 GB.
-  constexpr double kMaxSamples = 1e7;
-  if (s.duration / s.output_step > kMaxSamples)
-    rm::fail("simulation.output_step", s.output_step,
-             ">= duration / 1e7 = " + rm::number_text(s.duration / kMaxSamples) +
-                 " (at most 1e7 samples)");
-  rm::require_in("simulation.tolerance", s.tolerance, 1e-14, true, 1e-3, true);
-}
-
 void require_covers_move(const SimOptions& s, const Trajectory& shaped) {
   const double end = shaped.duration();
   if (s.duration >= end) return;
   rm::fail("simulation.duration", s.duration,
            ">= " + rm::number_text(end) +
                " s, the end of the shaped move, so that the residual swing after it can be "
-               "measured");
+               "measured",
+           "s");
 }
 
-}  // namespace dualcrane::config_checks
+}  // namespace config_checks
+}  // namespace dualcrane

@@ -8,7 +8,6 @@
 #include <optional>
 #include <set>
 
-#include "config_checks.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/messages.hpp"
 
@@ -533,13 +532,8 @@ Config parse_config(const std::string& json_text, const std::string& source_name
     c.simulation.tolerance = r.number_or(s, "tolerance", "simulation", c.simulation.tolerance);
   }
 
-  r.validating([&] {
-    require_valid(c.crane, "crane.");
-    if (c.design) require_valid(*c.design, "design.");
-    make_trajectory(c.move);
-    config_checks::validate_shaper(c.shaper);
-    config_checks::validate_simulation(c.simulation);
-  });
+  if (const auto issues = validate(c); !issues.empty())
+    r.fail(issues.front().field, issues.front().message);
   return c;
 }
 

@@ -90,7 +90,9 @@ std::optional<ValidationIssue> range_issue(const ParamInfo& info, double v,
   const std::string field = prefix + info.key;
   const bool below = info.min_exclusive ? !(v > info.min) : !(v >= info.min);
   if (std::isfinite(v) && !below && !(v > info.max)) return std::nullopt;
-  return ValidationIssue{field, v, out_of_range_text(field, v, info.unit, allowed_text(info))};
+  const std::string allowed = allowed_text(info);
+  return ValidationIssue{field, v, out_of_range_text(field, v, info.unit, allowed), info.unit,
+                         allowed};
 }
 
 namespace {
@@ -121,11 +123,14 @@ void require_move_param(const std::string& key, double value) {
   const ParamInfo* info = find_move_param_info(key);
   if (info == nullptr) throw std::logic_error("require_move_param: unknown key " + key);
   const std::string field = "move." + key;
-  if (auto issue = range_issue(*info, value, "move.")) throw InputError(field, issue->message);
+  if (auto issue = range_issue(*info, value, "move."))
+    throw InputError(field, issue->message, value, info->unit, issue->allowed);
   // Signed distances: the range includes zero, which is no move at all.
-  if (info->min < 0 && value == 0)
-    throw InputError(
-        field, out_of_range_text(field, value, info->unit, "non-zero and " + allowed_text(*info)));
+  if (info->min < 0 && value == 0) {
+    const std::string allowed = "non-zero and " + allowed_text(*info);
+    throw InputError(field, out_of_range_text(field, value, info->unit, allowed), value, info->unit,
+                     allowed);
+  }
 }
 
 const ParamInfo* find_param_info(const std::string& key) {
@@ -162,7 +167,8 @@ std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& p
                           " cannot be reached: two ropes of length l = " + with_unit(l, "m") +
                           " can hold attachment points 2a = " + with_unit(2 * a, "m") +
                           " apart only if |D - 2a| < 2l, so D must be > " + with_unit(lo, "m") +
-                          " and < " + with_unit(hi, "m")});
+                          " and < " + with_unit(hi, "m"),
+                      "m", bounds_text(lo, false, hi, false, "m") + ": |D - 2a| < 2l"});
     return issues;
   }
 
@@ -184,9 +190,15 @@ std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& p
   return issues;
 }
 
+ValidationIssue issue_of(const InputError& e) {
+  return {e.field(), e.value(), e.what(), e.unit(), e.allowed()};
+}
+
 void require_valid(const CraneParams& p, const std::string& prefix) {
   const auto issues = validate(p, prefix);
-  if (!issues.empty()) throw InputError(issues.front().field, issues.front().message);
+  if (issues.empty()) return;
+  const ValidationIssue& i = issues.front();
+  throw InputError(i.field, i.message, i.value, i.unit, i.allowed);
 }
 
 }  // namespace dualcrane

@@ -9,7 +9,7 @@ namespace dualcrane::range_messages {
 
 void fail(const std::string& field, double value, const std::string& allowed,
           const std::string& unit) {
-  throw InputError(field, out_of_range_text(field, value, unit, allowed));
+  throw InputError(field, out_of_range_text(field, value, unit, allowed), value, unit, allowed);
 }
 
 void require_finite(const std::string& field, double value, const std::string& allowed) {

@@ -2,7 +2,8 @@
 #pragma once
 
 // Throwing helpers for the core's range checks, in the one sentence shape of
-// dualcrane/messages.hpp: "<field> = <value>[ unit] is out of range: must be <allowed>".
+// dualcrane/messages.hpp: "<field> = <value>[ unit] is out of range (allowed: <allowed>)". The
+// InputError carries value, unit and allowed apart too (InputError::allowed()).
 
 #include <string>
 
@@ -15,7 +16,7 @@ using dualcrane::number_text;
 [[noreturn]] void fail(const std::string& field, double value, const std::string& allowed,
                        const std::string& unit = "");
 
-// Each throws InputError(field, "<field> = <value> is out of range: must be <allowed>").
+// Each throws InputError(field, "<field> = <value> is out of range (allowed: <allowed>)").
 void require_finite(const std::string& field, double value, const std::string& allowed);
 void require_positive(const std::string& field, double value, const std::string& unit = "");
 void require_nonzero(const std::string& field, double value, const std::string& unit = "");

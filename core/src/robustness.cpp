@@ -54,7 +54,7 @@ SweepPoint evaluate(const Config& frozen, const Fixed& fixed, const SweepAxis& a
     Shaper shaper = fixed.per_point_design ? design_for(c, &period) : fixed.shaper;
     TrajectoryPtr shaped = fixed.shaped;
     if (!shaped) shaped = make_shaped(make_trajectory(c.move), shaper);
-    config_checks::validate_simulation(c.simulation);
+    require_valid(c.simulation);
     config_checks::require_covers_move(c.simulation, *shaped);
     SimOptions opt = c.simulation;
     opt.record_samples = false;
@@ -95,7 +95,7 @@ SweepResult sweep(const Config& base, const SweepAxis& a1, const std::optional<S
   fixed.per_point_design = touches("design.") || touches("shaper.");
   fixed.per_point_move = touches("move.");
   // Settings no sweep point changes are checked once, as errors of the whole sweep.
-  if (!touches("simulation.")) config_checks::validate_simulation(frozen.simulation);
+  if (!touches("simulation.")) require_valid(frozen.simulation);
   if (!fixed.per_point_move) make_trajectory(frozen.move);
   if (!fixed.per_point_design) {
     fixed.shaper = design_for(frozen, &fixed.period_s);

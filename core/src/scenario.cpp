@@ -55,9 +55,7 @@ Shaper design_for(const Config& c, double* design_period_s) {
 }
 
 CaseResult run_case(const Config& c) {
-  require_valid(c.crane, "crane.");
-  require_valid_design(c);
-  config_checks::validate_simulation(c.simulation);
+  require_valid(c);
   CaseResult r;
   r.reference = make_trajectory(c.move);
 

@@ -23,30 +23,6 @@ namespace {
 using dualcrane::number_text;
 
 constexpr double kPi = std::numbers::pi;
-// A sweep may ask for fine grids, but not for more samples than memory holds.
-constexpr double kMaxGridPoints = 1e8;
-
-void check_options(const SimOptions& opt) {
-  auto bad = [](const std::string& field, double v, const std::string& range) {
-    throw InputError(
-        field, out_of_range_text(field, v, field == "simulation.tolerance" ? "rad" : "s", range));
-  };
-  if (!std::isfinite(opt.duration) || !(opt.duration > 0) || opt.duration > 1e7) {
-    bad("simulation.duration", opt.duration, "0 < value <= 1e+07 s");
-  }
-  if (!std::isfinite(opt.output_step) || !(opt.output_step > 0) ||
-      opt.duration / opt.output_step > kMaxGridPoints) {
-    bad("simulation.output_step", opt.output_step,
-        "> 0 s, with at most 1e+08 samples over the duration");
-  }
-  if (!std::isfinite(opt.tolerance) || !(opt.tolerance >= 1e-14) || opt.tolerance > 1e-2) {
-    bad("simulation.tolerance", opt.tolerance, "1e-14 <= value <= 0.01 rad");
-  }
-  if (!std::isfinite(opt.fixed_step) || opt.fixed_step < 0) {
-    bad("simulation.fixed_step", opt.fixed_step, ">= 0 s (0 = adaptive)");
-  }
-}
-
 // Integration segments: the trajectories' acceleration jumps, which a Runge-Kutta step must
 // not straddle (its error estimate would see the jump, not the solution's smoothness).
 std::vector<double> segment_bounds(const Trajectory& a, const Trajectory& b, double duration) {
@@ -358,7 +334,7 @@ class Run {
 SimResult simulate_from(const CraneParams& p, const Trajectory& x1_traj, const Trajectory& x2_traj,
                         double dtheta1, double theta1_dot, const SimOptions& opt) {
   require_valid(p);
-  check_options(opt);
+  require_valid(opt);
   if (!std::isfinite(dtheta1) || !std::isfinite(theta1_dot)) {
     throw InputError("simulation.initial_state",
                      "simulation.initial_state = (" + number_text(dtheta1) + " rad, " +

@@ -337,7 +337,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
 };
 
 DualDriveController::DualDriveController(DrivesConfig cfg, ControllerOptions opt) {
-  require_consistent(cfg);
+  require_valid(cfg);  // the same check as a drives file's, whoever built cfg
   if (opt.sim_plant) require_valid(*opt.sim_plant);
   impl_ = std::make_shared<Impl>(std::move(cfg), std::move(opt));
   auto impl = impl_;

@@ -42,13 +42,12 @@ class Obj {
     known_.insert(key);
     return j_.at(key);
   }
-  void number(const std::string& key, double& out, double lo, bool lo_in, double hi, bool hi_in,
-              const std::string& unit = "") {
+  void number(const std::string& key, double& out, const NumberRange& r) {
     if (!has(key)) return;
     const json& v = j_.at(key);
     if (!v.is_number()) throw InputError(at(key), at(key) + " must be a number");
     out = v.get<double>();
-    require_in(at(key), out, lo, lo_in, hi, hi_in, unit);
+    require_in(at(key), out, r.lo, r.lo_inclusive, r.hi, r.hi_inclusive, r.unit);
   }
   template <class Int>
   void integer(const std::string& key, Int& out, long long lo, long long hi) {
@@ -164,24 +163,24 @@ void read_registers(Obj& d, RegisterMap& m) {
 void read_faults(Obj& s, FaultInjection& f) {
   if (!s.has("faults")) return;
   Obj o(s.raw("faults"), s.at("faults"));
-  o.number("fault_at_s", f.fault_at_s, -1, true, 1e6, true, "s");
+  o.number("fault_at_s", f.fault_at_s, ranges::kFaultTimeS);
   o.integer("fault_code", f.fault_code, 0, 0xFFFF);
-  o.number("drop_link_at_s", f.drop_link_at_s, -1, true, 1e6, true, "s");
-  o.number("stall_at_s", f.stall_at_s, -1, true, 1e6, true, "s");
-  o.number("reply_delay_ms", f.reply_delay_ms, 0, true, 10000, true, "ms");
-  o.number("reply_delay_from_s", f.reply_delay_from_s, -1, true, 1e6, true, "s");
+  o.number("drop_link_at_s", f.drop_link_at_s, ranges::kFaultTimeS);
+  o.number("stall_at_s", f.stall_at_s, ranges::kFaultTimeS);
+  o.number("reply_delay_ms", f.reply_delay_ms, ranges::kReplyDelayMs);
+  o.number("reply_delay_from_s", f.reply_delay_from_s, ranges::kFaultTimeS);
   o.finish();
 }
 
 void read_sim(Obj& d, SimDriveParams& p) {
   if (!d.has("sim")) return;
   Obj s(d.raw("sim"), d.at("sim"));
-  s.number("initial_position_m", p.initial_position_m, -1e4, true, 1e4, true, "m");
-  s.number("max_speed_m_s", p.max_speed_m_s, 0, false, 100, true, "m/s");
-  s.number("max_acceleration_m_s2", p.max_acceleration_m_s2, 0, false, 100, true, "m/s^2");
-  s.number("quick_stop_deceleration_m_s2", p.quick_stop_deceleration_m_s2, 0, false, 100, true,
-           "m/s^2");
-  s.number("position_gain_per_s", p.position_gain_per_s, 0, false, 1000, true, "1/s");
+  s.number("initial_position_m", p.initial_position_m, ranges::kSimPositionM);
+  s.number("max_speed_m_s", p.max_speed_m_s, ranges::kSimSpeedMS);
+  s.number("max_acceleration_m_s2", p.max_acceleration_m_s2, ranges::kSimAccelerationMS2);
+  s.number("quick_stop_deceleration_m_s2", p.quick_stop_deceleration_m_s2,
+           ranges::kSimAccelerationMS2);
+  s.number("position_gain_per_s", p.position_gain_per_s, ranges::kSimGainPerS);
   read_faults(s, p.faults);
   s.finish();
 }
@@ -189,16 +188,12 @@ void read_sim(Obj& d, SimDriveParams& p) {
 void read_limits(Obj& d, DriveLimits& l) {
   if (!d.has("limits")) return;
   Obj o(d.raw("limits"), d.at("limits"));
-  o.number("travel_min_m", l.travel_min_m, -1e4, true, 1e4, true, "m");
-  o.number("travel_max_m", l.travel_max_m, -1e4, true, 1e4, true, "m");
-  o.number("max_speed_m_s", l.max_speed_m_s, 0, false, 20, true, "m/s");
-  o.number("max_acceleration_m_s2", l.max_acceleration_m_s2, 0, false, 50, true, "m/s^2");
-  o.number("tracking_error_limit_m", l.tracking_error_limit_m, 0, false, 5, true, "m");
-  o.finish();
-  if (!(l.travel_min_m < l.travel_max_m)) {
-    detail::fail_range(o.at("travel_max_m"), l.travel_max_m,
-                       "> travel_min_m = " + number_text(l.travel_min_m, "m"), "m");
-  }
+  o.number("travel_min_m", l.travel_min_m, ranges::kTravelM);
+  o.number("travel_max_m", l.travel_max_m, ranges::kTravelM);
+  o.number("max_speed_m_s", l.max_speed_m_s, ranges::kMaxSpeedMS);
+  o.number("max_acceleration_m_s2", l.max_acceleration_m_s2, ranges::kMaxAccelerationMS2);
+  o.number("tracking_error_limit_m", l.tracking_error_limit_m, ranges::kTrackingErrorLimitM);
+  o.finish();  // travel_min_m < travel_max_m is one of validate()'s rules across fields
 }
 
 void read_sensor(Obj& d, DriveConfig& c) {
@@ -273,14 +268,14 @@ DriveConfig read_drive(const json& j, int i) {
       fail_text(d.at("parity"), parity, "\"N\", \"E\" or \"O\"");
     d.integer("data_bits", c.serial.format.data_bits, 7, 8);
     d.integer("stop_bits", c.serial.format.stop_bits, 1, 2);
-    d.number("turnaround_ms", c.serial.turnaround_ms, 0, true, 100, true, "ms");
+    d.number("turnaround_ms", c.serial.turnaround_ms, ranges::kTurnaroundMs);
     d.integer("unit_id", c.unit_id, 1, 247);
   } else {
     d.integer("unit_id", c.unit_id, 0, 255);
   }
-  d.number("reply_timeout_ms", c.reply_timeout_ms, 0, true, 1000, true, "ms");
-  d.number("connect_timeout_ms", c.connect_timeout_ms, 10, true, 60000, true, "ms");
-  d.number("comm_loss_timeout_ms", c.comm_loss_timeout_ms, 10, true, 60000, true, "ms");
+  d.number("reply_timeout_ms", c.reply_timeout_ms, ranges::kReplyTimeoutMs);
+  d.number("connect_timeout_ms", c.connect_timeout_ms, ranges::kConnectTimeoutMs);
+  d.number("comm_loss_timeout_ms", c.comm_loss_timeout_ms, ranges::kCommLossTimeoutMs);
   read_limits(d, c.limits);
   read_registers(d, c.registers);
   read_sim(d, c.sim);
@@ -366,16 +361,16 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
   }
   DrivesConfig c;
   Obj top(j, "");
-  top.number("cycle_period_ms", c.cycle_period_ms, 5, true, 100, true, "ms");
+  top.number("cycle_period_ms", c.cycle_period_ms, ranges::kCyclePeriodMs);
   top.integer("missed_reply_cycles", c.missed_reply_cycles, 1, 100);
-  top.number("spacing_error_limit_m", c.spacing_error_limit_m, 0, false, 5, true, "m");
-  top.number("arm_timeout_ms", c.arm_timeout_ms, 10, true, 60000, true, "ms");
-  top.number("stop_timeout_ms", c.stop_timeout_ms, 10, true, 120000, true, "ms");
-  top.number("settle_timeout_ms", c.settle_timeout_ms, 0, true, 120000, true, "ms");
-  top.number("standstill_speed_m_s", c.standstill_speed_m_s, 0, false, 1, true, "m/s");
+  top.number("spacing_error_limit_m", c.spacing_error_limit_m, ranges::kSpacingErrorLimitM);
+  top.number("arm_timeout_ms", c.arm_timeout_ms, ranges::kArmTimeoutMs);
+  top.number("stop_timeout_ms", c.stop_timeout_ms, ranges::kStopTimeoutMs);
+  top.number("settle_timeout_ms", c.settle_timeout_ms, ranges::kSettleTimeoutMs);
+  top.number("standstill_speed_m_s", c.standstill_speed_m_s, ranges::kStandstillSpeedMS);
   if (top.has("swing_limit_deg")) {
     double limit = 0;
-    top.number("swing_limit_deg", limit, 0, false, kMaxSwingLimitDeg, true, "deg");
+    top.number("swing_limit_deg", limit, ranges::kSwingLimitDeg);
     c.swing_limit_deg = limit;
   }
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
@@ -387,7 +382,7 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
   for (int i = 0; i < 2; ++i)
     c.drives[static_cast<std::size_t>(i)] = read_drive(arr[static_cast<std::size_t>(i)], i);
   top.finish();
-  require_consistent(c);
+  require_valid(c);
   return c;
 }
 
@@ -513,9 +508,6 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
                          const std::string& allowed) {
     out.push_back({field, out_of_range_text(field, v, unit, allowed)});
   };
-  if (!(c.cycle_period_ms >= 5 && c.cycle_period_ms <= 100)) {
-    range("cycle_period_ms", c.cycle_period_ms, "ms", bounds_text(5, true, 100, true, "ms"));
-  }
   for (int i = 0; i < 2; ++i) {
     const auto& d = c.drives[static_cast<std::size_t>(i)];
     const std::string p = "drives[" + std::to_string(i) + "]";
@@ -551,7 +543,7 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
               ">= " + number_text(std::ceil(need * 10) / 10, "ms") + ": the RTU bus " +
                   d.serial.device + " at " + std::to_string(d.serial.format.baud) +
                   " baud needs that long for one setpoint write, one feedback read and (where "
-                      "configured) one swing sensor read per drive");
+                  "configured) one swing sensor read per drive");
       }
     }
   }
@@ -582,9 +574,70 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
   return out;
 }
 
-void require_consistent(const DrivesConfig& c) {
-  const auto issues = cross_check(c);
-  if (!issues.empty()) throw InputError(issues.front().field, issues.front().message);
+bool NumberRange::contains(double v) const {
+  return std::isfinite(v) && (lo_inclusive ? v >= lo : v > lo) && (hi_inclusive ? v <= hi : v < hi);
+}
+
+std::string NumberRange::text() const {
+  return bounds_text(lo, lo_inclusive, hi, hi_inclusive, unit);
+}
+
+std::vector<ValidationIssue> validate(const DrivesConfig& c) {
+  std::vector<ValidationIssue> out;
+  const auto check = [&](const std::string& field, double v, const NumberRange& r) {
+    if (r.contains(v)) return;
+    out.push_back({field, v, out_of_range_text(field, v, r.unit, r.text()), r.unit, r.text()});
+  };
+  namespace rg = ranges;
+  check("cycle_period_ms", c.cycle_period_ms, rg::kCyclePeriodMs);
+  check("spacing_error_limit_m", c.spacing_error_limit_m, rg::kSpacingErrorLimitM);
+  check("arm_timeout_ms", c.arm_timeout_ms, rg::kArmTimeoutMs);
+  check("stop_timeout_ms", c.stop_timeout_ms, rg::kStopTimeoutMs);
+  check("settle_timeout_ms", c.settle_timeout_ms, rg::kSettleTimeoutMs);
+  check("standstill_speed_m_s", c.standstill_speed_m_s, rg::kStandstillSpeedMS);
+  if (c.swing_limit_deg) check("swing_limit_deg", *c.swing_limit_deg, rg::kSwingLimitDeg);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const DriveConfig& d = c.drives[i];
+    const std::string p = "drives[" + std::to_string(i) + "].";
+    check(p + "reply_timeout_ms", d.reply_timeout_ms, rg::kReplyTimeoutMs);
+    check(p + "connect_timeout_ms", d.connect_timeout_ms, rg::kConnectTimeoutMs);
+    check(p + "comm_loss_timeout_ms", d.comm_loss_timeout_ms, rg::kCommLossTimeoutMs);
+    if (d.transport == Transport::Rtu)
+      check(p + "turnaround_ms", d.serial.turnaround_ms, rg::kTurnaroundMs);
+    const DriveLimits& l = d.limits;
+    check(p + "limits.travel_min_m", l.travel_min_m, rg::kTravelM);
+    check(p + "limits.travel_max_m", l.travel_max_m, rg::kTravelM);
+    check(p + "limits.max_speed_m_s", l.max_speed_m_s, rg::kMaxSpeedMS);
+    check(p + "limits.max_acceleration_m_s2", l.max_acceleration_m_s2, rg::kMaxAccelerationMS2);
+    check(p + "limits.tracking_error_limit_m", l.tracking_error_limit_m, rg::kTrackingErrorLimitM);
+    if (d.transport == Transport::Sim) {
+      const SimDriveParams& s = d.sim;
+      check(p + "sim.initial_position_m", s.initial_position_m, rg::kSimPositionM);
+      check(p + "sim.max_speed_m_s", s.max_speed_m_s, rg::kSimSpeedMS);
+      check(p + "sim.max_acceleration_m_s2", s.max_acceleration_m_s2, rg::kSimAccelerationMS2);
+      check(p + "sim.quick_stop_deceleration_m_s2", s.quick_stop_deceleration_m_s2,
+            rg::kSimAccelerationMS2);
+      check(p + "sim.position_gain_per_s", s.position_gain_per_s, rg::kSimGainPerS);
+      const FaultInjection& f = s.faults;
+      check(p + "sim.faults.fault_at_s", f.fault_at_s, rg::kFaultTimeS);
+      check(p + "sim.faults.drop_link_at_s", f.drop_link_at_s, rg::kFaultTimeS);
+      check(p + "sim.faults.stall_at_s", f.stall_at_s, rg::kFaultTimeS);
+      check(p + "sim.faults.reply_delay_ms", f.reply_delay_ms, rg::kReplyDelayMs);
+      check(p + "sim.faults.reply_delay_from_s", f.reply_delay_from_s, rg::kFaultTimeS);
+    }
+  }
+  // The rules across fields need their numbers in range first (a NaN cycle would make every
+  // one of them fire).
+  if (!out.empty()) return out;
+  for (const ConfigIssue& i : cross_check(c)) out.push_back({i.field, std::nan(""), i.message});
+  return out;
+}
+
+void require_valid(const DrivesConfig& c) {
+  const auto issues = validate(c);
+  if (issues.empty()) return;
+  const ValidationIssue& i = issues.front();
+  throw InputError(i.field, i.message, i.value, i.unit, i.allowed);
 }
 
 }  // namespace dualcrane::drivers

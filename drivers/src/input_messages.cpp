@@ -9,7 +9,7 @@ namespace dualcrane::drivers::detail {
 
 void fail_range(const std::string& field, double value, const std::string& allowed,
                 const std::string& unit) {
-  throw InputError(field, out_of_range_text(field, value, unit, allowed));
+  throw InputError(field, out_of_range_text(field, value, unit, allowed), value, unit, allowed);
 }
 
 void require_in(const std::string& field, double value, double lo, bool lo_inclusive, double hi,

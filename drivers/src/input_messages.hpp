@@ -2,8 +2,8 @@
 #pragma once
 
 // Bad drive-layer input, in the core's sentence shapes (dualcrane/messages.hpp):
-// "<field> = <value>[ unit] is out of range: must be <allowed>" and
-// "<field> = \"<value>\" is not allowed: must be <allowed>".
+// "<field> = <value>[ unit] is out of range (allowed: <allowed>)" and
+// "<field> = \"<value>\" is not allowed (allowed: <allowed>)".
 
 #include <string>
 

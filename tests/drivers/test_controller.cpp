@@ -340,3 +340,20 @@ TEST(Controller, DestroyingWhileMovingQuickStopsBoth) {
   const auto s = test::get_within(f, 1s);
   EXPECT_FALSE(s.completed);
 }
+
+TEST(Controller, RefusesWhatTheDrivesFileReaderRefuses) {
+  // The studio's Drives tab builds its DrivesConfig in code: the controller checks it with the
+  // reader's own validate(), so 50 m/s never reaches a drive (it used to run them).
+  DrivesConfig c = test::sim_config();
+  c.drives[0].limits.max_speed_m_s = 50;
+  try {
+    DualDriveController ctl(c);
+    ADD_FAILURE() << "the controller took 50 m/s";
+  } catch (const dualcrane::InputError& e) {
+    EXPECT_EQ(e.field(), "drives[0].limits.max_speed_m_s");
+    EXPECT_EQ(e.value(), 50);
+  }
+  c = test::sim_config();
+  c.spacing_error_limit_m = 8;
+  EXPECT_THROW(DualDriveController{c}, dualcrane::InputError);
+}

@@ -3,6 +3,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
+
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/params.hpp"
 
@@ -265,4 +267,58 @@ TEST(DrivesConfigSensor, SensorReadsAreInTheRtuBudget) {
   // silences (1.75 ms each above 19200 baud) and the turnaround, per drive.
   EXPECT_GT(with - without, 2 * (17 * 11 / 115.2 + 2 * 1.75));
   EXPECT_LT(with, c.cycle_period_ms);
+}
+
+// One check however the config was made: a config built in code (as the studio's Drives tab
+// builds one) is refused by validate() exactly where the file reader refuses the same values;
+// the tab once let 50 m/s and an 8 m spacing limit through to the controller.
+TEST(DrivesConfigValidate, CodeAndFileAgreeAtEveryLimit) {
+  struct Case {
+    const char* field;
+    void (*set)(DrivesConfig&, double);
+    double ok, bad;
+  };
+  const Case cases[] = {
+      {"drives[0].limits.max_speed_m_s",
+       [](DrivesConfig& c, double v) { c.drives[0].limits.max_speed_m_s = v; }, 20, 50},
+      {"spacing_error_limit_m", [](DrivesConfig& c, double v) { c.spacing_error_limit_m = v; }, 5,
+       8},
+      {"drives[1].limits.max_acceleration_m_s2",
+       [](DrivesConfig& c, double v) { c.drives[1].limits.max_acceleration_m_s2 = v; }, 50,
+       std::nextafter(50.0, 100.0)},
+      {"drives[1].limits.tracking_error_limit_m",
+       [](DrivesConfig& c, double v) { c.drives[1].limits.tracking_error_limit_m = v; }, 5, 0},
+      {"cycle_period_ms", [](DrivesConfig& c, double v) { c.cycle_period_ms = v; }, 100, 4.5},
+      {"drives[0].sim.max_speed_m_s",
+       [](DrivesConfig& c, double v) { c.drives[0].sim.max_speed_m_s = v; }, 100, 101},
+  };
+  for (const Case& k : cases) {
+    DrivesConfig good = default_sim_config();
+    k.set(good, k.ok);
+    EXPECT_TRUE(validate(good).empty()) << k.field << " = " << k.ok;
+    EXPECT_NO_THROW((void)parse_drives_config(to_json_text(good))) << k.field;
+    DrivesConfig bad = default_sim_config();
+    k.set(bad, k.bad);
+    const auto issues = validate(bad);
+    ASSERT_FALSE(issues.empty()) << k.field << " = " << k.bad;
+    EXPECT_EQ(issues.front().field, k.field);
+    EXPECT_EQ(issues.front().value, k.bad);
+    EXPECT_FALSE(issues.front().allowed.empty());
+    try {
+      (void)parse_drives_config(to_json_text(bad));
+      ADD_FAILURE() << "reader accepted " << k.field << " = " << k.bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), k.field);
+      EXPECT_EQ(std::string(e.what()), issues.front().message);
+    }
+  }
+}
+
+TEST(DrivesConfigValidate, RulesAcrossFieldsAreItsToo) {
+  DrivesConfig c = default_sim_config();
+  c.drives[1].limits.travel_max_m = c.drives[1].limits.travel_min_m;
+  const auto issues = validate(c);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].field, "drives[1].limits.travel_max_m");
+  EXPECT_THROW(require_valid(c), InputError);
 }

@@ -48,6 +48,14 @@ struct Config {
   const CraneParams& design_or_plant() const { return design ? *design : crane; }
 };
 
+// Every problem with a config, all of them at once (crane, design, move, shaper, simulation;
+// each with field, value, unit and allowed range where it is one range): the one check of a
+// Config, made by parse_config (which reports the first), run_case, and the studio's editors
+// and save, so what one accepts the others accept. Empty = valid. The run-time rule that the
+// run outlasts the shaped move needs the shaper designed, so only run_case and sweeps check it.
+std::vector<ValidationIssue> validate(const Config& c);
+void require_valid(const Config& c);  // throws InputError for the first issue
+
 // "KEY=VALUE" overrides with dotted paths (e.g. "crane.trolley_spacing=4.5",
 // "design.trolley_spacing=6", "shaper.type=ei"). Values are parsed as JSON, else as a string.
 using Overrides = std::vector<std::pair<std::string, std::string>>;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -10,15 +11,30 @@
 namespace dualcrane {
 
 // Bad input from a user (config file, flag, GUI field). `field` names what was wrong so every
-// front end can point at it; the message already contains field, value and allowed range.
+// front end can point at it; the message already contains field, value and allowed range. A
+// number out of its range also carries them apart (value, unit, allowed), so a front end can
+// say the same in its own language.
 class InputError : public std::runtime_error {
  public:
   InputError(std::string field, const std::string& message)
       : std::runtime_error(message), field_(std::move(field)) {}
+  InputError(std::string field, const std::string& message, double value, std::string unit,
+             std::string allowed)
+      : std::runtime_error(message),
+        field_(std::move(field)),
+        value_(value),
+        unit_(std::move(unit)),
+        allowed_(std::move(allowed)) {}
   const std::string& field() const noexcept { return field_; }
+  // NaN and empty when the error is not a number out of range.
+  double value() const noexcept { return value_; }
+  const std::string& unit() const noexcept { return unit_; }
+  const std::string& allowed() const noexcept { return allowed_; }
 
  private:
   std::string field_;
+  double value_ = std::nan("");
+  std::string unit_, allowed_;
 };
 
 // SI units throughout. Names match the "crane" object of the JSON config.
@@ -65,7 +81,13 @@ struct ValidationIssue {
   std::string field;  // e.g. "crane.trolley_spacing"
   double value;
   std::string message;  // full sentence with field, value and allowed range
+  // The parts of a range issue, for a front end's own sentence: `allowed` is bounds_text()
+  // ("0 < value <= 500 m") or a rule in words; empty for issues that are not one range.
+  std::string unit = {};
+  std::string allowed = {};
 };
+// An InputError as an issue (value NaN when it carries none).
+ValidationIssue issue_of(const InputError& e);
 
 // Checks ranges, finiteness, reachable geometry (|D - 2a| < 2l) and a stable equilibrium.
 // `prefix` is prepended to field names ("crane." or "design.").

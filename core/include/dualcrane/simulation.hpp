@@ -19,6 +19,16 @@ struct SimOptions {
   // Initial state: at the static equilibrium for spacing D, at rest.
 };
 
+// The one range of each SimOptions value, for simulate(), the config's validate() and so for
+// every front end (the studio once allowed a 5000 s run that a file then refused):
+// 0 < duration <= kMaxSimDuration; 0 < output_step <= duration with at most kMaxSimSamples
+// samples (a preview holds every sample of two runs: 1e6 SimSamples are 150 MB each);
+// 1e-14 <= tolerance <= 1e-3 rad; fixed_step >= 0 (0 = adaptive). Fields are "simulation.*".
+inline constexpr double kMaxSimDuration = 3600;  // [s]
+inline constexpr double kMaxSimSamples = 1e6;
+std::vector<ValidationIssue> validate(const SimOptions& o);
+void require_valid(const SimOptions& o);  // throws InputError for the first issue
+
 struct SimSample {
   double t;
   double x1, x2, v1, v2, a1, a2;  // trolley positions (absolute, x1(0)=0, x2(0)=D), m, m/s, m/s^2

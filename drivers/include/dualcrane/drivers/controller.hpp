@@ -188,7 +188,7 @@ struct ControllerOptions {
 
 class DualDriveController {
  public:
-  // Throws InputError when cfg fails validation (cross_check included).
+  // Throws InputError when cfg fails validate(DrivesConfig) (cross_check included).
   explicit DualDriveController(DrivesConfig cfg, ControllerOptions opt = {});
   ~DualDriveController();  // quick-stops both if moving, closes links, joins the thread
   DualDriveController(const DualDriveController&) = delete;

@@ -81,7 +81,7 @@ struct CoreOutput {
 
 class ControllerCore {
  public:
-  // `cfg` must pass require_consistent(); reply timeouts given as "auto" are resolved here.
+  // `cfg` must pass require_valid(); reply timeouts given as "auto" are resolved here.
   explicit ControllerCore(DrivesConfig cfg);
   const DrivesConfig& config() const { return cfg_; }
 

@@ -10,6 +10,7 @@
 #include "dualcrane/drivers/drive_model.hpp"
 #include "dualcrane/drivers/modbus.hpp"
 #include "dualcrane/drivers/register_map.hpp"
+#include "dualcrane/params.hpp"
 
 // The drives file: how to reach both trolley drives and the limits the controller enforces.
 // JSON, SI units in the key names' suffixes (_m, _m_s, _m_s2, _ms). See parse_drives_config.
@@ -70,7 +71,41 @@ struct DriveConfig {
   RegisterField sensor_field() const;
 };
 
-inline constexpr double kMaxSwingLimitDeg = 45;  // 0 < swing_limit_deg <= 45
+// The one range of each number of the drives file: the reader, validate() and the studio's
+// Drives tab all take them from here (the tab once accepted 50 m/s that the reader refused).
+struct NumberRange {
+  double lo;
+  bool lo_inclusive;
+  double hi;
+  bool hi_inclusive;
+  const char* unit;
+  bool contains(double v) const;
+  std::string text() const;  // bounds_text(): "0 < value <= 20 m/s"
+};
+namespace ranges {
+inline constexpr NumberRange kCyclePeriodMs{5, true, 100, true, "ms"};
+inline constexpr NumberRange kSpacingErrorLimitM{0, false, 5, true, "m"};
+inline constexpr NumberRange kArmTimeoutMs{10, true, 60000, true, "ms"};
+inline constexpr NumberRange kStopTimeoutMs{10, true, 120000, true, "ms"};
+inline constexpr NumberRange kSettleTimeoutMs{0, true, 120000, true, "ms"};
+inline constexpr NumberRange kStandstillSpeedMS{0, false, 1, true, "m/s"};
+inline constexpr NumberRange kSwingLimitDeg{0, false, 45, true, "deg"};
+inline constexpr NumberRange kReplyTimeoutMs{0, true, 1000, true, "ms"};  // 0 = auto
+inline constexpr NumberRange kConnectTimeoutMs{10, true, 60000, true, "ms"};
+inline constexpr NumberRange kCommLossTimeoutMs{10, true, 60000, true, "ms"};
+inline constexpr NumberRange kTurnaroundMs{0, true, 100, true, "ms"};
+inline constexpr NumberRange kTravelM{-1e4, true, 1e4, true, "m"};  // travel_min_m, travel_max_m
+inline constexpr NumberRange kMaxSpeedMS{0, false, 20, true, "m/s"};
+inline constexpr NumberRange kMaxAccelerationMS2{0, false, 50, true, "m/s^2"};
+inline constexpr NumberRange kTrackingErrorLimitM{0, false, 5, true, "m"};
+inline constexpr NumberRange kSimPositionM{-1e4, true, 1e4, true, "m"};
+inline constexpr NumberRange kSimSpeedMS{0, false, 100, true, "m/s"};
+inline constexpr NumberRange kSimAccelerationMS2{0, false, 100, true, "m/s^2"};
+inline constexpr NumberRange kSimGainPerS{0, false, 1000, true, "1/s"};
+inline constexpr NumberRange kFaultTimeS{-1, true, 1e6, true, "s"};  // < 0 = never
+inline constexpr NumberRange kReplyDelayMs{0, true, 10000, true, "ms"};
+}  // namespace ranges
+inline constexpr double kMaxSwingLimitDeg = ranges::kSwingLimitDeg.hi;
 
 struct DrivesConfig {
   std::array<DriveConfig, 2> drives;    // [0] = trolley 1 (x1), [1] = trolley 2 (x2)
@@ -121,8 +156,12 @@ struct ConfigIssue {
   std::string message;  // full sentence with field, value and allowed range
 };
 std::vector<ConfigIssue> cross_check(const DrivesConfig& c);
-// Throws InputError for the first cross_check issue.
-void require_consistent(const DrivesConfig& c);
+
+// The one check of a DrivesConfig, however it was made (file, studio, code): every number
+// against its range (ranges::), then cross_check. Used by parse_drives_config, the studio's
+// Drives tab and the controller's constructor. Empty = valid.
+std::vector<ValidationIssue> validate(const DrivesConfig& c);
+void require_valid(const DrivesConfig& c);  // throws InputError for the first issue
 
 // Estimated bus time per cycle for the drives sharing the RTU device of drive `i` (one setpoint
 // write, one feedback read and the swing sensor's read, where configured, per drive per
