@@ -38,6 +38,7 @@
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/plant.hpp"
+#include "field_editor.hpp"
 #include "number_text.hpp"
 #include "soft_modal.hpp"
 #include "theme.hpp"
@@ -54,6 +55,19 @@ const char* const kLimitLabels[5] = {
     QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Max speed [m/s]"),
     QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Max accel. [m/s²]"),
     QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Tracking limit [m]")};
+
+// Each limit's range is the drives file's (drivers::ranges), so the tab cannot set what the
+// reader would refuse.
+const NumberRange* const kLimitRanges[5] = {&ranges::kTravelM, &ranges::kTravelM,
+                                            &ranges::kMaxSpeedMS, &ranges::kMaxAccelerationMS2,
+                                            &ranges::kTrackingErrorLimitM};
+
+// A spin box over `r` at `decimals`: an exclusive bound is the next value the box can show.
+void setRange(QDoubleSpinBox* sb, const NumberRange& r, int decimals) {
+  const double step = std::pow(10.0, -decimals);
+  sb->setDecimals(decimals);
+  sb->setRange(r.lo_inclusive ? r.lo : r.lo + step, r.hi_inclusive ? r.hi : r.hi - step);
+}
 
 double* limitField(DriveLimits& l, std::size_t i) {
   switch (i) {
@@ -275,8 +289,7 @@ QWidget* DriveConsole::buildSettings() {
     for (std::size_t i = 0; i < 2; ++i) {
       auto* sb = new QDoubleSpinBox(this);
       sb->setObjectName(QStringLiteral("limit%1_%2").arg(k).arg(i + 1));
-      sb->setDecimals(3);
-      sb->setRange(k < 2 ? -1000.0 : 0.001, k < 2 ? 1000.0 : 100.0);
+      setRange(sb, *kLimitRanges[k], 3);
       sb->setSingleStep(k < 2 ? 0.5 : 0.05);
       rows_[i].limits[k] = sb;
       grid->addWidget(sb, row, static_cast<int>(i) + 1);
@@ -288,12 +301,12 @@ QWidget* DriveConsole::buildSettings() {
     ++row;
   }
   spacingLimit_ = new QDoubleSpinBox(this);
-  spacingLimit_->setDecimals(3);
-  spacingLimit_->setRange(0.001, 10.0);
+  setRange(spacingLimit_, ranges::kSpacingErrorLimitM, 3);
   spacingLimit_->setSingleStep(0.01);
   spacingLimit_->setSuffix(QStringLiteral(" m"));
   cycle_ = new QSpinBox(this);
-  cycle_->setRange(5, 100);
+  cycle_->setRange(static_cast<int>(ranges::kCyclePeriodMs.lo),
+                   static_cast<int>(ranges::kCyclePeriodMs.hi));
   cycle_->setSuffix(QStringLiteral(" ms"));
   grid->addWidget(label(QT_TR_NOOP("Spacing error limit")), row, 0);
   grid->addWidget(spacingLimit_, row++, 1);
@@ -768,7 +781,11 @@ void DriveConsole::recheck() {
   planProblem_.clear();
   load_refusals_.clear();
   const auto plan = currentPlan();
-  if (!plan) {
+  // The drives file's own check, for settings made here (e.g. travel min above travel max).
+  const auto settings = validate(drivesConfig());
+  if (!settings.empty()) {
+    planProblem_ = tr("The drive settings are refused: %1").arg(issue_text(settings.front()));
+  } else if (!plan) {
     planProblem_ = tr("No plan yet: a valid preview provides one.");
   } else {
     try {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dualcrane/messages.hpp"
 #include "number_text.hpp"
 #include "theme.hpp"
 
@@ -39,8 +40,9 @@ double step_for(double typical, int decimals) {
   return std::max(floor_step, std::pow(10.0, std::floor(std::log10(std::abs(typical))) - 2));
 }
 
+// A limit, exactly: the core's number_text, so a range reads the same in every front end.
 QString number(double v) {
-  return QString::number(v, 'g', 6);
+  return QString::fromStdString(number_text(v));
 }
 
 // The table speaks ASCII ("kg m^2") for the CLI; the GUI can afford the real symbols.
@@ -127,6 +129,33 @@ QString range_text(const FieldSpec& s) {
            number(s.min * k) + unit;
   }
   return lo + sym + QStringLiteral(" ≤ ") + number(s.max * k) + unit;
+}
+
+QString issue_text(const ValidationIssue& issue, const FieldSpec* spec) {
+  const QString message = QString::fromStdString(issue.message);
+  if (issue.allowed.empty()) return message;
+  const QString label = spec ? QCoreApplication::translate(spec->context, spec->label.constData())
+                             : QString::fromStdString(issue.field);
+  const QString unit = pretty_unit(QString::fromStdString(issue.unit));
+  // bounds_text() speaks ASCII ("0 < value <= 500 m"); here the value is the field's symbol.
+  QString allowed = QString::fromStdString(issue.allowed);
+  const QString symbol =
+      spec && !spec->symbol.isEmpty()
+          ? spec->symbol
+          : QCoreApplication::translate("dualcrane::FieldEditor", "value", "in 0 < value <= 5");
+  allowed.replace(QLatin1String("value"), symbol);
+  allowed.replace(QLatin1String("<="), QStringLiteral("≤"));
+  allowed.replace(QLatin1String(">="), QStringLiteral("≥"));
+  if (!unit.isEmpty()) allowed.replace(QString::fromStdString(issue.unit), unit);
+  if (!std::isfinite(issue.value)) {
+    return QCoreApplication::translate("dualcrane::FieldEditor",
+                                       "%1 = %2 is not a finite number (allowed: %3)")
+        .arg(label, number(issue.value), allowed);
+  }
+  const QString value = unit.isEmpty() ? number(issue.value) : number(issue.value) + ' ' + unit;
+  return QCoreApplication::translate("dualcrane::FieldEditor",
+                                     "%1 = %2 is out of range (allowed: %3)")
+      .arg(label, value, allowed);
 }
 
 FieldEditor::FieldEditor(FieldSpec spec, QWidget* parent)

@@ -32,6 +32,13 @@ struct FieldSpec {
 FieldSpec field_spec_from(const ParamInfo& info, const QString& prefix);
 QString range_text(const FieldSpec& s);  // "0 < l ≤ 100 m"
 
+// A refused value in the UI language: "<label> = <value> is out of range (allowed: <range>)"
+// from the issue's field, value, unit and allowed range (the label and symbol from `spec`,
+// else the dotted field), the value as the core read it, never rounded (number_text:
+// rope_length = 500.0000001 must not read 500). Issues that are not one range keep the core's
+// sentence.
+QString issue_text(const ValidationIssue& issue, const FieldSpec* spec = nullptr);
+
 class ValueSpinBox;  // field_editor.cpp
 
 // One number: its label, a spin box with the unit, and the reason when the value is refused.

@@ -691,6 +691,7 @@ void MainWindow::retranslate() {
   tabs_->setTabToolTip(kDrivesTab,
                        tr("Connect, arm and run the move on the drives (simulated by default)"));
   recent_->retranslate();
+  applyIssues();  // the field errors are sentences of the UI language too
   rebuildPresetsMenu();
   updateTitle();
   updateStatus();

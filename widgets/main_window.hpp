@@ -152,6 +152,8 @@ class MainWindow : public QMainWindow {
   void onEdited();
   void applyCalibration(const CraneParams& plant, ShaperType shaper);
   void applyIssues();
+  // An issue in the UI language, named by its field's editor where there is one.
+  QString issueText(const ValidationIssue& issue) const;
   void showPreview(const PreviewPtr& r);
   void onPreviewFailed(const QString& field, const QString& message);
   void updateStatus();

@@ -17,7 +17,6 @@
 
 #include "comparison_model.hpp"
 #include "comparison_table.hpp"
-#include "config_check.hpp"
 #include "config_files.hpp"
 #include "data_export.hpp"
 #include "main_window.hpp"
@@ -76,11 +75,10 @@ bool MainWindow::openConfig(const QString& path, QString* error) {
 bool MainWindow::saveConfig(const QString& path, QString* error) {
   const Config c = editedConfig();
   // A file that would not load again is worse than no file.
-  const auto problems = check_config(c);
+  const auto problems = validate(c);
   if (!problems.empty()) {
     if (error) {
-      *error = tr("Not saved: fix the marked values first.\n%1")
-                   .arg(QString::fromStdString(problems.front().message));
+      *error = tr("Not saved: fix the marked values first.\n%1").arg(issueText(problems.front()));
     }
     return false;
   }

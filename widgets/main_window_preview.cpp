@@ -7,10 +7,10 @@
 
 #include "animation_view.hpp"
 #include "comparison_table.hpp"
-#include "config_check.hpp"
 #include "design_panel.hpp"
 #include "display_names.hpp"
 #include "drive_console.hpp"
+#include "field_editor.hpp"
 #include "impulse_table.hpp"
 #include "issue_sink.hpp"
 #include "main_window.hpp"
@@ -58,7 +58,7 @@ void MainWindow::setConfig(const Config& c) {
 void MainWindow::onEdited() {
   const Config c = editedConfig();
   design_panel_->setPlant(c.crane);
-  issues_ = check_config(c);
+  issues_ = validate(c);
   preview_error_.clear();
   applyIssues();
   if (issues_.empty()) {
@@ -90,12 +90,17 @@ void MainWindow::applyCalibration(const CraneParams& plant, ShaperType shaper) {
                     .arg(shaper_display_name(shaper)));
 }
 
+QString MainWindow::issueText(const ValidationIssue& issue) const {
+  const FieldEditor* editor = fieldEditor(QString::fromStdString(issue.field));
+  return issue_text(issue, editor ? &editor->spec() : nullptr);
+}
+
 void MainWindow::applyIssues() {
   for (IssueSink* s : sinks_) s->clearIssues();
   QStringList unclaimed;
   for (const ValidationIssue& i : issues_) {
     const QString field = QString::fromStdString(i.field);
-    const QString message = QString::fromStdString(i.message);
+    const QString message = issueText(i);
     bool claimed = false;
     for (IssueSink* s : sinks_) {
       if (s->showIssue(field, message)) {

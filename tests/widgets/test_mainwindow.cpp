@@ -105,10 +105,10 @@ class TestMainWindow : public QObject {
 
     FieldEditor* mass = s->fieldEditor(QStringLiteral("crane.payload_mass"));
     QVERIFY(mass->hasIssue());
-    // The core's own message, naming field, value and range.
-    QVERIFY2(mass->issue().contains(QStringLiteral("crane.payload_mass")),
+    // The core's issue in the UI's words: the field's label, the value and the range.
+    QVERIFY2(mass->issue().startsWith(QStringLiteral("Payload mass = -5 kg is out of range")),
              qPrintable(mass->issue()));
-    QVERIFY2(mass->issue().contains(QStringLiteral("out of range")), qPrintable(mass->issue()));
+    QVERIFY2(mass->issue().contains(QStringLiteral("0 < m ≤ 1e+06 kg")), qPrintable(mass->issue()));
     QVERIFY(!s->editedConfigValid());
     QVERIFY(s->validityText().contains(QStringLiteral("refused")));
     // Nothing was recomputed from the bad value, now or after the coalescing window.
@@ -122,7 +122,7 @@ class TestMainWindow : public QObject {
     // Saving a refused case is refused too: the file would not load again.
     QString error;
     QVERIFY(!s->saveConfig(s.dir.filePath(QStringLiteral("bad.json")), &error));
-    QVERIFY(error.contains(QStringLiteral("payload_mass")));
+    QVERIFY2(error.contains(QStringLiteral("Payload mass = -5 kg")), qPrintable(error));
 
     // Fixing the value clears the mark and previews again.
     s.type(QStringLiteral("crane.payload_mass"), 1200.0);
@@ -138,7 +138,9 @@ class TestMainWindow : public QObject {
     s.type(QStringLiteral("crane.trolley_spacing"), 30.0);
     FieldEditor* d = s->fieldEditor(QStringLiteral("crane.trolley_spacing"));
     QVERIFY(d->hasIssue());
-    QVERIFY2(d->issue().contains(QStringLiteral("cannot be reached")), qPrintable(d->issue()));
+    // The reachable range and the rule behind it (two 10 m ropes, 2a = 2 m).
+    QVERIFY2(d->issue().contains(QStringLiteral("0 < D < 22 m: |D - 2a| < 2l")),
+             qPrintable(d->issue()));
     QVERIFY(!s->fieldEditor(QStringLiteral("crane.rope_length"))->hasIssue());
     QCOMPARE(s->shownPreview()->config.crane.trolley_spacing, 6.0);
     // The banner says the plots are the last valid case.
