@@ -288,7 +288,8 @@ TEST(DrivesConfigValidate, CodeAndFileAgreeAtEveryLimit) {
        std::nextafter(50.0, 100.0)},
       {"drives[1].limits.tracking_error_limit_m",
        [](DrivesConfig& c, double v) { c.drives[1].limits.tracking_error_limit_m = v; }, 5, 0},
-      {"cycle_period_ms", [](DrivesConfig& c, double v) { c.cycle_period_ms = v; }, 100, 4.5},
+      // 50 ms: the default 200 ms watchdog outlasts 3 missed cycles + 1 (a rule across fields).
+      {"cycle_period_ms", [](DrivesConfig& c, double v) { c.cycle_period_ms = v; }, 50, 4.5},
       {"drives[0].sim.max_speed_m_s",
        [](DrivesConfig& c, double v) { c.drives[0].sim.max_speed_m_s = v; }, 100, 101},
   };
