@@ -9,6 +9,7 @@
 #include <set>
 
 #include "dualcrane/config.hpp"
+#include "dualcrane/json_text.hpp"
 #include "dualcrane/messages.hpp"
 
 namespace dualcrane {
@@ -89,40 +90,8 @@ std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::si
   return {line, pos - line_start + 1};
 }
 
-// Byte checks nlohmann's parser does not make, in one pass before it runs: its recursion-free
-// parser builds any depth, but dumping or destroying such a tree recurses (100 000 nested "["
-// crashed every command), and it takes a NUL byte for the end of the text, so whatever
-// followed one was silently ignored.
-struct TextProblem {
-  std::size_t byte;  // 1-based, like nlohmann's parse_error::byte
-  std::string what;
-};
-
-std::optional<TextProblem> scan_text(const std::string& text) {
-  std::size_t depth = 0;
-  bool in_string = false, escaped = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char ch = text[i];
-    if (ch == '\0')
-      return TextProblem{i + 1, "a NUL byte; a config is text and ends after its closing brace"};
-    if (in_string) {
-      if (escaped)
-        escaped = false;
-      else if (ch == '\\')
-        escaped = true;
-      else if (ch == '"')
-        in_string = false;
-    } else if (ch == '"') {
-      in_string = true;
-    } else if (ch == '[' || ch == '{') {
-      if (++depth > kMaxConfigDepth)
-        return TextProblem{
-            i + 1, "more than " + std::to_string(kMaxConfigDepth) + " nested arrays and objects"};
-    } else if ((ch == ']' || ch == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return std::nullopt;
+std::optional<JsonTextProblem> scan_text(const std::string& text) {
+  return scan_json_text(text, kMaxConfigDepth);
 }
 
 // Builds the tree from nlohmann's SAX events, knowing at every moment the dotted path being

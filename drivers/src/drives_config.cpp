@@ -11,6 +11,7 @@
 
 #include "dualcrane/config.hpp"
 #include "dualcrane/files.hpp"
+#include "dualcrane/json_text.hpp"
 #include "dualcrane/params.hpp"
 #include "input_messages.hpp"
 
@@ -345,6 +346,12 @@ double DrivesConfig::reply_timeout_s(int drive) const {
 }
 
 DrivesConfig parse_drives_config(const std::string& text, const std::string& source_name) {
+  // The config reader's byte checks and limits: a NUL byte ended the text for nlohmann (what
+  // followed was ignored), and the depth is bounded like a config's.
+  if (const auto problem = scan_json_text(text, kMaxConfigDepth)) {
+    throw InputError("drives", source_name + ": malformed JSON at " +
+                                   line_col(text, problem->byte) + ": " + problem->what);
+  }
   json j;
   try {
     j = json::parse(text);

@@ -323,3 +323,13 @@ TEST(DrivesConfigValidate, RulesAcrossFieldsAreItsToo) {
   EXPECT_EQ(issues[0].field, "drives[1].limits.travel_max_m");
   EXPECT_THROW(require_valid(c), InputError);
 }
+
+TEST(DrivesConfig, TheConfigReadersByteChecksApply) {
+  // A NUL byte ended the text for the JSON parser: what followed was ignored and the file ran.
+  const std::string minimal = kMinimal;
+  expect_error(minimal + std::string(1, '\0') + "garbage", "drives",
+               {"test.json: malformed JSON at line 1, column " + std::to_string(minimal.size() + 1),
+                "NUL byte"});
+  // Nesting is bounded as a config's is.
+  expect_error(R"({ "drives": )" + std::string(100000, '['), "drives", {"more than 64 nested"});
+}
