@@ -563,10 +563,11 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
   if (a.transport == b.transport && a.unit_id == b.unit_id &&
       ((a.transport == Transport::Tcp && a.tcp.host == b.tcp.host && a.tcp.port == b.tcp.port) ||
        (a.transport == Transport::Rtu && a.serial.device == b.serial.device))) {
-    out.push_back({"drives[1].unit_id", "drives[1].unit_id = " + std::to_string(b.unit_id) +
-                                            " is not allowed: must be a unit id different from "
-                                            "drives[0] on the same link, or both would command "
-                                            "one drive"});
+    // Both would command one drive.
+    out.push_back({"drives[1].unit_id",
+                   out_of_range_text("drives[1].unit_id", b.unit_id, "",
+                                     "a unit id other than drives[0]'s " +
+                                         std::to_string(a.unit_id) + " on the same link")});
   }
   if (a.transport == Transport::Rtu && b.transport == Transport::Rtu &&
       a.serial.device == b.serial.device &&
@@ -574,9 +575,13 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
        a.serial.format.parity != b.serial.format.parity ||
        a.serial.format.data_bits != b.serial.format.data_bits ||
        a.serial.format.stop_bits != b.serial.format.stop_bits)) {
-    out.push_back({"drives[1].baud", "drives[1] shares RTU device " + b.serial.device +
-                                         " with drives[0] but not its baud/parity/data/stop "
-                                         "bits: must be the same serial format on one bus"});
+    out.push_back({"drives[1].baud",
+                   out_of_range_text("drives[1].baud", b.serial.format.baud, "",
+                                     "the serial format of drives[0] (" +
+                                         std::to_string(a.serial.format.baud) +
+                                         " baud, same parity, data and stop bits), which shares "
+                                         "the RTU device " +
+                                         clipped(b.serial.device))});
   }
   return out;
 }
