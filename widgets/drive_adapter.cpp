@@ -61,6 +61,8 @@ QString command_name(Command c) {
       return DriveAdapter::tr("E-STOP");
     case Command::FaultReset:
       return DriveAdapter::tr("Fault reset");
+    case Command::Jog:
+      break;  // named by the studio's jog controls
   }
   return {};
 }

@@ -52,6 +52,9 @@ QString controller_state_name(ControllerState s) {
       return QCoreApplication::translate("dualcrane::DriveNames", "stopping");
     case ControllerState::Stopped:
       return QCoreApplication::translate("dualcrane::DriveNames", "stopped");
+    case ControllerState::Jogging:
+    case ControllerState::Decelerating:
+      break;  // the jog's own words come with the studio's jog controls
   }
   return QString::fromLatin1(to_string(s));
 }
@@ -88,6 +91,8 @@ QString stop_reason_name(StopReason r) {
       return QCoreApplication::translate("dualcrane::DriveNames", "swing limit");
     case StopReason::Internal:
       return QCoreApplication::translate("dualcrane::DriveNames", "internal");
+    case StopReason::JogTimeout:
+      break;  // likewise
   }
   return QString::fromLatin1(to_string(r));
 }

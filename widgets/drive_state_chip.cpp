@@ -49,10 +49,12 @@ void DriveStateChip::restyle() {
       colour = theme::css(theme::kWarning);
       break;
     case ControllerState::Running:
+    case ControllerState::Jogging:
       text = tr("Drives: MOVING");
       colour = theme::css(theme::kOk);
       break;
     case ControllerState::Stopping:
+    case ControllerState::Decelerating:
       text = tr("Drives: stopping…");
       colour = theme::css(theme::kError);
       break;

@@ -134,6 +134,13 @@ double RealtimeShaper::rest_position(const RampLimiter& ramp, double dt) const {
   return reference_position() + ramp.distance_to_rest(at(0).v, dt);
 }
 
+double RealtimeShaper::rest_position_after(double now, double v_ref, const RampLimiter& ramp,
+                                           double dt) const {
+  const Sample& last = at(0);
+  const double x = last.x + 0.5 * (last.v + v_ref) * std::max(0.0, now - last.t);
+  return x - x_offset_ + ramp.distance_to_rest(v_ref, dt);
+}
+
 bool RealtimeShaper::at_rest() const {
   return zero_ && at(0).t - zero_since_ >= shaper_.duration();
 }

@@ -23,6 +23,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <cmath>
 #include <cstring>
 #include <deque>
 #include <map>
@@ -288,6 +289,43 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     }
   }
 
+  // A jog command; `p` (may be null) gets the outcome of the run it starts or continues.
+  void do_jog(double command, const JogOptions& jopt,
+              const std::shared_ptr<std::promise<RunSummary>>& p) {
+    const auto refuse = [&](const std::string& why) {
+      RunSummary refused;
+      refused.stop_message = why;
+      if (p) p->set_value(refused);
+    };
+    // A jog that starts a run opens its log first, as start() does; never over a move's.
+    const bool begins = core.state() == ControllerState::Armed && command != 0 &&
+                        std::isfinite(command) && !core.run_active() &&
+                        allowed(core.state(), core.stop_latched(), Command::Jog).ok;
+    if (begins && run_promise) return refuse("cannot jog: a run is still reporting");
+    if (begins && !opt.log_path.empty()) {
+      try {
+        log.open(opt.log_path, opt.protected_paths);
+      } catch (const std::exception& e) {
+        const std::string why = std::string("cannot jog: ") + e.what();
+        publish_event({now(), EventKind::Warning, -1, why});
+        return refuse(why);
+      }
+    }
+    const Permission ok = core.jog(now(), command, jopt);
+    if (p) {
+      if (!ok.ok) {
+        refuse("cannot jog: " + ok.why);
+      } else if (!core.run_active()) {
+        refuse("nothing to jog: the command is 0 and the trolleys stand still");
+      } else if (!run_promise) {
+        run_promise = p;
+      } else {
+        refuse("cannot jog: another call waits for this run");
+      }
+    }
+    flush();
+  }
+
   void shutdown(std::promise<void>& stopped) {
     {
       std::lock_guard lk(cb_mu);
@@ -295,7 +333,8 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     }
     const auto st = core.state();
     const bool moving = st == ControllerState::Armed || st == ControllerState::Running ||
-                        st == ControllerState::Arming || st == ControllerState::Stopping;
+                        st == ControllerState::Arming || st == ControllerState::Stopping ||
+                        st == ControllerState::Jogging || st == ControllerState::Decelerating;
     if (moving) core.stop(now(), StopReason::Internal, "controller shut down");
     flush();
     // Give the quick stops (urgent, first in each queue) time to reach the drives and be
@@ -454,6 +493,24 @@ void DualDriveController::stop(const std::string& reason) {
     impl->core.stop(impl->now(), StopReason::OperatorStop, reason);
     impl->flush();
   });
+}
+
+void DualDriveController::jog(double command, const JogOptions& opt) {
+  auto impl = impl_;
+  asio::post(impl->io, [impl, command, opt] { impl->do_jog(command, opt, nullptr); });
+}
+
+std::future<RunSummary> DualDriveController::start_jog(double command, const JogOptions& opt) {
+  auto p = std::make_shared<std::promise<RunSummary>>();
+  auto f = p->get_future();
+  auto impl = impl_;
+  asio::post(impl->io, [impl, command, opt, p] { impl->do_jog(command, opt, p); });
+  return f;
+}
+
+void DualDriveController::set_shaper(const Shaper& s) {
+  auto impl = impl_;
+  asio::post(impl->io, [impl, s] { impl->core.set_shaper(s); });
 }
 
 void DualDriveController::estop(const std::string& reason) {

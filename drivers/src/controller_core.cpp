@@ -63,6 +63,19 @@ ControllerCore::ControllerCore(DrivesConfig cfg) : cfg_(std::move(cfg)) {
     // Resolve "auto" once so every transport applies the same deadline.
     dc.reply_timeout_ms = cfg_.reply_timeout_s(i) * 1e3;
   }
+  // One reference for a tandem: the slower jog speed and the tighter acceleration limit, so
+  // neither drive is asked for more than its own limits allow.
+  const auto& a = cfg_.drives[0].limits;
+  const auto& b = cfg_.drives[1].limits;
+  for (auto& r : ramp_) {
+    r.emplace(std::min(a.jog_speed(), b.jog_speed()),
+              std::min(a.max_acceleration_m_s2, b.max_acceleration_m_s2));
+  }
+}
+
+bool ControllerCore::enabled() const {
+  return state_ == ControllerState::Armed || state_ == ControllerState::Running ||
+         state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating;
 }
 
 // ---- output -------------------------------------------------------------------------------
@@ -223,9 +236,14 @@ Snapshot ControllerCore::snapshot() const {
     o.missed_replies = r.missed;
     o.setpoint_writes = r.setpoint_writes;
     if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
+    if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
+      o.predicted_rest_m = rest_x_[i];
+    }
   }
   s.plan_time_s = plan_t_;
-  s.plan_duration_s = plan_ ? plan_->duration_s() : 0;
+  s.plan_duration_s = plan_ && !jog_run_ ? plan_->duration_s() : 0;
+  s.jog_command = state_ == ControllerState::Jogging ? jog_cmd_ : 0.0;
+  s.jog_at_travel_limit = jog_limited_;
   s.spacing_error_m = tracking_valid_ ? spacing_err_ : 0;
   s.max_tracking_error_m = max_track_;
   s.max_spacing_error_m = max_spacing_;
@@ -328,6 +346,7 @@ void ControllerCore::disarm(double now, std::uint64_t ticket) {
   if (const auto p = allowed(state_, latched_, Command::Disarm); !p.ok) {
     return finish(ticket, Command::Disarm, false, "cannot disarm: " + p.why);
   }
+  if (run_active_ && jog_run_) finish_run(now, true);  // a jog run holding at rest
   disarm_ticket_ = ticket;
   phase_ = Phase::Disarming;
   phase_deadline_ = now + kDisableConfirm_s;
@@ -375,33 +394,238 @@ void ControllerCore::start(double now, MotionPlan plan) {
     out_.run_done = refused;
     return;
   }
+  // A jog run recording the swing at rest ends where a move begins.
+  if (run_active_ && jog_run_ && state_ == ControllerState::Armed) finish_run(now, true);
   if (const auto p = allowed(state_, latched_, Command::Start); !p.ok || run_active_) {
     refused.stop_message = "cannot start: " + (p.ok ? std::string("a move is running") : p.why);
     out_.run_done = refused;
     return;
   }
   plan_ = std::move(plan);
-  run_active_ = true;
+  begin_run(now);
   plan_started_ = false;  // the move starts on the next cycle, so it shares the schedule
+  plan_done_ = false;
+  emit(now, EventKind::Info, -1, "move started: " + plan_->describe());
+  set_state(now, ControllerState::Running);
+}
+
+void ControllerCore::begin_run(double /*now*/) {
+  run_active_ = true;
+  jog_run_ = false;
   plan_t_ = 0;
   run_cycles_ = late_cycles_ = 0;
   max_track_ = max_spacing_ = 0;
   swing_ = {};
-  plan_done_ = false;
   stop_reason_ = StopReason::None;
   stop_message_.clear();
   row_events_.clear();
-  emit(now, EventKind::Info, -1, "move started: " + plan_->describe());
-  set_state(now, ControllerState::Running);
+  for (std::size_t i = 0; i < 2; ++i) run_start_x_[i] = d_[i].fb.position_m;
 }
 
 void ControllerCore::stop(double now, StopReason reason, const std::string& why) {
   trigger_stop(now, reason, why, -1);
 }
 
+// ---- jog and shaped stop -------------------------------------------------------------------
+
+void ControllerCore::set_shaper(const Shaper& s) {
+  shaper_ = s;
+  shapers_stale_ = true;  // rebuilt when the next jog or stop begins, never mid-way
+}
+
+void ControllerCore::build_shapers() {
+  if (!shapers_stale_ && rt_[0] && rt_[1]) return;
+  for (auto& r : rt_) r.emplace(shaper_, cfg_.cycle_period_s());
+  shapers_stale_ = false;
+}
+
+// Why resting at `rest` would be outside a trolley's travel limits ("" when inside).
+std::string ControllerCore::travel_problem(const std::array<double, 2>& rest) const {
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& l = cfg_.drives[i].limits;
+    if (rest[i] < l.travel_min_m || rest[i] > l.travel_max_m) {
+      const bool low = rest[i] < l.travel_min_m;
+      return name(static_cast<int>(i)) + " would come to rest at " + number_text(rest[i]) +
+             " m, beyond drives[" + std::to_string(i) + "].limits." +
+             (low ? "travel_min_m = " + number_text(l.travel_min_m)
+                  : "travel_max_m = " + number_text(l.travel_max_m)) +
+             " m";
+    }
+  }
+  return "";
+}
+
+Permission ControllerCore::jog(double now, double command, const JogOptions& opt) {
+  Permission p = allowed(state_, latched_, Command::Jog);
+  if (p.ok && !std::isfinite(command)) {
+    p = {false, "jog command " + number_text(command) + " is not a number in -1..1"};
+  }
+  if (!p.ok) {
+    emit(now, EventKind::Warning, -1, "jog refused: " + p.why);
+    return p;
+  }
+  command = std::clamp(command, -1.0, 1.0);
+  if (state_ == ControllerState::Armed) {
+    if (command == 0) return p;  // a release with nothing jogging
+    begin_jog(now, opt);
+  }
+  jog_cmd_ = command;
+  jog_last_cmd_t_ = now;
+  out_.snapshot_changed = true;
+  return p;
+}
+
+void ControllerCore::begin_jog(double now, const JogOptions& opt) {
+  if (!(run_active_ && jog_run_)) {
+    begin_run(now);
+    jog_run_ = true;
+    jog_opt_ = opt;
+    plan_started_ = true;
+    plan_t0_ = now;
+    emit(now, EventKind::Info, -1,
+         std::string("jog started (") + to_string(shaper_.type) + ", " +
+             std::to_string(shaper_.impulses.size()) + " impulses over " +
+             number_text(std::round(shaper_.duration() * 1000) / 1000) + " s; at most " +
+             number_text(ramp_[0]->v_max()) + " m/s, " + number_text(ramp_[0]->a_max()) +
+             " m/s^2)");
+  }
+  jog_rest_since_ = -1;
+  build_shapers();
+  for (std::size_t i = 0; i < 2; ++i) {
+    jog_base_x_[i] = d_[i].hold_x;
+    rest_x_[i] = d_[i].hold_x;
+    ramp_[i]->reset(0);
+    rt_[i]->reset(now, 0);
+  }
+  jog_prev_t_ = now;
+  jog_limited_ = false;
+  shaped_stop_latches_ = false;
+  set_state(now, ControllerState::Jogging);
+}
+
+// The operator's Stop while the trolleys move: the reference ramps down from where it is (a
+// jog's, or each trolley's current setpoint velocity in a move) through the shaper. False when
+// that stop could not end inside the travel limits: the caller quick-stops instead.
+bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const std::string& why) {
+  const double dt = cfg_.cycle_period_s();
+  if (state_ == ControllerState::Running) {
+    build_shapers();
+    std::array<double, 2> rest{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      // From the last setpoint sent: the reference has stood at its velocity (see docs).
+      jog_base_x_[i] = d_[i].cmd_x;
+      ramp_[i]->reset(d_[i].cmd_v);
+      rt_[i]->reset(last_tick_, d_[i].cmd_v);
+      rest[i] = jog_base_x_[i] + rt_[i]->rest_position(*ramp_[i], dt);
+    }
+    if (const auto problem = travel_problem(rest); !problem.empty()) {
+      emit(now, EventKind::Warning, -1,
+           "no shaped stop: " + problem + "; quick stop of both trolleys instead");
+      return false;
+    }
+    rest_x_ = rest;
+    jog_prev_t_ = last_tick_;
+    jog_limited_ = false;
+  }
+  jog_cmd_ = 0;
+  shaped_stop_latches_ = true;
+  latched_ = true;
+  stop_reason_ = reason;
+  stop_message_ = why;
+  emit(now, EventKind::Stop, -1,
+       std::string("shaped stop of both trolleys (") + to_string(reason) + "): " + why +
+           "; coming to rest at x1 = " + number_text(rest_x_[0]) +
+           " m, x2 = " + number_text(rest_x_[1]) + " m");
+  set_state(now, ControllerState::Decelerating);
+  out_.sync_log = true;
+  return true;
+}
+
+void ControllerCore::step_jog(double now) {
+  const double dt = now - jog_prev_t_;
+  if (!(dt > 0)) return;
+  jog_prev_t_ = now;
+  ++run_cycles_;
+  if (cycle_late_) ++late_cycles_;
+  plan_t_ = std::max(0.0, now - plan_t0_);
+  const double nominal = cfg_.cycle_period_s();
+  if (state_ == ControllerState::Jogging && jog_cmd_ != 0 &&
+      now - jog_last_cmd_t_ > cfg_.jog_heartbeat_ms * 1e-3) {
+    stop_reason_ = StopReason::JogTimeout;
+    stop_message_ = "no jog command for " + ms(now - jog_last_cmd_t_) +
+                    " (jog_heartbeat_ms = " + number_text(cfg_.jog_heartbeat_ms) +
+                    " ms): input lost or released";
+    emit(now, EventKind::Stop, -1, "shaped stop of both trolleys (jog_timeout): " + stop_message_);
+    jog_cmd_ = 0;
+    shaped_stop_latches_ = false;
+    set_state(now, ControllerState::Decelerating);
+  }
+  double c = state_ == ControllerState::Jogging ? jog_cmd_ : 0.0;
+  if (c != 0) {
+    // Go on with this command only where both could still stop inside their travel limits.
+    std::array<double, 2> rest{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      RampLimiter next = *ramp_[i];
+      const double v = next.step(c, dt);
+      rest[i] = jog_base_x_[i] + rt_[i]->rest_position_after(now, v, next, nominal);
+    }
+    const auto problem = travel_problem(rest);
+    if (!problem.empty() && !jog_limited_) {
+      emit(now, EventKind::Info, -1, "jog held back to stop inside the travel limits: " + problem);
+    }
+    jog_limited_ = !problem.empty();
+    if (jog_limited_) c = 0;
+  } else {
+    jog_limited_ = false;
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto& r = d_[i];
+    const double v = ramp_[i]->step(c, dt);
+    rt_[i]->step(now, v);
+    r.cmd_x = jog_base_x_[i] + rt_[i]->position();
+    r.cmd_v = rt_[i]->velocity();
+    rest_x_[i] = jog_base_x_[i] + rt_[i]->rest_position(*ramp_[i], nominal);
+  }
+  // At rest held back by a travel limit, with the key still held, the jog goes on (the
+  // operator may reverse); a release or a shaped stop ends it.
+  const bool ending = state_ == ControllerState::Decelerating || jog_cmd_ == 0;
+  if (c == 0 && ending && rt_[0]->at_rest() && rt_[1]->at_rest()) jog_at_rest(now);
+}
+
+void ControllerCore::jog_at_rest(double now) {
+  for (auto& r : d_) {
+    r.hold_x = r.cmd_x;
+    r.cmd_v = 0;
+  }
+  const std::string where =
+      "x1 = " + number_text(d_[0].hold_x) + " m, x2 = " + number_text(d_[1].hold_x) + " m";
+  if (state_ == ControllerState::Decelerating && shaped_stop_latches_) {
+    // At rest now: the quick stop that latches the operator's Stop in the drives too, as any
+    // other stop (it moves nothing any more).
+    emit(now, EventKind::Stop, -1,
+         "both trolleys at rest after the shaped stop (" + where + "): quick stop, latched");
+    for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
+    stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
+    set_state(now, ControllerState::Stopping);
+    out_.sync_log = true;
+    return;
+  }
+  const bool timed_out = state_ == ControllerState::Decelerating;
+  set_state(now, ControllerState::Armed);
+  emit(now, EventKind::Info, -1, "jog at rest, holding at " + where);
+  if (!(run_active_ && jog_run_)) return;
+  if (timed_out) {
+    finish_run(now, false);
+  } else if (jog_opt_.hold_s <= 0) {
+    finish_run(now, true);
+  } else {
+    jog_rest_since_ = now;
+  }
+}
+
 void ControllerCore::log_failed(double now, const std::string& why) {
   emit(now, EventKind::Fault, -1, "run log: " + why);
-  if (state_ == ControllerState::Running || state_ == ControllerState::Armed) {
+  if (enabled()) {
     trigger_stop(now, StopReason::LogFailed, "run log write failed: " + why, -1);
   }
 }
@@ -410,6 +634,22 @@ void ControllerCore::log_failed(double now, const std::string& why) {
 
 void ControllerCore::trigger_stop(double now, StopReason reason, const std::string& why,
                                   int drive) {
+  if (reason == StopReason::OperatorStop) {
+    if (state_ == ControllerState::Decelerating) {
+      // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
+      if (!shaped_stop_latches_) {
+        shaped_stop_latches_ = true;
+        latched_ = true;
+        stop_reason_ = reason;
+        stop_message_ = why;
+      }
+      emit(now, EventKind::Info, drive, "shaped stop continues (" + why + ")");
+      return;
+    }
+    const bool moving =
+        (state_ == ControllerState::Running && plan_started_) || state_ == ControllerState::Jogging;
+    if (moving && begin_shaped_stop(now, reason, why)) return;
+  }
   if (reason == StopReason::EStop) {
     estop_latched_ = true;
     latched_ = true;
@@ -471,6 +711,8 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const std::stri
     case ControllerState::Arming:
     case ControllerState::Armed:
     case ControllerState::Running:
+    case ControllerState::Jogging:
+    case ControllerState::Decelerating:
       break;
   }
   // Armed, arming or moving: this stop latches.
@@ -543,6 +785,8 @@ RunSummary ControllerCore::summary(bool completed) const {
   s.max_spacing_error_m = max_spacing_;
   s.cycles = run_cycles_;
   s.late_cycles = late_cycles_;
+  s.duration_s = plan_t_;
+  s.travel_m = d_[0].fb.position_m - run_start_x_[0];
   for (const SwingMeter& m : swing_) {
     if (m.readings() == 0) continue;
     s.max_swing_deg = std::max(s.max_swing_deg.value_or(0.0), m.max_swing_deg());
@@ -609,14 +853,11 @@ void ControllerCore::tick(double now, double scheduled) {
   if (state_ == ControllerState::Disconnected || state_ == ControllerState::Connecting) return;
   ++total_cycles_;
   out_.snapshot_changed = true;
-  const bool moving = state_ == ControllerState::Armed || state_ == ControllerState::Running;
-  if (moving) warn_late(now, lateness);
+  if (enabled()) warn_late(now, lateness);
 
-  // The previous cycle goes to the log before this one starts.
-  if (run_active_ && plan_started_ &&
-      (state_ == ControllerState::Running || state_ == ControllerState::Stopping)) {
-    log_row();
-  }
+  // The previous cycle goes to the log before this one starts (a move, its stop, a jog and a
+  // jog run's hold at rest).
+  if (run_active_ && plan_started_) log_row();
   const double period = cfg_.cycle_period_s();
   cycle_late_ = lateness > std::max(1e-3, 0.1 * period) || d_[0].read_pending ||
                 d_[1].read_pending || d_[0].writes_pending > 0 || d_[1].writes_pending > 0;
@@ -637,12 +878,26 @@ void ControllerCore::tick(double now, double scheduled) {
         r.cmd_x = plan_->commanded_position(i, plan_t_);
         r.cmd_v = plan_t_ >= plan_->duration_s() ? 0.0 : plan_->commanded_velocity(i, plan_t_);
       }
+      last_tick_ = now;
       break;
     }
+    case ControllerState::Jogging:
+    case ControllerState::Decelerating:
+      step_jog(now);
+      last_tick_ = now;
+      break;
     case ControllerState::Armed:
       for (auto& r : d_) {
         r.cmd_x = r.hold_x;
         r.cmd_v = 0;
+      }
+      if (run_active_ && jog_run_) {
+        // The jog run records the swing at rest for its hold, then completes.
+        ++run_cycles_;
+        plan_t_ = std::max(0.0, now - plan_t0_);
+        if (jog_rest_since_ >= 0 && now - jog_rest_since_ >= jog_opt_.hold_s) {
+          finish_run(now, true);
+        }
       }
       break;
     case ControllerState::Stopping:
@@ -698,7 +953,7 @@ void ControllerCore::tick(double now, double scheduled) {
     }
     read(i);
   }
-  if (state_ == ControllerState::Armed || state_ == ControllerState::Running) {
+  if (enabled()) {
     for (int i = 0; i < 2; ++i) {
       auto& r = d_[static_cast<std::size_t>(i)];
       if (!busy[static_cast<std::size_t>(i)]) setpoint(i, r.cmd_x, r.cmd_v);
@@ -947,7 +1202,7 @@ void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res)
 
 void ControllerCore::on_failure(double now, int i, RequestKind kind, const DriveResult& res) {
   auto& r = d_[static_cast<std::size_t>(i)];
-  const bool active = state_ == ControllerState::Armed || state_ == ControllerState::Running;
+  const bool active = enabled();
   if (res.code == DriveErrc::Cancelled) return;
   if (res.code == DriveErrc::LinkDown || res.code == DriveErrc::NotConnected) {
     if (!r.link_up) return;
@@ -1010,6 +1265,9 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
     // the trolley has moved on by v * delay meanwhile.
     r.err =
         fb.position_m - plan_->commanded_position(i, std::min(now - plan_t0_, plan_->duration_s()));
+  } else if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
+    // Likewise against the setpoint carried on to now (the drive extrapolates it).
+    r.err = fb.position_m - (r.cmd_x + r.cmd_v * std::max(0.0, now - last_tick_));
   } else {
     r.err = fb.position_m - r.cmd_x;
   }
@@ -1042,7 +1300,7 @@ void ControllerCore::latch_from_drives(double now) {
 void ControllerCore::supervise(double now, int i) {
   auto& r = d_[static_cast<std::size_t>(i)];
   const auto& fb = r.fb;
-  const bool active = state_ == ControllerState::Armed || state_ == ControllerState::Running;
+  const bool active = enabled();
   if (in_fault(fb.state)) {
     // Before the arm's first write, its check refuses instead: nothing was enabled to stop.
     if (active || (state_ == ControllerState::Arming && arm_checked_)) {
@@ -1083,7 +1341,7 @@ void ControllerCore::supervise(double now, int i) {
     }
   }
   const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
-  if (state_ == ControllerState::Running) max_track_ = std::max(max_track_, std::fabs(r.err));
+  if (state_ != ControllerState::Armed) max_track_ = std::max(max_track_, std::fabs(r.err));
   if (std::fabs(r.err) > lim) {
     return trigger_stop(now, StopReason::TrackingError,
                         name(i) + ": tracking error " + mm(r.err) + " (actual " +
@@ -1125,8 +1383,8 @@ void ControllerCore::after_both_read(double now) {
   if (d_[0].fb_cycle != d_[1].fb_cycle) return;
   // (x2 - x1) - (x2_cmd - x1_cmd), each side at its own sampling instant.
   spacing_err_ = d_[1].err - d_[0].err;
-  if (state_ != ControllerState::Running && state_ != ControllerState::Armed) return;
-  if (state_ == ControllerState::Running)
+  if (!enabled()) return;
+  if (state_ != ControllerState::Armed)
     max_spacing_ = std::max(max_spacing_, std::fabs(spacing_err_));
   if (std::fabs(spacing_err_) > cfg_.spacing_error_limit_m) {
     const double act = d_[1].fb.position_m - d_[0].fb.position_m;

@@ -25,6 +25,10 @@ const char* to_string(ControllerState s) {
       return "stopping";
     case ControllerState::Stopped:
       return "stopped";
+    case ControllerState::Jogging:
+      return "jogging";
+    case ControllerState::Decelerating:
+      return "decelerating";
   }
   return "?";
 }
@@ -61,6 +65,8 @@ const char* to_string(StopReason r) {
       return "swing_limit";
     case StopReason::Internal:
       return "internal";
+    case StopReason::JogTimeout:
+      return "jog_timeout";
   }
   return "?";
 }
@@ -101,6 +107,8 @@ const char* to_string(Command c) {
       return "estop";
     case Command::FaultReset:
       return "fault_reset";
+    case Command::Jog:
+      return "jog";
   }
   return "?";
 }
@@ -127,11 +135,20 @@ Permission allowed(ControllerState s, bool stop_latched, Command c) {
       return no(in);
     case Command::Disarm:
       if (s == S::Armed) return {true, ""};
-      if (s == S::Running) return no("not while running; stop first");
+      if (s == S::Running || s == S::Jogging || s == S::Decelerating) {
+        return no(in + "; stop first");
+      }
       return no("not armed");
     case Command::Start:
       if (stop_latched || s == S::Stopped) return no("stop latched: fault reset first");
       if (s == S::Armed) return {true, ""};
+      if (s == S::Connected) return no("not armed; arm first");
+      if (s == S::Disconnected) return no("not connected");
+      return no(in);
+    case Command::Jog:
+      // Armed starts a jog, Jogging takes the new command; a shaped stop is not interrupted.
+      if (stop_latched || s == S::Stopped) return no("stop latched: fault reset first");
+      if (s == S::Armed || s == S::Jogging) return {true, ""};
       if (s == S::Connected) return no("not armed; arm first");
       if (s == S::Disconnected) return no("not connected");
       return no(in);

@@ -194,6 +194,11 @@ void read_limits(Obj& d, DriveLimits& l) {
   o.number("max_speed_m_s", l.max_speed_m_s, 0, false, 20, true, "m/s");
   o.number("max_acceleration_m_s2", l.max_acceleration_m_s2, 0, false, 50, true, "m/s^2");
   o.number("tracking_error_limit_m", l.tracking_error_limit_m, 0, false, 5, true, "m");
+  if (o.has("jog_speed_m_s")) {
+    double v = 0;
+    o.number("jog_speed_m_s", v, 0, false, 20, true, "m/s");
+    l.jog_speed_m_s = v;
+  }
   o.finish();
   if (!(l.travel_min_m < l.travel_max_m)) {
     detail::fail_range(o.at("travel_max_m"), l.travel_max_m,
@@ -378,6 +383,7 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
     top.number("swing_limit_deg", limit, 0, false, kMaxSwingLimitDeg, true, "deg");
     c.swing_limit_deg = limit;
   }
+  top.number("jog_heartbeat_ms", c.jog_heartbeat_ms, 10, true, 10000, true, "ms");
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
   const json& arr = top.raw("drives");
   if (!arr.is_array() || arr.size() != 2) {
@@ -407,6 +413,7 @@ std::string to_json_text(const DrivesConfig& c) {
   top["settle_timeout_ms"] = c.settle_timeout_ms;
   top["standstill_speed_m_s"] = c.standstill_speed_m_s;
   if (c.swing_limit_deg) top["swing_limit_deg"] = *c.swing_limit_deg;
+  top["jog_heartbeat_ms"] = c.jog_heartbeat_ms;
   json arr = json::array();
   for (const auto& d : c.drives) {
     json o;
@@ -432,6 +439,7 @@ std::string to_json_text(const DrivesConfig& c) {
                    {"max_speed_m_s", d.limits.max_speed_m_s},
                    {"max_acceleration_m_s2", d.limits.max_acceleration_m_s2},
                    {"tracking_error_limit_m", d.limits.tracking_error_limit_m}};
+    if (d.limits.jog_speed_m_s) o["limits"]["jog_speed_m_s"] = *d.limits.jog_speed_m_s;
     json regs;
     for (const auto& [name, f] : d.registers.fields()) regs[name] = field_json(f);
     if (!d.registers.comm_timeout) regs["comm_timeout"] = nullptr;
@@ -516,12 +524,23 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
   if (!(c.cycle_period_ms >= 5 && c.cycle_period_ms <= 100)) {
     range("cycle_period_ms", c.cycle_period_ms, "ms", bounds_text(5, true, 100, true, "ms"));
   }
+  // A heartbeat shorter than two cycles would stop a jog between two commands on time.
+  if (!(c.jog_heartbeat_ms >= std::max(10.0, 2 * c.cycle_period_ms) &&
+        c.jog_heartbeat_ms <= 10000)) {
+    range("jog_heartbeat_ms", c.jog_heartbeat_ms, "ms",
+          ">= max(10 ms, 2 x cycle_period_ms) = " +
+              number_text(std::max(10.0, 2 * c.cycle_period_ms), "ms") + " and <= 10000 ms");
+  }
   for (int i = 0; i < 2; ++i) {
     const auto& d = c.drives[static_cast<std::size_t>(i)];
     const std::string p = "drives[" + std::to_string(i) + "]";
     if (!(d.limits.travel_min_m < d.limits.travel_max_m)) {
       range(p + ".limits.travel_max_m", d.limits.travel_max_m, "m",
             "> travel_min_m = " + number_text(d.limits.travel_min_m, "m"));
+    }
+    if (!(d.limits.jog_speed() > 0 && d.limits.jog_speed() <= d.limits.max_speed_m_s)) {
+      range(p + ".limits.jog_speed_m_s", d.limits.jog_speed(), "m/s",
+            "> 0 and <= max_speed_m_s = " + number_text(d.limits.max_speed_m_s, "m/s"));
     }
     // The watchdog must outlast the missed-reply budget, or the drive would trip itself before
     // the controller had decided anything.
@@ -551,7 +570,7 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
               ">= " + number_text(std::ceil(need * 10) / 10, "ms") + ": the RTU bus " +
                   d.serial.device + " at " + std::to_string(d.serial.format.baud) +
                   " baud needs that long for one setpoint write, one feedback read and (where "
-                      "configured) one swing sensor read per drive");
+                  "configured) one swing sensor read per drive");
       }
     }
   }

@@ -98,6 +98,13 @@ TEST(RealtimeShaper, RestPositionPredictedAtReleaseIsWhereItStops) {
       int k = 1;
       for (; k * kDt < 3.3; ++k) rt.step(k * kDt, ramp.step(c, kDt));
       const double predicted = rt.rest_position(ramp, kDt);
+      // Asked one cycle ahead, before stepping, the same answer.
+      RampLimiter ahead = ramp;
+      RealtimeShaper one_more = rt;
+      const double v_next = ahead.step(c, kDt);
+      const double asked = one_more.rest_position_after(k * kDt, v_next, ahead, kDt);
+      one_more.step(k * kDt, v_next);
+      EXPECT_NEAR(asked, one_more.rest_position(ahead, kDt), 1e-12);
       const double ref_at_release = rt.reference_position();
       EXPECT_FALSE(rt.at_rest());
       for (; !rt.at_rest() && k < 100000; ++k) rt.step(k * kDt, ramp.step(0, kDt));

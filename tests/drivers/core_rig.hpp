@@ -67,6 +67,11 @@ class CoreRig {
     core->stop(now, r, why);
     pump();
   }
+  Permission jog(double command, const JogOptions& opt = {}) {
+    const auto p = core->jog(now, command, opt);
+    pump();
+    return p;
+  }
 
   std::optional<CommandResult> result(std::uint64_t ticket) const {
     const auto it = done.find(ticket);

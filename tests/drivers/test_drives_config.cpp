@@ -89,6 +89,26 @@ TEST(DrivesConfig, BadValuesNameFieldValueAndRange) {
                "drives[0].registers.target_position.width", {"24"});
   expect_error(with_drive0(R"("limits": { "travel_min_m": 5, "travel_max_m": 1 })"),
                "drives[0].limits.travel_max_m", {"travel_min_m = 5"});
+  // The jog speed: positive, and never faster than the drive's own speed limit.
+  expect_error(with_drive0(R"("limits": { "jog_speed_m_s": 0 })"), "drives[0].limits.jog_speed_m_s",
+               {"= 0", "0 < value <= 20"});
+  expect_error(with_drive0(R"("limits": { "max_speed_m_s": 1, "jog_speed_m_s": 1.5 })"),
+               "drives[0].limits.jog_speed_m_s", {"1.5", "max_speed_m_s = 1 m/s"});
+  expect_error(R"({ "cycle_period_ms": 50, "jog_heartbeat_ms": 60, "drives": [ {}, {} ] })",
+               "jog_heartbeat_ms", {"60", "2 x cycle_period_ms) = 100 ms"});
+  expect_error(R"({ "jog_heartbeat_ms": 5, "drives": [ {}, {} ] })", "jog_heartbeat_ms",
+               {"= 5", "10"});
+}
+
+TEST(DrivesConfig, JogSpeedDefaultsToTheSpeedLimitAndRoundTrips) {
+  auto c =
+      parse_drives_config(with_drive0(R"("limits": { "max_speed_m_s": 2, "jog_speed_m_s": 0.4 })"));
+  EXPECT_EQ(c.drives[0].limits.jog_speed(), 0.4);
+  EXPECT_EQ(c.drives[1].limits.jog_speed(), c.drives[1].limits.max_speed_m_s);
+  EXPECT_EQ(c.jog_heartbeat_ms, 500);
+  const auto back = parse_drives_config(to_json_text(c));
+  EXPECT_EQ(back.drives[0].limits.jog_speed_m_s, 0.4);
+  EXPECT_FALSE(back.drives[1].limits.jog_speed_m_s.has_value());
 }
 
 TEST(DrivesConfig, UnknownKeysAreErrors) {

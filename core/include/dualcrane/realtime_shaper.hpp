@@ -66,6 +66,9 @@ class RealtimeShaper {
   double distance_to_rest(const RampLimiter& ramp, double dt) const {
     return rest_position(ramp, dt) - x_s_;
   }
+  // The same had the next sample been `v_ref` at `now` (> the latest sample's time): whether a
+  // reference may go on to v_ref and still stop inside a travel limit, asked before stepping.
+  double rest_position_after(double now, double v_ref, const RampLimiter& ramp, double dt) const;
   // True once the shaped output is at rest: the reference has been 0 for longer than the
   // shaper's duration.
   bool at_rest() const;

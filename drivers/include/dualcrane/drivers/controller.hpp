@@ -14,6 +14,7 @@
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
+#include "dualcrane/shaper.hpp"
 
 namespace boost::asio {
 class io_context;
@@ -36,8 +37,15 @@ enum class ControllerState {
   Running,   // streaming the plan
   Stopping,  // quick stop sent to both, waiting for standstill
   Stopped,   // stopped after a fault or operator stop; fault_reset() to go on
+  // Both trolleys following the operator's jog command, ramp-limited and shaped (a released
+  // command decelerates here too, shaped, and returns to Armed at rest).
+  Jogging,
+  // A shaped stop to rest: the operator's Stop during a move or a jog (then a quick stop at
+  // rest latches it: Stopping, Stopped), or a jog whose commands stopped coming (then Armed).
+  Decelerating,
 };
-const char* to_string(ControllerState s);  // "disconnected", "connecting", ...
+// "disconnected", "connecting", ..., "jogging", "decelerating"
+const char* to_string(ControllerState s);
 
 enum class StopReason {
   None,
@@ -55,14 +63,16 @@ enum class StopReason {
   ForeignMaster,   // another master writes setpoints to, or enabled, one of our drives
   SwingLimit,      // a measured swing beyond swing_limit_deg
   Internal,
+  JogTimeout,  // no jog command within jog_heartbeat_ms: shaped stop to rest, not latched
 };
 // Stable identifiers for JSON and logs: "none", "operator_stop", "estop", "drive_fault",
 // "drive_state_lost", "reply_timeout", "link_lost", "tracking_error", "spacing_error",
-// "stop_timeout", "settle_timeout", "log_failed", "foreign_master", "swing_limit", "internal".
+// "stop_timeout", "settle_timeout", "log_failed", "foreign_master", "swing_limit", "internal",
+// "jog_timeout".
 const char* to_string(StopReason r);
 
 // What an operator (GUI or CLI) can ask of the controller.
-enum class Command { Connect, Disconnect, Arm, Disarm, Start, Stop, EStop, FaultReset };
+enum class Command { Connect, Disconnect, Arm, Disarm, Start, Stop, EStop, FaultReset, Jog };
 const char* to_string(Command c);  // "connect", "disconnect", "arm", ...
 
 // The one state/command table: whether `c` is accepted in state `s` (with a stop latched or
@@ -91,6 +101,9 @@ struct DriveSnapshot {
   // The rope angle from the vertical its swing sensor read last [deg]; none without a sensor
   // (or before its first reading).
   std::optional<double> theta_meas_deg;
+  // Where this trolley's setpoint comes to rest [m] while jogging or decelerating (the shaped
+  // stop's end, or a jog's should its command go to 0 now): exact for the ramp and shaper.
+  std::optional<double> predicted_rest_m;
 };
 
 struct Snapshot {
@@ -115,8 +128,10 @@ struct Snapshot {
   // Empty when arm() would be accepted now; else why not, e.g. "trolley 1: quick stop active
   // (a stop not yet reset)", "trolley 2 is enabled by another master".
   std::string not_ready_to_arm;
-  double cycle_lateness_ms = 0;    // how late the latest cycle woke up against its schedule
-  std::uint64_t total_cycles = 0;  // since connect, idle polling included
+  double jog_command = 0;            // the operator's jog command in effect, -1..1
+  bool jog_at_travel_limit = false;  // the jog is held back to stop inside the travel limits
+  double cycle_lateness_ms = 0;      // how late the latest cycle woke up against its schedule
+  std::uint64_t total_cycles = 0;    // since connect, idle polling included
 };
 
 enum class EventKind { Info, Warning, Fault, Stop, StateChange, MoveCompleted };
@@ -149,6 +164,16 @@ struct RunSummary {
   // last moved, observed over residual_window_s (an amplitude once that spans a period).
   std::optional<double> max_swing_deg, residual_swing_deg;
   double residual_window_s = 0;
+  double duration_s = 0;  // from the run's first cycle to its end (a jog's hold included)
+  double travel_m = 0;    // trolley 1's actual end position minus its actual start position
+};
+
+// A jog session, fixed by its first jog() from Armed.
+struct JogOptions {
+  // After the trolleys come to rest the run stays open this long (still Armed, logged every
+  // cycle, the swing recorded) before it completes, so the swing a jog leaves is measured; a
+  // jog() meanwhile continues the same run. 0: the run completes at rest.
+  double hold_s = 0;
 };
 
 // Everything the controller tells: called on the controller thread with no lock held. Keep it
@@ -228,8 +253,24 @@ class DualDriveController {
   // drives latches (state Stopped until fault_reset()); estop() latches in every state, also
   // when nothing is connected (the latch then holds for the next connect). Both cancel a
   // connect or an arm in progress at once.
+  // Operator stop: while a move or a jog is on, a shaped deceleration of both to rest within
+  // their limits, then a quick stop at rest that latches; otherwise as estop().
   void stop(const std::string& reason = "operator stop");
   void estop(const std::string& reason = "emergency stop");
+  // The operator's jog command, -1..1 of the jog speed (the lower drive's
+  // limits.jog_speed_m_s): from Armed it starts a jog of both trolleys together (spacing kept),
+  // ramp-limited to the lower acceleration limit and shaped with set_shaper()'s impulses; 0
+  // brings them to a shaped stop and back to Armed. A non-zero command must be repeated within
+  // jog_heartbeat_ms, or the jog comes to a shaped stop (jog_timeout). Refused (an event) unless
+  // allowed(Command::Jog). `opt` counts when the call starts a jog run. The run's outcome
+  // reaches the observer's on_run_done.
+  void jog(double command, const JogOptions& opt = {});
+  // The same, with the run's outcome as a future (for a scripted jog): ready when the run this
+  // call starts (or continues) ends, or at once when refused.
+  std::future<RunSummary> start_jog(double command, const JogOptions& opt = {});
+  // The impulses that shape jogs and operator stops (the crane config's designed shaper);
+  // default unshaped (a plain ramp stop). Takes effect from the next jog or stop.
+  void set_shaper(const Shaper& s);
   // Both drives through 0x00, 0x80 (rising edge), 0x00, one step per cycle; the latch clears
   // only when both drives' status words then show neither fault nor quick stop active nor
   // operation enabled. Needs both links up; refused while armed or moving.

@@ -24,6 +24,23 @@
 //                      └ drive in fault / quick   └ stop, fault, link loss, log failure,
 //                        stop active on connect     foreign master (also from Arming)
 //
+// Jogs and the operator's shaped stop (every other stop above stays the immediate quick stop,
+// also from these two states, and also when it comes during a shaped stop):
+//
+//   Armed ──jog(c ≠ 0)──▶ Jogging ──c = 0, shaped output at rest──▶ Armed (no latch)
+//     ▲                    │    │ no jog() for jog_heartbeat_ms while c ≠ 0
+//     │ at rest (no latch) ▼    ▼
+//     └──────────────── Decelerating ◀──operator Stop── Running (a move)
+//                           │ ▲──────operator Stop───── Jogging
+//                           │ at rest, after an operator Stop: quick stop of both, latched
+//                           └──────────────▶ Stopping ──▶ Stopped
+//
+// Jog and shaped stop feed a speed reference, ramp-limited to the tighter drive's acceleration
+// limit, through a RealtimeShaper per trolley (the same reference for both in a jog, so the
+// spacing holds; each trolley's own velocity in the stop of a move). A jog reference goes on
+// only where the shaped output can still come to rest inside both trolleys' travel limits;
+// a shaped stop of a move that could not is a quick stop instead.
+//
 // Each cycle (tick) the core asks for, per drive: at most one setpoint write (Armed, Running),
 // at most one control-word step (Arming, disarm, fault reset, quick stop repeats), and one
 // feedback read. A control step is taken only on feedback read after the previous step, so
@@ -39,6 +56,7 @@
 #include "dualcrane/drivers/controller.hpp"
 #include "dualcrane/drivers/run_log.hpp"
 #include "dualcrane/drivers/trolley_drive.hpp"
+#include "dualcrane/realtime_shaper.hpp"
 #include "dualcrane/swing_meter.hpp"
 
 namespace dualcrane::drivers {
@@ -95,7 +113,13 @@ class ControllerCore {
   // The run's outcome arrives as output().run_done (at once when refused, with violations).
   // `log_ok` = the shell opened the run log (or none is configured).
   void start(double now, MotionPlan plan);
+  // OperatorStop during a move or a jog is the shaped stop (see the diagram above).
   void stop(double now, StopReason reason, const std::string& why);
+  // The operator's jog command (DualDriveController::jog); refused in words (and an event)
+  // unless allowed(Command::Jog) and the command is finite.
+  Permission jog(double now, double command, const JogOptions& opt = {});
+  // The impulses for jogs and shaped stops (default unshaped); used from the next jog or stop.
+  void set_shaper(const Shaper& s);
   // The shell could not write the run log: both stop (log_failed) if a move is on.
   void log_failed(double now, const std::string& why);
 
@@ -107,6 +131,7 @@ class ControllerCore {
   Snapshot snapshot() const;
   ControllerState state() const { return state_; }
   bool stop_latched() const { return latched_; }
+  bool run_active() const { return run_active_; }  // a move or jog run whose outcome is due
   // Limits, plus the start against the drives' actual positions once both have answered.
   std::vector<Violation> violations_for(const MotionPlan& plan) const;
   // The current (or last) move's figures, as a run that ended now would report them.
@@ -179,6 +204,14 @@ class ControllerCore {
   void step_reset(double now);
   void log_row();
   void warn_late(double now, double lateness_s);
+  bool enabled() const;  // Armed, Running, Jogging, Decelerating: the drives follow setpoints
+  void begin_run(double now);
+  void begin_jog(double now, const JogOptions& opt);
+  bool begin_shaped_stop(double now, StopReason reason, const std::string& why);
+  void step_jog(double now);
+  void jog_at_rest(double now);
+  void build_shapers();
+  std::string travel_problem(const std::array<double, 2>& rest) const;
 
   DrivesConfig cfg_;
   std::array<DriveRt, 2> d_;
@@ -218,6 +251,23 @@ class ControllerCore {
   bool cycle_late_ = false;
   double last_late_warning_t_ = -1e9;
   std::string row_events_;
+  double last_tick_ = 0;  // when the latest cycle ran (the setpoints' instant)
+  std::array<double, 2> run_start_x_{};
+
+  // Jog and shaped stop: one ramp and one causal shaper per trolley, built when the shaper
+  // changes (never while stepping), reset at each jog or stop.
+  Shaper shaper_;
+  bool shapers_stale_ = true;
+  std::array<std::optional<RealtimeShaper>, 2> rt_;
+  std::array<std::optional<RampLimiter>, 2> ramp_;
+  std::array<double, 2> jog_base_x_{};  // setpoint = base + shaped position
+  std::array<double, 2> rest_x_{};      // predicted rest, for the snapshot
+  double jog_cmd_ = 0, jog_last_cmd_t_ = 0, jog_prev_t_ = 0;
+  bool jog_run_ = false;  // the active run is a jog session
+  bool jog_limited_ = false;
+  JogOptions jog_opt_;
+  double jog_rest_since_ = -1;        // the jog run's trolleys came to rest then (Armed, holding)
+  bool shaped_stop_latches_ = false;  // Decelerating ends in a latched quick stop at rest
 };
 
 }  // namespace dualcrane::drivers

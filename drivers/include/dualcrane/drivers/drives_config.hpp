@@ -35,6 +35,10 @@ struct DriveLimits {
   double max_speed_m_s = 1.0;
   double max_acceleration_m_s2 = 0.5;
   double tracking_error_limit_m = 0.05;  // |commanded - actual| above this stops both
+  // The speed a full jog command (1.0) asks of this trolley, 0 < X <= max_speed_m_s; none:
+  // max_speed_m_s. A tandem jog runs at the lower of the two drives' figures.
+  std::optional<double> jog_speed_m_s;
+  double jog_speed() const { return jog_speed_m_s.value_or(max_speed_m_s); }
 };
 
 // Where the controller reads this trolley's rope angle from the vertical (an inclinometer or
@@ -84,6 +88,9 @@ struct DrivesConfig {
   // A measured swing (rope angle minus its static equilibrium) beyond this stops both
   // (swing_limit); none: the swing is recorded, not supervised. 0 < X <= 45.
   std::optional<double> swing_limit_deg;
+  // A jog with no new jog command for this long (a lost input device, a released dead-man,
+  // a hung GUI) comes to a shaped stop. 10..10000, and at least two cycles.
+  double jog_heartbeat_ms = 500;
 
   double cycle_period_s() const { return cycle_period_ms * 1e-3; }
   double reply_timeout_s(int drive) const;
@@ -95,11 +102,12 @@ struct DrivesConfig {
 //
 // {
 //   "cycle_period_ms": 20, "missed_reply_cycles": 3, "spacing_error_limit_m": 0.05,
-//   "swing_limit_deg": 5,
+//   "swing_limit_deg": 5, "jog_heartbeat_ms": 500,
 //   "drives": [
 //     { "name": "trolley1", "transport": "tcp", "host": "127.0.0.1", "port": 1502, "unit_id": 1,
 //       "limits": { "travel_min_m": -1, "travel_max_m": 20, "max_speed_m_s": 1,
-//                   "max_acceleration_m_s2": 0.5, "tracking_error_limit_m": 0.05 },
+//                   "max_acceleration_m_s2": 0.5, "tracking_error_limit_m": 0.05,
+//                   "jog_speed_m_s": 0.5 },
 //       "sensor": { "unit_id": 1, "register": 12, "scale": 1e-6 },
 //       "registers": { "target_position": { "address": 2, "width": 32, "signed": true,
 //                                           "word_order": "high_first", "scale": 1e-6 } } },
