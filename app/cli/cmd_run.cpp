@@ -128,6 +128,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   // Simulated drives hang the config's crane (dualcrane-drivesim takes its own --plant).
   req.options.sim_plant.emplace();
   req.options.sim_plant->crane = c.crane;
+  req.options.shaper = shaper;  // an operator Stop mid-move decelerates through it
   req.make_plan = [&](const drv::Snapshot& s0) {
     const double x1 = a.x1 ? *a.x1 : s0.drives[0].actual_position_m;
     auto plan = drv::make_tandem_plan(shaped, x1, spacing, c.crane);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The supervised run shared by `run` and `calibrate`.
+// The supervised run shared by `run`, `calibrate` and `jog`.
 #include "cmd_run_session.hpp"
 
 #include <fcntl.h>
@@ -367,7 +367,8 @@ RunOutcome perform_run(const RunRequest& r) {
           const auto st = ctl.snapshot().state;
           return st != drv::ControllerState::Connecting && st != drv::ControllerState::Arming &&
                  st != drv::ControllerState::Armed && st != drv::ControllerState::Running &&
-                 st != drv::ControllerState::Stopping;
+                 st != drv::ControllerState::Stopping && st != drv::ControllerState::Jogging &&
+                 st != drv::ControllerState::Decelerating;
         },
         Clock::now() + cfg_ms(drives.stop_timeout_ms) + 1s, StopRequests::kIgnore);
   };
@@ -405,15 +406,18 @@ RunOutcome perform_run(const RunRequest& r) {
     return interrupted("before arming; the drives were not enabled");
   }
   const auto s0 = ctl.snapshot();
-  const drv::MotionPlan plan = r.make_plan(s0);
-  out.plan = plan;
-  if (r.print_plan) {
-    std::printf("plan:\n%s\n", plan.describe().c_str());
-    std::fflush(stdout);  // before the stderr lines that follow
-  }
-  // Everything is checked before the drives are even enabled.
-  if (auto v = ctl.check_plan(plan); !v.empty()) {
-    return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
+  std::optional<drv::MotionPlan> plan;
+  if (!r.driven) {
+    plan = r.make_plan(s0);
+    out.plan = plan;
+    if (r.print_plan) {
+      std::printf("plan:\n%s\n", plan->describe().c_str());
+      std::fflush(stdout);  // before the stderr lines that follow
+    }
+    // Everything is checked before the drives are even enabled.
+    if (auto v = ctl.check_plan(*plan); !v.empty()) {
+      return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
+    }
   }
   std::fprintf(stderr, "dualcrane %s: arming both drives\n", who);
   std::future<drv::CommandResult> armed;
@@ -442,16 +446,30 @@ RunOutcome perform_run(const RunRequest& r) {
   if (!ar.ok) return fail(kStoppedByFault, "arm_refused", ar.message);
 
   std::future<drv::RunSummary> run;
-  if (!stops.unless_stopped([&] { run = ctl.start(plan); })) {
+  const auto begun = Clock::now();
+  if (!stops.unless_stopped([&] { run = r.driven ? r.driven->begin(ctl) : ctl.start(*plan); })) {
     settle();
     return interrupted("before the move started; quick stop sent to both, nothing moved");
   }
   std::fprintf(stderr, "dualcrane %s: moving\n", who);
   // A stop request reaches the controller from the watcher at once; here the run's end is
-  // awaited (standstill of both confirmed), with the progress line redrawn meanwhile.
+  // awaited (standstill of both confirmed), with the progress line redrawn meanwhile (and a
+  // driven run's `during` called at its own period).
   const auto redraw = ::isatty(2) ? 100ms : 1000ms;
+  const auto slice =
+      r.driven ? std::min<Clock::duration>(
+                     redraw, std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(r.driven->during_period_s)))
+               : Clock::duration(redraw);
   std::optional<Clock::time_point> give_up;
-  while (!stops.wait_future(run, Clock::now() + redraw, StopRequests::kIgnore)) {
+  while (!stops.wait_future(run, Clock::now() + slice, StopRequests::kIgnore)) {
+    if (r.driven) {
+      // Serialised with the signal watcher: no jog command overtakes a stop request.
+      const double elapsed = std::chrono::duration<double>(Clock::now() - begun).count();
+      if (!stops.unless_stopped([&] { r.driven->during(ctl, elapsed, false); })) {
+        r.driven->during(ctl, elapsed, true);
+      }
+    }
     if (!stops.signal()) {
       progress.show(ctl.snapshot());
       continue;

@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "dualcrane/drivers/controller.hpp"
 
-// One supervised run on the two drives, shared by `run` and `calibrate`: stop requests from
+// One supervised run on the two drives, shared by `run`, `calibrate` and `jog`: stop requests from
 // signals, connect, the first reading (the plan starts where the trolleys stand), the limit
 // check, arm, the move with its progress line, and disarm after a completed move. Whatever ends
 // it stops both trolleys first (see the signal notes in cmd_run_session.cpp).
@@ -23,6 +23,18 @@ struct RunRequest {
   // Builds the plan from the first reading of both drives (where they stand). May throw
   // InputError, which ends the run before arming.
   std::function<drivers::MotionPlan(const drivers::Snapshot&)> make_plan;
+  // Instead of a planned move (make_plan is then not called): a run the caller drives itself,
+  // a scripted jog. `begin` is called once both drives are armed and returns the run's outcome;
+  // `during` then runs on the waiting thread every `during_period_s` until that outcome is
+  // ready, with the time since `begin` and whether a stop was requested (the stop itself has
+  // gone to the controller already: `during` must send no further motion then).
+  struct DrivenRun {
+    std::function<std::future<drivers::RunSummary>(drivers::DualDriveController&)> begin;
+    std::function<void(drivers::DualDriveController&, double elapsed_s, bool stop_requested)>
+        during;
+    double during_period_s = 0.05;
+  };
+  std::optional<DrivenRun> driven;
   bool print_plan = true;   // the plan on stdout before arming
   bool progress = true;     // the progress line on stderr
   std::string who = "run";  // "dualcrane <who>:" prefixes the stderr lines

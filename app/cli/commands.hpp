@@ -24,9 +24,10 @@ void add_sweep_command(CLI::App& app, Context& ctx);
 void add_reproduce_command(CLI::App& app, Context& ctx);
 void add_identify_command(CLI::App& app, Context& ctx);  // swing from a run log
 void add_design_command(CLI::App& app, Context& ctx);
-void add_run_command(CLI::App& app, Context& ctx);    // drive layer, cmd_run.cpp
-void add_reset_command(CLI::App& app, Context& ctx);  // drive layer, cmd_run_reset.cpp
+void add_run_command(CLI::App& app, Context& ctx);        // drive layer, cmd_run.cpp
+void add_reset_command(CLI::App& app, Context& ctx);      // drive layer, cmd_run_reset.cpp
 void add_calibrate_command(CLI::App& app, Context& ctx);  // drive layer, cmd_run_calibrate.cpp
+void add_jog_command(CLI::App& app, Context& ctx);        // drive layer, cmd_run_jog.cpp
 
 // One JSON object on stdout, pretty-printed, newline-terminated.
 void print_json(const nlohmann::json& j);

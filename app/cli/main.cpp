@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add_run_command(app, ctx);
   add_reset_command(app, ctx);
   add_calibrate_command(app, ctx);
+  add_jog_command(app, ctx);
 #endif
 
   try {

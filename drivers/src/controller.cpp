@@ -50,6 +50,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
       : core(std::move(c)), cfg(core.config()), opt(std::move(o)) {
     period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double, std::milli>(cfg.cycle_period_ms));
+    if (opt.shaper) core.set_shaper(*opt.shaper);
     snap = core.snapshot();
   }
 

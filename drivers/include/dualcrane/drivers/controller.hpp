@@ -209,6 +209,8 @@ struct ControllerOptions {
   // machine cannot delay a cycle; 0 = normal scheduling. Needs CAP_SYS_NICE; when refused the
   // controller runs normally and says so in a warning event.
   int realtime_priority = 0;
+  // The impulses that shape jogs and the operator's Stop (see set_shaper); none: unshaped.
+  std::optional<Shaper> shaper;
 };
 
 class DualDriveController {

@@ -1,0 +1,275 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// dualcrane jog: a scripted operator jogging both trolleys (tests, training, commissioning).
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cmd_run_session.hpp"
+#include "common.hpp"
+#include "dualcrane/drivers/controller.hpp"
+#include "dualcrane/files.hpp"
+#include "dualcrane/messages.hpp"
+#include "dualcrane/scenario.hpp"
+
+namespace dualcrane::cli {
+namespace {
+
+namespace drv = dualcrane::drivers;
+
+struct JogArgs {
+  ConfigOptions config;
+  std::string drives;
+  std::string script;
+  std::string log;
+  bool unshaped = false;
+};
+
+struct ScriptRow {
+  double t_s = 0;
+  double command = 0;
+};
+
+constexpr std::size_t kMaxScriptBytes = 1 << 20;
+constexpr double kMaxScriptSeconds = 3600;
+// Heartbeat of the held command: well inside any allowed jog_heartbeat_ms (>= 2 cycles, 10 ms).
+constexpr double kRepeat_s = 0.05;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  const auto e = s.find_last_not_of(" \t\r");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+[[noreturn]] void bad_row(const std::string& path, int line, const std::string& field,
+                          const std::string& value, const std::string& allowed) {
+  throw InputError("--script", path + ":" + std::to_string(line) + ": " + field + " = " + value +
+                                   " is out of range (allowed: " + allowed + ")");
+}
+
+double number_field(const std::string& path, int line, const std::string& field,
+                    const std::string& text) {
+  const std::string t = trim(text);
+  std::size_t used = 0;
+  double v = NAN;
+  try {
+    v = std::stod(t, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (t.empty() || used != t.size() || !std::isfinite(v)) {
+    bad_row(path, line, field, "\"" + t + "\"", "a finite number");
+  }
+  return v;
+}
+
+// `t_s,command` rows, times from the arm ascending from 0, commands in [-1, 1]; blank lines and
+// `#` comments skipped, an optional `t_s,command` header first.
+std::vector<ScriptRow> read_script(const std::string& path) {
+  const std::string text = read_regular_file(path, kMaxScriptBytes, "--script", "jog script");
+  std::istringstream in(text);
+  std::vector<ScriptRow> rows;
+  std::string raw;
+  int line = 0;
+  bool any_jog = false;
+  while (std::getline(in, raw)) {
+    ++line;
+    const std::string l = trim(raw);
+    if (l.empty() || l.front() == '#') continue;
+    if (rows.empty() && l == "t_s,command") continue;
+    const auto comma = l.find(',');
+    if (comma == std::string::npos || l.find(',', comma + 1) != std::string::npos) {
+      throw InputError("--script", path + ":" + std::to_string(line) +
+                                       ": expected two fields t_s,command, got \"" + l + "\"");
+    }
+    ScriptRow r;
+    r.t_s = number_field(path, line, "t_s", l.substr(0, comma));
+    r.command = number_field(path, line, "command", l.substr(comma + 1));
+    const double after = rows.empty() ? 0.0 : rows.back().t_s;
+    if (r.t_s < after || r.t_s > kMaxScriptSeconds) {
+      bad_row(path, line, "t_s", number_text(r.t_s),
+              (rows.empty() ? std::string(">= 0") : ">= the previous row's " + number_text(after)) +
+                  " and <= " + number_text(kMaxScriptSeconds) + " s");
+    }
+    if (r.command < -1 || r.command > 1) {
+      bad_row(path, line, "command", number_text(r.command), "-1 <= command <= 1");
+    }
+    any_jog = any_jog || r.command != 0;
+    rows.push_back(r);
+  }
+  if (!any_jog) {
+    throw InputError("--script", path + ": no row commands a jog (every command is 0 or none)");
+  }
+  return rows;
+}
+
+// The run keeps recording at rest for the longest stretch of 0 the script holds (the last
+// row's time ends the trailing one), so a pause between presses continues the run and the
+// trailing rest is measured.
+double hold_from(const std::vector<ScriptRow>& rows) {
+  double hold = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].command != 0) continue;
+    const double until = i + 1 < rows.size() ? rows[i + 1].t_s : rows.back().t_s;
+    hold = std::max(hold, until - rows[i].t_s);
+  }
+  return hold;
+}
+
+// Plays the script on the waiting thread: the command due at each instant, repeated every
+// kRepeat_s while non-zero (the heartbeat of a held key), 0 once the script has ended. The
+// first non-zero row starts the jog run; its outcome is forwarded to the run's future.
+class Player {
+ public:
+  Player(std::vector<ScriptRow> rows, drv::JogOptions opt) : rows_(std::move(rows)), opt_(opt) {}
+
+  std::future<drv::RunSummary> begin() { return outcome_.get_future(); }
+
+  void during(drv::DualDriveController& ctl, double t, bool stopping) {
+    if (done_) return;
+    if (started_ && run_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      done_ = true;
+      outcome_.set_value(run_.get());
+      return;
+    }
+    if (stopping) {
+      if (!started_) {
+        // Stopped before the first press: nothing moved, and nothing will.
+        done_ = true;
+        drv::RunSummary s;
+        s.stop_reason = drv::StopReason::OperatorStop;
+        s.stop_message = "stopped before the script's first jog; nothing moved";
+        outcome_.set_value(s);
+      }
+      return;
+    }
+    const bool ended = t > rows_.back().t_s;
+    double c = 0;
+    for (const auto& r : rows_) {
+      if (r.t_s <= t) c = r.command;
+    }
+    if (ended) c = 0;
+    if (!started_) {
+      if (c == 0) return;
+      started_ = true;
+      run_ = ctl.start_jog(c, opt_);
+    } else if (c != 0 || last_ != 0) {
+      ctl.jog(c);  // the held command again (heartbeat), or its release once
+    }
+    last_ = c;
+  }
+
+ private:
+  std::vector<ScriptRow> rows_;
+  drv::JogOptions opt_;
+  std::promise<drv::RunSummary> outcome_;
+  std::future<drv::RunSummary> run_;
+  bool started_ = false, done_ = false;
+  double last_ = 0;
+};
+
+nlohmann::json opt_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+void jog_command(const JogArgs& a, Context& ctx) {
+  ignore_broken_pipes();
+  const Config c = load_with_overrides(a.config);
+  const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
+  const std::vector<ScriptRow> rows = read_script(a.script);
+  double design_period = 0;
+  const Shaper shaper = a.unshaped ? Shaper{} : design_for(c, &design_period);
+  const bool json = a.config.json;
+  const drv::JogOptions opt{hold_from(rows)};
+  if (!json) {
+    std::printf(
+        "jog: %zu script rows over %.3f s, shaper %s (%zu impulses, %.3f s), records "
+        "%.3f s at rest\n",
+        rows.size(), rows.back().t_s, to_string(shaper.type), shaper.impulses.size(),
+        shaper.duration(), opt.hold_s);
+    std::fflush(stdout);
+  }
+
+  RunRequest req;
+  req.drives = drives;
+  req.inputs = {a.config.path, a.drives, a.script};
+  req.log = a.log;
+  req.print_plan = false;
+  req.progress = !json;
+  req.who = "jog";
+  req.options.sim_plant.emplace();
+  req.options.sim_plant->crane = c.crane;
+  auto player = std::make_shared<Player>(rows, opt);
+  RunRequest::DrivenRun driven;
+  driven.during_period_s = kRepeat_s;
+  req.options.shaper = shaper;
+  driven.begin = [player](drv::DualDriveController&) { return player->begin(); };
+  driven.during = [player](drv::DualDriveController& ctl, double t, bool stopping) {
+    player->during(ctl, t, stopping);
+  };
+  req.driven = driven;
+  const RunOutcome o = perform_run(req);
+  const drv::RunSummary& s = o.summary;
+  const std::string reason = o.completed ? "none" : o.reason;
+  if (json) {
+    print_json(
+        {{"completed", o.completed},
+         {"stop_reason", o.completed ? nlohmann::json(nullptr) : nlohmann::json(reason)},
+         {"stop_message", o.completed ? std::string() : o.message},
+         {"travel_m", s.travel_m},
+         {"duration_s", s.duration_s},
+         {"max_swing_deg", opt_json(s.max_swing_deg)},
+         {"residual_swing_deg", opt_json(s.residual_swing_deg)},
+         {"residual_window_s", s.residual_window_s},
+         {"shaper", to_string(shaper.type)},
+         {"log", s.log_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.log_path)}});
+  } else if (o.run_finished) {
+    if (o.completed) {
+      std::printf("completed: trolley 1 travelled %.4f m in %.3f s\n", s.travel_m, s.duration_s);
+    } else {
+      std::printf("STOPPED (%s): %s\n", reason.c_str(), o.message.c_str());
+    }
+    if (s.max_swing_deg) {
+      std::printf("measured swing: max %s deg", figure_text(*s.max_swing_deg, 3).c_str());
+      if (s.residual_swing_deg) {
+        std::printf(", residual %s deg over the %s s after the trolleys stopped",
+                    figure_text(*s.residual_swing_deg, 3).c_str(),
+                    figure_text(s.residual_window_s, 3).c_str());
+      }
+      std::printf("\n");
+    }
+    if (!s.log_path.empty()) std::printf("run log: %s\n", s.log_path.c_str());
+  }
+  std::fflush(stdout);
+  ctx.exit_code = o.exit_code;
+}
+
+}  // namespace
+
+void add_jog_command(CLI::App& app, Context& ctx) {
+  auto a = std::make_shared<JogArgs>();
+  auto* cmd = app.add_subcommand(
+      "jog",
+      "Jog both trolleys together as a scripted operator would: each command of the script "
+      "(-1..1 of the jog speed) ramp-limited and input-shaped in real time, a release a shaped "
+      "stop. Exit 0 completed, 2 bad input, 3 stopped.");
+  add_config_options(cmd, a->config);
+  cmd->add_option("--drives", a->drives, "Drives file (JSON), as for `dualcrane run`")->required();
+  cmd->add_option("--script", a->script,
+                  "CSV of `t_s,command` rows: from t_s seconds after arming, the command in "
+                  "[-1, 1] (0 = released); times ascending from 0. The script ends at its last "
+                  "row with a release; the run records the swing at rest for the longest "
+                  "stretch of 0 in the script")
+      ->required();
+  cmd->add_flag("--unshaped", a->unshaped,
+                "Ramp-limited only, no shaper (for comparison with the config's shaper)");
+  cmd->add_option("--log", a->log, "Run log CSV, one row per cycle (as for `dualcrane run`)");
+  cmd->callback([a, &ctx] { jog_command(*a, ctx); });
+}
+
+}  // namespace dualcrane::cli
