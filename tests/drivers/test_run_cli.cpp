@@ -496,14 +496,18 @@ TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
   run.signal(sig);
   const auto r = run.wait(20000);
   ASSERT_TRUE(r) << strsignal(sig) << ": still running 20 s later\n" << run.err();
-  // Quick stop from 0.5 m/s takes ~0.2 s; the rest is margin for a loaded machine.
-  EXPECT_LE(seconds(t_signal, run.exited_at()), 2.0);
+  // A signal is the operator's stop, shaped (docs/stops.md): from 0.5 m/s the ramp at 2 m/s^2
+  // (0.25 s) through the config's ZV shaper (T/2 = 0.74 s), then the quick stop at rest; the
+  // rest is margin for a loaded machine.
+  EXPECT_LE(seconds(t_signal, run.exited_at()), 3.0);
   EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
   EXPECT_EQ(r->exit_code, 3) << r->err;
   // Standstill was confirmed before the process ended, and the simulator agrees.
   expect_quick_stopped_by_the_master(probe);
   const auto d1 = probe.read(1);
-  EXPECT_LT(d1.x_m, x1_moving + 0.2) << "trolley 1 went on after the signal";
+  // It goes on by v^2 / 2a + v x (the shaper's mean delay, T/4) = 0.06 + 0.18 m, plus the
+  // distance covered between the reading and the signal.
+  EXPECT_LT(d1.x_m, x1_moving + 0.35) << "trolley 1 went on after the signal";
   EXPECT_LT(d1.x_m, 2.5) << "the move was not stopped";
   // The summary is printed.
   const auto j = parse_summary(r->out);
