@@ -41,9 +41,9 @@
 // only where the shaped output can still come to rest inside both trolleys' travel limits;
 // a shaped stop of a move that could not is a quick stop instead.
 //
-// Each cycle (tick) the core asks for, per drive: at most one setpoint write (Armed, Running),
-// at most one control-word step (Arming, disarm, fault reset, quick stop repeats), and one
-// feedback read. A control step is taken only on feedback read after the previous step, so
+// Each cycle (tick) the core asks for, per drive: at most one setpoint write (Armed, Running,
+// Jogging, Decelerating), at most one control-word step (Arming, disarm, fault reset, quick
+// stop repeats), and one feedback read. A control step is taken only on feedback read after the previous step, so
 // the enable sequence can be cancelled between any two steps and nothing moves after a stop.
 #include <array>
 #include <cstdint>
