@@ -172,6 +172,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   // Simulated drives hang the config's crane (dualcrane-drivesim takes its own --plant).
   req.options.sim_plant.emplace();
   req.options.sim_plant->crane = c.crane;
+  req.options.shaper = shaper;  // an operator Stop mid-move decelerates through it
   req.make_plan = [&](const drv::Snapshot& s0) {
     return make_plan({s0.drives[0].actual_position_m, s0.drives[1].actual_position_m});
   };

@@ -194,6 +194,11 @@ void read_limits(Obj& d, DriveLimits& l) {
   o.number("max_speed_m_s", l.max_speed_m_s, ranges::kMaxSpeedMS);
   o.number("max_acceleration_m_s2", l.max_acceleration_m_s2, ranges::kMaxAccelerationMS2);
   o.number("tracking_error_limit_m", l.tracking_error_limit_m, ranges::kTrackingErrorLimitM);
+  if (o.has("jog_speed_m_s")) {
+    double v = 0;
+    o.number("jog_speed_m_s", v, ranges::kJogSpeedMS);
+    l.jog_speed_m_s = v;
+  }
   o.finish();  // travel_min_m < travel_max_m is one of validate()'s rules across fields
 }
 
@@ -380,6 +385,7 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
     top.number("swing_limit_deg", limit, ranges::kSwingLimitDeg);
     c.swing_limit_deg = limit;
   }
+  top.number("jog_heartbeat_ms", c.jog_heartbeat_ms, ranges::kJogHeartbeatMs);
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
   const json& arr = top.raw("drives");
   if (!arr.is_array() || arr.size() != 2) {
@@ -409,6 +415,7 @@ std::string to_json_text(const DrivesConfig& c) {
   top["settle_timeout_ms"] = c.settle_timeout_ms;
   top["standstill_speed_m_s"] = c.standstill_speed_m_s;
   if (c.swing_limit_deg) top["swing_limit_deg"] = *c.swing_limit_deg;
+  top["jog_heartbeat_ms"] = c.jog_heartbeat_ms;
   json arr = json::array();
   for (const auto& d : c.drives) {
     json o;
@@ -434,6 +441,7 @@ std::string to_json_text(const DrivesConfig& c) {
                    {"max_speed_m_s", d.limits.max_speed_m_s},
                    {"max_acceleration_m_s2", d.limits.max_acceleration_m_s2},
                    {"tracking_error_limit_m", d.limits.tracking_error_limit_m}};
+    if (d.limits.jog_speed_m_s) o["limits"]["jog_speed_m_s"] = *d.limits.jog_speed_m_s;
     json regs;
     for (const auto& [name, f] : d.registers.fields()) regs[name] = field_json(f);
     if (!d.registers.comm_timeout) regs["comm_timeout"] = nullptr;
@@ -515,12 +523,23 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
                          const std::string& allowed) {
     out.push_back({field, out_of_range_text(field, v, unit, allowed)});
   };
+  // A heartbeat shorter than two cycles would stop a jog between two commands on time.
+  if (!(c.jog_heartbeat_ms >= std::max(10.0, 2 * c.cycle_period_ms) &&
+        c.jog_heartbeat_ms <= 10000)) {
+    range("jog_heartbeat_ms", c.jog_heartbeat_ms, "ms",
+          ">= max(10 ms, 2 x cycle_period_ms) = " +
+              number_text(std::max(10.0, 2 * c.cycle_period_ms), "ms") + " and <= 10000 ms");
+  }
   for (int i = 0; i < 2; ++i) {
     const auto& d = c.drives[static_cast<std::size_t>(i)];
     const std::string p = "drives[" + std::to_string(i) + "]";
     if (!(d.limits.travel_min_m < d.limits.travel_max_m)) {
       range(p + ".limits.travel_max_m", d.limits.travel_max_m, "m",
             "> travel_min_m = " + number_text(d.limits.travel_min_m, "m"));
+    }
+    if (!(d.limits.jog_speed() > 0 && d.limits.jog_speed() <= d.limits.max_speed_m_s)) {
+      range(p + ".limits.jog_speed_m_s", d.limits.jog_speed(), "m/s",
+            "> 0 and <= max_speed_m_s = " + number_text(d.limits.max_speed_m_s, "m/s"));
     }
     // The watchdog must outlast the missed-reply budget, or the drive would trip itself before
     // the controller had decided anything.
@@ -608,6 +627,7 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
   check("settle_timeout_ms", c.settle_timeout_ms, rg::kSettleTimeoutMs);
   check("standstill_speed_m_s", c.standstill_speed_m_s, rg::kStandstillSpeedMS);
   if (c.swing_limit_deg) check("swing_limit_deg", *c.swing_limit_deg, rg::kSwingLimitDeg);
+  check("jog_heartbeat_ms", c.jog_heartbeat_ms, rg::kJogHeartbeatMs);
   for (std::size_t i = 0; i < 2; ++i) {
     const DriveConfig& d = c.drives[i];
     const std::string p = "drives[" + std::to_string(i) + "].";
@@ -622,6 +642,7 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
     check(p + "limits.max_speed_m_s", l.max_speed_m_s, rg::kMaxSpeedMS);
     check(p + "limits.max_acceleration_m_s2", l.max_acceleration_m_s2, rg::kMaxAccelerationMS2);
     check(p + "limits.tracking_error_limit_m", l.tracking_error_limit_m, rg::kTrackingErrorLimitM);
+    if (l.jog_speed_m_s) check(p + "limits.jog_speed_m_s", *l.jog_speed_m_s, rg::kJogSpeedMS);
     if (d.transport == Transport::Sim) {
       const SimDriveParams& s = d.sim;
       check(p + "sim.initial_position_m", s.initial_position_m, rg::kSimPositionM);

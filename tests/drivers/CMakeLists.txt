@@ -10,8 +10,8 @@ set(_defs DUALCRANE_DRIVES_DIR="${PROJECT_SOURCE_DIR}/resources/drives")
 add_executable(test_drivers
   test_cia402.cpp test_codec.cpp test_register_map.cpp test_drives_config.cpp
   test_drive_model.cpp test_motion_plan.cpp test_motion_target.cpp test_controller_core.cpp
-  test_plan_hold.cpp
-  test_simulated_crane.cpp test_server_limits.cpp test_calibration.cpp test_support.cpp
+  test_plan_hold.cpp test_simulated_crane.cpp test_jog.cpp test_server_limits.cpp
+  test_calibration.cpp test_support.cpp
   process.cpp)
 target_link_libraries(test_drivers PRIVATE dualcrane_drivers GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_drivers PRIVATE ${_defs})
@@ -40,7 +40,7 @@ gtest_discover_tests(test_drivers_libmodbus DISCOVERY_MODE PRE_TEST PROPERTIES L
 
 # The executables as black boxes (exit codes, JSON summary, fault flags); links no library.
 if(TARGET dualcrane AND TARGET dualcrane-drivesim)
-  add_executable(test_drivers_cli test_run_cli.cpp process.cpp)
+  add_executable(test_drivers_cli test_run_cli.cpp test_jog_cli.cpp process.cpp)
   target_link_libraries(test_drivers_cli PRIVATE GTest::gtest GTest::gtest_main
                                                  nlohmann_json::nlohmann_json)
   target_compile_definitions(test_drivers_cli PRIVATE ${_defs}
