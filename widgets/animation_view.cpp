@@ -16,6 +16,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "dualcrane/linkage.hpp"
 #include "theme.hpp"
 
 namespace dualcrane {
@@ -287,17 +288,21 @@ AnimationView::Pose AnimationView::poseAt(const Track& tr, double t) const {
           mix(a.th3, b.th3), mix(a.px, b.px), mix(a.py, b.py)};
 }
 
-// Without runs the rig is shown hanging at rest, so the parameters can be checked by eye.
+// Without runs the rig is shown hanging at rest, so the parameters can be checked by eye. The
+// pose is the core linkage's static equilibrium, so the picture and the physics share one rule.
 std::optional<AnimationView::Pose> AnimationView::restPose() const {
   const CraneParams& c = crane_;
-  const double s = (c.trolley_spacing - 2.0 * c.attachment_half_span) / (2.0 * c.rope_length);
-  if (!(c.rope_length > 0.0) || !(std::abs(s) < 1.0)) return std::nullopt;
+  if (!(c.rope_length > 0.0)) return std::nullopt;
+  const Angles a = Linkage::equilibrium(c);
+  if (!std::isfinite(a.theta1)) return std::nullopt;  // the ropes cannot reach: no assembly
+  const Point pc = payload_centre(c, 0.0, c.trolley_spacing, a);
   Pose q;
   q.x2 = c.trolley_spacing;
-  q.th1 = std::asin(s);
-  q.th2 = -q.th1;
-  q.px = 0.5 * c.trolley_spacing;
-  q.py = c.rope_length * std::cos(q.th1) + c.com_offset;
+  q.th1 = a.theta1;
+  q.th2 = a.theta2;
+  q.th3 = a.theta3;
+  q.px = pc.x;
+  q.py = pc.y;
   return q;
 }
 
