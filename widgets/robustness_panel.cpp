@@ -5,6 +5,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -120,8 +121,9 @@ QCPColorGradient colourMap() {
 }  // namespace
 
 RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
-  auto* sweepBox = new QGroupBox(tr("Sweep (plant errors, design fixed at nominal)"), this);
-  auto* form = new QFormLayout(sweepBox);
+  sweepBox_ = new QGroupBox(this);
+  form_ = new QFormLayout(sweepBox_);
+  auto* form = form_;
   buildAxisControls(ax1_, 3, 41);
   buildAxisControls(ax2_, 0, 21);
   ax1_.param->setObjectName("param1");
@@ -133,45 +135,48 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
     row->setContentsMargins(0, 0, 0, 0);
     auto* span = new QHBoxLayout;
     span->addWidget(ax.from, 1);
-    span->addWidget(new QLabel(tr("to"), this));
+    auto* to = new QLabel(this);
+    span->addWidget(to);
+    wordLabels_.push_back({to, QT_TR_NOOP("to")});
     span->addWidget(ax.to, 1);
     row->addLayout(span, 0, 0);
     auto* steps = new QHBoxLayout;
-    steps->addWidget(new QLabel(tr("steps"), this));
+    auto* stepsLabel = new QLabel(this);
+    steps->addWidget(stepsLabel);
+    wordLabels_.push_back({stepsLabel, QT_TR_NOOP("steps")});
     steps->addWidget(ax.steps);
     steps->addStretch(1);
     row->addLayout(steps, 1, 0);
     return row;
   };
-  form->addRow(tr("Parameter"), ax1_.param);
-  form->addRow(tr("Range"), rangeRow(ax1_));
-  twoD_ = new QCheckBox(tr("Second parameter (2-D map)"), this);
+  range1_ = rangeRow(ax1_);
+  range2_ = rangeRow(ax2_);
+  form->addRow(QString(), ax1_.param);
+  form->addRow(QString(), range1_);
+  twoD_ = new QCheckBox(this);
   twoD_->setObjectName("twoD");
   form->addRow(twoD_);
-  form->addRow(tr("Parameter 2"), ax2_.param);
-  form->addRow(tr("Range 2"), rangeRow(ax2_));
+  form->addRow(QString(), ax2_.param);
+  form->addRow(QString(), range2_);
 
   metric_ = new QComboBox(this);
   metric_->setObjectName("metric");
-  for (const MetricInfo& m : kMetrics) {
-    metric_->addItem(QStringLiteral("%1 [%2]").arg(tr(m.label), QString::fromUtf8(m.unit)),
-                     QString::fromLatin1(m.key));
-  }
+  for (const MetricInfo& m : kMetrics) metric_->addItem(QString(), QString::fromLatin1(m.key));
   metric_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   metric_->setMinimumContentsLength(12);
-  form->addRow(tr("Metric"), metric_);
+  form->addRow(QString(), metric_);
   shaper_ = new QComboBox(this);
   shaper_->setObjectName("shaper");
-  shaper_->addItem(tr("All shapers (1-D)"), -1);
-  shaper_->addItem(shaperName(ShaperType::Unshaped), static_cast<int>(ShaperType::Unshaped));
-  for (ShaperType t : all_shaper_types()) shaper_->addItem(shaperName(t), static_cast<int>(t));
+  shaper_->addItem(QString(), -1);
+  shaper_->addItem(QString(), static_cast<int>(ShaperType::Unshaped));
+  for (ShaperType t : all_shaper_types()) shaper_->addItem(QString(), static_cast<int>(t));
   shaper_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   shaper_->setMinimumContentsLength(12);
-  form->addRow(tr("Shaper"), shaper_);
+  form->addRow(QString(), shaper_);
 
-  runButton_ = new QPushButton(tr("Run sweep"), this);
+  runButton_ = new QPushButton(this);
   runButton_->setObjectName("runButton");
-  cancelButton_ = new QPushButton(tr("Cancel"), this);
+  cancelButton_ = new QPushButton(this);
   cancelButton_->setObjectName("cancelButton");
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 100);
@@ -179,15 +184,12 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  live_ = new QCheckBox(tr("Live"), this);
+  live_ = new QCheckBox(this);
   live_->setObjectName("live");
   live_->setChecked(true);
-  live_->setToolTip(
-      tr("Recompute with every edit of the case or the sweep: a coarse grid "
-         "at once, the full grid when you pause"));
-  exportCsvButton_ = new QPushButton(tr("Export CSV…"), this);
+  exportCsvButton_ = new QPushButton(this);
   exportCsvButton_->setObjectName("exportCsvButton");
-  exportImageButton_ = new QPushButton(tr("Export image…"), this);
+  exportImageButton_ = new QPushButton(this);
   exportImageButton_->setObjectName("exportImageButton");
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(live_);
@@ -210,8 +212,8 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   plot2_ = new QCustomPlot(this);
   plot1_->setObjectName("sweepPlot");
   plot2_->setObjectName("mapPlot");
-  tabs_->addTab(plot1_, tr("1-D sweep"));
-  tabs_->addTab(plot2_, tr("2-D map"));
+  tabs_->addTab(plot1_, QString());
+  tabs_->addTab(plot2_, QString());
   setupPlots();
 
   // Run and its outcome on top, the plot under them with the height, the form last: beside
@@ -222,7 +224,7 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   lay->addWidget(status_);
   lay->addWidget(tabs_, 1);
   lay->addLayout(exports);
-  lay->addWidget(sweepBox, 0);
+  lay->addWidget(sweepBox_, 0);
 
   auto enable2 = [this](bool on) {
     for (QWidget* w : {static_cast<QWidget*>(ax2_.param), static_cast<QWidget*>(ax2_.from),
@@ -261,7 +263,63 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
     if (!path.isEmpty() && !exportImage(path, &error)) setStatus(error, true);
   });
   setBusy(false);
-  setStatus(tr("Choose what to sweep and press Run."));
+  retranslate();
+}
+
+void RobustnessPanel::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+// Every text the panel shows, in the current language: called once built and on every language
+// change, so nothing stays in the language the window started in.
+void RobustnessPanel::retranslate() {
+  sweepBox_->setTitle(tr("Sweep (plant errors, design fixed at nominal)"));
+  for (const auto& [label, word] : wordLabels_) label->setText(tr(word));
+  const auto rowLabel = [this](auto* field, const QString& text) {
+    if (auto* l = qobject_cast<QLabel*>(form_->labelForField(field))) l->setText(text);
+  };
+  rowLabel(ax1_.param, tr("Parameter"));
+  rowLabel(range1_, tr("Range"));
+  rowLabel(ax2_.param, tr("Parameter 2"));
+  rowLabel(range2_, tr("Range 2"));
+  rowLabel(metric_, tr("Metric"));
+  rowLabel(shaper_, tr("Shaper"));
+  twoD_->setText(tr("Second parameter (2-D map)"));
+  for (AxisControls* ax : {&ax1_, &ax2_}) {
+    for (int i = 0; i < ax->param->count(); ++i)
+      ax->param->setItemText(i, axisLabel(ax->param->itemData(i).toString()));
+  }
+  for (int i = 0; i < metric_->count(); ++i) {
+    const MetricInfo& m = kMetrics[i];
+    metric_->setItemText(i, QStringLiteral("%1 [%2]").arg(tr(m.label), QString::fromUtf8(m.unit)));
+  }
+  shaper_->setItemText(0, tr("All shapers (1-D)"));
+  for (int i = 1; i < shaper_->count(); ++i)
+    shaper_->setItemText(i, shaperName(static_cast<ShaperType>(shaper_->itemData(i).toInt())));
+  cancelButton_->setText(tr("Cancel"));
+  live_->setText(tr("Live"));
+  live_->setToolTip(
+      tr("Recompute with every edit of the case or the sweep: a coarse grid "
+         "at once, the full grid when you pause"));
+  exportCsvButton_->setText(tr("Export CSV…"));
+  exportImageButton_->setText(tr("Export image…"));
+  tabs_->setTabText(0, tr("1-D sweep"));
+  tabs_->setTabText(1, tr("2-D map"));
+  setBusy(running_);
+  if (last_) {
+    replot();  // titles, labels and the case stamp in the new words
+  } else {
+    setDefaultTitles();
+  }
+  // A status from before the change is in the old language: say it again in the new one. A
+  // live panel recomputes (its outcome reports in the new words); otherwise the prompt.
+  if (!running_ && live_->isChecked() && haveConfig_ && isVisible()) {
+    scheduleLive();
+  } else if (!running_) {
+    setStatus(last_ ? tr("Sweep shown; press Run to sweep again.")
+                    : tr("Choose what to sweep and press Run."));
+  }
 }
 
 RobustnessPanel::~RobustnessPanel() {
@@ -731,9 +789,10 @@ void RobustnessPanel::addStamp(QCustomPlot* plot, QCPTextElement*& stamp) {
 QString RobustnessPanel::axisLabel(const QString& path) const {
   const ParamInfo* info = find_param_info(path.mid(6).toStdString());
   if (!info) return path;
+  // The parameter table's label as the editors show it (param_table_tr.cpp marks them).
   return QStringLiteral("%1 %2 [%3]")
-      .arg(QString::fromStdString(info->label), QString::fromStdString(info->symbol),
-           QString::fromStdString(info->unit));
+      .arg(QCoreApplication::translate("dualcrane::ParamTable", info->label.c_str()),
+           QString::fromStdString(info->symbol), QString::fromStdString(info->unit));
 }
 
 QString RobustnessPanel::metricLabel() const {
@@ -765,8 +824,7 @@ void RobustnessPanel::setupPlots() {
     plot->plotLayout()->addElement(0, 0, title);
     (plot == plot1_ ? title1_ : title2_) = title;
   }
-  title1_->setText(twoLines(tr("Run a sweep to see how each shaper copes with plant errors")));
-  title2_->setText(twoLines(tr("Tick “Second parameter” and run a sweep for a 2-D map")));
+  setDefaultTitles();
   plot1_->legend->setVisible(false);
   plot1_->legend->setBrush(theme::kLegendBack);
   plot1_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
@@ -782,6 +840,11 @@ void RobustnessPanel::setupPlots() {
   plot2_->axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
   scale2_->setMarginGroup(QCP::msBottom | QCP::msTop, group);
   scale2_->setVisible(false);
+}
+
+void RobustnessPanel::setDefaultTitles() {
+  title1_->setText(twoLines(tr("Run a sweep to see how each shaper copes with plant errors")));
+  title2_->setText(twoLines(tr("Tick “Second parameter” and run a sweep for a 2-D map")));
 }
 
 bool RobustnessPanel::isMap(const Outcome& out) {

@@ -16,6 +16,9 @@
 
 class QCheckBox;
 class QComboBox;
+class QFormLayout;
+class QGridLayout;
+class QGroupBox;
 class QCPColorScale;
 class QCPTextElement;
 class QCustomPlot;
@@ -91,6 +94,7 @@ class RobustnessPanel : public QWidget {
 
  protected:
   void showEvent(QShowEvent* e) override;
+  void changeEvent(QEvent* e) override;
 
  private:
   struct Job {
@@ -135,10 +139,17 @@ class RobustnessPanel : public QWidget {
   void setBusy(bool busy);
   void setStatus(const QString& text, bool error = false);
   void setupPlots();
+  void setDefaultTitles();
+  void retranslate();
 
   Config config_;
   bool haveConfig_ = false;
   AxisControls ax1_, ax2_;
+  QGroupBox* sweepBox_ = nullptr;
+  QFormLayout* form_ = nullptr;
+  QGridLayout* range1_ = nullptr;
+  QGridLayout* range2_ = nullptr;
+  std::vector<std::pair<QLabel*, const char*>> wordLabels_;  // "to", "steps": retranslated
   QCheckBox* twoD_ = nullptr;
   QComboBox* metric_ = nullptr;
   QComboBox* shaper_ = nullptr;

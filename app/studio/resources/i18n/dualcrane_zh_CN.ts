@@ -2528,6 +2528,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>选择扫描内容并按“开始扫描”。</translation>
         </message>
         <message>
+            <source>Sweep shown; press Run to sweep again.</source>
+            <translation>已显示扫描结果；按“开始扫描”重新扫描。</translation>
+        </message>
+        <message>
             <source>The configuration changed: press Run to sweep it.</source>
             <translation>配置已更改：按“开始扫描”重新扫描。</translation>
         </message>
