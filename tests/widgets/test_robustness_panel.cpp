@@ -185,6 +185,10 @@ void TestRobustnessPanel::liveEditsGiveACoarseThenTheFullGrid() {
   p.setRefineDelay(50);
   p.show();
   QSignalSpy shown(&p, &RobustnessPanel::liveResultShown);
+  // What was on the plot at each signal: a later result may replace it before a check runs.
+  QVector<int> points;
+  connect(&p, &RobustnessPanel::liveResultShown, &p,
+          [&] { points << p.sweepPlot()->graph(0)->dataCount(); });
   QVERIFY(p.setAxis1("trolley_spacing", 4.5, 7.5, 21));
   p.setShaper(ShaperType::ZVD);
   dualcrane::Config c = paperCase();
@@ -193,9 +197,10 @@ void TestRobustnessPanel::liveEditsGiveACoarseThenTheFullGrid() {
   p.setConfig(c);
   QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1, 60000);
   QCOMPARE(shown.first().at(0).toBool(), false);  // the coarse pass comes first
-  QCOMPARE(p.sweepPlot()->graph(0)->dataCount(), RobustnessPanel::kCoarseSteps);
+  QCOMPARE(points.first(), RobustnessPanel::kCoarseSteps);
   QTRY_VERIFY_WITH_TIMEOUT(p.shownSweepRefined(), 60000);
   QCOMPARE(shown.last().at(0).toBool(), true);
+  QCOMPARE(points.last(), 21);
   QCOMPARE(p.sweepPlot()->graph(0)->dataCount(), 21);
   const QVector<double> lines = markerLines(p.sweepPlot());
   QVERIFY2(lines.contains(6.0) && lines.contains(6.5), "design and plant are both marked");
