@@ -738,27 +738,34 @@ bool RobustnessPanel::exportCsv(const QString& path, QString* error) const {
   const SweepResult& first = last_->results.front();
   std::string csv = "# dualcrane robustness sweep (design fixed at nominal)\n# case: " +
                     caseStamp(last_->config).toStdString() + "\n";
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on `"," + std::string` at -O3.
+  const auto field = [&csv](const std::string& text) {
+    csv += ',';
+    csv += text;
+  };
   csv += first.axis1.param;
-  if (first.axis2) csv += "," + first.axis2->param;
+  if (first.axis2) field(first.axis2->param);
   csv += ",shaper,ok";
-  for (const MetricInfo& m : kMetrics) {
-    csv += std::string(",") + m.key + "_" + (m.scale == 1e-3 ? "kN" : "deg");
-  }
+  for (const MetricInfo& m : kMetrics)
+    field(std::string(m.key) + (m.scale == 1e-3 ? "_kN" : "_deg"));
   csv += ",error\n";
   for (std::size_t k = 0; k < last_->results.size(); ++k) {
     const std::string shaper = to_string(last_->types[k]);
     for (const SweepPoint& pt : last_->results[k].points) {
       csv += number_text(pt.value1);
-      if (first.axis2) csv += "," + number_text(pt.value2);
-      csv += "," + shaper + (pt.ok ? ",1" : ",0");
+      if (first.axis2) field(number_text(pt.value2));
+      field(shaper);
+      field(pt.ok ? "1" : "0");
       const SimMetrics& m = pt.metrics;
       for (double v : {m.theta1_res * kDeg, m.theta1_max * kDeg, m.theta3_res * kDeg,
                        m.theta3_max * kDeg, m.tension_max * 1e-3, m.tension_min * 1e-3}) {
-        csv += "," + (pt.ok ? number_text(v) : std::string());
+        field(pt.ok ? number_text(v) : std::string());
       }
       std::string why = pt.error;
       std::replace(why.begin(), why.end(), '"', '\'');
-      csv += ",\"" + why + "\"\n";
+      csv += ",\"";
+      csv += why;
+      csv += "\"\n";
     }
   }
   try {
