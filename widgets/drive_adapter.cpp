@@ -28,7 +28,8 @@ constexpr int kMaxInbox = 20000;
 constexpr std::size_t kMaxEvents = 10000;
 
 bool moving(ControllerState s) {
-  return s == ControllerState::Running || s == ControllerState::Stopping;
+  return s == ControllerState::Running || s == ControllerState::Stopping ||
+         s == ControllerState::Jogging || s == ControllerState::Decelerating;
 }
 
 // What a simulated drive's model is made of: a model is kept (position, state, faults) for as
@@ -62,7 +63,7 @@ QString command_name(Command c) {
     case Command::FaultReset:
       return DriveAdapter::tr("Fault reset");
     case Command::Jog:
-      break;  // named by the studio's jog controls
+      return DriveAdapter::tr("Jog");
   }
   return {};
 }
@@ -322,6 +323,7 @@ bool DriveAdapter::ensureController() {
     return false;
   }
   controller_cfg_ = to_json_text(cfg_);
+  controller_->set_shaper(shaper_);
   controller_->set_observer(std::make_shared<Observer>(shared_, epoch));
   if (carry_latch_) {
     // estop() latches in every state, also with nothing connected: the next connect is
@@ -460,20 +462,46 @@ void DriveAdapter::start(const MotionPlan& plan) {
     const std::lock_guard lock(shared_->mu);
     shared_->samples.clear();
   }
-  if (!live_log_.isEmpty()) {
-    QDir().mkpath(log_dir_);
-    // Named when it starts, so two moves in one second still get a file each.
-    const QString stamp =
-        QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd'T'HH-mm-ss"));
-    QString name = QDir(log_dir_).filePath(stamp + QStringLiteral(".csv"));
-    for (int n = 2; QFileInfo::exists(name); ++n)
-      name = QDir(log_dir_).filePath(QStringLiteral("%1-%2.csv").arg(stamp).arg(n));
-    next_log_ = name;
-    emit message(tr("Run log: %1 (kept as %2 when the move ends)")
-                     .arg(QDir::toNativeSeparators(live_log_), QDir::toNativeSeparators(next_log_)),
-                 false);
-  }
+  nameRunLog();
   controller_->start(plan);
+}
+
+void DriveAdapter::nameRunLog() {
+  if (live_log_.isEmpty()) return;
+  QDir().mkpath(log_dir_);
+  // Named when it starts, so two moves in one second still get a file each.
+  const QString stamp =
+      QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd'T'HH-mm-ss"));
+  QString name = QDir(log_dir_).filePath(stamp + QStringLiteral(".csv"));
+  for (int n = 2; QFileInfo::exists(name); ++n)
+    name = QDir(log_dir_).filePath(QStringLiteral("%1-%2.csv").arg(stamp).arg(n));
+  next_log_ = name;
+  emit message(tr("Run log: %1 (kept as %2 when the move ends)")
+                   .arg(QDir::toNativeSeparators(live_log_), QDir::toNativeSeparators(next_log_)),
+               false);
+}
+
+void DriveAdapter::jog(double command) {
+  if (!controller_) {
+    emit message(tr("Jog refused: %1").arg(tr("no drives connected")), true);
+    return;
+  }
+  if (refuse(Command::Jog)) return;
+  // A jog from Armed opens a run (and its log), as a move does; the rest only steer it.
+  if (snapshot_.state == ControllerState::Armed && command != 0.0 && !jog_run_) {
+    jog_run_ = true;
+    {
+      const std::lock_guard lock(shared_->mu);
+      shared_->samples.clear();
+    }
+    nameRunLog();
+  }
+  controller_->jog(command);
+}
+
+void DriveAdapter::setShaper(const Shaper& shaper) {
+  shaper_ = shaper;
+  if (controller_) controller_->set_shaper(shaper_);
 }
 
 void DriveAdapter::stop() {
@@ -481,8 +509,13 @@ void DriveAdapter::stop() {
     emit message(tr("Stop: nothing connected, nothing to stop."), false);
     return;
   }
+  const ControllerState st = snapshot_.state;
   controller_->stop("operator stop (Stop button)");
-  emit message(tr("Stop: quick stop sent to both drives."), false);
+  const bool shaped = st == ControllerState::Running || st == ControllerState::Jogging ||
+                      st == ControllerState::Decelerating;
+  emit message(shaped ? tr("Stop: shaped stop of both trolleys to rest, then latched.")
+                      : tr("Stop: quick stop sent to both drives."),
+               false);
 }
 
 void DriveAdapter::emergencyStop() {
@@ -579,6 +612,7 @@ void DriveAdapter::commandDone(Command c, const CommandResult& r) {
 }
 
 void DriveAdapter::runDone(RunSummary s) {
+  jog_run_ = false;
   if (s.completed) {
     emit message(tr("Move completed: max tracking error %1 mm, max spacing error %2 mm, "
                     "%3 cycles (%4 late).")

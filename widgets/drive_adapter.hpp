@@ -16,6 +16,7 @@
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
+#include "dualcrane/shaper.hpp"
 
 namespace dualcrane {
 
@@ -92,6 +93,13 @@ class DriveAdapter : public QObject {
   // armed rig; nothing is latched).
   void disarm();
   void start(const dualcrane::drivers::MotionPlan& plan);
+  // The operator's jog command, -1..1 of the jog speed (DualDriveController::jog): from Armed
+  // it starts a jog run (logged like a move), while jogging it is the new command (repeat it
+  // within jog_heartbeat_ms), 0 = shaped stop. Refused in words unless the table allows it.
+  void jog(double command);
+  // The impulses that shape jogs and operator stops, kept for every controller built later.
+  void setShaper(const dualcrane::Shaper& shaper);
+  // A shaped stop to rest while a move or a jog is on (then latched), else a quick stop.
   void stop();
   // Quick stop of both trolleys and a latch that refuses arm() until faultReset(): callable
   // in any state (with nothing connected the latch holds for the next connect), never waits.
@@ -122,9 +130,12 @@ class DriveAdapter : public QObject {
   void commandDone(drivers::Command c, const drivers::CommandResult& r);
   void runDone(drivers::RunSummary s);
   bool refuse(drivers::Command c);  // says why and returns true when the table refuses it
+  void nameRunLog();                // where the run starting now is kept when it ends
 
   drivers::DrivesConfig cfg_;
   drivers::SimPlant plant_;
+  Shaper shaper_;         // for jogs and operator stops (default unshaped)
+  bool jog_run_ = false;  // a jog run was opened and has not ended yet
   std::shared_ptr<Shared> shared_;
   std::unique_ptr<drivers::DualDriveController> controller_;
   std::string controller_cfg_;  // to_json_text() of the settings controller_ was built with

@@ -38,8 +38,11 @@
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/plant.hpp"
+#include "dualcrane/scenario.hpp"
+#include "jog_panel.hpp"
 #include "number_text.hpp"
 #include "soft_modal.hpp"
+#include "target_panel.hpp"
 #include "theme.hpp"
 
 namespace dualcrane {
@@ -120,6 +123,28 @@ DriveConsole::DriveConsole(QWidget* parent)
   leftLay->setContentsMargins(0, 0, 0, 0);
   // What the operator acts on first; the settings (edited while disconnected) below.
   leftLay->addWidget(buildControls());
+  jog_ = new JogPanel(adapter_, this);
+  leftLay->addWidget(jog_);
+  connect(jog_, &JogPanel::jogCommand, this, &DriveConsole::jog);
+  connect(jog_, &JogPanel::logLine, this, &DriveConsole::appendLog);
+  connect(jog_, &JogPanel::refused, this,
+          [this](const QString& why) { appendLog(tr("Jog refused: %1.").arg(why), true); });
+  target_ = new TargetPanel(adapter_, this);
+  leftLay->addWidget(target_);
+  connect(target_, &TargetPanel::logLine, this, &DriveConsole::appendLog);
+  connect(target_, &TargetPanel::startRequested, this,
+          [this](const MotionPlan& plan, const QString& what) {
+            // The same check Start runs (limits, travel, each crane's hook load).
+            const auto v = adapter_->checkPlan(plan);
+            if (!v.empty()) {
+              appendLog(tr("%1 refused by the plan check, nothing was sent:").arg(what), true);
+              for (const Violation& x : v)
+                appendLog(QStringLiteral("    ") + fromStd(x.message), true);
+              return;
+            }
+            appendLog(tr("Starting: %1").arg(what));
+            startPlan(plan, {}, {});
+          });
   leftLay->addWidget(buildSettings());
   leftLay->addWidget(buildSimFaults());
   leftLay->addWidget(buildSimPlant());
@@ -352,8 +377,9 @@ QWidget* DriveConsole::buildControls() {
       QT_TR_NOOP(
           "Both drives back to ready to switch on, without a quick stop (nothing is latched)"));
   tip(stopButton_,
-      QT_TR_NOOP("Quick stop of both trolleys (a controlled stop, category 2: they decelerate "
-                 "and hold); latches until Fault reset when the drives were armed"));
+      QT_TR_NOOP("Stop both trolleys: during a move or a jog a shaped stop to rest (the load "
+                 "comes to rest with them), otherwise a quick stop; latches until Fault reset "
+                 "when the drives were armed"));
   tip(resetButton_,
       QT_TR_NOOP(
           "Clears a latched stop: both drives through fault reset, confirmed by their status "
@@ -727,6 +753,15 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
   if (!plantDiffers_->isChecked()) plantFields_[0]->setValue(c.crane.rope_length);
   shaped_ = std::move(shaped_displacement);
   predicted_ = predicted;
+  // Jogs, operator stops and target moves are shaped with the case's designed shaper.
+  try {
+    shaper_ = design_for(c);
+  } catch (const std::exception& e) {
+    shaper_ = Shaper{};
+    appendLog(tr("Jogs and stops stay unshaped: %1").arg(fromStd(e.what())), true);
+  }
+  adapter_->setShaper(shaper_);
+  target_->setCase(c, shaper_);
   // The built-in rig is set up for the crane's spacing so trolley 2 stands where the plan
   // expects it; a drives file describes a real rig and is never moved.
   if (defaults_ && adapter_->snapshot().state == ControllerState::Disconnected) {
@@ -750,20 +785,17 @@ void DriveConsole::setCaseReadiness(const QStringList& reasons) {
 
 std::optional<MotionPlan> DriveConsole::currentPlan() const {
   if (!config_ || !shaped_) return std::nullopt;
-  const Snapshot& s = adapter_->snapshot();
-  double x1 = 0.0;
-  if (s.state != ControllerState::Disconnected && s.drives[0].link_up) {
-    x1 = s.drives[0].actual_position_m;
-  } else if (auto m = adapter_->simModel(0)) {
-    // The built-in trolley stands where the last move left it, connected or not.
-    x1 = m->status(sim_clock_now()).position_m;
-  } else if (base_.drives[0].transport == Transport::Sim) {
-    x1 = base_.drives[0].sim.initial_position_m;
-  }
-  return make_tandem_plan(shaped_, x1, config_->crane.trolley_spacing);
+  const double spacing = config_->crane.trolley_spacing;
+  const auto from = trolleys_stand(*adapter_, base_, spacing);
+  // The plan carries the crane: the check holds each crane's hook load to its rating.
+  return make_tandem_plan(shaped_, from[0], spacing, config_->crane);
 }
 
 void DriveConsole::recheck() {
+  if (target_)
+    target_->setDrives(adapter_->snapshot().state == ControllerState::Disconnected
+                           ? drivesConfig()
+                           : adapter_->drivesConfig());
   violations_.clear();
   planProblem_.clear();
   load_refusals_.clear();
@@ -891,7 +923,8 @@ bool DriveConsole::canFaultReset() const {
 bool DriveConsole::operating() const {
   const ControllerState st = adapter_->snapshot().state;
   return st == ControllerState::Arming || st == ControllerState::Armed ||
-         st == ControllerState::Running || st == ControllerState::Stopping;
+         st == ControllerState::Running || st == ControllerState::Stopping ||
+         st == ControllerState::Jogging || st == ControllerState::Decelerating;
 }
 
 QString DriveConsole::readinessText() const {
@@ -903,6 +936,10 @@ QString DriveConsole::readinessText() const {
       return tr("Moving: the drives follow the plan shown.");
     case ControllerState::Stopping:
       return tr("Stopping both trolleys…");
+    case ControllerState::Jogging:
+      return tr("Jogging: both trolleys follow the jog command.");
+    case ControllerState::Decelerating:
+      return tr("Shaped stop: both trolleys coming to rest…");
     case ControllerState::Armed:
       return canStart(&why) ? tr("Ready to start") : tr("Not ready to start: %1").arg(why);
     default:
@@ -966,7 +1003,8 @@ void DriveConsole::refresh() {
   readinessLabel_->setText(ready);
   const bool blocked = st == ControllerState::Armed ? !canStart()
                        : st == ControllerState::Arming || st == ControllerState::Running ||
-                               st == ControllerState::Stopping
+                               st == ControllerState::Stopping || st == ControllerState::Jogging ||
+                               st == ControllerState::Decelerating
                            ? false
                            : !canArm();
   readinessLabel_->setStyleSheet(theme::text_style(blocked ? theme::kWarning : theme::kOk, true));
@@ -1021,7 +1059,11 @@ void DriveConsole::refreshController(const Snapshot& s) {
                              .arg(s.estop_latched ? tr("E-STOP") : tr("Stop")),
                          theme::kError);
   }
-  if (st == ControllerState::Running || st == ControllerState::Stopping) {
+  if (st == ControllerState::Jogging || st == ControllerState::Decelerating) {
+    c << tr("t = %1 s, jog command %2 %")
+             .arg(s.plan_time_s, 0, 'f', 1)
+             .arg(s.jog_command * 100, 0, 'f', 0);
+  } else if (st == ControllerState::Running || st == ControllerState::Stopping) {
     c << tr("t = %1 / %2 s").arg(s.plan_time_s, 0, 'f', 1).arg(s.plan_duration_s, 0, 'f', 1);
   }
   if (st != ControllerState::Disconnected) {
@@ -1084,6 +1126,9 @@ void DriveConsole::onSamples(const QVector<DriveSample>& batch) {
       plot_->graph(measuredSwingGraph())->addData(d.t_s, th - theta0_);
     }
   }
+  // A jog has no end known beforehand: the time axis grows with it.
+  if (!batch.isEmpty() && batch.back().t_s > plot_->xAxis->range().upper)
+    plot_->xAxis->setRange(0, batch.back().t_s * 1.25);
   if (!replot_.isActive()) replot_.start();
 }
 
@@ -1212,6 +1257,7 @@ void DriveConsole::startPlan(const MotionPlan& plan, const QVector<double>& t_s,
   swingRect_->axis(QCPAxis::atLeft)->rescale(true);
   plot_->replot();
   appendLog(tr("Start: %1").arg(planSummary(plan)));
+  target_->noteRunStart(plan.start_m);
   adapter_->start(plan);
 }
 
@@ -1271,6 +1317,21 @@ SimPlant DriveConsole::simPlant() const {
     p.sensor_bias_deg = plantFields_[4]->value();
   }
   return p;
+}
+
+void DriveConsole::jog(double command) {
+  // A jog from Armed is a new run: the live plot starts over, without a prediction.
+  if (command != 0.0 && adapter_->snapshot().state == ControllerState::Armed &&
+      adapter_->permission(Command::Jog).ok) {
+    for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
+    have_theta0_ = false;
+    plot_->xAxis->setRange(0, 10);
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+    target_->noteRunStart(trolleys_stand(
+        *adapter_, adapter_->drivesConfig(),
+        config_ ? config_->crane.trolley_spacing : base_.drives[1].sim.initial_position_m));
+  }
+  adapter_->jog(command);
 }
 
 void DriveConsole::stop() {

@@ -17,6 +17,7 @@
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
+#include "dualcrane/shaper.hpp"
 #include "dualcrane/simulation.hpp"
 
 class QComboBox;
@@ -39,6 +40,8 @@ class QCheckBox;
 namespace dualcrane {
 
 class CalibrationPage;
+class JogPanel;
+class TargetPanel;
 
 // The operator's console for the two trolley drives: connection settings (the built-in
 // simulated drives by default), connect / arm / disarm / start / stop / fault reset enabled
@@ -76,6 +79,8 @@ class DriveConsole : public QWidget {
 
   DriveAdapter* adapter() const { return adapter_; }
   CalibrationPage* calibrationPage() const { return calibrate_; }
+  JogPanel* jogPanel() const { return jog_; }
+  TargetPanel* targetPanel() const { return target_; }
   QTabWidget* viewTabs() const { return views_; }
   QCustomPlot* livePlot() const { return plot_; }
   // The live plot's θ1 swing graphs: the prediction and what trolley 1's sensor measured.
@@ -120,6 +125,10 @@ class DriveConsole : public QWidget {
   // following it over `predicted` θ1 swing.
   void startPlan(const dualcrane::drivers::MotionPlan& plan, const QVector<double>& t_s,
                  const QVector<double>& theta1_deg);
+  // The operator's jog command (JogPanel): -1..1 of the jog speed, 0 = shaped stop.
+  void jog(double command);
+  // Both trolleys to rest: a shaped stop during a move or a jog (the controller's), then
+  // latched; a quick stop otherwise.
   void stop();
   // Quick stop of both drives at once, from any state (the main window's E-STOP).
   void emergencyStop();
@@ -243,6 +252,9 @@ class DriveConsole : public QWidget {
   QCPAxisRect* swingRect_ = nullptr;
   QTabWidget* views_ = nullptr;
   CalibrationPage* calibrate_ = nullptr;
+  JogPanel* jog_ = nullptr;
+  TargetPanel* target_ = nullptr;
+  Shaper shaper_;  // the case's designed shaper: jogs, stops and target moves
   QGroupBox* plantBox_ = nullptr;
   QCheckBox* plantDiffers_ = nullptr;
   // rope length [m], spacing offset [m], swing damping, sensor noise [deg], sensor bias [deg]

@@ -4,6 +4,7 @@
 #include <QEvent>
 
 #include "display_names.hpp"
+#include "dualcrane/hook_loads.hpp"
 #include "plot_style.hpp"
 #include "run_series.hpp"
 
@@ -21,6 +22,12 @@ TensionPlot::TensionPlot(QWidget* parent) : StackedPlot(2, parent) {
     addCurve(r, pen(kUnshaped, 1.3), r == 0);
     addCurve(r, pen(kShaped, 2.0), r == 0);
     addCurve(r, pen(kReference, 1.0, Qt::DashLine), r == 0);
+    // The crane's hook-load limit (rating x tandem derating), and where the shaped move
+    // predicts the load above it (its worst instant), when the crane is rated.
+    addCurve(r, pen(theme::kError, 1.5, Qt::DashDotLine), r == 0);
+    QCPGraph* over = addCurve(r, pen(theme::kError, 2.0), r == 0);
+    over->setLineStyle(QCPGraph::lsNone);
+    over->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCrossCircle, 11));
   }
   retranslate();
 }
@@ -47,6 +54,29 @@ void TensionPlot::showPreview(const PreviewResult& r) {
     g->addData(0.0, v);
     g->addData(end, v);
   }
+  // Each rated crane's limit over the move, and the worst excess of the shaped move's load.
+  HookLoadSeries series;
+  series.rating = r.config.crane.rating;
+  for (const SimSample& x : samples) {
+    series.t_s.push_back(x.t);
+    series.load[0].push_back(x.tension1);
+    series.load[1].push_back(x.tension2);
+  }
+  for (int row = 0; row < 2; ++row) {
+    series.limit[static_cast<std::size_t>(row)] = hook_load_limit(series.rating, row);
+    QCPGraph* g = curve(row, 3);
+    g->data()->clear();
+    curve(row, 4)->data()->clear();
+    if (const auto lim = series.limit[static_cast<std::size_t>(row)]) {
+      g->addData(0.0, *lim * kKiloNewton);
+      g->addData(end, *lim * kKiloNewton);
+    }
+  }
+  over_limit_ = 0;
+  for (const HookLoadExcess& e : hook_load_excesses(series)) {
+    curve(e.crane, 4)->addData(e.at_s, e.load * kKiloNewton);
+    ++over_limit_;
+  }
   slack_ = r.shaped.sim.metrics.slack_rope || r.unshaped.sim.metrics.slack_rope;
   retranslate();
   fit(end);
@@ -54,10 +84,14 @@ void TensionPlot::showPreview(const PreviewResult& r) {
 
 void TensionPlot::retranslate() {
   setTitle(slack_ ? tr("Hook loads — ⚠ a rope goes slack (tension ≤ 0)")
-                  : tr("Hook loads: rope tensions of crane 1 and crane 2"));
+           : over_limit_ > 0
+               ? tr("Hook loads — ⚠ %n crane(s) above rating × derating", nullptr, over_limit_)
+               : tr("Hook loads: rope tensions of crane 1 and crane 2"));
   curve(0, 0)->setName(tr("Unshaped"));
   curve(0, 1)->setName(tr("Shaped: %1").arg(shaper_display_name(shaper_)));
   curve(0, 2)->setName(tr("Static load"));
+  curve(0, 3)->setName(tr("Limit: rating × derating"));
+  curve(0, 4)->setName(tr("Above the limit (worst)"));
   setRowLabel(0, tr("T1 [kN]"));
   setRowLabel(1, tr("T2 [kN]"));
   setXLabel(tr("Time t [s]"));

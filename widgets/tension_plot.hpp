@@ -6,7 +6,8 @@
 
 namespace dualcrane {
 
-// Rope tensions T1, T2 (each crane's hook load) in kN, against the static load at rest.
+// Rope tensions T1, T2 (each crane's hook load) in kN, against the static load at rest and,
+// for a rated crane, its limit (rated load x tandem derating) with the worst excess marked.
 class TensionPlot : public StackedPlot {
   Q_OBJECT
 
@@ -21,6 +22,7 @@ class TensionPlot : public StackedPlot {
   void retranslate();
   ShaperType shaper_ = ShaperType::ZVD;
   bool slack_ = false;
+  int over_limit_ = 0;  // cranes whose predicted hook load exceeds their limit
 };
 
 }  // namespace dualcrane

@@ -181,6 +181,18 @@
     <context>
         <name>dualcrane::DriveAdapter</name>
         <message>
+            <source>Jog refused: %1</source>
+            <translation>点动被拒绝：%1</translation>
+        </message>
+        <message>
+            <source>Stop: shaped stop of both trolleys to rest, then latched.</source>
+            <translation>停止：两台小车整形停止至静止，随后锁存。</translation>
+        </message>
+        <message>
+            <source>Jog</source>
+            <translation>点动</translation>
+        </message>
+        <message>
             <source>Disconnect the drives before changing their settings.</source>
             <translation>修改设置前请先断开驱动器。</translation>
         </message>
@@ -355,6 +367,38 @@
     </context>
     <context>
         <name>dualcrane::DriveConsole</name>
+        <message>
+            <source>Jog refused: %1.</source>
+            <translation>点动被拒绝：%1。</translation>
+        </message>
+        <message>
+            <source>%1 refused by the plan check, nothing was sent:</source>
+            <translation>%1 未通过运动计划检查，未发送任何指令：</translation>
+        </message>
+        <message>
+            <source>Starting: %1</source>
+            <translation>开始：%1</translation>
+        </message>
+        <message>
+            <source>Jogs and stops stay unshaped: %1</source>
+            <translation>点动和停止保持未整形：%1</translation>
+        </message>
+        <message>
+            <source>Stop both trolleys: during a move or a jog a shaped stop to rest (the load comes to rest with them), otherwise a quick stop; latches until Fault reset when the drives were armed</source>
+            <translation>停止两台小车：运动或点动中为整形停止至静止（负载随之静止），否则为快速停止；驱动器已使能时锁存，直至故障复位</translation>
+        </message>
+        <message>
+            <source>Jogging: both trolleys follow the jog command.</source>
+            <translation>点动中：两台小车跟随点动指令。</translation>
+        </message>
+        <message>
+            <source>Shaped stop: both trolleys coming to rest…</source>
+            <translation>整形停止：两台小车正在停稳…</translation>
+        </message>
+        <message>
+            <source>t = %1 s, jog command %2 %</source>
+            <translation>t = %1 s，点动指令 %2 %</translation>
+        </message>
         <message>
             <source>Event log</source>
             <translation>事件日志</translation>
@@ -2310,6 +2354,20 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
     </context>
     <context>
         <name>dualcrane::TensionPlot</name>
+        <message numerus="yes">
+            <source>Hook loads — ⚠ %n crane(s) above rating × derating</source>
+            <translation>
+                <numerusform>吊钩载荷 — ⚠ %n 台吊车超过额定载荷 × 折减系数</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Limit: rating × derating</source>
+            <translation>限值：额定载荷 × 折减系数</translation>
+        </message>
+        <message>
+            <source>Above the limit (worst)</source>
+            <translation>超限（最严重处）</translation>
+        </message>
         <message>
             <source>Hook loads — ⚠ a rope goes slack (tension ≤ 0)</source>
             <translation>吊钩载荷 — ⚠ 有绳索松弛（张力 ≤ 0）</translation>
@@ -2611,6 +2669,184 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Calibration report not written: %1</source>
             <translation>标定报告未写入：%1</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::JogPanel</name>
+        <message>
+            <source>Joystick closed.</source>
+            <translation>操纵杆已关闭。</translation>
+        </message>
+        <message>
+            <source>no device given (e.g. /dev/input/event5)</source>
+            <translation>未指定设备（例如 /dev/input/event5）</translation>
+        </message>
+        <message>
+            <source>Joystick %1 open: jogs while its trigger (dead-man) is held.</source>
+            <translation>操纵杆 %1 已打开：按住扳机（使能键）时点动。</translation>
+        </message>
+        <message>
+            <source>Joystick not opened: %1</source>
+            <translation>操纵杆未打开：%1</translation>
+        </message>
+        <message>
+            <source>Joystick lost: shaped stop of both trolleys.</source>
+            <translation>操纵杆丢失：两台小车整形停止。</translation>
+        </message>
+        <message>
+            <source>Will stop at x1 = %1 m, x2 = %2 m</source>
+            <translation>将停在 x1 = %1 m，x2 = %2 m</translation>
+        </message>
+        <message>
+            <source>held at travel limit</source>
+            <translation>受行程限位约束</translation>
+        </message>
+        <message>
+            <source>Jogging at %1 % of the jog speed</source>
+            <translation>以点动速度的 %1 % 点动</translation>
+        </message>
+        <message>
+            <source>Hold ◀ / ▶ or the Left / Right arrow keys to jog both trolleys; let go for a shaped stop.</source>
+            <translation>按住 ◀ / ▶ 或左 / 右方向键点动两台小车；松开即整形停止。</translation>
+        </message>
+        <message>
+            <source>Jog locked: %1</source>
+            <translation>点动已锁定：%1</translation>
+        </message>
+        <message>
+            <source>Locked: %1</source>
+            <translation>已锁定：%1</translation>
+        </message>
+        <message>
+            <source>Hold to jog both trolleys towards travel min</source>
+            <translation>按住使两台小车向行程最小端点动</translation>
+        </message>
+        <message>
+            <source>Hold to jog both trolleys towards travel max</source>
+            <translation>按住使两台小车向行程最大端点动</translation>
+        </message>
+        <message>
+            <source>Jog (hold to run)</source>
+            <translation>点动（按住运行）</translation>
+        </message>
+        <message>
+            <source>Speed</source>
+            <translation>速度</translation>
+        </message>
+        <message>
+            <source>Jog speed, a fraction of the drives' jog speed limit (also the joystick's full deflection)</source>
+            <translation>点动速度，驱动器点动速度限值的比例（也是操纵杆满偏时的速度）</translation>
+        </message>
+        <message>
+            <source>Joystick</source>
+            <translation>操纵杆</translation>
+        </message>
+        <message>
+            <source>/dev/input/eventN (off)</source>
+            <translation>/dev/input/eventN（关闭）</translation>
+        </message>
+        <message>
+            <source>Use joystick</source>
+            <translation>使用操纵杆</translation>
+        </message>
+        <message>
+            <source>Proportional jog from a Linux evdev joystick: X axis, trigger as dead-man</source>
+            <translation>来自 Linux evdev 操纵杆的比例点动：X 轴，扳机为使能键</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::TargetPanel</name>
+        <message>
+            <source>no case yet: a valid preview provides one</source>
+            <translation>尚无工况：有效的预览会提供</translation>
+        </message>
+        <message>
+            <source>no run yet in this session</source>
+            <translation>本次会话尚无运行</translation>
+        </message>
+        <message>
+            <source>trolley 1 has no swing sensor</source>
+            <translation>小车 1 没有摆角传感器</translation>
+        </message>
+        <message>
+            <source>no swing readings yet</source>
+            <translation>尚无摆角读数</translation>
+        </message>
+        <message>
+            <source>go to x1 = %1 m</source>
+            <translation>前往 x1 = %1 m</translation>
+        </message>
+        <message>
+            <source>Go to target refused: %1.</source>
+            <translation>前往目标被拒绝：%1。</translation>
+        </message>
+        <message>
+            <source>return to start x1 = %1 m</source>
+            <translation>返回起点 x1 = %1 m</translation>
+        </message>
+        <message>
+            <source>Return to start refused: %1.</source>
+            <translation>返回起点被拒绝：%1。</translation>
+        </message>
+        <message>
+            <source>Settle: measured swing %1° (fit RMS %2°), move %3 m in %4 s after %5 s, predicted residual %6°</source>
+            <translation>消摆：实测摆角 %1°（拟合 RMS %2°），%5 s 后在 %4 s 内移动 %3 m，预测残余 %6°</translation>
+        </message>
+        <message>
+            <source>settle</source>
+            <translation>消摆</translation>
+        </message>
+        <message>
+            <source>Settle refused: %1.</source>
+            <translation>消摆被拒绝：%1。</translation>
+        </message>
+        <message>
+            <source>Trolley 1 targets %1 … %2 m keep both trolleys inside their travel at %3 m spacing.</source>
+            <translation>小车 1 目标 %1 … %2 m 可使两台小车在间距 %3 m 时均处于行程之内。</translation>
+        </message>
+        <message>
+            <source>No trolley 1 target keeps both trolleys inside their travel at %1 m spacing.</source>
+            <translation>在间距 %1 m 时，没有小车 1 目标能使两台小车均处于行程之内。</translation>
+        </message>
+        <message>
+            <source>Locked: %1</source>
+            <translation>已锁定：%1</translation>
+        </message>
+        <message>
+            <source>A shaped move of both trolleys to this target, planned from where they stand</source>
+            <translation>两台小车到此目标的整形运动，从当前位置规划</translation>
+        </message>
+        <message>
+            <source>Return to start (x1 = %1 m)</source>
+            <translation>返回起点（x1 = %1 m）</translation>
+        </message>
+        <message>
+            <source>Return to start</source>
+            <translation>返回起点</translation>
+        </message>
+        <message>
+            <source>Back to where the last run of this session began</source>
+            <translation>回到本次会话上一次运行的起点</translation>
+        </message>
+        <message>
+            <source>A move that cancels the swing trolley 1's sensor measures, planned from the readings while standing</source>
+            <translation>抵消小车 1 传感器所测摆动的运动，根据静止时的读数规划</translation>
+        </message>
+        <message>
+            <source>Targets and settle</source>
+            <translation>目标与消摆</translation>
+        </message>
+        <message>
+            <source>Target x1</source>
+            <translation>目标 x1</translation>
+        </message>
+        <message>
+            <source>Go to target</source>
+            <translation>前往目标</translation>
+        </message>
+        <message>
+            <source>Settle</source>
+            <translation>消摆</translation>
         </message>
     </context>
 </TS>

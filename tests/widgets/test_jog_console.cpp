@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The console's jog (keys and hold-to-run buttons) and its absolute targets on the in-process
+// simulated drives: both trolleys jog together, stop after release where the console said, and
+// nothing moves while disarmed.
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QtTest>
+#include <cmath>
+#include <optional>
+
+#include "drive_adapter.hpp"
+#include "drive_console.hpp"
+#include "dualcrane/config.hpp"
+#include "dualcrane/drivers/drive_model.hpp"
+#include "dualcrane/drivers/simulated_drive.hpp"
+#include "dualcrane/scenario.hpp"
+#include "jog_panel.hpp"
+#include "target_panel.hpp"
+
+using namespace dualcrane;
+using drivers::ControllerState;
+
+namespace {
+
+constexpr int kTimeoutMs = 30000;
+
+Config shortMove() {
+  Config c;
+  c.move.profile = MoveProfile::Trapezoid;
+  c.move.distance = 2.0;
+  c.move.max_velocity = 0.5;
+  c.move.max_acceleration = 0.5;
+  c.shaper.type = ShaperType::ZV;
+  return c;
+}
+
+void setPlan(DriveConsole& dc, const Config& c) {
+  const CaseResult r = run_case(c);
+  dc.setPlan(c, r.shaped, r.sim.metrics);
+}
+
+ControllerState state(const DriveConsole& dc) {
+  return dc.adapter()->snapshot().state;
+}
+
+drivers::DriveModel::Status model(DriveConsole& dc, int i) {
+  return dc.adapter()->simModel(i)->status(drivers::sim_clock_now());
+}
+
+bool connectOnly(DriveConsole& dc) {
+  dc.connectDrives();
+  return QTest::qWaitFor([&] { return state(dc) == ControllerState::Connected && dc.canArm(); },
+                         kTimeoutMs);
+}
+
+bool connectAndArm(DriveConsole& dc) {
+  if (!connectOnly(dc)) {
+    qWarning("not connected:\n%s", qPrintable(dc.logText()));
+    return false;
+  }
+  dc.arm();
+  if (!QTest::qWaitFor([&] { return state(dc) == ControllerState::Armed; }, kTimeoutMs)) {
+    qWarning("not armed:\n%s", qPrintable(dc.logText()));
+    return false;
+  }
+  return true;
+}
+
+// Both trolleys at rest: the models' speeds are zero and their setpoints reached.
+bool bothAtRest(DriveConsole& dc) {
+  for (int i = 0; i < 2; ++i) {
+    const auto m = model(dc, i);
+    if (std::abs(m.velocity_m_s) > 1e-4 || std::abs(m.position_m - m.target_position_m) > 1e-3)
+      return false;
+  }
+  return true;
+}
+
+struct Seen {
+  std::optional<double> rest1, rest2;  // the last "will stop at" the snapshots carried
+  bool statusSaidIt = false;           // the panel showed "Will stop at x1 = …"
+};
+
+// Runs the event loop until the jog run has ended (Armed again), noting what the console said.
+bool waitForJogEnd(DriveConsole& dc, Seen& seen) {
+  return QTest::qWaitFor(
+      [&] {
+        const auto& s = dc.adapter()->snapshot();
+        if (s.state == ControllerState::Jogging || s.state == ControllerState::Decelerating) {
+          if (s.drives[0].predicted_rest_m) seen.rest1 = s.drives[0].predicted_rest_m;
+          if (s.drives[1].predicted_rest_m) seen.rest2 = s.drives[1].predicted_rest_m;
+          if (dc.jogPanel()->statusLabel()->text().startsWith(QStringLiteral("Will stop at x1 = ")))
+            seen.statusSaidIt = true;
+        }
+        return s.state == ControllerState::Armed && bothAtRest(dc);
+      },
+      kTimeoutMs);
+}
+
+// After a jog of `dir`, both trolleys moved that way by the same distance (the spacing kept)
+// and stand where the console said they would.
+void checkJogged(DriveConsole& dc, const std::array<double, 2>& before, int dir, const Seen& seen) {
+  std::array<double, 2> after{model(dc, 0).position_m, model(dc, 1).position_m};
+  const double d1 = after[0] - before[0], d2 = after[1] - before[1];
+  QVERIFY2(dir * d1 > 0.02, qPrintable(QStringLiteral("trolley 1 moved %1 m").arg(d1)));
+  QVERIFY2(std::abs(d1 - d2) < 5e-3,
+           qPrintable(QStringLiteral("moved %1 vs %2 m").arg(d1).arg(d2)));
+  QVERIFY(seen.statusSaidIt);
+  QVERIFY(seen.rest1 && seen.rest2);
+  // The prediction is the setpoint's exact rest; the simulated drives follow it to within
+  // their tracking.
+  QVERIFY2(std::abs(*seen.rest1 - after[0]) < 2e-3,
+           qPrintable(QStringLiteral("said %1, stands at %2").arg(*seen.rest1).arg(after[0])));
+  QVERIFY2(std::abs(*seen.rest2 - after[1]) < 2e-3,
+           qPrintable(QStringLiteral("said %1, stands at %2").arg(*seen.rest2).arg(after[1])));
+  const auto& s = dc.adapter()->snapshot();
+  QVERIFY2(!s.stop_latched, s.stop_message.c_str());
+}
+
+}  // namespace
+
+class TestJogConsole : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void arrowKeysJogWhileHeldAndStopBothOnRelease() {
+    DriveConsole dc;
+    setPlan(dc, shortMove());
+    dc.resize(1280, 720);
+    dc.show();
+    QVERIFY(connectAndArm(dc));
+    const std::array<double, 2> before{model(dc, 0).position_m, model(dc, 1).position_m};
+    QWidget* target = dc.jogPanel();
+    QTest::keyPress(target, Qt::Key_Right);
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Jogging, kTimeoutMs);
+    QCOMPARE(dc.jogPanel()->held(), 1);
+    // An auto-repeated press (the key held down) changes nothing.
+    QKeyEvent repeat(QEvent::KeyPress, Qt::Key_Right, Qt::NoModifier, QString(), true);
+    QCoreApplication::sendEvent(target, &repeat);
+    QCOMPARE(dc.jogPanel()->held(), 1);
+    // Held for longer than the controller's jog heartbeat: the panel keeps re-sending.
+    QTest::qWait(1200);
+    QCOMPARE(state(dc), ControllerState::Jogging);
+    QVERIFY(dc.adapter()->snapshot().jog_command > 0);
+    QTest::keyRelease(target, Qt::Key_Right);
+    QCOMPARE(dc.jogPanel()->held(), 0);
+    Seen seen;
+    QVERIFY2(waitForJogEnd(dc, seen), qPrintable(dc.logText()));
+    checkJogged(dc, before, 1, seen);
+    QVERIFY(dc.adapter()->snapshot().stop_reason != drivers::StopReason::JogTimeout);
+  }
+
+  void holdToRunButtonsJogAndStopBothOnRelease() {
+    DriveConsole dc;
+    setPlan(dc, shortMove());
+    dc.resize(1280, 720);
+    dc.show();
+    QVERIFY(connectAndArm(dc));
+    const std::array<double, 2> before{model(dc, 0).position_m, model(dc, 1).position_m};
+    dc.jogPanel()->setFraction(0.3);
+    QPushButton* back = dc.jogPanel()->backButton();
+    QTRY_VERIFY_WITH_TIMEOUT(back->isEnabled(), kTimeoutMs);
+    QTest::mousePress(back, Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Jogging, kTimeoutMs);
+    QTest::qWait(1000);
+    QVERIFY(std::abs(dc.adapter()->snapshot().jog_command + 0.3) < 1e-9);
+    QTest::mouseRelease(back, Qt::LeftButton);
+    Seen seen;
+    QVERIFY2(waitForJogEnd(dc, seen), qPrintable(dc.logText()));
+    checkJogged(dc, before, -1, seen);
+  }
+
+  void windowDeactivationLetsGo() {
+    DriveConsole dc;
+    setPlan(dc, shortMove());
+    dc.show();
+    QVERIFY(connectAndArm(dc));
+    QTest::keyPress(dc.jogPanel(), Qt::Key_Left);
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Jogging, kTimeoutMs);
+    QEvent deactivate(QEvent::WindowDeactivate);
+    QCoreApplication::sendEvent(dc.window(), &deactivate);
+    QCOMPARE(dc.jogPanel()->held(), 0);
+    Seen seen;
+    QVERIFY2(waitForJogEnd(dc, seen), qPrintable(dc.logText()));
+    // Released by the panel (a shaped stop commanded), not by the missing heartbeat.
+    QVERIFY(dc.adapter()->snapshot().stop_reason != drivers::StopReason::JogTimeout);
+  }
+
+  void joystickJogsProportionallyAndItsLossStopsBoth() {
+    DriveConsole dc;
+    setPlan(dc, shortMove());
+    dc.show();
+    QVERIFY(connectAndArm(dc));
+    const std::array<double, 2> before{model(dc, 0).position_m, model(dc, 1).position_m};
+    JogPanel* j = dc.jogPanel();
+    j->setFraction(0.5);
+    // What the evdev reader reports: half deflection with the dead-man held.
+    j->joystickCommand(0.5);
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Jogging, kTimeoutMs);
+    QTest::qWait(900);  // longer than the heartbeat: the panel re-sends the stick's command
+    QCOMPARE(state(dc), ControllerState::Jogging);
+    QVERIFY(std::abs(dc.adapter()->snapshot().jog_command - 0.25) < 1e-9);
+    j->joystickLost();
+    QVERIFY(dc.logText().contains(QStringLiteral("Joystick lost")));
+    Seen seen;
+    QVERIFY2(waitForJogEnd(dc, seen), qPrintable(dc.logText()));
+    checkJogged(dc, before, 1, seen);
+  }
+
+  void jogIsRefusedWhileDisarmed() {
+    DriveConsole dc;
+    setPlan(dc, shortMove());
+    dc.show();
+    QVERIFY(connectOnly(dc));
+    const std::array<double, 2> before{model(dc, 0).target_position_m,
+                                       model(dc, 1).target_position_m};
+    QVERIFY(!dc.jogPanel()->forwardButton()->isEnabled());
+    QVERIFY2(dc.jogPanel()->statusText().startsWith(QStringLiteral("Jog locked: not armed")),
+             qPrintable(dc.jogPanel()->statusText()));
+    QTest::keyPress(dc.jogPanel(), Qt::Key_Right);
+    QTest::qWait(300);
+    QTest::keyRelease(dc.jogPanel(), Qt::Key_Right);
+    QVERIFY2(dc.logText().contains(QStringLiteral("Jog refused: not armed")),
+             qPrintable(dc.logText()));
+    QCOMPARE(state(dc), ControllerState::Connected);
+    for (int i = 0; i < 2; ++i)
+      QCOMPARE(model(dc, i).target_position_m, before[static_cast<std::size_t>(i)]);
+  }
+
+  void goToTargetMovesBothFromWhereTheyStand() {
+    DriveConsole dc;
+    setPlan(dc, shortMove());
+    QVERIFY(connectAndArm(dc));
+    TargetPanel* t = dc.targetPanel();
+    const auto r = t->range();
+    QVERIFY(r.min_m < r.max_m);
+    QVERIFY(t->rangeLabel()->text().contains(QString::number(r.max_m, 'f', 3)));
+    const double x1 = model(dc, 0).position_m + 1.0;
+    const double spacing = model(dc, 1).position_m - model(dc, 0).position_m;
+    t->targetField()->setValue(x1);
+    QVERIFY(t->goButton()->isEnabled());
+    t->goToTarget();
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Running, kTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(state(dc) == ControllerState::Armed && bothAtRest(dc), kTimeoutMs);
+    QVERIFY(std::abs(model(dc, 0).position_m - x1) < 2e-3);
+    QVERIFY(std::abs(model(dc, 1).position_m - (x1 + spacing)) < 2e-3);
+    // A target outside the range is refused with the range named, nothing sent.
+    QString why;
+    QVERIFY(!t->targetPlan(r.max_m + 1.0, &why));
+    QVERIFY2(why.contains(QStringLiteral("target x1")), qPrintable(why));
+    // Back to where that run began.
+    QVERIFY(t->returnX1());
+    QVERIFY(std::abs(*t->returnX1() - (x1 - 1.0)) < 2e-3);
+    QVERIFY(t->returnButton()->isEnabled());
+    t->returnToStart();
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Running, kTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(state(dc) == ControllerState::Armed && bothAtRest(dc), kTimeoutMs);
+    QVERIFY(std::abs(model(dc, 0).position_m - (x1 - 1.0)) < 2e-3);
+  }
+
+  void plansCarryTheCrane() {
+    DriveConsole dc;
+    Config c = shortMove();
+    setPlan(dc, c);
+    const auto plan = dc.currentPlan();
+    QVERIFY(plan);
+    QVERIFY(plan->crane.has_value());
+    QCOMPARE(plan->crane->trolley_spacing, c.crane.trolley_spacing);
+    const auto to = dc.targetPanel()->targetPlan(plan->start_m[0] + 0.5);
+    QVERIFY(to && to->crane.has_value());
+  }
+};
+
+QTEST_MAIN(TestJogConsole)
+#include "test_jog_console.moc"
