@@ -55,6 +55,7 @@ TargetPanel::TargetPanel(DriveAdapter* adapter, QWidget* parent)
   range_label_ = new QLabel(this);
   range_label_->setObjectName(QStringLiteral("targetRangeLabel"));
   range_label_->setStyleSheet(theme::text_style(theme::kMuted));
+  range_label_->setWordWrap(true);
   go_ = new QPushButton(this);
   go_->setObjectName(QStringLiteral("goToTargetButton"));
   return_ = new QPushButton(this);
