@@ -262,9 +262,11 @@ void JogPanel::refresh() {
   status_->setText(statusText());
   const ControllerState st = adapter_->snapshot().state;
   const bool moving = st == ControllerState::Jogging || st == ControllerState::Decelerating;
-  status_->setStyleSheet(moving ? theme::text_style(theme::kOk, true)
-                         : p.ok ? theme::text_style(theme::kMuted)
-                                : theme::text_style(theme::kWarning));
+  // Every cycle's snapshot comes here: the style is re-applied only when it changes.
+  const QString style = moving ? theme::text_style(theme::kOk, true)
+                        : p.ok ? theme::text_style(theme::kMuted)
+                               : theme::text_style(theme::kWarning);
+  if (style != status_->styleSheet()) status_->setStyleSheet(style);
 }
 
 bool JogPanel::takesKey(QObject* watched, int key) const {
