@@ -45,14 +45,17 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 // Tall enough to read the curves and the legend, short enough to leave its form on a 720 px
 // screen.
 constexpr int kMinPlotHeight = 260;
+// The labels are marked for lupdate in the panel's context, where retranslate() looks them up.
+#define DC_METRIC(text) QT_TRANSLATE_NOOP("dualcrane::RobustnessPanel", text)
 const MetricInfo kMetrics[] = {
-    {"theta1_res", "Residual swing θ1res", "°", kDeg},
-    {"theta1_max", "Peak swing θ1max", "°", kDeg},
-    {"theta3_res", "Residual payload tilt θ3res", "°", kDeg},
-    {"theta3_max", "Peak payload tilt θ3max", "°", kDeg},
-    {"tension_max", "Peak rope tension", "kN", 1e-3},
-    {"tension_min", "Lowest rope tension", "kN", 1e-3},
+    {"theta1_res", DC_METRIC("Residual swing θ1res"), "°", kDeg},
+    {"theta1_max", DC_METRIC("Peak swing θ1max"), "°", kDeg},
+    {"theta3_res", DC_METRIC("Residual payload tilt θ3res"), "°", kDeg},
+    {"theta3_max", DC_METRIC("Peak payload tilt θ3max"), "°", kDeg},
+    {"tension_max", DC_METRIC("Peak rope tension"), "kN", 1e-3},
+    {"tension_min", DC_METRIC("Lowest rope tension"), "kN", 1e-3},
 };
+#undef DC_METRIC
 
 QString shaperName(ShaperType t) {
   switch (t) {
@@ -307,11 +310,8 @@ void RobustnessPanel::retranslate() {
   tabs_->setTabText(0, tr("1-D sweep"));
   tabs_->setTabText(1, tr("2-D map"));
   setBusy(running_);
-  if (last_) {
-    replot();  // titles, labels and the case stamp in the new words
-  } else {
-    setDefaultTitles();
-  }
+  setDefaultTitles();   // the plot no sweep has drawn on keeps its prompt
+  if (last_) replot();  // titles, labels and the case stamp in the new words
   // A status from before the change is in the old language: say it again in the new one. A
   // live panel recomputes (its outcome reports in the new words); otherwise the prompt.
   if (!running_ && live_->isChecked() && haveConfig_ && isVisible()) {

@@ -1005,8 +1005,12 @@ TEST(RunCli, AMoveOverACranesRatedLoadIsRefusedBeforeAnythingIsEnabled) {
 // `run --settle` measures the swing and cancels it with one short move.
 TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
   TempFiles files;
+  // The stop that leaves the load swinging is the drives' quick stop (a drive fault 3 s into
+  // the move, cruising, stops both at once as an E-STOP does); the operator's Stop (SIGINT) is
+  // shaped now and leaves little to settle.
   auto sim = start_sim({"--set", "crane.rope_length=1", "--set", "crane.attachment_half_span=0.13",
-                        "--set", "crane.com_offset=0.105", "--set", "crane.trolley_spacing=0.63"});
+                        "--set", "crane.com_offset=0.105", "--set", "crane.trolley_spacing=0.63",
+                        "--fault", "drive=2,at=3.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& config = files.add(move_config("settle-move.json", 3.0, 0.3, 0.5));
@@ -1017,15 +1021,10 @@ TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
       x["comm_loss_timeout_ms"] = 1000;
     }
   }));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
   {
-    Child run({kCli, "run", config, "--drives", drives, "--json"});
-    ASSERT_TRUE(wait_moving(probe, 0.25)) << run.finish(1000).err;
-    run.signal(SIGINT);
-    const auto r = run.wait(20000);
-    ASSERT_TRUE(r);
-    EXPECT_EQ(r->exit_code, 3) << r->err;
+    const auto r = run_process({kCli, "run", config, "--drives", drives, "--json"}, 30000);
+    ASSERT_EQ(r.exit_code, 3) << r.out << r.err;
+    EXPECT_EQ(parse_summary(r.out)["stop_reason"], "drive_fault") << r.out;
   }
   ASSERT_EQ(run_process({kCli, "reset", "--drives", drives, "--json"}, 30000).exit_code, 0);
   const auto r = run_process(

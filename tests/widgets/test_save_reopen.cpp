@@ -48,6 +48,9 @@ class SaveReopenTest : public QObject {
         ++refused;
         // Refused by the studio means refused by the core: no second, stricter rule.
         QVERIFY2(!validate(edited).empty(), qPrintable(spec.key + QStringLiteral(": ") + error));
+        // The operator puts the field back, as after any refused save; otherwise one bad field
+        // would refuse every later save and the property would stop being tested.
+        s.type(spec.key, current);
         continue;
       }
       ++saved;

@@ -172,6 +172,9 @@ inline QStringList englishWords(const QString& text) {
       "Modbus", "TCP", "RTU", "CiA", "CSV", "PNG", "PDF", "JSON", "Esc", "Ctrl", "Shift", "Enter",
       "Tab", "PgUp", "PgDn", "Alt", "F1", "F12", "E-STOP", "STOP", "dualcrane", "GNU", "GPL", "Qt",
       "IP", "ID", "USB", "tty", "ttyUSB", "dev", "localhost", "baud", "Baud", "CW", "SW", "ESTOP",
+      "Linux", "evdev",
+      // Move profiles and their keys as the config file spells them (the case stamp on plots)
+      "exponential", "trapezoid", "scurve", "alpha", "beta",
       // A language's own name in the language menu
       "English"};
   QString t = text;

@@ -2576,6 +2576,30 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>已显示扫描结果；按“开始扫描”重新扫描。</translation>
         </message>
         <message>
+            <source>Residual swing θ1res</source>
+            <translation>残余摆角 θ1res</translation>
+        </message>
+        <message>
+            <source>Peak swing θ1max</source>
+            <translation>最大摆角 θ1max</translation>
+        </message>
+        <message>
+            <source>Residual payload tilt θ3res</source>
+            <translation>残余负载倾角 θ3res</translation>
+        </message>
+        <message>
+            <source>Peak payload tilt θ3max</source>
+            <translation>最大负载倾角 θ3max</translation>
+        </message>
+        <message>
+            <source>Peak rope tension</source>
+            <translation>最大绳索张力</translation>
+        </message>
+        <message>
+            <source>Lowest rope tension</source>
+            <translation>最小绳索张力</translation>
+        </message>
+        <message>
             <source>The configuration changed: press Run to sweep it.</source>
             <translation>配置已更改：按“开始扫描”重新扫描。</translation>
         </message>
