@@ -298,6 +298,7 @@ class Reader {
   // all the typos at once.
   void check_keys(const json& root) const {
     std::vector<std::string> problems;
+    std::vector<std::string> listed, allowed_lists;  // the objects with unknown keys
     std::string first;
     const auto check = [&](const json& obj, const std::string& path, const Keys& allowed) {
       if (!obj.is_object()) return;
@@ -318,9 +319,15 @@ class Reader {
           if (longer - std::min(k.size(), a.size()) > near) continue;
           if (edit_distance(k, a) <= near) hint = "did you mean \"" + child(path, a) + "\"? ";
         }
-        problems.push_back("\"" + full + "\" (" + hint + "allowed" +
-                           (path.empty() ? "" : " in \"" + path + "\"") + ": " + join(allowed) +
-                           ")");
+        problems.push_back("\"" + full + "\"" +
+                           (hint.empty() ? "" : " (" + hint.substr(0, hint.size() - 1) + ")"));
+        // Each object's allowed keys once, however many of its keys are unknown: repeated per
+        // key, ten unknown keys outgrew the bounded message (fuzz_config found it).
+        const std::string where = path.empty() ? "allowed" : "allowed in \"" + path + "\"";
+        if (std::find(listed.begin(), listed.end(), path) == listed.end()) {
+          listed.push_back(path);
+          allowed_lists.push_back(where + ": " + join(allowed));
+        }
       }
     };
     check(root, "", kTopKeys);
@@ -348,7 +355,9 @@ class Reader {
     }
     if (problems.empty()) return;
     std::string msg = problems.size() == 1 ? "unknown key " : "unknown keys ";
-    fail(first, msg + bounded_list(problems, "; ", kListedUnknownKeys));
+    std::string allowed_text;
+    for (const auto& a : allowed_lists) allowed_text += "; " + a;
+    fail(first, msg + bounded_list(problems, "; ", kListedUnknownKeys) + allowed_text);
   }
 
   const json& object(const json& parent, const std::string& key, const std::string& path) const {

@@ -209,3 +209,25 @@ TEST(ConfigLimits, DampingIsBoundedWhereTheShaperWorkIsBounded) {
 
 }  // namespace
 }  // namespace dualcrane
+
+namespace dualcrane {
+namespace {
+
+// fuzz_config found it: ten misspelt crane keys, each message part repeating the crane's allowed
+// keys, outgrew the bounded message once the rating keys made that list longer.
+TEST(ConfigLimits, ManyUnknownKeysNameTheAllowedKeysOncePerObject) {
+  std::string crane;
+  for (int i = 0; i < 12; ++i) {
+    crane += "\"rope_len" + std::string(static_cast<std::size_t>(40 + i), 'n') + "gth\": 1, ";
+  }
+  const Error e = error_of_text("{\"crane\": {" + crane + "\"gravity\": 9.8}, \"movee\": 1}");
+  EXPECT_LE(e.message.size(), 2048u) << e.message;
+  const std::string list = "allowed in \"crane\": rope_length, attachment_half_span";
+  const auto at = e.message.find(list);
+  ASSERT_NE(at, std::string::npos) << e.message;
+  EXPECT_EQ(e.message.find(list, at + 1), std::string::npos) << e.message;
+  EXPECT_TRUE(contains(e.message, "allowed: crane, design, move")) << e.message;
+}
+
+}  // namespace
+}  // namespace dualcrane
