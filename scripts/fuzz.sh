@@ -2,15 +2,17 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the libFuzzer harnesses (fuzz/, clang-14, ASan + UBSan) and runs each for a bounded
 # time from its seed corpus in fuzz/corpus/<name>/. CI (.ci/run) runs this after
-# scripts/sanitize.sh with the default 60 s each.
+# scripts/test.sh with the default 60 s each and the fixed libFuzzer seed 1, so a CI run explores
+# the same inputs as the last one did (as far as the machine's speed takes it); by hand, vary it.
 #   bash scripts/fuzz.sh                          # modbus, config, drives_config, 60 s each
-#   FUZZ_SECONDS=3600 bash scripts/fuzz.sh modbus # one harness, longer, by hand
+#   FUZZ_SECONDS=3600 FUZZ_SEED=0 bash scripts/fuzz.sh modbus # one harness, longer, random seed
 # New inputs go to build/fuzz/corpus/<name>/ (kept between runs, so a long run picks up where the
 # last stopped), crashes to build/fuzz/artifacts/. A crash found becomes a regression test in
 # the normal suites and its input a file in fuzz/corpus/<name>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-60}"
+seed="${FUZZ_SEED:-1}" # 0: libFuzzer picks one
 names=("${@:-modbus config drives_config}")
 read -r -a names <<<"${names[*]}"
 
@@ -57,7 +59,7 @@ for n in "${names[@]}"; do
   mkdir -p "build/fuzz/corpus/$n"
   # -timeout: one input taking this long is a hang worth reporting; -rss_limit_mb likewise
   # for memory. The writable corpus comes first; the committed seeds are only read.
-  if ! stage "$n (${seconds} s)" "build/fuzz/fuzz/fuzz_$n" -max_total_time="$seconds" \
+  if ! stage "$n (${seconds} s)" "build/fuzz/fuzz/fuzz_$n" -max_total_time="$seconds" -seed="$seed" \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="build/fuzz/artifacts/$n-" "build/fuzz/corpus/$n" "fuzz/corpus/$n"; then
     failed+=("$n")
