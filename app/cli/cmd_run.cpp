@@ -234,16 +234,7 @@ void run_command(const RunArgs& a, Context& ctx) {
           static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.late_cycles),
           s.max_tracking_error_m * 1e3, s.max_spacing_error_m * 1e3);
     }
-    if (s.max_swing_deg) {
-      std::printf("measured swing: max %s deg", figure_text(*s.max_swing_deg, 3).c_str());
-      if (s.residual_swing_deg) {
-        std::printf(", residual %s deg over the %s s after the trolleys stopped",
-                    figure_text(*s.residual_swing_deg, 3).c_str(),
-                    figure_text(s.residual_window_s, 3).c_str());
-      }
-      std::printf("\n");
-    }
-    if (!s.log_path.empty()) std::printf("run log: %s\n", s.log_path.c_str());
+    print_swing_and_log(s);
   }
   std::fflush(stdout);
   if (!s.completed) std::fprintf(stderr, "dualcrane run: stopped: %s\n", s.stop_message.c_str());

@@ -234,16 +234,7 @@ void jog_command(const JogArgs& a, Context& ctx) {
     } else {
       std::printf("STOPPED (%s): %s\n", reason.c_str(), o.message.c_str());
     }
-    if (s.max_swing_deg) {
-      std::printf("measured swing: max %s deg", figure_text(*s.max_swing_deg, 3).c_str());
-      if (s.residual_swing_deg) {
-        std::printf(", residual %s deg over the %s s after the trolleys stopped",
-                    figure_text(*s.residual_swing_deg, 3).c_str(),
-                    figure_text(s.residual_window_s, 3).c_str());
-      }
-      std::printf("\n");
-    }
-    if (!s.log_path.empty()) std::printf("run log: %s\n", s.log_path.c_str());
+    print_swing_and_log(s);
   }
   std::fflush(stdout);
   ctx.exit_code = o.exit_code;

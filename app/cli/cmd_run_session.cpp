@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "dualcrane/drivers/run_log.hpp"
+#include "dualcrane/messages.hpp"
 #include "dualcrane/params.hpp"
 
 namespace dualcrane::cli {
@@ -318,6 +319,19 @@ class Progress {
 };
 
 }  // namespace
+
+void print_swing_and_log(const drv::RunSummary& s) {
+  if (s.max_swing_deg) {
+    std::printf("measured swing: max %s deg", figure_text(*s.max_swing_deg, 3).c_str());
+    if (s.residual_swing_deg) {
+      std::printf(", residual %s deg over the %s s after the trolleys stopped",
+                  figure_text(*s.residual_swing_deg, 3).c_str(),
+                  figure_text(s.residual_window_s, 3).c_str());
+    }
+    std::printf("\n");
+  }
+  if (!s.log_path.empty()) std::printf("run log: %s\n", s.log_path.c_str());
+}
 
 std::string describe_link(const drv::DriveConfig& d) {
   switch (d.transport) {

@@ -76,5 +76,8 @@ RunOutcome perform_run(const RunRequest& r);
 
 nlohmann::json violations_json(const std::vector<drivers::Violation>& v);
 std::string describe_link(const drivers::DriveConfig& d);
+// The text report's last lines for `run` and `jog`: the measured swing (when sensors gave one)
+// and the run log's path.
+void print_swing_and_log(const drivers::RunSummary& s);
 
 }  // namespace dualcrane::cli
