@@ -16,6 +16,7 @@
 
 #include "drive_adapter.hpp"
 #include "drive_console.hpp"
+#include "drive_console_support.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
@@ -32,23 +33,10 @@ namespace {
 constexpr int kTimeoutMs = 20000;
 
 Config shortMove() {
-  Config c;
-  c.move.profile = MoveProfile::Trapezoid;
-  c.move.distance = 2.0;
-  c.move.max_velocity = 0.5;
-  c.move.max_acceleration = 0.5;
-  c.shaper.type = ShaperType::ZVD;
-  return c;
+  return testing::shortMove(ShaperType::ZVD);
 }
-
-void setPlan(DriveConsole& dc, const Config& c) {
-  const CaseResult r = run_case(c);
-  dc.setPlan(c, r.shaped, r.sim.metrics);
-}
-
-ControllerState state(const DriveConsole& dc) {
-  return dc.adapter()->snapshot().state;
-}
+using testing::setPlan;
+using testing::state;
 
 QPushButton* button(DriveConsole& dc, const char* name) {
   auto* b = dc.findChild<QPushButton*>(name);

@@ -12,6 +12,7 @@
 
 #include "drive_adapter.hpp"
 #include "drive_console.hpp"
+#include "drive_console_support.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drive_model.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
@@ -27,23 +28,10 @@ namespace {
 constexpr int kTimeoutMs = 30000;
 
 Config shortMove() {
-  Config c;
-  c.move.profile = MoveProfile::Trapezoid;
-  c.move.distance = 2.0;
-  c.move.max_velocity = 0.5;
-  c.move.max_acceleration = 0.5;
-  c.shaper.type = ShaperType::ZV;
-  return c;
+  return testing::shortMove(ShaperType::ZV);
 }
-
-void setPlan(DriveConsole& dc, const Config& c) {
-  const CaseResult r = run_case(c);
-  dc.setPlan(c, r.shaped, r.sim.metrics);
-}
-
-ControllerState state(const DriveConsole& dc) {
-  return dc.adapter()->snapshot().state;
-}
+using testing::setPlan;
+using testing::state;
 
 drivers::DriveModel::Status model(DriveConsole& dc, int i) {
   return dc.adapter()->simModel(i)->status(drivers::sim_clock_now());

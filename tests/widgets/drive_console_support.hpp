@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// What the drive-console tests share: the short move the default simulated rig accepts, handed
+// to the console the way the preview hands it over, and the controller state it reports.
+#include "drive_adapter.hpp"
+#include "drive_console.hpp"
+#include "dualcrane/config.hpp"
+#include "dualcrane/scenario.hpp"
+
+namespace dualcrane::testing {
+
+// 2 m trapezoid at 0.5 m/s and 0.5 m/s², shaped with `shaper`.
+inline Config shortMove(ShaperType shaper) {
+  Config c;
+  c.move.profile = MoveProfile::Trapezoid;
+  c.move.distance = 2.0;
+  c.move.max_velocity = 0.5;
+  c.move.max_acceleration = 0.5;
+  c.shaper.type = shaper;
+  return c;
+}
+
+// The shaped displacement and what its simulation predicts (swing, hook loads).
+inline void setPlan(DriveConsole& dc, const Config& c) {
+  const CaseResult r = run_case(c);
+  dc.setPlan(c, r.shaped, r.sim.metrics);
+}
+
+inline drivers::ControllerState state(const DriveConsole& dc) {
+  return dc.adapter()->snapshot().state;
+}
+
+}  // namespace dualcrane::testing
