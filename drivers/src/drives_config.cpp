@@ -50,6 +50,13 @@ class Obj {
     out = v.get<double>();
     require_in(at(key), out, r.lo, r.lo_inclusive, r.hi, r.hi_inclusive, r.unit);
   }
+  // An optional setting: set only when the file gives it, checked against the same range.
+  void number(const std::string& key, std::optional<double>& out, const NumberRange& r) {
+    if (!has(key)) return;
+    double v = 0;
+    number(key, v, r);
+    out = v;
+  }
   template <class Int>
   void integer(const std::string& key, Int& out, long long lo, long long hi) {
     if (!has(key)) return;
@@ -194,11 +201,7 @@ void read_limits(Obj& d, DriveLimits& l) {
   o.number("max_speed_m_s", l.max_speed_m_s, ranges::kMaxSpeedMS);
   o.number("max_acceleration_m_s2", l.max_acceleration_m_s2, ranges::kMaxAccelerationMS2);
   o.number("tracking_error_limit_m", l.tracking_error_limit_m, ranges::kTrackingErrorLimitM);
-  if (o.has("jog_speed_m_s")) {
-    double v = 0;
-    o.number("jog_speed_m_s", v, ranges::kJogSpeedMS);
-    l.jog_speed_m_s = v;
-  }
+  o.number("jog_speed_m_s", l.jog_speed_m_s, ranges::kJogSpeedMS);
   o.finish();  // travel_min_m < travel_max_m is one of validate()'s rules across fields
 }
 
@@ -380,11 +383,7 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
   top.number("stop_timeout_ms", c.stop_timeout_ms, ranges::kStopTimeoutMs);
   top.number("settle_timeout_ms", c.settle_timeout_ms, ranges::kSettleTimeoutMs);
   top.number("standstill_speed_m_s", c.standstill_speed_m_s, ranges::kStandstillSpeedMS);
-  if (top.has("swing_limit_deg")) {
-    double limit = 0;
-    top.number("swing_limit_deg", limit, ranges::kSwingLimitDeg);
-    c.swing_limit_deg = limit;
-  }
+  top.number("swing_limit_deg", c.swing_limit_deg, ranges::kSwingLimitDeg);
   top.number("jog_heartbeat_ms", c.jog_heartbeat_ms, ranges::kJogHeartbeatMs);
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
   const json& arr = top.raw("drives");
