@@ -80,6 +80,27 @@ void require_valid(const Config& c) {
   if (!issues.empty()) raise(issues.front());
 }
 
+Checked<SimOptions> check(const SimOptions& s) {
+  require_valid(s);
+  return detail::CheckedDoor::admit(s);
+}
+
+Checked<Config> check(const Config& c) {
+  require_valid(c);
+  return detail::CheckedDoor::admit(c);
+}
+
+// A checked config's parts passed validate(Config) with it.
+Checked<CraneParams> plant_of(const Checked<Config>& c) {
+  return detail::CheckedDoor::admit(c->crane);
+}
+Checked<CraneParams> design_of(const Checked<Config>& c) {
+  return detail::CheckedDoor::admit(c->design_or_plant());
+}
+Checked<SimOptions> simulation_of(const Checked<Config>& c) {
+  return detail::CheckedDoor::admit(c->simulation);
+}
+
 namespace config_checks {
 
 void validate_shaper(const ShaperSpec& s) {

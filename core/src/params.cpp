@@ -180,7 +180,16 @@ void set_param(CraneParams& p, const std::string& key, double value) {
   *v = value;
 }
 
+namespace {
+thread_local unsigned long long t_crane_validations = 0;
+}  // namespace
+
+unsigned long long detail::crane_validations() noexcept {
+  return t_crane_validations;
+}
+
 std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& prefix) {
+  ++t_crane_validations;
   std::vector<ValidationIssue> issues;
   for (const auto& info : kTable) check_range(info, get_param(p, info.key), prefix, issues);
   check_range(*find_rating_info("tandem_derating"), p.rating.tandem_derating, prefix, issues);
@@ -232,6 +241,11 @@ void require_valid(const CraneParams& p, const std::string& prefix) {
   if (issues.empty()) return;
   const ValidationIssue& i = issues.front();
   throw InputError(i.field, i.message, i.value, i.unit, i.allowed);
+}
+
+Checked<CraneParams> check(const CraneParams& p, const std::string& prefix) {
+  require_valid(p, prefix);
+  return detail::CheckedDoor::admit(p);
 }
 
 }  // namespace dualcrane

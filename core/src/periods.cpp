@@ -54,7 +54,11 @@ PeriodModel period_model_from_string(const std::string& s) {
 }
 
 Periods compute_periods(const CraneParams& p) {
-  require_valid(p);
+  return compute_periods(check(p));
+}
+
+Periods compute_periods(const Checked<CraneParams>& checked) {
+  const CraneParams& p = *checked;
   const double l = p.rope_length, a = p.attachment_half_span, b = p.com_offset;
   const double g = p.gravity;
   Periods out;

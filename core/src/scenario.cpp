@@ -55,19 +55,23 @@ Shaper design_for(const Config& c, double* design_period_s) {
 }
 
 CaseResult run_case(const Config& c) {
-  require_valid(c);
+  return run_case(check(c));
+}
+
+CaseResult run_case(const Checked<Config>& checked) {
+  const Config& c = *checked;
   CaseResult r;
   r.reference = make_trajectory(c.move);
 
-  r.plant_periods = compute_periods(c.crane);
-  r.design_periods = c.design ? compute_periods(*c.design) : r.plant_periods;
+  r.plant_periods = compute_periods(plant_of(checked));
+  r.design_periods = c.design ? compute_periods(design_of(checked)) : r.plant_periods;
   r.design_period_s = design_period(r.design_periods, c);
   r.shaper = shaper_from(c, r.design_period_s);
   r.shaped = make_shaped(r.reference, r.shaper);
   config_checks::require_covers_move(c.simulation, *r.shaped);
 
   // Both trolleys follow the same displacement, so the spacing stays D (the paper's case).
-  r.sim = simulate(c.crane, *r.shaped, *r.shaped, c.simulation);
+  r.sim = simulate(plant_of(checked), *r.shaped, *r.shaped, simulation_of(checked));
   return r;
 }
 

@@ -568,8 +568,14 @@ class Run {
 
 SimResult simulate_from(const CraneParams& p, const Trajectory& x1_traj, const Trajectory& x2_traj,
                         double dtheta1, double theta1_dot, const SimOptions& opt) {
-  require_valid(p);
-  require_valid(opt);
+  return simulate_from(check(p), x1_traj, x2_traj, dtheta1, theta1_dot, check(opt));
+}
+
+SimResult simulate_from(const Checked<CraneParams>& checked_p, const Trajectory& x1_traj,
+                        const Trajectory& x2_traj, double dtheta1, double theta1_dot,
+                        const Checked<SimOptions>& checked_opt) {
+  const CraneParams& p = *checked_p;
+  const SimOptions& opt = *checked_opt;
   if (!std::isfinite(dtheta1) || !std::isfinite(theta1_dot)) {
     throw InputError("simulation.initial_state",
                      "simulation.initial_state = (" + number_text(dtheta1) + " rad, " +
@@ -584,6 +590,11 @@ SimResult simulate_from(const CraneParams& p, const Trajectory& x1_traj, const T
 
 SimResult simulate(const CraneParams& p, const Trajectory& x1_traj, const Trajectory& x2_traj,
                    const SimOptions& opt) {
+  return simulate_from(check(p), x1_traj, x2_traj, 0.0, 0.0, check(opt));
+}
+
+SimResult simulate(const Checked<CraneParams>& p, const Trajectory& x1_traj,
+                   const Trajectory& x2_traj, const Checked<SimOptions>& opt) {
   return simulate_from(p, x1_traj, x2_traj, 0.0, 0.0, opt);
 }
 

@@ -36,6 +36,39 @@ std::string field_of(const std::function<void()>& f) {
   return "(no error)";
 }
 
+// The case's boundary validates the crane once and passes the checked value down: the periods
+// of the plant and the design and the simulation once validated it again each (issue 9: "stop
+// re-validating the same parameters five times down one call path").
+TEST(Scenario, ACaseValidatesItsParametersOnce) {
+  const Config plain = paper();
+  auto before = detail::crane_validations();
+  (void)run_case(plain);
+  EXPECT_EQ(detail::crane_validations() - before, 1u) << "plant only";
+
+  Config separate = paper();
+  separate.design = separate.crane;
+  separate.design->rope_length *= 1.05;
+  before = detail::crane_validations();
+  (void)run_case(separate);
+  EXPECT_EQ(detail::crane_validations() - before, 2u) << "plant and design, once each";
+
+  // Already checked: not again.
+  const Checked<Config> checked = check(separate);
+  before = detail::crane_validations();
+  const CaseResult r = run_case(checked);
+  EXPECT_EQ(detail::crane_validations() - before, 0u);
+  // And the same case as the unchecked path computes.
+  EXPECT_EQ(r.sim.metrics.theta1_res, run_case(separate).sim.metrics.theta1_res);
+}
+
+// What check() refuses, run_case refuses the same way: the checked path skips no rule.
+TEST(Scenario, CheckRefusesWhatRunCaseRefuses) {
+  Config bad = paper();
+  bad.crane.rope_length = -1;
+  EXPECT_EQ(field_of([&] { (void)check(bad); }), "crane.rope_length");
+  EXPECT_EQ(field_of([&] { (void)run_case(bad); }), "crane.rope_length");
+}
+
 TEST(Scenario, PaperCaseDesignsFromThePlantAndShapesBothTrolleys) {
   const Config c = paper();
   const CaseResult r = run_case(c);

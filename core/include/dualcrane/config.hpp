@@ -55,6 +55,11 @@ struct Config {
 // run outlasts the shaped move needs the shaper designed, so only run_case and sweeps check it.
 std::vector<ValidationIssue> validate(const Config& c);
 void require_valid(const Config& c);  // throws InputError for the first issue
+// The checked value (checked.hpp), and its parts, checked with it.
+Checked<Config> check(const Config& c);
+Checked<CraneParams> plant_of(const Checked<Config>& c);
+Checked<CraneParams> design_of(const Checked<Config>& c);  // the design, or the plant
+Checked<SimOptions> simulation_of(const Checked<Config>& c);
 
 // "KEY=VALUE" overrides with dotted paths (e.g. "crane.trolley_spacing=4.5",
 // "design.trolley_spacing=6", "shaper.type=ei"). Values are parsed as JSON, else as a string.

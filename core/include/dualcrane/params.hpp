@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "dualcrane/checked.hpp"
+
 namespace dualcrane {
 
 // Bad input from a user (config file, flag, GUI field). `field` names what was wrong so every
@@ -113,6 +115,13 @@ ValidationIssue issue_of(const InputError& e);
 std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& prefix = "crane.");
 // Throws InputError for the first issue.
 void require_valid(const CraneParams& p, const std::string& prefix = "crane.");
+// The checked value (checked.hpp): require_valid, then admitted.
+Checked<CraneParams> check(const CraneParams& p, const std::string& prefix = "crane.");
+namespace detail {
+// How many times validate(CraneParams) ran on this thread: the test that a case validates its
+// parameters once reads it.
+unsigned long long crane_validations() noexcept;
+}  // namespace detail
 
 // One table entry's range, in the sentence shape of dualcrane/messages.hpp:
 // allowed_text = "> 0 m and <= 500 m"; range_issue = nullopt when finite and inside.

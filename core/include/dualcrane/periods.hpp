@@ -39,6 +39,7 @@ struct Periods {
 
 // Throws InputError when the parameters are invalid.
 Periods compute_periods(const CraneParams& p);
+Periods compute_periods(const Checked<CraneParams>& p);  // validated by the caller, not again
 double period(const CraneParams& p, PeriodModel model);  // throws InputError if eq.16 invalid
 
 }  // namespace dualcrane

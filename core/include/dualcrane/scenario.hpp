@@ -21,6 +21,7 @@ struct CaseResult {
 
 // Validates everything first (InputError on any issue).
 CaseResult run_case(const Config& c);
+CaseResult run_case(const Checked<Config>& c);  // validated by the caller, not again
 
 // Shaper only (no simulation), for previews.
 Shaper design_for(const Config& c, double* design_period_s = nullptr);

@@ -40,7 +40,8 @@ struct SimOptions {
 inline constexpr double kMaxSimDuration = 3600;  // [s]
 inline constexpr double kMaxSimSamples = 1e6;
 std::vector<ValidationIssue> validate(const SimOptions& o);
-void require_valid(const SimOptions& o);  // throws InputError for the first issue
+void require_valid(const SimOptions& o);         // throws InputError for the first issue
+Checked<SimOptions> check(const SimOptions& o);  // the checked value (checked.hpp)
 
 struct SimSample {
   double t;
@@ -92,5 +93,12 @@ SimResult simulate(const CraneParams& p, const Trajectory& x1_traj, const Trajec
 // the given motions (used for free-swing / energy tests and period checks).
 SimResult simulate_from(const CraneParams& p, const Trajectory& x1_traj, const Trajectory& x2_traj,
                         double dtheta1, double theta1_dot, const SimOptions& opt = {});
+
+// The same for values already checked (checked.hpp): validated by the caller, not again.
+SimResult simulate(const Checked<CraneParams>& p, const Trajectory& x1_traj,
+                   const Trajectory& x2_traj, const Checked<SimOptions>& opt);
+SimResult simulate_from(const Checked<CraneParams>& p, const Trajectory& x1_traj,
+                        const Trajectory& x2_traj, double dtheta1, double theta1_dot,
+                        const Checked<SimOptions>& opt);
 
 }  // namespace dualcrane
