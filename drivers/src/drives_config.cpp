@@ -11,7 +11,7 @@
 
 #include "dualcrane/config.hpp"
 #include "dualcrane/files.hpp"
-#include "dualcrane/json_text.hpp"
+#include "dualcrane/json_document.hpp"
 #include "dualcrane/params.hpp"
 #include "input_messages.hpp"
 
@@ -293,19 +293,6 @@ DriveConfig read_drive(const json& j, int i) {
   return c;
 }
 
-std::string line_col(const std::string& text, std::size_t byte) {
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i < text.size() && i + 1 < byte; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(col);
-}
-
 json field_json(const RegisterField& f) {
   return {{"address", f.address},
           {"width", f.width},
@@ -354,26 +341,11 @@ double DrivesConfig::reply_timeout_s(int drive) const {
 }
 
 DrivesConfig parse_drives_config(const std::string& text, const std::string& source_name) {
-  // The config reader's byte checks and limits: a NUL byte ended the text for nlohmann (what
-  // followed was ignored), and the depth is bounded like a config's.
-  if (const auto problem = scan_json_text(text, kMaxConfigDepth)) {
-    throw InputError("drives", source_name + ": malformed JSON at " +
-                                   line_col(text, problem->byte) + ": " + problem->what);
-  }
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann quotes the offending token whole; a 4-MB bad string must not become the message.
-    throw InputError("drives", source_name + ": malformed JSON at " + line_col(text, e.byte) +
-                                   ": " + clipped(e.what(), 300));
-  } catch (const json::out_of_range& e) {
-    // A number beyond double range (1e309): nlohmann throws out_of_range.406, not a parse
-    // error, and says neither where nor in which field (fuzz_drives_config found it escaping).
-    throw InputError("drives", source_name + ": " + clipped(e.what(), 120) +
-                                   " is out of range (allowed: a finite number, |value| <= " +
-                                   number_text(std::numeric_limits<double>::max()) + ")");
-  }
+  // The config's reader: the same byte checks, limits and messages, and a number beyond double
+  // range named by its field (fuzz_drives_config found nlohmann's bare out_of_range.406
+  // escaping; it then named only "drives").
+  const json j = parse_json_document(text, source_name,
+                                     {"drives", "a drives file", IndexStyle::Bracketed});
   DrivesConfig c;
   Obj top(j, "");
   top.number("cycle_period_ms", c.cycle_period_ms, ranges::kCyclePeriodMs);

@@ -81,8 +81,8 @@ TEST(DrivesConfig, BadValuesNameFieldValueAndRange) {
                {"cycle_period_ms = 2", "5 <= value <= 100"});
   expect_error(with_drive0(R"("limits": { "max_speed_m_s": -1 })"),
                "drives[0].limits.max_speed_m_s", {"= -1", "0 < value <= 20"});
-  expect_error(with_drive0(R"("transport": "can")"), "drives[0].transport",
-               {"\"can\"", "\"tcp\", \"rtu\" or \"sim\""});
+  expect_error(R"({ "drives": [ { "transport": "can" }, { "transport": "sim" } ] })",
+               "drives[0].transport", {"\"can\"", "\"tcp\", \"rtu\" or \"sim\""});
   expect_error(R"({ "drives": [ { "transport": "rtu", "device": "/dev/x", "parity": "X" }, {} ] })",
                "drives[0].parity", {"\"X\""});
   expect_error(R"({ "drives": [ { "transport": "tcp", "port": 70000 }, {} ] })", "drives[0].port",
@@ -131,10 +131,23 @@ TEST(DrivesConfig, MalformedJsonHasLineAndColumn) {
 TEST(DrivesConfig, NumberBeyondDoubleRangeIsAnInputError) {
   // fuzz_drives_config: nlohmann's out_of_range.406 escaped parse_drives_config, which the CLI
   // reports as an internal error (exit 1) instead of bad input (exit 2).
-  expect_error(R"({ "cycle_period_ms": 1e309, "drives": [ {}, {} ] })", "drives",
-               {"test.json", "1e309", "out of range", "finite"});
-  expect_error(with_drive0(R"("limits": { "max_speed_m_s": -6666666666e6666 })"), "drives",
-               {"out of range"});
+  // It names the field, as the config's reader does (it once said only "drives").
+  expect_error(
+      R"({ "cycle_period_ms": 1e309, "drives": [ {}, {} ] })", "cycle_period_ms",
+      {"test.json: cycle_period_ms = 1e309 (line 1, column 22)", "out of range", "finite"});
+  expect_error(with_drive0(R"("limits": { "max_speed_m_s": -6666666666e6666 })"),
+               "drives[0].limits.max_speed_m_s", {"out of range"});
+  expect_error(R"({ "drives": [ {}, { "sim": { "fault_at_s": 1e400 } } ] })",
+               "drives[1].sim.fault_at_s", {"1e400"});
+}
+
+TEST(DrivesConfig, DuplicateKeyIsRefusedNamingIt) {
+  // nlohmann keeps the last of two equal keys: a file saying cycle_period_ms twice ran with the
+  // second value, whichever the author meant.
+  expect_error(R"({ "cycle_period_ms": 10, "cycle_period_ms": 20, "drives": [ {}, {} ] })",
+               "cycle_period_ms", {"test.json: duplicate key \"cycle_period_ms\""});
+  expect_error(with_drive0(R"("limits": { "max_speed_m_s": 1, "max_speed_m_s": 2 })"),
+               "drives[0].limits.max_speed_m_s", {"duplicate key"});
 }
 
 TEST(DrivesConfig, MalformedJsonMessageIsBounded) {
