@@ -323,7 +323,7 @@ bool DriveAdapter::ensureController() {
     return false;
   }
   controller_cfg_ = to_json_text(cfg_);
-  controller_->set_shaper(shaper_);
+  controller_->set_shaper(shaper_, crane_);
   controller_->set_observer(std::make_shared<Observer>(shared_, epoch));
   if (carry_latch_) {
     // estop() latches in every state, also with nothing connected: the next connect is
@@ -499,9 +499,10 @@ void DriveAdapter::jog(double command) {
   controller_->jog(command);
 }
 
-void DriveAdapter::setShaper(const Shaper& shaper) {
+void DriveAdapter::setShaper(const Shaper& shaper, const std::optional<CraneParams>& crane) {
   shaper_ = shaper;
-  if (controller_) controller_->set_shaper(shaper_);
+  crane_ = crane;
+  if (controller_) controller_->set_shaper(shaper_, crane_);
 }
 
 void DriveAdapter::stop() {

@@ -98,7 +98,10 @@ class DriveAdapter : public QObject {
   // within jog_heartbeat_ms), 0 = shaped stop. Refused in words unless the table allows it.
   void jog(double command);
   // The impulses that shape jogs and operator stops, kept for every controller built later.
-  void setShaper(const dualcrane::Shaper& shaper);
+  // The impulses for jogs and operator stops, and the crane they move (its rest angle for the
+  // swing limit, its rated loads for the jog's acceleration: DualDriveController::set_shaper).
+  void setShaper(const dualcrane::Shaper& shaper,
+                 const std::optional<dualcrane::CraneParams>& crane = {});
   // A shaped stop to rest while a move or a jog is on (then latched), else a quick stop.
   void stop();
   // Quick stop of both trolleys and a latch that refuses arm() until faultReset(): callable
@@ -135,6 +138,7 @@ class DriveAdapter : public QObject {
   drivers::DrivesConfig cfg_;
   drivers::SimPlant plant_;
   Shaper shaper_;         // for jogs and operator stops (default unshaped)
+  std::optional<CraneParams> crane_;  // the crane they move (setShaper)
   bool jog_run_ = false;  // a jog run was opened and has not ended yet
   std::shared_ptr<Shared> shared_;
   std::unique_ptr<drivers::DualDriveController> controller_;

@@ -773,7 +773,7 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
     shaper_ = Shaper{};
     appendLog(tr("Jogs and stops stay unshaped: %1").arg(fromStd(e.what())), true);
   }
-  adapter_->setShaper(shaper_);
+  adapter_->setShaper(shaper_, c.crane);
   target_->setCase(c, shaper_);
   // The built-in rig is set up for the crane's spacing so trolley 2 stands where the plan
   // expects it; a drives file describes a real rig and is never moved.

@@ -173,6 +173,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   req.options.sim_plant.emplace();
   req.options.sim_plant->crane = c.crane;
   req.options.shaper = shaper;  // an operator Stop mid-move decelerates through it
+  req.options.crane = c.crane;   // ... no harder than each crane's hook load allows
   req.make_plan = [&](const drv::Snapshot& s0) {
     return make_plan({s0.drives[0].actual_position_m, s0.drives[1].actual_position_m});
   };

@@ -208,6 +208,8 @@ void jog_command(const JogArgs& a, Context& ctx) {
   RunRequest::DrivenRun driven;
   driven.during_period_s = kRepeat_s;
   req.options.shaper = shaper;
+  // The jog's swing limit and hook-load limit on its acceleration come from the config's crane.
+  req.options.crane = c.crane;
   driven.begin = [player](drv::DualDriveController&) { return player->begin(); };
   driven.during = [player](drv::DualDriveController& ctl, double t, bool stopping) {
     player->during(ctl, t, stopping);

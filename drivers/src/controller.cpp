@@ -43,6 +43,15 @@ namespace {
 
 constexpr std::size_t kMaxEvents = 10000;
 
+// The jog's hook-load limit for the tandem reference the core builds (build_ramps).
+JogLoadLimit load_limit(const DrivesConfig& cfg, const Shaper& s, const CraneParams& crane) {
+  const auto& a = cfg.drives[0].limits;
+  const auto& b = cfg.drives[1].limits;
+  return jog_load_limit(crane, s, std::min(a.jog_speed(), b.jog_speed()),
+                        std::min(a.max_acceleration_m_s2, b.max_acceleration_m_s2),
+                        cfg.cycle_period_s());
+}
+
 }  // namespace
 
 struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveController::Impl> {
@@ -51,6 +60,8 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double, std::milli>(cfg.cycle_period_ms));
     if (opt.shaper) core.set_shaper(*opt.shaper);
+    if (opt.crane)
+      core.set_crane(*opt.crane, load_limit(cfg, opt.shaper.value_or(Shaper{}), *opt.crane));
     snap = core.snapshot();
   }
 
@@ -509,9 +520,14 @@ std::future<RunSummary> DualDriveController::start_jog(double command, const Jog
   return f;
 }
 
-void DualDriveController::set_shaper(const Shaper& s) {
+void DualDriveController::set_shaper(const Shaper& s, const std::optional<CraneParams>& crane) {
   auto impl = impl_;
-  asio::post(impl->io, [impl, s] { impl->core.set_shaper(s); });
+  std::optional<JogLoadLimit> limit;
+  if (crane) limit = load_limit(impl->cfg, s, *crane);
+  asio::post(impl->io, [impl, s, crane, limit] {
+    impl->core.set_shaper(s);
+    if (crane) impl->core.set_crane(*crane, *limit);
+  });
 }
 
 void DualDriveController::estop(const std::string& reason) {

@@ -63,14 +63,19 @@ ControllerCore::ControllerCore(DrivesConfig cfg) : cfg_(std::move(cfg)) {
     // Resolve "auto" once so every transport applies the same deadline.
     dc.reply_timeout_ms = cfg_.reply_timeout_s(i) * 1e3;
   }
-  // One reference for a tandem: the slower jog speed and the tighter acceleration limit, so
-  // neither drive is asked for more than its own limits allow.
+  build_ramps();
+}
+
+// One reference for a tandem: the slower jog speed and the tighter acceleration limit, so
+// neither drive is asked for more than its own limits allow, nor either crane (set_crane) more
+// hook load than its rating allows.
+void ControllerCore::build_ramps() {
   const auto& a = cfg_.drives[0].limits;
   const auto& b = cfg_.drives[1].limits;
-  for (auto& r : ramp_) {
-    r.emplace(std::min(a.jog_speed(), b.jog_speed()),
-              std::min(a.max_acceleration_m_s2, b.max_acceleration_m_s2));
-  }
+  double accel = std::min(a.max_acceleration_m_s2, b.max_acceleration_m_s2);
+  if (jog_load_.limited && jog_load_.acceleration_m_s2 > 0)
+    accel = std::min(accel, jog_load_.acceleration_m_s2);
+  for (auto& r : ramp_) r.emplace(std::min(a.jog_speed(), b.jog_speed()), accel);
 }
 
 bool ControllerCore::enabled() const {
@@ -433,9 +438,16 @@ void ControllerCore::set_shaper(const Shaper& s) {
   shapers_stale_ = true;  // rebuilt when the next jog or stop begins, never mid-way
 }
 
+void ControllerCore::set_crane(const CraneParams& crane, const JogLoadLimit& limit) {
+  jog_crane_ = crane;
+  jog_load_ = limit;
+  shapers_stale_ = true;  // the ramps too, from the next jog or stop
+}
+
 void ControllerCore::build_shapers() {
   if (!shapers_stale_ && rt_[0] && rt_[1]) return;
   for (auto& r : rt_) r.emplace(shaper_, cfg_.cycle_period_s());
+  build_ramps();
   shapers_stale_ = false;
 }
 
@@ -459,6 +471,11 @@ Permission ControllerCore::jog(double now, double command, const JogOptions& opt
   Permission p = allowed(state_, latched_, Command::Jog);
   if (p.ok && !std::isfinite(command)) {
     p = {false, "jog command " + number_text(command) + " is not a number in -1..1"};
+  }
+  // No acceleration keeps both hook loads within their limits: no jog at all.
+  if (p.ok && command != 0 && state_ == ControllerState::Armed && jog_load_.limited &&
+      jog_load_.acceleration_m_s2 <= 0) {
+    p = {false, jog_load_.message};
   }
   if (!p.ok) {
     emit(now, EventKind::Warning, -1, "jog refused: " + p.why);
@@ -488,6 +505,7 @@ void ControllerCore::begin_jog(double now, const JogOptions& opt) {
              number_text(std::round(shaper_.duration() * 1000) / 1000) + " s; at most " +
              number_text(ramp_[0]->v_max()) + " m/s, " + number_text(ramp_[0]->a_max()) +
              " m/s^2)");
+    if (jog_load_.limited) emit(now, EventKind::Info, -1, jog_load_.message);
   }
   jog_rest_since_ = -1;
   build_shapers();
@@ -1358,9 +1376,14 @@ void ControllerCore::supervise(double now, int i) {
 // tandem lift at a wide spacing is not mistaken for a swinging one.
 void ControllerCore::check_swing(double now, int i) {
   const auto& r = d_[static_cast<std::size_t>(i)];
-  if (!cfg_.swing_limit_deg || !r.fb.swing_rad || !plan_ || !plan_->crane) return;
+  // A jog has no plan: its crane is set_crane's (without one, the last plan's, if any).
+  const std::optional<CraneParams> none;
+  const std::optional<CraneParams>& planned = plan_ ? plan_->crane : none;
+  const std::optional<CraneParams>& crane =
+      (jog_run_ && jog_crane_) || !planned ? jog_crane_ : planned;
+  if (!cfg_.swing_limit_deg || !r.fb.swing_rad || !crane) return;
   if (!d_[0].have_fb || !d_[1].have_fb) return;
-  CraneParams p = *plan_->crane;
+  CraneParams p = *crane;
   p.trolley_spacing = d_[1].fb.position_m - d_[0].fb.position_m;
   const Angles eq = Linkage::equilibrium(p);
   const double rest = i == 0 ? eq.theta1 : eq.theta2;

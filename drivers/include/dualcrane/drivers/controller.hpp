@@ -211,6 +211,9 @@ struct ControllerOptions {
   int realtime_priority = 0;
   // The impulses that shape jogs and the operator's Stop (see set_shaper); none: unshaped.
   std::optional<Shaper> shaper;
+  // The crane the drives move (see set_shaper): the swing limit's reference while jogging,
+  // and with crane.rated_loads the hook-load limit on jogs' and shaped stops' acceleration.
+  std::optional<CraneParams> crane;
 };
 
 class DualDriveController {
@@ -271,8 +274,13 @@ class DualDriveController {
   // call starts (or continues) ends, or at once when refused.
   std::future<RunSummary> start_jog(double command, const JogOptions& opt = {});
   // The impulses that shape jogs and operator stops (the crane config's designed shaper);
-  // default unshaped (a plain ramp stop). Takes effect from the next jog or stop.
-  void set_shaper(const Shaper& s);
+  // default unshaped (a plain ramp stop). Takes effect from the next jog or stop. With `crane`
+  // (the config's, at the spacing the trolleys keep), the swing limit measures a jog's swing
+  // from its rest angle, and when it has rated loads jog_load_limit() holds the acceleration of
+  // jogs and shaped stops so neither crane's predicted hook load exceeds its limit (jogs are
+  // refused, with the crane and loads, when even the payload at rest exceeds one). That
+  // prediction (some full simulations) runs here, in the caller's thread, not in a cycle.
+  void set_shaper(const Shaper& s, const std::optional<CraneParams>& crane = {});
   // Both drives through 0x00, 0x80 (rising edge), 0x00, one step per cycle; the latch clears
   // only when both drives' status words then show neither fault nor quick stop active nor
   // operation enabled. Needs both links up; refused while armed or moving.

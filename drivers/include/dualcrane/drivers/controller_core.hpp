@@ -43,8 +43,9 @@
 //
 // Each cycle (tick) the core asks for, per drive: at most one setpoint write (Armed, Running,
 // Jogging, Decelerating), at most one control-word step (Arming, disarm, fault reset, quick
-// stop repeats), and one feedback read. A control step is taken only on feedback read after the previous step, so
-// the enable sequence can be cancelled between any two steps and nothing moves after a stop.
+// stop repeats), and one feedback read. A control step is taken only on feedback read after the
+// previous step, so the enable sequence can be cancelled between any two steps and nothing moves
+// after a stop.
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -54,6 +55,7 @@
 #include <vector>
 
 #include "dualcrane/drivers/controller.hpp"
+#include "dualcrane/drivers/jog_limits.hpp"
 #include "dualcrane/drivers/run_log.hpp"
 #include "dualcrane/drivers/trolley_drive.hpp"
 #include "dualcrane/realtime_shaper.hpp"
@@ -120,6 +122,13 @@ class ControllerCore {
   Permission jog(double now, double command, const JogOptions& opt = {});
   // The impulses for jogs and shaped stops (default unshaped); used from the next jog or stop.
   void set_shaper(const Shaper& s);
+  // The crane the jogs move (the run's config, at the trolleys' spacing): while jogging, the
+  // swing limit measures from its rest angle; and `limit` (jog_load_limit, computed by the
+  // caller, never in a cycle) holds the acceleration of jogs and shaped stops so that neither
+  // crane's hook load exceeds its limit, or refuses jogs when none would. Used from the next
+  // jog or stop.
+  void set_crane(const CraneParams& crane, const JogLoadLimit& limit);
+
   // The shell could not write the run log: both stop (log_failed) if a move is on.
   void log_failed(double now, const std::string& why);
 
@@ -211,6 +220,7 @@ class ControllerCore {
   void step_jog(double now);
   void jog_at_rest(double now);
   void build_shapers();
+  void build_ramps();
   std::string travel_problem(const std::array<double, 2>& rest) const;
 
   DrivesConfig cfg_;
@@ -266,6 +276,8 @@ class ControllerCore {
   bool jog_run_ = false;  // the active run is a jog session
   bool jog_limited_ = false;
   JogOptions jog_opt_;
+  std::optional<CraneParams> jog_crane_;  // set_crane's; none: the swing is not supervised
+  JogLoadLimit jog_load_;                 // acceleration_m_s2 0 = not computed (drives' limit)
   double jog_rest_since_ = -1;        // the jog run's trolleys came to rest then (Armed, holding)
   bool shaped_stop_latches_ = false;  // Decelerating ends in a latched quick stop at rest
 };
