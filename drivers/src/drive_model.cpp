@@ -284,75 +284,72 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
   return ok ? 0 : 0x04;
 }
 
+std::vector<DriveModel::Writable> DriveModel::writable_locked() const {
+  std::vector<Writable> w = {{&map_.control_word, WriteTarget::ControlWord},
+                             {&map_.target_position, WriteTarget::TargetPosition},
+                             {&map_.target_velocity, WriteTarget::TargetVelocity}};
+  if (map_.comm_timeout) w.push_back({&*map_.comm_timeout, WriteTarget::CommTimeout});
+  return w;
+}
+
+double DriveModel::written_value_locked(WriteTarget what) const {
+  switch (what) {
+    case WriteTarget::ControlWord:
+      return last_control_;
+    case WriteTarget::TargetPosition:
+      return target_x_;
+    case WriteTarget::TargetVelocity:
+      return target_v_;
+    case WriteTarget::CommTimeout:
+      return comm_timeout_s_;
+  }
+  return 0;
+}
+
 std::uint8_t DriveModel::write_registers(double t, std::uint16_t address,
                                          std::span<const std::uint16_t> values) {
   std::lock_guard lk(mu_);
   advance_locked(t);
-  struct Writable {
-    const RegisterField* f;
-    int id;
-  };
-  std::vector<Writable> writable = {
-      {&map_.control_word, 0}, {&map_.target_position, 1}, {&map_.target_velocity, 2}};
-  if (map_.comm_timeout) writable.push_back({&*map_.comm_timeout, 3});
+  const std::vector<Writable> writable = writable_locked();
   const unsigned end = unsigned{address} + static_cast<unsigned>(values.size());
-  for (unsigned a = address; a < end; ++a) {
-    bool ok = false;
-    for (const auto& w : writable) {
-      if (a >= w.f->address && a < unsigned{w.f->address} + w.f->registers()) ok = true;
-    }
-    if (!ok) return 0x02;  // unmapped or read-only
-  }
-  // Current raw images of the writable fields, patched with the written registers, so a write
-  // of half a 32-bit value keeps the other half.
-  const auto image = [&](const Writable& w) {
-    double v = 0;
-    switch (w.id) {
-      case 0:
-        v = last_control_;
-        break;
-      case 1:
-        v = target_x_;
-        break;
-      case 2:
-        v = target_v_;
-        break;
-      default:
-        v = comm_timeout_s_;
-        break;
-    }
-    std::vector<std::uint16_t> regs;
-    try {
-      regs = w.f->encode(v);
-    } catch (const std::out_of_range&) {
-      regs.assign(w.f->registers(), 0);
-    }
-    return regs;
+  const auto covers = [](const Writable& w, unsigned a) {
+    return a >= w.f->address && a < unsigned{w.f->address} + w.f->registers();
   };
+  for (unsigned a = address; a < end; ++a) {
+    if (std::none_of(writable.begin(), writable.end(),
+                     [&](const Writable& w) { return covers(w, a); }))
+      return 0x02;  // unmapped or read-only
+  }
   touch_locked(t);
   bool setpoint = false;
   std::optional<std::uint16_t> control;
-  for (const auto& w : writable) {
+  for (const Writable& w : writable) {
     const unsigned f0 = w.f->address, f1 = f0 + w.f->registers();
     if (f1 <= address || f0 >= end) continue;
-    auto regs = image(w);
-    for (unsigned a = std::max(f0, unsigned{address}); a < std::min(f1, end); ++a) {
-      regs[a - f0] = values[a - address];
+    // The field's current raw image patched with the written registers, so a write of half a
+    // 32-bit value keeps the other half.
+    std::vector<std::uint16_t> regs;
+    try {
+      regs = w.f->encode(written_value_locked(w.what));
+    } catch (const std::out_of_range&) {
+      regs.assign(w.f->registers(), 0);
     }
+    for (unsigned a = std::max(f0, unsigned{address}); a < std::min(f1, end); ++a)
+      regs[a - f0] = values[a - address];
     const double v = w.f->decode(regs.data());
-    switch (w.id) {
-      case 0:
+    switch (w.what) {
+      case WriteTarget::ControlWord:
         control = static_cast<std::uint16_t>(w.f->decode_raw(regs.data()));
         break;
-      case 1:
+      case WriteTarget::TargetPosition:
         target_x_ = v;
         setpoint = true;
         break;
-      case 2:
+      case WriteTarget::TargetVelocity:
         target_v_ = v;
         setpoint = true;
         break;
-      default:
+      case WriteTarget::CommTimeout:
         if (v < 0) return 0x03;
         comm_timeout_s_ = v;
         break;

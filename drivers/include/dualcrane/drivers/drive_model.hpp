@@ -121,6 +121,14 @@ class DriveModel {
   const SimDriveParams& params() const { return p_; }
 
  private:
+  // The fields a master may write, and the value each holds now.
+  enum class WriteTarget { ControlWord, TargetPosition, TargetVelocity, CommTimeout };
+  struct Writable {
+    const RegisterField* f;
+    WriteTarget what;
+  };
+  std::vector<Writable> writable_locked() const;
+  double written_value_locked(WriteTarget what) const;
   void advance_locked(double t);
   void control_locked(double t, std::uint16_t cw);
   void fault_locked(double t, std::uint16_t code);
