@@ -12,7 +12,22 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
+
+extern char** environ;
+
+// GCC defines __SANITIZE_ADDRESS__ under -fsanitize=address; clang answers __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define DUALCRANE_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DUALCRANE_TEST_UNDER_ASAN 1
+#endif
+#endif
+#ifndef DUALCRANE_TEST_UNDER_ASAN
+#define DUALCRANE_TEST_UNDER_ASAN 0
+#endif
 
 namespace clitest {
 Run run_cli(const std::vector<std::string>& args) {
@@ -47,13 +62,36 @@ Run run_cli(const std::vector<std::string>& args) {
 GuardedRun run_cli_guarded(const std::vector<std::string>& args, int timeout_s,
                            unsigned long long max_address_bytes) {
   const std::string out_path = temp_path("stdout"), err_path = temp_path("stderr");
+  // The child's environment: this process's, except under ASan (below).
+  char** envp = environ;
+#if DUALCRANE_TEST_UNDER_ASAN
+  // The CLI is built with ASan too (the sanitizer applies to every target), and ASan reserves
+  // terabytes of shadow address space at start-up, which any RLIMIT_AS refuses. Its own
+  // resident-memory limit contains a regression instead: the child aborts once it holds that
+  // much.
+  std::vector<std::string> env_strings;
+  std::vector<char*> env_pointers;
+  if (max_address_bytes > 0) {
+    const char* inherited = std::getenv("ASAN_OPTIONS");
+    for (char** e = environ; *e; ++e) {
+      if (std::string_view(*e).substr(0, 13) != "ASAN_OPTIONS=") env_strings.emplace_back(*e);
+    }
+    env_strings.push_back("ASAN_OPTIONS=" + std::string(inherited ? inherited : "") +
+                          ":hard_rss_limit_mb=" + std::to_string(max_address_bytes >> 20));
+    for (auto& e : env_strings) env_pointers.push_back(e.data());
+    env_pointers.push_back(nullptr);
+    envp = env_pointers.data();
+  }
+#endif
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
+#if !DUALCRANE_TEST_UNDER_ASAN
     if (max_address_bytes > 0) {
       const rlimit lim{max_address_bytes, max_address_bytes};
       if (::setrlimit(RLIMIT_AS, &lim) != 0) ::_exit(126);
     }
+#endif
     std::vector<char*> argv;
     std::string exe = DUALCRANE_CLI;
     argv.push_back(exe.data());
@@ -63,7 +101,7 @@ GuardedRun run_cli_guarded(const std::vector<std::string>& args, int timeout_s,
     if (!std::freopen(out_path.c_str(), "w", stdout) ||
         !std::freopen(err_path.c_str(), "w", stderr) || !std::freopen("/dev/null", "r", stdin))
       ::_exit(127);
-    ::execv(exe.c_str(), argv.data());
+    ::execve(exe.c_str(), argv.data(), envp);
     ::_exit(127);
   }
   GuardedRun r;

@@ -17,7 +17,8 @@ Run run_cli(const std::vector<std::string>& args);
 
 // run_cli for inputs that once hung or ate memory: the child is killed after `timeout_s`
 // (a hang guard, generous on a loaded machine; exit_code is then -1 and timed_out true) and
-// may not map more than `max_address_bytes` (0 = no limit).
+// may not map more than `max_address_bytes` (0 = no limit; under ASan, which needs terabytes of
+// address space, it may not hold more than that much memory instead).
 struct GuardedRun : Run {
   bool timed_out = false;
 };
