@@ -157,7 +157,7 @@ TEST(Controller, DriveLeavingOperationEnabledStopsTheOther) {
   SimRig rig(test::sim_config());
   rig.connect_and_arm();
   auto f = rig.ctl->start(rig.tandem(0.6, 0.5, 1.0));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(test::wait_under_way(*rig.ctl));
   // Someone hits the local stop on drive 2's panel.
   rig.models[1]->write_control(now_s(), cia402::kQuickStop);
   const auto s = test::get_within(f, 5s);
@@ -170,7 +170,7 @@ TEST(Controller, OperatorStopAndEStopLatch) {
   SimRig rig(test::sim_config());
   rig.connect_and_arm();
   auto f = rig.ctl->start(rig.tandem(0.6, 0.5, 1.0));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(test::wait_under_way(*rig.ctl));
   rig.ctl->stop("test stop");
   auto s = test::get_within(f, 5s);
   EXPECT_EQ(s.stop_reason, StopReason::OperatorStop);
@@ -221,7 +221,10 @@ TEST(Controller, LimitViolationRefusedBeforeAnyWrite) {
   ASSERT_TRUE(test::get_within(a, 2s).ok);
   s = rig.run(plan);
   EXPECT_FALSE(s.violations.empty());
-  std::this_thread::sleep_for(100ms);
+  // Ten more controller cycles, each a chance to write a setpoint it must not write.
+  const auto cycles = rig.ctl->snapshot().total_cycles;
+  ASSERT_TRUE(
+      test::wait_until([&] { return rig.ctl->snapshot().total_cycles >= cycles + 10; }, 5s));
   EXPECT_EQ(rig.ctl->snapshot().state, ControllerState::Armed);
   for (std::size_t i = 0; i < 2; ++i) {
     const auto st = rig.models[i]->status(now_s());
@@ -319,8 +322,7 @@ TEST(Controller, DestructorNeverCallsTheObserver) {
   rig->ctl->set_observer(obs);
   rig->connect_and_arm();
   auto f = rig->ctl->start(rig->tandem(0.6, 0.5, 1.0));
-  ASSERT_TRUE(
-      test::wait_until([&] { return rig->ctl->snapshot().drives[1].setpoint_writes > 3; }, 5s));
+  ASSERT_TRUE(test::wait_under_way(*rig->ctl));
   rig->ctl.reset();
   EXPECT_FALSE(test::get_within(f, 1s).completed);  // the move did end, by the shutdown stop
   std::lock_guard lk(obs->mu);
@@ -333,7 +335,7 @@ TEST(Controller, DestroyingWhileMovingQuickStopsBoth) {
   auto rig = std::make_unique<SimRig>(test::sim_config());
   rig->connect_and_arm();
   auto f = rig->ctl->start(rig->tandem(0.6, 0.5, 1.0));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(test::wait_under_way(*rig->ctl));
   auto models = rig->models;
   rig->ctl.reset();
   for (auto& m : models) EXPECT_TRUE(m->counters().last_quick_stop_t.has_value());

@@ -201,7 +201,7 @@ TEST(ControllerRtu, CompletesAMoveAndStopsOnADropOverAPtyPair) {
                                  srv.models[1]->status(now_s()).position_m - x0);
     plan.nominal_spacing_m = 6.0;
     auto fut = ctl.start(plan);
-    std::this_thread::sleep_for(400ms);
+    ASSERT_TRUE(test::wait_under_way(ctl));
     srv.models[1]->set_link_dropped(true);
     const auto s = test::get_within(fut, 10s);
     EXPECT_EQ(s.stop_reason, StopReason::ReplyTimeout) << s.stop_message;

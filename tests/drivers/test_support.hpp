@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "dualcrane/drivers/controller.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/trajectory.hpp"
 
@@ -94,6 +95,18 @@ inline bool wait_until(const std::function<bool()>& pred, std::chrono::milliseco
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return pred();
+}
+
+// Until `ctl` runs a move and has cycled a few times into it: "mid-move" by the controller's
+// own progress, not by the clock, so it holds on a loaded or sanitized build too.
+inline bool wait_under_way(const DualDriveController& ctl,
+                           std::chrono::milliseconds limit = std::chrono::seconds(5)) {
+  return wait_until(
+      [&] {
+        const auto s = ctl.snapshot();
+        return s.state == ControllerState::Running && s.cycles > 3;
+      },
+      limit);
 }
 
 // `socat -d -d pty,raw,echo=0 pty,raw,echo=0`; the two device names come from its log.
