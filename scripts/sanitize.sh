@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The headless suites (core, drivers, CLI) under AddressSanitizer + UndefinedBehaviorSanitizer,
-# then the drivers suites under ThreadSanitizer. CI (.ci/run) runs this after scripts/test.sh.
-# Any sanitizer report fails its test: UBSan is built with -fno-sanitize-recover, ASan and TSan
-# stop at the first report (halt_on_error), and ctest fails the run.
+# then the drivers suites under ThreadSanitizer. CI (.ci/run) runs this after scripts/test.sh
+# and the fuzzing part. Any sanitizer report fails the run: UBSan is built with
+# -fno-sanitize-recover, ASan and TSan stop at the first report (halt_on_error), and every
+# report, also one from a child process a test starts (the CLI, drivesim) whose exit status the
+# test does not look at, is written under build/<stage>/sanitizer-reports/, which must stay empty.
 #   bash scripts/sanitize.sh          # both
 #   bash scripts/sanitize.sh asan     # or: tsan
 set -euo pipefail
@@ -11,6 +13,12 @@ cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 stages=("${@:-asan tsan}")
 read -r -a stages <<<"${stages[*]}"
+
+# ccache when installed (a CI re-run then rebuilds little), never required; the launcher only
+# takes effect when a build directory is configured for the first time.
+if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache
+fi
 
 # Prints how long each stage took, so the CI budget (90 min on 2 cores) can be checked from
 # the log.
@@ -27,20 +35,46 @@ stage() {
 asan_exclude=''
 tsan_exclude=''
 
+# Runs ctest for stage $1 (asan or tsan) with the sanitizers logging to files, one per process
+# (<tool>.<pid>), instead of stderr; the test presets append these options to their own. Fails
+# when ctest fails or when any report was written, and prints each report.
+run_ctest() {
+  local name="$1" reports="$PWD/build/$1/sanitizer-reports" rc=0
+  shift
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  case "$name" in
+    asan)
+      ASAN_OPTIONS="log_path=$reports/asan" UBSAN_OPTIONS="log_path=$reports/ubsan" \
+        ctest --preset "$name" "$@" || rc=$?
+      ;;
+    tsan) TSAN_OPTIONS="log_path=$reports/tsan" ctest --preset "$name" "$@" || rc=$? ;;
+  esac
+  local f
+  for f in "$reports"/*; do
+    [ -e "$f" ] || continue
+    echo "sanitize: report in ${f#"$PWD"/}:" >&2
+    cat "$f" >&2
+    rc=1
+  done
+  return "$rc"
+}
+
 run_asan() {
   stage "asan configure" cmake --preset asan
   stage "asan build" cmake --build --preset asan -j "$jobs"
   # LSan is part of ASan: a leak is a failure too.
-  stage "asan tests" ctest --preset asan -j "$jobs" ${asan_exclude:+-E "$asan_exclude"}
+  stage "asan tests" run_ctest asan -j "$jobs" ${asan_exclude:+-E "$asan_exclude"}
 }
 
 run_tsan() {
   stage "tsan configure" cmake --preset tsan
   # The CMake options build core, drivers and the CLI together (headless); only the drivers
-  # suites and what they run (the CLI and drivesim for test_drivers_cli) are built here.
+  # suites (every test target labelled drivers) and what they run (the CLI and drivesim) are
+  # built here.
   stage "tsan build" cmake --build --preset tsan -j "$jobs" --target test_drivers \
-    test_drivers_e2e test_drivers_libmodbus test_drivers_cli
-  stage "tsan tests" ctest --preset tsan -j "$jobs" -L drivers ${tsan_exclude:+-E "$tsan_exclude"}
+    test_drivers_e2e test_drivers_libmodbus test_drivers_cli test_drivers_calibrate
+  stage "tsan tests" run_ctest tsan -j "$jobs" -L drivers ${tsan_exclude:+-E "$tsan_exclude"}
 }
 
 for s in "${stages[@]}"; do
