@@ -59,10 +59,17 @@ TEST(Controller, CompletesATandemMove) {
   const auto log = test::temp_path("complete.csv");
   SimRig rig(test::sim_config(), log);
   rig.connect_and_arm();
-  const auto s = rig.run(rig.tandem());
+  const auto plan = rig.tandem();
+  const auto s = rig.run(plan);
   EXPECT_TRUE(s.completed) << s.stop_message;
   EXPECT_EQ(s.stop_reason, StopReason::None);
-  EXPECT_GT(s.cycles, 100u);  // 1.1 s at 10 ms
+  // The whole 1.1 s plan ran in real time, one cycle per 10 ms period at most: a late cycle
+  // skips the periods it missed rather than sending them in a burst, so a loaded or sanitized
+  // build runs fewer cycles (ASan at load 11: 70), never more.
+  const double period_s = test::sim_config().cycle_period_s();
+  EXPECT_GE(s.duration_s, plan.displacement[0]->duration() - period_s);
+  EXPECT_GT(s.cycles, 0u);
+  EXPECT_LE(static_cast<double>(s.cycles), s.duration_s / period_s + 2);
   EXPECT_LT(s.max_tracking_error_m, 0.01);
   EXPECT_LT(s.max_spacing_error_m, 0.01);
   EXPECT_EQ(s.log_path, log);
