@@ -176,9 +176,11 @@ struct JogOptions {
   double hold_s = 0;
 };
 
-// Everything the controller tells: called on the controller thread with no lock held. Keep it
-// short, never block and never wait on a future of the same controller from inside; a Qt
-// adapter forwards each call to its own thread with a queued invokeMethod.
+// Everything the controller tells: called on the controller thread holding only the observer
+// lock (set_observer waits on it; the snapshot and command paths are free, so they may be used
+// from inside). Keep it short, never block and never wait on a future of the same controller
+// or on a thread that may be in set_observer; a Qt adapter forwards each call to its own thread
+// with a queued invokeMethod.
 class ControllerObserver {
  public:
   virtual ~ControllerObserver() = default;
