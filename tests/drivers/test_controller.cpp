@@ -59,10 +59,17 @@ TEST(Controller, CompletesATandemMove) {
   const auto log = test::temp_path("complete.csv");
   SimRig rig(test::sim_config(), log);
   rig.connect_and_arm();
-  const auto s = rig.run(rig.tandem());
+  const auto plan = rig.tandem();
+  const auto s = rig.run(plan);
   EXPECT_TRUE(s.completed) << s.stop_message;
   EXPECT_EQ(s.stop_reason, StopReason::None);
-  EXPECT_GT(s.cycles, 100u);  // 1.1 s at 10 ms
+  // The whole 1.1 s plan ran in real time, one cycle per 10 ms period at most: a late cycle
+  // skips the periods it missed rather than sending them in a burst, so a loaded or sanitized
+  // build runs fewer cycles (ASan at load 11: 70), never more.
+  const double period_s = test::sim_config().cycle_period_s();
+  EXPECT_GE(s.duration_s, plan.displacement[0]->duration() - period_s);
+  EXPECT_GT(s.cycles, 0u);
+  EXPECT_LE(static_cast<double>(s.cycles), s.duration_s / period_s + 2);
   EXPECT_LT(s.max_tracking_error_m, 0.01);
   EXPECT_LT(s.max_spacing_error_m, 0.01);
   EXPECT_EQ(s.log_path, log);
@@ -157,7 +164,7 @@ TEST(Controller, DriveLeavingOperationEnabledStopsTheOther) {
   SimRig rig(test::sim_config());
   rig.connect_and_arm();
   auto f = rig.ctl->start(rig.tandem(0.6, 0.5, 1.0));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(test::wait_under_way(*rig.ctl));
   // Someone hits the local stop on drive 2's panel.
   rig.models[1]->write_control(now_s(), cia402::kQuickStop);
   const auto s = test::get_within(f, 5s);
@@ -170,7 +177,7 @@ TEST(Controller, OperatorStopAndEStopLatch) {
   SimRig rig(test::sim_config());
   rig.connect_and_arm();
   auto f = rig.ctl->start(rig.tandem(0.6, 0.5, 1.0));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(test::wait_under_way(*rig.ctl));
   rig.ctl->stop("test stop");
   auto s = test::get_within(f, 5s);
   EXPECT_EQ(s.stop_reason, StopReason::OperatorStop);
@@ -221,7 +228,10 @@ TEST(Controller, LimitViolationRefusedBeforeAnyWrite) {
   ASSERT_TRUE(test::get_within(a, 2s).ok);
   s = rig.run(plan);
   EXPECT_FALSE(s.violations.empty());
-  std::this_thread::sleep_for(100ms);
+  // Ten more controller cycles, each a chance to write a setpoint it must not write.
+  const auto cycles = rig.ctl->snapshot().total_cycles;
+  ASSERT_TRUE(
+      test::wait_until([&] { return rig.ctl->snapshot().total_cycles >= cycles + 10; }, 5s));
   EXPECT_EQ(rig.ctl->snapshot().state, ControllerState::Armed);
   for (std::size_t i = 0; i < 2; ++i) {
     const auto st = rig.models[i]->status(now_s());
@@ -319,8 +329,7 @@ TEST(Controller, DestructorNeverCallsTheObserver) {
   rig->ctl->set_observer(obs);
   rig->connect_and_arm();
   auto f = rig->ctl->start(rig->tandem(0.6, 0.5, 1.0));
-  ASSERT_TRUE(
-      test::wait_until([&] { return rig->ctl->snapshot().drives[1].setpoint_writes > 3; }, 5s));
+  ASSERT_TRUE(test::wait_under_way(*rig->ctl));
   rig->ctl.reset();
   EXPECT_FALSE(test::get_within(f, 1s).completed);  // the move did end, by the shutdown stop
   std::lock_guard lk(obs->mu);
@@ -333,7 +342,7 @@ TEST(Controller, DestroyingWhileMovingQuickStopsBoth) {
   auto rig = std::make_unique<SimRig>(test::sim_config());
   rig->connect_and_arm();
   auto f = rig->ctl->start(rig->tandem(0.6, 0.5, 1.0));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(test::wait_under_way(*rig->ctl));
   auto models = rig->models;
   rig->ctl.reset();
   for (auto& m : models) EXPECT_TRUE(m->counters().last_quick_stop_t.has_value());
