@@ -90,6 +90,139 @@ TEST(DormandPrince, UndefinedRightHandSideShrinksTheStepThenGivesUp) {
   EXPECT_NEAR(y[0], 1.0, 1e-9);  // it got as close to the edge as the step floor allows
 }
 
+TEST(Verner65, TableauIsConsistentAndSatisfiesTheQuadratureOrderConditions) {
+  using T = Verner65;
+  // Each stage's weights sum to its node (so a stage sees t + c h), the FSAL stage's being the
+  // 6th-order weights at c = 1.
+  for (std::size_t i = 1; i + 1 < T::stages; ++i) {
+    double sum = 0;
+    for (double w : T::a[i]) sum += w;
+    EXPECT_NEAR(sum, T::c[i], 1e-13) << i;  // weights up to ~200: rounding of ~1e-14
+  }
+  EXPECT_EQ(T::c[T::stages - 1], 1.0);
+  for (int k = 0; k < 7; ++k) {
+    double sb = 0, sh = 0;
+    for (std::size_t i = 0; i < T::stages; ++i) {
+      sb += T::b[i] * std::pow(T::c[i], k);
+      sh += T::b_hat[i] * std::pow(T::c[i], k);
+    }
+    if (k < 6) {
+      EXPECT_NEAR(sb, 1.0 / (k + 1), 1e-13) << k;  // 6th-order weights integrate c^k exactly
+    }
+    if (k < 5) {
+      EXPECT_NEAR(sh, 1.0 / (k + 1), 1e-13) << k;  // the embedded 5th-order ones up to c^4
+    }
+    if (k == 6) {
+      // Not 7th order, though close to it (8e-7): rates near 7 at moderate steps below.
+      EXPECT_GT(std::abs(sb - 1.0 / 7), 1e-7);
+      EXPECT_LT(std::abs(sb - 1.0 / 7), 1e-5);
+    }
+  }
+}
+
+// y' = cos(t) y, y = exp(sin t): time-dependent, so wrong nodes c would show.
+template <class Method>
+double fixed_step_error(double h) {
+  auto rhs = [](double t, const OdeVec<1>& y, OdeVec<1>& f) {
+    f = {std::cos(t) * y[0]};
+    return true;
+  };
+  OdeVec<1> y{1}, f{1};
+  double hh = h;
+  OdeControl ctl;
+  ctl.fixed_step = h;
+  OdeStats st;
+  auto none = [](double, const OdeVec<1>&, const OdeVec<1>&, double, const OdeVec<1>&,
+                 const OdeVec<1>&) {};
+  EXPECT_EQ((integrate_rk<Method, 1>(rhs, 0, 8, y, f, hh, {1}, ctl, none, st)), OdeStatus::Ok);
+  return std::abs(y[0] - std::exp(std::sin(8.0)));
+}
+
+// At least 6th order. The measured rate is near 7 at these steps, where the 7th-order terms,
+// whose quadrature error is small in this pair (see above), still dominate; a 5th-order pair
+// shows 5.
+TEST(Verner65, NonAutonomousProblemConvergesAtSixthOrderWithFixedSteps) {
+  const double e1 = fixed_step_error<Verner65>(0.4), e2 = fixed_step_error<Verner65>(0.2),
+               e3 = fixed_step_error<Verner65>(0.1);
+  EXPECT_GT(std::log2(e1 / e2), 5.7);
+  EXPECT_LT(std::log2(e1 / e2), 7.4);
+  EXPECT_GT(std::log2(e2 / e3), 5.7);
+  EXPECT_LT(std::log2(e2 / e3), 7.4);
+  // The same check of the 5(4) pair's order on this problem, so the test can tell them apart.
+  const double d1 = fixed_step_error<DormandPrince54>(0.2),
+               d2 = fixed_step_error<DormandPrince54>(0.1);
+  EXPECT_NEAR(std::log2(d1 / d2), 5.0, 0.4);
+}
+
+TEST(Verner65, HarmonicOscillatorConvergesAtSixthOrderWithFixedSteps) {
+  auto rhs = [](double, const OdeVec<2>& y, OdeVec<2>& f) {
+    f = {y[1], -y[0]};
+    return true;
+  };
+  std::vector<double> err;
+  for (double h : {0.8, 0.4, 0.2}) {
+    OdeVec<2> y{1, 0}, f{0, -1};
+    double hh = h;
+    OdeControl ctl;
+    ctl.fixed_step = h;
+    OdeStats st;
+    auto none = [](double, const OdeVec<2>&, const OdeVec<2>&, double, const OdeVec<2>&,
+                   const OdeVec<2>&) {};
+    ASSERT_EQ(integrate_verner65<2>(rhs, 0, 10, y, f, hh, {1, 1}, ctl, none, st), OdeStatus::Ok);
+    EXPECT_EQ(st.rhs_evaluations, 8 * st.accepted);  // FSAL: 8 new stages per step
+    err.push_back(std::hypot(y[0] - std::cos(10.0), y[1] + std::sin(10.0)));
+  }
+  for (std::size_t i = 0; i + 1 < err.size(); ++i) {
+    EXPECT_GT(std::log2(err[i] / err[i + 1]), 5.7) << i;
+    EXPECT_LT(std::log2(err[i] / err[i + 1]), 7.4) << i;
+  }
+}
+
+TEST(Verner65, AdaptiveStepsTileTheIntervalAndMeetTheTolerance) {
+  auto rhs = [](double t, const OdeVec<1>& y, OdeVec<1>& f) {
+    f = {std::cos(t) * y[0]};
+    return true;
+  };
+  auto run = [&](auto method, OdeStats& st) {
+    OdeVec<1> y{1}, f{1};
+    double h = 0.3, last = 0;
+    auto check = [&](double t0, const OdeVec<1>&, const OdeVec<1>&, double t1, const OdeVec<1>&,
+                     const OdeVec<1>&) {
+      EXPECT_EQ(t0, last);
+      last = t1;
+    };
+    EXPECT_EQ(
+        (integrate_rk<decltype(method), 1>(rhs, 0, 7.3, y, f, h, {1e-10}, OdeControl{}, check, st)),
+        OdeStatus::Ok);
+    EXPECT_EQ(last, 7.3);
+    return std::abs(y[0] - std::exp(std::sin(7.3)));
+  };
+  // At one tolerance the 6(5) pair's error estimate (5th order) is as cautious as the 5(4)
+  // pair's: similar step counts, a smaller actual error. Its gain is a looser tolerance for the
+  // same accuracy (README, "Performance").
+  OdeStats v, d;
+  const double ev = run(Verner65{}, v), ed = run(DormandPrince54{}, d);
+  EXPECT_LT(ev, 1e-8);
+  EXPECT_LT(ed, 1e-8);
+  EXPECT_LT(ev, ed);
+  EXPECT_GT(v.accepted, 5u);
+}
+
+TEST(Verner65, UndefinedRightHandSideShrinksTheStepThenGivesUp) {
+  auto rhs = [](double t, const OdeVec<1>&, OdeVec<1>& f) {
+    f = {1};
+    return t <= 1;
+  };
+  OdeVec<1> y{0}, f{1};
+  double h = 0.5;
+  OdeStats st;
+  auto none = [](double, const OdeVec<1>&, const OdeVec<1>&, double, const OdeVec<1>&,
+                 const OdeVec<1>&) {};
+  EXPECT_EQ(integrate_verner65<1>(rhs, 0, 2, y, f, h, {1e-8}, OdeControl{}, none, st),
+            OdeStatus::RhsFailed);
+  EXPECT_NEAR(y[0], 1.0, 1e-9);
+}
+
 TEST(QuinticHermite, ReproducesQuinticsExactly) {
   auto q = [](double t) { return 1 - 2 * t + 0.5 * t * t + 3 * std::pow(t, 3) - std::pow(t, 5); };
   auto v = [](double t) { return -2 + t + 9 * t * t - 5 * std::pow(t, 4); };
