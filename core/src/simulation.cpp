@@ -266,8 +266,11 @@ class Run {
     detail::OdeControl ctl;
     ctl.fixed_step = opt_.fixed_step;
     // Never step across much of a swing: with nothing to resolve (a payload at rest) the error
-    // estimate alone would let steps grow until rounding noise is amplified.
-    ctl.max_step = kPi / (4 * omega);
+    // estimate alone would let steps grow until rounding noise is amplified. A quarter period for
+    // the 6(5) pair, whose steps are accuracy-limited below that on the paper's moves (an eighth
+    // cut its residual-phase steps short); the previous core keeps its eighth.
+    const bool previous_core = opt_.method == OdeMethod::DormandPrince54;
+    ctl.max_step = kPi / ((previous_core ? 4 : 2) * omega);
     detail::OdeStats stats;
 
     motion_ = find_motion_end(
@@ -332,7 +335,9 @@ class Run {
         on_step_extrema(t0, y0, f0, t1, y1, f1);
       };
       const detail::OdeStatus st =
-          detail::integrate_dp54<2>(rhs, ta, tb, y, f, h, tol, ctl, on_step, stats);
+          previous_core
+              ? detail::integrate_dp54<2>(rhs, ta, tb, y, f, h, tol, ctl, on_step, stats)
+              : detail::integrate_verner65<2>(rhs, ta, tb, y, f, h, tol, ctl, on_step, stats);
       if (st != detail::OdeStatus::Ok) {
         if (st == detail::OdeStatus::RhsFailed) {
           cannot_assemble(p_, fail_t, fail_spacing, fail_th1);

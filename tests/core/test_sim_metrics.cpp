@@ -137,5 +137,42 @@ TEST(SimMetrics, MetricsOnlyPaperMoveIsWithin1e6RadianOfATightReference) {
   }
 }
 
+// The default core (Verner's 6(5) pair at the default tolerance) across the motions above, not
+// only the paper's: theta1max and theta1res within 1e-6 rad of a 1e-13 rad reference from the
+// previous core's 5(4) pair, which shares none of its coefficients. The fixed-step and
+// loose-tolerance cases set their own accuracy and are left out.
+TEST(SimMetrics, DefaultCoreIsWithin1e6RadianOfATightReferenceAcrossTheMotions) {
+  for (const Case& c : cases()) {
+    if (c.fixed_step > 0 || c.tolerance != SimOptions{}.tolerance) continue;
+    const SimOptions fast = options(c.duration, c.step, MetricSampling::Extrema);
+    SimOptions ref = options(c.duration, c.step, MetricSampling::EveryInstant);
+    ref.tolerance = 1e-13;
+    ref.method = OdeMethod::DormandPrince54;
+    const SimMetrics m = simulate_from(c.p, *c.x1, *c.x2, c.dtheta1, 0, fast).metrics;
+    const SimMetrics r = simulate_from(c.p, *c.x1, *c.x2, c.dtheta1, 0, ref).metrics;
+    EXPECT_NEAR(m.theta1_max, r.theta1_max, 1e-6) << c.name;
+    EXPECT_NEAR(m.theta1_res, r.theta1_res, 1e-6) << c.name;
+  }
+}
+
+// The two pairs integrate the same equation: at a tight tolerance they agree far below the
+// default's accuracy, which a wrong coefficient in either would not allow.
+TEST(SimMetrics, BothPairsAgreeAtATightTolerance) {
+  const CraneParams p;
+  const double T = compute_periods(p).linearized_s;
+  const TrajectoryPtr move =
+      make_shaped(make_exponential(10, 0.08), design_shaper(ShaperType::ZVD, T));
+  SimOptions v = options(40, 0.01, MetricSampling::Extrema);
+  v.tolerance = 1e-11;
+  SimOptions d = v;
+  d.method = OdeMethod::DormandPrince54;
+  const SimMetrics a = simulate(p, *move, *move, v).metrics;
+  const SimMetrics b = simulate(p, *move, *move, d).metrics;
+  EXPECT_NEAR(a.theta1_max, b.theta1_max, 1e-9);
+  EXPECT_NEAR(a.theta1_res, b.theta1_res, 1e-9);
+  EXPECT_NEAR(a.theta3_max, b.theta3_max, 1e-9);
+  EXPECT_NEAR(a.tension_max, b.tension_max, 1e-6 * b.tension_max);
+}
+
 }  // namespace
 }  // namespace dualcrane

@@ -246,6 +246,7 @@ TEST(Simulation, TensionsAndDriveForcesObeyNewtonEulerAlongTheMotion) {
   EXPECT_GT(checked, 14000);
 }
 
+// The previous core's Dormand-Prince 5(4) pair.
 TEST(Simulation, FixedStepsConvergeAtFifthOrder) {
   const CraneParams p;
   const ExponentialMove move(10, 0.08);
@@ -255,6 +256,7 @@ TEST(Simulation, FixedStepsConvergeAtFifthOrder) {
   std::vector<double> err;
   for (double h : {0.08, 0.04, 0.02}) {
     SimOptions o = options(20);
+    o.method = OdeMethod::DormandPrince54;
     o.fixed_step = h;
     err.push_back(max_theta1_difference(simulate(p, move, move, o), exact));
   }
@@ -262,6 +264,27 @@ TEST(Simulation, FixedStepsConvergeAtFifthOrder) {
     const double order = std::log2(err[i] / err[i + 1]);
     EXPECT_GT(order, 4.6) << i;
     EXPECT_LT(order, 5.4) << i;
+  }
+}
+
+// The default Verner 6(5) pair: at least 6th order (near 7 at these steps, as in test_ode).
+TEST(Simulation, FixedStepsOfTheDefaultPairConvergeAtSixthOrder) {
+  const CraneParams p;
+  const ExponentialMove move(10, 0.08);
+  SimOptions ref = options(20);
+  ref.tolerance = 1e-13;
+  ref.method = OdeMethod::DormandPrince54;  // a reference that shares no coefficient
+  const SimResult exact = simulate(p, move, move, ref);
+  std::vector<double> err;
+  for (double h : {0.32, 0.16, 0.08}) {
+    SimOptions o = options(20);
+    o.fixed_step = h;
+    err.push_back(max_theta1_difference(simulate(p, move, move, o), exact));
+  }
+  for (std::size_t i = 0; i + 1 < err.size(); ++i) {
+    const double order = std::log2(err[i] / err[i + 1]);
+    EXPECT_GT(order, 5.6) << i << ": " << err[i] << " " << err[i + 1];
+    EXPECT_LT(order, 7.6) << i << ": " << err[i] << " " << err[i + 1];
   }
 }
 

@@ -21,14 +21,25 @@ enum class MetricSampling {
   EveryInstant,
 };
 
+// The integrator's Runge-Kutta pair (core/src/ode.hpp). Not a config key: Verner's 6(5) pair
+// is the faster at the accuracy the tolerance asks for; Dormand-Prince 5(4) is the previous
+// core, kept so the benchmarks and tests can compare the two in one run.
+enum class OdeMethod {
+  Verner65,         // 6th order, 8 right-hand sides per step
+  DormandPrince54,  // 5th order, 6 right-hand sides per step
+};
+
 struct SimOptions {
   double duration = 40.0;      // [s]
   double output_step = 0.01;   // [s]; samples at k*output_step
-  double tolerance = 5e-8;     // integrator local error tolerance on theta1 [rad]; the default
-                               // keeps theta1 within 1e-6 rad over the paper's 40 s move
+  double tolerance = 2e-7;     // integrator local error tolerance on theta1 [rad]; the default
+                               // keeps theta1 within 1e-6 rad over the paper's 40 s move with a
+                               // wide margin (README, "Performance"); DormandPrince54, the
+                               // previous core, was less accurate at 5e-8
   bool record_samples = true;  // false: metrics only (faster, used by sweeps)
   double fixed_step = 0;       // > 0: fixed integrator step [s] instead of `tolerance` (studies)
   MetricSampling metric_sampling = MetricSampling::Extrema;
+  OdeMethod method = OdeMethod::Verner65;
   // Initial state: at the static equilibrium for spacing D, at rest.
 };
 
