@@ -15,9 +15,12 @@ using dualcrane::SweepAxis;
 
 // The defaults of Config are the paper's simulation case (l = 10 m, a = b = 1 m, D = 6 m,
 // x = 10 (1 - exp(-0.08 t^2)), ZVD on the linearised period, 40 s at 10 ms).
-void map(benchmark::State& state, dualcrane::MetricSampling sampling) {
+void map(benchmark::State& state, dualcrane::MetricSampling sampling, dualcrane::OdeMethod method) {
   Config base;
   base.simulation.metric_sampling = sampling;
+  base.simulation.method = method;
+  // The previous core as it was: the 5(4) pair at its own default tolerance.
+  if (method == dualcrane::OdeMethod::DormandPrince54) base.simulation.tolerance = 5e-8;
   const auto threads = static_cast<unsigned>(state.range(0));
   std::size_t failed = 0;
   // Process CPU time over all workers: on a shared machine wall time includes waiting for a
@@ -40,14 +43,19 @@ void map(benchmark::State& state, dualcrane::MetricSampling sampling) {
   state.SetItemsProcessed(state.iterations() * 2500);
 }
 void map_50x50(benchmark::State& state) {
-  map(state, dualcrane::MetricSampling::Extrema);
+  map(state, dualcrane::MetricSampling::Extrema, dualcrane::OdeMethod::Verner65);
 }
-// The previous core's metrics (every output instant), for the ratio in the same run.
+// The previous core (the Dormand-Prince 5(4) pair), for the ratio in the same run.
+void map_50x50_previous(benchmark::State& state) {
+  map(state, dualcrane::MetricSampling::Extrema, dualcrane::OdeMethod::DormandPrince54);
+}
+// The core before that (5(4) pair, metrics from every output instant).
 void map_50x50_every_instant(benchmark::State& state) {
-  map(state, dualcrane::MetricSampling::EveryInstant);
+  map(state, dualcrane::MetricSampling::EveryInstant, dualcrane::OdeMethod::DormandPrince54);
 }
 // 0 = all cores (the target); 1 = the serial cost, to see how well the pool scales.
 BENCHMARK(map_50x50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(map_50x50_previous)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(map_50x50_every_instant)
     ->Arg(0)
     ->Unit(benchmark::kMillisecond)

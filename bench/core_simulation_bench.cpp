@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One metrics-only simulation of the paper's 40 s move (alpha = 10 m, beta = 0.08, l = 10 m,
 // a = b = 1 m, D = 6 m), full nonlinear, at the default tolerance (1e-6 rad in theta1): the
-// unit of work a robustness sweep repeats. Each case runs twice, with the metrics from the
-// extrema (the default) and from every output instant (the previous core), so the ratio is
-// measured in one run on one machine.
+// unit of work a robustness sweep repeats. Each case runs with the default core (Verner's 6(5)
+// pair, metrics from the extrema), with the previous core (the Dormand-Prince 5(4) pair) and with
+// the metrics from every output instant (the core before that), so the ratios are measured in one
+// run on one machine.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -24,12 +25,22 @@ TrajectoryPtr paper_move(bool shaped) {
                      design_shaper(ShaperType::ZVD, compute_periods(CraneParams{}).linearized_s));
 }
 
-void run(benchmark::State& state, bool shaped, MetricSampling sampling) {
-  const TrajectoryPtr move = paper_move(shaped);
-  const CraneParams p;
+// The previous core as it was: the 5(4) pair at its own default tolerance.
+constexpr double kPreviousTolerance = 5e-8;
+
+SimOptions metrics_only(MetricSampling sampling, OdeMethod method) {
   SimOptions opt;
   opt.record_samples = false;
   opt.metric_sampling = sampling;
+  opt.method = method;
+  if (method == OdeMethod::DormandPrince54) opt.tolerance = kPreviousTolerance;
+  return opt;
+}
+
+void run(benchmark::State& state, bool shaped, MetricSampling sampling, OdeMethod method) {
+  const TrajectoryPtr move = paper_move(shaped);
+  const CraneParams p;
+  const SimOptions opt = metrics_only(sampling, method);
   std::size_t evals = 0, instants = 0;
   for (auto _ : state) {
     const SimResult r = simulate(p, *move, *move, opt);
@@ -41,17 +52,26 @@ void run(benchmark::State& state, bool shaped, MetricSampling sampling) {
   state.counters["instants"] = static_cast<double>(instants);
 }
 
+constexpr auto kNew = OdeMethod::Verner65;
+constexpr auto kPrevious = OdeMethod::DormandPrince54;
+
 void BM_PaperMoveUnshaped(benchmark::State& state) {
-  run(state, false, MetricSampling::Extrema);
+  run(state, false, MetricSampling::Extrema, kNew);
+}
+void BM_PaperMoveUnshapedPrevious(benchmark::State& state) {
+  run(state, false, MetricSampling::Extrema, kPrevious);
 }
 void BM_PaperMoveUnshapedEveryInstant(benchmark::State& state) {
-  run(state, false, MetricSampling::EveryInstant);
+  run(state, false, MetricSampling::EveryInstant, kPrevious);
 }
 void BM_PaperMoveZVD(benchmark::State& state) {
-  run(state, true, MetricSampling::Extrema);
+  run(state, true, MetricSampling::Extrema, kNew);
+}
+void BM_PaperMoveZVDPrevious(benchmark::State& state) {
+  run(state, true, MetricSampling::Extrema, kPrevious);
 }
 void BM_PaperMoveZVDEveryInstant(benchmark::State& state) {
-  run(state, true, MetricSampling::EveryInstant);
+  run(state, true, MetricSampling::EveryInstant, kPrevious);
 }
 
 // The same with every sample recorded (CSV export, plots).
@@ -62,17 +82,16 @@ void BM_PaperMoveZVDRecorded(benchmark::State& state) {
 }
 
 // The accuracy beside the speed: theta1max and theta1res of the metrics-only run at the default
-// tolerance against a 1e-13 rad reference (the limit is 1e-6 rad), per sampling.
-void accuracy(benchmark::State& state, bool shaped) {
+// tolerance against a 1e-13 rad reference from every output instant (the limit is
+// 1e-6 rad), per pair. The reference is the 5(4) pair's, so the new pair is checked against an
+// integration that shares none of its coefficients.
+void accuracy(benchmark::State& state, bool shaped, OdeMethod method) {
   const TrajectoryPtr move = paper_move(shaped);
   const CraneParams p;
-  SimOptions ref;
-  ref.record_samples = false;
+  SimOptions ref = metrics_only(MetricSampling::EveryInstant, OdeMethod::DormandPrince54);
   ref.tolerance = 1e-13;
-  ref.metric_sampling = MetricSampling::EveryInstant;
   const SimMetrics exact = simulate(p, *move, *move, ref).metrics;
-  SimOptions opt;
-  opt.record_samples = false;
+  const SimOptions opt = metrics_only(MetricSampling::Extrema, method);
   SimMetrics m;
   for (auto _ : state) {
     m = simulate(p, *move, *move, opt).metrics;
@@ -83,18 +102,28 @@ void accuracy(benchmark::State& state, bool shaped) {
   state.counters["theta1res_rad"] = m.theta1_res;
 }
 void BM_PaperMoveAccuracyUnshaped(benchmark::State& state) {
-  accuracy(state, false);
+  accuracy(state, false, kNew);
+}
+void BM_PaperMoveAccuracyUnshapedPrevious(benchmark::State& state) {
+  accuracy(state, false, kPrevious);
 }
 void BM_PaperMoveAccuracyZVD(benchmark::State& state) {
-  accuracy(state, true);
+  accuracy(state, true, kNew);
+}
+void BM_PaperMoveAccuracyZVDPrevious(benchmark::State& state) {
+  accuracy(state, true, kPrevious);
 }
 
 BENCHMARK(BM_PaperMoveUnshaped)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperMoveUnshapedPrevious)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperMoveUnshapedEveryInstant)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperMoveZVD)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperMoveZVDPrevious)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperMoveZVDEveryInstant)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperMoveZVDRecorded)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperMoveAccuracyUnshaped)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperMoveAccuracyUnshapedPrevious)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperMoveAccuracyZVD)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperMoveAccuracyZVDPrevious)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
