@@ -2,8 +2,9 @@
 #pragma once
 
 // Bad drive-layer input, in the core's sentence shapes (dualcrane/messages.hpp):
-// "<field> = <value>[ unit] is out of range (allowed: <allowed>)" and
-// "<field> = \"<value>\" is not allowed (allowed: <allowed>)".
+// "<field> = <value>[ <unit>] is out of range (allowed: <allowed>)", for NaN and infinity
+// "<field> = <value> is not a finite number (allowed: <allowed>)", and for text
+// "<field> = \"<value>\" is not allowed (allowed: <allowed>)" (the value clipped).
 
 #include <string>
 

@@ -53,9 +53,9 @@ struct SimSample {
   double residual;              // max |constraint residual| [m]
 };
 
-// A trolley slower than this stands still: "stopped" as the paper's residual-swing index
-// defines it (MODEL.md). SimMetrics::move_end and the identification's free-swing window both
-// use it.
+// A trolley slower than this stands still: "stopped" as the residual-swing index θ1res uses
+// it (README.md, "What it computes": from the last instant either trolley moves faster than
+// 1 mm/s). SimMetrics::move_end and the identification's free-swing window both use it.
 inline constexpr double kStoppedSpeed = 1e-3;  // [m/s]
 
 struct SimMetrics {

@@ -177,8 +177,9 @@ struct JogOptions {
 };
 
 // Everything the controller tells: called on the controller thread with no lock held. Keep it
-// short, never block and never wait on a future of the same controller from inside; a Qt
-// adapter forwards each call to its own thread with a queued invokeMethod.
+// short, never block and never wait on a future of the same controller from inside. The
+// studio's adapter (widgets/drive_adapter.cpp) only files each call in a mutex-guarded inbox
+// and posts one queued call to the GUI thread, which takes everything filed since.
 class ControllerObserver {
  public:
   virtual ~ControllerObserver() = default;
