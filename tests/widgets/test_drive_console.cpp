@@ -6,11 +6,10 @@
 
 #include "drive_adapter.hpp"
 #include "drive_console.hpp"
+#include "drive_console_support.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
-#include "dualcrane/periods.hpp"
-#include "dualcrane/scenario.hpp"
 #include "dualcrane/shaper.hpp"
 
 using namespace dualcrane;
@@ -21,27 +20,12 @@ namespace {
 
 constexpr int kTimeoutMs = 20000;
 
-// A short trapezoid move the default simulated rig accepts: 2 m at 0.5 m/s, ZVD shaped.
+// The short move the default simulated rig accepts, ZVD shaped as every test here wants it.
 Config shortMove() {
-  Config c;
-  c.move.profile = MoveProfile::Trapezoid;
-  c.move.distance = 2.0;
-  c.move.max_velocity = 0.5;
-  c.move.max_acceleration = 0.5;
-  return c;
+  return testing::shortMove(ShaperType::ZVD);
 }
-
-// The move as the preview would hand it over: the shaped displacement and what its simulation
-// predicts (swing, hook loads).
-void setPlan(DriveConsole& dc, Config c) {
-  c.shaper.type = ShaperType::ZVD;
-  const CaseResult r = run_case(c);
-  dc.setPlan(c, r.shaped, r.sim.metrics);
-}
-
-ControllerState state(const DriveConsole& dc) {
-  return dc.adapter()->snapshot().state;
-}
+using testing::setPlan;
+using testing::state;
 
 QPushButton* button(DriveConsole& dc, const char* name) {
   auto* b = dc.findChild<QPushButton*>(name);
@@ -96,8 +80,7 @@ class TestDriveConsole : public QObject {
 
   void startIsRefusedBeforeArming() {
     DriveConsole dc;
-    const Config c = shortMove();
-    setPlan(dc, c);
+    setPlan(dc, shortMove());
     QVERIFY2(dc.violations().empty(), "the short move should pass the default limits");
     dc.connectDrives();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Connected, kTimeoutMs);
@@ -121,8 +104,7 @@ class TestDriveConsole : public QObject {
 
   void eStopDuringAMoveStopsBothTrolleys() {
     DriveConsole dc;
-    const Config c = shortMove();
-    setPlan(dc, c);
+    setPlan(dc, shortMove());
     QVERIFY(connectAndArm(dc));
     QVERIFY(button(dc, "startButton")->isEnabled());
     QSignalSpy stopped(dc.adapter(), &DriveAdapter::stopped);
@@ -170,8 +152,7 @@ class TestDriveConsole : public QObject {
     DriveConsole dc;
     dc.emergencyStop();  // nothing connected: says so, and the latch holds for the connect
     QVERIFY(dc.logText().contains("E-STOP"));
-    const Config c = shortMove();
-    setPlan(dc, c);
+    setPlan(dc, shortMove());
     dc.connectDrives();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Stopped, kTimeoutMs);
     QVERIFY(!dc.canArm());
@@ -192,8 +173,7 @@ class TestDriveConsole : public QObject {
     auto cfg = drivers::default_sim_config(6.0);
     cfg.drives[1].limits.max_speed_m_s = 0.3;  // the short move reaches 0.5 m/s
     QVERIFY(dc.setDrivesConfig(cfg));
-    const Config c = shortMove();
-    setPlan(dc, c);
+    setPlan(dc, shortMove());
     QVERIFY(!dc.violations().empty());
     bool named = false;
     for (const auto& v : dc.violations())
@@ -225,8 +205,7 @@ class TestDriveConsole : public QObject {
 
   void anInjectedFaultStopsBothTrolleys() {
     DriveConsole dc;
-    const Config c = shortMove();
-    setPlan(dc, c);
+    setPlan(dc, shortMove());
     QVERIFY(connectAndArm(dc));
     QSignalSpy stopped(dc.adapter(), &DriveAdapter::stopped);
     dc.startMove();
