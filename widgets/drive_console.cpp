@@ -245,67 +245,81 @@ DriveConsole::DriveConsole(QWidget* parent)
 
 DriveConsole::~DriveConsole() = default;
 
+// The Drives box, top to bottom: each trolley's transport, the limits of both side by side,
+// the pair's own limits, then the drives-file buttons.
 QWidget* DriveConsole::buildSettings() {
   settingsBox_ = group(QT_TR_NOOP("Drives"));
   auto* grid = new QGridLayout(settingsBox_);
   int row = 0;
-  for (std::size_t i = 0; i < 2; ++i) {
-    DriveRow& r = rows_[i];
-    const QString n = QString::number(i + 1);
-    r.transport = new QComboBox(this);
-    r.transport->setObjectName("transport" + n);
-    comboItem(r.transport, QT_TR_NOOP("Simulated (built-in)"), static_cast<int>(Transport::Sim));
-    comboItem(r.transport, QT_TR_NOOP("Modbus TCP"), static_cast<int>(Transport::Tcp));
-    comboItem(r.transport, QT_TR_NOOP("Modbus RTU"), static_cast<int>(Transport::Rtu));
-    r.page = new QStackedWidget(this);
-    auto* sim = label(QT_TR_NOOP("In-process simulator, no hardware"));
-    sim->setStyleSheet(theme::text_style(theme::kMuted));
-    auto* tcp = new QWidget(this);
-    auto* tcpLay = new QHBoxLayout(tcp);
-    tcpLay->setContentsMargins(0, 0, 0, 0);
-    r.host = new QLineEdit(this);
-    remember(r.host, QT_TR_NOOP("host"), Kind::Placeholder);
-    r.port = new QSpinBox(this);
-    r.port->setRange(1, 65535);
-    tcpLay->addWidget(r.host, 1);
-    tcpLay->addWidget(r.port);
-    auto* rtu = new QWidget(this);
-    auto* rtuLay = new QHBoxLayout(rtu);
-    rtuLay->setContentsMargins(0, 0, 0, 0);
-    r.device = new QLineEdit(this);
-    r.device->setPlaceholderText(QStringLiteral("/dev/ttyUSB0"));
-    r.baud = new QComboBox(this);
-    for (int b : {9600, 19200, 38400, 57600, 115200}) r.baud->addItem(QString::number(b), b);
-    r.parity = new QComboBox(this);
-    comboItem(r.parity, QT_TR_NOOP("None"), QStringLiteral("N"));
-    comboItem(r.parity, QT_TR_NOOP("Even"), QStringLiteral("E"));
-    comboItem(r.parity, QT_TR_NOOP("Odd"), QStringLiteral("O"));
-    rtuLay->addWidget(r.device, 1);
-    rtuLay->addWidget(r.baud);
-    rtuLay->addWidget(r.parity);
-    r.page->addWidget(sim);
-    r.page->addWidget(tcp);
-    r.page->addWidget(rtu);
-    r.unit = new QSpinBox(this);
-    r.unit->setRange(1, 247);
-    remember(r.unit, QT_TR_NOOP("unit "), Kind::Prefix);
-    grid->addWidget(label(QT_TR_NOOP("<b>Trolley %1</b>"), n), row, 0);
-    grid->addWidget(r.transport, row, 1, 1, 2);
-    grid->addWidget(r.unit, row++, 3);
-    grid->addWidget(r.page, row++, 1, 1, 3);
-    connect(r.transport, &QComboBox::currentIndexChanged, this, [this, &r](int idx) {
-      r.page->setCurrentIndex(idx);
-      r.unit->setEnabled(idx != 0);
-      settingsEdited();
-    });
-    for (QLineEdit* e : {r.host, r.device})
-      connect(e, &QLineEdit::textEdited, this, [this] { settingsEdited(); });
-    for (QSpinBox* s : {r.port, r.unit})
-      connect(s, &QSpinBox::valueChanged, this, [this] { settingsEdited(); });
-    for (QComboBox* c : {r.baud, r.parity})
-      connect(c, &QComboBox::currentIndexChanged, this, [this] { settingsEdited(); });
-  }
+  for (std::size_t i = 0; i < 2; ++i) row = addTransportRows(grid, row, i);
+  row = addLimitRows(grid, row);
+  addDrivesFileButtons(grid, row);
+  return settingsBox_;
+}
 
+// Trolley i's transport: its combo and unit id on one row, below them the page of settings
+// that transport needs (none for the built-in simulator, host and port, device and line).
+int DriveConsole::addTransportRows(QGridLayout* grid, int row, std::size_t i) {
+  DriveRow& r = rows_[i];
+  const QString n = QString::number(i + 1);
+  r.transport = new QComboBox(this);
+  r.transport->setObjectName("transport" + n);
+  comboItem(r.transport, QT_TR_NOOP("Simulated (built-in)"), static_cast<int>(Transport::Sim));
+  comboItem(r.transport, QT_TR_NOOP("Modbus TCP"), static_cast<int>(Transport::Tcp));
+  comboItem(r.transport, QT_TR_NOOP("Modbus RTU"), static_cast<int>(Transport::Rtu));
+  r.page = new QStackedWidget(this);
+  auto* sim = label(QT_TR_NOOP("In-process simulator, no hardware"));
+  sim->setStyleSheet(theme::text_style(theme::kMuted));
+  auto* tcp = new QWidget(this);
+  auto* tcpLay = new QHBoxLayout(tcp);
+  tcpLay->setContentsMargins(0, 0, 0, 0);
+  r.host = new QLineEdit(this);
+  remember(r.host, QT_TR_NOOP("host"), Kind::Placeholder);
+  r.port = new QSpinBox(this);
+  r.port->setRange(1, 65535);
+  tcpLay->addWidget(r.host, 1);
+  tcpLay->addWidget(r.port);
+  auto* rtu = new QWidget(this);
+  auto* rtuLay = new QHBoxLayout(rtu);
+  rtuLay->setContentsMargins(0, 0, 0, 0);
+  r.device = new QLineEdit(this);
+  r.device->setPlaceholderText(QStringLiteral("/dev/ttyUSB0"));
+  r.baud = new QComboBox(this);
+  for (int b : {9600, 19200, 38400, 57600, 115200}) r.baud->addItem(QString::number(b), b);
+  r.parity = new QComboBox(this);
+  comboItem(r.parity, QT_TR_NOOP("None"), QStringLiteral("N"));
+  comboItem(r.parity, QT_TR_NOOP("Even"), QStringLiteral("E"));
+  comboItem(r.parity, QT_TR_NOOP("Odd"), QStringLiteral("O"));
+  rtuLay->addWidget(r.device, 1);
+  rtuLay->addWidget(r.baud);
+  rtuLay->addWidget(r.parity);
+  r.page->addWidget(sim);
+  r.page->addWidget(tcp);
+  r.page->addWidget(rtu);
+  r.unit = new QSpinBox(this);
+  r.unit->setRange(1, 247);
+  remember(r.unit, QT_TR_NOOP("unit "), Kind::Prefix);
+  grid->addWidget(label(QT_TR_NOOP("<b>Trolley %1</b>"), n), row, 0);
+  grid->addWidget(r.transport, row, 1, 1, 2);
+  grid->addWidget(r.unit, row++, 3);
+  grid->addWidget(r.page, row++, 1, 1, 3);
+  connect(r.transport, &QComboBox::currentIndexChanged, this, [this, &r](int idx) {
+    r.page->setCurrentIndex(idx);
+    r.unit->setEnabled(idx != 0);
+    settingsEdited();
+  });
+  for (QLineEdit* e : {r.host, r.device})
+    connect(e, &QLineEdit::textEdited, this, [this] { settingsEdited(); });
+  for (QSpinBox* s : {r.port, r.unit})
+    connect(s, &QSpinBox::valueChanged, this, [this] { settingsEdited(); });
+  for (QComboBox* c : {r.baud, r.parity})
+    connect(c, &QComboBox::currentIndexChanged, this, [this] { settingsEdited(); });
+  return row;
+}
+
+// Each trolley's limits in its own column, then the spacing error limit and cycle period the
+// pair shares. An edited limit means the settings are no longer the defaults.
+int DriveConsole::addLimitRows(QGridLayout* grid, int row) {
   grid->addWidget(label(QT_TR_NOOP("Limits")), row, 0);
   grid->addWidget(label(QT_TR_NOOP("Trolley 1")), row, 1);
   grid->addWidget(label(QT_TR_NOOP("Trolley 2")), row++, 2);
@@ -337,34 +351,38 @@ QWidget* DriveConsole::buildSettings() {
   grid->addWidget(spacingLimit_, row++, 1);
   grid->addWidget(label(QT_TR_NOOP("Cycle period")), row, 0);
   grid->addWidget(cycle_, row++, 1);
+  connect(spacingLimit_, &QDoubleSpinBox::valueChanged, this, [this] {
+    if (!loading_) defaults_ = false;
+    settingsEdited();
+  });
+  connect(cycle_, &QSpinBox::valueChanged, this, [this] { settingsEdited(); });
+  return row;
+}
+
+void DriveConsole::addDrivesFileButtons(QGridLayout* grid, int row) {
   auto* load = push(QT_TR_NOOP("Load drives file…"));
   auto* save = push(QT_TR_NOOP("Save drives file…"));
   grid->addWidget(load, row, 1);
-  grid->addWidget(save, row++, 2);
+  grid->addWidget(save, row, 2);
   // The shipped examples one click away; a file of one's own from where they are installed,
   // not from whatever folder the studio was started in.
   loadMenu_ = new QMenu(load);
   loadMenu_->setObjectName(QStringLiteral("drivesFilesMenu"));
   load->setMenu(loadMenu_);
   rebuildLoadMenu();
-  connect(save, &QPushButton::clicked, this, [this] {
-    const QString path =
-        save_file_name(this, tr("Save drives file"), QString(), tr("Drives files (*.json)"),
-                       nullptr, QStringLiteral("json"));
-    if (path.isEmpty()) return;
-    try {
-      write_file_atomically(path.toStdString(), to_json_text(drivesConfig()));
-      appendLog(tr("Drives file saved: %1").arg(path));
-    } catch (const std::exception& e) {
-      appendLog(tr("Drives file not saved: %1").arg(QString::fromStdString(e.what())), true);
-    }
-  });
-  connect(spacingLimit_, &QDoubleSpinBox::valueChanged, this, [this] {
-    if (!loading_) defaults_ = false;
-    settingsEdited();
-  });
-  connect(cycle_, &QSpinBox::valueChanged, this, [this] { settingsEdited(); });
-  return settingsBox_;
+  connect(save, &QPushButton::clicked, this, [this] { saveDrivesFileDialog(); });
+}
+
+void DriveConsole::saveDrivesFileDialog() {
+  const QString path = save_file_name(this, tr("Save drives file"), QString(),
+                                      tr("Drives files (*.json)"), nullptr, QStringLiteral("json"));
+  if (path.isEmpty()) return;
+  try {
+    write_file_atomically(path.toStdString(), to_json_text(drivesConfig()));
+    appendLog(tr("Drives file saved: %1").arg(path));
+  } catch (const std::exception& e) {
+    appendLog(tr("Drives file not saved: %1").arg(QString::fromStdString(e.what())), true);
+  }
 }
 
 QWidget* DriveConsole::buildControls() {

@@ -25,6 +25,7 @@ class QCustomPlot;
 class QCPAxisRect;
 class QDoubleSpinBox;
 class QFrame;
+class QGridLayout;
 class QGroupBox;
 class QLabel;
 class QMenu;
@@ -182,6 +183,10 @@ class DriveConsole : public QWidget {
   void rebuildLoadMenu();
 
   QWidget* buildSettings();
+  int addTransportRows(QGridLayout* grid, int row, std::size_t i);  // returns the next row
+  int addLimitRows(QGridLayout* grid, int row);                     // returns the next row
+  void addDrivesFileButtons(QGridLayout* grid, int row);
+  void saveDrivesFileDialog();
   QWidget* buildControls();
   QWidget* buildStatus();
   QWidget* buildSimFaults();

@@ -92,6 +92,122 @@ nlohmann::json summary_json(bool completed, const std::string& reason, const drv
           {"log", log.empty() ? nlohmann::json(nullptr) : nlohmann::json(log)}};
 }
 
+// --settle needs a swing sensor to measure with and drives to measure on.
+void require_settle_possible(const RunArgs& a, const drv::DrivesConfig& drives) {
+  if (!a.settle) return;
+  if (!drives.drives[0].sensor)
+    throw InputError("--settle", "--settle measures the swing: " + a.drives +
+                                     " has no swing sensor on " + drives.drives[0].name +
+                                     " (drives[0].sensor)");
+  if (a.dry_run)
+    throw InputError("--settle",
+                     "--settle plans from the swing measured on the drives; "
+                     "--dry-run connects to nothing");
+}
+
+void print_shaper_and_drives(const Config& c, const Shaper& shaper, double design_period,
+                             const drv::DrivesConfig& drives) {
+  std::printf("shaper %s designed for T = %.4f s (%s), %zu impulses, adds %.3f s\n",
+              to_string(shaper.type), design_period, to_string(c.shaper.period_model),
+              shaper.impulses.size(), shaper.duration());
+  std::printf("drives: %s (%s), %s (%s), cycle %.0f ms\n", drives.drives[0].name.c_str(),
+              drv::to_string(drives.drives[0].transport), drives.drives[1].name.c_str(),
+              drv::to_string(drives.drives[1].transport), drives.cycle_period_ms);
+}
+
+// --dry-run: the plan from where the trolleys are taken to stand and the limit check's
+// verdict; nothing is connected. Returns the exit code (2 when the plan is refused).
+int report_dry_run(const RunArgs& a, const drv::DrivesConfig& drives, const drv::MotionPlan& plan,
+                   const std::optional<double>& target, double spacing, const Shaper& shaper,
+                   double design_period) {
+  const auto v = drv::check_plan(drives, plan);
+  if (a.config.json) {
+    drv::RunSummary none;
+    auto j = summary_json(false, "dry_run", none, "");
+    j["dry_run"] = true;
+    j["plan_ok"] = v.empty();
+    j["plan"] = {{"x1_start_m", plan.start_m[0]},
+                 {"x2_start_m", plan.start_m[1]},
+                 {"spacing_m", spacing},
+                 {"duration_s", plan.duration_s()},
+                 {"distance_m", plan.displacement[0]->final_position()},
+                 {"target_x1_m", target ? nlohmann::json(*target) : nlohmann::json(nullptr)},
+                 {"shaper", to_string(shaper.type)},
+                 {"design_period_s", design_period}};
+    j["violations"] = violations_json(v);
+    print_json(j);
+  } else {
+    std::printf("plan (dry run, nothing is sent):\n%s\n", plan.describe().c_str());
+    if (!a.x1 && drives.drives[0].transport != drv::Transport::Sim) {
+      std::printf("x1 start assumed %.3f m; the real run starts from where trolley 1 stands\n",
+                  plan.start_m[0]);
+    }
+    if (v.empty()) {
+      std::printf("limit check: OK (travel, speed, acceleration within the drives' limits)\n");
+    } else {
+      std::printf("limit check: REFUSED, %zu violation%s:\n", v.size(), v.size() == 1 ? "" : "s");
+      for (const auto& x : v) std::printf("  %s\n", x.message.c_str());
+    }
+  }
+  return v.empty() ? kOk : kBadInput;
+}
+
+void print_settle(const drv::SettlePlan& settled) {
+  std::printf(
+      "settle: measured swing %s deg (fit RMS %s deg); move %s m in %s s after %s s, "
+      "predicted residual %s deg\n",
+      figure_text(settled.swing.amplitude_deg, 3).c_str(),
+      figure_text(settled.swing.fit_rms_deg, 2).c_str(),
+      figure_text(settled.design.distance_m, 4).c_str(),
+      figure_text(settled.design.move_s, 3).c_str(), figure_text(settled.design.delay_s, 3).c_str(),
+      figure_text(settled.design.predicted_residual_deg, 2).c_str());
+}
+
+// How the run ended, as JSON or text. Returns the exit code: the run's own when it ended
+// before the move's end (said on stderr already), 0 completed, 3 stopped.
+int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settled, bool json) {
+  if (settled && !json) print_settle(*settled);
+  const drv::RunSummary& s = o.summary;
+  if (!o.run_finished || !o.violations.empty()) {
+    // Ended before the move's own end (refused, interrupted, link lost, standstill not
+    // confirmed): said on stderr already.
+    if (json) {
+      drv::RunSummary none;
+      none.stop_message = o.message;
+      auto j = summary_json(false, o.reason, none, "");
+      if (!o.violations.empty()) j["violations"] = violations_json(o.violations);
+      if (settled) j["settle"] = settle_json(*settled);
+      print_json(j);
+    }
+    return o.exit_code;
+  }
+  const std::string reason = drv::to_string(s.stop_reason);
+  if (json) {
+    auto j = summary_json(s.completed, reason, s, s.log_path);
+    if (settled) j["settle"] = settle_json(*settled);
+    print_json(j);
+  } else {
+    if (s.completed) {
+      std::printf(
+          "completed: %llu cycles (%llu late), max tracking error %.2f mm, max spacing "
+          "error %.2f mm\n",
+          static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.late_cycles),
+          s.max_tracking_error_m * 1e3, s.max_spacing_error_m * 1e3);
+    } else {
+      std::printf("STOPPED (%s): %s\n", reason.c_str(), s.stop_message.c_str());
+      std::printf(
+          "after %llu cycles (%llu late), max tracking error %.2f mm, max spacing error "
+          "%.2f mm\n",
+          static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.late_cycles),
+          s.max_tracking_error_m * 1e3, s.max_spacing_error_m * 1e3);
+    }
+    print_swing_and_log(s);
+  }
+  std::fflush(stdout);
+  if (!s.completed) std::fprintf(stderr, "dualcrane run: stopped: %s\n", s.stop_message.c_str());
+  return s.completed ? kOk : kStoppedByFault;
+}
+
 void run_command(const RunArgs& a, Context& ctx) {
   ignore_broken_pipes();
   const Config c = load_with_overrides(a.config);
@@ -102,14 +218,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   const double spacing = c.crane.trolley_spacing;
   const bool json = a.config.json;
   const std::optional<double> target = target_x1(a, drives, spacing);
-  if (a.settle && !drives.drives[0].sensor)
-    throw InputError("--settle", "--settle measures the swing: " + a.drives +
-                                     " has no swing sensor on " + drives.drives[0].name +
-                                     " (drives[0].sensor)");
-  if (a.settle && a.dry_run)
-    throw InputError("--settle",
-                     "--settle plans from the swing measured on the drives; "
-                     "--dry-run connects to nothing");
+  require_settle_possible(a, drives);
   // The plan from where the trolleys stand (from[0] = x1, from[1] = x2).
   const auto make_plan = [&](const std::array<double, 2>& from) {
     auto plan = target ? drv::plan_to_target(from, *target, c.move, shaper, c.crane)
@@ -118,48 +227,10 @@ void run_command(const RunArgs& a, Context& ctx) {
     return plan;
   };
 
-  if (!json) {
-    std::printf("shaper %s designed for T = %.4f s (%s), %zu impulses, adds %.3f s\n",
-                to_string(shaper.type), design_period, to_string(c.shaper.period_model),
-                shaper.impulses.size(), shaper.duration());
-    std::printf("drives: %s (%s), %s (%s), cycle %.0f ms\n", drives.drives[0].name.c_str(),
-                drv::to_string(drives.drives[0].transport), drives.drives[1].name.c_str(),
-                drv::to_string(drives.drives[1].transport), drives.cycle_period_ms);
-  }
-
+  if (!json) print_shaper_and_drives(c, shaper, design_period, drives);
   if (a.dry_run) {
-    const auto plan = make_plan(drv::where_trolleys_stand(drives, spacing));
-    const double x1 = plan.start_m[0];
-    const auto v = drv::check_plan(drives, plan);
-    if (json) {
-      drv::RunSummary none;
-      auto j = summary_json(false, "dry_run", none, "");
-      j["dry_run"] = true;
-      j["plan_ok"] = v.empty();
-      j["plan"] = {{"x1_start_m", plan.start_m[0]},
-                   {"x2_start_m", plan.start_m[1]},
-                   {"spacing_m", spacing},
-                   {"duration_s", plan.duration_s()},
-                   {"distance_m", plan.displacement[0]->final_position()},
-                   {"target_x1_m", target ? nlohmann::json(*target) : nlohmann::json(nullptr)},
-                   {"shaper", to_string(shaper.type)},
-                   {"design_period_s", design_period}};
-      j["violations"] = violations_json(v);
-      print_json(j);
-    } else {
-      std::printf("plan (dry run, nothing is sent):\n%s\n", plan.describe().c_str());
-      if (!a.x1 && drives.drives[0].transport != drv::Transport::Sim) {
-        std::printf("x1 start assumed %.3f m; the real run starts from where trolley 1 stands\n",
-                    x1);
-      }
-      if (v.empty()) {
-        std::printf("limit check: OK (travel, speed, acceleration within the drives' limits)\n");
-      } else {
-        std::printf("limit check: REFUSED, %zu violation%s:\n", v.size(), v.size() == 1 ? "" : "s");
-        for (const auto& x : v) std::printf("  %s\n", x.message.c_str());
-      }
-    }
-    ctx.exit_code = v.empty() ? kOk : kBadInput;
+    ctx.exit_code = report_dry_run(a, drives, make_plan(drv::where_trolleys_stand(drives, spacing)),
+                                   target, spacing, shaper, design_period);
     return;
   }
 
@@ -188,57 +259,7 @@ void run_command(const RunArgs& a, Context& ctx) {
     };
   }
   const RunOutcome o = perform_run(req);
-  if (settled && !json) {
-    std::printf(
-        "settle: measured swing %s deg (fit RMS %s deg); move %s m in %s s after %s s, "
-        "predicted residual %s deg\n",
-        figure_text(settled->swing.amplitude_deg, 3).c_str(),
-        figure_text(settled->swing.fit_rms_deg, 2).c_str(),
-        figure_text(settled->design.distance_m, 4).c_str(),
-        figure_text(settled->design.move_s, 3).c_str(),
-        figure_text(settled->design.delay_s, 3).c_str(),
-        figure_text(settled->design.predicted_residual_deg, 2).c_str());
-  }
-  const drv::RunSummary& s = o.summary;
-  if (!o.run_finished || !o.violations.empty()) {
-    // Ended before the move's own end (refused, interrupted, link lost, standstill not
-    // confirmed): said on stderr already.
-    if (json) {
-      drv::RunSummary none;
-      none.stop_message = o.message;
-      auto j = summary_json(false, o.reason, none, "");
-      if (!o.violations.empty()) j["violations"] = violations_json(o.violations);
-      if (settled) j["settle"] = settle_json(*settled);
-      print_json(j);
-    }
-    ctx.exit_code = o.exit_code;
-    return;
-  }
-  const std::string reason = drv::to_string(s.stop_reason);
-  if (json) {
-    auto j = summary_json(s.completed, reason, s, s.log_path);
-    if (settled) j["settle"] = settle_json(*settled);
-    print_json(j);
-  } else {
-    if (s.completed) {
-      std::printf(
-          "completed: %llu cycles (%llu late), max tracking error %.2f mm, max spacing "
-          "error %.2f mm\n",
-          static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.late_cycles),
-          s.max_tracking_error_m * 1e3, s.max_spacing_error_m * 1e3);
-    } else {
-      std::printf("STOPPED (%s): %s\n", reason.c_str(), s.stop_message.c_str());
-      std::printf(
-          "after %llu cycles (%llu late), max tracking error %.2f mm, max spacing error "
-          "%.2f mm\n",
-          static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.late_cycles),
-          s.max_tracking_error_m * 1e3, s.max_spacing_error_m * 1e3);
-    }
-    print_swing_and_log(s);
-  }
-  std::fflush(stdout);
-  if (!s.completed) std::fprintf(stderr, "dualcrane run: stopped: %s\n", s.stop_message.c_str());
-  ctx.exit_code = s.completed ? kOk : kStoppedByFault;
+  ctx.exit_code = report_run(o, settled, json);
 }
 
 constexpr const char* kShippedDrivesFiles =
