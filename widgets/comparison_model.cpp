@@ -151,16 +151,21 @@ QVariant ComparisonModel::headerData(int section, Qt::Orientation o, int role) c
         return tr("θ3max\n[°]");
       case kDelay:
         return tr("Delay\n[s]");
+      // Short, so that every column fits a small screen: the tooltip names the hook load.
       case kLoadMin:
-        return tr("Load min\n[kN]");
+        return tr("F min\n[kN]");
       case kLoadMax:
-        return tr("Load max\n[kN]");
+        return tr("F max\n[kN]");
       default:
         return {};
     }
   }
   if (role == Qt::ToolTipRole) {
     switch (section) {
+      case kShaper:
+        return tr(
+            "The input shaper; the chosen one in bold. Double-click or press Enter on a "
+            "row to use that shaper.");
       case kTheta1Max:
         return tr("Largest |θ1 − θ1d| over the whole run.");
       case kTheta1Res:
@@ -170,9 +175,9 @@ QVariant ComparisonModel::headerData(int section, Qt::Orientation o, int role) c
       case kDelay:
         return tr("Time the shaper adds to the move: its last impulse time.");
       case kLoadMin:
-        return tr("Smallest rope tension of either crane (hook load).");
+        return tr("F min: the smallest hook load (rope tension) of either crane.");
       case kLoadMax:
-        return tr("Largest rope tension of either crane (hook load).");
+        return tr("F max: the largest hook load (rope tension) of either crane.");
       default:
         return {};
     }

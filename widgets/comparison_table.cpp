@@ -5,8 +5,11 @@
 #include <QHeaderView>
 #include <QScrollBar>
 #include <QSortFilterProxyModel>
+#include <QStyle>
+#include <algorithm>
 
 #include "comparison_model.hpp"
+#include "display_names.hpp"
 
 namespace dualcrane {
 
@@ -40,34 +43,62 @@ void ComparisonTable::setPreview(PreviewPtr r) {
   model_->setPreview(std::move(r));
 }
 
+namespace {
+
+// Room beside a cell's text and a header's: the margins the style itself keeps (an item
+// view's text margin is the focus frame's plus one pixel), so the columns are no wider than
+// what they show.
+int cell_margin(const QWidget* w) {
+  return 2 * (w->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, w) + 1);
+}
+int header_margin(const QHeaderView* h) {
+  return 2 * (h->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, h) + 1);
+}
+
+}  // namespace
+
 // Widths from the font, not from the contents: a table that reflowed on every edit would make
-// the numbers jump sideways while the operator watches them.
+// the numbers jump sideways while the operator watches them. Each figure column is as wide as
+// its header or the widest figure three significant digits give, whichever is wider; the
+// shaper column as the longest shaper name in bold (the chosen row's) and no narrower, taking
+// whatever room is left over.
 void ComparisonTable::sizeColumns() {
-  const QFontMetrics fm = fontMetrics();
+  QFont bold = font();
+  bold.setBold(true);
+  const QFontMetrics fm(bold);
   QHeaderView* h = horizontalHeader();
-  h->setMinimumSectionSize(fm.horizontalAdvance(QStringLiteral("0000.00")) + 12);
+  const int figure = fm.horizontalAdvance(QStringLiteral("0.00600")) + cell_margin(this);
+  // The sort arrow needs room beside the header of the column sorted by.
+  const int arrow = style()->pixelMetric(QStyle::PM_HeaderMarkSize, nullptr, h);
+  int shaper = 0;
+  std::vector<ShaperType> types = all_shaper_types();
+  types.push_back(ShaperType::Unshaped);
+  types.push_back(ShaperType::Custom);
+  for (ShaperType t : types)
+    shaper = std::max(shaper, fm.horizontalAdvance(shaper_display_name(t)));
+  shaper += cell_margin(this);
+  h->setMinimumSectionSize(std::min(figure, shaper));
   for (int c = 0; c < ComparisonModel::kColumns; ++c) {
     int w = 0;
     for (const QString& line : model_->headerData(c, Qt::Horizontal, Qt::DisplayRole)
                                    .toString()
                                    .split(QLatin1Char('\n'))) {
-      w = std::max(w, fm.horizontalAdvance(line));
+      w = std::max(w, QFontMetrics(h->font()).horizontalAdvance(line) + header_margin(h) + arrow);
     }
-    if (c == ComparisonModel::kShaper)
-      w = std::max(w, fm.horizontalAdvance(QStringLiteral("Three-equal")));
+    w = std::max(w, c == ComparisonModel::kShaper ? shaper : figure);
+    widths_[static_cast<std::size_t>(c)] = w;
     h->setSectionResizeMode(
-        c, c == ComparisonModel::kShaper ? QHeaderView::Stretch : QHeaderView::Interactive);
-    h->resizeSection(c, w + 22);
+        c, c == ComparisonModel::kShaper ? QHeaderView::Stretch : QHeaderView::Fixed);
+    h->resizeSection(c, w);
   }
+  // Never narrower than every column: the stretched shaper column would give up its names
+  // and the last column would scroll out of sight (a 1280 px screen, issue 12).
+  setMinimumWidth(preferredWidth());
 }
 
 int ComparisonTable::preferredWidth() const {
   int w = verticalScrollBar()->sizeHint().width() + 2 * frameWidth();
-  const QFontMetrics fm = fontMetrics();
-  for (int c = 0; c < ComparisonModel::kColumns; ++c) {
-    w += c == ComparisonModel::kShaper ? fm.horizontalAdvance(QStringLiteral("Three-equal")) + 22
-                                       : horizontalHeader()->sectionSize(c);
-  }
+  for (int c : widths_) w += c;
   return w;
 }
 

@@ -2,14 +2,14 @@
 #pragma once
 
 #include <QTableView>
+#include <array>
 
+#include "comparison_model.hpp"
 #include "preview_result.hpp"
 
 class QSortFilterProxyModel;
 
 namespace dualcrane {
-
-class ComparisonModel;
 
 // The comparison table: sortable by any column; Enter or a double-click on a row makes that
 // shaper the current one.
@@ -20,7 +20,7 @@ class ComparisonTable : public QTableView {
   explicit ComparisonTable(QWidget* parent = nullptr);
   void setPreview(PreviewPtr r);
   ComparisonModel* comparisonModel() const { return model_; }
-  int preferredWidth() const;  // every column readable
+  int preferredWidth() const;  // every column readable, the shaper names whole
 
  protected:
   void changeEvent(QEvent* e) override;
@@ -32,6 +32,7 @@ class ComparisonTable : public QTableView {
   void sizeColumns();
   ComparisonModel* model_ = nullptr;
   QSortFilterProxyModel* proxy_ = nullptr;
+  std::array<int, ComparisonModel::kColumns> widths_{};  // what sizeColumns() chose
 };
 
 }  // namespace dualcrane

@@ -11,6 +11,7 @@
 #include <QDialog>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -19,6 +20,7 @@
 #include <QScreen>
 #include <QSlider>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -152,6 +154,66 @@ class TestStudioDetails : public QObject {
     auto* run = w().robustnessPanel()->findChild<QPushButton*>(QStringLiteral("runButton"));
     QVERIFY(w().rect().contains(rectIn(run, &w())));
     QCOMPARE(run->visibleRegion().boundingRect(), run->rect());
+  }
+
+  // Every column of the comparison table on screen, its header whole and every shaper's name
+  // whole, in both languages, without scrolling the table sideways.
+  void everyComparisonColumnIsOnScreen_data() {
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+  }
+  void everyComparisonColumnIsOnScreen() {
+    QFETCH(QString, language);
+    QVERIFY(w().setLanguage(language));
+    showTab(0);
+    ComparisonTable* table = w().comparisonTable();
+    QVERIFY(table->isVisible());
+    QCOMPARE(table->visibleRegion().boundingRect(), table->rect());
+    QVERIFY(w().rect().contains(rectIn(table, &w())));
+    QHeaderView* h = table->horizontalHeader();
+    const int viewport = table->viewport()->width();
+    QVERIFY2(
+        h->length() <= viewport,
+        qPrintable(QStringLiteral("columns %1 px, viewport %2 px").arg(h->length()).arg(viewport)));
+    const QAbstractItemModel* m = table->model();
+    const int headerMargin = 2 * table->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, h);
+    const int cellMargin =
+        2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1);
+    QFont bold = table->font();
+    bold.setBold(true);  // the current shaper's row
+    const QFontMetrics fm(bold);
+    for (int c = 0; c < m->columnCount(); ++c) {
+      const QString header = m->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString();
+      const int x = h->sectionViewportPosition(c);
+      const int width = h->sectionSize(c);
+      QVERIFY2(x >= 0 && x + width <= viewport, qPrintable(QStringLiteral("%1 at %2..%3 of %4")
+                                                               .arg(header)
+                                                               .arg(x)
+                                                               .arg(x + width)
+                                                               .arg(viewport)));
+      // The sort arrow takes room beside the text of the sorted column.
+      const int arrow = c == h->sortIndicatorSection()
+                            ? table->style()->pixelMetric(QStyle::PM_HeaderMarkSize, nullptr, h)
+                            : 0;
+      for (const QString& line : header.split(QLatin1Char('\n'))) {
+        QVERIFY2(fm.horizontalAdvance(line) + headerMargin + arrow <= width,
+                 qPrintable(QStringLiteral("header “%1” needs %2 px, has %3")
+                                .arg(line)
+                                .arg(fm.horizontalAdvance(line) + headerMargin + arrow)
+                                .arg(width)));
+      }
+      // Shortened headers say the whole name in their tooltip.
+      QVERIFY(!m->headerData(c, Qt::Horizontal, Qt::ToolTipRole).toString().isEmpty());
+      for (int r = 0; r < m->rowCount(); ++r) {
+        const QString text = m->index(r, c).data(Qt::DisplayRole).toString();
+        QVERIFY2(fm.horizontalAdvance(text) + cellMargin <= width,
+                 qPrintable(QStringLiteral("“%1” needs %2 px, has %3")
+                                .arg(text)
+                                .arg(fm.horizontalAdvance(text) + cellMargin)
+                                .arg(width)));
+      }
+    }
   }
 
   void theAnimationTimeSliderHasRoom() {

@@ -353,12 +353,12 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Load min
+            <source>F min
 [kN]</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Load max
+            <source>F max
 [kN]</source>
             <translation type="unfinished" />
         </message>
@@ -379,11 +379,15 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Smallest rope tension of either crane (hook load).</source>
+            <source>F min: the smallest hook load (rope tension) of either crane.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Largest rope tension of either crane (hook load).</source>
+            <source>F max: the largest hook load (rope tension) of either crane.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The input shaper; the chosen one in bold. Double-click or press Enter on a row to use that shaper.</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -356,15 +356,15 @@
 [s]</translation>
         </message>
         <message>
-            <source>Load min
+            <source>F min
 [kN]</source>
-            <translation>最小载荷
+            <translation>F 最小
 [kN]</translation>
         </message>
         <message>
-            <source>Load max
+            <source>F max
 [kN]</source>
-            <translation>最大载荷
+            <translation>F 最大
 [kN]</translation>
         </message>
         <message>
@@ -384,12 +384,16 @@
             <translation>整形器给运动增加的时间：最后一个脉冲的时刻。</translation>
         </message>
         <message>
-            <source>Smallest rope tension of either crane (hook load).</source>
-            <translation>两台吊车中最小的绳索张力（吊钩载荷）。</translation>
+            <source>F min: the smallest hook load (rope tension) of either crane.</source>
+            <translation>F 最小：两台吊车中最小的吊钩载荷（绳索张力）。</translation>
         </message>
         <message>
-            <source>Largest rope tension of either crane (hook load).</source>
-            <translation>两台吊车中最大的绳索张力（吊钩载荷）。</translation>
+            <source>F max: the largest hook load (rope tension) of either crane.</source>
+            <translation>F 最大：两台吊车中最大的吊钩载荷（绳索张力）。</translation>
+        </message>
+        <message>
+            <source>The input shaper; the chosen one in bold. Double-click or press Enter on a row to use that shaper.</source>
+            <translation>输入整形器；粗体为当前所选。双击某一行或按回车键即使用该整形器。</translation>
         </message>
     </context>
     <context>
