@@ -15,6 +15,12 @@ using namespace plot_style;
 
 namespace {
 constexpr double kPercent = 100.0;
+// The operating point's label: first 4 % above the point, never above 95 %, tried in steps.
+constexpr double kLabelLift = 4.0, kLabelTop = 95.0, kLabelStep = 5.0;
+
+QRectF rect_of(const QCPItemText* t) {
+  return QRectF(t->topLeft->pixelPosition(), t->bottomRight->pixelPosition()).normalized();
+}
 }  // namespace
 
 SensitivityPlot::SensitivityPlot(QWidget* parent) : QCustomPlot(parent) {
@@ -60,6 +66,8 @@ SensitivityPlot::SensitivityPlot(QWidget* parent) : QCustomPlot(parent) {
   setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   axisRect()->setRangeDrag(Qt::Horizontal);
   axisRect()->setRangeZoom(Qt::Horizontal);
+  // Text sizes in pixels are known once the layout is: labels are settled then, before drawing.
+  connect(this, &QCustomPlot::afterLayout, this, &SensitivityPlot::avoidOverlaps);
   retranslate();
 }
 
@@ -123,7 +131,8 @@ void SensitivityPlot::showPreview(const PreviewResult& r) {
   vtol_line_->point1->setCoords(0, vtol_ * kPercent);
   vtol_line_->point2->setCoords(1, vtol_ * kPercent);
   label_->setVisible(shaped);
-  label_->position->setCoords(shaped ? ratio_ : 1, std::min(95.0, vibration_ * kPercent + 4));
+  label_->position->setCoords(shaped ? ratio_ : 1,
+                              std::min(kLabelTop, vibration_ * kPercent + kLabelLift));
   xAxis->setRange(0, x_max);
   yAxis->setRange(-4, 105);
   retranslate();
@@ -134,28 +143,103 @@ void SensitivityPlot::showPreview(const PreviewResult& r) {
 // shapers differ in how wide their notch is, mostly at different ratios too. A curve that
 // never crosses its level (the unshaped 100 %) is named at its middle.
 void SensitivityPlot::placeOtherLabels(int count) {
+  label_home_.assign(static_cast<std::size_t>(count), -1);
   for (int k = 0; k < count; ++k) {
     const QCPGraph* g = others_[k];
     QCPItemText* text = other_labels_[k];
     const double level = count > 1 ? 15.0 + 70.0 * k / (count - 1) : 50.0;
-    double x = std::nan(""), y = std::nan("");
+    int home = -1;
     double py = std::nan("");
     for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
       if (it->key > 1.0 && std::isfinite(py) && py < level && it->value >= level) {
-        x = it->key;
-        y = level;
+        home = static_cast<int>(it - g->data()->constBegin());
         break;
       }
       py = it->value;
     }
-    if (!std::isfinite(x) && !g->data()->isEmpty()) {
-      const auto mid = g->data()->constBegin() + g->data()->size() / 2;
-      x = mid->key;
-      y = mid->value;
+    if (home < 0 && !g->data()->isEmpty()) home = g->data()->size() / 2;
+    label_home_[static_cast<std::size_t>(k)] = home;
+    if (home >= 0) {
+      const auto at = g->data()->constBegin() + home;
+      text->position->setCoords(at->key, at->value);
     }
-    text->position->setCoords(x, y);
     text->setPositionAlignment(Qt::AlignLeft | Qt::AlignVCenter);
-    text->setVisible(std::isfinite(x));
+    text->setVisible(home >= 0);
+  }
+}
+
+// Where a name cannot sit where placeOtherLabels put it (over the legend, the operating
+// point or its label or a name already placed, or cut by the axes; Chinese names and a small plot
+// make that likelier), it moves along its own curve to the nearest point where it is free.
+// The operating point's label goes left of its line when the right is taken.
+void SensitivityPlot::avoidOverlaps() {
+  const QRectF area = axisRect()->rect();
+  QList<QRectF> taken;
+  if (legend->visible()) taken << legend->outerRect();
+  if (!point_->data()->isEmpty()) {
+    // The operating point's marker: a name on it would hide where the plant is.
+    const QPointF at(xAxis->coordToPixel(point_->data()->constBegin()->key),
+                     yAxis->coordToPixel(point_->data()->constBegin()->value));
+    const double r = point_->scatterStyle().size() / 2 + 2;
+    taken << QRectF(at.x() - r, at.y() - r, 2 * r, 2 * r);
+  }
+  const auto is_free = [&](const QRectF& r) {
+    if (!area.contains(r)) return false;
+    for (const QRectF& t : taken) {
+      if (r.intersects(t)) return false;
+    }
+    return true;
+  };
+  if (label_->visible()) {
+    // Right of the line, left of it, or centred over it; higher up the line when all three
+    // are taken. Nowhere free (a tiny plot): centred at its first height.
+    const double x = label_->position->coords().x();
+    const double y0 = label_->position->coords().y();
+    const Qt::Alignment sides[] = {Qt::AlignLeft | Qt::AlignBottom,
+                                   Qt::AlignRight | Qt::AlignBottom,
+                                   Qt::AlignHCenter | Qt::AlignBottom};
+    bool placed = false;
+    for (double y = y0; !placed && y <= kLabelTop; y += kLabelStep) {
+      for (Qt::Alignment a : sides) {
+        label_->position->setCoords(x, y);
+        label_->setPositionAlignment(a);
+        if (is_free(rect_of(label_))) {
+          placed = true;
+          break;
+        }
+      }
+    }
+    if (!placed) {
+      label_->position->setCoords(x, y0);
+      label_->setPositionAlignment(Qt::AlignHCenter | Qt::AlignBottom);
+    }
+    taken << rect_of(label_);
+  }
+  for (int k = 0; k < static_cast<int>(label_home_.size()); ++k) {
+    QCPItemText* text = other_labels_[k];
+    const int home = label_home_[static_cast<std::size_t>(k)];
+    if (!text->visible() || home < 0) continue;
+    const QCPGraph* g = others_[k];
+    const int n = g->data()->size();
+    const auto place = [&](int i) {
+      const auto at = g->data()->constBegin() + i;
+      text->position->setCoords(at->key, at->value);
+    };
+    place(home);
+    // Outward from home, alternately right and left, one data point at a time.
+    bool placed = is_free(rect_of(text));
+    for (int step = 1; !placed && step < n; ++step) {
+      for (int i : {home + step, home - step}) {
+        if (i < 0 || i >= n) continue;
+        place(i);
+        if (is_free(rect_of(text))) {
+          placed = true;
+          break;
+        }
+      }
+    }
+    if (!placed) place(home);  // nowhere free: where it belongs
+    taken << rect_of(text);
   }
 }
 

@@ -26,6 +26,8 @@ class SensitivityPlot : public QCustomPlot {
   QCPGraph* operatingPoint() const { return point_; }
   // The names written on the faint curves of the other shapers, one per visible curve.
   QList<QCPItemText*> otherLabels() const;
+  // "ω/ωd = …, V = … %" beside the operating point.
+  QCPItemText* operatingLabel() const { return label_; }
 
  protected:
   void changeEvent(QEvent* e) override;
@@ -33,6 +35,7 @@ class SensitivityPlot : public QCustomPlot {
  private:
   void retranslate();
   void placeOtherLabels(int count);
+  void avoidOverlaps();
 
   QCPTextElement* title_ = nullptr;
   QCPGraph* chosen_ = nullptr;
@@ -40,6 +43,7 @@ class SensitivityPlot : public QCustomPlot {
   QCPGraph* others_legend_ = nullptr;
   QList<QCPGraph*> others_;
   QList<QCPItemText*> other_labels_;  // beside others_, same index
+  std::vector<int> label_home_;       // per label, the data index placeOtherLabels chose
   std::vector<ShaperType> other_types_;
   QCPItemStraightLine* operating_line_ = nullptr;
   QCPItemStraightLine* vtol_line_ = nullptr;

@@ -399,6 +399,39 @@ class TestStudioDetails : public QObject {
     QCOMPARE(names.size(), others);
   }
 
+  // No name on the sensitivity plot covers another, the legend or the operating point's
+  // label, in either language (in Chinese the legend's “工作点” once covered a curve's name).
+  void theSensitivityLabelsDoNotOverlap_data() {
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+  }
+  void theSensitivityLabelsDoNotOverlap() {
+    QFETCH(QString, language);
+    QVERIFY(w().setLanguage(language));
+    showTab(kSensitivityTab);
+    SensitivityPlot* plot = w().sensitivityPlot();
+    plot->replot();
+    const auto rectOf = [](const QCPItemText* t) {
+      return QRectF(t->topLeft->pixelPosition(), t->bottomRight->pixelPosition()).normalized();
+    };
+    QList<QPair<QString, QRectF>> boxes;
+    QVERIFY(plot->legend->visible());
+    boxes.append({QStringLiteral("legend"), plot->legend->outerRect()});
+    QVERIFY(plot->operatingLabel()->visible());
+    boxes.append({plot->operatingLabel()->text(), rectOf(plot->operatingLabel())});
+    for (QCPItemText* t : plot->otherLabels()) boxes.append({t->text(), rectOf(t)});
+    QVERIFY(boxes.size() >= 7);
+    const QRectF area = plot->axisRect()->rect();
+    for (int i = 0; i < boxes.size(); ++i) {
+      QVERIFY2(area.contains(boxes[i].second), qPrintable(boxes[i].first));
+      for (int j = i + 1; j < boxes.size(); ++j) {
+        QVERIFY2(!boxes[i].second.intersects(boxes[j].second),
+                 qPrintable(boxes[i].first + QStringLiteral(" overlaps ") + boxes[j].first));
+      }
+    }
+  }
+
   void theLiveDrivePlotsLegendStaysOffTheTraces() {
     showTab(kDrivesTab);
     auto* plot = w().driveConsole()->findChild<QCustomPlot*>(QStringLiteral("livePlot"));
