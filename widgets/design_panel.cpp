@@ -25,7 +25,8 @@ constexpr std::array<PeriodModel, 3> kModels{PeriodModel::Linearized, PeriodMode
 std::vector<ShaperType> combo_types() {
   std::vector<ShaperType> v = all_shaper_types();
   v.push_back(ShaperType::Unshaped);
-  // Shown so a file with a designed sequence keeps its type; its impulses come from the file.
+  // A sequence of impulses of one's own: from a file (e.g. one dualcrane design wrote) or
+  // edited in the impulse table, starting from the shaper shown when it is chosen.
   v.push_back(ShaperType::Custom);
   return v;
 }
@@ -116,6 +117,12 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent) {
 
   connect(type_, &QComboBox::currentIndexChanged, this, [this] {
     spec_.type = shaperType();
+    if (spec_.type == ShaperType::Custom && spec_.times.empty() && spec_.amplitudes.empty()) {
+      for (const Impulse& imp : shown_.impulses) {
+        spec_.times.push_back(imp.time);
+        spec_.amplitudes.push_back(imp.amplitude);
+      }
+    }
     updateEnabled();
     emit edited();
   });
@@ -190,6 +197,13 @@ void DesignPanel::applyTo(Config& c) const {
 
 void DesignPanel::setPeriods(const Periods& plant, const std::optional<Periods>& design) {
   periods_->setPeriods(plant, design);
+}
+
+void DesignPanel::setCustomImpulses(const std::vector<double>& times,
+                                    const std::vector<double>& amplitudes) {
+  spec_.times = times;
+  spec_.amplitudes = amplitudes;
+  emit edited();
 }
 
 void DesignPanel::clearPeriods() {

@@ -34,6 +34,10 @@ class DesignPanel : public QWidget, public IssueSink {
   void setPlant(const CraneParams& plant) { plant_ = plant; }
 
   void setPeriods(const Periods& plant, const std::optional<Periods>& design);
+  // The shaper the preview shows: choosing "custom" with no impulses of its own starts from it.
+  void setShownShaper(const Shaper& s) { shown_ = s; }
+  // The custom impulses as edited in the impulse table: emits edited().
+  void setCustomImpulses(const std::vector<double>& times, const std::vector<double>& amplitudes);
   void clearPeriods();
 
   ShaperType shaperType() const;
@@ -74,6 +78,7 @@ class DesignPanel : public QWidget, public IssueSink {
   QLabel* combo_issue_ = nullptr;
   QLabel* periods_label_ = nullptr;
   ShaperSpec spec_;
+  Shaper shown_;
   CraneParams plant_;
   bool design_initialised_ = false;
 };

@@ -69,8 +69,9 @@ QString shaper_tooltip(ShaperType t) {
     case ShaperType::Custom:
       return QCoreApplication::translate(
           "dualcrane::Names",
-          "Impulses given in the config (shaper.times, shaper.amplitudes), e.g. from "
-          "dualcrane design.");
+          "Impulses of your own (shaper.times, shaper.amplitudes), edited in the impulse "
+          "table or from a file, e.g. one dualcrane design wrote. Chosen without any, it "
+          "starts from the shaper shown.");
   }
   return {};
 }

@@ -336,6 +336,9 @@ void MainWindow::buildDocks() {
   results_layout->addWidget(metrics_group_);
   results_layout->addWidget(table_group_, 1);
   results_layout->addWidget(impulses_group_, 0);
+  // Custom impulses are edited in the table and checked with every other field.
+  sinks_.push_back(impulses_);
+  connect(impulses_, &ImpulseTable::impulsesEdited, design_panel_, &DesignPanel::setCustomImpulses);
   results_dock_ = new QDockWidget(this);
   results_dock_->setObjectName(QStringLiteral("resultsDock"));
   results_dock_->setWidget(results);

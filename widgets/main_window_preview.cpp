@@ -58,6 +58,7 @@ void MainWindow::setConfig(const Config& c) {
 void MainWindow::onEdited() {
   const Config c = editedConfig();
   design_panel_->setPlant(c.crane);
+  if (impulses_) impulses_->setShaperSpec(c.shaper);
   issues_ = validate(c);
   preview_error_.clear();
   applyIssues();
@@ -134,6 +135,7 @@ void MainWindow::showPreview(const PreviewPtr& r) {
   metrics_->showPreview(*r);
   metrics_->setStale(!issues_.empty());
   impulses_->showPreview(*r);
+  design_panel_->setShownShaper(r->shaped.shaper);
   design_panel_->setPeriods(
       r->shaped.plant_periods,
       r->config.design ? std::optional<Periods>(r->shaped.design_periods) : std::nullopt);

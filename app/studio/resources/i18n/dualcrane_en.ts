@@ -1513,6 +1513,33 @@
                 <numerusform>%1 for T = %2 s: %n impulses, duration %3 s, insensitivity I(%4 %) = %5</numerusform>
             </translation>
         </message>
+        <message>
+            <source>Add impulse</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Append an impulse %1 s after the last one; give it its amplitude (the amplitudes must sum to 1).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Remove impulse</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Remove the selected impulse (the last one when none is selected).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Double-click a cell to edit it: times ascending from 0 s, amplitudes positive and summing to 1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message numerus="yes">
+            <source>%1: %n impulse(s), duration %2 s, insensitivity I(%3 %) = %4</source>
+            <translation>
+                <numerusform>%1: %n impulse, duration %2 s, insensitivity I(%3 %) = %4</numerusform>
+                <numerusform>%1: %n impulses, duration %2 s, insensitivity I(%3 %) = %4</numerusform>
+            </translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::InertiaDialog</name>
@@ -2236,7 +2263,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Impulses given in the config (shaper.times, shaper.amplitudes), e.g. from dualcrane design.</source>
+            <source>Impulses of your own (shaper.times, shaper.amplitudes), edited in the impulse table or from a file, e.g. one dualcrane design wrote. Chosen without any, it starts from the shaper shown.</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -1559,6 +1559,32 @@
                 <numerusform>%1，T = %2 s：%n 个脉冲，时长 %3 s，不敏感度 I(%4 %) = %5</numerusform>
             </translation>
         </message>
+        <message>
+            <source>Add impulse</source>
+            <translation>添加脉冲</translation>
+        </message>
+        <message>
+            <source>Append an impulse %1 s after the last one; give it its amplitude (the amplitudes must sum to 1).</source>
+            <translation>在最后一个脉冲之后 %1 s 处追加一个脉冲，并给出其幅值（各幅值之和须为 1）。</translation>
+        </message>
+        <message>
+            <source>Remove impulse</source>
+            <translation>删除脉冲</translation>
+        </message>
+        <message>
+            <source>Remove the selected impulse (the last one when none is selected).</source>
+            <translation>删除选中的脉冲（未选中时删除最后一个）。</translation>
+        </message>
+        <message>
+            <source>Double-click a cell to edit it: times ascending from 0 s, amplitudes positive and summing to 1.</source>
+            <translation>双击单元格进行编辑：时间从 0 s 起严格递增，幅值为正且总和为 1。</translation>
+        </message>
+        <message numerus="yes">
+            <source>%1: %n impulse(s), duration %2 s, insensitivity I(%3 %) = %4</source>
+            <translation>
+                <numerusform>%1：%n 个脉冲，时长 %2 s，不敏感度 I(%3 %) = %4</numerusform>
+            </translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::InertiaDialog</name>
@@ -2285,8 +2311,8 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>自定义</translation>
         </message>
         <message>
-            <source>Impulses given in the config (shaper.times, shaper.amplitudes), e.g. from dualcrane design.</source>
-            <translation>配置中给出的脉冲（shaper.times、shaper.amplitudes），例如来自 dualcrane design。</translation>
+            <source>Impulses of your own (shaper.times, shaper.amplitudes), edited in the impulse table or from a file, e.g. one dualcrane design wrote. Chosen without any, it starts from the shaper shown.</source>
+            <translation>自定义脉冲序列（shaper.times、shaper.amplitudes）：在脉冲表中编辑，或来自文件，例如 dualcrane design 写出的文件。选择时若还没有脉冲，则从当前显示的整形器开始。</translation>
         </message>
     </context>
     <context>
