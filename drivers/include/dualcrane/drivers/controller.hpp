@@ -179,8 +179,9 @@ struct JogOptions {
 // Everything the controller tells: called on the controller thread holding only the observer
 // lock (set_observer waits on it; the snapshot and command paths are free, so they may be used
 // from inside). Keep it short, never block and never wait on a future of the same controller
-// or on a thread that may be in set_observer; a Qt adapter forwards each call to its own thread
-// with a queued invokeMethod.
+// or on a thread that may be in set_observer. The studio's adapter (widgets/drive_adapter.cpp)
+// only files each call in a mutex-guarded inbox and posts one queued call to the GUI thread,
+// which takes everything filed since.
 class ControllerObserver {
  public:
   virtual ~ControllerObserver() = default;
