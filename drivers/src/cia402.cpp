@@ -112,7 +112,7 @@ std::string describe_status(std::uint16_t sw) {
   return buf + std::string(to_label(decode(sw)));
 }
 
-std::string fault_code_name(std::uint16_t code) {
+const char* fault_code_label(std::uint16_t code) {
   struct Entry {
     std::uint16_t code;
     const char* name;
@@ -137,17 +137,18 @@ std::string fault_code_name(std::uint16_t code) {
       {0x8612, "Reference limit"},
       {0xFF00, "Manufacturer-specific fault"},
   };
-  std::string name;
   for (const auto& e : table) {
-    if (e.code == code) name = e.name;
+    if (e.code == code) return e.name;
   }
-  if (name.empty()) {
-    name = code >= 0xFF00 ? "Manufacturer-specific fault" : "Unknown fault";
-  }
+  return code >= 0xFF00 ? "Manufacturer-specific fault" : "Unknown fault";
+}
+
+std::string fault_code_name(std::uint16_t code) {
+  const char* name = fault_code_label(code);
   if (code == 0) return name;
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%04X ", static_cast<unsigned>(code));
-  return buf + name;
+  return buf + std::string(name);
 }
 
 }  // namespace dualcrane::drivers::cia402

@@ -269,8 +269,9 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
         log.open(opt.log_path, opt.protected_paths);
       } catch (const std::exception& e) {
         RunSummary refused;
-        refused.stop_message = std::string("cannot start: ") + e.what();
-        publish_event({now(), EventKind::Warning, -1, refused.stop_message});
+        refused.stop_text = Text(texts::kCannotStart, {std::string(e.what())});
+        refused.stop_message = refused.stop_text.str();
+        publish_event(make_event(now(), EventKind::Warning, -1, refused.stop_text));
         notify([&](ControllerObserver& ob) { ob.on_run_done(refused); });
         return p->set_value(refused);
       }
@@ -293,35 +294,37 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
   // A jog command; `p` (may be null) gets the outcome of the run it starts or continues.
   void do_jog(double command, const JogOptions& jopt,
               const std::shared_ptr<std::promise<RunSummary>>& p) {
-    const auto refuse = [&](const std::string& why) {
+    const auto refuse = [&](const Text& why) {
       RunSummary refused;
-      refused.stop_message = why;
+      refused.stop_text = why;
+      refused.stop_message = why.str();
       if (p) p->set_value(refused);
     };
     // A jog that starts a run opens its log first, as start() does; never over a move's.
     const bool begins = core.state() == ControllerState::Armed && command != 0 &&
                         std::isfinite(command) && !core.run_active() &&
                         allowed(core.state(), core.stop_latched(), Command::Jog).ok;
-    if (begins && run_promise) return refuse("cannot jog: a run is still reporting");
+    if (begins && run_promise)
+      return refuse(Text(texts::kCannotJog, {Text(texts::kRunStillReporting)}));
     if (begins && !opt.log_path.empty()) {
       try {
         log.open(opt.log_path, opt.protected_paths);
       } catch (const std::exception& e) {
-        const std::string why = std::string("cannot jog: ") + e.what();
-        publish_event({now(), EventKind::Warning, -1, why});
+        const Text why(texts::kCannotJog, {std::string(e.what())});
+        publish_event(make_event(now(), EventKind::Warning, -1, why));
         return refuse(why);
       }
     }
     const Permission ok = core.jog(now(), command, jopt);
     if (p) {
       if (!ok.ok) {
-        refuse("cannot jog: " + ok.why);
+        refuse(Text(texts::kCannotJog, {Text::permission(ok.why)}));
       } else if (!core.run_active()) {
-        refuse("nothing to jog: the command is 0 and the trolleys stand still");
+        refuse(Text(texts::kNothingToJog));
       } else if (!run_promise) {
         run_promise = p;
       } else {
-        refuse("cannot jog: another call waits for this run");
+        refuse(Text(texts::kCannotJog, {Text(texts::kOtherCallWaits)}));
       }
     }
     flush();
@@ -336,7 +339,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     const bool moving = st == ControllerState::Armed || st == ControllerState::Running ||
                         st == ControllerState::Arming || st == ControllerState::Stopping ||
                         st == ControllerState::Jogging || st == ControllerState::Decelerating;
-    if (moving) core.stop(now(), StopReason::Internal, "controller shut down");
+    if (moving) core.stop(now(), StopReason::Internal, Text(texts::kControllerShutDown));
     flush();
     // Give the quick stops (urgent, first in each queue) time to reach the drives and be
     // acknowledged before the links close; bounded, since a dead link never acknowledges.
@@ -360,13 +363,19 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     if (run_promise) {
       RunSummary r = core.summary(false);
       if (r.stop_reason == StopReason::None) r.stop_reason = StopReason::Internal;
-      if (r.stop_message.empty()) r.stop_message = "controller shut down";
+      if (r.stop_message.empty()) {
+        r.stop_text = Text(texts::kControllerShutDown);
+        r.stop_message = r.stop_text.str();
+      }
       r.log_path = log.is_open() ? log.path() : "";
       auto p = std::move(run_promise);
       run_promise.reset();
       p->set_value(r);
     }
-    for (auto& [ticket, p] : promises) p->set_value({false, "controller shut down", {}});
+    for (auto& [ticket, p] : promises) {
+      const Text why(texts::kControllerShutDown);
+      p->set_value({false, why.str(), {}, why});
+    }
     promises.clear();
     for (auto& d : drives) {
       if (d) d->close();
@@ -388,9 +397,9 @@ DualDriveController::DualDriveController(DrivesConfig cfg, ControllerOptions opt
       sp.sched_priority = std::clamp(prio, 1, 99);
       const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
       if (rc != 0) {
-        impl->publish_event({impl->now(), EventKind::Warning, -1,
-                             "realtime priority " + std::to_string(prio) + " refused (" +
-                                 std::strerror(rc) + "); running with normal scheduling"});
+        impl->publish_event(make_event(
+            impl->now(), EventKind::Warning, -1,
+            Text(texts::kRealtimeRefused, {std::to_string(prio), std::string(std::strerror(rc))})));
       }
     }
     impl->io.run();
@@ -439,7 +448,8 @@ std::future<CommandResult> DualDriveController::connect() {
   return post_command(impl_, [](Impl& m, std::uint64_t t) {
     std::string error;
     if (!m.make_drives(error)) {
-      CoreOutput::Done d{t, Command::Connect, {false, error, {}}};
+      // The transport's own words (a device or host that cannot be opened), as given.
+      CoreOutput::Done d{t, Command::Connect, {false, error, {}, Text(error)}};
       m.promises[t]->set_value(d.result);
       m.promises.erase(t);
       m.notify([&](ControllerObserver& ob) { ob.on_command_done(Command::Connect, d.result); });
@@ -488,7 +498,7 @@ std::future<RunSummary> DualDriveController::start(const MotionPlan& plan) {
   return f;
 }
 
-void DualDriveController::stop(const std::string& reason) {
+void DualDriveController::stop(const Text& reason) {
   auto impl = impl_;
   asio::post(impl->io, [impl, reason] {
     impl->core.stop(impl->now(), StopReason::OperatorStop, reason);
@@ -514,7 +524,7 @@ void DualDriveController::set_shaper(const Shaper& s) {
   asio::post(impl->io, [impl, s] { impl->core.set_shaper(s); });
 }
 
-void DualDriveController::estop(const std::string& reason) {
+void DualDriveController::estop(const Text& reason) {
   auto impl = impl_;
   // post is the only thread-safe way in; it runs next, ahead of the next cycle.
   asio::post(impl->io, [impl, reason] {

@@ -86,21 +86,21 @@ CoreOutput ControllerCore::take_output() {
   return o;
 }
 
-void ControllerCore::emit(double now, EventKind k, int drive, const std::string& msg) {
-  out_.events.push_back({now, k, drive, msg});
+void ControllerCore::emit(double now, EventKind k, int drive, Text text) {
+  out_.events.push_back(make_event(now, k, drive, std::move(text)));
   if (!row_events_.empty()) row_events_ += "; ";
-  row_events_ += std::string(to_string(k)) + ": " + msg;
+  row_events_ += std::string(to_string(k)) + ": " + out_.events.back().message;
 }
 
 void ControllerCore::set_state(double now, ControllerState s) {
   if (s == state_) return;
   state_ = s;
   out_.snapshot_changed = true;
-  emit(now, EventKind::StateChange, -1, std::string("controller ") + to_string(s));
+  emit(now, EventKind::StateChange, -1, Text(texts::kControllerState, {Text::state(s)}));
 }
 
-void ControllerCore::finish(std::uint64_t& ticket, Command c, bool ok, const std::string& msg) {
-  out_.done.push_back({ticket, c, {ok, msg, {}}});
+void ControllerCore::finish(std::uint64_t& ticket, Command c, bool ok, const Text& msg) {
+  out_.done.push_back({ticket, c, {ok, msg.str(), {}, msg}});
   ticket = 0;
 }
 
@@ -180,39 +180,37 @@ bool ControllerCore::quick_stop_in_flight() const {
 
 // Why drive `i` cannot be armed now ("" = it can); `answered` is false when it has not yet
 // sent a fresh reply, which arm() waits for rather than refuses.
-std::string ControllerCore::drive_not_ready(int i, bool* answered) const {
+Text ControllerCore::drive_not_ready(int i, bool* answered) const {
   const auto& r = d_[static_cast<std::size_t>(i)];
   if (answered) *answered = true;
-  if (!r.link_up) return name(i) + ": link is down";
+  if (!r.link_up) return Text(texts::kLinkIsDown, {who(i)});
   if (!r.have_fb || r.missed > 0) {
     if (answered) *answered = false;
-    return name(i) + ": no fresh reply yet";
+    return Text(texts::kNoFreshReply, {who(i)});
   }
   if (r.fb.state == State::OperationEnabled && phase_ != Phase::Disarming) {
-    return name(i) + " is operation enabled by another master";
+    return Text(texts::kEnabledByOther, {who(i)});
   }
   if (latched_state(r.fb.state)) {
-    return name(i) + " reports " + cia402::describe_status(r.fb.status_word) +
-           ": fault reset first";
+    return Text(texts::kReportsResetFirst, {who(i), Text::status(r.fb.status_word)});
   }
   if (!disabled_state(r.fb.state)) {
-    return name(i) + " reports " + cia402::describe_status(r.fb.status_word);
+    return Text(texts::kReports, {who(i), Text::status(r.fb.status_word)});
   }
   if (std::fabs(r.fb.velocity_m_s) > cfg_.standstill_speed_m_s) {
-    return name(i) + " is moving (" + number_text(r.fb.velocity_m_s) +
-           " m/s); arm only at standstill";
+    return Text(texts::kMovingArmAtStandstill, {who(i), number_text(r.fb.velocity_m_s) + " m/s"});
   }
-  return "";
+  return {};
 }
 
-std::string ControllerCore::not_ready_to_arm() const {
+Text ControllerCore::not_ready_to_arm() const {
   const auto p = allowed(state_, latched_, Command::Arm);
-  if (!p.ok) return p.why;
-  if (phase_ != Phase::None) return "a disarm or fault reset is in progress";
+  if (!p.ok) return Text::permission(p.why);
+  if (phase_ != Phase::None) return Text(texts::kDisarmOrResetInProgress);
   for (int i = 0; i < 2; ++i) {
     if (auto why = drive_not_ready(i, nullptr); !why.empty()) return why;
   }
-  return "";
+  return {};
 }
 
 Snapshot ControllerCore::snapshot() const {
@@ -250,11 +248,13 @@ Snapshot ControllerCore::snapshot() const {
   s.cycles = run_cycles_;
   s.late_cycles = late_cycles_;
   s.stop_reason = stop_reason_;
-  s.stop_message = stop_message_;
+  s.stop_message = stop_text_.str();
+  s.stop_text = stop_text_;
   s.stop_latched = latched_;
   s.estop_latched = estop_latched_;
   s.tracking_valid = tracking_valid_;
-  s.not_ready_to_arm = not_ready_to_arm();
+  s.not_ready_text = not_ready_to_arm();
+  s.not_ready_to_arm = s.not_ready_text.str();
   s.cycle_lateness_ms = lateness_ms_;
   s.total_cycles = total_cycles_;
   return s;
@@ -274,12 +274,13 @@ std::vector<Violation> ControllerCore::violations_for(const MotionPlan& plan) co
 
 void ControllerCore::connect(double now, std::uint64_t ticket) {
   if (const auto p = allowed(state_, latched_, Command::Connect); !p.ok) {
-    return finish(ticket, Command::Connect, false, "cannot connect: " + p.why);
+    return finish(ticket, Command::Connect, false,
+                  Text(texts::kCannotConnect, {Text::permission(p.why)}));
   }
   if (d_[0].link_up && d_[1].link_up) {
-    return finish(ticket, Command::Connect, true, "already connected");
+    return finish(ticket, Command::Connect, true, Text(texts::kAlreadyConnected));
   }
-  if (connect_ticket_) return finish(ticket, Command::Connect, false, "connect already running");
+  if (connect_ticket_) return finish(ticket, Command::Connect, false, Text(texts::kConnectRunning));
   connect_ticket_ = ticket;
   connect_errors_.clear();
   connect_remaining_ = 0;
@@ -294,57 +295,61 @@ void ControllerCore::connect(double now, std::uint64_t ticket) {
 
 void ControllerCore::disconnect(double now, std::uint64_t ticket) {
   if (const auto p = allowed(state_, latched_, Command::Disconnect); !p.ok) {
-    return finish(ticket, Command::Disconnect, false, "cannot disconnect: " + p.why);
+    return finish(ticket, Command::Disconnect, false,
+                  Text(texts::kCannotDisconnect, {Text::permission(p.why)}));
   }
-  if (connect_ticket_) finish(connect_ticket_, Command::Connect, false, "disconnected");
-  if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, false, "disconnected");
+  if (connect_ticket_) finish(connect_ticket_, Command::Connect, false, Text(texts::kDisconnected));
+  if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, false, Text(texts::kDisconnected));
   phase_ = Phase::None;
   close_links();
   tracking_valid_ = false;
   set_state(now, ControllerState::Disconnected);
   out_.snapshot_changed = true;
-  finish(ticket, Command::Disconnect, true, "");
+  finish(ticket, Command::Disconnect, true, {});
 }
 
 void ControllerCore::arm(double now, std::uint64_t ticket) {
-  if (arm_ticket_) return finish(ticket, Command::Arm, false, "arm already running");
+  if (arm_ticket_) return finish(ticket, Command::Arm, false, Text(texts::kArmRunning));
   if (const auto p = allowed(state_, latched_, Command::Arm); !p.ok) {
-    return finish(ticket, Command::Arm, false,
-                  "not ready to arm: " + p.why +
-                      (latched_ ? std::string(" (latched by ") + to_string(stop_reason_) +
-                                      (stop_message_.empty() ? "" : ": " + stop_message_) + ")"
-                                : std::string()));
+    Text why = Text::permission(p.why);
+    if (latched_) {
+      why = stop_text_.empty()
+                ? Text(texts::kLatchedBy, {why, Text::reason(stop_reason_)})
+                : Text(texts::kLatchedByBecause, {why, Text::reason(stop_reason_), stop_text_});
+    }
+    return finish(ticket, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
   }
   if (phase_ != Phase::None) {
     return finish(ticket, Command::Arm, false,
-                  "not ready to arm: a disarm or fault reset is in progress");
+                  Text(texts::kNotReadyToArm, {Text(texts::kDisarmOrResetInProgress)}));
   }
   for (int i = 0; i < 2; ++i) {
     bool answered = true;
     // Right after connecting the first replies may still be on their way: wait for them
     // (within arm_timeout_ms) rather than refuse.
     if (auto why = drive_not_ready(i, &answered); !why.empty() && answered) {
-      return finish(ticket, Command::Arm, false, "not ready to arm: " + why);
+      return finish(ticket, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
     }
   }
   arm_ticket_ = ticket;
   arm_checked_ = false;
   phase_ = Phase::Arming;
   phase_deadline_ = now + cfg_.arm_timeout_ms * 1e-3;
-  phase_error_.clear();
+  phase_error_ = {};
   for (auto& r : d_) {
     r.arm_done = false;
     r.recent_targets.clear();
   }
   stop_reason_ = StopReason::None;
-  stop_message_.clear();
+  stop_text_ = {};
   set_state(now, ControllerState::Arming);
   step_arming(now);
 }
 
 void ControllerCore::disarm(double now, std::uint64_t ticket) {
   if (const auto p = allowed(state_, latched_, Command::Disarm); !p.ok) {
-    return finish(ticket, Command::Disarm, false, "cannot disarm: " + p.why);
+    return finish(ticket, Command::Disarm, false,
+                  Text(texts::kCannotDisarm, {Text::permission(p.why)}));
   }
   if (run_active_ && jog_run_) finish_run(now, true);  // a jog run holding at rest
   disarm_ticket_ = ticket;
@@ -359,24 +364,25 @@ void ControllerCore::disarm(double now, std::uint64_t ticket) {
 }
 
 void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
-  if (reset_ticket_) return finish(ticket, Command::FaultReset, false, "reset already running");
+  if (reset_ticket_) return finish(ticket, Command::FaultReset, false, Text(texts::kResetRunning));
   if (const auto p = allowed(state_, latched_, Command::FaultReset); !p.ok) {
-    return finish(ticket, Command::FaultReset, false, "cannot reset: " + p.why);
+    return finish(ticket, Command::FaultReset, false,
+                  Text(texts::kCannotReset, {Text::permission(p.why)}));
   }
   if (phase_ != Phase::None) {
-    return finish(ticket, Command::FaultReset, false, "cannot reset: a disarm is in progress");
+    return finish(ticket, Command::FaultReset, false,
+                  Text(texts::kCannotReset, {Text(texts::kDisarmInProgress)}));
   }
   for (int i = 0; i < 2; ++i) {
     if (!reachable(i)) {
       return finish(ticket, Command::FaultReset, false,
-                    "cannot reset: " + name(i) +
-                        " does not answer; the reset must be confirmed by both drives");
+                    Text(texts::kCannotReset, {Text(texts::kResetNeedsBoth, {who(i)})}));
     }
   }
   reset_ticket_ = ticket;
   phase_ = Phase::Resetting;
   phase_deadline_ = now + std::max(1.0, cfg_.arm_timeout_ms * 1e-3);
-  phase_error_.clear();
+  phase_error_ = {};
   for (auto& r : d_) r.reset_step = 0;
   step_reset(now);
 }
@@ -385,19 +391,24 @@ void ControllerCore::start(double now, MotionPlan plan) {
   RunSummary refused;
   refused.violations = violations_for(plan);
   if (!refused.violations.empty()) {
-    refused.stop_message =
-        "plan refused: " + refused.violations.front().message +
-        (refused.violations.size() > 1
-             ? " (and " + std::to_string(refused.violations.size() - 1) + " more)"
-             : "");
-    emit(now, EventKind::Warning, -1, refused.stop_message);
+    // The violation's own sentence stays English here; the studio shows each violation from
+    // its fields (widgets' violation_text).
+    const std::string& first = refused.violations.front().message;
+    refused.stop_text =
+        refused.violations.size() > 1
+            ? Text(texts::kPlanRefusedMore, {first, std::to_string(refused.violations.size() - 1)})
+            : Text(texts::kPlanRefused, {first});
+    refused.stop_message = refused.stop_text.str();
+    emit(now, EventKind::Warning, -1, refused.stop_text);
     out_.run_done = refused;
     return;
   }
   // A jog run recording the swing at rest ends where a move begins.
   if (run_active_ && jog_run_ && state_ == ControllerState::Armed) finish_run(now, true);
   if (const auto p = allowed(state_, latched_, Command::Start); !p.ok || run_active_) {
-    refused.stop_message = "cannot start: " + (p.ok ? std::string("a move is running") : p.why);
+    refused.stop_text =
+        Text(texts::kCannotStart, {p.ok ? Text(texts::kMoveRunning) : Text::permission(p.why)});
+    refused.stop_message = refused.stop_text.str();
     out_.run_done = refused;
     return;
   }
@@ -405,7 +416,7 @@ void ControllerCore::start(double now, MotionPlan plan) {
   begin_run(now);
   plan_started_ = false;  // the move starts on the next cycle, so it shares the schedule
   plan_done_ = false;
-  emit(now, EventKind::Info, -1, "move started: " + plan_->describe());
+  emit(now, EventKind::Info, -1, Text(texts::kMoveStarted, {plan_->describe()}));
   set_state(now, ControllerState::Running);
 }
 
@@ -417,12 +428,12 @@ void ControllerCore::begin_run(double /*now*/) {
   max_track_ = max_spacing_ = 0;
   swing_ = {};
   stop_reason_ = StopReason::None;
-  stop_message_.clear();
+  stop_text_ = {};
   row_events_.clear();
   for (std::size_t i = 0; i < 2; ++i) run_start_x_[i] = d_[i].fb.position_m;
 }
 
-void ControllerCore::stop(double now, StopReason reason, const std::string& why) {
+void ControllerCore::stop(double now, StopReason reason, const Text& why) {
   trigger_stop(now, reason, why, -1);
 }
 
@@ -440,28 +451,28 @@ void ControllerCore::build_shapers() {
 }
 
 // Why resting at `rest` would be outside a trolley's travel limits ("" when inside).
-std::string ControllerCore::travel_problem(const std::array<double, 2>& rest) const {
+Text ControllerCore::travel_problem(const std::array<double, 2>& rest) const {
   for (std::size_t i = 0; i < 2; ++i) {
     const auto& l = cfg_.drives[i].limits;
     if (rest[i] < l.travel_min_m || rest[i] > l.travel_max_m) {
       const bool low = rest[i] < l.travel_min_m;
-      return name(static_cast<int>(i)) + " would come to rest at " + number_text(rest[i]) +
-             " m, beyond drives[" + std::to_string(i) + "].limits." +
-             (low ? "travel_min_m = " + number_text(l.travel_min_m)
-                  : "travel_max_m = " + number_text(l.travel_max_m)) +
-             " m";
+      return Text(low ? texts::kRestBeyondMin : texts::kRestBeyondMax,
+                  {who(static_cast<int>(i)), number_text(rest[i]) + " m", std::to_string(i),
+                   number_text(low ? l.travel_min_m : l.travel_max_m) + " m"});
     }
   }
-  return "";
+  return {};
 }
 
 Permission ControllerCore::jog(double now, double command, const JogOptions& opt) {
   Permission p = allowed(state_, latched_, Command::Jog);
+  Text why = Text::permission(p.why);
   if (p.ok && !std::isfinite(command)) {
-    p = {false, "jog command " + number_text(command) + " is not a number in -1..1"};
+    why = Text(texts::kJogNotANumber, {number_text(command)});
+    p = {false, why.str()};
   }
   if (!p.ok) {
-    emit(now, EventKind::Warning, -1, "jog refused: " + p.why);
+    emit(now, EventKind::Warning, -1, Text(texts::kJogRefused, {why}));
     return p;
   }
   command = std::clamp(command, -1.0, 1.0);
@@ -482,12 +493,12 @@ void ControllerCore::begin_jog(double now, const JogOptions& opt) {
     jog_opt_ = opt;
     plan_started_ = true;
     plan_t0_ = now;
-    emit(now, EventKind::Info, -1,
-         std::string("jog started (") + to_string(shaper_.type) + ", " +
-             std::to_string(shaper_.impulses.size()) + " impulses over " +
-             number_text(std::round(shaper_.duration() * 1000) / 1000) + " s; at most " +
-             number_text(ramp_[0]->v_max()) + " m/s, " + number_text(ramp_[0]->a_max()) +
-             " m/s^2)");
+    emit(
+        now, EventKind::Info, -1,
+        Text(texts::kJogStarted,
+             {std::string(to_string(shaper_.type)), std::to_string(shaper_.impulses.size()),
+              number_text(std::round(shaper_.duration() * 1000) / 1000) + " s",
+              number_text(ramp_[0]->v_max()) + " m/s", number_text(ramp_[0]->a_max()) + " m/s^2"}));
   }
   jog_rest_since_ = -1;
   build_shapers();
@@ -506,7 +517,7 @@ void ControllerCore::begin_jog(double now, const JogOptions& opt) {
 // The operator's Stop while the trolleys move: the reference ramps down from where it is (a
 // jog's, or each trolley's current setpoint velocity in a move) through the shaper. False when
 // that stop could not end inside the travel limits: the caller quick-stops instead.
-bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const std::string& why) {
+bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const Text& why) {
   const double dt = cfg_.cycle_period_s();
   if (state_ == ControllerState::Running) {
     build_shapers();
@@ -519,8 +530,7 @@ bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const std:
       rest[i] = jog_base_x_[i] + rt_[i]->rest_position(*ramp_[i], dt);
     }
     if (const auto problem = travel_problem(rest); !problem.empty()) {
-      emit(now, EventKind::Warning, -1,
-           "no shaped stop: " + problem + "; quick stop of both trolleys instead");
+      emit(now, EventKind::Warning, -1, Text(texts::kNoShapedStop, {problem}));
       return false;
     }
     rest_x_ = rest;
@@ -531,11 +541,11 @@ bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const std:
   shaped_stop_latches_ = true;
   latched_ = true;
   stop_reason_ = reason;
-  stop_message_ = why;
+  stop_text_ = why;
   emit(now, EventKind::Stop, -1,
-       std::string("shaped stop of both trolleys (") + to_string(reason) + "): " + why +
-           "; coming to rest at x1 = " + number_text(rest_x_[0]) +
-           " m, x2 = " + number_text(rest_x_[1]) + " m");
+       Text(texts::kShapedStopTo, {Text::reason(reason), why,
+                                   Text(texts::kPositions, {number_text(rest_x_[0]) + " m",
+                                                            number_text(rest_x_[1]) + " m"})}));
   set_state(now, ControllerState::Decelerating);
   out_.sync_log = true;
   return true;
@@ -552,10 +562,10 @@ void ControllerCore::step_jog(double now) {
   if (state_ == ControllerState::Jogging && jog_cmd_ != 0 &&
       now - jog_last_cmd_t_ > cfg_.jog_heartbeat_ms * 1e-3) {
     stop_reason_ = StopReason::JogTimeout;
-    stop_message_ = "no jog command for " + ms(now - jog_last_cmd_t_) +
-                    " (jog_heartbeat_ms = " + number_text(cfg_.jog_heartbeat_ms) +
-                    " ms): input lost or released";
-    emit(now, EventKind::Stop, -1, "shaped stop of both trolleys (jog_timeout): " + stop_message_);
+    stop_text_ = Text(texts::kNoJogCommand,
+                      {ms(now - jog_last_cmd_t_), number_text(cfg_.jog_heartbeat_ms) + " ms"});
+    emit(now, EventKind::Stop, -1,
+         Text(texts::kShapedStop, {Text::reason(StopReason::JogTimeout), stop_text_}));
     jog_cmd_ = 0;
     shaped_stop_latches_ = false;
     set_state(now, ControllerState::Decelerating);
@@ -571,7 +581,7 @@ void ControllerCore::step_jog(double now) {
     }
     const auto problem = travel_problem(rest);
     if (!problem.empty() && !jog_limited_) {
-      emit(now, EventKind::Info, -1, "jog held back to stop inside the travel limits: " + problem);
+      emit(now, EventKind::Info, -1, Text(texts::kJogHeldBack, {problem}));
     }
     jog_limited_ = !problem.empty();
     if (jog_limited_) c = 0;
@@ -597,13 +607,12 @@ void ControllerCore::jog_at_rest(double now) {
     r.hold_x = r.cmd_x;
     r.cmd_v = 0;
   }
-  const std::string where =
-      "x1 = " + number_text(d_[0].hold_x) + " m, x2 = " + number_text(d_[1].hold_x) + " m";
+  const Text where(texts::kPositions,
+                   {number_text(d_[0].hold_x) + " m", number_text(d_[1].hold_x) + " m"});
   if (state_ == ControllerState::Decelerating && shaped_stop_latches_) {
     // At rest now: the quick stop that latches the operator's Stop in the drives too, as any
     // other stop (it moves nothing any more).
-    emit(now, EventKind::Stop, -1,
-         "both trolleys at rest after the shaped stop (" + where + "): quick stop, latched");
+    emit(now, EventKind::Stop, -1, Text(texts::kAtRestLatched, {where}));
     for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
     stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
     set_state(now, ControllerState::Stopping);
@@ -612,7 +621,7 @@ void ControllerCore::jog_at_rest(double now) {
   }
   const bool timed_out = state_ == ControllerState::Decelerating;
   set_state(now, ControllerState::Armed);
-  emit(now, EventKind::Info, -1, "jog at rest, holding at " + where);
+  emit(now, EventKind::Info, -1, Text(texts::kJogAtRest, {where}));
   if (!(run_active_ && jog_run_)) return;
   if (timed_out) {
     finish_run(now, false);
@@ -624,16 +633,15 @@ void ControllerCore::jog_at_rest(double now) {
 }
 
 void ControllerCore::log_failed(double now, const std::string& why) {
-  emit(now, EventKind::Fault, -1, "run log: " + why);
+  emit(now, EventKind::Fault, -1, Text(texts::kRunLog, {why}));
   if (enabled()) {
-    trigger_stop(now, StopReason::LogFailed, "run log write failed: " + why, -1);
+    trigger_stop(now, StopReason::LogFailed, Text(texts::kRunLogFailed, {why}), -1);
   }
 }
 
 // ---- stopping ------------------------------------------------------------------------------
 
-void ControllerCore::trigger_stop(double now, StopReason reason, const std::string& why,
-                                  int drive) {
+void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why, int drive) {
   if (reason == StopReason::OperatorStop) {
     if (state_ == ControllerState::Decelerating) {
       // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
@@ -641,9 +649,9 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const std::stri
         shaped_stop_latches_ = true;
         latched_ = true;
         stop_reason_ = reason;
-        stop_message_ = why;
+        stop_text_ = why;
       }
-      emit(now, EventKind::Info, drive, "shaped stop continues (" + why + ")");
+      emit(now, EventKind::Info, drive, Text(texts::kShapedStopContinues, {why}));
       return;
     }
     const bool moving =
@@ -662,48 +670,48 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const std::stri
     case ControllerState::Stopping:
     case ControllerState::Stopped:
       emit(now, EventKind::Stop, drive,
-           std::string("quick stop of both trolleys repeated (") + to_string(reason) + "): " + why);
+           Text(texts::kQuickStopRepeated, {Text::reason(reason), why}));
       out_.snapshot_changed = true;
       return;
     case ControllerState::Disconnected:
       emit(now, reason == StopReason::EStop ? EventKind::Stop : EventKind::Info, drive,
-           reason == StopReason::EStop
-               ? "E-STOP latched; nothing connected, nothing sent (" + why + ")"
-               : "stop: nothing connected (" + why + ")");
+           Text(reason == StopReason::EStop ? texts::kEStopNothingConnected
+                                            : texts::kStopNothingConnected,
+                {why}));
       if (reason == StopReason::EStop) {
         stop_reason_ = reason;
-        stop_message_ = why;
+        stop_text_ = why;
       }
       out_.snapshot_changed = true;
       return;
     case ControllerState::Connecting:
       // Cancelled at once: nothing is enabled yet, so closing the links is the whole stop.
       emit(now, EventKind::Stop, drive,
-           std::string("connect cancelled (") + to_string(reason) + "): " + why);
+           Text(texts::kConnectCancelledBy, {Text::reason(reason), why}));
       if (reason == StopReason::EStop) {
         stop_reason_ = reason;
-        stop_message_ = why;
+        stop_text_ = why;
       }
       close_links();
       if (connect_ticket_) {
-        finish(connect_ticket_, Command::Connect, false, "connect cancelled: " + why);
+        finish(connect_ticket_, Command::Connect, false, Text(texts::kConnectCancelled, {why}));
       }
       set_state(now, ControllerState::Disconnected);
       return;
     case ControllerState::Connected:
       emit(now, EventKind::Stop, drive,
-           std::string("quick stop of both trolleys (") + to_string(reason) + "): " + why +
-               (any_link ? "" : "; no link is up"));
+           Text(any_link ? texts::kQuickStop : texts::kQuickStopNoLink,
+                {Text::reason(reason), why}));
       if (phase_ == Phase::Disarming && disarm_ticket_) {
-        finish(disarm_ticket_, Command::Disarm, false, "disarm interrupted: " + why);
+        finish(disarm_ticket_, Command::Disarm, false, Text(texts::kDisarmInterrupted, {why}));
       }
       if (phase_ == Phase::Resetting && reset_ticket_) {
-        finish(reset_ticket_, Command::FaultReset, false, "reset interrupted: " + why);
+        finish(reset_ticket_, Command::FaultReset, false, Text(texts::kResetInterrupted, {why}));
       }
       phase_ = Phase::None;
       if (reason == StopReason::EStop) {
         stop_reason_ = reason;
-        stop_message_ = why;
+        stop_text_ = why;
         set_state(now, ControllerState::Stopped);
       }
       out_.snapshot_changed = true;
@@ -716,15 +724,14 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const std::stri
       break;
   }
   // Armed, arming or moving: this stop latches.
-  emit(now, EventKind::Stop, drive,
-       std::string("quick stop of both trolleys (") + to_string(reason) + "): " + why);
+  emit(now, EventKind::Stop, drive, Text(texts::kQuickStop, {Text::reason(reason), why}));
   if (state_ == ControllerState::Arming && arm_ticket_) {
-    finish(arm_ticket_, Command::Arm, false, "arming interrupted: " + why);
+    finish(arm_ticket_, Command::Arm, false, Text(texts::kArmingInterrupted, {why}));
   }
   phase_ = Phase::None;
   latched_ = true;
   stop_reason_ = reason;
-  stop_message_ = why;
+  stop_text_ = why;
   stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
   set_state(now, ControllerState::Stopping);
   out_.sync_log = true;
@@ -750,15 +757,11 @@ void ControllerCore::finish_stop(double now, bool timed_out) {
   if (state_ != ControllerState::Stopping) return;
   if (timed_out) {
     emit(now, EventKind::Warning, -1,
-         "standstill of both trolleys not confirmed within stop_timeout_ms = " +
-             number_text(cfg_.stop_timeout_ms) + " ms");
+         Text(texts::kStandstillNotConfirmed, {number_text(cfg_.stop_timeout_ms) + " ms"}));
   }
   for (int i = 0; i < 2; ++i) {
     if (!reachable(i)) {
-      emit(now, EventKind::Warning, i,
-           name(i) +
-               ": standstill not confirmed (no reply); relying on its communication-loss "
-               "watchdog");
+      emit(now, EventKind::Warning, i, Text(texts::kNoStandstillReply, {who(i)}));
     }
   }
   if (run_active_) log_row();
@@ -780,7 +783,8 @@ RunSummary ControllerCore::summary(bool completed) const {
   RunSummary s;
   s.completed = completed;
   s.stop_reason = completed ? StopReason::None : stop_reason_;
-  s.stop_message = completed ? "" : stop_message_;
+  s.stop_text = completed ? Text() : stop_text_;
+  s.stop_message = s.stop_text.str();
   s.max_tracking_error_m = max_track_;
   s.max_spacing_error_m = max_spacing_;
   s.cycles = run_cycles_;
@@ -829,17 +833,16 @@ void ControllerCore::log_row() {
 
 void ControllerCore::warn_late(double now, double lateness_s) {
   const double period = cfg_.cycle_period_s();
-  std::string why;
+  Text why;
   if (lateness_s > period) {
-    why = "controller cycle ran " + ms(lateness_s) + " late (cycle " +
-          number_text(cfg_.cycle_period_ms) + " ms)";
+    why = Text(texts::kCycleLate, {ms(lateness_s), number_text(cfg_.cycle_period_ms) + " ms"});
   }
   for (int i = 0; i < 2; ++i) {
     const auto& r = d_[static_cast<std::size_t>(i)];
     const double wd = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
     if (wd > 0 && r.last_write_ok_t >= 0 && now - r.last_write_ok_t > 0.5 * wd) {
-      why += (why.empty() ? "" : "; ") + name(i) + ": no setpoint acknowledged for " +
-             ms(now - r.last_write_ok_t) + ", its watchdog trips at " + ms(wd);
+      const Text late(texts::kNoSetpointAck, {who(i), ms(now - r.last_write_ok_t), ms(wd)});
+      why = why.empty() ? late : Text(texts::kBoth, {why, late});
     }
   }
   if (why.empty() || now - last_late_warning_t_ < kLateWarningInterval_s) return;
@@ -910,14 +913,15 @@ void ControllerCore::tick(double now, double scheduled) {
       break;
     case ControllerState::Arming:
       if (now >= phase_deadline_) {
-        phase_error_ = "both drives did not reach operation enabled within arm_timeout_ms = " +
-                       number_text(cfg_.arm_timeout_ms) + " ms";
+        phase_error_ = Text(texts::kArmTimeout, {number_text(cfg_.arm_timeout_ms) + " ms"});
         for (int i = 0; i < 2; ++i) {
           const auto& r = d_[static_cast<std::size_t>(i)];
           if (!r.arm_done) {
-            phase_error_ +=
-                "; " + name(i) + " reports " +
-                (r.have_fb ? cia402::describe_status(r.fb.status_word) : std::string("nothing"));
+            phase_error_ =
+                Text(texts::kBoth,
+                     {phase_error_,
+                      r.have_fb ? Text(texts::kReports, {who(i), Text::status(r.fb.status_word)})
+                                : Text(texts::kReportsNothing, {who(i)})});
           }
         }
         step_back_out(now, Phase::ArmBackingOut);
@@ -972,7 +976,8 @@ void ControllerCore::step_arming(double now) {
         // Nothing was written yet: refuse as arm() would have.
         phase_ = Phase::None;
         set_state(now, ControllerState::Connected);
-        if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, "not ready to arm: " + why);
+        if (arm_ticket_)
+          finish(arm_ticket_, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
         return;
       }
     }
@@ -999,8 +1004,7 @@ void ControllerCore::step_arming(double now) {
       case State::Fault:
       case State::FaultReactionActive:
       case State::QuickStopActive:
-        phase_error_ =
-            name(i) + " reports " + cia402::describe_status(r.fb.status_word) + " while arming";
+        phase_error_ = Text(texts::kReportsWhileArming, {who(i), Text::status(r.fb.status_word)});
         return step_back_out(now, Phase::ArmBackingOut);
       case State::ReadyToSwitchOn:
         control(i, cia402::kSwitchOn);
@@ -1028,9 +1032,9 @@ void ControllerCore::step_arming(double now) {
   phase_ = Phase::None;
   set_state(now, ControllerState::Armed);
   emit(now, EventKind::Info, -1,
-       "both drives operation enabled, holding at x1 = " + number_text(d_[0].hold_x) +
-           " m, x2 = " + number_text(d_[1].hold_x) + " m");
-  if (arm_ticket_) finish(arm_ticket_, Command::Arm, true, "");
+       Text(texts::kArmedHolding, {Text(texts::kPositions, {number_text(d_[0].hold_x) + " m",
+                                                            number_text(d_[1].hold_x) + " m"})}));
+  if (arm_ticket_) finish(arm_ticket_, Command::Arm, true, {});
 }
 
 // Both drives back to ready to switch on (shutdown), confirmed by fresh status words: the
@@ -1059,19 +1063,18 @@ void ControllerCore::step_back_out(double now, Phase phase) {
     tracking_valid_ = false;
     if (arm) {
       set_state(now, ControllerState::Connected);
-      emit(now, EventKind::Fault, -1, "arm failed, both drives disabled again: " + phase_error_);
+      emit(now, EventKind::Fault, -1, Text(texts::kArmFailed, {phase_error_}));
       if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, phase_error_);
     } else {
-      emit(now, EventKind::Info, -1, "disarmed: both drives ready to switch on");
-      if (disarm_ticket_) finish(disarm_ticket_, Command::Disarm, true, "");
+      emit(now, EventKind::Info, -1, Text(texts::kDisarmed));
+      if (disarm_ticket_) finish(disarm_ticket_, Command::Disarm, true, {});
     }
     return;
   }
   if (now < phase_deadline_) return;
   // A drive that will not disable on request is stopped the hard way.
-  const std::string why =
-      std::string(arm ? "after the failed arm (" + phase_error_ + ")" : "on disarm") +
-      ", a drive stayed operation enabled";
+  const Text why =
+      arm ? Text(texts::kStayedEnabledArm, {phase_error_}) : Text(texts::kStayedEnabledDisarm);
   if (arm) {
     if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, why);
     state_ = ControllerState::Armed;  // so the stop below latches and waits for standstill
@@ -1090,7 +1093,7 @@ void ControllerCore::step_reset(double now) {
   for (int i = 0; i < 2; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     if (!r.link_up) {
-      phase_error_ = name(i) + ": link lost during the reset";
+      phase_error_ = Text(texts::kLinkLostInReset, {who(i)});
       all_confirmed = false;
       phase_deadline_ = now;
       continue;
@@ -1110,9 +1113,10 @@ void ControllerCore::step_reset(double now) {
       continue;
     }
     if (latched_state(r.fb.state) || r.fb.state == State::OperationEnabled) {
-      phase_error_ = name(i) + " still reports " + cia402::describe_status(r.fb.status_word) +
-                     (in_fault(r.fb.state) ? " (" + cia402::fault_code_name(r.fb.fault_code) + ")"
-                                           : std::string());
+      phase_error_ = in_fault(r.fb.state)
+                         ? Text(texts::kStillReportsFault, {who(i), Text::status(r.fb.status_word),
+                                                            Text::fault(r.fb.fault_code)})
+                         : Text(texts::kStillReports, {who(i), Text::status(r.fb.status_word)});
       all_confirmed = false;
       // Another edge: some drives clear a fault only once its cause has gone.
       if (in_fault(r.fb.state)) r.reset_step = 1;
@@ -1124,21 +1128,20 @@ void ControllerCore::step_reset(double now) {
     latched_ = false;
     estop_latched_ = false;
     stop_reason_ = StopReason::None;
-    stop_message_.clear();
+    stop_text_ = {};
     if (state_ == ControllerState::Stopped) set_state(now, ControllerState::Connected);
     emit(now, EventKind::Info, -1,
-         std::string(was ? "stop latch cleared: " : "fault reset: ") + "both drives confirm " +
-             cia402::describe_status(d_[0].fb.status_word) + " / " +
-             cia402::describe_status(d_[1].fb.status_word));
+         Text(was ? texts::kLatchCleared : texts::kResetConfirmed,
+              {Text::status(d_[0].fb.status_word), Text::status(d_[1].fb.status_word)}));
     out_.snapshot_changed = true;
-    if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, true, "");
+    if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, true, {});
     return;
   }
   if (now < phase_deadline_) return;
   phase_ = Phase::None;
-  const std::string why =
-      "fault reset not confirmed" + (phase_error_.empty() ? std::string() : ": " + phase_error_);
-  emit(now, EventKind::Fault, -1, why + "; the stop stays latched");
+  const Text why = phase_error_.empty() ? Text(texts::kResetNotConfirmed)
+                                        : Text(texts::kResetNotConfirmedBecause, {phase_error_});
+  emit(now, EventKind::Fault, -1, Text(texts::kStaysLatched, {why}));
   if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, false, why);
 }
 
@@ -1181,7 +1184,7 @@ void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res)
     r.link_up = true;
     r.missed = 0;
     r.have_fb = false;
-    emit(now, EventKind::Info, i, name(i) + ": link up");
+    emit(now, EventKind::Info, i, Text(texts::kLinkUp, {who(i)}));
   } else {
     connect_errors_ += (connect_errors_.empty() ? "" : "; ") + res.message;
     emit(now, EventKind::Fault, i, res.message);
@@ -1191,13 +1194,13 @@ void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res)
   if (!connect_errors_.empty()) {
     close_links();
     set_state(now, ControllerState::Disconnected);
-    if (connect_ticket_) finish(connect_ticket_, Command::Connect, false, connect_errors_);
+    if (connect_ticket_) finish(connect_ticket_, Command::Connect, false, Text(connect_errors_));
     return;
   }
   // A stop latched before (or across) the disconnect still holds.
   set_state(now, latched_ ? ControllerState::Stopped : ControllerState::Connected);
   for (int k = 0; k < 2; ++k) read(k);
-  if (connect_ticket_) finish(connect_ticket_, Command::Connect, true, "");
+  if (connect_ticket_) finish(connect_ticket_, Command::Connect, true, {});
 }
 
 void ControllerCore::on_failure(double now, int i, RequestKind kind, const DriveResult& res) {
@@ -1210,9 +1213,9 @@ void ControllerCore::on_failure(double now, int i, RequestKind kind, const Drive
     r.read_pending = false;
     r.writes_pending = 0;
     r.qs_pending = 0;
-    emit(now, EventKind::Fault, i, name(i) + ": link lost (" + res.message + ")");
+    emit(now, EventKind::Fault, i, Text(texts::kLinkLost, {who(i), res.message}));
     if (active || state_ == ControllerState::Arming) {
-      trigger_stop(now, StopReason::LinkLost, name(i) + ": link lost: " + res.message, i);
+      trigger_stop(now, StopReason::LinkLost, Text(texts::kLinkLostStop, {who(i), res.message}), i);
     }
     // Nothing reconnects by itself: the operator asks for it with connect().
     check_stopped(now);
@@ -1222,30 +1225,30 @@ void ControllerCore::on_failure(double now, int i, RequestKind kind, const Drive
   if (kind != RequestKind::Read) {
     // A late write shows up as a late read of the same cycle; count cycles once, by reads.
     if (res.code == DriveErrc::Timeout) return;
-    emit(now, EventKind::Warning, i, name(i) + ": write failed: " + res.message);
+    emit(now, EventKind::Warning, i, Text(texts::kWriteFailed, {who(i), res.message}));
     if (active || state_ == ControllerState::Arming) {
-      trigger_stop(now, StopReason::DriveFault, name(i) + " rejected a write: " + res.message, i);
+      trigger_stop(now, StopReason::DriveFault, Text(texts::kRejectedWrite, {who(i), res.message}),
+                   i);
     }
     return;
   }
   ++r.missed;
   if (res.code != DriveErrc::Timeout)
-    emit(now, EventKind::Warning, i, name(i) + ": " + res.message);
+    emit(now, EventKind::Warning, i, Text(texts::kDriveSays, {who(i), res.message}));
   if (r.missed < cfg_.missed_reply_cycles) return;
   if (!r.reported_silent) {
     r.reported_silent = true;
     emit(now, EventKind::Fault, i,
-         name(i) + ": no valid reply for " + std::to_string(r.missed) +
-             " cycles (missed_reply_cycles = " + std::to_string(cfg_.missed_reply_cycles) + ")");
+         Text(texts::kNoValidReply,
+              {who(i), std::to_string(r.missed), std::to_string(cfg_.missed_reply_cycles)}));
   }
   if (active || state_ == ControllerState::Arming) {
-    trigger_stop(now, StopReason::ReplyTimeout,
-                 name(i) + " missed its reply deadline (" +
-                     number_text(cfg_.reply_timeout_s(i) * 1e3) + " ms) in " +
-                     std::to_string(r.missed) +
-                     " consecutive cycles (allowed: fewer than missed_reply_cycles = " +
-                     std::to_string(cfg_.missed_reply_cycles) + "); last: " + res.message,
-                 i);
+    trigger_stop(
+        now, StopReason::ReplyTimeout,
+        Text(texts::kMissedDeadline,
+             {who(i), number_text(cfg_.reply_timeout_s(i) * 1e3) + " ms", std::to_string(r.missed),
+              std::to_string(cfg_.missed_reply_cycles), res.message}),
+        i);
   }
   check_stopped(now);
 }
@@ -1253,7 +1256,7 @@ void ControllerCore::on_failure(double now, int i, RequestKind kind, const Drive
 void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
   auto& r = d_[static_cast<std::size_t>(i)];
   if (r.missed >= cfg_.missed_reply_cycles)
-    emit(now, EventKind::Info, i, name(i) + " answers again");
+    emit(now, EventKind::Info, i, Text(texts::kAnswersAgain, {who(i)}));
   r.missed = 0;
   r.reported_silent = false;
   const bool first = !r.have_fb;
@@ -1288,10 +1291,11 @@ void ControllerCore::latch_from_drives(double now) {
     if (!latched_) {
       latched_ = true;
       stop_reason_ = in_fault(r.fb.state) ? StopReason::DriveFault : StopReason::OperatorStop;
-      stop_message_ = name(i) + " reports " + cia402::describe_status(r.fb.status_word) +
-                      (in_fault(r.fb.state) ? " (" + cia402::fault_code_name(r.fb.fault_code) + ")"
-                                            : std::string(" (a stop not yet reset)"));
-      emit(now, EventKind::Stop, i, "stop latched: " + stop_message_);
+      stop_text_ = in_fault(r.fb.state)
+                       ? Text(texts::kReportsFault, {who(i), Text::status(r.fb.status_word),
+                                                     Text::fault(r.fb.fault_code)})
+                       : Text(texts::kReportsNotReset, {who(i), Text::status(r.fb.status_word)});
+      emit(now, EventKind::Stop, i, Text(texts::kStopLatched, {stop_text_}));
     }
     set_state(now, ControllerState::Stopped);
   }
@@ -1305,8 +1309,8 @@ void ControllerCore::supervise(double now, int i) {
     // Before the arm's first write, its check refuses instead: nothing was enabled to stop.
     if (active || (state_ == ControllerState::Arming && arm_checked_)) {
       return trigger_stop(now, StopReason::DriveFault,
-                          name(i) + " reports fault " + cia402::fault_code_name(fb.fault_code) +
-                              " (status " + cia402::describe_status(fb.status_word) + ")",
+                          Text(texts::kFaultStop,
+                               {who(i), Text::fault(fb.fault_code), Text::status(fb.status_word)}),
                           i);
     }
     if (state_ == ControllerState::Connected && phase_ != Phase::Resetting) {
@@ -1317,14 +1321,12 @@ void ControllerCore::supervise(double now, int i) {
   }
   if (active && fb.state != State::OperationEnabled) {
     return trigger_stop(now, StopReason::DriveStateLost,
-                        name(i) + " left operation enabled on its own: status " +
-                            cia402::describe_status(fb.status_word),
-                        i);
+                        Text(texts::kLeftOperation, {who(i), Text::status(fb.status_word)}), i);
   }
   if (state_ == ControllerState::Connected && phase_ == Phase::None &&
       fb.state == State::OperationEnabled && !r.foreign_warned) {
     r.foreign_warned = true;
-    emit(now, EventKind::Warning, i, name(i) + " is operation enabled by another master");
+    emit(now, EventKind::Warning, i, Text(texts::kEnabledByOther, {who(i)}));
   }
   if (fb.state != State::OperationEnabled) r.foreign_warned = false;
   if (!active) return;
@@ -1334,21 +1336,19 @@ void ControllerCore::supervise(double now, int i) {
       nearest = std::min(nearest, std::fabs(*fb.target_position_m - x));
     if (nearest > kForeignTargetTolerance_m) {
       return trigger_stop(now, StopReason::ForeignMaster,
-                          name(i) + " holds target " + number_text(*fb.target_position_m) +
-                              " m, which this controller did not write (nearest of ours " +
-                              mm(nearest) + " away): another master is writing to it",
+                          Text(texts::kForeignTarget,
+                               {who(i), number_text(*fb.target_position_m) + " m", mm(nearest)}),
                           i);
     }
   }
   const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
   if (state_ != ControllerState::Armed) max_track_ = std::max(max_track_, std::fabs(r.err));
   if (std::fabs(r.err) > lim) {
-    return trigger_stop(now, StopReason::TrackingError,
-                        name(i) + ": tracking error " + mm(r.err) + " (actual " +
-                            number_text(fb.position_m) + " m, commanded " + number_text(r.cmd_x) +
-                            " m) exceeds drives[" + std::to_string(i) +
-                            "].limits.tracking_error_limit_m = " + mm(lim),
-                        i);
+    return trigger_stop(
+        now, StopReason::TrackingError,
+        Text(texts::kTrackingError, {who(i), mm(r.err), number_text(fb.position_m) + " m",
+                                     number_text(r.cmd_x) + " m", std::to_string(i), mm(lim)}),
+        i);
   }
   check_swing(now, i);
 }
@@ -1369,9 +1369,9 @@ void ControllerCore::check_swing(double now, int i) {
   const double limit = *cfg_.swing_limit_deg / kDegPerRad;
   if (std::fabs(swing) <= limit) return;
   trigger_stop(now, StopReason::SwingLimit,
-               name(i) + ": swing " + deg(swing) + " (rope at " + deg(*r.fb.swing_rad) +
-                   ", at rest " + deg(rest) + " for x2 - x1 = " + number_text(p.trolley_spacing) +
-                   " m) exceeds swing_limit_deg = " + number_text(*cfg_.swing_limit_deg) + " deg",
+               Text(texts::kSwingLimit, {who(i), deg(swing), deg(*r.fb.swing_rad), deg(rest),
+                                         number_text(p.trolley_spacing) + " m",
+                                         number_text(*cfg_.swing_limit_deg) + " deg"}),
                i);
 }
 
@@ -1389,9 +1389,8 @@ void ControllerCore::after_both_read(double now) {
   if (std::fabs(spacing_err_) > cfg_.spacing_error_limit_m) {
     const double act = d_[1].fb.position_m - d_[0].fb.position_m;
     return trigger_stop(now, StopReason::SpacingError,
-                        "spacing error (x2 - x1) - (x2_cmd - x1_cmd) = " + mm(spacing_err_) +
-                            " (x2 - x1 = " + number_text(act) +
-                            " m) exceeds spacing_error_limit_m = " + mm(cfg_.spacing_error_limit_m),
+                        Text(texts::kSpacingError, {mm(spacing_err_), number_text(act) + " m",
+                                                    mm(cfg_.spacing_error_limit_m)}),
                         -1);
   }
   if (state_ == ControllerState::Running && plan_started_) check_completed(now);
@@ -1413,19 +1412,15 @@ void ControllerCore::check_completed(double now) {
     for (auto& r : d_) r.hold_x = r.cmd_x;
     log_row();
     emit(now, EventKind::MoveCompleted, -1,
-         "move completed in " + number_text(std::round(plan_t_ * 1000) / 1000) +
-             " s; max tracking error " + mm(max_track_) + ", max spacing error " +
-             mm(max_spacing_));
+         Text(texts::kMoveCompleted, {number_text(std::round(plan_t_ * 1000) / 1000) + " s",
+                                      mm(max_track_), mm(max_spacing_)}));
     set_state(now, ControllerState::Armed);
     finish_run(now, true);
     return;
   }
   if (now >= settle_deadline_) {
     trigger_stop(now, StopReason::SettleTimeout,
-                 "the trolleys did not come to rest at their end positions within "
-                 "settle_timeout_ms = " +
-                     number_text(cfg_.settle_timeout_ms) + " ms",
-                 -1);
+                 Text(texts::kSettleTimeout, {number_text(cfg_.settle_timeout_ms) + " ms"}), -1);
   }
 }
 

@@ -60,5 +60,7 @@ std::string describe_status(std::uint16_t status_word);
 // 0x8130 "Heartbeat/life guard error (communication loss)"; "Manufacturer-specific fault"
 // or "Unknown fault" for the rest, "No fault" for 0.
 std::string fault_code_name(std::uint16_t code);
+// The name alone, without the code: "Continuous over-current".
+const char* fault_code_label(std::uint16_t code);
 
 }  // namespace dualcrane::drivers::cia402

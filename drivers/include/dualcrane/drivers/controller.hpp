@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/controller_texts.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
@@ -118,6 +119,7 @@ struct Snapshot {
   std::uint64_t late_cycles = 0;
   StopReason stop_reason = StopReason::None;
   std::string stop_message;  // full sentence naming drive, value and limit
+  Text stop_text{};          // the same, structured (stop_message == stop_text.str())
   // A stop latches until a fault reset confirmed by both drives' status words; the latch
   // survives disconnect/connect. estop_latched: the latched stop was an E-STOP.
   bool stop_latched = false;
@@ -128,6 +130,7 @@ struct Snapshot {
   // Empty when arm() would be accepted now; else why not, e.g. "trolley 1: quick stop active
   // (a stop not yet reset)", "trolley 2 is enabled by another master".
   std::string not_ready_to_arm;
+  Text not_ready_text{};             // the same, structured
   double jog_command = 0;            // the operator's jog command in effect, -1..1
   bool jog_at_travel_limit = false;  // the jog is held back to stop inside the travel limits
   double cycle_lateness_ms = 0;      // how late the latest cycle woke up against its schedule
@@ -140,19 +143,24 @@ struct Event {
   EventKind kind = EventKind::Info;
   int drive = -1;  // 0, 1, or -1 for both / the controller
   std::string message;
+  Text text{};  // the same sentence, structured (message == text.str())
 };
+// An event whose message is `text` in English.
+Event make_event(double time_s, EventKind kind, int drive, Text text);
 const char* to_string(EventKind k);  // "info", "warning", "fault", "stop", "state", "completed"
 
 struct CommandResult {
   bool ok = false;
   std::string message;  // why not, when !ok
   std::vector<Violation> violations;
+  Text text{};  // message, structured
 };
 
 struct RunSummary {
   bool completed = false;
   StopReason stop_reason = StopReason::None;
   std::string stop_message;
+  Text stop_text{};  // stop_message, structured
   double max_tracking_error_m = 0;
   double max_spacing_error_m = 0;
   std::uint64_t cycles = 0;
@@ -257,8 +265,9 @@ class DualDriveController {
   // connect or an arm in progress at once.
   // Operator stop: while a move or a jog is on, a shaped deceleration of both to rest within
   // their limits, then a quick stop at rest that latches; otherwise as estop().
-  void stop(const std::string& reason = "operator stop");
-  void estop(const std::string& reason = "emergency stop");
+  // `reason` is a plain string or one of the table's sentences (texts::kStopButton, ...).
+  void stop(const Text& reason = texts::kOperatorStop);
+  void estop(const Text& reason = texts::kEmergencyStop);
   // The operator's jog command, -1..1 of the jog speed (the lower drive's
   // limits.jog_speed_m_s): from Armed it starts a jog of both trolleys together (spacing kept),
   // ramp-limited to the lower acceleration limit and shaped with set_shaper()'s impulses; 0

@@ -43,8 +43,9 @@
 //
 // Each cycle (tick) the core asks for, per drive: at most one setpoint write (Armed, Running,
 // Jogging, Decelerating), at most one control-word step (Arming, disarm, fault reset, quick
-// stop repeats), and one feedback read. A control step is taken only on feedback read after the previous step, so
-// the enable sequence can be cancelled between any two steps and nothing moves after a stop.
+// stop repeats), and one feedback read. A control step is taken only on feedback read after the
+// previous step, so the enable sequence can be cancelled between any two steps and nothing moves
+// after a stop.
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -114,7 +115,7 @@ class ControllerCore {
   // `log_ok` = the shell opened the run log (or none is configured).
   void start(double now, MotionPlan plan);
   // OperatorStop during a move or a jog is the shaped stop (see the diagram above).
-  void stop(double now, StopReason reason, const std::string& why);
+  void stop(double now, StopReason reason, const Text& why);
   // The operator's jog command (DualDriveController::jog); refused in words (and an event)
   // unless allowed(Command::Jog) and the command is finite.
   Permission jog(double now, double command, const JogOptions& opt = {});
@@ -177,14 +178,15 @@ class ControllerCore {
   void control(int i, std::uint16_t cw, bool urgent = false);
   void read(int i);
   void setpoint(int i, double x, double v);
-  void emit(double now, EventKind k, int drive, const std::string& msg);
+  void emit(double now, EventKind k, int drive, Text text);
   void set_state(double now, ControllerState s);
-  void finish(std::uint64_t& ticket, Command c, bool ok, const std::string& msg);
+  void finish(std::uint64_t& ticket, Command c, bool ok, const Text& msg);
   void close_links();
   bool fresh(int i) const { return d_[i].have_fb && d_[i].fb_seq > d_[i].last_step_seq; }
   bool reachable(int i) const;
-  std::string not_ready_to_arm() const;
-  std::string drive_not_ready(int i, bool* answered) const;
+  Text not_ready_to_arm() const;
+  Text drive_not_ready(int i, bool* answered) const;
+  Text who(int i) const { return Text::drive(i, name(i)); }  // drive i, as a text argument
   const std::string& name(int i) const { return cfg_.drives[static_cast<std::size_t>(i)].name; }
 
   void on_connect_reply(double now, int i, const DriveResult& r);
@@ -194,7 +196,7 @@ class ControllerCore {
   void check_swing(double now, int i);
   void after_both_read(double now);
   void check_completed(double now);
-  void trigger_stop(double now, StopReason reason, const std::string& why, int drive);
+  void trigger_stop(double now, StopReason reason, const Text& why, int drive);
   void check_stopped(double now);
   void finish_stop(double now, bool timed_out);
   void finish_run(double now, bool completed);
@@ -207,18 +209,18 @@ class ControllerCore {
   bool enabled() const;  // Armed, Running, Jogging, Decelerating: the drives follow setpoints
   void begin_run(double now);
   void begin_jog(double now, const JogOptions& opt);
-  bool begin_shaped_stop(double now, StopReason reason, const std::string& why);
+  bool begin_shaped_stop(double now, StopReason reason, const Text& why);
   void step_jog(double now);
   void jog_at_rest(double now);
   void build_shapers();
-  std::string travel_problem(const std::array<double, 2>& rest) const;
+  Text travel_problem(const std::array<double, 2>& rest) const;
 
   DrivesConfig cfg_;
   std::array<DriveRt, 2> d_;
   ControllerState state_ = ControllerState::Disconnected;
   Phase phase_ = Phase::None;
   double phase_deadline_ = 0;
-  std::string phase_error_;
+  Text phase_error_;
   std::uint64_t next_id_ = 1;
   std::map<std::uint64_t, Pending> pending_;
   CoreOutput out_;
@@ -233,7 +235,7 @@ class ControllerCore {
   bool latched_ = false;
   bool estop_latched_ = false;
   StopReason stop_reason_ = StopReason::None;
-  std::string stop_message_;
+  Text stop_text_;
   double stop_deadline_ = 0;
   bool tracking_valid_ = false;
 
