@@ -25,6 +25,7 @@
 #include "display_names.hpp"
 #include "drive_adapter.hpp"
 #include "drive_names.hpp"
+#include "driver_text.hpp"
 #include "dualcrane/drivers/calibration.hpp"
 #include "dualcrane/files.hpp"
 #include "dualcrane/messages.hpp"
@@ -182,9 +183,9 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   connect(adapter_, &DriveAdapter::moveFinished, this, [this](const RunSummary& s) {
     onMoveFinished(s.completed,
                    s.stop_reason == StopReason::None
-                       ? QString::fromStdString(s.stop_message)
-                       : QStringLiteral("%1: %2").arg(QString::fromLatin1(to_string(s.stop_reason)),
-                                                      QString::fromStdString(s.stop_message)),
+                       ? driver_text(s.stop_text)
+                       : QStringLiteral("%1: %2").arg(stop_reason_name(s.stop_reason),
+                                                      driver_text(s.stop_text)),
                    QString::fromStdString(s.log_path));
   });
   retranslate();

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "drive_names.hpp"
+#include "driver_text.hpp"
 #include "dualcrane/drivers/modbus_client.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
@@ -207,10 +208,10 @@ bool DriveAdapter::setDrivesConfig(const DrivesConfig& cfg, QString* error) {
     // forgotten with it.
     if (stopLatched()) {
       carry_latch_ = true;
-      carried_why_ = snapshot_.stop_message.empty()
-                         ? tr("a stop latched before the drive settings changed")
-                         : tr("a stop latched before the drive settings changed (%1)")
-                               .arg(QString::fromStdString(snapshot_.stop_message));
+      carried_why_ =
+          snapshot_.stop_text.empty()
+              ? drivers::Text(drivers::texts::kCarriedLatch)
+              : drivers::Text(drivers::texts::kCarriedLatchBecause, {snapshot_.stop_text});
     }
     dropController(true);
   }
@@ -328,10 +329,10 @@ bool DriveAdapter::ensureController() {
   if (carry_latch_) {
     // estop() latches in every state, also with nothing connected: the next connect is
     // Stopped and arming waits for a fault reset, as it would have with the old controller.
-    controller_->estop(carried_why_.toStdString());
+    controller_->estop(carried_why_);
     carry_latch_ = false;
     emit message(tr("New drive settings: %1 is carried over; fault reset after connecting.")
-                     .arg(carried_why_),
+                     .arg(driver_text(carried_why_)),
                  true);
   }
   return true;
@@ -433,7 +434,7 @@ void DriveAdapter::disconnectDrives() {
 void DriveAdapter::arm() {
   if (refuse(Command::Arm)) return;
   if (!snapshot_.not_ready_to_arm.empty()) {
-    const QString why = QString::fromStdString(snapshot_.not_ready_to_arm);
+    const QString why = driver_text(snapshot_.not_ready_text);
     emit message(tr("Arm refused: %1").arg(why), true);
     emit commandFinished(QString::fromLatin1(to_string(Command::Arm)), false, why);
     return;
@@ -454,7 +455,9 @@ void DriveAdapter::start(const MotionPlan& plan) {
     const QString why = controller_ ? permission_text(p.why) : tr("no drives connected");
     emit message(tr("Start refused: %1").arg(why), true);
     RunSummary s;
-    s.stop_message = controller_ ? p.why : "no drives connected";
+    // The studio's own words when there is no controller: already in the operator's language.
+    s.stop_text = controller_ ? drivers::Text::permission(p.why) : drivers::Text(why.toStdString());
+    s.stop_message = s.stop_text.str();
     emit moveFinished(s);
     return;
   }
@@ -510,7 +513,7 @@ void DriveAdapter::stop() {
     return;
   }
   const ControllerState st = snapshot_.state;
-  controller_->stop("operator stop (Stop button)");
+  controller_->stop(drivers::texts::kStopButton);
   const bool shaped = st == ControllerState::Running || st == ControllerState::Jogging ||
                       st == ControllerState::Decelerating;
   emit message(shaped ? tr("Stop: shaped stop of both trolleys to rest, then latched.")
@@ -527,7 +530,7 @@ void DriveAdapter::emergencyStop() {
     return;
   }
   // Before anything else, even the log line: the call only queues urgent quick stops.
-  controller_->estop("E-STOP pressed by the operator");
+  controller_->estop(drivers::texts::kEStopByOperator);
   QString what;
   if (before == ControllerState::Disconnected) {
     what =
@@ -595,14 +598,14 @@ void DriveAdapter::applySnapshot(const Snapshot& s) {
       (s.state == ControllerState::Stopping || s.state == ControllerState::Stopped);
   if (stoppedNow && !stopReported_) {
     stopReported_ = true;
-    emit stopped(s.stop_reason, QString::fromStdString(s.stop_message));
+    emit stopped(s.stop_reason, driver_text(s.stop_text));
   } else if (!stoppedNow) {
     stopReported_ = false;
   }
 }
 
 void DriveAdapter::commandDone(Command c, const CommandResult& r) {
-  QString text = QString::fromStdString(r.message);
+  QString text = driver_text(r.text);
   for (const Violation& v : r.violations) text += QLatin1String("\n  ") + violation_text(v);
   emit message(
       r.ok ? tr("%1: done.").arg(command_name(c)) : tr("%1 refused: %2").arg(command_name(c), text),
@@ -625,10 +628,10 @@ void DriveAdapter::runDone(RunSummary s) {
     for (const Violation& v : s.violations) text += QLatin1String("\n  ") + violation_text(v);
     emit message(text, true);
   } else if (s.stop_reason == StopReason::None) {
-    emit message(tr("Start refused: %1").arg(QString::fromStdString(s.stop_message)), true);
+    emit message(tr("Start refused: %1").arg(driver_text(s.stop_text)), true);
   } else {
     emit message(tr("Move not completed (%1): %2")
-                     .arg(stop_reason_name(s.stop_reason), QString::fromStdString(s.stop_message)),
+                     .arg(stop_reason_name(s.stop_reason), driver_text(s.stop_text)),
                  true);
   }
   // The controller rewrites its log file at the next start: the finished one is kept under

@@ -141,7 +141,7 @@ class DriveAdapter : public QObject {
   std::string controller_cfg_;  // to_json_text() of the settings controller_ was built with
   drivers::Snapshot snapshot_;
   bool carry_latch_ = false;  // a latch of a replaced controller, for the next one
-  QString carried_why_;
+  drivers::Text carried_why_;
   bool stopReported_ = false;
   QString log_dir_;
   QString live_log_;  // the file the controller writes during a move

@@ -27,13 +27,16 @@
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "calibration_page.hpp"
 #include "config_files.hpp"
 #include "data_export.hpp"
 #include "display_names.hpp"
 #include "drive_names.hpp"
+#include "driver_text.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
@@ -901,9 +904,11 @@ bool DriveConsole::canDisconnect() const {
 bool DriveConsole::canArm(QString* whyNot) const {
   QStringList why;
   const Permission p = adapter_->permission(Command::Arm);
-  const QString nr = fromStd(adapter_->snapshot().not_ready_to_arm);
+  const drivers::Text& nr = adapter_->snapshot().not_ready_text;
   if (!p.ok) why << permission_text(p.why);
-  if (!nr.isEmpty() && nr != fromStd(p.why)) why << nr;
+  // The table's refusal is said once, whether the adapter or the snapshot gives it.
+  const bool same = nr.kind == drivers::Text::Kind::Permission && nr.plain == p.why;
+  if (!nr.empty() && !same) why << driver_text(nr);
   why << case_reasons_;
   if (whyNot) *whyNot = why.join(QStringLiteral("; "));
   return why.isEmpty();
@@ -1092,7 +1097,7 @@ void DriveConsole::refreshController(const Snapshot& s) {
   controllerLabel_->setText(c.join(QStringLiteral(" · ")));
   if (s.stop_reason != StopReason::None) {
     stopLabel_->setText(
-        tr("Stop reason: %1. %2").arg(stop_reason_name(s.stop_reason), fromStd(s.stop_message)));
+        tr("Stop reason: %1. %2").arg(stop_reason_name(s.stop_reason), driver_text(s.stop_text)));
     stopLabel_->setStyleSheet(theme::text_style(theme::kError, true));
     stopLabel_->setVisible(true);
   } else {
@@ -1149,30 +1154,34 @@ void DriveConsole::onSamples(const QVector<DriveSample>& batch) {
   if (!replot_.isActive()) replot_.start();
 }
 
+namespace {
+
+// The cycle's lateness warnings (warn_late in the controller), alone or joined.
+bool late_warning(const drivers::Text& t) {
+  namespace texts = drivers::texts;
+  if (t.kind != drivers::Text::Kind::Pattern) return false;
+  if (t.pattern == texts::kBoth.english)
+    return std::any_of(t.args.begin(), t.args.end(), late_warning);
+  return t.pattern == texts::kCycleLate.english || t.pattern == texts::kNoSetpointAck.english;
+}
+
+}  // namespace
+
 void DriveConsole::onEvent(const Event& e) {
-  const QString who = e.drive >= 0 ? tr("trolley %1: ").arg(e.drive + 1) : QString();
-  if (e.kind == EventKind::Warning) {
-    const QString m = fromStd(e.message);
-    if (m.contains(QLatin1String(" late")) || m.contains(QLatin1String("watchdog"))) {
-      late_warning_ = m;
-      late_warning_at_ = QDateTime::currentDateTime();
-    }
+  // An event made without its structured text (make_event) shows its sentence as it came.
+  const QString what = e.text.empty() ? fromStd(e.message) : driver_text(e.text);
+  if (e.kind == EventKind::Warning && late_warning(e.text)) {
+    late_warning_ = what;
+    late_warning_at_ = QDateTime::currentDateTime();
   }
   const bool problem =
       e.kind == EventKind::Fault || e.kind == EventKind::Stop || e.kind == EventKind::Warning;
-  // A state change and a link coming up in the operator's words (the controller's event has
-  // no more structure than kind, drive and sentence); the other events' details are the
-  // drives' own.
-  QString what = fromStd(e.message);
-  if (e.kind == EventKind::Info && e.drive >= 0 && what.endsWith(QLatin1String(": link up")))
-    what = tr("link up");
-  if (e.kind == EventKind::StateChange) {
-    for (int i = 0; i <= static_cast<int>(ControllerState::Stopped); ++i) {
-      const auto st = static_cast<ControllerState>(i);
-      if (what == QLatin1String("controller ") + QLatin1String(to_string(st)))
-        what = tr("controller %1").arg(controller_state_name(st));
-    }
-  }
+  // The drive an event is about leads the line, unless its sentence begins by naming it.
+  const bool named = e.text.kind == drivers::Text::Kind::Pattern && !e.text.args.empty() &&
+                     e.text.args.front().kind == drivers::Text::Kind::Drive &&
+                     e.text.args.front().value == e.drive &&
+                     std::string_view(e.text.pattern).substr(0, 3) == "{0}";
+  const QString who = e.drive >= 0 && !named ? tr("trolley %1: ").arg(e.drive + 1) : QString();
   appendLog(QStringLiteral("[%1] %2%3").arg(event_kind_name(e.kind), who, what), problem);
 }
 

@@ -4,6 +4,7 @@
 #include <QEvent>
 
 #include "drive_names.hpp"
+#include "driver_text.hpp"
 #include "theme.hpp"
 
 namespace dualcrane {
@@ -87,8 +88,7 @@ void DriveStateChip::restyle() {
   const QString full = text + QLatin1Char('\n') + drives;
   if (full != this->text()) setText(full);
   QString tip = tr("State of both trolley drives. Click for the drive console.");
-  if (!s.stop_message.empty())
-    tip += QLatin1Char('\n') + tr("Stop: %1").arg(QString::fromStdString(s.stop_message));
+  if (!s.stop_text.empty()) tip += QLatin1Char('\n') + tr("Stop: %1").arg(driver_text(s.stop_text));
   if (tip != toolTip()) setToolTip(tip);
   if (colour != colour_) {
     colour_ = colour;
