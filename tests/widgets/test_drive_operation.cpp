@@ -334,9 +334,12 @@ class TestDriveOperation : public QObject {
     emit dc.adapter()->stateChanged(s);
     QVERIFY(late->text().isEmpty());
     // The controller's own warning (a drive's watchdog half-way) is shown as well as logged.
-    drivers::Event e;
-    e.kind = drivers::EventKind::Warning;
-    e.message = "trolley2: no setpoint acknowledged for 120 ms, its watchdog trips at 200 ms";
+    const drivers::Event e = drivers::make_event(
+        0, drivers::EventKind::Warning, 1,
+        drivers::Text(drivers::texts::kNoSetpointAck,
+                      {drivers::Text::drive(1, "trolley2"), "120 ms", "200 ms"}));
+    QVERIFY(e.message ==
+            "trolley2: no setpoint acknowledged for 120 ms, its watchdog trips at 200 ms");
     emit dc.adapter()->driveEvent(e);
     emit dc.adapter()->stateChanged(s);
     QVERIFY2(late->text().contains(QStringLiteral("no setpoint acknowledged for 120 ms")),

@@ -180,11 +180,12 @@ inline QStringList englishWords(const QString& text) {
   QString t = text;
   t.remove(QLatin1Char('&'));
   t.remove(QStringLiteral("dualcrane studio"));  // the program's name
-  // Files, paths, dotted config keys and identifiers with underscores are names, not words.
-  static const QRegularExpression names(
-      QStringLiteral("[\\w/.~-]*\\.(json|csv|txt|png|pdf)\\b|(/[\\w.-]+)+|"
-                     "\\b[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)+\\b|\\b\\w*_\\w*\\b|0x[0-9A-Fa-f]+|"
-                     "--[\\w-]+|\\bdualcrane-\\w+"));
+  // Files, paths, dotted config keys (drives[0].limits.travel_max_m too) and identifiers with
+  // underscores are names, not words.
+  static const QRegularExpression names(QStringLiteral(
+      "[\\w/.~-]*\\.(json|csv|txt|png|pdf)\\b|(/[\\w.-]+)+|\\b\\w+\\[\\w*\\](\\.\\w+)+|"
+      "\\b[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)+\\b|\\b\\w*_\\w*\\b|0x[0-9A-Fa-f]+|"
+      "--[\\w-]+|\\bdualcrane-\\w+"));
   t.replace(names, QStringLiteral(" "));
   static const QRegularExpression word(QStringLiteral("[A-Za-z][A-Za-z'’-]*[A-Za-z]"));
   QStringList found;

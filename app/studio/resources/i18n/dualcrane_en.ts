@@ -533,14 +533,6 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>a stop latched before the drive settings changed</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>a stop latched before the drive settings changed (%1)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>New drive settings: %1 is carried over; fault reset after connecting.</source>
             <translation type="unfinished" />
         </message>
@@ -1141,14 +1133,6 @@
             <source>The built-in simulated crane as it really is, unlike the case (as dualcrane-drivesim&apos;s --set, --swing-damping, --sensor-noise-deg and --sensor-bias-deg): what a calibration should find</source>
             <translation type="unfinished" />
         </message>
-        <message>
-            <source>controller %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>link up</source>
-            <translation type="unfinished" />
-        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>
@@ -1447,6 +1431,609 @@
         </message>
         <message>
             <source>Stop: %1</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::DriverTexts</name>
+        <message>
+            <source>controller {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: link up</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: link lost ({1})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: link lost: {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: write failed: {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} rejected a write: {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: no valid reply for {1} cycles (missed_reply_cycles = {2})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} missed its reply deadline ({1}) in {2} consecutive cycles (allowed: fewer than missed_reply_cycles = {3}); last: {4}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} answers again</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: link is down</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: no fresh reply yet</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} is operation enabled by another master</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} reports {1}: fault reset first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} reports {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} reports nothing</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} reports {1} ({2})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} reports {1} (a stop not yet reset)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} is moving ({1}); arm only at standstill</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a disarm or fault reset is in progress</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a disarm is in progress</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>cannot connect: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>already connected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>connect already running</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>cannot disconnect: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>disconnected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>arm already running</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not ready to arm: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} (latched by {1})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} (latched by {1}: {2})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>cannot disarm: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>reset already running</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>cannot reset: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} does not answer; the reset must be confirmed by both drives</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>plan refused: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>plan refused: {0} (and {1} more)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>cannot start: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a move is running</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>move started: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>cannot jog: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a run is still reporting</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>another call waits for this run</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>nothing to jog: the command is 0 and the trolleys stand still</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>controller shut down</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>realtime priority {0} refused ({1}); running with normal scheduling</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} would come to rest at {1}, beyond drives[{2}].limits.travel_min_m = {3}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} would come to rest at {1}, beyond drives[{2}].limits.travel_max_m = {3}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>jog command {0} is not a number in -1..1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>jog refused: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>jog started ({0}, {1} impulses over {2}; at most {3}, {4})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no shaped stop: {0}; quick stop of both trolleys instead</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>shaped stop of both trolleys ({0}): {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>shaped stop of both trolleys ({0}): {1}; coming to rest at {2}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no jog command for {0} (jog_heartbeat_ms = {1}): input lost or released</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>jog held back to stop inside the travel limits: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>x1 = {0}, x2 = {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>both trolleys at rest after the shaped stop ({0}): quick stop, latched</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>jog at rest, holding at {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>run log: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>run log write failed: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>shaped stop continues ({0})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>quick stop of both trolleys repeated ({0}): {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP latched; nothing connected, nothing sent ({0})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stop: nothing connected ({0})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>connect cancelled ({0}): {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>connect cancelled: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>quick stop of both trolleys ({0}): {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>quick stop of both trolleys ({0}): {1}; no link is up</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>disarm interrupted: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>reset interrupted: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>arming interrupted: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>standstill of both trolleys not confirmed within stop_timeout_ms = {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: standstill not confirmed (no reply); relying on its communication-loss watchdog</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} reports fault {1} (status {2})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} left operation enabled on its own: status {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} holds target {1}, which this controller did not write (nearest of ours {2} away): another master is writing to it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: tracking error {1} (actual {2}, commanded {3}) exceeds drives[{4}].limits.tracking_error_limit_m = {5}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: swing {1} (rope at {2}, at rest {3} for x2 - x1 = {4}) exceeds swing_limit_deg = {5}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>spacing error (x2 - x1) - (x2_cmd - x1_cmd) = {0} (x2 - x1 = {1}) exceeds spacing_error_limit_m = {2}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the trolleys did not come to rest at their end positions within settle_timeout_ms = {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>move completed in {0}; max tracking error {1}, max spacing error {2}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>controller cycle ran {0} late (cycle {1})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: no setpoint acknowledged for {1}, its watchdog trips at {2}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}; {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>both drives did not reach operation enabled within arm_timeout_ms = {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} reports {1} while arming</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>both drives operation enabled, holding at {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>arm failed, both drives disabled again: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>disarmed: both drives ready to switch on</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>after the failed arm ({0}), a drive stayed operation enabled</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>on disarm, a drive stayed operation enabled</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: link lost during the reset</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} still reports {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} still reports {1} ({2})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stop latch cleared: both drives confirm {0} / {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>fault reset: both drives confirm {0} / {1}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>fault reset not confirmed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>fault reset not confirmed: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}; the stop stays latched</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stop latched: {0}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>operator stop</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>emergency stop</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>operator stop (Stop button)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>E-STOP pressed by the operator</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a stop latched before the drive settings changed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a stop latched before the drive settings changed ({0})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>trolley %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>none</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>operator_stop</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>estop</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>drive_fault</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>drive_state_lost</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>reply_timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>link_lost</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>tracking_error</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>spacing_error</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stop_timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>settle_timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>log_failed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>foreign_master</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>swing_limit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>internal</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>jog_timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>connecting</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>connected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>arming</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>armed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>running</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stopping</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>stopped</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>jogging</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>decelerating</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>No fault</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Generic error</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Continuous over-current</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Short circuit / earth leakage</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Mains over-voltage</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Mains under-voltage</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>DC link over-voltage</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>DC link under-voltage</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Excess temperature device</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Excess temperature drive</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Data storage (EEPROM) fault</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Motor blocked</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Incremental sensor 1 fault</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Heartbeat/life guard error (communication loss)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Following error</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Reference limit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Manufacturer-specific fault</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Unknown fault</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -550,14 +550,6 @@
             <translation>故障复位</translation>
         </message>
         <message>
-            <source>a stop latched before the drive settings changed</source>
-            <translation>驱动器设置更改前已锁存的停止</translation>
-        </message>
-        <message>
-            <source>a stop latched before the drive settings changed (%1)</source>
-            <translation>驱动器设置更改前已锁存的停止（%1）</translation>
-        </message>
-        <message>
             <source>New drive settings: %1 is carried over; fault reset after connecting.</source>
             <translation>新的驱动器设置：%1 被保留；连接后请进行故障复位。</translation>
         </message>
@@ -1188,14 +1180,6 @@
             <source>The built-in simulated crane as it really is, unlike the case (as dualcrane-drivesim&apos;s --set, --swing-damping, --sensor-noise-deg and --sensor-bias-deg): what a calibration should find</source>
             <translation>内置仿真起重机的真实参数，与工况不同（相当于 dualcrane-drivesim 的 --set、--swing-damping、--sensor-noise-deg 和 --sensor-bias-deg）：标定应当找出的结果</translation>
         </message>
-        <message>
-            <source>controller %1</source>
-            <translation>控制器 %1</translation>
-        </message>
-        <message>
-            <source>link up</source>
-            <translation>链路已建立</translation>
-        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>
@@ -1495,6 +1479,609 @@
         <message>
             <source>Stop: %1</source>
             <translation>停止：%1</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::DriverTexts</name>
+        <message>
+            <source>controller {0}</source>
+            <translation>控制器 {0}</translation>
+        </message>
+        <message>
+            <source>{0}: link up</source>
+            <translation>{0}：链路已建立</translation>
+        </message>
+        <message>
+            <source>{0}: link lost ({1})</source>
+            <translation>{0}：链路中断（{1}）</translation>
+        </message>
+        <message>
+            <source>{0}: link lost: {1}</source>
+            <translation>{0}：链路中断：{1}</translation>
+        </message>
+        <message>
+            <source>{0}: write failed: {1}</source>
+            <translation>{0}：写入失败：{1}</translation>
+        </message>
+        <message>
+            <source>{0} rejected a write: {1}</source>
+            <translation>{0} 拒绝了一次写入：{1}</translation>
+        </message>
+        <message>
+            <source>{0}: {1}</source>
+            <translation>{0}：{1}</translation>
+        </message>
+        <message>
+            <source>{0}: no valid reply for {1} cycles (missed_reply_cycles = {2})</source>
+            <translation>{0}：连续 {1} 个周期无有效应答（missed_reply_cycles = {2}）</translation>
+        </message>
+        <message>
+            <source>{0} missed its reply deadline ({1}) in {2} consecutive cycles (allowed: fewer than missed_reply_cycles = {3}); last: {4}</source>
+            <translation>{0} 连续 {2} 个周期未在应答时限（{1}）内应答（允许：少于 missed_reply_cycles = {3}）；最后一次：{4}</translation>
+        </message>
+        <message>
+            <source>{0} answers again</source>
+            <translation>{0} 恢复应答</translation>
+        </message>
+        <message>
+            <source>{0}: link is down</source>
+            <translation>{0}：链路已断开</translation>
+        </message>
+        <message>
+            <source>{0}: no fresh reply yet</source>
+            <translation>{0}：尚无新的应答</translation>
+        </message>
+        <message>
+            <source>{0} is operation enabled by another master</source>
+            <translation>{0} 已被另一主站使能运行</translation>
+        </message>
+        <message>
+            <source>{0} reports {1}: fault reset first</source>
+            <translation>{0} 报告 {1}：请先故障复位</translation>
+        </message>
+        <message>
+            <source>{0} reports {1}</source>
+            <translation>{0} 报告 {1}</translation>
+        </message>
+        <message>
+            <source>{0} reports nothing</source>
+            <translation>{0} 无任何状态报告</translation>
+        </message>
+        <message>
+            <source>{0} reports {1} ({2})</source>
+            <translation>{0} 报告 {1}（{2}）</translation>
+        </message>
+        <message>
+            <source>{0} reports {1} (a stop not yet reset)</source>
+            <translation>{0} 报告 {1}（停止尚未复位）</translation>
+        </message>
+        <message>
+            <source>{0} is moving ({1}); arm only at standstill</source>
+            <translation>{0} 正在移动（{1}）；只能在静止时使能</translation>
+        </message>
+        <message>
+            <source>a disarm or fault reset is in progress</source>
+            <translation>正在解除使能或故障复位</translation>
+        </message>
+        <message>
+            <source>a disarm is in progress</source>
+            <translation>正在解除使能</translation>
+        </message>
+        <message>
+            <source>cannot connect: {0}</source>
+            <translation>无法连接：{0}</translation>
+        </message>
+        <message>
+            <source>already connected</source>
+            <translation>已连接</translation>
+        </message>
+        <message>
+            <source>connect already running</source>
+            <translation>连接已在进行中</translation>
+        </message>
+        <message>
+            <source>cannot disconnect: {0}</source>
+            <translation>无法断开：{0}</translation>
+        </message>
+        <message>
+            <source>disconnected</source>
+            <translation>未连接</translation>
+        </message>
+        <message>
+            <source>arm already running</source>
+            <translation>使能已在进行中</translation>
+        </message>
+        <message>
+            <source>not ready to arm: {0}</source>
+            <translation>无法使能：{0}</translation>
+        </message>
+        <message>
+            <source>{0} (latched by {1})</source>
+            <translation>{0}（由{1}锁存）</translation>
+        </message>
+        <message>
+            <source>{0} (latched by {1}: {2})</source>
+            <translation>{0}（由{1}锁存：{2}）</translation>
+        </message>
+        <message>
+            <source>cannot disarm: {0}</source>
+            <translation>无法解除使能：{0}</translation>
+        </message>
+        <message>
+            <source>reset already running</source>
+            <translation>复位已在进行中</translation>
+        </message>
+        <message>
+            <source>cannot reset: {0}</source>
+            <translation>无法复位：{0}</translation>
+        </message>
+        <message>
+            <source>{0} does not answer; the reset must be confirmed by both drives</source>
+            <translation>{0} 无应答；复位必须由两台驱动器确认</translation>
+        </message>
+        <message>
+            <source>plan refused: {0}</source>
+            <translation>计划被拒绝：{0}</translation>
+        </message>
+        <message>
+            <source>plan refused: {0} (and {1} more)</source>
+            <translation>计划被拒绝：{0}（另有 {1} 项）</translation>
+        </message>
+        <message>
+            <source>cannot start: {0}</source>
+            <translation>无法启动：{0}</translation>
+        </message>
+        <message>
+            <source>a move is running</source>
+            <translation>运动正在进行</translation>
+        </message>
+        <message>
+            <source>move started: {0}</source>
+            <translation>运动开始：{0}</translation>
+        </message>
+        <message>
+            <source>cannot jog: {0}</source>
+            <translation>无法点动：{0}</translation>
+        </message>
+        <message>
+            <source>a run is still reporting</source>
+            <translation>上一次运行仍在汇报结果</translation>
+        </message>
+        <message>
+            <source>another call waits for this run</source>
+            <translation>另一个调用正在等待本次运行</translation>
+        </message>
+        <message>
+            <source>nothing to jog: the command is 0 and the trolleys stand still</source>
+            <translation>无需点动：指令为 0 且小车静止</translation>
+        </message>
+        <message>
+            <source>controller shut down</source>
+            <translation>控制器已关闭</translation>
+        </message>
+        <message>
+            <source>realtime priority {0} refused ({1}); running with normal scheduling</source>
+            <translation>实时优先级 {0} 被拒绝（{1}）；以普通调度运行</translation>
+        </message>
+        <message>
+            <source>{0} would come to rest at {1}, beyond drives[{2}].limits.travel_min_m = {3}</source>
+            <translation>{0} 将停在 {1}，超出 drives[{2}].limits.travel_min_m = {3}</translation>
+        </message>
+        <message>
+            <source>{0} would come to rest at {1}, beyond drives[{2}].limits.travel_max_m = {3}</source>
+            <translation>{0} 将停在 {1}，超出 drives[{2}].limits.travel_max_m = {3}</translation>
+        </message>
+        <message>
+            <source>jog command {0} is not a number in -1..1</source>
+            <translation>点动指令 {0} 不是 -1..1 之间的数</translation>
+        </message>
+        <message>
+            <source>jog refused: {0}</source>
+            <translation>点动被拒绝：{0}</translation>
+        </message>
+        <message>
+            <source>jog started ({0}, {1} impulses over {2}; at most {3}, {4})</source>
+            <translation>点动开始（{0}，{1} 个脉冲，历时 {2}；最高 {3}，{4}）</translation>
+        </message>
+        <message>
+            <source>no shaped stop: {0}; quick stop of both trolleys instead</source>
+            <translation>无法整形停止：{0}；改为两台小车快速停止</translation>
+        </message>
+        <message>
+            <source>shaped stop of both trolleys ({0}): {1}</source>
+            <translation>两台小车整形停止（{0}）：{1}</translation>
+        </message>
+        <message>
+            <source>shaped stop of both trolleys ({0}): {1}; coming to rest at {2}</source>
+            <translation>两台小车整形停止（{0}）：{1}；将停在 {2}</translation>
+        </message>
+        <message>
+            <source>no jog command for {0} (jog_heartbeat_ms = {1}): input lost or released</source>
+            <translation>{0} 内无点动指令（jog_heartbeat_ms = {1}）：输入丢失或已松开</translation>
+        </message>
+        <message>
+            <source>jog held back to stop inside the travel limits: {0}</source>
+            <translation>点动受限，以便停在行程极限以内：{0}</translation>
+        </message>
+        <message>
+            <source>x1 = {0}, x2 = {1}</source>
+            <translation>x1 = {0}，x2 = {1}</translation>
+        </message>
+        <message>
+            <source>both trolleys at rest after the shaped stop ({0}): quick stop, latched</source>
+            <translation>整形停止后两台小车已静止（{0}）：快速停止，已锁存</translation>
+        </message>
+        <message>
+            <source>jog at rest, holding at {0}</source>
+            <translation>点动结束，静止保持在 {0}</translation>
+        </message>
+        <message>
+            <source>run log: {0}</source>
+            <translation>运行日志：{0}</translation>
+        </message>
+        <message>
+            <source>run log write failed: {0}</source>
+            <translation>运行日志写入失败：{0}</translation>
+        </message>
+        <message>
+            <source>shaped stop continues ({0})</source>
+            <translation>整形停止继续进行（{0}）</translation>
+        </message>
+        <message>
+            <source>quick stop of both trolleys repeated ({0}): {1}</source>
+            <translation>再次向两台小车发送快速停止（{0}）：{1}</translation>
+        </message>
+        <message>
+            <source>E-STOP latched; nothing connected, nothing sent ({0})</source>
+            <translation>急停已锁存；未连接任何驱动器，未发送任何指令（{0}）</translation>
+        </message>
+        <message>
+            <source>stop: nothing connected ({0})</source>
+            <translation>停止：未连接任何驱动器（{0}）</translation>
+        </message>
+        <message>
+            <source>connect cancelled ({0}): {1}</source>
+            <translation>连接已取消（{0}）：{1}</translation>
+        </message>
+        <message>
+            <source>connect cancelled: {0}</source>
+            <translation>连接已取消：{0}</translation>
+        </message>
+        <message>
+            <source>quick stop of both trolleys ({0}): {1}</source>
+            <translation>两台小车快速停止（{0}）：{1}</translation>
+        </message>
+        <message>
+            <source>quick stop of both trolleys ({0}): {1}; no link is up</source>
+            <translation>两台小车快速停止（{0}）：{1}；没有已建立的链路</translation>
+        </message>
+        <message>
+            <source>disarm interrupted: {0}</source>
+            <translation>解除使能被中断：{0}</translation>
+        </message>
+        <message>
+            <source>reset interrupted: {0}</source>
+            <translation>复位被中断：{0}</translation>
+        </message>
+        <message>
+            <source>arming interrupted: {0}</source>
+            <translation>使能被中断：{0}</translation>
+        </message>
+        <message>
+            <source>standstill of both trolleys not confirmed within stop_timeout_ms = {0}</source>
+            <translation>在 stop_timeout_ms = {0} 内未确认两台小车静止</translation>
+        </message>
+        <message>
+            <source>{0}: standstill not confirmed (no reply); relying on its communication-loss watchdog</source>
+            <translation>{0}：未确认静止（无应答）；依靠其通信丢失看门狗</translation>
+        </message>
+        <message>
+            <source>{0} reports fault {1} (status {2})</source>
+            <translation>{0} 报告故障 {1}（状态 {2}）</translation>
+        </message>
+        <message>
+            <source>{0} left operation enabled on its own: status {1}</source>
+            <translation>{0} 自行退出运行使能：状态 {1}</translation>
+        </message>
+        <message>
+            <source>{0} holds target {1}, which this controller did not write (nearest of ours {2} away): another master is writing to it</source>
+            <translation>{0} 的目标位置为 {1}，并非本控制器写入（与本控制器最近的目标相差 {2}）：另一主站正在写入</translation>
+        </message>
+        <message>
+            <source>{0}: tracking error {1} (actual {2}, commanded {3}) exceeds drives[{4}].limits.tracking_error_limit_m = {5}</source>
+            <translation>{0}：跟踪误差 {1}（实际 {2}，指令 {3}）超过 drives[{4}].limits.tracking_error_limit_m = {5}</translation>
+        </message>
+        <message>
+            <source>{0}: swing {1} (rope at {2}, at rest {3} for x2 - x1 = {4}) exceeds swing_limit_deg = {5}</source>
+            <translation>{0}：摆角 {1}（绳角 {2}，x2 - x1 = {4} 时的静止角 {3}）超过 swing_limit_deg = {5}</translation>
+        </message>
+        <message>
+            <source>spacing error (x2 - x1) - (x2_cmd - x1_cmd) = {0} (x2 - x1 = {1}) exceeds spacing_error_limit_m = {2}</source>
+            <translation>间距误差 (x2 - x1) - (x2_cmd - x1_cmd) = {0}（x2 - x1 = {1}）超过 spacing_error_limit_m = {2}</translation>
+        </message>
+        <message>
+            <source>the trolleys did not come to rest at their end positions within settle_timeout_ms = {0}</source>
+            <translation>小车未在 settle_timeout_ms = {0} 内停稳在终点位置</translation>
+        </message>
+        <message>
+            <source>move completed in {0}; max tracking error {1}, max spacing error {2}</source>
+            <translation>运动完成，用时 {0}；最大跟踪误差 {1}，最大间距误差 {2}</translation>
+        </message>
+        <message>
+            <source>controller cycle ran {0} late (cycle {1})</source>
+            <translation>控制周期延迟 {0}（周期 {1}）</translation>
+        </message>
+        <message>
+            <source>{0}: no setpoint acknowledged for {1}, its watchdog trips at {2}</source>
+            <translation>{0}：已有 {1} 未确认设定值，其看门狗在 {2} 时触发</translation>
+        </message>
+        <message>
+            <source>{0}; {1}</source>
+            <translation>{0}；{1}</translation>
+        </message>
+        <message>
+            <source>both drives did not reach operation enabled within arm_timeout_ms = {0}</source>
+            <translation>两台驱动器未在 arm_timeout_ms = {0} 内进入运行已使能</translation>
+        </message>
+        <message>
+            <source>{0} reports {1} while arming</source>
+            <translation>{0} 在使能过程中报告 {1}</translation>
+        </message>
+        <message>
+            <source>both drives operation enabled, holding at {0}</source>
+            <translation>两台驱动器运行已使能，保持在 {0}</translation>
+        </message>
+        <message>
+            <source>arm failed, both drives disabled again: {0}</source>
+            <translation>使能失败，两台驱动器已重新禁用：{0}</translation>
+        </message>
+        <message>
+            <source>disarmed: both drives ready to switch on</source>
+            <translation>已解除使能：两台驱动器准备接通</translation>
+        </message>
+        <message>
+            <source>after the failed arm ({0}), a drive stayed operation enabled</source>
+            <translation>使能失败后（{0}），有驱动器仍处于运行已使能</translation>
+        </message>
+        <message>
+            <source>on disarm, a drive stayed operation enabled</source>
+            <translation>解除使能时，有驱动器仍处于运行已使能</translation>
+        </message>
+        <message>
+            <source>{0}: link lost during the reset</source>
+            <translation>{0}：复位期间链路中断</translation>
+        </message>
+        <message>
+            <source>{0} still reports {1}</source>
+            <translation>{0} 仍报告 {1}</translation>
+        </message>
+        <message>
+            <source>{0} still reports {1} ({2})</source>
+            <translation>{0} 仍报告 {1}（{2}）</translation>
+        </message>
+        <message>
+            <source>stop latch cleared: both drives confirm {0} / {1}</source>
+            <translation>停止锁存已解除：两台驱动器确认 {0} / {1}</translation>
+        </message>
+        <message>
+            <source>fault reset: both drives confirm {0} / {1}</source>
+            <translation>故障复位：两台驱动器确认 {0} / {1}</translation>
+        </message>
+        <message>
+            <source>fault reset not confirmed</source>
+            <translation>故障复位未确认</translation>
+        </message>
+        <message>
+            <source>fault reset not confirmed: {0}</source>
+            <translation>故障复位未确认：{0}</translation>
+        </message>
+        <message>
+            <source>{0}; the stop stays latched</source>
+            <translation>{0}；停止保持锁存</translation>
+        </message>
+        <message>
+            <source>stop latched: {0}</source>
+            <translation>停止已锁存：{0}</translation>
+        </message>
+        <message>
+            <source>operator stop</source>
+            <translation>操作员停止</translation>
+        </message>
+        <message>
+            <source>emergency stop</source>
+            <translation>紧急停止</translation>
+        </message>
+        <message>
+            <source>operator stop (Stop button)</source>
+            <translation>操作员停止（停止按钮）</translation>
+        </message>
+        <message>
+            <source>E-STOP pressed by the operator</source>
+            <translation>操作员按下急停</translation>
+        </message>
+        <message>
+            <source>a stop latched before the drive settings changed</source>
+            <translation>驱动器设置更改前已锁存的停止</translation>
+        </message>
+        <message>
+            <source>a stop latched before the drive settings changed ({0})</source>
+            <translation>驱动器设置更改前已锁存的停止（{0}）</translation>
+        </message>
+        <message>
+            <source>trolley %1</source>
+            <translation>小车 %1</translation>
+        </message>
+        <message>
+            <source>none</source>
+            <translation>无</translation>
+        </message>
+        <message>
+            <source>operator_stop</source>
+            <translation>操作员停止</translation>
+        </message>
+        <message>
+            <source>estop</source>
+            <translation>急停</translation>
+        </message>
+        <message>
+            <source>drive_fault</source>
+            <translation>驱动器故障</translation>
+        </message>
+        <message>
+            <source>drive_state_lost</source>
+            <translation>驱动器退出运行</translation>
+        </message>
+        <message>
+            <source>reply_timeout</source>
+            <translation>应答超时</translation>
+        </message>
+        <message>
+            <source>link_lost</source>
+            <translation>链路丢失</translation>
+        </message>
+        <message>
+            <source>tracking_error</source>
+            <translation>跟踪误差</translation>
+        </message>
+        <message>
+            <source>spacing_error</source>
+            <translation>间距误差</translation>
+        </message>
+        <message>
+            <source>stop_timeout</source>
+            <translation>停止超时</translation>
+        </message>
+        <message>
+            <source>settle_timeout</source>
+            <translation>稳定超时</translation>
+        </message>
+        <message>
+            <source>log_failed</source>
+            <translation>运行日志写入失败</translation>
+        </message>
+        <message>
+            <source>foreign_master</source>
+            <translation>另一主站</translation>
+        </message>
+        <message>
+            <source>swing_limit</source>
+            <translation>摆角限值</translation>
+        </message>
+        <message>
+            <source>internal</source>
+            <translation>内部错误</translation>
+        </message>
+        <message>
+            <source>jog_timeout</source>
+            <translation>点动超时</translation>
+        </message>
+        <message>
+            <source>connecting</source>
+            <translation>连接中</translation>
+        </message>
+        <message>
+            <source>connected</source>
+            <translation>已连接</translation>
+        </message>
+        <message>
+            <source>arming</source>
+            <translation>使能中</translation>
+        </message>
+        <message>
+            <source>armed</source>
+            <translation>已使能</translation>
+        </message>
+        <message>
+            <source>running</source>
+            <translation>运动中</translation>
+        </message>
+        <message>
+            <source>stopping</source>
+            <translation>停止中</translation>
+        </message>
+        <message>
+            <source>stopped</source>
+            <translation>已停止</translation>
+        </message>
+        <message>
+            <source>jogging</source>
+            <translation>点动中</translation>
+        </message>
+        <message>
+            <source>decelerating</source>
+            <translation>减速中</translation>
+        </message>
+        <message>
+            <source>No fault</source>
+            <translation>无故障</translation>
+        </message>
+        <message>
+            <source>Generic error</source>
+            <translation>一般错误</translation>
+        </message>
+        <message>
+            <source>Continuous over-current</source>
+            <translation>持续过电流</translation>
+        </message>
+        <message>
+            <source>Short circuit / earth leakage</source>
+            <translation>短路 / 接地漏电</translation>
+        </message>
+        <message>
+            <source>Mains over-voltage</source>
+            <translation>电网过电压</translation>
+        </message>
+        <message>
+            <source>Mains under-voltage</source>
+            <translation>电网欠电压</translation>
+        </message>
+        <message>
+            <source>DC link over-voltage</source>
+            <translation>直流母线过电压</translation>
+        </message>
+        <message>
+            <source>DC link under-voltage</source>
+            <translation>直流母线欠电压</translation>
+        </message>
+        <message>
+            <source>Excess temperature device</source>
+            <translation>设备温度过高</translation>
+        </message>
+        <message>
+            <source>Excess temperature drive</source>
+            <translation>驱动器温度过高</translation>
+        </message>
+        <message>
+            <source>Data storage (EEPROM) fault</source>
+            <translation>数据存储器故障</translation>
+        </message>
+        <message>
+            <source>Motor blocked</source>
+            <translation>电机堵转</translation>
+        </message>
+        <message>
+            <source>Incremental sensor 1 fault</source>
+            <translation>增量编码器 1 故障</translation>
+        </message>
+        <message>
+            <source>Heartbeat/life guard error (communication loss)</source>
+            <translation>心跳/寿命保护错误（通信丢失）</translation>
+        </message>
+        <message>
+            <source>Following error</source>
+            <translation>跟随误差</translation>
+        </message>
+        <message>
+            <source>Reference limit</source>
+            <translation>参考限位</translation>
+        </message>
+        <message>
+            <source>Manufacturer-specific fault</source>
+            <translation>制造商特定故障</translation>
+        </message>
+        <message>
+            <source>Unknown fault</source>
+            <translation>未知故障</translation>
         </message>
     </context>
     <context>
@@ -2980,7 +3567,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>速度</translation>
         </message>
         <message>
-            <source>Jog speed, a fraction of the drives' jog speed limit (also the joystick's full deflection)</source>
+            <source>Jog speed, a fraction of the drives&apos; jog speed limit (also the joystick&apos;s full deflection)</source>
             <translation>点动速度，驱动器点动速度限值的比例（也是操纵杆满偏时的速度）</translation>
         </message>
         <message>
@@ -3075,7 +3662,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>回到本次会话上一次运行的起点</translation>
         </message>
         <message>
-            <source>A move that cancels the swing trolley 1's sensor measures, planned from the readings while standing</source>
+            <source>A move that cancels the swing trolley 1&apos;s sensor measures, planned from the readings while standing</source>
             <translation>抵消小车 1 传感器所测摆动的运动，根据静止时的读数规划</translation>
         </message>
         <message>
