@@ -1056,8 +1056,13 @@ void DriveConsole::refreshDrives(const Snapshot& s) {
     r.state->setText(words);
     r.state->setStyleSheet(theme::text_style(d.link_up ? stateColor(d.state) : theme::kError));
     QStringList lines;
-    lines << tr("status word %1").arg(fromStd(d.state_text));
-    if (d.fault_code != 0) lines << fromStd(d.fault_text);
+    // The status word and the fault in the operator's words (state_text and fault_text are the
+    // drivers' English); before the first reply the drivers' own "no reply yet".
+    const bool answered = d.state != drivers::cia402::State::Unknown || d.status_word != 0;
+    lines << tr("status word %1")
+                 .arg(answered ? driver_text(drivers::Text::status(d.status_word))
+                               : fromStd(d.state_text));
+    if (d.fault_code != 0) lines << driver_text(drivers::Text::fault(d.fault_code));
     lines << tr("actual %1 m, commanded %2 m")
                  .arg(d.actual_position_m, 0, 'f', 4)
                  .arg(d.commanded_position_m, 0, 'f', 4);

@@ -188,6 +188,12 @@ class TestDriverTexts : public QObject {
     bad << englishLines(QStringLiteral("banner"), banner->text());
     bad << englishLines(QStringLiteral("arm refusal"), why);
     bad << englishLines(QStringLiteral("not ready to arm"), driver_text(snap.not_ready_text));
+    // Each drive's status word and fault under its name.
+    for (const char* name : {"detail1", "detail2"}) {
+      auto* detail = dc->findChild<QLabel*>(QLatin1String(name));
+      QVERIFY(detail);
+      bad << englishLines(QLatin1String(name), detail->text());
+    }
     QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
     // The fault, its code and the drive are in the banner, in Chinese.
     QVERIFY2(banner->text().contains(QStringLiteral("小车 2 报告故障 0x")),
