@@ -43,6 +43,17 @@ std::optional<HookLoadExcess> excess_of_reversal(const CraneParams& crane, const
   return worst;
 }
 
+Text accel_text(double a) {
+  return number_text(a) + " m/s^2";
+}
+
+// The core's excess in the controller's words (the studio translates it as a whole).
+Text excess_text(const HookLoadExcess& e) {
+  return Text(texts::kHookLoadExcess,
+              {std::to_string(e.crane + 1), number_text(e.load / 1000) + " kN",
+               number_text(e.at_s) + " s", number_text(e.limit / 1000) + " kN"});
+}
+
 }  // namespace
 
 JogLoadLimit jog_load_limit(const CraneParams& crane, const Shaper& shaper, double v_max,
@@ -61,7 +72,7 @@ JogLoadLimit jog_load_limit(const CraneParams& crane, const Shaper& shaper, doub
     if (!still || e.margin < still->margin) still = e;
   if (still) {
     out.acceleration_m_s2 = 0;
-    out.message = "no jog: " + still->message + " with the payload hanging still";
+    out.message = Text(texts::kNoJogAtRest, {excess_text(*still)});
     return out;
   }
   // Bisection on the acceleration: the excess grows with it (the payload leans by about a/g,
@@ -73,13 +84,12 @@ JogLoadLimit jog_load_limit(const CraneParams& crane, const Shaper& shaper, doub
   }
   if (ok == 0) {
     out.acceleration_m_s2 = 0;
-    out.message = "no jog: even at " + number_text(bad) + " m/s^2 " + at_max->message;
+    out.message = Text(texts::kNoJogEvenAt, {accel_text(bad), excess_text(*at_max)});
     return out;
   }
   out.acceleration_m_s2 = ok;
-  out.message = "jog acceleration held to " + number_text(ok) + " m/s^2 (drives allow " +
-                number_text(a_max) + " m/s^2): at " + number_text(a_max) + " m/s^2 " +
-                at_max->message;
+  out.message =
+      Text(texts::kJogLoadHeld, {accel_text(ok), accel_text(a_max), excess_text(*at_max)});
   return out;
 }
 

@@ -117,7 +117,7 @@ TEST(JogLoads, TheJogsAccelerationKeepsEachHookLoadWithinItsLimit) {
       "drives' limit, %.1f N held, %.1f N at 3 %% more, limit %.1f N\n",
       l.acceleration_m_s2, free_peak, held_peak, over_peak, limit);
   EXPECT_GT(over_peak, limit);
-  EXPECT_NE(l.message.find("crane"), std::string::npos) << l.message;
+  EXPECT_NE(l.message.str().find("crane "), std::string::npos) << l.message.str();
 }
 
 TEST(JogLoads, UnratedOrAmpleCranesJogAtTheDrivesLimit) {

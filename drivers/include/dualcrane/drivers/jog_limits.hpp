@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "dualcrane/drivers/controller_texts.hpp"
 #include "dualcrane/hook_loads.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
@@ -25,7 +26,7 @@ struct JogLoadLimit {
   bool limited = false;  // below the drives' limit because of a hook load
   // The excess at the drives' own acceleration (what the limit prevents), when limited.
   std::optional<HookLoadExcess> excess_at_drive_limit;
-  std::string message;  // "" when not limited; else why, naming the crane and the loads
+  Text message;  // empty when not limited; else why, naming the crane and the loads
 };
 
 // `crane.trolley_spacing` is the spacing the trolleys stand at; v_max, a_max the jog speed and
