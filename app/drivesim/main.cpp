@@ -88,7 +88,8 @@ constexpr const char* kDescription =
     "word, 1 status word, 2-3 target position int32 um, 4-5 target velocity int32 um/s, 6-7 "
     "actual position, 8-9 actual velocity, 10 fault code, 11 comm-loss timeout ms, 12-13 swing "
     "sensor: this trolley's rope angle from the vertical int32 urad (unit 1 theta1, unit 2 "
-    "theta2), 14-15 payload tilt theta3 int32 urad. A simulated crane (--plant, --set) hangs "
+    "theta2), 14-15 payload tilt theta3 int32 urad, 16-17 this crane's hook load (its rope's "
+    "tension) int32 in 0.1 N. A simulated crane (--plant, --set) hangs "
     "from the trolleys' actual positions. Fault times count from the moment a drive is first "
     "enabled.";
 

@@ -115,7 +115,7 @@ std::string describe_plant(const PlantFlags& f, const ChosenPlant& c) {
   std::snprintf(buf, sizeof buf,
                 "plant (%s): rope %s, spacing %s, attachment span %s, linearised period %.4f s, "
                 "swing damping %s; swing sensors on registers 12-15 (noise %s deg, bias %s deg, "
-                "seed %llu)",
+                "seed %llu), hook loads on 16-17",
                 f.config.empty() ? "the paper's crane" : f.config.c_str(),
                 number_text(p.crane.rope_length, "m").c_str(),
                 number_text(p.crane.trolley_spacing, "m").c_str(),

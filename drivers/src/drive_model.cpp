@@ -237,7 +237,8 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
   // Asked without our lock: the crane advances both drives to `t` before it answers, and the
   // other drive may be asking it the same about us at this moment.
   SwingReading swing;
-  const bool wants_swing = source && (touches(sensors.rope_angle) || touches(sensors.payload_tilt));
+  const bool wants_swing = source && (touches(sensors.rope_angle) ||
+                                      touches(sensors.payload_tilt) || touches(sensors.hook_load));
   if (wants_swing) {
     swing = source(t);
     if (!swing.ok) return 0x04;
@@ -267,15 +268,16 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
     for (const auto& [name, f] : map_.fields()) {
       if (a >= f.address && a < unsigned{f.address} + f.registers()) mapped = true;
     }
-    for (const auto* f : {&sensors.rope_angle, &sensors.payload_tilt}) {
+    for (const auto* f : {&sensors.rope_angle, &sensors.payload_tilt, &sensors.hook_load}) {
       if (swing_ && a >= f->address && a < unsigned{f->address} + f->registers()) mapped = true;
     }
     if (!mapped) return 0x02;
   }
   bool ok = true;
   if (wants_swing)
-    ok = put(sensors.rope_angle, swing.rope_rad) && put(sensors.payload_tilt, swing.tilt_rad);
-  // The map's own fields last: where a custom map puts one of them on 12..15, it wins.
+    ok = put(sensors.rope_angle, swing.rope_rad) && put(sensors.payload_tilt, swing.tilt_rad) &&
+         put(sensors.hook_load, swing.hook_load_n);
+  // The map's own fields last: where a custom map puts one of them on 12..17, it wins.
   ok = ok && put(map_.control_word, last_control_) && put(map_.status_word, s.status_word) &&
        put(map_.target_position, target_x_) && put(map_.target_velocity, target_v_) &&
        put(map_.actual_position, s.position_m) && put(map_.actual_velocity, s.velocity_m_s) &&

@@ -129,7 +129,8 @@ std::vector<RegisterBlock> cover_blocks(const std::vector<RegisterField>& fields
 SwingSensorRegisters swing_sensor_registers(const RegisterMap& m) {
   const WordOrder w = m.actual_position.word_order;
   return {RegisterField{kSwingAngleRegister, 32, true, w, kSwingSensorScale},
-          RegisterField{kPayloadTiltRegister, 32, true, w, kSwingSensorScale}};
+          RegisterField{kPayloadTiltRegister, 32, true, w, kSwingSensorScale},
+          RegisterField{kHookLoadRegister, 32, true, w, kHookLoadScale}};
 }
 
 bool RegisterMap::maps(unsigned address) const {

@@ -172,6 +172,9 @@ DriveModel::SwingReading SimulatedCrane::read_sensors(int drive, double t) {
   r.ok = true;
   r.rope_rad = measured(drive == 0 ? s.theta1 : s.theta2);
   r.tilt_rad = measured(s.theta3);
+  // The rope's tension as the plant closes the loop: the same quantity predict_hook_loads
+  // gives (simulate()'s tension1/2). A load cell has neither the inclinometer's noise nor bias.
+  r.hook_load_n = drive == 0 ? s.tension1 : s.tension2;
   return r;
 }
 

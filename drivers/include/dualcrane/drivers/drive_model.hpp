@@ -54,8 +54,9 @@ class DriveModel {
   // Register access for the Modbus server. Returns the Modbus exception code (0 = ok): 02 for
   // addresses outside the map, 03 for values the register cannot take, 04 when the swing
   // sensors cannot be read (the simulated crane failed). Writes count as communication for the
-  // watchdog. With a swing source set, the swing sensor registers (swing_sensor_registers())
-  // are served too; a read touching them asks the source first, without this drive's lock.
+  // watchdog. With a swing source set, the swing sensor and hook load registers
+  // (swing_sensor_registers()) are served too; a read touching them asks the source first, without
+  // this drive's lock.
   std::uint8_t read_registers(double t, std::uint16_t address, std::uint16_t count,
                               std::vector<std::uint16_t>& out);
   std::uint8_t write_registers(double t, std::uint16_t address,
@@ -69,9 +70,10 @@ class DriveModel {
   void set_motion_tap(MotionTap tap);
   struct SwingReading {
     bool ok = false;
-    double rope_rad = 0;  // this trolley's rope from the vertical
-    double tilt_rad = 0;  // the payload's tilt theta3
-    std::string error;    // why not, when !ok
+    double rope_rad = 0;     // this trolley's rope from the vertical
+    double tilt_rad = 0;     // the payload's tilt theta3
+    double hook_load_n = 0;  // this trolley's crane's hook load (its rope's tension) [N]
+    std::string error;       // why not, when !ok
   };
   // Called without this drive's lock, so the source may advance both drives to `t` first.
   using SwingSource = std::function<SwingReading(double t)>;

@@ -43,7 +43,7 @@ struct RegisterBlock {
 //   0 control word, 1 status word, 2-3 target position int32 um, 4-5 target velocity int32 um/s,
 //   6-7 actual position int32 um, 8-9 actual velocity int32 um/s, 10 fault code,
 //   11 communication-loss timeout ms. A simulated drive with a crane behind it also serves the
-//   swing sensors at 12-15 (swing_sensor_registers below).
+//   swing sensors at 12-15 and the hook load at 16-17 (swing_sensor_registers below).
 struct RegisterMap {
   RegisterField control_word{0, 16, false, WordOrder::HighFirst, 1.0};
   RegisterField status_word{1, 16, false, WordOrder::HighFirst, 1.0};
@@ -73,20 +73,26 @@ struct RegisterMap {
   std::vector<std::string> problems(const std::string& prefix = "registers") const;
 };
 
-// The swing sensors a simulated drive serves while a simulated crane stands behind it
+// The sensors a simulated drive serves while a simulated crane stands behind it
 // (SimulatedCrane; exception 02 otherwise), in `m`'s 32-bit word order (that of
 // actual_position):
 //   12-13 this trolley's rope angle from the vertical, int32 urad (unit 1: theta1, unit 2:
-//   theta2), 14-15 the payload tilt theta3, int32 urad.
-// A drives file reads them (or a real inclinometer anywhere else) through a drive's "sensor".
+//   theta2), 14-15 the payload tilt theta3, int32 urad, 16-17 this crane's hook load (its
+//   rope's tension, unit 1: T1, unit 2: T2), int32 in 0.1 N.
+// A drives file reads them (or a real inclinometer or load cell anywhere else) through a
+// drive's "sensor" and "hook_load".
 struct SwingSensorRegisters {
   RegisterField rope_angle;
   RegisterField payload_tilt;
+  RegisterField hook_load;
 };
 SwingSensorRegisters swing_sensor_registers(const RegisterMap& m);
 inline constexpr std::uint16_t kSwingAngleRegister = 12;
 inline constexpr std::uint16_t kPayloadTiltRegister = 14;
 inline constexpr double kSwingSensorScale = 1e-6;  // rad per count
+inline constexpr std::uint16_t kHookLoadRegister = 16;
+// N per count: 0.1 N resolves a 5 kN hook load to 20 ppm, and int32 reaches 214 MN.
+inline constexpr double kHookLoadScale = 0.1;
 
 // Smallest set of contiguous register blocks (each <= `max_block` registers) covering `fields`,
 // so the client reads status, positions and fault code with as few requests as the map allows.

@@ -16,9 +16,9 @@
 
 // The crane behind two simulated drives: the core's payload model driven by the trolleys'
 // *actual* motion as the drive models integrate it (so a stall, a lag or a quick stop swings
-// the load as it would), and the swing sensors each drive serves from it (registers 12-15,
-// see swing_sensor_registers). The plant may differ from the operator's config, as a real
-// crane does.
+// the load as it would), and the swing sensors and hook loads each drive serves from it
+// (registers 12-17, see swing_sensor_registers). The plant may differ from the operator's
+// config, as a real crane does.
 namespace dualcrane::drivers {
 
 // What the simulated crane really is, and what its sensors add.
@@ -54,7 +54,7 @@ class SimulatedCrane {
   // plant has failed (error()), or has not started (a drive never had a time).
   PlantState state(double t);
   // What trolley `drive`'s sensors (0 or 1) read at `t`: its rope angle and the tilt, bias and
-  // noise added (one noise draw each).
+  // noise added (one noise draw each), and its crane's hook load as the plant has it.
   DriveModel::SwingReading read_sensors(int drive, double t);
 
   const SimPlant& plant() const { return plant_; }
