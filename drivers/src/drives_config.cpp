@@ -115,24 +115,32 @@ const char* word_order_name(WordOrder w) {
   return w == WordOrder::HighFirst ? "high_first" : "low_first";
 }
 
-void read_field(Obj& parent, const std::string& key, RegisterField& f) {
-  Obj o(parent.raw(key), parent.at(key));
+void read_word_order(Obj& o, WordOrder& out) {
+  if (!o.has("word_order")) return;
+  std::string w;
+  o.string("word_order", w);
+  if (w == "high_first")
+    out = WordOrder::HighFirst;
+  else if (w == "low_first")
+    out = WordOrder::LowFirst;
+  else
+    fail_text(o.at("word_order"), w, "\"high_first\" or \"low_first\"");
+}
+
+// Address, width, signedness and word order of a register field (scale is the caller's).
+void read_field_layout(Obj& o, RegisterField& f) {
   o.integer("address", f.address, 0, 65535);
   o.integer("width", f.width, 16, 32);
   if (f.width != 16 && f.width != 32) {
     detail::fail_range(o.at("width"), f.width, "16 or 32");
   }
   o.boolean("signed", f.is_signed);
-  if (o.has("word_order")) {
-    std::string w;
-    o.string("word_order", w);
-    if (w == "high_first")
-      f.word_order = WordOrder::HighFirst;
-    else if (w == "low_first")
-      f.word_order = WordOrder::LowFirst;
-    else
-      fail_text(o.at("word_order"), w, "\"high_first\" or \"low_first\"");
-  }
+  read_word_order(o, f.word_order);
+}
+
+void read_field(Obj& parent, const std::string& key, RegisterField& f) {
+  Obj o(parent.raw(key), parent.at(key));
+  read_field_layout(o, f);
   if (o.has("scale")) {
     const json& v = o.raw("scale");
     if (!v.is_number()) throw InputError(o.at("scale"), o.at("scale") + " must be a number");
@@ -233,6 +241,28 @@ void read_sensor(Obj& d, DriveConfig& c) {
   c.sensor = s;
 }
 
+void read_hook_load(Obj& d, DriveConfig& c) {
+  if (!d.has("hook_load")) return;
+  Obj o(d.raw("hook_load"), d.at("hook_load"));
+  HookLoadSensor h;
+  h.field.word_order = c.registers.actual_position.word_order;
+  if (o.has("unit_id")) {
+    std::uint8_t unit = 0;
+    o.integer("unit_id", unit, 0, 255);
+    h.unit_id = unit;
+  }
+  if (!o.has("address")) {
+    throw InputError(o.at("address"), o.at("address") +
+                                          " is required: the holding register of the hook load "
+                                          "(the simulator's is " +
+                                          std::to_string(kHookLoadRegister) + ")");
+  }
+  read_field_layout(o, h.field);
+  o.number("scale", h.field.scale, ranges::kHookLoadScaleN);
+  o.finish();
+  c.hook_load = h;
+}
+
 DriveConfig read_drive(const json& j, int i) {
   DriveConfig c;
   c.name = "trolley" + std::to_string(i + 1);
@@ -289,6 +319,7 @@ DriveConfig read_drive(const json& j, int i) {
   read_registers(d, c.registers);
   read_sim(d, c.sim);
   read_sensor(d, c);
+  read_hook_load(d, c);
   d.finish();
   return c;
 }
@@ -326,7 +357,51 @@ BusUse bus_use(const DriveConfig& d) {
     u.write_regs += b.count;
   u.read_blocks = m.feedback_blocks();
   if (d.sensor) u.read_blocks.push_back({d.sensor->register_address, 2});
+  if (d.hook_load)
+    u.read_blocks.push_back({d.hook_load->field.address, d.hook_load->field.registers()});
   return u;
+}
+
+// The hook load's register against everything else read from its unit: a load cell that shares
+// a register with the position or the angle would report one of them as a load.
+std::vector<ConfigIssue> hook_load_problems(const DriveConfig& d, const std::string& p) {
+  std::vector<ConfigIssue> out;
+  const RegisterField& h = d.hook_load->field;
+  const std::string me = p + ".hook_load";
+  if (h.width != 16 && h.width != 32) {
+    out.push_back({me + ".width", out_of_range_text(me + ".width", h.width, "", "16 or 32")});
+    return out;
+  }
+  const unsigned h0 = h.address, h1 = h0 + h.registers();
+  if (h1 > 0x10000u) {
+    out.push_back(
+        {me + ".address", out_of_range_text(me + ".address", h.address, "",
+                                            "an address whose " + std::to_string(h.registers()) +
+                                                " registers end at 65535")});
+    return out;
+  }
+  const auto overlap = [&](const std::string& other, unsigned a0, unsigned a1) {
+    if (!(h0 < a1 && a0 < h1)) return;
+    out.push_back({me + ".address", me + " (register " + std::to_string(h0) + ") overlaps " +
+                                        other + " (register " + std::to_string(a0) +
+                                        "): a hook load needs registers of its own"});
+  };
+  if (d.hook_load_unit() == d.unit_id) {
+    for (const auto& [name, f] : d.registers.fields())
+      overlap(p + ".registers." + name, f.address, unsigned{f.address} + f.registers());
+  }
+  if (d.sensor && d.sensor_unit() == d.hook_load_unit()) {
+    const RegisterField s = d.sensor_field();
+    overlap(p + ".sensor", s.address, unsigned{s.address} + s.registers());
+  }
+  // A simulated drive serves only its own crane's load: another unit is nowhere to be read.
+  if (d.transport == Transport::Sim && d.hook_load->unit_id && *d.hook_load->unit_id != d.unit_id) {
+    out.push_back(
+        {me + ".unit_id", out_of_range_text(me + ".unit_id", *d.hook_load->unit_id, "",
+                                            "the drive's own unit_id " + std::to_string(d.unit_id) +
+                                                " for transport \"sim\"")});
+  }
+  return out;
 }
 
 }  // namespace
@@ -450,6 +525,11 @@ std::string to_json_text(const DrivesConfig& c) {
       if (d.sensor->unit_id) sj["unit_id"] = *d.sensor->unit_id;
       o["sensor"] = sj;
     }
+    if (d.hook_load) {
+      json hj = field_json(d.hook_load->field);
+      if (d.hook_load->unit_id) hj["unit_id"] = *d.hook_load->unit_id;
+      o["hook_load"] = hj;
+    }
     if (d.transport == Transport::Sim) {
       const auto& s = d.sim;
       o["sim"] = {{"initial_position_m", s.initial_position_m},
@@ -561,6 +641,9 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
                                        "the drive's own unit_id " + std::to_string(d.unit_id) +
                                            " for transport \"sim\"")});
     }
+    if (d.hook_load) {
+      for (auto& issue : hook_load_problems(d, p)) out.push_back(std::move(issue));
+    }
     if (d.transport == Transport::Rtu) {
       const double need = rtu_bus_time_per_cycle_ms(c, i);
       if (need > c.cycle_period_ms) {
@@ -568,7 +651,7 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
               ">= " + number_text(std::ceil(need * 10) / 10, "ms") + ": the RTU bus " +
                   d.serial.device + " at " + std::to_string(d.serial.format.baud) +
                   " baud needs that long for one setpoint write, one feedback read and (where "
-                  "configured) one swing sensor read per drive");
+                  "configured) one swing sensor and one hook load read per drive");
       }
     }
   }
@@ -642,6 +725,7 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
     check(p + "limits.max_acceleration_m_s2", l.max_acceleration_m_s2, rg::kMaxAccelerationMS2);
     check(p + "limits.tracking_error_limit_m", l.tracking_error_limit_m, rg::kTrackingErrorLimitM);
     if (l.jog_speed_m_s) check(p + "limits.jog_speed_m_s", *l.jog_speed_m_s, rg::kJogSpeedMS);
+    if (d.hook_load) check(p + "hook_load.scale", d.hook_load->field.scale, rg::kHookLoadScaleN);
     if (d.transport == Transport::Sim) {
       const SimDriveParams& s = d.sim;
       check(p + "sim.initial_position_m", s.initial_position_m, rg::kSimPositionM);

@@ -289,6 +289,112 @@ TEST(DrivesConfigSensor, SensorReadsAreInTheRtuBudget) {
   EXPECT_LT(with, c.cycle_period_ms);
 }
 
+// ---- hook load registers -----------------------------------------------------------------
+
+TEST(DrivesConfigHookLoad, ParsesWithDefaultsAndRoundTrips) {
+  const auto c = parse_drives_config(R"({ "drives": [
+           { "transport": "tcp", "unit_id": 3, "hook_load": { "address": 16 },
+             "registers": { "actual_position": { "address": 6, "word_order": "low_first" } } },
+           { "transport": "tcp", "unit_id": 4,
+             "hook_load": { "unit_id": 9, "address": "0x30", "width": 16, "signed": false,
+                            "scale": 10 } } ] })");
+  ASSERT_TRUE(c.drives[0].hook_load && c.drives[1].hook_load);
+  const auto& a = c.drives[0].hook_load->field;
+  EXPECT_EQ(c.drives[0].hook_load_unit(), 3);  // the drive's own unit
+  EXPECT_EQ(a.address, kHookLoadRegister);
+  EXPECT_EQ(a.width, 32u);
+  EXPECT_TRUE(a.is_signed);
+  EXPECT_EQ(a.scale, kHookLoadScale);
+  // The word order defaults to the drive's own (that of actual_position).
+  EXPECT_EQ(a.word_order, WordOrder::LowFirst);
+  const auto& b = c.drives[1].hook_load->field;
+  EXPECT_EQ(c.drives[1].hook_load_unit(), 9);  // a load cell of its own
+  EXPECT_EQ(b.address, 0x30);
+  EXPECT_EQ(b.width, 16u);
+  EXPECT_FALSE(b.is_signed);
+  EXPECT_EQ(b.scale, 10);
+  const auto back = parse_drives_config(to_json_text(c));
+  EXPECT_EQ(to_json_text(back), to_json_text(c));
+  ASSERT_TRUE(back.drives[1].hook_load && back.drives[1].hook_load->unit_id);
+  EXPECT_EQ(*back.drives[1].hook_load->unit_id, 9);
+  EXPECT_EQ(back.drives[0].hook_load->field.word_order, WordOrder::LowFirst);
+  const auto plain = parse_drives_config(kMinimal);
+  EXPECT_FALSE(plain.drives[0].hook_load);
+  EXPECT_EQ(to_json_text(plain).find("hook_load"), std::string::npos);
+}
+
+TEST(DrivesConfigHookLoad, BadValuesNameFieldValueAndRange) {
+  const auto range = ranges::kHookLoadScaleN.text();
+  expect_error(with_drive0(R"("hook_load": { "address": 16, "scale": 0 })"),
+               "drives[0].hook_load.scale", {"drives[0].hook_load.scale = 0", range});
+  expect_error(with_drive0(R"("hook_load": { "address": 16, "scale": 2e4 })"),
+               "drives[0].hook_load.scale", {"20000", range});
+  expect_error(with_drive0(R"("hook_load": { "address": 70000 })"), "drives[0].hook_load.address",
+               {"70000", "65535"});
+  expect_error(with_drive0(R"("hook_load": { "address": 16, "width": 24 })"),
+               "drives[0].hook_load.width", {"24", "16 or 32"});
+  expect_error(with_drive0(R"("hook_load": { "scale": 0.1 })"), "drives[0].hook_load.address",
+               {"required", "16"});
+  expect_error(with_drive0(R"("hook_load": { "address": 16, "adress": 16 })"),
+               "drives[0].hook_load.adress", {"unknown key"});
+  expect_error(with_drive0(R"("hook_load": { "address": 65535 })"), "drives[0].hook_load.address",
+               {"65535", "end at 65535"});
+  // A simulated drive serves its own crane's load only.
+  expect_error(with_drive0(R"("hook_load": { "address": 16, "unit_id": 5 })"),
+               "drives[0].hook_load.unit_id", {"5", "own unit_id 1"});
+}
+
+// A hook load on a register the drive maps already, or on the swing sensor's, would report a
+// position or an angle as a load: refused, naming both fields.
+TEST(DrivesConfigHookLoad, OverlapsWithMappedRegistersAreRefusedNamingBoth) {
+  expect_error(
+      with_drive0(R"("hook_load": { "address": 7 })"), "drives[0].hook_load.address",
+      {"drives[0].hook_load (register 7)", "drives[0].registers.actual_position (register 6)"});
+  expect_error(with_drive0(R"("sensor": { "register": 12 }, "hook_load": { "address": 13 })"),
+               "drives[0].hook_load.address",
+               {"drives[0].hook_load (register 13)", "drives[0].sensor (register 12)"});
+  // On a unit of its own the same address is another device's register.
+  const auto c = parse_drives_config(R"({ "drives": [
+      { "transport": "tcp", "unit_id": 1, "hook_load": { "address": 6, "unit_id": 8 } },
+      { "transport": "tcp", "unit_id": 2 } ] })");
+  EXPECT_EQ(c.drives[0].hook_load_unit(), 8);
+  // validate() finds the same in a config built in code.
+  DrivesConfig code = default_sim_config();
+  code.drives[1].hook_load = HookLoadSensor{};
+  code.drives[1].hook_load->field.address = 10;  // the fault code
+  const auto issues = validate(code);
+  ASSERT_FALSE(issues.empty());
+  EXPECT_EQ(issues.front().field, "drives[1].hook_load.address");
+  EXPECT_NE(issues.front().message.find("drives[1].registers.fault_code (register 10)"),
+            std::string::npos)
+      << issues.front().message;
+  code.drives[1].hook_load->field.address = kHookLoadRegister;
+  code.drives[1].hook_load->field.scale = -1;
+  const auto bad_scale = validate(code);
+  ASSERT_FALSE(bad_scale.empty());
+  EXPECT_EQ(bad_scale.front().field, "drives[1].hook_load.scale");
+  code.drives[1].hook_load->field.scale = kHookLoadScale;
+  EXPECT_TRUE(validate(code).empty());
+}
+
+// The hook load read shares the bus too: the shipped RTU file (50 ms cycle, swing sensors on
+// both drives) has no room left for it, and says so.
+TEST(DrivesConfigHookLoad, HookLoadReadsAreInTheRtuBudget) {
+  auto c = load_drives_config(std::string(DUALCRANE_DRIVES_DIR) + "/drivesim-rtu.json");
+  ASSERT_FALSE(c.drives[0].hook_load);
+  const double without = rtu_bus_time_per_cycle_ms(c, 0);
+  for (auto& d : c.drives) d.hook_load = HookLoadSensor{};
+  const double with = rtu_bus_time_per_cycle_ms(c, 0);
+  // As the swing sensor's: two reads of 2 registers at 115200 baud 8E1, one per drive.
+  EXPECT_GT(with - without, 2 * (17 * 11 / 115.2 + 2 * 1.75));
+  ASSERT_GT(with, c.cycle_period_ms);
+  const auto issues = validate(c);
+  ASSERT_FALSE(issues.empty());
+  EXPECT_EQ(issues.front().field, "cycle_period_ms");
+  EXPECT_NE(issues.front().message.find("one hook load read"), std::string::npos)
+      << issues.front().message;
+}
+
 // One check however the config was made: a config built in code (as the studio's Drives tab
 // builds one) is refused by validate() exactly where the file reader refuses the same values;
 // the tab once let 50 m/s and an 8 m spacing limit through to the controller.

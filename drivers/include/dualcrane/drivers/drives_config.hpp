@@ -52,6 +52,17 @@ struct SwingSensor {
   double scale = kSwingSensorScale;  // rad per count
 };
 
+// Where the controller reads this trolley's crane's hook load [N] (a load cell at the hook or
+// in the hoist rope, or the hoist drive's own measurement; the simulator serves its rope's
+// tension at register 16 of each unit): any 16- or 32-bit register, read every cycle after the
+// feedback, logged and, for a plan whose crane is rated, held to rated load x derating.
+struct HookLoadSensor {
+  std::optional<std::uint8_t> unit_id;  // nullopt = the drive's own unit
+  // Engineering value = raw * scale [N per count]; the reader's default word order is that of
+  // the drive's actual_position.
+  RegisterField field{kHookLoadRegister, 32, true, WordOrder::HighFirst, kHookLoadScale};
+};
+
 struct DriveConfig {
   std::string name;  // "trolley1" by default; used in messages and the log
   Transport transport = Transport::Sim;
@@ -65,11 +76,15 @@ struct DriveConfig {
   // Written to the drive's watchdog register at arm: the drive quick-stops itself when no write
   // arrives for this long (the controller process dying must not leave a trolley running).
   double comm_loss_timeout_ms = 200;
-  SimDriveParams sim;                 // transport "sim": the simulated trolley and its faults
-  std::optional<SwingSensor> sensor;  // none: the swing is not measured
+  SimDriveParams sim;                       // transport "sim": the simulated trolley and its faults
+  std::optional<SwingSensor> sensor;        // none: the swing is not measured
+  std::optional<HookLoadSensor> hook_load;  // none: the hook load is predicted, not measured
 
   std::uint8_t sensor_unit() const {
     return sensor && sensor->unit_id ? *sensor->unit_id : unit_id;
+  }
+  std::uint8_t hook_load_unit() const {
+    return hook_load && hook_load->unit_id ? *hook_load->unit_id : unit_id;
   }
   // The sensor as a register field (requires `sensor`).
   RegisterField sensor_field() const;
@@ -102,7 +117,7 @@ inline constexpr NumberRange kTravelM{-1e4, true, 1e4, true, "m"};  // travel_mi
 inline constexpr NumberRange kMaxSpeedMS{0, false, 20, true, "m/s"};
 inline constexpr NumberRange kMaxAccelerationMS2{0, false, 50, true, "m/s^2"};
 inline constexpr NumberRange kTrackingErrorLimitM{0, false, 5, true, "m"};
-inline constexpr NumberRange kJogSpeedMS{0, false, 20, true, "m/s"};  // also <= max_speed_m_s
+inline constexpr NumberRange kJogSpeedMS{0, false, 20, true, "m/s"};        // also <= max_speed_m_s
 inline constexpr NumberRange kJogHeartbeatMs{10, true, 10000, true, "ms"};  // and >= 2 cycles
 inline constexpr NumberRange kSimPositionM{-1e4, true, 1e4, true, "m"};
 inline constexpr NumberRange kSimSpeedMS{0, false, 100, true, "m/s"};
@@ -110,6 +125,7 @@ inline constexpr NumberRange kSimAccelerationMS2{0, false, 100, true, "m/s^2"};
 inline constexpr NumberRange kSimGainPerS{0, false, 1000, true, "1/s"};
 inline constexpr NumberRange kFaultTimeS{-1, true, 1e6, true, "s"};  // < 0 = never
 inline constexpr NumberRange kReplyDelayMs{0, true, 10000, true, "ms"};
+inline constexpr NumberRange kHookLoadScaleN{0, false, 1e4, true, "N per count"};
 }  // namespace ranges
 inline constexpr double kMaxSwingLimitDeg = ranges::kSwingLimitDeg.hi;
 
@@ -146,6 +162,7 @@ struct DrivesConfig {
 //                   "max_acceleration_m_s2": 0.5, "tracking_error_limit_m": 0.05,
 //                   "jog_speed_m_s": 0.5 },
 //       "sensor": { "unit_id": 1, "register": 12, "scale": 1e-6 },
+//       "hook_load": { "unit_id": 1, "address": 16, "width": 32, "signed": true, "scale": 0.1 },
 //       "registers": { "target_position": { "address": 2, "width": 32, "signed": true,
 //                                           "word_order": "high_first", "scale": 1e-6 } } },
 //     { "name": "trolley2", "transport": "rtu", "device": "/dev/ttyUSB0", "baud": 115200,
@@ -174,8 +191,8 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c);
 void require_valid(const DrivesConfig& c);  // throws InputError for the first issue
 
 // Estimated bus time per cycle for the drives sharing the RTU device of drive `i` (one setpoint
-// write, one feedback read and the swing sensor's read, where configured, per drive per
-// cycle). Zero for other transports.
+// write, one feedback read and the swing sensor's and hook load's reads, where configured, per
+// drive per cycle). Zero for other transports.
 double rtu_bus_time_per_cycle_ms(const DrivesConfig& c, int i);
 
 }  // namespace dualcrane::drivers
