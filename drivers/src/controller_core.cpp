@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "dualcrane/linkage.hpp"
+#include "dualcrane/messages.hpp"
 #include "input_messages.hpp"
 
 namespace dualcrane::drivers {
@@ -236,6 +237,7 @@ Snapshot ControllerCore::snapshot() const {
     o.missed_replies = r.missed;
     o.setpoint_writes = r.setpoint_writes;
     if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
+    if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
     if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
       o.predicted_rest_m = rest_x_[i];
     }
@@ -634,7 +636,9 @@ void ControllerCore::log_failed(double now, const std::string& why) {
 
 void ControllerCore::trigger_stop(double now, StopReason reason, const std::string& why,
                                   int drive) {
-  if (reason == StopReason::OperatorStop) {
+  // The operator's Stop and a hook overload come to a shaped stop while the trolleys move (see
+  // check_hook_load for why an overload must not be a quick stop); every other reason is one.
+  if (reason == StopReason::OperatorStop || reason == StopReason::HookOverload) {
     if (state_ == ControllerState::Decelerating) {
       // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
       if (!shaped_stop_latches_) {
@@ -643,7 +647,8 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const std::stri
         stop_reason_ = reason;
         stop_message_ = why;
       }
-      emit(now, EventKind::Info, drive, "shaped stop continues (" + why + ")");
+      emit(now, reason == StopReason::HookOverload ? EventKind::Stop : EventKind::Info, drive,
+           "shaped stop continues (" + why + ")");
       return;
     }
     const bool moving =
@@ -811,6 +816,7 @@ void ControllerCore::log_row() {
     row.status[i] = d_[i].fb.status_word;
     if (d_[i].have_fb && d_[i].fb.swing_rad)
       row.theta_meas_deg[i] = *d_[i].fb.swing_rad * kDegPerRad;
+    if (d_[i].have_fb) row.hook_load_n[i] = d_[i].fb.hook_load_n;
   }
   // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels).
   const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||
@@ -1351,6 +1357,38 @@ void ControllerCore::supervise(double now, int i) {
                         i);
   }
   check_swing(now, i);
+  check_hook_load(now, i);
+}
+
+// The measured hook load against its crane's limit (the plan's crane: rated load x tandem
+// derating) while the trolleys move. The stop is the shaped one, not the quick stop: with the
+// payload's weight itself within rating, what lifts a hook load above it during a trolley move
+// is the payload's acceleration and swing (the rope carries m (g + a) and the centripetal
+// m l theta'^2 of the swing). A quick stop decelerates at the drives' quick-stop rate, above
+// the plan's, and leaves the load swinging at about a / g rad, which loads the hook further
+// for every swing period that follows; the shaped stop decelerates within the acceleration
+// limit through the shaper and leaves no swing. It ends in a latched quick stop at rest as
+// every stop does, and it is a quick stop at once where it could not end inside the travel
+// limits (begin_shaped_stop) or when any other fault comes meanwhile.
+void ControllerCore::check_hook_load(double now, int i) {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  if (!r.fb.hook_load_n || !plan_ || !plan_->crane) return;
+  const bool moving = (state_ == ControllerState::Running && plan_started_) ||
+                      state_ == ControllerState::Jogging ||
+                      (state_ == ControllerState::Decelerating && !shaped_stop_latches_);
+  if (!moving) return;
+  const CraneRating& rating = plan_->crane->rating;
+  const auto limit = hook_load_limit(rating, i);
+  const double load = *r.fb.hook_load_n;
+  if (!limit || load <= *limit) return;
+  const auto kn = [](double n) { return figure_text(n * 1e-3, 4) + " kN"; };
+  trigger_stop(now, StopReason::HookOverload,
+               name(i) + ": measured hook load " + kn(load) + " exceeds its limit " + kn(*limit) +
+                   " (crane.rated_loads." + std::to_string(i) + " = " +
+                   kn((*rating.rated_loads)[static_cast<std::size_t>(i)]) +
+                   " x crane.tandem_derating = " + figure_text(rating.tandem_derating) + ") by " +
+                   kn(load - *limit),
+               i);
 }
 
 // The swing is the measured rope angle minus where that rope hangs at rest for the trolleys'

@@ -67,6 +67,8 @@ const char* to_string(StopReason r) {
       return "internal";
     case StopReason::JogTimeout:
       return "jog_timeout";
+    case StopReason::HookOverload:
+      return "hook_overload";
   }
   return "?";
 }

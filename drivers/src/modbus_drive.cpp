@@ -33,6 +33,7 @@ class ModbusDrive final : public TrolleyDrive {
       sensor_ = cfg_.sensor_field();
       sensor_in_block_ = join_sensor_to_feedback();
     }
+    if (cfg_.hook_load) hook_ = cfg_.hook_load->field;
     const double ms = cfg_.reply_timeout_ms > 0 ? cfg_.reply_timeout_ms : 16.0;
     timeout_ = std::chrono::milliseconds(static_cast<long long>(std::max(1.0, ms)));
   }
@@ -74,10 +75,12 @@ class ModbusDrive final : public TrolleyDrive {
   void async_read_feedback(FeedbackHandler h) override {
     auto regs = std::make_shared<std::map<unsigned, std::uint16_t>>();
     auto sensor_regs = std::make_shared<std::vector<std::uint16_t>>();
+    auto hook_regs = std::make_shared<std::vector<std::uint16_t>>();
     auto join = std::make_shared<Join>();
     const bool sensor_request = sensor_ && !sensor_in_block_;
-    join->remaining = static_cast<int>(read_blocks_.size()) + (sensor_request ? 1 : 0);
-    join->done = [this, regs, sensor_regs, h = std::move(h)](const DriveResult& r) {
+    join->remaining =
+        static_cast<int>(read_blocks_.size()) + (sensor_request ? 1 : 0) + (hook_ ? 1 : 0);
+    join->done = [this, regs, sensor_regs, hook_regs, h = std::move(h)](const DriveResult& r) {
       if (!r.ok()) return h({r.code, name() + ": " + r.message, r.exception_code}, {});
       const auto& m = cfg_.registers;
       const auto value = [&](const RegisterField& f) {
@@ -110,6 +113,15 @@ class ModbusDrive final : public TrolleyDrive {
         }
         fb.swing_rad = sensor_->decode(sensor_regs->data());
       }
+      if (hook_) {
+        if (hook_regs->size() != hook_->registers()) {
+          return h({DriveErrc::Protocol,
+                    name() + ": hook load reply has " + std::to_string(hook_regs->size()) +
+                        " registers, expected " + std::to_string(hook_->registers())},
+                   {});
+        }
+        fb.hook_load_n = hook_->decode(hook_regs->data());
+      }
       h({}, fb);
     };
     for (const auto& b : read_blocks_) {
@@ -132,6 +144,15 @@ class ModbusDrive final : public TrolleyDrive {
       link_->async_request(cfg_.sensor_unit(), req, timeout_,
                            [sensor_regs, join](const DriveResult& r, const modbus::Response& resp) {
                              if (r.ok()) *sensor_regs = resp.registers;
+                             join->part(r);
+                           });
+    }
+    // Likewise the hook load, on its own request: a load cell is often a unit of its own.
+    if (hook_) {
+      modbus::Request req{Function::ReadHoldingRegisters, hook_->address, hook_->registers(), {}};
+      link_->async_request(cfg_.hook_load_unit(), req, timeout_,
+                           [hook_regs, join](const DriveResult& r, const modbus::Response& resp) {
+                             if (r.ok()) *hook_regs = resp.registers;
                              join->part(r);
                            });
     }
@@ -214,6 +235,7 @@ class ModbusDrive final : public TrolleyDrive {
   std::vector<RegisterBlock> read_blocks_;
   std::optional<RegisterField> sensor_;
   bool sensor_in_block_ = false;  // read with the feedback (join_sensor_to_feedback)
+  std::optional<RegisterField> hook_;
   std::chrono::milliseconds timeout_{16};
 };
 

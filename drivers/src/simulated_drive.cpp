@@ -118,9 +118,10 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
     });
   }
   auto m = model_;
-  std::optional<RegisterField> sensor;
+  std::optional<RegisterField> sensor, hook;
   if (cfg_.sensor) sensor = cfg_.sensor_field();
-  reply([m, sensor, name = name(), h = std::move(h)](bool apply) mutable {
+  if (cfg_.hook_load) hook = cfg_.hook_load->field;
+  reply([m, sensor, hook, name = name(), h = std::move(h)](bool apply) mutable {
     DriveFeedback fb;
     std::optional<DriveResult> failed;
     if (apply) {
@@ -146,6 +147,21 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
                           ex};
         } else {
           fb.swing_rad = sensor->decode(regs.data());
+        }
+      }
+      if (hook && !failed) {
+        std::vector<std::uint16_t> regs;
+        if (const auto ex = m->read_registers(now, hook->address, hook->registers(), regs)) {
+          failed =
+              DriveResult{DriveErrc::Exception,
+                          name + ": hook load: " +
+                              detail::exception_message(ex, {modbus::Function::ReadHoldingRegisters,
+                                                             hook->address,
+                                                             hook->registers(),
+                                                             {}}),
+                          ex};
+        } else {
+          fb.hook_load_n = hook->decode(regs.data());
         }
       }
     }

@@ -30,7 +30,7 @@ class CoreRig {
   }
 
   // A crane behind both drive models (as DriveFactory puts one behind sim drives); drives with
-  // a "sensor" in cfg then read its angle with every feedback read.
+  // a "sensor" (a "hook_load") in cfg then read its angle (its load) with every feedback read.
   std::shared_ptr<SimulatedCrane> bind_crane(const SimPlant& plant = {}) {
     crane = SimulatedCrane::bind(plant, models[0], models[1]);
     return crane;
@@ -234,8 +234,14 @@ class CoreRig {
           break;
         case RequestKind::Read: {
           const auto s = m.status(now);
-          r.feedback = {s.status_word,       s.state, s.fault_code, s.position_m, s.velocity_m_s,
-                        s.target_position_m, {}};
+          r.feedback = {s.status_word,
+                        s.state,
+                        s.fault_code,
+                        s.position_m,
+                        s.velocity_m_s,
+                        s.target_position_m,
+                        {},
+                        {}};
           if (cfg.drives[i].sensor) {
             // As SimulatedDrive reads it: through the model's registers.
             const auto f = cfg.drives[i].sensor_field();
@@ -246,6 +252,16 @@ class CoreRig {
               r.feedback = {};
             } else {
               r.feedback.swing_rad = f.decode(regs.data());
+            }
+          }
+          if (cfg.drives[i].hook_load && r.result.ok()) {
+            const auto& f = cfg.drives[i].hook_load->field;
+            std::vector<std::uint16_t> regs;
+            if (const auto ex = m.read_registers(now, f.address, f.registers(), regs)) {
+              r.result = {DriveErrc::Exception, cfg.drives[i].name + ": hook load exception", ex};
+              r.feedback = {};
+            } else {
+              r.feedback.hook_load_n = f.decode(regs.data());
             }
           }
           break;

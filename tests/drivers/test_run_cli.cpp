@@ -856,10 +856,13 @@ namespace {
 
 // The last two cells of a run log line: the measured rope angles (the events cell before them
 // may hold commas of its own).
+// The two angle cells: the last but the two hook-load cells (the events cell may hold commas).
 std::pair<std::string, std::string> theta_cells(const std::string& line) {
-  const auto b = line.rfind(',');
+  auto end = line.size();
+  for (int k = 0; k < 2; ++k) end = line.rfind(',', end - 1);
+  const auto b = line.rfind(',', end - 1);
   const auto a = line.rfind(',', b - 1);
-  return {line.substr(a + 1, b - a - 1), line.substr(b + 1)};
+  return {line.substr(a + 1, b - a - 1), line.substr(b + 1, end - b - 1)};
 }
 
 }  // namespace

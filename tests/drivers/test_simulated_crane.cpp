@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <numeric>
 
@@ -13,6 +14,7 @@
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/linkage.hpp"
 #include "dualcrane/periods.hpp"
+#include "dualcrane/shaper.hpp"
 
 namespace dualcrane::drivers {
 namespace {
@@ -185,7 +187,24 @@ TEST(SimulatedCrane, WithoutACraneTheSwingRegistersAreUnmapped) {
   std::vector<std::uint16_t> regs;
   EXPECT_EQ(m.read_registers(0, 12, 2, regs), 0x02);
   EXPECT_EQ(m.read_registers(0, 14, 2, regs), 0x02);
+  EXPECT_EQ(m.read_registers(0, kHookLoadRegister, 2, regs), 0x02);
   EXPECT_EQ(m.read_registers(0, 1, 10, regs), 0);
+}
+
+// Hanging still, the two ropes share the weight: 2 T cos(theta_eq) = m g, the ropes at
+// +-theta_eq from the vertical (asin((D - 2a) / 2l) = 11.54 deg at 6 m): 5001 N each.
+TEST(SimulatedCrane, TheHookLoadRegistersServeEachRopesTension) {
+  auto p = make_pair();
+  const CraneParams c = paper_crane_at(6.0);
+  const double eq = Linkage::equilibrium(c).theta1;
+  const double expected = c.payload_mass * c.gravity / (2 * std::cos(eq));
+  const RegisterField f{kHookLoadRegister, 32, true, WordOrder::HighFirst, kHookLoadScale};
+  for (const auto& m : p.m) {
+    std::vector<std::uint16_t> regs;
+    ASSERT_EQ(m->read_registers(1.0, kHookLoadRegister, 2, regs), 0);
+    EXPECT_NEAR(f.decode(regs.data()), expected, kHookLoadScale);
+  }
+  EXPECT_NEAR(expected, 5001, 1);
 }
 
 TEST(SimulatedCrane, ACraneThatCannotHangThereAnswersDeviceFailure) {
@@ -291,6 +310,153 @@ TEST(SimulatedCrane, AFailedSensorReadIsAMissedReply) {
   rig.run_for(0.2);
   EXPECT_GE(rig.snapshot().drives[1].missed_replies, cfg.missed_reply_cycles);
   EXPECT_FALSE(rig.wait(rig.arm()).ok);
+}
+
+// ---- the hook loads the drives measure --------------------------------------------------
+
+DrivesConfig hook_load_config() {
+  auto c = sensor_config();
+  for (auto& d : c.drives) d.hook_load = HookLoadSensor{};
+  return c;
+}
+
+// The prediction at `t` [s into the plan], linear between its samples.
+double predicted_at(const HookLoadSeries& s, int crane, double t) {
+  const auto& ts = s.t_s;
+  const auto& v = s.load[static_cast<std::size_t>(crane)];
+  const auto it = std::upper_bound(ts.begin(), ts.end(), t);
+  if (it == ts.begin()) return v.front();
+  if (it == ts.end()) return v.back();
+  const auto k = static_cast<std::size_t>(it - ts.begin());
+  const double f = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
+  return v[k - 1] + f * (v[k] - v[k - 1]);
+}
+
+// What the simulated crane serves as each crane's hook load is the rope tension the model
+// predicts for the plan: the same quantity, from the trolleys' actual motion instead of the
+// commanded one. The two differ by the drives' lag behind their setpoints and by when in the
+// cycle the reading is taken, so the bound is the prediction's fastest change times that lag.
+TEST(SimulatedCrane, TheMeasuredHookLoadFollowsThePrediction) {
+  const auto cfg = hook_load_config();
+  CoreRig rig(cfg);
+  rig.bind_crane();
+  rig.connect_and_arm();
+  const MotionPlan plan = rig.tandem(2.0, 1.0, 1.0);
+  const HookLoadSeries pred = predict_plan_hook_loads(plan);
+  const auto s = rig.run(plan);
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(s->completed) << s->stop_message;
+  ASSERT_GT(rig.rows.size(), 100u);
+  // The lag: the drive's position loop (time constant 1 / gain; the velocity feed-forward
+  // leaves it far less in practice) plus one cycle between the plan's instant and the read.
+  const double lag_s = 1.0 / cfg.drives[0].sim.position_gain_per_s + cfg.cycle_period_s();
+  for (int c = 0; c < 2; ++c) {
+    const auto& v = pred.load[static_cast<std::size_t>(c)];
+    double rate = 0, dynamic = 0;
+    for (std::size_t k = 1; k < v.size(); ++k) {
+      rate = std::max(rate, std::fabs(v[k] - v[k - 1]) / (pred.t_s[k] - pred.t_s[k - 1]));
+      dynamic = std::max(dynamic, std::fabs(v[k] - v.front()));
+    }
+    // The register's resolution on top (half a count).
+    const double tolerance = rate * lag_s + 0.5 * kHookLoadScale;
+    // The move does load the hooks: a test that could not tell a still load from this one
+    // would prove nothing.
+    ASSERT_GT(dynamic, 3 * tolerance) << "crane " << c + 1;
+    double worst = 0;
+    for (const auto& r : rig.rows) {
+      ASSERT_TRUE(r.hook_load_n[static_cast<std::size_t>(c)]) << "cycle " << r.cycle;
+      worst = std::max(worst, std::fabs(*r.hook_load_n[static_cast<std::size_t>(c)] -
+                                        predicted_at(pred, c, r.t_s)));
+    }
+    EXPECT_LT(worst, tolerance) << "crane " << c + 1;
+    std::printf(
+        "crane %d: measured vs predicted hook load, max error %.2f N of %.2f N allowed "
+        "(dynamic part %.1f N, static %.1f N)\n",
+        c + 1, worst, tolerance, dynamic, v.front());
+  }
+  ASSERT_TRUE(rig.snapshot().drives[1].hook_load_n);
+  // Without hook_load registers nothing is read and the cells stay empty.
+  CoreRig plain(sensor_config());
+  plain.bind_crane();
+  plain.connect_and_arm();
+  ASSERT_TRUE(plain.run(plain.tandem()));
+  ASSERT_FALSE(plain.rows.empty());
+  EXPECT_FALSE(plain.rows.front().hook_load_n[0]);
+  EXPECT_FALSE(plain.snapshot().drives[0].hook_load_n);
+}
+
+// The payload on the hooks is heavier than the plan's crane says (1300 kg against 1000 kg):
+// the plan passes its predicted check, the measured load does not. Held still, the trolleys
+// are not stopped for it; once they move, it is a shaped stop of both, latched.
+TEST(SimulatedCrane, AMeasuredHookLoadOverRatingStopsBothShapedAndLatches) {
+  SimPlant heavy;
+  heavy.crane.payload_mass = 1300;
+  CoreRig rig(hook_load_config());
+  rig.bind_crane(heavy);
+  rig.connect_and_arm();
+  const double x1 = rig.status(0).position_m, x2 = rig.status(1).position_m;
+  CraneParams planned = paper_crane_at(x2 - x1);
+  // A gentle move (0.2 m/s^2): its dynamic part stays well below the extra 30 % of weight.
+  MotionPlan probe = make_tandem_plan(test::trapezoid(1.0, 0.5, 0.2), x1, x2 - x1, planned);
+  const HookLoadSeries pred = predict_plan_hook_loads(probe);
+  const double peak = *std::max_element(pred.load[0].begin(), pred.load[0].end());
+  // Rated 5 % above the planned peak (derated): the plan is allowed; the heavier load's static
+  // 1.3 x m g share is above that limit.
+  const double limit = 1.05 * peak;
+  ASSERT_GT(1.3 * pred.load[0].front(), limit);
+  planned.rating.rated_loads = std::array<double, 2>{limit / 0.8, limit / 0.8};
+  planned.rating.tandem_derating = 0.8;
+  const MotionPlan plan = make_tandem_plan(test::trapezoid(1.0, 0.5, 0.2), x1, x2 - x1, planned);
+  ASSERT_TRUE(check_plan(rig.cfg, plan).empty());
+  rig.run_for(0.5);
+  ASSERT_TRUE(rig.snapshot().drives[0].hook_load_n);
+  EXPECT_GT(*rig.snapshot().drives[0].hook_load_n, limit);
+  EXPECT_EQ(rig.snapshot().state, ControllerState::Armed) << rig.snapshot().stop_message;
+  const auto s = rig.run(plan);
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(s->completed);
+  EXPECT_EQ(s->stop_reason, StopReason::HookOverload) << s->stop_message;
+  EXPECT_EQ(std::string(to_string(s->stop_reason)), "hook_overload");
+  for (const char* f : {"trolley1: measured hook load", "exceeds its limit", "crane.rated_loads.0",
+                        "crane.tandem_derating = 0.8"}) {
+    EXPECT_NE(s->stop_message.find(f), std::string::npos) << f << " in " << s->stop_message;
+  }
+  EXPECT_TRUE(rig.has_event("shaped stop of both trolleys (hook_overload)"));
+  EXPECT_TRUE(rig.has_event("both trolleys at rest after the shaped stop"));
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NE(rig.status(i).state, State::OperationEnabled);
+    EXPECT_TRUE(rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t);
+  }
+  EXPECT_TRUE(rig.snapshot().stop_latched);
+  EXPECT_FALSE(rig.wait(rig.arm()).ok);
+}
+
+// Why the overload is the shaped stop: from the same instant of the same move, the quick stop
+// leaves the payload swinging and the hooks loaded above what the shaped stop leaves.
+TEST(SimulatedCrane, AShapedStopLoadsTheHooksLessThanAQuickStop) {
+  const auto peak_after_stop = [](StopReason reason) {
+    CoreRig rig(hook_load_config());
+    rig.bind_crane();
+    rig.core->set_shaper(
+        design_shaper(ShaperType::ZV, compute_periods(paper_crane_at(6.0)).linearized_s));
+    rig.connect_and_arm();
+    rig.start(rig.tandem(4.0, 1.5, 1.0));
+    rig.run_for(2.0);  // cruising
+    EXPECT_EQ(rig.snapshot().state, ControllerState::Running);
+    rig.stop(reason, "test");
+    // The drives are polled on after the stop: the hook load as the payload swings on.
+    double peak = 0;
+    for (int k = 0; k < 800; ++k) {
+      rig.run_for(0.01);
+      if (const auto n = rig.snapshot().drives[0].hook_load_n) peak = std::max(peak, *n);
+    }
+    EXPECT_EQ(rig.snapshot().state, ControllerState::Stopped);
+    return peak;
+  };
+  const double shaped = peak_after_stop(StopReason::OperatorStop);
+  const double quick = peak_after_stop(StopReason::Internal);
+  std::printf("peak hook load after the stop: shaped %.1f N, quick %.1f N\n", shaped, quick);
+  EXPECT_LT(shaped, quick);
 }
 
 }  // namespace

@@ -64,11 +64,14 @@ enum class StopReason {
   SwingLimit,      // a measured swing beyond swing_limit_deg
   Internal,
   JogTimeout,  // no jog command within jog_heartbeat_ms: shaped stop to rest, not latched
+  // A measured hook load above its crane's rated load x tandem derating (the plan's crane)
+  // while the trolleys move: shaped stop to rest, latched.
+  HookOverload,
 };
 // Stable identifiers for JSON and logs: "none", "operator_stop", "estop", "drive_fault",
 // "drive_state_lost", "reply_timeout", "link_lost", "tracking_error", "spacing_error",
 // "stop_timeout", "settle_timeout", "log_failed", "foreign_master", "swing_limit", "internal",
-// "jog_timeout".
+// "jog_timeout", "hook_overload".
 const char* to_string(StopReason r);
 
 // What an operator (GUI or CLI) can ask of the controller.
@@ -101,6 +104,8 @@ struct DriveSnapshot {
   // The rope angle from the vertical its swing sensor read last [deg]; none without a sensor
   // (or before its first reading).
   std::optional<double> theta_meas_deg;
+  // This crane's hook load its hook_load register read last [N]; none without one configured.
+  std::optional<double> hook_load_n;
   // Where this trolley's setpoint comes to rest [m] while jogging or decelerating (the shaped
   // stop's end, or a jog's should its command go to 0 now): exact for the ramp and shaper.
   std::optional<double> predicted_rest_m;

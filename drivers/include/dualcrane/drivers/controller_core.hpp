@@ -24,8 +24,9 @@
 //                      └ drive in fault / quick   └ stop, fault, link loss, log failure,
 //                        stop active on connect     foreign master (also from Arming)
 //
-// Jogs and the operator's shaped stop (every other stop above stays the immediate quick stop,
-// also from these two states, and also when it comes during a shaped stop):
+// Jogs and the operator's shaped stop (a measured hook overload takes the operator Stop's
+// arrows; every other stop above stays the immediate quick stop, also from these two states,
+// and also when it comes during a shaped stop):
 //
 //   Armed ──jog(c ≠ 0)──▶ Jogging ──c = 0, shaped output at rest──▶ Armed (no latch)
 //     ▲                    │    │ no jog() for jog_heartbeat_ms while c ≠ 0
@@ -43,8 +44,9 @@
 //
 // Each cycle (tick) the core asks for, per drive: at most one setpoint write (Armed, Running,
 // Jogging, Decelerating), at most one control-word step (Arming, disarm, fault reset, quick
-// stop repeats), and one feedback read. A control step is taken only on feedback read after the previous step, so
-// the enable sequence can be cancelled between any two steps and nothing moves after a stop.
+// stop repeats), and one feedback read. A control step is taken only on feedback read after the
+// previous step, so the enable sequence can be cancelled between any two steps and nothing moves
+// after a stop.
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -192,6 +194,7 @@ class ControllerCore {
   void on_failure(double now, int i, RequestKind kind, const DriveResult& r);
   void supervise(double now, int i);
   void check_swing(double now, int i);
+  void check_hook_load(double now, int i);
   void after_both_read(double now);
   void check_completed(double now);
   void trigger_stop(double now, StopReason reason, const std::string& why, int drive);

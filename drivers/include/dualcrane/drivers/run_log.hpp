@@ -23,6 +23,8 @@ struct LogRow {
   std::string events;  // "; "-separated, quotes escaped
   // Measured rope angles from the vertical [deg], an empty cell when there was no reading.
   std::array<std::optional<double>, 2> theta_meas_deg{};
+  // Measured hook loads of crane 1, crane 2 [N], an empty cell without a hook_load register.
+  std::array<std::optional<double>, 2> hook_load_n{};
 };
 
 class RunLog {

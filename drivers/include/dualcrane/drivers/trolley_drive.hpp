@@ -47,6 +47,8 @@ struct DriveFeedback {
   std::optional<double> target_position_m;
   // The rope's angle from the vertical [rad], when the drive has a swing sensor configured.
   std::optional<double> swing_rad;
+  // This crane's hook load [N], when the drive has a hook_load register configured.
+  std::optional<double> hook_load_n;
 };
 
 using DoneHandler = std::function<void(const DriveResult&)>;
@@ -81,7 +83,8 @@ class TrolleyDrive {
   // The drive's communication-loss watchdog [s]; completes Ok at once when the map has none.
   virtual void async_write_comm_timeout(double timeout_s, DoneHandler h) = 0;
   // Status word (decoded), fault code, actual position and velocity; then, when the drive has a
-  // swing sensor, its angle (a failed sensor read fails the whole feedback read).
+  // swing sensor, its angle, and with a hook_load register, the hook load (a failed sensor or
+  // hook load read fails the whole feedback read).
   virtual void async_read_feedback(FeedbackHandler h) = 0;
 
   // Composed operations on top of the primitives.
