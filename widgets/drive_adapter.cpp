@@ -126,6 +126,7 @@ class DriveAdapter::Observer : public ControllerObserver {
       d.spacing_error_m = snap.spacing_error_m;
       for (std::size_t i = 0; i < 2; ++i) {
         if (snap.drives[i].theta_meas_deg) d.theta_meas_deg[i] = *snap.drives[i].theta_meas_deg;
+        if (snap.drives[i].hook_load_n) d.hook_load_n[i] = *snap.drives[i].hook_load_n;
       }
       s_->samples.push_back(d);
     }

@@ -28,6 +28,9 @@ struct DriveSample {
   // What each trolley's swing sensor read [deg]; NaN without a sensor or a reading.
   std::array<double, 2> theta_meas_deg{std::numeric_limits<double>::quiet_NaN(),
                                        std::numeric_limits<double>::quiet_NaN()};
+  // Each crane's hook load its hook_load register read [N]; NaN without one or a reading.
+  std::array<double, 2> hook_load_n{std::numeric_limits<double>::quiet_NaN(),
+                                    std::numeric_limits<double>::quiet_NaN()};
 };
 
 // The bridge from the drive layer (its own Asio thread) to Qt's GUI thread. The controller

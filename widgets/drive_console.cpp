@@ -109,11 +109,12 @@ QString fromStd(const std::string& s) {
   return QString::fromStdString(s);
 }
 
-// The built-in simulated drives carry swing sensors (as the shipped sim.json does), so moves
-// on them record the swing and the calibration can run.
+// The built-in simulated drives carry swing sensors and hook loads (as the shipped sim.json
+// does), so moves on them record the swing and the hook loads, and the calibration can run.
 DrivesConfig with_sensors(DrivesConfig c) {
   for (auto& d : c.drives) {
     if (d.transport == Transport::Sim && !d.sensor) d.sensor = SwingSensor{};
+    if (d.transport == Transport::Sim && !d.hook_load) d.hook_load = HookLoadSensor{};
   }
   return c;
 }

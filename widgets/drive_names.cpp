@@ -93,6 +93,8 @@ QString stop_reason_name(StopReason r) {
       return QCoreApplication::translate("dualcrane::DriveNames", "swing limit");
     case StopReason::Internal:
       return QCoreApplication::translate("dualcrane::DriveNames", "internal");
+    case StopReason::HookOverload:
+      return QCoreApplication::translate("dualcrane::DriveNames", "hook overload");
     case StopReason::JogTimeout:
       break;  // likewise
   }

@@ -230,6 +230,8 @@ void MainWindow::buildCentral() {
   animation_ = new AnimationView(tabs_);
   robustness_ = new RobustnessPanel;
   drives_ = new DriveConsole;
+  // The hook loads the drives measure go on the plot of the predicted ones, beside them.
+  connect(drives_->adapter(), &DriveAdapter::samples, tension_plot_, &TensionPlot::addMeasured);
   // Forms this wide would set the whole window's minimum width; scrolled, they cannot.
   auto scrolled = [this](QWidget* w) {
     auto* area = new QScrollArea(tabs_);

@@ -2,11 +2,14 @@
 #include "tension_plot.hpp"
 
 #include <QEvent>
+#include <algorithm>
+#include <cmath>
 
 #include "display_names.hpp"
 #include "dualcrane/hook_loads.hpp"
 #include "plot_style.hpp"
 #include "run_series.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -28,8 +31,30 @@ TensionPlot::TensionPlot(QWidget* parent) : StackedPlot(2, parent) {
     QCPGraph* over = addCurve(r, pen(theme::kError, 2.0), r == 0);
     over->setLineStyle(QCPGraph::lsNone);
     over->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCrossCircle, 11));
+    // What the drives' hook_load registers read in the latest run.
+    addCurve(r, pen(theme::kMarker, 2.0, theme::kMeasuredStyle), r == 0);
   }
   retranslate();
+}
+
+void TensionPlot::addMeasured(const QVector<DriveSample>& batch) {
+  bool added = false;
+  for (const DriveSample& d : batch) {
+    if (!std::isfinite(d.hook_load_n[0]) && !std::isfinite(d.hook_load_n[1])) continue;
+    if (d.t_s < measured_t_) {
+      for (int row = 0; row < 2; ++row) curve(row, kMeasuredCurve)->data()->clear();
+    }
+    measured_t_ = d.t_s;
+    for (int row = 0; row < 2; ++row) {
+      const double n = d.hook_load_n[static_cast<std::size_t>(row)];
+      if (std::isfinite(n)) curve(row, kMeasuredCurve)->addData(d.t_s, n * kKiloNewton);
+    }
+    added = true;
+  }
+  if (!added) return;
+  // A jog, or a move that outlasts the preview, widens the time axis.
+  fit(std::max(preview_end_, measured_t_));
+  replot(rpQueuedReplot);
 }
 
 void TensionPlot::showPreview(const PreviewResult& r) {
@@ -79,7 +104,8 @@ void TensionPlot::showPreview(const PreviewResult& r) {
   }
   slack_ = r.shaped.sim.metrics.slack_rope || r.unshaped.sim.metrics.slack_rope;
   retranslate();
-  fit(end);
+  preview_end_ = end;
+  fit(std::max(end, measured_t_));
 }
 
 void TensionPlot::retranslate() {
@@ -92,6 +118,7 @@ void TensionPlot::retranslate() {
   curve(0, 2)->setName(tr("Static load"));
   curve(0, 3)->setName(tr("Limit: rating × derating"));
   curve(0, 4)->setName(tr("Above the limit (worst)"));
+  curve(0, kMeasuredCurve)->setName(tr("Measured by the drives"));
   setRowLabel(0, tr("T1 [kN]"));
   setRowLabel(1, tr("T2 [kN]"));
   setXLabel(tr("Time t [s]"));

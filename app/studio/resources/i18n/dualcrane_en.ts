@@ -1317,6 +1317,10 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>hook overload</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Both trolleys</source>
             <translation type="unfinished" />
         </message>
@@ -2694,6 +2698,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>Static load</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Measured by the drives</source>
             <translation type="unfinished" />
         </message>
         <message>

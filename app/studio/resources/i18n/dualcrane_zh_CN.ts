@@ -1364,6 +1364,10 @@
             <translation>摆角限值</translation>
         </message>
         <message>
+            <source>hook overload</source>
+            <translation>吊钩超载</translation>
+        </message>
+        <message>
             <source>Both trolleys</source>
             <translation>两台小车</translation>
         </message>
@@ -2844,6 +2848,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Above the limit (worst)</source>
             <translation>超限（最严重处）</translation>
+        </message>
+        <message>
+            <source>Measured by the drives</source>
+            <translation>驱动器实测</translation>
         </message>
         <message>
             <source>Hook loads — ⚠ a rope goes slack (tension ≤ 0)</source>
