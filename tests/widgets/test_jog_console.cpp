@@ -8,6 +8,7 @@
 #include <QSignalSpy>
 #include <QtTest>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include "drive_adapter.hpp"
@@ -16,6 +17,7 @@
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drive_model.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
+#include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
 #include "jog_panel.hpp"
 #include "target_panel.hpp"
@@ -246,6 +248,68 @@ class TestJogConsole : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Running, kTimeoutMs);
     QTRY_VERIFY_WITH_TIMEOUT(state(dc) == ControllerState::Armed && bothAtRest(dc), kTimeoutMs);
     QVERIFY(std::abs(model(dc, 0).position_m - (x1 - 1.0)) < 2e-3);
+  }
+
+  // A quick stop while cruising leaves the load swinging (the paper's crane, 10 m ropes); once
+  // reset and armed, the Settle button plans from trolley 1's readings while standing and its
+  // move cancels the swing: what the sensor then measures over a full period is at least five
+  // times smaller, as `dualcrane run --settle` achieves on dualcrane-drivesim. Waits on the
+  // adapter's signals only.
+  void settleButtonCancelsTheSwingAStopLeft() {
+    DriveConsole dc;
+    setPlan(dc, shortMove());
+    DriveAdapter* a = dc.adapter();
+    QSignalSpy snap(a, &DriveAdapter::stateChanged);
+    const auto until = [&](const std::function<bool()>& done) {
+      while (!done()) {
+        if (!snap.wait(kTimeoutMs)) return false;
+      }
+      return true;
+    };
+    QVERIFY(connectAndArm(dc));
+    dc.startMove();
+    // Cruising at 0.5 m/s: the quick stop (3 m/s^2) throws the load into a swing of about
+    // v omega / g = 2.8 deg.
+    QVERIFY(until([&] { return std::abs(a->snapshot().drives[0].actual_velocity_m_s) > 0.45; }));
+    dc.emergencyStop();
+    QVERIFY(until([&] { return state(dc) == ControllerState::Stopped; }));
+    dc.faultReset();
+    QVERIFY(until([&] { return state(dc) == ControllerState::Connected && dc.canArm(); }));
+    dc.arm();
+    QVERIFY(until([&] { return state(dc) == ControllerState::Armed; }));
+    TargetPanel* t = dc.targetPanel();
+    // Readings over the 1.5 swing periods the fit takes, standing (stopped, reset, armed).
+    const double period = compute_periods(dc.currentPlan()->crane.value()).linearized_s;
+    const double cycle = a->drivesConfig().cycle_period_s();
+    QVERIFY(until([&] {
+      return static_cast<double>(t->readings()) * cycle >= 1.5 * period &&
+             t->settlePlan().has_value();
+    }));
+    QVERIFY(t->settleButton()->isEnabled());
+    const double before = t->settlePlan()->swing.amplitude_deg;
+    QVERIFY2(before > 1.0, qPrintable(QStringLiteral("swing %1 deg").arg(before)));
+    QSignalSpy finished(a, &DriveAdapter::moveFinished);
+    QTest::mouseClick(t->settleButton(), Qt::LeftButton);
+    QVERIFY2(finished.wait(kTimeoutMs), qPrintable(dc.logText()));
+    const auto summary = finished.front().front().value<drivers::RunSummary>();
+    QVERIFY2(summary.completed, summary.stop_message.c_str());
+    QVERIFY(dc.logText().contains(QStringLiteral("Settle: measured swing")));
+    // Standing again: trolley 1's readings over one full swing period.
+    const auto from = a->snapshot().total_cycles;
+    double lo = 1e300, hi = -1e300;
+    QVERIFY(until([&] {
+      const auto& s = a->snapshot();
+      if (s.drives[0].theta_meas_deg) {
+        lo = std::min(lo, *s.drives[0].theta_meas_deg);
+        hi = std::max(hi, *s.drives[0].theta_meas_deg);
+      }
+      return static_cast<double>(s.total_cycles - from) * cycle > period;
+    }));
+    const double after = (hi - lo) / 2;
+    qInfo("settle in the studio: measured %.3f deg, residual %.3f deg over one period, ratio %.1f",
+          before, after, before / after);
+    QVERIFY2(before >= 5 * after,
+             qPrintable(QStringLiteral("%1 deg before, %2 deg after").arg(before).arg(after)));
   }
 
   void plansCarryTheCrane() {
