@@ -81,6 +81,8 @@ namespace {
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "both trolleys at rest after the shaped stop ({0}): quick stop, latched"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "jog at rest, holding at {0}"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "{0}: measured hook load {1} exceeds its limit {2} (crane.rated_loads.{3} = {4} x crane.tandem_derating = {5}) by {6}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "crane {0}: predicted hook load {1} at t = {2} exceeds its limit {3}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "jog acceleration held to {0} (the drives allow {1}): at {1}, {2}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "no jog: {0} with the payload hanging still"),
@@ -174,6 +176,7 @@ namespace {
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "swing_limit"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "internal"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "jog_timeout"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "hook_overload"),
     // ... for controller states (to_string(ControllerState))
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "disconnected"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "connecting"),

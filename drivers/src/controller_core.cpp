@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "dualcrane/linkage.hpp"
+#include "dualcrane/messages.hpp"
 #include "input_messages.hpp"
 
 namespace dualcrane::drivers {
@@ -239,6 +240,7 @@ Snapshot ControllerCore::snapshot() const {
     o.missed_replies = r.missed;
     o.setpoint_writes = r.setpoint_writes;
     if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
+    if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
     if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
       o.predicted_rest_m = rest_x_[i];
     }
@@ -661,7 +663,9 @@ void ControllerCore::log_failed(double now, const std::string& why) {
 // ---- stopping ------------------------------------------------------------------------------
 
 void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why, int drive) {
-  if (reason == StopReason::OperatorStop) {
+  // The operator's Stop and a hook overload come to a shaped stop while the trolleys move (see
+  // check_hook_load for why an overload must not be a quick stop); every other reason is one.
+  if (reason == StopReason::OperatorStop || reason == StopReason::HookOverload) {
     if (state_ == ControllerState::Decelerating) {
       // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
       if (!shaped_stop_latches_) {
@@ -670,7 +674,8 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
         stop_reason_ = reason;
         stop_text_ = why;
       }
-      emit(now, EventKind::Info, drive, Text(texts::kShapedStopContinues, {why}));
+      emit(now, reason == StopReason::HookOverload ? EventKind::Stop : EventKind::Info, drive,
+           Text(texts::kShapedStopContinues, {why}));
       return;
     }
     const bool moving =
@@ -834,6 +839,7 @@ void ControllerCore::log_row() {
     row.status[i] = d_[i].fb.status_word;
     if (d_[i].have_fb && d_[i].fb.swing_rad)
       row.theta_meas_deg[i] = *d_[i].fb.swing_rad * kDegPerRad;
+    if (d_[i].have_fb) row.hook_load_n[i] = d_[i].fb.hook_load_n;
   }
   // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels).
   const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||
@@ -1370,6 +1376,45 @@ void ControllerCore::supervise(double now, int i) {
         i);
   }
   check_swing(now, i);
+  check_hook_load(now, i);
+}
+
+// The measured hook load against its crane's limit (the plan's crane: rated load x tandem
+// derating) while the trolleys move. The stop is the shaped one, not the quick stop: with the
+// payload's weight itself within rating, what lifts a hook load above it during a trolley move
+// is the payload's acceleration and swing (the rope carries m (g + a) and the centripetal
+// m l theta'^2 of the swing). A quick stop decelerates at the drives' quick-stop rate, above
+// the plan's, and leaves the load swinging at about a / g rad, which loads the hook further
+// for every swing period that follows; the shaped stop decelerates within the acceleration
+// limit through the shaper and leaves no swing. It ends in a latched quick stop at rest as
+// every stop does, and it is a quick stop at once where it could not end inside the travel
+// limits (begin_shaped_stop) or when any other fault comes meanwhile.
+// The crane the swing and hook-load limits are measured against: a move's plan carries it; a
+// jog has no plan, so set_crane's (without one, the last plan's, if any).
+const std::optional<CraneParams>& ControllerCore::supervised_crane() const {
+  static const std::optional<CraneParams> none;
+  const std::optional<CraneParams>& planned = plan_ ? plan_->crane : none;
+  return (jog_run_ && jog_crane_) || !planned ? jog_crane_ : planned;
+}
+
+void ControllerCore::check_hook_load(double now, int i) {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  const std::optional<CraneParams>& crane = supervised_crane();
+  if (!r.fb.hook_load_n || !crane) return;
+  const bool moving = (state_ == ControllerState::Running && plan_started_) ||
+                      state_ == ControllerState::Jogging ||
+                      (state_ == ControllerState::Decelerating && !shaped_stop_latches_);
+  if (!moving) return;
+  const CraneRating& rating = crane->rating;
+  const auto limit = hook_load_limit(rating, i);
+  const double load = *r.fb.hook_load_n;
+  if (!limit || load <= *limit) return;
+  const auto kn = [](double n) { return figure_text(n * 1e-3, 4) + " kN"; };
+  trigger_stop(now, StopReason::HookOverload,
+               Text(texts::kHookOverload, {who(i), kn(load), kn(*limit), std::to_string(i),
+                                           kn((*rating.rated_loads)[static_cast<std::size_t>(i)]),
+                                           figure_text(rating.tandem_derating), kn(load - *limit)}),
+               i);
 }
 
 // The swing is the measured rope angle minus where that rope hangs at rest for the trolleys'
@@ -1377,11 +1422,7 @@ void ControllerCore::supervise(double now, int i) {
 // tandem lift at a wide spacing is not mistaken for a swinging one.
 void ControllerCore::check_swing(double now, int i) {
   const auto& r = d_[static_cast<std::size_t>(i)];
-  // A jog has no plan: its crane is set_crane's (without one, the last plan's, if any).
-  const std::optional<CraneParams> none;
-  const std::optional<CraneParams>& planned = plan_ ? plan_->crane : none;
-  const std::optional<CraneParams>& crane =
-      (jog_run_ && jog_crane_) || !planned ? jog_crane_ : planned;
+  const std::optional<CraneParams>& crane = supervised_crane();
   if (!cfg_.swing_limit_deg || !r.fb.swing_rad || !crane) return;
   if (!d_[0].have_fb || !d_[1].have_fb) return;
   CraneParams p = *crane;

@@ -1305,6 +1305,10 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>hook overload</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Both trolleys</source>
             <translation type="unfinished" />
         </message>
@@ -1673,6 +1677,10 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>{0}: measured hook load {1} exceeds its limit {2} (crane.rated_loads.{3} = {4} x crane.tandem_derating = {5}) by {6}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>crane {0}: predicted hook load {1} at t = {2} exceeds its limit {3}</source>
             <translation type="unfinished" />
         </message>
@@ -1946,6 +1954,10 @@
         </message>
         <message>
             <source>jog_timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>hook_overload</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -3328,6 +3340,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>Static load</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Measured by the drives</source>
             <translation type="unfinished" />
         </message>
         <message>

@@ -1352,6 +1352,10 @@
             <translation>摆角限值</translation>
         </message>
         <message>
+            <source>hook overload</source>
+            <translation>吊钩超载</translation>
+        </message>
+        <message>
             <source>Both trolleys</source>
             <translation>两台小车</translation>
         </message>
@@ -1720,6 +1724,10 @@
             <translation>点动结束，静止保持在 {0}</translation>
         </message>
         <message>
+            <source>{0}: measured hook load {1} exceeds its limit {2} (crane.rated_loads.{3} = {4} x crane.tandem_derating = {5}) by {6}</source>
+            <translation>{0}：实测吊钩载荷 {1} 超过其限值 {2}（crane.rated_loads.{3} = {4} × crane.tandem_derating = {5}），超出 {6}</translation>
+        </message>
+        <message>
             <source>crane {0}: predicted hook load {1} at t = {2} exceeds its limit {3}</source>
             <translation>起重机 {0}：预测吊钩载荷 {1}（t = {2}）超过其限值 {3}</translation>
         </message>
@@ -1994,6 +2002,10 @@
         <message>
             <source>jog_timeout</source>
             <translation>点动超时</translation>
+        </message>
+        <message>
+            <source>hook_overload</source>
+            <translation>吊钩超载</translation>
         </message>
         <message>
             <source>connecting</source>
@@ -3477,6 +3489,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Above the limit (worst)</source>
             <translation>超限（最严重处）</translation>
+        </message>
+        <message>
+            <source>Measured by the drives</source>
+            <translation>驱动器实测</translation>
         </message>
         <message>
             <source>Hook loads — ⚠ a rope goes slack (tension ≤ 0)</source>

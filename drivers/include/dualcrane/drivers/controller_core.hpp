@@ -24,8 +24,9 @@
 //                      └ drive in fault / quick   └ stop, fault, link loss, log failure,
 //                        stop active on connect     foreign master (also from Arming)
 //
-// Jogs and the operator's shaped stop (every other stop above stays the immediate quick stop,
-// also from these two states, and also when it comes during a shaped stop):
+// Jogs and the operator's shaped stop (a measured hook overload takes the operator Stop's
+// arrows; every other stop above stays the immediate quick stop, also from these two states,
+// and also when it comes during a shaped stop):
 //
 //   Armed ──jog(c ≠ 0)──▶ Jogging ──c = 0, shaped output at rest──▶ Armed (no latch)
 //     ▲                    │    │ no jog() for jog_heartbeat_ms while c ≠ 0
@@ -202,6 +203,7 @@ class ControllerCore {
   void on_failure(double now, int i, RequestKind kind, const DriveResult& r);
   void supervise(double now, int i);
   void check_swing(double now, int i);
+  void check_hook_load(double now, int i);
   void after_both_read(double now);
   void check_completed(double now);
   void trigger_stop(double now, StopReason reason, const Text& why, int drive);
@@ -222,6 +224,7 @@ class ControllerCore {
   void jog_at_rest(double now);
   void build_shapers();
   void build_ramps();
+  const std::optional<CraneParams>& supervised_crane() const;
   Text travel_problem(const std::array<double, 2>& rest) const;
 
   DrivesConfig cfg_;

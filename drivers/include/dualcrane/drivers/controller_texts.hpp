@@ -119,6 +119,8 @@ enum class ControllerState;
                     "drives[{4}].limits.tracking_error_limit_m = {5}")                          \
   X(kSwingLimit, "{0}: swing {1} (rope at {2}, at rest {3} for x2 - x1 = {4}) exceeds "         \
                  "swing_limit_deg = {5}")                                                       \
+  X(kHookOverload, "{0}: measured hook load {1} exceeds its limit {2} (crane.rated_loads.{3} = "  \
+                   "{4} x crane.tandem_derating = {5}) by {6}")                                 \
   X(kSpacingError, "spacing error (x2 - x1) - (x2_cmd - x1_cmd) = {0} (x2 - x1 = {1}) exceeds " \
                    "spacing_error_limit_m = {2}")                                               \
   X(kSettleTimeout, "the trolleys did not come to rest at their end positions within "          \
