@@ -101,35 +101,35 @@ class AnimationView::Canvas : public QWidget {
 AnimationView::AnimationView(QWidget* parent) : QWidget(parent) {
   canvas_ = new Canvas(this);
 
-  playButton_ = new QToolButton(this);
-  playButton_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  playButton_->setObjectName("playButton");
-  rewindButton_ = new QToolButton(this);
-  rewindButton_->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
+  play_button_ = new QToolButton(this);
+  play_button_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  play_button_->setObjectName("playButton");
+  rewind_button_ = new QToolButton(this);
+  rewind_button_->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName("timeSlider");
-  speedBox_ = new QComboBox(this);
-  speedBox_->setObjectName("speedBox");
-  for (double s : kSpeeds) speedBox_->addItem(QStringLiteral("%1×").arg(s), s);
-  speedBox_->setCurrentIndex(2);
-  overlayBox_ = new QCheckBox(this);
-  overlayBox_->setObjectName("overlayBox");
+  speed_box_ = new QComboBox(this);
+  speed_box_->setObjectName("speedBox");
+  for (double s : kSpeeds) speed_box_->addItem(QStringLiteral("%1×").arg(s), s);
+  speed_box_->setCurrentIndex(2);
+  overlay_box_ = new QCheckBox(this);
+  overlay_box_->setObjectName("overlayBox");
   retranslate();
-  timeLabel_ = new QLabel(this);
-  timeLabel_->setObjectName("timeLabel");
-  timeLabel_->setMinimumWidth(
+  time_label_ = new QLabel(this);
+  time_label_->setObjectName("timeLabel");
+  time_label_->setMinimumWidth(
       fontMetrics().horizontalAdvance(QStringLiteral("000.00 s / 000.00 s")));
-  timeLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  time_label_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
 
   // The time slider has the whole width to itself: beside the buttons, between two docks on a
   // 1366×768 screen, it was left about 30 px.
   auto* bar = new QHBoxLayout;
-  bar->addWidget(playButton_);
-  bar->addWidget(rewindButton_);
+  bar->addWidget(play_button_);
+  bar->addWidget(rewind_button_);
   bar->addStretch(1);
-  bar->addWidget(timeLabel_);
-  bar->addWidget(speedBox_);
-  bar->addWidget(overlayBox_);
+  bar->addWidget(time_label_);
+  bar->addWidget(speed_box_);
+  bar->addWidget(overlay_box_);
   auto* lay = new QVBoxLayout(this);
   lay->setContentsMargins(0, 0, 0, 0);
   lay->addWidget(canvas_, 1);
@@ -141,13 +141,13 @@ AnimationView::AnimationView(QWidget* parent) : QWidget(parent) {
   timer_.setTimerType(Qt::PreciseTimer);
   timer_.setInterval(16);
   connect(&timer_, &QTimer::timeout, this, &AnimationView::onTick);
-  connect(playButton_, &QToolButton::clicked, this, &AnimationView::togglePlay);
-  connect(rewindButton_, &QToolButton::clicked, this, [this] { setTime(0.0); });
+  connect(play_button_, &QToolButton::clicked, this, &AnimationView::togglePlay);
+  connect(rewind_button_, &QToolButton::clicked, this, [this] { setTime(0.0); });
   connect(slider_, &QSlider::valueChanged, this,
           [this](int v) { setTime(static_cast<double>(v) / kSliderStepsPerSecond); });
-  connect(speedBox_, &QComboBox::currentIndexChanged, this,
-          [this](int i) { setSpeed(speedBox_->itemData(i).toDouble()); });
-  connect(overlayBox_, &QCheckBox::toggled, this, [this](bool on) {
+  connect(speed_box_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { setSpeed(speed_box_->itemData(i).toDouble()); });
+  connect(overlay_box_, &QCheckBox::toggled, this, [this](bool on) {
     setArrangement(on ? Arrangement::Overlaid : Arrangement::SideBySide);
   });
 
@@ -255,22 +255,22 @@ void AnimationView::onTick() {
 }
 
 void AnimationView::syncControls() {
-  const QSignalBlocker b1(slider_), b2(speedBox_), b3(overlayBox_);
+  const QSignalBlocker b1(slider_), b2(speed_box_), b3(overlay_box_);
   const double d = duration();
   slider_->setRange(0, static_cast<int>(std::lround(d * kSliderStepsPerSecond)));
   slider_->setSingleStep(kSliderStepsPerSecond / 100);
   slider_->setPageStep(kSliderStepsPerSecond);
   slider_->setValue(static_cast<int>(std::lround(time_ * kSliderStepsPerSecond)));
   slider_->setEnabled(d > 0.0);
-  playButton_->setEnabled(d > 0.0);
-  rewindButton_->setEnabled(d > 0.0);
-  playButton_->setIcon(
+  play_button_->setEnabled(d > 0.0);
+  rewind_button_->setEnabled(d > 0.0);
+  play_button_->setIcon(
       style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-  playButton_->setText(isPlaying() ? tr("Pause") : tr("Play"));
+  play_button_->setText(isPlaying() ? tr("Pause") : tr("Play"));
   const auto it = std::find(kSpeeds.begin(), kSpeeds.end(), speed_);
-  speedBox_->setCurrentIndex(static_cast<int>(it - kSpeeds.begin()));
-  overlayBox_->setChecked(arrangement_ == Arrangement::Overlaid);
-  timeLabel_->setText(QStringLiteral("%1 s / %2 s").arg(time_, 0, 'f', 2).arg(d, 0, 'f', 2));
+  speed_box_->setCurrentIndex(static_cast<int>(it - kSpeeds.begin()));
+  overlay_box_->setChecked(arrangement_ == Arrangement::Overlaid);
+  time_label_->setText(QStringLiteral("%1 s / %2 s").arg(time_, 0, 'f', 2).arg(d, 0, 'f', 2));
 }
 
 AnimationView::Pose AnimationView::poseAt(const Track& tr, double t) const {
@@ -619,16 +619,16 @@ void AnimationView::paintReadout(QPainter& p, const Panel& pn, const std::vector
 }
 
 void AnimationView::retranslate() {
-  rewindButton_->setToolTip(tr("Back to the start"));
-  speedBox_->setToolTip(tr("Playback speed"));
-  overlayBox_->setText(tr("Overlay"));
-  overlayBox_->setToolTip(tr("Draw both runs in one view: shaped solid, unshaped as a ghost"));
+  rewind_button_->setToolTip(tr("Back to the start"));
+  speed_box_->setToolTip(tr("Playback speed"));
+  overlay_box_->setText(tr("Overlay"));
+  overlay_box_->setToolTip(tr("Draw both runs in one view: shaped solid, unshaped as a ghost"));
 }
 
 void AnimationView::changeEvent(QEvent* e) {
   if (e->type() == QEvent::LanguageChange) {
     retranslate();
-    playButton_->setText(isPlaying() ? tr("Pause") : tr("Play"));
+    play_button_->setText(isPlaying() ? tr("Pause") : tr("Play"));
     canvas_->update();  // its own words: the run names, the axis units
   }
   QWidget::changeEvent(e);

@@ -110,12 +110,12 @@ class AnimationView : public QWidget {
   QTimer timer_;
   QElapsedTimer clock_;
   Canvas* canvas_ = nullptr;
-  QToolButton* playButton_ = nullptr;
-  QToolButton* rewindButton_ = nullptr;
+  QToolButton* play_button_ = nullptr;
+  QToolButton* rewind_button_ = nullptr;
   QSlider* slider_ = nullptr;
-  QComboBox* speedBox_ = nullptr;
-  QCheckBox* overlayBox_ = nullptr;
-  QLabel* timeLabel_ = nullptr;
+  QComboBox* speed_box_ = nullptr;
+  QCheckBox* overlay_box_ = nullptr;
+  QLabel* time_label_ = nullptr;
 };
 
 }  // namespace dualcrane

@@ -598,11 +598,11 @@ void DriveAdapter::applySnapshot(const Snapshot& s) {
   const bool stoppedNow =
       s.stop_reason != StopReason::None &&
       (s.state == ControllerState::Stopping || s.state == ControllerState::Stopped);
-  if (stoppedNow && !stopReported_) {
-    stopReported_ = true;
+  if (stoppedNow && !stop_reported_) {
+    stop_reported_ = true;
     emit stopped(s.stop_reason, driver_text(s.stop_text));
   } else if (!stoppedNow) {
-    stopReported_ = false;
+    stop_reported_ = false;
   }
 }
 

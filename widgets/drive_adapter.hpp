@@ -140,16 +140,16 @@ class DriveAdapter : public QObject {
 
   drivers::DrivesConfig cfg_;
   drivers::SimPlant plant_;
-  Shaper shaper_;         // for jogs and operator stops (default unshaped)
+  Shaper shaper_;                     // for jogs and operator stops (default unshaped)
   std::optional<CraneParams> crane_;  // the crane they move (setShaper)
-  bool jog_run_ = false;  // a jog run was opened and has not ended yet
+  bool jog_run_ = false;              // a jog run was opened and has not ended yet
   std::shared_ptr<Shared> shared_;
   std::unique_ptr<drivers::DualDriveController> controller_;
   std::string controller_cfg_;  // to_json_text() of the settings controller_ was built with
   drivers::Snapshot snapshot_;
   bool carry_latch_ = false;  // a latch of a replaced controller, for the next one
   drivers::Text carried_why_;
-  bool stopReported_ = false;
+  bool stop_reported_ = false;
   QString log_dir_;
   QString live_log_;  // the file the controller writes during a move
   QString next_log_;  // where the current move's log is kept when it ends

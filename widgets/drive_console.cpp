@@ -227,8 +227,8 @@ DriveConsole::DriveConsole(QWidget* parent)
     plot_->yAxis2->rescale(true);
     plot_->yAxis->scaleRange(1.08);
     plot_->yAxis2->scaleRange(1.2);
-    swingRect_->axis(QCPAxis::atLeft)->rescale(true);
-    swingRect_->axis(QCPAxis::atLeft)->scaleRange(1.15);
+    swing_rect_->axis(QCPAxis::atLeft)->rescale(true);
+    swing_rect_->axis(QCPAxis::atLeft)->scaleRange(1.15);
     plot_->replot(QCustomPlot::rpQueuedReplot);
   });
 
@@ -252,13 +252,13 @@ DriveConsole::~DriveConsole() = default;
 // The Drives box, top to bottom: each trolley's transport, the limits of both side by side,
 // the pair's own limits, then the drives-file buttons.
 QWidget* DriveConsole::buildSettings() {
-  settingsBox_ = group(QT_TR_NOOP("Drives"));
-  auto* grid = new QGridLayout(settingsBox_);
+  settings_box_ = group(QT_TR_NOOP("Drives"));
+  auto* grid = new QGridLayout(settings_box_);
   int row = 0;
   for (std::size_t i = 0; i < 2; ++i) row = addTransportRows(grid, row, i);
   row = addLimitRows(grid, row);
   addDrivesFileButtons(grid, row);
-  return settingsBox_;
+  return settings_box_;
 }
 
 // Trolley i's transport: its combo and unit id on one row, below them the page of settings
@@ -343,19 +343,19 @@ int DriveConsole::addLimitRows(QGridLayout* grid, int row) {
     }
     ++row;
   }
-  spacingLimit_ = new QDoubleSpinBox(this);
-  setRange(spacingLimit_, ranges::kSpacingErrorLimitM, 3);
-  spacingLimit_->setSingleStep(0.01);
-  spacingLimit_->setSuffix(QStringLiteral(" m"));
+  spacing_limit_ = new QDoubleSpinBox(this);
+  setRange(spacing_limit_, ranges::kSpacingErrorLimitM, 3);
+  spacing_limit_->setSingleStep(0.01);
+  spacing_limit_->setSuffix(QStringLiteral(" m"));
   cycle_ = new QSpinBox(this);
   cycle_->setRange(static_cast<int>(ranges::kCyclePeriodMs.lo),
                    static_cast<int>(ranges::kCyclePeriodMs.hi));
   cycle_->setSuffix(QStringLiteral(" ms"));
   grid->addWidget(label(QT_TR_NOOP("Spacing error limit")), row, 0);
-  grid->addWidget(spacingLimit_, row++, 1);
+  grid->addWidget(spacing_limit_, row++, 1);
   grid->addWidget(label(QT_TR_NOOP("Cycle period")), row, 0);
   grid->addWidget(cycle_, row++, 1);
-  connect(spacingLimit_, &QDoubleSpinBox::valueChanged, this, [this] {
+  connect(spacing_limit_, &QDoubleSpinBox::valueChanged, this, [this] {
     if (!loading_) defaults_ = false;
     settingsEdited();
   });
@@ -370,9 +370,9 @@ void DriveConsole::addDrivesFileButtons(QGridLayout* grid, int row) {
   grid->addWidget(save, row, 2);
   // The shipped examples one click away; a file of one's own from where they are installed,
   // not from whatever folder the studio was started in.
-  loadMenu_ = new QMenu(load);
-  loadMenu_->setObjectName(QStringLiteral("drivesFilesMenu"));
-  load->setMenu(loadMenu_);
+  load_menu_ = new QMenu(load);
+  load_menu_->setObjectName(QStringLiteral("drivesFilesMenu"));
+  load->setMenu(load_menu_);
   rebuildLoadMenu();
   connect(save, &QPushButton::clicked, this, [this] { saveDrivesFileDialog(); });
 }
@@ -400,77 +400,77 @@ QWidget* DriveConsole::buildControls() {
     b->setFocusPolicy(Qt::TabFocus);
     return b;
   };
-  connectButton_ = button(QT_TR_NOOP("Connect"), "connectButton");
-  disconnectButton_ = button(QT_TR_NOOP("Disconnect"), "disconnectButton");
-  armButton_ = button(QT_TR_NOOP("Arm"), "armButton");
-  disarmButton_ = button(QT_TR_NOOP("Disarm"), "disarmButton");
-  startButton_ = button(QT_TR_NOOP("Start move"), "startButton");
-  stopButton_ = button(QT_TR_NOOP("Stop"), "stopButton");
-  resetButton_ = button(QT_TR_NOOP("Fault reset"), "faultResetButton");
-  startButton_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
-  tip(disarmButton_,
+  connect_button_ = button(QT_TR_NOOP("Connect"), "connectButton");
+  disconnect_button_ = button(QT_TR_NOOP("Disconnect"), "disconnectButton");
+  arm_button_ = button(QT_TR_NOOP("Arm"), "armButton");
+  disarm_button_ = button(QT_TR_NOOP("Disarm"), "disarmButton");
+  start_button_ = button(QT_TR_NOOP("Start move"), "startButton");
+  stop_button_ = button(QT_TR_NOOP("Stop"), "stopButton");
+  reset_button_ = button(QT_TR_NOOP("Fault reset"), "faultResetButton");
+  start_button_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
+  tip(disarm_button_,
       QT_TR_NOOP(
           "Both drives back to ready to switch on, without a quick stop (nothing is latched)"));
-  tip(stopButton_,
+  tip(stop_button_,
       QT_TR_NOOP("Stop both trolleys: during a move or a jog a shaped stop to rest (the load "
                  "comes to rest with them), otherwise a quick stop; latches until Fault reset "
                  "when the drives were armed"));
-  tip(resetButton_,
+  tip(reset_button_,
       QT_TR_NOOP(
           "Clears a latched stop: both drives through fault reset, confirmed by their status "
           "words"));
   auto* grid = new QGridLayout;
-  grid->addWidget(connectButton_, 0, 0);
-  grid->addWidget(disconnectButton_, 0, 1);
-  grid->addWidget(resetButton_, 0, 2);
-  grid->addWidget(armButton_, 1, 0);
-  grid->addWidget(disarmButton_, 1, 1);
-  grid->addWidget(startButton_, 2, 0);
-  grid->addWidget(stopButton_, 2, 1);
+  grid->addWidget(connect_button_, 0, 0);
+  grid->addWidget(disconnect_button_, 0, 1);
+  grid->addWidget(reset_button_, 0, 2);
+  grid->addWidget(arm_button_, 1, 0);
+  grid->addWidget(disarm_button_, 1, 1);
+  grid->addWidget(start_button_, 2, 0);
+  grid->addWidget(stop_button_, 2, 1);
   lay->addLayout(grid);
-  readinessLabel_ = new QLabel(this);
-  readinessLabel_->setObjectName("readinessLabel");
-  readinessLabel_->setWordWrap(true);
-  planLabel_ = new QLabel(this);
-  planLabel_->setWordWrap(true);
-  verdictLabel_ = new QLabel(this);
-  verdictLabel_->setObjectName("verdictLabel");
-  verdictLabel_->setWordWrap(true);
-  predictionLabel_ = new QLabel(this);
-  predictionLabel_->setObjectName("predictionLabel");
-  predictionLabel_->setWordWrap(true);
-  violationList_ = new QListWidget(this);
-  violationList_->setObjectName("violationList");
-  violationList_->setWordWrap(true);
-  violationList_->setMaximumHeight(110);
-  violationList_->setStyleSheet(theme::text_style(theme::kError));
-  lay->addWidget(readinessLabel_);
-  lay->addWidget(planLabel_);
-  lay->addWidget(verdictLabel_);
-  lay->addWidget(predictionLabel_);
-  lay->addWidget(violationList_);
-  connect(connectButton_, &QPushButton::clicked, this, &DriveConsole::connectDrives);
-  connect(disconnectButton_, &QPushButton::clicked, this, &DriveConsole::disconnectDrives);
-  connect(armButton_, &QPushButton::clicked, this, &DriveConsole::arm);
-  connect(disarmButton_, &QPushButton::clicked, this, &DriveConsole::disarm);
-  connect(startButton_, &QPushButton::clicked, this, &DriveConsole::startMove);
-  connect(stopButton_, &QPushButton::clicked, this, &DriveConsole::stop);
-  connect(resetButton_, &QPushButton::clicked, this, &DriveConsole::confirmFaultReset);
+  readiness_label_ = new QLabel(this);
+  readiness_label_->setObjectName("readinessLabel");
+  readiness_label_->setWordWrap(true);
+  plan_label_ = new QLabel(this);
+  plan_label_->setWordWrap(true);
+  verdict_label_ = new QLabel(this);
+  verdict_label_->setObjectName("verdictLabel");
+  verdict_label_->setWordWrap(true);
+  prediction_label_ = new QLabel(this);
+  prediction_label_->setObjectName("predictionLabel");
+  prediction_label_->setWordWrap(true);
+  violation_list_ = new QListWidget(this);
+  violation_list_->setObjectName("violationList");
+  violation_list_->setWordWrap(true);
+  violation_list_->setMaximumHeight(110);
+  violation_list_->setStyleSheet(theme::text_style(theme::kError));
+  lay->addWidget(readiness_label_);
+  lay->addWidget(plan_label_);
+  lay->addWidget(verdict_label_);
+  lay->addWidget(prediction_label_);
+  lay->addWidget(violation_list_);
+  connect(connect_button_, &QPushButton::clicked, this, &DriveConsole::connectDrives);
+  connect(disconnect_button_, &QPushButton::clicked, this, &DriveConsole::disconnectDrives);
+  connect(arm_button_, &QPushButton::clicked, this, &DriveConsole::arm);
+  connect(disarm_button_, &QPushButton::clicked, this, &DriveConsole::disarm);
+  connect(start_button_, &QPushButton::clicked, this, &DriveConsole::startMove);
+  connect(stop_button_, &QPushButton::clicked, this, &DriveConsole::stop);
+  connect(reset_button_, &QPushButton::clicked, this, &DriveConsole::confirmFaultReset);
   return box;
 }
 
 QWidget* DriveConsole::buildSimFaults() {
-  simBox_ = group(QT_TR_NOOP("Simulator faults (simulated drives, while connected)"));
-  auto* grid = new QGridLayout(simBox_);
-  faultCode_ = new QSpinBox(this);
-  faultCode_->setDisplayIntegerBase(16);
-  faultCode_->setPrefix(QStringLiteral("0x"));
-  faultCode_->setRange(0, 0xFFFF);
-  faultCode_->setValue(0x2310);
-  tip(faultCode_,
+  sim_box_ = group(QT_TR_NOOP("Simulator faults (simulated drives, while connected)"));
+  auto* grid = new QGridLayout(sim_box_);
+  fault_code_ = new QSpinBox(this);
+  fault_code_->setDisplayIntegerBase(16);
+  fault_code_->setPrefix(QStringLiteral("0x"));
+  fault_code_->setRange(0, 0xFFFF);
+  fault_code_->setValue(0x2310);
+  tip(fault_code_,
       QT_TR_NOOP("CiA 402 error code the drive reports (0x2310 continuous over-current)"));
   grid->addWidget(label(QT_TR_NOOP("Fault code")), 0, 0);
-  grid->addWidget(faultCode_, 0, 1, 1, 2);
+  grid->addWidget(fault_code_, 0, 1, 1, 2);
   const char* const actions[3] = {QT_TR_NOOP("Inject fault"), QT_TR_NOOP("Drop link"),
                                   QT_TR_NOOP("Stall")};
   for (int a = 0; a < 3; ++a) {
@@ -485,7 +485,7 @@ QWidget* DriveConsole::buildSimFaults() {
       });
     }
   }
-  return simBox_;
+  return sim_box_;
 }
 
 QWidget* DriveConsole::buildStatus() {
@@ -496,19 +496,19 @@ QWidget* DriveConsole::buildStatus() {
   auto* cbox = group(QT_TR_NOOP("Controller"));
   auto* cv = new QVBoxLayout(cbox);
   cv->setSpacing(2);
-  controllerLabel_ = new QLabel(this);
-  controllerLabel_->setObjectName("controllerLabel");
-  controllerLabel_->setWordWrap(true);
-  stopLabel_ = new QLabel(this);
-  stopLabel_->setObjectName("stopReasonLabel");
-  stopLabel_->setWordWrap(true);
-  stopLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  lateLabel_ = new QLabel(this);
-  lateLabel_->setObjectName("lateCycleLabel");
-  lateLabel_->setWordWrap(true);
-  cv->addWidget(controllerLabel_);
-  cv->addWidget(stopLabel_);
-  cv->addWidget(lateLabel_);
+  controller_label_ = new QLabel(this);
+  controller_label_->setObjectName("controllerLabel");
+  controller_label_->setWordWrap(true);
+  stop_label_ = new QLabel(this);
+  stop_label_->setObjectName("stopReasonLabel");
+  stop_label_->setWordWrap(true);
+  stop_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  late_label_ = new QLabel(this);
+  late_label_->setObjectName("lateCycleLabel");
+  late_label_->setWordWrap(true);
+  cv->addWidget(controller_label_);
+  cv->addWidget(stop_label_);
+  cv->addWidget(late_label_);
   cv->addStretch(1);
   lay->addWidget(cbox, 4);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -548,22 +548,22 @@ void DriveConsole::setupPlot() {
   sp->setPen(QPen(theme::kSpacingError, 1.5));
   // Below the positions, on the same time axis: trolley 1's rope swing, the preview's
   // prediction and what its sensor measures (drives with a sensor only).
-  swingRect_ = new QCPAxisRect(plot_);
-  plot_->plotLayout()->addElement(1, 0, swingRect_);
-  swingRect_->setRangeDrag(Qt::Horizontal);
+  swing_rect_ = new QCPAxisRect(plot_);
+  plot_->plotLayout()->addElement(1, 0, swing_rect_);
+  swing_rect_->setRangeDrag(Qt::Horizontal);
   connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged),
-          swingRect_->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
+          swing_rect_->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
   QCPGraph* pred =
-      plot_->addGraph(swingRect_->axis(QCPAxis::atBottom), swingRect_->axis(QCPAxis::atLeft));
+      plot_->addGraph(swing_rect_->axis(QCPAxis::atBottom), swing_rect_->axis(QCPAxis::atLeft));
   pred->setPen(QPen(theme::kTrolley1, 1.5, theme::kPredictionStyle));
   QCPGraph* meas =
-      plot_->addGraph(swingRect_->axis(QCPAxis::atBottom), swingRect_->axis(QCPAxis::atLeft));
+      plot_->addGraph(swing_rect_->axis(QCPAxis::atBottom), swing_rect_->axis(QCPAxis::atLeft));
   meas->setPen(QPen(theme::kMarker, 2, theme::kMeasuredStyle));
   auto* margins = new QCPMarginGroup(plot_);
   plot_->axisRect()->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
-  swingRect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
-  swingRect_->axis(QCPAxis::atRight)->setVisible(true);
-  swingRect_->axis(QCPAxis::atRight)->setTickLabels(false);
+  swing_rect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+  swing_rect_->axis(QCPAxis::atRight)->setVisible(true);
+  swing_rect_->axis(QCPAxis::atRight)->setTickLabels(false);
   plot_->yAxis2->setVisible(true);
   plot_->legend->setVisible(true);
   QFont lf = font();
@@ -599,7 +599,7 @@ void DriveConsole::retranslatePlot() {
   plot_->yAxis2->setLabel(tr("spacing error [mm]"));
   plot_->graph(predictedSwingGraph())->setName(tr("θ1 predicted"));
   plot_->graph(measuredSwingGraph())->setName(tr("θ1 measured"));
-  swingRect_->axis(QCPAxis::atLeft)->setLabel(tr("θ1 swing [deg]"));
+  swing_rect_->axis(QCPAxis::atLeft)->setLabel(tr("θ1 swing [deg]"));
   if (views_) {
     views_->setTabText(0, tr("Live plot"));
     views_->setTabText(1, tr("Calibrate"));
@@ -689,15 +689,15 @@ bool DriveConsole::loadDrivesFile(const QString& path) {
 }
 
 void DriveConsole::rebuildLoadMenu() {
-  loadMenu_->clear();
+  load_menu_->clear();
   for (const Preset& p : builtin_drives_files()) {
-    QAction* a = loadMenu_->addAction(p.title);
+    QAction* a = load_menu_->addAction(p.title);
     a->setData(p.path);
     const QString path = p.path;
     connect(a, &QAction::triggered, this, [this, path] { loadDrivesFile(path); });
   }
-  loadMenu_->addSeparator();
-  QAction* other = loadMenu_->addAction(tr("&Other drives file…"));
+  load_menu_->addSeparator();
+  QAction* other = load_menu_->addAction(tr("&Other drives file…"));
   other->setObjectName(QStringLiteral("otherDrivesFile"));
   connect(other, &QAction::triggered, this, [this] {
     const QString path = open_file_name(this, tr("Load drives file"), drives_files_folder(),
@@ -739,7 +739,7 @@ void DriveConsole::loadIntoUi(const DrivesConfig& cfg) {
     DriveLimits l = d.limits;
     for (std::size_t k = 0; k < 5; ++k) r.limits[k]->setValue(*limitField(l, k));
   }
-  spacingLimit_->setValue(cfg.spacing_error_limit_m);
+  spacing_limit_->setValue(cfg.spacing_error_limit_m);
   cycle_->setValue(static_cast<int>(std::lround(cfg.cycle_period_ms)));
   loading_ = false;
 }
@@ -758,7 +758,7 @@ DrivesConfig DriveConsole::drivesConfig() const {
     d.unit_id = static_cast<std::uint8_t>(r.unit->value());
     for (std::size_t k = 0; k < 5; ++k) *limitField(d.limits, k) = r.limits[k]->value();
   }
-  cfg.spacing_error_limit_m = spacingLimit_->value();
+  cfg.spacing_error_limit_m = spacing_limit_->value();
   cfg.cycle_period_ms = cycle_->value();
   return cfg;
 }
@@ -785,7 +785,7 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
   config_ = c;
   calibrate_->setCase(c);
   // Unchecked, the plant is the case's crane: the fields show it.
-  if (!plantDiffers_->isChecked()) plantFields_[0]->setValue(c.crane.rope_length);
+  if (!plant_differs_->isChecked()) plant_fields_[0]->setValue(c.crane.rope_length);
   shaped_ = std::move(shaped_displacement);
   predicted_ = predicted;
   // Jogs, operator stops and target moves are shaped with the case's designed shaper.
@@ -832,21 +832,21 @@ void DriveConsole::recheck() {
                            ? drivesConfig()
                            : adapter_->drivesConfig());
   violations_.clear();
-  planProblem_.clear();
+  plan_problem_.clear();
   load_refusals_.clear();
   const auto plan = currentPlan();
   // The drives file's own check, for settings made here (e.g. travel min above travel max).
   const auto settings = validate(drivesConfig());
   if (!settings.empty()) {
-    planProblem_ = tr("The drive settings are refused: %1").arg(issue_text(settings.front()));
+    plan_problem_ = tr("The drive settings are refused: %1").arg(issue_text(settings.front()));
   } else if (!plan) {
-    planProblem_ = tr("No plan yet: a valid preview provides one.");
+    plan_problem_ = tr("No plan yet: a valid preview provides one.");
   } else {
     try {
       const bool idle = adapter_->snapshot().state == ControllerState::Disconnected;
       violations_ = idle ? check_plan(drivesConfig(), *plan) : adapter_->checkPlan(*plan);
     } catch (const std::exception& e) {
-      planProblem_ = tr("The plan cannot be checked: %1").arg(fromStd(e.what()));
+      plan_problem_ = tr("The plan cannot be checked: %1").arg(fromStd(e.what()));
     }
   }
   if (predicted_ && (predicted_->slack_rope || predicted_->tension_min <= 0)) {
@@ -883,33 +883,33 @@ QString DriveConsole::predictionText() const {
 }
 
 void DriveConsole::showVerdict() {
-  violationList_->clear();
+  violation_list_->clear();
   const auto plan = currentPlan();
   if (plan) {
-    planLabel_->setText(tr("Plan: %1").arg(planSummary(*plan)));
+    plan_label_->setText(tr("Plan: %1").arg(planSummary(*plan)));
   } else {
-    planLabel_->setText(tr("Plan: none"));
+    plan_label_->setText(tr("Plan: none"));
   }
-  if (!planProblem_.isEmpty()) {
-    verdictLabel_->setText(tr("Limit check: not possible. %1").arg(planProblem_));
-    verdictLabel_->setStyleSheet(theme::text_style(theme::kWarning));
+  if (!plan_problem_.isEmpty()) {
+    verdict_label_->setText(tr("Limit check: not possible. %1").arg(plan_problem_));
+    verdict_label_->setStyleSheet(theme::text_style(theme::kWarning));
   } else if (violations_.empty()) {
-    verdictLabel_->setText(
+    verdict_label_->setText(
         tr("Limit check: passed. Every setpoint is within travel, speed "
            "and acceleration limits."));
-    verdictLabel_->setStyleSheet(theme::text_style(theme::kOk, true));
+    verdict_label_->setStyleSheet(theme::text_style(theme::kOk, true));
   } else {
-    verdictLabel_->setText(tr("Limit check: REFUSED, %n violation(s). Start is locked.", nullptr,
-                              static_cast<int>(violations_.size())));
-    verdictLabel_->setStyleSheet(theme::text_style(theme::kError, true));
-    for (const Violation& v : violations_) violationList_->addItem(violation_text(v));
+    verdict_label_->setText(tr("Limit check: REFUSED, %n violation(s). Start is locked.", nullptr,
+                               static_cast<int>(violations_.size())));
+    verdict_label_->setStyleSheet(theme::text_style(theme::kError, true));
+    for (const Violation& v : violations_) violation_list_->addItem(violation_text(v));
   }
-  violationList_->setVisible(!violations_.empty());
-  predictionLabel_->setText(predictionText());
-  predictionLabel_->setStyleSheet(!predicted_ ? theme::text_style(theme::kWarning)
-                                  : load_refusals_.isEmpty()
-                                      ? theme::text_style(theme::kOk, true)
-                                      : theme::text_style(theme::kError, true));
+  violation_list_->setVisible(!violations_.empty());
+  prediction_label_->setText(predictionText());
+  prediction_label_->setStyleSheet(!predicted_ ? theme::text_style(theme::kWarning)
+                                   : load_refusals_.isEmpty()
+                                       ? theme::text_style(theme::kOk, true)
+                                       : theme::text_style(theme::kError, true));
 }
 
 bool DriveConsole::canConnect() const {
@@ -942,8 +942,8 @@ bool DriveConsole::canStart(QString* whyNot) const {
   const Permission p = adapter_->permission(Command::Start);
   if (!p.ok) why << permission_text(p.why);
   why << case_reasons_;
-  if (!planProblem_.isEmpty()) {
-    why << planProblem_;
+  if (!plan_problem_.isEmpty()) {
+    why << plan_problem_;
   } else if (!violations_.empty()) {
     why << tr("the plan fails its limit check (%n violation(s))", nullptr,
               static_cast<int>(violations_.size()));
@@ -1021,34 +1021,34 @@ void DriveConsole::refresh() {
   const Snapshot& s = snap_;
   const ControllerState st = s.state;
   QString why;
-  connectButton_->setEnabled(canConnect());
-  connectButton_->setToolTip(permission_text(adapter_->permission(Command::Connect).why));
-  disconnectButton_->setEnabled(canDisconnect());
-  disconnectButton_->setToolTip(permission_text(adapter_->permission(Command::Disconnect).why));
-  armButton_->setEnabled(canArm(&why));
-  armButton_->setToolTip(why.isEmpty() ? tr("Enable both drives; they hold where they stand")
-                                       : tr("Locked: %1").arg(why));
-  disarmButton_->setEnabled(canDisarm());
-  startButton_->setEnabled(canStart(&why));
-  startButton_->setToolTip(why.isEmpty() ? tr("Send the plan to both drives")
-                                         : tr("Locked: %1").arg(why));
-  stopButton_->setEnabled(canStop());
-  resetButton_->setEnabled(canFaultReset());
-  settingsBox_->setEnabled(st == ControllerState::Disconnected);
-  plantBox_->setEnabled(st == ControllerState::Disconnected);
+  connect_button_->setEnabled(canConnect());
+  connect_button_->setToolTip(permission_text(adapter_->permission(Command::Connect).why));
+  disconnect_button_->setEnabled(canDisconnect());
+  disconnect_button_->setToolTip(permission_text(adapter_->permission(Command::Disconnect).why));
+  arm_button_->setEnabled(canArm(&why));
+  arm_button_->setToolTip(why.isEmpty() ? tr("Enable both drives; they hold where they stand")
+                                        : tr("Locked: %1").arg(why));
+  disarm_button_->setEnabled(canDisarm());
+  start_button_->setEnabled(canStart(&why));
+  start_button_->setToolTip(why.isEmpty() ? tr("Send the plan to both drives")
+                                          : tr("Locked: %1").arg(why));
+  stop_button_->setEnabled(canStop());
+  reset_button_->setEnabled(canFaultReset());
+  settings_box_->setEnabled(st == ControllerState::Disconnected);
+  plant_box_->setEnabled(st == ControllerState::Disconnected);
   bool anySim = false;
   for (int i = 0; i < 2; ++i) anySim = anySim || adapter_->simModel(i);
-  simBox_->setEnabled(anySim && st != ControllerState::Disconnected);
+  sim_box_->setEnabled(anySim && st != ControllerState::Disconnected);
 
   const QString ready = readinessText();
-  readinessLabel_->setText(ready);
+  readiness_label_->setText(ready);
   const bool blocked = st == ControllerState::Armed ? !canStart()
                        : st == ControllerState::Arming || st == ControllerState::Running ||
                                st == ControllerState::Stopping || st == ControllerState::Jogging ||
                                st == ControllerState::Decelerating
                            ? false
                            : !canArm();
-  readinessLabel_->setStyleSheet(theme::text_style(blocked ? theme::kWarning : theme::kOk, true));
+  readiness_label_->setStyleSheet(theme::text_style(blocked ? theme::kWarning : theme::kOk, true));
   refreshDrives(s);
   refreshController(s);
 
@@ -1118,20 +1118,20 @@ void DriveConsole::refreshController(const Snapshot& s) {
                                  .arg(s.max_spacing_error_m * 1e3, 0, 'f', 1)
                            : tr("spacing error —"));
   }
-  controllerLabel_->setText(c.join(QStringLiteral(" · ")));
+  controller_label_->setText(c.join(QStringLiteral(" · ")));
   if (s.stop_reason != StopReason::None) {
-    stopLabel_->setText(
+    stop_label_->setText(
         tr("Stop reason: %1. %2").arg(stop_reason_name(s.stop_reason), driver_text(s.stop_text)));
-    stopLabel_->setStyleSheet(theme::text_style(theme::kError, true));
-    stopLabel_->setVisible(true);
+    stop_label_->setStyleSheet(theme::text_style(theme::kError, true));
+    stop_label_->setVisible(true);
   } else {
-    stopLabel_->clear();
-    stopLabel_->setVisible(false);
+    stop_label_->clear();
+    stop_label_->setVisible(false);
   }
   const QString late = lateCycleText();
-  lateLabel_->setText(late);
-  lateLabel_->setVisible(!late.isEmpty());
-  lateLabel_->setStyleSheet(theme::text_style(theme::kWarning, true));
+  late_label_->setText(late);
+  late_label_->setVisible(!late.isEmpty());
+  late_label_->setStyleSheet(theme::text_style(theme::kWarning, true));
 }
 
 void DriveConsole::onSnapshot(const Snapshot& s) {
@@ -1261,8 +1261,8 @@ void DriveConsole::connectDrives() {
     DrivesConfig cfg = drivesConfig();
     // A plant whose trolleys hang at another spacing than the case's: trolley 2 of the
     // built-in rig stands that much further out.
-    if (plantDiffers_->isChecked() && cfg.drives[1].transport == Transport::Sim)
-      cfg.drives[1].sim.initial_position_m += plantFields_[1]->value();
+    if (plant_differs_->isChecked() && cfg.drives[1].transport == Transport::Sim)
+      cfg.drives[1].sim.initial_position_m += plant_fields_[1]->value();
     try {
       adapter_->setSimPlant(simPlant());
     } catch (const std::exception& e) {
@@ -1315,7 +1315,7 @@ void DriveConsole::startPlan(const MotionPlan& plan, const QVector<double>& t_s,
   plot_->graph(predictedSwingGraph())->setData(t_s, theta1_deg);
   have_theta0_ = false;
   plot_->xAxis->setRange(0, std::max(1.0, plan.duration_s()));
-  swingRect_->axis(QCPAxis::atLeft)->rescale(true);
+  swing_rect_->axis(QCPAxis::atLeft)->rescale(true);
   plot_->replot();
   appendLog(tr("Start: %1").arg(planSummary(plan)));
   target_->noteRunStart(plan.start_m);
@@ -1329,17 +1329,17 @@ void DriveConsole::setPredictedSwing(const QVector<double>& t_s,
 }
 
 QWidget* DriveConsole::buildSimPlant() {
-  plantBox_ = group(QT_TR_NOOP("Simulated plant (applied at the next connect)"));
-  plantBox_->setObjectName(QStringLiteral("simPlantBox"));
-  auto* grid = new QGridLayout(plantBox_);
-  plantDiffers_ = new QCheckBox(this);
-  plantDiffers_->setObjectName(QStringLiteral("plantDiffersCheck"));
-  remember(plantDiffers_, QT_TR_NOOP("Plant differs from the case"), Kind::Text);
-  tip(plantDiffers_,
+  plant_box_ = group(QT_TR_NOOP("Simulated plant (applied at the next connect)"));
+  plant_box_->setObjectName(QStringLiteral("simPlantBox"));
+  auto* grid = new QGridLayout(plant_box_);
+  plant_differs_ = new QCheckBox(this);
+  plant_differs_->setObjectName(QStringLiteral("plantDiffersCheck"));
+  remember(plant_differs_, QT_TR_NOOP("Plant differs from the case"), Kind::Text);
+  tip(plant_differs_,
       QT_TR_NOOP("The built-in simulated crane as it really is, unlike the case (as "
                  "dualcrane-drivesim's --set, --swing-damping, --sensor-noise-deg and "
                  "--sensor-bias-deg): what a calibration should find"));
-  grid->addWidget(plantDiffers_, 0, 0, 1, 2);
+  grid->addWidget(plant_differs_, 0, 0, 1, 2);
   struct Range {
     double lo, hi, step;
     int decimals;
@@ -1356,26 +1356,26 @@ QWidget* DriveConsole::buildSimPlant() {
     sb->setSingleStep(ranges[k].step);
     sb->setDecimals(ranges[k].decimals);
     sb->setValue(k == 0 ? CraneParams{}.rope_length : 0.0);
-    plantFields_[k] = sb;
+    plant_fields_[k] = sb;
     grid->addWidget(label(kPlantLabels[k]), static_cast<int>(k) + 1, 0);
     grid->addWidget(sb, static_cast<int>(k) + 1, 1);
   }
   auto enable = [this] {
-    for (QDoubleSpinBox* sb : plantFields_) sb->setEnabled(plantDiffers_->isChecked());
+    for (QDoubleSpinBox* sb : plant_fields_) sb->setEnabled(plant_differs_->isChecked());
   };
-  connect(plantDiffers_, &QCheckBox::toggled, this, enable);
+  connect(plant_differs_, &QCheckBox::toggled, this, enable);
   enable();
-  return plantBox_;
+  return plant_box_;
 }
 
 SimPlant DriveConsole::simPlant() const {
   SimPlant p;
   if (config_) p.crane = config_->crane;
-  if (plantDiffers_->isChecked()) {
-    p.crane.rope_length = plantFields_[0]->value();
-    p.options.swing_damping = plantFields_[2]->value();
-    p.sensor_noise_deg = plantFields_[3]->value();
-    p.sensor_bias_deg = plantFields_[4]->value();
+  if (plant_differs_->isChecked()) {
+    p.crane.rope_length = plant_fields_[0]->value();
+    p.options.swing_damping = plant_fields_[2]->value();
+    p.sensor_noise_deg = plant_fields_[3]->value();
+    p.sensor_bias_deg = plant_fields_[4]->value();
   }
   return p;
 }
@@ -1428,7 +1428,7 @@ void DriveConsole::confirmFaultReset() {
 }
 
 void DriveConsole::injectFault(int drive) {
-  adapter_->injectFault(drive, static_cast<std::uint16_t>(faultCode_->value()));
+  adapter_->injectFault(drive, static_cast<std::uint16_t>(fault_code_->value()));
 }
 
 void DriveConsole::dropLink(int drive) {

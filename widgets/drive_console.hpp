@@ -75,7 +75,7 @@ class DriveConsole : public QWidget {
   // saying in the event log what came of it. False when it was not applied.
   bool loadDrivesFile(const QString& path);
   // The "Load drives file" button's menu: the shipped examples, then "Other file…".
-  QMenu* loadMenu() const { return loadMenu_; }
+  QMenu* loadMenu() const { return load_menu_; }
   drivers::DrivesConfig drivesConfig() const;  // as currently edited
 
   DriveAdapter* adapter() const { return adapter_; }
@@ -90,8 +90,8 @@ class DriveConsole : public QWidget {
   // The crane the built-in simulated drives hang at the next connect: the case's crane, or
   // with the "plant differs" panel's values when it is checked.
   drivers::SimPlant simPlant() const;
-  QCheckBox* plantDiffersCheck() const { return plantDiffers_; }
-  QDoubleSpinBox* plantField(int i) const { return plantFields_[static_cast<std::size_t>(i)]; }
+  QCheckBox* plantDiffersCheck() const { return plant_differs_; }
+  QDoubleSpinBox* plantField(int i) const { return plant_fields_[static_cast<std::size_t>(i)]; }
   // The plan Start would send now and the check shown for it.
   std::optional<drivers::MotionPlan> currentPlan() const;
   const std::vector<drivers::Violation>& violations() const { return violations_; }
@@ -220,7 +220,7 @@ class DriveConsole : public QWidget {
   std::optional<SimMetrics> predicted_;
   std::vector<drivers::Violation> violations_;
   QStringList load_refusals_;
-  QString planProblem_;  // why no plan could be made, when that is the case
+  QString plan_problem_;  // why no plan could be made, when that is the case
   QStringList case_reasons_;
   drivers::Snapshot snap_;  // the latest the adapter pushed: what the labels show
   bool operating_ = false;
@@ -233,37 +233,37 @@ class DriveConsole : public QWidget {
 
   std::array<DriveRow, 2> rows_;
   QSpinBox* cycle_ = nullptr;
-  QDoubleSpinBox* spacingLimit_ = nullptr;
-  QGroupBox* settingsBox_ = nullptr;
-  QGroupBox* simBox_ = nullptr;
-  QSpinBox* faultCode_ = nullptr;
-  QMenu* loadMenu_ = nullptr;
-  QPushButton* connectButton_ = nullptr;
-  QPushButton* disconnectButton_ = nullptr;
-  QPushButton* armButton_ = nullptr;
-  QPushButton* disarmButton_ = nullptr;
-  QPushButton* startButton_ = nullptr;
-  QPushButton* stopButton_ = nullptr;
-  QPushButton* resetButton_ = nullptr;
-  QLabel* readinessLabel_ = nullptr;
-  QLabel* planLabel_ = nullptr;
-  QLabel* verdictLabel_ = nullptr;
-  QLabel* predictionLabel_ = nullptr;
-  QListWidget* violationList_ = nullptr;
-  QLabel* controllerLabel_ = nullptr;
-  QLabel* stopLabel_ = nullptr;
-  QLabel* lateLabel_ = nullptr;
+  QDoubleSpinBox* spacing_limit_ = nullptr;
+  QGroupBox* settings_box_ = nullptr;
+  QGroupBox* sim_box_ = nullptr;
+  QSpinBox* fault_code_ = nullptr;
+  QMenu* load_menu_ = nullptr;
+  QPushButton* connect_button_ = nullptr;
+  QPushButton* disconnect_button_ = nullptr;
+  QPushButton* arm_button_ = nullptr;
+  QPushButton* disarm_button_ = nullptr;
+  QPushButton* start_button_ = nullptr;
+  QPushButton* stop_button_ = nullptr;
+  QPushButton* reset_button_ = nullptr;
+  QLabel* readiness_label_ = nullptr;
+  QLabel* plan_label_ = nullptr;
+  QLabel* verdict_label_ = nullptr;
+  QLabel* prediction_label_ = nullptr;
+  QListWidget* violation_list_ = nullptr;
+  QLabel* controller_label_ = nullptr;
+  QLabel* stop_label_ = nullptr;
+  QLabel* late_label_ = nullptr;
   QCustomPlot* plot_ = nullptr;
-  QCPAxisRect* swingRect_ = nullptr;
+  QCPAxisRect* swing_rect_ = nullptr;
   QTabWidget* views_ = nullptr;
   CalibrationPage* calibrate_ = nullptr;
   JogPanel* jog_ = nullptr;
   TargetPanel* target_ = nullptr;
   Shaper shaper_;  // the case's designed shaper: jogs, stops and target moves
-  QGroupBox* plantBox_ = nullptr;
-  QCheckBox* plantDiffers_ = nullptr;
+  QGroupBox* plant_box_ = nullptr;
+  QCheckBox* plant_differs_ = nullptr;
   // rope length [m], spacing offset [m], swing damping, sensor noise [deg], sensor bias [deg]
-  std::array<QDoubleSpinBox*, 5> plantFields_{};
+  std::array<QDoubleSpinBox*, 5> plant_fields_{};
   QVector<double> predicted_t_, predicted_theta_;
   double theta0_ = 0;
   bool have_theta0_ = false;

@@ -68,39 +68,39 @@ JogPanel::JogPanel(DriveAdapter* adapter, QWidget* parent) : QGroupBox(parent), 
   speed_->setPageStep(10);
   speed_->setValue(50);
   speed_->setFocusPolicy(Qt::NoFocus);  // the arrows jog; the slider is set with the mouse
-  speedLabel_ = new QLabel(this);
-  speedValue_ = new QLabel(this);
-  speedValue_->setMinimumWidth(40);
+  speed_label_ = new QLabel(this);
+  speed_value_ = new QLabel(this);
+  speed_value_->setMinimumWidth(40);
   connect(speed_, &QSlider::valueChanged, this, [this] {
-    speedValue_->setText(QStringLiteral("%1 %").arg(speed_->value()));
+    speed_value_->setText(QStringLiteral("%1 %").arg(speed_->value()));
     if (held_ != 0 || joy_jogging_) send();  // a new speed while held takes effect at once
   });
   status_ = new QLabel(this);
   status_->setObjectName(QStringLiteral("jogStatusLabel"));
   status_->setWordWrap(true);
-  joyDevice_ = new QLineEdit(this);
-  joyDevice_->setObjectName(QStringLiteral("joystickDeviceField"));
-  joyButton_ = new QPushButton(this);
-  joyButton_->setObjectName(QStringLiteral("joystickButton"));
-  joyButton_->setCheckable(true);
-  joyButton_->setFocusPolicy(Qt::TabFocus);
+  joy_device_ = new QLineEdit(this);
+  joy_device_->setObjectName(QStringLiteral("joystickDeviceField"));
+  joy_button_ = new QPushButton(this);
+  joy_button_->setObjectName(QStringLiteral("joystickButton"));
+  joy_button_->setCheckable(true);
+  joy_button_->setFocusPolicy(Qt::TabFocus);
   joy_ = new JoystickInput(this);
-  connect(joyButton_, &QPushButton::toggled, this, &JogPanel::setJoystickOpen);
+  connect(joy_button_, &QPushButton::toggled, this, &JogPanel::setJoystickOpen);
   connect(joy_, &JoystickInput::command, this, [this](double c, bool) { joystickCommand(c); });
   connect(joy_, &JoystickInput::lost, this, &JogPanel::joystickLost);
 
   auto* grid = new QGridLayout(this);
   grid->addWidget(back_, 0, 0);
   grid->addWidget(forward_, 0, 1);
-  grid->addWidget(speedLabel_, 0, 2);
+  grid->addWidget(speed_label_, 0, 2);
   grid->addWidget(speed_, 0, 3);
-  grid->addWidget(speedValue_, 0, 4);
+  grid->addWidget(speed_value_, 0, 4);
   grid->setColumnStretch(3, 1);
   grid->addWidget(status_, 1, 0, 1, 5);
-  joyLabel_ = new QLabel(this);
-  grid->addWidget(joyLabel_, 2, 0, 1, 2);
-  grid->addWidget(joyDevice_, 2, 2, 1, 2);
-  grid->addWidget(joyButton_, 2, 4);
+  joy_label_ = new QLabel(this);
+  grid->addWidget(joy_label_, 2, 0, 1, 2);
+  grid->addWidget(joy_device_, 2, 2, 1, 2);
+  grid->addWidget(joy_button_, 2, 4);
 
   heartbeat_.setInterval(resendIntervalMs());
   connect(&heartbeat_, &QTimer::timeout, this, [this] {
@@ -109,7 +109,7 @@ JogPanel::JogPanel(DriveAdapter* adapter, QWidget* parent) : QGroupBox(parent), 
   connect(adapter_, &DriveAdapter::stateChanged, this, &JogPanel::refresh);
   qApp->installEventFilter(this);
   retranslate();
-  speedValue_->setText(QStringLiteral("%1 %").arg(speed_->value()));
+  speed_value_->setText(QStringLiteral("%1 %").arg(speed_->value()));
   refresh();
 }
 
@@ -169,7 +169,7 @@ void JogPanel::setJoystickOpen(bool open) {
     if (was) emit logLine(tr("Joystick closed."), false);
     return;
   }
-  const QString path = joyDevice_->text().trimmed();
+  const QString path = joy_device_->text().trimmed();
   QString error;
   if (path.isEmpty()) {
     error = tr("no device given (e.g. /dev/input/event5)");
@@ -179,8 +179,8 @@ void JogPanel::setJoystickOpen(bool open) {
     return;
   }
   emit logLine(tr("Joystick not opened: %1").arg(error), true);
-  const QSignalBlocker block(joyButton_);
-  joyButton_->setChecked(false);
+  const QSignalBlocker block(joy_button_);
+  joy_button_->setChecked(false);
 }
 
 void JogPanel::joystickCommand(double command) {
@@ -217,8 +217,8 @@ void JogPanel::joystickLost() {
   emit logLine(tr("Joystick lost: shaped stop of both trolleys."), true);
   joystickCommand(0.0);
   joy_->close();
-  const QSignalBlocker block(joyButton_);
-  joyButton_->setChecked(false);
+  const QSignalBlocker block(joy_button_);
+  joy_button_->setChecked(false);
 }
 
 QString JogPanel::statusText() const {
@@ -319,14 +319,14 @@ void JogPanel::changeEvent(QEvent* e) {
 
 void JogPanel::retranslate() {
   setTitle(tr("Jog (hold to run)"));
-  speedLabel_->setText(tr("Speed"));
+  speed_label_->setText(tr("Speed"));
   speed_->setToolTip(
       tr("Jog speed, a fraction of the drives' jog speed limit (also the "
          "joystick's full deflection)"));
-  joyLabel_->setText(tr("Joystick"));
-  joyDevice_->setPlaceholderText(tr("/dev/input/eventN (off)"));
-  joyButton_->setText(tr("Use joystick"));
-  joyButton_->setToolTip(
+  joy_label_->setText(tr("Joystick"));
+  joy_device_->setPlaceholderText(tr("/dev/input/eventN (off)"));
+  joy_button_->setText(tr("Use joystick"));
+  joy_button_->setToolTip(
       tr("Proportional jog from a Linux evdev joystick: X axis, trigger as "
          "dead-man"));
   refresh();

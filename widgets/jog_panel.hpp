@@ -50,8 +50,8 @@ class JogPanel : public QGroupBox {
   QPushButton* forwardButton() const { return forward_; }
   QSlider* speedSlider() const { return speed_; }
   QLabel* statusLabel() const { return status_; }
-  QLineEdit* joystickField() const { return joyDevice_; }
-  QPushButton* joystickButton() const { return joyButton_; }
+  QLineEdit* joystickField() const { return joy_device_; }
+  QPushButton* joystickButton() const { return joy_button_; }
   // A joystick's command as JoystickInput reports it (also what tests feed in).
   void joystickCommand(double command);
   void joystickLost();
@@ -85,15 +85,15 @@ class JogPanel : public QGroupBox {
   QPushButton* back_ = nullptr;
   QPushButton* forward_ = nullptr;
   QSlider* speed_ = nullptr;
-  QLabel* speedLabel_ = nullptr;
-  QLabel* speedValue_ = nullptr;
+  QLabel* speed_label_ = nullptr;
+  QLabel* speed_value_ = nullptr;
   QLabel* status_ = nullptr;
-  QLabel* joyLabel_ = nullptr;
+  QLabel* joy_label_ = nullptr;
   QTimer heartbeat_;
   int held_ = 0;      // the direction held now (0: none)
   int key_held_ = 0;  // the arrow key held now (0: none)
-  QLineEdit* joyDevice_ = nullptr;
-  QPushButton* joyButton_ = nullptr;
+  QLineEdit* joy_device_ = nullptr;
+  QPushButton* joy_button_ = nullptr;
   JoystickInput* joy_ = nullptr;
   double joy_cmd_ = 0;        // the stick's command, -1..1 (0 without its dead-man)
   bool joy_jogging_ = false;  // the stick's command is being sent (armed, not since stopped)

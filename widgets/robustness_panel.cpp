@@ -124,8 +124,8 @@ QCPColorGradient colourMap() {
 }  // namespace
 
 RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
-  sweepBox_ = new QGroupBox(this);
-  form_ = new QFormLayout(sweepBox_);
+  sweep_box_ = new QGroupBox(this);
+  form_ = new QFormLayout(sweep_box_);
   auto* form = form_;
   buildAxisControls(ax1_, 3, 41);
   buildAxisControls(ax2_, 0, 21);
@@ -140,13 +140,13 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
     span->addWidget(ax.from, 1);
     auto* to = new QLabel(this);
     span->addWidget(to);
-    wordLabels_.push_back({to, QT_TR_NOOP("to")});
+    word_labels_.push_back({to, QT_TR_NOOP("to")});
     span->addWidget(ax.to, 1);
     row->addLayout(span, 0, 0);
     auto* steps = new QHBoxLayout;
     auto* stepsLabel = new QLabel(this);
     steps->addWidget(stepsLabel);
-    wordLabels_.push_back({stepsLabel, QT_TR_NOOP("steps")});
+    word_labels_.push_back({stepsLabel, QT_TR_NOOP("steps")});
     steps->addWidget(ax.steps);
     steps->addStretch(1);
     row->addLayout(steps, 1, 0);
@@ -156,9 +156,9 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   range2_ = rangeRow(ax2_);
   form->addRow(QString(), ax1_.param);
   form->addRow(QString(), range1_);
-  twoD_ = new QCheckBox(this);
-  twoD_->setObjectName("twoD");
-  form->addRow(twoD_);
+  two_d_ = new QCheckBox(this);
+  two_d_->setObjectName("twoD");
+  form->addRow(two_d_);
   form->addRow(QString(), ax2_.param);
   form->addRow(QString(), range2_);
 
@@ -177,10 +177,10 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   shaper_->setMinimumContentsLength(12);
   form->addRow(QString(), shaper_);
 
-  runButton_ = new QPushButton(this);
-  runButton_->setObjectName("runButton");
-  cancelButton_ = new QPushButton(this);
-  cancelButton_->setObjectName("cancelButton");
+  run_button_ = new QPushButton(this);
+  run_button_->setObjectName("runButton");
+  cancel_button_ = new QPushButton(this);
+  cancel_button_->setObjectName("cancelButton");
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 100);
   progress_->setValue(0);
@@ -190,24 +190,24 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   live_ = new QCheckBox(this);
   live_->setObjectName("live");
   live_->setChecked(true);
-  exportCsvButton_ = new QPushButton(this);
-  exportCsvButton_->setObjectName("exportCsvButton");
-  exportImageButton_ = new QPushButton(this);
-  exportImageButton_->setObjectName("exportImageButton");
+  export_csv_button_ = new QPushButton(this);
+  export_csv_button_->setObjectName("exportCsvButton");
+  export_image_button_ = new QPushButton(this);
+  export_image_button_->setObjectName("exportImageButton");
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(live_);
-  buttons->addWidget(runButton_);
-  buttons->addWidget(cancelButton_);
+  buttons->addWidget(run_button_);
+  buttons->addWidget(cancel_button_);
   buttons->addWidget(progress_, 1);
   auto* exports = new QHBoxLayout;
   exports->addStretch(1);
-  exports->addWidget(exportCsvButton_);
-  exports->addWidget(exportImageButton_);
+  exports->addWidget(export_csv_button_);
+  exports->addWidget(export_image_button_);
   refine_ = new QTimer(this);
   refine_->setSingleShot(true);
   refine_->setInterval(400);
   connect(refine_, &QTimer::timeout, this, [this] {
-    if (live_->isChecked() && haveConfig_) startRun(false);
+    if (live_->isChecked() && have_config_) startRun(false);
   });
 
   tabs_ = new QTabWidget(this);
@@ -227,7 +227,7 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   lay->addWidget(status_);
   lay->addWidget(tabs_, 1);
   lay->addLayout(exports);
-  lay->addWidget(sweepBox_, 0);
+  lay->addWidget(sweep_box_, 0);
 
   auto enable2 = [this](bool on) {
     for (QWidget* w : {static_cast<QWidget*>(ax2_.param), static_cast<QWidget*>(ax2_.from),
@@ -235,11 +235,11 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
       w->setEnabled(on);
     }
   };
-  connect(twoD_, &QCheckBox::toggled, this, enable2);
+  connect(two_d_, &QCheckBox::toggled, this, enable2);
   enable2(false);
   connect(metric_, &QComboBox::currentIndexChanged, this, [this] { replot(); });
-  connect(runButton_, &QPushButton::clicked, this, &RobustnessPanel::run);
-  connect(cancelButton_, &QPushButton::clicked, this, &RobustnessPanel::cancel);
+  connect(run_button_, &QPushButton::clicked, this, &RobustnessPanel::run);
+  connect(cancel_button_, &QPushButton::clicked, this, &RobustnessPanel::cancel);
   // Live: what the sweep covers is as much an edit as the case itself.
   for (AxisControls* ax : {&ax1_, &ax2_}) {
     connect(ax->param, &QComboBox::currentIndexChanged, this, [this] { scheduleLive(); });
@@ -247,19 +247,19 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
     connect(ax->to, &QDoubleSpinBox::valueChanged, this, [this] { scheduleLive(); });
     connect(ax->steps, &QSpinBox::valueChanged, this, [this] { scheduleLive(); });
   }
-  connect(twoD_, &QCheckBox::toggled, this, [this] { scheduleLive(); });
+  connect(two_d_, &QCheckBox::toggled, this, [this] { scheduleLive(); });
   connect(shaper_, &QComboBox::currentIndexChanged, this, [this] { scheduleLive(); });
   connect(live_, &QCheckBox::toggled, this, [this](bool on) {
     if (on) scheduleLive();
     if (!on) refine_->stop();
   });
-  connect(exportCsvButton_, &QPushButton::clicked, this, [this] {
+  connect(export_csv_button_, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export sweep as CSV"), QStringLiteral("sweep.csv"), tr("CSV files (*.csv)"));
     QString error;
     if (!path.isEmpty() && !exportCsv(path, &error)) setStatus(error, true);
   });
-  connect(exportImageButton_, &QPushButton::clicked, this, [this] {
+  connect(export_image_button_, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export plot"), QStringLiteral("sweep.png"), tr("PNG or PDF (*.png *.pdf)"));
     QString error;
@@ -277,8 +277,8 @@ void RobustnessPanel::changeEvent(QEvent* e) {
 // Every text the panel shows, in the current language: called once built and on every language
 // change, so nothing stays in the language the window started in.
 void RobustnessPanel::retranslate() {
-  sweepBox_->setTitle(tr("Sweep (plant errors, design fixed at nominal)"));
-  for (const auto& [label, word] : wordLabels_) label->setText(tr(word));
+  sweep_box_->setTitle(tr("Sweep (plant errors, design fixed at nominal)"));
+  for (const auto& [label, word] : word_labels_) label->setText(tr(word));
   const auto rowLabel = [this](auto* field, const QString& text) {
     if (auto* l = qobject_cast<QLabel*>(form_->labelForField(field))) l->setText(text);
   };
@@ -288,7 +288,7 @@ void RobustnessPanel::retranslate() {
   rowLabel(range2_, tr("Range 2"));
   rowLabel(metric_, tr("Metric"));
   rowLabel(shaper_, tr("Shaper"));
-  twoD_->setText(tr("Second parameter (2-D map)"));
+  two_d_->setText(tr("Second parameter (2-D map)"));
   for (AxisControls* ax : {&ax1_, &ax2_}) {
     for (int i = 0; i < ax->param->count(); ++i)
       ax->param->setItemText(i, axisLabel(ax->param->itemData(i).toString()));
@@ -300,13 +300,13 @@ void RobustnessPanel::retranslate() {
   shaper_->setItemText(0, tr("All shapers (1-D)"));
   for (int i = 1; i < shaper_->count(); ++i)
     shaper_->setItemText(i, shaperName(static_cast<ShaperType>(shaper_->itemData(i).toInt())));
-  cancelButton_->setText(tr("Cancel"));
+  cancel_button_->setText(tr("Cancel"));
   live_->setText(tr("Live"));
   live_->setToolTip(
       tr("Recompute with every edit of the case or the sweep: a coarse grid "
          "at once, the full grid when you pause"));
-  exportCsvButton_->setText(tr("Export CSV…"));
-  exportImageButton_->setText(tr("Export image…"));
+  export_csv_button_->setText(tr("Export CSV…"));
+  export_image_button_->setText(tr("Export image…"));
   tabs_->setTabText(0, tr("1-D sweep"));
   tabs_->setTabText(1, tr("2-D map"));
   setBusy(running_);
@@ -314,7 +314,7 @@ void RobustnessPanel::retranslate() {
   if (last_) replot();  // titles, labels and the case stamp in the new words
   // A status from before the change is in the old language: say it again in the new one. A
   // live panel recomputes (its outcome reports in the new words); otherwise the prompt.
-  if (!running_ && live_->isChecked() && haveConfig_ && isVisible()) {
+  if (!running_ && live_->isChecked() && have_config_ && isVisible()) {
     scheduleLive();
   } else if (!running_) {
     setStatus(last_ ? tr("Sweep shown; press Run to sweep again.")
@@ -389,7 +389,7 @@ void RobustnessPanel::resetAutoRange(AxisControls& ax) {
 }
 
 double RobustnessPanel::nominal(const QString& path) const {
-  const CraneParams base = haveConfig_ ? config_.design_or_plant() : CraneParams{};
+  const CraneParams base = have_config_ ? config_.design_or_plant() : CraneParams{};
   try {
     return get_param(base, path.mid(6).toStdString());
   } catch (const std::exception&) {
@@ -399,7 +399,7 @@ double RobustnessPanel::nominal(const QString& path) const {
 
 void RobustnessPanel::setConfig(const Config& c) {
   config_ = c;
-  haveConfig_ = true;
+  have_config_ = true;
   for (AxisControls* ax : {&ax1_, &ax2_}) {
     if (ax->autoRange) resetAutoRange(*ax);
   }
@@ -412,7 +412,7 @@ void RobustnessPanel::setConfig(const Config& c) {
 
 void RobustnessPanel::showEvent(QShowEvent* e) {
   QWidget::showEvent(e);
-  if (liveStale_) scheduleLive();
+  if (live_stale_) scheduleLive();
 }
 
 void RobustnessPanel::setLive(bool on) {
@@ -432,17 +432,17 @@ int RobustnessPanel::refineDelay() const {
 }
 
 void RobustnessPanel::scheduleLive() {
-  if (!live_ || !live_->isChecked() || !haveConfig_) return;
+  if (!live_ || !live_->isChecked() || !have_config_) return;
   refine_->stop();
   // Hidden, the panel only notes the edit: the sweep costs the previews' cores for nothing
   // nobody sees, and it runs when the panel is shown.
   if (!isVisible()) {
-    liveStale_ = true;
+    live_stale_ = true;
     return;
   }
-  liveStale_ = false;
-  if (running_ && runningCoarse_) {
-    livePending_ = true;  // the latest config starts when this coarse pass ends
+  live_stale_ = false;
+  if (running_ && running_coarse_) {
+    live_pending_ = true;  // the latest config starts when this coarse pass ends
     return;
   }
   startRun(true);  // a full-grid run in flight is superseded (its results dropped)
@@ -475,7 +475,7 @@ bool RobustnessPanel::setAxis2(const QString& param, double from, double to, int
 }
 
 void RobustnessPanel::setTwoDimensional(bool on) {
-  twoD_->setChecked(on);
+  two_d_->setChecked(on);
 }
 
 bool RobustnessPanel::setMetric(const QString& key) {
@@ -517,12 +517,12 @@ std::optional<SweepAxis> RobustnessPanel::axisFrom(const AxisControls& ax, QStri
 
 void RobustnessPanel::run() {
   refine_->stop();
-  livePending_ = false;
+  live_pending_ = false;
   startRun(false);
 }
 
 void RobustnessPanel::startRun(bool coarse) {
-  if (!haveConfig_) {
+  if (!have_config_) {
     setStatus(tr("No valid configuration yet: nothing to sweep."), true);
     emit sweepFinished(false, statusText());
     return;
@@ -530,7 +530,7 @@ void RobustnessPanel::startRun(bool coarse) {
   QString error;
   const auto a1 = axisFrom(ax1_, &error);
   std::optional<SweepAxis> a2;
-  if (a1 && twoD_->isChecked()) {
+  if (a1 && two_d_->isChecked()) {
     a2 = axisFrom(ax2_, &error);
     if (a2 && a2->param == a1->param) {
       error = tr("The two sweep parameters must differ.");
@@ -538,7 +538,7 @@ void RobustnessPanel::startRun(bool coarse) {
     }
     if (!a2) error = error.isEmpty() ? tr("Invalid second parameter.") : error;
   }
-  if (!a1 || (twoD_->isChecked() && !a2)) {
+  if (!a1 || (two_d_->isChecked() && !a2)) {
     setStatus(error, true);
     emit sweepFinished(false, error);
     return;
@@ -566,7 +566,7 @@ void RobustnessPanel::startRun(bool coarse) {
   auto job = std::make_shared<Job>();
   job_ = job;
   setBusy(true);
-  runningCoarse_ = coarse;
+  running_coarse_ = coarse;
   progress_->setValue(0);
   const auto n_points = types.size() * static_cast<std::size_t>(c1->steps) *
                         static_cast<std::size_t>(c2 ? c2->steps : 1);
@@ -636,8 +636,8 @@ void RobustnessPanel::onFinished(quint64 gen, const std::shared_ptr<Outcome>& ou
   // Live: the latest edit's coarse pass, else the full grid once the edits pause.
   auto continueLive = [this, out] {
     if (!live_->isChecked()) return;
-    if (livePending_) {
-      livePending_ = false;
+    if (live_pending_) {
+      live_pending_ = false;
       startRun(true);
     } else if (!out->refined && out->error.isEmpty() && !out->cancelled) {
       refine_->start();
@@ -689,8 +689,8 @@ void RobustnessPanel::onFinished(quint64 gen, const std::shared_ptr<Outcome>& ou
 
 void RobustnessPanel::setBusy(bool busy) {
   running_ = busy;
-  cancelButton_->setEnabled(busy);
-  runButton_->setText(busy ? tr("Restart sweep") : tr("Run sweep"));
+  cancel_button_->setEnabled(busy);
+  run_button_->setText(busy ? tr("Restart sweep") : tr("Run sweep"));
 }
 
 void RobustnessPanel::setStatus(const QString& text, bool error) {

@@ -143,18 +143,18 @@ class RobustnessPanel : public QWidget {
   void retranslate();
 
   Config config_;
-  bool haveConfig_ = false;
+  bool have_config_ = false;
   AxisControls ax1_, ax2_;
-  QGroupBox* sweepBox_ = nullptr;
+  QGroupBox* sweep_box_ = nullptr;
   QFormLayout* form_ = nullptr;
   QGridLayout* range1_ = nullptr;
   QGridLayout* range2_ = nullptr;
-  std::vector<std::pair<QLabel*, const char*>> wordLabels_;  // "to", "steps": retranslated
-  QCheckBox* twoD_ = nullptr;
+  std::vector<std::pair<QLabel*, const char*>> word_labels_;  // "to", "steps": retranslated
+  QCheckBox* two_d_ = nullptr;
   QComboBox* metric_ = nullptr;
   QComboBox* shaper_ = nullptr;
-  QPushButton* runButton_ = nullptr;
-  QPushButton* cancelButton_ = nullptr;
+  QPushButton* run_button_ = nullptr;
+  QPushButton* cancel_button_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* status_ = nullptr;
   QTabWidget* tabs_ = nullptr;
@@ -166,12 +166,12 @@ class RobustnessPanel : public QWidget {
   QCPTextElement* stamp1_ = nullptr;
   QCPTextElement* stamp2_ = nullptr;
   QCheckBox* live_ = nullptr;
-  QPushButton* exportCsvButton_ = nullptr;
-  QPushButton* exportImageButton_ = nullptr;
+  QPushButton* export_csv_button_ = nullptr;
+  QPushButton* export_image_button_ = nullptr;
   QTimer* refine_ = nullptr;
-  bool runningCoarse_ = false;
-  bool livePending_ = false;
-  bool liveStale_ = false;               // an edit arrived while hidden
+  bool running_coarse_ = false;
+  bool live_pending_ = false;
+  bool live_stale_ = false;              // an edit arrived while hidden
   std::shared_ptr<const Outcome> last_;  // the plotted sweep, replotted when the metric changes
 
   quint64 generation_ = 0;
