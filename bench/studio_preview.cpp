@@ -11,17 +11,17 @@
 #include <chrono>
 #include <memory>
 
-#include "widgets/comparison_table.hpp"
-#include "widgets/config_files.hpp"
-#include "widgets/field_editor.hpp"
-#include "widgets/main_window.hpp"
-#include "widgets/metrics_panel.hpp"
-#include "widgets/preview_compute.hpp"
-#include "widgets/preview_controller.hpp"
-#include "widgets/sensitivity_plot.hpp"
-#include "widgets/swing_plot.hpp"
-#include "widgets/tension_plot.hpp"
-#include "widgets/trolley_plot.hpp"
+#include "dualcrane/widgets/comparison_table.hpp"
+#include "dualcrane/widgets/config_files.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/main_window.hpp"
+#include "dualcrane/widgets/metrics_panel.hpp"
+#include "dualcrane/widgets/preview_compute.hpp"
+#include "dualcrane/widgets/preview_controller.hpp"
+#include "dualcrane/widgets/sensitivity_plot.hpp"
+#include "dualcrane/widgets/swing_plot.hpp"
+#include "dualcrane/widgets/tension_plot.hpp"
+#include "dualcrane/widgets/trolley_plot.hpp"
 
 namespace {
 

@@ -1,13 +1,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Every Qt widget of the studio. Globbed so each GUI engineer's files join the library as they
 # land, without editing this file.
-file(GLOB DUALCRANE_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+# Laid out like core/ and drivers/: the headers other targets include under
+# include/dualcrane/widgets/, the sources and the library's own headers under src/.
+file(GLOB DUALCRANE_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/include/dualcrane/widgets/*.hpp)
 add_library(dualcrane_widgets STATIC ${DUALCRANE_WIDGETS_SOURCES})
 add_library(dualcrane::widgets ALIAS dualcrane_widgets)
 set_target_properties(dualcrane_widgets PROPERTIES AUTOMOC ON AUTORCC ON)
-# Both spellings work: "main_window.hpp" inside widgets/, "widgets/main_window.hpp" elsewhere.
-target_include_directories(dualcrane_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_include_directories(dualcrane_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dualcrane_widgets PUBLIC dualcrane_core Qt6::Widgets Qt6::PrintSupport
                                         QCustomPlotQt6::QCustomPlotQt6)
 # The Drives tab talks to the drive layer (always built: Boost is a hard dependency).

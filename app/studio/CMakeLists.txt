@@ -13,12 +13,14 @@ qt_add_resources(dualcrane-studio "studio_icons" PREFIX "/icons"
 # Catalogues for every translatable string of the studio: this program and all of widgets/.
 # `cmake --build ... --target update_translations` refreshes the .ts files from the sources;
 # the .qm files are compiled on every build and embedded under ":/i18n".
-file(GLOB DUALCRANE_TR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/widgets/*.cpp
-     ${PROJECT_SOURCE_DIR}/widgets/*.hpp)
+file(GLOB DUALCRANE_TR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/widgets/src/*.cpp
+     ${PROJECT_SOURCE_DIR}/widgets/src/*.hpp
+     ${PROJECT_SOURCE_DIR}/widgets/include/dualcrane/widgets/*.hpp)
 qt_add_translations(dualcrane-studio
   TS_FILES resources/i18n/dualcrane_en.ts resources/i18n/dualcrane_zh_CN.ts
   SOURCES main.cpp ${DUALCRANE_TR_SOURCES}
-  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/widgets ${PROJECT_SOURCE_DIR}/core/include
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/widgets/include ${PROJECT_SOURCE_DIR}/widgets/src
+                      ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/drivers/include
   RESOURCE_PREFIX "/i18n"
   LUPDATE_OPTIONS -no-obsolete -locations none)
 

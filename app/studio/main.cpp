@@ -7,9 +7,9 @@
 #include <QTextStream>
 #include <cstdio>
 
-#include "widgets/main_window.hpp"
-#include "widgets/screenshot.hpp"
-#include "widgets/soft_modal.hpp"
+#include "dualcrane/widgets/main_window.hpp"
+#include "dualcrane/widgets/screenshot.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
 
 namespace {
 

@@ -3,10 +3,10 @@
 
 // What the drive-console tests share: the short move the default simulated rig accepts, handed
 // to the console the way the preview hands it over, and the controller state it reports.
-#include "drive_adapter.hpp"
-#include "drive_console.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/scenario.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
 
 namespace dualcrane::testing {
 

@@ -7,11 +7,11 @@
 #include <QtTest>
 #include <cmath>
 
-#include "animation_view.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/shaper.hpp"
 #include "dualcrane/simulation.hpp"
 #include "dualcrane/trajectory.hpp"
+#include "dualcrane/widgets/animation_view.hpp"
 
 using dualcrane::AnimationView;
 

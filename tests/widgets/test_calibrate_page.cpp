@@ -16,9 +16,9 @@
 
 #include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
+#include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/design_panel.hpp"
 #include "test_mainwindow_support.hpp"
-#include "widgets/calibration_page.hpp"
-#include "widgets/design_panel.hpp"
 
 using namespace dualcrane;
 using drivers::ControllerState;

@@ -4,13 +4,13 @@
 #include <QtTest>
 #include <cmath>
 
-#include "drive_adapter.hpp"
-#include "drive_console.hpp"
 #include "drive_console_support.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/shaper.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
 
 using namespace dualcrane;
 using drivers::ControllerState;

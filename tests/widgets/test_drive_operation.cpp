@@ -14,14 +14,14 @@
 #include <QtTest>
 #include <cmath>
 
-#include "drive_adapter.hpp"
-#include "drive_console.hpp"
 #include "drive_console_support.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/scenario.hpp"
-#include "soft_modal.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
 
 using namespace dualcrane;
 using drivers::ControllerState;

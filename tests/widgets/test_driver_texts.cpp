@@ -14,9 +14,9 @@
 #include "drive_console_support.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/controller.hpp"
+#include "dualcrane/widgets/driver_text.hpp"
 #include "test_mainwindow_support.hpp"
 #include "ui_texts.hpp"
-#include "widgets/driver_text.hpp"
 
 using namespace dualcrane;
 namespace drv = dualcrane::drivers;

@@ -11,8 +11,8 @@
 #include <QtTest>
 
 #include "dualcrane/params.hpp"
-#include "widgets/field_editor.hpp"
-#include "widgets/number_text.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/number_text.hpp"
 
 using namespace dualcrane;
 

@@ -11,12 +11,12 @@
 #include <QSettings>
 #include <QtTest>
 
+#include "dualcrane/widgets/config_files.hpp"
+#include "dualcrane/widgets/design_panel.hpp"
+#include "dualcrane/widgets/move_panel.hpp"
+#include "dualcrane/widgets/recent_files.hpp"
+#include "dualcrane/widgets/swing_plot.hpp"
 #include "test_mainwindow_support.hpp"
-#include "widgets/config_files.hpp"
-#include "widgets/design_panel.hpp"
-#include "widgets/move_panel.hpp"
-#include "widgets/recent_files.hpp"
-#include "widgets/swing_plot.hpp"
 
 using namespace dualcrane;
 using dualcrane::testing::Studio;

@@ -9,11 +9,11 @@
 
 #include "drive_console_support.hpp"
 #include "dualcrane/drivers/controller.hpp"
-#include "widgets/config_files.hpp"
-#include "widgets/drive_adapter.hpp"
-#include "widgets/drive_console.hpp"
-#include "widgets/preview_compute.hpp"
-#include "widgets/tension_plot.hpp"
+#include "dualcrane/widgets/config_files.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/preview_compute.hpp"
+#include "dualcrane/widgets/tension_plot.hpp"
 
 using namespace dualcrane;
 

@@ -11,16 +11,16 @@
 #include <functional>
 #include <optional>
 
-#include "drive_adapter.hpp"
-#include "drive_console.hpp"
 #include "drive_console_support.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drive_model.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
-#include "jog_panel.hpp"
-#include "target_panel.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/jog_panel.hpp"
+#include "dualcrane/widgets/target_panel.hpp"
 
 using namespace dualcrane;
 using drivers::ControllerState;

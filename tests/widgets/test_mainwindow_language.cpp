@@ -7,11 +7,11 @@
 #include <QTabWidget>
 #include <QtTest>
 
+#include "dualcrane/widgets/comparison_model.hpp"
+#include "dualcrane/widgets/comparison_table.hpp"
+#include "dualcrane/widgets/language.hpp"
+#include "dualcrane/widgets/swing_plot.hpp"
 #include "test_mainwindow_support.hpp"
-#include "widgets/comparison_model.hpp"
-#include "widgets/comparison_table.hpp"
-#include "widgets/language.hpp"
-#include "widgets/swing_plot.hpp"
 
 using namespace dualcrane;
 using dualcrane::testing::Studio;

@@ -10,12 +10,12 @@
 #include <QtTest>
 
 #include "dualcrane/config.hpp"
-#include "widgets/block_inertia.hpp"
-#include "widgets/field_editor.hpp"
-#include "widgets/inertia_dialog.hpp"
-#include "widgets/move_panel.hpp"
-#include "widgets/parameter_panel.hpp"
-#include "widgets/soft_modal.hpp"
+#include "dualcrane/widgets/block_inertia.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/inertia_dialog.hpp"
+#include "dualcrane/widgets/move_panel.hpp"
+#include "dualcrane/widgets/parameter_panel.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
 
 using namespace dualcrane;
 

@@ -8,11 +8,11 @@
 #include <QTest>
 #include <memory>
 
-#include "widgets/drive_adapter.hpp"
-#include "widgets/drive_console.hpp"
-#include "widgets/field_editor.hpp"
-#include "widgets/main_window.hpp"
-#include "widgets/preview_controller.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/main_window.hpp"
+#include "dualcrane/widgets/preview_controller.hpp"
 
 namespace dualcrane::testing {
 

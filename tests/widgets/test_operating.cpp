@@ -15,11 +15,11 @@
 #include <QToolButton>
 #include <QtTest>
 
+#include "dualcrane/widgets/comparison_table.hpp"
+#include "dualcrane/widgets/design_panel.hpp"
+#include "dualcrane/widgets/move_panel.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
 #include "test_mainwindow_support.hpp"
-#include "widgets/comparison_table.hpp"
-#include "widgets/design_panel.hpp"
-#include "widgets/move_panel.hpp"
-#include "widgets/soft_modal.hpp"
 
 using namespace dualcrane;
 using drivers::ControllerState;

@@ -5,9 +5,9 @@
 #include <QThread>
 #include <QtTest>
 
-#include "widgets/config_files.hpp"
-#include "widgets/preview_compute.hpp"
-#include "widgets/preview_controller.hpp"
+#include "dualcrane/widgets/config_files.hpp"
+#include "dualcrane/widgets/preview_compute.hpp"
+#include "dualcrane/widgets/preview_controller.hpp"
 
 using namespace dualcrane;
 

@@ -6,16 +6,16 @@
 #include <cmath>
 #include <numbers>
 
-#include "widgets/comparison_model.hpp"
-#include "widgets/config_files.hpp"
-#include "widgets/impulse_table.hpp"
-#include "widgets/metrics_panel.hpp"
-#include "widgets/number_text.hpp"
-#include "widgets/preview_compute.hpp"
-#include "widgets/sensitivity_plot.hpp"
-#include "widgets/swing_plot.hpp"
-#include "widgets/tension_plot.hpp"
-#include "widgets/trolley_plot.hpp"
+#include "dualcrane/widgets/comparison_model.hpp"
+#include "dualcrane/widgets/config_files.hpp"
+#include "dualcrane/widgets/impulse_table.hpp"
+#include "dualcrane/widgets/metrics_panel.hpp"
+#include "dualcrane/widgets/number_text.hpp"
+#include "dualcrane/widgets/preview_compute.hpp"
+#include "dualcrane/widgets/sensitivity_plot.hpp"
+#include "dualcrane/widgets/swing_plot.hpp"
+#include "dualcrane/widgets/tension_plot.hpp"
+#include "dualcrane/widgets/trolley_plot.hpp"
 
 using namespace dualcrane;
 

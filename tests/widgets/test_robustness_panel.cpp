@@ -10,7 +10,7 @@
 
 #include "dualcrane/config.hpp"
 #include "dualcrane/shaper.hpp"
-#include "robustness_panel.hpp"
+#include "dualcrane/widgets/robustness_panel.hpp"
 
 using dualcrane::RobustnessPanel;
 using dualcrane::ShaperType;

@@ -8,9 +8,9 @@
 #include <random>
 
 #include "dualcrane/config.hpp"
+#include "dualcrane/widgets/design_panel.hpp"
+#include "dualcrane/widgets/impulse_table.hpp"
 #include "test_mainwindow_support.hpp"
-#include "widgets/design_panel.hpp"
-#include "widgets/impulse_table.hpp"
 
 using namespace dualcrane;
 using dualcrane::testing::Studio;

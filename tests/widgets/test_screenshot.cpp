@@ -8,7 +8,7 @@
 #include <QTextStream>
 #include <QtTest>
 
-#include "widgets/screenshot.hpp"
+#include "dualcrane/widgets/screenshot.hpp"
 
 using namespace dualcrane;
 

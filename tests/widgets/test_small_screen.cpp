@@ -20,8 +20,8 @@
 #include <QtTest>
 #include <memory>
 
+#include "dualcrane/widgets/move_panel.hpp"
 #include "test_mainwindow_support.hpp"
-#include "widgets/move_panel.hpp"
 
 using namespace dualcrane;
 using drivers::ControllerState;

@@ -29,21 +29,21 @@
 #include <memory>
 #include <set>
 
-#include "widgets/animation_view.hpp"
-#include "widgets/comparison_model.hpp"
-#include "widgets/comparison_table.hpp"
-#include "widgets/config_files.hpp"
-#include "widgets/drive_adapter.hpp"
-#include "widgets/drive_console.hpp"
-#include "widgets/field_editor.hpp"
-#include "widgets/inertia_dialog.hpp"
-#include "widgets/main_window.hpp"
-#include "widgets/number_text.hpp"
-#include "widgets/parameter_panel.hpp"
-#include "widgets/preview_controller.hpp"
-#include "widgets/robustness_panel.hpp"
-#include "widgets/sensitivity_plot.hpp"
-#include "widgets/soft_modal.hpp"
+#include "dualcrane/widgets/animation_view.hpp"
+#include "dualcrane/widgets/comparison_model.hpp"
+#include "dualcrane/widgets/comparison_table.hpp"
+#include "dualcrane/widgets/config_files.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/inertia_dialog.hpp"
+#include "dualcrane/widgets/main_window.hpp"
+#include "dualcrane/widgets/number_text.hpp"
+#include "dualcrane/widgets/parameter_panel.hpp"
+#include "dualcrane/widgets/preview_controller.hpp"
+#include "dualcrane/widgets/robustness_panel.hpp"
+#include "dualcrane/widgets/sensitivity_plot.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
 
 using namespace dualcrane;
 

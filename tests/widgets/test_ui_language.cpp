@@ -12,13 +12,13 @@
 #include <QtTest>
 #include <functional>
 
+#include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/parameter_panel.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
 #include "test_mainwindow_support.hpp"
 #include "ui_texts.hpp"
-#include "widgets/calibration_page.hpp"
-#include "widgets/drive_adapter.hpp"
-#include "widgets/drive_console.hpp"
-#include "widgets/parameter_panel.hpp"
-#include "widgets/soft_modal.hpp"
 
 using namespace dualcrane;
 using dualcrane::testing::ShownText;

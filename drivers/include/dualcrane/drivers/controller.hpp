@@ -192,7 +192,7 @@ struct JogOptions {
 // Everything the controller tells: called on the controller thread holding only the observer
 // lock (set_observer waits on it; the snapshot and command paths are free, so they may be used
 // from inside). Keep it short, never block and never wait on a future of the same controller
-// or on a thread that may be in set_observer. The studio's adapter (widgets/drive_adapter.cpp)
+// or on a thread that may be in set_observer. The studio's adapter (widgets/src/drive_adapter.cpp)
 // only files each call in a mutex-guarded inbox and posts one queued call to the GUI thread,
 // which takes everything filed since.
 class ControllerObserver {

@@ -4,7 +4,7 @@
 // The controller's sentences for the operator, structured: a pattern from the one table below
 // ("{0}: link lost ({1})") and its arguments. Text::str() renders the English the CLI, the run
 // log and the tests read; the studio translates the pattern and each argument instead
-// (widgets/driver_text.cpp), so no English sentence has to be taken apart again.
+// (widgets/src/driver_text.cpp), so no English sentence has to be taken apart again.
 //
 // Arguments are themselves Texts: a plain string (a drive's configured name, a number already
 // formatted with its unit, an OS or Modbus error text, which stays as the layer below gave it),
@@ -22,7 +22,7 @@ enum class StopReason;
 enum class ControllerState;
 
 // Every pattern, once: X(identifier, "English with {0}, {1}, ..."). A new sentence is added here
-// and used as texts::kIdentifier; the studio's list of translations (widgets/driver_texts_tr.cpp)
+// and used as texts::kIdentifier; the studio's list of translations (widgets/src/driver_texts_tr.cpp)
 // is checked against this table by test_driver_texts.
 // clang-format off
 #define DUALCRANE_DRIVER_TEXTS(X)                                                                \

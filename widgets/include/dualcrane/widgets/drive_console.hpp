@@ -1,0 +1,274 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QDateTime>
+#include <QPointer>
+#include <QString>
+#include <QStringList>
+#include <QTimer>
+#include <QVariant>
+#include <QWidget>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "dualcrane/config.hpp"
+#include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/drivers/motion_plan.hpp"
+#include "dualcrane/shaper.hpp"
+#include "dualcrane/simulation.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+
+class QComboBox;
+class QCustomPlot;
+class QCPAxisRect;
+class QDoubleSpinBox;
+class QFrame;
+class QGridLayout;
+class QGroupBox;
+class QLabel;
+class QMenu;
+class QLineEdit;
+class QListWidget;
+class QPlainTextEdit;
+class QPushButton;
+class QSpinBox;
+class QStackedWidget;
+class QTabWidget;
+class QCheckBox;
+
+namespace dualcrane {
+
+class CalibrationPage;
+class JogPanel;
+class TargetPanel;
+
+// The operator's console for the two trolley drives: connection settings (the built-in
+// simulated drives by default), connect / arm / disarm / start / stop / fault reset enabled
+// from the controller's own state/command table (drivers::allowed) and what the case needs, a
+// line that says why not ("Not ready to arm: …"), the plan's check (limits, and the predicted
+// swing and hook loads of the previewed move: a slack rope refuses the start), both drives'
+// state in words, a live plot of commanded vs actual positions and the spacing error, and a
+// timestamped event log that can be saved.
+class DriveConsole : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit DriveConsole(QWidget* parent = nullptr);
+  ~DriveConsole() override;
+
+  // The plan after a successful preview: x1 = x1_start + traj, x2 = x1_start + D + traj, with
+  // x1_start trolley 1's actual position when known; `predicted` is what the preview's
+  // simulation of this move gives (the chosen shaper's run). Re-runs the plan check.
+  void setPlan(const Config& c, TrajectoryPtr shaped_displacement, const SimMetrics& predicted);
+  // The preview's θ1 swing for the plan [deg, from rest] over the plan's time: the live plot
+  // overlays the measured swing on it during a move.
+  void setPredictedSwing(const QVector<double>& t_s, const QVector<double>& theta1_deg);
+  // Why the case behind the plan is not the one the operator committed (a refused field, an
+  // edit not applied yet, a preview not computed yet), one reason per entry; empty = it is.
+  // Arm and Start stay locked while there is any.
+  void setCaseReadiness(const QStringList& reasons);
+  // Replaces every drive setting (e.g. a drives file); refused while connected.
+  bool setDrivesConfig(const drivers::DrivesConfig& cfg, QString* error = nullptr);
+  // Reads and applies a drives file (on disk or one of the embedded ":/drives/…" examples),
+  // saying in the event log what came of it. False when it was not applied.
+  bool loadDrivesFile(const QString& path);
+  // The "Load drives file" button's menu: the shipped examples, then "Other file…".
+  QMenu* loadMenu() const { return load_menu_; }
+  drivers::DrivesConfig drivesConfig() const;  // as currently edited
+
+  DriveAdapter* adapter() const { return adapter_; }
+  CalibrationPage* calibrationPage() const { return calibrate_; }
+  JogPanel* jogPanel() const { return jog_; }
+  TargetPanel* targetPanel() const { return target_; }
+  QTabWidget* viewTabs() const { return views_; }
+  QCustomPlot* livePlot() const { return plot_; }
+  // The live plot's θ1 swing graphs: the prediction and what trolley 1's sensor measured.
+  int predictedSwingGraph() const { return 5; }
+  int measuredSwingGraph() const { return 6; }
+  // The crane the built-in simulated drives hang at the next connect: the case's crane, or
+  // with the "plant differs" panel's values when it is checked.
+  drivers::SimPlant simPlant() const;
+  QCheckBox* plantDiffersCheck() const { return plant_differs_; }
+  QDoubleSpinBox* plantField(int i) const { return plant_fields_[static_cast<std::size_t>(i)]; }
+  // The plan Start would send now and the check shown for it.
+  std::optional<drivers::MotionPlan> currentPlan() const;
+  const std::vector<drivers::Violation>& violations() const { return violations_; }
+  // What the predicted swing and hook loads refuse (e.g. a slack rope), in words.
+  const QStringList& loadRefusals() const { return load_refusals_; }
+  QString logText() const;
+  bool saveLog(const QString& path, QString* error = nullptr) const;
+  // The line under the buttons: "Ready to arm", "Not ready to arm: …", "Not ready to start: …".
+  QString readinessText() const;
+  QString predictionText() const;
+  QString lateCycleText() const;  // empty while the controller keeps its schedule
+
+  // Whether each button is enabled right now (the same rules the buttons follow).
+  bool canConnect() const;
+  bool canDisconnect() const;
+  bool canArm(QString* whyNot = nullptr) const;
+  bool canDisarm() const;
+  bool canStart(QString* whyNot = nullptr) const;
+  bool canStop() const;
+  bool canFaultReset() const;
+  // Arming, armed, moving or stopping: the drives follow this plan, so the case behind it
+  // must not change (the main window locks case edits and file opening meanwhile).
+  bool operating() const;
+
+ public slots:
+  void connectDrives();
+  void disconnectDrives();
+  void arm();
+  void disarm();
+  void startMove();
+  // Starts a plan that is not the case's (the calibration's test move), the live plot
+  // following it over `predicted` θ1 swing.
+  void startPlan(const dualcrane::drivers::MotionPlan& plan, const QVector<double>& t_s,
+                 const QVector<double>& theta1_deg);
+  // The operator's jog command (JogPanel): -1..1 of the jog speed, 0 = shaped stop.
+  void jog(double command);
+  // Both trolleys to rest: a shaped stop during a move or a jog (the controller's), then
+  // latched; a quick stop otherwise.
+  void stop();
+  // Quick stop of both drives at once, from any state (the main window's E-STOP).
+  void emergencyStop();
+  void faultReset();
+  // The Fault reset button: asks first when a stop is latched, then faultReset().
+  void confirmFaultReset();
+  // Simulator faults (simulated drives only), drive = 0 or 1.
+  void injectFault(int drive);
+  void dropLink(int drive);
+  void stall(int drive);
+  // A line for the event log from elsewhere in the studio.
+  void note(const QString& text, bool problem = false) { appendLog(text, problem); }
+
+ signals:
+  void logMessage(const QString& line);  // every line the event log gets, with its timestamp
+  void operatingChanged(bool operating);
+
+ private:
+  struct DriveRow {
+    QComboBox* transport = nullptr;
+    QStackedWidget* page = nullptr;
+    QLineEdit* host = nullptr;
+    QSpinBox* port = nullptr;
+    QLineEdit* device = nullptr;
+    QComboBox* baud = nullptr;
+    QComboBox* parity = nullptr;
+    QSpinBox* unit = nullptr;
+    std::array<QDoubleSpinBox*, 5> limits{};  // travel min/max, speed, accel, tracking
+    QLabel* state = nullptr;
+    QLabel* detail = nullptr;
+  };
+
+  // Texts that follow a language switch: the source text (translated in this class's
+  // context) and where it goes.
+  enum class Kind { Text, Title, ToolTip, Placeholder, Prefix, ComboItem };
+  struct Text {
+    QPointer<QObject> object;
+    const char* source = nullptr;
+    QString arg;  // for "%1"
+    Kind kind = Kind::Text;
+    int index = -1;  // ComboItem
+  };
+  QLabel* label(const char* text, const QString& arg = {});
+  QPushButton* push(const char* text, const QString& arg = {});
+  QGroupBox* group(const char* title, const QString& arg = {});
+  void tip(QWidget* w, const char* text);
+  void comboItem(QComboBox* c, const char* text, const QVariant& value);
+  void remember(QObject* o, const char* text, Kind kind, const QString& arg = {});
+  void applyText(const Text& t);
+  void retranslatePlot();
+  void rebuildLoadMenu();
+
+  QWidget* buildSettings();
+  int addTransportRows(QGridLayout* grid, int row, std::size_t i);  // returns the next row
+  int addLimitRows(QGridLayout* grid, int row);                     // returns the next row
+  void addDrivesFileButtons(QGridLayout* grid, int row);
+  void saveDrivesFileDialog();
+  QWidget* buildControls();
+  QWidget* buildStatus();
+  QWidget* buildSimFaults();
+  QWidget* buildSimPlant();
+  void setupPlot();
+  void loadIntoUi(const drivers::DrivesConfig& cfg);
+  void settingsEdited();
+  void recheck();
+  void refresh();
+  void refreshDrives(const drivers::Snapshot& s);
+  void refreshController(const drivers::Snapshot& s);
+  void showVerdict();
+  void saveLogDialog();
+  static QString planSummary(const drivers::MotionPlan& plan);
+  void appendLog(const QString& text, bool problem = false);
+  void onSnapshot(const drivers::Snapshot& s);
+  void onSamples(const QVector<DriveSample>& batch);
+  void onEvent(const drivers::Event& e);
+
+ protected:
+  void changeEvent(QEvent* e) override;
+
+ private:
+  std::vector<Text> texts_;
+  DriveAdapter* adapter_ = nullptr;
+  drivers::DrivesConfig base_;  // what the form does not show: register maps, timeouts, sim
+  bool defaults_ = true;        // still the built-in simulated rig, so it follows D
+  bool loading_ = false;
+  std::optional<Config> config_;
+  TrajectoryPtr shaped_;
+  std::optional<SimMetrics> predicted_;
+  std::vector<drivers::Violation> violations_;
+  QStringList load_refusals_;
+  QString plan_problem_;  // why no plan could be made, when that is the case
+  QStringList case_reasons_;
+  drivers::Snapshot snap_;  // the latest the adapter pushed: what the labels show
+  bool operating_ = false;
+  // Late controller cycles, as the snapshots report them.
+  std::uint64_t late_seen_ = 0;    // late cycles of the current move already reported
+  std::uint64_t late_logged_ = 0;  // the count at the last log line (1, 10, 100, ...)
+  double worst_lateness_ms_ = 0;   // since connect
+  QString late_warning_;           // the controller's latest warning about timing
+  QDateTime late_warning_at_;
+
+  std::array<DriveRow, 2> rows_;
+  QSpinBox* cycle_ = nullptr;
+  QDoubleSpinBox* spacing_limit_ = nullptr;
+  QGroupBox* settings_box_ = nullptr;
+  QGroupBox* sim_box_ = nullptr;
+  QSpinBox* fault_code_ = nullptr;
+  QMenu* load_menu_ = nullptr;
+  QPushButton* connect_button_ = nullptr;
+  QPushButton* disconnect_button_ = nullptr;
+  QPushButton* arm_button_ = nullptr;
+  QPushButton* disarm_button_ = nullptr;
+  QPushButton* start_button_ = nullptr;
+  QPushButton* stop_button_ = nullptr;
+  QPushButton* reset_button_ = nullptr;
+  QLabel* readiness_label_ = nullptr;
+  QLabel* plan_label_ = nullptr;
+  QLabel* verdict_label_ = nullptr;
+  QLabel* prediction_label_ = nullptr;
+  QListWidget* violation_list_ = nullptr;
+  QLabel* controller_label_ = nullptr;
+  QLabel* stop_label_ = nullptr;
+  QLabel* late_label_ = nullptr;
+  QCustomPlot* plot_ = nullptr;
+  QCPAxisRect* swing_rect_ = nullptr;
+  QTabWidget* views_ = nullptr;
+  CalibrationPage* calibrate_ = nullptr;
+  JogPanel* jog_ = nullptr;
+  TargetPanel* target_ = nullptr;
+  Shaper shaper_;  // the case's designed shaper: jogs, stops and target moves
+  QGroupBox* plant_box_ = nullptr;
+  QCheckBox* plant_differs_ = nullptr;
+  // rope length [m], spacing offset [m], swing damping, sensor noise [deg], sensor bias [deg]
+  std::array<QDoubleSpinBox*, 5> plant_fields_{};
+  QVector<double> predicted_t_, predicted_theta_;
+  double theta0_ = 0;
+  bool have_theta0_ = false;
+  QPlainTextEdit* log_ = nullptr;
+  QTimer replot_;
+};
+
+}  // namespace dualcrane

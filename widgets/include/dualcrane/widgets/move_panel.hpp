@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QList>
+#include <QWidget>
+
+#include "dualcrane/config.hpp"
+#include "dualcrane/widgets/issue_sink.hpp"
+
+class QComboBox;
+class QFormLayout;
+class QLabel;
+
+namespace dualcrane {
+
+class FieldEditor;
+
+// The move both trolleys make (the paper's exponential, a trapezoid or an S-curve) and how long
+// and how finely it is simulated. Only the values the chosen profile uses are shown.
+class MovePanel : public QWidget, public IssueSink {
+  Q_OBJECT
+
+ public:
+  explicit MovePanel(QWidget* parent = nullptr);
+
+  void setConfig(const Config& c);  // emits nothing
+  void applyTo(Config& c) const;
+
+  MoveProfile profile() const;
+  FieldEditor* editor(const QString& dotted_key) const;
+  const QList<FieldEditor*>& editors() const { return editors_; }
+  QComboBox* profileCombo() const { return profile_; }
+
+  void clearIssues() override;
+  bool showIssue(const QString& field, const QString& message) override;
+
+ signals:
+  void edited();
+
+ protected:
+  void changeEvent(QEvent* e) override;
+
+ private:
+  void retranslate();
+  void updateRows();
+  double* slotFor(const QString& key);
+
+  QComboBox* profile_ = nullptr;
+  QLabel* profile_label_ = nullptr;
+  QLabel* formula_ = nullptr;
+  QLabel* profile_issue_ = nullptr;
+  QFormLayout* form_ = nullptr;
+  QList<FieldEditor*> editors_;
+  MoveSpec move_;
+  SimOptions sim_;
+};
+
+}  // namespace dualcrane

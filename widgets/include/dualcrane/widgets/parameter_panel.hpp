@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QList>
+#include <QWidget>
+
+#include "dualcrane/params.hpp"
+#include "dualcrane/widgets/issue_sink.hpp"
+
+class QToolButton;
+
+namespace dualcrane {
+
+class FieldEditor;
+
+// Editors for one set of crane parameters, generated from crane_param_table(): the plant
+// ("crane.") or the nominal values a shaper is designed for ("design.").
+class ParameterPanel : public QWidget, public IssueSink {
+  Q_OBJECT
+
+ public:
+  explicit ParameterPanel(const QString& prefix, QWidget* parent = nullptr);
+
+  // Shows `p` without emitting edited(); values nobody edits stay exactly as given.
+  void setParams(const CraneParams& p);
+  const CraneParams& params() const { return params_; }
+
+  QString prefix() const { return prefix_; }
+  const QList<FieldEditor*>& editors() const { return editors_; }
+  FieldEditor* editor(const QString& dotted_key) const;
+
+  void clearIssues() override;
+  bool showIssue(const QString& field, const QString& message) override;
+
+ public slots:
+  void openInertiaHelper();
+
+ signals:
+  void edited();
+
+ protected:
+  void changeEvent(QEvent* e) override;
+
+ private:
+  void retranslate();
+
+  QString prefix_;
+  CraneParams params_;
+  QList<FieldEditor*> editors_;
+  QToolButton* inertia_button_ = nullptr;
+};
+
+}  // namespace dualcrane

@@ -1,0 +1,704 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dualcrane/widgets/calibration_page.hpp"
+
+#include <qcustomplot.h>
+
+#include <QBuffer>
+#include <QEvent>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QImage>
+#include <QLabel>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QThreadPool>
+#include <QVBoxLayout>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+
+#include "data_export.hpp"
+#include "display_names.hpp"
+#include "drive_names.hpp"
+#include "dualcrane/drivers/calibration.hpp"
+#include "dualcrane/files.hpp"
+#include "dualcrane/messages.hpp"
+#include "dualcrane/periods.hpp"
+#include "dualcrane/run_record.hpp"
+#include "dualcrane/scenario.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/driver_text.hpp"
+#include "dualcrane/widgets/number_text.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
+#include "run_series.hpp"
+#include "theme.hpp"
+
+namespace dualcrane {
+
+using namespace drivers;
+
+namespace {
+
+// The smallest predicted residual swing a test move is chosen for [deg], as the CLI's default.
+constexpr double kMinSwingDeg = 1.0;
+
+// The core's cautions and recommendation in the studio's words, from their figures.
+QString cautionText(const SwingWarning& w) {
+  switch (w.kind) {
+    case SwingCaution::SkippedRows:
+      return CalibrationPage::tr("%n row(s) without an angle reading skipped", nullptr,
+                                 static_cast<int>(w.value));
+    case SwingCaution::UnmodelledMotion:
+      return CalibrationPage::tr(
+                 "the fit leaves %1 times the sensor noise: another motion is mixed into the "
+                 "swing")
+          .arg(shown_number(w.value));
+    case SwingCaution::PeriodsDisagree:
+      return CalibrationPage::tr(
+                 "the fitted and the zero-crossing periods differ by %1 %: the swing is not one "
+                 "damped oscillation (two modes, sensor spikes, a disturbance or the move inside "
+                 "the window)")
+          .arg(shown_number(w.value));
+    case SwingCaution::TrolleysMoveInside:
+      return CalibrationPage::tr(
+                 "the trolleys move inside the window (t = %1): the swing is not free there and "
+                 "its period is biased")
+          .arg(shown_number(w.value, QStringLiteral("s")));
+  }
+  return {};
+}
+
+QString recommendationText(const ShaperRanking& r) {
+  if (!r.recommended) return CalibrationPage::tr("No shaper could be evaluated on this plant.");
+  const RankedShaper* pick = nullptr;
+  for (const RankedShaper& s : r.shapers) {
+    if (s.type == *r.recommended) pick = &s;
+  }
+  const QString name = shaper_display_name(*r.recommended);
+  const QString worst = shown_number(pick ? pick->worst_residual_deg : NAN) + QStringLiteral("°");
+  const QString bound = shown_number(r.threshold_deg) + QStringLiteral("°");
+  if (r.within_threshold) {
+    return CalibrationPage::tr(
+               "%1: the shortest delay (%2) whose worst-case residual (%3) is within %4.")
+        .arg(name, shown_number(pick ? pick->delay_s : NAN, QStringLiteral("s"), 4), worst, bound);
+  }
+  return CalibrationPage::tr(
+             "No shaper keeps the worst case within %1; %2 leaves the least (%3): measure "
+             "longer to narrow the period, or slow the move.")
+      .arg(bound, name, worst);
+}
+
+}  // namespace
+
+// Lets a worker post back to the page only while it exists.
+struct CalibrationGuard {
+  std::mutex mu;
+  CalibrationPage* page = nullptr;
+};
+
+namespace {
+
+template <class F>
+void post(const std::shared_ptr<CalibrationGuard>& g, F f) {
+  const std::lock_guard lock(g->mu);
+  if (!g->page) return;
+  QMetaObject::invokeMethod(g->page, std::move(f), Qt::QueuedConnection);
+}
+
+QString csv_number(double v) {
+  return QString::number(v, 'g', 10);
+}
+
+}  // namespace
+
+CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
+    : QWidget(parent), adapter_(adapter), guard_(std::make_shared<CalibrationGuard>()) {
+  guard_->page = this;
+  run_ = new QPushButton(this);
+  run_->setObjectName(QStringLiteral("calibrateRunButton"));
+  run_->setFocusPolicy(Qt::TabFocus);
+  apply_ = new QPushButton(this);
+  apply_->setObjectName(QStringLiteral("calibrateApplyButton"));
+  csv_ = new QPushButton(this);
+  csv_->setObjectName(QStringLiteral("calibrateCsvButton"));
+  report_ = new QPushButton(this);
+  report_->setObjectName(QStringLiteral("calibrateReportButton"));
+  status_label_ = new QLabel(this);
+  status_label_->setObjectName(QStringLiteral("calibrateStatus"));
+  status_label_->setWordWrap(true);
+  result_label_ = new QLabel(this);
+  result_label_->setObjectName(QStringLiteral("calibrateResult"));
+  result_label_->setWordWrap(true);
+  result_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  table_ = new QTableWidget(0, 4, this);
+  table_->setObjectName(QStringLiteral("calibrateShaperTable"));
+  table_->verticalHeader()->setVisible(false);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  plot_ = new QCustomPlot(this);
+  plot_->setObjectName(QStringLiteral("calibratePlot"));
+  plot_->setMinimumHeight(140);
+  QCPGraph* predicted = plot_->addGraph();
+  predicted->setPen(QPen(theme::kReference, 1.5, theme::kPredictionStyle));
+  QCPGraph* measured = plot_->addGraph();
+  measured->setPen(QPen(theme::kTrolley1, 1.5, theme::kMeasuredStyle));
+  QCPGraph* fitted = plot_->addGraph();
+  fitted->setPen(QPen(theme::kMarker, 2, Qt::DashDotLine));
+  plot_->legend->setVisible(true);
+  QFont lf = font();
+  lf.setPointSizeF(lf.pointSizeF() * 0.85);
+  plot_->legend->setFont(lf);
+  plot_->legend->setBrush(theme::kLegendBack);
+  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+
+  // Narrow: it shares the console's right column with the live plot on a 1280 px screen.
+  auto* buttons = new QGridLayout;
+  buttons->addWidget(run_, 0, 0);
+  buttons->addWidget(apply_, 0, 1);
+  buttons->addWidget(csv_, 1, 0);
+  buttons->addWidget(report_, 1, 1);
+  for (QLabel* l : {status_label_, result_label_})
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  table_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+  plot_->setMinimumWidth(200);
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(4, 4, 4, 4);
+  lay->addLayout(buttons);
+  lay->addWidget(status_label_);
+  lay->addWidget(plot_, 3);
+  lay->addWidget(result_label_);
+  lay->addWidget(table_, 2);
+
+  connect(run_, &QPushButton::clicked, this, &CalibrationPage::runTestMove);
+  connect(apply_, &QPushButton::clicked, this, &CalibrationPage::apply);
+  connect(csv_, &QPushButton::clicked, this, &CalibrationPage::exportCsvDialog);
+  connect(report_, &QPushButton::clicked, this, &CalibrationPage::exportReportDialog);
+  connect(adapter_, &DriveAdapter::samples, this, &CalibrationPage::onSamples);
+  connect(adapter_, &DriveAdapter::stateChanged, this, &CalibrationPage::refresh);
+  connect(adapter_, &DriveAdapter::moveFinished, this, [this](const RunSummary& s) {
+    onMoveFinished(s.completed,
+                   s.stop_reason == StopReason::None
+                       ? driver_text(s.stop_text)
+                       : QStringLiteral("%1: %2").arg(stop_reason_name(s.stop_reason),
+                                                      driver_text(s.stop_text)),
+                   QString::fromStdString(s.log_path));
+  });
+  retranslate();
+}
+
+CalibrationPage::~CalibrationPage() {
+  const std::lock_guard lock(guard_->mu);
+  guard_->page = nullptr;
+}
+
+void CalibrationPage::setCase(const Config& c) {
+  case_ = c;
+  refresh();
+}
+
+void CalibrationPage::setCaseReadiness(const QStringList& reasons) {
+  case_reasons_ = reasons;
+  refresh();
+}
+
+bool CalibrationPage::canRun(QString* whyNot) const {
+  QStringList why;
+  if (busy()) why << tr("a calibration is in progress");
+  const Permission p = adapter_->permission(Command::Start);
+  if (!p.ok) why << tr("the drives must be armed (%1)").arg(permission_text(p.why));
+  if (!case_) why << tr("no valid case yet");
+  why << case_reasons_;
+  const DrivesConfig& d = adapter_->drivesConfig();
+  if (!d.drives[0].sensor) {
+    why << tr(
+        "trolley 1 has no swing sensor configured, so the swing cannot be measured (the "
+        "built-in simulated drives and the shipped drivesim files have one)");
+  }
+  if (whyNot) *whyNot = why.join(QStringLiteral("; "));
+  return why.isEmpty();
+}
+
+QString CalibrationPage::statusText() const {
+  return status_;
+}
+
+void CalibrationPage::refresh() {
+  QString why;
+  const bool ok = canRun(&why);
+  run_->setEnabled(ok);
+  run_->setToolTip(ok ? tr("An unshaped test move, then the free swing recorded and identified")
+                      : tr("Locked: %1").arg(why));
+  const bool locked = adapter_->snapshot().state != ControllerState::Disconnected &&
+                      adapter_->snapshot().state != ControllerState::Connected &&
+                      adapter_->snapshot().state != ControllerState::Stopped;
+  apply_->setEnabled(result_ && result_->ranking.recommended && !busy());
+  apply_->setToolTip(locked ? tr("The case is locked while the drives are armed: disarm first")
+                            : tr("Design for the identified plant with the recommended shaper"));
+  csv_->setEnabled(result_.has_value());
+  report_->setEnabled(result_.has_value());
+  QString text = status_;
+  if (text.isEmpty()) {
+    text = ok ? tr("Ready: the test move can run.") : tr("Not ready to calibrate: %1").arg(why);
+  }
+  status_label_->setText(text);
+  status_label_->setStyleSheet(theme::text_style(
+      status_problem_ || (!ok && status_.isEmpty()) ? theme::kWarning : theme::kOk));
+}
+
+void CalibrationPage::fail(const QString& why) {
+  phase_ = Phase::Idle;
+  status_ = why;
+  status_problem_ = true;
+  emit logLine(tr("Calibration: %1").arg(why), true);
+  refresh();
+  emit finished(false);
+}
+
+void CalibrationPage::runTestMove() {
+  QString why;
+  if (!canRun(&why)) {
+    fail(tr("not started: %1").arg(why));
+    return;
+  }
+  phase_ = Phase::Choosing;
+  result_.reset();
+  status_ = tr("Choosing the test move…");
+  status_problem_ = false;
+  for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
+  table_->setRowCount(0);
+  result_label_->clear();
+  refresh();
+  const std::uint64_t gen = ++generation_;
+  const Snapshot& s = adapter_->snapshot();
+  const std::array<double, 2> x{s.drives[0].actual_position_m, s.drives[1].actual_position_m};
+  const Config c = *case_;
+  const DrivesConfig d = adapter_->drivesConfig();
+  auto g = guard_;
+  // Up to sixty simulations for the distance and one recorded for the prediction: not on the
+  // GUI thread.
+  QThreadPool::globalInstance()->start([g, gen, x, c, d] {
+    QString error;
+    MoveSpec move;
+    MotionPlan plan;
+    double record_s = 0;
+    QVector<double> t, th;
+    bool reached = true;
+    try {
+      const TestDistance td = choose_test_distance(c, d, x, kMinSwingDeg, "calibration");
+      reached = td.reaches_min_swing;
+      move = test_move(d, td.distance_m);
+      record_s = calibration_record_s(c.crane);
+      plan = calibration_plan(move, x, c.crane, record_s);
+      Config e = c;
+      e.move = move;
+      e.shaper.type = ShaperType::Unshaped;
+      e.design.reset();
+      const CaseResult r = run_case(e);
+      const double eq = r.sim.equilibrium.theta1;
+      t = run_times(r.sim);
+      th = run_column(r.sim, [eq](const SimSample& k) { return (k.theta1 - eq) * kDegPerRad; });
+    } catch (const std::exception& ex) {
+      error = QString::fromStdString(ex.what());
+    }
+    post(g, [g, gen, error, move, plan, record_s, t, th, reached] {
+      CalibrationPage* p = g->page;
+      if (!p || gen != p->generation_ || p->phase_ != Phase::Choosing) return;
+      if (!error.isEmpty()) {
+        p->fail(tr("no test move: %1").arg(error));
+        return;
+      }
+      if (!p->adapter_->permission(Command::Start).ok) {
+        p->fail(tr("not started: the drives are no longer armed"));
+        return;
+      }
+      p->move_ = move;
+      p->record_s_ = record_s;
+      p->have_theta0_ = false;
+      p->phase_ = Phase::Moving;
+      p->status_ = tr("Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free "
+                      "swing recorded…")
+                       .arg(shown_number(move.distance, 4), shown_number(move.max_velocity),
+                            shown_number(move.max_acceleration), shown_number(record_s));
+      if (!reached) {
+        p->status_ +=
+            QLatin1Char(' ') + tr("(no test move within the travel is predicted to leave %1°; the "
+                                  "identification may refuse)")
+                                   .arg(shown_number(kMinSwingDeg));
+      }
+      p->plot_->graph(0)->setData(t, th);
+      p->plot_->xAxis->setRange(0, plan.duration_s());
+      p->plot_->yAxis->rescale();
+      p->plot_->replot(QCustomPlot::rpQueuedReplot);
+      emit p->logLine(tr("Calibration: %1").arg(p->status_), false);
+      p->refresh();
+      emit p->startRequested(plan, t, th);
+    });
+  });
+}
+
+void CalibrationPage::onSamples(const QVector<DriveSample>& batch) {
+  if (phase_ != Phase::Moving) return;
+  for (const DriveSample& d : batch) {
+    const double th = d.theta_meas_deg[0];
+    if (!std::isfinite(th)) continue;
+    if (!have_theta0_) {
+      theta0_ = th;
+      have_theta0_ = true;
+    }
+    plot_->graph(1)->addData(d.t_s, th - theta0_);
+  }
+  plot_->yAxis->rescale();
+  plot_->yAxis->scaleRange(1.1);
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void CalibrationPage::onMoveFinished(bool completed, const QString& why, const QString& log) {
+  if (phase_ != Phase::Moving) return;
+  if (!completed) {
+    fail(tr("the test move did not complete (%1): nothing identified").arg(why));
+    return;
+  }
+  if (log.isEmpty()) {
+    fail(tr("the test move wrote no run log: nothing to identify"));
+    return;
+  }
+  phase_ = Phase::Identifying;
+  status_ = tr("Identifying the swing and ranking the shapers…");
+  refresh();
+  const std::uint64_t gen = generation_;
+  auto g = guard_;
+  CalibrationResult base;
+  base.config = *case_;
+  base.move = move_;
+  base.record_s = record_s_;
+  base.log_path = log;
+  QThreadPool::globalInstance()->start([g, gen, base] {
+    CalibrationResult r = base;
+    QString error;
+    try {
+      const RunRecord rec = read_run_record(base.log_path.toStdString(), "log");
+      if (!rec.has_theta1()) {
+        throw InputError("log", "the run log has no sensor column: trolley 1 has no swing sensor");
+      }
+      r.id = identify_swing(rec, IdentifyOptions{}, "log");
+      r.plant = base.config.crane;
+      r.plant.rope_length = rope_length_for_period(base.config.crane, r.id.natural_period_s);
+      r.ranking = rank_shapers(base.config, r.plant, r.id.period_uncertainty_s);
+      for (std::size_t i = 0; i < rec.rows(); ++i) {
+        r.t_s.append(rec.t_s[i]);
+        r.theta1_deg.append(rec.theta1_deg[i]);
+      }
+    } catch (const std::exception& ex) {
+      error = QString::fromStdString(ex.what());
+    }
+    post(g, [g, gen, error, r] {
+      CalibrationPage* p = g->page;
+      if (!p || gen != p->generation_ || p->phase_ != Phase::Identifying) return;
+      if (!error.isEmpty()) {
+        p->fail(tr("nothing identified: %1").arg(error));
+        return;
+      }
+      p->phase_ = Phase::Idle;
+      p->result_ = r;
+      p->status_problem_ = false;
+      p->showResult();
+      emit p->finished(true);
+    });
+  });
+}
+
+void CalibrationPage::showResult() {
+  const CalibrationResult& r = *result_;
+  const SwingIdentification& id = r.id;
+  status_ =
+      r.ranking.recommended && r.ranking.within_threshold
+          ? tr("Identified. Recommended: %1.").arg(shaper_display_name(*r.ranking.recommended))
+          : tr("Identified; no shaper meets the threshold.");
+  // The record over the fit, from the free swing's start.
+  QCPGraph* rec = plot_->graph(1);
+  rec->data()->clear();
+  QVector<double> ft, fy;
+  for (qsizetype i = 0; i < r.t_s.size(); ++i) {
+    if (!std::isfinite(r.theta1_deg[i])) continue;
+    rec->addData(r.t_s[i], r.theta1_deg[i] - id.offset_deg);
+    if (r.t_s[i] >= id.window_start_s && r.t_s[i] <= id.window_end_s) {
+      ft.append(r.t_s[i]);
+      fy.append(id.fitted(r.t_s[i]) - id.offset_deg);
+    }
+  }
+  plot_->graph(2)->setData(ft, fy);
+  // The prediction stays: against the record it shows how far the case's model is off.
+  plot_->rescaleAxes();
+  plot_->yAxis->scaleRange(1.1);
+  plot_->replot();
+
+  QStringList lines;
+  lines << tr("<b>Period</b> %1 ± %2 s (natural %3 s; the case's model: %4 s)")
+               .arg(shown_number(id.period_s, 5), shown_number(id.period_uncertainty_s, 2),
+                    shown_number(id.natural_period_s, 5),
+                    shown_number(compute_periods(r.config.crane).linearized_s, 5));
+  lines << tr("<b>Damping</b> ζ = %1 ± %2")
+               .arg(shown_number(id.damping, 3), shown_number(id.damping_uncertainty, 2));
+  lines << tr("<b>Rope length</b> %1 m explains it (the case: %2 m)")
+               .arg(shown_number(r.plant.rope_length, 5),
+                    shown_number(r.config.crane.rope_length, 4));
+  lines << tr("Amplitude %1°, fit RMS %2°, %3 readings from %4 s to %5 s")
+               .arg(shown_number(id.amplitude_deg), shown_number(id.fit_rms_deg, 2))
+               .arg(id.samples)
+               .arg(shown_number(id.window_start_s), shown_number(id.window_end_s));
+  for (const SwingWarning& w : id.cautions)
+    lines << theme::coloured(cautionText(w).toHtmlEscaped(), theme::kWarning);
+  lines << recommendationText(r.ranking).toHtmlEscaped();
+  result_label_->setText(lines.join(QStringLiteral("<br>")));
+
+  table_->setRowCount(static_cast<int>(r.ranking.shapers.size()));
+  int row = 0;
+  for (const RankedShaper& s : r.ranking.shapers) {
+    const bool best = r.ranking.recommended && *r.ranking.recommended == s.type;
+    QString name = shaper_display_name(s.type);
+    if (best) name = tr("%1 ✔ recommended").arg(name);
+    QStringList cells{name};
+    if (s.ok) {
+      cells << shown_number(s.residual_deg) + QStringLiteral("°")
+            << shown_number(s.worst_residual_deg) + QStringLiteral("°")
+            << shown_number(s.delay_s, QStringLiteral("s"));
+    } else {
+      cells << QString::fromStdString(s.error) << QString() << QString();
+    }
+    for (int col = 0; col < 4; ++col) {
+      auto* item = new QTableWidgetItem(cells[col]);
+      if (best) {
+        item->setForeground(theme::kOk);
+        QFont f = item->font();
+        f.setBold(true);
+        item->setFont(f);
+      }
+      table_->setItem(row, col, item);
+    }
+    ++row;
+  }
+  emit logLine(
+      tr("Calibration: %1 Rope length %2 m explains the period %3 s.")
+          .arg(status_, shown_number(r.plant.rope_length, 5), shown_number(id.natural_period_s, 5)),
+      false);
+  refresh();
+}
+
+void CalibrationPage::apply() {
+  if (!result_ || !result_->ranking.recommended) {
+    fail(tr("nothing to apply: no calibration with a recommended shaper yet"));
+    return;
+  }
+  emit applyRequested(result_->plant, *result_->ranking.recommended);
+}
+
+void CalibrationPage::retranslate() {
+  run_->setText(tr("Run test move"));
+  apply_->setText(tr("Apply to the case"));
+  csv_->setText(tr("Export CSV…"));
+  report_->setText(tr("Export report…"));
+  table_->setHorizontalHeaderLabels(
+      {tr("Shaper"), tr("Residual"), tr("Worst over ± period"), tr("Delay")});
+  plot_->graph(0)->setName(tr("θ1 predicted by the case's model"));
+  plot_->graph(1)->setName(tr("θ1 measured"));
+  plot_->graph(2)->setName(tr("θ1 fitted (free swing)"));
+  plot_->xAxis->setLabel(tr("time into the test move [s]"));
+  plot_->yAxis->setLabel(tr("θ1 swing [deg]"));
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+  if (result_) {
+    showResult();
+  } else {
+    refresh();
+  }
+}
+
+void CalibrationPage::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+bool CalibrationPage::exportCsv(const QString& path, QString* error) const {
+  if (!result_) {
+    if (error) *error = tr("There is no calibration result to export yet.");
+    return false;
+  }
+  const CalibrationResult& r = *result_;
+  const SwingIdentification& id = r.id;
+  QString out;
+  auto row = [&out](const QString& key, const QString& value) {
+    out += key + QLatin1Char(',') + value + QLatin1Char('\n');
+  };
+  out += QStringLiteral("section,key,value\n");
+  auto kv = [&row](const char* section, const char* key, double v) {
+    row(QLatin1String(section) + QLatin1Char(',') + QLatin1String(key), csv_number(v));
+  };
+  for (const ParamInfo& info : crane_param_table())
+    kv("case", ("crane." + info.key).c_str(), get_param(r.config.crane, info.key));
+  kv("case", "linearized_period_s", compute_periods(r.config.crane).linearized_s);
+  kv("test_move", "distance_m", r.move.distance);
+  kv("test_move", "max_velocity_m_s", r.move.max_velocity);
+  kv("test_move", "max_acceleration_m_s2", r.move.max_acceleration);
+  kv("test_move", "record_s", r.record_s);
+  kv("identified", "period_s", id.period_s);
+  kv("identified", "period_uncertainty_s", id.period_uncertainty_s);
+  kv("identified", "natural_period_s", id.natural_period_s);
+  kv("identified", "damping", id.damping);
+  kv("identified", "damping_uncertainty", id.damping_uncertainty);
+  kv("identified", "amplitude_deg", id.amplitude_deg);
+  kv("identified", "offset_deg", id.offset_deg);
+  kv("identified", "fit_rms_deg", id.fit_rms_deg);
+  kv("identified", "window_start_s", id.window_start_s);
+  kv("identified", "window_end_s", id.window_end_s);
+  kv("identified", "rope_length_m", r.plant.rope_length);
+  out += QStringLiteral("\nshaper,ok,residual_deg,worst_residual_deg,delay_s,recommended\n");
+  for (const RankedShaper& s : r.ranking.shapers) {
+    const bool best = r.ranking.recommended && *r.ranking.recommended == s.type;
+    out += QString::fromLatin1(to_string(s.type)) + QLatin1Char(',') +
+           (s.ok ? QStringLiteral("1,") + csv_number(s.residual_deg) + QLatin1Char(',') +
+                       csv_number(s.worst_residual_deg) + QLatin1Char(',') + csv_number(s.delay_s)
+                 : QStringLiteral("0,,,")) +
+           QLatin1Char(',') + (best ? QStringLiteral("1") : QStringLiteral("0")) +
+           QLatin1Char('\n');
+  }
+  try {
+    check_output_file(path.toStdString(),
+                      OutputFile{"calibration CSV", {r.log_path.toStdString()}});
+    write_text_atomically(path, out.toStdString());
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+}
+
+bool CalibrationPage::exportReport(const QString& path, QString* error) const {
+  if (!result_) {
+    if (error) *error = tr("There is no calibration result to export yet.");
+    return false;
+  }
+  const CalibrationResult& r = *result_;
+  const bool pdf = QFileInfo(path).suffix().compare(QLatin1String("pdf"), Qt::CaseInsensitive) == 0;
+  const int w = 1240, h = 1754;  // A4 at 150 dpi
+  try {
+    check_output_file(path.toStdString(), OutputFile{"report", {r.log_path.toStdString()}});
+    QByteArray bytes;
+    QBuffer buf(&bytes);
+    buf.open(QIODevice::WriteOnly);
+    auto full = [&](QPainter& p) {
+      p.fillRect(QRect(0, 0, w, h), Qt::white);
+      QFont title = p.font();
+      title.setPixelSize(34);
+      title.setBold(true);
+      QFont body = p.font();
+      body.setPixelSize(20);
+      int y = 40;
+      p.setFont(title);
+      p.drawText(QRect(60, y, w - 120, 44), Qt::AlignLeft | Qt::AlignVCenter,
+                 tr("Calibration report"));
+      y += 60;
+      p.setFont(body);
+      auto line = [&](const QString& s, bool bold = false) {
+        QFont f = body;
+        f.setBold(bold);
+        p.setFont(f);
+        p.drawText(QRect(60, y, w - 120, 30), Qt::AlignLeft | Qt::AlignVCenter, s);
+        y += 32;
+      };
+      line(tr("Case: rope length %1 m, trolley spacing %2 m, period %3 s")
+               .arg(shown_number(r.config.crane.rope_length, 4),
+                    shown_number(r.config.crane.trolley_spacing, 4),
+                    shown_number(compute_periods(r.config.crane).linearized_s, 5)));
+      line(tr("Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing")
+               .arg(shown_number(r.move.distance, 4), shown_number(r.move.max_velocity),
+                    shown_number(r.move.max_acceleration), shown_number(r.record_s)));
+      line(tr("Identified: period %1 ± %2 s, damping %3 ± %4")
+               .arg(shown_number(r.id.period_s, 5), shown_number(r.id.period_uncertainty_s, 2),
+                    shown_number(r.id.damping, 3), shown_number(r.id.damping_uncertainty, 2)),
+           true);
+      line(tr("Plant: rope length %1 m explains the natural period %2 s")
+               .arg(shown_number(r.plant.rope_length, 5), shown_number(r.id.natural_period_s, 5)),
+           true);
+      y += 16;
+      p.drawPixmap(60, y, plot_->toPixmap(w - 120, 640, 1.0));
+      y += 660;
+      const int cols[4] = {60, 420, 640, 900};
+      QFont hf = body;
+      hf.setBold(true);
+      p.setFont(hf);
+      const QStringList head{tr("Shaper"), tr("Residual"), tr("Worst over ± period"), tr("Delay")};
+      for (int c = 0; c < 4; ++c) p.drawText(cols[c], y + 22, head[c]);
+      y += 34;
+      for (int row = 0; row < table_->rowCount(); ++row) {
+        const bool best =
+            table_->item(row, 0) && table_->item(row, 0)->foreground().color() == theme::kOk;
+        QFont f = body;
+        f.setBold(best);
+        p.setFont(f);
+        p.setPen(best ? theme::kOk : QColor(Qt::black));
+        for (int c = 0; c < 4; ++c) {
+          if (auto* it = table_->item(row, c)) p.drawText(cols[c], y + 22, it->text());
+        }
+        y += 30;
+      }
+      p.setPen(Qt::black);
+      p.setFont(body);
+      y += 10;
+      p.drawText(QRect(60, y, w - 120, h - y - 40), Qt::TextWordWrap | Qt::AlignLeft,
+                 recommendationText(r.ranking));
+    };
+    if (pdf) {
+      QPdfWriter writer(&buf);
+      writer.setPageSize(QPageSize(QPageSize::A4));
+      writer.setResolution(150);
+      writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+      QPainter p(&writer);
+      full(p);
+      p.end();
+    } else {
+      QImage img(w, h, QImage::Format_RGB32);
+      QPainter p(&img);
+      full(p);
+      p.end();
+      img.save(&buf, "PNG");
+    }
+    buf.close();
+    write_text_atomically(path, bytes.toStdString());
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+}
+
+void CalibrationPage::exportCsvDialog() {
+  const QString path = save_file_name(this, tr("Export calibration CSV"), QString(),
+                                      tr("CSV files (*.csv)"), nullptr, QStringLiteral("csv"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (exportCsv(path, &error)) {
+    emit logLine(tr("Calibration CSV written: %1").arg(path), false);
+  } else {
+    emit logLine(tr("Calibration CSV not written: %1").arg(error), true);
+  }
+}
+
+void CalibrationPage::exportReportDialog() {
+  QString selected;
+  const QString path = save_file_name(this, tr("Export calibration report"), QString(),
+                                      tr("PDF document (*.pdf);;PNG image (*.png)"), &selected,
+                                      QStringLiteral("pdf"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (exportReport(path, &error)) {
+    emit logLine(tr("Calibration report written: %1").arg(path), false);
+  } else {
+    emit logLine(tr("Calibration report not written: %1").arg(error), true);
+  }
+}
+
+}  // namespace dualcrane

@@ -1,0 +1,1442 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dualcrane/widgets/drive_console.hpp"
+
+#include <qcustomplot.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFile>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+#include "data_export.hpp"
+#include "display_names.hpp"
+#include "drive_names.hpp"
+#include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/simulated_crane.hpp"
+#include "dualcrane/drivers/simulated_drive.hpp"
+#include "dualcrane/plant.hpp"
+#include "dualcrane/scenario.hpp"
+#include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/config_files.hpp"
+#include "dualcrane/widgets/driver_text.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/jog_panel.hpp"
+#include "dualcrane/widgets/number_text.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
+#include "dualcrane/widgets/target_panel.hpp"
+#include "theme.hpp"
+
+namespace dualcrane {
+
+using namespace drivers;
+
+namespace {
+
+const char* const kLimitLabels[5] = {
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Travel min [m]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Travel max [m]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Max speed [m/s]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Max accel. [m/s²]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Tracking limit [m]")};
+
+// Each limit's range is the drives file's (drivers::ranges), so the tab cannot set what the
+// reader would refuse.
+const NumberRange* const kLimitRanges[5] = {&ranges::kTravelM, &ranges::kTravelM,
+                                            &ranges::kMaxSpeedMS, &ranges::kMaxAccelerationMS2,
+                                            &ranges::kTrackingErrorLimitM};
+
+// A spin box over `r` at `decimals`: an exclusive bound is the next value the box can show.
+void setRange(QDoubleSpinBox* sb, const NumberRange& r, int decimals) {
+  const double step = std::pow(10.0, -decimals);
+  sb->setDecimals(decimals);
+  sb->setRange(r.lo_inclusive ? r.lo : r.lo + step, r.hi_inclusive ? r.hi : r.hi - step);
+}
+
+double* limitField(DriveLimits& l, std::size_t i) {
+  switch (i) {
+    case 0:
+      return &l.travel_min_m;
+    case 1:
+      return &l.travel_max_m;
+    case 2:
+      return &l.max_speed_m_s;
+    case 3:
+      return &l.max_acceleration_m_s2;
+    default:
+      return &l.tracking_error_limit_m;
+  }
+}
+
+QColor stateColor(cia402::State s) {
+  switch (s) {
+    case cia402::State::OperationEnabled:
+      return theme::kOk;
+    case cia402::State::Fault:
+    case cia402::State::FaultReactionActive:
+      return theme::kError;
+    case cia402::State::QuickStopActive:
+      return theme::kWarning;
+    default:
+      return theme::kMuted;
+  }
+}
+
+QString deg(double rad) {
+  return shown_number(rad * 180.0 / M_PI) + QStringLiteral("°");
+}
+
+QString fromStd(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+// The built-in simulated drives carry swing sensors and hook loads (as the shipped sim.json
+// does), so moves on them record the swing and the hook loads, and the calibration can run.
+DrivesConfig with_sensors(DrivesConfig c) {
+  for (auto& d : c.drives) {
+    if (d.transport == Transport::Sim && !d.sensor) d.sensor = SwingSensor{};
+    if (d.transport == Transport::Sim && !d.hook_load) d.hook_load = HookLoadSensor{};
+  }
+  return c;
+}
+
+const char* const kPlantLabels[5] = {
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Rope length [m]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Spacing offset [m]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Swing damping ζ"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Sensor noise σ [deg]"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Sensor bias [deg]")};
+
+}  // namespace
+
+DriveConsole::DriveConsole(QWidget* parent)
+    : QWidget(parent), adapter_(new DriveAdapter(this)), base_(with_sensors(default_sim_config())) {
+  // The adapter starts from the same rig the form shows, so a controller an early E-STOP
+  // builds is the one the first connect keeps (with its latch).
+  adapter_->setDrivesConfig(base_);
+  auto* left = new QWidget(this);
+  auto* leftLay = new QVBoxLayout(left);
+  leftLay->setContentsMargins(0, 0, 0, 0);
+  // What the operator acts on first; the settings (edited while disconnected) below.
+  leftLay->addWidget(buildControls());
+  jog_ = new JogPanel(adapter_, this);
+  leftLay->addWidget(jog_);
+  connect(jog_, &JogPanel::jogCommand, this, &DriveConsole::jog);
+  connect(jog_, &JogPanel::logLine, this, &DriveConsole::appendLog);
+  connect(jog_, &JogPanel::refused, this,
+          [this](const QString& why) { appendLog(tr("Jog refused: %1.").arg(why), true); });
+  target_ = new TargetPanel(adapter_, this);
+  leftLay->addWidget(target_);
+  connect(target_, &TargetPanel::logLine, this, &DriveConsole::appendLog);
+  connect(target_, &TargetPanel::startRequested, this,
+          [this](const MotionPlan& plan, const QString& what) {
+            // The same check Start runs (limits, travel, each crane's hook load).
+            const auto v = adapter_->checkPlan(plan);
+            if (!v.empty()) {
+              appendLog(tr("%1 refused by the plan check, nothing was sent:").arg(what), true);
+              for (const Violation& x : v)
+                appendLog(QStringLiteral("    ") + fromStd(x.message), true);
+              return;
+            }
+            appendLog(tr("Starting: %1").arg(what));
+            startPlan(plan, {}, {});
+          });
+  leftLay->addWidget(buildSettings());
+  leftLay->addWidget(buildSimFaults());
+  leftLay->addWidget(buildSimPlant());
+  leftLay->addStretch(1);
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName(QStringLiteral("consoleScroll"));
+  scroll->setWidget(left);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(left->sizeHint().width() + 18);
+
+  plot_ = new QCustomPlot(this);
+  plot_->setObjectName("livePlot");
+  plot_->setMinimumHeight(160);
+  setupPlot();
+  retranslatePlot();
+  log_ = new QPlainTextEdit(this);
+  log_->setObjectName("eventLog");
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(5000);
+  log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  log_->setMinimumHeight(80);
+  auto* saveLog = push(QT_TR_NOOP("Save event log…"));
+  saveLog->setObjectName(QStringLiteral("saveLogButton"));
+  tip(saveLog, QT_TR_NOOP("Write the whole event log to a text file"));
+  connect(saveLog, &QPushButton::clicked, this, &DriveConsole::saveLogDialog);
+  auto* logHeader = new QHBoxLayout;
+  logHeader->addWidget(label(QT_TR_NOOP("Event log")), 1);
+  logHeader->addWidget(saveLog);
+
+  calibrate_ = new CalibrationPage(adapter_, this);
+  views_ = new QTabWidget(this);
+  views_->setObjectName(QStringLiteral("driveViews"));
+  views_->setDocumentMode(true);
+  views_->addTab(plot_, QString());
+  views_->addTab(calibrate_, QString());
+  connect(calibrate_, &CalibrationPage::startRequested, this, &DriveConsole::startPlan);
+  connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
+  retranslatePlot();
+
+  auto* right = new QVBoxLayout;
+  right->addWidget(views_, 3);
+  right->addLayout(logHeader);
+  right->addWidget(log_, 2);
+
+  auto* body = new QHBoxLayout;
+  body->addWidget(scroll, 0);
+  body->addLayout(right, 1);
+
+  // The state of both drives, the controller's and why it stopped: always on top, never
+  // scrolled away.
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(4, 4, 4, 4);
+  lay->addWidget(buildStatus(), 0);
+  lay->addLayout(body, 1);
+
+  replot_.setSingleShot(true);
+  replot_.setInterval(40);
+  connect(&replot_, &QTimer::timeout, this, [this] {
+    plot_->yAxis->rescale(true);
+    plot_->yAxis2->rescale(true);
+    plot_->yAxis->scaleRange(1.08);
+    plot_->yAxis2->scaleRange(1.2);
+    swing_rect_->axis(QCPAxis::atLeft)->rescale(true);
+    swing_rect_->axis(QCPAxis::atLeft)->scaleRange(1.15);
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+  });
+
+  connect(adapter_, &DriveAdapter::stateChanged, this, &DriveConsole::onSnapshot);
+  connect(adapter_, &DriveAdapter::controllerStateChanged, this, [this] { recheck(); });
+  connect(adapter_, &DriveAdapter::samples, this, &DriveConsole::onSamples);
+  connect(adapter_, &DriveAdapter::driveEvent, this, &DriveConsole::onEvent);
+  connect(adapter_, &DriveAdapter::message, this, &DriveConsole::appendLog);
+  connect(adapter_, &DriveAdapter::stopped, this, [this](StopReason r, const QString& why) {
+    appendLog(tr("STOPPED (%1): %2").arg(stop_reason_name(r), why), true);
+  });
+  connect(adapter_, &DriveAdapter::commandFinished, this, [this] { recheck(); });
+  connect(adapter_, &DriveAdapter::moveFinished, this, [this] { recheck(); });
+
+  loadIntoUi(base_);
+  recheck();
+}
+
+DriveConsole::~DriveConsole() = default;
+
+// The Drives box, top to bottom: each trolley's transport, the limits of both side by side,
+// the pair's own limits, then the drives-file buttons.
+QWidget* DriveConsole::buildSettings() {
+  settings_box_ = group(QT_TR_NOOP("Drives"));
+  auto* grid = new QGridLayout(settings_box_);
+  int row = 0;
+  for (std::size_t i = 0; i < 2; ++i) row = addTransportRows(grid, row, i);
+  row = addLimitRows(grid, row);
+  addDrivesFileButtons(grid, row);
+  return settings_box_;
+}
+
+// Trolley i's transport: its combo and unit id on one row, below them the page of settings
+// that transport needs (none for the built-in simulator, host and port, device and line).
+int DriveConsole::addTransportRows(QGridLayout* grid, int row, std::size_t i) {
+  DriveRow& r = rows_[i];
+  const QString n = QString::number(i + 1);
+  r.transport = new QComboBox(this);
+  r.transport->setObjectName("transport" + n);
+  comboItem(r.transport, QT_TR_NOOP("Simulated (built-in)"), static_cast<int>(Transport::Sim));
+  comboItem(r.transport, QT_TR_NOOP("Modbus TCP"), static_cast<int>(Transport::Tcp));
+  comboItem(r.transport, QT_TR_NOOP("Modbus RTU"), static_cast<int>(Transport::Rtu));
+  r.page = new QStackedWidget(this);
+  auto* sim = label(QT_TR_NOOP("In-process simulator, no hardware"));
+  sim->setStyleSheet(theme::text_style(theme::kMuted));
+  auto* tcp = new QWidget(this);
+  auto* tcpLay = new QHBoxLayout(tcp);
+  tcpLay->setContentsMargins(0, 0, 0, 0);
+  r.host = new QLineEdit(this);
+  remember(r.host, QT_TR_NOOP("host"), Kind::Placeholder);
+  r.port = new QSpinBox(this);
+  r.port->setRange(1, 65535);
+  tcpLay->addWidget(r.host, 1);
+  tcpLay->addWidget(r.port);
+  auto* rtu = new QWidget(this);
+  auto* rtuLay = new QHBoxLayout(rtu);
+  rtuLay->setContentsMargins(0, 0, 0, 0);
+  r.device = new QLineEdit(this);
+  r.device->setPlaceholderText(QStringLiteral("/dev/ttyUSB0"));
+  r.baud = new QComboBox(this);
+  for (int b : {9600, 19200, 38400, 57600, 115200}) r.baud->addItem(QString::number(b), b);
+  r.parity = new QComboBox(this);
+  comboItem(r.parity, QT_TR_NOOP("None"), QStringLiteral("N"));
+  comboItem(r.parity, QT_TR_NOOP("Even"), QStringLiteral("E"));
+  comboItem(r.parity, QT_TR_NOOP("Odd"), QStringLiteral("O"));
+  rtuLay->addWidget(r.device, 1);
+  rtuLay->addWidget(r.baud);
+  rtuLay->addWidget(r.parity);
+  r.page->addWidget(sim);
+  r.page->addWidget(tcp);
+  r.page->addWidget(rtu);
+  r.unit = new QSpinBox(this);
+  r.unit->setRange(1, 247);
+  remember(r.unit, QT_TR_NOOP("unit "), Kind::Prefix);
+  grid->addWidget(label(QT_TR_NOOP("<b>Trolley %1</b>"), n), row, 0);
+  grid->addWidget(r.transport, row, 1, 1, 2);
+  grid->addWidget(r.unit, row++, 3);
+  grid->addWidget(r.page, row++, 1, 1, 3);
+  connect(r.transport, &QComboBox::currentIndexChanged, this, [this, &r](int idx) {
+    r.page->setCurrentIndex(idx);
+    r.unit->setEnabled(idx != 0);
+    settingsEdited();
+  });
+  for (QLineEdit* e : {r.host, r.device})
+    connect(e, &QLineEdit::textEdited, this, [this] { settingsEdited(); });
+  for (QSpinBox* s : {r.port, r.unit})
+    connect(s, &QSpinBox::valueChanged, this, [this] { settingsEdited(); });
+  for (QComboBox* c : {r.baud, r.parity})
+    connect(c, &QComboBox::currentIndexChanged, this, [this] { settingsEdited(); });
+  return row;
+}
+
+// Each trolley's limits in its own column, then the spacing error limit and cycle period the
+// pair shares. An edited limit means the settings are no longer the defaults.
+int DriveConsole::addLimitRows(QGridLayout* grid, int row) {
+  grid->addWidget(label(QT_TR_NOOP("Limits")), row, 0);
+  grid->addWidget(label(QT_TR_NOOP("Trolley 1")), row, 1);
+  grid->addWidget(label(QT_TR_NOOP("Trolley 2")), row++, 2);
+  for (std::size_t k = 0; k < 5; ++k) {
+    grid->addWidget(label(kLimitLabels[k]), row, 0);
+    for (std::size_t i = 0; i < 2; ++i) {
+      auto* sb = new QDoubleSpinBox(this);
+      sb->setObjectName(QStringLiteral("limit%1_%2").arg(k).arg(i + 1));
+      setRange(sb, *kLimitRanges[k], 3);
+      sb->setSingleStep(k < 2 ? 0.5 : 0.05);
+      rows_[i].limits[k] = sb;
+      grid->addWidget(sb, row, static_cast<int>(i) + 1);
+      connect(sb, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (!loading_) defaults_ = false;
+        settingsEdited();
+      });
+    }
+    ++row;
+  }
+  spacing_limit_ = new QDoubleSpinBox(this);
+  setRange(spacing_limit_, ranges::kSpacingErrorLimitM, 3);
+  spacing_limit_->setSingleStep(0.01);
+  spacing_limit_->setSuffix(QStringLiteral(" m"));
+  cycle_ = new QSpinBox(this);
+  cycle_->setRange(static_cast<int>(ranges::kCyclePeriodMs.lo),
+                   static_cast<int>(ranges::kCyclePeriodMs.hi));
+  cycle_->setSuffix(QStringLiteral(" ms"));
+  grid->addWidget(label(QT_TR_NOOP("Spacing error limit")), row, 0);
+  grid->addWidget(spacing_limit_, row++, 1);
+  grid->addWidget(label(QT_TR_NOOP("Cycle period")), row, 0);
+  grid->addWidget(cycle_, row++, 1);
+  connect(spacing_limit_, &QDoubleSpinBox::valueChanged, this, [this] {
+    if (!loading_) defaults_ = false;
+    settingsEdited();
+  });
+  connect(cycle_, &QSpinBox::valueChanged, this, [this] { settingsEdited(); });
+  return row;
+}
+
+void DriveConsole::addDrivesFileButtons(QGridLayout* grid, int row) {
+  auto* load = push(QT_TR_NOOP("Load drives file…"));
+  auto* save = push(QT_TR_NOOP("Save drives file…"));
+  grid->addWidget(load, row, 1);
+  grid->addWidget(save, row, 2);
+  // The shipped examples one click away; a file of one's own from where they are installed,
+  // not from whatever folder the studio was started in.
+  load_menu_ = new QMenu(load);
+  load_menu_->setObjectName(QStringLiteral("drivesFilesMenu"));
+  load->setMenu(load_menu_);
+  rebuildLoadMenu();
+  connect(save, &QPushButton::clicked, this, [this] { saveDrivesFileDialog(); });
+}
+
+void DriveConsole::saveDrivesFileDialog() {
+  const QString path = save_file_name(this, tr("Save drives file"), QString(),
+                                      tr("Drives files (*.json)"), nullptr, QStringLiteral("json"));
+  if (path.isEmpty()) return;
+  try {
+    write_file_atomically(path.toStdString(), to_json_text(drivesConfig()));
+    appendLog(tr("Drives file saved: %1").arg(path));
+  } catch (const std::exception& e) {
+    appendLog(tr("Drives file not saved: %1").arg(QString::fromStdString(e.what())), true);
+  }
+}
+
+QWidget* DriveConsole::buildControls() {
+  auto* box = group(QT_TR_NOOP("Move"));
+  auto* lay = new QVBoxLayout(box);
+  auto button = [this](const char* text, const char* name) {
+    auto* b = push(text);
+    b->setObjectName(QString::fromLatin1(name));
+    // A click does not take the focus: disabling the button afterwards must not throw the
+    // focus somewhere else (a field that would then scroll into view under the mouse).
+    b->setFocusPolicy(Qt::TabFocus);
+    return b;
+  };
+  connect_button_ = button(QT_TR_NOOP("Connect"), "connectButton");
+  disconnect_button_ = button(QT_TR_NOOP("Disconnect"), "disconnectButton");
+  arm_button_ = button(QT_TR_NOOP("Arm"), "armButton");
+  disarm_button_ = button(QT_TR_NOOP("Disarm"), "disarmButton");
+  start_button_ = button(QT_TR_NOOP("Start move"), "startButton");
+  stop_button_ = button(QT_TR_NOOP("Stop"), "stopButton");
+  reset_button_ = button(QT_TR_NOOP("Fault reset"), "faultResetButton");
+  start_button_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
+  tip(disarm_button_,
+      QT_TR_NOOP(
+          "Both drives back to ready to switch on, without a quick stop (nothing is latched)"));
+  tip(stop_button_,
+      QT_TR_NOOP("Stop both trolleys: during a move or a jog a shaped stop to rest (the load "
+                 "comes to rest with them), otherwise a quick stop; latches until Fault reset "
+                 "when the drives were armed"));
+  tip(reset_button_,
+      QT_TR_NOOP(
+          "Clears a latched stop: both drives through fault reset, confirmed by their status "
+          "words"));
+  auto* grid = new QGridLayout;
+  grid->addWidget(connect_button_, 0, 0);
+  grid->addWidget(disconnect_button_, 0, 1);
+  grid->addWidget(reset_button_, 0, 2);
+  grid->addWidget(arm_button_, 1, 0);
+  grid->addWidget(disarm_button_, 1, 1);
+  grid->addWidget(start_button_, 2, 0);
+  grid->addWidget(stop_button_, 2, 1);
+  lay->addLayout(grid);
+  readiness_label_ = new QLabel(this);
+  readiness_label_->setObjectName("readinessLabel");
+  readiness_label_->setWordWrap(true);
+  plan_label_ = new QLabel(this);
+  plan_label_->setWordWrap(true);
+  verdict_label_ = new QLabel(this);
+  verdict_label_->setObjectName("verdictLabel");
+  verdict_label_->setWordWrap(true);
+  prediction_label_ = new QLabel(this);
+  prediction_label_->setObjectName("predictionLabel");
+  prediction_label_->setWordWrap(true);
+  violation_list_ = new QListWidget(this);
+  violation_list_->setObjectName("violationList");
+  violation_list_->setWordWrap(true);
+  violation_list_->setMaximumHeight(110);
+  violation_list_->setStyleSheet(theme::text_style(theme::kError));
+  lay->addWidget(readiness_label_);
+  lay->addWidget(plan_label_);
+  lay->addWidget(verdict_label_);
+  lay->addWidget(prediction_label_);
+  lay->addWidget(violation_list_);
+  connect(connect_button_, &QPushButton::clicked, this, &DriveConsole::connectDrives);
+  connect(disconnect_button_, &QPushButton::clicked, this, &DriveConsole::disconnectDrives);
+  connect(arm_button_, &QPushButton::clicked, this, &DriveConsole::arm);
+  connect(disarm_button_, &QPushButton::clicked, this, &DriveConsole::disarm);
+  connect(start_button_, &QPushButton::clicked, this, &DriveConsole::startMove);
+  connect(stop_button_, &QPushButton::clicked, this, &DriveConsole::stop);
+  connect(reset_button_, &QPushButton::clicked, this, &DriveConsole::confirmFaultReset);
+  return box;
+}
+
+QWidget* DriveConsole::buildSimFaults() {
+  sim_box_ = group(QT_TR_NOOP("Simulator faults (simulated drives, while connected)"));
+  auto* grid = new QGridLayout(sim_box_);
+  fault_code_ = new QSpinBox(this);
+  fault_code_->setDisplayIntegerBase(16);
+  fault_code_->setPrefix(QStringLiteral("0x"));
+  fault_code_->setRange(0, 0xFFFF);
+  fault_code_->setValue(0x2310);
+  tip(fault_code_,
+      QT_TR_NOOP("CiA 402 error code the drive reports (0x2310 continuous over-current)"));
+  grid->addWidget(label(QT_TR_NOOP("Fault code")), 0, 0);
+  grid->addWidget(fault_code_, 0, 1, 1, 2);
+  const char* const actions[3] = {QT_TR_NOOP("Inject fault"), QT_TR_NOOP("Drop link"),
+                                  QT_TR_NOOP("Stall")};
+  for (int a = 0; a < 3; ++a) {
+    grid->addWidget(label(actions[a]), a + 1, 0);
+    for (int d = 0; d < 2; ++d) {
+      auto* b = push(QT_TR_NOOP("Trolley %1"), QString::number(d + 1));
+      b->setObjectName(QStringLiteral("sim%1_%2").arg(a).arg(d + 1));
+      b->setFocusPolicy(Qt::TabFocus);
+      grid->addWidget(b, a + 1, d + 1);
+      connect(b, &QPushButton::clicked, this, [this, a, d] {
+        a == 0 ? injectFault(d) : a == 1 ? dropLink(d) : stall(d);
+      });
+    }
+  }
+  return sim_box_;
+}
+
+QWidget* DriveConsole::buildStatus() {
+  auto* w = new QFrame(this);
+  w->setObjectName(QStringLiteral("driveStatusStrip"));
+  auto* lay = new QHBoxLayout(w);
+  lay->setContentsMargins(0, 0, 0, 0);
+  auto* cbox = group(QT_TR_NOOP("Controller"));
+  auto* cv = new QVBoxLayout(cbox);
+  cv->setSpacing(2);
+  controller_label_ = new QLabel(this);
+  controller_label_->setObjectName("controllerLabel");
+  controller_label_->setWordWrap(true);
+  stop_label_ = new QLabel(this);
+  stop_label_->setObjectName("stopReasonLabel");
+  stop_label_->setWordWrap(true);
+  stop_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  late_label_ = new QLabel(this);
+  late_label_->setObjectName("lateCycleLabel");
+  late_label_->setWordWrap(true);
+  cv->addWidget(controller_label_);
+  cv->addWidget(stop_label_);
+  cv->addWidget(late_label_);
+  cv->addStretch(1);
+  lay->addWidget(cbox, 4);
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto* box = group(QT_TR_NOOP("Trolley %1"), QString::number(i + 1));
+    auto* v = new QVBoxLayout(box);
+    v->setSpacing(2);
+    rows_[i].state = new QLabel(this);
+    rows_[i].state->setObjectName(QStringLiteral("state%1").arg(i + 1));
+    QFont f = rows_[i].state->font();
+    f.setPointSizeF(f.pointSizeF() * 1.2);
+    f.setBold(true);
+    rows_[i].state->setFont(f);
+    rows_[i].detail = new QLabel(this);
+    rows_[i].detail->setObjectName(QStringLiteral("detail%1").arg(i + 1));
+    rows_[i].detail->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    rows_[i].detail->setWordWrap(true);
+    QFont df = rows_[i].detail->font();
+    df.setPointSizeF(df.pointSizeF() * 0.9);
+    rows_[i].detail->setFont(df);
+    v->addWidget(rows_[i].state);
+    v->addWidget(rows_[i].detail);
+    v->addStretch(1);
+    lay->addWidget(box, 3);
+  }
+  return w;
+}
+
+void DriveConsole::setupPlot() {
+  const std::array<QColor, 2> colors{theme::kTrolley1, theme::kTrolley2};
+  for (int i = 0; i < 2; ++i) {
+    QCPGraph* cmd = plot_->addGraph();
+    cmd->setPen(QPen(colors[static_cast<std::size_t>(i)], 1.5, theme::kPredictionStyle));
+    QCPGraph* act = plot_->addGraph();
+    act->setPen(QPen(colors[static_cast<std::size_t>(i)], 2, theme::kMeasuredStyle));
+  }
+  QCPGraph* sp = plot_->addGraph(plot_->xAxis, plot_->yAxis2);
+  sp->setPen(QPen(theme::kSpacingError, 1.5));
+  // Below the positions, on the same time axis: trolley 1's rope swing, the preview's
+  // prediction and what its sensor measures (drives with a sensor only).
+  swing_rect_ = new QCPAxisRect(plot_);
+  plot_->plotLayout()->addElement(1, 0, swing_rect_);
+  swing_rect_->setRangeDrag(Qt::Horizontal);
+  connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged),
+          swing_rect_->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
+  QCPGraph* pred =
+      plot_->addGraph(swing_rect_->axis(QCPAxis::atBottom), swing_rect_->axis(QCPAxis::atLeft));
+  pred->setPen(QPen(theme::kTrolley1, 1.5, theme::kPredictionStyle));
+  QCPGraph* meas =
+      plot_->addGraph(swing_rect_->axis(QCPAxis::atBottom), swing_rect_->axis(QCPAxis::atLeft));
+  meas->setPen(QPen(theme::kMarker, 2, theme::kMeasuredStyle));
+  auto* margins = new QCPMarginGroup(plot_);
+  plot_->axisRect()->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+  swing_rect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+  swing_rect_->axis(QCPAxis::atRight)->setVisible(true);
+  swing_rect_->axis(QCPAxis::atRight)->setTickLabels(false);
+  plot_->yAxis2->setVisible(true);
+  plot_->legend->setVisible(true);
+  QFont lf = font();
+  lf.setPointSizeF(lf.pointSizeF() * 0.85);
+  plot_->legend->setFont(lf);
+  plot_->legend->setBrush(theme::kLegendBack);
+  // Below the axes, in one row: inside the data area every corner is crossed by a trace (x2
+  // starts high on the left, x1 ends low on the right, the spacing error wanders).
+  plot_->axisRect()->insetLayout()->take(plot_->legend);
+  auto* below = new QCPLayoutGrid;
+  plot_->plotLayout()->addElement(2, 0, below);
+  below->setMargins(QMargins(5, 0, 5, 4));
+  below->addElement(0, 0, plot_->legend);
+  // Two to a row: in one row the legend alone would widen the console past a 1280 px screen.
+  plot_->legend->setWrap(2);
+  plot_->legend->setFillOrder(QCPLegend::foColumnsFirst);
+  plot_->legend->setBorderPen(Qt::NoPen);
+  plot_->plotLayout()->setRowStretchFactor(1, 0.6);
+  plot_->plotLayout()->setRowStretchFactor(2, 0.001);
+  plot_->xAxis->setRange(0, 10);
+  plot_->yAxis->setRange(0, 10);
+  plot_->yAxis2->setRange(-1, 1);
+}
+
+void DriveConsole::retranslatePlot() {
+  for (int i = 0; i < 2; ++i) {
+    plot_->graph(2 * i)->setName(tr("x%1 commanded").arg(i + 1));
+    plot_->graph(2 * i + 1)->setName(tr("x%1 actual").arg(i + 1));
+  }
+  plot_->graph(4)->setName(tr("spacing error"));
+  plot_->xAxis->setLabel(tr("time into the move [s]"));
+  plot_->yAxis->setLabel(tr("trolley position [m]"));
+  plot_->yAxis2->setLabel(tr("spacing error [mm]"));
+  plot_->graph(predictedSwingGraph())->setName(tr("θ1 predicted"));
+  plot_->graph(measuredSwingGraph())->setName(tr("θ1 measured"));
+  swing_rect_->axis(QCPAxis::atLeft)->setLabel(tr("θ1 swing [deg]"));
+  if (views_) {
+    views_->setTabText(0, tr("Live plot"));
+    views_->setTabText(1, tr("Calibrate"));
+    views_->setTabToolTip(1, tr("Commissioning: a test move, the free swing identified, every "
+                                "shaper ranked on the crane as it is"));
+  }
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+QLabel* DriveConsole::label(const char* text, const QString& arg) {
+  auto* l = new QLabel(this);
+  remember(l, text, Kind::Text, arg);
+  return l;
+}
+
+QPushButton* DriveConsole::push(const char* text, const QString& arg) {
+  auto* b = new QPushButton(this);
+  remember(b, text, Kind::Text, arg);
+  return b;
+}
+
+QGroupBox* DriveConsole::group(const char* title, const QString& arg) {
+  auto* g = new QGroupBox(this);
+  remember(g, title, Kind::Title, arg);
+  return g;
+}
+
+void DriveConsole::tip(QWidget* w, const char* text) {
+  remember(w, text, Kind::ToolTip);
+}
+
+void DriveConsole::comboItem(QComboBox* c, const char* text, const QVariant& value) {
+  c->addItem(tr(text), value);
+  texts_.push_back({c, text, QString(), Kind::ComboItem, c->count() - 1});
+}
+
+void DriveConsole::remember(QObject* o, const char* text, Kind kind, const QString& arg) {
+  texts_.push_back({o, text, arg, kind, -1});
+  applyText(texts_.back());
+}
+
+void DriveConsole::applyText(const Text& t) {
+  if (!t.object) return;
+  const QString text = t.arg.isEmpty() ? tr(t.source) : tr(t.source).arg(t.arg);
+  switch (t.kind) {
+    case Kind::Text:
+      if (auto* l = qobject_cast<QLabel*>(t.object)) l->setText(text);
+      if (auto* b = qobject_cast<QAbstractButton*>(t.object)) b->setText(text);
+      break;
+    case Kind::Title:
+      static_cast<QGroupBox*>(t.object.data())->setTitle(text);
+      break;
+    case Kind::ToolTip:
+      static_cast<QWidget*>(t.object.data())->setToolTip(text);
+      break;
+    case Kind::Placeholder:
+      static_cast<QLineEdit*>(t.object.data())->setPlaceholderText(text);
+      break;
+    case Kind::Prefix:
+      static_cast<QSpinBox*>(t.object.data())->setPrefix(text);
+      break;
+    case Kind::ComboItem:
+      static_cast<QComboBox*>(t.object.data())->setItemText(t.index, text);
+      break;
+  }
+}
+
+bool DriveConsole::loadDrivesFile(const QString& path) {
+  const bool embedded = path.startsWith(QLatin1String(":/"));
+  const QString shown = embedded ? QFileInfo(path).fileName() : QDir::toNativeSeparators(path);
+  try {
+    const DrivesConfig cfg = embedded
+                                 ? parse_drives_config(read_text_file(path).toStdString(),
+                                                       QFileInfo(path).fileName().toStdString())
+                                 : load_drives_config(QFile::encodeName(path).toStdString());
+    QString error;
+    if (!setDrivesConfig(cfg, &error)) {
+      appendLog(tr("Drives file not loaded: %1").arg(error), true);
+      return false;
+    }
+    appendLog(tr("Drives file loaded: %1").arg(shown));
+    return true;
+  } catch (const std::exception& e) {
+    appendLog(tr("Drives file not loaded: %1").arg(QString::fromStdString(e.what())), true);
+    return false;
+  }
+}
+
+void DriveConsole::rebuildLoadMenu() {
+  load_menu_->clear();
+  for (const Preset& p : builtin_drives_files()) {
+    QAction* a = load_menu_->addAction(p.title);
+    a->setData(p.path);
+    const QString path = p.path;
+    connect(a, &QAction::triggered, this, [this, path] { loadDrivesFile(path); });
+  }
+  load_menu_->addSeparator();
+  QAction* other = load_menu_->addAction(tr("&Other drives file…"));
+  other->setObjectName(QStringLiteral("otherDrivesFile"));
+  connect(other, &QAction::triggered, this, [this] {
+    const QString path = open_file_name(this, tr("Load drives file"), drives_files_folder(),
+                                        tr("Drives files (*.json)"));
+    if (!path.isEmpty()) loadDrivesFile(path);
+  });
+}
+
+void DriveConsole::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) {
+    rebuildLoadMenu();
+    for (const Text& t : texts_) applyText(t);
+    retranslatePlot();
+    recheck();  // every text made from the state: verdict, readiness, drives, controller
+  }
+  QWidget::changeEvent(e);
+}
+
+void DriveConsole::loadIntoUi(const DrivesConfig& cfg) {
+  loading_ = true;
+  base_ = cfg;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const DriveConfig& d = cfg.drives[i];
+    DriveRow& r = rows_[i];
+    r.transport->setCurrentIndex(std::max(0, r.transport->findData(static_cast<int>(d.transport))));
+    r.page->setCurrentIndex(r.transport->currentIndex());
+    r.unit->setEnabled(d.transport != Transport::Sim);
+    r.host->setText(QString::fromStdString(d.tcp.host));
+    r.port->setValue(d.tcp.port);
+    r.device->setText(QString::fromStdString(d.serial.device));
+    const int bi = r.baud->findData(static_cast<int>(d.serial.format.baud));
+    if (bi < 0)
+      r.baud->addItem(QString::number(d.serial.format.baud),
+                      static_cast<int>(d.serial.format.baud));
+    r.baud->setCurrentIndex(r.baud->findData(static_cast<int>(d.serial.format.baud)));
+    r.parity->setCurrentIndex(
+        std::max(0, r.parity->findData(QString(QChar::fromLatin1(d.serial.format.parity)))));
+    r.unit->setValue(d.unit_id);
+    DriveLimits l = d.limits;
+    for (std::size_t k = 0; k < 5; ++k) r.limits[k]->setValue(*limitField(l, k));
+  }
+  spacing_limit_->setValue(cfg.spacing_error_limit_m);
+  cycle_->setValue(static_cast<int>(std::lround(cfg.cycle_period_ms)));
+  loading_ = false;
+}
+
+DrivesConfig DriveConsole::drivesConfig() const {
+  DrivesConfig cfg = base_;
+  for (std::size_t i = 0; i < 2; ++i) {
+    DriveConfig& d = cfg.drives[i];
+    const DriveRow& r = rows_[i];
+    d.transport = static_cast<Transport>(r.transport->currentData().toInt());
+    d.tcp.host = r.host->text().trimmed().toStdString();
+    d.tcp.port = static_cast<std::uint16_t>(r.port->value());
+    d.serial.device = r.device->text().trimmed().toStdString();
+    d.serial.format.baud = static_cast<unsigned>(r.baud->currentData().toInt());
+    d.serial.format.parity = r.parity->currentData().toString().at(0).toLatin1();
+    d.unit_id = static_cast<std::uint8_t>(r.unit->value());
+    for (std::size_t k = 0; k < 5; ++k) *limitField(d.limits, k) = r.limits[k]->value();
+  }
+  cfg.spacing_error_limit_m = spacing_limit_->value();
+  cfg.cycle_period_ms = cycle_->value();
+  return cfg;
+}
+
+bool DriveConsole::setDrivesConfig(const DrivesConfig& cfg, QString* error) {
+  if (adapter_->snapshot().state != ControllerState::Disconnected) {
+    if (error) *error = tr("Disconnect the drives before changing their settings.");
+    return false;
+  }
+  defaults_ = false;
+  loadIntoUi(cfg);
+  recheck();
+  return true;
+}
+
+void DriveConsole::settingsEdited() {
+  if (loading_) return;
+  base_ = drivesConfig();
+  recheck();
+}
+
+void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
+                           const SimMetrics& predicted) {
+  config_ = c;
+  calibrate_->setCase(c);
+  // Unchecked, the plant is the case's crane: the fields show it.
+  if (!plant_differs_->isChecked()) plant_fields_[0]->setValue(c.crane.rope_length);
+  shaped_ = std::move(shaped_displacement);
+  predicted_ = predicted;
+  // Jogs, operator stops and target moves are shaped with the case's designed shaper.
+  try {
+    shaper_ = design_for(c);
+  } catch (const std::exception& e) {
+    shaper_ = Shaper{};
+    appendLog(tr("Jogs and stops stay unshaped: %1").arg(fromStd(e.what())), true);
+  }
+  adapter_->setShaper(shaper_, c.crane);
+  target_->setCase(c, shaper_);
+  // The built-in rig is set up for the crane's spacing so trolley 2 stands where the plan
+  // expects it; a drives file describes a real rig and is never moved.
+  if (defaults_ && adapter_->snapshot().state == ControllerState::Disconnected) {
+    DrivesConfig d = drivesConfig();
+    const DrivesConfig fresh = default_sim_config(c.crane.trolley_spacing);
+    for (std::size_t i = 0; i < 2; ++i) {
+      d.drives[i].limits = fresh.drives[i].limits;
+      d.drives[i].sim = fresh.drives[i].sim;
+    }
+    loadIntoUi(d);
+  }
+  recheck();
+}
+
+void DriveConsole::setCaseReadiness(const QStringList& reasons) {
+  if (reasons == case_reasons_) return;
+  case_reasons_ = reasons;
+  calibrate_->setCaseReadiness(reasons);
+  refresh();
+}
+
+std::optional<MotionPlan> DriveConsole::currentPlan() const {
+  if (!config_ || !shaped_) return std::nullopt;
+  const double spacing = config_->crane.trolley_spacing;
+  const auto from = trolleys_stand(*adapter_, base_, spacing);
+  // The plan carries the crane: the check holds each crane's hook load to its rating.
+  return make_tandem_plan(shaped_, from[0], spacing, config_->crane);
+}
+
+void DriveConsole::recheck() {
+  if (target_)
+    target_->setDrives(adapter_->snapshot().state == ControllerState::Disconnected
+                           ? drivesConfig()
+                           : adapter_->drivesConfig());
+  violations_.clear();
+  plan_problem_.clear();
+  load_refusals_.clear();
+  const auto plan = currentPlan();
+  // The drives file's own check, for settings made here (e.g. travel min above travel max).
+  const auto settings = validate(drivesConfig());
+  if (!settings.empty()) {
+    plan_problem_ = tr("The drive settings are refused: %1").arg(issue_text(settings.front()));
+  } else if (!plan) {
+    plan_problem_ = tr("No plan yet: a valid preview provides one.");
+  } else {
+    try {
+      const bool idle = adapter_->snapshot().state == ControllerState::Disconnected;
+      violations_ = idle ? check_plan(drivesConfig(), *plan) : adapter_->checkPlan(*plan);
+    } catch (const std::exception& e) {
+      plan_problem_ = tr("The plan cannot be checked: %1").arg(fromStd(e.what()));
+    }
+  }
+  if (predicted_ && (predicted_->slack_rope || predicted_->tension_min <= 0)) {
+    load_refusals_ << tr("the preview predicts a slack rope (a hook load falls to %1 kN)")
+                          .arg(shown_number(predicted_->tension_min * 1e-3));
+  }
+  showVerdict();
+  refresh();
+}
+
+QString DriveConsole::planSummary(const MotionPlan& plan) {
+  const double dur = plan.duration_s();
+  return tr("x1 %1 → %2 m, x2 %3 → %4 m, %5 s")
+      .arg(plan.commanded_position(0, 0.0), 0, 'f', 3)
+      .arg(plan.commanded_position(0, dur), 0, 'f', 3)
+      .arg(plan.commanded_position(1, 0.0), 0, 'f', 3)
+      .arg(plan.commanded_position(1, dur), 0, 'f', 3)
+      .arg(dur, 0, 'f', 1);
+}
+
+QString DriveConsole::predictionText() const {
+  if (!predicted_ || !config_) return tr("Predicted swing and hook loads: no preview yet.");
+  const SimMetrics& m = *predicted_;
+  const QString numbers =
+      tr("θ1max %1, residual %2, hook load %3 … %4 kN")
+          .arg(deg(m.theta1_max), deg(m.theta1_res), shown_number(m.tension_min * 1e-3),
+               shown_number(m.tension_max * 1e-3));
+  const QString shaper = shaper_display_name(config_->shaper.type);
+  if (!load_refusals_.isEmpty()) {
+    return tr("Load check (%1): REFUSED, predicted slack rope. %2. Start is locked.")
+        .arg(shaper, numbers);
+  }
+  return tr("Load check (%1): passed, no slack rope. %2.").arg(shaper, numbers);
+}
+
+void DriveConsole::showVerdict() {
+  violation_list_->clear();
+  const auto plan = currentPlan();
+  if (plan) {
+    plan_label_->setText(tr("Plan: %1").arg(planSummary(*plan)));
+  } else {
+    plan_label_->setText(tr("Plan: none"));
+  }
+  if (!plan_problem_.isEmpty()) {
+    verdict_label_->setText(tr("Limit check: not possible. %1").arg(plan_problem_));
+    verdict_label_->setStyleSheet(theme::text_style(theme::kWarning));
+  } else if (violations_.empty()) {
+    verdict_label_->setText(
+        tr("Limit check: passed. Every setpoint is within travel, speed "
+           "and acceleration limits."));
+    verdict_label_->setStyleSheet(theme::text_style(theme::kOk, true));
+  } else {
+    verdict_label_->setText(tr("Limit check: REFUSED, %n violation(s). Start is locked.", nullptr,
+                               static_cast<int>(violations_.size())));
+    verdict_label_->setStyleSheet(theme::text_style(theme::kError, true));
+    for (const Violation& v : violations_) violation_list_->addItem(violation_text(v));
+  }
+  violation_list_->setVisible(!violations_.empty());
+  prediction_label_->setText(predictionText());
+  prediction_label_->setStyleSheet(!predicted_ ? theme::text_style(theme::kWarning)
+                                   : load_refusals_.isEmpty()
+                                       ? theme::text_style(theme::kOk, true)
+                                       : theme::text_style(theme::kError, true));
+}
+
+bool DriveConsole::canConnect() const {
+  return adapter_->permission(Command::Connect).ok;
+}
+
+bool DriveConsole::canDisconnect() const {
+  return adapter_->permission(Command::Disconnect).ok;
+}
+
+bool DriveConsole::canArm(QString* whyNot) const {
+  QStringList why;
+  const Permission p = adapter_->permission(Command::Arm);
+  const drivers::Text& nr = adapter_->snapshot().not_ready_text;
+  if (!p.ok) why << permission_text(p.why);
+  // The table's refusal is said once, whether the adapter or the snapshot gives it.
+  const bool same = nr.kind == drivers::Text::Kind::Permission && nr.plain == p.why;
+  if (!nr.empty() && !same) why << driver_text(nr);
+  why << case_reasons_;
+  if (whyNot) *whyNot = why.join(QStringLiteral("; "));
+  return why.isEmpty();
+}
+
+bool DriveConsole::canDisarm() const {
+  return adapter_->permission(Command::Disarm).ok;
+}
+
+bool DriveConsole::canStart(QString* whyNot) const {
+  QStringList why;
+  const Permission p = adapter_->permission(Command::Start);
+  if (!p.ok) why << permission_text(p.why);
+  why << case_reasons_;
+  if (!plan_problem_.isEmpty()) {
+    why << plan_problem_;
+  } else if (!violations_.empty()) {
+    why << tr("the plan fails its limit check (%n violation(s))", nullptr,
+              static_cast<int>(violations_.size()));
+  }
+  why << load_refusals_;
+  if (whyNot) *whyNot = why.join(QStringLiteral("; "));
+  return why.isEmpty();
+}
+
+bool DriveConsole::canStop() const {
+  return adapter_->permission(Command::Stop).ok;
+}
+
+bool DriveConsole::canFaultReset() const {
+  return adapter_->permission(Command::FaultReset).ok;
+}
+
+bool DriveConsole::operating() const {
+  const ControllerState st = adapter_->snapshot().state;
+  return st == ControllerState::Arming || st == ControllerState::Armed ||
+         st == ControllerState::Running || st == ControllerState::Stopping ||
+         st == ControllerState::Jogging || st == ControllerState::Decelerating;
+}
+
+QString DriveConsole::readinessText() const {
+  QString why;
+  switch (adapter_->snapshot().state) {
+    case ControllerState::Arming:
+      return tr("Arming both drives…");
+    case ControllerState::Running:
+      return tr("Moving: the drives follow the plan shown.");
+    case ControllerState::Stopping:
+      return tr("Stopping both trolleys…");
+    case ControllerState::Jogging:
+      return tr("Jogging: both trolleys follow the jog command.");
+    case ControllerState::Decelerating:
+      return tr("Shaped stop: both trolleys coming to rest…");
+    case ControllerState::Armed:
+      return canStart(&why) ? tr("Ready to start") : tr("Not ready to start: %1").arg(why);
+    default:
+      return canArm(&why) ? tr("Ready to arm") : tr("Not ready to arm: %1").arg(why);
+  }
+}
+
+QString DriveConsole::lateCycleText() const {
+  const Snapshot& s = snap_;
+  const DrivesConfig& cfg = adapter_->drivesConfig();
+  const double watchdog =
+      std::min(cfg.drives[0].comm_loss_timeout_ms, cfg.drives[1].comm_loss_timeout_ms);
+  QStringList parts;
+  // A late cycle now and then is harmless (the drives extrapolate the last setpoint); one in a
+  // hundred is a machine too busy for its control loop.
+  if (s.late_cycles >= 5 && s.late_cycles * 100 >= s.cycles) {
+    parts << tr("%1 of %2 cycles of this move ran late").arg(s.late_cycles).arg(s.cycles);
+  }
+  // Idle polling may wake late harmlessly; with the drives enabled their watchdog counts.
+  const double threshold = std::max(cfg.cycle_period_ms, 0.25 * watchdog);
+  if (operating() && s.cycle_lateness_ms > threshold) {
+    parts << tr("the latest cycle woke %1 ms late").arg(s.cycle_lateness_ms, 0, 'f', 1);
+  }
+  // The controller's own warning (a cycle a period late, a watchdog half-way to tripping),
+  // shown for a while after it came.
+  if (!late_warning_.isEmpty() && late_warning_at_.isValid() &&
+      late_warning_at_.secsTo(QDateTime::currentDateTime()) < 15) {
+    parts << late_warning_;
+  }
+  if (parts.isEmpty()) return {};
+  return tr("⚠ Controller cycles late: %1. A drive quick-stops itself when no setpoint arrives "
+            "for %2 ms (its watchdog).")
+      .arg(parts.join(QStringLiteral("; ")))
+      .arg(watchdog, 0, 'f', 0);
+}
+
+void DriveConsole::refresh() {
+  const Snapshot& s = snap_;
+  const ControllerState st = s.state;
+  QString why;
+  connect_button_->setEnabled(canConnect());
+  connect_button_->setToolTip(permission_text(adapter_->permission(Command::Connect).why));
+  disconnect_button_->setEnabled(canDisconnect());
+  disconnect_button_->setToolTip(permission_text(adapter_->permission(Command::Disconnect).why));
+  arm_button_->setEnabled(canArm(&why));
+  arm_button_->setToolTip(why.isEmpty() ? tr("Enable both drives; they hold where they stand")
+                                        : tr("Locked: %1").arg(why));
+  disarm_button_->setEnabled(canDisarm());
+  start_button_->setEnabled(canStart(&why));
+  start_button_->setToolTip(why.isEmpty() ? tr("Send the plan to both drives")
+                                          : tr("Locked: %1").arg(why));
+  stop_button_->setEnabled(canStop());
+  reset_button_->setEnabled(canFaultReset());
+  settings_box_->setEnabled(st == ControllerState::Disconnected);
+  plant_box_->setEnabled(st == ControllerState::Disconnected);
+  bool anySim = false;
+  for (int i = 0; i < 2; ++i) anySim = anySim || adapter_->simModel(i);
+  sim_box_->setEnabled(anySim && st != ControllerState::Disconnected);
+
+  const QString ready = readinessText();
+  readiness_label_->setText(ready);
+  const bool blocked = st == ControllerState::Armed ? !canStart()
+                       : st == ControllerState::Arming || st == ControllerState::Running ||
+                               st == ControllerState::Stopping || st == ControllerState::Jogging ||
+                               st == ControllerState::Decelerating
+                           ? false
+                           : !canArm();
+  readiness_label_->setStyleSheet(theme::text_style(blocked ? theme::kWarning : theme::kOk, true));
+  refreshDrives(s);
+  refreshController(s);
+
+  const bool op = operating();
+  if (op != operating_) {
+    operating_ = op;
+    emit operatingChanged(op);
+  }
+}
+
+void DriveConsole::refreshDrives(const Snapshot& s) {
+  const ControllerState st = s.state;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const DriveSnapshot& d = s.drives[i];
+    DriveRow& r = rows_[i];
+    if (st == ControllerState::Disconnected) {
+      r.state->setText(tr("Not connected"));
+      r.state->setStyleSheet(theme::text_style(theme::kMuted));
+      r.detail->setText(tr("%1 drive").arg(r.transport->currentText()));
+      continue;
+    }
+    QString words = d.link_up ? drive_state_name(d.state) : tr("LINK DOWN");
+    if (d.fault_code != 0) words = tr("Fault 0x%1").arg(d.fault_code, 4, 16, QLatin1Char('0'));
+    r.state->setText(words);
+    r.state->setStyleSheet(theme::text_style(d.link_up ? stateColor(d.state) : theme::kError));
+    QStringList lines;
+    // The status word and the fault in the operator's words (state_text and fault_text are the
+    // drivers' English); before the first reply the drivers' own "no reply yet".
+    const bool answered = d.state != drivers::cia402::State::Unknown || d.status_word != 0;
+    lines << tr("status word %1")
+                 .arg(answered ? driver_text(drivers::Text::status(d.status_word))
+                               : fromStd(d.state_text));
+    if (d.fault_code != 0) lines << driver_text(drivers::Text::fault(d.fault_code));
+    lines << tr("actual %1 m, commanded %2 m")
+                 .arg(d.actual_position_m, 0, 'f', 4)
+                 .arg(d.commanded_position_m, 0, 'f', 4);
+    // Against our own setpoints only: before arming there are none to be off from.
+    const QString tracking = s.tracking_valid ? tr("%1 mm").arg(d.tracking_error_m * 1e3, 0, 'f', 1)
+                                              : QStringLiteral("—");
+    lines << tr("tracking error %1, speed %2 m/s")
+                 .arg(tracking)
+                 .arg(d.actual_velocity_m_s, 0, 'f', 3);
+    if (d.missed_replies > 0) lines << tr("missed replies: %1").arg(d.missed_replies);
+    r.detail->setText(lines.join(QLatin1Char('\n')));
+  }
+}
+
+void DriveConsole::refreshController(const Snapshot& s) {
+  const ControllerState st = s.state;
+  QStringList c;
+  c << tr("<b>%1</b>").arg(controller_state_name(st).toHtmlEscaped());
+  if (adapter_->stopLatched()) {
+    c << theme::coloured(tr("<b>%1 latched</b>: Fault reset to go on")
+                             .arg(s.estop_latched ? tr("E-STOP") : tr("Stop")),
+                         theme::kError);
+  }
+  if (st == ControllerState::Jogging || st == ControllerState::Decelerating) {
+    c << tr("t = %1 s, jog command %2 %")
+             .arg(s.plan_time_s, 0, 'f', 1)
+             .arg(s.jog_command * 100, 0, 'f', 0);
+  } else if (st == ControllerState::Running || st == ControllerState::Stopping) {
+    c << tr("t = %1 / %2 s").arg(s.plan_time_s, 0, 'f', 1).arg(s.plan_duration_s, 0, 'f', 1);
+  }
+  if (st != ControllerState::Disconnected) {
+    c << (s.tracking_valid ? tr("spacing error %1 mm (max %2)")
+                                 .arg(s.spacing_error_m * 1e3, 0, 'f', 1)
+                                 .arg(s.max_spacing_error_m * 1e3, 0, 'f', 1)
+                           : tr("spacing error —"));
+  }
+  controller_label_->setText(c.join(QStringLiteral(" · ")));
+  if (s.stop_reason != StopReason::None) {
+    stop_label_->setText(
+        tr("Stop reason: %1. %2").arg(stop_reason_name(s.stop_reason), driver_text(s.stop_text)));
+    stop_label_->setStyleSheet(theme::text_style(theme::kError, true));
+    stop_label_->setVisible(true);
+  } else {
+    stop_label_->clear();
+    stop_label_->setVisible(false);
+  }
+  const QString late = lateCycleText();
+  late_label_->setText(late);
+  late_label_->setVisible(!late.isEmpty());
+  late_label_->setStyleSheet(theme::text_style(theme::kWarning, true));
+}
+
+void DriveConsole::onSnapshot(const Snapshot& s) {
+  snap_ = s;
+  // A new move counts from zero again.
+  if (s.late_cycles < late_seen_) late_logged_ = 0;
+  late_seen_ = s.late_cycles;
+  worst_lateness_ms_ = std::max(worst_lateness_ms_, s.cycle_lateness_ms);
+  // Logged once the label shows it, then again at ten times as many.
+  const bool many = s.late_cycles >= 5 && s.late_cycles * 100 >= s.cycles;
+  if (many && s.late_cycles >= std::max<std::uint64_t>(1, late_logged_ * 10)) {
+    late_logged_ = s.late_cycles;
+    appendLog(tr("Warning: %1 controller cycles late so far in this move (latest %2 ms late). "
+                 "Late cycles delay setpoints; a drive's watchdog stops it when they stay away "
+                 "too long.")
+                  .arg(s.late_cycles)
+                  .arg(s.cycle_lateness_ms, 0, 'f', 1),
+              true);
+  }
+  refresh();
+}
+
+void DriveConsole::onSamples(const QVector<DriveSample>& batch) {
+  for (const DriveSample& d : batch) {
+    for (int i = 0; i < 2; ++i) {
+      plot_->graph(2 * i)->addData(d.t_s, d.commanded_m[static_cast<std::size_t>(i)]);
+      plot_->graph(2 * i + 1)->addData(d.t_s, d.actual_m[static_cast<std::size_t>(i)]);
+    }
+    plot_->graph(4)->addData(d.t_s, d.spacing_error_m * 1e3);
+    // From the first reading of the move, as the prediction is from rest: a sensor's bias and
+    // the rope's inclination at rest drop out.
+    const double th = d.theta_meas_deg[0];
+    if (std::isfinite(th)) {
+      if (!have_theta0_) {
+        theta0_ = th;
+        have_theta0_ = true;
+      }
+      plot_->graph(measuredSwingGraph())->addData(d.t_s, th - theta0_);
+    }
+  }
+  // A jog has no end known beforehand: the time axis grows with it.
+  if (!batch.isEmpty() && batch.back().t_s > plot_->xAxis->range().upper)
+    plot_->xAxis->setRange(0, batch.back().t_s * 1.25);
+  if (!replot_.isActive()) replot_.start();
+}
+
+namespace {
+
+// The cycle's lateness warnings (warn_late in the controller), alone or joined.
+bool late_warning(const drivers::Text& t) {
+  namespace texts = drivers::texts;
+  if (t.kind != drivers::Text::Kind::Pattern) return false;
+  if (t.pattern == texts::kBoth.english)
+    return std::any_of(t.args.begin(), t.args.end(), late_warning);
+  return t.pattern == texts::kCycleLate.english || t.pattern == texts::kNoSetpointAck.english;
+}
+
+}  // namespace
+
+void DriveConsole::onEvent(const Event& e) {
+  // An event made without its structured text (make_event) shows its sentence as it came.
+  const QString what = e.text.empty() ? fromStd(e.message) : driver_text(e.text);
+  if (e.kind == EventKind::Warning && late_warning(e.text)) {
+    late_warning_ = what;
+    late_warning_at_ = QDateTime::currentDateTime();
+  }
+  const bool problem =
+      e.kind == EventKind::Fault || e.kind == EventKind::Stop || e.kind == EventKind::Warning;
+  // The drive an event is about leads the line, unless its sentence begins by naming it.
+  const bool named = e.text.kind == drivers::Text::Kind::Pattern && !e.text.args.empty() &&
+                     e.text.args.front().kind == drivers::Text::Kind::Drive &&
+                     e.text.args.front().value == e.drive &&
+                     std::string_view(e.text.pattern).substr(0, 3) == "{0}";
+  const QString who = e.drive >= 0 && !named ? tr("trolley %1: ").arg(e.drive + 1) : QString();
+  appendLog(QStringLiteral("[%1] %2%3").arg(event_kind_name(e.kind), who, what), problem);
+}
+
+void DriveConsole::appendLog(const QString& text, bool problem) {
+  const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss.zzz"));
+  const QString line = QStringLiteral("%1  %2%3")
+                           .arg(stamp, problem ? QStringLiteral("! ") : QStringLiteral("  "), text);
+  log_->appendPlainText(line);
+  emit logMessage(line);
+}
+
+QString DriveConsole::logText() const {
+  return log_->toPlainText();
+}
+
+bool DriveConsole::saveLog(const QString& path, QString* error) const {
+  try {
+    write_text_atomically(path, (logText() + QLatin1Char('\n')).toStdString());
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+}
+
+void DriveConsole::saveLogDialog() {
+  const QString stamp =
+      QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd'T'HH-mm-ss"));
+  const QString path = save_file_name(
+      this, tr("Save event log"),
+      QDir(adapter_->runLogDirectory()).filePath(QStringLiteral("events-%1.txt").arg(stamp)),
+      tr("Text files (*.txt);;All files (*)"), nullptr, QStringLiteral("txt"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (saveLog(path, &error)) {
+    appendLog(tr("Event log saved: %1").arg(QDir::toNativeSeparators(path)));
+  } else {
+    appendLog(tr("Event log not saved: %1").arg(error), true);
+  }
+}
+
+void DriveConsole::connectDrives() {
+  if (!canConnect()) {
+    appendLog(
+        tr("Connect refused: %1").arg(permission_text(adapter_->permission(Command::Connect).why)),
+        true);
+    return;
+  }
+  // The form's settings apply to a connect from Disconnected; a reconnect (after a link loss)
+  // keeps the drives it has.
+  QString error;
+  if (adapter_->snapshot().state == ControllerState::Disconnected) {
+    DrivesConfig cfg = drivesConfig();
+    // A plant whose trolleys hang at another spacing than the case's: trolley 2 of the
+    // built-in rig stands that much further out.
+    if (plant_differs_->isChecked() && cfg.drives[1].transport == Transport::Sim)
+      cfg.drives[1].sim.initial_position_m += plant_fields_[1]->value();
+    try {
+      adapter_->setSimPlant(simPlant());
+    } catch (const std::exception& e) {
+      appendLog(tr("Connect refused: the simulated plant: %1").arg(fromStd(e.what())), true);
+      return;
+    }
+    if (!adapter_->setDrivesConfig(cfg, &error)) {
+      appendLog(tr("Connect refused: %1").arg(error), true);
+      return;
+    }
+  }
+  worst_lateness_ms_ = 0;
+  adapter_->connectDrives();
+  refresh();
+}
+
+void DriveConsole::disconnectDrives() {
+  adapter_->disconnectDrives();
+}
+
+void DriveConsole::arm() {
+  QString why;
+  if (!canArm(&why)) {
+    appendLog(tr("Arm refused: %1.").arg(why), true);
+    return;
+  }
+  adapter_->arm();
+}
+
+void DriveConsole::disarm() {
+  adapter_->disarm();
+}
+
+void DriveConsole::startMove() {
+  recheck();  // actual positions may have changed since the verdict was shown
+  QString why;
+  if (!canStart(&why)) {
+    appendLog(tr("Start refused: %1.").arg(why), true);
+    for (const Violation& v : violations_)
+      appendLog(QStringLiteral("    ") + violation_text(v), true);
+    return;
+  }
+  const MotionPlan plan = *currentPlan();
+  startPlan(plan, predicted_t_, predicted_theta_);
+}
+
+void DriveConsole::startPlan(const MotionPlan& plan, const QVector<double>& t_s,
+                             const QVector<double>& theta1_deg) {
+  for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
+  plot_->graph(predictedSwingGraph())->setData(t_s, theta1_deg);
+  have_theta0_ = false;
+  plot_->xAxis->setRange(0, std::max(1.0, plan.duration_s()));
+  swing_rect_->axis(QCPAxis::atLeft)->rescale(true);
+  plot_->replot();
+  appendLog(tr("Start: %1").arg(planSummary(plan)));
+  target_->noteRunStart(plan.start_m);
+  adapter_->start(plan);
+}
+
+void DriveConsole::setPredictedSwing(const QVector<double>& t_s,
+                                     const QVector<double>& theta1_deg) {
+  predicted_t_ = t_s;
+  predicted_theta_ = theta1_deg;
+}
+
+QWidget* DriveConsole::buildSimPlant() {
+  plant_box_ = group(QT_TR_NOOP("Simulated plant (applied at the next connect)"));
+  plant_box_->setObjectName(QStringLiteral("simPlantBox"));
+  auto* grid = new QGridLayout(plant_box_);
+  plant_differs_ = new QCheckBox(this);
+  plant_differs_->setObjectName(QStringLiteral("plantDiffersCheck"));
+  remember(plant_differs_, QT_TR_NOOP("Plant differs from the case"), Kind::Text);
+  tip(plant_differs_,
+      QT_TR_NOOP("The built-in simulated crane as it really is, unlike the case (as "
+                 "dualcrane-drivesim's --set, --swing-damping, --sensor-noise-deg and "
+                 "--sensor-bias-deg): what a calibration should find"));
+  grid->addWidget(plant_differs_, 0, 0, 1, 2);
+  struct Range {
+    double lo, hi, step;
+    int decimals;
+  };
+  const Range ranges[5] = {{0.5, 100.0, 0.1, 3},
+                           {-5.0, 5.0, 0.05, 3},
+                           {0.0, kMaxSwingDamping, 0.005, 3},
+                           {0.0, kMaxSensorNoiseDeg, 0.01, 3},
+                           {-kMaxSensorBiasDeg, kMaxSensorBiasDeg, 0.1, 3}};
+  for (std::size_t k = 0; k < 5; ++k) {
+    auto* sb = new QDoubleSpinBox(this);
+    sb->setObjectName(QStringLiteral("plantField%1").arg(k));
+    sb->setRange(ranges[k].lo, ranges[k].hi);
+    sb->setSingleStep(ranges[k].step);
+    sb->setDecimals(ranges[k].decimals);
+    sb->setValue(k == 0 ? CraneParams{}.rope_length : 0.0);
+    plant_fields_[k] = sb;
+    grid->addWidget(label(kPlantLabels[k]), static_cast<int>(k) + 1, 0);
+    grid->addWidget(sb, static_cast<int>(k) + 1, 1);
+  }
+  auto enable = [this] {
+    for (QDoubleSpinBox* sb : plant_fields_) sb->setEnabled(plant_differs_->isChecked());
+  };
+  connect(plant_differs_, &QCheckBox::toggled, this, enable);
+  enable();
+  return plant_box_;
+}
+
+SimPlant DriveConsole::simPlant() const {
+  SimPlant p;
+  if (config_) p.crane = config_->crane;
+  if (plant_differs_->isChecked()) {
+    p.crane.rope_length = plant_fields_[0]->value();
+    p.options.swing_damping = plant_fields_[2]->value();
+    p.sensor_noise_deg = plant_fields_[3]->value();
+    p.sensor_bias_deg = plant_fields_[4]->value();
+  }
+  return p;
+}
+
+void DriveConsole::jog(double command) {
+  // A jog from Armed is a new run: the live plot starts over, without a prediction.
+  if (command != 0.0 && adapter_->snapshot().state == ControllerState::Armed &&
+      adapter_->permission(Command::Jog).ok) {
+    for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
+    have_theta0_ = false;
+    plot_->xAxis->setRange(0, 10);
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+    target_->noteRunStart(trolleys_stand(
+        *adapter_, adapter_->drivesConfig(),
+        config_ ? config_->crane.trolley_spacing : base_.drives[1].sim.initial_position_m));
+  }
+  adapter_->jog(command);
+}
+
+void DriveConsole::stop() {
+  adapter_->stop();
+}
+
+void DriveConsole::emergencyStop() {
+  adapter_->emergencyStop();
+  refresh();
+}
+
+void DriveConsole::faultReset() {
+  adapter_->faultReset();
+}
+
+void DriveConsole::confirmFaultReset() {
+  // Clearing a latched stop is the step back towards motion: asked, never by accident. The
+  // question is no modal dialog; the E-STOP stays live meanwhile.
+  if (adapter_->stopLatched()) {
+    const Snapshot& s = adapter_->snapshot();
+    const QString what = s.stop_reason != StopReason::None ? stop_reason_name(s.stop_reason)
+                         : s.estop_latched                 ? stop_reason_name(StopReason::EStop)
+                                                           : tr("stop");
+    const auto answer =
+        ask_question(this, tr("Fault reset"),
+                     tr("Clear the latched stop (%1) of both drives? Arming is possible again "
+                        "afterwards: make sure the cause is gone and nobody is under the load.")
+                         .arg(what),
+                     QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer != QMessageBox::Yes) return;
+  }
+  faultReset();
+}
+
+void DriveConsole::injectFault(int drive) {
+  adapter_->injectFault(drive, static_cast<std::uint16_t>(fault_code_->value()));
+}
+
+void DriveConsole::dropLink(int drive) {
+  adapter_->dropLink(drive);
+}
+
+void DriveConsole::stall(int drive) {
+  adapter_->stall(drive);
+}
+
+}  // namespace dualcrane

@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "drive_names.hpp"
+
+#include <QCoreApplication>
+
+#include "dualcrane/widgets/number_text.hpp"
+
+namespace dualcrane {
+
+using drivers::ControllerState;
+using drivers::StopReason;
+using drivers::cia402::State;
+
+// Literal translate() calls, not a helper: lupdate reads the context from each call site.
+QString drive_state_name(State s) {
+  switch (s) {
+    case State::NotReadyToSwitchOn:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Not ready to switch on");
+    case State::SwitchOnDisabled:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Switch on disabled");
+    case State::ReadyToSwitchOn:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Ready to switch on");
+    case State::SwitchedOn:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Switched on");
+    case State::OperationEnabled:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Operation enabled");
+    case State::QuickStopActive:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Quick stop active");
+    case State::FaultReactionActive:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Fault reaction active");
+    case State::Fault:
+      return QCoreApplication::translate("dualcrane::DriveNames", "Fault");
+    case State::Unknown:
+      break;
+  }
+  return QCoreApplication::translate("dualcrane::DriveNames", "Unknown state");
+}
+
+QString controller_state_name(ControllerState s) {
+  switch (s) {
+    case ControllerState::Disconnected:
+      return QCoreApplication::translate("dualcrane::DriveNames", "disconnected");
+    case ControllerState::Connecting:
+      return QCoreApplication::translate("dualcrane::DriveNames", "connecting");
+    case ControllerState::Connected:
+      return QCoreApplication::translate("dualcrane::DriveNames", "connected");
+    case ControllerState::Arming:
+      return QCoreApplication::translate("dualcrane::DriveNames", "arming");
+    case ControllerState::Armed:
+      return QCoreApplication::translate("dualcrane::DriveNames", "armed");
+    case ControllerState::Running:
+      return QCoreApplication::translate("dualcrane::DriveNames", "running");
+    case ControllerState::Stopping:
+      return QCoreApplication::translate("dualcrane::DriveNames", "stopping");
+    case ControllerState::Stopped:
+      return QCoreApplication::translate("dualcrane::DriveNames", "stopped");
+    case ControllerState::Jogging:
+    case ControllerState::Decelerating:
+      break;  // the jog's own words come with the studio's jog controls
+  }
+  return QString::fromLatin1(to_string(s));
+}
+
+QString stop_reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::None:
+      return QCoreApplication::translate("dualcrane::DriveNames", "none");
+    case StopReason::OperatorStop:
+      return QCoreApplication::translate("dualcrane::DriveNames", "operator stop");
+    case StopReason::EStop:
+      return QCoreApplication::translate("dualcrane::DriveNames", "E-STOP");
+    case StopReason::DriveFault:
+      return QCoreApplication::translate("dualcrane::DriveNames", "drive fault");
+    case StopReason::DriveStateLost:
+      return QCoreApplication::translate("dualcrane::DriveNames", "drive left operation");
+    case StopReason::ReplyTimeout:
+      return QCoreApplication::translate("dualcrane::DriveNames", "reply timeout");
+    case StopReason::LinkLost:
+      return QCoreApplication::translate("dualcrane::DriveNames", "link lost");
+    case StopReason::TrackingError:
+      return QCoreApplication::translate("dualcrane::DriveNames", "tracking error");
+    case StopReason::SpacingError:
+      return QCoreApplication::translate("dualcrane::DriveNames", "spacing error");
+    case StopReason::StopTimeout:
+      return QCoreApplication::translate("dualcrane::DriveNames", "stop timeout");
+    case StopReason::SettleTimeout:
+      return QCoreApplication::translate("dualcrane::DriveNames", "settle timeout");
+    case StopReason::LogFailed:
+      return QCoreApplication::translate("dualcrane::DriveNames", "run log failed");
+    case StopReason::ForeignMaster:
+      return QCoreApplication::translate("dualcrane::DriveNames", "another master");
+    case StopReason::SwingLimit:
+      return QCoreApplication::translate("dualcrane::DriveNames", "swing limit");
+    case StopReason::Internal:
+      return QCoreApplication::translate("dualcrane::DriveNames", "internal");
+    case StopReason::HookOverload:
+      return QCoreApplication::translate("dualcrane::DriveNames", "hook overload");
+    case StopReason::JogTimeout:
+      break;  // likewise
+  }
+  return QString::fromLatin1(to_string(r));
+}
+
+QString permission_text(const std::string& why) {
+  const QString w = QString::fromStdString(why);
+  if (w == QLatin1String("nothing connected"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "nothing connected");
+  if (w == QLatin1String("stop latched: fault reset first"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "stop latched: fault reset first");
+  if (w == QLatin1String("not connected"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "not connected");
+  if (w == QLatin1String("not while running; stop first"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "not while running; stop first");
+  if (w == QLatin1String("not armed"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "not armed");
+  if (w == QLatin1String("not armed; arm first"))
+    return QCoreApplication::translate("dualcrane::DriveNames", "not armed; arm first");
+  if (w == QLatin1String("not connected: the reset needs both drives to answer")) {
+    return QCoreApplication::translate("dualcrane::DriveNames",
+                                       "not connected: the reset needs both drives to answer");
+  }
+  // "not while <state>" and "not while <state>; stop or disarm first"
+  static const QString kWhile = QStringLiteral("not while ");
+  static const QString kFirst = QStringLiteral("; stop or disarm first");
+  if (w.startsWith(kWhile)) {
+    const bool first = w.endsWith(kFirst);
+    const QString state =
+        w.mid(kWhile.size(), w.size() - kWhile.size() - (first ? kFirst.size() : 0));
+    for (int i = 0; i <= static_cast<int>(ControllerState::Stopped); ++i) {
+      const auto s = static_cast<ControllerState>(i);
+      if (state != QLatin1String(to_string(s))) continue;
+      return first ? QCoreApplication::translate("dualcrane::DriveNames",
+                                                 "not while %1; stop or disarm first")
+                         .arg(controller_state_name(s))
+                   : QCoreApplication::translate("dualcrane::DriveNames", "not while %1")
+                         .arg(controller_state_name(s));
+    }
+  }
+  return w;
+}
+
+QString event_kind_name(drivers::EventKind k) {
+  using drivers::EventKind;
+  switch (k) {
+    case EventKind::Info:
+      return QCoreApplication::translate("dualcrane::DriveNames", "INFO", "event log tag");
+    case EventKind::Warning:
+      return QCoreApplication::translate("dualcrane::DriveNames", "WARNING", "event log tag");
+    case EventKind::Fault:
+      return QCoreApplication::translate("dualcrane::DriveNames", "FAULT", "event log tag");
+    case EventKind::Stop:
+      return QCoreApplication::translate("dualcrane::DriveNames", "STOP", "event log tag");
+    case EventKind::StateChange:
+      return QCoreApplication::translate("dualcrane::DriveNames", "STATE", "event log tag");
+    case EventKind::MoveCompleted:
+      return QCoreApplication::translate("dualcrane::DriveNames", "COMPLETED", "event log tag");
+  }
+  return QString::fromLatin1(to_string(k)).toUpper();
+}
+
+QString violation_text(const drivers::Violation& v) {
+  const QString who =
+      v.drive < 0
+          ? QCoreApplication::translate("dualcrane::DriveNames", "Both trolleys")
+          : QCoreApplication::translate("dualcrane::DriveNames", "Trolley %1").arg(v.drive + 1);
+  const QString at = shown_number(v.at_s, QStringLiteral("s"), 4);
+  const QString field = QString::fromStdString(v.field);
+  const auto limit = [&](const char* text, const QString& unit) {
+    return QCoreApplication::translate("dualcrane::DriveNames", text)
+        .arg(who, shown_number(v.value, unit), at, shown_number(v.limit, unit));
+  };
+  if (field.endsWith(QLatin1String(".travel_max_m")))
+    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                   "%1: position %2 at t = %3 is beyond the travel maximum %4"),
+                 QStringLiteral("m"));
+  if (field.endsWith(QLatin1String(".travel_min_m")))
+    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                   "%1: position %2 at t = %3 is below the travel minimum %4"),
+                 QStringLiteral("m"));
+  if (field.endsWith(QLatin1String(".max_speed_m_s")))
+    return limit(
+        QT_TRANSLATE_NOOP("dualcrane::DriveNames", "%1: speed %2 at t = %3 exceeds the maximum %4"),
+        QStringLiteral("m/s"));
+  if (field.endsWith(QLatin1String(".max_acceleration_m_s2")))
+    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                   "%1: acceleration %2 at t = %3 exceeds the maximum %4"),
+                 QStringLiteral("m/s²"));
+  if (field.endsWith(QLatin1String(".tracking_error_limit_m"))) {
+    return QCoreApplication::translate(
+               "dualcrane::DriveNames",
+               "%1: the trolley stands %2 from where the plan starts (allowed: within %3)")
+        .arg(who, shown_number(v.value, QStringLiteral("m")),
+             shown_number(v.limit, QStringLiteral("m")));
+  }
+  if (field == QLatin1String("spacing_error_limit_m")) {
+    return QCoreApplication::translate(
+               "dualcrane::DriveNames",
+               "The start spacing differs from D by %1 (allowed: within %2)")
+        .arg(shown_number(v.value, QStringLiteral("m")),
+             shown_number(v.limit, QStringLiteral("m")));
+  }
+  if (v.drive < 0) {
+    return QCoreApplication::translate(
+               "dualcrane::DriveNames",
+               "The commanded spacing x2 − x1 = %1 at t = %2: the trolleys would collide")
+        .arg(shown_number(v.value, QStringLiteral("m")), at);
+  }
+  return QCoreApplication::translate(
+             "dualcrane::DriveNames",
+             "%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at "
+             "its end)")
+      .arg(who, at);
+}
+
+}  // namespace dualcrane

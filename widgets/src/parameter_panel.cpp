@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dualcrane/widgets/parameter_panel.hpp"
+
+#include <QEvent>
+#include <QFormLayout>
+#include <QLabel>
+#include <QToolButton>
+
+#include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/inertia_dialog.hpp"
+#include "dualcrane/widgets/soft_modal.hpp"
+
+namespace dualcrane {
+
+namespace {
+const QString kInertiaKey = QStringLiteral("payload_inertia");
+}
+
+ParameterPanel::ParameterPanel(const QString& prefix, QWidget* parent)
+    : QWidget(parent), prefix_(prefix) {
+  auto* form = new QFormLayout(this);
+  form->setContentsMargins(0, 0, 0, 0);
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+  for (const ParamInfo& info : crane_param_table()) {
+    auto* e = new FieldEditor(field_spec_from(info, prefix_), this);
+    const std::string key = info.key;
+    connect(e, &FieldEditor::edited, this, [this, key](const QString&, double v) {
+      set_param(params_, key, v);
+      emit edited();
+    });
+    if (QString::fromStdString(info.key) == kInertiaKey) {
+      inertia_button_ = new QToolButton(e);
+      inertia_button_->setObjectName(QStringLiteral("inertiaBlockButton"));
+      connect(inertia_button_, &QToolButton::clicked, this, &ParameterPanel::openInertiaHelper);
+      e->addTrailingWidget(inertia_button_);
+    }
+    form->addRow(e->label(), e);
+    editors_.append(e);
+  }
+  setParams(params_);
+  retranslate();
+}
+
+void ParameterPanel::setParams(const CraneParams& p) {
+  params_ = p;
+  for (FieldEditor* e : editors_) {
+    e->setValue(get_param(params_, e->key().mid(prefix_.size()).toStdString()));
+  }
+}
+
+FieldEditor* ParameterPanel::editor(const QString& dotted_key) const {
+  for (FieldEditor* e : editors_) {
+    if (e->key() == dotted_key) return e;
+  }
+  return nullptr;
+}
+
+void ParameterPanel::clearIssues() {
+  for (FieldEditor* e : editors_) e->setIssue({});
+}
+
+bool ParameterPanel::showIssue(const QString& field, const QString& message) {
+  FieldEditor* e = editor(field);
+  if (!e) return false;
+  // Several rules can refuse one field; the operator needs all of them.
+  e->setIssue(e->hasIssue() && !e->issue().contains(message)
+                  ? e->issue() + QStringLiteral("\n") + message
+                  : message);
+  return true;
+}
+
+void ParameterPanel::openInertiaHelper() {
+  InertiaDialog dlg(params_.payload_mass, 2.0 * params_.attachment_half_span,
+                    2.0 * params_.com_offset, this);
+  if (run_dialog(dlg) != QDialog::Accepted) return;
+  FieldEditor* e = editor(prefix_ + kInertiaKey);
+  if (!e) return;
+  // The figure the dialog showed, not the 12 digits behind it: "666.666666667 kg·m²" is no
+  // more true to a block measured in centimetres and does not fit the field.
+  params_.payload_inertia = dlg.shownInertia();
+  e->setValue(params_.payload_inertia);
+  emit edited();
+}
+
+void ParameterPanel::retranslate() {
+  if (inertia_button_) {
+    inertia_button_->setText(tr("Block…"));
+    inertia_button_->setToolTip(tr("Compute J for a rectangular block: J = m (w² + h²) / 12"));
+    inertia_button_->setAccessibleName(tr("Inertia of a rectangular block"));
+  }
+}
+
+void ParameterPanel::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+}  // namespace dualcrane

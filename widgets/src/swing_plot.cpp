@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dualcrane/widgets/swing_plot.hpp"
+
+#include <QEvent>
+
+#include "display_names.hpp"
+#include "plot_style.hpp"
+#include "run_series.hpp"
+
+namespace dualcrane {
+
+using namespace plot_style;
+
+SwingPlot::SwingPlot(QWidget* parent) : StackedPlot(3, parent) {
+  setObjectName(QStringLiteral("swingPlot"));
+  for (int r = 0; r < 3; ++r) {
+    addCurve(r, pen(kUnshaped, 1.3), r == 0);
+    addCurve(r, pen(kShaped, 2.0), r == 0);
+  }
+  retranslate();
+}
+
+void SwingPlot::showPreview(const PreviewResult& r) {
+  shaper_ = r.config.shaper.type;
+  eq_ = r.shaped.sim.equilibrium;
+  const SimResult* runs[2] = {&r.unshaped.sim, &r.shaped.sim};
+  for (int k = 0; k < 2; ++k) {
+    const SimResult& s = *runs[k];
+    const Angles eq = s.equilibrium;
+    const QVector<double> t = run_times(s);
+    set_curve(curve(0, k), t, run_column(s, [eq](const SimSample& x) {
+                return (x.theta1 - eq.theta1) * kDegPerRad;
+              }));
+    set_curve(curve(1, k), t, run_column(s, [eq](const SimSample& x) {
+                return (x.theta2 - eq.theta2) * kDegPerRad;
+              }));
+    set_curve(curve(2, k), t, run_column(s, [eq](const SimSample& x) {
+                return (x.theta3 - eq.theta3) * kDegPerRad;
+              }));
+  }
+  shaped_end_ = r.shaped.sim.metrics.move_end;
+  retranslate();
+  fit(r.config.simulation.duration);
+}
+
+void SwingPlot::retranslate() {
+  setTitle(tr("Swing: deviation from equilibrium (θ1d = %1°, θ2d = %2°, θ3d = %3°)")
+               .arg(eq_.theta1 * kDegPerRad, 0, 'f', 2)
+               .arg(eq_.theta2 * kDegPerRad, 0, 'f', 2)
+               .arg(eq_.theta3 * kDegPerRad, 0, 'f', 2));
+  curve(0, 0)->setName(tr("Unshaped"));
+  curve(0, 1)->setName(tr("Shaped: %1").arg(shaper_display_name(shaper_)));
+  setRowLabel(0, tr("θ1 − θ1d [°]"));
+  setRowLabel(1, tr("θ2 − θ2d [°]"));
+  setRowLabel(2, tr("θ3 − θ3d [°]"));
+  setXLabel(tr("Time t [s]"));
+  setMarkerLine(0, shaped_end_, pen(kShaped, 1, Qt::DashLine),
+                tr("residual swing after %1 s").arg(shaped_end_, 0, 'f', 2));
+}
+
+void SwingPlot::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) {
+    retranslate();
+    replot(rpQueuedReplot);
+  }
+  StackedPlot::changeEvent(e);
+}
+
+}  // namespace dualcrane

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dualcrane/widgets/trolley_plot.hpp"
+
+#include <QEvent>
+
+#include "display_names.hpp"
+#include "plot_style.hpp"
+#include "run_series.hpp"
+
+namespace dualcrane {
+
+using namespace plot_style;
+
+TrolleyPlot::TrolleyPlot(QWidget* parent) : StackedPlot(3, parent) {
+  setObjectName(QStringLiteral("trolleyPlot"));
+  for (int r = 0; r < 3; ++r) {
+    addCurve(r, pen(kUnshaped, 1.3), r == 0);
+    addCurve(r, pen(kShaped, 2.0), r == 0);
+  }
+  retranslate();
+}
+
+void TrolleyPlot::showPreview(const PreviewResult& r) {
+  shaper_ = r.config.shaper.type;
+  const SimResult* runs[2] = {&r.unshaped.sim, &r.shaped.sim};
+  for (int k = 0; k < 2; ++k) {
+    const SimResult& s = *runs[k];
+    const QVector<double> t = run_times(s);
+    set_curve(curve(0, k), t, run_column(s, [](const SimSample& x) { return x.x1; }));
+    set_curve(curve(1, k), t, run_column(s, [](const SimSample& x) { return x.v1; }));
+    set_curve(curve(2, k), t, run_column(s, [](const SimSample& x) { return x.a1; }));
+  }
+  unshaped_end_ = r.unshaped.sim.metrics.move_end;
+  shaped_end_ = r.shaped.sim.metrics.move_end;
+  retranslate();
+  fit(r.config.simulation.duration);
+}
+
+void TrolleyPlot::retranslate() {
+  setTitle(tr("Trolley motion (both trolleys follow the same displacement)"));
+  curve(0, 0)->setName(tr("Unshaped reference"));
+  curve(0, 1)->setName(tr("Shaped: %1").arg(shaper_display_name(shaper_)));
+  setRowLabel(0, tr("Position x [m]"));
+  setRowLabel(1, tr("Velocity v [m/s]"));
+  setRowLabel(2, tr("Acceleration a [m/s²]"));
+  setXLabel(tr("Time t [s]"));
+  setMarkerLine(0, shaped_end_, pen(kShaped, 1, Qt::DashLine),
+                tr("shaped move ends %1 s").arg(shaped_end_, 0, 'f', 2));
+  setMarkerLine(1, unshaped_end_, pen(kUnshaped, 1, Qt::DashLine),
+                tr("unshaped ends %1 s").arg(unshaped_end_, 0, 'f', 2));
+}
+
+void TrolleyPlot::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) {
+    retranslate();
+    replot(rpQueuedReplot);
+  }
+  StackedPlot::changeEvent(e);
+}
+
+}  // namespace dualcrane
