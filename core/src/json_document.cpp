@@ -95,12 +95,17 @@ class TreeBuilder {
       if (f.node->is_array()) {
         const std::size_t n = f.node->size();
         const std::string index = std::to_string(i + 1 == frames_.size() ? n : (n > 0 ? n - 1 : 0));
-        if (style_ == IndexStyle::Bracketed)
-          p += "[" + index + "]";
-        else
-          p += (p.empty() ? "" : ".") + index;
+        // Appended piece by piece: GCC 12 at -O3 warns (-Wrestrict, a false positive) on
+        // "." + std::string temporaries.
+        if (style_ == IndexStyle::Bracketed) {
+          p.append("[").append(index).append("]");
+        } else {
+          if (!p.empty()) p.append(".");
+          p.append(index);
+        }
       } else {
-        p += (p.empty() ? "" : ".") + clipped(f.key);
+        if (!p.empty()) p.append(".");
+        p.append(clipped(f.key));
       }
     }
     // 64 levels of clipped keys would still make a 2.5 kB field name: messages stay bounded.
