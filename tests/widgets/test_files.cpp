@@ -220,7 +220,12 @@ class TestFiles : public QObject {
     MainWindow w(o);
     QCOMPARE(w.editedConfig().crane.rope_length, 12.5);
     QCOMPARE(w.tabs()->currentIndex(), 3);
-    QCOMPARE(w.size(), size);
+    // The saved size, unless the window's minimum is wider than the test screen (800 px
+    // offscreen, below the 1280 px the comparison table's columns are sized for): then it
+    // comes back clamped to the screen, less the frame a window not yet shown is given
+    // (MainWindow::clampToScreen; small screens are test_small_screen's).
+    const QSize room = w.screen()->availableGeometry().size() - QSize(8, 34);
+    QCOMPARE(w.size(), size.boundedTo(room).expandedTo(w.minimumSizeHint().boundedTo(room)));
   }
 };
 
