@@ -213,21 +213,28 @@ void read_limits(Obj& d, DriveLimits& l) {
   o.finish();  // travel_min_m < travel_max_m is one of validate()'s rules across fields
 }
 
+// A sensor's own unit id, when it answers at another unit than its drive.
+std::optional<std::uint8_t> read_unit_id(Obj& o) {
+  if (!o.has("unit_id")) return std::nullopt;
+  std::uint8_t unit = 0;
+  o.integer("unit_id", unit, 0, 255);
+  return unit;
+}
+
+// A sensor's register has no default: it depends on the device (the simulator's is named).
+void require_register(Obj& o, const std::string& key, const std::string& what,
+                      std::uint16_t simulators) {
+  if (o.has(key)) return;
+  throw InputError(o.at(key), o.at(key) + " is required: the holding register of the " + what +
+                                  " (the simulator's is " + std::to_string(simulators) + ")");
+}
+
 void read_sensor(Obj& d, DriveConfig& c) {
   if (!d.has("sensor")) return;
   Obj o(d.raw("sensor"), d.at("sensor"));
   SwingSensor s;
-  if (o.has("unit_id")) {
-    std::uint8_t unit = 0;
-    o.integer("unit_id", unit, 0, 255);
-    s.unit_id = unit;
-  }
-  if (!o.has("register")) {
-    throw InputError(o.at("register"), o.at("register") +
-                                           " is required: the holding register of the angle "
-                                           "(the simulator's is " +
-                                           std::to_string(kSwingAngleRegister) + ")");
-  }
+  s.unit_id = read_unit_id(o);
+  require_register(o, "register", "angle", kSwingAngleRegister);
   o.integer("register", s.register_address, 0, 65534);
   if (o.has("scale")) {
     const json& v = o.raw("scale");
@@ -246,17 +253,8 @@ void read_hook_load(Obj& d, DriveConfig& c) {
   Obj o(d.raw("hook_load"), d.at("hook_load"));
   HookLoadSensor h;
   h.field.word_order = c.registers.actual_position.word_order;
-  if (o.has("unit_id")) {
-    std::uint8_t unit = 0;
-    o.integer("unit_id", unit, 0, 255);
-    h.unit_id = unit;
-  }
-  if (!o.has("address")) {
-    throw InputError(o.at("address"), o.at("address") +
-                                          " is required: the holding register of the hook load "
-                                          "(the simulator's is " +
-                                          std::to_string(kHookLoadRegister) + ")");
-  }
+  h.unit_id = read_unit_id(o);
+  require_register(o, "address", "hook load", kHookLoadRegister);
   read_field_layout(o, h.field);
   o.number("scale", h.field.scale, ranges::kHookLoadScaleN);
   o.finish();
@@ -419,8 +417,8 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
   // The config's reader: the same byte checks, limits and messages, and a number beyond double
   // range named by its field (fuzz_drives_config found nlohmann's bare out_of_range.406
   // escaping; it then named only "drives").
-  const json j = parse_json_document(text, source_name,
-                                     {"drives", "a drives file", IndexStyle::Bracketed});
+  const json j =
+      parse_json_document(text, source_name, {"drives", "a drives file", IndexStyle::Bracketed});
   DrivesConfig c;
   Obj top(j, "");
   top.number("cycle_period_ms", c.cycle_period_ms, ranges::kCyclePeriodMs);
