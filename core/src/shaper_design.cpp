@@ -116,36 +116,46 @@ Shaper custom_shaper(const std::vector<double>& times, const std::vector<double>
                      "shaper.amplitudes has " + std::to_string(amplitudes.size()) +
                          " values (allowed: one per impulse time, shaper.times has " +
                          std::to_string(times.size()) + ")");
+  // Each element's error names the element (shaper.times[i]) and carries its value, unit and
+  // allowed range apart, so a front end can say it in its own words and point at the row.
   Shaper s{ShaperType::Custom, {}};
   double sum = 0;
   for (std::size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
+    const std::string time_field = element("shaper.times", i);
     if (i == 0) {
       if (t != 0)
-        throw InputError("shaper.times",
-                         out_of_range_text(element("shaper.times", 0), t, "s",
-                                           "0 s, the first impulse starts the move"));
+        throw InputError(
+            time_field,
+            out_of_range_text(time_field, t, "s", "0 s, the first impulse starts the move"), t, "s",
+            "value = 0 s");
     } else {
       const double prev = times[i - 1];
-      if (!std::isfinite(t) || !(t > prev) || t > kMaxCustomDuration)
+      if (!std::isfinite(t) || !(t > prev) || t > kMaxCustomDuration) {
+        const std::string allowed = bounds_text(prev, false, kMaxCustomDuration, true, "s");
         throw InputError(
-            "shaper.times",
-            out_of_range_text(element("shaper.times", i), t, "s",
-                              bounds_text(prev, false, kMaxCustomDuration, true, "s") +
-                                  ", after shaper.times[" + std::to_string(i - 1) + "]"));
+            time_field,
+            out_of_range_text(time_field, t, "s",
+                              allowed + ", after shaper.times[" + std::to_string(i - 1) + "]"),
+            t, "s", allowed);
+      }
     }
     const double a = amplitudes[i];
-    if (!std::isfinite(a) || !(a > 0) || a > 1)
-      throw InputError("shaper.amplitudes", out_of_range_text(element("shaper.amplitudes", i), a,
-                                                              "", bounds_text(0, false, 1, true)));
+    if (!std::isfinite(a) || !(a > 0) || a > 1) {
+      const std::string field = element("shaper.amplitudes", i);
+      const std::string allowed = bounds_text(0, false, 1, true);
+      throw InputError(field, out_of_range_text(field, a, "", allowed), a, "", allowed);
+    }
     sum += a;
     s.impulses.push_back({t, a});
   }
   if (std::abs(sum - 1) > kCustomAmplitudeSumTolerance)
-    throw InputError("shaper.amplitudes", "shaper.amplitudes sum to " + rm::number_text(sum) +
-                                              ", which is out of range (allowed: 1 within " +
-                                              rm::number_text(kCustomAmplitudeSumTolerance) +
-                                              ", so the move still ends where it should)");
+    throw InputError("shaper.amplitudes",
+                     "shaper.amplitudes sum to " + rm::number_text(sum) +
+                         ", which is out of range (allowed: 1 within " +
+                         rm::number_text(kCustomAmplitudeSumTolerance) +
+                         ", so the move still ends where it should)",
+                     sum, "", "|value - 1| <= " + rm::number_text(kCustomAmplitudeSumTolerance));
   return s;
 }
 

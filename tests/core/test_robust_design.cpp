@@ -61,15 +61,15 @@ TEST(CustomShaper, EveryRuleNamesTheElementTheValueAndTheRange) {
       {{}, {}, "shaper.times", "allowed: 1 to 32"},
       {std::vector<double>(33, 0), std::vector<double>(33, 1.0 / 33), "shaper.times",
        "allowed: 1 to 32"},
-      {{0.1, 2}, {0.5, 0.5}, "shaper.times", "shaper.times[0] = 0.1 s"},
-      {{0, 2, 2}, {0.3, 0.3, 0.4}, "shaper.times", "shaper.times[2] = 2 s is out of range"},
-      {{0, 2, 1}, {0.3, 0.3, 0.4}, "shaper.times", "2 < value <= 600 s"},
-      {{0, 601}, {0.5, 0.5}, "shaper.times", "shaper.times[1] = 601 s"},
-      {{0, NAN}, {0.5, 0.5}, "shaper.times", "shaper.times[1] = nan"},
-      {{0, INFINITY}, {0.5, 0.5}, "shaper.times", "shaper.times[1] = inf"},
+      {{0.1, 2}, {0.5, 0.5}, "shaper.times[0]", "shaper.times[0] = 0.1 s"},
+      {{0, 2, 2}, {0.3, 0.3, 0.4}, "shaper.times[2]", "shaper.times[2] = 2 s is out of range"},
+      {{0, 2, 1}, {0.3, 0.3, 0.4}, "shaper.times[2]", "2 < value <= 600 s"},
+      {{0, 601}, {0.5, 0.5}, "shaper.times[1]", "shaper.times[1] = 601 s"},
+      {{0, NAN}, {0.5, 0.5}, "shaper.times[1]", "shaper.times[1] = nan"},
+      {{0, INFINITY}, {0.5, 0.5}, "shaper.times[1]", "shaper.times[1] = inf"},
       {{0, 2}, {0.5}, "shaper.amplitudes", "shaper.amplitudes has 1 values"},
-      {{0, 2}, {1.5, -0.5}, "shaper.amplitudes", "shaper.amplitudes[0] = 1.5 is out of range"},
-      {{0, 2}, {0.5, 0}, "shaper.amplitudes", "shaper.amplitudes[1] = 0"},
+      {{0, 2}, {1.5, -0.5}, "shaper.amplitudes[0]", "shaper.amplitudes[0] = 1.5 is out of range"},
+      {{0, 2}, {0.5, 0}, "shaper.amplitudes[1]", "shaper.amplitudes[1] = 0"},
       {{0, 2}, {0.5, 0.5 + 2e-9}, "shaper.amplitudes", "sum to 1.000000002"},
   };
   for (const auto& b : bad) {
@@ -79,6 +79,23 @@ TEST(CustomShaper, EveryRuleNamesTheElementTheValueAndTheRange) {
   }
   // Within the tolerance of 1e-9 the sum is 1.
   EXPECT_NO_THROW(custom_shaper({0, 2}, {0.5, 0.5 + 5e-10}));
+  // The parts a front end words itself (the studio, in its language): value, unit, bare range.
+  try {
+    custom_shaper({0, 2, 1}, {0.3, 0.3, 0.4});
+    ADD_FAILURE() << "accepted descending times";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.value(), 1);
+    EXPECT_EQ(e.unit(), "s");
+    EXPECT_EQ(e.allowed(), "2 < value <= 600 s");
+  }
+  try {
+    custom_shaper({0, 2}, {0.5, 0.6});
+    ADD_FAILURE() << "accepted amplitudes summing to 1.1";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "shaper.amplitudes");
+    EXPECT_NEAR(e.value(), 1.1, 1e-15);
+    EXPECT_EQ(e.allowed(), "|value - 1| <= 1e-09");
+  }
 }
 
 TEST(CustomShaper, ConfigParsesRoundTripsAndRunsTheGivenImpulses) {
@@ -125,7 +142,7 @@ TEST(CustomShaper, BadImpulsesInAFileAreReportedForTheirField) {
   // Kept impulses are checked also under another type, so they never come back broken.
   const auto [f4, m4] = error_of(
       [] { parse_config(with_shaper(R"({ "type": "zvd", "times": [1], "amplitudes": [1] })")); });
-  EXPECT_EQ(f4, "shaper.times");
+  EXPECT_EQ(f4, "shaper.times[0]");
 }
 
 TEST(Uncertainty, ParsesPercentAndAbsoluteWidths) {

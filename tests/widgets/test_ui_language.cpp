@@ -13,8 +13,10 @@
 #include <functional>
 
 #include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/design_panel.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
 #include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/impulse_table.hpp"
 #include "dualcrane/widgets/parameter_panel.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
 #include "test_mainwindow_support.hpp"
@@ -152,6 +154,33 @@ class TestUiLanguage : public QObject {
         bad.isEmpty(),
         qPrintable(
             QStringLiteral("%1 English texts in 简体中文:\n%2").arg(bad.size()).arg(listed(bad))));
+  }
+
+  // The core refuses bad custom impulses naming the element, value and range apart; the table
+  // says it in Chinese and numbers the impulse as its rows are numbered.
+  void refusedImpulsesAreWordedInChinese() {
+    Studio s;
+    QVERIFY(s->setLanguage(QStringLiteral("zh_CN")));
+    QVERIFY(s.waitSettled());
+    s->designPanel()->setShaperType(ShaperType::Custom);
+    struct Bad {
+      std::vector<double> t, a;
+      QString words;
+    };
+    const QList<Bad> bad = {
+        {{0.5, 2}, {0.5, 0.5}, QStringLiteral("第 1 个脉冲的时间（shaper.times[0]）")},
+        {{0, 2, 1}, {0.3, 0.3, 0.4}, QStringLiteral("第 3 个脉冲的时间（shaper.times[2]）")},
+        {{0, 2}, {0.5, 1.5}, QStringLiteral("第 2 个脉冲的幅值（shaper.amplitudes[1]）")},
+        {{0, 2}, {0.5, 0.6}, QStringLiteral("幅值之和（shaper.amplitudes）")},
+    };
+    for (const Bad& b : bad) {
+      s->designPanel()->setCustomImpulses(b.t, b.a);
+      const QString text = s->impulseTable()->issueText();
+      QVERIFY2(text.contains(b.words), qPrintable(text));
+      QVERIFY2(text.contains(QStringLiteral("超出范围")), qPrintable(text));
+      const QStringList words = dualcrane::testing::englishWords(text);
+      QVERIFY2(words.isEmpty(), qPrintable(text + QStringLiteral("   ⟵ ") + words.join(' ')));
+    }
   }
 
   void switchingBothWaysLeavesNothingOfTheOtherLanguage() {

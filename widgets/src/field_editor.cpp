@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <cmath>
@@ -131,11 +132,38 @@ QString range_text(const FieldSpec& s) {
   return lo + sym + QStringLiteral(" ≤ ") + number(s.max * k) + unit;
 }
 
+namespace {
+
+// Fields no editor shows, named in words: the custom impulses' elements (the impulse table
+// numbers its rows from 1) and their sum, with the config key beside the words for whoever
+// edits the file. Anything else is its config key.
+QString field_words(const std::string& field) {
+  const QString f = QString::fromStdString(field);
+  static const QRegularExpression element(
+      QStringLiteral("^shaper\\.(times|amplitudes)\\[(\\d+)\\]$"));
+  const QRegularExpressionMatch m = element.match(f);
+  if (m.hasMatch()) {
+    const QString row = QString::number(m.captured(2).toLongLong() + 1);
+    return m.captured(1) == QLatin1String("times")
+               ? QCoreApplication::translate("dualcrane::FieldEditor", "time of impulse %1 (%2)")
+                     .arg(row, f)
+               : QCoreApplication::translate("dualcrane::FieldEditor",
+                                             "amplitude of impulse %1 (%2)")
+                     .arg(row, f);
+  }
+  if (f == QLatin1String("shaper.amplitudes"))
+    return QCoreApplication::translate("dualcrane::FieldEditor", "sum of the amplitudes (%1)")
+        .arg(f);
+  return f;
+}
+
+}  // namespace
+
 QString issue_text(const ValidationIssue& issue, const FieldSpec* spec) {
   const QString message = QString::fromStdString(issue.message);
   if (issue.allowed.empty()) return message;
   const QString label = spec ? QCoreApplication::translate(spec->context, spec->label.constData())
-                             : QString::fromStdString(issue.field);
+                             : field_words(issue.field);
   const QString unit = pretty_unit(QString::fromStdString(issue.unit));
   // bounds_text() speaks ASCII ("0 < value <= 500 m"); here the value is the field's symbol.
   QString allowed = QString::fromStdString(issue.allowed);

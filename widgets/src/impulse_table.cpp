@@ -237,9 +237,13 @@ void ImpulseTable::clearIssues() {
 }
 
 bool ImpulseTable::showIssue(const QString& field, const QString& message) {
-  const int c = field == QLatin1String("shaper.times")        ? 0
-                : field == QLatin1String("shaper.amplitudes") ? 1
-                                                              : -1;
+  // The column's own issues (a count, the sum) or one element's ("shaper.times[2]").
+  const auto is = [&](QLatin1String column) {
+    return field == column || field.startsWith(QString(column) + QLatin1Char('['));
+  };
+  const int c = is(QLatin1String("shaper.times"))        ? 0
+                : is(QLatin1String("shaper.amplitudes")) ? 1
+                                                         : -1;
   if (c < 0) return false;
   markColumn(c, true);
   issue_->setText(QStringLiteral("⚠ ") + message);

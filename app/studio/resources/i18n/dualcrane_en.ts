@@ -608,6 +608,10 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>The drive settings are refused: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Event log</source>
             <translation type="unfinished" />
         </message>
@@ -2082,6 +2086,31 @@
     </context>
     <context>
         <name>dualcrane::FieldEditor</name>
+        <message>
+            <source>time of impulse %1 (%2)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>amplitude of impulse %1 (%2)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>sum of the amplitudes (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>value</source>
+            <comment>in 0 &lt; value &lt;= 5</comment>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 = %2 is not a finite number (allowed: %3)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 = %2 is out of range (allowed: %3)</source>
+            <translation type="unfinished" />
+        </message>
         <message>
             <source>Allowed: %1</source>
             <translation type="unfinished" />

@@ -625,6 +625,10 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>The drive settings are refused: %1</source>
+            <translation>驱动器设置被拒绝：%1</translation>
+        </message>
+        <message>
             <source>Jog refused: %1.</source>
             <translation>点动被拒绝：%1。</translation>
         </message>
@@ -2129,6 +2133,31 @@
     </context>
     <context>
         <name>dualcrane::FieldEditor</name>
+        <message>
+            <source>time of impulse %1 (%2)</source>
+            <translation>第 %1 个脉冲的时间（%2）</translation>
+        </message>
+        <message>
+            <source>amplitude of impulse %1 (%2)</source>
+            <translation>第 %1 个脉冲的幅值（%2）</translation>
+        </message>
+        <message>
+            <source>sum of the amplitudes (%1)</source>
+            <translation>幅值之和（%1）</translation>
+        </message>
+        <message>
+            <source>value</source>
+            <comment>in 0 &lt; value &lt;= 5</comment>
+            <translation>值</translation>
+        </message>
+        <message>
+            <source>%1 = %2 is not a finite number (allowed: %3)</source>
+            <translation>%1 = %2 不是有限数（允许：%3）</translation>
+        </message>
+        <message>
+            <source>%1 = %2 is out of range (allowed: %3)</source>
+            <translation>%1 = %2 超出范围（允许：%3）</translation>
+        </message>
         <message>
             <source>Allowed: %1</source>
             <translation>允许范围：%1</translation>
