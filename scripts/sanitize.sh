@@ -37,20 +37,23 @@ asan_exclude=''
 tsan_exclude=''
 
 # Runs ctest for stage $1 (asan or tsan) with the sanitizers logging to files, one per process
-# (<tool>.<pid>), instead of stderr; the test presets append these options to their own. Fails
-# when ctest fails or when any report was written, and prints each report.
+# (<tool>.<pid>), instead of stderr; the test presets append these options to their own. The
+# suites labelled "realtime" (a controller cycling on the wall clock, whose tracking margins
+# assume a CPU of its own) run after the others, one at a time: under a sanitizer two of them
+# side by side on 2 cores miss their margins although each passes alone. Fails when ctest fails
+# or when any report was written, and prints each report.
 run_ctest() {
   local name="$1" reports="$PWD/build/$1/sanitizer-reports" rc=0
   shift
   rm -rf "$reports"
   mkdir -p "$reports"
+  local env=()
   case "$name" in
-    asan)
-      ASAN_OPTIONS="log_path=$reports/asan" UBSAN_OPTIONS="log_path=$reports/ubsan" \
-        ctest --preset "$name" "$@" || rc=$?
-      ;;
-    tsan) TSAN_OPTIONS="log_path=$reports/tsan" ctest --preset "$name" "$@" || rc=$? ;;
+    asan) env=("ASAN_OPTIONS=log_path=$reports/asan" "UBSAN_OPTIONS=log_path=$reports/ubsan") ;;
+    tsan) env=("TSAN_OPTIONS=log_path=$reports/tsan") ;;
   esac
+  env "${env[@]}" ctest --preset "$name" -j "$jobs" -LE realtime "$@" || rc=$?
+  env "${env[@]}" ctest --preset "$name" -j 1 -L realtime "$@" || rc=$?
   local f
   for f in "$reports"/*; do
     [ -e "$f" ] || continue
@@ -65,7 +68,7 @@ run_asan() {
   stage "asan configure" cmake --preset asan
   stage "asan build" cmake --build --preset asan -j "$jobs"
   # LSan is part of ASan: a leak is a failure too.
-  stage "asan tests" run_ctest asan -j "$jobs" ${asan_exclude:+-E "$asan_exclude"}
+  stage "asan tests" run_ctest asan ${asan_exclude:+-E "$asan_exclude"}
 }
 
 run_tsan() {
@@ -75,7 +78,7 @@ run_tsan() {
   # built here.
   stage "tsan build" cmake --build --preset tsan -j "$jobs" --target test_drivers \
     test_drivers_e2e test_drivers_libmodbus test_drivers_cli test_drivers_calibrate
-  stage "tsan tests" run_ctest tsan -j "$jobs" -L drivers ${tsan_exclude:+-E "$tsan_exclude"}
+  stage "tsan tests" run_ctest tsan -L drivers ${tsan_exclude:+-E "$tsan_exclude"}
 }
 
 for s in "${stages[@]}"; do

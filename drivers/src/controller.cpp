@@ -68,6 +68,26 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
   ControllerCore core;
   const DrivesConfig& cfg;
   ControllerOptions opt;
+
+  // The studio calls set_shaper() after every preview, mostly with the shaper and crane it
+  // already gave; the limit (some full simulations, tens of ms in the caller's thread, which
+  // there is the GUI's) is computed again only when either changed.
+  JogLoadLimit cached_load_limit(const Shaper& s, const CraneParams& crane) {
+    const std::lock_guard lock(limit_mu);
+    if (!limit_memo || limit_memo->shaper != s || limit_memo->crane != crane) {
+      limit_memo = LimitMemo{s, crane, load_limit(cfg, s, crane)};
+      ++load_limit_computations;
+    }
+    return limit_memo->limit;
+  }
+  struct LimitMemo {
+    Shaper shaper;
+    CraneParams crane;
+    JogLoadLimit limit;
+  };
+  std::mutex limit_mu;  // set_shaper() may be called from any thread
+  std::optional<LimitMemo> limit_memo;
+  std::size_t load_limit_computations = 0;
   // Owned through a pointer so the destructor can destroy leftover handlers (which hold
   // references back to this object) before the object itself goes.
   std::unique_ptr<asio::io_context> io_holder = std::make_unique<asio::io_context>();
@@ -533,11 +553,16 @@ std::future<RunSummary> DualDriveController::start_jog(double command, const Jog
 void DualDriveController::set_shaper(const Shaper& s, const std::optional<CraneParams>& crane) {
   auto impl = impl_;
   std::optional<JogLoadLimit> limit;
-  if (crane) limit = load_limit(impl->cfg, s, *crane);
+  if (crane) limit = impl->cached_load_limit(s, *crane);
   asio::post(impl->io, [impl, s, crane, limit] {
     impl->core.set_shaper(s);
     if (crane) impl->core.set_crane(*crane, *limit);
   });
+}
+
+std::size_t DualDriveController::jog_limit_computations() const {
+  const std::lock_guard lock(impl_->limit_mu);
+  return impl_->load_limit_computations;
 }
 
 void DualDriveController::estop(const Text& reason) {

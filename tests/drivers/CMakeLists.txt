@@ -2,6 +2,10 @@
 # Drive layer: codec and models alone (test_drivers), the controller end to end on simulated
 # drives and over loopback Modbus (test_drivers_e2e), and interoperability with libmodbus as an
 # independent peer over TCP and over a socat pty pair for RTU (test_drivers_libmodbus).
+# Label "drivers_realtime" (one label: gtest_discover_tests cannot pass a list): the suites whose
+# controller cycles on the wall clock (the e2e, libmodbus, CLI and calibrate executables), whose
+# tracking margins assume a CPU of their own; under a sanitizer scripts/sanitize.sh runs them one
+# at a time. `-L drivers` still selects every drivers suite, `-L realtime` these.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBMODBUS REQUIRED IMPORTED_TARGET libmodbus)
 
@@ -28,15 +32,16 @@ add_executable(test_drivers_e2e test_controller.cpp test_controller_modbus.cpp t
 target_link_libraries(test_drivers_e2e PRIVATE dualcrane_drivers GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_drivers_e2e PRIVATE ${_defs})
 dualcrane_warnings(test_drivers_e2e)
-gtest_discover_tests(test_drivers_e2e DISCOVERY_MODE PRE_TEST PROPERTIES LABELS drivers TIMEOUT 60)
+gtest_discover_tests(test_drivers_e2e DISCOVERY_MODE PRE_TEST PROPERTIES LABELS drivers_realtime
+                     TIMEOUT 60)
 
 add_executable(test_drivers_libmodbus test_libmodbus_tcp.cpp test_libmodbus_rtu.cpp
                                       test_support.cpp)
 target_link_libraries(test_drivers_libmodbus PRIVATE dualcrane_drivers PkgConfig::LIBMODBUS
                                                      GTest::gtest GTest::gtest_main)
 dualcrane_warnings(test_drivers_libmodbus)
-gtest_discover_tests(test_drivers_libmodbus DISCOVERY_MODE PRE_TEST PROPERTIES LABELS drivers
-                     TIMEOUT 60)
+gtest_discover_tests(test_drivers_libmodbus DISCOVERY_MODE PRE_TEST PROPERTIES
+                     LABELS drivers_realtime TIMEOUT 60)
 
 # The executables as black boxes (exit codes, JSON summary, fault flags); links no library.
 if(TARGET dualcrane AND TARGET dualcrane-drivesim)
@@ -49,8 +54,8 @@ if(TARGET dualcrane AND TARGET dualcrane-drivesim)
     DUALCRANE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
   add_dependencies(test_drivers_cli dualcrane dualcrane-drivesim)
   dualcrane_warnings(test_drivers_cli)
-  gtest_discover_tests(test_drivers_cli DISCOVERY_MODE PRE_TEST PROPERTIES LABELS drivers
-                       TIMEOUT 60)
+  gtest_discover_tests(test_drivers_cli DISCOVERY_MODE PRE_TEST PROPERTIES
+                       LABELS drivers_realtime TIMEOUT 60)
   # Commissioning end to end (real-time runs of a minute or more each).
   add_executable(test_drivers_calibrate test_calibrate_cli.cpp process.cpp)
   target_link_libraries(test_drivers_calibrate PRIVATE GTest::gtest GTest::gtest_main
@@ -61,6 +66,6 @@ if(TARGET dualcrane AND TARGET dualcrane-drivesim)
     DUALCRANE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
   add_dependencies(test_drivers_calibrate dualcrane dualcrane-drivesim)
   dualcrane_warnings(test_drivers_calibrate)
-  gtest_discover_tests(test_drivers_calibrate DISCOVERY_MODE PRE_TEST PROPERTIES LABELS drivers
-                       TIMEOUT 400)
+  gtest_discover_tests(test_drivers_calibrate DISCOVERY_MODE PRE_TEST PROPERTIES
+                       LABELS drivers_realtime TIMEOUT 400)
 endif()

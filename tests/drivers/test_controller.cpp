@@ -6,6 +6,7 @@
 
 #include "controller_rig.hpp"
 #include "dualcrane/drivers/run_log.hpp"
+#include "dualcrane/shaper.hpp"
 
 using namespace dualcrane::drivers;
 using namespace std::chrono_literals;
@@ -348,6 +349,27 @@ TEST(Controller, DestroyingWhileMovingQuickStopsBoth) {
   for (auto& m : models) EXPECT_TRUE(m->counters().last_quick_stop_t.has_value());
   const auto s = test::get_within(f, 1s);
   EXPECT_FALSE(s.completed);
+}
+
+TEST(Controller, TheJogLimitIsComputedOnlyForAnotherShaperOrCrane) {
+  // The studio hands over the shaper and crane after every preview, in the GUI thread; the
+  // hook-load limit behind them (full simulations) is worked out once per pair.
+  DualDriveController ctl(test::sim_config());
+  dualcrane::CraneParams crane;
+  crane.rating.rated_loads = std::array<double, 2>{8000, 8000};
+  const dualcrane::Shaper zvd = dualcrane::design_shaper(dualcrane::ShaperType::ZVD, 6.0);
+  ctl.set_shaper(zvd, crane);
+  EXPECT_EQ(ctl.jog_limit_computations(), 1u);
+  ctl.set_shaper(zvd, crane);
+  ctl.set_shaper(dualcrane::design_shaper(dualcrane::ShaperType::ZVD, 6.0), crane);
+  EXPECT_EQ(ctl.jog_limit_computations(), 1u);
+  crane.rope_length = 9.5;
+  ctl.set_shaper(zvd, crane);
+  EXPECT_EQ(ctl.jog_limit_computations(), 2u);
+  ctl.set_shaper(dualcrane::design_shaper(dualcrane::ShaperType::ZV, 6.0), crane);
+  EXPECT_EQ(ctl.jog_limit_computations(), 3u);
+  ctl.set_shaper(zvd, std::nullopt);  // no crane, no limit to compute
+  EXPECT_EQ(ctl.jog_limit_computations(), 3u);
 }
 
 TEST(Controller, RefusesWhatTheDrivesFileReaderRefuses) {

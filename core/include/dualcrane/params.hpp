@@ -48,6 +48,7 @@ struct CraneRating {
   // what the model leaves out: the share of the load moving with an unlevel payload, dynamic
   // amplification of the hoist, the two cranes' hoists not running in step.
   double tandem_derating = 0.8;
+  bool operator==(const CraneRating&) const = default;
 };
 // The hook-load limit of crane `i` (0 or 1): rated load x derating; none when unrated.
 std::optional<double> hook_load_limit(const CraneRating& r, int i);
@@ -63,6 +64,8 @@ struct CraneParams {
   std::array<double, 2> trolley_masses{500.0, 500.0};  // [kg], only for drive forces
   double gravity = 9.8;                                // [m/s^2]
   CraneRating rating;  // read from the plant's "crane" only; a design's copy is not used
+  // Exact, field by field: "the same crane" for caches of what is computed from one.
+  bool operator==(const CraneParams&) const = default;
 };
 
 // FactSystem-style metadata: GUI editors, CLI validation and docs all read this one table.

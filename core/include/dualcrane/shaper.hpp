@@ -23,12 +23,14 @@ bool shaper_uses_damping(ShaperType t);
 struct Impulse {
   double time = 0;       // [s]
   double amplitude = 0;  // sum over a shaper = 1
+  bool operator==(const Impulse&) const = default;
 };
 
 struct Shaper {
   ShaperType type = ShaperType::Unshaped;
   std::vector<Impulse> impulses{{0.0, 1.0}};
   double duration() const { return impulses.empty() ? 0.0 : impulses.back().time; }
+  bool operator==(const Shaper&) const = default;
 };
 
 // Largest damping ratio a shaper is designed or analysed for (0 <= zeta <= this). The shaper's

@@ -298,6 +298,9 @@ class DualDriveController {
   // refused, with the crane and loads, when even the payload at rest exceeds one). That
   // prediction (some full simulations) runs here, in the caller's thread, not in a cycle.
   void set_shaper(const Shaper& s, const std::optional<CraneParams>& crane = {});
+  // How many times set_shaper() computed that limit: it keeps the last one and computes again
+  // only for another shaper or crane (for tests and diagnostics).
+  std::size_t jog_limit_computations() const;
   // Both drives through 0x00, 0x80 (rising edge), 0x00, one step per cycle; the latch clears
   // only when both drives' status words then show neither fault nor quick stop active nor
   // operation enabled. Needs both links up; refused while armed or moving.
