@@ -33,7 +33,13 @@ stage() {
 }
 
 # Tests that cannot work under a sanitizer, and why (exclude as few as possible):
-asan_exclude=''
+# - ServerLimits.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors uses up the
+#   simulator's file descriptors on purpose. UBSan's vptr check reads the vtable only after
+#   probing that memory through a new pipe (sanitizer_common's IsAccessibleMemoryRange), which
+#   fails with EMFILE then, so every virtual call (boost::system::error_category's, as the
+#   simulator logs the failed accept) is reported as "invalid vptr, memory cannot be printed".
+#   The test runs in the normal suites and under TSan.
+asan_exclude='^ServerLimits\.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors$'
 tsan_exclude=''
 
 # Runs ctest for stage $1 (asan or tsan) with the sanitizers logging to files, one per process
