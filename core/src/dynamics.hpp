@@ -62,9 +62,10 @@ bool loop_motion(const PayloadModel& md, const BasicLoopDrive<T>& drive, const T
                  const T& th1_dot, BasicLoopMotion<T>& out) {
   const double l = md.l, a = md.a, b = md.b;
   BasicLoopPose<T>& q = out.pose;
-  if (!close_loop(md.geo, drive.spacing, s1, c1, q)) return false;
+  T inv_cos23;
+  if (!close_loop(md.geo, drive.spacing, s1, c1, q, &inv_cos23)) return false;
   BasicDependentSolver<T> dep;
-  if (!BasicDependentSolver<T>::make(md.geo, q, dep)) return false;
+  if (!BasicDependentSolver<T>::make(md.geo, q, inv_cos23, dep)) return false;
 
   T g2, g3, w2, w3;
   dep.solve(-l * q.c1, l * q.s1, g2, g3);

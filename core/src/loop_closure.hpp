@@ -22,38 +22,67 @@ using LoopPose = BasicLoopPose<double>;
 // Loop dimensions with the reciprocals the hot path multiplies by instead of dividing.
 struct LoopGeometry {
   double l = 0, a = 0, span = 0, inv_l = 0, inv_span = 0;
+  double span2 = 0, span2_minus_l2 = 0, l_span = 0;  // (2a)^2, (2a)^2 - l^2, 2 a l
   LoopGeometry() = default;
   LoopGeometry(double l_, double a_)
-      : l(l_), a(a_), span(2 * a_), inv_l(1 / l_), inv_span(1 / (2 * a_)) {}
+      : l(l_),
+        a(a_),
+        span(2 * a_),
+        inv_l(1 / l_),
+        inv_span(1 / (2 * a_)),
+        span2(span * span),
+        span2_minus_l2(span * span - l_ * l_),
+        l_span(l_ * span) {}
 };
 
-// Closed form of the paper's g and h: A2 lies on the circle of radius l about trolley 2 and on
-// the circle of radius 2a about A1. Of the two intersections, the level-payload equilibrium has
-// A2 to the left of the directed line A1 -> T2 (cross(T2 - A1, A2 - A1) = 2 a l cos(theta1d) > 0
-// with y down), and the branches only meet where the circles touch, so that side is the branch.
-// Returns false where the circles do not meet (no assembly). x1 is taken as the origin.
 template <class T>
-bool close_loop(const LoopGeometry& g, const T& spacing, const T& s1, const T& c1,
-                BasicLoopPose<T>& pose) {
-  using std::sqrt;
-  const T dx = spacing - g.l * s1;
-  const T dy = -g.l * c1;
-  const T rho2 = dx * dx + dy * dy;
-  if (!all_of(rho2 > 0.0)) return false;
-  const T inv_rho = 1.0 / sqrt(rho2);
-  const T along = 0.5 * (g.span * g.span - g.l * g.l + rho2) * inv_rho;
-  // Factored so that near-tangency does not cancel catastrophically.
-  const T h2 = (g.span - along) * (g.span + along);
-  if (!all_of(h2 >= 0.0)) return false;
-  const T h = sqrt(h2);
-  const T ex = (along * dx - h * dy) * inv_rho;  // A2 - A1
-  const T ey = (along * dy + h * dx) * inv_rho;
+void fill_pose(const LoopGeometry& g, const T& dx, const T& dy, const T& u, const T& w, const T& s1,
+               const T& c1, BasicLoopPose<T>& pose) {
+  const T ex = u * dx - w * dy;  // A2 - A1
+  const T ey = u * dy + w * dx;
   pose.s1 = s1;
   pose.c1 = c1;
   pose.s2 = (ex - dx) * g.inv_l;  // A2 - T2 = (A2 - A1) - (T2 - A1), of length l
   pose.c2 = (ey - dy) * g.inv_l;
   pose.s3 = ey * g.inv_span;
   pose.c3 = ex * g.inv_span;
+}
+
+// Closed form of the paper's g and h: A2 lies on the circle of radius l about trolley 2 and on
+// the circle of radius 2a about A1. Of the two intersections, the level-payload equilibrium has
+// A2 to the left of the directed line A1 -> T2 (cross(T2 - A1, A2 - A1) = 2 a l cos(theta1d) > 0
+// with y down), and the branches only meet where the circles touch, so that side is the branch.
+// Returns false where the circles do not meet (no assembly). x1 is taken as the origin.
+// With inv_cos23: also 1 / cos(theta2 + theta3), the dependent block's determinant over -2al
+// (see BasicDependentSolver). The construction gives cos(theta2 + theta3) = h rho / (2 a l) (h:
+// A2's distance off the line A1 -> T2, rho = |T2 - A1|), so the circles touch exactly at the
+// loop's dead points, and the reciprocal comes without the cancellation of c2 c3 - s2 s3.
+// Everything is scaled by 1 / rho^2, one division, instead of a square root and a division for
+// 1 / rho: the latency of this chain is the latency of every integrator stage.
+template <class T>
+bool close_loop(const LoopGeometry& g, const T& spacing, const T& s1, const T& c1,
+                BasicLoopPose<T>& pose, T* inv_cos23 = nullptr) {
+  using std::sqrt;
+  const T dx = spacing - g.l * s1;
+  const T dy = -g.l * c1;
+  const T rho2 = dx * dx + dy * dy;
+  if (!all_of(rho2 > 0.0)) return false;
+  const T r = 1.0 / rho2;
+  // A2 - A1 = u (T2 - A1) + w (T2 - A1) rotated a quarter turn: u = along / rho, w = h / rho.
+  const T u = 0.5 * (g.span2_minus_l2 * r + 1.0);
+  // Near tangency this is a difference of nearly equal terms, as (2a - along)(2a + along) was:
+  // either way its error is that of u (of along), which the squares' rounding does not exceed.
+  const T w2 = g.span2 * r - u * u;
+  if (!all_of(w2 >= 0.0)) return false;
+  if (inv_cos23 != nullptr) {
+    // 2 a l / (h rho) = 2 a l r w / w^2: the division overlaps the square root.
+    const T inv_w2 = 1.0 / w2;
+    const T w = sqrt(w2);
+    *inv_cos23 = g.l_span * r * w * inv_w2;
+    fill_pose(g, dx, dy, u, w, s1, c1, pose);
+  } else {
+    fill_pose(g, dx, dy, u, T(sqrt(w2)), s1, c1, pose);
+  }
   return true;
 }
 
@@ -64,11 +93,11 @@ template <class T>
 struct BasicDependentSolver {
   T s2{}, c2{}, s3{}, c3{}, k2{}, k3{};
 
-  static bool make(const LoopGeometry& g, const BasicLoopPose<T>& q, BasicDependentSolver& out) {
-    using std::abs;
-    const T cos23 = q.c2 * q.c3 - q.s2 * q.s3;
-    if (!all_of(abs(cos23) > 1e-12)) return false;
-    const T inv = 1.0 / cos23;
+  // inv_cos23 from close_loop(). False at (within 1e-12 of) a dead point.
+  static bool make(const LoopGeometry& g, const BasicLoopPose<T>& q, const T& inv_cos23,
+                   BasicDependentSolver& out) {
+    if (!all_of(inv_cos23 < 1e12)) return false;  // also NaN, where w = 0
+    const T& inv = inv_cos23;
     out.s2 = q.s2;
     out.c2 = q.c2;
     out.s3 = q.s3;

@@ -18,8 +18,10 @@ SmallSwing small_swing(const CraneParams& p) {
   const LoopGeometry geo(l, a);
   LoopPose q;
   DependentSolver dep{};
-  if (!close_loop(geo, p.trolley_spacing, std::sin(out.theta1d), std::cos(out.theta1d), q) ||
-      !DependentSolver::make(geo, q, dep)) {
+  double inv_cos23 = 0;
+  if (!close_loop(geo, p.trolley_spacing, std::sin(out.theta1d), std::cos(out.theta1d), q,
+                  &inv_cos23) ||
+      !DependentSolver::make(geo, q, inv_cos23, dep)) {
     out.stiffness = out.omega2 = std::nan("");
     return out;
   }
