@@ -45,6 +45,11 @@ class DrivePair {
   // When both motions are complete (the Trajectory contract: no motion after duration()).
   double motion_end() const { return std::max(t1_.duration(), t2_.duration()); }
 
+  // A time after which both trolleys are slower than speed (Trajectory::stopped_after).
+  double stopped_after(double speed) const {
+    return std::max(t1_.stopped_after(speed), t2_.stopped_after(speed));
+  }
+
   bool same() const { return same_; }
   const Trajectory& first() const { return t1_; }
   const Trajectory& second() const { return t2_; }

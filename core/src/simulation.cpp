@@ -69,17 +69,20 @@ struct MotionEnd {
 };
 
 // Found from the trajectories alone, before integrating. The Trajectory contract (no motion
-// after duration()) lets the backward scan start there instead of at the end of the run, which
-// spares a trajectory evaluation per sample.
+// after duration(), and below a speed after stopped_after(speed)) lets the backward scan start
+// there instead of at the end of the run, which spares a trajectory evaluation per sample (the
+// paper's exponential move is within 1 um only 4 s after it is slower than 1 mm/s).
 template <class GridTime>
 MotionEnd find_motion_end(const detail::DrivePair& drives, GridTime&& grid_time,
                           std::size_t n_grid) {
   auto moving = [&](double t) { return drives.max_speed(t) > kStoppedSpeed; };
-  // Start at the first grid instant after both motions are done.
+  // Start at the first grid instant after both trolleys are stopped. The bound is asked for a
+  // slightly lower speed, so that rounding in a sum of impulses cannot tip a speed over it.
   std::size_t k = n_grid;
-  const double done = drives.motion_end();
+  const double done =
+      std::min(drives.motion_end(), drives.stopped_after(kStoppedSpeed * (1 - 1e-9)));
   while (k > 0 && grid_time(k - 1) > done) --k;
-  // A trajectory still moving after its own duration() breaks the contract; scan it all then.
+  // A trajectory still moving after its own bound breaks the contract; scan it all then.
   if (k < n_grid && moving(grid_time(k))) k = n_grid;
   while (!moving(grid_time(k))) {
     if (k == 0) return {};

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
 #include <cmath>
 
 #include "dualcrane/params.hpp"
@@ -37,6 +38,31 @@ class Exponential final : public Trajectory {
   double duration() const override {
     const double ratio = std::abs(alpha_) / kSettledDistance;
     return ratio <= 1 ? 0.0 : std::sqrt(std::log(ratio) / beta_);
+  }
+  // |v| = 2 |alpha| beta t exp(-beta t^2) peaks at tp = 1 / sqrt(2 beta) and falls after it.
+  // Beyond tp, f(t) = log(|v(t)| / speed) = log(2 |alpha| beta t / speed) - beta t^2 is concave
+  // and decreasing, so Newton's method from a point past its root stays past it and converges
+  // onto it from above: every iterate is a valid bound.
+  double stopped_after(double speed) const override {
+    const double bound = duration();
+    if (!(speed > 0)) return bound;
+    const double k = 2 * std::abs(alpha_) * beta_ / speed;
+    const double tp = 1 / std::sqrt(2 * beta_);
+    auto f = [&](double t) { return std::log(k * t) - beta_ * t * t; };
+    if (!(f(tp) > 0)) return 0.0;  // never faster than speed
+    double t = tp;
+    while (t < bound && f(t) >= 0) t *= 2;
+    if (t >= bound) {
+      if (f(bound) >= 0) return bound;  // still faster at the 1 um end
+      t = bound;
+    }
+    for (int i = 0; i < 50; ++i) {
+      const double next = t - f(t) / (1 / t - 2 * beta_ * t);
+      if (!(next < t)) break;  // converged (rounding no longer moves it down)
+      t = next;
+    }
+    // A relative hair of margin for the rounding of f near its root.
+    return std::min(bound, t * (1 + 1e-9));
   }
   double final_position() const override { return alpha_; }
   std::vector<double> breakpoints() const override { return {0.0}; }

@@ -44,6 +44,15 @@ class Shaped final : public Trajectory {
     return k;
   }
   double duration() const override { return base_->duration() + shaper_.duration(); }
+  // |v(t)| <= sum_i |A_i| |v_base(t - t_i)|, so once t - t_i is past the base's bound for
+  // speed / sum |A_i| for every impulse, the shaped motion is below speed.
+  double stopped_after(double speed) const override {
+    double sum = 0;
+    for (const auto& imp : shaper_.impulses) sum += std::abs(imp.amplitude);
+    if (sum == 0) return 0.0;
+    const double last = shaper_.impulses.back().time;  // sorted (make_shaped)
+    return std::min(duration(), last + base_->stopped_after(speed / sum));
+  }
   double final_position() const override {
     double sum = 0;
     for (const auto& imp : shaper_.impulses) sum += imp.amplitude;

@@ -6,11 +6,14 @@
 #include <iostream>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dualcrane/linkage.hpp"
 #include "dualcrane/periods.hpp"
+#include "dualcrane/shaper.hpp"
 #include "dualcrane/simulation.hpp"
+#include "dualcrane/trajectory.hpp"
 #include "test_motions.hpp"
 
 namespace dualcrane {
@@ -321,6 +324,42 @@ TEST(Simulation, DefaultToleranceIsAccurateTo1e6Radian) {
     std::cout << "[ accuracy ] default tolerance " << SimOptions{}.tolerance
               << ": max |theta1 - reference| = " << e << " rad\n";
     EXPECT_LE(e, 1e-6);
+  }
+}
+
+// The library's motions, seen only through the Trajectory functions a profile must define: the
+// default stopped_after() (duration()), so the run scans for the end of the motion from there.
+class Forwarding final : public Trajectory {
+ public:
+  explicit Forwarding(TrajectoryPtr t) : t_(std::move(t)) {}
+  double position(double t) const override { return t_->position(t); }
+  double velocity(double t) const override { return t_->velocity(t); }
+  double acceleration(double t) const override { return t_->acceleration(t); }
+  Kinematics state(double t) const override { return t_->state(t); }
+  double duration() const override { return t_->duration(); }
+  double final_position() const override { return t_->final_position(); }
+  std::vector<double> breakpoints() const override { return t_->breakpoints(); }
+  std::string describe() const override { return t_->describe(); }
+
+ private:
+  TrajectoryPtr t_;
+};
+
+TEST(Simulation, ATighterStoppedBoundFindsTheSameEndOfTheMotion) {
+  const CraneParams p;
+  const double period = compute_periods(p).linearized_s;
+  for (ShaperType type : {ShaperType::Unshaped, ShaperType::ZVD, ShaperType::EI}) {
+    const TrajectoryPtr move = make_shaped(make_exponential(10, 0.08), design_shaper(type, period));
+    const Forwarding plain(move);
+    ASSERT_LT(move->stopped_after(kStoppedSpeed), move->duration() - 2) << move->describe();
+    SimOptions o = options(40);
+    o.record_samples = false;
+    const SimMetrics a = simulate(p, *move, *move, o).metrics;
+    const SimMetrics b = simulate(p, plain, plain, o).metrics;
+    EXPECT_EQ(a.move_end, b.move_end) << move->describe();
+    EXPECT_EQ(a.theta1_res, b.theta1_res) << move->describe();
+    EXPECT_EQ(a.theta3_res, b.theta3_res) << move->describe();
+    EXPECT_EQ(a.theta1_max, b.theta1_max) << move->describe();
   }
 }
 

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
@@ -100,6 +102,28 @@ TEST(TrajectoryExponential, MatchesClosedFormAndSettlesWithinOneMicrometre) {
   EXPECT_NEAR(tr->acceleration(0), 2 * alpha * beta, 1e-15);
   EXPECT_EQ(tr->breakpoints(), std::vector<double>{0.0});
   expect_consistent_derivatives(*tr, 2.0, 2.0);
+}
+
+TEST(TrajectoryExponential, StoppedAfterIsWhereTheDecayingSpeedFallsBelowTheLimit) {
+  for (auto [alpha, beta] : {std::pair{10.0, 0.08}, {-1.7, 0.2}, {0.5, 3.0}}) {
+    auto tr = make_exponential(alpha, beta);
+    const double peak = std::abs(alpha) * std::sqrt(2 * beta / std::exp(1.0));
+    for (double v : {0.1 * peak, 1e-3, 1e-4}) {
+      SCOPED_TRACE(tr->describe() + " v=" + std::to_string(v));
+      const double t = tr->stopped_after(v);
+      // The root of 2 |alpha| beta t exp(-beta t^2) = v on the decaying side, to its margin
+      // (1e-9 in t, which moves the speed by 2 beta t^2 times as much).
+      EXPECT_GT(t, 1 / std::sqrt(2 * beta));
+      EXPECT_NEAR(2 * std::abs(alpha) * beta * t * std::exp(-beta * t * t), v, 1e-7 * v);
+      EXPECT_GT(std::abs(tr->velocity(t * (1 - 1e-6))), v);
+      for (double u = t; u < tr->duration() + 5; u += 1e-3) ASSERT_LE(std::abs(tr->velocity(u)), v);
+    }
+    // Never faster than the limit: stopped from the start; a limit too small to be reached
+    // before the 1 um end: that end, where the motion counts as complete.
+    EXPECT_EQ(tr->stopped_after(1.01 * peak), 0.0);
+    EXPECT_GT(std::abs(tr->velocity(tr->duration())), 1e-9);
+    EXPECT_EQ(tr->stopped_after(1e-9), tr->duration());
+  }
 }
 
 TEST(TrajectoryExponential, BackwardsIsTheMirrorImage) {
@@ -311,6 +335,27 @@ TEST(TrajectoryShaped, ShapingNeverRaisesTheSpeedOrAccelerationEnvelope) {
     auto sh = make_shaped(base, design_shaper(type, 4.18));
     SCOPED_TRACE(to_string(type));
     expect_within_limits(*sh, {0.8, 0.4, 1});
+  }
+}
+
+TEST(TrajectoryShaped, StoppedAfterBoundsTheShapedSpeed) {
+  for (ShaperType type : all_shaper_types()) {
+    const Shaper s = design_shaper(type, 4.18, {0.05, 0.1});
+    for (TrajectoryPtr base :
+         {make_exponential(10, 0.08), make_exponential(-3, 0.5), make_trapezoid(8, 0.8, 0.4)}) {
+      auto sh = make_shaped(base, s);
+      SCOPED_TRACE(sh->describe());
+      for (double v : {1e-2, 1e-3}) {
+        const double t = sh->stopped_after(v);
+        EXPECT_LE(t, sh->duration());
+        for (double u = t; u < sh->duration() + 5; u += 1e-3) {
+          ASSERT_LE(std::abs(sh->velocity(u)), v) << u;
+        }
+      }
+    }
+    // For the asymptotic base the bound is the point: seconds before the 1 um end.
+    auto sh = make_shaped(make_exponential(10, 0.08), s);
+    EXPECT_LT(sh->stopped_after(1e-3), sh->duration() - 2);
   }
 }
 

@@ -26,6 +26,14 @@ class Trajectory {
   // Time after which the motion is complete (exactly, or for the exponential profile within
   // 1 um of its end position).
   virtual double duration() const = 0;
+  // A time after which |velocity| <= speed for good (speed > 0), or duration() if that is
+  // earlier (the motion is complete then): where a simulation looks for the last instant a
+  // trolley moves. duration() unless a profile knows better (an asymptotic one slows below a
+  // speed long before it is within 1 um of its end).
+  virtual double stopped_after(double speed) const {
+    (void)speed;
+    return duration();
+  }
   virtual double final_position() const = 0;
   // Times where the acceleration (or a lower derivative) is not smooth; an ODE solver restarts
   // there.
