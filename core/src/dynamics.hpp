@@ -74,20 +74,25 @@ bool loop_motion(const PayloadModel& md, const BasicLoopDrive<T>& drive, const T
   const T th3_dot = g3 * th1_dot + w3;
 
   const T v11 = th1_dot * th1_dot, v22 = th2_dot * th2_dot, v33 = th3_dot * th3_dot;
+  // The sums below add the terms known early first and the late ones (theta2's and theta3's
+  // rates, then kappa) last, and the inertia's reciprocal is taken while they are summed: this
+  // chain is the latency of every integrator stage.
   T k2, k3;
-  dep.solve(l * q.s1 * v11 - l * q.s2 * v22 + 2 * a * q.c3 * v33 - (drive.acc1 - drive.acc2),
-            l * q.c1 * v11 - l * q.c2 * v22 + 2 * a * q.s3 * v33, k2, k3);
+  dep.solve((l * q.s1 * v11 - (drive.acc1 - drive.acc2)) + (2 * a * q.c3 * v33 - l * q.s2 * v22),
+            l * q.c1 * v11 + (2 * a * q.s3 * v33 - l * q.c2 * v22), k2, k3);
 
   // P = ((x1 + x2)/2 + l (s1 + s2)/2 - b s3, l (c1 + c2)/2 + b c3).
   const T pgx = 0.5 * l * (q.c1 + q.c2 * g2) - b * q.c3 * g3;
   const T pgy = -0.5 * l * (q.s1 + q.s2 * g2) - b * q.s3 * g3;
-  const T cpx = 0.5 * l * q.c2 * k2 - b * q.c3 * k3 - 0.5 * l * (q.s1 * v11 + q.s2 * v22) +
-                b * q.s3 * v33 + 0.5 * (drive.acc1 + drive.acc2);
-  const T cpy =
-      -0.5 * l * q.s2 * k2 - b * q.s3 * k3 - 0.5 * l * (q.c1 * v11 + q.c2 * v22) - b * q.c3 * v33;
   const T inertia = md.m * (pgx * pgx + pgy * pgy) + md.J * g3 * g3;
   if (!all_of(inertia > 0.0)) return false;
-  const T th1_ddot = -(md.m * (pgx * cpx + pgy * (cpy - md.g)) + md.J * g3 * k3) / inertia;
+  const T inv_inertia = 1.0 / inertia;
+  const T cpx =
+      (0.5 * (drive.acc1 + drive.acc2) - 0.5 * l * (q.s1 * v11 + q.s2 * v22) + b * q.s3 * v33) +
+      (0.5 * l * q.c2 * k2 - b * q.c3 * k3);
+  const T cpy_g = (-0.5 * l * (q.c1 * v11 + q.c2 * v22) - b * q.c3 * v33 - md.g) -
+                  (0.5 * l * q.s2 * k2 + b * q.s3 * k3);  // c_P,y - g
+  const T th1_ddot = -((md.J * g3) * k3 + (md.m * pgx) * cpx + (md.m * pgy) * cpy_g) * inv_inertia;
 
   out.th1_dot = th1_dot;
   out.th2_dot = th2_dot;
@@ -95,7 +100,7 @@ bool loop_motion(const PayloadModel& md, const BasicLoopDrive<T>& drive, const T
   out.th1_ddot = th1_ddot;
   out.th3_ddot = g3 * th1_ddot + k3;
   out.pdd_x = pgx * th1_ddot + cpx;
-  out.pdd_y = pgy * th1_ddot + cpy;
+  out.pdd_y = pgy * th1_ddot + (cpy_g + md.g);
   return true;
 }
 
