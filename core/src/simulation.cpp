@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -303,7 +304,13 @@ class Run {
       // a bound is seen from the segment's own side whatever the trajectory does at the jump.
       const double lo = std::nextafter(ta, tb), hi = std::nextafter(tb, ta);
       auto rhs = [&](double t, const detail::OdeVec<2>& yy, detail::OdeVec<2>& ff) {
-        stage_ld_ = drives_.loop(std::clamp(t, lo, hi));
+        // The drives at the stage's time, unless the stage before was at the same time: the
+        // 6(5) pair's last stage and its FSAL stage both sit at the step's end.
+        const double td = std::clamp(t, lo, hi);
+        if (td != stage_t_) {
+          stage_ld_ = drives_.loop(td);
+          stage_t_ = td;
+        }
         // A stage's angle lies near the step's start, whose sine and cosine are known: rotating
         // them costs less than evaluating sin and cos afresh at every stage.
         detail::sincos_near(yy[0], ref_th1_, ref_s1_, ref_c1_, last_s1_, last_c1_);
@@ -564,6 +571,7 @@ class Run {
   std::size_t next_step_ = 0;
   detail::LoopMotion stage_mo_;
   detail::LoopDrive stage_ld_;
+  double stage_t_ = std::numeric_limits<double>::quiet_NaN();  // stage_ld_'s time
   StepEnd start_;
   double last_s1_ = 0, last_c1_ = 1;
   double ref_th1_ = 0, ref_s1_ = 0, ref_c1_ = 1;
