@@ -156,18 +156,20 @@ bool attempt(Verner65, Stage&& stage, double t, double hs, double tn, const OdeV
   std::array<OdeVec<N>, S> k;
   k[0] = f;
   OdeVec<N> ys;
+  // Each stage waits for the one before it: its term is added last, already scaled by hs, so
+  // that only a multiply and an add separate one stage's result from the next stage's input.
   for (std::size_t s = 1; s + 1 < S; ++s) {
     for (std::size_t i = 0; i < N; ++i) {
       double sum = 0;
-      for (std::size_t j = 0; j < s; ++j) sum += T::a[s][j] * k[j][i];
-      ys[i] = y[i] + hs * sum;
+      for (std::size_t j = 0; j + 1 < s; ++j) sum += T::a[s][j] * k[j][i];
+      ys[i] = (y[i] + hs * sum) + (hs * T::a[s][s - 1]) * k[s - 1][i];
     }
     if (!stage(t + T::c[s] * hs, ys, k[s])) return false;
   }
   for (std::size_t i = 0; i < N; ++i) {
     double sum = 0;
-    for (std::size_t j = 0; j + 1 < S; ++j) sum += T::b[j] * k[j][i];
-    ynew[i] = y[i] + hs * sum;
+    for (std::size_t j = 0; j + 2 < S; ++j) sum += T::b[j] * k[j][i];
+    ynew[i] = (y[i] + hs * sum) + (hs * T::b[S - 2]) * k[S - 2][i];
   }
   if (!stage(tn, ynew, fnew)) return false;
   k[S - 1] = fnew;
