@@ -76,7 +76,9 @@ struct MotionEnd {
 template <class GridTime>
 MotionEnd find_motion_end(const detail::DrivePair& drives, GridTime&& grid_time,
                           std::size_t n_grid) {
-  auto moving = [&](double t) { return drives.max_speed(t) > kStoppedSpeed; };
+  // > 0 while a trolley moves.
+  auto excess = [&](double t) { return drives.max_speed(t) - kStoppedSpeed; };
+  auto moving = [&](double t) { return excess(t) > 0; };
   // Start at the first grid instant after both trolleys are stopped. The bound is asked for a
   // slightly lower speed, so that rounding in a sum of impulses cannot tip a speed over it.
   std::size_t k = n_grid;
@@ -90,10 +92,28 @@ MotionEnd find_motion_end(const detail::DrivePair& drives, GridTime&& grid_time,
     --k;
   }
   if (k == n_grid) return {k, grid_time(k)};
+  // The instant itself, to 1e-12 s, by regula falsi with the Illinois modification (the end
+  // of the bracket that stays has its value halved, so both ends close in): on a smooth speed
+  // that takes a handful of trajectory evaluations where bisection takes about 33. An iterate
+  // outside the bracket (rounding) falls back to the midpoint.
   double lo = grid_time(k), hi = grid_time(k + 1);
+  double f_lo = excess(lo), f_hi = excess(hi);
+  int kept = 0;  // +1: lo was kept last time, -1: hi was
   for (int i = 0; i < 60 && hi - lo > 1e-12 * std::max(1.0, hi); ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (moving(mid) ? lo : hi) = mid;
+    double mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    const double f = excess(mid);
+    if (f > 0) {
+      lo = mid;
+      f_lo = f;
+      if (kept == -1) f_hi *= 0.5;
+      kept = -1;
+    } else {
+      hi = mid;
+      f_hi = f;
+      if (kept == 1) f_lo *= 0.5;
+      kept = 1;
+    }
   }
   return {k, lo};
 }
