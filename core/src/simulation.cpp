@@ -408,6 +408,9 @@ class Run {
     std::size_t kf = 0, kl = 0;
     std::array<double, 4> ten1{}, ten2{};
     int pending = 0;  // nodes not yet evaluated; the slot is free at 0
+    // The instants already counted for the metrics (in step_picks_[slot], sorted), or all.
+    std::size_t n_picked = 0;
+    bool all_picked = false;
   };
 
   // The next step starts at th1: its sine and cosine afresh, for the stages to rotate from (so
@@ -498,6 +501,10 @@ class Run {
     ts.ten2[0] = start.ten2;
     ts.ten1[3] = end.ten1;
     ts.ten2[3] = end.ten2;
+    ts.n_picked = n;
+    ts.all_picked = overflow;
+    std::copy(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n),
+              step_picks_[static_cast<std::size_t>(slot)].begin());
     auto node = [&](std::size_t k) { return k == kf ? 2 * slot : k == kl ? 2 * slot + 1 : -1; };
     if (opt_.record_samples || overflow) {
       std::size_t next = 0;
@@ -534,8 +541,13 @@ class Run {
     const double width = 0.25 * dt / h;
     std::array<std::size_t, 32> pick;  // NOLINT: filled before use
     std::size_t n = 0;
+    // An instant the step's theta1 and theta3 extrema picked is counted already (the metrics
+    // are maxima over a set: a second evaluation would change nothing).
+    const auto picked = step_picks_[static_cast<std::size_t>(slot)].begin();
+    const auto picked_end = picked + static_cast<std::ptrdiff_t>(ts.n_picked);
     auto add = [&](std::size_t k) {
-      if (k != ts.kf && k != ts.kl && n < pick.size()) pick[n++] = k;
+      if (ts.all_picked || std::binary_search(picked, picked_end, k)) return;
+      if (n < pick.size()) pick[n++] = k;
     };
     for (const std::array<double, 4>* ten : {&ts.ten1, &ts.ten2}) {
       const std::array<double, 4>& v = *ten;
@@ -588,6 +600,7 @@ class Run {
   std::array<bool, detail::kLanes> bmetric_{}, brec_{};
   std::array<int, detail::kLanes> bnode_{};
   std::array<TensionStep, 16> steps_{};
+  std::array<std::array<std::size_t, 48>, 16> step_picks_{};  // see TensionStep
   std::size_t next_step_ = 0;
   detail::LoopMotion stage_mo_;
   detail::LoopDrive stage_ld_;
