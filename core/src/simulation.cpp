@@ -26,21 +26,28 @@ using dualcrane::number_text;
 constexpr double kPi = std::numbers::pi;
 // Integration segments: the trajectories' acceleration jumps, which a Runge-Kutta step must
 // not straddle (its error estimate would see the jump, not the solution's smoothness).
+// (One trajectory's breakpoints once when both trolleys follow it, and merged in place: the
+// allocations left per simulation are the breakpoints() vectors themselves.)
 std::vector<double> segment_bounds(const Trajectory& a, const Trajectory& b, double duration) {
-  std::vector<double> t{0.0};
-  for (const Trajectory* tr : {&a, &b}) {
-    for (double bp : tr->breakpoints()) {
+  const std::vector<double> pa = a.breakpoints();
+  const std::vector<double> pb = &a == &b ? std::vector<double>{} : b.breakpoints();
+  std::vector<double> t;
+  t.reserve(pa.size() + pb.size() + 2);
+  t.push_back(0.0);
+  for (const std::vector<double>* points : {&pa, &pb}) {
+    for (double bp : *points) {
       if (std::isfinite(bp) && bp > 0 && bp < duration) t.push_back(bp);
     }
   }
   t.push_back(duration);
   std::sort(t.begin(), t.end());
-  std::vector<double> out;
+  std::size_t n = 0;
   for (double x : t) {
-    if (out.empty() || x - out.back() > 1e-9 * std::max(1.0, x)) out.push_back(x);
+    if (n == 0 || x - t[n - 1] > 1e-9 * std::max(1.0, x)) t[n++] = x;
   }
-  out.back() = duration;
-  return out;
+  t.resize(n);
+  t.back() = duration;
+  return t;
 }
 
 [[noreturn]] void cannot_assemble(const CraneParams& p, double t, double spacing, double th1) {
