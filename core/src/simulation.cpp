@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -25,21 +26,28 @@ using dualcrane::number_text;
 constexpr double kPi = std::numbers::pi;
 // Integration segments: the trajectories' acceleration jumps, which a Runge-Kutta step must
 // not straddle (its error estimate would see the jump, not the solution's smoothness).
+// (One trajectory's breakpoints once when both trolleys follow it, and merged in place: the
+// allocations left per simulation are the breakpoints() vectors themselves.)
 std::vector<double> segment_bounds(const Trajectory& a, const Trajectory& b, double duration) {
-  std::vector<double> t{0.0};
-  for (const Trajectory* tr : {&a, &b}) {
-    for (double bp : tr->breakpoints()) {
+  const std::vector<double> pa = a.breakpoints();
+  const std::vector<double> pb = &a == &b ? std::vector<double>{} : b.breakpoints();
+  std::vector<double> t;
+  t.reserve(pa.size() + pb.size() + 2);
+  t.push_back(0.0);
+  for (const std::vector<double>* points : {&pa, &pb}) {
+    for (double bp : *points) {
       if (std::isfinite(bp) && bp > 0 && bp < duration) t.push_back(bp);
     }
   }
   t.push_back(duration);
   std::sort(t.begin(), t.end());
-  std::vector<double> out;
+  std::size_t n = 0;
   for (double x : t) {
-    if (out.empty() || x - out.back() > 1e-9 * std::max(1.0, x)) out.push_back(x);
+    if (n == 0 || x - t[n - 1] > 1e-9 * std::max(1.0, x)) t[n++] = x;
   }
-  out.back() = duration;
-  return out;
+  t.resize(n);
+  t.back() = duration;
+  return t;
 }
 
 [[noreturn]] void cannot_assemble(const CraneParams& p, double t, double spacing, double th1) {
@@ -69,27 +77,50 @@ struct MotionEnd {
 };
 
 // Found from the trajectories alone, before integrating. The Trajectory contract (no motion
-// after duration()) lets the backward scan start there instead of at the end of the run, which
-// spares a trajectory evaluation per sample.
+// after duration(), and below a speed after stopped_after(speed)) lets the backward scan start
+// there instead of at the end of the run, which spares a trajectory evaluation per sample (the
+// paper's exponential move is within 1 um only 4 s after it is slower than 1 mm/s).
 template <class GridTime>
 MotionEnd find_motion_end(const detail::DrivePair& drives, GridTime&& grid_time,
                           std::size_t n_grid) {
-  auto moving = [&](double t) { return drives.max_speed(t) > kStoppedSpeed; };
-  // Start at the first grid instant after both motions are done.
+  // > 0 while a trolley moves.
+  auto excess = [&](double t) { return drives.max_speed(t) - kStoppedSpeed; };
+  auto moving = [&](double t) { return excess(t) > 0; };
+  // Start at the first grid instant after both trolleys are stopped. The bound is asked for a
+  // slightly lower speed, so that rounding in a sum of impulses cannot tip a speed over it.
   std::size_t k = n_grid;
-  const double done = drives.motion_end();
+  const double done =
+      std::min(drives.motion_end(), drives.stopped_after(kStoppedSpeed * (1 - 1e-9)));
   while (k > 0 && grid_time(k - 1) > done) --k;
-  // A trajectory still moving after its own duration() breaks the contract; scan it all then.
+  // A trajectory still moving after its own bound breaks the contract; scan it all then.
   if (k < n_grid && moving(grid_time(k))) k = n_grid;
   while (!moving(grid_time(k))) {
     if (k == 0) return {};
     --k;
   }
   if (k == n_grid) return {k, grid_time(k)};
+  // The instant itself, to 1e-12 s, by regula falsi with the Illinois modification (the end
+  // of the bracket that stays has its value halved, so both ends close in): on a smooth speed
+  // that takes a handful of trajectory evaluations where bisection takes about 33. An iterate
+  // outside the bracket (rounding) falls back to the midpoint.
   double lo = grid_time(k), hi = grid_time(k + 1);
+  double f_lo = excess(lo), f_hi = excess(hi);
+  int kept = 0;  // +1: lo was kept last time, -1: hi was
   for (int i = 0; i < 60 && hi - lo > 1e-12 * std::max(1.0, hi); ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (moving(mid) ? lo : hi) = mid;
+    double mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    const double f = excess(mid);
+    if (f > 0) {
+      lo = mid;
+      f_lo = f;
+      if (kept == -1) f_hi *= 0.5;
+      kept = -1;
+    } else {
+      hi = mid;
+      f_hi = f;
+      if (kept == 1) f_lo *= 0.5;
+      kept = 1;
+    }
   }
   return {k, lo};
 }
@@ -300,7 +331,13 @@ class Run {
       // a bound is seen from the segment's own side whatever the trajectory does at the jump.
       const double lo = std::nextafter(ta, tb), hi = std::nextafter(tb, ta);
       auto rhs = [&](double t, const detail::OdeVec<2>& yy, detail::OdeVec<2>& ff) {
-        stage_ld_ = drives_.loop(std::clamp(t, lo, hi));
+        // The drives at the stage's time, unless the stage before was at the same time: the
+        // 6(5) pair's last stage and its FSAL stage both sit at the step's end.
+        const double td = std::clamp(t, lo, hi);
+        if (td != stage_t_) {
+          stage_ld_ = drives_.loop(td);
+          stage_t_ = td;
+        }
         // A stage's angle lies near the step's start, whose sine and cosine are known: rotating
         // them costs less than evaluating sin and cos afresh at every stage.
         detail::sincos_near(yy[0], ref_th1_, ref_s1_, ref_c1_, last_s1_, last_c1_);
@@ -378,6 +415,9 @@ class Run {
     std::size_t kf = 0, kl = 0;
     std::array<double, 4> ten1{}, ten2{};
     int pending = 0;  // nodes not yet evaluated; the slot is free at 0
+    // The instants already counted for the metrics (in step_picks_[slot], sorted), or all.
+    std::size_t n_picked = 0;
+    bool all_picked = false;
   };
 
   // The next step starts at th1: its sine and cosine afresh, for the stages to rotate from (so
@@ -468,6 +508,10 @@ class Run {
     ts.ten2[0] = start.ten2;
     ts.ten1[3] = end.ten1;
     ts.ten2[3] = end.ten2;
+    ts.n_picked = n;
+    ts.all_picked = overflow;
+    std::copy(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n),
+              step_picks_[static_cast<std::size_t>(slot)].begin());
     auto node = [&](std::size_t k) { return k == kf ? 2 * slot : k == kl ? 2 * slot + 1 : -1; };
     if (opt_.record_samples || overflow) {
       std::size_t next = 0;
@@ -504,8 +548,13 @@ class Run {
     const double width = 0.25 * dt / h;
     std::array<std::size_t, 32> pick;  // NOLINT: filled before use
     std::size_t n = 0;
+    // An instant the step's theta1 and theta3 extrema picked is counted already (the metrics
+    // are maxima over a set: a second evaluation would change nothing).
+    const auto picked = step_picks_[static_cast<std::size_t>(slot)].begin();
+    const auto picked_end = picked + static_cast<std::ptrdiff_t>(ts.n_picked);
     auto add = [&](std::size_t k) {
-      if (k != ts.kf && k != ts.kl && n < pick.size()) pick[n++] = k;
+      if (ts.all_picked || std::binary_search(picked, picked_end, k)) return;
+      if (n < pick.size()) pick[n++] = k;
     };
     for (const std::array<double, 4>* ten : {&ts.ten1, &ts.ten2}) {
       const std::array<double, 4>& v = *ten;
@@ -558,9 +607,11 @@ class Run {
   std::array<bool, detail::kLanes> bmetric_{}, brec_{};
   std::array<int, detail::kLanes> bnode_{};
   std::array<TensionStep, 16> steps_{};
+  std::array<std::array<std::size_t, 48>, 16> step_picks_{};  // see TensionStep
   std::size_t next_step_ = 0;
   detail::LoopMotion stage_mo_;
   detail::LoopDrive stage_ld_;
+  double stage_t_ = std::numeric_limits<double>::quiet_NaN();  // stage_ld_'s time
   StepEnd start_;
   double last_s1_ = 0, last_c1_ = 1;
   double ref_th1_ = 0, ref_s1_ = 0, ref_c1_ = 1;
