@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The headless suites (core, drivers, CLI) under AddressSanitizer + UndefinedBehaviorSanitizer,
-# then the drivers suites under ThreadSanitizer. CI (.ci/run) is to run this after the tests
-# and fuzzing once it has passed end to end (issue 9). Any sanitizer report fails the run:
+# then the drivers suites under ThreadSanitizer. CI (.ci/run) runs this after the tests and
+# fuzzing. Any sanitizer report fails the run:
 # UBSan is built with -fno-sanitize-recover, ASan and TSan stop at the first report
 # (halt_on_error), and every report, also one from a child process a test starts (the CLI,
 # drivesim) whose exit status the test does not look at, is written under

@@ -70,14 +70,21 @@ std::vector<std::string> short_move(std::vector<std::string> args) {
   return v;
 }
 
-std::string tcp_drives_file(int port, const std::string& name) {
-  json d = json::parse(std::ifstream(kDrives + "/drivesim-tcp.json"));
-  // Margins for a machine loaded by other test suites (the shipped 15 ms deadline and 3 missed
-  // cycles are for a quiet control PC): these tests are about outcomes, not timing.
+// Margins for a machine loaded by other test suites or slowed by a sanitizer (the shipped 15 ms
+// deadline, 3 missed cycles and 200 ms drive watchdog are for a quiet control PC), for tests
+// about outcomes, not timing.
+void outcome_margins(json& d) {
   d["missed_reply_cycles"] = 8;
   for (auto& x : d["drives"]) {
     x["reply_timeout_ms"] = d.value("cycle_period_ms", 20);
     x["comm_loss_timeout_ms"] = 1000;
+  }
+}
+
+std::string tcp_drives_file(int port, const std::string& name) {
+  json d = json::parse(std::ifstream(kDrives + "/drivesim-tcp.json"));
+  outcome_margins(d);
+  for (auto& x : d["drives"]) {
     x["port"] = port;
     x["limits"]["travel_min_m"] = -1;
     x["limits"]["travel_max_m"] = 5;
@@ -727,7 +734,9 @@ TwoRuns second_run_during_a_move(const std::vector<std::string>& sim_flags) {
   EXPECT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& config = files.add(move_config("two-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "two.json"));
+  // Which master wins is the point, not the timing: ASan's slow start of a run once let the
+  // drive watchdog fault the first run before it moved.
+  const auto& drives = files.add(drives_file(port, "two.json", outcome_margins));
   ModbusProbe probe(port);
   Child first({kCli, "run", config, "--drives", drives, "--json"});
   TwoRuns out;
@@ -799,7 +808,7 @@ TEST(RunCli, TwoMastersStartedTogether) {
   // Different moves, so their setpoints part within the first second.
   const auto& c1 = files.add(move_config("together-1.json", 1.5));
   const auto& c2 = files.add(move_config("together-2.json", 2.5, 0.7, 0.8));
-  const auto& drives = files.add(drives_file(port, "together.json"));
+  const auto& drives = files.add(drives_file(port, "together.json", outcome_margins));
   Child a({kCli, "run", c1, "--drives", drives, "--json"});
   Child b({kCli, "run", c2, "--drives", drives, "--json"});
   TwoRuns r;
@@ -816,7 +825,7 @@ TEST(RunCli, AStopLatchesUntilAConfirmedReset) {
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& config = files.add(move_config("latch-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "latch.json"));
+  const auto& drives = files.add(drives_file(port, "latch.json", outcome_margins));
   ModbusProbe probe(port);
   ASSERT_TRUE(probe.ok());
   {
