@@ -122,16 +122,18 @@ Shaper custom_shaper(const std::vector<double>& times, const std::vector<double>
   double sum = 0;
   for (std::size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
-    const std::string time_field = element("shaper.times", i);
     if (i == 0) {
-      if (t != 0)
+      if (t != 0) {
+        const std::string time_field = element("shaper.times", 0);
         throw InputError(
             time_field,
             out_of_range_text(time_field, t, "s", "0 s, the first impulse starts the move"), t, "s",
             "value = 0 s");
+      }
     } else {
       const double prev = times[i - 1];
       if (!std::isfinite(t) || !(t > prev) || t > kMaxCustomDuration) {
+        const std::string time_field = element("shaper.times", i);
         const std::string allowed = bounds_text(prev, false, kMaxCustomDuration, true, "s");
         throw InputError(
             time_field,
