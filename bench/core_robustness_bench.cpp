@@ -20,7 +20,11 @@ void map(benchmark::State& state, dualcrane::MetricSampling sampling, dualcrane:
   base.simulation.metric_sampling = sampling;
   base.simulation.method = method;
   // The previous core as it was: the 5(4) pair at its own default tolerance.
-  if (method == dualcrane::OdeMethod::DormandPrince54) base.simulation.tolerance = 5e-8;
+  // (and integrated to the end of the window: the free swing's repetition came after it).
+  if (method == dualcrane::OdeMethod::DormandPrince54) {
+    base.simulation.tolerance = 5e-8;
+    base.simulation.repeat_free_swing = false;
+  }
   const auto threads = static_cast<unsigned>(state.range(0));
   std::size_t failed = 0;
   // Process CPU time over all workers: on a shared machine wall time includes waiting for a

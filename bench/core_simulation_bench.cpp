@@ -4,7 +4,8 @@
 // unit of work a robustness sweep repeats. Each case runs with the default core (Verner's 6(5)
 // pair, metrics from the extrema), with the previous core (the Dormand-Prince 5(4) pair) and with
 // the metrics from every output instant (the core before that), so the ratios are measured in one
-// run on one machine.
+// run on one machine. (The default core ends the run one period after the trolleys stop and takes
+// the rest of the window from that period: SimOptions::repeat_free_swing.)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -33,7 +34,12 @@ SimOptions metrics_only(MetricSampling sampling, OdeMethod method) {
   opt.record_samples = false;
   opt.metric_sampling = sampling;
   opt.method = method;
-  if (method == OdeMethod::DormandPrince54) opt.tolerance = kPreviousTolerance;
+  // The previous core as it was: its tolerance, and integrated to the end of the window (the
+  // free swing's repetition came after it).
+  if (method == OdeMethod::DormandPrince54) {
+    opt.tolerance = kPreviousTolerance;
+    opt.repeat_free_swing = false;
+  }
   return opt;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 namespace dualcrane::detail {
 
@@ -89,7 +90,8 @@ struct OdeControl {
   double safety = 0.9, beta = 0.04, grow_max = 5.0, shrink_min = 0.2;
 };
 
-enum class OdeStatus { Ok, RhsFailed, StepUnderflow };
+// Stopped: on_step asked to end the integration after the step it saw (y, f are that step's end).
+enum class OdeStatus { Ok, RhsFailed, StepUnderflow, Stopped };
 
 struct OdeStats {
   std::size_t rhs_evaluations = 0, accepted = 0, rejected = 0;
@@ -189,7 +191,8 @@ bool attempt(Verner65, Stage&& stage, double t, double hs, double tn, const OdeV
 // smaller, so a trial stage that strays outside the system's domain does not end the run. The
 // error of each step is max_i |err_i| / tol_i. On entry f = f(t0, y) and h is the step to try; on
 // exit y, f belong to t1 and h is the step to try next. `on_step(ta, ya, fa, tb, yb, fb)` sees
-// every accepted step, for dense output.
+// every accepted step, for dense output; if it returns a bool, false ends the integration at tb
+// (OdeStatus::Stopped, stats.t_reached = tb).
 template <class Method, std::size_t N, class Rhs, class OnStep>
 OdeStatus integrate_rk(Rhs&& rhs, double t0, double t1, OdeVec<N>& y, OdeVec<N>& f, double& h,
                        const OdeVec<N>& tol, const OdeControl& ctl, OnStep&& on_step,
@@ -226,11 +229,17 @@ OdeStatus integrate_rk(Rhs&& rhs, double t0, double t1, OdeVec<N>& y, OdeVec<N>&
     }
     if (ctl.fixed_step > 0 || err <= 1.0) {
       ++stats.accepted;
-      on_step(t, y, f, tn, ynew, fnew);
+      bool go_on = true;
+      if constexpr (std::is_same_v<decltype(on_step(t, y, f, tn, ynew, fnew)), bool>) {
+        go_on = on_step(t, y, f, tn, ynew, fnew);
+      } else {
+        on_step(t, y, f, tn, ynew, fnew);
+      }
       t = tn;
       stats.t_reached = tn;
       y = ynew;
       f = fnew;
+      if (!go_on) return OdeStatus::Stopped;
       if (ctl.fixed_step > 0) continue;
       const double e = std::max(err, 1e-10);
       double fac = ctl.safety * std::pow(e, -(alpha - 0.75 * beta)) * std::pow(err_old, beta);

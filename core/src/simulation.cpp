@@ -146,7 +146,9 @@ class Run {
         opt_(opt),
         out_(out),
         theta1d_(out.equilibrium.theta1),
-        every_(opt.metric_sampling == MetricSampling::EveryInstant) {}
+        every_(opt.metric_sampling == MetricSampling::EveryInstant),
+        repeat_(opt.repeat_free_swing && !every_ && !opt.record_samples),
+        rest_(drives_.motion_end()) {}
 
   // Output instants are queued and evaluated a batch at a time (see lanes.hpp). `metric`: the
   // instant counts for the metrics; `rec`: it is recorded as a sample (recorded instants arrive
@@ -325,6 +327,7 @@ class Run {
     double fail_t = 0, fail_spacing = 0, fail_th1 = th1_0;
 
     const std::vector<double> bounds = segment_bounds(x1_(), x2_(), opt_.duration);
+    bool stopped = false;
     for (std::size_t seg = 0; seg + 1 < bounds.size(); ++seg) {
       const double ta = bounds[seg], tb = bounds[seg + 1];
       // Stage times are nudged inside the segment for the drives only, so that a jump exactly at
@@ -356,25 +359,31 @@ class Run {
       if (!rhs(ta, y, f)) cannot_assemble(p_, fail_t, fail_spacing, fail_th1);
       if (!every_) start_ = step_end(std::atan2(stage_mo_.pose.s3, stage_mo_.pose.c3));
 
+      // false: the free swing repeats from here on (SimOptions::repeat_free_swing).
       auto on_step = [&](double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0,
                          double t1, const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
         set_reference(y1[0]);
         if (every_) {
-          if (k_ > n_grid_ || grid_time(k_) > t1) return;
+          if (k_ > n_grid_ || grid_time(k_) > t1) return true;
           const detail::QuinticHermite dense(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], t1 - t0);
           for (; k_ <= n_grid_ && grid_time(k_) <= t1; ++k_) {
             const double tk = grid_time(k_);
             const double s = (tk - t0) / (t1 - t0);
             observe(k_, tk, dense.position(s), dense.velocity(s), y1[0], ref_s1_, ref_c1_);
           }
-          return;
+          return true;
         }
         on_step_extrema(t0, y0, f0, t1, y1, f1);
+        return !(repeat_ && t1 > rest_ && swing_repeats(t0, y0, f0, t1, y1, f1));
       };
       const detail::OdeStatus st =
           previous_core
               ? detail::integrate_dp54<2>(rhs, ta, tb, y, f, h, tol, ctl, on_step, stats)
               : detail::integrate_verner65<2>(rhs, ta, tb, y, f, h, tol, ctl, on_step, stats);
+      if (st == detail::OdeStatus::Stopped) {
+        stopped = true;
+        break;
+      }
       if (st != detail::OdeStatus::Ok) {
         if (st == detail::OdeStatus::RhsFailed) {
           cannot_assemble(p_, fail_t, fail_spacing, fail_th1);
@@ -382,10 +391,17 @@ class Run {
         cannot_follow(p_, stats.t_reached, drives_.loop(stats.t_reached).spacing, y[0]);
       }
     }
-    for (; k_ <= n_grid_; ++k_) {
-      observe(k_, grid_time(k_), y[0], y[1], y[0], std::sin(y[0]), std::cos(y[0]));
+    out_.integrated_to = stats.t_reached;
+    if (stopped) {
+      repeat_swing();
+    } else {
+      out_.integrated_to = opt_.duration;
+      for (; k_ <= n_grid_; ++k_) {
+        observe(k_, grid_time(k_), y[0], y[1], y[0], std::sin(y[0]), std::cos(y[0]));
+      }
     }
-    flush();
+    // A batch's completed steps add their tension instants to the next batch: until none is left.
+    while (n_ > 0) flush();
     out_.rhs_evaluations = stats.rhs_evaluations;
 
     const double scale = p_.payload_mass * p_.gravity * p_.rope_length;
@@ -450,7 +466,14 @@ class Run {
     const StepEnd start = start_;
     start_ = step_end(std::atan2(stage_mo_.pose.s3, stage_mo_.pose.c3));
     const StepEnd& end = start_;
-    if (k_ > n_grid_ || grid_time(k_) > t1) return;
+    const double dt = opt_.output_step;
+    // Once the trolleys rest, the times examined are noted for the swing's repetition; a step
+    // without its own extrema search is examined whole, with an output step either side.
+    const bool note = repeat_ && t1 > rest_;
+    if (k_ > n_grid_ || grid_time(k_) > t1) {
+      if (note) note_window(t0 - dt, t1 + dt);
+      return;
+    }
     const std::size_t kf = k_;
     // The last instant <= t1, from a first guess by division instead of a walk over the grid.
     std::size_t kl = std::clamp<std::size_t>(
@@ -469,6 +492,7 @@ class Run {
     };
     if (kl - kf + 1 < kMinAnalysedInstants) {
       for (std::size_t k = kf; k <= kl; ++k) at(k, true, -1);
+      if (note) note_window(t0 - dt, t1 + dt);
       return;
     }
     // The instants the metrics need: the step's first and last (an extremum of a neighbouring
@@ -487,16 +511,18 @@ class Run {
     add(kf);
     add(kl);
     if (res_from_ > kf && res_from_ < kl) add(res_from_);
-    const double dt = opt_.output_step;
     const double width = 0.25 * dt / h;
-    detail::stationary_brackets(
-        [&](double s) { return dense.slope(s); }, width,
-        [&](double lo, double hi) { instants_near(t0, h, lo, hi, kTheta1Margin, kf, kl, add); });
+    auto near = [&](double margin) {
+      return [&, margin](double lo, double hi) {
+        if (note) note_window(t0 + lo * h - margin * dt, t0 + hi * h + margin * dt);
+        instants_near(t0, h, lo, hi, margin, kf, kl, add);
+      };
+    };
+    detail::stationary_brackets([&](double s) { return dense.slope(s); }, width,
+                                near(kTheta1Margin));
     const detail::QuinticHermite th3(start.th3, start.th3_dot, start.th3_ddot, end.th3, end.th3_dot,
                                      end.th3_ddot, h);
-    detail::stationary_brackets(
-        [&](double s) { return th3.slope(s); }, width,
-        [&](double lo, double hi) { instants_near(t0, h, lo, hi, kTheta3Margin, kf, kl, add); });
+    detail::stationary_brackets([&](double s) { return th3.slope(s); }, width, near(kTheta3Margin));
     std::sort(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n));
     n = static_cast<std::size_t>(
         std::unique(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n)) - pick.begin());
@@ -573,6 +599,10 @@ class Run {
       const double c2 = 3 * d3;
       detail::stationary_brackets([&](double s) { return c0 + s * (c1 + s * c2); }, width,
                                   [&](double lo, double hi) {
+                                    if (repeat_ && ts.t1 > rest_) {
+                                      note_window(ts.t0 + lo * h - kTensionMargin * dt,
+                                                  ts.t0 + hi * h + kTensionMargin * dt);
+                                    }
                                     instants_near(ts.t0, h, lo, hi, kTensionMargin, ts.kf, ts.kl,
                                                   add);
                                   });
@@ -587,6 +617,134 @@ class Run {
       observe(pick[i], tk, ts.dense.position(s), ts.dense.velocity(s), ts.ref_th1, ts.ref_s1,
               ts.ref_c1, true, false);
     }
+  }
+
+  // A step after the turning point swing_repeats counts from; a time window examined after rest_.
+  struct Piece {
+    detail::QuinticHermite dense{0, 0, 0, 0, 0, 0, 1};
+    double t0 = 0, t1 = 1, ref_th1 = 0, ref_s1 = 0, ref_c1 = 1;
+  };
+  struct Window {
+    double from, to;  // [s]
+  };
+
+  // The free swing's repetition (SimOptions::repeat_free_swing). After rest_ the loop is a
+  // conservative system of one degree of freedom: theta1 swings between two turning points and
+  // the state (theta1, 0) at a turning point comes back at the next turning point of the same
+  // kind, one period P later, after which everything repeats. So the integration can end one
+  // period after the first turning point past rest_, and every instant the full run would examine
+  // after that, next to an extremum of theta1, theta3 or a tension, is the examined instant's
+  // image: the state P (or a multiple) earlier, taken from that step's dense output.
+  //
+  // Called for every accepted step ending after rest_; true once the period is complete.
+  bool swing_repeats(double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0, double t1,
+                     const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
+    const double h = t1 - t0;
+    const Piece piece{detail::QuinticHermite(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], h),
+                      t0,
+                      t1,
+                      y1[0],
+                      ref_s1_,
+                      ref_c1_};
+    bool complete = false;
+    std::size_t n_kept = n_pieces_;
+    // The turning points in the step, to 1e-13 of it, where theta1's slope changes sign.
+    detail::stationary_brackets(
+        [&](double s) { return piece.dense.slope(s); }, 1e-13,
+        [&](double lo, double hi) {
+          const double s = 0.5 * (lo + hi), t = t0 + s * h;
+          if (lo == hi || !(t > rest_) || (turn_kind_ != 0 && !(t > turn_t_)) || complete) return;
+          const int kind = piece.dense.slope(lo) > 0 ? 1 : -1;  // 1: a maximum of theta1
+          const double th1 = piece.dense.position(s);
+          if (kind != turn_kind_ && turn_kind_ != 0) return;  // the other turning point
+          // The same kind again: the state has come back unless the trolleys were not at rest
+          // after all (a profile breaking its duration() contract); then count from here anew.
+          if (turn_kind_ != 0 && std::abs(th1 - turn_th1_) <= 10 * opt_.tolerance) {
+            period_ = t - turn_t_;
+            complete = true;
+            return;
+          }
+          turn_kind_ = kind;
+          turn_t_ = t;
+          turn_th1_ = th1;
+          n_kept = 0;  // the steps before it are not needed
+        });
+    if (turn_kind_ == 0) return false;
+    if (n_kept == kMaxPieces) {  // a period of very short steps: integrate it all instead
+      repeat_ = false;
+      return false;
+    }
+    pieces_[n_kept] = piece;
+    n_pieces_ = n_kept + 1;
+    if (!complete) return false;
+    // The steps still to be analysed note their tension windows after this one (up to five
+    // per rope and step): there must be room for them. A period of a few output steps or less
+    // has nothing to save.
+    if (n_windows_ + 10 * steps_.size() > kMaxWindows || period_ < 4 * opt_.output_step) {
+      repeat_ = false;
+      return false;
+    }
+    // Worth it only while there is a window left to take from the repetition.
+    if (!(t1 < grid_time(n_grid_))) return false;
+    stop_t_ = t1;
+    return true;
+  }
+
+  // The times around an extremum examined after rest_ (see swing_repeats).
+  void note_window(double from, double to) {
+    if (n_windows_ == kMaxWindows) {
+      repeat_ = false;  // more extrema than a swing has: not a plain swing, integrate it all
+      return;
+    }
+    windows_[n_windows_++] = {from, to};
+  }
+
+  // After the integration stopped at stop_t_: the instants from k_ on that lie in the images
+  // (shifted by multiples of the period) of the windows examined during the last period, each
+  // evaluated at its image's state in that period.
+  void repeat_swing() {
+    while (n_ > 0) flush();  // every pending step analysed: its tension windows are noted
+    const double dt = opt_.output_step, end = grid_time(n_grid_);
+    const std::size_t first = k_;
+    std::array<std::size_t, 256> todo;  // NOLINT: filled before use
+    std::size_t n = 0;
+    auto evaluate = [&] {
+      std::sort(todo.begin(), todo.begin() + static_cast<std::ptrdiff_t>(n));
+      const auto last = std::unique(todo.begin(), todo.begin() + static_cast<std::ptrdiff_t>(n));
+      for (auto it = todo.begin(); it != last; ++it) {
+        const double g = grid_time(*it);
+        // The same state one to several periods earlier, within the last period integrated.
+        const double tau = g - std::ceil((g - stop_t_) / period_) * period_;
+        const Piece& pc = piece_at(tau);
+        const double s = std::clamp((tau - pc.t0) / (pc.t1 - pc.t0), 0.0, 1.0);
+        observe(*it, pc.t0 + s * (pc.t1 - pc.t0), pc.dense.position(s), pc.dense.velocity(s),
+                pc.ref_th1, pc.ref_s1, pc.ref_c1, true, false);
+      }
+      n = 0;
+    };
+    for (std::size_t w = 0; w < n_windows_; ++w) {
+      const Window win = windows_[w];
+      if (!(win.to > stop_t_ - period_)) continue;  // repeated by a later window
+      for (double shift = period_; win.from + shift <= end; shift += period_) {
+        const double a = std::ceil((win.from + shift) / dt - 1e-9);
+        const double b = std::floor((win.to + shift) / dt + 1e-9);
+        const double lo = std::max(a, static_cast<double>(first));
+        const double hi = std::min(b, static_cast<double>(n_grid_));
+        if (!(lo <= hi)) continue;
+        for (auto k = static_cast<std::size_t>(lo); k <= static_cast<std::size_t>(hi); ++k) {
+          if (n == todo.size()) evaluate();
+          todo[n++] = k;
+        }
+      }
+    }
+    evaluate();
+  }
+
+  const Piece& piece_at(double t) const {
+    const auto last = pieces_.begin() + static_cast<std::ptrdiff_t>(n_pieces_);
+    const auto it = std::lower_bound(pieces_.begin(), last, t,
+                                     [](const Piece& pc, double x) { return pc.t1 < x; });
+    return it == last ? *(last - 1) : *it;
   }
 
   const Trajectory& x1_() const { return drives_.first(); }
@@ -618,6 +776,18 @@ class Run {
   MotionEnd motion_;
   std::size_t n_grid_ = 0, k_ = 0, res_from_ = 0;
   int n_ = 0;
+
+  // The free swing's repetition (see swing_repeats).
+  static constexpr std::size_t kMaxPieces = 64, kMaxWindows = 320;
+  bool repeat_;        // still possible
+  double rest_;        // both trolleys at rest from here (DrivePair::motion_end)
+  int turn_kind_ = 0;  // the turning point counted from: 1 a maximum of theta1, -1 a minimum
+  double turn_t_ = 0, turn_th1_ = 0;
+  double period_ = 0, stop_t_ = 0;
+  std::array<Piece, kMaxPieces> pieces_{};  // the steps from the turning point on
+  std::size_t n_pieces_ = 0;
+  std::array<Window, kMaxWindows> windows_{};
+  std::size_t n_windows_ = 0;
 };
 
 }  // namespace

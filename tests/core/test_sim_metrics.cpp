@@ -4,6 +4,7 @@
 // reference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -78,6 +79,7 @@ TEST(SimMetrics, ExtremaGiveTheMaximaOfEveryOutputInstant) {
     SimOptions fast = options(c.duration, c.step, MetricSampling::Extrema);
     fast.fixed_step = c.fixed_step;
     fast.tolerance = c.tolerance;
+    fast.repeat_free_swing = false;  // the same integration (the repetition is tested below)
     SimOptions every = fast;
     every.metric_sampling = MetricSampling::EveryInstant;
     const SimResult a = simulate_from(c.p, *c.x1, *c.x2, c.dtheta1, 0, fast);
@@ -108,7 +110,8 @@ TEST(SimMetrics, EnergyDriftOfAFreeSwingMatchesEveryInstant) {
   CraneParams p;
   p.payload_inertia = 400;
   const AtRest rest;
-  const SimOptions fast = options(60, 0.01, MetricSampling::Extrema);
+  SimOptions fast = options(60, 0.01, MetricSampling::Extrema);
+  fast.repeat_free_swing = false;  // over the whole run, not the first period of the swing
   SimOptions every = fast;
   every.metric_sampling = MetricSampling::EveryInstant;
   const double a = simulate_from(p, rest, rest, 5 * kDeg, 0, fast).metrics.energy_drift;
@@ -153,6 +156,84 @@ TEST(SimMetrics, DefaultCoreIsWithin1e6RadianOfATightReferenceAcrossTheMotions) 
     EXPECT_NEAR(m.theta1_max, r.theta1_max, 1e-6) << c.name;
     EXPECT_NEAR(m.theta1_res, r.theta1_res, 1e-6) << c.name;
   }
+}
+
+// Once the trolleys rest, the swing repeats: the run that ends one period later and takes the
+// rest of the window from that period gives the metrics of the run integrated to the end, within
+// the integrator's own error (the full run's later periods carry more of it), and stays within
+// 1e-6 rad of a tight reference. It is where the time goes: fewer steps where a few periods of
+// rest are left.
+TEST(SimMetrics, TheFreeSwingsRepetitionGivesTheFullRunsMetrics) {
+  for (const Case& c : cases()) {
+    SimOptions rep = options(c.duration, c.step, MetricSampling::Extrema);
+    rep.fixed_step = c.fixed_step;
+    rep.tolerance = c.tolerance;
+    SimOptions full = rep;
+    full.repeat_free_swing = false;
+    SimOptions ref = full;
+    ref.fixed_step = 0;
+    ref.tolerance = 1e-12;
+    const SimResult a = simulate_from(c.p, *c.x1, *c.x2, c.dtheta1, 0, rep);
+    const SimResult b = simulate_from(c.p, *c.x1, *c.x2, c.dtheta1, 0, full);
+    const SimMetrics &m = a.metrics, &f = b.metrics;
+    const SimMetrics x = simulate_from(c.p, *c.x1, *c.x2, c.dtheta1, 0, ref).metrics;
+    EXPECT_NEAR(m.theta1_max, f.theta1_max, 1e-6) << c.name;
+    EXPECT_NEAR(m.theta1_res, f.theta1_res, 1e-6) << c.name;
+    EXPECT_NEAR(m.theta3_max, f.theta3_max, 1e-6) << c.name;
+    EXPECT_NEAR(m.theta3_res, f.theta3_res, 1e-6) << c.name;
+    EXPECT_NEAR(m.tension_min, f.tension_min, 1e-6 * f.tension_max) << c.name;
+    EXPECT_NEAR(m.tension_max, f.tension_max, 1e-6 * f.tension_max) << c.name;
+    EXPECT_EQ(m.slack_rope, f.slack_rope) << c.name;
+    EXPECT_EQ(m.move_end, f.move_end) << c.name;
+    EXPECT_LE(m.residual_max, 1e-9) << c.name;
+    if (c.tolerance == SimOptions{}.tolerance && c.fixed_step == 0) {
+      EXPECT_NEAR(m.theta1_max, x.theta1_max, 1e-6) << c.name;
+      EXPECT_NEAR(m.theta1_res, x.theta1_res, 1e-6) << c.name;
+    }
+    // Where the trolleys rest for more than three periods of the small swing before the end,
+    // the run ends early and saves a fifth of its right-hand sides or more; elsewhere it is the
+    // full run.
+    const double rest = std::max(c.x1->duration(), c.x2->duration());
+    const double period = compute_periods(c.p).linearized_s;
+    EXPECT_EQ(b.integrated_to, c.duration) << c.name;
+    if (c.fixed_step == 0 && c.duration - rest > 3 * period) {
+      EXPECT_LT(a.integrated_to, c.duration) << c.name;
+      EXPECT_GT(a.integrated_to, rest + period) << c.name;  // a whole period after the rest
+      EXPECT_LT(a.rhs_evaluations * 5, b.rhs_evaluations * 4) << c.name;
+    } else {
+      EXPECT_EQ(a.rhs_evaluations, b.rhs_evaluations) << c.name;
+      EXPECT_EQ(m.theta1_max, f.theta1_max) << c.name;
+    }
+  }
+}
+
+// A profile that says it is complete while it still moves breaks the Trajectory contract; the
+// repetition then sees a swing that does not come back to its turning point and keeps
+// integrating (the metrics are the full run's).
+TEST(SimMetrics, AProfileStillMovingAfterItsDurationIsIntegratedOn) {
+  class EndsEarly final : public Trajectory {
+   public:
+    double position(double t) const override { return move_.position(t); }
+    double velocity(double t) const override { return move_.velocity(t); }
+    double acceleration(double t) const override { return move_.acceleration(t); }
+    double duration() const override { return 1.0; }  // the move takes 12 s
+    double final_position() const override { return move_.final_position(); }
+    std::vector<double> breakpoints() const override { return move_.breakpoints(); }
+    std::string describe() const override { return "ends early"; }
+
+   private:
+    CosineMove move_{8, 12};
+  };
+  const CraneParams p;
+  const EndsEarly move;
+  SimOptions rep = options(40, 0.01, MetricSampling::Extrema);
+  SimOptions full = rep;
+  full.repeat_free_swing = false;
+  const SimResult a = simulate(p, move, move, rep);
+  const SimResult b = simulate(p, move, move, full);
+  EXPECT_GT(a.integrated_to, 12.0);  // not ended while the trolleys still moved
+  EXPECT_NEAR(a.metrics.theta1_max, b.metrics.theta1_max, 1e-6);
+  EXPECT_NEAR(a.metrics.theta1_res, b.metrics.theta1_res, 1e-6);
 }
 
 // The two pairs integrate the same equation: at a tight tolerance they agree far below the

@@ -369,6 +369,7 @@ TEST(Simulation, MetricsAreTheSameWithAndWithoutSamples) {
   SimOptions rec = options(30);
   SimOptions fast = rec;
   fast.record_samples = false;
+  fast.repeat_free_swing = false;  // the same integration (test_sim_metrics tests the repetition)
   const SimResult a = simulate(p, first, second, rec);
   const SimResult b = simulate(p, first, second, fast);
   EXPECT_TRUE(b.samples.empty());

@@ -40,6 +40,13 @@ struct SimOptions {
   double fixed_step = 0;       // > 0: fixed integrator step [s] instead of `tolerance` (studies)
   MetricSampling metric_sampling = MetricSampling::Extrema;
   OdeMethod method = OdeMethod::Verner65;
+  // Metrics-only Extrema runs: once both trolleys are at rest (after their duration()) the loop
+  // is a conservative one-degree-of-freedom system, whose swing repeats with the time between two
+  // like turning points of theta1. With this set, the integration ends one such period after the
+  // trolleys stop and the rest of the window's metrics come from that period, at the instants the
+  // full run would examine, instead of integrating swing after swing (README, "Performance").
+  // false: integrate to `duration` (the previous core; tests that compare integrations).
+  bool repeat_free_swing = true;
   // Initial state: at the static equilibrium for spacing D, at rest.
 };
 
@@ -90,6 +97,9 @@ struct SimResult {
   SimMetrics metrics;
   std::size_t rhs_evaluations = 0;
   std::size_t instants_evaluated = 0;  // output instants at which the full model was evaluated
+  // [s] where the integration ended: the duration, or earlier when the free swing's repetition
+  // gave the rest of the window (SimOptions::repeat_free_swing)
+  double integrated_to = 0;
 };
 
 // Full nonlinear simulation of the payload under prescribed trolley motions:
