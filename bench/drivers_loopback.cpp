@@ -34,6 +34,7 @@ constexpr double kCycleMs = 10.0;
 // A 1.6 m trapezoid, 0.8 m/s, 0.8 m/s^2: 3 s of streaming.
 class Trapezoid final : public dualcrane::Trajectory {
  public:
+  Trapezoid() { set_breakpoints({0, 1, 2, 3}); }
   double position(double t) const override {
     if (t <= 0) return 0;
     if (t >= 3) return 1.6;
@@ -53,7 +54,6 @@ class Trapezoid final : public dualcrane::Trajectory {
   }
   double duration() const override { return 3; }
   double final_position() const override { return 1.6; }
-  std::vector<double> breakpoints() const override { return {0, 1, 2, 3}; }
   std::string describe() const override { return "bench trapezoid"; }
 };
 

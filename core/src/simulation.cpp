@@ -14,6 +14,7 @@
 #include "dualcrane/messages.hpp"
 #include "dynamics.hpp"
 #include "ode.hpp"
+#include "segment_bounds.hpp"
 #include "sim_metrics.hpp"
 #include "small_swing.hpp"
 
@@ -24,32 +25,6 @@ namespace {
 using dualcrane::number_text;
 
 constexpr double kPi = std::numbers::pi;
-// Integration segments: the trajectories' acceleration jumps, which a Runge-Kutta step must
-// not straddle (its error estimate would see the jump, not the solution's smoothness).
-// (One trajectory's breakpoints once when both trolleys follow it, and merged in place: the
-// allocations left per simulation are the breakpoints() vectors themselves.)
-std::vector<double> segment_bounds(const Trajectory& a, const Trajectory& b, double duration) {
-  const std::vector<double> pa = a.breakpoints();
-  const std::vector<double> pb = &a == &b ? std::vector<double>{} : b.breakpoints();
-  std::vector<double> t;
-  t.reserve(pa.size() + pb.size() + 2);
-  t.push_back(0.0);
-  for (const std::vector<double>* points : {&pa, &pb}) {
-    for (double bp : *points) {
-      if (std::isfinite(bp) && bp > 0 && bp < duration) t.push_back(bp);
-    }
-  }
-  t.push_back(duration);
-  std::sort(t.begin(), t.end());
-  std::size_t n = 0;
-  for (double x : t) {
-    if (n == 0 || x - t[n - 1] > 1e-9 * std::max(1.0, x)) t[n++] = x;
-  }
-  t.resize(n);
-  t.back() = duration;
-  return t;
-}
-
 [[noreturn]] void cannot_assemble(const CraneParams& p, double t, double spacing, double th1) {
   const double deg = 180.0 / kPi;
   throw std::runtime_error(
@@ -324,9 +299,8 @@ class Run {
     double h = 0.04 * kPi / omega;  // a fiftieth of a period; the controller adapts it
     double fail_t = 0, fail_spacing = 0, fail_th1 = th1_0;
 
-    const std::vector<double> bounds = segment_bounds(x1_(), x2_(), opt_.duration);
-    for (std::size_t seg = 0; seg + 1 < bounds.size(); ++seg) {
-      const double ta = bounds[seg], tb = bounds[seg + 1];
+    for (detail::SegmentBounds bounds(x1_(), x2_(), opt_.duration); bounds.next();) {
+      const double ta = bounds.from(), tb = bounds.to();
       // Stage times are nudged inside the segment for the drives only, so that a jump exactly at
       // a bound is seen from the segment's own side whatever the trajectory does at the jump.
       const double lo = std::nextafter(ta, tb), hi = std::nextafter(tb, ta);

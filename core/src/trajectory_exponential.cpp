@@ -14,7 +14,8 @@ constexpr double kSettledDistance = 1e-6;
 
 class Exponential final : public Trajectory {
  public:
-  Exponential(double alpha, double beta) : alpha_(alpha), beta_(beta) {}
+  // Its acceleration jumps from 0 to 2 alpha beta at 0, and is smooth after.
+  Exponential(double alpha, double beta) : alpha_(alpha), beta_(beta) { set_breakpoints({0.0}); }
 
   double position(double t) const override {
     return t < 0 ? 0.0 : -alpha_ * std::expm1(-beta_ * t * t);  // expm1: no cancellation near 0
@@ -65,7 +66,6 @@ class Exponential final : public Trajectory {
     return std::min(bound, t * (1 + 1e-9));
   }
   double final_position() const override { return alpha_; }
-  std::vector<double> breakpoints() const override { return {0.0}; }
   std::string describe() const override {
     return "exponential alpha=" + range_messages::number_text(alpha_) +
            " m beta=" + range_messages::number_text(beta_) + " 1/s^2";

@@ -14,7 +14,13 @@ namespace {
 class Sampled final : public Trajectory {
  public:
   Sampled(std::vector<double> t, std::vector<double> x, std::vector<double> v)
-      : t_(std::move(t)), x_(std::move(x)), v_(std::move(v)), t0_(t_.front()), x0_(x_.front()) {}
+      : t_(std::move(t)), x_(std::move(x)), v_(std::move(v)), t0_(t_.front()), x0_(x_.front()) {
+    // The acceleration is piecewise linear: a breakpoint at every sample, from t0 on.
+    std::vector<double> b;
+    b.reserve(t_.size());
+    for (double tk : t_) b.push_back(tk - t0_);
+    set_breakpoints(std::move(b));
+  }
 
   double position(double t) const override {
     if (t <= 0) return 0;
@@ -45,12 +51,6 @@ class Sampled final : public Trajectory {
   }
   double duration() const override { return t_.back() - t0_; }
   double final_position() const override { return x_.back() - x0_; }
-  std::vector<double> breakpoints() const override {
-    std::vector<double> b;
-    b.reserve(t_.size());
-    for (double tk : t_) b.push_back(tk - t0_);
-    return b;
-  }
   std::string describe() const override {
     return "sampled (" + std::to_string(t_.size()) + " samples over " + figure_text(duration()) +
            " s)";

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <utility>
+#include <vector>
 
 namespace dualcrane::segments {
 namespace {
@@ -24,6 +25,12 @@ class PiecewiseJerk final : public Trajectory {
       t += d;
     }
     end_ = t;
+    // Every joint, the start and the end: the acceleration or the jerk changes there.
+    std::vector<double> b;
+    b.reserve(states_.size() + 1);
+    for (const State& s : states_) b.push_back(s.t0);
+    b.push_back(end_);
+    set_breakpoints(std::move(b));
   }
 
   double position(double t) const override {
@@ -54,12 +61,6 @@ class PiecewiseJerk final : public Trajectory {
   }
   double duration() const override { return end_; }
   double final_position() const override { return sign_ * distance_; }
-  std::vector<double> breakpoints() const override {
-    std::vector<double> b;
-    for (const State& s : states_) b.push_back(s.t0);
-    b.push_back(end_);
-    return b;
-  }
   std::string describe() const override { return text_; }
 
  private:

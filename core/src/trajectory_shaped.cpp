@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "dualcrane/shaper.hpp"
 #include "range_messages.hpp"
@@ -14,7 +16,21 @@ namespace {
 // ODE solver can stop precisely at every shifted corner.
 class Shaped final : public Trajectory {
  public:
-  Shaped(TrajectoryPtr base, Shaper s) : base_(std::move(base)), shaper_(std::move(s)) {}
+  // Every impulse time, and every base breakpoint shifted by every impulse time.
+  Shaped(TrajectoryPtr base, Shaper s) : base_(std::move(base)), shaper_(std::move(s)) {
+    const std::span<const double> base_points = base_->breakpoints();
+    std::vector<double> out;
+    out.reserve(shaper_.impulses.size() * (base_points.size() + 1));
+    for (const auto& imp : shaper_.impulses) {
+      out.push_back(imp.time);
+      for (double b : base_points) out.push_back(b + imp.time);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end(),
+                          [](double p, double q) { return std::abs(p - q) <= 1e-12; }),
+              out.end());
+    set_breakpoints(std::move(out));
+  }
 
   double position(double t) const override {
     double x = 0;
@@ -57,19 +73,6 @@ class Shaped final : public Trajectory {
     double sum = 0;
     for (const auto& imp : shaper_.impulses) sum += imp.amplitude;
     return sum * base_->final_position();
-  }
-  std::vector<double> breakpoints() const override {
-    std::vector<double> out;
-    const auto base_points = base_->breakpoints();
-    for (const auto& imp : shaper_.impulses) {
-      out.push_back(imp.time);
-      for (double b : base_points) out.push_back(b + imp.time);
-    }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end(),
-                          [](double p, double q) { return std::abs(p - q) <= 1e-12; }),
-              out.end());
-    return out;
   }
   std::string describe() const override {
     std::string s = std::string(to_string(shaper_.type)) + "-shaped " + base_->describe() + " [";

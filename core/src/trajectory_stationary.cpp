@@ -12,7 +12,6 @@ class Stationary final : public Trajectory {
   Kinematics state(double) const override { return {}; }
   double duration() const override { return 0; }
   double final_position() const override { return 0; }
-  std::vector<double> breakpoints() const override { return {}; }
   std::string describe() const override { return "stationary"; }
 };
 

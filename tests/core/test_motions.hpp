@@ -19,7 +19,11 @@ class ExponentialMove final : public Trajectory {
  public:
   ExponentialMove(double alpha, double beta,
                   std::vector<std::pair<double, double>> impulses = {{0.0, 1.0}})
-      : alpha_(alpha), beta_(beta), impulses_(std::move(impulses)) {}
+      : alpha_(alpha), beta_(beta), impulses_(std::move(impulses)) {
+    std::vector<double> b;
+    for (const auto& [t, a] : impulses_) b.push_back(t);
+    set_breakpoints(std::move(b));
+  }
   double position(double t) const override {
     return sum(t, [&](double u) { return alpha_ * (1 - std::exp(-beta_ * u * u)); });
   }
@@ -35,11 +39,6 @@ class ExponentialMove final : public Trajectory {
     return impulses_.back().first + std::sqrt(std::log(std::abs(alpha_) / 1e-6) / beta_);
   }
   double final_position() const override { return alpha_; }
-  std::vector<double> breakpoints() const override {
-    std::vector<double> b;
-    for (const auto& [t, a] : impulses_) b.push_back(t);
-    return b;
-  }
   std::string describe() const override { return "test exponential"; }
 
  private:
@@ -59,7 +58,7 @@ class ExponentialMove final : public Trajectory {
 // acceleration jumps at both ends.
 class CosineMove final : public Trajectory {
  public:
-  CosineMove(double distance, double time) : d_(distance), T_(time) {}
+  CosineMove(double distance, double time) : d_(distance), T_(time) { set_breakpoints({0.0, T_}); }
   double position(double t) const override {
     if (t <= 0) return 0;
     if (t >= T_) return d_;
@@ -73,7 +72,6 @@ class CosineMove final : public Trajectory {
   }
   double duration() const override { return T_; }
   double final_position() const override { return d_; }
-  std::vector<double> breakpoints() const override { return {0.0, T_}; }
   std::string describe() const override { return "test cosine"; }
 
  private:
@@ -88,20 +86,20 @@ class AtRest final : public Trajectory {
   double acceleration(double) const override { return 0; }
   double duration() const override { return 0; }
   double final_position() const override { return 0; }
-  std::vector<double> breakpoints() const override { return {}; }
   std::string describe() const override { return "test rest"; }
 };
 
 // The mirror image x -> -x of another motion.
 class Mirrored final : public Trajectory {
  public:
-  explicit Mirrored(const Trajectory& base) : base_(base) {}
+  explicit Mirrored(const Trajectory& base) : base_(base) {
+    set_breakpoints({base.breakpoints().begin(), base.breakpoints().end()});
+  }
   double position(double t) const override { return -base_.position(t); }
   double velocity(double t) const override { return -base_.velocity(t); }
   double acceleration(double t) const override { return -base_.acceleration(t); }
   double duration() const override { return base_.duration(); }
   double final_position() const override { return -base_.final_position(); }
-  std::vector<double> breakpoints() const override { return base_.breakpoints(); }
   std::string describe() const override { return "mirrored " + base_.describe(); }
 
  private:

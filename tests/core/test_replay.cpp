@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -71,7 +72,7 @@ TEST(SampledTrajectory, ReproducesACubicAndKeepsTheTrajectoryContract) {
   EXPECT_DOUBLE_EQ(tr->position(5), x(2.8) - x(1.0));
   EXPECT_EQ(tr->velocity(5), 0.0);
   EXPECT_EQ(tr->acceleration(5), 0.0);
-  const std::vector<double> bp = tr->breakpoints();
+  const std::span<const double> bp = tr->breakpoints();
   ASSERT_EQ(bp.size(), ts.size());
   EXPECT_NEAR(bp[2], 0.35, 1e-15);
 }

@@ -331,14 +331,15 @@ TEST(Simulation, DefaultToleranceIsAccurateTo1e6Radian) {
 // default stopped_after() (duration()), so the run scans for the end of the motion from there.
 class Forwarding final : public Trajectory {
  public:
-  explicit Forwarding(TrajectoryPtr t) : t_(std::move(t)) {}
+  explicit Forwarding(TrajectoryPtr t) : t_(std::move(t)) {
+    set_breakpoints({t_->breakpoints().begin(), t_->breakpoints().end()});
+  }
   double position(double t) const override { return t_->position(t); }
   double velocity(double t) const override { return t_->velocity(t); }
   double acceleration(double t) const override { return t_->acceleration(t); }
   Kinematics state(double t) const override { return t_->state(t); }
   double duration() const override { return t_->duration(); }
   double final_position() const override { return t_->final_position(); }
-  std::vector<double> breakpoints() const override { return t_->breakpoints(); }
   std::string describe() const override { return t_->describe(); }
 
  private:

@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
@@ -100,7 +104,8 @@ TEST(TrajectoryExponential, MatchesClosedFormAndSettlesWithinOneMicrometre) {
   EXPECT_NEAR(tr->velocity(tp), alpha * std::sqrt(2 * beta / std::exp(1.0)), 1e-12);
   EXPECT_NEAR(tr->acceleration(tp), 0.0, 1e-12);
   EXPECT_NEAR(tr->acceleration(0), 2 * alpha * beta, 1e-15);
-  EXPECT_EQ(tr->breakpoints(), std::vector<double>{0.0});
+  const std::span<const double> bp = tr->breakpoints();
+  EXPECT_EQ(std::vector<double>(bp.begin(), bp.end()), std::vector<double>{0.0});
   expect_consistent_derivatives(*tr, 2.0, 2.0);
 }
 
@@ -261,6 +266,34 @@ TEST(TrajectoryScurve, RejectsBadParametersNamingThem) {
   EXPECT_EQ(field_of([] { make_scurve(8, 0.8, 0, 1); }), "move.max_acceleration");
   EXPECT_EQ(field_of([] { make_scurve(8, 0.8, 0.4, 0); }), "move.max_jerk");
   EXPECT_EQ(field_of([] { make_scurve(8, 0.8, 0.4, NAN); }), "move.max_jerk");
+}
+
+// A profile that names its breakpoints in any order, repeats included.
+class Listed final : public Trajectory {
+ public:
+  explicit Listed(std::vector<double> times) { set_breakpoints(std::move(times)); }
+  double position(double) const override { return 0; }
+  double velocity(double) const override { return 0; }
+  double acceleration(double) const override { return 0; }
+  double duration() const override { return 3; }
+  double final_position() const override { return 0; }
+  std::string describe() const override { return "listed"; }
+};
+
+TEST(Trajectory, BreakpointsAreKeptAscendingAndEachOnce) {
+  const Listed tr({2.5, 0, 1, 2.5, 1, -0.5});
+  const std::span<const double> bp = tr.breakpoints();
+  EXPECT_EQ(std::vector<double>(bp.begin(), bp.end()), (std::vector<double>{-0.5, 0, 1, 2.5}));
+  // A span of the profile's own data: the same storage every time it is asked.
+  EXPECT_EQ(tr.breakpoints().data(), bp.data());
+}
+
+TEST(Trajectory, ABreakpointThatIsNotFiniteIsAProfilesBug) {
+  for (double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(Listed({0, bad, 1}), std::invalid_argument) << bad;
+  }
 }
 
 TEST(TrajectoryStationary, StaysAtZero) {

@@ -15,12 +15,12 @@ namespace {
 // samples and announced as a breakpoint: only the breakpoint check can see it.
 class Spike final : public Trajectory {
  public:
+  Spike() { set_breakpoints({0.5005}); }
   double position(double) const override { return 0; }
   double velocity(double) const override { return 0; }
   double acceleration(double t) const override { return (t > 0.50045 && t < 0.50055) ? 50.0 : 0.0; }
   double duration() const override { return 1.0; }
   double final_position() const override { return 0; }
-  std::vector<double> breakpoints() const override { return {0.5005}; }
   std::string describe() const override { return "spike"; }
 };
 

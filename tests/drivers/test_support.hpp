@@ -28,6 +28,7 @@ class Trapezoid final : public Trajectory {
       v_ = a * t1_;
     }
     tc_ = (distance - a * t1_ * t1_) / v_;
+    set_breakpoints({0, t1_, t1_ + tc_, duration()});
   }
   double position(double t) const override {
     if (t <= 0) return 0;
@@ -52,7 +53,6 @@ class Trapezoid final : public Trajectory {
   }
   double duration() const override { return 2 * t1_ + tc_; }
   double final_position() const override { return d_; }
-  std::vector<double> breakpoints() const override { return {0, t1_, t1_ + tc_, duration()}; }
   std::string describe() const override { return "test trapezoid"; }
 
  private:

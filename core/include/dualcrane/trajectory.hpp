@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,10 +36,20 @@ class Trajectory {
     return duration();
   }
   virtual double final_position() const = 0;
-  // Times where the acceleration (or a lower derivative) is not smooth; an ODE solver restarts
-  // there.
-  virtual std::vector<double> breakpoints() const = 0;
+  // Times where the acceleration (or a lower derivative) is not smooth, ascending, finite and
+  // distinct; an ODE solver restarts there. Data fixed when the profile is built (see
+  // set_breakpoints), not computed per call: a simulation reads them once per run without
+  // allocating, and a sweep runs thousands of simulations.
+  std::span<const double> breakpoints() const noexcept { return breakpoints_; }
   virtual std::string describe() const = 0;
+
+ protected:
+  // For a profile's constructor: its breakpoints, in any order. Kept sorted, each value once.
+  // Throws std::invalid_argument for a time that is not finite (a profile's own bug).
+  void set_breakpoints(std::vector<double> times);
+
+ private:
+  std::vector<double> breakpoints_;
 };
 using TrajectoryPtr = std::shared_ptr<const Trajectory>;
 
