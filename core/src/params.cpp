@@ -98,9 +98,11 @@ std::string allowed_text(const ParamInfo& info) {
 
 std::optional<ValidationIssue> range_issue(const ParamInfo& info, double v,
                                            const std::string& prefix) {
-  const std::string field = prefix + info.key;
   const bool below = info.min_exclusive ? !(v > info.min) : !(v >= info.min);
   if (std::isfinite(v) && !below && !(v > info.max)) return std::nullopt;
+  // Named only when out of range: a valid value costs no allocation (simulate() checks its
+  // crane per run).
+  const std::string field = prefix + info.key;
   const std::string allowed = allowed_text(info);
   return ValidationIssue{field, v, out_of_range_text(field, v, info.unit, allowed), info.unit,
                          allowed};
@@ -201,8 +203,8 @@ std::vector<ValidationIssue> validate(const CraneParams& p, const std::string& p
   if (!issues.empty()) return issues;  // geometry checks below need sane numbers
 
   const double l = p.rope_length, a = p.attachment_half_span, D = p.trolley_spacing;
-  const std::string d_field = prefix + "trolley_spacing";
   if (!(std::abs(D - 2 * a) < 2 * l)) {
+    const std::string d_field = prefix + "trolley_spacing";
     const double lo = std::max(0.0, 2 * a - 2 * l), hi = 2 * a + 2 * l;
     issues.push_back({d_field, D,
                       d_field + " = " + with_unit(D, "m") +
