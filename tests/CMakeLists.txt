@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 # Each suite links only the library it tests.
 add_subdirectory(core)
+add_subdirectory(core_alloc)
 if(TARGET dualcrane_drivers)
   add_subdirectory(drivers)
 endif()
