@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -213,12 +214,15 @@ TEST(SimMetrics, TheFreeSwingsRepetitionGivesTheFullRunsMetrics) {
 TEST(SimMetrics, AProfileStillMovingAfterItsDurationIsIntegratedOn) {
   class EndsEarly final : public Trajectory {
    public:
+    EndsEarly() {
+      const std::span<const double> points = move_.breakpoints();
+      set_breakpoints({points.begin(), points.end()});
+    }
     double position(double t) const override { return move_.position(t); }
     double velocity(double t) const override { return move_.velocity(t); }
     double acceleration(double t) const override { return move_.acceleration(t); }
     double duration() const override { return 1.0; }  // the move takes 12 s
     double final_position() const override { return move_.final_position(); }
-    std::vector<double> breakpoints() const override { return move_.breakpoints(); }
     std::string describe() const override { return "ends early"; }
 
    private:
