@@ -19,23 +19,11 @@ void require_valid_design(const Config& c) {
   config_checks::validate_shaper(c.shaper);
 }
 
-// The period the shaper is designed for. Unshaped runs need none, so an eq. 16 outside its
-// validity is only an error when a shaper would be built from it (reported as 0 otherwise).
+// The period the shaper is designed for: the reference period, except that a custom sequence
+// was not designed for any period of these values.
 double design_period(const Periods& p, const Config& c) {
-  double t = p.linearized_s;
-  if (c.shaper.period_model == PeriodModel::Formula16) t = p.formula16_s;
-  if (c.shaper.period_model == PeriodModel::SinglePendulum) t = p.single_pendulum_s;
-  const bool usable = std::isfinite(t) && t > 0 &&
-                      (c.shaper.period_model != PeriodModel::Formula16 || p.formula16_valid);
-  // A custom sequence was not designed for any period of these values.
-  if (c.shaper.type == ShaperType::Custom) return 0;
-  if (usable) return t;
-  if (c.shaper.type == ShaperType::Unshaped) return 0;
-  throw InputError("shaper.period_model",
-                   "shaper.period_model = \"" + std::string(to_string(c.shaper.period_model)) +
-                       "\" gives no period for the " + (c.design ? "design" : "crane") + " values" +
-                       (p.formula16_note.empty() ? "" : ": " + p.formula16_note) +
-                       "; use \"linearized\"");
+  const double t = reference_period(p, c);
+  return c.shaper.type == ShaperType::Custom ? 0 : t;
 }
 
 Shaper shaper_from(const Config& c, double period_s) {
@@ -46,6 +34,28 @@ Shaper shaper_from(const Config& c, double period_s) {
 }
 
 }  // namespace
+
+// Unshaped and custom runs build nothing from the period, so an eq. 16 outside its validity is
+// only an error when a shaper would be designed for it (reported as 0 otherwise).
+double reference_period(const Periods& p, const Config& c) {
+  double t = p.linearized_s;
+  if (c.shaper.period_model == PeriodModel::Formula16) t = p.formula16_s;
+  if (c.shaper.period_model == PeriodModel::SinglePendulum) t = p.single_pendulum_s;
+  const bool usable = std::isfinite(t) && t > 0 &&
+                      (c.shaper.period_model != PeriodModel::Formula16 || p.formula16_valid);
+  if (usable) return t;
+  if (c.shaper.type == ShaperType::Unshaped || c.shaper.type == ShaperType::Custom) return 0;
+  throw InputError("shaper.period_model",
+                   "shaper.period_model = \"" + std::string(to_string(c.shaper.period_model)) +
+                       "\" gives no period for the " + (c.design ? "design" : "crane") + " values" +
+                       (p.formula16_note.empty() ? "" : ": " + p.formula16_note) +
+                       "; use \"linearized\"");
+}
+
+double reference_period(const Config& c) {
+  require_valid_design(c);
+  return reference_period(compute_periods(c.design_or_plant()), c);
+}
 
 Shaper design_for(const Config& c, double* design_period_s) {
   require_valid_design(c);
@@ -65,6 +75,7 @@ CaseResult run_case(const Checked<Config>& checked) {
 
   r.plant_periods = compute_periods(plant_of(checked));
   r.design_periods = c.design ? compute_periods(design_of(checked)) : r.plant_periods;
+  r.reference_period_s = reference_period(r.design_periods, c);
   r.design_period_s = design_period(r.design_periods, c);
   r.shaper = shaper_from(c, r.design_period_s);
   r.shaped = make_shaped(r.reference, r.shaper);

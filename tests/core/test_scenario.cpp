@@ -173,5 +173,58 @@ TEST(Scenario, Formula16OutsideItsValidityCannotDesignAShaper) {
   EXPECT_NO_THROW(design_for(c));
 }
 
+// A custom sequence (e.g. from `dualcrane design`) is designed for no period of the case, so its
+// design period stays 0; it is judged against the case's own period instead: the one
+// shaper.period_model gives for the design crane when there is one, else the plant's, which is
+// also what a classical shaper of the same case is designed for.
+TEST(Scenario, ACustomSequenceIsJudgedAgainstTheCasesOwnPeriod) {
+  Config c = paper();
+  c.shaper.type = ShaperType::Custom;
+  c.shaper.times = {0, 2.1};
+  c.shaper.amplitudes = {0.5, 0.5};
+  c.shaper.period_model = PeriodModel::SinglePendulum;
+  CaseResult r = run_case(c);
+  EXPECT_EQ(r.design_period_s, 0.0);
+  // 2 pi sqrt(l / g), from the plant's rope length (no design section).
+  const double pendulum = 2 * std::numbers::pi * std::sqrt(c.crane.rope_length / c.crane.gravity);
+  EXPECT_NEAR(r.reference_period_s, pendulum, 1e-12);
+  EXPECT_EQ(reference_period(c), r.reference_period_s);
+
+  // The design crane's, when the config has one: a 5 % longer rope, a sqrt(1.05) longer period.
+  c.design = c.crane;
+  c.design->rope_length *= 1.05;
+  r = run_case(c);
+  EXPECT_NEAR(r.reference_period_s, pendulum * std::sqrt(1.05), 1e-12);
+  EXPECT_EQ(r.design_period_s, 0.0);
+
+  // The exact model: the period a ZVD of the same case is designed for.
+  c.shaper.period_model = PeriodModel::Linearized;
+  r = run_case(c);
+  EXPECT_EQ(r.reference_period_s, period(*c.design, PeriodModel::Linearized));
+  Config zvd = c;
+  zvd.shaper.type = ShaperType::ZVD;
+  const CaseResult rz = run_case(zvd);
+  EXPECT_EQ(rz.design_period_s, r.reference_period_s);
+  EXPECT_EQ(rz.reference_period_s, rz.design_period_s);
+}
+
+// Eq. 16 outside its validity gives a custom sequence nothing to be judged against (0), and
+// refuses nothing: the sequence needs no period to be simulated.
+TEST(Scenario, ACustomSequenceWithoutAReferencePeriodStillRuns) {
+  Config c = paper();
+  c.crane.trolley_spacing = 18;
+  c.shaper.period_model = PeriodModel::Formula16;
+  c.shaper.type = ShaperType::Custom;
+  c.shaper.times = {0, 2.1};
+  c.shaper.amplitudes = {0.5, 0.5};
+  ASSERT_FALSE(compute_periods(c.crane).formula16_valid);
+  EXPECT_EQ(reference_period(c), 0.0);
+  EXPECT_EQ(field_of([&] {
+              c.shaper.type = ShaperType::ZVD;
+              reference_period(c);
+            }),
+            "shaper.period_model");
+}
+
 }  // namespace
 }  // namespace dualcrane

@@ -12,7 +12,8 @@ namespace dualcrane {
 struct CaseResult {
   Periods plant_periods;
   Periods design_periods;
-  double design_period_s = 0;
+  double design_period_s = 0;     // what the shaper is designed for; 0 for a custom sequence
+  double reference_period_s = 0;  // what the case is judged against: reference_period()
   Shaper shaper;
   TrajectoryPtr reference;  // unshaped displacement
   TrajectoryPtr shaped;     // what both trolleys follow (same displacement, x2 = D + shaped)
@@ -25,5 +26,16 @@ CaseResult run_case(const Checked<Config>& c);  // validated by the caller, not 
 
 // Shaper only (no simulation), for previews.
 Shaper design_for(const Config& c, double* design_period_s = nullptr);
+
+// The oscillation period a case is judged against (sensitivity curves, insensitivity, the
+// operating point): the period shaper.period_model gives for the design values, i.e. the
+// design section's crane when there is one, else the plant's (`design_periods` are their
+// periods). A classical shaper is designed for exactly this period; a custom sequence (e.g.
+// from `dualcrane design`) was designed for none, but is judged against the same one.
+// 0 when the model gives no period and nothing is built from it (unshaped, custom);
+// InputError("shaper.period_model") when a classical shaper needs it.
+double reference_period(const Periods& design_periods, const Config& c);
+// The same from the config alone (validates the design values as design_for does).
+double reference_period(const Config& c);
 
 }  // namespace dualcrane
