@@ -107,8 +107,8 @@ void require_settle_possible(const RunArgs& a, const drv::DrivesConfig& drives) 
 
 void print_shaper_and_drives(const Config& c, const Shaper& shaper, double design_period,
                              const drv::DrivesConfig& drives) {
-  std::printf("shaper %s designed for T = %.4f s (%s), %zu impulses, adds %.3f s\n",
-              to_string(shaper.type), design_period, to_string(c.shaper.period_model),
+  std::printf("shaper %s %s, %zu impulses, adds %.3f s\n", to_string(shaper.type),
+              shaper_period_text(c, design_period, reference_period(c)).c_str(),
               shaper.impulses.size(), shaper.duration());
   std::printf("drives: %s (%s), %s (%s), cycle %.0f ms\n", drives.drives[0].name.c_str(),
               drv::to_string(drives.drives[0].transport), drives.drives[1].name.c_str(),
@@ -244,7 +244,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   req.options.sim_plant.emplace();
   req.options.sim_plant->crane = c.crane;
   req.options.shaper = shaper;  // an operator Stop mid-move decelerates through it
-  req.options.crane = c.crane;   // ... no harder than each crane's hook load allows
+  req.options.crane = c.crane;  // ... no harder than each crane's hook load allows
   req.make_plan = [&](const drv::Snapshot& s0) {
     return make_plan({s0.drives[0].actual_position_m, s0.drives[1].actual_position_m});
   };

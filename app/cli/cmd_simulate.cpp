@@ -135,13 +135,14 @@ void add_simulate_command(CLI::App& app, Context& ctx) {
     if (a->config.json) {
       print_json(j);
     } else {
+      const std::string period_text =
+          shaper_period_text(c, r.design_period_s, r.reference_period_s);
       if (r.shaper.type == ShaperType::Custom)
-        std::printf("shaper custom, %zu impulses, added delay %.3f s\n", r.shaper.impulses.size(),
-                    r.shaper.duration());
+        std::printf("shaper custom, %zu impulses, %s, added delay %.3f s\n",
+                    r.shaper.impulses.size(), period_text.c_str(), r.shaper.duration());
       else
-        std::printf("shaper %s, designed for T = %.4f s (%s), added delay %.3f s\n",
-                    to_string(r.shaper.type), r.design_period_s, to_string(c.shaper.period_model),
-                    r.shaper.duration());
+        std::printf("shaper %s, %s, added delay %.3f s\n", to_string(r.shaper.type),
+                    period_text.c_str(), r.shaper.duration());
       print_metrics(r.sim.metrics);
       if (!a->csv.empty()) std::printf("samples written to %s\n", a->csv.c_str());
     }

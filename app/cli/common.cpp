@@ -7,7 +7,9 @@
 
 namespace dualcrane::cli {
 
-void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
+void print_json(const nlohmann::json& j) {
+  std::cout << j.dump(2) << "\n";
+}
 
 void add_config_options(CLI::App* cmd, ConfigOptions& o) {
   cmd->add_option("CONFIG", o.path, "Config file (JSON, SI units); see resources/presets/")
@@ -24,6 +26,18 @@ Config load_with_overrides(const ConfigOptions& o, const Overrides& extra) {
   for (const auto& s : o.sets) all.push_back(parse_override(s));
   all.insert(all.end(), extra.begin(), extra.end());
   return load_config(o.path, all);
+}
+
+std::string shaper_period_text(const Config& c, double design_period_s, double reference_period_s) {
+  const char* model = to_string(c.shaper.period_model);
+  char buf[160];
+  if (c.shaper.type != ShaperType::Custom)
+    std::snprintf(buf, sizeof buf, "designed for T = %.4f s (%s)", design_period_s, model);
+  else if (reference_period_s > 0)
+    std::snprintf(buf, sizeof buf, "judged against T = %.4f s (%s)", reference_period_s, model);
+  else
+    std::snprintf(buf, sizeof buf, "no period to judge it against (%s gives none)", model);
+  return buf;
 }
 
 nlohmann::json metrics_json(const SimMetrics& m) {
@@ -48,8 +62,8 @@ void write_samples_csv(const std::string& path, const std::vector<SimSample>& sa
   for (const auto& s : samples) {
     out << s.t << ',' << s.x1 << ',' << s.x2 << ',' << s.v1 << ',' << s.v2 << ',' << s.a1 << ','
         << s.a2 << ',' << s.theta1 << ',' << s.theta2 << ',' << s.theta3 << ',' << s.theta1_dot
-        << ',' << s.payload_x << ',' << s.payload_y << ',' << s.tension1 << ',' << s.tension2
-        << ',' << s.force1 << ',' << s.force2 << ',' << s.residual << '\n';
+        << ',' << s.payload_x << ',' << s.payload_y << ',' << s.tension1 << ',' << s.tension2 << ','
+        << s.force1 << ',' << s.force2 << ',' << s.residual << '\n';
   }
   write_file_atomically(path, out.str(), out_file);
 }

@@ -22,18 +22,22 @@ void add_config_options(CLI::App* cmd, ConfigOptions& o);
 Config load_with_overrides(const ConfigOptions& o, const Overrides& extra = {});
 
 nlohmann::json metrics_json(const SimMetrics& m);
+// What the shaper's period is, for the text output: "designed for T = 4.0380 s (linearized)";
+// for a custom sequence, designed for no period of the case, the case's reference period
+// (dualcrane::reference_period): "judged against T = …".
+std::string shaper_period_text(const Config& c, double design_period_s, double reference_period_s);
 // Writes one row per sample, atomically, where `out` allows (dualcrane/files.hpp).
 void write_samples_csv(const std::string& path, const std::vector<SimSample>& samples,
                        const OutputFile& out = {});
 
 // A single-line progress bar on stderr, redrawn in place.
 class ProgressBar {
-public:
+ public:
   explicit ProgressBar(std::string label) : label_(std::move(label)) {}
   void update(std::size_t done, std::size_t total);
   void finish();
 
-private:
+ private:
   std::string label_;
   int last_percent_ = -1;
 };

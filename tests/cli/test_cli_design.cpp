@@ -3,6 +3,7 @@
 // config that `simulate` runs, and bad uncertainty specs as exit 2 naming the flag.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -132,6 +133,50 @@ TEST(CliSweep, CustomShaperFromAFileIsSwept) {
   const double mid = j["points"][1]["theta1_res_deg"].get<double>();
   EXPECT_LT(mid, 0.05);
   EXPECT_GT(j["points"][0]["theta1_res_deg"].get<double>(), mid);
+}
+
+// A custom sequence is designed for no period of the case: simulate and run name the period it
+// is judged against instead (the design crane's when there is one, by shaper.period_model),
+// the one `period` reports, and never a "designed for T = 0".
+TEST(CliSimulate, CustomShaperIsNamedWithThePeriodItIsJudgedAgainst) {
+  const std::string path = clitest::temp_path("custom-text.json");
+  std::string text = clitest::read_file(preset("paper-simulation.json"));
+  const std::string from = R"("type": "zvd")";
+  text.replace(text.find(from), from.size(),
+               R"("type": "custom", "times": [0, 2.1], "amplitudes": [0.5, 0.5])");
+  clitest::write_file(path, text);
+  const auto expected = [&](const std::vector<std::string>& sets) {
+    std::vector<std::string> args = {"period", path, "--json"};
+    args.insert(args.end(), sets.begin(), sets.end());
+    const auto p = run_cli(args);
+    EXPECT_EQ(p.exit_code, 0) << p.err;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "judged against T = %.4f s (linearized)",
+                  json::parse(p.out)["linearized_s"].get<double>());
+    return std::string(buf);
+  };
+
+  const auto sim = run_cli({"simulate", path});
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  EXPECT_TRUE(contains(sim.out, "shaper custom, 2 impulses, " + expected({}))) << sim.out;
+  EXPECT_FALSE(contains(sim.out, "designed for")) << sim.out;
+
+  // A separate design crane (rope 5 % longer): its period, not the plant's.
+  const auto design = run_cli({"simulate", path, "--set", "design.rope_length=10.5"});
+  ASSERT_EQ(design.exit_code, 0) << design.err;
+  const std::string design_t = expected({"--set", "crane.rope_length=10.5"});
+  EXPECT_TRUE(contains(design.out, design_t)) << design.out;
+  EXPECT_NE(design_t, expected({}));
+
+  const std::string drives = std::string(DUALCRANE_PRESETS_DIR) + "/../drives/sim.json";
+  const auto run = run_cli({"run", path, "--drives", drives, "--dry-run"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "shaper custom " + expected({}) + ", 2 impulses")) << run.out;
+  // A classical shaper keeps its design period.
+  const auto zvd =
+      run_cli({"run", path, "--drives", drives, "--dry-run", "--set", "shaper.type=zvd"});
+  ASSERT_EQ(zvd.exit_code, 0) << zvd.err;
+  EXPECT_TRUE(contains(zvd.out, "shaper zvd designed for T = ")) << zvd.out;
 }
 
 }  // namespace
