@@ -186,6 +186,31 @@ class TestMainWindow : public QObject {
     QCOMPARE(s->shownPreview()->config.shaper.type, ShaperType::MZV);
   }
 
+  // A custom sequence is designed for no period: the status bar names the case's own period it
+  // is judged against (here the plant's exact one, no design section), not "T = 0", and the
+  // sensitivity tab draws it against that period among the other shapers.
+  void aCustomShaperIsJudgedAgainstTheCasesPeriod() {
+    Studio s;
+    QVERIFY(s.waitSettled());
+    s->designPanel()->setShaperType(ShaperType::Custom);  // from the shown ZVD's three impulses
+    QVERIFY(s.waitSettled());
+    const PreviewResult& r = *s->shownPreview();
+    QCOMPARE(r.config.shaper.type, ShaperType::Custom);
+    const double t_plant = r.shaped.plant_periods.linearized_s;
+    QCOMPARE(r.shaped.reference_period_s, t_plant);
+    const auto* label = s->findChild<QLabel*>(QStringLiteral("designLabel"));
+    QVERIFY(label != nullptr);
+    const QString expected = QStringLiteral("Custom: 3 impulses, judged against T = %1 s (exact)")
+                                 .arg(t_plant, 0, 'f', 3);
+    QVERIFY2(label->text().startsWith(expected), qPrintable(label->text()));
+    QVERIFY2(!label->text().contains(QStringLiteral("designed for")), qPrintable(label->text()));
+    // The ZVD's impulses, now custom, are still exact at the plant's period.
+    QVERIFY(std::abs(s->sensitivityPlot()->operatingRatio() - 1.0) < 1e-12);
+    QVERIFY(s->sensitivityPlot()->chosenCurve()->data()->size() > 100);
+    QCOMPARE(s->sensitivityPlot()->otherLabels().size(),
+             static_cast<int>(all_shaper_types().size()));
+  }
+
   void nominalDesignValuesMoveTheOperatingPoint() {
     Studio s;
     QVERIFY(s.waitSettled());

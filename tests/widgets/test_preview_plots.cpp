@@ -4,6 +4,7 @@
 #include <QTableWidget>
 #include <QtTest>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "dualcrane/widgets/comparison_model.hpp"
@@ -33,6 +34,30 @@ double peak(QCPGraph* g) {
   for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it)
     m = std::max(m, std::abs(it->value));
   return m;
+}
+
+// |Σ A_i e^(iωt_i)|: the residual vibration of an impulse sequence on an undamped mode of
+// frequency ω, straight from the impulses (the core's residual_vibration is what is tested).
+double undamped_vibration(const Shaper& s, double omega) {
+  std::complex<double> sum = 0;
+  for (const Impulse& i : s.impulses) sum += i.amplitude * std::polar(1.0, omega * i.time);
+  return std::abs(sum);
+}
+
+// The paper case with a custom sequence and a separate design crane (rope 3 % longer): the
+// sequence is judged against the design crane's exact period.
+Config custom_case(const Config& paper, const std::vector<double>& times,
+                   const std::vector<double>& amplitudes) {
+  Config c = paper;
+  c.design = c.crane;
+  c.design->rope_length *= 1.03;
+  c.shaper.type = ShaperType::Custom;
+  c.shaper.period_model = PeriodModel::Linearized;
+  c.shaper.damping = 0;
+  c.shaper.vtol = 0.05;
+  c.shaper.times = times;
+  c.shaper.amplitudes = amplitudes;
+  return c;
 }
 
 }  // namespace
@@ -116,6 +141,84 @@ class TestPreviewPlots : public QObject {
                      residual_vibration(
                          r16.shaped.shaper,
                          2 * std::numbers::pi / r16.shaped.plant_periods.linearized_s, 0)) < 1e-12);
+  }
+
+  // A custom sequence (here a ZVD for a period 2 % off) is judged against the case's own period:
+  // its curve and every classical shaper's (designed for that period) are drawn over ω/ωr, V(1)
+  // is the sequence's vibration at ωr, and since V(1) <= 5 % it has a band I(5 %) around 1.
+  void customShaperIsJudgedAgainstTheCasesPeriod() {
+    const double t_ref =
+        period(*custom_case(r_->config, {0, 1}, {0.5, 0.5}).design, PeriodModel::Linearized);
+    const double tz = 1.02 * t_ref;
+    const Config c = custom_case(r_->config, {0, tz / 2, tz}, {0.25, 0.5, 0.25});
+    const PreviewResult r = compute_preview(c);
+    QCOMPARE(r.shaped.design_period_s, 0.0);
+    QCOMPARE(r.shaped.reference_period_s, t_ref);
+    const double omega_ref = 2 * std::numbers::pi / t_ref;
+    const double v1 = undamped_vibration(r.shaped.shaper, omega_ref);
+    QVERIFY(v1 > 1e-4 && v1 <= 0.05);
+    QVERIFY(std::abs(r.vibration_at_reference - v1) < 1e-12);
+    QVERIFY(std::abs(r.frequency_ratio - t_ref / r.shaped.plant_periods.linearized_s) < 1e-12);
+
+    // One curve per shaper, the custom one included; each point is V of its own impulses at
+    // ratio · ωr, so at ratio 1 the custom curve is v1 and the zero-vibration shapers are 0.
+    for (ShaperType t : all_shaper_types()) {
+      const ComparisonRow* row = r.row(t);
+      QVERIFY2(row != nullptr && row->ok, to_string(t));
+      QVERIFY2(row->sensitivity.size() > 100, to_string(t));
+    }
+    const ComparisonRow* custom = r.row(ShaperType::Custom);
+    QVERIFY(custom != nullptr);
+    QVERIFY(custom->sensitivity.size() > 100);
+    for (ShaperType t : {ShaperType::Custom, ShaperType::ZVD, ShaperType::ZV, ShaperType::EI}) {
+      for (const SensitivityPoint& p : r.row(t)->sensitivity) {
+        const double expected = undamped_vibration(r.row(t)->shaper, p.frequency_ratio * omega_ref);
+        QVERIFY2(std::abs(p.vibration - expected) < 1e-9, to_string(t));
+      }
+    }
+    QVERIFY(undamped_vibration(r.row(ShaperType::ZVD)->shaper, omega_ref) < 1e-9);
+
+    // The band where V <= 5 %, from the curve's own points (step 0.005): I(5 %) is its width.
+    QVERIFY(r.insensitivity > 0.1);
+    const auto& curve = custom->sensitivity;
+    const double step = curve[1].frequency_ratio - curve[0].frequency_ratio;
+    int inside = 0;
+    for (const SensitivityPoint& p : curve) inside += p.vibration <= 0.05 ? 1 : 0;
+    QVERIFY2(std::abs(inside * step - r.insensitivity) < 2 * step,
+             qPrintable(QStringLiteral("%1 vs %2").arg(inside * step).arg(r.insensitivity)));
+
+    SensitivityPlot plot;
+    plot.showPreview(r);
+    QCOMPARE(plot.chosenCurve()->data()->size(), static_cast<int>(custom->sensitivity.size()));
+    QCOMPARE(plot.otherLabels().size(), static_cast<int>(all_shaper_types().size()));
+    QVERIFY(std::abs(plot.operatingRatio() - r.frequency_ratio) < 1e-12);
+    QVERIFY2(plot.ratioAxisLabel().contains(QStringLiteral("ωr")),
+             qPrintable(plot.ratioAxisLabel()));
+    QVERIFY2(plot.titleText().contains(QString::number(t_ref, 'f', 3)),
+             qPrintable(plot.titleText()));
+
+    ImpulseTable table;
+    table.showPreview(r);
+    const QString summary = table.summaryText();
+    QVERIFY2(summary.contains(QString::number(t_ref, 'f', 3)), qPrintable(summary));
+    QVERIFY2(summary.contains(QString::number(r.insensitivity, 'f', 3)), qPrintable(summary));
+  }
+
+  // Two equal impulses 0.3 T apart leave V(1) = |cos(0.3 π)| = 58.8 % at the case's period:
+  // there is no band around ratio 1, so I(5 %) = 0, and the table says so instead of "0.000".
+  void customShaperAboveVtolAtItsPeriodHasNoBand() {
+    const double t_ref =
+        period(*custom_case(r_->config, {0, 1}, {0.5, 0.5}).design, PeriodModel::Linearized);
+    const PreviewResult r = compute_preview(custom_case(r_->config, {0, 0.3 * t_ref}, {0.5, 0.5}));
+    const double v1 = std::abs(std::cos(0.3 * std::numbers::pi));
+    QVERIFY(std::abs(r.vibration_at_reference - v1) < 1e-12);
+    QCOMPARE(r.insensitivity, 0.0);
+    ImpulseTable table;
+    table.showPreview(r);
+    const QString summary = table.summaryText();
+    QVERIFY2(summary.contains(QString::number(v1 * 100, 'f', 2)), qPrintable(summary));
+    QVERIFY2(!summary.contains(QStringLiteral("I(")), qPrintable(summary));
+    QVERIFY2(summary.contains(QStringLiteral("no insensitivity band")), qPrintable(summary));
   }
 
   void comparisonTableIsThePapersTableOne() {

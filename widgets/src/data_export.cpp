@@ -47,8 +47,12 @@ std::filesystem::path fs_path(const QString& p) {
 std::string preview_csv(const PreviewResult& r) {
   std::ostringstream o;
   o << std::setprecision(12);
-  o << "# dualcrane preview: shaper " << to_string(r.config.shaper.type) << ", design period "
-    << r.shaped.design_period_s << " s\n";
+  o << "# dualcrane preview: shaper " << to_string(r.config.shaper.type);
+  // A custom sequence was designed for no period of the case: the one it is judged against.
+  if (r.config.shaper.type == ShaperType::Custom)
+    o << ", judged against period " << r.shaped.reference_period_s << " s\n";
+  else
+    o << ", design period " << r.shaped.design_period_s << " s\n";
   o << "t_s";
   for (const char* run : {"unshaped_", "shaped_"}) {
     for (const char* c : kColumns) o << ',' << run << c;

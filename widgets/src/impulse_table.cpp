@@ -169,6 +169,8 @@ void ImpulseTable::showPreview(const PreviewResult& r) {
   const Shaper& s = r.shaped.shaper;
   type_ = r.config.shaper.type;
   period_ = r.shaped.design_period_s;
+  reference_period_ = r.shaped.reference_period_s;
+  vibration_at_reference_ = r.vibration_at_reference;
   duration_ = s.duration();
   insensitivity_ = r.insensitivity;
   vtol_ = r.config.shaper.vtol;
@@ -272,12 +274,32 @@ void ImpulseTable::retranslate() {
   }
   const int n = static_cast<int>(impulse_count_);
   if (type_ == ShaperType::Custom) {
-    // Not designed for a period: there is no T to name.
-    summary_->setText(tr("%1: %n impulse(s), duration %2 s, insensitivity I(%3 %) = %4", nullptr, n)
-                          .arg(shaper_display_name(type_))
-                          .arg(duration_, 0, 'f', 3)
-                          .arg(vtol_ * 100, 0, 'g', 3)
-                          .arg(insensitivity_, 0, 'f', 3));
+    // Designed for no period of this case: named with the one it is judged against.
+    if (!(reference_period_ > 0)) {
+      summary_->setText(
+          tr("%1: %n impulse(s), duration %2 s; no period to judge it against", nullptr, n)
+              .arg(shaper_display_name(type_))
+              .arg(duration_, 0, 'f', 3));
+    } else if (insensitivity_ == 0 && vibration_at_reference_ > vtol_) {
+      // I(Vtol) = 0 is true here but would read as a measured width: say why there is no band.
+      summary_->setText(tr("%1 judged against T = %2 s: %n impulse(s), duration %3 s, V = %4 % "
+                           "there, above %5 %: no insensitivity band",
+                           nullptr, n)
+                            .arg(shaper_display_name(type_))
+                            .arg(reference_period_, 0, 'f', 3)
+                            .arg(duration_, 0, 'f', 3)
+                            .arg(vibration_at_reference_ * 100, 0, 'f', 2)
+                            .arg(vtol_ * 100, 0, 'g', 3));
+    } else {
+      summary_->setText(tr("%1 judged against T = %2 s: %n impulse(s), duration %3 s, "
+                           "insensitivity I(%4 %) = %5",
+                           nullptr, n)
+                            .arg(shaper_display_name(type_))
+                            .arg(reference_period_, 0, 'f', 3)
+                            .arg(duration_, 0, 'f', 3)
+                            .arg(vtol_ * 100, 0, 'g', 3)
+                            .arg(insensitivity_, 0, 'f', 3));
+    }
     return;
   }
   summary_->setText(

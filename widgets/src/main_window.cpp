@@ -454,6 +454,7 @@ void MainWindow::buildStatusBar() {
   periods_label_ = new QLabel(this);
   periods_label_->setObjectName(QStringLiteral("periodsLabel"));
   design_label_ = new QLabel(this);
+  design_label_->setObjectName(QStringLiteral("designLabel"));
   timing_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(periods_label_);
   statusBar()->addPermanentWidget(design_label_);

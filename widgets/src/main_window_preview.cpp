@@ -230,13 +230,30 @@ void MainWindow::updateStatus() {
                                    seconds(p.formula16_valid ? p.formula16_s : std::nan("")),
                                    seconds(p.single_pendulum_s)));
   const ShaperType t = shown_->config.shaper.type;
-  design_label_->setText(t == ShaperType::Unshaped
-                             ? tr("Unshaped")
-                             : tr("%1 designed for T = %2 (%3) · adds %4 s")
-                                   .arg(shaper_display_name(t),
-                                        seconds(shown_->shaped.design_period_s),
-                                        period_model_short_name(shown_->config.shaper.period_model))
-                                   .arg(shown_->shaped.shaper.duration(), 0, 'f', 2));
+  const QString model = period_model_short_name(shown_->config.shaper.period_model);
+  const double adds = shown_->shaped.shaper.duration();
+  const double t_ref = shown_->shaped.reference_period_s;
+  const int impulses = static_cast<int>(shown_->shaped.shaper.impulses.size());
+  if (t == ShaperType::Unshaped) {
+    design_label_->setText(tr("Unshaped"));
+  } else if (t != ShaperType::Custom) {
+    design_label_->setText(
+        tr("%1 designed for T = %2 (%3) · adds %4 s")
+            .arg(shaper_display_name(t), seconds(shown_->shaped.design_period_s), model)
+            .arg(adds, 0, 'f', 2));
+  } else if (t_ref > 0) {
+    // Designed for no period of this case: named with the one it is judged against.
+    design_label_->setText(
+        tr("%1: %n impulse(s), judged against T = %2 (%3) · adds %4 s", nullptr, impulses)
+            .arg(shaper_display_name(t), seconds(t_ref), model)
+            .arg(adds, 0, 'f', 2));
+  } else {
+    design_label_->setText(
+        tr("%1: %n impulse(s), no period to judge it against (%2 gives none) · adds %3 s", nullptr,
+           impulses)
+            .arg(shaper_display_name(t), model)
+            .arg(adds, 0, 'f', 2));
+  }
   timing_label_->setText(tr("preview %1 ms").arg(shown_->compute_ms, 0, 'f', 0));
 }
 

@@ -13,10 +13,12 @@ namespace {
 
 constexpr int kSensitivityPoints = 401;
 
-void add_sensitivity(ComparisonRow& row, double design_period_s, double zeta, double ratio_to) {
-  if (row.type == ShaperType::Unshaped || !(design_period_s > 0)) return;
-  row.sensitivity = sensitivity_curve(row.shaper, 2 * std::numbers::pi / design_period_s, zeta, 0.0,
-                                      ratio_to, kSensitivityPoints);
+// Every curve over ω/ωr with the case's one reference period: the classical shapers of the
+// comparison are designed for it, a custom sequence is judged against it.
+void add_sensitivity(ComparisonRow& row, double reference_period_s, double zeta, double ratio_to) {
+  if (row.type == ShaperType::Unshaped || !(reference_period_s > 0)) return;
+  row.sensitivity = sensitivity_curve(row.shaper, 2 * std::numbers::pi / reference_period_s, zeta,
+                                      0.0, ratio_to, kSensitivityPoints);
 }
 
 }  // namespace
@@ -62,13 +64,17 @@ ComparisonRow run_comparison_row(const Config& c, ShaperType type) {
 
 void assemble_preview(PreviewResult& out, std::vector<ComparisonRow> rows) {
   const Config& c = out.config;
-  const double t_design = out.shaped.design_period_s;
+  const double t_ref = out.shaped.reference_period_s;
   const double t_plant = out.shaped.plant_periods.linearized_s;
-  out.frequency_ratio = (t_design > 0 && t_plant > 0) ? t_design / t_plant : 1.0;
+  out.frequency_ratio = (t_ref > 0 && t_plant > 0) ? t_ref / t_plant : 1.0;
   const double ratio_to = std::max(2.0, 1.25 * out.frequency_ratio);
 
   out.comparison.clear();
-  for (ShaperType t : comparison_shaper_types()) {
+  // A custom sequence is no shaper type to compare in general, but the chosen one is compared
+  // with the others (and drawn among them) like any other.
+  std::vector<ShaperType> types = comparison_shaper_types();
+  if (c.shaper.type == ShaperType::Custom) types.push_back(ShaperType::Custom);
+  for (ShaperType t : types) {
     ComparisonRow row;
     if (t == ShaperType::Unshaped) {
       row = row_from_case(out.unshaped, t, c);
@@ -79,13 +85,15 @@ void assemble_preview(PreviewResult& out, std::vector<ComparisonRow> rows) {
       if (it == rows.end()) continue;
       row = std::move(*it);
     }
-    add_sensitivity(row, t_design, c.shaper.damping, ratio_to);
+    add_sensitivity(row, t_ref, c.shaper.damping, ratio_to);
     out.comparison.push_back(std::move(row));
   }
-  out.insensitivity = c.shaper.type == ShaperType::Unshaped || !(t_design > 0)
-                          ? 0.0
-                          : insensitivity(out.shaped.shaper, 2 * std::numbers::pi / t_design,
-                                          c.shaper.damping, c.shaper.vtol);
+  const bool judged = c.shaper.type != ShaperType::Unshaped && t_ref > 0;
+  const double omega_ref = judged ? 2 * std::numbers::pi / t_ref : 0.0;
+  out.vibration_at_reference =
+      judged ? residual_vibration(out.shaped.shaper, omega_ref, c.shaper.damping) : 1.0;
+  out.insensitivity =
+      judged ? insensitivity(out.shaped.shaper, omega_ref, c.shaper.damping, c.shaper.vtol) : 0.0;
   out.vibration_at_operating_point =
       c.shaper.type == ShaperType::Unshaped
           ? 1.0

@@ -75,7 +75,10 @@ void SensitivityPlot::showPreview(const PreviewResult& r) {
   shaper_ = r.config.shaper.type;
   vtol_ = r.config.shaper.vtol;
   uses_vtol_ = shaper_uses_vtol(shaper_);
-  ratio_ = r.frequency_ratio;
+  reference_period_ = r.shaped.reference_period_s;
+  // A custom sequence with no reference period has no ratio to mark.
+  ratio_ =
+      shaper_ == ShaperType::Custom && !(reference_period_ > 0) ? std::nan("") : r.frequency_ratio;
   vibration_ = r.vibration_at_operating_point;
 
   int other = 0;
@@ -255,15 +258,28 @@ void SensitivityPlot::retranslate() {
   for (std::size_t i = 0; i < other_types_.size(); ++i) {
     other_labels_[static_cast<int>(i)]->setText(shaper_display_name(other_types_[i]));
   }
-  title_->setText(tr("Sensitivity of the %1 shaper: residual vibration against frequency error")
-                      .arg(shaper_display_name(shaper_)));
-  xAxis->setLabel(tr("Frequency ratio ω / ωd (plant / design)"));
+  const bool custom = shaper_ == ShaperType::Custom;
+  if (!custom) {
+    title_->setText(tr("Sensitivity of the %1 shaper: residual vibration against frequency error")
+                        .arg(shaper_display_name(shaper_)));
+    xAxis->setLabel(tr("Frequency ratio ω / ωd (plant / design)"));
+  } else if (reference_period_ > 0) {
+    // Short: the plot is narrow beside the docks, and T is what the title must keep.
+    title_->setText(tr("%1 shaper: sensitivity around T = %2 s")
+                        .arg(shaper_display_name(shaper_))
+                        .arg(reference_period_, 0, 'f', 3));
+    xAxis->setLabel(tr("Frequency ratio ω / ωr (plant / reference)"));
+  } else {
+    title_->setText(
+        tr("%1 shaper: no period to judge it against").arg(shaper_display_name(shaper_)));
+    xAxis->setLabel(tr("Frequency ratio ω / ωr (plant / reference)"));
+  }
   yAxis->setLabel(tr("Residual vibration V [%]"));
   chosen_->setName(shaper_display_name(shaper_));
   others_legend_->setName(tr("Other shapers"));
   point_->setName(tr("Operating point"));
   if (std::isfinite(ratio_)) {
-    label_->setText(tr("ω/ωd = %1, V = %2 %")
+    label_->setText((custom ? tr("ω/ωr = %1, V = %2 %") : tr("ω/ωd = %1, V = %2 %"))
                         .arg(shown_number(ratio_, 4), shown_number(vibration_ * kPercent)));
   }
 }

@@ -2138,6 +2138,27 @@
     </context>
     <context>
         <name>dualcrane::ImpulseTable</name>
+        <message numerus="yes">
+            <source>%1 judged against T = %2 s: %n impulse(s), duration %3 s, insensitivity I(%4 %) = %5</source>
+            <translation>
+                <numerusform>%1 judged against T = %2 s: %n impulse, duration %3 s, insensitivity I(%4 %) = %5</numerusform>
+                <numerusform>%1 judged against T = %2 s: %n impulses, duration %3 s, insensitivity I(%4 %) = %5</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%1 judged against T = %2 s: %n impulse(s), duration %3 s, V = %4 % there, above %5 %: no insensitivity band</source>
+            <translation>
+                <numerusform>%1 judged against T = %2 s: %n impulse, duration %3 s, V = %4 % there, above %5 %: no insensitivity band</numerusform>
+                <numerusform>%1 judged against T = %2 s: %n impulses, duration %3 s, V = %4 % there, above %5 %: no insensitivity band</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%1: %n impulse(s), duration %2 s; no period to judge it against</source>
+            <translation>
+                <numerusform>%1: %n impulse, duration %2 s; no period to judge it against</numerusform>
+                <numerusform>%1: %n impulses, duration %2 s; no period to judge it against</numerusform>
+            </translation>
+        </message>
         <message>
             <source>Time [s]</source>
             <translation type="unfinished" />
@@ -2177,13 +2198,6 @@
             <source>Double-click a cell to edit it: times ascending from 0 s, amplitudes positive and summing to 1.</source>
             <translation type="unfinished" />
         </message>
-        <message numerus="yes">
-            <source>%1: %n impulse(s), duration %2 s, insensitivity I(%3 %) = %4</source>
-            <translation>
-                <numerusform>%1: %n impulse, duration %2 s, insensitivity I(%3 %) = %4</numerusform>
-                <numerusform>%1: %n impulses, duration %2 s, insensitivity I(%3 %) = %4</numerusform>
-            </translation>
-        </message>
     </context>
     <context>
         <name>dualcrane::InertiaDialog</name>
@@ -2214,6 +2228,20 @@
     </context>
     <context>
         <name>dualcrane::MainWindow</name>
+        <message numerus="yes">
+            <source>%1: %n impulse(s), no period to judge it against (%2 gives none) · adds %3 s</source>
+            <translation>
+                <numerusform>%1: %n impulse, no period to judge it against (%2 gives none) · adds %3 s</numerusform>
+                <numerusform>%1: %n impulses, no period to judge it against (%2 gives none) · adds %3 s</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%1: %n impulse(s), judged against T = %2 (%3) · adds %4 s</source>
+            <translation>
+                <numerusform>%1: %n impulse, judged against T = %2 (%3) · adds %4 s</numerusform>
+                <numerusform>%1: %n impulses, judged against T = %2 (%3) · adds %4 s</numerusform>
+            </translation>
+        </message>
         <message>
             <source>The translation for %1 is not available.</source>
             <translation type="unfinished" />
@@ -3282,6 +3310,22 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
     </context>
     <context>
         <name>dualcrane::SensitivityPlot</name>
+        <message>
+            <source>ω/ωr = %1, V = %2 %</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Frequency ratio ω / ωr (plant / reference)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 shaper: no period to judge it against</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 shaper: sensitivity around T = %2 s</source>
+            <translation type="unfinished" />
+        </message>
         <message>
             <source>Sensitivity of the %1 shaper: residual vibration against frequency error</source>
             <translation type="unfinished" />

@@ -2185,6 +2185,24 @@
     </context>
     <context>
         <name>dualcrane::ImpulseTable</name>
+        <message numerus="yes">
+            <source>%1 judged against T = %2 s: %n impulse(s), duration %3 s, insensitivity I(%4 %) = %5</source>
+            <translation>
+                <numerusform>%1（以 T = %2 s 为参考）：%n 个脉冲，时长 %3 s，不敏感度 I(%4 %) = %5</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%1 judged against T = %2 s: %n impulse(s), duration %3 s, V = %4 % there, above %5 %: no insensitivity band</source>
+            <translation>
+                <numerusform>%1（以 T = %2 s 为参考）：%n 个脉冲，时长 %3 s，该处 V = %4 %，高于 %5 %：无不敏感频带</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%1: %n impulse(s), duration %2 s; no period to judge it against</source>
+            <translation>
+                <numerusform>%1：%n 个脉冲，时长 %2 s；无参考周期可供评估</numerusform>
+            </translation>
+        </message>
         <message>
             <source>Time [s]</source>
             <translation>时间 [s]</translation>
@@ -2223,12 +2241,6 @@
             <source>Double-click a cell to edit it: times ascending from 0 s, amplitudes positive and summing to 1.</source>
             <translation>双击单元格进行编辑：时间从 0 s 起严格递增，幅值为正且总和为 1。</translation>
         </message>
-        <message numerus="yes">
-            <source>%1: %n impulse(s), duration %2 s, insensitivity I(%3 %) = %4</source>
-            <translation>
-                <numerusform>%1：%n 个脉冲，时长 %2 s，不敏感度 I(%3 %) = %4</numerusform>
-            </translation>
-        </message>
     </context>
     <context>
         <name>dualcrane::InertiaDialog</name>
@@ -2259,6 +2271,18 @@
     </context>
     <context>
         <name>dualcrane::MainWindow</name>
+        <message numerus="yes">
+            <source>%1: %n impulse(s), no period to judge it against (%2 gives none) · adds %3 s</source>
+            <translation>
+                <numerusform>%1：%n 个脉冲，无参考周期可供评估（%2 无法给出）· 增加 %3 s</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%1: %n impulse(s), judged against T = %2 (%3) · adds %4 s</source>
+            <translation>
+                <numerusform>%1：%n 个脉冲，以 T = %2（%3）为参考评估 · 增加 %4 s</numerusform>
+            </translation>
+        </message>
         <message>
             <source>The translation for %1 is not available.</source>
             <translation>没有 %1 的翻译。</translation>
@@ -3436,6 +3460,22 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
     </context>
     <context>
         <name>dualcrane::SensitivityPlot</name>
+        <message>
+            <source>ω/ωr = %1, V = %2 %</source>
+            <translation>ω/ωr = %1，V = %2 %</translation>
+        </message>
+        <message>
+            <source>Frequency ratio ω / ωr (plant / reference)</source>
+            <translation>频率比 ω / ωr（对象 / 参考）</translation>
+        </message>
+        <message>
+            <source>%1 shaper: no period to judge it against</source>
+            <translation>%1 整形器：无参考周期可供评估</translation>
+        </message>
+        <message>
+            <source>%1 shaper: sensitivity around T = %2 s</source>
+            <translation>%1 整形器：T = %2 s 附近的灵敏度</translation>
+        </message>
         <message>
             <source>Sensitivity of the %1 shaper: residual vibration against frequency error</source>
             <translation>%1 整形器的灵敏度：残余振动随频率误差的变化</translation>

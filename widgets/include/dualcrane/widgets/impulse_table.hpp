@@ -63,6 +63,8 @@ class ImpulseTable : public QWidget, public IssueSink {
   QLabel* issue_ = nullptr;
   ShaperType type_ = ShaperType::ZVD;
   double period_ = 0, duration_ = 0, insensitivity_ = 0, vtol_ = 0.05;
+  double reference_period_ = 0;  // what a custom sequence is judged against; 0: none
+  double vibration_at_reference_ = 1;
   std::size_t impulse_count_ = 0;
   std::vector<Impulse> shown_;  // the last preview's impulses
   bool have_ = false;

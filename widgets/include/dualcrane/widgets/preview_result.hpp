@@ -20,7 +20,8 @@ struct ComparisonRow {
   Shaper shaper;
   double added_delay_s = 0;  // the shaper's duration: what shaping adds to the move
   SimMetrics metrics;
-  std::vector<SensitivityPoint> sensitivity;  // V over omega/omega_design; empty for unshaped
+  // V over omega/omega_ref (CaseResult::reference_period_s); empty for unshaped or no period.
+  std::vector<SensitivityPoint> sensitivity;
 };
 
 // Everything the preview shows for one config; pure data, shared read-only with the widgets.
@@ -29,12 +30,16 @@ struct PreviewResult {
   Config config;
   CaseResult shaped;    // the chosen shaper (the unshaped run again when the choice is unshaped)
   CaseResult unshaped;  // the baseline
-  std::vector<ComparisonRow> comparison;  // comparison_shaper_types() order
-  // omega_plant / omega_design = T_design / T_plant(linearised): 1 when the shaper is designed
-  // for the true small-swing period of the plant.
+  // comparison_shaper_types() order, then the custom sequence when it is the chosen shaper.
+  std::vector<ComparisonRow> comparison;
+  // omega_plant / omega_ref = T_ref / T_plant(linearised), T_ref = shaped.reference_period_s
+  // (the design period; for a custom sequence the period it is judged against): 1 when that is
+  // the true small-swing period of the plant.
   double frequency_ratio = 1;
   double vibration_at_operating_point = 0;  // V(frequency_ratio) of the chosen shaper, 0..1
-  // Width of the band of ω/ωd where V <= Vtol (I(Vtol)); 0 for the unshaped move.
+  double vibration_at_reference = 1;        // V(1) of the chosen shaper, 0..1; 1 if not judged
+  // Width of the band of ω/ωr where V <= Vtol (I(Vtol)); 0 for the unshaped move, with no
+  // reference period, or when V(1) > Vtol already (no band around ω/ωr = 1).
   double insensitivity = 0;
   double compute_ms = 0;
   bool computed_off_gui_thread = false;

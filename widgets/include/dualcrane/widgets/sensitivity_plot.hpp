@@ -11,7 +11,9 @@
 namespace dualcrane {
 
 // Residual vibration V against ω/ωd for the chosen shaper (others faint behind it), with the
-// operating point: the plant's true frequency over the one the shaper was designed for.
+// operating point: the plant's true frequency over the one the shaper was designed for. A custom
+// sequence, designed for no period of the case, is drawn against ω/ωr instead: ωr from the case's
+// reference period (reference_period()), which the other shapers are designed for.
 class SensitivityPlot : public QCustomPlot {
   Q_OBJECT
 
@@ -26,8 +28,10 @@ class SensitivityPlot : public QCustomPlot {
   QCPGraph* operatingPoint() const { return point_; }
   // The names written on the faint curves of the other shapers, one per visible curve.
   QList<QCPItemText*> otherLabels() const;
-  // "ω/ωd = …, V = … %" beside the operating point.
+  // "ω/ωd = …, V = … %" beside the operating point ("ω/ωr" for a custom sequence).
   QCPItemText* operatingLabel() const { return label_; }
+  QString titleText() const { return title_->text(); }
+  QString ratioAxisLabel() const { return xAxis->label(); }
 
  protected:
   void changeEvent(QEvent* e) override;
@@ -52,6 +56,7 @@ class SensitivityPlot : public QCustomPlot {
   double ratio_ = std::nan("");
   double vibration_ = std::nan("");
   double vtol_ = 0.05;
+  double reference_period_ = 0;  // T of ωr for a custom sequence; 0: nothing to judge it against
   bool uses_vtol_ = false;
 };
 
