@@ -546,7 +546,11 @@ class Run {
     const double s1 = (grid_time(ts.kf) - ts.t0) / h, s2 = (grid_time(ts.kl) - ts.t0) / h;
     const double dt = opt_.output_step;
     const double width = 0.25 * dt / h;
-    std::array<std::size_t, 32> pick;  // NOLINT: filled before use
+    // Each rope's slope is a quadratic: at most two zeros, each reported at most twice (as a sign
+    // change and as an exact zero at a quarter point), each bracket at most five instants wide
+    // (two output steps either side of a bracket under a quarter step): 40 at most, so none is
+    // ever left out.
+    std::array<std::size_t, 40> pick;  // NOLINT: filled before use
     std::size_t n = 0;
     // An instant the step's theta1 and theta3 extrema picked is counted already (the metrics
     // are maxima over a set: a second evaluation would change nothing).
