@@ -89,6 +89,31 @@ class TestRobustnessPanel : public QObject {
     }
   }
 
+  // The sequence `dualcrane design` found for rope +-5 % and spacing +-0.3 m (README): swept
+  // with the others, it stays within the design's 0.1 deg residual limit across the rope range.
+  void allShapersIncludeTheCasesCustomSequence() {
+    dualcrane::Config c = paperCase();
+    c.shaper.type = ShaperType::Custom;
+    c.shaper.times = {0, 1.99101, 3.98667};
+    c.shaper.amplitudes = {0.247581, 0.49328, 0.259139};
+    RobustnessPanel p;
+    p.setConfig(c);
+    QVERIFY(p.setAxis1("rope_length", 9.5, 10.5, 3));
+    QVERIFY(p.setMetric("theta1_res"));
+    p.setShaper(std::nullopt);
+    QSignalSpy done(&p, &RobustnessPanel::sweepFinished);
+    p.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+    QVERIFY2(done.at(0).at(0).toBool(), qPrintable(done.at(0).at(1).toString()));
+    const int n = static_cast<int>(dualcrane::all_shaper_types().size());
+    QCOMPARE(p.sweepPlot()->graphCount(), n + 1);
+    const QCPGraph* custom = p.sweepPlot()->graph(n);
+    QCOMPARE(custom->name(), QStringLiteral("Custom"));
+    const QVector<double> y = values(custom);
+    QCOMPARE(y.size(), 3);
+    for (double v : y) QVERIFY2(v >= 0 && v <= 0.1, qPrintable(QString::number(v)));
+  }
+
   void twoDimensionalMapMarksTheNominalPoint() {
     RobustnessPanel p;
     p.setConfig(paperCase());

@@ -559,6 +559,9 @@ void RobustnessPanel::startRun(bool coarse) {
     types.push_back(config_.shaper.type);  // a colour map shows one shaper
   } else {
     types = all_shaper_types();
+    // A custom sequence (e.g. from `dualcrane design`) is what this case runs: compared with
+    // the classical shapers, over the same axis.
+    if (config_.shaper.type == ShaperType::Custom) types.push_back(ShaperType::Custom);
   }
 
   if (job_) job_->cancel = true;  // the old run's results will be dropped by generation
