@@ -337,18 +337,19 @@ class Run {
       auto on_step = [&](double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0,
                          double t1, const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
         set_reference(y1[0]);
+        const StepCurve curve{
+            detail::QuinticHermite(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], t1 - t0),
+            t0,
+            t1,
+            y1[0],
+            ref_s1_,
+            ref_c1_};
         if (every_) {
-          if (k_ > n_grid_ || grid_time(k_) > t1) return true;
-          const detail::QuinticHermite dense(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], t1 - t0);
-          for (; k_ <= n_grid_ && grid_time(k_) <= t1; ++k_) {
-            const double tk = grid_time(k_);
-            const double s = (tk - t0) / (t1 - t0);
-            observe(k_, tk, dense.position(s), dense.velocity(s), y1[0], ref_s1_, ref_c1_);
-          }
+          for (; k_ <= n_grid_ && grid_time(k_) <= t1; ++k_) observe_on(curve, k_, grid_time(k_));
           return true;
         }
-        on_step_extrema(t0, y0, f0, t1, y1, f1);
-        return !(repeat_ && t1 > rest_ && swing_repeats(t0, y0, f0, t1, y1, f1));
+        on_step_extrema(curve);
+        return !(repeat_ && t1 > rest_ && swing_repeats(curve));
       };
       const detail::OdeStatus st =
           previous_core
@@ -365,11 +366,10 @@ class Run {
         cannot_follow(p_, stats.t_reached, drives_.loop(stats.t_reached).spacing, y[0]);
       }
     }
-    out_.integrated_to = stats.t_reached;
+    out_.integrated_to = stopped ? stats.t_reached : opt_.duration;
     if (stopped) {
       repeat_swing();
     } else {
-      out_.integrated_to = opt_.duration;
       for (; k_ <= n_grid_; ++k_) {
         observe(k_, grid_time(k_), y[0], y[1], y[0], std::sin(y[0]), std::cos(y[0]));
       }
@@ -397,11 +397,25 @@ class Run {
     return e;
   }
 
+  // An accepted step's theta1: its dense output over [t0, t1], and the angle at its end with
+  // that angle's sine and cosine, from which the output instants in it rotate theirs.
+  struct StepCurve {
+    detail::QuinticHermite dense{0, 0, 0, 0, 0, 0, 1};
+    double t0 = 0, t1 = 1, ref_th1 = 0, ref_s1 = 0, ref_c1 = 1;
+  };
+
+  // Queues output instant k at time t, with theta1 and its rate from the step's curve.
+  void observe_on(const StepCurve& c, std::size_t k, double t, bool metric = true, bool rec = true,
+                  int node = -1) {
+    const double s = (t - c.t0) / (c.t1 - c.t0);
+    observe(k, t, c.dense.position(s), c.dense.velocity(s), c.ref_th1, c.ref_s1, c.ref_c1, metric,
+            rec, node);
+  }
+
   // A step's tension curves: a cubic in s per rope through the tensions at the step's ends and
   // at its first and last output instant (nodes 0..3), known once those instants are evaluated.
   struct TensionStep {
-    detail::QuinticHermite dense{0, 0, 0, 0, 0, 0, 1};
-    double t0 = 0, t1 = 0, ref_th1 = 0, ref_s1 = 0, ref_c1 = 1;
+    StepCurve curve;
     std::size_t kf = 0, kl = 0;
     std::array<double, 4> ten1{}, ten2{};
     int pending = 0;  // nodes not yet evaluated; the slot is free at 0
@@ -422,30 +436,33 @@ class Run {
     return std::min(static_cast<double>(k) * opt_.output_step, opt_.duration);
   }
 
+  // The output instants of [kf, kl] from a to b, both in output steps.
+  template <class Add>
+  static void instants_between(double a, double b, std::size_t kf, std::size_t kl, Add&& add) {
+    const double first = std::max(std::ceil(a - 1e-9), static_cast<double>(kf));
+    const double last = std::min(std::floor(b + 1e-9), static_cast<double>(kl));
+    if (!(first <= last)) return;
+    for (auto k = static_cast<std::size_t>(first); k <= static_cast<std::size_t>(last); ++k) add(k);
+  }
+
   // The output instants of [kf, kl] within `margin` output steps of the times t0 + h [lo, hi].
   template <class Add>
   void instants_near(double t0, double h, double lo, double hi, double margin, std::size_t kf,
                      std::size_t kl, Add&& add) const {
     const double dt = opt_.output_step;
-    const double a = std::ceil((t0 + lo * h) / dt - margin - 1e-9);
-    const double b = std::floor((t0 + hi * h) / dt + margin + 1e-9);
-    const double first = std::max(a, static_cast<double>(kf));
-    const double last = std::min(b, static_cast<double>(kl));
-    if (!(first <= last)) return;
-    for (auto k = static_cast<std::size_t>(first); k <= static_cast<std::size_t>(last); ++k) add(k);
+    instants_between((t0 + lo * h) / dt - margin, (t0 + hi * h) / dt + margin, kf, kl, add);
   }
 
-  void on_step_extrema(double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0,
-                       double t1, const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
+  void on_step_extrema(const StepCurve& curve) {
+    const double t0 = curve.t0, t1 = curve.t1;
     const StepEnd start = start_;
     start_ = step_end(std::atan2(stage_mo_.pose.s3, stage_mo_.pose.c3));
     const StepEnd& end = start_;
     const double dt = opt_.output_step;
-    // Once the trolleys rest, the times examined are noted for the swing's repetition; a step
-    // without its own extrema search is examined whole, with an output step either side.
-    const bool note = repeat_ && t1 > rest_;
+    // A step without its own extrema search is noted whole for the swing's repetition, with an
+    // output step either side.
     if (k_ > n_grid_ || grid_time(k_) > t1) {
-      if (note) note_window(t0 - dt, t1 + dt);
+      note_window(t1, t0 - dt, t1 + dt);
       return;
     }
     const std::size_t kf = k_;
@@ -456,17 +473,13 @@ class Run {
     while (kl > kf && grid_time(kl) > t1) --kl;
     k_ = kl + 1;
     const double h = t1 - t0;
-    const detail::QuinticHermite dense(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], h);
-    const double ref_th1 = y1[0], ref_s1 = ref_s1_, ref_c1 = ref_c1_;
+    const detail::QuinticHermite& dense = curve.dense;
     auto at = [&](std::size_t k, bool metric, int node) {
-      const double tk = grid_time(k);
-      const double s = (tk - t0) / (t1 - t0);
-      observe(k, tk, dense.position(s), dense.velocity(s), ref_th1, ref_s1, ref_c1, metric, true,
-              node);
+      observe_on(curve, k, grid_time(k), metric, true, node);
     };
     if (kl - kf + 1 < kMinAnalysedInstants) {
       for (std::size_t k = kf; k <= kl; ++k) at(k, true, -1);
-      if (note) note_window(t0 - dt, t1 + dt);
+      note_window(t1, t0 - dt, t1 + dt);
       return;
     }
     // The instants the metrics need: the step's first and last (an extremum of a neighbouring
@@ -488,7 +501,7 @@ class Run {
     const double width = 0.25 * dt / h;
     auto near = [&](double margin) {
       return [&, margin](double lo, double hi) {
-        if (note) note_window(t0 + lo * h - margin * dt, t0 + hi * h + margin * dt);
+        note_window(t1, t0 + lo * h - margin * dt, t0 + hi * h + margin * dt);
         instants_near(t0, h, lo, hi, margin, kf, kl, add);
       };
     };
@@ -503,7 +516,7 @@ class Run {
 
     const int slot = claim_step();
     TensionStep& ts = steps_[static_cast<std::size_t>(slot)];
-    ts = TensionStep{dense, t0, t1, ref_th1, ref_s1, ref_c1, kf, kl, {}, {}, 2};
+    ts = TensionStep{curve, kf, kl, {}, {}, 2};
     ts.ten1[0] = start.ten1;
     ts.ten2[0] = start.ten2;
     ts.ten1[3] = end.ten1;
@@ -542,8 +555,9 @@ class Run {
   // extrema, located on the cubic through the four nodes.
   void analyse_tensions(int slot) {
     const TensionStep ts = steps_[static_cast<std::size_t>(slot)];
-    const double h = ts.t1 - ts.t0;
-    const double s1 = (grid_time(ts.kf) - ts.t0) / h, s2 = (grid_time(ts.kl) - ts.t0) / h;
+    const StepCurve& curve = ts.curve;
+    const double h = curve.t1 - curve.t0;
+    const double s1 = (grid_time(ts.kf) - curve.t0) / h, s2 = (grid_time(ts.kl) - curve.t0) / h;
     const double dt = opt_.output_step;
     const double width = 0.25 * dt / h;
     // Each rope's slope is a quadratic: at most two zeros, each reported at most twice (as a sign
@@ -577,31 +591,20 @@ class Run {
       const double c2 = 3 * d3;
       detail::stationary_brackets([&](double s) { return c0 + s * (c1 + s * c2); }, width,
                                   [&](double lo, double hi) {
-                                    if (repeat_ && ts.t1 > rest_) {
-                                      note_window(ts.t0 + lo * h - kTensionMargin * dt,
-                                                  ts.t0 + hi * h + kTensionMargin * dt);
-                                    }
-                                    instants_near(ts.t0, h, lo, hi, kTensionMargin, ts.kf, ts.kl,
+                                    note_window(curve.t1, curve.t0 + lo * h - kTensionMargin * dt,
+                                                curve.t0 + hi * h + kTensionMargin * dt);
+                                    instants_near(curve.t0, h, lo, hi, kTensionMargin, ts.kf, ts.kl,
                                                   add);
                                   });
     }
     std::sort(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n));
     n = static_cast<std::size_t>(
         std::unique(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n)) - pick.begin());
-    for (std::size_t i = 0; i < n; ++i) {
-      const double tk = grid_time(pick[i]);
-      const double s = (tk - ts.t0) / (ts.t1 - ts.t0);
-      // Already recorded if samples are: counted for the metrics only.
-      observe(pick[i], tk, ts.dense.position(s), ts.dense.velocity(s), ts.ref_th1, ts.ref_s1,
-              ts.ref_c1, true, false);
-    }
+    // Already recorded if samples are: counted for the metrics only.
+    for (std::size_t i = 0; i < n; ++i) observe_on(curve, pick[i], grid_time(pick[i]), true, false);
   }
 
-  // A step after the turning point swing_repeats counts from; a time window examined after rest_.
-  struct Piece {
-    detail::QuinticHermite dense{0, 0, 0, 0, 0, 0, 1};
-    double t0 = 0, t1 = 1, ref_th1 = 0, ref_s1 = 0, ref_c1 = 1;
-  };
+  // A time window examined after rest_.
   struct Window {
     double from, to;  // [s]
   };
@@ -615,15 +618,8 @@ class Run {
   // image: the state P (or a multiple) earlier, taken from that step's dense output.
   //
   // Called for every accepted step ending after rest_; true once the period is complete.
-  bool swing_repeats(double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0, double t1,
-                     const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
-    const double h = t1 - t0;
-    const Piece piece{detail::QuinticHermite(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], h),
-                      t0,
-                      t1,
-                      y1[0],
-                      ref_s1_,
-                      ref_c1_};
+  bool swing_repeats(const StepCurve& piece) {
+    const double t0 = piece.t0, t1 = piece.t1, h = t1 - t0;
     bool complete = false;
     std::size_t n_kept = n_pieces_;
     // The turning points in the step, to 1e-13 of it, where theta1's slope changes sign.
@@ -668,8 +664,10 @@ class Run {
     return true;
   }
 
-  // The times around an extremum examined after rest_ (see swing_repeats).
-  void note_window(double from, double to) {
+  // The times around an extremum examined in a step ending at step_end, kept if that is after
+  // rest_ (see swing_repeats).
+  void note_window(double step_end, double from, double to) {
+    if (!repeat_ || !(step_end > rest_)) return;
     if (n_windows_ == kMaxWindows) {
       repeat_ = false;  // more extrema than a swing has: not a plain swing, integrate it all
       return;
@@ -693,35 +691,29 @@ class Run {
         const double g = grid_time(*it);
         // The same state one to several periods earlier, within the last period integrated.
         const double tau = g - std::ceil((g - stop_t_) / period_) * period_;
-        const Piece& pc = piece_at(tau);
-        const double s = std::clamp((tau - pc.t0) / (pc.t1 - pc.t0), 0.0, 1.0);
-        observe(*it, pc.t0 + s * (pc.t1 - pc.t0), pc.dense.position(s), pc.dense.velocity(s),
-                pc.ref_th1, pc.ref_s1, pc.ref_c1, true, false);
+        const StepCurve& pc = piece_at(tau);
+        observe_on(pc, *it, std::clamp(tau, pc.t0, pc.t1), true, false);
       }
       n = 0;
+    };
+    auto add = [&](std::size_t k) {
+      if (n == todo.size()) evaluate();
+      todo[n++] = k;
     };
     for (std::size_t w = 0; w < n_windows_; ++w) {
       const Window win = windows_[w];
       if (!(win.to > stop_t_ - period_)) continue;  // repeated by a later window
       for (double shift = period_; win.from + shift <= end; shift += period_) {
-        const double a = std::ceil((win.from + shift) / dt - 1e-9);
-        const double b = std::floor((win.to + shift) / dt + 1e-9);
-        const double lo = std::max(a, static_cast<double>(first));
-        const double hi = std::min(b, static_cast<double>(n_grid_));
-        if (!(lo <= hi)) continue;
-        for (auto k = static_cast<std::size_t>(lo); k <= static_cast<std::size_t>(hi); ++k) {
-          if (n == todo.size()) evaluate();
-          todo[n++] = k;
-        }
+        instants_between((win.from + shift) / dt, (win.to + shift) / dt, first, n_grid_, add);
       }
     }
     evaluate();
   }
 
-  const Piece& piece_at(double t) const {
+  const StepCurve& piece_at(double t) const {
     const auto last = pieces_.begin() + static_cast<std::ptrdiff_t>(n_pieces_);
     const auto it = std::lower_bound(pieces_.begin(), last, t,
-                                     [](const Piece& pc, double x) { return pc.t1 < x; });
+                                     [](const StepCurve& pc, double x) { return pc.t1 < x; });
     return it == last ? *(last - 1) : *it;
   }
 
@@ -762,7 +754,7 @@ class Run {
   int turn_kind_ = 0;  // the turning point counted from: 1 a maximum of theta1, -1 a minimum
   double turn_t_ = 0, turn_th1_ = 0;
   double period_ = 0, stop_t_ = 0;
-  std::array<Piece, kMaxPieces> pieces_{};  // the steps from the turning point on
+  std::array<StepCurve, kMaxPieces> pieces_{};  // the steps from the turning point on
   std::size_t n_pieces_ = 0;
   std::array<Window, kMaxWindows> windows_{};
   std::size_t n_windows_ = 0;
