@@ -168,7 +168,14 @@ TEST(Calibrate, TheMeasuredSwingOfARunIsWhatTheModelReplaysFromItsRecord) {
   ASSERT_EQ(rep.exit_code, 0) << rep.out << rep.err;
   const json j = json::parse(rep.out).at("replay");
   EXPECT_GT(j.at("rows").get<int>(), 100);
-  EXPECT_LE(j.at("max_deviation_deg").get<double>(), 0.02) << j.dump();
+  // The record is sampled where the cycles really ran, and the replay interpolates between
+  // its rows: a cycle that runs late (a loaded machine, a sanitizer) leaves a wider gap the
+  // model fills with a straight line, and the swing it replays drifts by some hundredths of a
+  // degree (0.05 deg seen under ASan). The 0.02 deg agreement of model and crane is tested in
+  // simulated time (ReplayRun, test_replay_run.cpp); here the whole path (run, log, CLI
+  // replay) is held to a bound a late cycle cannot reach but a wrong crane does (a 10 m model
+  // of this 10.7 m crane deviates by several tenths).
+  EXPECT_LE(j.at("max_deviation_deg").get<double>(), 0.25) << j.dump() << r.out;
   EXPECT_EQ(sim.stop(SIGTERM), 0);
   for (const auto& f : {drives, config, log}) ::unlink(f.c_str());
 }
