@@ -349,7 +349,8 @@ std::string describe_link(const drv::DriveConfig& d) {
 nlohmann::json violations_json(const std::vector<drv::Violation>& v) {
   auto a = nlohmann::json::array();
   for (const auto& x : v) {
-    a.push_back({{"drive", x.drive},
+    a.push_back({{"kind", drv::to_string(x.kind)},
+                 {"drive", x.drive},
                  {"field", x.field},
                  {"value", x.value},
                  {"limit", x.limit},
@@ -462,6 +463,7 @@ RunOutcome perform_run(const RunRequest& r) {
   }
   const auto s0 = ctl.snapshot();
   std::optional<drv::MotionPlan> plan;
+  std::optional<drv::CheckedPlan> checked;  // the plan with its verdict, computed once here
   if (!r.driven) {
     plan = r.make_swing_plan ? r.make_swing_plan(s0, readings->take_copy()) : r.make_plan(s0);
     out.plan = plan;
@@ -470,7 +472,8 @@ RunOutcome perform_run(const RunRequest& r) {
       std::fflush(stdout);  // before the stderr lines that follow
     }
     // Everything is checked before the drives are even enabled.
-    if (auto v = ctl.check_plan(*plan); !v.empty()) {
+    checked = ctl.admit(*plan);
+    if (auto v = ctl.check_plan(*checked); !v.empty()) {
       return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
     }
   }
@@ -513,7 +516,8 @@ RunOutcome perform_run(const RunRequest& r) {
       throw;
     }
     out.plan = plan;
-    if (auto v = ctl.check_plan(*plan); !v.empty()) {
+    checked = ctl.admit(*plan);
+    if (auto v = ctl.check_plan(*checked); !v.empty()) {
       disarm();
       return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
     }
@@ -521,7 +525,7 @@ RunOutcome perform_run(const RunRequest& r) {
 
   std::future<drv::RunSummary> run;
   const auto begun = Clock::now();
-  if (!stops.unless_stopped([&] { run = r.driven ? r.driven->begin(ctl) : ctl.start(*plan); })) {
+  if (!stops.unless_stopped([&] { run = r.driven ? r.driven->begin(ctl) : ctl.start(*checked); })) {
     settle();
     return interrupted("before the move started; quick stop sent to both, nothing moved");
   }

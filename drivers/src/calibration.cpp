@@ -72,6 +72,7 @@ double calibration_record_s(const CraneParams& crane) {
 MotionPlan calibration_plan(const MoveSpec& m, const std::array<double, 2>& x,
                             const CraneParams& crane, double record_s) {
   MotionPlan plan = make_tandem_plan(make_trajectory(m), x[0], x[1] - x[0], crane);
+  plan.purpose = MotionPurpose::Calibration;
   plan.hold_s = record_s;
   return plan;
 }

@@ -290,11 +290,13 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     return true;
   }
 
-  void do_start(const MotionPlan& plan, std::shared_ptr<std::promise<RunSummary>> p) {
-    // The same checks the core makes, first, so a refused start never truncates a log file.
-    const bool will_start = core.violations_for(plan).empty() &&
-                            allowed(core.state(), core.stop_latched(), Command::Start).ok &&
-                            !run_promise;
+  void do_start(const CheckedPlan& plan, std::shared_ptr<std::promise<RunSummary>> p) {
+    // A jog run holding at rest ends first, its outcome to its own caller and its rows to its
+    // own log, so that the move's summary and log are the move's.
+    core.end_jog_hold(now());
+    flush();
+    // The core's own verdict, asked first, so a refused start never truncates a log file.
+    const bool will_start = core.start_verdict(plan).ok() && !run_promise;
     if (will_start && !opt.log_path.empty()) {
       try {
         log.open(opt.log_path, opt.protected_paths);
@@ -506,26 +508,41 @@ std::future<CommandResult> DualDriveController::fault_reset() {
   return post_command(impl_, [](Impl& m, std::uint64_t t) { m.core.fault_reset(m.now(), t); });
 }
 
-std::vector<Violation> DualDriveController::check_plan(const MotionPlan& plan) const {
-  auto v = drivers::check_plan(impl_->cfg, plan);
+CheckedPlan DualDriveController::admit(const MotionPlan& plan) const {
+  return drivers::admit(impl_->cfg, plan);
+}
+
+std::vector<Violation> DualDriveController::check_plan(const CheckedPlan& plan) const {
+  auto v = plan.violations();
   const Snapshot s = snapshot();
   const bool known = s.drives[0].state != cia402::State::Unknown &&
                      s.drives[1].state != cia402::State::Unknown && s.drives[0].link_up &&
                      s.drives[1].link_up;
   if (known) {
-    for (auto& x : check_start(impl_->cfg, plan,
-                               {s.drives[0].actual_position_m, s.drives[1].actual_position_m})) {
-      v.push_back(x);
+    LiveState live;
+    for (std::size_t i = 0; i < 2; ++i) {
+      live.position_m[i] = s.drives[i].actual_position_m;
+      live.theta_range_deg[i] = s.drives[i].theta_range_deg;
     }
+    for (auto& x : check_live(impl_->cfg, plan.plan(), live)) v.push_back(x);
   }
   return v;
 }
 
+std::vector<Violation> DualDriveController::check_plan(const MotionPlan& plan) const {
+  return check_plan(admit(plan));
+}
+
 std::future<RunSummary> DualDriveController::start(const MotionPlan& plan) {
+  // The prediction runs here, in the caller's thread, never in a cycle.
+  return start(admit(plan));
+}
+
+std::future<RunSummary> DualDriveController::start(CheckedPlan plan) {
   auto p = std::make_shared<std::promise<RunSummary>>();
   auto f = p->get_future();
   auto impl = impl_;
-  asio::post(impl->io, [impl, plan, p] { impl->do_start(plan, p); });
+  asio::post(impl->io, [impl, plan = std::move(plan), p] { impl->do_start(plan, p); });
   return f;
 }
 

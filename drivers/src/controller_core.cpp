@@ -18,9 +18,6 @@ using detail::number_text;
 namespace {
 
 constexpr std::size_t kRecentTargets = 8;
-// A target read back further than this from every target we wrote was written by someone
-// else (the default map resolves 1 µm; a real second master differs by far more).
-constexpr double kForeignTargetTolerance_m = 1e-4;
 // Disarm and the back-out of a failed arm wait this long for both drives to confirm.
 constexpr double kDisableConfirm_s = 1.0;
 constexpr double kLateWarningInterval_s = 1.0;
@@ -221,6 +218,7 @@ Text ControllerCore::not_ready_to_arm() const {
 
 Snapshot ControllerCore::snapshot() const {
   Snapshot s;
+  const LiveState live = live_state();
   s.state = state_;
   for (std::size_t i = 0; i < 2; ++i) {
     auto& o = s.drives[i];
@@ -240,6 +238,7 @@ Snapshot ControllerCore::snapshot() const {
     o.missed_replies = r.missed;
     o.setpoint_writes = r.setpoint_writes;
     if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
+    o.theta_range_deg = live.theta_range_deg[i];
     if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
     if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
       o.predicted_rest_m = rest_x_[i];
@@ -267,14 +266,59 @@ Snapshot ControllerCore::snapshot() const {
   return s;
 }
 
-std::vector<Violation> ControllerCore::violations_for(const MotionPlan& plan) const {
-  auto v = drivers::check_plan(cfg_, plan);
+std::vector<Violation> ControllerCore::violations_for(const CheckedPlan& checked) const {
+  auto v = checked.violations();
   if (d_[0].have_fb && d_[1].have_fb && d_[0].link_up && d_[1].link_up) {
-    for (auto& s : check_start(cfg_, plan, {d_[0].fb.position_m, d_[1].fb.position_m})) {
-      v.push_back(s);
-    }
+    for (auto& s : check_live(cfg_, checked.plan(), live_state())) v.push_back(s);
   }
   return v;
+}
+
+ControllerCore::StartVerdict ControllerCore::start_verdict(const CheckedPlan& plan) const {
+  StartVerdict v;
+  v.violations = violations_for(plan);
+  // A jog run holding at rest is ended by the start (end_jog_hold), it does not refuse it.
+  const bool held_jog = run_active_ && jog_run_ && state_ == ControllerState::Armed;
+  if (const auto p = allowed(state_, latched_, Command::Start); !p.ok) {
+    v.state = Text::permission(p.why);
+  } else if (run_active_ && !held_jog) {
+    v.state = Text(texts::kMoveRunning);
+  }
+  return v;
+}
+
+// ---- the swing the load has now ------------------------------------------------------------
+
+// A mean over 5 readings (50-100 ms, a hundredth of a swing period) divides the sensor's noise
+// by about 2 and leaves the swing itself as it is.
+constexpr std::size_t kSwingAverage = 5;
+
+void ControllerCore::record_swing(double now, int i, double theta_rad) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  r.swing_raw.push_back(theta_rad * kDegPerRad);
+  r.swing_sum += r.swing_raw.back();
+  if (r.swing_raw.size() > kSwingAverage) {
+    r.swing_sum -= r.swing_raw.front();
+    r.swing_raw.pop_front();
+  }
+  r.swing_hist.emplace_back(now, r.swing_sum / static_cast<double>(r.swing_raw.size()));
+  while (r.swing_hist.front().first < now - kSwingWindow_s) r.swing_hist.pop_front();
+}
+
+LiveState ControllerCore::live_state() const {
+  LiveState s;
+  for (std::size_t i = 0; i < 2; ++i) {
+    s.position_m[i] = d_[i].fb.position_m;
+    const auto& h = d_[i].swing_hist;
+    if (h.empty()) continue;
+    std::array<double, 2> range{h.front().second, h.front().second};
+    for (const auto& [t, th] : h) {
+      range[0] = std::min(range[0], th);
+      range[1] = std::max(range[1], th);
+    }
+    s.theta_range_deg[i] = range;
+  }
+  return s;
 }
 
 // ---- commands ------------------------------------------------------------------------------
@@ -394,9 +438,14 @@ void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
   step_reset(now);
 }
 
-void ControllerCore::start(double now, MotionPlan plan) {
+void ControllerCore::end_jog_hold(double now) {
+  if (run_active_ && jog_run_ && state_ == ControllerState::Armed) finish_run(now, true);
+}
+
+void ControllerCore::start(double now, const CheckedPlan& checked) {
+  const StartVerdict verdict = start_verdict(checked);
   RunSummary refused;
-  refused.violations = violations_for(plan);
+  refused.violations = verdict.violations;
   if (!refused.violations.empty()) {
     // The violation's own sentence stays English here; the studio shows each violation from
     // its fields (widgets' violation_text).
@@ -410,16 +459,15 @@ void ControllerCore::start(double now, MotionPlan plan) {
     out_.run_done = refused;
     return;
   }
-  // A jog run recording the swing at rest ends where a move begins.
-  if (run_active_ && jog_run_ && state_ == ControllerState::Armed) finish_run(now, true);
-  if (const auto p = allowed(state_, latched_, Command::Start); !p.ok || run_active_) {
-    refused.stop_text =
-        Text(texts::kCannotStart, {p.ok ? Text(texts::kMoveRunning) : Text::permission(p.why)});
+  if (!verdict.state.empty()) {
+    refused.stop_text = Text(texts::kCannotStart, {verdict.state});
     refused.stop_message = refused.stop_text.str();
     out_.run_done = refused;
     return;
   }
-  plan_ = std::move(plan);
+  // A jog run recording the swing at rest ends where a move begins.
+  end_jog_hold(now);
+  plan_ = checked.plan();
   begin_run(now);
   plan_started_ = false;  // the move starts on the next cycle, so it shares the schedule
   plan_done_ = false;
@@ -490,6 +538,13 @@ Permission ControllerCore::jog(double now, double command, const JogOptions& opt
       jog_load_.acceleration_m_s2 <= 0) {
     why = jog_load_.message;
     p = {false, why.str()};
+  }
+  // A jog is a motion too: it does not start while the load swings (check_swing_now).
+  if (p.ok && command != 0 && state_ == ControllerState::Armed && jog_crane_) {
+    if (const auto v = check_swing_now(cfg_, *jog_crane_, live_state())) {
+      why = Text(v->message);
+      p = {false, v->message};
+    }
   }
   if (!p.ok) {
     emit(now, EventKind::Warning, -1, Text(texts::kJogRefused, {why}));
@@ -1113,7 +1168,31 @@ void ControllerCore::step_back_out(double now, Phase phase) {
 
 // Fault reset, one step per drive per fresh reply: 0x00, then the 0x80 edge, then 0x00, then
 // the confirmation that neither drive is in fault, quick stop active or enabled.
+// A reset writes control words, 0x00 first: sent to a drive that another master (another
+// console, another process) runs, it drops that drive out of operation under its load. So
+// before the first word both drives must have answered, and neither may report operation
+// enabled or move; otherwise the reset is refused, naming the drive, and nothing is written.
+// True when the reset ends here (refused) or must wait for the drives' first replies.
+bool ControllerCore::refuse_reset_while_moving(double now) {
+  if (d_[0].reset_step > 0 || d_[1].reset_step > 0) return false;
+  if (!d_[0].have_fb || !d_[1].have_fb) return true;  // wait (within phase_deadline_)
+  for (int i = 0; i < 2; ++i) {
+    const auto& fb = d_[static_cast<std::size_t>(i)].fb;
+    const bool moving = std::fabs(fb.velocity_m_s) > cfg_.standstill_speed_m_s;
+    if (fb.state != State::OperationEnabled && !moving) continue;
+    phase_ = Phase::None;
+    const Text why =
+        moving ? Text(texts::kResetWhileMoving, {who(i), number_text(fb.velocity_m_s) + " m/s"})
+               : Text(texts::kResetWhileEnabled, {who(i)});
+    emit(now, EventKind::Warning, i, Text(texts::kCannotReset, {why}));
+    if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, false, why);
+    return true;
+  }
+  return false;
+}
+
 void ControllerCore::step_reset(double now) {
+  if (refuse_reset_while_moving(now)) return;
   bool all_confirmed = true;
   for (int i = 0; i < 2; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
@@ -1209,6 +1288,10 @@ void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res)
     r.link_up = true;
     r.missed = 0;
     r.have_fb = false;
+    // Readings from before the link went down say nothing about the swing now.
+    r.swing_hist.clear();
+    r.swing_raw.clear();
+    r.swing_sum = 0;
     emit(now, EventKind::Info, i, Text(texts::kLinkUp, {who(i)}));
   } else {
     connect_errors_ += (connect_errors_.empty() ? "" : "; ") + res.message;
@@ -1287,7 +1370,10 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
   const bool first = !r.have_fb;
   r.fb = fb;
   r.have_fb = true;
-  if (fb.swing_rad) r.theta_meas_rad = fb.swing_rad;
+  if (fb.swing_rad) {
+    r.theta_meas_rad = fb.swing_rad;
+    record_swing(now, i, *fb.swing_rad);
+  }
   if (state_ == ControllerState::Running && plan_ && plan_started_) {
     // Against where the plan is now: on a slow bus the reply comes well after the tick and
     // the trolley has moved on by v * delay meanwhile.
@@ -1356,10 +1442,17 @@ void ControllerCore::supervise(double now, int i) {
   if (fb.state != State::OperationEnabled) r.foreign_warned = false;
   if (!active) return;
   if (fb.target_position_m && !r.recent_targets.empty()) {
+    // In the register's own counts, as the drive holds the target: a metre tolerance would be
+    // finer than a coarse register's count (1 mm per count) and coarser than a fine one's.
+    const double scale = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
+    const auto counts = [&](double x) { return std::llround(x / scale); };
     double nearest = 1e300;
-    for (double x : r.recent_targets)
+    bool ours = false;
+    for (double x : r.recent_targets) {
       nearest = std::min(nearest, std::fabs(*fb.target_position_m - x));
-    if (nearest > kForeignTargetTolerance_m) {
+      ours = ours || counts(x) == counts(*fb.target_position_m);
+    }
+    if (!ours) {
       return trigger_stop(now, StopReason::ForeignMaster,
                           Text(texts::kForeignTarget,
                                {who(i), number_text(*fb.target_position_m) + " m", mm(nearest)}),

@@ -429,6 +429,7 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
   top.number("settle_timeout_ms", c.settle_timeout_ms, ranges::kSettleTimeoutMs);
   top.number("standstill_speed_m_s", c.standstill_speed_m_s, ranges::kStandstillSpeedMS);
   top.number("swing_limit_deg", c.swing_limit_deg, ranges::kSwingLimitDeg);
+  top.number("start_swing_limit_deg", c.start_swing_limit_deg, ranges::kSwingLimitDeg);
   top.number("jog_heartbeat_ms", c.jog_heartbeat_ms, ranges::kJogHeartbeatMs);
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
   const json& arr = top.raw("drives");
@@ -459,6 +460,7 @@ std::string to_json_text(const DrivesConfig& c) {
   top["settle_timeout_ms"] = c.settle_timeout_ms;
   top["standstill_speed_m_s"] = c.standstill_speed_m_s;
   if (c.swing_limit_deg) top["swing_limit_deg"] = *c.swing_limit_deg;
+  top["start_swing_limit_deg"] = c.start_swing_limit_deg;
   top["jog_heartbeat_ms"] = c.jog_heartbeat_ms;
   json arr = json::array();
   for (const auto& d : c.drives) {
@@ -679,6 +681,7 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
   check("settle_timeout_ms", c.settle_timeout_ms, rg::kSettleTimeoutMs);
   check("standstill_speed_m_s", c.standstill_speed_m_s, rg::kStandstillSpeedMS);
   if (c.swing_limit_deg) check("swing_limit_deg", *c.swing_limit_deg, rg::kSwingLimitDeg);
+  check("start_swing_limit_deg", c.start_swing_limit_deg, rg::kSwingLimitDeg);
   check("jog_heartbeat_ms", c.jog_heartbeat_ms, rg::kJogHeartbeatMs);
   for (std::size_t i = 0; i < 2; ++i) {
     const DriveConfig& d = c.drives[i];

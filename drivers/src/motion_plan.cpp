@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "dualcrane/linkage.hpp"
 #include "dualcrane/periods.hpp"
 #include "input_messages.hpp"
 
@@ -26,6 +27,17 @@ std::string fixed(double v, int digits = 3) {
   return o.str();
 }
 
+ViolationKind kind_of(const std::string& limit_field) {
+  const auto ends = [&](const char* tail) {
+    const std::string t(tail);
+    return limit_field.size() >= t.size() &&
+           limit_field.compare(limit_field.size() - t.size(), t.size(), t) == 0;
+  };
+  if (ends("max_speed_m_s")) return ViolationKind::Speed;
+  if (ends("max_acceleration_m_s2")) return ViolationKind::Acceleration;
+  return ViolationKind::Travel;
+}
+
 // Worst excursion per (drive, field): one violation per limit, at its worst instant, is what an
 // operator can act on; thousands of samples over the same limit are not.
 class Worst {
@@ -38,6 +50,7 @@ class Worst {
     w.first = excess;
     w.second = true;
     Violation v;
+    v.kind = kind_of(field);
     v.drive = drive;
     v.field = field;
     v.value = value;
@@ -115,8 +128,10 @@ MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spac
 
 namespace {
 
-Violation plan_violation(int drive, const std::string& msg, double value, double t = 0) {
+Violation plan_violation(int drive, const std::string& msg, double value, double t = 0,
+                         ViolationKind kind = ViolationKind::PlanShape) {
   Violation v;
+  v.kind = kind;
   v.drive = drive;
   v.field = "plan";
   v.value = value;
@@ -237,7 +252,7 @@ void check_gap(const MotionPlan& plan, const std::vector<double>& times,
                                  "commanded spacing x2 - x1 = " + number_text(min_gap) +
                                      " m at t = " + fixed(min_gap_t) +
                                      " s: the trolleys would collide (allowed: x2 - x1 > 0)",
-                                 min_gap, min_gap_t));
+                                 min_gap, min_gap_t, ViolationKind::Gap));
   }
 }
 
@@ -246,6 +261,7 @@ void check_start_spacing(const DrivesConfig& cfg, const MotionPlan& plan,
   const double spacing0 = plan.start_m[1] - plan.start_m[0] - plan.nominal_spacing_m;
   if (std::fabs(spacing0) <= cfg.spacing_error_limit_m) return;
   Violation v;
+  v.kind = ViolationKind::Spacing;
   v.field = "spacing_error_limit_m";
   v.value = spacing0;
   v.limit = cfg.spacing_error_limit_m;
@@ -270,24 +286,52 @@ void check_end_at_rest(const DrivesConfig& cfg, const MotionPlan& plan,
                                        " s) is not standstill (allowed: |v| <= "
                                        "standstill_speed_m_s = " +
                                        number_text(cfg.standstill_speed_m_s) + " m/s)",
-                                   v_end, duration));
+                                   v_end, duration, ViolationKind::NotAtRest));
     }
   }
 }
 
-// Each rated crane's predicted hook load within rated load x derating.
+// A rope whose hook load falls to zero goes slack: the load drops into it and snatches, and the
+// model (rigid ropes) no longer describes what follows. Refused for every crane, rated or not.
+void check_slack(const HookLoadSeries& s, std::vector<Violation>& out) {
+  for (std::size_t c = 0; c < 2; ++c) {
+    const auto& load = s.load[c];
+    if (load.empty()) continue;
+    const auto k =
+        static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    if (load[k] > 0) continue;
+    Violation v;
+    v.kind = ViolationKind::SlackRope;
+    v.drive = static_cast<int>(c);
+    v.field = "crane.slack_rope." + std::to_string(c);
+    v.value = load[k];
+    v.limit = 0;
+    v.at_s = s.t_s[k];
+    v.message = "crane " + std::to_string(c + 1) +
+                ": predicted slack rope: the hook load falls to " + fixed(load[k] * 1e-3) +
+                " kN at t = " + fixed(s.t_s[k]) +
+                " s (allowed: hook load > 0; a gentler move or a shaper keeps the rope taut)";
+    out.push_back(v);
+  }
+}
+
+// Each crane's predicted hook load: above zero always, within rated load x derating when rated.
 void check_hook_loads(const MotionPlan& plan, std::vector<Violation>& out) {
-  if (!plan.crane || !plan.crane->rating.rated_loads) return;
+  if (!plan.crane) return;
   HookLoadSeries s;
   try {
     s = predict_plan_hook_loads(plan);
   } catch (const std::exception& e) {
     out.push_back(plan_violation(
-        -1, std::string("the hook loads cannot be predicted for this plan: ") + e.what(), 0));
+        -1, std::string("the hook loads cannot be predicted for this plan: ") + e.what(), 0, 0,
+        ViolationKind::PredictionFailed));
     return;
   }
+  check_slack(s, out);
+  if (!plan.crane->rating.rated_loads) return;
   for (const HookLoadExcess& e : hook_load_excesses(s)) {
     Violation v;
+    v.kind = ViolationKind::HookLoad;
     v.drive = e.crane;
     v.field = e.field;
     v.value = e.load;
@@ -338,6 +382,7 @@ std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& pl
     const double err = actual_m[k] - plan.start_m[k];
     if (!(std::fabs(err) <= lim)) {
       Violation v;
+      v.kind = ViolationKind::StartOffset;
       v.drive = i;
       v.field = "drives[" + std::to_string(i) + "].limits.tracking_error_limit_m";
       v.value = err;
@@ -350,6 +395,99 @@ std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& pl
     }
   }
   return out;
+}
+
+std::optional<double> swing_about_rest(const CraneParams& crane, const LiveState& live, int i) {
+  const auto& range = live.theta_range_deg[static_cast<std::size_t>(i)];
+  if (!range) return std::nullopt;
+  CraneParams p = crane;
+  p.trolley_spacing = live.position_m[1] - live.position_m[0];
+  const Angles eq = Linkage::equilibrium(p);
+  const double rest = (i == 0 ? eq.theta1 : eq.theta2) * 180.0 / 3.14159265358979323846;
+  if (!std::isfinite(rest)) return std::nullopt;
+  return std::max(std::fabs((*range)[0] - rest), std::fabs((*range)[1] - rest));
+}
+
+std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& plan,
+                                  const LiveState& live) {
+  std::vector<Violation> out = check_start(cfg, plan, live.position_m);
+  if (plan.purpose == MotionPurpose::Settle || !plan.crane) return out;
+  if (auto v = check_swing_now(cfg, *plan.crane, live)) out.push_back(*v);
+  return out;
+}
+
+std::optional<Violation> check_swing_now(const DrivesConfig& cfg, const CraneParams& crane,
+                                         const LiveState& live) {
+  const double limit = cfg.start_swing_limit_deg;
+  for (int i = 0; i < 2; ++i) {
+    const auto amp = swing_about_rest(crane, live, i);
+    if (!amp || *amp <= limit) continue;
+    Violation v;
+    v.kind = ViolationKind::Swinging;
+    v.drive = i;
+    v.field = "start_swing_limit_deg";
+    v.value = *amp;
+    v.limit = limit;
+    v.message = drive_label(cfg, i) + ": the load swings " + fixed(*amp, 2) +
+                " deg about its rest angle (the last " + number_text(kSwingWindow_s) +
+                " s; allowed: start_swing_limit_deg = " + number_text(limit) +
+                " deg): settle it first (Settle, run --settle)";
+    return v;
+  }
+  return std::nullopt;
+}
+
+CheckedPlan admit(const DrivesConfig& cfg, MotionPlan plan, const CheckOptions& opt) {
+  auto v = check_plan(cfg, plan, opt);
+  return CheckedPlan(std::move(plan), std::move(v));
+}
+
+const char* to_string(MotionPurpose p) {
+  switch (p) {
+    case MotionPurpose::Move:
+      return "move";
+    case MotionPurpose::GoTo:
+      return "go_to";
+    case MotionPurpose::Return:
+      return "return";
+    case MotionPurpose::Settle:
+      return "settle";
+    case MotionPurpose::Calibration:
+      return "calibration";
+  }
+  return "?";
+}
+
+const char* to_string(ViolationKind k) {
+  switch (k) {
+    case ViolationKind::Travel:
+      return "travel";
+    case ViolationKind::Speed:
+      return "speed";
+    case ViolationKind::Acceleration:
+      return "acceleration";
+    case ViolationKind::StartOffset:
+      return "start_offset";
+    case ViolationKind::Spacing:
+      return "spacing";
+    case ViolationKind::Gap:
+      return "gap";
+    case ViolationKind::HookLoad:
+      return "hook_load";
+    case ViolationKind::SlackRope:
+      return "slack_rope";
+    case ViolationKind::PlanShape:
+      return "plan_shape";
+    case ViolationKind::NotAtRest:
+      return "not_at_rest";
+    case ViolationKind::PredictionFailed:
+      return "prediction_failed";
+    case ViolationKind::Swinging:
+      return "swinging";
+    case ViolationKind::State:
+      return "state";
+  }
+  return "?";
 }
 
 }  // namespace dualcrane::drivers

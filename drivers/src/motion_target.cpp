@@ -62,6 +62,7 @@ MotionPlan plan_to_target(const std::array<double, 2>& from_m, double x1_target_
     shaped = make_shaped(make_trajectory(m), shaper);
   }
   MotionPlan p;
+  p.purpose = MotionPurpose::GoTo;
   p.crane = crane;
   p.displacement = {shaped, shaped};
   p.start_m = from_m;
@@ -87,6 +88,7 @@ SettlePlan plan_settle(const DrivesConfig& d, const CraneParams& crane,
   lim.max_displacement_m = std::min(d.drives[0].limits.travel_max_m - standing_m[0],
                                     d.drives[1].limits.travel_max_m - standing_m[1]);
   out.design = design_settle(here, at_start, lim);
+  out.plan.purpose = MotionPurpose::Settle;
   out.plan.crane = crane;
   out.plan.displacement = {out.design.displacement, out.design.displacement};
   out.plan.start_m = standing_m;

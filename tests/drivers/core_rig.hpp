@@ -60,7 +60,7 @@ class CoreRig {
     return command([&](auto t) { core->fault_reset(now, t); });
   }
   void start(const MotionPlan& p) {
-    core->start(now, p);
+    core->start(now, admit(cfg, p));
     pump();
   }
   void stop(StopReason r = StopReason::OperatorStop, const std::string& why = "test stop") {

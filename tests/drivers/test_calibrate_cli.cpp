@@ -173,8 +173,8 @@ TEST(Calibrate, TheMeasuredSwingOfARunIsWhatTheModelReplaysFromItsRecord) {
   // model fills with a straight line, and the swing it replays drifts by some hundredths of a
   // degree (0.05 deg seen under ASan). The 0.02 deg agreement of model and crane is tested in
   // simulated time (ReplayRun, test_replay_run.cpp); here the whole path (run, log, CLI
-  // replay) is held to a bound a late cycle cannot reach but a wrong crane does (a 10 m model
-  // of this 10.7 m crane deviates by several tenths).
+  // replay) is held to a bound a late cycle does not reach but a wrong crane does (in simulated
+  // time a 10 m model of this 10.7 m crane deviates by 1.6 deg, the right one by 0.001 deg).
   EXPECT_LE(j.at("max_deviation_deg").get<double>(), 0.25) << j.dump() << r.out;
   EXPECT_EQ(sim.stop(SIGTERM), 0);
   for (const auto& f : {drives, config, log}) ::unlink(f.c_str());

@@ -269,7 +269,12 @@ TEST(DrivesConfigSensor, ParsesWithDefaultsAndRoundTrips) {
   EXPECT_FALSE(plain.swing_limit_deg);
   EXPECT_FALSE(plain.drives[0].sensor);
   EXPECT_EQ(to_json_text(plain).find("sensor"), std::string::npos);
-  EXPECT_EQ(to_json_text(plain).find("swing_limit_deg"), std::string::npos);
+  EXPECT_EQ(to_json_text(plain).find("\"swing_limit_deg\""), std::string::npos);
+  // The start's swing limit has a default, written and read back like any value.
+  EXPECT_DOUBLE_EQ(plain.start_swing_limit_deg, 2.0);
+  auto strict = plain;
+  strict.start_swing_limit_deg = 0.5;
+  EXPECT_DOUBLE_EQ(parse_drives_config(to_json_text(strict)).start_swing_limit_deg, 0.5);
 }
 
 TEST(DrivesConfigSensor, BadValuesNameFieldAndRange) {
@@ -277,6 +282,8 @@ TEST(DrivesConfigSensor, BadValuesNameFieldAndRange) {
                {"swing_limit_deg = 0", "45"});
   expect_error(R"({ "swing_limit_deg": 46, "drives": [ {}, {} ] })", "swing_limit_deg",
                {"46", "45"});
+  expect_error(R"({ "start_swing_limit_deg": 0, "drives": [ {}, {} ] })", "start_swing_limit_deg",
+               {"start_swing_limit_deg = 0", "45"});
   expect_error(with_drive0(R"("sensor": { "register": 12, "scale": 0 })"), "drives[0].sensor.scale",
                {"finite and non-zero"});
   expect_error(with_drive0(R"("sensor": { "register": 70000 })"), "drives[0].sensor.register",

@@ -9,9 +9,11 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core_rig.hpp"
+#include "dualcrane/periods.hpp"
 #include "dualcrane/replay.hpp"
 #include "dualcrane/run_record.hpp"
 #include "dualcrane/shaper.hpp"
@@ -39,9 +41,9 @@ Replayed run_and_replay(double plant_rope_m, double model_rope_m) {
   rig.connect_and_arm();
   CraneParams believed;  // the paper's crane, rope 10 m
   const Shaper zv = design_shaper(ShaperType::ZV, compute_periods(believed).linearized_s);
-  MotionPlan plan = make_tandem_plan(make_shaped(test::trapezoid(2.0, 1.0, 1.0), zv),
-                                     rig.status(0).position_m,
-                                     rig.status(1).position_m - rig.status(0).position_m, believed);
+  MotionPlan plan =
+      make_tandem_plan(make_shaped(test::trapezoid(2.0, 1.0, 1.0), zv), rig.status(0).position_m,
+                       rig.status(1).position_m - rig.status(0).position_m, believed);
   plan.hold_s = 5.0;
   const auto s = rig.run(plan, 60.0);
   EXPECT_TRUE(s && s->completed) << (s ? s->stop_message : "no outcome");
@@ -80,6 +82,10 @@ TEST(ReplayRun, TheMeasuredSwingOfARunIsWhatTheModelOfTheRealCraneReplaysFromIts
   // The model of the crane the config believes in (10 m) does not: the comparison sees a
   // 7 % error in the rope.
   const Replayed wrong = run_and_replay(10.7, 10.0);
+  std::printf(
+      "[ replay ] measured swing %.3f deg; replay deviation %.5f deg (10.7 m model), "
+      "%.4f deg (10 m model), %zu rows\n",
+      right.swing_deg, right.theta1.max_deg, wrong.theta1.max_deg, right.theta1.compared);
   EXPECT_GT(wrong.theta1.max_deg, 10 * right.theta1.max_deg);
   EXPECT_GT(wrong.theta1.max_deg, 0.1);
 }

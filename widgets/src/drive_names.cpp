@@ -158,57 +158,91 @@ QString event_kind_name(drivers::EventKind k) {
   return QString::fromLatin1(to_string(k)).toUpper();
 }
 
+// One sentence per kind of refusal (drivers::ViolationKind), so a rated-load or slack-rope
+// refusal reads as what it is, never as a generic "cannot be run".
 QString violation_text(const drivers::Violation& v) {
-  const QString who =
-      v.drive < 0
-          ? QCoreApplication::translate("dualcrane::DriveNames", "Both trolleys")
-          : QCoreApplication::translate("dualcrane::DriveNames", "Trolley %1").arg(v.drive + 1);
-  const QString at = shown_number(v.at_s, QStringLiteral("s"), 4);
-  const QString field = QString::fromStdString(v.field);
-  const auto limit = [&](const char* text, const QString& unit) {
-    return QCoreApplication::translate("dualcrane::DriveNames", text)
-        .arg(who, shown_number(v.value, unit), at, shown_number(v.limit, unit));
+  using K = drivers::ViolationKind;
+  const auto tr = [](const char* text) {
+    return QCoreApplication::translate("dualcrane::DriveNames", text);
   };
-  if (field.endsWith(QLatin1String(".travel_max_m")))
-    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
-                                   "%1: position %2 at t = %3 is beyond the travel maximum %4"),
-                 QStringLiteral("m"));
-  if (field.endsWith(QLatin1String(".travel_min_m")))
-    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
-                                   "%1: position %2 at t = %3 is below the travel minimum %4"),
-                 QStringLiteral("m"));
-  if (field.endsWith(QLatin1String(".max_speed_m_s")))
-    return limit(
-        QT_TRANSLATE_NOOP("dualcrane::DriveNames", "%1: speed %2 at t = %3 exceeds the maximum %4"),
-        QStringLiteral("m/s"));
-  if (field.endsWith(QLatin1String(".max_acceleration_m_s2")))
-    return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
-                                   "%1: acceleration %2 at t = %3 exceeds the maximum %4"),
-                 QStringLiteral("m/s²"));
-  if (field.endsWith(QLatin1String(".tracking_error_limit_m"))) {
-    return QCoreApplication::translate(
-               "dualcrane::DriveNames",
-               "%1: the trolley stands %2 from where the plan starts (allowed: within %3)")
-        .arg(who, shown_number(v.value, QStringLiteral("m")),
-             shown_number(v.limit, QStringLiteral("m")));
+  const QString who =
+      v.drive < 0 ? tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames", "Both trolleys"))
+                  : tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames", "Trolley %1")).arg(v.drive + 1);
+  const QString crane = tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames", "Crane %1")).arg(v.drive + 1);
+  const QString at = shown_number(v.at_s, QStringLiteral("s"), 4);
+  const auto limit = [&](const char* text, const QString& unit) {
+    return tr(text).arg(who, shown_number(v.value, unit), at, shown_number(v.limit, unit));
+  };
+  const auto kn = [](double n) { return shown_number(n * 1e-3, QStringLiteral("kN")); };
+  switch (v.kind) {
+    case K::Travel:
+      return QString::fromStdString(v.field).endsWith(QLatin1String(".travel_min_m"))
+                 ? limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                           "%1: position %2 at t = %3 is below the travel minimum "
+                                           "%4"),
+                         QStringLiteral("m"))
+                 : limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                           "%1: position %2 at t = %3 is beyond the travel maximum "
+                                           "%4"),
+                         QStringLiteral("m"));
+    case K::Speed:
+      return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                     "%1: speed %2 at t = %3 exceeds the maximum %4"),
+                   QStringLiteral("m/s"));
+    case K::Acceleration:
+      return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                     "%1: acceleration %2 at t = %3 exceeds the maximum %4"),
+                   QStringLiteral("m/s²"));
+    case K::StartOffset:
+      return tr(QT_TRANSLATE_NOOP(
+                    "dualcrane::DriveNames",
+                    "%1: the trolley stands %2 from where the plan starts (allowed: within %3)"))
+          .arg(who, shown_number(v.value, QStringLiteral("m")),
+               shown_number(v.limit, QStringLiteral("m")));
+    case K::Spacing:
+      return tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                  "The start spacing differs from D by %1 (allowed: within %2)"))
+          .arg(shown_number(v.value, QStringLiteral("m")),
+               shown_number(v.limit, QStringLiteral("m")));
+    case K::Gap:
+      return tr(QT_TRANSLATE_NOOP(
+                    "dualcrane::DriveNames",
+                    "The commanded spacing x2 − x1 = %1 at t = %2: the trolleys would collide"))
+          .arg(shown_number(v.value, QStringLiteral("m")), at);
+    case K::HookLoad:
+      return tr(QT_TRANSLATE_NOOP(
+                    "dualcrane::DriveNames",
+                    "%1: predicted hook load %2 at t = %3 exceeds its limit %4 (rated load × "
+                    "derating)"))
+          .arg(crane, kn(v.value), at, kn(v.limit));
+    case K::SlackRope:
+      return tr(QT_TRANSLATE_NOOP(
+                    "dualcrane::DriveNames",
+                    "%1: predicted slack rope, the hook load falls to %2 at t = %3 (a gentler move "
+                    "or a shaper keeps it taut)"))
+          .arg(crane, kn(v.value), at);
+    case K::NotAtRest:
+      return tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                  "%1: the plan does not end at standstill (%2 at its end)"))
+          .arg(who, shown_number(v.value, QStringLiteral("m/s")));
+    case K::PredictionFailed:
+      return tr(
+          QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                            "The model cannot predict this plan's hook loads, so it does not run"));
+    case K::Swinging:
+      return tr(QT_TRANSLATE_NOOP(
+                    "dualcrane::DriveNames",
+                    "%1: the load swings %2 about its rest angle (allowed: %3): settle it first"))
+          .arg(who, shown_number(v.value, QStringLiteral("°"), 3),
+               shown_number(v.limit, QStringLiteral("°"), 3));
+    case K::State:
+    case K::PlanShape:
+      break;
   }
-  if (field == QLatin1String("spacing_error_limit_m")) {
-    return QCoreApplication::translate(
-               "dualcrane::DriveNames",
-               "The start spacing differs from D by %1 (allowed: within %2)")
-        .arg(shown_number(v.value, QStringLiteral("m")),
-             shown_number(v.limit, QStringLiteral("m")));
-  }
-  if (v.drive < 0) {
-    return QCoreApplication::translate(
-               "dualcrane::DriveNames",
-               "The commanded spacing x2 − x1 = %1 at t = %2: the trolleys would collide")
-        .arg(shown_number(v.value, QStringLiteral("m")), at);
-  }
-  return QCoreApplication::translate(
-             "dualcrane::DriveNames",
-             "%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at "
-             "its end)")
+  return tr(QT_TRANSLATE_NOOP(
+                "dualcrane::DriveNames",
+                "%1: the plan cannot be run at t = %2 (no trajectory, not finite, or a hold or "
+                "duration out of range)"))
       .arg(who, at);
 }
 

@@ -45,6 +45,11 @@ namespace {
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "cannot reset: {0}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "{0} does not answer; the reset must be confirmed by both drives"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "{0} is operation enabled (another master may be moving it); nothing "
+                      "was written, reset once both drives are disabled"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "{0} is moving ({1}); nothing was written, reset once both stand still"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "plan refused: {0}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "plan refused: {0} (and {1} more)"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "cannot start: {0}"),

@@ -1585,6 +1585,14 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>{0} is operation enabled (another master may be moving it); nothing was written, reset once both drives are disabled</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} is moving ({1}); nothing was written, reset once both stand still</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>plan refused: {0}</source>
             <translation type="unfinished" />
         </message>

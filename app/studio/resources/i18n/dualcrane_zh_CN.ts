@@ -1632,6 +1632,14 @@
             <translation>{0} 无应答；复位必须由两台驱动器确认</translation>
         </message>
         <message>
+            <source>{0} is operation enabled (another master may be moving it); nothing was written, reset once both drives are disabled</source>
+            <translation>{0} 处于运行使能状态（可能正由另一主站驱动）；未写入任何指令，请在两台驱动器均禁用后再复位</translation>
+        </message>
+        <message>
+            <source>{0} is moving ({1}); nothing was written, reset once both stand still</source>
+            <translation>{0} 正在移动（{1}）；未写入任何指令，请在两台小车均静止后再复位</translation>
+        </message>
+        <message>
             <source>plan refused: {0}</source>
             <translation>计划被拒绝：{0}</translation>
         </message>

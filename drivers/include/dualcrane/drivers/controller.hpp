@@ -105,6 +105,9 @@ struct DriveSnapshot {
   // The rope angle from the vertical its swing sensor read last [deg]; none without a sensor
   // (or before its first reading).
   std::optional<double> theta_meas_deg;
+  // The lowest and highest of its readings (each a mean of a few cycles) over the last
+  // kSwingWindow_s [deg]: what check_live measures the swing the load has now from.
+  std::optional<std::array<double, 2>> theta_range_deg;
   // This crane's hook load its hook_load register read last [N]; none without one configured.
   std::optional<double> hook_load_n;
   // Where this trolley's setpoint comes to rest [m] while jogging or decelerating (the shaped
@@ -262,14 +265,20 @@ class DualDriveController {
   // Armed only: both back to ready to switch on (shutdown, no quick stop), confirmed by both
   // status words.
   std::future<CommandResult> disarm();
-  // Validates against limits without sending anything; also checks the start positions against
-  // the drives' actual positions when connected. Thread-safe, does not touch the drives.
-  std::vector<Violation> check_plan(const MotionPlan& plan) const;
+  // The one check every motion passes (motion_plan.hpp admit: the drives' limits, the
+  // predicted hook loads and slack rope), computed in the caller's thread (a simulation).
+  CheckedPlan admit(const MotionPlan& plan) const;
+  // A checked plan's violations plus what the drives say now (check_live: where the trolleys
+  // stand, the swing the load has) when connected; sends nothing. Thread-safe.
+  std::vector<Violation> check_plan(const CheckedPlan& plan) const;
+  std::vector<Violation> check_plan(const MotionPlan& plan) const;  // admit() first
   // Refuses (future ready at once, RunSummary::violations and stop_message filled, nothing
-  // written) unless the plan passes check_plan, the controller is armed and the run log opens.
-  // Otherwise the move begins on the next cycle and the future is ready when it has completed
-  // (the controller then stays Armed, holding the end positions) or was stopped (Stopped).
-  std::future<RunSummary> start(const MotionPlan& plan);
+  // written) unless the plan passes the controller's start verdict (the plan's own, check_live,
+  // the state), the controller is armed and the run log opens. Otherwise the move begins on
+  // the next cycle and the future is ready when it has completed (the controller then stays
+  // Armed, holding the end positions) or was stopped (Stopped).
+  std::future<RunSummary> start(CheckedPlan plan);
+  std::future<RunSummary> start(const MotionPlan& plan);  // admit() first, in this thread
   // Quick stop of both trolleys, whatever the state. Any stop of armed, arming or moving
   // drives latches (state Stopped until fault_reset()); estop() latches in every state, also
   // when nothing is connected (the latch then holds for the next connect). Both cancel a

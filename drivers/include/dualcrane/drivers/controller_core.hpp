@@ -113,9 +113,24 @@ class ControllerCore {
   void arm(double now, std::uint64_t ticket);
   void disarm(double now, std::uint64_t ticket);
   void fault_reset(double now, std::uint64_t ticket);
+  // Whether `plan` starts now, decided in one place for every way of moving the crane (move,
+  // go to, return, settle, calibration): the plan's own verdict (admit, computed by the
+  // caller), where the trolleys stand, the swing the load has now (start_swing_limit_deg; a
+  // settle move is exempt) and the controller's state. start() decides from it, and the shell
+  // asks it before it opens a run log. Cheap: no simulation.
+  struct StartVerdict {
+    std::vector<Violation> violations;  // the plan's, the start offset, the swing now
+    Text state;  // why the controller's state refuses it (not armed, latched, a run on); empty
+    bool ok() const { return violations.empty() && state.empty(); }
+  };
+  StartVerdict start_verdict(const CheckedPlan& plan) const;
   // The run's outcome arrives as output().run_done (at once when refused, with violations).
-  // `log_ok` = the shell opened the run log (or none is configured).
-  void start(double now, MotionPlan plan);
+  void start(double now, const CheckedPlan& plan);
+  // A jog run holding at rest (JogOptions::hold_s) ends now, its outcome out, so that a move
+  // can begin with a summary and a log of its own. Nothing happens otherwise.
+  void end_jog_hold(double now);
+  // Where the trolleys stand and the swing readings of the last kSwingWindow_s (check_live).
+  LiveState live_state() const;
   // OperatorStop during a move or a jog is the shaped stop (see the diagram above).
   void stop(double now, StopReason reason, const Text& why);
   // The operator's jog command (DualDriveController::jog); refused in words (and an event)
@@ -143,7 +158,7 @@ class ControllerCore {
   bool stop_latched() const { return latched_; }
   bool run_active() const { return run_active_; }  // a move or jog run whose outcome is due
   // Limits, plus the start against the drives' actual positions once both have answered.
-  std::vector<Violation> violations_for(const MotionPlan& plan) const;
+  std::vector<Violation> violations_for(const CheckedPlan& plan) const;
   // The current (or last) move's figures, as a run that ended now would report them.
   RunSummary summary(bool completed) const;
   // True while quick stops are queued or in flight (the shell waits for them before closing).
@@ -167,6 +182,10 @@ class ControllerCore {
     double cmd_x = 0, cmd_v = 0, hold_x = 0;
     double err = 0;
     std::optional<double> theta_meas_rad;  // the swing sensor's latest reading
+    // (t, theta averaged over the last few readings) [s, deg] over the last kSwingWindow_s
+    std::deque<std::pair<double, double>> swing_hist;
+    double swing_sum = 0;  // of the last kSwingAverage raw readings
+    std::deque<double> swing_raw;
     std::uint64_t setpoint_writes = 0;
     std::deque<double> recent_targets;  // the last targets we wrote (foreign-master check)
     double last_write_ok_t = -1;        // last acknowledged setpoint (watchdog warning)
@@ -216,6 +235,8 @@ class ControllerCore {
   void step_reset(double now);
   void log_row();
   void warn_late(double now, double lateness_s);
+  void record_swing(double now, int i, double theta_rad);
+  bool refuse_reset_while_moving(double now);
   bool enabled() const;  // Armed, Running, Jogging, Decelerating: the drives follow setpoints
   void begin_run(double now);
   void begin_jog(double now, const JogOptions& opt);

@@ -22,8 +22,8 @@ enum class StopReason;
 enum class ControllerState;
 
 // Every pattern, once: X(identifier, "English with {0}, {1}, ..."). A new sentence is added here
-// and used as texts::kIdentifier; the studio's list of translations (widgets/src/driver_texts_tr.cpp)
-// is checked against this table by test_driver_texts.
+// and used as texts::kIdentifier; the studio's list of translations
+// (widgets/src/driver_texts_tr.cpp) is checked against this table by test_driver_texts.
 // clang-format off
 #define DUALCRANE_DRIVER_TEXTS(X)                                                                \
   /* state changes and links */                                                                 \
@@ -64,6 +64,9 @@ enum class ControllerState;
   X(kResetRunning, "reset already running")                                                     \
   X(kCannotReset, "cannot reset: {0}")                                                          \
   X(kResetNeedsBoth, "{0} does not answer; the reset must be confirmed by both drives")        \
+  X(kResetWhileEnabled, "{0} is operation enabled (another master may be moving it); nothing "  \
+                        "was written, reset once both drives are disabled")                    \
+  X(kResetWhileMoving, "{0} is moving ({1}); nothing was written, reset once both stand still") \
   X(kPlanRefused, "plan refused: {0}")                                                          \
   X(kPlanRefusedMore, "plan refused: {0} (and {1} more)")                                       \
   X(kCannotStart, "cannot start: {0}")                                                          \

@@ -141,6 +141,9 @@ struct DrivesConfig {
   // A measured swing (rope angle minus its static equilibrium) beyond this stops both
   // (swing_limit); none: the swing is recorded, not supervised. 0 < X <= 45.
   std::optional<double> swing_limit_deg;
+  // With a swing sensor, no motion but a settle move starts while the load swings more than
+  // this about its rest angle (the largest over the last 10 s of readings). 0 < X <= 45.
+  double start_swing_limit_deg = 2.0;
   // A jog with no new jog command for this long (a lost input device, a released dead-man,
   // a hung GUI) comes to a shaped stop. 10..10000, and at least two cycles.
   double jog_heartbeat_ms = 500;
@@ -155,7 +158,7 @@ struct DrivesConfig {
 //
 // {
 //   "cycle_period_ms": 20, "missed_reply_cycles": 3, "spacing_error_limit_m": 0.05,
-//   "swing_limit_deg": 5, "jog_heartbeat_ms": 500,
+//   "swing_limit_deg": 5, "start_swing_limit_deg": 2, "jog_heartbeat_ms": 500,
 //   "drives": [
 //     { "name": "trolley1", "transport": "tcp", "host": "127.0.0.1", "port": 1502, "unit_id": 1,
 //       "limits": { "travel_min_m": -1, "travel_max_m": 20, "max_speed_m_s": 1,

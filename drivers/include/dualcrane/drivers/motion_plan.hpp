@@ -16,7 +16,14 @@
 // before a single setpoint is sent.
 namespace dualcrane::drivers {
 
+// Which way of moving the crane made a plan. Every one passes the same check (admit); the
+// purpose only decides what the operator is told and that a settle move, made to cancel a
+// swing, may start while the load swings (start_swing_limit_deg holds every other).
+enum class MotionPurpose { Move, GoTo, Return, Settle, Calibration };
+const char* to_string(MotionPurpose p);  // "move", "go_to", "return", "settle", "calibration"
+
 struct MotionPlan {
+  MotionPurpose purpose = MotionPurpose::Move;
   std::array<TrajectoryPtr, 2> displacement;  // shaped trajectories (may differ)
   std::array<double, 2> start_m{0.0, 0.0};    // where each trolley is when the move begins
   double nominal_spacing_m = 0;               // D of the tandem lift (informative, checked at t=0)
@@ -45,7 +52,27 @@ struct MotionPlan {
 MotionPlan make_tandem_plan(TrajectoryPtr shaped, double x1_start_m, double spacing_m,
                             std::optional<CraneParams> crane = {});
 
+// What a refusal is about, so that a console can say it in its own words and show it where it
+// belongs (field and message stay the precise, English record).
+enum class ViolationKind {
+  Travel,            // a commanded position outside a drive's travel
+  Speed,             // |v| over a drive's max_speed_m_s
+  Acceleration,      // |a| over a drive's max_acceleration_m_s2
+  StartOffset,       // a trolley stands away from where the plan starts
+  Spacing,           // the start spacing differs from D
+  Gap,               // the trolleys would collide
+  HookLoad,          // a crane's predicted hook load over rated load x derating
+  SlackRope,         // a rope's predicted hook load falls to zero or below
+  PlanShape,         // no trajectory, not finite, hold or duration out of range
+  NotAtRest,         // the plan does not end at standstill
+  PredictionFailed,  // the model cannot predict the plan's hook loads
+  Swinging,          // the load swings more now than start_swing_limit_deg allows
+  State,             // the controller cannot start now (not armed, latched, a run on)
+};
+const char* to_string(ViolationKind k);  // "travel", "speed", ..., "swinging", "state"
+
 struct Violation {
+  ViolationKind kind = ViolationKind::PlanShape;
   int drive = -1;       // 0 or 1; -1 for both / the pair
   std::string field;    // limit that is exceeded, as a drives-file path:
                         // "drives[0].limits.max_speed_m_s", "spacing_error_limit_m", "plan"
@@ -63,8 +90,10 @@ struct CheckOptions {
 // Checks the whole plan against each drive's travel, speed and acceleration limits, that the
 // plan is finite and has trajectories, that the commanded spacing at t = 0 matches D within
 // the spacing limit, and (when plan.crane is rated) each crane's predicted hook load against
-// rated load x tandem derating (field "crane.rated_loads.<i>", drive = the crane). Worst
-// violation per (drive, limit), empty when the plan is allowed.
+// rated load x tandem derating (field "crane.rated_loads.<i>", drive = the crane), and (whenever
+// plan.crane is set, rated or not) that no rope's predicted hook load falls to zero or below
+// (slack rope, field "crane.slack_rope.<i>"). Worst violation per (drive, limit), empty when
+// the plan is allowed.
 std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& plan,
                                   const CheckOptions& opt = {});
 
@@ -77,5 +106,47 @@ HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan);
 
 std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& plan,
                                    const std::array<double, 2>& actual_m);
+
+// What the drives say now, as far as a start depends on it.
+inline constexpr double kSwingWindow_s = 10.0;  // covers a swing period up to ropes of ~60 m
+struct LiveState {
+  std::array<double, 2> position_m{};
+  // Per rope, the lowest and highest of its swing readings (each a mean of a few cycles, so
+  // that sensor noise is not taken for swing) over the last kSwingWindow_s [deg]; none
+  // without a sensor or readings.
+  std::array<std::optional<std::array<double, 2>>, 2> theta_range_deg;
+};
+// Rope i's largest swing about its rest angle at the trolleys' spacing [deg], for `crane`;
+// none without readings or where the linkage cannot assemble.
+std::optional<double> swing_about_rest(const CraneParams& crane, const LiveState& live, int i);
+// What only the moment of the start can tell: check_start, and (unless the plan is a settle
+// move, or it has no crane) that neither rope swings more than cfg.start_swing_limit_deg about
+// its rest angle (kind Swinging, field "start_swing_limit_deg"): a plan's prediction starts
+// from a load at rest, and a swinging one can load a hook far beyond it.
+std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& plan,
+                                  const LiveState& live);
+// The swing part alone (a jog has no plan: its crane is the console's).
+std::optional<Violation> check_swing_now(const DrivesConfig& cfg, const CraneParams& crane,
+                                         const LiveState& live);
+
+// A plan with the verdict of check_plan, made once by admit() in the caller's thread (the
+// hook-load prediction is a simulation: never on the controller's cycle, never on a GUI
+// thread) and handed to the controller, which adds only what it alone knows at the start:
+// where the trolleys stand, the swing the load has now, and its own state. Only admit() makes
+// one, so a plan cannot reach the drives around the check.
+class CheckedPlan {
+ public:
+  const MotionPlan& plan() const { return plan_; }
+  const std::vector<Violation>& violations() const { return violations_; }
+  bool ok() const { return violations_.empty(); }
+
+ private:
+  friend CheckedPlan admit(const DrivesConfig& cfg, MotionPlan plan, const CheckOptions& opt);
+  CheckedPlan(MotionPlan p, std::vector<Violation> v)
+      : plan_(std::move(p)), violations_(std::move(v)) {}
+  MotionPlan plan_;
+  std::vector<Violation> violations_;
+};
+CheckedPlan admit(const DrivesConfig& cfg, MotionPlan plan, const CheckOptions& opt = {});
 
 }  // namespace dualcrane::drivers
