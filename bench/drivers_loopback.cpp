@@ -223,7 +223,8 @@ void BM_QuickStopReachesBoth(benchmark::State& state) {
       // Anywhere in a cycle, so the figure includes the wait for an exchange in flight.
       std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
       const double t_stop = sim_clock_now();
-      ctl.stop("bench");
+      // The E-STOP: stop() is the operator's shaped stop now (BM_ShapedStopToRest).
+      ctl.estop("bench");
       (void)wait(run);
       double reach = 0;
       for (auto& m : srv.models) {
@@ -250,8 +251,46 @@ BENCHMARK(BM_QuickStopReachesBoth)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The operator's Stop during a move: a shaped deceleration of both to rest, then the latching
+// quick stop. Time from stop() to the run's end (both at rest, confirmed) and the distance the
+// trolleys still travel meanwhile, per stop.
+void BM_ShapedStopToRest(benchmark::State& state) {
+  const int stops = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    Server srv(0);
+    DualDriveController ctl(tcp_config(srv.tcp->port()), ControllerOptions{});
+    std::vector<double> to_rest_ms, distance_m;
+    std::mt19937 rng(42);
+    std::uniform_int_distribution<int> delay_ms(600, 900);
+    for (int k = 0; k < stops; ++k) {
+      arm(ctl);
+      auto run = ctl.start(plan_from(srv));
+      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+      const auto t0 = std::chrono::steady_clock::now();
+      const double x0 = ctl.snapshot().drives[0].actual_position_m;
+      ctl.stop("bench");
+      (void)wait(run);
+      to_rest_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+              .count());
+      distance_m.push_back(std::fabs(ctl.snapshot().drives[0].actual_position_m - x0));
+      auto r = ctl.fault_reset();
+      (void)wait(r);
+    }
+    state.counters["stops"] = stops;
+    state.counters["to_rest_p50_ms"] = percentile(to_rest_ms, 0.5);
+    state.counters["to_rest_max_ms"] = percentile(to_rest_ms, 1.0);
+    state.counters["distance_p50_m"] = percentile(distance_m, 0.5);
+  }
+}
+BENCHMARK(BM_ShapedStopToRest)
+    ->Arg(5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // What one 115200 baud RTU line allows for two drives with the default map: per drive and cycle
-// one FC16 setpoint write (4 registers) and one FC03 feedback read (registers 1..10).
+// one FC16 setpoint write (4 registers) and one FC03 feedback read (registers 1..11).
 void BM_RtuBudget115200(benchmark::State& state) {
   const double turnaround_ms = static_cast<double>(state.range(0)) / 10.0;
   DrivesConfig c = default_sim_config();
@@ -273,7 +312,7 @@ void BM_RtuBudget115200(benchmark::State& state) {
   const double bytes = 2.0 * static_cast<double>(modbus::rtu_write_multiple_request_bytes(4) +
                                                  modbus::rtu_write_multiple_response_bytes() +
                                                  modbus::rtu_read_request_bytes() +
-                                                 modbus::rtu_read_response_bytes(10));
+                                                 modbus::rtu_read_response_bytes(11));
   state.counters["bytes_per_cycle"] = bytes;
   state.counters["char_time_us"] = static_cast<double>(modbus::char_time(f).count()) * 1e-3;
   state.counters["wire_ms"] = bytes * static_cast<double>(modbus::char_time(f).count()) * 1e-6;

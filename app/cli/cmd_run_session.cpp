@@ -318,6 +318,33 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// A load that already swings refuses every motion but a settle, and the swing is judged only
+// once the readings cover a swing period (docs/motion_gate.md): with a swing sensor, watch it
+// that long before arming. False when a stop request came meanwhile.
+bool watch_swing(drv::DualDriveController& ctl, const RunRequest& r, StopRequests& stops,
+                 const char* who) {
+  const bool sensor = r.drives.drives[0].sensor || r.drives.drives[1].sensor;
+  if (!sensor || r.make_swing_plan) return true;  // a settle measures the swing itself
+  const auto covered = [&](double need) {
+    const drv::LiveState live = drv::live_state(ctl.snapshot());
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (r.drives.drives[i].sensor && (!live.swing[i] || live.swing[i]->span_s < need))
+        return false;
+    }
+    return true;
+  };
+  const drv::LiveState live = drv::live_state(ctl.snapshot());
+  const double need =
+      r.options.crane ? drv::swing_watch_s(*r.options.crane, live) : drv::kSwingWindow_s;
+  if (covered(need)) return true;
+  std::fprintf(stderr, "dualcrane %s: watching the swing for %.1f s (one swing period)\n", who,
+               need);
+  const auto until =
+      Clock::now() + std::chrono::milliseconds(static_cast<long long>(need * 1e3)) + 2s;
+  stops.wait([&] { return covered(need); }, until);
+  return !stops.signal();
+}
+
 }  // namespace
 
 void print_swing_and_log(const drv::RunSummary& s) {
@@ -450,6 +477,10 @@ RunOutcome perform_run(const RunRequest& r) {
   if (stops.signal()) {
     settle();
     return interrupted("before arming; the drives were not enabled");
+  }
+  if (!watch_swing(ctl, r, stops, who)) {
+    settle();
+    return interrupted("while watching the swing; the drives were not enabled");
   }
   if (r.make_swing_plan && r.observe_s > 0) {
     std::fprintf(stderr, "dualcrane %s: measuring the swing for %.1f s\n", who, r.observe_s);

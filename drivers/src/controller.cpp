@@ -508,6 +508,15 @@ std::future<CommandResult> DualDriveController::fault_reset() {
   return post_command(impl_, [](Impl& m, std::uint64_t t) { m.core.fault_reset(m.now(), t); });
 }
 
+LiveState live_state(const Snapshot& s) {
+  LiveState live;
+  for (std::size_t i = 0; i < 2; ++i) {
+    live.position_m[i] = s.drives[i].actual_position_m;
+    live.swing[i] = s.drives[i].swing;
+  }
+  return live;
+}
+
 CheckedPlan DualDriveController::admit(const MotionPlan& plan) const {
   return drivers::admit(impl_->cfg, plan);
 }
@@ -519,12 +528,7 @@ std::vector<Violation> DualDriveController::check_plan(const CheckedPlan& plan) 
                      s.drives[1].state != cia402::State::Unknown && s.drives[0].link_up &&
                      s.drives[1].link_up;
   if (known) {
-    LiveState live;
-    for (std::size_t i = 0; i < 2; ++i) {
-      live.position_m[i] = s.drives[i].actual_position_m;
-      live.theta_range_deg[i] = s.drives[i].theta_range_deg;
-    }
-    for (auto& x : check_live(impl_->cfg, plan.plan(), live)) v.push_back(x);
+    for (auto& x : check_live(impl_->cfg, plan.plan(), live_state(s))) v.push_back(x);
   }
   return v;
 }

@@ -3,8 +3,10 @@
 #include "dualcrane/drivers/controller_core.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "dualcrane/linkage.hpp"
 #include "dualcrane/messages.hpp"
@@ -55,7 +57,17 @@ bool disabled_state(State s) {
 
 }  // namespace
 
-ControllerCore::ControllerCore(DrivesConfig cfg) : cfg_(std::move(cfg)) {
+namespace {
+// 1..15 counts, different for every controller of a process and, by the random start, most
+// likely for controllers of different processes (the arm's claim, claim_refused()).
+int next_claim_counts() {
+  static std::atomic<unsigned> n{std::random_device{}()};
+  return 1 + static_cast<int>(n.fetch_add(1) % 15u);
+}
+}  // namespace
+
+ControllerCore::ControllerCore(DrivesConfig cfg)
+    : cfg_(std::move(cfg)), claim_counts_(next_claim_counts()) {
   for (int i = 0; i < 2; ++i) {
     auto& dc = cfg_.drives[static_cast<std::size_t>(i)];
     // Resolve "auto" once so every transport applies the same deadline.
@@ -238,7 +250,7 @@ Snapshot ControllerCore::snapshot() const {
     o.missed_replies = r.missed;
     o.setpoint_writes = r.setpoint_writes;
     if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
-    o.theta_range_deg = live.theta_range_deg[i];
+    o.swing = live.swing[i];
     if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
     if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
       o.predicted_rest_m = rest_x_[i];
@@ -311,12 +323,12 @@ LiveState ControllerCore::live_state() const {
     s.position_m[i] = d_[i].fb.position_m;
     const auto& h = d_[i].swing_hist;
     if (h.empty()) continue;
-    std::array<double, 2> range{h.front().second, h.front().second};
+    SwingWindow w{h.front().second, h.front().second, h.back().first - h.front().first};
     for (const auto& [t, th] : h) {
-      range[0] = std::min(range[0], th);
-      range[1] = std::max(range[1], th);
+      w.min_deg = std::min(w.min_deg, th);
+      w.max_deg = std::max(w.max_deg, th);
     }
-    s.theta_range_deg[i] = range;
+    s.swing[i] = w;
   }
   return s;
 }
@@ -1069,10 +1081,17 @@ void ControllerCore::step_arming(double now) {
       auto& q = request(i, RequestKind::WriteCommTimeout);
       q.timeout_s = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
       ++r.writes_pending;
-      setpoint(i, r.fb.position_m, 0.0);
+      const double count = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
+      setpoint(i, r.fb.position_m + static_cast<double>(claim_counts_) * count, 0.0);
       r.last_step_seq = r.seq;
     }
+    claim_checked_ = false;
     return;
+  }
+  if (!claim_checked_) {
+    if (!fresh(0) || !fresh(1)) return;
+    if (claim_refused(now)) return;
+    claim_checked_ = true;
   }
   for (int i = 0; i < 2; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
@@ -1412,6 +1431,54 @@ void ControllerCore::latch_from_drives(double now) {
   }
 }
 
+// The target drive i holds, read back, when it is none of the last targets this controller
+// wrote: how far it is from the nearest of them. Compared in the register's own counts, as the
+// drive holds it: a metre tolerance would be finer than a coarse register's count (1 mm per
+// count) and coarser than a fine one's.
+std::optional<double> ControllerCore::foreign_target(int i) const {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  if (!r.fb.target_position_m || r.recent_targets.empty()) return std::nullopt;
+  const double held = *r.fb.target_position_m;
+  const double scale = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
+  double nearest = 1e300;
+  for (double x : r.recent_targets) {
+    if (std::llround(x / scale) == std::llround(held / scale)) return std::nullopt;
+    nearest = std::min(nearest, std::fabs(held - x));
+  }
+  return nearest;
+}
+
+// Two masters arming at once must not both enable: before its first control word, each writes
+// a target of its own (where the trolley stands, plus a few counts that differ between
+// controllers; the drive does not follow a target while disabled) and reads it back. A master
+// that reads back another's target has written no control word yet and refuses to arm.
+bool ControllerCore::claim_refused(double now) {
+  for (int i = 0; i < 2; ++i) {
+    const auto nearest = foreign_target(i);
+    if (!nearest) continue;
+    phase_ = Phase::None;
+    set_state(now, ControllerState::Connected);
+    const Text why(
+        texts::kClaimedByOther,
+        {who(i), number_text(*d_[static_cast<std::size_t>(i)].fb.target_position_m) + " m"});
+    emit(now, EventKind::Warning, i, Text(texts::kNotReadyToArm, {why}));
+    if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
+    return true;
+  }
+  return false;
+}
+
+// The watchdog register as read back, in its own counts, against what arming wrote: the drive's
+// only protection should this process die must not be switched off or stretched by anyone else.
+bool ControllerCore::watchdog_changed(int i) const {
+  const auto& dc = cfg_.drives[static_cast<std::size_t>(i)];
+  const auto& fb = d_[static_cast<std::size_t>(i)].fb;
+  if (!fb.comm_timeout_s || !dc.registers.comm_timeout) return false;
+  const double scale = dc.registers.comm_timeout->scale;
+  return std::llround(*fb.comm_timeout_s / scale) !=
+         std::llround(dc.comm_loss_timeout_ms * 1e-3 / scale);
+}
+
 void ControllerCore::supervise(double now, int i) {
   auto& r = d_[static_cast<std::size_t>(i)];
   const auto& fb = r.fb;
@@ -1441,23 +1508,18 @@ void ControllerCore::supervise(double now, int i) {
   }
   if (fb.state != State::OperationEnabled) r.foreign_warned = false;
   if (!active) return;
-  if (fb.target_position_m && !r.recent_targets.empty()) {
-    // In the register's own counts, as the drive holds the target: a metre tolerance would be
-    // finer than a coarse register's count (1 mm per count) and coarser than a fine one's.
-    const double scale = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
-    const auto counts = [&](double x) { return std::llround(x / scale); };
-    double nearest = 1e300;
-    bool ours = false;
-    for (double x : r.recent_targets) {
-      nearest = std::min(nearest, std::fabs(*fb.target_position_m - x));
-      ours = ours || counts(x) == counts(*fb.target_position_m);
-    }
-    if (!ours) {
-      return trigger_stop(now, StopReason::ForeignMaster,
-                          Text(texts::kForeignTarget,
-                               {who(i), number_text(*fb.target_position_m) + " m", mm(nearest)}),
-                          i);
-    }
+  if (const auto nearest = foreign_target(i)) {
+    return trigger_stop(now, StopReason::ForeignMaster,
+                        Text(texts::kForeignTarget,
+                             {who(i), number_text(*fb.target_position_m) + " m", mm(*nearest)}),
+                        i);
+  }
+  if (watchdog_changed(i)) {
+    const double wrote = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms;
+    return trigger_stop(
+        now, StopReason::ForeignMaster,
+        Text(texts::kForeignWatchdog, {who(i), ms(*fb.comm_timeout_s), number_text(wrote) + " ms"}),
+        i);
   }
   const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
   if (state_ != ControllerState::Armed) max_track_ = std::max(max_track_, std::fabs(r.err));

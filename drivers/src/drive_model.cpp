@@ -218,6 +218,7 @@ DriveModel::Status DriveModel::status(double t) {
   s.position_m = x_;
   s.velocity_m_s = v_;
   s.target_position_m = target_x_;
+  s.comm_timeout_s = comm_timeout_s_;
   s.target_velocity_m_s = target_v_;
   return s;
 }

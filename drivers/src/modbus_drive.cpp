@@ -102,6 +102,9 @@ class ModbusDrive final : public TrolleyDrive {
           (m.target_position.width != 32 || regs->count(m.target_position.address + 1u))) {
         fb.target_position_m = value(m.target_position);
       }
+      if (m.comm_timeout && regs->count(m.comm_timeout->address)) {
+        fb.comm_timeout_s = value(*m.comm_timeout);
+      }
       if (sensor_ && sensor_in_block_) {
         fb.swing_rad = value(*sensor_);
       } else if (sensor_) {

@@ -397,15 +397,10 @@ std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& pl
   return out;
 }
 
-std::optional<double> swing_about_rest(const CraneParams& crane, const LiveState& live, int i) {
-  const auto& range = live.theta_range_deg[static_cast<std::size_t>(i)];
-  if (!range) return std::nullopt;
-  CraneParams p = crane;
-  p.trolley_spacing = live.position_m[1] - live.position_m[0];
-  const Angles eq = Linkage::equilibrium(p);
-  const double rest = (i == 0 ? eq.theta1 : eq.theta2) * 180.0 / 3.14159265358979323846;
-  if (!std::isfinite(rest)) return std::nullopt;
-  return std::max(std::fabs((*range)[0] - rest), std::fabs((*range)[1] - rest));
+std::optional<double> swing_amplitude(const LiveState& live, int i) {
+  const auto& w = live.swing[static_cast<std::size_t>(i)];
+  if (!w) return std::nullopt;
+  return 0.5 * (w->max_deg - w->min_deg);
 }
 
 std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& plan,
@@ -416,20 +411,41 @@ std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& pla
   return out;
 }
 
+double swing_watch_s(const CraneParams& crane, const LiveState& live) {
+  CraneParams p = crane;
+  p.trolley_spacing = live.position_m[1] - live.position_m[0];
+  try {
+    return std::min(kSwingWindow_s, compute_periods(p).linearized_s);
+  } catch (const std::exception&) {
+    return kSwingWindow_s;  // no assembly here: the plan's own check says so
+  }
+}
+
 std::optional<Violation> check_swing_now(const DrivesConfig& cfg, const CraneParams& crane,
                                          const LiveState& live) {
   const double limit = cfg.start_swing_limit_deg;
   for (int i = 0; i < 2; ++i) {
-    const auto amp = swing_about_rest(crane, live, i);
-    if (!amp || *amp <= limit) continue;
+    const auto& w = live.swing[static_cast<std::size_t>(i)];
+    if (!w) continue;
     Violation v;
     v.kind = ViolationKind::Swinging;
     v.drive = i;
     v.field = "start_swing_limit_deg";
-    v.value = *amp;
     v.limit = limit;
-    v.message = drive_label(cfg, i) + ": the load swings " + fixed(*amp, 2) +
-                " deg about its rest angle (the last " + number_text(kSwingWindow_s) +
+    const double need = swing_watch_s(crane, live);
+    if (w->span_s < 0.95 * need) {
+      // Too short a look: a load at the end of its swing looks still.
+      v.value = NAN;
+      v.message = drive_label(cfg, i) + ": the swing has been measured for " + fixed(w->span_s, 2) +
+                  " s, one swing period takes " + fixed(need, 2) +
+                  " s: wait until it has been watched that long";
+      return v;
+    }
+    const double amp = *swing_amplitude(live, i);
+    if (amp <= limit) continue;
+    v.value = amp;
+    v.message = drive_label(cfg, i) + ": the load swings " + fixed(amp, 2) +
+                " deg (half its peak-to-peak over the last " + fixed(w->span_s, 1) +
                 " s; allowed: start_swing_limit_deg = " + number_text(limit) +
                 " deg): settle it first (Settle, run --settle)";
     return v;

@@ -141,7 +141,11 @@ bool RegisterMap::maps(unsigned address) const {
 }
 
 std::vector<RegisterBlock> RegisterMap::feedback_blocks() const {
-  auto blocks = cover_blocks({status_word, fault_code, actual_position, actual_velocity});
+  // The watchdog register too, so that its value is supervised every cycle (with the default
+  // map one more register in the same read: 1..11).
+  std::vector<RegisterField> read{status_word, fault_code, actual_position, actual_velocity};
+  if (comm_timeout) read.push_back(*comm_timeout);
+  auto blocks = cover_blocks(read);
   std::vector<RegisterBlock> out;
   for (const auto& b : blocks) {
     if (!out.empty()) {

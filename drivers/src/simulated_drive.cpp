@@ -133,6 +133,7 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
       fb.position_m = s.position_m;
       fb.velocity_m_s = s.velocity_m_s;
       fb.target_position_m = s.target_position_m;
+      fb.comm_timeout_s = s.comm_timeout_s;
       if (sensor) {
         // Through the model's registers, as a Modbus master would read them.
         std::vector<std::uint16_t> regs;

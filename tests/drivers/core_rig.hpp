@@ -84,9 +84,12 @@ class CoreRig {
     auto r = result(ticket);
     return r ? *r : CommandResult{false, "no outcome within the simulated limit", {}};
   }
+  // With swing sensors, a swing period of readings first (at most kSwingWindow_s): a plan's
+  // start is judged on them (check_live).
   void connect_and_arm() {
     const auto c = wait(connect());
     ASSERT_TRUE(c.ok) << c.message;
+    if (cfg.drives[0].sensor || cfg.drives[1].sensor) run_for(kSwingWindow_s);
     const auto a = wait(arm());
     ASSERT_TRUE(a.ok) << a.message;
   }
@@ -240,6 +243,7 @@ class CoreRig {
                         s.position_m,
                         s.velocity_m_s,
                         s.target_position_m,
+                        s.comm_timeout_s,
                         {},
                         {}};
           if (cfg.drives[i].sensor) {

@@ -133,17 +133,12 @@ TEST(MotionGate, AMoveIsRefusedWhileTheLoadSwingsAndTheSwingIsMeasuredFromRest) 
   SwingingRig s;
   CoreRig& rig = s.rig;
   const Snapshot snap = rig.snapshot();
-  ASSERT_TRUE(snap.drives[0].theta_range_deg);
-  LiveState live;
-  for (std::size_t i = 0; i < 2; ++i) {
-    live.position_m[i] = snap.drives[i].actual_position_m;
-    live.theta_range_deg[i] = snap.drives[i].theta_range_deg;
-  }
-  const auto amp = swing_about_rest(CraneParams{}, live, 0);
+  ASSERT_TRUE(snap.drives[0].swing);
+  const LiveState live = live_state(snap);
+  const auto amp = swing_amplitude(live, 0);
   ASSERT_TRUE(amp);
-  // Quick stop at 3 m/s^2 from 1 m/s: a swing of the order of a/g rad (degrees), measured
-  // about the rest angle (11.5 deg at 6 m), not about zero.
-  std::printf("[ gate ] swing after the E-STOP %.2f deg about rest\n", *amp);
+  // Quick stop at 3 m/s^2 from 1 m/s: a swing of the order of a/g rad (degrees).
+  std::printf("[ gate ] swing after the E-STOP %.2f deg\n", *amp);
   EXPECT_GT(*amp, 2.0);
   EXPECT_LT(*amp, 20.0);
   const auto r = rig.run(rig.tandem(0.5, 0.5, 0.5));
@@ -236,6 +231,56 @@ TEST(MotionGate, ACoarseTargetRegisterIsNotTakenForAForeignMaster) {
   ASSERT_TRUE(f);
   EXPECT_FALSE(f->completed);
   EXPECT_EQ(f->stop_reason, StopReason::ForeignMaster) << f->stop_message;
+}
+
+// The watchdog register is the pair's only protection should this process die: another master
+// switching it off (or stretching it) during a run stops both, naming the drive.
+TEST(MotionGate, AWatchdogChangedByAnotherMasterStopsBoth) {
+  CoreRig rig(roomy_config());
+  rig.connect_and_arm();
+  rig.start(rig.tandem(2.0, 0.5, 0.5));
+  rig.run_for(1.0);
+  ASSERT_EQ(rig.snapshot().state, ControllerState::Running);
+  rig.models[1]->write_comm_timeout(rig.now, 0.0);
+  rig.run_until([&] { return !rig.runs.empty(); }, 10);
+  ASSERT_FALSE(rig.runs.empty());
+  const RunSummary& s = rig.runs.back();
+  EXPECT_FALSE(s.completed);
+  EXPECT_EQ(s.stop_reason, StopReason::ForeignMaster) << s.stop_message;
+  EXPECT_NE(s.stop_message.find("trolley2"), std::string::npos) << s.stop_message;
+  EXPECT_NE(s.stop_message.find("communication-loss timeout"), std::string::npos);
+  EXPECT_GT(rig.count(RequestKind::WriteControl, 0, cia402::kQuickStop), 0u);
+  EXPECT_GT(rig.count(RequestKind::WriteControl, 1, cia402::kQuickStop), 0u);
+}
+
+// Two masters arming the same pair at the same moment: each claims the drives with a target of
+// its own before its first control word; the one that reads back the other's claim refuses,
+// having enabled nothing. Exactly one arms.
+TEST(MotionGate, OfTwoMastersArmingAtOnceOnlyOneEnables) {
+  CoreRig a(roomy_config());
+  CoreRig b(roomy_config());
+  b.models = a.models;
+  ASSERT_TRUE(a.wait(a.connect()).ok);
+  b.now = a.now;
+  ASSERT_TRUE(b.wait(b.connect()).ok);
+  a.now = b.now;
+  const auto ta = a.arm();
+  const auto tb = b.arm();  // in the same instant
+  for (int k = 0; k < 200 && !(a.result(ta) && b.result(tb)); ++k) {
+    a.run_for(0.005);
+    b.now = a.now;
+    b.run_for(0.0);
+    b.run_for(0.005);
+    a.now = b.now;
+  }
+  ASSERT_TRUE(a.result(ta) && b.result(tb));
+  EXPECT_NE(a.result(ta)->ok, b.result(tb)->ok)
+      << a.result(ta)->message << " / " << b.result(tb)->message;
+  const bool a_won = a.result(ta)->ok;
+  CoreRig& refused = a_won ? b : a;
+  const std::string why = a_won ? b.result(tb)->message : a.result(ta)->message;
+  EXPECT_NE(why.find("another master"), std::string::npos) << why;
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(refused.count(RequestKind::WriteControl, i), 0u);
 }
 
 }  // namespace

@@ -79,11 +79,12 @@ TEST(RegisterMap, CoverBlocksMergesOnlyTouchingFields) {
   EXPECT_EQ(b[0].count, 1);
   EXPECT_EQ(b[1].address, 6);
   EXPECT_EQ(b[1].count, 5);
-  // The cyclic read bridges 2-5 because they are mapped: one request for 1..10.
+  // The cyclic read bridges 2-5 because they are mapped, and takes the watchdog register (11)
+  // along: one request for 1..11.
   const auto f = m.feedback_blocks();
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].address, 1);
-  EXPECT_EQ(f[0].count, 10);
+  EXPECT_EQ(f[0].count, 11);
   RegisterMap sparse;
   sparse.target_position.address = 20;
   sparse.target_velocity.address = 22;

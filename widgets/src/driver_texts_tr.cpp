@@ -122,6 +122,12 @@ namespace {
                       "{0} holds target {1}, which this controller did not write (nearest of ours "
                       "{2} away): another master is writing to it"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "{0} holds target {1}, not the one this controller wrote to claim it: "
+                      "another master is arming it or holds it; nothing was enabled"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "{0}: its communication-loss timeout reads {1}, this controller wrote {2}: "
+                      "another master changed it"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "{0}: tracking error {1} (actual {2}, commanded {3}) exceeds "
                       "drives[{4}].limits.tracking_error_limit_m = {5}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",

@@ -1349,7 +1349,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at its end)</source>
+            <source>%1: the plan cannot be run at t = %2 (no trajectory, not finite, or a hold or duration out of range)</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1380,6 +1380,30 @@
         <message>
             <source>COMPLETED</source>
             <comment>event log tag</comment>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Crane %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: predicted hook load %2 at t = %3 exceeds its limit %4 (rated load × derating)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: predicted slack rope, the hook load falls to %2 at t = %3 (a gentler move or a shaper keeps it taut)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: the plan does not end at standstill (%2 at its end)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The model cannot predict this plan&apos;s hook loads, so it does not run</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: the load swings %2 about its rest angle (allowed: %3): settle it first</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1778,6 +1802,14 @@
         </message>
         <message>
             <source>{0} holds target {1}, which this controller did not write (nearest of ours {2} away): another master is writing to it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0} holds target {1}, not the one this controller wrote to claim it: another master is arming it or holds it; nothing was enabled</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: its communication-loss timeout reads {1}, this controller wrote {2}: another master changed it</source>
             <translation type="unfinished" />
         </message>
         <message>

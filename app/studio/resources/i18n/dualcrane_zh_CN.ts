@@ -1396,8 +1396,8 @@
             <translation>t = %2 时指令间距 x2 − x1 = %1：两台小车会相撞</translation>
         </message>
         <message>
-            <source>%1: the plan cannot be run at t = %2 (no trajectory, not finite, or not at rest at its end)</source>
-            <translation>%1：计划在 t = %2 无法执行（没有轨迹、数值无穷，或结束时未静止）</translation>
+            <source>%1: the plan cannot be run at t = %2 (no trajectory, not finite, or a hold or duration out of range)</source>
+            <translation>%1：计划在 t = %2 无法执行（没有轨迹、数值无穷，或保持时间、时长超出范围）</translation>
         </message>
         <message>
             <source>INFO</source>
@@ -1428,6 +1428,30 @@
             <source>COMPLETED</source>
             <comment>event log tag</comment>
             <translation>完成</translation>
+        </message>
+        <message>
+            <source>Crane %1</source>
+            <translation>起重机 %1</translation>
+        </message>
+        <message>
+            <source>%1: predicted hook load %2 at t = %3 exceeds its limit %4 (rated load × derating)</source>
+            <translation>%1：预测吊钩载荷 %2（t = %3）超过其限值 %4（额定载荷 × 折减系数）</translation>
+        </message>
+        <message>
+            <source>%1: predicted slack rope, the hook load falls to %2 at t = %3 (a gentler move or a shaper keeps it taut)</source>
+            <translation>%1：预测钢丝绳松弛，吊钩载荷在 t = %3 降至 %2（更平缓的运动或整形器可使绳索保持张紧）</translation>
+        </message>
+        <message>
+            <source>%1: the plan does not end at standstill (%2 at its end)</source>
+            <translation>%1：计划结束时未静止（结束时 %2）</translation>
+        </message>
+        <message>
+            <source>The model cannot predict this plan&apos;s hook loads, so it does not run</source>
+            <translation>模型无法预测该计划的吊钩载荷，因此不执行</translation>
+        </message>
+        <message>
+            <source>%1: the load swings %2 about its rest angle (allowed: %3): settle it first</source>
+            <translation>%1：负载绕其静止角摆动 %2（允许：%3）：请先消摆</translation>
         </message>
     </context>
     <context>
@@ -1826,6 +1850,14 @@
         <message>
             <source>{0} holds target {1}, which this controller did not write (nearest of ours {2} away): another master is writing to it</source>
             <translation>{0} 的目标位置为 {1}，并非本控制器写入（与本控制器最近的目标相差 {2}）：另一主站正在写入</translation>
+        </message>
+        <message>
+            <source>{0} holds target {1}, not the one this controller wrote to claim it: another master is arming it or holds it; nothing was enabled</source>
+            <translation>{0} 的目标值为 {1}，并非本控制器为占用它而写入的值：另一主站正在使能或占用它；未使能任何驱动器</translation>
+        </message>
+        <message>
+            <source>{0}: its communication-loss timeout reads {1}, this controller wrote {2}: another master changed it</source>
+            <translation>{0}：其通信丢失超时读数为 {1}，本控制器写入的是 {2}：另一主站修改了它</translation>
         </message>
         <message>
             <source>{0}: tracking error {1} (actual {2}, commanded {3}) exceeds drives[{4}].limits.tracking_error_limit_m = {5}</source>

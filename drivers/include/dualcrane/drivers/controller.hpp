@@ -105,9 +105,8 @@ struct DriveSnapshot {
   // The rope angle from the vertical its swing sensor read last [deg]; none without a sensor
   // (or before its first reading).
   std::optional<double> theta_meas_deg;
-  // The lowest and highest of its readings (each a mean of a few cycles) over the last
-  // kSwingWindow_s [deg]: what check_live measures the swing the load has now from.
-  std::optional<std::array<double, 2>> theta_range_deg;
+  // Its readings over the last kSwingWindow_s: what check_live measures the swing from.
+  std::optional<SwingWindow> swing;
   // This crane's hook load its hook_load register read last [N]; none without one configured.
   std::optional<double> hook_load_n;
   // Where this trolley's setpoint comes to rest [m] while jogging or decelerating (the shaped
@@ -144,6 +143,8 @@ struct Snapshot {
   double cycle_lateness_ms = 0;      // how late the latest cycle woke up against its schedule
   std::uint64_t total_cycles = 0;    // since connect, idle polling included
 };
+// What a snapshot says of the positions and the swing (check_live's input).
+LiveState live_state(const Snapshot& s);
 
 enum class EventKind { Info, Warning, Fault, Stop, StateChange, MoveCompleted };
 struct Event {

@@ -221,6 +221,9 @@ class ControllerCore {
   void on_read(double now, int i, const DriveFeedback& fb);
   void on_failure(double now, int i, RequestKind kind, const DriveResult& r);
   void supervise(double now, int i);
+  bool watchdog_changed(int i) const;
+  std::optional<double> foreign_target(int i) const;
+  bool claim_refused(double now);
   void check_swing(double now, int i);
   void check_hook_load(double now, int i);
   void after_both_read(double now);
@@ -260,7 +263,9 @@ class ControllerCore {
 
   std::uint64_t connect_ticket_ = 0, arm_ticket_ = 0, disarm_ticket_ = 0, reset_ticket_ = 0;
   int connect_remaining_ = 0;
-  bool arm_checked_ = false;  // the drives' states were checked and the first writes sent
+  bool arm_checked_ = false;    // the drives' states were checked and the first writes sent
+  bool claim_checked_ = false;  // both drives read back the arm's claim (claim_refused)
+  int claim_counts_ = 1;        // this controller's claim offset [target register counts]
   std::string connect_errors_;
 
   // The latch: set by every stop of armed or moving drives, by an E-STOP in any state and by

@@ -118,6 +118,10 @@ enum class ControllerState;
   X(kLeftOperation, "{0} left operation enabled on its own: status {1}")                        \
   X(kForeignTarget, "{0} holds target {1}, which this controller did not write (nearest of "    \
                     "ours {2} away): another master is writing to it")                         \
+  X(kClaimedByOther, "{0} holds target {1}, not the one this controller wrote to claim it: "   \
+                     "another master is arming it or holds it; nothing was enabled")           \
+  X(kForeignWatchdog, "{0}: its communication-loss timeout reads {1}, this controller wrote {2}: " \
+                      "another master changed it")                                             \
   X(kTrackingError, "{0}: tracking error {1} (actual {2}, commanded {3}) exceeds "              \
                     "drives[{4}].limits.tracking_error_limit_m = {5}")                          \
   X(kSwingLimit, "{0}: swing {1} (rope at {2}, at rest {3} for x2 - x1 = {4}) exceeds "         \

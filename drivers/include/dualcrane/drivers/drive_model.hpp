@@ -91,6 +91,7 @@ class DriveModel {
     std::uint16_t fault_code = 0;
     double position_m = 0, velocity_m_s = 0;
     double target_position_m = 0, target_velocity_m_s = 0;
+    double comm_timeout_s = 0;  // the communication-loss watchdog as written (0 = off)
   };
   Status status(double t);
 

@@ -109,26 +109,35 @@ std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& pl
 
 // What the drives say now, as far as a start depends on it.
 inline constexpr double kSwingWindow_s = 10.0;  // covers a swing period up to ropes of ~60 m
+// One rope's swing readings over the last kSwingWindow_s: the lowest and highest of them (each
+// a mean of a few cycles, so that sensor noise is not taken for swing) [deg], and how long
+// they cover [s].
+struct SwingWindow {
+  double min_deg = 0, max_deg = 0, span_s = 0;
+};
 struct LiveState {
   std::array<double, 2> position_m{};
-  // Per rope, the lowest and highest of its swing readings (each a mean of a few cycles, so
-  // that sensor noise is not taken for swing) over the last kSwingWindow_s [deg]; none
-  // without a sensor or readings.
-  std::array<std::optional<std::array<double, 2>>, 2> theta_range_deg;
+  std::array<std::optional<SwingWindow>, 2> swing;  // none without a sensor or readings
 };
-// Rope i's largest swing about its rest angle at the trolleys' spacing [deg], for `crane`;
-// none without readings or where the linkage cannot assemble.
-std::optional<double> swing_about_rest(const CraneParams& crane, const LiveState& live, int i);
+// Rope i's swing [deg]: half the peak-to-peak of its readings over the window. A sensor's bias
+// or a model's error in the rest angle shifts both extremes and does not count as swing.
+std::optional<double> swing_amplitude(const LiveState& live, int i);
+// How long the readings must cover before they tell whether the load swings: one swing period
+// of `crane` at the trolleys' spacing, kSwingWindow_s at most.
+double swing_watch_s(const CraneParams& crane, const LiveState& live);
 // What only the moment of the start can tell: check_start, and (unless the plan is a settle
-// move, or it has no crane) that neither rope swings more than cfg.start_swing_limit_deg about
-// its rest angle (kind Swinging, field "start_swing_limit_deg"): a plan's prediction starts
-// from a load at rest, and a swinging one can load a hook far beyond it.
+// move, or it has no crane) that neither rope swings more than cfg.start_swing_limit_deg (kind
+// Swinging, field "start_swing_limit_deg"), judged only once its readings cover a swing
+// period: a plan's prediction starts from a load at rest, and a swinging one can load a hook
+// far beyond it.
 std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& plan,
                                   const LiveState& live);
 // The swing part alone (a jog has no plan: its crane is the console's).
 std::optional<Violation> check_swing_now(const DrivesConfig& cfg, const CraneParams& crane,
                                          const LiveState& live);
 
+// The gate every motion passes, in two halves (docs/motion_gate.md): this one, and the
+// controller's start verdict (ControllerCore::start_verdict, check_live above).
 // A plan with the verdict of check_plan, made once by admit() in the caller's thread (the
 // hook-load prediction is a simulation: never on the controller's cycle, never on a GUI
 // thread) and handed to the controller, which adds only what it alone knows at the start:

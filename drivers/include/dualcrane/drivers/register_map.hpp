@@ -65,8 +65,8 @@ struct RegisterMap {
   // Whether some mapped field covers `address` (a read may bridge a gap of such registers).
   bool maps(unsigned address) const;
   // Blocks the controller reads every cycle: status word, fault code, actual position and
-  // velocity, with gaps bridged only where every register in between is mapped (default map:
-  // one read of registers 1..10).
+  // velocity and the communication-loss timeout, with gaps bridged only where every register in
+  // between is mapped (default map: one read of registers 1..11).
   std::vector<RegisterBlock> feedback_blocks() const;
   // Empty when consistent; else messages naming the fields that overlap, have a bad width
   // or a zero/non-finite scale.

@@ -45,6 +45,10 @@ struct DriveFeedback {
   // The target position the drive holds, read back when the register map puts it in the
   // feedback read (the default map does): a target we did not write means another master.
   std::optional<double> target_position_m;
+  // The communication-loss watchdog the drive holds [s], read back likewise (default map:
+  // register 11, read with the feedback): one that changes while we run was changed by
+  // someone else, and would leave the trolleys without a watchdog should this process die.
+  std::optional<double> comm_timeout_s;
   // The rope's angle from the vertical [rad], when the drive has a swing sensor configured.
   std::optional<double> swing_rad;
   // This crane's hook load [N], when the drive has a hook_load register configured.

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Black-box, the motion gate end to end (docs/motion_gate.md): the CLI's dry run and runs meet
+// the same slack-rope check as the studio's Start, and a second console or client cannot harm
+// a pair that moves under `dualcrane run` against dualcrane-drivesim.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <thread>
+
+#include "modbus_probe.hpp"
+#include "process.hpp"
+
+using dualcrane::drivers::test::Background;
+using dualcrane::drivers::test::Child;
+using dualcrane::drivers::test::ModbusProbe;
+using dualcrane::drivers::test::run_process;
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::string kCli = DUALCRANE_CLI;
+const std::string kSim = DUALCRANE_DRIVESIM;
+const std::string kPresets = DUALCRANE_PRESETS_DIR;
+const std::string kDrives = DUALCRANE_DRIVES_DIR;
+
+std::string temp(const std::string& name) {
+  return "/tmp/dualcrane-gate-" + std::to_string(::getpid()) + "-" + name;
+}
+
+json dry_run(const std::vector<std::string>& extra, int* code) {
+  std::vector<std::string> v = {kCli,
+                                "run",
+                                kPresets + "/paper-simulation.json",
+                                "--drives",
+                                kDrives + "/sim.json",
+                                "--dry-run",
+                                "--json",
+                                "--set",
+                                "crane.rope_length=15"};
+  v.insert(v.end(), extra.begin(), extra.end());
+  const auto r = run_process(v, 60000);
+  *code = r.exit_code;
+  try {
+    return json::parse(r.out);
+  } catch (const std::exception&) {
+    ADD_FAILURE() << r.out << r.err;
+    return json::object();
+  }
+}
+
+bool has_kind(const json& j, const std::string& kind) {
+  if (!j.contains("violations")) return false;
+  for (const auto& v : j["violations"])
+    if (v.value("kind", "") == kind) return true;
+  return false;
+}
+
+// The studio's Start refused this case ("predicted slack rope ... -0.377 kN"); the CLI ran it,
+// with or without --to. Now every plan meets the same check.
+TEST(GateCli, TheDryRunRefusesASlackRopeWithAndWithoutATarget) {
+  int code = 0;
+  const json plain = dry_run({"--set", "shaper.type=unshaped"}, &code);
+  EXPECT_EQ(code, 2);
+  EXPECT_FALSE(plain.value("plan_ok", true));
+  EXPECT_TRUE(has_kind(plain, "slack_rope")) << plain.dump(2);
+  const json to = dry_run({"--set", "shaper.type=unshaped", "--to", "10"}, &code);
+  EXPECT_EQ(code, 2);
+  EXPECT_TRUE(has_kind(to, "slack_rope")) << to.dump(2);
+  // Shaped (the preset's ZVD), the same ropes stay taut.
+  const json shaped = dry_run({}, &code);
+  EXPECT_EQ(code, 0) << shaped.dump(2);
+  EXPECT_TRUE(shaped.value("plan_ok", false));
+}
+
+int sim_port(const std::string& log) {
+  std::smatch m;
+  if (std::regex_search(log, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)"))) {
+    return std::stoi(m[1]);
+  }
+  return -1;
+}
+
+// drivesim, a ~8 s move of the experiment preset (3 m at 0.5 m/s) and a drives file with margins
+// for a loaded machine (outcomes are tested here, not timing).
+struct MovingPair {
+  MovingPair()
+      : sim({kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet"}, "unit ids 1 and 2",
+            5000) {
+    json d = json::parse(std::ifstream(kDrives + "/drivesim-tcp.json"));
+    d["missed_reply_cycles"] = 8;
+    for (auto& x : d["drives"]) {
+      x["port"] = sim_port(sim.log());
+      x["reply_timeout_ms"] = 20;
+      x["comm_loss_timeout_ms"] = 1000;
+      x["limits"]["travel_min_m"] = -1;
+      x["limits"]["travel_max_m"] = 10;
+    }
+    std::ofstream(drives) << d.dump(2);
+    json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
+    c["move"] = {{"profile", "trapezoid"},
+                 {"distance", 3.0},
+                 {"max_velocity", 0.5},
+                 {"max_acceleration", 0.5}};
+    std::ofstream(config) << c.dump(2);
+  }
+  ~MovingPair() {
+    for (const auto& f : {drives, config}) ::unlink(f.c_str());
+  }
+  // Until both drives are enabled and trolley 1 moves: the move is under way.
+  bool wait_moving(ModbusProbe& probe) {
+    const auto end = std::chrono::steady_clock::now() + 20s;
+    while (std::chrono::steady_clock::now() < end) {
+      const auto a = probe.read(1), b = probe.read(2);
+      if (a.ok && b.ok && a.operation_enabled() && b.operation_enabled() &&
+          std::fabs(a.v_m_s) > 0.1)
+        return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
+  Background sim;
+  std::string drives = temp("drives.json"), config = temp("config.json");
+};
+
+// `dualcrane reset` from a second console during a move used to write 0x00 to both drives
+// (both "switch on disabled" at 0.88 m/s, the run ended drive_state_lost).
+TEST(GateCli, AResetFromASecondConsoleDuringAMoveIsRefusedAndTheMoveCompletes) {
+  MovingPair m;
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  Child run({kCli, "run", m.config, "--drives", m.drives, "--json"});
+  ModbusProbe probe(sim_port(m.sim.log()));
+  ASSERT_TRUE(probe.ok());
+  ASSERT_TRUE(m.wait_moving(probe));
+  const auto reset = run_process({kCli, "reset", "--drives", m.drives, "--json"}, 30000);
+  EXPECT_NE(reset.exit_code, 0) << reset.out << reset.err;
+  EXPECT_NE(reset.out.find("nothing was written"), std::string::npos) << reset.out << reset.err;
+  EXPECT_TRUE(probe.read(1).operation_enabled());
+  EXPECT_TRUE(probe.read(2).operation_enabled());
+  const auto r = run.finish(60000);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j.value("completed", false)) << j.dump(2);
+}
+
+// A second client switching off a drive's communication-loss watchdog during a run: noticed at
+// once (the register is read back every cycle), both stop, foreign_master.
+TEST(GateCli, AWatchdogSwitchedOffByAnotherClientStopsBoth) {
+  MovingPair m;
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  Child run({kCli, "run", m.config, "--drives", m.drives, "--json"});
+  ModbusProbe probe(sim_port(m.sim.log()));
+  ASSERT_TRUE(probe.ok());
+  ASSERT_TRUE(m.wait_moving(probe));
+  ASSERT_EQ(probe.write_register(2, 11, 0), 0);
+  const auto r = run.finish(60000);
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.value("stop_reason", ""), "foreign_master") << j.dump(2);
+  for (const int unit : {1, 2}) {
+    const auto d = probe.read(static_cast<std::uint8_t>(unit));
+    EXPECT_LT(std::fabs(d.v_m_s), 0.002) << "drive " << unit;
+    EXPECT_FALSE(d.operation_enabled()) << "drive " << unit;
+  }
+}
+
+}  // namespace
