@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core_rig.hpp"
+#include "dualcrane/periods.hpp"
 #include "dualcrane/replay.hpp"
 #include "dualcrane/run_record.hpp"
 #include "dualcrane/shaper.hpp"
@@ -39,9 +40,9 @@ Replayed run_and_replay(double plant_rope_m, double model_rope_m) {
   rig.connect_and_arm();
   CraneParams believed;  // the paper's crane, rope 10 m
   const Shaper zv = design_shaper(ShaperType::ZV, compute_periods(believed).linearized_s);
-  MotionPlan plan = make_tandem_plan(make_shaped(test::trapezoid(2.0, 1.0, 1.0), zv),
-                                     rig.status(0).position_m,
-                                     rig.status(1).position_m - rig.status(0).position_m, believed);
+  MotionPlan plan =
+      make_tandem_plan(make_shaped(test::trapezoid(2.0, 1.0, 1.0), zv), rig.status(0).position_m,
+                       rig.status(1).position_m - rig.status(0).position_m, believed);
   plan.hold_s = 5.0;
   const auto s = rig.run(plan, 60.0);
   EXPECT_TRUE(s && s->completed) << (s ? s->stop_message : "no outcome");
