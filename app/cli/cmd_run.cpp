@@ -269,8 +269,6 @@ constexpr const char* kShippedDrivesFiles =
     "  drivesim-tcp.json  dualcrane-drivesim over Modbus TCP on 127.0.0.1:1502\n"
     "  drivesim-rtu.json  dualcrane-drivesim over Modbus RTU on /tmp/dualcrane-master (a socat\n"
     "                     pty pair), 115200 8E1, 50 ms cycle\n\n"
-    "SIGINT (Ctrl-C), SIGTERM, SIGHUP, SIGQUIT and SIGTSTP (Ctrl-Z) quick-stop both trolleys and\n"
-    "end with exit 3 once both stand still; a closed stdout or stderr pipe does not end the run.\n"
     "After any stop the drives stay latched (quick stop active): `dualcrane reset --drives FILE`\n"
     "clears the latch once both drives confirm it.";
 
@@ -316,7 +314,7 @@ void add_run_command(CLI::App& app, Context& ctx) {
                   "After the move, hold both trolleys still under control this long [s], still "
                   "logging every cycle, so the swing the move leaves is recorded")
       ->check(CLI::Range(0.0, 600.0));
-  cmd->footer(kShippedDrivesFiles);
+  cmd->footer(std::string(kShippedDrivesFiles) + "\n\n" + kStopSignalsHelp);
   cmd->callback([a, &ctx] { run_command(*a, ctx); });
 }
 

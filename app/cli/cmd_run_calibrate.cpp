@@ -224,6 +224,7 @@ void add_calibrate_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--write", a->write,
                   "Save the config with design = the identified plant and the recommended "
                   "shaper (atomically; never over an input)");
+  cmd->footer(kStopSignalsHelp);
   cmd->callback([a, &ctx] { calibrate_command(*a, ctx); });
 }
 

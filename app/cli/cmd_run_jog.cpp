@@ -262,6 +262,7 @@ void add_jog_command(CLI::App& app, Context& ctx) {
   cmd->add_flag("--unshaped", a->unshaped,
                 "Ramp-limited only, no shaper (for comparison with the config's shaper)");
   cmd->add_option("--log", a->log, "Run log CSV, one row per cycle (as for `dualcrane run`)");
+  cmd->footer(kStopSignalsHelp);
   cmd->callback([a, &ctx] { jog_command(*a, ctx); });
 }
 

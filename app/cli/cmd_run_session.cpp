@@ -34,19 +34,40 @@ using Clock = std::chrono::steady_clock;
 // ---- stop requests ------------------------------------------------------------------------
 //
 // Whatever ends this process while it streams to the drives must stop both trolleys first:
-// SIGINT (Ctrl-C), SIGTERM, SIGHUP (terminal gone), SIGQUIT (Ctrl-\) and SIGTSTP (Ctrl-Z,
-// which would otherwise suspend the stream mid-move until the drives' watchdogs trip) become
-// stop requests. SIGTTOU/SIGTTIN are ignored so a backgrounded run writing to its terminal is
-// not suspended either. SIGPIPE is ignored (a closed stdout/stderr pipe, `... 2>&1 | tee` then
-// Ctrl-C, gives EPIPE write errors, which nothing here acts on) and so is SIGXFSZ (a file size
-// limit gives a write error, which the controller turns into a log_failed stop).
+// every catchable signal whose default action ends (or suspends) the process becomes a stop
+// request. That is SIGINT (Ctrl-C), SIGTERM, SIGHUP (terminal gone), SIGQUIT (Ctrl-\), SIGTSTP
+// (Ctrl-Z, which would otherwise suspend the stream mid-move until the drives' watchdogs trip),
+// and the ones nobody types but a script, a timer or a resource limit sends: SIGUSR1/2,
+// SIGALRM, SIGPROF, SIGVTALRM, SIGXCPU, SIGPWR, SIGSTKFLT, SIGIO and the real-time signals.
+// Not the synchronous fault signals (SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGTRAP, SIGSYS) nor
+// SIGABRT: they mean this process is broken, returning from their handler cannot continue it,
+// and the drives' communication-loss watchdogs are what stops the trolleys then.
+// SIGTTOU/SIGTTIN are ignored so a backgrounded run writing to its terminal is not suspended
+// either. SIGPIPE is ignored (a closed stdout/stderr pipe, `... 2>&1 | tee` then Ctrl-C, gives
+// EPIPE write errors, which nothing here acts on) and so is SIGXFSZ (a file size limit gives a
+// write error, which the controller turns into a log_failed stop of both, with its reason).
+//
+// The first request is the operator's Stop (shaped to rest while moving), except SIGQUIT
+// (Ctrl-\), which is the E-STOP (the immediate quick stop). Any further request during the same
+// run is the E-STOP too: an operator pressing Ctrl-C again does not want to wait for the ramp.
 //
 // The handler only writes the signal number into a self-pipe. A watcher thread reads it and
-// calls ctl.stop() at once, whatever the main thread is waiting for; the main thread is woken
-// through a condition variable and checks the request before each further command.
+// calls ctl.stop() or ctl.estop() at once, whatever the main thread is waiting for; the main
+// thread is woken through a condition variable and checks the request before each further
+// command.
 
-constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGTSTP};
+constexpr int kFixedStopSignals[] = {SIGINT,  SIGTERM, SIGHUP,    SIGQUIT, SIGTSTP,
+                                     SIGUSR1, SIGUSR2, SIGALRM,   SIGPROF, SIGVTALRM,
+                                     SIGXCPU, SIGPWR,  SIGSTKFLT, SIGIO};
 constexpr int kIgnoredSignals[] = {SIGPIPE, SIGXFSZ, SIGTTOU, SIGTTIN};
+
+// The fixed ones, then SIGRTMIN..SIGRTMAX (known at run time only: the C library keeps a few
+// for itself).
+std::vector<int> stop_signals() {
+  std::vector<int> v(std::begin(kFixedStopSignals), std::end(kFixedStopSignals));
+  for (int s = SIGRTMIN; s <= SIGRTMAX; ++s) v.push_back(s);
+  return v;
+}
 
 int g_signal_pipe = -1;  // write end, used by the handler only
 
@@ -59,7 +80,13 @@ extern "C" void on_stop_signal(int sig) {
   errno = saved;
 }
 
-const char* signal_words(int sig) {
+std::string signal_name(int sig) {
+  if (sig >= SIGRTMIN && sig <= SIGRTMAX) return "SIGRTMIN+" + std::to_string(sig - SIGRTMIN);
+  const char* abbrev = ::sigabbrev_np(sig);
+  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(sig);
+}
+
+std::string signal_words(int sig) {
   switch (sig) {
     case SIGINT:
       return "operator interrupt (SIGINT)";
@@ -68,11 +95,11 @@ const char* signal_words(int sig) {
     case SIGHUP:
       return "hangup, terminal closed (SIGHUP)";
     case SIGQUIT:
-      return "quit (SIGQUIT)";
+      return "quit (SIGQUIT), emergency stop";
     case SIGTSTP:
       return "suspend requested, refused while the drives are live (SIGTSTP)";
     default:
-      return "signal";
+      return "signal " + signal_name(sig);
   }
 }
 
@@ -86,12 +113,13 @@ class StopRequests {
     read_fd_ = fds[0];
     write_fd_ = fds[1];
     g_signal_pipe = write_fd_;
-    for (std::size_t i = 0; i < std::size(kStopSignals); ++i) {
+    old_stop_.resize(stop_signals_.size());
+    for (std::size_t i = 0; i < stop_signals_.size(); ++i) {
       struct sigaction sa {};
       sa.sa_handler = on_stop_signal;
       sigemptyset(&sa.sa_mask);
       sa.sa_flags = SA_RESTART;
-      ::sigaction(kStopSignals[i], &sa, &old_stop_[i]);
+      ::sigaction(stop_signals_[i], &sa, &old_stop_[i]);
     }
     for (std::size_t i = 0; i < std::size(kIgnoredSignals); ++i) {
       struct sigaction sa {};
@@ -112,8 +140,8 @@ class StopRequests {
     [[maybe_unused]] const auto n = ::write(write_fd_, &wake, 1);
     watcher_.join();
     // The old dispositions come back only now: a signal from here on finds nothing moving.
-    for (std::size_t i = 0; i < std::size(kStopSignals); ++i) {
-      ::sigaction(kStopSignals[i], &old_stop_[i], nullptr);
+    for (std::size_t i = 0; i < stop_signals_.size(); ++i) {
+      ::sigaction(stop_signals_[i], &old_stop_[i], nullptr);
     }
     for (std::size_t i = 0; i < std::size(kIgnoredSignals); ++i) {
       ::sigaction(kIgnoredSignals[i], &old_ignored_[i], nullptr);
@@ -135,7 +163,25 @@ class StopRequests {
     std::lock_guard lk(mu_);
     return signal_;
   }
-  std::string words() const { return signal_words(signal()); }
+  // Whether the E-STOP was requested (SIGQUIT, or a second stop request).
+  bool quick() const {
+    std::lock_guard lk(mu_);
+    return quick_;
+  }
+  // The request in words: the first one's, or the E-STOP's once there is one.
+  std::string words() const {
+    std::lock_guard lk(mu_);
+    return words_;
+  }
+  // Sends the request in effect to `ctl` (again: both calls are idempotent).
+  void apply(drv::DualDriveController& ctl) const {
+    std::lock_guard lk(mu_);
+    if (quick_) {
+      ctl.estop(words_);
+    } else if (signal_ != 0) {
+      ctl.stop(words_);
+    }
+  }
 
   // Runs `issue` (a controller command, which returns at once) unless a stop was requested.
   // Serialised with the watcher: a signal that comes while a command is issued is followed by
@@ -188,25 +234,41 @@ class StopRequests {
       for (ssize_t i = 0; i < n; ++i) {
         const int sig = buf[i];
         if (sig == 0) continue;
-        if (signal_ == 0) {
+        const bool first = signal_ == 0;
+        if (first) {
           signal_ = sig;
           signal_at_ = Clock::now();
         }
-        // stop() is thread-safe and returns at once; it quick-stops both drives whatever the
-        // controller is doing, and cancels a connect or an arm in progress.
-        if (ctl_) ctl_->stop(signal_words(sig));
+        if (!quick_ && (sig == SIGQUIT || !first)) {
+          quick_ = true;
+          words_ = first ? signal_words(sig)
+                         : "second stop request, " + signal_words(sig) + ", emergency stop";
+        } else if (first) {
+          words_ = signal_words(sig);
+        }
+        // stop() and estop() are thread-safe and return at once; both cancel a connect or an
+        // arm in progress; estop() quick-stops both drives whatever the controller is doing
+        // (also during the operator stop's shaped deceleration).
+        if (ctl_ && quick_) {
+          ctl_->estop(words_);
+        } else if (ctl_) {
+          ctl_->stop(words_);
+        }
       }
       cv_.notify_all();
     }
   }
 
   int read_fd_ = -1, write_fd_ = -1;
-  struct sigaction old_stop_[std::size(kStopSignals)]{};
+  const std::vector<int> stop_signals_ = stop_signals();
+  std::vector<struct sigaction> old_stop_;
   struct sigaction old_ignored_[std::size(kIgnoredSignals)]{};
   mutable std::mutex mu_;
   std::condition_variable cv_;
   drv::DualDriveController* ctl_ = nullptr;
-  int signal_ = 0;
+  int signal_ = 0;  // the first request's
+  bool quick_ = false;
+  std::string words_;
   Clock::time_point signal_at_{};
   bool quit_ = false;
   std::thread watcher_;
@@ -406,7 +468,7 @@ RunOutcome perform_run(const RunRequest& r) {
   // After a stop request while connecting or arming: the quick stop has been sent by the
   // watcher; wait (bounded) until the controller has left every enabled state.
   const auto settle = [&] {
-    ctl.stop(stops.words());
+    stops.apply(ctl);
     stops.wait(
         [&] {
           const auto st = ctl.snapshot().state;
@@ -536,6 +598,7 @@ RunOutcome perform_run(const RunRequest& r) {
                                  std::chrono::duration<double>(r.driven->during_period_s)))
                : Clock::duration(redraw);
   std::optional<Clock::time_point> give_up;
+  bool told_quick = false;
   while (!stops.wait_future(run, Clock::now() + slice, StopRequests::kIgnore)) {
     if (r.driven) {
       // Serialised with the signal watcher: no jog command overtakes a stop request.
@@ -548,12 +611,15 @@ RunOutcome perform_run(const RunRequest& r) {
       progress.show(ctl.snapshot());
       continue;
     }
-    if (!give_up) {
+    if (!give_up || (stops.quick() && !told_quick)) {
       // The controller confirms standstill within its stop_timeout_ms or says it did not.
-      give_up = Clock::now() + cfg_ms(drives.stop_timeout_ms) + 5s;
+      if (!give_up) give_up = Clock::now() + cfg_ms(drives.stop_timeout_ms) + 5s;
       progress.done();
-      std::fprintf(stderr, "dualcrane %s: %s: quick stop of both trolleys\n", who,
-                   stops.words().c_str());
+      told_quick = stops.quick();
+      std::fprintf(stderr, "dualcrane %s: %s: %s\n", who, stops.words().c_str(),
+                   told_quick ? "E-STOP, quick stop of both trolleys"
+                              : "shaped stop of both trolleys (a second stop request or "
+                                "SIGQUIT: E-STOP, the quick stop)");
     } else if (Clock::now() > *give_up) {
       return fail(kStoppedByFault, "stop_timeout",
                   stops.words() +

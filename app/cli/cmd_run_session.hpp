@@ -18,6 +18,15 @@ namespace dualcrane::cli {
 // Trolley 1's swing readings as the controller polled them, one per cycle, on the controller's
 // cycle clock (total_cycles x cycle period, from connecting), and the time the next cycle is
 // due: a plan started now begins then.
+// The signals `run`, `jog` and `calibrate` take as stop requests, for their help footers.
+inline constexpr const char* kStopSignalsHelp =
+    "Stop requests: SIGINT (Ctrl-C), SIGTERM, SIGHUP, SIGTSTP (Ctrl-Z) and every other signal\n"
+    "that would end the process (SIGUSR1, SIGUSR2, SIGALRM, SIGPROF, SIGVTALRM, SIGXCPU, SIGPWR,\n"
+    "real-time signals, ...) are the operator's Stop: a shaped stop of both trolleys to rest.\n"
+    "SIGQUIT (Ctrl-\\) and any second stop request (Ctrl-C again) are the E-STOP: the quick\n"
+    "stop of both at once. Either ends with exit 3 once both stand still; a closed stdout or\n"
+    "stderr pipe does not end the run.";
+
 struct SwingReadings {
   std::vector<double> t_s, theta1_deg;  // NaN: no reading that cycle
   double next_cycle_s = 0;

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -18,6 +19,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -297,6 +299,19 @@ bool wait_until(const std::function<bool()>& pred, int timeout_ms) {
   return pred();
 }
 
+// "SIGUSR1", "SIGRTMIN+1": as the CLI names a signal in its stop message.
+std::string signal_name(int sig) {
+  if (sig >= SIGRTMIN && sig <= SIGRTMAX) return "SIGRTMIN+" + std::to_string(sig - SIGRTMIN);
+  return std::string("SIG") + sigabbrev_np(sig);
+}
+
+// The run log's events column holds the stop with its reason.
+void expect_log_records(const std::string& log, const std::string& needle) {
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(needle), std::string::npos) << log << " does not record the stop";
+}
+
 // Until both drives are enabled and trolley 1 moves faster than `speed`: the move is under way.
 bool wait_moving(ModbusProbe& probe, double speed = 0.05, int timeout_ms = 20000) {
   return wait_until(
@@ -522,15 +537,68 @@ TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
   expect_summary_keys(j);
   EXPECT_FALSE(j.value("completed", true));
   EXPECT_EQ(j.value("stop_reason", json()), "operator_stop") << r->out;
-  const std::string name = sigabbrev_np(sig);
-  EXPECT_NE(j.value("stop_message", std::string()).find("SIG" + name), std::string::npos) << r->out;
+  EXPECT_NE(j.value("stop_message", std::string()).find(signal_name(sig)), std::string::npos)
+      << r->out;
   EXPECT_EQ(j.value("log", json()), log);
+  // The log records the stop, naming the signal.
+  expect_log_records(log, signal_name(sig));
 }
 
+// SIGUSR1 and the real-time signals would end the process by default: a script's `kill -USR1`
+// or a timer must not leave the trolleys moving either.
 INSTANTIATE_TEST_SUITE_P(Signals, RunCliStopSignal,
-                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGTSTP),
+                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGTSTP, SIGUSR1, SIGRTMIN + 1),
                          [](const ::testing::TestParamInfo<int>& i) {
-                           return std::string("SIG") + sigabbrev_np(i.param);
+                           std::string n = signal_name(i.param);
+                           n.erase(std::remove(n.begin(), n.end(), '+'), n.end());
+                           return n;
+                         });
+
+// SIGQUIT (Ctrl-\) is the E-STOP, and so is a second stop request during the shaped stop: both
+// get the quick stop at once, and the summary says estop.
+struct QuickStopCase {
+  const char* name;
+  std::vector<int> signals;
+};
+
+class RunCliQuickStop : public ::testing::TestWithParam<QuickStopCase> {};
+
+TEST_P(RunCliQuickStop, IsTheEStop) {
+  TempFiles files;
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& config = files.add(move_config("long-move.json", 3.0));
+  const auto& drives = files.add(drives_file(port, "estop.json"));
+  const auto& log = files.add(temp("estop.csv"));
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+
+  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"});
+  ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
+  for (const int sig : GetParam().signals) {
+    run.signal(sig);
+    std::this_thread::sleep_for(50ms);  // the second one during the shaped stop
+  }
+  const auto r = run.wait(20000);
+  ASSERT_TRUE(r) << "still running 20 s later\n" << run.err();
+  EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
+  EXPECT_EQ(r->exit_code, 3) << r->err;
+  expect_quick_stopped_by_the_master(probe);
+  const auto j = parse_summary(r->out);
+  EXPECT_EQ(j.value("stop_reason", json()), "estop") << r->out << r->err;
+  EXPECT_NE(j.value("stop_message", std::string()).find(signal_name(GetParam().signals.back())),
+            std::string::npos)
+      << r->out;
+  expect_log_records(log, signal_name(GetParam().signals.back()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, RunCliQuickStop,
+                         ::testing::Values(QuickStopCase{"SIGQUIT", {SIGQUIT}},
+                                           QuickStopCase{"TwoSIGINT", {SIGINT, SIGINT}},
+                                           QuickStopCase{"SIGTERMThenSIGUSR1", {SIGTERM, SIGUSR1}}),
+                         [](const ::testing::TestParamInfo<QuickStopCase>& i) {
+                           return std::string(i.param.name);
                          });
 
 // `dualcrane run ... 2>&1 | tee run.txt`, then Ctrl-C: tee dies with the same SIGINT, and every
