@@ -40,10 +40,21 @@ constexpr double kMaxScriptSeconds = 3600;
 // Heartbeat of the held command: well inside any allowed jog_heartbeat_ms (>= 2 cycles, 10 ms).
 constexpr double kRepeat_s = 0.05;
 
+// A script line echoed in an error: enough to find it, never a megabyte on stderr.
+constexpr std::size_t kEchoChars = 60;
+
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
   const auto e = s.find_last_not_of(" \t\r");
   return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+// `text` in quotes, cut to kEchoChars characters (not inside a UTF-8 sequence) with "…".
+std::string echo(const std::string& text) {
+  if (text.size() <= kEchoChars) return "\"" + text + "\"";
+  std::size_t n = kEchoChars;
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return "\"" + text.substr(0, n) + "…\" (" + std::to_string(text.size()) + " characters)";
 }
 
 [[noreturn]] void bad_row(const std::string& path, int line, const std::string& field,
@@ -63,7 +74,7 @@ double number_field(const std::string& path, int line, const std::string& field,
     used = 0;
   }
   if (t.empty() || used != t.size() || !std::isfinite(v)) {
-    bad_row(path, line, field, "\"" + t + "\"", "a finite number");
+    bad_row(path, line, field, echo(t), "a finite number");
   }
   return v;
 }
@@ -75,7 +86,7 @@ std::vector<ScriptRow> read_script(const std::string& path) {
   std::istringstream in(text);
   std::vector<ScriptRow> rows;
   std::string raw;
-  int line = 0;
+  int line = 0, last_line = 0;
   bool any_jog = false;
   while (std::getline(in, raw)) {
     ++line;
@@ -85,7 +96,7 @@ std::vector<ScriptRow> read_script(const std::string& path) {
     const auto comma = l.find(',');
     if (comma == std::string::npos || l.find(',', comma + 1) != std::string::npos) {
       throw InputError("--script", path + ":" + std::to_string(line) +
-                                       ": expected two fields t_s,command, got \"" + l + "\"");
+                                       ": expected two fields t_s,command, got " + echo(l));
     }
     ScriptRow r;
     r.t_s = number_field(path, line, "t_s", l.substr(0, comma));
@@ -101,9 +112,18 @@ std::vector<ScriptRow> read_script(const std::string& path) {
     }
     any_jog = any_jog || r.command != 0;
     rows.push_back(r);
+    last_line = line;
   }
   if (!any_jog) {
     throw InputError("--script", path + ": no row commands a jog (every command is 0 or none)");
+  }
+  // The last row is where the script ends: a command there would be held for no time (or,
+  // were it held, until somebody stops the run). The operator writes the release.
+  if (rows.back().command != 0) {
+    throw InputError("--script", path + ":" + std::to_string(last_line) +
+                                     ": command = " + number_text(rows.back().command) +
+                                     " on the last row, which ends the script (allowed: 0, the "
+                                     "release; add a row `t_s,0` for when the jog ends)");
   }
   return rows;
 }
@@ -123,7 +143,11 @@ double hold_from(const std::vector<ScriptRow>& rows) {
 
 // Plays the script on the waiting thread: the command due at each instant, repeated every
 // kRepeat_s while non-zero (the heartbeat of a held key), 0 once the script has ended. The
-// first non-zero row starts the jog run; its outcome is forwarded to the run's future.
+// first non-zero row starts the jog run; its outcome is forwarded to the run's future. A press
+// shorter than the interval between calls is still sent once (the release follows at the next
+// call): a script whose jogs all fell between two calls would otherwise never start its run.
+// Nothing is sent once the controller refuses jogs (a fault stop latched, stopping): the run
+// is over, its outcome follows.
 class Player {
  public:
   Player(std::vector<ScriptRow> rows, drv::JogOptions opt) : rows_(std::move(rows)), opt_(opt) {}
@@ -149,15 +173,20 @@ class Player {
       return;
     }
     const bool ended = t > rows_.back().t_s;
-    double c = 0;
-    for (const auto& r : rows_) {
-      if (r.t_s <= t) c = r.command;
+    double c = 0, pressed = 0;
+    for (; next_ < rows_.size() && rows_[next_].t_s <= t; ++next_) {
+      if (rows_[next_].command != 0) pressed = rows_[next_].command;
     }
+    if (next_ > 0) c = rows_[next_ - 1].command;
     if (ended) c = 0;
+    if (c == 0) c = pressed;
     if (!started_) {
       if (c == 0) return;
       started_ = true;
       run_ = ctl.start_jog(c, opt_);
+    } else if (const auto snap = ctl.snapshot();
+               !drv::allowed(snap.state, snap.stop_latched, drv::Command::Jog).ok) {
+      return;  // stopped: the run ends without further commands
     } else if (c != 0 || last_ != 0) {
       ctl.jog(c);  // the held command again (heartbeat), or its release once
     }
@@ -169,6 +198,7 @@ class Player {
   drv::JogOptions opt_;
   std::promise<drv::RunSummary> outcome_;
   std::future<drv::RunSummary> run_;
+  std::size_t next_ = 0;  // the first row not yet due
   bool started_ = false, done_ = false;
   double last_ = 0;
 };

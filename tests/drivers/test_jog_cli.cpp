@@ -87,8 +87,10 @@ TEST(JogCli, BadScriptRowsAreBadInputNamingLineFieldAndRange) {
        {Case{"t_s,command\n0,0.5\n1,1.5\n",
              ":3: command = 1.5 is out of range (allowed: -1 <= command <= 1)"},
         Case{"0,0.5\n2,0\n1,0\n", ":3: t_s = 1"}, Case{"0,abc\n", ":1: command = \"abc\""},
-        Case{"0,0.5,1\n", ":1: expected two fields"},
-        Case{"0,0\n5,0\n", "no row commands a jog"}}) {
+        Case{"0,0.5,1\n", ":1: expected two fields"}, Case{"0,0\n5,0\n", "no row commands a jog"},
+        // A command on the last row would be held for no time: the script must release it.
+        Case{"0,1\n", ":1: command = 1 on the last row, which ends the script (allowed: 0"},
+        Case{"0,0\n5,1\n", ":2: command = 1 on the last row"}}) {
     const Script s("bad.csv", c.text);
     const auto r = run_process({kCli, "jog", kPresets + "/paper-simulation.json", "--drives",
                                 kDrives + "/sim.json", "--script", s.path()},
@@ -97,6 +99,31 @@ TEST(JogCli, BadScriptRowsAreBadInputNamingLineFieldAndRange) {
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("connecting"), std::string::npos) << "checked before connecting";
   }
+}
+
+// A megabyte line is named by its start, not echoed whole.
+TEST(JogCli, ABadLongLineIsEchoedShort) {
+  for (const std::string& text :
+       {"0," + std::string(1000000, '7') + "x\n", std::string(1000000, 'a') + "\n"}) {
+    const Script s("long.csv", text);
+    const auto r = run_process({kCli, "jog", kPresets + "/paper-simulation.json", "--drives",
+                                kDrives + "/sim.json", "--script", s.path()},
+                               20000);
+    EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 300);
+    EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 300);
+    EXPECT_NE(r.err.find(":1: "), std::string::npos) << r.err.substr(0, 300);
+    EXPECT_NE(r.err.find("…"), std::string::npos) << r.err.substr(0, 300);
+  }
+}
+
+// A press shorter than the player's 50 ms heartbeat is still a press: the run starts, the
+// release follows, and the jog ends completed instead of waiting forever for a first jog.
+TEST(JogCli, APressShorterThanTheHeartbeatStillJogsAndEnds) {
+  const Script s("short-press.csv", "0,0\n0.5,0.3\n0.502,0\n2,0\n");
+  int rc = 0;
+  const json j = jog(s.path(), false, &rc);
+  EXPECT_TRUE(j.value("completed", false)) << j.dump();
+  EXPECT_GT(j.value("travel_m", 0.0), 0.0) << j.dump();
 }
 
 }  // namespace

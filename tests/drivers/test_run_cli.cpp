@@ -1119,3 +1119,28 @@ TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
   EXPECT_GT(before, 1.0);
   EXPECT_GE(before / after, 5.0) << r.out;
 }
+
+// A fault stop during `jog` ends the jog: once the controller refuses jogs (stopping, latched)
+// the script's held command is not sent again every 50 ms (each one a refusal in the log).
+TEST(JogCli, AFaultStopEndsTheJogsCommands) {
+  TempFiles files;
+  auto sim = start_sim({"--fault", "drive=2,at=1.0,code=0x2310"});
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& drives = files.add(drives_file(port, "jog-fault.json"));
+  const auto& script = files.add(temp("jog-fault-script.csv"));
+  std::ofstream(script) << "0,0.2\n5,0\n6,0\n";
+  const auto& log = files.add(temp("jog-fault.csv"));
+  const auto r = run_process({kCli, "jog", kPresets + "/paper-experiment.json", "--drives", drives,
+                              "--script", script, "--log", log, "--json"},
+                             30000);
+  ASSERT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_EQ(parse_summary(r.out)["stop_reason"], "drive_fault") << r.out;
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("0x2310"), std::string::npos) << "the fault is not in the log";
+  EXPECT_EQ(text.find("jog refused"), std::string::npos)
+      << "jog commands were sent after the fault stop:\n"
+      << text.substr(
+             text.find("jog refused") - std::min<std::size_t>(text.find("jog refused"), 300), 600);
+}
