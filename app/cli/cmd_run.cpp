@@ -210,6 +210,8 @@ int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settle
 
 void run_command(const RunArgs& a, Context& ctx) {
   ignore_broken_pipes();
+  require_different_files("--log", a.log, "--return", a.return_log,
+                          "the run log would overwrite the record --return goes back by");
   const Config c = load_with_overrides(a.config);
   const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
   double design_period = 0;
@@ -237,6 +239,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   RunRequest req;
   req.drives = drives;
   req.inputs = {a.config.path, a.drives};
+  if (!a.return_log.empty()) req.inputs.push_back(a.return_log);
   req.log = a.log;
   req.print_plan = !json;
   req.progress = !json;

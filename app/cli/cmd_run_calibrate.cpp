@@ -67,6 +67,9 @@ std::string default_log_path() {
 
 void calibrate_command(const CalibrateArgs& a, Context& ctx) {
   ignore_broken_pipes();
+  // The record is read back after the move to identify the crane; --write comes after that.
+  require_different_files("--write", a.write, "--log", a.log,
+                          "the calibrated config would overwrite the run's record");
   const Config c = load_with_overrides(a.config);
   const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
   const bool json = a.config.json;

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "common.hpp"
 
+#include <sys/stat.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -19,6 +22,27 @@ void add_config_options(CLI::App* cmd, ConfigOptions& o) {
                   "(repeatable; design.* creates the design block from the plant)")
       ->type_name("KEY=VALUE");
   cmd->add_flag("--json", o.json, "Print one JSON object on stdout");
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat sa {
+  }, sb{};
+  const bool ea = ::stat(a.c_str(), &sa) == 0, eb = ::stat(b.c_str(), &sb) == 0;
+  if (ea && eb) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  if (ea != eb) return false;  // one exists, the other does not
+  std::error_code ec1, ec2;
+  const auto ca = std::filesystem::weakly_canonical(std::filesystem::absolute(a), ec1);
+  const auto cb = std::filesystem::weakly_canonical(std::filesystem::absolute(b), ec2);
+  return !ec1 && !ec2 && ca == cb;
+}
+
+void require_different_files(const std::string& field_a, const std::string& a,
+                             const std::string& field_b, const std::string& b,
+                             const std::string& why) {
+  if (a.empty() || b.empty() || !same_file(a, b)) return;
+  throw InputError(field_a, field_a + " \"" + a + "\" and " + field_b + " \"" + b +
+                                "\" are the same file: " + why + "; give " + field_a +
+                                " another path");
 }
 
 Config load_with_overrides(const ConfigOptions& o, const Overrides& extra) {

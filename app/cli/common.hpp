@@ -26,6 +26,14 @@ nlohmann::json metrics_json(const SimMetrics& m);
 // for a custom sequence, designed for no period of the case, the case's reference period
 // (dualcrane::reference_period): "judged against T = …".
 std::string shaper_period_text(const Config& c, double design_period_s, double reference_period_s);
+// Whether two paths name one file: the same device and inode when both exist (hard links,
+// symbolic links and other spellings are caught), the same absolute path when one does not yet.
+bool same_file(const std::string& a, const std::string& b);
+// Throws InputError(field_a) when `a` (given as option `field_a`) and `b` (`field_b`) name one
+// file, with `why`: e.g. an output that would overwrite what another option reads.
+void require_different_files(const std::string& field_a, const std::string& a,
+                             const std::string& field_b, const std::string& b,
+                             const std::string& why);
 // Writes one row per sample, atomically, where `out` allows (dualcrane/files.hpp).
 void write_samples_csv(const std::string& path, const std::vector<SimSample>& samples,
                        const OutputFile& out = {});

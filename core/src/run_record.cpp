@@ -62,16 +62,25 @@ RunRecord parse_run_record(const std::string& text, const std::string& source,
   RunRecord r;
   r.source = source;
   std::size_t pos = 0, line_no = 0;
-  auto next_line = [&](std::string& out) {
+  // Each line bounded before it is copied and split; `what` names it in the refusal.
+  auto next_line = [&](std::string& out, std::size_t max_chars, const char* what) {
     if (pos >= text.size()) return false;
     const std::size_t nl = text.find('\n', pos);
-    out = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    const std::size_t len = (nl == std::string::npos ? text.size() : nl) - pos;
+    if (len > max_chars) {
+      throw InputError(field, source + " line " + std::to_string(line_no + 1) + ": the " + what +
+                                  " is " + std::to_string(len) + " characters long (allowed: " +
+                                  "at most " + std::to_string(max_chars) +
+                                  "); it is not a run log of dualcrane run or the studio");
+    }
+    out = text.substr(pos, len);
     pos = nl == std::string::npos ? text.size() : nl + 1;
     ++line_no;
     return true;
   };
   std::string line;
-  if (!next_line(line)) throw InputError(field, source + " is empty: a run log starts with a header row");
+  if (!next_line(line, kMaxRunRecordHeaderChars, "header row"))
+    throw InputError(field, source + " is empty: a run log starts with a header row");
   const std::vector<std::string> header = split_cells(line);
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < header.size(); ++i) col.emplace(header[i], i);
@@ -97,7 +106,7 @@ RunRecord parse_run_record(const std::string& text, const std::string& source,
   if (col.count("theta1_meas_deg")) wanted.push_back({"theta1_meas_deg", &r.theta1_deg, true});
   if (col.count("theta2_meas_deg")) wanted.push_back({"theta2_meas_deg", &r.theta2_deg, true});
 
-  while (next_line(line)) {
+  while (next_line(line, kMaxRunRecordRowChars, "row")) {
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> cells = split_cells(line);
     if (cells.size() != header.size()) {
@@ -120,9 +129,9 @@ RunRecord parse_run_record(const std::string& text, const std::string& source,
     }
     const std::size_t n = r.t_s.size();
     if (n >= 2 && !(r.t_s[n - 1] > r.t_s[n - 2])) {
-      throw InputError(field, where(source, line_no, "t_s") + ": time " + number_text(r.t_s[n - 1]) +
-                                  " s does not follow " + number_text(r.t_s[n - 2]) +
-                                  " s (t_s must increase row by row)");
+      throw InputError(field, where(source, line_no, "t_s") + ": time " +
+                                  number_text(r.t_s[n - 1]) + " s does not follow " +
+                                  number_text(r.t_s[n - 2]) + " s (t_s must increase row by row)");
     }
   }
   return r;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -213,6 +214,33 @@ TEST(Replay, BadRecordsAreInputErrorsNamingTheColumnOrLine) {
   expect_bad_record(apart, "cannot hang");
   const ExponentialMove away(40, 0.5);
   expect_bad_record(sampled_record(move, away, 0.0, 6.0, 0, 10, 0.02), "cannot follow");
+}
+
+// A header line of megabytes is refused by its length before it is split into cells (a 250 MB
+// one of commas took 35 s and 4.3 GB, then claimed a column was missing).
+TEST(RunRecord, AnOverlongLineIsRefusedByItsLength) {
+  const std::string header = "t_s," + std::string(5'000'000, ',') + "\n0\n1\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    (void)parse_run_record(header, "long.csv", "--return");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--return");
+    EXPECT_NE(std::string(e.what()).find("long.csv line 1: the header row is 5000004 characters "
+                                         "long (allowed: at most 4096)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+  const std::string row = "t_s,x\n0,1\n" + std::string(2'000'000, '1') + ",2\n";
+  try {
+    (void)parse_run_record(row, "row.csv", "--return");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("row.csv line 3: the row is 2000002 characters long"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -1063,6 +1063,56 @@ TEST(RunCli, ReturnGoesBackToWhereTheLoggedRunStarted) {
   ::unlink(log.c_str());
 }
 
+// The log a run returns by is an input: `--log` naming it (by any spelling) would overwrite it
+// with the run that reads it. Refused before anything is connected, naming both options.
+TEST(RunCli, ALogThatIsTheReturnRecordIsRefused) {
+  TempFiles files;
+  SilentListener drives_host(false);
+  const auto& config = files.add(move_config("return-move.json", 0.3, 0.4, 0.5));
+  const auto& drives = files.add(drives_file(drives_host.port(), "return-drives.json"));
+  const auto& log = files.add(temp("return.csv"));
+  const std::string text =
+      "t_s,x1_act_m,x2_act_m,v1_act_m_s,v2_act_m_s\n0,1.25,1.88,0,0\n0.02,1.26,1.89,0.5,0.5\n";
+  std::ofstream(log) << text;
+  const auto& link = files.add(temp("return-link.csv"));
+  std::filesystem::create_symlink(log, link);
+  for (const std::string& same : {log, link}) {
+    SCOPED_TRACE("--log " + same);
+    const auto r = run_process(
+        {kCli, "run", config, "--drives", drives, "--return", log, "--log", same}, 15000);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--log"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--return"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("same file"), std::string::npos) << r.err;
+    EXPECT_FALSE(drives_host.connected()) << "connected to the drives before refusing";
+    std::ifstream in(log);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()),
+              text)
+        << "the record --return reads was overwritten";
+  }
+}
+
+// calibrate reads its record back to identify the crane, then writes the config: one path for
+// both would replace the record with the config.
+TEST(CalibrateCli, WriteOverTheLogIsRefused) {
+  TempFiles files;
+  SilentListener drives_host(false);
+  const auto& drives = files.add(drives_file(drives_host.port(), "calibrate-drives.json"));
+  const auto& out = files.add(temp("calibrate-same.csv"));
+  for (const bool exists : {false, true}) {
+    SCOPED_TRACE(exists ? "existing file" : "new file");
+    if (exists) std::ofstream(out) << "t_s\n0\n";
+    const auto r = run_process({kCli, "calibrate", kPresets + "/paper-experiment.json", "--drives",
+                                drives, "--log", out, "--write", out},
+                               15000);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--log"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--write"), std::string::npos) << r.err;
+    EXPECT_FALSE(drives_host.connected()) << "connected to the drives before refusing";
+    EXPECT_EQ(std::filesystem::exists(out), exists);
+  }
+}
+
 TEST(RunCli, AMoveOverACranesRatedLoadIsRefusedBeforeAnythingIsEnabled) {
   // The paper's 1000 kg on two ropes at 11.5 deg: 5.0 kN each when still; crane 2 rated 6 kN,
   // x 0.8 = 4.8 kN. Every other limit holds (the dry run of the same move passes).

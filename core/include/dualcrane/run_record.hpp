@@ -12,8 +12,8 @@
 namespace dualcrane {
 
 struct RunRecord {
-  std::string source;        // the path, for messages
-  std::vector<double> t_s;   // strictly increasing
+  std::string source;       // the path, for messages
+  std::vector<double> t_s;  // strictly increasing
   // Actual trolley positions [m] and velocities [m/s]; empty when the record has no
   // x1_act_m/x2_act_m (and v1_act_m_s/v2_act_m_s) columns.
   std::vector<double> x1, x2, v1, v2;
@@ -28,6 +28,11 @@ struct RunRecord {
 // Limits of what is read: at most this many bytes (a day at 100 Hz is ~100 MB; records are
 // minutes long).
 inline constexpr std::size_t kMaxRunRecordBytes = 256u << 20;
+// ... and lines of at most these many characters: a run log's header is ~200 (the studio's
+// a few more columns), a row a few hundred with its events. A longer line is refused before
+// it is split into cells (a 250 MB header of commas would be 250 million of them).
+inline constexpr std::size_t kMaxRunRecordHeaderChars = 4096;
+inline constexpr std::size_t kMaxRunRecordRowChars = 1u << 20;
 
 // Parses CSV text with a header row; quoted cells ("...", "" for a quote) may hold commas.
 // Throws InputError(field) with the line and the column for: no t_s column, a row with a
