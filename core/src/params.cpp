@@ -14,6 +14,9 @@ namespace {
 
 // Upper bounds are generous sanity limits (largest real cranes are well inside them); they
 // exist so a typo of a few orders of magnitude is caught before it reaches the integrator.
+// Where the model divides by a value, its lower bound is physical too: a payload of 5e-324 kg
+// (a subnormal m g) made the linkage's equations infinite mid-simulation, and a gravity of
+// 1e-4 m/s^2 passed only to be refused as a 1278 s simulation.duration.
 const std::vector<ParamInfo> kTable = {
     {"rope_length", "Rope length", "l", "m", 0.0, 500.0, true, 10.0, 3,
      "Length of each of the two hoist ropes, trolley to attachment point."},
@@ -26,7 +29,8 @@ const std::vector<ParamInfo> kTable = {
      "trolleys (below the line when the payload is level)."},
     {"trolley_spacing", "Trolley spacing", "D", "m", 0.0, 1000.0, true, 6.0, 3,
      "Distance x2 - x1 between the two trolleys at rest."},
-    {"payload_mass", "Payload mass", "m", "kg", 0.0, 1e6, true, 1000.0, 1,
+    // 100 g, the smallest laboratory model load, to the sanity bound.
+    {"payload_mass", "Payload mass", "m", "kg", 0.1, 1e6, false, 1000.0, 1,
      "Mass of the payload carried by both cranes."},
     {"payload_inertia", "Payload moment of inertia", "J", "kg m^2", 0.0, 1e9, false, 0.0, 1,
      "Moment of inertia of the payload about its centre of mass (the paper's model has J = 0)."},
@@ -34,7 +38,8 @@ const std::vector<ParamInfo> kTable = {
      "Mass of trolley 1; enters only its drive force."},
     {"trolley_masses.1", "Trolley 2 mass", "m2", "kg", 0.0, 1e6, true, 500.0, 1,
      "Mass of trolley 2; enters only its drive force."},
-    {"gravity", "Gravity", "g", "m/s^2", 0.0, 100.0, true, 9.8, 3, "Gravitational acceleration."},
+    // From the Moon's 1.62 down to 1 m/s^2, up to the sanity bound.
+    {"gravity", "Gravity", "g", "m/s^2", 1.0, 100.0, false, 9.8, 3, "Gravitational acceleration."},
 };
 
 // Ratings up to 2e8 N (about 20 000 t, the largest crane ever built) as a sanity bound like the

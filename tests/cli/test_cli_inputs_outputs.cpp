@@ -99,6 +99,35 @@ TEST(CliInputs, AValueJustAboveItsBoundIsShownExactly) {
       r, "crane.rope_length = 500.0000001 m is out of range (allowed: 0 < value <= 500 m)");
 }
 
+// A payload of 5e-324 kg passed validation and `simulate` ended "internal error" (the linkage
+// infinite); a gravity of 1e-4 m/s^2 was refused as a simulation.duration of 1278 s.
+TEST(CliInputs, TinyMassAndGravityAreRangeErrorsForTheirField) {
+  struct Case {
+    const char* set;
+    const char* expect;
+  };
+  for (const Case& c :
+       {Case{"crane.payload_mass=5e-324",
+             "crane.payload_mass = 5e-324 kg is out of range (allowed: 0.1 <= value <= 1e+06 "
+             "kg)"},
+        Case{"crane.payload_mass=0.01", "crane.payload_mass = 0.01 kg is out of range"},
+        Case{"crane.gravity=1e-4",
+             "crane.gravity = 1e-04 m/s^2 is out of range (allowed: 1 <= value <= 100 m/s^2)"}}) {
+    SCOPED_TRACE(c.set);
+    const auto r = run_cli({"simulate", preset("paper-simulation.json"), "--set", c.set});
+    expect_bad_input(r, c.expect);
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+    EXPECT_FALSE(contains(r.err, "simulation.duration")) << r.err;
+  }
+  // The lab rig's 1.5 kg and the Moon's gravity still simulate.
+  for (const char* set : {"crane.payload_mass=0.1", "crane.gravity=1.62"}) {
+    SCOPED_TRACE(set);
+    const auto r = run_cli({"simulate", preset("paper-experiment.json"), "--set", set});
+    EXPECT_NE(r.exit_code, 2) << r.err;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+  }
+}
+
 TEST(CliInputs, HugeMoveValuesAreRangeErrorsForTheirField) {
   for (const char* set : {"move.alpha=1e300", "move.beta=1e300"}) {
     SCOPED_TRACE(set);
