@@ -242,7 +242,7 @@ void read_sensor(Obj& d, DriveConfig& c) {
     s.scale = v.get<double>();
     if (!std::isfinite(s.scale) || s.scale == 0.0) {
       detail::fail_range(o.at("scale"), s.scale, "finite and non-zero", "rad per count");
-    }
+    }  // its magnitude is validate()'s: a config built in code gets the same check
   }
   o.finish();
   c.sensor = s;
@@ -313,6 +313,7 @@ DriveConfig read_drive(const json& j, int i) {
   d.number("reply_timeout_ms", c.reply_timeout_ms, ranges::kReplyTimeoutMs);
   d.number("connect_timeout_ms", c.connect_timeout_ms, ranges::kConnectTimeoutMs);
   d.number("comm_loss_timeout_ms", c.comm_loss_timeout_ms, ranges::kCommLossTimeoutMs);
+  d.boolean("fieldbus_loss_stop_in_drive", c.fieldbus_loss_stop_in_drive);
   read_limits(d, c.limits);
   read_registers(d, c.registers);
   read_sim(d, c.sim);
@@ -387,6 +388,57 @@ std::vector<ConfigIssue> hook_load_problems(const DriveConfig& d, const std::str
                                                 " for transport \"sim\"")});
   }
   return out;
+}
+
+// The swing sensor's two registers against the drive's own map on the same unit: an angle read
+// from the position or status registers would be a plausible-looking wrong swing.
+std::vector<ConfigIssue> sensor_problems(const DriveConfig& d, const std::string& p) {
+  std::vector<ConfigIssue> out;
+  if (!d.sensor || d.sensor_unit() != d.unit_id) return out;
+  const RegisterField s = d.sensor_field();
+  const unsigned s0 = s.address, s1 = s0 + s.registers();
+  for (const auto& [name, f] : d.registers.fields()) {
+    const unsigned a0 = f.address, a1 = a0 + f.registers();
+    if (!(s0 < a1 && a0 < s1)) continue;
+    out.push_back({p + ".sensor.register",
+                   p + ".sensor.register = " + std::to_string(s0) + " (registers " +
+                       std::to_string(s0) + "-" + std::to_string(s1 - 1) + ") overlaps " + p +
+                       ".registers." + name + " (register " + std::to_string(a0) +
+                       ") on the same unit " + std::to_string(d.unit_id) +
+                       ": a swing sensor needs registers of its own (or its own unit_id)"});
+    break;
+  }
+  return out;
+}
+
+// Every unit id of a drive: its own, its sensor's, its hook load's.
+void check_unit_ids(const DriveConfig& d, const std::string& p, std::vector<ConfigIssue>& out) {
+  const auto check = [&](const std::string& field, int unit) {
+    if (unit >= ranges::kMinUnitId && unit <= ranges::kMaxUnitId) return;
+    out.push_back({field, out_of_range_text(field, unit, "",
+                                            "an integer " + std::to_string(ranges::kMinUnitId) +
+                                                ".." + std::to_string(ranges::kMaxUnitId) +
+                                                "; 0 is the Modbus broadcast, which no drive "
+                                                "answers, and 248..255 are reserved")});
+  };
+  check(p + ".unit_id", d.unit_id);
+  if (d.sensor && d.sensor->unit_id) check(p + ".sensor.unit_id", *d.sensor->unit_id);
+  if (d.hook_load && d.hook_load->unit_id) check(p + ".hook_load.unit_id", *d.hook_load->unit_id);
+}
+
+// No comm_timeout register: nothing the controller writes stops the trolley when the controller
+// or its link dies, so the drive must do so by itself, and the file must say that it does.
+void check_watchdog(const DriveConfig& d, const std::string& p, std::vector<ConfigIssue>& out) {
+  if (d.registers.comm_timeout || d.fieldbus_loss_stop_in_drive) return;
+  out.push_back(
+      {p + ".registers.comm_timeout",
+       p +
+           ".registers.comm_timeout is null: the controller cannot write this drive's "
+           "communication-loss watchdog, so nothing would stop the trolley if this program or "
+           "its link failed mid-move. Configure the drive's own fieldbus-loss function (its "
+           "fault reaction to a Modbus timeout) and then set \"fieldbus_loss_stop_in_drive\": "
+           "true in " +
+           p + ", or map the watchdog register (comm_timeout)"});
 }
 
 }  // namespace
@@ -480,6 +532,7 @@ std::string to_json_text(const DrivesConfig& c) {
     o["reply_timeout_ms"] = d.reply_timeout_ms;
     o["connect_timeout_ms"] = d.connect_timeout_ms;
     o["comm_loss_timeout_ms"] = d.comm_loss_timeout_ms;
+    if (d.fieldbus_loss_stop_in_drive) o["fieldbus_loss_stop_in_drive"] = true;
     o["limits"] = {{"travel_min_m", d.limits.travel_min_m},
                    {"travel_max_m", d.limits.travel_max_m},
                    {"max_speed_m_s", d.limits.max_speed_m_s},
@@ -603,6 +656,9 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
     }
     for (const auto& msg : d.registers.problems(p + ".registers"))
       out.push_back({p + ".registers", msg});
+    check_unit_ids(d, p, out);
+    check_watchdog(d, p, out);
+    for (auto& issue : sensor_problems(d, p)) out.push_back(std::move(issue));
     // A simulated drive serves only its own crane's angle: another unit is nowhere to be read.
     if (d.sensor && d.transport == Transport::Sim && d.sensor->unit_id &&
         *d.sensor->unit_id != d.unit_id) {
@@ -696,6 +752,16 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
     check(p + "limits.tracking_error_limit_m", l.tracking_error_limit_m, rg::kTrackingErrorLimitM);
     if (l.jog_speed_m_s) check(p + "limits.jog_speed_m_s", *l.jog_speed_m_s, rg::kJogSpeedMS);
     if (d.hook_load) check(p + "hook_load.scale", d.hook_load->field.scale, rg::kHookLoadScaleN);
+    // Either sign (a sensor mounted the other way round); the magnitude must be plausible.
+    if (d.sensor && !rg::kSensorScaleRad.contains(std::fabs(d.sensor->scale))) {
+      const std::string f = p + "sensor.scale";
+      const std::string allowed = "|scale| " + rg::kSensorScaleRad.text() +
+                                  ": the int32 register's full range must cover ±90 deg and "
+                                  "resolve 0.57 deg or better (1e-06 = urad per count)";
+      out.push_back({f, d.sensor->scale,
+                     out_of_range_text(f, d.sensor->scale, "rad per count", allowed),
+                     "rad per count", allowed});
+    }
     if (d.transport == Transport::Sim) {
       const SimDriveParams& s = d.sim;
       check(p + "sim.initial_position_m", s.initial_position_m, rg::kSimPositionM);

@@ -67,7 +67,7 @@ TEST(DrivesConfig, TcpAndRtuFields) {
 TEST(DrivesConfig, RegisterMapOverridesInHex) {
   const auto c = parse_drives_config(with_drive0(R"("registers": {
       "target_position": { "address": "0x6000", "word_order": "low_first", "scale": 1e-3 },
-      "comm_timeout": null })"));
+      "comm_timeout": null }, "fieldbus_loss_stop_in_drive": true)"));
   const auto& m = c.drives[0].registers;
   EXPECT_EQ(m.target_position.address, 0x6000);
   EXPECT_EQ(m.target_position.word_order, WordOrder::LowFirst);
@@ -193,6 +193,7 @@ TEST(DrivesConfig, RoundTrip) {
   auto c = default_sim_config(4.5);
   c.drives[1].sim.faults.fault_at_s = 2.5;
   c.drives[0].registers.comm_timeout.reset();
+  c.drives[0].fieldbus_loss_stop_in_drive = true;
   const auto back = parse_drives_config(to_json_text(c));
   EXPECT_EQ(to_json_text(back), to_json_text(c));
   EXPECT_DOUBLE_EQ(back.drives[1].sim.initial_position_m, 4.5);
@@ -288,6 +289,84 @@ TEST(DrivesConfigSensor, BadValuesNameFieldAndRange) {
   // A simulated drive serves its own crane's angle only.
   expect_error(with_drive0(R"("sensor": { "register": 12, "unit_id": 5 })"),
                "drives[0].sensor.unit_id", {"5", "own unit_id 1"});
+}
+
+// A swing sensor on the drive's own unit cannot share a register with the drive's map: the
+// position (6-7) or the status word read as an angle would look like a swing.
+TEST(DrivesConfigSensor, OverlapsWithTheDrivesRegistersAreRefused) {
+  for (const char* reg : {"0", "1", "5", "6", "10", "11"}) {
+    SCOPED_TRACE(reg);
+    expect_error(with_drive0(std::string(R"("sensor": { "register": )") + reg + " }"),
+                 "drives[0].sensor.register",
+                 {std::string("drives[0].sensor.register = ") + reg,
+                  "overlaps drives[0].registers.", "registers of its own"});
+  }
+  // Register 11 is the watchdog's only while it is mapped; another unit has its own registers.
+  EXPECT_NO_THROW((void)parse_drives_config(with_drive0(
+      R"("registers": { "comm_timeout": null }, "fieldbus_loss_stop_in_drive": true,
+         "sensor": { "register": 11 })")));
+  EXPECT_NO_THROW((void)parse_drives_config(R"({ "drives": [
+      { "transport": "tcp", "unit_id": 1, "sensor": { "unit_id": 9, "register": 6 } },
+      { "transport": "tcp", "unit_id": 2 } ] })"));
+}
+
+TEST(DrivesConfigSensor, ScaleMustBePlausible) {
+  // 1 rad per count (the shipped 1e-6 mistaken by 10^6) made a 0.03 rad swing read as 2 million
+  // degrees; 1e-15 could not hold a 1 deg swing in the register.
+  for (const char* scale : {"1", "-1", "0.02", "1e-15", "-1e-10"}) {
+    SCOPED_TRACE(scale);
+    expect_error(
+        with_drive0(std::string(R"("sensor": { "register": 12, "scale": )") + scale + " }"),
+        "drives[0].sensor.scale", {"rad per count", "1e-09 <= value <= 0.01", "90 deg"});
+  }
+  for (const double ok : {1e-6, -1e-6, 1.745e-5, 1.745e-4, 0.01, 1e-9}) {
+    DrivesConfig c = default_sim_config();
+    c.drives[1].sensor = SwingSensor{};
+    c.drives[1].sensor->scale = ok;
+    EXPECT_TRUE(validate(c).empty()) << ok;
+  }
+}
+
+// Unit 0 is the broadcast (nobody answers, every drive obeys) and 248..255 are reserved.
+TEST(DrivesConfig, UnitIdsAreOneTo247) {
+  for (const char* unit : {"0", "248", "255"}) {
+    SCOPED_TRACE(unit);
+    expect_error(std::string(R"({ "drives": [ { "transport": "tcp", "unit_id": )") + unit +
+                     R"( }, { "transport": "tcp", "unit_id": 2 } ] })",
+                 "drives[0].unit_id", {"1..247", "broadcast"});
+    expect_error(
+        with_drive0(std::string(R"("unit_id": 1, "sensor": { "register": 12, "unit_id": )") + unit +
+                    " }"),
+        "drives[0].sensor.unit_id", {"1..247"});
+  }
+  DrivesConfig c = default_sim_config();
+  c.drives[0].unit_id = 0;
+  ASSERT_FALSE(validate(c).empty());
+  EXPECT_EQ(validate(c).front().field, "drives[0].unit_id");
+  EXPECT_NO_THROW((void)parse_drives_config(
+      R"({ "drives": [ { "transport": "tcp", "unit_id": 247 }, { "transport": "tcp" } ] })"));
+}
+
+// Without the watchdog register the drive must stop itself on a fieldbus loss, and the file
+// must say so: `"comm_timeout": null` alone armed with no watchdog at all.
+TEST(DrivesConfig, NoWatchdogRegisterNeedsTheDrivesOwnFieldbusLossStop) {
+  expect_error(with_drive0(R"("registers": { "comm_timeout": null })"),
+               "drives[0].registers.comm_timeout",
+               {"drives[0].registers.comm_timeout is null", "fieldbus-loss function",
+                "\"fieldbus_loss_stop_in_drive\": true in drives[0]"});
+  const auto c = parse_drives_config(
+      with_drive0(R"("registers": { "comm_timeout": null }, "fieldbus_loss_stop_in_drive": true)"));
+  EXPECT_FALSE(c.drives[0].registers.comm_timeout);
+  EXPECT_TRUE(c.drives[0].fieldbus_loss_stop_in_drive);
+  const auto back = parse_drives_config(to_json_text(c));
+  EXPECT_TRUE(back.drives[0].fieldbus_loss_stop_in_drive);
+  EXPECT_FALSE(back.drives[1].fieldbus_loss_stop_in_drive);
+  expect_error(with_drive0(R"("fieldbus_loss_stop_in_drive": "yes")"),
+               "drives[0].fieldbus_loss_stop_in_drive", {"true or false"});
+  DrivesConfig built = default_sim_config();
+  built.drives[1].registers.comm_timeout.reset();
+  ASSERT_FALSE(validate(built).empty());
+  EXPECT_EQ(validate(built).front().field, "drives[1].registers.comm_timeout");
 }
 
 // The sensor read shares the bus: it is counted in the RTU cycle budget.

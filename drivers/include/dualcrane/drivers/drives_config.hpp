@@ -76,6 +76,11 @@ struct DriveConfig {
   // Written to the drive's watchdog register at arm: the drive quick-stops itself when no write
   // arrives for this long (the controller process dying must not leave a trolley running).
   double comm_loss_timeout_ms = 200;
+  // Without a comm_timeout register (registers.comm_timeout null) the controller cannot set
+  // that watchdog: the drive must stop itself on a fieldbus loss by a function of its own,
+  // configured by hand. true says it is (the drives file's "fieldbus_loss_stop_in_drive");
+  // false refuses such a drive.
+  bool fieldbus_loss_stop_in_drive = false;
   SimDriveParams sim;                       // transport "sim": the simulated trolley and its faults
   std::optional<SwingSensor> sensor;        // none: the swing is not measured
   std::optional<HookLoadSensor> hook_load;  // none: the hook load is predicted, not measured
@@ -126,6 +131,13 @@ inline constexpr NumberRange kSimGainPerS{0, false, 1000, true, "1/s"};
 inline constexpr NumberRange kFaultTimeS{-1, true, 1e6, true, "s"};  // < 0 = never
 inline constexpr NumberRange kReplyDelayMs{0, true, 10000, true, "ms"};
 inline constexpr NumberRange kHookLoadScaleN{0, false, 1e4, true, "N per count"};
+// |scale| of a swing sensor: its int32 register must cover a rope angle of at least ±90 deg
+// (2^31 counts x 1e-9 = 2.1 rad) and resolve the 0.1 deg this program works to (0.01 rad =
+// 0.57 deg per count is already coarse). Typical: 1e-6 (urad), 1.745e-5 (0.001 deg),
+// 1.745e-4 (0.01 deg). A scale 10^6 off (1 instead of 1e-6) is outside by far.
+inline constexpr NumberRange kSensorScaleRad{1e-9, true, 0.01, true, "rad per count"};
+// Modbus unit ids a request may address: 0 is the broadcast (no reply), 248..255 are reserved.
+inline constexpr long long kMinUnitId = 1, kMaxUnitId = 247;
 }  // namespace ranges
 inline constexpr double kMaxSwingLimitDeg = ranges::kSwingLimitDeg.hi;
 
