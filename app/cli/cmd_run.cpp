@@ -210,6 +210,8 @@ int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settle
 
 void run_command(const RunArgs& a, Context& ctx) {
   ignore_broken_pipes();
+  require_different_files("--log", a.log, "--return", a.return_log,
+                          "the run log would overwrite the record --return goes back by");
   const Config c = load_with_overrides(a.config);
   const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
   double design_period = 0;
@@ -238,6 +240,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   RunRequest req;
   req.drives = drives;
   req.inputs = {a.config.path, a.drives};
+  if (!a.return_log.empty()) req.inputs.push_back(a.return_log);
   req.log = a.log;
   req.print_plan = !json;
   req.progress = !json;
@@ -270,8 +273,6 @@ constexpr const char* kShippedDrivesFiles =
     "  drivesim-tcp.json  dualcrane-drivesim over Modbus TCP on 127.0.0.1:1502\n"
     "  drivesim-rtu.json  dualcrane-drivesim over Modbus RTU on /tmp/dualcrane-master (a socat\n"
     "                     pty pair), 115200 8E1, 50 ms cycle\n\n"
-    "SIGINT (Ctrl-C), SIGTERM, SIGHUP, SIGQUIT and SIGTSTP (Ctrl-Z) quick-stop both trolleys and\n"
-    "end with exit 3 once both stand still; a closed stdout or stderr pipe does not end the run.\n"
     "After any stop the drives stay latched (quick stop active): `dualcrane reset --drives FILE`\n"
     "clears the latch once both drives confirm it.";
 
@@ -317,7 +318,7 @@ void add_run_command(CLI::App& app, Context& ctx) {
                   "After the move, hold both trolleys still under control this long [s], still "
                   "logging every cycle, so the swing the move leaves is recorded")
       ->check(CLI::Range(0.0, 600.0));
-  cmd->footer(kShippedDrivesFiles);
+  cmd->footer(std::string(kShippedDrivesFiles) + "\n\n" + kStopSignalsHelp);
   cmd->callback([a, &ctx] { run_command(*a, ctx); });
 }
 

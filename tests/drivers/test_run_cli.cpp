@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -18,6 +19,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -187,6 +189,19 @@ bool wait_until(const std::function<bool()>& pred, int timeout_ms) {
     std::this_thread::sleep_for(10ms);
   }
   return pred();
+}
+
+// "SIGUSR1", "SIGRTMIN+1": as the CLI names a signal in its stop message.
+std::string signal_name(int sig) {
+  if (sig >= SIGRTMIN && sig <= SIGRTMAX) return "SIGRTMIN+" + std::to_string(sig - SIGRTMIN);
+  return std::string("SIG") + sigabbrev_np(sig);
+}
+
+// The run log's events column holds the stop with its reason.
+void expect_log_records(const std::string& log, const std::string& needle) {
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(needle), std::string::npos) << log << " does not record the stop";
 }
 
 // Until both drives are enabled and trolley 1 moves faster than `speed`: the move is under way.
@@ -414,15 +429,68 @@ TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
   expect_summary_keys(j);
   EXPECT_FALSE(j.value("completed", true));
   EXPECT_EQ(j.value("stop_reason", json()), "operator_stop") << r->out;
-  const std::string name = sigabbrev_np(sig);
-  EXPECT_NE(j.value("stop_message", std::string()).find("SIG" + name), std::string::npos) << r->out;
+  EXPECT_NE(j.value("stop_message", std::string()).find(signal_name(sig)), std::string::npos)
+      << r->out;
   EXPECT_EQ(j.value("log", json()), log);
+  // The log records the stop, naming the signal.
+  expect_log_records(log, signal_name(sig));
 }
 
+// SIGUSR1 and the real-time signals would end the process by default: a script's `kill -USR1`
+// or a timer must not leave the trolleys moving either.
 INSTANTIATE_TEST_SUITE_P(Signals, RunCliStopSignal,
-                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGTSTP),
+                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGTSTP, SIGUSR1, SIGRTMIN + 1),
                          [](const ::testing::TestParamInfo<int>& i) {
-                           return std::string("SIG") + sigabbrev_np(i.param);
+                           std::string n = signal_name(i.param);
+                           n.erase(std::remove(n.begin(), n.end(), '+'), n.end());
+                           return n;
+                         });
+
+// SIGQUIT (Ctrl-\) is the E-STOP, and so is a second stop request during the shaped stop: both
+// get the quick stop at once, and the summary says estop.
+struct QuickStopCase {
+  const char* name;
+  std::vector<int> signals;
+};
+
+class RunCliQuickStop : public ::testing::TestWithParam<QuickStopCase> {};
+
+TEST_P(RunCliQuickStop, IsTheEStop) {
+  TempFiles files;
+  auto sim = start_sim();
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& config = files.add(move_config("long-move.json", 3.0));
+  const auto& drives = files.add(drives_file(port, "estop.json"));
+  const auto& log = files.add(temp("estop.csv"));
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+
+  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"});
+  ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
+  for (const int sig : GetParam().signals) {
+    run.signal(sig);
+    std::this_thread::sleep_for(50ms);  // the second one during the shaped stop
+  }
+  const auto r = run.wait(20000);
+  ASSERT_TRUE(r) << "still running 20 s later\n" << run.err();
+  EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
+  EXPECT_EQ(r->exit_code, 3) << r->err;
+  expect_quick_stopped_by_the_master(probe);
+  const auto j = parse_summary(r->out);
+  EXPECT_EQ(j.value("stop_reason", json()), "estop") << r->out << r->err;
+  EXPECT_NE(j.value("stop_message", std::string()).find(signal_name(GetParam().signals.back())),
+            std::string::npos)
+      << r->out;
+  expect_log_records(log, signal_name(GetParam().signals.back()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, RunCliQuickStop,
+                         ::testing::Values(QuickStopCase{"SIGQUIT", {SIGQUIT}},
+                                           QuickStopCase{"TwoSIGINT", {SIGINT, SIGINT}},
+                                           QuickStopCase{"SIGTERMThenSIGUSR1", {SIGTERM, SIGUSR1}}),
+                         [](const ::testing::TestParamInfo<QuickStopCase>& i) {
+                           return std::string(i.param.name);
                          });
 
 // `dualcrane run ... 2>&1 | tee run.txt`, then Ctrl-C: tee dies with the same SIGINT, and every
@@ -887,6 +955,56 @@ TEST(RunCli, ReturnGoesBackToWhereTheLoggedRunStarted) {
   ::unlink(log.c_str());
 }
 
+// The log a run returns by is an input: `--log` naming it (by any spelling) would overwrite it
+// with the run that reads it. Refused before anything is connected, naming both options.
+TEST(RunCli, ALogThatIsTheReturnRecordIsRefused) {
+  TempFiles files;
+  SilentListener drives_host(false);
+  const auto& config = files.add(move_config("return-move.json", 0.3, 0.4, 0.5));
+  const auto& drives = files.add(drives_file(drives_host.port(), "return-drives.json"));
+  const auto& log = files.add(temp("return.csv"));
+  const std::string text =
+      "t_s,x1_act_m,x2_act_m,v1_act_m_s,v2_act_m_s\n0,1.25,1.88,0,0\n0.02,1.26,1.89,0.5,0.5\n";
+  std::ofstream(log) << text;
+  const auto& link = files.add(temp("return-link.csv"));
+  std::filesystem::create_symlink(log, link);
+  for (const std::string& same : {log, link}) {
+    SCOPED_TRACE("--log " + same);
+    const auto r = run_process(
+        {kCli, "run", config, "--drives", drives, "--return", log, "--log", same}, 15000);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--log"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--return"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("same file"), std::string::npos) << r.err;
+    EXPECT_FALSE(drives_host.connected()) << "connected to the drives before refusing";
+    std::ifstream in(log);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()),
+              text)
+        << "the record --return reads was overwritten";
+  }
+}
+
+// calibrate reads its record back to identify the crane, then writes the config: one path for
+// both would replace the record with the config.
+TEST(CalibrateCli, WriteOverTheLogIsRefused) {
+  TempFiles files;
+  SilentListener drives_host(false);
+  const auto& drives = files.add(drives_file(drives_host.port(), "calibrate-drives.json"));
+  const auto& out = files.add(temp("calibrate-same.csv"));
+  for (const bool exists : {false, true}) {
+    SCOPED_TRACE(exists ? "existing file" : "new file");
+    if (exists) std::ofstream(out) << "t_s\n0\n";
+    const auto r = run_process({kCli, "calibrate", kPresets + "/paper-experiment.json", "--drives",
+                                drives, "--log", out, "--write", out},
+                               15000);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--log"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--write"), std::string::npos) << r.err;
+    EXPECT_FALSE(drives_host.connected()) << "connected to the drives before refusing";
+    EXPECT_EQ(std::filesystem::exists(out), exists);
+  }
+}
+
 TEST(RunCli, AMoveOverACranesRatedLoadIsRefusedBeforeAnythingIsEnabled) {
   // The paper's 1000 kg on two ropes at 11.5 deg: 5.0 kN each when still; crane 2 rated 6 kN,
   // x 0.8 = 4.8 kN. Every other limit holds (the dry run of the same move passes).
@@ -942,4 +1060,29 @@ TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
             << j["residual_window_s"] << " s, ratio " << before / after << "\n";
   EXPECT_GT(before, 1.0);
   EXPECT_GE(before / after, 5.0) << r.out;
+}
+
+// A fault stop during `jog` ends the jog: once the controller refuses jogs (stopping, latched)
+// the script's held command is not sent again every 50 ms (each one a refusal in the log).
+TEST(JogCli, AFaultStopEndsTheJogsCommands) {
+  TempFiles files;
+  auto sim = start_sim({"--fault", "drive=2,at=1.0,code=0x2310"});
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const auto& drives = files.add(drives_file(port, "jog-fault.json"));
+  const auto& script = files.add(temp("jog-fault-script.csv"));
+  std::ofstream(script) << "0,0.2\n5,0\n6,0\n";
+  const auto& log = files.add(temp("jog-fault.csv"));
+  const auto r = run_process({kCli, "jog", kPresets + "/paper-experiment.json", "--drives", drives,
+                              "--script", script, "--log", log, "--json"},
+                             30000);
+  ASSERT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_EQ(parse_summary(r.out)["stop_reason"], "drive_fault") << r.out;
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("0x2310"), std::string::npos) << "the fault is not in the log";
+  EXPECT_EQ(text.find("jog refused"), std::string::npos)
+      << "jog commands were sent after the fault stop:\n"
+      << text.substr(
+             text.find("jog refused") - std::min<std::size_t>(text.find("jog refused"), 300), 600);
 }
