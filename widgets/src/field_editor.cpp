@@ -9,13 +9,13 @@
 #include <QLineEdit>
 #include <QRegularExpression>
 #include <QVBoxLayout>
-#include <QWheelEvent>
 #include <cmath>
 #include <limits>
 
 #include "dualcrane/messages.hpp"
 #include "dualcrane/widgets/number_text.hpp"
 #include "theme.hpp"
+#include "wheel_guard.hpp"
 
 namespace dualcrane {
 
@@ -58,8 +58,8 @@ QString pretty_unit(QString u) {
 
 // The spin box of a FieldEditor. It reads typed text with parse_number_text() instead of the
 // locale's rules (which take "12,5" for 125 and drop the "e" of "1e1"), shows a value with as
-// many decimals as it needs (never fewer than the table asks for), and lets a wheel over a
-// scrolled form scroll the form rather than change whatever field passes under the pointer.
+// many decimals as it needs (never fewer than the table asks for). The wheel changes it only
+// when it has the focus (install_wheel_guard(), the studio's one rule for every field).
 class ValueSpinBox : public QDoubleSpinBox {
  public:
   ValueSpinBox(int min_decimals, QWidget* parent)
@@ -75,13 +75,6 @@ class ValueSpinBox : public QDoubleSpinBox {
   }
 
  protected:
-  void wheelEvent(QWheelEvent* e) override {
-    if (hasFocus()) {
-      QDoubleSpinBox::wheelEvent(e);
-    } else {
-      e->ignore();
-    }
-  }
   // Anything may be typed (a keystroke refused here would silently change the number being
   // typed); only a text that is one number in range is acceptable, the rest is refused at
   // the field when committed.
@@ -188,6 +181,7 @@ QString issue_text(const ValidationIssue& issue, const FieldSpec* spec) {
 
 FieldEditor::FieldEditor(FieldSpec spec, QWidget* parent)
     : QWidget(parent), spec_(std::move(spec)) {
+  install_wheel_guard();
   label_ = new QLabel(this);
   spin_ = new ValueSpinBox(spec_.decimals, this);
   spin_->setObjectName(spec_.key);

@@ -49,6 +49,7 @@
 #include "dualcrane/widgets/trolley_plot.hpp"
 #include "emergency_key_filter.hpp"
 #include "theme.hpp"
+#include "wheel_guard.hpp"
 
 namespace dualcrane {
 
@@ -127,6 +128,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 
   estop_keys_ = new EmergencyKeyFilter(this);
   qApp->installEventFilter(estop_keys_);
+  // No field anywhere in the studio changes under a passing wheel.
+  install_wheel_guard();
   connect(estop_keys_, &EmergencyKeyFilter::triggered, this, &MainWindow::emergencyStop);
 
   // Roomy where the screen allows it, never larger than the screen (1366×768 and 1280×720 are
