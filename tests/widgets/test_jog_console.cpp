@@ -19,6 +19,7 @@
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
 #include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/jog_panel.hpp"
 #include "dualcrane/widgets/target_panel.hpp"
 

@@ -6,12 +6,15 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "drive_names.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
+#include "dualcrane/messages.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/number_text.hpp"
 #include "theme.hpp"
 
@@ -30,6 +33,18 @@ bool moving(ControllerState s) {
          s == ControllerState::Jogging || s == ControllerState::Decelerating;
 }
 
+// The target is a field like the case's: committed by Enter (or leaving it), refused at the
+// field with its range when outside it, never clamped into the range behind the operator's back.
+FieldSpec target_spec() {
+  FieldSpec s;
+  s.key = QStringLiteral("target.x1");
+  s.label = QT_TRANSLATE_NOOP("dualcrane::TargetPanel", "Target x1");
+  s.context = "dualcrane::TargetPanel";
+  s.unit = QStringLiteral("m");
+  s.decimals = 3;
+  return s;
+}
+
 }  // namespace
 
 std::array<double, 2> trolleys_stand(const DriveAdapter& adapter, const DrivesConfig& d,
@@ -46,12 +61,11 @@ std::array<double, 2> trolleys_stand(const DriveAdapter& adapter, const DrivesCo
 TargetPanel::TargetPanel(DriveAdapter* adapter, QWidget* parent)
     : QGroupBox(parent), adapter_(adapter), drives_(adapter->drivesConfig()) {
   setObjectName(QStringLiteral("targetPanel"));
-  target_ = new QDoubleSpinBox(this);
-  target_->setObjectName(QStringLiteral("targetX1Field"));
-  target_->setDecimals(3);
-  target_->setSingleStep(0.1);
-  target_->setSuffix(QStringLiteral(" m"));
-  target_label_ = new QLabel(this);
+  target_ = new FieldEditor(target_spec(), this);
+  target_->spinBox()->setObjectName(QStringLiteral("targetX1Field"));
+  // Where the range starts, once: from then on only the operator changes the target.
+  const TargetRange r0 = range();
+  target_->setValue(r0.min_m <= r0.max_m ? std::clamp(0.0, r0.min_m, r0.max_m) : 0.0);
   range_label_ = new QLabel(this);
   range_label_->setObjectName(QStringLiteral("targetRangeLabel"));
   range_label_->setStyleSheet(theme::text_style(theme::kMuted));
@@ -64,12 +78,14 @@ TargetPanel::TargetPanel(DriveAdapter* adapter, QWidget* parent)
   settle_->setObjectName(QStringLiteral("settleButton"));
   for (QPushButton* b : {go_, return_, settle_}) b->setFocusPolicy(Qt::TabFocus);
   auto* grid = new QGridLayout(this);
-  grid->addWidget(target_label_, 0, 0);
+  grid->addWidget(target_->label(), 0, 0, Qt::AlignTop);
   grid->addWidget(target_, 0, 1);
-  grid->addWidget(go_, 0, 2);
+  grid->addWidget(go_, 0, 2, Qt::AlignTop);
   grid->addWidget(range_label_, 1, 0, 1, 3);
   grid->addWidget(return_, 2, 0, 1, 2);
   grid->addWidget(settle_, 2, 2);
+  connect(target_, &FieldEditor::edited, this, &TargetPanel::refresh);
+  connect(target_, &FieldEditor::inputStateChanged, this, &TargetPanel::refresh);
   connect(go_, &QPushButton::clicked, this, &TargetPanel::goToTarget);
   connect(return_, &QPushButton::clicked, this, &TargetPanel::returnToStart);
   connect(settle_, &QPushButton::clicked, this, &TargetPanel::settle);
@@ -144,8 +160,26 @@ std::optional<SettlePlan> TargetPanel::settlePlan(QString* why) const {
   }
 }
 
+double TargetPanel::target() const {
+  return target_->value();
+}
+
+QString TargetPanel::targetIssue() const {
+  return target_->issue();
+}
+
 void TargetPanel::goToTarget() {
   QString why;
+  if (target_->hasPendingEdit()) {
+    emit logLine(tr("Go to target refused: the typed target is not applied yet (Enter applies "
+                    "it)."),
+                 true);
+    return;
+  }
+  if (target_->hasIssue()) {
+    emit logLine(tr("Go to target refused: %1.").arg(target_->issue()), true);
+    return;
+  }
   const double x1 = target_->value();
   if (auto plan = targetPlan(x1, &why)) {
     emit startRequested(*plan, tr("go to x1 = %1 m").arg(x1, 0, 'f', 3));
@@ -207,7 +241,7 @@ void TargetPanel::onSnapshot(const Snapshot& s) {
 void TargetPanel::refresh() {
   const TargetRange r = range();
   const bool valid = r.min_m <= r.max_m;
-  target_->setRange(valid ? r.min_m : 0.0, valid ? r.max_m : 0.0);
+  checkTarget(r);
   range_label_->setText(valid ? tr("Trolley 1 targets %1 … %2 m keep both trolleys inside "
                                    "their travel at %3 m spacing.")
                                     .arg(r.min_m, 0, 'f', 3)
@@ -219,7 +253,7 @@ void TargetPanel::refresh() {
   const Permission p = adapter_->permission(Command::Start);
   const QString locked = p.ok ? QString() : tr("Locked: %1").arg(permission_text(p.why));
   const bool can = p.ok && config_.has_value();
-  go_->setEnabled(can && valid);
+  go_->setEnabled(can && valid && !target_->hasIssue() && !target_->hasPendingEdit());
   go_->setToolTip(locked.isEmpty() ? tr("A shaped move of both trolleys to this target, "
                                         "planned from where they stand")
                                    : locked);
@@ -234,6 +268,24 @@ void TargetPanel::refresh() {
                                        : locked);
 }
 
+// The target outside the range is refused at the field, with the range: the field keeps what
+// was typed (or what the operator set before the drive settings changed), Go stays locked.
+void TargetPanel::checkTarget(const TargetRange& r) {
+  const double x1 = target_->value();
+  if (r.min_m <= r.max_m && r.contains(x1)) {
+    target_->setIssue({});
+    return;
+  }
+  ValidationIssue issue;
+  issue.field = target_->key().toStdString();
+  issue.value = x1;
+  issue.unit = "m";
+  issue.allowed = r.min_m <= r.max_m ? bounds_text(r.min_m, true, r.max_m, true, "m")
+                                     : tr("no target at this spacing").toStdString();
+  issue.message = out_of_range_text(issue.field, x1, "m", issue.allowed);
+  target_->setIssue(issue_text(issue, &target_->spec()));
+}
+
 void TargetPanel::changeEvent(QEvent* e) {
   if (e->type() == QEvent::LanguageChange) retranslate();
   QGroupBox::changeEvent(e);
@@ -241,7 +293,6 @@ void TargetPanel::changeEvent(QEvent* e) {
 
 void TargetPanel::retranslate() {
   setTitle(tr("Targets and settle"));
-  target_label_->setText(tr("Target x1"));
   go_->setText(tr("Go to target"));
   settle_->setText(tr("Settle"));
   refresh();

@@ -15,13 +15,13 @@
 #include "dualcrane/drivers/motion_target.hpp"
 #include "dualcrane/shaper.hpp"
 
-class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 
 namespace dualcrane {
 
 class DriveAdapter;
+class FieldEditor;
 
 // Where the console's trolleys stand (drivers::where_trolleys_stand): the live reading when
 // connected, else the built-in simulated trolleys' models, else the drives' configured starts.
@@ -55,7 +55,11 @@ class TargetPanel : public QGroupBox {
   // Trolley 1's swing readings kept for the settle fit (controller clock, last 60 s).
   std::size_t readings() const { return t_s_.size(); }
 
-  QDoubleSpinBox* targetField() const { return target_; }
+  // The target field: committed by Enter or leaving it, refused there with the range when it
+  // is outside it (targetIssue()), and never moved by the panel.
+  FieldEditor* targetField() const { return target_; }
+  double target() const;
+  QString targetIssue() const;
   QPushButton* goButton() const { return go_; }
   QPushButton* returnButton() const { return return_; }
   QPushButton* settleButton() const { return settle_; }
@@ -79,6 +83,7 @@ class TargetPanel : public QGroupBox {
   void retranslate();
   void onSnapshot(const drivers::Snapshot& s);
   double spacing() const;
+  void checkTarget(const drivers::TargetRange& r);
 
   DriveAdapter* adapter_;
   std::optional<Config> config_;
@@ -89,11 +94,10 @@ class TargetPanel : public QGroupBox {
   std::uint64_t last_cycle_ = 0;
   drivers::ControllerState last_state_ = drivers::ControllerState::Disconnected;
   bool last_latched_ = false;
-  QDoubleSpinBox* target_ = nullptr;
+  FieldEditor* target_ = nullptr;
   QPushButton* go_ = nullptr;
   QPushButton* return_ = nullptr;
   QPushButton* settle_ = nullptr;
-  QLabel* target_label_ = nullptr;
   QLabel* range_label_ = nullptr;
 };
 
