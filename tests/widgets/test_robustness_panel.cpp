@@ -10,6 +10,7 @@
 
 #include "dualcrane/config.hpp"
 #include "dualcrane/shaper.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/robustness_panel.hpp"
 
 using dualcrane::RobustnessPanel;
@@ -200,6 +201,41 @@ class TestRobustnessPanel : public QObject {
     QVERIFY(done.at(0).at(1).toString().contains("range"));
     QVERIFY(!p.isRunning());
     QVERIFY(!p.setAxis1("no_such_parameter", 0, 1, 2));
+  }
+
+  // 300 steps typed is 300, refused at the field with the range (it gave 30: the spin box
+  // dropped the keystroke that took it past 201); the sweep is not run over it.
+  void stepsOutOfRangeAreRefusedNotCut() {
+    RobustnessPanel p;
+    p.setLive(false);
+    p.setConfig(paperCase());
+    p.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&p));
+    dualcrane::FieldEditor* steps = nullptr;
+    for (auto* e : p.findChildren<dualcrane::FieldEditor*>()) {
+      if (e->key() == QLatin1String("sweep.axis1.steps")) steps = e;
+    }
+    QVERIFY(steps);
+    steps->spinBox()->setFocus();
+    steps->spinBox()->selectAll();
+    QTest::keyClicks(steps->spinBox(), QStringLiteral("300"));
+    QTest::keyClick(steps->spinBox(), Qt::Key_Return);
+    QCOMPARE(steps->value(), 300.0);
+    QVERIFY2(steps->issue().contains(QStringLiteral("201")), qPrintable(steps->issue()));
+    QSignalSpy done(&p, &RobustnessPanel::sweepFinished);
+    p.run();
+    QCOMPARE(done.count(), 1);
+    QCOMPARE(done.at(0).at(0).toBool(), false);
+    QVERIFY2(done.at(0).at(1).toString().contains(QStringLiteral("300")),
+             qPrintable(done.at(0).at(1).toString()));
+    steps->spinBox()->selectAll();
+    QTest::keyClicks(steps->spinBox(), QStringLiteral("2.5"));
+    QTest::keyClick(steps->spinBox(), Qt::Key_Return);
+    QVERIFY2(steps->issue().contains(QStringLiteral("whole")), qPrintable(steps->issue()));
+    steps->spinBox()->selectAll();
+    QTest::keyClicks(steps->spinBox(), QStringLiteral("5"));
+    QTest::keyClick(steps->spinBox(), Qt::Key_Return);
+    QVERIFY(!steps->hasIssue());
   }
 };
 

@@ -15,7 +15,6 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSpinBox>
 #include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -27,8 +26,10 @@
 #include "data_export.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/params.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/number_text.hpp"
 #include "theme.hpp"
+#include "wheel_guard.hpp"
 
 namespace dualcrane {
 
@@ -121,9 +122,26 @@ QCPColorGradient colourMap() {
   return g;
 }
 
+constexpr int kMinSteps = 2;
+constexpr int kMaxSteps = 201;
+
+// An axis's number of points: a field like the case's, committed by Enter or leaving it.
+FieldSpec steps_spec(int axis) {
+  FieldSpec s;
+  s.key = QStringLiteral("sweep.axis%1.steps").arg(axis);
+  s.label = QT_TRANSLATE_NOOP("dualcrane::RobustnessPanel", "steps");
+  s.context = "dualcrane::RobustnessPanel";
+  s.decimals = 0;
+  s.min = kMinSteps;
+  s.max = kMaxSteps;
+  s.has_range = true;
+  return s;
+}
+
 }  // namespace
 
 RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
+  install_wheel_guard();
   sweep_box_ = new QGroupBox(this);
   form_ = new QFormLayout(sweep_box_);
   auto* form = form_;
@@ -144,9 +162,7 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
     span->addWidget(ax.to, 1);
     row->addLayout(span, 0, 0);
     auto* steps = new QHBoxLayout;
-    auto* stepsLabel = new QLabel(this);
-    steps->addWidget(stepsLabel);
-    word_labels_.push_back({stepsLabel, QT_TR_NOOP("steps")});
+    steps->addWidget(ax.steps->label(), 0, Qt::AlignTop);
     steps->addWidget(ax.steps);
     steps->addStretch(1);
     row->addLayout(steps, 1, 0);
@@ -245,7 +261,10 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
     connect(ax->param, &QComboBox::currentIndexChanged, this, [this] { scheduleLive(); });
     connect(ax->from, &QDoubleSpinBox::valueChanged, this, [this] { scheduleLive(); });
     connect(ax->to, &QDoubleSpinBox::valueChanged, this, [this] { scheduleLive(); });
-    connect(ax->steps, &QSpinBox::valueChanged, this, [this] { scheduleLive(); });
+    connect(ax->steps, &FieldEditor::edited, this, [this, ax] {
+      checkSteps(*ax);
+      scheduleLive();
+    });
   }
   connect(two_d_, &QCheckBox::toggled, this, [this] { scheduleLive(); });
   connect(shaper_, &QComboBox::currentIndexChanged, this, [this] { scheduleLive(); });
@@ -344,8 +363,7 @@ void RobustnessPanel::buildAxisControls(AxisControls& ax, int defaultIndex, int 
   ax.param->setMinimumContentsLength(12);
   ax.from = new QDoubleSpinBox(this);
   ax.to = new QDoubleSpinBox(this);
-  ax.steps = new QSpinBox(this);
-  ax.steps->setRange(2, 201);
+  ax.steps = new FieldEditor(steps_spec(&ax == &ax1_ ? 1 : 2), this);
   ax.steps->setValue(defaultSteps);
   applyParamLimits(ax);
   resetAutoRange(ax);
@@ -358,6 +376,27 @@ void RobustnessPanel::buildAxisControls(AxisControls& ax, int defaultIndex, int 
   for (QDoubleSpinBox* sb : {ax.from, ax.to}) {
     connect(sb, &QDoubleSpinBox::valueChanged, this, [&ax] { ax.autoRange = false; });
   }
+}
+
+// A count typed out of range is refused at the field with the range, never cut to what fits
+// (typing 300 gave 30); a sweep is not run over it.
+void RobustnessPanel::checkSteps(AxisControls& ax) {
+  const double n = ax.steps->value();
+  if (n >= kMinSteps && n <= kMaxSteps && n == std::round(n)) {
+    ax.steps->setIssue({});
+    return;
+  }
+  ValidationIssue issue;
+  issue.field = ax.steps->key().toStdString();
+  issue.value = n;
+  issue.allowed =
+      n == std::round(n) || !std::isfinite(n)
+          ? bounds_text(kMinSteps, true, kMaxSteps, true)
+          : tr("a whole number, %1")
+                .arg(QString::fromStdString(bounds_text(kMinSteps, true, kMaxSteps, true)))
+                .toStdString();
+  issue.message = out_of_range_text(issue.field, n, {}, issue.allowed);
+  ax.steps->setIssue(issue_text(issue, &ax.steps->spec()));
 }
 
 void RobustnessPanel::applyParamLimits(AxisControls& ax) {
@@ -456,6 +495,7 @@ bool RobustnessPanel::setAxis1(const QString& param, double from, double to, int
   ax1_.from->setValue(from);
   ax1_.to->setValue(to);
   ax1_.steps->setValue(steps);
+  checkSteps(ax1_);
   ax1_.autoRange = false;
   scheduleLive();
   return true;
@@ -469,6 +509,7 @@ bool RobustnessPanel::setAxis2(const QString& param, double from, double to, int
   ax2_.from->setValue(from);
   ax2_.to->setValue(to);
   ax2_.steps->setValue(steps);
+  checkSteps(ax2_);
   ax2_.autoRange = false;
   scheduleLive();
   return true;
@@ -504,7 +545,11 @@ std::optional<SweepAxis> RobustnessPanel::axisFrom(const AxisControls& ax, QStri
   a.param = ax.param->currentData().toString().toStdString();
   a.from = ax.from->value();
   a.to = ax.to->value();
-  a.steps = ax.steps->value();
+  if (ax.steps->hasIssue()) {
+    *error = ax.steps->issue();
+    return std::nullopt;
+  }
+  a.steps = static_cast<int>(std::lround(ax.steps->value()));
   if (!(a.from < a.to)) {
     *error = tr("%1: the range must go from a lower to a higher value (%2 to %3).")
                  .arg(ax.param->currentText())

@@ -26,11 +26,12 @@ class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
-class QSpinBox;
 class QTabWidget;
 class QTimer;
 
 namespace dualcrane {
+
+class FieldEditor;
 
 // How far a shaper designed for the nominal crane keeps its promise when the real plant
 // differs: sweeps one plant parameter (1-D curves, one per shaper) or two (a colour map) in the
@@ -114,8 +115,8 @@ class RobustnessPanel : public QWidget {
     QComboBox* param = nullptr;
     QDoubleSpinBox* from = nullptr;
     QDoubleSpinBox* to = nullptr;
-    QSpinBox* steps = nullptr;
-    bool autoRange = true;  // follows the nominal value until the operator edits it
+    FieldEditor* steps = nullptr;  // refused at the field when not a whole number in range
+    bool autoRange = true;         // follows the nominal value until the operator edits it
   };
 
   void startRun(bool coarse);
@@ -125,6 +126,7 @@ class RobustnessPanel : public QWidget {
   void buildAxisControls(AxisControls& ax, int defaultIndex, int defaultSteps);
   void applyParamLimits(AxisControls& ax);
   void resetAutoRange(AxisControls& ax);
+  static void checkSteps(AxisControls& ax);
   std::optional<SweepAxis> axisFrom(const AxisControls& ax, QString* error) const;
   double nominal(const QString& path) const;
   QString axisLabel(const QString& path) const;
