@@ -23,6 +23,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QTabWidget>
@@ -48,6 +49,7 @@
 #include "dualcrane/widgets/soft_modal.hpp"
 #include "dualcrane/widgets/target_panel.hpp"
 #include "theme.hpp"
+#include "wheel_guard.hpp"
 
 namespace dualcrane {
 
@@ -122,6 +124,14 @@ DrivesConfig with_sensors(DrivesConfig c) {
   return c;
 }
 
+// Room for `lines` lines of `l`'s text whether it has any or not, so a line that appears does
+// not push what stands below it (a Connect click landed on Arm). A little over the font's line
+// spacing: a Chinese fallback font sets taller lines than the Latin one it is measured by.
+void reserve_lines(QLabel* l, int lines) {
+  l->setMinimumHeight((l->fontMetrics().lineSpacing() * 6 / 5) * lines);
+  l->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+}
+
 const char* const kPlantLabels[5] = {
     QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Rope length [m]"),
     QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Spacing offset [m]"),
@@ -133,6 +143,7 @@ const char* const kPlantLabels[5] = {
 
 DriveConsole::DriveConsole(QWidget* parent)
     : QWidget(parent), adapter_(new DriveAdapter(this)), base_(with_sensors(default_sim_config())) {
+  install_wheel_guard();
   // The adapter starts from the same rig the form shows, so a controller an early E-STOP
   // builds is the one the first connect keeps (with its latch).
   adapter_->setDrivesConfig(base_);
@@ -163,6 +174,15 @@ DriveConsole::DriveConsole(QWidget* parent)
             appendLog(tr("Starting: %1").arg(what));
             startPlan(plan, {}, {});
           });
+  settings_lock_ = new QLabel(this);
+  settings_lock_->setObjectName(QStringLiteral("settingsLockLabel"));
+  settings_lock_->setWordWrap(true);
+  settings_lock_->setStyleSheet(theme::text_style(theme::kWarning, true));
+  remember(settings_lock_,
+           QT_TR_NOOP("The drive settings and the simulated plant are locked while the drives "
+                      "are connected: Disconnect to change them."),
+           Kind::Text);
+  leftLay->addWidget(settings_lock_);
   leftLay->addWidget(buildSettings());
   leftLay->addWidget(buildSimFaults());
   leftLay->addWidget(buildSimPlant());
@@ -186,6 +206,7 @@ DriveConsole::DriveConsole(QWidget* parent)
   log_->setMaximumBlockCount(5000);
   log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   log_->setMinimumHeight(80);
+  followLog();
   auto* saveLog = push(QT_TR_NOOP("Save event log…"));
   saveLog->setObjectName(QStringLiteral("saveLogButton"));
   tip(saveLog, QT_TR_NOOP("Write the whole event log to a text file"));
@@ -204,8 +225,19 @@ DriveConsole::DriveConsole(QWidget* parent)
   connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
   retranslatePlot();
 
+  // The latest refusal or fault stays in view whatever the log shows: two lines reserved, so
+  // nothing moves when the first one comes.
+  last_problem_ = new QLabel(this);
+  last_problem_->setObjectName(QStringLiteral("lastProblemLabel"));
+  last_problem_->setWordWrap(true);
+  last_problem_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  last_problem_->setStyleSheet(theme::text_style(theme::kError));
+  reserve_lines(last_problem_, 2);
+  last_problem_->setMaximumHeight(last_problem_->minimumHeight());
+
   auto* right = new QVBoxLayout;
   right->addWidget(views_, 3);
+  right->addWidget(last_problem_);
   right->addLayout(logHeader);
   right->addWidget(log_, 2);
 
@@ -506,6 +538,10 @@ QWidget* DriveConsole::buildStatus() {
   late_label_ = new QLabel(this);
   late_label_->setObjectName("lateCycleLabel");
   late_label_->setWordWrap(true);
+  // Space for every line the controller box can show, so the strip keeps its height.
+  reserve_lines(controller_label_, 2);
+  reserve_lines(stop_label_, 2);
+  reserve_lines(late_label_, 2);
   cv->addWidget(controller_label_);
   cv->addWidget(stop_label_);
   cv->addWidget(late_label_);
@@ -528,11 +564,17 @@ QWidget* DriveConsole::buildStatus() {
     QFont df = rows_[i].detail->font();
     df.setPointSizeF(df.pointSizeF() * 0.9);
     rows_[i].detail->setFont(df);
+    // Status word, fault, positions, tracking, missed replies: five lines, one to wrap.
+    reserve_lines(rows_[i].state, 1);
+    reserve_lines(rows_[i].detail, 6);
     v->addWidget(rows_[i].state);
     v->addWidget(rows_[i].detail);
     v->addStretch(1);
     lay->addWidget(box, 3);
   }
+  // Above the buttons: were it to grow with a status line, every button would move under the
+  // pointer. Its height is what the reserved lines need, fixed.
+  w->setFixedHeight(w->sizeHint().height());
   return w;
 }
 
@@ -1036,6 +1078,7 @@ void DriveConsole::refresh() {
   reset_button_->setEnabled(canFaultReset());
   settings_box_->setEnabled(st == ControllerState::Disconnected);
   plant_box_->setEnabled(st == ControllerState::Disconnected);
+  settings_lock_->setVisible(st != ControllerState::Disconnected);
   bool anySim = false;
   for (int i = 0; i < 2; ++i) anySim = anySim || adapter_->simModel(i);
   sim_box_->setEnabled(anySim && st != ControllerState::Disconnected);
@@ -1123,14 +1166,14 @@ void DriveConsole::refreshController(const Snapshot& s) {
     stop_label_->setText(
         tr("Stop reason: %1. %2").arg(stop_reason_name(s.stop_reason), driver_text(s.stop_text)));
     stop_label_->setStyleSheet(theme::text_style(theme::kError, true));
-    stop_label_->setVisible(true);
   } else {
     stop_label_->clear();
-    stop_label_->setVisible(false);
   }
+  // The reserved room may clip a long line: the whole of it is one hover away.
+  stop_label_->setToolTip(stop_label_->text());
   const QString late = lateCycleText();
   late_label_->setText(late);
-  late_label_->setVisible(!late.isEmpty());
+  late_label_->setToolTip(late);
   late_label_->setStyleSheet(theme::text_style(theme::kWarning, true));
 }
 
@@ -1209,11 +1252,27 @@ void DriveConsole::onEvent(const Event& e) {
   appendLog(QStringLiteral("[%1] %2%3").arg(event_kind_name(e.kind), who, what), problem);
 }
 
+// The log follows new lines while it is scrolled to its end, and stays where the operator
+// scrolled it otherwise. Kept here rather than left to QPlainTextEdit, which judges "at the
+// end" before the new line is laid out: a log filled while hidden, or by a wrapped line, stopped
+// following for good.
+void DriveConsole::followLog() {
+  QScrollBar* bar = log_->verticalScrollBar();
+  // The operator's scrolling only (drag, wheel, page keys): while the log lays out new lines
+  // the bar's value passes through other values of its own.
+  connect(bar, &QScrollBar::actionTriggered, this,
+          [this, bar] { log_follows_ = bar->sliderPosition() >= bar->maximum(); });
+  connect(bar, &QScrollBar::rangeChanged, this, [this, bar](int, int max) {
+    if (log_follows_) bar->setValue(max);
+  });
+}
+
 void DriveConsole::appendLog(const QString& text, bool problem) {
   const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss.zzz"));
   const QString line = QStringLiteral("%1  %2%3")
                            .arg(stamp, problem ? QStringLiteral("! ") : QStringLiteral("  "), text);
   log_->appendPlainText(line);
+  if (problem) last_problem_->setText(QStringLiteral("⚠ ") + line);
   emit logMessage(line);
 }
 

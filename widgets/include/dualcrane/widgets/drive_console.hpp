@@ -202,6 +202,7 @@ class DriveConsole : public QWidget {
   void saveLogDialog();
   static QString planSummary(const drivers::MotionPlan& plan);
   void appendLog(const QString& text, bool problem = false);
+  void followLog();
   void onSnapshot(const drivers::Snapshot& s);
   void onSamples(const QVector<DriveSample>& batch);
   void onEvent(const drivers::Event& e);
@@ -268,6 +269,9 @@ class DriveConsole : public QWidget {
   double theta0_ = 0;
   bool have_theta0_ = false;
   QPlainTextEdit* log_ = nullptr;
+  bool log_follows_ = true;          // scrolled to its end: new lines stay in view
+  QLabel* last_problem_ = nullptr;   // the latest refusal or fault, outside the log
+  QLabel* settings_lock_ = nullptr;  // why the settings cannot be edited while connected
   QTimer replot_;
 };
 
