@@ -608,6 +608,10 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>The drive settings and the simulated plant are locked while the drives are connected: Disconnect to change them.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>The drive settings are refused: %1</source>
             <translation type="unfinished" />
         </message>
@@ -3145,6 +3149,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
     </context>
     <context>
         <name>dualcrane::RobustnessPanel</name>
+        <message>
+            <source>a whole number, %1</source>
+            <translation type="unfinished" />
+        </message>
         <message>
             <source>Unshaped</source>
             <translation type="unfinished" />

@@ -625,6 +625,10 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>The drive settings and the simulated plant are locked while the drives are connected: Disconnect to change them.</source>
+            <translation>驱动器连接期间，驱动器设置和仿真对象均已锁定：请先断开再更改。</translation>
+        </message>
+        <message>
             <source>The drive settings are refused: %1</source>
             <translation>驱动器设置被拒绝：%1</translation>
         </message>
@@ -3190,6 +3194,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
     <context>
         <name>dualcrane::RobustnessPanel</name>
         <message>
+            <source>a whole number, %1</source>
+            <translation>整数，%1</translation>
+        </message>
+        <message>
             <source>Unshaped</source>
             <translation>未整形</translation>
         </message>
@@ -3720,6 +3728,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
     </context>
     <context>
         <name>dualcrane::TargetPanel</name>
+        <message>
+            <source>Go to target refused: the typed target is not applied yet (Enter applies it).</source>
+            <translation>前往目标被拒绝：输入的目标尚未生效（按回车生效）。</translation>
+        </message>
+        <message>
+            <source>no target at this spacing</source>
+            <translation>此间距下没有可用目标</translation>
+        </message>
         <message>
             <source>no case yet: a valid preview provides one</source>
             <translation>尚无工况：有效的预览会提供</translation>
