@@ -11,6 +11,7 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
+#include <QPlainTextEdit>
 #include <QProcess>
 #include <QScreen>
 #include <QSettings>
@@ -121,6 +122,15 @@ class TestSmallScreen : public QObject {
           QVERIFY2(onScreen(w.findChild<QWidget*>(QString::fromLatin1(name)), &why),
                    qPrintable(what + ": " + why));
         }
+        // The event log shows lines, not half of one, and the last refusal stands beside it.
+        auto* log = w.findChild<QPlainTextEdit*>(QStringLiteral("eventLog"));
+        QVERIFY2(onScreen(log, &why), qPrintable(what + ": " + why));
+        const int lines = log->viewport()->height() / log->fontMetrics().lineSpacing();
+        QVERIFY2(
+            lines >= 3,
+            qPrintable(QStringLiteral("%1: the event log shows %2 lines").arg(what).arg(lines)));
+        QVERIFY2(onScreen(w.findChild<QLabel*>(QStringLiteral("lastProblemLabel")), &why),
+                 qPrintable(what + ": " + why));
       }
       shoot(w, QStringLiteral("%1-tab%2").arg(what).arg(tab + 1));
     }

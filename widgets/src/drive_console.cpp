@@ -128,7 +128,7 @@ DrivesConfig with_sensors(DrivesConfig c) {
 // not push what stands below it (a Connect click landed on Arm). A little over the font's line
 // spacing: a Chinese fallback font sets taller lines than the Latin one it is measured by.
 void reserve_lines(QLabel* l, int lines) {
-  l->setMinimumHeight((l->fontMetrics().lineSpacing() * 6 / 5) * lines);
+  l->setMinimumHeight((l->fontMetrics().lineSpacing() + 2) * lines);
   l->setAlignment(Qt::AlignLeft | Qt::AlignTop);
 }
 
@@ -205,7 +205,8 @@ DriveConsole::DriveConsole(QWidget* parent)
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
   log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-  log_->setMinimumHeight(80);
+  // Five lines at least: the tab fits a 1280×720 screen with them (half a line was left).
+  log_->setMinimumHeight(log_->fontMetrics().lineSpacing() * 5 + 2 * log_->frameWidth() + 4);
   followLog();
   auto* saveLog = push(QT_TR_NOOP("Save event log…"));
   saveLog->setObjectName(QStringLiteral("saveLogButton"));
@@ -220,7 +221,14 @@ DriveConsole::DriveConsole(QWidget* parent)
   views_->setObjectName(QStringLiteral("driveViews"));
   views_->setDocumentMode(true);
   views_->addTab(plot_, QString());
-  views_->addTab(calibrate_, QString());
+  // Scrolled in its tab: its form would otherwise set the height of the whole console, and at
+  // 1280×720 leave the event log half a line.
+  auto* calibrateScroll = new QScrollArea(this);
+  calibrateScroll->setObjectName(QStringLiteral("calibrateScroll"));
+  calibrateScroll->setWidget(calibrate_);
+  calibrateScroll->setWidgetResizable(true);
+  calibrateScroll->setFrameShape(QFrame::NoFrame);
+  views_->addTab(calibrateScroll, QString());
   connect(calibrate_, &CalibrationPage::startRequested, this, &DriveConsole::startPlan);
   connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
   retranslatePlot();
@@ -239,7 +247,7 @@ DriveConsole::DriveConsole(QWidget* parent)
   right->addWidget(views_, 3);
   right->addWidget(last_problem_);
   right->addLayout(logHeader);
-  right->addWidget(log_, 2);
+  right->addWidget(log_, 1);
 
   auto* body = new QHBoxLayout;
   body->addWidget(scroll, 0);
@@ -280,6 +288,14 @@ DriveConsole::DriveConsole(QWidget* parent)
 }
 
 DriveConsole::~DriveConsole() = default;
+
+// No height of its own for a width: the studio's tab scrolls the console, and a scroll area
+// gives a widget with one that height, the sum of what every part would like (916 px of a 570
+// px tab at 1280×720, the event log below the fold). Without, the console fills the tab and
+// scrolls only below its minimum height.
+int DriveConsole::heightForWidth(int) const {
+  return -1;
+}
 
 // The Drives box, top to bottom: each trolley's transport, the limits of both side by side,
 // the pair's own limits, then the drives-file buttons.
@@ -564,9 +580,9 @@ QWidget* DriveConsole::buildStatus() {
     QFont df = rows_[i].detail->font();
     df.setPointSizeF(df.pointSizeF() * 0.9);
     rows_[i].detail->setFont(df);
-    // Status word, fault, positions, tracking, missed replies: five lines, one to wrap.
+    // Status word, fault, positions, tracking, missed replies: five lines.
     reserve_lines(rows_[i].state, 1);
-    reserve_lines(rows_[i].detail, 6);
+    reserve_lines(rows_[i].detail, 5);
     v->addWidget(rows_[i].state);
     v->addWidget(rows_[i].detail);
     v->addStretch(1);

@@ -115,6 +115,8 @@ class DriveConsole : public QWidget {
   // Arming, armed, moving or stopping: the drives follow this plan, so the case behind it
   // must not change (the main window locks case edits and file opening meanwhile).
   bool operating() const;
+  // -1: the console takes the height it is given (see drive_console.cpp).
+  int heightForWidth(int width) const override;
 
  public slots:
   void connectDrives();
