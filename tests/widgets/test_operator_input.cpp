@@ -20,6 +20,7 @@
 #include "dualcrane/widgets/drive_console.hpp"
 #include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/target_panel.hpp"
+#include "test_mainwindow_support.hpp"
 
 using namespace dualcrane;
 using drivers::ControllerState;
@@ -118,6 +119,33 @@ class TestOperatorInput : public QObject {
     QCOMPARE(transport->currentIndex(), transport0);
     QCOMPARE(target->value(), target0);
     QCOMPARE(c.dc.drivesConfig().drives[1].limits.travel_max_m, travel0);
+  }
+
+  // The rule holds in the whole studio: no spin box or combo box on any tab or dock changes
+  // under a wheel it has not been clicked into, and none is focused by the wheel.
+  void noFieldOfTheStudioTakesAPassingWheel() {
+    testing::Studio studio;
+    QVERIFY(QTest::qWaitForWindowExposed(studio.window.get()));
+    QTabWidget* tabs = studio->tabs();
+    int checked = 0;
+    for (int tab = 0; tab < tabs->count(); ++tab) {
+      tabs->setCurrentIndex(tab);
+      QApplication::processEvents();
+      for (QWidget* w : studio->findChildren<QWidget*>()) {
+        auto* sb = qobject_cast<QAbstractSpinBox*>(w);
+        auto* cb = qobject_cast<QComboBox*>(w);
+        if (!sb && !cb) continue;
+        const QByteArray name = w->objectName().toLatin1();
+        QVERIFY2((w->focusPolicy() & Qt::WheelFocus) != Qt::WheelFocus, name);
+        if (!w->isVisible() || !w->isEnabled() || w->hasFocus()) continue;
+        const QString before = sb ? sb->text() : cb->currentText();
+        wheel(w, 1);
+        wheel(w, -2);
+        QCOMPARE(sb ? sb->text() : cb->currentText(), before);
+        ++checked;
+      }
+    }
+    QVERIFY(checked > 30);
   }
 
   // Clicked into (focused), the field takes the wheel as any spin box does.
