@@ -22,7 +22,11 @@ class SaveReopenTest : public QObject {
   void randomEditsThatSaveReopenUnchanged() {
     Studio s(false);
     QVERIFY(s.waitSettled());
-    const auto editors = s->findChildren<FieldEditor*>();
+    // The case's fields (the Drives tab's target and the sweep's steps are FieldEditors too).
+    QList<FieldEditor*> editors;
+    for (FieldEditor* e : s->findChildren<FieldEditor*>()) {
+      if (s->fieldEditor(e->key()) == e) editors << e;
+    }
     QVERIFY(editors.size() > 10);
     std::mt19937 rng(20261216);
     std::uniform_int_distribution<qsizetype> pick(0, editors.size() - 1);
