@@ -143,7 +143,9 @@ int report_dry_run(const RunArgs& a, const drv::DrivesConfig& drives, const drv:
                   plan.start_m[0]);
     }
     if (v.empty()) {
-      std::printf("limit check: OK (travel, speed, acceleration within the drives' limits)\n");
+      std::printf(
+          "limit check: OK (travel, speed and acceleration within the drives' limits, no slack "
+          "rope, hook loads within rating)\n");
     } else {
       std::printf("limit check: REFUSED, %zu violation%s:\n", v.size(), v.size() == 1 ? "" : "s");
       for (const auto& x : v) std::printf("  %s\n", x.message.c_str());

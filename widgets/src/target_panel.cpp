@@ -276,13 +276,11 @@ void TargetPanel::checkTarget(const TargetRange& r) {
     target_->setIssue({});
     return;
   }
-  ValidationIssue issue;
-  issue.field = target_->key().toStdString();
-  issue.value = x1;
-  issue.unit = "m";
-  issue.allowed = r.min_m <= r.max_m ? bounds_text(r.min_m, true, r.max_m, true, "m")
-                                     : tr("no target at this spacing").toStdString();
-  issue.message = out_of_range_text(issue.field, x1, "m", issue.allowed);
+  const std::string field = target_->key().toStdString();
+  const std::string allowed = r.min_m <= r.max_m ? bounds_text(r.min_m, true, r.max_m, true, "m")
+                                                 : tr("no target at this spacing").toStdString();
+  const ValidationIssue issue{field, x1, out_of_range_text(field, x1, "m", allowed),
+                              std::string(1, 'm'), allowed};
   target_->setIssue(issue_text(issue, &target_->spec()));
 }
 
