@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <thread>
@@ -90,7 +91,8 @@ int sim_port(const std::string& log) {
 
 // drivesim, a ~8 s move of the experiment preset (3 m at 0.5 m/s) and a drives file with margins
 // for a loaded machine (outcomes are tested here, not timing).
-struct MovingPair {
+class MovingPair {
+ public:
   MovingPair()
       : sim({kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet"}, "unit ids 1 and 2",
             5000) {
@@ -114,11 +116,22 @@ struct MovingPair {
   ~MovingPair() {
     for (const auto& f : {drives, config}) ::unlink(f.c_str());
   }
+  // `dualcrane run` of the move, started once, and a Modbus client of the test's own.
+  Child& run() {
+    if (!run_)
+      run_ = std::make_unique<Child>(
+          std::vector<std::string>{kCli, "run", config, "--drives", drives, "--json"});
+    return *run_;
+  }
+  ModbusProbe& probe() {
+    if (!probe_) probe_ = std::make_unique<ModbusProbe>(sim_port(sim.log()));
+    return *probe_;
+  }
   // Until both drives are enabled and trolley 1 moves: the move is under way.
-  bool wait_moving(ModbusProbe& probe) {
+  bool wait_moving() {
     const auto end = std::chrono::steady_clock::now() + 20s;
-    while (std::chrono::steady_clock::now() < end) {
-      const auto a = probe.read(1), b = probe.read(2);
+    while (probe().ok() && std::chrono::steady_clock::now() < end) {
+      const auto a = probe().read(1), b = probe().read(2);
       if (a.ok && b.ok && a.operation_enabled() && b.operation_enabled() &&
           std::fabs(a.v_m_s) > 0.1)
         return true;
@@ -128,6 +141,10 @@ struct MovingPair {
   }
   Background sim;
   std::string drives = temp("drives.json"), config = temp("config.json");
+
+ private:
+  std::unique_ptr<Child> run_;
+  std::unique_ptr<ModbusProbe> probe_;
 };
 
 // `dualcrane reset` from a second console during a move used to write 0x00 to both drives
@@ -135,10 +152,9 @@ struct MovingPair {
 TEST(GateCli, AResetFromASecondConsoleDuringAMoveIsRefusedAndTheMoveCompletes) {
   MovingPair m;
   ASSERT_TRUE(m.sim.ok()) << m.sim.log();
-  Child run({kCli, "run", m.config, "--drives", m.drives, "--json"});
-  ModbusProbe probe(sim_port(m.sim.log()));
-  ASSERT_TRUE(probe.ok());
-  ASSERT_TRUE(m.wait_moving(probe));
+  Child& run = m.run();
+  ModbusProbe& probe = m.probe();
+  ASSERT_TRUE(m.wait_moving());
   const auto reset = run_process({kCli, "reset", "--drives", m.drives, "--json"}, 30000);
   EXPECT_NE(reset.exit_code, 0) << reset.out << reset.err;
   EXPECT_NE(reset.out.find("nothing was written"), std::string::npos) << reset.out << reset.err;
@@ -155,10 +171,9 @@ TEST(GateCli, AResetFromASecondConsoleDuringAMoveIsRefusedAndTheMoveCompletes) {
 TEST(GateCli, AWatchdogSwitchedOffByAnotherClientStopsBoth) {
   MovingPair m;
   ASSERT_TRUE(m.sim.ok()) << m.sim.log();
-  Child run({kCli, "run", m.config, "--drives", m.drives, "--json"});
-  ModbusProbe probe(sim_port(m.sim.log()));
-  ASSERT_TRUE(probe.ok());
-  ASSERT_TRUE(m.wait_moving(probe));
+  Child& run = m.run();
+  ModbusProbe& probe = m.probe();
+  ASSERT_TRUE(m.wait_moving());
   ASSERT_EQ(probe.write_register(2, 11, 0), 0);
   const auto r = run.finish(60000);
   EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
