@@ -559,9 +559,15 @@ Permission ControllerCore::jog(double now, double command, const JogOptions& opt
     }
   }
   if (!p.ok) {
-    emit(now, EventKind::Warning, -1, Text(texts::kJogRefused, {why}));
+    // A held jog key repeats jog() every cycle or so: the log says why once per reason, the
+    // caller still gets the reason with every refusal.
+    const std::string reason = why.str();
+    if (reason != last_jog_refusal_)
+      emit(now, EventKind::Warning, -1, Text(texts::kJogRefused, {why}));
+    last_jog_refusal_ = reason;
     return p;
   }
+  if (command != 0) last_jog_refusal_.clear();  // a jog that moves: the next refusal is news
   command = std::clamp(command, -1.0, 1.0);
   if (state_ == ControllerState::Armed) {
     if (command == 0) return p;  // a release with nothing jogging

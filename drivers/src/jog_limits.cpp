@@ -47,11 +47,12 @@ Text accel_text(double a) {
   return number_text(a) + " m/s^2";
 }
 
-// The core's excess in the controller's words (the studio translates it as a whole).
+// The core's excess in the controller's words (the studio translates it as a whole), its
+// figures to 4 significant digits as in hook_load_excesses().
 Text excess_text(const HookLoadExcess& e) {
   return Text(texts::kHookLoadExcess,
-              {std::to_string(e.crane + 1), number_text(e.load / 1000) + " kN",
-               number_text(e.at_s) + " s", number_text(e.limit / 1000) + " kN"});
+              {std::to_string(e.crane + 1), figure_text(e.load / 1000, 4) + " kN",
+               figure_text(e.at_s, 4) + " s", figure_text(e.limit / 1000, 4) + " kN"});
 }
 
 }  // namespace

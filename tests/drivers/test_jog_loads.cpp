@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <regex>
 #include <vector>
 
 #include "core_rig.hpp"
@@ -144,6 +145,42 @@ TEST(JogLoads, APayloadThatOverloadsACraneAtRestCannotBeJogged) {
   rig.run_for(1.0);
   EXPECT_EQ(rig.snapshot().state, ControllerState::Armed);
   for (const auto& d : rig.snapshot().drives) EXPECT_EQ(d.commanded_velocity_m_s, 0.0);
+}
+
+// A held jog key repeats the refused jog: the log says why once, with readable figures
+// ("5.001 kN", not "5.00104155818232 kN"); the caller is still told why every time.
+TEST(JogLoads, ARepeatedRefusalIsLoggedOnce) {
+  const CraneParams crane = rated(0.95);
+  CoreRig rig(jog_config());
+  rig.core->set_shaper(zv());
+  const auto& l = rig.cfg.drives[0].limits;
+  rig.core->set_crane(crane, jog_load_limit(crane, zv(), l.jog_speed(), l.max_acceleration_m_s2,
+                                            rig.cfg.cycle_period_s()));
+  rig.connect_and_arm();
+  const auto refusals = [&] {
+    return std::count_if(rig.events.begin(), rig.events.end(), [](const Event& e) {
+      return e.message.find("jog refused") != std::string::npos;
+    });
+  };
+  for (int k = 0; k < 15; ++k) {
+    EXPECT_FALSE(rig.jog(1.0).ok);
+    rig.run_for(0.1);
+  }
+  EXPECT_EQ(refusals(), 1);
+  const auto it = std::find_if(rig.events.begin(), rig.events.end(), [](const Event& e) {
+    return e.message.find("jog refused") != std::string::npos;
+  });
+  ASSERT_NE(it, rig.events.end());
+  // Each load to 4 significant figures: "d.ddd kN" (the static loads here are a few kN).
+  const std::regex four_figures(
+      R"(hook load \d\.\d{3} kN at t = [0-9.]+ s exceeds its limit \d\.\d{3} kN)");
+  EXPECT_TRUE(std::regex_search(it->message, four_figures)) << it->message;
+  // Another reason is news: disarmed, the jog is refused for that, and logged.
+  rig.disarm();
+  rig.run_for(0.5);
+  EXPECT_FALSE(rig.jog(1.0).ok);
+  EXPECT_FALSE(rig.jog(1.0).ok);
+  EXPECT_EQ(refusals(), 2);
 }
 
 }  // namespace

@@ -308,6 +308,7 @@ class ControllerCore {
   JogOptions jog_opt_;
   std::optional<CraneParams> jog_crane_;  // set_crane's; none: the swing is not supervised
   JogLoadLimit jog_load_;                 // acceleration_m_s2 0 = not computed (drives' limit)
+  std::string last_jog_refusal_;      // the refusal last logged; cleared by a jog that is allowed
   double jog_rest_since_ = -1;        // the jog run's trolleys came to rest then (Armed, holding)
   bool shaped_stop_latches_ = false;  // Decelerating ends in a latched quick stop at rest
 };
