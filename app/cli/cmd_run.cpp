@@ -70,7 +70,9 @@ nlohmann::json settle_json(const drv::SettlePlan& p) {
           {"distance_m", p.design.distance_m},
           {"delay_s", p.design.delay_s},
           {"move_s", p.design.move_s},
-          {"predicted_residual_deg", p.design.predicted_residual_deg}};
+          {"predicted_residual_deg", p.design.predicted_residual_deg},
+          {"amplitude_sigma_deg", p.swing.amplitude_sigma_deg},
+          {"predicted_residual_bound_deg", predicted_residual_bound_deg(p.swing, p.design)}};
 }
 
 nlohmann::json opt_json(const std::optional<double>& v) {
@@ -152,15 +154,18 @@ int report_dry_run(const RunArgs& a, const drv::DrivesConfig& drives, const drv:
   return v.empty() ? kOk : kBadInput;
 }
 
+// The predicted residual as a bound: the model's own figure (often 1e-6 deg) is far finer than
+// the fit it starts from, and would promise what the measurement cannot.
 void print_settle(const drv::SettlePlan& settled) {
   std::printf(
-      "settle: measured swing %s deg (fit RMS %s deg); move %s m in %s s after %s s, "
-      "predicted residual %s deg\n",
+      "settle: measured swing %s +- %s deg (fit RMS %s deg); move %s m in %s s after %s s, "
+      "predicted residual < %s deg\n",
       figure_text(settled.swing.amplitude_deg, 3).c_str(),
+      figure_text(settled.swing.amplitude_sigma_deg, 2).c_str(),
       figure_text(settled.swing.fit_rms_deg, 2).c_str(),
       figure_text(settled.design.distance_m, 4).c_str(),
       figure_text(settled.design.move_s, 3).c_str(), figure_text(settled.design.delay_s, 3).c_str(),
-      figure_text(settled.design.predicted_residual_deg, 2).c_str());
+      figure_text(predicted_residual_bound_deg(settled.swing, settled.design), 2).c_str());
 }
 
 // How the run ended, as JSON or text. Returns the exit code: the run's own when it ended

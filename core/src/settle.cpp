@@ -19,6 +19,9 @@ constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 // Below this the load counts as still: a sensor's resolution, not a swing.
 constexpr double kMinSwingDeg = 0.005;
+// The residual a settle can promise: the prediction plus this many standard errors of the fit
+// (a Rayleigh tail: the fit's error exceeds 3 of them in exp(-4.5) = 1.1 % of fits).
+constexpr double kBoundSigmas = 3;
 // The move uses at most this share of the limits it is given (the plan check then has slack).
 constexpr double kLimitShare = 0.9;
 
@@ -59,6 +62,19 @@ double phase_delay(cplx target, cplx c, double w) {
   double ph = std::arg(-target / c);
   if (ph < 0) ph += kTwoPi;
   return ph / w;
+}
+
+// The standard error of the fitted amplitude sqrt(A^2 + B^2): the residuals' variance (N - 3
+// degrees of freedom) times the larger diagonal element of (M^-1) of cos and sin, from the
+// cofactors of the normal matrix M (determinant D). For readings evenly spaced over whole
+// periods both elements are 2 / N: RMS / sqrt(N / 2). Of a still load's noise alone, white and
+// Gaussian, the fitted amplitude is Rayleigh distributed: it exceeds k of these with a
+// probability of exp(-k^2 / 2), 3.7e-6 for k = 5 (kMeasurableSigmas).
+double amplitude_sigma(const double M[3][3], double D, double residual_sq, std::size_t n) {
+  const double m11 = (M[0][0] * M[2][2] - M[0][2] * M[2][0]) / D;
+  const double m22 = (M[0][0] * M[1][1] - M[0][1] * M[1][0]) / D;
+  const double var = residual_sq / static_cast<double>(n - 3);
+  return std::sqrt(var * std::max(m11, m22));
 }
 
 }  // namespace
@@ -123,7 +139,29 @@ SwingEstimate estimate_swing(const std::vector<double>& t_s, const std::vector<d
     sq += (theta1_deg[k] - y) * (theta1_deg[k] - y);
   }
   e.fit_rms_deg = std::sqrt(sq / static_cast<double>(e.samples));
+  e.amplitude_sigma_deg = amplitude_sigma(M, D, sq, e.samples);
   return e;
+}
+
+void require_measurable(const SwingEstimate& e) {
+  const double threshold = kMeasurableSigmas * e.amplitude_sigma_deg;
+  if (e.amplitude_deg >= threshold && e.amplitude_deg >= kMinSwingDeg) return;
+  const std::string allowed = threshold >= kMinSwingDeg
+                                  ? figure_text(kMeasurableSigmas) + " x " +
+                                        figure_text(e.amplitude_sigma_deg, 2) + " = " +
+                                        figure_text(threshold, 2) + " deg"
+                                  : figure_text(kMinSwingDeg) + " deg";
+  throw InputError("settle", "the fitted swing " + figure_text(e.amplitude_deg, 3) +
+                                 " deg is not well above the sensor's noise (fit RMS " +
+                                 figure_text(e.fit_rms_deg, 3) + " deg over " +
+                                 std::to_string(e.samples) + " readings: the amplitude is known " +
+                                 "to +-" + figure_text(e.amplitude_sigma_deg, 2) +
+                                 " deg); a still load is not settled (allowed: an amplitude of " +
+                                 "at least " + allowed + ")");
+}
+
+double predicted_residual_bound_deg(const SwingEstimate& e, const SettleDesign& d) {
+  return d.predicted_residual_deg + kBoundSigmas * e.amplitude_sigma_deg;
 }
 
 SettleDesign design_settle(const CraneParams& p, const SwingStart& start, const SettleLimits& lim) {

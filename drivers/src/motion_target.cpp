@@ -78,6 +78,7 @@ SettlePlan plan_settle(const DrivesConfig& d, const CraneParams& crane,
   const double period = compute_periods(here).linearized_s;
   SettlePlan out;
   out.swing = estimate_swing(t_s, theta1_deg, period, 1.5 * period);
+  require_measurable(out.swing);  // noise is not a swing: a still load is left still
   const SwingStart at_start = out.swing.at(start_at_s);
   SettleLimits lim;
   lim.max_speed_m_s = std::min(d.drives[0].limits.max_speed_m_s, d.drives[1].limits.max_speed_m_s);

@@ -24,6 +24,9 @@ struct SwingEstimate {
   double amplitude_deg = 0;
   double offset_deg = 0;  // c
   double fit_rms_deg = 0;
+  // The standard error of the fitted amplitude from the residuals (cf. require_measurable):
+  // RMS / sqrt(N / 2) for N evenly spaced readings over whole periods.
+  double amplitude_sigma_deg = 0;
   std::size_t samples = 0;
   // The state at time t, the swing carried on undamped from t_ref.
   SwingStart at(double t_s) const;
@@ -34,6 +37,22 @@ struct SwingEstimate {
 // half a period, or non-finite input.
 SwingEstimate estimate_swing(const std::vector<double>& t_s, const std::vector<double>& theta1_deg,
                              double period_s, double window_s);
+
+struct SettleDesign;
+
+// A fitted amplitude counts as a swing when it is at least this many standard errors
+// (amplitude_sigma_deg): see require_measurable.
+inline constexpr double kMeasurableSigmas = 5;
+
+// Throws InputError("settle") naming the fitted amplitude, the fit RMS and the threshold when
+// the amplitude is not kMeasurableSigmas x amplitude_sigma_deg or more: readings of a still load
+// fit a "swing" of noise alone, and a move that cancels it would set the load swinging.
+void require_measurable(const SwingEstimate& e);
+
+// What the settle can promise is left of the swing: the model's prediction from the fitted
+// swing, plus 3 standard errors of the fit (the true swing is within that of the fitted one in
+// 99 % of fits). The model's own errors (damping, period) come on top.
+double predicted_residual_bound_deg(const SwingEstimate& e, const SettleDesign& d);
 
 struct SettleLimits {
   double max_speed_m_s = 0;  // of the move (both trolleys)

@@ -57,7 +57,8 @@ struct SettlePlan {
 // theta1 readings [deg] of trolley 1's sensor at times t_s (the controller's clock, NaN = no
 // reading; the last 1.5 swing periods are fitted), the plan to start at start_at_s on that
 // clock. The crane's period, travel and the slower drive's speed and acceleration limits bound
-// the move. Throws InputError("swing"/"settle") as estimate_swing / design_settle do.
+// the move. Throws InputError("swing"/"settle") as estimate_swing / require_measurable /
+// design_settle do: a fitted swing not well above the sensor's noise is refused.
 SettlePlan plan_settle(const DrivesConfig& d, const CraneParams& crane,
                        const std::array<double, 2>& standing_m, const std::vector<double>& t_s,
                        const std::vector<double>& theta1_deg, double start_at_s);

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `run --settle` end to end against dualcrane-drivesim: a still load read through a noisy
+// sensor fits a "swing" of noise; the settle refuses it (exit 2) and nothing moves.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "modbus_probe.hpp"
+#include "process.hpp"
+
+using dualcrane::drivers::test::Background;
+using dualcrane::drivers::test::ModbusProbe;
+using dualcrane::drivers::test::run_process;
+using nlohmann::json;
+
+namespace {
+
+const std::string kCli = DUALCRANE_CLI;
+const std::string kSim = DUALCRANE_DRIVESIM;
+const std::string kPresets = DUALCRANE_PRESETS_DIR;
+const std::string kDrives = DUALCRANE_DRIVES_DIR;
+
+std::string temp(const std::string& name) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir ? dir : "/tmp") + "/dualcrane-settle-" + std::to_string(::getpid()) + "-" +
+         name;
+}
+
+int sim_port(const std::string& log) {
+  std::smatch m;
+  if (std::regex_search(log, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)")))
+    return std::stoi(m[1]);
+  return -1;
+}
+
+// The shipped drivesim drives file on `port`, with margins for a loaded machine (this test is
+// about the outcome, not timing).
+std::string drives_file(int port) {
+  json d = json::parse(std::ifstream(kDrives + "/drivesim-tcp.json"));
+  d["missed_reply_cycles"] = 8;
+  for (auto& x : d["drives"]) {
+    x["port"] = port;
+    x["reply_timeout_ms"] = 20;
+    x["comm_loss_timeout_ms"] = 1000;
+    x["limits"]["travel_min_m"] = -1;
+    x["limits"]["travel_max_m"] = 10;
+  }
+  const auto path = temp("drives.json");
+  std::ofstream(path) << d.dump(2);
+  return path;
+}
+
+// A still load, its angle read through 3 deg of noise (the case that was "settled" with an
+// 82 mm move): refused before the drives are enabled, the message naming the fitted amplitude
+// and the fit RMS; neither trolley moves.
+TEST(SettleCli, AStillLoadBehindANoisySensorIsNotSettled) {
+  Background sim(
+      {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet", "--set", "crane.rope_length=1",
+       "--set", "crane.attachment_half_span=0.13", "--set", "crane.com_offset=0.105", "--set",
+       "crane.trolley_spacing=0.63", "--sensor-noise-deg", "3"},
+      "unit ids 1 and 2", 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  const std::string drives = drives_file(port);
+  ModbusProbe probe(port);
+  ASSERT_TRUE(probe.ok());
+  const auto before = std::vector{probe.read(1), probe.read(2)};
+  const auto r = run_process(
+      {kCli, "run", kPresets + "/paper-experiment.json", "--drives", drives, "--settle", "--json"},
+      60000);
+  const auto after = std::vector{probe.read(1), probe.read(2)};
+  ::unlink(drives.c_str());
+  std::cout << "[ settle cli ] " << r.err << "\n";
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("fitted swing"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fit RMS"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("moving"), std::string::npos) << r.err;
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_TRUE(before[i].ok && after[i].ok);
+    EXPECT_FALSE(after[i].operation_enabled()) << "drive " << i + 1;
+    EXPECT_NEAR(after[i].x_m, before[i].x_m, 1e-6) << "drive " << i + 1 << " moved";
+    EXPECT_NEAR(after[i].target_m, before[i].target_m, 1e-6) << "drive " << i + 1;
+  }
+}
+
+}  // namespace
