@@ -155,11 +155,12 @@ int report_dry_run(const RunArgs& a, const drv::DrivesConfig& drives, const drv:
 }
 
 // The predicted residual as a bound: the model's own figure (often 1e-6 deg) is far finer than
-// the fit it starts from, and would promise what the measurement cannot.
+// the fit it starts from, and would promise what the measurement cannot. Damping, the period's
+// error and the drives' tracking are not in it (on drivesim they leave ~10 % of the swing).
 void print_settle(const drv::SettlePlan& settled) {
   std::printf(
       "settle: measured swing %s +- %s deg (fit RMS %s deg); move %s m in %s s after %s s, "
-      "predicted residual < %s deg\n",
+      "predicted residual < %s deg (the fit's resolution; the model's errors not included)\n",
       figure_text(settled.swing.amplitude_deg, 3).c_str(),
       figure_text(settled.swing.amplitude_sigma_deg, 2).c_str(),
       figure_text(settled.swing.fit_rms_deg, 2).c_str(),

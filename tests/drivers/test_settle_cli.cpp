@@ -90,4 +90,47 @@ TEST(SettleCli, AStillLoadBehindANoisySensorIsNotSettled) {
   }
 }
 
+// A real swing (left by the drives' quick stop of a move cut by a drive fault) is settled, and
+// the residual is promised no finer than the fit resolves it: "< X deg", X at least 3 standard
+// errors of the fitted amplitude, not the model's 1e-6 deg.
+TEST(SettleCli, ThePredictedResidualIsABoundOfTheFitsResolution) {
+  Background sim(
+      {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet", "--set", "crane.rope_length=1",
+       "--set", "crane.attachment_half_span=0.13", "--set", "crane.com_offset=0.105", "--set",
+       "crane.trolley_spacing=0.63", "--fault", "drive=2,at=3.0,code=0x2310"},
+      "unit ids 1 and 2", 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const std::string drives = drives_file(sim_port(sim.log()));
+  json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
+  c["move"] = {{"profile", "trapezoid"},
+               {"distance", 3.0},
+               {"max_velocity", 0.3},
+               {"max_acceleration", 0.5}};
+  const std::string config = temp("move.json");
+  std::ofstream(config) << c.dump(2);
+  const auto stopped = run_process({kCli, "run", config, "--drives", drives, "--json"}, 30000);
+  const auto reset = run_process({kCli, "reset", "--drives", drives, "--json"}, 30000);
+  const auto r =
+      run_process({kCli, "run", config, "--drives", drives, "--settle", "--hold", "4"}, 60000);
+  ::unlink(drives.c_str());
+  ::unlink(config.c_str());
+  ASSERT_EQ(stopped.exit_code, 3) << stopped.out << stopped.err;
+  ASSERT_EQ(reset.exit_code, 0) << reset.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::smatch m;
+  const std::regex line(
+      R"(measured swing ([0-9.]+) \+- ([0-9.e-]+) deg .*predicted residual < ([0-9.e-]+) deg)");
+  ASSERT_TRUE(std::regex_search(r.out, m, line)) << r.out;
+  const double measured = std::stod(m[1]), sigma = std::stod(m[2]), bound = std::stod(m[3]);
+  std::smatch left;
+  std::regex_search(r.out, left, std::regex(R"(residual ([0-9.e-]+) deg over)"));
+  std::cout << "[ settle cli ] measured " << measured << " +- " << sigma << " deg, residual < "
+            << bound << " deg predicted, " << (left.empty() ? "?" : left[1].str())
+            << " deg measured over the hold\n";
+  EXPECT_GT(measured, 1.0);
+  EXPECT_GT(sigma, 0.0);
+  EXPECT_GE(bound, 0.9 * 3 * sigma);  // 2 significant figures of each
+  EXPECT_LT(bound, measured);
+}
+
 }  // namespace
