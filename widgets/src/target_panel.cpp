@@ -202,10 +202,11 @@ void TargetPanel::settle() {
   if (auto s = settlePlan(&why)) {
     emit logLine(
         tr("Settle: measured swing %1° (fit RMS %2°), move %3 m in %4 s after %5 s, "
-           "predicted residual %6°")
+           "predicted residual < %6° (the fit's resolution; the model's errors not included)")
             .arg(shown_number(s->swing.amplitude_deg), shown_number(s->swing.fit_rms_deg),
                  shown_number(s->design.distance_m), shown_number(s->design.move_s),
-                 shown_number(s->design.delay_s), shown_number(s->design.predicted_residual_deg)),
+                 shown_number(s->design.delay_s),
+                 shown_number(predicted_residual_bound_deg(s->swing, s->design))),
         false);
     emit startRequested(s->plan, tr("settle"));
   } else {

@@ -3809,8 +3809,8 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>返回起点被拒绝：%1。</translation>
         </message>
         <message>
-            <source>Settle: measured swing %1° (fit RMS %2°), move %3 m in %4 s after %5 s, predicted residual %6°</source>
-            <translation>消摆：实测摆角 %1°（拟合 RMS %2°），%5 s 后在 %4 s 内移动 %3 m，预测残余 %6°</translation>
+            <source>Settle: measured swing %1° (fit RMS %2°), move %3 m in %4 s after %5 s, predicted residual &lt; %6° (the fit&apos;s resolution; the model&apos;s errors not included)</source>
+            <translation>消摆：测得摆动 %1°（拟合均方根 %2°），在 %5 s 后于 %4 s 内移动 %3 m，预测残余摆动 &lt; %6°（仅为拟合分辨率，未计入模型误差）</translation>
         </message>
         <message>
             <source>settle</source>
