@@ -1,23 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The studio's side of "crane in the loop" (issue 8): the Calibrate page finds the rope the
-// built-in simulated crane really has (10.7 m while the case says 10 m), Apply hands it and the
-// recommended shaper to the case's editors, the live plot overlays the measured swing on the
-// predicted one, the result exports as CSV and a one-page report, and a drive without a
-// swing sensor is refused in words.
+// built-in simulated crane really has (10.7 m while the case says 10 m), Apply makes it the case's
+// crane (plant and design) with the identified damping and the recommended shaper, the live plot
+// overlays the measured swing on the predicted one, the result exports as CSV and a one-page
+// report, and a drive without a swing sensor is refused in words.
 #include <qcustomplot.h>
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 
 #include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/widgets/calibration_page.hpp"
 #include "dualcrane/widgets/design_panel.hpp"
+#include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/number_text.hpp"
 #include "test_mainwindow_support.hpp"
 
 using namespace dualcrane;
@@ -117,20 +121,37 @@ class TestCalibratePage : public QObject {
     // A path the record is read from is never overwritten.
     QVERIFY(!page.exportCsv(r.log_path, &error));
 
-    // Apply: refused while armed (the case is locked), done through the editors once disarmed.
+    // Apply: locked with its reason in sight while armed (the case is locked), and a call
+    // around the button changes nothing.
+    QVERIFY(!page.applyButton()->isEnabled());
+    QVERIFY2(page.applyLabel()->text().contains(QStringLiteral("disarm first")),
+             qPrintable(page.applyLabel()->text()));
     page.apply();
-    QVERIFY(!s->editedConfig().design);
+    QCOMPARE(s->editedConfig().crane.rope_length, 10.0);
     dc.disarm();
     QTRY_VERIFY_WITH_TIMEOUT(!dc.operating(), kTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(page.applyButton()->isEnabled(), kTimeoutMs);
     s->setWindowModified(false);
-    page.apply();
+    dc.viewTabs()->setCurrentIndex(1);
+    QTest::mouseClick(page.applyButton(), Qt::LeftButton);
+    // The identified crane is the case's crane now: the plant every prediction is made for,
+    // and (the case has no design of its own) the design; the damping is carried.
     const Config after = s->editedConfig();
-    QVERIFY(after.design.has_value());
-    QCOMPARE(after.design->rope_length, r.plant.rope_length);
+    QCOMPARE(after.crane.rope_length, r.plant.rope_length);
+    QVERIFY(!after.design);
+    QCOMPARE(after.design_or_plant().rope_length, r.plant.rope_length);
+    QCOMPARE(after.shaper.damping, std::clamp(r.id.damping, 0.0, kMaxShaperDamping));
     QCOMPARE(after.shaper.type, *r.ranking.recommended);
-    QCOMPARE(after.crane.rope_length, 10.0);  // the plant editor is the case's crane still
+    QCOMPARE(s->fieldEditor(QStringLiteral("crane.rope_length"))->value(), r.plant.rope_length);
     QVERIFY(s->isWindowModified());
-    QVERIFY(s->designPanel()->designCheck()->isChecked());
+    QVERIFY(!s->designPanel()->designCheck()->isChecked());
+    // What changed, old -> new, under the button and in the log.
+    const QString applied = page.applyLabel()->text();
+    QVERIFY2(applied.contains(QStringLiteral("crane.rope_length 10.000 m → ") +
+                              shown_number(r.plant.rope_length, QStringLiteral("m"), 5)),
+             qPrintable(applied));
+    QVERIFY(!page.applyLabel()->isHidden());
+    QVERIFY(dc.logText().contains(QStringLiteral("Calibration applied: crane.rope_length")));
     QVERIFY(s.waitSettled());
     QVERIFY(s->editedConfigValid());
   }

@@ -134,6 +134,9 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   result_label_->setObjectName(QStringLiteral("calibrateResult"));
   result_label_->setWordWrap(true);
   result_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  apply_label_ = new QLabel(this);
+  apply_label_->setObjectName(QStringLiteral("calibrateApplyStatus"));
+  apply_label_->setWordWrap(true);
   table_ = new QTableWidget(0, 4, this);
   table_->setObjectName(QStringLiteral("calibrateShaperTable"));
   table_->verticalHeader()->setVisible(false);
@@ -162,7 +165,7 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   buttons->addWidget(apply_, 0, 1);
   buttons->addWidget(csv_, 1, 0);
   buttons->addWidget(report_, 1, 1);
-  for (QLabel* l : {status_label_, result_label_})
+  for (QLabel* l : {status_label_, result_label_, apply_label_})
     l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   table_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
   plot_->setMinimumWidth(200);
@@ -170,6 +173,7 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   lay->setContentsMargins(4, 4, 4, 4);
   lay->addLayout(buttons);
   lay->addWidget(status_label_);
+  lay->addWidget(apply_label_);
   lay->addWidget(plot_, 3);
   lay->addWidget(result_label_);
   lay->addWidget(table_, 2);
@@ -223,6 +227,35 @@ bool CalibrationPage::canRun(QString* whyNot) const {
   return why.isEmpty();
 }
 
+bool CalibrationPage::canApply(QString* whyNot) const {
+  QStringList why;
+  if (busy()) why << tr("a calibration is in progress");
+  if (!result_) {
+    why << tr("no calibration result yet");
+  } else if (!result_->ranking.recommended) {
+    why << tr("no shaper could be evaluated on the identified plant");
+  }
+  switch (adapter_->snapshot().state) {
+    case ControllerState::Arming:
+    case ControllerState::Armed:
+    case ControllerState::Running:
+    case ControllerState::Stopping:
+    case ControllerState::Jogging:
+    case ControllerState::Decelerating:
+      why << tr("the case is locked while the drives are armed or moving: disarm first");
+      break;
+    default:
+      break;
+  }
+  if (whyNot) *whyNot = why.join(QStringLiteral("; "));
+  return why.isEmpty();
+}
+
+void CalibrationPage::showApplied(const QString& changes) {
+  applied_ = tr("Applied to the case: %1.").arg(changes);
+  refresh();
+}
+
 QString CalibrationPage::statusText() const {
   return status_;
 }
@@ -233,12 +266,17 @@ void CalibrationPage::refresh() {
   run_->setEnabled(ok);
   run_->setToolTip(ok ? tr("An unshaped test move, then the free swing recorded and identified")
                       : tr("Locked: %1").arg(why));
-  const bool locked = adapter_->snapshot().state != ControllerState::Disconnected &&
-                      adapter_->snapshot().state != ControllerState::Connected &&
-                      adapter_->snapshot().state != ControllerState::Stopped;
-  apply_->setEnabled(result_ && result_->ranking.recommended && !busy());
-  apply_->setToolTip(locked ? tr("The case is locked while the drives are armed: disarm first")
-                            : tr("Design for the identified plant with the recommended shaper"));
+  QString applyWhy;
+  const bool applicable = canApply(&applyWhy);
+  apply_->setEnabled(applicable);
+  apply_->setToolTip(applicable ? tr("Set the case's crane and design to the identified one: rope "
+                                     "length, swing damping and the recommended shaper")
+                                : tr("Locked: %1").arg(applyWhy));
+  // The reason in sight, not only in a tooltip, once there is something to apply.
+  const bool showWhy = result_ && !applicable;
+  apply_label_->setText(showWhy ? tr("Apply is locked: %1.").arg(applyWhy) : applied_);
+  apply_label_->setVisible(!apply_label_->text().isEmpty());
+  apply_label_->setStyleSheet(theme::text_style(showWhy ? theme::kWarning : theme::kOk));
   csv_->setEnabled(result_.has_value());
   report_->setEnabled(result_.has_value());
   QString text = status_;
@@ -267,6 +305,7 @@ void CalibrationPage::runTestMove() {
   }
   phase_ = Phase::Choosing;
   result_.reset();
+  applied_.clear();
   status_ = tr("Choosing the test move…");
   status_problem_ = false;
   for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
@@ -490,11 +529,13 @@ void CalibrationPage::showResult() {
 }
 
 void CalibrationPage::apply() {
-  if (!result_ || !result_->ranking.recommended) {
-    fail(tr("nothing to apply: no calibration with a recommended shaper yet"));
+  QString why;
+  if (!canApply(&why)) {
+    emit logLine(tr("Calibration not applied: %1.").arg(why), true);
+    refresh();
     return;
   }
-  emit applyRequested(result_->plant, *result_->ranking.recommended);
+  emit applyRequested(result_->plant, result_->id.damping, *result_->ranking.recommended);
 }
 
 void CalibrationPage::retranslate() {

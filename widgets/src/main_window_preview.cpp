@@ -3,10 +3,12 @@
 #include <QLabel>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <algorithm>
 #include <cmath>
 
 #include "display_names.hpp"
 #include "dualcrane/widgets/animation_view.hpp"
+#include "dualcrane/widgets/calibration_page.hpp"
 #include "dualcrane/widgets/comparison_table.hpp"
 #include "dualcrane/widgets/design_panel.hpp"
 #include "dualcrane/widgets/drive_console.hpp"
@@ -16,6 +18,7 @@
 #include "dualcrane/widgets/main_window.hpp"
 #include "dualcrane/widgets/metrics_panel.hpp"
 #include "dualcrane/widgets/move_panel.hpp"
+#include "dualcrane/widgets/number_text.hpp"
 #include "dualcrane/widgets/parameter_panel.hpp"
 #include "dualcrane/widgets/preview_controller.hpp"
 #include "dualcrane/widgets/robustness_panel.hpp"
@@ -72,23 +75,58 @@ void MainWindow::onEdited() {
   updateReadiness();
 }
 
-void MainWindow::applyCalibration(const CraneParams& plant, ShaperType shaper) {
-  // The editors' own path: the design panel takes the plant and the shaper as if typed, then
-  // the edit is checked, previewed and marks the case modified.
+void MainWindow::applyCalibration(const CraneParams& plant, double damping, ShaperType shaper) {
+  // The editors' own path: the crane, design and shaper editors take the identified values as
+  // if typed, then the edit is checked, previewed and marks the case modified.
   if (case_locked_) {
     drives_->note(tr("Calibration not applied: the case is locked while the drives are armed; "
                      "disarm first."),
                   true);
     return;
   }
-  Config c = editedConfig();
-  c.design = plant;
+  const Config old = editedConfig();
+  Config c = old;
+  // Only what was identified: the rope that explains the measured period and the swing's
+  // damping. The plant is the crane every prediction is made for (the Drives tab's residual,
+  // the hook loads), so it must be the measured one, not just the design.
+  c.crane.rope_length = plant.rope_length;
+  c.shaper.damping = std::clamp(damping, 0.0, kMaxShaperDamping);
   c.shaper.type = shaper;
+  // A design of its own is replaced by the identified crane; without one the design is the
+  // plant, which now is the identified crane.
+  if (c.design) c.design = c.crane;
+  crane_panel_->setParams(c.crane);
   design_panel_->setConfig(c);
   onEdited();
-  drives_->note(tr("Calibration applied: design for rope length %1 m, shaper %2.")
-                    .arg(plant.rope_length, 0, 'f', 3)
-                    .arg(shaper_display_name(shaper)));
+  const QString changes = calibrationChanges(old, editedConfig());
+  drives_->note(tr("Calibration applied: %1.").arg(changes));
+  drives_->calibrationPage()->showApplied(changes);
+}
+
+QString MainWindow::calibrationChanges(const Config& before, const Config& after) {
+  QStringList parts;
+  auto number = [&parts](const char* key, double from, double to, const QString& unit) {
+    parts << tr("%1 %2 → %3")
+                 .arg(QLatin1String(key), shown_number(from, unit, 5), shown_number(to, unit, 5));
+  };
+  if (before.crane.rope_length != after.crane.rope_length) {
+    number("crane.rope_length", before.crane.rope_length, after.crane.rope_length,
+           QStringLiteral("m"));
+  }
+  if (before.design && after.design && before.design->rope_length != after.design->rope_length) {
+    number("design.rope_length", before.design->rope_length, after.design->rope_length,
+           QStringLiteral("m"));
+  }
+  if (before.shaper.damping != after.shaper.damping) {
+    number("shaper.damping", before.shaper.damping, after.shaper.damping, QString());
+  }
+  if (before.shaper.type != after.shaper.type) {
+    parts << tr("shaper %1 → %2")
+                 .arg(shaper_display_name(before.shaper.type),
+                      shaper_display_name(after.shaper.type));
+  }
+  if (parts.isEmpty()) return tr("nothing changed, the case already has the identified crane");
+  return parts.join(QStringLiteral("; "));
 }
 
 QString MainWindow::issueText(const ValidationIssue& issue) const {

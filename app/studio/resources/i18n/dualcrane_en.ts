@@ -59,6 +59,34 @@
     <context>
         <name>dualcrane::CalibrationPage</name>
         <message>
+            <source>Set the case&apos;s crane and design to the identified one: rope length, swing damping and the recommended shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Apply is locked: %1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no calibration result yet</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no shaper could be evaluated on the identified plant</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the case is locked while the drives are armed or moving: disarm first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Applied to the case: %1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration not applied: %1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>a calibration is in progress</source>
             <translation type="unfinished" />
         </message>
@@ -80,14 +108,6 @@
         </message>
         <message>
             <source>Locked: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>The case is locked while the drives are armed: disarm first</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Design for the identified plant with the recommended shaper</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -172,10 +192,6 @@
         </message>
         <message>
             <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>nothing to apply: no calibration with a recommended shaper yet</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -441,6 +457,14 @@
     <context>
         <name>dualcrane::DriveAdapter</name>
         <message>
+            <source>the drive settings changed while the plan was being checked</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the plan cannot be checked: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Disconnect the drives before changing their settings.</source>
             <translation type="unfinished" />
         </message>
@@ -607,6 +631,14 @@
     </context>
     <context>
         <name>dualcrane::DriveConsole</name>
+        <message>
+            <source>Limit check: checking… (limits, predicted hook loads). Start is locked until the verdict is in.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the plan&apos;s check is still running</source>
+            <translation type="unfinished" />
+        </message>
         <message>
             <source>The drive settings and the simulated plant are locked while the drives are connected: Disconnect to change them.</source>
             <translation type="unfinished" />
@@ -2272,6 +2304,22 @@
     </context>
     <context>
         <name>dualcrane::MainWindow</name>
+        <message>
+            <source>Calibration applied: %1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 %2 → %3</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>shaper %1 → %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>nothing changed, the case already has the identified crane</source>
+            <translation type="unfinished" />
+        </message>
         <message numerus="yes">
             <source>%1: %n impulse(s), no period to judge it against (%2 gives none) · adds %3 s</source>
             <translation>
@@ -2715,10 +2763,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>Calibration not applied: the case is locked while the drives are armed; disarm first.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Calibration applied: design for rope length %1 m, shaper %2.</source>
             <translation type="unfinished" />
         </message>
         <message>

@@ -59,6 +59,34 @@
     <context>
         <name>dualcrane::CalibrationPage</name>
         <message>
+            <source>Set the case&apos;s crane and design to the identified one: rope length, swing damping and the recommended shaper</source>
+            <translation>将工况的起重机和设计设为辨识出的起重机：绳长、摆动阻尼和推荐的整形器</translation>
+        </message>
+        <message>
+            <source>Apply is locked: %1.</source>
+            <translation>应用已锁定：%1。</translation>
+        </message>
+        <message>
+            <source>no calibration result yet</source>
+            <translation>尚无标定结果</translation>
+        </message>
+        <message>
+            <source>no shaper could be evaluated on the identified plant</source>
+            <translation>无法在辨识出的对象上评估任何整形器</translation>
+        </message>
+        <message>
+            <source>the case is locked while the drives are armed or moving: disarm first</source>
+            <translation>驱动器使能或运动期间工况被锁定：请先解除使能</translation>
+        </message>
+        <message>
+            <source>Applied to the case: %1.</source>
+            <translation>已应用到工况：%1。</translation>
+        </message>
+        <message>
+            <source>Calibration not applied: %1.</source>
+            <translation>标定未应用：%1。</translation>
+        </message>
+        <message>
             <source>a calibration is in progress</source>
             <translation>标定正在进行</translation>
         </message>
@@ -81,14 +109,6 @@
         <message>
             <source>Locked: %1</source>
             <translation>已锁定：%1</translation>
-        </message>
-        <message>
-            <source>The case is locked while the drives are armed: disarm first</source>
-            <translation>驱动器使能期间工况被锁定：请先解除使能</translation>
-        </message>
-        <message>
-            <source>Design for the identified plant with the recommended shaper</source>
-            <translation>按辨识出的对象和推荐的整形器设计</translation>
         </message>
         <message>
             <source>Ready: the test move can run.</source>
@@ -173,10 +193,6 @@
         <message>
             <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
             <translation>标定：%1 绳长 %2 m 可解释周期 %3 s。</translation>
-        </message>
-        <message>
-            <source>nothing to apply: no calibration with a recommended shaper yet</source>
-            <translation>无可应用内容：尚无带推荐整形器的标定结果</translation>
         </message>
         <message>
             <source>Run test move</source>
@@ -446,6 +462,14 @@
     <context>
         <name>dualcrane::DriveAdapter</name>
         <message>
+            <source>the drive settings changed while the plan was being checked</source>
+            <translation>计划校核期间驱动器设置已更改</translation>
+        </message>
+        <message>
+            <source>the plan cannot be checked: %1</source>
+            <translation>计划无法校核：%1</translation>
+        </message>
+        <message>
             <source>Jog refused: %1</source>
             <translation>点动被拒绝：%1</translation>
         </message>
@@ -625,6 +649,14 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>Limit check: checking… (limits, predicted hook loads). Start is locked until the verdict is in.</source>
+            <translation>限值校核：校核中…（限值、预测吊钩载荷）。结论得出前启动被锁定。</translation>
+        </message>
+        <message>
+            <source>the plan&apos;s check is still running</source>
+            <translation>计划校核仍在进行</translation>
+        </message>
+        <message>
             <source>The drive settings and the simulated plant are locked while the drives are connected: Disconnect to change them.</source>
             <translation>驱动器连接期间，驱动器设置和仿真对象均已锁定：请先断开再更改。</translation>
         </message>
@@ -635,10 +667,6 @@
         <message>
             <source>Jog refused: %1.</source>
             <translation>点动被拒绝：%1。</translation>
-        </message>
-        <message>
-            <source>%1 refused by the plan check, nothing was sent:</source>
-            <translation>%1 未通过运动计划检查，未发送任何指令：</translation>
         </message>
         <message>
             <source>Starting: %1</source>
@@ -2315,6 +2343,22 @@
     </context>
     <context>
         <name>dualcrane::MainWindow</name>
+        <message>
+            <source>Calibration applied: %1.</source>
+            <translation>标定已应用：%1。</translation>
+        </message>
+        <message>
+            <source>%1 %2 → %3</source>
+            <translation>%1 %2 → %3</translation>
+        </message>
+        <message>
+            <source>shaper %1 → %2</source>
+            <translation>整形器 %1 → %2</translation>
+        </message>
+        <message>
+            <source>nothing changed, the case already has the identified crane</source>
+            <translation>无变化，工况已是辨识出的起重机</translation>
+        </message>
         <message numerus="yes">
             <source>%1: %n impulse(s), no period to judge it against (%2 gives none) · adds %3 s</source>
             <translation>
@@ -2760,10 +2804,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Calibration not applied: the case is locked while the drives are armed; disarm first.</source>
             <translation>标定未应用：驱动器使能期间工况被锁定；请先解除使能。</translation>
-        </message>
-        <message>
-            <source>Calibration applied: design for rope length %1 m, shaper %2.</source>
-            <translation>标定已应用：按绳长 %1 m 设计，整形器 %2。</translation>
         </message>
         <message>
             <source>A preset is loaded to start from: edit it, pick another (File ▸ Open preset) or open a case; the preview follows every edit, and the Drives tab runs it on the simulated crane.</source>

@@ -51,6 +51,9 @@ class CalibrationPage : public QWidget {
   void setCase(const Config& c);  // the last valid case (the preview's)
   void setCaseReadiness(const QStringList& reasons);
   bool canRun(QString* whyNot = nullptr) const;
+  // Apply needs a result with a recommended shaper, and drives neither armed nor moving (the
+  // case they follow does not change under them).
+  bool canApply(QString* whyNot = nullptr) const;
   bool busy() const { return phase_ != Phase::Idle; }  // choosing, moving or identifying
   QString statusText() const;
   const std::optional<CalibrationResult>& result() const { return result_; }
@@ -61,18 +64,25 @@ class CalibrationPage : public QWidget {
   QTableWidget* shaperTable() const { return table_; }
   QPushButton* runButton() const { return run_; }
   QPushButton* applyButton() const { return apply_; }
+  // Under Apply: why it is locked, or what the last Apply changed in the case.
+  QLabel* applyLabel() const { return apply_label_; }
 
  public slots:
   void runTestMove();
   void apply();
   void refresh();
+  // What the case's editors took from the last Apply ("crane.rope_length 10 → 10.693 m; …").
+  void showApplied(const QString& changes);
 
  signals:
   // The console starts it (its live plot follows it like any move); predicted: the config
   // model's theta1 swing for it [deg] over the plan's time.
   void startRequested(const dualcrane::drivers::MotionPlan& plan, const QVector<double>& t_s,
                       const QVector<double>& theta1_deg);
-  void applyRequested(const dualcrane::CraneParams& plant, dualcrane::ShaperType shaper);
+  // The identified crane (its rope length explains the measured period), the identified
+  // swing damping ratio and the recommended shaper, for the case's plant and design.
+  void applyRequested(const dualcrane::CraneParams& plant, double damping,
+                      dualcrane::ShaperType shaper);
   void logLine(const QString& text, bool problem);
   void finished(bool identified);  // after the identification (or a refusal) is shown
 
@@ -102,6 +112,7 @@ class CalibrationPage : public QWidget {
   QString status_;
   bool status_problem_ = false;
   std::optional<CalibrationResult> result_;
+  QString applied_;  // what the last Apply changed, until the next calibration
 
   QPushButton* run_ = nullptr;
   QPushButton* apply_ = nullptr;
@@ -109,6 +120,7 @@ class CalibrationPage : public QWidget {
   QPushButton* report_ = nullptr;
   QLabel* status_label_ = nullptr;
   QLabel* result_label_ = nullptr;
+  QLabel* apply_label_ = nullptr;
   QCustomPlot* plot_ = nullptr;
   QTableWidget* table_ = nullptr;
 };

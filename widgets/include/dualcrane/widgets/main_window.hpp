@@ -150,7 +150,9 @@ class MainWindow : public QMainWindow {
   void showAbout();
   // main_window_preview.cpp: edit -> check -> preview -> show
   void onEdited();
-  void applyCalibration(const CraneParams& plant, ShaperType shaper);
+  void applyCalibration(const CraneParams& plant, double damping, ShaperType shaper);
+  // "crane.rope_length 10 m → 10.693 m; …": what an Apply changed, for the operator.
+  static QString calibrationChanges(const Config& before, const Config& after);
   void applyIssues();
   // An issue in the UI language, named by its field's editor where there is one.
   QString issueText(const ValidationIssue& issue) const;
