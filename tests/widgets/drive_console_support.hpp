@@ -3,6 +3,8 @@
 
 // What the drive-console tests share: the short move the default simulated rig accepts, handed
 // to the console the way the preview hands it over, and the controller state it reports.
+#include <QTest>
+
 #include "dualcrane/config.hpp"
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
@@ -21,10 +23,13 @@ inline Config shortMove(ShaperType shaper) {
   return c;
 }
 
-// The shaped displacement and what its simulation predicts (swing, hook loads).
+// The shaped displacement and what its simulation predicts (swing, hook loads), and then the
+// plan check's verdict, which arrives from off the GUI thread.
 inline void setPlan(DriveConsole& dc, const Config& c) {
   const CaseResult r = run_case(c);
   dc.setPlan(c, r.shaped, r.sim.metrics);
+  if (!QTest::qWaitFor([&] { return !dc.verdictPending(); }, 20000))
+    qWarning("no verdict for the plan: %s", qPrintable(dc.readinessText()));
 }
 
 inline drivers::ControllerState state(const DriveConsole& dc) {

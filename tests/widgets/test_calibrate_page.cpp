@@ -76,6 +76,8 @@ class TestCalibratePage : public QObject {
     QVERIFY(!page.canRun());  // not armed yet
     QVERIFY(connectAndArm(dc));
     QTRY_VERIFY_WITH_TIMEOUT(page.canRun(), kTimeoutMs);
+    // The test move passes the start gate too: the swing is watched for a period first.
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);
 
     QSignalSpy done(&page, &CalibrationPage::finished);
     dc.viewTabs()->setCurrentIndex(1);
@@ -83,7 +85,7 @@ class TestCalibratePage : public QObject {
     // The live plot's overlay: the measured swing during the move, over the prediction.
     QCPGraph* measured = dc.livePlot()->graph(dc.measuredSwingGraph());
     QCPGraph* predicted = dc.livePlot()->graph(dc.predictedSwingGraph());
-    QTRY_VERIFY_WITH_TIMEOUT(measured->dataCount() > 50, kTimeoutMs);
+    QTRY_VERIFY2_WITH_TIMEOUT(measured->dataCount() > 50, qPrintable(dc.logText()), kTimeoutMs);
     QVERIFY(predicted->dataCount() > 50);
     QVERIFY(page.plot()->graph(1)->dataCount() > 0);
     QVERIFY(done.wait(kCalibrationTimeoutMs) || done.count() > 0);

@@ -50,6 +50,7 @@ bool connectAndArm(DriveConsole& dc) {
     QString why;
     dc.canStart(&why);
     qWarning("not armed (%s):\n%s", qPrintable(why), qPrintable(dc.logText()));
+    for (const auto& v : dc.violations()) qWarning("violation: %s", v.message.c_str());
     return false;
   }
   return true;
@@ -168,12 +169,60 @@ class TestDriveConsole : public QObject {
     QVERIFY(!dc.canStart());
   }
 
+  void theVerdictArrivesAndUnlocksStartAndAStaleOneIsNotShown() {
+    DriveConsole dc;
+    setPlan(dc, shortMove());
+    QVERIFY(connectAndArm(dc));
+    QVERIFY(button(dc, "startButton")->isEnabled());
+    // A crane rated far below its share of the payload: its plan's check refuses the hook loads.
+    Config rated = shortMove();
+    rated.crane.rating.rated_loads = std::array<double, 2>{1000.0, 1000.0};
+    const CaseResult refused = run_case(rated);
+    const CaseResult passes = run_case(shortMove());
+    const int shown = dc.verdictsShown();
+    const int dropped = dc.verdictsDropped();
+
+    // The refused plan, then at once one that passes: the first verdict is stale on arrival.
+    dc.setPlan(rated, refused.shaped, refused.sim.metrics);
+    QVERIFY(dc.verdictPending());
+    QVERIFY(!button(dc, "startButton")->isEnabled());  // locked until its verdict is in
+    dc.setPlan(shortMove(), passes.shaped, passes.sim.metrics);
+    QVERIFY(dc.verdictPending());
+    QVERIFY(!button(dc, "startButton")->isEnabled());
+    QVERIFY2(dc.readinessText().contains(QStringLiteral("still running")),
+             qPrintable(dc.readinessText()));
+    QVERIFY(!dc.canStart());
+    QTRY_VERIFY_WITH_TIMEOUT(button(dc, "startButton")->isEnabled(), kTimeoutMs);
+    QVERIFY(!dc.verdictPending());
+    // The stale verdict (the rated crane's refusal) was dropped, never shown.
+    QCOMPARE(dc.verdictsDropped(), dropped + 1);
+    QCOMPARE(dc.verdictsShown(), shown + 1);
+    QVERIFY(dc.violations().empty());
+    QVERIFY(dc.canStart());
+
+    // On its own the rated crane's verdict arrives and keeps Start locked.
+    dc.setPlan(rated, refused.shaped, refused.sim.metrics);
+    QVERIFY(dc.verdictPending());
+    QTRY_VERIFY_WITH_TIMEOUT(!dc.verdictPending(), kTimeoutMs);
+    bool rating = false;
+    for (const auto& v : dc.violations())
+      rating = rating || v.field.find("rated_loads") != std::string::npos;
+    QVERIFY2(rating, qPrintable(dc.readinessText()));
+    QVERIFY(!button(dc, "startButton")->isEnabled());
+    QCOMPARE(dc.verdictsShown(), shown + 2);
+    // Start as the operator presses it: refused in words, nothing moves.
+    QTest::mouseClick(button(dc, "startButton"), Qt::LeftButton);
+    dc.startMove();
+    QVERIFY(dc.logText().contains(QStringLiteral("Start refused")));
+    QCOMPARE(state(dc), ControllerState::Armed);
+  }
+
   void aPlanThatBreaksALimitIsRefusedBeforeAnyWrite() {
     DriveConsole dc;
     auto cfg = drivers::default_sim_config(6.0);
     cfg.drives[1].limits.max_speed_m_s = 0.3;  // the short move reaches 0.5 m/s
     QVERIFY(dc.setDrivesConfig(cfg));
-    setPlan(dc, shortMove());
+    setPlan(dc, shortMove());  // waits for the verdict
     QVERIFY(!dc.violations().empty());
     bool named = false;
     for (const auto& v : dc.violations())

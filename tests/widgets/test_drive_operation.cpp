@@ -205,6 +205,7 @@ class TestDriveOperation : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(dc.canArm(), kTimeoutMs);
     QVERIFY(std::abs(position(dc, 0)) < 1e-6);
     QVERIFY(std::abs(position(dc, 1) - 5.0) < 1e-6);
+    QTRY_VERIFY_WITH_TIMEOUT(!dc.verdictPending(), kTimeoutMs);
     QVERIFY2(dc.violations().empty(),
              dc.violations().empty() ? "" : dc.violations().front().message.c_str());
   }
@@ -262,6 +263,7 @@ class TestDriveOperation : public QObject {
     const CaseResult r = run_case(slack);
     QVERIFY2(r.sim.metrics.slack_rope, "the case should predict a slack rope");
     dc.setPlan(slack, r.shaped, r.sim.metrics);
+    QTRY_VERIFY_WITH_TIMEOUT(!dc.verdictPending(), kTimeoutMs);
     QVERIFY2(dc.violations().empty(), "the limits alone would pass this move");
     QVERIFY(!dc.loadRefusals().isEmpty());
     QVERIFY2(dc.predictionText().contains(QStringLiteral("slack rope")),

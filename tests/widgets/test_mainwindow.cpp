@@ -264,6 +264,7 @@ class TestMainWindow : public QObject {
     s->tabs()->setCurrentIndex(6);  // the drive console gets the newest plan when shown
     DriveConsole* dc = s->driveConsole();
     QVERIFY(dc->currentPlan().has_value());
+    QTRY_VERIFY_WITH_TIMEOUT(!dc->verdictPending(), 20000);
     QVERIFY2(dc->violations().empty(), "the short move should pass the default limits");
 
     DriveAdapter* a = dc->adapter();

@@ -60,6 +60,8 @@ ControllerState state(const Studio& s) {
   s.type(QStringLiteral("move.max_acceleration"), 0.5);
   if (!s.waitSettled()) return false;
   s->tabs()->setCurrentIndex(kDrivesTab);
+  // The plan check's verdict comes from off the GUI thread.
+  if (!QTest::qWaitFor([&] { return !s->driveConsole()->verdictPending(); }, 20000)) return false;
   return s->driveConsole()->currentPlan().has_value() && s->driveConsole()->violations().empty();
 }
 

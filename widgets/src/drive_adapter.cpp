@@ -10,6 +10,7 @@
 #include <boost/asio/io_context.hpp>
 #include <mutex>
 #include <optional>
+#include <utility>
 
 #include "drive_names.hpp"
 #include "dualcrane/drivers/modbus_client.hpp"
@@ -156,6 +157,7 @@ DriveAdapter::DriveAdapter(QObject* parent)
       cfg_(default_sim_config()),
       shared_(std::make_shared<Shared>()),
       log_dir_(defaultRunLogDirectory()) {
+  pool_.setMaxThreadCount(1);  // one start at a time: verdicts arrive in request order
   qRegisterMetaType<DriveSample>();
   qRegisterMetaType<QVector<DriveSample>>();
   qRegisterMetaType<Snapshot>();
@@ -169,6 +171,9 @@ DriveAdapter::DriveAdapter(QObject* parent)
 }
 
 DriveAdapter::~DriveAdapter() {
+  // A verdict still being computed posts to this object; none may run after it.
+  ++start_gen_;
+  pool_.waitForDone();
   {
     const std::lock_guard lock(shared_->mu);
     shared_->target = nullptr;
@@ -236,7 +241,13 @@ void DriveAdapter::dropController(bool notify) {
   controller_.reset();
   controller_cfg_.clear();
   snapshot_ = Snapshot{};
+  // A plan being checked for the old controller is never sent to the new one.
+  ++start_gen_;
+  const bool was_pending = std::exchange(start_pending_, false);
   if (!notify) return;
+  if (was_pending)
+    refuseRun(drivers::Text(
+        tr("the drive settings changed while the plan was being checked").toStdString()));
   emit stateChanged(snapshot_);
   emit controllerStateChanged(snapshot_.state);
 }
@@ -342,6 +353,11 @@ bool DriveAdapter::ensureController() {
 std::vector<Violation> DriveAdapter::checkPlan(const MotionPlan& plan) const {
   if (controller_) return controller_->check_plan(plan);
   return drivers::check_plan(cfg_, plan);
+}
+
+std::vector<Violation> DriveAdapter::checkPlan(const CheckedPlan& plan) const {
+  if (controller_) return controller_->check_plan(plan);
+  return plan.violations();
 }
 
 namespace {
@@ -450,24 +466,67 @@ void DriveAdapter::disarm() {
   controller_->disarm();
 }
 
+bool DriveAdapter::refuseStart() {
+  if (controller_ && permission(Command::Start).ok) return false;
+  const Permission p = permission(Command::Start);
+  // The studio's own words when there is no controller: already in the operator's language.
+  refuseRun(controller_ ? drivers::Text::permission(p.why)
+                        : drivers::Text(tr("no drives connected").toStdString()));
+  return true;
+}
+
+void DriveAdapter::refuseRun(const drivers::Text& why) {
+  emit message(tr("Start refused: %1").arg(driver_text(why)), true);
+  RunSummary s;
+  s.stop_text = why;
+  s.stop_message = s.stop_text.str();
+  emit moveFinished(s);
+}
+
 void DriveAdapter::start(const MotionPlan& plan) {
-  if (!controller_ || permission(Command::Start).ok == false) {
-    const Permission p = permission(Command::Start);
-    const QString why = controller_ ? permission_text(p.why) : tr("no drives connected");
-    emit message(tr("Start refused: %1").arg(why), true);
-    RunSummary s;
-    // The studio's own words when there is no controller: already in the operator's language.
-    s.stop_text = controller_ ? drivers::Text::permission(p.why) : drivers::Text(why.toStdString());
-    s.stop_message = s.stop_text.str();
-    emit moveFinished(s);
-    return;
-  }
+  if (refuseStart()) return;
+  const std::uint64_t gen = ++start_gen_;
+  start_pending_ = true;
+  // The worker captures `this` only to post back: the destructor waits for it, and the
+  // posted call checks the generation before it touches anything.
+  pool_.start([this, gen, cfg = cfg_, plan] {
+    std::optional<CheckedPlan> checked;
+    QString error;
+    try {
+      checked = admit(cfg, plan);
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, gen, checked = std::move(checked), error]() mutable {
+          if (gen != start_gen_) return;  // superseded, or its controller is gone
+          start_pending_ = false;
+          if (!checked) {
+            refuseRun(drivers::Text(tr("the plan cannot be checked: %1").arg(error).toStdString()));
+            return;
+          }
+          if (refuseStart()) return;  // the state changed while it was checked
+          sendChecked(std::move(*checked));
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void DriveAdapter::startChecked(CheckedPlan plan) {
+  if (refuseStart()) return;
+  ++start_gen_;  // a start still being checked is superseded by this one
+  start_pending_ = false;
+  sendChecked(std::move(plan));
+}
+
+void DriveAdapter::sendChecked(CheckedPlan plan) {
   {
     const std::lock_guard lock(shared_->mu);
     shared_->samples.clear();
   }
   nameRunLog();
-  controller_->start(plan);
+  controller_->start(std::move(plan));
 }
 
 void DriveAdapter::nameRunLog() {

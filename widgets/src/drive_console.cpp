@@ -57,6 +57,9 @@ using namespace drivers;
 
 namespace {
 
+// How often the live part of the start check is judged again while the drives hold [ms].
+constexpr qint64 kLiveRecheckMs = 250;
+
 const char* const kLimitLabels[5] = {
     QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Travel min [m]"),
     QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Travel max [m]"),
@@ -144,6 +147,9 @@ const char* const kPlantLabels[5] = {
 DriveConsole::DriveConsole(QWidget* parent)
     : QWidget(parent), adapter_(new DriveAdapter(this)), base_(with_sensors(default_sim_config())) {
   install_wheel_guard();
+  // One worker: verdicts arrive in the order they were asked for, a stale one before the
+  // newer one that replaced it.
+  verdict_pool_.setMaxThreadCount(1);
   // The adapter starts from the same rig the form shows, so a controller an early E-STOP
   // builds is the one the first connect keeps (with its latch).
   adapter_->setDrivesConfig(base_);
@@ -163,14 +169,8 @@ DriveConsole::DriveConsole(QWidget* parent)
   connect(target_, &TargetPanel::logLine, this, &DriveConsole::appendLog);
   connect(target_, &TargetPanel::startRequested, this,
           [this](const MotionPlan& plan, const QString& what) {
-            // The same check Start runs (limits, travel, each crane's hook load).
-            const auto v = adapter_->checkPlan(plan);
-            if (!v.empty()) {
-              appendLog(tr("%1 refused by the plan check, nothing was sent:").arg(what), true);
-              for (const Violation& x : v)
-                appendLog(QStringLiteral("    ") + fromStd(x.message), true);
-              return;
-            }
+            // The same check Start runs (limits, travel, each crane's hook load), off the GUI
+            // thread in the adapter: a refusal is logged with its violations, nothing sent.
             appendLog(tr("Starting: %1").arg(what));
             startPlan(plan, {}, {});
           });
@@ -892,6 +892,7 @@ void DriveConsole::recheck() {
   violations_.clear();
   plan_problem_.clear();
   load_refusals_.clear();
+  verdict_pending_ = false;
   const auto plan = currentPlan();
   // The drives file's own check, for settings made here (e.g. travel min above travel max).
   const auto settings = validate(drivesConfig());
@@ -902,7 +903,8 @@ void DriveConsole::recheck() {
   } else {
     try {
       const bool idle = adapter_->snapshot().state == ControllerState::Disconnected;
-      violations_ = idle ? check_plan(drivesConfig(), *plan) : adapter_->checkPlan(*plan);
+      verdict_pending_ =
+          !takeVerdict(*plan, idle ? drivesConfig() : adapter_->drivesConfig(), !idle);
     } catch (const std::exception& e) {
       plan_problem_ = tr("The plan cannot be checked: %1").arg(fromStd(e.what()));
     }
@@ -913,6 +915,77 @@ void DriveConsole::recheck() {
   }
   showVerdict();
   refresh();
+}
+
+namespace {
+
+// Where the trolleys stand is read anew at every recheck; a real drive's encoder moves by a
+// count or two while it holds. A verdict stays the plan's within this: the plan it checked is
+// the one Start sends (its setpoints, not the reading, are what the check passed), and the
+// start check on the controller compares that with where the trolleys actually stand.
+constexpr double kSameStart_m = 1e-4;
+
+bool same_plan(const MotionPlan& a, const MotionPlan& b) {
+  return a.purpose == b.purpose && a.displacement == b.displacement &&
+         std::abs(a.start_m[0] - b.start_m[0]) <= kSameStart_m &&
+         std::abs(a.start_m[1] - b.start_m[1]) <= kSameStart_m &&
+         a.nominal_spacing_m == b.nominal_spacing_m && a.hold_s == b.hold_s && a.crane == b.crane &&
+         a.initial_swing.dtheta1 == b.initial_swing.dtheta1 &&
+         a.initial_swing.theta1_dot == b.initial_swing.theta1_dot;
+}
+
+}  // namespace
+
+bool DriveConsole::takeVerdict(const MotionPlan& plan, const DrivesConfig& cfg, bool live) {
+  const std::string key = to_json_text(cfg);
+  if (verdict_ && verdict_->cfg == key && same_plan(verdict_->plan, plan)) {
+    if (!verdict_->checked) {
+      plan_problem_ = tr("The plan cannot be checked: %1").arg(verdict_->error);
+    } else {
+      // Only the live part (positions, the swing now) runs here: it reads no simulation.
+      violations_ =
+          live ? adapter_->checkPlan(*verdict_->checked) : verdict_->checked->violations();
+    }
+    return true;
+  }
+  if (!checking_ || checking_->cfg != key || !same_plan(checking_->plan, plan))
+    requestVerdict(plan, key, cfg);
+  return false;
+}
+
+void DriveConsole::requestVerdict(const MotionPlan& plan, const std::string& cfg_key,
+                                  const DrivesConfig& cfg) {
+  checking_ = Verdict{plan, cfg_key, std::nullopt, {}};
+  const std::uint64_t gen = ++verdict_gen_;
+  // admit() predicts the hook loads (a simulation of the move): never on the GUI thread. The
+  // worker posts back to `this`, which waits for the pool before it goes.
+  verdict_pool_.start([this, gen, cfg, plan] {
+    std::optional<CheckedPlan> checked;
+    QString error;
+    try {
+      checked = admit(cfg, plan);
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+    }
+    QMetaObject::invokeMethod(
+        this, [this, gen, checked, error] { onVerdict(gen, checked, error); },
+        Qt::QueuedConnection);
+  });
+}
+
+void DriveConsole::onVerdict(std::uint64_t generation, const std::optional<CheckedPlan>& checked,
+                             const QString& error) {
+  // A verdict for a plan replaced meanwhile is never shown: the newer one is on its way.
+  if (generation != verdict_gen_ || !checking_) {
+    ++verdicts_dropped_;
+    return;
+  }
+  checking_->checked = checked;
+  checking_->error = error;
+  verdict_ = std::move(checking_);
+  checking_.reset();
+  ++verdicts_shown_;
+  recheck();
 }
 
 QString DriveConsole::planSummary(const MotionPlan& plan) {
@@ -950,6 +1023,11 @@ void DriveConsole::showVerdict() {
   }
   if (!plan_problem_.isEmpty()) {
     verdict_label_->setText(tr("Limit check: not possible. %1").arg(plan_problem_));
+    verdict_label_->setStyleSheet(theme::text_style(theme::kWarning));
+  } else if (verdict_pending_) {
+    verdict_label_->setText(
+        tr("Limit check: checking… (limits, predicted hook loads). Start is locked until the "
+           "verdict is in."));
     verdict_label_->setStyleSheet(theme::text_style(theme::kWarning));
   } else if (violations_.empty()) {
     verdict_label_->setText(
@@ -1002,6 +1080,8 @@ bool DriveConsole::canStart(QString* whyNot) const {
   why << case_reasons_;
   if (!plan_problem_.isEmpty()) {
     why << plan_problem_;
+  } else if (verdict_pending_) {
+    why << tr("the plan's check is still running");
   } else if (!violations_.empty()) {
     why << tr("the plan fails its limit check (%n violation(s))", nullptr,
               static_cast<int>(violations_.size()));
@@ -1210,6 +1290,15 @@ void DriveConsole::onSnapshot(const Snapshot& s) {
                   .arg(s.cycle_lateness_ms, 0, 'f', 1),
               true);
   }
+  // The live part of the start check (the swing watched for a period, where the trolleys
+  // stand) changes while the drives hold, without a state change: judged again a few times a
+  // second while armed. Cheap: the plan's own verdict is kept, no simulation runs here.
+  if (s.state == ControllerState::Armed &&
+      (!live_recheck_.isValid() || live_recheck_.elapsed() >= kLiveRecheckMs)) {
+    live_recheck_.start();
+    recheck();  // refreshes too
+    return;
+  }
   refresh();
 }
 
@@ -1380,12 +1469,19 @@ void DriveConsole::startMove() {
       appendLog(QStringLiteral("    ") + violation_text(v), true);
     return;
   }
-  const MotionPlan plan = *currentPlan();
-  startPlan(plan, predicted_t_, predicted_theta_);
+  // The plan the verdict was made for, checked once: no second simulation before it goes.
+  prepareRun(verdict_->plan, predicted_t_, predicted_theta_);
+  adapter_->startChecked(*verdict_->checked);
 }
 
 void DriveConsole::startPlan(const MotionPlan& plan, const QVector<double>& t_s,
                              const QVector<double>& theta1_deg) {
+  prepareRun(plan, t_s, theta1_deg);
+  adapter_->start(plan);  // checked off the GUI thread, sent when its verdict arrives
+}
+
+void DriveConsole::prepareRun(const MotionPlan& plan, const QVector<double>& t_s,
+                              const QVector<double>& theta1_deg) {
   for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
   plot_->graph(predictedSwingGraph())->setData(t_s, theta1_deg);
   have_theta0_ = false;
@@ -1394,7 +1490,6 @@ void DriveConsole::startPlan(const MotionPlan& plan, const QVector<double>& t_s,
   plot_->replot();
   appendLog(tr("Start: %1").arg(planSummary(plan)));
   target_->noteRunStart(plan.start_m);
-  adapter_->start(plan);
 }
 
 void DriveConsole::setPredictedSwing(const QVector<double>& t_s,

@@ -4,6 +4,7 @@
 #include <QMetaType>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 #include <QVector>
 #include <array>
 #include <cstdint>
@@ -66,7 +67,15 @@ class DriveAdapter : public QObject {
   drivers::Permission permission(drivers::Command c) const;
   // Limit check of `plan`: the controller's when it exists (it also compares the start with
   // the drives' actual positions), else the drives file's limits alone. Sends nothing.
+  // Runs admit() in the calling thread (a hook-load simulation): not for the GUI thread.
   std::vector<drivers::Violation> checkPlan(const drivers::MotionPlan& plan) const;
+  // A checked plan's verdict plus the controller's live checks (where the trolleys stand, the
+  // swing now) when it exists: cheap, for the GUI thread.
+  std::vector<drivers::Violation> checkPlan(const drivers::CheckedPlan& plan) const;
+  // Sends a plan admit() has already checked (refused in words like start()).
+  void startChecked(drivers::CheckedPlan plan);
+  // A start() whose plan is still being checked off the GUI thread.
+  bool startPending() const { return start_pending_; }
 
   // Where run logs go; default defaultRunLogDirectory(). Used by the next controller built
   // (set it before the first connect).
@@ -95,6 +104,8 @@ class DriveAdapter : public QObject {
   // Both drives back to ready to switch on, without a quick stop (a normal stop of an idle,
   // armed rig; nothing is latched).
   void disarm();
+  // admit() runs off the GUI thread; the checked plan is sent from the GUI thread when its
+  // verdict arrives, unless a newer start or a replaced controller made it stale.
   void start(const dualcrane::drivers::MotionPlan& plan);
   // The operator's jog command, -1..1 of the jog speed (DualDriveController::jog): from Armed
   // it starts a jog run (logged like a move), while jogging it is the new command (repeat it
@@ -136,7 +147,10 @@ class DriveAdapter : public QObject {
   void commandDone(drivers::Command c, const drivers::CommandResult& r);
   void runDone(drivers::RunSummary s);
   bool refuse(drivers::Command c);  // says why and returns true when the table refuses it
-  void nameRunLog();                // where the run starting now is kept when it ends
+  bool refuseStart();               // the same for a start, with its RunSummary
+  void refuseRun(const drivers::Text& why);
+  void sendChecked(drivers::CheckedPlan plan);
+  void nameRunLog();  // where the run starting now is kept when it ends
 
   drivers::DrivesConfig cfg_;
   drivers::SimPlant plant_;
@@ -154,6 +168,13 @@ class DriveAdapter : public QObject {
   QString live_log_;  // the file the controller writes during a move
   QString next_log_;  // where the current move's log is kept when it ends
   QString last_log_;
+  // start()'s admit() off the GUI thread. A verdict is sent only while its generation is the
+  // latest: a newer start and every controller replaced or destroyed advance it, so a verdict
+  // for a controller that is gone is dropped, never handed to it. Declared last: destroyed
+  // (and waited for) first.
+  std::uint64_t start_gen_ = 0;
+  bool start_pending_ = false;
+  QThreadPool pool_;
 };
 
 }  // namespace dualcrane

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <QDateTime>
+#include <QElapsedTimer>
 #include <QPointer>
 #include <QString>
 #include <QStringList>
+#include <QThreadPool>
 #include <QTimer>
 #include <QVariant>
 #include <QWidget>
@@ -95,6 +97,12 @@ class DriveConsole : public QWidget {
   // The plan Start would send now and the check shown for it.
   std::optional<drivers::MotionPlan> currentPlan() const;
   const std::vector<drivers::Violation>& violations() const { return violations_; }
+  // The plan's own check (admit(): limits, predicted hook loads, slack rope) runs off the GUI
+  // thread; until its verdict for the plan shown has arrived the verdict reads "checking…"
+  // and Start is locked.
+  bool verdictPending() const { return verdict_pending_; }
+  int verdictsShown() const { return verdicts_shown_; }      // verdicts taken for the display
+  int verdictsDropped() const { return verdicts_dropped_; }  // stale ones: the plan changed
   // What the predicted swing and hook loads refuse (e.g. a slack rope), in words.
   const QStringList& loadRefusals() const { return load_refusals_; }
   QString logText() const;
@@ -201,6 +209,15 @@ class DriveConsole : public QWidget {
   void refreshDrives(const drivers::Snapshot& s);
   void refreshController(const drivers::Snapshot& s);
   void showVerdict();
+  // The plan check's verdict for `plan` under `cfg`: violations_ from it (plus the live checks)
+  // when it has arrived, else one is requested off the GUI thread and false returned.
+  bool takeVerdict(const drivers::MotionPlan& plan, const drivers::DrivesConfig& cfg, bool live);
+  void requestVerdict(const drivers::MotionPlan& plan, const std::string& cfg_key,
+                      const drivers::DrivesConfig& cfg);
+  void onVerdict(std::uint64_t generation, const std::optional<drivers::CheckedPlan>& checked,
+                 const QString& error);
+  void prepareRun(const drivers::MotionPlan& plan, const QVector<double>& t_s,
+                  const QVector<double>& theta1_deg);
   void saveLogDialog();
   static QString planSummary(const drivers::MotionPlan& plan);
   void appendLog(const QString& text, bool problem = false);
@@ -224,6 +241,20 @@ class DriveConsole : public QWidget {
   std::vector<drivers::Violation> violations_;
   QStringList load_refusals_;
   QString plan_problem_;  // why no plan could be made, when that is the case
+  // admit()'s verdict: the one shown, and the one being computed. A verdict is taken only if
+  // its generation is still the latest, so one for a plan replaced meanwhile is never shown.
+  struct Verdict {
+    drivers::MotionPlan plan;
+    std::string cfg;  // to_json_text() of the drive settings it was checked against
+    std::optional<drivers::CheckedPlan> checked;
+    QString error;  // admit() threw
+  };
+  std::optional<Verdict> verdict_, checking_;
+  std::uint64_t verdict_gen_ = 0;
+  bool verdict_pending_ = false;  // the plan shown has no verdict yet
+  int verdicts_shown_ = 0;
+  int verdicts_dropped_ = 0;
+  QElapsedTimer live_recheck_;  // since the live part of the start check was last judged
   QStringList case_reasons_;
   drivers::Snapshot snap_;  // the latest the adapter pushed: what the labels show
   bool operating_ = false;
@@ -275,6 +306,8 @@ class DriveConsole : public QWidget {
   QLabel* last_problem_ = nullptr;   // the latest refusal or fault, outside the log
   QLabel* settings_lock_ = nullptr;  // why the settings cannot be edited while connected
   QTimer replot_;
+  // admit() off the GUI thread; declared last so it is waited for before anything else goes.
+  QThreadPool verdict_pool_;
 };
 
 }  // namespace dualcrane
