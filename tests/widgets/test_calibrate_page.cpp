@@ -144,7 +144,9 @@ class TestCalibratePage : public QObject {
     QCOMPARE(after.design_or_plant().rope_length, r.plant.rope_length);
     QCOMPARE(after.shaper.damping, std::clamp(r.id.damping, 0.0, kMaxShaperDamping));
     QCOMPARE(after.shaper.type, *r.ranking.recommended);
-    QCOMPARE(s->fieldEditor(QStringLiteral("crane.rope_length"))->value(), r.plant.rope_length);
+    // The editor shows it to its decimals; the case keeps the identified value itself.
+    QVERIFY(std::abs(s->fieldEditor(QStringLiteral("crane.rope_length"))->value() -
+                     r.plant.rope_length) < 1e-6);
     QVERIFY(s->isWindowModified());
     QVERIFY(!s->designPanel()->designCheck()->isChecked());
     // What changed, old -> new, under the button and in the log.

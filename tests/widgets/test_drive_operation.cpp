@@ -92,6 +92,7 @@ class TestDriveOperation : public QObject {
     setPlan(dc, shortMove());
     QVERIFY(connectDrives(dc));
     QVERIFY(arm(dc));
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);  // the swing watched for a period
     dc.startMove();
     QTRY_VERIFY_WITH_TIMEOUT(dc.adapter()->snapshot().drives[0].actual_position_m > 0.3,
                              kTimeoutMs);
@@ -188,6 +189,7 @@ class TestDriveOperation : public QObject {
     QVERIFY(connectDrives(dc));
     QVERIFY(arm(dc));
     QSignalSpy finished(dc.adapter(), &DriveAdapter::moveFinished);
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);  // the swing watched for a period
     dc.startMove();
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
     QVERIFY(std::abs(position(dc, 0) - 2.0) < 0.01);
@@ -205,9 +207,10 @@ class TestDriveOperation : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(dc.canArm(), kTimeoutMs);
     QVERIFY(std::abs(position(dc, 0)) < 1e-6);
     QVERIFY(std::abs(position(dc, 1) - 5.0) < 1e-6);
-    QTRY_VERIFY_WITH_TIMEOUT(!dc.verdictPending(), kTimeoutMs);
-    QVERIFY2(dc.violations().empty(),
-             dc.violations().empty() ? "" : dc.violations().front().message.c_str());
+    // Once the swing has been watched for a period nothing refuses the plan on the new rig.
+    QTRY_VERIFY2_WITH_TIMEOUT(
+        !dc.verdictPending() && dc.violations().empty(),
+        dc.violations().empty() ? "" : dc.violations().front().message.c_str(), kTimeoutMs);
   }
 
   void disarmDisablesBothWithoutAQuickStop() {
@@ -264,7 +267,10 @@ class TestDriveOperation : public QObject {
     QVERIFY2(r.sim.metrics.slack_rope, "the case should predict a slack rope");
     dc.setPlan(slack, r.shaped, r.sim.metrics);
     QTRY_VERIFY_WITH_TIMEOUT(!dc.verdictPending(), kTimeoutMs);
-    QVERIFY2(dc.violations().empty(), "the limits alone would pass this move");
+    // The limits alone would pass this move; the plan's own check refuses the slack rope.
+    QVERIFY(!dc.violations().empty());
+    for (const auto& v : dc.violations())
+      QVERIFY2(v.kind == drivers::ViolationKind::SlackRope, v.message.c_str());
     QVERIFY(!dc.loadRefusals().isEmpty());
     QVERIFY2(dc.predictionText().contains(QStringLiteral("slack rope")),
              qPrintable(dc.predictionText()));
@@ -355,6 +361,7 @@ class TestDriveOperation : public QObject {
     QVERIFY(connectDrives(dc));
     QVERIFY(arm(dc));
     QSignalSpy finished(dc.adapter(), &DriveAdapter::moveFinished);
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);  // the swing watched for a period
     dc.startMove();
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
     const auto summary = finished.at(0).at(0).value<drivers::RunSummary>();

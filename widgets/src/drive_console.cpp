@@ -1292,8 +1292,8 @@ void DriveConsole::onSnapshot(const Snapshot& s) {
   }
   // The live part of the start check (the swing watched for a period, where the trolleys
   // stand) changes while the drives hold, without a state change: judged again a few times a
-  // second while armed. Cheap: the plan's own verdict is kept, no simulation runs here.
-  if (s.state == ControllerState::Armed &&
+  // second while connected or armed. Cheap: the plan's own verdict is kept, no simulation runs.
+  if ((s.state == ControllerState::Connected || s.state == ControllerState::Armed) &&
       (!live_recheck_.isValid() || live_recheck_.elapsed() >= kLiveRecheckMs)) {
     live_recheck_.start();
     recheck();  // refreshes too
