@@ -140,6 +140,8 @@ class TestHookLoadPlot : public QObject {
     dc.arm();
     while (testing::state(dc) != drivers::ControllerState::Armed) QVERIFY(snapshots.wait(30000));
     QSignalSpy finished(dc.adapter(), &DriveAdapter::moveFinished);
+    // Start unlocks once the plan's verdict is in and the swing has been watched for a period.
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), 30000);
     dc.startMove();
     QVERIFY(finished.wait(60000));
     const auto summary = finished.front().front().value<drivers::RunSummary>();

@@ -232,6 +232,8 @@ class TestJogConsole : public QObject {
     const double spacing = model(dc, 1).position_m - model(dc, 0).position_m;
     t->targetField()->setValue(x1);
     QVERIFY(t->goButton()->isEnabled());
+    // A go-to passes the start gate as a move does: the swing is watched for a period first.
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);
     t->goToTarget();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Running, kTimeoutMs);
     QTRY_VERIFY_WITH_TIMEOUT(state(dc) == ControllerState::Armed && bothAtRest(dc), kTimeoutMs);
@@ -268,6 +270,7 @@ class TestJogConsole : public QObject {
       return true;
     };
     QVERIFY(connectAndArm(dc));
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);  // the swing watched for a period
     dc.startMove();
     // Cruising at 0.5 m/s: the quick stop (3 m/s^2) throws the load into a swing of about
     // v omega / g = 2.8 deg.
