@@ -271,8 +271,7 @@ void BM_ShapedStopToRest(benchmark::State& state) {
       ctl.stop("bench");
       (void)wait(run);
       to_rest_ms.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-              .count());
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       distance_m.push_back(std::fabs(ctl.snapshot().drives[0].actual_position_m - x0));
       auto r = ctl.fault_reset();
       (void)wait(r);
@@ -283,11 +282,7 @@ void BM_ShapedStopToRest(benchmark::State& state) {
     state.counters["distance_p50_m"] = percentile(distance_m, 0.5);
   }
 }
-BENCHMARK(BM_ShapedStopToRest)
-    ->Arg(5)
-    ->Iterations(1)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_ShapedStopToRest)->Arg(5)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // What one 115200 baud RTU line allows for two drives with the default map: per drive and cycle
 // one FC16 setpoint write (4 registers) and one FC03 feedback read (registers 1..11).

@@ -108,7 +108,8 @@ class TestMainWindow : public QObject {
     // The core's issue in the UI's words: the field's label, the value and the range.
     QVERIFY2(mass->issue().startsWith(QStringLiteral("Payload mass = -5 kg is out of range")),
              qPrintable(mass->issue()));
-    QVERIFY2(mass->issue().contains(QStringLiteral("0.1 ≤ m ≤ 1e+06 kg")), qPrintable(mass->issue()));
+    QVERIFY2(mass->issue().contains(QStringLiteral("0.1 ≤ m ≤ 1e+06 kg")),
+             qPrintable(mass->issue()));
     QVERIFY(!s->editedConfigValid());
     QVERIFY(s->validityText().contains(QStringLiteral("refused")));
     // Nothing was recomputed from the bad value, now or after the coalescing window.
