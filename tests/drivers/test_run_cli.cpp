@@ -1081,8 +1081,12 @@ TEST(JogCli, AFaultStopEndsTheJogsCommands) {
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("0x2310"), std::string::npos) << "the fault is not in the log";
-  EXPECT_EQ(text.find("jog refused"), std::string::npos)
-      << "jog commands were sent after the fault stop:\n"
-      << text.substr(
-             text.find("jog refused") - std::min<std::size_t>(text.find("jog refused"), 300), 600);
+  // The player looks at the controller's state before each command, so at most the one command
+  // already on its way to the controller when the fault came is refused (seen under TSan),
+  // never the held command again every 50 ms.
+  std::size_t refusals = 0;
+  for (auto at = text.find("jog refused"); at != std::string::npos;
+       at = text.find("jog refused", at + 1))
+    ++refusals;
+  EXPECT_LE(refusals, 1u) << "jog commands were sent after the fault stop:\n" << text;
 }
