@@ -301,34 +301,11 @@ ControllerCore::StartVerdict ControllerCore::start_verdict(const CheckedPlan& pl
 
 // ---- the swing the load has now ------------------------------------------------------------
 
-// A mean over 5 readings (50-100 ms, a hundredth of a swing period) divides the sensor's noise
-// by about 2 and leaves the swing itself as it is.
-constexpr std::size_t kSwingAverage = 5;
-
-void ControllerCore::record_swing(double now, int i, double theta_rad) {
-  auto& r = d_[static_cast<std::size_t>(i)];
-  r.swing_raw.push_back(theta_rad * kDegPerRad);
-  r.swing_sum += r.swing_raw.back();
-  if (r.swing_raw.size() > kSwingAverage) {
-    r.swing_sum -= r.swing_raw.front();
-    r.swing_raw.pop_front();
-  }
-  r.swing_hist.emplace_back(now, r.swing_sum / static_cast<double>(r.swing_raw.size()));
-  while (r.swing_hist.front().first < now - kSwingWindow_s) r.swing_hist.pop_front();
-}
-
 LiveState ControllerCore::live_state() const {
   LiveState s;
   for (std::size_t i = 0; i < 2; ++i) {
     s.position_m[i] = d_[i].fb.position_m;
-    const auto& h = d_[i].swing_hist;
-    if (h.empty()) continue;
-    SwingWindow w{h.front().second, h.front().second, h.back().first - h.front().first};
-    for (const auto& [t, th] : h) {
-      w.min_deg = std::min(w.min_deg, th);
-      w.max_deg = std::max(w.max_deg, th);
-    }
-    s.swing[i] = w;
+    s.swing[i] = d_[i].swing.window();
   }
   return s;
 }
@@ -1069,15 +1046,8 @@ void ControllerCore::step_arming(double now) {
     for (int i = 0; i < 2; ++i) {
       bool answered = true;
       const auto why = drive_not_ready(i, &answered);
-      if (!answered) return;  // the next reply, or the arm timeout
-      if (!why.empty()) {
-        // Nothing was written yet: refuse as arm() would have.
-        phase_ = Phase::None;
-        set_state(now, ControllerState::Connected);
-        if (arm_ticket_)
-          finish(arm_ticket_, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
-        return;
-      }
+      if (!answered) return;                          // the next reply, or the arm timeout
+      if (!why.empty()) return refuse_arm(now, why);  // nothing written yet, as arm() would
     }
     arm_checked_ = true;
     for (int i = 0; i < 2; ++i) {
@@ -1191,8 +1161,6 @@ void ControllerCore::step_back_out(double now, Phase phase) {
   trigger_stop(now, StopReason::DriveStateLost, why, -1);
 }
 
-// Fault reset, one step per drive per fresh reply: 0x00, then the 0x80 edge, then 0x00, then
-// the confirmation that neither drive is in fault, quick stop active or enabled.
 // A reset writes control words, 0x00 first: sent to a drive that another master (another
 // console, another process) runs, it drops that drive out of operation under its load. So
 // before the first word both drives must have answered, and neither may report operation
@@ -1216,6 +1184,8 @@ bool ControllerCore::refuse_reset_while_moving(double now) {
   return false;
 }
 
+// Fault reset, one step per drive per fresh reply: 0x00, then the 0x80 edge, then 0x00, then
+// the confirmation that neither drive is in fault, quick stop active or enabled.
 void ControllerCore::step_reset(double now) {
   if (refuse_reset_while_moving(now)) return;
   bool all_confirmed = true;
@@ -1314,9 +1284,7 @@ void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res)
     r.missed = 0;
     r.have_fb = false;
     // Readings from before the link went down say nothing about the swing now.
-    r.swing_hist.clear();
-    r.swing_raw.clear();
-    r.swing_sum = 0;
+    r.swing.clear();
     emit(now, EventKind::Info, i, Text(texts::kLinkUp, {who(i)}));
   } else {
     connect_errors_ += (connect_errors_.empty() ? "" : "; ") + res.message;
@@ -1397,7 +1365,7 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
   r.have_fb = true;
   if (fb.swing_rad) {
     r.theta_meas_rad = fb.swing_rad;
-    record_swing(now, i, *fb.swing_rad);
+    r.swing.add(now, *fb.swing_rad * kDegPerRad);
   }
   if (state_ == ControllerState::Running && plan_ && plan_started_) {
     // Against where the plan is now: on a slow bus the reply comes well after the tick and
@@ -1454,6 +1422,13 @@ std::optional<double> ControllerCore::foreign_target(int i) const {
   return nearest;
 }
 
+// An arm that ends before its first control word: nothing to back out of.
+void ControllerCore::refuse_arm(double now, const Text& why) {
+  phase_ = Phase::None;
+  set_state(now, ControllerState::Connected);
+  if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
+}
+
 // Two masters arming at once must not both enable: before its first control word, each writes
 // a target of its own (where the trolley stands, plus a few counts that differ between
 // controllers; the drive does not follow a target while disabled) and reads it back. A master
@@ -1462,13 +1437,11 @@ bool ControllerCore::claim_refused(double now) {
   for (int i = 0; i < 2; ++i) {
     const auto nearest = foreign_target(i);
     if (!nearest) continue;
-    phase_ = Phase::None;
-    set_state(now, ControllerState::Connected);
     const Text why(
         texts::kClaimedByOther,
         {who(i), number_text(*d_[static_cast<std::size_t>(i)].fb.target_position_m) + " m"});
     emit(now, EventKind::Warning, i, Text(texts::kNotReadyToArm, {why}));
-    if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
+    refuse_arm(now, why);
     return true;
   }
   return false;

@@ -58,6 +58,7 @@
 #include "dualcrane/drivers/controller.hpp"
 #include "dualcrane/drivers/jog_limits.hpp"
 #include "dualcrane/drivers/run_log.hpp"
+#include "dualcrane/drivers/swing_track.hpp"
 #include "dualcrane/drivers/trolley_drive.hpp"
 #include "dualcrane/realtime_shaper.hpp"
 #include "dualcrane/swing_meter.hpp"
@@ -157,7 +158,7 @@ class ControllerCore {
   ControllerState state() const { return state_; }
   bool stop_latched() const { return latched_; }
   bool run_active() const { return run_active_; }  // a move or jog run whose outcome is due
-  // Limits, plus the start against the drives' actual positions once both have answered.
+  // The plan's own verdict, plus check_live (start offset, swing now) once both have answered.
   std::vector<Violation> violations_for(const CheckedPlan& plan) const;
   // The current (or last) move's figures, as a run that ended now would report them.
   RunSummary summary(bool completed) const;
@@ -182,10 +183,7 @@ class ControllerCore {
     double cmd_x = 0, cmd_v = 0, hold_x = 0;
     double err = 0;
     std::optional<double> theta_meas_rad;  // the swing sensor's latest reading
-    // (t, theta averaged over the last few readings) [s, deg] over the last kSwingWindow_s
-    std::deque<std::pair<double, double>> swing_hist;
-    double swing_sum = 0;  // of the last kSwingAverage raw readings
-    std::deque<double> swing_raw;
+    detail::SwingTrack swing;              // the readings of the last kSwingWindow_s (check_live)
     std::uint64_t setpoint_writes = 0;
     std::deque<double> recent_targets;  // the last targets we wrote (foreign-master check)
     double last_write_ok_t = -1;        // last acknowledged setpoint (watchdog warning)
@@ -224,6 +222,7 @@ class ControllerCore {
   bool watchdog_changed(int i) const;
   std::optional<double> foreign_target(int i) const;
   bool claim_refused(double now);
+  void refuse_arm(double now, const Text& why);
   void check_swing(double now, int i);
   void check_hook_load(double now, int i);
   void after_both_read(double now);
@@ -238,7 +237,6 @@ class ControllerCore {
   void step_reset(double now);
   void log_row();
   void warn_late(double now, double lateness_s);
-  void record_swing(double now, int i, double theta_rad);
   bool refuse_reset_while_moving(double now);
   bool enabled() const;  // Armed, Running, Jogging, Decelerating: the drives follow setpoints
   void begin_run(double now);
