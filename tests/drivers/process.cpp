@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <regex>
 
 extern char** environ;
 
@@ -236,6 +237,13 @@ int Background::stop(int sig, int timeout_ms) {
 Background::~Background() {
   if (pid_ > 0) stop(SIGKILL, 1000);
   if (err_fd_ >= 0) ::close(err_fd_);
+}
+
+int sim_port(const std::string& log) {
+  std::smatch m;
+  if (std::regex_search(log, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)")))
+    return std::stoi(m[1]);
+  return -1;
 }
 
 }  // namespace dualcrane::drivers::test

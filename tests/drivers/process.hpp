@@ -88,4 +88,8 @@ class Background {
   std::string log_;
 };
 
+// The TCP port dualcrane-drivesim says it listens on ("Modbus TCP on 127.0.0.1:N" in the log of
+// a Background started with --listen 127.0.0.1:0); -1 when it said none.
+int sim_port(const std::string& log);
+
 }  // namespace dualcrane::drivers::test

@@ -17,6 +17,7 @@
 
 using dualcrane::drivers::test::Background;
 using dualcrane::drivers::test::run_process;
+using dualcrane::drivers::test::sim_port;
 using nlohmann::json;
 
 namespace {
@@ -28,14 +29,6 @@ const std::string kDrives = DUALCRANE_DRIVES_DIR;
 
 std::string temp(const std::string& name) {
   return "/tmp/dualcrane-calibrate-test-" + std::to_string(::getpid()) + "-" + name;
-}
-
-int sim_port(const std::string& log) {
-  std::smatch m;
-  if (std::regex_search(log, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)"))) {
-    return std::stoi(m[1]);
-  }
-  return -1;
 }
 
 // The shipped drivesim file on this test's port, with margins for a loaded machine (outcomes

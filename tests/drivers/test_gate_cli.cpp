@@ -12,7 +12,6 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <thread>
 
 #include "modbus_probe.hpp"
@@ -22,6 +21,7 @@ using dualcrane::drivers::test::Background;
 using dualcrane::drivers::test::Child;
 using dualcrane::drivers::test::ModbusProbe;
 using dualcrane::drivers::test::run_process;
+using dualcrane::drivers::test::sim_port;
 using nlohmann::json;
 using namespace std::chrono_literals;
 
@@ -79,14 +79,6 @@ TEST(GateCli, TheDryRunRefusesASlackRopeWithAndWithoutATarget) {
   const json shaped = dry_run({}, &code);
   EXPECT_EQ(code, 0) << shaped.dump(2);
   EXPECT_TRUE(shaped.value("plan_ok", false));
-}
-
-int sim_port(const std::string& log) {
-  std::smatch m;
-  if (std::regex_search(log, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)"))) {
-    return std::stoi(m[1]);
-  }
-  return -1;
 }
 
 // drivesim, a ~8 s move of the experiment preset (3 m at 0.5 m/s) and a drives file with margins

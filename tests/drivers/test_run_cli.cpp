@@ -33,6 +33,7 @@ using dualcrane::drivers::test::Child;
 using dualcrane::drivers::test::ModbusProbe;
 using dualcrane::drivers::test::ProcessResult;
 using dualcrane::drivers::test::run_process;
+using dualcrane::drivers::test::sim_port;
 using dualcrane::drivers::test::SpawnOptions;
 using nlohmann::json;
 using namespace std::chrono_literals;
@@ -96,14 +97,6 @@ std::string tcp_drives_file(int port, const std::string& name) {
   const auto path = temp(name);
   std::ofstream(path) << d.dump(2);
   return path;
-}
-
-int sim_port(const std::string& log) {
-  std::smatch m;
-  if (std::regex_search(log, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)"))) {
-    return std::stoi(m[1]);
-  }
-  return -1;
 }
 
 // drivesim with trolley 2 at the experiment preset's spacing.

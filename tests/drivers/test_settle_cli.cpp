@@ -18,6 +18,7 @@
 using dualcrane::drivers::test::Background;
 using dualcrane::drivers::test::ModbusProbe;
 using dualcrane::drivers::test::run_process;
+using dualcrane::drivers::test::sim_port;
 using nlohmann::json;
 
 namespace {
@@ -31,13 +32,6 @@ std::string temp(const std::string& name) {
   const char* dir = std::getenv("TMPDIR");
   return std::string(dir ? dir : "/tmp") + "/dualcrane-settle-" + std::to_string(::getpid()) + "-" +
          name;
-}
-
-int sim_port(const std::string& log) {
-  std::smatch m;
-  if (std::regex_search(log, m, std::regex("Modbus TCP on 127\\.0\\.0\\.1:(\\d+)")))
-    return std::stoi(m[1]);
-  return -1;
 }
 
 // The shipped drivesim drives file on `port`, with margins for a loaded machine (this test is

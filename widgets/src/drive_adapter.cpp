@@ -350,11 +350,6 @@ bool DriveAdapter::ensureController() {
   return true;
 }
 
-std::vector<Violation> DriveAdapter::checkPlan(const MotionPlan& plan) const {
-  if (controller_) return controller_->check_plan(plan);
-  return drivers::check_plan(cfg_, plan);
-}
-
 std::vector<Violation> DriveAdapter::checkPlan(const CheckedPlan& plan) const {
   if (controller_) return controller_->check_plan(plan);
   return plan.violations();

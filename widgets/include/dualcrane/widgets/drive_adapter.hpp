@@ -65,10 +65,6 @@ class DriveAdapter : public QObject {
   bool stopLatched() const;
   // The controller's state/command table for the state shown now.
   drivers::Permission permission(drivers::Command c) const;
-  // Limit check of `plan`: the controller's when it exists (it also compares the start with
-  // the drives' actual positions), else the drives file's limits alone. Sends nothing.
-  // Runs admit() in the calling thread (a hook-load simulation): not for the GUI thread.
-  std::vector<drivers::Violation> checkPlan(const drivers::MotionPlan& plan) const;
   // A checked plan's verdict plus the controller's live checks (where the trolleys stand, the
   // swing now) when it exists: cheap, for the GUI thread.
   std::vector<drivers::Violation> checkPlan(const drivers::CheckedPlan& plan) const;
