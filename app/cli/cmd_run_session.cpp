@@ -559,6 +559,8 @@ RunOutcome perform_run(const RunRequest& r) {
   std::optional<drv::CheckedPlan> checked;  // the plan with its verdict, computed once here
   if (!r.driven) {
     plan = r.make_swing_plan ? r.make_swing_plan(s0, readings->take_copy()) : r.make_plan(s0);
+    // Its hook loads are checked from the swing the load has (watch_swing measured it).
+    drv::take_measured_swing(*plan, drv::live_state(s0));
     out.plan = plan;
     if (r.print_plan) {
       std::printf("plan:\n%s\n", plan->describe().c_str());

@@ -315,36 +315,8 @@ void check_slack(const HookLoadSeries& s, std::vector<Violation>& out) {
   }
 }
 
-// Each crane's predicted hook load: above zero always, within rated load x derating when rated.
-void check_hook_loads(const MotionPlan& plan, std::vector<Violation>& out) {
-  if (!plan.crane) return;
-  HookLoadSeries s;
-  try {
-    s = predict_plan_hook_loads(plan);
-  } catch (const std::exception& e) {
-    out.push_back(plan_violation(
-        -1, std::string("the hook loads cannot be predicted for this plan: ") + e.what(), 0, 0,
-        ViolationKind::PredictionFailed));
-    return;
-  }
-  check_slack(s, out);
-  if (!plan.crane->rating.rated_loads) return;
-  for (const HookLoadExcess& e : hook_load_excesses(s)) {
-    Violation v;
-    v.kind = ViolationKind::HookLoad;
-    v.drive = e.crane;
-    v.field = e.field;
-    v.value = e.load;
-    v.limit = e.limit;
-    v.at_s = e.at_s;
-    v.message = e.message;
-    out.push_back(v);
-  }
-}
-
-}  // namespace
-
-HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan) {
+// The hook loads of `plan` started from `start`, one swing period past its motion.
+HookLoadSeries predict_from(const MotionPlan& plan, const SwingStart& start) {
   if (!plan.crane || !plan.displacement[0] || !plan.displacement[1])
     throw std::invalid_argument("predict_plan_hook_loads: the plan has no crane or trajectory");
   CraneParams p = *plan.crane;
@@ -352,8 +324,80 @@ HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan) {
   // The loads swing on after the motion: one period past it shows their largest swing.
   const double after = compute_periods(p).linearized_s;
   return predict_hook_loads(p, *plan.displacement[0], *plan.displacement[1],
-                            std::max(plan.duration_s(), plan.motion_end_s() + after),
-                            plan.initial_swing);
+                            std::max(plan.duration_s(), plan.motion_end_s() + after), start);
+}
+
+// Where the check starts the plan: from initial_swing; or, for a load measured to swing by an
+// amplitude of unknown phase, from that amplitude at kSwingPhases phases evenly round the
+// cycle (the worst lies within 1 - cos(15 deg) = 3.4 % of the swing's share of the load).
+constexpr int kSwingPhases = 12;
+std::vector<SwingStart> check_starts(const MotionPlan& plan) {
+  const bool given = plan.initial_swing.dtheta1 != 0 || plan.initial_swing.theta1_dot != 0;
+  if (given || !(plan.measured_swing_deg > 0)) return {plan.initial_swing};
+  CraneParams p = *plan.crane;
+  p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
+  const double omega = 2 * M_PI / compute_periods(p).linearized_s;
+  const double a = plan.measured_swing_deg * M_PI / 180;
+  std::vector<SwingStart> out;
+  for (int k = 0; k < kSwingPhases; ++k) {
+    const double phase = 2 * M_PI * k / kSwingPhases;
+    out.push_back({a * std::cos(phase), -a * omega * std::sin(phase)});
+  }
+  return out;
+}
+
+// Keeps, per field, the violation furthest past its limit (a slack rope's lowest load, an
+// overload's highest), so that the phases checked give one refusal per crane and limit.
+void keep_worst(std::vector<Violation>& all, std::vector<Violation>& out) {
+  std::map<std::string, Violation> worst;
+  for (Violation& v : all) {
+    auto [it, fresh] = worst.try_emplace(v.field, v);
+    const bool lower = v.kind == ViolationKind::SlackRope;
+    if (!fresh && (lower ? v.value < it->second.value : v.value > it->second.value))
+      it->second = std::move(v);
+  }
+  for (auto& [field, v] : worst) out.push_back(std::move(v));
+}
+
+// Each crane's predicted hook load: above zero always, within rated load x derating when rated.
+void check_hook_loads(const MotionPlan& plan, std::vector<Violation>& out) {
+  if (!plan.crane) return;
+  std::vector<Violation> all;
+  try {
+    for (const SwingStart& start : check_starts(plan)) {
+      const HookLoadSeries s = predict_from(plan, start);
+      check_slack(s, all);
+      if (!plan.crane->rating.rated_loads) continue;
+      for (const HookLoadExcess& e : hook_load_excesses(s)) {
+        Violation v;
+        v.kind = ViolationKind::HookLoad;
+        v.drive = e.crane;
+        v.field = e.field;
+        v.value = e.load;
+        v.limit = e.limit;
+        v.at_s = e.at_s;
+        v.message = e.message;
+        all.push_back(v);
+      }
+    }
+  } catch (const std::exception& e) {
+    out.push_back(plan_violation(
+        -1, std::string("the hook loads cannot be predicted for this plan: ") + e.what(), 0, 0,
+        ViolationKind::PredictionFailed));
+    return;
+  }
+  if (plan.measured_swing_deg > 0) {
+    for (Violation& v : all)
+      v.message += " (from the swing of " + fixed(plan.measured_swing_deg, 1) +
+                   " deg measured when the plan was made, at its worst phase)";
+  }
+  keep_worst(all, out);
+}
+
+}  // namespace
+
+HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan) {
+  return predict_from(plan, plan.initial_swing);
 }
 
 std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& plan,
@@ -403,12 +447,56 @@ std::optional<double> swing_amplitude(const LiveState& live, int i) {
   return 0.5 * (w->max_deg - w->min_deg);
 }
 
+namespace {
+
+// The plan's hook loads were checked from the swing measured when it was made: a load that
+// swings clearly more at the start may load a hook beyond that verdict.
+std::optional<Violation> swing_grown(const DrivesConfig& cfg, const MotionPlan& plan,
+                                     const LiveState& live) {
+  const double need = swing_watch_s(*plan.crane, live);
+  for (int i = 0; i < 2; ++i) {
+    const auto& w = live.swing[static_cast<std::size_t>(i)];
+    if (!w || w->span_s < 0.95 * need) continue;
+    const double amp = *swing_amplitude(live, i);
+    const double assumed = plan.measured_swing_deg + kSwingGrowthAllowed_deg;
+    if (amp <= assumed) continue;
+    Violation v;
+    v.kind = ViolationKind::Swinging;
+    v.drive = i;
+    v.field = "measured_swing_deg";
+    v.value = amp;
+    v.limit = assumed;
+    v.message = drive_label(cfg, i) + ": the load swings " + fixed(amp, 2) +
+                " deg now, more than the " + fixed(plan.measured_swing_deg, 1) +
+                " deg the plan's hook-load check started from: plan it again";
+    return v;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& plan,
                                   const LiveState& live) {
   std::vector<Violation> out = check_start(cfg, plan, live.position_m);
   if (plan.purpose == MotionPurpose::Settle || !plan.crane) return out;
-  if (auto v = check_swing_now(cfg, *plan.crane, live)) out.push_back(*v);
+  if (auto v = check_swing_now(cfg, *plan.crane, live)) {
+    out.push_back(*v);
+  } else if (auto g = swing_grown(cfg, plan, live)) {
+    out.push_back(*g);
+  }
   return out;
+}
+
+void take_measured_swing(MotionPlan& plan, const LiveState& live) {
+  if (plan.purpose == MotionPurpose::Settle || !plan.crane) return;
+  const double need = swing_watch_s(*plan.crane, live);
+  double amp = 0;
+  for (int i = 0; i < 2; ++i) {
+    const auto& w = live.swing[static_cast<std::size_t>(i)];
+    if (w && w->span_s >= 0.95 * need) amp = std::max(amp, *swing_amplitude(live, i));
+  }
+  plan.measured_swing_deg = std::ceil(amp / kMeasuredSwingStep_deg) * kMeasuredSwingStep_deg;
 }
 
 double swing_watch_s(const CraneParams& crane, const LiveState& live) {

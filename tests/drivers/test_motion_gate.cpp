@@ -6,6 +6,7 @@
 // All in simulated time on the stepped core.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -153,6 +154,81 @@ TEST(MotionGate, AMoveIsRefusedWhileTheLoadSwingsAndTheSwingIsMeasuredFromRest) 
   rig.core->set_crane(CraneParams{}, {});
   EXPECT_FALSE(rig.jog(0.5).ok);
   EXPECT_EQ(rig.snapshot().state, ControllerState::Armed);
+}
+
+// The case: a load already swinging loads the hooks beyond what the same move from rest
+// does (the swing shifts the payload's weight between the two ropes, to first order in the
+// angle). The hook-load check starts the plan from the measured swing, at its worst phase.
+TEST(MotionGate, TheHookLoadCheckStartsFromTheMeasuredSwing) {
+  const auto cfg = roomy_config();
+  CraneParams c;
+  const Shaper zvd = design_shaper(ShaperType::ZVD, compute_periods(c).linearized_s);
+  const TrajectoryPtr move = make_shaped(make_trajectory(MoveSpec{}), zvd);
+  MotionPlan plan = make_tandem_plan(move, 0.0, c.trolley_spacing, c);
+  // Rated just above what the move from rest asks of each crane.
+  const HookLoadSeries rest = predict_plan_hook_loads(plan);
+  std::array<double, 2> peak{};
+  for (std::size_t i = 0; i < 2; ++i)
+    peak[i] = *std::max_element(rest.load[i].begin(), rest.load[i].end());
+  c.rating.rated_loads = std::array<double, 2>{peak[0] * 1.01 / c.rating.tandem_derating,
+                                               peak[1] * 1.01 / c.rating.tandem_derating};
+  plan.crane = c;
+  ASSERT_TRUE(admit(cfg, plan).ok()) << admit(cfg, plan).violations()[0].message;
+  // The same move from a 2 deg swing at one phase, simulated directly: beyond the rating.
+  const double a = 2.0 * M_PI / 180;
+  const HookLoadSeries swinging =
+      predict_hook_loads(c, *move, *move, rest.t_s.back(), SwingStart{a, 0.0});
+  double worst = 0;
+  for (const auto& l : swinging.load)
+    worst = std::max(worst, *std::max_element(l.begin(), l.end()));
+  std::printf("[ gate ] hook load peak from rest %.0f N, from a 2 deg swing %.0f N\n",
+              std::max(peak[0], peak[1]), worst);
+  EXPECT_GT(worst, 1.01 * std::max(peak[0], peak[1]));
+  plan.measured_swing_deg = 2.0;
+  const CheckedPlan checked = admit(cfg, plan);
+  // One refusal per crane and limit, however many phases were checked, each at least what the
+  // phase simulated above asks of that crane.
+  int n = 0;
+  for (const auto& v : checked.violations()) {
+    if (v.kind != ViolationKind::HookLoad) continue;
+    ++n;
+    const auto& l = swinging.load[static_cast<std::size_t>(v.drive)];
+    EXPECT_GE(v.value, *std::max_element(l.begin(), l.end()) - 1e-6) << v.message;
+    EXPECT_NE(v.message.find("from the swing of 2.0 deg"), std::string::npos) << v.message;
+  }
+  EXPECT_GE(n, 1);
+  EXPECT_LE(n, 2);
+}
+
+// The start holds the plan to the swing its check started from: a load that swings clearly
+// more by then (below the start limit still) needs a new plan; take_measured_swing records it.
+TEST(MotionGate, APlanCheckedFromLessSwingThanTheLoadHasIsRefusedAtTheStart) {
+  const auto cfg = roomy_config();
+  const CraneParams c;
+  MotionPlan plan = make_tandem_plan(make_trajectory(MoveSpec{}), 0.0, c.trolley_spacing, c);
+  LiveState live;
+  live.position_m = {0.0, c.trolley_spacing};
+  live.swing[0] = SwingWindow{-1.43, 1.43, kSwingWindow_s};  // 1.43 deg: under the 2 deg limit
+  const auto refused = check_live(cfg, plan, live);
+  const Violation* v = find_kind(refused, ViolationKind::Swinging);
+  ASSERT_NE(v, nullptr);
+  EXPECT_EQ(v->field, "measured_swing_deg");
+  EXPECT_NE(v->message.find("plan it again"), std::string::npos) << v->message;
+  take_measured_swing(plan, live);
+  EXPECT_NEAR(plan.measured_swing_deg, 1.5, 1e-9) << "rounded up to 0.1 deg";
+  EXPECT_TRUE(check_live(cfg, plan, live).empty());
+  // A window shorter than a swing period tells nothing yet: the start waits (check_swing_now).
+  live.swing[0]->span_s = 0.5;
+  MotionPlan early = make_tandem_plan(make_trajectory(MoveSpec{}), 0.0, c.trolley_spacing, c);
+  take_measured_swing(early, live);
+  EXPECT_EQ(early.measured_swing_deg, 0.0);
+  // A settle plan carries its fitted swing and is not touched.
+  MotionPlan settle = plan;
+  settle.purpose = MotionPurpose::Settle;
+  settle.measured_swing_deg = 0;
+  live.swing[0]->span_s = kSwingWindow_s;
+  take_measured_swing(settle, live);
+  EXPECT_EQ(settle.measured_swing_deg, 0.0);
 }
 
 TEST(MotionGate, ASettleMoveStartsWhileTheLoadSwingsAndTheGateOpensOnceItHangsStill) {

@@ -39,6 +39,12 @@ struct MotionPlan {
   // The swing the payload has when the plan starts (a settle move starts from a swinging
   // load); the hook-load prediction starts from it. Default: hanging still.
   SwingStart initial_swing;
+  // The swing the load was measured to have when the plan was made, of unknown phase (half
+  // its peak-to-peak about the rest angle [deg], take_measured_swing): the hook-load check
+  // starts the plan from that swing at every phase and holds the worst, and the start
+  // refuses a load that swings clearly more by then. 0: checked from a load at rest (or from
+  // initial_swing, when that is set).
+  double measured_swing_deg = 0;
 
   double motion_end_s() const;  // max of both displacements' durations
   double duration_s() const;    // motion_end_s() + hold_s
@@ -132,6 +138,15 @@ double swing_watch_s(const CraneParams& crane, const LiveState& live);
 // far beyond it.
 std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& plan,
                                   const LiveState& live);
+// Records in `plan` the swing the load has now (measured_swing_deg: the larger of both ropes'
+// swing_amplitude, rounded up to kMeasuredSwingStep_deg so that a console re-checking a plan
+// every few hundred ms does not ask for a new prediction at every reading). A settle plan
+// carries its fitted swing in initial_swing and is left alone; so is a load not yet watched for
+// swing_watch_s (the start refuses it then).
+inline constexpr double kMeasuredSwingStep_deg = 0.1;
+void take_measured_swing(MotionPlan& plan, const LiveState& live);
+// How much more a load may swing at the start than its plan's check assumed [deg].
+inline constexpr double kSwingGrowthAllowed_deg = 0.5;
 // The swing part alone (a jog has no plan: its crane is the console's).
 std::optional<Violation> check_swing_now(const DrivesConfig& cfg, const CraneParams& crane,
                                          const LiveState& live);
