@@ -53,17 +53,37 @@ stage "build" cmake --build --preset fuzz -j "$(nproc)" --target "${targets[@]}"
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-mkdir -p build/fuzz/artifacts
-failed=()
-for n in "${names[@]}"; do
+mkdir -p build/fuzz/artifacts build/fuzz/logs
+
+# One harness: -timeout, one input taking this long, is a hang worth reporting; -rss_limit_mb
+# likewise for memory. The writable corpus comes first; the committed seeds are only read. Its
+# output goes to build/fuzz/logs/<name>.txt, printed when it is done.
+fuzz_one() {
+  local n="$1" t0="$SECONDS" rc=0
   mkdir -p "build/fuzz/corpus/$n"
-  # -timeout: one input taking this long is a hang worth reporting; -rss_limit_mb likewise
-  # for memory. The writable corpus comes first; the committed seeds are only read.
-  if ! stage "$n (${seconds} s)" "build/fuzz/fuzz/fuzz_$n" -max_total_time="$seconds" -seed="$seed" \
+  "build/fuzz/fuzz/fuzz_$n" -max_total_time="$seconds" -seed="$seed" \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="build/fuzz/artifacts/$n-" "build/fuzz/corpus/$n" "fuzz/corpus/$n"; then
-    failed+=("$n")
-  fi
+    -artifact_prefix="build/fuzz/artifacts/$n-" "build/fuzz/corpus/$n" "fuzz/corpus/$n" \
+    >"build/fuzz/logs/$n.txt" 2>&1 || rc=$?
+  cat "build/fuzz/logs/$n.txt" >&2
+  echo "fuzz: $n (${seconds} s) took $((SECONDS - t0)) s$([ "$rc" -eq 0 ] || echo ", FAILED (exit $rc)")" >&2
+  return "$rc"
+}
+
+# As many harnesses at once as there are cores (each is one process on one core): each still
+# runs its full time, the stage takes a third less on 2 cores.
+jobs="$(nproc)"
+failed=()
+pids=()
+run_names=()
+for n in "${names[@]}"; do
+  while (($(jobs -rp | wc -l) >= jobs)); do wait -n || true; done
+  fuzz_one "$n" &
+  pids+=("$!")
+  run_names+=("$n")
+done
+for i in "${!pids[@]}"; do
+  wait "${pids[$i]}" || failed+=("${run_names[$i]}")
 done
 if ((${#failed[@]})); then
   echo "fuzz: ${failed[*]} found a failing input (build/fuzz/artifacts/)" >&2

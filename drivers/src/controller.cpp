@@ -43,16 +43,17 @@ namespace {
 
 constexpr std::size_t kMaxEvents = 10000;
 
+}  // namespace
+
 // The jog's hook-load limit for the tandem reference the core builds (build_ramps).
-JogLoadLimit load_limit(const DrivesConfig& cfg, const Shaper& s, const CraneParams& crane) {
+JogLoadLimit jog_load_limit_for(const DrivesConfig& cfg, const Shaper& s,
+                                const CraneParams& crane) {
   const auto& a = cfg.drives[0].limits;
   const auto& b = cfg.drives[1].limits;
   return jog_load_limit(crane, s, std::min(a.jog_speed(), b.jog_speed()),
                         std::min(a.max_acceleration_m_s2, b.max_acceleration_m_s2),
                         cfg.cycle_period_s());
 }
-
-}  // namespace
 
 struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveController::Impl> {
   explicit Impl(DrivesConfig c, ControllerOptions o)
@@ -61,7 +62,8 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
         std::chrono::duration<double, std::milli>(cfg.cycle_period_ms));
     if (opt.shaper) core.set_shaper(*opt.shaper);
     if (opt.crane)
-      core.set_crane(*opt.crane, load_limit(cfg, opt.shaper.value_or(Shaper{}), *opt.crane));
+      core.set_crane(*opt.crane,
+                     jog_load_limit_for(cfg, opt.shaper.value_or(Shaper{}), *opt.crane));
     snap = core.snapshot();
   }
 
@@ -75,7 +77,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
   JogLoadLimit cached_load_limit(const Shaper& s, const CraneParams& crane) {
     const std::lock_guard lock(limit_mu);
     if (!limit_memo || limit_memo->shaper != s || limit_memo->crane != crane) {
-      limit_memo = LimitMemo{s, crane, load_limit(cfg, s, crane)};
+      limit_memo = LimitMemo{s, crane, jog_load_limit_for(cfg, s, crane)};
       ++load_limit_computations;
     }
     return limit_memo->limit;
@@ -578,6 +580,15 @@ void DualDriveController::set_shaper(const Shaper& s, const std::optional<CraneP
   asio::post(impl->io, [impl, s, crane, limit] {
     impl->core.set_shaper(s);
     if (crane) impl->core.set_crane(*crane, *limit);
+  });
+}
+
+void DualDriveController::set_shaper(const Shaper& s, const CraneParams& crane,
+                                     const JogLoadLimit& limit) {
+  auto impl = impl_;
+  asio::post(impl->io, [impl, s, crane, limit] {
+    impl->core.set_shaper(s);
+    impl->core.set_crane(crane, limit);
   });
 }
 

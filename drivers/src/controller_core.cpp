@@ -37,6 +37,12 @@ std::string mm(double m) {
   return buf;
 }
 
+std::string hex_word(std::uint16_t w) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%04X", static_cast<unsigned>(w));
+  return buf;
+}
+
 std::string ms(double s) {
   return number_text(std::round(s * 1e4) / 10) + " ms";
 }
@@ -138,6 +144,7 @@ void ControllerCore::control(int i, std::uint16_t cw, bool urgent) {
   auto& q = request(i, RequestKind::WriteControl);
   q.control_word = cw;
   q.urgent = urgent;
+  r.control_written = cw;
   ++r.writes_pending;
   r.last_step_seq = r.seq;
   if (cw == cia402::kQuickStop) {
@@ -1458,6 +1465,15 @@ bool ControllerCore::watchdog_changed(int i) const {
          std::llround(dc.comm_loss_timeout_ms * 1e-3 / scale);
 }
 
+// Read back after our last control step (fresh), a control word other than that one was
+// written by someone else: a halt or a fault-reset bit can change what the drive does without
+// its state changing at once.
+bool ControllerCore::control_changed(int i) const {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  return r.fb.control_word && r.control_written && fresh(i) &&
+         *r.fb.control_word != *r.control_written;
+}
+
 void ControllerCore::supervise(double now, int i) {
   auto& r = d_[static_cast<std::size_t>(i)];
   const auto& fb = r.fb;
@@ -1499,6 +1515,12 @@ void ControllerCore::supervise(double now, int i) {
         now, StopReason::ForeignMaster,
         Text(texts::kForeignWatchdog, {who(i), ms(*fb.comm_timeout_s), number_text(wrote) + " ms"}),
         i);
+  }
+  if (control_changed(i)) {
+    return trigger_stop(now, StopReason::ForeignMaster,
+                        Text(texts::kForeignControl,
+                             {who(i), hex_word(*fb.control_word), hex_word(*r.control_written)}),
+                        i);
   }
   const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
   if (state_ != ControllerState::Armed) max_track_ = std::max(max_track_, std::fabs(r.err));

@@ -219,6 +219,7 @@ DriveModel::Status DriveModel::status(double t) {
   s.velocity_m_s = v_;
   s.target_position_m = target_x_;
   s.comm_timeout_s = comm_timeout_s_;
+  s.control_word = last_control_;
   s.target_velocity_m_s = target_v_;
   return s;
 }

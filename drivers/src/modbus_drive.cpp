@@ -102,6 +102,7 @@ class ModbusDrive final : public TrolleyDrive {
           (m.target_position.width != 32 || regs->count(m.target_position.address + 1u))) {
         fb.target_position_m = value(m.target_position);
       }
+      if (regs->count(m.control_word.address)) fb.control_word = raw(m.control_word);
       if (m.comm_timeout && regs->count(m.comm_timeout->address)) {
         fb.comm_timeout_s = value(*m.comm_timeout);
       }

@@ -142,7 +142,7 @@ bool RegisterMap::maps(unsigned address) const {
 
 std::vector<RegisterBlock> RegisterMap::feedback_blocks() const {
   // The watchdog register too, so that its value is supervised every cycle (with the default
-  // map one more register in the same read: 1..11).
+  // map one more register in the same read).
   std::vector<RegisterField> read{status_word, fault_code, actual_position, actual_velocity};
   if (comm_timeout) read.push_back(*comm_timeout);
   auto blocks = cover_blocks(read);
@@ -160,7 +160,26 @@ std::vector<RegisterBlock> RegisterMap::feedback_blocks() const {
     }
     out.push_back(b);
   }
+  join_control_word(out);
   return out;
+}
+
+// The control word is read back where a block can take it in (only mapped registers between,
+// default map: 0..11), never in a read of its own: a second request each cycle would cost a
+// slow serial bus more than the check is worth there.
+void RegisterMap::join_control_word(std::vector<RegisterBlock>& blocks) const {
+  const unsigned c_from = control_word.address, c_end = c_from + control_word.registers();
+  for (auto& b : blocks) {
+    const unsigned from = std::min<unsigned>(b.address, c_from);
+    const unsigned end = std::max(unsigned{b.address} + b.count, c_end);
+    if (end - from > kMaxReadBlock) continue;
+    bool bridge = true;
+    for (unsigned a = from; bridge && a < end; ++a) bridge = maps(a);
+    if (!bridge) continue;
+    b.address = static_cast<std::uint16_t>(from);
+    b.count = static_cast<std::uint16_t>(end - from);
+    return;
+  }
 }
 
 }  // namespace dualcrane::drivers

@@ -134,6 +134,7 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
       fb.velocity_m_s = s.velocity_m_s;
       fb.target_position_m = s.target_position_m;
       fb.comm_timeout_s = s.comm_timeout_s;
+      fb.control_word = s.control_word;
       if (sensor) {
         // Through the model's registers, as a Modbus master would read them.
         std::vector<std::uint16_t> regs;

@@ -237,15 +237,9 @@ class CoreRig {
           break;
         case RequestKind::Read: {
           const auto s = m.status(now);
-          r.feedback = {s.status_word,
-                        s.state,
-                        s.fault_code,
-                        s.position_m,
-                        s.velocity_m_s,
-                        s.target_position_m,
-                        s.comm_timeout_s,
-                        {},
-                        {}};
+          r.feedback = {
+              s.status_word,       s.state,          s.fault_code,   s.position_m, s.velocity_m_s,
+              s.target_position_m, s.comm_timeout_s, s.control_word, {},           {}};
           if (cfg.drives[i].sensor) {
             // As SimulatedDrive reads it: through the model's registers.
             const auto f = cfg.drives[i].sensor_field();

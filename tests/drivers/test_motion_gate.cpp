@@ -329,6 +329,30 @@ TEST(MotionGate, AWatchdogChangedByAnotherMasterStopsBoth) {
   EXPECT_GT(rig.count(RequestKind::WriteControl, 1, cia402::kQuickStop), 0u);
 }
 
+// Every register this controller owns is read back: a control word another master writes
+// (here the halt bit beside our enable operation, which leaves the drive's state as it is)
+// stops both with foreign_master, naming the word read and the one written.
+TEST(MotionGate, AControlWordWrittenByAnotherMasterStopsBoth) {
+  CoreRig rig(roomy_config());
+  rig.connect_and_arm();
+  rig.start(rig.tandem(2.0, 0.5, 0.5));
+  rig.run_for(1.0);
+  ASSERT_EQ(rig.snapshot().state, ControllerState::Running);
+  const auto halt = static_cast<std::uint16_t>(cia402::kEnableOperation | 0x0100);
+  rig.models[0]->write_control(rig.now, halt);
+  ASSERT_EQ(rig.models[0]->status(rig.now).state, cia402::State::OperationEnabled);
+  rig.run_until([&] { return !rig.runs.empty(); }, 10);
+  ASSERT_FALSE(rig.runs.empty());
+  const RunSummary& s = rig.runs.back();
+  EXPECT_FALSE(s.completed);
+  EXPECT_EQ(s.stop_reason, StopReason::ForeignMaster) << s.stop_message;
+  EXPECT_NE(s.stop_message.find("control word reads 0x010F, this controller wrote 0x000F"),
+            std::string::npos)
+      << s.stop_message;
+  EXPECT_GT(rig.count(RequestKind::WriteControl, 0, cia402::kQuickStop), 0u);
+  EXPECT_GT(rig.count(RequestKind::WriteControl, 1, cia402::kQuickStop), 0u);
+}
+
 // Two masters arming the same pair at the same moment: each claims the drives with a target of
 // its own before its first control word; the one that reads back the other's claim refuses,
 // having enabled nothing. Exactly one arms.

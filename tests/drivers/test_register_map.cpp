@@ -80,16 +80,27 @@ TEST(RegisterMap, CoverBlocksMergesOnlyTouchingFields) {
   EXPECT_EQ(b[1].address, 6);
   EXPECT_EQ(b[1].count, 5);
   // The cyclic read bridges 2-5 because they are mapped, and takes the watchdog register (11)
-  // along: one request for 1..11.
+  // and the control word (0) along: one request for 0..11.
   const auto f = m.feedback_blocks();
   ASSERT_EQ(f.size(), 1u);
-  EXPECT_EQ(f[0].address, 1);
-  EXPECT_EQ(f[0].count, 11);
+  EXPECT_EQ(f[0].address, 0);
+  EXPECT_EQ(f[0].count, 12);
   RegisterMap sparse;
   sparse.target_position.address = 20;
   sparse.target_velocity.address = 22;
-  // Now 2-5 are unmapped: reading them would earn exception 02, so two reads.
-  EXPECT_EQ(sparse.feedback_blocks().size(), 2u);
+  // Now 2-5 are unmapped: reading them would earn exception 02, so two reads; the control word
+  // still joins the status word's.
+  const auto s2 = sparse.feedback_blocks();
+  ASSERT_EQ(s2.size(), 2u);
+  EXPECT_EQ(s2[0].address, 0);
+  EXPECT_EQ(s2[0].count, 2);
+  // A control word far from every block is not read back: never a request of its own.
+  RegisterMap far;
+  far.control_word.address = 40;
+  const auto f3 = far.feedback_blocks();
+  ASSERT_EQ(f3.size(), 1u);
+  EXPECT_EQ(f3[0].address, 1);
+  EXPECT_EQ(f3[0].count, 11);
   const auto w = cover_blocks({m.target_position, m.target_velocity});
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0].count, 4);

@@ -18,7 +18,9 @@
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
+#include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
+#include "dualcrane/shaper.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
 #include "dualcrane/widgets/drive_console.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
@@ -400,6 +402,43 @@ class TestDriveOperation : public QObject {
     QCOMPARE(text.trimmed(), dc.logText().trimmed());
     QVERIFY(dc.findChild<QPushButton*>(QStringLiteral("saveLogButton")));
     QVERIFY(!dc.saveLog(c.dir.filePath(QStringLiteral("no/such/dir/events.txt")), &error));
+  }
+
+  // The jog limit of a new crane (a few simulations of the payload) is computed off the GUI
+  // thread; until it is in, a jog is refused, never run with another crane's limit.
+  void aNewCranesJogLimitIsComputedOffTheGuiThread() {
+    Console c;
+    DriveConsole& dc = c.dc;
+    setPlan(dc, shortMove());
+    QVERIFY(connectDrives(dc));
+    QVERIFY(arm(dc));
+    QTRY_VERIFY_WITH_TIMEOUT(!dc.adapter()->shaperPending(), kTimeoutMs);
+    CraneParams rated = shortMove().crane;
+    rated.rating.rated_loads = std::array<double, 2>{20e3, 20e3};
+    const Shaper shaper = design_shaper(ShaperType::ZV, compute_periods(rated).linearized_s);
+    QSignalSpy said(dc.adapter(), &DriveAdapter::message);
+    dc.adapter()->setShaper(shaper, rated);  // returns before the limit is computed
+    QVERIFY(dc.adapter()->shaperPending());
+    dc.adapter()->jog(0.3);
+    QCOMPARE(state(dc), ControllerState::Armed);
+    bool refused = false;
+    for (const auto& args : said)
+      refused |= args.at(0).toString().contains(QStringLiteral("still being computed"));
+    QVERIFY(refused);
+    QTRY_VERIFY_WITH_TIMEOUT(!dc.adapter()->shaperPending(), kTimeoutMs);
+    // A jog waits, as every motion does, until the swing has been watched for a period.
+    const double period = compute_periods(rated).linearized_s;
+    QTRY_VERIFY_WITH_TIMEOUT(
+        [&] {
+          const auto live = drivers::live_state(dc.adapter()->snapshot());
+          return live.swing[0] && live.swing[0]->span_s >= period;
+        }(),
+        kTimeoutMs);
+    dc.adapter()->jog(0.3);
+    QVERIFY2(QTest::qWaitFor([&] { return state(dc) == ControllerState::Jogging; }, kTimeoutMs),
+             qPrintable(dc.logText()));
+    dc.adapter()->jog(0.0);
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Armed, kTimeoutMs);
   }
 };
 

@@ -336,7 +336,7 @@ bool DriveAdapter::ensureController() {
     return false;
   }
   controller_cfg_ = to_json_text(cfg_);
-  controller_->set_shaper(shaper_, crane_);
+  applyShaper();
   controller_->set_observer(std::make_shared<Observer>(shared_, epoch));
   if (carry_latch_) {
     // estop() latches in every state, also with nothing connected: the next connect is
@@ -462,7 +462,13 @@ void DriveAdapter::disarm() {
 }
 
 bool DriveAdapter::refuseStart() {
-  if (controller_ && permission(Command::Start).ok) return false;
+  if (controller_ && permission(Command::Start).ok) {
+    if (!shaper_pending_) return false;
+    refuseRun(drivers::Text(tr("the stop limits for the case's crane are still being computed; "
+                               "try again in a moment")
+                                .toStdString()));
+    return true;
+  }
   const Permission p = permission(Command::Start);
   // The studio's own words when there is no controller: already in the operator's language.
   refuseRun(controller_ ? drivers::Text::permission(p.why)
@@ -544,7 +550,7 @@ void DriveAdapter::jog(double command) {
     emit message(tr("Jog refused: %1").arg(tr("no drives connected")), true);
     return;
   }
-  if (refuse(Command::Jog)) return;
+  if (refuse(Command::Jog) || refuseWhileShaperPending(tr("Jog"))) return;
   // A jog from Armed opens a run (and its log), as a move does; the rest only steer it.
   if (snapshot_.state == ControllerState::Armed && command != 0.0 && !jog_run_) {
     jog_run_ = true;
@@ -560,7 +566,39 @@ void DriveAdapter::jog(double command) {
 void DriveAdapter::setShaper(const Shaper& shaper, const std::optional<CraneParams>& crane) {
   shaper_ = shaper;
   crane_ = crane;
-  if (controller_) controller_->set_shaper(shaper_, crane_);
+  applyShaper();
+}
+
+void DriveAdapter::applyShaper() {
+  if (!controller_) return;
+  const std::uint64_t gen = ++shaper_gen_;
+  if (!crane_) {
+    shaper_pending_ = false;
+    controller_->set_shaper(shaper_);
+    return;
+  }
+  shaper_pending_ = true;
+  pool_.start([this, gen, cfg = cfg_, s = shaper_, c = *crane_] {
+    const JogLoadLimit limit = drivers::jog_load_limit_for(cfg, s, c);
+    QMetaObject::invokeMethod(
+        this,
+        [this, gen, s, c, limit] {
+          // Superseded by a newer shaper, crane or controller (each advances the generation).
+          if (gen != shaper_gen_ || !controller_) return;
+          shaper_pending_ = false;
+          controller_->set_shaper(s, c, limit);
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+bool DriveAdapter::refuseWhileShaperPending(const QString& what) {
+  if (!shaper_pending_) return false;
+  emit message(tr("%1 refused: the jog and stop limits for the case's crane are still being "
+                  "computed; try again in a moment.")
+                   .arg(what),
+               true);
+  return true;
 }
 
 void DriveAdapter::stop() {

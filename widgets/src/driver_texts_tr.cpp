@@ -128,6 +128,9 @@ namespace {
                       "{0}: its communication-loss timeout reads {1}, this controller wrote {2}: "
                       "another master changed it"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "{0}: its control word reads {1}, this controller wrote {2}: another master "
+                      "is writing to it"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "{0}: tracking error {1} (actual {2}, commanded {3}) exceeds "
                       "drives[{4}].limits.tracking_error_limit_m = {5}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",

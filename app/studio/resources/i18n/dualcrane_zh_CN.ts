@@ -1892,6 +1892,10 @@
             <translation>{0}：其通信丢失超时读数为 {1}，本控制器写入的是 {2}：另一主站修改了它</translation>
         </message>
         <message>
+            <source>{0}: its control word reads {1}, this controller wrote {2}: another master is writing to it</source>
+            <translation>{0}：其控制字读数为 {1}，本控制器写入的是 {2}：另一主站正在写入它</translation>
+        </message>
+        <message>
             <source>{0}: tracking error {1} (actual {2}, commanded {3}) exceeds drives[{4}].limits.tracking_error_limit_m = {5}</source>
             <translation>{0}：跟踪误差 {1}（实际 {2}，指令 {3}）超过 drives[{4}].limits.tracking_error_limit_m = {5}</translation>
         </message>

@@ -13,6 +13,7 @@
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/controller_texts.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/drivers/jog_limits.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/shaper.hpp"
@@ -308,6 +309,9 @@ class DualDriveController {
   // refused, with the crane and loads, when even the payload at rest exceeds one). That
   // prediction (some full simulations) runs here, in the caller's thread, not in a cycle.
   void set_shaper(const Shaper& s, const std::optional<CraneParams>& crane = {});
+  // The same with the jog limit computed by the caller (jog_load_limit_for, off a GUI thread):
+  // cheap, for a console whose thread must not stall.
+  void set_shaper(const Shaper& s, const CraneParams& crane, const JogLoadLimit& limit);
   // How many times set_shaper() computed that limit: it keeps the last one and computes again
   // only for another shaper or crane (for tests and diagnostics).
   std::size_t jog_limit_computations() const;
@@ -331,5 +335,9 @@ class DualDriveController {
  private:
   std::shared_ptr<Impl> impl_;
 };
+
+// The jog limit set_shaper() computes for `crane` and `s` on the drives `cfg` (some full
+// simulations of the payload): for a caller that computes it in a thread of its own.
+JogLoadLimit jog_load_limit_for(const DrivesConfig& cfg, const Shaper& s, const CraneParams& crane);
 
 }  // namespace dualcrane::drivers

@@ -186,7 +186,8 @@ class ControllerCore {
     detail::SwingTrack swing;              // the readings of the last kSwingWindow_s (check_live)
     std::uint64_t setpoint_writes = 0;
     std::deque<double> recent_targets;  // the last targets we wrote (foreign-master check)
-    double last_write_ok_t = -1;        // last acknowledged setpoint (watchdog warning)
+    std::optional<std::uint16_t> control_written;  // the last control word we wrote
+    double last_write_ok_t = -1;                   // last acknowledged setpoint (watchdog warning)
     bool arm_done = false;
     bool foreign_warned = false;
     int reset_step = 0;
@@ -220,6 +221,7 @@ class ControllerCore {
   void on_failure(double now, int i, RequestKind kind, const DriveResult& r);
   void supervise(double now, int i);
   bool watchdog_changed(int i) const;
+  bool control_changed(int i) const;
   std::optional<double> foreign_target(int i) const;
   bool claim_refused(double now);
   void refuse_arm(double now, const Text& why);

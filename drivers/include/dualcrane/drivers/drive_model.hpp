@@ -91,7 +91,8 @@ class DriveModel {
     std::uint16_t fault_code = 0;
     double position_m = 0, velocity_m_s = 0;
     double target_position_m = 0, target_velocity_m_s = 0;
-    double comm_timeout_s = 0;  // the communication-loss watchdog as written (0 = off)
+    double comm_timeout_s = 0;       // the communication-loss watchdog as written (0 = off)
+    std::uint16_t control_word = 0;  // as written last
   };
   Status status(double t);
 

@@ -66,8 +66,11 @@ struct RegisterMap {
   bool maps(unsigned address) const;
   // Blocks the controller reads every cycle: status word, fault code, actual position and
   // velocity and the communication-loss timeout, with gaps bridged only where every register in
-  // between is mapped (default map: one read of registers 1..11).
+  // between is mapped, and the control word where a block takes it in so (default map: one
+  // read of registers 0..11).
   std::vector<RegisterBlock> feedback_blocks() const;
+  // Widens one of `blocks` to take in the control word (feedback_blocks).
+  void join_control_word(std::vector<RegisterBlock>& blocks) const;
   // Empty when consistent; else messages naming the fields that overlap, have a bad width
   // or a zero/non-finite scale.
   std::vector<std::string> problems(const std::string& prefix = "registers") const;

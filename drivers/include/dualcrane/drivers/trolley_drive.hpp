@@ -49,6 +49,9 @@ struct DriveFeedback {
   // register 11, read with the feedback): one that changes while we run was changed by
   // someone else, and would leave the trolleys without a watchdog should this process die.
   std::optional<double> comm_timeout_s;
+  // The control word the drive holds, read back likewise (default map: register 0, with the
+  // feedback): while the drives follow us it is the word this controller wrote last.
+  std::optional<std::uint16_t> control_word;
   // The rope's angle from the vertical [rad], when the drive has a swing sensor configured.
   std::optional<double> swing_rad;
   // This crane's hook load [N], when the drive has a hook_load register configured.

@@ -112,6 +112,9 @@ class DriveAdapter : public QObject {
   // swing limit, its rated loads for the jog's acceleration: DualDriveController::set_shaper).
   void setShaper(const dualcrane::Shaper& shaper,
                  const std::optional<dualcrane::CraneParams>& crane = {});
+  // Whether the jog limit of the latest setShaper() is still being computed (jogs and starts
+  // are refused meanwhile).
+  bool shaperPending() const { return shaper_pending_; }
   // A shaped stop to rest while a move or a jog is on (then latched), else a quick stop.
   void stop();
   // Quick stop of both trolleys and a latch that refuses arm() until faultReset(): callable
@@ -145,6 +148,9 @@ class DriveAdapter : public QObject {
   bool refuse(drivers::Command c);  // says why and returns true when the table refuses it
   bool refuseStart();               // the same for a start, with its RunSummary
   void refuseRun(const drivers::Text& why);
+  // Hands shaper_ and crane_ to the controller, the jog limit computed on pool_.
+  void applyShaper();
+  bool refuseWhileShaperPending(const QString& what);
   void sendChecked(drivers::CheckedPlan plan);
   void nameRunLog();  // where the run starting now is kept when it ends
 
@@ -170,6 +176,11 @@ class DriveAdapter : public QObject {
   // (and waited for) first.
   std::uint64_t start_gen_ = 0;
   bool start_pending_ = false;
+  // setShaper()'s jog limit (some simulations of the payload) is computed on pool_ as well and
+  // handed to the controller when it is the latest; until then jogs and starts are refused,
+  // so none runs with the limit of another crane (or none).
+  std::uint64_t shaper_gen_ = 0;
+  bool shaper_pending_ = false;
   QThreadPool pool_;
 };
 
