@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// ControllerCore's jogs and shaped stops: the speed reference through the ramp and the shaper,
+// held inside the travel limits, and what happens at rest.
+#include "controller_core_detail.hpp"
+#include "dualcrane/drivers/controller_core.hpp"
+
+namespace dualcrane::drivers {
+
+using namespace core_detail;
+
+void ControllerCore::set_shaper(const Shaper& s) {
+  shaper_ = s;
+  shapers_stale_ = true;  // rebuilt when the next jog or stop begins, never mid-way
+}
+
+void ControllerCore::set_crane(const CraneParams& crane, const JogLoadLimit& limit) {
+  jog_crane_ = crane;
+  jog_load_ = limit;
+  shapers_stale_ = true;  // the ramps too, from the next jog or stop
+}
+
+void ControllerCore::build_shapers() {
+  if (!shapers_stale_ && rt_[0] && rt_[1]) return;
+  for (auto& r : rt_) r.emplace(shaper_, cfg_.cycle_period_s());
+  build_ramps();
+  shapers_stale_ = false;
+}
+
+// Why resting at `rest` would be outside a trolley's travel limits ("" when inside).
+Text ControllerCore::travel_problem(const std::array<double, 2>& rest) const {
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& l = cfg_.drives[i].limits;
+    if (rest[i] < l.travel_min_m || rest[i] > l.travel_max_m) {
+      const bool low = rest[i] < l.travel_min_m;
+      return Text(low ? texts::kRestBeyondMin : texts::kRestBeyondMax,
+                  {who(static_cast<int>(i)), number_text(rest[i]) + " m", std::to_string(i),
+                   number_text(low ? l.travel_min_m : l.travel_max_m) + " m"});
+    }
+  }
+  return {};
+}
+
+Permission ControllerCore::jog(double now, double command, const JogOptions& opt) {
+  Permission p = allowed(state_, latched_, Command::Jog);
+  Text why = Text::permission(p.why);
+  if (p.ok && !std::isfinite(command)) {
+    why = Text(texts::kJogNotANumber, {number_text(command)});
+    p = {false, why.str()};
+  }
+  // No acceleration keeps both hook loads within their limits: no jog at all.
+  if (p.ok && command != 0 && state_ == ControllerState::Armed && jog_load_.limited &&
+      jog_load_.acceleration_m_s2 <= 0) {
+    why = jog_load_.message;
+    p = {false, why.str()};
+  }
+  // A jog is a motion too: it does not start while the load swings (check_swing_now).
+  if (p.ok && command != 0 && state_ == ControllerState::Armed && jog_crane_) {
+    if (const auto v = check_swing_now(cfg_, *jog_crane_, live_state())) {
+      why = Text(v->message);
+      p = {false, v->message};
+    }
+  }
+  if (!p.ok) {
+    // A held jog key repeats jog() every cycle or so: the log says why once per reason, the
+    // caller still gets the reason with every refusal.
+    const std::string reason = why.str();
+    if (reason != last_jog_refusal_)
+      emit(now, EventKind::Warning, -1, Text(texts::kJogRefused, {why}));
+    last_jog_refusal_ = reason;
+    return p;
+  }
+  if (command != 0) last_jog_refusal_.clear();  // a jog that moves: the next refusal is news
+  command = std::clamp(command, -1.0, 1.0);
+  if (state_ == ControllerState::Armed) {
+    if (command == 0) return p;  // a release with nothing jogging
+    begin_jog(now, opt);
+  }
+  jog_cmd_ = command;
+  jog_last_cmd_t_ = now;
+  out_.snapshot_changed = true;
+  return p;
+}
+
+void ControllerCore::end_jog_hold(double now) {
+  if (run_active_ && jog_run_ && state_ == ControllerState::Armed) finish_run(now, true);
+}
+
+void ControllerCore::begin_jog(double now, const JogOptions& opt) {
+  if (!(run_active_ && jog_run_)) {
+    begin_run(now);
+    jog_run_ = true;
+    jog_opt_ = opt;
+    plan_started_ = true;
+    plan_t0_ = now;
+    emit(
+        now, EventKind::Info, -1,
+        Text(texts::kJogStarted,
+             {std::string(to_string(shaper_.type)), std::to_string(shaper_.impulses.size()),
+              number_text(std::round(shaper_.duration() * 1000) / 1000) + " s",
+              number_text(ramp_[0]->v_max()) + " m/s", number_text(ramp_[0]->a_max()) + " m/s^2"}));
+    if (jog_load_.limited) emit(now, EventKind::Info, -1, jog_load_.message);
+  }
+  jog_rest_since_ = -1;
+  build_shapers();
+  for (std::size_t i = 0; i < 2; ++i) {
+    jog_base_x_[i] = d_[i].hold_x;
+    rest_x_[i] = d_[i].hold_x;
+    ramp_[i]->reset(0);
+    rt_[i]->reset(now, 0);
+  }
+  jog_prev_t_ = now;
+  jog_limited_ = false;
+  shaped_stop_latches_ = false;
+  set_state(now, ControllerState::Jogging);
+}
+
+// The operator's Stop while the trolleys move: the reference ramps down from where it is (a
+// jog's, or each trolley's current setpoint velocity in a move) through the shaper. False when
+// that stop could not end inside the travel limits: the caller quick-stops instead.
+bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const Text& why) {
+  const double dt = cfg_.cycle_period_s();
+  if (state_ == ControllerState::Running) {
+    build_shapers();
+    std::array<double, 2> rest{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      // From the last setpoint sent: the reference has stood at its velocity (see docs).
+      jog_base_x_[i] = d_[i].cmd_x;
+      ramp_[i]->reset(d_[i].cmd_v);
+      rt_[i]->reset(last_tick_, d_[i].cmd_v);
+      rest[i] = jog_base_x_[i] + rt_[i]->rest_position(*ramp_[i], dt);
+    }
+    if (const auto problem = travel_problem(rest); !problem.empty()) {
+      emit(now, EventKind::Warning, -1, Text(texts::kNoShapedStop, {problem}));
+      return false;
+    }
+    rest_x_ = rest;
+    jog_prev_t_ = last_tick_;
+    jog_limited_ = false;
+  }
+  jog_cmd_ = 0;
+  shaped_stop_latches_ = true;
+  latched_ = true;
+  stop_reason_ = reason;
+  stop_text_ = why;
+  emit(now, EventKind::Stop, -1,
+       Text(texts::kShapedStopTo, {Text::reason(reason), why,
+                                   Text(texts::kPositions, {number_text(rest_x_[0]) + " m",
+                                                            number_text(rest_x_[1]) + " m"})}));
+  set_state(now, ControllerState::Decelerating);
+  out_.sync_log = true;
+  return true;
+}
+
+void ControllerCore::step_jog(double now) {
+  const double dt = now - jog_prev_t_;
+  if (!(dt > 0)) return;
+  jog_prev_t_ = now;
+  ++run_cycles_;
+  if (cycle_late_) ++late_cycles_;
+  plan_t_ = std::max(0.0, now - plan_t0_);
+  const double nominal = cfg_.cycle_period_s();
+  if (state_ == ControllerState::Jogging && jog_cmd_ != 0 &&
+      now - jog_last_cmd_t_ > cfg_.jog_heartbeat_ms * 1e-3) {
+    stop_reason_ = StopReason::JogTimeout;
+    stop_text_ = Text(texts::kNoJogCommand,
+                      {ms(now - jog_last_cmd_t_), number_text(cfg_.jog_heartbeat_ms) + " ms"});
+    emit(now, EventKind::Stop, -1,
+         Text(texts::kShapedStop, {Text::reason(StopReason::JogTimeout), stop_text_}));
+    jog_cmd_ = 0;
+    shaped_stop_latches_ = false;
+    set_state(now, ControllerState::Decelerating);
+  }
+  double c = state_ == ControllerState::Jogging ? jog_cmd_ : 0.0;
+  if (c != 0) {
+    // Go on with this command only where both could still stop inside their travel limits.
+    std::array<double, 2> rest{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      RampLimiter next = *ramp_[i];
+      const double v = next.step(c, dt);
+      rest[i] = jog_base_x_[i] + rt_[i]->rest_position_after(now, v, next, nominal);
+    }
+    const auto problem = travel_problem(rest);
+    if (!problem.empty() && !jog_limited_) {
+      emit(now, EventKind::Info, -1, Text(texts::kJogHeldBack, {problem}));
+    }
+    jog_limited_ = !problem.empty();
+    if (jog_limited_) c = 0;
+  } else {
+    jog_limited_ = false;
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto& r = d_[i];
+    const double v = ramp_[i]->step(c, dt);
+    rt_[i]->step(now, v);
+    r.cmd_x = jog_base_x_[i] + rt_[i]->position();
+    r.cmd_v = rt_[i]->velocity();
+    rest_x_[i] = jog_base_x_[i] + rt_[i]->rest_position(*ramp_[i], nominal);
+  }
+  // At rest held back by a travel limit, with the key still held, the jog goes on (the
+  // operator may reverse); a release or a shaped stop ends it.
+  const bool ending = state_ == ControllerState::Decelerating || jog_cmd_ == 0;
+  if (c == 0 && ending && rt_[0]->at_rest() && rt_[1]->at_rest()) jog_at_rest(now);
+}
+
+void ControllerCore::jog_at_rest(double now) {
+  for (auto& r : d_) {
+    r.hold_x = r.cmd_x;
+    r.cmd_v = 0;
+  }
+  const Text where(texts::kPositions,
+                   {number_text(d_[0].hold_x) + " m", number_text(d_[1].hold_x) + " m"});
+  if (state_ == ControllerState::Decelerating && shaped_stop_latches_) {
+    // At rest now: the quick stop that latches the operator's Stop in the drives too, as any
+    // other stop (it moves nothing any more).
+    emit(now, EventKind::Stop, -1, Text(texts::kAtRestLatched, {where}));
+    for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
+    stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
+    set_state(now, ControllerState::Stopping);
+    out_.sync_log = true;
+    return;
+  }
+  const bool timed_out = state_ == ControllerState::Decelerating;
+  set_state(now, ControllerState::Armed);
+  emit(now, EventKind::Info, -1, Text(texts::kJogAtRest, {where}));
+  if (!(run_active_ && jog_run_)) return;
+  if (timed_out) {
+    finish_run(now, false);
+  } else if (jog_opt_.hold_s <= 0) {
+    finish_run(now, true);
+  } else {
+    jog_rest_since_ = now;
+  }
+}
+}  // namespace dualcrane::drivers

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// ControllerCore's stops: the quick stop (or the shaped one) for every reason, and the wait for
+// standstill that ends in Stopped.
+#include "controller_core_detail.hpp"
+#include "dualcrane/drivers/controller_core.hpp"
+
+namespace dualcrane::drivers {
+
+using namespace core_detail;
+
+void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why, int drive) {
+  // The operator's Stop and a hook overload come to a shaped stop while the trolleys move (see
+  // check_hook_load for why an overload must not be a quick stop); every other reason is one.
+  if (reason == StopReason::OperatorStop || reason == StopReason::HookOverload) {
+    if (state_ == ControllerState::Decelerating) {
+      // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
+      if (!shaped_stop_latches_) {
+        shaped_stop_latches_ = true;
+        latched_ = true;
+        stop_reason_ = reason;
+        stop_text_ = why;
+      }
+      emit(now, reason == StopReason::HookOverload ? EventKind::Stop : EventKind::Info, drive,
+           Text(texts::kShapedStopContinues, {why}));
+      return;
+    }
+    const bool moving =
+        (state_ == ControllerState::Running && plan_started_) || state_ == ControllerState::Jogging;
+    if (moving && begin_shaped_stop(now, reason, why)) return;
+  }
+  if (reason == StopReason::EStop) {
+    estop_latched_ = true;
+    latched_ = true;
+  }
+  // Both trolleys, always, whichever one misbehaved: a tandem lift cannot continue on one.
+  const bool any_link = d_[0].link_up || d_[1].link_up;
+  for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
+  for (int i = 0; i < 2; ++i) read(i);
+  switch (state_) {
+    case ControllerState::Stopping:
+    case ControllerState::Stopped:
+      emit(now, EventKind::Stop, drive,
+           Text(texts::kQuickStopRepeated, {Text::reason(reason), why}));
+      out_.snapshot_changed = true;
+      return;
+    case ControllerState::Disconnected:
+      emit(now, reason == StopReason::EStop ? EventKind::Stop : EventKind::Info, drive,
+           Text(reason == StopReason::EStop ? texts::kEStopNothingConnected
+                                            : texts::kStopNothingConnected,
+                {why}));
+      if (reason == StopReason::EStop) {
+        stop_reason_ = reason;
+        stop_text_ = why;
+      }
+      out_.snapshot_changed = true;
+      return;
+    case ControllerState::Connecting:
+      // Cancelled at once: nothing is enabled yet, so closing the links is the whole stop.
+      emit(now, EventKind::Stop, drive,
+           Text(texts::kConnectCancelledBy, {Text::reason(reason), why}));
+      if (reason == StopReason::EStop) {
+        stop_reason_ = reason;
+        stop_text_ = why;
+      }
+      close_links();
+      if (connect_ticket_) {
+        finish(connect_ticket_, Command::Connect, false, Text(texts::kConnectCancelled, {why}));
+      }
+      set_state(now, ControllerState::Disconnected);
+      return;
+    case ControllerState::Connected:
+      emit(now, EventKind::Stop, drive,
+           Text(any_link ? texts::kQuickStop : texts::kQuickStopNoLink,
+                {Text::reason(reason), why}));
+      if (phase_ == Phase::Disarming && disarm_ticket_) {
+        finish(disarm_ticket_, Command::Disarm, false, Text(texts::kDisarmInterrupted, {why}));
+      }
+      if (phase_ == Phase::Resetting && reset_ticket_) {
+        finish(reset_ticket_, Command::FaultReset, false, Text(texts::kResetInterrupted, {why}));
+      }
+      phase_ = Phase::None;
+      if (reason == StopReason::EStop) {
+        stop_reason_ = reason;
+        stop_text_ = why;
+        set_state(now, ControllerState::Stopped);
+      }
+      out_.snapshot_changed = true;
+      return;
+    case ControllerState::Arming:
+    case ControllerState::Armed:
+    case ControllerState::Running:
+    case ControllerState::Jogging:
+    case ControllerState::Decelerating:
+      break;
+  }
+  // Armed, arming or moving: this stop latches.
+  emit(now, EventKind::Stop, drive, Text(texts::kQuickStop, {Text::reason(reason), why}));
+  if (state_ == ControllerState::Arming && arm_ticket_) {
+    finish(arm_ticket_, Command::Arm, false, Text(texts::kArmingInterrupted, {why}));
+  }
+  phase_ = Phase::None;
+  latched_ = true;
+  stop_reason_ = reason;
+  stop_text_ = why;
+  stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
+  set_state(now, ControllerState::Stopping);
+  out_.sync_log = true;
+  check_stopped(now);
+}
+
+void ControllerCore::check_stopped(double now) {
+  if (state_ != ControllerState::Stopping) return;
+  for (int i = 0; i < 2; ++i) {
+    const auto& r = d_[static_cast<std::size_t>(i)];
+    // A drive we cannot hear from is left to its own watchdog; waiting longer helps nobody.
+    if (!reachable(i)) continue;
+    // Standstill only counts from a reply to a read issued after our latest quick stop.
+    if (!r.have_fb || r.fb_seq < r.qs_seq) return;
+    if (r.fb.state == State::OperationEnabled ||
+        std::fabs(r.fb.velocity_m_s) > cfg_.standstill_speed_m_s)
+      return;
+  }
+  finish_stop(now, false);
+}
+
+void ControllerCore::finish_stop(double now, bool timed_out) {
+  if (state_ != ControllerState::Stopping) return;
+  if (timed_out) {
+    emit(now, EventKind::Warning, -1,
+         Text(texts::kStandstillNotConfirmed, {number_text(cfg_.stop_timeout_ms) + " ms"}));
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (!reachable(i)) {
+      emit(now, EventKind::Warning, i, Text(texts::kNoStandstillReply, {who(i)}));
+    }
+  }
+  if (run_active_) log_row();
+  // Stopped, the frozen setpoints are no reference: a coasting trolley is not a tracking error.
+  tracking_valid_ = false;
+  set_state(now, ControllerState::Stopped);
+  if (run_active_) finish_run(now, false);
+}
+}  // namespace dualcrane::drivers

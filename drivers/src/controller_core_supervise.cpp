@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// ControllerCore's feedback and fault supervision: drive replies, link and reply failures, and
+// the checks of every reading (faults, foreign masters, tracking, spacing, swing, hook load).
+#include "controller_core_detail.hpp"
+#include "dualcrane/drivers/controller_core.hpp"
+#include "dualcrane/linkage.hpp"
+
+namespace dualcrane::drivers {
+
+using namespace core_detail;
+
+void ControllerCore::reply(double now, const DriveReply& rep) {
+  const auto it = pending_.find(rep.id);
+  if (it == pending_.end()) return;  // for a link closed since
+  const Pending p = it->second;
+  pending_.erase(it);
+  auto& r = d_[static_cast<std::size_t>(p.drive)];
+  switch (p.kind) {
+    case RequestKind::Connect:
+      return on_connect_reply(now, p.drive, rep.result);
+    case RequestKind::Read:
+      r.read_pending = false;
+      if (!rep.result.ok()) return on_failure(now, p.drive, p.kind, rep.result);
+      r.fb_seq = p.seq;
+      r.fb_cycle = p.cycle;
+      return on_read(now, p.drive, rep.feedback);
+    case RequestKind::WriteControl:
+    case RequestKind::WriteSetpoint:
+    case RequestKind::WriteCommTimeout:
+      r.writes_pending = std::max(0, r.writes_pending - 1);
+      if (p.quick_stop) r.qs_pending = std::max(0, r.qs_pending - 1);
+      if (!rep.result.ok()) return on_failure(now, p.drive, p.kind, rep.result);
+      if (p.kind == RequestKind::WriteSetpoint) {
+        ++r.setpoint_writes;
+        r.last_write_ok_t = now;
+      }
+      return;
+    case RequestKind::Close:
+      return;
+  }
+}
+
+void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  if (res.ok()) {
+    r.link_up = true;
+    r.missed = 0;
+    r.have_fb = false;
+    // Readings from before the link went down say nothing about the swing now.
+    r.swing.clear();
+    emit(now, EventKind::Info, i, Text(texts::kLinkUp, {who(i)}));
+  } else {
+    connect_errors_ += (connect_errors_.empty() ? "" : "; ") + res.message;
+    emit(now, EventKind::Fault, i, res.message);
+  }
+  if (--connect_remaining_ > 0) return;
+  if (state_ != ControllerState::Connecting) return;
+  if (!connect_errors_.empty()) {
+    close_links();
+    set_state(now, ControllerState::Disconnected);
+    if (connect_ticket_) finish(connect_ticket_, Command::Connect, false, Text(connect_errors_));
+    return;
+  }
+  // A stop latched before (or across) the disconnect still holds.
+  set_state(now, latched_ ? ControllerState::Stopped : ControllerState::Connected);
+  for (int k = 0; k < 2; ++k) read(k);
+  if (connect_ticket_) finish(connect_ticket_, Command::Connect, true, {});
+}
+
+void ControllerCore::on_failure(double now, int i, RequestKind kind, const DriveResult& res) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  const bool active = enabled();
+  if (res.code == DriveErrc::Cancelled) return;
+  if (res.code == DriveErrc::LinkDown || res.code == DriveErrc::NotConnected) {
+    if (!r.link_up) return;
+    r.link_up = false;
+    r.read_pending = false;
+    r.writes_pending = 0;
+    r.qs_pending = 0;
+    emit(now, EventKind::Fault, i, Text(texts::kLinkLost, {who(i), res.message}));
+    if (active || state_ == ControllerState::Arming) {
+      trigger_stop(now, StopReason::LinkLost, Text(texts::kLinkLostStop, {who(i), res.message}), i);
+    }
+    // Nothing reconnects by itself: the operator asks for it with connect().
+    check_stopped(now);
+    out_.snapshot_changed = true;
+    return;
+  }
+  if (kind != RequestKind::Read) {
+    // A late write shows up as a late read of the same cycle; count cycles once, by reads.
+    if (res.code == DriveErrc::Timeout) return;
+    emit(now, EventKind::Warning, i, Text(texts::kWriteFailed, {who(i), res.message}));
+    if (active || state_ == ControllerState::Arming) {
+      trigger_stop(now, StopReason::DriveFault, Text(texts::kRejectedWrite, {who(i), res.message}),
+                   i);
+    }
+    return;
+  }
+  ++r.missed;
+  if (res.code != DriveErrc::Timeout)
+    emit(now, EventKind::Warning, i, Text(texts::kDriveSays, {who(i), res.message}));
+  if (r.missed < cfg_.missed_reply_cycles) return;
+  if (!r.reported_silent) {
+    r.reported_silent = true;
+    emit(now, EventKind::Fault, i,
+         Text(texts::kNoValidReply,
+              {who(i), std::to_string(r.missed), std::to_string(cfg_.missed_reply_cycles)}));
+  }
+  if (active || state_ == ControllerState::Arming) {
+    trigger_stop(
+        now, StopReason::ReplyTimeout,
+        Text(texts::kMissedDeadline,
+             {who(i), number_text(cfg_.reply_timeout_s(i) * 1e3) + " ms", std::to_string(r.missed),
+              std::to_string(cfg_.missed_reply_cycles), res.message}),
+        i);
+  }
+  check_stopped(now);
+}
+
+void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  if (r.missed >= cfg_.missed_reply_cycles)
+    emit(now, EventKind::Info, i, Text(texts::kAnswersAgain, {who(i)}));
+  r.missed = 0;
+  r.reported_silent = false;
+  const bool first = !r.have_fb;
+  r.fb = fb;
+  r.have_fb = true;
+  if (fb.swing_rad) {
+    r.theta_meas_rad = fb.swing_rad;
+    r.swing.add(now, *fb.swing_rad * kDegPerRad);
+  }
+  if (state_ == ControllerState::Running && plan_ && plan_started_) {
+    // Against where the plan is now: on a slow bus the reply comes well after the tick and
+    // the trolley has moved on by v * delay meanwhile.
+    r.err =
+        fb.position_m - plan_->commanded_position(i, std::min(now - plan_t0_, plan_->duration_s()));
+  } else if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
+    // Likewise against the setpoint carried on to now (the drive extrapolates it).
+    r.err = fb.position_m - (r.cmd_x + r.cmd_v * std::max(0.0, now - last_tick_));
+  } else {
+    r.err = fb.position_m - r.cmd_x;
+  }
+  if (first) latch_from_drives(now);
+  supervise(now, i);
+  if (state_ == ControllerState::Arming && phase_ == Phase::Arming) step_arming(now);
+  if (d_[0].have_fb && d_[1].have_fb && d_[0].fb_seq > 0 && d_[1].fb_seq > 0) after_both_read(now);
+  check_stopped(now);
+}
+
+// A drive found in fault or still in quick stop active when we (re)connect means a stop nobody
+// reset: it latches, whoever stopped it (another session, the drive itself).
+void ControllerCore::latch_from_drives(double now) {
+  if (state_ != ControllerState::Connected && state_ != ControllerState::Stopped) return;
+  for (int i = 0; i < 2; ++i) {
+    const auto& r = d_[static_cast<std::size_t>(i)];
+    if (!r.have_fb || !latched_state(r.fb.state)) continue;
+    if (!latched_) {
+      latched_ = true;
+      stop_reason_ = in_fault(r.fb.state) ? StopReason::DriveFault : StopReason::OperatorStop;
+      stop_text_ = in_fault(r.fb.state)
+                       ? Text(texts::kReportsFault, {who(i), Text::status(r.fb.status_word),
+                                                     Text::fault(r.fb.fault_code)})
+                       : Text(texts::kReportsNotReset, {who(i), Text::status(r.fb.status_word)});
+      emit(now, EventKind::Stop, i, Text(texts::kStopLatched, {stop_text_}));
+    }
+    set_state(now, ControllerState::Stopped);
+  }
+}
+
+// The target drive i holds, read back, when it is none of the last targets this controller
+// wrote: how far it is from the nearest of them. Compared in the register's own counts, as the
+// drive holds it: a metre tolerance would be finer than a coarse register's count (1 mm per
+// count) and coarser than a fine one's.
+std::optional<double> ControllerCore::foreign_target(int i) const {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  if (!r.fb.target_position_m || r.recent_targets.empty()) return std::nullopt;
+  const double held = *r.fb.target_position_m;
+  const double scale = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
+  double nearest = 1e300;
+  for (double x : r.recent_targets) {
+    if (std::llround(x / scale) == std::llround(held / scale)) return std::nullopt;
+    nearest = std::min(nearest, std::fabs(held - x));
+  }
+  return nearest;
+}
+
+// The watchdog register as read back, in its own counts, against what arming wrote: the drive's
+// only protection should this process die must not be switched off or stretched by anyone else.
+bool ControllerCore::watchdog_changed(int i) const {
+  const auto& dc = cfg_.drives[static_cast<std::size_t>(i)];
+  const auto& fb = d_[static_cast<std::size_t>(i)].fb;
+  if (!fb.comm_timeout_s || !dc.registers.comm_timeout) return false;
+  const double scale = dc.registers.comm_timeout->scale;
+  return std::llround(*fb.comm_timeout_s / scale) !=
+         std::llround(dc.comm_loss_timeout_ms * 1e-3 / scale);
+}
+
+void ControllerCore::supervise(double now, int i) {
+  auto& r = d_[static_cast<std::size_t>(i)];
+  const auto& fb = r.fb;
+  const bool active = enabled();
+  if (in_fault(fb.state)) {
+    // Before the arm's first write, its check refuses instead: nothing was enabled to stop.
+    if (active || (state_ == ControllerState::Arming && arm_checked_)) {
+      return trigger_stop(now, StopReason::DriveFault,
+                          Text(texts::kFaultStop,
+                               {who(i), Text::fault(fb.fault_code), Text::status(fb.status_word)}),
+                          i);
+    }
+    if (state_ == ControllerState::Connected && phase_ != Phase::Resetting) {
+      // A fault while idle latches too: it must be seen and reset before the next arm.
+      latch_from_drives(now);
+    }
+    return;
+  }
+  if (active && fb.state != State::OperationEnabled) {
+    return trigger_stop(now, StopReason::DriveStateLost,
+                        Text(texts::kLeftOperation, {who(i), Text::status(fb.status_word)}), i);
+  }
+  if (state_ == ControllerState::Connected && phase_ == Phase::None &&
+      fb.state == State::OperationEnabled && !r.foreign_warned) {
+    r.foreign_warned = true;
+    emit(now, EventKind::Warning, i, Text(texts::kEnabledByOther, {who(i)}));
+  }
+  if (fb.state != State::OperationEnabled) r.foreign_warned = false;
+  if (!active) return;
+  if (const auto nearest = foreign_target(i)) {
+    return trigger_stop(now, StopReason::ForeignMaster,
+                        Text(texts::kForeignTarget,
+                             {who(i), number_text(*fb.target_position_m) + " m", mm(*nearest)}),
+                        i);
+  }
+  if (watchdog_changed(i)) {
+    const double wrote = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms;
+    return trigger_stop(
+        now, StopReason::ForeignMaster,
+        Text(texts::kForeignWatchdog, {who(i), ms(*fb.comm_timeout_s), number_text(wrote) + " ms"}),
+        i);
+  }
+  const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
+  if (state_ != ControllerState::Armed) max_track_ = std::max(max_track_, std::fabs(r.err));
+  if (std::fabs(r.err) > lim) {
+    return trigger_stop(
+        now, StopReason::TrackingError,
+        Text(texts::kTrackingError, {who(i), mm(r.err), number_text(fb.position_m) + " m",
+                                     number_text(r.cmd_x) + " m", std::to_string(i), mm(lim)}),
+        i);
+  }
+  check_swing(now, i);
+  check_hook_load(now, i);
+}
+
+// The crane the swing and hook-load limits are measured against: a move's plan carries it; a
+// jog has no plan, so set_crane's (without one, the last plan's, if any).
+const std::optional<CraneParams>& ControllerCore::supervised_crane() const {
+  static const std::optional<CraneParams> none;
+  const std::optional<CraneParams>& planned = plan_ ? plan_->crane : none;
+  return (jog_run_ && jog_crane_) || !planned ? jog_crane_ : planned;
+}
+
+// The measured hook load against its crane's limit (the plan's crane: rated load x tandem
+// derating) while the trolleys move. The stop is the shaped one, not the quick stop: with the
+// payload's weight itself within rating, what lifts a hook load above it during a trolley move
+// is the payload's acceleration and swing (the rope carries m (g + a) and the centripetal
+// m l theta'^2 of the swing). A quick stop decelerates at the drives' quick-stop rate, above
+// the plan's, and leaves the load swinging at about a / g rad, which loads the hook further
+// for every swing period that follows; the shaped stop decelerates within the acceleration
+// limit through the shaper and leaves no swing. It ends in a latched quick stop at rest as
+// every stop does, and it is a quick stop at once where it could not end inside the travel
+// limits (begin_shaped_stop) or when any other fault comes meanwhile.
+void ControllerCore::check_hook_load(double now, int i) {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  const std::optional<CraneParams>& crane = supervised_crane();
+  if (!r.fb.hook_load_n || !crane) return;
+  const bool moving = (state_ == ControllerState::Running && plan_started_) ||
+                      state_ == ControllerState::Jogging ||
+                      (state_ == ControllerState::Decelerating && !shaped_stop_latches_);
+  if (!moving) return;
+  const CraneRating& rating = crane->rating;
+  const auto limit = hook_load_limit(rating, i);
+  const double load = *r.fb.hook_load_n;
+  if (!limit || load <= *limit) return;
+  const auto kn = [](double n) { return figure_text(n * 1e-3, 4) + " kN"; };
+  trigger_stop(now, StopReason::HookOverload,
+               Text(texts::kHookOverload, {who(i), kn(load), kn(*limit), std::to_string(i),
+                                           kn((*rating.rated_loads)[static_cast<std::size_t>(i)]),
+                                           figure_text(rating.tandem_derating), kn(load - *limit)}),
+               i);
+}
+
+// The swing is the measured rope angle minus where that rope hangs at rest for the trolleys'
+// actual spacing (the plan's crane; rope 2 leans the other way, theta2_eq = -theta1_eq), so a
+// tandem lift at a wide spacing is not mistaken for a swinging one.
+void ControllerCore::check_swing(double now, int i) {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  const std::optional<CraneParams>& crane = supervised_crane();
+  if (!cfg_.swing_limit_deg || !r.fb.swing_rad || !crane) return;
+  if (!d_[0].have_fb || !d_[1].have_fb) return;
+  CraneParams p = *crane;
+  p.trolley_spacing = d_[1].fb.position_m - d_[0].fb.position_m;
+  const Angles eq = Linkage::equilibrium(p);
+  const double rest = i == 0 ? eq.theta1 : eq.theta2;
+  if (!std::isfinite(rest)) return;  // no assembly at this spacing: the spacing error says so
+  const double swing = *r.fb.swing_rad - rest;
+  const double limit = *cfg_.swing_limit_deg / kDegPerRad;
+  if (std::fabs(swing) <= limit) return;
+  trigger_stop(now, StopReason::SwingLimit,
+               Text(texts::kSwingLimit, {who(i), deg(swing), deg(*r.fb.swing_rad), deg(rest),
+                                         number_text(p.trolley_spacing) + " m",
+                                         number_text(*cfg_.swing_limit_deg) + " deg"}),
+               i);
+}
+
+void ControllerCore::after_both_read(double now) {
+  if (!tracking_valid_) return;
+  // Only two readings of the same cycle make a spacing: a silent drive's last reading against
+  // the other's fresh one would report its silence as a spacing error (its own reason,
+  // reply_timeout, follows after missed_reply_cycles).
+  if (d_[0].fb_cycle != d_[1].fb_cycle) return;
+  // (x2 - x1) - (x2_cmd - x1_cmd), each side at its own sampling instant.
+  spacing_err_ = d_[1].err - d_[0].err;
+  if (!enabled()) return;
+  if (state_ != ControllerState::Armed)
+    max_spacing_ = std::max(max_spacing_, std::fabs(spacing_err_));
+  if (std::fabs(spacing_err_) > cfg_.spacing_error_limit_m) {
+    const double act = d_[1].fb.position_m - d_[0].fb.position_m;
+    return trigger_stop(now, StopReason::SpacingError,
+                        Text(texts::kSpacingError, {mm(spacing_err_), number_text(act) + " m",
+                                                    mm(cfg_.spacing_error_limit_m)}),
+                        -1);
+  }
+  if (state_ == ControllerState::Running && plan_started_) check_completed(now);
+}
+}  // namespace dualcrane::drivers
