@@ -156,7 +156,7 @@ Text ControllerCore::drive_not_ready(int i, bool* answered) const {
     if (answered) *answered = false;
     return Text(texts::kNoFreshReply, {who(i)});
   }
-  if (r.fb.state == State::OperationEnabled && phase_ != Phase::Disarming) {
+  if (r.fb.state == State::OperationEnabled && seq_.phase != Phase::Disarming) {
     return Text(texts::kEnabledByOther, {who(i)});
   }
   if (latched_state(r.fb.state)) {
@@ -172,9 +172,9 @@ Text ControllerCore::drive_not_ready(int i, bool* answered) const {
 }
 
 Text ControllerCore::not_ready_to_arm() const {
-  const auto p = allowed(state_, latched_, Command::Arm);
+  const auto p = allowed(state_, latch_.latched, Command::Arm);
   if (!p.ok) return Text::permission(p.why);
-  if (phase_ != Phase::None) return Text(texts::kDisarmOrResetInProgress);
+  if (seq_.phase != Phase::None) return Text(texts::kDisarmOrResetInProgress);
   for (int i = 0; i < 2; ++i) {
     if (auto why = drive_not_ready(i, nullptr); !why.empty()) return why;
   }
@@ -218,11 +218,11 @@ Snapshot ControllerCore::snapshot() const {
   s.max_spacing_error_m = max_spacing_;
   s.cycles = run_cycles_;
   s.late_cycles = late_cycles_;
-  s.stop_reason = stop_reason_;
-  s.stop_message = stop_text_.str();
-  s.stop_text = stop_text_;
-  s.stop_latched = latched_;
-  s.estop_latched = estop_latched_;
+  s.stop_reason = latch_.reason;
+  s.stop_message = latch_.text.str();
+  s.stop_text = latch_.text;
+  s.stop_latched = latch_.latched;
+  s.estop_latched = latch_.estop;
   s.tracking_valid = tracking_valid_;
   s.not_ready_text = not_ready_to_arm();
   s.not_ready_to_arm = s.not_ready_text.str();
@@ -244,7 +244,7 @@ ControllerCore::StartVerdict ControllerCore::start_verdict(const CheckedPlan& pl
   v.violations = violations_for(plan);
   // A jog run holding at rest is ended by the start (end_jog_hold), it does not refuse it.
   const bool held_jog = run_active_ && jog_run_ && state_ == ControllerState::Armed;
-  if (const auto p = allowed(state_, latched_, Command::Start); !p.ok) {
+  if (const auto p = allowed(state_, latch_.latched, Command::Start); !p.ok) {
     v.state = Text::permission(p.why);
   } else if (run_active_ && !held_jog) {
     v.state = Text(texts::kMoveRunning);
@@ -262,7 +262,7 @@ LiveState ControllerCore::live_state() const {
 }
 
 void ControllerCore::connect(double now, std::uint64_t ticket) {
-  if (const auto p = allowed(state_, latched_, Command::Connect); !p.ok) {
+  if (const auto p = allowed(state_, latch_.latched, Command::Connect); !p.ok) {
     return finish(ticket, Command::Connect, false,
                   Text(texts::kCannotConnect, {Text::permission(p.why)}));
   }
@@ -283,13 +283,13 @@ void ControllerCore::connect(double now, std::uint64_t ticket) {
 }
 
 void ControllerCore::disconnect(double now, std::uint64_t ticket) {
-  if (const auto p = allowed(state_, latched_, Command::Disconnect); !p.ok) {
+  if (const auto p = allowed(state_, latch_.latched, Command::Disconnect); !p.ok) {
     return finish(ticket, Command::Disconnect, false,
                   Text(texts::kCannotDisconnect, {Text::permission(p.why)}));
   }
   if (connect_ticket_) finish(connect_ticket_, Command::Connect, false, Text(texts::kDisconnected));
   if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, false, Text(texts::kDisconnected));
-  phase_ = Phase::None;
+  seq_.phase = Phase::None;
   close_links();
   tracking_valid_ = false;
   set_state(now, ControllerState::Disconnected);
@@ -389,14 +389,14 @@ void ControllerCore::tick(double now, double scheduled) {
       if (now >= stop_deadline_) finish_stop(now, true);
       break;
     case ControllerState::Arming:
-      if (now >= phase_deadline_) {
-        phase_error_ = Text(texts::kArmTimeout, {number_text(cfg_.arm_timeout_ms) + " ms"});
+      if (now >= seq_.deadline) {
+        seq_.error = Text(texts::kArmTimeout, {number_text(cfg_.arm_timeout_ms) + " ms"});
         for (int i = 0; i < 2; ++i) {
           const auto& r = d_[static_cast<std::size_t>(i)];
           if (!r.arm_done) {
-            phase_error_ =
+            seq_.error =
                 Text(texts::kBoth,
-                     {phase_error_,
+                     {seq_.error,
                       r.have_fb ? Text(texts::kReports, {who(i), Text::status(r.fb.status_word)})
                                 : Text(texts::kReportsNothing, {who(i)})});
           }
@@ -409,13 +409,13 @@ void ControllerCore::tick(double now, double scheduled) {
     default:
       break;
   }
-  if (state_ == ControllerState::Connected && phase_ == Phase::Disarming) {
+  if (state_ == ControllerState::Connected && seq_.phase == Phase::Disarming) {
     step_back_out(now, Phase::Disarming);
   }
-  if (state_ == ControllerState::Arming && phase_ == Phase::ArmBackingOut) {
+  if (state_ == ControllerState::Arming && seq_.phase == Phase::ArmBackingOut) {
     step_back_out(now, Phase::ArmBackingOut);
   }
-  if (phase_ == Phase::Resetting) step_reset(now);
+  if (seq_.phase == Phase::Resetting) step_reset(now);
 
   // Both reads first, then both setpoints back to back (the two writes leave within
   // microseconds of each other on separate links, and one right after the other on a shared

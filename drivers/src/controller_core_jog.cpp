@@ -41,7 +41,7 @@ Text ControllerCore::travel_problem(const std::array<double, 2>& rest) const {
 }
 
 Permission ControllerCore::jog(double now, double command, const JogOptions& opt) {
-  Permission p = allowed(state_, latched_, Command::Jog);
+  Permission p = allowed(state_, latch_.latched, Command::Jog);
   Text why = Text::permission(p.why);
   if (p.ok && !std::isfinite(command)) {
     why = Text(texts::kJogNotANumber, {number_text(command)});
@@ -139,9 +139,7 @@ bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const Text
   }
   jog_cmd_ = 0;
   shaped_stop_latches_ = true;
-  latched_ = true;
-  stop_reason_ = reason;
-  stop_text_ = why;
+  latch_.set(reason, why);
   emit(now, EventKind::Stop, -1,
        Text(texts::kShapedStopTo, {Text::reason(reason), why,
                                    Text(texts::kPositions, {number_text(rest_x_[0]) + " m",
@@ -161,11 +159,11 @@ void ControllerCore::step_jog(double now) {
   const double nominal = cfg_.cycle_period_s();
   if (state_ == ControllerState::Jogging && jog_cmd_ != 0 &&
       now - jog_last_cmd_t_ > cfg_.jog_heartbeat_ms * 1e-3) {
-    stop_reason_ = StopReason::JogTimeout;
-    stop_text_ = Text(texts::kNoJogCommand,
-                      {ms(now - jog_last_cmd_t_), number_text(cfg_.jog_heartbeat_ms) + " ms"});
+    latch_.note(StopReason::JogTimeout,
+                Text(texts::kNoJogCommand,
+                     {ms(now - jog_last_cmd_t_), number_text(cfg_.jog_heartbeat_ms) + " ms"}));
     emit(now, EventKind::Stop, -1,
-         Text(texts::kShapedStop, {Text::reason(StopReason::JogTimeout), stop_text_}));
+         Text(texts::kShapedStop, {Text::reason(StopReason::JogTimeout), latch_.text}));
     jog_cmd_ = 0;
     shaped_stop_latches_ = false;
     set_state(now, ControllerState::Decelerating);

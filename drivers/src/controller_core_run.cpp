@@ -48,8 +48,7 @@ void ControllerCore::begin_run(double /*now*/) {
   run_cycles_ = late_cycles_ = 0;
   max_track_ = max_spacing_ = 0;
   swing_ = {};
-  stop_reason_ = StopReason::None;
-  stop_text_ = {};
+  latch_.clear_reason();
   row_events_.clear();
   for (std::size_t i = 0; i < 2; ++i) run_start_x_[i] = d_[i].fb.position_m;
 }
@@ -93,8 +92,8 @@ void ControllerCore::finish_run(double /*now*/, bool completed) {
 RunSummary ControllerCore::summary(bool completed) const {
   RunSummary s;
   s.completed = completed;
-  s.stop_reason = completed ? StopReason::None : stop_reason_;
-  s.stop_text = completed ? Text() : stop_text_;
+  s.stop_reason = completed ? StopReason::None : latch_.reason;
+  s.stop_text = completed ? Text() : latch_.text;
   s.stop_message = s.stop_text.str();
   s.max_tracking_error_m = max_track_;
   s.max_spacing_error_m = max_spacing_;

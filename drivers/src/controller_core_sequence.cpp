@@ -10,16 +10,16 @@ using namespace core_detail;
 
 void ControllerCore::arm(double now, std::uint64_t ticket) {
   if (arm_ticket_) return finish(ticket, Command::Arm, false, Text(texts::kArmRunning));
-  if (const auto p = allowed(state_, latched_, Command::Arm); !p.ok) {
+  if (const auto p = allowed(state_, latch_.latched, Command::Arm); !p.ok) {
     Text why = Text::permission(p.why);
-    if (latched_) {
-      why = stop_text_.empty()
-                ? Text(texts::kLatchedBy, {why, Text::reason(stop_reason_)})
-                : Text(texts::kLatchedByBecause, {why, Text::reason(stop_reason_), stop_text_});
+    if (latch_.latched) {
+      why = latch_.text.empty()
+                ? Text(texts::kLatchedBy, {why, Text::reason(latch_.reason)})
+                : Text(texts::kLatchedByBecause, {why, Text::reason(latch_.reason), latch_.text});
     }
     return finish(ticket, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
   }
-  if (phase_ != Phase::None) {
+  if (seq_.phase != Phase::None) {
     return finish(ticket, Command::Arm, false,
                   Text(texts::kNotReadyToArm, {Text(texts::kDisarmOrResetInProgress)}));
   }
@@ -32,29 +32,28 @@ void ControllerCore::arm(double now, std::uint64_t ticket) {
     }
   }
   arm_ticket_ = ticket;
-  arm_checked_ = false;
-  phase_ = Phase::Arming;
-  phase_deadline_ = now + cfg_.arm_timeout_ms * 1e-3;
-  phase_error_ = {};
+  seq_.arm_checked = false;
+  seq_.phase = Phase::Arming;
+  seq_.deadline = now + cfg_.arm_timeout_ms * 1e-3;
+  seq_.error = {};
   for (auto& r : d_) {
     r.arm_done = false;
     r.recent_targets.clear();
   }
-  stop_reason_ = StopReason::None;
-  stop_text_ = {};
+  latch_.clear_reason();
   set_state(now, ControllerState::Arming);
   step_arming(now);
 }
 
 void ControllerCore::disarm(double now, std::uint64_t ticket) {
-  if (const auto p = allowed(state_, latched_, Command::Disarm); !p.ok) {
+  if (const auto p = allowed(state_, latch_.latched, Command::Disarm); !p.ok) {
     return finish(ticket, Command::Disarm, false,
                   Text(texts::kCannotDisarm, {Text::permission(p.why)}));
   }
   if (run_active_ && jog_run_) finish_run(now, true);  // a jog run holding at rest
   disarm_ticket_ = ticket;
-  phase_ = Phase::Disarming;
-  phase_deadline_ = now + kDisableConfirm_s;
+  seq_.phase = Phase::Disarming;
+  seq_.deadline = now + kDisableConfirm_s;
   tracking_valid_ = false;
   // Shutdown (0x06), no quick stop: the trolleys stand still, the drives hold them on their
   // brakes in ready to switch on.
@@ -65,11 +64,11 @@ void ControllerCore::disarm(double now, std::uint64_t ticket) {
 
 void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
   if (reset_ticket_) return finish(ticket, Command::FaultReset, false, Text(texts::kResetRunning));
-  if (const auto p = allowed(state_, latched_, Command::FaultReset); !p.ok) {
+  if (const auto p = allowed(state_, latch_.latched, Command::FaultReset); !p.ok) {
     return finish(ticket, Command::FaultReset, false,
                   Text(texts::kCannotReset, {Text::permission(p.why)}));
   }
-  if (phase_ != Phase::None) {
+  if (seq_.phase != Phase::None) {
     return finish(ticket, Command::FaultReset, false,
                   Text(texts::kCannotReset, {Text(texts::kDisarmInProgress)}));
   }
@@ -80,23 +79,23 @@ void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
     }
   }
   reset_ticket_ = ticket;
-  phase_ = Phase::Resetting;
-  phase_deadline_ = now + std::max(1.0, cfg_.arm_timeout_ms * 1e-3);
-  phase_error_ = {};
+  seq_.phase = Phase::Resetting;
+  seq_.deadline = now + std::max(1.0, cfg_.arm_timeout_ms * 1e-3);
+  seq_.error = {};
   for (auto& r : d_) r.reset_step = 0;
   step_reset(now);
 }
 
 // A step of the enable sequence for each drive that answered since its previous step.
 void ControllerCore::step_arming(double now) {
-  if (!arm_checked_) {
+  if (!seq_.arm_checked) {
     for (int i = 0; i < 2; ++i) {
       bool answered = true;
       const auto why = drive_not_ready(i, &answered);
       if (!answered) return;                          // the next reply, or the arm timeout
       if (!why.empty()) return refuse_arm(now, why);  // nothing written yet, as arm() would
     }
-    arm_checked_ = true;
+    seq_.arm_checked = true;
     for (int i = 0; i < 2; ++i) {
       auto& r = d_[static_cast<std::size_t>(i)];
       // The watchdog first, then the target the drive will follow the instant it is enabled:
@@ -108,13 +107,13 @@ void ControllerCore::step_arming(double now) {
       setpoint(i, r.fb.position_m + static_cast<double>(claim_counts_) * count, 0.0);
       r.last_step_seq = r.seq;
     }
-    claim_checked_ = false;
+    seq_.claim_checked = false;
     return;
   }
-  if (!claim_checked_) {
+  if (!seq_.claim_checked) {
     if (!fresh(0) || !fresh(1)) return;
     if (claim_refused(now)) return;
-    claim_checked_ = true;
+    seq_.claim_checked = true;
   }
   for (int i = 0; i < 2; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
@@ -126,7 +125,7 @@ void ControllerCore::step_arming(double now) {
       case State::Fault:
       case State::FaultReactionActive:
       case State::QuickStopActive:
-        phase_error_ = Text(texts::kReportsWhileArming, {who(i), Text::status(r.fb.status_word)});
+        seq_.error = Text(texts::kReportsWhileArming, {who(i), Text::status(r.fb.status_word)});
         return step_back_out(now, Phase::ArmBackingOut);
       case State::ReadyToSwitchOn:
         control(i, cia402::kSwitchOn);
@@ -151,7 +150,7 @@ void ControllerCore::step_arming(double now) {
   }
   spacing_err_ = 0;
   tracking_valid_ = true;
-  phase_ = Phase::None;
+  seq_.phase = Phase::None;
   set_state(now, ControllerState::Armed);
   emit(now, EventKind::Info, -1,
        Text(texts::kArmedHolding, {Text(texts::kPositions, {number_text(d_[0].hold_x) + " m",
@@ -161,7 +160,7 @@ void ControllerCore::step_arming(double now) {
 
 // An arm that ends before its first control word: nothing to back out of.
 void ControllerCore::refuse_arm(double now, const Text& why) {
-  phase_ = Phase::None;
+  seq_.phase = Phase::None;
   set_state(now, ControllerState::Connected);
   if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
 }
@@ -187,9 +186,9 @@ bool ControllerCore::claim_refused(double now) {
 // Both drives back to ready to switch on (shutdown), confirmed by fresh status words: the
 // back-out of a failed arm ("both or neither") and the operator's disarm.
 void ControllerCore::step_back_out(double now, Phase phase) {
-  if (phase_ != phase) {
-    phase_ = phase;
-    phase_deadline_ = now + kDisableConfirm_s;
+  if (seq_.phase != phase) {
+    seq_.phase = phase;
+    seq_.deadline = now + kDisableConfirm_s;
     for (int i = 0; i < 2; ++i) control(i, cia402::kShutdown);
     return;
   }
@@ -206,29 +205,29 @@ void ControllerCore::step_back_out(double now, Phase phase) {
   }
   const bool arm = phase == Phase::ArmBackingOut;
   if (confirmed) {
-    phase_ = Phase::None;
+    seq_.phase = Phase::None;
     tracking_valid_ = false;
     if (arm) {
       set_state(now, ControllerState::Connected);
-      emit(now, EventKind::Fault, -1, Text(texts::kArmFailed, {phase_error_}));
-      if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, phase_error_);
+      emit(now, EventKind::Fault, -1, Text(texts::kArmFailed, {seq_.error}));
+      if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, seq_.error);
     } else {
       emit(now, EventKind::Info, -1, Text(texts::kDisarmed));
       if (disarm_ticket_) finish(disarm_ticket_, Command::Disarm, true, {});
     }
     return;
   }
-  if (now < phase_deadline_) return;
+  if (now < seq_.deadline) return;
   // A drive that will not disable on request is stopped the hard way.
   const Text why =
-      arm ? Text(texts::kStayedEnabledArm, {phase_error_}) : Text(texts::kStayedEnabledDisarm);
+      arm ? Text(texts::kStayedEnabledArm, {seq_.error}) : Text(texts::kStayedEnabledDisarm);
   if (arm) {
     if (arm_ticket_) finish(arm_ticket_, Command::Arm, false, why);
     state_ = ControllerState::Armed;  // so the stop below latches and waits for standstill
   } else if (disarm_ticket_) {
     finish(disarm_ticket_, Command::Disarm, false, why);
   }
-  phase_ = Phase::None;
+  seq_.phase = Phase::None;
   if (!arm) state_ = ControllerState::Armed;
   trigger_stop(now, StopReason::DriveStateLost, why, -1);
 }
@@ -240,12 +239,12 @@ void ControllerCore::step_back_out(double now, Phase phase) {
 // True when the reset ends here (refused) or must wait for the drives' first replies.
 bool ControllerCore::refuse_reset_while_moving(double now) {
   if (d_[0].reset_step > 0 || d_[1].reset_step > 0) return false;
-  if (!d_[0].have_fb || !d_[1].have_fb) return true;  // wait (within phase_deadline_)
+  if (!d_[0].have_fb || !d_[1].have_fb) return true;  // wait (within seq_.deadline)
   for (int i = 0; i < 2; ++i) {
     const auto& fb = d_[static_cast<std::size_t>(i)].fb;
     const bool moving = std::fabs(fb.velocity_m_s) > cfg_.standstill_speed_m_s;
     if (fb.state != State::OperationEnabled && !moving) continue;
-    phase_ = Phase::None;
+    seq_.phase = Phase::None;
     const Text why =
         moving ? Text(texts::kResetWhileMoving, {who(i), number_text(fb.velocity_m_s) + " m/s"})
                : Text(texts::kResetWhileEnabled, {who(i)});
@@ -264,9 +263,9 @@ void ControllerCore::step_reset(double now) {
   for (int i = 0; i < 2; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     if (!r.link_up) {
-      phase_error_ = Text(texts::kLinkLostInReset, {who(i)});
+      seq_.error = Text(texts::kLinkLostInReset, {who(i)});
       all_confirmed = false;
-      phase_deadline_ = now;
+      seq_.deadline = now;
       continue;
     }
     if (r.reset_step < 3) {
@@ -284,22 +283,19 @@ void ControllerCore::step_reset(double now) {
       continue;
     }
     if (latched_state(r.fb.state) || r.fb.state == State::OperationEnabled) {
-      phase_error_ = in_fault(r.fb.state)
-                         ? Text(texts::kStillReportsFault, {who(i), Text::status(r.fb.status_word),
-                                                            Text::fault(r.fb.fault_code)})
-                         : Text(texts::kStillReports, {who(i), Text::status(r.fb.status_word)});
+      seq_.error = in_fault(r.fb.state)
+                       ? Text(texts::kStillReportsFault, {who(i), Text::status(r.fb.status_word),
+                                                          Text::fault(r.fb.fault_code)})
+                       : Text(texts::kStillReports, {who(i), Text::status(r.fb.status_word)});
       all_confirmed = false;
       // Another edge: some drives clear a fault only once its cause has gone.
       if (in_fault(r.fb.state)) r.reset_step = 1;
     }
   }
   if (all_confirmed) {
-    phase_ = Phase::None;
-    const bool was = latched_;
-    latched_ = false;
-    estop_latched_ = false;
-    stop_reason_ = StopReason::None;
-    stop_text_ = {};
+    seq_.phase = Phase::None;
+    const bool was = latch_.latched;
+    latch_.clear();
     if (state_ == ControllerState::Stopped) set_state(now, ControllerState::Connected);
     emit(now, EventKind::Info, -1,
          Text(was ? texts::kLatchCleared : texts::kResetConfirmed,
@@ -308,10 +304,10 @@ void ControllerCore::step_reset(double now) {
     if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, true, {});
     return;
   }
-  if (now < phase_deadline_) return;
-  phase_ = Phase::None;
-  const Text why = phase_error_.empty() ? Text(texts::kResetNotConfirmed)
-                                        : Text(texts::kResetNotConfirmedBecause, {phase_error_});
+  if (now < seq_.deadline) return;
+  seq_.phase = Phase::None;
+  const Text why = seq_.error.empty() ? Text(texts::kResetNotConfirmed)
+                                      : Text(texts::kResetNotConfirmedBecause, {seq_.error});
   emit(now, EventKind::Fault, -1, Text(texts::kStaysLatched, {why}));
   if (reset_ticket_) finish(reset_ticket_, Command::FaultReset, false, why);
 }

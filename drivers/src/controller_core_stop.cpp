@@ -16,9 +16,7 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
       // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
       if (!shaped_stop_latches_) {
         shaped_stop_latches_ = true;
-        latched_ = true;
-        stop_reason_ = reason;
-        stop_text_ = why;
+        latch_.set(reason, why);
       }
       emit(now, reason == StopReason::HookOverload ? EventKind::Stop : EventKind::Info, drive,
            Text(texts::kShapedStopContinues, {why}));
@@ -29,8 +27,7 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
     if (moving && begin_shaped_stop(now, reason, why)) return;
   }
   if (reason == StopReason::EStop) {
-    estop_latched_ = true;
-    latched_ = true;
+    latch_.set_estop();
   }
   // Both trolleys, always, whichever one misbehaved: a tandem lift cannot continue on one.
   const bool any_link = d_[0].link_up || d_[1].link_up;
@@ -49,8 +46,7 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
                                             : texts::kStopNothingConnected,
                 {why}));
       if (reason == StopReason::EStop) {
-        stop_reason_ = reason;
-        stop_text_ = why;
+        latch_.note(reason, why);
       }
       out_.snapshot_changed = true;
       return;
@@ -59,8 +55,7 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
       emit(now, EventKind::Stop, drive,
            Text(texts::kConnectCancelledBy, {Text::reason(reason), why}));
       if (reason == StopReason::EStop) {
-        stop_reason_ = reason;
-        stop_text_ = why;
+        latch_.note(reason, why);
       }
       close_links();
       if (connect_ticket_) {
@@ -72,16 +67,15 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
       emit(now, EventKind::Stop, drive,
            Text(any_link ? texts::kQuickStop : texts::kQuickStopNoLink,
                 {Text::reason(reason), why}));
-      if (phase_ == Phase::Disarming && disarm_ticket_) {
+      if (seq_.phase == Phase::Disarming && disarm_ticket_) {
         finish(disarm_ticket_, Command::Disarm, false, Text(texts::kDisarmInterrupted, {why}));
       }
-      if (phase_ == Phase::Resetting && reset_ticket_) {
+      if (seq_.phase == Phase::Resetting && reset_ticket_) {
         finish(reset_ticket_, Command::FaultReset, false, Text(texts::kResetInterrupted, {why}));
       }
-      phase_ = Phase::None;
+      seq_.phase = Phase::None;
       if (reason == StopReason::EStop) {
-        stop_reason_ = reason;
-        stop_text_ = why;
+        latch_.note(reason, why);
         set_state(now, ControllerState::Stopped);
       }
       out_.snapshot_changed = true;
@@ -98,10 +92,8 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
   if (state_ == ControllerState::Arming && arm_ticket_) {
     finish(arm_ticket_, Command::Arm, false, Text(texts::kArmingInterrupted, {why}));
   }
-  phase_ = Phase::None;
-  latched_ = true;
-  stop_reason_ = reason;
-  stop_text_ = why;
+  seq_.phase = Phase::None;
+  latch_.set(reason, why);
   stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
   set_state(now, ControllerState::Stopping);
   out_.sync_log = true;

@@ -62,7 +62,7 @@ void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res)
     return;
   }
   // A stop latched before (or across) the disconnect still holds.
-  set_state(now, latched_ ? ControllerState::Stopped : ControllerState::Connected);
+  set_state(now, latch_.latched ? ControllerState::Stopped : ControllerState::Connected);
   for (int k = 0; k < 2; ++k) read(k);
   if (connect_ticket_) finish(connect_ticket_, Command::Connect, true, {});
 }
@@ -143,7 +143,7 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
   }
   if (first) latch_from_drives(now);
   supervise(now, i);
-  if (state_ == ControllerState::Arming && phase_ == Phase::Arming) step_arming(now);
+  if (state_ == ControllerState::Arming && seq_.phase == Phase::Arming) step_arming(now);
   if (d_[0].have_fb && d_[1].have_fb && d_[0].fb_seq > 0 && d_[1].fb_seq > 0) after_both_read(now);
   check_stopped(now);
 }
@@ -155,14 +155,13 @@ void ControllerCore::latch_from_drives(double now) {
   for (int i = 0; i < 2; ++i) {
     const auto& r = d_[static_cast<std::size_t>(i)];
     if (!r.have_fb || !latched_state(r.fb.state)) continue;
-    if (!latched_) {
-      latched_ = true;
-      stop_reason_ = in_fault(r.fb.state) ? StopReason::DriveFault : StopReason::OperatorStop;
-      stop_text_ = in_fault(r.fb.state)
-                       ? Text(texts::kReportsFault, {who(i), Text::status(r.fb.status_word),
+    if (!latch_.latched) {
+      const bool fault = in_fault(r.fb.state);
+      latch_.set(fault ? StopReason::DriveFault : StopReason::OperatorStop,
+                 fault ? Text(texts::kReportsFault, {who(i), Text::status(r.fb.status_word),
                                                      Text::fault(r.fb.fault_code)})
-                       : Text(texts::kReportsNotReset, {who(i), Text::status(r.fb.status_word)});
-      emit(now, EventKind::Stop, i, Text(texts::kStopLatched, {stop_text_}));
+                       : Text(texts::kReportsNotReset, {who(i), Text::status(r.fb.status_word)}));
+      emit(now, EventKind::Stop, i, Text(texts::kStopLatched, {latch_.text}));
     }
     set_state(now, ControllerState::Stopped);
   }
@@ -202,13 +201,13 @@ void ControllerCore::supervise(double now, int i) {
   const bool active = enabled();
   if (in_fault(fb.state)) {
     // Before the arm's first write, its check refuses instead: nothing was enabled to stop.
-    if (active || (state_ == ControllerState::Arming && arm_checked_)) {
+    if (active || (state_ == ControllerState::Arming && seq_.arm_checked)) {
       return trigger_stop(now, StopReason::DriveFault,
                           Text(texts::kFaultStop,
                                {who(i), Text::fault(fb.fault_code), Text::status(fb.status_word)}),
                           i);
     }
-    if (state_ == ControllerState::Connected && phase_ != Phase::Resetting) {
+    if (state_ == ControllerState::Connected && seq_.phase != Phase::Resetting) {
       // A fault while idle latches too: it must be seen and reset before the next arm.
       latch_from_drives(now);
     }
@@ -218,7 +217,7 @@ void ControllerCore::supervise(double now, int i) {
     return trigger_stop(now, StopReason::DriveStateLost,
                         Text(texts::kLeftOperation, {who(i), Text::status(fb.status_word)}), i);
   }
-  if (state_ == ControllerState::Connected && phase_ == Phase::None &&
+  if (state_ == ControllerState::Connected && seq_.phase == Phase::None &&
       fb.state == State::OperationEnabled && !r.foreign_warned) {
     r.foreign_warned = true;
     emit(now, EventKind::Warning, i, Text(texts::kEnabledByOther, {who(i)}));

@@ -156,7 +156,7 @@ class ControllerCore {
   CoreOutput take_output();
   Snapshot snapshot() const;
   ControllerState state() const { return state_; }
-  bool stop_latched() const { return latched_; }
+  bool stop_latched() const { return latch_.latched; }
   bool run_active() const { return run_active_; }  // a move or jog run whose outcome is due
   // The plan's own verdict, plus check_live (start offset, swing now) once both have answered.
   std::vector<Violation> violations_for(const CheckedPlan& plan) const;
@@ -199,6 +199,37 @@ class ControllerCore {
     std::uint64_t cycle = 0;  // total_cycles_ when issued
   };
   enum class Phase { None, Arming, ArmBackingOut, Disarming, Resetting };
+  // The control-word sequence under way (arm, its back-out, disarm, fault reset), stepped one
+  // word per drive per fresh reply until confirmed or past its deadline.
+  struct Sequence {
+    Phase phase = Phase::None;
+    double deadline = 0;
+    Text error;                  // why the arm failed or the reset is not confirmed, so far
+    bool arm_checked = false;    // the drives' states were checked and the first writes sent
+    bool claim_checked = false;  // both drives read back the arm's claim (claim_refused)
+  };
+  // The latch: set by every stop of armed or moving drives, by an E-STOP in any state and by
+  // a drive found in fault or quick stop active; cleared only by a confirmed fault reset. The
+  // reason and text are the latest stop's, also of one that does not latch (a jog timeout's
+  // shaped stop, an E-STOP or Stop with nothing armed); an arm or a run begins without them.
+  struct Latch {
+    bool latched = false;
+    bool estop = false;  // an E-STOP set it
+    StopReason reason = StopReason::None;
+    Text text;
+
+    void set(StopReason r, const Text& why) {
+      latched = true;
+      note(r, why);
+    }
+    void set_estop() { estop = latched = true; }  // the reason follows from the state (stop)
+    void note(StopReason r, const Text& why) {
+      reason = r;
+      text = why;
+    }
+    void clear_reason() { note(StopReason::None, {}); }
+    void clear() { *this = {}; }  // a confirmed fault reset, the only way out
+  };
 
   DriveRequest& request(int i, RequestKind kind);
   void control(int i, std::uint16_t cw, bool urgent = false);
@@ -252,27 +283,18 @@ class ControllerCore {
   DrivesConfig cfg_;
   std::array<DriveRt, 2> d_;
   ControllerState state_ = ControllerState::Disconnected;
-  Phase phase_ = Phase::None;
-  double phase_deadline_ = 0;
-  Text phase_error_;
+  Sequence seq_;
   std::uint64_t next_id_ = 1;
   std::map<std::uint64_t, Pending> pending_;
   CoreOutput out_;
 
   std::uint64_t connect_ticket_ = 0, arm_ticket_ = 0, disarm_ticket_ = 0, reset_ticket_ = 0;
   int connect_remaining_ = 0;
-  bool arm_checked_ = false;    // the drives' states were checked and the first writes sent
-  bool claim_checked_ = false;  // both drives read back the arm's claim (claim_refused)
-  int claim_counts_ = 1;        // this controller's claim offset [target register counts]
+  int claim_counts_ = 1;  // this controller's claim offset [target register counts]
   std::string connect_errors_;
 
-  // The latch: set by every stop of armed or moving drives, by an E-STOP in any state and by
-  // a drive found in fault or quick stop active; cleared only by a confirmed fault reset.
-  bool latched_ = false;
-  bool estop_latched_ = false;
-  StopReason stop_reason_ = StopReason::None;
-  Text stop_text_;
-  double stop_deadline_ = 0;
+  Latch latch_;
+  double stop_deadline_ = 0;  // Stopping gives up waiting for standstill then (stop_timeout)
   bool tracking_valid_ = false;
 
   // The move.
