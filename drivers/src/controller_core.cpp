@@ -384,7 +384,8 @@ void ControllerCore::tick(double now, double scheduled) {
       if (run_active_) {
         ++run_cycles_;
         // The log's clock keeps running through the stop; the commanded positions stay frozen.
-        plan_t_ = std::max(0.0, now - plan_t0_);
+        // A move stopped before its first cycle has no clock (plan_t0_ is an earlier run's).
+        if (plan_started_) plan_t_ = std::max(0.0, now - plan_t0_);
       }
       if (now >= stop_deadline_) finish_stop(now, true);
       break;

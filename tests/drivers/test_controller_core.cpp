@@ -200,6 +200,24 @@ TEST(ControllerCore, LogWriteFailureStopsBoth) {
   expect_both_quick_stopped(rig);
 }
 
+// A move stopped before its first cycle has not begun: it lasted no time, however long ago the
+// previous run (or the core) started.
+TEST(ControllerCore, AMoveStoppedBeforeItsFirstCycleLastsNoTime) {
+  CoreRig rig(test::sim_config());
+  rig.connect_and_arm();
+  rig.run_for(5.0);
+  // Replies slower than a cycle: the stop waits for standstill over a few cycles.
+  rig.latency = 3 * rig.cfg.cycle_period_s();
+  rig.start(rig.tandem());
+  rig.stop(StopReason::EStop, "at once");
+  ASSERT_TRUE(rig.run_until([&] { return !rig.runs.empty(); }, 5.0));
+  EXPECT_FALSE(rig.runs.back().completed);
+  EXPECT_EQ(rig.runs.back().stop_reason, StopReason::EStop);
+  EXPECT_EQ(rig.runs.back().duration_s, 0.0);
+  ASSERT_FALSE(rig.rows.empty());
+  EXPECT_EQ(rig.rows.back().t_s, 0.0);
+}
+
 // Item 8: another master.
 TEST(ControllerCore, RefusesToArmADriveEnabledBySomeoneElse) {
   CoreRig rig(test::sim_config());
