@@ -42,7 +42,7 @@ void ControllerCore::build_ramps() {
   double accel = std::min(a.max_acceleration_m_s2, b.max_acceleration_m_s2);
   if (jog_load_.limited && jog_load_.acceleration_m_s2 > 0)
     accel = std::min(accel, jog_load_.acceleration_m_s2);
-  for (auto& r : ramp_) r.emplace(std::min(a.jog_speed(), b.jog_speed()), accel);
+  for (auto& r : ref_.ramp) r.emplace(std::min(a.jog_speed(), b.jog_speed()), accel);
 }
 
 bool ControllerCore::enabled() const {
@@ -206,18 +206,19 @@ Snapshot ControllerCore::snapshot() const {
     o.swing = live.swing[i];
     if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
     if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
-      o.predicted_rest_m = rest_x_[i];
+      o.predicted_rest_m = ref_.rest_x[i];
     }
   }
-  s.plan_time_s = plan_t_;
-  s.plan_duration_s = plan_ && !jog_run_ ? plan_->duration_s() : 0;
-  s.jog_command = state_ == ControllerState::Jogging ? jog_cmd_ : 0.0;
-  s.jog_at_travel_limit = jog_limited_;
+  s.plan_time_s = figures_.t;
+  s.plan_duration_s = plan_ && !figures_.jog ? plan_->duration_s() : 0;
+  const auto* jog = std::get_if<JogRun>(&run_);
+  s.jog_command = state_ == ControllerState::Jogging && jog ? jog->cmd : 0.0;
+  s.jog_at_travel_limit = ref_.limited;
   s.spacing_error_m = tracking_valid_ ? spacing_err_ : 0;
-  s.max_tracking_error_m = max_track_;
-  s.max_spacing_error_m = max_spacing_;
-  s.cycles = run_cycles_;
-  s.late_cycles = late_cycles_;
+  s.max_tracking_error_m = figures_.max_track;
+  s.max_spacing_error_m = figures_.max_spacing;
+  s.cycles = figures_.cycles;
+  s.late_cycles = figures_.late_cycles;
   s.stop_reason = latch_.reason;
   s.stop_message = latch_.text.str();
   s.stop_text = latch_.text;
@@ -243,10 +244,10 @@ ControllerCore::StartVerdict ControllerCore::start_verdict(const CheckedPlan& pl
   StartVerdict v;
   v.violations = violations_for(plan);
   // A jog run holding at rest is ended by the start (end_jog_hold), it does not refuse it.
-  const bool held_jog = run_active_ && jog_run_ && state_ == ControllerState::Armed;
+  const bool held_jog = std::holds_alternative<JogRun>(run_) && state_ == ControllerState::Armed;
   if (const auto p = allowed(state_, latch_.latched, Command::Start); !p.ok) {
     v.state = Text::permission(p.why);
-  } else if (run_active_ && !held_jog) {
+  } else if (run_active() && !held_jog) {
     v.state = Text(texts::kMoveRunning);
   }
   return v;
@@ -327,6 +328,8 @@ void ControllerCore::warn_late(double now, double lateness_s) {
   emit(now, EventKind::Warning, -1, why);
 }
 
+// One cycle: the previous one to the log, this one's setpoints from the state's handler, the
+// sequences that step on the cycle, then the reads and setpoint writes.
 void ControllerCore::tick(double now, double scheduled) {
   const double lateness = std::max(0.0, now - scheduled);
   lateness_ms_ = lateness * 1e3;
@@ -337,79 +340,108 @@ void ControllerCore::tick(double now, double scheduled) {
 
   // The previous cycle goes to the log before this one starts (a move, its stop, a jog and a
   // jog run's hold at rest).
-  if (run_active_ && plan_started_) log_row();
+  if (run_t0()) log_row();
   const double period = cfg_.cycle_period_s();
   cycle_late_ = lateness > std::max(1e-3, 0.1 * period) || d_[0].read_pending ||
                 d_[1].read_pending || d_[0].writes_pending > 0 || d_[1].writes_pending > 0;
 
   switch (state_) {
-    case ControllerState::Running: {
-      if (!plan_started_) {
-        plan_started_ = true;
-        plan_t0_ = scheduled;
-      }
-      // The setpoint is for the instant it is sent: a cycle that wakes late commands where the
-      // trolleys should be now, which the drives (extrapolating meanwhile) already are.
-      plan_t_ = std::max(0.0, now - plan_t0_);
-      ++run_cycles_;
-      if (cycle_late_) ++late_cycles_;
-      for (int i = 0; i < 2; ++i) {
-        auto& r = d_[static_cast<std::size_t>(i)];
-        r.cmd_x = plan_->commanded_position(i, plan_t_);
-        r.cmd_v = plan_t_ >= plan_->duration_s() ? 0.0 : plan_->commanded_velocity(i, plan_t_);
-      }
-      last_tick_ = now;
+    case ControllerState::Running:  // always a move's (start() begins it with the state)
+      tick_move(now, scheduled, std::get<MoveRun>(run_));
       break;
-    }
     case ControllerState::Jogging:
     case ControllerState::Decelerating:
       step_jog(now);
       last_tick_ = now;
       break;
     case ControllerState::Armed:
-      for (auto& r : d_) {
-        r.cmd_x = r.hold_x;
-        r.cmd_v = 0;
-      }
-      if (run_active_ && jog_run_) {
-        // The jog run records the swing at rest for its hold, then completes.
-        ++run_cycles_;
-        plan_t_ = std::max(0.0, now - plan_t0_);
-        if (jog_rest_since_ >= 0 && now - jog_rest_since_ >= jog_opt_.hold_s) {
-          finish_run(now, true);
-        }
-      }
+      tick_armed(now);
       break;
     case ControllerState::Stopping:
-      if (run_active_) {
-        ++run_cycles_;
-        // The log's clock keeps running through the stop; the commanded positions stay frozen.
-        // A move stopped before its first cycle has no clock (plan_t0_ is an earlier run's).
-        if (plan_started_) plan_t_ = std::max(0.0, now - plan_t0_);
-      }
-      if (now >= stop_deadline_) finish_stop(now, true);
+      tick_stopping(now);
       break;
     case ControllerState::Arming:
-      if (now >= seq_.deadline) {
-        seq_.error = Text(texts::kArmTimeout, {number_text(cfg_.arm_timeout_ms) + " ms"});
-        for (int i = 0; i < 2; ++i) {
-          const auto& r = d_[static_cast<std::size_t>(i)];
-          if (!r.arm_done) {
-            seq_.error =
-                Text(texts::kBoth,
-                     {seq_.error,
-                      r.have_fb ? Text(texts::kReports, {who(i), Text::status(r.fb.status_word)})
-                                : Text(texts::kReportsNothing, {who(i)})});
-          }
-        }
-        step_back_out(now, Phase::ArmBackingOut);
-      } else {
-        step_arming(now);
-      }
+      tick_arming(now);
       break;
     default:
       break;
   }
+  step_sequence(now);
+  exchange();
+}
+
+// When the active run's clock started: a move's first cycle, a jog's first command. None
+// without a run, or for a move before its first cycle.
+std::optional<double> ControllerCore::run_t0() const {
+  if (const auto* m = std::get_if<MoveRun>(&run_); m && m->started) return m->t0;
+  if (const auto* j = std::get_if<JogRun>(&run_)) return j->t0;
+  return std::nullopt;
+}
+
+bool ControllerCore::move_started() const {
+  const auto* m = std::get_if<MoveRun>(&run_);
+  return m && m->started;
+}
+
+void ControllerCore::tick_move(double now, double scheduled, MoveRun& m) {
+  if (!m.started) {
+    m.started = true;
+    m.t0 = scheduled;
+  }
+  // The setpoint is for the instant it is sent: a cycle that wakes late commands where the
+  // trolleys should be now, which the drives (extrapolating meanwhile) already are.
+  figures_.t = std::max(0.0, now - m.t0);
+  ++figures_.cycles;
+  if (cycle_late_) ++figures_.late_cycles;
+  for (int i = 0; i < 2; ++i) {
+    auto& r = d_[static_cast<std::size_t>(i)];
+    r.cmd_x = plan_->commanded_position(i, figures_.t);
+    r.cmd_v = figures_.t >= plan_->duration_s() ? 0.0 : plan_->commanded_velocity(i, figures_.t);
+  }
+  last_tick_ = now;
+}
+
+void ControllerCore::tick_armed(double now) {
+  for (auto& r : d_) {
+    r.cmd_x = r.hold_x;
+    r.cmd_v = 0;
+  }
+  auto* jog = std::get_if<JogRun>(&run_);
+  if (!jog) return;
+  // The jog run records the swing at rest for its hold, then completes.
+  ++figures_.cycles;
+  figures_.t = std::max(0.0, now - jog->t0);
+  if (jog->rest_since >= 0 && now - jog->rest_since >= jog->opt.hold_s) finish_run(now, true);
+}
+
+void ControllerCore::tick_stopping(double now) {
+  if (run_active()) {
+    ++figures_.cycles;
+    // The log's clock keeps running through the stop; the commanded positions stay frozen.
+    // A move stopped before its first cycle has no clock.
+    if (const auto t0 = run_t0()) figures_.t = std::max(0.0, now - *t0);
+  }
+  if (now >= stop_deadline_) finish_stop(now, true);
+}
+
+void ControllerCore::tick_arming(double now) {
+  if (now < seq_.deadline) return step_arming(now);
+  seq_.error = Text(texts::kArmTimeout, {number_text(cfg_.arm_timeout_ms) + " ms"});
+  for (int i = 0; i < 2; ++i) {
+    const auto& r = d_[static_cast<std::size_t>(i)];
+    if (!r.arm_done) {
+      seq_.error = Text(
+          texts::kBoth,
+          {seq_.error, r.have_fb ? Text(texts::kReports, {who(i), Text::status(r.fb.status_word)})
+                                 : Text(texts::kReportsNothing, {who(i)})});
+    }
+  }
+  step_back_out(now, Phase::ArmBackingOut);
+}
+
+// The sequences that step on the cycle as well as on replies (a back-out begun by the arm
+// timeout above takes its first confirmation step in the same cycle).
+void ControllerCore::step_sequence(double now) {
   if (state_ == ControllerState::Connected && seq_.phase == Phase::Disarming) {
     step_back_out(now, Phase::Disarming);
   }
@@ -417,12 +449,14 @@ void ControllerCore::tick(double now, double scheduled) {
     step_back_out(now, Phase::ArmBackingOut);
   }
   if (seq_.phase == Phase::Resetting) step_reset(now);
+}
 
-  // Both reads first, then both setpoints back to back (the two writes leave within
-  // microseconds of each other on separate links, and one right after the other on a shared
-  // bus). Reading before writing makes the target read back the one this controller wrote a
-  // whole cycle earlier, so another master writing in between is seen, not just one that hits
-  // the microseconds between our write and our read.
+// Both reads first, then both setpoints back to back (the two writes leave within
+// microseconds of each other on separate links, and one right after the other on a shared
+// bus). Reading before writing makes the target read back the one this controller wrote a
+// whole cycle earlier, so another master writing in between is seen, not just one that hits
+// the microseconds between our write and our read.
+void ControllerCore::exchange() {
   std::array<bool, 2> busy{};
   for (int i = 0; i < 2; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
@@ -442,4 +476,5 @@ void ControllerCore::tick(double now, double scheduled) {
     }
   }
 }
+
 }  // namespace dualcrane::drivers

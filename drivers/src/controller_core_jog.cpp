@@ -20,8 +20,8 @@ void ControllerCore::set_crane(const CraneParams& crane, const JogLoadLimit& lim
 }
 
 void ControllerCore::build_shapers() {
-  if (!shapers_stale_ && rt_[0] && rt_[1]) return;
-  for (auto& r : rt_) r.emplace(shaper_, cfg_.cycle_period_s());
+  if (!shapers_stale_ && ref_.rt[0] && ref_.rt[1]) return;
+  for (auto& r : ref_.rt) r.emplace(shaper_, cfg_.cycle_period_s());
   build_ramps();
   shapers_stale_ = false;
 }
@@ -75,42 +75,43 @@ Permission ControllerCore::jog(double now, double command, const JogOptions& opt
     if (command == 0) return p;  // a release with nothing jogging
     begin_jog(now, opt);
   }
-  jog_cmd_ = command;
-  jog_last_cmd_t_ = now;
+  // Armed began the jog run just now; Jogging is always in one.
+  auto& run = std::get<JogRun>(run_);
+  run.cmd = command;
+  run.last_cmd_t = now;
   out_.snapshot_changed = true;
   return p;
 }
 
 void ControllerCore::end_jog_hold(double now) {
-  if (run_active_ && jog_run_ && state_ == ControllerState::Armed) finish_run(now, true);
+  if (std::holds_alternative<JogRun>(run_) && state_ == ControllerState::Armed) {
+    finish_run(now, true);
+  }
 }
 
 void ControllerCore::begin_jog(double now, const JogOptions& opt) {
-  if (!(run_active_ && jog_run_)) {
-    begin_run(now);
-    jog_run_ = true;
-    jog_opt_ = opt;
-    plan_started_ = true;
-    plan_t0_ = now;
-    emit(
-        now, EventKind::Info, -1,
-        Text(texts::kJogStarted,
-             {std::string(to_string(shaper_.type)), std::to_string(shaper_.impulses.size()),
-              number_text(std::round(shaper_.duration() * 1000) / 1000) + " s",
-              number_text(ramp_[0]->v_max()) + " m/s", number_text(ramp_[0]->a_max()) + " m/s^2"}));
+  // A jog run holding at rest goes on with this jog; otherwise one begins.
+  if (!std::holds_alternative<JogRun>(run_)) {
+    begin_run(JogRun{opt, now});
+    emit(now, EventKind::Info, -1,
+         Text(texts::kJogStarted,
+              {std::string(to_string(shaper_.type)), std::to_string(shaper_.impulses.size()),
+               number_text(std::round(shaper_.duration() * 1000) / 1000) + " s",
+               number_text(ref_.ramp[0]->v_max()) + " m/s",
+               number_text(ref_.ramp[0]->a_max()) + " m/s^2"}));
     if (jog_load_.limited) emit(now, EventKind::Info, -1, jog_load_.message);
   }
-  jog_rest_since_ = -1;
+  std::get<JogRun>(run_).rest_since = -1;
   build_shapers();
   for (std::size_t i = 0; i < 2; ++i) {
-    jog_base_x_[i] = d_[i].hold_x;
-    rest_x_[i] = d_[i].hold_x;
-    ramp_[i]->reset(0);
-    rt_[i]->reset(now, 0);
+    ref_.base_x[i] = d_[i].hold_x;
+    ref_.rest_x[i] = d_[i].hold_x;
+    ref_.ramp[i]->reset(0);
+    ref_.rt[i]->reset(now, 0);
   }
-  jog_prev_t_ = now;
-  jog_limited_ = false;
-  shaped_stop_latches_ = false;
+  ref_.prev_t = now;
+  ref_.limited = false;
+  ref_.stop_latches = false;
   set_state(now, ControllerState::Jogging);
 }
 
@@ -124,80 +125,95 @@ bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const Text
     std::array<double, 2> rest{};
     for (std::size_t i = 0; i < 2; ++i) {
       // From the last setpoint sent: the reference has stood at its velocity (see docs).
-      jog_base_x_[i] = d_[i].cmd_x;
-      ramp_[i]->reset(d_[i].cmd_v);
-      rt_[i]->reset(last_tick_, d_[i].cmd_v);
-      rest[i] = jog_base_x_[i] + rt_[i]->rest_position(*ramp_[i], dt);
+      ref_.base_x[i] = d_[i].cmd_x;
+      ref_.ramp[i]->reset(d_[i].cmd_v);
+      ref_.rt[i]->reset(last_tick_, d_[i].cmd_v);
+      rest[i] = ref_.base_x[i] + ref_.rt[i]->rest_position(*ref_.ramp[i], dt);
     }
     if (const auto problem = travel_problem(rest); !problem.empty()) {
       emit(now, EventKind::Warning, -1, Text(texts::kNoShapedStop, {problem}));
       return false;
     }
-    rest_x_ = rest;
-    jog_prev_t_ = last_tick_;
-    jog_limited_ = false;
+    ref_.rest_x = rest;
+    ref_.prev_t = last_tick_;
+    ref_.limited = false;
   }
-  jog_cmd_ = 0;
-  shaped_stop_latches_ = true;
+  if (auto* jog = std::get_if<JogRun>(&run_)) jog->cmd = 0;
+  ref_.stop_latches = true;
   latch_.set(reason, why);
   emit(now, EventKind::Stop, -1,
        Text(texts::kShapedStopTo, {Text::reason(reason), why,
-                                   Text(texts::kPositions, {number_text(rest_x_[0]) + " m",
-                                                            number_text(rest_x_[1]) + " m"})}));
+                                   Text(texts::kPositions, {number_text(ref_.rest_x[0]) + " m",
+                                                            number_text(ref_.rest_x[1]) + " m"})}));
   set_state(now, ControllerState::Decelerating);
   out_.sync_log = true;
   return true;
 }
 
+// One step of the shaped reference, in Jogging and Decelerating.
 void ControllerCore::step_jog(double now) {
-  const double dt = now - jog_prev_t_;
+  const double dt = now - ref_.prev_t;
   if (!(dt > 0)) return;
-  jog_prev_t_ = now;
-  ++run_cycles_;
-  if (cycle_late_) ++late_cycles_;
-  plan_t_ = std::max(0.0, now - plan_t0_);
+  ref_.prev_t = now;
+  ++figures_.cycles;
+  if (cycle_late_) ++figures_.late_cycles;
+  if (const auto t0 = run_t0()) figures_.t = std::max(0.0, now - *t0);
   const double nominal = cfg_.cycle_period_s();
-  if (state_ == ControllerState::Jogging && jog_cmd_ != 0 &&
-      now - jog_last_cmd_t_ > cfg_.jog_heartbeat_ms * 1e-3) {
-    latch_.note(StopReason::JogTimeout,
-                Text(texts::kNoJogCommand,
-                     {ms(now - jog_last_cmd_t_), number_text(cfg_.jog_heartbeat_ms) + " ms"}));
-    emit(now, EventKind::Stop, -1,
-         Text(texts::kShapedStop, {Text::reason(StopReason::JogTimeout), latch_.text}));
-    jog_cmd_ = 0;
-    shaped_stop_latches_ = false;
-    set_state(now, ControllerState::Decelerating);
-  }
-  double c = state_ == ControllerState::Jogging ? jog_cmd_ : 0.0;
-  if (c != 0) {
-    // Go on with this command only where both could still stop inside their travel limits.
-    std::array<double, 2> rest{};
-    for (std::size_t i = 0; i < 2; ++i) {
-      RampLimiter next = *ramp_[i];
-      const double v = next.step(c, dt);
-      rest[i] = jog_base_x_[i] + rt_[i]->rest_position_after(now, v, next, nominal);
-    }
-    const auto problem = travel_problem(rest);
-    if (!problem.empty() && !jog_limited_) {
-      emit(now, EventKind::Info, -1, Text(texts::kJogHeldBack, {problem}));
-    }
-    jog_limited_ = !problem.empty();
-    if (jog_limited_) c = 0;
-  } else {
-    jog_limited_ = false;
-  }
+  check_jog_heartbeat(now);
+  const auto* jog = std::get_if<JogRun>(&run_);
+  double c = state_ == ControllerState::Jogging && jog ? jog->cmd : 0.0;
+  c = held_at_travel_limit(now, c, dt);
   for (std::size_t i = 0; i < 2; ++i) {
     auto& r = d_[i];
-    const double v = ramp_[i]->step(c, dt);
-    rt_[i]->step(now, v);
-    r.cmd_x = jog_base_x_[i] + rt_[i]->position();
-    r.cmd_v = rt_[i]->velocity();
-    rest_x_[i] = jog_base_x_[i] + rt_[i]->rest_position(*ramp_[i], nominal);
+    const double v = ref_.ramp[i]->step(c, dt);
+    ref_.rt[i]->step(now, v);
+    r.cmd_x = ref_.base_x[i] + ref_.rt[i]->position();
+    r.cmd_v = ref_.rt[i]->velocity();
+    ref_.rest_x[i] = ref_.base_x[i] + ref_.rt[i]->rest_position(*ref_.ramp[i], nominal);
   }
   // At rest held back by a travel limit, with the key still held, the jog goes on (the
   // operator may reverse); a release or a shaped stop ends it.
-  const bool ending = state_ == ControllerState::Decelerating || jog_cmd_ == 0;
-  if (c == 0 && ending && rt_[0]->at_rest() && rt_[1]->at_rest()) jog_at_rest(now);
+  const bool ending = state_ == ControllerState::Decelerating || !jog || jog->cmd == 0;
+  if (c == 0 && ending && ref_.rt[0]->at_rest() && ref_.rt[1]->at_rest()) jog_at_rest(now);
+}
+
+// No jog() for jog_heartbeat_ms while the command moves: the jog comes to a shaped stop that
+// ends at rest in Armed, not latched, and the jog run not completed (jog_at_rest).
+void ControllerCore::check_jog_heartbeat(double now) {
+  auto* jog = std::get_if<JogRun>(&run_);
+  if (state_ != ControllerState::Jogging || !jog || jog->cmd == 0 ||
+      now - jog->last_cmd_t <= cfg_.jog_heartbeat_ms * 1e-3)
+    return;
+  latch_.note(StopReason::JogTimeout,
+              Text(texts::kNoJogCommand,
+                   {ms(now - jog->last_cmd_t), number_text(cfg_.jog_heartbeat_ms) + " ms"}));
+  emit(now, EventKind::Stop, -1,
+       Text(texts::kShapedStop, {Text::reason(StopReason::JogTimeout), latch_.text}));
+  jog->cmd = 0;
+  ref_.stop_latches = false;
+  set_state(now, ControllerState::Decelerating);
+}
+
+// The jog command `c` for this step: 0 where going on with it, both trolleys could no longer
+// stop inside their travel limits (ref_.limited, said once when it begins).
+double ControllerCore::held_at_travel_limit(double now, double c, double dt) {
+  if (c == 0) {
+    ref_.limited = false;
+    return c;
+  }
+  const double nominal = cfg_.cycle_period_s();
+  std::array<double, 2> rest{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    RampLimiter next = *ref_.ramp[i];
+    const double v = next.step(c, dt);
+    rest[i] = ref_.base_x[i] + ref_.rt[i]->rest_position_after(now, v, next, nominal);
+  }
+  const auto problem = travel_problem(rest);
+  if (!problem.empty() && !ref_.limited) {
+    emit(now, EventKind::Info, -1, Text(texts::kJogHeldBack, {problem}));
+  }
+  ref_.limited = !problem.empty();
+  return ref_.limited ? 0.0 : c;
 }
 
 void ControllerCore::jog_at_rest(double now) {
@@ -207,7 +223,7 @@ void ControllerCore::jog_at_rest(double now) {
   }
   const Text where(texts::kPositions,
                    {number_text(d_[0].hold_x) + " m", number_text(d_[1].hold_x) + " m"});
-  if (state_ == ControllerState::Decelerating && shaped_stop_latches_) {
+  if (state_ == ControllerState::Decelerating && ref_.stop_latches) {
     // At rest now: the quick stop that latches the operator's Stop in the drives too, as any
     // other stop (it moves nothing any more).
     emit(now, EventKind::Stop, -1, Text(texts::kAtRestLatched, {where}));
@@ -220,13 +236,14 @@ void ControllerCore::jog_at_rest(double now) {
   const bool timed_out = state_ == ControllerState::Decelerating;
   set_state(now, ControllerState::Armed);
   emit(now, EventKind::Info, -1, Text(texts::kJogAtRest, {where}));
-  if (!(run_active_ && jog_run_)) return;
+  auto* jog = std::get_if<JogRun>(&run_);
+  if (!jog) return;
   if (timed_out) {
     finish_run(now, false);
-  } else if (jog_opt_.hold_s <= 0) {
+  } else if (jog->opt.hold_s <= 0) {
     finish_run(now, true);
   } else {
-    jog_rest_since_ = now;
+    jog->rest_since = now;
   }
 }
 }  // namespace dualcrane::drivers

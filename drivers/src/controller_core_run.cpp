@@ -34,30 +34,28 @@ void ControllerCore::start(double now, const CheckedPlan& checked) {
   // A jog run recording the swing at rest ends where a move begins.
   end_jog_hold(now);
   plan_ = checked.plan();
-  begin_run(now);
-  plan_started_ = false;  // the move starts on the next cycle, so it shares the schedule
-  plan_done_ = false;
+  begin_run(MoveRun{});
   emit(now, EventKind::Info, -1, Text(texts::kMoveStarted, {plan_->describe()}));
   set_state(now, ControllerState::Running);
 }
 
-void ControllerCore::begin_run(double /*now*/) {
-  run_active_ = true;
-  jog_run_ = false;
-  plan_t_ = 0;
-  run_cycles_ = late_cycles_ = 0;
-  max_track_ = max_spacing_ = 0;
-  swing_ = {};
+// A move or a jog run begins: its own figures and log, no earlier stop's reason.
+void ControllerCore::begin_run(Run run) {
+  run_ = std::move(run);
+  figures_ = {};
+  figures_.jog = std::holds_alternative<JogRun>(run_);
   latch_.clear_reason();
   row_events_.clear();
-  for (std::size_t i = 0; i < 2; ++i) run_start_x_[i] = d_[i].fb.position_m;
+  for (std::size_t i = 0; i < 2; ++i) figures_.start_x[i] = d_[i].fb.position_m;
 }
 
-void ControllerCore::check_completed(double now) {
-  if (plan_t_ < plan_->duration_s()) return;
-  if (!plan_done_) {
-    plan_done_ = true;
-    settle_deadline_ = now + cfg_.settle_timeout_ms * 1e-3;
+// The plan's time is over: the move completes once both trolleys stand at its end, or stops
+// when they have not by settle_timeout_ms.
+void ControllerCore::check_completed(double now, MoveRun& m) {
+  if (figures_.t < plan_->duration_s()) return;
+  if (!m.done) {
+    m.done = true;
+    m.settle_deadline = now + cfg_.settle_timeout_ms * 1e-3;
   }
   bool settled = true;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -69,21 +67,21 @@ void ControllerCore::check_completed(double now) {
     for (auto& r : d_) r.hold_x = r.cmd_x;
     log_row();
     emit(now, EventKind::MoveCompleted, -1,
-         Text(texts::kMoveCompleted, {number_text(std::round(plan_t_ * 1000) / 1000) + " s",
-                                      mm(max_track_), mm(max_spacing_)}));
+         Text(texts::kMoveCompleted, {number_text(std::round(figures_.t * 1000) / 1000) + " s",
+                                      mm(figures_.max_track), mm(figures_.max_spacing)}));
     set_state(now, ControllerState::Armed);
     finish_run(now, true);
     return;
   }
-  if (now >= settle_deadline_) {
+  if (now >= m.settle_deadline) {
     trigger_stop(now, StopReason::SettleTimeout,
                  Text(texts::kSettleTimeout, {number_text(cfg_.settle_timeout_ms) + " ms"}), -1);
   }
 }
 
 void ControllerCore::finish_run(double /*now*/, bool completed) {
-  if (!run_active_) return;
-  run_active_ = false;
+  if (!run_active()) return;
+  run_ = NoRun{};
   out_.run_done = summary(completed);
   out_.close_log = true;
   out_.snapshot_changed = true;
@@ -95,13 +93,13 @@ RunSummary ControllerCore::summary(bool completed) const {
   s.stop_reason = completed ? StopReason::None : latch_.reason;
   s.stop_text = completed ? Text() : latch_.text;
   s.stop_message = s.stop_text.str();
-  s.max_tracking_error_m = max_track_;
-  s.max_spacing_error_m = max_spacing_;
-  s.cycles = run_cycles_;
-  s.late_cycles = late_cycles_;
-  s.duration_s = plan_t_;
-  s.travel_m = d_[0].fb.position_m - run_start_x_[0];
-  for (const SwingMeter& m : swing_) {
+  s.max_tracking_error_m = figures_.max_track;
+  s.max_spacing_error_m = figures_.max_spacing;
+  s.cycles = figures_.cycles;
+  s.late_cycles = figures_.late_cycles;
+  s.duration_s = figures_.t;
+  s.travel_m = d_[0].fb.position_m - figures_.start_x[0];
+  for (const SwingMeter& m : figures_.swing) {
     if (m.readings() == 0) continue;
     s.max_swing_deg = std::max(s.max_swing_deg.value_or(0.0), m.max_swing_deg());
     const double res = m.residual_swing_deg();
@@ -115,8 +113,8 @@ RunSummary ControllerCore::summary(bool completed) const {
 
 void ControllerCore::log_row() {
   LogRow row;
-  row.t_s = plan_t_;
-  row.cycle = run_cycles_;
+  row.t_s = figures_.t;
+  row.cycle = figures_.cycles;
   for (std::size_t i = 0; i < 2; ++i) {
     row.cmd_m[i] = d_[i].cmd_x;
     row.act_m[i] = d_[i].fb.position_m;
@@ -131,7 +129,7 @@ void ControllerCore::log_row() {
   const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||
                       std::fabs(d_[1].fb.velocity_m_s) > cfg_.standstill_speed_m_s;
   for (std::size_t i = 0; i < 2; ++i) {
-    if (row.theta_meas_deg[i]) swing_[i].add(plan_t_, *row.theta_meas_deg[i], moving);
+    if (row.theta_meas_deg[i]) figures_.swing[i].add(figures_.t, *row.theta_meas_deg[i], moving);
   }
   row.spacing_error_m = spacing_err_;
   row.late = cycle_late_;

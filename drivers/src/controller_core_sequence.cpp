@@ -50,7 +50,8 @@ void ControllerCore::disarm(double now, std::uint64_t ticket) {
     return finish(ticket, Command::Disarm, false,
                   Text(texts::kCannotDisarm, {Text::permission(p.why)}));
   }
-  if (run_active_ && jog_run_) finish_run(now, true);  // a jog run holding at rest
+  // A jog run holding at rest.
+  if (std::holds_alternative<JogRun>(run_)) finish_run(now, true);
   disarm_ticket_ = ticket;
   seq_.phase = Phase::Disarming;
   seq_.deadline = now + kDisableConfirm_s;
@@ -88,28 +89,7 @@ void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
 
 // A step of the enable sequence for each drive that answered since its previous step.
 void ControllerCore::step_arming(double now) {
-  if (!seq_.arm_checked) {
-    for (int i = 0; i < 2; ++i) {
-      bool answered = true;
-      const auto why = drive_not_ready(i, &answered);
-      if (!answered) return;                          // the next reply, or the arm timeout
-      if (!why.empty()) return refuse_arm(now, why);  // nothing written yet, as arm() would
-    }
-    seq_.arm_checked = true;
-    for (int i = 0; i < 2; ++i) {
-      auto& r = d_[static_cast<std::size_t>(i)];
-      // The watchdog first, then the target the drive will follow the instant it is enabled:
-      // where it stands now. The first state step follows on the next fresh reply.
-      auto& q = request(i, RequestKind::WriteCommTimeout);
-      q.timeout_s = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
-      ++r.writes_pending;
-      const double count = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
-      setpoint(i, r.fb.position_m + static_cast<double>(claim_counts_) * count, 0.0);
-      r.last_step_seq = r.seq;
-    }
-    seq_.claim_checked = false;
-    return;
-  }
+  if (!seq_.arm_checked) return write_claim(now);
   if (!seq_.claim_checked) {
     if (!fresh(0) || !fresh(1)) return;
     if (claim_refused(now)) return;
@@ -141,6 +121,34 @@ void ControllerCore::step_arming(double now) {
     }
   }
   if (!d_[0].arm_done || !d_[1].arm_done) return;
+  hold_armed(now);
+}
+
+// The arm's first writes, once both drives answered ready: the watchdog and the claim.
+void ControllerCore::write_claim(double now) {
+  for (int i = 0; i < 2; ++i) {
+    bool answered = true;
+    const auto why = drive_not_ready(i, &answered);
+    if (!answered) return;                          // the next reply, or the arm timeout
+    if (!why.empty()) return refuse_arm(now, why);  // nothing written yet, as arm() would
+  }
+  seq_.arm_checked = true;
+  for (int i = 0; i < 2; ++i) {
+    auto& r = d_[static_cast<std::size_t>(i)];
+    // The watchdog first, then the target the drive will follow the instant it is enabled:
+    // where it stands now. The first state step follows on the next fresh reply.
+    auto& q = request(i, RequestKind::WriteCommTimeout);
+    q.timeout_s = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
+    ++r.writes_pending;
+    const double count = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
+    setpoint(i, r.fb.position_m + static_cast<double>(claim_counts_) * count, 0.0);
+    r.last_step_seq = r.seq;
+  }
+  seq_.claim_checked = false;
+}
+
+// Both drives enabled: Armed, holding where they stand.
+void ControllerCore::hold_armed(double now) {
   for (auto& r : d_) {
     r.hold_x = r.fb.position_m;
     r.cmd_x = r.hold_x;

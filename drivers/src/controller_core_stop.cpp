@@ -8,24 +8,10 @@ namespace dualcrane::drivers {
 
 using namespace core_detail;
 
+// A stop for `reason`, from whichever state: the shaped stop where it applies (see
+// shaped_stop_taken), otherwise the quick stop of both drives, handled per state below.
 void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why, int drive) {
-  // The operator's Stop and a hook overload come to a shaped stop while the trolleys move (see
-  // check_hook_load for why an overload must not be a quick stop); every other reason is one.
-  if (reason == StopReason::OperatorStop || reason == StopReason::HookOverload) {
-    if (state_ == ControllerState::Decelerating) {
-      // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
-      if (!shaped_stop_latches_) {
-        shaped_stop_latches_ = true;
-        latch_.set(reason, why);
-      }
-      emit(now, reason == StopReason::HookOverload ? EventKind::Stop : EventKind::Info, drive,
-           Text(texts::kShapedStopContinues, {why}));
-      return;
-    }
-    const bool moving =
-        (state_ == ControllerState::Running && plan_started_) || state_ == ControllerState::Jogging;
-    if (moving && begin_shaped_stop(now, reason, why)) return;
-  }
+  if (shaped_stop_taken(now, reason, why, drive)) return;
   if (reason == StopReason::EStop) {
     latch_.set_estop();
   }
@@ -33,6 +19,46 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
   const bool any_link = d_[0].link_up || d_[1].link_up;
   for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
   for (int i = 0; i < 2; ++i) read(i);
+  switch (state_) {
+    case ControllerState::Disconnected:
+    case ControllerState::Connecting:
+    case ControllerState::Connected:
+    case ControllerState::Stopping:
+    case ControllerState::Stopped:
+      return stop_not_armed(now, reason, why, drive, any_link);
+    case ControllerState::Arming:
+    case ControllerState::Armed:
+    case ControllerState::Running:
+    case ControllerState::Jogging:
+    case ControllerState::Decelerating:
+      return stop_latching(now, reason, why, drive);
+  }
+}
+
+// The operator's Stop and a hook overload come to a shaped stop while the trolleys move (see
+// check_hook_load for why an overload must not be a quick stop); every other reason is a quick
+// stop. True when the stop is (or goes on as) the shaped one.
+bool ControllerCore::shaped_stop_taken(double now, StopReason reason, const Text& why, int drive) {
+  if (reason != StopReason::OperatorStop && reason != StopReason::HookOverload) return false;
+  if (state_ == ControllerState::Decelerating) {
+    // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
+    if (!ref_.stop_latches) {
+      ref_.stop_latches = true;
+      latch_.set(reason, why);
+    }
+    emit(now, reason == StopReason::HookOverload ? EventKind::Stop : EventKind::Info, drive,
+         Text(texts::kShapedStopContinues, {why}));
+    return true;
+  }
+  const bool moving =
+      (state_ == ControllerState::Running && move_started()) || state_ == ControllerState::Jogging;
+  return moving && begin_shaped_stop(now, reason, why);
+}
+
+// A stop with nothing enabled: the quick stop is sent where a link is up, and it latches only
+// an E-STOP (Stopping and Stopped are latched already).
+void ControllerCore::stop_not_armed(double now, StopReason reason, const Text& why, int drive,
+                                    bool any_link) {
   switch (state_) {
     case ControllerState::Stopping:
     case ControllerState::Stopped:
@@ -80,14 +106,13 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
       }
       out_.snapshot_changed = true;
       return;
-    case ControllerState::Arming:
-    case ControllerState::Armed:
-    case ControllerState::Running:
-    case ControllerState::Jogging:
-    case ControllerState::Decelerating:
-      break;
+    default:  // the latching states: stop_latching
+      return;
   }
-  // Armed, arming or moving: this stop latches.
+}
+
+// Armed, arming or moving: this stop latches, and Stopping waits for both drives' standstill.
+void ControllerCore::stop_latching(double now, StopReason reason, const Text& why, int drive) {
   emit(now, EventKind::Stop, drive, Text(texts::kQuickStop, {Text::reason(reason), why}));
   if (state_ == ControllerState::Arming && arm_ticket_) {
     finish(arm_ticket_, Command::Arm, false, Text(texts::kArmingInterrupted, {why}));
@@ -126,10 +151,10 @@ void ControllerCore::finish_stop(double now, bool timed_out) {
       emit(now, EventKind::Warning, i, Text(texts::kNoStandstillReply, {who(i)}));
     }
   }
-  if (run_active_) log_row();
+  if (run_active()) log_row();
   // Stopped, the frozen setpoints are no reference: a coasting trolley is not a tracking error.
   tracking_valid_ = false;
   set_state(now, ControllerState::Stopped);
-  if (run_active_) finish_run(now, false);
+  if (run_active()) finish_run(now, false);
 }
 }  // namespace dualcrane::drivers

@@ -130,11 +130,12 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
     r.theta_meas_rad = fb.swing_rad;
     r.swing.add(now, *fb.swing_rad * kDegPerRad);
   }
-  if (state_ == ControllerState::Running && plan_ && plan_started_) {
+  const auto* move = std::get_if<MoveRun>(&run_);
+  if (state_ == ControllerState::Running && move && move->started) {
     // Against where the plan is now: on a slow bus the reply comes well after the tick and
     // the trolley has moved on by v * delay meanwhile.
     r.err =
-        fb.position_m - plan_->commanded_position(i, std::min(now - plan_t0_, plan_->duration_s()));
+        fb.position_m - plan_->commanded_position(i, std::min(now - move->t0, plan_->duration_s()));
   } else if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
     // Likewise against the setpoint carried on to now (the drive extrapolates it).
     r.err = fb.position_m - (r.cmd_x + r.cmd_v * std::max(0.0, now - last_tick_));
@@ -238,7 +239,8 @@ void ControllerCore::supervise(double now, int i) {
         i);
   }
   const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
-  if (state_ != ControllerState::Armed) max_track_ = std::max(max_track_, std::fabs(r.err));
+  if (state_ != ControllerState::Armed)
+    figures_.max_track = std::max(figures_.max_track, std::fabs(r.err));
   if (std::fabs(r.err) > lim) {
     return trigger_stop(
         now, StopReason::TrackingError,
@@ -255,7 +257,7 @@ void ControllerCore::supervise(double now, int i) {
 const std::optional<CraneParams>& ControllerCore::supervised_crane() const {
   static const std::optional<CraneParams> none;
   const std::optional<CraneParams>& planned = plan_ ? plan_->crane : none;
-  return (jog_run_ && jog_crane_) || !planned ? jog_crane_ : planned;
+  return (figures_.jog && jog_crane_) || !planned ? jog_crane_ : planned;
 }
 
 // The measured hook load against its crane's limit (the plan's crane: rated load x tandem
@@ -272,9 +274,9 @@ void ControllerCore::check_hook_load(double now, int i) {
   const auto& r = d_[static_cast<std::size_t>(i)];
   const std::optional<CraneParams>& crane = supervised_crane();
   if (!r.fb.hook_load_n || !crane) return;
-  const bool moving = (state_ == ControllerState::Running && plan_started_) ||
+  const bool moving = (state_ == ControllerState::Running && move_started()) ||
                       state_ == ControllerState::Jogging ||
-                      (state_ == ControllerState::Decelerating && !shaped_stop_latches_);
+                      (state_ == ControllerState::Decelerating && !ref_.stop_latches);
   if (!moving) return;
   const CraneRating& rating = crane->rating;
   const auto limit = hook_load_limit(rating, i);
@@ -321,7 +323,7 @@ void ControllerCore::after_both_read(double now) {
   spacing_err_ = d_[1].err - d_[0].err;
   if (!enabled()) return;
   if (state_ != ControllerState::Armed)
-    max_spacing_ = std::max(max_spacing_, std::fabs(spacing_err_));
+    figures_.max_spacing = std::max(figures_.max_spacing, std::fabs(spacing_err_));
   if (std::fabs(spacing_err_) > cfg_.spacing_error_limit_m) {
     const double act = d_[1].fb.position_m - d_[0].fb.position_m;
     return trigger_stop(now, StopReason::SpacingError,
@@ -329,6 +331,7 @@ void ControllerCore::after_both_read(double now) {
                                                     mm(cfg_.spacing_error_limit_m)}),
                         -1);
   }
-  if (state_ == ControllerState::Running && plan_started_) check_completed(now);
+  auto* move = std::get_if<MoveRun>(&run_);
+  if (state_ == ControllerState::Running && move && move->started) check_completed(now, *move);
 }
 }  // namespace dualcrane::drivers

@@ -53,6 +53,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "dualcrane/drivers/controller.hpp"
@@ -157,7 +158,8 @@ class ControllerCore {
   Snapshot snapshot() const;
   ControllerState state() const { return state_; }
   bool stop_latched() const { return latch_.latched; }
-  bool run_active() const { return run_active_; }  // a move or jog run whose outcome is due
+  // A move or jog run whose outcome is due.
+  bool run_active() const { return !std::holds_alternative<NoRun>(run_); }
   // The plan's own verdict, plus check_live (start offset, swing now) once both have answered.
   std::vector<Violation> violations_for(const CheckedPlan& plan) const;
   // The current (or last) move's figures, as a run that ended now would report them.
@@ -211,7 +213,7 @@ class ControllerCore {
   // The latch: set by every stop of armed or moving drives, by an E-STOP in any state and by
   // a drive found in fault or quick stop active; cleared only by a confirmed fault reset. The
   // reason and text are the latest stop's, also of one that does not latch (a jog timeout's
-  // shaped stop, an E-STOP or Stop with nothing armed); an arm or a run begins without them.
+  // shaped stop, an E-STOP with nothing armed); an arm or a run begins without them.
   struct Latch {
     bool latched = false;
     bool estop = false;  // an E-STOP set it
@@ -222,13 +224,53 @@ class ControllerCore {
       latched = true;
       note(r, why);
     }
-    void set_estop() { estop = latched = true; }  // the reason follows from the state (stop)
+    void set_estop() { estop = latched = true; }  // reason and text: per state (trigger_stop)
     void note(StopReason r, const Text& why) {
       reason = r;
       text = why;
     }
     void clear_reason() { note(StopReason::None, {}); }
     void clear() { *this = {}; }  // a confirmed fault reset, the only way out
+  };
+
+  // The run: a move or a jog session, from its start until its outcome is out (finish_run).
+  struct NoRun {};
+  // A start()'s move of plan_; it begins on the next cycle, so it shares the schedule.
+  struct MoveRun {
+    bool started = false;  // its first cycle ran, at t0 (when that cycle was due)
+    double t0 = 0;
+    bool done = false;  // the plan's time is over: settling until settle_deadline
+    double settle_deadline = 0;
+  };
+  // A jog session: from the jog that starts moving until at rest (and opt.hold_s after).
+  struct JogRun {
+    JogOptions opt;
+    double t0 = 0;                   // that first jog
+    double cmd = 0, last_cmd_t = 0;  // the operator's latest command, and when it came
+    double rest_since = -1;          // at rest since then (Armed, holding for opt.hold_s)
+  };
+  using Run = std::variant<NoRun, MoveRun, JogRun>;
+  // What the current run reports (snapshot, summary(), log rows); kept when it ends, until
+  // the next run begins.
+  struct RunFigures {
+    bool jog = false;  // a jog's: no plan duration; set_crane's crane supervises it
+    double t = 0;      // the run's clock [s] (the log's time)
+    std::uint64_t cycles = 0, late_cycles = 0;
+    double max_track = 0, max_spacing = 0;
+    std::array<SwingMeter, 2> swing{};  // per rope, the run's readings
+    std::array<double, 2> start_x{};
+  };
+  // The speed reference of Jogging and Decelerating (a jog's, or a move's shaped stop): one
+  // ramp and one causal shaper per trolley, built when the shaper changes (never while
+  // stepping), reset at each jog or stop.
+  struct ShapedRef {
+    std::array<std::optional<RealtimeShaper>, 2> rt;
+    std::array<std::optional<RampLimiter>, 2> ramp;
+    std::array<double, 2> base_x{};  // setpoint = base + shaped position
+    std::array<double, 2> rest_x{};  // predicted rest, for the snapshot
+    double prev_t = 0;               // the latest step
+    bool limited = false;            // the jog is held back by a travel limit
+    bool stop_latches = false;       // Decelerating ends in a latched quick stop at rest
   };
 
   DriveRequest& request(int i, RequestKind kind);
@@ -257,20 +299,35 @@ class ControllerCore {
   void check_swing(double now, int i);
   void check_hook_load(double now, int i);
   void after_both_read(double now);
-  void check_completed(double now);
+  void check_completed(double now, MoveRun& m);
   void trigger_stop(double now, StopReason reason, const Text& why, int drive);
+  bool shaped_stop_taken(double now, StopReason reason, const Text& why, int drive);
+  void stop_not_armed(double now, StopReason reason, const Text& why, int drive, bool any_link);
+  void stop_latching(double now, StopReason reason, const Text& why, int drive);
   void check_stopped(double now);
   void finish_stop(double now, bool timed_out);
   void finish_run(double now, bool completed);
   void latch_from_drives(double now);
   void step_arming(double now);
+  void write_claim(double now);
+  void hold_armed(double now);
   void step_back_out(double now, Phase phase);
   void step_reset(double now);
   void log_row();
   void warn_late(double now, double lateness_s);
   bool refuse_reset_while_moving(double now);
   bool enabled() const;  // Armed, Running, Jogging, Decelerating: the drives follow setpoints
-  void begin_run(double now);
+  void begin_run(Run run);
+  std::optional<double> run_t0() const;
+  bool move_started() const;
+  void tick_move(double now, double scheduled, MoveRun& m);
+  void tick_armed(double now);
+  void tick_stopping(double now);
+  void tick_arming(double now);
+  void step_sequence(double now);
+  void exchange();
+  void check_jog_heartbeat(double now);
+  double held_at_travel_limit(double now, double c, double dt);
   void begin_jog(double now, const JogOptions& opt);
   bool begin_shaped_stop(double now, StopReason reason, const Text& why);
   void step_jog(double now);
@@ -297,40 +354,24 @@ class ControllerCore {
   double stop_deadline_ = 0;  // Stopping gives up waiting for standstill then (stop_timeout)
   bool tracking_valid_ = false;
 
-  // The move.
+  // The latest move's plan (a jog without set_crane's crane is supervised against its crane).
   std::optional<MotionPlan> plan_;
-  bool run_active_ = false;  // a start() whose outcome is not yet out
-  bool plan_started_ = false;
-  double plan_t0_ = 0, plan_t_ = 0;
-  bool plan_done_ = false;
-  double settle_deadline_ = 0;
-  std::uint64_t run_cycles_ = 0, late_cycles_ = 0, total_cycles_ = 0;
-  double max_track_ = 0, max_spacing_ = 0, spacing_err_ = 0;
-  std::array<SwingMeter, 2> swing_{};  // per rope, this run's readings
+  Run run_;
+  RunFigures figures_;
+  std::uint64_t total_cycles_ = 0;
+  double spacing_err_ = 0;
   double lateness_ms_ = 0;
   bool cycle_late_ = false;
   double last_late_warning_t_ = -1e9;
   std::string row_events_;
   double last_tick_ = 0;  // when the latest cycle ran (the setpoints' instant)
-  std::array<double, 2> run_start_x_{};
 
-  // Jog and shaped stop: one ramp and one causal shaper per trolley, built when the shaper
-  // changes (never while stepping), reset at each jog or stop.
   Shaper shaper_;
   bool shapers_stale_ = true;
-  std::array<std::optional<RealtimeShaper>, 2> rt_;
-  std::array<std::optional<RampLimiter>, 2> ramp_;
-  std::array<double, 2> jog_base_x_{};  // setpoint = base + shaped position
-  std::array<double, 2> rest_x_{};      // predicted rest, for the snapshot
-  double jog_cmd_ = 0, jog_last_cmd_t_ = 0, jog_prev_t_ = 0;
-  bool jog_run_ = false;  // the active run is a jog session
-  bool jog_limited_ = false;
-  JogOptions jog_opt_;
+  ShapedRef ref_;
   std::optional<CraneParams> jog_crane_;  // set_crane's; none: the swing is not supervised
   JogLoadLimit jog_load_;                 // acceleration_m_s2 0 = not computed (drives' limit)
-  std::string last_jog_refusal_;      // the refusal last logged; cleared by a jog that is allowed
-  double jog_rest_since_ = -1;        // the jog run's trolleys came to rest then (Armed, holding)
-  bool shaped_stop_latches_ = false;  // Decelerating ends in a latched quick stop at rest
+  std::string last_jog_refusal_;  // the refusal last logged; cleared by a jog that is allowed
 };
 
 }  // namespace dualcrane::drivers
