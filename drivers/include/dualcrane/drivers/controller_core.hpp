@@ -47,6 +47,36 @@
 // stop repeats), and one feedback read. A control step is taken only on feedback read after the
 // previous step, so the enable sequence can be cancelled between any two steps and nothing moves
 // after a stop.
+//
+// Inside, the state is ControllerState plus small types for what used to be combinations of
+// bools, each holding the data that only means something in it:
+//
+//   Latch      latched, E-STOP, and the reason and text of the latest stop: set by a stop,
+//              cleared only by a confirmed fault reset (Latch::clear).
+//   Sequence   the control-word sequence under way (Phase: Arming, ArmBackingOut, Disarming,
+//              Resetting), its deadline and error, and the arm's drive and claim checks.
+//   Run        std::variant<NoRun, MoveRun, JogRun>: the move (started and t0 from its first
+//              cycle, settling) or the jog session (command and when it came, options, at rest
+//              since) whose outcome is due. Its RunFigures (clock, cycles, errors, swing meters,
+//              start positions) outlive it for the snapshot and summary() until the next run.
+//   ShapedRef  the ramped, shaped reference of Jogging and Decelerating, and whether that
+//              shaped stop ends latched.
+//
+// The run each state holds:
+//
+//   Running        MoveRun
+//   Jogging        JogRun
+//   Decelerating   the MoveRun or JogRun it stops
+//   Armed          NoRun, or a JogRun holding at rest for JogOptions::hold_s
+//   Stopping       the run it stopped (its outcome is out on Stopped), or NoRun
+//   every other    NoRun
+//
+// tick() dispatches on the state to one handler each (tick_move, step_jog, tick_armed,
+// tick_stopping, tick_arming), then steps the sequence and exchanges reads and setpoints;
+// trigger_stop() to the shaped stop, stop_not_armed or stop_latching. The definitions are split
+// by what they hold: controller_core.cpp (commands, snapshot, cycle), controller_core_sequence
+// (arm, disarm, reset), _run (moves), _jog (jogs, shaped stops), _stop, and _supervise (replies,
+// fault supervision).
 #include <array>
 #include <cstdint>
 #include <deque>
