@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// ControllerCore's moves: start, the run's figures and log rows, completion and settling, and
+// the end of a run.
+#include "controller_core_detail.hpp"
+#include "dualcrane/drivers/controller_core.hpp"
+
+namespace dualcrane::drivers {
+
+using namespace core_detail;
+
+void ControllerCore::start(double now, const CheckedPlan& checked) {
+  const StartVerdict verdict = start_verdict(checked);
+  RunSummary refused;
+  refused.violations = verdict.violations;
+  if (!refused.violations.empty()) {
+    // The violation's own sentence stays English here; the studio shows each violation from
+    // its fields (widgets' violation_text).
+    const std::string& first = refused.violations.front().message;
+    refused.stop_text =
+        refused.violations.size() > 1
+            ? Text(texts::kPlanRefusedMore, {first, std::to_string(refused.violations.size() - 1)})
+            : Text(texts::kPlanRefused, {first});
+    refused.stop_message = refused.stop_text.str();
+    emit(now, EventKind::Warning, -1, refused.stop_text);
+    out_.run_done = refused;
+    return;
+  }
+  if (!verdict.state.empty()) {
+    refused.stop_text = Text(texts::kCannotStart, {verdict.state});
+    refused.stop_message = refused.stop_text.str();
+    out_.run_done = refused;
+    return;
+  }
+  // A jog run recording the swing at rest ends where a move begins.
+  end_jog_hold(now);
+  plan_ = checked.plan();
+  begin_run(MoveRun{});
+  emit(now, EventKind::Info, -1, Text(texts::kMoveStarted, {plan_->describe()}));
+  set_state(now, ControllerState::Running);
+}
+
+// A move or a jog run begins: its own figures and log, no earlier stop's reason.
+void ControllerCore::begin_run(Run run) {
+  run_ = std::move(run);
+  figures_ = {};
+  figures_.jog = std::holds_alternative<JogRun>(run_);
+  latch_.clear_reason();
+  row_events_.clear();
+  for (std::size_t i = 0; i < 2; ++i) figures_.start_x[i] = d_[i].fb.position_m;
+}
+
+// The plan's time is over: the move completes once both trolleys stand at its end, or stops
+// when they have not by settle_timeout_ms.
+void ControllerCore::check_completed(double now, MoveRun& m) {
+  if (figures_.t < plan_->duration_s()) return;
+  if (!m.done) {
+    m.done = true;
+    m.settle_deadline = now + cfg_.settle_timeout_ms * 1e-3;
+  }
+  bool settled = true;
+  for (std::size_t i = 0; i < 2; ++i) {
+    settled = settled && std::fabs(d_[i].fb.velocity_m_s) <= cfg_.standstill_speed_m_s &&
+              std::fabs(d_[i].fb.position_m - d_[i].cmd_x) <=
+                  std::min(cfg_.drives[i].limits.tracking_error_limit_m, 0.005);
+  }
+  if (settled) {
+    for (auto& r : d_) r.hold_x = r.cmd_x;
+    log_row();
+    emit(now, EventKind::MoveCompleted, -1,
+         Text(texts::kMoveCompleted, {number_text(std::round(figures_.t * 1000) / 1000) + " s",
+                                      mm(figures_.max_track), mm(figures_.max_spacing)}));
+    set_state(now, ControllerState::Armed);
+    finish_run(now, true);
+    return;
+  }
+  if (now >= m.settle_deadline) {
+    trigger_stop(now, StopReason::SettleTimeout,
+                 Text(texts::kSettleTimeout, {number_text(cfg_.settle_timeout_ms) + " ms"}), -1);
+  }
+}
+
+void ControllerCore::finish_run(double /*now*/, bool completed) {
+  if (!run_active()) return;
+  run_ = NoRun{};
+  out_.run_done = summary(completed);
+  out_.close_log = true;
+  out_.snapshot_changed = true;
+}
+
+RunSummary ControllerCore::summary(bool completed) const {
+  RunSummary s;
+  s.completed = completed;
+  s.stop_reason = completed ? StopReason::None : latch_.reason;
+  s.stop_text = completed ? Text() : latch_.text;
+  s.stop_message = s.stop_text.str();
+  s.max_tracking_error_m = figures_.max_track;
+  s.max_spacing_error_m = figures_.max_spacing;
+  s.cycles = figures_.cycles;
+  s.late_cycles = figures_.late_cycles;
+  s.duration_s = figures_.t;
+  s.travel_m = d_[0].fb.position_m - figures_.start_x[0];
+  for (const SwingMeter& m : figures_.swing) {
+    if (m.readings() == 0) continue;
+    s.max_swing_deg = std::max(s.max_swing_deg.value_or(0.0), m.max_swing_deg());
+    const double res = m.residual_swing_deg();
+    if (std::isfinite(res)) {
+      s.residual_swing_deg = std::max(s.residual_swing_deg.value_or(0.0), res);
+      s.residual_window_s = m.residual_window_s();
+    }
+  }
+  return s;
+}
+
+void ControllerCore::log_row() {
+  LogRow row;
+  row.t_s = figures_.t;
+  row.cycle = figures_.cycles;
+  for (std::size_t i = 0; i < 2; ++i) {
+    row.cmd_m[i] = d_[i].cmd_x;
+    row.act_m[i] = d_[i].fb.position_m;
+    row.cmd_v_m_s[i] = d_[i].cmd_v;
+    row.act_v_m_s[i] = d_[i].fb.velocity_m_s;
+    row.status[i] = d_[i].fb.status_word;
+    if (d_[i].have_fb && d_[i].fb.swing_rad)
+      row.theta_meas_deg[i] = *d_[i].fb.swing_rad * kDegPerRad;
+    if (d_[i].have_fb) row.hook_load_n[i] = d_[i].fb.hook_load_n;
+  }
+  // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels).
+  const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||
+                      std::fabs(d_[1].fb.velocity_m_s) > cfg_.standstill_speed_m_s;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (row.theta_meas_deg[i]) figures_.swing[i].add(figures_.t, *row.theta_meas_deg[i], moving);
+  }
+  row.spacing_error_m = spacing_err_;
+  row.late = cycle_late_;
+  row.events = std::move(row_events_);
+  row_events_.clear();
+  out_.log_rows.push_back(std::move(row));
+}
+}  // namespace dualcrane::drivers
