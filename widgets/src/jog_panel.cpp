@@ -78,6 +78,12 @@ JogPanel::JogPanel(DriveAdapter* adapter, QWidget* parent) : QGroupBox(parent), 
   status_ = new QLabel(this);
   status_->setObjectName(QStringLiteral("jogStatusLabel"));
   status_->setWordWrap(true);
+  refusal_ = new QLabel(this);
+  refusal_->setObjectName(QStringLiteral("jogRefusalLabel"));
+  refusal_->setWordWrap(true);
+  refusal_->setStyleSheet(theme::text_style(theme::kError));
+  // Its line kept whether it says something or not: nothing below moves when it appears.
+  refusal_->setMinimumHeight(refusal_->fontMetrics().lineSpacing() + 2);
   joy_device_ = new QLineEdit(this);
   joy_device_->setObjectName(QStringLiteral("joystickDeviceField"));
   joy_button_ = new QPushButton(this);
@@ -97,10 +103,11 @@ JogPanel::JogPanel(DriveAdapter* adapter, QWidget* parent) : QGroupBox(parent), 
   grid->addWidget(speed_value_, 0, 4);
   grid->setColumnStretch(3, 1);
   grid->addWidget(status_, 1, 0, 1, 5);
+  grid->addWidget(refusal_, 2, 0, 1, 5);
   joy_label_ = new QLabel(this);
-  grid->addWidget(joy_label_, 2, 0, 1, 2);
-  grid->addWidget(joy_device_, 2, 2, 1, 2);
-  grid->addWidget(joy_button_, 2, 4);
+  grid->addWidget(joy_label_, 3, 0, 1, 2);
+  grid->addWidget(joy_device_, 3, 2, 1, 2);
+  grid->addWidget(joy_button_, 3, 4);
 
   heartbeat_.setInterval(resendIntervalMs());
   connect(&heartbeat_, &QTimer::timeout, this, [this] {
@@ -134,15 +141,22 @@ void JogPanel::press(int dir) {
   if (dir == 0) return;
   const Permission p = adapter_->permission(Command::Jog);
   if (!p.ok) {
-    emit refused(permission_text(p.why));
+    showRefusal(permission_text(p.why));
     refresh();
     return;
   }
+  refusal_->clear();
   held_ = dir > 0 ? 1 : -1;
   heartbeat_.setInterval(resendIntervalMs());
   heartbeat_.start();
   send();
   refresh();
+}
+
+void JogPanel::showRefusal(const QString& why) {
+  refusal_->setText(tr("⚠ Jog refused: %1.").arg(why));
+  refusal_->setToolTip(refusal_->text());
+  emit refused(why);
 }
 
 void JogPanel::release() {
@@ -202,9 +216,10 @@ void JogPanel::joystickCommand(double command) {
     if (before != 0.0) return;
     const Permission p = adapter_->permission(Command::Jog);
     if (!p.ok) {
-      emit refused(permission_text(p.why));
+      showRefusal(permission_text(p.why));
       return;
     }
+    refusal_->clear();
     joy_jogging_ = true;
     heartbeat_.setInterval(resendIntervalMs());
     heartbeat_.start();

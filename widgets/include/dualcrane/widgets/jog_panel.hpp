@@ -50,6 +50,9 @@ class JogPanel : public QGroupBox {
   QPushButton* forwardButton() const { return forward_; }
   QSlider* speedSlider() const { return speed_; }
   QLabel* statusLabel() const { return status_; }
+  // The last refused jog, in words, next to the buttons until a jog is allowed again.
+  QLabel* refusalLabel() const { return refusal_; }
+  void showRefusal(const QString& why);
   QLineEdit* joystickField() const { return joy_device_; }
   QPushButton* joystickButton() const { return joy_button_; }
   // A joystick's command as JoystickInput reports it (also what tests feed in).
@@ -88,6 +91,7 @@ class JogPanel : public QGroupBox {
   QLabel* speed_label_ = nullptr;
   QLabel* speed_value_ = nullptr;
   QLabel* status_ = nullptr;
+  QLabel* refusal_ = nullptr;
   QLabel* joy_label_ = nullptr;
   QTimer heartbeat_;
   int held_ = 0;      // the direction held now (0: none)
