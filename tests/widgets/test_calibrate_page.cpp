@@ -10,12 +10,15 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
 
+#include "dualcrane/drivers/drive_model.hpp"
+#include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/widgets/calibration_page.hpp"
@@ -81,15 +84,33 @@ class TestCalibratePage : public QObject {
 
     QSignalSpy done(&page, &CalibrationPage::finished);
     dc.viewTabs()->setCurrentIndex(1);
-    page.runTestMove();
-    // The live plot's overlay: the measured swing during the move, over the prediction.
+    const auto x0 = dc.adapter()->simModel(0)->status(drivers::sim_clock_now()).position_m;
+    QTest::mouseClick(page.runButton(), Qt::LeftButton);
+    // Planned, not started: the Move panel shows the test move, the live plot its prediction.
+    QTRY_COMPARE_WITH_TIMEOUT(dc.nextMotion().purpose, drivers::MotionPurpose::Calibration,
+                              kTimeoutMs);
+    QCOMPARE(state(dc), ControllerState::Armed);
+    auto* planLabel = dc.findChild<QLabel*>(QStringLiteral("planLabel"));
+    QVERIFY2(planLabel->text().startsWith(QStringLiteral("Next: Calibration test move — ")),
+             qPrintable(planLabel->text()));
     QCPGraph* measured = dc.livePlot()->graph(dc.measuredSwingGraph());
     QCPGraph* predicted = dc.livePlot()->graph(dc.predictedSwingGraph());
+    QTRY_VERIFY_WITH_TIMEOUT(predicted->dataCount() > 50, kTimeoutMs);
+    QCOMPARE(dc.adapter()->simModel(0)->status(drivers::sim_clock_now()).position_m, x0);
+    const drivers::MotionPlan shown = *dc.currentPlan();
+    auto* start = dc.findChild<QPushButton*>(QStringLiteral("startButton"));
+    QTRY_VERIFY_WITH_TIMEOUT(start->isEnabled(), kTimeoutMs);
+    QTest::mouseClick(start, Qt::LeftButton);
+    // The live plot's overlay: the measured swing during the move, over the prediction.
     QTRY_VERIFY2_WITH_TIMEOUT(measured->dataCount() > 50, qPrintable(dc.logText()), kTimeoutMs);
     QVERIFY(predicted->dataCount() > 50);
     QVERIFY(page.plot()->graph(1)->dataCount() > 0);
     QVERIFY(done.wait(kCalibrationTimeoutMs) || done.count() > 0);
     QVERIFY2(done.at(0).at(0).toBool(), qPrintable(page.statusText()));
+    // The drives ran the plan shown: trolley 1 stands where it ended.
+    const double end = shown.commanded_position(0, shown.duration_s());
+    QVERIFY(std::abs(dc.adapter()->simModel(0)->status(drivers::sim_clock_now()).position_m - end) <
+            2e-3);
     const CalibrationResult& r = *page.result();
     // A longer rope swings slower: the measured period is well above the case's model (10 m),
     // and the rope that explains it is the plant's.

@@ -2,6 +2,8 @@
 // The console's jog (keys and hold-to-run buttons) and its absolute targets on the in-process
 // simulated drives: both trolleys jog together, stop after release where the console said, and
 // nothing moves while disarmed.
+#include <qcustomplot.h>
+
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
@@ -234,7 +236,10 @@ class TestJogConsole : public QObject {
     QVERIFY(t->goButton()->isEnabled());
     // A go-to passes the start gate as a move does: the swing is watched for a period first.
     QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);
-    t->goToTarget();
+    t->goToTarget();  // chooses it: the console's Start runs it, once its verdict is in
+    QCOMPARE(dc.nextMotion().purpose, drivers::MotionPurpose::GoTo);
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);
+    dc.startMove();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Running, kTimeoutMs);
     QTRY_VERIFY_WITH_TIMEOUT(state(dc) == ControllerState::Armed && bothAtRest(dc), kTimeoutMs);
     QVERIFY(std::abs(model(dc, 0).position_m - x1) < 2e-3);
@@ -248,6 +253,9 @@ class TestJogConsole : public QObject {
     QVERIFY(std::abs(*t->returnX1() - (x1 - 1.0)) < 2e-3);
     QVERIFY(t->returnButton()->isEnabled());
     t->returnToStart();
+    QCOMPARE(dc.nextMotion().purpose, drivers::MotionPurpose::Return);
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);
+    dc.startMove();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Running, kTimeoutMs);
     QTRY_VERIFY_WITH_TIMEOUT(state(dc) == ControllerState::Armed && bothAtRest(dc), kTimeoutMs);
     QVERIFY(std::abs(model(dc, 0).position_m - (x1 - 1.0)) < 2e-3);
@@ -293,7 +301,20 @@ class TestJogConsole : public QObject {
     const double before = t->settlePlan()->swing.amplitude_deg;
     QVERIFY2(before > 1.0, qPrintable(QStringLiteral("swing %1 deg").arg(before)));
     QSignalSpy finished(a, &DriveAdapter::moveFinished);
+    // Plan settle chooses it: nothing moves; the Move panel shows the settle and the live plot
+    // its predicted swing (from the measured one, decaying) before Start.
     QTest::mouseClick(t->settleButton(), Qt::LeftButton);
+    QCOMPARE(dc.nextMotion().purpose, drivers::MotionPurpose::Settle);
+    QCOMPARE(state(dc), ControllerState::Armed);
+    auto* planLabel = dc.findChild<QLabel*>(QStringLiteral("planLabel"));
+    QVERIFY2(planLabel->text().startsWith(QStringLiteral("Next: Settle — ")),
+             qPrintable(planLabel->text()));
+    QVERIFY(
+        until([&] { return dc.livePlot()->graph(dc.predictedSwingGraph())->dataCount() > 50; }));
+    auto* start = dc.findChild<QPushButton*>(QStringLiteral("startButton"));
+    QVERIFY(until([&] { return start->isEnabled(); }));
+    QCOMPARE(state(dc), ControllerState::Armed);
+    QTest::mouseClick(start, Qt::LeftButton);
     QVERIFY2(finished.wait(kTimeoutMs), qPrintable(dc.logText()));
     const auto summary = finished.front().front().value<drivers::RunSummary>();
     QVERIFY2(summary.completed, summary.stop_message.c_str());

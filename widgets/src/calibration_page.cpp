@@ -212,7 +212,8 @@ void CalibrationPage::setCaseReadiness(const QStringList& reasons) {
 
 bool CalibrationPage::canRun(QString* whyNot) const {
   QStringList why;
-  if (busy()) why << tr("a calibration is in progress");
+  // A planned test move not yet started may be planned again (from where the trolleys stand).
+  if (busy() && phase_ != Phase::Planned) why << tr("a calibration is in progress");
   const Permission p = adapter_->permission(Command::Start);
   if (!p.ok) why << tr("the drives must be armed (%1)").arg(permission_text(p.why));
   if (!case_) why << tr("no valid case yet");
@@ -264,7 +265,8 @@ void CalibrationPage::refresh() {
   QString why;
   const bool ok = canRun(&why);
   run_->setEnabled(ok);
-  run_->setToolTip(ok ? tr("An unshaped test move, then the free swing recorded and identified")
+  run_->setToolTip(ok ? tr("Plans an unshaped test move as the next motion (Start in the Move "
+                           "panel runs it), then the free swing recorded and identified")
                       : tr("Locked: %1").arg(why));
   QString applyWhy;
   const bool applicable = canApply(&applyWhy);
@@ -358,9 +360,9 @@ void CalibrationPage::runTestMove() {
       p->move_ = move;
       p->record_s_ = record_s;
       p->have_theta0_ = false;
-      p->phase_ = Phase::Moving;
-      p->status_ = tr("Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free "
-                      "swing recorded…")
+      p->phase_ = Phase::Planned;
+      p->status_ = tr("Test move planned: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s "
+                      "of free swing recorded. Review it in the Move panel and press Start.")
                        .arg(shown_number(move.distance, 4), shown_number(move.max_velocity),
                             shown_number(move.max_acceleration), shown_number(record_s));
       if (!reached) {
@@ -375,9 +377,26 @@ void CalibrationPage::runTestMove() {
       p->plot_->replot(QCustomPlot::rpQueuedReplot);
       emit p->logLine(tr("Calibration: %1").arg(p->status_), false);
       p->refresh();
-      emit p->startRequested(plan, t, th);
+      emit p->planned(plan, t, th);
     });
   });
+}
+
+void CalibrationPage::planStarted() {
+  if (phase_ != Phase::Planned) return;
+  phase_ = Phase::Moving;
+  status_ = tr("Test move running: %1 m, then %2 s of free swing recorded…")
+                .arg(shown_number(move_.distance, 4), shown_number(record_s_));
+  emit logLine(tr("Calibration: %1").arg(status_), false);
+  refresh();
+}
+
+void CalibrationPage::planDropped() {
+  if (phase_ != Phase::Planned) return;
+  phase_ = Phase::Idle;
+  status_ = tr("The test move was not run: another motion was chosen.");
+  status_problem_ = true;
+  refresh();
 }
 
 void CalibrationPage::onSamples(const QVector<DriveSample>& batch) {
@@ -539,7 +558,7 @@ void CalibrationPage::apply() {
 }
 
 void CalibrationPage::retranslate() {
-  run_->setText(tr("Run test move"));
+  run_->setText(tr("Plan test move"));
   apply_->setText(tr("Apply to the case"));
   csv_->setText(tr("Export CSV…"));
   report_->setText(tr("Export report…"));

@@ -167,13 +167,8 @@ DriveConsole::DriveConsole(QWidget* parent)
   target_ = new TargetPanel(adapter_, this);
   leftLay->addWidget(target_);
   connect(target_, &TargetPanel::logLine, this, &DriveConsole::appendLog);
-  connect(target_, &TargetPanel::startRequested, this,
-          [this](const MotionPlan& plan, const QString& what) {
-            // The same check Start runs (limits, travel, each crane's hook load), off the GUI
-            // thread in the adapter: a refusal is logged with its violations, nothing sent.
-            appendLog(tr("Starting: %1").arg(what));
-            startPlan(plan, {}, {});
-          });
+  // Its buttons choose the next motion; the Move panel shows it and Start runs it.
+  connect(target_, &TargetPanel::motionChosen, this, &DriveConsole::chooseMotion);
   settings_lock_ = new QLabel(this);
   settings_lock_->setObjectName(QStringLiteral("settingsLockLabel"));
   settings_lock_->setWordWrap(true);
@@ -229,7 +224,8 @@ DriveConsole::DriveConsole(QWidget* parent)
   calibrateScroll->setWidgetResizable(true);
   calibrateScroll->setFrameShape(QFrame::NoFrame);
   views_->addTab(calibrateScroll, QString());
-  connect(calibrate_, &CalibrationPage::startRequested, this, &DriveConsole::startPlan);
+  connect(calibrate_, &CalibrationPage::planned, this,
+          [this](const MotionPlan& plan) { choosePlan(plan); });
   connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
   retranslatePlot();
 
@@ -281,7 +277,15 @@ DriveConsole::DriveConsole(QWidget* parent)
     appendLog(tr("STOPPED (%1): %2").arg(stop_reason_name(r), why), true);
   });
   connect(adapter_, &DriveAdapter::commandFinished, this, [this] { recheck(); });
-  connect(adapter_, &DriveAdapter::moveFinished, this, [this] { recheck(); });
+  connect(adapter_, &DriveAdapter::moveFinished, this, [this] {
+    // The chosen motion has run: the case's move is next again (the run's traces stay).
+    if (running_next_) {
+      running_next_ = false;
+      next_ = NextMotion{};
+      preview_pending_ = false;
+    }
+    recheck();
+  });
 
   loadIntoUi(base_);
   recheck();
@@ -456,6 +460,9 @@ QWidget* DriveConsole::buildControls() {
   stop_button_ = button(QT_TR_NOOP("Stop"), "stopButton");
   reset_button_ = button(QT_TR_NOOP("Fault reset"), "faultResetButton");
   start_button_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
+  case_button_ = button(QT_TR_NOOP("Plan case move"), "caseMoveButton");
+  tip(case_button_, QT_TR_NOOP("The case's move as the next motion again, instead of the one "
+                               "chosen"));
   tip(disarm_button_,
       QT_TR_NOOP(
           "Both drives back to ready to switch on, without a quick stop (nothing is latched)"));
@@ -475,11 +482,13 @@ QWidget* DriveConsole::buildControls() {
   grid->addWidget(disarm_button_, 1, 1);
   grid->addWidget(start_button_, 2, 0);
   grid->addWidget(stop_button_, 2, 1);
+  grid->addWidget(case_button_, 2, 2);
   lay->addLayout(grid);
   readiness_label_ = new QLabel(this);
   readiness_label_->setObjectName("readinessLabel");
   readiness_label_->setWordWrap(true);
   plan_label_ = new QLabel(this);
+  plan_label_->setObjectName("planLabel");
   plan_label_->setWordWrap(true);
   verdict_label_ = new QLabel(this);
   verdict_label_->setObjectName("verdictLabel");
@@ -490,8 +499,16 @@ QWidget* DriveConsole::buildControls() {
   violation_list_ = new QListWidget(this);
   violation_list_->setObjectName("violationList");
   violation_list_->setWordWrap(true);
-  violation_list_->setMaximumHeight(110);
+  violation_list_->setFixedHeight(violation_list_->fontMetrics().lineSpacing() * 4 + 8);
   violation_list_->setStyleSheet(theme::text_style(theme::kError));
+  // Its room kept while it is hidden: the refusal appearing moves nothing below it.
+  QSizePolicy keep = violation_list_->sizePolicy();
+  keep.setRetainSizeWhenHidden(true);
+  violation_list_->setSizePolicy(keep);
+  // The lines that change with the plan keep their room too.
+  reserve_lines(plan_label_, 2);
+  reserve_lines(verdict_label_, 2);
+  reserve_lines(prediction_label_, 3);
   lay->addWidget(readiness_label_);
   lay->addWidget(plan_label_);
   lay->addWidget(verdict_label_);
@@ -502,6 +519,7 @@ QWidget* DriveConsole::buildControls() {
   connect(arm_button_, &QPushButton::clicked, this, &DriveConsole::arm);
   connect(disarm_button_, &QPushButton::clicked, this, &DriveConsole::disarm);
   connect(start_button_, &QPushButton::clicked, this, &DriveConsole::startMove);
+  connect(case_button_, &QPushButton::clicked, this, &DriveConsole::chooseCaseMove);
   connect(stop_button_, &QPushButton::clicked, this, &DriveConsole::stop);
   connect(reset_button_, &QPushButton::clicked, this, &DriveConsole::confirmFaultReset);
   return box;
@@ -846,6 +864,13 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
   if (!plant_differs_->isChecked()) plant_fields_[0]->setValue(c.crane.rope_length);
   shaped_ = std::move(shaped_displacement);
   predicted_ = predicted;
+  // A settle or a test move was planned for the case before: not the one to run now.
+  if (next_.plan) {
+    if (next_.purpose == MotionPurpose::Calibration) calibrate_->planDropped();
+    next_ = NextMotion{};
+  }
+  preview_pending_ = true;
+  target_cache_.reset();  // the case's move and shaper make the go-to plans
   // Jogs, operator stops and target moves are shaped with the case's designed shaper.
   try {
     shaper_ = design_for(c);
@@ -877,11 +902,7 @@ void DriveConsole::setCaseReadiness(const QStringList& reasons) {
 }
 
 std::optional<MotionPlan> DriveConsole::currentPlan() const {
-  if (!config_ || !shaped_) return std::nullopt;
-  const double spacing = config_->crane.trolley_spacing;
-  const auto from = trolleys_stand(*adapter_, base_, spacing);
-  // The plan carries the crane: the check holds each crane's hook load to its rating.
-  return make_tandem_plan(shaped_, from[0], spacing, config_->crane);
+  return nextPlan(nullptr);
 }
 
 void DriveConsole::recheck() {
@@ -893,11 +914,14 @@ void DriveConsole::recheck() {
   plan_problem_.clear();
   load_refusals_.clear();
   verdict_pending_ = false;
-  const auto plan = currentPlan();
+  QString unplanned;
+  const auto plan = nextPlan(&unplanned);
   // The drives file's own check, for settings made here (e.g. travel min above travel max).
   const auto settings = validate(drivesConfig());
   if (!settings.empty()) {
     plan_problem_ = tr("The drive settings are refused: %1").arg(issue_text(settings.front()));
+  } else if (!plan && !next_.isCase()) {
+    plan_problem_ = tr("%1 cannot be planned: %2").arg(next_motion_title(next_), unplanned);
   } else if (!plan) {
     plan_problem_ = tr("No plan yet: a valid preview provides one.");
   } else {
@@ -909,7 +933,8 @@ void DriveConsole::recheck() {
       plan_problem_ = tr("The plan cannot be checked: %1").arg(fromStd(e.what()));
     }
   }
-  if (predicted_ && (predicted_->slack_rope || predicted_->tension_min <= 0)) {
+  // The preview's prediction is the case move's; another motion has its own (admit's check).
+  if (next_.isCase() && predicted_ && (predicted_->slack_rope || predicted_->tension_min <= 0)) {
     load_refusals_ << tr("the preview predicts a slack rope (a hook load falls to %1 kN)")
                           .arg(shown_number(predicted_->tension_min * 1e-3));
   }
@@ -955,7 +980,7 @@ bool DriveConsole::takeVerdict(const MotionPlan& plan, const DrivesConfig& cfg, 
 
 void DriveConsole::requestVerdict(const MotionPlan& plan, const std::string& cfg_key,
                                   const DrivesConfig& cfg) {
-  checking_ = Verdict{plan, cfg_key, std::nullopt, {}};
+  checking_ = Verdict{plan, cfg_key, std::nullopt, {}, {}};
   const std::uint64_t gen = ++verdict_gen_;
   // admit() predicts the hook loads (a simulation of the move): never on the GUI thread. The
   // worker posts back to `this`, which waits for the pool before it goes.
@@ -967,14 +992,17 @@ void DriveConsole::requestVerdict(const MotionPlan& plan, const std::string& cfg
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
     }
+    // What the live plot and the Move panel show for it: θ1 and both hook loads.
+    const PlanPrediction prediction = predict_plan(plan);
     QMetaObject::invokeMethod(
-        this, [this, gen, checked, error] { onVerdict(gen, checked, error); },
+        this,
+        [this, gen, checked, error, prediction] { onVerdict(gen, checked, error, prediction); },
         Qt::QueuedConnection);
   });
 }
 
 void DriveConsole::onVerdict(std::uint64_t generation, const std::optional<CheckedPlan>& checked,
-                             const QString& error) {
+                             const QString& error, const PlanPrediction& prediction) {
   // A verdict for a plan replaced meanwhile is never shown: the newer one is on its way.
   if (generation != verdict_gen_ || !checking_) {
     ++verdicts_dropped_;
@@ -982,6 +1010,7 @@ void DriveConsole::onVerdict(std::uint64_t generation, const std::optional<Check
   }
   checking_->checked = checked;
   checking_->error = error;
+  checking_->prediction = prediction;
   verdict_ = std::move(checking_);
   checking_.reset();
   ++verdicts_shown_;
@@ -999,6 +1028,10 @@ QString DriveConsole::planSummary(const MotionPlan& plan) {
 }
 
 QString DriveConsole::predictionText() const {
+  if (!next_.isCase()) {
+    const PlanPrediction* p = shownPrediction();
+    return p ? prediction_line(*p) : tr("Predicted swing and hook loads: computing…");
+  }
   if (!predicted_ || !config_) return tr("Predicted swing and hook loads: no preview yet.");
   const SimMetrics& m = *predicted_;
   const QString numbers =
@@ -1015,12 +1048,8 @@ QString DriveConsole::predictionText() const {
 
 void DriveConsole::showVerdict() {
   violation_list_->clear();
-  const auto plan = currentPlan();
-  if (plan) {
-    plan_label_->setText(tr("Plan: %1").arg(planSummary(*plan)));
-  } else {
-    plan_label_->setText(tr("Plan: none"));
-  }
+  plan_label_->setText(planText());
+  plan_label_->setStyleSheet(next_.isCase() ? QString() : theme::text_style(theme::kOk, true));
   if (!plan_problem_.isEmpty()) {
     verdict_label_->setText(tr("Limit check: not possible. %1").arg(plan_problem_));
     verdict_label_->setStyleSheet(theme::text_style(theme::kWarning));
@@ -1041,11 +1070,16 @@ void DriveConsole::showVerdict() {
     for (const Violation& v : violations_) violation_list_->addItem(violation_text(v));
   }
   violation_list_->setVisible(!violations_.empty());
-  prediction_label_->setText(predictionText());
-  prediction_label_->setStyleSheet(!predicted_ ? theme::text_style(theme::kWarning)
-                                   : load_refusals_.isEmpty()
-                                       ? theme::text_style(theme::kOk, true)
-                                       : theme::text_style(theme::kError, true));
+  const PlanPrediction* p = shownPrediction();
+  prediction_label_->setText(next_.isCase() && p && p->ok()
+                                 ? predictionText() + QLatin1Char('\n') + prediction_line(*p)
+                                 : predictionText());
+  showPlanPreview();
+  prediction_label_->setStyleSheet(
+      !next_.isCase()            ? theme::text_style(p && p->ok() ? theme::kOk : theme::kWarning)
+      : !predicted_              ? theme::text_style(theme::kWarning)
+      : load_refusals_.isEmpty() ? theme::text_style(theme::kOk, true)
+                                 : theme::text_style(theme::kError, true));
 }
 
 bool DriveConsole::canConnect() const {
@@ -1168,8 +1202,11 @@ void DriveConsole::refresh() {
                                         : tr("Locked: %1").arg(why));
   disarm_button_->setEnabled(canDisarm());
   start_button_->setEnabled(canStart(&why));
-  start_button_->setToolTip(why.isEmpty() ? tr("Send the plan to both drives")
-                                          : tr("Locked: %1").arg(why));
+  start_button_->setToolTip(
+      why.isEmpty() ? tr("Send the plan shown (%1) to both drives").arg(next_motion_title(next_))
+                    : tr("Locked: %1").arg(why));
+  case_button_->setEnabled(!next_.isCase() && st != ControllerState::Running &&
+                           st != ControllerState::Stopping);
   stop_button_->setEnabled(canStop());
   reset_button_->setEnabled(canFaultReset());
   settings_box_->setEnabled(st == ControllerState::Disconnected);
@@ -1469,15 +1506,17 @@ void DriveConsole::startMove() {
       appendLog(QStringLiteral("    ") + violation_text(v), true);
     return;
   }
+  if (next_.purpose == MotionPurpose::Settle) {
+    startSettle();
+    return;
+  }
   // The plan the verdict was made for, checked once: no second simulation before it goes.
-  prepareRun(verdict_->plan, predicted_t_, predicted_theta_);
+  const PlanPrediction& p = verdict_->prediction;
+  const bool own = p.ok() || !next_.isCase() || predicted_t_.isEmpty();
+  prepareRun(verdict_->plan, own ? p.t_s : predicted_t_, own ? p.theta1_deg : predicted_theta_);
+  running_next_ = !next_.isCase();
+  if (next_.purpose == MotionPurpose::Calibration) calibrate_->planStarted();
   adapter_->startChecked(*verdict_->checked);
-}
-
-void DriveConsole::startPlan(const MotionPlan& plan, const QVector<double>& t_s,
-                             const QVector<double>& theta1_deg) {
-  prepareRun(plan, t_s, theta1_deg);
-  adapter_->start(plan);  // checked off the GUI thread, sent when its verdict arrives
 }
 
 void DriveConsole::prepareRun(const MotionPlan& plan, const QVector<double>& t_s,
@@ -1488,7 +1527,7 @@ void DriveConsole::prepareRun(const MotionPlan& plan, const QVector<double>& t_s
   plot_->xAxis->setRange(0, std::max(1.0, plan.duration_s()));
   swing_rect_->axis(QCPAxis::atLeft)->rescale(true);
   plot_->replot();
-  appendLog(tr("Start: %1").arg(planSummary(plan)));
+  appendLog(tr("Start: %1 — %2").arg(next_motion_title(next_), planSummary(plan)));
   target_->noteRunStart(plan.start_m);
 }
 
@@ -1556,6 +1595,13 @@ void DriveConsole::jog(double command) {
       adapter_->permission(Command::Jog).ok) {
     for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
     have_theta0_ = false;
+    // A settle or a test move planned before the jog starts elsewhere than the trolleys will
+    // stand: the case's move is next again.
+    if (next_.plan) {
+      if (next_.purpose == MotionPurpose::Calibration) calibrate_->planDropped();
+      next_ = NextMotion{};
+      preview_pending_ = false;
+    }
     plot_->xAxis->setRange(0, 10);
     plot_->replot(QCustomPlot::rpQueuedReplot);
     target_->noteRunStart(trolleys_stand(

@@ -182,7 +182,7 @@ void TargetPanel::goToTarget() {
   }
   const double x1 = target_->value();
   if (auto plan = targetPlan(x1, &why)) {
-    emit startRequested(*plan, tr("go to x1 = %1 m").arg(x1, 0, 'f', 3));
+    emit motionChosen(MotionPurpose::GoTo, x1);
   } else {
     emit logLine(tr("Go to target refused: %1.").arg(why), true);
   }
@@ -190,8 +190,8 @@ void TargetPanel::goToTarget() {
 
 void TargetPanel::returnToStart() {
   QString why;
-  if (auto plan = returnPlan(&why)) {
-    emit startRequested(*plan, tr("return to start x1 = %1 m").arg(*return_x1_, 0, 'f', 3));
+  if (returnPlan(&why)) {
+    emit motionChosen(MotionPurpose::Return, *return_x1_);
   } else {
     emit logLine(tr("Return to start refused: %1.").arg(why), true);
   }
@@ -208,7 +208,7 @@ void TargetPanel::settle() {
                  shown_number(s->design.delay_s),
                  shown_number(predicted_residual_bound_deg(s->swing, s->design))),
         false);
-    emit startRequested(s->plan, tr("settle"));
+    emit motionChosen(MotionPurpose::Settle, 0.0);
   } else {
     emit logLine(tr("Settle refused: %1.").arg(why), true);
   }
@@ -251,22 +251,24 @@ void TargetPanel::refresh() {
                               : tr("No trolley 1 target keeps both trolleys inside their travel "
                                    "at %1 m spacing.")
                                     .arg(spacing(), 0, 'f', 3));
-  const Permission p = adapter_->permission(Command::Start);
-  const QString locked = p.ok ? QString() : tr("Locked: %1").arg(permission_text(p.why));
-  const bool can = p.ok && config_.has_value();
+  // Choosing plans nothing that moves: the console shows the plan, and its Start (locked
+  // until the drives are armed and the plan passed its check) runs it.
+  const bool can = config_.has_value();
   go_->setEnabled(can && valid && !target_->hasIssue() && !target_->hasPendingEdit());
-  go_->setToolTip(locked.isEmpty() ? tr("A shaped move of both trolleys to this target, "
-                                        "planned from where they stand")
-                                   : locked);
+  go_->setToolTip(
+      tr("Plan a shaped move of both trolleys to this target, from where they "
+         "stand, as the next motion: the Move panel shows it, Start runs it"));
   return_->setEnabled(can && return_x1_.has_value());
-  return_->setText(return_x1_ ? tr("Return to start (x1 = %1 m)").arg(*return_x1_, 0, 'f', 3)
-                              : tr("Return to start"));
-  return_->setToolTip(locked.isEmpty() ? tr("Back to where the last run of this session began")
-                                       : locked);
+  return_->setText(return_x1_ ? tr("Plan return to start (x1 = %1 m)").arg(*return_x1_, 0, 'f', 3)
+                              : tr("Plan return to start"));
+  return_->setToolTip(
+      tr("Plan the move back to where the last run of this session began as "
+         "the next motion"));
   settle_->setEnabled(can && drives_.drives[0].sensor.has_value());
-  settle_->setToolTip(locked.isEmpty() ? tr("A move that cancels the swing trolley 1's sensor "
-                                            "measures, planned from the readings while standing")
-                                       : locked);
+  settle_->setToolTip(
+      tr("Plan a move that cancels the swing trolley 1's sensor measures, from "
+         "the readings while standing, as the next motion (re-timed to the "
+         "latest readings when Start sends it)"));
 }
 
 // The target outside the range is refused at the field, with the range: the field keeps what
@@ -292,8 +294,8 @@ void TargetPanel::changeEvent(QEvent* e) {
 
 void TargetPanel::retranslate() {
   setTitle(tr("Targets and settle"));
-  go_->setText(tr("Go to target"));
-  settle_->setText(tr("Settle"));
+  go_->setText(tr("Plan go to target"));
+  settle_->setText(tr("Plan settle"));
   refresh();
 }
 

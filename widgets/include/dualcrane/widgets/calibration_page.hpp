@@ -54,7 +54,8 @@ class CalibrationPage : public QWidget {
   // Apply needs a result with a recommended shaper, and drives neither armed nor moving (the
   // case they follow does not change under them).
   bool canApply(QString* whyNot = nullptr) const;
-  bool busy() const { return phase_ != Phase::Idle; }  // choosing, moving or identifying
+  // Choosing, planned (waiting for the console's Start), moving or identifying.
+  bool busy() const { return phase_ != Phase::Idle; }
   QString statusText() const;
   const std::optional<CalibrationResult>& result() const { return result_; }
   bool exportCsv(const QString& path, QString* error = nullptr) const;
@@ -68,17 +69,25 @@ class CalibrationPage : public QWidget {
   QLabel* applyLabel() const { return apply_label_; }
 
  public slots:
+  // Plans the test move (off the GUI thread) and hands it to the console as its next motion
+  // (planned()): the operator reviews it there and runs it with Start.
   void runTestMove();
+  // The console's Start sent the planned test move: its swing is recorded and identified.
+  void planStarted();
+  // The console's next motion is no longer the test move (another was chosen, the trolleys
+  // moved): nothing runs, nothing is identified.
+  void planDropped();
   void apply();
   void refresh();
   // What the case's editors took from the last Apply ("crane.rope_length 10 → 10.693 m; …").
   void showApplied(const QString& changes);
 
  signals:
-  // The console starts it (its live plot follows it like any move); predicted: the config
-  // model's theta1 swing for it [deg] over the plan's time.
-  void startRequested(const dualcrane::drivers::MotionPlan& plan, const QVector<double>& t_s,
-                      const QVector<double>& theta1_deg);
+  // The test move, for the console to show as its next motion (its Start runs it, its live
+  // plot follows it like any move); predicted: the config model's theta1 swing for it [deg]
+  // over the plan's time.
+  void planned(const dualcrane::drivers::MotionPlan& plan, const QVector<double>& t_s,
+               const QVector<double>& theta1_deg);
   // The identified crane (its rope length explains the measured period), the identified
   // swing damping ratio and the recommended shaper, for the case's plant and design.
   void applyRequested(const dualcrane::CraneParams& plant, double damping,
@@ -90,7 +99,7 @@ class CalibrationPage : public QWidget {
   void changeEvent(QEvent* e) override;
 
  private:
-  enum class Phase { Idle, Choosing, Moving, Identifying };
+  enum class Phase { Idle, Choosing, Planned, Moving, Identifying };
   void retranslate();
   void onSamples(const QVector<DriveSample>& batch);
   void onMoveFinished(bool completed, const QString& why, const QString& log);

@@ -21,6 +21,7 @@
 #include "dualcrane/shaper.hpp"
 #include "dualcrane/simulation.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/next_motion.hpp"
 
 class QComboBox;
 class QCustomPlot;
@@ -94,8 +95,15 @@ class DriveConsole : public QWidget {
   drivers::SimPlant simPlant() const;
   QCheckBox* plantDiffersCheck() const { return plant_differs_; }
   QDoubleSpinBox* plantField(int i) const { return plant_fields_[static_cast<std::size_t>(i)]; }
-  // The plan Start would send now and the check shown for it.
+  // The plan Start would send now (the next motion's) and the check shown for it.
   std::optional<drivers::MotionPlan> currentPlan() const;
+  // The motion Start runs: the case's move unless the operator chose a go-to, a return, a
+  // settle or the calibration's test move (the Targets panel, the Calibrate tab). It goes
+  // back to the case's move once the chosen motion has run, or by caseMoveButton.
+  const NextMotion& nextMotion() const { return next_; }
+  // What the model predicts for the plan shown (θ1, both hook loads), once its verdict is in.
+  const PlanPrediction* shownPrediction() const;
+  QString planText() const;  // "Next: Go to x1 = 10.000 m — x1 … → … m, x2 …, 6.2 s"
   const std::vector<drivers::Violation>& violations() const { return violations_; }
   // The plan's own check (admit(): limits, predicted hook loads, slack rope) runs off the GUI
   // thread; until its verdict for the plan shown has arrived the verdict reads "checking…"
@@ -131,11 +139,13 @@ class DriveConsole : public QWidget {
   void disconnectDrives();
   void arm();
   void disarm();
+  // Runs the plan shown (the next motion), with the verdict shown.
   void startMove();
-  // Starts a plan that is not the case's (the calibration's test move), the live plot
-  // following it over `predicted` θ1 swing.
-  void startPlan(const dualcrane::drivers::MotionPlan& plan, const QVector<double>& t_s,
-                 const QVector<double>& theta1_deg);
+  // The next motion: the case's move again, or one the operator chose (shown, checked, run by
+  // Start; nothing moves here).
+  void chooseCaseMove();
+  void chooseMotion(dualcrane::drivers::MotionPurpose purpose, double x1_m);
+  void choosePlan(const dualcrane::drivers::MotionPlan& plan);
   // The operator's jog command (JogPanel): -1..1 of the jog speed, 0 = shaped stop.
   void jog(double command);
   // Both trolleys to rest: a shaped stop during a move or a jog (the controller's), then
@@ -215,7 +225,11 @@ class DriveConsole : public QWidget {
   void requestVerdict(const drivers::MotionPlan& plan, const std::string& cfg_key,
                       const drivers::DrivesConfig& cfg);
   void onVerdict(std::uint64_t generation, const std::optional<drivers::CheckedPlan>& checked,
-                 const QString& error);
+                 const QString& error, const PlanPrediction& prediction);
+  std::optional<drivers::MotionPlan> nextPlan(QString* why) const;
+  void setNext(NextMotion m);
+  void showPlanPreview();
+  void startSettle();
   void prepareRun(const drivers::MotionPlan& plan, const QVector<double>& t_s,
                   const QVector<double>& theta1_deg);
   void saveLogDialog();
@@ -248,7 +262,14 @@ class DriveConsole : public QWidget {
     std::string cfg;  // to_json_text() of the drive settings it was checked against
     std::optional<drivers::CheckedPlan> checked;
     QString error;  // admit() threw
+    PlanPrediction prediction;
   };
+  NextMotion next_;
+  // The go-to or return plan last made, kept while the trolleys stand where it starts.
+  mutable std::optional<drivers::MotionPlan> target_cache_;
+  mutable double target_cache_x1_ = 0;
+  bool preview_pending_ = true;  // the live plot is to show the next plan's prediction
+  bool running_next_ = false;    // the run on is the chosen motion: the case's move follows it
   std::optional<Verdict> verdict_, checking_;
   std::uint64_t verdict_gen_ = 0;
   bool verdict_pending_ = false;  // the plan shown has no verdict yet
@@ -279,6 +300,7 @@ class DriveConsole : public QWidget {
   QPushButton* start_button_ = nullptr;
   QPushButton* stop_button_ = nullptr;
   QPushButton* reset_button_ = nullptr;
+  QPushButton* case_button_ = nullptr;  // back to the case's move as the next motion
   QLabel* readiness_label_ = nullptr;
   QLabel* plan_label_ = nullptr;
   QLabel* verdict_label_ = nullptr;

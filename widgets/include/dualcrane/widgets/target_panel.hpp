@@ -28,10 +28,11 @@ class FieldEditor;
 std::array<double, 2> trolleys_stand(const DriveAdapter& adapter, const drivers::DrivesConfig& d,
                                      double spacing_m);
 
-// Absolute moves from where the trolleys stand: trolley 1 to a target (the spacing kept, the
-// range that keeps both inside their travel shown), back to where the last run of this session
-// began, and a settle move that cancels the swing trolley 1's sensor measures. Every plan
-// carries the case's crane, so the controller's check holds each hook load to its rating.
+// Absolute moves from where the trolleys stand, chosen here as the console's next motion: trolley 1
+// to a target (the spacing kept, the range that keeps both inside their travel shown), back to
+// where the last run of this session began, and a settle move that cancels the swing trolley 1's
+// sensor measures. Every plan carries the case's crane, so the controller's check holds each hook
+// load to its rating.
 class TargetPanel : public QGroupBox {
   Q_OBJECT
 
@@ -42,12 +43,13 @@ class TargetPanel : public QGroupBox {
   void setCase(const Config& c, const Shaper& shaper);
   // The drive settings the plans are checked against (the console's form).
   void setDrives(const drivers::DrivesConfig& d);
+  const drivers::DrivesConfig& drivesConfig() const { return drives_; }
   // A run (move or jog) begins with the trolleys at `at`: "Return to start" goes back there.
   void noteRunStart(const std::array<double, 2>& at);
   std::optional<double> returnX1() const { return return_x1_; }
 
   drivers::TargetRange range() const;
-  // The plans the buttons start; none (and why in words) when there is no case yet, the
+  // The plans the buttons choose; none (and why in words) when there is no case yet, the
   // target is outside the range or the swing cannot be measured.
   std::optional<drivers::MotionPlan> targetPlan(double x1_m, QString* why = nullptr) const;
   std::optional<drivers::MotionPlan> returnPlan(QString* why = nullptr) const;
@@ -72,8 +74,10 @@ class TargetPanel : public QGroupBox {
   void settle();
 
  signals:
-  // A checked-to-be-made plan for the console to start (it runs the controller's check).
-  void startRequested(const dualcrane::drivers::MotionPlan& plan, const QString& what);
+  // The operator chose the console's next motion: a go-to or a return to trolley 1 at x1_m
+  // (the console plans it from where the trolleys stand, shows it, and Start runs it), or a
+  // settle (x1_m unused; settlePlan() makes it). Nothing moves here.
+  void motionChosen(dualcrane::drivers::MotionPurpose purpose, double x1_m);
   void logLine(const QString& text, bool problem);
 
  protected:
