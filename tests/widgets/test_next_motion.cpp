@@ -159,6 +159,39 @@ class TestNextMotion : public QObject {
     QCOMPARE(state(dc), ControllerState::Armed);
   }
 
+  // With the drives connected the measured swing (from the rope's rest angle) and both hook
+  // loads are in sight; a quick stop while cruising leaves the load swinging over the start
+  // limit: the line says so and offers Plan settle, which makes the settle the next motion.
+  void theMeasuredSwingOffersASettle() {
+    DriveConsole dc;
+    testing::setPlan(dc, testing::shortMove(ShaperType::ZV));
+    dc.show();
+    QVERIFY(connectAndArm(dc));
+    auto* line = child<QLabel>(dc, "measuredSwingLabel");
+    auto* settle = child<QPushButton>(dc, "swingSettleButton");
+    QTRY_VERIFY_WITH_TIMEOUT(line->text().startsWith(QStringLiteral("Measured swing ")) &&
+                                 line->text().contains(QStringLiteral(" kN, ")),
+                             kTimeoutMs);
+    QVERIFY(!settle->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);
+    dc.startMove();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        std::abs(dc.adapter()->snapshot().drives[0].actual_velocity_m_s) > 0.45, kTimeoutMs);
+    dc.emergencyStop();
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Stopped, kTimeoutMs);
+    dc.faultReset();
+    QTRY_VERIFY_WITH_TIMEOUT(state(dc) == ControllerState::Connected && dc.canArm(), kTimeoutMs);
+    dc.arm();
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Armed, kTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(line->text().contains(QStringLiteral("Over the start limit")),
+                             kTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(settle->isEnabled() && dc.targetPanel()->settlePlan().has_value(),
+                             kTimeoutMs);
+    QTest::mouseClick(settle, Qt::LeftButton);
+    QCOMPARE(dc.nextMotion().purpose, MotionPurpose::Settle);
+    QCOMPARE(state(dc), ControllerState::Armed);
+  }
+
   // A jog refused (not armed) says why next to the jog buttons, and keeps saying it until a
   // jog is allowed.
   void aJogRefusalStaysUntilAJogIsAllowed() {

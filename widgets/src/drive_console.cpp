@@ -514,6 +514,21 @@ QWidget* DriveConsole::buildControls() {
   lay->addWidget(verdict_label_);
   lay->addWidget(prediction_label_);
   lay->addWidget(violation_list_);
+  // The swing the sensors measure now and both hook loads; a settle offered beside it when
+  // the load swings more than a start allows.
+  swing_label_ = new QLabel(this);
+  swing_label_->setObjectName("measuredSwingLabel");
+  swing_label_->setWordWrap(true);
+  reserve_lines(swing_label_, 2);
+  swing_settle_ = button(QT_TR_NOOP("Plan settle"), "swingSettleButton");
+  swing_settle_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
+  tip(swing_settle_, QT_TR_NOOP("The load swings more than a start allows: plan a settle move "
+                                "that cancels it as the next motion"));
+  auto* swingRow = new QHBoxLayout;
+  swingRow->addWidget(swing_label_, 1);
+  swingRow->addWidget(swing_settle_, 0, Qt::AlignTop);
+  lay->addLayout(swingRow);
+  connect(swing_settle_, &QPushButton::clicked, this, [this] { target_->settle(); });
   connect(connect_button_, &QPushButton::clicked, this, &DriveConsole::connectDrives);
   connect(disconnect_button_, &QPushButton::clicked, this, &DriveConsole::disconnectDrives);
   connect(arm_button_, &QPushButton::clicked, this, &DriveConsole::arm);
@@ -1227,6 +1242,7 @@ void DriveConsole::refresh() {
   readiness_label_->setStyleSheet(theme::text_style(blocked ? theme::kWarning : theme::kOk, true));
   refreshDrives(s);
   refreshController(s);
+  refreshSwing(s);
 
   const bool op = operating();
   if (op != operating_) {

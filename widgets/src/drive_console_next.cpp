@@ -10,7 +10,9 @@
 
 #include "dualcrane/widgets/calibration_page.hpp"
 #include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/number_text.hpp"
 #include "dualcrane/widgets/target_panel.hpp"
+#include "theme.hpp"
 
 namespace dualcrane {
 
@@ -124,6 +126,46 @@ void DriveConsole::startSettle() {
   appendLog(tr("Settle re-timed to the latest swing readings; checked again before it is sent."));
   running_next_ = true;
   adapter_->start(s->plan);  // checked off the GUI thread, sent when its verdict arrives
+}
+
+// The swing from the rope's rest angle (half the peak-to-peak of the window's readings, so a
+// sensor's bias drops out) and both measured hook loads, whenever a sensor is connected; over
+// the start limit it says so and offers the settle.
+void DriveConsole::refreshSwing(const Snapshot& s) {
+  const DrivesConfig& cfg = adapter_->drivesConfig();
+  const bool sensor = cfg.drives[0].sensor || cfg.drives[1].sensor;
+  std::optional<double> amp;
+  const LiveState live = live_state(s);
+  for (int i = 0; i < 2; ++i) {
+    const auto a = swing_amplitude(live, i);
+    if (a && (!amp || *a > *amp)) amp = a;
+  }
+  const bool over = amp && *amp > cfg.start_swing_limit_deg;
+  swing_settle_->setEnabled(over && target_->settleButton()->isEnabled());
+  if (s.state == ControllerState::Disconnected || !sensor) {
+    swing_label_->setText(sensor ? QString() : tr("Measured swing: no swing sensor."));
+    swing_label_->setStyleSheet(theme::text_style(theme::kMuted));
+    return;
+  }
+  if (!amp) {
+    swing_label_->setText(tr("Measured swing: watching…"));
+    swing_label_->setStyleSheet(theme::text_style(theme::kMuted));
+    return;
+  }
+  const auto kn = [](const std::optional<double>& n) {
+    return n ? shown_number(*n * 1e-3) : QStringLiteral("—");
+  };
+  QString text =
+      tr("Measured swing %1° (rest angle removed); hook loads %2 kN, %3 kN.")
+          .arg(shown_number(*amp), kn(s.drives[0].hook_load_n), kn(s.drives[1].hook_load_n));
+  if (over) {
+    text +=
+        QLatin1Char(' ') + tr("Over the start limit %1°: settle the load before the next motion.")
+                               .arg(shown_number(cfg.start_swing_limit_deg));
+  }
+  swing_label_->setText(text);
+  swing_label_->setStyleSheet(over ? theme::text_style(theme::kError, true)
+                                   : theme::text_style(theme::kMuted));
 }
 
 }  // namespace dualcrane

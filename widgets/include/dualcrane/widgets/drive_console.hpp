@@ -229,6 +229,7 @@ class DriveConsole : public QWidget {
   std::optional<drivers::MotionPlan> nextPlan(QString* why) const;
   void setNext(NextMotion m);
   void showPlanPreview();
+  void refreshSwing(const drivers::Snapshot& s);
   void startSettle();
   void prepareRun(const drivers::MotionPlan& plan, const QVector<double>& t_s,
                   const QVector<double>& theta1_deg);
@@ -300,7 +301,9 @@ class DriveConsole : public QWidget {
   QPushButton* start_button_ = nullptr;
   QPushButton* stop_button_ = nullptr;
   QPushButton* reset_button_ = nullptr;
-  QPushButton* case_button_ = nullptr;  // back to the case's move as the next motion
+  QPushButton* case_button_ = nullptr;   // back to the case's move as the next motion
+  QLabel* swing_label_ = nullptr;        // the measured swing and hook loads
+  QPushButton* swing_settle_ = nullptr;  // Plan settle, offered when the load swings
   QLabel* readiness_label_ = nullptr;
   QLabel* plan_label_ = nullptr;
   QLabel* verdict_label_ = nullptr;
