@@ -103,10 +103,6 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>An unshaped test move, then the free swing recorded and identified</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Locked: %1</source>
             <translation type="unfinished" />
         </message>
@@ -136,10 +132,6 @@
         </message>
         <message>
             <source>not started: the drives are no longer armed</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded…</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -192,10 +184,6 @@
         </message>
         <message>
             <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Run test move</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -331,6 +319,26 @@
         </message>
         <message>
             <source>No shaper keeps the worst case within %1; %2 leaves the least (%3): measure longer to narrow the period, or slow the move.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plan test move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plans an unshaped test move as the next motion (Start in the Move panel runs it), then the free swing recorded and identified</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Test move planned: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded. Review it in the Move panel and press Start.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Test move running: %1 m, then %2 s of free swing recorded…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The test move was not run: another motion was chosen.</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -840,14 +848,6 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Plan: %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Plan: none</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Limit check: not possible. %1</source>
             <translation type="unfinished" />
         </message>
@@ -868,10 +868,6 @@
                 <numerusform>the plan fails its limit check (%n violation)</numerusform>
                 <numerusform>the plan fails its limit check (%n violations)</numerusform>
             </translation>
-        </message>
-        <message>
-            <source>Send the plan to both drives</source>
-            <translation type="unfinished" />
         </message>
         <message>
             <source>Locked: %1</source>
@@ -923,10 +919,6 @@
         </message>
         <message>
             <source>Start refused: %1.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Start: %1</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1175,6 +1167,114 @@
         </message>
         <message>
             <source>The built-in simulated crane as it really is, unlike the case (as dualcrane-drivesim&apos;s --set, --swing-damping, --sensor-noise-deg and --sensor-bias-deg): what a calibration should find</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 cannot be planned: %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration test move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Case move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Go to target</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Go to x1 = %1 m</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Measured swing %1° (rest angle removed); hook loads %2 kN, %3 kN.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Measured swing: no swing sensor.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Measured swing: watching…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Next motion: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Next: %1 — %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Next: %1 — no plan</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Over the start limit %1°: settle the load before the next motion.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plan case move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plan settle</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Predicted swing and hook loads: computing…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Predicted: not possible (%1).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Predicted: θ1 up to %1°; hook load crane 1 %2 … %3 kN, crane 2 %4 … %5 kN.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Return to start</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Return to start x1 = %1 m</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Send the plan shown (%1) to both drives</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Settle</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Settle re-timed to the latest swing readings; checked again before it is sent.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Settle refused: %1.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Start: %1 — %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The case&apos;s move as the next motion again, instead of the one chosen</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The load swings more than a start allows: plan a settle move that cancels it as the next motion</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the settle cannot be planned: %1</source>
             <translation type="unfinished" />
         </message>
     </context>

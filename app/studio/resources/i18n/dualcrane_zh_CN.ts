@@ -103,10 +103,6 @@
             <translation>小车 1 未配置摆角传感器，无法测量摆动（内置仿真驱动器和随附的 drivesim 文件都有）</translation>
         </message>
         <message>
-            <source>An unshaped test move, then the free swing recorded and identified</source>
-            <translation>一次未整形的试验运动，随后记录并辨识自由摆动</translation>
-        </message>
-        <message>
             <source>Locked: %1</source>
             <translation>已锁定：%1</translation>
         </message>
@@ -137,10 +133,6 @@
         <message>
             <source>not started: the drives are no longer armed</source>
             <translation>未启动：驱动器已不再使能</translation>
-        </message>
-        <message>
-            <source>Test move: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded…</source>
-            <translation>试验运动：未整形梯形，%1 m，%2 m/s，%3 m/s²；随后记录 %4 s 自由摆动…</translation>
         </message>
         <message>
             <source>(no test move within the travel is predicted to leave %1°; the identification may refuse)</source>
@@ -193,10 +185,6 @@
         <message>
             <source>Calibration: %1 Rope length %2 m explains the period %3 s.</source>
             <translation>标定：%1 绳长 %2 m 可解释周期 %3 s。</translation>
-        </message>
-        <message>
-            <source>Run test move</source>
-            <translation>运行试验运动</translation>
         </message>
         <message>
             <source>Apply to the case</source>
@@ -331,6 +319,26 @@
         <message>
             <source>No shaper keeps the worst case within %1; %2 leaves the least (%3): measure longer to narrow the period, or slow the move.</source>
             <translation>没有整形器能把最坏情况保持在 %1 以内；%2 残余最小（%3）：请延长测量以缩小周期范围，或放慢运动。</translation>
+        </message>
+        <message>
+            <source>Plan test move</source>
+            <translation>规划试验运动</translation>
+        </message>
+        <message>
+            <source>Plans an unshaped test move as the next motion (Start in the Move panel runs it), then the free swing recorded and identified</source>
+            <translation>将未整形的试验运动规划为下一个运动（由运动面板中的“开始运动”执行），随后记录并辨识自由摆动</translation>
+        </message>
+        <message>
+            <source>Test move planned: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s of free swing recorded. Review it in the Move panel and press Start.</source>
+            <translation>试验运动已规划：未整形梯形，%1 m，%2 m/s，%3 m/s²；随后记录 %4 s 自由摆动。请在运动面板中查看，然后按“开始运动”。</translation>
+        </message>
+        <message>
+            <source>Test move running: %1 m, then %2 s of free swing recorded…</source>
+            <translation>试验运动进行中：%1 m，随后记录 %2 s 自由摆动…</translation>
+        </message>
+        <message>
+            <source>The test move was not run: another motion was chosen.</source>
+            <translation>试验运动未执行：已选择其他运动。</translation>
         </message>
     </context>
     <context>
@@ -669,10 +677,6 @@
             <translation>点动被拒绝：%1。</translation>
         </message>
         <message>
-            <source>Starting: %1</source>
-            <translation>开始：%1</translation>
-        </message>
-        <message>
             <source>Jogs and stops stay unshaped: %1</source>
             <translation>点动和停止保持未整形：%1</translation>
         </message>
@@ -885,14 +889,6 @@
             <translation>x1 %1 → %2 m，x2 %3 → %4 m，%5 s</translation>
         </message>
         <message>
-            <source>Plan: %1</source>
-            <translation>计划：%1</translation>
-        </message>
-        <message>
-            <source>Plan: none</source>
-            <translation>计划：无</translation>
-        </message>
-        <message>
             <source>Limit check: not possible. %1</source>
             <translation>限值检查：无法进行。%1</translation>
         </message>
@@ -911,10 +907,6 @@
             <translation>
                 <numerusform>运动计划未通过限值检查（%n 处违规）</numerusform>
             </translation>
-        </message>
-        <message>
-            <source>Send the plan to both drives</source>
-            <translation>将运动计划发送给两台驱动器</translation>
         </message>
         <message>
             <source>Locked: %1</source>
@@ -967,10 +959,6 @@
         <message>
             <source>Start refused: %1.</source>
             <translation>启动被拒绝：%1。</translation>
-        </message>
-        <message>
-            <source>Start: %1</source>
-            <translation>启动：%1</translation>
         </message>
         <message>
             <source>Travel min [m]</source>
@@ -1219,6 +1207,114 @@
         <message>
             <source>The built-in simulated crane as it really is, unlike the case (as dualcrane-drivesim&apos;s --set, --swing-damping, --sensor-noise-deg and --sensor-bias-deg): what a calibration should find</source>
             <translation>内置仿真起重机的真实参数，与工况不同（相当于 dualcrane-drivesim 的 --set、--swing-damping、--sensor-noise-deg 和 --sensor-bias-deg）：标定应当找出的结果</translation>
+        </message>
+        <message>
+            <source>%1 cannot be planned: %2</source>
+            <translation>无法规划%1：%2</translation>
+        </message>
+        <message>
+            <source>Calibration test move</source>
+            <translation>标定试验运动</translation>
+        </message>
+        <message>
+            <source>Case move</source>
+            <translation>工况运动</translation>
+        </message>
+        <message>
+            <source>Go to target</source>
+            <translation>前往目标</translation>
+        </message>
+        <message>
+            <source>Go to x1 = %1 m</source>
+            <translation>前往 x1 = %1 m</translation>
+        </message>
+        <message>
+            <source>Measured swing %1° (rest angle removed); hook loads %2 kN, %3 kN.</source>
+            <translation>实测摆角 %1°（已去除静止角）；吊钩载荷 %2 kN，%3 kN。</translation>
+        </message>
+        <message>
+            <source>Measured swing: no swing sensor.</source>
+            <translation>实测摆角：无摆角传感器。</translation>
+        </message>
+        <message>
+            <source>Measured swing: watching…</source>
+            <translation>实测摆角：观测中…</translation>
+        </message>
+        <message>
+            <source>Next motion: %1</source>
+            <translation>下一个运动：%1</translation>
+        </message>
+        <message>
+            <source>Next: %1 — %2</source>
+            <translation>下一个：%1 — %2</translation>
+        </message>
+        <message>
+            <source>Next: %1 — no plan</source>
+            <translation>下一个：%1 — 无计划</translation>
+        </message>
+        <message>
+            <source>Over the start limit %1°: settle the load before the next motion.</source>
+            <translation>超过启动限值 %1°：请在下一个运动前先消摆。</translation>
+        </message>
+        <message>
+            <source>Plan case move</source>
+            <translation>规划工况运动</translation>
+        </message>
+        <message>
+            <source>Plan settle</source>
+            <translation>规划消摆</translation>
+        </message>
+        <message>
+            <source>Predicted swing and hook loads: computing…</source>
+            <translation>预测摆角和吊钩载荷：计算中…</translation>
+        </message>
+        <message>
+            <source>Predicted: not possible (%1).</source>
+            <translation>预测：无法进行（%1）。</translation>
+        </message>
+        <message>
+            <source>Predicted: θ1 up to %1°; hook load crane 1 %2 … %3 kN, crane 2 %4 … %5 kN.</source>
+            <translation>预测：θ1 最大 %1°；吊钩载荷 起重机 1 %2 … %3 kN，起重机 2 %4 … %5 kN。</translation>
+        </message>
+        <message>
+            <source>Return to start</source>
+            <translation>返回起点</translation>
+        </message>
+        <message>
+            <source>Return to start x1 = %1 m</source>
+            <translation>返回起点 x1 = %1 m</translation>
+        </message>
+        <message>
+            <source>Send the plan shown (%1) to both drives</source>
+            <translation>将所示计划（%1）发送到两台驱动器</translation>
+        </message>
+        <message>
+            <source>Settle</source>
+            <translation>消摆</translation>
+        </message>
+        <message>
+            <source>Settle re-timed to the latest swing readings; checked again before it is sent.</source>
+            <translation>消摆已按最新摆角读数重新定时；发送前再次检查。</translation>
+        </message>
+        <message>
+            <source>Settle refused: %1.</source>
+            <translation>消摆被拒绝：%1。</translation>
+        </message>
+        <message>
+            <source>Start: %1 — %2</source>
+            <translation>启动：%1 — %2</translation>
+        </message>
+        <message>
+            <source>The case&apos;s move as the next motion again, instead of the one chosen</source>
+            <translation>重新以工况运动作为下一个运动，取代所选运动</translation>
+        </message>
+        <message>
+            <source>The load swings more than a start allows: plan a settle move that cancels it as the next motion</source>
+            <translation>负载摆动超过启动允许值：规划一个抵消摆动的消摆运动作为下一个运动</translation>
+        </message>
+        <message>
+            <source>the settle cannot be planned: %1</source>
+            <translation>无法规划消摆：%1</translation>
         </message>
     </context>
     <context>
@@ -3805,6 +3901,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Proportional jog from a Linux evdev joystick: X axis, trigger as dead-man</source>
             <translation>来自 Linux evdev 操纵杆的比例点动：X 轴，扳机为使能键</translation>
         </message>
+        <message>
+            <source>⚠ Jog refused: %1.</source>
+            <translation>⚠ 点动被拒绝：%1。</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::TargetPanel</name>
@@ -3833,16 +3933,8 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>尚无摆角读数</translation>
         </message>
         <message>
-            <source>go to x1 = %1 m</source>
-            <translation>前往 x1 = %1 m</translation>
-        </message>
-        <message>
             <source>Go to target refused: %1.</source>
             <translation>前往目标被拒绝：%1。</translation>
-        </message>
-        <message>
-            <source>return to start x1 = %1 m</source>
-            <translation>返回起点 x1 = %1 m</translation>
         </message>
         <message>
             <source>Return to start refused: %1.</source>
@@ -3851,10 +3943,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Settle: measured swing %1° (fit RMS %2°), move %3 m in %4 s after %5 s, predicted residual &lt; %6° (the fit&apos;s resolution; the model&apos;s errors not included)</source>
             <translation>消摆：测得摆动 %1°（拟合均方根 %2°），在 %5 s 后于 %4 s 内移动 %3 m，预测残余摆动 &lt; %6°（仅为拟合分辨率，未计入模型误差）</translation>
-        </message>
-        <message>
-            <source>settle</source>
-            <translation>消摆</translation>
         </message>
         <message>
             <source>Settle refused: %1.</source>
@@ -3873,26 +3961,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>已锁定：%1</translation>
         </message>
         <message>
-            <source>A shaped move of both trolleys to this target, planned from where they stand</source>
-            <translation>两台小车到此目标的整形运动，从当前位置规划</translation>
-        </message>
-        <message>
-            <source>Return to start (x1 = %1 m)</source>
-            <translation>返回起点（x1 = %1 m）</translation>
-        </message>
-        <message>
-            <source>Return to start</source>
-            <translation>返回起点</translation>
-        </message>
-        <message>
-            <source>Back to where the last run of this session began</source>
-            <translation>回到本次会话上一次运行的起点</translation>
-        </message>
-        <message>
-            <source>A move that cancels the swing trolley 1&apos;s sensor measures, planned from the readings while standing</source>
-            <translation>抵消小车 1 传感器所测摆动的运动，根据静止时的读数规划</translation>
-        </message>
-        <message>
             <source>Targets and settle</source>
             <translation>目标与消摆</translation>
         </message>
@@ -3901,12 +3969,32 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>目标 x1</translation>
         </message>
         <message>
-            <source>Go to target</source>
-            <translation>前往目标</translation>
+            <source>Plan a move that cancels the swing trolley 1&apos;s sensor measures, from the readings while standing, as the next motion (re-timed to the latest readings when Start sends it)</source>
+            <translation>根据静止时的读数规划一个抵消小车 1 传感器测得摆动的运动，作为下一个运动（“开始运动”发送时按最新读数重新定时）</translation>
         </message>
         <message>
-            <source>Settle</source>
-            <translation>消摆</translation>
+            <source>Plan a shaped move of both trolleys to this target, from where they stand, as the next motion: the Move panel shows it, Start runs it</source>
+            <translation>从两台小车当前位置规划一个整形运动到此目标，作为下一个运动：运动面板显示它，“开始运动”执行它</translation>
+        </message>
+        <message>
+            <source>Plan go to target</source>
+            <translation>规划前往目标</translation>
+        </message>
+        <message>
+            <source>Plan return to start</source>
+            <translation>规划返回起点</translation>
+        </message>
+        <message>
+            <source>Plan return to start (x1 = %1 m)</source>
+            <translation>规划返回起点（x1 = %1 m）</translation>
+        </message>
+        <message>
+            <source>Plan settle</source>
+            <translation>规划消摆</translation>
+        </message>
+        <message>
+            <source>Plan the move back to where the last run of this session began as the next motion</source>
+            <translation>规划回到本次会话上一次运行起点的运动，作为下一个运动</translation>
         </message>
     </context>
 </TS>
