@@ -499,7 +499,7 @@ QWidget* DriveConsole::buildControls() {
   violation_list_ = new QListWidget(this);
   violation_list_->setObjectName("violationList");
   violation_list_->setWordWrap(true);
-  violation_list_->setFixedHeight(violation_list_->fontMetrics().lineSpacing() * 4 + 8);
+  violation_list_->setFixedHeight(violation_list_->fontMetrics().lineSpacing() * 3 + 8);
   violation_list_->setStyleSheet(theme::text_style(theme::kError));
   // Its room kept while it is hidden: the refusal appearing moves nothing below it.
   QSizePolicy keep = violation_list_->sizePolicy();
