@@ -971,7 +971,8 @@ bool same_plan(const MotionPlan& a, const MotionPlan& b) {
          std::abs(a.start_m[1] - b.start_m[1]) <= kSameStart_m &&
          a.nominal_spacing_m == b.nominal_spacing_m && a.hold_s == b.hold_s && a.crane == b.crane &&
          a.initial_swing.dtheta1 == b.initial_swing.dtheta1 &&
-         a.initial_swing.theta1_dot == b.initial_swing.theta1_dot;
+         a.initial_swing.theta1_dot == b.initial_swing.theta1_dot &&
+         a.measured_swing_deg == b.measured_swing_deg;
 }
 
 }  // namespace

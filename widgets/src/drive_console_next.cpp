@@ -56,7 +56,16 @@ void DriveConsole::setNext(NextMotion m) {
   recheck();
 }
 
+// Connected, the plan's hook loads are checked from the swing the load has now (measured, rounded
+// up to 0.1 deg: the verdict shown holds while the swing stays within that step).
 std::optional<MotionPlan> DriveConsole::nextPlan(QString* why) const {
+  auto plan = nextPlanFromRest(why);
+  const Snapshot& s = adapter_->snapshot();
+  if (plan && s.state != ControllerState::Disconnected) take_measured_swing(*plan, live_state(s));
+  return plan;
+}
+
+std::optional<MotionPlan> DriveConsole::nextPlanFromRest(QString* why) const {
   if (next_.isCase()) {
     if (!config_ || !shaped_) return std::nullopt;
     const double spacing = config_->crane.trolley_spacing;

@@ -227,6 +227,7 @@ class DriveConsole : public QWidget {
   void onVerdict(std::uint64_t generation, const std::optional<drivers::CheckedPlan>& checked,
                  const QString& error, const PlanPrediction& prediction);
   std::optional<drivers::MotionPlan> nextPlan(QString* why) const;
+  std::optional<drivers::MotionPlan> nextPlanFromRest(QString* why) const;
   void setNext(NextMotion m);
   void showPlanPreview();
   void refreshSwing(const drivers::Snapshot& s);
