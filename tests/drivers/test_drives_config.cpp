@@ -182,10 +182,10 @@ TEST(DrivesConfig, RtuBudgetAt115200) {
   auto c = parse_drives_config(R"({ "cycle_period_ms": 40, "drives": [
       { "transport": "rtu", "device": "/dev/ttyS0", "baud": 115200, "unit_id": 1 },
       { "transport": "rtu", "device": "/dev/ttyS0", "baud": 115200, "unit_id": 2 } ] })");
-  // Per drive: FC16 of 4 registers (17 + 8 bytes) and FC03 of 11 (8 + 27 bytes: status word to
+  // Per drive: FC16 of 4 registers (17 + 8 bytes) and FC03 of 12 (8 + 29 bytes: control word to
   // the watchdog register), 11-bit chars (95.49 us), 1.75 ms silence before each frame, 1 ms
-  // turnaround: 2 x (6.887 + 7.842) ms.
-  EXPECT_NEAR(rtu_bus_time_per_cycle_ms(c, 0), 29.458, 0.01);
+  // turnaround: 2 x (6.887 + 8.033) ms.
+  EXPECT_NEAR(rtu_bus_time_per_cycle_ms(c, 0), 29.840, 0.01);
   c.cycle_period_ms = 20;
   EXPECT_FALSE(cross_check(c).empty());
 }
