@@ -2,12 +2,14 @@
 #include "dualcrane/widgets/screenshot.hpp"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QPixmap>
 #include <QSaveFile>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTextStream>
+#include <QThread>
 #include <QTimer>
 #include <algorithm>
 #include <optional>
@@ -83,8 +85,14 @@ int render_screenshot(const ScreenshotOptions& opt, QTextStream& err) {
         << " ms waiting for the preview\n";
     return 1;
   }
-  // Layout and the plots' first paint settle over a few event loop passes.
-  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+  // Layout, the plots' first paint and their coalesced replots (timers of some 40 ms) settle
+  // within a few hundred ms of the event loop.
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 300) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(5);
+  }
 
   const QPixmap shot = w.grab();
   QSaveFile out(opt.output);
