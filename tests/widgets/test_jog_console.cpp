@@ -319,6 +319,14 @@ class TestJogConsole : public QObject {
     const auto summary = finished.front().front().value<drivers::RunSummary>();
     QVERIFY2(summary.completed, summary.stop_message.c_str());
     QVERIFY(dc.logText().contains(QStringLiteral("Settle: measured swing")));
+    // The live plot draws the measured swing about its centre before the move (the rope's rest
+    // angle as the sensor sees it), not from the move's first reading: settled, it ends near
+    // zero wherever the swing stood when the settle began.
+    QCPGraph* measured = dc.livePlot()->graph(dc.measuredSwingGraph());
+    QVERIFY(measured->dataCount() > 10);
+    const double last = (measured->data()->constEnd() - 1)->value;
+    QVERIFY2(std::abs(last) < 0.35 * before,
+             qPrintable(QStringLiteral("ends at %1 deg, swing was %2 deg").arg(last).arg(before)));
     // Standing again: trolley 1's readings over one full swing period.
     const auto from = a->snapshot().total_cycles;
     double lo = 1e300, hi = -1e300;

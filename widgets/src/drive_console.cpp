@@ -1363,8 +1363,8 @@ void DriveConsole::onSamples(const QVector<DriveSample>& batch) {
       plot_->graph(2 * i + 1)->addData(d.t_s, d.actual_m[static_cast<std::size_t>(i)]);
     }
     plot_->graph(4)->addData(d.t_s, d.spacing_error_m * 1e3);
-    // From the first reading of the move, as the prediction is from rest: a sensor's bias and
-    // the rope's inclination at rest drop out.
+    // About the swing's centre before the move (prepareRun; else the move's first reading): a
+    // sensor's bias and the rope's inclination at rest drop out, a swing already there shows.
     const double th = d.theta_meas_deg[0];
     if (std::isfinite(th)) {
       if (!have_theta0_) {
@@ -1540,7 +1540,12 @@ void DriveConsole::prepareRun(const MotionPlan& plan, const QVector<double>& t_s
                               const QVector<double>& theta1_deg) {
   for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
   plot_->graph(predictedSwingGraph())->setData(t_s, theta1_deg);
-  have_theta0_ = false;
+  // The centre of the readings of the last swing period: the rope's rest angle as the sensor
+  // sees it (the load swings about it), so a swing the load already has is drawn as such.
+  const LiveState live = live_state(adapter_->snapshot());
+  const auto& window = live.swing[0];
+  have_theta0_ = window.has_value();
+  if (window) theta0_ = 0.5 * (window->min_deg + window->max_deg);
   plot_->xAxis->setRange(0, std::max(1.0, plan.duration_s()));
   swing_rect_->axis(QCPAxis::atLeft)->rescale(true);
   plot_->replot();
