@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "core_rig.hpp"
 #include "dualcrane/config.hpp"
@@ -309,48 +310,49 @@ TEST(MotionGate, ACoarseTargetRegisterIsNotTakenForAForeignMaster) {
   EXPECT_EQ(f->stop_reason, StopReason::ForeignMaster) << f->stop_message;
 }
 
-// The watchdog register is the pair's only protection should this process die: another master
-// switching it off (or stretching it) during a run stops both, naming the drive.
-TEST(MotionGate, AWatchdogChangedByAnotherMasterStopsBoth) {
+// A move on, another master writes to one drive (`write`): the run ends stopped, both quick-
+// stopped, with foreign_master; its summary for the caller to read the words.
+RunSummary run_with_foreign_write(const std::function<void(CoreRig&)>& write) {
   CoreRig rig(roomy_config());
   rig.connect_and_arm();
   rig.start(rig.tandem(2.0, 0.5, 0.5));
   rig.run_for(1.0);
-  ASSERT_EQ(rig.snapshot().state, ControllerState::Running);
-  rig.models[1]->write_comm_timeout(rig.now, 0.0);
+  EXPECT_EQ(rig.snapshot().state, ControllerState::Running);
+  write(rig);
   rig.run_until([&] { return !rig.runs.empty(); }, 10);
-  ASSERT_FALSE(rig.runs.empty());
-  const RunSummary& s = rig.runs.back();
+  if (rig.runs.empty()) {
+    ADD_FAILURE() << "the run did not end";
+    return {};
+  }
+  const RunSummary s = rig.runs.back();
   EXPECT_FALSE(s.completed);
   EXPECT_EQ(s.stop_reason, StopReason::ForeignMaster) << s.stop_message;
-  EXPECT_NE(s.stop_message.find("trolley2"), std::string::npos) << s.stop_message;
-  EXPECT_NE(s.stop_message.find("communication-loss timeout"), std::string::npos);
   EXPECT_GT(rig.count(RequestKind::WriteControl, 0, cia402::kQuickStop), 0u);
   EXPECT_GT(rig.count(RequestKind::WriteControl, 1, cia402::kQuickStop), 0u);
+  return s;
+}
+
+// The watchdog register is the pair's only protection should this process die: another master
+// switching it off (or stretching it) during a run stops both, naming the drive.
+TEST(MotionGate, AWatchdogChangedByAnotherMasterStopsBoth) {
+  const RunSummary s =
+      run_with_foreign_write([](CoreRig& rig) { rig.models[1]->write_comm_timeout(rig.now, 0.0); });
+  EXPECT_NE(s.stop_message.find("trolley2"), std::string::npos) << s.stop_message;
+  EXPECT_NE(s.stop_message.find("communication-loss timeout"), std::string::npos);
 }
 
 // Every register this controller owns is read back: a control word another master writes
 // (here the halt bit beside our enable operation, which leaves the drive's state as it is)
 // stops both with foreign_master, naming the word read and the one written.
 TEST(MotionGate, AControlWordWrittenByAnotherMasterStopsBoth) {
-  CoreRig rig(roomy_config());
-  rig.connect_and_arm();
-  rig.start(rig.tandem(2.0, 0.5, 0.5));
-  rig.run_for(1.0);
-  ASSERT_EQ(rig.snapshot().state, ControllerState::Running);
-  const auto halt = static_cast<std::uint16_t>(cia402::kEnableOperation | 0x0100);
-  rig.models[0]->write_control(rig.now, halt);
-  ASSERT_EQ(rig.models[0]->status(rig.now).state, cia402::State::OperationEnabled);
-  rig.run_until([&] { return !rig.runs.empty(); }, 10);
-  ASSERT_FALSE(rig.runs.empty());
-  const RunSummary& s = rig.runs.back();
-  EXPECT_FALSE(s.completed);
-  EXPECT_EQ(s.stop_reason, StopReason::ForeignMaster) << s.stop_message;
+  const RunSummary s = run_with_foreign_write([](CoreRig& rig) {
+    const auto halt = static_cast<std::uint16_t>(cia402::kEnableOperation | 0x0100);
+    rig.models[0]->write_control(rig.now, halt);
+    EXPECT_EQ(rig.models[0]->status(rig.now).state, cia402::State::OperationEnabled);
+  });
   EXPECT_NE(s.stop_message.find("control word reads 0x010F, this controller wrote 0x000F"),
             std::string::npos)
       << s.stop_message;
-  EXPECT_GT(rig.count(RequestKind::WriteControl, 0, cia402::kQuickStop), 0u);
-  EXPECT_GT(rig.count(RequestKind::WriteControl, 1, cia402::kQuickStop), 0u);
 }
 
 // Two masters arming the same pair at the same moment: each claims the drives with a target of
