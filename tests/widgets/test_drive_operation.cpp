@@ -23,6 +23,7 @@
 #include "dualcrane/shaper.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
 #include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/jog_panel.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
 
 using namespace dualcrane;
@@ -439,6 +440,18 @@ class TestDriveOperation : public QObject {
              qPrintable(dc.logText()));
     dc.adapter()->jog(0.0);
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Armed, kTimeoutMs);
+    // A payload that overloads a crane even at rest: no jog at all, and the jog buttons say so
+    // (locked, with the crane and its loads) instead of refusing every press.
+    CraneParams weak = rated;
+    weak.rating.rated_loads = std::array<double, 2>{1e3, 1e3};
+    dc.adapter()->setShaper(shaper, weak);
+    QTRY_VERIFY_WITH_TIMEOUT(!dc.adapter()->shaperPending(), kTimeoutMs);
+    const auto p = dc.adapter()->jogPermission();
+    QVERIFY(!p.ok);
+    QVERIFY2(p.why.contains(QStringLiteral("crane")), qPrintable(p.why));
+    QTRY_VERIFY_WITH_TIMEOUT(!dc.jogPanel()->forwardButton()->isEnabled(), kTimeoutMs);
+    QVERIFY2(dc.jogPanel()->statusText().startsWith(QStringLiteral("Jog locked: ")),
+             qPrintable(dc.jogPanel()->statusText()));
   }
 };
 

@@ -195,6 +195,14 @@ Permission DriveAdapter::permission(Command c) const {
   return allowed(snapshot_.state, stopLatched(), c);
 }
 
+DriveAdapter::JogPermission DriveAdapter::jogPermission() const {
+  const Permission p = permission(Command::Jog);
+  if (!p.ok) return {false, permission_text(p.why)};
+  if (shaper_pending_) return {false, tr("the jog limits for the case's crane are being computed")};
+  if (!no_jog_.empty()) return {false, driver_text(no_jog_)};
+  return {true, {}};
+}
+
 bool DriveAdapter::refuse(Command c) {
   const Permission p = permission(c);
   if (p.ok) return false;
@@ -572,6 +580,7 @@ void DriveAdapter::setShaper(const Shaper& shaper, const std::optional<CranePara
 void DriveAdapter::applyShaper() {
   if (!controller_) return;
   const std::uint64_t gen = ++shaper_gen_;
+  no_jog_ = drivers::Text{};
   if (!crane_) {
     shaper_pending_ = false;
     controller_->set_shaper(shaper_);
@@ -586,6 +595,7 @@ void DriveAdapter::applyShaper() {
           // Superseded by a newer shaper, crane or controller (each advances the generation).
           if (gen != shaper_gen_ || !controller_) return;
           shaper_pending_ = false;
+          no_jog_ = limit.acceleration_m_s2 > 0 ? drivers::Text{} : limit.message;
           controller_->set_shaper(s, c, limit);
         },
         Qt::QueuedConnection);

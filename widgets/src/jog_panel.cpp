@@ -139,9 +139,9 @@ int JogPanel::resendIntervalMs() const {
 
 void JogPanel::press(int dir) {
   if (dir == 0) return;
-  const Permission p = adapter_->permission(Command::Jog);
+  const auto p = adapter_->jogPermission();
   if (!p.ok) {
-    showRefusal(permission_text(p.why));
+    showRefusal(p.why);
     refresh();
     return;
   }
@@ -214,9 +214,9 @@ void JogPanel::joystickCommand(double command) {
   if (!joy_jogging_) {
     // A jog starts only from the centre: a stick left deflected after a stop stays still.
     if (before != 0.0) return;
-    const Permission p = adapter_->permission(Command::Jog);
+    const auto p = adapter_->jogPermission();
     if (!p.ok) {
-      showRefusal(permission_text(p.why));
+      showRefusal(p.why);
       return;
     }
     refusal_->clear();
@@ -238,7 +238,7 @@ void JogPanel::joystickLost() {
 
 QString JogPanel::statusText() const {
   const Snapshot& s = adapter_->snapshot();
-  const Permission p = adapter_->permission(Command::Jog);
+  const auto p = adapter_->jogPermission();
   QStringList parts;
   if (s.state == ControllerState::Jogging || s.state == ControllerState::Decelerating) {
     const auto& r1 = s.drives[0].predicted_rest_m;
@@ -254,13 +254,13 @@ QString JogPanel::statusText() const {
         "Hold ◀ / ▶ or the Left / Right arrow keys to jog both trolleys; let go for a "
         "shaped stop.");
   } else {
-    parts << tr("Jog locked: %1").arg(permission_text(p.why));
+    parts << tr("Jog locked: %1").arg(p.why);
   }
   return parts.join(QStringLiteral(" · "));
 }
 
 void JogPanel::refresh() {
-  const Permission p = adapter_->permission(Command::Jog);
+  const auto p = adapter_->jogPermission();
   // The jog ended under the operator's hand (a stop, a fault, its heartbeat missed): nothing
   // more is sent until the next press.
   if ((held_ != 0 || joy_jogging_) && !p.ok) {
@@ -271,7 +271,7 @@ void JogPanel::refresh() {
   }
   back_->setEnabled(p.ok);
   forward_->setEnabled(p.ok);
-  const QString why = p.ok ? QString() : tr("Locked: %1").arg(permission_text(p.why));
+  const QString why = p.ok ? QString() : tr("Locked: %1").arg(p.why);
   back_->setToolTip(why.isEmpty() ? tr("Hold to jog both trolleys towards travel min") : why);
   forward_->setToolTip(why.isEmpty() ? tr("Hold to jog both trolleys towards travel max") : why);
   status_->setText(statusText());

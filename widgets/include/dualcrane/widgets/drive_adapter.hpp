@@ -93,6 +93,18 @@ class DriveAdapter : public QObject {
   bool dropLink(int drive);
   bool stall(int drive);
 
+  // Whether the jog limit of the latest setShaper() is still being computed (jogs and starts
+  // are refused meanwhile).
+  bool shaperPending() const { return shaper_pending_; }
+  // Whether a jog may start now, and why not in the operator's words: the command table, the
+  // jog limit still being computed, or a payload that overloads a crane even at rest (then no
+  // jog is allowed at all). One answer for the jog buttons, keys and joystick.
+  struct JogPermission {
+    bool ok = false;
+    QString why;  // empty when ok
+  };
+  JogPermission jogPermission() const;
+
  public slots:
   void connectDrives();
   void disconnectDrives();
@@ -107,14 +119,11 @@ class DriveAdapter : public QObject {
   // it starts a jog run (logged like a move), while jogging it is the new command (repeat it
   // within jog_heartbeat_ms), 0 = shaped stop. Refused in words unless the table allows it.
   void jog(double command);
-  // The impulses that shape jogs and operator stops, kept for every controller built later.
-  // The impulses for jogs and operator stops, and the crane they move (its rest angle for the
+  // The impulses for jogs and operator stops, kept for every controller built later, and the
+  // crane they move (its rest angle for the
   // swing limit, its rated loads for the jog's acceleration: DualDriveController::set_shaper).
   void setShaper(const dualcrane::Shaper& shaper,
                  const std::optional<dualcrane::CraneParams>& crane = {});
-  // Whether the jog limit of the latest setShaper() is still being computed (jogs and starts
-  // are refused meanwhile).
-  bool shaperPending() const { return shaper_pending_; }
   // A shaped stop to rest while a move or a jog is on (then latched), else a quick stop.
   void stop();
   // Quick stop of both trolleys and a latch that refuses arm() until faultReset(): callable
@@ -181,6 +190,7 @@ class DriveAdapter : public QObject {
   // so none runs with the limit of another crane (or none).
   std::uint64_t shaper_gen_ = 0;
   bool shaper_pending_ = false;
+  drivers::Text no_jog_;  // the jog limit's reason when even the payload at rest overloads
   QThreadPool pool_;
 };
 
