@@ -380,6 +380,17 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// "<drive> is operation enabled by another master" for the first drive that is, before this
+// controller armed anything.
+std::optional<std::string> enabled_by_other(const drv::Snapshot& s, const drv::DrivesConfig& d) {
+  for (int i = 0; i < 2; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (s.drives[k].state == drv::cia402::State::OperationEnabled)
+      return drv::Text(drv::texts::kEnabledByOther, {drv::Text::drive(i, d.drives[k].name)}).str();
+  }
+  return std::nullopt;
+}
+
 // A load that already swings refuses every motion but a settle, and the swing is judged only
 // once the readings cover a swing period (docs/motion_gate.md): with a swing sensor, watch it
 // that long before arming. False when a stop request came meanwhile.
@@ -543,6 +554,12 @@ RunOutcome perform_run(const RunRequest& r) {
   if (!watch_swing(ctl, r, stops, who)) {
     settle();
     return interrupted("while watching the swing; the drives were not enabled");
+  }
+  // A pair another master drives is not planned for: it stands nowhere long enough for a plan
+  // to start there, and arming would refuse it anyway (the reason, not a stale start offset).
+  if (const auto other = enabled_by_other(ctl.snapshot(), r.drives)) {
+    settle();
+    return fail(kStoppedByFault, "arm_refused", *other + "; nothing was planned or enabled");
   }
   if (r.make_swing_plan && r.observe_s > 0) {
     std::fprintf(stderr, "dualcrane %s: measuring the swing for %.1f s\n", who, r.observe_s);
