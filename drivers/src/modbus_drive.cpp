@@ -173,9 +173,7 @@ class ModbusDrive final : public TrolleyDrive {
     for (auto& b : read_blocks_) {
       const unsigned b_end = unsigned{b.address} + b.count;
       if (s_from < b.address || s_end - b.address > 125) continue;
-      bool bridge = true;
-      for (unsigned a = b_end; bridge && a < s_from; ++a) bridge = cfg_.registers.maps(a);
-      if (!bridge) continue;
+      if (!cfg_.registers.maps_all(b_end, s_from)) continue;
       b.count = static_cast<std::uint16_t>(std::max(b_end, s_end) - b.address);
       return true;
     }

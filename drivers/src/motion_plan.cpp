@@ -449,15 +449,22 @@ std::optional<double> swing_amplitude(const LiveState& live, int i) {
 
 namespace {
 
+// Rope i's swing_amplitude once its readings cover a swing period of `crane` (before that the
+// load may merely stand at the end of its swing).
+std::optional<double> watched_amplitude(const CraneParams& crane, const LiveState& live, int i) {
+  const auto& w = live.swing[static_cast<std::size_t>(i)];
+  if (!w || w->span_s < 0.95 * swing_watch_s(crane, live)) return std::nullopt;
+  return swing_amplitude(live, i);
+}
+
 // The plan's hook loads were checked from the swing measured when it was made: a load that
 // swings clearly more at the start may load a hook beyond that verdict.
 std::optional<Violation> swing_grown(const DrivesConfig& cfg, const MotionPlan& plan,
                                      const LiveState& live) {
-  const double need = swing_watch_s(*plan.crane, live);
   for (int i = 0; i < 2; ++i) {
-    const auto& w = live.swing[static_cast<std::size_t>(i)];
-    if (!w || w->span_s < 0.95 * need) continue;
-    const double amp = *swing_amplitude(live, i);
+    const auto watched = watched_amplitude(*plan.crane, live, i);
+    if (!watched) continue;
+    const double amp = *watched;
     const double assumed = plan.measured_swing_deg + kSwingGrowthAllowed_deg;
     if (amp <= assumed) continue;
     Violation v;
@@ -490,12 +497,9 @@ std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& pla
 
 void take_measured_swing(MotionPlan& plan, const LiveState& live) {
   if (plan.purpose == MotionPurpose::Settle || !plan.crane) return;
-  const double need = swing_watch_s(*plan.crane, live);
   double amp = 0;
-  for (int i = 0; i < 2; ++i) {
-    const auto& w = live.swing[static_cast<std::size_t>(i)];
-    if (w && w->span_s >= 0.95 * need) amp = std::max(amp, *swing_amplitude(live, i));
-  }
+  for (int i = 0; i < 2; ++i)
+    amp = std::max(amp, watched_amplitude(*plan.crane, live, i).value_or(0));
   plan.measured_swing_deg = std::ceil(amp / kMeasuredSwingStep_deg) * kMeasuredSwingStep_deg;
 }
 

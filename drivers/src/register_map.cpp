@@ -140,6 +140,12 @@ bool RegisterMap::maps(unsigned address) const {
   return false;
 }
 
+bool RegisterMap::maps_all(unsigned from, unsigned end) const {
+  for (unsigned a = from; a < end; ++a)
+    if (!maps(a)) return false;
+  return true;
+}
+
 std::vector<RegisterBlock> RegisterMap::feedback_blocks() const {
   // The watchdog register too, so that its value is supervised every cycle (with the default
   // map one more register in the same read).
@@ -151,9 +157,8 @@ std::vector<RegisterBlock> RegisterMap::feedback_blocks() const {
     if (!out.empty()) {
       auto& last = out.back();
       const unsigned gap_from = unsigned{last.address} + last.count;
-      bool bridge = unsigned{b.address} + b.count - last.address <= kMaxReadBlock;
-      for (unsigned a = gap_from; bridge && a < b.address; ++a) bridge = maps(a);
-      if (bridge) {
+      if (unsigned{b.address} + b.count - last.address <= kMaxReadBlock &&
+          maps_all(gap_from, b.address)) {
         last.count = static_cast<std::uint16_t>(unsigned{b.address} + b.count - last.address);
         continue;
       }
@@ -172,10 +177,7 @@ void RegisterMap::join_control_word(std::vector<RegisterBlock>& blocks) const {
   for (auto& b : blocks) {
     const unsigned from = std::min<unsigned>(b.address, c_from);
     const unsigned end = std::max(unsigned{b.address} + b.count, c_end);
-    if (end - from > kMaxReadBlock) continue;
-    bool bridge = true;
-    for (unsigned a = from; bridge && a < end; ++a) bridge = maps(a);
-    if (!bridge) continue;
+    if (end - from > kMaxReadBlock || !maps_all(from, end)) continue;
     b.address = static_cast<std::uint16_t>(from);
     b.count = static_cast<std::uint16_t>(end - from);
     return;

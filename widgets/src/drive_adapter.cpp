@@ -198,7 +198,7 @@ Permission DriveAdapter::permission(Command c) const {
 DriveAdapter::JogPermission DriveAdapter::jogPermission() const {
   const Permission p = permission(Command::Jog);
   if (!p.ok) return {false, permission_text(p.why)};
-  if (shaper_pending_) return {false, tr("the jog limits for the case's crane are being computed")};
+  if (shaper_pending_) return {false, shaperPendingText()};
   if (!no_jog_.empty()) return {false, driver_text(no_jog_)};
   return {true, {}};
 }
@@ -472,9 +472,7 @@ void DriveAdapter::disarm() {
 bool DriveAdapter::refuseStart() {
   if (controller_ && permission(Command::Start).ok) {
     if (!shaper_pending_) return false;
-    refuseRun(drivers::Text(tr("the stop limits for the case's crane are still being computed; "
-                               "try again in a moment")
-                                .toStdString()));
+    refuseRun(drivers::Text(shaperPendingText().toStdString()));
     return true;
   }
   const Permission p = permission(Command::Start);
@@ -602,12 +600,15 @@ void DriveAdapter::applyShaper() {
   });
 }
 
+QString DriveAdapter::shaperPendingText() {
+  return tr(
+      "the jog and stop limits for the case's crane are still being computed; try again "
+      "in a moment");
+}
+
 bool DriveAdapter::refuseWhileShaperPending(const QString& what) {
   if (!shaper_pending_) return false;
-  emit message(tr("%1 refused: the jog and stop limits for the case's crane are still being "
-                  "computed; try again in a moment.")
-                   .arg(what),
-               true);
+  emit message(tr("%1 refused: %2").arg(what, shaperPendingText()), true);
   return true;
 }
 

@@ -470,16 +470,8 @@
     <context>
         <name>dualcrane::DriveAdapter</name>
         <message>
-            <source>%1 refused: the jog and stop limits for the case&apos;s crane are still being computed; try again in a moment.</source>
-            <translation>%1 被拒绝：工况吊车的点动和停车限值仍在计算中，请稍后再试。</translation>
-        </message>
-        <message>
-            <source>the stop limits for the case&apos;s crane are still being computed; try again in a moment</source>
-            <translation>工况吊车的停车限值仍在计算中，请稍后再试</translation>
-        </message>
-        <message>
-            <source>the jog limits for the case&apos;s crane are being computed</source>
-            <translation>正在计算工况吊车的点动限值</translation>
+            <source>the jog and stop limits for the case&apos;s crane are still being computed; try again in a moment</source>
+            <translation>工况吊车的点动和停车限值仍在计算中，请稍后再试</translation>
         </message>
         <message>
             <source>the drive settings changed while the plan was being checked</source>

@@ -64,6 +64,8 @@ struct RegisterMap {
   std::uint16_t end_address() const;
   // Whether some mapped field covers `address` (a read may bridge a gap of such registers).
   bool maps(unsigned address) const;
+  // Whether every register in [from, end) is mapped (a read spanning them earns no exception).
+  bool maps_all(unsigned from, unsigned end) const;
   // Blocks the controller reads every cycle: status word, fault code, actual position and
   // velocity and the communication-loss timeout, with gaps bridged only where every register in
   // between is mapped, and the control word where a block takes it in so (default map: one

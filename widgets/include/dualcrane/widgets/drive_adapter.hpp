@@ -160,6 +160,8 @@ class DriveAdapter : public QObject {
   // Hands shaper_ and crane_ to the controller, the jog limit computed on pool_.
   void applyShaper();
   bool refuseWhileShaperPending(const QString& what);
+  // Why jogs and starts wait while the jog limit is computed (applyShaper).
+  static QString shaperPendingText();
   void sendChecked(drivers::CheckedPlan plan);
   void nameRunLog();  // where the run starting now is kept when it ends
 
