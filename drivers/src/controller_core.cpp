@@ -247,11 +247,20 @@ ControllerCore::StartVerdict ControllerCore::start_verdict(const CheckedPlan& pl
   // A jog run holding at rest is ended by the start (end_jog_hold), it does not refuse it.
   const bool held_jog = std::holds_alternative<JogRun>(run_) && state_ == ControllerState::Armed;
   if (const auto p = allowed(state_, latch_.latched, Command::Start); !p.ok) {
-    v.state = Text::permission(p.why);
+    v.state = latched_why(Text::permission(p.why));
   } else if (run_active() && !held_jog) {
     v.state = Text(texts::kMoveRunning);
   }
   return v;
+}
+
+// A refusal while a stop is latched says which stop, and why, as far as it is known: a second
+// console refused a start must be able to tell that it was stopped by another master.
+Text ControllerCore::latched_why(const Text& why) const {
+  if (!latch_.latched || latch_.reason == StopReason::None) return why;
+  return latch_.text.empty()
+             ? Text(texts::kLatchedBy, {why, Text::reason(latch_.reason)})
+             : Text(texts::kLatchedByBecause, {why, Text::reason(latch_.reason), latch_.text});
 }
 
 LiveState ControllerCore::live_state() const {

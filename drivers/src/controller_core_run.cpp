@@ -27,6 +27,7 @@ void ControllerCore::start(double now, const CheckedPlan& checked) {
   }
   if (!verdict.state.empty()) {
     refused.stop_text = Text(texts::kCannotStart, {verdict.state});
+    if (latch_.latched) refused.stop_reason = latch_.reason;
     refused.stop_message = refused.stop_text.str();
     out_.run_done = refused;
     return;

@@ -11,13 +11,8 @@ using namespace core_detail;
 void ControllerCore::arm(double now, std::uint64_t ticket) {
   if (arm_ticket_) return finish(ticket, Command::Arm, false, Text(texts::kArmRunning));
   if (const auto p = allowed(state_, latch_.latched, Command::Arm); !p.ok) {
-    Text why = Text::permission(p.why);
-    if (latch_.latched) {
-      why = latch_.text.empty()
-                ? Text(texts::kLatchedBy, {why, Text::reason(latch_.reason)})
-                : Text(texts::kLatchedByBecause, {why, Text::reason(latch_.reason), latch_.text});
-    }
-    return finish(ticket, Command::Arm, false, Text(texts::kNotReadyToArm, {why}));
+    return finish(ticket, Command::Arm, false,
+                  Text(texts::kNotReadyToArm, {latched_why(Text::permission(p.why))}));
   }
   if (seq_.phase != Phase::None) {
     return finish(ticket, Command::Arm, false,

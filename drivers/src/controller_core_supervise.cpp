@@ -223,6 +223,14 @@ void ControllerCore::supervise(double now, int i) {
     }
     return;
   }
+  // Before the state: a drive that left operation because another master wrote its control
+  // word (a quick stop, a shutdown) was taken over, and that is what the operator must read.
+  if (active && control_changed(i)) {
+    return trigger_stop(now, StopReason::ForeignMaster,
+                        Text(texts::kForeignControl,
+                             {who(i), hex_word(*fb.control_word), hex_word(*r.control_written)}),
+                        i);
+  }
   if (active && fb.state != State::OperationEnabled) {
     return trigger_stop(now, StopReason::DriveStateLost,
                         Text(texts::kLeftOperation, {who(i), Text::status(fb.status_word)}), i);
@@ -246,12 +254,6 @@ void ControllerCore::supervise(double now, int i) {
         now, StopReason::ForeignMaster,
         Text(texts::kForeignWatchdog, {who(i), ms(*fb.comm_timeout_s), number_text(wrote) + " ms"}),
         i);
-  }
-  if (control_changed(i)) {
-    return trigger_stop(now, StopReason::ForeignMaster,
-                        Text(texts::kForeignControl,
-                             {who(i), hex_word(*fb.control_word), hex_word(*r.control_written)}),
-                        i);
   }
   const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
   if (state_ != ControllerState::Armed)

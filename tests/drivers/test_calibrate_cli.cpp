@@ -7,11 +7,15 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "process.hpp"
 
@@ -143,8 +147,93 @@ TEST(Calibrate, IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing) {
   }
 }
 
+// A CSV file's numeric columns by header name (an empty or non-numeric cell is NaN; quoted
+// cells may hold commas).
+std::map<std::string, std::vector<double>> read_columns(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (char c : l) {
+      if (c == '"') {
+        quoted = !quoted;
+      } else if (c == ',' && !quoted) {
+        cells.emplace_back();
+      } else {
+        cells.back() += c;
+      }
+    }
+    return cells;
+  };
+  std::map<std::string, std::vector<double>> cols;
+  if (!std::getline(in, line)) return cols;
+  const auto names = split(line);
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      char* end = nullptr;
+      const char* c = k < cells.size() ? cells[k].c_str() : "";
+      double v = std::strtod(c, &end);
+      if (end == c) v = std::nan("");
+      cols[names[k]].push_back(v);
+    }
+  }
+  return cols;
+}
+
+// Row by row, how far the measured theta1 of a run log is from the model's replay of it beyond
+// what the run's own timing allows: a reading shown at row i was taken by the simulated crane
+// some time after the previous distinct reading arrived (a reply that came late leaves rows
+// repeating the last one), so it may be off by the swing's rate times that window. Returns the
+// largest excess over `tol_deg` (<= 0: every row within its bound) and the row.
+struct Excess {
+  double deg = -1e300;
+  double t_s = 0, deviation_deg = 0, window_s = 0;
+};
+Excess replay_excess(const std::string& log, const std::string& samples, double tol_deg) {
+  auto rec = read_columns(log);
+  auto model = read_columns(samples);
+  const auto& t = rec["t_s"];
+  const auto& x1 = rec["x1_act_m"];
+  const auto& meas = rec["theta1_meas_deg"];
+  // The model at a record time: its samples (every output step) interpolated.
+  const auto& mt = model["t_s"];
+  const auto at = [&](const std::vector<double>& y, double when) {
+    const auto k =
+        static_cast<std::size_t>(std::upper_bound(mt.begin(), mt.end(), when) - mt.begin());
+    if (k == 0) return y.front();
+    if (k >= mt.size()) return y.back();
+    const double f = (when - mt[k - 1]) / (mt[k] - mt[k - 1]);
+    return y[k - 1] + f * (y[k] - y[k - 1]);
+  };
+  const auto& th = model["theta1_rad"];
+  const auto& rate = model["theta1_dot_radps"];
+  EXPECT_GT(mt.size(), 1u) << samples;
+  EXPECT_FALSE(meas.empty()) << log;
+  Excess worst;
+  std::size_t run = 0, prev_run = 0;  // first rows of this reading and of the previous one
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (x1[i] != x1[i - 1] || meas[i] != meas[i - 1]) {
+      prev_run = run;
+      run = i;
+    }
+    if (!std::isfinite(meas[i])) continue;
+    const double window = t[i] - t[prev_run];
+    const double fastest =
+        std::max(std::fabs(at(rate, t[i])), std::fabs(at(rate, t[prev_run]))) * 180 / M_PI;
+    const double dev = std::fabs(meas[i] - at(th, t[i]) * 180 / M_PI);
+    const double excess = dev - (tol_deg + fastest * window);
+    if (excess > worst.deg) worst = {excess, t[i], dev, window};
+  }
+  return worst;
+}
+
 // With the sensor noise off, the swing the simulated crane served during a run is what the
-// model makes of the run's own record of the trolleys (simulate --replay).
+// model makes of the run's own record of the trolleys (simulate --replay), row by row within
+// what the run's timing allows (replay_excess); the 0.02 deg agreement itself is tested in
+// simulated time (ReplayRun, test_replay_run.cpp). A model of the wrong crane (10 m for this
+// 10.7 m one) is outside those bounds: the comparison can fail.
 TEST(Calibrate, TheMeasuredSwingOfARunIsWhatTheModelReplaysFromItsRecord) {
   // Noise and damping off: the model has neither.
   Background sim = mismatched_crane("0", "0");
@@ -155,22 +244,24 @@ TEST(Calibrate, TheMeasuredSwingOfARunIsWhatTheModelReplaysFromItsRecord) {
   const auto r = run_process(
       {kCli, "run", config, "--drives", drives, "--hold", "5", "--log", log, "--json"}, 120000);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  const auto rep = run_process(
-      {kCli, "simulate", config, "--set", "crane.rope_length=10.7", "--replay", log, "--json"},
-      60000);
-  ASSERT_EQ(rep.exit_code, 0) << rep.out << rep.err;
-  const json j = json::parse(rep.out).at("replay");
-  EXPECT_GT(j.at("rows").get<int>(), 100);
-  // The record is sampled where the cycles really ran, and the replay interpolates between
-  // its rows: a cycle that runs late (a loaded machine, a sanitizer) leaves a wider gap the
-  // model fills with a straight line, and the swing it replays drifts by some hundredths of a
-  // degree (0.05 deg seen under ASan). The 0.02 deg agreement of model and crane is tested in
-  // simulated time (ReplayRun, test_replay_run.cpp); here the whole path (run, log, CLI
-  // replay) is held to a bound a late cycle does not reach but a wrong crane does (in simulated
-  // time a 10 m model of this 10.7 m crane deviates by 1.6 deg, the right one by 0.001 deg).
-  EXPECT_LE(j.at("max_deviation_deg").get<double>(), 0.25) << j.dump() << r.out;
+  const auto replayed = [&](const std::string& rope, const std::string& samples) {
+    const auto rep = run_process({kCli, "simulate", config, "--set", "crane.rope_length=" + rope,
+                                  "--replay", log, "--csv", samples, "--json"},
+                                 60000);
+    EXPECT_EQ(rep.exit_code, 0) << rep.out << rep.err;
+    EXPECT_GT(json::parse(rep.out).at("replay").at("rows").get<int>(), 100);
+    return replay_excess(log, samples, 0.02);
+  };
+  const auto right = replayed("10.7", temp("right.csv"));
+  EXPECT_LE(right.deg, 0) << "at t = " << right.t_s << " s: " << right.deviation_deg
+                          << " deg off over a " << right.window_s << " s window\n"
+                          << r.out;
+  const auto wrong = replayed("10", temp("wrong.csv"));
+  EXPECT_GT(wrong.deg, 0.5) << "a 10 m model of the 10.7 m crane passed";
   EXPECT_EQ(sim.stop(SIGTERM), 0);
-  for (const auto& f : {drives, config, log}) ::unlink(f.c_str());
+  for (const auto& f : {drives, config, log, temp("right.csv"), temp("wrong.csv")}) {
+    ::unlink(f.c_str());
+  }
 }
 
 // What calibration cannot work with is refused before or instead of a guess, in words.

@@ -355,6 +355,41 @@ TEST(MotionGate, AControlWordWrittenByAnotherMasterStopsBoth) {
       << s.stop_message;
 }
 
+// Another master's quick stop takes the drive out of operation: that is a takeover, named as
+// one (foreign_master with the words), not a drive that lost its state on its own. A second
+// run asked to start afterwards is refused with the stop that latched, so the other console
+// can tell too.
+TEST(MotionGate, AQuickStopWrittenByAnotherMasterIsATakeover) {
+  const RunSummary s = run_with_foreign_write([](CoreRig& rig) {
+    rig.models[1]->write_control(rig.now, cia402::kQuickStop);
+    EXPECT_EQ(rig.models[1]->status(rig.now).state, cia402::State::QuickStopActive);
+  });
+  EXPECT_NE(s.stop_message.find("control word reads 0x0002, this controller wrote 0x000F"),
+            std::string::npos)
+      << s.stop_message;
+  EXPECT_NE(s.stop_message.find("trolley2"), std::string::npos) << s.stop_message;
+}
+
+TEST(MotionGate, AStartRefusedWhileLatchedNamesTheStop) {
+  CoreRig rig(roomy_config());
+  rig.connect_and_arm();
+  rig.start(rig.tandem(2.0, 0.5, 0.5));
+  rig.run_for(1.0);
+  rig.models[0]->write_control(rig.now, cia402::kQuickStop);
+  rig.run_until([&] { return !rig.runs.empty(); }, 10);
+  ASSERT_EQ(rig.runs.size(), 1u);
+  ASSERT_EQ(rig.runs.back().stop_reason, StopReason::ForeignMaster);
+  rig.run_for(2.0);
+  rig.start(rig.tandem(1.0, 0.5, 0.5));
+  rig.run_until([&] { return rig.runs.size() > 1; }, 1);
+  ASSERT_EQ(rig.runs.size(), 2u);
+  const RunSummary& refused = rig.runs.back();
+  EXPECT_FALSE(refused.completed);
+  EXPECT_EQ(refused.stop_reason, StopReason::ForeignMaster) << refused.stop_message;
+  EXPECT_NE(refused.stop_message.find("latched by foreign_master"), std::string::npos)
+      << refused.stop_message;
+}
+
 // Two masters arming the same pair at the same moment: each claims the drives with a target of
 // its own before its first control word; the one that reads back the other's claim refuses,
 // having enabled nothing. Exactly one arms.

@@ -163,6 +163,7 @@ class ControllerCore {
   void end_jog_hold(double now);
   // Where the trolleys stand and the swing readings of the last kSwingWindow_s (check_live).
   LiveState live_state() const;
+  Text latched_why(const Text& why) const;
   // OperatorStop during a move or a jog is the shaped stop (see the diagram above).
   void stop(double now, StopReason reason, const Text& why);
   // The operator's jog command (DualDriveController::jog); refused in words (and an event)
