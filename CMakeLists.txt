@@ -78,6 +78,7 @@ endif()
 
 include(GNUInstallDirs)
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 install(DIRECTORY resources/presets DESTINATION ${CMAKE_INSTALL_DATADIR}/dualcrane)
 # The example drives files beside the presets (/usr/share/dualcrane/drives), which
 # `dualcrane run --help` and the studio name.

@@ -40,7 +40,14 @@ stage() {
 #   simulator logs the failed accept) is reported as "invalid vptr, memory cannot be printed".
 #   The test runs in the normal suites and under TSan.
 asan_exclude='^ServerLimits\.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors$'
-tsan_exclude=''
+# TSan's work is the controller's threads (cycle, link I/O, observer) and the CLI's signal
+# watcher. The first are in-process in the drivers suites (test_drivers, _e2e, _libmodbus); the
+# CLI end-to-end suites drive the same controller from another process, for outcomes that ASan
+# and the normal run already check, at a minute of wall clock apiece. Under TSan only the CLI
+# tests that deliver signals run (Signals/..., RunCli.Sigint..., RunCli.CtrlC...): everything in
+# Calibrate, CalibrateCli, GateCli, JogCli, SettleCli, Drivesim, and RunCli but those, is left
+# out (ERE has no negative lookahead, hence the letter classes).
+tsan_exclude='^(Calibrate|CalibrateCli|GateCli|JogCli|SettleCli|Drivesim)\.|^RunCli\.([^SC]|S[^i]|Si[^g]|C[^t])'
 
 # Runs ctest for stage $1 (asan or tsan) with the sanitizers logging to files, one per process
 # (<tool>.<pid>), instead of stderr; the test presets append these options to their own. The
@@ -80,10 +87,9 @@ run_asan() {
 run_tsan() {
   stage "tsan configure" cmake --preset tsan
   # The CMake options build core, drivers and the CLI together (headless); only the drivers
-  # suites (every test target labelled drivers) and what they run (the CLI and drivesim) are
-  # built here.
+  # suites TSan runs (tsan_exclude) and what they run (the CLI and drivesim) are built here.
   stage "tsan build" cmake --build --preset tsan -j "$jobs" --target test_drivers \
-    test_drivers_e2e test_drivers_libmodbus test_drivers_cli test_drivers_calibrate
+    test_drivers_e2e test_drivers_libmodbus test_drivers_cli
   stage "tsan tests" run_ctest tsan -L drivers ${tsan_exclude:+-E "$tsan_exclude"}
 }
 

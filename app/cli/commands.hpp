@@ -7,7 +7,7 @@
 
 namespace dualcrane::cli {
 
-// Exit codes shared by every command (documented in the README).
+// Exit codes shared by every command (documented in docs/cli.md).
 enum ExitCode : int { kOk = 0, kInternal = 1, kBadInput = 2, kStoppedByFault = 3 };
 
 struct Context {

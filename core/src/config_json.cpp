@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The JSON config format (README, "Config files"): parsing with errors that name the source
+// The JSON config format (docs/cli.md, "Config files"): parsing with errors that name the source
 // and the field, overrides applied to the JSON tree, validation, and pretty output that parses
 // back.
 #include <algorithm>

@@ -199,7 +199,7 @@ TEST(Verner65, AdaptiveStepsTileTheIntervalAndMeetTheTolerance) {
   };
   // At one tolerance the 6(5) pair's error estimate (5th order) is as cautious as the 5(4)
   // pair's: similar step counts, a smaller actual error. Its gain is a looser tolerance for the
-  // same accuracy (README, "Performance").
+  // same accuracy (docs/performance.md).
   OdeStats v, d;
   const double ev = run(Verner65{}, v), ed = run(DormandPrince54{}, d);
   EXPECT_LT(ev, 1e-8);

@@ -41,7 +41,7 @@ class TestFiles : public QObject {
   Q_OBJECT
 
  private slots:
-  // QKeySequence::SaveAs is empty outside KDE/GNOME: the key the README and F1 list must be
+  // QKeySequence::SaveAs is empty outside KDE/GNOME: the key docs/studio.md and F1 list must be
   // bound here too, and to nothing else.
   void ctrlShiftSIsSaveAsOnEveryPlatform() {
     Studio a;

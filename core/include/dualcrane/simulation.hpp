@@ -34,7 +34,7 @@ struct SimOptions {
   double output_step = 0.01;   // [s]; samples at k*output_step
   double tolerance = 2e-7;     // integrator local error tolerance on theta1 [rad]; the default
                                // keeps theta1 within 1e-6 rad over the paper's 40 s move with a
-                               // wide margin (README, "Performance"); DormandPrince54, the
+                               // wide margin (docs/performance.md); DormandPrince54, the
                                // previous core, was less accurate at 5e-8
   bool record_samples = true;  // false: metrics only (faster, used by sweeps)
   double fixed_step = 0;       // > 0: fixed integrator step [s] instead of `tolerance` (studies)
@@ -44,7 +44,7 @@ struct SimOptions {
   // is a conservative one-degree-of-freedom system, whose swing repeats with the time between two
   // like turning points of theta1. With this set, the integration ends one such period after the
   // trolleys stop and the rest of the window's metrics come from that period, at the instants the
-  // full run would examine, instead of integrating swing after swing (README, "Performance").
+  // full run would examine, instead of integrating swing after swing (docs/performance.md).
   // false: integrate to `duration` (the previous core; tests that compare integrations).
   bool repeat_free_swing = true;
   // Initial state: at the static equilibrium for spacing D, at rest.
@@ -73,7 +73,7 @@ struct SimSample {
 };
 
 // A trolley slower than this stands still: "stopped" as the residual-swing index θ1res uses
-// it (README.md, "What it computes": from the last instant either trolley moves faster than
+// it (docs/cli.md, "What it computes": from the last instant either trolley moves faster than
 // 1 mm/s). SimMetrics::move_end and the identification's free-swing window both use it.
 inline constexpr double kStoppedSpeed = 1e-3;  // [m/s]
 
