@@ -65,6 +65,127 @@ std::string default_log_path() {
   return (dir / ("dualcrane-calibrate-" + std::to_string(::getpid()) + ".csv")).string();
 }
 
+// What a completed calibration found: the test move, the identified swing, the plant that
+// explains it and every shaper ranked on that plant.
+struct Calibration {
+  std::optional<MoveSpec> move;
+  double record_s = 0;
+  std::string log;
+  SwingIdentification id;
+  CraneParams plant;
+  ShaperRanking rank;
+};
+
+// The unshaped test move on both drives, recorded into `cal.log` (perform_run's outcome).
+RunOutcome run_test_move(const CalibrateArgs& a, const Config& c, const drv::DrivesConfig& drives,
+                         Calibration& cal) {
+  RunRequest req;
+  req.who = "calibrate";
+  req.drives = drives;
+  req.inputs = {a.config.path, a.drives};
+  req.log = cal.log;
+  req.print_plan = !a.config.json;
+  req.progress = !a.config.json;
+  // Simulated drives hang the config's crane, as `run` does (dualcrane-drivesim has its own).
+  req.options.sim_plant.emplace();
+  req.options.sim_plant->crane = c.crane;
+  req.make_plan = [&](const drv::Snapshot& s0) {
+    const std::array<double, 2> x{s0.drives[0].actual_position_m, s0.drives[1].actual_position_m};
+    const double dist = a.distance ? *a.distance : choose_distance(c, drives, x, a.min_swing_deg);
+    cal.move = drv::test_move(drives, dist);
+    if (!a.config.json) {
+      std::printf(
+          "test move: unshaped trapezoid, %s m at %s m/s, %s m/s^2; then %s s of free "
+          "swing recorded\n",
+          figure_text(dist, 4).c_str(), figure_text(cal.move->max_velocity, 3).c_str(),
+          figure_text(cal.move->max_acceleration, 3).c_str(), figure_text(cal.record_s, 3).c_str());
+      std::fflush(stdout);
+    }
+    return drv::calibration_plan(*cal.move, x, c.crane, cal.record_s);
+  };
+  return perform_run(req);
+}
+
+// The record read back: the swing identified, the rope length that explains its period, every
+// shaper ranked on that plant.
+void identify_plant(const CalibrateArgs& a, const Config& c, Calibration& cal) {
+  const RunRecord rec = read_run_record(cal.log, "log");
+  if (!rec.has_theta1()) {
+    throw InputError(
+        "--drives", "the run log has no sensor columns: configure a \"sensor\" for each drive in " +
+                        a.drives + " (the shipped drivesim files do)");
+  }
+  cal.id = identify_swing(rec, IdentifyOptions{}, "log");
+  cal.plant = c.crane;
+  cal.plant.rope_length = rope_length_for_period(c.crane, cal.id.natural_period_s);
+  ShaperRankOptions ro;
+  ro.threshold_deg = a.threshold_deg;
+  cal.rank = rank_shapers(c, cal.plant, cal.id.period_uncertainty_s, ro);
+  for (const std::string& w : cal.id.warnings)
+    std::cerr << "dualcrane calibrate: warning: " << w << "\n";
+}
+
+nlohmann::json calibration_json(const CalibrateArgs& a, const Calibration& cal) {
+  nlohmann::json j;
+  j["completed"] = true;
+  j["identified"] = identification_json(cal.id);
+  j["identified"]["rope_length_m"] = cal.plant.rope_length;
+  auto arr = nlohmann::json::array();
+  for (const auto& s : cal.rank.shapers) {
+    nlohmann::json r{{"type", to_string(s.type)}, {"ok", s.ok}};
+    if (s.ok) {
+      r["residual_deg"] = s.residual_deg;
+      r["worst_residual_deg"] = s.worst_residual_deg;
+      r["delay_s"] = s.delay_s;
+    } else {
+      r["error"] = s.error;
+    }
+    arr.push_back(r);
+  }
+  j["shapers"] = arr;
+  const auto& recommended = cal.rank.recommended;
+  j["recommended"] =
+      recommended ? nlohmann::json(to_string(*recommended)) : nlohmann::json(nullptr);
+  j["recommendation"] = cal.rank.recommendation;
+  const auto& m = cal.move;
+  j["test_move"] = {{"distance_m", m ? m->distance : 0.0},
+                    {"max_velocity_m_s", m ? m->max_velocity : 0.0},
+                    {"max_acceleration_m_s2", m ? m->max_acceleration : 0.0},
+                    {"record_s", cal.record_s}};
+  j["log"] = cal.log;
+  j["written"] =
+      a.write.empty() || !recommended ? nlohmann::json(nullptr) : nlohmann::json(a.write);
+  return j;
+}
+
+void print_calibration(const CalibrateArgs& a, const Config& c, const Calibration& cal) {
+  const ShaperRanking& rank = cal.rank;
+  print_identification(cal.id);
+  std::printf("plant         rope length %s m explains it (config %s m); period %s s\n",
+              figure_text(cal.plant.rope_length, 5).c_str(),
+              number_text(c.crane.rope_length).c_str(), figure_text(rank.period_s, 5).c_str());
+  std::printf("\nshapers on the identified plant, the config's move (worst over %s .. %s s):\n",
+              figure_text(rank.period_lo_s, 5).c_str(), figure_text(rank.period_hi_s, 5).c_str());
+  std::printf("  %-12s %12s %12s %10s\n", "shaper", "residual", "worst", "delay");
+  for (const auto& s : rank.shapers) {
+    if (!s.ok) {
+      std::printf("  %-12s %s\n", to_string(s.type), s.error.c_str());
+      continue;
+    }
+    const bool rec_row = rank.recommended && *rank.recommended == s.type;
+    std::printf("  %-12s %8s deg %8s deg %8s s%s\n", to_string(s.type),
+                figure_text(s.residual_deg, 3).c_str(),
+                figure_text(s.worst_residual_deg, 3).c_str(), figure_text(s.delay_s, 4).c_str(),
+                rec_row ? "  <- recommended" : "");
+  }
+  std::printf("recommended: %s\n", rank.recommendation.c_str());
+  std::printf("run log: %s\n", cal.log.c_str());
+  if (!a.write.empty() && rank.recommended) {
+    std::printf("wrote %s: design = the identified plant, shaper = %s\n", a.write.c_str(),
+                to_string(*rank.recommended));
+  }
+}
+
 void calibrate_command(const CalibrateArgs& a, Context& ctx) {
   ignore_broken_pipes();
   // The record is read back after the move to identify the crane; --write comes after that.
@@ -73,44 +194,20 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
   const Config c = load_with_overrides(a.config);
   const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
   const bool json = a.config.json;
-  const std::vector<std::string> inputs = {a.config.path, a.drives};
-  if (!a.write.empty()) check_output_file(a.write, OutputFile{"--write", inputs});
-  const std::string log = a.log.empty() ? default_log_path() : a.log;
+  if (!a.write.empty())
+    check_output_file(a.write, OutputFile{"--write", {a.config.path, a.drives}});
+  Calibration cal;
+  cal.log = a.log.empty() ? default_log_path() : a.log;
   // Free swing after the move: enough periods for the fit to separate period from damping.
-  const double record_s = a.record_s ? *a.record_s : drv::calibration_record_s(c.crane);
+  cal.record_s = a.record_s ? *a.record_s : drv::calibration_record_s(c.crane);
 
-  RunRequest req;
-  req.who = "calibrate";
-  req.drives = drives;
-  req.inputs = inputs;
-  req.log = log;
-  req.print_plan = !json;
-  req.progress = !json;
-  // Simulated drives hang the config's crane, as `run` does (dualcrane-drivesim has its own).
-  req.options.sim_plant.emplace();
-  req.options.sim_plant->crane = c.crane;
-  std::optional<MoveSpec> move;
-  req.make_plan = [&](const drv::Snapshot& s0) {
-    const std::array<double, 2> x{s0.drives[0].actual_position_m, s0.drives[1].actual_position_m};
-    const double dist = a.distance ? *a.distance : choose_distance(c, drives, x, a.min_swing_deg);
-    move = drv::test_move(drives, dist);
-    if (!json) {
-      std::printf(
-          "test move: unshaped trapezoid, %s m at %s m/s, %s m/s^2; then %s s of free "
-          "swing recorded\n",
-          figure_text(dist, 4).c_str(), figure_text(move->max_velocity, 3).c_str(),
-          figure_text(move->max_acceleration, 3).c_str(), figure_text(record_s, 3).c_str());
-      std::fflush(stdout);
-    }
-    return drv::calibration_plan(*move, x, c.crane, record_s);
-  };
-  const RunOutcome o = perform_run(req);
+  const RunOutcome o = run_test_move(a, c, drives, cal);
   if (!o.completed) {
     if (json) {
       print_json({{"completed", false},
                   {"stop_reason", o.reason},
                   {"stop_message", o.message},
-                  {"log", log}});
+                  {"log", cal.log}});
     }
     std::fprintf(stderr,
                  "dualcrane calibrate: the test move did not complete (%s); nothing "
@@ -119,83 +216,17 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
     ctx.exit_code = o.exit_code;
     return;
   }
-
-  const RunRecord rec = read_run_record(log, "log");
-  if (!rec.has_theta1()) {
-    throw InputError(
-        "--drives", "the run log has no sensor columns: configure a \"sensor\" for each drive in " +
-                        a.drives + " (the shipped drivesim files do)");
-  }
-  const SwingIdentification id = identify_swing(rec, IdentifyOptions{}, "log");
-  CraneParams plant = c.crane;
-  plant.rope_length = rope_length_for_period(c.crane, id.natural_period_s);
-  ShaperRankOptions ro;
-  ro.threshold_deg = a.threshold_deg;
-  const ShaperRanking rank = rank_shapers(c, plant, id.period_uncertainty_s, ro);
-  for (const std::string& w : id.warnings)
-    std::cerr << "dualcrane calibrate: warning: " << w << "\n";
-
-  if (!a.write.empty() && rank.recommended) {
+  identify_plant(a, c, cal);
+  if (!a.write.empty() && cal.rank.recommended) {
     Config w = c;
-    w.design = plant;
-    w.shaper.type = *rank.recommended;
+    w.design = cal.plant;
+    w.shaper.type = *cal.rank.recommended;
     save_config(a.write, w);
   }
-
   if (json) {
-    nlohmann::json j;
-    j["completed"] = true;
-    j["identified"] = identification_json(id);
-    j["identified"]["rope_length_m"] = plant.rope_length;
-    auto arr = nlohmann::json::array();
-    for (const auto& s : rank.shapers) {
-      nlohmann::json r{{"type", to_string(s.type)}, {"ok", s.ok}};
-      if (s.ok) {
-        r["residual_deg"] = s.residual_deg;
-        r["worst_residual_deg"] = s.worst_residual_deg;
-        r["delay_s"] = s.delay_s;
-      } else {
-        r["error"] = s.error;
-      }
-      arr.push_back(r);
-    }
-    j["shapers"] = arr;
-    j["recommended"] =
-        rank.recommended ? nlohmann::json(to_string(*rank.recommended)) : nlohmann::json(nullptr);
-    j["recommendation"] = rank.recommendation;
-    j["test_move"] = {{"distance_m", move ? move->distance : 0.0},
-                      {"max_velocity_m_s", move ? move->max_velocity : 0.0},
-                      {"max_acceleration_m_s2", move ? move->max_acceleration : 0.0},
-                      {"record_s", record_s}};
-    j["log"] = log;
-    j["written"] =
-        a.write.empty() || !rank.recommended ? nlohmann::json(nullptr) : nlohmann::json(a.write);
-    print_json(j);
+    print_json(calibration_json(a, cal));
   } else {
-    print_identification(id);
-    std::printf("plant         rope length %s m explains it (config %s m); period %s s\n",
-                figure_text(plant.rope_length, 5).c_str(), number_text(c.crane.rope_length).c_str(),
-                figure_text(rank.period_s, 5).c_str());
-    std::printf("\nshapers on the identified plant, the config's move (worst over %s .. %s s):\n",
-                figure_text(rank.period_lo_s, 5).c_str(), figure_text(rank.period_hi_s, 5).c_str());
-    std::printf("  %-12s %12s %12s %10s\n", "shaper", "residual", "worst", "delay");
-    for (const auto& s : rank.shapers) {
-      if (!s.ok) {
-        std::printf("  %-12s %s\n", to_string(s.type), s.error.c_str());
-        continue;
-      }
-      const bool rec_row = rank.recommended && *rank.recommended == s.type;
-      std::printf("  %-12s %8s deg %8s deg %8s s%s\n", to_string(s.type),
-                  figure_text(s.residual_deg, 3).c_str(),
-                  figure_text(s.worst_residual_deg, 3).c_str(), figure_text(s.delay_s, 4).c_str(),
-                  rec_row ? "  <- recommended" : "");
-    }
-    std::printf("recommended: %s\n", rank.recommendation.c_str());
-    std::printf("run log: %s\n", log.c_str());
-    if (!a.write.empty() && rank.recommended) {
-      std::printf("wrote %s: design = the identified plant, shaper = %s\n", a.write.c_str(),
-                  to_string(*rank.recommended));
-    }
+    print_calibration(a, c, cal);
   }
   ctx.exit_code = kOk;
 }

@@ -44,6 +44,87 @@ std::string sweep_csv(const SweepResult& r) {
   return out.str();
 }
 
+nlohmann::json sweep_json(const SweepArgs& a, const Config& c, const SweepResult& r, bool two_d) {
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : r.points) {
+    nlohmann::json jp = metrics_json(p.metrics);
+    jp["value"] = p.value1;
+    if (two_d) jp["value2"] = p.value2;
+    jp["ok"] = p.ok;
+    jp["design_period_s"] = p.design_period_s;
+    if (!p.ok) jp["error"] = p.error;
+    pts.push_back(jp);
+  }
+  nlohmann::json j{{"param", a.a1.param}, {"shaper", to_string(c.shaper.type)}, {"points", pts}};
+  if (two_d) j["param2"] = a.a2.param;
+  if (!a.csv.empty()) j["csv"] = a.csv;
+  return j;
+}
+
+void print_curve(const SweepArgs& a, const SweepResult& r) {
+  std::printf("%-24s %10s %12s %12s %12s\n", a.a1.param.c_str(), "T_design", "theta1max",
+              "theta1res", "theta3max");
+  for (const auto& p : r.points) {
+    if (!p.ok) {
+      std::printf("%-24.6g %s\n", p.value1, p.error.c_str());
+      continue;
+    }
+    std::printf("%-24.6g %9.4fs %11.3f° %11.4f° %11.3f°\n", p.value1, p.design_period_s,
+                p.metrics.theta1_max * kRadToDeg, p.metrics.theta1_res * kRadToDeg,
+                p.metrics.theta3_max * kRadToDeg);
+  }
+}
+
+void print_map_summary(const SweepArgs& a, const SweepResult& r) {
+  std::size_t ok = 0;
+  double worst = 0;
+  for (const auto& p : r.points)
+    if (p.ok) {
+      ++ok;
+      worst = std::max(worst, p.metrics.theta1_res);
+    }
+  std::printf("%zu points (%zu simulated, %zu without an assembly); worst theta1res %.4f deg\n",
+              r.points.size(), ok, r.points.size() - ok, worst * kRadToDeg);
+  if (a.csv.empty())
+    std::printf("use --csv FILE to save the map\n");
+  else
+    std::printf("map written to %s\n", a.csv.c_str());
+}
+
+void sweep_command(const SweepArgs& a, Context& ctx) {
+  check_axis(a.a1, "");
+  std::optional<SweepAxis> axis2;
+  if (!a.a2.param.empty()) {
+    check_axis(a.a2, "2");
+    axis2 = a.a2;
+  }
+  Overrides extra;
+  if (!a.shaper.empty()) extra.emplace_back("shaper.type", a.shaper);
+  const Config c = load_with_overrides(a.config, extra);
+  // A bad --csv is refused before the sweep, which may run for minutes, not after it.
+  const OutputFile csv_file{"--csv", {a.config.path}};
+  if (!a.csv.empty()) check_output_file(a.csv, csv_file);
+
+  std::unique_ptr<ProgressBar> bar;
+  std::function<void(std::size_t, std::size_t)> progress;
+  if (!a.config.json) {
+    bar = std::make_unique<ProgressBar>("sweep");
+    progress = [&bar](std::size_t done, std::size_t total) { bar->update(done, total); };
+  }
+  const SweepResult r = sweep(c, a.a1, axis2, progress, nullptr, a.threads);
+  if (bar) bar->finish();
+  if (!a.csv.empty()) write_file_atomically(a.csv, sweep_csv(r), csv_file);
+
+  if (a.config.json) {
+    print_json(sweep_json(a, c, r, axis2.has_value()));
+  } else if (!axis2) {
+    print_curve(a, r);
+  } else {
+    print_map_summary(a, r);
+  }
+  ctx.exit_code = kOk;
+}
+
 }  // namespace
 
 void add_sweep_command(CLI::App& app, Context& ctx) {
@@ -64,75 +145,7 @@ void add_sweep_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--steps2", a->a2.steps, "Number of values of --param2")->needs(p2);
   cmd->add_option("--csv", a->csv, "Write every point to this CSV file");
   cmd->add_option("--threads", a->threads, "Worker threads (0 = all cores)")->capture_default_str();
-  cmd->callback([a, &ctx] {
-    check_axis(a->a1, "");
-    std::optional<SweepAxis> axis2;
-    if (!a->a2.param.empty()) {
-      check_axis(a->a2, "2");
-      axis2 = a->a2;
-    }
-    Overrides extra;
-    if (!a->shaper.empty()) extra.emplace_back("shaper.type", a->shaper);
-    const Config c = load_with_overrides(a->config, extra);
-    // A bad --csv is refused before the sweep, which may run for minutes, not after it.
-    const OutputFile csv_file{"--csv", {a->config.path}};
-    if (!a->csv.empty()) check_output_file(a->csv, csv_file);
-
-    std::unique_ptr<ProgressBar> bar;
-    std::function<void(std::size_t, std::size_t)> progress;
-    if (!a->config.json) {
-      bar = std::make_unique<ProgressBar>("sweep");
-      progress = [&bar](std::size_t done, std::size_t total) { bar->update(done, total); };
-    }
-    const SweepResult r = sweep(c, a->a1, axis2, progress, nullptr, a->threads);
-    if (bar) bar->finish();
-    if (!a->csv.empty()) write_file_atomically(a->csv, sweep_csv(r), csv_file);
-
-    if (a->config.json) {
-      nlohmann::json pts = nlohmann::json::array();
-      for (const auto& p : r.points) {
-        nlohmann::json jp = metrics_json(p.metrics);
-        jp["value"] = p.value1;
-        if (axis2) jp["value2"] = p.value2;
-        jp["ok"] = p.ok;
-        jp["design_period_s"] = p.design_period_s;
-        if (!p.ok) jp["error"] = p.error;
-        pts.push_back(jp);
-      }
-      nlohmann::json j{
-          {"param", a->a1.param}, {"shaper", to_string(c.shaper.type)}, {"points", pts}};
-      if (axis2) j["param2"] = axis2->param;
-      if (!a->csv.empty()) j["csv"] = a->csv;
-      print_json(j);
-    } else if (!axis2) {
-      std::printf("%-24s %10s %12s %12s %12s\n", a->a1.param.c_str(), "T_design", "theta1max",
-                  "theta1res", "theta3max");
-      for (const auto& p : r.points) {
-        if (!p.ok) {
-          std::printf("%-24.6g %s\n", p.value1, p.error.c_str());
-          continue;
-        }
-        std::printf("%-24.6g %9.4fs %11.3f° %11.4f° %11.3f°\n", p.value1, p.design_period_s,
-                    p.metrics.theta1_max * kRadToDeg, p.metrics.theta1_res * kRadToDeg,
-                    p.metrics.theta3_max * kRadToDeg);
-      }
-    } else {
-      std::size_t ok = 0;
-      double worst = 0;
-      for (const auto& p : r.points)
-        if (p.ok) {
-          ++ok;
-          worst = std::max(worst, p.metrics.theta1_res);
-        }
-      std::printf("%zu points (%zu simulated, %zu without an assembly); worst theta1res %.4f deg\n",
-                  r.points.size(), ok, r.points.size() - ok, worst * kRadToDeg);
-      if (a->csv.empty())
-        std::printf("use --csv FILE to save the map\n");
-      else
-        std::printf("map written to %s\n", a->csv.c_str());
-    }
-    ctx.exit_code = kOk;
-  });
+  cmd->callback([a, &ctx] { sweep_command(*a, ctx); });
 }
 
 }  // namespace dualcrane::cli
