@@ -6,6 +6,8 @@
 #include <QRegularExpression>
 #include <QTextStream>
 #include <cstdio>
+#include <optional>
+#include <variant>
 
 #include "dualcrane/widgets/main_window.hpp"
 #include "dualcrane/widgets/screenshot.hpp"
@@ -32,9 +34,9 @@ void quiet_offscreen(QtMsgType type, const QMessageLogContext& ctx, const QStrin
   QTextStream(stderr) << qFormatLogMessage(type, ctx, msg) << '\n';
 }
 
-int main(int argc, char** argv) {
-  qInstallMessageHandler(quiet_offscreen);
-  QApplication app(argc, argv);
+namespace {
+
+void set_identity() {
   QCoreApplication::setOrganizationName(QStringLiteral("dualcrane"));
   QCoreApplication::setApplicationName(QStringLiteral("dualcrane-studio"));
   QCoreApplication::setApplicationVersion(QStringLiteral(DUALCRANE_VERSION));
@@ -43,8 +45,35 @@ int main(int argc, char** argv) {
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/dualcrane-studio.png")));
   // One look on every desktop, so screenshots in the docs match what operators see.
   QApplication::setStyle(QStringLiteral("Fusion"));
+}
 
-  QTextStream err(stderr);
+// The command line, parsed once: the config to open, the language, and a screenshot to render
+// instead of opening the window.
+struct StudioArgs {
+  QString config, language;
+  std::optional<dualcrane::ScreenshotOptions> screenshot;
+};
+
+// The screenshot's options from the parser (false: bad input, said on `err`).
+bool screenshot_options(const QCommandLineParser& parser, const QCommandLineOption& size,
+                        const QCommandLineOption& tab, QTextStream& err,
+                        dualcrane::ScreenshotOptions* opt) {
+  if (!parse_size(parser.value(size), &opt->size)) {
+    err << "dualcrane-studio: --size must look like 1680x1050, got \"" << parser.value(size)
+        << "\"\n";
+    return false;
+  }
+  bool ok = false;
+  opt->tab = parser.value(tab).toInt(&ok) - 1;
+  if (!ok || opt->tab < 0 || opt->tab > 6) {
+    err << "dualcrane-studio: --tab must be 1 to 7, got \"" << parser.value(tab) << "\"\n";
+    return false;
+  }
+  return true;
+}
+
+// The arguments, or the exit code when they are bad (help and version exit here).
+std::variant<StudioArgs, int> parse_arguments(QTextStream& err) {
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(
       "Anti-swing input shaping for two overhead cranes carrying one payload (Lu, Wu, Fang, Sun "
@@ -80,37 +109,41 @@ int main(int argc, char** argv) {
     err << "dualcrane-studio: at most one configuration file, got " << args.size() << "\n";
     return kBadInput;
   }
-  const QString config = args.value(0);
-  const QString lang = parser.value(language);
-
+  StudioArgs out;
+  out.config = args.value(0);
+  out.language = parser.value(language);
   if (parser.isSet(screenshot)) {
     dualcrane::ScreenshotOptions opt;
     opt.output = parser.value(screenshot);
-    opt.config = config;
-    if (!lang.isEmpty()) opt.language = lang;
-    if (!parse_size(parser.value(size), &opt.size)) {
-      err << "dualcrane-studio: --size must look like 1680x1050, got \"" << parser.value(size)
-          << "\"\n";
-      return kBadInput;
-    }
-    bool ok = false;
-    opt.tab = parser.value(tab).toInt(&ok) - 1;
-    if (!ok || opt.tab < 0 || opt.tab > 6) {
-      err << "dualcrane-studio: --tab must be 1 to 7, got \"" << parser.value(tab) << "\"\n";
-      return kBadInput;
-    }
-    return dualcrane::render_screenshot(opt, err);
+    opt.config = out.config;
+    if (!out.language.isEmpty()) opt.language = out.language;
+    if (!screenshot_options(parser, size, tab, err, &opt)) return kBadInput;
+    out.screenshot = opt;
   }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  qInstallMessageHandler(quiet_offscreen);
+  QApplication app(argc, argv);
+  set_identity();
+  QTextStream err(stderr);
+  const auto parsed = parse_arguments(err);
+  if (const int* code = std::get_if<int>(&parsed)) return *code;
+  const StudioArgs& a = std::get<StudioArgs>(parsed);
+  if (a.screenshot) return dualcrane::render_screenshot(*a.screenshot, err);
 
   dualcrane::MainWindow window;
-  if (!lang.isEmpty() && !window.setLanguage(lang)) {
-    err << "dualcrane-studio: no translation for language \"" << lang << "\"\n";
+  if (!a.language.isEmpty() && !window.setLanguage(a.language)) {
+    err << "dualcrane-studio: no translation for language \"" << a.language << "\"\n";
     return kBadInput;
   }
   window.show();
-  if (!config.isEmpty()) {
+  if (!a.config.isEmpty()) {
     QString error;
-    if (!window.openConfig(config, &error)) {
+    if (!window.openConfig(a.config, &error)) {
       err << "dualcrane-studio: " << error << "\n";
       err.flush();
       dualcrane::show_warning(&window, QStringLiteral("dualcrane studio"), error);
