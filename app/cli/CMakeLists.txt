@@ -1,15 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 file(GLOB DUALCRANE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# `run` drives real hardware and needs the drive layer; the offline commands do not.
-if(NOT TARGET dualcrane_drivers)
-  list(FILTER DUALCRANE_CLI_SOURCES EXCLUDE REGEX "cmd_run")
-endif()
 add_executable(dualcrane ${DUALCRANE_CLI_SOURCES})
-target_link_libraries(dualcrane PRIVATE dualcrane_core CLI11::CLI11 nlohmann_json::nlohmann_json)
-if(TARGET dualcrane_drivers)
-  target_link_libraries(dualcrane PRIVATE dualcrane_drivers)
-  target_compile_definitions(dualcrane PRIVATE DUALCRANE_HAVE_DRIVERS=1)
-endif()
+target_link_libraries(dualcrane PRIVATE dualcrane_core dualcrane_drivers CLI11::CLI11
+                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(dualcrane PRIVATE DUALCRANE_VERSION="${PROJECT_VERSION}")
 dualcrane_warnings(dualcrane)
 install(TARGETS dualcrane RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -59,7 +59,8 @@ void run_replay(const SimulateArgs& a, Context& ctx) {
                        {"rows", r.rows},
                        {"span_s", r.span_s},
                        {"spacing_m", r.spacing_m},
-                       {"compared_rows", r.theta1.compared}};
+                       {"compared_rows", r.theta1.compared},
+                       {"repeated_readings", r.repeated_readings}};
   // theta1's deviation; null without a theta1_meas_deg column or without a reading in it.
   rj["max_deviation_deg"] = r.has_theta1 ? number_or_null(r.theta1.max_deg) : nullptr;
   rj["rms_deviation_deg"] = r.has_theta1 ? number_or_null(r.theta1.rms_deg) : nullptr;

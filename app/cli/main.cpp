@@ -22,12 +22,10 @@ int main(int argc, char** argv) {
   add_reproduce_command(app, ctx);
   add_identify_command(app, ctx);
   add_design_command(app, ctx);
-#ifdef DUALCRANE_HAVE_DRIVERS
   add_run_command(app, ctx);
   add_reset_command(app, ctx);
   add_calibrate_command(app, ctx);
   add_jog_command(app, ctx);
-#endif
 
   try {
     app.parse(argc, argv);

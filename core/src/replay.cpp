@@ -86,7 +86,7 @@ ReplayDeviation deviation(const std::vector<double>& measured, const std::vector
   ReplayDeviation d;
   double sum2 = 0;
   for (std::size_t k = 0; k < measured.size(); ++k) {
-    if (!std::isfinite(measured[k])) continue;
+    if (!std::isfinite(measured[k]) || !std::isfinite(model[k])) continue;
     const double e = std::abs(measured[k] - model[k]);
     d.max_deg = std::max(d.max_deg, e);
     sum2 += e * e;
@@ -98,6 +98,34 @@ ReplayDeviation deviation(const std::vector<double>& measured, const std::vector
     d.rms_deg = std::sqrt(sum2 / static_cast<double>(d.compared));
   }
   return d;
+}
+
+// One trolley's readings without the repeated ones. A controller logs a row every cycle with
+// the last reply it has; when a reply comes late (a loaded machine), the rows meanwhile repeat
+// the previous reading, which then stands at a time the trolley was elsewhere: the model would
+// be driven by a trolley that stops and jumps. A moving trolley cannot read the same position
+// and velocity twice (to the log's last digit), so such a row is a repeat and is left out; at
+// rest a repeat is the truth and stays.
+struct Readings {
+  std::vector<double> t, x, v;
+  std::vector<bool> repeated;  // per record row
+  std::size_t count = 0;       // of repeated rows
+};
+Readings fresh_readings(const std::vector<double>& t, const std::vector<double>& x,
+                        const std::vector<double>& v) {
+  Readings out;
+  out.repeated.assign(t.size(), false);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (k > 0 && v[k] != 0 && x[k] == x[k - 1] && v[k] == v[k - 1]) {
+      out.repeated[k] = true;
+      ++out.count;
+      continue;
+    }
+    out.t.push_back(t[k]);
+    out.x.push_back(x[k]);
+    out.v.push_back(v[k]);
+  }
+  return out;
 }
 
 }  // namespace
@@ -138,8 +166,11 @@ ReplayResult replay(const CraneParams& p, const RunRecord& r, SimOptions opt, do
     opt.duration = out.span_s + tail_s;  // simulate() rejects the output step in words
   }
   opt.record_samples = true;
-  const TrajectoryPtr m1 = make_sampled(r.t_s, r.x1, r.v1, field + " x1_act_m");
-  const TrajectoryPtr m2 = make_sampled(r.t_s, r.x2, r.v2, field + " x2_act_m");
+  const Readings f1 = fresh_readings(r.t_s, r.x1, r.v1);
+  const Readings f2 = fresh_readings(r.t_s, r.x2, r.v2);
+  out.repeated_readings = {f1.count, f2.count};
+  const TrajectoryPtr m1 = make_sampled(f1.t, f1.x, f1.v, field + " x1_act_m");
+  const TrajectoryPtr m2 = make_sampled(f2.t, f2.x, f2.v, field + " x2_act_m");
   try {
     out.sim = simulate(q, *m1, *m2, opt);
   } catch (const InputError&) {
@@ -155,14 +186,15 @@ ReplayResult replay(const CraneParams& p, const RunRecord& r, SimOptions opt, do
   out.has_theta2 = !r.theta2_deg.empty();
   if (out.has_theta1 || out.has_theta2) {
     const Linkage link(q);
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t k = 0; k < r.rows(); ++k) {
       const double th1 = theta1_at(out.sim.samples, r.t_s[k] - out.t0_s);
-      if (out.has_theta1) out.theta1_model_deg.push_back(th1 * kRadToDeg);
+      // A repeated row's sensor reading is as old as its position: not compared.
+      if (out.has_theta1) out.theta1_model_deg.push_back(f1.repeated[k] ? kNaN : th1 * kRadToDeg);
       if (out.has_theta2) {
         // theta2 closes the loop at the record's own positions, which the model passes through.
         const auto ang = link.solve(r.x1[k], r.x2[k], th1);
-        out.theta2_model_deg.push_back(ang ? ang->theta2 * kRadToDeg
-                                           : std::numeric_limits<double>::quiet_NaN());
+        out.theta2_model_deg.push_back(ang && !f2.repeated[k] ? ang->theta2 * kRadToDeg : kNaN);
       }
     }
     if (out.has_theta1) out.theta1 = deviation(r.theta1_deg, out.theta1_model_deg);

@@ -113,7 +113,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
   // Shared with other threads.
   mutable std::mutex mu;  // snapshot and event queues
   Snapshot snap;
-  std::deque<Event> pending_events, all_events;
+  std::deque<Event> all_events;
   // Held while an observer callback runs, so set_observer(nullptr) can wait it out; recursive
   // so an observer may detach itself from inside a callback.
   std::recursive_mutex cb_mu;
@@ -183,9 +183,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
   void publish_event(const Event& e) {
     {
       std::lock_guard lk(mu);
-      pending_events.push_back(e);
       all_events.push_back(e);
-      while (pending_events.size() > kMaxEvents) pending_events.pop_front();
       while (all_events.size() > kMaxEvents) all_events.pop_front();
     }
     notify([&](ControllerObserver& ob) { ob.on_event(e); });
@@ -614,13 +612,6 @@ Snapshot DualDriveController::snapshot() const {
 void DualDriveController::set_observer(std::shared_ptr<ControllerObserver> obs) {
   std::lock_guard lk(impl_->cb_mu);
   impl_->observer = std::move(obs);
-}
-
-std::vector<Event> DualDriveController::drain_events() {
-  std::lock_guard lk(impl_->mu);
-  std::vector<Event> out(impl_->pending_events.begin(), impl_->pending_events.end());
-  impl_->pending_events.clear();
-  return out;
 }
 
 std::vector<Event> DualDriveController::event_log() const {

@@ -163,6 +163,44 @@ TEST(Replay, DeviationsAreBetweenTheReadingsAndTheModelAtTheRecordTimes) {
   EXPECT_TRUE(std::isnan(none.theta1.max_deg));
 }
 
+// A reply that comes late leaves rows repeating the previous reading (position, velocity and
+// the sensor's angle) at later record times. Fed to the model, a repeat is a trolley that stops
+// and then jumps, which swings the modelled load on: here 5 replies 100 ms late during the
+// move. The replay leaves a moving trolley's repeated readings out, and replays as the record
+// without them; at rest a repeat is the truth and stays.
+TEST(Replay, RowsRepeatingALateReplyAreLeftOut) {
+  const CraneParams p;
+  const ExponentialMove move(10, 0.08);
+  RunRecord rec = sampled_record(move, move, 0.0, p.trolley_spacing, 0, 30, 0.02);
+  SimOptions fine = options(30);
+  fine.output_step = 0.02;
+  const SimResult truth = simulate(p, move, move, fine);
+  ASSERT_EQ(truth.samples.size(), rec.rows());
+  for (const SimSample& s : truth.samples) rec.theta1_deg.push_back(s.theta1 * kRadToDeg);
+  RunRecord late = rec;
+  std::size_t repeats = 0;
+  for (std::size_t start : {150u, 300u, 450u, 600u, 750u}) {  // 3 s .. 15 s: moving
+    for (std::size_t k = start + 1; k <= start + 5; ++k, ++repeats) {
+      late.x1[k] = late.x1[start];
+      late.v1[k] = late.v1[start];
+      late.x2[k] = late.x2[start];
+      late.v2[k] = late.v2[start];
+      late.theta1_deg[k] = late.theta1_deg[start];
+    }
+  }
+  const ReplayResult clean = replay(p, rec, options(1));
+  const ReplayResult r = replay(p, late, options(1));
+  EXPECT_EQ(clean.repeated_readings[0], 0u);
+  EXPECT_EQ(r.repeated_readings[0], repeats);
+  EXPECT_EQ(r.repeated_readings[1], repeats);
+  EXPECT_EQ(r.theta1.compared, rec.rows() - repeats);
+  // Without the repeats the record is 20 ms samples with five 120 ms gaps: the model's swing
+  // stays within a few thousandths of a degree of the readings (here, the truth).
+  EXPECT_LT(r.theta1.max_deg, 0.01) << "clean record: " << clean.theta1.max_deg << " deg";
+  // The record's long rest at the end repeats its reading on every row and stays in.
+  EXPECT_GT(clean.theta1.compared, rec.rows() - 1);
+}
+
 TEST(Replay, ARecordAtAnotherSpacingIsReplayedThereAndSaysSo) {
   const CraneParams p;
   const ExponentialMove move(2, 0.5);

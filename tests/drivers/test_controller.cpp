@@ -302,9 +302,6 @@ TEST(Controller, SnapshotsAndEventsReachAnotherThread) {
   EXPECT_EQ(snap.drives[0].state, State::OperationEnabled);
   EXPECT_EQ(snap.drives[0].state_text.substr(7), "Operation enabled");
   EXPECT_GT(snap.drives[1].setpoint_writes, 10u);
-  const auto drained = rig.ctl->drain_events();
-  EXPECT_FALSE(drained.empty());
-  EXPECT_TRUE(rig.ctl->drain_events().empty());
   std::lock_guard lk(mu);
   EXPECT_EQ(seen.size(), rig.ctl->event_log().size());
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -29,8 +30,11 @@ struct ReplayResult {
   double span_s = 0;         // last t_s - first t_s
   double spacing_m = 0;      // the record's first x2 - x1, the spacing simulated
   std::string spacing_note;  // set when spacing_m differs from p.trolley_spacing by > 1 mm
+  // Rows per trolley that repeat the previous row's reading of a moving trolley (a reply that
+  // came late): left out of its trajectory and, for its rope's angle, of the comparison.
+  std::array<std::size_t, 2> repeated_readings{};
   // The model's rope angles at each record time [deg] (filled when the record has
-  // theta1_meas_deg, resp. theta2_meas_deg).
+  // theta1_meas_deg, resp. theta2_meas_deg; NaN at a repeated row).
   std::vector<double> theta1_model_deg, theta2_model_deg;
   bool has_theta1 = false, has_theta2 = false;
   ReplayDeviation theta1, theta2;

@@ -325,9 +325,8 @@ class DualDriveController {
   // an observer can be destroyed right after; the destructor detaches it before shutting down
   // and never calls it.
   void set_observer(std::shared_ptr<ControllerObserver> obs);
-  // Events since the last call (bounded queue of 10000; the oldest are dropped first).
-  std::vector<Event> drain_events();
-  // The whole session's event log so far (bounded likewise).
+  // The whole session's event log so far (the last 10000; tests read it, the consoles take
+  // events from the observer).
   std::vector<Event> event_log() const;
 
   struct Impl;
