@@ -17,22 +17,15 @@
 #include <string>
 #include <vector>
 
-#include "process.hpp"
+#include "cli_suite.hpp"
 
-using dualcrane::drivers::test::Background;
-using dualcrane::drivers::test::run_process;
-using dualcrane::drivers::test::sim_port;
+using namespace dualcrane::drivers::test;
 using nlohmann::json;
 
 namespace {
 
-const std::string kCli = DUALCRANE_CLI;
-const std::string kSim = DUALCRANE_DRIVESIM;
-const std::string kPresets = DUALCRANE_PRESETS_DIR;
-const std::string kDrives = DUALCRANE_DRIVES_DIR;
-
 std::string temp(const std::string& name) {
-  return "/tmp/dualcrane-calibrate-test-" + std::to_string(::getpid()) + "-" + name;
+  return temp_path("calibrate-test", name);
 }
 
 // The shipped drivesim file on this test's port, with margins for a loaded machine (outcomes

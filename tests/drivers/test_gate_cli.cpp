@@ -14,26 +14,17 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "cli_suite.hpp"
 #include "modbus_probe.hpp"
-#include "process.hpp"
 
-using dualcrane::drivers::test::Background;
-using dualcrane::drivers::test::Child;
-using dualcrane::drivers::test::ModbusProbe;
-using dualcrane::drivers::test::run_process;
-using dualcrane::drivers::test::sim_port;
+using namespace dualcrane::drivers::test;
 using nlohmann::json;
 using namespace std::chrono_literals;
 
 namespace {
 
-const std::string kCli = DUALCRANE_CLI;
-const std::string kSim = DUALCRANE_DRIVESIM;
-const std::string kPresets = DUALCRANE_PRESETS_DIR;
-const std::string kDrives = DUALCRANE_DRIVES_DIR;
-
 std::string temp(const std::string& name) {
-  return "/tmp/dualcrane-gate-" + std::to_string(::getpid()) + "-" + name;
+  return temp_path("gate", name);
 }
 
 json dry_run(const std::vector<std::string>& extra, int* code) {

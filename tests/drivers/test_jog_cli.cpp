@@ -9,16 +9,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "process.hpp"
+#include "cli_suite.hpp"
 
-using dualcrane::drivers::test::run_process;
+using namespace dualcrane::drivers::test;
 using nlohmann::json;
 
 namespace {
-
-const std::string kCli = DUALCRANE_CLI;
-const std::string kPresets = DUALCRANE_PRESETS_DIR;
-const std::string kDrives = DUALCRANE_DRIVES_DIR;
 
 class Script {
  public:

@@ -25,30 +25,17 @@
 #include <regex>
 #include <thread>
 
+#include "cli_suite.hpp"
 #include "modbus_probe.hpp"
-#include "process.hpp"
 
-using dualcrane::drivers::test::Background;
-using dualcrane::drivers::test::Child;
-using dualcrane::drivers::test::ModbusProbe;
-using dualcrane::drivers::test::ProcessResult;
-using dualcrane::drivers::test::run_process;
-using dualcrane::drivers::test::sim_port;
-using dualcrane::drivers::test::SpawnOptions;
+using namespace dualcrane::drivers::test;
 using nlohmann::json;
 using namespace std::chrono_literals;
 
 namespace {
 
-const std::string kCli = DUALCRANE_CLI;
-const std::string kSim = DUALCRANE_DRIVESIM;
-const std::string kPresets = DUALCRANE_PRESETS_DIR;
-const std::string kDrives = DUALCRANE_DRIVES_DIR;
-
 std::string temp(const std::string& name) {
-  const char* dir = std::getenv("TMPDIR");
-  return std::string(dir ? dir : "/tmp") + "/dualcrane-cli-" + std::to_string(::getpid()) + "-" +
-         name;
+  return temp_path("cli", name);
 }
 
 // The experiment preset's 1 m ropes (T ~ 1.5 s) with a short trapezoid: a ~3 s shaped move.

@@ -12,26 +12,16 @@
 #include <string>
 #include <vector>
 
+#include "cli_suite.hpp"
 #include "modbus_probe.hpp"
-#include "process.hpp"
 
-using dualcrane::drivers::test::Background;
-using dualcrane::drivers::test::ModbusProbe;
-using dualcrane::drivers::test::run_process;
-using dualcrane::drivers::test::sim_port;
+using namespace dualcrane::drivers::test;
 using nlohmann::json;
 
 namespace {
 
-const std::string kCli = DUALCRANE_CLI;
-const std::string kSim = DUALCRANE_DRIVESIM;
-const std::string kPresets = DUALCRANE_PRESETS_DIR;
-const std::string kDrives = DUALCRANE_DRIVES_DIR;
-
 std::string temp(const std::string& name) {
-  const char* dir = std::getenv("TMPDIR");
-  return std::string(dir ? dir : "/tmp") + "/dualcrane-settle-" + std::to_string(::getpid()) + "-" +
-         name;
+  return temp_path("settle", name);
 }
 
 // The shipped drivesim drives file on `port`, with margins for a loaded machine (this test is
