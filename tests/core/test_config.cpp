@@ -10,6 +10,7 @@
 #include <functional>
 #include <sstream>
 
+#include "core_support.hpp"
 #include "dualcrane/config.hpp"
 
 namespace dualcrane {
@@ -17,14 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kPaper = R"({
-  "crane": { "rope_length": 10, "attachment_half_span": 1, "com_offset": 1, "trolley_spacing": 6,
-             "payload_mass": 1000, "payload_inertia": 0, "trolley_masses": [500, 500],
-             "gravity": 9.8 },
-  "move": { "profile": "exponential", "alpha": 10, "beta": 0.08 },
-  "shaper": { "type": "zvd", "period_model": "linearized", "damping": 0, "vtol": 0.05 },
-  "simulation": { "duration": 40, "output_step": 0.01 }
-})";
+const std::string& kPaper = testing::kPaperConfigText;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);

@@ -7,6 +7,7 @@
 #include <functional>
 #include <numbers>
 
+#include "core_support.hpp"
 #include "dualcrane/robust_design.hpp"
 #include "dualcrane/scenario.hpp"
 
@@ -15,9 +16,7 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-Config paper() {
-  return load_config(std::string(DUALCRANE_PRESETS_DIR) + "/paper-simulation.json");
-}
+using testing::paper;
 
 // (field, message) of the InputError f throws.
 std::pair<std::string, std::string> error_of(const std::function<void()>& f) {

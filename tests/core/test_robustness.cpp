@@ -6,15 +6,14 @@
 #include <functional>
 #include <mutex>
 
+#include "core_support.hpp"
 #include "dualcrane/robustness.hpp"
 #include "dualcrane/scenario.hpp"
 
 namespace dualcrane {
 namespace {
 
-Config paper() {
-  return load_config(std::string(DUALCRANE_PRESETS_DIR) + "/paper-simulation.json");
-}
+using testing::paper;
 
 void expect_same_metrics(const SimMetrics& a, const SimMetrics& b) {
   EXPECT_EQ(a.theta1_max, b.theta1_max);
@@ -27,14 +26,7 @@ void expect_same_metrics(const SimMetrics& a, const SimMetrics& b) {
   EXPECT_EQ(a.slack_rope, b.slack_rope);
 }
 
-std::string field_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "(no error)";
-}
+using testing::field_of;
 
 TEST(Robustness, OneDimensionalSweepAtTheNominalValueIsARunCase) {
   const Config base = paper();

@@ -5,14 +5,13 @@
 #include <functional>
 #include <numbers>
 
+#include "core_support.hpp"
 #include "dualcrane/scenario.hpp"
 
 namespace dualcrane {
 namespace {
 
-Config paper() {
-  return load_config(std::string(DUALCRANE_PRESETS_DIR) + "/paper-simulation.json");
-}
+using testing::paper;
 
 // A small trapezoid move: linear regime (swing ~1e-2 rad), and the trolleys are exactly at rest
 // afterwards, so the residual swing is a pure free oscillation of the one linkage mode.
@@ -27,14 +26,7 @@ Config small_move(ShaperType type, double vtol = 0.05) {
   return c;
 }
 
-std::string field_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "(no error)";
-}
+using testing::field_of;
 
 // The case's boundary validates the crane once and passes the checked value down: the periods
 // of the plant and the design and the simulation once validated it again each (issue 9: "stop

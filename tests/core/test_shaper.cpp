@@ -5,6 +5,7 @@
 #include <functional>
 #include <numbers>
 
+#include "core_support.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
 
@@ -22,14 +23,7 @@ double V(const Shaper& s, double ratio, double zeta, double period = kPaperPerio
   return residual_vibration(s, ratio * omega_of(period), zeta);
 }
 
-std::string field_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "(no error)";
-}
+using testing::field_of;
 
 // Golden-section search for an extremum of V(r) on [a, b] (max if sign = +1, min if -1).
 std::pair<double, double> extremum(const std::function<double(double)>& f, double a, double b,

@@ -6,14 +6,13 @@
 
 #include <cmath>
 
+#include "core_support.hpp"
 #include "dualcrane/shaper_ranking.hpp"
 
 namespace dualcrane {
 namespace {
 
-Config paper() {
-  return load_config(std::string(DUALCRANE_PRESETS_DIR) + "/paper-simulation.json");
-}
+using testing::paper;
 
 const RankedShaper& row(const ShaperRanking& r, ShaperType t) {
   for (const auto& s : r.shapers) {

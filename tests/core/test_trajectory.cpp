@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core_support.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
 #include "dualcrane/trajectory.hpp"
@@ -82,14 +83,7 @@ void expect_at_rest_after(const Trajectory& tr, double distance) {
   }
 }
 
-std::string field_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "(no error)";
-}
+using testing::field_of;
 
 TEST(TrajectoryExponential, MatchesClosedFormAndSettlesWithinOneMicrometre) {
   const double alpha = 10, beta = 0.08;
