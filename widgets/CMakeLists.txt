@@ -15,6 +15,8 @@ target_link_libraries(dualcrane_widgets PUBLIC dualcrane_core Qt6::Widgets Qt6::
 # The Drives tab talks to the drive layer (always built: Boost is a hard dependency).
 target_link_libraries(dualcrane_widgets PUBLIC dualcrane_drivers)
 dualcrane_warnings(dualcrane_widgets)
+# Qt's and QCustomPlot's headers parsed once for the library's sixty-odd files.
+target_precompile_headers(dualcrane_widgets PRIVATE <QtWidgets> <qcustomplot.h>)
 
 # The presets ship inside the binary so the Presets menu works from any install location.
 file(GLOB DUALCRANE_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
