@@ -39,7 +39,11 @@ stage() {
 #   fails with EMFILE then, so every virtual call (boost::system::error_category's, as the
 #   simulator logs the failed accept) is reported as "invalid vptr, memory cannot be printed".
 #   The test runs in the normal suites and under TSan.
-asan_exclude='^ServerLimits\.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors$'
+# - Calibrate.IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing is two minutes of wall clock
+#   (three real runs and a 30 s record) for an outcome the normal suites check; under ASan its
+#   parts run in the other calibrate tests (the run, the record, the replay, the refusals) and
+#   identification and ranking in the core suites.
+asan_exclude='^ServerLimits\.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors$|^Calibrate\.IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing$'
 # TSan's work is the controller's threads (cycle, link I/O, observer) and the CLI's signal
 # watcher. The first are in-process in the drivers suites (test_drivers, _e2e, _libmodbus); the
 # CLI end-to-end suites drive the same controller from another process, for outcomes that ASan
