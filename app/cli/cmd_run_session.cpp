@@ -467,238 +467,315 @@ void ignore_broken_pipes() {
   ::sigaction(SIGPIPE, &sa, nullptr);
 }
 
-RunOutcome perform_run(const RunRequest& r) {
-  // From here on every catchable signal is a stop request (also during the checks below:
-  // nothing is connected yet then, and the run ends before connecting).
-  StopRequests stops;
-  const auto& drives = r.drives;
-  const char* who = r.who.c_str();
-  RunOutcome out;
-  // The run log is checked and created before any drive is connected, let alone enabled.
-  if (!r.log.empty()) {
-    if (auto why = log_problem(r.log, r.inputs); !why.empty()) throw InputError("--log", why);
+namespace {
+
+using Step = std::optional<RunOutcome>;  // set: the run ended in this phase, with that outcome
+
+std::chrono::milliseconds cfg_ms(double ms) {
+  return std::chrono::milliseconds(static_cast<long long>(std::ceil(ms)));
+}
+
+// perform_run's phases, in order: connect, watch, plan, arm, replan (a settle), move. Each
+// returns the outcome when the run ends there; every end stops both trolleys first.
+class RunSession {
+ public:
+  RunSession(const RunRequest& r, StopRequests& stops)
+      : r_(r),
+        stops_(stops),
+        who_(r.who.c_str()),
+        ctl_(r.drives, options(r)),
+        readings_(r.make_swing_plan ? std::make_shared<ReadingLog>(r.drives.cycle_period_s())
+                                    : nullptr),
+        attach_(stops, ctl_),
+        progress_(r.progress) {
+    ctl_.set_observer(std::make_shared<Wakeup>(stops, readings_));
   }
 
-  drv::ControllerOptions opt = r.options;
-  opt.log_path = r.log;
-  opt.protected_paths = r.inputs;
-  drv::DualDriveController ctl(drives, opt);
-  const auto readings =
-      r.make_swing_plan ? std::make_shared<ReadingLog>(drives.cycle_period_s()) : nullptr;
-  ctl.set_observer(std::make_shared<Wakeup>(stops, readings));
-  const Attach attach(stops, ctl);  // lets go before ctl is destroyed
-  Progress progress(r.progress);
-  const auto fail = [&](int code, const std::string& reason, const std::string& message,
-                        const std::vector<drv::Violation>& v = {}) {
-    progress.done();
-    out.exit_code = code;
-    out.completed = false;
-    out.reason = reason;
-    out.message = message;
-    out.summary.stop_message = message;
-    out.violations = v;
-    std::fprintf(stderr, "dualcrane %s: %s: %s\n", who, reason.c_str(), message.c_str());
-    print_violations(v);
-    return out;
-  };
-  const auto cfg_ms = [](double ms) {
-    return std::chrono::milliseconds(static_cast<long long>(std::ceil(ms)));
-  };
-  // After a stop request while connecting or arming: the quick stop has been sent by the
-  // watcher; wait (bounded) until the controller has left every enabled state.
-  const auto settle = [&] {
-    stops.apply(ctl);
-    stops.wait(
-        [&] {
-          const auto st = ctl.snapshot().state;
-          return st != drv::ControllerState::Connecting && st != drv::ControllerState::Arming &&
-                 st != drv::ControllerState::Armed && st != drv::ControllerState::Running &&
-                 st != drv::ControllerState::Stopping && st != drv::ControllerState::Jogging &&
-                 st != drv::ControllerState::Decelerating;
-        },
-        Clock::now() + cfg_ms(drives.stop_timeout_ms) + 1s, StopRequests::kIgnore);
-  };
-  const auto interrupted = [&](const std::string& when) {
-    return fail(kStoppedByFault, "operator_stop", stops.words() + " " + when);
-  };
+  Step connect();
+  Step watch();
+  Step plan();
+  Step arm();
+  Step replan();
+  RunOutcome move();
 
+ private:
+  static drv::ControllerOptions options(const RunRequest& r) {
+    drv::ControllerOptions opt = r.options;
+    opt.log_path = r.log;
+    opt.protected_paths = r.inputs;
+    return opt;
+  }
+  RunOutcome fail(int code, const std::string& reason, const std::string& message,
+                  const std::vector<drv::Violation>& v = {});
+  RunOutcome interrupted(const std::string& when) {
+    return fail(kStoppedByFault, "operator_stop", stops_.words() + " " + when);
+  }
+  void settle();
+  void disarm();
+  Step check(const drv::MotionPlan& p, bool disarm_on_refusal);
+  bool await_run(std::future<drv::RunSummary>& run, Clock::time_point begun, RunOutcome* out);
+
+  const RunRequest& r_;
+  StopRequests& stops_;
+  const char* who_;
+  RunOutcome out_;
+  drv::DualDriveController ctl_;
+  std::shared_ptr<ReadingLog> readings_;
+  const Attach attach_;  // declared after ctl_: lets go of it before ctl_ is destroyed
+  Progress progress_;
+  std::optional<drv::MotionPlan> plan_;
+  std::optional<drv::CheckedPlan> checked_;  // the plan with its verdict, computed once here
+};
+
+RunOutcome RunSession::fail(int code, const std::string& reason, const std::string& message,
+                            const std::vector<drv::Violation>& v) {
+  progress_.done();
+  out_.exit_code = code;
+  out_.completed = false;
+  out_.reason = reason;
+  out_.message = message;
+  out_.summary.stop_message = message;
+  out_.violations = v;
+  std::fprintf(stderr, "dualcrane %s: %s: %s\n", who_, reason.c_str(), message.c_str());
+  print_violations(v);
+  return out_;
+}
+
+// After a stop request while connecting or arming: the quick stop has been sent by the
+// watcher; wait (bounded) until the controller has left every enabled state.
+void RunSession::settle() {
+  stops_.apply(ctl_);
+  stops_.wait(
+      [&] {
+        const auto st = ctl_.snapshot().state;
+        return st != drv::ControllerState::Connecting && st != drv::ControllerState::Arming &&
+               st != drv::ControllerState::Armed && st != drv::ControllerState::Running &&
+               st != drv::ControllerState::Stopping && st != drv::ControllerState::Jogging &&
+               st != drv::ControllerState::Decelerating;
+      },
+      Clock::now() + cfg_ms(r_.drives.stop_timeout_ms) + 1s, StopRequests::kIgnore);
+}
+
+void RunSession::disarm() {
+  auto d = ctl_.disarm();
+  if (stops_.wait_future(d, Clock::now() + 5s)) (void)d.get();
+}
+
+Step RunSession::connect() {
   double connect_ms = 0;
-  for (const auto& d : drives.drives) connect_ms = std::max(connect_ms, d.connect_timeout_ms);
-  std::fprintf(stderr, "dualcrane %s: connecting to %s and %s\n", who,
-               describe_link(drives.drives[0]).c_str(), describe_link(drives.drives[1]).c_str());
+  for (const auto& d : r_.drives.drives) connect_ms = std::max(connect_ms, d.connect_timeout_ms);
+  std::fprintf(stderr, "dualcrane %s: connecting to %s and %s\n", who_,
+               describe_link(r_.drives.drives[0]).c_str(),
+               describe_link(r_.drives.drives[1]).c_str());
   std::future<drv::CommandResult> connected;
-  if (!stops.unless_stopped([&] { connected = ctl.connect(); })) {
+  if (!stops_.unless_stopped([&] { connected = ctl_.connect(); })) {
     return interrupted("before connecting; nothing was sent to the drives");
   }
   // A stop request cancels the connect at once; the grace is for the controller to say so.
   // Nothing is enabled while connecting: the links close with the controller.
-  if (!stops.wait_future(connected, Clock::now() + cfg_ms(connect_ms) + 5s, 500ms)) {
-    if (stops.signal()) return interrupted("while connecting; the drives were not enabled");
+  if (!stops_.wait_future(connected, Clock::now() + cfg_ms(connect_ms) + 5s, 500ms)) {
+    if (stops_.signal()) return interrupted("while connecting; the drives were not enabled");
     return fail(kStoppedByFault, "link_lost", "connecting to the drives did not finish");
   }
   const auto cr = connected.get();
-  if (stops.signal()) return interrupted("while connecting; the drives were not enabled");
+  if (stops_.signal()) return interrupted("while connecting; the drives were not enabled");
   if (!cr.ok) return fail(kStoppedByFault, "link_lost", cr.message);
-  // The first cyclic read tells where the trolleys stand; the plan starts there.
-  stops.wait(
+  return std::nullopt;
+}
+
+// The first reading (the plan starts where the trolleys stand), the swing watched, a pair
+// another master drives refused, and a settle's swing measured.
+Step RunSession::watch() {
+  stops_.wait(
       [&] {
-        const auto s = ctl.snapshot();
+        const auto s = ctl_.snapshot();
         return s.drives[0].state != drv::cia402::State::Unknown &&
                s.drives[1].state != drv::cia402::State::Unknown;
       },
       Clock::now() + 5s);
-  if (stops.signal()) {
+  if (stops_.signal()) {
     settle();
     return interrupted("before arming; the drives were not enabled");
   }
-  if (!watch_swing(ctl, r, stops, who)) {
+  if (!watch_swing(ctl_, r_, stops_, who_)) {
     settle();
     return interrupted("while watching the swing; the drives were not enabled");
   }
   // A pair another master drives is not planned for: it stands nowhere long enough for a plan
   // to start there, and arming would refuse it anyway (the reason, not a stale start offset).
-  if (const auto other = enabled_by_other(ctl.snapshot(), r.drives)) {
+  if (const auto other = enabled_by_other(ctl_.snapshot(), r_.drives)) {
     settle();
     return fail(kStoppedByFault, "arm_refused", *other + "; nothing was planned or enabled");
   }
-  if (r.make_swing_plan && r.observe_s > 0) {
-    std::fprintf(stderr, "dualcrane %s: measuring the swing for %.1f s\n", who, r.observe_s);
-    const auto until = Clock::now() + std::chrono::milliseconds(
-                                          static_cast<long long>(std::ceil(r.observe_s * 1e3)));
-    stops.wait([&] { return ctl.snapshot().state == drv::ControllerState::Stopped; }, until);
-    if (stops.signal()) {
+  if (r_.make_swing_plan && r_.observe_s > 0) {
+    std::fprintf(stderr, "dualcrane %s: measuring the swing for %.1f s\n", who_, r_.observe_s);
+    const auto until = Clock::now() + cfg_ms(r_.observe_s * 1e3);
+    stops_.wait([&] { return ctl_.snapshot().state == drv::ControllerState::Stopped; }, until);
+    if (stops_.signal()) {
       settle();
       return interrupted("while measuring the swing; the drives were not enabled");
     }
   }
-  const auto s0 = ctl.snapshot();
-  std::optional<drv::MotionPlan> plan;
-  std::optional<drv::CheckedPlan> checked;  // the plan with its verdict, computed once here
-  if (!r.driven) {
-    plan = r.make_swing_plan ? r.make_swing_plan(s0, readings->take_copy()) : r.make_plan(s0);
-    // Its hook loads are checked from the swing the load has (watch_swing measured it).
-    drv::take_measured_swing(*plan, drv::live_state(s0));
-    out.plan = plan;
-    if (r.print_plan) {
-      std::printf("plan:\n%s\n", plan->describe().c_str());
-      std::fflush(stdout);  // before the stderr lines that follow
-    }
-    // Everything is checked before the drives are even enabled.
-    checked = ctl.admit(*plan);
-    if (auto v = ctl.check_plan(*checked); !v.empty()) {
-      return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
-    }
+  return std::nullopt;
+}
+
+// The plan admitted once, here (its verdict travels with it); refused, the run ends with the
+// violations (after disarming both when they were armed: nothing moved).
+Step RunSession::check(const drv::MotionPlan& p, bool disarm_on_refusal) {
+  checked_ = ctl_.admit(p);
+  if (auto v = ctl_.check_plan(*checked_); !v.empty()) {
+    if (disarm_on_refusal) disarm();
+    return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
   }
-  std::fprintf(stderr, "dualcrane %s: arming both drives\n", who);
+  return std::nullopt;
+}
+
+// Everything is checked before the drives are even enabled.
+Step RunSession::plan() {
+  if (r_.driven) return std::nullopt;
+  const auto s0 = ctl_.snapshot();
+  plan_ = r_.make_swing_plan ? r_.make_swing_plan(s0, readings_->take_copy()) : r_.make_plan(s0);
+  // Its hook loads are checked from the swing the load has (watch_swing measured it).
+  drv::take_measured_swing(*plan_, drv::live_state(s0));
+  out_.plan = plan_;
+  if (r_.print_plan) {
+    std::printf("plan:\n%s\n", plan_->describe().c_str());
+    std::fflush(stdout);  // before the stderr lines that follow
+  }
+  return check(*plan_, false);
+}
+
+Step RunSession::arm() {
+  std::fprintf(stderr, "dualcrane %s: arming both drives\n", who_);
   std::future<drv::CommandResult> armed;
-  if (!stops.unless_stopped([&] { armed = ctl.arm(); })) {
+  if (!stops_.unless_stopped([&] { armed = ctl_.arm(); })) {
     settle();
     return interrupted("before arming; the drives were not enabled");
   }
   // A stop request during arming sends no further enable step; the controller answers at once.
-  if (!stops.wait_future(armed, Clock::now() + cfg_ms(drives.arm_timeout_ms) + 5s,
-                         cfg_ms(drives.stop_timeout_ms) + 1s)) {
-    if (stops.signal()) {
+  const char* cancelled =
+      "while arming; arming cancelled, quick stop sent to both, the move was not started";
+  if (!stops_.wait_future(armed, Clock::now() + cfg_ms(r_.drives.arm_timeout_ms) + 5s,
+                          cfg_ms(r_.drives.stop_timeout_ms) + 1s)) {
+    if (stops_.signal()) {
       settle();
-      return interrupted(
-          "while arming; arming cancelled, quick stop sent to both, the move was not started");
+      return interrupted(cancelled);
     }
-    ctl.stop("arming did not finish");
+    ctl_.stop("arming did not finish");
     return fail(kStoppedByFault, "arm_refused", "arming did not finish");
   }
   const auto ar = armed.get();
-  if (stops.signal()) {
+  if (stops_.signal()) {
     // Armed or not, nothing moves after a stop request.
     settle();
-    return interrupted(
-        "while arming; arming cancelled, quick stop sent to both, the move was not started");
+    return interrupted(cancelled);
   }
   if (!ar.ok) return fail(kStoppedByFault, "arm_refused", ar.message);
-  if (r.make_swing_plan) {
-    // The swing has moved on while arming: the plan that starts is made from it now. Whatever
-    // refuses it leaves both drives disarmed, nothing having moved.
-    const auto disarm = [&] {
-      auto d = ctl.disarm();
-      if (stops.wait_future(d, Clock::now() + 5s)) (void)d.get();
-    };
-    try {
-      plan = r.make_swing_plan(ctl.snapshot(), readings->take_copy());
-    } catch (...) {
-      disarm();
-      throw;
-    }
-    out.plan = plan;
-    checked = ctl.admit(*plan);
-    if (auto v = ctl.check_plan(*checked); !v.empty()) {
-      disarm();
-      return fail(kBadInput, "plan_refused", "the plan violates the drives' limits", v);
-    }
-  }
+  return std::nullopt;
+}
 
-  std::future<drv::RunSummary> run;
-  const auto begun = Clock::now();
-  if (!stops.unless_stopped([&] { run = r.driven ? r.driven->begin(ctl) : ctl.start(*checked); })) {
-    settle();
-    return interrupted("before the move started; quick stop sent to both, nothing moved");
+// A settle: the swing has moved on while arming, so the plan that starts is made from it now.
+// Whatever refuses it leaves both drives disarmed, nothing having moved.
+Step RunSession::replan() {
+  if (!r_.make_swing_plan) return std::nullopt;
+  try {
+    plan_ = r_.make_swing_plan(ctl_.snapshot(), readings_->take_copy());
+  } catch (...) {
+    disarm();
+    throw;
   }
-  std::fprintf(stderr, "dualcrane %s: moving\n", who);
-  // A stop request reaches the controller from the watcher at once; here the run's end is
-  // awaited (standstill of both confirmed), with the progress line redrawn meanwhile (and a
-  // driven run's `during` called at its own period).
+  out_.plan = plan_;
+  return check(*plan_, true);
+}
+
+// Waits for the run's end (standstill of both confirmed), redrawing the progress line (and
+// calling a driven run's `during` at its own period). A stop request reaches the controller
+// from the watcher at once. False, with *out set, when the controller did not confirm a stop.
+bool RunSession::await_run(std::future<drv::RunSummary>& run, Clock::time_point begun,
+                           RunOutcome* out) {
   const auto redraw = ::isatty(2) ? 100ms : 1000ms;
   const auto slice =
-      r.driven ? std::min<Clock::duration>(
-                     redraw, std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(r.driven->during_period_s)))
-               : Clock::duration(redraw);
+      r_.driven ? std::min<Clock::duration>(
+                      redraw, std::chrono::duration_cast<Clock::duration>(
+                                  std::chrono::duration<double>(r_.driven->during_period_s)))
+                : Clock::duration(redraw);
   std::optional<Clock::time_point> give_up;
   bool told_quick = false;
-  while (!stops.wait_future(run, Clock::now() + slice, StopRequests::kIgnore)) {
-    if (r.driven) {
+  while (!stops_.wait_future(run, Clock::now() + slice, StopRequests::kIgnore)) {
+    if (r_.driven) {
       // Serialised with the signal watcher: no jog command overtakes a stop request.
       const double elapsed = std::chrono::duration<double>(Clock::now() - begun).count();
-      if (!stops.unless_stopped([&] { r.driven->during(ctl, elapsed, false); })) {
-        r.driven->during(ctl, elapsed, true);
+      if (!stops_.unless_stopped([&] { r_.driven->during(ctl_, elapsed, false); })) {
+        r_.driven->during(ctl_, elapsed, true);
       }
     }
-    if (!stops.signal()) {
-      progress.show(ctl.snapshot());
+    if (!stops_.signal()) {
+      progress_.show(ctl_.snapshot());
       continue;
     }
-    if (!give_up || (stops.quick() && !told_quick)) {
+    if (!give_up || (stops_.quick() && !told_quick)) {
       // The controller confirms standstill within its stop_timeout_ms or says it did not.
-      if (!give_up) give_up = Clock::now() + cfg_ms(drives.stop_timeout_ms) + 5s;
-      progress.done();
-      told_quick = stops.quick();
-      std::fprintf(stderr, "dualcrane %s: %s: %s\n", who, stops.words().c_str(),
+      if (!give_up) give_up = Clock::now() + cfg_ms(r_.drives.stop_timeout_ms) + 5s;
+      progress_.done();
+      told_quick = stops_.quick();
+      std::fprintf(stderr, "dualcrane %s: %s: %s\n", who_, stops_.words().c_str(),
                    told_quick ? "E-STOP, quick stop of both trolleys"
                               : "shaped stop of both trolleys (a second stop request or "
                                 "SIGQUIT: E-STOP, the quick stop)");
     } else if (Clock::now() > *give_up) {
-      return fail(kStoppedByFault, "stop_timeout",
-                  stops.words() +
+      *out = fail(kStoppedByFault, "stop_timeout",
+                  stops_.words() +
                       ": quick stop sent to both, the controller did not confirm "
                       "standstill; check both trolleys");
+      return false;
     }
   }
-  progress.done();
+  return true;
+}
+
+RunOutcome RunSession::move() {
+  std::future<drv::RunSummary> run;
+  const auto begun = Clock::now();
+  if (!stops_.unless_stopped(
+          [&] { run = r_.driven ? r_.driven->begin(ctl_) : ctl_.start(*checked_); })) {
+    settle();
+    return interrupted("before the move started; quick stop sent to both, nothing moved");
+  }
+  std::fprintf(stderr, "dualcrane %s: moving\n", who_);
+  if (RunOutcome timed_out; !await_run(run, begun, &timed_out)) return timed_out;
+  progress_.done();
   const drv::RunSummary s = run.get();
-  out.run_finished = true;
-  out.summary = s;
+  out_.run_finished = true;
+  out_.summary = s;
   if (!s.violations.empty()) {
     return fail(kBadInput, "plan_refused", s.stop_message, s.violations);
   }
-  if (s.completed) {
-    // Leave the drives disabled: the trolleys hold on their brakes, not on a stream of setpoints
-    // that ends with this process.
-    auto d = ctl.disarm();
-    if (stops.wait_future(d, Clock::now() + 5s)) (void)d.get();
+  // Leave the drives disabled: the trolleys hold on their brakes, not on a stream of setpoints
+  // that ends with this process.
+  if (s.completed) disarm();
+  out_.completed = s.completed;
+  out_.reason = drv::to_string(s.stop_reason);
+  out_.message = s.stop_message;
+  out_.exit_code = s.completed ? kOk : kStoppedByFault;
+  return out_;
+}
+
+}  // namespace
+
+RunOutcome perform_run(const RunRequest& r) {
+  // From here on every catchable signal is a stop request (also during the checks below:
+  // nothing is connected yet then, and the run ends before connecting).
+  StopRequests stops;
+  // The run log is checked and created before any drive is connected, let alone enabled.
+  if (!r.log.empty()) {
+    if (auto why = log_problem(r.log, r.inputs); !why.empty()) throw InputError("--log", why);
   }
-  out.completed = s.completed;
-  out.reason = drv::to_string(s.stop_reason);
-  out.message = s.stop_message;
-  out.exit_code = s.completed ? kOk : kStoppedByFault;
-  return out;
+  RunSession run(r, stops);
+  for (Step (RunSession::*phase)() : {&RunSession::connect, &RunSession::watch, &RunSession::plan,
+                                      &RunSession::arm, &RunSession::replan}) {
+    if (Step ended = (run.*phase)()) return *ended;
+  }
+  return run.move();
 }
 
 }  // namespace dualcrane::cli

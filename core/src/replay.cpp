@@ -128,6 +128,28 @@ Readings fresh_readings(const std::vector<double>& t, const std::vector<double>&
   return out;
 }
 
+// The model's rope angles at each record row beside the sensors' readings, and how far apart.
+void compare_readings(const CraneParams& q, const RunRecord& r, const Readings& f1,
+                      const Readings& f2, ReplayResult& out) {
+  out.has_theta1 = r.has_theta1();
+  out.has_theta2 = !r.theta2_deg.empty();
+  if (!out.has_theta1 && !out.has_theta2) return;
+  const Linkage link(q);
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < r.rows(); ++k) {
+    const double th1 = theta1_at(out.sim.samples, r.t_s[k] - out.t0_s);
+    // A repeated row's sensor reading is as old as its position: not compared.
+    if (out.has_theta1) out.theta1_model_deg.push_back(f1.repeated[k] ? kNaN : th1 * kRadToDeg);
+    if (out.has_theta2) {
+      // theta2 closes the loop at the record's own positions, which the model passes through.
+      const auto ang = link.solve(r.x1[k], r.x2[k], th1);
+      out.theta2_model_deg.push_back(ang && !f2.repeated[k] ? ang->theta2 * kRadToDeg : kNaN);
+    }
+  }
+  if (out.has_theta1) out.theta1 = deviation(r.theta1_deg, out.theta1_model_deg);
+  if (out.has_theta2) out.theta2 = deviation(r.theta2_deg, out.theta2_model_deg);
+}
+
 }  // namespace
 
 ReplayResult replay(const CraneParams& p, const RunRecord& r, SimOptions opt, double tail_s,
@@ -182,24 +204,7 @@ ReplayResult replay(const CraneParams& p, const RunRecord& r, SimOptions opt, do
                                 ": " + e.what());
   }
 
-  out.has_theta1 = r.has_theta1();
-  out.has_theta2 = !r.theta2_deg.empty();
-  if (out.has_theta1 || out.has_theta2) {
-    const Linkage link(q);
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t k = 0; k < r.rows(); ++k) {
-      const double th1 = theta1_at(out.sim.samples, r.t_s[k] - out.t0_s);
-      // A repeated row's sensor reading is as old as its position: not compared.
-      if (out.has_theta1) out.theta1_model_deg.push_back(f1.repeated[k] ? kNaN : th1 * kRadToDeg);
-      if (out.has_theta2) {
-        // theta2 closes the loop at the record's own positions, which the model passes through.
-        const auto ang = link.solve(r.x1[k], r.x2[k], th1);
-        out.theta2_model_deg.push_back(ang && !f2.repeated[k] ? ang->theta2 * kRadToDeg : kNaN);
-      }
-    }
-    if (out.has_theta1) out.theta1 = deviation(r.theta1_deg, out.theta1_model_deg);
-    if (out.has_theta2) out.theta2 = deviation(r.theta2_deg, out.theta2_model_deg);
-  }
+  compare_readings(q, r, f1, f2, out);
 
   // Into the record's frame.
   const double x0 = r.x1.front();
