@@ -178,6 +178,12 @@ void DriveModel::control_locked(double t, std::uint16_t cw) {
   }
 }
 
+void DriveModel::local_quick_stop(double t) {
+  std::lock_guard lk(mu_);
+  advance_locked(t);
+  if (state_ == State::OperationEnabled) state_ = State::QuickStopActive;
+}
+
 void DriveModel::write_control(double t, std::uint16_t cw) {
   std::lock_guard lk(mu_);
   advance_locked(t);

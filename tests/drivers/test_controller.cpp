@@ -166,8 +166,9 @@ TEST(Controller, DriveLeavingOperationEnabledStopsTheOther) {
   rig.connect_and_arm();
   auto f = rig.ctl->start(rig.tandem(0.6, 0.5, 1.0));
   ASSERT_TRUE(test::wait_under_way(*rig.ctl));
-  // Someone hits the local stop on drive 2's panel.
-  rig.models[1]->write_control(now_s(), cia402::kQuickStop);
+  // Someone hits the local stop on drive 2's panel (the control word stays ours: another
+  // master's quick stop is foreign_master, MotionGate.AQuickStopWrittenByAnotherMasterIsATakeover).
+  rig.models[1]->local_quick_stop(now_s());
   const auto s = test::get_within(f, 5s);
   EXPECT_EQ(s.stop_reason, StopReason::DriveStateLost) << s.stop_message;
   EXPECT_NE(s.stop_message.find("Quick stop active"), std::string::npos) << s.stop_message;

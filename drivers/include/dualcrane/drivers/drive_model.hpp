@@ -102,6 +102,9 @@ class DriveModel {
 
   // Runtime injection (tests, GUI "inject fault" menu, MockLink style).
   void inject_fault(double t, std::uint16_t code);
+  // The drive's own quick stop (its panel's stop key, a safety input): an enabled drive goes to
+  // quick stop active while its control word register keeps what the master wrote.
+  void local_quick_stop(double t);
   void set_stalled(bool stalled);
   void set_link_dropped(bool dropped);
   void set_reply_delay_ms(double ms);
