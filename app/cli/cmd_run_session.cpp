@@ -508,15 +508,8 @@ RunOutcome perform_run(const RunRequest& r) {
   // watcher; wait (bounded) until the controller has left every enabled state.
   const auto settle = [&] {
     stops.apply(ctl);
-    stops.wait(
-        [&] {
-          const auto st = ctl.snapshot().state;
-          return st != drv::ControllerState::Connecting && st != drv::ControllerState::Arming &&
-                 st != drv::ControllerState::Armed && st != drv::ControllerState::Running &&
-                 st != drv::ControllerState::Stopping && st != drv::ControllerState::Jogging &&
-                 st != drv::ControllerState::Decelerating;
-        },
-        Clock::now() + cfg_ms(drives.stop_timeout_ms) + 1s, StopRequests::kIgnore);
+    stops.wait([&] { return drv::idle(ctl.snapshot().state); },
+               Clock::now() + cfg_ms(drives.stop_timeout_ms) + 1s, StopRequests::kIgnore);
   };
   const auto interrupted = [&](const std::string& when) {
     return fail(kStoppedByFault, "operator_stop", stops.words() + " " + when);

@@ -371,9 +371,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
       observer.reset();  // the destructor never calls user callbacks
     }
     const auto st = core.state();
-    const bool moving = st == ControllerState::Armed || st == ControllerState::Running ||
-                        st == ControllerState::Arming || st == ControllerState::Stopping ||
-                        st == ControllerState::Jogging || st == ControllerState::Decelerating;
+    const bool moving = operating(st);
     if (moving) core.stop(now(), StopReason::Internal, Text(texts::kControllerShutDown));
     flush();
     // Give the quick stops (urgent, first in each queue) time to reach the drives and be

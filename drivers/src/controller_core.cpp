@@ -46,8 +46,7 @@ void ControllerCore::build_ramps() {
 }
 
 bool ControllerCore::enabled() const {
-  return state_ == ControllerState::Armed || state_ == ControllerState::Running ||
-         state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating;
+  return drives_enabled(state_);
 }
 
 CoreOutput ControllerCore::take_output() {

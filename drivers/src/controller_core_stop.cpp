@@ -19,20 +19,8 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
   const bool any_link = d_[0].link_up || d_[1].link_up;
   for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
   for (int i = 0; i < 2; ++i) read(i);
-  switch (state_) {
-    case ControllerState::Disconnected:
-    case ControllerState::Connecting:
-    case ControllerState::Connected:
-    case ControllerState::Stopping:
-    case ControllerState::Stopped:
-      return stop_not_armed(now, reason, why, drive, any_link);
-    case ControllerState::Arming:
-    case ControllerState::Armed:
-    case ControllerState::Running:
-    case ControllerState::Jogging:
-    case ControllerState::Decelerating:
-      return stop_latching(now, reason, why, drive);
-  }
+  if (arming_or_enabled(state_)) return stop_latching(now, reason, why, drive);
+  stop_not_armed(now, reason, why, drive, any_link);
 }
 
 // The operator's Stop and a hook overload come to a shaped stop while the trolleys move (see

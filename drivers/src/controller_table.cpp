@@ -1,36 +1,89 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The controller's state/command table: one function, read by the controller when it accepts
 // or refuses a command and by the GUI and CLI when they offer one.
+#include <iterator>
 #include <string>
 
 #include "dualcrane/drivers/controller.hpp"
 
 namespace dualcrane::drivers {
 
+namespace {
+
+// One row per state, in the enum's order: its identifier and what it means for the drives.
+struct StateRow {
+  ControllerState state;
+  const char* id;  // to_string(): logs and JSON
+  bool connecting;
+  bool arming;
+  bool enabled;   // both drives in operation enabled, under our setpoints
+  bool stopping;  // the quick stop's run-out
+  bool moving;    // the trolleys may be moving
+  bool shaped;    // Stop is a shaped stop to rest
+};
+using S = ControllerState;
+constexpr StateRow kStates[] = {
+    // state, id, connecting, arming, enabled, stopping, moving, shaped
+    {S::Disconnected, "disconnected", false, false, false, false, false, false},
+    {S::Connecting, "connecting", true, false, false, false, false, false},
+    {S::Connected, "connected", false, false, false, false, false, false},
+    {S::Arming, "arming", false, true, false, false, false, false},
+    {S::Armed, "armed", false, false, true, false, false, false},
+    {S::Running, "running", false, false, true, false, true, true},
+    {S::Stopping, "stopping", false, false, false, true, true, false},
+    {S::Stopped, "stopped", false, false, false, false, false, false},
+    {S::Jogging, "jogging", false, false, true, false, true, true},
+    {S::Decelerating, "decelerating", false, false, true, false, true, true},
+};
+static_assert(std::size(kStates) == static_cast<std::size_t>(S::Decelerating) + 1);
+
+constexpr bool rows_in_order() {
+  for (std::size_t i = 0; i < std::size(kStates); ++i)
+    if (static_cast<std::size_t>(kStates[i].state) != i) return false;
+  return true;
+}
+static_assert(rows_in_order());
+
+const StateRow* row(ControllerState s) {
+  const auto i = static_cast<std::size_t>(s);
+  return i < std::size(kStates) ? &kStates[i] : nullptr;
+}
+
+}  // namespace
+
 const char* to_string(ControllerState s) {
-  switch (s) {
-    case ControllerState::Disconnected:
-      return "disconnected";
-    case ControllerState::Connecting:
-      return "connecting";
-    case ControllerState::Connected:
-      return "connected";
-    case ControllerState::Arming:
-      return "arming";
-    case ControllerState::Armed:
-      return "armed";
-    case ControllerState::Running:
-      return "running";
-    case ControllerState::Stopping:
-      return "stopping";
-    case ControllerState::Stopped:
-      return "stopped";
-    case ControllerState::Jogging:
-      return "jogging";
-    case ControllerState::Decelerating:
-      return "decelerating";
-  }
-  return "?";
+  const StateRow* r = row(s);
+  return r ? r->id : "?";
+}
+
+bool drives_enabled(ControllerState s) {
+  const StateRow* r = row(s);
+  return r && r->enabled;
+}
+
+bool arming_or_enabled(ControllerState s) {
+  const StateRow* r = row(s);
+  return r && (r->arming || r->enabled);
+}
+
+bool operating(ControllerState s) {
+  const StateRow* r = row(s);
+  return r && (r->arming || r->enabled || r->stopping);
+}
+
+bool trolleys_may_move(ControllerState s) {
+  const StateRow* r = row(s);
+  return r && r->moving;
+}
+
+bool stop_is_shaped(ControllerState s) {
+  const StateRow* r = row(s);
+  return r && r->shaped;
+}
+
+bool idle(ControllerState s) {
+  const StateRow* r = row(s);
+  return r && !r->connecting && !operating(s);
 }
 
 const char* to_string(StopReason r) {

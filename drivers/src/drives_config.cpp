@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "dualcrane/config.hpp"
+#include "dualcrane/drivers/drives_fields.hpp"
 #include "dualcrane/files.hpp"
 #include "dualcrane/json_document.hpp"
 #include "dualcrane/params.hpp"
@@ -56,6 +57,16 @@ class Obj {
     double v = 0;
     number(key, v, r);
     out = v;
+  }
+  // Every number of one of the tables (drives_fields.hpp), in its order.
+  template <class Owner>
+  void numbers(std::span<const NumberField<Owner>> table, Owner& owner) {
+    for (const NumberField<Owner>& f : table) {
+      if (!has(f.key)) continue;  // an optional one stays unset, a default stays
+      double v = 0;
+      number(f.key, v, *f.range);
+      f.set(owner, v);
+    }
   }
   template <class Int>
   void integer(const std::string& key, Int& out, long long lo, long long hi) {
@@ -179,24 +190,15 @@ void read_registers(Obj& d, RegisterMap& m) {
 void read_faults(Obj& s, FaultInjection& f) {
   if (!s.has("faults")) return;
   Obj o(s.raw("faults"), s.at("faults"));
-  o.number("fault_at_s", f.fault_at_s, ranges::kFaultTimeS);
+  o.numbers<FaultInjection>(fields::kFaults, f);
   o.integer("fault_code", f.fault_code, 0, 0xFFFF);
-  o.number("drop_link_at_s", f.drop_link_at_s, ranges::kFaultTimeS);
-  o.number("stall_at_s", f.stall_at_s, ranges::kFaultTimeS);
-  o.number("reply_delay_ms", f.reply_delay_ms, ranges::kReplyDelayMs);
-  o.number("reply_delay_from_s", f.reply_delay_from_s, ranges::kFaultTimeS);
   o.finish();
 }
 
 void read_sim(Obj& d, SimDriveParams& p) {
   if (!d.has("sim")) return;
   Obj s(d.raw("sim"), d.at("sim"));
-  s.number("initial_position_m", p.initial_position_m, ranges::kSimPositionM);
-  s.number("max_speed_m_s", p.max_speed_m_s, ranges::kSimSpeedMS);
-  s.number("max_acceleration_m_s2", p.max_acceleration_m_s2, ranges::kSimAccelerationMS2);
-  s.number("quick_stop_deceleration_m_s2", p.quick_stop_deceleration_m_s2,
-           ranges::kSimAccelerationMS2);
-  s.number("position_gain_per_s", p.position_gain_per_s, ranges::kSimGainPerS);
+  s.numbers<SimDriveParams>(fields::kSim, p);
   read_faults(s, p.faults);
   s.finish();
 }
@@ -204,12 +206,7 @@ void read_sim(Obj& d, SimDriveParams& p) {
 void read_limits(Obj& d, DriveLimits& l) {
   if (!d.has("limits")) return;
   Obj o(d.raw("limits"), d.at("limits"));
-  o.number("travel_min_m", l.travel_min_m, ranges::kTravelM);
-  o.number("travel_max_m", l.travel_max_m, ranges::kTravelM);
-  o.number("max_speed_m_s", l.max_speed_m_s, ranges::kMaxSpeedMS);
-  o.number("max_acceleration_m_s2", l.max_acceleration_m_s2, ranges::kMaxAccelerationMS2);
-  o.number("tracking_error_limit_m", l.tracking_error_limit_m, ranges::kTrackingErrorLimitM);
-  o.number("jog_speed_m_s", l.jog_speed_m_s, ranges::kJogSpeedMS);
+  o.numbers<DriveLimits>(fields::kLimits, l);
   o.finish();  // travel_min_m < travel_max_m is one of validate()'s rules across fields
 }
 
@@ -310,9 +307,7 @@ DriveConfig read_drive(const json& j, int i) {
   } else {
     d.integer("unit_id", c.unit_id, 0, 255);
   }
-  d.number("reply_timeout_ms", c.reply_timeout_ms, ranges::kReplyTimeoutMs);
-  d.number("connect_timeout_ms", c.connect_timeout_ms, ranges::kConnectTimeoutMs);
-  d.number("comm_loss_timeout_ms", c.comm_loss_timeout_ms, ranges::kCommLossTimeoutMs);
+  d.numbers<DriveConfig>(fields::kDrive, c);
   d.boolean("fieldbus_loss_stop_in_drive", c.fieldbus_loss_stop_in_drive);
   read_limits(d, c.limits);
   read_registers(d, c.registers);
@@ -321,6 +316,14 @@ DriveConfig read_drive(const json& j, int i) {
   read_hook_load(d, c);
   d.finish();
   return c;
+}
+
+// A table's numbers into `o`; an optional one only when set.
+template <class Owner>
+void write_numbers(json& o, std::span<const NumberField<Owner>> table, const Owner& owner) {
+  for (const NumberField<Owner>& f : table) {
+    if (const auto v = f.get(owner)) o[f.key] = *v;
+  }
 }
 
 json field_json(const RegisterField& f) {
@@ -473,16 +476,8 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
       parse_json_document(text, source_name, {"drives", "a drives file", IndexStyle::Bracketed});
   DrivesConfig c;
   Obj top(j, "");
-  top.number("cycle_period_ms", c.cycle_period_ms, ranges::kCyclePeriodMs);
+  top.numbers<DrivesConfig>(fields::kTop, c);
   top.integer("missed_reply_cycles", c.missed_reply_cycles, 1, 100);
-  top.number("spacing_error_limit_m", c.spacing_error_limit_m, ranges::kSpacingErrorLimitM);
-  top.number("arm_timeout_ms", c.arm_timeout_ms, ranges::kArmTimeoutMs);
-  top.number("stop_timeout_ms", c.stop_timeout_ms, ranges::kStopTimeoutMs);
-  top.number("settle_timeout_ms", c.settle_timeout_ms, ranges::kSettleTimeoutMs);
-  top.number("standstill_speed_m_s", c.standstill_speed_m_s, ranges::kStandstillSpeedMS);
-  top.number("swing_limit_deg", c.swing_limit_deg, ranges::kSwingLimitDeg);
-  top.number("start_swing_limit_deg", c.start_swing_limit_deg, ranges::kSwingLimitDeg);
-  top.number("jog_heartbeat_ms", c.jog_heartbeat_ms, ranges::kJogHeartbeatMs);
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
   const json& arr = top.raw("drives");
   if (!arr.is_array() || arr.size() != 2) {
@@ -504,16 +499,8 @@ DrivesConfig load_drives_config(const std::string& path) {
 
 std::string to_json_text(const DrivesConfig& c) {
   json top;
-  top["cycle_period_ms"] = c.cycle_period_ms;
+  write_numbers<DrivesConfig>(top, fields::kTop, c);
   top["missed_reply_cycles"] = c.missed_reply_cycles;
-  top["spacing_error_limit_m"] = c.spacing_error_limit_m;
-  top["arm_timeout_ms"] = c.arm_timeout_ms;
-  top["stop_timeout_ms"] = c.stop_timeout_ms;
-  top["settle_timeout_ms"] = c.settle_timeout_ms;
-  top["standstill_speed_m_s"] = c.standstill_speed_m_s;
-  if (c.swing_limit_deg) top["swing_limit_deg"] = *c.swing_limit_deg;
-  top["start_swing_limit_deg"] = c.start_swing_limit_deg;
-  top["jog_heartbeat_ms"] = c.jog_heartbeat_ms;
   json arr = json::array();
   for (const auto& d : c.drives) {
     json o;
@@ -531,16 +518,9 @@ std::string to_json_text(const DrivesConfig& c) {
       o["turnaround_ms"] = d.serial.turnaround_ms;
     }
     o["unit_id"] = d.unit_id;
-    o["reply_timeout_ms"] = d.reply_timeout_ms;
-    o["connect_timeout_ms"] = d.connect_timeout_ms;
-    o["comm_loss_timeout_ms"] = d.comm_loss_timeout_ms;
+    write_numbers<DriveConfig>(o, fields::kDrive, d);
     if (d.fieldbus_loss_stop_in_drive) o["fieldbus_loss_stop_in_drive"] = true;
-    o["limits"] = {{"travel_min_m", d.limits.travel_min_m},
-                   {"travel_max_m", d.limits.travel_max_m},
-                   {"max_speed_m_s", d.limits.max_speed_m_s},
-                   {"max_acceleration_m_s2", d.limits.max_acceleration_m_s2},
-                   {"tracking_error_limit_m", d.limits.tracking_error_limit_m}};
-    if (d.limits.jog_speed_m_s) o["limits"]["jog_speed_m_s"] = *d.limits.jog_speed_m_s;
+    write_numbers<DriveLimits>(o["limits"], fields::kLimits, d.limits);
     json regs;
     for (const auto& [name, f] : d.registers.fields()) regs[name] = field_json(f);
     if (!d.registers.comm_timeout) regs["comm_timeout"] = nullptr;
@@ -556,19 +536,10 @@ std::string to_json_text(const DrivesConfig& c) {
       o["hook_load"] = hj;
     }
     if (d.transport == Transport::Sim) {
-      const auto& s = d.sim;
-      o["sim"] = {{"initial_position_m", s.initial_position_m},
-                  {"max_speed_m_s", s.max_speed_m_s},
-                  {"max_acceleration_m_s2", s.max_acceleration_m_s2},
-                  {"quick_stop_deceleration_m_s2", s.quick_stop_deceleration_m_s2},
-                  {"position_gain_per_s", s.position_gain_per_s},
-                  {"faults",
-                   {{"fault_at_s", s.faults.fault_at_s},
-                    {"fault_code", s.faults.fault_code},
-                    {"drop_link_at_s", s.faults.drop_link_at_s},
-                    {"stall_at_s", s.faults.stall_at_s},
-                    {"reply_delay_ms", s.faults.reply_delay_ms},
-                    {"reply_delay_from_s", s.faults.reply_delay_from_s}}}};
+      json& sj = o["sim"];
+      write_numbers<SimDriveParams>(sj, fields::kSim, d.sim);
+      write_numbers<FaultInjection>(sj["faults"], fields::kFaults, d.sim.faults);
+      sj["faults"]["fault_code"] = d.sim.faults.fault_code;
     }
     arr.push_back(o);
   }
@@ -723,6 +694,22 @@ std::string NumberRange::text() const {
   return bounds_text(lo, lo_inclusive, hi, hi_inclusive, unit);
 }
 
+namespace {
+// A table's numbers against their ranges, each named by its JSON path (`prefix` + key); an
+// optional one only when set.
+template <class Owner>
+void check_numbers(std::vector<ValidationIssue>& out, const std::string& prefix,
+                   std::span<const NumberField<Owner>> table, const Owner& owner) {
+  for (const NumberField<Owner>& f : table) {
+    const auto v = f.get(owner);
+    if (!v || f.range->contains(*v)) continue;
+    const NumberRange& r = *f.range;
+    const std::string field = prefix + f.key;
+    out.push_back({field, *v, out_of_range_text(field, *v, r.unit, r.text()), r.unit, r.text()});
+  }
+}
+}  // namespace
+
 std::vector<ValidationIssue> validate(const DrivesConfig& c) {
   std::vector<ValidationIssue> out;
   const auto check = [&](const std::string& field, double v, const NumberRange& r) {
@@ -730,30 +717,14 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
     out.push_back({field, v, out_of_range_text(field, v, r.unit, r.text()), r.unit, r.text()});
   };
   namespace rg = ranges;
-  check("cycle_period_ms", c.cycle_period_ms, rg::kCyclePeriodMs);
-  check("spacing_error_limit_m", c.spacing_error_limit_m, rg::kSpacingErrorLimitM);
-  check("arm_timeout_ms", c.arm_timeout_ms, rg::kArmTimeoutMs);
-  check("stop_timeout_ms", c.stop_timeout_ms, rg::kStopTimeoutMs);
-  check("settle_timeout_ms", c.settle_timeout_ms, rg::kSettleTimeoutMs);
-  check("standstill_speed_m_s", c.standstill_speed_m_s, rg::kStandstillSpeedMS);
-  if (c.swing_limit_deg) check("swing_limit_deg", *c.swing_limit_deg, rg::kSwingLimitDeg);
-  check("start_swing_limit_deg", c.start_swing_limit_deg, rg::kSwingLimitDeg);
-  check("jog_heartbeat_ms", c.jog_heartbeat_ms, rg::kJogHeartbeatMs);
+  check_numbers<DrivesConfig>(out, "", fields::kTop, c);
   for (std::size_t i = 0; i < 2; ++i) {
     const DriveConfig& d = c.drives[i];
     const std::string p = "drives[" + std::to_string(i) + "].";
-    check(p + "reply_timeout_ms", d.reply_timeout_ms, rg::kReplyTimeoutMs);
-    check(p + "connect_timeout_ms", d.connect_timeout_ms, rg::kConnectTimeoutMs);
-    check(p + "comm_loss_timeout_ms", d.comm_loss_timeout_ms, rg::kCommLossTimeoutMs);
+    check_numbers<DriveConfig>(out, p, fields::kDrive, d);
     if (d.transport == Transport::Rtu)
       check(p + "turnaround_ms", d.serial.turnaround_ms, rg::kTurnaroundMs);
-    const DriveLimits& l = d.limits;
-    check(p + "limits.travel_min_m", l.travel_min_m, rg::kTravelM);
-    check(p + "limits.travel_max_m", l.travel_max_m, rg::kTravelM);
-    check(p + "limits.max_speed_m_s", l.max_speed_m_s, rg::kMaxSpeedMS);
-    check(p + "limits.max_acceleration_m_s2", l.max_acceleration_m_s2, rg::kMaxAccelerationMS2);
-    check(p + "limits.tracking_error_limit_m", l.tracking_error_limit_m, rg::kTrackingErrorLimitM);
-    if (l.jog_speed_m_s) check(p + "limits.jog_speed_m_s", *l.jog_speed_m_s, rg::kJogSpeedMS);
+    check_numbers<DriveLimits>(out, p + "limits.", fields::kLimits, d.limits);
     if (d.hook_load) check(p + "hook_load.scale", d.hook_load->field.scale, rg::kHookLoadScaleN);
     // Either sign (a sensor mounted the other way round); the magnitude must be plausible.
     if (d.sensor && !rg::kSensorScaleRad.contains(std::fabs(d.sensor->scale))) {
@@ -766,19 +737,8 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
                      "rad per count", allowed});
     }
     if (d.transport == Transport::Sim) {
-      const SimDriveParams& s = d.sim;
-      check(p + "sim.initial_position_m", s.initial_position_m, rg::kSimPositionM);
-      check(p + "sim.max_speed_m_s", s.max_speed_m_s, rg::kSimSpeedMS);
-      check(p + "sim.max_acceleration_m_s2", s.max_acceleration_m_s2, rg::kSimAccelerationMS2);
-      check(p + "sim.quick_stop_deceleration_m_s2", s.quick_stop_deceleration_m_s2,
-            rg::kSimAccelerationMS2);
-      check(p + "sim.position_gain_per_s", s.position_gain_per_s, rg::kSimGainPerS);
-      const FaultInjection& f = s.faults;
-      check(p + "sim.faults.fault_at_s", f.fault_at_s, rg::kFaultTimeS);
-      check(p + "sim.faults.drop_link_at_s", f.drop_link_at_s, rg::kFaultTimeS);
-      check(p + "sim.faults.stall_at_s", f.stall_at_s, rg::kFaultTimeS);
-      check(p + "sim.faults.reply_delay_ms", f.reply_delay_ms, rg::kReplyDelayMs);
-      check(p + "sim.faults.reply_delay_from_s", f.reply_delay_from_s, rg::kFaultTimeS);
+      check_numbers<SimDriveParams>(out, p + "sim.", fields::kSim, d.sim);
+      check_numbers<FaultInjection>(out, p + "sim.faults.", fields::kFaults, d.sim.faults);
     }
   }
   // The rules across fields need their numbers in range first (a NaN cycle would make every

@@ -299,21 +299,22 @@ void CalibrationPage::fail(const QString& why) {
   emit finished(false);
 }
 
+struct CalibrationPage::TestMoveChoice {
+  QString error;  // none could be chosen: why
+  MoveSpec move;
+  MotionPlan plan;
+  double record_s = 0;
+  QVector<double> t, th;  // the predicted swing [s, deg from rest]
+  bool reached = true;    // the move is predicted to leave kMinSwingDeg
+};
+
 void CalibrationPage::runTestMove() {
   QString why;
   if (!canRun(&why)) {
     fail(tr("not started: %1").arg(why));
     return;
   }
-  phase_ = Phase::Choosing;
-  result_.reset();
-  applied_.clear();
-  status_ = tr("Choosing the test move…");
-  status_problem_ = false;
-  for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
-  table_->setRowCount(0);
-  result_label_->clear();
-  refresh();
+  clearForChoosing();
   const std::uint64_t gen = ++generation_;
   const Snapshot& s = adapter_->snapshot();
   const std::array<double, 2> x{s.drives[0].actual_position_m, s.drives[1].actual_position_m};
@@ -323,63 +324,82 @@ void CalibrationPage::runTestMove() {
   // Up to sixty simulations for the distance and one recorded for the prediction: not on the
   // GUI thread.
   QThreadPool::globalInstance()->start([g, gen, x, c, d] {
-    QString error;
-    MoveSpec move;
-    MotionPlan plan;
-    double record_s = 0;
-    QVector<double> t, th;
-    bool reached = true;
-    try {
-      const TestDistance td = choose_test_distance(c, d, x, kMinSwingDeg, "calibration");
-      reached = td.reaches_min_swing;
-      move = test_move(d, td.distance_m);
-      record_s = calibration_record_s(c.crane);
-      plan = calibration_plan(move, x, c.crane, record_s);
-      Config e = c;
-      e.move = move;
-      e.shaper.type = ShaperType::Unshaped;
-      e.design.reset();
-      const CaseResult r = run_case(e);
-      const double eq = r.sim.equilibrium.theta1;
-      t = run_times(r.sim);
-      th = run_column(r.sim, [eq](const SimSample& k) { return (k.theta1 - eq) * kDegPerRad; });
-    } catch (const std::exception& ex) {
-      error = QString::fromStdString(ex.what());
-    }
-    post(g, [g, gen, error, move, plan, record_s, t, th, reached] {
+    const TestMoveChoice m = chooseTestMove(c, d, x);
+    post(g, [g, gen, m] {
       CalibrationPage* p = g->page;
       if (!p || gen != p->generation_ || p->phase_ != Phase::Choosing) return;
-      if (!error.isEmpty()) {
-        p->fail(tr("no test move: %1").arg(error));
-        return;
-      }
-      if (!p->adapter_->permission(Command::Start).ok) {
-        p->fail(tr("not started: the drives are no longer armed"));
-        return;
-      }
-      p->move_ = move;
-      p->record_s_ = record_s;
-      p->have_theta0_ = false;
-      p->phase_ = Phase::Planned;
-      p->status_ = tr("Test move planned: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s "
-                      "of free swing recorded. Review it in the Move panel and press Start.")
-                       .arg(shown_number(move.distance, 4), shown_number(move.max_velocity),
-                            shown_number(move.max_acceleration), shown_number(record_s));
-      if (!reached) {
-        p->status_ +=
-            QLatin1Char(' ') + tr("(no test move within the travel is predicted to leave %1°; the "
-                                  "identification may refuse)")
-                                   .arg(shown_number(kMinSwingDeg));
-      }
-      p->plot_->graph(0)->setData(t, th);
-      p->plot_->xAxis->setRange(0, plan.duration_s());
-      p->plot_->yAxis->rescale();
-      p->plot_->replot(QCustomPlot::rpQueuedReplot);
-      emit p->logLine(tr("Calibration: %1").arg(p->status_), false);
-      p->refresh();
-      emit p->planned(plan, t, th);
+      p->takeTestMove(m);
     });
   });
+}
+
+void CalibrationPage::clearForChoosing() {
+  phase_ = Phase::Choosing;
+  result_.reset();
+  applied_.clear();
+  status_ = tr("Choosing the test move…");
+  status_problem_ = false;
+  for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
+  table_->setRowCount(0);
+  result_label_->clear();
+  refresh();
+}
+
+// The test distance, its plan and its predicted swing (the case's crane, unshaped).
+CalibrationPage::TestMoveChoice CalibrationPage::chooseTestMove(const Config& c,
+                                                                const DrivesConfig& d,
+                                                                const std::array<double, 2>& x) {
+  TestMoveChoice m;
+  try {
+    const TestDistance td = choose_test_distance(c, d, x, kMinSwingDeg, "calibration");
+    m.reached = td.reaches_min_swing;
+    m.move = test_move(d, td.distance_m);
+    m.record_s = calibration_record_s(c.crane);
+    m.plan = calibration_plan(m.move, x, c.crane, m.record_s);
+    Config e = c;
+    e.move = m.move;
+    e.shaper.type = ShaperType::Unshaped;
+    e.design.reset();
+    const CaseResult r = run_case(e);
+    const double eq = r.sim.equilibrium.theta1;
+    m.t = run_times(r.sim);
+    m.th = run_column(r.sim, [eq](const SimSample& k) { return (k.theta1 - eq) * kDegPerRad; });
+  } catch (const std::exception& ex) {
+    m.error = QString::fromStdString(ex.what());
+  }
+  return m;
+}
+
+void CalibrationPage::takeTestMove(const TestMoveChoice& m) {
+  if (!m.error.isEmpty()) {
+    fail(tr("no test move: %1").arg(m.error));
+    return;
+  }
+  if (!adapter_->permission(Command::Start).ok) {
+    fail(tr("not started: the drives are no longer armed"));
+    return;
+  }
+  move_ = m.move;
+  record_s_ = m.record_s;
+  have_theta0_ = false;
+  phase_ = Phase::Planned;
+  status_ = tr("Test move planned: unshaped trapezoid, %1 m at %2 m/s, %3 m/s²; then %4 s "
+               "of free swing recorded. Review it in the Move panel and press Start.")
+                .arg(shown_number(m.move.distance, 4), shown_number(m.move.max_velocity),
+                     shown_number(m.move.max_acceleration), shown_number(m.record_s));
+  if (!m.reached) {
+    status_ +=
+        QLatin1Char(' ') + tr("(no test move within the travel is predicted to leave %1°; the "
+                              "identification may refuse)")
+                               .arg(shown_number(kMinSwingDeg));
+  }
+  plot_->graph(0)->setData(m.t, m.th);
+  plot_->xAxis->setRange(0, m.plan.duration_s());
+  plot_->yAxis->rescale();
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+  emit logLine(tr("Calibration: %1").arg(status_), false);
+  refresh();
+  emit planned(m.plan, m.t, m.th);
 }
 
 void CalibrationPage::planStarted() {
@@ -643,96 +663,118 @@ bool CalibrationPage::exportReport(const QString& path, QString* error) const {
   }
   const CalibrationResult& r = *result_;
   const bool pdf = QFileInfo(path).suffix().compare(QLatin1String("pdf"), Qt::CaseInsensitive) == 0;
-  const int w = 1240, h = 1754;  // A4 at 150 dpi
   try {
     check_output_file(path.toStdString(), OutputFile{"report", {r.log_path.toStdString()}});
-    QByteArray bytes;
-    QBuffer buf(&bytes);
-    buf.open(QIODevice::WriteOnly);
-    auto full = [&](QPainter& p) {
-      p.fillRect(QRect(0, 0, w, h), Qt::white);
-      QFont title = p.font();
-      title.setPixelSize(34);
-      title.setBold(true);
-      QFont body = p.font();
-      body.setPixelSize(20);
-      int y = 40;
-      p.setFont(title);
-      p.drawText(QRect(60, y, w - 120, 44), Qt::AlignLeft | Qt::AlignVCenter,
-                 tr("Calibration report"));
-      y += 60;
-      p.setFont(body);
-      auto line = [&](const QString& s, bool bold = false) {
-        QFont f = body;
-        f.setBold(bold);
-        p.setFont(f);
-        p.drawText(QRect(60, y, w - 120, 30), Qt::AlignLeft | Qt::AlignVCenter, s);
-        y += 32;
-      };
-      line(tr("Case: rope length %1 m, trolley spacing %2 m, period %3 s")
-               .arg(shown_number(r.config.crane.rope_length, 4),
-                    shown_number(r.config.crane.trolley_spacing, 4),
-                    shown_number(compute_periods(r.config.crane).linearized_s, 5)));
-      line(tr("Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing")
-               .arg(shown_number(r.move.distance, 4), shown_number(r.move.max_velocity),
-                    shown_number(r.move.max_acceleration), shown_number(r.record_s)));
-      line(tr("Identified: period %1 ± %2 s, damping %3 ± %4")
-               .arg(shown_number(r.id.period_s, 5), shown_number(r.id.period_uncertainty_s, 2),
-                    shown_number(r.id.damping, 3), shown_number(r.id.damping_uncertainty, 2)),
-           true);
-      line(tr("Plant: rope length %1 m explains the natural period %2 s")
-               .arg(shown_number(r.plant.rope_length, 5), shown_number(r.id.natural_period_s, 5)),
-           true);
-      y += 16;
-      p.drawPixmap(60, y, plot_->toPixmap(w - 120, 640, 1.0));
-      y += 660;
-      const int cols[4] = {60, 420, 640, 900};
-      QFont hf = body;
-      hf.setBold(true);
-      p.setFont(hf);
-      const QStringList head{tr("Shaper"), tr("Residual"), tr("Worst over ± period"), tr("Delay")};
-      for (int c = 0; c < 4; ++c) p.drawText(cols[c], y + 22, head[c]);
-      y += 34;
-      for (int row = 0; row < table_->rowCount(); ++row) {
-        const bool best =
-            table_->item(row, 0) && table_->item(row, 0)->foreground().color() == theme::kOk;
-        QFont f = body;
-        f.setBold(best);
-        p.setFont(f);
-        p.setPen(best ? theme::kOk : QColor(Qt::black));
-        for (int c = 0; c < 4; ++c) {
-          if (auto* it = table_->item(row, c)) p.drawText(cols[c], y + 22, it->text());
-        }
-        y += 30;
-      }
-      p.setPen(Qt::black);
-      p.setFont(body);
-      y += 10;
-      p.drawText(QRect(60, y, w - 120, h - y - 40), Qt::TextWordWrap | Qt::AlignLeft,
-                 recommendationText(r.ranking));
-    };
-    if (pdf) {
-      QPdfWriter writer(&buf);
-      writer.setPageSize(QPageSize(QPageSize::A4));
-      writer.setResolution(150);
-      writer.setPageMargins(QMarginsF(0, 0, 0, 0));
-      QPainter p(&writer);
-      full(p);
-      p.end();
-    } else {
-      QImage img(w, h, QImage::Format_RGB32);
-      QPainter p(&img);
-      full(p);
-      p.end();
-      img.save(&buf, "PNG");
-    }
-    buf.close();
-    write_text_atomically(path, bytes.toStdString());
+    write_text_atomically(path, renderReport(pdf).toStdString());
     return true;
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
+}
+
+// The report's page as a PDF document or a PNG image, A4 at 150 dpi.
+QByteArray CalibrationPage::renderReport(bool pdf) const {
+  const int w = 1240, h = 1754;
+  QByteArray bytes;
+  QBuffer buf(&bytes);
+  buf.open(QIODevice::WriteOnly);
+  if (pdf) {
+    QPdfWriter writer(&buf);
+    writer.setPageSize(QPageSize(QPageSize::A4));
+    writer.setResolution(150);
+    writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+    QPainter p(&writer);
+    paintReport(p, w, h);
+    p.end();
+  } else {
+    QImage img(w, h, QImage::Format_RGB32);
+    QPainter p(&img);
+    paintReport(p, w, h);
+    p.end();
+    img.save(&buf, "PNG");
+  }
+  buf.close();
+  return bytes;
+}
+
+// Top to bottom: the title and what was found, the recorded swing, the shapers ranked, the
+// recommendation.
+void CalibrationPage::paintReport(QPainter& p, int w, int h) const {
+  QFont body = p.font();  // the painter's own, before the head sets its fonts
+  body.setPixelSize(20);
+  int y = paintReportHead(p, w, h);
+  y += 16;
+  p.drawPixmap(60, y, plot_->toPixmap(w - 120, 640, 1.0));
+  y += 660;
+  y = paintReportRanking(p, y, body);
+  p.setPen(Qt::black);
+  p.setFont(body);
+  y += 10;
+  p.drawText(QRect(60, y, w - 120, h - y - 40), Qt::TextWordWrap | Qt::AlignLeft,
+             recommendationText(result_->ranking));
+}
+
+// The title, the case, the test move, what was identified; returns the y below them.
+int CalibrationPage::paintReportHead(QPainter& p, int w, int h) const {
+  const CalibrationResult& r = *result_;
+  p.fillRect(QRect(0, 0, w, h), Qt::white);
+  QFont title = p.font();
+  title.setPixelSize(34);
+  title.setBold(true);
+  QFont body = p.font();
+  body.setPixelSize(20);
+  int y = 40;
+  p.setFont(title);
+  p.drawText(QRect(60, y, w - 120, 44), Qt::AlignLeft | Qt::AlignVCenter, tr("Calibration report"));
+  y += 60;
+  p.setFont(body);
+  auto line = [&](const QString& s, bool bold = false) {
+    QFont f = body;
+    f.setBold(bold);
+    p.setFont(f);
+    p.drawText(QRect(60, y, w - 120, 30), Qt::AlignLeft | Qt::AlignVCenter, s);
+    y += 32;
+  };
+  line(tr("Case: rope length %1 m, trolley spacing %2 m, period %3 s")
+           .arg(shown_number(r.config.crane.rope_length, 4),
+                shown_number(r.config.crane.trolley_spacing, 4),
+                shown_number(compute_periods(r.config.crane).linearized_s, 5)));
+  line(tr("Test move: %1 m at %2 m/s, %3 m/s², then %4 s of free swing")
+           .arg(shown_number(r.move.distance, 4), shown_number(r.move.max_velocity),
+                shown_number(r.move.max_acceleration), shown_number(r.record_s)));
+  line(tr("Identified: period %1 ± %2 s, damping %3 ± %4")
+           .arg(shown_number(r.id.period_s, 5), shown_number(r.id.period_uncertainty_s, 2),
+                shown_number(r.id.damping, 3), shown_number(r.id.damping_uncertainty, 2)),
+       true);
+  line(tr("Plant: rope length %1 m explains the natural period %2 s")
+           .arg(shown_number(r.plant.rope_length, 5), shown_number(r.id.natural_period_s, 5)),
+       true);
+  return y;
+}
+
+// The ranking table as the page shows it, the recommended shaper in bold; returns the y below.
+int CalibrationPage::paintReportRanking(QPainter& p, int y, const QFont& body) const {
+  const int cols[4] = {60, 420, 640, 900};
+  QFont hf = body;
+  hf.setBold(true);
+  p.setFont(hf);
+  const QStringList head{tr("Shaper"), tr("Residual"), tr("Worst over ± period"), tr("Delay")};
+  for (int c = 0; c < 4; ++c) p.drawText(cols[c], y + 22, head[c]);
+  y += 34;
+  for (int row = 0; row < table_->rowCount(); ++row) {
+    const bool best =
+        table_->item(row, 0) && table_->item(row, 0)->foreground().color() == theme::kOk;
+    QFont f = body;
+    f.setBold(best);
+    p.setFont(f);
+    p.setPen(best ? theme::kOk : QColor(Qt::black));
+    for (int c = 0; c < 4; ++c) {
+      if (auto* it = table_->item(row, c)) p.drawText(cols[c], y + 22, it->text());
+    }
+    y += 30;
+  }
+  return y;
 }
 
 void CalibrationPage::exportCsvDialog() {

@@ -70,29 +70,7 @@ FieldSpec vtol_spec() {
 }  // namespace
 
 DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent) {
-  auto* form = new QFormLayout;
-  form->setContentsMargins(0, 0, 0, 0);
-  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-
-  type_ = new QComboBox(this);
-  type_->setObjectName(QStringLiteral("shaper.type"));
-  for (ShaperType t : combo_types()) type_->addItem(QString(), static_cast<int>(t));
-  type_label_ = new QLabel(this);
-  type_label_->setBuddy(type_);
-  form->addRow(type_label_, type_);
-
-  damping_ = new FieldEditor(damping_spec(), this);
-  vtol_ = new FieldEditor(vtol_spec(), this);
-  form->addRow(damping_->label(), damping_);
-  form->addRow(vtol_->label(), vtol_);
-
-  model_ = new QComboBox(this);
-  model_->setObjectName(QStringLiteral("shaper.period_model"));
-  for (PeriodModel m : kModels) model_->addItem(QString(), static_cast<int>(m));
-  model_label_ = new QLabel(this);
-  model_label_->setBuddy(model_);
-  form->addRow(model_label_, model_);
-
+  QFormLayout* form = buildForm();  // first: Tab visits the fields in the order they are made
   combo_issue_ = new QLabel(this);
   combo_issue_->setWordWrap(true);
   combo_issue_->setVisible(false);
@@ -115,6 +93,40 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(differs_);
   layout->addWidget(design_params_);
 
+  connectFields();
+  setConfig(Config{});
+  retranslate();
+}
+
+// The shaper's type, damping, Vtol and period model, one row each.
+QFormLayout* DesignPanel::buildForm() {
+  auto* form = new QFormLayout;
+  form->setContentsMargins(0, 0, 0, 0);
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+
+  type_ = new QComboBox(this);
+  type_->setObjectName(QStringLiteral("shaper.type"));
+  for (ShaperType t : combo_types()) type_->addItem(QString(), static_cast<int>(t));
+  type_label_ = new QLabel(this);
+  type_label_->setBuddy(type_);
+  form->addRow(type_label_, type_);
+
+  damping_ = new FieldEditor(damping_spec(), this);
+  vtol_ = new FieldEditor(vtol_spec(), this);
+  form->addRow(damping_->label(), damping_);
+  form->addRow(vtol_->label(), vtol_);
+
+  model_ = new QComboBox(this);
+  model_->setObjectName(QStringLiteral("shaper.period_model"));
+  for (PeriodModel m : kModels) model_->addItem(QString(), static_cast<int>(m));
+  model_label_ = new QLabel(this);
+  model_label_->setBuddy(model_);
+  form->addRow(model_label_, model_);
+  return form;
+}
+
+// Each field's edit into spec_ (a custom shaper starts from the impulses shown), then edited().
+void DesignPanel::connectFields() {
   connect(type_, &QComboBox::currentIndexChanged, this, [this] {
     spec_.type = shaperType();
     if (spec_.type == ShaperType::Custom && spec_.times.empty() && spec_.amplitudes.empty()) {
@@ -148,9 +160,6 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent) {
     emit edited();
   });
   connect(design_params_, &ParameterPanel::edited, this, &DesignPanel::edited);
-
-  setConfig(Config{});
-  retranslate();
 }
 
 ShaperType DesignPanel::shaperType() const {

@@ -29,11 +29,6 @@ namespace {
 constexpr int kMaxInbox = 20000;
 constexpr std::size_t kMaxEvents = 10000;
 
-bool moving(ControllerState s) {
-  return s == ControllerState::Running || s == ControllerState::Stopping ||
-         s == ControllerState::Jogging || s == ControllerState::Decelerating;
-}
-
 // What a simulated drive's model is made of: a model is kept (position, state, faults) for as
 // long as these stay the same, whatever else of the drive settings changes.
 std::string model_fingerprint(const DriveConfig& d) {
@@ -118,7 +113,7 @@ class DriveAdapter::Observer : public ControllerObserver {
     const std::lock_guard lock(s_->mu);
     if (s_->epoch != epoch_) return;
     s_->snapshot = snap;
-    if (moving(snap.state) && s_->samples.size() < kMaxInbox) {
+    if (drivers::trolleys_may_move(snap.state) && s_->samples.size() < kMaxInbox) {
       DriveSample d;
       d.t_s = snap.plan_time_s;
       for (std::size_t i = 0; i < 2; ++i) {
@@ -262,8 +257,6 @@ void DriveAdapter::dropController(bool notify) {
 
 bool DriveAdapter::ensureController() {
   if (controller_) return true;
-  // The controller thread builds the drives through this hook; it captures only the shared
-  // block, never `this`, so nothing on that thread outlives or races this QObject.
   ControllerOptions opt;
   if (!log_dir_.isEmpty()) {
     QDir().mkpath(log_dir_);
@@ -271,38 +264,61 @@ bool DriveAdapter::ensureController() {
         QStringLiteral("in-progress-%1.csv").arg(QCoreApplication::applicationPid()));
     opt.log_path = QDir::toNativeSeparators(live_log_).toStdString();
   }
-  // The built-in trolleys are one rig: a model made for other settings (another spacing, say)
-  // means a new rig, both trolleys at their initial positions, not one kept and one new.
+  renewSimRigIfChanged();
+  opt.make_drive = driveMaker(shared_);
+  std::uint64_t epoch = 0;
   {
     const std::lock_guard lock(shared_->mu);
-    bool same = true, any = false;
-    for (std::size_t i = 0; i < 2; ++i) {
-      if (cfg_.drives[i].transport != Transport::Sim) continue;
-      any = any || shared_->models[i];
-      same =
-          same && shared_->models[i] && shared_->model_cfg[i] == model_fingerprint(cfg_.drives[i]);
-    }
-    if (!same) {
-      shared_->models = {};
-      shared_->model_cfg = {};
-      if (any) {
-        QMetaObject::invokeMethod(
-            this,
-            [this, x1 = cfg_.drives[0].sim.initial_position_m,
-             x2 = cfg_.drives[1].sim.initial_position_m] {
-              emit message(tr("New simulated rig for the new settings: trolley 1 at %1 m, "
-                              "trolley 2 at %2 m.")
-                               .arg(x1)
-                               .arg(x2),
-                           false);
-            },
-            Qt::QueuedConnection);
-      }
+    epoch = ++shared_->epoch;
+  }
+  try {
+    controller_ = std::make_unique<DualDriveController>(cfg_, std::move(opt));
+  } catch (const std::exception& e) {
+    const QString why = QString::fromStdString(e.what());
+    emit message(tr("Drive settings refused: %1").arg(why), true);
+    return false;
+  }
+  controller_cfg_ = to_json_text(cfg_);
+  applyShaper();
+  controller_->set_observer(std::make_shared<Observer>(shared_, epoch));
+  carryLatchOver();
+  return true;
+}
+
+// The built-in trolleys are one rig: a model made for other settings (another spacing, say)
+// means a new rig, both trolleys at their initial positions, not one kept and one new.
+void DriveAdapter::renewSimRigIfChanged() {
+  const std::lock_guard lock(shared_->mu);
+  bool same = true, any = false;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (cfg_.drives[i].transport != Transport::Sim) continue;
+    any = any || shared_->models[i];
+    same = same && shared_->models[i] && shared_->model_cfg[i] == model_fingerprint(cfg_.drives[i]);
+  }
+  if (!same) {
+    shared_->models = {};
+    shared_->model_cfg = {};
+    if (any) {
+      QMetaObject::invokeMethod(
+          this,
+          [this, x1 = cfg_.drives[0].sim.initial_position_m,
+           x2 = cfg_.drives[1].sim.initial_position_m] {
+            emit message(tr("New simulated rig for the new settings: trolley 1 at %1 m, "
+                            "trolley 2 at %2 m.")
+                             .arg(x1)
+                             .arg(x2),
+                         false);
+          },
+          Qt::QueuedConnection);
     }
   }
-  std::weak_ptr<Shared> weak = shared_;
-  opt.make_drive = [weak](int index, const DriveConfig& dc,
-                          boost::asio::io_context& io) -> std::shared_ptr<TrolleyDrive> {
+}
+
+// The controller thread builds the drives through this hook; it captures only the shared
+// block, never `this`, so nothing on that thread outlives or races this QObject.
+DriveAdapter::DriveMaker DriveAdapter::driveMaker(std::weak_ptr<Shared> weak) {
+  return [weak](int index, const DriveConfig& dc,
+                boost::asio::io_context& io) -> std::shared_ptr<TrolleyDrive> {
     auto sh = weak.lock();
     if (dc.transport == Transport::Sim) {
       std::shared_ptr<DriveModel> model;
@@ -331,31 +347,17 @@ bool DriveAdapter::ensureController() {
     if (!sh->factory) sh->factory.emplace(io.get_executor());
     return sh->factory->make(dc);
   };
-  std::uint64_t epoch = 0;
-  {
-    const std::lock_guard lock(shared_->mu);
-    epoch = ++shared_->epoch;
-  }
-  try {
-    controller_ = std::make_unique<DualDriveController>(cfg_, std::move(opt));
-  } catch (const std::exception& e) {
-    const QString why = QString::fromStdString(e.what());
-    emit message(tr("Drive settings refused: %1").arg(why), true);
-    return false;
-  }
-  controller_cfg_ = to_json_text(cfg_);
-  applyShaper();
-  controller_->set_observer(std::make_shared<Observer>(shared_, epoch));
-  if (carry_latch_) {
-    // estop() latches in every state, also with nothing connected: the next connect is
-    // Stopped and arming waits for a fault reset, as it would have with the old controller.
-    controller_->estop(carried_why_);
-    carry_latch_ = false;
-    emit message(tr("New drive settings: %1 is carried over; fault reset after connecting.")
-                     .arg(driver_text(carried_why_)),
-                 true);
-  }
-  return true;
+}
+
+void DriveAdapter::carryLatchOver() {
+  if (!carry_latch_) return;
+  // estop() latches in every state, also with nothing connected: the next connect is
+  // Stopped and arming waits for a fault reset, as it would have with the old controller.
+  controller_->estop(carried_why_);
+  carry_latch_ = false;
+  emit message(tr("New drive settings: %1 is carried over; fault reset after connecting.")
+                   .arg(driver_text(carried_why_)),
+               true);
 }
 
 std::vector<Violation> DriveAdapter::checkPlan(const CheckedPlan& plan) const {
@@ -619,8 +621,7 @@ void DriveAdapter::stop() {
   }
   const ControllerState st = snapshot_.state;
   controller_->stop(drivers::texts::kStopButton);
-  const bool shaped = st == ControllerState::Running || st == ControllerState::Jogging ||
-                      st == ControllerState::Decelerating;
+  const bool shaped = drivers::stop_is_shaped(st);
   emit message(shaped ? tr("Stop: shaped stop of both trolleys to rest, then latched.")
                       : tr("Stop: quick stop sent to both drives."),
                false);

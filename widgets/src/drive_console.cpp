@@ -35,6 +35,7 @@
 #include "data_export.hpp"
 #include "display_names.hpp"
 #include "drive_names.hpp"
+#include "drive_settings_form.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
@@ -59,41 +60,6 @@ namespace {
 
 // How often the live part of the start check is judged again while the drives hold [ms].
 constexpr qint64 kLiveRecheckMs = 250;
-
-const char* const kLimitLabels[5] = {
-    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Travel min [m]"),
-    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Travel max [m]"),
-    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Max speed [m/s]"),
-    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Max accel. [m/s²]"),
-    QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Tracking limit [m]")};
-
-// Each limit's range is the drives file's (drivers::ranges), so the tab cannot set what the
-// reader would refuse.
-const NumberRange* const kLimitRanges[5] = {&ranges::kTravelM, &ranges::kTravelM,
-                                            &ranges::kMaxSpeedMS, &ranges::kMaxAccelerationMS2,
-                                            &ranges::kTrackingErrorLimitM};
-
-// A spin box over `r` at `decimals`: an exclusive bound is the next value the box can show.
-void setRange(QDoubleSpinBox* sb, const NumberRange& r, int decimals) {
-  const double step = std::pow(10.0, -decimals);
-  sb->setDecimals(decimals);
-  sb->setRange(r.lo_inclusive ? r.lo : r.lo + step, r.hi_inclusive ? r.hi : r.hi - step);
-}
-
-double* limitField(DriveLimits& l, std::size_t i) {
-  switch (i) {
-    case 0:
-      return &l.travel_min_m;
-    case 1:
-      return &l.travel_max_m;
-    case 2:
-      return &l.max_speed_m_s;
-    case 3:
-      return &l.max_acceleration_m_s2;
-    default:
-      return &l.tracking_error_limit_m;
-  }
-}
 
 QColor stateColor(cia402::State s) {
   switch (s) {
@@ -153,10 +119,33 @@ DriveConsole::DriveConsole(QWidget* parent)
   // The adapter starts from the same rig the form shows, so a controller an early E-STOP
   // builds is the one the first connect keeps (with its latch).
   adapter_->setDrivesConfig(base_);
+  // Built in this order, which is also the order Tab visits their fields in.
+  QWidget* scroll = buildLeftColumn();
+  QLayout* right = buildRightColumn();
+
+  auto* body = new QHBoxLayout;
+  body->addWidget(scroll, 0);
+  body->addLayout(right, 1);
+
+  // The state of both drives, the controller's and why it stopped: always on top, never
+  // scrolled away.
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(4, 4, 4, 4);
+  lay->addWidget(buildStatus(), 0);
+  lay->addLayout(body, 1);
+
+  setupReplot();
+  connectAdapter();
+  loadIntoUi(base_);
+  recheck();
+}
+
+// The scrolled column of what the operator acts on: the Move box, jog, targets, then the
+// settings (edited while disconnected) below.
+QWidget* DriveConsole::buildLeftColumn() {
   auto* left = new QWidget(this);
   auto* leftLay = new QVBoxLayout(left);
   leftLay->setContentsMargins(0, 0, 0, 0);
-  // What the operator acts on first; the settings (edited while disconnected) below.
   leftLay->addWidget(buildControls());
   jog_ = new JogPanel(adapter_, this);
   leftLay->addWidget(jog_);
@@ -189,28 +178,17 @@ DriveConsole::DriveConsole(QWidget* parent)
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setMinimumWidth(left->sizeHint().width() + 18);
+  return scroll;
+}
 
+// The live plot and the Calibrate page in tabs, the latest problem, then the event log.
+QLayout* DriveConsole::buildRightColumn() {
   plot_ = new QCustomPlot(this);
   plot_->setObjectName("livePlot");
   plot_->setMinimumHeight(160);
   setupPlot();
   retranslatePlot();
-  log_ = new QPlainTextEdit(this);
-  log_->setObjectName("eventLog");
-  log_->setReadOnly(true);
-  log_->setMaximumBlockCount(5000);
-  log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-  // Five lines at least: the tab fits a 1280×720 screen with them (half a line was left).
-  log_->setMinimumHeight(log_->fontMetrics().lineSpacing() * 5 + 2 * log_->frameWidth() + 4);
-  followLog();
-  auto* saveLog = push(QT_TR_NOOP("Save event log…"));
-  saveLog->setObjectName(QStringLiteral("saveLogButton"));
-  tip(saveLog, QT_TR_NOOP("Write the whole event log to a text file"));
-  connect(saveLog, &QPushButton::clicked, this, &DriveConsole::saveLogDialog);
-  auto* logHeader = new QHBoxLayout;
-  logHeader->addWidget(label(QT_TR_NOOP("Event log")), 1);
-  logHeader->addWidget(saveLog);
-
+  QLayout* logHeader = buildLog();
   calibrate_ = new CalibrationPage(adapter_, this);
   views_ = new QTabWidget(this);
   views_->setObjectName(QStringLiteral("driveViews"));
@@ -244,18 +222,31 @@ DriveConsole::DriveConsole(QWidget* parent)
   right->addWidget(last_problem_);
   right->addLayout(logHeader);
   right->addWidget(log_, 1);
+  return right;
+}
 
-  auto* body = new QHBoxLayout;
-  body->addWidget(scroll, 0);
-  body->addLayout(right, 1);
+// The event log and, above it, its title and Save button (returned, for the column to place).
+QLayout* DriveConsole::buildLog() {
+  log_ = new QPlainTextEdit(this);
+  log_->setObjectName("eventLog");
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(5000);
+  log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  // Five lines at least: the tab fits a 1280×720 screen with them (half a line was left).
+  log_->setMinimumHeight(log_->fontMetrics().lineSpacing() * 5 + 2 * log_->frameWidth() + 4);
+  followLog();
+  auto* saveLog = push(QT_TR_NOOP("Save event log…"));
+  saveLog->setObjectName(QStringLiteral("saveLogButton"));
+  tip(saveLog, QT_TR_NOOP("Write the whole event log to a text file"));
+  connect(saveLog, &QPushButton::clicked, this, &DriveConsole::saveLogDialog);
+  auto* logHeader = new QHBoxLayout;
+  logHeader->addWidget(label(QT_TR_NOOP("Event log")), 1);
+  logHeader->addWidget(saveLog);
+  return logHeader;
+}
 
-  // The state of both drives, the controller's and why it stopped: always on top, never
-  // scrolled away.
-  auto* lay = new QVBoxLayout(this);
-  lay->setContentsMargins(4, 4, 4, 4);
-  lay->addWidget(buildStatus(), 0);
-  lay->addLayout(body, 1);
-
+// The live plot rescales at most every 40 ms, however fast the samples come.
+void DriveConsole::setupReplot() {
   replot_.setSingleShot(true);
   replot_.setInterval(40);
   connect(&replot_, &QTimer::timeout, this, [this] {
@@ -267,7 +258,9 @@ DriveConsole::DriveConsole(QWidget* parent)
     swing_rect_->axis(QCPAxis::atLeft)->scaleRange(1.15);
     plot_->replot(QCustomPlot::rpQueuedReplot);
   });
+}
 
+void DriveConsole::connectAdapter() {
   connect(adapter_, &DriveAdapter::stateChanged, this, &DriveConsole::onSnapshot);
   connect(adapter_, &DriveAdapter::controllerStateChanged, this, [this] { recheck(); });
   connect(adapter_, &DriveAdapter::samples, this, &DriveConsole::onSamples);
@@ -286,9 +279,6 @@ DriveConsole::DriveConsole(QWidget* parent)
     }
     recheck();
   });
-
-  loadIntoUi(base_);
-  recheck();
 }
 
 DriveConsole::~DriveConsole() = default;
@@ -301,132 +291,22 @@ int DriveConsole::heightForWidth(int) const {
   return -1;
 }
 
-// The Drives box, top to bottom: each trolley's transport, the limits of both side by side,
-// the pair's own limits, then the drives-file buttons.
+// The Drives box (DriveSettingsForm); the console keeps what it does not show and offers the
+// drives files on its Load button.
 QWidget* DriveConsole::buildSettings() {
-  settings_box_ = group(QT_TR_NOOP("Drives"));
-  auto* grid = new QGridLayout(settings_box_);
-  int row = 0;
-  for (std::size_t i = 0; i < 2; ++i) row = addTransportRows(grid, row, i);
-  row = addLimitRows(grid, row);
-  addDrivesFileButtons(grid, row);
-  return settings_box_;
-}
-
-// Trolley i's transport: its combo and unit id on one row, below them the page of settings
-// that transport needs (none for the built-in simulator, host and port, device and line).
-int DriveConsole::addTransportRows(QGridLayout* grid, int row, std::size_t i) {
-  DriveRow& r = rows_[i];
-  const QString n = QString::number(i + 1);
-  r.transport = new QComboBox(this);
-  r.transport->setObjectName("transport" + n);
-  comboItem(r.transport, QT_TR_NOOP("Simulated (built-in)"), static_cast<int>(Transport::Sim));
-  comboItem(r.transport, QT_TR_NOOP("Modbus TCP"), static_cast<int>(Transport::Tcp));
-  comboItem(r.transport, QT_TR_NOOP("Modbus RTU"), static_cast<int>(Transport::Rtu));
-  r.page = new QStackedWidget(this);
-  auto* sim = label(QT_TR_NOOP("In-process simulator, no hardware"));
-  sim->setStyleSheet(theme::text_style(theme::kMuted));
-  auto* tcp = new QWidget(this);
-  auto* tcpLay = new QHBoxLayout(tcp);
-  tcpLay->setContentsMargins(0, 0, 0, 0);
-  r.host = new QLineEdit(this);
-  remember(r.host, QT_TR_NOOP("host"), Kind::Placeholder);
-  r.port = new QSpinBox(this);
-  r.port->setRange(1, 65535);
-  tcpLay->addWidget(r.host, 1);
-  tcpLay->addWidget(r.port);
-  auto* rtu = new QWidget(this);
-  auto* rtuLay = new QHBoxLayout(rtu);
-  rtuLay->setContentsMargins(0, 0, 0, 0);
-  r.device = new QLineEdit(this);
-  r.device->setPlaceholderText(QStringLiteral("/dev/ttyUSB0"));
-  r.baud = new QComboBox(this);
-  for (int b : {9600, 19200, 38400, 57600, 115200}) r.baud->addItem(QString::number(b), b);
-  r.parity = new QComboBox(this);
-  comboItem(r.parity, QT_TR_NOOP("None"), QStringLiteral("N"));
-  comboItem(r.parity, QT_TR_NOOP("Even"), QStringLiteral("E"));
-  comboItem(r.parity, QT_TR_NOOP("Odd"), QStringLiteral("O"));
-  rtuLay->addWidget(r.device, 1);
-  rtuLay->addWidget(r.baud);
-  rtuLay->addWidget(r.parity);
-  r.page->addWidget(sim);
-  r.page->addWidget(tcp);
-  r.page->addWidget(rtu);
-  r.unit = new QSpinBox(this);
-  r.unit->setRange(1, 247);
-  remember(r.unit, QT_TR_NOOP("unit "), Kind::Prefix);
-  grid->addWidget(label(QT_TR_NOOP("<b>Trolley %1</b>"), n), row, 0);
-  grid->addWidget(r.transport, row, 1, 1, 2);
-  grid->addWidget(r.unit, row++, 3);
-  grid->addWidget(r.page, row++, 1, 1, 3);
-  connect(r.transport, &QComboBox::currentIndexChanged, this, [this, &r](int idx) {
-    r.page->setCurrentIndex(idx);
-    r.unit->setEnabled(idx != 0);
+  settings_ = new DriveSettingsForm(this);
+  connect(settings_, &DriveSettingsForm::edited, this, [this](bool limit) {
+    if (limit) defaults_ = false;
     settingsEdited();
   });
-  for (QLineEdit* e : {r.host, r.device})
-    connect(e, &QLineEdit::textEdited, this, [this] { settingsEdited(); });
-  for (QSpinBox* s : {r.port, r.unit})
-    connect(s, &QSpinBox::valueChanged, this, [this] { settingsEdited(); });
-  for (QComboBox* c : {r.baud, r.parity})
-    connect(c, &QComboBox::currentIndexChanged, this, [this] { settingsEdited(); });
-  return row;
-}
-
-// Each trolley's limits in its own column, then the spacing error limit and cycle period the
-// pair shares. An edited limit means the settings are no longer the defaults.
-int DriveConsole::addLimitRows(QGridLayout* grid, int row) {
-  grid->addWidget(label(QT_TR_NOOP("Limits")), row, 0);
-  grid->addWidget(label(QT_TR_NOOP("Trolley 1")), row, 1);
-  grid->addWidget(label(QT_TR_NOOP("Trolley 2")), row++, 2);
-  for (std::size_t k = 0; k < 5; ++k) {
-    grid->addWidget(label(kLimitLabels[k]), row, 0);
-    for (std::size_t i = 0; i < 2; ++i) {
-      auto* sb = new QDoubleSpinBox(this);
-      sb->setObjectName(QStringLiteral("limit%1_%2").arg(k).arg(i + 1));
-      setRange(sb, *kLimitRanges[k], 3);
-      sb->setSingleStep(k < 2 ? 0.5 : 0.05);
-      rows_[i].limits[k] = sb;
-      grid->addWidget(sb, row, static_cast<int>(i) + 1);
-      connect(sb, &QDoubleSpinBox::valueChanged, this, [this] {
-        if (!loading_) defaults_ = false;
-        settingsEdited();
-      });
-    }
-    ++row;
-  }
-  spacing_limit_ = new QDoubleSpinBox(this);
-  setRange(spacing_limit_, ranges::kSpacingErrorLimitM, 3);
-  spacing_limit_->setSingleStep(0.01);
-  spacing_limit_->setSuffix(QStringLiteral(" m"));
-  cycle_ = new QSpinBox(this);
-  cycle_->setRange(static_cast<int>(ranges::kCyclePeriodMs.lo),
-                   static_cast<int>(ranges::kCyclePeriodMs.hi));
-  cycle_->setSuffix(QStringLiteral(" ms"));
-  grid->addWidget(label(QT_TR_NOOP("Spacing error limit")), row, 0);
-  grid->addWidget(spacing_limit_, row++, 1);
-  grid->addWidget(label(QT_TR_NOOP("Cycle period")), row, 0);
-  grid->addWidget(cycle_, row++, 1);
-  connect(spacing_limit_, &QDoubleSpinBox::valueChanged, this, [this] {
-    if (!loading_) defaults_ = false;
-    settingsEdited();
-  });
-  connect(cycle_, &QSpinBox::valueChanged, this, [this] { settingsEdited(); });
-  return row;
-}
-
-void DriveConsole::addDrivesFileButtons(QGridLayout* grid, int row) {
-  auto* load = push(QT_TR_NOOP("Load drives file…"));
-  auto* save = push(QT_TR_NOOP("Save drives file…"));
-  grid->addWidget(load, row, 1);
-  grid->addWidget(save, row, 2);
+  connect(settings_, &DriveSettingsForm::saveRequested, this, [this] { saveDrivesFileDialog(); });
   // The shipped examples one click away; a file of one's own from where they are installed,
   // not from whatever folder the studio was started in.
-  load_menu_ = new QMenu(load);
+  load_menu_ = new QMenu(settings_->loadButton());
   load_menu_->setObjectName(QStringLiteral("drivesFilesMenu"));
-  load->setMenu(load_menu_);
+  settings_->loadButton()->setMenu(load_menu_);
   rebuildLoadMenu();
-  connect(save, &QPushButton::clicked, this, [this] { saveDrivesFileDialog(); });
+  return settings_;
 }
 
 void DriveConsole::saveDrivesFileDialog() {
@@ -444,23 +324,34 @@ void DriveConsole::saveDrivesFileDialog() {
 QWidget* DriveConsole::buildControls() {
   auto* box = group(QT_TR_NOOP("Move"));
   auto* lay = new QVBoxLayout(box);
-  auto button = [this](const char* text, const char* name) {
-    auto* b = push(text);
-    b->setObjectName(QString::fromLatin1(name));
-    // A click does not take the focus: disabling the button afterwards must not throw the
-    // focus somewhere else (a field that would then scroll into view under the mouse).
-    b->setFocusPolicy(Qt::TabFocus);
-    return b;
-  };
-  connect_button_ = button(QT_TR_NOOP("Connect"), "connectButton");
-  disconnect_button_ = button(QT_TR_NOOP("Disconnect"), "disconnectButton");
-  arm_button_ = button(QT_TR_NOOP("Arm"), "armButton");
-  disarm_button_ = button(QT_TR_NOOP("Disarm"), "disarmButton");
-  start_button_ = button(QT_TR_NOOP("Start move"), "startButton");
-  stop_button_ = button(QT_TR_NOOP("Stop"), "stopButton");
-  reset_button_ = button(QT_TR_NOOP("Fault reset"), "faultResetButton");
+  lay->addLayout(buildMoveButtons());
+  addPlanLines(lay);
+  lay->addLayout(buildSwingRow());
+  connectMoveButtons();
+  return box;
+}
+
+// A Move box button: a click does not take the focus, so disabling the button afterwards
+// does not throw the focus somewhere else (a field that would then scroll into view under the
+// mouse).
+QPushButton* DriveConsole::moveButton(const char* text, const char* name) {
+  auto* b = push(text);
+  b->setObjectName(QString::fromLatin1(name));
+  b->setFocusPolicy(Qt::TabFocus);
+  return b;
+}
+
+// Connect, disconnect, arm, disarm, start, stop, fault reset and the case's move, three rows.
+QGridLayout* DriveConsole::buildMoveButtons() {
+  connect_button_ = moveButton(QT_TR_NOOP("Connect"), "connectButton");
+  disconnect_button_ = moveButton(QT_TR_NOOP("Disconnect"), "disconnectButton");
+  arm_button_ = moveButton(QT_TR_NOOP("Arm"), "armButton");
+  disarm_button_ = moveButton(QT_TR_NOOP("Disarm"), "disarmButton");
+  start_button_ = moveButton(QT_TR_NOOP("Start move"), "startButton");
+  stop_button_ = moveButton(QT_TR_NOOP("Stop"), "stopButton");
+  reset_button_ = moveButton(QT_TR_NOOP("Fault reset"), "faultResetButton");
   start_button_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
-  case_button_ = button(QT_TR_NOOP("Plan case move"), "caseMoveButton");
+  case_button_ = moveButton(QT_TR_NOOP("Plan case move"), "caseMoveButton");
   tip(case_button_, QT_TR_NOOP("The case's move as the next motion again, instead of the one "
                                "chosen"));
   tip(disarm_button_,
@@ -483,7 +374,12 @@ QWidget* DriveConsole::buildControls() {
   grid->addWidget(start_button_, 2, 0);
   grid->addWidget(stop_button_, 2, 1);
   grid->addWidget(case_button_, 2, 2);
-  lay->addLayout(grid);
+  return grid;
+}
+
+// What comes of the next motion: readiness, the plan, its verdict and prediction, and the
+// refusals, each with its room kept.
+void DriveConsole::addPlanLines(QVBoxLayout* lay) {
   readiness_label_ = new QLabel(this);
   readiness_label_->setObjectName("readinessLabel");
   readiness_label_->setWordWrap(true);
@@ -514,20 +410,26 @@ QWidget* DriveConsole::buildControls() {
   lay->addWidget(verdict_label_);
   lay->addWidget(prediction_label_);
   lay->addWidget(violation_list_);
-  // The swing the sensors measure now and both hook loads; a settle offered beside it when
-  // the load swings more than a start allows.
+}
+
+// The swing the sensors measure now and both hook loads; a settle offered beside it when the
+// load swings more than a start allows.
+QHBoxLayout* DriveConsole::buildSwingRow() {
   swing_label_ = new QLabel(this);
   swing_label_->setObjectName("measuredSwingLabel");
   swing_label_->setWordWrap(true);
   reserve_lines(swing_label_, 2);
-  swing_settle_ = button(QT_TR_NOOP("Plan settle"), "swingSettleButton");
+  swing_settle_ = moveButton(QT_TR_NOOP("Plan settle"), "swingSettleButton");
   swing_settle_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
   tip(swing_settle_, QT_TR_NOOP("The load swings more than a start allows: plan a settle move "
                                 "that cancels it as the next motion"));
   auto* swingRow = new QHBoxLayout;
   swingRow->addWidget(swing_label_, 1);
   swingRow->addWidget(swing_settle_, 0, Qt::AlignTop);
-  lay->addLayout(swingRow);
+  return swingRow;
+}
+
+void DriveConsole::connectMoveButtons() {
   connect(swing_settle_, &QPushButton::clicked, this, [this] { target_->settle(); });
   connect(connect_button_, &QPushButton::clicked, this, &DriveConsole::connectDrives);
   connect(disconnect_button_, &QPushButton::clicked, this, &DriveConsole::disconnectDrives);
@@ -537,7 +439,6 @@ QWidget* DriveConsole::buildControls() {
   connect(case_button_, &QPushButton::clicked, this, &DriveConsole::chooseCaseMove);
   connect(stop_button_, &QPushButton::clicked, this, &DriveConsole::stop);
   connect(reset_button_, &QPushButton::clicked, this, &DriveConsole::confirmFaultReset);
-  return box;
 }
 
 QWidget* DriveConsole::buildSimFaults() {
@@ -808,50 +709,12 @@ void DriveConsole::changeEvent(QEvent* e) {
 }
 
 void DriveConsole::loadIntoUi(const DrivesConfig& cfg) {
-  loading_ = true;
   base_ = cfg;
-  for (std::size_t i = 0; i < 2; ++i) {
-    const DriveConfig& d = cfg.drives[i];
-    DriveRow& r = rows_[i];
-    r.transport->setCurrentIndex(std::max(0, r.transport->findData(static_cast<int>(d.transport))));
-    r.page->setCurrentIndex(r.transport->currentIndex());
-    r.unit->setEnabled(d.transport != Transport::Sim);
-    r.host->setText(QString::fromStdString(d.tcp.host));
-    r.port->setValue(d.tcp.port);
-    r.device->setText(QString::fromStdString(d.serial.device));
-    const int bi = r.baud->findData(static_cast<int>(d.serial.format.baud));
-    if (bi < 0)
-      r.baud->addItem(QString::number(d.serial.format.baud),
-                      static_cast<int>(d.serial.format.baud));
-    r.baud->setCurrentIndex(r.baud->findData(static_cast<int>(d.serial.format.baud)));
-    r.parity->setCurrentIndex(
-        std::max(0, r.parity->findData(QString(QChar::fromLatin1(d.serial.format.parity)))));
-    r.unit->setValue(d.unit_id);
-    DriveLimits l = d.limits;
-    for (std::size_t k = 0; k < 5; ++k) r.limits[k]->setValue(*limitField(l, k));
-  }
-  spacing_limit_->setValue(cfg.spacing_error_limit_m);
-  cycle_->setValue(static_cast<int>(std::lround(cfg.cycle_period_ms)));
-  loading_ = false;
+  settings_->load(cfg);
 }
 
 DrivesConfig DriveConsole::drivesConfig() const {
-  DrivesConfig cfg = base_;
-  for (std::size_t i = 0; i < 2; ++i) {
-    DriveConfig& d = cfg.drives[i];
-    const DriveRow& r = rows_[i];
-    d.transport = static_cast<Transport>(r.transport->currentData().toInt());
-    d.tcp.host = r.host->text().trimmed().toStdString();
-    d.tcp.port = static_cast<std::uint16_t>(r.port->value());
-    d.serial.device = r.device->text().trimmed().toStdString();
-    d.serial.format.baud = static_cast<unsigned>(r.baud->currentData().toInt());
-    d.serial.format.parity = r.parity->currentData().toString().at(0).toLatin1();
-    d.unit_id = static_cast<std::uint8_t>(r.unit->value());
-    for (std::size_t k = 0; k < 5; ++k) *limitField(d.limits, k) = r.limits[k]->value();
-  }
-  cfg.spacing_error_limit_m = spacing_limit_->value();
-  cfg.cycle_period_ms = cycle_->value();
-  return cfg;
+  return settings_->applied(base_);
 }
 
 bool DriveConsole::setDrivesConfig(const DrivesConfig& cfg, QString* error) {
@@ -866,7 +729,6 @@ bool DriveConsole::setDrivesConfig(const DrivesConfig& cfg, QString* error) {
 }
 
 void DriveConsole::settingsEdited() {
-  if (loading_) return;
   base_ = drivesConfig();
   recheck();
 }
@@ -1150,10 +1012,7 @@ bool DriveConsole::canFaultReset() const {
 }
 
 bool DriveConsole::operating() const {
-  const ControllerState st = adapter_->snapshot().state;
-  return st == ControllerState::Arming || st == ControllerState::Armed ||
-         st == ControllerState::Running || st == ControllerState::Stopping ||
-         st == ControllerState::Jogging || st == ControllerState::Decelerating;
+  return drivers::operating(adapter_->snapshot().state);
 }
 
 QString DriveConsole::readinessText() const {
@@ -1225,7 +1084,7 @@ void DriveConsole::refresh() {
                            st != ControllerState::Stopping);
   stop_button_->setEnabled(canStop());
   reset_button_->setEnabled(canFaultReset());
-  settings_box_->setEnabled(st == ControllerState::Disconnected);
+  settings_->setEnabled(st == ControllerState::Disconnected);
   plant_box_->setEnabled(st == ControllerState::Disconnected);
   settings_lock_->setVisible(st != ControllerState::Disconnected);
   bool anySim = false;
@@ -1235,11 +1094,8 @@ void DriveConsole::refresh() {
   const QString ready = readinessText();
   readiness_label_->setText(ready);
   const bool blocked = st == ControllerState::Armed ? !canStart()
-                       : st == ControllerState::Arming || st == ControllerState::Running ||
-                               st == ControllerState::Stopping || st == ControllerState::Jogging ||
-                               st == ControllerState::Decelerating
-                           ? false
-                           : !canArm();
+                       : drivers::operating(st)     ? false
+                                                    : !canArm();
   readiness_label_->setStyleSheet(theme::text_style(blocked ? theme::kWarning : theme::kOk, true));
   refreshDrives(s);
   refreshController(s);
@@ -1260,7 +1116,7 @@ void DriveConsole::refreshDrives(const Snapshot& s) {
     if (st == ControllerState::Disconnected) {
       r.state->setText(tr("Not connected"));
       r.state->setStyleSheet(theme::text_style(theme::kMuted));
-      r.detail->setText(tr("%1 drive").arg(r.transport->currentText()));
+      r.detail->setText(tr("%1 drive").arg(settings_->transportText(i)));
       continue;
     }
     QString words = d.link_up ? drive_state_name(d.state) : tr("LINK DOWN");

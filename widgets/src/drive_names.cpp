@@ -158,6 +158,12 @@ QString event_kind_name(drivers::EventKind k) {
   return QString::fromLatin1(to_string(k)).toUpper();
 }
 
+// The labels are the drivers' table's (drives_fields.cpp), with no Qt there to mark them: their
+// entries in the .ts files are kept by hand, in this context.
+QString drive_field_label(const char* label) {
+  return QCoreApplication::translate("dualcrane::DriveNames", label);
+}
+
 // One sentence per kind of refusal (drivers::ViolationKind), so a rated-load or slack-rope
 // refusal reads as what it is, never as a generic "cannot be run".
 QString violation_text(const drivers::Violation& v) {

@@ -20,5 +20,7 @@ QString permission_text(const std::string& why);
 // A limit check's violation in the operator's language, from its drive, field, value, limit and
 // time (the drivers' English sentence stays in the logs).
 QString violation_text(const drivers::Violation& v);
+// A drives-file number's label on the Drives tab (drivers::NumberField::label), translated.
+QString drive_field_label(const char* label);
 
 }  // namespace dualcrane

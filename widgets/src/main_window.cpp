@@ -259,7 +259,27 @@ void MainWindow::buildCentral() {
 }
 
 void MainWindow::buildDocks() {
-  // Left: the case.
+  buildCaseDock();
+  buildResultsDock();
+}
+
+// Left: the case, scrolled.
+void MainWindow::buildCaseDock() {
+  QWidget* content = buildCaseContent();
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(content);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  case_dock_ = new QDockWidget(this);
+  case_dock_->setObjectName(QStringLiteral("caseDock"));
+  case_dock_->setWidget(scroll);
+  case_dock_->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
+  addDockWidget(Qt::LeftDockWidgetArea, case_dock_);
+}
+
+// The notices (first-start hint, lock, refusals) above the crane, design and move panels.
+QWidget* MainWindow::buildCaseContent() {
   auto* case_content = new QWidget;
   auto* case_layout = new QVBoxLayout(case_content);
   case_layout->setContentsMargins(6, 6, 6, 6);
@@ -308,18 +328,11 @@ void MainWindow::buildDocks() {
   case_layout->addWidget(move_group_);
   case_layout->addStretch(1);
   sinks_ = {crane_panel_, design_panel_, move_panel_};
+  return case_content;
+}
 
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(case_content);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-  case_dock_ = new QDockWidget(this);
-  case_dock_->setObjectName(QStringLiteral("caseDock"));
-  case_dock_->setWidget(scroll);
-  case_dock_->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
-  addDockWidget(Qt::LeftDockWidgetArea, case_dock_);
-
+// Right: the numbers.
+void MainWindow::buildResultsDock() {
   // Right: the numbers.
   auto* results = new QWidget;
   auto* results_layout = new QVBoxLayout(results);
@@ -629,6 +642,18 @@ void MainWindow::changeEvent(QEvent* e) {
 void MainWindow::retranslate() {
   // A transient message ("Opened …") in the language just left would stay until it times out.
   statusBar()->clearMessage();
+  retranslateMenus();
+  retranslateDocks();
+  retranslateTabs();
+  recent_->retranslate();
+  applyIssues();  // the field errors are sentences of the UI language too
+  rebuildPresetsMenu();
+  updateTitle();
+  updateStatus();
+}
+
+// The menus and their actions.
+void MainWindow::retranslateMenus() {
   file_menu_->setTitle(tr("&File"));
   presets_menu_->setTitle(tr("Open &preset"));
   recent_menu_->setTitle(tr("Open &recent"));
@@ -661,7 +686,10 @@ void MainWindow::retranslate() {
   reset_layout_action_->setText(tr("Reset la&yout"));
   shortcuts_action_->setText(tr("&Keyboard shortcuts"));
   about_action_->setText(tr("&About dualcrane studio"));
+}
 
+// The docks, their groups and notices.
+void MainWindow::retranslateDocks() {
   case_dock_->setWindowTitle(tr("Case"));
   // After the title, which the dock copies into its action: the menu entry gets a mnemonic.
   case_dock_->toggleViewAction()->setText(tr("&Case"));
@@ -678,7 +706,9 @@ void MainWindow::retranslate() {
   table_group_->setTitle(tr("All shapers for this case (cf. paper Table 1)"));
   impulses_group_->setTitle(tr("Impulses of the chosen shaper"));
   comparison_->setToolTip(tr("Double-click or press Enter on a row to use that shaper."));
+}
 
+void MainWindow::retranslateTabs() {
   // Mnemonics unique across the tabs, the menu bar (Alt+D is the Drives menu, Alt+H Help) and
   // the View menu, which lists the tabs too.
   const QString tab_names[] = {tr("&Trolley"),     tr("&Swing"),     tr("Hoo&k loads"),
@@ -701,11 +731,6 @@ void MainWindow::retranslate() {
                        tr("Sweeps of plant-parameter errors against a fixed design"));
   tabs_->setTabToolTip(kDrivesTab,
                        tr("Connect, arm and run the move on the drives (simulated by default)"));
-  recent_->retranslate();
-  applyIssues();  // the field errors are sentences of the UI language too
-  rebuildPresetsMenu();
-  updateTitle();
-  updateStatus();
 }
 
 void MainWindow::showShortcuts() {

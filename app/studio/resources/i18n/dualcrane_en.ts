@@ -664,78 +664,6 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Drives</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Simulated (built-in)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Modbus TCP</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Modbus RTU</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>In-process simulator, no hardware</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>host</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>None</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Even</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Odd</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>unit </source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>&lt;b&gt;Trolley %1&lt;/b&gt;</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Limits</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Trolley 1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Trolley 2</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Spacing error limit</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Cycle period</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Load drives file…</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Save drives file…</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Load drives file</source>
             <translation type="unfinished" />
         </message>
@@ -919,26 +847,6 @@
         </message>
         <message>
             <source>Start refused: %1.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Travel min [m]</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Travel max [m]</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Max speed [m/s]</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Max accel. [m/s²]</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Tracking limit [m]</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1540,6 +1448,97 @@
         </message>
         <message>
             <source>%1: the load swings %2 about its rest angle (allowed: %3): settle it first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Travel min [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Travel max [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Max speed [m/s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Max accel. [m/s²]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Tracking limit [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Spacing error limit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Cycle period</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::DriveSettingsForm</name>
+        <message>
+            <source>Drives</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;Trolley %1&lt;/b&gt;</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Simulated (built-in)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Modbus TCP</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Modbus RTU</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>In-process simulator, no hardware</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>host</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>None</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Even</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Odd</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>unit </source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Trolley %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Limits</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Load drives file…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Save drives file…</source>
             <translation type="unfinished" />
         </message>
     </context>

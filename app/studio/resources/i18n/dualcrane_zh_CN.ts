@@ -709,78 +709,6 @@
             <translation>已停止（%1）：%2</translation>
         </message>
         <message>
-            <source>Drives</source>
-            <translation>驱动器</translation>
-        </message>
-        <message>
-            <source>Simulated (built-in)</source>
-            <translation>仿真（内置）</translation>
-        </message>
-        <message>
-            <source>Modbus TCP</source>
-            <translation>Modbus TCP</translation>
-        </message>
-        <message>
-            <source>Modbus RTU</source>
-            <translation>Modbus RTU</translation>
-        </message>
-        <message>
-            <source>In-process simulator, no hardware</source>
-            <translation>进程内仿真器，无需硬件</translation>
-        </message>
-        <message>
-            <source>host</source>
-            <translation>主机</translation>
-        </message>
-        <message>
-            <source>None</source>
-            <translation>无</translation>
-        </message>
-        <message>
-            <source>Even</source>
-            <translation>偶校验</translation>
-        </message>
-        <message>
-            <source>Odd</source>
-            <translation>奇校验</translation>
-        </message>
-        <message>
-            <source>unit </source>
-            <translation>站号 </translation>
-        </message>
-        <message>
-            <source>&lt;b&gt;Trolley %1&lt;/b&gt;</source>
-            <translation>&lt;b&gt;小车 %1&lt;/b&gt;</translation>
-        </message>
-        <message>
-            <source>Limits</source>
-            <translation>限值</translation>
-        </message>
-        <message>
-            <source>Trolley 1</source>
-            <translation>小车 1</translation>
-        </message>
-        <message>
-            <source>Trolley 2</source>
-            <translation>小车 2</translation>
-        </message>
-        <message>
-            <source>Spacing error limit</source>
-            <translation>间距误差限值</translation>
-        </message>
-        <message>
-            <source>Cycle period</source>
-            <translation>周期</translation>
-        </message>
-        <message>
-            <source>Load drives file…</source>
-            <translation>加载驱动器文件…</translation>
-        </message>
-        <message>
-            <source>Save drives file…</source>
-            <translation>保存驱动器文件…</translation>
-        </message>
-        <message>
             <source>Load drives file</source>
             <translation>加载驱动器文件</translation>
         </message>
@@ -963,26 +891,6 @@
         <message>
             <source>Start refused: %1.</source>
             <translation>启动被拒绝：%1。</translation>
-        </message>
-        <message>
-            <source>Travel min [m]</source>
-            <translation>行程下限 [m]</translation>
-        </message>
-        <message>
-            <source>Travel max [m]</source>
-            <translation>行程上限 [m]</translation>
-        </message>
-        <message>
-            <source>Max speed [m/s]</source>
-            <translation>最大速度 [m/s]</translation>
-        </message>
-        <message>
-            <source>Max accel. [m/s²]</source>
-            <translation>最大加速度 [m/s²]</translation>
-        </message>
-        <message>
-            <source>Tracking limit [m]</source>
-            <translation>跟踪误差限值 [m]</translation>
         </message>
         <message>
             <source>Save event log…</source>
@@ -1584,6 +1492,97 @@
         <message>
             <source>%1: the load swings %2 about its rest angle (allowed: %3): settle it first</source>
             <translation>%1：负载绕其静止角摆动 %2（允许：%3）：请先消摆</translation>
+        </message>
+        <message>
+            <source>Travel min [m]</source>
+            <translation>行程下限 [m]</translation>
+        </message>
+        <message>
+            <source>Travel max [m]</source>
+            <translation>行程上限 [m]</translation>
+        </message>
+        <message>
+            <source>Max speed [m/s]</source>
+            <translation>最大速度 [m/s]</translation>
+        </message>
+        <message>
+            <source>Max accel. [m/s²]</source>
+            <translation>最大加速度 [m/s²]</translation>
+        </message>
+        <message>
+            <source>Tracking limit [m]</source>
+            <translation>跟踪误差限值 [m]</translation>
+        </message>
+        <message>
+            <source>Spacing error limit</source>
+            <translation>间距误差限值</translation>
+        </message>
+        <message>
+            <source>Cycle period</source>
+            <translation>周期</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::DriveSettingsForm</name>
+        <message>
+            <source>Drives</source>
+            <translation>驱动器</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Trolley %1&lt;/b&gt;</source>
+            <translation>&lt;b&gt;小车 %1&lt;/b&gt;</translation>
+        </message>
+        <message>
+            <source>Simulated (built-in)</source>
+            <translation>仿真（内置）</translation>
+        </message>
+        <message>
+            <source>Modbus TCP</source>
+            <translation>Modbus TCP</translation>
+        </message>
+        <message>
+            <source>Modbus RTU</source>
+            <translation>Modbus RTU</translation>
+        </message>
+        <message>
+            <source>In-process simulator, no hardware</source>
+            <translation>进程内仿真器，无需硬件</translation>
+        </message>
+        <message>
+            <source>host</source>
+            <translation>主机</translation>
+        </message>
+        <message>
+            <source>None</source>
+            <translation>无</translation>
+        </message>
+        <message>
+            <source>Even</source>
+            <translation>偶校验</translation>
+        </message>
+        <message>
+            <source>Odd</source>
+            <translation>奇校验</translation>
+        </message>
+        <message>
+            <source>unit </source>
+            <translation>站号 </translation>
+        </message>
+        <message>
+            <source>Trolley %1</source>
+            <translation>小车 %1</translation>
+        </message>
+        <message>
+            <source>Limits</source>
+            <translation>限值</translation>
+        </message>
+        <message>
+            <source>Load drives file…</source>
+            <translation>加载驱动器文件…</translation>
+        </message>
+        <message>
+            <source>Save drives file…</source>
+            <translation>保存驱动器文件…</translation>
         </message>
     </context>
     <context>

@@ -90,6 +90,23 @@ struct Permission {
 };
 Permission allowed(ControllerState s, bool stop_latched, Command c);
 
+// What each state means for the drives, beside allowed() and from one row per state
+// (controller_table.cpp), for the controller, the studio and the CLI alike:
+// Armed, Running, Jogging, Decelerating: both drives in operation enabled, under our setpoints.
+bool drives_enabled(ControllerState s);
+// The same and Arming: a stop here latches until fault reset.
+bool arming_or_enabled(ControllerState s);
+// The same and Stopping: the drives follow this controller (the case behind the plan must not
+// change; a controller shut down here quick-stops both first).
+bool operating(ControllerState s);
+// Running, Stopping, Jogging, Decelerating: the trolleys may be moving.
+bool trolleys_may_move(ControllerState s);
+// Running, Jogging, Decelerating: the operator's Stop is a shaped stop to rest (a move's once
+// it has started), not a quick stop.
+bool stop_is_shaped(ControllerState s);
+// Disconnected, Connected, Stopped: nothing is under way (not connecting, not operating).
+bool idle(ControllerState s);
+
 struct DriveSnapshot {
   std::string name;
   bool link_up = false;

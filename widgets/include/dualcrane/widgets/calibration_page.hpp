@@ -4,6 +4,7 @@
 #include <QStringList>
 #include <QVector>
 #include <QWidget>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -14,7 +15,10 @@
 #include "dualcrane/shaper_ranking.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"  // MotionPlan and DriveSample as Qt metatypes
 
+class QByteArray;
 class QCustomPlot;
+class QFont;
+class QPainter;
 class QLabel;
 class QPushButton;
 class QTableWidget;
@@ -107,6 +111,16 @@ class CalibrationPage : public QWidget {
   void fail(const QString& why);
   void exportCsvDialog();
   void exportReportDialog();
+  // The test move chosen off the GUI thread (chooseTestMove), then shown and planned.
+  struct TestMoveChoice;
+  static TestMoveChoice chooseTestMove(const Config& c, const drivers::DrivesConfig& d,
+                                       const std::array<double, 2>& x);
+  void clearForChoosing();
+  void takeTestMove(const TestMoveChoice& m);
+  QByteArray renderReport(bool pdf) const;
+  void paintReport(QPainter& p, int w, int h) const;
+  int paintReportHead(QPainter& p, int w, int h) const;
+  int paintReportRanking(QPainter& p, int y, const QFont& body) const;
 
   DriveAdapter* adapter_;
   std::shared_ptr<CalibrationGuard> guard_;

@@ -9,6 +9,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QFormLayout;
 class QLabel;
 
 namespace dualcrane {
@@ -62,6 +63,8 @@ class DesignPanel : public QWidget, public IssueSink {
   void changeEvent(QEvent* e) override;
 
  private:
+  QFormLayout* buildForm();
+  void connectFields();
   void retranslate();
   void updateEnabled();
   PeriodModel periodModel() const;

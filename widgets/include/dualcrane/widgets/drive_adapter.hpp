@@ -149,6 +149,11 @@ class DriveAdapter : public QObject {
   struct Shared;  // what the controller thread may touch: the inbox and the sim models
   class Observer;
   bool ensureController();
+  // The built-in trolleys' models, dropped when made for other settings (a new rig).
+  void renewSimRigIfChanged();
+  using DriveMaker = decltype(drivers::ControllerOptions::make_drive);
+  static DriveMaker driveMaker(std::weak_ptr<Shared> weak);
+  void carryLatchOver();             // a replaced controller's latch, onto the new one
   void dropController(bool notify);  // notify = emit the Disconnected state
   void deliver();  // on the GUI thread: everything the observer filed since the last call
   void applySnapshot(const drivers::Snapshot& s);

@@ -29,8 +29,11 @@ class QCPAxisRect;
 class QDoubleSpinBox;
 class QFrame;
 class QGridLayout;
+class QHBoxLayout;
+class QVBoxLayout;
 class QGroupBox;
 class QLabel;
+class QLayout;
 class QMenu;
 class QLineEdit;
 class QListWidget;
@@ -44,6 +47,7 @@ class QCheckBox;
 namespace dualcrane {
 
 class CalibrationPage;
+class DriveSettingsForm;
 class JogPanel;
 class TargetPanel;
 
@@ -169,15 +173,6 @@ class DriveConsole : public QWidget {
 
  private:
   struct DriveRow {
-    QComboBox* transport = nullptr;
-    QStackedWidget* page = nullptr;
-    QLineEdit* host = nullptr;
-    QSpinBox* port = nullptr;
-    QLineEdit* device = nullptr;
-    QComboBox* baud = nullptr;
-    QComboBox* parity = nullptr;
-    QSpinBox* unit = nullptr;
-    std::array<QDoubleSpinBox*, 5> limits{};  // travel min/max, speed, accel, tracking
     QLabel* state = nullptr;
     QLabel* detail = nullptr;
   };
@@ -202,12 +197,19 @@ class DriveConsole : public QWidget {
   void retranslatePlot();
   void rebuildLoadMenu();
 
+  QWidget* buildLeftColumn();
+  QLayout* buildRightColumn();
+  QLayout* buildLog();
+  void setupReplot();
+  void connectAdapter();
   QWidget* buildSettings();
-  int addTransportRows(QGridLayout* grid, int row, std::size_t i);  // returns the next row
-  int addLimitRows(QGridLayout* grid, int row);                     // returns the next row
-  void addDrivesFileButtons(QGridLayout* grid, int row);
   void saveDrivesFileDialog();
   QWidget* buildControls();
+  QPushButton* moveButton(const char* text, const char* name);
+  QGridLayout* buildMoveButtons();
+  void addPlanLines(QVBoxLayout* lay);
+  QHBoxLayout* buildSwingRow();
+  void connectMoveButtons();
   QWidget* buildStatus();
   QWidget* buildSimFaults();
   QWidget* buildSimPlant();
@@ -250,7 +252,6 @@ class DriveConsole : public QWidget {
   DriveAdapter* adapter_ = nullptr;
   drivers::DrivesConfig base_;  // what the form does not show: register maps, timeouts, sim
   bool defaults_ = true;        // still the built-in simulated rig, so it follows D
-  bool loading_ = false;
   std::optional<Config> config_;
   TrajectoryPtr shaped_;
   std::optional<SimMetrics> predicted_;
@@ -289,9 +290,7 @@ class DriveConsole : public QWidget {
   QDateTime late_warning_at_;
 
   std::array<DriveRow, 2> rows_;
-  QSpinBox* cycle_ = nullptr;
-  QDoubleSpinBox* spacing_limit_ = nullptr;
-  QGroupBox* settings_box_ = nullptr;
+  DriveSettingsForm* settings_ = nullptr;  // the Drives box: transports, limits, files
   QGroupBox* sim_box_ = nullptr;
   QSpinBox* fault_code_ = nullptr;
   QMenu* load_menu_ = nullptr;

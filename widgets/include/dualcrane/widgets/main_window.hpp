@@ -138,6 +138,9 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void buildToolBar();
   void buildDocks();
+  void buildCaseDock();
+  QWidget* buildCaseContent();
+  void buildResultsDock();
   void buildCentral();
   void buildStatusBar();
   void fitDocks();
@@ -146,6 +149,9 @@ class MainWindow : public QMainWindow {
   void updateReadiness();
   void setCaseLocked(bool locked);
   void retranslate();
+  void retranslateMenus();
+  void retranslateDocks();
+  void retranslateTabs();
   void showShortcuts();
   void showAbout();
   // main_window_preview.cpp: edit -> check -> preview -> show

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <optional>
+#include <span>
+
+#include "dualcrane/drivers/drives_config.hpp"
+
+// The numbers of the drives file, one table per JSON object. The reader (parse_drives_config),
+// the writer (to_json_text), validate() and the studio's Drives tab all walk these tables, so a
+// new number is one row of its table in drives_fields.cpp: its key, where it lives, its range
+// and, when the tab shows it, its label. (Strings, integers and register maps keep their own code
+// in drives_config.cpp.)
+namespace dualcrane::drivers {
+
+// Where the studio's Drives tab shows a number: not at all, once in each trolley's column, or
+// once for the pair.
+enum class DriveTabPlace { None, PerTrolley, Pair };
+
+// A row's way to its number: field_ref<&DriveLimits::max_speed_m_s>. (Functions, not member
+// pointers: GCC 12 -O3 reports a write through the unused kind's null member pointer.)
+template <class M>
+struct MemberOf;
+template <class C, class V>
+struct MemberOf<V C::*> {
+  using Owner = C;
+};
+template <auto M>
+auto* field_ref(typename MemberOf<decltype(M)>::Owner& o) {
+  return &(o.*M);
+}
+
+template <class Owner>
+struct NumberField {
+  const char* key = nullptr;                             // the JSON key within its object
+  double* (*value)(Owner&) = nullptr;                    // a setting with a default, or
+  std::optional<double>* (*optional)(Owner&) = nullptr;  // one set (and written) only when given
+  const NumberRange* range = nullptr;                    // allowed values and unit
+  DriveTabPlace tab = DriveTabPlace::None;
+  // The tab's label: English source text, translated in context "dualcrane::DriveNames"
+  // (drive_field_label()); its entries are in the .ts files by hand, as lupdate sees no
+  // translate() call with this literal.
+  const char* label = nullptr;
+  int decimals = 3;  // 0: a whole number, shown in an integer box
+  double step = 0;   // the tab's spin step
+
+  std::optional<double> get(const Owner& o) const {
+    Owner& m = const_cast<Owner&>(o);  // the accessors only take the address
+    return value ? std::optional<double>(*value(m)) : *optional(m);
+  }
+  void set(Owner& o, double v) const {
+    if (value)
+      *value(o) = v;
+    else
+      *optional(o) = v;
+  }
+};
+
+namespace fields {
+
+// The file's top level (the pair's settings). The tab's rows for the pair follow this order.
+extern const std::span<const NumberField<DrivesConfig>> kTop;
+
+// drives[i]: the numbers of every transport (turnaround_ms, RTU only, is the transport's).
+extern const std::span<const NumberField<DriveConfig>> kDrive;
+
+// drives[i].limits. The tab's per-trolley rows follow this order (their widgets are named
+// "limit<row>_<trolley>").
+extern const std::span<const NumberField<DriveLimits>> kLimits;
+
+// drives[i].sim (transport "sim" only).
+extern const std::span<const NumberField<SimDriveParams>> kSim;
+
+// drives[i].sim.faults (fault_code, an integer, is read beside them).
+extern const std::span<const NumberField<FaultInjection>> kFaults;
+
+}  // namespace fields
+}  // namespace dualcrane::drivers

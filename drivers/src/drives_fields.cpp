@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dualcrane/drivers/drives_fields.hpp"
+
+// The rows of the drives file's number tables (drives_fields.hpp says what each column means).
+// A new number of the file is one row here, in the order the reader takes them.
+namespace dualcrane::drivers::fields {
+namespace {
+
+// The file's top level (the pair's settings). The tab's rows for the pair follow this order.
+constexpr NumberField<DrivesConfig> kTopRows[] = {
+    {.key = "spacing_error_limit_m",
+     .value = &field_ref<&DrivesConfig::spacing_error_limit_m>,
+     .range = &ranges::kSpacingErrorLimitM,
+     .tab = DriveTabPlace::Pair,
+     .label = "Spacing error limit",
+     .step = 0.01},
+    {.key = "cycle_period_ms",
+     .value = &field_ref<&DrivesConfig::cycle_period_ms>,
+     .range = &ranges::kCyclePeriodMs,
+     .tab = DriveTabPlace::Pair,
+     .label = "Cycle period",
+     .decimals = 0,
+     .step = 1},
+    {.key = "arm_timeout_ms",
+     .value = &field_ref<&DrivesConfig::arm_timeout_ms>,
+     .range = &ranges::kArmTimeoutMs},
+    {.key = "stop_timeout_ms",
+     .value = &field_ref<&DrivesConfig::stop_timeout_ms>,
+     .range = &ranges::kStopTimeoutMs},
+    {.key = "settle_timeout_ms",
+     .value = &field_ref<&DrivesConfig::settle_timeout_ms>,
+     .range = &ranges::kSettleTimeoutMs},
+    {.key = "standstill_speed_m_s",
+     .value = &field_ref<&DrivesConfig::standstill_speed_m_s>,
+     .range = &ranges::kStandstillSpeedMS},
+    {.key = "swing_limit_deg",
+     .optional = &field_ref<&DrivesConfig::swing_limit_deg>,
+     .range = &ranges::kSwingLimitDeg},
+    {.key = "start_swing_limit_deg",
+     .value = &field_ref<&DrivesConfig::start_swing_limit_deg>,
+     .range = &ranges::kSwingLimitDeg},
+    {.key = "jog_heartbeat_ms",
+     .value = &field_ref<&DrivesConfig::jog_heartbeat_ms>,
+     .range = &ranges::kJogHeartbeatMs},
+};
+
+// drives[i]: the numbers of every transport (turnaround_ms, RTU only, is the transport's).
+constexpr NumberField<DriveConfig> kDriveRows[] = {
+    {.key = "reply_timeout_ms",
+     .value = &field_ref<&DriveConfig::reply_timeout_ms>,
+     .range = &ranges::kReplyTimeoutMs},
+    {.key = "connect_timeout_ms",
+     .value = &field_ref<&DriveConfig::connect_timeout_ms>,
+     .range = &ranges::kConnectTimeoutMs},
+    {.key = "comm_loss_timeout_ms",
+     .value = &field_ref<&DriveConfig::comm_loss_timeout_ms>,
+     .range = &ranges::kCommLossTimeoutMs},
+};
+
+// drives[i].limits. The tab's per-trolley rows follow this order (their widgets are named
+// "limit<row>_<trolley>").
+constexpr NumberField<DriveLimits> kLimitsRows[] = {
+    {.key = "travel_min_m",
+     .value = &field_ref<&DriveLimits::travel_min_m>,
+     .range = &ranges::kTravelM,
+     .tab = DriveTabPlace::PerTrolley,
+     .label = "Travel min [m]",
+     .step = 0.5},
+    {.key = "travel_max_m",
+     .value = &field_ref<&DriveLimits::travel_max_m>,
+     .range = &ranges::kTravelM,
+     .tab = DriveTabPlace::PerTrolley,
+     .label = "Travel max [m]",
+     .step = 0.5},
+    {.key = "max_speed_m_s",
+     .value = &field_ref<&DriveLimits::max_speed_m_s>,
+     .range = &ranges::kMaxSpeedMS,
+     .tab = DriveTabPlace::PerTrolley,
+     .label = "Max speed [m/s]",
+     .step = 0.05},
+    {.key = "max_acceleration_m_s2",
+     .value = &field_ref<&DriveLimits::max_acceleration_m_s2>,
+     .range = &ranges::kMaxAccelerationMS2,
+     .tab = DriveTabPlace::PerTrolley,
+     .label = "Max accel. [m/s²]",
+     .step = 0.05},
+    {.key = "tracking_error_limit_m",
+     .value = &field_ref<&DriveLimits::tracking_error_limit_m>,
+     .range = &ranges::kTrackingErrorLimitM,
+     .tab = DriveTabPlace::PerTrolley,
+     .label = "Tracking limit [m]",
+     .step = 0.05},
+    {.key = "jog_speed_m_s",
+     .optional = &field_ref<&DriveLimits::jog_speed_m_s>,
+     .range = &ranges::kJogSpeedMS},
+};
+
+// drives[i].sim (transport "sim" only).
+constexpr NumberField<SimDriveParams> kSimRows[] = {
+    {.key = "initial_position_m",
+     .value = &field_ref<&SimDriveParams::initial_position_m>,
+     .range = &ranges::kSimPositionM},
+    {.key = "max_speed_m_s",
+     .value = &field_ref<&SimDriveParams::max_speed_m_s>,
+     .range = &ranges::kSimSpeedMS},
+    {.key = "max_acceleration_m_s2",
+     .value = &field_ref<&SimDriveParams::max_acceleration_m_s2>,
+     .range = &ranges::kSimAccelerationMS2},
+    {.key = "quick_stop_deceleration_m_s2",
+     .value = &field_ref<&SimDriveParams::quick_stop_deceleration_m_s2>,
+     .range = &ranges::kSimAccelerationMS2},
+    {.key = "position_gain_per_s",
+     .value = &field_ref<&SimDriveParams::position_gain_per_s>,
+     .range = &ranges::kSimGainPerS},
+};
+
+// drives[i].sim.faults (fault_code, an integer, is read beside them).
+constexpr NumberField<FaultInjection> kFaultsRows[] = {
+    {.key = "fault_at_s",
+     .value = &field_ref<&FaultInjection::fault_at_s>,
+     .range = &ranges::kFaultTimeS},
+    {.key = "drop_link_at_s",
+     .value = &field_ref<&FaultInjection::drop_link_at_s>,
+     .range = &ranges::kFaultTimeS},
+    {.key = "stall_at_s",
+     .value = &field_ref<&FaultInjection::stall_at_s>,
+     .range = &ranges::kFaultTimeS},
+    {.key = "reply_delay_ms",
+     .value = &field_ref<&FaultInjection::reply_delay_ms>,
+     .range = &ranges::kReplyDelayMs},
+    {.key = "reply_delay_from_s",
+     .value = &field_ref<&FaultInjection::reply_delay_from_s>,
+     .range = &ranges::kFaultTimeS},
+};
+
+}  // namespace
+
+const std::span<const NumberField<DrivesConfig>> kTop{kTopRows};
+const std::span<const NumberField<DriveConfig>> kDrive{kDriveRows};
+const std::span<const NumberField<DriveLimits>> kLimits{kLimitsRows};
+const std::span<const NumberField<SimDriveParams>> kSim{kSimRows};
+const std::span<const NumberField<FaultInjection>> kFaults{kFaultsRows};
+
+}  // namespace dualcrane::drivers::fields
