@@ -592,68 +592,78 @@ double rtu_bus_time_per_cycle_ms(const DrivesConfig& c, int i) {
   return total_ns * 1e-6;
 }
 
-std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
-  std::vector<ConfigIssue> out;
-  const auto range = [&](const std::string& field, double v, const std::string& unit,
-                         const std::string& allowed) {
-    out.push_back({field, out_of_range_text(field, v, unit, allowed)});
-  };
-  // A heartbeat shorter than two cycles would stop a jog between two commands on time.
+namespace {
+
+void add_range(std::vector<ConfigIssue>& out, const std::string& field, double v,
+               const std::string& unit, const std::string& allowed) {
+  out.push_back({field, out_of_range_text(field, v, unit, allowed)});
+}
+
+// A heartbeat shorter than two cycles would stop a jog between two commands on time.
+void check_jog_heartbeat(const DrivesConfig& c, std::vector<ConfigIssue>& out) {
   if (!(c.jog_heartbeat_ms >= std::max(10.0, 2 * c.cycle_period_ms) &&
         c.jog_heartbeat_ms <= 10000)) {
-    range("jog_heartbeat_ms", c.jog_heartbeat_ms, "ms",
-          ">= max(10 ms, 2 x cycle_period_ms) = " +
-              number_text(std::max(10.0, 2 * c.cycle_period_ms), "ms") + " and <= 10000 ms");
+    add_range(out, "jog_heartbeat_ms", c.jog_heartbeat_ms, "ms",
+              ">= max(10 ms, 2 x cycle_period_ms) = " +
+                  number_text(std::max(10.0, 2 * c.cycle_period_ms), "ms") + " and <= 10000 ms");
   }
-  for (int i = 0; i < 2; ++i) {
-    const auto& d = c.drives[static_cast<std::size_t>(i)];
-    const std::string p = "drives[" + std::to_string(i) + "]";
-    if (!(d.limits.travel_min_m < d.limits.travel_max_m)) {
-      range(p + ".limits.travel_max_m", d.limits.travel_max_m, "m",
-            "> travel_min_m = " + number_text(d.limits.travel_min_m, "m"));
-    }
-    if (!(d.limits.jog_speed() > 0 && d.limits.jog_speed() <= d.limits.max_speed_m_s)) {
-      range(p + ".limits.jog_speed_m_s", d.limits.jog_speed(), "m/s",
-            "> 0 and <= max_speed_m_s = " + number_text(d.limits.max_speed_m_s, "m/s"));
-    }
-    // The watchdog must outlast the missed-reply budget, or the drive would trip itself before
-    // the controller had decided anything.
-    const double min_watchdog = c.cycle_period_ms * (c.missed_reply_cycles + 1);
-    if (d.comm_loss_timeout_ms < min_watchdog) {
-      range(p + ".comm_loss_timeout_ms", d.comm_loss_timeout_ms, "ms",
-            ">= cycle_period_ms x (missed_reply_cycles + 1) = " + number_text(min_watchdog, "ms"));
-    }
-    if (d.reply_timeout_ms > c.cycle_period_ms) {
-      range(p + ".reply_timeout_ms", d.reply_timeout_ms, "ms",
-            "0 (auto) or <= cycle_period_ms = " + number_text(c.cycle_period_ms, "ms"));
-    }
-    for (const auto& msg : d.registers.problems(p + ".registers"))
-      out.push_back({p + ".registers", msg});
-    check_unit_ids(d, p, out);
-    check_watchdog(d, p, out);
-    for (auto& issue : sensor_problems(d, p)) out.push_back(std::move(issue));
-    // A simulated drive serves only its own crane's angle: another unit is nowhere to be read.
-    if (d.sensor && d.transport == Transport::Sim && d.sensor->unit_id &&
-        *d.sensor->unit_id != d.unit_id) {
-      out.push_back({p + ".sensor.unit_id",
-                     out_of_range_text(p + ".sensor.unit_id", *d.sensor->unit_id, "",
-                                       "the drive's own unit_id " + std::to_string(d.unit_id) +
-                                           " for transport \"sim\"")});
-    }
-    if (d.hook_load) {
-      for (auto& issue : hook_load_problems(d, p)) out.push_back(std::move(issue));
-    }
-    if (d.transport == Transport::Rtu) {
-      const double need = rtu_bus_time_per_cycle_ms(c, i);
-      if (need > c.cycle_period_ms) {
-        range("cycle_period_ms", c.cycle_period_ms, "ms",
-              ">= " + number_text(std::ceil(need * 10) / 10, "ms") + ": the RTU bus " +
-                  d.serial.device + " at " + std::to_string(d.serial.format.baud) +
-                  " baud needs that long for one setpoint write, one feedback read and (where "
-                  "configured) one swing sensor and one hook load read per drive");
-      }
+}
+
+// Drive i's rules across its own fields and against the pair's timing.
+void check_drive(const DrivesConfig& c, int i, std::vector<ConfigIssue>& out) {
+  const auto range = [&](const std::string& field, double v, const std::string& unit,
+                         const std::string& allowed) { add_range(out, field, v, unit, allowed); };
+  const auto& d = c.drives[static_cast<std::size_t>(i)];
+  const std::string p = "drives[" + std::to_string(i) + "]";
+  if (!(d.limits.travel_min_m < d.limits.travel_max_m)) {
+    range(p + ".limits.travel_max_m", d.limits.travel_max_m, "m",
+          "> travel_min_m = " + number_text(d.limits.travel_min_m, "m"));
+  }
+  if (!(d.limits.jog_speed() > 0 && d.limits.jog_speed() <= d.limits.max_speed_m_s)) {
+    range(p + ".limits.jog_speed_m_s", d.limits.jog_speed(), "m/s",
+          "> 0 and <= max_speed_m_s = " + number_text(d.limits.max_speed_m_s, "m/s"));
+  }
+  // The watchdog must outlast the missed-reply budget, or the drive would trip itself before
+  // the controller had decided anything.
+  const double min_watchdog = c.cycle_period_ms * (c.missed_reply_cycles + 1);
+  if (d.comm_loss_timeout_ms < min_watchdog) {
+    range(p + ".comm_loss_timeout_ms", d.comm_loss_timeout_ms, "ms",
+          ">= cycle_period_ms x (missed_reply_cycles + 1) = " + number_text(min_watchdog, "ms"));
+  }
+  if (d.reply_timeout_ms > c.cycle_period_ms) {
+    range(p + ".reply_timeout_ms", d.reply_timeout_ms, "ms",
+          "0 (auto) or <= cycle_period_ms = " + number_text(c.cycle_period_ms, "ms"));
+  }
+  for (const auto& msg : d.registers.problems(p + ".registers"))
+    out.push_back({p + ".registers", msg});
+  check_unit_ids(d, p, out);
+  check_watchdog(d, p, out);
+  for (auto& issue : sensor_problems(d, p)) out.push_back(std::move(issue));
+  // A simulated drive serves only its own crane's angle: another unit is nowhere to be read.
+  if (d.sensor && d.transport == Transport::Sim && d.sensor->unit_id &&
+      *d.sensor->unit_id != d.unit_id) {
+    out.push_back({p + ".sensor.unit_id",
+                   out_of_range_text(p + ".sensor.unit_id", *d.sensor->unit_id, "",
+                                     "the drive's own unit_id " + std::to_string(d.unit_id) +
+                                         " for transport \"sim\"")});
+  }
+  if (d.hook_load) {
+    for (auto& issue : hook_load_problems(d, p)) out.push_back(std::move(issue));
+  }
+  if (d.transport == Transport::Rtu) {
+    const double need = rtu_bus_time_per_cycle_ms(c, i);
+    if (need > c.cycle_period_ms) {
+      range("cycle_period_ms", c.cycle_period_ms, "ms",
+            ">= " + number_text(std::ceil(need * 10) / 10, "ms") + ": the RTU bus " +
+                d.serial.device + " at " + std::to_string(d.serial.format.baud) +
+                " baud needs that long for one setpoint write, one feedback read and (where "
+                "configured) one swing sensor and one hook load read per drive");
     }
   }
+}
+
+// The two drives against each other: names, one drive commanded twice, a shared RTU line.
+void check_pair(const DrivesConfig& c, std::vector<ConfigIssue>& out) {
   const auto& a = c.drives[0];
   const auto& b = c.drives[1];
   if (a.name == b.name) {
@@ -683,6 +693,15 @@ std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
                                          "the RTU device " +
                                          clipped(b.serial.device))});
   }
+}
+
+}  // namespace
+
+std::vector<ConfigIssue> cross_check(const DrivesConfig& c) {
+  std::vector<ConfigIssue> out;
+  check_jog_heartbeat(c, out);
+  for (int i = 0; i < 2; ++i) check_drive(c, i, out);
+  check_pair(c, out);
   return out;
 }
 

@@ -73,68 +73,26 @@ class ModbusDrive final : public TrolleyDrive {
   }
 
   void async_read_feedback(FeedbackHandler h) override {
-    auto regs = std::make_shared<std::map<unsigned, std::uint16_t>>();
-    auto sensor_regs = std::make_shared<std::vector<std::uint16_t>>();
-    auto hook_regs = std::make_shared<std::vector<std::uint16_t>>();
+    auto reads = std::make_shared<FeedbackReads>();
     auto join = std::make_shared<Join>();
     const bool sensor_request = sensor_ && !sensor_in_block_;
     join->remaining =
         static_cast<int>(read_blocks_.size()) + (sensor_request ? 1 : 0) + (hook_ ? 1 : 0);
-    join->done = [this, regs, sensor_regs, hook_regs, h = std::move(h)](const DriveResult& r) {
+    join->done = [this, reads, h = std::move(h)](const DriveResult& r) {
       if (!r.ok()) return h({r.code, name() + ": " + r.message, r.exception_code}, {});
-      const auto& m = cfg_.registers;
-      const auto value = [&](const RegisterField& f) {
-        std::uint16_t v[2] = {(*regs)[f.address],
-                              f.width == 32 ? (*regs)[f.address + 1u] : std::uint16_t{0}};
-        return f.decode(v);
-      };
-      const auto raw = [&](const RegisterField& f) {
-        std::uint16_t v[2] = {(*regs)[f.address], std::uint16_t{0}};
-        return static_cast<std::uint16_t>(f.decode_raw(v) & 0xFFFF);
-      };
       DriveFeedback fb;
-      fb.status_word = raw(m.status_word);
-      fb.state = cia402::decode(fb.status_word);
-      fb.fault_code = raw(m.fault_code);
-      fb.position_m = value(m.actual_position);
-      fb.velocity_m_s = value(m.actual_velocity);
-      if (regs->count(m.target_position.address) &&
-          (m.target_position.width != 32 || regs->count(m.target_position.address + 1u))) {
-        fb.target_position_m = value(m.target_position);
-      }
-      if (regs->count(m.control_word.address)) fb.control_word = raw(m.control_word);
-      if (m.comm_timeout && regs->count(m.comm_timeout->address)) {
-        fb.comm_timeout_s = value(*m.comm_timeout);
-      }
-      if (sensor_ && sensor_in_block_) {
-        fb.swing_rad = value(*sensor_);
-      } else if (sensor_) {
-        if (sensor_regs->size() != sensor_->registers()) {
-          return h({DriveErrc::Protocol, name() + ": swing sensor reply has " +
-                                             std::to_string(sensor_regs->size()) +
-                                             " registers, expected 2"},
-                   {});
-        }
-        fb.swing_rad = sensor_->decode(sensor_regs->data());
-      }
-      if (hook_) {
-        if (hook_regs->size() != hook_->registers()) {
-          return h({DriveErrc::Protocol,
-                    name() + ": hook load reply has " + std::to_string(hook_regs->size()) +
-                        " registers, expected " + std::to_string(hook_->registers())},
-                   {});
-        }
-        fb.hook_load_n = hook_->decode(hook_regs->data());
-      }
+      const DriveResult decoded = decode_feedback(*reads, fb);
+      if (!decoded.ok()) return h(decoded, {});
       h({}, fb);
     };
     for (const auto& b : read_blocks_) {
       modbus::Request req{Function::ReadHoldingRegisters, b.address, b.count, {}};
       link_->async_request(cfg_.unit_id, req, timeout_,
-                           [regs, join, b](const DriveResult& r, const modbus::Response& resp) {
+                           [reads, join, b](const DriveResult& r, const modbus::Response& resp) {
                              if (r.ok()) {
                                for (std::size_t i = 0; i < resp.registers.size(); ++i) {
-                                 (*regs)[b.address + static_cast<unsigned>(i)] = resp.registers[i];
+                                 reads->regs[b.address + static_cast<unsigned>(i)] =
+                                     resp.registers[i];
                                }
                              }
                              join->part(r);
@@ -142,27 +100,78 @@ class ModbusDrive final : public TrolleyDrive {
     }
     // Queued behind the feedback blocks, so it goes out in the same cycle; a sensor on a unit
     // of its own (a separate inclinometer) is addressed there.
-    if (sensor_request) {
-      modbus::Request req{
-          Function::ReadHoldingRegisters, sensor_->address, sensor_->registers(), {}};
-      link_->async_request(cfg_.sensor_unit(), req, timeout_,
-                           [sensor_regs, join](const DriveResult& r, const modbus::Response& resp) {
-                             if (r.ok()) *sensor_regs = resp.registers;
-                             join->part(r);
-                           });
-    }
+    if (sensor_request)
+      request_into(cfg_.sensor_unit(), *sensor_, reads, &FeedbackReads::sensor, join);
     // Likewise the hook load, on its own request: a load cell is often a unit of its own.
-    if (hook_) {
-      modbus::Request req{Function::ReadHoldingRegisters, hook_->address, hook_->registers(), {}};
-      link_->async_request(cfg_.hook_load_unit(), req, timeout_,
-                           [hook_regs, join](const DriveResult& r, const modbus::Response& resp) {
-                             if (r.ok()) *hook_regs = resp.registers;
-                             join->part(r);
-                           });
-    }
+    if (hook_) request_into(cfg_.hook_load_unit(), *hook_, reads, &FeedbackReads::hook, join);
   }
 
  private:
+  // What one feedback read collects: the feedback blocks' registers by address, and the
+  // replies of the sensor and the hook load where they are requests of their own.
+  struct FeedbackReads {
+    std::map<unsigned, std::uint16_t> regs;
+    std::vector<std::uint16_t> sensor, hook;
+  };
+
+  // One request for field `f`'s registers at `unit`, its reply into `reads->*into`.
+  void request_into(std::uint8_t unit, const RegisterField& f, std::shared_ptr<FeedbackReads> reads,
+                    std::vector<std::uint16_t> FeedbackReads::*into, std::shared_ptr<Join> join) {
+    modbus::Request req{Function::ReadHoldingRegisters, f.address, f.registers(), {}};
+    link_->async_request(unit, req, timeout_,
+                         [reads, into, join](const DriveResult& r, const modbus::Response& resp) {
+                           if (r.ok()) (*reads).*into = resp.registers;
+                           join->part(r);
+                         });
+  }
+
+  // The feedback from what was read; a sensor or hook load reply of the wrong size is a
+  // protocol error. (Registers a reply left out read as 0.)
+  DriveResult decode_feedback(FeedbackReads& in, DriveFeedback& fb) const {
+    const auto& m = cfg_.registers;
+    const auto value = [&](const RegisterField& f) {
+      std::uint16_t v[2] = {in.regs[f.address],
+                            f.width == 32 ? in.regs[f.address + 1u] : std::uint16_t{0}};
+      return f.decode(v);
+    };
+    const auto raw = [&](const RegisterField& f) {
+      std::uint16_t v[2] = {in.regs[f.address], std::uint16_t{0}};
+      return static_cast<std::uint16_t>(f.decode_raw(v) & 0xFFFF);
+    };
+    fb.status_word = raw(m.status_word);
+    fb.state = cia402::decode(fb.status_word);
+    fb.fault_code = raw(m.fault_code);
+    fb.position_m = value(m.actual_position);
+    fb.velocity_m_s = value(m.actual_velocity);
+    if (in.regs.count(m.target_position.address) &&
+        (m.target_position.width != 32 || in.regs.count(m.target_position.address + 1u))) {
+      fb.target_position_m = value(m.target_position);
+    }
+    if (in.regs.count(m.control_word.address)) fb.control_word = raw(m.control_word);
+    if (m.comm_timeout && in.regs.count(m.comm_timeout->address)) {
+      fb.comm_timeout_s = value(*m.comm_timeout);
+    }
+    if (sensor_ && sensor_in_block_) {
+      fb.swing_rad = value(*sensor_);
+    } else if (sensor_) {
+      if (in.sensor.size() != sensor_->registers()) {
+        return {DriveErrc::Protocol, name() + ": swing sensor reply has " +
+                                         std::to_string(in.sensor.size()) +
+                                         " registers, expected 2"};
+      }
+      fb.swing_rad = sensor_->decode(in.sensor.data());
+    }
+    if (hook_) {
+      if (in.hook.size() != hook_->registers()) {
+        return {DriveErrc::Protocol, name() + ": hook load reply has " +
+                                         std::to_string(in.hook.size()) + " registers, expected " +
+                                         std::to_string(hook_->registers())};
+      }
+      fb.hook_load_n = hook_->decode(in.hook.data());
+    }
+    return {};
+  }
+
   // A sensor on the drive's own unit just past a feedback block (only mapped registers in
   // between) is read in that block: one request, so the angle and the trolley position are
   // sampled at the same instant (the model replays a run from them), and one reply less per

@@ -2,6 +2,7 @@
 #include "drive_names.hpp"
 
 #include <QCoreApplication>
+#include <optional>
 
 #include "dualcrane/widgets/number_text.hpp"
 
@@ -164,41 +165,88 @@ QString drive_field_label(const char* label) {
   return QCoreApplication::translate("dualcrane::DriveNames", label);
 }
 
+namespace {
+
+QString names_tr(const char* text) {
+  return QCoreApplication::translate("dualcrane::DriveNames", text);
+}
+
+// The refusals of a drive limit: "<who>: <quantity> <value> at t = <time> ... <limit>".
+struct LimitSentence {
+  drivers::ViolationKind kind;
+  const char* text;
+  const char* unit;  // UTF-8
+};
+constexpr LimitSentence kLimitSentences[] = {
+    {drivers::ViolationKind::Speed,
+     QT_TRANSLATE_NOOP("dualcrane::DriveNames", "%1: speed %2 at t = %3 exceeds the maximum %4"),
+     "m/s"},
+    {drivers::ViolationKind::Acceleration,
+     QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                       "%1: acceleration %2 at t = %3 exceeds the maximum %4"),
+     "m/s²"},
+};
+
+// Travel, speed and acceleration refusals; none for another kind.
+std::optional<QString> limit_text(const drivers::Violation& v, const QString& who,
+                                  const QString& at) {
+  const auto sentence = [&](const char* text, const char* unit) {
+    const QString u = QString::fromUtf8(unit);
+    return names_tr(text).arg(who, shown_number(v.value, u), at, shown_number(v.limit, u));
+  };
+  if (v.kind == drivers::ViolationKind::Travel) {
+    return QString::fromStdString(v.field).endsWith(QLatin1String(".travel_min_m"))
+               ? sentence(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                            "%1: position %2 at t = %3 is below the travel "
+                                            "minimum %4"),
+                          "m")
+               : sentence(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                            "%1: position %2 at t = %3 is beyond the travel "
+                                            "maximum %4"),
+                          "m");
+  }
+  for (const LimitSentence& l : kLimitSentences) {
+    if (l.kind == v.kind) return sentence(l.text, l.unit);
+  }
+  return std::nullopt;
+}
+
+// The predicted hook-load refusals (rated load x derating, a slack rope); none for another kind.
+std::optional<QString> load_text(const drivers::Violation& v, const QString& at) {
+  const QString crane =
+      names_tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames", "Crane %1")).arg(v.drive + 1);
+  const auto kn = [](double n) { return shown_number(n * 1e-3, QStringLiteral("kN")); };
+  if (v.kind == drivers::ViolationKind::HookLoad) {
+    return names_tr(QT_TRANSLATE_NOOP(
+                        "dualcrane::DriveNames",
+                        "%1: predicted hook load %2 at t = %3 exceeds its limit %4 (rated load × "
+                        "derating)"))
+        .arg(crane, kn(v.value), at, kn(v.limit));
+  }
+  if (v.kind == drivers::ViolationKind::SlackRope) {
+    return names_tr(QT_TRANSLATE_NOOP(
+                        "dualcrane::DriveNames",
+                        "%1: predicted slack rope, the hook load falls to %2 at t = %3 (a gentler "
+                        "move or a shaper keeps it taut)"))
+        .arg(crane, kn(v.value), at);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 // One sentence per kind of refusal (drivers::ViolationKind), so a rated-load or slack-rope
 // refusal reads as what it is, never as a generic "cannot be run".
 QString violation_text(const drivers::Violation& v) {
   using K = drivers::ViolationKind;
-  const auto tr = [](const char* text) {
-    return QCoreApplication::translate("dualcrane::DriveNames", text);
-  };
+  const auto tr = names_tr;
   const QString who =
       v.drive < 0 ? tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames", "Both trolleys"))
                   : tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames", "Trolley %1")).arg(v.drive + 1);
-  const QString crane = tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames", "Crane %1")).arg(v.drive + 1);
   const QString at = shown_number(v.at_s, QStringLiteral("s"), 4);
-  const auto limit = [&](const char* text, const QString& unit) {
-    return tr(text).arg(who, shown_number(v.value, unit), at, shown_number(v.limit, unit));
-  };
-  const auto kn = [](double n) { return shown_number(n * 1e-3, QStringLiteral("kN")); };
+  if (auto t = limit_text(v, who, at)) return *t;
+  if (auto t = load_text(v, at)) return *t;
   switch (v.kind) {
-    case K::Travel:
-      return QString::fromStdString(v.field).endsWith(QLatin1String(".travel_min_m"))
-                 ? limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
-                                           "%1: position %2 at t = %3 is below the travel minimum "
-                                           "%4"),
-                         QStringLiteral("m"))
-                 : limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
-                                           "%1: position %2 at t = %3 is beyond the travel maximum "
-                                           "%4"),
-                         QStringLiteral("m"));
-    case K::Speed:
-      return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
-                                     "%1: speed %2 at t = %3 exceeds the maximum %4"),
-                   QStringLiteral("m/s"));
-    case K::Acceleration:
-      return limit(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
-                                     "%1: acceleration %2 at t = %3 exceeds the maximum %4"),
-                   QStringLiteral("m/s²"));
     case K::StartOffset:
       return tr(QT_TRANSLATE_NOOP(
                     "dualcrane::DriveNames",
@@ -215,18 +263,6 @@ QString violation_text(const drivers::Violation& v) {
                     "dualcrane::DriveNames",
                     "The commanded spacing x2 − x1 = %1 at t = %2: the trolleys would collide"))
           .arg(shown_number(v.value, QStringLiteral("m")), at);
-    case K::HookLoad:
-      return tr(QT_TRANSLATE_NOOP(
-                    "dualcrane::DriveNames",
-                    "%1: predicted hook load %2 at t = %3 exceeds its limit %4 (rated load × "
-                    "derating)"))
-          .arg(crane, kn(v.value), at, kn(v.limit));
-    case K::SlackRope:
-      return tr(QT_TRANSLATE_NOOP(
-                    "dualcrane::DriveNames",
-                    "%1: predicted slack rope, the hook load falls to %2 at t = %3 (a gentler move "
-                    "or a shaper keeps it taut)"))
-          .arg(crane, kn(v.value), at);
     case K::NotAtRest:
       return tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
                                   "%1: the plan does not end at standstill (%2 at its end)"))
@@ -241,6 +277,11 @@ QString violation_text(const drivers::Violation& v) {
                     "%1: the load swings %2 about its rest angle (allowed: %3): settle it first"))
           .arg(who, shown_number(v.value, QStringLiteral("°"), 3),
                shown_number(v.limit, QStringLiteral("°"), 3));
+    case K::Travel:  // limit_text()
+    case K::Speed:
+    case K::Acceleration:
+    case K::HookLoad:  // load_text()
+    case K::SlackRope:
     case K::State:
     case K::PlanShape:
       break;
