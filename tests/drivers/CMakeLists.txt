@@ -13,6 +13,7 @@ set(_defs DUALCRANE_DRIVES_DIR="${PROJECT_SOURCE_DIR}/resources/drives")
 
 add_executable(test_drivers
   test_cia402.cpp test_codec.cpp test_register_map.cpp test_drives_config.cpp
+  test_drives_fields.cpp
   test_drive_model.cpp test_motion_plan.cpp test_motion_target.cpp test_controller_core.cpp
   test_plan_hold.cpp test_simulated_crane.cpp test_jog.cpp test_jog_loads.cpp test_server_limits.cpp
   test_calibration.cpp test_replay_run.cpp test_motion_gate.cpp test_support.cpp

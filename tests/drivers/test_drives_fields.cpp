@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The drives file's number tables (drives_fields.hpp) drive the writer, the reader and
+// validate() alike: every row is written where its path says, read back, and its range
+// refused by both the reader and validate(), under that path.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/drivers/drives_fields.hpp"
+#include "dualcrane/params.hpp"
+
+using namespace dualcrane::drivers;
+
+namespace {
+
+// A value outside `r`, well clear of either bound.
+double outside(const NumberRange& r) {
+  return r.hi + std::fabs(r.hi) + 1;
+}
+
+// For each row of `table`, in the object `owner(c)` at JSON path `prefix`: the value written
+// reads back, and one out of range is refused by validate() and by the reader, naming its path.
+template <class Owner, class Get>
+void check_table(std::span<const NumberField<Owner>> table, const std::string& prefix, Get owner) {
+  ASSERT_FALSE(table.empty());
+  for (const NumberField<Owner>& f : table) {
+    const std::string path = prefix + f.key;
+    SCOPED_TRACE(path);
+    DrivesConfig c = default_sim_config();
+    // An optional number unset by default gets one the cross-checks accept (a jog speed at
+    // most the maximum speed).
+    if (!f.get(owner(c)))
+      f.set(owner(c),
+            f.range->lo_inclusive ? f.range->lo : std::min(f.range->hi, f.range->lo + 0.5));
+    const double v = *f.get(owner(c));
+    DrivesConfig back = parse_drives_config(to_json_text(c));
+    ASSERT_TRUE(f.get(owner(back)));
+    EXPECT_EQ(*f.get(owner(back)), v);
+
+    f.set(owner(c), outside(*f.range));
+    const auto issues = validate(c);
+    ASSERT_FALSE(issues.empty());
+    EXPECT_EQ(issues.front().field, path);
+    try {
+      (void)parse_drives_config(to_json_text(c));
+      ADD_FAILURE() << "the reader accepted " << path << " = " << outside(*f.range);
+    } catch (const dualcrane::InputError& e) {
+      EXPECT_EQ(e.field(), path) << e.what();
+    }
+  }
+}
+
+}  // namespace
+
+TEST(DrivesFields, EveryNumberIsWrittenReadAndRangeCheckedUnderItsPath) {
+  check_table<DrivesConfig>(fields::kTop, "", [](DrivesConfig& c) -> DrivesConfig& { return c; });
+  check_table<DriveConfig>(fields::kDrive, "drives[1].",
+                           [](DrivesConfig& c) -> DriveConfig& { return c.drives[1]; });
+  check_table<DriveLimits>(fields::kLimits, "drives[1].limits.",
+                           [](DrivesConfig& c) -> DriveLimits& { return c.drives[1].limits; });
+  check_table<SimDriveParams>(fields::kSim, "drives[1].sim.",
+                              [](DrivesConfig& c) -> SimDriveParams& { return c.drives[1].sim; });
+  check_table<FaultInjection>(
+      fields::kFaults, "drives[1].sim.faults.",
+      [](DrivesConfig& c) -> FaultInjection& { return c.drives[1].sim.faults; });
+}
+
+TEST(DrivesFields, TheDrivesTabShowsTheLimitsAndThePairsOwnWithLabels) {
+  int per_trolley = 0, pair = 0;
+  for (const auto& f : fields::kLimits) {
+    if (f.tab == DriveTabPlace::PerTrolley) ++per_trolley;
+    if (f.tab != DriveTabPlace::None) {
+      EXPECT_NE(f.label, nullptr) << f.key;
+    }
+  }
+  for (const auto& f : fields::kTop) {
+    if (f.tab == DriveTabPlace::Pair) ++pair;
+    if (f.tab != DriveTabPlace::None) {
+      EXPECT_NE(f.label, nullptr) << f.key;
+    }
+  }
+  EXPECT_EQ(per_trolley, 5);  // travel min/max, speed, acceleration, tracking
+  EXPECT_EQ(pair, 2);         // spacing error limit, cycle period
+}
