@@ -545,15 +545,8 @@ RunOutcome RunSession::fail(int code, const std::string& reason, const std::stri
 // watcher; wait (bounded) until the controller has left every enabled state.
 void RunSession::settle() {
   stops_.apply(ctl_);
-  stops_.wait(
-      [&] {
-        const auto st = ctl_.snapshot().state;
-        return st != drv::ControllerState::Connecting && st != drv::ControllerState::Arming &&
-               st != drv::ControllerState::Armed && st != drv::ControllerState::Running &&
-               st != drv::ControllerState::Stopping && st != drv::ControllerState::Jogging &&
-               st != drv::ControllerState::Decelerating;
-      },
-      Clock::now() + cfg_ms(r_.drives.stop_timeout_ms) + 1s, StopRequests::kIgnore);
+  stops_.wait([&] { return drv::idle(ctl_.snapshot().state); },
+              Clock::now() + cfg_ms(r_.drives.stop_timeout_ms) + 1s, StopRequests::kIgnore);
 }
 
 void RunSession::disarm() {
