@@ -8,6 +8,7 @@
 #include "dualcrane/messages.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
+#include "dualcrane/shaper_registry.hpp"
 
 namespace dualcrane::cli {
 namespace {
@@ -20,6 +21,16 @@ struct ShaperArgs {
   std::vector<double> times, amplitudes;  // --type custom
   bool json = false;
 };
+
+// "zv, zvd, ..., unshaped, or custom with --times and --amplitudes": the classical shapers
+// first, as they are what --period is for.
+std::string type_help() {
+  std::string text;
+  for (const auto& info : kShaperRegistry)
+    if (info.classical) text += std::string(info.key) + ", ";
+  return text + to_string(ShaperType::Unshaped) + ", or " + to_string(ShaperType::Custom) +
+         " with --times and --amplitudes";
+}
 
 // A custom sequence is checked where config files are (custom_shaper), under the flags' names.
 Shaper custom_from_flags(const ShaperArgs& a) {
@@ -36,10 +47,7 @@ Shaper custom_from_flags(const ShaperArgs& a) {
 void add_shaper_command(CLI::App& app, Context& ctx) {
   auto a = std::make_shared<ShaperArgs>();
   auto* cmd = app.add_subcommand("shaper", "Design an input shaper: impulse times and amplitudes");
-  cmd->add_option("--type", a->type,
-                  "zv, zvd, zvdd, ei, ei2, ei3, mzv, three_equal, unshaped, or custom with "
-                  "--times and --amplitudes")
-      ->required();
+  cmd->add_option("--type", a->type, type_help())->required();
   auto* times_opt =
       cmd->add_option("--times", a->times,
                       "--type custom: impulse times from 0, ascending [s], e.g. 0,1.7,3.4")

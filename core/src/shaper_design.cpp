@@ -26,6 +26,7 @@
 #include "dualcrane/messages.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
+#include "dualcrane/shaper_registry.hpp"
 #include "range_messages.hpp"
 #include "shaper_ei_solver.hpp"
 #include "shaper_limits.hpp"
@@ -34,23 +35,6 @@ namespace dualcrane {
 namespace {
 
 using std::numbers::pi;
-
-struct NameOf {
-  ShaperType type;
-  const char* name;
-};
-constexpr NameOf kNames[] = {
-    {ShaperType::Unshaped, "unshaped"},
-    {ShaperType::ZV, "zv"},
-    {ShaperType::ZVD, "zvd"},
-    {ShaperType::ZVDD, "zvdd"},
-    {ShaperType::EI, "ei"},
-    {ShaperType::EI2, "ei2"},
-    {ShaperType::EI3, "ei3"},
-    {ShaperType::MZV, "mzv"},
-    {ShaperType::ThreeEqual, "three_equal"},
-    {ShaperType::Custom, "custom"},
-};
 
 // phase: radians of damped oscillation between impulses; undamped: amplitudes for zeta = 0.
 Shaper phase_family(ShaperType type, double period_s, double zeta, double phase,
@@ -69,36 +53,86 @@ Shaper phase_family(ShaperType type, double period_s, double zeta, double phase,
   return s;
 }
 
+// EI with `humps` humps: the solver works in omega_n t, scaled here to the period.
+Shaper extra_insensitive(ShaperType type, int humps, double period_s, const ShaperOptions& opt) {
+  Shaper s{type, ei_solver::design(humps, opt.vtol, opt.damping)};
+  const double omega_n = 2 * pi / period_s;
+  for (auto& imp : s.impulses) imp.time /= omega_n;
+  return s;
+}
+
 }  // namespace
 
+namespace shaper_designs {
+
+Shaper unshaped(double, const ShaperOptions&) {
+  return Shaper{};
+}
+Shaper zv(double period_s, const ShaperOptions& opt) {
+  return phase_family(ShaperType::ZV, period_s, opt.damping, pi, {0.5, 0.5});
+}
+Shaper zvd(double period_s, const ShaperOptions& opt) {
+  return phase_family(ShaperType::ZVD, period_s, opt.damping, pi, {0.25, 0.5, 0.25});
+}
+Shaper zvdd(double period_s, const ShaperOptions& opt) {
+  return phase_family(ShaperType::ZVDD, period_s, opt.damping, pi, {0.125, 0.375, 0.375, 0.125});
+}
+Shaper ei(double period_s, const ShaperOptions& opt) {
+  return extra_insensitive(ShaperType::EI, 1, period_s, opt);
+}
+Shaper ei2(double period_s, const ShaperOptions& opt) {
+  return extra_insensitive(ShaperType::EI2, 2, period_s, opt);
+}
+Shaper ei3(double period_s, const ShaperOptions& opt) {
+  return extra_insensitive(ShaperType::EI3, 3, period_s, opt);
+}
+Shaper mzv(double period_s, const ShaperOptions& opt) {
+  const double r2 = std::sqrt(2.0);
+  return phase_family(ShaperType::MZV, period_s, opt.damping, 0.75 * pi,
+                      {1 - 1 / r2, r2 - 1, 1 - 1 / r2});
+}
+Shaper three_equal(double period_s, const ShaperOptions& opt) {
+  return phase_family(ShaperType::ThreeEqual, period_s, opt.damping, 2 * pi / 3,
+                      {1.0 / 3, 1.0 / 3, 1.0 / 3});
+}
+Shaper custom(double, const ShaperOptions&) {
+  throw InputError("shaper.type",
+                   "shaper.type = \"custom\" is not designed from a period: its impulses are "
+                   "shaper.times and shaper.amplitudes");
+}
+
+}  // namespace shaper_designs
+
 const char* to_string(ShaperType t) {
-  for (const auto& n : kNames)
-    if (n.type == t) return n.name;
-  return "unknown";
+  const ShaperInfo* info = find_shaper_info(t);
+  return info ? info->key : "unknown";
 }
 
 ShaperType shaper_type_from_string(const std::string& s) {
   std::string allowed;
-  for (const auto& n : kNames) {
-    if (s == n.name) return n.type;
-    allowed += (allowed.empty() ? "" : ", ") + std::string(n.name);
+  for (const auto& info : kShaperRegistry) {
+    if (s == info.key) return info.type;
+    allowed += (allowed.empty() ? "" : ", ") + std::string(info.key);
   }
   throw InputError("shaper.type",
                    not_allowed_text("shaper.type", s, "is not a shaper", "one of " + allowed));
 }
 
 std::vector<ShaperType> all_shaper_types() {
-  return {ShaperType::ZV,  ShaperType::ZVD, ShaperType::ZVDD, ShaperType::EI,
-          ShaperType::EI2, ShaperType::EI3, ShaperType::MZV,  ShaperType::ThreeEqual};
+  std::vector<ShaperType> out;
+  for (const auto& info : kShaperRegistry)
+    if (info.classical) out.push_back(info.type);
+  return out;
 }
 
 bool shaper_uses_vtol(ShaperType t) {
-  return t == ShaperType::EI || t == ShaperType::EI2 || t == ShaperType::EI3;
+  const ShaperInfo* info = find_shaper_info(t);
+  return info && info->uses_vtol;
 }
 
 bool shaper_uses_damping(ShaperType t) {
-  // A custom sequence is used as given: nothing in it is derived from a damping ratio.
-  return t != ShaperType::Unshaped && t != ShaperType::Custom;
+  const ShaperInfo* info = find_shaper_info(t);
+  return info && info->uses_damping;
 }
 
 Shaper custom_shaper(const std::vector<double>& times, const std::vector<double>& amplitudes) {
@@ -166,36 +200,9 @@ Shaper design_shaper(ShaperType type, double period_s, const ShaperOptions& opt)
   rm::require_positive("shaper.period", period_s);
   shaper_limits::require_damping(opt.damping);
   if (shaper_uses_vtol(type)) shaper_limits::require_vtol(opt.vtol);
-  const double z = opt.damping;
-  const double r2 = std::sqrt(2.0);
-  switch (type) {
-    case ShaperType::Unshaped:
-      return Shaper{};
-    case ShaperType::ZV:
-      return phase_family(type, period_s, z, pi, {0.5, 0.5});
-    case ShaperType::ZVD:
-      return phase_family(type, period_s, z, pi, {0.25, 0.5, 0.25});
-    case ShaperType::ZVDD:
-      return phase_family(type, period_s, z, pi, {0.125, 0.375, 0.375, 0.125});
-    case ShaperType::MZV:
-      return phase_family(type, period_s, z, 0.75 * pi, {1 - 1 / r2, r2 - 1, 1 - 1 / r2});
-    case ShaperType::ThreeEqual:
-      return phase_family(type, period_s, z, 2 * pi / 3, {1.0 / 3, 1.0 / 3, 1.0 / 3});
-    case ShaperType::EI:
-    case ShaperType::EI2:
-    case ShaperType::EI3: {
-      const int humps = type == ShaperType::EI ? 1 : type == ShaperType::EI2 ? 2 : 3;
-      Shaper s{type, ei_solver::design(humps, opt.vtol, z)};
-      const double omega_n = 2 * pi / period_s;
-      for (auto& imp : s.impulses) imp.time /= omega_n;
-      return s;
-    }
-    case ShaperType::Custom:
-      throw InputError("shaper.type",
-                       "shaper.type = \"custom\" is not designed from a period: its impulses are "
-                       "shaper.times and shaper.amplitudes");
-  }
-  throw InputError("shaper.type", "shaper.type has an unknown value");
+  const ShaperInfo* info = find_shaper_info(type);
+  if (!info) throw InputError("shaper.type", "shaper.type has an unknown value");
+  return info->design(period_s, opt);
 }
 
 }  // namespace dualcrane

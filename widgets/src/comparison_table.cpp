@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "display_names.hpp"
+#include "dualcrane/shaper_registry.hpp"
 #include "dualcrane/widgets/comparison_model.hpp"
 
 namespace dualcrane {
@@ -71,11 +72,8 @@ void ComparisonTable::sizeColumns() {
   // The sort arrow needs room beside the header of the column sorted by.
   const int arrow = style()->pixelMetric(QStyle::PM_HeaderMarkSize, nullptr, h);
   int shaper = 0;
-  std::vector<ShaperType> types = all_shaper_types();
-  types.push_back(ShaperType::Unshaped);
-  types.push_back(ShaperType::Custom);
-  for (ShaperType t : types)
-    shaper = std::max(shaper, fm.horizontalAdvance(shaper_display_name(t)));
+  for (const ShaperInfo& info : kShaperRegistry)
+    shaper = std::max(shaper, fm.horizontalAdvance(shaper_display_name(info.type)));
   shaper += cell_margin(this);
   h->setMinimumSectionSize(std::min(figure, shaper));
   for (int c = 0; c < ComparisonModel::kColumns; ++c) {

@@ -24,6 +24,7 @@
 #include <numbers>
 
 #include "data_export.hpp"
+#include "display_names.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/widgets/field_editor.hpp"
@@ -57,32 +58,6 @@ const MetricInfo kMetrics[] = {
     {"tension_min", DC_METRIC("Lowest rope tension"), "kN", 1e-3},
 };
 #undef DC_METRIC
-
-QString shaperName(ShaperType t) {
-  switch (t) {
-    case ShaperType::Unshaped:
-      return RobustnessPanel::tr("Unshaped");
-    case ShaperType::ZV:
-      return QStringLiteral("ZV");
-    case ShaperType::ZVD:
-      return QStringLiteral("ZVD");
-    case ShaperType::ZVDD:
-      return QStringLiteral("ZVDD");
-    case ShaperType::EI:
-      return QStringLiteral("EI");
-    case ShaperType::EI2:
-      return RobustnessPanel::tr("2-hump EI");
-    case ShaperType::EI3:
-      return RobustnessPanel::tr("3-hump EI");
-    case ShaperType::MZV:
-      return QStringLiteral("MZV");
-    case ShaperType::ThreeEqual:
-      return RobustnessPanel::tr("Three equal (paper)");
-    case ShaperType::Custom:
-      return RobustnessPanel::tr("Custom");
-  }
-  return QString::fromLatin1(to_string(t));
-}
 
 QColor shaperColor(ShaperType t) {
   constexpr int n = static_cast<int>(std::size(theme::kShaperColours));
@@ -318,7 +293,8 @@ void RobustnessPanel::retranslate() {
   }
   shaper_->setItemText(0, tr("All shapers (1-D)"));
   for (int i = 1; i < shaper_->count(); ++i)
-    shaper_->setItemText(i, shaperName(static_cast<ShaperType>(shaper_->itemData(i).toInt())));
+    shaper_->setItemText(
+        i, shaper_display_name(static_cast<ShaperType>(shaper_->itemData(i).toInt())));
   cancel_button_->setText(tr("Cancel"));
   live_->setText(tr("Live"));
   live_->setToolTip(
@@ -774,7 +750,8 @@ QString RobustnessPanel::caseStamp(const Config& c) {
   }
   QString text = tr("Plant: %1").arg(params(c.crane));
   if (c.design) text += QStringLiteral("; ") + tr("design: %1").arg(params(*c.design));
-  text += QStringLiteral("; ") + tr("move: %1; shaper: %2").arg(move, shaperName(c.shaper.type));
+  text += QStringLiteral("; ") +
+          tr("move: %1; shaper: %2").arg(move, shaper_display_name(c.shaper.type));
   return text;
 }
 
@@ -923,7 +900,7 @@ void RobustnessPanel::plot1D(const Outcome& out) {
       y << metricValue(pt);
     }
     QCPGraph* g = plot1_->addGraph();
-    g->setName(shaperName(out.types[k]));
+    g->setName(shaper_display_name(out.types[k]));
     g->setPen(QPen(shaperColor(out.types[k]), 2));
     if (x.size() <= 60) g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
     g->setData(x, y, true);
@@ -1039,8 +1016,8 @@ void RobustnessPanel::plot2D(const Outcome& out) {
   plot2_->xAxis->setLabel(axisLabel(QString::fromStdString(a1.param)));
   plot2_->yAxis->setLabel(axisLabel(QString::fromStdString(a2.param)));
   plot2_->rescaleAxes();
-  title2_->setText(twoLines(
-      tr("%1, %2 shaper (design at nominal)").arg(metricLabel(), shaperName(out.types.front()))));
+  title2_->setText(twoLines(tr("%1, %2 shaper (design at nominal)")
+                                .arg(metricLabel(), shaper_display_name(out.types.front()))));
   stamp2_->setText(twoLines(caseStamp(out.config)));
   plot2_->replot();
 }

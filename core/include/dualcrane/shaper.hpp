@@ -11,8 +11,9 @@ namespace dualcrane {
 
 // Custom: impulses given as numbers (shaper.times, shaper.amplitudes), e.g. from
 // `dualcrane design`; not designed from a period. Last, so the others keep their values.
+// Each type's key, name and design are in kShaperRegistry (shaper_registry.hpp).
 enum class ShaperType { Unshaped, ZV, ZVD, ZVDD, EI, EI2, EI3, MZV, ThreeEqual, Custom };
-// "unshaped","zv","zvd","zvdd","ei","ei2","ei3","mzv","three_equal","custom"
+// The registry's key: "unshaped", "zv", ..., "custom"
 const char* to_string(ShaperType t);
 ShaperType shaper_type_from_string(const std::string& s);  // throws InputError("shaper.type")
 // The classical shapers designed from a period: without Unshaped and without Custom.

@@ -3338,22 +3338,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Unshaped</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>2-hump EI</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>3-hump EI</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Three equal (paper)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Sweep (plant errors, design fixed at nominal)</source>
             <translation type="unfinished" />
         </message>
@@ -3493,10 +3477,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>%1, %2 shaper (design at nominal)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Custom</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -3382,22 +3382,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>整数，%1</translation>
         </message>
         <message>
-            <source>Unshaped</source>
-            <translation>未整形</translation>
-        </message>
-        <message>
-            <source>2-hump EI</source>
-            <translation>双峰 EI</translation>
-        </message>
-        <message>
-            <source>3-hump EI</source>
-            <translation>三峰 EI</translation>
-        </message>
-        <message>
-            <source>Three equal (paper)</source>
-            <translation>三等幅（论文）</translation>
-        </message>
-        <message>
             <source>Sweep (plant errors, design fixed at nominal)</source>
             <translation>扫描（对象误差，设计固定为标称值）</translation>
         </message>
@@ -3564,10 +3548,6 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>%1, %2 shaper (design at nominal)</source>
             <translation>%1，%2 整形器（设计为标称值）</translation>
-        </message>
-        <message>
-            <source>Custom</source>
-            <translation>自定义</translation>
         </message>
         <message>
             <source>Live</source>
