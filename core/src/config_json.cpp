@@ -17,19 +17,6 @@ namespace {
 using json = nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
-struct CraneScalar {
-  const char* key;
-  double CraneParams::*member;
-};
-constexpr CraneScalar kCraneScalars[] = {
-    {"rope_length", &CraneParams::rope_length},
-    {"attachment_half_span", &CraneParams::attachment_half_span},
-    {"com_offset", &CraneParams::com_offset},
-    {"trolley_spacing", &CraneParams::trolley_spacing},
-    {"payload_mass", &CraneParams::payload_mass},
-    {"payload_inertia", &CraneParams::payload_inertia},
-    {"gravity", &CraneParams::gravity},
-};
 constexpr const char* kTrolleyMasses = "trolley_masses";
 constexpr const char* kRatedLoads = "rated_loads";
 constexpr const char* kTandemDerating = "tandem_derating";
@@ -39,15 +26,35 @@ constexpr std::size_t kListedUnknownKeys = 10;
 
 using Keys = std::vector<std::string>;
 const Keys kTopKeys = {"crane", "design", "move", "shaper", "simulation"};
-const Keys kCraneKeys = {
-    "rope_length",  "attachment_half_span", "com_offset",     "trolley_spacing",
-    "payload_mass", "payload_inertia",      "trolley_masses", "gravity"};
+// The crane's keys in the file: crane_param_table()'s, an array's elements ("name.i") as the
+// one key "name". A function, not a constant: crane_param_table() is another file's, maybe not
+// yet built while this file's constants are.
+const Keys& crane_keys() {
+  static const Keys keys = [] {
+    Keys k;
+    for (const auto& info : crane_param_table()) {
+      const std::string key = info.key.substr(0, info.key.find('.'));
+      if (k.empty() || k.back() != key) k.push_back(key);
+    }
+    return k;
+  }();
+  return keys;
+}
+
+// A crane key that is one number (not an array element).
+bool is_scalar(const ParamInfo& info) {
+  return info.key.find('.') == std::string::npos;
+}
+
 // The plant's crane also carries its rating (the design is a model, it carries no load).
-const Keys kPlantCraneKeys = [] {
-  Keys k = kCraneKeys;
-  k.insert(k.end(), {kRatedLoads, kTandemDerating});
-  return k;
-}();
+const Keys& plant_crane_keys() {
+  static const Keys keys = [] {
+    Keys k = crane_keys();
+    k.insert(k.end(), {kRatedLoads, kTandemDerating});
+    return k;
+  }();
+  return keys;
+}
 const Keys kShaperKeys = {"type", "period_model", "damping", "vtol", "times", "amplitudes"};
 const Keys kSimulationKeys = {"duration", "output_step", "tolerance"};
 const Keys kExponentialKeys = {"alpha", "beta"};
@@ -181,8 +188,8 @@ class Reader {
       }
     };
     check(root, "", kTopKeys);
-    if (root.contains("crane")) check(root["crane"], "crane", kPlantCraneKeys);
-    if (root.contains("design")) check(root["design"], "design", kCraneKeys);
+    if (root.contains("crane")) check(root["crane"], "crane", plant_crane_keys());
+    if (root.contains("design")) check(root["design"], "design", crane_keys());
     if (root.contains("shaper")) check(root["shaper"], "shaper", kShaperKeys);
     if (root.contains("simulation")) check(root["simulation"], "simulation", kSimulationKeys);
     if (root.contains("move") && root["move"].is_object()) {
@@ -244,8 +251,9 @@ class Reader {
   // Reads the crane keys present in `obj` over `p`; `all_required` for the plant, where a
   // missing value would silently become a default.
   void crane(const json& obj, const std::string& path, CraneParams& p, bool all_required) const {
-    for (const auto& s : kCraneScalars) {
-      if (obj.contains(s.key) || all_required) p.*s.member = number(obj, s.key, path);
+    for (const auto& info : crane_param_table()) {
+      if (!is_scalar(info)) continue;
+      if (obj.contains(info.key) || all_required) info.field(p) = number(obj, info.key, path);
     }
     if (!obj.contains(kTrolleyMasses) && !all_required) return;
     const std::string full = child(path, kTrolleyMasses);
@@ -317,13 +325,12 @@ MoveProfile profile_from(const Reader& r, const std::string& name) {
 
 ojson crane_json(const CraneParams& p) {
   ojson j;
-  for (const auto& key : kCraneKeys) {
+  for (const auto& key : crane_keys()) {
     if (key == kTrolleyMasses) {
       j[key] = ojson::array({p.trolley_masses[0], p.trolley_masses[1]});
       continue;
     }
-    for (const auto& s : kCraneScalars)
-      if (key == s.key) j[key] = p.*s.member;
+    j[key] = get_param(p, key);
   }
   return j;
 }

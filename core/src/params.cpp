@@ -12,6 +12,15 @@ namespace dualcrane {
 
 namespace {
 
+template <double CraneParams::*M>
+double& member(CraneParams& p) {
+  return p.*M;
+}
+template <std::size_t I>
+double& trolley_mass(CraneParams& p) {
+  return p.trolley_masses[I];
+}
+
 // Upper bounds are generous sanity limits (largest real cranes are well inside them); they
 // exist so a typo of a few orders of magnitude is caught before it reaches the integrator.
 // Where the model divides by a value, its lower bound is physical too: a payload of 5e-324 kg
@@ -19,27 +28,32 @@ namespace {
 // 1e-4 m/s^2 passed only to be refused as a 1278 s simulation.duration.
 const std::vector<ParamInfo> kTable = {
     {"rope_length", "Rope length", "l", "m", 0.0, 500.0, true, 10.0, 3,
-     "Length of each of the two hoist ropes, trolley to attachment point."},
+     "Length of each of the two hoist ropes, trolley to attachment point.",
+     &member<&CraneParams::rope_length>},
     {"attachment_half_span", "Attachment half-span", "a", "m", 0.0, 100.0, true, 1.0, 3,
-     "Half the distance between the two rope attachment points A1, A2 on the payload."},
+     "Half the distance between the two rope attachment points A1, A2 on the payload.",
+     &member<&CraneParams::attachment_half_span>},
     // Signed on purpose: a centre of mass on the trolleys' side of A1A2 (b < 0) is physical and
     // can still hang stably; the stability check, not the range, decides.
     {"com_offset", "Centre-of-mass offset", "b", "m", -100.0, 100.0, false, 1.0, 3,
      "Distance of the payload's centre of mass from the line A1A2, positive away from the "
-     "trolleys (below the line when the payload is level)."},
+     "trolleys (below the line when the payload is level).",
+     &member<&CraneParams::com_offset>},
     {"trolley_spacing", "Trolley spacing", "D", "m", 0.0, 1000.0, true, 6.0, 3,
-     "Distance x2 - x1 between the two trolleys at rest."},
+     "Distance x2 - x1 between the two trolleys at rest.", &member<&CraneParams::trolley_spacing>},
     // 100 g, the smallest laboratory model load, to the sanity bound.
     {"payload_mass", "Payload mass", "m", "kg", 0.1, 1e6, false, 1000.0, 1,
-     "Mass of the payload carried by both cranes."},
+     "Mass of the payload carried by both cranes.", &member<&CraneParams::payload_mass>},
     {"payload_inertia", "Payload moment of inertia", "J", "kg m^2", 0.0, 1e9, false, 0.0, 1,
-     "Moment of inertia of the payload about its centre of mass (the paper's model has J = 0)."},
+     "Moment of inertia of the payload about its centre of mass (the paper's model has J = 0).",
+     &member<&CraneParams::payload_inertia>},
     {"trolley_masses.0", "Trolley 1 mass", "m1", "kg", 0.0, 1e6, true, 500.0, 1,
-     "Mass of trolley 1; enters only its drive force."},
+     "Mass of trolley 1; enters only its drive force.", &trolley_mass<0>},
     {"trolley_masses.1", "Trolley 2 mass", "m2", "kg", 0.0, 1e6, true, 500.0, 1,
-     "Mass of trolley 2; enters only its drive force."},
+     "Mass of trolley 2; enters only its drive force.", &trolley_mass<1>},
     // From the Moon's 1.62 down to 1 m/s^2, up to the sanity bound.
-    {"gravity", "Gravity", "g", "m/s^2", 1.0, 100.0, false, 9.8, 3, "Gravitational acceleration."},
+    {"gravity", "Gravity", "g", "m/s^2", 1.0, 100.0, false, 9.8, 3, "Gravitational acceleration.",
+     &member<&CraneParams::gravity>},
 };
 
 // Ratings up to 2e8 N (about 20 000 t, the largest crane ever built) as a sanity bound like the
@@ -73,15 +87,8 @@ const std::vector<ParamInfo> kMoveTable = {
 };
 
 double* field_ptr(CraneParams& p, const std::string& key) {
-  if (key == "rope_length") return &p.rope_length;
-  if (key == "attachment_half_span") return &p.attachment_half_span;
-  if (key == "com_offset") return &p.com_offset;
-  if (key == "trolley_spacing") return &p.trolley_spacing;
-  if (key == "payload_mass") return &p.payload_mass;
-  if (key == "payload_inertia") return &p.payload_inertia;
-  if (key == "trolley_masses.0") return &p.trolley_masses[0];
-  if (key == "trolley_masses.1") return &p.trolley_masses[1];
-  if (key == "gravity") return &p.gravity;
+  for (const auto& info : kTable)
+    if (info.key == key) return &info.field(p);
   return nullptr;
 }
 

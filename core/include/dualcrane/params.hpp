@@ -80,7 +80,13 @@ struct ParamInfo {
   double default_value;
   int decimals;
   std::string description;
+  // Where the value lives in a CraneParams: set in crane_param_table() only, whose rows are
+  // the crane's numbers (the rating and move tables describe numbers kept elsewhere).
+  double& (*field)(CraneParams&) = nullptr;
 };
+// The crane's numbers, in their file order: a key "name.i" is element i of the array "name".
+// Adding a crane parameter is a member of CraneParams and a row here; reading and writing
+// config files, get_param/set_param and the editors follow it.
 const std::vector<ParamInfo>& crane_param_table();
 const ParamInfo* find_param_info(const std::string& key);
 // The rating's keys inside "crane" ("rated_loads.0", "rated_loads.1", "tandem_derating"): a
