@@ -333,6 +333,247 @@ void check_options(const RobustDesignOptions& o) {
                                        bounds_text(20, true, 5000, true)));
 }
 
+// ---- the search's phases ------------------------------------------------------------------
+
+void check_box(const std::vector<Uncertainty>& box) {
+  if (box.empty())
+    throw InputError("--uncertainty", "--uncertainty: at least one crane.KEY=±WIDTH is needed");
+  if (box.size() > kMaxUncertainties)
+    throw InputError("--uncertainty", "--uncertainty given " + std::to_string(box.size()) +
+                                          " times (allowed: 1 to " +
+                                          std::to_string(kMaxUncertainties) + " keys)");
+  for (std::size_t i = 0; i < box.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (box[i].key == box[j].key)
+        throw InputError("--uncertainty", "--uncertainty crane." + box[i].key +
+                                              " is given twice (allowed: each key once)");
+}
+
+// Step 1: the plants of a fine grid over the box (corners included), each with its period.
+struct PeriodScan {
+  std::vector<std::vector<double>> values;  // per plant, its value of each key in box order
+  std::vector<CraneParams> plants;
+  std::vector<double> periods;  // exact linearised [s]
+  double min_s = std::numeric_limits<double>::infinity();
+  double max_s = 0;
+};
+
+// Every point must be a valid plant: one that is not is named with the box.
+PeriodScan scan_periods(const CraneParams& nominal, const std::vector<Uncertainty>& box) {
+  const int fine = box.size() <= 2 ? 9 : box.size() == 3 ? 5 : 4;
+  PeriodScan scan;
+  scan.values = combinations(box, std::vector<int>(box.size(), fine));
+  for (const auto& v : scan.values) {
+    CraneParams p = at(nominal, box, v);
+    double t = 0;
+    try {
+      require_valid(p, "crane.");
+      t = compute_periods(p).linearized_s;
+    } catch (const InputError& e) {
+      std::string where;
+      for (std::size_t k = 0; k < box.size(); ++k)
+        where += (where.empty() ? "" : ", ") + box[k].key + " = " + number_text(v[k]);
+      throw InputError("--uncertainty", "--uncertainty " + box_text(box) +
+                                            ": the box holds a plant that cannot be used (" +
+                                            where + "): " + e.what());
+    }
+    scan.plants.push_back(p);
+    scan.periods.push_back(t);
+    scan.min_s = std::min(scan.min_s, t);
+    scan.max_s = std::max(scan.max_s, t);
+  }
+  return scan;
+}
+
+// Step 2's training plants: corners, centre, and the grid plants nearest to periods spread
+// evenly over [Tmin, Tmax] (the residual of a shaper is mostly a function of the period).
+std::vector<CraneParams> training_plants(const PeriodScan& scan,
+                                         const std::vector<Uncertainty>& box) {
+  std::vector<CraneParams> train;
+  std::vector<std::size_t> picked;
+  const auto pick = [&](std::size_t i) {
+    if (std::find(picked.begin(), picked.end(), i) == picked.end()) {
+      picked.push_back(i);
+      train.push_back(scan.plants[i]);
+    }
+  };
+  for (std::size_t i = 0; i < scan.values.size(); ++i) {
+    bool corner = true;
+    for (std::size_t k = 0; k < box.size(); ++k)
+      corner = corner && (scan.values[i][k] == box[k].lo || scan.values[i][k] == box[k].hi);
+    if (corner) pick(i);
+  }
+  pick(scan.values.size() / 2);  // the centre (odd steps per key)
+  constexpr int kPeriodLevels = 7;
+  for (int l = 0; l < kPeriodLevels; ++l) {
+    const double target = scan.min_s + (scan.max_s - scan.min_s) * l / (kPeriodLevels - 1);
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < scan.periods.size(); ++i)
+      if (std::abs(scan.periods[i] - target) < std::abs(scan.periods[best] - target)) best = i;
+    pick(best);
+  }
+  return train;
+}
+
+// The linear model: a sequence's worst residual over the box is its V(omega) over the band
+// [w_lo, w_hi], scaled by the largest unshaped residual in the box.
+struct LinearModel {
+  double unshaped_worst;  // [deg]
+  double w_lo, w_hi;      // [rad/s]
+  double worst(const Shaper& s) const {
+    double v = 0;
+    constexpr int kBand = 61;
+    for (int i = 0; i < kBand; ++i)
+      v = std::max(v, residual_vibration(s, w_lo + (w_hi - w_lo) * i / (kBand - 1), 0.0));
+    return v * unshaped_worst;
+  }
+};
+
+using Starts = std::vector<std::pair<std::string, Shaper>>;
+
+// Starts (SI-style): EI family at the band's centre t_c with the Vtol the limit allows, ZVD and
+// MZV at the centre, ZV(Tmin) * ZV(Tmax). A start that cannot be designed is left out.
+Starts design_starts(double t_c, double vtol, double t_min, double t_max) {
+  Starts starts;
+  const auto add_start = [&](const std::string& name, const std::function<Shaper()>& make) {
+    try {
+      starts.emplace_back(name, as_custom(make()));
+    } catch (const InputError&) {
+    }
+  };
+  add_start("ei at the band centre", [&] {
+    return design_shaper(ShaperType::EI, t_c, {0.0, vtol});
+  });
+  add_start("ei2 at the band centre", [&] {
+    return design_shaper(ShaperType::EI2, t_c, {0.0, vtol});
+  });
+  add_start("ei3 at the band centre", [&] {
+    return design_shaper(ShaperType::EI3, t_c, {0.0, vtol});
+  });
+  add_start("zvd at the band centre", [&] { return design_shaper(ShaperType::ZVD, t_c); });
+  add_start("mzv at the band centre", [&] { return design_shaper(ShaperType::MZV, t_c); });
+  add_start("zv(Tmin) * zv(Tmax)", [&] {
+    return convolve(design_shaper(ShaperType::ZV, t_min), design_shaper(ShaperType::ZV, t_max));
+  });
+  return starts;
+}
+
+// Step 3's shared inputs.
+struct Search {
+  Evaluator& ev;
+  const CraneParams& nominal;
+  const std::vector<Uncertainty>& box;
+  const std::vector<CraneParams>& train;
+  const std::vector<CraneParams>& grid;  // the verification grid
+  const LinearModel& linear;
+  double t_c;     // the band's centre period, the duration unit [s]
+  double target;  // the residual refined to [deg]
+  double limit;   // the residual the grid is checked against [deg]
+  int refine_evaluations;
+};
+
+std::vector<double> steps_for(std::size_t d) {
+  std::vector<double> s(d, 0.3);
+  s[0] = 0.05;
+  return s;
+}
+
+// The start with p.n impulses that shapes best on the linear model, and its name; no start
+// with that many impulses leaves the minimum's x empty.
+std::pair<Minimum, std::string> best_linear_start(const Search& s, const Starts& starts,
+                                                  const Param& p) {
+  const auto linear_f = [&](const std::vector<double>& x) {
+    const Shaper sh = to_shaper(p, x);
+    return penalised(sh.duration(), s.t_c, s.linear.worst(sh), s.target);
+  };
+  Minimum best;
+  std::string from;
+  for (const auto& [name, start] : starts) {
+    if (start.impulses.size() != p.n) continue;
+    Minimum m{to_params(p, start), 0};
+    for (int restart = 0; restart < 3; ++restart)
+      m = nelder_mead(linear_f, m.x, steps_for(m.x.size()), 1500);
+    if (m.f < best.f) {
+      best = m;
+      from = name;
+    }
+  }
+  return {best, from};
+}
+
+// `best` refined on nonlinear simulations of the training plants, checked on the grid; a miss
+// adds its worst grid point to the plants and refines again (kActiveSetRounds times at most).
+ShaperOnBox refine_on_plants(const Search& s, const Param& p, Minimum best,
+                             const std::string& from) {
+  std::vector<CraneParams> active = s.train;
+  ShaperOnBox checked;
+  int budget = s.refine_evaluations;
+  for (int round = 0; round <= kActiveSetRounds; ++round) {
+    const auto nonlinear_f = [&](const std::vector<double>& x) {
+      const Shaper sh = to_shaper(p, x);
+      return penalised(sh.duration(), s.t_c, worst_of(s.ev.residuals(sh, active)), s.target);
+    };
+    std::vector<double> step = steps_for(best.x.size());
+    for (double& st : step) st *= 0.3;  // a local correction of the linear design
+    best = nelder_mead(nonlinear_f, best.x, step, budget);
+    checked = on_grid(s.ev, std::to_string(p.n) + " impulses refined from " + from,
+                      to_shaper(p, best.x), s.grid, s.box, s.limit);
+    if (checked.meets_limit || !checked.ok) break;
+    active.push_back(at(s.nominal, s.box, [&] {
+      std::vector<double> v;
+      for (const auto& u : s.box) v.push_back(checked.worst_at.at(u.key));
+      return v;
+    }()));
+    budget = std::max(20, s.refine_evaluations / 2);
+  }
+  return checked;
+}
+
+// Step 4: each classical shaper designed at the nominal plant (base.design), on the grid.
+std::vector<ShaperOnBox> classical_on_grid(Evaluator& ev, const Config& base,
+                                           const std::vector<CraneParams>& grid,
+                                           const std::vector<Uncertainty>& box, double limit) {
+  std::vector<ShaperOnBox> out;
+  for (ShaperType t : all_shaper_types()) {
+    Config e = base;
+    e.shaper.type = t;
+    ShaperOnBox r;
+    try {
+      r = on_grid(ev, to_string(t), design_for(e), grid, box, limit);
+    } catch (const InputError& ex) {
+      r.name = to_string(t);
+      r.error = ex.what();
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// The result against the shortest classical shaper within the limit; sets
+// out.shorter_than_classical.
+std::string design_note(RobustDesign& out, double limit) {
+  const ShaperOnBox* shortest = nullptr;
+  for (const auto& r : out.classical)
+    if (r.meets_limit && (!shortest || r.duration_s < shortest->duration_s)) shortest = &r;
+
+  const ShaperOnBox& res = out.result;
+  const std::string mine = figure_text(res.duration_s, 4) + " s, worst " +
+                           figure_text(res.worst_residual_deg, 3) + " deg";
+  if (!res.meets_limit)
+    return "no sequence found keeps the worst residual within " + number_text(limit) +
+           " deg on the grid; the best reaches " + mine;
+  if (!shortest) {
+    out.shorter_than_classical = true;
+    return "the designed sequence (" + mine + ") meets " + number_text(limit) +
+           " deg; no classical shaper does on this box";
+  }
+  out.shorter_than_classical = res.duration_s < shortest->duration_s;
+  return std::string(out.shorter_than_classical ? "shorter than" : "none is shorter than") +
+         " the shortest classical shaper within the limit, " + shortest->name + " (" +
+         figure_text(shortest->duration_s, 4) + " s, worst " +
+         figure_text(shortest->worst_residual_deg, 3) + " deg): designed " + mine;
+}
+
 }  // namespace
 
 Uncertainty parse_uncertainty(const std::string& spec, const CraneParams& nominal,
@@ -406,50 +647,17 @@ std::vector<CraneParams> box_grid(const CraneParams& nominal, const std::vector<
 RobustDesign design_robust_shaper(const Config& c, const std::vector<Uncertainty>& box,
                                   const RobustDesignOptions& opt) {
   check_options(opt);
-  if (box.empty())
-    throw InputError("--uncertainty", "--uncertainty: at least one crane.KEY=±WIDTH is needed");
-  if (box.size() > kMaxUncertainties)
-    throw InputError("--uncertainty", "--uncertainty given " + std::to_string(box.size()) +
-                                          " times (allowed: 1 to " +
-                                          std::to_string(kMaxUncertainties) + " keys)");
-  for (std::size_t i = 0; i < box.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (box[i].key == box[j].key)
-        throw InputError("--uncertainty", "--uncertainty crane." + box[i].key +
-                                              " is given twice (allowed: each key once)");
+  check_box(box);
   require_valid(c.crane, "crane.");
   const double limit = opt.max_residual_deg;
 
   RobustDesign out;
   out.box = box;
 
-  // 1. The period range over corners and a grid: every point must be a valid plant.
-  const int fine = box.size() <= 2 ? 9 : box.size() == 3 ? 5 : 4;
-  const std::vector<int> fine_steps(box.size(), fine);
-  const auto fine_values = combinations(box, fine_steps);
-  std::vector<CraneParams> fine_grid;
-  std::vector<double> fine_periods;
-  out.period_min_s = std::numeric_limits<double>::infinity();
-  out.period_max_s = 0;
-  for (const auto& v : fine_values) {
-    CraneParams p = at(c.crane, box, v);
-    double t = 0;
-    try {
-      require_valid(p, "crane.");
-      t = compute_periods(p).linearized_s;
-    } catch (const InputError& e) {
-      std::string where;
-      for (std::size_t k = 0; k < box.size(); ++k)
-        where += (where.empty() ? "" : ", ") + box[k].key + " = " + number_text(v[k]);
-      throw InputError("--uncertainty", "--uncertainty " + box_text(box) +
-                                            ": the box holds a plant that cannot be used (" +
-                                            where + "): " + e.what());
-    }
-    fine_grid.push_back(p);
-    fine_periods.push_back(t);
-    out.period_min_s = std::min(out.period_min_s, t);
-    out.period_max_s = std::max(out.period_max_s, t);
-  }
+  // 1. The period range.
+  const PeriodScan scan = scan_periods(c.crane, box);
+  out.period_min_s = scan.min_s;
+  out.period_max_s = scan.max_s;
   const double t_c = 0.5 * (out.period_min_s + out.period_max_s);
 
   Config base = c;
@@ -463,125 +671,27 @@ RobustDesign design_robust_shaper(const Config& c, const std::vector<Uncertainty
     (void)run_case(nominal);
   }
 
-  // 2. Training plants: corners, centre, and the grid plants nearest to periods spread evenly
-  // over [Tmin, Tmax] (the residual of a shaper is mostly a function of the period).
-  std::vector<CraneParams> train;
-  std::vector<std::size_t> picked;
-  const auto pick = [&](std::size_t i) {
-    if (std::find(picked.begin(), picked.end(), i) == picked.end()) {
-      picked.push_back(i);
-      train.push_back(fine_grid[i]);
-    }
-  };
-  for (std::size_t i = 0; i < fine_values.size(); ++i) {
-    bool corner = true;
-    for (std::size_t k = 0; k < box.size(); ++k)
-      corner = corner && (fine_values[i][k] == box[k].lo || fine_values[i][k] == box[k].hi);
-    if (corner) pick(i);
-  }
-  pick(fine_values.size() / 2);  // the centre (odd steps per key)
-  constexpr int kPeriodLevels = 7;
-  for (int l = 0; l < kPeriodLevels; ++l) {
-    const double target =
-        out.period_min_s + (out.period_max_s - out.period_min_s) * l / (kPeriodLevels - 1);
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < fine_periods.size(); ++i)
-      if (std::abs(fine_periods[i] - target) < std::abs(fine_periods[best] - target)) best = i;
-    pick(best);
-  }
-
-  // The linear model's scale: the largest unshaped residual in the box.
-  const double unshaped_worst = worst_of(ev.residuals(Shaper{}, train));
+  // 2. The training plants, the linear model and the starts.
+  const std::vector<CraneParams> train = training_plants(scan, box);
+  const LinearModel linear{worst_of(ev.residuals(Shaper{}, train)),
+                           2 * std::numbers::pi / out.period_max_s * 0.995,
+                           2 * std::numbers::pi / out.period_min_s * 1.005};
   const double target = limit * kTrainingMargin;
-  const double w_lo = 2 * std::numbers::pi / out.period_max_s * 0.995;
-  const double w_hi = 2 * std::numbers::pi / out.period_min_s * 1.005;
-  const auto linear_worst = [&](const Shaper& s) {
-    double v = 0;
-    constexpr int kBand = 61;
-    for (int i = 0; i < kBand; ++i)
-      v = std::max(v, residual_vibration(s, w_lo + (w_hi - w_lo) * i / (kBand - 1), 0.0));
-    return v * unshaped_worst;
-  };
-
-  // Starts (SI-style): EI family at the band's centre with the Vtol the limit allows, ZVD and
-  // MZV at the centre, ZV(Tmin) * ZV(Tmax).
-  const double vtol = std::clamp(target / std::max(unshaped_worst, 1e-12), 1e-3, 0.5);
-  std::vector<std::pair<std::string, Shaper>> starts;
-  const auto add_start = [&](const std::string& name, const std::function<Shaper()>& make) {
-    try {
-      starts.emplace_back(name, as_custom(make()));
-    } catch (const InputError&) {
-    }
-  };
-  add_start("ei at the band centre", [&] {
-    return design_shaper(ShaperType::EI, t_c, {0.0, vtol});
-  });
-  add_start("ei2 at the band centre", [&] {
-    return design_shaper(ShaperType::EI2, t_c, {0.0, vtol});
-  });
-  add_start("ei3 at the band centre", [&] {
-    return design_shaper(ShaperType::EI3, t_c, {0.0, vtol});
-  });
-  add_start("zvd at the band centre", [&] { return design_shaper(ShaperType::ZVD, t_c); });
-  add_start("mzv at the band centre", [&] { return design_shaper(ShaperType::MZV, t_c); });
-  add_start("zv(Tmin) * zv(Tmax)", [&] {
-    return convolve(design_shaper(ShaperType::ZV, out.period_min_s),
-                    design_shaper(ShaperType::ZV, out.period_max_s));
-  });
+  const double vtol = std::clamp(target / std::max(linear.unshaped_worst, 1e-12), 1e-3, 0.5);
+  const Starts starts = design_starts(t_c, vtol, out.period_min_s, out.period_max_s);
 
   // 3. Per impulse count: the best start shaped on the linear model, then refined on the
-  // nonlinear one.
-  const auto steps_for = [](std::size_t d) {
-    std::vector<double> s(d, 0.3);
-    s[0] = 0.05;
-    return s;
-  };
+  // nonlinear one; every start is checked on the grid too.
+  out.grid_steps = verification_steps(box.size());
+  const auto grid = box_grid(c.crane, box, out.grid_steps);
+  const Search search{ev,     c.crane, box,    train, grid,
+                      linear, t_c,     target, limit, opt.refine_evaluations};
   std::vector<ShaperOnBox> found;
-  const auto grid_steps = verification_steps(box.size());
-  out.grid_steps = grid_steps;
-  const auto grid = box_grid(c.crane, box, grid_steps);
   for (std::size_t n = 3; n <= 5; ++n) {
     const Param p{n, t_c};
-    const auto linear_f = [&](const std::vector<double>& x) {
-      const Shaper s = to_shaper(p, x);
-      return penalised(s.duration(), t_c, linear_worst(s), target);
-    };
-    Minimum best;
-    std::string from;
-    for (const auto& [name, s] : starts) {
-      if (s.impulses.size() != n) continue;
-      Minimum m{to_params(p, s), 0};
-      for (int restart = 0; restart < 3; ++restart)
-        m = nelder_mead(linear_f, m.x, steps_for(m.x.size()), 1500);
-      if (m.f < best.f) {
-        best = m;
-        from = name;
-      }
-    }
+    auto [best, from] = best_linear_start(search, starts, p);
     if (best.x.empty()) continue;
-
-    std::vector<CraneParams> active = train;
-    ShaperOnBox checked;
-    int budget = opt.refine_evaluations;
-    for (int round = 0; round <= kActiveSetRounds; ++round) {
-      const auto nonlinear_f = [&](const std::vector<double>& x) {
-        const Shaper s = to_shaper(p, x);
-        return penalised(s.duration(), t_c, worst_of(ev.residuals(s, active)), target);
-      };
-      std::vector<double> step = steps_for(best.x.size());
-      for (double& s : step) s *= 0.3;  // a local correction of the linear design
-      best = nelder_mead(nonlinear_f, best.x, step, budget);
-      checked = on_grid(ev, std::to_string(n) + " impulses refined from " + from,
-                        to_shaper(p, best.x), grid, box, limit);
-      if (checked.meets_limit || !checked.ok) break;
-      active.push_back(at(c.crane, box, [&] {
-        std::vector<double> v;
-        for (const auto& u : box) v.push_back(checked.worst_at.at(u.key));
-        return v;
-      }()));
-      budget = std::max(20, opt.refine_evaluations / 2);
-    }
-    found.push_back(std::move(checked));
+    found.push_back(refine_on_plants(search, p, std::move(best), from));
   }
   for (const auto& [name, s] : starts) found.push_back(on_grid(ev, name, s, grid, box, limit));
 
@@ -590,39 +700,8 @@ RobustDesign design_robust_shaper(const Config& c, const std::vector<Uncertainty
     if (better(f, out.result)) out.result = f;
 
   // 4. The classical shapers at the nominal plant, on the same grid.
-  for (ShaperType t : all_shaper_types()) {
-    Config e = base;
-    e.shaper.type = t;
-    ShaperOnBox r;
-    try {
-      r = on_grid(ev, to_string(t), design_for(e), grid, box, limit);
-    } catch (const InputError& ex) {
-      r.name = to_string(t);
-      r.error = ex.what();
-    }
-    out.classical.push_back(std::move(r));
-  }
-  const ShaperOnBox* shortest = nullptr;
-  for (const auto& r : out.classical)
-    if (r.meets_limit && (!shortest || r.duration_s < shortest->duration_s)) shortest = &r;
-
-  const ShaperOnBox& res = out.result;
-  const std::string mine = figure_text(res.duration_s, 4) + " s, worst " +
-                           figure_text(res.worst_residual_deg, 3) + " deg";
-  if (!res.meets_limit) {
-    out.note = "no sequence found keeps the worst residual within " + number_text(limit) +
-               " deg on the grid; the best reaches " + mine;
-  } else if (!shortest) {
-    out.shorter_than_classical = true;
-    out.note = "the designed sequence (" + mine + ") meets " + number_text(limit) +
-               " deg; no classical shaper does on this box";
-  } else {
-    out.shorter_than_classical = res.duration_s < shortest->duration_s;
-    out.note = std::string(out.shorter_than_classical ? "shorter than" : "none is shorter than") +
-               " the shortest classical shaper within the limit, " + shortest->name + " (" +
-               figure_text(shortest->duration_s, 4) + " s, worst " +
-               figure_text(shortest->worst_residual_deg, 3) + " deg): designed " + mine;
-  }
+  out.classical = classical_on_grid(ev, base, grid, box, limit);
+  out.note = design_note(out, limit);
   out.result.shaper.type = ShaperType::Custom;
   out.simulations = ev.simulations();
   return out;
