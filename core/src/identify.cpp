@@ -181,10 +181,9 @@ std::string seconds(double v) {
                               "): use a longer or faster test move / calibrate --distance");
 }
 
-}  // namespace
-
-SwingIdentification identify_swing(const std::vector<double>& t_s, const std::vector<double>& y_deg,
-                                   const IdentifyOptions& o, const std::string& field) {
+// The window within the series, checked with the options; returns its span [s].
+double set_window(const std::vector<double>& t_s, const std::vector<double>& y_deg,
+                  const IdentifyOptions& o, const std::string& field, SwingIdentification& r) {
   if (t_s.size() != y_deg.size())
     throw InputError(field, "the angle series has " + std::to_string(y_deg.size()) +
                                 " values for " + std::to_string(t_s.size()) + " times");
@@ -198,15 +197,18 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
   if (!(o.noise_floor_deg >= 0))
     throw InputError("noise_floor_deg", out_of_range_text("noise_floor_deg", o.noise_floor_deg,
                                                           "deg", "value >= 0 deg"));
-  SwingIdentification r;
   r.window_start_s = std::isnan(o.window_start_s) ? t_first : o.window_start_s;
   r.window_end_s = std::isnan(o.window_end_s) ? t_last : o.window_end_s;
   if (!(r.window_end_s > r.window_start_s))
     throw InputError("--window", "--window = " + number_text(r.window_start_s) + ":" +
                                      number_text(r.window_end_s) +
                                      " is empty (allowed: start < end, within " + range + ")");
-  const double span = r.window_end_s - r.window_start_s;
+  return r.window_end_s - r.window_start_s;
+}
 
+// The window's readings, rows without one skipped (and counted, up to kMaxMissingFraction).
+Series window_readings(const std::vector<double>& t_s, const std::vector<double>& y_deg,
+                       double span, const std::string& field, SwingIdentification& r) {
   Series d;
   std::size_t rows = 0;
   for (std::size_t k = 0; k < t_s.size(); ++k) {
@@ -229,10 +231,14 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
   r.samples = d.t.size();
   if (r.samples < kMinReadings)
     too_short(field, NAN, span, "the window has only " + std::to_string(r.samples) + " readings");
+  return d;
+}
 
-  // Is there a swing at all? An amplitude from the signal's spread (a sinusoid's is sqrt(2)
-  // times its RMS) against the noise; the fit repeats the test with its own figures.
-  const double level = mean_of(d.y);
+// Is there a swing at all? An amplitude from the signal's spread (a sinusoid's is sqrt(2)
+// times its RMS) against the noise; the fit repeats the test with its own figures. Returns the
+// noise's standard deviation [deg].
+double require_swing(const Series& d, double level, const IdentifyOptions& o,
+                     const std::string& field) {
   double var = 0;
   for (double v : d.y) var += (v - level) * (v - level);
   const double spread_amp = std::sqrt(2 * var / static_cast<double>(d.y.size()));
@@ -241,18 +247,12 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
     too_little_swing(field, "the angle varies by about +-" + figure_text(spread_amp, 3) +
                                 " deg, the sensor noise is " + figure_text(sigma, 3) + " deg rms");
   }
+  return sigma;
+}
 
-  // Estimator 2, the cross-check: crossings and log decrement.
-  const std::vector<Crossing> cr = zero_crossings(d, level, kHysteresisSigmas * sigma);
-  r.crossings = cr.size();
-  if (cr.size() < kMinCrossings) {
-    // With two crossings half a period is known; with fewer only that the window is shorter
-    // than about a period.
-    const double need = cr.size() == 2 ? kMinWindowPeriods * 2 * (cr[1].t - cr[0].t) : NAN;
-    too_short(field, need, span,
-              "only " + std::to_string(cr.size()) + " zero crossings, at least " +
-                  std::to_string(kMinCrossings) + " are needed");
-  }
+// The cross-check's period: the mean spacing of same-direction crossings, and its standard
+// error.
+void crossing_period(const std::vector<Crossing>& cr, SwingIdentification& r) {
   std::vector<double> spacing;
   double up_first = NAN, down_first = NAN, up_last = NAN, down_last = NAN;
   std::size_t n_up = 0, n_down = 0;
@@ -277,36 +277,57 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
   } else {
     r.crossing_period_uncertainty_s = NAN;
   }
+}
+
+// ln|amplitude| of successive half cycles against time from t0: slope = -zeta omega. Returns
+// zeta omega (0 when fewer than two half cycles have an amplitude).
+double log_decrement(const Series& d, double level, const std::vector<Crossing>& cr, double t0) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+  for (std::size_t k = 0; k + 1 < cr.size(); ++k) {
+    const double a = std::abs(half_cycle_amplitude(d, level, cr[k].t, cr[k + 1].t));
+    if (!(a > 0)) continue;
+    const double tm = 0.5 * (cr[k].t + cr[k + 1].t) - t0, la = std::log(a);
+    sx += tm;
+    sy += la;
+    sxx += tm * tm;
+    sxy += tm * la;
+    n += 1;
+  }
+  const double den = n * sxx - sx * sx;
+  return n >= 2 && den > 0 ? -(n * sxy - sx * sy) / den : 0.0;
+}
+
+// Estimator 2, the cross-check: crossings and log decrement. Returns the decay zeta omega.
+double cross_check(const Series& d, double level, double sigma, double span,
+                   const std::string& field, SwingIdentification& r) {
+  const std::vector<Crossing> cr = zero_crossings(d, level, kHysteresisSigmas * sigma);
+  r.crossings = cr.size();
+  if (cr.size() < kMinCrossings) {
+    // With two crossings half a period is known; with fewer only that the window is shorter
+    // than about a period.
+    const double need = cr.size() == 2 ? kMinWindowPeriods * 2 * (cr[1].t - cr[0].t) : NAN;
+    too_short(field, need, span,
+              "only " + std::to_string(cr.size()) + " zero crossings, at least " +
+                  std::to_string(kMinCrossings) + " are needed");
+  }
+  crossing_period(cr, r);
   if (span < kMinWindowPeriods * r.crossing_period_s) {
     too_short(field, kMinWindowPeriods * r.crossing_period_s, span,
               "the swing period is about " + seconds(r.crossing_period_s));
   }
-  // ln|amplitude| of successive half cycles against time: slope = -zeta omega.
-  double decay = 0;
-  {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
-    for (std::size_t k = 0; k + 1 < cr.size(); ++k) {
-      const double a = std::abs(half_cycle_amplitude(d, level, cr[k].t, cr[k + 1].t));
-      if (!(a > 0)) continue;
-      const double tm = 0.5 * (cr[k].t + cr[k + 1].t) - r.window_start_s, la = std::log(a);
-      sx += tm;
-      sy += la;
-      sxx += tm * tm;
-      sxy += tm * la;
-      n += 1;
-    }
-    const double den = n * sxx - sx * sx;
-    if (n >= 2 && den > 0) decay = -(n * sxy - sx * sy) / den;
-  }
+  const double decay = log_decrement(d, level, cr, r.window_start_s);
   const double wd0 = kTwoPi / r.crossing_period_s;
   r.crossing_damping = decay / std::hypot(decay, wd0);
+  return decay;
+}
 
-  // Estimator 1: the nonlinear least-squares fit, started from the cross-check.
-  const double t0 = r.window_start_s;
-  const Eigen::Vector3d lin = linear_start(d, t0, decay, wd0);
+// Estimator 1: the nonlinear least-squares fit, started from the cross-check's decay and
+// damped frequency wd0. Returns the parameters (c, s, wd > 0, p, q).
+Eigen::VectorXd fit_damped_cosine(DampedCosineFit& fit, double decay, double wd0,
+                                  const std::string& field) {
+  const Eigen::Vector3d lin = linear_start(fit.data, fit.t0, decay, wd0);
   Eigen::VectorXd x(5);
   x << lin[0], decay, wd0, lin[1], lin[2];
-  DampedCosineFit fit{d, t0};
   Eigen::LevenbergMarquardt<DampedCosineFit> lm(fit);
   lm.parameters.maxfev = 200;
   const auto status = lm.minimize(x);
@@ -324,8 +345,12 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
     x[2] = -x[2];
     x[4] = -x[4];
   }
-  r.model = {t0, x[0], x[1], x[2], x[3], x[4]};
+  return x;
+}
 
+// The fit's figures and their standard errors.
+void fit_figures(const DampedCosineFit& fit, const Eigen::VectorXd& x, SwingIdentification& r) {
+  r.model = {fit.t0, x[0], x[1], x[2], x[3], x[4]};
   Eigen::VectorXd res(fit.values());
   fit(x, res);
   Eigen::MatrixXd jac(fit.values(), 5);
@@ -345,9 +370,12 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
   r.damping_uncertainty = std::sqrt(g.transpose() * cov.block<2, 2>(1, 1) * g);
   r.amplitude_deg = std::hypot(x[3], x[4]);
   r.offset_deg = x[0];
+}
 
-  // A residual well above the sensor noise is motion the damped cosine does not describe (a
-  // second mode, the move, a drifting offset), not noise: the refusal and the warning say so.
+// A residual well above the sensor noise is motion the damped cosine does not describe (a
+// second mode, the move, a drifting offset), not noise: the refusal and the warning say so.
+void judge_fit(double sigma, const IdentifyOptions& o, const std::string& field,
+               SwingIdentification& r) {
   const bool unmodelled = r.fit_rms_deg > kUnmodelledResidual * sigma &&
                           r.fit_rms_deg > kUnmodelledFraction * r.amplitude_deg;
   if (r.amplitude_deg < kMinSignalToNoise * r.fit_rms_deg || r.amplitude_deg < o.noise_floor_deg) {
@@ -370,7 +398,9 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
              figure_text(r.fit_rms_deg / sigma, 3) +
              " times the sensor noise: another motion is mixed into the swing");
   }
+}
 
+void compare_periods(SwingIdentification& r) {
   const double diff = std::abs(r.period_s - r.crossing_period_s);
   const double u_cross =
       std::isnan(r.crossing_period_uncertainty_s) ? 0.0 : r.crossing_period_uncertainty_s;
@@ -386,6 +416,23 @@ SwingIdentification identify_swing(const std::vector<double>& t_s, const std::ve
              " %: the swing is not a single damped oscillation (two modes, sensor "
              "spikes, a disturbance or the move inside the window); check the window");
   }
+}
+
+}  // namespace
+
+SwingIdentification identify_swing(const std::vector<double>& t_s, const std::vector<double>& y_deg,
+                                   const IdentifyOptions& o, const std::string& field) {
+  SwingIdentification r;
+  const double span = set_window(t_s, y_deg, o, field, r);
+  const Series d = window_readings(t_s, y_deg, span, field, r);
+  const double level = mean_of(d.y);
+  const double sigma = require_swing(d, level, o, field);
+  const double decay = cross_check(d, level, sigma, span, field, r);
+  DampedCosineFit fit{d, r.window_start_s};
+  const Eigen::VectorXd x = fit_damped_cosine(fit, decay, kTwoPi / r.crossing_period_s, field);
+  fit_figures(fit, x, r);
+  judge_fit(sigma, o, field, r);
+  compare_periods(r);
   return r;
 }
 
