@@ -111,6 +111,25 @@ constexpr double kTensionMargin = 2.0;
 // Steps with fewer output instants than this are evaluated at all of them.
 constexpr std::size_t kMinAnalysedInstants = 5;
 
+// An output instant: grid index k at time t, theta1 and its rate there, and a nearby angle
+// with its sine and cosine (ref_*), from which the instant's own are rotated (see
+// sincos_near) instead of evaluated afresh.
+struct Instant {
+  std::size_t k;
+  double t, th1, th1_dot;
+  double ref_th1, ref_s1, ref_c1;
+};
+// What an instant is evaluated for. `metric`: it counts for the metrics; `record`: it is
+// recorded as a sample (recorded instants arrive in time order); `node` >= 0: its tensions
+// feed a step's tension curve (see TensionStep).
+struct InstantUse {
+  bool metric = true;
+  bool record = true;
+  int node = -1;
+};
+// An instant recorded already, or the image of one (see repeat_swing): for the metrics only.
+constexpr InstantUse kMetricOnly{true, false, -1};
+
 class Run {
  public:
   Run(const CraneParams& p, const Trajectory& x1, const Trajectory& x2, const SimOptions& opt,
@@ -125,23 +144,18 @@ class Run {
         repeat_(opt.repeat_free_swing && !every_ && !opt.record_samples),
         rest_(drives_.motion_end()) {}
 
-  // Output instants are queued and evaluated a batch at a time (see lanes.hpp). `metric`: the
-  // instant counts for the metrics; `rec`: it is recorded as a sample (recorded instants arrive
-  // in time order); `node` >= 0: its tensions feed a step's tension curve (see TensionStep).
-  // (ref_th1, ref_s1, ref_c1): a nearby angle with its sine and cosine, from which the sample's
-  // own are rotated (see sincos_near) instead of evaluated afresh.
-  void observe(std::size_t k, double t, double th1, double th1_dot, double ref_th1, double ref_s1,
-               double ref_c1, bool metric = true, bool rec = true, int node = -1) {
-    bref_th1_[n_] = ref_th1;
-    bref_s1_[n_] = ref_s1;
-    bref_c1_[n_] = ref_c1;
-    bk_[n_] = k;
-    bt_[n_] = t;
-    bth1_[n_] = th1;
-    bth1_dot_[n_] = th1_dot;
-    bmetric_[n_] = metric;
-    brec_[n_] = rec && opt_.record_samples;
-    bnode_[n_] = node;
+  // Output instants are queued and evaluated a batch at a time (see lanes.hpp).
+  void observe(const Instant& in, InstantUse use = {}) {
+    bref_th1_[n_] = in.ref_th1;
+    bref_s1_[n_] = in.ref_s1;
+    bref_c1_[n_] = in.ref_c1;
+    bk_[n_] = in.k;
+    bt_[n_] = in.t;
+    bth1_[n_] = in.th1;
+    bth1_dot_[n_] = in.th1_dot;
+    bmetric_[n_] = use.metric;
+    brec_[n_] = use.record && opt_.record_samples;
+    bnode_[n_] = use.node;
     if (++n_ == detail::kLanes) flush();
   }
 
@@ -263,24 +277,60 @@ class Run {
   }
 
   void integrate(double th1_0, double th1_dot_0) {
-    const double step = opt_.output_step;
-    n_grid_ = static_cast<std::size_t>(std::floor(opt_.duration / step + 1e-9));
+    n_grid_ = static_cast<std::size_t>(std::floor(opt_.duration / opt_.output_step + 1e-9));
     if (opt_.record_samples) out_.samples.reserve(n_grid_ + 1);
+    const Stepping sp = stepping();
+    detail::OdeStats stats;
+    start(th1_0, th1_dot_0);
+    detail::OdeVec<2> y{th1_0, th1_dot_0}, f{};
+    double h = 0.04 * kPi / sp.omega;  // a fiftieth of a period; the controller adapts it
+    fail_ = {0, 0, th1_0};
 
-    const detail::SmallSwing sw = detail::small_swing(p_);
-    const double omega = std::sqrt(std::max(sw.omega2, 1e-12));
-    // An error in theta1_dot counts as the swing amplitude it would add, error / omega.
-    const detail::OdeVec<2> tol{opt_.tolerance, opt_.tolerance * omega};
+    bool stopped = false;
+    for (detail::SegmentBounds bounds(x1_(), x2_(), opt_.duration); bounds.next();) {
+      const detail::OdeStatus st =
+          integrate_segment(bounds.from(), bounds.to(), sp, y, f, h, stats);
+      if (st == detail::OdeStatus::Stopped) {
+        stopped = true;
+        break;
+      }
+      if (st != detail::OdeStatus::Ok) {
+        if (st == detail::OdeStatus::RhsFailed) {
+          cannot_assemble(p_, fail_.t, fail_.spacing, fail_.th1);
+        }
+        cannot_follow(p_, stats.t_reached, drives_.loop(stats.t_reached).spacing, y[0]);
+      }
+    }
+    finish(stopped, y, stats);
+  }
+
+ private:
+  // The integrator's tolerances and step limits, from the swing's small-oscillation frequency.
+  struct Stepping {
+    detail::OdeVec<2> tol;
     detail::OdeControl ctl;
-    ctl.fixed_step = opt_.fixed_step;
+    double omega;        // [rad/s]
+    bool previous_core;  // the Dormand-Prince 5(4) pair instead of Verner's 6(5)
+  };
+  Stepping stepping() const {
+    const detail::SmallSwing sw = detail::small_swing(p_);
+    Stepping sp;
+    sp.omega = std::sqrt(std::max(sw.omega2, 1e-12));
+    // An error in theta1_dot counts as the swing amplitude it would add, error / omega.
+    sp.tol = {opt_.tolerance, opt_.tolerance * sp.omega};
+    sp.ctl.fixed_step = opt_.fixed_step;
     // Never step across much of a swing: with nothing to resolve (a payload at rest) the error
     // estimate alone would let steps grow until rounding noise is amplified. A quarter period for
     // the 6(5) pair, whose steps are accuracy-limited below that on the paper's moves (an eighth
     // cut its residual-phase steps short); the previous core keeps its eighth.
-    const bool previous_core = opt_.method == OdeMethod::DormandPrince54;
-    ctl.max_step = kPi / ((previous_core ? 4 : 2) * omega);
-    detail::OdeStats stats;
+    sp.previous_core = opt_.method == OdeMethod::DormandPrince54;
+    sp.ctl.max_step = kPi / ((sp.previous_core ? 4 : 2) * sp.omega);
+    return sp;
+  }
 
+  // Before the first step: the motion's end, the residual window, and the initial state as the
+  // first output instant.
+  void start(double th1_0, double th1_dot_0) {
     motion_ = find_motion_end(
         drives_, [&](std::size_t k) { return grid_time(k); }, n_grid_);
     // The residual-swing window: the instants after the last one at which a trolley moves (the
@@ -295,83 +345,83 @@ class Run {
                            " deg cannot be assembled with trolley spacing " +
                            number_text(d0.spacing) + " m (the initial swing is out of reach)");
     }
-    observe(0, 0.0, th1_0, th1_dot_0, th1_0, std::sin(th1_0), std::cos(th1_0));
+    observe({0, 0.0, th1_0, th1_dot_0, th1_0, std::sin(th1_0), std::cos(th1_0)});
     k_ = 1;
-    detail::OdeVec<2> y{th1_0, th1_dot_0}, f{};
-    double h = 0.04 * kPi / omega;  // a fiftieth of a period; the controller adapts it
-    double fail_t = 0, fail_spacing = 0, fail_th1 = th1_0;
+  }
 
-    bool stopped = false;
-    for (detail::SegmentBounds bounds(x1_(), x2_(), opt_.duration); bounds.next();) {
-      const double ta = bounds.from(), tb = bounds.to();
-      // Stage times are nudged inside the segment for the drives only, so that a jump exactly at
-      // a bound is seen from the segment's own side whatever the trajectory does at the jump.
-      const double lo = std::nextafter(ta, tb), hi = std::nextafter(tb, ta);
-      auto rhs = [&](double t, const detail::OdeVec<2>& yy, detail::OdeVec<2>& ff) {
-        // The drives at the stage's time, unless the stage before was at the same time: the
-        // 6(5) pair's last stage and its FSAL stage both sit at the step's end.
-        const double td = std::clamp(t, lo, hi);
-        if (td != stage_t_) {
-          stage_ld_ = drives_.loop(td);
-          stage_t_ = td;
-        }
-        // A stage's angle lies near the step's start, whose sine and cosine are known: rotating
-        // them costs less than evaluating sin and cos afresh at every stage.
-        detail::sincos_near(yy[0], ref_th1_, ref_s1_, ref_c1_, last_s1_, last_c1_);
-        if (!detail::loop_motion(md_, stage_ld_, last_s1_, last_c1_, yy[1], stage_mo_)) {
-          fail_t = t;
-          fail_spacing = stage_ld_.spacing;
-          fail_th1 = yy[0];
-          return false;
-        }
-        ff[0] = yy[1];
-        ff[1] = stage_mo_.th1_ddot;
-        return true;
-      };
-      set_reference(y[0]);
-      ++stats.rhs_evaluations;
-      if (!rhs(ta, y, f)) cannot_assemble(p_, fail_t, fail_spacing, fail_th1);
-      if (!every_) start_ = step_end(std::atan2(stage_mo_.pose.s3, stage_mo_.pose.c3));
+  // One segment [ta, tb] between the trajectories' jumps, from the state (y, f) with the step
+  // h, all three carried on to the next segment.
+  detail::OdeStatus integrate_segment(double ta, double tb, const Stepping& sp,
+                                      detail::OdeVec<2>& y, detail::OdeVec<2>& f, double& h,
+                                      detail::OdeStats& stats) {
+    // Stage times are nudged inside the segment for the drives only, so that a jump exactly at
+    // a bound is seen from the segment's own side whatever the trajectory does at the jump.
+    const double lo = std::nextafter(ta, tb), hi = std::nextafter(tb, ta);
+    auto rhs = [&](double t, const detail::OdeVec<2>& yy, detail::OdeVec<2>& ff) {
+      return stage(t, std::clamp(t, lo, hi), yy, ff);
+    };
+    set_reference(y[0]);
+    ++stats.rhs_evaluations;
+    if (!rhs(ta, y, f)) cannot_assemble(p_, fail_.t, fail_.spacing, fail_.th1);
+    if (!every_) start_ = step_end(std::atan2(stage_mo_.pose.s3, stage_mo_.pose.c3));
+    auto on_step = [&](double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0,
+                       double t1, const detail::OdeVec<2>& y1,
+                       const detail::OdeVec<2>& f1) { return accept_step(t0, y0, f0, t1, y1, f1); };
+    return sp.previous_core
+               ? detail::integrate_dp54<2>(rhs, ta, tb, y, f, h, sp.tol, sp.ctl, on_step, stats)
+               : detail::integrate_verner65<2>(rhs, ta, tb, y, f, h, sp.tol, sp.ctl, on_step,
+                                               stats);
+  }
 
-      // false: the free swing repeats from here on (SimOptions::repeat_free_swing).
-      auto on_step = [&](double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0,
-                         double t1, const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
-        set_reference(y1[0]);
-        const StepCurve curve{
-            detail::QuinticHermite(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], t1 - t0),
-            t0,
-            t1,
-            y1[0],
-            ref_s1_,
-            ref_c1_};
-        if (every_) {
-          for (; k_ <= n_grid_ && grid_time(k_) <= t1; ++k_) observe_on(curve, k_, grid_time(k_));
-          return true;
-        }
-        on_step_extrema(curve);
-        return !(repeat_ && t1 > rest_ && swing_repeats(curve));
-      };
-      const detail::OdeStatus st =
-          previous_core
-              ? detail::integrate_dp54<2>(rhs, ta, tb, y, f, h, tol, ctl, on_step, stats)
-              : detail::integrate_verner65<2>(rhs, ta, tb, y, f, h, tol, ctl, on_step, stats);
-      if (st == detail::OdeStatus::Stopped) {
-        stopped = true;
-        break;
-      }
-      if (st != detail::OdeStatus::Ok) {
-        if (st == detail::OdeStatus::RhsFailed) {
-          cannot_assemble(p_, fail_t, fail_spacing, fail_th1);
-        }
-        cannot_follow(p_, stats.t_reached, drives_.loop(stats.t_reached).spacing, y[0]);
-      }
+  // The right-hand side at time t, the drives taken at td (t kept inside the segment); false
+  // when the loop cannot assemble there, noted in fail_.
+  bool stage(double t, double td, const detail::OdeVec<2>& yy, detail::OdeVec<2>& ff) {
+    // The drives at the stage's time, unless the stage before was at the same time: the
+    // 6(5) pair's last stage and its FSAL stage both sit at the step's end.
+    if (td != stage_t_) {
+      stage_ld_ = drives_.loop(td);
+      stage_t_ = td;
     }
+    // A stage's angle lies near the step's start, whose sine and cosine are known: rotating
+    // them costs less than evaluating sin and cos afresh at every stage.
+    detail::sincos_near(yy[0], ref_th1_, ref_s1_, ref_c1_, last_s1_, last_c1_);
+    if (!detail::loop_motion(md_, stage_ld_, last_s1_, last_c1_, yy[1], stage_mo_)) {
+      fail_ = {t, stage_ld_.spacing, yy[0]};
+      return false;
+    }
+    ff[0] = yy[1];
+    ff[1] = stage_mo_.th1_ddot;
+    return true;
+  }
+
+  // An accepted step from (t0, y0, f0) to (t1, y1, f1); false: the free swing repeats from here
+  // on (SimOptions::repeat_free_swing).
+  bool accept_step(double t0, const detail::OdeVec<2>& y0, const detail::OdeVec<2>& f0, double t1,
+                   const detail::OdeVec<2>& y1, const detail::OdeVec<2>& f1) {
+    set_reference(y1[0]);
+    const StepCurve curve{detail::QuinticHermite(y0[0], y0[1], f0[1], y1[0], y1[1], f1[1], t1 - t0),
+                          t0,
+                          t1,
+                          y1[0],
+                          ref_s1_,
+                          ref_c1_};
+    if (every_) {
+      for (; k_ <= n_grid_ && grid_time(k_) <= t1; ++k_) observe_on(curve, k_, grid_time(k_));
+      return true;
+    }
+    on_step_extrema(curve);
+    return !(repeat_ && t1 > rest_ && swing_repeats(curve));
+  }
+
+  // After the last step: the instants left (repeated from the free swing, or at the final
+  // state), and the metrics.
+  void finish(bool stopped, const detail::OdeVec<2>& y, const detail::OdeStats& stats) {
     out_.integrated_to = stopped ? stats.t_reached : opt_.duration;
     if (stopped) {
       repeat_swing();
     } else {
       for (; k_ <= n_grid_; ++k_) {
-        observe(k_, grid_time(k_), y[0], y[1], y[0], std::sin(y[0]), std::cos(y[0]));
+        observe({k_, grid_time(k_), y[0], y[1], y[0], std::sin(y[0]), std::cos(y[0])});
       }
     }
     // A batch's completed steps add their tension instants to the next batch: until none is left.
@@ -382,7 +432,6 @@ class Run {
     out_.metrics = every_ ? acc_.finish(motion_.time, scale) : ext_.finish(motion_.time, scale);
   }
 
- private:
   // What a step's end contributes beyond theta1: theta3 with its rates and the tensions, from
   // the FSAL stage the integrator evaluated there (stage_mo_), and that stage's own residual and
   // energy as checks.
@@ -405,11 +454,9 @@ class Run {
   };
 
   // Queues output instant k at time t, with theta1 and its rate from the step's curve.
-  void observe_on(const StepCurve& c, std::size_t k, double t, bool metric = true, bool rec = true,
-                  int node = -1) {
+  void observe_on(const StepCurve& c, std::size_t k, double t, InstantUse use = {}) {
     const double s = (t - c.t0) / (c.t1 - c.t0);
-    observe(k, t, c.dense.position(s), c.dense.velocity(s), c.ref_th1, c.ref_s1, c.ref_c1, metric,
-            rec, node);
+    observe({k, t, c.dense.position(s), c.dense.velocity(s), c.ref_th1, c.ref_s1, c.ref_c1}, use);
   }
 
   // A step's tension curves: a cubic in s per rope through the tensions at the step's ends and
@@ -453,6 +500,8 @@ class Run {
     instants_between((t0 + lo * h) / dt - margin, (t0 + hi * h) / dt + margin, kf, kl, add);
   }
 
+  // The output instants of a step that are needed (extrema of theta1 and theta3, and through
+  // the step's tension curve those of the tensions), queued; the rest skipped.
   void on_step_extrema(const StepCurve& curve) {
     const double t0 = curve.t0, t1 = curve.t1;
     const StepEnd start = start_;
@@ -466,35 +515,53 @@ class Run {
       return;
     }
     const std::size_t kf = k_;
-    // The last instant <= t1, from a first guess by division instead of a walk over the grid.
+    const std::size_t kl = last_instant_until(t1, kf);
+    k_ = kl + 1;
+    if (kl - kf + 1 < kMinAnalysedInstants) {
+      for (std::size_t k = kf; k <= kl; ++k) observe_on(curve, k, grid_time(k));
+      note_window(t1, t0 - dt, t1 + dt);
+      return;
+    }
+    Picks picks;
+    pick_extrema(curve, start, end, kf, kl, picks);
+    queue_step(curve, start, end, kf, kl, picks);
+  }
+
+  // The last instant <= t1 from kf on, from a first guess by division instead of a walk over
+  // the grid.
+  std::size_t last_instant_until(double t1, std::size_t kf) const {
     std::size_t kl = std::clamp<std::size_t>(
         static_cast<std::size_t>(std::max(0.0, std::floor(t1 / opt_.output_step))), kf, n_grid_);
     while (kl < n_grid_ && grid_time(kl + 1) <= t1) ++kl;
     while (kl > kf && grid_time(kl) > t1) --kl;
-    k_ = kl + 1;
-    const double h = t1 - t0;
-    const detail::QuinticHermite& dense = curve.dense;
-    auto at = [&](std::size_t k, bool metric, int node) {
-      observe_on(curve, k, grid_time(k), metric, true, node);
-    };
-    if (kl - kf + 1 < kMinAnalysedInstants) {
-      for (std::size_t k = kf; k <= kl; ++k) at(k, true, -1);
-      note_window(t1, t0 - dt, t1 + dt);
-      return;
-    }
-    // The instants the metrics need: the step's first and last (an extremum of a neighbouring
-    // step's may lie just beyond its end, and at a segment's end a tension jumps), the start of
-    // the residual window, and those next to theta1's and theta3's extrema.
-    std::array<std::size_t, 48> pick;  // NOLINT: filled before use
+    return kl;
+  }
+
+  // A step's instants picked for the metrics.
+  struct Picks {
+    std::array<std::size_t, 48> k;  // NOLINT: filled before use
     std::size_t n = 0;
-    bool overflow = false;
-    auto add = [&](std::size_t k) {
-      if (n < pick.size()) {
-        pick[n++] = k;
+    bool overflow = false;  // more than k holds: all of the step's instants count
+    void add(std::size_t i) {
+      if (n < k.size()) {
+        k[n++] = i;
       } else {
         overflow = true;
       }
-    };
+    }
+  };
+
+  // The instants of [kf, kl] the metrics need: the step's first and last (an extremum of a
+  // neighbouring step's may lie just beyond its end, and at a segment's end a tension jumps),
+  // the start of the residual window, and those next to theta1's and theta3's extrema; sorted,
+  // each once.
+  void pick_extrema(const StepCurve& curve, const StepEnd& start, const StepEnd& end,
+                    std::size_t kf, std::size_t kl, Picks& picks) {
+    const double t0 = curve.t0, t1 = curve.t1;
+    const double dt = opt_.output_step;
+    const double h = t1 - t0;
+    const detail::QuinticHermite& dense = curve.dense;
+    auto add = [&](std::size_t k) { picks.add(k); };
     add(kf);
     add(kl);
     if (res_from_ > kf && res_from_ < kl) add(res_from_);
@@ -510,10 +577,20 @@ class Run {
     const detail::QuinticHermite th3(start.th3, start.th3_dot, start.th3_ddot, end.th3, end.th3_dot,
                                      end.th3_ddot, h);
     detail::stationary_brackets([&](double s) { return th3.slope(s); }, width, near(kTheta3Margin));
-    std::sort(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n));
-    n = static_cast<std::size_t>(
-        std::unique(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n)) - pick.begin());
+    auto& pick = picks.k;
+    std::sort(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(picks.n));
+    picks.n = static_cast<std::size_t>(
+        std::unique(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(picks.n)) -
+        pick.begin());
+  }
 
+  // The step's tension curve takes a slot (its nodes: the step's ends and its first and last
+  // instant), and the picked instants are queued; with samples recorded, all of them are, the
+  // others not counted for the metrics.
+  void queue_step(const StepCurve& curve, const StepEnd& start, const StepEnd& end, std::size_t kf,
+                  std::size_t kl, const Picks& picks) {
+    const std::size_t n = picks.n;
+    const bool overflow = picks.overflow;
     const int slot = claim_step();
     TensionStep& ts = steps_[static_cast<std::size_t>(slot)];
     ts = TensionStep{curve, kf, kl, {}, {}, 2};
@@ -523,18 +600,21 @@ class Run {
     ts.ten2[3] = end.ten2;
     ts.n_picked = n;
     ts.all_picked = overflow;
-    std::copy(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n),
+    std::copy(picks.k.begin(), picks.k.begin() + static_cast<std::ptrdiff_t>(n),
               step_picks_[static_cast<std::size_t>(slot)].begin());
     auto node = [&](std::size_t k) { return k == kf ? 2 * slot : k == kl ? 2 * slot + 1 : -1; };
+    auto at = [&](std::size_t k, bool metric) {
+      observe_on(curve, k, grid_time(k), {metric, true, node(k)});
+    };
     if (opt_.record_samples || overflow) {
       std::size_t next = 0;
       for (std::size_t k = kf; k <= kl; ++k) {
-        const bool picked = overflow || (next < n && pick[next] == k);
+        const bool picked = overflow || (next < n && picks.k[next] == k);
         if (picked && !overflow) ++next;
-        at(k, picked, node(k));
+        at(k, picked);
       }
     } else {
-      for (std::size_t i = 0; i < n; ++i) at(pick[i], true, node(pick[i]));
+      for (std::size_t i = 0; i < n; ++i) at(picks.k[i], true);
     }
   }
 
@@ -601,7 +681,7 @@ class Run {
     n = static_cast<std::size_t>(
         std::unique(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(n)) - pick.begin());
     // Already recorded if samples are: counted for the metrics only.
-    for (std::size_t i = 0; i < n; ++i) observe_on(curve, pick[i], grid_time(pick[i]), true, false);
+    for (std::size_t i = 0; i < n; ++i) observe_on(curve, pick[i], grid_time(pick[i]), kMetricOnly);
   }
 
   // A time window examined after rest_.
@@ -692,7 +772,7 @@ class Run {
         // The same state one to several periods earlier, within the last period integrated.
         const double tau = g - std::ceil((g - stop_t_) / period_) * period_;
         const StepCurve& pc = piece_at(tau);
-        observe_on(pc, *it, std::clamp(tau, pc.t0, pc.t1), true, false);
+        observe_on(pc, *it, std::clamp(tau, pc.t0, pc.t1), kMetricOnly);
       }
       n = 0;
     };
@@ -743,6 +823,10 @@ class Run {
   StepEnd start_;
   double last_s1_ = 0, last_c1_ = 1;
   double ref_th1_ = 0, ref_s1_ = 0, ref_c1_ = 1;
+  // Where the right-hand side last failed (the loop cannot assemble there).
+  struct Failure {
+    double t = 0, spacing = 0, th1 = 0;
+  } fail_;
   MotionEnd motion_;
   std::size_t n_grid_ = 0, k_ = 0, res_from_ = 0;
   int n_ = 0;
