@@ -68,11 +68,7 @@ SweepPoint evaluate(const Config& frozen, const Fixed& fixed, const SweepAxis& a
   return pt;
 }
 
-}  // namespace
-
-SweepResult sweep(const Config& base, const SweepAxis& a1, const std::optional<SweepAxis>& a2,
-                  const std::function<void(std::size_t, std::size_t)>& progress,
-                  const std::atomic<bool>* cancel, unsigned threads) {
+void check_axes(const Config& base, const SweepAxis& a1, const std::optional<SweepAxis>& a2) {
   check_axis(base, a1, "param");
   if (a2) {
     check_axis(base, *a2, "param2");
@@ -80,21 +76,16 @@ SweepResult sweep(const Config& base, const SweepAxis& a1, const std::optional<S
       throw InputError("sweep.param2",
                        "sweep.param2 = \"" + a2->param + "\" is the same parameter as sweep.param");
   }
-  const std::size_t total =
-      static_cast<std::size_t>(a1.steps) * static_cast<std::size_t>(a2 ? a2->steps : 1);
+}
 
-  // Freezing the design at the unswept plant makes a crane.* sweep a study of plant errors
-  // against one shaper (paper Table 2), not of a shaper that follows the plant around.
-  Config frozen = base;
-  if (!frozen.design) frozen.design = frozen.crane;
-
+// What no swept parameter changes, computed (and checked, as errors of the whole sweep) once.
+Fixed fix(const Config& frozen, const SweepAxis& a1, const std::optional<SweepAxis>& a2) {
   Fixed fixed;
   const auto touches = [&](const char* prefix) {
     return starts_with(a1.param, prefix) || (a2 && starts_with(a2->param, prefix));
   };
   fixed.per_point_design = touches("design.") || touches("shaper.");
   fixed.per_point_move = touches("move.");
-  // Settings no sweep point changes are checked once, as errors of the whole sweep.
   if (!touches("simulation.")) require_valid(frozen.simulation);
   if (!fixed.per_point_move) make_trajectory(frozen.move);
   if (!fixed.per_point_design) {
@@ -102,12 +93,18 @@ SweepResult sweep(const Config& base, const SweepAxis& a1, const std::optional<S
     if (!fixed.per_point_move)
       fixed.shaped = make_shaped(make_trajectory(frozen.move), fixed.shaper);
   }
+  return fixed;
+}
 
-  SweepResult result;
-  result.axis1 = a1;
-  result.axis2 = a2;
-  result.points.resize(total);
-
+// Every point of `result` on `threads` threads (0: all cores), the calling one among them,
+// until done, cancelled or the progress callback throws (rethrown here). Returns the points
+// done.
+std::size_t evaluate_all(const Config& frozen, const Fixed& fixed, SweepResult& result,
+                         const std::function<void(std::size_t, std::size_t)>& progress,
+                         const std::atomic<bool>* cancel, unsigned threads) {
+  const SweepAxis& a1 = result.axis1;
+  const std::optional<SweepAxis>& a2 = result.axis2;
+  const std::size_t total = result.points.size();
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex report_mutex;
@@ -145,18 +142,44 @@ SweepResult sweep(const Config& base, const SweepAxis& a1, const std::optional<S
   worker();  // the calling thread works too instead of idling in join()
   for (auto& t : pool) t.join();
   if (callback_error) std::rethrow_exception(callback_error);
+  return done;
+}
 
-  result.cancelled = done < total;
-  if (result.cancelled) {
-    for (std::size_t i = 0; i < total; ++i) {
-      SweepPoint& p = result.points[i];
-      if (p.ok || !p.error.empty()) continue;
-      const int steps2 = a2 ? a2->steps : 1;
-      p.value1 = a1.value(static_cast<int>(i / static_cast<std::size_t>(steps2)));
-      p.value2 = a2 ? a2->value(static_cast<int>(i % static_cast<std::size_t>(steps2))) : 0.0;
-      p.error = "not computed: the sweep was cancelled";
-    }
+// A cancelled sweep's points that were never computed say so, at their values.
+void mark_not_computed(SweepResult& result) {
+  const std::optional<SweepAxis>& a2 = result.axis2;
+  for (std::size_t i = 0; i < result.points.size(); ++i) {
+    SweepPoint& p = result.points[i];
+    if (p.ok || !p.error.empty()) continue;
+    const int steps2 = a2 ? a2->steps : 1;
+    p.value1 = result.axis1.value(static_cast<int>(i / static_cast<std::size_t>(steps2)));
+    p.value2 = a2 ? a2->value(static_cast<int>(i % static_cast<std::size_t>(steps2))) : 0.0;
+    p.error = "not computed: the sweep was cancelled";
   }
+}
+
+}  // namespace
+
+SweepResult sweep(const Config& base, const SweepAxis& a1, const std::optional<SweepAxis>& a2,
+                  const std::function<void(std::size_t, std::size_t)>& progress,
+                  const std::atomic<bool>* cancel, unsigned threads) {
+  check_axes(base, a1, a2);
+  const std::size_t total =
+      static_cast<std::size_t>(a1.steps) * static_cast<std::size_t>(a2 ? a2->steps : 1);
+
+  // Freezing the design at the unswept plant makes a crane.* sweep a study of plant errors
+  // against one shaper (paper Table 2), not of a shaper that follows the plant around.
+  Config frozen = base;
+  if (!frozen.design) frozen.design = frozen.crane;
+  const Fixed fixed = fix(frozen, a1, a2);
+
+  SweepResult result;
+  result.axis1 = a1;
+  result.axis2 = a2;
+  result.points.resize(total);
+  const std::size_t done = evaluate_all(frozen, fixed, result, progress, cancel, threads);
+  result.cancelled = done < total;
+  if (result.cancelled) mark_not_computed(result);
   return result;
 }
 

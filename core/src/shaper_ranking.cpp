@@ -29,6 +29,87 @@ void check(const ShaperRankOptions& o, double sigma_s) {
   }
 }
 
+// The plants the worst case is taken over: the identified one and four more across the
+// period range (residual swing is not monotonic in the period for every shaper, so the ends
+// alone could miss a bump). A period the geometry cannot give is skipped, not guessed.
+std::vector<CraneParams> plants_over_period(const CraneParams& plant, double period_s,
+                                            double spread) {
+  std::vector<CraneParams> plants{plant};
+  if (spread > 0) {
+    for (double f : {-1.0, -0.5, 0.5, 1.0}) {
+      CraneParams q = plant;
+      try {
+        q.rope_length = rope_length_for_period(plant, period_s + f * spread);
+        plants.push_back(q);
+      } catch (const InputError&) {
+      }
+    }
+  }
+  return plants;
+}
+
+// Shaper t designed for base.design, its residual on the first plant and its worst on all.
+RankedShaper evaluate(const Config& base, ShaperType t, const std::vector<CraneParams>& plants) {
+  RankedShaper r;
+  r.type = t;
+  try {
+    Config e = base;
+    e.shaper.type = t;
+    r.delay_s = design_for(e).duration();
+    for (std::size_t k = 0; k < plants.size(); ++k) {
+      e.crane = plants[k];
+      const double res = run_case(e).sim.metrics.theta1_res * kDeg;
+      if (k == 0) r.residual_deg = res;
+      if (k == 0 || res > r.worst_residual_deg) {
+        r.worst_residual_deg = res;
+        r.worst_at_period_s = compute_periods(plants[k]).linearized_s;
+      }
+    }
+    r.ok = true;
+  } catch (const std::exception& ex) {
+    r.error = ex.what();
+  }
+  return r;
+}
+
+// The shortest delay within the threshold; failing that, the least worst case, said so.
+void recommend(ShaperRanking& out, double threshold_deg) {
+  const RankedShaper* best = nullptr;
+  for (const auto& r : out.shapers) {
+    if (!r.ok || r.type == ShaperType::Unshaped || r.worst_residual_deg > threshold_deg) {
+      continue;
+    }
+    if (!best || r.delay_s < best->delay_s ||
+        (r.delay_s == best->delay_s && r.worst_residual_deg < best->worst_residual_deg)) {
+      best = &r;
+    }
+  }
+  if (best) {
+    out.recommended = best->type;
+    out.within_threshold = true;
+    out.recommendation = std::string(to_string(best->type)) + ": the shortest delay (" +
+                         figure_text(best->delay_s, 4) + " s) whose worst-case residual (" +
+                         figure_text(best->worst_residual_deg, 3) + " deg) is within " +
+                         number_text(threshold_deg) + " deg";
+    return;
+  }
+  for (const auto& r : out.shapers) {
+    if (r.ok && r.type != ShaperType::Unshaped &&
+        (!best || r.worst_residual_deg < best->worst_residual_deg)) {
+      best = &r;
+    }
+  }
+  if (best) {
+    out.recommended = best->type;
+    out.recommendation = std::string("no shaper keeps the worst case within ") +
+                         number_text(threshold_deg) + " deg; " + to_string(best->type) +
+                         " leaves the least (" + figure_text(best->worst_residual_deg, 3) +
+                         " deg): measure longer to narrow the period, or slow the move";
+  } else {
+    out.recommendation = "no shaper could be evaluated on this plant";
+  }
+}
+
 }  // namespace
 
 ShaperRanking rank_shapers(const Config& c, const CraneParams& plant, double period_uncertainty_s,
@@ -41,85 +122,17 @@ ShaperRanking rank_shapers(const Config& c, const CraneParams& plant, double per
   const double spread = opt.period_sigmas * period_uncertainty_s;
   out.period_lo_s = out.period_s - spread;
   out.period_hi_s = out.period_s + spread;
-
-  // The plants the worst case is taken over: the identified one and four more across the
-  // period range (residual swing is not monotonic in the period for every shaper, so the ends
-  // alone could miss a bump). A period the geometry cannot give is skipped, not guessed.
-  std::vector<CraneParams> plants{plant};
-  if (spread > 0) {
-    for (double f : {-1.0, -0.5, 0.5, 1.0}) {
-      CraneParams q = plant;
-      try {
-        q.rope_length = rope_length_for_period(plant, out.period_s + f * spread);
-        plants.push_back(q);
-      } catch (const InputError&) {
-      }
-    }
-  }
+  const std::vector<CraneParams> plants = plants_over_period(plant, out.period_s, spread);
 
   Config base = c;
   base.design = plant;
   base.simulation.record_samples = false;
   std::vector<ShaperType> types{ShaperType::Unshaped};
   for (ShaperType t : all_shaper_types()) types.push_back(t);
-  for (ShaperType t : types) {
-    RankedShaper r;
-    r.type = t;
-    try {
-      Config e = base;
-      e.shaper.type = t;
-      r.delay_s = design_for(e).duration();
-      for (std::size_t k = 0; k < plants.size(); ++k) {
-        e.crane = plants[k];
-        const double res = run_case(e).sim.metrics.theta1_res * kDeg;
-        if (k == 0) r.residual_deg = res;
-        if (k == 0 || res > r.worst_residual_deg) {
-          r.worst_residual_deg = res;
-          r.worst_at_period_s = compute_periods(plants[k]).linearized_s;
-        }
-      }
-      r.ok = true;
-    } catch (const std::exception& ex) {
-      r.error = ex.what();
-    }
-    out.shapers.push_back(std::move(r));
-  }
+  for (ShaperType t : types) out.shapers.push_back(evaluate(base, t, plants));
 
-  const RankedShaper* best = nullptr;
-  for (const auto& r : out.shapers) {
-    if (!r.ok || r.type == ShaperType::Unshaped || r.worst_residual_deg > opt.threshold_deg) {
-      continue;
-    }
-    if (!best || r.delay_s < best->delay_s ||
-        (r.delay_s == best->delay_s && r.worst_residual_deg < best->worst_residual_deg)) {
-      best = &r;
-    }
-  }
   out.threshold_deg = opt.threshold_deg;
-  if (best) {
-    out.recommended = best->type;
-    out.within_threshold = true;
-    out.recommendation = std::string(to_string(best->type)) + ": the shortest delay (" +
-                         figure_text(best->delay_s, 4) + " s) whose worst-case residual (" +
-                         figure_text(best->worst_residual_deg, 3) + " deg) is within " +
-                         number_text(opt.threshold_deg) + " deg";
-    return out;
-  }
-  for (const auto& r : out.shapers) {
-    if (r.ok && r.type != ShaperType::Unshaped &&
-        (!best || r.worst_residual_deg < best->worst_residual_deg)) {
-      best = &r;
-    }
-  }
-  if (best) {
-    out.recommended = best->type;
-    out.recommendation = std::string("no shaper keeps the worst case within ") +
-                         number_text(opt.threshold_deg) + " deg; " + to_string(best->type) +
-                         " leaves the least (" + figure_text(best->worst_residual_deg, 3) +
-                         " deg): measure longer to narrow the period, or slow the move";
-  } else {
-    out.recommendation = "no shaper could be evaluated on this plant";
-  }
+  recommend(out, opt.threshold_deg);
   return out;
 }
 
