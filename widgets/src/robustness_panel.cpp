@@ -117,6 +117,37 @@ FieldSpec steps_spec(int axis) {
 
 RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   install_wheel_guard();
+  // Built in this order, which is also the order of the keyboard focus.
+  buildSweepForm();
+  buildRunControls();
+  buildPlots();
+
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(live_);
+  buttons->addWidget(run_button_);
+  buttons->addWidget(cancel_button_);
+  buttons->addWidget(progress_, 1);
+  auto* exports = new QHBoxLayout;
+  exports->addStretch(1);
+  exports->addWidget(export_csv_button_);
+  exports->addWidget(export_image_button_);
+  // Run and its outcome on top, the plot under them with the height, the form last: beside
+  // the form the plot was pushed off the right edge between the two docks of a 1280×720 or
+  // 1366×768 screen. Where the form does not fit below, it scrolls; the plot does not.
+  auto* lay = new QVBoxLayout(this);
+  lay->addLayout(buttons);
+  lay->addWidget(status_);
+  lay->addWidget(tabs_, 1);
+  lay->addLayout(exports);
+  lay->addWidget(sweep_box_, 0);
+
+  connectControls();
+  setBusy(false);
+  retranslate();
+}
+
+// What is swept: the two axes, the metric and the shaper.
+void RobustnessPanel::buildSweepForm() {
   sweep_box_ = new QGroupBox(this);
   form_ = new QFormLayout(sweep_box_);
   auto* form = form_;
@@ -124,25 +155,6 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   buildAxisControls(ax2_, 0, 21);
   ax1_.param->setObjectName("param1");
   ax2_.param->setObjectName("param2");
-  // Narrow enough for the space between the two docks of a 1280 px screen: the steps wrap
-  // below the range there rather than push the plot sideways out of view.
-  auto rangeRow = [this](AxisControls& ax) {
-    auto* row = new QGridLayout;
-    row->setContentsMargins(0, 0, 0, 0);
-    auto* span = new QHBoxLayout;
-    span->addWidget(ax.from, 1);
-    auto* to = new QLabel(this);
-    span->addWidget(to);
-    word_labels_.push_back({to, QT_TR_NOOP("to")});
-    span->addWidget(ax.to, 1);
-    row->addLayout(span, 0, 0);
-    auto* steps = new QHBoxLayout;
-    steps->addWidget(ax.steps->label(), 0, Qt::AlignTop);
-    steps->addWidget(ax.steps);
-    steps->addStretch(1);
-    row->addLayout(steps, 1, 0);
-    return row;
-  };
   range1_ = rangeRow(ax1_);
   range2_ = rangeRow(ax2_);
   form->addRow(QString(), ax1_.param);
@@ -167,7 +179,30 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   shaper_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   shaper_->setMinimumContentsLength(12);
   form->addRow(QString(), shaper_);
+}
 
+// An axis's range and steps. Narrow enough for the space between the two docks of a 1280 px
+// screen: the steps wrap below the range there rather than push the plot sideways out of view.
+QGridLayout* RobustnessPanel::rangeRow(AxisControls& ax) {
+  auto* row = new QGridLayout;
+  row->setContentsMargins(0, 0, 0, 0);
+  auto* span = new QHBoxLayout;
+  span->addWidget(ax.from, 1);
+  auto* to = new QLabel(this);
+  span->addWidget(to);
+  word_labels_.push_back({to, QT_TR_NOOP("to")});
+  span->addWidget(ax.to, 1);
+  row->addLayout(span, 0, 0);
+  auto* steps = new QHBoxLayout;
+  steps->addWidget(ax.steps->label(), 0, Qt::AlignTop);
+  steps->addWidget(ax.steps);
+  steps->addStretch(1);
+  row->addLayout(steps, 1, 0);
+  return row;
+}
+
+// Run, cancel, progress, status, live and the exports; the live refinement's timer.
+void RobustnessPanel::buildRunControls() {
   run_button_ = new QPushButton(this);
   run_button_->setObjectName("runButton");
   cancel_button_ = new QPushButton(this);
@@ -185,22 +220,15 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   export_csv_button_->setObjectName("exportCsvButton");
   export_image_button_ = new QPushButton(this);
   export_image_button_->setObjectName("exportImageButton");
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(live_);
-  buttons->addWidget(run_button_);
-  buttons->addWidget(cancel_button_);
-  buttons->addWidget(progress_, 1);
-  auto* exports = new QHBoxLayout;
-  exports->addStretch(1);
-  exports->addWidget(export_csv_button_);
-  exports->addWidget(export_image_button_);
   refine_ = new QTimer(this);
   refine_->setSingleShot(true);
   refine_->setInterval(400);
   connect(refine_, &QTimer::timeout, this, [this] {
     if (live_->isChecked() && have_config_) startRun(false);
   });
+}
 
+void RobustnessPanel::buildPlots() {
   tabs_ = new QTabWidget(this);
   plot1_ = new QCustomPlot(this);
   plot2_ = new QCustomPlot(this);
@@ -209,17 +237,9 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
   tabs_->addTab(plot1_, QString());
   tabs_->addTab(plot2_, QString());
   setupPlots();
+}
 
-  // Run and its outcome on top, the plot under them with the height, the form last: beside
-  // the form the plot was pushed off the right edge between the two docks of a 1280×720 or
-  // 1366×768 screen. Where the form does not fit below, it scrolls; the plot does not.
-  auto* lay = new QVBoxLayout(this);
-  lay->addLayout(buttons);
-  lay->addWidget(status_);
-  lay->addWidget(tabs_, 1);
-  lay->addLayout(exports);
-  lay->addWidget(sweep_box_, 0);
-
+void RobustnessPanel::connectControls() {
   auto enable2 = [this](bool on) {
     for (QWidget* w : {static_cast<QWidget*>(ax2_.param), static_cast<QWidget*>(ax2_.from),
                        static_cast<QWidget*>(ax2_.to), static_cast<QWidget*>(ax2_.steps)}) {
@@ -259,8 +279,6 @@ RobustnessPanel::RobustnessPanel(QWidget* parent) : QWidget(parent) {
     QString error;
     if (!path.isEmpty() && !exportImage(path, &error)) setStatus(error, true);
   });
-  setBusy(false);
-  retranslate();
 }
 
 void RobustnessPanel::changeEvent(QEvent* e) {
@@ -548,22 +566,8 @@ void RobustnessPanel::startRun(bool coarse) {
     emit sweepFinished(false, statusText());
     return;
   }
-  QString error;
-  const auto a1 = axisFrom(ax1_, &error);
-  std::optional<SweepAxis> a2;
-  if (a1 && two_d_->isChecked()) {
-    a2 = axisFrom(ax2_, &error);
-    if (a2 && a2->param == a1->param) {
-      error = tr("The two sweep parameters must differ.");
-      a2.reset();
-    }
-    if (!a2) error = error.isEmpty() ? tr("Invalid second parameter.") : error;
-  }
-  if (!a1 || (two_d_->isChecked() && !a2)) {
-    setStatus(error, true);
-    emit sweepFinished(false, error);
-    return;
-  }
+  std::optional<SweepAxis> a1, a2;
+  if (!readAxes(a1, a2)) return;
   std::optional<SweepAxis> c1 = a1, c2 = a2;
   if (coarse) {
     c1->steps = std::min(c1->steps, kCoarseSteps);
@@ -571,19 +575,7 @@ void RobustnessPanel::startRun(bool coarse) {
     // A coarse pass that would be the full grid anyway is the full grid.
     coarse = c1->steps != a1->steps || (c2 && c2->steps != a2->steps);
   }
-
-  std::vector<ShaperType> types;
-  const int choice = shaper_->currentData().toInt();
-  if (choice >= 0) {
-    types.push_back(static_cast<ShaperType>(choice));
-  } else if (a2) {
-    types.push_back(config_.shaper.type);  // a colour map shows one shaper
-  } else {
-    types = all_shaper_types();
-    // A custom sequence (e.g. from `dualcrane design`) is what this case runs: compared with
-    // the classical shapers, over the same axis.
-    if (config_.shaper.type == ShaperType::Custom) types.push_back(ShaperType::Custom);
-  }
+  const std::vector<ShaperType> types = sweptShapers(a2.has_value());
 
   if (job_) job_->cancel = true;  // the old run's results will be dropped by generation
   const quint64 gen = ++generation_;
@@ -601,40 +593,85 @@ void RobustnessPanel::startRun(bool coarse) {
 
   const Config base = config_;
   threads_[gen] = std::thread([this, gen, job, base, a1 = *c1, a2 = c2, types, coarse] {
-    auto out = std::make_shared<Outcome>();
-    out->config = base;
-    out->refined = !coarse;
-    out->types = types;
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::size_t k_total = types.size();
-    try {
-      for (std::size_t k = 0; k < k_total && !job->cancel; ++k) {
-        Config c = base;
-        c.shaper.type = types[k];
-        auto progress = [&, k](std::size_t done, std::size_t total) {
-          if (total == 0) return;
-          const double frac =
-              (static_cast<double>(k) + static_cast<double>(done) / static_cast<double>(total)) /
-              static_cast<double>(k_total);
-          const int pct = static_cast<int>(std::floor(100.0 * frac));
-          // Post only whole-percent steps so a fast sweep cannot flood the GUI's event queue.
-          if (pct > job->percent.load()) {
-            job->percent = pct;
-            QMetaObject::invokeMethod(
-                this, [this, gen, pct] { onProgress(gen, pct); }, Qt::QueuedConnection);
-          }
-        };
-        out->results.push_back(sweep(c, a1, a2, progress, &job->cancel));
-        if (out->results.back().cancelled) break;
-      }
-    } catch (const std::exception& e) {
-      out->error = QString::fromStdString(e.what());
-    }
-    out->cancelled = job->cancel.load();
-    out->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    QMetaObject::invokeMethod(
-        this, [this, gen, out] { onFinished(gen, out); }, Qt::QueuedConnection);
+    sweepShapers(gen, *job, base, a1, a2, types, coarse);
   });
+}
+
+// The form's axes; false, with the reason shown and reported, when they cannot be swept.
+bool RobustnessPanel::readAxes(std::optional<SweepAxis>& a1, std::optional<SweepAxis>& a2) {
+  QString error;
+  a1 = axisFrom(ax1_, &error);
+  if (a1 && two_d_->isChecked()) {
+    a2 = axisFrom(ax2_, &error);
+    if (a2 && a2->param == a1->param) {
+      error = tr("The two sweep parameters must differ.");
+      a2.reset();
+    }
+    if (!a2) error = error.isEmpty() ? tr("Invalid second parameter.") : error;
+  }
+  if (!a1 || (two_d_->isChecked() && !a2)) {
+    setStatus(error, true);
+    emit sweepFinished(false, error);
+    return false;
+  }
+  return true;
+}
+
+// The shapers a run sweeps: the one chosen, the case's for a colour map, or else all of them.
+std::vector<ShaperType> RobustnessPanel::sweptShapers(bool map) const {
+  std::vector<ShaperType> types;
+  const int choice = shaper_->currentData().toInt();
+  if (choice >= 0) {
+    types.push_back(static_cast<ShaperType>(choice));
+  } else if (map) {
+    types.push_back(config_.shaper.type);  // a colour map shows one shaper
+  } else {
+    types = all_shaper_types();
+    // A custom sequence (e.g. from `dualcrane design`) is what this case runs: compared with
+    // the classical shapers, over the same axis.
+    if (config_.shaper.type == ShaperType::Custom) types.push_back(ShaperType::Custom);
+  }
+  return types;
+}
+
+// A run's sweeps, one per shaper, on its own thread: it reaches the panel only by queued
+// calls, which a newer generation's run makes stale.
+void RobustnessPanel::sweepShapers(quint64 gen, Job& job, const Config& base, const SweepAxis& a1,
+                                   const std::optional<SweepAxis>& a2,
+                                   const std::vector<ShaperType>& types, bool coarse) {
+  auto out = std::make_shared<Outcome>();
+  out->config = base;
+  out->refined = !coarse;
+  out->types = types;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t k_total = types.size();
+  try {
+    for (std::size_t k = 0; k < k_total && !job.cancel; ++k) {
+      Config c = base;
+      c.shaper.type = types[k];
+      auto progress = [&, k](std::size_t done, std::size_t total) {
+        if (total == 0) return;
+        const double frac =
+            (static_cast<double>(k) + static_cast<double>(done) / static_cast<double>(total)) /
+            static_cast<double>(k_total);
+        const int pct = static_cast<int>(std::floor(100.0 * frac));
+        // Post only whole-percent steps so a fast sweep cannot flood the GUI's event queue.
+        if (pct > job.percent.load()) {
+          job.percent = pct;
+          QMetaObject::invokeMethod(
+              this, [this, gen, pct] { onProgress(gen, pct); }, Qt::QueuedConnection);
+        }
+      };
+      out->results.push_back(sweep(c, a1, a2, progress, &job.cancel));
+      if (out->results.back().cancelled) break;
+    }
+  } catch (const std::exception& e) {
+    out->error = QString::fromStdString(e.what());
+  }
+  out->cancelled = job.cancel.load();
+  out->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  QMetaObject::invokeMethod(
+      this, [this, gen, out] { onFinished(gen, out); }, Qt::QueuedConnection);
 }
 
 void RobustnessPanel::cancel() {

@@ -119,7 +119,17 @@ class RobustnessPanel : public QWidget {
     bool autoRange = true;         // follows the nominal value until the operator edits it
   };
 
+  void buildSweepForm();
+  QGridLayout* rangeRow(AxisControls& ax);
+  void buildRunControls();
+  void buildPlots();
+  void connectControls();
   void startRun(bool coarse);
+  bool readAxes(std::optional<SweepAxis>& a1, std::optional<SweepAxis>& a2);
+  std::vector<ShaperType> sweptShapers(bool map) const;
+  void sweepShapers(quint64 gen, Job& job, const Config& base, const SweepAxis& a1,
+                    const std::optional<SweepAxis>& a2, const std::vector<ShaperType>& types,
+                    bool coarse);
   void scheduleLive();
   double plantValue(const Config& c, const QString& path) const;
   void addStamp(QCustomPlot* plot, QCPTextElement*& stamp);
