@@ -4,9 +4,13 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "dualcrane/params.hpp"
 #include "dualcrane/shaper.hpp"
+#include "dualcrane/shaper_registry.hpp"
 
 namespace dualcrane {
 namespace {
@@ -83,6 +87,28 @@ TEST(Shaper, NamesRoundTripAndUnknownNamesAreRejected) {
   EXPECT_EQ(all_shaper_types().size(), 8u);
   EXPECT_TRUE(shaper_uses_vtol(ShaperType::EI2));
   EXPECT_FALSE(shaper_uses_vtol(ShaperType::ZVD));
+}
+
+// Each row of the registry is what the functions over shaper types answer, and a designed
+// shaper carries its row's type; keys and names are each one shaper's.
+TEST(Shaper, TheRegistryIsWhatEveryListAndPredicateReads) {
+  std::vector<ShaperType> classical;
+  std::set<std::string> keys, names;
+  for (const ShaperInfo& info : kShaperRegistry) {
+    EXPECT_EQ(shaper_type_from_string(info.key), info.type) << info.key;
+    EXPECT_STREQ(to_string(info.type), info.key);
+    EXPECT_EQ(shaper_uses_vtol(info.type), info.uses_vtol) << info.key;
+    EXPECT_EQ(shaper_uses_damping(info.type), info.uses_damping) << info.key;
+    EXPECT_TRUE(keys.insert(info.key).second) << info.key;
+    EXPECT_TRUE(names.insert(info.display_name).second) << info.display_name;
+    if (info.classical) {
+      classical.push_back(info.type);
+      EXPECT_EQ(design_shaper(info.type, kPaperPeriod).type, info.type) << info.key;
+    }
+  }
+  EXPECT_EQ(all_shaper_types(), classical);
+  EXPECT_EQ(field_of([] { design_shaper(ShaperType::Custom, kPaperPeriod); }), "shaper.type");
+  EXPECT_EQ(find_shaper_info(static_cast<ShaperType>(kShaperTypeCount)), nullptr);
 }
 
 TEST(Shaper, UnshapedIsASingleUnitImpulse) {
