@@ -17,7 +17,6 @@ namespace {
 using json = nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
-constexpr const char* kTrolleyMasses = "trolley_masses";
 constexpr const char* kRatedLoads = "rated_loads";
 constexpr const char* kTandemDerating = "tandem_derating";
 
@@ -44,6 +43,38 @@ const Keys& crane_keys() {
 // A crane key that is one number (not an array element).
 bool is_scalar(const ParamInfo& info) {
   return info.key.find('.') == std::string::npos;
+}
+
+// A crane key that is an array ("trolley_masses"): its elements' rows, in order.
+struct CraneArray {
+  std::string key;
+  std::vector<const ParamInfo*> elements;
+};
+const std::vector<CraneArray>& crane_arrays() {
+  static const std::vector<CraneArray> arrays = [] {
+    std::vector<CraneArray> out;
+    for (const auto& info : crane_param_table()) {
+      if (is_scalar(info)) continue;
+      const std::string key = info.key.substr(0, info.key.find('.'));
+      if (out.empty() || out.back().key != key) out.push_back({key, {}});
+      out.back().elements.push_back(&info);
+    }
+    return out;
+  }();
+  return arrays;
+}
+const CraneArray* find_crane_array(const std::string& key) {
+  for (const auto& a : crane_arrays())
+    if (a.key == key) return &a;
+  return nullptr;
+}
+
+// "two numbers [m1, m2]": what an array key holds, by its elements' symbols.
+std::string array_form(const CraneArray& a) {
+  const std::size_t n = a.elements.size();
+  std::string symbols;
+  for (const ParamInfo* e : a.elements) symbols += (symbols.empty() ? "" : ", ") + e->symbol;
+  return (n == 2 ? std::string("two") : std::to_string(n)) + " numbers [" + symbols + "]";
 }
 
 // The plant's crane also carries its rating (the design is a model, it carries no load).
@@ -255,15 +286,17 @@ class Reader {
       if (!is_scalar(info)) continue;
       if (obj.contains(info.key) || all_required) info.field(p) = number(obj, info.key, path);
     }
-    if (!obj.contains(kTrolleyMasses) && !all_required) return;
-    const std::string full = child(path, kTrolleyMasses);
-    if (!obj.contains(kTrolleyMasses)) fail(full, "missing key \"" + full + "\"");
-    const json& m = obj[kTrolleyMasses];
-    if (!m.is_array() || m.size() != 2)
-      fail(full, "\"" + full + "\" must be an array of two numbers [m1, m2], got " + m.type_name() +
-                     " " + short_dump(m));
-    for (std::size_t i = 0; i < 2; ++i)
-      p.trolley_masses[i] = to_number(m[i], full + "." + std::to_string(i));
+    for (const auto& a : crane_arrays()) {
+      if (!obj.contains(a.key) && !all_required) continue;
+      const std::string full = child(path, a.key);
+      if (!obj.contains(a.key)) fail(full, "missing key \"" + full + "\"");
+      const json& m = obj[a.key];
+      if (!m.is_array() || m.size() != a.elements.size())
+        fail(full, "\"" + full + "\" must be an array of " + array_form(a) + ", got " +
+                       m.type_name() + " " + short_dump(m));
+      for (std::size_t i = 0; i < a.elements.size(); ++i)
+        a.elements[i]->field(p) = to_number(m[i], full + "." + std::to_string(i));
+    }
   }
 
   // crane.rated_loads (optional pair) and crane.tandem_derating (default kept when absent).
@@ -326,8 +359,10 @@ MoveProfile profile_from(const Reader& r, const std::string& name) {
 ojson crane_json(const CraneParams& p) {
   ojson j;
   for (const auto& key : crane_keys()) {
-    if (key == kTrolleyMasses) {
-      j[key] = ojson::array({p.trolley_masses[0], p.trolley_masses[1]});
+    if (const CraneArray* a = find_crane_array(key)) {
+      ojson values = ojson::array();
+      for (const ParamInfo* e : a->elements) values.push_back(get_param(p, e->key));
+      j[key] = std::move(values);
       continue;
     }
     j[key] = get_param(p, key);
