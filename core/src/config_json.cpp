@@ -17,20 +17,6 @@ namespace {
 using json = nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
-struct CraneScalar {
-  const char* key;
-  double CraneParams::*member;
-};
-constexpr CraneScalar kCraneScalars[] = {
-    {"rope_length", &CraneParams::rope_length},
-    {"attachment_half_span", &CraneParams::attachment_half_span},
-    {"com_offset", &CraneParams::com_offset},
-    {"trolley_spacing", &CraneParams::trolley_spacing},
-    {"payload_mass", &CraneParams::payload_mass},
-    {"payload_inertia", &CraneParams::payload_inertia},
-    {"gravity", &CraneParams::gravity},
-};
-constexpr const char* kTrolleyMasses = "trolley_masses";
 constexpr const char* kRatedLoads = "rated_loads";
 constexpr const char* kTandemDerating = "tandem_derating";
 
@@ -39,15 +25,67 @@ constexpr std::size_t kListedUnknownKeys = 10;
 
 using Keys = std::vector<std::string>;
 const Keys kTopKeys = {"crane", "design", "move", "shaper", "simulation"};
-const Keys kCraneKeys = {
-    "rope_length",  "attachment_half_span", "com_offset",     "trolley_spacing",
-    "payload_mass", "payload_inertia",      "trolley_masses", "gravity"};
+// The crane's keys in the file: crane_param_table()'s, an array's elements ("name.i") as the
+// one key "name". A function, not a constant: crane_param_table() is another file's, maybe not
+// yet built while this file's constants are.
+const Keys& crane_keys() {
+  static const Keys keys = [] {
+    Keys k;
+    for (const auto& info : crane_param_table()) {
+      const std::string key = info.key.substr(0, info.key.find('.'));
+      if (k.empty() || k.back() != key) k.push_back(key);
+    }
+    return k;
+  }();
+  return keys;
+}
+
+// A crane key that is one number (not an array element).
+bool is_scalar(const ParamInfo& info) {
+  return info.key.find('.') == std::string::npos;
+}
+
+// A crane key that is an array ("trolley_masses"): its elements' rows, in order.
+struct CraneArray {
+  std::string key;
+  std::vector<const ParamInfo*> elements;
+};
+const std::vector<CraneArray>& crane_arrays() {
+  static const std::vector<CraneArray> arrays = [] {
+    std::vector<CraneArray> out;
+    for (const auto& info : crane_param_table()) {
+      if (is_scalar(info)) continue;
+      const std::string key = info.key.substr(0, info.key.find('.'));
+      if (out.empty() || out.back().key != key) out.push_back({key, {}});
+      out.back().elements.push_back(&info);
+    }
+    return out;
+  }();
+  return arrays;
+}
+const CraneArray* find_crane_array(const std::string& key) {
+  for (const auto& a : crane_arrays())
+    if (a.key == key) return &a;
+  return nullptr;
+}
+
+// "two numbers [m1, m2]": what an array key holds, by its elements' symbols.
+std::string array_form(const CraneArray& a) {
+  const std::size_t n = a.elements.size();
+  std::string symbols;
+  for (const ParamInfo* e : a.elements) symbols += (symbols.empty() ? "" : ", ") + e->symbol;
+  return (n == 2 ? std::string("two") : std::to_string(n)) + " numbers [" + symbols + "]";
+}
+
 // The plant's crane also carries its rating (the design is a model, it carries no load).
-const Keys kPlantCraneKeys = [] {
-  Keys k = kCraneKeys;
-  k.insert(k.end(), {kRatedLoads, kTandemDerating});
-  return k;
-}();
+const Keys& plant_crane_keys() {
+  static const Keys keys = [] {
+    Keys k = crane_keys();
+    k.insert(k.end(), {kRatedLoads, kTandemDerating});
+    return k;
+  }();
+  return keys;
+}
 const Keys kShaperKeys = {"type", "period_model", "damping", "vtol", "times", "amplitudes"};
 const Keys kSimulationKeys = {"duration", "output_step", "tolerance"};
 const Keys kExponentialKeys = {"alpha", "beta"};
@@ -181,8 +219,8 @@ class Reader {
       }
     };
     check(root, "", kTopKeys);
-    if (root.contains("crane")) check(root["crane"], "crane", kPlantCraneKeys);
-    if (root.contains("design")) check(root["design"], "design", kCraneKeys);
+    if (root.contains("crane")) check(root["crane"], "crane", plant_crane_keys());
+    if (root.contains("design")) check(root["design"], "design", crane_keys());
     if (root.contains("shaper")) check(root["shaper"], "shaper", kShaperKeys);
     if (root.contains("simulation")) check(root["simulation"], "simulation", kSimulationKeys);
     if (root.contains("move") && root["move"].is_object()) {
@@ -244,18 +282,21 @@ class Reader {
   // Reads the crane keys present in `obj` over `p`; `all_required` for the plant, where a
   // missing value would silently become a default.
   void crane(const json& obj, const std::string& path, CraneParams& p, bool all_required) const {
-    for (const auto& s : kCraneScalars) {
-      if (obj.contains(s.key) || all_required) p.*s.member = number(obj, s.key, path);
+    for (const auto& info : crane_param_table()) {
+      if (!is_scalar(info)) continue;
+      if (obj.contains(info.key) || all_required) info.field(p) = number(obj, info.key, path);
     }
-    if (!obj.contains(kTrolleyMasses) && !all_required) return;
-    const std::string full = child(path, kTrolleyMasses);
-    if (!obj.contains(kTrolleyMasses)) fail(full, "missing key \"" + full + "\"");
-    const json& m = obj[kTrolleyMasses];
-    if (!m.is_array() || m.size() != 2)
-      fail(full, "\"" + full + "\" must be an array of two numbers [m1, m2], got " + m.type_name() +
-                     " " + short_dump(m));
-    for (std::size_t i = 0; i < 2; ++i)
-      p.trolley_masses[i] = to_number(m[i], full + "." + std::to_string(i));
+    for (const auto& a : crane_arrays()) {
+      if (!obj.contains(a.key) && !all_required) continue;
+      const std::string full = child(path, a.key);
+      if (!obj.contains(a.key)) fail(full, "missing key \"" + full + "\"");
+      const json& m = obj[a.key];
+      if (!m.is_array() || m.size() != a.elements.size())
+        fail(full, "\"" + full + "\" must be an array of " + array_form(a) + ", got " +
+                       m.type_name() + " " + short_dump(m));
+      for (std::size_t i = 0; i < a.elements.size(); ++i)
+        a.elements[i]->field(p) = to_number(m[i], full + "." + std::to_string(i));
+    }
   }
 
   // crane.rated_loads (optional pair) and crane.tandem_derating (default kept when absent).
@@ -317,13 +358,14 @@ MoveProfile profile_from(const Reader& r, const std::string& name) {
 
 ojson crane_json(const CraneParams& p) {
   ojson j;
-  for (const auto& key : kCraneKeys) {
-    if (key == kTrolleyMasses) {
-      j[key] = ojson::array({p.trolley_masses[0], p.trolley_masses[1]});
+  for (const auto& key : crane_keys()) {
+    if (const CraneArray* a = find_crane_array(key)) {
+      ojson values = ojson::array();
+      for (const ParamInfo* e : a->elements) values.push_back(get_param(p, e->key));
+      j[key] = std::move(values);
       continue;
     }
-    for (const auto& s : kCraneScalars)
-      if (key == s.key) j[key] = p.*s.member;
+    j[key] = get_param(p, key);
   }
   return j;
 }
