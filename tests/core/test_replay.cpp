@@ -49,6 +49,19 @@ SimOptions options(double duration) {
   return o;
 }
 
+// The record of both trolleys following `move` for `duration` s every 20 ms, with perfect
+// readings of both ropes: the motion's own swing, simulated on a grid holding every row's time.
+RunRecord record_with_true_readings(const CraneParams& p, const Trajectory& move, double duration) {
+  RunRecord rec = sampled_record(move, move, 0.0, p.trolley_spacing, 0, duration, 0.02);
+  SimOptions fine = options(duration);
+  fine.output_step = 0.02;
+  const SimResult truth = simulate(p, move, move, fine);
+  EXPECT_EQ(truth.samples.size(), rec.rows());
+  for (const SimSample& s : truth.samples) rec.theta1_deg.push_back(s.theta1 * kRadToDeg);
+  for (const SimSample& s : truth.samples) rec.theta2_deg.push_back(s.theta2 * kRadToDeg);
+  return rec;
+}
+
 TEST(SampledTrajectory, ReproducesACubicAndKeepsTheTrajectoryContract) {
   // Cubic Hermite interpolation is exact for a cubic: x = t^3 - 2 t, sampled unevenly from 1 s.
   auto x = [](double t) { return t * t * t - 2 * t; };
@@ -134,15 +147,9 @@ TEST(Replay, ARecordSampledEvery20msReplaysAsTheMotionItself) {
 TEST(Replay, DeviationsAreBetweenTheReadingsAndTheModelAtTheRecordTimes) {
   const CraneParams p;
   const ExponentialMove move(10, 0.08);
-  RunRecord rec = sampled_record(move, move, 0.0, p.trolley_spacing, 0, 20, 0.02);
-  // "Measured" theta1: the motion's own swing (simulated on a grid holding every record time),
-  // read perfectly except for one reading 0.3 deg off, and with gaps (empty cells).
-  SimOptions fine = options(20);
-  fine.output_step = 0.02;
-  const SimResult truth = simulate(p, move, move, fine);
-  ASSERT_EQ(truth.samples.size(), rec.rows());
-  for (const SimSample& s : truth.samples) rec.theta1_deg.push_back(s.theta1 * kRadToDeg);
-  for (const SimSample& s : truth.samples) rec.theta2_deg.push_back(s.theta2 * kRadToDeg);
+  // "Measured" theta1: the motion's own swing, read perfectly except for one reading 0.3 deg
+  // off, and with gaps (empty cells).
+  RunRecord rec = record_with_true_readings(p, move, 20);
   rec.theta1_deg[400] += 0.3;
   std::size_t gaps = 0;
   for (std::size_t k = 3; k < rec.rows(); k += 10, ++gaps) rec.theta1_deg[k] = kNaN;
@@ -171,12 +178,7 @@ TEST(Replay, DeviationsAreBetweenTheReadingsAndTheModelAtTheRecordTimes) {
 TEST(Replay, RowsRepeatingALateReplyAreLeftOut) {
   const CraneParams p;
   const ExponentialMove move(10, 0.08);
-  RunRecord rec = sampled_record(move, move, 0.0, p.trolley_spacing, 0, 30, 0.02);
-  SimOptions fine = options(30);
-  fine.output_step = 0.02;
-  const SimResult truth = simulate(p, move, move, fine);
-  ASSERT_EQ(truth.samples.size(), rec.rows());
-  for (const SimSample& s : truth.samples) rec.theta1_deg.push_back(s.theta1 * kRadToDeg);
+  const RunRecord rec = record_with_true_readings(p, move, 30);
   RunRecord late = rec;
   std::size_t repeats = 0;
   for (std::size_t start : {150u, 300u, 450u, 600u, 750u}) {  // 3 s .. 15 s: moving
@@ -186,6 +188,7 @@ TEST(Replay, RowsRepeatingALateReplyAreLeftOut) {
       late.x2[k] = late.x2[start];
       late.v2[k] = late.v2[start];
       late.theta1_deg[k] = late.theta1_deg[start];
+      late.theta2_deg[k] = late.theta2_deg[start];
     }
   }
   const ReplayResult clean = replay(p, rec, options(1));
@@ -194,6 +197,7 @@ TEST(Replay, RowsRepeatingALateReplyAreLeftOut) {
   EXPECT_EQ(r.repeated_readings[0], repeats);
   EXPECT_EQ(r.repeated_readings[1], repeats);
   EXPECT_EQ(r.theta1.compared, rec.rows() - repeats);
+  EXPECT_EQ(r.theta2.compared, rec.rows() - repeats);
   // Without the repeats the record is 20 ms samples with five 120 ms gaps: the model's swing
   // stays within a few thousandths of a degree of the readings (here, the truth).
   EXPECT_LT(r.theta1.max_deg, 0.01) << "clean record: " << clean.theta1.max_deg << " deg";
