@@ -73,38 +73,53 @@ double now_s() {
   return sim_clock_now();
 }
 
+// The simulator's server with drives `p`, listening on loopback TCP and running.
+struct TcpServer : test::ServerRig {
+  explicit TcpServer(std::array<SimDriveParams, 2> p = test::sim_params()) : ServerRig(p) {
+    listen_tcp();
+    run();
+  }
+  DrivesConfig config() const { return tcp_config(tcp->port()); }
+};
+
+// That server and a controller of both its drives, which goes before the server does.
+struct TcpRig : TcpServer {
+  using TcpServer::TcpServer;
+  DualDriveController ctl{config()};
+};
+
+// The 0.6 m move that a fault of the drives stops for `expected`.
+Run stopped_run(DualDriveController& ctl, StopReason expected) {
+  auto r = connect_arm_run(ctl, tandem(0.6));
+  EXPECT_EQ(r.summary.stop_reason, expected) << r.summary.stop_message;
+  return r;
+}
+
 }  // namespace
 
 TEST(ControllerTcp, CompletesAMoveOverLoopback) {
-  test::ServerRig srv(test::sim_params());
-  srv.listen_tcp();
-  srv.run();
-  DualDriveController ctl(tcp_config(srv.tcp->port()));
-  const auto r = connect_arm_run(ctl, tandem());
+  TcpRig rig;
+  const auto r = connect_arm_run(rig.ctl, tandem());
   EXPECT_TRUE(r.summary.completed) << r.summary.stop_message;
-  EXPECT_NEAR(srv.models[0]->status(now_s()).position_m, 0.3, 0.005);
-  EXPECT_NEAR(srv.models[1]->status(now_s()).position_m, 6.3, 0.005);
+  EXPECT_NEAR(rig.models[0]->status(now_s()).position_m, 0.3, 0.005);
+  EXPECT_NEAR(rig.models[1]->status(now_s()).position_m, 6.3, 0.005);
   // A cycle sends no setpoint behind one still outstanding, and counts itself late: every cycle
   // either reached the drive or is in late_cycles, however loaded the machine.
-  EXPECT_GE(srv.models[0]->counters().setpoint_writes + r.summary.late_cycles, r.summary.cycles);
-  EXPECT_EQ(srv.tcp->stats().exceptions, 0u);
+  EXPECT_GE(rig.models[0]->counters().setpoint_writes + r.summary.late_cycles, r.summary.cycles);
+  EXPECT_EQ(rig.tcp->stats().exceptions, 0u);
 }
 
 TEST(ControllerTcp, DriveFaultStopsBoth) {
   auto p = test::sim_params();
   p[0].faults.fault_at_s = 0.4;
   p[0].faults.fault_code = 0x7121;
-  test::ServerRig srv(p);
-  srv.listen_tcp();
-  srv.run();
-  DualDriveController ctl(tcp_config(srv.tcp->port()));
-  const auto r = connect_arm_run(ctl, tandem(0.6));
-  EXPECT_EQ(r.summary.stop_reason, StopReason::DriveFault) << r.summary.stop_message;
+  TcpRig rig(p);
+  const auto r = stopped_run(rig.ctl, StopReason::DriveFault);
   EXPECT_NE(r.summary.stop_message.find("0x7121 Motor blocked"), std::string::npos)
       << r.summary.stop_message;
-  EXPECT_TRUE(srv.models[1]->counters().last_quick_stop_t.has_value());
+  EXPECT_TRUE(rig.models[1]->counters().last_quick_stop_t.has_value());
   EXPECT_TRUE(test::wait_until(
-      [&] { return srv.models[1]->status(now_s()).state == State::QuickStopActive; }, 2s));
+      [&] { return rig.models[1]->status(now_s()).state == State::QuickStopActive; }, 2s));
 }
 
 TEST(ControllerTcp, LinkDropStopsBoth) {
@@ -112,21 +127,17 @@ TEST(ControllerTcp, LinkDropStopsBoth) {
   // --drop-link-at: the whole simulator goes off the network.
   p[0].faults.drop_link_at_s = 0.4;
   p[1].faults.drop_link_at_s = 0.4;
-  test::ServerRig srv(p);
-  srv.listen_tcp();
-  srv.run();
-  DualDriveController ctl(tcp_config(srv.tcp->port()));
-  const auto r = connect_arm_run(ctl, tandem(0.6));
-  EXPECT_EQ(r.summary.stop_reason, StopReason::LinkLost) << r.summary.stop_message;
-  EXPECT_FALSE(ctl.snapshot().drives[0].link_up && ctl.snapshot().drives[1].link_up);
+  TcpRig rig(p);
+  const auto r = stopped_run(rig.ctl, StopReason::LinkLost);
+  EXPECT_FALSE(rig.ctl.snapshot().drives[0].link_up && rig.ctl.snapshot().drives[1].link_up);
   // Nobody reached the drives after the drop: their watchdogs stop them.
-  for (auto& m : srv.models) {
+  for (auto& m : rig.models) {
     EXPECT_TRUE(test::wait_until(
         [&] { return m->status(now_s()).fault_code == kFaultCommunicationLoss; }, 2s));
   }
   // No reconnect until asked; connect() is the explicit request (and is refused by the dead
   // server here).
-  auto c = ctl.connect();
+  auto c = rig.ctl.connect();
   EXPECT_FALSE(test::get_within(c, 5s).ok);
 }
 
@@ -134,21 +145,15 @@ TEST(ControllerTcp, LateRepliesStopBoth) {
   auto p = test::sim_params();
   p[1].faults.reply_delay_ms = 30;
   p[1].faults.reply_delay_from_s = 0.3;
-  test::ServerRig srv(p);
-  srv.listen_tcp();
-  srv.run();
-  DualDriveController ctl(tcp_config(srv.tcp->port()));
-  const auto r = connect_arm_run(ctl, tandem(0.6));
-  EXPECT_EQ(r.summary.stop_reason, StopReason::ReplyTimeout) << r.summary.stop_message;
+  TcpRig rig(p);
+  const auto r = stopped_run(rig.ctl, StopReason::ReplyTimeout);
   EXPECT_NE(r.summary.stop_message.find("trolley2"), std::string::npos);
-  EXPECT_TRUE(srv.models[0]->counters().last_quick_stop_t.has_value());
+  EXPECT_TRUE(rig.models[0]->counters().last_quick_stop_t.has_value());
 }
 
 TEST(ControllerTcp, ExceptionsAreReportedByName) {
-  test::ServerRig srv(test::sim_params());
-  srv.listen_tcp();
-  srv.run();
-  auto cfg = tcp_config(srv.tcp->port());
+  TcpServer srv;
+  auto cfg = srv.config();
   // A map that does not match the drive: actual position where the drive has nothing.
   cfg.drives[1].registers.actual_position.address = 40;
   // This test is about the exception reaching the operator, not about deadlines: generous
