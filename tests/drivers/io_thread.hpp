@@ -61,6 +61,17 @@ class IoThread {
     f.wait_for(std::chrono::seconds(5));
   }
 
+  // Closes `link` on the io thread, then destroys the drives on it and the link itself.
+  template <class Link, class... Drives>
+  void close(std::shared_ptr<Link>& link, std::shared_ptr<Drives>&... drives) {
+    call([&](DoneHandler h) {
+      link->close();
+      h({});
+    });
+    (release(drives), ...);
+    release(link);
+  }
+
   boost::asio::io_context io;
 
  private:

@@ -50,6 +50,14 @@ class LibmodbusRtuServer {
   std::thread thread_;
 };
 
+// Our simulator's server for both drives at the pty end `device`, 115200 baud, running.
+void serve_rtu(test::ServerRig& srv, const std::string& device) {
+  modbus::SerialFormat f;
+  f.baud = 115200;
+  srv.listen_rtu(device, f);
+  srv.run();
+}
+
 SerialEndpoint endpoint(const std::string& device) {
   SerialEndpoint e;
   e.device = device;
@@ -106,13 +114,7 @@ TEST(LibmodbusRtu, OurClientAgainstLibmodbusServer) {
   EXPECT_NE(e.message.find("ILLEGAL DATA ADDRESS"), std::string::npos) << e.message;
 
   EXPECT_EQ(link->stats().protocol_errors, 0u);
-  io.call([&](DoneHandler h) {
-    link->close();
-    h({});
-  });
-  io.release(bad);
-  io.release(drive);
-  io.release(link);
+  io.close(link, bad, drive);
 }
 
 TEST(LibmodbusRtu, LibmodbusClientAgainstOurServer) {
@@ -120,10 +122,7 @@ TEST(LibmodbusRtu, LibmodbusClientAgainstOurServer) {
   test::PtyPair pty;
   ASSERT_TRUE(pty.ok()) << pty.error;
   test::ServerRig srv(test::sim_params(6.0));
-  modbus::SerialFormat f;
-  f.baud = 115200;
-  srv.listen_rtu(pty.a, f);
-  srv.run();
+  serve_rtu(srv, pty.a);
 
   modbus_t* ctx = modbus_new_rtu(pty.b.c_str(), 115200, 'E', 8, 1);
   ASSERT_NE(ctx, nullptr);
@@ -152,10 +151,7 @@ TEST(RtuLink, AbsentUnitTimesOutAndTheBusRecovers) {
   test::PtyPair pty;
   ASSERT_TRUE(pty.ok()) << pty.error;
   test::ServerRig srv(test::sim_params(6.0));
-  modbus::SerialFormat f;
-  f.baud = 115200;
-  srv.listen_rtu(pty.a, f);
-  srv.run();
+  serve_rtu(srv, pty.a);
   test::IoThread io;
   auto link = make_rtu_link(io.ex(), endpoint(pty.b));
   auto one = make_modbus_drive(io.ex(), rtu_drive(pty.b, 1), link);
@@ -169,11 +165,5 @@ TEST(RtuLink, AbsentUnitTimesOutAndTheBusRecovers) {
   EXPECT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(fb1.state, State::SwitchOnDisabled);
   EXPECT_EQ(link->stats().timeouts, 1u);
-  io.call([&](DoneHandler h) {
-    link->close();
-    h({});
-  });
-  io.release(five);
-  io.release(one);
-  io.release(link);
+  io.close(link, five, one);
 }

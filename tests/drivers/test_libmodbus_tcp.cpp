@@ -122,13 +122,7 @@ TEST(LibmodbusTcp, OurClientAgainstLibmodbusServer) {
   EXPECT_EQ(e.exception_code, 0x02);
   EXPECT_NE(e.message.find("ILLEGAL DATA ADDRESS"), std::string::npos) << e.message;
   EXPECT_EQ(link->stats().exceptions, 1u);
-  io.call([&](DoneHandler h) {
-    link->close();
-    h({});
-  });
-  io.release(bad);
-  io.release(drive);
-  io.release(link);
+  io.close(link, bad, drive);
 }
 
 TEST(LibmodbusTcp, LibmodbusClientAgainstOurServer) {
