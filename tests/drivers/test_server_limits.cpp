@@ -117,6 +117,9 @@ bool switch_on_disabled(std::optional<std::uint16_t> status) {
 // The server on its own io thread with a clock the test moves: what the server decides from
 // time then depends on the test's steps, not on how busy the machine is.
 struct ManualClockRig {
+  // The server's idle timeout and frame timeout, its other options the defaults.
+  ManualClockRig(std::chrono::milliseconds idle, std::chrono::milliseconds frame)
+      : ManualClockRig(options(idle, frame)) {}
   explicit ManualClockRig(TcpServerOptions o) : rig(test::sim_params()) {
     const ClockFn clock = [this] { return now.load(); };
     // The models tick on the same clock as the requests, or their time would run backwards.
@@ -125,24 +128,16 @@ struct ManualClockRig {
         std::make_unique<ModbusTcpServer>(rig.io, "127.0.0.1", 0, rig.units, clock, std::move(o));
     rig.run();
   }
+  static TcpServerOptions options(std::chrono::milliseconds idle, std::chrono::milliseconds frame) {
+    TcpServerOptions o;
+    o.idle_timeout = idle;
+    o.frame_timeout = frame;
+    return o;
+  }
+  std::uint16_t port() const { return rig.tcp->port(); }
   std::atomic<double> now{100.0};
   test::ServerRig rig;
 };
-
-std::string program_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::string p = path ? path : "/usr/bin:/bin";
-  std::size_t start = 0;
-  while (start <= p.size()) {
-    const auto end = p.find(':', start);
-    const std::string dir =
-        p.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (!dir.empty() && ::access((dir + "/" + name).c_str(), X_OK) == 0) return dir + "/" + name;
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return {};
-}
 
 }  // namespace
 
@@ -288,11 +283,8 @@ TEST(ServerLimits, ConnectionBeyondTheCapIsClosedAndTheOthersAreServed) {
 // ---- idle and frame timeouts (server clock stepped by the test) -----------------------
 
 TEST(ServerLimits, IdleConnectionIsClosedAfterTheIdleTimeoutAndNotBefore) {
-  TcpServerOptions o;
-  o.idle_timeout = 300ms;
-  o.frame_timeout = 100ms;
-  ManualClockRig r(o);
-  const auto port = r.rig.tcp->port();
+  ManualClockRig r(300ms, 100ms);
+  const auto port = r.port();
   Conn idle(port);
   ASSERT_TRUE(idle.ok());
   // Real time passes, the server's clock does not: the server must not close it (a server that
@@ -311,11 +303,8 @@ TEST(ServerLimits, IdleConnectionIsClosedAfterTheIdleTimeoutAndNotBefore) {
 }
 
 TEST(ServerLimits, HalfSentFrameIsClosedAfterTheFrameTimeout) {
-  TcpServerOptions o;
-  o.idle_timeout = 10s;
-  o.frame_timeout = 200ms;
-  ManualClockRig r(o);
-  const auto port = r.rig.tcp->port();
+  ManualClockRig r(10s, 200ms);
+  const auto port = r.port();
   for (const std::size_t sent : {std::size_t{3}, mb::kMbapSize + 2}) {  // in the header, the body
     SCOPED_TRACE("bytes sent " + std::to_string(sent));
     const double t0 = r.now;
@@ -336,11 +325,8 @@ TEST(ServerLimits, HalfSentFrameIsClosedAfterTheFrameTimeout) {
 }
 
 TEST(ServerLimits, ActiveClientIsNeverClosed) {
-  TcpServerOptions o;
-  o.idle_timeout = 300ms;
-  o.frame_timeout = 100ms;
-  ManualClockRig r(o);
-  Conn client(r.rig.tcp->port());
+  ManualClockRig r(300ms, 100ms);
+  Conn client(r.port());
   ASSERT_TRUE(client.ok());
   // 20 s of server time, a request every 0.25 s (inside the idle timeout), every other one sent
   // in two parts 0.08 s apart (inside the frame timeout).
@@ -379,8 +365,9 @@ class LinkedPtys {
   bool start() {
     ::unlink(server_.c_str());
     ::unlink(client_.c_str());
-    child_ = std::make_unique<test::Child>(std::vector<std::string>{
-        program_path("socat"), "pty,raw,echo=0,link=" + server_, "pty,raw,echo=0,link=" + client_});
+    child_ = std::make_unique<test::Child>(
+        std::vector<std::string>{test::program_path("socat"), "pty,raw,echo=0,link=" + server_,
+                                 "pty,raw,echo=0,link=" + client_});
     return child_->started() && test::wait_until(
                                     [&] {
                                       return ::access(server_.c_str(), F_OK) == 0 &&

@@ -15,7 +15,7 @@ extern char** environ;
 
 namespace dualcrane::drivers::test {
 
-bool have_program(const std::string& name) {
+std::string program_path(const std::string& name) {
   const char* path = std::getenv("PATH");
   std::string p = path ? path : "/usr/bin:/bin";
   std::size_t start = 0;
@@ -23,11 +23,15 @@ bool have_program(const std::string& name) {
     const auto end = p.find(':', start);
     const std::string dir =
         p.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (!dir.empty() && ::access((dir + "/" + name).c_str(), X_OK) == 0) return true;
+    if (!dir.empty() && ::access((dir + "/" + name).c_str(), X_OK) == 0) return dir + "/" + name;
     if (end == std::string::npos) break;
     start = end + 1;
   }
-  return false;
+  return {};
+}
+
+bool have_program(const std::string& name) {
+  return !program_path(name).empty();
 }
 
 PtyPair::PtyPair() {

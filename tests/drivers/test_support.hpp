@@ -122,6 +122,8 @@ class PtyPair {
   int pipe_ = -1;
 };
 
+// The executable `name` in $PATH (/usr/bin:/bin without one), or "" where there is none.
+std::string program_path(const std::string& name);
 bool have_program(const std::string& name);
 
 }  // namespace dualcrane::drivers::test
