@@ -23,11 +23,12 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
   stop_not_armed(now, reason, why, drive, any_link);
 }
 
-// The operator's Stop and a hook overload come to a shaped stop while the trolleys move (see
-// check_hook_load for why an overload must not be a quick stop); every other reason is a quick
-// stop. True when the stop is (or goes on as) the shaped one.
+// The reasons the table marks shaped (the operator's Stop, a hook overload: see check_hook_load
+// for why an overload must not be a quick stop) come to a shaped stop while the trolleys move;
+// every other reason is a quick stop. True when the stop is (or goes on as) the shaped one.
 bool ControllerCore::shaped_stop_taken(double now, StopReason reason, const Text& why, int drive) {
-  if (reason != StopReason::OperatorStop && reason != StopReason::HookOverload) return false;
+  const StopReasonRow* row = stop_reason_row(reason);
+  if (!row || !row->shaped) return false;
   if (state_ == ControllerState::Decelerating) {
     // Already on its way to rest, shaped; a jog timeout's stop now ends latched.
     if (!ref_.stop_latches) {
@@ -44,9 +45,12 @@ bool ControllerCore::shaped_stop_taken(double now, StopReason reason, const Text
 }
 
 // A stop with nothing enabled: the quick stop is sent where a link is up, and it latches only
-// an E-STOP (Stopping and Stopped are latched already).
+// a reason the table marks latches_unarmed, the E-STOP (Stopping and Stopped are latched
+// already).
 void ControllerCore::stop_not_armed(double now, StopReason reason, const Text& why, int drive,
                                     bool any_link) {
+  const StopReasonRow* row = stop_reason_row(reason);
+  const bool latches = row && row->latches_unarmed;
   switch (state_) {
     case ControllerState::Stopping:
     case ControllerState::Stopped:
@@ -55,11 +59,9 @@ void ControllerCore::stop_not_armed(double now, StopReason reason, const Text& w
       out_.snapshot_changed = true;
       return;
     case ControllerState::Disconnected:
-      emit(now, reason == StopReason::EStop ? EventKind::Stop : EventKind::Info, drive,
-           Text(reason == StopReason::EStop ? texts::kEStopNothingConnected
-                                            : texts::kStopNothingConnected,
-                {why}));
-      if (reason == StopReason::EStop) {
+      emit(now, latches ? EventKind::Stop : EventKind::Info, drive,
+           Text(latches ? texts::kEStopNothingConnected : texts::kStopNothingConnected, {why}));
+      if (latches) {
         latch_.note(reason, why);
       }
       out_.snapshot_changed = true;
@@ -68,7 +70,7 @@ void ControllerCore::stop_not_armed(double now, StopReason reason, const Text& w
       // Cancelled at once: nothing is enabled yet, so closing the links is the whole stop.
       emit(now, EventKind::Stop, drive,
            Text(texts::kConnectCancelledBy, {Text::reason(reason), why}));
-      if (reason == StopReason::EStop) {
+      if (latches) {
         latch_.note(reason, why);
       }
       close_links();
@@ -88,7 +90,7 @@ void ControllerCore::stop_not_armed(double now, StopReason reason, const Text& w
         finish(reset_ticket_, Command::FaultReset, false, Text(texts::kResetInterrupted, {why}));
       }
       seq_.phase = Phase::None;
-      if (reason == StopReason::EStop) {
+      if (latches) {
         latch_.note(reason, why);
         set_state(now, ControllerState::Stopped);
       }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The controller's state/command table: one function, read by the controller when it accepts
-// or refuses a command and by the GUI and CLI when they offer one.
+// or refuses a command and by the GUI and CLI when they offer one; and its tables of states and
+// of stop reasons, which the controller, the GUI and the CLI read their names and facts from.
 #include <iterator>
 #include <string>
 
@@ -49,6 +50,39 @@ const StateRow* row(ControllerState s) {
   return i < std::size(kStates) ? &kStates[i] : nullptr;
 }
 
+// One row per stop reason, in the enum's order (StopReasonRow says what each column means).
+using R = StopReason;
+constexpr StopReasonRow kStopReasons[] = {
+    // reason, id, name, shaped, latches_unarmed
+    {R::None, "none", "none", false, false},
+    {R::OperatorStop, "operator_stop", "operator stop", true, false},
+    {R::EStop, "estop", "E-STOP", false, true},
+    {R::DriveFault, "drive_fault", "drive fault", false, false},
+    {R::DriveStateLost, "drive_state_lost", "drive left operation", false, false},
+    {R::ReplyTimeout, "reply_timeout", "reply timeout", false, false},
+    {R::LinkLost, "link_lost", "link lost", false, false},
+    {R::TrackingError, "tracking_error", "tracking error", false, false},
+    {R::SpacingError, "spacing_error", "spacing error", false, false},
+    {R::StopTimeout, "stop_timeout", "stop timeout", false, false},
+    {R::SettleTimeout, "settle_timeout", "settle timeout", false, false},
+    {R::LogFailed, "log_failed", "run log failed", false, false},
+    {R::ForeignMaster, "foreign_master", "another master", false, false},
+    {R::SwingLimit, "swing_limit", "swing limit", false, false},
+    {R::Internal, "internal", "internal", false, false},
+    // Its shaped stop is check_jog_heartbeat's own, not trigger_stop's; the studio has no name
+    // of its own for it (the jog's words come with its jog controls) and shows the identifier.
+    {R::JogTimeout, "jog_timeout", nullptr, false, false},
+    {R::HookOverload, "hook_overload", "hook overload", true, false},
+};
+static_assert(std::size(kStopReasons) == static_cast<std::size_t>(R::HookOverload) + 1);
+
+constexpr bool stop_reasons_in_order() {
+  for (std::size_t i = 0; i < std::size(kStopReasons); ++i)
+    if (static_cast<std::size_t>(kStopReasons[i].reason) != i) return false;
+  return true;
+}
+static_assert(stop_reasons_in_order());
+
 }  // namespace
 
 const char* to_string(ControllerState s) {
@@ -86,44 +120,18 @@ bool idle(ControllerState s) {
   return r && !r->connecting && !operating(s);
 }
 
+std::span<const StopReasonRow> stop_reasons() {
+  return kStopReasons;
+}
+
+const StopReasonRow* stop_reason_row(StopReason r) {
+  const auto i = static_cast<std::size_t>(r);
+  return i < std::size(kStopReasons) ? &kStopReasons[i] : nullptr;
+}
+
 const char* to_string(StopReason r) {
-  switch (r) {
-    case StopReason::None:
-      return "none";
-    case StopReason::OperatorStop:
-      return "operator_stop";
-    case StopReason::EStop:
-      return "estop";
-    case StopReason::DriveFault:
-      return "drive_fault";
-    case StopReason::DriveStateLost:
-      return "drive_state_lost";
-    case StopReason::ReplyTimeout:
-      return "reply_timeout";
-    case StopReason::LinkLost:
-      return "link_lost";
-    case StopReason::TrackingError:
-      return "tracking_error";
-    case StopReason::SpacingError:
-      return "spacing_error";
-    case StopReason::StopTimeout:
-      return "stop_timeout";
-    case StopReason::SettleTimeout:
-      return "settle_timeout";
-    case StopReason::LogFailed:
-      return "log_failed";
-    case StopReason::ForeignMaster:
-      return "foreign_master";
-    case StopReason::SwingLimit:
-      return "swing_limit";
-    case StopReason::Internal:
-      return "internal";
-    case StopReason::JogTimeout:
-      return "jog_timeout";
-    case StopReason::HookOverload:
-      return "hook_overload";
-  }
-  return "?";
+  const StopReasonRow* row = stop_reason_row(r);
+  return row ? row->id : "?";
 }
 
 const char* to_string(EventKind k) {

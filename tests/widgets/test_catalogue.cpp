@@ -7,6 +7,8 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 
+#include "dualcrane/drivers/controller.hpp"
+
 class TestCatalogue : public QObject {
   Q_OBJECT
 
@@ -47,6 +49,21 @@ class TestCatalogue : public QObject {
     QCOMPARE(t.translate("dualcrane::DriveNames", "Quick stop active"),
              QStringLiteral("快速停止激活"));
     QCOMPARE(t.translate("dualcrane::DriveConsole", "Disarm"), QStringLiteral("解除使能"));
+  }
+
+  // The names of the drivers' stop reason table, which lupdate cannot read, each translated
+  // where stop_reason_name() looks for it.
+  void everyStopReasonNameIsTranslated() {
+    QTranslator t;
+    QVERIFY(t.load(QStringLiteral("dualcrane_zh_CN"), QStringLiteral(DUALCRANE_I18N_DIR)));
+    QStringList missing;
+    for (const auto& row : dualcrane::drivers::stop_reasons()) {
+      if (row.name && t.translate("dualcrane::DriveNames", row.name).isEmpty())
+        missing << QString::fromLatin1(row.name);
+    }
+    QVERIFY2(missing.isEmpty(), qPrintable(missing.join(QLatin1Char('\n'))));
+    QCOMPARE(t.translate("dualcrane::DriveNames", "drive left operation"),
+             QStringLiteral("驱动器退出运行"));
   }
 };
 

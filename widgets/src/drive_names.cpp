@@ -62,43 +62,31 @@ QString controller_state_name(ControllerState s) {
   return QString::fromLatin1(to_string(s));
 }
 
+// The drivers' table of stop reasons (controller_table.cpp) holds their English names, with no
+// Qt there to mark them: this list marks them for lupdate, in this context, and
+// test_catalogue fails when a name of the table has no translation.
+[[maybe_unused]] const char* const kStopReasonNames[] = {
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "none"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "operator stop"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "E-STOP"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "drive fault"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "drive left operation"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "reply timeout"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "link lost"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "tracking error"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "spacing error"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "stop timeout"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "settle timeout"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "run log failed"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "another master"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "swing limit"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "internal"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "hook overload"),
+};
+
 QString stop_reason_name(StopReason r) {
-  switch (r) {
-    case StopReason::None:
-      return QCoreApplication::translate("dualcrane::DriveNames", "none");
-    case StopReason::OperatorStop:
-      return QCoreApplication::translate("dualcrane::DriveNames", "operator stop");
-    case StopReason::EStop:
-      return QCoreApplication::translate("dualcrane::DriveNames", "E-STOP");
-    case StopReason::DriveFault:
-      return QCoreApplication::translate("dualcrane::DriveNames", "drive fault");
-    case StopReason::DriveStateLost:
-      return QCoreApplication::translate("dualcrane::DriveNames", "drive left operation");
-    case StopReason::ReplyTimeout:
-      return QCoreApplication::translate("dualcrane::DriveNames", "reply timeout");
-    case StopReason::LinkLost:
-      return QCoreApplication::translate("dualcrane::DriveNames", "link lost");
-    case StopReason::TrackingError:
-      return QCoreApplication::translate("dualcrane::DriveNames", "tracking error");
-    case StopReason::SpacingError:
-      return QCoreApplication::translate("dualcrane::DriveNames", "spacing error");
-    case StopReason::StopTimeout:
-      return QCoreApplication::translate("dualcrane::DriveNames", "stop timeout");
-    case StopReason::SettleTimeout:
-      return QCoreApplication::translate("dualcrane::DriveNames", "settle timeout");
-    case StopReason::LogFailed:
-      return QCoreApplication::translate("dualcrane::DriveNames", "run log failed");
-    case StopReason::ForeignMaster:
-      return QCoreApplication::translate("dualcrane::DriveNames", "another master");
-    case StopReason::SwingLimit:
-      return QCoreApplication::translate("dualcrane::DriveNames", "swing limit");
-    case StopReason::Internal:
-      return QCoreApplication::translate("dualcrane::DriveNames", "internal");
-    case StopReason::HookOverload:
-      return QCoreApplication::translate("dualcrane::DriveNames", "hook overload");
-    case StopReason::JogTimeout:
-      break;  // likewise
-  }
+  const drivers::StopReasonRow* row = drivers::stop_reason_row(r);
+  if (row && row->name) return QCoreApplication::translate("dualcrane::DriveNames", row->name);
   return QString::fromLatin1(to_string(r));
 }
 

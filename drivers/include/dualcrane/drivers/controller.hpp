@@ -7,6 +7,7 @@
 #include <future>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -70,10 +71,23 @@ enum class StopReason {
   // while the trolleys move: shaped stop to rest, latched.
   HookOverload,
 };
+// What the program knows of a stop reason: one row per reason in controller_table.cpp, in the
+// enum's order, so a new reason is one enumerator above and one row there.
+struct StopReasonRow {
+  StopReason reason;
+  const char* id;    // to_string(): the stable identifier of JSON, logs and the CLI
+  const char* name;  // the operator's words, English (the studio translates them); nullptr: id
+  // While the trolleys move, a shaped stop to rest rather than the quick stop (trigger_stop).
+  bool shaped;
+  // Latches with nothing enabled too (disconnected, connecting, connected): only the E-STOP.
+  bool latches_unarmed;
+};
+std::span<const StopReasonRow> stop_reasons();       // every row, in the enum's order
+const StopReasonRow* stop_reason_row(StopReason r);  // nullptr for a value not in the enum
 // Stable identifiers for JSON and logs: "none", "operator_stop", "estop", "drive_fault",
 // "drive_state_lost", "reply_timeout", "link_lost", "tracking_error", "spacing_error",
 // "stop_timeout", "settle_timeout", "log_failed", "foreign_master", "swing_limit", "internal",
-// "jog_timeout", "hook_overload".
+// "jog_timeout", "hook_overload"; "?" for a value not in the enum.
 const char* to_string(StopReason r);
 
 // What an operator (GUI or CLI) can ask of the controller.
