@@ -2,7 +2,10 @@
 #pragma once
 
 // What the drive-console tests share: the short move the default simulated rig accepts, handed
-// to the console the way the preview hands it over, and the controller state it reports.
+// to the console the way the preview hands it over, the controller state it reports, and its
+// buttons and labels by object name.
+#include <QLabel>
+#include <QPushButton>
 #include <QTest>
 
 #include "dualcrane/config.hpp"
@@ -13,7 +16,7 @@
 namespace dualcrane::testing {
 
 // 2 m trapezoid at 0.5 m/s and 0.5 m/s², shaped with `shaper`.
-inline Config shortMove(ShaperType shaper) {
+inline Config shortMove(ShaperType shaper = ShaperType::ZVD) {
   Config c;
   c.move.profile = MoveProfile::Trapezoid;
   c.move.distance = 2.0;
@@ -34,6 +37,20 @@ inline void setPlan(DriveConsole& dc, const Config& c) {
 
 inline drivers::ControllerState state(const DriveConsole& dc) {
   return dc.adapter()->snapshot().state;
+}
+
+// The console's button `name`; a test without it cannot go on.
+inline QPushButton* button(DriveConsole& dc, const char* name) {
+  auto* b = dc.findChild<QPushButton*>(name);
+  if (!b) qFatal("no button %s", name);
+  return b;
+}
+
+// The text of the console's label `name`; a test without it cannot go on.
+inline QString label(DriveConsole& dc, const char* name) {
+  auto* l = dc.findChild<QLabel*>(name);
+  if (!l) qFatal("no label %s", name);
+  return l->text();
 }
 
 }  // namespace dualcrane::testing

@@ -20,18 +20,10 @@ namespace {
 
 constexpr int kTimeoutMs = 20000;
 
-// The short move the default simulated rig accepts, ZVD shaped as every test here wants it.
-Config shortMove() {
-  return testing::shortMove(ShaperType::ZVD);
-}
+using testing::button;
 using testing::setPlan;
+using testing::shortMove;
 using testing::state;
-
-QPushButton* button(DriveConsole& dc, const char* name) {
-  auto* b = dc.findChild<QPushButton*>(name);
-  if (!b) qFatal("no button %s", name);
-  return b;
-}
 
 bool connectAndArm(DriveConsole& dc) {
   if (state(dc) != ControllerState::Connected) dc.connectDrives();

@@ -35,23 +35,11 @@ namespace {
 // Generous: a loaded two-core machine builds and tests at once.
 constexpr int kTimeoutMs = 20000;
 
-Config shortMove() {
-  return testing::shortMove(ShaperType::ZVD);
-}
+using testing::button;
+using testing::label;
 using testing::setPlan;
+using testing::shortMove;
 using testing::state;
-
-QPushButton* button(DriveConsole& dc, const char* name) {
-  auto* b = dc.findChild<QPushButton*>(name);
-  if (!b) qFatal("no button %s", name);
-  return b;
-}
-
-QString label(DriveConsole& dc, const char* name) {
-  auto* l = dc.findChild<QLabel*>(name);
-  if (!l) qFatal("no label %s", name);
-  return l->text();
-}
 
 double position(DriveConsole& dc, int i) {
   return dc.adapter()->simModel(i)->status(drivers::sim_clock_now()).position_m;
@@ -83,6 +71,19 @@ struct Console {
   return QTest::qWaitFor([&] { return state(dc) == ControllerState::Armed; }, kTimeoutMs);
 }
 
+// The short move handed over, both drives connected and armed.
+[[nodiscard]] bool armedWithShortMove(DriveConsole& dc) {
+  setPlan(dc, shortMove());
+  return connectDrives(dc) && arm(dc);
+}
+
+// Starts the plan once the console allows it (the swing watched for a period).
+[[nodiscard]] bool startWhenAllowed(DriveConsole& dc) {
+  if (!QTest::qWaitFor([&] { return dc.canStart(); }, kTimeoutMs)) return false;
+  dc.startMove();
+  return true;
+}
+
 }  // namespace
 
 class TestDriveOperation : public QObject {
@@ -92,11 +93,8 @@ class TestDriveOperation : public QObject {
   void anEStopLatchAndTheTrolleysSurviveDisconnectAndConnect() {
     Console c;
     DriveConsole& dc = c.dc;
-    setPlan(dc, shortMove());
-    QVERIFY(connectDrives(dc));
-    QVERIFY(arm(dc));
-    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);  // the swing watched for a period
-    dc.startMove();
+    QVERIFY(armedWithShortMove(dc));
+    QVERIFY(startWhenAllowed(dc));
     QTRY_VERIFY_WITH_TIMEOUT(dc.adapter()->snapshot().drives[0].actual_position_m > 0.3,
                              kTimeoutMs);
     const auto model0 = dc.adapter()->simModel(0);
@@ -167,9 +165,7 @@ class TestDriveOperation : public QObject {
   void changedSettingsKeepALatchedStop() {
     Console c;
     DriveConsole& dc = c.dc;
-    setPlan(dc, shortMove());
-    QVERIFY(connectDrives(dc));
-    QVERIFY(arm(dc));
+    QVERIFY(armedWithShortMove(dc));
     dc.emergencyStop();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Stopped, kTimeoutMs);
     dc.disconnectDrives();
@@ -188,12 +184,9 @@ class TestDriveOperation : public QObject {
   void aNewSpacingMakesANewSimulatedRigNotHalfOfOne() {
     Console c;
     DriveConsole& dc = c.dc;
-    setPlan(dc, shortMove());
-    QVERIFY(connectDrives(dc));
-    QVERIFY(arm(dc));
+    QVERIFY(armedWithShortMove(dc));
     QSignalSpy finished(dc.adapter(), &DriveAdapter::moveFinished);
-    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);  // the swing watched for a period
-    dc.startMove();
+    QVERIFY(startWhenAllowed(dc));
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
     QVERIFY(std::abs(position(dc, 0) - 2.0) < 0.01);
     dc.disarm();
@@ -360,12 +353,9 @@ class TestDriveOperation : public QObject {
   void everyMoveWritesARunLogNamedInTheEventLog() {
     Console c;
     DriveConsole& dc = c.dc;
-    setPlan(dc, shortMove());
-    QVERIFY(connectDrives(dc));
-    QVERIFY(arm(dc));
+    QVERIFY(armedWithShortMove(dc));
     QSignalSpy finished(dc.adapter(), &DriveAdapter::moveFinished);
-    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);  // the swing watched for a period
-    dc.startMove();
+    QVERIFY(startWhenAllowed(dc));
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
     const auto summary = finished.at(0).at(0).value<drivers::RunSummary>();
     QVERIFY2(summary.completed, summary.stop_message.c_str());
@@ -410,9 +400,7 @@ class TestDriveOperation : public QObject {
   void aNewCranesJogLimitIsComputedOffTheGuiThread() {
     Console c;
     DriveConsole& dc = c.dc;
-    setPlan(dc, shortMove());
-    QVERIFY(connectDrives(dc));
-    QVERIFY(arm(dc));
+    QVERIFY(armedWithShortMove(dc));
     QTRY_VERIFY_WITH_TIMEOUT(!dc.adapter()->shaperPending(), kTimeoutMs);
     CraneParams rated = shortMove().crane;
     rated.rating.rated_loads = std::array<double, 2>{20e3, 20e3};
