@@ -22,6 +22,7 @@
 #include <memory>
 
 #include "dualcrane/widgets/move_panel.hpp"
+#include "panel_screen.hpp"
 #include "test_mainwindow_support.hpp"
 
 using namespace dualcrane;
@@ -240,26 +241,8 @@ class TestSmallScreen : public QObject {
   }
 };
 
-// The screen has to exist before the application does.
 int main(int argc, char** argv) {
-  const QSize s = screenSize();
-  QTemporaryDir dir;
-  const QString config = dir.filePath(QStringLiteral("screen.json"));
-  QFile f(config);
-  if (!f.open(QIODevice::WriteOnly)) return 1;
-  f.write(
-      QStringLiteral("{ \"screens\": [ { \"name\": \"panel\", \"x\": 0, \"y\": 0, \"width\": %1, "
-                     "\"height\": %2, \"logicalDpi\": 96, \"logicalBaseDpi\": 96, "
-                     "\"dpr\": 1 } ] }")
-          .arg(s.width())
-          .arg(s.height())
-          .toUtf8());
-  f.close();
-  qputenv("QT_QPA_PLATFORM", QByteArray("offscreen:configfile=") + config.toLocal8Bit());
-  QApplication app(argc, argv);
-  QApplication::setStyle(QStringLiteral("Fusion"));  // as the studio does
-  TestSmallScreen t;
-  return QTest::qExec(&t, argc, argv);
+  return dualcrane::testing::runOnPanelScreen<TestSmallScreen>(screenSize(), argc, argv);
 }
 
 #include "test_small_screen.moc"

@@ -44,6 +44,7 @@
 #include "dualcrane/widgets/robustness_panel.hpp"
 #include "dualcrane/widgets/sensitivity_plot.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
+#include "panel_screen.hpp"
 
 using namespace dualcrane;
 
@@ -494,25 +495,9 @@ class TestStudioDetails : public QObject {
   }
 };
 
-// The screen has to exist before the application does.
 int main(int argc, char** argv) {
-  QTemporaryDir dir;
-  const QString config = dir.filePath(QStringLiteral("screen.json"));
-  QFile f(config);
-  if (!f.open(QIODevice::WriteOnly)) return 1;
-  f.write(
-      QStringLiteral("{ \"screens\": [ { \"name\": \"panel\", \"x\": 0, \"y\": 0, \"width\": %1, "
-                     "\"height\": %2, \"logicalDpi\": 96, \"logicalBaseDpi\": 96, "
-                     "\"dpr\": 1 } ] }")
-          .arg(kScreenW)
-          .arg(kScreenH)
-          .toUtf8());
-  f.close();
-  qputenv("QT_QPA_PLATFORM", QByteArray("offscreen:configfile=") + config.toLocal8Bit());
-  QApplication app(argc, argv);
-  QApplication::setStyle(QStringLiteral("Fusion"));  // as the studio does
-  TestStudioDetails t;
-  return QTest::qExec(&t, argc, argv);
+  return dualcrane::testing::runOnPanelScreen<TestStudioDetails>(QSize(kScreenW, kScreenH), argc,
+                                                                 argv);
 }
 
 #include "test_studio_details.moc"
