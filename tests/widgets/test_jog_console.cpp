@@ -61,6 +61,19 @@ bool connectAndArm(DriveConsole& dc) {
   return true;
 }
 
+// The short move handed over, the console shown (at `size` where given), both drives armed.
+[[nodiscard]] bool shownAndArmed(DriveConsole& dc, std::optional<QSize> size = std::nullopt) {
+  setPlan(dc, shortMove());
+  if (size) dc.resize(*size);
+  dc.show();
+  return connectAndArm(dc);
+}
+
+// Where the two simulated trolleys stand.
+std::array<double, 2> positions(DriveConsole& dc) {
+  return {model(dc, 0).position_m, model(dc, 1).position_m};
+}
+
 // Both trolleys at rest: the models' speeds are zero and their setpoints reached.
 bool bothAtRest(DriveConsole& dc) {
   for (int i = 0; i < 2; ++i) {
@@ -95,7 +108,7 @@ bool waitForJogEnd(DriveConsole& dc, Seen& seen) {
 // After a jog of `dir`, both trolleys moved that way by the same distance (the spacing kept)
 // and stand where the console said they would.
 void checkJogged(DriveConsole& dc, const std::array<double, 2>& before, int dir, const Seen& seen) {
-  std::array<double, 2> after{model(dc, 0).position_m, model(dc, 1).position_m};
+  const std::array<double, 2> after = positions(dc);
   const double d1 = after[0] - before[0], d2 = after[1] - before[1];
   QVERIFY2(dir * d1 > 0.02, qPrintable(QStringLiteral("trolley 1 moved %1 m").arg(d1)));
   QVERIFY2(std::abs(d1 - d2) < 5e-3,
@@ -120,11 +133,8 @@ class TestJogConsole : public QObject {
  private slots:
   void arrowKeysJogWhileHeldAndStopBothOnRelease() {
     DriveConsole dc;
-    setPlan(dc, shortMove());
-    dc.resize(1280, 720);
-    dc.show();
-    QVERIFY(connectAndArm(dc));
-    const std::array<double, 2> before{model(dc, 0).position_m, model(dc, 1).position_m};
+    QVERIFY(shownAndArmed(dc, QSize(1280, 720)));
+    const std::array<double, 2> before = positions(dc);
     QWidget* target = dc.jogPanel();
     QTest::keyPress(target, Qt::Key_Right);
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Jogging, kTimeoutMs);
@@ -147,11 +157,8 @@ class TestJogConsole : public QObject {
 
   void holdToRunButtonsJogAndStopBothOnRelease() {
     DriveConsole dc;
-    setPlan(dc, shortMove());
-    dc.resize(1280, 720);
-    dc.show();
-    QVERIFY(connectAndArm(dc));
-    const std::array<double, 2> before{model(dc, 0).position_m, model(dc, 1).position_m};
+    QVERIFY(shownAndArmed(dc, QSize(1280, 720)));
+    const std::array<double, 2> before = positions(dc);
     dc.jogPanel()->setFraction(0.3);
     QPushButton* back = dc.jogPanel()->backButton();
     QTRY_VERIFY_WITH_TIMEOUT(back->isEnabled(), kTimeoutMs);
@@ -167,9 +174,7 @@ class TestJogConsole : public QObject {
 
   void windowDeactivationLetsGo() {
     DriveConsole dc;
-    setPlan(dc, shortMove());
-    dc.show();
-    QVERIFY(connectAndArm(dc));
+    QVERIFY(shownAndArmed(dc));
     QTest::keyPress(dc.jogPanel(), Qt::Key_Left);
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Jogging, kTimeoutMs);
     QEvent deactivate(QEvent::WindowDeactivate);
@@ -183,10 +188,8 @@ class TestJogConsole : public QObject {
 
   void joystickJogsProportionallyAndItsLossStopsBoth() {
     DriveConsole dc;
-    setPlan(dc, shortMove());
-    dc.show();
-    QVERIFY(connectAndArm(dc));
-    const std::array<double, 2> before{model(dc, 0).position_m, model(dc, 1).position_m};
+    QVERIFY(shownAndArmed(dc));
+    const std::array<double, 2> before = positions(dc);
     JogPanel* j = dc.jogPanel();
     j->setFraction(0.5);
     // What the evdev reader reports: half deflection with the dead-man held.
