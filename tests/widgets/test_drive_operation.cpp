@@ -84,6 +84,12 @@ struct Console {
   return true;
 }
 
+// Starts the plan once allowed and waits for that move to finish: moveFinished once more.
+[[nodiscard]] bool moveFinishes(DriveConsole& dc, const QSignalSpy& finished) {
+  const auto n = finished.count();
+  return startWhenAllowed(dc) && QTest::qWaitFor([&] { return finished.count() == n + 1; }, 60000);
+}
+
 }  // namespace
 
 class TestDriveOperation : public QObject {
@@ -186,8 +192,7 @@ class TestDriveOperation : public QObject {
     DriveConsole& dc = c.dc;
     QVERIFY(armedWithShortMove(dc));
     QSignalSpy finished(dc.adapter(), &DriveAdapter::moveFinished);
-    QVERIFY(startWhenAllowed(dc));
-    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+    QVERIFY(moveFinishes(dc, finished));
     QVERIFY(std::abs(position(dc, 0) - 2.0) < 0.01);
     dc.disarm();
     QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Connected, kTimeoutMs);
@@ -355,8 +360,7 @@ class TestDriveOperation : public QObject {
     DriveConsole& dc = c.dc;
     QVERIFY(armedWithShortMove(dc));
     QSignalSpy finished(dc.adapter(), &DriveAdapter::moveFinished);
-    QVERIFY(startWhenAllowed(dc));
-    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+    QVERIFY(moveFinishes(dc, finished));
     const auto summary = finished.at(0).at(0).value<drivers::RunSummary>();
     QVERIFY2(summary.completed, summary.stop_message.c_str());
     const QString path = dc.adapter()->lastRunLog();
@@ -371,9 +375,7 @@ class TestDriveOperation : public QObject {
     // The next move gets a file of its own; the first one stays.
     QCOMPARE(state(dc), ControllerState::Armed);  // a completed move stays armed
     setPlan(dc, shortMove());
-    QTRY_VERIFY_WITH_TIMEOUT(dc.canStart(), kTimeoutMs);
-    dc.startMove();
-    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 60000);
+    QVERIFY(moveFinishes(dc, finished));
     QVERIFY(dc.adapter()->lastRunLog() != path);
     QVERIFY(QFile::exists(path));
     QVERIFY(QFile::exists(dc.adapter()->lastRunLog()));
