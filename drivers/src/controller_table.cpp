@@ -177,7 +177,6 @@ const char* to_string(Command c) {
 }
 
 Permission allowed(ControllerState s, bool stop_latched, Command c) {
-  using S = ControllerState;
   const auto no = [&](std::string why) { return Permission{false, std::move(why)}; };
   const std::string in = std::string("not while ") + to_string(s);
   switch (c) {
