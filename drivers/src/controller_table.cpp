@@ -69,9 +69,8 @@ constexpr StopReasonRow kStopReasons[] = {
     {R::ForeignMaster, "foreign_master", "another master", false, false},
     {R::SwingLimit, "swing_limit", "swing limit", false, false},
     {R::Internal, "internal", "internal", false, false},
-    // Its shaped stop is check_jog_heartbeat's own, not trigger_stop's; the studio has no name
-    // of its own for it (the jog's words come with its jog controls) and shows the identifier.
-    {R::JogTimeout, "jog_timeout", nullptr, false, false},
+    // Its shaped stop is check_jog_heartbeat's own, not trigger_stop's.
+    {R::JogTimeout, "jog_timeout", "jog timeout", false, false},
     {R::HookOverload, "hook_overload", "hook overload", true, false},
 };
 static_assert(std::size(kStopReasons) == static_cast<std::size_t>(R::HookOverload) + 1);

@@ -81,6 +81,7 @@ QString controller_state_name(ControllerState s) {
     QT_TRANSLATE_NOOP("dualcrane::DriveNames", "another master"),
     QT_TRANSLATE_NOOP("dualcrane::DriveNames", "swing limit"),
     QT_TRANSLATE_NOOP("dualcrane::DriveNames", "internal"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "jog timeout"),
     QT_TRANSLATE_NOOP("dualcrane::DriveNames", "hook overload"),
 };
 

@@ -1353,6 +1353,10 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>jog timeout</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>hook overload</source>
             <translation type="unfinished" />
         </message>

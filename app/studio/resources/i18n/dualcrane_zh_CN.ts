@@ -1396,6 +1396,10 @@
             <translation>摆角限值</translation>
         </message>
         <message>
+            <source>jog timeout</source>
+            <translation>点动超时</translation>
+        </message>
+        <message>
             <source>hook overload</source>
             <translation>吊钩超载</translation>
         </message>
