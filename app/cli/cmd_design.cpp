@@ -32,12 +32,7 @@ std::string where_text(const std::map<std::string, double>& at) {
 // The designed sequence as a config's custom shaper.
 Config with_designed_shaper(Config c, const Shaper& designed) {
   c.shaper.type = ShaperType::Custom;
-  c.shaper.times.clear();
-  c.shaper.amplitudes.clear();
-  for (const auto& imp : designed.impulses) {
-    c.shaper.times.push_back(imp.time);
-    c.shaper.amplitudes.push_back(imp.amplitude);
-  }
+  set_impulses(c.shaper, designed);
   return c;
 }
 

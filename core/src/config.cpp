@@ -127,4 +127,13 @@ double get_numeric(const Config& c, const std::string& dotted) {
   return get_param(p.head == "crane" ? c.crane : c.design_or_plant(), p.key);
 }
 
+void set_impulses(ShaperSpec& spec, const Shaper& shaper) {
+  spec.times.clear();
+  spec.amplitudes.clear();
+  for (const Impulse& imp : shaper.impulses) {
+    spec.times.push_back(imp.time);
+    spec.amplitudes.push_back(imp.amplitude);
+  }
+}
+
 }  // namespace dualcrane

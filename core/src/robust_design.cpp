@@ -117,12 +117,7 @@ class Evaluator {
     Config e = base_;
     if (s.type == ShaperType::Custom) {
       e.shaper.type = ShaperType::Custom;
-      e.shaper.times.clear();
-      e.shaper.amplitudes.clear();
-      for (const auto& imp : s.impulses) {
-        e.shaper.times.push_back(imp.time);
-        e.shaper.amplitudes.push_back(imp.amplitude);
-      }
+      set_impulses(e.shaper, s);
     } else {
       e.shaper.type = s.type;  // designed by run_case at base_.design, the nominal plant
       e.shaper.times.clear();

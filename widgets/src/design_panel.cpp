@@ -130,10 +130,7 @@ void DesignPanel::connectFields() {
   connect(type_, &QComboBox::currentIndexChanged, this, [this] {
     spec_.type = shaperType();
     if (spec_.type == ShaperType::Custom && spec_.times.empty() && spec_.amplitudes.empty()) {
-      for (const Impulse& imp : shown_.impulses) {
-        spec_.times.push_back(imp.time);
-        spec_.amplitudes.push_back(imp.amplitude);
-      }
+      set_impulses(spec_, shown_);
     }
     updateEnabled();
     emit edited();

@@ -37,6 +37,9 @@ struct ShaperSpec {
   std::vector<double> times;
   std::vector<double> amplitudes;
 };
+// The impulses of `shaper` as the spec's custom sequence (times and amplitudes replaced; the
+// type is the caller's).
+void set_impulses(ShaperSpec& spec, const Shaper& shaper);
 
 struct Config {
   CraneParams crane;                  // the plant

@@ -163,7 +163,6 @@ class ControllerCore {
   void end_jog_hold(double now);
   // Where the trolleys stand and the swing readings of the last kSwingWindow_s (check_live).
   LiveState live_state() const;
-  Text latched_why(const Text& why) const;
   // OperatorStop during a move or a jog is the shaped stop (see the diagram above).
   void stop(double now, StopReason reason, const Text& why);
   // The operator's jog command (DualDriveController::jog); refused in words (and an event)
@@ -317,6 +316,8 @@ class ControllerCore {
   bool reachable(int i) const;
   Text not_ready_to_arm() const;
   Text drive_not_ready(int i, bool* answered) const;
+  // `why`, with the latched stop's reason and sentence when a stop is latched.
+  Text latched_why(const Text& why) const;
   Text who(int i) const { return Text::drive(i, name(i)); }  // drive i, as a text argument
   const std::string& name(int i) const { return cfg_.drives[static_cast<std::size_t>(i)].name; }
 
