@@ -321,10 +321,10 @@ void BM_EncodeSetpointFrame(benchmark::State& state) {
   const RegisterMap m;
   std::uint16_t tid = 0;
   for (auto _ : state) {
-    auto regs = m.target_position.encode(12.345678);
+    auto regs = m.target_position->encode(12.345678);
     const auto v = m.target_velocity.encode(-0.5);
     regs.insert(regs.end(), v.begin(), v.end());
-    const auto pdu = modbus::encode_write_multiple(m.target_position.address, regs);
+    const auto pdu = modbus::encode_write_multiple(m.target_position->address, regs);
     auto frame = modbus::tcp_frame(++tid, 1, pdu);
     benchmark::DoNotOptimize(frame);
   }

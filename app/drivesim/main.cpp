@@ -52,7 +52,7 @@ class Monitor {
       last = {s.status_word, s.fault_code, dropped};
       if (quiet_) continue;
       std::fprintf(stderr, "[%8.3f s] drive %u: %s, x = %.4f m, v = %.4f m/s%s%s\n", t - t0_,
-                   static_cast<unsigned>(unit), cia402::describe_status(s.status_word).c_str(),
+                   static_cast<unsigned>(unit), m->profile().describe_status(s.status_word).c_str(),
                    s.position_m, s.velocity_m_s,
                    s.fault_code ? (", fault " + cia402::fault_code_name(s.fault_code)).c_str() : "",
                    dropped ? ", link dropped" : "");
@@ -80,10 +80,14 @@ struct Flags {
   double idle_timeout_s = 60;
   unsigned max_connections = 32;
   drivesim::PlantFlags plant;
+  std::string profile = "cia402_csp";
+  double ramp_s = 0, lag_ms = 0, dead_ms = 0, reference_speed = 1.0;
+  std::vector<unsigned> local_control;
 };
 
 constexpr const char* kDescription =
-    "dualcrane-drivesim: two simulated CiA 402 trolley drives (Modbus unit ids 1 and 2) on a "
+    "dualcrane-drivesim: two simulated trolley drives (CiA 402 by default, --profile for the "
+    "others) (Modbus unit ids 1 and 2) on a "
     "Modbus TCP server, optionally also a Modbus RTU slave. Default register map: 0 control "
     "word, 1 status word, 2-3 target position int32 um, 4-5 target velocity int32 um/s, 6-7 "
     "actual position, 8-9 actual velocity, 10 fault code, 11 comm-loss timeout ms, 12-13 swing "
@@ -126,6 +130,30 @@ void add_transport_flags(CLI::App& app, Flags& f) {
       ->check(CLI::Range(1u, 10000u));
 }
 
+// The drive profile both units speak and, for a speed-reference profile, the converter behind it.
+void add_profile_flags(CLI::App& app, Flags& f) {
+  app.add_option("--profile", f.profile,
+                 "Drive profile and its register layout: " + profile_keys() +
+                     " (docs/drives.md#drive-profiles)")
+      ->capture_default_str();
+  app.add_option("--reference-speed", f.reference_speed,
+                 "Converter reference speed: 100 % of its reference word, the end of its ramp "
+                 "[m/s] (a drives file's speed.reference_speed_m_s must say the same)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 50.0));
+  app.add_option("--ramp-s", f.ramp_s,
+                 "Converter ramp time from 0 to --reference-speed [s] (0 = the acceleration "
+                 "limit only)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 60.0));
+  app.add_option("--speed-lag-ms", f.lag_ms, "Converter speed loop: first-order time constant [ms]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--dead-time-ms", f.dead_ms, "Converter dead time, reference to motion [ms]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 500.0));
+}
+
 void add_drive_flags(CLI::App& app, Flags& f) {
   app.add_option("--fault", f.faults,
                  "Inject a drive fault: drive=1|2,at=SECONDS[,code=0xNNNN] (default code 0x2310)");
@@ -136,6 +164,10 @@ void add_drive_flags(CLI::App& app, Flags& f) {
       ->check(CLI::Range(0.0, 10000.0));
   app.add_option("--stall", f.stalls,
                  "Block a trolley mechanically: drive=1|2,at=SECONDS (no fault raised)");
+  app.add_option("--local-control", f.local_control,
+                 "Drive 1|2 taken over at its panel: remote bit clear, the master's words ignored")
+      ->check(CLI::Range(1u, 2u));
+  add_profile_flags(app, f);
   app.add_option("--x1", f.x1, "Trolley 1 start position [m]")->capture_default_str();
   app.add_option("--x2", f.x2, "Trolley 2 start position [m]")->capture_default_str();
   app.add_option("--max-speed", f.vmax, "Simulated trolleys' speed limit [m/s]")
@@ -167,6 +199,10 @@ std::array<SimDriveParams, 2> drive_params(const Flags& f) {
     p.comm_loss_timeout_s = f.watchdog_ms * 1e-3;
     p.faults.drop_link_at_s = f.drop_at;
     p.faults.reply_delay_ms = f.delay_ms;
+    p.reference_speed_m_s = f.reference_speed;
+    p.ramp_time_s = f.ramp_s;
+    p.speed_lag_ms = f.lag_ms;
+    p.dead_time_ms = f.dead_ms;
   }
   for (const auto& s : f.faults) drivesim::apply_fault_flag(s, params);
   for (const auto& s : f.stalls) drivesim::apply_stall_flag(s, params);
@@ -258,11 +294,27 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  const DriveProfile* profile = find_profile(f.profile);
+  if (!profile) {
+    std::cerr << "dualcrane-drivesim: --profile \"" << f.profile
+              << "\" is not a drive profile (allowed: " << profile_keys() << ")\n";
+    return 2;
+  }
   asio::io_context io;
   UnitMap units;
   for (std::size_t i = 0; i < 2; ++i) {
-    units[static_cast<std::uint8_t>(i + 1)] = std::make_shared<DriveModel>(params[i]);
+    // A converter's reference word counts percent of its reference speed.
+    DriveConfig d;
+    d.profile = profile->id;
+    d.registers = profile->default_map();
+    d.speed.reference_speed_m_s = f.reference_speed;
+    d.apply_reference_speed();
+    auto m = std::make_shared<DriveModel>(params[i], d.registers, profile->id);
+    for (unsigned u : f.local_control)
+      if (u == i + 1) m->set_local_control(true);
+    units[static_cast<std::uint8_t>(i + 1)] = m;
   }
+  std::cerr << "dualcrane-drivesim: profile " << profile->key << " (" << profile->label << ")\n";
   SimulatedCrane::bind(plant.plant, units[1], units[2]);
   std::cerr << "dualcrane-drivesim: " << drivesim::describe_plant(f.plant, plant) << "\n";
   Servers servers;

@@ -5,33 +5,24 @@
 
 namespace dualcrane::drivers::cia402 {
 
+namespace {
+constexpr StatePattern kPatterns[] = {
+    {0x4F, 0x00, State::NotReadyToSwitchOn},  {0x4F, 0x40, State::SwitchOnDisabled},
+    {0x4F, 0x0F, State::FaultReactionActive}, {0x4F, 0x08, State::Fault},
+    {0x6F, 0x21, State::ReadyToSwitchOn},     {0x6F, 0x23, State::SwitchedOn},
+    {0x6F, 0x27, State::OperationEnabled},    {0x6F, 0x07, State::QuickStopActive},
+};
+}  // namespace
+
+std::span<const StatePattern> state_patterns() {
+  return kPatterns;
+}
+
 State decode(std::uint16_t sw) {
-  // The two masks of CiA 402 table 30: 0x4F separates the states without a defined "switched
-  // on" bit, 0x6F those where the quick-stop bit matters.
-  switch (sw & 0x4F) {
-    case 0x00:
-      return State::NotReadyToSwitchOn;
-    case 0x40:
-      return State::SwitchOnDisabled;
-    case 0x0F:
-      return State::FaultReactionActive;
-    case 0x08:
-      return State::Fault;
-    default:
-      break;
+  for (const auto& p : kPatterns) {
+    if ((sw & p.mask) == p.value) return p.state;
   }
-  switch (sw & 0x6F) {
-    case 0x21:
-      return State::ReadyToSwitchOn;
-    case 0x23:
-      return State::SwitchedOn;
-    case 0x27:
-      return State::OperationEnabled;
-    case 0x07:
-      return State::QuickStopActive;
-    default:
-      return State::Unknown;
-  }
+  return State::Unknown;
 }
 
 std::uint16_t encode(State s) {

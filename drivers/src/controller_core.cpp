@@ -86,16 +86,19 @@ DriveRequest& ControllerCore::request(int i, RequestKind kind) {
   return out_.requests.back();
 }
 
-void ControllerCore::control(int i, std::uint16_t cw, bool urgent) {
+// The command in the drive's own words (its profile's control word); the state machine above
+// speaks only in DriveCommands.
+void ControllerCore::control(int i, DriveCommand c, bool urgent) {
   auto& r = d_[static_cast<std::size_t>(i)];
   if (!r.link_up) return;
+  const std::uint16_t cw = cfg_.drives[static_cast<std::size_t>(i)].drive_profile().word(c);
   auto& q = request(i, RequestKind::WriteControl);
   q.control_word = cw;
   q.urgent = urgent;
   r.control_written = cw;
   ++r.writes_pending;
   r.last_step_seq = r.seq;
-  if (cw == cia402::kQuickStop) {
+  if (c == DriveCommand::QuickStop) {
     r.qs_seq = r.seq;
     ++r.qs_pending;
     pending_[q.id].quick_stop = true;
@@ -155,6 +158,9 @@ Text ControllerCore::drive_not_ready(int i, bool* answered) const {
   if (!r.have_fb || r.missed > 0) {
     if (answered) *answered = false;
     return Text(texts::kNoFreshReply, {who(i)});
+  }
+  if (!cfg_.drives[static_cast<std::size_t>(i)].drive_profile().remote(r.fb.status_word)) {
+    return Text(texts::kLocalControl, {who(i), Text::status(r.fb.status_word)});
   }
   if (r.fb.state == State::OperationEnabled && seq_.phase != Phase::Disarming) {
     return Text(texts::kEnabledByOther, {who(i)});
@@ -474,16 +480,35 @@ void ControllerCore::exchange() {
     if (state_ == ControllerState::Stopping && r.link_up && r.qs_pending == 0 && r.have_fb &&
         r.fb_seq > r.qs_seq && r.fb.state == State::OperationEnabled) {
       // The drive answered after the quick stop and is still enabled: say it again.
-      control(i, cia402::kQuickStop, true);
+      control(i, DriveCommand::QuickStop, true);
     }
     read(i);
   }
   if (enabled()) {
     for (int i = 0; i < 2; ++i) {
       auto& r = d_[static_cast<std::size_t>(i)];
-      if (!busy[static_cast<std::size_t>(i)]) setpoint(i, r.cmd_x, r.cmd_v);
+      const double v = speed_reference(i);
+      r.prev_cmd_v = r.cmd_v;
+      if (!busy[static_cast<std::size_t>(i)]) setpoint(i, r.cmd_x, v);
     }
   }
+}
+
+// What drive i is told to run at this cycle. A position drive: the shaped speed, its velocity
+// feed-forward. A speed drive closes no position loop of its own, so its reference is the
+// shaped speed led by the converter's lag and dead time (v + lead * dv/dt, so the trolley's
+// speed is the shaped one when the lag has passed), plus a bounded trim toward the shaped
+// position: the supervised tracking error, times the trim gain, within trim_max_m_s.
+double ControllerCore::speed_reference(int i) const {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  const DriveConfig& dc = cfg_.drives[static_cast<std::size_t>(i)];
+  if (!dc.speed_reference()) return r.cmd_v;
+  const double accel = (r.cmd_v - r.prev_cmd_v) / cfg_.cycle_period_s();
+  const double trim = tracking_valid_ && r.have_fb
+                          ? std::clamp(-dc.speed.trim_gain_per_s * r.err, -dc.speed.trim_max_m_s,
+                                       dc.speed.trim_max_m_s)
+                          : 0.0;
+  return r.cmd_v + dc.speed.lead_s() * accel + trim;
 }
 
 }  // namespace dualcrane::drivers

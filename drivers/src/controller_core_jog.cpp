@@ -227,7 +227,7 @@ void ControllerCore::jog_at_rest(double now) {
     // At rest now: the quick stop that latches the operator's Stop in the drives too, as any
     // other stop (it moves nothing any more).
     emit(now, EventKind::Stop, -1, Text(texts::kAtRestLatched, {where}));
-    for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
+    for (int i = 0; i < 2; ++i) control(i, DriveCommand::QuickStop, true);
     stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
     set_state(now, ControllerState::Stopping);
     out_.sync_log = true;

@@ -53,7 +53,7 @@ void ControllerCore::disarm(double now, std::uint64_t ticket) {
   tracking_valid_ = false;
   // Shutdown (0x06), no quick stop: the trolleys stand still, the drives hold them on their
   // brakes in ready to switch on.
-  for (int i = 0; i < 2; ++i) control(i, cia402::kShutdown);
+  for (int i = 0; i < 2; ++i) control(i, DriveCommand::Shutdown);
   for (int i = 0; i < 2; ++i) read(i);
   set_state(now, ControllerState::Connected);
 }
@@ -103,15 +103,15 @@ void ControllerCore::step_arming(double now) {
         seq_.error = Text(texts::kReportsWhileArming, {who(i), Text::status(r.fb.status_word)});
         return step_back_out(now, Phase::ArmBackingOut);
       case State::ReadyToSwitchOn:
-        control(i, cia402::kSwitchOn);
+        control(i, DriveCommand::SwitchOn);
         break;
       case State::SwitchedOn:
         // The target it follows the instant it is enabled: where it stands now.
         setpoint(i, r.fb.position_m, 0.0);
-        control(i, cia402::kEnableOperation);
+        control(i, DriveCommand::EnableOperation);
         break;
       default:
-        control(i, cia402::kShutdown);
+        control(i, DriveCommand::Shutdown);
         break;
     }
   }
@@ -135,7 +135,9 @@ void ControllerCore::write_claim(double now) {
     auto& q = request(i, RequestKind::WriteCommTimeout);
     q.timeout_s = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
     ++r.writes_pending;
-    const double count = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
+    // (A drive without a target position register gets the speed reference 0 alone.)
+    const auto& tp = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position;
+    const double count = tp ? tp->scale : 0.0;
     setpoint(i, r.fb.position_m + static_cast<double>(claim_counts_) * count, 0.0);
     r.last_step_seq = r.seq;
   }
@@ -192,7 +194,7 @@ void ControllerCore::step_back_out(double now, Phase phase) {
   if (seq_.phase != phase) {
     seq_.phase = phase;
     seq_.deadline = now + kDisableConfirm_s;
-    for (int i = 0; i < 2; ++i) control(i, cia402::kShutdown);
+    for (int i = 0; i < 2; ++i) control(i, DriveCommand::Shutdown);
     return;
   }
   bool confirmed = true;
@@ -202,7 +204,7 @@ void ControllerCore::step_back_out(double now, Phase phase) {
     if (!fresh(i)) {
       confirmed = false;
     } else if (r.fb.state == State::OperationEnabled) {
-      control(i, cia402::kShutdown);  // not yet: say it again
+      control(i, DriveCommand::Shutdown);  // not yet: say it again
       confirmed = false;
     }
   }
@@ -276,7 +278,7 @@ void ControllerCore::step_reset(double now) {
         all_confirmed = false;
         continue;
       }
-      control(i, r.reset_step == 1 ? cia402::kFaultReset : cia402::kDisableVoltage);
+      control(i, r.reset_step == 1 ? DriveCommand::FaultReset : DriveCommand::DisableVoltage);
       ++r.reset_step;
       all_confirmed = false;
       continue;

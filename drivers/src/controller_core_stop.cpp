@@ -17,7 +17,7 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
   }
   // Both trolleys, always, whichever one misbehaved: a tandem lift cannot continue on one.
   const bool any_link = d_[0].link_up || d_[1].link_up;
-  for (int i = 0; i < 2; ++i) control(i, cia402::kQuickStop, true);
+  for (int i = 0; i < 2; ++i) control(i, DriveCommand::QuickStop, true);
   for (int i = 0; i < 2; ++i) read(i);
   if (arming_or_enabled(state_)) return stop_latching(now, reason, why, drive);
   stop_not_armed(now, reason, why, drive, any_link);
@@ -123,7 +123,11 @@ void ControllerCore::check_stopped(double now) {
     if (!reachable(i)) continue;
     // Standstill only counts from a reply to a read issued after our latest quick stop.
     if (!r.have_fb || r.fb_seq < r.qs_seq) return;
-    if (r.fb.state == State::OperationEnabled ||
+    // A drive taken over locally takes no quick stop from us: at standstill it is stopped as far
+    // as this controller can make it (its local operator may still run it).
+    const bool ours =
+        cfg_.drives[static_cast<std::size_t>(i)].drive_profile().remote(r.fb.status_word);
+    if ((ours && r.fb.state == State::OperationEnabled) ||
         std::fabs(r.fb.velocity_m_s) > cfg_.standstill_speed_m_s)
       return;
   }

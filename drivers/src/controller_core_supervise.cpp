@@ -174,9 +174,10 @@ void ControllerCore::latch_from_drives(double now) {
 // count) and coarser than a fine one's.
 std::optional<double> ControllerCore::foreign_target(int i) const {
   const auto& r = d_[static_cast<std::size_t>(i)];
-  if (!r.fb.target_position_m || r.recent_targets.empty()) return std::nullopt;
+  const auto& tp = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position;
+  if (!tp || !r.fb.target_position_m || r.recent_targets.empty()) return std::nullopt;
   const double held = *r.fb.target_position_m;
-  const double scale = cfg_.drives[static_cast<std::size_t>(i)].registers.target_position.scale;
+  const double scale = tp->scale;
   double nearest = 1e300;
   for (double x : r.recent_targets) {
     if (std::llround(x / scale) == std::llround(held / scale)) return std::nullopt;
@@ -230,6 +231,10 @@ void ControllerCore::supervise(double now, int i) {
                         Text(texts::kForeignControl,
                              {who(i), hex_word(*fb.control_word), hex_word(*r.control_written)}),
                         i);
+  }
+  if (active && !cfg_.drives[static_cast<std::size_t>(i)].drive_profile().remote(fb.status_word)) {
+    return trigger_stop(now, StopReason::ForeignMaster,
+                        Text(texts::kLocalControl, {who(i), Text::status(fb.status_word)}), i);
   }
   if (active && fb.state != State::OperationEnabled) {
     return trigger_stop(now, StopReason::DriveStateLost,

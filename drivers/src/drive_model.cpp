@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dualcrane::drivers {
 namespace {
@@ -11,27 +12,11 @@ using cia402::State;
 
 constexpr double kMaxStep = 0.0005;        // integration substep [s]
 constexpr double kMaxExtrapolation = 0.1;  // a drive interpolates between setpoints, briefly
-constexpr std::uint16_t kRemote = 1u << 9;
-
-bool is_quick_stop(std::uint16_t cw) {
-  return (cw & 0x02) && !(cw & 0x04);
-}
-bool is_disable_voltage(std::uint16_t cw) {
-  return !(cw & 0x02);
-}
-bool is_shutdown(std::uint16_t cw) {
-  return (cw & 0x07) == 0x06;
-}
-bool is_switch_on(std::uint16_t cw) {
-  return (cw & 0x0F) == 0x07;
-}
-bool is_enable_operation(std::uint16_t cw) {
-  return (cw & 0x0F) == 0x0F;
-}
 
 }  // namespace
 
-DriveModel::DriveModel(SimDriveParams p, RegisterMap map) : p_(p), map_(std::move(map)) {
+DriveModel::DriveModel(SimDriveParams p, RegisterMap map, ProfileId profile)
+    : p_(p), map_(std::move(map)), profile_(drivers::profile(profile)) {
   x_ = p_.initial_position_m;
   target_x_ = x_;
   comm_timeout_s_ = p_.comm_loss_timeout_s;
@@ -77,29 +62,58 @@ void DriveModel::advance_locked(double t) {
 
     double a_cmd = 0;
     if (state_ == State::OperationEnabled) {
-      const double horizon = std::clamp(now - target_t_, 0.0, kMaxExtrapolation);
-      const double x_ref = target_x_ + target_v_ * horizon;
-      // Position loop on top of the velocity feed-forward. Its correction is capped at the
-      // speed from which half the drive's acceleration can still close the gap, so a large
-      // error (a step, a recovered stall) is taken without overshoot.
-      const double e = x_ref - x_;
-      const double cap = std::sqrt(p_.max_acceleration_m_s2 * std::fabs(e));
-      double v_des =
-          target_v_ + std::copysign(std::min(p_.position_gain_per_s * std::fabs(e), cap), e);
-      v_des = std::clamp(v_des, -p_.max_speed_m_s, p_.max_speed_m_s);
-      a_cmd = std::clamp((v_des - v_) / dt, -p_.max_acceleration_m_s2, p_.max_acceleration_m_s2);
+      a_cmd = profile_.reference == Reference::Speed ? converter_accel(now, dt)
+                                                     : position_loop_accel(now, dt);
     } else {
       // Every other state brings the trolley to rest on the quick-stop ramp (drive or brake).
       const double dec = p_.quick_stop_deceleration_m_s2;
       a_cmd = std::clamp(-v_ / dt, -dec, dec);
+      ramp_v_ = v_ + a_cmd * dt;
     }
     v_ += a_cmd * dt;
     if (stalled_) v_ = 0;
     x_ += v_ * dt;
     t_ = now;
     if (state_ == State::FaultReactionActive && std::fabs(v_) < 1e-9) state_ = State::Fault;
+    // ABB and PROFIdrive: OFF3 ends in switch-on inhibited once the trolley stands.
+    if (state_ == State::QuickStopActive && profile_.quick_stop_ends_inhibited &&
+        std::fabs(v_) < 1e-9)
+      state_ = State::SwitchOnDisabled;
     if (tap_) tap_(t_, x_, v_);
   }
+}
+
+// A servo drive's position loop on top of the velocity feed-forward. Its correction is capped
+// at the speed from which half the drive's acceleration can still close the gap, so a large
+// error (a step, a recovered stall) is taken without overshoot.
+double DriveModel::position_loop_accel(double now, double dt) const {
+  const double horizon = std::clamp(now - target_t_, 0.0, kMaxExtrapolation);
+  const double x_ref = target_x_ + target_v_ * horizon;
+  const double e = x_ref - x_;
+  const double cap = std::sqrt(p_.max_acceleration_m_s2 * std::fabs(e));
+  double v_des = target_v_ + std::copysign(std::min(p_.position_gain_per_s * std::fabs(e), cap), e);
+  v_des = std::clamp(v_des, -p_.max_speed_m_s, p_.max_speed_m_s);
+  return std::clamp((v_des - v_) / dt, -p_.max_acceleration_m_s2, p_.max_acceleration_m_s2);
+}
+
+// A frequency converter: the reference as written dead_time_ms ago (zero while the profile's
+// ramp bits hold it), through the ramp generator, then the speed loop's first-order lag.
+double DriveModel::converter_accel(double now, double dt) {
+  double ref = 0;
+  for (const auto& [t, v] : references_) {
+    if (t > now - p_.dead_time_ms * 1e-3) break;
+    ref = v;
+  }
+  while (references_.size() > 1 && references_[1].first <= now - p_.dead_time_ms * 1e-3)
+    references_.pop_front();
+  if (!profile_.reference_enabled(last_control_) || local_control_) ref = 0;
+  ref = std::clamp(ref, -p_.max_speed_m_s, p_.max_speed_m_s);
+  const double ramp = p_.ramp_time_s > 0 ? p_.reference_speed_m_s / p_.ramp_time_s
+                                         : std::numeric_limits<double>::infinity();
+  ramp_v_ += std::clamp(ref - ramp_v_, -ramp * dt, ramp * dt);
+  const double tau = p_.speed_lag_ms * 1e-3;
+  const double v_next = tau > 0 ? v_ + (ramp_v_ - v_) * (1 - std::exp(-dt / tau)) : ramp_v_;
+  return std::clamp((v_next - v_) / dt, -p_.max_acceleration_m_s2, p_.max_acceleration_m_s2);
 }
 
 void DriveModel::fault_locked(double /*t*/, std::uint16_t code) {
@@ -119,10 +133,13 @@ void DriveModel::control_locked(double t, std::uint16_t cw) {
   ++counters_.control_writes;
   const bool reset_edge = (cw & 0x80) && !(last_control_ & 0x80);
   last_control_ = cw;
-  if (is_quick_stop(cw)) {
+  const auto c = profile_.command_of(cw);
+  if (c == DriveCommand::QuickStop) {
     counters_.last_quick_stop_t = t;
     if (!counters_.first_quick_stop_t) counters_.first_quick_stop_t = t;
   }
+  // Under local control (or without the profile's master-control bit) the word is not ours.
+  if (local_control_ || !c) return;
   if (state_ == State::Fault) {
     if (reset_edge) {
       fault_code_ = 0;
@@ -130,48 +147,56 @@ void DriveModel::control_locked(double t, std::uint16_t cw) {
     }
     return;
   }
-  if (state_ == State::FaultReactionActive || (cw & 0x80)) return;
+  if (state_ == State::FaultReactionActive || *c == DriveCommand::FaultReset) return;
+  apply_command(t, *c);
+}
+
+// The shared state machine (CiA 402 figure 28; the ABB Drives and PROFIdrive diagrams have the
+// same transitions for these commands).
+void DriveModel::apply_command(double t, DriveCommand c) {
+  using C = DriveCommand;
+  const bool off = c == C::DisableVoltage || c == C::QuickStop;
   switch (state_) {
-    case State::NotReadyToSwitchOn:
-      break;
     case State::SwitchOnDisabled:
-      if (is_shutdown(cw)) state_ = State::ReadyToSwitchOn;
+      if (c == C::Shutdown) state_ = State::ReadyToSwitchOn;
       break;
     case State::ReadyToSwitchOn:
-      if (is_disable_voltage(cw) || is_quick_stop(cw))
+      if (off)
         state_ = State::SwitchOnDisabled;
-      else if (is_switch_on(cw) || is_enable_operation(cw))
+      else if (c == C::SwitchOn || c == C::EnableOperation)
         state_ = State::SwitchedOn;
       break;
     case State::SwitchedOn:
-      if (is_disable_voltage(cw) || is_quick_stop(cw))
+      if (off)
         state_ = State::SwitchOnDisabled;
-      else if (is_shutdown(cw))
+      else if (c == C::Shutdown)
         state_ = State::ReadyToSwitchOn;
-      else if (is_enable_operation(cw)) {
+      else if (c == C::EnableOperation) {
         state_ = State::OperationEnabled;
         // Hold where the trolley is: a stale target must never become a jump on enable.
         target_x_ = x_;
         target_v_ = 0;
         target_t_ = t;
+        references_ = {{t, 0.0}};
+        ramp_v_ = v_;
         last_write_t_ = t;
         if (!enabled_at_) enabled_at_ = t;
         counters_.first_quick_stop_t.reset();
       }
       break;
     case State::OperationEnabled:
-      if (is_disable_voltage(cw))
+      if (c == C::DisableVoltage)
         state_ = State::SwitchOnDisabled;
-      else if (is_quick_stop(cw))
+      else if (c == C::QuickStop)
         state_ = State::QuickStopActive;
-      else if (is_shutdown(cw))
+      else if (c == C::Shutdown)
         state_ = State::ReadyToSwitchOn;
-      else if (is_switch_on(cw))
+      else if (c == C::SwitchOn)
         state_ = State::SwitchedOn;
       break;
     case State::QuickStopActive:
       // Quick-stop option code 6: stay here at standstill until the voltage is disabled.
-      if (is_disable_voltage(cw)) state_ = State::SwitchOnDisabled;
+      if (c == C::DisableVoltage) state_ = State::SwitchOnDisabled;
       break;
     default:
       break;
@@ -198,9 +223,16 @@ void DriveModel::write_setpoint(double t, double position_m, double velocity_m_s
   ++counters_.setpoint_writes;
   counters_.last_setpoint_t = t;
   if (record_times_) setpoint_times_.push_back(t);
+  if (local_control_) return;
   target_x_ = position_m;
   target_v_ = velocity_m_s;
   target_t_ = t;
+  if (profile_.reference == Reference::Speed) {
+    // As the reference word carries it: in whole counts.
+    const double q = map_.target_velocity.scale;
+    target_v_ = std::round(velocity_m_s / q) * q;
+    references_.emplace_back(t, target_v_);
+  }
 }
 
 void DriveModel::write_comm_timeout(double t, double timeout_s) {
@@ -215,11 +247,12 @@ DriveModel::Status DriveModel::status(double t) {
   advance_locked(t);
   Status s;
   s.state = state_;
-  s.status_word = static_cast<std::uint16_t>(cia402::encode(state_) | kRemote);
-  if (state_ == State::OperationEnabled && std::fabs(x_ - target_x_) < 1e-3 &&
-      std::fabs(v_) < 1e-3) {
-    s.status_word = static_cast<std::uint16_t>(s.status_word | cia402::kTargetReached);
-  }
+  s.status_word = profile_.status_word(state_, !local_control_);
+  const bool at_setpoint = profile_.reference == Reference::Speed
+                               ? std::fabs(v_ - target_v_) < 1e-3
+                               : std::fabs(x_ - target_x_) < 1e-3 && std::fabs(v_) < 1e-3;
+  if (state_ == State::OperationEnabled && at_setpoint)
+    s.status_word = static_cast<std::uint16_t>(s.status_word | profile_.at_setpoint_bit);
   s.fault_code = fault_code_;
   s.position_m = x_;
   s.velocity_m_s = v_;
@@ -279,6 +312,8 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
     for (const auto* f : {&sensors.rope_angle, &sensors.payload_tilt, &sensors.hook_load}) {
       if (swing_ && a >= f->address && a < unsigned{f->address} + f->registers()) mapped = true;
     }
+    if (encoder_served() && a >= kPositionEncoderRegister && a < kPositionEncoderRegister + 2u)
+      mapped = true;
     if (!mapped) return 0x02;
   }
   bool ok = true;
@@ -286,18 +321,21 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
     ok = put(sensors.rope_angle, swing.rope_rad) && put(sensors.payload_tilt, swing.tilt_rad) &&
          put(sensors.hook_load, swing.hook_load_n);
   // The map's own fields last: where a custom map puts one of them on 12..17, it wins.
+  if (encoder_served()) ok = ok && put(encoder_field(), s.position_m);
+  const auto put_opt = [&](const std::optional<RegisterField>& f, double value) {
+    return !f || put(*f, value);
+  };
   ok = ok && put(map_.control_word, last_control_) && put(map_.status_word, s.status_word) &&
-       put(map_.target_position, target_x_) && put(map_.target_velocity, target_v_) &&
-       put(map_.actual_position, s.position_m) && put(map_.actual_velocity, s.velocity_m_s) &&
-       put(map_.fault_code, s.fault_code);
-  if (map_.comm_timeout) ok = ok && put(*map_.comm_timeout, comm_timeout_s_);
+       put_opt(map_.target_position, target_x_) && put(map_.target_velocity, target_v_) &&
+       put_opt(map_.actual_position, s.position_m) && put(map_.actual_velocity, s.velocity_m_s) &&
+       put_opt(map_.fault_code, s.fault_code) && put_opt(map_.comm_timeout, comm_timeout_s_);
   return ok ? 0 : 0x04;
 }
 
 std::vector<DriveModel::Writable> DriveModel::writable_locked() const {
   std::vector<Writable> w = {{&map_.control_word, WriteTarget::ControlWord},
-                             {&map_.target_position, WriteTarget::TargetPosition},
                              {&map_.target_velocity, WriteTarget::TargetVelocity}};
+  if (map_.target_position) w.push_back({&*map_.target_position, WriteTarget::TargetPosition});
   if (map_.comm_timeout) w.push_back({&*map_.comm_timeout, WriteTarget::CommTimeout});
   return w;
 }
@@ -331,6 +369,7 @@ std::uint8_t DriveModel::write_registers(double t, std::uint16_t address,
       return 0x02;  // unmapped or read-only
   }
   touch_locked(t);
+  if (local_control_) return 0;  // accepted on the wire, not acted on
   bool setpoint = false;
   std::optional<std::uint16_t> control;
   for (const Writable& w : writable) {
@@ -367,6 +406,7 @@ std::uint8_t DriveModel::write_registers(double t, std::uint16_t address,
   }
   if (setpoint) {
     target_t_ = t;
+    if (profile_.reference == Reference::Speed) references_.emplace_back(t, target_v_);
     ++counters_.setpoint_writes;
     counters_.last_setpoint_t = t;
     if (record_times_) setpoint_times_.push_back(t);
@@ -419,6 +459,17 @@ bool DriveModel::has_swing_source() {
 void DriveModel::set_stalled(bool stalled) {
   std::lock_guard lk(mu_);
   stalled_ = stalled;
+}
+
+// Taken over locally, the drive follows its panel, whose reference here is zero: it brings the
+// trolley to rest on its own ramp and takes no setpoint or control word from the bus.
+void DriveModel::set_local_control(bool local) {
+  std::lock_guard lk(mu_);
+  local_control_ = local;
+  if (!local) return;
+  target_x_ = x_;
+  target_v_ = 0;
+  references_.clear();
 }
 
 void DriveModel::set_link_dropped(bool dropped) {

@@ -167,20 +167,31 @@ void read_registers(Obj& d, RegisterMap& m) {
   if (!d.has("registers")) return;
   Obj r(d.raw("registers"), d.at("registers"));
   const std::pair<const char*, RegisterField*> fields[] = {
-      {"control_word", &m.control_word},       {"status_word", &m.status_word},
-      {"target_position", &m.target_position}, {"target_velocity", &m.target_velocity},
-      {"actual_position", &m.actual_position}, {"actual_velocity", &m.actual_velocity},
-      {"fault_code", &m.fault_code},
+      {"control_word", &m.control_word},
+      {"status_word", &m.status_word},
+      {"target_velocity", &m.target_velocity},
+      {"actual_velocity", &m.actual_velocity},
   };
   for (const auto& [key, f] : fields) {
     if (r.has(key)) read_field(r, key, *f);
   }
-  // null removes the watchdog register for drives that have none.
-  if (r.has("comm_timeout")) {
-    if (!m.comm_timeout) m.comm_timeout = RegisterMap{}.comm_timeout;
-    read_field(r, "comm_timeout", *m.comm_timeout);
-  } else if (d.raw("registers").contains("comm_timeout")) {
-    m.comm_timeout.reset();
+  // The fields a drive may lack: null removes one (a converter has no target position, a drive
+  // without a watchdog register none of that); given, it starts from the default map's.
+  const RegisterMap defaults;
+  const std::pair<const char*, std::optional<RegisterField> RegisterMap::*> optional[] = {
+      {"target_position", &RegisterMap::target_position},
+      {"actual_position", &RegisterMap::actual_position},
+      {"fault_code", &RegisterMap::fault_code},
+      {"comm_timeout", &RegisterMap::comm_timeout},
+  };
+  for (const auto& [key, member] : optional) {
+    auto& f = m.*member;
+    if (r.has(key)) {
+      if (!f) f = defaults.*member;
+      read_field(r, key, *f);
+    } else if (d.raw("registers").contains(key)) {
+      f.reset();
+    }
   }
   r.finish();
   const auto problems = m.problems(d.at("registers"));
@@ -188,6 +199,23 @@ void read_registers(Obj& d, RegisterMap& m) {
     const ValidationIssue& i = problems.front();
     throw InputError(i.field, i.message, i.value, i.unit, i.allowed);
   }
+}
+
+// "profile" first: its register layout is the default the file's "registers" amend, and its
+// reference word's scale follows speed.reference_speed_m_s.
+void read_profile(Obj& d, DriveConfig& c) {
+  std::string key = profile(c.profile).key;
+  d.string("profile", key);
+  const DriveProfile* p = find_profile(key);
+  if (!p) fail_text(d.at("profile"), key, profile_keys());
+  c.profile = p->id;
+  c.registers = p->default_map();
+  if (d.has("speed")) {
+    Obj o(d.raw("speed"), d.at("speed"));
+    o.numbers<SpeedDrive>(fields::kSpeed, c.speed);
+    o.finish();
+  }
+  c.apply_reference_speed();
 }
 
 void read_faults(Obj& s, FaultInjection& f) {
@@ -252,13 +280,29 @@ void read_hook_load(Obj& d, DriveConfig& c) {
   if (!d.has("hook_load")) return;
   Obj o(d.raw("hook_load"), d.at("hook_load"));
   HookLoadSensor h;
-  h.field.word_order = c.registers.actual_position.word_order;
+  h.field.word_order = c.registers.word_order();
   h.unit_id = read_unit_id(o);
   require_register(o, "address", "hook load", kHookLoadRegister);
   read_field_layout(o, h.field);
   o.number("scale", h.field.scale, ranges::kHookLoadScaleN);
   o.finish();
   c.hook_load = h;
+}
+
+void read_position_sensor(Obj& d, DriveConfig& c) {
+  if (!d.has("position_sensor")) return;
+  Obj o(d.raw("position_sensor"), d.at("position_sensor"));
+  PositionSensor s;
+  s.field.word_order = c.registers.word_order();
+  s.unit_id = read_unit_id(o);
+  require_register(o, "address", "position", kPositionEncoderRegister);
+  read_field_layout(o, s.field);
+  o.number("scale", s.field.scale, ranges::kPositionScaleM);
+  o.numbers<PositionSensor>(fields::kPositionSensor, s);
+  o.integer("direction", s.direction, -1, 1);
+  if (s.direction == 0) fail_text(o.at("direction"), "0", "1 or -1");
+  o.finish();
+  c.position_sensor = s;
 }
 
 DriveConfig read_drive(const json& j, int i) {
@@ -313,7 +357,9 @@ DriveConfig read_drive(const json& j, int i) {
   d.numbers<DriveConfig>(fields::kDrive, c);
   d.boolean("fieldbus_loss_stop_in_drive", c.fieldbus_loss_stop_in_drive);
   read_limits(d, c.limits);
+  read_profile(d, c);
   read_registers(d, c.registers);
+  read_position_sensor(d, c);
   read_sim(d, c.sim);
   read_sensor(d, c);
   read_hook_load(d, c);
@@ -345,9 +391,13 @@ struct BusUse {
 BusUse bus_use(const DriveConfig& d) {
   BusUse u;
   const auto& m = d.registers;
-  for (const auto& b : cover_blocks({m.target_position, m.target_velocity}))
-    u.write_regs += b.count;
+  std::vector<RegisterField> written{m.target_velocity};
+  if (m.target_position) written.push_back(*m.target_position);
+  for (const auto& b : cover_blocks(written)) u.write_regs += b.count;
   u.read_blocks = m.feedback_blocks();
+  if (d.position_sensor)
+    u.read_blocks.push_back(
+        {d.position_sensor->field.address, d.position_sensor->field.registers()});
   if (d.sensor) u.read_blocks.push_back({d.sensor->register_address, 2});
   if (d.hook_load)
     u.read_blocks.push_back({d.hook_load->field.address, d.hook_load->field.registers()});
@@ -458,7 +508,19 @@ void check_watchdog(const DriveConfig& d, const std::string& p, std::vector<Vali
 
 RegisterField DriveConfig::sensor_field() const {
   const SwingSensor s = sensor.value_or(SwingSensor{});
-  return RegisterField{s.register_address, 32, true, registers.actual_position.word_order, s.scale};
+  return RegisterField{s.register_address, 32, true, registers.word_order(), s.scale};
+}
+
+void DriveConfig::apply_reference_speed() {
+  const double counts = drive_profile().full_scale_counts;
+  if (counts <= 0) return;
+  registers.target_velocity.scale = speed.reference_speed_m_s / counts;
+  registers.actual_velocity.scale = speed.reference_speed_m_s / counts;
+}
+
+double SpeedDrive::ramp_acceleration() const {
+  return ramp_time_s > 0 ? reference_speed_m_s / ramp_time_s
+                         : std::numeric_limits<double>::infinity();
 }
 
 const char* to_string(Transport t) {
@@ -531,10 +593,20 @@ std::string to_json_text(const DrivesConfig& c) {
     write_numbers<DriveConfig>(o, fields::kDrive, d);
     if (d.fieldbus_loss_stop_in_drive) o["fieldbus_loss_stop_in_drive"] = true;
     write_numbers<DriveLimits>(o["limits"], fields::kLimits, d.limits);
+    o["profile"] = d.drive_profile().key;
+    if (d.speed_reference()) write_numbers<SpeedDrive>(o["speed"], fields::kSpeed, d.speed);
     json regs;
     for (const auto& [name, f] : d.registers.fields()) regs[name] = field_json(f);
-    if (!d.registers.comm_timeout) regs["comm_timeout"] = nullptr;
+    for (const char* key : {"target_position", "actual_position", "fault_code", "comm_timeout"})
+      if (!regs.contains(key)) regs[key] = nullptr;
     o["registers"] = regs;
+    if (d.position_sensor) {
+      json pj = field_json(d.position_sensor->field);
+      write_numbers<PositionSensor>(pj, fields::kPositionSensor, *d.position_sensor);
+      pj["direction"] = d.position_sensor->direction;
+      if (d.position_sensor->unit_id) pj["unit_id"] = *d.position_sensor->unit_id;
+      o["position_sensor"] = pj;
+    }
     if (d.sensor) {
       json sj = {{"register", d.sensor->register_address}, {"scale", d.sensor->scale}};
       if (d.sensor->unit_id) sj["unit_id"] = *d.sensor->unit_id;
@@ -738,6 +810,27 @@ void check_numbers(std::vector<ValidationIssue>& out, const std::string& prefix,
     out.push_back({field, *v, out_of_range_text(field, *v, r.unit, r.text()), r.unit, r.text()});
   }
 }
+// A trolley's position must come from somewhere: the map's actual_position or a position sensor.
+void check_position_source(const DriveConfig& d, const std::string& p,
+                           std::vector<ValidationIssue>& out) {
+  if (d.position_sensor) {
+    const double scale = std::fabs(d.position_sensor->field.scale);
+    if (!ranges::kPositionScaleM.contains(scale)) {
+      const std::string f = p + "position_sensor.scale";
+      out.push_back({f, scale,
+                     out_of_range_text(f, scale, "m per count", ranges::kPositionScaleM.text()),
+                     "m per count", ranges::kPositionScaleM.text()});
+    }
+    return;
+  }
+  if (d.registers.actual_position) return;
+  out.push_back(issue(p + "position_sensor",
+                      p + "position_sensor is required: profile \"" + d.drive_profile().key +
+                          "\" with this register map reads no trolley position, so tracking, "
+                          "spacing and the plan's start would be blind (give an external encoder "
+                          "or the motor encoder's register, or map registers.actual_position)"));
+}
+
 }  // namespace
 
 std::vector<ValidationIssue> validate(const DrivesConfig& c) {
@@ -766,6 +859,8 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
                      out_of_range_text(f, d.sensor->scale, "rad per count", allowed),
                      "rad per count", allowed});
     }
+    if (d.speed_reference()) check_numbers<SpeedDrive>(out, p + "speed.", fields::kSpeed, d.speed);
+    check_position_source(d, p, out);
     if (d.transport == Transport::Sim) {
       check_numbers<SimDriveParams>(out, p + "sim.", fields::kSim, d.sim);
       check_numbers<FaultInjection>(out, p + "sim.faults.", fields::kFaults, d.sim.faults);

@@ -112,6 +112,47 @@ constexpr NumberField<SimDriveParams> kSimRows[] = {
     {.key = "position_gain_per_s",
      .value = &field_ref<&SimDriveParams::position_gain_per_s>,
      .range = &ranges::kSimGainPerS},
+    {.key = "reference_speed_m_s",
+     .value = &field_ref<&SimDriveParams::reference_speed_m_s>,
+     .range = &ranges::kReferenceSpeedMS},
+    {.key = "ramp_time_s",
+     .value = &field_ref<&SimDriveParams::ramp_time_s>,
+     .range = &ranges::kRampTimeS},
+    {.key = "speed_lag_ms",
+     .value = &field_ref<&SimDriveParams::speed_lag_ms>,
+     .range = &ranges::kSpeedLagMs},
+    {.key = "dead_time_ms",
+     .value = &field_ref<&SimDriveParams::dead_time_ms>,
+     .range = &ranges::kDeadTimeMs},
+};
+
+// drives[i].speed (speed-reference profiles).
+constexpr NumberField<SpeedDrive> kSpeedRows[] = {
+    {.key = "reference_speed_m_s",
+     .value = &field_ref<&SpeedDrive::reference_speed_m_s>,
+     .range = &ranges::kReferenceSpeedMS},
+    {.key = "ramp_time_s",
+     .value = &field_ref<&SpeedDrive::ramp_time_s>,
+     .range = &ranges::kRampTimeS},
+    {.key = "speed_lag_ms",
+     .value = &field_ref<&SpeedDrive::speed_lag_ms>,
+     .range = &ranges::kSpeedLagMs},
+    {.key = "dead_time_ms",
+     .value = &field_ref<&SpeedDrive::dead_time_ms>,
+     .range = &ranges::kDeadTimeMs},
+    {.key = "trim_gain_per_s",
+     .value = &field_ref<&SpeedDrive::trim_gain_per_s>,
+     .range = &ranges::kTrimGainPerS},
+    {.key = "trim_max_m_s",
+     .value = &field_ref<&SpeedDrive::trim_max_m_s>,
+     .range = &ranges::kTrimMaxMS},
+};
+
+// drives[i].position_sensor's numbers beside its register layout.
+constexpr NumberField<PositionSensor> kPositionSensorRows[] = {
+    {.key = "offset_m",
+     .value = &field_ref<&PositionSensor::offset_m>,
+     .range = &ranges::kPositionOffsetM},
 };
 
 // drives[i].sim.faults (fault_code, an integer, is read beside them).
@@ -140,5 +181,7 @@ const std::span<const NumberField<DriveConfig>> kDrive{kDriveRows};
 const std::span<const NumberField<DriveLimits>> kLimits{kLimitsRows};
 const std::span<const NumberField<SimDriveParams>> kSim{kSimRows};
 const std::span<const NumberField<FaultInjection>> kFaults{kFaultsRows};
+const std::span<const NumberField<SpeedDrive>> kSpeed{kSpeedRows};
+const std::span<const NumberField<PositionSensor>> kPositionSensor{kPositionSensorRows};
 
 }  // namespace dualcrane::drivers::fields

@@ -34,6 +34,7 @@ class ModbusDrive final : public TrolleyDrive {
       sensor_in_block_ = join_sensor_to_feedback();
     }
     if (cfg_.hook_load) hook_ = cfg_.hook_load->field;
+    if (cfg_.position_sensor) position_ = cfg_.position_sensor->field;
     const double ms = cfg_.reply_timeout_ms > 0 ? cfg_.reply_timeout_ms : 16.0;
     timeout_ = std::chrono::milliseconds(static_cast<long long>(std::max(1.0, ms)));
   }
@@ -50,6 +51,7 @@ class ModbusDrive final : public TrolleyDrive {
   bool is_connected() const override { return link_->is_open(); }
 
   void async_write_control(std::uint16_t cw, DoneHandler h, Priority p) override {
+    // The word is the profile's already (ControllerCore encodes each DriveCommand).
     write_field(cfg_.registers.control_word, static_cast<double>(cw), std::move(h), p,
                 "control word");
   }
@@ -58,8 +60,11 @@ class ModbusDrive final : public TrolleyDrive {
     const auto& m = cfg_.registers;
     std::map<unsigned, std::uint16_t> regs;
     try {
-      put(regs, m.target_position, position_m, "target position");
-      put(regs, m.target_velocity, velocity_m_s, "target velocity");
+      // A speed drive ignores a target position; where its map still has one (CiA 402 pv) it is
+      // written anyway, so that the read-back catches another master as on a position drive.
+      if (m.target_position) put(regs, *m.target_position, position_m, "target position");
+      put(regs, m.target_velocity, velocity_m_s,
+          cfg_.speed_reference() ? "speed reference" : "target velocity");
     } catch (const std::out_of_range& e) {
       return fail(std::move(h), {DriveErrc::Refused, name() + ": " + e.what()});
     }
@@ -76,8 +81,8 @@ class ModbusDrive final : public TrolleyDrive {
     auto reads = std::make_shared<FeedbackReads>();
     auto join = std::make_shared<Join>();
     const bool sensor_request = sensor_ && !sensor_in_block_;
-    join->remaining =
-        static_cast<int>(read_blocks_.size()) + (sensor_request ? 1 : 0) + (hook_ ? 1 : 0);
+    join->remaining = static_cast<int>(read_blocks_.size()) + (sensor_request ? 1 : 0) +
+                      (hook_ ? 1 : 0) + (position_ ? 1 : 0);
     join->done = [this, reads, h = std::move(h)](const DriveResult& r) {
       if (!r.ok()) return h({r.code, name() + ": " + r.message, r.exception_code}, {});
       DriveFeedback fb;
@@ -104,6 +109,9 @@ class ModbusDrive final : public TrolleyDrive {
       request_into(cfg_.sensor_unit(), *sensor_, reads, &FeedbackReads::sensor, join);
     // Likewise the hook load, on its own request: a load cell is often a unit of its own.
     if (hook_) request_into(cfg_.hook_load_unit(), *hook_, reads, &FeedbackReads::hook, join);
+    // And the trolley's position, where an encoder of its own gives it.
+    if (position_)
+      request_into(cfg_.position_unit(), *position_, reads, &FeedbackReads::position, join);
   }
 
  private:
@@ -111,7 +119,7 @@ class ModbusDrive final : public TrolleyDrive {
   // replies of the sensor and the hook load where they are requests of their own.
   struct FeedbackReads {
     std::map<unsigned, std::uint16_t> regs;
-    std::vector<std::uint16_t> sensor, hook;
+    std::vector<std::uint16_t> sensor, hook, position;
   };
 
   // One request for field `f`'s registers at `unit`, its reply into `reads->*into`.
@@ -139,13 +147,13 @@ class ModbusDrive final : public TrolleyDrive {
       return static_cast<std::uint16_t>(f.decode_raw(v) & 0xFFFF);
     };
     fb.status_word = raw(m.status_word);
-    fb.state = cia402::decode(fb.status_word);
-    fb.fault_code = raw(m.fault_code);
-    fb.position_m = value(m.actual_position);
+    fb.state = cfg_.drive_profile().state(fb.status_word);
+    if (m.fault_code) fb.fault_code = raw(*m.fault_code);
+    if (m.actual_position) fb.position_m = value(*m.actual_position);
     fb.velocity_m_s = value(m.actual_velocity);
-    if (in.regs.count(m.target_position.address) &&
-        (m.target_position.width != 32 || in.regs.count(m.target_position.address + 1u))) {
-      fb.target_position_m = value(m.target_position);
+    const auto& tp = m.target_position;
+    if (tp && in.regs.count(tp->address) && (tp->width != 32 || in.regs.count(tp->address + 1u))) {
+      fb.target_position_m = value(*tp);
     }
     if (in.regs.count(m.control_word.address)) fb.control_word = raw(m.control_word);
     if (m.comm_timeout && in.regs.count(m.comm_timeout->address)) {
@@ -168,6 +176,14 @@ class ModbusDrive final : public TrolleyDrive {
                                          std::to_string(hook_->registers())};
       }
       fb.hook_load_n = hook_->decode(in.hook.data());
+    }
+    if (position_) {
+      if (in.position.size() != position_->registers()) {
+        return {DriveErrc::Protocol,
+                name() + ": position sensor reply has " + std::to_string(in.position.size()) +
+                    " registers, expected " + std::to_string(position_->registers())};
+      }
+      fb.position_m = cfg_.position_sensor->position(in.position.data());
     }
     return {};
   }
@@ -247,6 +263,7 @@ class ModbusDrive final : public TrolleyDrive {
   std::optional<RegisterField> sensor_;
   bool sensor_in_block_ = false;  // read with the feedback (join_sensor_to_feedback)
   std::optional<RegisterField> hook_;
+  std::optional<RegisterField> position_;
   std::chrono::milliseconds timeout_{16};
 };
 
@@ -259,7 +276,7 @@ TrolleyDrivePtr make_modbus_drive(asio::any_io_executor ex, DriveConfig cfg, Mod
 TrolleyDrivePtr DriveFactory::make(const DriveConfig& cfg, int index) {
   switch (cfg.transport) {
     case Transport::Sim: {
-      auto model = std::make_shared<DriveModel>(cfg.sim, cfg.registers);
+      auto model = std::make_shared<DriveModel>(cfg.sim, cfg.registers, cfg.profile);
       if (index == 0 || index == 1) {
         // Both trolleys of this controller hang one payload: once the second is made, one
         // crane goes behind the pair.

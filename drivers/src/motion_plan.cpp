@@ -34,7 +34,7 @@ ViolationKind kind_of(const std::string& limit_field) {
            limit_field.compare(limit_field.size() - t.size(), t.size(), t) == 0;
   };
   if (ends("max_speed_m_s")) return ViolationKind::Speed;
-  if (ends("max_acceleration_m_s2")) return ViolationKind::Acceleration;
+  if (ends("max_acceleration_m_s2") || ends("ramp_time_s")) return ViolationKind::Acceleration;
   return ViolationKind::Travel;
 }
 
@@ -196,6 +196,21 @@ std::vector<double> sample_times(const MotionPlan& plan, const CheckOptions& opt
   return times;
 }
 
+// A converter's own ramp filters the shaped reference: a plan that needs more acceleration
+// than the ramp allows would arrive at the trolley as the ramp, not as the shaped motion.
+void check_ramp(const DrivesConfig& cfg, int i, double a, double t, double tol, Worst& worst) {
+  const DriveConfig& d = cfg.drives[static_cast<std::size_t>(i)];
+  if (!d.speed_reference() || d.speed.ramp_time_s <= 0) return;
+  const double allowed = d.speed.ramp_acceleration();
+  if (std::fabs(a) <= allowed + tol) return;
+  worst.offer(i, "drives[" + std::to_string(i) + "].speed.ramp_time_s", a, allowed,
+              std::fabs(a) - allowed, t, "acceleration", "m/s^2", drive_label(cfg, i),
+              "|a| <= " + number_text(allowed) + " m/s^2, the converter's ramp: ramp_time_s = " +
+                  number_text(d.speed.ramp_time_s) +
+                  " s from 0 to reference_speed_m_s = " + number_text(d.speed.reference_speed_m_s) +
+                  " m/s; set the drive's ramp to its minimum, the shaping is dualcrane's");
+}
+
 // Travel, speed and acceleration of one drive; false (and a violation) when the trajectory is
 // not finite somewhere.
 bool check_drive(const DrivesConfig& cfg, const MotionPlan& plan, int i,
@@ -232,6 +247,7 @@ bool check_drive(const DrivesConfig& cfg, const MotionPlan& plan, int i,
                   std::fabs(a) - lim.max_acceleration_m_s2, t, "acceleration", "m/s^2", who,
                   "|a| <= " + number_text(lim.max_acceleration_m_s2) + " m/s^2");
     }
+    check_ramp(cfg, i, a, t, tol, worst);
   }
   return true;
 }

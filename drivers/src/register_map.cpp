@@ -52,13 +52,18 @@ std::vector<std::uint16_t> RegisterField::encode(double value, const std::string
 }
 
 std::vector<std::pair<std::string, RegisterField>> RegisterMap::fields() const {
-  std::vector<std::pair<std::string, RegisterField>> f = {
-      {"control_word", control_word},       {"status_word", status_word},
-      {"target_position", target_position}, {"target_velocity", target_velocity},
-      {"actual_position", actual_position}, {"actual_velocity", actual_velocity},
-      {"fault_code", fault_code},
+  std::vector<std::pair<std::string, RegisterField>> f;
+  const auto add = [&](const char* name, const std::optional<RegisterField>& field) {
+    if (field) f.emplace_back(name, *field);
   };
-  if (comm_timeout) f.emplace_back("comm_timeout", *comm_timeout);
+  add("control_word", control_word);
+  add("status_word", status_word);
+  add("target_position", target_position);
+  add("target_velocity", target_velocity);
+  add("actual_position", actual_position);
+  add("actual_velocity", actual_velocity);
+  add("fault_code", fault_code);
+  add("comm_timeout", comm_timeout);
   return f;
 }
 
@@ -140,7 +145,7 @@ std::vector<RegisterBlock> cover_blocks(const std::vector<RegisterField>& fields
 }
 
 SwingSensorRegisters swing_sensor_registers(const RegisterMap& m) {
-  const WordOrder w = m.actual_position.word_order;
+  const WordOrder w = m.word_order();
   return {RegisterField{kSwingAngleRegister, 32, true, w, kSwingSensorScale},
           RegisterField{kPayloadTiltRegister, 32, true, w, kSwingSensorScale},
           RegisterField{kHookLoadRegister, 32, true, w, kHookLoadScale}};
@@ -162,8 +167,9 @@ bool RegisterMap::maps_all(unsigned from, unsigned end) const {
 std::vector<RegisterBlock> RegisterMap::feedback_blocks() const {
   // The watchdog register too, so that its value is supervised every cycle (with the default
   // map one more register in the same read).
-  std::vector<RegisterField> read{status_word, fault_code, actual_position, actual_velocity};
-  if (comm_timeout) read.push_back(*comm_timeout);
+  std::vector<RegisterField> read{status_word, actual_velocity};
+  for (const auto* f : {&fault_code, &actual_position, &comm_timeout})
+    if (*f) read.push_back(**f);
   auto blocks = cover_blocks(read);
   std::vector<RegisterBlock> out;
   for (const auto& b : blocks) {

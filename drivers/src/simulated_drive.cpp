@@ -26,7 +26,7 @@ double sim_clock_now() {
 SimulatedDrive::SimulatedDrive(boost::asio::any_io_executor ex, DriveConfig cfg,
                                std::shared_ptr<DriveModel> model)
     : TrolleyDrive(std::move(ex)), cfg_(std::move(cfg)), model_(std::move(model)) {
-  if (!model_) model_ = std::make_shared<DriveModel>(cfg_.sim, cfg_.registers);
+  if (!model_) model_ = std::make_shared<DriveModel>(cfg_.sim, cfg_.registers, cfg_.profile);
 }
 
 void SimulatedDrive::async_connect(DoneHandler h) {
@@ -132,7 +132,7 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
       fb.fault_code = s.fault_code;
       fb.position_m = s.position_m;
       fb.velocity_m_s = s.velocity_m_s;
-      fb.target_position_m = s.target_position_m;
+      if (m->map().target_position) fb.target_position_m = s.target_position_m;
       fb.comm_timeout_s = s.comm_timeout_s;
       fb.control_word = s.control_word;
       if (sensor) {

@@ -19,7 +19,8 @@ class SimRig {
  public:
   explicit SimRig(DrivesConfig c, std::string log_path = "") : cfg(std::move(c)) {
     for (std::size_t i = 0; i < 2; ++i) {
-      models[i] = std::make_shared<DriveModel>(cfg.drives[i].sim, cfg.drives[i].registers);
+      models[i] = std::make_shared<DriveModel>(cfg.drives[i].sim, cfg.drives[i].registers,
+                                             cfg.drives[i].profile);
     }
     ControllerOptions o;
     o.log_path = std::move(log_path);

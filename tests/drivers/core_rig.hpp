@@ -24,7 +24,8 @@ class CoreRig {
   explicit CoreRig(DrivesConfig c)
       : cfg(std::move(c)), core(std::make_unique<ControllerCore>(cfg)) {
     for (std::size_t i = 0; i < 2; ++i) {
-      models[i] = std::make_shared<DriveModel>(cfg.drives[i].sim, cfg.drives[i].registers);
+      models[i] = std::make_shared<DriveModel>(cfg.drives[i].sim, cfg.drives[i].registers,
+                                             cfg.drives[i].profile);
     }
     next_tick = cfg.cycle_period_s();
   }

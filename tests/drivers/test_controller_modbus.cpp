@@ -162,7 +162,7 @@ TEST(ControllerTcp, ExceptionsAreReportedByName) {
   TcpServer srv;
   auto cfg = srv.config();
   // A map that does not match the drive: actual position where the drive has nothing.
-  cfg.drives[1].registers.actual_position.address = 40;
+  cfg.drives[1].registers.actual_position->address = 40;
   // This test is about the exception reaching the operator, not about deadlines: generous
   // ones keep a starved CI machine from turning it into a reply timeout.
   cfg.cycle_period_ms = 100;

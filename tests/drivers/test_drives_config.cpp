@@ -44,7 +44,7 @@ TEST(DrivesConfig, Defaults) {
   EXPECT_EQ(c.drives[1].name, "trolley2");
   EXPECT_EQ(c.drives[0].unit_id, 1);
   EXPECT_EQ(c.drives[1].unit_id, 2);
-  EXPECT_EQ(c.drives[0].registers.target_position.address, 2);
+  EXPECT_EQ(c.drives[0].registers.target_position->address, 2);
   EXPECT_NEAR(c.reply_timeout_s(0), 0.016, 1e-12);  // 80 % of 20 ms
 }
 
@@ -69,10 +69,10 @@ TEST(DrivesConfig, RegisterMapOverridesInHex) {
       "target_position": { "address": "0x6000", "word_order": "low_first", "scale": 1e-3 },
       "comm_timeout": null }, "fieldbus_loss_stop_in_drive": true)"));
   const auto& m = c.drives[0].registers;
-  EXPECT_EQ(m.target_position.address, 0x6000);
-  EXPECT_EQ(m.target_position.word_order, WordOrder::LowFirst);
-  EXPECT_EQ(m.target_position.width, 32u);  // unchanged keys keep their defaults
-  EXPECT_DOUBLE_EQ(m.target_position.scale, 1e-3);
+  EXPECT_EQ(m.target_position->address, 0x6000);
+  EXPECT_EQ(m.target_position->word_order, WordOrder::LowFirst);
+  EXPECT_EQ(m.target_position->width, 32u);  // unchanged keys keep their defaults
+  EXPECT_DOUBLE_EQ(m.target_position->scale, 1e-3);
   EXPECT_FALSE(m.comm_timeout);
 }
 

@@ -107,7 +107,7 @@ TEST(LibmodbusRtu, OurClientAgainstLibmodbusServer) {
   EXPECT_EQ(fb.fault_code, 0x8611);
 
   auto cfg = rtu_drive(pty.b, 1);
-  cfg.registers.fault_code.address = 30;
+  cfg.registers.fault_code->address = 30;
   auto bad = make_modbus_drive(io.ex(), cfg, link);
   const auto [e, fb2] = io.read(*bad);
   EXPECT_EQ(e.code, DriveErrc::Exception);

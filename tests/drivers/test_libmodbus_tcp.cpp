@@ -115,7 +115,7 @@ TEST(LibmodbusTcp, OurClientAgainstLibmodbusServer) {
 
   // A map pointing past the server's registers: exception 02, by name.
   auto cfg = tcp_drive(server.port);
-  cfg.registers.actual_position.address = 20;
+  cfg.registers.actual_position->address = 20;
   auto bad = make_modbus_drive(io.ex(), cfg, link);
   const auto [e, fb2] = io.read(*bad);
   EXPECT_EQ(e.code, DriveErrc::Exception);

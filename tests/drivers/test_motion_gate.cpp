@@ -287,7 +287,7 @@ TEST(MotionGate, AResetFromASecondConsoleNeverReachesAMovingPair) {
 // count: that is ours, not another master's (compared in counts).
 TEST(MotionGate, ACoarseTargetRegisterIsNotTakenForAForeignMaster) {
   auto cfg = roomy_config();
-  for (auto& d : cfg.drives) d.registers.target_position.scale = 1e-3;
+  for (auto& d : cfg.drives) d.registers.target_position->scale = 1e-3;
   CoreRig rig(cfg);
   // As the register does: the drive keeps the nearest count.
   rig.on_request = [&](const DriveRequest& q) {

@@ -12,13 +12,13 @@ TEST(RegisterMap, DefaultMapIsTheIssueTable) {
   const RegisterMap m;
   EXPECT_EQ(m.control_word.address, 0);
   EXPECT_EQ(m.status_word.address, 1);
-  EXPECT_EQ(m.target_position.address, 2);
-  EXPECT_EQ(m.target_position.width, 32u);
-  EXPECT_TRUE(m.target_position.is_signed);
+  EXPECT_EQ(m.target_position->address, 2);
+  EXPECT_EQ(m.target_position->width, 32u);
+  EXPECT_TRUE(m.target_position->is_signed);
   EXPECT_EQ(m.target_velocity.address, 4);
-  EXPECT_EQ(m.actual_position.address, 6);
+  EXPECT_EQ(m.actual_position->address, 6);
   EXPECT_EQ(m.actual_velocity.address, 8);
-  EXPECT_EQ(m.fault_code.address, 10);
+  EXPECT_EQ(m.fault_code->address, 10);
   ASSERT_TRUE(m.comm_timeout);
   EXPECT_EQ(m.comm_timeout->address, 11);
   EXPECT_EQ(m.end_address(), 12);
@@ -76,7 +76,7 @@ TEST(RegisterMap, OverlapsAreReported) {
 TEST(RegisterMap, CoverBlocksMergesOnlyTouchingFields) {
   const RegisterMap m;
   // Status 1, positions 6-9, fault 10: two blocks, because register 2-5 are not part of it.
-  const auto b = cover_blocks({m.status_word, m.fault_code, m.actual_position, m.actual_velocity});
+  const auto b = cover_blocks({m.status_word, *m.fault_code, *m.actual_position, m.actual_velocity});
   ASSERT_EQ(b.size(), 2u);
   EXPECT_EQ(b[0].address, 1);
   EXPECT_EQ(b[0].count, 1);
@@ -89,7 +89,7 @@ TEST(RegisterMap, CoverBlocksMergesOnlyTouchingFields) {
   EXPECT_EQ(f[0].address, 0);
   EXPECT_EQ(f[0].count, 12);
   RegisterMap sparse;
-  sparse.target_position.address = 20;
+  sparse.target_position->address = 20;
   sparse.target_velocity.address = 22;
   // Now 2-5 are unmapped: reading them would earn exception 02, so two reads; the control word
   // still joins the status word's.
@@ -104,7 +104,7 @@ TEST(RegisterMap, CoverBlocksMergesOnlyTouchingFields) {
   ASSERT_EQ(f3.size(), 1u);
   EXPECT_EQ(f3[0].address, 1);
   EXPECT_EQ(f3[0].count, 11);
-  const auto w = cover_blocks({m.target_position, m.target_velocity});
+  const auto w = cover_blocks({*m.target_position, m.target_velocity});
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0].count, 4);
 }

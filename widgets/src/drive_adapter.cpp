@@ -327,7 +327,7 @@ DriveAdapter::DriveMaker DriveAdapter::driveMaker(std::weak_ptr<Shared> weak) {
         const auto i = static_cast<std::size_t>(index);
         const std::string fp = model_fingerprint(dc);
         if (!sh->models[i] || sh->model_cfg[i] != fp) {
-          sh->models[i] = std::make_shared<DriveModel>(dc.sim, dc.registers);
+          sh->models[i] = std::make_shared<DriveModel>(dc.sim, dc.registers, dc.profile);
           sh->model_cfg[i] = fp;
         }
         model = sh->models[i];

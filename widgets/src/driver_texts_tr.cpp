@@ -131,6 +131,9 @@ namespace {
                       "{0}: its control word reads {1}, this controller wrote {2}: another master "
                       "is writing to it"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "{0} is under local control (status {1}, its remote bit clear): it takes no "
+                      "commands from this fieldbus; hand control back at the drive"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "{0}: tracking error {1} (actual {2}, commanded {3}) exceeds "
                       "drives[{4}].limits.tracking_error_limit_m = {5}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",

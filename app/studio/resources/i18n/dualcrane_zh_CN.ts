@@ -1999,6 +1999,10 @@
             <translation>{0}：其控制字读数为 {1}，本控制器写入的是 {2}：另一主站正在写入它</translation>
         </message>
         <message>
+            <source>{0} is under local control (status {1}, its remote bit clear): it takes no commands from this fieldbus; hand control back at the drive</source>
+            <translation>{0} 处于本地控制（状态 {1}，其远程位为 0）：它不接受本现场总线的命令；请在驱动器上交回控制权</translation>
+        </message>
+        <message>
             <source>{0}: tracking error {1} (actual {2}, commanded {3}) exceeds drives[{4}].limits.tracking_error_limit_m = {5}</source>
             <translation>{0}：跟踪误差 {1}（实际 {2}，指令 {3}）超过 drives[{4}].limits.tracking_error_limit_m = {5}</translation>
         </message>

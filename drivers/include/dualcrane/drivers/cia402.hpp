@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 
 // CiA 402 (IEC 61800-7) device control: the control words we send and the state we decode
@@ -42,7 +43,16 @@ enum class State {
   Unknown,  // a bit pattern CiA 402 does not define
 };
 
-// Decodes with the standard masks (0x4F / 0x6F).
+// A status word is in `state` when (word & mask) == value.
+struct StatePattern {
+  std::uint16_t mask, value;
+  State state;
+};
+// The state patterns of the device-control state machine (CiA 402 table 30; ABB Drives and
+// PROFIdrive status bits 0-6 mean the same): 0x4F for the states without a defined "switched
+// on" bit, 0x6F for those where the quick-stop bit matters. Every drive profile reads these.
+std::span<const StatePattern> state_patterns();
+// The first pattern `status_word` matches; Unknown for none.
 State decode(std::uint16_t status_word);
 // Status word a drive in `s` reports (voltage-enabled bit set where CiA 402 implies it).
 std::uint16_t encode(State s);

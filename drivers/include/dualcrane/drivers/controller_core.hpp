@@ -213,6 +213,7 @@ class ControllerCore {
     std::uint64_t qs_seq = 0;         // the latest quick stop issued
     int qs_pending = 0;
     double cmd_x = 0, cmd_v = 0, hold_x = 0;
+    double prev_cmd_v = 0;  // the last cycle's, for a speed drive's lead (speed_reference)
     double err = 0;
     std::optional<double> theta_meas_rad;  // the swing sensor's latest reading
     detail::SwingTrack swing;              // the readings of the last kSwingWindow_s (check_live)
@@ -305,7 +306,8 @@ class ControllerCore {
   };
 
   DriveRequest& request(int i, RequestKind kind);
-  void control(int i, std::uint16_t cw, bool urgent = false);
+  void control(int i, DriveCommand c, bool urgent = false);
+  double speed_reference(int i) const;
   void read(int i);
   void setpoint(int i, double x, double v);
   void emit(double now, EventKind k, int drive, Text text);

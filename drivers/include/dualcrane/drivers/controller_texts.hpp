@@ -124,6 +124,8 @@ enum class ControllerState;
                       "another master changed it")                                             \
   X(kForeignControl, "{0}: its control word reads {1}, this controller wrote {2}: another "     \
                      "master is writing to it")                                                \
+  X(kLocalControl, "{0} is under local control (status {1}, its remote bit clear): it "      \
+                   "takes no commands from this fieldbus; hand control back at the drive")    \
   X(kTrackingError, "{0}: tracking error {1} (actual {2}, commanded {3}) exceeds "              \
                     "drives[{4}].limits.tracking_error_limit_m = {5}")                          \
   X(kSwingLimit, "{0}: swing {1} (rope at {2}, at rest {3} for x2 - x1 = {4}) exceeds "         \

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/drive_profile.hpp"
 #include "dualcrane/drivers/register_map.hpp"
 
 // The simulated trolley drive: a CiA 402 state machine, a trolley that follows position +
@@ -36,6 +38,13 @@ struct SimDriveParams {
   double quick_stop_deceleration_m_s2 = 2.0;
   double position_gain_per_s = 30.0;  // position loop on top of the velocity feed-forward
   double comm_loss_timeout_s = 0.0;   // power-on value of register 11 (0 = watchdog off)
+  // A speed-reference profile's converter: its reference speed (100 % of the reference word, the
+  // speed its ramp time is measured to), its ramp (0 = the acceleration limit alone), the speed
+  // loop's first-order lag and the dead time from reference to motion.
+  double reference_speed_m_s = 1.0;
+  double ramp_time_s = 0.0;
+  double speed_lag_ms = 0.0;
+  double dead_time_ms = 0.0;
   FaultInjection faults;
 };
 
@@ -46,7 +55,11 @@ inline constexpr std::uint16_t kFaultCommunicationLoss = 0x8130;  // heartbeat /
 // consistent (steady_clock in the servers, a fake clock in tests).
 class DriveModel {
  public:
-  explicit DriveModel(SimDriveParams p = {}, RegisterMap map = RegisterMap::defaults());
+  // `profile` decides how the control word is read and the status word written, and whether
+  // the trolley follows position setpoints (a servo drive) or a speed reference (a converter:
+  // its ramp, dead time and speed-loop lag from `p`).
+  explicit DriveModel(SimDriveParams p = {}, RegisterMap map = RegisterMap::defaults(),
+                      ProfileId profile = ProfileId::Cia402Csp);
 
   // Integrates the motion and runs the watchdog and fault timeline up to `t`.
   void advance(double t);
@@ -106,6 +119,9 @@ class DriveModel {
   // quick stop active while its control word register keeps what the master wrote.
   void local_quick_stop(double t);
   void set_stalled(bool stalled);
+  // Taken over at the drive's own panel: the remote bit clears and the master's control words
+  // are ignored until it is handed back.
+  void set_local_control(bool local);
   void set_link_dropped(bool dropped);
   void set_reply_delay_ms(double ms);
 
@@ -125,6 +141,7 @@ class DriveModel {
   void record_setpoint_times(bool on);
   std::vector<double> setpoint_times();
   const RegisterMap& map() const { return map_; }
+  const DriveProfile& profile() const { return profile_; }
   const SimDriveParams& params() const { return p_; }
 
  private:
@@ -136,7 +153,18 @@ class DriveModel {
   };
   std::vector<Writable> writable_locked() const;
   double written_value_locked(WriteTarget what) const;
+  // The trolley's position as an external encoder at kPositionEncoderRegister, served where the
+  // map leaves those registers free.
+  bool encoder_served() const {
+    return !map_.maps(kPositionEncoderRegister) && !map_.maps(kPositionEncoderRegister + 1u);
+  }
+  RegisterField encoder_field() const {
+    return {kPositionEncoderRegister, 32, true, map_.word_order(), kPositionEncoderScale};
+  }
   void advance_locked(double t);
+  double position_loop_accel(double now, double dt) const;
+  double converter_accel(double now, double dt);
+  void apply_command(double t, DriveCommand c);
   void control_locked(double t, std::uint16_t cw);
   void fault_locked(double t, std::uint16_t code);
   void touch_locked(double t);
@@ -145,6 +173,7 @@ class DriveModel {
   std::mutex mu_;
   SimDriveParams p_;
   RegisterMap map_;
+  const DriveProfile& profile_;
   cia402::State state_ = cia402::State::SwitchOnDisabled;
   std::uint16_t last_control_ = 0;
   std::uint16_t fault_code_ = 0;
@@ -157,6 +186,11 @@ class DriveModel {
   std::optional<double> enabled_at_;
   bool stalled_ = false, stall_fired_ = false, fault_fired_ = false;
   bool link_dropped_ = false;
+  bool local_control_ = false;
+  // The converter: the speed references written (time, value) for the dead time, and the ramp
+  // generator's output.
+  std::deque<std::pair<double, double>> references_;
+  double ramp_v_ = 0;
   double reply_delay_ms_ = 0;
   Counters counters_;
   MotionTap tap_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dualcrane/drivers/drive_model.hpp"
+#include "dualcrane/drivers/drive_profile.hpp"
 #include "dualcrane/drivers/modbus.hpp"
 #include "dualcrane/drivers/register_map.hpp"
 #include "dualcrane/params.hpp"
@@ -63,9 +64,43 @@ struct HookLoadSensor {
   RegisterField field{kHookLoadRegister, 32, true, WordOrder::HighFirst, kHookLoadScale};
 };
 
+// Where a drive without a position of its own (a frequency converter) reads its trolley's
+// position: an external absolute encoder or laser distance meter on the bus, or the motor
+// encoder through a drive parameter. Position [m] = direction * raw * scale + offset_m, read
+// every cycle with the feedback.
+struct PositionSensor {
+  std::optional<std::uint8_t> unit_id;  // nullopt = the drive's own unit
+  RegisterField field{kPositionEncoderRegister, 32, true, WordOrder::HighFirst,
+                      kPositionEncoderScale};
+  double offset_m = 0;
+  int direction = 1;  // +1 or -1
+  double position(const std::uint16_t* regs) const {
+    return direction * field.decode(regs) + offset_m;
+  }
+};
+
+// A speed-reference drive as the controller must know it (docs/drives.md, "Speed-reference
+// drives"): the speed its reference word means at 100 %, the converter's own ramp, its speed
+// loop's lag and dead time (which the reference leads by), and the position trim on top of the
+// shaped speed.
+struct SpeedDrive {
+  double reference_speed_m_s = 1.0;  // 100 % of the reference word (ABB 46.01, G120 p2000)
+  double ramp_time_s = 0.0;          // the converter's ramp from 0 to reference_speed_m_s
+  double speed_lag_ms = 0.0;         // first-order time constant, reference to speed
+  double dead_time_ms = 0.0;         // reference to the first motion
+  double trim_gain_per_s = 1.0;      // trim speed per metre off the shaped position
+  double trim_max_m_s = 0.05;        // the trim's bound
+  // The acceleration the converter's ramp allows (infinite for ramp_time_s = 0).
+  double ramp_acceleration() const;
+  double lead_s() const { return (speed_lag_ms + dead_time_ms) * 1e-3; }
+};
+
 struct DriveConfig {
   std::string name;  // "trolley1" by default; used in messages and the log
   Transport transport = Transport::Sim;
+  ProfileId profile = ProfileId::Cia402Csp;
+  SpeedDrive speed;                               // speed-reference profiles only
+  std::optional<PositionSensor> position_sensor;  // none: the map's actual_position
   TcpEndpoint tcp;
   SerialEndpoint serial;
   std::uint8_t unit_id = 1;  // 1..247
@@ -91,8 +126,16 @@ struct DriveConfig {
   std::uint8_t hook_load_unit() const {
     return hook_load && hook_load->unit_id ? *hook_load->unit_id : unit_id;
   }
+  std::uint8_t position_unit() const {
+    return position_sensor && position_sensor->unit_id ? *position_sensor->unit_id : unit_id;
+  }
+  const DriveProfile& drive_profile() const { return drivers::profile(profile); }
+  bool speed_reference() const { return drive_profile().reference == Reference::Speed; }
   // The sensor as a register field (requires `sensor`).
   RegisterField sensor_field() const;
+  // The profile's reference and actual speed words scaled to speed.reference_speed_m_s (for a
+  // profile whose words count percent of a reference speed; others keep their map's scale).
+  void apply_reference_speed();
 };
 
 // The one range of each number of the drives file: the reader, validate() and the studio's
@@ -131,6 +174,14 @@ inline constexpr NumberRange kSimGainPerS{0, false, 1000, true, "1/s"};
 inline constexpr NumberRange kFaultTimeS{-1, true, 1e6, true, "s"};  // < 0 = never
 inline constexpr NumberRange kReplyDelayMs{0, true, 10000, true, "ms"};
 inline constexpr NumberRange kHookLoadScaleN{0, false, 1e4, true, "N per count"};
+inline constexpr NumberRange kReferenceSpeedMS{0, false, 50, true, "m/s"};
+inline constexpr NumberRange kRampTimeS{0, true, 60, true, "s"};
+inline constexpr NumberRange kSpeedLagMs{0, true, 1000, true, "ms"};
+inline constexpr NumberRange kDeadTimeMs{0, true, 500, true, "ms"};
+inline constexpr NumberRange kTrimGainPerS{0, true, 20, true, "1/s"};
+inline constexpr NumberRange kTrimMaxMS{0, true, 1, true, "m/s"};
+inline constexpr NumberRange kPositionOffsetM{-1e4, true, 1e4, true, "m"};
+inline constexpr NumberRange kPositionScaleM{1e-9, true, 0.01, true, "m per count"};
 // |scale| of a swing sensor: its int32 register must cover a rope angle of at least ±90 deg
 // (2^31 counts x 1e-9 = 2.1 rad) and resolve the 0.1 deg this program works to (0.01 rad =
 // 0.57 deg per count is already coarse). Typical: 1e-6 (urad), 1.745e-5 (0.001 deg),

@@ -74,5 +74,11 @@ extern const std::span<const NumberField<SimDriveParams>> kSim;
 // drives[i].sim.faults (fault_code, an integer, is read beside them).
 extern const std::span<const NumberField<FaultInjection>> kFaults;
 
+// drives[i].speed (speed-reference profiles).
+extern const std::span<const NumberField<SpeedDrive>> kSpeed;
+
+// drives[i].position_sensor (beside its register layout and direction).
+extern const std::span<const NumberField<PositionSensor>> kPositionSensor;
+
 }  // namespace fields
 }  // namespace dualcrane::drivers

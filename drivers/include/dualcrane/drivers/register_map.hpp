@@ -46,20 +46,32 @@ struct RegisterBlock {
 //   6-7 actual position int32 um, 8-9 actual velocity int32 um/s, 10 fault code,
 //   11 communication-loss timeout ms. A simulated drive with a crane behind it also serves the
 //   swing sensors at 12-15 and the hook load at 16-17 (swing_sensor_registers below).
+//
+// A speed-reference drive (drive_profile.hpp) has no target or actual position, often no
+// fault-code register and no watchdog register in its process data: those fields are nullopt
+// there (its position then comes from a "position_sensor").
 struct RegisterMap {
   RegisterField control_word{0, 16, false, WordOrder::HighFirst, 1.0};
   RegisterField status_word{1, 16, false, WordOrder::HighFirst, 1.0};
-  RegisterField target_position{2, 32, true, WordOrder::HighFirst, 1e-6};  // m
+  std::optional<RegisterField> target_position =
+      RegisterField{2, 32, true, WordOrder::HighFirst, 1e-6};  // m
+  // The velocity feed-forward of a position drive, the speed reference of a speed drive.
   RegisterField target_velocity{4, 32, true, WordOrder::HighFirst, 1e-6};  // m/s
-  RegisterField actual_position{6, 32, true, WordOrder::HighFirst, 1e-6};  // m
+  std::optional<RegisterField> actual_position =
+      RegisterField{6, 32, true, WordOrder::HighFirst, 1e-6};              // m
   RegisterField actual_velocity{8, 32, true, WordOrder::HighFirst, 1e-6};  // m/s
-  RegisterField fault_code{10, 16, false, WordOrder::HighFirst, 1.0};
+  std::optional<RegisterField> fault_code = RegisterField{10, 16, false, WordOrder::HighFirst, 1.0};
   // nullopt when the drive has no such register (then its own watchdog must be set up by hand).
   std::optional<RegisterField> comm_timeout =
       RegisterField{11, 16, false, WordOrder::HighFirst, 1e-3};  // s (register in ms)
 
   static RegisterMap defaults() { return {}; }
 
+  // The word order of the map's 32-bit values (that of actual_position where it has one): the
+  // sensors the drive serves beside them use it too.
+  WordOrder word_order() const {
+    return actual_position ? actual_position->word_order : actual_velocity.word_order;
+  }
   // (name, field) for every mapped field; names as in the JSON drives file.
   std::vector<std::pair<std::string, RegisterField>> fields() const;
   // One past the highest mapped register.
@@ -100,6 +112,11 @@ inline constexpr double kSwingSensorScale = 1e-6;  // rad per count
 inline constexpr std::uint16_t kHookLoadRegister = 16;
 // N per count: 0.1 N resolves a 5 kN hook load to 20 ppm, and int32 reaches 214 MN.
 inline constexpr double kHookLoadScale = 0.1;
+// A simulated drive also serves its trolley's position as an external encoder would (a
+// converter has none of its own in the process data): int32 um at 18-19 (a drives file reads it
+// through a "position_sensor").
+inline constexpr std::uint16_t kPositionEncoderRegister = 18;
+inline constexpr double kPositionEncoderScale = 1e-6;  // m per count
 
 // Smallest set of contiguous register blocks (each <= `max_block` registers) covering `fields`,
 // so the client reads status, positions and fault code with as few requests as the map allows.

@@ -82,7 +82,8 @@ class TrolleyDrive {
   virtual void close() = 0;
   virtual bool is_connected() const = 0;
 
-  // Writes the CiA 402 control word.
+  // Writes the control word: the drive profile's word for a DriveCommand (ControllerCore
+  // encodes it, drive_profile.hpp).
   virtual void async_write_control(std::uint16_t control_word, DoneHandler h,
                                    Priority p = Priority::Normal) = 0;
   // Target position [m] and velocity feed-forward [m/s] in one request where the map allows.
@@ -93,19 +94,6 @@ class TrolleyDrive {
   // swing sensor, its angle, and with a hook_load register, the hook load (a failed sensor or
   // hook load read fails the whole feedback read).
   virtual void async_read_feedback(FeedbackHandler h) = 0;
-
-  // Composed operations on top of the primitives.
-  void async_quick_stop(DoneHandler h) {
-    async_write_control(cia402::kQuickStop, std::move(h), Priority::Urgent);
-  }
-  // Walks the state machine (disable voltage / shutdown / switch on / enable operation),
-  // confirming each state from the status word, holding the current actual position as target
-  // so enabling cannot make the trolley jump. Refused when the drive is in fault.
-  void async_enable(std::chrono::milliseconds timeout, DoneHandler h);
-  // Shutdown (0x06): back to ready to switch on; the drive's brake logic holds the trolley.
-  void async_disable(DoneHandler h) { async_write_control(cia402::kShutdown, std::move(h)); }
-  // Rising edge on bit 7: writes 0x00 then 0x80, then reads back whether the fault cleared.
-  void async_fault_reset(DoneHandler h);
 
  private:
   boost::asio::any_io_executor ex_;

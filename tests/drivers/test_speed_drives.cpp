@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Speed-reference drives (frequency converters) under the controller, stepped in simulated time:
+// each profile's converter (100 ms speed lag, 20 ms dead time, 0.2 s ramp) against the servo
+// drive (cia402_csp) on the same shaped 10 m move of the paper's crane, the swing measured by
+// the simulated sensors alone. And what must refuse: a converter ramp that would swallow the
+// shaping, a drive under local control.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core_rig.hpp"
+#include "dualcrane/periods.hpp"
+#include "dualcrane/shaper.hpp"
+#include "dualcrane/swing_meter.hpp"
+
+namespace dualcrane::drivers {
+namespace {
+
+using cia402::State;
+using test::CoreRig;
+
+constexpr double kDistance = 10.0;
+
+struct Converter {
+  double lag_ms = 100, dead_ms = 20, ramp_s = 0.2;
+  double trim_gain = 1.0;
+};
+
+DrivesConfig config(ProfileId id, const Converter& k = {}) {
+  auto c = test::sim_config();
+  for (auto& d : c.drives) {
+    d.sensor = SwingSensor{};
+    d.profile = id;
+    d.registers = profile(id).default_map();
+    if (d.speed_reference()) {
+      // What the controller knows of the converter, and the converter itself, alike.
+      d.speed.reference_speed_m_s = 1.0;
+      d.sim.reference_speed_m_s = 1.0;
+      d.speed.ramp_time_s = k.ramp_s;
+      d.speed.speed_lag_ms = k.lag_ms;
+      d.speed.dead_time_ms = k.dead_ms;
+      d.speed.trim_gain_per_s = k.trim_gain;
+      d.sim.ramp_time_s = k.ramp_s;
+      d.sim.speed_lag_ms = k.lag_ms;
+      d.sim.dead_time_ms = k.dead_ms;
+      d.apply_reference_speed();
+    }
+    if (!d.registers.actual_position) d.position_sensor = PositionSensor{};
+    if (!d.registers.comm_timeout) d.fieldbus_loss_stop_in_drive = true;
+  }
+  require_valid(c);
+  return c;
+}
+
+MotionPlan shaped_move(const CoreRig& rig) {
+  const Shaper zv = design_shaper(ShaperType::ZV, compute_periods(CraneParams{}).linearized_s);
+  return make_tandem_plan(make_shaped(test::trapezoid(kDistance, 1.0, 0.5), zv),
+                          rig.status(0).position_m, 6.0, CraneParams{});
+}
+
+struct MoveFigures {
+  RunSummary run;
+  double residual_deg = NAN;
+  double final_error_m = 0;
+};
+
+MoveFigures move(ProfileId id, const Converter& k = {}) {
+  CoreRig rig(config(id, k));
+  rig.bind_crane();
+  rig.connect_and_arm();
+  const MotionPlan plan = shaped_move(rig);
+  MoveFigures f;
+  const auto run = rig.run(plan, 40);
+  EXPECT_TRUE(run && run->completed)
+      << profile(id).key << ": " << (run ? run->stop_message : "no end");
+  if (run) f.run = *run;
+  // The swing left behind, from the sensor as the controller polls it, over 12 s at rest.
+  SwingMeter m;
+  for (double t = 0; t < 12; t += 0.01) {
+    rig.run_for(0.01);
+    const auto s = rig.snapshot();
+    if (s.drives[0].theta_meas_deg) m.add(t, *s.drives[0].theta_meas_deg, false);
+  }
+  f.residual_deg = m.residual_swing_deg();
+  for (int i = 0; i < 2; ++i) {
+    const double end = plan.commanded_position(i, plan.duration_s());
+    f.final_error_m = std::max(f.final_error_m, std::fabs(rig.status(i).position_m - end));
+  }
+  return f;
+}
+
+class SpeedDrive : public ::testing::TestWithParam<ProfileId> {};
+
+TEST_P(SpeedDrive, MovesAsTheServoDriveDoes) {
+  static const MoveFigures servo = move(ProfileId::Cia402Csp);
+  const MoveFigures f = move(GetParam());
+  RecordProperty("residual_servo_deg", std::to_string(servo.residual_deg));
+  RecordProperty("residual_deg", std::to_string(f.residual_deg));
+  RecordProperty("final_error_mm", std::to_string(f.final_error_m * 1e3));
+  RecordProperty("max_spacing_error_mm", std::to_string(f.run.max_spacing_error_m * 1e3));
+  RecordProperty("max_tracking_error_mm", std::to_string(f.run.max_tracking_error_m * 1e3));
+  ASSERT_TRUE(std::isfinite(servo.residual_deg) && std::isfinite(f.residual_deg));
+  EXPECT_LE(std::fabs(f.residual_deg - servo.residual_deg),
+            std::max(0.1 * servo.residual_deg, 0.01))
+      << "servo " << servo.residual_deg << " deg, " << profile(GetParam()).key << " "
+      << f.residual_deg << " deg";
+  EXPECT_LE(f.final_error_m, 0.005);
+  EXPECT_LE(f.run.max_spacing_error_m, 0.020);
+}
+
+// The position trim holds the trolleys on their shaped positions without putting swing back in:
+// the residual with it is no worse than with the feed-forward alone, and the tracking better.
+TEST_P(SpeedDrive, TrimPutsNoSwingBackIn) {
+  Converter feed_forward_only;
+  feed_forward_only.trim_gain = 0;
+  const MoveFigures trimmed = move(GetParam());
+  const MoveFigures open = move(GetParam(), feed_forward_only);
+  RecordProperty("residual_trim_deg", std::to_string(trimmed.residual_deg));
+  RecordProperty("residual_feed_forward_deg", std::to_string(open.residual_deg));
+  EXPECT_LE(trimmed.residual_deg, 1.1 * open.residual_deg + 0.01);
+  EXPECT_LE(trimmed.run.max_tracking_error_m, open.run.max_tracking_error_m + 1e-4);
+}
+
+// An E-STOP mid-move is the quick stop (OFF3) on both drives within one cycle.
+TEST_P(SpeedDrive, EStopQuickStopsBothInOneCycle) {
+  const auto cfg = config(GetParam());
+  CoreRig rig(cfg);
+  rig.bind_crane();
+  rig.connect_and_arm();
+  rig.start(shaped_move(rig));
+  rig.run_for(4.0);
+  const double at = rig.now;
+  rig.stop(StopReason::EStop, "E-STOP");
+  rig.run_for(3.0);
+  for (int i = 0; i < 2; ++i) {
+    const auto qs = rig.models[static_cast<std::size_t>(i)]->counters().first_quick_stop_t;
+    ASSERT_TRUE(qs) << "drive " << i;
+    EXPECT_LE(*qs - at, cfg.cycle_period_s() + 1e-9);
+    EXPECT_NEAR(rig.status(i).velocity_m_s, 0.0, 1e-6);
+  }
+  EXPECT_EQ(rig.runs.back().stop_reason, StopReason::EStop);
+}
+
+// A drive taken over at its panel is never armed, and one taken over mid-move stops both.
+TEST_P(SpeedDrive, LocalControlIsNeverArmed) {
+  CoreRig rig(config(GetParam()));
+  rig.bind_crane();
+  rig.models[1]->set_local_control(true);
+  const auto c = rig.wait(rig.connect());
+  ASSERT_TRUE(c.ok) << c.message;
+  const auto a = rig.wait(rig.arm());
+  EXPECT_FALSE(a.ok);
+  EXPECT_NE(a.message.find("local control"), std::string::npos) << a.message;
+  EXPECT_NE(rig.status(0).state, State::OperationEnabled);
+  EXPECT_NE(rig.status(1).state, State::OperationEnabled);
+}
+
+TEST_P(SpeedDrive, LocalControlMidMoveStopsBoth) {
+  CoreRig rig(config(GetParam()));
+  rig.bind_crane();
+  rig.connect_and_arm();
+  rig.start(rig.tandem(2.0, 0.5, 0.5));
+  rig.run_for(1.0);
+  rig.models[0]->set_local_control(true);
+  rig.run_for(2.0);
+  ASSERT_FALSE(rig.runs.empty()) << to_string(rig.snapshot().state);
+  EXPECT_EQ(rig.runs.back().stop_reason, StopReason::ForeignMaster);
+  EXPECT_NE(rig.runs.back().stop_message.find("local control"), std::string::npos);
+  EXPECT_TRUE(rig.models[1]->counters().first_quick_stop_t);
+}
+
+INSTANTIATE_TEST_SUITE_P(Profiles, SpeedDrive,
+                         ::testing::Values(ProfileId::Cia402Pv, ProfileId::AbbDrives,
+                                           ProfileId::ProfidriveTel1),
+                         [](const ::testing::TestParamInfo<ProfileId>& p) {
+                           return std::string(profile(p.param).key);
+                         });
+
+// A converter left at a 3 s ramp would filter the shaped reference into its own ramp: the plan
+// is refused before anything is enabled, naming the ramp.
+TEST(SpeedDriveRamp, SlowConverterRampRefusesThePlan) {
+  Converter slow;
+  slow.ramp_s = 3.0;
+  const auto cfg = config(ProfileId::AbbDrives, slow);
+  // Accelerating at 1 m/s^2 for 1 s, ZV-shaped to 0.5 m/s^2.
+  const MotionPlan plan = make_tandem_plan(
+      make_shaped(test::trapezoid(kDistance, 1.0, 1.0),
+                  design_shaper(ShaperType::ZV, compute_periods(CraneParams{}).linearized_s)),
+      0.0, 6.0, CraneParams{});
+  const auto v = check_plan(cfg, plan);
+  ASSERT_FALSE(v.empty());
+  EXPECT_EQ(v.front().field, "drives[0].speed.ramp_time_s");
+  EXPECT_EQ(v.front().kind, ViolationKind::Acceleration);
+  EXPECT_NE(v.front().message.find("ramp"), std::string::npos) << v.front().message;
+  // 1 m/s over 3 s allows 0.33 m/s^2 against the plan's 0.5; over 0.2 s, 5 m/s^2.
+  EXPECT_NEAR(v.front().limit, 1.0 / 3.0, 1e-12);
+  EXPECT_TRUE(check_plan(config(ProfileId::AbbDrives), plan).empty());
+}
+
+}  // namespace
+}  // namespace dualcrane::drivers
