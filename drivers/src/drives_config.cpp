@@ -311,6 +311,7 @@ DriveConfig read_drive(const json& j, int i) {
   c.unit_id = static_cast<std::uint8_t>(i + 1);
   Obj d(j, "drives[" + std::to_string(i) + "]");
   d.string("name", c.name);
+  d.string("comment", c.comment);
   if (c.name.empty() || c.name.size() > 64) fail_text(d.at("name"), c.name, "1..64 characters");
   std::string transport = "sim";
   d.string("transport", transport);
@@ -548,6 +549,7 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
       parse_json_document(text, source_name, {"drives", "a drives file", IndexStyle::Bracketed});
   DrivesConfig c;
   Obj top(j, "");
+  top.string("comment", c.comment);
   top.numbers<DrivesConfig>(fields::kTop, c);
   top.integer("missed_reply_cycles", c.missed_reply_cycles, 1, 100);
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
@@ -571,12 +573,14 @@ DrivesConfig load_drives_config(const std::string& path) {
 
 std::string to_json_text(const DrivesConfig& c) {
   json top;
+  if (!c.comment.empty()) top["comment"] = c.comment;
   write_numbers<DrivesConfig>(top, fields::kTop, c);
   top["missed_reply_cycles"] = c.missed_reply_cycles;
   json arr = json::array();
   for (const auto& d : c.drives) {
     json o;
     o["name"] = d.name;
+    if (!d.comment.empty()) o["comment"] = d.comment;
     o["transport"] = to_string(d.transport);
     if (d.transport == Transport::Tcp) {
       o["host"] = d.tcp.host;
@@ -692,6 +696,25 @@ void check_jog_heartbeat(const DrivesConfig& c, std::vector<ValidationIssue>& ou
 }
 
 // Drive i's rules across its own fields and against the pair's timing.
+// A speed drive's reference word must carry the fastest reference the controller may send: the
+// speed limit plus the trim (a 16-bit ABB REF1 reaches 32767 / 20000 = 164 % of the reference
+// speed); beyond it every setpoint of a fast move would be refused mid-run.
+void check_reference_word(const DriveConfig& d, const std::string& p,
+                          std::vector<ValidationIssue>& out) {
+  if (!d.speed_reference()) return;
+  const RegisterField& f = d.registers.target_velocity;
+  const double top =
+      (f.width == 32 ? 2147483647.0 : (f.is_signed ? 32767.0 : 65535.0)) * std::fabs(f.scale);
+  const double needed = d.limits.max_speed_m_s + d.speed.trim_max_m_s;
+  if (needed <= top) return;
+  add_range(
+      out, p + ".limits.max_speed_m_s", d.limits.max_speed_m_s, "m/s",
+      "<= " + number_text(top - d.speed.trim_max_m_s, "m/s") + ": the reference word reaches " +
+          number_text(top, "m/s") +
+          " (speed.reference_speed_m_s = " + number_text(d.speed.reference_speed_m_s, "m/s") +
+          "), less the trim's speed.trim_max_m_s = " + number_text(d.speed.trim_max_m_s, "m/s"));
+}
+
 void check_drive(const DrivesConfig& c, int i, std::vector<ValidationIssue>& out) {
   const auto range = [&](const std::string& field, double v, const std::string& unit,
                          const std::string& allowed) { add_range(out, field, v, unit, allowed); };
@@ -717,6 +740,7 @@ void check_drive(const DrivesConfig& c, int i, std::vector<ValidationIssue>& out
           "0 (auto) or <= cycle_period_ms = " + number_text(c.cycle_period_ms, "ms"));
   }
   for (auto& problem : d.registers.problems(p + ".registers")) out.push_back(std::move(problem));
+  check_reference_word(d, p, out);
   check_unit_ids(d, p, out);
   check_watchdog(d, p, out);
   for (auto& issue : sensor_problems(d, p)) out.push_back(std::move(issue));

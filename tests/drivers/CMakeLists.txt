@@ -48,7 +48,7 @@ gtest_discover_tests(test_drivers_libmodbus DISCOVERY_MODE PRE_TEST PROPERTIES
 # The executables as black boxes (exit codes, JSON summary, fault flags); links no library.
 if(TARGET dualcrane AND TARGET dualcrane-drivesim)
   add_executable(test_drivers_cli test_run_cli.cpp test_jog_cli.cpp test_gate_cli.cpp
-                 test_settle_cli.cpp process.cpp)
+                 test_settle_cli.cpp test_profiles_cli.cpp process.cpp)
   target_link_libraries(test_drivers_cli PRIVATE GTest::gtest GTest::gtest_main
                                                  nlohmann_json::nlohmann_json)
   target_compile_definitions(test_drivers_cli PRIVATE ${_defs}

@@ -47,11 +47,12 @@ inline void both_travel(nlohmann::json& drives, double min_m, double max_m) {
   }
 }
 
-// The shipped drives file for dualcrane-drivesim over TCP (drivesim-tcp.json) on `port`, with
-// `edit` applied last, written to `path`; returns `path`.
+// A shipped drives file for dualcrane-drivesim over TCP (drivesim-tcp.json unless told) on
+// `port`, with `edit` applied last, written to `path`; returns `path`.
 inline std::string drivesim_drives_file(const std::string& path, int port,
-                                        const std::function<void(nlohmann::json&)>& edit = {}) {
-  auto d = nlohmann::json::parse(std::ifstream(kDrives + "/drivesim-tcp.json"));
+                                        const std::function<void(nlohmann::json&)>& edit = {},
+                                        const std::string& shipped = "drivesim-tcp.json") {
+  auto d = nlohmann::json::parse(std::ifstream(kDrives + "/" + shipped));
   for (auto& x : d["drives"]) x["port"] = port;
   if (edit) edit(d);
   std::ofstream(path) << d.dump(2);

@@ -96,7 +96,8 @@ struct SpeedDrive {
 };
 
 struct DriveConfig {
-  std::string name;  // "trolley1" by default; used in messages and the log
+  std::string name;     // "trolley1" by default; used in messages and the log
+  std::string comment;  // free text: the drive's parameter settings, where it is, ...
   Transport transport = Transport::Sim;
   ProfileId profile = ProfileId::Cia402Csp;
   SpeedDrive speed;                               // speed-reference profiles only
@@ -193,6 +194,7 @@ inline constexpr long long kMinUnitId = 1, kMaxUnitId = 247;
 inline constexpr double kMaxSwingLimitDeg = ranges::kSwingLimitDeg.hi;
 
 struct DrivesConfig {
+  std::string comment;                  // free text for the reader of the file ("comment")
   std::array<DriveConfig, 2> drives;    // [0] = trolley 1 (x1), [1] = trolley 2 (x2)
   double cycle_period_ms = 20;          // 5..100
   int missed_reply_cycles = 3;          // N consecutive cycles without a reply stop both

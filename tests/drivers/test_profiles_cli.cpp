@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Every drive profile end to end: dualcrane-drivesim serving the profile's own register layout
+// and words over Modbus TCP, with a converter behind the speed-reference ones, and `dualcrane
+// run` on the shipped drives file of that profile (resources/drives/drivesim-<profile>.json).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_suite.hpp"
+
+namespace dualcrane::drivers::test {
+namespace {
+
+using nlohmann::json;
+
+std::string temp(const std::string& name) {
+  return temp_path("profiles", name);
+}
+
+// The experiment preset's 1 m ropes with a short trapezoid: a ~3 s shaped move.
+std::string short_move_config() {
+  static const std::string path = [] {
+    json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
+    c["move"] = {{"profile", "trapezoid"},
+                 {"distance", 0.3},
+                 {"max_velocity", 0.4},
+                 {"max_acceleration", 0.5}};
+    const auto p = temp("short-move.json");
+    std::ofstream(p) << c.dump(2);
+    return p;
+  }();
+  return path;
+}
+
+// drivesim speaking `profile`, a 100 ms / 20 ms converter with a `ramp_s` ramp behind the speed
+// profiles.
+std::vector<std::string> sim_args(const std::string& profile, std::vector<std::string> extra,
+                                  const char* ramp_s = "0.2") {
+  std::vector<std::string> v = {kSim,   "--listen", "127.0.0.1:0", "--x2",
+                                "0.63", "--quiet",  "--profile",   profile};
+  if (profile != "cia402_csp") {
+    for (const char* a : {"--speed-lag-ms", "100", "--dead-time-ms", "20", "--ramp-s", ramp_s,
+                          "--reference-speed", "2", "--comm-timeout-ms", "1000"})
+      v.emplace_back(a);
+  }
+  v.insert(v.end(), extra.begin(), extra.end());
+  return v;
+}
+
+std::string drives_file(const std::string& profile, int port,
+                        const std::function<void(json&)>& edit = {}) {
+  return drivesim_drives_file(
+      temp(profile + ".json"), port,
+      [&](json& d) {
+        outcome_margins(d);
+        both_travel(d, -1, 5);
+        if (edit) edit(d);
+      },
+      "drivesim-" + profile + ".json");
+}
+
+class ProfileCli : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ProfileCli, ShapedMoveCompletesOverTcp) {
+  Background sim(sim_args(GetParam(), {}), "unit ids 1 and 2", 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const auto drives = drives_file(GetParam(), sim_port(sim.log()));
+  const auto r =
+      run_process({kCli, "run", short_move_config(), "--drives", drives, "--json"}, 30000);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = json::parse(r.out);
+  EXPECT_TRUE(j["completed"].get<bool>());
+  EXPECT_LE(j["max_spacing_error_m"].get<double>(), 0.02);
+  EXPECT_LE(j["max_tracking_error_m"].get<double>(), 0.05);
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  ::unlink(drives.c_str());
+}
+
+// A drive taken over at its panel: the arm is refused naming it, nothing is enabled.
+TEST_P(ProfileCli, LocalControlRefusesTheArm) {
+  Background sim(sim_args(GetParam(), {"--local-control", "2"}), "unit ids 1 and 2", 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const auto drives = drives_file(GetParam(), sim_port(sim.log()));
+  const auto r =
+      run_process({kCli, "run", short_move_config(), "--drives", drives, "--json"}, 30000);
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("local control"), std::string::npos) << r.err;
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  ::unlink(drives.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ProfileCli,
+                         ::testing::Values("cia402_csp", "cia402_pv", "abb_drives",
+                                           "profidrive_tel1"));
+
+// A converter ramp of 3 s would swallow the shaping: the plan is refused once the drives are
+// heard from, before anything is enabled, the message naming the ramp.
+TEST(ProfileCliRamp, SlowRampIsRefusedBeforeAnythingIsEnabled) {
+  Background sim(sim_args("abb_drives", {}, "3"), "unit ids 1 and 2", 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const auto drives = drives_file("abb_drives", sim_port(sim.log()), [](json& d) {
+    for (auto& x : d["drives"]) {
+      x["speed"]["ramp_time_s"] = 3;
+      x["speed"]["reference_speed_m_s"] = 0.4;  // 0.13 m/s^2 against the move's 0.5
+      x["limits"]["max_speed_m_s"] = 0.5;
+    }
+  });
+  const auto r = run_process({kCli, "run", short_move_config(), "--drives", drives}, 30000);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("ramp_time_s"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("arming"), std::string::npos) << r.err;
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  ::unlink(drives.c_str());
+}
+
+}  // namespace
+}  // namespace dualcrane::drivers::test
