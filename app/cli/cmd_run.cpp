@@ -276,7 +276,13 @@ constexpr const char* kShippedDrivesFiles =
     "  sim.json           the built-in simulated drives, no hardware\n"
     "  drivesim-tcp.json  dualcrane-drivesim over Modbus TCP on 127.0.0.1:1502\n"
     "  drivesim-rtu.json  dualcrane-drivesim over Modbus RTU on /tmp/dualcrane-master (a socat\n"
-    "                     pty pair), 115200 8E1, 50 ms cycle\n\n"
+    "                     pty pair), 115200 8E1, 50 ms cycle\n"
+    "  drivesim-cia402_pv.json, drivesim-abb_drives.json, drivesim-profidrive_tel1.json\n"
+    "                     dualcrane-drivesim --profile P over TCP: speed-reference drives (the\n"
+    "                     drivesim flags they need are in each file's \"comment\")\n"
+    "  example-acs880-tcp.json, example-g120-rtu.json\n"
+    "                     real converters: two ACS880 on Modbus/TCP, two G120 on one RTU line\n"
+    "                     (edit the addresses; what to set on the drives is in the comments)\n\n"
     "After any stop the drives stay latched (quick stop active): `dualcrane reset --drives FILE`\n"
     "clears the latch once both drives confirm it.";
 

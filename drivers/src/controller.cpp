@@ -511,6 +511,7 @@ LiveState live_state(const Snapshot& s) {
   for (std::size_t i = 0; i < 2; ++i) {
     live.position_m[i] = s.drives[i].actual_position_m;
     live.swing[i] = s.drives[i].swing;
+    live.ramp_time_s[i] = s.drives[i].ramp_time_s;
   }
   return live;
 }

@@ -211,6 +211,7 @@ Snapshot ControllerCore::snapshot() const {
     if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
     o.swing = live.swing[i];
     if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
+    o.ramp_time_s = live.ramp_time_s[i];
     if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
       o.predicted_rest_m = ref_.rest_x[i];
     }
@@ -273,6 +274,7 @@ LiveState ControllerCore::live_state() const {
   for (std::size_t i = 0; i < 2; ++i) {
     s.position_m[i] = d_[i].fb.position_m;
     s.swing[i] = d_[i].swing.window();
+    if (d_[i].have_fb) s.ramp_time_s[i] = d_[i].fb.ramp_time_s;
   }
   return s;
 }

@@ -328,7 +328,8 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
   ok = ok && put(map_.control_word, last_control_) && put(map_.status_word, s.status_word) &&
        put_opt(map_.target_position, target_x_) && put(map_.target_velocity, target_v_) &&
        put_opt(map_.actual_position, s.position_m) && put(map_.actual_velocity, s.velocity_m_s) &&
-       put_opt(map_.fault_code, s.fault_code) && put_opt(map_.comm_timeout, comm_timeout_s_);
+       put_opt(map_.fault_code, s.fault_code) && put_opt(map_.comm_timeout, comm_timeout_s_) &&
+       put_opt(map_.ramp_time, p_.ramp_time_s);
   return ok ? 0 : 0x04;
 }
 

@@ -61,6 +61,13 @@ RegisterMap cia402_map() {
   return RegisterMap::defaults();
 }
 
+// Profile velocity's ramp (0x6083 as a time) beside the watchdog, in this project's map.
+RegisterMap cia402_pv_map() {
+  RegisterMap m;
+  m.ramp_time = RegisterField{20, 16, false, WordOrder::HighFirst, 0.01};
+  return m;
+}
+
 // A 16-bit speed word in counts of `full_scale` at 100 % of a 1 m/s reference speed (the drives
 // file's reference_speed_m_s rescales it, DriveConfig::apply_reference_speed).
 RegisterField speed_word(std::uint16_t address, double full_scale) {
@@ -81,6 +88,9 @@ RegisterMap abb_classic_map() {
   m.actual_position.reset();
   m.fault_code.reset();
   m.comm_timeout.reset();  // 58.14..58.16, parameters that need a reboot: set on the drive
+  // 23.12 Acceleration time 1, 16-bit parameter access 100 x group + index - 1 (not verified on
+  // an ACS880: docs/drive_profiles.md 1.6).
+  m.ramp_time = RegisterField{2311, 16, false, WordOrder::HighFirst, 0.01};
   return m;
 }
 
@@ -94,7 +104,8 @@ RegisterMap g120_telegram1_map() {
   m.target_position.reset();
   m.actual_position.reset();
   m.fault_code.reset();
-  m.comm_timeout.reset();  // p2040 on the drive
+  m.comm_timeout.reset();                                                   // p2040 on the drive
+  m.ramp_time = RegisterField{321, 16, false, WordOrder::HighFirst, 0.01};  // p1120, 40322
   return m;
 }
 
@@ -125,7 +136,7 @@ const DriveProfile kProfiles[] = {
      kCia402Commands, kCia402States, kBit9, kBit10, 0, 0, false, 0, cia402_map, kCia402Control,
      kCia402Status},
     {ProfileId::Cia402Pv, "cia402_pv", "CiA 402 profile velocity", Reference::Speed,
-     kCia402Commands, kCia402States, kBit9, kBit10, 0, 0, false, 0, cia402_map, kCia402Control,
+     kCia402Commands, kCia402States, kBit9, kBit10, 0, 0, false, 0, cia402_pv_map, kCia402Control,
      kCia402Status},
     {ProfileId::AbbDrives, "abb_drives", "ABB Drives profile", Reference::Speed, kAbbCommands,
      kOffInactiveStates, kBit9, kBit8, kBit10, kRampBits, true, kAbbFullScale, abb_classic_map,

@@ -177,12 +177,14 @@ void read_registers(Obj& d, RegisterMap& m) {
   }
   // The fields a drive may lack: null removes one (a converter has no target position, a drive
   // without a watchdog register none of that); given, it starts from the default map's.
-  const RegisterMap defaults;
+  RegisterMap defaults;
+  defaults.ramp_time = RegisterField{20, 16, false, WordOrder::HighFirst, 0.01};
   const std::pair<const char*, std::optional<RegisterField> RegisterMap::*> optional[] = {
       {"target_position", &RegisterMap::target_position},
       {"actual_position", &RegisterMap::actual_position},
       {"fault_code", &RegisterMap::fault_code},
       {"comm_timeout", &RegisterMap::comm_timeout},
+      {"ramp_time", &RegisterMap::ramp_time},
   };
   for (const auto& [key, member] : optional) {
     auto& f = m.*member;
@@ -601,7 +603,8 @@ std::string to_json_text(const DrivesConfig& c) {
     if (d.speed_reference()) write_numbers<SpeedDrive>(o["speed"], fields::kSpeed, d.speed);
     json regs;
     for (const auto& [name, f] : d.registers.fields()) regs[name] = field_json(f);
-    for (const char* key : {"target_position", "actual_position", "fault_code", "comm_timeout"})
+    for (const char* key :
+         {"target_position", "actual_position", "fault_code", "comm_timeout", "ramp_time"})
       if (!regs.contains(key)) regs[key] = nullptr;
     o["registers"] = regs;
     if (d.position_sensor) {

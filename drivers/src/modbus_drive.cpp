@@ -43,8 +43,9 @@ class ModbusDrive final : public TrolleyDrive {
 
   void async_connect(DoneHandler h) override {
     link_->async_open(std::chrono::milliseconds(static_cast<long long>(cfg_.connect_timeout_ms)),
-                      [this, h = std::move(h)](const DriveResult& r) {
-                        h(r.ok() ? r : DriveResult{r.code, name() + ": " + r.message});
+                      [this, h = std::move(h)](const DriveResult& r) mutable {
+                        if (!r.ok()) return h(DriveResult{r.code, name() + ": " + r.message});
+                        read_ramp_time(std::move(h));
                       });
   }
   void close() override { link_->close(); }
@@ -115,6 +116,28 @@ class ModbusDrive final : public TrolleyDrive {
   }
 
  private:
+  // The converter's ramp parameter, once per connection: it changes only when someone edits the
+  // drive, and a read every cycle would cost a serial bus a request each time.
+  void read_ramp_time(DoneHandler h) {
+    ramp_time_s_.reset();
+    if (!cfg_.registers.ramp_time) return h({});
+    const RegisterField f = *cfg_.registers.ramp_time;
+    modbus::Request req{Function::ReadHoldingRegisters, f.address, f.registers(), {}};
+    link_->async_request(
+        cfg_.unit_id, req, timeout_,
+        [this, f, h = std::move(h)](const DriveResult& r, const modbus::Response& resp) {
+          if (!r.ok()) {
+            return h({r.code,
+                      name() + ": its ramp time (register " + std::to_string(f.address) +
+                          "): " + r.message,
+                      r.exception_code});
+          }
+          if (resp.registers.size() == f.registers())
+            ramp_time_s_ = f.decode(resp.registers.data());
+          h({});
+        });
+  }
+
   // What one feedback read collects: the feedback blocks' registers by address, and the
   // replies of the sensor and the hook load where they are requests of their own.
   struct FeedbackReads {
@@ -151,6 +174,7 @@ class ModbusDrive final : public TrolleyDrive {
     if (m.fault_code) fb.fault_code = raw(*m.fault_code);
     if (m.actual_position) fb.position_m = value(*m.actual_position);
     fb.velocity_m_s = value(m.actual_velocity);
+    fb.ramp_time_s = ramp_time_s_;
     const auto& tp = m.target_position;
     if (tp && in.regs.count(tp->address) && (tp->width != 32 || in.regs.count(tp->address + 1u))) {
       fb.target_position_m = value(*tp);
@@ -264,6 +288,7 @@ class ModbusDrive final : public TrolleyDrive {
   bool sensor_in_block_ = false;  // read with the feedback (join_sensor_to_feedback)
   std::optional<RegisterField> hook_;
   std::optional<RegisterField> position_;
+  std::optional<double> ramp_time_s_;  // read_ramp_time
   std::chrono::milliseconds timeout_{16};
 };
 

@@ -198,16 +198,19 @@ std::vector<double> sample_times(const MotionPlan& plan, const CheckOptions& opt
 
 // A converter's own ramp filters the shaped reference: a plan that needs more acceleration
 // than the ramp allows would arrive at the trolley as the ramp, not as the shaped motion.
-void check_ramp(const DrivesConfig& cfg, int i, double a, double t, double tol, Worst& worst) {
+// `reported`: the ramp time is the one the drive holds (read on connecting), not the file's.
+void check_ramp(const DrivesConfig& cfg, int i, double a, double t, double tol, Worst& worst,
+                bool reported = false) {
   const DriveConfig& d = cfg.drives[static_cast<std::size_t>(i)];
   if (!d.speed_reference() || d.speed.ramp_time_s <= 0) return;
   const double allowed = d.speed.ramp_acceleration();
   if (std::fabs(a) <= allowed + tol) return;
   worst.offer(i, "drives[" + std::to_string(i) + "].speed.ramp_time_s", a, allowed,
               std::fabs(a) - allowed, t, "acceleration", "m/s^2", drive_label(cfg, i),
-              "|a| <= " + number_text(allowed) + " m/s^2, the converter's ramp: ramp_time_s = " +
-                  number_text(d.speed.ramp_time_s) +
-                  " s from 0 to reference_speed_m_s = " + number_text(d.speed.reference_speed_m_s) +
+              "|a| <= " + number_text(allowed) + " m/s^2, the converter's ramp of " +
+                  number_text(d.speed.ramp_time_s) + " s" +
+                  (reported ? " (as the drive reports it; the drives file says less)" : "") +
+                  " from 0 to reference_speed_m_s = " + number_text(d.speed.reference_speed_m_s) +
                   " m/s; set the drive's ramp to its minimum, the shaping is dualcrane's");
 }
 
@@ -497,9 +500,33 @@ std::optional<Violation> swing_grown(const DrivesConfig& cfg, const MotionPlan& 
 
 }  // namespace
 
+// The ramp each converter reports having, where it is slower than the drives file says: a drive
+// left at a 3 s ramp after commissioning would filter the shaped reference into its own ramp.
+void check_reported_ramps(const DrivesConfig& cfg, const MotionPlan& plan, const LiveState& live,
+                          std::vector<Violation>& out) {
+  DrivesConfig held = cfg;
+  bool slower = false;
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto& s = held.drives[i].speed;
+    if (live.ramp_time_s[i] && *live.ramp_time_s[i] > s.ramp_time_s) {
+      s.ramp_time_s = *live.ramp_time_s[i];
+      slower = true;
+    }
+  }
+  if (!slower || !check_shape(cfg, plan).empty()) return;
+  const CheckOptions opt;
+  Worst worst;
+  for (double t : sample_times(plan, opt)) {
+    for (int i = 0; i < 2; ++i)
+      check_ramp(held, i, plan.commanded_acceleration(i, t), t, opt.tolerance, worst, true);
+  }
+  for (auto& v : worst.take()) out.push_back(v);
+}
+
 std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& plan,
                                   const LiveState& live) {
   std::vector<Violation> out = check_start(cfg, plan, live.position_m);
+  check_reported_ramps(cfg, plan, live, out);
   if (plan.purpose == MotionPurpose::Settle || !plan.crane) return out;
   if (auto v = check_swing_now(cfg, *plan.crane, live)) {
     out.push_back(*v);

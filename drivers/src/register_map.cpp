@@ -64,6 +64,7 @@ std::vector<std::pair<std::string, RegisterField>> RegisterMap::fields() const {
   add("actual_velocity", actual_velocity);
   add("fault_code", fault_code);
   add("comm_timeout", comm_timeout);
+  add("ramp_time", ramp_time);
   return f;
 }
 

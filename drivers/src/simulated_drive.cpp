@@ -135,6 +135,7 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
       if (m->map().target_position) fb.target_position_m = s.target_position_m;
       fb.comm_timeout_s = s.comm_timeout_s;
       fb.control_word = s.control_word;
+      if (m->map().ramp_time) fb.ramp_time_s = m->params().ramp_time_s;
       if (sensor) {
         // Through the model's registers, as a Modbus master would read them.
         std::vector<std::uint16_t> regs;

@@ -25,7 +25,7 @@ class CoreRig {
       : cfg(std::move(c)), core(std::make_unique<ControllerCore>(cfg)) {
     for (std::size_t i = 0; i < 2; ++i) {
       models[i] = std::make_shared<DriveModel>(cfg.drives[i].sim, cfg.drives[i].registers,
-                                             cfg.drives[i].profile);
+                                               cfg.drives[i].profile);
     }
     next_tick = cfg.cycle_period_s();
   }
@@ -238,9 +238,18 @@ class CoreRig {
           break;
         case RequestKind::Read: {
           const auto s = m.status(now);
-          r.feedback = {
-              s.status_word,       s.state,          s.fault_code,   s.position_m, s.velocity_m_s,
-              s.target_position_m, s.comm_timeout_s, s.control_word, {},           {}};
+          r.feedback = {s.status_word,
+                        s.state,
+                        s.fault_code,
+                        s.position_m,
+                        s.velocity_m_s,
+                        s.target_position_m,
+                        s.comm_timeout_s,
+                        s.control_word,
+                        {},
+                        {},
+                        {}};
+          if (m.map().ramp_time) r.feedback.ramp_time_s = m.params().ramp_time_s;
           if (cfg.drives[i].sensor) {
             // As SimulatedDrive reads it: through the model's registers.
             const auto f = cfg.drives[i].sensor_field();

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Every drive profile end to end: dualcrane-drivesim serving the profile's own register layout
 // and words over Modbus TCP, with a converter behind the speed-reference ones, and `dualcrane
-// run` on the shipped drives file of that profile (resources/drives/drivesim-<profile>.json).
+// run` on the shipped drives file of that profile (resources/drives/drivesim-<profile>.json;
+// drivesim-tcp.json for cia402_csp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -35,15 +36,15 @@ std::string short_move_config() {
   return path;
 }
 
-// drivesim speaking `profile`, a 100 ms / 20 ms converter with a `ramp_s` ramp behind the speed
-// profiles.
+// drivesim speaking `profile`, a 100 ms / 20 ms converter with a `ramp_s` ramp to `reference`
+// m/s behind the speed profiles (the shipped files say 2 m/s and 0.2 s).
 std::vector<std::string> sim_args(const std::string& profile, std::vector<std::string> extra,
-                                  const char* ramp_s = "0.2") {
+                                  const char* ramp_s = "0.2", const char* reference = "2") {
   std::vector<std::string> v = {kSim,   "--listen", "127.0.0.1:0", "--x2",
                                 "0.63", "--quiet",  "--profile",   profile};
   if (profile != "cia402_csp") {
     for (const char* a : {"--speed-lag-ms", "100", "--dead-time-ms", "20", "--ramp-s", ramp_s,
-                          "--reference-speed", "2", "--comm-timeout-ms", "1000"})
+                          "--reference-speed", reference, "--comm-timeout-ms", "1000"})
       v.emplace_back(a);
   }
   v.insert(v.end(), extra.begin(), extra.end());
@@ -59,7 +60,7 @@ std::string drives_file(const std::string& profile, int port,
         both_travel(d, -1, 5);
         if (edit) edit(d);
       },
-      "drivesim-" + profile + ".json");
+      profile == "cia402_csp" ? "drivesim-tcp.json" : "drivesim-" + profile + ".json");
 }
 
 class ProfileCli : public ::testing::TestWithParam<std::string> {};
@@ -96,21 +97,22 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ProfileCli,
                          ::testing::Values("cia402_csp", "cia402_pv", "abb_drives",
                                            "profidrive_tel1"));
 
-// A converter ramp of 3 s would swallow the shaping: the plan is refused once the drives are
-// heard from, before anything is enabled, the message naming the ramp.
-TEST(ProfileCliRamp, SlowRampIsRefusedBeforeAnythingIsEnabled) {
-  Background sim(sim_args("abb_drives", {}, "3"), "unit ids 1 and 2", 5000);
+// A converter left at a 3 s ramp would swallow the shaping. The drives file says 0.2 s; the
+// drive, read on connecting, says 3 s: the plan is refused before anything is enabled, the
+// message naming the ramp.
+TEST(ProfileCliRamp, SlowRampOnTheDriveIsRefusedBeforeAnythingIsEnabled) {
+  Background sim(sim_args("abb_drives", {}, "3", "0.5"), "unit ids 1 and 2", 5000);
   ASSERT_TRUE(sim.ok()) << sim.log();
   const auto drives = drives_file("abb_drives", sim_port(sim.log()), [](json& d) {
     for (auto& x : d["drives"]) {
-      x["speed"]["ramp_time_s"] = 3;
-      x["speed"]["reference_speed_m_s"] = 0.4;  // 0.13 m/s^2 against the move's 0.5
-      x["limits"]["max_speed_m_s"] = 0.5;
+      x["speed"]["reference_speed_m_s"] = 0.5;  // 3 s: 0.17 m/s^2 against the move's 0.5
+      x["limits"]["max_speed_m_s"] = 0.6;
     }
   });
   const auto r = run_process({kCli, "run", short_move_config(), "--drives", drives}, 30000);
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("ramp_time_s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("as the drive reports it"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("arming"), std::string::npos) << r.err;
   EXPECT_EQ(sim.stop(SIGTERM), 0);
   ::unlink(drives.c_str());

@@ -21,27 +21,33 @@ using test::CoreRig;
 
 constexpr double kDistance = 10.0;
 
+// What the drives file says of both converters; trolley 2's speed loop is in truth slower than
+// that (a converter is never quite what its file says), so the trolleys do not keep their
+// spacing by symmetry alone.
 struct Converter {
   double lag_ms = 100, dead_ms = 20, ramp_s = 0.2;
-  double trim_gain = 1.0;
+  double lag2_true_ms = 130;
+  double trim_gain = 2.0;  // the drives file's default
 };
 
 DrivesConfig config(ProfileId id, const Converter& k = {}) {
   auto c = test::sim_config();
   for (auto& d : c.drives) {
+    const bool second = &d == &c.drives[1];
     d.sensor = SwingSensor{};
     d.profile = id;
     d.registers = profile(id).default_map();
     if (d.speed_reference()) {
       // What the controller knows of the converter, and the converter itself, alike.
       d.speed.reference_speed_m_s = 1.0;
+      d.limits.max_speed_m_s = 1.5;  // within the 16-bit words' 164 % (ABB) and 200 % (G120)
       d.sim.reference_speed_m_s = 1.0;
       d.speed.ramp_time_s = k.ramp_s;
       d.speed.speed_lag_ms = k.lag_ms;
       d.speed.dead_time_ms = k.dead_ms;
       d.speed.trim_gain_per_s = k.trim_gain;
       d.sim.ramp_time_s = k.ramp_s;
-      d.sim.speed_lag_ms = k.lag_ms;
+      d.sim.speed_lag_ms = second ? k.lag2_true_ms : k.lag_ms;
       d.sim.dead_time_ms = k.dead_ms;
       d.apply_reference_speed();
     }
@@ -195,6 +201,27 @@ TEST(SpeedDriveRamp, SlowConverterRampRefusesThePlan) {
   // 1 m/s over 3 s allows 0.33 m/s^2 against the plan's 0.5; over 0.2 s, 5 m/s^2.
   EXPECT_NEAR(v.front().limit, 1.0 / 3.0, 1e-12);
   EXPECT_TRUE(check_plan(config(ProfileId::AbbDrives), plan).empty());
+}
+
+// The drives file says 0.2 s; the converter holds 3 s (its ramp register, read on connecting):
+// the start is refused by the gate, nothing moves.
+TEST(SpeedDriveRamp, RampTheDriveReportsRefusesTheStart) {
+  auto cfg = config(ProfileId::Cia402Pv);
+  for (auto& d : cfg.drives) d.sim.ramp_time_s = 3.0;
+  CoreRig rig(cfg);
+  rig.bind_crane();
+  rig.connect_and_arm();
+  ASSERT_EQ(rig.snapshot().drives[0].ramp_time_s, 3.0);
+  const MotionPlan plan = make_tandem_plan(
+      make_shaped(test::trapezoid(kDistance, 1.0, 1.0),
+                  design_shaper(ShaperType::ZV, compute_periods(CraneParams{}).linearized_s)),
+      rig.status(0).position_m, 6.0, CraneParams{});
+  const auto run = rig.run(plan, 5);
+  ASSERT_TRUE(run);
+  ASSERT_FALSE(run->violations.empty());
+  EXPECT_EQ(run->violations.front().field, "drives[0].speed.ramp_time_s");
+  EXPECT_NE(run->violations.front().message.find("as the drive reports it"), std::string::npos);
+  EXPECT_NEAR(rig.status(0).position_m, plan.start_m[0], 1e-6) << "nothing moved";
 }
 
 }  // namespace

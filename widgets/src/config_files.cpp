@@ -8,6 +8,8 @@
 #include <QStandardPaths>
 #include <stdexcept>
 
+#include "dualcrane/drivers/drive_profile.hpp"
+
 namespace dualcrane {
 
 Config load_config_file(const QString& path) {
@@ -52,6 +54,18 @@ QString drives_file_title(const QString& base_name) {
   }
   if (base_name == QLatin1String("drivesim-rtu")) {
     return QCoreApplication::translate("dualcrane::Presets", "Drive simulator over Modbus RTU (%1)")
+        .arg(file);
+  }
+  // drivesim-<profile>: the simulator speaking that profile.
+  const QString tail = base_name.section(QLatin1Char('-'), 1);
+  if (base_name.startsWith(QLatin1String("drivesim-")) &&
+      drivers::find_profile(tail.toStdString())) {
+    return QCoreApplication::translate("dualcrane::Presets",
+                                       "Drive simulator over Modbus TCP, %1 (%2)")
+        .arg(tail, file);
+  }
+  if (base_name.startsWith(QLatin1String("example-"))) {
+    return QCoreApplication::translate("dualcrane::Presets", "Example for real drives (%1)")
         .arg(file);
   }
   return file;

@@ -3370,6 +3370,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Drive simulator over Modbus RTU (%1)</source>
             <translation>经 Modbus RTU 连接的驱动器模拟器（%1）</translation>
         </message>
+        <message>
+            <source>Drive simulator over Modbus TCP, %1 (%2)</source>
+            <translation>经 Modbus TCP 连接的驱动器模拟器，%1（%2）</translation>
+        </message>
+        <message>
+            <source>Example for real drives (%1)</source>
+            <translation>真实驱动器示例（%1）</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::RecentFiles</name>

@@ -137,6 +137,7 @@ struct DriveSnapshot {
   // The rope angle from the vertical its swing sensor read last [deg]; none without a sensor
   // (or before its first reading).
   std::optional<double> theta_meas_deg;
+  std::optional<double> ramp_time_s;  // the converter's ramp as it reports it (ramp_time register)
   // Its readings over the last kSwingWindow_s: what check_live measures the swing from.
   std::optional<SwingWindow> swing;
   // This crane's hook load its hook_load register read last [N]; none without one configured.

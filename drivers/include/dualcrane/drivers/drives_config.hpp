@@ -88,7 +88,7 @@ struct SpeedDrive {
   double ramp_time_s = 0.0;          // the converter's ramp from 0 to reference_speed_m_s
   double speed_lag_ms = 0.0;         // first-order time constant, reference to speed
   double dead_time_ms = 0.0;         // reference to the first motion
-  double trim_gain_per_s = 1.0;      // trim speed per metre off the shaped position
+  double trim_gain_per_s = 2.0;      // trim speed per metre off the shaped position
   double trim_max_m_s = 0.05;        // the trim's bound
   // The acceleration the converter's ramp allows (infinite for ramp_time_s = 0).
   double ramp_acceleration() const;

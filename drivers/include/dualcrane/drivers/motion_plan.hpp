@@ -123,7 +123,8 @@ struct SwingWindow {
 };
 struct LiveState {
   std::array<double, 2> position_m{};
-  std::array<std::optional<SwingWindow>, 2> swing;  // none without a sensor or readings
+  std::array<std::optional<SwingWindow>, 2> swing;   // none without a sensor or readings
+  std::array<std::optional<double>, 2> ramp_time_s;  // as the converters report their ramps
 };
 // Rope i's swing [deg]: half the peak-to-peak of its readings over the window. A sensor's bias
 // or a model's error in the rest angle shifts both extremes and does not count as swing.

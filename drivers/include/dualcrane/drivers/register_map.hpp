@@ -64,6 +64,10 @@ struct RegisterMap {
   // nullopt when the drive has no such register (then its own watchdog must be set up by hand).
   std::optional<RegisterField> comm_timeout =
       RegisterField{11, 16, false, WordOrder::HighFirst, 1e-3};  // s (register in ms)
+  // A converter's acceleration ramp time [s] as the drive holds it (a drive parameter), read
+  // once on connecting: a drive left at a slow ramp is caught although the drives file says
+  // otherwise (check_live). None where the profile or the drive has no such register.
+  std::optional<RegisterField> ramp_time;
 
   static RegisterMap defaults() { return {}; }
 

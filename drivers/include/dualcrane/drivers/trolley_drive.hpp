@@ -56,6 +56,8 @@ struct DriveFeedback {
   std::optional<double> swing_rad;
   // This crane's hook load [N], when the drive has a hook_load register configured.
   std::optional<double> hook_load_n;
+  // The converter's ramp time [s] as read on connecting, where the map has a ramp_time register.
+  std::optional<double> ramp_time_s;
 };
 
 using DoneHandler = std::function<void(const DriveResult&)>;
