@@ -212,6 +212,8 @@ Snapshot ControllerCore::snapshot() const {
     o.swing = live.swing[i];
     if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
     o.ramp_time_s = live.ramp_time_s[i];
+    o.profile = cfg_.drives[i].profile;
+    if (cfg_.drives[i].speed_reference() && enabled()) o.speed_reference_m_s = r.last_reference;
     if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
       o.predicted_rest_m = ref_.rest_x[i];
     }
@@ -491,7 +493,9 @@ void ControllerCore::exchange() {
       auto& r = d_[static_cast<std::size_t>(i)];
       const double v = speed_reference(i);
       r.prev_cmd_v = r.cmd_v;
-      if (!busy[static_cast<std::size_t>(i)]) setpoint(i, r.cmd_x, v);
+      if (busy[static_cast<std::size_t>(i)]) continue;
+      r.last_reference = v;
+      setpoint(i, r.cmd_x, v);
     }
   }
 }

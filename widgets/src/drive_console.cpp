@@ -62,6 +62,15 @@ namespace {
 // How often the live part of the start check is judged again while the drives hold [ms].
 constexpr qint64 kLiveRecheckMs = 250;
 
+// The set bits of a drive's status word by number ("0 1 2 4 5 9"), the same in every language;
+// their names in the profile's documents (RDY_ON ... REMOTE) are the line's tooltip.
+QString statusBits(const drivers::DriveSnapshot& d) {
+  QStringList bits;
+  for (unsigned b = 0; b < 16; ++b)
+    if (d.status_word & (1u << b)) bits << QString::number(b);
+  return bits.join(QLatin1Char(' '));
+}
+
 QColor stateColor(cia402::State s) {
   switch (s) {
     case cia402::State::OperationEnabled:
@@ -1121,6 +1130,17 @@ void DriveConsole::refreshDrives(const Snapshot& s) {
                  .arg(answered ? driver_text(drivers::Text::status(d.status_word))
                                : fromStd(d.state_text));
     if (d.fault_code != 0) lines << driver_text(drivers::Text::fault(d.fault_code));
+    // The profile and the word's set bits (statusBits).
+    const auto& profile = drivers::profile(d.profile);
+    if (answered) {
+      lines << tr("%1: status bits %2").arg(drive_field_label(profile.label), statusBits(d));
+      r.detail->setToolTip(QString::fromStdString(profile.describe_status(d.status_word)));
+    }
+    if (d.speed_reference_m_s) {
+      lines << tr("speed reference %1 m/s, actual %2 m/s")
+                   .arg(*d.speed_reference_m_s, 0, 'f', 3)
+                   .arg(d.actual_velocity_m_s, 0, 'f', 3);
+    }
     lines << tr("actual %1 m, commanded %2 m")
                  .arg(d.actual_position_m, 0, 'f', 4)
                  .arg(d.commanded_position_m, 0, 'f', 4);

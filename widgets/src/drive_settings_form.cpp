@@ -49,6 +49,20 @@ const char* const kTransportNames[3] = {
     QT_TRANSLATE_NOOP("dualcrane::DriveSettingsForm", "Modbus TCP"),
     QT_TRANSLATE_NOOP("dualcrane::DriveSettingsForm", "Modbus RTU")};
 
+// A profile chosen here brings its register layout (scaled to the drive's reference speed); on
+// the simulator, whose trolleys serve their positions as encoders, a position sensor where the
+// layout has no position. A real drive's sensors are its file's to say.
+void apply_profile(drivers::DriveConfig& d, drivers::ProfileId id) {
+  if (d.profile == id) return;
+  d.profile = id;
+  d.registers = d.drive_profile().default_map();
+  d.apply_reference_speed();
+  if (d.transport == Transport::Sim && !d.registers.actual_position && !d.position_sensor)
+    d.position_sensor = drivers::PositionSensor{};
+  if (d.transport == Transport::Sim && !d.registers.comm_timeout)
+    d.fieldbus_loss_stop_in_drive = true;  // in-process: the drive dies with this program
+}
+
 }  // namespace
 
 DriveSettingsForm::DriveSettingsForm(QWidget* parent) : QGroupBox(parent) {
@@ -72,6 +86,10 @@ int DriveSettingsForm::addTransportRows(QGridLayout* grid, int row, std::size_t 
   r.transport->addItem(QString(), static_cast<int>(Transport::Sim));
   r.transport->addItem(QString(), static_cast<int>(Transport::Tcp));
   r.transport->addItem(QString(), static_cast<int>(Transport::Rtu));
+  r.profile = new QComboBox(this);
+  r.profile->setObjectName("profile" + QString::number(i + 1));
+  for (const drivers::DriveProfile& p : drivers::all_profiles())
+    r.profile->addItem(QString(), static_cast<int>(p.id));
   r.page = new QStackedWidget(this);
   r.sim = new QLabel(this);
   r.sim->setStyleSheet(theme::text_style(theme::kMuted));
@@ -83,7 +101,8 @@ int DriveSettingsForm::addTransportRows(QGridLayout* grid, int row, std::size_t 
   grid->addWidget(r.title, row, 0);
   grid->addWidget(r.transport, row, 1, 1, 2);
   grid->addWidget(r.unit, row++, 3);
-  grid->addWidget(r.page, row++, 1, 1, 3);
+  grid->addWidget(r.page, row, 1, 1, 2);
+  grid->addWidget(r.profile, row++, 3);
   connect(r.transport, &QComboBox::currentIndexChanged, this, [this, &r](int idx) {
     r.page->setCurrentIndex(idx);
     r.unit->setEnabled(idx != 0);
@@ -93,7 +112,7 @@ int DriveSettingsForm::addTransportRows(QGridLayout* grid, int row, std::size_t 
     connect(e, &QLineEdit::textEdited, this, [this] { changed(false); });
   for (QSpinBox* s : {r.port, r.unit})
     connect(s, &QSpinBox::valueChanged, this, [this] { changed(false); });
-  for (QComboBox* c : {r.baud, r.parity})
+  for (QComboBox* c : {r.baud, r.parity, r.profile})
     connect(c, &QComboBox::currentIndexChanged, this, [this] { changed(false); });
   return row;
 }
@@ -212,6 +231,7 @@ void DriveSettingsForm::loadTransport(TransportRow& r, const DriveConfig& d) {
   r.parity->setCurrentIndex(
       std::max(0, r.parity->findData(QString(QChar::fromLatin1(d.serial.format.parity)))));
   r.unit->setValue(d.unit_id);
+  r.profile->setCurrentIndex(std::max(0, r.profile->findData(static_cast<int>(d.profile))));
 }
 
 void DriveSettingsForm::load(const DrivesConfig& cfg) {
@@ -236,6 +256,7 @@ DrivesConfig DriveSettingsForm::applied(DrivesConfig cfg) const {
     d.serial.format.baud = static_cast<unsigned>(r.baud->currentData().toInt());
     d.serial.format.parity = r.parity->currentData().toString().at(0).toLatin1();
     d.unit_id = static_cast<std::uint8_t>(r.unit->value());
+    apply_profile(d, static_cast<drivers::ProfileId>(r.profile->currentData().toInt()));
     for (const LimitRow& lr : limits_) lr.field->set(d.limits, boxValue(lr.boxes[i]));
   }
   for (const PairRow& pr : pair_) pr.field->set(cfg, boxValue(pr.box));
@@ -265,6 +286,11 @@ void DriveSettingsForm::retranslate() {
     r.parity->setItemText(1, tr("Even"));
     r.parity->setItemText(2, tr("Odd"));
     r.unit->setPrefix(tr("unit "));
+    for (int k = 0; k < r.profile->count(); ++k) {
+      const auto& p = drivers::all_profiles()[static_cast<std::size_t>(k)];
+      r.profile->setItemText(k, drive_field_label(p.label));
+      r.profile->setItemData(k, QString::fromLatin1(p.key), Qt::ToolTipRole);
+    }
     limits_columns_[i]->setText(tr("Trolley %1").arg(i + 1));
   }
   limits_title_->setText(tr("Limits"));

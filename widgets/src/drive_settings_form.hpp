@@ -22,7 +22,9 @@ namespace dualcrane {
 // The Drives tab's settings box, top to bottom: each trolley's transport, the limits of both
 // side by side, the pair's own limits, then the drives-file buttons. The limit rows are made
 // from the drives file's tables (drivers::fields: label, range, step), so the form shows and
-// accepts what the reader does. It edits a DrivesConfig; what it does not show stays as given.
+// accepts what the reader does. It edits a DrivesConfig; what it does not show stays as given
+// (a speed drive's "speed" block and sensors are the file's; a profile chosen here takes its
+// register layout, and on the simulator its position encoder).
 class DriveSettingsForm : public QGroupBox {
   Q_OBJECT
 
@@ -51,6 +53,7 @@ class DriveSettingsForm : public QGroupBox {
   struct TransportRow {
     QLabel* title = nullptr;
     QComboBox* transport = nullptr;
+    QComboBox* profile = nullptr;  // the drive profile (drivers::all_profiles(), in that order)
     QStackedWidget* page = nullptr;
     QLabel* sim = nullptr;
     QLineEdit* host = nullptr;

@@ -958,6 +958,14 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>%1: status bits %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>speed reference %1 m/s, actual %2 m/s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>&lt;b&gt;%1&lt;/b&gt;</source>
             <translation type="unfinished" />
         </message>
@@ -1456,6 +1464,22 @@
         </message>
         <message>
             <source>Travel min [m]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>CiA 402 cyclic synchronous position</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>CiA 402 profile velocity</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>ABB Drives profile</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>PROFIdrive standard telegram 1</source>
             <translation type="unfinished" />
         </message>
         <message>

@@ -1001,6 +1001,14 @@
             <translation>跟踪误差 %1，速度 %2 m/s</translation>
         </message>
         <message>
+            <source>%1: status bits %2</source>
+            <translation>%1：状态位 %2</translation>
+        </message>
+        <message>
+            <source>speed reference %1 m/s, actual %2 m/s</source>
+            <translation>速度给定 %1 m/s，实际 %2 m/s</translation>
+        </message>
+        <message>
             <source>&lt;b&gt;%1&lt;/b&gt;</source>
             <translation>&lt;b&gt;%1&lt;/b&gt;</translation>
         </message>
@@ -1500,6 +1508,22 @@
         <message>
             <source>Travel min [m]</source>
             <translation>行程下限 [m]</translation>
+        </message>
+        <message>
+            <source>CiA 402 cyclic synchronous position</source>
+            <translation>CiA 402 循环同步位置</translation>
+        </message>
+        <message>
+            <source>CiA 402 profile velocity</source>
+            <translation>CiA 402 轮廓速度</translation>
+        </message>
+        <message>
+            <source>ABB Drives profile</source>
+            <translation>ABB Drives 行规</translation>
+        </message>
+        <message>
+            <source>PROFIdrive standard telegram 1</source>
+            <translation>PROFIdrive 标准报文 1</translation>
         </message>
         <message>
             <source>Travel max [m]</source>

@@ -138,6 +138,9 @@ struct DriveSnapshot {
   // (or before its first reading).
   std::optional<double> theta_meas_deg;
   std::optional<double> ramp_time_s;  // the converter's ramp as it reports it (ramp_time register)
+  ProfileId profile = ProfileId::Cia402Csp;
+  // A speed drive's last speed reference (shaped speed, lead and trim), as written.
+  std::optional<double> speed_reference_m_s;
   // Its readings over the last kSwingWindow_s: what check_live measures the swing from.
   std::optional<SwingWindow> swing;
   // This crane's hook load its hook_load register read last [N]; none without one configured.

@@ -213,7 +213,8 @@ class ControllerCore {
     std::uint64_t qs_seq = 0;         // the latest quick stop issued
     int qs_pending = 0;
     double cmd_x = 0, cmd_v = 0, hold_x = 0;
-    double prev_cmd_v = 0;  // the last cycle's, for a speed drive's lead (speed_reference)
+    double prev_cmd_v = 0;      // the last cycle's, for a speed drive's lead (speed_reference)
+    double last_reference = 0;  // the speed reference last written
     double err = 0;
     std::optional<double> theta_meas_rad;  // the swing sensor's latest reading
     detail::SwingTrack swing;              // the readings of the last kSwingWindow_s (check_live)
