@@ -131,11 +131,11 @@ void design_command(const DesignArgs& a, Context& ctx) {
 }  // namespace
 
 void add_design_command(CLI::App& app, Context& ctx) {
-  auto a = std::make_shared<DesignArgs>();
-  auto* cmd = app.add_subcommand(
-      "design",
+  const auto [cmd, a] = add_command(
+      app, ctx, "design",
       "Robust shaper: the shortest impulse sequence whose residual swing stays within a limit "
-      "over an uncertainty box, checked on the full nonlinear model");
+      "over an uncertainty box, checked on the full nonlinear model",
+      design_command);
   add_config_options(cmd, a->config);
   cmd->add_option("--uncertainty", a->uncertainty,
                   "Uncertain plant parameter, crane.KEY=±WIDTH or crane.KEY=±PERCENT% (+- also "
@@ -150,7 +150,6 @@ void add_design_command(CLI::App& app, Context& ctx) {
       ->type_name("OUT.json");
   cmd->add_option("--threads", a->threads, "Simulation threads (0 = all cores)")
       ->capture_default_str();
-  cmd->callback([a, &ctx] { design_command(*a, ctx); });
 }
 
 }  // namespace dualcrane::cli

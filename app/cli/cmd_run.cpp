@@ -283,12 +283,12 @@ constexpr const char* kShippedDrivesFiles =
 }  // namespace
 
 void add_run_command(CLI::App& app, Context& ctx) {
-  auto a = std::make_shared<RunArgs>();
-  auto* cmd = app.add_subcommand(
-      "run",
+  const auto [cmd, a] = add_command(
+      app, ctx, "run",
       "Execute the shaped move on both trolley drives (Modbus TCP/RTU or the built-in "
       "simulator). Arms both, checks every limit before sending anything, and quick-stops both "
-      "on any fault. Exit 0 completed, 2 bad input or plan refused, 3 stopped by a fault.");
+      "on any fault. Exit 0 completed, 2 bad input or plan refused, 3 stopped by a fault.",
+      run_command);
   add_config_options(cmd, a->config);
   cmd->add_option("--drives", a->drives,
                   "Drives file (JSON): transport, address or device, unit ids, register map, "
@@ -323,7 +323,6 @@ void add_run_command(CLI::App& app, Context& ctx) {
                   "logging every cycle, so the swing the move leaves is recorded")
       ->check(CLI::Range(0.0, 600.0));
   cmd->footer(std::string(kShippedDrivesFiles) + "\n\n" + kStopSignalsHelp);
-  cmd->callback([a, &ctx] { run_command(*a, ctx); });
 }
 
 }  // namespace dualcrane::cli

@@ -234,13 +234,13 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
 }  // namespace
 
 void add_calibrate_command(CLI::App& app, Context& ctx) {
-  auto a = std::make_shared<CalibrateArgs>();
-  auto* cmd = app.add_subcommand(
-      "calibrate",
+  const auto [cmd, a] = add_command(
+      app, ctx, "calibrate",
       "Commissioning: an unshaped test move on both drives, the free swing after it recorded by "
       "the swing sensors, the period and damping identified, and every shaper ranked on the "
       "plant that explains them. Exit 0 done, 2 bad input or too little swing, 3 the move was "
-      "stopped.");
+      "stopped.",
+      calibrate_command);
   add_config_options(cmd, a->config);
   cmd->add_option("--drives", a->drives, "Drives file with a swing sensor for trolley 1")
       ->required();
@@ -259,7 +259,6 @@ void add_calibrate_command(CLI::App& app, Context& ctx) {
                   "Save the config with design = the identified plant and the recommended "
                   "shaper (atomically; never over an input)");
   cmd->footer(kStopSignalsHelp);
-  cmd->callback([a, &ctx] { calibrate_command(*a, ctx); });
 }
 
 }  // namespace dualcrane::cli

@@ -265,12 +265,12 @@ void jog_command(const JogArgs& a, Context& ctx) {
 }  // namespace
 
 void add_jog_command(CLI::App& app, Context& ctx) {
-  auto a = std::make_shared<JogArgs>();
-  auto* cmd = app.add_subcommand(
-      "jog",
+  const auto [cmd, a] = add_command(
+      app, ctx, "jog",
       "Jog both trolleys together as a scripted operator would: each command of the script "
       "(-1..1 of the jog speed) ramp-limited and input-shaped in real time, a release a shaped "
-      "stop. Exit 0 completed, 2 bad input, 3 stopped.");
+      "stop. Exit 0 completed, 2 bad input, 3 stopped.",
+      jog_command);
   add_config_options(cmd, a->config);
   cmd->add_option("--drives", a->drives, "Drives file (JSON), as for `dualcrane run`")->required();
   cmd->add_option("--script", a->script,
@@ -283,7 +283,6 @@ void add_jog_command(CLI::App& app, Context& ctx) {
                 "Ramp-limited only, no shaper (for comparison with the config's shaper)");
   cmd->add_option("--log", a->log, "Run log CSV, one row per cycle (as for `dualcrane run`)");
   cmd->footer(kStopSignalsHelp);
-  cmd->callback([a, &ctx] { jog_command(*a, ctx); });
 }
 
 }  // namespace dualcrane::cli

@@ -58,16 +58,15 @@ void reset_command(const ResetArgs& a, Context& ctx) {
 }  // namespace
 
 void add_reset_command(CLI::App& app, Context& ctx) {
-  auto a = std::make_shared<ResetArgs>();
-  auto* cmd = app.add_subcommand(
-      "reset",
+  const auto [cmd, a] = add_command(
+      app, ctx, "reset",
       "Fault reset of both trolley drives (control word 0x00, 0x80 edge, 0x00): clears a "
       "latched stop (E-STOP, operator stop, fault) once both drives' status words confirm "
       "neither fault nor quick stop active. Moves nothing. Exit 0 confirmed, 2 bad input, "
-      "3 not confirmed.");
+      "3 not confirmed.",
+      reset_command);
   cmd->add_option("--drives", a->drives, "Drives file (JSON), as for run")->required();
   cmd->add_flag("--json", a->json, "One JSON object on stdout");
-  cmd->callback([a, &ctx] { reset_command(*a, ctx); });
 }
 
 }  // namespace dualcrane::cli

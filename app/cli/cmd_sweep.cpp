@@ -128,10 +128,10 @@ void sweep_command(const SweepArgs& a, Context& ctx) {
 }  // namespace
 
 void add_sweep_command(CLI::App& app, Context& ctx) {
-  auto a = std::make_shared<SweepArgs>();
-  auto* cmd = app.add_subcommand(
-      "sweep",
-      "Robustness: vary plant parameter(s) against the fixed nominal design (1-D or 2-D map)");
+  const auto [cmd, a] = add_command(
+      app, ctx, "sweep",
+      "Robustness: vary plant parameter(s) against the fixed nominal design (1-D or 2-D map)",
+      sweep_command);
   add_config_options(cmd, a->config);
   cmd->add_option("--shaper", a->shaper, "Override shaper.type");
   cmd->add_option("--param", a->a1.param, "Dotted path to vary, e.g. crane.trolley_spacing")
@@ -145,7 +145,6 @@ void add_sweep_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--steps2", a->a2.steps, "Number of values of --param2")->needs(p2);
   cmd->add_option("--csv", a->csv, "Write every point to this CSV file");
   cmd->add_option("--threads", a->threads, "Worker threads (0 = all cores)")->capture_default_str();
-  cmd->callback([a, &ctx] { sweep_command(*a, ctx); });
 }
 
 }  // namespace dualcrane::cli

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -28,6 +29,24 @@ void add_run_command(CLI::App& app, Context& ctx);        // drive layer, cmd_ru
 void add_reset_command(CLI::App& app, Context& ctx);      // drive layer, cmd_run_reset.cpp
 void add_calibrate_command(CLI::App& app, Context& ctx);  // drive layer, cmd_run_calibrate.cpp
 void add_jog_command(CLI::App& app, Context& ctx);        // drive layer, cmd_run_jog.cpp
+
+// A subcommand and the options its flags parse into (shared with its callback, which CLI11 runs
+// after parsing, so the options outlive this function).
+template <class Args>
+struct Command {
+  CLI::App* cmd;
+  std::shared_ptr<Args> args;
+};
+
+// Registers subcommand `name` whose callback is run(args, ctx), the one way every command is wired.
+template <class Args>
+Command<Args> add_command(CLI::App& app, Context& ctx, const std::string& name,
+                          const std::string& description, void (*run)(const Args&, Context&)) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(name, description);
+  cmd->callback([args, &ctx, run] { run(*args, ctx); });
+  return {cmd, args};
+}
 
 // One JSON object on stdout, pretty-printed, newline-terminated.
 void print_json(const nlohmann::json& j);
