@@ -3,35 +3,26 @@
 
 #include "display_names.hpp"
 #include "plot_style.hpp"
-#include "run_series.hpp"
 
 namespace dualcrane {
 
 using namespace plot_style;
 
 SwingPlot::SwingPlot(QWidget* parent) : PreviewPlot(3, QStringLiteral("swingPlot"), parent) {
-  for (int r = 0; r < 3; ++r) addShapedPair(r);
   retranslate();
 }
 
 void SwingPlot::showPreview(const PreviewResult& r) {
-  shaper_ = r.config.shaper.type;
   eq_ = r.shaped.sim.equilibrium;
-  const SimResult* runs[2] = {&r.unshaped.sim, &r.shaped.sim};
-  for (int k = 0; k < 2; ++k) {
-    const SimResult& s = *runs[k];
-    const Angles eq = s.equilibrium;
-    const QVector<double> t = run_times(s);
-    set_curve(curve(0, k), t, run_column(s, [eq](const SimSample& x) {
-                return (x.theta1 - eq.theta1) * kDegPerRad;
-              }));
-    set_curve(curve(1, k), t, run_column(s, [eq](const SimSample& x) {
-                return (x.theta2 - eq.theta2) * kDegPerRad;
-              }));
-    set_curve(curve(2, k), t, run_column(s, [eq](const SimSample& x) {
-                return (x.theta3 - eq.theta3) * kDegPerRad;
-              }));
-  }
+  showShapedPairs(r, {[](const SimResult& s, const SimSample& x) {
+                        return (x.theta1 - s.equilibrium.theta1) * kDegPerRad;
+                      },
+                      [](const SimResult& s, const SimSample& x) {
+                        return (x.theta2 - s.equilibrium.theta2) * kDegPerRad;
+                      },
+                      [](const SimResult& s, const SimSample& x) {
+                        return (x.theta3 - s.equilibrium.theta3) * kDegPerRad;
+                      }});
   shaped_end_ = r.shaped.sim.metrics.move_end;
   retranslate();
   fit(r.config.simulation.duration);

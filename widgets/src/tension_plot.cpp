@@ -7,7 +7,6 @@
 #include "display_names.hpp"
 #include "dualcrane/hook_loads.hpp"
 #include "plot_style.hpp"
-#include "run_series.hpp"
 #include "theme.hpp"
 
 namespace dualcrane {
@@ -20,7 +19,6 @@ constexpr double kKiloNewton = 1e-3;
 
 TensionPlot::TensionPlot(QWidget* parent) : PreviewPlot(2, QStringLiteral("tensionPlot"), parent) {
   for (int r = 0; r < 2; ++r) {
-    addShapedPair(r);
     addCurve(r, pen(kReference, 1.0, Qt::DashLine), r == 0);
     // The crane's hook-load limit (rating x tandem derating), and where the shaped move
     // predicts the load above it (its worst instant), when the crane is rated.
@@ -55,16 +53,9 @@ void TensionPlot::addMeasured(const QVector<DriveSample>& batch) {
 }
 
 void TensionPlot::showPreview(const PreviewResult& r) {
-  shaper_ = r.config.shaper.type;
-  const SimResult* runs[2] = {&r.unshaped.sim, &r.shaped.sim};
-  for (int k = 0; k < 2; ++k) {
-    const SimResult& s = *runs[k];
-    const QVector<double> t = run_times(s);
-    set_curve(curve(0, k), t,
-              run_column(s, [](const SimSample& x) { return x.tension1 * kKiloNewton; }));
-    set_curve(curve(1, k), t,
-              run_column(s, [](const SimSample& x) { return x.tension2 * kKiloNewton; }));
-  }
+  showShapedPairs(r,
+                  {[](const SimResult&, const SimSample& x) { return x.tension1 * kKiloNewton; },
+                   [](const SimResult&, const SimSample& x) { return x.tension2 * kKiloNewton; }});
   // The first sample is the run's initial state, at rest: the static hook loads.
   const auto& samples = r.shaped.sim.samples;
   const double end = r.config.simulation.duration;

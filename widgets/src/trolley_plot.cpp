@@ -3,27 +3,19 @@
 
 #include "display_names.hpp"
 #include "plot_style.hpp"
-#include "run_series.hpp"
 
 namespace dualcrane {
 
 using namespace plot_style;
 
 TrolleyPlot::TrolleyPlot(QWidget* parent) : PreviewPlot(3, QStringLiteral("trolleyPlot"), parent) {
-  for (int r = 0; r < 3; ++r) addShapedPair(r);
   retranslate();
 }
 
 void TrolleyPlot::showPreview(const PreviewResult& r) {
-  shaper_ = r.config.shaper.type;
-  const SimResult* runs[2] = {&r.unshaped.sim, &r.shaped.sim};
-  for (int k = 0; k < 2; ++k) {
-    const SimResult& s = *runs[k];
-    const QVector<double> t = run_times(s);
-    set_curve(curve(0, k), t, run_column(s, [](const SimSample& x) { return x.x1; }));
-    set_curve(curve(1, k), t, run_column(s, [](const SimSample& x) { return x.v1; }));
-    set_curve(curve(2, k), t, run_column(s, [](const SimSample& x) { return x.a1; }));
-  }
+  showShapedPairs(r, {[](const SimResult&, const SimSample& x) { return x.x1; },
+                      [](const SimResult&, const SimSample& x) { return x.v1; },
+                      [](const SimResult&, const SimSample& x) { return x.a1; }});
   unshaped_end_ = r.unshaped.sim.metrics.move_end;
   shaped_end_ = r.shaped.sim.metrics.move_end;
   retranslate();
