@@ -35,6 +35,7 @@
 #include "dualcrane/widgets/soft_modal.hpp"
 #include "run_series.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -103,25 +104,15 @@ QString csv_number(double v) {
 
 CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
     : QWidget(parent), adapter_(adapter), jobs_(new BackgroundJob(this)) {
-  run_ = new QPushButton(this);
-  run_->setObjectName(QStringLiteral("calibrateRunButton"));
+  run_ = named<QPushButton>(this, QStringLiteral("calibrateRunButton"));
   run_->setFocusPolicy(Qt::TabFocus);
-  apply_ = new QPushButton(this);
-  apply_->setObjectName(QStringLiteral("calibrateApplyButton"));
-  csv_ = new QPushButton(this);
-  csv_->setObjectName(QStringLiteral("calibrateCsvButton"));
-  report_ = new QPushButton(this);
-  report_->setObjectName(QStringLiteral("calibrateReportButton"));
-  status_label_ = new QLabel(this);
-  status_label_->setObjectName(QStringLiteral("calibrateStatus"));
-  status_label_->setWordWrap(true);
-  result_label_ = new QLabel(this);
-  result_label_->setObjectName(QStringLiteral("calibrateResult"));
-  result_label_->setWordWrap(true);
+  apply_ = named<QPushButton>(this, QStringLiteral("calibrateApplyButton"));
+  csv_ = named<QPushButton>(this, QStringLiteral("calibrateCsvButton"));
+  report_ = named<QPushButton>(this, QStringLiteral("calibrateReportButton"));
+  status_label_ = wrapped_label(this, QStringLiteral("calibrateStatus"));
+  result_label_ = wrapped_label(this, QStringLiteral("calibrateResult"));
   result_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  apply_label_ = new QLabel(this);
-  apply_label_->setObjectName(QStringLiteral("calibrateApplyStatus"));
-  apply_label_->setWordWrap(true);
+  apply_label_ = wrapped_label(this, QStringLiteral("calibrateApplyStatus"));
   table_ = new QTableWidget(0, 4, this);
   table_->setObjectName(QStringLiteral("calibrateShaperTable"));
   table_->verticalHeader()->setVisible(false);

@@ -15,6 +15,7 @@
 #include "dualcrane/widgets/parameter_panel.hpp"
 #include "dualcrane/widgets/period_display.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -72,12 +73,7 @@ FieldSpec vtol_spec() {
 
 DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent) {
   QFormLayout* form = buildForm();  // first: Tab visits the fields in the order they are made
-  combo_issue_ = new QLabel(this);
-  combo_issue_->setWordWrap(true);
-  combo_issue_->setVisible(false);
-  QPalette ep = combo_issue_->palette();
-  ep.setColor(QPalette::WindowText, theme::kError);
-  combo_issue_->setPalette(ep);
+  combo_issue_ = message_label(this, theme::kError);
 
   periods_label_ = new QLabel(this);
   periods_ = new PeriodDisplay(this);

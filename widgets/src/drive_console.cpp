@@ -52,6 +52,7 @@
 #include "dualcrane/widgets/target_panel.hpp"
 #include "theme.hpp"
 #include "wheel_guard.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -159,9 +160,7 @@ QWidget* DriveConsole::buildLeftColumn() {
   connect(target_, &TargetPanel::logLine, this, &DriveConsole::appendLog);
   // Its buttons choose the next motion; the Move panel shows it and Start runs it.
   connect(target_, &TargetPanel::motionChosen, this, &DriveConsole::chooseMotion);
-  settings_lock_ = new QLabel(this);
-  settings_lock_->setObjectName(QStringLiteral("settingsLockLabel"));
-  settings_lock_->setWordWrap(true);
+  settings_lock_ = wrapped_label(this, QStringLiteral("settingsLockLabel"));
   settings_lock_->setStyleSheet(theme::text_style(theme::kWarning, true));
   remember(settings_lock_,
            QT_TR_NOOP("The drive settings and the simulated plant are locked while the drives "
@@ -210,9 +209,7 @@ QLayout* DriveConsole::buildRightColumn() {
 
   // The latest refusal or fault stays in view whatever the log shows: two lines reserved, so
   // nothing moves when the first one comes.
-  last_problem_ = new QLabel(this);
-  last_problem_->setObjectName(QStringLiteral("lastProblemLabel"));
-  last_problem_->setWordWrap(true);
+  last_problem_ = wrapped_label(this, QStringLiteral("lastProblemLabel"));
   last_problem_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   last_problem_->setStyleSheet(theme::text_style(theme::kError));
   reserve_lines(last_problem_, 2);
@@ -381,20 +378,11 @@ QGridLayout* DriveConsole::buildMoveButtons() {
 // What comes of the next motion: readiness, the plan, its verdict and prediction, and the
 // refusals, each with its room kept.
 void DriveConsole::addPlanLines(QVBoxLayout* lay) {
-  readiness_label_ = new QLabel(this);
-  readiness_label_->setObjectName("readinessLabel");
-  readiness_label_->setWordWrap(true);
-  plan_label_ = new QLabel(this);
-  plan_label_->setObjectName("planLabel");
-  plan_label_->setWordWrap(true);
-  verdict_label_ = new QLabel(this);
-  verdict_label_->setObjectName("verdictLabel");
-  verdict_label_->setWordWrap(true);
-  prediction_label_ = new QLabel(this);
-  prediction_label_->setObjectName("predictionLabel");
-  prediction_label_->setWordWrap(true);
-  violation_list_ = new QListWidget(this);
-  violation_list_->setObjectName("violationList");
+  readiness_label_ = wrapped_label(this, QStringLiteral("readinessLabel"));
+  plan_label_ = wrapped_label(this, QStringLiteral("planLabel"));
+  verdict_label_ = wrapped_label(this, QStringLiteral("verdictLabel"));
+  prediction_label_ = wrapped_label(this, QStringLiteral("predictionLabel"));
+  violation_list_ = named<QListWidget>(this, QStringLiteral("violationList"));
   violation_list_->setWordWrap(true);
   violation_list_->setFixedHeight(violation_list_->fontMetrics().lineSpacing() * 3 + 8);
   violation_list_->setStyleSheet(theme::text_style(theme::kError));
@@ -416,9 +404,7 @@ void DriveConsole::addPlanLines(QVBoxLayout* lay) {
 // The swing the sensors measure now and both hook loads; a settle offered beside it when the
 // load swings more than a start allows.
 QHBoxLayout* DriveConsole::buildSwingRow() {
-  swing_label_ = new QLabel(this);
-  swing_label_->setObjectName("measuredSwingLabel");
-  swing_label_->setWordWrap(true);
+  swing_label_ = wrapped_label(this, QStringLiteral("measuredSwingLabel"));
   reserve_lines(swing_label_, 2);
   swing_settle_ = moveButton(QT_TR_NOOP("Plan settle"), "swingSettleButton");
   swing_settle_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
@@ -479,16 +465,10 @@ QWidget* DriveConsole::buildStatus() {
   auto* cbox = group(QT_TR_NOOP("Controller"));
   auto* cv = new QVBoxLayout(cbox);
   cv->setSpacing(2);
-  controller_label_ = new QLabel(this);
-  controller_label_->setObjectName("controllerLabel");
-  controller_label_->setWordWrap(true);
-  stop_label_ = new QLabel(this);
-  stop_label_->setObjectName("stopReasonLabel");
-  stop_label_->setWordWrap(true);
+  controller_label_ = wrapped_label(this, QStringLiteral("controllerLabel"));
+  stop_label_ = wrapped_label(this, QStringLiteral("stopReasonLabel"));
   stop_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  late_label_ = new QLabel(this);
-  late_label_->setObjectName("lateCycleLabel");
-  late_label_->setWordWrap(true);
+  late_label_ = wrapped_label(this, QStringLiteral("lateCycleLabel"));
   // Space for every line the controller box can show, so the strip keeps its height.
   reserve_lines(controller_label_, 2);
   reserve_lines(stop_label_, 2);

@@ -16,6 +16,7 @@
 #include "dualcrane/widgets/number_text.hpp"
 #include "theme.hpp"
 #include "wheel_guard.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -196,13 +197,8 @@ FieldEditor::FieldEditor(FieldSpec spec, QWidget* parent)
   if (!spec_.unit.isEmpty()) spin_->setSuffix(QStringLiteral(" ") + spec_.unit);
   label_->setBuddy(spin_);
 
-  error_ = new QLabel(this);
-  error_->setWordWrap(true);
-  error_->setVisible(false);
+  error_ = message_label(this, theme::kError);
   error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  QPalette ep = error_->palette();
-  ep.setColor(QPalette::WindowText, theme::kError);
-  error_->setPalette(ep);
   QFont ef = error_->font();
   ef.setPointSizeF(ef.pointSizeF() * 0.9);
   error_->setFont(ef);

@@ -14,6 +14,7 @@
 
 #include "display_names.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -74,17 +75,10 @@ ImpulseTable::ImpulseTable(QWidget* parent) : QWidget(parent) {
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setShowGrid(false);
   table_->setItemDelegate(new ImpulseDelegate(table_));
-  add_ = new QPushButton(this);
-  add_->setObjectName(QStringLiteral("addImpulseButton"));
-  remove_ = new QPushButton(this);
-  remove_->setObjectName(QStringLiteral("removeImpulseButton"));
-  issue_ = new QLabel(this);
+  add_ = named<QPushButton>(this, QStringLiteral("addImpulseButton"));
+  remove_ = named<QPushButton>(this, QStringLiteral("removeImpulseButton"));
+  issue_ = message_label(this, theme::kError);
   issue_->setObjectName(QStringLiteral("impulseIssue"));
-  issue_->setWordWrap(true);
-  issue_->setVisible(false);
-  QPalette ep = issue_->palette();
-  ep.setColor(QPalette::WindowText, theme::kError);
-  issue_->setPalette(ep);
   auto* buttons = new QHBoxLayout;
   buttons->setContentsMargins(0, 0, 0, 0);
   buttons->addWidget(add_);

@@ -20,6 +20,7 @@
 #include "dualcrane/widgets/drive_adapter.hpp"
 #include "joystick_input.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -75,19 +76,13 @@ JogPanel::JogPanel(DriveAdapter* adapter, QWidget* parent) : QGroupBox(parent), 
     speed_value_->setText(QStringLiteral("%1 %").arg(speed_->value()));
     if (held_ != 0 || joy_jogging_) send();  // a new speed while held takes effect at once
   });
-  status_ = new QLabel(this);
-  status_->setObjectName(QStringLiteral("jogStatusLabel"));
-  status_->setWordWrap(true);
-  refusal_ = new QLabel(this);
-  refusal_->setObjectName(QStringLiteral("jogRefusalLabel"));
-  refusal_->setWordWrap(true);
+  status_ = wrapped_label(this, QStringLiteral("jogStatusLabel"));
+  refusal_ = wrapped_label(this, QStringLiteral("jogRefusalLabel"));
   refusal_->setStyleSheet(theme::text_style(theme::kError));
   // Its line kept whether it says something or not: nothing below moves when it appears.
   refusal_->setMinimumHeight(refusal_->fontMetrics().lineSpacing() + 2);
-  joy_device_ = new QLineEdit(this);
-  joy_device_->setObjectName(QStringLiteral("joystickDeviceField"));
-  joy_button_ = new QPushButton(this);
-  joy_button_->setObjectName(QStringLiteral("joystickButton"));
+  joy_device_ = named<QLineEdit>(this, QStringLiteral("joystickDeviceField"));
+  joy_button_ = named<QPushButton>(this, QStringLiteral("joystickButton"));
   joy_button_->setCheckable(true);
   joy_button_->setFocusPolicy(Qt::TabFocus);
   joy_ = new JoystickInput(this);

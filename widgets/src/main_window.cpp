@@ -50,6 +50,7 @@
 #include "emergency_key_filter.hpp"
 #include "theme.hpp"
 #include "wheel_guard.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -465,12 +466,9 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::buildStatusBar() {
-  validity_label_ = new QLabel(this);
-  validity_label_->setObjectName(QStringLiteral("validityLabel"));
-  periods_label_ = new QLabel(this);
-  periods_label_->setObjectName(QStringLiteral("periodsLabel"));
-  design_label_ = new QLabel(this);
-  design_label_->setObjectName(QStringLiteral("designLabel"));
+  validity_label_ = named<QLabel>(this, QStringLiteral("validityLabel"));
+  periods_label_ = named<QLabel>(this, QStringLiteral("periodsLabel"));
+  design_label_ = named<QLabel>(this, QStringLiteral("designLabel"));
   timing_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(periods_label_);
   statusBar()->addPermanentWidget(design_label_);

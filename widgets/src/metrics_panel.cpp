@@ -11,6 +11,7 @@
 #include "dualcrane/widgets/number_text.hpp"
 #include "run_series.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -98,12 +99,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   warnings_ = new QLabel(this);
   warnings_->setWordWrap(true);
   warnings_->setTextFormat(Qt::RichText);
-  stale_ = new QLabel(this);
-  stale_->setWordWrap(true);
-  stale_->setVisible(false);
-  QPalette sp = stale_->palette();
-  sp.setColor(QPalette::WindowText, theme::kWarning);
-  stale_->setPalette(sp);
+  stale_ = message_label(this, theme::kWarning);
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);

@@ -11,6 +11,7 @@
 #include "display_names.hpp"
 #include "dualcrane/widgets/number_text.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -74,12 +75,7 @@ PeriodDisplay::PeriodDisplay(QWidget* parent) : QWidget(parent) {
     row->addWidget(c.frame, 1);
   }
   outer->addLayout(row);
-  note_ = new QLabel(this);
-  note_->setWordWrap(true);
-  note_->setVisible(false);
-  QPalette np = note_->palette();
-  np.setColor(QPalette::WindowText, theme::kWarning);
-  note_->setPalette(np);
+  note_ = message_label(this, theme::kWarning);
   outer->addWidget(note_);
   retranslate();
   restyle();

@@ -17,6 +17,7 @@
 #include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/number_text.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -66,16 +67,11 @@ TargetPanel::TargetPanel(DriveAdapter* adapter, QWidget* parent)
   // Where the range starts, once: from then on only the operator changes the target.
   const TargetRange r0 = range();
   target_->setValue(r0.min_m <= r0.max_m ? std::clamp(0.0, r0.min_m, r0.max_m) : 0.0);
-  range_label_ = new QLabel(this);
-  range_label_->setObjectName(QStringLiteral("targetRangeLabel"));
+  range_label_ = wrapped_label(this, QStringLiteral("targetRangeLabel"));
   range_label_->setStyleSheet(theme::text_style(theme::kMuted));
-  range_label_->setWordWrap(true);
-  go_ = new QPushButton(this);
-  go_->setObjectName(QStringLiteral("goToTargetButton"));
-  return_ = new QPushButton(this);
-  return_->setObjectName(QStringLiteral("returnToStartButton"));
-  settle_ = new QPushButton(this);
-  settle_->setObjectName(QStringLiteral("settleButton"));
+  go_ = named<QPushButton>(this, QStringLiteral("goToTargetButton"));
+  return_ = named<QPushButton>(this, QStringLiteral("returnToStartButton"));
+  settle_ = named<QPushButton>(this, QStringLiteral("settleButton"));
   for (QPushButton* b : {go_, return_, settle_}) b->setFocusPolicy(Qt::TabFocus);
   auto* grid = new QGridLayout(this);
   grid->addWidget(target_->label(), 0, 0, Qt::AlignTop);
