@@ -3,6 +3,7 @@
 #include "dualcrane/config.hpp"
 
 #include "dualcrane/messages.hpp"
+#include "enum_names.hpp"
 #include "range_messages.hpp"
 
 namespace dualcrane {
@@ -72,15 +73,7 @@ auto scalar_field(C& c, const Path& p, const std::string& dotted) -> decltype(&c
 }  // namespace
 
 const char* to_string(MoveProfile p) {
-  switch (p) {
-    case MoveProfile::Exponential:
-      return "exponential";
-    case MoveProfile::Trapezoid:
-      return "trapezoid";
-    case MoveProfile::SCurve:
-      return "scurve";
-  }
-  return "unknown";
+  return name_of(kMoveProfileNames, p, "unknown");
 }
 
 TrajectoryPtr make_trajectory(const MoveSpec& m) {

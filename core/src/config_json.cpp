@@ -10,6 +10,7 @@
 #include "dualcrane/config.hpp"
 #include "dualcrane/json_document.hpp"
 #include "dualcrane/messages.hpp"
+#include "enum_names.hpp"
 
 namespace dualcrane {
 namespace {
@@ -349,11 +350,9 @@ class Reader {
 };
 
 MoveProfile profile_from(const Reader& r, const std::string& name) {
-  if (name == "exponential") return MoveProfile::Exponential;
-  if (name == "trapezoid") return MoveProfile::Trapezoid;
-  if (name == "scurve") return MoveProfile::SCurve;
+  if (const auto p = value_named(kMoveProfileNames, name)) return *p;
   r.fail("move.profile", not_allowed_text("move.profile", name, "is not a move profile",
-                                          "one of exponential, trapezoid, scurve"));
+                                          one_of(kMoveProfileNames)));
 }
 
 ojson crane_json(const CraneParams& p) {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "dualcrane/messages.hpp"
+#include "enum_names.hpp"
 #include "small_swing.hpp"
 
 namespace dualcrane {
@@ -32,25 +33,14 @@ void append(Periods& out, Formula16Caveat kind, double value, const std::string&
 }  // namespace
 
 const char* to_string(PeriodModel m) {
-  switch (m) {
-    case PeriodModel::Linearized:
-      return "linearized";
-    case PeriodModel::Formula16:
-      return "formula16";
-    case PeriodModel::SinglePendulum:
-      return "single_pendulum";
-  }
-  return "?";
+  return name_of(kPeriodModelNames, m, "?");
 }
 
 PeriodModel period_model_from_string(const std::string& s) {
-  for (PeriodModel m :
-       {PeriodModel::Linearized, PeriodModel::Formula16, PeriodModel::SinglePendulum}) {
-    if (s == to_string(m)) return m;
-  }
+  if (const auto m = value_named(kPeriodModelNames, s)) return *m;
   throw InputError("shaper.period_model",
                    not_allowed_text("shaper.period_model", s, "is not a period model",
-                                    "one of linearized, formula16, single_pendulum"));
+                                    one_of(kPeriodModelNames)));
 }
 
 Periods compute_periods(const CraneParams& p) {
