@@ -11,34 +11,15 @@
 # the normal suites and its input a file in fuzz/corpus/<name>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+log_prefix=fuzz
+source scripts/lib.sh
 seconds="${FUZZ_SECONDS:-60}"
 seed="${FUZZ_SEED:-1}" # 0: libFuzzer picks one
 names=("${@:-modbus config drives_config}")
 read -r -a names <<<"${names[*]}"
 
 # The one compiler with libFuzzer in Debian 12; the runtime is a separate package.
-packages=(clang-14 libclang-rt-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "fuzz: installing ${missing[*]}" >&2
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-  export DEBIAN_FRONTEND=noninteractive
-  $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
-
-stage() {
-  local name="$1" t0="$SECONDS"
-  shift
-  local rc=0
-  "$@" || rc=$?
-  echo "fuzz: ${name} took $((SECONDS - t0)) s$([ "$rc" -eq 0 ] || echo ", FAILED (exit $rc)")" >&2
-  return "$rc"
-}
+install_missing clang-14 libclang-rt-14-dev
 
 targets=()
 for n in "${names[@]}"; do

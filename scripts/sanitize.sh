@@ -11,6 +11,8 @@
 #   bash scripts/sanitize.sh asan     # or: tsan
 set -euo pipefail
 cd "$(dirname "$0")/.."
+log_prefix=sanitize
+source scripts/lib.sh
 jobs="$(nproc)"
 stages=("${@:-asan tsan}")
 read -r -a stages <<<"${stages[*]}"
@@ -20,17 +22,6 @@ read -r -a stages <<<"${stages[*]}"
 if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null; then
   export CMAKE_CXX_COMPILER_LAUNCHER=ccache
 fi
-
-# Prints how long each stage took, so the CI budget (90 min on 2 cores) can be checked from
-# the log.
-stage() {
-  local name="$1" t0="$SECONDS"
-  shift
-  local rc=0
-  "$@" || rc=$?
-  echo "sanitize: ${name} took $((SECONDS - t0)) s$([ "$rc" -eq 0 ] || echo ", FAILED (exit $rc)")" >&2
-  return "$rc"
-}
 
 # Tests that cannot work under a sanitizer, and why (exclude as few as possible):
 # - ServerLimits.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors uses up the
