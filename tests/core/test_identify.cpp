@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core_support.hpp"
 #include "dualcrane/angles.hpp"
 #include "dualcrane/identify.hpp"
 #include "dualcrane/periods.hpp"
@@ -291,12 +292,7 @@ TEST(RopeLengthForPeriod, InvertsTheLinearisedPeriod) {
   const double period = compute_periods(truth).linearized_s;
   CraneParams config;  // l = 10 m, same geometry otherwise
   EXPECT_NEAR(rope_length_for_period(config, period), 10.7, 1e-3);
-  CraneParams lab;
-  lab.rope_length = 1;
-  lab.attachment_half_span = 0.13;
-  lab.com_offset = 0.105;
-  lab.trolley_spacing = 0.63;
-  lab.payload_mass = 10;
+  const CraneParams lab = testing::paper_experiment();
   CraneParams lab_truth = lab;
   lab_truth.rope_length = 1.234;
   EXPECT_NEAR(rope_length_for_period(lab, compute_periods(lab_truth).linearized_s), 1.234, 1e-3);

@@ -45,8 +45,7 @@ double oscillator_error(double h, OdeStats& st) {
   ctl.fixed_step = h;
   auto none = [](double, const OdeVec<2>&, const OdeVec<2>&, double, const OdeVec<2>&,
                  const OdeVec<2>&) {};
-  EXPECT_EQ((integrate_rk<Method, 2>(rhs, 0, 10, y, f, hh, {1, 1}, ctl, none, st)),
-            OdeStatus::Ok);
+  EXPECT_EQ((integrate_rk<Method, 2>(rhs, 0, 10, y, f, hh, {1, 1}, ctl, none, st)), OdeStatus::Ok);
   return std::hypot(y[0] - std::cos(10.0), y[1] + std::sin(10.0));
 }
 
@@ -82,8 +81,10 @@ TEST(DormandPrince, AdaptiveStepsTileTheIntervalAndLandOnItsEnd) {
   EXPECT_NEAR(y[0], std::exp(std::sin(7.3)), 1e-8);
 }
 
-TEST(DormandPrince, UndefinedRightHandSideShrinksTheStepThenGivesUp) {
-  // f is undefined beyond t = 1: steps reaching past it are retried smaller until they cannot.
+// f is undefined beyond t = 1: steps reaching past it are retried smaller until they cannot.
+// `integrate` is one of the integrators, called as integrate_dp54<1> is.
+template <class Integrate>
+void expect_undefined_rhs_shrinks_the_step_then_gives_up(Integrate integrate) {
   auto rhs = [](double t, const OdeVec<1>&, OdeVec<1>& f) {
     f = {1};
     return t <= 1;
@@ -93,9 +94,14 @@ TEST(DormandPrince, UndefinedRightHandSideShrinksTheStepThenGivesUp) {
   OdeStats st;
   auto none = [](double, const OdeVec<1>&, const OdeVec<1>&, double, const OdeVec<1>&,
                  const OdeVec<1>&) {};
-  EXPECT_EQ(integrate_dp54<1>(rhs, 0, 2, y, f, h, {1e-8}, OdeControl{}, none, st),
+  EXPECT_EQ(integrate(rhs, 0.0, 2.0, y, f, h, OdeVec<1>{1e-8}, OdeControl{}, none, st),
             OdeStatus::RhsFailed);
   EXPECT_NEAR(y[0], 1.0, 1e-9);  // it got as close to the edge as the step floor allows
+}
+
+TEST(DormandPrince, UndefinedRightHandSideShrinksTheStepThenGivesUp) {
+  expect_undefined_rhs_shrinks_the_step_then_gives_up(
+      [](auto&&... args) { return integrate_dp54<1>(args...); });
 }
 
 TEST(Verner65, TableauIsConsistentAndSatisfiesTheQuadratureOrderConditions) {
@@ -206,18 +212,8 @@ TEST(Verner65, AdaptiveStepsTileTheIntervalAndMeetTheTolerance) {
 }
 
 TEST(Verner65, UndefinedRightHandSideShrinksTheStepThenGivesUp) {
-  auto rhs = [](double t, const OdeVec<1>&, OdeVec<1>& f) {
-    f = {1};
-    return t <= 1;
-  };
-  OdeVec<1> y{0}, f{1};
-  double h = 0.5;
-  OdeStats st;
-  auto none = [](double, const OdeVec<1>&, const OdeVec<1>&, double, const OdeVec<1>&,
-                 const OdeVec<1>&) {};
-  EXPECT_EQ(integrate_verner65<1>(rhs, 0, 2, y, f, h, {1e-8}, OdeControl{}, none, st),
-            OdeStatus::RhsFailed);
-  EXPECT_NEAR(y[0], 1.0, 1e-9);
+  expect_undefined_rhs_shrinks_the_step_then_gives_up(
+      [](auto&&... args) { return integrate_verner65<1>(args...); });
 }
 
 TEST(QuinticHermite, ReproducesQuinticsExactly) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core_support.hpp"
 #include "dualcrane/angles.hpp"
 #include "dualcrane/linkage.hpp"
 #include "dualcrane/periods.hpp"
@@ -177,11 +178,7 @@ TEST(PayloadPlant, AStallSwingsTheLoadAsTheStoppedMomentumDictates) {
   parallel.trolley_spacing = 2 * parallel.attachment_half_span;
   CraneParams turning;
   turning.payload_inertia = 700;
-  CraneParams lab;
-  lab.rope_length = 1;
-  lab.attachment_half_span = 0.13;
-  lab.com_offset = 0.105;
-  lab.trolley_spacing = 0.63;
+  CraneParams lab = testing::paper_experiment();
   lab.payload_mass = 1.5;
   lab.trolley_masses = {7, 7};
   for (const CraneParams& p : {parallel, CraneParams{}, turning, lab}) {

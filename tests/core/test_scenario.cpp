@@ -131,27 +131,27 @@ TEST(Scenario, ResidualSwingRatioEqualsTheShapersVibrationAtThePlantFrequency) {
 }
 
 TEST(Scenario, ValidatesEverythingFirstNamingTheField) {
+  struct Case {
+    const char* field;
+    void (*spoil)(Config&);
+  };
+  for (const Case& k : {
+           Case{"crane.rope_length", [](Config& c) { c.crane.rope_length = -1; }},
+           Case{"move.beta", [](Config& c) { c.move.beta = 0; }},
+           Case{"shaper.damping", [](Config& c) { c.shaper.damping = 1.5; }},
+           Case{"simulation.output_step", [](Config& c) { c.simulation.output_step = 0; }},
+           // The run must outlast the shaped move, or there is no residual swing to measure.
+           Case{"simulation.duration", [](Config& c) { c.simulation.duration = 15; }},
+       }) {
+    Config c = paper();
+    k.spoil(c);
+    EXPECT_EQ(field_of([&] { run_case(c); }), k.field);
+  }
   Config c = paper();
-  c.crane.rope_length = -1;
-  EXPECT_EQ(field_of([&] { run_case(c); }), "crane.rope_length");
-  c = paper();
   c.design = c.crane;
   c.design->trolley_spacing = 40;
   EXPECT_EQ(field_of([&] { run_case(c); }), "design.trolley_spacing");
   EXPECT_EQ(field_of([&] { design_for(c); }), "design.trolley_spacing");
-  c = paper();
-  c.move.beta = 0;
-  EXPECT_EQ(field_of([&] { run_case(c); }), "move.beta");
-  c = paper();
-  c.shaper.damping = 1.5;
-  EXPECT_EQ(field_of([&] { run_case(c); }), "shaper.damping");
-  c = paper();
-  c.simulation.output_step = 0;
-  EXPECT_EQ(field_of([&] { run_case(c); }), "simulation.output_step");
-  // The run must outlast the shaped move, or there is no residual swing to measure.
-  c = paper();
-  c.simulation.duration = 15;
-  EXPECT_EQ(field_of([&] { run_case(c); }), "simulation.duration");
 }
 
 TEST(Scenario, Formula16OutsideItsValidityCannotDesignAShaper) {

@@ -282,6 +282,25 @@ TEST(Shaper, DampedEiBeyondItsExistenceLimitIsAnInputError) {
   }
 }
 
+// `type`'s shaper for Vtol = `vtol` and zeta from 0 to 0.2 against published fits, cubic in zeta
+// (rows: each impulse's coefficients of 1, zeta, zeta^2, zeta^3; times in undamped periods), to
+// 3e-3; the times of the impulses from `fitted_times` on are not compared.
+template <std::size_t N>
+void expect_cubic_fits(ShaperType type, double vtol, const double (&t_fit)[N][4],
+                       const double (&a_fit)[N][4], std::size_t fitted_times) {
+  for (double z : {0.0, 0.05, 0.1, 0.2}) {
+    const Shaper s = design_shaper(type, kPaperPeriod, {z, vtol});
+    ASSERT_EQ(s.impulses.size(), N);
+    const auto poly = [z](const double* c) { return c[0] + z * (c[1] + z * (c[2] + z * c[3])); };
+    for (std::size_t i = 0; i < N; ++i) {
+      EXPECT_NEAR(s.impulses[i].amplitude, poly(a_fit[i]), 3e-3) << "zeta=" << z << " i=" << i;
+      if (i >= fitted_times) continue;
+      EXPECT_NEAR(s.impulses[i].time / kPaperPeriod, poly(t_fit[i]), 3e-3)
+          << "zeta=" << z << " i=" << i;
+    }
+  }
+}
+
 TEST(Shaper, DampedEiAgreesWithSinghosesPublishedCurveFits) {
   // Singhose's curve fits of the damped EI shapers for Vtol = 5 % (polynomials in zeta), an
   // independent solution; the fits themselves are accurate to about 1e-3. The one-hump fit keeps
@@ -313,16 +332,7 @@ TEST(Shaper, DampedEiAgreesWithSinghosesPublishedCurveFits) {
                               {0.33911, 0.45081, -2.58080, 1.73650},
                               {0.34089, -0.61533, -0.68765, 0.42261},
                               {0.15997, -0.60246, 1.00280, -0.93145}};
-  for (double z : {0.0, 0.05, 0.1, 0.2}) {
-    const Shaper s = design_shaper(ShaperType::EI2, kPaperPeriod, {z, v});
-    ASSERT_EQ(s.impulses.size(), 4u);
-    for (int i = 0; i < 4; ++i) {
-      const auto poly = [z](const double* c) { return c[0] + z * (c[1] + z * (c[2] + z * c[3])); };
-      EXPECT_NEAR(s.impulses[i].amplitude, poly(a_fit[i]), 3e-3) << "zeta=" << z << " i=" << i;
-      EXPECT_NEAR(s.impulses[i].time / kPaperPeriod, poly(t_fit[i]), 3e-3)
-          << "zeta=" << z << " i=" << i;
-    }
-  }
+  expect_cubic_fits(ShaperType::EI2, v, t_fit, a_fit, 4);
   const double t3_fit[5][4] = {{0, 0, 0, 0},
                                {0.49974, 0.23834, 0.44559, 12.4720},
                                {0.99849, 0.29808, -2.36460, 23.3990},
@@ -333,20 +343,10 @@ TEST(Shaper, DampedEiAgreesWithSinghosesPublishedCurveFits) {
                                {0.30008, -0.19062, -2.14560, 0.13744},
                                {0.23775, -0.73297, 0.46885, -2.08650},
                                {0.11244, -0.45439, 0.96382, -1.46000}};
-  for (double z : {0.0, 0.05, 0.1, 0.2}) {
-    const Shaper s = design_shaper(ShaperType::EI3, kPaperPeriod, {z, v});
-    ASSERT_EQ(s.impulses.size(), 5u);
-    for (int i = 0; i < 5; ++i) {
-      const auto poly = [z](const double* c) { return c[0] + z * (c[1] + z * (c[2] + z * c[3])); };
-      EXPECT_NEAR(s.impulses[i].amplitude, poly(a3_fit[i]), 3e-3) << "zeta=" << z << " i=" << i;
-      // The fit of the last time is left out: with it the fitted shaper's humps are 4.6 / 4.9 /
-      // 5.5 % at zeta = 0.1 and its zeros do not reach zero, so it does not meet the definition
-      // it approximates, while every other time and amplitude agrees with ours to 1e-3.
-      if (i == 4) continue;
-      EXPECT_NEAR(s.impulses[i].time / kPaperPeriod, poly(t3_fit[i]), 3e-3)
-          << "zeta=" << z << " i=" << i;
-    }
-  }
+  // The fit of the last time is left out: with it the fitted shaper's humps are 4.6 / 4.9 /
+  // 5.5 % at zeta = 0.1 and its zeros do not reach zero, so it does not meet the definition it
+  // approximates, while every other time and amplitude agrees with ours to 1e-3.
+  expect_cubic_fits(ShaperType::EI3, v, t3_fit, a3_fit, 4);
 }
 
 TEST(Shaper, InsensitivityOfZvAndZvdMatchesTheirClosedForms) {

@@ -37,6 +37,13 @@ SimOptions options(double duration, double step = 0.01) {
   return o;
 }
 
+// `move` run on both trolleys with `o` at a tolerance of 1e-13: the exact solution the error
+// tests measure against.
+SimResult reference_run(const CraneParams& p, const Trajectory& move, SimOptions o) {
+  o.tolerance = 1e-13;
+  return simulate(p, move, move, o);
+}
+
 double max_theta1_difference(const SimResult& a, const SimResult& b) {
   EXPECT_EQ(a.samples.size(), b.samples.size());
   double e = 0;
@@ -247,9 +254,7 @@ TEST(Simulation, TensionsAndDriveForcesObeyNewtonEulerAlongTheMotion) {
 TEST(Simulation, FixedStepsConvergeAtFifthOrder) {
   const CraneParams p;
   const ExponentialMove move(10, 0.08);
-  SimOptions ref = options(20);
-  ref.tolerance = 1e-13;
-  const SimResult exact = simulate(p, move, move, ref);
+  const SimResult exact = reference_run(p, move, options(20));
   std::vector<double> err;
   for (double h : {0.08, 0.04, 0.02}) {
     SimOptions o = options(20);
@@ -269,9 +274,8 @@ TEST(Simulation, FixedStepsOfTheDefaultPairConvergeAtSixthOrder) {
   const CraneParams p;
   const ExponentialMove move(10, 0.08);
   SimOptions ref = options(20);
-  ref.tolerance = 1e-13;
   ref.method = OdeMethod::DormandPrince54;  // a reference that shares no coefficient
-  const SimResult exact = simulate(p, move, move, ref);
+  const SimResult exact = reference_run(p, move, ref);
   std::vector<double> err;
   for (double h : {0.32, 0.16, 0.08}) {
     SimOptions o = options(20);
@@ -288,9 +292,7 @@ TEST(Simulation, FixedStepsOfTheDefaultPairConvergeAtSixthOrder) {
 TEST(Simulation, ErrorFallsInProportionToTheTolerance) {
   const CraneParams p;
   const ExponentialMove move(10, 0.08);
-  SimOptions ref = options(40);
-  ref.tolerance = 1e-13;
-  const SimResult exact = simulate(p, move, move, ref);
+  const SimResult exact = reference_run(p, move, options(40));
   double previous = 0;
   for (double tol : {1e-6, 1e-7, 1e-8, 1e-9}) {
     SimOptions o = options(40);
@@ -311,10 +313,8 @@ TEST(Simulation, DefaultToleranceIsAccurateTo1e6Radian) {
   const ExponentialMove zvd(10, 0.08, {{0, 0.25}, {T / 2, 0.5}, {T, 0.25}});
   for (const Trajectory* move :
        {static_cast<const Trajectory*>(&unshaped), static_cast<const Trajectory*>(&zvd)}) {
-    SimOptions ref = options(40);
-    ref.tolerance = 1e-13;
     const double e = max_theta1_difference(simulate(p, *move, *move, options(40)),
-                                           simulate(p, *move, *move, ref));
+                                           reference_run(p, *move, options(40)));
     std::cout << "[ accuracy ] default tolerance " << SimOptions{}.tolerance
               << ": max |theta1 - reference| = " << e << " rad\n";
     EXPECT_LE(e, 1e-6);
