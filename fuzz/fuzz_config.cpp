@@ -18,28 +18,19 @@
 #include "dualcrane/params.hpp"
 #include "fuzz_check.hpp"
 
-// Room for the longest sentence (ten clipped unknown keys, a clipped value, a JSON position).
-constexpr std::size_t kMaxMessageBytes = 2048;
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   dualcrane::Config c;
   try {
     c = dualcrane::parse_config(text, "fuzz");
   } catch (const dualcrane::InputError& e) {
-    const std::string what = e.what();
-    FUZZ_CHECK(!what.empty(), "InputError without a message");
-    FUZZ_CHECK(what.size() <= kMaxMessageBytes, "InputError message not bounded");
+    check_refusal(e);
     return 0;
   }
-  const std::string once = dualcrane::to_json_text(c);
-  std::string twice;
-  try {
-    twice = dualcrane::to_json_text(dualcrane::parse_config(once, "round trip"));
-  } catch (const dualcrane::InputError& e) {
-    std::fprintf(stderr, "%s\n%s\n", once.c_str(), e.what());
-    FUZZ_CHECK(false, "to_json_text wrote a config parse_config refuses");
-  }
-  FUZZ_CHECK(twice == once, "parse_config(to_json_text(c)) is not c");
+  check_round_trip(
+      dualcrane::to_json_text(c),
+      [](const std::string& t, const char* source) { return dualcrane::parse_config(t, source); },
+      [](const dualcrane::Config& parsed) { return dualcrane::to_json_text(parsed); },
+      "to_json_text wrote a config parse_config refuses", "parse_config(to_json_text(c)) is not c");
   return 0;
 }

@@ -18,9 +18,6 @@
 #include "dualcrane/params.hpp"
 #include "fuzz_check.hpp"
 
-// Room for the longest sentence (ten clipped unknown keys, a clipped value, a JSON position).
-constexpr std::size_t kMaxMessageBytes = 2048;
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace dd = dualcrane::drivers;
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -28,22 +25,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     c = dd::parse_drives_config(text, "fuzz");
   } catch (const dualcrane::InputError& e) {
-    const std::string what = e.what();
-    FUZZ_CHECK(!what.empty(), "InputError without a message");
-    FUZZ_CHECK(what.size() <= kMaxMessageBytes, "InputError message not bounded");
+    check_refusal(e);
     return 0;
   }
   for (const auto& issue : dd::cross_check(c)) {
     FUZZ_CHECK(!issue.field.empty() && !issue.message.empty(), "cross_check issue without text");
   }
-  const std::string once = dd::to_json_text(c);
-  std::string twice;
-  try {
-    twice = dd::to_json_text(dd::parse_drives_config(once, "round trip"));
-  } catch (const dualcrane::InputError& e) {
-    std::fprintf(stderr, "%s\n%s\n", once.c_str(), e.what());
-    FUZZ_CHECK(false, "to_json_text wrote a drives file parse_drives_config refuses");
-  }
-  FUZZ_CHECK(twice == once, "parse_drives_config(to_json_text(c)) is not c");
+  check_round_trip(
+      dd::to_json_text(c),
+      [](const std::string& t, const char* source) { return dd::parse_drives_config(t, source); },
+      [](const dd::DrivesConfig& parsed) { return dd::to_json_text(parsed); },
+      "to_json_text wrote a drives file parse_drives_config refuses",
+      "parse_drives_config(to_json_text(c)) is not c");
   return 0;
 }
