@@ -47,28 +47,22 @@ gtest_discover_tests(test_drivers_libmodbus DISCOVERY_MODE PRE_TEST PROPERTIES
 
 # The executables as black boxes (exit codes, JSON summary, fault flags); links no library.
 if(TARGET dualcrane AND TARGET dualcrane-drivesim)
-  add_executable(test_drivers_cli test_run_cli.cpp test_jog_cli.cpp test_gate_cli.cpp
-                 test_settle_cli.cpp process.cpp)
-  target_link_libraries(test_drivers_cli PRIVATE GTest::gtest GTest::gtest_main
-                                                 nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_drivers_cli PRIVATE ${_defs}
-    DUALCRANE_CLI="$<TARGET_FILE:dualcrane>"
-    DUALCRANE_DRIVESIM="$<TARGET_FILE:dualcrane-drivesim>"
-    DUALCRANE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
-  add_dependencies(test_drivers_cli dualcrane dualcrane-drivesim)
-  dualcrane_warnings(test_drivers_cli)
-  gtest_discover_tests(test_drivers_cli DISCOVERY_MODE PRE_TEST PROPERTIES
-                       LABELS drivers_realtime TIMEOUT 60)
+  # One such suite: `name` from the sources after `timeout` (seconds per test).
+  function(dualcrane_cli_suite name timeout)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main
+                                          nlohmann_json::nlohmann_json)
+    target_compile_definitions(${name} PRIVATE ${_defs}
+      DUALCRANE_CLI="$<TARGET_FILE:dualcrane>"
+      DUALCRANE_DRIVESIM="$<TARGET_FILE:dualcrane-drivesim>"
+      DUALCRANE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
+    add_dependencies(${name} dualcrane dualcrane-drivesim)
+    dualcrane_warnings(${name})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES
+                         LABELS drivers_realtime TIMEOUT ${timeout})
+  endfunction()
+  dualcrane_cli_suite(test_drivers_cli 60 test_run_cli.cpp test_jog_cli.cpp test_gate_cli.cpp
+                      test_settle_cli.cpp process.cpp)
   # Commissioning end to end (real-time runs of a minute or more each).
-  add_executable(test_drivers_calibrate test_calibrate_cli.cpp process.cpp)
-  target_link_libraries(test_drivers_calibrate PRIVATE GTest::gtest GTest::gtest_main
-                                                       nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_drivers_calibrate PRIVATE ${_defs}
-    DUALCRANE_CLI="$<TARGET_FILE:dualcrane>"
-    DUALCRANE_DRIVESIM="$<TARGET_FILE:dualcrane-drivesim>"
-    DUALCRANE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
-  add_dependencies(test_drivers_calibrate dualcrane dualcrane-drivesim)
-  dualcrane_warnings(test_drivers_calibrate)
-  gtest_discover_tests(test_drivers_calibrate DISCOVERY_MODE PRE_TEST PROPERTIES
-                       LABELS drivers_realtime TIMEOUT 400)
+  dualcrane_cli_suite(test_drivers_calibrate 400 test_calibrate_cli.cpp process.cpp)
 endif()
