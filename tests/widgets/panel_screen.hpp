@@ -35,4 +35,12 @@ int runOnPanelScreen(QSize size, int argc, char** argv) {
   return QTest::qExec(&t, argc, argv);
 }
 
+// The rows of a test that runs once in each of the studio's languages (column "language"): what
+// fits the screen in English has to fit it in Chinese too.
+inline void addLanguageRows() {
+  QTest::addColumn<QString>("language");
+  QTest::newRow("en") << QStringLiteral("en");
+  QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+}
+
 }  // namespace dualcrane::testing

@@ -175,9 +175,7 @@ class TestSmallScreen : public QObject {
   }
 
   void theEStopBothDrivesAndTheStopReasonStayOnScreen_data() {
-    QTest::addColumn<QString>("language");
-    QTest::newRow("en") << QStringLiteral("en");
-    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    dualcrane::testing::addLanguageRows();
   }
   void theEStopBothDrivesAndTheStopReasonStayOnScreen() {
     QFETCH(QString, language);

@@ -159,11 +159,7 @@ class TestStudioDetails : public QObject {
 
   // Every column of the comparison table on screen, its header whole and every shaper's name
   // whole, in both languages, without scrolling the table sideways.
-  void everyComparisonColumnIsOnScreen_data() {
-    QTest::addColumn<QString>("language");
-    QTest::newRow("en") << QStringLiteral("en");
-    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
-  }
+  void everyComparisonColumnIsOnScreen_data() { dualcrane::testing::addLanguageRows(); }
   void everyComparisonColumnIsOnScreen() {
     QFETCH(QString, language);
     QVERIFY(w().setLanguage(language));
@@ -226,9 +222,7 @@ class TestStudioDetails : public QObject {
   }
 
   void everyMenuHasOneMnemonicPerLetterAndShowsAShortcutOnce_data() {
-    QTest::addColumn<QString>("language");
-    QTest::newRow("en") << QStringLiteral("en");
-    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    dualcrane::testing::addLanguageRows();
   }
   void everyMenuHasOneMnemonicPerLetterAndShowsAShortcutOnce() {
     QFETCH(QString, language);
@@ -402,11 +396,7 @@ class TestStudioDetails : public QObject {
 
   // No name on the sensitivity plot covers another, the legend or the operating point's
   // label, in either language (in Chinese the legend's “工作点” once covered a curve's name).
-  void theSensitivityLabelsDoNotOverlap_data() {
-    QTest::addColumn<QString>("language");
-    QTest::newRow("en") << QStringLiteral("en");
-    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
-  }
+  void theSensitivityLabelsDoNotOverlap_data() { dualcrane::testing::addLanguageRows(); }
   void theSensitivityLabelsDoNotOverlap() {
     QFETCH(QString, language);
     QVERIFY(w().setLanguage(language));
