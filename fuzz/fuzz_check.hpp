@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "dualcrane/params.hpp"
@@ -27,6 +29,19 @@ inline void check_refusal(const dualcrane::InputError& e) {
   const std::string what = e.what();
   FUZZ_CHECK(!what.empty(), "InputError without a message");
   FUZZ_CHECK(what.size() <= kMaxMessageBytes, "InputError message not bounded");
+}
+
+// What the input parses to (parse(text, source)), or none when the parser refuses it the way it
+// should (check_refusal).
+template <class Parse>
+auto parsed_or_refused(const std::uint8_t* data, std::size_t size, Parse parse)
+    -> std::optional<decltype(parse(std::string(), ""))> {
+  try {
+    return parse(std::string(reinterpret_cast<const char*>(data), size), "fuzz");
+  } catch (const dualcrane::InputError& e) {
+    check_refusal(e);
+    return std::nullopt;
+  }
 }
 
 // `once`, the text a parsed value is written out as, parses back (parse(text, source)) to a value

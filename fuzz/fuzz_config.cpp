@@ -19,17 +19,13 @@
 #include "fuzz_check.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  dualcrane::Config c;
-  try {
-    c = dualcrane::parse_config(text, "fuzz");
-  } catch (const dualcrane::InputError& e) {
-    check_refusal(e);
-    return 0;
-  }
+  const auto parse = [](const std::string& t, const char* source) {
+    return dualcrane::parse_config(t, source);
+  };
+  const auto c = parsed_or_refused(data, size, parse);
+  if (!c) return 0;
   check_round_trip(
-      dualcrane::to_json_text(c),
-      [](const std::string& t, const char* source) { return dualcrane::parse_config(t, source); },
+      dualcrane::to_json_text(*c), parse,
       [](const dualcrane::Config& parsed) { return dualcrane::to_json_text(parsed); },
       "to_json_text wrote a config parse_config refuses", "parse_config(to_json_text(c)) is not c");
   return 0;

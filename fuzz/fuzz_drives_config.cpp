@@ -20,20 +20,16 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace dd = dualcrane::drivers;
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  dd::DrivesConfig c;
-  try {
-    c = dd::parse_drives_config(text, "fuzz");
-  } catch (const dualcrane::InputError& e) {
-    check_refusal(e);
-    return 0;
-  }
-  for (const auto& issue : dd::cross_check(c)) {
+  const auto parse = [](const std::string& t, const char* source) {
+    return dd::parse_drives_config(t, source);
+  };
+  const auto c = parsed_or_refused(data, size, parse);
+  if (!c) return 0;
+  for (const auto& issue : dd::cross_check(*c)) {
     FUZZ_CHECK(!issue.field.empty() && !issue.message.empty(), "cross_check issue without text");
   }
   check_round_trip(
-      dd::to_json_text(c),
-      [](const std::string& t, const char* source) { return dd::parse_drives_config(t, source); },
+      dd::to_json_text(*c), parse,
       [](const dd::DrivesConfig& parsed) { return dd::to_json_text(parsed); },
       "to_json_text wrote a drives file parse_drives_config refuses",
       "parse_drives_config(to_json_text(c)) is not c");
