@@ -57,14 +57,24 @@ QString drives_file_title(const QString& base_name) {
   return file;
 }
 
-QList<Preset> builtin_drives_files() {
+namespace {
+
+// The JSON files built into the binary under `folder`, by name, each titled by `title` from its
+// base name.
+QList<Preset> builtin_files(const QString& folder, QString (*title)(const QString& base_name)) {
   QList<Preset> out;
-  const QDir dir(QStringLiteral(":/drives"));
+  const QDir dir(folder);
   for (const QFileInfo& fi :
        dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
-    out.append({fi.absoluteFilePath(), drives_file_title(fi.completeBaseName())});
+    out.append({fi.absoluteFilePath(), title(fi.completeBaseName())});
   }
   return out;
+}
+
+}  // namespace
+
+QList<Preset> builtin_drives_files() {
+  return builtin_files(QStringLiteral(":/drives"), drives_file_title);
 }
 
 QString drives_files_folder() {
@@ -89,13 +99,7 @@ QString read_text_file(const QString& path) {
 }
 
 QList<Preset> builtin_presets() {
-  QList<Preset> out;
-  const QDir dir(QStringLiteral(":/presets"));
-  for (const QFileInfo& fi :
-       dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
-    out.append({fi.absoluteFilePath(), preset_title(fi.completeBaseName())});
-  }
-  return out;
+  return builtin_files(QStringLiteral(":/presets"), preset_title);
 }
 
 }  // namespace dualcrane

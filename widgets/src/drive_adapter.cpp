@@ -414,26 +414,26 @@ bool DriveAdapter::injectFault(int drive, std::uint16_t code) {
 }
 
 bool DriveAdapter::dropLink(int drive) {
-  auto m = simModel(drive);
-  if (!m) {
-    emit message(tr("Trolley %1 is not a connected simulated drive.").arg(drive + 1), true);
-    return false;
-  }
-  m->set_link_dropped(true);
-  emit message(tr("Simulator: trolley %1's link dropped (it stops answering).").arg(drive + 1),
-               false);
-  return true;
+  return switchOnSimulated(
+      drive, &drivers::DriveModel::set_link_dropped,
+      tr("Simulator: trolley %1's link dropped (it stops answering).").arg(drive + 1));
 }
 
 bool DriveAdapter::stall(int drive) {
+  return switchOnSimulated(
+      drive, &drivers::DriveModel::set_stalled,
+      tr("Simulator: trolley %1 stalled (blocked, no fault raised).").arg(drive + 1));
+}
+
+bool DriveAdapter::switchOnSimulated(int drive, void (drivers::DriveModel::*set)(bool),
+                                     const QString& done) {
   auto m = simModel(drive);
   if (!m) {
     emit message(tr("Trolley %1 is not a connected simulated drive.").arg(drive + 1), true);
     return false;
   }
-  m->set_stalled(true);
-  emit message(tr("Simulator: trolley %1 stalled (blocked, no fault raised).").arg(drive + 1),
-               false);
+  ((*m).*set)(true);
+  emit message(done, false);
   return true;
 }
 

@@ -76,6 +76,19 @@ QString estopStyle() {
            theme::css(theme::kEstopDark));
 }
 
+// A notice above the case's panels, hidden until there is something to say: `ink` on `back` in a
+// rounded `edge` frame.
+QLabel* notice_label(QWidget* parent, const QString& name, const QColor& back, const QColor& ink,
+                     const QColor& edge, bool bold = false) {
+  QLabel* l = wrapped_label(parent, name);
+  l->setVisible(false);
+  l->setStyleSheet(QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
+                                  " border-radius: 4px; padding: 6px;%4 }")
+                       .arg(theme::css(back), theme::css(ink), theme::css(edge),
+                            bold ? QStringLiteral(" font-weight: bold;") : QString()));
+  return l;
+}
+
 QGroupBox* group(QWidget* content, QWidget* parent) {
   auto* g = new QGroupBox(parent);
   auto* l = new QVBoxLayout(g);
@@ -285,15 +298,9 @@ QWidget* MainWindow::buildCaseContent() {
   auto* case_layout = new QVBoxLayout(case_content);
   case_layout->setContentsMargins(6, 6, 6, 6);
   case_layout->setSpacing(8);
-  banner_ = new QLabel(case_content);
-  banner_->setObjectName(QStringLiteral("issueBanner"));
-  banner_->setWordWrap(true);
-  banner_->setVisible(false);
+  banner_ = notice_label(case_content, QStringLiteral("issueBanner"), theme::kErrorBack,
+                         theme::kError, theme::kErrorEdge);
   banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  banner_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
-                                        " border-radius: 4px; padding: 6px; }")
-                             .arg(theme::css(theme::kErrorBack), theme::css(theme::kError),
-                                  theme::css(theme::kErrorEdge)));
   crane_panel_ = new ParameterPanel(QStringLiteral("crane."), case_content);
   // Created in the order they are shown: Tab walks crane, shaper design, move.
   design_panel_ = new DesignPanel(case_content);
@@ -301,26 +308,12 @@ QWidget* MainWindow::buildCaseContent() {
   crane_group_ = group(crane_panel_, case_content);
   move_group_ = group(move_panel_, case_content);
   design_group_ = group(design_panel_, case_content);
-  lock_label_ = new QLabel(case_content);
-  lock_label_->setObjectName(QStringLiteral("caseLockLabel"));
-  lock_label_->setWordWrap(true);
-  lock_label_->setVisible(false);
-  lock_label_->setStyleSheet(
-      QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
-                     " border-radius: 4px; padding: 6px; font-weight: bold; }")
-          .arg(theme::css(theme::kWarningBack), theme::css(theme::kWarning),
-               theme::css(theme::kWarningEdge)));
+  lock_label_ = notice_label(case_content, QStringLiteral("caseLockLabel"), theme::kWarningBack,
+                             theme::kWarning, theme::kWarningEdge, true);
   // A first start says what to do: until a file or preset is opened or a case saved. It stays
   // while the operator edits, so no field moves under the pointer.
-  hint_label_ = new QLabel(case_content);
-  hint_label_->setObjectName(QStringLiteral("firstStartHint"));
-  hint_label_->setWordWrap(true);
-  hint_label_->setVisible(false);
-  hint_label_->setStyleSheet(
-      QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
-                     " border-radius: 4px; padding: 6px; }")
-          .arg(theme::css(theme::kSelectedBack), theme::css(theme::kInk),
-               theme::css(theme::kInfo)));
+  hint_label_ = notice_label(case_content, QStringLiteral("firstStartHint"), theme::kSelectedBack,
+                             theme::kInk, theme::kInfo);
   case_layout->addWidget(hint_label_);
   case_layout->addWidget(lock_label_);
   case_layout->addWidget(banner_);

@@ -200,32 +200,27 @@ void MainWindow::exportPlotDialog() {
 }
 
 void MainWindow::exportDataDialog() {
-  const QString dir = settings_->value(kLastDir, QDir::homePath()).toString();
-  QString path =
-      save_file_name(this, tr("Export data"), dir + QStringLiteral("/dualcrane-preview.csv"),
-                     tr("CSV (*.csv)"), nullptr, QStringLiteral("csv"));
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".csv");
-  QString error;
-  if (exportData(path, &error)) {
-    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
-  } else {
-    show_warning(this, tr("Export data"), error);
-  }
+  exportCsvDialog(tr("Export data"), QStringLiteral("dualcrane-preview.csv"),
+                  &MainWindow::exportData);
 }
 
 void MainWindow::exportComparisonDialog() {
+  exportCsvDialog(tr("Export comparison table"), QStringLiteral("dualcrane-comparison.csv"),
+                  &MainWindow::exportComparison);
+}
+
+void MainWindow::exportCsvDialog(const QString& title, const QString& file_name,
+                                 bool (MainWindow::*write)(const QString&, QString*)) {
   const QString dir = settings_->value(kLastDir, QDir::homePath()).toString();
-  QString path = save_file_name(this, tr("Export comparison table"),
-                                dir + QStringLiteral("/dualcrane-comparison.csv"),
-                                tr("CSV (*.csv)"), nullptr, QStringLiteral("csv"));
+  QString path = save_file_name(this, title, dir + QLatin1Char('/') + file_name, tr("CSV (*.csv)"),
+                                nullptr, QStringLiteral("csv"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".csv");
   QString error;
-  if (exportComparison(path, &error)) {
+  if ((this->*write)(path, &error)) {
     statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
   } else {
-    show_warning(this, tr("Export comparison table"), error);
+    show_warning(this, title, error);
   }
 }
 

@@ -479,29 +479,24 @@ void RobustnessPanel::scheduleLive() {
 }
 
 bool RobustnessPanel::setAxis1(const QString& param, double from, double to, int steps) {
-  const int i = ax1_.param->findData(cranePath(param));
-  if (i < 0) return false;
-  ax1_.param->setCurrentIndex(i);
-  const QSignalBlocker b1(ax1_.from), b2(ax1_.to);
-  ax1_.from->setValue(from);
-  ax1_.to->setValue(to);
-  ax1_.steps->setValue(steps);
-  checkSteps(ax1_);
-  ax1_.autoRange = false;
-  scheduleLive();
-  return true;
+  return setAxis(ax1_, param, from, to, steps);
 }
 
 bool RobustnessPanel::setAxis2(const QString& param, double from, double to, int steps) {
-  const int i = ax2_.param->findData(cranePath(param));
+  return setAxis(ax2_, param, from, to, steps);
+}
+
+bool RobustnessPanel::setAxis(AxisControls& ax, const QString& param, double from, double to,
+                              int steps) {
+  const int i = ax.param->findData(cranePath(param));
   if (i < 0) return false;
-  ax2_.param->setCurrentIndex(i);
-  const QSignalBlocker b1(ax2_.from), b2(ax2_.to);
-  ax2_.from->setValue(from);
-  ax2_.to->setValue(to);
-  ax2_.steps->setValue(steps);
-  checkSteps(ax2_);
-  ax2_.autoRange = false;
+  ax.param->setCurrentIndex(i);
+  const QSignalBlocker b1(ax.from), b2(ax.to);
+  ax.from->setValue(from);
+  ax.to->setValue(to);
+  ax.steps->setValue(steps);
+  checkSteps(ax);
+  ax.autoRange = false;
   scheduleLive();
   return true;
 }

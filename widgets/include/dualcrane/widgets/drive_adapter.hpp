@@ -148,6 +148,9 @@ class DriveAdapter : public QObject {
 
  private:
   struct Shared;  // what the controller thread may touch: the inbox and the sim models
+  // dropLink() and stall(): `set`(true) on trolley `drive`'s simulated model, then `done` in the
+  // log; refused (false, said in the log) for a drive that is not a connected simulated one.
+  bool switchOnSimulated(int drive, void (drivers::DriveModel::*set)(bool), const QString& done);
   class Observer;
   bool ensureController();
   // The built-in trolleys' models, dropped when made for other settings (a new rig).

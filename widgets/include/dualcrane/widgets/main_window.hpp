@@ -172,6 +172,10 @@ class MainWindow : public QMainWindow {
   void exportPlotDialog();
   void exportDataDialog();
   void exportComparisonDialog();
+  // Asks where to save `file_name` (in the last folder), writes it there with `write` and says
+  // how that went; `title` names the dialogs.
+  void exportCsvDialog(const QString& title, const QString& file_name,
+                       bool (MainWindow::*write)(const QString&, QString*));
   bool maybeDiscard();
   void rebuildPresetsMenu();
   void updateTitle();

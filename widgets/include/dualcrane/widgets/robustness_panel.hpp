@@ -134,6 +134,8 @@ class RobustnessPanel : public QWidget {
   void applyParamLimits(AxisControls& ax);
   void resetAutoRange(AxisControls& ax);
   static void checkSteps(AxisControls& ax);
+  // setAxis1 / setAxis2 on `ax`.
+  bool setAxis(AxisControls& ax, const QString& param, double from, double to, int steps);
   std::optional<SweepAxis> axisFrom(const AxisControls& ax, QString* error) const;
   double nominal(const QString& path) const;
   QString axisLabel(const QString& path) const;
