@@ -126,6 +126,24 @@ struct TempFiles {
   }
 };
 
+// What the tests of a stopped move start from: drivesim, the config of a 3 m move (~8 s, long
+// enough to be interrupted), a drives file for it (with `edit`) and a run log path, each named
+// after `name`, and a probe of both drives. The test asserts sim.ok() and probe.ok().
+struct LongMove {
+  explicit LongMove(const std::string& name, const std::function<void(json&)>& edit = {})
+      : sim(start_sim()),
+        port(sim_port(sim.log())),
+        config(files.add(move_config(name + "-move.json", 3.0))),
+        drives(files.add(drives_file(port, name + ".json", edit))),
+        log(files.add(temp(name + ".csv"))),
+        probe(port) {}
+  TempFiles files;
+  Background sim;
+  int port;
+  std::string config, drives, log;
+  ModbusProbe probe;
+};
+
 json parse_summary(const std::string& out) {
   try {
     return json::parse(out);
@@ -351,17 +369,13 @@ class RunCliStopSignal : public ::testing::TestWithParam<int> {};
 
 TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
   const int sig = GetParam();
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("long-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "signal.json"));
-  const auto& log = files.add(temp("signal.csv"));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("signal");
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  ModbusProbe& probe = m.probe;
+  const std::string& log = m.log;
 
-  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"});
+  Child run({kCli, "run", m.config, "--drives", m.drives, "--log", log, "--json"});
   // Near the 0.5 m/s cruise, not in the first millimetres.
   ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
   const double x1_moving = probe.read(1).x_m;
@@ -414,17 +428,12 @@ struct QuickStopCase {
 class RunCliQuickStop : public ::testing::TestWithParam<QuickStopCase> {};
 
 TEST_P(RunCliQuickStop, IsTheEStop) {
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("long-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "estop.json"));
-  const auto& log = files.add(temp("estop.csv"));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("estop");
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  ModbusProbe& probe = m.probe;
 
-  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"});
+  Child run({kCli, "run", m.config, "--drives", m.drives, "--log", m.log, "--json"});
   ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
   for (const int sig : GetParam().signals) {
     run.signal(sig);
@@ -440,7 +449,7 @@ TEST_P(RunCliQuickStop, IsTheEStop) {
   EXPECT_NE(j.value("stop_message", std::string()).find(signal_name(GetParam().signals.back())),
             std::string::npos)
       << r->out;
-  expect_log_records(log, signal_name(GetParam().signals.back()));
+  expect_log_records(m.log, signal_name(GetParam().signals.back()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, RunCliQuickStop,
@@ -454,17 +463,13 @@ INSTANTIATE_TEST_SUITE_P(Signals, RunCliQuickStop,
 // `dualcrane run ... 2>&1 | tee run.txt`, then Ctrl-C: tee dies with the same SIGINT, and every
 // later write of the run goes to a pipe nobody reads.
 TEST(RunCli, CtrlCWithItsOutputPipeClosedStillQuickStops) {
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("tee-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "tee.json"));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("tee");
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  ModbusProbe& probe = m.probe;
   SpawnOptions o;
   o.merge_err_into_out = true;
-  Child run({kCli, "run", config, "--drives", drives}, o);
+  Child run({kCli, "run", m.config, "--drives", m.drives}, o);
   ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).out;
   run.close_output();
   const auto t_signal = Clock::now();
@@ -585,19 +590,14 @@ TEST(RunCli, BadLogPathIsBadInputAndNothingIsConnected) {
 }
 
 TEST(RunCli, LogWriteErrorDuringTheMoveStopsBoth) {
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("fsize-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "fsize.json"));
-  const auto& log = files.add(temp("fsize.csv"));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("fsize");
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  ModbusProbe& probe = m.probe;
   // Room for the header and ~100 rows (~2 s of the ~8 s move), then EFBIG.
   SpawnOptions o;
   o.file_size_limit = 16 * 1024;
-  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"}, o);
+  Child run({kCli, "run", m.config, "--drives", m.drives, "--log", m.log, "--json"}, o);
   const auto r = run.wait(40000);
   ASSERT_TRUE(r) << run.err();
   EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
@@ -606,7 +606,7 @@ TEST(RunCli, LogWriteErrorDuringTheMoveStopsBoth) {
   EXPECT_EQ(j.value("stop_reason", json()), "log_failed") << r->out;
   expect_quick_stopped_by_the_master(probe);
   EXPECT_LT(probe.read(1).x_m, 2.9) << "the move ran to its end";
-  EXPECT_LE(std::filesystem::file_size(log), 16u * 1024u);
+  EXPECT_LE(std::filesystem::file_size(m.log), 16u * 1024u);
 }
 
 // ---- one master at a time ---------------------------------------------------------------------
@@ -738,14 +738,11 @@ TEST(RunCli, TwoMastersStartedTogether) {
 // A stop latches in the drives: the next run refuses to arm, until `dualcrane reset` has been
 // confirmed by both drives; then a run completes.
 TEST(RunCli, AStopLatchesUntilAConfirmedReset) {
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("latch-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "latch.json", outcome_margins));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("latch", outcome_margins);
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  const std::string &config = m.config, &drives = m.drives;
+  ModbusProbe& probe = m.probe;
   {
     Child run({kCli, "run", config, "--drives", drives, "--json"});
     ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
@@ -765,7 +762,7 @@ TEST(RunCli, AStopLatchesUntilAConfirmedReset) {
   const auto j = parse_summary(reset.out);
   EXPECT_TRUE(j.value("reset", false)) << reset.out;
 
-  const auto& short_config = files.add(move_config("latch-short.json", 0.2));
+  const auto& short_config = m.files.add(move_config("latch-short.json", 0.2));
   const auto ok = run_process({kCli, "run", short_config, "--drives", drives, "--json"}, 60000);
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_TRUE(parse_summary(ok.out).value("completed", false)) << ok.out;

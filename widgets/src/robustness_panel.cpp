@@ -88,6 +88,24 @@ QString cranePath(const QString& p) {
   return p.startsWith(QLatin1String("crane.")) ? p : QStringLiteral("crane.") + p;
 }
 
+// A vertical line across `plot` at x, in `pen`, and `text` in its colour beside the line's top,
+// `below_top` (a fraction of the plot's height) down.
+void markValue(QCustomPlot* plot, double x, const QPen& pen, double below_top,
+               const QString& text) {
+  auto* line = new QCPItemStraightLine(plot);
+  line->point1->setCoords(x, 0.0);
+  line->point2->setCoords(x, 1.0);
+  line->setPen(pen);
+  auto* label = new QCPItemText(plot);
+  label->position->setTypeX(QCPItemPosition::ptPlotCoords);
+  label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  label->position->setCoords(x, below_top);
+  label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+  label->setPadding(QMargins(4, 2, 4, 2));
+  label->setText(text);
+  label->setColor(pen.color());
+}
+
 QCPColorGradient colourMap() {
   QCPColorGradient g;
   g.clearColorStops();
@@ -941,33 +959,13 @@ void RobustnessPanel::plot1D(const Outcome& out) {
   plot1_->yAxis->setRange(std::min(0.0, yr.lower), yr.upper + 0.08 * std::max(yr.size(), 1e-9));
 
   const double nom = nominal(QString::fromStdString(a1.param));
-  auto* line = new QCPItemStraightLine(plot1_);
-  line->point1->setCoords(nom, 0.0);
-  line->point2->setCoords(nom, 1.0);
-  line->setPen(QPen(theme::kReference, 1, Qt::DashLine));
-  auto* label = new QCPItemText(plot1_);
-  label->position->setTypeX(QCPItemPosition::ptPlotCoords);
-  label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-  label->position->setCoords(nom, 0.0);
-  label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-  label->setPadding(QMargins(4, 2, 4, 2));
   const double plant = plantValue(out.config, QString::fromStdString(a1.param));
   const bool same = std::abs(plant - nom) <= 1e-12 * std::max(1.0, std::abs(nom));
-  label->setText(same ? tr("design = plant %1").arg(nom) : tr("design %1").arg(nom));
-  label->setColor(theme::kReference);
+  markValue(plot1_, nom, QPen(theme::kReference, 1, Qt::DashLine), 0.0,
+            same ? tr("design = plant %1").arg(nom) : tr("design %1").arg(nom));
   if (!same) {  // the actual plant: where the crane really is on this curve
-    auto* real = new QCPItemStraightLine(plot1_);
-    real->point1->setCoords(plant, 0.0);
-    real->point2->setCoords(plant, 1.0);
-    real->setPen(QPen(theme::kError, 1.5, Qt::DotLine));
-    auto* tag = new QCPItemText(plot1_);
-    tag->position->setTypeX(QCPItemPosition::ptPlotCoords);
-    tag->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-    tag->position->setCoords(plant, 0.08);
-    tag->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-    tag->setPadding(QMargins(4, 2, 4, 2));
-    tag->setText(tr("plant %1").arg(plant));
-    tag->setColor(theme::kError);
+    markValue(plot1_, plant, QPen(theme::kError, 1.5, Qt::DotLine), 0.08,
+              tr("plant %1").arg(plant));
   }
   stamp1_->setText(twoLines(caseStamp(out.config)));
 
