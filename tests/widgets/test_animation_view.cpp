@@ -48,6 +48,12 @@ class TestAnimationView : public QObject {
   dualcrane::CraneParams crane_;  // the paper's simulation case
   dualcrane::SimResult unshaped_, shaped_;
 
+  // `v` showing the paper's crane and both runs.
+  void showRuns(AnimationView& v) const {
+    v.setCrane(crane_);
+    v.setRuns(&unshaped_, &shaped_);
+  }
+
  private slots:
   void initTestCase() {
     dualcrane::SimOptions opt;
@@ -75,8 +81,7 @@ class TestAnimationView : public QObject {
   void scrubbingMovesThePayloadTheWayTheTrolleysGo() {
     AnimationView v;
     v.resize(1000, 520);
-    v.setCrane(crane_);
-    v.setRuns(&unshaped_, &shaped_);
+    showRuns(v);
     QCOMPARE(v.duration(), 20.0);
 
     v.setTime(0.0);
@@ -114,8 +119,7 @@ class TestAnimationView : public QObject {
 
   void setTimeClampsAndSignals() {
     AnimationView v;
-    v.setCrane(crane_);
-    v.setRuns(&unshaped_, &shaped_);
+    showRuns(v);
     QSignalSpy spy(&v, &AnimationView::timeChanged);
     v.setTime(5.0);
     QCOMPARE(spy.count(), 1);
@@ -133,8 +137,7 @@ class TestAnimationView : public QObject {
   void overlayDrawsTheUnshapedRunAsAGhost() {
     AnimationView v;
     v.resize(1000, 520);
-    v.setCrane(crane_);
-    v.setRuns(&unshaped_, &shaped_);
+    showRuns(v);
     v.setTime(6.0);
     int solid = 0, ghost = 0, shaped = 0;
     centroidOf(shot(v), AnimationView::payloadFill(AnimationView::Run::Unshaped), &solid);
@@ -154,8 +157,7 @@ class TestAnimationView : public QObject {
 
   void playAdvancesAtTheChosenSpeedAndStopsAtTheEnd() {
     AnimationView v;
-    v.setCrane(crane_);
-    v.setRuns(&unshaped_, &shaped_);
+    showRuns(v);
     v.setSpeed(3.0);  // snaps to the offered 2x or 4x
     QVERIFY(v.speed() == 2.0 || v.speed() == 4.0);
     v.setSpeed(4.0);

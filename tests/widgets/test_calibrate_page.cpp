@@ -33,26 +33,15 @@ using dualcrane::testing::Studio;
 
 namespace {
 
-constexpr int kDrivesTab = 6;
-constexpr int kTimeoutMs = 20000;
+using testing::connectAndArm;
+using testing::kDrivesTab;
+constexpr int kTimeoutMs = testing::kDrivesTimeoutMs;
 // The test move (a few seconds), six periods of free swing (about 38 s) and the ranking of
 // every shaper, on a loaded two-core machine.
 constexpr int kCalibrationTimeoutMs = 180000;
 
 ControllerState state(const DriveConsole& dc) {
-  return dc.adapter()->snapshot().state;
-}
-
-[[nodiscard]] bool connectAndArm(DriveConsole& dc) {
-  dc.connectDrives();
-  if (!QTest::qWaitFor([&] { return state(dc) == ControllerState::Connected; }, kTimeoutMs))
-    return false;
-  if (!QTest::qWaitFor([&] { return dc.canArm(); }, kTimeoutMs)) {
-    qWarning("cannot arm: %s", qPrintable(dc.readinessText()));
-    return false;
-  }
-  dc.arm();
-  return QTest::qWaitFor([&] { return state(dc) == ControllerState::Armed; }, kTimeoutMs);
+  return testing::consoleState(dc);
 }
 
 }  // namespace

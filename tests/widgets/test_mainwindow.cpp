@@ -136,8 +136,7 @@ class TestMainWindow : public QObject {
     Studio s;
     QVERIFY(s.waitSettled());
     // Two 10 m ropes cannot hold A1, A2 (2 m apart) with the trolleys 30 m apart.
-    s.type(QStringLiteral("crane.trolley_spacing"), 30.0);
-    FieldEditor* d = s->fieldEditor(QStringLiteral("crane.trolley_spacing"));
+    FieldEditor* d = s.type(QStringLiteral("crane.trolley_spacing"), 30.0);
     QVERIFY(d->hasIssue());
     // The reachable range and the rule behind it (two 10 m ropes, 2a = 2 m).
     QVERIFY2(d->issue().contains(QStringLiteral("0 < D < 22 m: |D - 2a| < 2l")),

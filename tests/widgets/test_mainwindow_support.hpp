@@ -17,6 +17,31 @@
 namespace dualcrane::testing {
 
 constexpr int kPreviewTimeoutMs = 30000;
+// For each step of the drives (connect, arm, a move's start and end): generous, a loaded
+// two-core machine builds and tests at once.
+constexpr int kDrivesTimeoutMs = 20000;
+// The main window's Drives tab.
+constexpr int kDrivesTab = 6;
+
+inline drivers::ControllerState consoleState(const DriveConsole& dc) {
+  return dc.adapter()->snapshot().state;
+}
+
+// Connects and arms the console's drives; false when a step does not come in time.
+[[nodiscard]] inline bool connectAndArm(DriveConsole& dc) {
+  using drivers::ControllerState;
+  dc.connectDrives();
+  if (!QTest::qWaitFor([&] { return consoleState(dc) == ControllerState::Connected; },
+                       kDrivesTimeoutMs))
+    return false;
+  if (!QTest::qWaitFor([&] { return dc.canArm(); }, kDrivesTimeoutMs)) {
+    qWarning("cannot arm: %s", qPrintable(dc.readinessText()));
+    return false;
+  }
+  dc.arm();
+  return QTest::qWaitFor([&] { return consoleState(dc) == ControllerState::Armed; },
+                         kDrivesTimeoutMs);
+}
 
 struct Studio {
   QTemporaryDir dir;
@@ -47,12 +72,13 @@ struct Studio {
   }
 
   // Types a value into a field the way a user does: through the spin box, so valueChanged
-  // fires and everything downstream of a real edit runs.
-  void type(const QString& key, double value) const {
+  // fires and everything downstream of a real edit runs. Returns the field's editor.
+  FieldEditor* type(const QString& key, double value) const {
     FieldEditor* e = window->fieldEditor(key);
     if (!e) qFatal("no editor for %s", qPrintable(key));
     e->spinBox()->setFocus();
     e->spinBox()->setValue(value * e->spec().display_scale);
+    return e;
   }
 };
 

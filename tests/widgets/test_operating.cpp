@@ -27,11 +27,11 @@ using dualcrane::testing::Studio;
 
 namespace {
 
-constexpr int kTimeoutMs = 20000;
-constexpr int kDrivesTab = 6;
+using testing::kDrivesTab;
+constexpr int kTimeoutMs = testing::kDrivesTimeoutMs;
 
 ControllerState state(const Studio& s) {
-  return s->driveConsole()->adapter()->snapshot().state;
+  return testing::consoleState(*s->driveConsole());
 }
 
 [[nodiscard]] bool connectDrives(const Studio& s) {
@@ -40,14 +40,7 @@ ControllerState state(const Studio& s) {
 }
 
 [[nodiscard]] bool connectAndArm(const Studio& s) {
-  if (!connectDrives(s)) return false;
-  DriveConsole* dc = s->driveConsole();
-  if (!QTest::qWaitFor([&] { return dc->canArm(); }, kTimeoutMs)) {
-    qWarning("cannot arm: %s", qPrintable(dc->readinessText()));
-    return false;
-  }
-  dc->arm();
-  return QTest::qWaitFor([&] { return state(s) == ControllerState::Armed; }, kTimeoutMs);
+  return testing::connectAndArm(*s->driveConsole());
 }
 
 // A short move the default simulated rig accepts, on the Drives tab.

@@ -25,6 +25,23 @@ dualcrane::Config paperCase() {
   return c;
 }
 
+// One axis of a sweep: from, to, steps.
+struct Range {
+  double from, to;
+  int steps;
+};
+
+// `p` on paperCase() with a 2-D map of the trolley spacing (`spacing`) against the rope length
+// (`rope`) for `shaper`; false when it refuses an axis.
+bool setMap(RobustnessPanel& p, Range spacing, Range rope, ShaperType shaper) {
+  p.setConfig(paperCase());
+  const bool axes = p.setAxis1("trolley_spacing", spacing.from, spacing.to, spacing.steps) &&
+                    p.setAxis2("rope_length", rope.from, rope.to, rope.steps);
+  p.setTwoDimensional(true);
+  p.setShaper(shaper);
+  return axes;
+}
+
 QVector<double> values(const QCPGraph* g) {
   QVector<double> v;
   for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) v << it->value;
@@ -117,11 +134,7 @@ class TestRobustnessPanel : public QObject {
 
   void twoDimensionalMapMarksTheNominalPoint() {
     RobustnessPanel p;
-    p.setConfig(paperCase());
-    QVERIFY(p.setAxis1("trolley_spacing", 5.0, 7.0, 4));
-    QVERIFY(p.setAxis2("rope_length", 9.0, 11.0, 3));
-    p.setTwoDimensional(true);
-    p.setShaper(ShaperType::EI);
+    QVERIFY(setMap(p, {5.0, 7.0, 4}, {9.0, 11.0, 3}, ShaperType::EI));
     QSignalSpy done(&p, &RobustnessPanel::sweepFinished);
     p.run();
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
@@ -146,11 +159,8 @@ class TestRobustnessPanel : public QObject {
 
   void cancelStopsTheSweep() {
     RobustnessPanel p;
-    p.setConfig(paperCase());
-    QVERIFY(p.setAxis1("trolley_spacing", 4.0, 8.0, 120));
-    QVERIFY(p.setAxis2("rope_length", 8.0, 12.0, 120));  // far too long to finish by accident
-    p.setTwoDimensional(true);
-    p.setShaper(ShaperType::ZVD);
+    // Far too long to finish by accident.
+    QVERIFY(setMap(p, {4.0, 8.0, 120}, {8.0, 12.0, 120}, ShaperType::ZVD));
     QSignalSpy progress(&p, &RobustnessPanel::progressChanged);
     QSignalSpy done(&p, &RobustnessPanel::sweepFinished);
     QElapsedTimer clock;
@@ -168,11 +178,7 @@ class TestRobustnessPanel : public QObject {
 
   void aNewRunDropsTheOldRunsResults() {
     RobustnessPanel p;
-    p.setConfig(paperCase());
-    QVERIFY(p.setAxis1("trolley_spacing", 4.0, 8.0, 60));
-    QVERIFY(p.setAxis2("rope_length", 8.0, 12.0, 60));
-    p.setTwoDimensional(true);
-    p.setShaper(ShaperType::ZVD);
+    QVERIFY(setMap(p, {4.0, 8.0, 60}, {8.0, 12.0, 60}, ShaperType::ZVD));
     QSignalSpy done(&p, &RobustnessPanel::sweepFinished);
     p.run();
     p.setTwoDimensional(false);

@@ -209,8 +209,7 @@ class SaveReopenTest : public QObject {
   void aBadValueIsNotRoundedIntoAGoodOne() {
     Studio s(false);
     QVERIFY(s.waitSettled());
-    s.type(QStringLiteral("crane.rope_length"), 500.0000001);
-    FieldEditor* e = s->fieldEditor(QStringLiteral("crane.rope_length"));
+    FieldEditor* e = s.type(QStringLiteral("crane.rope_length"), 500.0000001);
     QVERIFY(e->hasIssue());
     QVERIFY2(e->issue().contains(QStringLiteral("= 500.0000001 m is out of range")),
              qPrintable(e->issue()));
