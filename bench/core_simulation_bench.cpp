@@ -61,25 +61,6 @@ void run(benchmark::State& state, bool shaped, MetricSampling sampling, OdeMetho
 constexpr auto kNew = OdeMethod::Verner65;
 constexpr auto kPrevious = OdeMethod::DormandPrince54;
 
-void BM_PaperMoveUnshaped(benchmark::State& state) {
-  run(state, false, MetricSampling::Extrema, kNew);
-}
-void BM_PaperMoveUnshapedPrevious(benchmark::State& state) {
-  run(state, false, MetricSampling::Extrema, kPrevious);
-}
-void BM_PaperMoveUnshapedEveryInstant(benchmark::State& state) {
-  run(state, false, MetricSampling::EveryInstant, kPrevious);
-}
-void BM_PaperMoveZVD(benchmark::State& state) {
-  run(state, true, MetricSampling::Extrema, kNew);
-}
-void BM_PaperMoveZVDPrevious(benchmark::State& state) {
-  run(state, true, MetricSampling::Extrema, kPrevious);
-}
-void BM_PaperMoveZVDEveryInstant(benchmark::State& state) {
-  run(state, true, MetricSampling::EveryInstant, kPrevious);
-}
-
 // The same with every sample recorded (CSV export, plots).
 void BM_PaperMoveZVDRecorded(benchmark::State& state) {
   const TrajectoryPtr move = paper_move(true);
@@ -107,29 +88,47 @@ void accuracy(benchmark::State& state, bool shaped, OdeMethod method) {
   state.counters["theta1res_err_rad"] = std::abs(m.theta1_res - exact.theta1_res);
   state.counters["theta1res_rad"] = m.theta1_res;
 }
-void BM_PaperMoveAccuracyUnshaped(benchmark::State& state) {
-  accuracy(state, false, kNew);
-}
-void BM_PaperMoveAccuracyUnshapedPrevious(benchmark::State& state) {
-  accuracy(state, false, kPrevious);
-}
-void BM_PaperMoveAccuracyZVD(benchmark::State& state) {
-  accuracy(state, true, kNew);
-}
-void BM_PaperMoveAccuracyZVDPrevious(benchmark::State& state) {
-  accuracy(state, true, kPrevious);
-}
+// The cases by the names docs/performance.md uses, in the order they run.
+struct RunCase {
+  const char* name;
+  bool shaped;
+  MetricSampling sampling;
+  OdeMethod method;
+};
+constexpr RunCase kRuns[] = {
+    {"BM_PaperMoveUnshaped", false, MetricSampling::Extrema, kNew},
+    {"BM_PaperMoveUnshapedPrevious", false, MetricSampling::Extrema, kPrevious},
+    {"BM_PaperMoveUnshapedEveryInstant", false, MetricSampling::EveryInstant, kPrevious},
+    {"BM_PaperMoveZVD", true, MetricSampling::Extrema, kNew},
+    {"BM_PaperMoveZVDPrevious", true, MetricSampling::Extrema, kPrevious},
+    {"BM_PaperMoveZVDEveryInstant", true, MetricSampling::EveryInstant, kPrevious},
+};
+struct AccuracyCase {
+  const char* name;
+  bool shaped;
+  OdeMethod method;
+};
+constexpr AccuracyCase kAccuracies[] = {
+    {"BM_PaperMoveAccuracyUnshaped", false, kNew},
+    {"BM_PaperMoveAccuracyUnshapedPrevious", false, kPrevious},
+    {"BM_PaperMoveAccuracyZVD", true, kNew},
+    {"BM_PaperMoveAccuracyZVDPrevious", true, kPrevious},
+};
 
-BENCHMARK(BM_PaperMoveUnshaped)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveUnshapedPrevious)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveUnshapedEveryInstant)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveZVD)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveZVDPrevious)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveZVDEveryInstant)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveZVDRecorded)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveAccuracyUnshaped)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveAccuracyUnshapedPrevious)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveAccuracyZVD)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PaperMoveAccuracyZVDPrevious)->Unit(benchmark::kMicrosecond);
+[[maybe_unused]] const bool kRegistered = [] {
+  for (const RunCase& c : kRuns) {
+    benchmark::RegisterBenchmark(c.name, [c](benchmark::State& state) {
+      run(state, c.shaped, c.sampling, c.method);
+    })->Unit(benchmark::kMicrosecond);
+  }
+  benchmark::RegisterBenchmark("BM_PaperMoveZVDRecorded", BM_PaperMoveZVDRecorded)
+      ->Unit(benchmark::kMicrosecond);
+  for (const AccuracyCase& c : kAccuracies) {
+    benchmark::RegisterBenchmark(c.name, [c](benchmark::State& state) {
+      accuracy(state, c.shaped, c.method);
+    })->Unit(benchmark::kMicrosecond);
+  }
+  return true;
+}();
 
 }  // namespace
