@@ -10,6 +10,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "process.hpp"
 
@@ -19,6 +20,24 @@ inline const std::string kCli = DUALCRANE_CLI;
 inline const std::string kSim = DUALCRANE_DRIVESIM;
 inline const std::string kPresets = DUALCRANE_PRESETS_DIR;
 inline const std::string kDrives = DUALCRANE_DRIVES_DIR;
+
+// dualcrane-drivesim on a free port, trolley 2 at the experiment preset's spacing (0.63 m), with
+// `extra` flags; ready once it serves both unit ids.
+inline Background start_drivesim(const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> v = {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet"};
+  v.insert(v.end(), extra.begin(), extra.end());
+  return Background(v, "unit ids 1 and 2", 5000);
+}
+
+// The same simulating the experiment preset's crane (the paper's laboratory crane: 1 m ropes,
+// trolleys 0.63 m apart), so that the swing it serves is the one the preset's model predicts.
+inline Background start_lab_drivesim(const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> v = {
+      "--set", "crane.rope_length=1",    "--set", "crane.attachment_half_span=0.13",
+      "--set", "crane.com_offset=0.105", "--set", "crane.trolley_spacing=0.63"};
+  v.insert(v.end(), extra.begin(), extra.end());
+  return start_drivesim(v);
+}
 
 // $TMPDIR (or /tmp)/dualcrane-<suite>-<pid>-<name>: tests of one process never share a file,
 // and concurrent test processes never meet.

@@ -72,9 +72,7 @@ TEST(GateCli, TheDryRunRefusesASlackRopeWithAndWithoutATarget) {
 // for a loaded machine (outcomes are tested here, not timing).
 class MovingPair {
  public:
-  MovingPair()
-      : sim({kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet"}, "unit ids 1 and 2",
-            5000) {
+  MovingPair() : sim(start_drivesim()) {
     drivesim_drives_file(drives, sim_port(sim.log()), [](json& d) {
       outcome_margins(d);
       both_travel(d, -1, 10);

@@ -70,13 +70,6 @@ std::string tcp_drives_file(int port, const std::string& name) {
   });
 }
 
-// drivesim with trolley 2 at the experiment preset's spacing.
-Background start_sim(std::vector<std::string> extra = {}) {
-  std::vector<std::string> v = {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet"};
-  v.insert(v.end(), extra.begin(), extra.end());
-  return Background(v, "unit ids 1 and 2", 5000);
-}
-
 void expect_summary_keys(const json& j) {
   for (const char* k : {"completed", "stop_reason", "max_tracking_error_m", "max_spacing_error_m",
                         "cycles", "late_cycles", "log"}) {
@@ -131,7 +124,7 @@ struct TempFiles {
 // after `name`, and a probe of both drives. The test asserts sim.ok() and probe.ok().
 struct LongMove {
   explicit LongMove(const std::string& name, const std::function<void(json&)>& edit = {})
-      : sim(start_sim()),
+      : sim(start_drivesim()),
         port(sim_port(sim.log())),
         config(files.add(move_config(name + "-move.json", 3.0))),
         drives(files.add(drives_file(port, name + ".json", edit))),
@@ -288,7 +281,7 @@ TEST(RunCli, BadDrivesFileIsBadInput) {
 }
 
 TEST(RunCli, CompletesOnTheSimulatorOverTcp) {
-  auto sim = start_sim();
+  auto sim = start_drivesim();
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   ASSERT_GT(port, 0) << sim.log();
@@ -312,7 +305,7 @@ TEST(RunCli, CompletesOnTheSimulatorOverTcp) {
 }
 
 TEST(RunCli, InjectedFaultExitsThreeWithTheReason) {
-  auto sim = start_sim({"--fault", "drive=2,at=1.0,code=0x2310"});
+  auto sim = start_drivesim({"--fault", "drive=2,at=1.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const auto drives = tcp_drives_file(sim_port(sim.log()), "fault.json");
   const auto log = temp("fault.csv");
@@ -510,7 +503,7 @@ TEST(RunCli, SigintWhileConnectingEndsAtOnce) {
 
 TEST(RunCli, SigintWhileArmingStartsNothing) {
   TempFiles files;
-  auto sim = start_sim();
+  auto sim = start_drivesim();
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   ModbusProbe probe(port);
@@ -612,7 +605,7 @@ TEST(RunCli, LogWriteErrorDuringTheMoveStopsBoth) {
 // ---- one master at a time ---------------------------------------------------------------------
 
 TEST(Drivesim, SingleMasterRefusesWritesFromASecondConnection) {
-  auto sim = start_sim({"--single-master"});
+  auto sim = start_drivesim({"--single-master"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   auto first = std::make_unique<ModbusProbe>(port);
@@ -634,7 +627,7 @@ TEST(Drivesim, SingleMasterRefusesWritesFromASecondConnection) {
 }
 
 TEST(Drivesim, WithoutSingleMasterEveryConnectionMayWrite) {
-  auto sim = start_sim();
+  auto sim = start_drivesim();
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   ModbusProbe first(port), second(port);
@@ -648,7 +641,7 @@ struct TwoRuns {
 };
 TwoRuns second_run_during_a_move(const std::vector<std::string>& sim_flags) {
   TempFiles files;
-  auto sim = start_sim(sim_flags);
+  auto sim = start_drivesim(sim_flags);
   EXPECT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& config = files.add(move_config("two-move.json", 3.0));
@@ -720,7 +713,7 @@ TEST(RunCli, TwoMastersOneStartedDuringTheOthersMove) {
 
 TEST(RunCli, TwoMastersStartedTogether) {
   TempFiles files;
-  auto sim = start_sim();
+  auto sim = start_drivesim();
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   // Different moves, so their setpoints part within the first second.
@@ -985,9 +978,7 @@ TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
   // The stop that leaves the load swinging is the drives' quick stop (a drive fault 3 s into
   // the move, cruising, stops both at once as an E-STOP does); the operator's Stop (SIGINT) is
   // shaped now and leaves little to settle.
-  auto sim = start_sim({"--set", "crane.rope_length=1", "--set", "crane.attachment_half_span=0.13",
-                        "--set", "crane.com_offset=0.105", "--set", "crane.trolley_spacing=0.63",
-                        "--fault", "drive=2,at=3.0,code=0x2310"});
+  auto sim = start_lab_drivesim({"--fault", "drive=2,at=3.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& config = files.add(move_config("settle-move.json", 3.0, 0.3, 0.5));
@@ -1021,7 +1012,7 @@ TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
 // the script's held command is not sent again every 50 ms (each one a refusal in the log).
 TEST(JogCli, AFaultStopEndsTheJogsCommands) {
   TempFiles files;
-  auto sim = start_sim({"--fault", "drive=2,at=1.0,code=0x2310"});
+  auto sim = start_drivesim({"--fault", "drive=2,at=1.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& drives = files.add(drives_file(port, "jog-fault.json"));

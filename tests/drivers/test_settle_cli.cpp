@@ -33,11 +33,7 @@ std::string drives_file(int port) {
 // 82 mm move): refused before the drives are enabled, the message naming the fitted amplitude
 // and the fit RMS; neither trolley moves.
 TEST(SettleCli, AStillLoadBehindANoisySensorIsNotSettled) {
-  Background sim(
-      {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet", "--set", "crane.rope_length=1",
-       "--set", "crane.attachment_half_span=0.13", "--set", "crane.com_offset=0.105", "--set",
-       "crane.trolley_spacing=0.63", "--sensor-noise-deg", "3"},
-      "unit ids 1 and 2", 5000);
+  Background sim = start_lab_drivesim({"--sensor-noise-deg", "3"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const std::string drives = drives_file(port);
@@ -66,11 +62,7 @@ TEST(SettleCli, AStillLoadBehindANoisySensorIsNotSettled) {
 // the residual is promised no finer than the fit resolves it: "< X deg", X at least 3 standard
 // errors of the fitted amplitude, not the model's 1e-6 deg.
 TEST(SettleCli, ThePredictedResidualIsABoundOfTheFitsResolution) {
-  Background sim(
-      {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet", "--set", "crane.rope_length=1",
-       "--set", "crane.attachment_half_span=0.13", "--set", "crane.com_offset=0.105", "--set",
-       "crane.trolley_spacing=0.63", "--fault", "drive=2,at=3.0,code=0x2310"},
-      "unit ids 1 and 2", 5000);
+  Background sim = start_lab_drivesim({"--fault", "drive=2,at=3.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const std::string drives = drives_file(sim_port(sim.log()));
   json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
