@@ -37,6 +37,13 @@ Shaper designed(ShaperType t) {
                                    : design_shaper(t, compute_periods(CraneParams{}).linearized_s);
 }
 
+// The rig's drives armed on the simulated crane, the jog shaped by `t`'s shaper for it.
+void arm_with_shaper(CoreRig& rig, ShaperType t) {
+  rig.bind_crane();
+  rig.core->set_shaper(designed(t));
+  rig.connect_and_arm();
+}
+
 struct Row {
   double t, c;
 };
@@ -65,9 +72,7 @@ const std::vector<Row> kScript = {{0, 0.6}, {4, 1.0}, {7, 0.3}, {10, 0.0}};
 
 RunSummary scripted_jog(ShaperType type) {
   CoreRig rig(jog_config());
-  rig.bind_crane();
-  rig.core->set_shaper(designed(type));
-  rig.connect_and_arm();
+  arm_with_shaper(rig, type);
   rig.run_for(0.5);
   play(rig, kScript, 10.0, JogOptions{12.0});
   rig.run_until([&] { return !rig.runs.empty(); }, 30);
@@ -108,9 +113,7 @@ struct StopFigures {
 StopFigures stop_mid_move(ShaperType type) {
   auto cfg = jog_config();
   CoreRig rig(cfg);
-  rig.bind_crane();
-  rig.core->set_shaper(designed(type));
-  rig.connect_and_arm();
+  arm_with_shaper(rig, type);
   rig.run_for(0.5);
   const Shaper move_shaper = designed(ShaperType::ZV);
   const double x1 = rig.status(0).position_m;
@@ -187,9 +190,7 @@ TEST(Jog, TowardATravelLimitComesToRestBeforeIt) {
   auto cfg = jog_config();
   cfg.drives[0].limits.travel_max_m = 3.0;  // trolley 1 starts at 0, trolley 2 at 6
   CoreRig rig(cfg);
-  rig.bind_crane();
-  rig.core->set_shaper(designed(ShaperType::ZVD));
-  rig.connect_and_arm();
+  arm_with_shaper(rig, ShaperType::ZVD);
   double max_x = 0;
   bool held_back = false;
   for (double t = 0; t < 20; t += 0.05) {
@@ -218,9 +219,7 @@ TEST(Jog, TowardATravelLimitComesToRestBeforeIt) {
 
 TEST(Jog, ReleaseStopsBothAndReturnsToArmedUnlatched) {
   CoreRig rig(jog_config());
-  rig.bind_crane();
-  rig.core->set_shaper(designed(ShaperType::ZV));
-  rig.connect_and_arm();
+  arm_with_shaper(rig, ShaperType::ZV);
   play(rig, {{0, -0.8}, {3, 0}}, 3.0);                        // the release is the last row played
   EXPECT_EQ(rig.snapshot().state, ControllerState::Jogging);  // decelerating, shaped
   rig.run_until([&] { return rig.snapshot().state == ControllerState::Armed; }, 10);
@@ -243,9 +242,7 @@ TEST(Jog, ReleaseStopsBothAndReturnsToArmedUnlatched) {
 TEST(Jog, LostHeartbeatIsAShapedStopOfBoth) {
   auto cfg = jog_config();
   CoreRig rig(cfg);
-  rig.bind_crane();
-  rig.core->set_shaper(designed(ShaperType::ZV));
-  rig.connect_and_arm();
+  arm_with_shaper(rig, ShaperType::ZV);
   play(rig, {{0, 1.0}}, 2.0);
   // The input goes silent with the command held.
   rig.run_for(cfg.jog_heartbeat_ms * 1e-3 + 0.05);
@@ -267,9 +264,7 @@ TEST(Jog, LostHeartbeatIsAShapedStopOfBoth) {
 
 TEST(Jog, EStopDuringAJogQuickStopsBothAndLatches) {
   CoreRig rig(jog_config());
-  rig.bind_crane();
-  rig.core->set_shaper(designed(ShaperType::ZV));
-  rig.connect_and_arm();
+  arm_with_shaper(rig, ShaperType::ZV);
   play(rig, {{0, 1.0}}, 3.0);
   ASSERT_GT(rig.status(0).velocity_m_s, 0.3);
   const double t_estop = rig.now;
@@ -290,9 +285,7 @@ TEST(Jog, EStopDuringAJogQuickStopsBothAndLatches) {
 
 TEST(Jog, AFaultDuringTheShapedStopEscalatesToAQuickStop) {
   CoreRig rig(jog_config());
-  rig.bind_crane();
-  rig.core->set_shaper(designed(ShaperType::ZVD));
-  rig.connect_and_arm();
+  arm_with_shaper(rig, ShaperType::ZVD);
   play(rig, {{0, 1.0}}, 3.0);
   rig.stop(StopReason::OperatorStop, "operator stop");
   EXPECT_EQ(rig.snapshot().state, ControllerState::Decelerating);
@@ -308,9 +301,7 @@ TEST(Jog, AFaultDuringTheShapedStopEscalatesToAQuickStop) {
 TEST(Jog, CommandReachesTheSetpointWithinOneCycle) {
   auto cfg = jog_config();
   CoreRig rig(cfg);
-  rig.bind_crane();
-  rig.core->set_shaper(designed(ShaperType::ZV));
-  rig.connect_and_arm();
+  arm_with_shaper(rig, ShaperType::ZV);
   rig.run_for(0.2 + 0.4 * cfg.cycle_period_s());  // a command between two cycles
   const std::size_t before = rig.sent.size();
   ASSERT_TRUE(rig.jog(1.0).ok);

@@ -51,12 +51,19 @@ class LibmodbusRtuServer {
 };
 
 // Our simulator's server for both drives at the pty end `device`, 115200 baud, running.
-void serve_rtu(test::ServerRig& srv, const std::string& device) {
-  modbus::SerialFormat f;
-  f.baud = 115200;
-  srv.listen_rtu(device, f);
-  srv.run();
-}
+// The simulated drives (units 1 and 2) served over RTU, 115200 8E1, on one end of a socat pty
+// pair (pty.a), for a master on the other (pty.b); serving only once the pair is up.
+struct ServedBus {
+  ServedBus() {
+    if (!pty.ok()) return;
+    modbus::SerialFormat f;
+    f.baud = 115200;
+    srv.listen_rtu(pty.a, f);
+    srv.run();
+  }
+  test::PtyPair pty;
+  test::ServerRig srv{test::sim_params(6.0)};
+};
 
 SerialEndpoint endpoint(const std::string& device) {
   SerialEndpoint e;
@@ -119,12 +126,11 @@ TEST(LibmodbusRtu, OurClientAgainstLibmodbusServer) {
 
 TEST(LibmodbusRtu, LibmodbusClientAgainstOurServer) {
   if (!test::have_program("socat")) GTEST_SKIP() << "socat is not installed";
-  test::PtyPair pty;
-  ASSERT_TRUE(pty.ok()) << pty.error;
-  test::ServerRig srv(test::sim_params(6.0));
-  serve_rtu(srv, pty.a);
+  ServedBus bus;
+  ASSERT_TRUE(bus.pty.ok()) << bus.pty.error;
+  const auto& srv = bus.srv;
 
-  modbus_t* ctx = modbus_new_rtu(pty.b.c_str(), 115200, 'E', 8, 1);
+  modbus_t* ctx = modbus_new_rtu(bus.pty.b.c_str(), 115200, 'E', 8, 1);
   ASSERT_NE(ctx, nullptr);
   ASSERT_EQ(modbus_connect(ctx), 0) << modbus_strerror(errno);
   modbus_set_slave(ctx, 2);
@@ -148,14 +154,13 @@ TEST(LibmodbusRtu, LibmodbusClientAgainstOurServer) {
 
 TEST(RtuLink, AbsentUnitTimesOutAndTheBusRecovers) {
   if (!test::have_program("socat")) GTEST_SKIP() << "socat is not installed";
-  test::PtyPair pty;
-  ASSERT_TRUE(pty.ok()) << pty.error;
-  test::ServerRig srv(test::sim_params(6.0));
-  serve_rtu(srv, pty.a);
+  ServedBus bus;
+  ASSERT_TRUE(bus.pty.ok()) << bus.pty.error;
+  const std::string& device = bus.pty.b;
   test::IoThread io;
-  auto link = make_rtu_link(io.ex(), endpoint(pty.b));
-  auto one = make_modbus_drive(io.ex(), rtu_drive(pty.b, 1), link);
-  auto five = make_modbus_drive(io.ex(), rtu_drive(pty.b, 5), link);
+  auto link = make_rtu_link(io.ex(), endpoint(device));
+  auto one = make_modbus_drive(io.ex(), rtu_drive(device, 1), link);
+  auto five = make_modbus_drive(io.ex(), rtu_drive(device, 5), link);
   ASSERT_TRUE(io.call([&](DoneHandler h) { one->async_connect(h); }).ok());
   // Unit 5 is not on this bus: silence, then a timeout.
   const auto [t, fb] = io.read(*five);

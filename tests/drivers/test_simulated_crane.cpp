@@ -77,6 +77,17 @@ double centre_shift_per_theta1(const CraneParams& p) {
   return (at(eq + h) - at(eq - h)) / (2 * h);
 }
 
+// How a stop for a limit leaves the drives: both quick-stopped and out of operation, the stop
+// latched, so that arming is refused until a fault reset.
+void expect_both_quick_stopped_and_latched(CoreRig& rig) {
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NE(rig.status(i).state, State::OperationEnabled);
+    EXPECT_TRUE(rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t);
+  }
+  EXPECT_TRUE(rig.snapshot().stop_latched);
+  EXPECT_FALSE(rig.wait(rig.arm()).ok);
+}
+
 // A quick stop from 1 m/s: seen from the trolleys, the payload's centre is thrown forward at
 // v and swings on its path at the crane's linearised frequency, so it reaches v / omega_n
 // (the small-angle v omega_n / g of the equivalent pendulum g / omega_n^2, times its length),
@@ -292,12 +303,7 @@ TEST(SimulatedCrane, SwingBeyondTheLimitStopsBothAndLatches) {
   EXPECT_EQ(s->stop_reason, StopReason::SwingLimit) << s->stop_message;
   EXPECT_NE(s->stop_message.find("swing_limit_deg = 1 deg"), std::string::npos) << s->stop_message;
   EXPECT_EQ(std::string(to_string(s->stop_reason)), "swing_limit");
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_NE(rig.status(i).state, State::OperationEnabled);
-    EXPECT_TRUE(rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t);
-  }
-  EXPECT_TRUE(rig.snapshot().stop_latched);
-  EXPECT_FALSE(rig.wait(rig.arm()).ok);
+  expect_both_quick_stopped_and_latched(rig);
 }
 
 TEST(SimulatedCrane, AFailedSensorReadIsAMissedReply) {
@@ -423,12 +429,7 @@ TEST(SimulatedCrane, AMeasuredHookLoadOverRatingStopsBothShapedAndLatches) {
   }
   EXPECT_TRUE(rig.has_event("shaped stop of both trolleys (hook_overload)"));
   EXPECT_TRUE(rig.has_event("both trolleys at rest after the shaped stop"));
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_NE(rig.status(i).state, State::OperationEnabled);
-    EXPECT_TRUE(rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t);
-  }
-  EXPECT_TRUE(rig.snapshot().stop_latched);
-  EXPECT_FALSE(rig.wait(rig.arm()).ok);
+  expect_both_quick_stopped_and_latched(rig);
 }
 
 // Why the overload is the shaped stop: from the same instant of the same move, the quick stop
