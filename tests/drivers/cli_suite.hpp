@@ -77,4 +77,19 @@ inline std::string drivesim_drives_file(const std::string& path, int port,
   return path;
 }
 
+// The shipped preset `preset` (e.g. "paper-experiment.json") with a trapezoid move of `distance`
+// m at `velocity` m/s and `acceleration` m/s², then `edit`, written to `path`; returns `path`.
+inline std::string trapezoid_config(const std::string& path, const std::string& preset,
+                                    double distance, double velocity, double acceleration,
+                                    const std::function<void(nlohmann::json&)>& edit = {}) {
+  auto c = nlohmann::json::parse(std::ifstream(kPresets + "/" + preset));
+  c["move"] = {{"profile", "trapezoid"},
+               {"distance", distance},
+               {"max_velocity", velocity},
+               {"max_acceleration", acceleration}};
+  if (edit) edit(c);
+  std::ofstream(path) << c.dump(2);
+  return path;
+}
+
 }  // namespace dualcrane::drivers::test

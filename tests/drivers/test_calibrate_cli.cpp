@@ -33,15 +33,8 @@ std::string drives_file(int port) {
 // The paper's crane (the config believes 10 m) with a short, brisk move shaped by ZV, which
 // a wrong period hurts most.
 std::string short_zv_config() {
-  json c = json::parse(std::ifstream(kPresets + "/paper-simulation.json"));
-  c["move"] = {{"profile", "trapezoid"},
-               {"distance", 2.0},
-               {"max_velocity", 1.0},
-               {"max_acceleration", 1.0}};
-  c["shaper"]["type"] = "zv";
-  const auto path = temp_path("calibrate-test", "config.json");
-  std::ofstream(path) << c.dump(2);
-  return path;
+  return trapezoid_config(temp_path("calibrate-test", "config.json"), "paper-simulation.json", 2.0,
+                          1.0, 1.0, [](json& c) { c["shaper"]["type"] = "zv"; });
 }
 
 // A fresh crane, hanging still: each run starts from rest (a load still swinging from the

@@ -77,12 +77,7 @@ class MovingPair {
       outcome_margins(d);
       both_travel(d, -1, 10);
     });
-    json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
-    c["move"] = {{"profile", "trapezoid"},
-                 {"distance", 3.0},
-                 {"max_velocity", 0.5},
-                 {"max_acceleration", 0.5}};
-    std::ofstream(config) << c.dump(2);
+    trapezoid_config(config, "paper-experiment.json", 3.0, 0.5, 0.5);
   }
   ~MovingPair() {
     for (const auto& f : {drives, config}) ::unlink(f.c_str());

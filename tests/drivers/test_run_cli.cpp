@@ -40,16 +40,8 @@ std::string temp(const std::string& name) {
 
 // The experiment preset's 1 m ropes (T ~ 1.5 s) with a short trapezoid: a ~3 s shaped move.
 std::string short_move_config() {
-  static const std::string path = [] {
-    json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
-    c["move"] = {{"profile", "trapezoid"},
-                 {"distance", 0.3},
-                 {"max_velocity", 0.4},
-                 {"max_acceleration", 0.5}};
-    const auto p = temp("short-move.json");
-    std::ofstream(p) << c.dump(2);
-    return p;
-  }();
+  static const std::string path =
+      trapezoid_config(temp("short-move.json"), "paper-experiment.json", 0.3, 0.4, 0.5);
   static const struct Remove {
     ~Remove() { ::unlink(path.c_str()); }
   } remove;
@@ -87,14 +79,7 @@ double seconds(Clock::time_point from, Clock::time_point to) {
 // move, long enough to be interrupted (or overlapped) in the middle.
 std::string move_config(const std::string& name, double distance, double velocity = 0.5,
                         double acceleration = 0.5) {
-  json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
-  c["move"] = {{"profile", "trapezoid"},
-               {"distance", distance},
-               {"max_velocity", velocity},
-               {"max_acceleration", acceleration}};
-  const auto p = temp(name);
-  std::ofstream(p) << c.dump(2);
-  return p;
+  return trapezoid_config(temp(name), "paper-experiment.json", distance, velocity, acceleration);
 }
 
 // A drives file for dualcrane-drivesim on `port`, both trolleys on -1..10 m, with `edit`
@@ -801,13 +786,8 @@ TEST(Drivesim, AMismatchedPlantServesItsSwingToARun) {
       x["comm_loss_timeout_ms"] = 1000;
     }
   });
-  json c = json::parse(std::ifstream(kPresets + "/paper-simulation.json"));
-  c["move"] = {{"profile", "trapezoid"},
-               {"distance", 0.3},
-               {"max_velocity", 0.3},
-               {"max_acceleration", 0.5}};
-  const auto config = temp("plant-config.json");
-  std::ofstream(config) << c.dump(2);
+  const auto config =
+      trapezoid_config(temp("plant-config.json"), "paper-simulation.json", 0.3, 0.3, 0.5);
   const auto log = temp("plant.csv");
   const auto r =
       run_process({kCli, "run", config, "--drives", drives, "--log", log, "--json"}, 60000);

@@ -65,13 +65,8 @@ TEST(SettleCli, ThePredictedResidualIsABoundOfTheFitsResolution) {
   Background sim = start_lab_drivesim({"--fault", "drive=2,at=3.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const std::string drives = drives_file(sim_port(sim.log()));
-  json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
-  c["move"] = {{"profile", "trapezoid"},
-               {"distance", 3.0},
-               {"max_velocity", 0.3},
-               {"max_acceleration", 0.5}};
-  const std::string config = temp_path("settle", "move.json");
-  std::ofstream(config) << c.dump(2);
+  const std::string config =
+      trapezoid_config(temp_path("settle", "move.json"), "paper-experiment.json", 3.0, 0.3, 0.5);
   const auto stopped = run_process({kCli, "run", config, "--drives", drives, "--json"}, 30000);
   const auto reset = run_process({kCli, "reset", "--drives", drives, "--json"}, 30000);
   const auto r =
