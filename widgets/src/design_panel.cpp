@@ -71,7 +71,7 @@ FieldSpec vtol_spec() {
 
 }  // namespace
 
-DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent) {
+DesignPanel::DesignPanel(QWidget* parent) : CasePanel(parent) {
   QFormLayout* form = buildForm();  // first: Tab visits the fields in the order they are made
   combo_issue_ = message_label(this, theme::kError);
 
@@ -265,11 +265,6 @@ void DesignPanel::retranslate() {
   differs_->setToolTip(
       tr("Design the shaper for these crane values while simulating the plant above, to see "
          "how robust the shaper is to parameter errors (the paper's Table 2)."));
-}
-
-void DesignPanel::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(e);
 }
 
 }  // namespace dualcrane

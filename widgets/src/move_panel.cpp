@@ -60,7 +60,7 @@ bool used_by(MoveProfile p, const QString& key) {
 
 }  // namespace
 
-MovePanel::MovePanel(QWidget* parent) : QWidget(parent) {
+MovePanel::MovePanel(QWidget* parent) : CasePanel(parent) {
   form_ = new QFormLayout(this);
   form_->setContentsMargins(0, 0, 0, 0);
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -196,11 +196,6 @@ void MovePanel::retranslate() {
   }
   profile_->setToolTip(tr("Reference trajectory of both trolleys, before shaping."));
   updateRows();
-}
-
-void MovePanel::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(e);
 }
 
 }  // namespace dualcrane

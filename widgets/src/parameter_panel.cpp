@@ -17,7 +17,7 @@ const QString kInertiaKey = QStringLiteral("payload_inertia");
 }
 
 ParameterPanel::ParameterPanel(const QString& prefix, QWidget* parent)
-    : QWidget(parent), prefix_(prefix) {
+    : CasePanel(parent), prefix_(prefix) {
   auto* form = new QFormLayout(this);
   form->setContentsMargins(0, 0, 0, 0);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -89,11 +89,6 @@ void ParameterPanel::retranslate() {
     inertia_button_->setToolTip(tr("Compute J for a rectangular block: J = m (w² + h²) / 12"));
     inertia_button_->setAccessibleName(tr("Inertia of a rectangular block"));
   }
-}
-
-void ParameterPanel::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(e);
 }
 
 }  // namespace dualcrane

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "dualcrane/config.hpp"
-#include "dualcrane/widgets/issue_sink.hpp"
+#include "dualcrane/widgets/case_panel.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -21,7 +21,7 @@ class PeriodDisplay;
 // The shaper and what it is designed for: type, its options (ζ, Vtol, enabled only where the
 // family uses them), the period model with all three periods side by side, and optional
 // nominal crane values that differ from the plant, to see robustness.
-class DesignPanel : public QWidget, public IssueSink {
+class DesignPanel : public CasePanel {
   Q_OBJECT
 
  public:
@@ -56,16 +56,10 @@ class DesignPanel : public QWidget, public IssueSink {
   void clearIssues() override;
   bool showIssue(const QString& field, const QString& message) override;
 
- signals:
-  void edited();
-
- protected:
-  void changeEvent(QEvent* e) override;
-
  private:
   QFormLayout* buildForm();
   void connectFields();
-  void retranslate();
+  void retranslate() override;
   void updateEnabled();
   PeriodModel periodModel() const;
 

@@ -5,7 +5,7 @@
 #include <QWidget>
 
 #include "dualcrane/config.hpp"
-#include "dualcrane/widgets/issue_sink.hpp"
+#include "dualcrane/widgets/case_panel.hpp"
 
 class QComboBox;
 class QFormLayout;
@@ -17,7 +17,7 @@ class FieldEditor;
 
 // The move both trolleys make (the paper's exponential, a trapezoid or an S-curve) and how long
 // and how finely it is simulated. Only the values the chosen profile uses are shown.
-class MovePanel : public QWidget, public IssueSink {
+class MovePanel : public CasePanel {
   Q_OBJECT
 
  public:
@@ -34,14 +34,8 @@ class MovePanel : public QWidget, public IssueSink {
   void clearIssues() override;
   bool showIssue(const QString& field, const QString& message) override;
 
- signals:
-  void edited();
-
- protected:
-  void changeEvent(QEvent* e) override;
-
  private:
-  void retranslate();
+  void retranslate() override;
   void updateRows();
   double* slotFor(const QString& key);
 

@@ -5,7 +5,7 @@
 #include <QWidget>
 
 #include "dualcrane/params.hpp"
-#include "dualcrane/widgets/issue_sink.hpp"
+#include "dualcrane/widgets/case_panel.hpp"
 
 class QToolButton;
 
@@ -15,7 +15,7 @@ class FieldEditor;
 
 // Editors for one set of crane parameters, generated from crane_param_table(): the plant
 // ("crane.") or the nominal values a shaper is designed for ("design.").
-class ParameterPanel : public QWidget, public IssueSink {
+class ParameterPanel : public CasePanel {
   Q_OBJECT
 
  public:
@@ -35,14 +35,8 @@ class ParameterPanel : public QWidget, public IssueSink {
  public slots:
   void openInertiaHelper();
 
- signals:
-  void edited();
-
- protected:
-  void changeEvent(QEvent* e) override;
-
  private:
-  void retranslate();
+  void retranslate() override;
 
   QString prefix_;
   CraneParams params_;
