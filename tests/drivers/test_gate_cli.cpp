@@ -93,8 +93,10 @@ class MovingPair {
     if (!probe_) probe_ = std::make_unique<ModbusProbe>(sim_port(sim.log()));
     return *probe_;
   }
-  // Until both drives are enabled and trolley 1 moves: the move is under way.
-  bool wait_moving() {
+  // Starts the run, then waits until both drives are enabled and trolley 1 moves: the move is
+  // under way.
+  bool start_moving() {
+    run();
     const auto end = std::chrono::steady_clock::now() + 20s;
     while (probe().ok() && std::chrono::steady_clock::now() < end) {
       const auto a = probe().read(1), b = probe().read(2);
@@ -118,9 +120,9 @@ class MovingPair {
 TEST(GateCli, AResetFromASecondConsoleDuringAMoveIsRefusedAndTheMoveCompletes) {
   MovingPair m;
   ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.start_moving());
   Child& run = m.run();
   ModbusProbe& probe = m.probe();
-  ASSERT_TRUE(m.wait_moving());
   const auto reset = run_process({kCli, "reset", "--drives", m.drives, "--json"}, 30000);
   EXPECT_NE(reset.exit_code, 0) << reset.out << reset.err;
   EXPECT_NE(reset.out.find("nothing was written"), std::string::npos) << reset.out << reset.err;
@@ -137,9 +139,9 @@ TEST(GateCli, AResetFromASecondConsoleDuringAMoveIsRefusedAndTheMoveCompletes) {
 TEST(GateCli, AWatchdogSwitchedOffByAnotherClientStopsBoth) {
   MovingPair m;
   ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.start_moving());
   Child& run = m.run();
   ModbusProbe& probe = m.probe();
-  ASSERT_TRUE(m.wait_moving());
   ASSERT_EQ(probe.write_register(2, 11, 0), 0);
   const auto r = run.finish(60000);
   EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
