@@ -18,6 +18,7 @@
 
 #include "dualcrane/linkage.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -108,15 +109,12 @@ AnimationView::AnimationView(QWidget* parent) : QWidget(parent) {
   rewind_button_->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName("timeSlider");
-  speed_box_ = new QComboBox(this);
-  speed_box_->setObjectName("speedBox");
+  speed_box_ = named<QComboBox>(this, "speedBox");
   for (double s : kSpeeds) speed_box_->addItem(QStringLiteral("%1×").arg(s), s);
   speed_box_->setCurrentIndex(2);
-  overlay_box_ = new QCheckBox(this);
-  overlay_box_->setObjectName("overlayBox");
+  overlay_box_ = named<QCheckBox>(this, "overlayBox");
   retranslate();
-  time_label_ = new QLabel(this);
-  time_label_->setObjectName("timeLabel");
+  time_label_ = named<QLabel>(this, "timeLabel");
   time_label_->setMinimumWidth(
       fontMetrics().horizontalAdvance(QStringLiteral("000.00 s / 000.00 s")));
   time_label_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);

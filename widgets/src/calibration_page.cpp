@@ -119,8 +119,7 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
-  plot_ = new QCustomPlot(this);
-  plot_->setObjectName(QStringLiteral("calibratePlot"));
+  plot_ = named<QCustomPlot>(this, QStringLiteral("calibratePlot"));
   plot_->setMinimumHeight(140);
   QCPGraph* predicted = plot_->addGraph();
   predicted->setPen(QPen(theme::kReference, 1.5, theme::kPredictionStyle));

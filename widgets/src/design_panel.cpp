@@ -101,8 +101,7 @@ QFormLayout* DesignPanel::buildForm() {
   form->setContentsMargins(0, 0, 0, 0);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
 
-  type_ = new QComboBox(this);
-  type_->setObjectName(QStringLiteral("shaper.type"));
+  type_ = named<QComboBox>(this, QStringLiteral("shaper.type"));
   for (ShaperType t : combo_types()) type_->addItem(QString(), static_cast<int>(t));
   type_label_ = new QLabel(this);
   type_label_->setBuddy(type_);
@@ -113,8 +112,7 @@ QFormLayout* DesignPanel::buildForm() {
   form->addRow(damping_->label(), damping_);
   form->addRow(vtol_->label(), vtol_);
 
-  model_ = new QComboBox(this);
-  model_->setObjectName(QStringLiteral("shaper.period_model"));
+  model_ = named<QComboBox>(this, QStringLiteral("shaper.period_model"));
   for (PeriodModel m : kModels) model_->addItem(QString(), static_cast<int>(m));
   model_label_ = new QLabel(this);
   model_label_->setBuddy(model_);

@@ -171,8 +171,7 @@ QWidget* DriveConsole::buildLeftColumn() {
   leftLay->addWidget(buildSimFaults());
   leftLay->addWidget(buildSimPlant());
   leftLay->addStretch(1);
-  auto* scroll = new QScrollArea(this);
-  scroll->setObjectName(QStringLiteral("consoleScroll"));
+  auto* scroll = named<QScrollArea>(this, QStringLiteral("consoleScroll"));
   scroll->setWidget(left);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -183,21 +182,18 @@ QWidget* DriveConsole::buildLeftColumn() {
 
 // The live plot and the Calibrate page in tabs, the latest problem, then the event log.
 QLayout* DriveConsole::buildRightColumn() {
-  plot_ = new QCustomPlot(this);
-  plot_->setObjectName("livePlot");
+  plot_ = named<QCustomPlot>(this, "livePlot");
   plot_->setMinimumHeight(160);
   setupPlot();
   retranslatePlot();
   QLayout* logHeader = buildLog();
   calibrate_ = new CalibrationPage(adapter_, this);
-  views_ = new QTabWidget(this);
-  views_->setObjectName(QStringLiteral("driveViews"));
+  views_ = named<QTabWidget>(this, QStringLiteral("driveViews"));
   views_->setDocumentMode(true);
   views_->addTab(plot_, QString());
   // Scrolled in its tab: its form would otherwise set the height of the whole console, and at
   // 1280×720 leave the event log half a line.
-  auto* calibrateScroll = new QScrollArea(this);
-  calibrateScroll->setObjectName(QStringLiteral("calibrateScroll"));
+  auto* calibrateScroll = named<QScrollArea>(this, QStringLiteral("calibrateScroll"));
   calibrateScroll->setWidget(calibrate_);
   calibrateScroll->setWidgetResizable(true);
   calibrateScroll->setFrameShape(QFrame::NoFrame);
@@ -225,8 +221,7 @@ QLayout* DriveConsole::buildRightColumn() {
 
 // The event log and, above it, its title and Save button (returned, for the column to place).
 QLayout* DriveConsole::buildLog() {
-  log_ = new QPlainTextEdit(this);
-  log_->setObjectName("eventLog");
+  log_ = named<QPlainTextEdit>(this, "eventLog");
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
   log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
@@ -458,8 +453,7 @@ QWidget* DriveConsole::buildSimFaults() {
 }
 
 QWidget* DriveConsole::buildStatus() {
-  auto* w = new QFrame(this);
-  w->setObjectName(QStringLiteral("driveStatusStrip"));
+  auto* w = named<QFrame>(this, QStringLiteral("driveStatusStrip"));
   auto* lay = new QHBoxLayout(w);
   lay->setContentsMargins(0, 0, 0, 0);
   auto* cbox = group(QT_TR_NOOP("Controller"));
@@ -482,14 +476,12 @@ QWidget* DriveConsole::buildStatus() {
     auto* box = group(QT_TR_NOOP("Trolley %1"), QString::number(i + 1));
     auto* v = new QVBoxLayout(box);
     v->setSpacing(2);
-    rows_[i].state = new QLabel(this);
-    rows_[i].state->setObjectName(QStringLiteral("state%1").arg(i + 1));
+    rows_[i].state = named<QLabel>(this, QStringLiteral("state%1").arg(i + 1));
     QFont f = rows_[i].state->font();
     f.setPointSizeF(f.pointSizeF() * 1.2);
     f.setBold(true);
     rows_[i].state->setFont(f);
-    rows_[i].detail = new QLabel(this);
-    rows_[i].detail->setObjectName(QStringLiteral("detail%1").arg(i + 1));
+    rows_[i].detail = named<QLabel>(this, QStringLiteral("detail%1").arg(i + 1));
     rows_[i].detail->setTextInteractionFlags(Qt::TextSelectableByMouse);
     rows_[i].detail->setWordWrap(true);
     QFont df = rows_[i].detail->font();
@@ -1389,8 +1381,7 @@ QWidget* DriveConsole::buildSimPlant() {
   plant_box_ = group(QT_TR_NOOP("Simulated plant (applied at the next connect)"));
   plant_box_->setObjectName(QStringLiteral("simPlantBox"));
   auto* grid = new QGridLayout(plant_box_);
-  plant_differs_ = new QCheckBox(this);
-  plant_differs_->setObjectName(QStringLiteral("plantDiffersCheck"));
+  plant_differs_ = named<QCheckBox>(this, QStringLiteral("plantDiffersCheck"));
   remember(plant_differs_, QT_TR_NOOP("Plant differs from the case"), Kind::Text);
   tip(plant_differs_,
       QT_TR_NOOP("The built-in simulated crane as it really is, unlike the case (as "
@@ -1407,8 +1398,7 @@ QWidget* DriveConsole::buildSimPlant() {
                            {0.0, kMaxSensorNoiseDeg, 0.01, 3},
                            {-kMaxSensorBiasDeg, kMaxSensorBiasDeg, 0.1, 3}};
   for (std::size_t k = 0; k < 5; ++k) {
-    auto* sb = new QDoubleSpinBox(this);
-    sb->setObjectName(QStringLiteral("plantField%1").arg(k));
+    auto* sb = named<QDoubleSpinBox>(this, QStringLiteral("plantField%1").arg(k));
     sb->setRange(ranges[k].lo, ranges[k].hi);
     sb->setSingleStep(ranges[k].step);
     sb->setDecimals(ranges[k].decimals);

@@ -17,6 +17,7 @@
 
 #include "drive_names.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -67,8 +68,7 @@ DriveSettingsForm::DriveSettingsForm(QWidget* parent) : QGroupBox(parent) {
 int DriveSettingsForm::addTransportRows(QGridLayout* grid, int row, std::size_t i) {
   TransportRow& r = transports_[i];
   r.title = new QLabel(this);
-  r.transport = new QComboBox(this);
-  r.transport->setObjectName("transport" + QString::number(i + 1));
+  r.transport = named<QComboBox>(this, "transport" + QString::number(i + 1));
   r.transport->addItem(QString(), static_cast<int>(Transport::Sim));
   r.transport->addItem(QString(), static_cast<int>(Transport::Tcp));
   r.transport->addItem(QString(), static_cast<int>(Transport::Rtu));

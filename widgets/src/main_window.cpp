@@ -162,15 +162,13 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::buildActions() {
-  open_action_ = new QAction(this);
-  open_action_->setObjectName(QStringLiteral("openAction"));
+  open_action_ = named<QAction>(this, QStringLiteral("openAction"));
   open_action_->setShortcut(QKeySequence::Open);
   connect(open_action_, &QAction::triggered, this, &MainWindow::openDialog);
   save_action_ = new QAction(this);
   save_action_->setShortcut(QKeySequence::Save);
   connect(save_action_, &QAction::triggered, this, [this] { saveDialog(false); });
-  save_as_action_ = new QAction(this);
-  save_as_action_->setObjectName(QStringLiteral("saveAsAction"));
+  save_as_action_ = named<QAction>(this, QStringLiteral("saveAsAction"));
   // Spelled out: QKeySequence::SaveAs is empty outside KDE/GNOME (offscreen, bare X11 window
   // managers), where Ctrl+Shift+S then did nothing although F1 and the README list it.
   save_as_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
@@ -189,8 +187,7 @@ void MainWindow::buildActions() {
   connect(quit_action_, &QAction::triggered, this, &QWidget::close);
 
   // Esc where the window has focus; F12 from anywhere, dialogs included (EmergencyKeyFilter).
-  estop_action_ = new QAction(this);
-  estop_action_->setObjectName(QStringLiteral("emergencyStop"));
+  estop_action_ = named<QAction>(this, QStringLiteral("emergencyStop"));
   estop_action_->setShortcuts(
       {QKeySequence(Qt::Key_Escape), QKeySequence(EmergencyKeyFilter::kKey)});
   estop_action_->setShortcutContext(Qt::WindowShortcut);
@@ -237,8 +234,7 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::buildCentral() {
-  tabs_ = new QTabWidget(this);
-  tabs_->setObjectName(QStringLiteral("previewTabs"));
+  tabs_ = named<QTabWidget>(this, QStringLiteral("previewTabs"));
   tabs_->setDocumentMode(true);
   trolley_plot_ = new TrolleyPlot(tabs_);
   swing_plot_ = new SwingPlot(tabs_);
@@ -285,8 +281,7 @@ void MainWindow::buildCaseDock() {
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-  case_dock_ = new QDockWidget(this);
-  case_dock_->setObjectName(QStringLiteral("caseDock"));
+  case_dock_ = named<QDockWidget>(this, QStringLiteral("caseDock"));
   case_dock_->setWidget(scroll);
   case_dock_->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
   addDockWidget(Qt::LeftDockWidgetArea, case_dock_);
@@ -351,8 +346,7 @@ void MainWindow::buildResultsDock() {
   // Custom impulses are edited in the table and checked with every other field.
   sinks_.push_back(impulses_);
   connect(impulses_, &ImpulseTable::impulsesEdited, design_panel_, &DesignPanel::setCustomImpulses);
-  results_dock_ = new QDockWidget(this);
-  results_dock_->setObjectName(QStringLiteral("resultsDock"));
+  results_dock_ = named<QDockWidget>(this, QStringLiteral("resultsDock"));
   results_dock_->setWidget(results);
   results_dock_->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea |
                                  Qt::BottomDockWidgetArea);
@@ -377,8 +371,7 @@ void MainWindow::fitDocks() {
 }
 
 void MainWindow::buildToolBar() {
-  toolbar_ = new QToolBar(this);
-  toolbar_->setObjectName(QStringLiteral("mainToolBar"));
+  toolbar_ = named<QToolBar>(this, QStringLiteral("mainToolBar"));
   // The E-STOP lives here, so the bar can be neither moved nor hidden.
   toolbar_->setMovable(false);
   toolbar_->setFloatable(false);

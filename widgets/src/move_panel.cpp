@@ -10,6 +10,7 @@
 #include "display_names.hpp"
 #include "dualcrane/widgets/field_editor.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -65,8 +66,7 @@ MovePanel::MovePanel(QWidget* parent) : CasePanel(parent) {
   form_->setContentsMargins(0, 0, 0, 0);
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
 
-  profile_ = new QComboBox(this);
-  profile_->setObjectName(QStringLiteral("move.profile"));
+  profile_ = named<QComboBox>(this, QStringLiteral("move.profile"));
   for (MoveProfile p : kProfiles) profile_->addItem(QString(), static_cast<int>(p));
   profile_label_ = new QLabel(this);
   profile_label_->setBuddy(profile_);

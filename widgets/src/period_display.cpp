@@ -53,8 +53,7 @@ PeriodDisplay::PeriodDisplay(QWidget* parent) : QWidget(parent) {
   auto* row = new QHBoxLayout;
   row->setSpacing(6);
   for (Card& c : cards_) {
-    c.frame = new QFrame(this);
-    c.frame->setObjectName(QStringLiteral("periodCard"));
+    c.frame = named<QFrame>(this, QStringLiteral("periodCard"));
     auto* col = new QVBoxLayout(c.frame);
     col->setContentsMargins(6, 4, 6, 4);
     col->setSpacing(0);

@@ -33,6 +33,7 @@
 #include "dualcrane/widgets/number_text.hpp"
 #include "theme.hpp"
 #include "wheel_guard.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -179,20 +180,17 @@ void RobustnessPanel::buildSweepForm() {
   range2_ = rangeRow(ax2_);
   form->addRow(QString(), ax1_.param);
   form->addRow(QString(), range1_);
-  two_d_ = new QCheckBox(this);
-  two_d_->setObjectName("twoD");
+  two_d_ = named<QCheckBox>(this, "twoD");
   form->addRow(two_d_);
   form->addRow(QString(), ax2_.param);
   form->addRow(QString(), range2_);
 
-  metric_ = new QComboBox(this);
-  metric_->setObjectName("metric");
+  metric_ = named<QComboBox>(this, "metric");
   for (const MetricInfo& m : kMetrics) metric_->addItem(QString(), QString::fromLatin1(m.key));
   metric_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   metric_->setMinimumContentsLength(12);
   form->addRow(QString(), metric_);
-  shaper_ = new QComboBox(this);
-  shaper_->setObjectName("shaper");
+  shaper_ = named<QComboBox>(this, "shaper");
   shaper_->addItem(QString(), -1);
   shaper_->addItem(QString(), static_cast<int>(ShaperType::Unshaped));
   for (ShaperType t : all_shaper_types()) shaper_->addItem(QString(), static_cast<int>(t));
@@ -223,23 +221,18 @@ QGridLayout* RobustnessPanel::rangeRow(AxisControls& ax) {
 
 // Run, cancel, progress, status, live and the exports; the live refinement's timer.
 void RobustnessPanel::buildRunControls() {
-  run_button_ = new QPushButton(this);
-  run_button_->setObjectName("runButton");
-  cancel_button_ = new QPushButton(this);
-  cancel_button_->setObjectName("cancelButton");
+  run_button_ = named<QPushButton>(this, "runButton");
+  cancel_button_ = named<QPushButton>(this, "cancelButton");
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 100);
   progress_->setValue(0);
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  live_ = new QCheckBox(this);
-  live_->setObjectName("live");
+  live_ = named<QCheckBox>(this, "live");
   live_->setChecked(true);
-  export_csv_button_ = new QPushButton(this);
-  export_csv_button_->setObjectName("exportCsvButton");
-  export_image_button_ = new QPushButton(this);
-  export_image_button_->setObjectName("exportImageButton");
+  export_csv_button_ = named<QPushButton>(this, "exportCsvButton");
+  export_image_button_ = named<QPushButton>(this, "exportImageButton");
   refine_ = new QTimer(this);
   refine_->setSingleShot(true);
   refine_->setInterval(400);
