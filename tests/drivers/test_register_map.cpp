@@ -73,21 +73,28 @@ TEST(RegisterMap, OverlapsAreReported) {
   EXPECT_NE(p.front().message.find("target_velocity"), std::string::npos) << p.front().message;
 }
 
+namespace {
+
+// One request of a block read: `count` registers from `address`.
+void expect_block(const dualcrane::drivers::RegisterBlock& b, int address, int count) {
+  EXPECT_EQ(b.address, address);
+  EXPECT_EQ(b.count, count);
+}
+
+}  // namespace
+
 TEST(RegisterMap, CoverBlocksMergesOnlyTouchingFields) {
   const RegisterMap m;
   // Status 1, positions 6-9, fault 10: two blocks, because register 2-5 are not part of it.
   const auto b = cover_blocks({m.status_word, m.fault_code, m.actual_position, m.actual_velocity});
   ASSERT_EQ(b.size(), 2u);
-  EXPECT_EQ(b[0].address, 1);
-  EXPECT_EQ(b[0].count, 1);
-  EXPECT_EQ(b[1].address, 6);
-  EXPECT_EQ(b[1].count, 5);
+  expect_block(b[0], 1, 1);
+  expect_block(b[1], 6, 5);
   // The cyclic read bridges 2-5 because they are mapped, and takes the watchdog register (11)
   // and the control word (0) along: one request for 0..11.
   const auto f = m.feedback_blocks();
   ASSERT_EQ(f.size(), 1u);
-  EXPECT_EQ(f[0].address, 0);
-  EXPECT_EQ(f[0].count, 12);
+  expect_block(f[0], 0, 12);
   RegisterMap sparse;
   sparse.target_position.address = 20;
   sparse.target_velocity.address = 22;
@@ -95,15 +102,13 @@ TEST(RegisterMap, CoverBlocksMergesOnlyTouchingFields) {
   // still joins the status word's.
   const auto s2 = sparse.feedback_blocks();
   ASSERT_EQ(s2.size(), 2u);
-  EXPECT_EQ(s2[0].address, 0);
-  EXPECT_EQ(s2[0].count, 2);
+  expect_block(s2[0], 0, 2);
   // A control word far from every block is not read back: never a request of its own.
   RegisterMap far;
   far.control_word.address = 40;
   const auto f3 = far.feedback_blocks();
   ASSERT_EQ(f3.size(), 1u);
-  EXPECT_EQ(f3[0].address, 1);
-  EXPECT_EQ(f3[0].count, 11);
+  expect_block(f3[0], 1, 11);
   const auto w = cover_blocks({m.target_position, m.target_velocity});
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0].count, 4);
