@@ -40,16 +40,8 @@ std::string temp(const std::string& name) {
 
 // The experiment preset's 1 m ropes (T ~ 1.5 s) with a short trapezoid: a ~3 s shaped move.
 std::string short_move_config() {
-  static const std::string path = [] {
-    json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
-    c["move"] = {{"profile", "trapezoid"},
-                 {"distance", 0.3},
-                 {"max_velocity", 0.4},
-                 {"max_acceleration", 0.5}};
-    const auto p = temp("short-move.json");
-    std::ofstream(p) << c.dump(2);
-    return p;
-  }();
+  static const std::string path =
+      trapezoid_config(temp("short-move.json"), "paper-experiment.json", 0.3, 0.4, 0.5);
   static const struct Remove {
     ~Remove() { ::unlink(path.c_str()); }
   } remove;
@@ -70,13 +62,6 @@ std::string tcp_drives_file(int port, const std::string& name) {
   });
 }
 
-// drivesim with trolley 2 at the experiment preset's spacing.
-Background start_sim(std::vector<std::string> extra = {}) {
-  std::vector<std::string> v = {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet"};
-  v.insert(v.end(), extra.begin(), extra.end());
-  return Background(v, "unit ids 1 and 2", 5000);
-}
-
 void expect_summary_keys(const json& j) {
   for (const char* k : {"completed", "stop_reason", "max_tracking_error_m", "max_spacing_error_m",
                         "cycles", "late_cycles", "log"}) {
@@ -94,14 +79,7 @@ double seconds(Clock::time_point from, Clock::time_point to) {
 // move, long enough to be interrupted (or overlapped) in the middle.
 std::string move_config(const std::string& name, double distance, double velocity = 0.5,
                         double acceleration = 0.5) {
-  json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
-  c["move"] = {{"profile", "trapezoid"},
-               {"distance", distance},
-               {"max_velocity", velocity},
-               {"max_acceleration", acceleration}};
-  const auto p = temp(name);
-  std::ofstream(p) << c.dump(2);
-  return p;
+  return trapezoid_config(temp(name), "paper-experiment.json", distance, velocity, acceleration);
 }
 
 // A drives file for dualcrane-drivesim on `port`, both trolleys on -1..10 m, with `edit`
@@ -124,6 +102,24 @@ struct TempFiles {
       std::filesystem::remove_all(p, ec);
     }
   }
+};
+
+// What the tests of a stopped move start from: drivesim, the config of a 3 m move (~8 s, long
+// enough to be interrupted), a drives file for it (with `edit`) and a run log path, each named
+// after `name`, and a probe of both drives. The test asserts sim.ok() and probe.ok().
+struct LongMove {
+  explicit LongMove(const std::string& name, const std::function<void(json&)>& edit = {})
+      : sim(start_drivesim()),
+        port(sim_port(sim.log())),
+        config(files.add(move_config(name + "-move.json", 3.0))),
+        drives(files.add(drives_file(port, name + ".json", edit))),
+        log(files.add(temp(name + ".csv"))),
+        probe(port) {}
+  TempFiles files;
+  Background sim;
+  int port;
+  std::string config, drives, log;
+  ModbusProbe probe;
 };
 
 json parse_summary(const std::string& out) {
@@ -270,7 +266,7 @@ TEST(RunCli, BadDrivesFileIsBadInput) {
 }
 
 TEST(RunCli, CompletesOnTheSimulatorOverTcp) {
-  auto sim = start_sim();
+  auto sim = start_drivesim();
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   ASSERT_GT(port, 0) << sim.log();
@@ -294,7 +290,7 @@ TEST(RunCli, CompletesOnTheSimulatorOverTcp) {
 }
 
 TEST(RunCli, InjectedFaultExitsThreeWithTheReason) {
-  auto sim = start_sim({"--fault", "drive=2,at=1.0,code=0x2310"});
+  auto sim = start_drivesim({"--fault", "drive=2,at=1.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const auto drives = tcp_drives_file(sim_port(sim.log()), "fault.json");
   const auto log = temp("fault.csv");
@@ -351,17 +347,13 @@ class RunCliStopSignal : public ::testing::TestWithParam<int> {};
 
 TEST_P(RunCliStopSignal, QuickStopsBothConfirmsStandstillAndPrintsTheSummary) {
   const int sig = GetParam();
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("long-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "signal.json"));
-  const auto& log = files.add(temp("signal.csv"));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("signal");
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  ModbusProbe& probe = m.probe;
+  const std::string& log = m.log;
 
-  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"});
+  Child run({kCli, "run", m.config, "--drives", m.drives, "--log", log, "--json"});
   // Near the 0.5 m/s cruise, not in the first millimetres.
   ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
   const double x1_moving = probe.read(1).x_m;
@@ -414,17 +406,12 @@ struct QuickStopCase {
 class RunCliQuickStop : public ::testing::TestWithParam<QuickStopCase> {};
 
 TEST_P(RunCliQuickStop, IsTheEStop) {
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("long-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "estop.json"));
-  const auto& log = files.add(temp("estop.csv"));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("estop");
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  ModbusProbe& probe = m.probe;
 
-  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"});
+  Child run({kCli, "run", m.config, "--drives", m.drives, "--log", m.log, "--json"});
   ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
   for (const int sig : GetParam().signals) {
     run.signal(sig);
@@ -440,7 +427,7 @@ TEST_P(RunCliQuickStop, IsTheEStop) {
   EXPECT_NE(j.value("stop_message", std::string()).find(signal_name(GetParam().signals.back())),
             std::string::npos)
       << r->out;
-  expect_log_records(log, signal_name(GetParam().signals.back()));
+  expect_log_records(m.log, signal_name(GetParam().signals.back()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, RunCliQuickStop,
@@ -454,17 +441,13 @@ INSTANTIATE_TEST_SUITE_P(Signals, RunCliQuickStop,
 // `dualcrane run ... 2>&1 | tee run.txt`, then Ctrl-C: tee dies with the same SIGINT, and every
 // later write of the run goes to a pipe nobody reads.
 TEST(RunCli, CtrlCWithItsOutputPipeClosedStillQuickStops) {
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("tee-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "tee.json"));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("tee");
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  ModbusProbe& probe = m.probe;
   SpawnOptions o;
   o.merge_err_into_out = true;
-  Child run({kCli, "run", config, "--drives", drives}, o);
+  Child run({kCli, "run", m.config, "--drives", m.drives}, o);
   ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).out;
   run.close_output();
   const auto t_signal = Clock::now();
@@ -505,7 +488,7 @@ TEST(RunCli, SigintWhileConnectingEndsAtOnce) {
 
 TEST(RunCli, SigintWhileArmingStartsNothing) {
   TempFiles files;
-  auto sim = start_sim();
+  auto sim = start_drivesim();
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   ModbusProbe probe(port);
@@ -585,19 +568,14 @@ TEST(RunCli, BadLogPathIsBadInputAndNothingIsConnected) {
 }
 
 TEST(RunCli, LogWriteErrorDuringTheMoveStopsBoth) {
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("fsize-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "fsize.json"));
-  const auto& log = files.add(temp("fsize.csv"));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("fsize");
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  ModbusProbe& probe = m.probe;
   // Room for the header and ~100 rows (~2 s of the ~8 s move), then EFBIG.
   SpawnOptions o;
   o.file_size_limit = 16 * 1024;
-  Child run({kCli, "run", config, "--drives", drives, "--log", log, "--json"}, o);
+  Child run({kCli, "run", m.config, "--drives", m.drives, "--log", m.log, "--json"}, o);
   const auto r = run.wait(40000);
   ASSERT_TRUE(r) << run.err();
   EXPECT_EQ(r->signal, 0) << "killed by " << strsignal(r->signal);
@@ -606,13 +584,13 @@ TEST(RunCli, LogWriteErrorDuringTheMoveStopsBoth) {
   EXPECT_EQ(j.value("stop_reason", json()), "log_failed") << r->out;
   expect_quick_stopped_by_the_master(probe);
   EXPECT_LT(probe.read(1).x_m, 2.9) << "the move ran to its end";
-  EXPECT_LE(std::filesystem::file_size(log), 16u * 1024u);
+  EXPECT_LE(std::filesystem::file_size(m.log), 16u * 1024u);
 }
 
 // ---- one master at a time ---------------------------------------------------------------------
 
 TEST(Drivesim, SingleMasterRefusesWritesFromASecondConnection) {
-  auto sim = start_sim({"--single-master"});
+  auto sim = start_drivesim({"--single-master"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   auto first = std::make_unique<ModbusProbe>(port);
@@ -634,7 +612,7 @@ TEST(Drivesim, SingleMasterRefusesWritesFromASecondConnection) {
 }
 
 TEST(Drivesim, WithoutSingleMasterEveryConnectionMayWrite) {
-  auto sim = start_sim();
+  auto sim = start_drivesim();
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   ModbusProbe first(port), second(port);
@@ -648,7 +626,7 @@ struct TwoRuns {
 };
 TwoRuns second_run_during_a_move(const std::vector<std::string>& sim_flags) {
   TempFiles files;
-  auto sim = start_sim(sim_flags);
+  auto sim = start_drivesim(sim_flags);
   EXPECT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& config = files.add(move_config("two-move.json", 3.0));
@@ -720,7 +698,7 @@ TEST(RunCli, TwoMastersOneStartedDuringTheOthersMove) {
 
 TEST(RunCli, TwoMastersStartedTogether) {
   TempFiles files;
-  auto sim = start_sim();
+  auto sim = start_drivesim();
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   // Different moves, so their setpoints part within the first second.
@@ -738,14 +716,11 @@ TEST(RunCli, TwoMastersStartedTogether) {
 // A stop latches in the drives: the next run refuses to arm, until `dualcrane reset` has been
 // confirmed by both drives; then a run completes.
 TEST(RunCli, AStopLatchesUntilAConfirmedReset) {
-  TempFiles files;
-  auto sim = start_sim();
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const int port = sim_port(sim.log());
-  const auto& config = files.add(move_config("latch-move.json", 3.0));
-  const auto& drives = files.add(drives_file(port, "latch.json", outcome_margins));
-  ModbusProbe probe(port);
-  ASSERT_TRUE(probe.ok());
+  LongMove m("latch", outcome_margins);
+  ASSERT_TRUE(m.sim.ok()) << m.sim.log();
+  ASSERT_TRUE(m.probe.ok());
+  const std::string &config = m.config, &drives = m.drives;
+  ModbusProbe& probe = m.probe;
   {
     Child run({kCli, "run", config, "--drives", drives, "--json"});
     ASSERT_TRUE(wait_moving(probe, 0.3)) << run.finish(1000).err;
@@ -765,7 +740,7 @@ TEST(RunCli, AStopLatchesUntilAConfirmedReset) {
   const auto j = parse_summary(reset.out);
   EXPECT_TRUE(j.value("reset", false)) << reset.out;
 
-  const auto& short_config = files.add(move_config("latch-short.json", 0.2));
+  const auto& short_config = m.files.add(move_config("latch-short.json", 0.2));
   const auto ok = run_process({kCli, "run", short_config, "--drives", drives, "--json"}, 60000);
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_TRUE(parse_summary(ok.out).value("completed", false)) << ok.out;
@@ -811,13 +786,8 @@ TEST(Drivesim, AMismatchedPlantServesItsSwingToARun) {
       x["comm_loss_timeout_ms"] = 1000;
     }
   });
-  json c = json::parse(std::ifstream(kPresets + "/paper-simulation.json"));
-  c["move"] = {{"profile", "trapezoid"},
-               {"distance", 0.3},
-               {"max_velocity", 0.3},
-               {"max_acceleration", 0.5}};
-  const auto config = temp("plant-config.json");
-  std::ofstream(config) << c.dump(2);
+  const auto config =
+      trapezoid_config(temp("plant-config.json"), "paper-simulation.json", 0.3, 0.3, 0.5);
   const auto log = temp("plant.csv");
   const auto r =
       run_process({kCli, "run", config, "--drives", drives, "--log", log, "--json"}, 60000);
@@ -988,9 +958,7 @@ TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
   // The stop that leaves the load swinging is the drives' quick stop (a drive fault 3 s into
   // the move, cruising, stops both at once as an E-STOP does); the operator's Stop (SIGINT) is
   // shaped now and leaves little to settle.
-  auto sim = start_sim({"--set", "crane.rope_length=1", "--set", "crane.attachment_half_span=0.13",
-                        "--set", "crane.com_offset=0.105", "--set", "crane.trolley_spacing=0.63",
-                        "--fault", "drive=2,at=3.0,code=0x2310"});
+  auto sim = start_lab_drivesim({"--fault", "drive=2,at=3.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& config = files.add(move_config("settle-move.json", 3.0, 0.3, 0.5));
@@ -1024,7 +992,7 @@ TEST(RunCli, SettleAfterAStopReducesTheMeasuredSwing) {
 // the script's held command is not sent again every 50 ms (each one a refusal in the log).
 TEST(JogCli, AFaultStopEndsTheJogsCommands) {
   TempFiles files;
-  auto sim = start_sim({"--fault", "drive=2,at=1.0,code=0x2310"});
+  auto sim = start_drivesim({"--fault", "drive=2,at=1.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const auto& drives = files.add(drives_file(port, "jog-fault.json"));

@@ -33,11 +33,7 @@ std::string drives_file(int port) {
 // 82 mm move): refused before the drives are enabled, the message naming the fitted amplitude
 // and the fit RMS; neither trolley moves.
 TEST(SettleCli, AStillLoadBehindANoisySensorIsNotSettled) {
-  Background sim(
-      {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet", "--set", "crane.rope_length=1",
-       "--set", "crane.attachment_half_span=0.13", "--set", "crane.com_offset=0.105", "--set",
-       "crane.trolley_spacing=0.63", "--sensor-noise-deg", "3"},
-      "unit ids 1 and 2", 5000);
+  Background sim = start_lab_drivesim({"--sensor-noise-deg", "3"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const int port = sim_port(sim.log());
   const std::string drives = drives_file(port);
@@ -66,20 +62,11 @@ TEST(SettleCli, AStillLoadBehindANoisySensorIsNotSettled) {
 // the residual is promised no finer than the fit resolves it: "< X deg", X at least 3 standard
 // errors of the fitted amplitude, not the model's 1e-6 deg.
 TEST(SettleCli, ThePredictedResidualIsABoundOfTheFitsResolution) {
-  Background sim(
-      {kSim, "--listen", "127.0.0.1:0", "--x2", "0.63", "--quiet", "--set", "crane.rope_length=1",
-       "--set", "crane.attachment_half_span=0.13", "--set", "crane.com_offset=0.105", "--set",
-       "crane.trolley_spacing=0.63", "--fault", "drive=2,at=3.0,code=0x2310"},
-      "unit ids 1 and 2", 5000);
+  Background sim = start_lab_drivesim({"--fault", "drive=2,at=3.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();
   const std::string drives = drives_file(sim_port(sim.log()));
-  json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
-  c["move"] = {{"profile", "trapezoid"},
-               {"distance", 3.0},
-               {"max_velocity", 0.3},
-               {"max_acceleration", 0.5}};
-  const std::string config = temp_path("settle", "move.json");
-  std::ofstream(config) << c.dump(2);
+  const std::string config =
+      trapezoid_config(temp_path("settle", "move.json"), "paper-experiment.json", 3.0, 0.3, 0.5);
   const auto stopped = run_process({kCli, "run", config, "--drives", drives, "--json"}, 30000);
   const auto reset = run_process({kCli, "reset", "--drives", drives, "--json"}, 30000);
   const auto r =

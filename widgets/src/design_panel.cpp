@@ -15,6 +15,7 @@
 #include "dualcrane/widgets/parameter_panel.hpp"
 #include "dualcrane/widgets/period_display.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -70,14 +71,9 @@ FieldSpec vtol_spec() {
 
 }  // namespace
 
-DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent) {
+DesignPanel::DesignPanel(QWidget* parent) : CasePanel(parent) {
   QFormLayout* form = buildForm();  // first: Tab visits the fields in the order they are made
-  combo_issue_ = new QLabel(this);
-  combo_issue_->setWordWrap(true);
-  combo_issue_->setVisible(false);
-  QPalette ep = combo_issue_->palette();
-  ep.setColor(QPalette::WindowText, theme::kError);
-  combo_issue_->setPalette(ep);
+  combo_issue_ = message_label(this, theme::kError);
 
   periods_label_ = new QLabel(this);
   periods_ = new PeriodDisplay(this);
@@ -105,8 +101,7 @@ QFormLayout* DesignPanel::buildForm() {
   form->setContentsMargins(0, 0, 0, 0);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
 
-  type_ = new QComboBox(this);
-  type_->setObjectName(QStringLiteral("shaper.type"));
+  type_ = named<QComboBox>(this, QStringLiteral("shaper.type"));
   for (ShaperType t : combo_types()) type_->addItem(QString(), static_cast<int>(t));
   type_label_ = new QLabel(this);
   type_label_->setBuddy(type_);
@@ -117,8 +112,7 @@ QFormLayout* DesignPanel::buildForm() {
   form->addRow(damping_->label(), damping_);
   form->addRow(vtol_->label(), vtol_);
 
-  model_ = new QComboBox(this);
-  model_->setObjectName(QStringLiteral("shaper.period_model"));
+  model_ = named<QComboBox>(this, QStringLiteral("shaper.period_model"));
   for (PeriodModel m : kModels) model_->addItem(QString(), static_cast<int>(m));
   model_label_ = new QLabel(this);
   model_label_->setBuddy(model_);
@@ -269,11 +263,6 @@ void DesignPanel::retranslate() {
   differs_->setToolTip(
       tr("Design the shaper for these crane values while simulating the plant above, to see "
          "how robust the shaper is to parameter errors (the paper's Table 2)."));
-}
-
-void DesignPanel::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(e);
 }
 
 }  // namespace dualcrane

@@ -52,6 +52,7 @@
 #include "dualcrane/widgets/target_panel.hpp"
 #include "theme.hpp"
 #include "wheel_guard.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -62,8 +63,7 @@ namespace {
 // How often the live part of the start check is judged again while the drives hold [ms].
 constexpr qint64 kLiveRecheckMs = 250;
 
-// The set bits of a drive's status word by number ("0 1 2 4 5 9"), the same in every language;
-// their names in the profile's documents (RDY_ON ... REMOTE) are the line's tooltip.
+// The set bits of a drive's status word by number ("0 1 2 4 5 9").
 QString statusBits(const drivers::DriveSnapshot& d) {
   QStringList bits;
   for (unsigned b = 0; b < 16; ++b)
@@ -168,9 +168,7 @@ QWidget* DriveConsole::buildLeftColumn() {
   connect(target_, &TargetPanel::logLine, this, &DriveConsole::appendLog);
   // Its buttons choose the next motion; the Move panel shows it and Start runs it.
   connect(target_, &TargetPanel::motionChosen, this, &DriveConsole::chooseMotion);
-  settings_lock_ = new QLabel(this);
-  settings_lock_->setObjectName(QStringLiteral("settingsLockLabel"));
-  settings_lock_->setWordWrap(true);
+  settings_lock_ = wrapped_label(this, QStringLiteral("settingsLockLabel"));
   settings_lock_->setStyleSheet(theme::text_style(theme::kWarning, true));
   remember(settings_lock_,
            QT_TR_NOOP("The drive settings and the simulated plant are locked while the drives "
@@ -181,8 +179,7 @@ QWidget* DriveConsole::buildLeftColumn() {
   leftLay->addWidget(buildSimFaults());
   leftLay->addWidget(buildSimPlant());
   leftLay->addStretch(1);
-  auto* scroll = new QScrollArea(this);
-  scroll->setObjectName(QStringLiteral("consoleScroll"));
+  auto* scroll = named<QScrollArea>(this, QStringLiteral("consoleScroll"));
   scroll->setWidget(left);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -193,21 +190,18 @@ QWidget* DriveConsole::buildLeftColumn() {
 
 // The live plot and the Calibrate page in tabs, the latest problem, then the event log.
 QLayout* DriveConsole::buildRightColumn() {
-  plot_ = new QCustomPlot(this);
-  plot_->setObjectName("livePlot");
+  plot_ = named<QCustomPlot>(this, "livePlot");
   plot_->setMinimumHeight(160);
   setupPlot();
   retranslatePlot();
   QLayout* logHeader = buildLog();
   calibrate_ = new CalibrationPage(adapter_, this);
-  views_ = new QTabWidget(this);
-  views_->setObjectName(QStringLiteral("driveViews"));
+  views_ = named<QTabWidget>(this, QStringLiteral("driveViews"));
   views_->setDocumentMode(true);
   views_->addTab(plot_, QString());
   // Scrolled in its tab: its form would otherwise set the height of the whole console, and at
   // 1280×720 leave the event log half a line.
-  auto* calibrateScroll = new QScrollArea(this);
-  calibrateScroll->setObjectName(QStringLiteral("calibrateScroll"));
+  auto* calibrateScroll = named<QScrollArea>(this, QStringLiteral("calibrateScroll"));
   calibrateScroll->setWidget(calibrate_);
   calibrateScroll->setWidgetResizable(true);
   calibrateScroll->setFrameShape(QFrame::NoFrame);
@@ -219,9 +213,7 @@ QLayout* DriveConsole::buildRightColumn() {
 
   // The latest refusal or fault stays in view whatever the log shows: two lines reserved, so
   // nothing moves when the first one comes.
-  last_problem_ = new QLabel(this);
-  last_problem_->setObjectName(QStringLiteral("lastProblemLabel"));
-  last_problem_->setWordWrap(true);
+  last_problem_ = wrapped_label(this, QStringLiteral("lastProblemLabel"));
   last_problem_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   last_problem_->setStyleSheet(theme::text_style(theme::kError));
   reserve_lines(last_problem_, 2);
@@ -237,8 +229,7 @@ QLayout* DriveConsole::buildRightColumn() {
 
 // The event log and, above it, its title and Save button (returned, for the column to place).
 QLayout* DriveConsole::buildLog() {
-  log_ = new QPlainTextEdit(this);
-  log_->setObjectName("eventLog");
+  log_ = named<QPlainTextEdit>(this, "eventLog");
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
   log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
@@ -390,20 +381,11 @@ QGridLayout* DriveConsole::buildMoveButtons() {
 // What comes of the next motion: readiness, the plan, its verdict and prediction, and the
 // refusals, each with its room kept.
 void DriveConsole::addPlanLines(QVBoxLayout* lay) {
-  readiness_label_ = new QLabel(this);
-  readiness_label_->setObjectName("readinessLabel");
-  readiness_label_->setWordWrap(true);
-  plan_label_ = new QLabel(this);
-  plan_label_->setObjectName("planLabel");
-  plan_label_->setWordWrap(true);
-  verdict_label_ = new QLabel(this);
-  verdict_label_->setObjectName("verdictLabel");
-  verdict_label_->setWordWrap(true);
-  prediction_label_ = new QLabel(this);
-  prediction_label_->setObjectName("predictionLabel");
-  prediction_label_->setWordWrap(true);
-  violation_list_ = new QListWidget(this);
-  violation_list_->setObjectName("violationList");
+  readiness_label_ = wrapped_label(this, QStringLiteral("readinessLabel"));
+  plan_label_ = wrapped_label(this, QStringLiteral("planLabel"));
+  verdict_label_ = wrapped_label(this, QStringLiteral("verdictLabel"));
+  prediction_label_ = wrapped_label(this, QStringLiteral("predictionLabel"));
+  violation_list_ = named<QListWidget>(this, QStringLiteral("violationList"));
   violation_list_->setWordWrap(true);
   violation_list_->setFixedHeight(violation_list_->fontMetrics().lineSpacing() * 3 + 8);
   violation_list_->setStyleSheet(theme::text_style(theme::kError));
@@ -425,9 +407,7 @@ void DriveConsole::addPlanLines(QVBoxLayout* lay) {
 // The swing the sensors measure now and both hook loads; a settle offered beside it when the
 // load swings more than a start allows.
 QHBoxLayout* DriveConsole::buildSwingRow() {
-  swing_label_ = new QLabel(this);
-  swing_label_->setObjectName("measuredSwingLabel");
-  swing_label_->setWordWrap(true);
+  swing_label_ = wrapped_label(this, QStringLiteral("measuredSwingLabel"));
   reserve_lines(swing_label_, 2);
   swing_settle_ = moveButton(QT_TR_NOOP("Plan settle"), "swingSettleButton");
   swing_settle_->setStyleSheet(QStringLiteral("QPushButton:enabled { font-weight: bold; }"));
@@ -481,23 +461,16 @@ QWidget* DriveConsole::buildSimFaults() {
 }
 
 QWidget* DriveConsole::buildStatus() {
-  auto* w = new QFrame(this);
-  w->setObjectName(QStringLiteral("driveStatusStrip"));
+  auto* w = named<QFrame>(this, QStringLiteral("driveStatusStrip"));
   auto* lay = new QHBoxLayout(w);
   lay->setContentsMargins(0, 0, 0, 0);
   auto* cbox = group(QT_TR_NOOP("Controller"));
   auto* cv = new QVBoxLayout(cbox);
   cv->setSpacing(2);
-  controller_label_ = new QLabel(this);
-  controller_label_->setObjectName("controllerLabel");
-  controller_label_->setWordWrap(true);
-  stop_label_ = new QLabel(this);
-  stop_label_->setObjectName("stopReasonLabel");
-  stop_label_->setWordWrap(true);
+  controller_label_ = wrapped_label(this, QStringLiteral("controllerLabel"));
+  stop_label_ = wrapped_label(this, QStringLiteral("stopReasonLabel"));
   stop_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  late_label_ = new QLabel(this);
-  late_label_->setObjectName("lateCycleLabel");
-  late_label_->setWordWrap(true);
+  late_label_ = wrapped_label(this, QStringLiteral("lateCycleLabel"));
   // Space for every line the controller box can show, so the strip keeps its height.
   reserve_lines(controller_label_, 2);
   reserve_lines(stop_label_, 2);
@@ -511,14 +484,12 @@ QWidget* DriveConsole::buildStatus() {
     auto* box = group(QT_TR_NOOP("Trolley %1"), QString::number(i + 1));
     auto* v = new QVBoxLayout(box);
     v->setSpacing(2);
-    rows_[i].state = new QLabel(this);
-    rows_[i].state->setObjectName(QStringLiteral("state%1").arg(i + 1));
+    rows_[i].state = named<QLabel>(this, QStringLiteral("state%1").arg(i + 1));
     QFont f = rows_[i].state->font();
     f.setPointSizeF(f.pointSizeF() * 1.2);
     f.setBold(true);
     rows_[i].state->setFont(f);
-    rows_[i].detail = new QLabel(this);
-    rows_[i].detail->setObjectName(QStringLiteral("detail%1").arg(i + 1));
+    rows_[i].detail = named<QLabel>(this, QStringLiteral("detail%1").arg(i + 1));
     rows_[i].detail->setTextInteractionFlags(Qt::TextSelectableByMouse);
     rows_[i].detail->setWordWrap(true);
     QFont df = rows_[i].detail->font();
@@ -1126,30 +1097,27 @@ void DriveConsole::refreshDrives(const Snapshot& s) {
     // The status word and the fault in the operator's words (state_text and fault_text are the
     // drivers' English); before the first reply the drivers' own "no reply yet".
     const bool answered = d.state != drivers::cia402::State::Unknown || d.status_word != 0;
-    lines << tr("status word %1")
-                 .arg(answered ? driver_text(drivers::Text::status(d.status_word))
-                               : fromStd(d.state_text));
+    // The word with its set bits by number (the same in every language; what each means under
+    // the drive's profile is in docs/drives.md); before the first reply the drivers' own "no
+    // reply yet".
+    lines << (answered ? tr("status word %1, bits %2")
+                             .arg(driver_text(drivers::Text::status(d.status_word)), statusBits(d))
+                       : tr("status word %1").arg(fromStd(d.state_text)));
     if (d.fault_code != 0) lines << driver_text(drivers::Text::fault(d.fault_code));
-    // The profile and the word's set bits (statusBits).
-    const auto& profile = drivers::profile(d.profile);
-    if (answered) {
-      lines << tr("%1: status bits %2").arg(drive_field_label(profile.label), statusBits(d));
-      r.detail->setToolTip(QString::fromStdString(profile.describe_status(d.status_word)));
-    }
-    if (d.speed_reference_m_s) {
-      lines << tr("speed reference %1 m/s, actual %2 m/s")
-                   .arg(*d.speed_reference_m_s, 0, 'f', 3)
-                   .arg(d.actual_velocity_m_s, 0, 'f', 3);
-    }
     lines << tr("actual %1 m, commanded %2 m")
                  .arg(d.actual_position_m, 0, 'f', 4)
                  .arg(d.commanded_position_m, 0, 'f', 4);
     // Against our own setpoints only: before arming there are none to be off from.
     const QString tracking = s.tracking_valid ? tr("%1 mm").arg(d.tracking_error_m * 1e3, 0, 'f', 1)
                                               : QStringLiteral("—");
-    lines << tr("tracking error %1, speed %2 m/s")
-                 .arg(tracking)
-                 .arg(d.actual_velocity_m_s, 0, 'f', 3);
+    // A speed drive's reference beside its speed: the lead and the trim show as their difference.
+    lines << (d.speed_reference_m_s ? tr("tracking error %1, speed %2 m/s (reference %3 m/s)")
+                                          .arg(tracking)
+                                          .arg(d.actual_velocity_m_s, 0, 'f', 3)
+                                          .arg(*d.speed_reference_m_s, 0, 'f', 3)
+                                    : tr("tracking error %1, speed %2 m/s")
+                                          .arg(tracking)
+                                          .arg(d.actual_velocity_m_s, 0, 'f', 3));
     if (d.missed_replies > 0) lines << tr("missed replies: %1").arg(d.missed_replies);
     r.detail->setText(lines.join(QLatin1Char('\n')));
   }
@@ -1429,8 +1397,7 @@ QWidget* DriveConsole::buildSimPlant() {
   plant_box_ = group(QT_TR_NOOP("Simulated plant (applied at the next connect)"));
   plant_box_->setObjectName(QStringLiteral("simPlantBox"));
   auto* grid = new QGridLayout(plant_box_);
-  plant_differs_ = new QCheckBox(this);
-  plant_differs_->setObjectName(QStringLiteral("plantDiffersCheck"));
+  plant_differs_ = named<QCheckBox>(this, QStringLiteral("plantDiffersCheck"));
   remember(plant_differs_, QT_TR_NOOP("Plant differs from the case"), Kind::Text);
   tip(plant_differs_,
       QT_TR_NOOP("The built-in simulated crane as it really is, unlike the case (as "
@@ -1447,8 +1414,7 @@ QWidget* DriveConsole::buildSimPlant() {
                            {0.0, kMaxSensorNoiseDeg, 0.01, 3},
                            {-kMaxSensorBiasDeg, kMaxSensorBiasDeg, 0.1, 3}};
   for (std::size_t k = 0; k < 5; ++k) {
-    auto* sb = new QDoubleSpinBox(this);
-    sb->setObjectName(QStringLiteral("plantField%1").arg(k));
+    auto* sb = named<QDoubleSpinBox>(this, QStringLiteral("plantField%1").arg(k));
     sb->setRange(ranges[k].lo, ranges[k].hi);
     sb->setSingleStep(ranges[k].step);
     sb->setDecimals(ranges[k].decimals);

@@ -17,6 +17,7 @@
 
 #include "drive_names.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -81,13 +82,15 @@ DriveSettingsForm::DriveSettingsForm(QWidget* parent) : QGroupBox(parent) {
 int DriveSettingsForm::addTransportRows(QGridLayout* grid, int row, std::size_t i) {
   TransportRow& r = transports_[i];
   r.title = new QLabel(this);
-  r.transport = new QComboBox(this);
-  r.transport->setObjectName("transport" + QString::number(i + 1));
+  r.transport = named<QComboBox>(this, "transport" + QString::number(i + 1));
   r.transport->addItem(QString(), static_cast<int>(Transport::Sim));
   r.transport->addItem(QString(), static_cast<int>(Transport::Tcp));
   r.transport->addItem(QString(), static_cast<int>(Transport::Rtu));
   r.profile = new QComboBox(this);
   r.profile->setObjectName("profile" + QString::number(i + 1));
+  // Its long names must not widen the form at 1280 x 720: shortened in the box, whole in its list.
+  r.profile->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  r.profile->setMinimumContentsLength(10);
   for (const drivers::DriveProfile& p : drivers::all_profiles())
     r.profile->addItem(QString(), static_cast<int>(p.id));
   r.page = new QStackedWidget(this);

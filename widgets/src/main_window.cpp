@@ -50,6 +50,7 @@
 #include "emergency_key_filter.hpp"
 #include "theme.hpp"
 #include "wheel_guard.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -73,6 +74,19 @@ QString estopStyle() {
              "QToolButton:pressed { background: %3; }")
       .arg(theme::css(theme::kEstop), theme::css(theme::kEstopHover),
            theme::css(theme::kEstopDark));
+}
+
+// A notice above the case's panels, hidden until there is something to say: `ink` on `back` in a
+// rounded `edge` frame.
+QLabel* notice_label(QWidget* parent, const QString& name, const QColor& back, const QColor& ink,
+                     const QColor& edge, bool bold = false) {
+  QLabel* l = wrapped_label(parent, name);
+  l->setVisible(false);
+  l->setStyleSheet(QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
+                                  " border-radius: 4px; padding: 6px;%4 }")
+                       .arg(theme::css(back), theme::css(ink), theme::css(edge),
+                            bold ? QStringLiteral(" font-weight: bold;") : QString()));
+  return l;
 }
 
 QGroupBox* group(QWidget* content, QWidget* parent) {
@@ -148,15 +162,13 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::buildActions() {
-  open_action_ = new QAction(this);
-  open_action_->setObjectName(QStringLiteral("openAction"));
+  open_action_ = named<QAction>(this, QStringLiteral("openAction"));
   open_action_->setShortcut(QKeySequence::Open);
   connect(open_action_, &QAction::triggered, this, &MainWindow::openDialog);
   save_action_ = new QAction(this);
   save_action_->setShortcut(QKeySequence::Save);
   connect(save_action_, &QAction::triggered, this, [this] { saveDialog(false); });
-  save_as_action_ = new QAction(this);
-  save_as_action_->setObjectName(QStringLiteral("saveAsAction"));
+  save_as_action_ = named<QAction>(this, QStringLiteral("saveAsAction"));
   // Spelled out: QKeySequence::SaveAs is empty outside KDE/GNOME (offscreen, bare X11 window
   // managers), where Ctrl+Shift+S then did nothing although F1 and the README list it.
   save_as_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
@@ -175,8 +187,7 @@ void MainWindow::buildActions() {
   connect(quit_action_, &QAction::triggered, this, &QWidget::close);
 
   // Esc where the window has focus; F12 from anywhere, dialogs included (EmergencyKeyFilter).
-  estop_action_ = new QAction(this);
-  estop_action_->setObjectName(QStringLiteral("emergencyStop"));
+  estop_action_ = named<QAction>(this, QStringLiteral("emergencyStop"));
   estop_action_->setShortcuts(
       {QKeySequence(Qt::Key_Escape), QKeySequence(EmergencyKeyFilter::kKey)});
   estop_action_->setShortcutContext(Qt::WindowShortcut);
@@ -223,8 +234,7 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::buildCentral() {
-  tabs_ = new QTabWidget(this);
-  tabs_->setObjectName(QStringLiteral("previewTabs"));
+  tabs_ = named<QTabWidget>(this, QStringLiteral("previewTabs"));
   tabs_->setDocumentMode(true);
   trolley_plot_ = new TrolleyPlot(tabs_);
   swing_plot_ = new SwingPlot(tabs_);
@@ -271,8 +281,7 @@ void MainWindow::buildCaseDock() {
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-  case_dock_ = new QDockWidget(this);
-  case_dock_->setObjectName(QStringLiteral("caseDock"));
+  case_dock_ = named<QDockWidget>(this, QStringLiteral("caseDock"));
   case_dock_->setWidget(scroll);
   case_dock_->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
   addDockWidget(Qt::LeftDockWidgetArea, case_dock_);
@@ -284,15 +293,9 @@ QWidget* MainWindow::buildCaseContent() {
   auto* case_layout = new QVBoxLayout(case_content);
   case_layout->setContentsMargins(6, 6, 6, 6);
   case_layout->setSpacing(8);
-  banner_ = new QLabel(case_content);
-  banner_->setObjectName(QStringLiteral("issueBanner"));
-  banner_->setWordWrap(true);
-  banner_->setVisible(false);
+  banner_ = notice_label(case_content, QStringLiteral("issueBanner"), theme::kErrorBack,
+                         theme::kError, theme::kErrorEdge);
   banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  banner_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
-                                        " border-radius: 4px; padding: 6px; }")
-                             .arg(theme::css(theme::kErrorBack), theme::css(theme::kError),
-                                  theme::css(theme::kErrorEdge)));
   crane_panel_ = new ParameterPanel(QStringLiteral("crane."), case_content);
   // Created in the order they are shown: Tab walks crane, shaper design, move.
   design_panel_ = new DesignPanel(case_content);
@@ -300,26 +303,12 @@ QWidget* MainWindow::buildCaseContent() {
   crane_group_ = group(crane_panel_, case_content);
   move_group_ = group(move_panel_, case_content);
   design_group_ = group(design_panel_, case_content);
-  lock_label_ = new QLabel(case_content);
-  lock_label_->setObjectName(QStringLiteral("caseLockLabel"));
-  lock_label_->setWordWrap(true);
-  lock_label_->setVisible(false);
-  lock_label_->setStyleSheet(
-      QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
-                     " border-radius: 4px; padding: 6px; font-weight: bold; }")
-          .arg(theme::css(theme::kWarningBack), theme::css(theme::kWarning),
-               theme::css(theme::kWarningEdge)));
+  lock_label_ = notice_label(case_content, QStringLiteral("caseLockLabel"), theme::kWarningBack,
+                             theme::kWarning, theme::kWarningEdge, true);
   // A first start says what to do: until a file or preset is opened or a case saved. It stays
   // while the operator edits, so no field moves under the pointer.
-  hint_label_ = new QLabel(case_content);
-  hint_label_->setObjectName(QStringLiteral("firstStartHint"));
-  hint_label_->setWordWrap(true);
-  hint_label_->setVisible(false);
-  hint_label_->setStyleSheet(
-      QStringLiteral("QLabel { background: %1; color: %2; border: 1px solid %3;"
-                     " border-radius: 4px; padding: 6px; }")
-          .arg(theme::css(theme::kSelectedBack), theme::css(theme::kInk),
-               theme::css(theme::kInfo)));
+  hint_label_ = notice_label(case_content, QStringLiteral("firstStartHint"), theme::kSelectedBack,
+                             theme::kInk, theme::kInfo);
   case_layout->addWidget(hint_label_);
   case_layout->addWidget(lock_label_);
   case_layout->addWidget(banner_);
@@ -357,8 +346,7 @@ void MainWindow::buildResultsDock() {
   // Custom impulses are edited in the table and checked with every other field.
   sinks_.push_back(impulses_);
   connect(impulses_, &ImpulseTable::impulsesEdited, design_panel_, &DesignPanel::setCustomImpulses);
-  results_dock_ = new QDockWidget(this);
-  results_dock_->setObjectName(QStringLiteral("resultsDock"));
+  results_dock_ = named<QDockWidget>(this, QStringLiteral("resultsDock"));
   results_dock_->setWidget(results);
   results_dock_->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea |
                                  Qt::BottomDockWidgetArea);
@@ -383,8 +371,7 @@ void MainWindow::fitDocks() {
 }
 
 void MainWindow::buildToolBar() {
-  toolbar_ = new QToolBar(this);
-  toolbar_->setObjectName(QStringLiteral("mainToolBar"));
+  toolbar_ = named<QToolBar>(this, QStringLiteral("mainToolBar"));
   // The E-STOP lives here, so the bar can be neither moved nor hidden.
   toolbar_->setMovable(false);
   toolbar_->setFloatable(false);
@@ -465,12 +452,9 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::buildStatusBar() {
-  validity_label_ = new QLabel(this);
-  validity_label_->setObjectName(QStringLiteral("validityLabel"));
-  periods_label_ = new QLabel(this);
-  periods_label_->setObjectName(QStringLiteral("periodsLabel"));
-  design_label_ = new QLabel(this);
-  design_label_->setObjectName(QStringLiteral("designLabel"));
+  validity_label_ = named<QLabel>(this, QStringLiteral("validityLabel"));
+  periods_label_ = named<QLabel>(this, QStringLiteral("periodsLabel"));
+  design_label_ = named<QLabel>(this, QStringLiteral("designLabel"));
   timing_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(periods_label_);
   statusBar()->addPermanentWidget(design_label_);

@@ -10,6 +10,7 @@
 #include "display_names.hpp"
 #include "dualcrane/widgets/field_editor.hpp"
 #include "theme.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -60,13 +61,12 @@ bool used_by(MoveProfile p, const QString& key) {
 
 }  // namespace
 
-MovePanel::MovePanel(QWidget* parent) : QWidget(parent) {
+MovePanel::MovePanel(QWidget* parent) : CasePanel(parent) {
   form_ = new QFormLayout(this);
   form_->setContentsMargins(0, 0, 0, 0);
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
 
-  profile_ = new QComboBox(this);
-  profile_->setObjectName(QStringLiteral("move.profile"));
+  profile_ = named<QComboBox>(this, QStringLiteral("move.profile"));
   for (MoveProfile p : kProfiles) profile_->addItem(QString(), static_cast<int>(p));
   profile_label_ = new QLabel(this);
   profile_label_->setBuddy(profile_);
@@ -196,11 +196,6 @@ void MovePanel::retranslate() {
   }
   profile_->setToolTip(tr("Reference trajectory of both trolleys, before shaping."));
   updateRows();
-}
-
-void MovePanel::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(e);
 }
 
 }  // namespace dualcrane

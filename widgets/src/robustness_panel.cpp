@@ -33,6 +33,7 @@
 #include "dualcrane/widgets/number_text.hpp"
 #include "theme.hpp"
 #include "wheel_guard.hpp"
+#include "widget_parts.hpp"
 
 namespace dualcrane {
 
@@ -86,6 +87,24 @@ QString twoLines(QString t) {
 
 QString cranePath(const QString& p) {
   return p.startsWith(QLatin1String("crane.")) ? p : QStringLiteral("crane.") + p;
+}
+
+// A vertical line across `plot` at x, in `pen`, and `text` in its colour beside the line's top,
+// `below_top` (a fraction of the plot's height) down.
+void markValue(QCustomPlot* plot, double x, const QPen& pen, double below_top,
+               const QString& text) {
+  auto* line = new QCPItemStraightLine(plot);
+  line->point1->setCoords(x, 0.0);
+  line->point2->setCoords(x, 1.0);
+  line->setPen(pen);
+  auto* label = new QCPItemText(plot);
+  label->position->setTypeX(QCPItemPosition::ptPlotCoords);
+  label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  label->position->setCoords(x, below_top);
+  label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+  label->setPadding(QMargins(4, 2, 4, 2));
+  label->setText(text);
+  label->setColor(pen.color());
 }
 
 QCPColorGradient colourMap() {
@@ -161,20 +180,17 @@ void RobustnessPanel::buildSweepForm() {
   range2_ = rangeRow(ax2_);
   form->addRow(QString(), ax1_.param);
   form->addRow(QString(), range1_);
-  two_d_ = new QCheckBox(this);
-  two_d_->setObjectName("twoD");
+  two_d_ = named<QCheckBox>(this, "twoD");
   form->addRow(two_d_);
   form->addRow(QString(), ax2_.param);
   form->addRow(QString(), range2_);
 
-  metric_ = new QComboBox(this);
-  metric_->setObjectName("metric");
+  metric_ = named<QComboBox>(this, "metric");
   for (const MetricInfo& m : kMetrics) metric_->addItem(QString(), QString::fromLatin1(m.key));
   metric_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   metric_->setMinimumContentsLength(12);
   form->addRow(QString(), metric_);
-  shaper_ = new QComboBox(this);
-  shaper_->setObjectName("shaper");
+  shaper_ = named<QComboBox>(this, "shaper");
   shaper_->addItem(QString(), -1);
   shaper_->addItem(QString(), static_cast<int>(ShaperType::Unshaped));
   for (ShaperType t : all_shaper_types()) shaper_->addItem(QString(), static_cast<int>(t));
@@ -205,23 +221,18 @@ QGridLayout* RobustnessPanel::rangeRow(AxisControls& ax) {
 
 // Run, cancel, progress, status, live and the exports; the live refinement's timer.
 void RobustnessPanel::buildRunControls() {
-  run_button_ = new QPushButton(this);
-  run_button_->setObjectName("runButton");
-  cancel_button_ = new QPushButton(this);
-  cancel_button_->setObjectName("cancelButton");
+  run_button_ = named<QPushButton>(this, "runButton");
+  cancel_button_ = named<QPushButton>(this, "cancelButton");
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 100);
   progress_->setValue(0);
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  live_ = new QCheckBox(this);
-  live_->setObjectName("live");
+  live_ = named<QCheckBox>(this, "live");
   live_->setChecked(true);
-  export_csv_button_ = new QPushButton(this);
-  export_csv_button_->setObjectName("exportCsvButton");
-  export_image_button_ = new QPushButton(this);
-  export_image_button_->setObjectName("exportImageButton");
+  export_csv_button_ = named<QPushButton>(this, "exportCsvButton");
+  export_image_button_ = named<QPushButton>(this, "exportImageButton");
   refine_ = new QTimer(this);
   refine_->setSingleShot(true);
   refine_->setInterval(400);
@@ -479,29 +490,24 @@ void RobustnessPanel::scheduleLive() {
 }
 
 bool RobustnessPanel::setAxis1(const QString& param, double from, double to, int steps) {
-  const int i = ax1_.param->findData(cranePath(param));
-  if (i < 0) return false;
-  ax1_.param->setCurrentIndex(i);
-  const QSignalBlocker b1(ax1_.from), b2(ax1_.to);
-  ax1_.from->setValue(from);
-  ax1_.to->setValue(to);
-  ax1_.steps->setValue(steps);
-  checkSteps(ax1_);
-  ax1_.autoRange = false;
-  scheduleLive();
-  return true;
+  return setAxis(ax1_, param, from, to, steps);
 }
 
 bool RobustnessPanel::setAxis2(const QString& param, double from, double to, int steps) {
-  const int i = ax2_.param->findData(cranePath(param));
+  return setAxis(ax2_, param, from, to, steps);
+}
+
+bool RobustnessPanel::setAxis(AxisControls& ax, const QString& param, double from, double to,
+                              int steps) {
+  const int i = ax.param->findData(cranePath(param));
   if (i < 0) return false;
-  ax2_.param->setCurrentIndex(i);
-  const QSignalBlocker b1(ax2_.from), b2(ax2_.to);
-  ax2_.from->setValue(from);
-  ax2_.to->setValue(to);
-  ax2_.steps->setValue(steps);
-  checkSteps(ax2_);
-  ax2_.autoRange = false;
+  ax.param->setCurrentIndex(i);
+  const QSignalBlocker b1(ax.from), b2(ax.to);
+  ax.from->setValue(from);
+  ax.to->setValue(to);
+  ax.steps->setValue(steps);
+  checkSteps(ax);
+  ax.autoRange = false;
   scheduleLive();
   return true;
 }
@@ -946,33 +952,13 @@ void RobustnessPanel::plot1D(const Outcome& out) {
   plot1_->yAxis->setRange(std::min(0.0, yr.lower), yr.upper + 0.08 * std::max(yr.size(), 1e-9));
 
   const double nom = nominal(QString::fromStdString(a1.param));
-  auto* line = new QCPItemStraightLine(plot1_);
-  line->point1->setCoords(nom, 0.0);
-  line->point2->setCoords(nom, 1.0);
-  line->setPen(QPen(theme::kReference, 1, Qt::DashLine));
-  auto* label = new QCPItemText(plot1_);
-  label->position->setTypeX(QCPItemPosition::ptPlotCoords);
-  label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-  label->position->setCoords(nom, 0.0);
-  label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-  label->setPadding(QMargins(4, 2, 4, 2));
   const double plant = plantValue(out.config, QString::fromStdString(a1.param));
   const bool same = std::abs(plant - nom) <= 1e-12 * std::max(1.0, std::abs(nom));
-  label->setText(same ? tr("design = plant %1").arg(nom) : tr("design %1").arg(nom));
-  label->setColor(theme::kReference);
+  markValue(plot1_, nom, QPen(theme::kReference, 1, Qt::DashLine), 0.0,
+            same ? tr("design = plant %1").arg(nom) : tr("design %1").arg(nom));
   if (!same) {  // the actual plant: where the crane really is on this curve
-    auto* real = new QCPItemStraightLine(plot1_);
-    real->point1->setCoords(plant, 0.0);
-    real->point2->setCoords(plant, 1.0);
-    real->setPen(QPen(theme::kError, 1.5, Qt::DotLine));
-    auto* tag = new QCPItemText(plot1_);
-    tag->position->setTypeX(QCPItemPosition::ptPlotCoords);
-    tag->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-    tag->position->setCoords(plant, 0.08);
-    tag->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-    tag->setPadding(QMargins(4, 2, 4, 2));
-    tag->setText(tr("plant %1").arg(plant));
-    tag->setColor(theme::kError);
+    markValue(plot1_, plant, QPen(theme::kError, 1.5, Qt::DotLine), 0.08,
+              tr("plant %1").arg(plant));
   }
   stamp1_->setText(twoLines(caseStamp(out.config)));
 

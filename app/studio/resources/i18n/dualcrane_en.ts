@@ -958,11 +958,11 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>%1: status bits %2</source>
+            <source>status word %1, bits %2</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>speed reference %1 m/s, actual %2 m/s</source>
+            <source>tracking error %1, speed %2 m/s (reference %3 m/s)</source>
             <translation type="unfinished" />
         </message>
         <message>

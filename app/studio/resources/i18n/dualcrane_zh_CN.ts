@@ -1001,12 +1001,12 @@
             <translation>跟踪误差 %1，速度 %2 m/s</translation>
         </message>
         <message>
-            <source>%1: status bits %2</source>
-            <translation>%1：状态位 %2</translation>
+            <source>status word %1, bits %2</source>
+            <translation>状态字 %1，置位 %2</translation>
         </message>
         <message>
-            <source>speed reference %1 m/s, actual %2 m/s</source>
-            <translation>速度给定 %1 m/s，实际 %2 m/s</translation>
+            <source>tracking error %1, speed %2 m/s (reference %3 m/s)</source>
+            <translation>跟踪误差 %1，速度 %2 m/s（给定 %3 m/s）</translation>
         </message>
         <message>
             <source>&lt;b&gt;%1&lt;/b&gt;</source>
@@ -1519,7 +1519,7 @@
         </message>
         <message>
             <source>ABB Drives profile</source>
-            <translation>ABB Drives 行规</translation>
+            <translation>ABB 传动行规</translation>
         </message>
         <message>
             <source>PROFIdrive standard telegram 1</source>
