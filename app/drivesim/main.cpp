@@ -14,6 +14,7 @@
 #include "dualcrane/drivers/modbus_server.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
+#include "dualcrane/messages.hpp"
 #include "dualcrane/params.hpp"
 #include "fault_flags.hpp"
 #include "plant_flags.hpp"
@@ -130,28 +131,42 @@ void add_transport_flags(CLI::App& app, Flags& f) {
       ->check(CLI::Range(1u, 10000u));
 }
 
+// A number option shown with its default and held to [lo, hi].
+void ranged(CLI::App& app, const std::string& name, double& v, const std::string& help, double lo,
+            double hi) {
+  app.add_option(name, v, help)->capture_default_str()->check(CLI::Range(lo, hi));
+}
+
+// The same, held to the range the drives file gives the same quantity (one range, one wording).
+void ranged(CLI::App& app, const std::string& name, double& v, const std::string& help,
+            const NumberRange& r) {
+  const CLI::Validator in_range(
+      [r](std::string& text) -> std::string {
+        const double x = number_or_nan(text);
+        return r.contains(x) ? std::string()
+                             : "value " + text + " is out of range (allowed: " + r.text() + ")";
+      },
+      r.text());
+  app.add_option(name, v, help)->capture_default_str()->check(in_range);
+}
+
 // The drive profile both units speak and, for a speed-reference profile, the converter behind it.
 void add_profile_flags(CLI::App& app, Flags& f) {
   app.add_option("--profile", f.profile,
                  "Drive profile and its register layout: " + profile_keys() +
                      " (docs/drives.md#drive-profiles)")
       ->capture_default_str();
-  app.add_option("--reference-speed", f.reference_speed,
-                 "Converter reference speed: 100 % of its reference word, the end of its ramp "
-                 "[m/s] (a drives file's speed.reference_speed_m_s must say the same)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 50.0));
-  app.add_option("--ramp-s", f.ramp_s,
-                 "Converter ramp time from 0 to --reference-speed [s] (0 = the acceleration "
-                 "limit only)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 60.0));
-  app.add_option("--speed-lag-ms", f.lag_ms, "Converter speed loop: first-order time constant [ms]")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1000.0));
-  app.add_option("--dead-time-ms", f.dead_ms, "Converter dead time, reference to motion [ms]")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 500.0));
+  ranged(app, "--reference-speed", f.reference_speed,
+         "Converter reference speed: 100 % of its reference word, the end of its ramp [m/s] (a "
+         "drives file's speed.reference_speed_m_s must say the same)",
+         ranges::kReferenceSpeedMS);
+  ranged(app, "--ramp-s", f.ramp_s,
+         "Converter ramp time from 0 to --reference-speed [s] (0 = the acceleration limit only)",
+         ranges::kRampTimeS);
+  ranged(app, "--speed-lag-ms", f.lag_ms, "Converter speed loop: first-order time constant [ms]",
+         ranges::kSpeedLagMs);
+  ranged(app, "--dead-time-ms", f.dead_ms, "Converter dead time, reference to motion [ms]",
+         ranges::kDeadTimeMs);
 }
 
 void add_drive_flags(CLI::App& app, Flags& f) {
@@ -170,15 +185,9 @@ void add_drive_flags(CLI::App& app, Flags& f) {
   add_profile_flags(app, f);
   app.add_option("--x1", f.x1, "Trolley 1 start position [m]")->capture_default_str();
   app.add_option("--x2", f.x2, "Trolley 2 start position [m]")->capture_default_str();
-  app.add_option("--max-speed", f.vmax, "Simulated trolleys' speed limit [m/s]")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 100.0));
-  app.add_option("--max-accel", f.amax, "Simulated trolleys' acceleration limit [m/s^2]")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 100.0));
-  app.add_option("--quick-stop-decel", f.qs, "Quick-stop deceleration [m/s^2]")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 100.0));
+  ranged(app, "--max-speed", f.vmax, "Simulated trolleys' speed limit [m/s]", 0.01, 100.0);
+  ranged(app, "--max-accel", f.amax, "Simulated trolleys' acceleration limit [m/s^2]", 0.01, 100.0);
+  ranged(app, "--quick-stop-decel", f.qs, "Quick-stop deceleration [m/s^2]", 0.01, 100.0);
   app.add_option(
          "--comm-timeout-ms", f.watchdog_ms,
          "Power-on communication-loss timeout (0 = off until the master writes register 11)")

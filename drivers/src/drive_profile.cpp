@@ -77,36 +77,36 @@ RegisterField speed_word(std::uint16_t address, double full_scale) {
 constexpr double kAbbFullScale = 20000;         // REF1/ACT1 +-20000 = +-100 % (46.01)
 constexpr double kProfidriveFullScale = 16384;  // NSOLL_A/NIST_A 0x4000 = 100 % (p2000)
 
-// ABB Drives "classic": CW, REF1, REF2, SW, ACT1, ACT2 at holding registers 1..6 (PDU 0..5).
-RegisterMap abb_classic_map() {
+// A converter's process data: control and status word, speed reference and actual speed, and the
+// ramp-time parameter; no target or actual position, no fault-code or watchdog register (those
+// are parameters, set on the drive). `full_scale`: the speed words' counts at 100 %.
+RegisterMap speed_drive_map(std::uint16_t cw, std::uint16_t ref, std::uint16_t sw,
+                            std::uint16_t act, double full_scale, std::uint16_t ramp) {
   RegisterMap m;
-  m.control_word = {0, 16, false, WordOrder::HighFirst, 1.0};
-  m.target_velocity = speed_word(1, kAbbFullScale);
-  m.status_word = {3, 16, false, WordOrder::HighFirst, 1.0};
-  m.actual_velocity = speed_word(4, kAbbFullScale);
+  m.control_word = {cw, 16, false, WordOrder::HighFirst, 1.0};
+  m.target_velocity = speed_word(ref, full_scale);
+  m.status_word = {sw, 16, false, WordOrder::HighFirst, 1.0};
+  m.actual_velocity = speed_word(act, full_scale);
   m.target_position.reset();
   m.actual_position.reset();
   m.fault_code.reset();
-  m.comm_timeout.reset();  // 58.14..58.16, parameters that need a reboot: set on the drive
-  // 23.12 Acceleration time 1, 16-bit parameter access 100 x group + index - 1 (not verified on
-  // an ACS880: docs/drive_profiles.md 1.6).
-  m.ramp_time = RegisterField{2311, 16, false, WordOrder::HighFirst, 0.01};
+  m.comm_timeout.reset();
+  m.ramp_time = RegisterField{ramp, 16, false, WordOrder::HighFirst, 0.01};  // s
   return m;
 }
 
-// SINAMICS G120 on Modbus: STW1 40100, NSOLL_A 40101, ZSW1 40110, NIST_A 40111.
+// ABB Drives "classic": CW, REF1, REF2, SW, ACT1, ACT2 at holding registers 1..6 (PDU 0..5); the
+// watchdog is 58.14..58.16, parameters that need a reboot; the ramp 23.12 Acceleration time 1 by
+// 16-bit parameter access, 100 x group + index - 1 (not verified on an ACS880:
+// docs/drive_profiles.md 1.6).
+RegisterMap abb_classic_map() {
+  return speed_drive_map(0, 1, 3, 4, kAbbFullScale, 2311);
+}
+
+// SINAMICS G120 on Modbus: STW1 40100, NSOLL_A 40101, ZSW1 40110, NIST_A 40111; the watchdog is
+// p2040 on the drive, the ramp p1120 at 40322.
 RegisterMap g120_telegram1_map() {
-  RegisterMap m;
-  m.control_word = {99, 16, false, WordOrder::HighFirst, 1.0};
-  m.target_velocity = speed_word(100, kProfidriveFullScale);
-  m.status_word = {109, 16, false, WordOrder::HighFirst, 1.0};
-  m.actual_velocity = speed_word(110, kProfidriveFullScale);
-  m.target_position.reset();
-  m.actual_position.reset();
-  m.fault_code.reset();
-  m.comm_timeout.reset();                                                   // p2040 on the drive
-  m.ramp_time = RegisterField{321, 16, false, WordOrder::HighFirst, 0.01};  // p1120, 40322
-  return m;
+  return speed_drive_map(99, 100, 109, 110, kProfidriveFullScale, 321);
 }
 
 // ---- the profiles ------------------------------------------------------------------------------

@@ -278,15 +278,26 @@ void read_sensor(Obj& d, DriveConfig& c) {
   c.sensor = s;
 }
 
+// A register a sensor serves (a load cell, an encoder): its unit, its address (required: it
+// depends on the device; `simulators` is the simulator's), its layout in the drive map's word
+// order by default, and its scale in `scale`'s range.
+std::optional<std::uint8_t> read_sensor_register(Obj& o, const DriveConfig& c, RegisterField& f,
+                                                 const std::string& what, std::uint16_t simulators,
+                                                 const NumberRange& scale) {
+  f.word_order = c.registers.word_order();
+  const auto unit = read_unit_id(o);
+  require_register(o, "address", what, simulators);
+  read_field_layout(o, f);
+  o.number("scale", f.scale, scale);
+  return unit;
+}
+
 void read_hook_load(Obj& d, DriveConfig& c) {
   if (!d.has("hook_load")) return;
   Obj o(d.raw("hook_load"), d.at("hook_load"));
   HookLoadSensor h;
-  h.field.word_order = c.registers.word_order();
-  h.unit_id = read_unit_id(o);
-  require_register(o, "address", "hook load", kHookLoadRegister);
-  read_field_layout(o, h.field);
-  o.number("scale", h.field.scale, ranges::kHookLoadScaleN);
+  h.unit_id =
+      read_sensor_register(o, c, h.field, "hook load", kHookLoadRegister, ranges::kHookLoadScaleN);
   o.finish();
   c.hook_load = h;
 }
@@ -295,11 +306,8 @@ void read_position_sensor(Obj& d, DriveConfig& c) {
   if (!d.has("position_sensor")) return;
   Obj o(d.raw("position_sensor"), d.at("position_sensor"));
   PositionSensor s;
-  s.field.word_order = c.registers.word_order();
-  s.unit_id = read_unit_id(o);
-  require_register(o, "address", "position", kPositionEncoderRegister);
-  read_field_layout(o, s.field);
-  o.number("scale", s.field.scale, ranges::kPositionScaleM);
+  s.unit_id = read_sensor_register(o, c, s.field, "position", kPositionEncoderRegister,
+                                   ranges::kPositionScaleM);
   o.numbers<PositionSensor>(fields::kPositionSensor, s);
   o.integer("direction", s.direction, -1, 1);
   if (s.direction == 0) fail_text(o.at("direction"), "0", "1 or -1");

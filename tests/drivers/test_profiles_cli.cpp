@@ -23,32 +23,23 @@ std::string temp(const std::string& name) {
 
 // The experiment preset's 1 m ropes with a short trapezoid: a ~3 s shaped move.
 std::string short_move_config() {
-  static const std::string path = [] {
-    json c = json::parse(std::ifstream(kPresets + "/paper-experiment.json"));
-    c["move"] = {{"profile", "trapezoid"},
-                 {"distance", 0.3},
-                 {"max_velocity", 0.4},
-                 {"max_acceleration", 0.5}};
-    const auto p = temp("short-move.json");
-    std::ofstream(p) << c.dump(2);
-    return p;
-  }();
+  static const std::string path =
+      trapezoid_config(temp("short-move.json"), "paper-experiment.json", 0.3, 0.4, 0.5);
   return path;
 }
 
 // drivesim speaking `profile`, a 100 ms / 20 ms converter with a `ramp_s` ramp to `reference`
 // m/s behind the speed profiles (the shipped files say 2 m/s and 0.2 s).
-std::vector<std::string> sim_args(const std::string& profile, std::vector<std::string> extra,
-                                  const char* ramp_s = "0.2", const char* reference = "2") {
-  std::vector<std::string> v = {kSim,   "--listen", "127.0.0.1:0", "--x2",
-                                "0.63", "--quiet",  "--profile",   profile};
+Background sim(const std::string& profile, std::vector<std::string> extra,
+               const char* ramp_s = "0.2", const char* reference = "2") {
+  std::vector<std::string> v = {"--profile", profile};
   if (profile != "cia402_csp") {
     for (const char* a : {"--speed-lag-ms", "100", "--dead-time-ms", "20", "--ramp-s", ramp_s,
                           "--reference-speed", reference, "--comm-timeout-ms", "1000"})
       v.emplace_back(a);
   }
   v.insert(v.end(), extra.begin(), extra.end());
-  return v;
+  return start_drivesim(v);
 }
 
 std::string drives_file(const std::string& profile, int port,
@@ -66,9 +57,9 @@ std::string drives_file(const std::string& profile, int port,
 class ProfileCli : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ProfileCli, ShapedMoveCompletesOverTcp) {
-  Background sim(sim_args(GetParam(), {}), "unit ids 1 and 2", 5000);
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const auto drives = drives_file(GetParam(), sim_port(sim.log()));
+  auto drivesim = sim(GetParam(), {});
+  ASSERT_TRUE(drivesim.ok()) << drivesim.log();
+  const auto drives = drives_file(GetParam(), sim_port(drivesim.log()));
   const auto r =
       run_process({kCli, "run", short_move_config(), "--drives", drives, "--json"}, 30000);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -76,20 +67,20 @@ TEST_P(ProfileCli, ShapedMoveCompletesOverTcp) {
   EXPECT_TRUE(j["completed"].get<bool>());
   EXPECT_LE(j["max_spacing_error_m"].get<double>(), 0.02);
   EXPECT_LE(j["max_tracking_error_m"].get<double>(), 0.05);
-  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  EXPECT_EQ(drivesim.stop(SIGTERM), 0);
   ::unlink(drives.c_str());
 }
 
 // A drive taken over at its panel: the arm is refused naming it, nothing is enabled.
 TEST_P(ProfileCli, LocalControlRefusesTheArm) {
-  Background sim(sim_args(GetParam(), {"--local-control", "2"}), "unit ids 1 and 2", 5000);
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const auto drives = drives_file(GetParam(), sim_port(sim.log()));
+  auto drivesim = sim(GetParam(), {"--local-control", "2"});
+  ASSERT_TRUE(drivesim.ok()) << drivesim.log();
+  const auto drives = drives_file(GetParam(), sim_port(drivesim.log()));
   const auto r =
       run_process({kCli, "run", short_move_config(), "--drives", drives, "--json"}, 30000);
   EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("local control"), std::string::npos) << r.err;
-  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  EXPECT_EQ(drivesim.stop(SIGTERM), 0);
   ::unlink(drives.c_str());
 }
 
@@ -101,9 +92,9 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ProfileCli,
 // drive, read on connecting, says 3 s: the plan is refused before anything is enabled, the
 // message naming the ramp.
 TEST(ProfileCliRamp, SlowRampOnTheDriveIsRefusedBeforeAnythingIsEnabled) {
-  Background sim(sim_args("abb_drives", {}, "3", "0.5"), "unit ids 1 and 2", 5000);
-  ASSERT_TRUE(sim.ok()) << sim.log();
-  const auto drives = drives_file("abb_drives", sim_port(sim.log()), [](json& d) {
+  auto drivesim = sim("abb_drives", {}, "3", "0.5");
+  ASSERT_TRUE(drivesim.ok()) << drivesim.log();
+  const auto drives = drives_file("abb_drives", sim_port(drivesim.log()), [](json& d) {
     for (auto& x : d["drives"]) {
       x["speed"]["reference_speed_m_s"] = 0.5;  // 3 s: 0.17 m/s^2 against the move's 0.5
       x["limits"]["max_speed_m_s"] = 0.6;
@@ -114,7 +105,7 @@ TEST(ProfileCliRamp, SlowRampOnTheDriveIsRefusedBeforeAnythingIsEnabled) {
   EXPECT_NE(r.err.find("ramp_time_s"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("as the drive reports it"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("arming"), std::string::npos) << r.err;
-  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  EXPECT_EQ(drivesim.stop(SIGTERM), 0);
   ::unlink(drives.c_str());
 }
 
