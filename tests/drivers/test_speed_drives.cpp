@@ -175,6 +175,35 @@ TEST_P(SpeedDrive, LocalControlMidMoveStopsBoth) {
   EXPECT_TRUE(rig.models[1]->counters().first_quick_stop_t);
 }
 
+// A shaped jog on converters: held at 0.5 m/s for 4 s, released; the trolleys travel together,
+// come to rest on their shaped stop and leave a small swing (the same jog on servo drives is
+// test_jog's).
+TEST_P(SpeedDrive, ShapedJogMovesBothAndComesToRest) {
+  auto cfg = config(GetParam());
+  for (auto& d : cfg.drives) d.limits.jog_speed_m_s = 0.5;
+  CoreRig rig(cfg);
+  rig.bind_crane();
+  rig.core->set_shaper(design_shaper(ShaperType::ZV, compute_periods(CraneParams{}).linearized_s));
+  rig.connect_and_arm();
+  const double x0 = rig.status(0).position_m;
+  for (int k = 0; k < 40; ++k) {  // the held key's heartbeat every 0.1 s
+    rig.jog(1.0, JogOptions{12.0});
+    rig.run_for(0.1);
+  }
+  rig.jog(0.0, JogOptions{12.0});
+  rig.run_until([&] { return !rig.runs.empty(); }, 40);
+  ASSERT_EQ(rig.runs.size(), 1u);
+  const RunSummary& run = rig.runs.back();
+  EXPECT_TRUE(run.completed) << run.stop_message;
+  EXPECT_EQ(rig.snapshot().state, ControllerState::Armed);
+  EXPECT_GT(rig.status(0).position_m - x0, 1.5) << "jogged at 0.5 m/s for 4 s";
+  EXPECT_NEAR(rig.status(1).position_m - rig.status(0).position_m, 6.0, 0.02);
+  EXPECT_LE(run.max_spacing_error_m, 0.02);
+  ASSERT_TRUE(run.residual_swing_deg);
+  RecordProperty("jog_residual_deg", std::to_string(*run.residual_swing_deg));
+  EXPECT_LT(*run.residual_swing_deg, 0.1);
+}
+
 INSTANTIATE_TEST_SUITE_P(Profiles, SpeedDrive,
                          ::testing::Values(ProfileId::Cia402Pv, ProfileId::AbbDrives,
                                            ProfileId::ProfidriveTel1),
