@@ -53,9 +53,14 @@ TEST(ControllerCore, NoTrackingOrSpacingErrorBeforeArming) {
   EXPECT_LT(std::fabs(rig.rows.front().spacing_error_m), 0.005) << "first row";
 }
 
+// The safety tests that run on every drive profile (servo and converters alike).
+class EveryProfile : public ::testing::TestWithParam<ProfileId> {};
+INSTANTIATE_TEST_SUITE_P(ControllerCore, EveryProfile, ::testing::ValuesIn(test::kAllProfiles),
+                         test::profile_name);
+
 // Item 1: the latch lives in the controller and survives disconnect/connect.
-TEST(ControllerCore, EStopLatchSurvivesDisconnectAndConnect) {
-  CoreRig rig(test::sim_config());
+TEST_P(EveryProfile, EStopLatchSurvivesDisconnectAndConnect) {
+  CoreRig rig(test::with_profile(test::sim_config(), GetParam()));
   rig.connect_and_arm();
   rig.start(rig.tandem(1.0));
   rig.run_for(0.5);
@@ -286,7 +291,7 @@ TEST(ControllerCore, DisarmDisablesBothWithoutAQuickStop) {
   EXPECT_TRUE(rig.wait(rig.arm()).ok) << "a disarm needs no reset";
 }
 
-TEST(ControllerCore, EveryStopReasonStopsBothAndLatches) {
+TEST_P(EveryProfile, EveryStopReasonStopsBothAndLatches) {
   struct Case {
     const char* name;
     std::function<void(CoreRig&)> cause;
@@ -314,7 +319,7 @@ TEST(ControllerCore, EveryStopReasonStopsBothAndLatches) {
        StopReason::DriveStateLost},
   };
   for (const auto& c : cases) {
-    auto cfg = test::sim_config();
+    auto cfg = test::with_profile(test::sim_config(), GetParam());
     if (c.setup) c.setup(cfg);
     CoreRig rig(cfg);
     rig.connect_and_arm();

@@ -35,27 +35,16 @@ DrivesConfig config(ProfileId id, const Converter& k = {}) {
   for (auto& d : c.drives) {
     const bool second = &d == &c.drives[1];
     d.sensor = SwingSensor{};
-    d.profile = id;
-    d.registers = profile(id).default_map();
-    if (d.speed_reference()) {
-      // What the controller knows of the converter, and the converter itself, alike.
-      d.speed.reference_speed_m_s = 1.0;
-      d.limits.max_speed_m_s = 1.5;  // within the 16-bit words' 164 % (ABB) and 200 % (G120)
-      d.sim.reference_speed_m_s = 1.0;
-      d.speed.ramp_time_s = k.ramp_s;
-      d.speed.speed_lag_ms = k.lag_ms;
-      d.speed.dead_time_ms = k.dead_ms;
-      d.speed.trim_gain_per_s = k.trim_gain;
-      d.sim.ramp_time_s = k.ramp_s;
-      d.sim.speed_lag_ms = second ? k.lag2_true_ms : k.lag_ms;
-      d.sim.dead_time_ms = k.dead_ms;
-      d.apply_reference_speed();
-    }
-    if (!d.registers.actual_position) d.position_sensor = PositionSensor{};
-    if (!d.registers.comm_timeout) d.fieldbus_loss_stop_in_drive = true;
+    // What the controller knows of the converter, and the converter itself, alike.
+    d.speed.ramp_time_s = k.ramp_s;
+    d.speed.speed_lag_ms = k.lag_ms;
+    d.speed.dead_time_ms = k.dead_ms;
+    d.speed.trim_gain_per_s = k.trim_gain;
+    d.sim.ramp_time_s = k.ramp_s;
+    d.sim.speed_lag_ms = second ? k.lag2_true_ms : k.lag_ms;
+    d.sim.dead_time_ms = k.dead_ms;
   }
-  require_valid(c);
-  return c;
+  return test::with_profile(c, id);
 }
 
 MotionPlan shaped_move(const CoreRig& rig) {
@@ -207,9 +196,7 @@ TEST_P(SpeedDrive, ShapedJogMovesBothAndComesToRest) {
 INSTANTIATE_TEST_SUITE_P(Profiles, SpeedDrive,
                          ::testing::Values(ProfileId::Cia402Pv, ProfileId::AbbDrives,
                                            ProfileId::ProfidriveTel1),
-                         [](const ::testing::TestParamInfo<ProfileId>& p) {
-                           return std::string(profile(p.param).key);
-                         });
+                         test::profile_name);
 
 // A converter left at a 3 s ramp would filter the shaped reference into its own ramp: the plan
 // is refused before anything is enabled, naming the ramp.

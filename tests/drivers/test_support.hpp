@@ -4,6 +4,8 @@
 // Helpers shared by the drive-layer tests: small exact trajectories (so the tests do not depend
 // on the core's profiles), bounded waits, and a socat pty pair.
 
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -77,6 +79,37 @@ inline DrivesConfig sim_config(double spacing = 6.0) {
     d.reply_timeout_ms = 10;
   }
   return c;
+}
+
+// `c` with both drives speaking `profile`: its register layout (scaled to a 1 m/s reference
+// speed, the trolleys held to 1.5 m/s, within a 16-bit reference word), the simulator's encoder
+// where the layout has no position, and where it has no watchdog register the drive's own
+// fieldbus-loss stop, set "by hand" on the simulated drive to the file's timeout.
+inline DrivesConfig with_profile(DrivesConfig c, ProfileId profile) {
+  for (auto& d : c.drives) {
+    d.profile = profile;
+    d.registers = drivers::profile(profile).default_map();
+    if (d.speed_reference()) {
+      d.speed.reference_speed_m_s = 1.0;
+      d.sim.reference_speed_m_s = 1.0;
+      d.limits.max_speed_m_s = 1.5;
+      d.apply_reference_speed();
+    }
+    if (!d.registers.actual_position) d.position_sensor = PositionSensor{};
+    if (!d.registers.comm_timeout) {
+      d.fieldbus_loss_stop_in_drive = true;
+      d.sim.comm_loss_timeout_s = d.comm_loss_timeout_ms * 1e-3;
+    }
+  }
+  require_valid(c);
+  return c;
+}
+
+// Every profile, for the suites that run one test on each.
+inline constexpr ProfileId kAllProfiles[] = {ProfileId::Cia402Csp, ProfileId::Cia402Pv,
+                                             ProfileId::AbbDrives, ProfileId::ProfidriveTel1};
+inline std::string profile_name(const ::testing::TestParamInfo<ProfileId>& p) {
+  return drivers::profile(p.param).key;
 }
 
 template <class T>
