@@ -88,7 +88,7 @@ DriveRequest& ControllerCore::request(int i, RequestKind kind) {
 
 // The command in the drive's own words (its profile's control word); the state machine above
 // speaks only in DriveCommands.
-void ControllerCore::control(int i, DriveCommand c, bool urgent) {
+void ControllerCore::control(int i, DriveCommand c, bool urgent, bool stop) {
   auto& r = d_[static_cast<std::size_t>(i)];
   if (!r.link_up) return;
   const std::uint16_t cw = cfg_.drives[static_cast<std::size_t>(i)].drive_profile().word(c);
@@ -98,7 +98,7 @@ void ControllerCore::control(int i, DriveCommand c, bool urgent) {
   r.control_written = cw;
   ++r.writes_pending;
   r.last_step_seq = r.seq;
-  if (c == DriveCommand::QuickStop) {
+  if (stop || c == DriveCommand::QuickStop) {
     r.qs_seq = r.seq;
     ++r.qs_pending;
     pending_[q.id].quick_stop = true;
@@ -483,7 +483,8 @@ void ControllerCore::exchange() {
     busy[static_cast<std::size_t>(i)] = r.read_pending || r.writes_pending > 0;
     if (state_ == ControllerState::Stopping && r.link_up && r.qs_pending == 0 && r.have_fb &&
         r.fb_seq > r.qs_seq && r.fb.state == State::OperationEnabled) {
-      // The drive answered after the quick stop and is still enabled: say it again.
+      // The drive answered after the stop and is still enabled: say it again (a quick stop
+      // now, whatever the first word was: the run must end).
       control(i, DriveCommand::QuickStop, true);
     }
     read(i);

@@ -224,10 +224,17 @@ void ControllerCore::jog_at_rest(double now) {
   const Text where(texts::kPositions,
                    {number_text(d_[0].hold_x) + " m", number_text(d_[1].hold_x) + " m"});
   if (state_ == ControllerState::Decelerating && ref_.stop_latches) {
-    // At rest now: the quick stop that latches the operator's Stop in the drives too, as any
-    // other stop (it moves nothing any more).
-    emit(now, EventKind::Stop, -1, Text(texts::kAtRestLatched, {where}));
-    for (int i = 0; i < 2; ++i) control(i, DriveCommand::QuickStop, true);
+    // At rest now: the word that ends the operator's Stop in the drives too (it moves nothing
+    // any more): a servo drive's quick stop, which latches it as any other stop; a converter's
+    // normal stop, OFF1 (its quick stop, OFF3, is for E-STOP and faults). Either way the
+    // controller's latch holds until a confirmed reset.
+    const bool converters = cfg_.drives[0].speed_reference() && cfg_.drives[1].speed_reference();
+    emit(now, EventKind::Stop, -1,
+         Text(converters ? texts::kAtRestLatchedOff1 : texts::kAtRestLatched, {where}));
+    for (int i = 0; i < 2; ++i) {
+      const bool converter = cfg_.drives[static_cast<std::size_t>(i)].speed_reference();
+      control(i, converter ? DriveCommand::Shutdown : DriveCommand::QuickStop, true, true);
+    }
     stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;
     set_state(now, ControllerState::Stopping);
     out_.sync_log = true;

@@ -333,8 +333,18 @@ TEST_P(EveryProfile, EveryStopReasonStopsBothAndLatches) {
     EXPECT_EQ(rig.snapshot().state, ControllerState::Stopped) << c.name;
     for (int i = 0; i < 2; ++i) {
       if (rig.silent[static_cast<std::size_t>(i)]) continue;  // unreachable: its watchdog acts
-      EXPECT_TRUE(rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t)
-          << c.name << ": drive " << i;
+      // The operator's Stop ends shaped: on a converter in its normal stop (OFF1), on a servo
+      // drive in the quick stop at rest; every other stop is the quick stop at once.
+      const auto& d = cfg.drives[static_cast<std::size_t>(i)];
+      if (c.expected == StopReason::OperatorStop && d.speed_reference()) {
+        EXPECT_GE(
+            rig.count(RequestKind::WriteControl, i, d.drive_profile().word(DriveCommand::Shutdown)),
+            1u)
+            << c.name << ": drive " << i;
+      } else {
+        EXPECT_TRUE(rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t)
+            << c.name << ": drive " << i;
+      }
     }
     rig.run_for(1.0);
     if (rig.silent[1]) {

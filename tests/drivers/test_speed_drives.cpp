@@ -193,6 +193,36 @@ TEST_P(SpeedDrive, ShapedJogMovesBothAndComesToRest) {
   EXPECT_LT(*run.residual_swing_deg, 0.1);
 }
 
+// The operator's Stop mid-move on converters: the shaped stop on the reference, then at rest the
+// converters' normal stop (OFF1, their shutdown word), never their quick stop (OFF3, for E-STOP
+// and faults); the stop latches in the controller until a confirmed reset.
+TEST_P(SpeedDrive, OperatorStopIsShapedThenOff1) {
+  CoreRig rig(config(GetParam()));
+  rig.bind_crane();
+  rig.connect_and_arm();
+  rig.start(shaped_move(rig));
+  rig.run_for(6.0);
+  rig.stop(StopReason::OperatorStop, "operator stop");
+  EXPECT_EQ(rig.snapshot().state, ControllerState::Decelerating);
+  rig.run_until([&] { return !rig.runs.empty(); }, 30);
+  ASSERT_FALSE(rig.runs.empty());
+  EXPECT_EQ(rig.runs.back().stop_reason, StopReason::OperatorStop);
+  EXPECT_EQ(rig.snapshot().state, ControllerState::Stopped);
+  EXPECT_TRUE(rig.snapshot().stop_latched);
+  EXPECT_TRUE(rig.has_event("normal stop (OFF1)"));
+  const auto& p = profile(GetParam());
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(rig.count(RequestKind::WriteControl, i, p.word(DriveCommand::QuickStop)), 0u)
+        << "drive " << i;
+    EXPECT_GE(rig.count(RequestKind::WriteControl, i, p.word(DriveCommand::Shutdown)), 1u);
+    EXPECT_EQ(rig.status(i).state, State::ReadyToSwitchOn);
+    EXPECT_NEAR(rig.status(i).velocity_m_s, 0.0, 1e-6);
+  }
+  EXPECT_FALSE(rig.wait(rig.arm()).ok) << "latched until a reset";
+  ASSERT_TRUE(rig.wait(rig.fault_reset()).ok);
+  EXPECT_TRUE(rig.wait(rig.arm()).ok);
+}
+
 INSTANTIATE_TEST_SUITE_P(Profiles, SpeedDrive,
                          ::testing::Values(ProfileId::Cia402Pv, ProfileId::AbbDrives,
                                            ProfileId::ProfidriveTel1),

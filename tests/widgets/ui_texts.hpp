@@ -169,7 +169,7 @@ inline QStringList englishWords(const QString& text) {
       "kg", "mm", "ms", "Hz", "rad", "deg", "kN", "Vtol", "res", "max", "min", "cos", "sin", "exp",
       "res", "dB", "kg·m²",
       // Protocols, file formats, keys and programs
-      "Modbus", "TCP", "RTU", "CiA", "ABB", "PROFIdrive", "CSV", "PNG", "PDF", "JSON", "Esc",
+      "Modbus", "TCP", "RTU", "CiA", "ABB", "PROFIdrive", "OFF", "CSV", "PNG", "PDF", "JSON", "Esc",
       "Ctrl", "Shift", "Enter", "Tab", "PgUp", "PgDn", "Alt", "F1", "F12", "E-STOP", "STOP",
       "dualcrane", "GNU", "GPL", "Qt", "IP", "ID", "USB", "tty", "ttyUSB", "dev", "localhost",
       "baud", "Baud", "CW", "SW", "ESTOP", "Linux", "evdev",

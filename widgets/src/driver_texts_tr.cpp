@@ -85,6 +85,9 @@ namespace {
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "x1 = {0}, x2 = {1}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "both trolleys at rest after the shaped stop ({0}): quick stop, latched"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "both trolleys at rest after the shaped stop ({0}): the converters' normal "
+                      "stop (OFF1), latched"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "jog at rest, holding at {0}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "{0}: measured hook load {1} exceeds its limit {2} (crane.rated_loads.{3} = "

@@ -1915,6 +1915,10 @@
             <translation>整形停止后两台小车已静止（{0}）：快速停止，已锁存</translation>
         </message>
         <message>
+            <source>both trolleys at rest after the shaped stop ({0}): the converters' normal stop (OFF1), latched</source>
+            <translation>整形停止后两台小车已静止（{0}）：变频器正常停车（OFF1），已锁存</translation>
+        </message>
+        <message>
             <source>jog at rest, holding at {0}</source>
             <translation>点动结束，静止保持在 {0}</translation>
         </message>

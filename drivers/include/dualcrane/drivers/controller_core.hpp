@@ -307,7 +307,9 @@ class ControllerCore {
   };
 
   DriveRequest& request(int i, RequestKind kind);
-  void control(int i, DriveCommand c, bool urgent = false);
+  // `stop`: the word that stops the run (a quick stop always is): the stop waits for the
+  // drive's answer to it, and says it again if the drive stays enabled.
+  void control(int i, DriveCommand c, bool urgent = false, bool stop = false);
   double speed_reference(int i) const;
   void read(int i);
   void setpoint(int i, double x, double v);

@@ -91,6 +91,8 @@ enum class ControllerState;
   X(kJogHeldBack, "jog held back to stop inside the travel limits: {0}")                        \
   X(kPositions, "x1 = {0}, x2 = {1}")                                                           \
   X(kAtRestLatched, "both trolleys at rest after the shaped stop ({0}): quick stop, latched")  \
+  X(kAtRestLatchedOff1, "both trolleys at rest after the shaped stop ({0}): the converters' "    \
+                        "normal stop (OFF1), latched")                                         \
   X(kJogAtRest, "jog at rest, holding at {0}")                                                  \
   X(kHookLoadExcess, "crane {0}: predicted hook load {1} at t = {2} exceeds its limit {3}")     \
   X(kJogLoadHeld, "jog acceleration held to {0} (the drives allow {1}): at {1}, {2}")          \
