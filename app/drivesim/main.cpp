@@ -314,10 +314,8 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < 2; ++i) {
     // A converter's reference word counts percent of its reference speed.
     DriveConfig d;
-    d.profile = profile->id;
-    d.registers = profile->default_map();
     d.speed.reference_speed_m_s = f.reference_speed;
-    d.apply_reference_speed();
+    d.use_profile(profile->id);
     auto m = std::make_shared<DriveModel>(params[i], d.registers, profile->id);
     for (unsigned u : f.local_control)
       if (u == i + 1) m->set_local_control(true);

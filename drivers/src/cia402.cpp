@@ -25,30 +25,6 @@ State decode(std::uint16_t sw) {
   return State::Unknown;
 }
 
-std::uint16_t encode(State s) {
-  switch (s) {
-    case State::NotReadyToSwitchOn:
-      return 0x0000;
-    case State::SwitchOnDisabled:
-      return 0x0040;
-    case State::ReadyToSwitchOn:
-      return 0x0021 | kVoltageEnabled;
-    case State::SwitchedOn:
-      return 0x0023 | kVoltageEnabled;
-    case State::OperationEnabled:
-      return 0x0027 | kVoltageEnabled;
-    case State::QuickStopActive:
-      return 0x0007 | kVoltageEnabled;
-    case State::FaultReactionActive:
-      return 0x000F | kVoltageEnabled;
-    case State::Fault:
-      return 0x0008;
-    case State::Unknown:
-      break;
-  }
-  return 0xFFFF;
-}
-
 const char* to_string(State s) {
   switch (s) {
     case State::NotReadyToSwitchOn:

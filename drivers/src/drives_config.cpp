@@ -210,14 +210,12 @@ void read_profile(Obj& d, DriveConfig& c) {
   d.string("profile", key);
   const DriveProfile* p = find_profile(key);
   if (!p) fail_text(d.at("profile"), key, profile_keys());
-  c.profile = p->id;
-  c.registers = p->default_map();
   if (d.has("speed")) {
     Obj o(d.raw("speed"), d.at("speed"));
     o.numbers<SpeedDrive>(fields::kSpeed, c.speed);
     o.finish();
   }
-  c.apply_reference_speed();
+  c.use_profile(p->id);
 }
 
 void read_faults(Obj& s, FaultInjection& f) {
@@ -522,7 +520,9 @@ RegisterField DriveConfig::sensor_field() const {
   return RegisterField{s.register_address, 32, true, registers.word_order(), s.scale};
 }
 
-void DriveConfig::apply_reference_speed() {
+void DriveConfig::use_profile(ProfileId id) {
+  profile = id;
+  registers = drive_profile().default_map();
   const double counts = drive_profile().full_scale_counts;
   if (counts <= 0) return;
   registers.target_velocity.scale = speed.reference_speed_m_s / counts;

@@ -186,30 +186,28 @@ class ModbusDrive final : public TrolleyDrive {
     if (sensor_ && sensor_in_block_) {
       fb.swing_rad = value(*sensor_);
     } else if (sensor_) {
-      if (in.sensor.size() != sensor_->registers()) {
-        return {DriveErrc::Protocol, name() + ": swing sensor reply has " +
-                                         std::to_string(in.sensor.size()) +
-                                         " registers, expected 2"};
-      }
+      if (auto r = sized(in.sensor, *sensor_, "swing sensor"); !r.ok()) return r;
       fb.swing_rad = sensor_->decode(in.sensor.data());
     }
     if (hook_) {
-      if (in.hook.size() != hook_->registers()) {
-        return {DriveErrc::Protocol, name() + ": hook load reply has " +
-                                         std::to_string(in.hook.size()) + " registers, expected " +
-                                         std::to_string(hook_->registers())};
-      }
+      if (auto r = sized(in.hook, *hook_, "hook load"); !r.ok()) return r;
       fb.hook_load_n = hook_->decode(in.hook.data());
     }
     if (position_) {
-      if (in.position.size() != position_->registers()) {
-        return {DriveErrc::Protocol,
-                name() + ": position sensor reply has " + std::to_string(in.position.size()) +
-                    " registers, expected " + std::to_string(position_->registers())};
-      }
+      if (auto r = sized(in.position, *position_, "position sensor"); !r.ok()) return r;
       fb.position_m = cfg_.position_sensor->position(in.position.data());
     }
     return {};
+  }
+
+  // A reply of a request of its own (swing sensor, hook load, position sensor) must carry its
+  // field's registers, no fewer and no more: otherwise a protocol error.
+  DriveResult sized(const std::vector<std::uint16_t>& reply, const RegisterField& f,
+                    const char* what) const {
+    if (reply.size() == f.registers()) return {};
+    return {DriveErrc::Protocol, name() + ": " + what + " reply has " +
+                                     std::to_string(reply.size()) + " registers, expected " +
+                                     std::to_string(f.registers())};
   }
 
   // A sensor on the drive's own unit just past a feedback block (only mapped registers in

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/drive_profile.hpp"
 
 namespace cia = dualcrane::drivers::cia402;
 using cia::State;
@@ -25,7 +26,10 @@ TEST(Cia402, EncodeDecodeRoundTrip) {
   for (State s : {State::NotReadyToSwitchOn, State::SwitchOnDisabled, State::ReadyToSwitchOn,
                   State::SwitchedOn, State::OperationEnabled, State::QuickStopActive,
                   State::FaultReactionActive, State::Fault}) {
-    EXPECT_EQ(cia::decode(cia::encode(s)), s) << cia::to_string(s);
+    // The words a CiA 402 drive reports are its profile's (drive_profile.cpp).
+    const auto word =
+        dualcrane::drivers::profile(dualcrane::drivers::ProfileId::Cia402Csp).status_word(s, true);
+    EXPECT_EQ(cia::decode(word), s) << cia::to_string(s);
   }
 }
 

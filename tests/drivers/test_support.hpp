@@ -87,13 +87,11 @@ inline DrivesConfig sim_config(double spacing = 6.0) {
 // fieldbus-loss stop, set "by hand" on the simulated drive to the file's timeout.
 inline DrivesConfig with_profile(DrivesConfig c, ProfileId profile) {
   for (auto& d : c.drives) {
-    d.profile = profile;
-    d.registers = drivers::profile(profile).default_map();
+    d.speed.reference_speed_m_s = 1.0;
+    d.use_profile(profile);
     if (d.speed_reference()) {
-      d.speed.reference_speed_m_s = 1.0;
       d.sim.reference_speed_m_s = 1.0;
       d.limits.max_speed_m_s = 1.5;
-      d.apply_reference_speed();
     }
     if (!d.registers.actual_position) d.position_sensor = PositionSensor{};
     if (!d.registers.comm_timeout) {

@@ -55,9 +55,7 @@ const char* const kTransportNames[3] = {
 // layout has no position. A real drive's sensors are its file's to say.
 void apply_profile(drivers::DriveConfig& d, drivers::ProfileId id) {
   if (d.profile == id) return;
-  d.profile = id;
-  d.registers = d.drive_profile().default_map();
-  d.apply_reference_speed();
+  d.use_profile(id);
   if (d.transport == Transport::Sim && !d.registers.actual_position && !d.position_sensor)
     d.position_sensor = drivers::PositionSensor{};
   if (d.transport == Transport::Sim && !d.registers.comm_timeout)

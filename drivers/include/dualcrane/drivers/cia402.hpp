@@ -54,8 +54,6 @@ struct StatePattern {
 std::span<const StatePattern> state_patterns();
 // The first pattern `status_word` matches; Unknown for none.
 State decode(std::uint16_t status_word);
-// Status word a drive in `s` reports (voltage-enabled bit set where CiA 402 implies it).
-std::uint16_t encode(State s);
 
 // Machine-readable identifier: "not_ready_to_switch_on", "switch_on_disabled",
 // "ready_to_switch_on", "switched_on", "operation_enabled", "quick_stop_active",

@@ -134,9 +134,10 @@ struct DriveConfig {
   bool speed_reference() const { return drive_profile().reference == Reference::Speed; }
   // The sensor as a register field (requires `sensor`).
   RegisterField sensor_field() const;
-  // The profile's reference and actual speed words scaled to speed.reference_speed_m_s (for a
-  // profile whose words count percent of a reference speed; others keep their map's scale).
-  void apply_reference_speed();
+  // Speaks `id`: its register layout, the reference and actual speed words scaled to
+  // speed.reference_speed_m_s (set that first) where the profile's words count percent of a
+  // reference speed (others keep their map's scale).
+  void use_profile(ProfileId id);
 };
 
 // The one range of each number of the drives file: the reader, validate() and the studio's
