@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "dualcrane/params.hpp"
 #include "lanes.hpp"
@@ -21,9 +22,12 @@ struct PayloadModel {
   double l1, l2, k, a, b, m, J, g, m1, m2;
   double inv_lever;  // 1 / |A_i - P|
   explicit PayloadModel(const CraneParams& p)
-      : geo(rope_lengths(p)[0], rope_lengths(p)[1], p.attachment_half_span),
-        l1(rope_lengths(p)[0]),
-        l2(rope_lengths(p)[1]),
+      : PayloadModel(p, rope_lengths(p)[0], rope_lengths(p)[1]) {}
+  // The crane with ropes of lengths l1_, l2_ at this instant (a hoisting move).
+  PayloadModel(const CraneParams& p, double l1_, double l2_)
+      : geo(l1_, l2_, p.attachment_half_span),
+        l1(l1_),
+        l2(l2_),
         k(l2 / l1),
         a(p.attachment_half_span),
         b(p.com_offset),
@@ -53,6 +57,14 @@ struct BasicLoopMotion {
 };
 using LoopMotion = BasicLoopMotion<double>;
 
+// The ropes' rates while hoists change their lengths (a rheonomic constraint): l_i' [m/s] and
+// l_i'' [m/s^2]. FixedRopes, the default, has none, and the model is the fixed-rope one to the
+// last bit (the terms below are compiled out, not added as zeros).
+struct FixedRopes {};
+struct RopeRates {
+  double l1_dot = 0, l2_dot = 0, l1_ddot = 0, l2_ddot = 0;
+};
+
 // The reduced equation of motion in theta1. With q = (theta1, theta2, theta3) on the manifold,
 // q_dot = Gamma theta1_dot + w and q_ddot = Gamma theta1_ddot + kappa (Gamma spans the null space
 // of Phi_q; w, kappa carry the trolleys' motion and the velocity products). Projecting Lagrange's
@@ -62,9 +74,15 @@ using LoopMotion = BasicLoopMotion<double>;
 // closed-form loop, so the constraints hold to rounding at every instant, with nothing to drift.
 // (s1, c1) = (sin, cos) theta1. Returns false where the loop cannot assemble or is at a dead
 // point (for a batch: in any lane).
-template <class T>
+// With RopeRates, the constraints' time derivatives gain the ropes' terms: q_dot's w carries
+// -l1' u1 + l2' u2 and kappa the l'' and 2 l' theta_dot (Coriolis) terms; P_dot and P_ddot gain
+// the same from P = ((x1 + x2)/2 + (l1 s1 + l2 s2)/2 - b s3, ...). The projection onto Gamma is
+// unchanged: the virtual displacements are those at frozen time, with the ropes' lengths fixed
+// (docs/model.md, "Hoisting").
+template <class T, class Ropes = FixedRopes>
 bool loop_motion(const PayloadModel& md, const BasicLoopDrive<T>& drive, const T& s1, const T& c1,
-                 const T& th1_dot, BasicLoopMotion<T>& out) {
+                 const T& th1_dot, BasicLoopMotion<T>& out, const Ropes& ropes = {}) {
+  constexpr bool hoisting = std::is_same_v<Ropes, RopeRates>;
   const double l1 = md.l1, l2 = md.l2, k = md.k, a = md.a, b = md.b;
   BasicLoopPose<T>& q = out.pose;
   T inv_cos23;
@@ -74,7 +92,12 @@ bool loop_motion(const PayloadModel& md, const BasicLoopDrive<T>& drive, const T
 
   T g2, g3, w2, w3;
   dep.solve(-l1 * q.c1, l1 * q.s1, g2, g3);
-  dep.solve(-drive.rel_velocity, w2, w3);
+  if constexpr (hoisting) {
+    dep.solve(-drive.rel_velocity - ropes.l1_dot * q.s1 + ropes.l2_dot * q.s2,
+              -ropes.l1_dot * q.c1 + ropes.l2_dot * q.c2, w2, w3);
+  } else {
+    dep.solve(-drive.rel_velocity, w2, w3);
+  }
   const T th2_dot = g2 * th1_dot + w2;
   const T th3_dot = g3 * th1_dot + w3;
 
@@ -83,8 +106,19 @@ bool loop_motion(const PayloadModel& md, const BasicLoopDrive<T>& drive, const T
   // rates, then kappa) last, and the inertia's reciprocal is taken while they are summed: this
   // chain is the latency of every integrator stage.
   T k2, k3;
-  dep.solve((l1 * q.s1 * v11 - (drive.acc1 - drive.acc2)) + (2 * a * q.c3 * v33 - l2 * q.s2 * v22),
-            l1 * q.c1 * v11 + (2 * a * q.s3 * v33 - l2 * q.c2 * v22), k2, k3);
+  if constexpr (hoisting) {
+    const double d1 = ropes.l1_dot, d2 = ropes.l2_dot, dd1 = ropes.l1_ddot, dd2 = ropes.l2_ddot;
+    dep.solve((l1 * q.s1 * v11 - (drive.acc1 - drive.acc2)) +
+                  (2 * a * q.c3 * v33 - l2 * q.s2 * v22) - dd1 * q.s1 - 2 * d1 * q.c1 * th1_dot +
+                  dd2 * q.s2 + 2 * d2 * q.c2 * th2_dot,
+              l1 * q.c1 * v11 + (2 * a * q.s3 * v33 - l2 * q.c2 * v22) - dd1 * q.c1 +
+                  2 * d1 * q.s1 * th1_dot + dd2 * q.c2 - 2 * d2 * q.s2 * th2_dot,
+              k2, k3);
+  } else {
+    dep.solve(
+        (l1 * q.s1 * v11 - (drive.acc1 - drive.acc2)) + (2 * a * q.c3 * v33 - l2 * q.s2 * v22),
+        l1 * q.c1 * v11 + (2 * a * q.s3 * v33 - l2 * q.c2 * v22), k2, k3);
+  }
 
   // P = ((x1 + x2)/2 + (l1 s1 + l2 s2)/2 - b s3, (l1 c1 + l2 c2)/2 + b c3).
   const T pgx = 0.5 * l1 * (q.c1 + k * q.c2 * g2) - b * q.c3 * g3;
@@ -92,11 +126,17 @@ bool loop_motion(const PayloadModel& md, const BasicLoopDrive<T>& drive, const T
   const T inertia = md.m * (pgx * pgx + pgy * pgy) + md.J * g3 * g3;
   if (!all_of(inertia > 0.0)) return false;
   const T inv_inertia = 1.0 / inertia;
-  const T cpx = (0.5 * (drive.acc1 + drive.acc2) - 0.5 * l1 * (q.s1 * v11 + k * q.s2 * v22) +
-                 b * q.s3 * v33) +
-                (0.5 * l2 * q.c2 * k2 - b * q.c3 * k3);
-  const T cpy_g = (-0.5 * l1 * (q.c1 * v11 + k * q.c2 * v22) - b * q.c3 * v33 - md.g) -
-                  (0.5 * l2 * q.s2 * k2 + b * q.s3 * k3);  // c_P,y - g
+  T cpx = (0.5 * (drive.acc1 + drive.acc2) - 0.5 * l1 * (q.s1 * v11 + k * q.s2 * v22) +
+           b * q.s3 * v33) +
+          (0.5 * l2 * q.c2 * k2 - b * q.c3 * k3);
+  T cpy_g = (-0.5 * l1 * (q.c1 * v11 + k * q.c2 * v22) - b * q.c3 * v33 - md.g) -
+            (0.5 * l2 * q.s2 * k2 + b * q.s3 * k3);  // c_P,y - g
+  if constexpr (hoisting) {
+    cpx += 0.5 * (ropes.l1_ddot * q.s1 + ropes.l2_ddot * q.s2) +
+           (ropes.l1_dot * q.c1 * th1_dot + ropes.l2_dot * q.c2 * th2_dot);
+    cpy_g += 0.5 * (ropes.l1_ddot * q.c1 + ropes.l2_ddot * q.c2) -
+             (ropes.l1_dot * q.s1 * th1_dot + ropes.l2_dot * q.s2 * th2_dot);
+  }
   const T th1_ddot = -((md.J * g3) * k3 + (md.m * pgx) * cpx + (md.m * pgy) * cpy_g) * inv_inertia;
 
   out.th1_dot = th1_dot;
@@ -152,14 +192,19 @@ T payload_y(const PayloadModel& md, const BasicLoopPose<T>& q) {
   return 0.5 * md.l1 * (q.c1 + md.k * q.c2) + md.b * q.c3;
 }
 
-// Kinetic plus potential energy of the payload (V = -m g P_y); v_mean = (v1 + v2) / 2.
-template <class T>
-T payload_energy(const PayloadModel& md, const BasicLoopMotion<T>& mo, const T& v_mean) {
+// Kinetic plus potential energy of the payload (V = -m g P_y); v_mean = (v1 + v2) / 2. With
+// RopeRates the ropes' own rates add to the payload's velocity.
+template <class T, class Ropes = FixedRopes>
+T payload_energy(const PayloadModel& md, const BasicLoopMotion<T>& mo, const T& v_mean,
+                 const Ropes& ropes = {}) {
   const BasicLoopPose<T>& q = mo.pose;
   const double l1 = md.l1, k = md.k, b = md.b;
-  const T vx =
-      0.5 * l1 * (q.c1 * mo.th1_dot + k * q.c2 * mo.th2_dot) - b * q.c3 * mo.th3_dot + v_mean;
-  const T vy = -0.5 * l1 * (q.s1 * mo.th1_dot + k * q.s2 * mo.th2_dot) - b * q.s3 * mo.th3_dot;
+  T vx = 0.5 * l1 * (q.c1 * mo.th1_dot + k * q.c2 * mo.th2_dot) - b * q.c3 * mo.th3_dot + v_mean;
+  T vy = -0.5 * l1 * (q.s1 * mo.th1_dot + k * q.s2 * mo.th2_dot) - b * q.s3 * mo.th3_dot;
+  if constexpr (std::is_same_v<Ropes, RopeRates>) {
+    vx += 0.5 * (ropes.l1_dot * q.s1 + ropes.l2_dot * q.s2);
+    vy += 0.5 * (ropes.l1_dot * q.c1 + ropes.l2_dot * q.c2);
+  }
   return 0.5 * md.m * (vx * vx + vy * vy) + 0.5 * md.J * mo.th3_dot * mo.th3_dot -
          md.m * md.g * payload_y(md, q);
 }

@@ -8,6 +8,7 @@
 
 #include "dualcrane/config.hpp"
 #include "dualcrane/periods.hpp"
+#include "dualcrane/rope_shaping.hpp"
 
 namespace dualcrane {
 
@@ -29,6 +30,12 @@ inline constexpr EnumName<PeriodModel> kPeriodModelNames[] = {
     {PeriodModel::Linearized, "linearized"},
     {PeriodModel::Formula16, "formula16"},
     {PeriodModel::SinglePendulum, "single_pendulum"},
+};
+
+inline constexpr EnumName<RopeScheduleMode> kRopeScheduleNames[] = {
+    {RopeScheduleMode::Phase, "phase"},
+    {RopeScheduleMode::Warp, "warp"},
+    {RopeScheduleMode::Fixed, "fixed"},
 };
 
 // The name of `value`; `unknown` for a value outside the enum (a cast integer).

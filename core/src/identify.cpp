@@ -8,6 +8,7 @@
 #include <numeric>
 #include <unsupported/Eigen/NonLinearOptimization>
 
+#include "dualcrane/angles.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/simulation.hpp"
@@ -21,7 +22,6 @@ void warn(SwingIdentification& r, SwingCaution kind, double value, std::string t
   r.warnings.push_back(std::move(text));
 }
 
-constexpr double kTwoPi = 2 * std::numbers::pi;
 // Zero crossings count only once the signal has gone beyond this many noise standard
 // deviations on the other side: a noise spike near the mean level is then never a crossing
 // (at 5 sigma one in ~3 million samples would be).
@@ -201,8 +201,8 @@ double set_window(const std::vector<double>& t_s, const std::vector<double>& y_d
   r.window_end_s = std::isnan(o.window_end_s) ? t_last : o.window_end_s;
   if (!(r.window_end_s > r.window_start_s))
     throw InputError(o.window_field, o.window_field + " = " + number_text(r.window_start_s) + ":" +
-                                     number_text(r.window_end_s) +
-                                     " is empty (allowed: start < end, within " + range + ")");
+                                         number_text(r.window_end_s) +
+                                         " is empty (allowed: start < end, within " + range + ")");
   return r.window_end_s - r.window_start_s;
 }
 

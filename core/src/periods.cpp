@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "dualcrane/angles.hpp"
 #include "dualcrane/messages.hpp"
 #include "enum_names.hpp"
 #include "small_swing.hpp"
@@ -13,7 +14,6 @@ namespace dualcrane {
 
 namespace {
 
-constexpr double kTwoPi = 2 * std::numbers::pi;
 // Beyond these eq. 16 is still computed, but the note says why it should not be trusted.
 constexpr double kLargeAngleRad = 10.0 * std::numbers::pi / 180.0;
 constexpr double kNotableDeviation = 0.01;

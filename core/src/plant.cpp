@@ -16,8 +16,6 @@ namespace dualcrane {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 void check_options(const PlantOptions& o) {
   if (!std::isfinite(o.swing_damping) || !(o.swing_damping >= 0) ||
       o.swing_damping > kMaxSwingDamping) {

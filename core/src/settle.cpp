@@ -16,7 +16,6 @@ namespace dualcrane {
 namespace {
 
 using cplx = std::complex<double>;
-constexpr double kTwoPi = 2 * std::numbers::pi;
 // Below this the load counts as still: a sensor's resolution, not a swing.
 constexpr double kMinSwingDeg = 0.005;
 // The residual a settle can promise: the prediction plus this many standard errors of the fit

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "drive_pair.hpp"
+#include "dualcrane/angles.hpp"
 #include "dualcrane/messages.hpp"
 #include "dynamics.hpp"
 #include "ode.hpp"
@@ -24,7 +25,6 @@ namespace {
 
 using dualcrane::number_text;
 
-constexpr double kPi = std::numbers::pi;
 [[noreturn]] void cannot_assemble(const CraneParams& p, double t, double spacing, double th1) {
   const double deg = 180.0 / kPi;
   throw std::runtime_error(
@@ -279,7 +279,9 @@ class Run {
                             .tension2 = ten2,
                             .force1 = md_.m1 * ds.a1 - ten1 * q.s1,
                             .force2 = md_.m2 * ds.a2 - ten2 * q.s2,
-                            .residual = Linkage::residual(p_, ds.x1, ds.x2, ang)});
+                            .residual = Linkage::residual(p_, ds.x1, ds.x2, ang),
+                            .l1 = md_.l1,
+                            .l2 = md_.l2});
   }
 
   void integrate(double th1_0, double th1_dot_0) {
@@ -871,6 +873,7 @@ SimResult simulate_from(const Checked<CraneParams>& checked_p, const Trajectory&
   }
   SimResult out;
   out.equilibrium = Linkage::equilibrium(p);
+  out.final_rest = out.equilibrium;
   Run run(p, x1_traj, x2_traj, opt, out);
   run.integrate(out.equilibrium.theta1 + dtheta1, theta1_dot);
   return out;

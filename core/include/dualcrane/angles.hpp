@@ -7,6 +7,8 @@
 
 namespace dualcrane {
 
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kTwoPi = 2 * std::numbers::pi;
 inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;  // rad × this = deg
 inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;  // deg × this = rad
 

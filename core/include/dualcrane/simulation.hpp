@@ -70,6 +70,9 @@ struct SimSample {
   double tension1, tension2;    // rope tensions = hook loads [N]
   double force1, force2;        // horizontal drive forces [N]
   double residual;              // max |constraint residual| [m]
+  // Each crane's rope [m] with its rate [m/s] and acceleration [m/s^2] (hoisting, hoist.hpp;
+  // the crane's fixed lengths otherwise).
+  double l1 = 0, l2 = 0, l1_dot = 0, l2_dot = 0, l1_ddot = 0, l2_ddot = 0;
 };
 
 // A trolley slower than this stands still: "stopped" as the residual-swing index θ1res uses
@@ -93,6 +96,9 @@ struct SimMetrics {
 
 struct SimResult {
   Angles equilibrium;
+  // The rest the residual swing is judged about: the equilibrium, unless hoisting changed the
+  // ropes (simulate_hoisting).
+  Angles final_rest;
   std::vector<SimSample> samples;
   SimMetrics metrics;
   std::size_t rhs_evaluations = 0;
