@@ -44,6 +44,42 @@ void print_deviation(const char* name, const ReplayDeviation& d) {
               d.rms_deg, d.compared);
 }
 
+// The ropes of a move with hoisting: from and to, when they stop, how the shaper followed
+// them, and the rest the residual swing is judged about.
+nlohmann::json hoisting_json(const Config& c, const CaseResult& r) {
+  const RopeSchedule& ropes = *r.ropes;
+  const Angles& rest = r.sim.final_rest;
+  nlohmann::json impulses = nlohmann::json::array();
+  for (const Impulse& i : r.shaper.impulses)
+    impulses.push_back({{"time_s", i.time}, {"amplitude", i.amplitude}});
+  return {{"rope_lengths_from_m", {ropes.from()[0], ropes.from()[1]}},
+          {"rope_lengths_to_m", {ropes.to()[0], ropes.to()[1]}},
+          {"hoist_end_s", ropes.end()},
+          {"hoists_shaped", ropes.unequal()},
+          {"rope_schedule", to_string(c.shaper.rope_schedule)},
+          {"trim_simulations", r.trim_simulations},
+          {"impulses", impulses},
+          {"theta1_final_rest_deg", rest.theta1 * kDegPerRad},
+          {"theta2_final_rest_deg", rest.theta2 * kDegPerRad},
+          {"theta3_final_rest_deg", rest.theta3 * kDegPerRad},
+          {"energy_balance_max", r.sim.metrics.energy_drift}};
+}
+
+void print_hoisting(const Config& c, const CaseResult& r) {
+  const RopeSchedule& ropes = *r.ropes;
+  std::printf("hoisting: ropes %.3f, %.3f m -> %.3f, %.3f m, done at %.3f s%s\n", ropes.from()[0],
+              ropes.from()[1], ropes.to()[0], ropes.to()[1], ropes.end(),
+              ropes.unequal() ? " (unequal: the hoists' references shaped too)" : "");
+  std::printf(
+      "rope schedule %s%s; residual judged about the final rest theta1 = %.4f deg\n",
+      to_string(c.shaper.rope_schedule),
+      r.trim_simulations > 0
+          ? (", trimmed on the model in " + std::to_string(r.trim_simulations) + " runs").c_str()
+          : "",
+      r.sim.final_rest.theta1 * kDegPerRad);
+  std::printf("energy balance (E - E0 - W) / (m g l) max %.3g\n", r.sim.metrics.energy_drift);
+}
+
 // simulate CONFIG --replay LOG.csv: the recorded trolley motion through the model.
 void run_replay(const SimulateArgs& a, Context& ctx) {
   Config c = load_with_overrides(a.config);
@@ -132,6 +168,7 @@ void add_simulate_command(CLI::App& app, Context& ctx) {
     j["period_model"] = to_string(c.shaper.period_model);
     j["shaper_duration_s"] = r.shaper.duration();
     j["theta1_eq_deg"] = r.sim.equilibrium.theta1 * kDegPerRad;
+    if (r.ropes) j["hoisting"] = hoisting_json(c, r);
     if (!a->csv.empty()) j["csv"] = a->csv;
     if (a->config.json) {
       print_json(j);
@@ -144,6 +181,7 @@ void add_simulate_command(CLI::App& app, Context& ctx) {
       else
         std::printf("shaper %s, %s, added delay %.3f s\n", to_string(r.shaper.type),
                     period_text.c_str(), r.shaper.duration());
+      if (r.ropes) print_hoisting(c, r);
       print_metrics(r.sim.metrics);
       if (!a->csv.empty()) std::printf("samples written to %s\n", a->csv.c_str());
     }

@@ -86,12 +86,13 @@ void write_samples_csv(const std::string& path, const std::vector<SimSample>& sa
   out.precision(10);
   out << "t_s,x1_m,x2_m,v1_mps,v2_mps,a1_mps2,a2_mps2,theta1_rad,theta2_rad,theta3_rad,"
          "theta1_dot_radps,payload_x_m,payload_y_m,tension1_n,tension2_n,force1_n,force2_n,"
-         "residual_m\n";
+         "residual_m,l1_m,l2_m,l1_mps,l2_mps,l1_mps2,l2_mps2\n";
   for (const auto& s : samples) {
     out << s.t << ',' << s.x1 << ',' << s.x2 << ',' << s.v1 << ',' << s.v2 << ',' << s.a1 << ','
         << s.a2 << ',' << s.theta1 << ',' << s.theta2 << ',' << s.theta3 << ',' << s.theta1_dot
         << ',' << s.payload_x << ',' << s.payload_y << ',' << s.tension1 << ',' << s.tension2 << ','
-        << s.force1 << ',' << s.force2 << ',' << s.residual << '\n';
+        << s.force1 << ',' << s.force2 << ',' << s.residual << ',' << s.l1 << ',' << s.l2 << ','
+        << s.l1_dot << ',' << s.l2_dot << ',' << s.l1_ddot << ',' << s.l2_ddot << '\n';
   }
   write_file_atomically(path, out.str(), out_file);
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "dualcrane/messages.hpp"
 #include "range_messages.hpp"
 #include "shaper_limits.hpp"
 
@@ -66,10 +67,34 @@ void require_valid(const SimOptions& s) {
   if (!issues.empty()) raise(issues.front());
 }
 
+namespace {
+
+// The hoist's own ranges, then that the crane can hang at rest from the ropes it ends with (a
+// target the loop cannot close with is named as the target).
+std::vector<ValidationIssue> validate_hoist(const CraneParams& crane, const HoistSpec& h) {
+  std::vector<ValidationIssue> out = validate(h, "move.");
+  if (!out.empty()) return out;
+  if (!validate(crane, "crane.").empty()) return out;  // reported as the crane's
+  CraneParams end = crane;
+  set_rope_lengths(end, h.rope_lengths_to[0], h.rope_lengths_to[1]);
+  const std::vector<ValidationIssue> at_end = validate(end, "crane.");
+  if (!at_end.empty()) {
+    out.push_back({"move.hoist.rope_lengths_to", std::nan(""),
+                   "move.hoist.rope_lengths_to = [" + figure_text(h.rope_lengths_to[0]) + ", " +
+                       figure_text(h.rope_lengths_to[1]) +
+                       "] m: the payload cannot hang at rest from these ropes (" +
+                       at_end.front().message + ")"});
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<ValidationIssue> validate(const Config& c) {
   std::vector<ValidationIssue> out = validate(c.crane, "crane.");
   if (c.design) append(out, validate(*c.design, "design."));
   collect(out, [&] { (void)make_trajectory(c.move); });
+  if (c.move.hoist) append(out, validate_hoist(c.crane, *c.move.hoist));
   collect(out, [&] { config_checks::validate_shaper(c.shaper); });
   append(out, validate(c.simulation));
   return out;

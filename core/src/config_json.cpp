@@ -102,7 +102,9 @@ const Keys& plant_crane_keys() {
   }();
   return keys;
 }
-const Keys kShaperKeys = {"type", "period_model", "damping", "vtol", "times", "amplitudes"};
+const Keys kShaperKeys = {"type",  "period_model", "damping",      "vtol",
+                          "times", "amplitudes",   "rope_schedule"};
+const Keys kHoistKeys = {"rope_lengths_to", "speed", "acceleration", "jerk", "start", "profile"};
 const Keys kSimulationKeys = {"duration", "output_step", "tolerance"};
 const Keys kExponentialKeys = {"alpha", "beta"};
 const Keys kTrapezoidKeys = {"distance", "max_velocity", "max_acceleration"};
@@ -262,7 +264,10 @@ class Reader {
         add(kExponentialKeys);
         add(kScurveKeys);
       }
+      allowed.push_back("hoist");
       check(m, "move", allowed);
+      if (m.contains("hoist") && m["hoist"].is_object())
+        check(m["hoist"], "move.hoist", kHoistKeys);
     }
     if (problems.empty()) return;
     std::string msg = problems.size() == 1 ? "unknown key " : "unknown keys ";
@@ -354,6 +359,28 @@ class Reader {
                      m.type_name() + " " + short_dump(m));
     r.rated_loads =
         std::array<double, 2>{to_number(m[0], full + ".0"), to_number(m[1], full + ".1")};
+  }
+
+  // move.hoist: the two targets, the profile's limits; absent limits are HoistSpec's defaults.
+  HoistSpec hoist(const json& h) const {
+    const std::string path = "move.hoist";
+    HoistSpec out;
+    const std::vector<double> to = numbers_or_empty(h, "rope_lengths_to", path);
+    if (to.size() != 2)
+      fail(path + ".rope_lengths_to", "\"" + path +
+                                          ".rope_lengths_to\" must be an array of two rope "
+                                          "lengths [L1, L2] in m, one per crane");
+    out.rope_lengths_to = {to[0], to[1]};
+    const std::string profile = text_or(h, "profile", path, "trapezoid");
+    if (profile != "trapezoid" && profile != "scurve")
+      fail(path + ".profile", not_allowed_text(path + ".profile", profile, "is not a hoist profile",
+                                               "one of trapezoid, scurve"));
+    out.scurve = profile == "scurve";
+    out.speed = number_or(h, "speed", path, out.speed);
+    out.acceleration = number_or(h, "acceleration", path, out.acceleration);
+    out.jerk = number_or(h, "jerk", path, out.jerk);
+    out.start = number_or(h, "start", path, out.start);
+    return out;
   }
 
   // An array of numbers (shaper.times); absent = empty. Its length is checked with its values.
@@ -450,6 +477,7 @@ Config parse_config(const std::string& json_text, const std::string& source_name
     c.move.max_acceleration = r.number(m, "max_acceleration", "move");
     if (c.move.profile == MoveProfile::SCurve) c.move.max_jerk = r.number(m, "max_jerk", "move");
   }
+  if (m.contains("hoist")) c.move.hoist = r.hoist(r.object(m, "hoist", "move"));
 
   if (root.contains("shaper")) {
     const json& s = r.object(root, "shaper", "");
@@ -464,6 +492,9 @@ Config parse_config(const std::string& json_text, const std::string& source_name
     c.shaper.vtol = r.number_or(s, "vtol", "shaper", c.shaper.vtol);
     c.shaper.times = r.numbers_or_empty(s, "times", "shaper");
     c.shaper.amplitudes = r.numbers_or_empty(s, "amplitudes", "shaper");
+    const std::string schedule =
+        r.text_or(s, "rope_schedule", "shaper", to_string(c.shaper.rope_schedule));
+    r.validating([&] { c.shaper.rope_schedule = rope_schedule_from_string(schedule); });
   }
   if (root.contains("simulation")) {
     const json& s = r.object(root, "simulation", "");
@@ -499,6 +530,17 @@ std::string to_json_text(const Config& c) {
     m["max_acceleration"] = c.move.max_acceleration;
     if (c.move.profile == MoveProfile::SCurve) m["max_jerk"] = c.move.max_jerk;
   }
+  if (c.move.hoist) {
+    const HoistSpec& h = *c.move.hoist;
+    ojson o;
+    o["rope_lengths_to"] = ojson::array({h.rope_lengths_to[0], h.rope_lengths_to[1]});
+    o["profile"] = h.scurve ? "scurve" : "trapezoid";
+    o["speed"] = h.speed;
+    o["acceleration"] = h.acceleration;
+    if (h.scurve) o["jerk"] = h.jerk;
+    o["start"] = h.start;
+    m["hoist"] = o;
+  }
   j["move"] = m;
   j["shaper"] = {{"type", to_string(c.shaper.type)},
                  {"period_model", to_string(c.shaper.period_model)},
@@ -507,6 +549,9 @@ std::string to_json_text(const Config& c) {
   // Written only when there are impulses, so other files keep the four-key form.
   if (!c.shaper.times.empty()) j["shaper"]["times"] = c.shaper.times;
   if (!c.shaper.amplitudes.empty()) j["shaper"]["amplitudes"] = c.shaper.amplitudes;
+  // Written only with hoisting or when changed, so other files keep the four-key form.
+  if (c.move.hoist || c.shaper.rope_schedule != ShaperSpec{}.rope_schedule)
+    j["shaper"]["rope_schedule"] = to_string(c.shaper.rope_schedule);
   ojson s = {{"duration", c.simulation.duration}, {"output_step", c.simulation.output_step}};
   // Written only when changed, so saved files keep the two-key form of the documented format.
   if (c.simulation.tolerance != SimOptions{}.tolerance) s["tolerance"] = c.simulation.tolerance;

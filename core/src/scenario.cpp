@@ -33,6 +33,23 @@ Shaper shaper_from(const Config& c, double period_s) {
   return design_shaper(c.shaper.type, period_s, {c.shaper.damping, c.shaper.vtol});
 }
 
+// A move with hoisting: shaped as shaper.rope_schedule says, on the design values, the plant
+// simulated with its ropes. The run must outlast the hoists as it must the trolleys.
+CaseResult run_hoisting_case(const Config& c, CaseResult r) {
+  HoistingMove mv = plan_hoisting_move(c.crane, c.design_or_plant(), r.reference, r.shaper,
+                                       r.reference_period_s, *c.move.hoist, c.shaper.rope_schedule,
+                                       c.shaper.period_model, c.simulation);
+  r.shaper = mv.shaper;
+  r.shaped = mv.trolleys;
+  r.trim_simulations = mv.trim_simulations;
+  config_checks::require_covers_move(c.simulation, *r.shaped);
+  config_checks::require_covers_move(c.simulation,
+                                     *make_delayed(make_stationary(), mv.ropes.end()));
+  r.sim = simulate_hoisting(c.crane, *r.shaped, *r.shaped, mv.ropes, c.simulation);
+  r.ropes = std::move(mv.ropes);
+  return r;
+}
+
 }  // namespace
 
 // Unshaped and custom runs build nothing from the period, so an eq. 16 outside its validity is
@@ -78,6 +95,7 @@ CaseResult run_case(const Checked<Config>& checked) {
   r.reference_period_s = reference_period(r.design_periods, c);
   r.design_period_s = design_period(r.design_periods, c);
   r.shaper = shaper_from(c, r.design_period_s);
+  if (c.move.hoist) return run_hoisting_case(c, std::move(r));
   r.shaped = make_shaped(r.reference, r.shaper);
   config_checks::require_covers_move(c.simulation, *r.shaped);
 

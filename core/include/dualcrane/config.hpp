@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "dualcrane/files.hpp"
+#include "dualcrane/hoist.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/periods.hpp"
+#include "dualcrane/rope_shaping.hpp"
 #include "dualcrane/shaper.hpp"
 #include "dualcrane/simulation.hpp"
 #include "dualcrane/trajectory.hpp"
@@ -24,6 +26,8 @@ struct MoveSpec {
   double alpha = 10.0, beta = 0.08;                                   // exponential
   double distance = 8.0, max_velocity = 0.8, max_acceleration = 0.4;  // trapezoid, scurve
   double max_jerk = 1.0;                                              // scurve
+  // The ropes changing during the move (JSON move.hoist); none: fixed ropes.
+  std::optional<HoistSpec> hoist;
 };
 TrajectoryPtr make_trajectory(const MoveSpec& m);  // throws InputError("move.*")
 
@@ -36,6 +40,8 @@ struct ShaperSpec {
   // and checked whenever present, so switching the type and back loses nothing.
   std::vector<double> times;
   std::vector<double> amplitudes;
+  // How a move with hoisting is shaped (JSON shaper.rope_schedule; ignored without move.hoist).
+  RopeScheduleMode rope_schedule = RopeScheduleMode::Phase;
 };
 // The impulses of `shaper` as the spec's custom sequence (times and amplitudes replaced; the
 // type is the caller's).

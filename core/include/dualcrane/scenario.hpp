@@ -17,6 +17,11 @@ struct CaseResult {
   Shaper shaper;
   TrajectoryPtr reference;  // unshaped displacement
   TrajectoryPtr shaped;     // what both trolleys follow (same displacement, x2 = D + shaped)
+  // With move.hoist: the plant's ropes as the hoists move them (shaped when they change
+  // unequally), and the nonlinear runs spent trimming the shaper (RopeScheduleMode::Phase);
+  // `shaper` is then the sequence as applied.
+  std::optional<RopeSchedule> ropes;
+  int trim_simulations = 0;
   SimResult sim;
 };
 
