@@ -111,3 +111,34 @@ TEST(CliRopes, PaperPresetsPrintWhatTheyPrintedBefore) {
                 {"theta3_max_deg", 2.5450942394536566},
                 {"theta3_res_deg", 0.01575814901442866}});
 }
+
+// Hoisting during the move (issue 23): the preset's ropes 10 -> 6 m while the trolleys travel.
+TEST(CliRopes, SimulateFollowsTheHoistsAndWritesTheRopesColumns) {
+  const std::string csv = clitest::temp_path("hoisting.csv");
+  const json j =
+      json_of(run_cli({"simulate", preset("tandem-hoisting.json"), "--json", "--csv", csv}));
+  const json& h = j["hoisting"];
+  EXPECT_EQ(h["rope_lengths_to_m"][0].get<double>(), 6);
+  EXPECT_EQ(h["rope_schedule"].get<std::string>(), "phase");
+  EXPECT_GT(h["trim_simulations"].get<int>(), 0);
+  // About the final rest, 19.47 deg at 6 m (11.54 deg at 10 m).
+  EXPECT_NEAR(h["theta1_final_rest_deg"].get<double>(), 19.47, 0.01);
+  EXPECT_LE(j["theta1_res_deg"].get<double>(), 0.05);
+  const std::string text = clitest::read_file(csv);
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_NE(header.find(",l1_m,l2_m,l1_mps,l2_mps,l1_mps2,l2_mps2"), std::string::npos) << header;
+  // The last row ends on the 6 m ropes at rest.
+  const std::string last = text.substr(text.rfind('\n', text.size() - 2) + 1);
+  EXPECT_NE(last.find(",6,6,0,0,0,0"), std::string::npos) << last;
+  // The same move with fixed-period shaping leaves several times more.
+  const json fixed = json_of(run_cli({"simulate", preset("tandem-hoisting.json"), "--json", "--set",
+                                      "shaper.rope_schedule=fixed"}));
+  EXPECT_GT(fixed["theta1_res_deg"].get<double>(), 0.4);
+}
+
+TEST(CliRopes, ABadHoistIsRefusedWithItsField) {
+  const clitest::Run r = run_cli(
+      {"simulate", preset("tandem-hoisting.json"), "--set", "move.hoist.rope_lengths_to=[2,2]"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("move.hoist.rope_lengths_to"), std::string::npos) << r.err;
+}

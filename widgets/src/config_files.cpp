@@ -36,6 +36,10 @@ QString preset_title(const QString& base_name) {
     return QCoreApplication::translate("dualcrane::Presets",
                                        "Paper experiment (§4.2: l = 1 m, D = 0.63 m)");
   }
+  if (base_name == QLatin1String("tandem-hoisting")) {
+    return QCoreApplication::translate("dualcrane::Presets",
+                                       "Travel while hoisting (ropes 10 → 6 m, D = 6 m)");
+  }
   QString t = base_name;
   t.replace(QLatin1Char('-'), QLatin1Char(' '));
   if (!t.isEmpty()) t[0] = t[0].toUpper();

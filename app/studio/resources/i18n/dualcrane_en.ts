@@ -3450,6 +3450,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
+            <source>Travel while hoisting (ropes 10 → 6 m, D = 6 m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Simulated drives, in-process (%1)</source>
             <translation type="unfinished" />
         </message>

@@ -3514,6 +3514,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>论文实验（§4.2：l = 1 m，D = 0.63 m）</translation>
         </message>
         <message>
+            <source>Travel while hoisting (ropes 10 → 6 m, D = 6 m)</source>
+            <translation>边行走边起升（绳长 10 → 6 m，D = 6 m）</translation>
+        </message>
+        <message>
             <source>Simulated drives, in-process (%1)</source>
             <translation>进程内模拟驱动器（%1）</translation>
         </message>
