@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -6,6 +7,43 @@
 #include "dualcrane/periods.hpp"
 
 namespace dualcrane::cli {
+
+namespace {
+
+// The exact linearised period and rest along the hoisting, every 0.5 s from the hoist's start
+// to its end (the last point at the end): what a shaper following the ropes follows.
+nlohmann::json period_along_hoist(const Config& c) {
+  const RopeSchedule ropes = RopeSchedule::make(c.crane, *c.move.hoist);
+  nlohmann::json curve = nlohmann::json::array();
+  const double t0 = ropes.start(), t1 = ropes.end();
+  for (double t = t0;; t = std::min(t + 0.5, t1)) {
+    const CraneParams q = crane_at(c.crane, ropes, t);
+    const Periods p = compute_periods(q);
+    const auto l = rope_lengths(q);
+    curve.push_back({{"t_s", t},
+                     {"l1_m", l[0]},
+                     {"l2_m", l[1]},
+                     {"linearized_s", p.linearized_s},
+                     {"theta1_eq_deg", p.theta1_eq_rad * kDegPerRad}});
+    if (t >= t1) break;
+  }
+  return {{"start_s", t0}, {"end_s", t1}, {"curve", curve}};
+}
+
+void print_period_along_hoist(const Config& c) {
+  const nlohmann::json h = period_along_hoist(c);
+  const auto& first = h["curve"].front();
+  const auto& last = h["curve"].back();
+  std::printf(
+      "along the hoist (%.2f .. %.2f s): %.4f s at l1 %.3f, l2 %.3f m -> %.4f s at l1 "
+      "%.3f, l2 %.3f m (rest theta1 %.3f -> %.3f deg)\n",
+      h["start_s"].get<double>(), h["end_s"].get<double>(), first["linearized_s"].get<double>(),
+      first["l1_m"].get<double>(), first["l2_m"].get<double>(), last["linearized_s"].get<double>(),
+      last["l1_m"].get<double>(), last["l2_m"].get<double>(), first["theta1_eq_deg"].get<double>(),
+      last["theta1_eq_deg"].get<double>());
+}
+
+}  // namespace
 
 void add_period_command(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<ConfigOptions>();
@@ -25,6 +63,7 @@ void add_period_command(CLI::App& app, Context& ctx) {
                        {"formula16_valid", p.formula16_valid}};
       j["formula16_s"] = p.formula16_valid ? nlohmann::json(p.formula16_s) : nlohmann::json();
       if (!p.formula16_note.empty()) j["formula16_note"] = p.formula16_note;
+      if (c.move.hoist) j["hoisting"] = period_along_hoist(c);
       print_json(j);
     } else {
       std::printf("equilibrium theta1d      %8.3f deg\n", p.theta1_eq_rad * kDegPerRad);
@@ -40,6 +79,7 @@ void add_period_command(CLI::App& app, Context& ctx) {
         std::printf("formula16 (paper eq. 16)      n/a\n");
       std::printf("single pendulum          %8.4f s\n", p.single_pendulum_s);
       if (!p.formula16_note.empty()) std::printf("note: %s\n", p.formula16_note.c_str());
+      if (c.move.hoist) print_period_along_hoist(c);
     }
     ctx.exit_code = kOk;
   });

@@ -18,6 +18,17 @@ auto move_field(M& m, const std::string& key) -> decltype(&m.alpha) {
   if (key == "max_velocity") return &m.max_velocity;
   if (key == "max_acceleration") return &m.max_acceleration;
   if (key == "max_jerk") return &m.max_jerk;
+  // The hoist's numbers (hoist_param_table()'s keys), when the move hoists.
+  if (m.hoist && key.rfind("hoist.", 0) == 0) {
+    auto& h = *m.hoist;
+    const std::string k = key.substr(6);
+    if (k == "rope_lengths_to.0") return &h.rope_lengths_to[0];
+    if (k == "rope_lengths_to.1") return &h.rope_lengths_to[1];
+    if (k == "speed") return &h.speed;
+    if (k == "acceleration") return &h.acceleration;
+    if (k == "jerk") return &h.jerk;
+    if (k == "start") return &h.start;
+  }
   return nullptr;
 }
 
@@ -37,12 +48,14 @@ auto simulation_field(S& s, const std::string& key) -> decltype(&s.duration) {
 }
 
 [[noreturn]] void unknown_path(const std::string& dotted) {
-  throw InputError(dotted,
-                   "unknown numeric parameter \"" + clipped(dotted) +
-                       "\" (allowed: crane.<key>, design.<key> with <key> one of the crane "
-                       "parameters, move.alpha, move.beta, move.distance, move.max_velocity, "
-                       "move.max_acceleration, move.max_jerk, shaper.damping, shaper.vtol, "
-                       "simulation.duration, simulation.output_step, simulation.tolerance)");
+  throw InputError(
+      dotted,
+      "unknown numeric parameter \"" + clipped(dotted) +
+          "\" (allowed: crane.<key>, design.<key> with <key> one of the crane "
+          "parameters, move.alpha, move.beta, move.distance, move.max_velocity, "
+          "move.max_acceleration, move.max_jerk, move.hoist.<key> with a hoist (rope_lengths_to.0, "
+          "rope_lengths_to.1, speed, acceleration, jerk, start), shaper.damping, shaper.vtol, "
+          "simulation.duration, simulation.output_step, simulation.tolerance)");
 }
 
 struct Path {

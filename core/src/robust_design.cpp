@@ -123,6 +123,7 @@ class Evaluator {
       e.shaper.times.clear();
       e.shaper.amplitudes.clear();
     }
+    if (!warp_trimmed(e, errors, out)) return out;
     parallel_for(plants.size(), threads_, [&](std::size_t i) {
       Config ci = e;
       ci.crane = plants[i];
@@ -139,6 +140,25 @@ class Evaluator {
   std::size_t simulations() const { return simulations_; }
 
  private:
+  // A move with hoisting shaped with shaper.rope_schedule "phase" trims its sequence on the
+  // nominal design values: the trim is done once here, and the trimmed sequence is what every
+  // plant of the box follows, warped along its ropes (run_case would trim it again per plant on
+  // the same nominal values). False, with every plant infeasible, when the nominal case fails.
+  bool warp_trimmed(Config& e, std::vector<std::string>* errors, std::vector<double>& out) {
+    if (!e.move.hoist || e.shaper.rope_schedule != RopeScheduleMode::Phase) return true;
+    try {
+      const CaseResult nominal = run_case(e);
+      simulations_ += static_cast<std::size_t>(nominal.trim_simulations) + 1;
+      e.shaper.type = ShaperType::Custom;
+      set_impulses(e.shaper, nominal.shaper);
+      e.shaper.rope_schedule = RopeScheduleMode::Warp;
+      return true;
+    } catch (const std::exception& ex) {
+      if (errors) errors->assign(out.size(), ex.what());
+      return false;
+    }
+  }
+
   Config base_;
   unsigned threads_;
   std::size_t simulations_ = 0;

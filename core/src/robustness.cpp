@@ -37,6 +37,19 @@ struct Fixed {
   TrajectoryPtr shaped;
 };
 
+// A move with hoisting: planned per point as run_case plans it, against the nominal design
+// (the frozen config's design values, unless the sweep varies the design or the shaper), so
+// the shaping follows the ropes of the hoist and its trim runs on the design, not the point.
+SweepPoint evaluate_hoisting(Config c, const Config& frozen, bool per_point_design, SweepPoint pt) {
+  if (!per_point_design) c.design = frozen.design_or_plant();
+  c.simulation.record_samples = false;
+  const CaseResult r = run_case(c);
+  pt.metrics = r.sim.metrics;
+  pt.design_period_s = r.design_period_s;
+  pt.ok = true;
+  return pt;
+}
+
 SweepPoint evaluate(const Config& frozen, const Fixed& fixed, const SweepAxis& a1,
                     const std::optional<SweepAxis>& a2, std::size_t index) {
   const int steps2 = a2 ? a2->steps : 1;
@@ -49,6 +62,7 @@ SweepPoint evaluate(const Config& frozen, const Fixed& fixed, const SweepAxis& a
     Config c = frozen;
     set_numeric(c, a1.param, pt.value1);
     if (a2) set_numeric(c, a2->param, pt.value2);
+    if (c.move.hoist) return evaluate_hoisting(std::move(c), frozen, fixed.per_point_design, pt);
     require_valid(c.crane, "crane.");
     double period = fixed.period_s;
     Shaper shaper = fixed.per_point_design ? design_for(c, &period) : fixed.shaper;

@@ -142,3 +142,16 @@ TEST(CliRopes, ABadHoistIsRefusedWithItsField) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("move.hoist.rope_lengths_to"), std::string::npos) << r.err;
 }
+
+// The period along the hoist: the exact one of the ropes at each instant, from the starting
+// ropes' to the final ropes' (the issue: 4.04 s at 10 m, 2.14 s at 6 m).
+TEST(CliRopes, PeriodFollowsTheHoist) {
+  const json j = json_of(run_cli({"period", preset("tandem-hoisting.json"), "--json"}));
+  const json& curve = j["hoisting"]["curve"];
+  ASSERT_GE(curve.size(), 20u);
+  EXPECT_NEAR(curve.front()["linearized_s"].get<double>(), 4.04, 0.005);
+  EXPECT_NEAR(curve.back()["linearized_s"].get<double>(), 2.14, 0.005);
+  EXPECT_EQ(curve.back()["l1_m"].get<double>(), 6);
+  for (std::size_t i = 1; i < curve.size(); ++i)
+    EXPECT_LT(curve[i]["linearized_s"].get<double>(), curve[i - 1]["linearized_s"].get<double>());
+}

@@ -12,6 +12,7 @@
 #include "dualcrane/config.hpp"
 #include "dualcrane/hoist.hpp"
 #include "dualcrane/rope_phase.hpp"
+#include "dualcrane/robustness.hpp"
 #include "dualcrane/rope_shaping.hpp"
 #include "dualcrane/scenario.hpp"
 
@@ -243,6 +244,24 @@ TEST(HoistConfig, ReadsWritesAndRefusesWithTheField) {
   ASSERT_TRUE(r.ropes);
   EXPECT_GT(r.trim_simulations, 0);
   EXPECT_LE(r.sim.metrics.theta1_res * kDegPerRad, 0.05);
+}
+
+// A sweep of the plant's rope against the nominal design: the shaping is planned once for the
+// nominal ropes (its trim included), so the residual is the trimmed one at the nominal point and
+// grows either side; a sweep of the hoist's own speed replans every point and stays trimmed.
+TEST(HoistConfig, SweepsHoldTheDesignAndReplanTheHoist) {
+  const Config c = load_config(std::string(DUALCRANE_PRESETS_DIR) + "/tandem-hoisting.json");
+  const SweepResult ropes = sweep(c, {"crane.rope_length", 9.5, 10.5, 3}, std::nullopt);
+  ASSERT_EQ(ropes.points.size(), 3u);
+  for (const SweepPoint& pt : ropes.points) ASSERT_TRUE(pt.ok) << pt.error;
+  EXPECT_LT(ropes.points[1].metrics.theta1_res * kDegPerRad, 0.005);
+  EXPECT_GT(ropes.points[0].metrics.theta1_res * kDegPerRad, 0.1);
+  EXPECT_GT(ropes.points[2].metrics.theta1_res * kDegPerRad, 0.1);
+  const SweepResult speeds = sweep(c, {"move.hoist.speed", 0.2, 0.6, 3}, std::nullopt);
+  for (const SweepPoint& pt : speeds.points) {
+    ASSERT_TRUE(pt.ok) << pt.error;
+    EXPECT_LT(pt.metrics.theta1_res * kDegPerRad, 0.005) << pt.value1;
+  }
 }
 
 }  // namespace
