@@ -196,10 +196,17 @@ ParamInfo rope_info(int i) {
   info.key = "rope_lengths." + std::to_string(i);
   info.label += i == 0 ? " (crane 1)" : " (crane 2)";
   info.symbol += std::to_string(i + 1);
+  info.description = i == 0 ? "Crane 1's rope, trolley to attachment point."
+                            : "Crane 2's rope, trolley to attachment point; the same as crane 1's "
+                              "unless set apart.";
   return info;
 }
 
 }  // namespace
+
+ParamInfo rope_param_info(int i) {
+  return rope_info(i);
+}
 
 void set_rope_lengths(CraneParams& p, double l1, double l2) {
   p.rope_length = l1;

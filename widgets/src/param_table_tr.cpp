@@ -7,6 +7,10 @@
 namespace {
 [[maybe_unused]] const char* const kParamTableTexts[] = {
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Rope length"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Rope length (crane 2)"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable",
+                      "Crane 2's rope, trolley to attachment point; the same as crane 1's "
+                      "unless set apart."),
     QT_TRANSLATE_NOOP("dualcrane::ParamTable",
                       "Length of each of the two hoist ropes, trolley to attachment point."),
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Attachment half-span"),

@@ -14,7 +14,9 @@ namespace dualcrane {
 
 namespace {
 const QString kInertiaKey = QStringLiteral("payload_inertia");
-}
+constexpr const char* kRope1 = "rope_lengths.0";
+constexpr const char* kRope2 = "rope_lengths.1";
+}  // namespace
 
 ParameterPanel::ParameterPanel(const QString& prefix, QWidget* parent)
     : CasePanel(parent), prefix_(prefix) {
@@ -26,7 +28,8 @@ ParameterPanel::ParameterPanel(const QString& prefix, QWidget* parent)
     auto* e = new FieldEditor(field_spec_from(info, prefix_), this);
     const std::string key = info.key;
     connect(e, &FieldEditor::edited, this, [this, key](const QString&, double v) {
-      set_param(params_, key, v);
+      // With unequal ropes the rope length l is crane 1's (setting both would undo crane 2's).
+      set_param(params_, key == "rope_length" && !equal_ropes(params_) ? kRope1 : key, v);
       emit edited();
     });
     if (QString::fromStdString(info.key) == kInertiaKey) {
@@ -37,15 +40,30 @@ ParameterPanel::ParameterPanel(const QString& prefix, QWidget* parent)
     }
     form->addRow(e->label(), e);
     editors_.append(e);
+    if (key == "rope_length") addRope2Row(form);
   }
   setParams(params_);
   retranslate();
 }
 
+// Crane 2's rope right below the rope length: equal to it until edited apart (issue 23).
+void ParameterPanel::addRope2Row(QFormLayout* form) {
+  auto* e = new FieldEditor(field_spec_from(rope_param_info(1), prefix_), this);
+  e->setObjectName(QStringLiteral("rope2Editor"));
+  connect(e, &FieldEditor::edited, this, [this](const QString&, double v) {
+    set_param(params_, kRope2, v);
+    emit edited();
+  });
+  form->addRow(e->label(), e);
+  editors_.append(e);
+}
+
 void ParameterPanel::setParams(const CraneParams& p) {
   params_ = p;
   for (FieldEditor* e : editors_) {
-    e->setValue(get_param(params_, e->key().mid(prefix_.size()).toStdString()));
+    const std::string key = e->key().mid(prefix_.size()).toStdString();
+    // rope_length reads crane 1's rope whether or not the ropes are equal.
+    e->setValue(get_param(params_, key == "rope_length" ? kRope1 : key));
   }
 }
 
@@ -61,7 +79,10 @@ void ParameterPanel::clearIssues() {
 }
 
 bool ParameterPanel::showIssue(const QString& field, const QString& message) {
-  FieldEditor* e = editor(field);
+  // Crane 1's own rope is edited in the rope length's field.
+  const bool rope1 = field == prefix_ + QString::fromLatin1(kRope1) ||
+                     field == prefix_ + QStringLiteral("rope_lengths");
+  FieldEditor* e = editor(rope1 ? prefix_ + QStringLiteral("rope_length") : field);
   if (!e) return false;
   // Several rules can refuse one field; the operator needs all of them.
   e->setIssue(e->hasIssue() && !e->issue().contains(message)

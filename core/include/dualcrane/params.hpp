@@ -123,6 +123,9 @@ struct ParamInfo {
 // config files, get_param/set_param and the editors follow it.
 const std::vector<ParamInfo>& crane_param_table();
 const ParamInfo* find_param_info(const std::string& key);
+// The rope_length row as the row of crane i's own rope ("rope_lengths.i", i = 0 or 1): its
+// unit and range, labelled for that crane.
+ParamInfo rope_param_info(int i);
 // The rating's keys inside "crane" ("rated_loads.0", "rated_loads.1", "tandem_derating"): a
 // table of their own because they are limits, not plant parameters (nothing sweeps, designs
 // for or identifies them, and rated_loads may be absent). validate() checks them from here.

@@ -3299,6 +3299,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
+            <source>Rope length (crane 2)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Crane 2&apos;s rope, trolley to attachment point; the same as crane 1&apos;s unless set apart.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Attachment half-span</source>
             <translation type="unfinished" />
         </message>

@@ -3363,6 +3363,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>两根起升绳各自的长度，从小车到吊点。</translation>
         </message>
         <message>
+            <source>Rope length (crane 2)</source>
+            <translation>绳长（起重机 2）</translation>
+        </message>
+        <message>
+            <source>Crane 2&apos;s rope, trolley to attachment point; the same as crane 1&apos;s unless set apart.</source>
+            <translation>起重机 2 的起升绳，从小车到吊点；未单独设定时与起重机 1 的相同。</translation>
+        </message>
+        <message>
             <source>Attachment half-span</source>
             <translation>吊点半跨距</translation>
         </message>

@@ -37,6 +37,7 @@ class ParameterPanel : public CasePanel {
 
  private:
   void retranslate() override;
+  void addRope2Row(class QFormLayout* form);
 
   QString prefix_;
   CraneParams params_;
