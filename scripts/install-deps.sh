@@ -13,6 +13,7 @@ packages=(
   libmodbus-dev socat
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-translations-l10n libqcustomplot-dev libgl-dev xvfb xauth fonts-wqy-microhei
+  poppler-utils
   dpkg-dev file
 )
 install_missing "${packages[@]}"

@@ -31,3 +31,4 @@ qt_add_resources(dualcrane_widgets "dualcrane_drives" PREFIX "/drives"
                  BASE ${PROJECT_SOURCE_DIR}/resources/drives FILES ${DUALCRANE_DRIVES_FILES})
 target_compile_definitions(dualcrane_widgets PRIVATE
   DUALCRANE_SOURCE_DRIVES_DIR="${PROJECT_SOURCE_DIR}/resources/drives")
+add_subdirectory(liftplan)

@@ -1,8 +1,18 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 file(GLOB DUALCRANE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# lift-plan writes its PDF with QtGui (widgets/liftplan): only in a build with Qt.
+if(NOT TARGET dualcrane_liftplan)
+  list(FILTER DUALCRANE_CLI_SOURCES EXCLUDE REGEX "cmd_lift_plan\\.cpp$")
+endif()
 add_executable(dualcrane ${DUALCRANE_CLI_SOURCES})
 target_link_libraries(dualcrane PRIVATE dualcrane_core dualcrane_drivers CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
+if(TARGET dualcrane_liftplan)
+  target_link_libraries(dualcrane PRIVATE dualcrane_liftplan)
+  target_compile_definitions(dualcrane PRIVATE DUALCRANE_LIFT_PLAN=1)
+  # Qt's keyword macros (emit, signals, slots) stay out of the other commands' batches.
+  set_source_files_properties(cmd_lift_plan.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 target_compile_definitions(dualcrane PRIVATE DUALCRANE_VERSION="${PROJECT_VERSION}")
 dualcrane_warnings(dualcrane)
 install(TARGETS dualcrane RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

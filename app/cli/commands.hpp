@@ -29,6 +29,9 @@ void add_run_command(CLI::App& app, Context& ctx);        // drive layer, cmd_ru
 void add_reset_command(CLI::App& app, Context& ctx);      // drive layer, cmd_run_reset.cpp
 void add_calibrate_command(CLI::App& app, Context& ctx);  // drive layer, cmd_run_calibrate.cpp
 void add_jog_command(CLI::App& app, Context& ctx);        // drive layer, cmd_run_jog.cpp
+#ifdef DUALCRANE_LIFT_PLAN
+void add_lift_plan_command(CLI::App& app, Context& ctx);  // the PDF plan (Qt builds only)
+#endif
 
 // A subcommand and the options its flags parse into (shared with its callback, which CLI11 runs
 // after parsing, so the options outlive this function).

@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   add_reset_command(app, ctx);
   add_calibrate_command(app, ctx);
   add_jog_command(app, ctx);
+#ifdef DUALCRANE_LIFT_PLAN
+  add_lift_plan_command(app, ctx);
+#endif
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "plan_text.hpp"
+
+#include <stdexcept>
+
+namespace dualcrane::liftplan {
+
+PlanText::PlanText(const QString& language) : chinese_(language == QLatin1String("zh_CN")) {
+  if (language == QLatin1String("en")) return;
+  // A language asked for must be there: a plan half in English would pass for a translation.
+  if (!translator_.load(QStringLiteral("dualcrane_liftplan_") + language,
+                        QStringLiteral(":/i18n/liftplan")))
+    throw std::runtime_error("the lift plan's catalogue for " + language.toStdString() +
+                             " is not in this build");
+}
+
+QString PlanText::operator()(const char* source) const {
+  const QString s = translator_.translate("LiftPlan", source);
+  return s.isEmpty() ? QString::fromUtf8(source) : s;
+}
+
+}  // namespace dualcrane::liftplan

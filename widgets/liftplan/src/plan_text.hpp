@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QString>
+#include <QTranslator>
+
+// The plan's texts in its own language, whatever language the program around it shows: the
+// catalogue ":/i18n/liftplan/dualcrane_liftplan_<code>.qm", context "LiftPlan". Sources mark
+// each text with QT_TRANSLATE_NOOP("LiftPlan", ...) so lupdate finds it.
+namespace dualcrane::liftplan {
+
+class PlanText {
+ public:
+  explicit PlanText(const QString& language);
+  QString operator()(const char* source) const;
+  bool chinese() const { return chinese_; }
+
+ private:
+  QTranslator translator_;
+  bool chinese_ = false;
+};
+
+}  // namespace dualcrane::liftplan
