@@ -64,7 +64,7 @@ void draw_ticks(QPainter& p, const QRectF& box, Range xr, Range yr, double unit)
   };
   const QPen grid(QColor(220, 220, 220), unit * 0.6);
   const double xs = tick_step(xr.hi - xr.lo, 8), ys = tick_step(yr.hi - yr.lo, 5);
-  const QFontMetricsF fm(p.font());
+  const QFontMetricsF fm(p.font(), p.device());
   for (double v = std::ceil(xr.lo / xs) * xs; v <= xr.hi + 1e-9 * xs; v += xs) {
     p.setPen(grid);
     p.drawLine(QPointF(px(v), box.top()), QPointF(px(v), box.bottom()));
@@ -103,11 +103,11 @@ void draw_curves(QPainter& p, const QRectF& box, Range xr, Range yr, const Axes&
 
 // The curves' names at the top right, on white so that no curve runs through them.
 void draw_legend(QPainter& p, const QRectF& box, const Axes& a, double unit) {
-  const QFontMetricsF fm(p.font());
+  const QFontMetricsF fm(p.font(), p.device());
   double width = 0;
   for (const Curve& c : a.curves) width = std::max(width, fm.horizontalAdvance(c.label));
   const double line = 14 * unit, gap = 5 * unit;
-  const QRectF frame(box.right() - width - line - 3 * gap, box.top() + gap, width + line + 2 * gap,
+  const QRectF frame(box.right() - width - line - 4 * gap, box.top() + gap, width + line + 3 * gap,
                      fm.height() * static_cast<double>(a.curves.size()) + gap);
   p.setPen(QPen(QColor(160, 160, 160), unit * 0.6));
   p.setBrush(Qt::white);
@@ -126,7 +126,7 @@ void draw_legend(QPainter& p, const QRectF& box, const Axes& a, double unit) {
 
 // One plot in `area`: title above, tick labels left and below, a legend at the top right.
 void draw_axes(QPainter& p, const QRectF& area, const Axes& a, double unit) {
-  const QFontMetricsF fm(p.font());
+  const QFontMetricsF fm(p.font(), p.device());
   const QRectF box = area.adjusted(fm.horizontalAdvance(QStringLiteral("-00000")) + 4 * unit,
                                    fm.height() * 1.6, -2 * unit, -fm.height() * 2.4);
   const Range xr = range_of(a.curves, true), yr = range_of(a.curves, false);
