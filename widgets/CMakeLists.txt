@@ -13,7 +13,7 @@ target_include_directories(dualcrane_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(dualcrane_widgets PUBLIC dualcrane_core Qt6::Widgets Qt6::PrintSupport
                                         QCustomPlotQt6::QCustomPlotQt6)
 # The Drives tab talks to the drive layer (always built: Boost is a hard dependency).
-target_link_libraries(dualcrane_widgets PUBLIC dualcrane_drivers)
+target_link_libraries(dualcrane_widgets PUBLIC dualcrane_drivers dualcrane_liftplan)
 dualcrane_warnings(dualcrane_widgets)
 # Qt's and QCustomPlot's headers parsed once for the library's sixty-odd files.
 target_precompile_headers(dualcrane_widgets PRIVATE <QtWidgets> <qcustomplot.h>)

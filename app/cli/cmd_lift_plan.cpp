@@ -2,6 +2,7 @@
 // dualcrane lift-plan CONFIG [--drives F] --out PLAN.pdf: the tandem lift's plan, each crane's
 // share and dynamic peak against its rating, as an A4 PDF and (--json) every number of it.
 #include <QGuiApplication>
+#include <cmath>
 #include <cstdio>
 
 #include "common.hpp"
@@ -19,6 +20,7 @@ struct LiftPlanArgs {
   std::string language = "en";
   std::string margin_rule = "derating";
   std::optional<double> share_margin;
+  PlanUncertainty uncertainty;
 };
 
 MarginRule margin_rule_of(const LiftPlanArgs& a) {
@@ -71,6 +73,30 @@ nlohmann::json shaper_json(const LiftPlan& p) {
           {"delay_s", p.shaper_delay_s}};
 }
 
+// JSON has no NaN: a grid point whose plant cannot be simulated is null.
+nlohmann::json numbers_or_null(const std::vector<double>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double x : v) out.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+  return out;
+}
+
+nlohmann::json robustness_json(const RobustnessMap& m) {
+  if (!m.available) return nullptr;
+  const auto at = [](const std::array<double, 2>& a) {
+    return nlohmann::json{{"rope_length_m", a[0]}, {"trolley_spacing_m", a[1]}};
+  };
+  return {{"rope_fraction", m.uncertainty.rope_fraction},
+          {"spacing_m", m.uncertainty.spacing_m},
+          {"rope_length_m", m.rope_m},
+          {"trolley_spacing_m", m.spacing_m},
+          {"theta1_res_deg", numbers_or_null(m.theta1_res_deg)},
+          {"hook_load_max_n", numbers_or_null(m.hook_load_max_n)},
+          {"worst_theta1_res_deg", m.worst_theta1_res_deg},
+          {"worst_theta1_res_at", at(m.worst_theta1_res_at)},
+          {"worst_hook_load_n", m.worst_hook_load_n},
+          {"worst_hook_load_at", at(m.worst_hook_load_at)}};
+}
+
 nlohmann::json identity_json(const liftplan::PlanIdentity& id) {
   return {{"file", id.config.name}, {"path", id.config.path}, {"sha256", id.config.sha256}};
 }
@@ -119,6 +145,7 @@ nlohmann::json plan_json(const liftplan::PlanDocument& d, const std::string& out
           {"predicted", metrics_json(p.metrics)},
           {"slack_rope", p.metrics.slack_rope},
           {"margin_rule", rule},
+          {"robustness", robustness_json(p.robustness)},
           {"cranes", {crane_json(p.cranes[0]), crane_json(p.cranes[1])}},
           {"verdict", p.pass ? "PASS" : "FAIL"}};
 }
@@ -155,7 +182,7 @@ void run(const LiftPlanArgs& a, Context& ctx) {
   liftplan::PlanDocument doc;
   if (!a.drives.empty())
     doc.drives = liftplan::drive_summaries(drivers::load_drives_config(a.drives));
-  const LiftPlan plan = plan_lift(c, rule);
+  const LiftPlan plan = plan_lift(c, rule, a.uncertainty);
   doc.plan = &plan;
   doc.identity = liftplan::make_identity(a.config.path, a.drives);
   doc.language = QString::fromStdString(a.language);
@@ -197,6 +224,14 @@ void add_lift_plan_command(CLI::App& app, Context& ctx) {
                   "With --margin-rule share: the margin over the dynamic peak, 0 < X <= 1 "
                   "(default 0.20)")
       ->type_name("FRACTION");
+  cmd->add_option("--rope-uncertainty", a->uncertainty.rope_fraction,
+                  "The robustness map's rope lengths: the config's +- this fraction, "
+                  "0 < X <= 0.5 (default 0.05)")
+      ->type_name("FRACTION");
+  cmd->add_option("--spacing-uncertainty", a->uncertainty.spacing_m,
+                  "The robustness map's trolley spacings: the config's +- this, 0 < X <= 2 m "
+                  "(default 0.3)")
+      ->type_name("M");
 }
 
 }  // namespace dualcrane::cli

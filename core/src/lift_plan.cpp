@@ -127,8 +127,10 @@ void read_samples(const CaseResult& r, LiftPlan& plan) {
 
 }  // namespace
 
-LiftPlan plan_lift(const Config& config, const MarginRule& rule) {
-  const auto issues = validate(rule);
+LiftPlan plan_lift(const Config& config, const MarginRule& rule, const PlanUncertainty& u) {
+  auto issues = validate(rule);
+  const auto more = validate(u);
+  issues.insert(issues.end(), more.begin(), more.end());
   if (!issues.empty()) {
     const ValidationIssue& i = issues.front();
     throw InputError(i.field, i.message, i.value, i.unit, i.allowed);
@@ -167,6 +169,7 @@ LiftPlan plan_lift(const Config& config, const MarginRule& rule) {
   if (plan.reference_period_s > 0)
     plan.sensitivity = sensitivity_curve(r.shaper, 2 * std::numbers::pi / plan.reference_period_s,
                                          c.shaper.damping, 0.0, 2.0, 201);
+  plan.robustness = robustness_map(c, u);
   return plan;
 }
 

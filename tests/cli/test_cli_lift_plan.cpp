@@ -121,13 +121,15 @@ TEST(CliLiftPlan, ChinesePdfHoldsTheJsonFigures) {
 
 TEST(CliLiftPlan, JsonHasEveryPartOfThePlan) {
   const std::string pdf = clitest::temp_path("plan-parts.pdf");
-  const auto r = run_cli({"lift-plan", preset("paper-simulation.json"), "--set", kRated, "--out",
-                          pdf, "--margin-rule", "share", "--share-margin", "0.25", "--json"});
+  const std::string drives = std::string(DUALCRANE_PRESETS_DIR) + "/../drives/sim.json";
+  const auto r =
+      run_cli({"lift-plan", preset("paper-simulation.json"), "--set", kRated, "--out", pdf,
+               "--margin-rule", "share", "--share-margin", "0.25", "--drives", drives, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* k :
        {"software_version", "git_commit", "date", "time", "config_sha256", "lift", "move", "shaper",
-        "predicted", "slack_rope", "margin_rule", "cranes", "verdict"})
+        "predicted", "slack_rope", "margin_rule", "robustness", "cranes", "verdict", "drives"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["margin_rule"]["rule"], "share");
   EXPECT_DOUBLE_EQ(j["margin_rule"]["share_margin"].get<double>(), 0.25);
@@ -135,6 +137,14 @@ TEST(CliLiftPlan, JsonHasEveryPartOfThePlan) {
   EXPECT_DOUBLE_EQ(c["required_rating_n"].get<double>(), 1.25 * c["dynamic_peak_n"].get<double>());
   EXPECT_EQ(j["shaper"]["type"], "zvd");
   EXPECT_EQ(j["shaper"]["times_s"].size(), 3u);
+  EXPECT_EQ(j["drives"]["file"], "sim.json");
+  EXPECT_EQ(j["drives"]["drives"].size(), 2u);
+  const std::string text = pdf_text(pdf);
+  EXPECT_TRUE(contains(text, j["drives"]["sha256"].get<std::string>())) << text;
+  EXPECT_TRUE(contains(text, "(1 + 0.25)")) << text;  // the rule
+  EXPECT_EQ(j["robustness"]["theta1_res_deg"].size(), 81u);
+  EXPECT_GE(j["robustness"]["worst_theta1_res_deg"].get<double>(),
+            j["predicted"]["theta1_res_deg"].get<double>());
   EXPECT_TRUE(std::regex_match(j["date"].get<std::string>(), std::regex(R"(\d{4}-\d\d-\d\d)")));
 }
 
@@ -154,6 +164,7 @@ TEST(CliLiftPlan, BadInputIsExitTwoAndNoPdf) {
       {{cfg, "--set", kRated, "--margin-rule", "20%"}, "margin_rule"},
       {{cfg, "--set", kRated, "--share-margin", "0.3"}, "--share-margin"},
       {{cfg, "--set", kRated, "--drives", "/nonexistent/drives.json"}, "/nonexistent/drives.json"},
+      {{cfg, "--set", kRated, "--rope-uncertainty", "0"}, "uncertainty.rope_fraction"},
   };
   for (const Case& c : cases) {
     const std::string pdf = clitest::temp_path("refused.pdf");

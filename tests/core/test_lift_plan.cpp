@@ -86,6 +86,27 @@ TEST(LiftPlan, TheShareRuleAsksForTheMarginOverThePeak) {
   EXPECT_FALSE(plan.pass);
 }
 
+// The map's worst point is what the case gives there with the shaper designed for the
+// nominal plant (the config's design frozen at it).
+TEST(LiftPlan, TheRobustnessMapsWorstPointIsThatPlantsRun) {
+  const Config c = rated_paper();
+  const LiftPlan plan = plan_lift(c, {}, {0.05, 0.3});
+  const RobustnessMap& m = plan.robustness;
+  ASSERT_TRUE(m.available);
+  ASSERT_EQ(m.theta1_res_deg.size(), static_cast<std::size_t>(kMapSteps * kMapSteps));
+  EXPECT_DOUBLE_EQ(m.rope_range_m[0], 9.5);
+  EXPECT_DOUBLE_EQ(m.spacing_range_m[1], 6.3);
+  EXPECT_GE(m.worst_theta1_res_deg, plan.metrics.theta1_res * 180 / std::numbers::pi);
+  Config worst = c;
+  worst.design = c.crane;
+  worst.crane.rope_length = m.worst_theta1_res_at[0];
+  worst.crane.trolley_spacing = m.worst_theta1_res_at[1];
+  const CaseResult r = run_case(worst);
+  EXPECT_NEAR(r.sim.metrics.theta1_res * 180 / std::numbers::pi, m.worst_theta1_res_deg, 1e-6);
+  EXPECT_GE(m.worst_hook_load_n,
+            std::max(plan.cranes[0].dynamic_peak_n, plan.cranes[1].dynamic_peak_n) - 1e-6);
+}
+
 TEST(LiftPlan, BadInputNamesTheField) {
   const auto e = testing::error_of([] { plan_lift(testing::paper()); });
   EXPECT_EQ(e.field, "crane.rated_loads");
@@ -94,6 +115,14 @@ TEST(LiftPlan, BadInputNamesTheField) {
   EXPECT_TRUE(testing::contains(m.message, "1.5")) << m.message;
   EXPECT_TRUE(testing::contains(m.message, "<= 1")) << m.message;
   EXPECT_EQ(testing::field_of([] { margin_kind_from_string("20%"); }), "margin_rule");
+  EXPECT_EQ(testing::field_of([] {
+              plan_lift(rated_paper(), {}, {0.0, 0.3});
+            }),
+            "uncertainty.rope_fraction");
+  EXPECT_EQ(testing::field_of([] {
+              plan_lift(rated_paper(), {}, {0.05, 2.5});
+            }),
+            "uncertainty.spacing_m");
 }
 
 }  // namespace

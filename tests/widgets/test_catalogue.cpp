@@ -14,30 +14,22 @@ class TestCatalogue : public QObject {
 
  private slots:
   void everySourceTextHasAChineseTranslation() {
-    QFile f(QStringLiteral(QT_TESTCASE_SOURCEDIR
-                           "/../../app/studio/resources/i18n/dualcrane_zh_CN.ts"));
-    QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(f.fileName()));
-    QXmlStreamReader xml(&f);
-    QString context, source;
-    QStringList untranslated;
     int messages = 0;
-    while (!xml.atEnd()) {
-      xml.readNext();
-      if (!xml.isStartElement()) continue;
-      if (xml.name() == QLatin1String("name")) {
-        context = xml.readElementText();
-      } else if (xml.name() == QLatin1String("source")) {
-        source = xml.readElementText();
-        ++messages;
-      } else if (xml.name() == QLatin1String("translation")) {
-        const bool unfinished =
-            xml.attributes().value(QLatin1String("type")) == QLatin1String("unfinished");
-        const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
-        if (unfinished || text.trimmed().isEmpty()) untranslated << context + ": " + source;
-      }
-    }
-    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    const QStringList untranslated = untranslated_in(
+        QStringLiteral(QT_TESTCASE_SOURCEDIR "/../../app/studio/resources/i18n/dualcrane_zh_CN.ts"),
+        &messages);
     QVERIFY(messages > 400);
+    QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(QLatin1Char('\n'))));
+  }
+
+  // The lift plan's own catalogue (widgets/liftplan), which the CLI prints with as well.
+  void everyLiftPlanTextHasAChineseTranslation() {
+    int messages = 0;
+    const QStringList untranslated =
+        untranslated_in(QStringLiteral(QT_TESTCASE_SOURCEDIR
+                                       "/../../widgets/liftplan/i18n/dualcrane_liftplan_zh_CN.ts"),
+                        &messages);
+    QVERIFY(messages > 90);
     QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(QLatin1Char('\n'))));
   }
 
@@ -64,6 +56,38 @@ class TestCatalogue : public QObject {
     QVERIFY2(missing.isEmpty(), qPrintable(missing.join(QLatin1Char('\n'))));
     QCOMPARE(t.translate("dualcrane::DriveNames", "drive left operation"),
              QStringLiteral("驱动器退出运行"));
+  }
+
+ private:
+  // "context: source" of each message without a translation in the .ts file at `path`
+  // (lupdate marks new ones "unfinished"); *messages counts them all. Fails the test when the
+  // file cannot be read or parsed.
+  static QStringList untranslated_in(const QString& path, int* messages) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+      QTest::qFail(qPrintable(path), __FILE__, __LINE__);
+      return {};
+    }
+    QXmlStreamReader xml(&f);
+    QString context, source;
+    QStringList untranslated;
+    while (!xml.atEnd()) {
+      xml.readNext();
+      if (!xml.isStartElement()) continue;
+      if (xml.name() == QLatin1String("name")) {
+        context = xml.readElementText();
+      } else if (xml.name() == QLatin1String("source")) {
+        source = xml.readElementText();
+        ++*messages;
+      } else if (xml.name() == QLatin1String("translation")) {
+        const bool unfinished =
+            xml.attributes().value(QLatin1String("type")) == QLatin1String("unfinished");
+        const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+        if (unfinished || text.trimmed().isEmpty()) untranslated << context + ": " + source;
+      }
+    }
+    if (xml.hasError()) QTest::qFail(qPrintable(xml.errorString()), __FILE__, __LINE__);
+    return untranslated;
   }
 };
 

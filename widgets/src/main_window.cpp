@@ -181,6 +181,8 @@ void MainWindow::buildActions() {
   connect(export_data_action_, &QAction::triggered, this, &MainWindow::exportDataDialog);
   export_table_action_ = new QAction(this);
   connect(export_table_action_, &QAction::triggered, this, &MainWindow::exportComparisonDialog);
+  export_lift_plan_action_ = new QAction(this);
+  connect(export_lift_plan_action_, &QAction::triggered, this, &MainWindow::exportLiftPlanDialog);
   quit_action_ = new QAction(this);
   quit_action_->setShortcut(QKeySequence::Quit);
   quit_action_->setMenuRole(QAction::QuitRole);
@@ -428,6 +430,7 @@ void MainWindow::buildMenus() {
   export_menu_->addAction(export_plot_action_);
   export_menu_->addAction(export_data_action_);
   export_menu_->addAction(export_table_action_);
+  export_menu_->addAction(export_lift_plan_action_);
   file_menu_->addSeparator();
   file_menu_->addAction(quit_action_);
   rebuildPresetsMenu();
@@ -658,6 +661,7 @@ void MainWindow::retranslateMenus() {
   export_data_action_->setText(tr("Export &data (CSV)…"));
   export_data_action_->setToolTip(tr("Save both simulated runs sample by sample as CSV"));
   export_table_action_->setText(tr("Export comparison &table (CSV)…"));
+  export_lift_plan_action_->setText(tr("Export &lift plan (PDF)…"));
   quit_action_->setText(tr("&Quit"));
   // The menu shows the first shortcut (Esc) beside the text itself; the button has no such
   // column and spells both keys.

@@ -16,9 +16,11 @@
 #include <QTimer>
 
 #include "data_export.hpp"
+#include "dualcrane/liftplan/lift_plan_document.hpp"
 #include "dualcrane/widgets/comparison_model.hpp"
 #include "dualcrane/widgets/comparison_table.hpp"
 #include "dualcrane/widgets/config_files.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
 #include "dualcrane/widgets/main_window.hpp"
 #include "dualcrane/widgets/recent_files.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
@@ -35,6 +37,17 @@ const QString kSessionConfig = QStringLiteral("session/config");
 const QString kSessionFile = QStringLiteral("session/file");
 const QString kSessionPreset = QStringLiteral("session/preset");
 const QString kLastDir = QStringLiteral("files/last_dir");
+
+// The config as planned: its file when the case is that file unchanged, else the case's own
+// text (an edited or preset case has no file whose hash would say what was planned).
+liftplan::FileIdentity planned_config(const QString& file, bool modified, const Config& c) {
+  if (!file.isEmpty() && !modified && !file.startsWith(QLatin1Char(':')))
+    return liftplan::identify_file(file.toStdString(), "config");
+  const std::string name = file.isEmpty() ? std::string("unsaved case")
+                                          : QFileInfo(file).fileName().toStdString() + " (edited)";
+  return liftplan::identify_text(name, to_json_text(c));
+}
+
 const QString kDefaultPreset = QStringLiteral(":/presets/paper-simulation.json");
 
 }  // namespace
@@ -207,6 +220,47 @@ void MainWindow::exportDataDialog() {
 void MainWindow::exportComparisonDialog() {
   exportCsvDialog(tr("Export comparison table"), QStringLiteral("dualcrane-comparison.csv"),
                   &MainWindow::exportComparison);
+}
+
+bool MainWindow::exportLiftPlan(const QString& path, QString* error) {
+  if (!editedConfigValid() || !last_valid_) {
+    if (error) *error = tr("The case has invalid fields: correct them before planning the lift.");
+    return false;
+  }
+  try {
+    const LiftPlan plan = plan_lift(*last_valid_);
+    const drivers::DrivesConfig drives = drives_->drivesConfig();
+    liftplan::PlanDocument doc;
+    doc.plan = &plan;
+    doc.drives = liftplan::drive_summaries(drives);
+    doc.identity = liftplan::make_identity(
+        planned_config(file_, isWindowModified(), *last_valid_),
+        liftplan::identify_text("Drives tab", drivers::to_json_text(drives)));
+    doc.language = language();
+    std::vector<std::string> inputs;
+    if (!file_.isEmpty()) inputs.push_back(file_.toStdString());
+    liftplan::write_lift_plan_pdf(doc, path.toStdString(), inputs);
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+}
+
+// File > Export > Lift plan: the same document as `dualcrane lift-plan` for the case shown.
+void MainWindow::exportLiftPlanDialog() {
+  const QString dir = settings_->value(kLastDir, QDir::homePath()).toString();
+  QString path =
+      save_file_name(this, tr("Export lift plan"), dir + QStringLiteral("/dualcrane-lift-plan.pdf"),
+                     tr("PDF document (*.pdf)"), nullptr, QStringLiteral("pdf"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".pdf");
+  QString error;
+  if (exportLiftPlan(path, &error)) {
+    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
+  } else {
+    show_warning(this, tr("Export lift plan"), error);
+  }
 }
 
 void MainWindow::exportCsvDialog(const QString& title, const QString& file_name,

@@ -33,6 +33,32 @@ struct MarginRule {
 const std::vector<ParamInfo>& margin_rule_table();
 std::vector<ValidationIssue> validate(const MarginRule& r);
 
+// The uncertainty the plan states about its plant: rope length +-rope_fraction of its value,
+// trolley spacing +-spacing_m, over a kMapSteps x kMapSteps grid (the robustness map).
+struct PlanUncertainty {
+  double rope_fraction = 0.05;
+  double spacing_m = 0.3;
+};
+// Ranges: 0 < rope_fraction <= 0.5, 0 < spacing_m <= 2 m ("uncertainty.*").
+const std::vector<ParamInfo>& plan_uncertainty_table();
+std::vector<ValidationIssue> validate(const PlanUncertainty& u);
+inline constexpr int kMapSteps = 9;
+
+// theta1res and the larger hook load over the uncertainty box, the shaper designed for the
+// nominal plant (as `sweep` judges a design): each grid point, the worst and where.
+struct RobustnessMap {
+  PlanUncertainty uncertainty;
+  std::array<double, 2> rope_range_m{}, spacing_range_m{};
+  std::vector<double> rope_m, spacing_m;  // the grid's values
+  // [i_rope * kMapSteps + i_spacing]; NaN where the plant cannot be simulated
+  std::vector<double> theta1_res_deg, hook_load_max_n;
+  double worst_theta1_res_deg = 0;
+  std::array<double, 2> worst_theta1_res_at{};  // rope length, spacing [m]
+  double worst_hook_load_n = 0;
+  std::array<double, 2> worst_hook_load_at{};
+  bool available = false;  // false with unequal ropes (one rope length is swept)
+};
+
 struct CranePlan {
   double rated_load_n = 0;
   double derating = 0;        // crane.tandem_derating
@@ -71,11 +97,15 @@ struct LiftPlan {
   bool pass = false;                          // both cranes pass and no rope goes slack
   std::vector<SensitivityPoint> sensitivity;  // V over omega / omega_design, 0..2
   LiftPlanSeries series;
+  RobustnessMap robustness;
 };
 
 // Runs the case (run_case) and judges it. InputError when the config is invalid, the rule is
 // ("margin_rule.share_margin"), or crane.rated_loads is not set.
-LiftPlan plan_lift(const Config& c, const MarginRule& rule = {});
+LiftPlan plan_lift(const Config& c, const MarginRule& rule = {},
+                   const PlanUncertainty& uncertainty = {});
+// The map alone (plan_lift's part), for a valid config.
+RobustnessMap robustness_map(const Config& c, const PlanUncertainty& u);
 
 // Each rope's tension with the payload hanging still at its rest (Linkage::equilibrium), from
 // statics alone: the two ropes' pulls balance the weight m g and have no moment about the

@@ -391,5 +391,29 @@
         <source>Plan verdict: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>trolley spacing D [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rope length l [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Box: rope length %1 … %2 m (± %3 %), trolley spacing %4 … %5 m (± %6 m); the shaper as designed for the nominal plant.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Worst θ1res over the box: %1° at l = %2 m, D = %3 m.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest hook load over the box: %1 at l = %2 m, D = %3 m.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robustness map: θ1res [°]</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

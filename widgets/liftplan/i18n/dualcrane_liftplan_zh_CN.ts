@@ -391,5 +391,29 @@
         <source>Plan verdict: %1</source>
         <translation>计划结论：%1</translation>
     </message>
+    <message>
+        <source>trolley spacing D [m]</source>
+        <translation>小车间距 D [m]</translation>
+    </message>
+    <message>
+        <source>rope length l [m]</source>
+        <translation>绳长 l [m]</translation>
+    </message>
+    <message>
+        <source>Box: rope length %1 … %2 m (± %3 %), trolley spacing %4 … %5 m (± %6 m); the shaper as designed for the nominal plant.</source>
+        <translation>范围：绳长 %1 … %2 m（± %3 %），小车间距 %4 … %5 m（± %6 m）；整形器按名义对象设计。</translation>
+    </message>
+    <message>
+        <source>Worst θ1res over the box: %1° at l = %2 m, D = %3 m.</source>
+        <translation>范围内最大 θ1res：%1°，位于 l = %2 m、D = %3 m。</translation>
+    </message>
+    <message>
+        <source>Largest hook load over the box: %1 at l = %2 m, D = %3 m.</source>
+        <translation>范围内最大吊钩载荷：%1，位于 l = %2 m、D = %3 m。</translation>
+    </message>
+    <message>
+        <source>Robustness map: θ1res [°]</source>
+        <translation>鲁棒性图：θ1res [°]</translation>
+    </message>
 </context>
 </TS>

@@ -12,25 +12,43 @@
 
 namespace dualcrane::liftplan {
 
-FileIdentity identify_file(const std::string& path, const std::string& field) {
-  // The same bound as the config reader: the hash is of exactly the bytes the plan was read from.
-  const std::string bytes = read_regular_file(path, kMaxConfigBytes, field, "file");
+namespace {
+
+std::string sha256_hex(const std::string& bytes) {
   const QByteArray hash = QCryptographicHash::hash(
       QByteArray::fromRawData(bytes.data(), static_cast<qsizetype>(bytes.size())),
       QCryptographicHash::Sha256);
-  return {std::filesystem::path(path).filename().string(), path, hash.toHex().toStdString()};
+  return hash.toHex().toStdString();
 }
 
-PlanIdentity make_identity(const std::string& config_path, const std::string& drives_path) {
+}  // namespace
+
+FileIdentity identify_file(const std::string& path, const std::string& field) {
+  // The same bound as the config reader: the hash is of exactly the bytes the plan was read from.
+  const std::string bytes = read_regular_file(path, kMaxConfigBytes, field, "file");
+  return {std::filesystem::path(path).filename().string(), path, sha256_hex(bytes)};
+}
+
+FileIdentity identify_text(const std::string& name, const std::string& bytes) {
+  return {name, {}, sha256_hex(bytes)};
+}
+
+PlanIdentity make_identity(FileIdentity config, std::optional<FileIdentity> drives) {
   PlanIdentity id;
   const QDateTime now = QDateTime::currentDateTimeUtc();
   id.date = now.toString(QStringLiteral("yyyy-MM-dd")).toStdString();
   id.time = now.toString(QStringLiteral("HH:mm:ss")).toStdString() + " UTC";
   id.software_version = DUALCRANE_VERSION;
   id.git_commit = DUALCRANE_GIT_COMMIT;
-  id.config = identify_file(config_path, "CONFIG");
-  if (!drives_path.empty()) id.drives = identify_file(drives_path, "--drives");
+  id.config = std::move(config);
+  id.drives = std::move(drives);
   return id;
+}
+
+PlanIdentity make_identity(const std::string& config_path, const std::string& drives_path) {
+  std::optional<FileIdentity> drives;
+  if (!drives_path.empty()) drives = identify_file(drives_path, "--drives");
+  return make_identity(identify_file(config_path, "CONFIG"), std::move(drives));
 }
 
 std::vector<DriveSummary> drive_summaries(const drivers::DrivesConfig& d) {

@@ -79,6 +79,11 @@ QByteArray render_lift_plan_pdf(const PlanDocument& d) {
   w.newPage();
   paint_plots(p, QRectF(QPointF(0, 0), page), *d.plan, t);
   paint_footer(p, page, d);
+  if (d.plan->robustness.available) {
+    w.newPage();
+    paint_robustness(p, QRectF(QPointF(0, 0), page), *d.plan, t);
+    paint_footer(p, page, d);
+  }
   p.end();
   buf.close();
   return bytes;

@@ -11,9 +11,6 @@
 namespace dualcrane::liftplan {
 namespace {
 
-QString num(double v, int decimals) {
-  return QString::number(v, 'f', decimals);
-}
 QString esc(const std::string& s) {
   return QString::fromStdString(s).toHtmlEscaped();
 }
@@ -76,27 +73,27 @@ QString lift_html(const LiftPlan& p, const PlanText& t) {
   const CraneParams& c = p.config.crane;
   Rows r;
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Payload mass m")),
-        num(c.payload_mass, 1) + QStringLiteral(" kg (") + kn_text(c.payload_mass * c.gravity) +
+        fixed(c.payload_mass, 1) + QStringLiteral(" kg (") + kn_text(c.payload_mass * c.gravity) +
             QStringLiteral(")"));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Centre of mass below the attachments b")),
-        num(c.com_offset, 3) + " m");
+        fixed(c.com_offset, 3) + " m");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Payload inertia J")),
-        num(c.payload_inertia, 1) + QStringLiteral(" kg m²"));
+        fixed(c.payload_inertia, 1) + QStringLiteral(" kg m²"));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Attachment half-span a")),
-        num(c.attachment_half_span, 3) + " m");
+        fixed(c.attachment_half_span, 3) + " m");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Rope lengths l1, l2")),
-        num(p.rope_lengths_m[0], 3) + " m, " + num(p.rope_lengths_m[1], 3) + " m");
+        fixed(p.rope_lengths_m[0], 3) + " m, " + fixed(p.rope_lengths_m[1], 3) + " m");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Rope angles at rest θ1, θ2")),
-        num(p.rest_angles_deg[0], 2) + "°, " + num(p.rest_angles_deg[1], 2) + "°");
+        fixed(p.rest_angles_deg[0], 2) + "°, " + fixed(p.rest_angles_deg[1], 2) + "°");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Payload attitude at rest θ3")),
-        num(p.rest_attitude_deg, 2) + "°");
-  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Trolley spacing D")), num(c.trolley_spacing, 3) + " m");
+        fixed(p.rest_attitude_deg, 2) + "°");
+  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Trolley spacing D")), fixed(c.trolley_spacing, 3) + " m");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Move profile")), profile_text(p.config.move.profile, t));
-  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Move distance")), num(p.move_distance_m, 3) + " m");
+  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Move distance")), fixed(p.move_distance_m, 3) + " m");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Peak trolley speed")),
-        num(p.move_peak_speed_mps, 3) + " m/s");
+        fixed(p.move_peak_speed_mps, 3) + " m/s");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Move duration (shaped)")),
-        num(p.move_duration_s, 2) + " s");
+        fixed(p.move_duration_s, 2) + " s");
   return heading(t(QT_TRANSLATE_NOOP("LiftPlan", "The lift"))) + r.table();
 }
 
@@ -115,7 +112,7 @@ QString rule_text(const MarginRule& rule, const PlanText& t) {
   return t(QT_TRANSLATE_NOOP(
                "LiftPlan",
                "share + %1 %: each crane's rated load at least (1 + %2) × its dynamic peak"))
-      .arg(num(rule.share_margin * 100, 0), num(rule.share_margin, 2));
+      .arg(fixed(rule.share_margin * 100, 0), fixed(rule.share_margin, 2));
 }
 
 QString cranes_html(const LiftPlan& p, const PlanText& t) {
@@ -133,13 +130,13 @@ QString cranes_html(const LiftPlan& p, const PlanText& t) {
   row(t(QT_TRANSLATE_NOOP("LiftPlan", "Rated load")),
       [](const CranePlan& c) { return kn_text(c.rated_load_n); });
   row(t(QT_TRANSLATE_NOOP("LiftPlan", "Derating")),
-      [](const CranePlan& c) { return num(c.derating, 2); });
+      [](const CranePlan& c) { return fixed(c.derating, 2); });
   row(t(QT_TRANSLATE_NOOP("LiftPlan", "Limit (rating × derating)")),
       [](const CranePlan& c) { return kn_text(c.rated_load_n * c.derating); });
   row(t(QT_TRANSLATE_NOOP("LiftPlan", "Static share")),
       [](const CranePlan& c) { return kn_text(c.static_share_n); });
   row(t(QT_TRANSLATE_NOOP("LiftPlan", "Dynamic peak")), [&](const CranePlan& c) {
-    return kn_text(c.dynamic_peak_n) + QStringLiteral(" (t = ") + num(c.dynamic_peak_at_s, 2) +
+    return kn_text(c.dynamic_peak_n) + QStringLiteral(" (t = ") + fixed(c.dynamic_peak_at_s, 2) +
            QStringLiteral(" s)");
   });
   row(t(QT_TRANSLATE_NOOP("LiftPlan", "Utilisation")),
@@ -170,19 +167,19 @@ QString shaper_html(const LiftPlan& p, const PlanText& t) {
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Shaper")),
         QString::fromLatin1(to_string(p.shaper.type)).toUpper());
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Period judged against")),
-        num(p.reference_period_s, 4) + " s");
+        fixed(p.reference_period_s, 4) + " s");
   QStringList impulses;
   for (const Impulse& i : p.shaper.impulses)
-    impulses << QStringLiteral("t = ") + num(i.time, 3) + QStringLiteral(" s: ") +
-                    num(i.amplitude, 4);
+    impulses << QStringLiteral("t = ") + fixed(i.time, 3) + QStringLiteral(" s: ") +
+                    fixed(i.amplitude, 4);
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Impulses")), impulses.join(QStringLiteral("<br>")));
-  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Added delay")), num(p.shaper_delay_s, 3) + " s");
+  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Added delay")), fixed(p.shaper_delay_s, 3) + " s");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Predicted θ1max")),
-        num(p.metrics.theta1_max * kDegPerRad, 3) + "°");
+        fixed(p.metrics.theta1_max * kDegPerRad, 3) + "°");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Predicted θ1res")),
-        num(p.metrics.theta1_res * kDegPerRad, 4) + "°");
+        fixed(p.metrics.theta1_res * kDegPerRad, 4) + "°");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Predicted θ3max")),
-        num(p.metrics.theta3_max * kDegPerRad, 3) + "°");
+        fixed(p.metrics.theta3_max * kDegPerRad, 3) + "°");
   return heading(t(QT_TRANSLATE_NOOP("LiftPlan", "The shaper"))) + r.table();
 }
 
@@ -201,11 +198,11 @@ QString drives_html(const std::vector<DriveSummary>& drives, const PlanText& t) 
   for (const DriveSummary& d : drives) {
     h += QStringLiteral("<tr><td>") + esc(d.name) + QStringLiteral("</td><td>") + esc(d.transport) +
          QStringLiteral(" (") + esc(d.endpoint) + QStringLiteral(")</td><td>") + esc(d.profile) +
-         QStringLiteral("</td><td>") + num(d.travel_min_m, 2) + QStringLiteral(" … ") +
-         num(d.travel_max_m, 2) + QStringLiteral(" m</td><td>") + num(d.max_speed_m_s, 2) +
-         QStringLiteral(" m/s, ") + num(d.max_acceleration_m_s2, 2) +
-         QStringLiteral(" m/s²</td><td>") + num(d.tracking_error_limit_m, 3) +
-         QStringLiteral(" m</td><td>") + num(d.watchdog_ms, 0) + QStringLiteral(" ms</td></tr>");
+         QStringLiteral("</td><td>") + fixed(d.travel_min_m, 2) + QStringLiteral(" … ") +
+         fixed(d.travel_max_m, 2) + QStringLiteral(" m</td><td>") + fixed(d.max_speed_m_s, 2) +
+         QStringLiteral(" m/s, ") + fixed(d.max_acceleration_m_s2, 2) +
+         QStringLiteral(" m/s²</td><td>") + fixed(d.tracking_error_limit_m, 3) +
+         QStringLiteral(" m</td><td>") + fixed(d.watchdog_ms, 0) + QStringLiteral(" ms</td></tr>");
   }
   return heading(t(QT_TRANSLATE_NOOP("LiftPlan", "The drives"))) + h + QStringLiteral("</table>");
 }

@@ -10,5 +10,7 @@ namespace dualcrane::liftplan {
 
 // The plan's four plots stacked on one page (`page` in the painter's coordinates).
 void paint_plots(QPainter& p, const QRectF& page, const LiftPlan& plan, const PlanText& t);
+// The robustness map on a page of its own (nothing when the plan has none).
+void paint_robustness(QPainter& p, const QRectF& page, const LiftPlan& plan, const PlanText& t);
 
 }  // namespace dualcrane::liftplan

@@ -19,4 +19,8 @@ QString PlanText::operator()(const char* source) const {
   return s.isEmpty() ? QString::fromUtf8(source) : s;
 }
 
+QString fixed(double v, int decimals) {
+  return QString::number(v, 'f', decimals);
+}
+
 }  // namespace dualcrane::liftplan

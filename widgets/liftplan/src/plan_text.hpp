@@ -20,4 +20,7 @@ class PlanText {
   bool chinese_ = false;
 };
 
+// A figure with `decimals` digits after the point, "." in every language: "10.000".
+QString fixed(double v, int decimals);
+
 }  // namespace dualcrane::liftplan

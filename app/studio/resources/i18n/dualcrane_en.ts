@@ -2657,6 +2657,22 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>Export &amp;lift plan (PDF)…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Export lift plan</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>PDF document (*.pdf)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The case has invalid fields: correct them before planning the lift.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>&amp;Quit</source>
             <translation type="unfinished" />
         </message>

@@ -2718,6 +2718,22 @@
             <translation>导出对比表 (CSV)(&amp;T)…</translation>
         </message>
         <message>
+            <source>Export &amp;lift plan (PDF)…</source>
+            <translation>导出吊装计划 (PDF)(&amp;L)…</translation>
+        </message>
+        <message>
+            <source>Export lift plan</source>
+            <translation>导出吊装计划</translation>
+        </message>
+        <message>
+            <source>PDF document (*.pdf)</source>
+            <translation>PDF 文档 (*.pdf)</translation>
+        </message>
+        <message>
+            <source>The case has invalid fields: correct them before planning the lift.</source>
+            <translation>工况中有无效字段：请先更正再编制吊装计划。</translation>
+        </message>
+        <message>
             <source>&amp;Quit</source>
             <translation>退出(&amp;Q)</translation>
         </message>

@@ -70,6 +70,9 @@ class MainWindow : public QMainWindow {
   bool exportPlot(QCustomPlot* plot, const QString& path, QString* error = nullptr);
   bool exportData(const QString& path, QString* error = nullptr);
   bool exportComparison(const QString& path, QString* error = nullptr);
+  // The tandem lift plan of the case shown (main_window_files.cpp), in the studio's
+  // language: the same document as `dualcrane lift-plan`.
+  bool exportLiftPlan(const QString& path, QString* error = nullptr);
 
   // Shows `c` in the editors and previews it (as if opened from a file).
   void setConfig(const Config& c);
@@ -172,6 +175,7 @@ class MainWindow : public QMainWindow {
   void exportPlotDialog();
   void exportDataDialog();
   void exportComparisonDialog();
+  void exportLiftPlanDialog();
   // Asks where to save `file_name` (in the last folder), writes it there with `write` and says
   // how that went; `title` names the dialogs.
   void exportCsvDialog(const QString& title, const QString& file_name,
@@ -257,6 +261,7 @@ class MainWindow : public QMainWindow {
   QAction* export_plot_action_ = nullptr;
   QAction* export_data_action_ = nullptr;
   QAction* export_table_action_ = nullptr;
+  QAction* export_lift_plan_action_ = nullptr;
   QAction* quit_action_ = nullptr;
   QAction* estop_action_ = nullptr;
   QAction* focus_case_action_ = nullptr;

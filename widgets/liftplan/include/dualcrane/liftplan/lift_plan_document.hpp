@@ -24,6 +24,9 @@ struct FileIdentity {
 };
 // Reads `path` (InputError(field) when it cannot be read).
 FileIdentity identify_file(const std::string& path, const std::string& field);
+// What was planned from no file of its own (the studio's edited case): `bytes` hashed, e.g.
+// the config's to_json_text, under `name`.
+FileIdentity identify_text(const std::string& name, const std::string& bytes);
 
 struct PlanIdentity {
   std::string date;              // YYYY-MM-DD, UTC
@@ -35,6 +38,7 @@ struct PlanIdentity {
 };
 // Now, this build, and the files given (drives_path empty: none).
 PlanIdentity make_identity(const std::string& config_path, const std::string& drives_path = {});
+PlanIdentity make_identity(FileIdentity config, std::optional<FileIdentity> drives);
 
 // One drive as the plan lists it (language-neutral figures and units).
 struct DriveSummary {
