@@ -198,6 +198,33 @@ class TestFiles : public QObject {
     QVERIFY2(left.isEmpty(), qPrintable(left.join(QLatin1Char(' '))));
   }
 
+  // File > Export > lift plan: refused without ratings (naming the field), then a PDF in the
+  // studio's language, written whole (no temporary left behind).
+  void exportsTheLiftPlan() {
+    Studio s;
+    QVERIFY(s.waitSettled());
+    QString error;
+    const QString pdf = s.dir.filePath(QStringLiteral("plan.pdf"));
+    QVERIFY(!s->exportLiftPlan(pdf, &error));
+    QVERIFY2(error.contains(QStringLiteral("crane.rated_loads")), qPrintable(error));
+    QVERIFY(!QFile::exists(pdf));
+
+    Config c = *s->lastValidConfig();
+    c.crane.rating.rated_loads = std::array<double, 2>{6876.0, 6876.0};
+    s->setConfig(c);
+    QVERIFY(s.waitSettled());
+    for (const QString& language : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+      QVERIFY(s->setLanguage(language));
+      QVERIFY2(s->exportLiftPlan(pdf, &error), qPrintable(error));
+      const QString text = read_all(pdf);
+      QVERIFY(text.startsWith(QStringLiteral("%PDF")));
+      QVERIFY(text.size() > 20000);
+    }
+    const QStringList left =
+        QDir(s.dir.path()).entryList({QStringLiteral("*.part")}, QDir::Files | QDir::Hidden);
+    QVERIFY2(left.isEmpty(), qPrintable(left.join(QLatin1Char(' '))));
+  }
+
   void theSessionComesBack() {
     QTemporaryDir dir;
     MainWindowOptions o;

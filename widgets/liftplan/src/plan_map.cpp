@@ -60,7 +60,7 @@ void paint_axes(QPainter& p, const QRectF& box, const RobustnessMap& m, const Pl
   p.drawText(
       QPointF(box.center().x() - fm.horizontalAdvance(x) / 2, box.bottom() + 2.2 * fm.height()), x);
   p.save();
-  p.translate(box.left() - fm.horizontalAdvance(QStringLiteral("00.000")) - fm.height(),
+  p.translate(box.left() - fm.horizontalAdvance(QStringLiteral("00.000")) - 1.6 * fm.height(),
               box.center().y());
   p.rotate(-90);
   const QString y = t(QT_TRANSLATE_NOOP("LiftPlan", "rope length l [m]"));
