@@ -13,7 +13,7 @@ target_include_directories(dualcrane_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(dualcrane_widgets PUBLIC dualcrane_core Qt6::Widgets Qt6::PrintSupport
                                         QCustomPlotQt6::QCustomPlotQt6)
 # The Drives tab talks to the drive layer (always built: Boost is a hard dependency).
-target_link_libraries(dualcrane_widgets PUBLIC dualcrane_drivers)
+target_link_libraries(dualcrane_widgets PUBLIC dualcrane_drivers dualcrane_liftplan)
 dualcrane_warnings(dualcrane_widgets)
 # Qt's and QCustomPlot's headers parsed once for the library's sixty-odd files.
 target_precompile_headers(dualcrane_widgets PRIVATE <QtWidgets> <qcustomplot.h>)
@@ -31,3 +31,4 @@ qt_add_resources(dualcrane_widgets "dualcrane_drives" PREFIX "/drives"
                  BASE ${PROJECT_SOURCE_DIR}/resources/drives FILES ${DUALCRANE_DRIVES_FILES})
 target_compile_definitions(dualcrane_widgets PRIVATE
   DUALCRANE_SOURCE_DRIVES_DIR="${PROJECT_SOURCE_DIR}/resources/drives")
+add_subdirectory(liftplan)
