@@ -26,7 +26,9 @@ class TestParameterPanel : public QObject {
   void oneEditorPerTableRowWithUnitRangeAndDecimals() {
     ParameterPanel p(QStringLiteral("crane."));
     const auto& table = crane_param_table();
-    QCOMPARE(p.editors().size(), static_cast<qsizetype>(table.size()));
+    // One per row, and crane 2's own rope below the rope length.
+    QCOMPARE(p.editors().size(), static_cast<qsizetype>(table.size()) + 1);
+    QVERIFY(p.editor(QStringLiteral("crane.rope_lengths.1")));
     for (const ParamInfo& info : table) {
       FieldEditor* e = p.editor(QStringLiteral("crane.") + QString::fromStdString(info.key));
       QVERIFY2(e, info.key.c_str());
@@ -47,6 +49,29 @@ class TestParameterPanel : public QObject {
                 ->spinBox()
                 ->suffix()
                 .contains(QStringLiteral("kg·m²")));
+  }
+
+  // Crane 2's rope follows the rope length until edited apart; then the rope length is
+  // crane 1's own (issue 23), and both show what the crane has.
+  void eachCraneHasItsOwnRope() {
+    ParameterPanel p(QStringLiteral("crane."));
+    FieldEditor* l = p.editor(QStringLiteral("crane.rope_length"));
+    FieldEditor* l2 = p.editor(QStringLiteral("crane.rope_lengths.1"));
+    QCOMPARE(l2->value(), 10.0);
+    l->spinBox()->setValue(9.0);
+    QCOMPARE(rope_lengths(p.params())[1], 9.0);
+    QVERIFY(equal_ropes(p.params()));
+    l2->spinBox()->setValue(8.0);
+    QCOMPARE(rope_lengths(p.params())[0], 9.0);
+    QCOMPARE(rope_lengths(p.params())[1], 8.0);
+    l->spinBox()->setValue(9.5);
+    QCOMPARE(rope_lengths(p.params())[0], 9.5);
+    QCOMPARE(rope_lengths(p.params())[1], 8.0);
+    CraneParams c;
+    set_rope_lengths(c, 10, 9);
+    p.setParams(c);
+    QCOMPARE(l->value(), 10.0);
+    QCOMPARE(l2->value(), 9.0);
   }
 
   void loadedValuesAreNotRounded() {
