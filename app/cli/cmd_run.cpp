@@ -25,6 +25,7 @@
 #include "dualcrane/messages.hpp"
 #include "dualcrane/run_record.hpp"
 #include "dualcrane/scenario.hpp"
+#include "run_result_report.hpp"
 
 namespace dualcrane::cli {
 namespace {
@@ -87,7 +88,8 @@ nlohmann::json summary_json(bool completed, const std::string& reason, const drv
           {"max_swing_deg", opt_json(s.max_swing_deg)},
           {"residual_swing_deg", opt_json(s.residual_swing_deg)},
           {"residual_window_s", s.residual_window_s},
-          {"log", log.empty() ? nlohmann::json(nullptr) : nlohmann::json(log)}};
+          {"log", log.empty() ? nlohmann::json(nullptr) : nlohmann::json(log)},
+          {"measured", result_json(s.measured)}};
 }
 
 // --settle needs a swing sensor to measure with and drives to measure on.
@@ -133,6 +135,7 @@ int report_dry_run(const RunArgs& a, const drv::DrivesConfig& drives, const drv:
                  {"shaper", to_string(shaper.type)},
                  {"design_period_s", design_period}};
     j["violations"] = violations_json(v);
+    j["predicted"] = result_json(v.empty() ? predicted_result(drives, plan) : std::nullopt);
     print_json(j);
   } else {
     std::printf("plan (dry run, nothing is sent):\n%s\n", plan.describe().c_str());
@@ -167,9 +170,11 @@ void print_settle(const drv::SettlePlan& settled) {
       figure_text(predicted_residual_bound_deg(settled.swing, settled.design), 2).c_str());
 }
 
-// How the run ended, as JSON or text. Returns the exit code: the run's own when it ended
-// before the move's end (said on stderr already), 0 completed, 3 stopped.
-int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settled, bool json) {
+// How the run ended, as JSON or text, with what the plan predicted beside what was measured.
+// Returns the exit code: the run's own when it ended before the move's end (said on stderr
+// already), 0 completed, 3 stopped.
+int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settled,
+               const drv::DrivesConfig& drives, bool json) {
   if (settled && !json) print_settle(*settled);
   const drv::RunSummary& s = o.summary;
   if (!o.run_finished || !o.violations.empty()) {
@@ -179,6 +184,7 @@ int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settle
       drv::RunSummary none;
       none.stop_message = o.message;
       auto j = summary_json(false, o.reason, none, "");
+      j["predicted"] = nullptr;
       if (!o.violations.empty()) j["violations"] = violations_json(o.violations);
       if (settled) j["settle"] = settle_json(*settled);
       print_json(j);
@@ -186,8 +192,10 @@ int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settle
     return o.exit_code;
   }
   const std::string reason = drv::to_string(s.stop_reason);
+  const std::optional<RunResult> predicted = predicted_result(drives, o.plan);
   if (json) {
     auto j = summary_json(s.completed, reason, s, s.log_path);
+    j["predicted"] = result_json(predicted);
     if (settled) j["settle"] = settle_json(*settled);
     print_json(j);
   } else {
@@ -205,6 +213,7 @@ int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settle
           static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.late_cycles),
           s.max_tracking_error_m * 1e3, s.max_spacing_error_m * 1e3);
     }
+    print_result(predicted, s.measured);
     print_swing_and_log(s);
   }
   std::fflush(stdout);
@@ -216,6 +225,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   ignore_broken_pipes();
   require_different_files("--log", a.log, "--return", a.return_log,
                           "the run log would overwrite the record --return goes back by");
+  require_valid_hold(a.hold_s, "--hold");
   const Config c = load_with_overrides(a.config);
   const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
   double design_period = 0;
@@ -268,7 +278,7 @@ void run_command(const RunArgs& a, Context& ctx) {
     };
   }
   const RunOutcome o = perform_run(req);
-  ctx.exit_code = report_run(o, settled, json);
+  ctx.exit_code = report_run(o, settled, drives, json);
 }
 
 constexpr const char* kShippedDrivesFiles =
@@ -325,9 +335,9 @@ void add_run_command(CLI::App& app, Context& ctx) {
   ret->excludes(x1)->excludes(to);
   settle->excludes(x1)->excludes(to)->excludes(ret);
   cmd->add_option("--hold", a->hold_s,
-                  "After the move, hold both trolleys still under control this long [s], still "
-                  "logging every cycle, so the swing the move leaves is recorded")
-      ->check(CLI::Range(0.0, 600.0));
+                  "After the move, hold both trolleys still under control this long [s], 0 to "
+                  "600, still logging every cycle: the residual swing is fitted over it (half a "
+                  "swing period at least; a few periods for a figure to trust)");
   cmd->footer(std::string(kShippedDrivesFiles) + "\n\n" + kStopSignalsHelp);
 }
 

@@ -16,6 +16,7 @@
 #include "dualcrane/files.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/scenario.hpp"
+#include "run_result_report.hpp"
 
 namespace dualcrane::cli {
 namespace {
@@ -249,6 +250,7 @@ void jog_command(const JogArgs& a, Context& ctx) {
          {"residual_swing_deg", opt_json(s.residual_swing_deg)},
          {"residual_window_s", s.residual_window_s},
          {"shaper", to_string(shaper.type)},
+         {"measured", result_json(s.measured)},
          {"log", s.log_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.log_path)}});
   } else if (o.run_finished) {
     if (o.completed) {
@@ -256,6 +258,7 @@ void jog_command(const JogArgs& a, Context& ctx) {
     } else {
       std::printf("STOPPED (%s): %s\n", reason.c_str(), o.message.c_str());
     }
+    print_result(std::nullopt, s.measured);
     print_swing_and_log(s);
   }
   std::fflush(stdout);

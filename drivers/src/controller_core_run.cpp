@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // ControllerCore's moves: start, the run's figures and log rows, completion and settling, and
 // the end of a run.
+#include <limits>
+
 #include "controller_core_detail.hpp"
 #include "dualcrane/drivers/controller_core.hpp"
+#include "dualcrane/drivers/plan_result.hpp"
 
 namespace dualcrane::drivers {
 
@@ -100,6 +103,7 @@ RunSummary ControllerCore::summary(bool completed) const {
   s.late_cycles = figures_.late_cycles;
   s.duration_s = figures_.t;
   s.travel_m = d_[0].fb.position_m - figures_.start_x[0];
+  s.measured = measured_result();
   for (const SwingMeter& m : figures_.swing) {
     if (m.readings() == 0) continue;
     s.max_swing_deg = std::max(s.max_swing_deg.value_or(0.0), m.max_swing_deg());
@@ -110,6 +114,36 @@ RunSummary ControllerCore::summary(bool completed) const {
     }
   }
   return s;
+}
+
+// A run's trace ends at kMaxTraceRows (over an hour at a 10 ms cycle): its memory stays bounded
+// on a jog session left open, and the result is then none rather than one of the run's start.
+void ControllerCore::trace_row(const LogRow& row) {
+  RunTrace& tr = figures_.trace;
+  if (tr.rows() >= kMaxTraceRows) {
+    figures_.trace_full = true;
+    return;
+  }
+  const auto val = [](const std::optional<double>& v) {
+    return v.value_or(std::numeric_limits<double>::quiet_NaN());
+  };
+  tr.add(row.t_s, val(row.theta_meas_deg[0]), val(row.hook_load_n[0]), val(row.hook_load_n[1]),
+         std::max(std::fabs(row.act_v_m_s[0]), std::fabs(row.act_v_m_s[1])));
+}
+
+// What the run did, from its trace: the crane that supervised it, at the spacing the trolleys
+// started with; the residual over the plan's hold (a jog's: all of its rest).
+std::optional<RunResult> ControllerCore::measured_result() const {
+  if (figures_.trace.rows() == 0 || figures_.trace_full) return std::nullopt;
+  std::optional<CraneParams> crane = supervised_crane();
+  if (!crane) return std::nullopt;
+  crane->trolley_spacing = figures_.start_x[1] - figures_.start_x[0];
+  const double hold = figures_.jog || !plan_ ? 0.0 : plan_->hold_s;
+  try {
+    return measure_run(figures_.trace, result_options(cfg_, *crane, hold));
+  } catch (const std::exception&) {
+    return std::nullopt;  // a spacing the crane's geometry cannot take: no period to fit with
+  }
 }
 
 void ControllerCore::log_row() {
@@ -134,6 +168,7 @@ void ControllerCore::log_row() {
   for (std::size_t i = 0; i < 2; ++i) {
     if (row.theta_meas_deg[i]) figures_.swing[i].add(figures_.t, *row.theta_meas_deg[i], moving);
   }
+  trace_row(row);
   row.spacing_error_m = spacing_err_;
   row.late = cycle_late_;
   row.events = std::move(row_events_);

@@ -8,6 +8,7 @@
 
 #include "dualcrane/linkage.hpp"
 #include "dualcrane/periods.hpp"
+#include "dualcrane/run_result.hpp"
 #include "input_messages.hpp"
 
 namespace dualcrane::drivers {
@@ -157,11 +158,8 @@ std::vector<Violation> check_shape(const DrivesConfig& cfg, const MotionPlan& pl
                                    plan.start_m[k]));
     }
   }
-  if (!std::isfinite(plan.hold_s) || plan.hold_s < 0 || plan.hold_s > 600) {
-    out.push_back(plan_violation(-1,
-                                 "hold after the motion " + number_text(plan.hold_s) +
-                                     " s is out of range (allowed: 0 <= value <= 600 s)",
-                                 plan.hold_s));
+  if (const auto why = hold_problem(plan.hold_s, "hold after the motion")) {
+    out.push_back(plan_violation(-1, *why, plan.hold_s));
   }
   if (!out.empty()) return out;
   const double duration = plan.duration_s();

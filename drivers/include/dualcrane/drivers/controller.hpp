@@ -17,6 +17,7 @@
 #include "dualcrane/drivers/jog_limits.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
+#include "dualcrane/run_result.hpp"
 #include "dualcrane/shaper.hpp"
 
 namespace boost::asio {
@@ -219,6 +220,11 @@ struct RunSummary {
   double residual_window_s = 0;
   double duration_s = 0;  // from the run's first cycle to its end (a jog's hold included)
   double travel_m = 0;    // trolley 1's actual end position minus its actual start position
+  // The run's result from the readings the controller recorded (measure_run: trolley 1's swing
+  // sensor, both hook loads, the trolleys' motion end), the residual fitted over the plan's
+  // hold (a jog's: every reading at rest); none for a refused run. What the plan predicts is
+  // the caller's to compute (predict_plan_result: a simulation, never on the controller's cycle).
+  std::optional<RunResult> measured;
 };
 
 // A jog session, fixed by its first jog() from Armed.

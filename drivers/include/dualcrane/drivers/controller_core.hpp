@@ -292,6 +292,8 @@ class ControllerCore {
     std::uint64_t cycles = 0, late_cycles = 0;
     double max_track = 0, max_spacing = 0;
     std::array<SwingMeter, 2> swing{};  // per rope, the run's readings
+    RunTrace trace;                     // per cycle, for the run's measured result
+    bool trace_full = false;            // more cycles than kMaxTraceRows
     std::array<double, 2> start_x{};
   };
   // The speed reference of Jogging and Decelerating (a jog's, or a move's shaped stop): one
@@ -363,6 +365,9 @@ class ControllerCore {
   void step_back_out(double now, Phase phase);
   void step_reset(double now);
   void log_row();
+  static constexpr std::size_t kMaxTraceRows = 400000;
+  void trace_row(const LogRow& row);
+  std::optional<RunResult> measured_result() const;
   void warn_late(double now, double lateness_s);
   bool refuse_reset_while_moving(double now);
   bool enabled() const;  // Armed, Running, Jogging, Decelerating: the drives follow setpoints
