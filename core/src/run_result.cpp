@@ -129,7 +129,7 @@ RunResult measure_run(const RunTrace& tr, const ResultOptions& opt) {
   auto e = fit(h, opt.period_s);
   if (!e) return r;
   double period = opt.period_s;
-  if (h.span >= kRefinePeriods * opt.period_s &&
+  if (opt.refine_period && h.span >= kRefinePeriods * opt.period_s &&
       e->amplitude_deg >= kMeasurableSigmas * e->amplitude_sigma_deg) {
     e = refine_period(h, opt.period_s, *e);
     period = 2 * std::numbers::pi / e->omega;
@@ -157,6 +157,7 @@ RunResult predict_run(const CraneParams& p, const Trajectory& x1_traj, const Tra
   }
   ResultOptions o = opt;
   o.hold_s = hold;
+  o.refine_period = false;
   return measure_run(tr, o);
 }
 

@@ -64,7 +64,7 @@ std::string tcp_drives_file(int port, const std::string& name) {
 
 void expect_summary_keys(const json& j) {
   for (const char* k : {"completed", "stop_reason", "max_tracking_error_m", "max_spacing_error_m",
-                        "cycles", "late_cycles", "log"}) {
+                        "cycles", "late_cycles", "log", "measured", "predicted"}) {
     EXPECT_TRUE(j.contains(k)) << k << " missing in " << j.dump();
   }
 }
@@ -235,6 +235,26 @@ TEST(RunCli, DryRunOnTheBuiltInSimulator) {
   EXPECT_TRUE(j["plan_ok"].get<bool>());
   EXPECT_DOUBLE_EQ(j["plan"]["x2_start_m"].get<double>(), 6.0);
   EXPECT_FALSE(j["completed"].get<bool>());
+  // Nothing ran, but the model predicts the plan: without a hold over two periods after it.
+  EXPECT_TRUE(j["measured"].is_null());
+  const json& p = j["predicted"];
+  ASSERT_TRUE(p.is_object()) << j.dump();
+  EXPECT_GT(p["peak_swing_deg"].get<double>(), 1.0);
+  EXPECT_LT(p["residual_swing_deg"].get<double>(), 0.05) << "ZVD for the crane it moves";
+  ASSERT_EQ(p["hook_loads"].size(), 2u);
+  EXPECT_GT(p["hook_loads"][0]["peak_n"].get<double>(), 1000 * 9.8 / 2);
+}
+
+TEST(RunCli, AHoldOutOfRangeIsBadInputNamingTheRange) {
+  for (const char* hold : {"700", "-1", "nan"}) {
+    const auto r = run_process({kCli, "run", kPresets + "/paper-simulation.json", "--drives",
+                                kDrives + "/sim.json", "--dry-run", "--hold", hold},
+                               30000);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(std::string("--hold ") + hold + " s is out of range"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("0 <= value <= 600 s"), std::string::npos) << r.err;
+  }
 }
 
 TEST(RunCli, DryRunRefusesAPlanOverTheLimits) {
@@ -788,9 +808,33 @@ TEST(Drivesim, AMismatchedPlantServesItsSwingToARun) {
   const auto config =
       trapezoid_config(temp("plant-config.json"), "paper-simulation.json", 0.3, 0.3, 0.5);
   const auto log = temp("plant.csv");
-  const auto r =
-      run_process({kCli, "run", config, "--drives", drives, "--log", log, "--json"}, 60000);
+  // A ZV shaper for the config's 10 m ropes, and a hold of two of their periods to fit the
+  // residual over.
+  const auto r = run_process({kCli, "run", config, "--drives", drives, "--log", log, "--set",
+                              "shaper.type=zv", "--hold", "8", "--json"},
+                             60000);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  // The crane is not the config's: the residual its shaper leaves on it is one the 10 m
+  // prediction does not have, and it swings with the longer ropes' period (sqrt(10.7/10) to
+  // within the geometry's share: drivesim says which).
+  const json j = json::parse(r.out);
+  const json& measured = j["measured"];
+  const json& predicted = j["predicted"];
+  ASSERT_TRUE(measured["residual_swing_deg"].is_number()) << r.out;
+  ASSERT_TRUE(predicted["residual_swing_deg"].is_number()) << r.out;
+  const double got = measured["residual_swing_deg"].get<double>();
+  const double want = predicted["residual_swing_deg"].get<double>();
+  std::cout << "[ rope 10.7 ] residual measured " << got << " deg, predicted " << want
+            << " deg; period " << measured["fitted_period_s"] << " s against "
+            << predicted["fitted_period_s"] << " s\n";
+  EXPECT_GT(got, 5 * want + 0.02) << r.out;
+  EXPECT_GT(got, 5 * measured["residual_sigma_deg"].get<double>()) << r.out;
+  std::smatch period;
+  const std::string sim_log = sim.log();
+  ASSERT_TRUE(std::regex_search(sim_log, period, std::regex("linearised period ([0-9.]+) s")));
+  const double truth = std::stod(period[1].str());
+  EXPECT_NEAR(measured["fitted_period_s"].get<double>(), truth, 0.02 * truth) << r.out;
+  EXPECT_GT(truth, 1.05 * predicted["fitted_period_s"].get<double>()) << "not the config's";
   std::ifstream in(log);
   std::string header, first;
   std::getline(in, header);

@@ -52,6 +52,10 @@ struct ResultOptions {
   double hold_s = 0;
   double standstill_m_s = 1e-3;  // a trolley slower than this stands still
   CraneRating rating;            // the hook loads' limits
+  // Whether the fit may refine the period (see RunResult::residual_swing_deg). predict_run
+  // does not: the model swings at its own period, and what a shaped move leaves of it (the
+  // linkage's nonlinear remainder, 1e-4 deg) would pull a refined period anywhere.
+  bool refine_period = true;
 };
 
 // The hold after a motion [s], 0 <= hold <= kMaxResultHold_s: the one range of a plan's hold,
