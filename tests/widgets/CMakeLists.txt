@@ -35,7 +35,7 @@ endforeach()
 # The screenshot and language tests run the real program and its compiled catalogues.
 if(TARGET dualcrane-studio)
   foreach(name test_screenshot test_mainwindow_language test_catalogue test_small_screen
-               test_studio_details test_ui_language test_driver_texts)
+               test_studio_details test_ui_language test_driver_texts test_move_result)
     if(TARGET ${name})
       add_dependencies(${name} dualcrane-studio)
     endif()

@@ -38,6 +38,7 @@
 #include "drive_settings_form.hpp"
 #include "drive_speed_plot.hpp"
 #include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/plan_result.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/plant.hpp"
@@ -276,7 +277,8 @@ void DriveConsole::connectAdapter() {
     appendLog(tr("STOPPED (%1): %2").arg(stop_reason_name(r), why), true);
   });
   connect(adapter_, &DriveAdapter::commandFinished, this, [this] { recheck(); });
-  connect(adapter_, &DriveAdapter::moveFinished, this, [this] {
+  connect(adapter_, &DriveAdapter::moveFinished, this, [this](const RunSummary& s) {
+    showRunResult(s);
     // The chosen motion has run: the case's move is next again (the run's traces stay).
     if (running_next_) {
       running_next_ = false;
@@ -333,6 +335,7 @@ QWidget* DriveConsole::buildControls() {
   lay->addLayout(buildMoveButtons());
   addPlanLines(lay);
   lay->addLayout(buildSwingRow());
+  lay->addLayout(buildResultLines());
   connectMoveButtons();
   return box;
 }
@@ -863,7 +866,7 @@ bool DriveConsole::takeVerdict(const MotionPlan& plan, const DrivesConfig& cfg, 
 void DriveConsole::requestVerdict(const MotionPlan& plan, const std::string& cfg_key,
                                   const DrivesConfig& cfg) {
   if (checking_) ++verdicts_dropped_;  // the plan it checks was replaced: never shown
-  checking_ = Verdict{plan, cfg_key, std::nullopt, {}, {}};
+  checking_ = Verdict{plan, cfg_key, std::nullopt, {}, {}, {}};
   // admit() predicts the hook loads (a simulation of the move): never on the GUI thread. A
   // check still running is superseded, its verdict dropped.
   verdicts_->submit(
@@ -873,8 +876,14 @@ void DriveConsole::requestVerdict(const MotionPlan& plan, const std::string& cfg
         } catch (const std::exception& e) {
           v.error = QString::fromStdString(e.what());
         }
-        // What the live plot and the Move panel show for it: θ1 and both hook loads.
+        // What the live plot and the Move panel show for it: θ1 and both hook loads, and
+        // the result a run of it should measure.
         v.prediction = predict_plan(v.plan);
+        try {
+          v.result = predict_plan_result(cfg, v.plan);
+        } catch (const std::exception&) {
+          v.result.reset();  // the prediction's own error is shown from v.prediction
+        }
         return v;
       },
       [this](Verdict v) { onVerdict(std::move(v)); });
@@ -1391,6 +1400,7 @@ void DriveConsole::startMove() {
   prepareRun(verdict_->plan, own ? p.t_s : predicted_t_, own ? p.theta1_deg : predicted_theta_);
   running_next_ = !next_.isCase();
   if (next_.purpose == MotionPurpose::Calibration) calibrate_->planStarted();
+  noteRunStarted(next_motion_title(next_), verdict_->result);
   adapter_->startChecked(*verdict_->checked);
 }
 

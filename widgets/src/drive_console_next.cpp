@@ -60,6 +60,8 @@ void DriveConsole::setNext(NextMotion m) {
 // up to 0.1 deg: the verdict shown holds while the swing stays within that step).
 std::optional<MotionPlan> DriveConsole::nextPlan(QString* why) const {
   auto plan = nextPlanFromRest(why);
+  // The hold the result's residual is fitted over; a calibration move keeps its own.
+  if (plan && plan->purpose != MotionPurpose::Calibration) plan->hold_s = holdSeconds();
   const Snapshot& s = adapter_->snapshot();
   if (plan && s.state != ControllerState::Disconnected) take_measured_swing(*plan, live_state(s));
   return plan;
@@ -125,7 +127,7 @@ void DriveConsole::showPlanPreview() {
 // readings now, so its timing is the swing's (the plan shown was made at the choice).
 void DriveConsole::startSettle() {
   QString why;
-  const auto s = target_->settlePlan(&why);
+  auto s = target_->settlePlan(&why);
   if (!s) {
     appendLog(tr("Start refused: %1.").arg(tr("the settle cannot be planned: %1").arg(why)), true);
     return;
@@ -134,6 +136,9 @@ void DriveConsole::startSettle() {
   prepareRun(s->plan, p ? p->t_s : QVector<double>{}, p ? p->theta1_deg : QVector<double>{});
   appendLog(tr("Settle re-timed to the latest swing readings; checked again before it is sent."));
   running_next_ = true;
+  s->plan.hold_s = holdSeconds();
+  // Its plan is made from the latest readings: no prediction was made for this one.
+  noteRunStarted(purpose_text(MotionPurpose::Settle), std::nullopt);
   adapter_->start(s->plan);  // checked off the GUI thread, sent when its verdict arrives
 }
 

@@ -42,7 +42,7 @@ SensitivityPlot::SensitivityPlot(QWidget* parent) : QCustomPlot(parent) {
   others_legend_->setPen(pen(theme::kOtherShapers, 1.2));
   others_legend_->addToLegend();
   chosen_ = addGraph();
-  chosen_->setPen(pen(kShaped, 2.4));
+  chosen_->setPen(pen(plot_style::kShaped, 2.4));
   chosen_->addToLegend();
   point_ = addGraph();
   point_->setLineStyle(QCPGraph::lsNone);

@@ -656,6 +656,54 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>After each motion both trolleys stand still under control this long, the swing recorded: the residual swing is fitted over it (half a swing period at least; a few periods for a figure to trust)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hold after the motion:</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hook load crane %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Peak swing θ1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Residual swing</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Result of the last motion (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>fitted over %1 s after the motion</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>limit %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>measured</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no hold of half a swing period: set a hold</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>predicted</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Jog</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Limit check: checking… (limits, predicted hook loads). Start is locked until the verdict is in.</source>
             <translation type="unfinished" />
         </message>

@@ -18,6 +18,7 @@
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
+#include "dualcrane/run_result.hpp"
 #include "dualcrane/shaper.hpp"
 #include "dualcrane/simulation.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
@@ -241,6 +242,10 @@ class DriveConsole : public QWidget {
   void showPlanPreview();
   void refreshSwing(const drivers::Snapshot& s);
   void startSettle();
+  QLayout* buildResultLines();
+  void noteRunStarted(const QString& title, std::optional<RunResult> prediction);
+  void showRunResult(const drivers::RunSummary& s);
+  double holdSeconds() const;
   void prepareRun(const drivers::MotionPlan& plan, const QVector<double>& t_s,
                   const QVector<double>& theta1_deg);
   void saveLogDialog();
@@ -274,6 +279,7 @@ class DriveConsole : public QWidget {
     std::optional<drivers::CheckedPlan> checked;
     QString error;  // admit() threw
     PlanPrediction prediction;
+    std::optional<RunResult> result;  // predict_plan_result: shown beside the measured one
   };
   NextMotion next_;
   // The go-to or return plan last made, kept while the trolleys stand where it starts.
@@ -316,6 +322,13 @@ class DriveConsole : public QWidget {
   QLabel* verdict_label_ = nullptr;
   QLabel* prediction_label_ = nullptr;
   QListWidget* violation_list_ = nullptr;
+  // The last motion's result (predicted beside measured), and the hold it is fitted over.
+  QLabel* result_label_ = nullptr;
+  QDoubleSpinBox* hold_field_ = nullptr;
+  // The motion started here that runs now: its title and prediction, for its result. None
+  // started here (a jog from the Jog box): the result that comes is a jog's.
+  std::optional<QString> run_title_;
+  std::optional<RunResult> run_prediction_;
   QLabel* controller_label_ = nullptr;
   QLabel* stop_label_ = nullptr;
   QLabel* late_label_ = nullptr;

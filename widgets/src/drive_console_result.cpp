@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// DriveConsole's result of each motion: the hold it is fitted over (a field of the Move box)
+// and, once a move, settle, calibration move or jog has ended, its measured peak and residual
+// swing and both hook loads beside what the model predicted for its plan.
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/run_result_text.hpp"
+#include "theme.hpp"
+#include "widget_parts.hpp"
+
+namespace dualcrane {
+
+using namespace drivers;
+
+// The hold field, then the result's lines (room kept for them: a result appearing after the
+// first move moves nothing below it).
+QLayout* DriveConsole::buildResultLines() {
+  hold_field_ = named<QDoubleSpinBox>(this, QStringLiteral("holdField"));
+  hold_field_->setRange(0, kMaxResultHold_s);
+  hold_field_->setDecimals(1);
+  hold_field_->setSingleStep(1);
+  hold_field_->setSuffix(QStringLiteral(" s"));
+  tip(hold_field_,
+      QT_TR_NOOP("After each motion both trolleys stand still under control this long, the swing "
+                 "recorded: the residual swing is fitted over it (half a swing period at least; "
+                 "a few periods for a figure to trust)"));
+  connect(hold_field_, &QDoubleSpinBox::valueChanged, this, [this] { recheck(); });
+  auto* holdRow = new QHBoxLayout;
+  holdRow->addWidget(label(QT_TR_NOOP("Hold after the motion:")));
+  holdRow->addWidget(hold_field_);
+  holdRow->addStretch(1);
+  result_label_ = wrapped_label(this, QStringLiteral("moveResultLabel"));
+  result_label_->setTextFormat(Qt::RichText);
+  result_label_->setMinimumHeight((result_label_->fontMetrics().lineSpacing() + 2) * 6);
+  result_label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  auto* lay = new QVBoxLayout;
+  lay->addLayout(holdRow);
+  lay->addWidget(result_label_);
+  return lay;
+}
+
+double DriveConsole::holdSeconds() const {
+  return hold_field_ ? hold_field_->value() : 0.0;
+}
+
+void DriveConsole::noteRunStarted(const QString& title, std::optional<RunResult> prediction) {
+  run_title_ = title;
+  run_prediction_ = std::move(prediction);
+}
+
+// A result nobody started here is a jog's (the Jog box runs its own): measured only.
+void DriveConsole::showRunResult(const RunSummary& s) {
+  const QString title = run_title_ ? *run_title_ : tr("Jog");
+  const std::optional<RunResult> predicted = run_title_ ? run_prediction_ : std::nullopt;
+  run_title_.reset();
+  run_prediction_.reset();
+  if (!s.violations.empty()) return;  // refused: nothing ran
+  result_label_->setText(run_result_html(title, predicted, s.measured));
+}
+
+}  // namespace dualcrane
