@@ -2,17 +2,23 @@
 // The Move box's result of the last motion (issue 24): the hold its field sets goes into the
 // plan, and after a move on the built-in simulated drives the measured peak and residual swing
 // and both hook loads stand beside the model's prediction. At 1280×720; with DUALCRANE_SHOT_DIR
-// set the Drives tab after the move is written there, in English and in Chinese.
+// set the Drives tab after the move is written there, in English and in Chinese. The run then
+// stands first in the Runs tab, and replays against the model.
+#include <qcustomplot.h>
+
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QtTest>
+#include <cmath>
 
 #include "dualcrane/widgets/move_panel.hpp"
 #include "dualcrane/widgets/number_text.hpp"
+#include "dualcrane/widgets/run_history_panel.hpp"
 #include "dualcrane/widgets/run_result_text.hpp"
 #include "panel_screen.hpp"
 #include "test_mainwindow_support.hpp"
@@ -117,14 +123,45 @@ class TestMoveResult : public QObject {
              qPrintable(text));
     QVERIFY2(!text.contains(QStringLiteral("—")), qPrintable(text));
     QVERIFY(run.measured->hold_s >= 2.5);
+    shoot(w, label, QStringLiteral("move-result-%1").arg(language));
+    if (QTest::currentTestFailed()) return;
+
+    // The Runs tab lists it, newest first, and replays it against the model: on the built-in
+    // rig (the model itself behind the drives) the measured θ1 follows the replayed one.
+    auto* views = dc->findChild<QTabWidget*>(QStringLiteral("driveViews"));
+    QVERIFY(views);
+    RunHistoryPanel* history = dc->runHistory();
+    views->setCurrentWidget(history);
+    QTableWidget* table = history->table();
+    QVERIFY(table->rowCount() >= 1);
+    QCOMPARE(table->item(0, 2)->text(), QStringLiteral("zvd"));
+    QCOMPARE(table->item(0, 1)->text(),
+             shown_number(*run.measured->residual_swing_deg) + QStringLiteral("°"));
+    history->open(0);
+    QVERIFY(QTest::qWaitFor([&] { return !history->busy(); }, testing::kDrivesTimeoutMs));
+    QApplication::processEvents();
+    QVERIFY2(history->plot()->graph(0)->dataCount() > 100, qPrintable(history->statusText()));
+    QVERIFY(history->plot()->graph(1)->dataCount() > 100);
+    double worst = 0;
+    auto model = history->plot()->graph(0)->data();
+    auto measured = history->plot()->graph(1)->data();
+    for (int k = 0; k < model->size(); ++k)
+      worst = std::max(worst, std::abs(model->at(k)->value - measured->at(k)->value));
+    QVERIFY2(worst < 0.05 * *run.measured->peak_swing_deg + 0.01,
+             qPrintable(history->statusText()));
+    shoot(w, history, QStringLiteral("run-history-%1").arg(language));
+  }
+
+ private:
+  void shoot(MainWindow& w, QWidget* show, const QString& name) {
     if (!shotsWanted()) return;
-    for (QWidget* p = label->parentWidget(); p; p = p->parentWidget()) {
-      if (auto* scroll = qobject_cast<QScrollArea*>(p)) scroll->ensureWidgetVisible(label, 0, 0);
+    for (QWidget* p = show->parentWidget(); p; p = p->parentWidget()) {
+      if (auto* scroll = qobject_cast<QScrollArea*>(p)) scroll->ensureWidgetVisible(show, 0, 0);
     }
     QApplication::processEvents();
     const QString dir = QString::fromLocal8Bit(qgetenv("DUALCRANE_SHOT_DIR"));
     QDir().mkpath(dir);
-    w.grab().save(QStringLiteral("%1/move-result-%2.png").arg(dir, language));
+    w.grab().save(QStringLiteral("%1/%2.png").arg(dir, name));
   }
 };
 

@@ -50,6 +50,7 @@
 #include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/jog_panel.hpp"
 #include "dualcrane/widgets/number_text.hpp"
+#include "dualcrane/widgets/run_history_panel.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
 #include "dualcrane/widgets/target_panel.hpp"
 #include "theme.hpp"
@@ -211,6 +212,12 @@ QLayout* DriveConsole::buildRightColumn() {
   calibrateScroll->setWidgetResizable(true);
   calibrateScroll->setFrameShape(QFrame::NoFrame);
   views_->addTab(calibrateScroll, QString());
+  history_ = new RunHistoryPanel(this);
+  views_->addTab(history_, QString());
+  // Listed when it is looked at: the folder is the adapter's at that time (tests move it).
+  connect(views_, &QTabWidget::currentChanged, this, [this](int tab) {
+    if (views_->widget(tab) == history_) history_->setDirectory(adapter_->runLogDirectory());
+  });
   connect(calibrate_, &CalibrationPage::planned, this,
           [this](const MotionPlan& plan) { choosePlan(plan); });
   connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
@@ -599,6 +606,9 @@ void DriveConsole::retranslatePlot() {
     views_->setTabText(2, tr("Calibrate"));
     views_->setTabToolTip(2, tr("Commissioning: a test move, the free swing identified, every "
                                 "shaper ranked on the crane as it is"));
+    views_->setTabText(3, tr("Runs"));
+    views_->setTabToolTip(3, tr("The run logs with their date, case, shaper and measured "
+                                "residual; open one to replay it against the model"));
   }
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }

@@ -2,12 +2,17 @@
 // DriveConsole's result of each motion: the hold it is fitted over (a field of the Move box)
 // and, once a move, settle, calibration move or jog has ended, its measured peak and residual
 // swing and both hook loads beside what the model predicted for its plan.
+#include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "dualcrane/files.hpp"
+#include "dualcrane/run_history.hpp"
 #include "dualcrane/widgets/drive_console.hpp"
+#include "dualcrane/widgets/run_history_panel.hpp"
 #include "dualcrane/widgets/run_result_text.hpp"
 #include "theme.hpp"
 #include "widget_parts.hpp"
@@ -60,6 +65,39 @@ void DriveConsole::showRunResult(const RunSummary& s) {
   run_prediction_.reset();
   if (!s.violations.empty()) return;  // refused: nothing ran
   result_label_->setText(run_result_html(title, predicted, s.measured));
+  writeRunRecord(s, title, predicted);
+}
+
+// The run's record beside its log, for the Runs tab: what ran, with which case and shaper, and
+// its result. A record that cannot be written costs the history its line, not the run.
+void DriveConsole::writeRunRecord(const RunSummary& s, const QString& title,
+                                  const std::optional<RunResult>& predicted) {
+  if (s.log_path.empty()) return;
+  RunHistoryEntry e;
+  e.log_path = s.log_path;
+  e.date =
+      QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")).toStdString();
+  e.case_name = case_name_.toStdString();
+  e.motion = title.toStdString();
+  if (config_) {
+    e.shaper = to_string(config_->shaper.type);
+    e.config = config_;
+  }
+  if (s.measured) {
+    e.measured_residual_deg = s.measured->residual_swing_deg;
+    e.measured_peak_deg = s.measured->peak_swing_deg;
+  }
+  if (predicted) {
+    e.predicted_residual_deg = predicted->residual_swing_deg;
+    e.predicted_peak_deg = predicted->peak_swing_deg;
+  }
+  try {
+    write_file_atomically(run_record_path(e.log_path), run_record_text(e),
+                          OutputFile{"record", {}});
+  } catch (const std::exception& x) {
+    appendLog(tr("Run record not written: %1").arg(QString::fromStdString(x.what())), true);
+  }
+  if (views_->currentWidget() == history_) history_->setDirectory(adapter_->runLogDirectory());
 }
 
 }  // namespace dualcrane

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Edit -> check -> preview -> show: the path every keystroke in an editor takes.
+#include <QFileInfo>
 #include <QLabel>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -204,6 +205,7 @@ void MainWindow::updateHiddenTabs() {
   }
   if (drives_dirty_ && current && current->isAncestorOf(drives_)) {
     drives_dirty_ = false;
+    drives_->setCaseName(QFileInfo(file_).fileName());
     drives_->setPlan(shown_->config, shown_->shaped.shaped, shown_->shaped.sim.metrics);
     const SimResult& sim = shown_->shaped.sim;
     const double eq = sim.equilibrium.theta1;

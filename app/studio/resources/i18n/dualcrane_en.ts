@@ -656,6 +656,18 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>Runs</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The run logs with their date, case, shaper and measured residual; open one to replay it against the model</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Run record not written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>After each motion both trolleys stand still under control this long, the swing recorded: the residual swing is fitted over it (half a swing period at least; a few periods for a figure to trust)</source>
             <translation type="unfinished" />
         </message>
@@ -3849,6 +3861,69 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>unshaped ends %1 s</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::RunHistoryPanel</name>
+        <message>
+            <source>No run logs in %1 yet: every move writes one.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Replaying %1 against the model…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 cannot be replayed: %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 replayed against the model: measured θ1 differs from the model&apos;s by %2° RMS, %3° at most.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>(No record of its case: the paper&apos;s crane.)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Date</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Case · motion</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Measured residual</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Refresh</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Replay against the model</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 model (replayed)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 measured</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>time [s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>θ1 [deg]</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -677,6 +677,18 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>Runs</source>
+            <translation>运行记录</translation>
+        </message>
+        <message>
+            <source>The run logs with their date, case, shaper and measured residual; open one to replay it against the model</source>
+            <translation>运行日志及其日期、工况、整形器和实测残余摆动；打开一份即可按模型回放</translation>
+        </message>
+        <message>
+            <source>Run record not written: %1</source>
+            <translation>运行记录未写入：%1</translation>
+        </message>
+        <message>
             <source>After each motion both trolleys stand still under control this long, the swing recorded: the residual swing is fitted over it (half a swing period at least; a few periods for a figure to trust)</source>
             <translation>每次运动后两台小车在控制下静止保持这段时间并记录摆动：残余摆动在此期间拟合（至少半个摆动周期；要得到可信的数值需几个周期）</translation>
         </message>
@@ -4220,6 +4232,69 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Plan the move back to where the last run of this session began as the next motion</source>
             <translation>规划回到本次会话上一次运行起点的运动，作为下一个运动</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::RunHistoryPanel</name>
+        <message>
+            <source>No run logs in %1 yet: every move writes one.</source>
+            <translation>%1 中还没有运行日志：每次运动都会写入一份。</translation>
+        </message>
+        <message>
+            <source>Replaying %1 against the model…</source>
+            <translation>正在按模型回放 %1…</translation>
+        </message>
+        <message>
+            <source>%1 cannot be replayed: %2</source>
+            <translation>%1 无法回放：%2</translation>
+        </message>
+        <message>
+            <source>%1 replayed against the model: measured θ1 differs from the model&apos;s by %2° RMS, %3° at most.</source>
+            <translation>%1 已按模型回放：实测 θ1 与模型相差 %2°（均方根），最大 %3°。</translation>
+        </message>
+        <message>
+            <source>(No record of its case: the paper&apos;s crane.)</source>
+            <translation>（无其工况记录：按论文的吊车。）</translation>
+        </message>
+        <message>
+            <source>Date</source>
+            <translation>日期</translation>
+        </message>
+        <message>
+            <source>Case · motion</source>
+            <translation>工况 · 运动</translation>
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation>整形器</translation>
+        </message>
+        <message>
+            <source>Measured residual</source>
+            <translation>实测残余摆动</translation>
+        </message>
+        <message>
+            <source>Refresh</source>
+            <translation>刷新</translation>
+        </message>
+        <message>
+            <source>Replay against the model</source>
+            <translation>按模型回放</translation>
+        </message>
+        <message>
+            <source>θ1 model (replayed)</source>
+            <translation>θ1 模型（回放）</translation>
+        </message>
+        <message>
+            <source>θ1 measured</source>
+            <translation>θ1 实测</translation>
+        </message>
+        <message>
+            <source>time [s]</source>
+            <translation>时间 [s]</translation>
+        </message>
+        <message>
+            <source>θ1 [deg]</source>
+            <translation>θ1 [deg]</translation>
         </message>
     </context>
 </TS>

@@ -52,6 +52,7 @@ class BackgroundJob;
 class CalibrationPage;
 class DriveSettingsForm;
 class JogPanel;
+class RunHistoryPanel;
 class SpeedTraces;
 class TargetPanel;
 
@@ -73,6 +74,9 @@ class DriveConsole : public QWidget {
   // x1_start trolley 1's actual position when known; `predicted` is what the preview's
   // simulation of this move gives (the chosen shaper's run). Re-runs the plan check.
   void setPlan(const Config& c, TrajectoryPtr shaped_displacement, const SimMetrics& predicted);
+  // The case's file name (empty: unsaved), written into each run's record for the history.
+  void setCaseName(const QString& name) { case_name_ = name; }
+  RunHistoryPanel* runHistory() const { return history_; }
   // The preview's θ1 swing for the plan [deg, from rest] over the plan's time: the live plot
   // overlays the measured swing on it during a move.
   void setPredictedSwing(const QVector<double>& t_s, const QVector<double>& theta1_deg);
@@ -245,6 +249,8 @@ class DriveConsole : public QWidget {
   QLayout* buildResultLines();
   void noteRunStarted(const QString& title, std::optional<RunResult> prediction);
   void showRunResult(const drivers::RunSummary& s);
+  void writeRunRecord(const drivers::RunSummary& s, const QString& title,
+                      const std::optional<RunResult>& predicted);
   double holdSeconds() const;
   void prepareRun(const drivers::MotionPlan& plan, const QVector<double>& t_s,
                   const QVector<double>& theta1_deg);
@@ -337,6 +343,8 @@ class DriveConsole : public QWidget {
   std::unique_ptr<SpeedTraces> speed_traces_;
   QTabWidget* views_ = nullptr;
   CalibrationPage* calibrate_ = nullptr;
+  RunHistoryPanel* history_ = nullptr;  // the Runs tab: the run logs, replayed on request
+  QString case_name_;                   // the case's file name, for the run's record
   JogPanel* jog_ = nullptr;
   TargetPanel* target_ = nullptr;
   Shaper shaper_;  // the case's designed shaper: jogs, stops and target moves
