@@ -25,6 +25,7 @@
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/shaper_ranking.hpp"
 #include "identify_json.hpp"
+#include "run_result_report.hpp"
 
 namespace dualcrane::cli {
 namespace {
@@ -236,9 +237,16 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
     w.shaper.type = *cal.rank.recommended;
     save_config(a.write, w);
   }
+  // The test move's own result, as `run` reports one: predicted (the config's crane) beside
+  // measured (the crane as it is), before the calibration says why they differ.
+  const std::optional<RunResult> predicted = predicted_result(drives, o.plan);
   if (json) {
-    print_json(calibration_json(a, cal));
+    auto j = calibration_json(a, cal);
+    j["measured"] = result_json(o.summary.measured);
+    j["predicted"] = result_json(predicted);
+    print_json(j);
   } else {
+    print_result(predicted, o.summary.measured);
     print_calibration(a, c, cal);
   }
   ctx.exit_code = kOk;

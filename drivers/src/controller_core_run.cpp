@@ -39,6 +39,14 @@ void ControllerCore::start(double now, const CheckedPlan& checked) {
   end_jog_hold(now);
   plan_ = checked.plan();
   begin_run(MoveRun{});
+  // The move's rows, settling included, so that its trace grows in no cycle of the move.
+  const double rows = (plan_->duration_s() + cfg_.settle_timeout_ms * 1e-3) / cfg_.cycle_period_s();
+  if (std::isfinite(rows) && rows > 0) {
+    const std::size_t n = std::min(kMaxTraceRows, static_cast<std::size_t>(rows) + 16);
+    RunTrace& tr = figures_.trace;
+    for (auto* v : {&tr.t_s, &tr.theta1_deg, &tr.hook_load_n[0], &tr.hook_load_n[1], &tr.speed_m_s})
+      v->reserve(n);
+  }
   emit(now, EventKind::Info, -1, Text(texts::kMoveStarted, {plan_->describe()}));
   set_state(now, ControllerState::Running);
 }

@@ -93,6 +93,12 @@ TEST(Calibrate, IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing) {
   EXPECT_NEAR(id.at("damping").get<double>(), 0.01, 0.005);
   EXPECT_NEAR(id.at("rope_length_m").get<double>(), 10.7, 0.1);
   EXPECT_GE(id.at("amplitude_deg").get<double>(), 1.0) << "the test move excites >= 1 deg";
+  // The test move's own result: the crane as it is swings with its own period, which its
+  // residual is fitted at; the prediction is the config's 10 m crane's.
+  const json& measured = j.at("measured");
+  ASSERT_TRUE(measured.at("residual_swing_deg").is_number()) << r.out;
+  EXPECT_NEAR(measured.at("fitted_period_s").get<double>(), truth, 0.01 * truth);
+  EXPECT_LT(j.at("predicted").at("fitted_period_s").get<double>(), 0.98 * truth);
   ASSERT_EQ(j.at("shapers").size(), 9u);
   for (const auto& s : j.at("shapers")) {
     for (const char* k : {"type", "residual_deg", "worst_residual_deg", "delay_s"}) {

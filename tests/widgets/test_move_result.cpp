@@ -57,13 +57,13 @@ class TestMoveResult : public QObject {
     for (const QString& part :
          {QStringLiteral("predicted"), QStringLiteral("measured"), QStringLiteral("1.93°"),
           QStringLiteral("1.95°"), QStringLiteral("0.00610°"), QStringLiteral("0.00640°"),
-          QStringLiteral("35.21 kN"), QStringLiteral("36.42 kN"), QStringLiteral("limit 55.01 kN"),
-          QStringLiteral("fitted over 12.0 s")}) {
+          QStringLiteral("35.21 kN"), QStringLiteral("36.42 kN"),
+          QStringLiteral("Hook 1 ≤ 55.01 kN"), QStringLiteral("Residual over 12.0 s")}) {
       QVERIFY2(html.contains(part), qPrintable(part + QStringLiteral(" missing: ") + html));
     }
     const QString jog =
         run_result_html(QStringLiteral("Jog"), std::nullopt, knownResult(0.8, std::nullopt));
-    QVERIFY2(jog.contains(QStringLiteral("set a hold")), qPrintable(jog));
+    QVERIFY2(jog.contains(QStringLiteral("Residual (no hold)")), qPrintable(jog));
     QVERIFY2(jog.contains(QStringLiteral("—")), qPrintable(jog));  // no prediction for a jog
     QVERIFY(run_result_html(QStringLiteral("Jog"), std::nullopt, std::nullopt).isEmpty());
   }
@@ -131,7 +131,7 @@ class TestMoveResult : public QObject {
     auto* views = dc->findChild<QTabWidget*>(QStringLiteral("driveViews"));
     QVERIFY(views);
     RunHistoryPanel* history = dc->runHistory();
-    views->setCurrentWidget(history);
+    views->setCurrentWidget(dc->findChild<QWidget*>(QStringLiteral("runHistoryScroll")));
     QTableWidget* table = history->table();
     QVERIFY(table->rowCount() >= 1);
     QCOMPARE(table->item(0, 2)->text(), QStringLiteral("zvd"));

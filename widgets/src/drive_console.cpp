@@ -212,11 +212,16 @@ QLayout* DriveConsole::buildRightColumn() {
   calibrateScroll->setWidgetResizable(true);
   calibrateScroll->setFrameShape(QFrame::NoFrame);
   views_->addTab(calibrateScroll, QString());
+  // Scrolled in its tab too, for the same reason (its table and plot).
   history_ = new RunHistoryPanel(this);
-  views_->addTab(history_, QString());
+  auto* historyScroll = named<QScrollArea>(this, QStringLiteral("runHistoryScroll"));
+  historyScroll->setWidget(history_);
+  historyScroll->setWidgetResizable(true);
+  historyScroll->setFrameShape(QFrame::NoFrame);
+  views_->addTab(historyScroll, QString());
   // Listed when it is looked at: the folder is the adapter's at that time (tests move it).
-  connect(views_, &QTabWidget::currentChanged, this, [this](int tab) {
-    if (views_->widget(tab) == history_) history_->setDirectory(adapter_->runLogDirectory());
+  connect(views_, &QTabWidget::currentChanged, this, [this, historyScroll](int tab) {
+    if (views_->widget(tab) == historyScroll) history_->setDirectory(adapter_->runLogDirectory());
   });
   connect(calibrate_, &CalibrationPage::planned, this,
           [this](const MotionPlan& plan) { choosePlan(plan); });
@@ -342,7 +347,7 @@ QWidget* DriveConsole::buildControls() {
   lay->addLayout(buildMoveButtons());
   addPlanLines(lay);
   lay->addLayout(buildSwingRow());
-  lay->addLayout(buildResultLines());
+  lay->addWidget(buildResultLines());
   connectMoveButtons();
   return box;
 }
@@ -387,6 +392,7 @@ QGridLayout* DriveConsole::buildMoveButtons() {
   grid->addWidget(reset_button_, 0, 2);
   grid->addWidget(arm_button_, 1, 0);
   grid->addWidget(disarm_button_, 1, 1);
+  grid->addWidget(buildHoldField(), 1, 2);
   grid->addWidget(start_button_, 2, 0);
   grid->addWidget(stop_button_, 2, 1);
   grid->addWidget(case_button_, 2, 2);

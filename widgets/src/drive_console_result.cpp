@@ -21,10 +21,10 @@ namespace dualcrane {
 
 using namespace drivers;
 
-// The hold field, then the result's lines (room kept for them: a result appearing after the
-// first move moves nothing below it).
-QLayout* DriveConsole::buildResultLines() {
-  hold_field_ = named<QDoubleSpinBox>(this, QStringLiteral("holdField"));
+// The hold field, beside Disarm in the Move box's buttons.
+QWidget* DriveConsole::buildHoldField() {
+  auto* box = new QWidget(this);
+  hold_field_ = named<QDoubleSpinBox>(box, QStringLiteral("holdField"));
   hold_field_->setRange(0, kMaxResultHold_s);
   hold_field_->setDecimals(1);
   hold_field_->setSingleStep(1);
@@ -34,18 +34,21 @@ QLayout* DriveConsole::buildResultLines() {
                  "recorded: the residual swing is fitted over it (half a swing period at least; "
                  "a few periods for a figure to trust)"));
   connect(hold_field_, &QDoubleSpinBox::valueChanged, this, [this] { recheck(); });
-  auto* holdRow = new QHBoxLayout;
-  holdRow->addWidget(label(QT_TR_NOOP("Hold after the motion:")));
-  holdRow->addWidget(hold_field_);
-  holdRow->addStretch(1);
+  auto* row = new QHBoxLayout(box);
+  row->setContentsMargins(0, 0, 0, 0);
+  row->addWidget(label(QT_TR_NOOP("Hold:")));
+  row->addWidget(hold_field_, 1);
+  return box;
+}
+
+// The result's lines, their room kept (a result appearing after the first move moves nothing
+// below it): three, a heading and the predicted and measured rows.
+QWidget* DriveConsole::buildResultLines() {
   result_label_ = wrapped_label(this, QStringLiteral("moveResultLabel"));
   result_label_->setTextFormat(Qt::RichText);
-  result_label_->setMinimumHeight((result_label_->fontMetrics().lineSpacing() + 2) * 6);
+  result_label_->setMinimumHeight((result_label_->fontMetrics().lineSpacing() + 2) * 3);
   result_label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-  auto* lay = new QVBoxLayout;
-  lay->addLayout(holdRow);
-  lay->addWidget(result_label_);
-  return lay;
+  return result_label_;
 }
 
 double DriveConsole::holdSeconds() const {
@@ -97,7 +100,7 @@ void DriveConsole::writeRunRecord(const RunSummary& s, const QString& title,
   } catch (const std::exception& x) {
     appendLog(tr("Run record not written: %1").arg(QString::fromStdString(x.what())), true);
   }
-  if (views_->currentWidget() == history_) history_->setDirectory(adapter_->runLogDirectory());
+  if (history_->isVisible()) history_->setDirectory(adapter_->runLogDirectory());
 }
 
 }  // namespace dualcrane

@@ -656,6 +656,34 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>Hold:</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Peak θ1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Residual (no hold)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Residual</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Residual over %1 s</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hook %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hook %1 ≤ %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Runs</source>
             <translation type="unfinished" />
         </message>
@@ -672,39 +700,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Hold after the motion:</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Hook load crane %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Peak swing θ1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Residual swing</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Result of the last motion (%1)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>fitted over %1 s after the motion</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>limit %1</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>measured</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>no hold of half a swing period: set a hold</source>
             <translation type="unfinished" />
         </message>
         <message>

@@ -677,6 +677,34 @@
     <context>
         <name>dualcrane::DriveConsole</name>
         <message>
+            <source>Hold:</source>
+            <translation>保持：</translation>
+        </message>
+        <message>
+            <source>Peak θ1</source>
+            <translation>最大摆角 θ1</translation>
+        </message>
+        <message>
+            <source>Residual (no hold)</source>
+            <translation>残余摆动（无保持）</translation>
+        </message>
+        <message>
+            <source>Residual</source>
+            <translation>残余摆动</translation>
+        </message>
+        <message>
+            <source>Residual over %1 s</source>
+            <translation>残余摆动（%1 s 内）</translation>
+        </message>
+        <message>
+            <source>Hook %1</source>
+            <translation>吊钩 %1</translation>
+        </message>
+        <message>
+            <source>Hook %1 ≤ %2</source>
+            <translation>吊钩 %1 ≤ %2</translation>
+        </message>
+        <message>
             <source>Runs</source>
             <translation>运行记录</translation>
         </message>
@@ -693,40 +721,8 @@
             <translation>每次运动后两台小车在控制下静止保持这段时间并记录摆动：残余摆动在此期间拟合（至少半个摆动周期；要得到可信的数值需几个周期）</translation>
         </message>
         <message>
-            <source>Hold after the motion:</source>
-            <translation>运动后保持：</translation>
-        </message>
-        <message>
-            <source>Hook load crane %1</source>
-            <translation>起重机 %1 吊钩载荷</translation>
-        </message>
-        <message>
-            <source>Peak swing θ1</source>
-            <translation>最大摆角 θ1</translation>
-        </message>
-        <message>
-            <source>Residual swing</source>
-            <translation>残余摆动</translation>
-        </message>
-        <message>
-            <source>Result of the last motion (%1)</source>
-            <translation>上次运动的结果（%1）</translation>
-        </message>
-        <message>
-            <source>fitted over %1 s after the motion</source>
-            <translation>在运动后 %1 s 内拟合</translation>
-        </message>
-        <message>
-            <source>limit %1</source>
-            <translation>限值 %1</translation>
-        </message>
-        <message>
             <source>measured</source>
             <translation>实测</translation>
-        </message>
-        <message>
-            <source>no hold of half a swing period: set a hold</source>
-            <translation>保持时间不足半个摆动周期：请设置保持时间</translation>
         </message>
         <message>
             <source>predicted</source>

@@ -246,7 +246,8 @@ class DriveConsole : public QWidget {
   void showPlanPreview();
   void refreshSwing(const drivers::Snapshot& s);
   void startSettle();
-  QLayout* buildResultLines();
+  QWidget* buildHoldField();
+  QWidget* buildResultLines();
   void noteRunStarted(const QString& title, std::optional<RunResult> prediction);
   void showRunResult(const drivers::RunSummary& s);
   void writeRunRecord(const drivers::RunSummary& s, const QString& title,
