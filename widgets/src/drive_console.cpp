@@ -393,6 +393,7 @@ QGridLayout* DriveConsole::buildMoveButtons() {
   grid->addWidget(arm_button_, 1, 0);
   grid->addWidget(disarm_button_, 1, 1);
   grid->addWidget(buildHoldField(), 1, 2);
+  for (int c = 0; c < 3; ++c) grid->setColumnStretch(c, 1);  // the hold field no wider
   grid->addWidget(start_button_, 2, 0);
   grid->addWidget(stop_button_, 2, 1);
   grid->addWidget(case_button_, 2, 2);

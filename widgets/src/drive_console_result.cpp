@@ -37,7 +37,8 @@ QWidget* DriveConsole::buildHoldField() {
   auto* row = new QHBoxLayout(box);
   row->setContentsMargins(0, 0, 0, 0);
   row->addWidget(label(QT_TR_NOOP("Hold:")));
-  row->addWidget(hold_field_, 1);
+  row->addWidget(hold_field_);
+  row->addStretch(1);
   return box;
 }
 
