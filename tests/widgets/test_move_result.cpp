@@ -149,6 +149,9 @@ class TestMoveResult : public QObject {
       worst = std::max(worst, std::abs(model->at(k)->value - measured->at(k)->value));
     QVERIFY2(worst < 0.05 * *run.measured->peak_swing_deg + 0.01,
              qPrintable(history->statusText()));
+    // The record's residuals beside the replay.
+    QVERIFY2(history->statusText().contains(shown_number(*run.measured->residual_swing_deg)),
+             qPrintable(history->statusText()));
     shoot(w, history, QStringLiteral("run-history-%1").arg(language));
   }
 

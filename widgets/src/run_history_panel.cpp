@@ -28,6 +28,7 @@ struct RunHistoryPanel::Replayed {
   QVector<double> t_s, measured_deg, model_deg;
   double rms_deg = 0, max_deg = 0;
   bool own_crane = true;  // the run's record held its case's crane (else the paper's)
+  std::optional<double> measured_residual_deg, predicted_residual_deg;  // from its record
   QString error;
 };
 
@@ -117,6 +118,8 @@ void RunHistoryPanel::open(int row) {
       [e](const BackgroundJob::Context&) {
         Replayed r;
         r.name = QFileInfo(QString::fromStdString(e.log_path)).fileName();
+        r.measured_residual_deg = e.measured_residual_deg;
+        r.predicted_residual_deg = e.predicted_residual_deg;
         try {
           const RunRecord rec = read_run_record(e.log_path);
           r.own_crane = e.config.has_value();
@@ -150,6 +153,14 @@ void RunHistoryPanel::showReplay(const Replayed& r) {
   QString text = tr("%1 replayed against the model: measured θ1 differs from the model's by "
                     "%2° RMS, %3° at most.")
                      .arg(r.name, shown_number(r.rms_deg), shown_number(r.max_deg));
+  if (r.measured_residual_deg || r.predicted_residual_deg) {
+    const auto deg = [](const std::optional<double>& v) {
+      return v ? shown_number(*v) + QStringLiteral("°") : QStringLiteral("—");
+    };
+    text +=
+        QLatin1Char(' ') + tr("Residual swing predicted %1, measured %2.")
+                               .arg(deg(r.predicted_residual_deg), deg(r.measured_residual_deg));
+  }
   if (!r.own_crane) text += QLatin1Char(' ') + tr("(No record of its case: the paper's crane.)");
   status_->setText(text);
 }

@@ -3863,6 +3863,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
     <context>
         <name>dualcrane::RunHistoryPanel</name>
         <message>
+            <source>Residual swing predicted %1, measured %2.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>No run logs in %1 yet: every move writes one.</source>
             <translation type="unfinished" />
         </message>

@@ -4233,6 +4233,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
     <context>
         <name>dualcrane::RunHistoryPanel</name>
         <message>
+            <source>Residual swing predicted %1, measured %2.</source>
+            <translation>残余摆动：预测 %1，实测 %2。</translation>
+        </message>
+        <message>
             <source>No run logs in %1 yet: every move writes one.</source>
             <translation>%1 中还没有运行日志：每次运动都会写入一份。</translation>
         </message>
