@@ -38,6 +38,7 @@
 #include "drive_settings_form.hpp"
 #include "drive_speed_plot.hpp"
 #include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/plan_result.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/plant.hpp"
@@ -49,6 +50,7 @@
 #include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/jog_panel.hpp"
 #include "dualcrane/widgets/number_text.hpp"
+#include "dualcrane/widgets/run_history_panel.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
 #include "dualcrane/widgets/target_panel.hpp"
 #include "theme.hpp"
@@ -210,6 +212,17 @@ QLayout* DriveConsole::buildRightColumn() {
   calibrateScroll->setWidgetResizable(true);
   calibrateScroll->setFrameShape(QFrame::NoFrame);
   views_->addTab(calibrateScroll, QString());
+  // Scrolled in its tab too, for the same reason (its table and plot).
+  history_ = new RunHistoryPanel(this);
+  auto* historyScroll = named<QScrollArea>(this, QStringLiteral("runHistoryScroll"));
+  historyScroll->setWidget(history_);
+  historyScroll->setWidgetResizable(true);
+  historyScroll->setFrameShape(QFrame::NoFrame);
+  views_->addTab(historyScroll, QString());
+  // Listed when it is looked at: the folder is the adapter's at that time (tests move it).
+  connect(views_, &QTabWidget::currentChanged, this, [this, historyScroll](int tab) {
+    if (views_->widget(tab) == historyScroll) history_->setDirectory(adapter_->runLogDirectory());
+  });
   connect(calibrate_, &CalibrationPage::planned, this,
           [this](const MotionPlan& plan) { choosePlan(plan); });
   connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
@@ -276,7 +289,8 @@ void DriveConsole::connectAdapter() {
     appendLog(tr("STOPPED (%1): %2").arg(stop_reason_name(r), why), true);
   });
   connect(adapter_, &DriveAdapter::commandFinished, this, [this] { recheck(); });
-  connect(adapter_, &DriveAdapter::moveFinished, this, [this] {
+  connect(adapter_, &DriveAdapter::moveFinished, this, [this](const RunSummary& s) {
+    showRunResult(s);
     // The chosen motion has run: the case's move is next again (the run's traces stay).
     if (running_next_) {
       running_next_ = false;
@@ -333,6 +347,7 @@ QWidget* DriveConsole::buildControls() {
   lay->addLayout(buildMoveButtons());
   addPlanLines(lay);
   lay->addLayout(buildSwingRow());
+  lay->addWidget(buildResultLines());
   connectMoveButtons();
   return box;
 }
@@ -377,6 +392,8 @@ QGridLayout* DriveConsole::buildMoveButtons() {
   grid->addWidget(reset_button_, 0, 2);
   grid->addWidget(arm_button_, 1, 0);
   grid->addWidget(disarm_button_, 1, 1);
+  grid->addWidget(buildHoldField(), 1, 2);
+  for (int c = 0; c < 3; ++c) grid->setColumnStretch(c, 1);  // the hold field no wider
   grid->addWidget(start_button_, 2, 0);
   grid->addWidget(stop_button_, 2, 1);
   grid->addWidget(case_button_, 2, 2);
@@ -596,6 +613,9 @@ void DriveConsole::retranslatePlot() {
     views_->setTabText(2, tr("Calibrate"));
     views_->setTabToolTip(2, tr("Commissioning: a test move, the free swing identified, every "
                                 "shaper ranked on the crane as it is"));
+    views_->setTabText(3, tr("Runs"));
+    views_->setTabToolTip(3, tr("The run logs with their date, case, shaper and measured "
+                                "residual; open one to replay it against the model"));
   }
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -863,7 +883,7 @@ bool DriveConsole::takeVerdict(const MotionPlan& plan, const DrivesConfig& cfg, 
 void DriveConsole::requestVerdict(const MotionPlan& plan, const std::string& cfg_key,
                                   const DrivesConfig& cfg) {
   if (checking_) ++verdicts_dropped_;  // the plan it checks was replaced: never shown
-  checking_ = Verdict{plan, cfg_key, std::nullopt, {}, {}};
+  checking_ = Verdict{plan, cfg_key, std::nullopt, {}, {}, {}};
   // admit() predicts the hook loads (a simulation of the move): never on the GUI thread. A
   // check still running is superseded, its verdict dropped.
   verdicts_->submit(
@@ -873,8 +893,14 @@ void DriveConsole::requestVerdict(const MotionPlan& plan, const std::string& cfg
         } catch (const std::exception& e) {
           v.error = QString::fromStdString(e.what());
         }
-        // What the live plot and the Move panel show for it: θ1 and both hook loads.
+        // What the live plot and the Move panel show for it: θ1 and both hook loads, and
+        // the result a run of it should measure.
         v.prediction = predict_plan(v.plan);
+        try {
+          v.result = predict_plan_result(cfg, v.plan);
+        } catch (const std::exception&) {
+          v.result.reset();  // the prediction's own error is shown from v.prediction
+        }
         return v;
       },
       [this](Verdict v) { onVerdict(std::move(v)); });
@@ -1391,6 +1417,7 @@ void DriveConsole::startMove() {
   prepareRun(verdict_->plan, own ? p.t_s : predicted_t_, own ? p.theta1_deg : predicted_theta_);
   running_next_ = !next_.isCase();
   if (next_.purpose == MotionPurpose::Calibration) calibrate_->planStarted();
+  noteRunStarted(next_motion_title(next_), verdict_->result);
   adapter_->startChecked(*verdict_->checked);
 }
 

@@ -18,6 +18,7 @@
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
+#include "dualcrane/run_result.hpp"
 #include "dualcrane/shaper.hpp"
 #include "dualcrane/simulation.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
@@ -51,6 +52,7 @@ class BackgroundJob;
 class CalibrationPage;
 class DriveSettingsForm;
 class JogPanel;
+class RunHistoryPanel;
 class SpeedTraces;
 class TargetPanel;
 
@@ -72,6 +74,9 @@ class DriveConsole : public QWidget {
   // x1_start trolley 1's actual position when known; `predicted` is what the preview's
   // simulation of this move gives (the chosen shaper's run). Re-runs the plan check.
   void setPlan(const Config& c, TrajectoryPtr shaped_displacement, const SimMetrics& predicted);
+  // The case's file name (empty: unsaved), written into each run's record for the history.
+  void setCaseName(const QString& name) { case_name_ = name; }
+  RunHistoryPanel* runHistory() const { return history_; }
   // The preview's θ1 swing for the plan [deg, from rest] over the plan's time: the live plot
   // overlays the measured swing on it during a move.
   void setPredictedSwing(const QVector<double>& t_s, const QVector<double>& theta1_deg);
@@ -241,6 +246,13 @@ class DriveConsole : public QWidget {
   void showPlanPreview();
   void refreshSwing(const drivers::Snapshot& s);
   void startSettle();
+  QWidget* buildHoldField();
+  QWidget* buildResultLines();
+  void noteRunStarted(const QString& title, std::optional<RunResult> prediction);
+  void showRunResult(const drivers::RunSummary& s);
+  void writeRunRecord(const drivers::RunSummary& s, const QString& title,
+                      const std::optional<RunResult>& predicted);
+  double holdSeconds() const;
   void prepareRun(const drivers::MotionPlan& plan, const QVector<double>& t_s,
                   const QVector<double>& theta1_deg);
   void saveLogDialog();
@@ -274,6 +286,7 @@ class DriveConsole : public QWidget {
     std::optional<drivers::CheckedPlan> checked;
     QString error;  // admit() threw
     PlanPrediction prediction;
+    std::optional<RunResult> result;  // predict_plan_result: shown beside the measured one
   };
   NextMotion next_;
   // The go-to or return plan last made, kept while the trolleys stand where it starts.
@@ -316,6 +329,13 @@ class DriveConsole : public QWidget {
   QLabel* verdict_label_ = nullptr;
   QLabel* prediction_label_ = nullptr;
   QListWidget* violation_list_ = nullptr;
+  // The last motion's result (predicted beside measured), and the hold it is fitted over.
+  QLabel* result_label_ = nullptr;
+  QDoubleSpinBox* hold_field_ = nullptr;
+  // The motion started here that runs now: its title and prediction, for its result. None
+  // started here (a jog from the Jog box): the result that comes is a jog's.
+  std::optional<QString> run_title_;
+  std::optional<RunResult> run_prediction_;
   QLabel* controller_label_ = nullptr;
   QLabel* stop_label_ = nullptr;
   QLabel* late_label_ = nullptr;
@@ -324,6 +344,8 @@ class DriveConsole : public QWidget {
   std::unique_ptr<SpeedTraces> speed_traces_;
   QTabWidget* views_ = nullptr;
   CalibrationPage* calibrate_ = nullptr;
+  RunHistoryPanel* history_ = nullptr;  // the Runs tab: the run logs, replayed on request
+  QString case_name_;                   // the case's file name, for the run's record
   JogPanel* jog_ = nullptr;
   TargetPanel* target_ = nullptr;
   Shaper shaper_;  // the case's designed shaper: jogs, stops and target moves
