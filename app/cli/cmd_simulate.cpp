@@ -52,17 +52,22 @@ nlohmann::json hoisting_json(const Config& c, const CaseResult& r) {
   nlohmann::json impulses = nlohmann::json::array();
   for (const Impulse& i : r.shaper.impulses)
     impulses.push_back({{"time_s", i.time}, {"amplitude", i.amplitude}});
-  return {{"rope_lengths_from_m", {ropes.from()[0], ropes.from()[1]}},
-          {"rope_lengths_to_m", {ropes.to()[0], ropes.to()[1]}},
-          {"hoist_end_s", ropes.end()},
-          {"hoists_shaped", ropes.unequal()},
-          {"rope_schedule", to_string(c.shaper.rope_schedule)},
-          {"trim_simulations", r.trim_simulations},
-          {"impulses", impulses},
-          {"theta1_final_rest_deg", rest.theta1 * kDegPerRad},
-          {"theta2_final_rest_deg", rest.theta2 * kDegPerRad},
-          {"theta3_final_rest_deg", rest.theta3 * kDegPerRad},
-          {"energy_balance_max", r.sim.metrics.energy_drift}};
+  return {
+      {"rope_lengths_from_m", {ropes.from()[0], ropes.from()[1]}},
+      {"rope_lengths_to_m", {ropes.to()[0], ropes.to()[1]}},
+      {"hoist_end_s", ropes.end()},
+      {"hoists_shaped", ropes.unequal()},
+      {"rope_schedule", to_string(c.shaper.rope_schedule)},
+      {"trim_simulations", r.trim_simulations},
+      {"impulses", impulses},
+      {"theta1_final_rest_deg", rest.theta1 * kDegPerRad},
+      {"theta2_final_rest_deg", rest.theta2 * kDegPerRad},
+      {"theta3_final_rest_deg", rest.theta3 * kDegPerRad},
+      {"energy_balance_max", r.sim.metrics.energy_drift},
+      {"reference_max_velocity_mps",
+       r.reference_limits ? nlohmann::json(r.reference_limits->first) : nlohmann::json(nullptr)},
+      {"reference_max_acceleration_mps2",
+       r.reference_limits ? nlohmann::json(r.reference_limits->second) : nlohmann::json(nullptr)}};
 }
 
 void print_hoisting(const Config& c, const CaseResult& r) {
@@ -78,6 +83,11 @@ void print_hoisting(const Config& c, const CaseResult& r) {
           : "",
       r.sim.final_rest.theta1 * kDegPerRad);
   std::printf("energy balance (E - E0 - W) / (m g l) max %.3g\n", r.sim.metrics.energy_drift);
+  if (r.reference_limits)
+    std::printf(
+        "reference slowed to %.4f m/s, %.4f m/s^2 so that the shaped move keeps the "
+        "move's limits while the ropes shorten\n",
+        r.reference_limits->first, r.reference_limits->second);
 }
 
 // simulate CONFIG --replay LOG.csv: the recorded trolley motion through the model.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dualcrane/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "config_checks.hpp"
@@ -35,10 +36,52 @@ Shaper shaper_from(const Config& c, double period_s) {
 
 // A move with hoisting: shaped as shaper.rope_schedule says, on the design values, the plant
 // simulated with its ropes. The run must outlast the hoists as it must the trolleys.
+// The largest |v| and |a| of a trajectory over its motion: every 5 ms and at its breakpoints
+// (either side), where a profile's acceleration jumps.
+struct Peaks {
+  double v = 0, a = 0;
+};
+Peaks peaks_of(const Trajectory& x) {
+  Peaks p;
+  auto at = [&](double t) {
+    const Kinematics k = x.state(t);
+    p.v = std::max(p.v, std::abs(k.v));
+    p.a = std::max(p.a, std::abs(k.a));
+  };
+  for (double t = 0; t <= x.duration(); t += 0.005) at(t);
+  for (double b : x.breakpoints()) {
+    at(std::nextafter(b, 0.0));
+    at(std::nextafter(b, b + 1));
+  }
+  return p;
+}
+
+HoistingMove plan_for(const Config& c, const CaseResult& r) {
+  return plan_hoisting_move(c.crane, c.design_or_plant(), r.reference, r.shaper,
+                            r.reference_period_s, *c.move.hoist, c.shaper.rope_schedule,
+                            c.shaper.period_model, c.simulation);
+}
+
+// A move with hoisting: shaped as shaper.rope_schedule says, on the design values, the plant
+// simulated with its ropes. The run must outlast the hoists as it must the trolleys.
+// Following the ropes speeds the trolleys up where the ropes shorten (tau' = omega(t) /
+// omega(tau) > 1), which a classical shaper never does: the shaped move could exceed the move's
+// max_velocity and max_acceleration. The reference is then slowed by what the shaped move
+// exceeds them by and planned again (at most three times), so what the drives are sent keeps
+// the move's limits; CaseResult::reference_limits says what the reference was given.
 CaseResult run_hoisting_case(const Config& c, CaseResult r) {
-  HoistingMove mv = plan_hoisting_move(c.crane, c.design_or_plant(), r.reference, r.shaper,
-                                       r.reference_period_s, *c.move.hoist, c.shaper.rope_schedule,
-                                       c.shaper.period_model, c.simulation);
+  HoistingMove mv = plan_for(c, r);
+  MoveSpec move = c.move;
+  for (int i = 0; i < 3 && move.profile != MoveProfile::Exponential; ++i) {
+    const Peaks pk = peaks_of(*mv.trolleys);
+    const double fv = pk.v / c.move.max_velocity, fa = pk.a / c.move.max_acceleration;
+    if (fv <= 1 + 1e-9 && fa <= 1 + 1e-9) break;
+    if (fv > 1 + 1e-9) move.max_velocity /= fv * (1 + 1e-6);
+    if (fa > 1 + 1e-9) move.max_acceleration /= fa * (1 + 1e-6);
+    r.reference = make_trajectory(move);
+    r.reference_limits = {move.max_velocity, move.max_acceleration};
+    mv = plan_for(c, r);
+  }
   r.shaper = mv.shaper;
   r.shaped = mv.trolleys;
   r.trim_simulations = mv.trim_simulations;

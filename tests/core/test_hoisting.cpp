@@ -11,8 +11,8 @@
 #include "dualcrane/angles.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/hoist.hpp"
-#include "dualcrane/rope_phase.hpp"
 #include "dualcrane/robustness.hpp"
+#include "dualcrane/rope_phase.hpp"
 #include "dualcrane/rope_shaping.hpp"
 #include "dualcrane/scenario.hpp"
 
@@ -244,6 +244,19 @@ TEST(HoistConfig, ReadsWritesAndRefusesWithTheField) {
   ASSERT_TRUE(r.ropes);
   EXPECT_GT(r.trim_simulations, 0);
   EXPECT_LE(r.sim.metrics.theta1_res * kDegPerRad, 0.05);
+  // Shortening ropes speed the warped shaper up: run_case slows the reference so that the move
+  // the trolleys are sent keeps its 1 m/s and 0.5 m/s^2, and still ends before the best
+  // fixed-period ZVD's (16.03 s) with the residual trimmed away.
+  ASSERT_TRUE(r.reference_limits);
+  EXPECT_LT(r.reference_limits->first, 1.0);
+  double v = 0, a = 0;
+  for (const SimSample& smp : r.sim.samples) {
+    v = std::max(v, std::abs(smp.v1));
+    a = std::max(a, std::abs(smp.a1));
+  }
+  EXPECT_LE(v, 1.0 + 1e-6);
+  EXPECT_LE(a, 0.5 + 1e-6);
+  EXPECT_LT(r.sim.metrics.move_end, 16.03);
 }
 
 // A sweep of the plant's rope against the nominal design: the shaping is planned once for the

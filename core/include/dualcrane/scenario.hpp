@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 
 #include "dualcrane/config.hpp"
 
@@ -22,6 +23,9 @@ struct CaseResult {
   // `shaper` is then the sequence as applied.
   std::optional<RopeSchedule> ropes;
   int trim_simulations = 0;
+  // When following the ropes would have taken the shaped move past the move's max_velocity or
+  // max_acceleration: the lower limits the reference was planned with instead [m/s, m/s^2].
+  std::optional<std::pair<double, double>> reference_limits;
   SimResult sim;
 };
 
