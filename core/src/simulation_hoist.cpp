@@ -60,17 +60,16 @@ class HoistRun {
     const std::size_t n_grid =
         static_cast<std::size_t>(std::floor(opt_.duration / opt_.output_step + 1e-9));
     if (opt_.record_samples) out_.samples.reserve(n_grid + 1);
-    observe(0.0, y);
-    e0_ = energy_of(eval(0.0, y));
-    observe_metrics(0.0, y);
+    const Instant first = eval(0.0, y);
+    e0_ = energy_of(first);
+    observe(0.0, y, first);
     std::size_t next_grid = 1;
     detail::OdeStats stats;
     for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
       const double ta = stops[i], tb = stops[i + 1];
       integrate(ta, tb, y, f, h, tol, ctl, stats);
       if (next_grid <= n_grid && std::abs(tb - grid_time(next_grid)) <= 1e-9 * std::max(1.0, tb)) {
-        observe(tb, y);
-        observe_metrics(tb, y);
+        observe(tb, y, eval(tb, y));
         ++next_grid;
       }
     }
@@ -133,9 +132,7 @@ class HoistRun {
     in.l1 = r1.l;
     in.l2 = r2.l;
     in.rates = {r1.l_dot, r2.l_dot, r1.l_ddot, r2.l_ddot};
-    CraneParams q = p_;
-    set_rope_lengths(q, in.l1, in.l2);
-    const detail::PayloadModel md(q, in.l1, in.l2);
+    const detail::PayloadModel md(p_, in.l1, in.l2);
     const detail::LoopDrive ld{in.ds.x2 - in.ds.x1, in.ds.v1 - in.ds.v2, in.ds.a1, in.ds.a2};
     if (!detail::loop_motion(md, ld, std::sin(th1), std::cos(th1), th1_dot, in.mo, in.rates))
       return false;
@@ -163,9 +160,7 @@ class HoistRun {
   }
 
   double energy_of(const Instant& in) const {
-    CraneParams q = p_;
-    set_rope_lengths(q, in.l1, in.l2);
-    const detail::PayloadModel md(q, in.l1, in.l2);
+    const detail::PayloadModel md(p_, in.l1, in.l2);
     return detail::payload_energy(md, in.mo, 0.5 * (in.ds.v1 + in.ds.v2), in.rates);
   }
 
@@ -182,14 +177,13 @@ class HoistRun {
     return 0;
   }
 
-  void observe(double t, const State& y) {
+  // One output instant, evaluated once: its metrics, and its sample when samples are kept.
+  void observe(double t, const State& y, const Instant& in) {
+    const double residual = observe_metrics(t, y, in);
     if (!opt_.record_samples) return;
-    const Instant in = eval(t, y);
     const detail::LoopPose& q = in.mo.pose;
     const Angles ang{y[0], std::atan2(q.s2, q.c2), std::atan2(q.s3, q.c3)};
-    CraneParams c = p_;
-    set_rope_lengths(c, in.l1, in.l2);
-    const detail::PayloadModel md(c, in.l1, in.l2);
+    const detail::PayloadModel md(p_, in.l1, in.l2);
     const double spacing = in.ds.x2 - in.ds.x1;
     out_.samples.push_back({.t = t,
                             .x1 = in.ds.x1,
@@ -208,7 +202,7 @@ class HoistRun {
                             .tension2 = in.ten2,
                             .force1 = md.m1 * in.ds.a1 - in.ten1 * q.s1,
                             .force2 = md.m2 * in.ds.a2 - in.ten2 * q.s2,
-                            .residual = Linkage::residual(c, in.ds.x1, in.ds.x2, ang),
+                            .residual = residual,
                             .l1 = in.l1,
                             .l2 = in.l2,
                             .l1_dot = in.rates.l1_dot,
@@ -217,8 +211,8 @@ class HoistRun {
                             .l2_ddot = in.rates.l2_ddot});
   }
 
-  void observe_metrics(double t, const State& y) {
-    const Instant in = eval(t, y);
+  // Returns the instant's constraint residual [m].
+  double observe_metrics(double t, const State& y, const Instant& in) {
     const detail::LoopPose& q = in.mo.pose;
     const double th3 = std::atan2(q.s3, q.c3);
     SimMetrics& m = out_.metrics;
@@ -243,11 +237,13 @@ class HoistRun {
     CraneParams c = p_;
     set_rope_lengths(c, in.l1, in.l2);
     const Angles ang{y[0], std::atan2(q.s2, q.c2), th3};
-    m.residual_max = std::max(m.residual_max, Linkage::residual(c, in.ds.x1, in.ds.x2, ang));
+    const double residual = Linkage::residual(c, in.ds.x1, in.ds.x2, ang);
+    m.residual_max = std::max(m.residual_max, residual);
     if (t > 0) {
       const double drift = std::abs(energy_of(in) - e0_ - y[2]) / energy_scale_;
       m.energy_drift = std::max(m.energy_drift, drift);
     }
+    return residual;
   }
 
   // The rest of the ropes at t; the last one found is reused while the ropes keep their lengths.
