@@ -41,24 +41,48 @@ RealtimeShaper::RealtimeShaper(const Shaper& s, double cycle_s) : shaper_(s) {
   if (!(std::isfinite(cycle_s) && cycle_s > 0)) {
     throw std::invalid_argument("RealtimeShaper: the cycle must be > 0");
   }
-  // Samples spanning the shaper's duration at half the nominal cycle, and the bracketing ones.
-  const double n = std::ceil(shaper_.duration() / (0.5 * cycle_s));
+  // Samples spanning the shaper's duration, at the slowest phase rate, at half the nominal
+  // cycle, and the bracketing ones.
+  const double n = std::ceil(shaper_.duration() / kMinPhaseRate / (0.5 * cycle_s));
   buf_.resize(static_cast<std::size_t>(std::min(n, 1e7)) + 3);
   reset(0, 0);
 }
 
-void RealtimeShaper::reset(double now, double v0) {
+void RealtimeShaper::reset(double now, double v0, double rate) {
+  rate = std::clamp(rate, kMinPhaseRate, kMaxPhaseRate);
   head_ = 0;
   count_ = 1;
-  buf_[0] = {now, v0, 0};
-  // X_r(tau) = v0 (tau - now) before now, so x_s(now) = -v0 sum A_i t_i: that is the origin.
+  buf_[0] = {now, v0, 0, 0, rate};
+  // X_r(t) = v0 (t - now) before now, and impulse i acts t_i / rate before now, so
+  // x_s(now) = -v0 sum A_i t_i / rate: that is the origin.
   double raw = 0;
-  for (const Impulse& p : shaper_.impulses) raw -= p.amplitude * v0 * p.time;
+  for (const Impulse& p : shaper_.impulses) raw -= p.amplitude * v0 * p.time / rate;
   x_offset_ = raw;
   x_s_ = 0;
   v_s_ = v0;
   zero_ = v0 == 0;
-  zero_since_ = now - shaper_.duration();  // a reference at 0 forever is at rest already
+  zero_since_ = -shaper_.duration();  // a reference at 0 forever is at rest already
+}
+
+double RealtimeShaper::time_at_phase(double tau) const {
+  const Sample& newest = at(0);
+  if (tau >= newest.tau) return newest.t;
+  const Sample& oldest = at(count_ - 1);
+  // Before the history the clock ran at the oldest interval's rate.
+  if (tau <= oldest.tau) return oldest.t - (oldest.tau - tau) / oldest.rate;
+  // tau rises with time, so falls with k: the first k whose sample is at or before tau.
+  std::size_t lo = 1, hi = count_ - 1;
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (at(mid).tau <= tau) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
+    }
+  }
+  const Sample& a = at(lo);
+  const Sample& b = at(lo - 1);
+  return a.t + (tau - a.tau) / b.rate;
 }
 
 void RealtimeShaper::reference_at(double tau, double& v, double& x) const {
@@ -94,16 +118,19 @@ void RealtimeShaper::reference_at(double tau, double& v, double& x) const {
   x = a.x + a.v * u + 0.5 * slope * u * u;
 }
 
-double RealtimeShaper::step(double now, double v_ref) {
+double RealtimeShaper::step(double now, double v_ref, double rate) {
+  rate = std::clamp(rate, kMinPhaseRate, kMaxPhaseRate);
   const Sample prev = at(0);
   if (now > prev.t) {
     head_ = (head_ + 1) % buf_.size();
     count_ = std::min(count_ + 1, buf_.size());
-    buf_[head_] = {now, v_ref, prev.x + 0.5 * (prev.v + v_ref) * (now - prev.t)};
+    buf_[head_] = {now, v_ref, prev.x + 0.5 * (prev.v + v_ref) * (now - prev.t),
+                   prev.tau + rate * (now - prev.t), rate};
   } else if (count_ >= 2) {
     // The same instant again: the newer value replaces the sample.
     const Sample& before = at(1);
-    buf_[head_] = {prev.t, v_ref, before.x + 0.5 * (before.v + v_ref) * (prev.t - before.t)};
+    buf_[head_] = {prev.t, v_ref, before.x + 0.5 * (before.v + v_ref) * (prev.t - before.t),
+                   before.tau + rate * (prev.t - before.t), rate};
   } else {
     buf_[head_].v = v_ref;
   }
@@ -111,13 +138,15 @@ double RealtimeShaper::step(double now, double v_ref) {
     zero_ = false;
   } else if (!zero_) {
     zero_ = true;
-    zero_since_ = at(0).t;
+    zero_since_ = at(0).tau;
   }
-  const double t = at(0).t;
+  const double tau = at(0).tau;
   double vs = 0, xs = 0;
   for (const Impulse& p : shaper_.impulses) {
     double v = 0, x = 0;
-    reference_at(t - p.time, v, x);
+    // With rate 1 throughout, time_at_phase(tau - t_i) is t - t_i (to rounding): the fixed
+    // shaper.
+    reference_at(p.time == 0 ? at(0).t : time_at_phase(tau - p.time), v, x);
     vs += p.amplitude * v;
     xs += p.amplitude * x;
   }
@@ -142,7 +171,7 @@ double RealtimeShaper::rest_position_after(double now, double v_ref, const RampL
 }
 
 bool RealtimeShaper::at_rest() const {
-  return zero_ && at(0).t - zero_since_ >= shaper_.duration();
+  return zero_ && at(0).tau - zero_since_ >= shaper_.duration();
 }
 
 }  // namespace dualcrane

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "dualcrane/hoist.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/plant.hpp"
 #include "dualcrane/realtime_shaper.hpp"
@@ -13,6 +14,7 @@ namespace dualcrane {
 namespace {
 
 constexpr double kDt = 0.02;
+constexpr double kRad2Deg = 180.0 / 3.14159265358979323846;
 
 // The ramp a held command makes from rest at t = 0, and its integral, in closed form.
 double ramp_v(double tau, double v, double a) {
@@ -154,7 +156,6 @@ JogSwing jog_swing(const Shaper& s) {
   RealtimeShaper rt(s, kDt);
   rt.reset(0, 0);
   JogSwing out;
-  constexpr double kRad2Deg = 180.0 / 3.14159265358979323846;
   const double release = 14.0;
   for (int k = 1; k * kDt < 40; ++k) {
     const double t = k * kDt;
@@ -180,6 +181,65 @@ TEST(RealtimeShaper, ZvShapedJogOnThePendulumLeavesNoSwing) {
   EXPECT_LT(shaped.cruise_deg, 0.03 * unshaped.cruise_deg);
   EXPECT_GT(unshaped.residual_deg, 0.1);
   EXPECT_LT(shaped.residual_deg, 0.03 * unshaped.residual_deg);
+}
+
+// A constant phase rate r is the shaper whose impulses come t_i / r apart: the same output at
+// every cycle, for every shaper (the design's clock only rescales the impulse times).
+TEST(RealtimeShaper, ConstantPhaseRateIsTheShaperWithItsTimesScaled) {
+  for (const double r : {0.5, 0.8, 1.7}) {
+    for (const Shaper& s : every_shaper()) {
+      Shaper scaled = s;
+      for (Impulse& p : scaled.impulses) p.time /= r;
+      RealtimeShaper warped(s, kDt), plain(scaled, kDt);
+      warped.reset(0, 0, r);
+      RampLimiter ramp(1.0, 0.5);
+      for (int k = 1; k <= 800; ++k) {
+        const double t = k * kDt;
+        const double v = ramp.step(t < 5 ? 1.0 : -0.3, kDt);
+        ASSERT_NEAR(warped.step(t, v, r), plain.step(t, v), 1e-12) << "r " << r << " t " << t;
+        ASSERT_NEAR(warped.position(), plain.position(), 1e-9) << "r " << r << " t " << t;
+      }
+      EXPECT_EQ(warped.at_rest(), plain.at_rest());
+    }
+  }
+}
+
+// A jog while both hoists lift the load from 10 m to 6 m: the swing's period falls from 6.3 s
+// to 4.9 s under the jog. The ZVD designed for the 10 m ropes, run on the design's clock at the
+// live period's rate (the controller's jog), against the same ZVD on the wall clock; both
+// simulated on the full model with the ropes moving (simulate_hoisting).
+double hoisting_jog_residual_deg(bool follow_ropes) {
+  const CraneParams p;  // the paper's simulation crane, 10 m ropes
+  HoistSpec h;
+  h.rope_lengths_to = {6.0, 6.0};
+  h.speed = 0.4;
+  h.acceleration = 0.4;
+  h.start = 1.0;
+  const RopeSchedule ropes = RopeSchedule::make(p, h);
+  const double T0 = compute_periods(p).linearized_s;
+  RealtimeShaper rt(design_shaper(ShaperType::ZVD, T0), kDt);
+  RampLimiter ramp(1.0, 0.5);
+  std::vector<double> t{0}, x{0}, v{0};
+  for (int k = 1; k <= 1200; ++k) {
+    const double now = k * kDt;
+    const double rate =
+        follow_ropes ? T0 / compute_periods(crane_at(p, ropes, now)).linearized_s : 1.0;
+    rt.step(now, ramp.step(now < 8 ? 1.0 : 0.0, kDt), rate);
+    t.push_back(now);
+    x.push_back(rt.position());
+    v.push_back(rt.velocity());
+  }
+  const TrajectoryPtr traj = make_sampled(t, x, v);
+  return simulate_hoisting(p, *traj, *traj, ropes).metrics.theta1_res * kRad2Deg;
+}
+
+TEST(RealtimeShaper, JogWhileHoistingFollowsTheLiveRopes) {
+  const double fixed = hoisting_jog_residual_deg(false);
+  const double follows = hoisting_jog_residual_deg(true);
+  RecordProperty("residual_fixed_period_deg", std::to_string(fixed));
+  RecordProperty("residual_following_deg", std::to_string(follows));
+  EXPECT_GT(fixed, 0.05) << "the 10 m design on 6 m ropes leaves swing";
+  EXPECT_LT(follows, 0.2 * fixed);
 }
 
 TEST(RealtimeShaper, RefusesWhatCannotBeShaped) {

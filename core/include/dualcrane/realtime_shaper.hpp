@@ -16,6 +16,13 @@
 // a per-cycle ramp limiter makes exact). Before the first sample v_r holds its initial value.
 // The amplitudes are positive and sum to 1, so v_s is a weighted mean of past references: it
 // never exceeds the reference's speed, nor (differentiating) its acceleration.
+//
+// While the ropes change (a hoist under the jog), the swing's period changes with them and a
+// shaper designed for one period leaves swing. step() then takes the rate of the swing's phase
+// against the design's, r = T_design / T_now (docs/model.md, "Shaping while hoisting"): the
+// shaper runs on the design's clock tau, tau' = r, and impulse i acts on the reference of the
+// instant whose tau lies t_i behind the newest's, so each impulse comes where the swing's phase
+// has advanced by the classical shaper's. r = 1 is the fixed-period shaper to the last bit.
 namespace dualcrane {
 
 // The operator's command c in [-1, 1] to a speed reference c x v_max, its changes limited to
@@ -46,14 +53,19 @@ class RealtimeShaper {
   // nominal spacing); step() never allocates. Throws std::invalid_argument for an empty shaper
   // or a non-positive cycle.
   RealtimeShaper(const Shaper& s, double cycle_s);
+  // The lowest phase rate step() takes (r is clamped to [kMinPhaseRate, kMaxPhaseRate]): a
+  // swing period 4x the design's (ropes 16x longer). The history covers the shaper at it.
+  static constexpr double kMinPhaseRate = 0.25, kMaxPhaseRate = 4.0;
 
   // Forgets the history: the reference has stood at `v0` forever up to `now`, and the position
   // integral is 0 there. Call before the first step (a jog from rest: v0 = 0; the shaped stop
   // of a move: v0 = the move's velocity).
-  void reset(double now, double v0 = 0);
+  // `rate`: the phase rate the standing reference had (a shaped stop of a move while hoisting).
+  void reset(double now, double v0 = 0, double rate = 1);
   // One cycle: the reference `v_ref` at `now` (>= the previous sample; an equal time replaces
-  // it). Returns the shaped speed v_s(now); position() is then x_s(now).
-  double step(double now, double v_ref);
+  // it), the swing's phase having run at `rate` x the design's since the previous sample.
+  // Returns the shaped speed v_s(now); position() is then x_s(now).
+  double step(double now, double v_ref, double rate = 1);
 
   double velocity() const { return v_s_; }
   double position() const { return x_s_; }  // x_s(now) - x_s(reset time)
@@ -70,7 +82,7 @@ class RealtimeShaper {
   // reference may go on to v_ref and still stop inside a travel limit, asked before stepping.
   double rest_position_after(double now, double v_ref, const RampLimiter& ramp, double dt) const;
   // True once the shaped output is at rest: the reference has been 0 for longer than the
-  // shaper's duration.
+  // shaper's duration (on the design's clock).
   bool at_rest() const;
   const Shaper& shaper() const { return shaper_; }
   std::size_t capacity() const { return buf_.size(); }
@@ -78,18 +90,22 @@ class RealtimeShaper {
  private:
   struct Sample {
     double t, v, x;  // time, reference, reference position integral X_r(t)
+    double tau;      // the design's clock at t
+    double rate;     // tau' over the interval that ends at t
   };
   const Sample& at(std::size_t k) const {  // k = 0: the newest sample
     return buf_[(head_ + buf_.size() - k) % buf_.size()];
   }
   // v_r and X_r at time tau (<= the newest sample's time).
   void reference_at(double tau, double& v, double& x) const;
+  // The time at which the design's clock read `tau` (tau' constant between samples).
+  double time_at_phase(double tau) const;
 
   Shaper shaper_;
   std::vector<Sample> buf_;
   std::size_t head_ = 0, count_ = 0;
   double v_s_ = 0, x_s_ = 0, x_offset_ = 0;
-  double zero_since_ = 0;  // when the reference last became 0
+  double zero_since_ = 0;  // the design's clock when the reference last became 0
   bool zero_ = true;
 };
 
