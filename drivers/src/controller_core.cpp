@@ -212,6 +212,7 @@ Snapshot ControllerCore::snapshot() const {
     if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
     o.swing = live.swing[i];
     if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
+    if (r.have_fb) o.rope_length_m = r.fb.rope_length_m;
     o.ramp_time_s = live.ramp_time_s[i];
     o.profile = cfg_.drives[i].profile;
     if (cfg_.drives[i].speed_reference() && enabled()) o.speed_reference_m_s = r.last_reference;
@@ -278,6 +279,7 @@ LiveState ControllerCore::live_state() const {
     s.position_m[i] = d_[i].fb.position_m;
     s.swing[i] = d_[i].swing.window();
     if (d_[i].have_fb) s.ramp_time_s[i] = d_[i].fb.ramp_time_s;
+    if (d_[i].have_fb) s.rope_length_m[i] = d_[i].fb.rope_length_m;
   }
   return s;
 }

@@ -3,6 +3,7 @@
 // held inside the travel limits, and what happens at rest.
 #include "controller_core_detail.hpp"
 #include "dualcrane/drivers/controller_core.hpp"
+#include "dualcrane/periods.hpp"
 
 namespace dualcrane::drivers {
 
@@ -17,6 +18,30 @@ void ControllerCore::set_crane(const CraneParams& crane, const JogLoadLimit& lim
   jog_crane_ = crane;
   jog_load_ = limit;
   shapers_stale_ = true;  // the ramps too, from the next jog or stop
+}
+
+double ControllerCore::phase_rate() {
+  const LiveState live = live_state();
+  const std::optional<CraneParams>& crane = supervised_crane();
+  if (!live.rope_length_m[0] || !live.rope_length_m[1] || !crane) return 1.0;
+  const std::array<double, 2> ropes{*live.rope_length_m[0], *live.rope_length_m[1]};
+  const double spacing = live.position_m[1] - live.position_m[0];
+  // A millimetre of rope moves a 10 m rope's period by 50 ppm: below what a shaper resolves.
+  if (std::fabs(ropes[0] - phase_.ropes[0]) < 1e-3 &&
+      std::fabs(ropes[1] - phase_.ropes[1]) < 1e-3 && std::fabs(spacing - phase_.spacing) < 1e-2)
+    return phase_.rate;
+  phase_ = {ropes, spacing, 1.0};
+  try {
+    CraneParams design = *crane;
+    design.trolley_spacing = spacing;
+    CraneParams now = design;
+    set_rope_lengths(now, ropes[0], ropes[1]);
+    phase_.rate = compute_periods(design).linearized_s / compute_periods(now).linearized_s;
+  } catch (const std::exception&) {
+    phase_.rate = 1.0;  // no period on these ropes (no assembly): the spacing check says so
+  }
+  if (!std::isfinite(phase_.rate)) phase_.rate = 1.0;
+  return phase_.rate;
 }
 
 void ControllerCore::build_shapers() {
@@ -127,7 +152,7 @@ bool ControllerCore::begin_shaped_stop(double now, StopReason reason, const Text
       // From the last setpoint sent: the reference has stood at its velocity (see docs).
       ref_.base_x[i] = d_[i].cmd_x;
       ref_.ramp[i]->reset(d_[i].cmd_v);
-      ref_.rt[i]->reset(last_tick_, d_[i].cmd_v);
+      ref_.rt[i]->reset(last_tick_, d_[i].cmd_v, phase_rate());
       rest[i] = ref_.base_x[i] + ref_.rt[i]->rest_position(*ref_.ramp[i], dt);
     }
     if (const auto problem = travel_problem(rest); !problem.empty()) {
@@ -163,10 +188,11 @@ void ControllerCore::step_jog(double now) {
   const auto* jog = std::get_if<JogRun>(&run_);
   double c = state_ == ControllerState::Jogging && jog ? jog->cmd : 0.0;
   c = held_at_travel_limit(now, c, dt);
+  const double rate = phase_rate();
   for (std::size_t i = 0; i < 2; ++i) {
     auto& r = d_[i];
     const double v = ref_.ramp[i]->step(c, dt);
-    ref_.rt[i]->step(now, v);
+    ref_.rt[i]->step(now, v, rate);
     r.cmd_x = ref_.base_x[i] + ref_.rt[i]->position();
     r.cmd_v = ref_.rt[i]->velocity();
     ref_.rest_x[i] = ref_.base_x[i] + ref_.rt[i]->rest_position(*ref_.ramp[i], nominal);

@@ -313,6 +313,42 @@ void ControllerCore::supervise(double now, int i) {
   }
   check_swing(now, i);
   check_hook_load(now, i);
+  check_rope(now, i);
+}
+
+// A move is shaped and checked for the plan's ropes: a hoist that moves under it (someone else
+// runs the hoists) leaves both behind. The stop is the shaped one, as for a hook overload: the
+// trolleys' motion is not what is wrong, and a quick stop would swing the load.
+void ControllerCore::check_rope(double now, int i) {
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  if (!r.fb.rope_length_m || state_ != ControllerState::Running || !move_started() || !plan_ ||
+      !plan_->crane || plan_->purpose == MotionPurpose::Calibration)
+    return;
+  const double want = rope_lengths(*plan_->crane)[static_cast<std::size_t>(i)];
+  const double got = *r.fb.rope_length_m;
+  const double tol = cfg_.rope_length_tolerance_m;
+  if (std::fabs(got - want) <= tol) return;
+  trigger_stop(now, StopReason::RopeChanged,
+               Text(texts::kRopeChanged, {who(i), figure_text(got, 5) + " m",
+                                          figure_text(want, 5) + " m", number_text(tol) + " m"}),
+               i);
+}
+
+// The payload's tilt from the two measured ropes (rest_tilt_rad), while the drives follow us.
+bool ControllerCore::check_tilt(double now) {
+  const std::optional<CraneParams>& crane = supervised_crane();
+  if (!cfg_.tilt_limit_deg || !crane || !enabled()) return false;
+  const auto tilt = rest_tilt_rad(*crane, live_state());
+  if (!tilt || std::fabs(*tilt) * kDegPerRad <= *cfg_.tilt_limit_deg) return false;
+  const LiveState live = live_state();
+  trigger_stop(
+      now, StopReason::TiltLimit,
+      Text(texts::kTiltLimit, {deg(*tilt), figure_text(*live.rope_length_m[0], 5) + " m",
+                               figure_text(*live.rope_length_m[1], 5) + " m",
+                               figure_text(live.position_m[1] - live.position_m[0], 5) + " m",
+                               number_text(*cfg_.tilt_limit_deg) + " deg"}),
+      -1);
+  return true;
 }
 
 // The crane the swing and hook-load limits are measured against: a move's plan carries it; a
@@ -394,6 +430,7 @@ void ControllerCore::after_both_read(double now) {
                                                     mm(cfg_.spacing_error_limit_m)}),
                         -1);
   }
+  if (check_tilt(now)) return;
   auto* move = std::get_if<MoveRun>(&run_);
   if (state_ == ControllerState::Running && move && move->started) check_completed(now, *move);
 }

@@ -72,8 +72,10 @@ constexpr StopReasonRow kStopReasons[] = {
     // Its shaped stop is check_jog_heartbeat's own, not trigger_stop's.
     {R::JogTimeout, "jog_timeout", "jog timeout", false, false},
     {R::HookOverload, "hook_overload", "hook overload", true, false},
+    {R::RopeChanged, "rope_changed", "rope length changed", true, false},
+    {R::TiltLimit, "tilt_limit", "tilt limit", false, false},
 };
-static_assert(std::size(kStopReasons) == static_cast<std::size_t>(R::HookOverload) + 1);
+static_assert(std::size(kStopReasons) == static_cast<std::size_t>(R::TiltLimit) + 1);
 
 constexpr bool stop_reasons_in_order() {
   for (std::size_t i = 0; i < std::size(kStopReasons); ++i)

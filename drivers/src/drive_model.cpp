@@ -294,8 +294,9 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
   // Asked without our lock: the crane advances both drives to `t` before it answers, and the
   // other drive may be asking it the same about us at this moment.
   SwingReading swing;
-  const bool wants_swing = source && (touches(sensors.rope_angle) ||
-                                      touches(sensors.payload_tilt) || touches(sensors.hook_load));
+  const bool wants_swing =
+      source && (touches(sensors.rope_angle) || touches(sensors.payload_tilt) ||
+                 touches(sensors.hook_load) || touches(sensors.rope_length));
   if (wants_swing) {
     swing = source(t);
     if (!swing.ok) return 0x04;
@@ -322,7 +323,8 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
   // count only while a crane stands behind this drive.
   for (unsigned a = address; a < end; ++a) {
     bool mapped = map_.maps(a);  // a field, or the process data's unused words (read as 0)
-    for (const auto* f : {&sensors.rope_angle, &sensors.payload_tilt, &sensors.hook_load}) {
+    for (const auto* f :
+         {&sensors.rope_angle, &sensors.payload_tilt, &sensors.hook_load, &sensors.rope_length}) {
       if (swing_ && a >= f->address && a < unsigned{f->address} + f->registers()) mapped = true;
     }
     if (encoder_served() && a >= kPositionEncoderRegister && a < kPositionEncoderRegister + 2u)
@@ -332,7 +334,7 @@ std::uint8_t DriveModel::read_registers(double t, std::uint16_t address, std::ui
   bool ok = true;
   if (wants_swing)
     ok = put(sensors.rope_angle, swing.rope_rad) && put(sensors.payload_tilt, swing.tilt_rad) &&
-         put(sensors.hook_load, swing.hook_load_n);
+         put(sensors.hook_load, swing.hook_load_n) && put(sensors.rope_length, swing.rope_length_m);
   // The map's own fields last: where a custom map puts one of them on 12..17, it wins.
   if (encoder_served()) ok = ok && put(encoder_field(), s.position_m);
   const auto put_opt = [&](const std::optional<RegisterField>& f, double value) {

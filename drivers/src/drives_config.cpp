@@ -323,17 +323,27 @@ void read_hook_load(Obj& d, DriveConfig& c) {
   c.hook_load = h;
 }
 
-void read_position_sensor(Obj& d, DriveConfig& c) {
-  if (!d.has("position_sensor")) return;
-  Obj o(d.raw("position_sensor"), d.at("position_sensor"));
+// An encoder's position in metres (a trolley's, or a hoist's as its rope length): the register,
+// the offset and the sign.
+std::optional<PositionSensor> read_position_like(Obj& d, const DriveConfig& c, const char* key,
+                                                 const std::string& what,
+                                                 std::uint16_t simulators) {
+  if (!d.has(key)) return std::nullopt;
+  Obj o(d.raw(key), d.at(key));
   PositionSensor s;
-  s.unit_id = read_sensor_register(o, c, s.field, "position", kPositionEncoderRegister,
-                                   ranges::kPositionScaleM);
+  s.unit_id = read_sensor_register(o, c, s.field, what, simulators, ranges::kPositionScaleM);
   o.numbers<PositionSensor>(fields::kPositionSensor, s);
   o.integer("direction", s.direction, -1, 1);
   if (s.direction == 0) fail_text(o.at("direction"), "0", "1 or -1");
   o.finish();
-  c.position_sensor = s;
+  return s;
+}
+
+void read_position_sensor(Obj& d, DriveConfig& c) {
+  c.position_sensor =
+      read_position_like(d, c, "position_sensor", "position", kPositionEncoderRegister);
+  c.rope_sensor =
+      read_position_like(d, c, "rope_length_sensor", "rope length", kRopeLengthRegister);
 }
 
 DriveConfig read_drive(const json& j, int i) {
@@ -433,6 +443,8 @@ BusUse bus_use(const DriveConfig& d) {
   if (d.sensor) u.read_blocks.push_back({d.sensor->register_address, 2});
   if (d.hook_load)
     u.read_blocks.push_back({d.hook_load->field.address, d.hook_load->field.registers()});
+  if (d.rope_sensor)
+    u.read_blocks.push_back({d.rope_sensor->field.address, d.rope_sensor->field.registers()});
   return u;
 }
 
@@ -651,12 +663,14 @@ std::string to_json_text(const DrivesConfig& c) {
                                       {"count", d.registers.process_data->count}}
                                : json(nullptr);
     o["registers"] = regs;
-    if (d.position_sensor) {
-      json pj = field_json(d.position_sensor->field);
-      write_numbers<PositionSensor>(pj, fields::kPositionSensor, *d.position_sensor);
-      pj["direction"] = d.position_sensor->direction;
-      if (d.position_sensor->unit_id) pj["unit_id"] = *d.position_sensor->unit_id;
-      o["position_sensor"] = pj;
+    for (const auto& [key, sensor] : {std::pair{"position_sensor", &d.position_sensor},
+                                      std::pair{"rope_length_sensor", &d.rope_sensor}}) {
+      if (!*sensor) continue;
+      json pj = field_json((*sensor)->field);
+      write_numbers<PositionSensor>(pj, fields::kPositionSensor, **sensor);
+      pj["direction"] = (*sensor)->direction;
+      if ((*sensor)->unit_id) pj["unit_id"] = *(*sensor)->unit_id;
+      o[key] = pj;
     }
     if (d.sensor) {
       json sj = {{"register", d.sensor->register_address}, {"scale", d.sensor->scale}};
@@ -902,6 +916,36 @@ void check_position_source(const DriveConfig& d, const std::string& p,
                           "or the motor encoder's register, or map registers.actual_position)"));
 }
 
+// The rope length sensor: its numbers, and for a simulated drive its own unit (the simulator
+// serves only its own crane's rope).
+void check_rope_sensor(const DriveConfig& d, const std::string& p,
+                       std::vector<ValidationIssue>& out) {
+  if (!d.rope_sensor) return;
+  const std::string me = p + "rope_length_sensor.";
+  check_numbers<PositionSensor>(out, me, fields::kPositionSensor, *d.rope_sensor);
+  const double scale = std::fabs(d.rope_sensor->field.scale);
+  if (!ranges::kPositionScaleM.contains(scale)) {
+    out.push_back(
+        {me + "scale", scale,
+         out_of_range_text(me + "scale", scale, "m per count", ranges::kPositionScaleM.text()),
+         "m per count", ranges::kPositionScaleM.text()});
+  }
+  if (d.transport == Transport::Sim && d.rope_sensor_unit() != d.unit_id) {
+    out.push_back(issue(me + "unit_id",
+                        out_of_range_text(me + "unit_id", d.rope_sensor_unit(), "",
+                                          "the drive's own unit_id " + std::to_string(d.unit_id) +
+                                              " for transport \"sim\"")));
+  }
+}
+
+// The tilt is computed from both ropes: without a sensor on each it would never be supervised.
+void check_tilt_source(const DrivesConfig& c, std::vector<ValidationIssue>& out) {
+  if (!c.tilt_limit_deg || (c.drives[0].rope_sensor && c.drives[1].rope_sensor)) return;
+  out.push_back(issue("tilt_limit_deg",
+                      "tilt_limit_deg needs a rope_length_sensor on both drives: the tilt is "
+                      "computed from the two measured rope lengths"));
+}
+
 }  // namespace
 
 std::vector<ValidationIssue> validate(const DrivesConfig& c) {
@@ -932,6 +976,7 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
     }
     if (d.speed_reference()) check_numbers<SpeedDrive>(out, p + "speed.", fields::kSpeed, d.speed);
     check_position_source(d, p, out);
+    check_rope_sensor(d, p, out);
     if (d.transport == Transport::Sim) {
       check_numbers<SimDriveParams>(out, p + "sim.", fields::kSim, d.sim);
       check_numbers<FaultInjection>(out, p + "sim.faults.", fields::kFaults, d.sim.faults);
@@ -940,6 +985,7 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
   // The rules across fields need their numbers in range first (a NaN cycle would make every
   // one of them fire).
   if (!out.empty()) return out;
+  check_tilt_source(c, out);
   for (ValidationIssue& i : cross_check(c)) out.push_back(std::move(i));
   return out;
 }

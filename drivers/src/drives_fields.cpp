@@ -42,6 +42,12 @@ constexpr NumberField<DrivesConfig> kTopRows[] = {
     {.key = "jog_heartbeat_ms",
      .value = &field_ref<&DrivesConfig::jog_heartbeat_ms>,
      .range = &ranges::kJogHeartbeatMs},
+    {.key = "rope_length_tolerance_m",
+     .value = &field_ref<&DrivesConfig::rope_length_tolerance_m>,
+     .range = &ranges::kRopeToleranceM},
+    {.key = "tilt_limit_deg",
+     .optional = &field_ref<&DrivesConfig::tilt_limit_deg>,
+     .range = &ranges::kTiltLimitDeg},
 };
 
 // drives[i]: the numbers of every transport (turnaround_ms, RTU only, is the transport's).

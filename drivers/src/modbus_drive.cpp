@@ -36,6 +36,7 @@ class ModbusDrive final : public TrolleyDrive {
     }
     if (cfg_.hook_load) hook_ = cfg_.hook_load->field;
     if (cfg_.position_sensor) position_ = cfg_.position_sensor->field;
+    if (cfg_.rope_sensor) rope_ = cfg_.rope_sensor->field;
     const double ms = cfg_.reply_timeout_ms > 0 ? cfg_.reply_timeout_ms : 16.0;
     timeout_ = std::chrono::milliseconds(static_cast<long long>(std::max(1.0, ms)));
   }
@@ -84,7 +85,7 @@ class ModbusDrive final : public TrolleyDrive {
     auto join = std::make_shared<Join>();
     const bool sensor_request = sensor_ && !sensor_in_block_;
     join->remaining = static_cast<int>(read_blocks_.size()) + (sensor_request ? 1 : 0) +
-                      (hook_ ? 1 : 0) + (position_ ? 1 : 0);
+                      (hook_ ? 1 : 0) + (position_ ? 1 : 0) + (rope_ ? 1 : 0);
     join->done = [this, reads, h = std::move(h)](const DriveResult& r) {
       if (!r.ok()) return h({r.code, name() + ": " + r.message, r.exception_code}, {});
       DriveFeedback fb;
@@ -114,6 +115,8 @@ class ModbusDrive final : public TrolleyDrive {
     // And the trolley's position, where an encoder of its own gives it.
     if (position_)
       request_into(cfg_.position_unit(), *position_, reads, &FeedbackReads::position, join);
+    // And the crane's rope length, from its hoist's encoder.
+    if (rope_) request_into(cfg_.rope_sensor_unit(), *rope_, reads, &FeedbackReads::rope, join);
   }
 
  private:
@@ -161,7 +164,7 @@ class ModbusDrive final : public TrolleyDrive {
   // replies of the sensor and the hook load where they are requests of their own.
   struct FeedbackReads {
     std::map<unsigned, std::uint16_t> regs;
-    std::vector<std::uint16_t> sensor, hook, position;
+    std::vector<std::uint16_t> sensor, hook, position, rope;
   };
 
   // One request for field `f`'s registers at `unit`, its reply into `reads->*into`.
@@ -218,6 +221,10 @@ class ModbusDrive final : public TrolleyDrive {
     if (position_) {
       if (auto r = sized(in.position, *position_, "position sensor"); !r.ok()) return r;
       fb.position_m = cfg_.position_sensor->position(in.position.data());
+    }
+    if (rope_) {
+      if (auto r = sized(in.rope, *rope_, "rope length sensor"); !r.ok()) return r;
+      fb.rope_length_m = cfg_.rope_sensor->position(in.rope.data());
     }
     return {};
   }
@@ -308,6 +315,7 @@ class ModbusDrive final : public TrolleyDrive {
   bool sensor_in_block_ = false;  // read with the feedback (join_sensor_to_feedback)
   std::optional<RegisterField> hook_;
   std::optional<RegisterField> position_;
+  std::optional<RegisterField> rope_;
   std::array<std::optional<double>, std::size(kParameters)> params_;  // read_parameters
   std::chrono::milliseconds timeout_{16};
 };

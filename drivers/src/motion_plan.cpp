@@ -429,6 +429,7 @@ std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& pla
   check_start_spacing(cfg, plan, out);
   check_end_at_rest(cfg, plan, out);
   check_hook_loads(plan, out);
+  if (auto v = check_hoisting(plan)) out.push_back(*v);
   return out;
 }
 
@@ -525,6 +526,9 @@ std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& pla
                                   const LiveState& live) {
   std::vector<Violation> out = check_start(cfg, plan, live.position_m);
   check_reported_ramps(cfg, plan, live, out);
+  if (plan.crane && plan.purpose != MotionPurpose::Calibration) {
+    for (Violation& v : check_ropes_now(cfg, *plan.crane, live)) out.push_back(std::move(v));
+  }
   if (plan.purpose == MotionPurpose::Settle || !plan.crane) return out;
   if (auto v = check_swing_now(cfg, *plan.crane, live)) {
     out.push_back(*v);
@@ -633,6 +637,12 @@ const char* to_string(ViolationKind k) {
       return "swinging";
     case ViolationKind::State:
       return "state";
+    case ViolationKind::RopeLength:
+      return "rope_length";
+    case ViolationKind::Tilt:
+      return "tilt";
+    case ViolationKind::Hoisting:
+      return "hoisting";
   }
   return "?";
 }

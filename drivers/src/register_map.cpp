@@ -160,7 +160,8 @@ SwingSensorRegisters swing_sensor_registers(const RegisterMap& m) {
   const WordOrder w = m.word_order();
   return {RegisterField{kSwingAngleRegister, 32, true, w, kSwingSensorScale},
           RegisterField{kPayloadTiltRegister, 32, true, w, kSwingSensorScale},
-          RegisterField{kHookLoadRegister, 32, true, w, kHookLoadScale}};
+          RegisterField{kHookLoadRegister, 32, true, w, kHookLoadScale},
+          RegisterField{kRopeLengthRegister, 32, true, w, kPositionEncoderScale}};
 }
 
 bool RegisterMap::maps(unsigned address) const {

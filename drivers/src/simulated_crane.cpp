@@ -175,6 +175,8 @@ DriveModel::SwingReading SimulatedCrane::read_sensors(int drive, double t) {
   // The rope's tension as the plant closes the loop: the same quantity predict_hook_loads
   // gives (simulate()'s tension1/2). A load cell has neither the inclinometer's noise nor bias.
   r.hook_load_n = drive == 0 ? s.tension1 : s.tension2;
+  // The plant's ropes keep their lengths: a hoist encoder reads them exactly.
+  r.rope_length_m = rope_lengths(payload_->params())[drive == 0 ? 0 : 1];
   return r;
 }
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <functional>
+#include <vector>
 
 #include "link_queue.hpp"
 
@@ -145,45 +147,47 @@ void SimulatedDrive::async_read_feedback(FeedbackHandler h) {
     });
   }
   auto m = model_;
-  std::optional<RegisterField> sensor, hook;
-  if (cfg_.sensor) sensor = cfg_.sensor_field();
-  if (cfg_.hook_load) hook = cfg_.hook_load->field;
-  reply([m, sensor, hook, name = name(), h = std::move(h)](bool apply) mutable {
+  // Each sensor the drives file configures, read through the model's registers as a Modbus
+  // master would read them.
+  struct SensorRead {
+    RegisterField field;
+    const char* what;
+    std::function<void(DriveFeedback&, const std::uint16_t*)> store;
+  };
+  std::vector<SensorRead> sensors;
+  if (cfg_.sensor)
+    sensors.push_back({cfg_.sensor_field(), "swing sensor",
+                       [f = cfg_.sensor_field()](DriveFeedback& fb, const std::uint16_t* r) {
+                         fb.swing_rad = f.decode(r);
+                       }});
+  if (cfg_.hook_load)
+    sensors.push_back({cfg_.hook_load->field, "hook load",
+                       [f = cfg_.hook_load->field](DriveFeedback& fb, const std::uint16_t* r) {
+                         fb.hook_load_n = f.decode(r);
+                       }});
+  if (cfg_.rope_sensor)
+    sensors.push_back({cfg_.rope_sensor->field, "rope length sensor",
+                       [s = *cfg_.rope_sensor](DriveFeedback& fb, const std::uint16_t* r) {
+                         fb.rope_length_m = s.position(r);
+                       }});
+  reply([m, sensors = std::move(sensors), name = name(), h = std::move(h)](bool apply) mutable {
     DriveFeedback fb;
     std::optional<DriveResult> failed;
     if (apply) {
       const double now = sim_clock_now();
       fb = model_feedback(*m, now);
-      if (sensor) {
-        // Through the model's registers, as a Modbus master would read them.
+      for (const SensorRead& s : sensors) {
         std::vector<std::uint16_t> regs;
-        if (const auto ex = m->read_registers(now, sensor->address, sensor->registers(), regs)) {
+        const RegisterField& f = s.field;
+        if (const auto ex = m->read_registers(now, f.address, f.registers(), regs)) {
+          const modbus::Request req{
+              modbus::Function::ReadHoldingRegisters, f.address, f.registers(), {}};
           failed =
               DriveResult{DriveErrc::Exception,
-                          name + ": swing sensor: " +
-                              detail::exception_message(ex, {modbus::Function::ReadHoldingRegisters,
-                                                             sensor->address,
-                                                             sensor->registers(),
-                                                             {}}),
-                          ex};
-        } else {
-          fb.swing_rad = sensor->decode(regs.data());
+                          name + ": " + s.what + ": " + detail::exception_message(ex, req), ex};
+          break;
         }
-      }
-      if (hook && !failed) {
-        std::vector<std::uint16_t> regs;
-        if (const auto ex = m->read_registers(now, hook->address, hook->registers(), regs)) {
-          failed =
-              DriveResult{DriveErrc::Exception,
-                          name + ": hook load: " +
-                              detail::exception_message(ex, {modbus::Function::ReadHoldingRegisters,
-                                                             hook->address,
-                                                             hook->registers(),
-                                                             {}}),
-                          ex};
-        } else {
-          fb.hook_load_n = hook->decode(regs.data());
-        }
+        s.store(fb, regs.data());
       }
     }
     return [h = std::move(h), fb, failed](const DriveResult& r) {

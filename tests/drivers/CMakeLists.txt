@@ -15,7 +15,7 @@ add_executable(test_drivers
   test_cia402.cpp test_codec.cpp test_register_map.cpp test_drives_config.cpp
   test_drives_fields.cpp
   test_drive_model.cpp test_motion_plan.cpp test_motion_target.cpp test_controller_core.cpp
-  test_plan_hold.cpp test_simulated_crane.cpp test_jog.cpp test_jog_loads.cpp test_server_limits.cpp
+  test_plan_hold.cpp test_simulated_crane.cpp test_jog.cpp test_rope_sensors.cpp test_jog_loads.cpp test_server_limits.cpp
   test_calibration.cpp test_replay_run.cpp test_motion_gate.cpp test_support.cpp
   test_joystick.cpp test_drive_profile.cpp test_speed_drives.cpp test_fieldbus_loss.cpp
   test_two_masters.cpp test_run_result.cpp

@@ -155,6 +155,9 @@ class CoreRig {
   std::array<bool, 2> silent{false, false};  // requests time out
   std::array<bool, 2> refuse_connect{false, false};
   std::array<double, 2> connect_delay{0, 0};
+  // A hoist encoder under each crane, run by someone else (drives with a "rope_length_sensor"):
+  // the rope length it reads at `now`. Unset: the rope_length register as the model serves it.
+  std::array<std::function<double(double now)>, 2> rope_reading;
   // Called after a request reached its model (tests inject a second master here).
   std::function<void(const DriveRequest&)> on_request;
 
@@ -259,6 +262,22 @@ class CoreRig {
               r.feedback = {};
             } else {
               r.feedback.hook_load_n = f.decode(regs.data());
+            }
+          }
+          if (cfg.drives[i].rope_sensor && r.result.ok()) {
+            if (rope_reading[i]) {
+              r.feedback.rope_length_m = rope_reading[i](now);
+            } else {
+              const auto& s = *cfg.drives[i].rope_sensor;
+              std::vector<std::uint16_t> regs;
+              if (const auto ex =
+                      m.read_registers(now, s.field.address, s.field.registers(), regs)) {
+                r.result = {DriveErrc::Exception, cfg.drives[i].name + ": rope sensor exception",
+                            ex};
+                r.feedback = {};
+              } else {
+                r.feedback.rope_length_m = s.position(regs.data());
+              }
             }
           }
           break;

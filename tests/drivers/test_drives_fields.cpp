@@ -30,6 +30,11 @@ void check_table(std::span<const NumberField<Owner>> table, const std::string& p
     const std::string path = prefix + f.key;
     SCOPED_TRACE(path);
     DrivesConfig c = default_sim_config();
+    // Rope length sensors on both, which tilt_limit_deg needs.
+    for (DriveConfig& d : c.drives) {
+      d.rope_sensor = PositionSensor{};
+      d.rope_sensor->field.address = kRopeLengthRegister;
+    }
     // An optional number unset by default gets one the cross-checks accept (a jog speed at
     // most the maximum speed).
     if (!f.get(owner(c)))

@@ -72,8 +72,11 @@ std::optional<MotionPlan> DriveConsole::nextPlanFromRest(QString* why) const {
     if (!config_ || !shaped_) return std::nullopt;
     const double spacing = config_->crane.trolley_spacing;
     const auto from = trolleys_stand(*adapter_, base_, spacing);
-    // The plan carries the crane: the check holds each crane's hook load to its rating.
-    return make_tandem_plan(shaped_, from[0], spacing, config_->crane);
+    // The plan carries the crane: the check holds each crane's hook load to its rating; and the
+    // case's hoisting, which the gate refuses (no hoist is driven here).
+    auto plan = make_tandem_plan(shaped_, from[0], spacing, config_->crane);
+    plan.hoist = config_->move.hoist;
+    return plan;
   }
   if (next_.plan) return next_.plan;
   // A go-to or a return: planned again from where the trolleys stand now. The same plan

@@ -83,6 +83,8 @@ QString controller_state_name(ControllerState s) {
     QT_TRANSLATE_NOOP("dualcrane::DriveNames", "internal"),
     QT_TRANSLATE_NOOP("dualcrane::DriveNames", "jog timeout"),
     QT_TRANSLATE_NOOP("dualcrane::DriveNames", "hook overload"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "rope length changed"),
+    QT_TRANSLATE_NOOP("dualcrane::DriveNames", "tilt limit"),
 };
 
 QString stop_reason_name(StopReason r) {
@@ -266,6 +268,23 @@ QString violation_text(const drivers::Violation& v) {
                     "%1: the load swings %2 about its rest angle (allowed: %3): settle it first"))
           .arg(who, shown_number(v.value, QStringLiteral("°"), 3),
                shown_number(v.limit, QStringLiteral("°"), 3));
+    case K::RopeLength:
+      return tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                  "Crane %1: the rope measures %2, the plan is for %3: enter the "
+                                  "rope lengths in the case"))
+          .arg(v.drive + 1)
+          .arg(shown_number(v.value, QStringLiteral("m")),
+               shown_number(v.limit, QStringLiteral("m")));
+    case K::Tilt:
+      return tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                  "The payload tilts %1 on the measured ropes (allowed: %2): "
+                                  "level it with the hoists first"))
+          .arg(shown_number(v.value, QStringLiteral("°"), 3),
+               shown_number(v.limit, QStringLiteral("°"), 3));
+    case K::Hoisting:
+      return tr(QT_TRANSLATE_NOOP("dualcrane::DriveNames",
+                                  "The case hoists during the move, and no hoist is driven here: "
+                                  "hoist before or after the move"));
     case K::Travel:  // limit_text()
     case K::Speed:
     case K::Acceleration:

@@ -143,6 +143,12 @@ namespace {
                       "{0}: swing {1} (rope at {2}, at rest {3} for x2 - x1 = {4}) exceeds "
                       "swing_limit_deg = {5}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "{0}: the rope measures {1}, the move was planned for {2} "
+                      "(rope_length_tolerance_m = {3}): a hoist moved during the move"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "payload tilt {0} at rest on the measured ropes ({1}, {2}; x2 - x1 = {3}) "
+                      "exceeds tilt_limit_deg = {4}"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "spacing error (x2 - x1) - (x2_cmd - x1_cmd) = {0} (x2 - x1 = {1}) exceeds "
                       "spacing_error_limit_m = {2}"),
     QT_TRANSLATE_NOOP(
@@ -200,6 +206,8 @@ namespace {
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "internal"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "jog_timeout"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "hook_overload"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "rope_changed"),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "tilt_limit"),
     // ... for controller states (to_string(ControllerState))
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "disconnected"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "connecting"),

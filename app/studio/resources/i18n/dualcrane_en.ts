@@ -1449,6 +1449,14 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>rope length changed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>tilt limit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Both trolleys</source>
             <translation type="unfinished" />
         </message>
@@ -1540,6 +1548,18 @@
         </message>
         <message>
             <source>%1: the load swings %2 about its rest angle (allowed: %3): settle it first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The case hoists during the move, and no hoist is driven here: hoist before or after the move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The payload tilts %1 on the measured ropes (allowed: %2): level it with the hoists first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Crane %1: the rope measures %2, the plan is for %3: enter the rope lengths in the case</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -2155,6 +2175,14 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>payload tilt {0} at rest on the measured ropes ({1}, {2}; x2 - x1 = {3}) exceeds tilt_limit_deg = {4}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>{0}: the rope measures {1}, the move was planned for {2} (rope_length_tolerance_m = {3}): a hoist moved during the move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>spacing error (x2 - x1) - (x2_cmd - x1_cmd) = {0} (x2 - x1 = {1}) exceeds spacing_error_limit_m = {2}</source>
             <translation type="unfinished" />
         </message>
@@ -2336,6 +2364,14 @@
         </message>
         <message>
             <source>hook_overload</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>rope_changed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>tilt_limit</source>
             <translation type="unfinished" />
         </message>
         <message>

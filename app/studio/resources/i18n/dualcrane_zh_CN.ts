@@ -1492,6 +1492,14 @@
             <translation>吊钩超载</translation>
         </message>
         <message>
+            <source>rope length changed</source>
+            <translation>绳长已变</translation>
+        </message>
+        <message>
+            <source>tilt limit</source>
+            <translation>倾斜超限</translation>
+        </message>
+        <message>
             <source>Both trolleys</source>
             <translation>两台小车</translation>
         </message>
@@ -1584,6 +1592,18 @@
         <message>
             <source>%1: the load swings %2 about its rest angle (allowed: %3): settle it first</source>
             <translation>%1：负载绕其静止角摆动 %2（允许：%3）：请先消摆</translation>
+        </message>
+        <message>
+            <source>The case hoists during the move, and no hoist is driven here: hoist before or after the move</source>
+            <translation>该工况在移动中起升，而此处不驱动起升机构：请在移动之前或之后起升</translation>
+        </message>
+        <message>
+            <source>The payload tilts %1 on the measured ropes (allowed: %2): level it with the hoists first</source>
+            <translation>按实测绳长负载倾斜 %1（允许：%2）：请先用起升机构调平</translation>
+        </message>
+        <message>
+            <source>Crane %1: the rope measures %2, the plan is for %3: enter the rope lengths in the case</source>
+            <translation>起重机 %1：实测绳长 %2，计划为 %3：请在工况中输入绳长</translation>
         </message>
         <message>
             <source>Travel min [m]</source>
@@ -2222,6 +2242,14 @@
             <translation>{0}：摆角 {1}（绳角 {2}，x2 - x1 = {4} 时的静止角 {3}）超过 swing_limit_deg = {5}</translation>
         </message>
         <message>
+            <source>payload tilt {0} at rest on the measured ropes ({1}, {2}; x2 - x1 = {3}) exceeds tilt_limit_deg = {4}</source>
+            <translation>按实测绳长（{1}，{2}；x2 - x1 = {3}）静止时负载倾斜 {0}，超过 tilt_limit_deg = {4}</translation>
+        </message>
+        <message>
+            <source>{0}: the rope measures {1}, the move was planned for {2} (rope_length_tolerance_m = {3}): a hoist moved during the move</source>
+            <translation>{0}：实测绳长 {1}，移动按 {2} 规划（rope_length_tolerance_m = {3}）：移动中起升机构动作了</translation>
+        </message>
+        <message>
             <source>spacing error (x2 - x1) - (x2_cmd - x1_cmd) = {0} (x2 - x1 = {1}) exceeds spacing_error_limit_m = {2}</source>
             <translation>间距误差 (x2 - x1) - (x2_cmd - x1_cmd) = {0}（x2 - x1 = {1}）超过 spacing_error_limit_m = {2}</translation>
         </message>
@@ -2404,6 +2432,14 @@
         <message>
             <source>hook_overload</source>
             <translation>吊钩超载</translation>
+        </message>
+        <message>
+            <source>rope_changed</source>
+            <translation>绳长已变</translation>
+        </message>
+        <message>
+            <source>tilt_limit</source>
+            <translation>倾斜超限</translation>
         </message>
         <message>
             <source>connecting</source>

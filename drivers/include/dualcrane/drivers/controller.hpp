@@ -71,6 +71,11 @@ enum class StopReason {
   // A measured hook load above its crane's rated load x tandem derating (the plan's crane)
   // while the trolleys move: shaped stop to rest, latched.
   HookOverload,
+  // A rope's measured length left rope_length_tolerance_m of the plan's during a move (a hoist
+  // moved under it): shaped stop to rest, latched.
+  RopeChanged,
+  // The payload's tilt on the measured ropes beyond tilt_limit_deg while the drives are enabled.
+  TiltLimit,
 };
 // What the program knows of a stop reason: one row per reason in controller_table.cpp, in the
 // enum's order, so a new reason is one enumerator above and one row there.
@@ -88,7 +93,7 @@ const StopReasonRow* stop_reason_row(StopReason r);  // nullptr for a value not 
 // Stable identifiers for JSON and logs: "none", "operator_stop", "estop", "drive_fault",
 // "drive_state_lost", "reply_timeout", "link_lost", "tracking_error", "spacing_error",
 // "stop_timeout", "settle_timeout", "log_failed", "foreign_master", "swing_limit", "internal",
-// "jog_timeout", "hook_overload"; "?" for a value not in the enum.
+// "jog_timeout", "hook_overload", "rope_changed", "tilt_limit"; "?" for a value not in the enum.
 const char* to_string(StopReason r);
 
 // What an operator (GUI or CLI) can ask of the controller.
@@ -146,6 +151,8 @@ struct DriveSnapshot {
   std::optional<SwingWindow> swing;
   // This crane's hook load its hook_load register read last [N]; none without one configured.
   std::optional<double> hook_load_n;
+  // This crane's rope length its rope_length_sensor read last [m]; none without one.
+  std::optional<double> rope_length_m;
   // Where this trolley's setpoint comes to rest [m] while jogging or decelerating (the shaped
   // stop's end, or a jog's should its command go to 0 now): exact for the ramp and shaper.
   std::optional<double> predicted_rest_m;

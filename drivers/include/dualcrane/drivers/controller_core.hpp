@@ -349,6 +349,12 @@ class ControllerCore {
   void refuse_arm(double now, const Text& why);
   void check_swing(double now, int i);
   void check_hook_load(double now, int i);
+  void check_rope(double now, int i);
+  bool check_tilt(double now);
+  // The swing's phase rate for the shaped reference (RealtimeShaper::step): the supervised
+  // crane's period over its period on the measured ropes, at the trolleys' spacing; 1 without
+  // both readings. Recomputed when a rope or the spacing has moved since (phase_).
+  double phase_rate();
   void after_both_read(double now);
   void check_completed(double now, MoveRun& m);
   void trigger_stop(double now, StopReason reason, const Text& why, int drive);
@@ -426,6 +432,13 @@ class ControllerCore {
   std::optional<CraneParams> jog_crane_;  // set_crane's; none: the swing is not supervised
   JogLoadLimit jog_load_;                 // acceleration_m_s2 0 = not computed (drives' limit)
   std::string last_jog_refusal_;  // the refusal last logged; cleared by a jog that is allowed
+  // phase_rate()'s last figures: the ropes and spacing it was computed at, and the rate.
+  struct PhaseCache {
+    std::array<double, 2> ropes{-1, -1};
+    double spacing = 0;
+    double rate = 1;
+  };
+  PhaseCache phase_;
 };
 
 }  // namespace dualcrane::drivers

@@ -140,6 +140,10 @@ enum class ControllerState;
                  "swing_limit_deg = {5}")                                                       \
   X(kHookOverload, "{0}: measured hook load {1} exceeds its limit {2} (crane.rated_loads.{3} = "  \
                    "{4} x crane.tandem_derating = {5}) by {6}")                                 \
+  X(kRopeChanged, "{0}: the rope measures {1}, the move was planned for {2} "                     \
+                  "(rope_length_tolerance_m = {3}): a hoist moved during the move")             \
+  X(kTiltLimit, "payload tilt {0} at rest on the measured ropes ({1}, {2}; x2 - x1 = {3}) "       \
+                "exceeds tilt_limit_deg = {4}")                                                 \
   X(kSpacingError, "spacing error (x2 - x1) - (x2_cmd - x1_cmd) = {0} (x2 - x1 = {1}) exceeds " \
                    "spacing_error_limit_m = {2}")                                               \
   X(kSettleTimeout, "the trolleys did not come to rest at their end positions within "          \

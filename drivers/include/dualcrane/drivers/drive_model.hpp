@@ -93,10 +93,11 @@ class DriveModel {
   void set_motion_tap(MotionTap tap);
   struct SwingReading {
     bool ok = false;
-    double rope_rad = 0;     // this trolley's rope from the vertical
-    double tilt_rad = 0;     // the payload's tilt theta3
-    double hook_load_n = 0;  // this trolley's crane's hook load (its rope's tension) [N]
-    std::string error;       // why not, when !ok
+    double rope_rad = 0;       // this trolley's rope from the vertical
+    double tilt_rad = 0;       // the payload's tilt theta3
+    double hook_load_n = 0;    // this trolley's crane's hook load (its rope's tension) [N]
+    double rope_length_m = 0;  // this trolley's crane's rope length [m]
+    std::string error;         // why not, when !ok
   };
   // Called without this drive's lock, so the source may advance both drives to `t` first.
   using SwingSource = std::function<SwingReading(double t)>;

@@ -117,7 +117,12 @@ struct DriveConfig {
   // configured by hand. true says it is (the drives file's "fieldbus_loss_stop_in_drive");
   // false refuses such a drive.
   bool fieldbus_loss_stop_in_drive = false;
-  SimDriveParams sim;                       // transport "sim": the simulated trolley and its faults
+  SimDriveParams sim;  // transport "sim": the simulated trolley and its faults
+  // Where the controller reads this trolley's crane's rope length [m] (the drives file's
+  // "rope_length_sensor"): the hoist's position as its encoder gives it, with the offset and
+  // the sign set at commissioning (rope = direction * raw * scale + offset_m). The simulator
+  // serves its rope's length at register 22 (int32 um). None: the ropes are the case's.
+  std::optional<PositionSensor> rope_sensor;
   std::optional<SwingSensor> sensor;        // none: the swing is not measured
   std::optional<HookLoadSensor> hook_load;  // none: the hook load is predicted, not measured
 
@@ -126,6 +131,9 @@ struct DriveConfig {
   }
   std::uint8_t hook_load_unit() const {
     return hook_load && hook_load->unit_id ? *hook_load->unit_id : unit_id;
+  }
+  std::uint8_t rope_sensor_unit() const {
+    return rope_sensor && rope_sensor->unit_id ? *rope_sensor->unit_id : unit_id;
   }
   std::uint8_t position_unit() const {
     return position_sensor && position_sensor->unit_id ? *position_sensor->unit_id : unit_id;
@@ -186,6 +194,8 @@ inline constexpr NumberRange kDeadTimeMs{0, true, 500, true, "ms"};
 inline constexpr NumberRange kTrimGainPerS{0, true, 20, true, "1/s"};
 inline constexpr NumberRange kTrimMaxMS{0, true, 1, true, "m/s"};
 inline constexpr NumberRange kPositionOffsetM{-1e4, true, 1e4, true, "m"};
+inline constexpr NumberRange kRopeToleranceM{0, false, 5, true, "m"};
+inline constexpr NumberRange kTiltLimitDeg{0, false, 45, true, "deg"};
 inline constexpr NumberRange kPositionScaleM{1e-9, true, 0.01, true, "m per count"};
 // |scale| of a swing sensor: its int32 register must cover a rope angle of at least ±90 deg
 // (2^31 counts x 1e-9 = 2.1 rad) and resolve the 0.1 deg this program works to (0.01 rad =
@@ -216,6 +226,14 @@ struct DrivesConfig {
   // A jog with no new jog command for this long (a lost input device, a released dead-man,
   // a hung GUI) comes to a shaped stop. 10..10000, and at least two cycles.
   double jog_heartbeat_ms = 500;
+  // With rope length sensors: a plan starts only while each measured rope is within this of
+  // the plan's crane (the shaper's period and the hook-load check are the case's), and a move
+  // whose rope leaves it on the way comes to a shaped stop (rope_changed). 0 < X <= 5 m.
+  double rope_length_tolerance_m = 0.1;
+  // With rope length sensors on both trolleys: the payload's tilt at rest on the measured ropes
+  // (theta3 of the loop closed at the trolleys' spacing) beyond this stops both (tilt_limit),
+  // and refuses a start. None: not supervised. 0 < X <= 45.
+  std::optional<double> tilt_limit_deg;
 
   double cycle_period_s() const { return cycle_period_ms * 1e-3; }
   double reply_timeout_s(int drive) const;

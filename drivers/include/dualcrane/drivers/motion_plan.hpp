@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/hoist.hpp"
 #include "dualcrane/hook_loads.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
@@ -45,6 +46,9 @@ struct MotionPlan {
   // refuses a load that swings clearly more by then. 0: checked from a load at rest (or from
   // initial_swing, when that is set).
   double measured_swing_deg = 0;
+  // The case's hoisting during the move (move.hoist): the trolleys' shaping follows ropes that
+  // this controller cannot move (it drives the trolleys only), so check_plan refuses it.
+  std::optional<HoistSpec> hoist;
 
   double motion_end_s() const;  // max of both displacements' durations
   double duration_s() const;    // motion_end_s() + hold_s
@@ -74,8 +78,12 @@ enum class ViolationKind {
   PredictionFailed,  // the model cannot predict the plan's hook loads
   Swinging,          // the load swings more now than start_swing_limit_deg allows
   State,             // the controller cannot start now (not armed, latched, a run on)
+  RopeLength,        // a measured rope differs from the plan's by more than the tolerance
+  Tilt,              // the payload's tilt on the measured ropes is beyond tilt_limit_deg
+  Hoisting,          // the plan hoists during the move, and no hoist is driven here
 };
-const char* to_string(ViolationKind k);  // "travel", "speed", ..., "swinging", "state"
+// "travel", "speed", ..., "swinging", "state", "rope_length", "tilt", "hoisting"
+const char* to_string(ViolationKind k);
 
 struct Violation {
   ViolationKind kind = ViolationKind::PlanShape;
@@ -125,7 +133,18 @@ struct LiveState {
   std::array<double, 2> position_m{};
   std::array<std::optional<SwingWindow>, 2> swing;   // none without a sensor or readings
   std::array<std::optional<double>, 2> ramp_time_s;  // as the converters report their ramps
+  // Each crane's rope as its rope_length_sensor reads it [m]; none without one.
+  std::array<std::optional<double>, 2> rope_length_m;
 };
+// The payload's tilt theta3 [rad] at rest on the measured ropes at the trolleys' spacing (the
+// loop closed with `crane`'s geometry); none without both readings or where it cannot assemble.
+std::optional<double> rest_tilt_rad(const CraneParams& crane, const LiveState& live);
+// The rope part of check_live (motion_ropes.cpp): each measured rope against `crane`'s within
+// rope_length_tolerance_m, and the tilt against tilt_limit_deg. Empty without readings.
+std::vector<Violation> check_ropes_now(const DrivesConfig& cfg, const CraneParams& crane,
+                                       const LiveState& live);
+// check_plan's refusal of a plan that hoists during the move (plan.hoist set).
+std::optional<Violation> check_hoisting(const MotionPlan& plan);
 // Rope i's swing [deg]: half the peak-to-peak of its readings over the window. A sensor's bias
 // or a model's error in the rest angle shifts both extremes and does not count as swing.
 std::optional<double> swing_amplitude(const LiveState& live, int i);
@@ -136,7 +155,10 @@ double swing_watch_s(const CraneParams& crane, const LiveState& live);
 // move, or it has no crane) that neither rope swings more than cfg.start_swing_limit_deg (kind
 // Swinging, field "start_swing_limit_deg"), judged only once its readings cover a swing
 // period: a plan's prediction starts from a load at rest, and a swinging one can load a hook
-// far beyond it.
+// far beyond it. With rope length sensors, also (but for a calibration move, which measures the
+// rope) that each rope is within cfg.rope_length_tolerance_m of the plan's crane (kind
+// RopeLength) and the tilt within cfg.tilt_limit_deg (kind Tilt): the shaper's period and the
+// hook-load verdict are the case's ropes'.
 std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& plan,
                                   const LiveState& live);
 // Records in `plan` the swing the load has now (measured_swing_deg: the larger of both ropes'

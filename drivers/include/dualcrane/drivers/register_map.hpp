@@ -113,13 +113,15 @@ struct RegisterMap {
 // actual_position):
 //   12-13 this trolley's rope angle from the vertical, int32 urad (unit 1: theta1, unit 2:
 //   theta2), 14-15 the payload tilt theta3, int32 urad, 16-17 this crane's hook load (its
-//   rope's tension, unit 1: T1, unit 2: T2), int32 in 0.1 N.
-// A drives file reads them (or a real inclinometer or load cell anywhere else) through a
-// drive's "sensor" and "hook_load".
+//   rope's tension, unit 1: T1, unit 2: T2), int32 in 0.1 N; 22-23 this crane's rope length,
+//   int32 um (kRopeLengthRegister).
+// A drives file reads them (or a real inclinometer, load cell or hoist encoder anywhere else)
+// through a drive's "sensor", "hook_load" and "rope_length_sensor".
 struct SwingSensorRegisters {
   RegisterField rope_angle;
   RegisterField payload_tilt;
   RegisterField hook_load;
+  RegisterField rope_length;
 };
 SwingSensorRegisters swing_sensor_registers(const RegisterMap& m);
 inline constexpr std::uint16_t kSwingAngleRegister = 12;
@@ -133,6 +135,9 @@ inline constexpr double kHookLoadScale = 0.1;
 // through a "position_sensor").
 inline constexpr std::uint16_t kPositionEncoderRegister = 18;
 inline constexpr double kPositionEncoderScale = 1e-6;  // m per count
+// And its crane's rope length as a hoist encoder would give it, int32 um at 22-23 (20 is the
+// CiA 402 velocity map's ramp; a drives file reads it through a "rope_length_sensor").
+inline constexpr std::uint16_t kRopeLengthRegister = 22;
 
 // Smallest set of contiguous register blocks (each <= `max_block` registers) covering `fields`,
 // so the client reads status, positions and fault code with as few requests as the map allows.

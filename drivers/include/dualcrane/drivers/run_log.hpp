@@ -29,6 +29,8 @@ struct LogRow {
   // and trim), a position drive's velocity feed-forward. Calibration fits the drive's lag from
   // it; the commanded speed alone would hide the lead and the trim.
   std::array<double, 2> ref_v_m_s{};
+  // Measured rope lengths of crane 1, crane 2 [m], an empty cell without a rope_length_sensor.
+  std::array<std::optional<double>, 2> rope_length_m{};
 };
 
 class RunLog {

@@ -59,6 +59,8 @@ struct DriveFeedback {
   std::optional<double> swing_rad;
   // This crane's hook load [N], when the drive has a hook_load register configured.
   std::optional<double> hook_load_n;
+  // This crane's rope length [m], when the drive has a rope_length_sensor configured.
+  std::optional<double> rope_length_m;
   // The converter's ramp time [s] as read on connecting, where the map has a ramp_time register.
   std::optional<double> ramp_time_s;
   // The converter's own fieldbus-loss function as read on connecting, where the map has its
