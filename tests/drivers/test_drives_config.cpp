@@ -203,7 +203,8 @@ TEST(DrivesConfig, RoundTrip) {
 }
 
 TEST(DrivesConfig, ShippedExamplesParse) {
-  for (const char* name : {"sim.json", "drivesim-tcp.json", "drivesim-rtu.json"}) {
+  for (const char* name :
+       {"sim.json", "drivesim-tcp.json", "drivesim-rtu.json", "drivesim-rope-sensors.json"}) {
     SCOPED_TRACE(name);
     const auto c = load_drives_config(std::string(DUALCRANE_DRIVES_DIR) + "/" + name);
     EXPECT_NE(c.drives[0].name, c.drives[1].name);

@@ -116,6 +116,29 @@ TEST(RopeSensors, APlanThatHoistsDuringTheMoveIsRefused) {
   EXPECT_EQ(v.back().field, "move.hoist");
 }
 
+// The simulated crane's hoist encoders (register 22) read its real ropes, 10.7 m where the case
+// says 10 m: the start is refused, naming both ropes; the case with 10.7 m ropes starts.
+TEST(RopeSensors, TheSimulatorsRopesHoldAStartToTheCase) {
+  CoreRig rig(rope_config(0.1));
+  SimPlant plant;
+  plant.crane.rope_length = 10.7;
+  rig.bind_crane(plant);
+  rig.connect_and_arm();
+  rig.run_for(0.5);
+  ASSERT_TRUE(rig.snapshot().drives[0].rope_length_m);
+  EXPECT_NEAR(*rig.snapshot().drives[0].rope_length_m, 10.7, 1e-6);
+  const MotionPlan plan = make_tandem_plan(test::trapezoid(2.0, 1.0, 0.5), 0.0, 6.0, CraneParams{});
+  const auto refused = rig.core->start_verdict(admit(rig.cfg, plan));
+  ASSERT_EQ(refused.violations.size(), 2u);
+  EXPECT_EQ(refused.violations[0].kind, ViolationKind::RopeLength);
+  CraneParams real;
+  real.rope_length = 10.7;
+  EXPECT_TRUE(rig.core
+                  ->start_verdict(admit(
+                      rig.cfg, make_tandem_plan(test::trapezoid(2.0, 1.0, 0.5), 0.0, 6.0, real)))
+                  .ok());
+}
+
 // A hoist that moves under a running move leaves its shaper and its hook-load verdict behind:
 // both trolleys come to a shaped stop, latched, and no setpoint moves after it.
 TEST(RopeSensors, AHoistMovingUnderAMoveStopsBoth) {

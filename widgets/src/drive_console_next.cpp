@@ -175,6 +175,10 @@ void DriveConsole::refreshSwing(const Snapshot& s) {
   QString text =
       tr("Measured swing %1° (rest angle removed); hook loads %2 kN, %3 kN.")
           .arg(shown_number(*amp), kn(s.drives[0].hook_load_n), kn(s.drives[1].hook_load_n));
+  if (s.drives[0].rope_length_m && s.drives[1].rope_length_m)
+    text += QLatin1Char(' ') + tr("Ropes measured %1 m, %2 m.")
+                                   .arg(shown_number(*s.drives[0].rope_length_m),
+                                        shown_number(*s.drives[1].rope_length_m));
   if (over) {
     text +=
         QLatin1Char(' ') + tr("Over the start limit %1°: settle the load before the next motion.")

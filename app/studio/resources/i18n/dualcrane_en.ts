@@ -1182,6 +1182,10 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>Ropes measured %1 m, %2 m.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Measured swing: no swing sensor.</source>
             <translation type="unfinished" />
         </message>

@@ -1225,6 +1225,10 @@
             <translation>实测摆角 %1°（已去除静止角）；吊钩载荷 %2 kN，%3 kN。</translation>
         </message>
         <message>
+            <source>Ropes measured %1 m, %2 m.</source>
+            <translation>实测绳长 %1 m、%2 m。</translation>
+        </message>
+        <message>
             <source>Measured swing: no swing sensor.</source>
             <translation>实测摆角：无摆角传感器。</translation>
         </message>
