@@ -68,7 +68,39 @@ void add_plant_flags(CLI::App& app, PlantFlags& f) {
       ->capture_default_str();
   app.add_option("--seed", f.seed, "Seed of the sensor noise (the same seed, the same noise)")
       ->capture_default_str();
+  app.add_option("--hoist-to", f.hoist_to,
+                 "Hoists someone else runs: both ropes go to L1 L2 [m] (their encoders at register "
+                 "22 read them), e.g. --hoist-to 8 9")
+      ->expected(2);
+  app.add_option("--hoist-speed", f.hoist_speed,
+                 "Their speed and acceleration [m/s, m/s^2] (with --hoist-to)")
+      ->capture_default_str();
+  app.add_option("--hoist-start", f.hoist_start,
+                 "Seconds after the simulator starts that they begin (with --hoist-to)")
+      ->capture_default_str();
 }
+
+namespace {
+
+// --hoist-to and its companions as the plant's HoistSpec; the spec's own check, in the flags'
+// names.
+std::optional<HoistSpec> hoist_from_flags(const PlantFlags& f) {
+  if (f.hoist_to.empty()) return std::nullopt;
+  HoistSpec h;
+  h.rope_lengths_to = {f.hoist_to[0], f.hoist_to[1]};
+  h.speed = f.hoist_speed;
+  h.acceleration = f.hoist_speed;
+  h.start = f.hoist_start;
+  const auto issues = validate(h, "");
+  if (issues.empty()) return h;
+  const std::string& field = issues.front().field;
+  const char* flag = field.find("rope_lengths_to") != std::string::npos ? "--hoist-to"
+                     : field.find("start") != std::string::npos         ? "--hoist-start"
+                                                                        : "--hoist-speed";
+  throw InputError(flag, std::string(flag) + ": " + issues.front().message);
+}
+
+}  // namespace
 
 ChosenPlant make_sim_plant(const PlantFlags& f, double x1, double x2) {
   ChosenPlant c;
@@ -88,6 +120,7 @@ ChosenPlant make_sim_plant(const PlantFlags& f, double x1, double x2) {
   p.sensor_noise_deg = f.noise_deg;
   p.sensor_bias_deg = f.bias_deg;
   p.seed = f.seed;
+  p.hoist = hoist_from_flags(f);
   c.configured_spacing_m = p.crane.trolley_spacing;
   // The plant hangs from where the trolleys are; a crane that cannot hang there is refused
   // now, not found out at the first sensor read.
@@ -114,7 +147,7 @@ std::string describe_plant(const PlantFlags& f, const ChosenPlant& c) {
   std::snprintf(buf, sizeof buf,
                 "plant (%s): rope %s, spacing %s, attachment span %s, linearised period %.4f s, "
                 "swing damping %s; swing sensors on registers 12-15 (noise %s deg, bias %s deg, "
-                "seed %llu), hook loads on 16-17",
+                "seed %llu), hook loads on 16-17, rope lengths on 22-23",
                 f.config.empty() ? "the paper's crane" : f.config.c_str(), ropes.c_str(),
                 number_text(p.crane.trolley_spacing, "m").c_str(),
                 number_text(2 * p.crane.attachment_half_span, "m").c_str(), per.linearized_s,
@@ -122,6 +155,13 @@ std::string describe_plant(const PlantFlags& f, const ChosenPlant& c) {
                 number_text(p.sensor_noise_deg).c_str(), number_text(p.sensor_bias_deg).c_str(),
                 static_cast<unsigned long long>(p.seed));
   std::string out = buf;
+  if (p.hoist) {
+    out += "\ndualcrane-drivesim: hoists (someone else's): ropes " + ropes + " -> " +
+           number_text(p.hoist->rope_lengths_to[0], "m") + " and " +
+           number_text(p.hoist->rope_lengths_to[1], "m") + " at " +
+           number_text(p.hoist->speed, "m/s") + ", from " + number_text(p.hoist->start, "s") +
+           " after the simulator starts";
+  }
   if (std::fabs(c.configured_spacing_m - p.crane.trolley_spacing) > 1e-9) {
     out += "\ndualcrane-drivesim: note: the plant's trolley_spacing " +
            number_text(c.configured_spacing_m, "m") +

@@ -2,7 +2,8 @@
 #pragma once
 
 // The simulator's crane: "--plant CONFIG", "--set crane.KEY=VALUE", "--swing-damping ZETA",
-// "--sensor-noise-deg SIGMA", "--sensor-bias-deg B", "--seed N". The plant is the truth the
+// "--sensor-noise-deg SIGMA", "--sensor-bias-deg B", "--seed N", "--hoist-to L1 L2" (with
+// "--hoist-speed V", "--hoist-start S"). The plant is the truth the
 // swing sensors measure, and may differ from the operator's config as a real crane does.
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,11 @@ struct PlantFlags {
   double noise_deg = 0;
   double bias_deg = 0;
   std::uint64_t seed = 1;
+  // --hoist-to L1 L2, --hoist-speed V, --hoist-start S: hoists someone else runs (the hoist
+  // encoders at register 22 read the ropes as they go).
+  std::vector<double> hoist_to;
+  double hoist_speed = 0.2;
+  double hoist_start = 30;
 };
 
 void add_plant_flags(CLI::App& app, PlantFlags& f);

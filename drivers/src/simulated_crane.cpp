@@ -36,6 +36,10 @@ void require_valid(const SimPlant& p) {
         out_of_range_text("sensor_bias_deg", p.sensor_bias_deg, "deg",
                           bounds_text(-kMaxSensorBiasDeg, true, kMaxSensorBiasDeg, true, "deg")));
   }
+  if (p.hoist) {
+    const auto issues = validate(*p.hoist, "");
+    if (!issues.empty()) throw InputError(issues.front().field, issues.front().message);
+  }
 }
 
 SimulatedCrane::SimulatedCrane(const SimPlant& plant, const std::shared_ptr<DriveModel>& a,
@@ -102,6 +106,8 @@ void SimulatedCrane::start_locked() {
   p.trolley_spacing = at_plant_[1].x - at_plant_[0].x;
   try {
     payload_.emplace(p, t0, at_plant_[0].x, at_plant_[1].x, plant_.options);
+    if (plant_.hoist) ropes_ = RopeSchedule::make(p, *plant_.hoist);
+    t0_ = t0;
   } catch (const std::exception& e) {
     error_ = std::string("the simulated crane cannot hang from trolleys at x1 = ") +
              number_text(at_plant_[0].x, "m") + ", x2 = " + number_text(at_plant_[1].x, "m") +
@@ -129,7 +135,13 @@ void SimulatedCrane::follow_locked() {
       }
     }
     try {
-      payload_->advance(tg, s[0].x, s[0].v, s[1].x, s[1].v);
+      if (ropes_) {
+        const RopeKinematics r1 = ropes_->rope(0, tg - t0_), r2 = ropes_->rope(1, tg - t0_);
+        payload_->advance(tg, s[0].x, s[0].v, s[1].x, s[1].v,
+                          RopeMotion{r1.l, r1.l_dot, r2.l, r2.l_dot});
+      } else {
+        payload_->advance(tg, s[0].x, s[0].v, s[1].x, s[1].v);
+      }
     } catch (const std::exception& e) {
       error_ = std::string("the simulated crane cannot follow the trolleys at x1 = ") +
                number_text(s[0].x, "m") + ", x2 = " + number_text(s[1].x, "m") + ": " + e.what();
@@ -175,8 +187,8 @@ DriveModel::SwingReading SimulatedCrane::read_sensors(int drive, double t) {
   // The rope's tension as the plant closes the loop: the same quantity predict_hook_loads
   // gives (simulate()'s tension1/2). A load cell has neither the inclinometer's noise nor bias.
   r.hook_load_n = drive == 0 ? s.tension1 : s.tension2;
-  // The plant's ropes keep their lengths: a hoist encoder reads them exactly.
-  r.rope_length_m = rope_lengths(payload_->params())[drive == 0 ? 0 : 1];
+  // A hoist encoder reads its rope exactly.
+  r.rope_length_m = drive == 0 ? s.l1 : s.l2;
   return r;
 }
 

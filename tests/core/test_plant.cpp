@@ -12,6 +12,7 @@
 
 #include "core_support.hpp"
 #include "dualcrane/angles.hpp"
+#include "dualcrane/hoist.hpp"
 #include "dualcrane/linkage.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/plant.hpp"
@@ -75,6 +76,46 @@ TEST(PayloadPlant, DrivenByThePapersMoveItSwingsAsSimulateDoes) {
   EXPECT_LT(e, 1e-4);
   // At rest after the move the equilibrium is the static one at the (unchanged) spacing.
   EXPECT_NEAR(plant.state().theta1_eq, ref.equilibrium.theta1, 1e-15);
+}
+
+// Unequal hoisting under a trapezoid travel (rope 1 10 -> 7 m, rope 2 10 -> 8 m, from 1 s): the
+// plant fed the ropes' lengths and rates each 0.5 ms, as hoist drives would report them, swings
+// as simulate_hoisting() does, the rest angle and the tensions following the ropes.
+TEST(PayloadPlant, HoistsUnderTheTrolleysSwingItAsSimulateHoistingDoes) {
+  const CraneParams p;
+  HoistSpec h;
+  h.rope_lengths_to = {7.0, 8.0};
+  h.start = 1.0;
+  const RopeSchedule ropes = RopeSchedule::make(p, h);
+  MoveSpec m;
+  m.profile = MoveProfile::Trapezoid;
+  m.distance = 10;
+  m.max_velocity = 1;
+  m.max_acceleration = 0.5;
+  const TrajectoryPtr move = make_trajectory(m);
+  PayloadPlant plant(p, 0.0, 0.0, p.trolley_spacing);
+  std::vector<double> th{plant.state().theta1};
+  for (long k = 1; k <= 60000; ++k) {
+    const double t = static_cast<double>(k) * 0.0005;
+    const RopeKinematics r1 = ropes.rope(0, t), r2 = ropes.rope(1, t);
+    plant.advance(t, move->position(t), move->velocity(t), p.trolley_spacing + move->position(t),
+                  move->velocity(t), RopeMotion{r1.l, r1.l_dot, r2.l, r2.l_dot});
+    if (k % 20 == 0) th.push_back(plant.state().theta1);
+  }
+  SimOptions o;
+  o.duration = 30;
+  o.output_step = 0.01;
+  o.tolerance = 1e-11;
+  const SimResult ref = simulate_hoisting(p, *move, *move, ropes, o);
+  ASSERT_GT(ref.metrics.theta1_max * kDegPerRad, 1.0);
+  const double e = max_difference_deg(th, ref);
+  std::cout << "hoisting 10 -> 7 / 8 m under a 10 m travel: max |theta1 plant - simulate| = " << e
+            << " deg\n";
+  EXPECT_LT(e, 1e-3);
+  EXPECT_DOUBLE_EQ(plant.state().l1, 7.0);
+  EXPECT_DOUBLE_EQ(plant.state().l2, 8.0);
+  EXPECT_NEAR(plant.state().theta1_eq, ref.final_rest.theta1, 1e-12);
+  EXPECT_NEAR(plant.state().tension1, ref.samples.back().tension1, 1e-3 * p.payload_mass);
 }
 
 TEST(PayloadPlant, TwoDifferentTrolleyMotionsSwingAsSimulateDoes) {

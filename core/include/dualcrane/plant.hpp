@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <array>
+
 #include "dualcrane/params.hpp"
 
 // The payload behind real (or simulated) trolley drives: the same nonlinear model as
@@ -34,6 +36,15 @@ struct PlantState {
   double theta1_dot = 0;                      // [rad/s]
   double theta1_eq = 0;                       // static equilibrium of theta1 at this spacing
   double tension1 = 0, tension2 = 0;          // hook loads [N]
+  double l1 = 0, l2 = 0;                      // the ropes' lengths [m], as the hoists hold them
+  double l1_dot = 0, l2_dot = 0;              // and their rates [m/s]
+};
+
+// Where the hoists hold the ropes at the end of an advance() (a hoist drive's substep, as the
+// trolleys'): each rope moves with the constant acceleration that takes it from its previous
+// rate to `l_dot`, ending at `l`.
+struct RopeMotion {
+  double l1 = 0, l1_dot = 0, l2 = 0, l2_dot = 0;
 };
 
 class PayloadPlant {
@@ -51,6 +62,11 @@ class PayloadPlant {
   // argument and std::runtime_error in words when the linkage cannot follow (spacing out of
   // reach); the plant then keeps its state from before the call.
   void advance(double t, double x1, double v1, double x2, double v2);
+  // The same with the ropes moving too (hoists under the trolleys): the rheonomic terms of the
+  // reduced dynamics (docs/model.md, "Hoisting"), the ropes' lengths at each integrator stage
+  // from their substep's kinematics. The damping's omega_n follows the ropes. Throws
+  // std::invalid_argument for a non-finite rope or one outside the rope_length range.
+  void advance(double t, double x1, double v1, double x2, double v2, const RopeMotion& ropes);
 
   const PlantState& state() const { return s_; }
   const CraneParams& params() const { return p_; }
@@ -62,6 +78,7 @@ class PayloadPlant {
   PlantOptions opt_;
   PlantState s_;
   double omega_n_ = 0;
+  std::array<double, 2> omega_l_{};  // the ropes omega_n_ was computed for
 };
 
 }  // namespace dualcrane

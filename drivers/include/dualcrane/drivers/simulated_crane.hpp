@@ -11,6 +11,7 @@
 #include <string>
 
 #include "dualcrane/drivers/drive_model.hpp"
+#include "dualcrane/hoist.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/plant.hpp"
 
@@ -30,6 +31,10 @@ struct SimPlant {
   double sensor_noise_deg = 0;  // Gaussian sigma per read
   double sensor_bias_deg = 0;   // added to every read
   std::uint64_t seed = 1;       // of the noise (std::mt19937_64): the same seed, the same noise
+  // Hoists someone else runs: both ropes follow this profile from the crane's lengths, `start`
+  // seconds after the plant starts (its first drive time). None: the ropes keep their lengths.
+  // The hoist encoders (register 22) read them.
+  std::optional<HoistSpec> hoist;
 };
 // Allowed ranges (InputError naming the field, value and range otherwise):
 inline constexpr double kMaxSensorNoiseDeg = 10;  // 0 <= sigma <= 10 deg
@@ -79,6 +84,8 @@ class SimulatedCrane {
   std::array<std::deque<Sample>, 2> pending_;
   std::array<Sample, 2> at_plant_{};
   std::optional<PayloadPlant> payload_;
+  std::optional<RopeSchedule> ropes_;  // plant_.hoist's, from the plant's start
+  double t0_ = 0;                      // the plant's start
   std::string error_;
   std::mt19937_64 rng_;
 };
