@@ -2,8 +2,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "common.hpp"
+#include "dualcrane/hoist_periods.hpp"
 #include "dualcrane/periods.hpp"
 
 namespace dualcrane::cli {
@@ -13,21 +15,17 @@ namespace {
 // The exact linearised period and rest along the hoisting, every 0.5 s from the hoist's start
 // to its end (the last point at the end): what a shaper following the ropes follows.
 nlohmann::json period_along_hoist(const Config& c) {
-  const RopeSchedule ropes = RopeSchedule::make(c.crane, *c.move.hoist);
+  const std::vector<HoistPeriodPoint> points =
+      dualcrane::period_along_hoist(c.crane, *c.move.hoist);
   nlohmann::json curve = nlohmann::json::array();
-  const double t0 = ropes.start(), t1 = ropes.end();
-  for (double t = t0;; t = std::min(t + 0.5, t1)) {
-    const CraneParams q = crane_at(c.crane, ropes, t);
-    const Periods p = compute_periods(q);
-    const auto l = rope_lengths(q);
-    curve.push_back({{"t_s", t},
-                     {"l1_m", l[0]},
-                     {"l2_m", l[1]},
-                     {"linearized_s", p.linearized_s},
-                     {"theta1_eq_deg", p.theta1_eq_rad * kDegPerRad}});
-    if (t >= t1) break;
+  for (const HoistPeriodPoint& k : points) {
+    curve.push_back({{"t_s", k.t_s},
+                     {"l1_m", k.l1_m},
+                     {"l2_m", k.l2_m},
+                     {"linearized_s", k.linearized_s},
+                     {"theta1_eq_deg", k.theta1_eq_rad * kDegPerRad}});
   }
-  return {{"start_s", t0}, {"end_s", t1}, {"curve", curve}};
+  return {{"start_s", points.front().t_s}, {"end_s", points.back().t_s}, {"curve", curve}};
 }
 
 void print_period_along_hoist(const Config& c) {
