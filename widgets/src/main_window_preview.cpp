@@ -34,7 +34,7 @@ namespace dualcrane {
 
 namespace {
 
-QString seconds(double v) {
+QString status_seconds(double v) {
   return std::isfinite(v) ? QStringLiteral("%1 s").arg(v, 0, 'f', 3) : QStringLiteral("n/a");
 }
 
@@ -43,8 +43,9 @@ QString seconds(double v) {
 Config MainWindow::editedConfig() const {
   Config c = base_;
   c.crane = crane_panel_->params();
-  move_panel_->applyTo(c);
   design_panel_->applyTo(c);
+  // After the shaper's panel: the move's hoist group sets shaper.rope_schedule.
+  move_panel_->applyTo(c);
   return c;
 }
 
@@ -266,9 +267,9 @@ void MainWindow::updateStatus() {
   }
   const Periods& p = shown_->shaped.plant_periods;
   periods_label_->setText(tr("Plant period: exact %1 · eq. 16 %2 · pendulum %3")
-                              .arg(seconds(p.linearized_s),
-                                   seconds(p.formula16_valid ? p.formula16_s : std::nan("")),
-                                   seconds(p.single_pendulum_s)));
+                              .arg(status_seconds(p.linearized_s),
+                                   status_seconds(p.formula16_valid ? p.formula16_s : std::nan("")),
+                                   status_seconds(p.single_pendulum_s)));
   const ShaperType t = shown_->config.shaper.type;
   const QString model = period_model_short_name(shown_->config.shaper.period_model);
   const double adds = shown_->shaped.shaper.duration();
@@ -279,13 +280,13 @@ void MainWindow::updateStatus() {
   } else if (t != ShaperType::Custom) {
     design_label_->setText(
         tr("%1 designed for T = %2 (%3) · adds %4 s")
-            .arg(shaper_display_name(t), seconds(shown_->shaped.design_period_s), model)
+            .arg(shaper_display_name(t), status_seconds(shown_->shaped.design_period_s), model)
             .arg(adds, 0, 'f', 2));
   } else if (t_ref > 0) {
     // Designed for no period of this case: named with the one it is judged against.
     design_label_->setText(
         tr("%1: %n impulse(s), judged against T = %2 (%3) · adds %4 s", nullptr, impulses)
-            .arg(shaper_display_name(t), seconds(t_ref), model)
+            .arg(shaper_display_name(t), status_seconds(t_ref), model)
             .arg(adds, 0, 'f', 2));
   } else {
     design_label_->setText(

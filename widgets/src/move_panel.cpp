@@ -9,6 +9,7 @@
 
 #include "display_names.hpp"
 #include "dualcrane/widgets/field_editor.hpp"
+#include "dualcrane/widgets/hoist_group.hpp"
 #include "theme.hpp"
 #include "widget_parts.hpp"
 
@@ -101,6 +102,10 @@ MovePanel::MovePanel(QWidget* parent) : CasePanel(parent) {
     editors_.append(e);
   }
 
+  hoist_ = new HoistGroup(this);
+  form_->addRow(hoist_);
+  connect(hoist_, &HoistGroup::edited, this, &MovePanel::edited);
+
   connect(profile_, &QComboBox::currentIndexChanged, this, [this] {
     move_.profile = profile();
     updateRows();
@@ -130,7 +135,7 @@ FieldEditor* MovePanel::editor(const QString& dotted_key) const {
   for (FieldEditor* e : editors_) {
     if (e->key() == dotted_key) return e;
   }
-  return nullptr;
+  return hoist_->editor(dotted_key);
 }
 
 void MovePanel::setConfig(const Config& c) {
@@ -143,6 +148,7 @@ void MovePanel::setConfig(const Config& c) {
   for (FieldEditor* e : editors_) {
     if (double* slot = slotFor(e->key())) e->setValue(*slot);
   }
+  hoist_->setConfig(c);
   updateRows();
 }
 
@@ -151,6 +157,7 @@ void MovePanel::applyTo(Config& c) const {
   // Only the values the user sees here: tolerance and sample recording are the preview's.
   c.simulation.duration = sim_.duration;
   c.simulation.output_step = sim_.output_step;
+  hoist_->applyTo(c);
 }
 
 void MovePanel::updateRows() {
@@ -171,11 +178,13 @@ void MovePanel::updateRows() {
 
 void MovePanel::clearIssues() {
   for (FieldEditor* e : editors_) e->setIssue({});
+  hoist_->clearIssues();
   profile_issue_->clear();
   form_->setRowVisible(profile_issue_, false);
 }
 
 bool MovePanel::showIssue(const QString& field, const QString& message) {
+  if (hoist_->showIssue(field, message)) return true;
   if (FieldEditor* e = editor(field)) {
     e->setIssue(message);
     // An issue on a field the profile hides would be invisible: say it on the profile instead.

@@ -36,5 +36,20 @@ namespace {
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Mass of trolley 2; enters only its drive force."),
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Gravity"),
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Gravitational acceleration."),
+    // hoist_param_table(): the Move panel's "Hoist during the move".
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Rope length after hoisting (crane 1)"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Rope length after hoisting (crane 2)"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Crane 1's rope length at the end of the hoist."),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Crane 2's rope length at the end of the hoist."),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Hoist speed"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Speed limit of each rope's change of length."),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Hoist acceleration"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable",
+                      "Acceleration limit of each rope's change of length."),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Hoist jerk"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Jerk limit of the S-curve hoist profile."),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Hoist start"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable",
+                      "When the hoists start, counted from the start of the move."),
 };
 }  // namespace

@@ -14,9 +14,11 @@ class QLabel;
 namespace dualcrane {
 
 class FieldEditor;
+class HoistGroup;
 
 // The move both trolleys make (the paper's exponential, a trapezoid or an S-curve) and how long
-// and how finely it is simulated. Only the values the chosen profile uses are shown.
+// and how finely it is simulated. Only the values the chosen profile uses are shown. Below
+// them, the ropes' hoist during the move (HoistGroup).
 class MovePanel : public CasePanel {
   Q_OBJECT
 
@@ -30,6 +32,7 @@ class MovePanel : public CasePanel {
   FieldEditor* editor(const QString& dotted_key) const;
   const QList<FieldEditor*>& editors() const { return editors_; }
   QComboBox* profileCombo() const { return profile_; }
+  HoistGroup* hoistGroup() const { return hoist_; }
 
   void clearIssues() override;
   bool showIssue(const QString& field, const QString& message) override;
@@ -45,6 +48,7 @@ class MovePanel : public CasePanel {
   QLabel* profile_issue_ = nullptr;
   QFormLayout* form_ = nullptr;
   QList<FieldEditor*> editors_;
+  HoistGroup* hoist_ = nullptr;
   MoveSpec move_;
   SimOptions sim_;
 };
