@@ -17,6 +17,7 @@
 #include <numbers>
 
 #include "dualcrane/linkage.hpp"
+#include "rope_readout.hpp"
 #include "theme.hpp"
 #include "widget_parts.hpp"
 
@@ -58,14 +59,16 @@ struct Geometry {
   std::array<QPointF, 4> block;
 };
 
+// Each rope at the pose's own length (it changes while hoisting), else the crane's.
 template <class PoseT>
 Geometry rigGeometry(const CraneParams& c, const PoseT& q) {
-  const double l = c.rope_length;
+  const auto fixed = rope_lengths(c);
+  const double l1 = q.l1 > 0 ? q.l1 : fixed[0], l2 = q.l2 > 0 ? q.l2 : fixed[1];
   Geometry g;
   g.hook1 = {q.x1, 0.0};
   g.hook2 = {q.x2, 0.0};
-  g.a1 = {q.x1 + l * std::sin(q.th1), l * std::cos(q.th1)};
-  g.a2 = {q.x2 + l * std::sin(q.th2), l * std::cos(q.th2)};
+  g.a1 = {q.x1 + l1 * std::sin(q.th1), l1 * std::cos(q.th1)};
+  g.a2 = {q.x2 + l2 * std::sin(q.th2), l2 * std::cos(q.th2)};
   g.p = {q.px, q.py};
   // Perpendicular to A1A2 on the side away from the trolleys (down when level).
   const QPointF n(-std::sin(q.th3), std::cos(q.th3));
@@ -168,7 +171,11 @@ AnimationView::Track AnimationView::copyTrack(const SimResult& r) {
   tr.poses.reserve(r.samples.size());
   for (const SimSample& s : r.samples) {
     tr.times.push_back(s.t);
-    tr.poses.push_back({s.x1, s.x2, s.theta1, s.theta2, s.theta3, s.payload_x, s.payload_y});
+    tr.poses.push_back(
+        {s.x1, s.x2, s.theta1, s.theta2, s.theta3, s.payload_x, s.payload_y, s.l1, s.l2});
+  }
+  for (const Pose& q : tr.poses) {
+    tr.hoists = tr.hoists || q.l1 != tr.poses.front().l1 || q.l2 != tr.poses.front().l2;
   }
   return tr;
 }
@@ -282,8 +289,8 @@ AnimationView::Pose AnimationView::poseAt(const Track& tr, double t) const {
   const Pose& a = tr.poses[i - 1];
   const Pose& b = tr.poses[i];
   auto mix = [u](double p, double q) { return p + u * (q - p); };
-  return {mix(a.x1, b.x1),   mix(a.x2, b.x2), mix(a.th1, b.th1), mix(a.th2, b.th2),
-          mix(a.th3, b.th3), mix(a.px, b.px), mix(a.py, b.py)};
+  return {mix(a.x1, b.x1), mix(a.x2, b.x2), mix(a.th1, b.th1), mix(a.th2, b.th2), mix(a.th3, b.th3),
+          mix(a.px, b.px), mix(a.py, b.py), mix(a.l1, b.l1),   mix(a.l2, b.l2)};
 }
 
 // Without runs the rig is shown hanging at rest, so the parameters can be checked by eye. The
@@ -294,13 +301,16 @@ std::optional<AnimationView::Pose> AnimationView::restPose() const {
   const Angles a = Linkage::equilibrium(c);
   if (!std::isfinite(a.theta1)) return std::nullopt;  // the ropes cannot reach: no assembly
   const Point pc = payload_centre(c, 0.0, c.trolley_spacing, a);
+  const auto l = rope_lengths(c);
   return Pose{.x1 = 0,
               .x2 = c.trolley_spacing,
               .th1 = a.theta1,
               .th2 = a.theta2,
               .th3 = a.theta3,
               .px = pc.x,
-              .py = pc.y};
+              .py = pc.y,
+              .l1 = l[0],
+              .l2 = l[1]};
 }
 
 void AnimationView::recomputeWorld() {
@@ -344,9 +354,7 @@ void AnimationView::recomputeWorld() {
 
 void AnimationView::fitPanel(Panel& pn) const {
   // Margins leave room for the title (top), the depth ruler (left) and the rail ruler (bottom).
-  const bool twoLines =
-      arrangement_ == Arrangement::Overlaid && hasRun(Run::Unshaped) && hasRun(Run::Shaped);
-  const double header = 10.0 + (twoLines ? 2.0 : 1.0) * (fontMetrics().height() + 2);
+  const double header = 10.0 + readoutLines() * (fontMetrics().height() + 2);
   const QRectF inner = pn.rect.adjusted(48, header, -14, -38);
   pn.scale =
       std::max(1e-6, std::min(inner.width() / world_.width(), inner.height() / world_.height()));
@@ -581,6 +589,23 @@ void AnimationView::paintRig(QPainter& p, const Panel& pn, const Pose& pose, Run
   p.restore();
 }
 
+// The readout's lines above the rig: a run's angles, and its ropes when they change; both runs'
+// in one panel when overlaid.
+int AnimationView::readoutLines() const {
+  const bool both = hasRun(Run::Unshaped) && hasRun(Run::Shaped);
+  const bool hoists = runs_[0].hoists || runs_[1].hoists;
+  return (arrangement_ == Arrangement::Overlaid && both ? 2 : 1) * (hoists ? 2 : 1);
+}
+
+QString AnimationView::ropeText(Run r) const {
+  const Track& track = runs_[index(r)];
+  if (track.poses.empty() || !track.hoists) return {};
+  const Pose q = poseAt(track, time_);
+  const Pose& q0 = track.poses.front();
+  return rope_readout_text(1, q.l1, q0.l1) + QStringLiteral("   ") +
+         rope_readout_text(2, q.l2, q0.l2);
+}
+
 void AnimationView::paintReadout(QPainter& p, const Panel& pn, const std::vector<Run>& runs) const {
   p.save();
   p.setClipRect(pn.rect);
@@ -611,6 +636,13 @@ void AnimationView::paintReadout(QPainter& p, const Panel& pn, const std::vector
     p.drawText(QRectF(left + nameW + 10, y, std::max(0.0, room), fm.height()),
                Qt::AlignLeft | Qt::AlignVCenter, fm.elidedText(vals, Qt::ElideRight, room));
     y += fm.height() + 2;
+    const QString ropes = ropeText(r);
+    if (!ropes.isEmpty()) {
+      const double width = pn.rect.right() - 6 - left;
+      p.drawText(QRectF(left, y, std::max(0.0, width), fm.height()),
+                 Qt::AlignLeft | Qt::AlignVCenter, fm.elidedText(ropes, Qt::ElideRight, width));
+      y += fm.height() + 2;
+    }
   }
   p.restore();
 }

@@ -51,6 +51,10 @@ class AnimationView : public QWidget {
   // Interior fill of the payload block (the ghost in overlaid mode is this colour, translucent).
   static QColor payloadFill(Run r);
   static QColor runColor(Run r);
+  // Each crane's rope at the current time with its change from the run's start ("rope 1:
+  // 6.00 m (−4.00 m)   rope 2: …"), drawn under the run's angles when its ropes change (a
+  // hoisting case); empty for a run without samples or whose ropes keep their lengths.
+  QString ropeText(Run r) const;
 
  public slots:
   void setTime(double t);  // clamped to [0, duration()]
@@ -72,11 +76,13 @@ class AnimationView : public QWidget {
   void retranslate();
   struct Pose {
     double x1 = 0, x2 = 0, th1 = 0, th2 = 0, th3 = 0, px = 0, py = 0;
+    double l1 = 0, l2 = 0;  // the ropes; 0: the crane's
   };
   struct Track {
     std::vector<double> times;
     std::vector<Pose> poses;
     double theta1_eq = 0;
+    bool hoists = false;  // a rope changes its length
   };
   struct Panel {
     QRectF rect;       // widget pixels
@@ -97,6 +103,7 @@ class AnimationView : public QWidget {
   void paintRig(QPainter& p, const Panel& pn, const Pose& pose, Run run, bool ghost) const;
   void paintTrace(QPainter& p, const Panel& pn, const Track& tr, Run run, bool ghost) const;
   void paintReadout(QPainter& p, const Panel& pn, const std::vector<Run>& runs) const;
+  int readoutLines() const;
   void onTick();
   void syncControls();
 
