@@ -30,6 +30,11 @@ CaseResult run_case_with(const Config& c, ShaperType type) {
   return run_case(v);
 }
 
+std::vector<HoistPeriodPoint> hoist_period_curve(const Config& c) {
+  if (!c.move.hoist) return {};
+  return period_along_hoist(c.crane, *c.move.hoist);
+}
+
 ComparisonRow row_from_case(const CaseResult& r, ShaperType type, const Config&) {
   ComparisonRow row;
   row.type = type;
@@ -106,6 +111,7 @@ PreviewResult compute_preview(const Config& c) {
   out.shaped = run_case_with(c, c.shaper.type);
   out.unshaped =
       c.shaper.type == ShaperType::Unshaped ? out.shaped : run_case_with(c, ShaperType::Unshaped);
+  out.hoist_periods = hoist_period_curve(c);
   std::vector<ComparisonRow> rows;
   for (ShaperType t : all_shaper_types()) {
     if (t != c.shaper.type) rows.push_back(run_comparison_row(c, t));

@@ -28,6 +28,7 @@ struct PreviewController::Batch {
 
   std::mutex mutex;  // guards everything below
   CaseResult shaped, unshaped;
+  std::vector<HoistPeriodPoint> hoist_periods;
   std::vector<ComparisonRow> rows;
   bool failed = false;
   std::string error_field, error_message;
@@ -93,8 +94,11 @@ void PreviewController::runTask(Batch& b, std::size_t task) {
   try {
     if (task == kShaped) {
       CaseResult r = run_case_with(c, c.shaper.type);
+      // Tens of period computations: cheap beside the run, and off the GUI thread with it.
+      std::vector<HoistPeriodPoint> periods = hoist_period_curve(c);
       const std::lock_guard lock(b.mutex);
       b.shaped = std::move(r);
+      b.hoist_periods = std::move(periods);
     } else if (task == kUnshaped) {
       if (c.shaper.type != ShaperType::Unshaped) {
         CaseResult r = run_case_with(c, ShaperType::Unshaped);
@@ -130,6 +134,7 @@ void PreviewController::finish(Batch& b) {
   out->shaped = std::move(b.shaped);
   out->unshaped =
       b.config.shaper.type == ShaperType::Unshaped ? out->shaped : std::move(b.unshaped);
+  out->hoist_periods = std::move(b.hoist_periods);
   assemble_preview(*out, std::move(b.rows));
   out->computed_off_gui_thread = b.off_gui_thread.load();
   out->compute_ms = static_cast<double>(b.clock.nsecsElapsed()) * 1e-6;

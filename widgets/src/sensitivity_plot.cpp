@@ -6,6 +6,7 @@
 
 #include "display_names.hpp"
 #include "dualcrane/widgets/number_text.hpp"
+#include "hoist_period_graph.hpp"
 #include "plot_style.hpp"
 #include "theme.hpp"
 
@@ -68,7 +69,20 @@ SensitivityPlot::SensitivityPlot(QWidget* parent) : QCustomPlot(parent) {
   axisRect()->setRangeZoom(Qt::Horizontal);
   // Text sizes in pixels are known once the layout is: labels are settled then, before drawing.
   connect(this, &QCustomPlot::afterLayout, this, &SensitivityPlot::avoidOverlaps);
+  hoist_ = std::make_unique<HoistPeriodGraph>(this, 2);  // under the title and the curves
   retranslate();
+}
+
+SensitivityPlot::~SensitivityPlot() = default;
+
+bool SensitivityPlot::showsHoistPeriods() const {
+  return hoist_->shown();
+}
+QCPGraph* SensitivityPlot::hoistPeriodCurve() const {
+  return hoist_->period();
+}
+QCPGraph* SensitivityPlot::hoistRestCurve() const {
+  return hoist_->rest();
 }
 
 void SensitivityPlot::showPreview(const PreviewResult& r) {
@@ -138,6 +152,7 @@ void SensitivityPlot::showPreview(const PreviewResult& r) {
                               std::min(kLabelTop, vibration_ * kPercent + kLabelLift));
   xAxis->setRange(0, x_max);
   yAxis->setRange(-4, 105);
+  hoist_->show(r.hoist_periods);
   retranslate();
 }
 
@@ -278,6 +293,7 @@ void SensitivityPlot::retranslate() {
   chosen_->setName(shaper_display_name(shaper_));
   others_legend_->setName(tr("Other shapers"));
   point_->setName(tr("Operating point"));
+  hoist_->retranslate();
   if (std::isfinite(ratio_)) {
     label_->setText((custom ? tr("ω/ωr = %1, V = %2 %") : tr("ω/ωd = %1, V = %2 %"))
                         .arg(shown_number(ratio_, 4), shown_number(vibration_ * kPercent)));

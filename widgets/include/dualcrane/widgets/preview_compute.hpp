@@ -12,6 +12,9 @@ CaseResult run_case_with(const Config& c, ShaperType type);
 ComparisonRow run_comparison_row(const Config& c, ShaperType type);
 ComparisonRow row_from_case(const CaseResult& r, ShaperType type, const Config& c);
 
+// The plant's period along the case's hoist (empty without one); throws as run_case does.
+std::vector<HoistPeriodPoint> hoist_period_curve(const Config& c);
+
 // Fills the comparison rows the full runs already answer, the sensitivity curves and the
 // operating point. `rows` holds the metrics-only rows computed elsewhere.
 void assemble_preview(PreviewResult& out, std::vector<ComparisonRow> rows);

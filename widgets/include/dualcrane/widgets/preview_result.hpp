@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dualcrane/config.hpp"
+#include "dualcrane/hoist_periods.hpp"
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/shaper.hpp"
 
@@ -41,6 +42,9 @@ struct PreviewResult {
   // Width of the band of ω/ωr where V <= Vtol (I(Vtol)); 0 for the unshaped move, with no
   // reference period, or when V(1) > Vtol already (no band around ω/ωr = 1).
   double insensitivity = 0;
+  // The plant's exact linearised period and rest along the hoist (period_along_hoist(), as
+  // `period --json` gives it); empty without move.hoist.
+  std::vector<HoistPeriodPoint> hoist_periods;
   double compute_ms = 0;
   bool computed_off_gui_thread = false;
 

@@ -4,21 +4,26 @@
 #include <qcustomplot.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "dualcrane/widgets/preview_result.hpp"
 
 namespace dualcrane {
 
+class HoistPeriodGraph;
+
 // Residual vibration V against ω/ωd for the chosen shaper (others faint behind it), with the
 // operating point: the plant's true frequency over the one the shaper was designed for. A custom
 // sequence, designed for no period of the case, is drawn against ω/ωr instead: ωr from the case's
-// reference period (reference_period()), which the other shapers are designed for.
+// reference period (reference_period()), which the other shapers are designed for. A hoisting
+// case adds the plant's period and rest angle along the hoist below it.
 class SensitivityPlot : public QCustomPlot {
   Q_OBJECT
 
  public:
   explicit SensitivityPlot(QWidget* parent = nullptr);
+  ~SensitivityPlot() override;
   void showPreview(const PreviewResult& r);
   QSize minimumSizeHint() const override { return {320, 240}; }
 
@@ -32,6 +37,11 @@ class SensitivityPlot : public QCustomPlot {
   QCPItemText* operatingLabel() const { return label_; }
   QString titleText() const { return title_->text(); }
   QString ratioAxisLabel() const { return xAxis->label(); }
+  // The period along the hoist (t [s] -> T [s]) and the rest angle (t -> θ1 [°]); shown only
+  // for a hoisting case.
+  bool showsHoistPeriods() const;
+  QCPGraph* hoistPeriodCurve() const;
+  QCPGraph* hoistRestCurve() const;
 
  protected:
   void changeEvent(QEvent* e) override;
@@ -41,6 +51,7 @@ class SensitivityPlot : public QCustomPlot {
   void placeOtherLabels(int count);
   void avoidOverlaps();
 
+  std::unique_ptr<HoistPeriodGraph> hoist_;
   QCPTextElement* title_ = nullptr;
   QCPGraph* chosen_ = nullptr;
   QCPGraph* point_ = nullptr;
