@@ -26,11 +26,11 @@ constexpr std::array<RopeScheduleMode, 3> kSchedules{
 QString HoistGroup::scheduleName(RopeScheduleMode m) {
   switch (m) {
     case RopeScheduleMode::Phase:
-      return tr("Follow the swing's phase, trimmed");
+      return tr("Phase, trimmed");
     case RopeScheduleMode::Warp:
-      return tr("Follow the swing's phase");
+      return tr("Phase only");
     case RopeScheduleMode::Fixed:
-      return tr("Fixed, for the starting ropes");
+      return tr("Fixed times");
   }
   return QString::fromLatin1(to_string(m));
 }
@@ -41,17 +41,18 @@ HoistGroup::HoistGroup(QWidget* parent) : QGroupBox(parent) {
   setChecked(false);
   form_ = new QFormLayout(this);
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form_->setContentsMargins(6, 4, 6, 4);
 
   profile_ = named<QComboBox>(this, QStringLiteral("move.hoist.profile"));
   profile_->addItem(QString(), false);
   profile_->addItem(QString(), true);
-  profile_label_ = new QLabel(this);
+  profile_label_ = wrapped_label(this);
   profile_label_->setBuddy(profile_);
   form_->addRow(profile_label_, profile_);
   buildEditors();
   schedule_ = named<QComboBox>(this, QStringLiteral("shaper.rope_schedule"));
   for (RopeScheduleMode m : kSchedules) schedule_->addItem(QString(), static_cast<int>(m));
-  schedule_label_ = new QLabel(this);
+  schedule_label_ = wrapped_label(this);
   schedule_label_->setBuddy(schedule_);
   form_->addRow(schedule_label_, schedule_);
   issue_ = message_label(this, theme::kError);
@@ -80,6 +81,9 @@ void HoistGroup::buildEditors() {
       if (double* slot = slotFor(key)) *slot = v;
       emit edited();
     });
+    // The table's labels are long ("Rope length after hoisting (crane 1)"): wrapped, they do
+    // not widen the case dock.
+    e->label()->setWordWrap(true);
     form_->addRow(e->label(), e);
     editors_.append(e);
   }
@@ -167,9 +171,10 @@ void HoistGroup::retranslate() {
   for (int i = 0; i < schedule_->count(); ++i)
     schedule_->setItemText(i, scheduleName(kSchedules[static_cast<std::size_t>(i)]));
   schedule_->setToolTip(
-      tr("How the shaper's impulses follow the ropes: at the swing's phase and trimmed on the "
-         "model (default), at the swing's phase only, or at fixed times for the starting "
-         "ropes."));
+      tr("How the shaper's impulses follow the ropes (shaper.rope_schedule). Phase, trimmed: "
+         "spaced in the swing's phase as its period changes, then trimmed on the model of the "
+         "move (the default). Phase only: not trimmed. Fixed times: the shaper for the "
+         "starting ropes."));
 }
 
 void HoistGroup::changeEvent(QEvent* e) {

@@ -18,6 +18,11 @@ namespace {
 // The sensitivity curve stays the tab's main plot; the period below it takes a smaller share.
 constexpr double kRowStretch = 0.6;
 
+void colour_axis(QCPAxis* a, const QColor& c) {
+  a->setLabelColor(c.darker(115));
+  a->setTickLabelColor(c.darker(115));
+}
+
 // Both ends of a range at least `min_span` apart, so a flat curve still has an axis.
 QCPRange padded(double lo, double hi, double min_span) {
   const double pad = std::max(0.08 * (hi - lo), 0.5 * min_span);
@@ -35,14 +40,16 @@ HoistPeriodGraph::HoistPeriodGraph(QCustomPlot* plot, int row) : plot_(plot), ro
   period_->setPen(pen(kShaped, 2.2));
   rest_ = plot_->addGraph(rect_->axis(QCPAxis::atBottom), rect_->axis(QCPAxis::atRight));
   rest_->setPen(pen(kReference, 1.4, Qt::DashLine));
-  legend_ = new QCPLegend;
-  rect_->insetLayout()->addElement(legend_, Qt::AlignTop | Qt::AlignRight);
-  legend_->setLayer(QStringLiteral("legend"));
-  legend_->setBorderPen(pen(kGrid.darker(120), 1));
-  legend_->setBrush(theme::kLegendBack);
-  legend_->setFont(QFont(plot_->font().family(), 9));
-  period_->addToLegend(legend_);
-  rest_->addToLegend(legend_);
+  // Each axis in its curve's colour names the curve: a legend would sit on one of them, the
+  // period falling where the rest angle rises.
+  colour_axis(rect_->axis(QCPAxis::atLeft), kShaped);
+  colour_axis(rect_->axis(QCPAxis::atRight), kReference);
+  title_ = new QCPTextElement(plot_, QString(), QFont(plot_->font().family(), 9, QFont::Bold));
+  title_->setTextColor(kAxis.darker(140));
+  box_ = new QCPLayoutGrid;
+  box_->addElement(0, 0, title_);
+  box_->addElement(1, 0, rect_);
+  box_->setRowSpacing(0);
   place(false);
   retranslate();
 }
@@ -52,7 +59,7 @@ HoistPeriodGraph::~HoistPeriodGraph() {
   if (shown_) return;
   plot_->removeGraph(period_);
   plot_->removeGraph(rest_);
-  delete rect_;
+  delete box_;  // with the title and the rect in it
 }
 
 void HoistPeriodGraph::show(const std::vector<HoistPeriodPoint>& curve) {
@@ -78,20 +85,22 @@ void HoistPeriodGraph::show(const std::vector<HoistPeriodPoint>& curve) {
 void HoistPeriodGraph::place(bool in_layout) {
   QCPLayoutGrid* grid = plot_->plotLayout();
   if (in_layout && !shown_) {
-    grid->addElement(row_, 0, rect_);
+    grid->addElement(row_, 0, box_);
     grid->setRowStretchFactor(row_, kRowStretch);
   } else if (!in_layout && shown_) {
-    grid->take(rect_);
+    grid->take(box_);
     grid->simplify();
   }
   shown_ = in_layout;
-  rect_->setVisible(in_layout);
+  box_->setVisible(in_layout);
   period_->setVisible(in_layout);
   rest_->setVisible(in_layout);
 }
 
 // In the sensitivity plot's context, where its other words are.
 void HoistPeriodGraph::retranslate() {
+  title_->setText(QCoreApplication::translate(
+      "dualcrane::SensitivityPlot", "The plant's period along the hoist (exact, linearised)"));
   rect_->axis(QCPAxis::atBottom)
       ->setLabel(
           QCoreApplication::translate("dualcrane::SensitivityPlot", "Time along the move [s]"));
@@ -99,9 +108,6 @@ void HoistPeriodGraph::retranslate() {
       ->setLabel(QCoreApplication::translate("dualcrane::SensitivityPlot", "Period T [s]"));
   rect_->axis(QCPAxis::atRight)
       ->setLabel(QCoreApplication::translate("dualcrane::SensitivityPlot", "Rest angle θ1 [°]"));
-  period_->setName(QCoreApplication::translate("dualcrane::SensitivityPlot",
-                                               "Exact linearised period while hoisting"));
-  rest_->setName(QCoreApplication::translate("dualcrane::SensitivityPlot", "Rest angle θ1"));
 }
 
 }  // namespace dualcrane

@@ -7,7 +7,8 @@
 
 class QCPAxisRect;
 class QCPGraph;
-class QCPLegend;
+class QCPLayoutGrid;
+class QCPTextElement;
 class QCustomPlot;
 
 namespace dualcrane {
@@ -35,7 +36,8 @@ class HoistPeriodGraph {
   QCustomPlot* plot_;
   int row_;
   QCPAxisRect* rect_ = nullptr;
-  QCPLegend* legend_ = nullptr;
+  QCPLayoutGrid* box_ = nullptr;  // the title over the rect
+  QCPTextElement* title_ = nullptr;
   QCPGraph* period_ = nullptr;
   QCPGraph* rest_ = nullptr;
   bool shown_ = false;
