@@ -55,6 +55,10 @@
             <source> (ghost)</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>rope %1: %2 m (%3 m)</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::CalibrationPage</name>
@@ -2511,6 +2515,41 @@
         </message>
     </context>
     <context>
+        <name>dualcrane::HoistGroup</name>
+        <message>
+            <source>Phase, trimmed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Phase only</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Fixed times</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoist during the move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Both ropes change their length during the move (move.hoist); the shaper follows the swing&apos;s period as it changes.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoist profile</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Shaper while hoisting</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>How the shaper&apos;s impulses follow the ropes (shaper.rope_schedule). Phase, trimmed: spaced in the swing&apos;s phase as its period changes, then trimmed on the model of the move (the default). Phase only: not trimmed. Fixed times: the shaper for the starting ropes.</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
         <name>dualcrane::ImpulseTable</name>
         <message numerus="yes">
             <source>%1 judged against T = %2 s: %n impulse(s), duration %3 s, insensitivity I(%4 %) = %5</source>
@@ -3442,6 +3481,54 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Gravitational acceleration.</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Rope length after hoisting (crane 1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Rope length after hoisting (crane 2)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Crane 1&apos;s rope length at the end of the hoist.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Crane 2&apos;s rope length at the end of the hoist.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoist speed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Speed limit of each rope&apos;s change of length.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoist acceleration</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Acceleration limit of each rope&apos;s change of length.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoist jerk</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Jerk limit of the S-curve hoist profile.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoist start</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>When the hoists start, counted from the start of the move.</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::ParameterPanel</name>
@@ -3746,6 +3833,22 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>ω/ωd = %1, V = %2 %</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The plant&apos;s period along the hoist (exact, linearised)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Time along the move [s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Period T [s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Rest angle θ1 [°]</source>
             <translation type="unfinished" />
         </message>
     </context>

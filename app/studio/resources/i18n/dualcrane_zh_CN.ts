@@ -55,6 +55,10 @@
             <source> (ghost)</source>
             <translation>（虚影）</translation>
         </message>
+        <message>
+            <source>rope %1: %2 m (%3 m)</source>
+            <translation>起升绳 %1：%2 m（%3 m）</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::CalibrationPage</name>
@@ -2578,6 +2582,41 @@
         </message>
     </context>
     <context>
+        <name>dualcrane::HoistGroup</name>
+        <message>
+            <source>Phase, trimmed</source>
+            <translation>按相位并修正</translation>
+        </message>
+        <message>
+            <source>Phase only</source>
+            <translation>仅按相位</translation>
+        </message>
+        <message>
+            <source>Fixed times</source>
+            <translation>固定时刻</translation>
+        </message>
+        <message>
+            <source>Hoist during the move</source>
+            <translation>运动中起升</translation>
+        </message>
+        <message>
+            <source>Both ropes change their length during the move (move.hoist); the shaper follows the swing&apos;s period as it changes.</source>
+            <translation>两根起升绳在运动中改变长度（move.hoist）；整形器跟随摆动周期的变化。</translation>
+        </message>
+        <message>
+            <source>Hoist profile</source>
+            <translation>起升曲线</translation>
+        </message>
+        <message>
+            <source>Shaper while hoisting</source>
+            <translation>起升时的整形</translation>
+        </message>
+        <message>
+            <source>How the shaper&apos;s impulses follow the ropes (shaper.rope_schedule). Phase, trimmed: spaced in the swing&apos;s phase as its period changes, then trimmed on the model of the move (the default). Phase only: not trimmed. Fixed times: the shaper for the starting ropes.</source>
+            <translation>整形器的脉冲如何跟随绳长（shaper.rope_schedule）。按相位并修正：随周期变化按摆动相位排布脉冲，再在运动模型上修正（默认）。仅按相位：不修正。固定时刻：按起始绳长设计的整形器。</translation>
+        </message>
+    </context>
+    <context>
         <name>dualcrane::ImpulseTable</name>
         <message numerus="yes">
             <source>%1 judged against T = %2 s: %n impulse(s), duration %3 s, insensitivity I(%4 %) = %5</source>
@@ -3506,6 +3545,54 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Gravitational acceleration.</source>
             <translation>重力加速度。</translation>
         </message>
+        <message>
+            <source>Rope length after hoisting (crane 1)</source>
+            <translation>起升后绳长（起重机 1）</translation>
+        </message>
+        <message>
+            <source>Rope length after hoisting (crane 2)</source>
+            <translation>起升后绳长（起重机 2）</translation>
+        </message>
+        <message>
+            <source>Crane 1&apos;s rope length at the end of the hoist.</source>
+            <translation>起升结束时起重机 1 的绳长。</translation>
+        </message>
+        <message>
+            <source>Crane 2&apos;s rope length at the end of the hoist.</source>
+            <translation>起升结束时起重机 2 的绳长。</translation>
+        </message>
+        <message>
+            <source>Hoist speed</source>
+            <translation>起升速度</translation>
+        </message>
+        <message>
+            <source>Speed limit of each rope&apos;s change of length.</source>
+            <translation>每根绳长度变化的速度上限。</translation>
+        </message>
+        <message>
+            <source>Hoist acceleration</source>
+            <translation>起升加速度</translation>
+        </message>
+        <message>
+            <source>Acceleration limit of each rope&apos;s change of length.</source>
+            <translation>每根绳长度变化的加速度上限。</translation>
+        </message>
+        <message>
+            <source>Hoist jerk</source>
+            <translation>起升加加速度</translation>
+        </message>
+        <message>
+            <source>Jerk limit of the S-curve hoist profile.</source>
+            <translation>S 曲线起升的加加速度上限。</translation>
+        </message>
+        <message>
+            <source>Hoist start</source>
+            <translation>起升开始</translation>
+        </message>
+        <message>
+            <source>When the hoists start, counted from the start of the move.</source>
+            <translation>起升开始的时刻，从运动开始起计。</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::ParameterPanel</name>
@@ -3925,6 +4012,22 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>ω/ωd = %1, V = %2 %</source>
             <translation>ω/ωd = %1，V = %2 %</translation>
+        </message>
+        <message>
+            <source>The plant&apos;s period along the hoist (exact, linearised)</source>
+            <translation>起升过程中对象的周期（精确，线性化）</translation>
+        </message>
+        <message>
+            <source>Time along the move [s]</source>
+            <translation>运动时间 [s]</translation>
+        </message>
+        <message>
+            <source>Period T [s]</source>
+            <translation>周期 T [s]</translation>
+        </message>
+        <message>
+            <source>Rest angle θ1 [°]</source>
+            <translation>静止角 θ1 [°]</translation>
         </message>
     </context>
     <context>
