@@ -11,9 +11,18 @@ if(TARGET dualcrane_liftplan)
   target_link_libraries(dualcrane PRIVATE dualcrane_liftplan)
   target_compile_definitions(dualcrane PRIVATE DUALCRANE_LIFT_PLAN=1)
   # Qt's keyword macros (emit, signals, slots) stay out of the other commands' batches.
-  set_source_files_properties(cmd_lift_plan.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  set_source_files_properties(cmd_lift_plan.cpp calibrate_record_pdf.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 target_compile_definitions(dualcrane PRIVATE DUALCRANE_VERSION="${PROJECT_VERSION}")
+# The commit the commissioning record names (as the lift plan does), refreshed on every build.
+set(DUALCRANE_CLI_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/dualcrane_commit.hpp)
+add_custom_target(dualcrane_cli_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${DUALCRANE_CLI_COMMIT_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${DUALCRANE_CLI_COMMIT_HEADER}
+  COMMENT "Reading the git commit for the commissioning record" VERBATIM)
+add_dependencies(dualcrane dualcrane_cli_commit)
 dualcrane_warnings(dualcrane)
 install(TARGETS dualcrane RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -14,9 +14,12 @@
 #include <memory>
 #include <optional>
 
+#include "calibrate_record.hpp"
+#include "calibrate_verify.hpp"
 #include "cmd_run_session.hpp"
 #include "common.hpp"
 #include "drive_lags_report.hpp"
+#include "dualcrane/commissioning_record.hpp"
 #include "dualcrane/drivers/calibration.hpp"
 #include "dualcrane/drivers/calibration_lags.hpp"
 #include "dualcrane/identify.hpp"
@@ -37,6 +40,9 @@ struct CalibrateArgs {
   std::string drives;
   std::string log;
   std::string write;
+  std::string record_out, record_pdf, crane_name;
+  std::string language = "en";
+  bool verify = false;
   std::optional<double> distance;
   std::optional<double> record_s;
   double threshold_deg = 0.1;
@@ -76,6 +82,7 @@ struct Calibration {
   double record_s = 0;
   std::string log;
   SwingIdentification id;
+  RecordFit fit;  // the record's view of it, with the plot's samples
   CraneParams plant;
   drv::DriveLagFindings lags;  // each drive's lag, reference to speed
   bool drive_model = false;    // the ranking ran the trolleys through an identified lag
@@ -112,6 +119,23 @@ RunOutcome run_test_move(const CalibrateArgs& a, const Config& c, const drv::Dri
   return perform_run(req);
 }
 
+// The config's shaper options with the identified damping: the shapers are ranked, and the
+// calibrated config designs them, for the swing's own decay (a negative fitted damping, noise
+// on an undamped swing, is none).
+Config with_identified_damping(const Config& c, const SwingIdentification& id) {
+  Config d = c;
+  d.shaper.damping = std::max(0.0, id.damping);
+  return d;
+}
+
+// The calibrated config: design = the identified plant, the recommended shaper for it.
+Config calibrated_config(const Config& c, const Calibration& cal) {
+  Config w = with_identified_damping(c, cal.id);
+  w.design = cal.plant;
+  if (cal.rank.recommended) w.shaper.type = *cal.rank.recommended;
+  return w;
+}
+
 // The record read back: the swing identified, the rope length that explains its period, each
 // speed drive's lag, every shaper ranked on that plant through those drives.
 void identify_plant(const CalibrateArgs& a, const Config& c, const drv::DrivesConfig& drives,
@@ -123,14 +147,16 @@ void identify_plant(const CalibrateArgs& a, const Config& c, const drv::DrivesCo
                         a.drives + " (the shipped drivesim files do)");
   }
   cal.id = identify_swing(rec, IdentifyOptions{}, "log");
+  cal.fit = record_fit(cal.id, rec, c.crane);
   cal.plant = c.crane;
-  cal.plant.rope_length = rope_length_for_period(c.crane, cal.id.natural_period_s);
+  cal.plant.rope_length = cal.fit.rope_length_m;
   cal.lags = drv::identify_drive_lags(rec, drives);
   ShaperRankOptions ro;
   ro.threshold_deg = a.threshold_deg;
   ro.drive_lag = drv::ranking_lags(cal.lags, drives);
   cal.drive_model = ro.drive_lag[0] || ro.drive_lag[1];
-  cal.rank = rank_shapers(c, cal.plant, cal.id.period_uncertainty_s, ro);
+  cal.rank =
+      rank_shapers(with_identified_damping(c, cal.id), cal.plant, cal.id.period_uncertainty_s, ro);
   for (const std::string& w : cal.id.warnings)
     std::cerr << "dualcrane calibrate: warning: " << w << "\n";
 }
@@ -200,6 +226,105 @@ void print_calibration(const CalibrateArgs& a, const Config& c, const Calibratio
   }
 }
 
+// Every output the record and the verification write, checked before anything moves: none
+// over an input, none over another.
+void check_record_outputs(const CalibrateArgs& a, const std::string& log) {
+  const std::vector<std::string> inputs{a.config.path, a.drives};
+  require_record_language(a.language);
+  const std::pair<const char*, const std::string*> outs[] = {{"--record-out", &a.record_out},
+                                                             {"--record-pdf", &a.record_pdf},
+                                                             {"--write", &a.write},
+                                                             {"--log", &log}};
+  for (std::size_t i = 0; i < std::size(outs); ++i)
+    for (std::size_t k = i + 1; k < std::size(outs); ++k)
+      require_different_files(outs[i].first, *outs[i].second, outs[k].first, *outs[k].second,
+                              "two outputs of one calibration");
+  if (!a.record_out.empty()) check_output_file(a.record_out, OutputFile{"--record-out", inputs});
+  if (!a.record_pdf.empty()) {
+    if (!record_pdf_available()) write_record_pdf({}, a.record_pdf, a.language, inputs);
+    check_output_file(a.record_pdf, OutputFile{"--record-pdf", inputs});
+  }
+  if (!a.verify) return;
+  for (const char* which : {"before", "after"}) {
+    const std::string v = verification_log(log, which);
+    for (const auto& [flag, path] : outs)
+      require_different_files("--verify", v, flag, *path, "a verification log would overwrite it");
+  }
+}
+
+CommissioningRecord make_record(const CalibrateArgs& a, const Config& c, const Calibration& cal) {
+  CommissioningRecord r;
+  r.identity = record_identity(a.config.path, a.drives, a.crane_name);
+  const MoveSpec m = cal.move.value_or(MoveSpec{});
+  r.test_move = {m.distance, m.max_velocity, m.max_acceleration, cal.record_s, cal.log};
+  r.fit = cal.fit;
+  r.ranking = record_ranking(cal.rank);
+  r.applied = applied_changes(c, calibrated_config(c, cal));
+  r.written = a.write.empty() || !cal.rank.recommended ? "" : a.write;
+  return r;
+}
+
+// --verify: the old config's move and the calibrated one's, measured on the crane. Returns
+// the exit code (0 both completed).
+int verify(const CalibrateArgs& a, const Config& c, const drv::DrivesConfig& drives,
+           const Calibration& cal, std::optional<RecordVerification>& out) {
+  VerifyRequest v;
+  v.old_config = c;
+  v.new_config = calibrated_config(c, cal);
+  v.identified = cal.plant;
+  v.drives = drives;
+  v.inputs = {a.config.path, a.drives};
+  v.log_before = verification_log(cal.log, "before");
+  v.log_after = verification_log(cal.log, "after");
+  v.case_name = std::filesystem::path(a.config.path).filename().string();
+  v.hold_s = verification_hold_s(cal.plant);
+  v.quiet = a.config.json;
+  const VerifyOutcome o = run_verification(v);
+  if (!o.failed.empty()) {
+    std::fprintf(stderr, "dualcrane calibrate: verification: %s did not complete\n",
+                 o.failed.c_str());
+    return o.exit_code;
+  }
+  out = o.verification;
+  return kOk;
+}
+
+nlohmann::json verification_json(const std::optional<RecordVerification>& v) {
+  if (!v) return nullptr;
+  const auto run = [](const VerificationRun& r) {
+    return nlohmann::json{{"shaper", r.shaper},
+                          {"residual_swing_deg", opt_json(r.residual_deg)},
+                          {"residual_sigma_deg", r.residual_sigma_deg},
+                          {"peak_swing_deg", opt_json(r.peak_swing_deg)},
+                          {"log", r.log}};
+  };
+  return {{"distance_m", v->distance_m},
+          {"hold_s", v->hold_s},
+          {"before", run(v->before)},
+          {"after", run(v->after)}};
+}
+
+void print_verification(const RecordVerification& v) {
+  const auto res = [](const VerificationRun& r) {
+    return r.residual_deg ? figure_text(*r.residual_deg, 3) + " deg" : std::string("none");
+  };
+  std::printf(
+      "\nverification (%s m, residual fitted over %s s of hold):\n  before  %-12s %s  (%s)\n"
+      "  after   %-12s %s  (%s)\n",
+      figure_text(v.distance_m, 4).c_str(), figure_text(v.hold_s, 3).c_str(),
+      v.before.shaper.c_str(), res(v.before).c_str(), v.before.log.c_str(), v.after.shaper.c_str(),
+      res(v.after).c_str(), v.after.log.c_str());
+}
+
+// The record's JSON and PDF, after everything it holds was found (nothing is written when a
+// step before failed).
+void write_record(const CalibrateArgs& a, const CommissioningRecord& r) {
+  const std::vector<std::string> inputs{a.config.path, a.drives};
+  if (!a.record_out.empty())
+    save_commissioning_record(a.record_out, r, OutputFile{"--record-out", inputs});
+  if (!a.record_pdf.empty()) write_record_pdf(r, a.record_pdf, a.language, inputs);
+}
+
 void calibrate_command(const CalibrateArgs& a, Context& ctx) {
   ignore_broken_pipes();
   // The record is read back after the move to identify the crane; --write comes after that.
@@ -212,6 +337,7 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
     check_output_file(a.write, OutputFile{"--write", {a.config.path, a.drives}});
   Calibration cal;
   cal.log = a.log.empty() ? default_log_path() : a.log;
+  check_record_outputs(a, cal.log);
   // Free swing after the move: enough periods for the fit to separate period from damping.
   cal.record_s = a.record_s ? *a.record_s : drv::calibration_record_s(c.crane);
 
@@ -231,25 +357,34 @@ void calibrate_command(const CalibrateArgs& a, Context& ctx) {
     return;
   }
   identify_plant(a, c, drives, cal);
-  if (!a.write.empty() && cal.rank.recommended) {
-    Config w = c;
-    w.design = cal.plant;
-    w.shaper.type = *cal.rank.recommended;
-    save_config(a.write, w);
-  }
+  if (!a.write.empty() && cal.rank.recommended) save_config(a.write, calibrated_config(c, cal));
   // The test move's own result, as `run` reports one: predicted (the config's crane) beside
   // measured (the crane as it is), before the calibration says why they differ.
   const std::optional<RunResult> predicted = predicted_result(drives, o.plan);
+  if (!json) {
+    print_result(predicted, o.summary.measured);
+    print_calibration(a, c, cal);
+  }
+  CommissioningRecord record = make_record(a, c, cal);
+  ctx.exit_code = a.verify ? verify(a, c, drives, cal, record.verification) : kOk;
+  if (ctx.exit_code == kOk) write_record(a, record);
   if (json) {
     auto j = calibration_json(a, cal);
     j["measured"] = result_json(o.summary.measured);
     j["predicted"] = result_json(predicted);
+    j["verification"] = verification_json(record.verification);
+    j["record"] = a.record_out.empty() || ctx.exit_code ? nlohmann::json(nullptr)
+                                                        : nlohmann::json(a.record_out);
+    j["record_pdf"] = a.record_pdf.empty() || ctx.exit_code ? nlohmann::json(nullptr)
+                                                            : nlohmann::json(a.record_pdf);
     print_json(j);
   } else {
-    print_result(predicted, o.summary.measured);
-    print_calibration(a, c, cal);
+    if (record.verification) print_verification(*record.verification);
+    if (ctx.exit_code == kOk && !a.record_out.empty())
+      std::printf("commissioning record: %s\n", a.record_out.c_str());
+    if (ctx.exit_code == kOk && !a.record_pdf.empty())
+      std::printf("commissioning record (PDF): %s\n", a.record_pdf.c_str());
   }
-  ctx.exit_code = kOk;
 }
 
 }  // namespace
@@ -281,6 +416,22 @@ void add_calibrate_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--write", a->write,
                   "Save the config with design = the identified plant and the recommended "
                   "shaper (atomically; never over an input)");
+  cmd->add_option("--record-out", a->record_out,
+                  "Write the commissioning record (JSON): identity, test move, fit, shaper table, "
+                  "recommendation, what the calibrated config changes and, with --verify, the "
+                  "measured residual before and after (atomically; never over an input)")
+      ->type_name("REC.json");
+  cmd->add_option("--record-pdf", a->record_pdf,
+                  "The same record as an A4 PDF (builds with Qt), in --language")
+      ->type_name("REC.pdf");
+  cmd->add_option("--language", a->language, "The record PDF's language: en or zh_CN")
+      ->type_name("CODE");
+  cmd->add_option("--crane-name", a->crane_name, "The crane's name, printed on the record")
+      ->type_name("NAME");
+  cmd->add_flag("--verify", a->verify,
+                "After identifying: the config's move run twice, each from rest (settle moves) "
+                "and held still after it so its residual is measured, once with the config as "
+                "given and once as calibrated; logs <log>-verify-before.csv and -after.csv");
   cmd->footer(kStopSignalsHelp);
 }
 

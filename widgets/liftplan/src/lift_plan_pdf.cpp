@@ -13,10 +13,6 @@
 #include "plan_plots.hpp"
 
 namespace dualcrane::liftplan {
-namespace {
-
-constexpr int kDpi = 300;
-
 // Chinese text needs a CJK face first: a Latin face first would take the digits and letters
 // and leave the Chinese to a fallback of the platform's choosing.
 QFont plan_font(const PlanText& t, double points) {
@@ -29,11 +25,7 @@ QFont plan_font(const PlanText& t, double points) {
   return f;
 }
 
-// Each page's footer names the plan it belongs to: its date, config file and the start of the
-// config's hash (a page that comes loose still says which plan it is of).
-void paint_footer(QPainter& p, const QSizeF& page, const PlanDocument& d) {
-  const QString s = QString::fromStdString(d.identity.date + "  " + d.identity.config.name + "  " +
-                                           d.identity.config.sha256.substr(0, 16));
+void paint_footer_text(QPainter& p, const QSizeF& page, const QString& s) {
   p.save();
   QFont f = p.font();
   f.setPointSizeF(7);
@@ -41,6 +33,18 @@ void paint_footer(QPainter& p, const QSizeF& page, const PlanDocument& d) {
   p.setPen(QColor(110, 110, 110));
   p.drawText(QRectF(0, page.height() + 2, page.width(), 60), Qt::AlignRight | Qt::AlignTop, s);
   p.restore();
+}
+
+namespace {
+
+constexpr int kDpi = 300;
+
+// Each page's footer names the plan it belongs to: its date, config file and the start of the
+// config's hash (a page that comes loose still says which plan it is of).
+void paint_footer(QPainter& p, const QSizeF& page, const PlanDocument& d) {
+  paint_footer_text(p, page,
+                    QString::fromStdString(d.identity.date + "  " + d.identity.config.name + "  " +
+                                           d.identity.config.sha256.substr(0, 16)));
 }
 
 }  // namespace

@@ -8,21 +8,10 @@
 #include <cmath>
 #include <limits>
 
+#include "plot_axes.hpp"
+
 namespace dualcrane::liftplan {
 namespace {
-
-struct Curve {
-  const std::vector<double>* x;
-  std::vector<double> y;
-  QColor colour;
-  QString label;
-  Qt::PenStyle style = Qt::SolidLine;
-};
-
-struct Axes {
-  QString title, x_label, y_label;
-  std::vector<Curve> curves;
-};
 
 // A step of 1, 2 or 5 x 10^k giving about `ticks` intervals over span.
 double tick_step(double span, int ticks) {
@@ -124,7 +113,8 @@ void draw_legend(QPainter& p, const QRectF& box, const Axes& a, double unit) {
   }
 }
 
-// One plot in `area`: title above, tick labels left and below, a legend at the top right.
+}  // namespace
+
 void draw_axes(QPainter& p, const QRectF& area, const Axes& a, double unit) {
   const QFontMetricsF fm(p.font(), p.device());
   const QRectF box = area.adjusted(fm.horizontalAdvance(QStringLiteral("-00000")) + 4 * unit,
@@ -147,6 +137,8 @@ void draw_axes(QPainter& p, const QRectF& area, const Axes& a, double unit) {
       a.x_label);
   draw_legend(p, box, a, unit);
 }
+
+namespace {
 
 std::vector<double> scaled(const std::vector<double>& v, double k) {
   std::vector<double> out(v.size());

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QFont>
+#include <QPainter>
 #include <QString>
 #include <QTranslator>
 
@@ -19,6 +21,11 @@ class PlanText {
   QTranslator translator_;
   bool chinese_ = false;
 };
+
+// The documents' face at `points`: a CJK face first for Chinese (lift_plan_pdf.cpp).
+QFont plan_font(const PlanText& t, double points);
+// A page's footer line, right-aligned below the text area `page` (lift_plan_pdf.cpp).
+void paint_footer_text(QPainter& p, const QSizeF& page, const QString& s);
 
 // A figure with `decimals` digits after the point, "." in every language: "10.000".
 QString fixed(double v, int decimals);
