@@ -7,6 +7,7 @@
 
 #include "common.hpp"
 #include "dualcrane/angles.hpp"
+#include "dualcrane/commissioning_record.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/liftplan/lift_plan_document.hpp"
 
@@ -16,6 +17,7 @@ namespace {
 struct LiftPlanArgs {
   ConfigOptions config;
   std::string drives;
+  std::string record;  // --record: a commissioning record to include
   std::string out;
   std::string language = "en";
   std::string margin_rule = "derating";
@@ -182,8 +184,15 @@ void run(const LiftPlanArgs& a, Context& ctx) {
   liftplan::PlanDocument doc;
   if (!a.drives.empty())
     doc.drives = liftplan::drive_summaries(drivers::load_drives_config(a.drives));
+  std::optional<CommissioningRecord> record;
+  if (!a.record.empty()) {
+    record = read_commissioning_record(a.record, "--record");
+    inputs.push_back(a.record);
+    check_output_file(a.out, OutputFile{"--out", inputs});
+  }
   const LiftPlan plan = plan_lift(c, rule, a.uncertainty);
   doc.plan = &plan;
+  doc.record = record ? &*record : nullptr;
   doc.identity = liftplan::make_identity(a.config.path, a.drives);
   doc.language = QString::fromStdString(a.language);
 
@@ -194,10 +203,14 @@ void run(const LiftPlanArgs& a, Context& ctx) {
   char* argv[] = {name, nullptr};
   QGuiApplication app(argc, argv);
   liftplan::write_lift_plan_pdf(doc, a.out, inputs);
-  if (a.config.json)
-    print_json(plan_json(doc, a.out));
-  else
+  if (a.config.json) {
+    auto j = plan_json(doc, a.out);
+    // The record's numbers as its own file holds them.
+    j["record"] = record ? nlohmann::json::parse(to_json_text(*record)) : nlohmann::json(nullptr);
+    print_json(j);
+  } else {
     print_summary(plan, a.out);
+  }
   ctx.exit_code = kOk;
 }
 
@@ -216,6 +229,10 @@ void add_lift_plan_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--drives", a->drives, "The drives file the lift runs on (listed and hashed)")
       ->type_name("DRIVES.json");
   cmd->add_option("--language", a->language, "The plan's language: en or zh_CN")->type_name("CODE");
+  cmd->add_option("--record", a->record,
+                  "Include the crane's commissioning record (calibrate --record-out): its "
+                  "section in the PDF, its numbers under \"record\" in --json")
+      ->type_name("CAL.json");
   cmd->add_option("--margin-rule", a->margin_rule,
                   "derating: dynamic peak <= rated load x crane.tandem_derating (default); "
                   "share: rated load >= (1 + --share-margin) x dynamic peak")

@@ -300,7 +300,13 @@ std::string to_json_text(const CommissioningRecord& r) {
 CommissioningRecord parse_commissioning_record(const std::string& text, const std::string& source) {
   const json j =
       parse_json_document(text, source, {"record", "a commissioning record", IndexStyle::Dotted});
-  CommissioningRecord r = read_record(RecordObject(j, ""));
+  CommissioningRecord r;
+  try {
+    r = read_record(RecordObject(j, ""));
+  } catch (const InputError& e) {
+    // The file named, as the other readers name theirs.
+    throw InputError(e.field(), source + ": " + e.what(), e.value(), e.unit(), e.allowed());
+  }
   const std::vector<ValidationIssue> issues = validate(r);
   if (!issues.empty()) {
     const ValidationIssue& i = issues.front();

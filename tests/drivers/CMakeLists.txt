@@ -66,6 +66,10 @@ if(TARGET dualcrane AND TARGET dualcrane-drivesim)
                       test_settle_cli.cpp test_profiles_cli.cpp process.cpp)
   # Commissioning end to end (real-time runs of a minute or more each).
   dualcrane_cli_suite(test_drivers_calibrate 400 test_calibrate_cli.cpp process.cpp)
+  # The commissioning record with its verification moves (one calibration, four motions, in
+  # real time: about 100 s); it reads the run logs back with the core.
+  dualcrane_cli_suite(test_drivers_commissioning 300 test_commissioning_cli.cpp process.cpp)
+  target_link_libraries(test_drivers_commissioning PRIVATE dualcrane_core)
   # The converters' lag identified by calibrate (one real-time test move).
   dualcrane_cli_suite(test_drivers_calibrate_lag 200 test_calibrate_lag.cpp process.cpp)
 endif()

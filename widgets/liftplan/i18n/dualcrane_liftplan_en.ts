@@ -415,5 +415,193 @@
         <source>Robustness map: θ1res [°]</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Commissioning record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Crane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not named</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unshaped trapezoid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Free swing recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Test move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Period (damped)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Natural period</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Damping ratio ζ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rope length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>config: %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplitude at the window&apos;s start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Window, readings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The identified swing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>± one standard error; the rope length is the one whose natural period is the identified one, the config&apos;s other geometry kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no shaper could be evaluated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the shortest delay whose worst case is within %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: none keeps the worst case within %2; this one leaves the least</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Worst case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapers on the identified plant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The config&apos;s move on the identified plant (period %1 s); worst case over %2 … %3 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recommendation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Old</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibrated config was not written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Written to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied (old → new)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The verification moves were not run.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before (config as given)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After (calibrated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured residual swing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured peak swing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The config&apos;s move (%1 m), each time from rest, then %2 s held still: the residual is the free swing&apos;s amplitude fitted over that hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Commissioned by</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accepted by</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time after the test move [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Free swing: measured and fitted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured θ1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fitted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Residuals (measured − fitted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

@@ -415,5 +415,193 @@
         <source>Robustness map: θ1res [°]</source>
         <translation>鲁棒性图：θ1res [°]</translation>
     </message>
+    <message>
+        <source>Commissioning record</source>
+        <translation>调试记录</translation>
+    </message>
+    <message>
+        <source>Crane</source>
+        <translation>吊车</translation>
+    </message>
+    <message>
+        <source>not named</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>unshaped trapezoid</source>
+        <translation>未整形梯形曲线</translation>
+    </message>
+    <message>
+        <source>Free swing recorded</source>
+        <translation>记录的自由摆动时长</translation>
+    </message>
+    <message>
+        <source>Run log</source>
+        <translation>运行日志</translation>
+    </message>
+    <message>
+        <source>Test move</source>
+        <translation>试验运行</translation>
+    </message>
+    <message>
+        <source>Period (damped)</source>
+        <translation>周期（有阻尼）</translation>
+    </message>
+    <message>
+        <source>Natural period</source>
+        <translation>固有周期</translation>
+    </message>
+    <message>
+        <source>Damping ratio ζ</source>
+        <translation>阻尼比 ζ</translation>
+    </message>
+    <message>
+        <source>Rope length</source>
+        <translation>绳长</translation>
+    </message>
+    <message>
+        <source>config: %1 m</source>
+        <translation>配置：%1 m</translation>
+    </message>
+    <message>
+        <source>Amplitude at the window&apos;s start</source>
+        <translation>窗口起点振幅</translation>
+    </message>
+    <message>
+        <source>Fit RMS</source>
+        <translation>拟合均方根误差</translation>
+    </message>
+    <message>
+        <source>Window, readings</source>
+        <translation>窗口、读数</translation>
+    </message>
+    <message>
+        <source>The identified swing</source>
+        <translation>辨识的摆动</translation>
+    </message>
+    <message>
+        <source>± one standard error; the rope length is the one whose natural period is the identified one, the config&apos;s other geometry kept.</source>
+        <translation>± 一个标准误差；绳长为固有周期等于辨识周期的绳长，配置的其他几何参数不变。</translation>
+    </message>
+    <message>
+        <source>no shaper could be evaluated</source>
+        <translation>没有可评估的整形器</translation>
+    </message>
+    <message>
+        <source>%1: the shortest delay whose worst case is within %2</source>
+        <translation>%1：最坏情况在 %2 以内的最短延迟</translation>
+    </message>
+    <message>
+        <source>%1: none keeps the worst case within %2; this one leaves the least</source>
+        <translation>%1：没有整形器能使最坏情况在 %2 以内；此整形器残余最小</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>残余摆动</translation>
+    </message>
+    <message>
+        <source>Worst case</source>
+        <translation>最坏情况</translation>
+    </message>
+    <message>
+        <source>Shapers on the identified plant</source>
+        <translation>辨识对象上的整形器</translation>
+    </message>
+    <message>
+        <source>The config&apos;s move on the identified plant (period %1 s); worst case over %2 … %3 s.</source>
+        <translation>配置的运行在辨识对象上（周期 %1 s）；最坏情况取 %2 … %3 s 范围。</translation>
+    </message>
+    <message>
+        <source>Recommendation</source>
+        <translation>推荐</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>字段</translation>
+    </message>
+    <message>
+        <source>Old</source>
+        <translation>原值</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation>新值</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>The calibrated config was not written.</source>
+        <translation>未写出标定后的配置。</translation>
+    </message>
+    <message>
+        <source>Written to %1.</source>
+        <translation>已写入 %1。</translation>
+    </message>
+    <message>
+        <source>Applied (old → new)</source>
+        <translation>已应用（原值 → 新值）</translation>
+    </message>
+    <message>
+        <source>Verification</source>
+        <translation>验证</translation>
+    </message>
+    <message>
+        <source>The verification moves were not run.</source>
+        <translation>未进行验证运行。</translation>
+    </message>
+    <message>
+        <source>Before (config as given)</source>
+        <translation>标定前（原配置）</translation>
+    </message>
+    <message>
+        <source>After (calibrated)</source>
+        <translation>标定后</translation>
+    </message>
+    <message>
+        <source>Measured residual swing</source>
+        <translation>实测残余摆动</translation>
+    </message>
+    <message>
+        <source>Measured peak swing</source>
+        <translation>实测最大摆动</translation>
+    </message>
+    <message>
+        <source>The config&apos;s move (%1 m), each time from rest, then %2 s held still: the residual is the free swing&apos;s amplitude fitted over that hold.</source>
+        <translation>配置的运行（%1 m），每次均从静止开始，之后保持静止 %2 s：残余摆动为在此保持时间内拟合的自由摆动振幅。</translation>
+    </message>
+    <message>
+        <source>Commissioned by</source>
+        <translation>调试人</translation>
+    </message>
+    <message>
+        <source>Accepted by</source>
+        <translation>验收人</translation>
+    </message>
+    <message>
+        <source>time after the test move [s]</source>
+        <translation>试验运行后的时间 [s]</translation>
+    </message>
+    <message>
+        <source>Free swing: measured and fitted</source>
+        <translation>自由摆动：实测与拟合</translation>
+    </message>
+    <message>
+        <source>measured θ1</source>
+        <translation>实测 θ1</translation>
+    </message>
+    <message>
+        <source>fitted</source>
+        <translation>拟合</translation>
+    </message>
+    <message>
+        <source>Residuals (measured − fitted)</source>
+        <translation>残差（实测 − 拟合）</translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation>残差</translation>
+    </message>
 </context>
 </TS>

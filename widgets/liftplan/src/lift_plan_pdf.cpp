@@ -11,6 +11,7 @@
 #include "dualcrane/liftplan/lift_plan_document.hpp"
 #include "plan_html.hpp"
 #include "plan_plots.hpp"
+#include "record_html.hpp"
 
 namespace dualcrane::liftplan {
 // Chinese text needs a CJK face first: a Latin face first would take the digits and letters
@@ -83,6 +84,11 @@ QByteArray render_lift_plan_pdf(const PlanDocument& d) {
   w.newPage();
   paint_plots(p, QRectF(QPointF(0, 0), page), *d.plan, t);
   paint_footer(p, page, d);
+  if (d.record && !d.record->fit.t_s.empty()) {
+    w.newPage();
+    paint_record_fit(p, QRectF(0, 0, page.width(), page.height() * 0.6), d.record->fit, t);
+    paint_footer(p, page, d);
+  }
   if (d.plan->robustness.available) {
     w.newPage();
     paint_robustness(p, QRectF(QPointF(0, 0), page), *d.plan, t);

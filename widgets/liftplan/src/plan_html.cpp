@@ -7,6 +7,7 @@
 
 #include "dualcrane/angles.hpp"
 #include "dualcrane/liftplan/lift_plan_document.hpp"
+#include "record_html.hpp"
 
 namespace dualcrane::liftplan {
 namespace {
@@ -261,6 +262,13 @@ QString signoff_html(const PlanText& t) {
   return heading(t(QT_TRANSLATE_NOOP("LiftPlan", "Sign-off"))) + h + QStringLiteral("</table>");
 }
 
+// The crane's commissioning record, when the plan was given one.
+QString commissioning_html(const PlanDocument& d, const PlanText& t) {
+  if (!d.record) return {};
+  return heading(t(QT_TRANSLATE_NOOP("LiftPlan", "Commissioning record"))) +
+         record_sections_html(*d.record, t, QStringLiteral("h4"));
+}
+
 }  // namespace
 
 QString plan_html(const PlanDocument& d, const PlanText& t) {
@@ -268,7 +276,7 @@ QString plan_html(const PlanDocument& d, const PlanText& t) {
   return QStringLiteral("<html><body><h1>") + t(QT_TRANSLATE_NOOP("LiftPlan", "Tandem lift plan")) +
          QStringLiteral("</h1>") + identity_html(d.identity, t) + lift_html(p, t) +
          cranes_html(p, t) + shaper_html(p, t) + drives_html(d.drives, t) + stops_html(t) +
-         signoff_html(t) + QStringLiteral("</body></html>");
+         commissioning_html(d, t) + signoff_html(t) + QStringLiteral("</body></html>");
 }
 
 }  // namespace dualcrane::liftplan

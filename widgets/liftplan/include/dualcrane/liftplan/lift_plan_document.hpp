@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dualcrane/commissioning_record.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/lift_plan.hpp"
 
@@ -59,6 +60,9 @@ struct PlanDocument {
   PlanIdentity identity;
   std::vector<DriveSummary> drives;  // empty without a drives file
   QString language = QStringLiteral("en");
+  // The crane's commissioning record (lift-plan --record): its section before the sign-off
+  // and its fit plot on a page of its own; none: not printed.
+  const CommissioningRecord* record = nullptr;
 };
 
 // The PDF's bytes: A4 pages of text (QTextDocument), then the plots drawn with QPainter as
