@@ -60,7 +60,8 @@ void check_fit(const RecordFit& f, RecordIssues& is) {
   is.range("fit.period_s", f.period_s, 0, false, 600, true, "s");
   is.range("fit.natural_period_s", f.natural_period_s, 0, false, 600, true, "s");
   is.range("fit.period_sigma_s", f.period_sigma_s, 0, true, 600, true, "s");
-  is.range("fit.damping", f.damping, 0, true, 1, false);
+  // As fitted: on an undamped swing the fit's damping scatters about 0, below it too.
+  is.range("fit.damping", f.damping, -1, false, 1, false);
   is.range("fit.damping_sigma", f.damping_sigma, 0, true, 1, true);
   const ParamInfo* rope = find_param_info("rope_length");
   is.range("fit.rope_length_m", f.rope_length_m, rope->min, !rope->min_exclusive, rope->max, true,

@@ -172,6 +172,8 @@ TEST(CommissioningRecord, SavingIsAtomicAndRefusesAnInvalidRecord) {
   CommissioningRecord r = sample_record();
   save_commissioning_record(path, r, {"--record-out", {}});
   EXPECT_EQ(to_json_text(read_commissioning_record(path)), to_json_text(r));
+  r.fit.damping = -1e-6;  // an undamped swing's fit may give this: kept as found
+  save_commissioning_record(path, r, {"--record-out", {}});
   const std::string good = testing::read_text(path);
   r.fit.damping = 2;
   EXPECT_EQ(error_of([&] {
