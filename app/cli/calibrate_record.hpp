@@ -14,8 +14,8 @@ namespace dualcrane::cli {
 RecordIdentity record_identity(const std::string& config_path, const std::string& drives_path,
                                const std::string& crane_name);
 
-// Whether this build writes PDFs (a build with Qt).
-bool record_pdf_available();
+// Throws InputError("--record-pdf") in a build that writes no PDF (without Qt).
+void require_record_pdf();
 // Writes the record's A4 PDF in `language` ("en", "zh_CN") atomically, never over `inputs`.
 // Throws InputError("--record-pdf") when it cannot (also in a build without Qt).
 void write_record_pdf(const CommissioningRecord& r, const std::string& path,

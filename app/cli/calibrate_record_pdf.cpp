@@ -27,9 +27,7 @@ void record_qt_messages(QtMsgType type, const QMessageLogContext& context, const
 
 }  // namespace
 
-bool record_pdf_available() {
-  return true;
-}
+void require_record_pdf() {}
 
 void require_record_language(const std::string& code) {
   liftplan::require_plan_language(code, "--language");
@@ -49,8 +47,10 @@ void write_record_pdf(const CommissioningRecord& r, const std::string& path,
 
 #else
 
-bool record_pdf_available() {
-  return false;
+void require_record_pdf() {
+  throw InputError("--record-pdf",
+                   "--record-pdf: this build writes no PDF (built without Qt); --record-out "
+                   "writes the record's JSON");
 }
 
 void require_record_language(const std::string& code) {
@@ -62,9 +62,7 @@ void require_record_language(const std::string& code) {
 
 void write_record_pdf(const CommissioningRecord&, const std::string&, const std::string&,
                       const std::vector<std::string>&) {
-  throw InputError("--record-pdf",
-                   "--record-pdf: this build writes no PDF (built without Qt); --record-out "
-                   "writes the record's JSON");
+  require_record_pdf();
 }
 
 #endif

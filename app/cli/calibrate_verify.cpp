@@ -107,7 +107,7 @@ void write_run_entry(const VerifyRequest& v, const Config& c, const RunOutcome& 
   }
   e.config = c;
   write_file_atomically(run_record_path(e.log_path), run_record_text(e),
-                        OutputFile{"--record-out", v.inputs});
+                        OutputFile{"--verify", v.inputs});
 }
 
 // One verification move; its measured result, or none when it did not complete.

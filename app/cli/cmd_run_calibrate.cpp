@@ -241,7 +241,7 @@ void check_record_outputs(const CalibrateArgs& a, const std::string& log) {
                               "two outputs of one calibration");
   if (!a.record_out.empty()) check_output_file(a.record_out, OutputFile{"--record-out", inputs});
   if (!a.record_pdf.empty()) {
-    if (!record_pdf_available()) write_record_pdf({}, a.record_pdf, a.language, inputs);
+    require_record_pdf();
     check_output_file(a.record_pdf, OutputFile{"--record-pdf", inputs});
   }
   if (!a.verify) return;
