@@ -11,12 +11,9 @@
 #include "dualcrane/liftplan/lift_plan_document.hpp"
 #include "plan_html.hpp"
 #include "plan_plots.hpp"
+#include "record_html.hpp"
 
 namespace dualcrane::liftplan {
-namespace {
-
-constexpr int kDpi = 300;
-
 // Chinese text needs a CJK face first: a Latin face first would take the digits and letters
 // and leave the Chinese to a fallback of the platform's choosing.
 QFont plan_font(const PlanText& t, double points) {
@@ -29,11 +26,7 @@ QFont plan_font(const PlanText& t, double points) {
   return f;
 }
 
-// Each page's footer names the plan it belongs to: its date, config file and the start of the
-// config's hash (a page that comes loose still says which plan it is of).
-void paint_footer(QPainter& p, const QSizeF& page, const PlanDocument& d) {
-  const QString s = QString::fromStdString(d.identity.date + "  " + d.identity.config.name + "  " +
-                                           d.identity.config.sha256.substr(0, 16));
+void paint_footer_text(QPainter& p, const QSizeF& page, const QString& s) {
   p.save();
   QFont f = p.font();
   f.setPointSizeF(7);
@@ -41,6 +34,18 @@ void paint_footer(QPainter& p, const QSizeF& page, const PlanDocument& d) {
   p.setPen(QColor(110, 110, 110));
   p.drawText(QRectF(0, page.height() + 2, page.width(), 60), Qt::AlignRight | Qt::AlignTop, s);
   p.restore();
+}
+
+namespace {
+
+constexpr int kDpi = 300;
+
+// Each page's footer names the plan it belongs to: its date, config file and the start of the
+// config's hash (a page that comes loose still says which plan it is of).
+void paint_footer(QPainter& p, const QSizeF& page, const PlanDocument& d) {
+  paint_footer_text(p, page,
+                    QString::fromStdString(d.identity.date + "  " + d.identity.config.name + "  " +
+                                           d.identity.config.sha256.substr(0, 16)));
 }
 
 }  // namespace
@@ -79,6 +84,11 @@ QByteArray render_lift_plan_pdf(const PlanDocument& d) {
   w.newPage();
   paint_plots(p, QRectF(QPointF(0, 0), page), *d.plan, t);
   paint_footer(p, page, d);
+  if (d.record && !d.record->fit.t_s.empty()) {
+    w.newPage();
+    paint_record_fit(p, QRectF(0, 0, page.width(), page.height() * 0.6), d.record->fit, t);
+    paint_footer(p, page, d);
+  }
   if (d.plan->robustness.available) {
     w.newPage();
     paint_robustness(p, QRectF(QPointF(0, 0), page), *d.plan, t);
