@@ -34,15 +34,18 @@ fi
 #   (three real runs and a 30 s record) for an outcome the normal suites check; under ASan its
 #   parts run in the other calibrate tests (the run, the record, the replay, the refusals) and
 #   identification and ranking in the core suites.
-asan_exclude='^ServerLimits\.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors$|^Calibrate\.IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing$'
+# - Commissioning.VerifiedCalibrationRecordsTheRealRopeAndTheMeasuredBeforeAndAfter likewise (a
+#   calibration, up to four settles and two held moves: 100 s of wall clock); the record's
+#   building, reading and refusals run under ASan in test_core, its refusals here.
+asan_exclude='^ServerLimits\.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors$|^Calibrate\.IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing$|^Commissioning\.VerifiedCalibrationRecordsTheRealRopeAndTheMeasuredBeforeAndAfter$'
 # TSan's work is the controller's threads (cycle, link I/O, observer) and the CLI's signal
 # watcher. The first are in-process in the drivers suites (test_drivers, _e2e, _libmodbus); the
 # CLI end-to-end suites drive the same controller from another process, for outcomes that ASan
 # and the normal run already check, at a minute of wall clock apiece. Under TSan only the CLI
 # tests that deliver signals run (Signals/..., RunCli.Sigint..., RunCli.CtrlC...): everything in
-# Calibrate, CalibrateCli, GateCli, JogCli, SettleCli, Drivesim, and RunCli but those, is left
-# out (ERE has no negative lookahead, hence the letter classes).
-tsan_exclude='^(Calibrate|CalibrateCli|GateCli|JogCli|SettleCli|Drivesim)\.|^RunCli\.([^SC]|S[^i]|Si[^g]|C[^t])'
+# Calibrate, CalibrateCli, Commissioning, GateCli, JogCli, SettleCli, Drivesim, and RunCli but
+# those, is left out (ERE has no negative lookahead, hence the letter classes).
+tsan_exclude='^(Calibrate|CalibrateCli|Commissioning|GateCli|JogCli|SettleCli|Drivesim)\.|^RunCli\.([^SC]|S[^i]|Si[^g]|C[^t])'
 
 # Runs ctest for stage $1 (asan or tsan) with the sanitizers logging to files, one per process
 # (<tool>.<pid>), instead of stderr; the test presets append these options to their own. The
