@@ -139,6 +139,38 @@ TEST(RopeSensors, TheSimulatorsRopesHoldAStartToTheCase) {
                   .ok());
 }
 
+// Hoists someone else runs on the simulated crane (drivesim --hoist-to): the encoders read the
+// ropes as the hoists' profile has them, and the payload tilting past the limit as rope 2 goes
+// down stops both trolleys, armed at rest.
+TEST(RopeSensors, TheSimulatedCranesHoistsAreReadAsTheyGo) {
+  CoreRig rig(rope_config(5.0, 3.0));
+  SimPlant plant;
+  HoistSpec h;
+  h.rope_lengths_to = {10.0, 8.0};
+  h.speed = 0.2;
+  h.acceleration = 0.2;
+  h.start = 2.0;
+  plant.hoist = h;
+  rig.bind_crane(plant);
+  rig.core->set_crane(CraneParams{}, JogLoadLimit{});
+  rig.connect_and_arm();
+  const double t0 = rig.now;
+  const RopeSchedule ropes = RopeSchedule::make(CraneParams{}, h);
+  rig.run_for(4.0);
+  const auto& d = rig.snapshot().drives;
+  ASSERT_TRUE(d[1].rope_length_m);
+  // The plant starts at the drives' first time, within a cycle of the rig's start.
+  EXPECT_NEAR(*d[0].rope_length_m, 10.0, 1e-6);
+  EXPECT_NEAR(*d[1].rope_length_m, ropes.rope(1, rig.now - t0).l, 0.2 * 0.03);
+  EXPECT_LT(*d[1].rope_length_m, 9.9);
+  ASSERT_TRUE(rig.run_until([&] { return rig.snapshot().stop_latched; }, 20));
+  EXPECT_NE(rig.snapshot().stop_message.find("tilt_limit_deg = 3"), std::string::npos)
+      << rig.snapshot().stop_message;
+  const auto tilt = rest_tilt_rad(CraneParams{}, rig.core->live_state());
+  ASSERT_TRUE(tilt);
+  EXPECT_GT(std::fabs(*tilt) * kDegPerRadHere, 3.0);
+}
+
 // A hoist that moves under a running move leaves its shaper and its hook-load verdict behind:
 // both trolleys come to a shaped stop, latched, and no setpoint moves after it.
 TEST(RopeSensors, AHoistMovingUnderAMoveStopsBoth) {
