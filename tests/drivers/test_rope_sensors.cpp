@@ -159,9 +159,10 @@ TEST(RopeSensors, TheSimulatedCranesHoistsAreReadAsTheyGo) {
   rig.run_for(4.0);
   const auto& d = rig.snapshot().drives;
   ASSERT_TRUE(d[1].rope_length_m);
-  // The plant starts at the drives' first time, within a cycle of the rig's start.
+  // The plant starts at the drives' first time, a few cycles before the arm ended (t0): the
+  // reading is the hoist's profile within 0.1 s at 0.2 m/s.
   EXPECT_NEAR(*d[0].rope_length_m, 10.0, 1e-6);
-  EXPECT_NEAR(*d[1].rope_length_m, ropes.rope(1, rig.now - t0).l, 0.2 * 0.03);
+  EXPECT_NEAR(*d[1].rope_length_m, ropes.rope(1, rig.now - t0).l, 0.2 * 0.1);
   EXPECT_LT(*d[1].rope_length_m, 9.9);
   ASSERT_TRUE(rig.run_until([&] { return rig.snapshot().stop_latched; }, 20));
   EXPECT_NE(rig.snapshot().stop_message.find("tilt_limit_deg = 3"), std::string::npos)
