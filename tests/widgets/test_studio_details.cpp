@@ -450,7 +450,8 @@ class TestStudioDetails : public QObject {
         offered,
         (QStringList{
             QStringLiteral("drivesim-abb_drives.json"), QStringLiteral("drivesim-cia402_pv.json"),
-            QStringLiteral("drivesim-profidrive_tel1.json"), QStringLiteral("drivesim-rtu.json"),
+            QStringLiteral("drivesim-profidrive_tel1.json"),
+            QStringLiteral("drivesim-rope-sensors.json"), QStringLiteral("drivesim-rtu.json"),
             QStringLiteral("drivesim-tcp.json"), QStringLiteral("example-acs880-tcp.json"),
             QStringLiteral("example-g120-rtu.json"), QStringLiteral("sim.json")}));
     QVERIFY(menu->findChild<QAction*>(QStringLiteral("otherDrivesFile")));
