@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dualcrane/commissioning_record.hpp"
 #include "dualcrane/drivers/drive_model.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/periods.hpp"
@@ -168,6 +169,30 @@ class TestCalibratePage : public QObject {
     QVERIFY(dc.logText().contains(QStringLiteral("Calibration applied: crane.rope_length")));
     QVERIFY(s.waitSettled());
     QVERIFY(s->editedConfigValid());
+
+    // The commissioning record: the file the CLI's --record-out writes, read back by the core,
+    // with what Apply changed, old -> new, and its PDF beside it.
+    QVERIFY(page.recordButton()->isEnabled());
+    const QString json = s.dir.filePath(QStringLiteral("commissioning.json"));
+    QVERIFY2(page.exportRecord(json, &error), qPrintable(error));
+    const CommissioningRecord rec = read_commissioning_record(json.toStdString());
+    QCOMPARE(rec.fit.rope_length_m, r.plant.rope_length);
+    QCOMPARE(rec.fit.config_rope_length_m, 10.0);
+    QCOMPARE(rec.test_move.log, r.log_path.toStdString());
+    QVERIFY(!rec.identity.date.empty());
+    QCOMPARE(rec.identity.config.sha256.size(), std::size_t{64});
+    QCOMPARE(rec.ranking.recommended, std::string(to_string(*r.ranking.recommended)));
+    const auto rope =
+        std::find_if(rec.applied.begin(), rec.applied.end(),
+                     [](const AppliedChange& c) { return c.field == "design.rope_length"; });
+    QVERIFY(rope != rec.applied.end());
+    QCOMPARE(*rope->old_number, 10.0);
+    QCOMPARE(*rope->new_number, r.plant.rope_length);
+    QFile recPdf(s.dir.filePath(QStringLiteral("commissioning.pdf")));
+    QVERIFY(recPdf.open(QIODevice::ReadOnly));
+    QVERIFY(recPdf.read(5) == "%PDF-");
+    // Never over the run log it was identified from.
+    QVERIFY(!page.exportRecord(r.log_path, &error));
   }
 
   void aDriveWithoutASwingSensorIsRefusedInWords() {

@@ -143,6 +143,7 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   apply_ = named<QPushButton>(this, QStringLiteral("calibrateApplyButton"));
   csv_ = named<QPushButton>(this, QStringLiteral("calibrateCsvButton"));
   report_ = named<QPushButton>(this, QStringLiteral("calibrateReportButton"));
+  record_ = named<QPushButton>(this, QStringLiteral("calibrateRecordButton"));
   status_label_ = wrapped_label(this, QStringLiteral("calibrateStatus"));
   result_label_ = wrapped_label(this, QStringLiteral("calibrateResult"));
   result_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -174,6 +175,7 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   buttons->addWidget(apply_, 0, 1);
   buttons->addWidget(csv_, 1, 0);
   buttons->addWidget(report_, 1, 1);
+  buttons->addWidget(record_, 2, 0, 1, 2);
   for (QLabel* l : {status_label_, result_label_, apply_label_})
     l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   table_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
@@ -191,6 +193,7 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   connect(apply_, &QPushButton::clicked, this, &CalibrationPage::apply);
   connect(csv_, &QPushButton::clicked, this, &CalibrationPage::exportCsvDialog);
   connect(report_, &QPushButton::clicked, this, &CalibrationPage::exportReportDialog);
+  connect(record_, &QPushButton::clicked, this, &CalibrationPage::exportRecordDialog);
   connect(adapter_, &DriveAdapter::samples, this, &CalibrationPage::onSamples);
   connect(adapter_, &DriveAdapter::stateChanged, this, &CalibrationPage::refresh);
   connect(adapter_, &DriveAdapter::moveFinished, this, [this](const RunSummary& s) {
@@ -288,6 +291,7 @@ void CalibrationPage::refresh() {
   apply_label_->setStyleSheet(theme::text_style(showWhy ? theme::kWarning : theme::kOk));
   csv_->setEnabled(result_.has_value());
   report_->setEnabled(result_.has_value());
+  record_->setEnabled(result_.has_value() && record_source_ != nullptr);
   QString text = status_;
   if (text.isEmpty()) {
     text = ok ? tr("Ready: the test move can run.") : tr("Not ready to calibrate: %1").arg(why);
@@ -463,6 +467,7 @@ void CalibrationPage::onMoveFinished(bool completed, const QString& why, const Q
                   }
                   phase_ = Phase::Idle;
                   result_ = r.result;
+                  applied_changes_.clear();
                   status_problem_ = false;
                   showResult();
                   emit finished(true);
@@ -590,6 +595,11 @@ void CalibrationPage::retranslate() {
   apply_->setText(tr("Apply to the case"));
   csv_->setText(tr("Export CSV…"));
   report_->setText(tr("Export report…"));
+  record_->setText(tr("Save commissioning record…"));
+  record_->setToolTip(
+      tr("The dated record of this calibration (JSON, and a PDF beside it): who "
+         "and what, the test move, the fit, the shaper table, the recommendation "
+         "and what Apply changed"));
   table_->setHorizontalHeaderLabels(
       {tr("Shaper"), tr("Residual"), tr("Worst over ± period"), tr("Delay")});
   plot_->graph(0)->setName(tr("θ1 predicted by the case's model"));

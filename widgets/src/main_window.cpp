@@ -138,6 +138,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   connect(drives_, &DriveConsole::operatingChanged, this, &MainWindow::setCaseLocked);
   connect(drives_->calibrationPage(), &CalibrationPage::applyRequested, this,
           &MainWindow::applyCalibration);
+  drives_->calibrationPage()->setRecordSource([this] { return calibrationRecordSource(); });
   connect(tabs_, &QTabWidget::currentChanged, this, &MainWindow::onTabChanged);
 
   estop_keys_ = new EmergencyKeyFilter(this);

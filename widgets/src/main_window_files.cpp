@@ -17,6 +17,7 @@
 
 #include "data_export.hpp"
 #include "dualcrane/liftplan/lift_plan_document.hpp"
+#include "dualcrane/widgets/calibration_page.hpp"
 #include "dualcrane/widgets/comparison_model.hpp"
 #include "dualcrane/widgets/comparison_table.hpp"
 #include "dualcrane/widgets/config_files.hpp"
@@ -245,6 +246,25 @@ bool MainWindow::exportLiftPlan(const QString& path, QString* error) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
+}
+
+// Who made the Calibrate page's record from what: as the lift plan names its files.
+CalibrationRecordSource MainWindow::calibrationRecordSource() const {
+  const Config c = last_valid_ ? *last_valid_ : editedConfig();
+  const liftplan::PlanIdentity id = liftplan::make_identity(
+      planned_config(file_, isWindowModified(), c),
+      liftplan::identify_text("Drives tab", drivers::to_json_text(drives_->drivesConfig())));
+  CalibrationRecordSource s;
+  s.identity.date = id.date;
+  s.identity.time = id.time;
+  s.identity.software_version = id.software_version;
+  s.identity.git_commit = id.git_commit;
+  s.identity.config = {id.config.name, id.config.sha256};
+  s.identity.drives = {id.drives->name, id.drives->sha256};
+  s.language = language();
+  if (!file_.isEmpty() && !file_.startsWith(QLatin1Char(':')))
+    s.inputs.push_back(file_.toStdString());
+  return s;
 }
 
 // File > Export > Lift plan: the same document as `dualcrane lift-plan` for the case shown.

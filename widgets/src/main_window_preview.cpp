@@ -101,6 +101,7 @@ void MainWindow::applyCalibration(const CraneParams& plant, double damping, Shap
   design_panel_->setConfig(c);
   onEdited();
   const QString changes = calibrationChanges(old, editedConfig());
+  drives_->calibrationPage()->noteApplied(old, editedConfig());
   drives_->note(tr("Calibration applied: %1.").arg(changes));
   drives_->calibrationPage()->showApplied(changes);
 }

@@ -219,6 +219,14 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <source>The dated record of this calibration (JSON, and a PDF beside it): who and what, the test move, the fit, the shaper table, the recommendation and what Apply changed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Save commissioning record…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <source>Shaper</source>
             <translation type="unfinished" />
         </message>
@@ -304,6 +312,26 @@
         </message>
         <message>
             <source>Calibration report written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no calibration to record</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Commissioning record not written: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Commissioning record written: %1 (and its PDF)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Commissioning record (*.json)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Save commissioning record</source>
             <translation type="unfinished" />
         </message>
         <message>

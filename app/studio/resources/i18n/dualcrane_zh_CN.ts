@@ -219,6 +219,14 @@
             <translation>导出报告…</translation>
         </message>
         <message>
+            <source>The dated record of this calibration (JSON, and a PDF beside it): who and what, the test move, the fit, the shaper table, the recommendation and what Apply changed</source>
+            <translation>本次标定的带日期记录（JSON，旁附 PDF）：人员与对象、测试移动、拟合、整形器表、推荐以及“应用”所作的更改</translation>
+        </message>
+        <message>
+            <source>Save commissioning record…</source>
+            <translation>保存调试记录…</translation>
+        </message>
+        <message>
             <source>Shaper</source>
             <translation>整形器</translation>
         </message>
@@ -305,6 +313,26 @@
         <message>
             <source>Calibration report written: %1</source>
             <translation>标定报告已写入：%1</translation>
+        </message>
+        <message>
+            <source>no calibration to record</source>
+            <translation>没有可记录的标定</translation>
+        </message>
+        <message>
+            <source>Commissioning record not written: %1</source>
+            <translation>调试记录未写入：%1</translation>
+        </message>
+        <message>
+            <source>Commissioning record written: %1 (and its PDF)</source>
+            <translation>调试记录已写入：%1（及其 PDF）</translation>
+        </message>
+        <message>
+            <source>Commissioning record (*.json)</source>
+            <translation>调试记录 (*.json)</translation>
+        </message>
+        <message>
+            <source>Save commissioning record</source>
+            <translation>保存调试记录</translation>
         </message>
         <message>
             <source>Calibration report not written: %1</source>

@@ -6,9 +6,11 @@
 #include <QWidget>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 
+#include "dualcrane/commissioning_record.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/calibration_lags.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
@@ -43,6 +45,13 @@ struct CalibrationResult {
   ShaperRanking ranking;           // through the identified lags where there are some
 };
 
+// Who made a commissioning record from what, as the studio knows it (MainWindow's).
+struct CalibrationRecordSource {
+  RecordIdentity identity;          // stamped now, with the case's and the drives' files
+  QString language;                 // "en" or "zh_CN"
+  std::vector<std::string> inputs;  // files a record must never overwrite
+};
+
 // The commissioning procedure of `dualcrane calibrate` on the console's drives: the test move
 // (drivers/calibration.hpp), its measured swing live over the model's prediction of the same
 // move, then off the GUI thread the identification of the free swing in the run log and every
@@ -68,6 +77,18 @@ class CalibrationPage : public QWidget {
   bool exportCsv(const QString& path, QString* error = nullptr) const;
   // One page: case, identified plant, the fit plot, the shaper table; PNG or PDF by suffix.
   bool exportReport(const QString& path, QString* error = nullptr) const;
+  // The commissioning record of the last calibration (core commissioning_record.hpp): `json`
+  // written atomically, and beside it the PDF (the same name, .pdf) in the record's language.
+  // Who made it from what comes from setRecordSource; what the last Apply changed, from
+  // noteApplied. No verification moves are run from the page (the CLI's --verify runs them).
+  bool exportRecord(const QString& json, QString* error = nullptr) const;
+  void setRecordSource(std::function<CalibrationRecordSource()> source) {
+    record_source_ = std::move(source);
+  }
+  // The case before and after the last Apply: the record's old -> new values.
+  void noteApplied(const Config& before, const Config& after);
+  CommissioningRecord record(const RecordIdentity& identity) const;  // needs result()
+  QPushButton* recordButton() const { return record_; }
   QCustomPlot* plot() const { return plot_; }
   QTableWidget* shaperTable() const { return table_; }
   QPushButton* runButton() const { return run_; }
@@ -114,6 +135,7 @@ class CalibrationPage : public QWidget {
   void fail(const QString& why);
   void exportCsvDialog();
   void exportReportDialog();
+  void exportRecordDialog();
   // The test move chosen off the GUI thread (chooseTestMove), then shown and planned.
   struct TestMoveChoice;
   static TestMoveChoice chooseTestMove(const Config& c, const drivers::DrivesConfig& d,
@@ -143,12 +165,15 @@ class CalibrationPage : public QWidget {
   QString status_;
   bool status_problem_ = false;
   std::optional<CalibrationResult> result_;
+  std::vector<AppliedChange> applied_changes_;  // of the last Apply of this result
+  std::function<CalibrationRecordSource()> record_source_;
   QString applied_;  // what the last Apply changed, until the next calibration
 
   QPushButton* run_ = nullptr;
   QPushButton* apply_ = nullptr;
   QPushButton* csv_ = nullptr;
   QPushButton* report_ = nullptr;
+  QPushButton* record_ = nullptr;
   QLabel* status_label_ = nullptr;
   QLabel* result_label_ = nullptr;
   QLabel* apply_label_ = nullptr;

@@ -26,6 +26,7 @@ class QCustomPlot;
 namespace dualcrane {
 
 class AnimationView;
+struct CalibrationRecordSource;
 class ComparisonTable;
 class DesignPanel;
 class DriveConsole;
@@ -73,6 +74,8 @@ class MainWindow : public QMainWindow {
   // The tandem lift plan of the case shown (main_window_files.cpp), in the studio's
   // language: the same document as `dualcrane lift-plan`.
   bool exportLiftPlan(const QString& path, QString* error = nullptr);
+  // Who made the Calibrate page's commissioning record from what (the case's file, the drives).
+  CalibrationRecordSource calibrationRecordSource() const;
 
   // Shows `c` in the editors and previews it (as if opened from a file).
   void setConfig(const Config& c);
