@@ -104,9 +104,19 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
   for (auto& th : pool) th.join();
 }
 
+// Thrown by the Evaluator when the design's cancel flag is raised; caught at the top.
+struct DesignCancelled {};
+
 class Evaluator {
  public:
-  Evaluator(const Config& base, unsigned threads) : base_(base), threads_(threads) {}
+  Evaluator(const Config& base, const RobustDesignOptions& opt)
+      : base_(base), threads_(opt.threads), progress_(opt.progress), cancel_(opt.cancel) {}
+
+  // The simulations the whole design is expected to take, for the progress's fraction.
+  void expect(std::size_t total) { expected_ = std::max<std::size_t>(total, 1); }
+  void finished() const {
+    if (progress_) progress_(1.0);
+  }
 
   // theta1 residual [deg] of `s` on each plant (kInfeasible where it cannot be simulated, e.g.
   // a sequence too long for simulation.duration); `errors` gets the first reason per plant.
@@ -124,7 +134,9 @@ class Evaluator {
       e.shaper.amplitudes.clear();
     }
     if (!warp_trimmed(e, errors, out)) return out;
+    checkCancel();
     parallel_for(plants.size(), threads_, [&](std::size_t i) {
+      if (cancel_ && cancel_->load()) return;  // the batch is dropped below
       Config ci = e;
       ci.crane = plants[i];
       try {
@@ -133,13 +145,28 @@ class Evaluator {
         if (errors) (*errors)[i] = ex.what();
       }
     });
+    checkCancel();
     simulations_ += plants.size();
+    report();
     return out;
   }
 
   std::size_t simulations() const { return simulations_; }
 
  private:
+  void checkCancel() const {
+    if (cancel_ && cancel_->load()) throw DesignCancelled{};
+  }
+  // The share done, never less than the last one reported and below 1 until the end.
+  void report() {
+    if (!progress_ || expected_ == 0) return;
+    const double f =
+        std::min(0.99, static_cast<double>(simulations_) / static_cast<double>(expected_));
+    if (f <= reported_) return;
+    reported_ = f;
+    progress_(f);
+  }
+
   // A move with hoisting shaped with shaper.rope_schedule "phase" trims its sequence on the
   // nominal design values: the trim is done once here, and the trimmed sequence is what every
   // plant of the box follows, warped along its ropes (run_case would trim it again per plant on
@@ -161,7 +188,11 @@ class Evaluator {
 
   Config base_;
   unsigned threads_;
+  std::function<void(double)> progress_;
+  const std::atomic<bool>* cancel_;
   std::size_t simulations_ = 0;
+  std::size_t expected_ = 0;
+  double reported_ = 0;
 };
 
 double worst_of(const std::vector<double>& r) {
@@ -359,8 +390,8 @@ void check_box(const std::vector<Uncertainty>& box, const std::string& field) {
   for (std::size_t i = 0; i < box.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (box[i].key == box[j].key)
-        throw InputError(field,
-                         field + " crane." + box[i].key + " is given twice (allowed: each key once)");
+        throw InputError(
+            field, field + " crane." + box[i].key + " is given twice (allowed: each key once)");
 }
 
 // Step 1: the plants of a fine grid over the box (corners included), each with its period.
@@ -389,8 +420,8 @@ PeriodScan scan_periods(const CraneParams& nominal, const std::vector<Uncertaint
       for (std::size_t k = 0; k < box.size(); ++k)
         where += (where.empty() ? "" : ", ") + box[k].key + " = " + number_text(v[k]);
       throw InputError(field, field + " " + box_text(box) +
-                                            ": the box holds a plant that cannot be used (" +
-                                            where + "): " + e.what());
+                                  ": the box holds a plant that cannot be used (" + where +
+                                  "): " + e.what());
     }
     scan.plants.push_back(p);
     scan.periods.push_back(t);
@@ -659,8 +690,10 @@ std::vector<CraneParams> box_grid(const CraneParams& nominal, const std::vector<
   return out;
 }
 
-RobustDesign design_robust_shaper(const Config& c, const std::vector<Uncertainty>& box,
-                                  const RobustDesignOptions& opt) {
+namespace {
+
+RobustDesign design_uncancelled(const Config& c, const std::vector<Uncertainty>& box,
+                                const RobustDesignOptions& opt) {
   check_options(opt);
   check_box(box, opt.box_field);
   require_valid(c.crane, "crane.");
@@ -678,7 +711,7 @@ RobustDesign design_robust_shaper(const Config& c, const std::vector<Uncertainty
   Config base = c;
   base.design = c.crane;  // the classical shapers are designed at the nominal plant
   base.simulation.record_samples = false;
-  Evaluator ev(base, opt.threads);
+  Evaluator ev(base, opt);
   // The nominal case must run as configured (move, simulation) before anything is designed.
   {
     Config nominal = base;
@@ -701,6 +734,10 @@ RobustDesign design_robust_shaper(const Config& c, const std::vector<Uncertainty
   const auto grid = box_grid(c.crane, box, out.grid_steps);
   const Search search{ev,     c.crane, box,    train, grid,
                       linear, t_c,     target, limit, opt.refine_evaluations};
+  // Three refinements on the training plants, then the starts and the classical shapers on
+  // the grid (the active-set rounds come on top: the fraction stops short of 1 until the end).
+  ev.expect(ev.simulations() + 3 * train.size() * static_cast<std::size_t>(opt.refine_evaluations) +
+            grid.size() * (3 + starts.size() + all_shaper_types().size()));
   std::vector<ShaperOnBox> found;
   for (std::size_t n = 3; n <= 5; ++n) {
     const Param p{n, t_c};
@@ -719,7 +756,22 @@ RobustDesign design_robust_shaper(const Config& c, const std::vector<Uncertainty
   out.note = design_note(out, limit);
   out.result.shaper.type = ShaperType::Custom;
   out.simulations = ev.simulations();
+  ev.finished();
   return out;
+}
+
+}  // namespace
+
+RobustDesign design_robust_shaper(const Config& c, const std::vector<Uncertainty>& box,
+                                  const RobustDesignOptions& opt) {
+  try {
+    return design_uncancelled(c, box, opt);
+  } catch (const DesignCancelled&) {
+    RobustDesign out;
+    out.box = box;
+    out.cancelled = true;
+    return out;
+  }
 }
 
 }  // namespace dualcrane

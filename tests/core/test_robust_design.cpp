@@ -3,6 +3,8 @@
 // designed sequence is judged by independent full simulations, not by the designer's figures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -237,6 +239,46 @@ TEST(RobustDesign, PaperBoxHoldsOnTheGridAndBeatsTheClassicalShapers) {
       EXPECT_NE(d.note.find("none is shorter"), std::string::npos) << d.note;
   }
   EXPECT_TRUE(some_classical_holds || d.shorter_than_classical);
+}
+
+// The progress callback and the cancel flag leave the design as it is: with both (never
+// raised) it is the same sequence to the bit; the fractions only grow and end at 1. A raised
+// flag stops it with `cancelled` and no result.
+TEST(RobustDesign, ProgressAndCancelLeaveTheResultAlone) {
+  const Config c = paper();
+  const std::vector<Uncertainty> box = {parse_uncertainty("crane.rope_length=±5%", c.crane)};
+  RobustDesignOptions opt;
+  opt.refine_evaluations = 40;
+  const RobustDesign plain = design_robust_shaper(c, box, opt);
+  std::vector<double> fractions;
+  std::atomic<bool> never{false};
+  opt.progress = [&](double f) { fractions.push_back(f); };
+  opt.cancel = &never;
+  const RobustDesign watched = design_robust_shaper(c, box, opt);
+  EXPECT_FALSE(watched.cancelled);
+  ASSERT_EQ(watched.result.shaper.impulses.size(), plain.result.shaper.impulses.size());
+  for (std::size_t i = 0; i < plain.result.shaper.impulses.size(); ++i) {
+    EXPECT_EQ(watched.result.shaper.impulses[i].time, plain.result.shaper.impulses[i].time);
+    EXPECT_EQ(watched.result.shaper.impulses[i].amplitude,
+              plain.result.shaper.impulses[i].amplitude);
+  }
+  EXPECT_EQ(watched.result.worst_residual_deg, plain.result.worst_residual_deg);
+  EXPECT_EQ(watched.simulations, plain.simulations);
+  ASSERT_GT(fractions.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_EQ(fractions.back(), 1.0);
+
+  std::atomic<bool> stop{false};
+  int calls = 0;
+  opt.cancel = &stop;
+  opt.progress = [&](double) {
+    if (++calls == 3) stop = true;
+  };
+  const RobustDesign stopped = design_robust_shaper(c, box, opt);
+  EXPECT_TRUE(stopped.cancelled);
+  EXPECT_TRUE(stopped.classical.empty());
+  EXPECT_EQ(stopped.simulations, 0u);
+  EXPECT_EQ(calls, 3);
 }
 
 }  // namespace

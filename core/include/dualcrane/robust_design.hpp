@@ -8,6 +8,8 @@
 // config's move, so what limits the design is the swing the crane is left with, not a model
 // of it.
 
+#include <atomic>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -43,6 +45,13 @@ struct RobustDesignOptions {
   // "--max-residual"; core does not know a front end's flags.
   std::string box_field = "uncertainty";
   std::string max_residual_field = "max_residual_deg";
+  // Called on the calling thread after each batch of simulations with the share done so far
+  // (0..1, an estimate that only grows; 1 at the end). Neither it nor `cancel` changes the
+  // result: a design with them is the design without them.
+  std::function<void(double fraction)> progress;
+  // Raised (by another thread): the design stops after the batch of simulations in flight and
+  // returns with `cancelled` set and no result.
+  const std::atomic<bool>* cancel = nullptr;
 };
 // Allowed: 0 < max_residual_deg <= 10, 20 <= refine_evaluations <= 5000.
 
@@ -68,6 +77,7 @@ struct RobustDesign {
   bool shorter_than_classical = false;
   std::string note;
   std::size_t simulations = 0;  // full nonlinear runs spent
+  bool cancelled = false;       // opt.cancel was raised: nothing else here is meaningful
 };
 
 // Designs on `c`'s plant (crane.*, the box's centre) and move. The classical shapers use c's
