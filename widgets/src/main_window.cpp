@@ -41,6 +41,7 @@
 #include "dualcrane/widgets/parameter_panel.hpp"
 #include "dualcrane/widgets/preview_controller.hpp"
 #include "dualcrane/widgets/recent_files.hpp"
+#include "dualcrane/widgets/robust_design_panel.hpp"
 #include "dualcrane/widgets/robustness_panel.hpp"
 #include "dualcrane/widgets/sensitivity_plot.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
@@ -138,6 +139,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   connect(drives_, &DriveConsole::operatingChanged, this, &MainWindow::setCaseLocked);
   connect(drives_->calibrationPage(), &CalibrationPage::applyRequested, this,
           &MainWindow::applyCalibration);
+  connect(robustness_->robustDesign(), &RobustDesignPanel::useAsShaper, this,
+          &MainWindow::useDesignedShaper);
   connect(tabs_, &QTabWidget::currentChanged, this, &MainWindow::onTabChanged);
 
   estop_keys_ = new EmergencyKeyFilter(this);

@@ -105,6 +105,32 @@ void MainWindow::applyCalibration(const CraneParams& plant, double damping, Shap
   drives_->calibrationPage()->showApplied(changes);
 }
 
+void MainWindow::useDesignedShaper(const std::vector<double>& times,
+                                   const std::vector<double>& amplitudes) {
+  if (case_locked_) {
+    statusBar()->showMessage(tr("Designed sequence not applied: the case is locked while the "
+                                "drives are armed; disarm first."),
+                             10000);
+    return;
+  }
+  Config c = editedConfig();
+  c.shaper.type = ShaperType::Custom;
+  c.shaper.times = times;
+  c.shaper.amplitudes = amplitudes;
+  const std::vector<ValidationIssue> issues = validate(c);
+  if (!issues.empty()) {
+    statusBar()->showMessage(tr("Designed sequence not applied: %1").arg(issueText(issues.front())),
+                             10000);
+    return;
+  }
+  design_panel_->setConfig(c);
+  onEdited();
+  statusBar()->showMessage(
+      tr("The designed sequence is the case's shaper now (custom, %n impulse(s)).", nullptr,
+         static_cast<int>(times.size())),
+      10000);
+}
+
 QString MainWindow::calibrationChanges(const Config& before, const Config& after) {
   QStringList parts;
   auto number = [&parts](const char* key, double from, double to, const QString& unit) {

@@ -31,6 +31,7 @@
 #include "dualcrane/params.hpp"
 #include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/number_text.hpp"
+#include "dualcrane/widgets/robust_design_panel.hpp"
 #include "theme.hpp"
 #include "wheel_guard.hpp"
 #include "widget_parts.hpp"
@@ -161,6 +162,9 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
   lay->addWidget(tabs_, 1);
   lay->addLayout(exports);
   lay->addWidget(sweep_box_, 0);
+  design_ = new RobustDesignPanel(this);
+  lay->addWidget(design_, 0);
+  connect(design_, &RobustDesignPanel::designShown, this, &RobustnessPanel::showDesigned);
 
   connectControls();
   setBusy(false);
@@ -323,9 +327,11 @@ void RobustnessPanel::retranslate() {
     metric_->setItemText(i, QStringLiteral("%1 [%2]").arg(tr(m.label), QString::fromUtf8(m.unit)));
   }
   shaper_->setItemText(0, tr("All shapers (1-D)"));
-  for (int i = 1; i < shaper_->count(); ++i)
-    shaper_->setItemText(
-        i, shaper_display_name(static_cast<ShaperType>(shaper_->itemData(i).toInt())));
+  for (int i = 1; i < shaper_->count(); ++i) {
+    const int t = shaper_->itemData(i).toInt();
+    shaper_->setItemText(i, t == kDesignedChoice ? tr("Designed sequence")
+                                                 : shaper_display_name(static_cast<ShaperType>(t)));
+  }
   cancel_button_->setText(tr("Cancel"));
   live_->setText(tr("Live"));
   live_->setToolTip(
@@ -441,6 +447,7 @@ double RobustnessPanel::nominal(const QString& path) const {
 void RobustnessPanel::setConfig(const Config& c) {
   config_ = c;
   have_config_ = true;
+  design_->setConfig(c);
   for (AxisControls* ax : {&ax1_, &ax2_}) {
     if (ax->autoRange) resetAutoRange(*ax);
   }
@@ -593,10 +600,18 @@ void RobustnessPanel::startRun(bool coarse) {
   // A run still in flight is superseded: it stops at its next point, its results dropped. The
   // progress callback is only ever called on the GUI thread (posted through the lane).
   auto report = [this](int percent) { onProgress(percent); };
+  Config base = config_;
+  const bool designed = shaper_->currentData().toInt() == kDesignedChoice && designed_;
+  if (designed) {
+    base.shaper.times = designed_->times;
+    base.shaper.amplitudes = designed_->amplitudes;
+  }
   jobs_->submit(
-      [base = config_, a1 = *c1, a2 = c2, types, coarse,
-       report](const BackgroundJob::Context& job) {
-        return sweepShapers(job, base, a1, a2, types, coarse, report);
+      [base, a1 = *c1, a2 = c2, types, coarse, report,
+       designed](const BackgroundJob::Context& job) {
+        auto out = sweepShapers(job, base, a1, a2, types, coarse, report);
+        out->designed = designed;
+        return out;
       },
       [this](const std::shared_ptr<Outcome>& out) { onFinished(out); });
 }
@@ -625,7 +640,9 @@ bool RobustnessPanel::readAxes(std::optional<SweepAxis>& a1, std::optional<Sweep
 std::vector<ShaperType> RobustnessPanel::sweptShapers(bool map) const {
   std::vector<ShaperType> types;
   const int choice = shaper_->currentData().toInt();
-  if (choice >= 0) {
+  if (choice == kDesignedChoice) {
+    types.push_back(ShaperType::Custom);
+  } else if (choice >= 0) {
     types.push_back(static_cast<ShaperType>(choice));
   } else if (map) {
     types.push_back(config_.shaper.type);  // a colour map shows one shaper
@@ -866,6 +883,28 @@ QString RobustnessPanel::axisLabel(const QString& path) const {
            QString::fromStdString(info->symbol), QString::fromStdString(info->unit));
 }
 
+QString RobustnessPanel::shaperName(const Outcome& out, ShaperType t) const {
+  return out.designed && t == ShaperType::Custom ? tr("Designed sequence") : shaper_display_name(t);
+}
+
+void RobustnessPanel::showDesigned(const std::vector<Uncertainty>& box, const Shaper& designed) {
+  if (box.empty()) return;
+  ShaperSpec spec;
+  set_impulses(spec, designed);
+  designed_ = spec;
+  if (shaper_->findData(kDesignedChoice) < 0) {
+    shaper_->addItem(tr("Designed sequence"), kDesignedChoice);
+  }
+  const bool map = box.size() >= 2;
+  const auto steps = map ? 21 : 41;
+  setAxis1(QString::fromStdString(box[0].key), box[0].lo, box[0].hi, steps);
+  if (map) setAxis2(QString::fromStdString(box[1].key), box[1].lo, box[1].hi, steps);
+  setMetric(QStringLiteral("theta1_res"));
+  setTwoDimensional(map);
+  shaper_->setCurrentIndex(shaper_->findData(kDesignedChoice));
+  if (!live_->isChecked()) run();
+}
+
 QString RobustnessPanel::metricLabel() const {
   return metric_->currentText();
 }
@@ -939,7 +978,7 @@ void RobustnessPanel::plot1D(const Outcome& out) {
       y << metricValue(pt);
     }
     QCPGraph* g = plot1_->addGraph();
-    g->setName(shaper_display_name(out.types[k]));
+    g->setName(shaperName(out, out.types[k]));
     g->setPen(QPen(shaperColor(out.types[k]), 2));
     if (x.size() <= 60) g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
     g->setData(x, y, true);
@@ -1036,7 +1075,7 @@ void RobustnessPanel::plot2D(const Outcome& out) {
   plot2_->yAxis->setLabel(axisLabel(QString::fromStdString(a2.param)));
   plot2_->rescaleAxes();
   title2_->setText(twoLines(tr("%1, %2 shaper (design at nominal)")
-                                .arg(metricLabel(), shaper_display_name(out.types.front()))));
+                                .arg(metricLabel(), shaperName(out, out.types.front()))));
   stamp2_->setText(twoLines(caseStamp(out.config)));
   plot2_->replot();
 }

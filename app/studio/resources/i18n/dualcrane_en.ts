@@ -3162,6 +3162,21 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>A preset is loaded to start from: edit it, pick another (File ▸ Open preset) or open a case; the preview follows every edit, and the Drives tab runs it on the simulated crane.</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Designed sequence not applied: the case is locked while the drives are armed; disarm first.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Designed sequence not applied: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message numerus="yes">
+            <source>The designed sequence is the case&apos;s shaper now (custom, %n impulse(s)).</source>
+            <translation>
+                <numerusform>The designed sequence is the case&apos;s shaper now (custom, %n impulse).</numerusform>
+                <numerusform>The designed sequence is the case&apos;s shaper now (custom, %n impulses).</numerusform>
+            </translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::MetricsPanel</name>
@@ -3685,6 +3700,148 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
     </context>
     <context>
+        <name>dualcrane::RobustDesignPanel</name>
+        <message>
+            <source>Residual limit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Add at least one uncertain parameter.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Row %1: %2 is already in the box (each parameter once).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Row %1 refused: %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>No valid configuration yet: nothing to design for.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Not designed: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Designing over %1…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Design cancelled. The case is unchanged.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Design failed: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Designed in %1 s (%2 simulations): %3 impulses, %4 s, worst residual %5° on the %6 grid; the period spans %7 to %8 s over the box.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>failed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>yes</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no</source>
+            <translation type="unfinished" />
+        </message>
+        <message numerus="yes">
+            <source>Designed (%n impulse(s))</source>
+            <translation>
+                <numerusform>Designed (%n impulse)</numerusform>
+                <numerusform>Designed (%n impulses)</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Restart design</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Design</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Robust design (dualcrane design)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The shortest impulse sequence whose residual swing stays within the limit anywhere in the box, checked on the full model with the case&apos;s move.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Parameter</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Given as</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Width</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>± %</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>± absolute</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Add parameter</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Remove parameter</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Cancel</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Use as the case&apos;s shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Time [s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Amplitude</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Duration [s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Worst residual [°]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Within the limit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Choose the uncertain parameters and press Design.</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
         <name>dualcrane::RobustnessPanel</name>
         <message>
             <source>a whole number, %1</source>
@@ -3830,6 +3987,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>%1, %2 shaper (design at nominal)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Designed sequence</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -3226,6 +3226,20 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>A preset is loaded to start from: edit it, pick another (File ▸ Open preset) or open a case; the preview follows every edit, and the Drives tab runs it on the simulated crane.</source>
             <translation>已载入一个预设作为起点：可直接编辑，也可另选预设（文件 ▸ 打开预设）或打开一个工况；预览随每次编辑更新，“驱动器”选项卡在模拟吊车上运行它。</translation>
         </message>
+        <message>
+            <source>Designed sequence not applied: the case is locked while the drives are armed; disarm first.</source>
+            <translation>未应用设计的序列：驱动器使能期间工况已锁定；请先解除使能。</translation>
+        </message>
+        <message>
+            <source>Designed sequence not applied: %1</source>
+            <translation>未应用设计的序列：%1</translation>
+        </message>
+        <message numerus="yes">
+            <source>The designed sequence is the case&apos;s shaper now (custom, %n impulse(s)).</source>
+            <translation>
+                <numerusform>设计的序列现为本工况的整形器（自定义，%n 个脉冲）。</numerusform>
+            </translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::MetricsPanel</name>
@@ -3757,6 +3771,147 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
     </context>
     <context>
+        <name>dualcrane::RobustDesignPanel</name>
+        <message>
+            <source>Residual limit</source>
+            <translation>残余摆角限值</translation>
+        </message>
+        <message>
+            <source>Add at least one uncertain parameter.</source>
+            <translation>请至少添加一个不确定参数。</translation>
+        </message>
+        <message>
+            <source>Row %1: %2 is already in the box (each parameter once).</source>
+            <translation>第 %1 行：%2 已在不确定区间中（每个参数只能出现一次）。</translation>
+        </message>
+        <message>
+            <source>Row %1 refused: %2</source>
+            <translation>第 %1 行被拒绝：%2</translation>
+        </message>
+        <message>
+            <source>No valid configuration yet: nothing to design for.</source>
+            <translation>尚无有效配置：无法设计。</translation>
+        </message>
+        <message>
+            <source>Not designed: %1</source>
+            <translation>未设计：%1</translation>
+        </message>
+        <message>
+            <source>Designing over %1…</source>
+            <translation>正在按 %1 设计…</translation>
+        </message>
+        <message>
+            <source>Design cancelled. The case is unchanged.</source>
+            <translation>设计已取消。工况未改变。</translation>
+        </message>
+        <message>
+            <source>Design failed: %1</source>
+            <translation>设计失败：%1</translation>
+        </message>
+        <message>
+            <source>Designed in %1 s (%2 simulations): %3 impulses, %4 s, worst residual %5° on the %6 grid; the period spans %7 to %8 s over the box.</source>
+            <translation>设计用时 %1 s（%2 次仿真）：%3 个脉冲，%4 s，%6 网格上最大残余摆角 %5°；区间内周期为 %7 至 %8 s。</translation>
+        </message>
+        <message>
+            <source>failed</source>
+            <translation>失败</translation>
+        </message>
+        <message>
+            <source>yes</source>
+            <translation>是</translation>
+        </message>
+        <message>
+            <source>no</source>
+            <translation>否</translation>
+        </message>
+        <message numerus="yes">
+            <source>Designed (%n impulse(s))</source>
+            <translation>
+                <numerusform>设计的序列（%n 个脉冲）</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Restart design</source>
+            <translation>重新设计</translation>
+        </message>
+        <message>
+            <source>Design</source>
+            <translation>设计</translation>
+        </message>
+        <message>
+            <source>Robust design (dualcrane design)</source>
+            <translation>鲁棒设计（dualcrane design）</translation>
+        </message>
+        <message>
+            <source>The shortest impulse sequence whose residual swing stays within the limit anywhere in the box, checked on the full model with the case&apos;s move.</source>
+            <translation>在整个不确定区间内残余摆角均不超过限值的最短脉冲序列，用完整模型和本工况的运动校核。</translation>
+        </message>
+        <message>
+            <source>Parameter</source>
+            <translation>参数</translation>
+        </message>
+        <message>
+            <source>Given as</source>
+            <translation>给定方式</translation>
+        </message>
+        <message>
+            <source>Width</source>
+            <translation>幅度</translation>
+        </message>
+        <message>
+            <source>± %</source>
+            <translation>± %</translation>
+        </message>
+        <message>
+            <source>± absolute</source>
+            <translation>± 绝对值</translation>
+        </message>
+        <message>
+            <source>Add parameter</source>
+            <translation>添加参数</translation>
+        </message>
+        <message>
+            <source>Remove parameter</source>
+            <translation>移除参数</translation>
+        </message>
+        <message>
+            <source>Cancel</source>
+            <translation>取消</translation>
+        </message>
+        <message>
+            <source>Use as the case&apos;s shaper</source>
+            <translation>用作本工况的整形器</translation>
+        </message>
+        <message>
+            <source>Time [s]</source>
+            <translation>时间 [s]</translation>
+        </message>
+        <message>
+            <source>Amplitude</source>
+            <translation>幅值</translation>
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation>整形器</translation>
+        </message>
+        <message>
+            <source>Duration [s]</source>
+            <translation>时长 [s]</translation>
+        </message>
+        <message>
+            <source>Worst residual [°]</source>
+            <translation>最大残余摆角 [°]</translation>
+        </message>
+        <message>
+            <source>Within the limit</source>
+            <translation>在限值内</translation>
+        </message>
+        <message>
+            <source>Choose the uncertain parameters and press Design.</source>
+            <translation>选择不确定参数，然后按“设计”。</translation>
+        </message>
+    </context>
+    <context>
         <name>dualcrane::RobustnessPanel</name>
         <message>
             <source>a whole number, %1</source>
@@ -4009,6 +4164,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>design</source>
             <translation>设计</translation>
+        </message>
+        <message>
+            <source>Designed sequence</source>
+            <translation>设计的序列</translation>
         </message>
     </context>
     <context>

@@ -160,6 +160,10 @@ class MainWindow : public QMainWindow {
   // main_window_preview.cpp: edit -> check -> preview -> show
   void onEdited();
   void applyCalibration(const CraneParams& plant, double damping, ShaperType shaper);
+  // The robust design's "Use as the case's shaper": shaper.type custom with these impulses,
+  // through validate(Config); refused (case unchanged, the reason in the status bar) when
+  // the case is locked or the result would not validate.
+  void useDesignedShaper(const std::vector<double>& times, const std::vector<double>& amplitudes);
   // "crane.rope_length 10 m → 10.693 m; …": what an Apply changed, for the operator.
   static QString calibrationChanges(const Config& before, const Config& after);
   void applyIssues();

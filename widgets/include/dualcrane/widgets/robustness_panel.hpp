@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dualcrane/config.hpp"
+#include "dualcrane/robust_design.hpp"
 #include "dualcrane/robustness.hpp"
 #include "dualcrane/widgets/background_job.hpp"
 
@@ -31,6 +32,7 @@ class QTimer;
 namespace dualcrane {
 
 class FieldEditor;
+class RobustDesignPanel;
 
 // How far a shaper designed for the nominal crane keeps its promise when the real plant
 // differs: sweeps one plant parameter (1-D curves, one per shaper) or two (a colour map) in the
@@ -79,6 +81,13 @@ class RobustnessPanel : public QWidget {
   QCustomPlot* sweepPlot() const { return plot1_; }
   QCustomPlot* mapPlot() const { return plot2_; }
   QString statusText() const;
+  // The robust design section under the sweep (`dualcrane design` in the studio).
+  RobustDesignPanel* robustDesign() const { return design_; }
+  // The map (two or more keys: the first two) or the curve (one key) of `designed` over the
+  // box it was designed for, the other keys at the case's values: the sweep's controls set to
+  // the box and its shaper to "Designed sequence", then swept as any other.
+  void showDesigned(const std::vector<Uncertainty>& box, const Shaper& designed);
+  static constexpr int kDesignedChoice = -2;  // the shaper combo's "Designed sequence"
 
  public slots:
   void run();     // starts a sweep; a running one is cancelled and its results dropped
@@ -104,6 +113,7 @@ class RobustnessPanel : public QWidget {
     std::vector<SweepResult> results;  // one per type
     QString error;
     bool cancelled = false;
+    bool designed = false;  // the robust design's sequence, not the case's custom shaper
     double seconds = 0;
   };
   struct AxisControls {
@@ -140,6 +150,7 @@ class RobustnessPanel : public QWidget {
   double nominal(const QString& path) const;
   QString axisLabel(const QString& path) const;
   QString metricLabel() const;
+  QString shaperName(const Outcome& out, ShaperType t) const;
   double metricValue(const SweepPoint& pt) const;
   void onProgress(int percent);
   void onFinished(const std::shared_ptr<Outcome>& out);
@@ -187,6 +198,8 @@ class RobustnessPanel : public QWidget {
 
   bool running_ = false;
   BackgroundJob* jobs_ = nullptr;  // one sweep at a time, the latest request winning
+  RobustDesignPanel* design_ = nullptr;
+  std::optional<ShaperSpec> designed_;  // the last design's impulses, for kDesignedChoice
 };
 
 }  // namespace dualcrane
