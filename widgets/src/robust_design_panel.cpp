@@ -64,6 +64,14 @@ bool same_case_but_shaper(Config a, Config b) {
   return to_json_text(a) == to_json_text(b);
 }
 
+// A table as tall as `rows` rows and its header: nothing scrolls inside the scrolled tab.
+void fit_rows(QTableWidget* t, int rows) {
+  const int row_h = t->verticalHeader()->defaultSectionSize();
+  t->setFixedHeight(t->horizontalHeader()->sizeHint().height() + rows * row_h +
+                    2 * t->frameWidth() + 2);
+  t->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+}
+
 QTableWidgetItem* cell(const QString& text) {
   auto* item = new QTableWidgetItem(text);
   item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
@@ -87,7 +95,10 @@ RobustDesignPanel::RobustDesignPanel(QWidget* parent)
   lay->addLayout(row_buttons);
   lay->addWidget(box_issue_);
   buildRunControls();
-  lay->addWidget(limit_);
+  auto* limit_row = new QHBoxLayout;
+  limit_row->addWidget(limit_->label());
+  limit_row->addWidget(limit_, 1);
+  lay->addLayout(limit_row);
   auto* run = new QHBoxLayout;
   run->addWidget(design_button_);
   run->addWidget(cancel_button_);
@@ -118,7 +129,7 @@ void RobustDesignPanel::buildBoxEditor() {
   rows_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   rows_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
   rows_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  rows_->setMinimumHeight(110);
+  fit_rows(rows_, static_cast<int>(kMaxUncertainties));
   add_button_ = named<QPushButton>(this, "addUncertainty");
   remove_button_ = named<QPushButton>(this, "removeUncertainty");
   box_issue_ = message_label(this, theme::kError);
@@ -154,8 +165,6 @@ void RobustDesignPanel::buildResult() {
     t->setEditTriggers(QAbstractItemView::NoEditTriggers);
     t->setVisible(false);
   }
-  impulses_->setMinimumHeight(120);
-  result_table_->setMinimumHeight(280);
   note_ = wrapped_label(this, QStringLiteral("designNote"));
   note_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   use_button_ = named<QPushButton>(this, "useDesignButton");
@@ -183,7 +192,7 @@ void RobustDesignPanel::addRow(int keyIndex, bool percent, double width) {
   r.kind->addItem(QString(), kKindAbsolute);
   r.kind->setCurrentIndex(percent ? 0 : 1);
   r.width = new QDoubleSpinBox(rows_);
-  r.width->setDecimals(4);
+  r.width->setDecimals(3);
   r.width->setRange(0, 1e6);
   r.width->setValue(width);
   const int at = rows_->rowCount();
@@ -192,7 +201,10 @@ void RobustDesignPanel::addRow(int keyIndex, bool percent, double width) {
   rows_->setCellWidget(at, 1, r.kind);
   rows_->setCellWidget(at, 2, r.width);
   row_widgets_.push_back(r);
-  connect(r.key, &QComboBox::currentIndexChanged, this, &RobustDesignPanel::checkRows);
+  connect(r.key, &QComboBox::currentIndexChanged, this, [this] {
+    retranslate();  // "± unit" follows the key
+    checkRows();
+  });
   connect(r.kind, &QComboBox::currentIndexChanged, this, &RobustDesignPanel::checkRows);
   connect(r.width, &QDoubleSpinBox::valueChanged, this, &RobustDesignPanel::checkRows);
   retranslate();
@@ -324,6 +336,7 @@ void RobustDesignPanel::design() {
       [c = config_, b, opt = options(), report](const BackgroundJob::Context& job) mutable {
         auto out = std::make_shared<Outcome>();
         out->config = c;
+        out->limit_deg = opt.max_residual_deg;
         const auto posted = std::make_shared<std::atomic<int>>(-1);
         opt.cancel = job.stopFlag();
         opt.progress = [&job, posted, report](double f) {
@@ -386,8 +399,10 @@ void RobustDesignPanel::showResult(const Outcome& out) {
     impulses_->setItem(i, 1, cell(QString::number(imp.amplitude, 'f', 6)));
   }
   fillResultTable(d);
+  fit_rows(impulses_, impulses_->rowCount());
+  fit_rows(result_table_, result_table_->rowCount());
   for (QTableWidget* t : {impulses_, result_table_}) t->setVisible(true);
-  note_->setText(QString::fromStdString(d.note));
+  note_->setText(noteText(d, out.limit_deg));
   QString grid;
   for (int s : d.grid_steps)
     grid += (grid.isEmpty() ? QString() : QStringLiteral(" × ")) + QString::number(s);
@@ -415,12 +430,34 @@ void RobustDesignPanel::fillResultTable(const RobustDesign& d) {
     if (!s.ok) held->setToolTip(QString::fromStdString(s.error));
     result_table_->setItem(row, 3, held);
   };
-  put(0, tr("Designed (%n impulse(s))", nullptr, static_cast<int>(d.result.shaper.impulses.size())),
-      d.result);
+  put(0, tr("Designed"), d.result);
   for (std::size_t i = 0; i < d.classical.size(); ++i) {
     const ShaperOnBox& k = d.classical[i];
     put(static_cast<int>(i) + 1, shaper_display_name(shaper_type_from_string(k.name)), k);
   }
+}
+
+// The core's note (RobustDesign::note) in the UI's language, from the same figures.
+QString RobustDesignPanel::noteText(const RobustDesign& d, double limit) const {
+  const ShaperOnBox* shortest = nullptr;
+  for (const ShaperOnBox& k : d.classical)
+    if (k.meets_limit && (!shortest || k.duration_s < shortest->duration_s)) shortest = &k;
+  const ShaperOnBox& r = d.result;
+  if (!r.meets_limit)
+    return tr("No sequence found keeps the worst residual within %1° on the grid; the best "
+              "reaches %2°.")
+        .arg(shown_number(limit, 3), shown_number(r.worst_residual_deg, 3));
+  if (!shortest)
+    return tr("The designed sequence (%1 s) meets %2°; no classical shaper does on this box.")
+        .arg(shown_number(r.duration_s, 4), shown_number(limit, 3));
+  const QString name = shaper_display_name(shaper_type_from_string(shortest->name));
+  return (d.shorter_than_classical
+              ? tr("%1 s: shorter than the shortest classical shaper within the limit, %2 "
+                   "(%3 s, worst %4°).")
+              : tr("%1 s: none is shorter than the shortest classical shaper within the limit, "
+                   "%2 (%3 s, worst %4°)."))
+      .arg(shown_number(r.duration_s, 4), name, shown_number(shortest->duration_s, 4),
+           shown_number(shortest->worst_residual_deg, 3));
 }
 
 void RobustDesignPanel::setBusy(bool busy) {
@@ -444,9 +481,10 @@ void RobustDesignPanel::changeEvent(QEvent* e) {
 QString RobustDesignPanel::keyLabel(const QString& key) const {
   const ParamInfo* info = find_param_info(key.toStdString());
   if (!info) return key;
-  return QStringLiteral("%1 %2 [%3]")
-      .arg(QCoreApplication::translate("dualcrane::ParamTable", info->label.c_str()),
-           QString::fromStdString(info->symbol), QString::fromStdString(info->unit));
+  // The unit is in the next column ("± m"): the label and symbol fit the narrow tab.
+  return QStringLiteral("%1 %2").arg(
+      QCoreApplication::translate("dualcrane::ParamTable", info->label.c_str()),
+      QString::fromStdString(info->symbol));
 }
 
 void RobustDesignPanel::retranslate() {
@@ -459,7 +497,14 @@ void RobustDesignPanel::retranslate() {
     for (int i = 0; i < r.key->count(); ++i)
       r.key->setItemText(i, keyLabel(r.key->itemData(i).toString()));
     r.kind->setItemText(0, tr("± %"));
-    r.kind->setItemText(1, tr("± absolute"));
+    const ParamInfo* info = find_param_info(r.key->currentData().toString().toStdString());
+    r.kind->setItemText(1, info && !info->unit.empty()
+                               ? QStringLiteral("± ") + QString::fromStdString(info->unit)
+                               : tr("± absolute"));
+    r.kind->setToolTip(
+        tr("The width as a percentage of the case's value, or absolute in the "
+           "parameter's unit"));
+    r.key->setToolTip(r.key->currentText());
   }
   add_button_->setText(tr("Add parameter"));
   remove_button_->setText(tr("Remove parameter"));
@@ -467,7 +512,10 @@ void RobustDesignPanel::retranslate() {
   use_button_->setText(tr("Use as the case's shaper"));
   impulses_->setHorizontalHeaderLabels({tr("Time [s]"), tr("Amplitude")});
   result_table_->setHorizontalHeaderLabels(
-      {tr("Shaper"), tr("Duration [s]"), tr("Worst residual [°]"), tr("Within the limit")});
+      {tr("Shaper"), tr("Duration [s]"), tr("Worst [°]"), tr("≤ limit")});
+  result_table_->setToolTip(
+      tr("Worst: the largest residual swing θ1 on the verification grid of the box; every "
+         "classical shaper designed at the case's values, on the same grid"));
   setBusy(running_);
   if (status_->text().isEmpty() || !result_)
     setStatus(tr("Choose the uncertain parameters and press Design."));

@@ -1074,8 +1074,10 @@ void RobustnessPanel::plot2D(const Outcome& out) {
   plot2_->xAxis->setLabel(axisLabel(QString::fromStdString(a1.param)));
   plot2_->yAxis->setLabel(axisLabel(QString::fromStdString(a2.param)));
   plot2_->rescaleAxes();
-  title2_->setText(twoLines(tr("%1, %2 shaper (design at nominal)")
-                                .arg(metricLabel(), shaperName(out, out.types.front()))));
+  title2_->setText(twoLines(out.designed
+                                ? tr("%1, designed sequence").arg(metricLabel())
+                                : tr("%1, %2 shaper (design at nominal)")
+                                      .arg(metricLabel(), shaperName(out, out.types.front()))));
   stamp2_->setText(twoLines(caseStamp(out.config)));
   plot2_->replot();
 }

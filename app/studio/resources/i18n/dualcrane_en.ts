@@ -3753,12 +3753,33 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>no</source>
             <translation type="unfinished" />
         </message>
-        <message numerus="yes">
-            <source>Designed (%n impulse(s))</source>
-            <translation>
-                <numerusform>Designed (%n impulse)</numerusform>
-                <numerusform>Designed (%n impulses)</numerusform>
-            </translation>
+        <message>
+            <source>Designed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>No sequence found keeps the worst residual within %1° on the grid; the best reaches %2°.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The designed sequence (%1 s) meets %2°; no classical shaper does on this box.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 s: shorter than the shortest classical shaper within the limit, %2 (%3 s, worst %4°).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 s: none is shorter than the shortest classical shaper within the limit, %2 (%3 s, worst %4°).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The width as a percentage of the case&apos;s value, or absolute in the parameter&apos;s unit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Worst: the largest residual swing θ1 on the verification grid of the box; every classical shaper designed at the case&apos;s values, on the same grid</source>
+            <translation type="unfinished" />
         </message>
         <message>
             <source>Restart design</source>
@@ -3829,11 +3850,11 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Worst residual [°]</source>
+            <source>Worst [°]</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Within the limit</source>
+            <source>≤ limit</source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -3991,6 +4012,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>Designed sequence</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1, designed sequence</source>
             <translation type="unfinished" />
         </message>
     </context>

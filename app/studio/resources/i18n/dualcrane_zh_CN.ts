@@ -3824,11 +3824,33 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>no</source>
             <translation>否</translation>
         </message>
-        <message numerus="yes">
-            <source>Designed (%n impulse(s))</source>
-            <translation>
-                <numerusform>设计的序列（%n 个脉冲）</numerusform>
-            </translation>
+        <message>
+            <source>Designed</source>
+            <translation>设计的序列</translation>
+        </message>
+        <message>
+            <source>No sequence found keeps the worst residual within %1° on the grid; the best reaches %2°.</source>
+            <translation>没有找到在网格上最大残余摆角不超过 %1° 的序列；最好的为 %2°。</translation>
+        </message>
+        <message>
+            <source>The designed sequence (%1 s) meets %2°; no classical shaper does on this box.</source>
+            <translation>设计的序列（%1 s）满足 %2°；在此区间内没有经典整形器满足。</translation>
+        </message>
+        <message>
+            <source>%1 s: shorter than the shortest classical shaper within the limit, %2 (%3 s, worst %4°).</source>
+            <translation>%1 s：比满足限值的最短经典整形器 %2（%3 s，最大 %4°）更短。</translation>
+        </message>
+        <message>
+            <source>%1 s: none is shorter than the shortest classical shaper within the limit, %2 (%3 s, worst %4°).</source>
+            <translation>%1 s：不比满足限值的最短经典整形器 %2（%3 s，最大 %4°）更短。</translation>
+        </message>
+        <message>
+            <source>The width as a percentage of the case&apos;s value, or absolute in the parameter&apos;s unit</source>
+            <translation>幅度：本工况参数值的百分比，或以参数单位表示的绝对值</translation>
+        </message>
+        <message>
+            <source>Worst: the largest residual swing θ1 on the verification grid of the box; every classical shaper designed at the case&apos;s values, on the same grid</source>
+            <translation>最大值：区间校核网格上最大的残余摆角 θ1；各经典整形器按本工况的数值设计，在同一网格上校核</translation>
         </message>
         <message>
             <source>Restart design</source>
@@ -3899,12 +3921,12 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>时长 [s]</translation>
         </message>
         <message>
-            <source>Worst residual [°]</source>
-            <translation>最大残余摆角 [°]</translation>
+            <source>Worst [°]</source>
+            <translation>最大值 [°]</translation>
         </message>
         <message>
-            <source>Within the limit</source>
-            <translation>在限值内</translation>
+            <source>≤ limit</source>
+            <translation>≤ 限值</translation>
         </message>
         <message>
             <source>Choose the uncertain parameters and press Design.</source>
@@ -4168,6 +4190,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Designed sequence</source>
             <translation>设计的序列</translation>
+        </message>
+        <message>
+            <source>%1, designed sequence</source>
+            <translation>%1，设计的序列</translation>
         </message>
     </context>
     <context>

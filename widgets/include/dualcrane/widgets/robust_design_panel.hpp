@@ -83,6 +83,7 @@ class RobustDesignPanel : public QWidget {
     Config config;
     RobustDesign design;
     QString error, error_field;
+    double limit_deg = 0;  // the residual limit designed for
     double seconds = 0;
   };
   struct Row {
@@ -101,6 +102,7 @@ class RobustDesignPanel : public QWidget {
   void onFinished(const std::shared_ptr<Outcome>& out);
   void showResult(const Outcome& out);
   void fillResultTable(const RobustDesign& d);
+  QString noteText(const RobustDesign& d, double limit) const;
   void setBusy(bool busy);
   void setStatus(const QString& text, bool error = false);
   void retranslate();
