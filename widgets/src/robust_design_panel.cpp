@@ -488,7 +488,7 @@ QString RobustDesignPanel::keyLabel(const QString& key) const {
 }
 
 void RobustDesignPanel::retranslate() {
-  group_->setTitle(tr("Robust design (dualcrane design)"));
+  group_->setTitle(tr("Robust design"));
   intro_->setText(
       tr("The shortest impulse sequence whose residual swing stays within the limit anywhere "
          "in the box, checked on the full model with the case's move."));

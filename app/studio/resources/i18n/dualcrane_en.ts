@@ -3790,7 +3790,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Robust design (dualcrane design)</source>
+            <source>Robust design</source>
             <translation type="unfinished" />
         </message>
         <message>

@@ -3861,8 +3861,8 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>设计</translation>
         </message>
         <message>
-            <source>Robust design (dualcrane design)</source>
-            <translation>鲁棒设计（dualcrane design）</translation>
+            <source>Robust design</source>
+            <translation>鲁棒设计</translation>
         </message>
         <message>
             <source>The shortest impulse sequence whose residual swing stays within the limit anywhere in the box, checked on the full model with the case&apos;s move.</source>
