@@ -53,6 +53,28 @@ void require_finite(const char* what, double t, double x1, double v1, double x2,
       figure_text(t) + " s before this step");
 }
 
+// Classical RK4 on (theta1, theta1_dot) over `dt` in equal steps of at most `max_step`;
+// accel(tau, th1, th1_dot, out) gives theta1'' at tau into the interval, false where the loop
+// cannot assemble (then so is this, q and w part-way).
+template <class Accel>
+bool rk4_steps(double dt, double max_step, double& q, double& w, Accel&& accel) {
+  const auto n = std::max(static_cast<long>(std::ceil(dt / max_step * (1 - 1e-12))), 1L);
+  const double h = dt / static_cast<double>(n);
+  for (long i = 0; i < n; ++i) {
+    const double tau = static_cast<double>(i) * h;
+    double k1, k2, k3, k4;
+    const bool ok = accel(tau, q, w, k1) &&
+                    accel(tau + 0.5 * h, q + 0.5 * h * w, w + 0.5 * h * k1, k2) &&
+                    accel(tau + 0.5 * h, q + 0.5 * h * (w + 0.5 * h * k1), w + 0.5 * h * k2, k3) &&
+                    accel(tau + h, q + h * (w + 0.5 * h * k2), w + h * k3, k4);
+    if (!ok) return false;
+    const double w1 = w + 0.5 * h * k1, w2 = w + 0.5 * h * k2, w3 = w + h * k3;
+    q += h / 6 * (w + 2 * w1 + 2 * w2 + w3);
+    w += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return true;
+}
+
 // The rest at spacing `spacing`: the level payload of eq. 5 with equal ropes, tilted otherwise.
 double equilibrium_at(const CraneParams& p, double spacing) {
   CraneParams q = p;
@@ -138,22 +160,9 @@ void PayloadPlant::advance(double t, double x1, double v1, double x2, double v2)
     return true;
   };
 
-  const auto n = static_cast<long>(std::ceil(dt / opt_.max_step * (1 - 1e-12)));
-  const double h = dt / static_cast<double>(std::max(n, 1L));
   double q = s_.theta1, w = s_.theta1_dot;
-  for (long i = 0; i < std::max(n, 1L); ++i) {
-    const double tau = static_cast<double>(i) * h;
-    // Classical RK4 on (theta1, theta1_dot).
-    double k1, k2, k3, k4;
-    const bool ok = accel(tau, q, w, k1) &&
-                    accel(tau + 0.5 * h, q + 0.5 * h * w, w + 0.5 * h * k1, k2) &&
-                    accel(tau + 0.5 * h, q + 0.5 * h * (w + 0.5 * h * k1), w + 0.5 * h * k2, k3) &&
-                    accel(tau + h, q + h * (w + 0.5 * h * k2), w + h * k3, k4);
-    if (!ok) cannot_assemble(p_, s_.t + fail_tau, fail_spacing, fail_th1);
-    const double w1 = w + 0.5 * h * k1, w2 = w + 0.5 * h * k2, w3 = w + h * k3;
-    q += h / 6 * (w + 2 * w1 + 2 * w2 + w3);
-    w += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
+  if (!rk4_steps(dt, opt_.max_step, q, w, accel))
+    cannot_assemble(p_, s_.t + fail_tau, fail_spacing, fail_th1);
 
   // The caller's positions are the truth for the trolleys: the loop is closed at them.
   const detail::LoopDrive end{x2 - x1, v1 - v2, a1, a2};
@@ -230,21 +239,9 @@ void PayloadPlant::advance(double t, double x1, double v1, double x2, double v2,
     out = mo.th1_ddot - damp * th1_dot;
     return true;
   };
-  const auto n = static_cast<long>(std::ceil(dt / opt_.max_step * (1 - 1e-12)));
-  const double h = dt / static_cast<double>(std::max(n, 1L));
   double q = s_.theta1, w = s_.theta1_dot;
-  for (long i = 0; i < std::max(n, 1L); ++i) {
-    const double tau = static_cast<double>(i) * h;
-    double k1, k2, k3, k4;
-    const bool ok = accel(tau, q, w, k1) &&
-                    accel(tau + 0.5 * h, q + 0.5 * h * w, w + 0.5 * h * k1, k2) &&
-                    accel(tau + 0.5 * h, q + 0.5 * h * (w + 0.5 * h * k1), w + 0.5 * h * k2, k3) &&
-                    accel(tau + h, q + h * (w + 0.5 * h * k2), w + h * k3, k4);
-    if (!ok) cannot_assemble(p_, s_.t + fail_tau, fail_spacing, fail_th1);
-    const double w1 = w + 0.5 * h * k1, w2 = w + 0.5 * h * k2, w3 = w + h * k3;
-    q += h / 6 * (w + 2 * w1 + 2 * w2 + w3);
-    w += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
+  if (!rk4_steps(dt, opt_.max_step, q, w, accel))
+    cannot_assemble(p_, s_.t + fail_tau, fail_spacing, fail_th1);
   // The caller's trolleys and ropes are the truth at t: the loop is closed at them.
   CraneParams at_end = p_;
   set_rope_lengths(at_end, ropes.l1, ropes.l2);
