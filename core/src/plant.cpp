@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "dualcrane/angles.hpp"
 #include "dualcrane/linkage.hpp"
@@ -73,6 +74,30 @@ bool rk4_steps(double dt, double max_step, double& q, double& w, Accel&& accel) 
     w += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   return true;
+}
+
+// theta1 and its rate over `dt` from a step's start at t0: the model's theta1'' at each stage
+// (motion(tau, th1, th1_dot, mo) -> {assembled, spacing}) plus the viscous term of `opt`.
+// Throws cannot_assemble's error where the loop does not close.
+template <class Motion>
+void integrate_swing(const CraneParams& p, double t0, double dt, const PlantOptions& opt,
+                     double omega_n, double& q, double& w, Motion&& motion) {
+  const double damp = 2 * opt.swing_damping * omega_n;
+  double fail_tau = 0, fail_spacing = 0, fail_th1 = 0;
+  auto accel = [&](double tau, double th1, double th1_dot, double& out) {
+    detail::LoopMotion mo;
+    const auto [ok, spacing] = motion(tau, th1, th1_dot, mo);
+    if (!ok || !std::isfinite(mo.th1_ddot)) {
+      fail_tau = tau;
+      fail_spacing = spacing;
+      fail_th1 = th1;
+      return false;
+    }
+    out = mo.th1_ddot - damp * th1_dot;
+    return true;
+  };
+  if (!rk4_steps(dt, opt.max_step, q, w, accel))
+    cannot_assemble(p, t0 + fail_tau, fail_spacing, fail_th1);
 }
 
 // The rest at spacing `spacing`: the level payload of eq. 5 with equal ropes, tilted otherwise.
@@ -144,25 +169,12 @@ void PayloadPlant::advance(double t, double x1, double v1, double x2, double v2)
   };
 
   const detail::PayloadModel md(p_);
-  const double damp = 2 * opt_.swing_damping * omega_n_;
-  double fail_tau = 0, fail_spacing = 0, fail_th1 = 0;
-  // theta1'' of the undamped model plus the viscous term; false where the loop cannot assemble.
-  auto accel = [&](double tau, double th1, double th1_dot, double& out) {
-    const detail::LoopDrive d = drive_at(tau);
-    detail::LoopMotion mo;
-    if (!detail::loop_motion_at(md, d, th1, th1_dot, mo) || !std::isfinite(mo.th1_ddot)) {
-      fail_tau = tau;
-      fail_spacing = d.spacing;
-      fail_th1 = th1;
-      return false;
-    }
-    out = mo.th1_ddot - damp * th1_dot;
-    return true;
-  };
-
   double q = s_.theta1, w = s_.theta1_dot;
-  if (!rk4_steps(dt, opt_.max_step, q, w, accel))
-    cannot_assemble(p_, s_.t + fail_tau, fail_spacing, fail_th1);
+  integrate_swing(p_, s_.t, dt, opt_, omega_n_, q, w,
+                  [&](double tau, double th1, double th1_dot, detail::LoopMotion& mo) {
+                    const detail::LoopDrive d = drive_at(tau);
+                    return std::pair{detail::loop_motion_at(md, d, th1, th1_dot, mo), d.spacing};
+                  });
 
   // The caller's positions are the truth for the trolleys: the loop is closed at them.
   const detail::LoopDrive end{x2 - x1, v1 - v2, a1, a2};
@@ -222,26 +234,16 @@ void PayloadPlant::advance(double t, double x1, double v1, double x2, double v2,
     return detail::PayloadModel(p_, from.l1 + tau * (from.l1_dot + 0.5 * b1 * tau),
                                 from.l2 + tau * (from.l2_dot + 0.5 * b2 * tau));
   };
-  const double damp = 2 * opt_.swing_damping * omega_n_;
-  double fail_tau = 0, fail_spacing = 0, fail_th1 = 0;
-  auto accel = [&](double tau, double th1, double th1_dot, double& out) {
-    const detail::LoopDrive d = drive_at(tau);
-    detail::RopeRates rates;
-    const detail::PayloadModel md = model_at(tau, rates);
-    detail::LoopMotion mo;
-    if (!detail::loop_motion(md, d, std::sin(th1), std::cos(th1), th1_dot, mo, rates) ||
-        !std::isfinite(mo.th1_ddot)) {
-      fail_tau = tau;
-      fail_spacing = d.spacing;
-      fail_th1 = th1;
-      return false;
-    }
-    out = mo.th1_ddot - damp * th1_dot;
-    return true;
-  };
   double q = s_.theta1, w = s_.theta1_dot;
-  if (!rk4_steps(dt, opt_.max_step, q, w, accel))
-    cannot_assemble(p_, s_.t + fail_tau, fail_spacing, fail_th1);
+  integrate_swing(p_, s_.t, dt, opt_, omega_n_, q, w,
+                  [&](double tau, double th1, double th1_dot, detail::LoopMotion& mo) {
+                    const detail::LoopDrive d = drive_at(tau);
+                    detail::RopeRates rates;
+                    const detail::PayloadModel md = model_at(tau, rates);
+                    return std::pair{detail::loop_motion(md, d, std::sin(th1), std::cos(th1),
+                                                         th1_dot, mo, rates),
+                                     d.spacing};
+                  });
   // The caller's trolleys and ropes are the truth at t: the loop is closed at them.
   CraneParams at_end = p_;
   set_rope_lengths(at_end, ropes.l1, ropes.l2);
