@@ -268,11 +268,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Hook overload</source>
+        <source>Hook overload, rope changed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>measured hook load over rating × derating: shaped stop</source>
+        <source>measured hook load over rating × derating, or a measured rope off the plan's: shaped stop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -280,7 +280,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>drive fault, lost link, tracking, spacing, swing limit: quick stop</source>
+        <source>drive fault, lost link, tracking, spacing, swing limit, payload tilt: quick stop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

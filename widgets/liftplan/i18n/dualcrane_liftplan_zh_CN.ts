@@ -268,20 +268,20 @@
         <translation>两台整形减速至静止，然后快速停止；锁存</translation>
     </message>
     <message>
-        <source>Hook overload</source>
-        <translation>吊钩超载</translation>
+        <source>Hook overload, rope changed</source>
+        <translation>吊钩超载、绳长改变</translation>
     </message>
     <message>
-        <source>measured hook load over rating × derating: shaped stop</source>
-        <translation>实测吊钩载荷超过额定载荷 × 折减系数：整形停止</translation>
+        <source>measured hook load over rating × derating, or a measured rope off the plan's: shaped stop</source>
+        <translation>实测吊钩载荷超过额定载荷 × 折减系数，或实测绳长偏离计划：整形停止</translation>
     </message>
     <message>
         <source>Fault stops</source>
         <translation>故障停止</translation>
     </message>
     <message>
-        <source>drive fault, lost link, tracking, spacing, swing limit: quick stop</source>
-        <translation>驱动器故障、链路中断、跟踪、间距、摆动限值：快速停止</translation>
+        <source>drive fault, lost link, tracking, spacing, swing limit, payload tilt: quick stop</source>
+        <translation>驱动器故障、链路中断、跟踪、间距、摆动限值、负载倾斜：快速停止</translation>
     </message>
     <message>
         <source>Disarm</source>

@@ -222,11 +222,15 @@ QString stops_html(const PlanText& t) {
        QT_TRANSLATE_NOOP("LiftPlan",
                          "shaped deceleration of both to rest, then quick stop; latched"),
        2},
-      {QT_TRANSLATE_NOOP("LiftPlan", "Hook overload"),
-       QT_TRANSLATE_NOOP("LiftPlan", "measured hook load over rating × derating: shaped stop"), 2},
+      {QT_TRANSLATE_NOOP("LiftPlan", "Hook overload, rope changed"),
+       QT_TRANSLATE_NOOP("LiftPlan",
+                         "measured hook load over rating × derating, or a measured "
+                         "rope off the plan's: shaped stop"),
+       2},
       {QT_TRANSLATE_NOOP("LiftPlan", "Fault stops"),
        QT_TRANSLATE_NOOP("LiftPlan",
-                         "drive fault, lost link, tracking, spacing, swing limit: quick stop"),
+                         "drive fault, lost link, tracking, spacing, swing limit, payload tilt: "
+                         "quick stop"),
        2},
       {QT_TRANSLATE_NOOP("LiftPlan", "Disarm"),
        QT_TRANSLATE_NOOP("LiftPlan", "shutdown of both from rest, brakes hold"), 1},
