@@ -53,7 +53,8 @@ PreviewWait show_and_wait(MainWindow& w, const std::optional<Config>& config,
     loop.quit();
   });
 
-  if (config) w.setConfig(*config);
+  // Opened as the user opens it, so the title and the status line name the file.
+  if (config) w.openConfig(opt.config);
   w.tabs()->setCurrentIndex(std::clamp(opt.tab, 0, w.tabs()->count() - 1));
   w.resize(opt.size);
   w.show();
