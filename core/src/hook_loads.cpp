@@ -29,6 +29,12 @@ HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_tra
   return s;
 }
 
+std::optional<double> hook_utilisation(const CraneRating& r, double peak_n, int i) {
+  const std::optional<double> limit = hook_load_limit(r, i);
+  if (!limit) return std::nullopt;
+  return peak_n / *limit;
+}
+
 std::vector<HookLoadExcess> hook_load_excesses(const HookLoadSeries& s) {
   std::vector<HookLoadExcess> out;
   for (std::size_t c = 0; c < 2; ++c) {

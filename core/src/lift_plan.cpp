@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "dualcrane/angles.hpp"
+#include "dualcrane/hook_loads.hpp"
 #include "dualcrane/linkage.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/scenario.hpp"
@@ -87,8 +88,8 @@ CranePlan rated(const CraneRating& r, std::size_t i) {
   return c;
 }
 
-void finish_verdict(CranePlan& c, const MarginRule& rule) {
-  c.utilisation = c.dynamic_peak_n / (c.rated_load_n * c.derating);
+void finish_verdict(CranePlan& c, const CraneRating& r, int i, const MarginRule& rule) {
+  c.utilisation = hook_utilisation(r, c.dynamic_peak_n, i).value();
   if (rule.kind == MarginKind::Derating) {
     c.required_rating_n = c.dynamic_peak_n / c.derating;
   } else {
@@ -162,8 +163,9 @@ LiftPlan plan_lift(const Config& config, const MarginRule& rule, const PlanUncer
   }
   read_samples(r, plan);
   plan.pass = !plan.metrics.slack_rope;
-  for (CranePlan& cp : plan.cranes) {
-    finish_verdict(cp, rule);
+  for (int i = 0; i < 2; ++i) {
+    CranePlan& cp = plan.cranes[static_cast<std::size_t>(i)];
+    finish_verdict(cp, c.crane.rating, i, rule);
     plan.pass = plan.pass && cp.pass;
   }
   if (plan.reference_period_s > 0)

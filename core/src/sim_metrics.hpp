@@ -38,12 +38,15 @@ struct MetricPeaks {
   SimMetrics m{};
   AbsAngleMax th3_max, th3_res;
   double tmin = kInf, tmax = -kInf;
+  double peak1 = -kInf, peak2 = -kInf;
 
   void add_peaks(double a1, double s3, double c3, double ten1, double ten2) {
     m.theta1_max = std::max(m.theta1_max, a1);
     th3_max.add(s3, c3);
     tmin = std::min({tmin, ten1, ten2});
     tmax = std::max({tmax, ten1, ten2});
+    peak1 = std::max(peak1, ten1);
+    peak2 = std::max(peak2, ten2);
   }
   // The metrics but energy_drift, which each accumulator measures its own way.
   SimMetrics metrics(double move_end) const {
@@ -52,6 +55,7 @@ struct MetricPeaks {
     out.theta3_res = th3_res.value();
     out.tension_min = tmin;
     out.tension_max = tmax;
+    out.hook_load_max = {peak1, peak2};
     out.slack_rope = tmin <= 0;
     out.move_end = move_end;
     return out;

@@ -229,10 +229,13 @@ class HoistRun {
     if (first_) {
       m.tension_min = tmin;
       m.tension_max = tmax;
+      m.hook_load_max = {in.ten1, in.ten2};
       first_ = false;
     }
     m.tension_min = std::min(m.tension_min, tmin);
     m.tension_max = std::max(m.tension_max, tmax);
+    m.hook_load_max = {std::max(m.hook_load_max[0], in.ten1),
+                       std::max(m.hook_load_max[1], in.ten2)};
     m.slack_rope = m.slack_rope || tmin <= 0;
     CraneParams c = p_;
     set_rope_lengths(c, in.l1, in.l2);

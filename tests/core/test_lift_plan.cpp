@@ -71,6 +71,31 @@ TEST(LiftPlan, PaperCaseSharesPeaksAndUtilisation) {
   EXPECT_EQ(plan.series.t_s.size(), plan.series.load_n[1].size());
 }
 
+// The studio's comparison runs each shaper metrics-only (no samples): its per-crane peaks are the
+// plan's, and hook_utilisation() is the plan's utilisation. Unrated, there is none.
+TEST(LiftPlan, MetricsOnlyPeaksGiveThePlansUtilisation) {
+  Config c = rated_paper();
+  const LiftPlan plan = plan_lift(c);
+  c.simulation.record_samples = false;
+  const CaseResult r = run_case(c);
+  for (int i = 0; i < 2; ++i) {
+    const CranePlan& cp = plan.cranes[static_cast<std::size_t>(i)];
+    const double peak = r.sim.metrics.hook_load_max[static_cast<std::size_t>(i)];
+    EXPECT_NEAR(peak, cp.dynamic_peak_n, 1e-6 * cp.dynamic_peak_n) << i;
+    const auto u = hook_utilisation(c.crane.rating, peak, i);
+    ASSERT_TRUE(u.has_value());
+    EXPECT_NEAR(*u, cp.utilisation, 1e-6) << i;
+    EXPECT_DOUBLE_EQ(*u, peak / (6876.0 * 0.8));
+  }
+  EXPECT_DOUBLE_EQ(r.sim.metrics.tension_max,
+                   std::max(r.sim.metrics.hook_load_max[0], r.sim.metrics.hook_load_max[1]));
+  // The paper's ZVD move overloads both at derating 0.8 (docs/cli.md: 1.029 and 1.047).
+  EXPECT_GT(plan.cranes[0].utilisation, 1.0);
+  EXPECT_GT(plan.cranes[1].utilisation, plan.cranes[0].utilisation);
+  EXPECT_FALSE(hook_utilisation(CraneRating{}, 5000.0, 0).has_value());
+  EXPECT_FALSE(hook_utilisation(c.crane.rating, 5000.0, 2).has_value());
+}
+
 // "share + 20 %": the rating must be 1.2 x the peak; a derating of 1 makes the utilisation the
 // peak over the rating.
 TEST(LiftPlan, TheShareRuleAsksForTheMarginOverThePeak) {

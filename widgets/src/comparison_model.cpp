@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "display_names.hpp"
+#include "dualcrane/hook_loads.hpp"
 #include "dualcrane/widgets/number_text.hpp"
 #include "run_series.hpp"
 #include "theme.hpp"
@@ -90,9 +91,30 @@ double ComparisonModel::value(const ComparisonRow& row, int column) const {
       return m.tension_min * kKiloNewton;
     case kLoadMax:
       return m.tension_max * kKiloNewton;
+    case kUse1:
+    case kUse2:
+      return utilisation(row, column - kUse1).value_or(std::nan("")) * 100;
     default:
       return std::nan("");
   }
+}
+
+std::optional<double> ComparisonModel::utilisation(const ComparisonRow& row, int crane) const {
+  if (!preview_ || !row.ok) return std::nullopt;
+  return hook_utilisation(preview_->config.crane.rating,
+                          row.metrics.hook_load_max[static_cast<std::size_t>(crane)], crane);
+}
+
+QVariant ComparisonModel::utilisationToolTip(const ComparisonRow& row, int crane) const {
+  const CraneRating& r = preview_->config.crane.rating;
+  const auto limit = hook_load_limit(r, crane);
+  if (!limit) return tr("Not rated: give the cranes' rated loads in the case's Ratings.");
+  const auto i = static_cast<std::size_t>(crane);
+  return tr("Crane %1: peak hook load %2 kN ÷ (rated load %3 kN × derating %4) = %5 %")
+      .arg(crane + 1)
+      .arg(shown_number(row.metrics.hook_load_max[i] * kKiloNewton, 4),
+           shown_number((*r.rated_loads)[i] * kKiloNewton, 4), shown_number(r.tandem_derating, 3),
+           QString::number(value(row, kUse1 + crane), 'f', 1));
 }
 
 QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
@@ -104,10 +126,17 @@ QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
     case Qt::DisplayRole:
       if (col == kShaper) return shaper_display_name(row.type);
       if (!row.ok && col != kDelay) return QStringLiteral("—");
+      if (col == kUse1 || col == kUse2) {
+        // Blank when not rated; one decimal of a percentage, the lift plan's 1.029 as 102.9.
+        const auto u = utilisation(row, col - kUse1);
+        return u ? QString::number(*u * 100, 'f', 1) : QString();
+      }
       return shown_number(value(row, col), kDigits);
     case SortRole:
       if (col == kShaper) return index.row();
-      return row.ok || col == kDelay ? value(row, col) : std::numeric_limits<double>::infinity();
+      if (!row.ok && col != kDelay) return std::numeric_limits<double>::infinity();
+      return std::isnan(value(row, col)) ? std::numeric_limits<double>::infinity()
+                                         : value(row, col);
     case ShaperRole:
       return static_cast<int>(row.type);
     case Qt::TextAlignmentRole:
@@ -126,11 +155,14 @@ QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
     case Qt::ForegroundRole:
       if (isBest(index.row(), col)) return QBrush(theme::kOk);
       if (row.ok && row.metrics.slack_rope && (col == kLoadMin)) return QBrush(theme::kError);
+      if ((col == kUse1 || col == kUse2) && utilisation(row, col - kUse1).value_or(0) > 1)
+        return QBrush(theme::kError);
       return {};
     case Qt::ToolTipRole:
       if (!row.ok) return tr("Could not be simulated: %1").arg(QString::fromStdString(row.error));
       if (col == kShaper) return shaper_tooltip(row.type);
       if (col == kLoadMin && row.metrics.slack_rope) return tr("A rope goes slack (tension ≤ 0).");
+      if (col == kUse1 || col == kUse2) return utilisationToolTip(row, col - kUse1);
       return {};
     default:
       return {};
@@ -156,6 +188,10 @@ QVariant ComparisonModel::headerData(int section, Qt::Orientation o, int role) c
         return tr("F min\n[kN]");
       case kLoadMax:
         return tr("F max\n[kN]");
+      case kUse1:
+        return tr("U1\n[%]");
+      case kUse2:
+        return tr("U2\n[%]");
       default:
         return {};
     }
@@ -178,6 +214,12 @@ QVariant ComparisonModel::headerData(int section, Qt::Orientation o, int role) c
         return tr("F min: the smallest hook load (rope tension) of either crane.");
       case kLoadMax:
         return tr("F max: the largest hook load (rope tension) of either crane.");
+      case kUse1:
+      case kUse2:
+        return tr("U%1: crane %1's utilisation, its largest hook load ÷ (rated load × tandem "
+                  "derating), as the lift plan gives it; above 100 % it exceeds its limit. Blank "
+                  "when the cranes are not rated.")
+            .arg(section - kUse1 + 1);
       default:
         return {};
     }
@@ -189,7 +231,8 @@ std::string ComparisonModel::toCsv() const {
   std::ostringstream s;
   s << std::setprecision(10);
   s << "shaper,ok,theta1_max_deg,theta1_res_deg,theta3_max_deg,theta3_res_deg,added_delay_s,"
-       "move_end_s,rope_tension_min_n,rope_tension_max_n,slack_rope,error\n";
+       "move_end_s,rope_tension_min_n,rope_tension_max_n,slack_rope,hook_load_max_1_n,"
+       "hook_load_max_2_n,utilisation_1,utilisation_2,error\n";
   if (!preview_) return s.str();
   for (const ComparisonRow& row : preview_->comparison) {
     const SimMetrics& m = row.metrics;
@@ -200,8 +243,14 @@ std::string ComparisonModel::toCsv() const {
     s << to_string(row.type) << ',' << (row.ok ? 1 : 0) << ',' << m.theta1_max * kDegPerRad << ','
       << m.theta1_res * kDegPerRad << ',' << m.theta3_max * kDegPerRad << ','
       << m.theta3_res * kDegPerRad << ',' << row.added_delay_s << ',' << m.move_end << ','
-      << m.tension_min << ',' << m.tension_max << ',' << (m.slack_rope ? 1 : 0) << ",\"" << err
-      << "\"\n";
+      << m.tension_min << ',' << m.tension_max << ',' << (m.slack_rope ? 1 : 0) << ','
+      << m.hook_load_max[0] << ',' << m.hook_load_max[1] << ',';
+    // Blank when not rated, as in the table.
+    for (int i = 0; i < 2; ++i) {
+      if (const auto u = utilisation(row, i)) s << *u;
+      s << ',';
+    }
+    s << '"' << err << "\"\n";
   }
   return s.str();
 }

@@ -69,6 +69,8 @@ void ComparisonTable::sizeColumns() {
   const QFontMetrics fm(bold);
   QHeaderView* h = horizontalHeader();
   const int figure = fm.horizontalAdvance(QStringLiteral("0.00600")) + cell_margin(this);
+  // A utilisation has one decimal of a percentage: "102.9".
+  const int percent = fm.horizontalAdvance(QStringLiteral("000.0")) + cell_margin(this);
   // The sort arrow needs room beside the header of the column sorted by.
   const int arrow = style()->pixelMetric(QStyle::PM_HeaderMarkSize, nullptr, h);
   int shaper = 0;
@@ -83,7 +85,8 @@ void ComparisonTable::sizeColumns() {
                                    .split(QLatin1Char('\n'))) {
       w = std::max(w, QFontMetrics(h->font()).horizontalAdvance(line) + header_margin(h) + arrow);
     }
-    w = std::max(w, c == ComparisonModel::kShaper ? shaper : figure);
+    const bool use = c == ComparisonModel::kUse1 || c == ComparisonModel::kUse2;
+    w = std::max(w, c == ComparisonModel::kShaper ? shaper : use ? percent : figure);
     widths_[static_cast<std::size_t>(c)] = w;
     h->setSectionResizeMode(
         c, c == ComparisonModel::kShaper ? QHeaderView::Stretch : QHeaderView::Fixed);

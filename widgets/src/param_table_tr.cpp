@@ -36,6 +36,19 @@ namespace {
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Mass of trolley 2; enters only its drive force."),
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Gravity"),
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Gravitational acceleration."),
+    // crane_rating_table(): the crane's "Ratings".
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Crane 1 rated load"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Crane 2 rated load"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable",
+                      "Rated load of crane 1 (its hook); with tandem_derating the limit of its "
+                      "hook load."),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable",
+                      "Rated load of crane 2 (its hook); with tandem_derating the limit of its "
+                      "hook load."),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Tandem derating"),
+    QT_TRANSLATE_NOOP("dualcrane::ParamTable",
+                      "Fraction of its rating each crane may carry in the tandem lift (0.75-0.8 "
+                      "is common)."),
     // hoist_param_table(): the Move panel's "Hoist during the move".
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Rope length after hoisting (crane 1)"),
     QT_TRANSLATE_NOOP("dualcrane::ParamTable", "Rope length after hoisting (crane 2)"),

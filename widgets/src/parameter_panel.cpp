@@ -8,6 +8,7 @@
 
 #include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/inertia_dialog.hpp"
+#include "dualcrane/widgets/rating_group.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
 
 namespace dualcrane {
@@ -42,6 +43,8 @@ ParameterPanel::ParameterPanel(const QString& prefix, QWidget* parent)
     editors_.append(e);
     if (key == "rope_length") addRope2Row(form);
   }
+  // The rating is the plant's (a design carries no load, CraneParams::rating).
+  if (prefix_ == QLatin1String("crane.")) addRatingGroup(form);
   setParams(params_);
   retranslate();
 }
@@ -58,8 +61,18 @@ void ParameterPanel::addRope2Row(QFormLayout* form) {
   editors_.append(e);
 }
 
+void ParameterPanel::addRatingGroup(QFormLayout* form) {
+  rating_ = new RatingGroup(prefix_, this);
+  connect(rating_, &RatingGroup::edited, this, [this] {
+    params_.rating = rating_->rating();
+    emit edited();
+  });
+  form->addRow(rating_);
+}
+
 void ParameterPanel::setParams(const CraneParams& p) {
   params_ = p;
+  if (rating_) rating_->setRating(p.rating);
   for (FieldEditor* e : editors_) {
     const std::string key = e->key().mid(prefix_.size()).toStdString();
     // rope_length reads crane 1's rope whether or not the ropes are equal.
@@ -71,11 +84,14 @@ FieldEditor* ParameterPanel::editor(const QString& dotted_key) const {
   for (FieldEditor* e : editors_) {
     if (e->key() == dotted_key) return e;
   }
-  return nullptr;
+  return rating_ ? rating_->editor(dotted_key) : nullptr;
 }
 
 void ParameterPanel::clearIssues() {
   for (FieldEditor* e : editors_) e->setIssue({});
+  if (rating_) {
+    for (FieldEditor* e : rating_->editors()) e->setIssue({});
+  }
 }
 
 bool ParameterPanel::showIssue(const QString& field, const QString& message) {

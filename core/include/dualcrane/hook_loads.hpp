@@ -37,6 +37,11 @@ HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_tra
                                   const Trajectory& x2_traj, double duration_s,
                                   const SwingStart& start = {}, double step_s = 0.01);
 
+// Crane i's (0 or 1) utilisation: its peak hook load over its limit, peak_n / (rated load x
+// derating), above 1 over the limit; none when unrated. The one rule of the lift plan and the
+// studio's comparison table.
+std::optional<double> hook_utilisation(const CraneRating& r, double peak_n, int i);
+
 // The worst instant of one crane whose hook load exceeds its limit.
 struct HookLoadExcess {
   int crane = 0;        // 0 or 1

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "dualcrane/linkage.hpp"
@@ -81,13 +82,16 @@ struct SimSample {
 inline constexpr double kStoppedSpeed = 1e-3;  // [m/s]
 
 struct SimMetrics {
-  double theta1_max = 0;    // max |theta1 - theta1d| [rad]
-  double theta1_res = 0;    // same after both trolleys have stopped [rad]
-  double theta3_max = 0;    // [rad]
-  double theta3_res = 0;    // [rad]
-  double move_end = 0;      // last instant either trolley's speed exceeds 1 mm/s [s]
-  double tension_min = 0;   // [N]
-  double tension_max = 0;   // [N]
+  double theta1_max = 0;   // max |theta1 - theta1d| [rad]
+  double theta1_res = 0;   // same after both trolleys have stopped [rad]
+  double theta3_max = 0;   // [rad]
+  double theta3_res = 0;   // [rad]
+  double move_end = 0;     // last instant either trolley's speed exceeds 1 mm/s [s]
+  double tension_min = 0;  // [N]
+  double tension_max = 0;  // [N]
+  // Each crane's largest hook load (rope tension) [N], crane 1 and 2: with its rating, its
+  // utilisation (hook_utilisation()).
+  std::array<double, 2> hook_load_max{};
   bool slack_rope = false;  // a tension fell to <= 0
   double residual_max = 0;  // max constraint residual [m]
   double energy_drift = 0;  // only meaningful with trolleys at rest: max |E - E0| / (m g l)

@@ -434,6 +434,28 @@
             <source>The input shaper; the chosen one in bold. Double-click or press Enter on a row to use that shaper.</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Not rated: give the cranes&apos; rated loads in the case&apos;s Ratings.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Crane %1: peak hook load %2 kN ÷ (rated load %3 kN × derating %4) = %5 %</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>U1
+[%]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>U2
+[%]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>U%1: crane %1&apos;s utilisation, its largest hook load ÷ (rated load × tandem derating), as the lift plan gives it; above 100 % it exceeds its limit. Blank when the cranes are not rated.</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DesignPanel</name>
@@ -3569,6 +3591,30 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>When the hoists start, counted from the start of the move.</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Crane 1 rated load</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Crane 2 rated load</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Rated load of crane 1 (its hook); with tandem_derating the limit of its hook load.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Rated load of crane 2 (its hook); with tandem_derating the limit of its hook load.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Tandem derating</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Fraction of its rating each crane may carry in the tandem lift (0.75-0.8 is common).</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::ParameterPanel</name>
@@ -3670,6 +3716,25 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>Drive simulator over Modbus RTU (%1)</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::RatingGroup</name>
+        <message>
+            <source>Ratings</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Cranes rated</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Checked: each crane&apos;s rated load (crane.rated_loads) holds its hook load to rated load × derating in the plots, the comparison table and the checks before a move. Unchecked: the cranes are not rated and no hook load is checked.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>What each crane may carry in the tandem lift: its rated load and the tandem derating.</source>
             <translation type="unfinished" />
         </message>
     </context>

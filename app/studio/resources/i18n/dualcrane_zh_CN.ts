@@ -439,6 +439,30 @@
             <source>The input shaper; the chosen one in bold. Double-click or press Enter on a row to use that shaper.</source>
             <translation>输入整形器；粗体为当前所选。双击某一行或按回车键即使用该整形器。</translation>
         </message>
+        <message>
+            <source>Not rated: give the cranes&apos; rated loads in the case&apos;s Ratings.</source>
+            <translation>未设定额定载荷：请在工况的“额定值”中填写两台起重机的额定载荷。</translation>
+        </message>
+        <message>
+            <source>Crane %1: peak hook load %2 kN ÷ (rated load %3 kN × derating %4) = %5 %</source>
+            <translation>起重机 %1：吊钩载荷峰值 %2 kN ÷（额定载荷 %3 kN × 折减系数 %4）= %5 %</translation>
+        </message>
+        <message>
+            <source>U1
+[%]</source>
+            <translation>U1
+[%]</translation>
+        </message>
+        <message>
+            <source>U2
+[%]</source>
+            <translation>U2
+[%]</translation>
+        </message>
+        <message>
+            <source>U%1: crane %1&apos;s utilisation, its largest hook load ÷ (rated load × tandem derating), as the lift plan gives it; above 100 % it exceeds its limit. Blank when the cranes are not rated.</source>
+            <translation>U%1：起重机 %1 的利用率，即其最大吊钩载荷 ÷（额定载荷 × 双机抬吊折减系数），与吊装方案的算法相同；超过 100 % 即超出其限值。未设定额定载荷时为空。</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DesignPanel</name>
@@ -3633,6 +3657,30 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>When the hoists start, counted from the start of the move.</source>
             <translation>起升开始的时刻，从运动开始起计。</translation>
         </message>
+        <message>
+            <source>Crane 1 rated load</source>
+            <translation>起重机 1 额定载荷</translation>
+        </message>
+        <message>
+            <source>Crane 2 rated load</source>
+            <translation>起重机 2 额定载荷</translation>
+        </message>
+        <message>
+            <source>Rated load of crane 1 (its hook); with tandem_derating the limit of its hook load.</source>
+            <translation>起重机 1（其吊钩）的额定载荷；乘以 tandem_derating 即其吊钩载荷的限值。</translation>
+        </message>
+        <message>
+            <source>Rated load of crane 2 (its hook); with tandem_derating the limit of its hook load.</source>
+            <translation>起重机 2（其吊钩）的额定载荷；乘以 tandem_derating 即其吊钩载荷的限值。</translation>
+        </message>
+        <message>
+            <source>Tandem derating</source>
+            <translation>双机抬吊折减系数</translation>
+        </message>
+        <message>
+            <source>Fraction of its rating each crane may carry in the tandem lift (0.75-0.8 is common).</source>
+            <translation>双机抬吊中每台起重机可承担的额定载荷比例（常用 0.75-0.8）。</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::ParameterPanel</name>
@@ -3743,6 +3791,25 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>Example for real drives (%1)</source>
             <translation>真实驱动器示例（%1）</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::RatingGroup</name>
+        <message>
+            <source>Ratings</source>
+            <translation>额定值</translation>
+        </message>
+        <message>
+            <source>Cranes rated</source>
+            <translation>设定额定载荷</translation>
+        </message>
+        <message>
+            <source>Checked: each crane&apos;s rated load (crane.rated_loads) holds its hook load to rated load × derating in the plots, the comparison table and the checks before a move. Unchecked: the cranes are not rated and no hook load is checked.</source>
+            <translation>勾选：每台起重机的额定载荷（crane.rated_loads）在曲线、对比表和运动前的检查中把其吊钩载荷限制在额定载荷 × 折减系数以内。不勾选：起重机未设定额定载荷，不检查吊钩载荷。</translation>
+        </message>
+        <message>
+            <source>What each crane may carry in the tandem lift: its rated load and the tandem derating.</source>
+            <translation>双机抬吊中每台起重机可承担的载荷：其额定载荷和双机抬吊折减系数。</translation>
         </message>
     </context>
     <context>

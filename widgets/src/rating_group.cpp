@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dualcrane/widgets/rating_group.hpp"
+
+#include <QCheckBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QLabel>
+
+#include "dualcrane/widgets/field_editor.hpp"
+#include "widget_parts.hpp"
+
+namespace dualcrane {
+
+namespace {
+constexpr const char* kRatingKeyLoad1 = "rated_loads.0";
+constexpr const char* kRatingKeyLoad2 = "rated_loads.1";
+constexpr const char* kRatingKeyDerating = "tandem_derating";
+}  // namespace
+
+RatingGroup::RatingGroup(const QString& prefix, QWidget* parent)
+    : QGroupBox(parent), prefix_(prefix) {
+  setObjectName(prefix + QStringLiteral("rating"));
+  loads_ = {find_rating_info(kRatingKeyLoad1)->default_value,
+            find_rating_info(kRatingKeyLoad2)->default_value};
+  auto* form = new QFormLayout(this);
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form->setContentsMargins(6, 4, 6, 4);
+  rated_ = named<QCheckBox>(this, prefix + QStringLiteral("rated_loads"));
+  form->addRow(rated_);
+  // One editor per row of the core's rating table: its label, unit, range and decimals.
+  for (const ParamInfo& info : crane_rating_table()) {
+    auto* e = new FieldEditor(field_spec_from(info, prefix), this);
+    const std::string key = info.key;
+    connect(e, &FieldEditor::edited, this, [this, key](const QString&, double v) {
+      if (key == kRatingKeyDerating) {
+        derating_ = v;
+      } else {
+        loads_[key == kRatingKeyLoad1 ? 0 : 1] = v;
+      }
+      emit edited();
+    });
+    e->label()->setWordWrap(true);
+    form->addRow(e->label(), e);
+    editors_.append(e);
+  }
+  connect(rated_, &QCheckBox::toggled, this, [this] {
+    updateEnabled();
+    emit edited();
+  });
+  setRating(CraneRating{});
+  retranslate();
+}
+
+FieldEditor* RatingGroup::editor(const QString& dotted_key) const {
+  for (FieldEditor* e : editors_) {
+    if (e->key() == dotted_key) return e;
+  }
+  return nullptr;
+}
+
+void RatingGroup::setRating(const CraneRating& r) {
+  const QSignalBlocker block(rated_);
+  // Unrated, the loads last shown stay, for checking the box again.
+  if (r.rated_loads) loads_ = *r.rated_loads;
+  derating_ = r.tandem_derating;
+  rated_->setChecked(r.rated_loads.has_value());
+  editor(prefix_ + kRatingKeyLoad1)->setValue(loads_[0]);
+  editor(prefix_ + kRatingKeyLoad2)->setValue(loads_[1]);
+  editor(prefix_ + kRatingKeyDerating)->setValue(derating_);
+  updateEnabled();
+}
+
+CraneRating RatingGroup::rating() const {
+  CraneRating r;
+  if (rated_->isChecked()) r.rated_loads = loads_;
+  r.tandem_derating = derating_;
+  return r;
+}
+
+void RatingGroup::updateEnabled() {
+  for (const char* key : {kRatingKeyLoad1, kRatingKeyLoad2}) {
+    FieldEditor* e = editor(prefix_ + key);
+    e->setEnabled(rated_->isChecked());
+    e->label()->setEnabled(rated_->isChecked());
+  }
+}
+
+void RatingGroup::retranslate() {
+  setTitle(tr("Ratings"));
+  rated_->setText(tr("Cranes rated"));
+  rated_->setToolTip(
+      tr("Checked: each crane's rated load (crane.rated_loads) holds its hook load to rated "
+         "load × derating in the plots, the comparison table and the checks before a move. "
+         "Unchecked: the cranes are not rated and no hook load is checked."));
+  setToolTip(
+      tr("What each crane may carry in the tandem lift: its rated load and the tandem "
+         "derating."));
+}
+
+void RatingGroup::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QGroupBox::changeEvent(e);
+}
+
+}  // namespace dualcrane
