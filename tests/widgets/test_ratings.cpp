@@ -137,9 +137,9 @@ class TestRatings : public QObject {
     s->setConfig(rated_paper_case());
     QVERIFY(s.waitSettled());
     const CraneParams kept = s->lastValidConfig().value().crane;
-    const std::uint64_t shown = s->shownPreview()->generation;
     for (const auto& [key, bad] :
          {std::pair{"crane.tandem_derating", 1.5}, std::pair{"crane.rated_loads.1", -10.0}}) {
+      const std::uint64_t shown = s->shownPreview()->generation;
       FieldEditor* e = s.type(QString::fromLatin1(key), bad);
       QVERIFY(!s->editedConfigValid());
       QVERIFY2(e->hasIssue(), key);
