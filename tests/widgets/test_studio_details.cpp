@@ -181,6 +181,8 @@ class TestStudioDetails : public QObject {
     bold.setBold(true);  // the current shaper's row
     const QFontMetrics fm(bold);
     for (int c = 0; c < m->columnCount(); ++c) {
+      // The utilisations are hidden for unrated cranes (test_ratings).
+      if (h->isSectionHidden(c)) continue;
       const QString header = m->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString();
       const int x = h->sectionViewportPosition(c);
       const int width = h->sectionSize(c);

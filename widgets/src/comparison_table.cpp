@@ -34,6 +34,7 @@ ComparisonTable::ComparisonTable(QWidget* parent) : QTableView(parent) {
   horizontalHeader()->setHighlightSections(false);
   horizontalHeader()->setStretchLastSection(false);
   sizeColumns();
+  showUtilisation(false);
   setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   connect(this, &QAbstractItemView::activated, this, [this](const QModelIndex& i) {
     emit shaperActivated(static_cast<ShaperType>(i.data(ComparisonModel::ShaperRole).toInt()));
@@ -41,7 +42,19 @@ ComparisonTable::ComparisonTable(QWidget* parent) : QTableView(parent) {
 }
 
 void ComparisonTable::setPreview(PreviewPtr r) {
+  const bool rated = r && r->config.crane.rating.rated_loads.has_value();
   model_->setPreview(std::move(r));
+  showUtilisation(rated);
+}
+
+void ComparisonTable::showUtilisation(bool shown) {
+  if (shown == utilisation_shown_) return;
+  utilisation_shown_ = shown;
+  for (int c : {ComparisonModel::kUse1, ComparisonModel::kUse2}) setColumnHidden(c, !shown);
+  // Where the table scrolls to its utilisations the shaper column keeps its names: it
+  // stretches only while every column fits (a stretched section shrinks to the minimum).
+  fitShaperColumn();
+  updateGeometry();
 }
 
 namespace {
@@ -69,8 +82,8 @@ void ComparisonTable::sizeColumns() {
   const QFontMetrics fm(bold);
   QHeaderView* h = horizontalHeader();
   const int figure = fm.horizontalAdvance(QStringLiteral("0.00600")) + cell_margin(this);
-  // A utilisation has one decimal of a percentage: "102.9".
-  const int percent = fm.horizontalAdvance(QStringLiteral("000.0")) + cell_margin(this);
+  // A utilisation has one decimal of a percentage: "102.9" (beyond 9999.9 % the tooltip).
+  const int percent = fm.horizontalAdvance(QStringLiteral("0000.0")) + cell_margin(this);
   // The sort arrow needs room beside the header of the column sorted by.
   const int arrow = style()->pixelMetric(QStyle::PM_HeaderMarkSize, nullptr, h);
   int shaper = 0;
@@ -88,18 +101,42 @@ void ComparisonTable::sizeColumns() {
     const bool use = c == ComparisonModel::kUse1 || c == ComparisonModel::kUse2;
     w = std::max(w, c == ComparisonModel::kShaper ? shaper : use ? percent : figure);
     widths_[static_cast<std::size_t>(c)] = w;
-    h->setSectionResizeMode(
-        c, c == ComparisonModel::kShaper ? QHeaderView::Stretch : QHeaderView::Fixed);
+    h->setSectionResizeMode(c, QHeaderView::Fixed);
     h->resizeSection(c, w);
   }
-  // Never narrower than every column: the stretched shaper column would give up its names
-  // and the last column would scroll out of sight (a 1280 px screen, issue 12).
-  setMinimumWidth(preferredWidth());
+  fitShaperColumn();
+  // Never narrower than every column but the utilisations: the stretched shaper column would
+  // give up its names and the last column would scroll out of sight (a 1280 px screen, issue
+  // 12). The utilisations scroll into view where the screen has no room for them: the case's
+  // editors keep theirs (MainWindow::fitDocks()).
+  setMinimumWidth(columnsWidth(false));
+}
+
+void ComparisonTable::fitShaperColumn() {
+  QHeaderView* h = horizontalHeader();
+  const bool fits = preferredWidth() <= width();
+  h->setSectionResizeMode(ComparisonModel::kShaper,
+                          fits ? QHeaderView::Stretch : QHeaderView::Fixed);
+  if (!fits)
+    h->resizeSection(ComparisonModel::kShaper,
+                     widths_[static_cast<std::size_t>(ComparisonModel::kShaper)]);
+}
+
+void ComparisonTable::resizeEvent(QResizeEvent* e) {
+  QTableView::resizeEvent(e);
+  fitShaperColumn();
 }
 
 int ComparisonTable::preferredWidth() const {
+  return columnsWidth(utilisation_shown_);
+}
+
+int ComparisonTable::columnsWidth(bool with_utilisation) const {
   int w = verticalScrollBar()->sizeHint().width() + 2 * frameWidth();
-  for (int c : widths_) w += c;
+  for (int c = 0; c < ComparisonModel::kColumns; ++c) {
+    const bool use = c == ComparisonModel::kUse1 || c == ComparisonModel::kUse2;
+    if (!use || with_utilisation) w += widths_[static_cast<std::size_t>(c)];
+  }
   return w;
 }
 

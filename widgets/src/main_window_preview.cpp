@@ -171,7 +171,10 @@ void MainWindow::showPreview(const PreviewPtr& r) {
                                                             tension_plot_, sensitivity_plot_}) {
     p->replot();
   }
+  const bool had_utilisation = comparison_->utilisationShown();
   comparison_->setPreview(r);
+  // The utilisation columns come and go with the rating: room for them where there is some.
+  if (comparison_->utilisationShown() != had_utilisation) fitDocks();
   metrics_->showPreview(*r);
   metrics_->setStale(!issues_.empty());
   impulses_->showPreview(*r);
