@@ -5,6 +5,7 @@
 // limit follows an edit, and the comparison table's utilisation per crane is the lift plan's.
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QHeaderView>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QtTest>
@@ -206,6 +207,42 @@ class TestRatings : public QObject {
                  .isEmpty());
     const std::string csv = m.toCsv();
     QVERIFY(csv.find("utilisation_1,utilisation_2") != std::string::npos);
+  }
+
+  // Rated, the table shows U1 and U2 (scrolled to on a small screen, where the case's editors
+  // keep their width) and the shaper names stay whole; unrated, the columns are hidden.
+  void theUtilisationColumnsComeWithTheRating() {
+    for (const QSize size : {QSize(1280, 720), QSize(1680, 1050)}) {
+      Studio s;
+      s->resize(size);
+      s->setConfig(rated_paper_case());
+      QVERIFY(s.waitSettled());
+      QApplication::processEvents();
+      ComparisonTable* t = s->comparisonTable();
+      QHeaderView* h = t->horizontalHeader();
+      QVERIFY(t->utilisationShown());
+      QVERIFY(!h->isSectionHidden(ComparisonModel::kUse1));
+      QVERIFY(!h->isSectionHidden(ComparisonModel::kUse2));
+      QFont bold = t->font();
+      bold.setBold(true);
+      const int shaper = h->sectionSize(ComparisonModel::kShaper);
+      for (int row = 0; row < t->model()->rowCount(); ++row) {
+        const QString name = t->model()->index(row, ComparisonModel::kShaper).data().toString();
+        QVERIFY2(QFontMetrics(bold).horizontalAdvance(name) < shaper, qPrintable(name));
+      }
+      // Every column reachable: on screen, or by scrolling the table sideways.
+      const int viewport = t->viewport()->width();
+      if (size.width() >= 1680) QVERIFY(h->length() <= viewport);
+      t->scrollTo(t->model()->index(0, ComparisonModel::kUse2));
+      QApplication::processEvents();
+      const int x = h->sectionViewportPosition(ComparisonModel::kUse2);
+      QVERIFY2(x >= 0 && x + h->sectionSize(ComparisonModel::kUse2) <= viewport,
+               qPrintable(QStringLiteral("U2 at %1 of %2").arg(x).arg(viewport)));
+      s->cranePanel()->ratingGroup()->ratedBox()->setChecked(false);
+      QVERIFY(s.waitSettled());
+      QVERIFY(!t->utilisationShown());
+      QVERIFY(h->isSectionHidden(ComparisonModel::kUse1));
+    }
   }
 
   void unratedCranesHaveABlankUtilisation() {
