@@ -322,10 +322,11 @@ class TestMainWindow : public QObject {
     Studio s;
     s->activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
-    // The last crane field leads to the shaper design, which is shown next, not to the move.
-    QWidget* gravity = s->fieldEditor(QStringLiteral("crane.gravity"))->spinBox();
-    gravity->setFocus(Qt::TabFocusReason);
-    QTRY_VERIFY(gravity->hasFocus());
+    // The last crane field (the ratings' derating, below the crane's numbers) leads to the
+    // shaper design, which is shown next, not to the move.
+    QWidget* last = s->fieldEditor(QStringLiteral("crane.tandem_derating"))->spinBox();
+    last->setFocus(Qt::TabFocusReason);
+    QTRY_VERIFY(last->hasFocus());
     QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
     QCOMPARE(QApplication::focusWidget(), static_cast<QWidget*>(s->designPanel()->shaperCombo()));
   }
