@@ -36,42 +36,31 @@ void paint_footer_text(QPainter& p, const QSizeF& page, const QString& s) {
   p.restore();
 }
 
-namespace {
+constexpr int kPlanDpi = 300;
 
-constexpr int kDpi = 300;
-
-// Each page's footer names the plan it belongs to: its date, config file and the start of the
-// config's hash (a page that comes loose still says which plan it is of).
-void paint_footer(QPainter& p, const QSizeF& page, const PlanDocument& d) {
-  paint_footer_text(p, page,
-                    QString::fromStdString(d.identity.date + "  " + d.identity.config.name + "  " +
-                                           d.identity.config.sha256.substr(0, 16)));
-}
-
-}  // namespace
-
-QByteArray render_lift_plan_pdf(const PlanDocument& d) {
-  const PlanText t(d.language);
+QByteArray render_a4_pdf(const PlanText& t, const QString& title, const std::string& version,
+                         const QString& html, const QString& footer,
+                         const std::vector<PagePainter>& plots) {
   QByteArray bytes;
   QBuffer buf(&bytes);
   buf.open(QIODevice::WriteOnly);
   QPdfWriter w(&buf);
   w.setPageSize(QPageSize(QPageSize::A4));
-  w.setResolution(kDpi);
+  w.setResolution(kPlanDpi);
   // The bottom margin holds the footer below the text area.
   w.setPageMargins(QMarginsF(15, 15, 15, 18), QPageLayout::Millimeter);
-  w.setTitle(t(QT_TRANSLATE_NOOP("LiftPlan", "Tandem lift plan")));
-  w.setCreator(QStringLiteral("dualcrane ") + QString::fromStdString(d.identity.software_version));
-  const QRect area = w.pageLayout().paintRectPixels(kDpi);
+  w.setTitle(title);
+  w.setCreator(QStringLiteral("dualcrane ") + QString::fromStdString(version));
+  const QRect area = w.pageLayout().paintRectPixels(kPlanDpi);
   // The footer's band: 5 mm of the bottom margin.
-  const QSizeF page(area.width(), area.height() - std::lround(5.0 / 25.4 * kDpi));
+  const QSizeF page(area.width(), area.height() - std::lround(5.0 / 25.4 * kPlanDpi));
 
   QPainter p(&w);
   p.setFont(plan_font(t, 8));
   QTextDocument doc;
   doc.documentLayout()->setPaintDevice(&w);
   doc.setDefaultFont(plan_font(t, 9));
-  doc.setHtml(plan_html(d, t));
+  doc.setHtml(html);
   doc.setPageSize(page);
   for (int i = 0; i < doc.pageCount(); ++i) {
     if (i > 0) w.newPage();
@@ -79,24 +68,39 @@ QByteArray render_lift_plan_pdf(const PlanDocument& d) {
     p.translate(0, -i * page.height());
     doc.drawContents(&p, QRectF(0, i * page.height(), page.width(), page.height()));
     p.restore();
-    paint_footer(p, page, d);
+    paint_footer_text(p, page, footer);
   }
-  w.newPage();
-  paint_plots(p, QRectF(QPointF(0, 0), page), *d.plan, t);
-  paint_footer(p, page, d);
-  if (d.record && !d.record->fit.t_s.empty()) {
+  for (const PagePainter& plot : plots) {
     w.newPage();
-    paint_record_fit(p, QRectF(0, 0, page.width(), page.height() * 0.6), d.record->fit, t);
-    paint_footer(p, page, d);
-  }
-  if (d.plan->robustness.available) {
-    w.newPage();
-    paint_robustness(p, QRectF(QPointF(0, 0), page), *d.plan, t);
-    paint_footer(p, page, d);
+    plot(p, page);
+    paint_footer_text(p, page, footer);
   }
   p.end();
   buf.close();
   return bytes;
+}
+
+QByteArray render_lift_plan_pdf(const PlanDocument& d) {
+  const PlanText t(d.language);
+  // Each page's footer names the plan it belongs to: its date, config file and the start of the
+  // config's hash (a page that comes loose still says which plan it is of).
+  const QString footer = QString::fromStdString(d.identity.date + "  " + d.identity.config.name +
+                                                "  " + d.identity.config.sha256.substr(0, 16));
+  std::vector<PagePainter> plots{[&](QPainter& p, const QSizeF& page) {
+    paint_plots(p, QRectF(QPointF(0, 0), page), *d.plan, t);
+  }};
+  if (d.record && !d.record->fit.t_s.empty()) {
+    plots.push_back([&](QPainter& p, const QSizeF& page) {
+      paint_record_fit(p, QRectF(0, 0, page.width(), page.height() * 0.6), d.record->fit, t);
+    });
+  }
+  if (d.plan->robustness.available) {
+    plots.push_back([&](QPainter& p, const QSizeF& page) {
+      paint_robustness(p, QRectF(QPointF(0, 0), page), *d.plan, t);
+    });
+  }
+  return render_a4_pdf(t, t(QT_TRANSLATE_NOOP("LiftPlan", "Tandem lift plan")),
+                       d.identity.software_version, plan_html(d, t), footer, plots);
 }
 
 void write_lift_plan_pdf(const PlanDocument& d, const std::string& path,

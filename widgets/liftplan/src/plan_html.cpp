@@ -12,34 +12,6 @@
 namespace dualcrane::liftplan {
 namespace {
 
-QString esc(const std::string& s) {
-  return QString::fromStdString(s).toHtmlEscaped();
-}
-
-// A two-column table of label and value.
-class Rows {
- public:
-  void add(const QString& label, const QString& value) {
-    html_ += QStringLiteral("<tr><td width=\"30%\">") + label + QStringLiteral("</td><td>") +
-             value + QStringLiteral("</td></tr>");
-  }
-  QString table() const {
-    return QStringLiteral(
-               "<table width=\"100%\" border=\"1\" cellspacing=\"0\" "
-               "cellpadding=\"3\">") +
-           html_ + QStringLiteral("</table>");
-  }
-
- private:
-  QString html_;
-};
-
-// A SHA-256 in full on one line: 64 hex digits fit the value column at 7.5 pt.
-QString hash_html(const std::string& sha256) {
-  return QStringLiteral("<tt><span style=\"font-size:7.5pt\">") + esc(sha256) +
-         QStringLiteral("</span></tt>");
-}
-
 QString heading(const QString& s) {
   return QStringLiteral("<h3>") + s + QStringLiteral("</h3>");
 }

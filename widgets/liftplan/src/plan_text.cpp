@@ -23,4 +23,23 @@ QString fixed(double v, int decimals) {
   return QString::number(v, 'f', decimals);
 }
 
+QString esc(const std::string& s) {
+  return QString::fromStdString(s).toHtmlEscaped();
+}
+
+QString hash_html(const std::string& sha256) {
+  return QStringLiteral("<tt><span style=\"font-size:7.5pt\">") + esc(sha256) +
+         QStringLiteral("</span></tt>");
+}
+
+void Rows::add(const QString& label, const QString& value) {
+  html_ += QStringLiteral("<tr><td width=\"%1%\">").arg(label_percent_) + label +
+           QStringLiteral("</td><td>") + value + QStringLiteral("</td></tr>");
+}
+
+QString Rows::table() const {
+  return QStringLiteral("<table width=\"100%\" border=\"1\" cellspacing=\"0\" cellpadding=\"3\">") +
+         html_ + QStringLiteral("</table>");
+}
+
 }  // namespace dualcrane::liftplan

@@ -10,26 +10,6 @@
 namespace dualcrane::liftplan {
 namespace {
 
-QString rec_esc(const std::string& s) {
-  return QString::fromStdString(s).toHtmlEscaped();
-}
-
-class RecRows {
- public:
-  void add(const QString& label, const QString& value) {
-    html_ += QStringLiteral("<tr><td width=\"34%\">") + label + QStringLiteral("</td><td>") +
-             value + QStringLiteral("</td></tr>");
-  }
-  QString table() const {
-    return QStringLiteral(
-               "<table width=\"100%\" border=\"1\" cellspacing=\"0\" cellpadding=\"3\">") +
-           html_ + QStringLiteral("</table>");
-  }
-
- private:
-  QString html_;
-};
-
 struct RecHeading {
   QString tag;
   QString operator()(const QString& s) const {
@@ -37,11 +17,6 @@ struct RecHeading {
            QStringLiteral(">");
   }
 };
-
-QString rec_hash(const std::string& sha256) {
-  return QStringLiteral("<tt><span style=\"font-size:7.5pt\">") + rec_esc(sha256) +
-         QStringLiteral("</span></tt>");
-}
 
 // "4.3153 ± 0.0012 s"
 QString rec_pm(double v, double sigma, int decimals, const QString& unit) {
@@ -59,25 +34,24 @@ QString rec_shaper_name(const std::string& key) {
 }
 
 QString record_identity_html(const RecordIdentity& id, const PlanText& t, const RecHeading& h) {
-  RecRows r;
+  Rows r(34);
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Date")), QString::fromStdString(id.date));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Time")), QString::fromStdString(id.time));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Crane")),
-        id.crane_name.empty() ? t(QT_TRANSLATE_NOOP("LiftPlan", "not named"))
-                              : rec_esc(id.crane_name));
+        id.crane_name.empty() ? t(QT_TRANSLATE_NOOP("LiftPlan", "not named")) : esc(id.crane_name));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Software")),
-        QStringLiteral("dualcrane ") + rec_esc(id.software_version));
+        QStringLiteral("dualcrane ") + esc(id.software_version));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Commit")),
-        QStringLiteral("<tt>") + rec_esc(id.git_commit) + QStringLiteral("</tt>"));
-  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Config file")), rec_esc(id.config.name));
-  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Config SHA-256")), rec_hash(id.config.sha256));
-  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Drives file")), rec_esc(id.drives.name));
-  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Drives SHA-256")), rec_hash(id.drives.sha256));
+        QStringLiteral("<tt>") + esc(id.git_commit) + QStringLiteral("</tt>"));
+  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Config file")), esc(id.config.name));
+  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Config SHA-256")), hash_html(id.config.sha256));
+  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Drives file")), esc(id.drives.name));
+  r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Drives SHA-256")), hash_html(id.drives.sha256));
   return h(t(QT_TRANSLATE_NOOP("LiftPlan", "Identity"))) + r.table();
 }
 
 QString test_move_html(const RecordTestMove& m, const PlanText& t, const RecHeading& h) {
-  RecRows r;
+  Rows r(34);
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Profile")),
         t(QT_TRANSLATE_NOOP("LiftPlan", "unshaped trapezoid")));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Move distance")), fixed(m.distance_m, 3) + " m");
@@ -86,12 +60,12 @@ QString test_move_html(const RecordTestMove& m, const PlanText& t, const RecHead
             fixed(m.max_acceleration_m_s2, 3) + QStringLiteral(" m/s²"));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Free swing recorded")), fixed(m.record_s, 1) + " s");
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Run log")),
-        QStringLiteral("<tt>") + rec_esc(m.log) + QStringLiteral("</tt>"));
+        QStringLiteral("<tt>") + esc(m.log) + QStringLiteral("</tt>"));
   return h(t(QT_TRANSLATE_NOOP("LiftPlan", "Test move"))) + r.table();
 }
 
 QString fit_html(const RecordFit& f, const PlanText& t, const RecHeading& h) {
-  RecRows r;
+  Rows r(34);
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Period (damped)")),
         rec_pm(f.period_s, f.period_sigma_s, 4, QStringLiteral(" s")));
   r.add(t(QT_TRANSLATE_NOOP("LiftPlan", "Natural period")), fixed(f.natural_period_s, 4) + " s");
@@ -143,7 +117,7 @@ QString ranking_html(const RecordRanking& r, const PlanText& t, const RecHeading
          rec_shaper_name(row.type) + (rec ? QStringLiteral(" ◀</b>") : QString()) +
          QStringLiteral("</td>");
     if (!row.ok) {
-      s += QStringLiteral("<td colspan=\"3\">") + rec_esc(row.error) + QStringLiteral("</td></tr>");
+      s += QStringLiteral("<td colspan=\"3\">") + esc(row.error) + QStringLiteral("</td></tr>");
       continue;
     }
     s += QStringLiteral("<td align=\"right\">") + rec_small(row.residual_deg) +
@@ -178,15 +152,15 @@ QString applied_html(const CommissioningRecord& r, const PlanText& t, const RecH
     s += QStringLiteral("<th>") + t(c) + QStringLiteral("</th>");
   s += QStringLiteral("</tr>");
   for (const AppliedChange& c : r.applied)
-    s += QStringLiteral("<tr><td><tt>") + rec_esc(c.field) +
+    s += QStringLiteral("<tr><td><tt>") + esc(c.field) +
          QStringLiteral("</tt></td><td align=\"right\">") + change_value(c, true) +
          QStringLiteral("</td><td align=\"right\">") + change_value(c, false) +
-         QStringLiteral("</td><td>") + rec_esc(c.unit) + QStringLiteral("</td></tr>");
+         QStringLiteral("</td><td>") + esc(c.unit) + QStringLiteral("</td></tr>");
   s += QStringLiteral("</table><p>");
   s += r.written.empty()
            ? t(QT_TRANSLATE_NOOP("LiftPlan", "The calibrated config was not written."))
            : t(QT_TRANSLATE_NOOP("LiftPlan", "Written to %1."))
-                 .arg(QStringLiteral("<tt>") + rec_esc(r.written) + QStringLiteral("</tt>"));
+                 .arg(QStringLiteral("<tt>") + esc(r.written) + QStringLiteral("</tt>"));
   return h(t(QT_TRANSLATE_NOOP("LiftPlan", "Applied (old → new)"))) + s + QStringLiteral("</p>");
 }
 
@@ -203,7 +177,7 @@ QString verification_cell(const VerificationRun& v, int what) {
       return v.peak_swing_deg ? fixed(*v.peak_swing_deg, 3) + QStringLiteral("°")
                               : QStringLiteral("—");
     default:
-      return QStringLiteral("<tt><span style=\"font-size:7pt\">") + rec_esc(v.log) +
+      return QStringLiteral("<tt><span style=\"font-size:7pt\">") + esc(v.log) +
              QStringLiteral("</span></tt>");
   }
 }
