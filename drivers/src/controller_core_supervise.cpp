@@ -338,9 +338,9 @@ void ControllerCore::check_rope(double now, int i) {
 bool ControllerCore::check_tilt(double now) {
   const std::optional<CraneParams>& crane = supervised_crane();
   if (!cfg_.tilt_limit_deg || !crane || !enabled()) return false;
-  const auto tilt = rest_tilt_rad(*crane, live_state());
-  if (!tilt || std::fabs(*tilt) * kDegPerRad <= *cfg_.tilt_limit_deg) return false;
   const LiveState live = live_state();
+  const auto tilt = rest_tilt_rad(*crane, live);
+  if (!tilt || std::fabs(*tilt) * kDegPerRad <= *cfg_.tilt_limit_deg) return false;
   trigger_stop(
       now, StopReason::TiltLimit,
       Text(texts::kTiltLimit, {deg(*tilt), figure_text(*live.rope_length_m[0], 5) + " m",
