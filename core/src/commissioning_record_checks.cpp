@@ -31,6 +31,17 @@ class RecordIssues {
   std::vector<ValidationIssue> out;
 };
 
+// 2026-12-24T16:40:03Z: digits where digits go, the separators where they go.
+bool is_change_time(const std::string& s) {
+  static constexpr char kShape[] = "dddd-dd-ddTdd:dd:ddZ";
+  if (s.size() != sizeof kShape - 1) return false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const bool ok = kShape[i] == 'd' ? (s[i] >= '0' && s[i] <= '9') : s[i] == kShape[i];
+    if (!ok) return false;
+  }
+  return true;
+}
+
 bool is_sha256(const std::string& s) {
   if (s.size() != 64) return false;
   for (char c : s)
@@ -133,6 +144,15 @@ std::vector<ValidationIssue> validate(const CommissioningRecord& r) {
     if (c.field.empty()) is.rule(f + ".field", "is empty");
     if (c.old_number) is.finite(f + ".old", *c.old_number, c.unit);
     if (c.new_number) is.finite(f + ".new", *c.new_number, c.unit);
+  }
+  for (std::size_t i = 0; i < r.settings_changed.size(); ++i) {
+    const SettingChange& c = r.settings_changed[i];
+    const std::string f = "settings_changed." + std::to_string(i);
+    if (c.field.empty()) is.rule(f + ".field", "is empty");
+    if (!is_change_time(c.time)) is.rule(f + ".time", "must be a UTC time YYYY-MM-DDTHH:MM:SSZ");
+    if (c.old_value) is.finite(f + ".old", *c.old_value, c.unit);
+    if (c.new_value) is.finite(f + ".new", *c.new_value, c.unit);
+    if (c.old_value == c.new_value) is.rule(f, "changes nothing (old equals new)");
   }
   if (r.verification) {
     is.finite("verification.distance_m", r.verification->distance_m, "m");

@@ -94,12 +94,21 @@ json verification_json(const std::optional<RecordVerification>& v) {
           {"after", verification_run_json(v->after)}};
 }
 
+json setting_change_json(const SettingChange& c) {
+  return {{"field", c.field},
+          {"unit", c.unit},
+          {"old", opt_num_json(c.old_value)},
+          {"new", opt_num_json(c.new_value)},
+          {"time", c.time}};
+}
+
 // Reads one object's fields, naming each by its path ("fit.damping") in errors.
 class RecordObject {
  public:
   RecordObject(const json& j, std::string path) : j_(j), path_(std::move(path)) {
     if (!j_.is_object()) fail(path_, "must be an object");
   }
+  bool has(const std::string& key) const { return j_.contains(key); }
   const json& at(const std::string& key) const {
     const auto it = j_.find(key);
     if (it == j_.end()) fail(name(key), "is missing");
@@ -245,6 +254,11 @@ VerificationRun read_verification_run(const RecordObject& o) {
   return v;
 }
 
+SettingChange read_setting_change(const RecordObject& o) {
+  return {o.text("field"), o.text("unit"), o.opt_number("old"), o.opt_number("new"),
+          o.text("time")};
+}
+
 CommissioningRecord read_record(const RecordObject& o) {
   const std::string format = o.text("format");
   if (format != kCommissioningRecordFormat)
@@ -271,6 +285,13 @@ CommissioningRecord read_record(const RecordObject& o) {
                                         read_verification_run(v.object("before")),
                                         read_verification_run(v.object("after"))};
   }
+  // Optional: records made before commissioning mode, or without a change in it, have none.
+  if (o.has("settings_changed")) {
+    const json& changes = o.array("settings_changed");
+    for (std::size_t i = 0; i < changes.size(); ++i)
+      r.settings_changed.push_back(
+          read_setting_change(RecordObject(changes[i], "settings_changed." + std::to_string(i))));
+  }
   return r;
 }
 
@@ -280,20 +301,25 @@ std::string to_json_text(const CommissioningRecord& r) {
   json applied = json::array();
   for (const AppliedChange& c : r.applied) applied.push_back(change_json(c));
   const RecordTestMove& m = r.test_move;
-  const json j = {{"format", kCommissioningRecordFormat},
-                  {"version", kCommissioningRecordVersion},
-                  {"identity", identity_json(r.identity)},
-                  {"test_move",
-                   {{"distance_m", m.distance_m},
-                    {"max_velocity_m_s", m.max_velocity_m_s},
-                    {"max_acceleration_m_s2", m.max_acceleration_m_s2},
-                    {"record_s", m.record_s},
-                    {"log", m.log}}},
-                  {"fit", fit_json(r.fit)},
-                  {"ranking", ranking_json(r.ranking)},
-                  {"applied", applied},
-                  {"written", r.written.empty() ? json(nullptr) : json(r.written)},
-                  {"verification", verification_json(r.verification)}};
+  json j = {{"format", kCommissioningRecordFormat},
+            {"version", kCommissioningRecordVersion},
+            {"identity", identity_json(r.identity)},
+            {"test_move",
+             {{"distance_m", m.distance_m},
+              {"max_velocity_m_s", m.max_velocity_m_s},
+              {"max_acceleration_m_s2", m.max_acceleration_m_s2},
+              {"record_s", m.record_s},
+              {"log", m.log}}},
+            {"fit", fit_json(r.fit)},
+            {"ranking", ranking_json(r.ranking)},
+            {"applied", applied},
+            {"written", r.written.empty() ? json(nullptr) : json(r.written)},
+            {"verification", verification_json(r.verification)}};
+  if (!r.settings_changed.empty()) {
+    json changes = json::array();
+    for (const SettingChange& c : r.settings_changed) changes.push_back(setting_change_json(c));
+    j["settings_changed"] = changes;
+  }
   return j.dump(2) + "\n";
 }
 

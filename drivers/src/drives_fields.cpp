@@ -13,7 +13,8 @@ constexpr NumberField<DrivesConfig> kTopRows[] = {
      .range = &ranges::kSpacingErrorLimitM,
      .tab = DriveTabPlace::Pair,
      .label = "Spacing error limit",
-     .step = 0.01},
+     .step = 0.01,
+     .commissioning = true},
     {.key = "cycle_period_ms",
      .value = &field_ref<&DrivesConfig::cycle_period_ms>,
      .range = &ranges::kCyclePeriodMs,
@@ -35,19 +36,35 @@ constexpr NumberField<DrivesConfig> kTopRows[] = {
      .range = &ranges::kStandstillSpeedMS},
     {.key = "swing_limit_deg",
      .optional = &field_ref<&DrivesConfig::swing_limit_deg>,
-     .range = &ranges::kSwingLimitDeg},
+     .range = &ranges::kSwingLimitDeg,
+     .tab = DriveTabPlace::Pair,
+     .label = "Swing trip limit",
+     .decimals = 2,
+     .step = 0.5,
+     .commissioning = true},
     {.key = "start_swing_limit_deg",
      .value = &field_ref<&DrivesConfig::start_swing_limit_deg>,
-     .range = &ranges::kSwingLimitDeg},
+     .range = &ranges::kSwingLimitDeg,
+     .tab = DriveTabPlace::Pair,
+     .label = "Start swing limit",
+     .decimals = 2,
+     .step = 0.5,
+     .commissioning = true},
     {.key = "jog_heartbeat_ms",
      .value = &field_ref<&DrivesConfig::jog_heartbeat_ms>,
      .range = &ranges::kJogHeartbeatMs},
     {.key = "rope_length_tolerance_m",
      .value = &field_ref<&DrivesConfig::rope_length_tolerance_m>,
-     .range = &ranges::kRopeToleranceM},
+     .range = &ranges::kRopeToleranceM,
+     .commissioning = true},
     {.key = "tilt_limit_deg",
      .optional = &field_ref<&DrivesConfig::tilt_limit_deg>,
-     .range = &ranges::kTiltLimitDeg},
+     .range = &ranges::kTiltLimitDeg,
+     .tab = DriveTabPlace::Pair,
+     .label = "Tilt limit",
+     .decimals = 2,
+     .step = 0.5,
+     .commissioning = true},
 };
 
 // drives[i]: the numbers of every transport (turnaround_ms, RTU only, is the transport's).
@@ -71,34 +88,40 @@ constexpr NumberField<DriveLimits> kLimitsRows[] = {
      .range = &ranges::kTravelM,
      .tab = DriveTabPlace::PerTrolley,
      .label = "Travel min [m]",
-     .step = 0.5},
+     .step = 0.5,
+     .commissioning = true},
     {.key = "travel_max_m",
      .value = &field_ref<&DriveLimits::travel_max_m>,
      .range = &ranges::kTravelM,
      .tab = DriveTabPlace::PerTrolley,
      .label = "Travel max [m]",
-     .step = 0.5},
+     .step = 0.5,
+     .commissioning = true},
     {.key = "max_speed_m_s",
      .value = &field_ref<&DriveLimits::max_speed_m_s>,
      .range = &ranges::kMaxSpeedMS,
      .tab = DriveTabPlace::PerTrolley,
      .label = "Max speed [m/s]",
-     .step = 0.05},
+     .step = 0.05,
+     .commissioning = true},
     {.key = "max_acceleration_m_s2",
      .value = &field_ref<&DriveLimits::max_acceleration_m_s2>,
      .range = &ranges::kMaxAccelerationMS2,
      .tab = DriveTabPlace::PerTrolley,
      .label = "Max accel. [m/s²]",
-     .step = 0.05},
+     .step = 0.05,
+     .commissioning = true},
     {.key = "tracking_error_limit_m",
      .value = &field_ref<&DriveLimits::tracking_error_limit_m>,
      .range = &ranges::kTrackingErrorLimitM,
      .tab = DriveTabPlace::PerTrolley,
      .label = "Tracking limit [m]",
-     .step = 0.05},
+     .step = 0.05,
+     .commissioning = true},
     {.key = "jog_speed_m_s",
      .optional = &field_ref<&DriveLimits::jog_speed_m_s>,
-     .range = &ranges::kJogSpeedMS},
+     .range = &ranges::kJogSpeedMS,
+     .commissioning = true},
 };
 
 // drives[i].sim (transport "sim" only).
@@ -212,3 +235,31 @@ const std::span<const NumberField<SpeedDrive>> kSpeed{kSpeedRows};
 const std::span<const NumberField<PositionSensor>> kPositionSensor{kPositionSensorRows};
 
 }  // namespace dualcrane::drivers::fields
+
+namespace dualcrane::drivers {
+namespace {
+
+template <class Owner>
+void add_locked_changes(std::span<const NumberField<Owner>> rows, const Owner& before,
+                        const Owner& after, const std::string& prefix,
+                        std::vector<SettingChange>& out) {
+  for (const NumberField<Owner>& f : rows) {
+    if (!f.commissioning) continue;
+    const std::optional<double> a = f.get(before), b = f.get(after);
+    if (a != b) out.push_back({prefix + f.key, f.range->unit, a, b, {}});
+  }
+}
+
+}  // namespace
+
+std::vector<SettingChange> locked_setting_changes(const DrivesConfig& before,
+                                                  const DrivesConfig& after) {
+  std::vector<SettingChange> out;
+  add_locked_changes(fields::kTop, before, after, "", out);
+  for (std::size_t i = 0; i < before.drives.size(); ++i)
+    add_locked_changes(fields::kLimits, before.drives[i].limits, after.drives[i].limits,
+                       "drives[" + std::to_string(i) + "].limits.", out);
+  return out;
+}
+
+}  // namespace dualcrane::drivers

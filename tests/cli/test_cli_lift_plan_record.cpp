@@ -64,6 +64,40 @@ TEST(LiftPlanRecord, ThePlanPrintsTheRecordAndItsJsonHoldsIt) {
   EXPECT_FALSE(contains(record_pdf_text(pdf), "Commissioning record"));
 }
 
+// The studio's commissioning mode logs each limit changed (old, new, time) into the record:
+// the plan prints them, in both languages, and its --json holds them as the file does.
+TEST(LiftPlanRecord, TheLimitsChangedInCommissioningModeArePrinted) {
+  json rec = json::parse(clitest::read_file(kCommissioningRecordFile));
+  rec["settings_changed"] = json::array({{{"field", "drives[1].limits.travel_max_m"},
+                                          {"unit", "m"},
+                                          {"old", 26.0},
+                                          {"new", 24.5},
+                                          {"time", "2026-12-24T16:23:38Z"}},
+                                         {{"field", "crane.rated_loads.0"},
+                                          {"unit", "N"},
+                                          {"old", nullptr},
+                                          {"new", 6876.0},
+                                          {"time", "2026-12-24T16:24:01Z"}}});
+  const std::string file = clitest::temp_path("record-with-changes.json");
+  clitest::write_file(file, rec.dump(2));
+  for (const char* lang : {"en", "zh_CN"}) {
+    const std::string pdf = clitest::temp_path(std::string("plan-changes-") + lang + ".pdf");
+    const auto r = run_cli({"lift-plan", preset("paper-simulation.json"), "--set",
+                            "crane.rated_loads=[8000,8000]", "--record", file, "--out", pdf,
+                            "--language", lang, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_EQ(json::parse(r.out).at("record").at("settings_changed"), rec["settings_changed"]);
+    const std::string text = record_pdf_text(pdf);
+    EXPECT_TRUE(contains(text, std::string(lang) == "en" ? "Limits changed in commissioning mode"
+                                                         : "调试模式中更改的限值"))
+        << text;
+    EXPECT_TRUE(contains(text, "drives[1].limits.travel_max_m")) << text;
+    EXPECT_TRUE(contains(text, "2026-12-24T16:23:38Z")) << text;
+    EXPECT_TRUE(contains(text, "24.5")) << text;
+    EXPECT_TRUE(contains(text, "6876")) << text;
+  }
+}
+
 TEST(LiftPlanRecord, ABadRecordIsRefusedNamingItsFieldAndNoPlanIsWritten) {
   json rec = json::parse(clitest::read_file(kCommissioningRecordFile));
   rec["fit"]["damping"] = 1.5;

@@ -65,6 +65,8 @@ CommissioningRecord sample_record() {
                                       20,
                                       {"zvd", 0.84, 0.001, 1.9, "/tmp/before.csv"},
                                       {"zv", 0.0087, 0.0005, 1.8, "/tmp/after.csv"}};
+  r.settings_changed = {{"drives[0].limits.max_speed_m_s", "m/s", 1.0, 0.8, "2026-12-24T09:40:00Z"},
+                        {"crane.rated_loads.1", "N", std::nullopt, 6876, "2026-12-24T09:41:30Z"}};
   return r;
 }
 
@@ -117,6 +119,7 @@ TEST(CommissioningRecord, JsonRoundTrips) {
   EXPECT_EQ(*back.verification->before.residual_deg, 0.84);
   EXPECT_EQ(*back.verification->after.residual_deg, 0.0087);
   EXPECT_EQ(back.ranking.shapers[2].error, "could not be designed");
+  EXPECT_EQ(back.settings_changed, r.settings_changed);
   // Without verification and without a recommendation.
   CommissioningRecord bare = r;
   bare.verification.reset();
@@ -126,6 +129,11 @@ TEST(CommissioningRecord, JsonRoundTrips) {
   EXPECT_FALSE(b.verification);
   EXPECT_TRUE(b.ranking.recommended.empty());
   EXPECT_TRUE(b.written.empty());
+  // A record made without commissioning mode has no "settings_changed" and reads back so.
+  bare.settings_changed.clear();
+  const std::string no_changes = to_json_text(bare);
+  EXPECT_EQ(no_changes.find("settings_changed"), std::string::npos);
+  EXPECT_TRUE(parse_commissioning_record(no_changes).settings_changed.empty());
 }
 
 // `text` with the first `from` replaced by `to`.
@@ -161,6 +169,10 @@ TEST(CommissioningRecord, ABadFileIsRefusedNamingTheFieldValueAndRange) {
   EXPECT_EQ(e.field, "format");
   e = refused(edited(text, "\"version\": 1", "\"version\": 2"));
   EXPECT_EQ(e.field, "version");
+  e = refused(edited(text, "2026-12-24T09:40:00Z", "2026-12-24 09:40"));
+  EXPECT_EQ(e.field, "settings_changed.0.time") << e.message;
+  e = refused(edited(text, "\"new\": 0.8", "\"new\": 1.0"));
+  EXPECT_EQ(e.field, "settings_changed.0") << e.message;
   e = refused(text.substr(0, text.size() / 2));
   EXPECT_EQ(e.field, "record");
   EXPECT_NE(e.message.find("line"), std::string::npos) << e.message;

@@ -88,5 +88,33 @@ TEST(DrivesFields, TheDrivesTabShowsTheLimitsAndThePairsOwnWithLabels) {
     }
   }
   EXPECT_EQ(per_trolley, 5);  // travel min/max, speed, acceleration, tracking
-  EXPECT_EQ(pair, 2);         // spacing error limit, cycle period
+  // spacing error limit, cycle period, swing trip limit, start swing limit, tilt limit
+  EXPECT_EQ(pair, 5);
+}
+
+// What commissioning mode guards: every drive limit and the pair's limits, not the timings.
+TEST(DrivesFields, LockedChangesNameEachLimitChangedWithItsPathUnitOldAndNew) {
+  const DrivesConfig a = default_sim_config();
+  EXPECT_TRUE(locked_setting_changes(a, a).empty());
+  DrivesConfig b = a;
+  b.drives[1].limits.travel_max_m = a.drives[1].limits.travel_max_m - 2;
+  b.swing_limit_deg = 4.0;                     // a supervision switched on
+  b.cycle_period_ms = a.cycle_period_ms + 10;  // a timing, not a limit
+  b.drives[0].unit_id = 7;                     // not a limit either
+  const auto c = locked_setting_changes(a, b);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].field, "swing_limit_deg");
+  EXPECT_EQ(c[0].unit, "deg");
+  EXPECT_EQ(c[0].old_value, a.swing_limit_deg);
+  EXPECT_EQ(c[0].new_value, 4.0);
+  EXPECT_EQ(c[1].field, "drives[1].limits.travel_max_m");
+  EXPECT_EQ(c[1].unit, "m");
+  EXPECT_EQ(c[1].old_value, a.drives[1].limits.travel_max_m);
+  EXPECT_EQ(c[1].new_value, b.drives[1].limits.travel_max_m);
+  // Each table row marked is a limit the tab or the file sets; every per-trolley row is one.
+  for (const auto& f : fields::kLimits) EXPECT_TRUE(f.commissioning) << f.key;
+  for (const auto& f : fields::kTop)
+    if (f.tab == DriveTabPlace::Pair) {
+      EXPECT_EQ(f.commissioning, std::string(f.key) != "cycle_period_ms") << f.key;
+    }
 }

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "commissioning_support.hpp"
 #include "dualcrane/drivers/cia402.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/widgets/comparison_model.hpp"
@@ -322,6 +323,7 @@ class TestMainWindow : public QObject {
     Studio s;
     s->activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    testing::enterCommissioning(s->driveConsole()->commissioning());  // the ratings editable
     // The last crane field (the ratings' derating, below the crane's numbers) leads to the
     // shaper design, which is shown next, not to the move.
     QWidget* last = s->fieldEditor(QStringLiteral("crane.tandem_derating"))->spinBox();

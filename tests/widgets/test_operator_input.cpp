@@ -15,6 +15,7 @@
 #include <QWheelEvent>
 #include <QtTest>
 
+#include "commissioning_support.hpp"
 #include "drive_console_support.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/widgets/drive_console.hpp"
@@ -96,6 +97,7 @@ class TestOperatorInput : public QObject {
   void aWheelOverAnUnfocusedFieldScrollsTheForm() {
     Console c;
     QVERIFY(QTest::qWaitForWindowExposed(&c.dc));
+    testing::enterCommissioning(c.dc.commissioning());  // the limits editable
     auto* travel = child<QDoubleSpinBox>(c.dc, "limit1_2");
     auto* transport = child<QComboBox>(c.dc, "transport1");
     FieldEditor* target = c.dc.targetPanel()->targetField();
@@ -152,6 +154,7 @@ class TestOperatorInput : public QObject {
   void aFocusedFieldTakesTheWheel() {
     Console c;
     QVERIFY(QTest::qWaitForWindowActive(&c.dc));
+    testing::enterCommissioning(c.dc.commissioning());
     auto* travel = child<QDoubleSpinBox>(c.dc, "limit1_2");
     c.scroll()->ensureWidgetVisible(travel);
     const double before = travel->value();
@@ -162,12 +165,16 @@ class TestOperatorInput : public QObject {
     QCOMPARE(c.dc.drivesConfig().drives[1].limits.travel_max_m, before + travel->singleStep());
   }
 
-  // Connected, the drive settings are greyed out and the form says why.
+  // Connected, the drive settings are greyed out and the form says why. The limits among them
+  // are locked outside commissioning mode too, the transport is not.
   void theDriveSettingsAreLockedWhileConnected() {
     Console c;
     auto* lock = child<QLabel>(c.dc, "settingsLockLabel");
     auto* travel = child<QDoubleSpinBox>(c.dc, "limit1_2");
     QVERIFY(!lock->isVisible());
+    QVERIFY(!travel->isEnabled());
+    QVERIFY(child<QComboBox>(c.dc, "transport2")->isEnabled());
+    testing::enterCommissioning(c.dc.commissioning());
     QVERIFY(travel->isEnabled());
     c.dc.connectDrives();
     QTRY_COMPARE_WITH_TIMEOUT(state(c.dc), ControllerState::Connected, kTimeoutMs);

@@ -34,7 +34,8 @@ bool CalibrationPage::exportRecord(const QString& json, QString* error) const {
     if (!record_source_) throw std::runtime_error("no record source");
     CalibrationRecordSource src = record_source_();
     src.inputs.push_back(result_->log_path.toStdString());
-    const CommissioningRecord rec = record(src.identity);
+    CommissioningRecord rec = record(src.identity);
+    rec.settings_changed = src.settings_changed;
     const QFileInfo f(json);
     const QString pdf = f.dir().filePath(f.completeBaseName() + QStringLiteral(".pdf"));
     std::vector<std::string> not_over = src.inputs;

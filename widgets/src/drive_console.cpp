@@ -38,6 +38,7 @@
 #include "drive_settings_form.hpp"
 #include "drive_speed_plot.hpp"
 #include "dualcrane/drivers/cia402.hpp"
+#include "dualcrane/drivers/drives_fields.hpp"
 #include "dualcrane/drivers/plan_result.hpp"
 #include "dualcrane/drivers/simulated_crane.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
@@ -45,6 +46,7 @@
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/widgets/background_job.hpp"
 #include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/commissioning_box.hpp"
 #include "dualcrane/widgets/config_files.hpp"
 #include "dualcrane/widgets/driver_text.hpp"
 #include "dualcrane/widgets/field_editor.hpp"
@@ -178,6 +180,11 @@ QWidget* DriveConsole::buildLeftColumn() {
                       "are connected: Disconnect to change them."),
            Kind::Text);
   leftLay->addWidget(settings_lock_);
+  commissioning_ = new CommissioningBox(this);
+  connect(commissioning_, &CommissioningBox::logLine, this, &DriveConsole::appendLog);
+  connect(commissioning_, &CommissioningBox::editableChanged, this,
+          [this](bool editable) { settings_->setLimitsLocked(!editable); });
+  leftLay->addWidget(commissioning_);
   leftLay->addWidget(buildSettings());
   leftLay->addWidget(buildSimFaults());
   leftLay->addWidget(buildSimPlant());
@@ -748,7 +755,9 @@ bool DriveConsole::setDrivesConfig(const DrivesConfig& cfg, QString* error) {
 }
 
 void DriveConsole::settingsEdited() {
+  const DrivesConfig before = base_;
   base_ = drivesConfig();
+  commissioning_->note(drivers::locked_setting_changes(before, base_));
   settings_->follow(base_);
   recheck();
 }
@@ -1121,6 +1130,7 @@ void DriveConsole::refresh() {
   refreshSwing(s);
 
   const bool op = operating();
+  commissioning_->setDrivesState(st == ControllerState::Disconnected, op);
   if (op != operating_) {
     operating_ = op;
     emit operatingChanged(op);

@@ -77,6 +77,7 @@ DriveSettingsForm::DriveSettingsForm(QWidget* parent) : QGroupBox(parent) {
   connect(speed_, &DriveSpeedForm::edited, this, [this] { changed(false); });
   addDrivesFileButtons(grid, row);
   retranslate();
+  setLimitsLocked(true);
 }
 
 // Trolley i's transport: its combo and unit id on one row, below them the page of settings
@@ -192,13 +193,17 @@ int DriveSettingsForm::addLimitRows(QGridLayout* grid, int row) {
   return row;
 }
 
-// The numbers the pair shares (spacing error limit, cycle period), their unit as a suffix. The
-// cycle period is a timing, not a limit: it leaves the built-in rig following D.
+// The numbers the pair shares (spacing error limit, cycle period, the swing and tilt limits),
+// their unit as a suffix. The cycle period is a timing, not a limit: it leaves the built-in rig
+// following D.
 int DriveSettingsForm::addPairRows(QGridLayout* grid, int row) {
   for (const NumberField<DrivesConfig>& f : fields::kTop) {
     if (f.tab != DriveTabPlace::Pair) continue;
     const bool limit = std::string_view(f.key) != "cycle_period_ms";
     PairRow pr{&f, new QLabel(this), numberBox(*f.range, f.decimals, f.step, limit)};
+    pr.box->setObjectName(QStringLiteral("pair_%1").arg(QString::fromLatin1(f.key)));
+    // An optional supervision (the swing trip, the tilt limit) is off at 0, outside its range.
+    if (f.optional) static_cast<QDoubleSpinBox*>(pr.box)->setMinimum(0);
     if (auto* d = qobject_cast<QDoubleSpinBox*>(pr.box))
       d->setSuffix(QLatin1Char(' ') + QString::fromLatin1(f.range->unit));
     else
@@ -275,8 +280,36 @@ DrivesConfig DriveSettingsForm::applied(DrivesConfig cfg) const {
     apply_profile(d, static_cast<drivers::ProfileId>(r.profile->currentData().toInt()));
     for (const LimitRow& lr : limits_) lr.field->set(d.limits, boxValue(lr.boxes[i]));
   }
-  for (const PairRow& pr : pair_) pr.field->set(cfg, boxValue(pr.box));
+  for (const PairRow& pr : pair_) {
+    const double v = boxValue(pr.box);
+    if (pr.field->optional && v == 0)
+      *pr.field->optional(cfg) = std::nullopt;  // off
+    else
+      pr.field->set(cfg, v);
+  }
   return cfg;
+}
+
+void DriveSettingsForm::setLimitsLocked(bool locked) {
+  limits_locked_ = locked;
+  for (const LimitRow& lr : limits_) {
+    if (!lr.field->commissioning) continue;
+    for (QAbstractSpinBox* b : lr.boxes) b->setEnabled(!locked);
+  }
+  for (const PairRow& pr : pair_)
+    if (pr.field->commissioning) pr.box->setEnabled(!locked);
+  retranslateLockTips();
+}
+
+void DriveSettingsForm::retranslateLockTips() {
+  const QString tip =
+      limits_locked_
+          ? tr("A limit: changed only in commissioning mode (Drives tab), with the drives "
+               "disconnected; each change is recorded.")
+          : QString();
+  for (const LimitRow& lr : limits_)
+    for (QAbstractSpinBox* b : lr.boxes) b->setToolTip(lr.field->commissioning ? tip : QString());
+  for (const PairRow& pr : pair_) pr.box->setToolTip(pr.field->commissioning ? tip : QString());
 }
 
 // From the source text, not the combo's item: the console asks while a language switch reaches
@@ -311,7 +344,11 @@ void DriveSettingsForm::retranslate() {
   }
   limits_title_->setText(tr("Limits"));
   for (const LimitRow& lr : limits_) lr.label->setText(drive_field_label(lr.field->label));
-  for (const PairRow& pr : pair_) pr.label->setText(drive_field_label(pr.field->label));
+  for (const PairRow& pr : pair_) {
+    pr.label->setText(drive_field_label(pr.field->label));
+    if (pr.field->optional) static_cast<QDoubleSpinBox*>(pr.box)->setSpecialValueText(tr("off"));
+  }
+  retranslateLockTips();
   load_button_->setText(tr("Load drives file…"));
   save_button_->setText(tr("Save drives file…"));
 }

@@ -25,7 +25,8 @@ class DriveSpeedForm;
 // side by side, the pair's own limits, a speed-reference drive's settings (DriveSpeedForm,
 // shown for those profiles), then the drives-file buttons. The limit rows are made
 // from the drives file's tables (drivers::fields: label, range, step), so the form shows and
-// accepts what the reader does. It edits a DrivesConfig; what it does not show stays as given
+// accepts what the reader does; the limits among them are locked outside commissioning mode
+// (setLimitsLocked). It edits a DrivesConfig; what it does not show stays as given
 // (the swing and hook load sensors are the file's; a profile chosen here takes its register
 // layout, and on the simulator its position encoder).
 class DriveSettingsForm : public QGroupBox {
@@ -46,6 +47,9 @@ class DriveSettingsForm : public QGroupBox {
   // validate()'s issues, each at the field it names where the form has one.
   void showIssues(const std::vector<ValidationIssue>& issues);
   DriveSpeedForm* speedForm() const { return speed_; }
+  // Locked: the limits (the tables' `commissioning` rows) cannot be edited; the console unlocks
+  // them in commissioning mode. The rest follows the form's own enabled state.
+  void setLimitsLocked(bool locked);
   // Trolley i's transport as the form names it ("Simulated (built-in)", "Modbus TCP", …).
   QString transportText(std::size_t i) const;
 
@@ -94,6 +98,7 @@ class DriveSettingsForm : public QGroupBox {
   void loadTransport(TransportRow& r, const drivers::DriveConfig& d);
   void changed(bool limit);
   void retranslate();
+  void retranslateLockTips();
 
   std::array<TransportRow, 2> transports_;
   std::vector<LimitRow> limits_;
@@ -104,6 +109,7 @@ class DriveSettingsForm : public QGroupBox {
   QPushButton* load_button_ = nullptr;
   QPushButton* save_button_ = nullptr;
   bool loading_ = false;
+  bool limits_locked_ = true;
 };
 
 }  // namespace dualcrane

@@ -29,6 +29,7 @@
 #include "drive_state_chip.hpp"
 #include "dualcrane/widgets/animation_view.hpp"
 #include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/commissioning_box.hpp"
 #include "dualcrane/widgets/comparison_table.hpp"
 #include "dualcrane/widgets/design_panel.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
@@ -40,6 +41,7 @@
 #include "dualcrane/widgets/move_panel.hpp"
 #include "dualcrane/widgets/parameter_panel.hpp"
 #include "dualcrane/widgets/preview_controller.hpp"
+#include "dualcrane/widgets/rating_group.hpp"
 #include "dualcrane/widgets/recent_files.hpp"
 #include "dualcrane/widgets/robust_design_panel.hpp"
 #include "dualcrane/widgets/robustness_panel.hpp"
@@ -140,6 +142,16 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   connect(drives_->calibrationPage(), &CalibrationPage::applyRequested, this,
           &MainWindow::applyCalibration);
   drives_->calibrationPage()->setRecordSource([this] { return calibrationRecordSource(); });
+  // The rated loads are a commissioning engineer's, like the drive limits: locked outside
+  // commissioning mode, each change there logged.
+  RatingGroup* rating = crane_panel_->ratingGroup();
+  rating->setLocked(!drives_->commissioning()->editable());
+  connect(drives_->commissioning(), &CommissioningBox::editableChanged, rating,
+          [rating](bool editable) { rating->setLocked(!editable); });
+  connect(rating, &RatingGroup::ratingEdited, this,
+          [this](const CraneRating& before, const CraneRating& after) {
+            drives_->commissioning()->note(rating_changes(before, after));
+          });
   connect(robustness_->robustDesign(), &RobustDesignPanel::useAsShaper, this,
           &MainWindow::useDesignedShaper);
   connect(tabs_, &QTabWidget::currentChanged, this, &MainWindow::onTabChanged);

@@ -18,6 +18,7 @@
 #include "data_export.hpp"
 #include "dualcrane/liftplan/lift_plan_document.hpp"
 #include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/commissioning_box.hpp"
 #include "dualcrane/widgets/comparison_model.hpp"
 #include "dualcrane/widgets/comparison_table.hpp"
 #include "dualcrane/widgets/config_files.hpp"
@@ -262,6 +263,7 @@ CalibrationRecordSource MainWindow::calibrationRecordSource() const {
   s.identity.config = {id.config.name, id.config.sha256};
   s.identity.drives = {id.drives->name, id.drives->sha256};
   s.language = language();
+  s.settings_changed = drives_->commissioning()->changes();
   if (!file_.isEmpty() && !file_.startsWith(QLatin1Char(':')))
     s.inputs.push_back(file_.toStdString());
   return s;

@@ -37,7 +37,7 @@ RatingGroup::RatingGroup(const QString& prefix, QWidget* parent)
       } else {
         loads_[key == kRatingKeyLoad1 ? 0 : 1] = v;
       }
-      emit edited();
+      changed();
     });
     e->label()->setWordWrap(true);
     form->addRow(e->label(), e);
@@ -45,9 +45,22 @@ RatingGroup::RatingGroup(const QString& prefix, QWidget* parent)
   }
   connect(rated_, &QCheckBox::toggled, this, [this] {
     updateEnabled();
-    emit edited();
+    changed();
   });
   setRating(CraneRating{});
+  retranslate();
+}
+
+void RatingGroup::changed() {
+  const CraneRating now = rating();
+  emit ratingEdited(shown_, now);
+  shown_ = now;
+  emit edited();
+}
+
+void RatingGroup::setLocked(bool locked) {
+  locked_ = locked;
+  updateEnabled();
   retranslate();
 }
 
@@ -67,6 +80,7 @@ void RatingGroup::setRating(const CraneRating& r) {
   editor(prefix_ + kRatingKeyLoad1)->setValue(loads_[0]);
   editor(prefix_ + kRatingKeyLoad2)->setValue(loads_[1]);
   editor(prefix_ + kRatingKeyDerating)->setValue(derating_);
+  shown_ = rating();
   updateEnabled();
 }
 
@@ -78,10 +92,11 @@ CraneRating RatingGroup::rating() const {
 }
 
 void RatingGroup::updateEnabled() {
-  for (const char* key : {kRatingKeyLoad1, kRatingKeyLoad2}) {
-    FieldEditor* e = editor(prefix_ + key);
-    e->setEnabled(rated_->isChecked());
-    e->label()->setEnabled(rated_->isChecked());
+  rated_->setEnabled(!locked_);
+  for (FieldEditor* e : editors_) {
+    const bool on = !locked_ && (e->key() == prefix_ + kRatingKeyDerating || rated_->isChecked());
+    e->setEnabled(on);
+    e->label()->setEnabled(on);
   }
 }
 
@@ -92,9 +107,12 @@ void RatingGroup::retranslate() {
       tr("Checked: each crane's rated load (crane.rated_loads) holds its hook load to rated "
          "load × derating in the plots, the comparison table and the checks before a move. "
          "Unchecked: the cranes are not rated and no hook load is checked."));
-  setToolTip(
-      tr("What each crane may carry in the tandem lift: its rated load and the tandem "
-         "derating."));
+  setToolTip(tr("What each crane may carry in the tandem lift: its rated load and the tandem "
+                "derating.") +
+             (locked_ ? QStringLiteral("\n") +
+                            tr("Locked: changed only in commissioning mode (Drives tab), with the "
+                               "drives disconnected; each change is recorded.")
+                      : QString()));
 }
 
 void RatingGroup::changeEvent(QEvent* e) {

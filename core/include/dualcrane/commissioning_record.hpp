@@ -8,13 +8,15 @@
 
 #include "dualcrane/config.hpp"
 #include "dualcrane/identify.hpp"
+#include "dualcrane/setting_changes.hpp"
 #include "dualcrane/shaper_ranking.hpp"
 
 // The commissioning record (issue 24): what `dualcrane calibrate` did to a crane, dated and
 // signed off. Who made it from what, the test move, the swing fitted to the free swing after it
 // (with the samples the fit plot draws), every shaper ranked on the identified plant, the
-// recommendation, what the calibrated config changed, and, when the verification moves ran,
-// the measured residual swing of the same move with the old config and with the new one. The
+// recommendation, what the calibrated config changed, when the verification moves ran the
+// measured residual swing of the same move with the old config and with the new one, and the
+// limits and ratings changed in commissioning mode (old, new, when). The
 // JSON file is the record; the PDF (widgets/liftplan) and the lift plan's section print it.
 namespace dualcrane {
 
@@ -104,6 +106,9 @@ struct CommissioningRecord {
   std::vector<AppliedChange> applied;
   std::string written;  // the calibrated config's file ("" when not written)
   std::optional<RecordVerification> verification;
+  // The limits and ratings changed in the studio's commissioning mode, in the order made
+  // (setting_changes.hpp); JSON "settings_changed", absent in records made without one.
+  std::vector<SettingChange> settings_changed;
 };
 
 // The fit as the record keeps it: the identification, the rope length for its natural period

@@ -603,5 +603,21 @@
         <source>residual</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Limits changed in commissioning mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No limit or rating was changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time (UTC)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>— : not set (a crane unrated, a supervision off).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

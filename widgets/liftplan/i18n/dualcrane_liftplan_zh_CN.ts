@@ -603,5 +603,21 @@
         <source>residual</source>
         <translation>残差</translation>
     </message>
+    <message>
+        <source>Limits changed in commissioning mode</source>
+        <translation>调试模式中更改的限值</translation>
+    </message>
+    <message>
+        <source>No limit or rating was changed.</source>
+        <translation>未更改任何限值或额定载荷。</translation>
+    </message>
+    <message>
+        <source>Time (UTC)</source>
+        <translation>时间（UTC）</translation>
+    </message>
+    <message>
+        <source>— : not set (a crane unrated, a supervision off).</source>
+        <translation>—：未设置（起重机未定额，或监控关闭）。</translation>
+    </message>
 </context>
 </TS>

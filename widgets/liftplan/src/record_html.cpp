@@ -211,6 +211,36 @@ QString verification_html(const std::optional<RecordVerification>& v, const Plan
   return title + s + QStringLiteral("</p>");
 }
 
+QString setting_value(const std::optional<double>& v) {
+  return v ? QString::number(*v, 'g', 6) : QStringLiteral("—");
+}
+
+// The limits and ratings changed in the studio's commissioning mode, in the order made.
+QString settings_changed_html(const std::vector<SettingChange>& changes, const PlanText& t,
+                              const RecHeading& h) {
+  const QString title = h(t(QT_TRANSLATE_NOOP("LiftPlan", "Limits changed in commissioning mode")));
+  if (changes.empty())
+    return title + QStringLiteral("<p>") +
+           t(QT_TRANSLATE_NOOP("LiftPlan", "No limit or rating was changed.")) +
+           QStringLiteral("</p>");
+  QString s =
+      QStringLiteral("<table width=\"100%\" border=\"1\" cellspacing=\"0\" cellpadding=\"3\"><tr>");
+  for (const char* c :
+       {QT_TRANSLATE_NOOP("LiftPlan", "Time (UTC)"), QT_TRANSLATE_NOOP("LiftPlan", "Field"),
+        QT_TRANSLATE_NOOP("LiftPlan", "Old"), QT_TRANSLATE_NOOP("LiftPlan", "New"),
+        QT_TRANSLATE_NOOP("LiftPlan", "Unit")})
+    s += QStringLiteral("<th>") + t(c) + QStringLiteral("</th>");
+  s += QStringLiteral("</tr>");
+  for (const SettingChange& c : changes)
+    s += QStringLiteral("<tr><td>") + esc(c.time) + QStringLiteral("</td><td><tt>") + esc(c.field) +
+         QStringLiteral("</tt></td><td align=\"right\">") + setting_value(c.old_value) +
+         QStringLiteral("</td><td align=\"right\">") + setting_value(c.new_value) +
+         QStringLiteral("</td><td>") + esc(c.unit) + QStringLiteral("</td></tr>");
+  return title + s + QStringLiteral("</table><p>") +
+         t(QT_TRANSLATE_NOOP("LiftPlan", "— : not set (a crane unrated, a supervision off).")) +
+         QStringLiteral("</p>");
+}
+
 }  // namespace
 
 QString record_sections_html(const CommissioningRecord& r, const PlanText& t,
@@ -218,7 +248,7 @@ QString record_sections_html(const CommissioningRecord& r, const PlanText& t,
   const RecHeading h{heading_tag};
   return record_identity_html(r.identity, t, h) + test_move_html(r.test_move, t, h) +
          fit_html(r.fit, t, h) + ranking_html(r.ranking, t, h) + applied_html(r, t, h) +
-         verification_html(r.verification, t, h);
+         verification_html(r.verification, t, h) + settings_changed_html(r.settings_changed, t, h);
 }
 
 QString record_signoff_html(const PlanText& t) {

@@ -1692,6 +1692,18 @@
             <source>Position offset</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Swing trip limit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Start swing limit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Tilt limit</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveSettingsForm</name>
@@ -1753,6 +1765,14 @@
         </message>
         <message>
             <source>Save drives file…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>A limit: changed only in commissioning mode (Drives tab), with the drives disconnected; each change is recorded.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>off</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -3780,6 +3800,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>What each crane may carry in the tandem lift: its rated load and the tandem derating.</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Locked: changed only in commissioning mode (Drives tab), with the drives disconnected; each change is recorded.</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::RecentFiles</name>
@@ -4374,6 +4398,71 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>θ1 [deg]</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::CommissioningBox</name>
+        <message>
+            <source>off</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Commissioning mode</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Enter commissioning mode? The drive limits, the swing limits and the cranes&apos; rated loads become editable while the drives are disconnected. Each change is recorded with its old and new value and the time, for the commissioning record.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Commissioning mode entered: limits and rated loads are editable.</source>
+            <translation type="unfinished" />
+        </message>
+        <message numerus="yes">
+            <source>Commissioning mode left: limits and rated loads are locked (%n change(s) recorded).</source>
+            <translation>
+                <numerusform>Commissioning mode left: limits and rated loads are locked (%n change recorded).</numerusform>
+                <numerusform>Commissioning mode left: limits and rated loads are locked (%n changes recorded).</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Commissioning: %1 changed from %2 to %3.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Leave commissioning mode</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Enter commissioning mode…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Not while the drives are armed or moving.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Limits locked: the drive limits, the swing limits and the cranes&apos; rated loads are changed only in commissioning mode.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Commissioning mode: the limits and rated loads are editable; each change is recorded for the commissioning record (Calibrate → Save commissioning record…).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Commissioning mode: disconnect the drives to edit the limits and rated loads.</source>
+            <translation type="unfinished" />
+        </message>
+        <message numerus="yes">
+            <source>%n change(s) recorded:</source>
+            <translation>
+                <numerusform>%n change recorded:</numerusform>
+                <numerusform>%n changes recorded:</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Commissioning</source>
             <translation type="unfinished" />
         </message>
     </context>

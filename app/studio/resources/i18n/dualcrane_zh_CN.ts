@@ -1737,6 +1737,18 @@
             <source>Position offset</source>
             <translation>位置偏移</translation>
         </message>
+        <message>
+            <source>Swing trip limit</source>
+            <translation>摆角停机限值</translation>
+        </message>
+        <message>
+            <source>Start swing limit</source>
+            <translation>启动摆角限值</translation>
+        </message>
+        <message>
+            <source>Tilt limit</source>
+            <translation>倾斜限值</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveSettingsForm</name>
@@ -1799,6 +1811,14 @@
         <message>
             <source>Save drives file…</source>
             <translation>保存驱动器文件…</translation>
+        </message>
+        <message>
+            <source>A limit: changed only in commissioning mode (Drives tab), with the drives disconnected; each change is recorded.</source>
+            <translation>限值：只能在调试模式（驱动器选项卡）中、驱动器断开时更改；每项更改都会被记录。</translation>
+        </message>
+        <message>
+            <source>off</source>
+            <translation>关</translation>
         </message>
     </context>
     <context>
@@ -3853,6 +3873,10 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>What each crane may carry in the tandem lift: its rated load and the tandem derating.</source>
             <translation>双机抬吊中每台起重机可承担的载荷：其额定载荷和双机抬吊折减系数。</translation>
         </message>
+        <message>
+            <source>Locked: changed only in commissioning mode (Drives tab), with the drives disconnected; each change is recorded.</source>
+            <translation>已锁定：只能在调试模式（驱动器选项卡）中、驱动器断开时更改；每项更改都会被记录。</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::RecentFiles</name>
@@ -4746,6 +4770,69 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>θ1 [deg]</source>
             <translation>θ1 [deg]</translation>
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::CommissioningBox</name>
+        <message>
+            <source>off</source>
+            <translation>关</translation>
+        </message>
+        <message>
+            <source>Commissioning mode</source>
+            <translation>调试模式</translation>
+        </message>
+        <message>
+            <source>Enter commissioning mode? The drive limits, the swing limits and the cranes&apos; rated loads become editable while the drives are disconnected. Each change is recorded with its old and new value and the time, for the commissioning record.</source>
+            <translation>进入调试模式？在驱动器断开连接时，可编辑驱动器限值、摆角限值和起重机额定载荷。每项更改都会连同原值、新值和时间一起记录，写入调试记录。</translation>
+        </message>
+        <message>
+            <source>Commissioning mode entered: limits and rated loads are editable.</source>
+            <translation>已进入调试模式：限值和额定载荷可编辑。</translation>
+        </message>
+        <message numerus="yes">
+            <source>Commissioning mode left: limits and rated loads are locked (%n change(s) recorded).</source>
+            <translation>
+                <numerusform>已退出调试模式：限值和额定载荷已锁定（已记录 %n 项更改）。</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Commissioning: %1 changed from %2 to %3.</source>
+            <translation>调试：%1 由 %2 改为 %3。</translation>
+        </message>
+        <message>
+            <source>Leave commissioning mode</source>
+            <translation>退出调试模式</translation>
+        </message>
+        <message>
+            <source>Enter commissioning mode…</source>
+            <translation>进入调试模式…</translation>
+        </message>
+        <message>
+            <source>Not while the drives are armed or moving.</source>
+            <translation>驱动器使能或运动时不可进入。</translation>
+        </message>
+        <message>
+            <source>Limits locked: the drive limits, the swing limits and the cranes&apos; rated loads are changed only in commissioning mode.</source>
+            <translation>限值已锁定：驱动器限值、摆角限值和起重机额定载荷只能在调试模式中更改。</translation>
+        </message>
+        <message>
+            <source>Commissioning mode: the limits and rated loads are editable; each change is recorded for the commissioning record (Calibrate → Save commissioning record…).</source>
+            <translation>调试模式：限值和额定载荷可编辑；每项更改都会记录到调试记录中（标定 → 保存调试记录…）。</translation>
+        </message>
+        <message>
+            <source>Commissioning mode: disconnect the drives to edit the limits and rated loads.</source>
+            <translation>调试模式：断开驱动器后才能编辑限值和额定载荷。</translation>
+        </message>
+        <message numerus="yes">
+            <source>%n change(s) recorded:</source>
+            <translation>
+                <numerusform>已记录 %n 项更改：</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Commissioning</source>
+            <translation>调试</translation>
         </message>
     </context>
 </TS>

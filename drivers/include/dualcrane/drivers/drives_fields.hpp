@@ -3,8 +3,10 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "dualcrane/drivers/drives_config.hpp"
+#include "dualcrane/setting_changes.hpp"
 
 // The numbers of the drives file, one table per JSON object. The reader (parse_drives_config),
 // the writer (to_json_text), validate() and the studio's Drives tab all walk these tables, so a
@@ -43,6 +45,9 @@ struct NumberField {
   const char* label = nullptr;
   int decimals = 3;  // 0: a whole number, shown in an integer box
   double step = 0;   // the tab's spin step
+  // A limit the commissioning engineer owns (issue 24): the studio edits it only in its
+  // commissioning mode and logs each change (locked_setting_changes()).
+  bool commissioning = false;
 
   std::optional<double> get(const Owner& o) const {
     Owner& m = const_cast<Owner&>(o);  // the accessors only take the address
@@ -81,4 +86,11 @@ extern const std::span<const NumberField<SpeedDrive>> kSpeed;
 extern const std::span<const NumberField<PositionSensor>> kPositionSensor;
 
 }  // namespace fields
+
+// Every number of the tables marked `commissioning` that differs between `before` and `after`,
+// named by its path in the file ("swing_limit_deg", "drives[1].limits.travel_max_m"): the pair's
+// first, then each drive's. No time set.
+std::vector<SettingChange> locked_setting_changes(const DrivesConfig& before,
+                                                  const DrivesConfig& after);
+
 }  // namespace dualcrane::drivers

@@ -50,6 +50,7 @@ struct CalibrationRecordSource {
   RecordIdentity identity;          // stamped now, with the case's and the drives' files
   QString language;                 // "en" or "zh_CN"
   std::vector<std::string> inputs;  // files a record must never overwrite
+  std::vector<SettingChange> settings_changed;  // in commissioning mode (CommissioningBox)
 };
 
 // The commissioning procedure of `dualcrane calibrate` on the console's drives: the test move

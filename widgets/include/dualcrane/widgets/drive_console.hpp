@@ -50,6 +50,7 @@ namespace dualcrane {
 
 class BackgroundJob;
 class CalibrationPage;
+class CommissioningBox;
 class DriveSettingsForm;
 class JogPanel;
 class RunHistoryPanel;
@@ -95,6 +96,8 @@ class DriveConsole : public QWidget {
 
   DriveAdapter* adapter() const { return adapter_; }
   CalibrationPage* calibrationPage() const { return calibrate_; }
+  // Commissioning mode: the limits' lock and the log of their changes.
+  CommissioningBox* commissioning() const { return commissioning_; }
   JogPanel* jogPanel() const { return jog_; }
   TargetPanel* targetPanel() const { return target_; }
   QTabWidget* viewTabs() const { return views_; }
@@ -344,6 +347,7 @@ class DriveConsole : public QWidget {
   std::unique_ptr<SpeedTraces> speed_traces_;
   QTabWidget* views_ = nullptr;
   CalibrationPage* calibrate_ = nullptr;
+  CommissioningBox* commissioning_ = nullptr;
   RunHistoryPanel* history_ = nullptr;  // the Runs tab: the run logs, replayed on request
   QString case_name_;                   // the case's file name, for the run's record
   JogPanel* jog_ = nullptr;

@@ -26,12 +26,18 @@ class RatingGroup : public QGroupBox {
   void setRating(const CraneRating& r);  // emits nothing
   CraneRating rating() const;
 
+  // Locked outside commissioning mode (the Drives tab's CommissioningBox): nothing editable.
+  void setLocked(bool locked);
+  bool locked() const { return locked_; }
+
   QCheckBox* ratedBox() const { return rated_; }
   FieldEditor* editor(const QString& dotted_key) const;
   const QList<FieldEditor*>& editors() const { return editors_; }
 
  signals:
   void edited();
+  // The same edit, as the rating before and after it (for the commissioning log).
+  void ratingEdited(const dualcrane::CraneRating& before, const dualcrane::CraneRating& after);
 
  protected:
   void changeEvent(QEvent* e) override;
@@ -39,12 +45,15 @@ class RatingGroup : public QGroupBox {
  private:
   void retranslate();
   void updateEnabled();
+  void changed();
 
   QString prefix_;
   QCheckBox* rated_ = nullptr;
   QList<FieldEditor*> editors_;
   std::array<double, 2> loads_{};
   double derating_ = CraneRating{}.tandem_derating;
+  CraneRating shown_;    // as last set or edited: the "before" of the next edit
+  bool locked_ = false;  // the studio locks it at start (MainWindow)
 };
 
 }  // namespace dualcrane
