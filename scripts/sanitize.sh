@@ -37,7 +37,11 @@ fi
 # - Commissioning.VerifiedCalibrationRecordsTheRealRopeAndTheMeasuredBeforeAndAfter likewise (a
 #   calibration, up to four settles and two held moves: 100 s of wall clock); the record's
 #   building, reading and refusals run under ASan in test_core, its refusals here.
-asan_exclude='^ServerLimits\.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors$|^Calibrate\.IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing$|^Commissioning\.VerifiedCalibrationRecordsTheRealRopeAndTheMeasuredBeforeAndAfter$'
+# - CalibrateLag.ConfirmsARightDrivesFile is CalibrateLag.IdentifiesTheConvertersLag... again
+#   (the same two test moves and identification, 33 s of wall clock) with other numbers in the
+#   file; JogCli.ShapedJogOnTheSimulatorLeavesLessSwingThanUnshaped is two 9 s jogs whose swing
+#   figures the normal suites check, the jog CLI's code running under ASan in JogCli's others.
+asan_exclude='^ServerLimits\.DrivesimServesAgainAfterIdleConnectionsExhaustedItsDescriptors$|^Calibrate\.IdentifiesTheRealCraneAndItsShaperLeavesFarLessSwing$|^Commissioning\.VerifiedCalibrationRecordsTheRealRopeAndTheMeasuredBeforeAndAfter$|^CalibrateLag\.ConfirmsARightDrivesFile$|^JogCli\.ShapedJogOnTheSimulatorLeavesLessSwingThanUnshaped$'
 # TSan's work is the controller's threads (cycle, link I/O, observer) and the CLI's signal
 # watcher. The first are in-process in the drivers suites (test_drivers, _e2e, _libmodbus); the
 # CLI end-to-end suites drive the same controller from another process, for outcomes that ASan
