@@ -15,6 +15,8 @@
 #include "dualcrane/lift_plan.hpp"
 #include "dualcrane/widgets/comparison_model.hpp"
 #include "dualcrane/widgets/comparison_table.hpp"
+#include "dualcrane/widgets/metrics_panel.hpp"
+#include "dualcrane/widgets/number_text.hpp"
 #include "dualcrane/widgets/parameter_panel.hpp"
 #include "dualcrane/widgets/preview_compute.hpp"
 #include "dualcrane/widgets/rating_group.hpp"
@@ -243,6 +245,36 @@ class TestRatings : public QObject {
       QVERIFY(!t->utilisationShown());
       QVERIFY(h->isSectionHidden(ComparisonModel::kUse1));
     }
+  }
+
+  // Where the operator looks first: the results' summary has each crane's utilisation for the
+  // chosen shaper and the unshaped move, the lift plan's figures, over 100 % in red; unrated,
+  // no such rows.
+  void theSummaryShowsEachCranesUtilisation() {
+    Studio s(false);
+    s->setConfig(rated_paper_case());
+    QVERIFY(s.waitSettled());
+    MetricsPanel* p = s->metricsPanel();
+    const LiftPlan plan = plan_lift(rated_paper_case());
+    Config unshaped = rated_paper_case();
+    unshaped.shaper.type = ShaperType::Unshaped;
+    const LiftPlan raw = plan_lift(unshaped);
+    for (int i = 0; i < 2; ++i) {
+      const auto m = static_cast<MetricsPanel::Metric>(MetricsPanel::kUtil1 + i);
+      const auto k = static_cast<std::size_t>(i);
+      QCOMPARE(p->shapedText(m), shown_number(100 * plan.cranes[k].utilisation, 3) + " %");
+      QCOMPARE(p->unshapedText(m), shown_number(100 * raw.cranes[k].utilisation, 3) + " %");
+      QVERIFY(plan.cranes[k].utilisation > 1);  // the paper's ZVD move at 0.8 of 6876 N
+    }
+    const auto utilRowShown = [p] {
+      for (QLabel* l : p->findChildren<QLabel*>())
+        if (l->text().startsWith(QStringLiteral("Utilisation"))) return !l->isHidden();
+      return false;
+    };
+    QVERIFY(utilRowShown());
+    s->setConfig(paper_case());
+    QVERIFY(s.waitSettled());
+    QVERIFY(!utilRowShown());
   }
 
   void unratedCranesHaveABlankUtilisation() {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "display_names.hpp"
+#include "dualcrane/hook_loads.hpp"
 #include "dualcrane/widgets/number_text.hpp"
 #include "run_series.hpp"
 #include "theme.hpp"
@@ -21,7 +22,7 @@ constexpr double kKiloNewton = 1e-3;
 // Below this a residual constraint error is round-off; above it the numbers deserve doubt.
 constexpr double kResidualWarning = 1e-6;
 
-double metric_value(const SimMetrics& m, int which) {
+double metric_value(const SimMetrics& m, const CraneRating& rating, int which) {
   switch (which) {
     case MetricsPanel::kTheta1Max:
       return m.theta1_max * kDegPerRad;
@@ -37,6 +38,12 @@ double metric_value(const SimMetrics& m, int which) {
       return m.tension_min * kKiloNewton;
     case MetricsPanel::kLoadMax:
       return m.tension_max * kKiloNewton;
+    case MetricsPanel::kUtil1:
+    case MetricsPanel::kUtil2: {
+      const int i = which - MetricsPanel::kUtil1;
+      const auto u = hook_utilisation(rating, m.hook_load_max[static_cast<std::size_t>(i)], i);
+      return u ? 100 * *u : std::nan("");
+    }
     default:
       return std::nan("");
   }
@@ -49,6 +56,9 @@ QString unit(int which) {
     case MetricsPanel::kLoadMin:
     case MetricsPanel::kLoadMax:
       return QStringLiteral(" kN");
+    case MetricsPanel::kUtil1:
+    case MetricsPanel::kUtil2:
+      return QStringLiteral(" %");
     default:
       return QStringLiteral("°");
   }
@@ -89,6 +99,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
     QFont f = r.shaped->font();
     f.setBold(true);
     r.shaped->setFont(f);
+    for (QLabel* l : {r.name, r.unshaped, r.shaped, r.change}) l->setVisible(i < kUtil1);
     grid->addWidget(r.name, i + 1, 0);
     grid->addWidget(r.unshaped, i + 1, 1);
     grid->addWidget(r.shaped, i + 1, 2);
@@ -117,9 +128,17 @@ void MetricsPanel::showPreview(const PreviewResult& r) {
   shaper_ = r.config.shaper.type;
   const SimMetrics& u = r.unshaped.sim.metrics;
   const SimMetrics& s = r.shaped.sim.metrics;
+  const CraneRating& rating = r.config.crane.rating;
   for (int i = 0; i < kCount; ++i) {
     Row& row = rows_[static_cast<std::size_t>(i)];
-    const double vu = metric_value(u, i), vs = metric_value(s, i);
+    const double vu = metric_value(u, rating, i), vs = metric_value(s, rating, i);
+    if (i >= kUtil1) {
+      // Unrated cranes have no utilisation: no row. Over the limit is said in red.
+      for (QLabel* l : {row.name, row.unshaped, row.shaped, row.change})
+        l->setVisible(rating.rated_loads.has_value());
+      row.unshaped->setStyleSheet(vu > 100 ? theme::text_style(theme::kError) : QString());
+      row.shaped->setStyleSheet(vs > 100 ? theme::text_style(theme::kError, true) : QString());
+    }
     // Significant digits: with fixed decimals a residual of 0.006° and one of 0.014° read
     // alike. Times to the hundredth of a second over a move of tens of seconds.
     const int digits = i == kMoveEnd ? 4 : 3;
@@ -177,7 +196,7 @@ void MetricsPanel::retranslate() {
   head_change_->setText(tr("Change"));
   const QString names[kCount] = {tr("Swing θ1max"),    tr("Residual θ1res"), tr("Tilt θ3max"),
                                  tr("Residual θ3res"), tr("Move ends"),      tr("Hook load min"),
-                                 tr("Hook load max")};
+                                 tr("Hook load max"),  tr("Utilisation U1"), tr("Utilisation U2")};
   for (int i = 0; i < kCount; ++i) rows_[static_cast<std::size_t>(i)].name->setText(names[i]);
   stale_->setText(
       tr("Showing the last valid input: the edited values are refused (see the marked fields)."));

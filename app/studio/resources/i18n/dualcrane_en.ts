@@ -3302,6 +3302,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Showing the last valid input: the edited values are refused (see the marked fields).</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Utilisation U1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Utilisation U2</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::MovePanel</name>

@@ -3367,6 +3367,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>Showing the last valid input: the edited values are refused (see the marked fields).</source>
             <translation>显示最后一次有效输入：编辑后的数值被拒绝（见标记的字段）。</translation>
         </message>
+        <message>
+            <source>Utilisation U1</source>
+            <translation>利用率 U1</translation>
+        </message>
+        <message>
+            <source>Utilisation U2</source>
+            <translation>利用率 U2</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::MovePanel</name>

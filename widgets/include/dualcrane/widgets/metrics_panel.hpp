@@ -13,7 +13,8 @@ class QLabel;
 namespace dualcrane {
 
 // The chosen shaper against the unshaped move, in the few numbers an operator checks before a
-// lift: swing, residual swing, tilt, when the move ends, the hook-load range, and warnings.
+// lift: swing, residual swing, tilt, when the move ends, the hook-load range, each crane's
+// utilisation when the cranes are rated, and warnings.
 class MetricsPanel : public QWidget {
   Q_OBJECT
 
@@ -26,6 +27,8 @@ class MetricsPanel : public QWidget {
     kMoveEnd,
     kLoadMin,
     kLoadMax,
+    kUtil1,  // crane 1's peak hook load over rating x derating; shown when the cranes are rated
+    kUtil2,
     kCount
   };
 
