@@ -161,9 +161,13 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
   lay->addWidget(status_);
   lay->addWidget(tabs_, 1);
   lay->addLayout(exports);
-  lay->addWidget(sweep_box_, 0);
+  // The sweep's form and the robust design side by side as tabs: one under the other, the
+  // design was below the fold of a 1280×720 screen, where nobody found it.
+  forms_ = named<QTabWidget>(this, QStringLiteral("robustnessForms"));
+  forms_->addTab(sweep_box_, QString());
   design_ = new RobustDesignPanel(this);
-  lay->addWidget(design_, 0);
+  forms_->addTab(design_, QString());
+  lay->addWidget(forms_, 0);
   connect(design_, &RobustDesignPanel::designShown, this, &RobustnessPanel::showDesigned);
 
   connectControls();
@@ -307,6 +311,8 @@ void RobustnessPanel::changeEvent(QEvent* e) {
 // change, so nothing stays in the language the window started in.
 void RobustnessPanel::retranslate() {
   sweep_box_->setTitle(tr("Sweep (plant errors, design fixed at nominal)"));
+  forms_->setTabText(0, tr("Sweep"));
+  forms_->setTabText(1, tr("Robust design"));
   for (const auto& [label, word] : word_labels_) label->setText(tr(word));
   const auto rowLabel = [this](auto* field, const QString& text) {
     if (auto* l = qobject_cast<QLabel*>(form_->labelForField(field))) l->setText(text);

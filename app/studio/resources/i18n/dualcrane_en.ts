@@ -4143,6 +4143,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>%1, designed sequence</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Sweep</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Robust design</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::SensitivityPlot</name>

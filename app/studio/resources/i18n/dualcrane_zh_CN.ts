@@ -4322,6 +4322,14 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <source>%1, designed sequence</source>
             <translation>%1，设计的序列</translation>
         </message>
+        <message>
+            <source>Sweep</source>
+            <translation>扫描</translation>
+        </message>
+        <message>
+            <source>Robust design</source>
+            <translation>鲁棒设计</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::SensitivityPlot</name>

@@ -168,6 +168,7 @@ class RobustnessPanel : public QWidget {
   bool have_config_ = false;
   AxisControls ax1_, ax2_;
   QGroupBox* sweep_box_ = nullptr;
+  QTabWidget* forms_ = nullptr;  // the sweep's form, the robust design
   QFormLayout* form_ = nullptr;
   QGridLayout* range1_ = nullptr;
   QGridLayout* range2_ = nullptr;
