@@ -7,6 +7,7 @@
 
 #include "common.hpp"
 #include "dualcrane/drivers/plan_result.hpp"
+#include "dualcrane/hook_loads.hpp"
 #include "dualcrane/messages.hpp"
 
 namespace dualcrane::cli {
@@ -49,8 +50,7 @@ nlohmann::json result_json(const std::optional<RunResult>& r) {
     const auto& limit = r->hook_limit_n[i];
     hooks.push_back({{"peak_n", opt_json(peak)},
                      {"limit_n", opt_json(limit)},
-                     {"utilisation", peak && limit && *limit > 0 ? nlohmann::json(*peak / *limit)
-                                                                 : nlohmann::json(nullptr)}});
+                     {"utilisation", opt_json(hook_utilisation(peak, limit))}});
   }
   return {{"peak_swing_deg", opt_json(r->peak_swing_deg)},
           {"residual_swing_deg", opt_json(r->residual_swing_deg)},

@@ -30,9 +30,13 @@ HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_tra
 }
 
 std::optional<double> hook_utilisation(const CraneRating& r, double peak_n, int i) {
-  const std::optional<double> limit = hook_load_limit(r, i);
-  if (!limit) return std::nullopt;
-  return peak_n / *limit;
+  return hook_utilisation(peak_n, hook_load_limit(r, i));
+}
+
+std::optional<double> hook_utilisation(std::optional<double> peak_n,
+                                       std::optional<double> limit_n) {
+  if (!peak_n || !limit_n || !(*limit_n > 0)) return std::nullopt;
+  return *peak_n / *limit_n;
 }
 
 std::vector<HookLoadExcess> hook_load_excesses(const HookLoadSeries& s) {

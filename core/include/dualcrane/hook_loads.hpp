@@ -41,6 +41,9 @@ HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_tra
 // derating), above 1 over the limit; none when unrated. The one rule of the lift plan and the
 // studio's comparison table.
 std::optional<double> hook_utilisation(const CraneRating& r, double peak_n, int i);
+// The same rule for a peak and a limit known apart (a run's measured result): peak / limit,
+// none when either is unknown or the limit is not positive.
+std::optional<double> hook_utilisation(std::optional<double> peak_n, std::optional<double> limit_n);
 
 // The worst instant of one crane whose hook load exceeds its limit.
 struct HookLoadExcess {
