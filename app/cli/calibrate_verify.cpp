@@ -8,6 +8,7 @@
 
 #include "dualcrane/drivers/calibration.hpp"
 #include "dualcrane/drivers/motion_target.hpp"
+#include "dualcrane/drivers/verification.hpp"
 #include "dualcrane/files.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/run_history.hpp"
@@ -19,8 +20,6 @@ namespace {
 
 namespace drv = dualcrane::drivers;
 
-// A swing below this [deg] is taken as rest: no settle move for it.
-constexpr double kVerifyStillDeg = 0.03;
 constexpr int kMaxSettles = 2;  // the second leaves what the first missed (~1 %)
 
 RunRequest verify_request(const VerifyRequest& v, const std::string& log) {
@@ -38,7 +37,7 @@ RunRequest verify_request(const VerifyRequest& v, const std::string& log) {
 }
 
 // One settle move from the swing measured now; false when the swing is already below
-// kVerifyStillDeg (nothing was moved). Throws what perform_run throws otherwise.
+// drv::kRestSwingDeg (nothing was moved). Throws what perform_run throws otherwise.
 bool settle_once(const VerifyRequest& v, VerifyOutcome& out) {
   RunRequest req = verify_request(v, "");
   req.observe_s = 1.5 * compute_periods(v.identified).linearized_s + 2 * v.drives.cycle_period_s();
@@ -51,7 +50,7 @@ bool settle_once(const VerifyRequest& v, VerifyOutcome& out) {
     here.trolley_spacing = at[1] - at[0];
     const double period = compute_periods(here).linearized_s;
     if (estimate_swing(rd.t_s, rd.theta1_deg, period, 1.5 * period).amplitude_deg <
-        kVerifyStillDeg) {
+        drv::kRestSwingDeg) {
       still = true;
       throw InputError("settle", "the load is at rest");
     }
@@ -74,19 +73,6 @@ void bring_to_rest(const VerifyRequest& v, VerifyOutcome& out) {
   for (int k = 0; k < kMaxSettles && out.failed.empty(); ++k) {
     if (!settle_once(v, out)) return;
   }
-}
-
-// The config's move from where the trolleys stand, toward the side with more room.
-drv::MotionPlan verification_plan(const Config& c, const drv::DrivesConfig& d,
-                                  const std::array<double, 2>& from, double hold_s,
-                                  double& distance) {
-  const double length = c.move.profile == MoveProfile::Exponential ? c.move.alpha : c.move.distance;
-  const drv::TravelRoom room = drv::travel_room(d, from);
-  distance = room.plus >= room.minus ? std::abs(length) : -std::abs(length);
-  drv::MotionPlan plan =
-      drv::plan_to_target(from, from[0] + distance, c.move, design_for(c), c.crane);
-  plan.hold_s = hold_s;
-  return plan;
 }
 
 // The run's small record beside its log (run_history.hpp), as the studio writes one: the runs
@@ -118,7 +104,9 @@ std::optional<RunResult> verify_move(const VerifyRequest& v, const Config& c,
   req.options.shaper = design_for(c);
   req.make_plan = [&](const drv::Snapshot& s0) {
     const std::array<double, 2> x{s0.drives[0].actual_position_m, s0.drives[1].actual_position_m};
-    return verification_plan(c, v.drives, x, v.hold_s, distance);
+    drv::VerificationMove m = drv::verification_plan(c, v.drives, x, v.hold_s);
+    distance = m.distance_m;
+    return m.plan;
   };
   const RunOutcome o = perform_run(req);
   if (!o.completed || !o.run_finished) {
@@ -138,10 +126,6 @@ std::optional<RunResult> verify_move(const VerifyRequest& v, const Config& c,
 }
 
 }  // namespace
-
-double verification_hold_s(const CraneParams& identified) {
-  return std::max(5.0, 2 * compute_periods(identified).linearized_s);
-}
 
 std::string verification_log(const std::string& calibration_log, const char* which) {
   std::filesystem::path p(calibration_log);

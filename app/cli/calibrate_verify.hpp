@@ -33,9 +33,6 @@ struct VerifyOutcome {
   std::optional<RunResult> before, after;
 };
 
-// The hold after each verification move [s]: 2 periods of the identified plant, at least 5 s,
-// so the residual's fit refines the period (it needs 1.5).
-double verification_hold_s(const CraneParams& identified);
 // "<stem>-verify-before.csv" (and -after) beside the calibration's log.
 std::string verification_log(const std::string& calibration_log, const char* which);
 

@@ -22,6 +22,7 @@
 #include "dualcrane/commissioning_record.hpp"
 #include "dualcrane/drivers/calibration.hpp"
 #include "dualcrane/drivers/calibration_lags.hpp"
+#include "dualcrane/drivers/verification.hpp"
 #include "dualcrane/identify.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/run_record.hpp"
@@ -277,7 +278,7 @@ int verify(const CalibrateArgs& a, const Config& c, const drv::DrivesConfig& dri
   v.log_before = verification_log(cal.log, "before");
   v.log_after = verification_log(cal.log, "after");
   v.case_name = std::filesystem::path(a.config.path).filename().string();
-  v.hold_s = verification_hold_s(cal.plant);
+  v.hold_s = drivers::verification_hold_s(cal.plant);
   v.quiet = a.config.json;
   const VerifyOutcome o = run_verification(v);
   if (!o.failed.empty()) {

@@ -540,10 +540,17 @@ std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& pla
 
 void take_measured_swing(MotionPlan& plan, const LiveState& live) {
   if (plan.purpose == MotionPurpose::Settle || !plan.crane) return;
-  double amp = 0;
-  for (int i = 0; i < 2; ++i)
-    amp = std::max(amp, watched_amplitude(*plan.crane, live, i).value_or(0));
+  const double amp = watched_swing(*plan.crane, live).value_or(0);
   plan.measured_swing_deg = std::ceil(amp / kMeasuredSwingStep_deg) * kMeasuredSwingStep_deg;
+}
+
+std::optional<double> watched_swing(const CraneParams& crane, const LiveState& live) {
+  std::optional<double> amp;
+  for (int i = 0; i < 2; ++i) {
+    const auto a = watched_amplitude(crane, live, i);
+    if (a && (!amp || *a > *amp)) amp = a;
+  }
+  return amp;
 }
 
 double swing_watch_s(const CraneParams& crane, const LiveState& live) {

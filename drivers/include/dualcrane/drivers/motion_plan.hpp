@@ -168,6 +168,9 @@ std::vector<Violation> check_live(const DrivesConfig& cfg, const MotionPlan& pla
 // swing_watch_s (the start refuses it then).
 inline constexpr double kMeasuredSwingStep_deg = 0.1;
 void take_measured_swing(MotionPlan& plan, const LiveState& live);
+// The load's swing [deg]: the larger of both ropes' swing_amplitude, once their readings cover
+// a swing period of `crane` (swing_watch_s); none while neither does.
+std::optional<double> watched_swing(const CraneParams& crane, const LiveState& live);
 // How much more a load may swing at the start than its plan's check assumed [deg].
 inline constexpr double kSwingGrowthAllowed_deg = 0.5;
 // The swing part alone (a jog has no plan: its crane is the console's).
