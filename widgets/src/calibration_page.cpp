@@ -29,6 +29,7 @@
 #include "dualcrane/run_record.hpp"
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/widgets/background_job.hpp"
+#include "dualcrane/widgets/calibration_verification.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"
 #include "dualcrane/widgets/driver_text.hpp"
 #include "dualcrane/widgets/number_text.hpp"
@@ -148,6 +149,7 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   result_label_ = wrapped_label(this, QStringLiteral("calibrateResult"));
   result_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   apply_label_ = wrapped_label(this, QStringLiteral("calibrateApplyStatus"));
+  verify_ = new CalibrationVerification(adapter_, this);
   table_ = new QTableWidget(0, 4, this);
   table_->setObjectName(QStringLiteral("calibrateShaperTable"));
   table_->verticalHeader()->setVisible(false);
@@ -185,6 +187,7 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   lay->addLayout(buttons);
   lay->addWidget(status_label_);
   lay->addWidget(apply_label_);
+  lay->addWidget(verify_);
   lay->addWidget(plot_, 3);
   lay->addWidget(result_label_);
   lay->addWidget(table_, 2);
@@ -196,13 +199,17 @@ CalibrationPage::CalibrationPage(DriveAdapter* adapter, QWidget* parent)
   connect(record_, &QPushButton::clicked, this, &CalibrationPage::exportRecordDialog);
   connect(adapter_, &DriveAdapter::samples, this, &CalibrationPage::onSamples);
   connect(adapter_, &DriveAdapter::stateChanged, this, &CalibrationPage::refresh);
+  connect(verify_, &CalibrationVerification::planned, this, &CalibrationPage::planned);
+  connect(verify_, &CalibrationVerification::logLine, this, &CalibrationPage::logLine);
+  connect(verify_, &CalibrationVerification::settleRequested, this,
+          &CalibrationPage::settleRequested);
   connect(adapter_, &DriveAdapter::moveFinished, this, [this](const RunSummary& s) {
-    onMoveFinished(s.completed,
-                   s.stop_reason == StopReason::None
-                       ? driver_text(s.stop_text)
-                       : QStringLiteral("%1: %2").arg(stop_reason_name(s.stop_reason),
-                                                      driver_text(s.stop_text)),
-                   QString::fromStdString(s.log_path));
+    const QString why = s.stop_reason == StopReason::None
+                            ? driver_text(s.stop_text)
+                            : QStringLiteral("%1: %2").arg(stop_reason_name(s.stop_reason),
+                                                           driver_text(s.stop_text));
+    verify_->runFinished(s, why);
+    onMoveFinished(s.completed, why, QString::fromStdString(s.log_path));
   });
   retranslate();
 }
@@ -213,6 +220,14 @@ CalibrationPage::~CalibrationPage() = default;
 void CalibrationPage::setCase(const Config& c) {
   case_ = c;
   refresh();
+}
+
+bool CalibrationPage::busy() const {
+  return phase_ != Phase::Idle || verify_->busy();
+}
+
+QString CalibrationPage::plannedTitle() const {
+  return verify_->isPlanned() ? verify_->moveTitle() : QString();
 }
 
 void CalibrationPage::setCaseReadiness(const QStringList& reasons) {
@@ -341,6 +356,7 @@ void CalibrationPage::clearForChoosing() {
   phase_ = Phase::Choosing;
   result_.reset();
   applied_.clear();
+  verify_->clear();
   status_ = tr("Choosing the test move…");
   status_problem_ = false;
   for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
@@ -407,6 +423,7 @@ void CalibrationPage::takeTestMove(const TestMoveChoice& m) {
 }
 
 void CalibrationPage::planStarted() {
+  verify_->planStarted();
   if (phase_ != Phase::Planned) return;
   phase_ = Phase::Moving;
   status_ = tr("Test move running: %1 m, then %2 s of free swing recorded…")
@@ -416,6 +433,7 @@ void CalibrationPage::planStarted() {
 }
 
 void CalibrationPage::planDropped() {
+  verify_->planDropped();
   if (phase_ != Phase::Planned) return;
   phase_ = Phase::Idle;
   status_ = tr("The test move was not run: another motion was chosen.");

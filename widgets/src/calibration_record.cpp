@@ -8,12 +8,14 @@
 #include "dualcrane/liftplan/commissioning_document.hpp"
 #include "dualcrane/run_record.hpp"
 #include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/calibration_verification.hpp"
 #include "dualcrane/widgets/soft_modal.hpp"
 
 namespace dualcrane {
 
 void CalibrationPage::noteApplied(const Config& before, const Config& after) {
   applied_changes_ = applied_changes(before, after);
+  if (result_) verify_->offer(before, after, result_->plant);
 }
 
 CommissioningRecord CalibrationPage::record(const RecordIdentity& identity) const {
@@ -25,6 +27,7 @@ CommissioningRecord CalibrationPage::record(const RecordIdentity& identity) cons
   rec.fit = record_fit(r.id, read_run_record(log, "log"), r.config.crane);
   rec.ranking = record_ranking(r.ranking);
   rec.applied = applied_changes_;
+  rec.verification = verify_->verification();
   return rec;
 }
 

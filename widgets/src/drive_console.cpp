@@ -224,7 +224,9 @@ QLayout* DriveConsole::buildRightColumn() {
     if (views_->widget(tab) == historyScroll) history_->setDirectory(adapter_->runLogDirectory());
   });
   connect(calibrate_, &CalibrationPage::planned, this,
-          [this](const MotionPlan& plan) { choosePlan(plan); });
+          [this](const MotionPlan& plan) { choosePlan(plan, calibrate_->plannedTitle()); });
+  connect(calibrate_, &CalibrationPage::settleRequested, this,
+          [this] { chooseMotion(MotionPurpose::Settle, 0.0); });
   connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
   retranslatePlot();
 

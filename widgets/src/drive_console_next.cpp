@@ -38,10 +38,11 @@ void DriveConsole::chooseMotion(MotionPurpose purpose, double x1_m) {
   setNext(std::move(m));
 }
 
-void DriveConsole::choosePlan(const MotionPlan& plan) {
+void DriveConsole::choosePlan(const MotionPlan& plan, const QString& title) {
   NextMotion m;
   m.purpose = plan.purpose;
   m.plan = plan;
+  m.title = title;
   setNext(std::move(m));
 }
 

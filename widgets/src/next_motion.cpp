@@ -78,6 +78,7 @@ QString purpose_text(MotionPurpose p) {
 }
 
 QString next_motion_title(const NextMotion& m) {
+  if (!m.title.isEmpty()) return m.title;
   switch (m.purpose) {
     case MotionPurpose::GoTo:
       return tr(QT_TRANSLATE_NOOP("dualcrane::DriveConsole", "Go to x1 = %1 m"))

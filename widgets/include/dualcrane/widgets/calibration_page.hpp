@@ -29,6 +29,7 @@ class QTableWidget;
 namespace dualcrane {
 
 class BackgroundJob;
+class CalibrationVerification;
 
 // What a calibration found: the case it ran for, the test move, the record, the swing
 // identified in it, the plant that explains it and every shaper ranked on that plant.
@@ -56,7 +57,9 @@ struct CalibrationRecordSource {
 // (drivers/calibration.hpp), its measured swing live over the model's prediction of the same
 // move, then off the GUI thread the identification of the free swing in the run log and every
 // shaper ranked on the identified plant; Apply hands the plant and the recommended shaper to
-// the case's editors.
+// the case's editors. Once applied, the verification step (CalibrationVerification) offers the
+// case's move with the old config and with the calibrated one, each handed to the console the
+// same way, their measured residuals the record's before and after.
 class CalibrationPage : public QWidget {
   Q_OBJECT
 
@@ -70,8 +73,9 @@ class CalibrationPage : public QWidget {
   // Apply needs a result with a recommended shaper, and drives neither armed nor moving (the
   // case they follow does not change under them).
   bool canApply(QString* whyNot = nullptr) const;
-  // Choosing, planned (waiting for the console's Start), moving or identifying.
-  bool busy() const { return phase_ != Phase::Idle; }
+  // Choosing, planned (waiting for the console's Start), moving or identifying; or a
+  // verification move planning, planned or running.
+  bool busy() const;
   QString statusText() const;
   const std::optional<CalibrationResult>& result() const { return result_; }
   bool exportCsv(const QString& path, QString* error = nullptr) const;
@@ -80,7 +84,7 @@ class CalibrationPage : public QWidget {
   // The commissioning record of the last calibration (core commissioning_record.hpp): `json`
   // written atomically, and beside it the PDF (the same name, .pdf) in the record's language.
   // Who made it from what comes from setRecordSource; what the last Apply changed, from
-  // noteApplied. No verification moves are run from the page (the CLI's --verify runs them).
+  // noteApplied; the verification moves' measured residuals once both ran (verification()).
   bool exportRecord(const QString& json, QString* error = nullptr) const;
   void setRecordSource(std::function<CalibrationRecordSource()> source) {
     record_source_ = std::move(source);
@@ -89,6 +93,10 @@ class CalibrationPage : public QWidget {
   void noteApplied(const Config& before, const Config& after);
   CommissioningRecord record(const RecordIdentity& identity) const;  // needs result()
   QPushButton* recordButton() const { return record_; }
+  CalibrationVerification* verification() const { return verify_; }
+  // The planned move's title for the console ("Verification move (old config)"); empty for
+  // the test move (the console's own title).
+  QString plannedTitle() const;
   QCustomPlot* plot() const { return plot_; }
   QTableWidget* shaperTable() const { return table_; }
   QPushButton* runButton() const { return run_; }
@@ -121,6 +129,8 @@ class CalibrationPage : public QWidget {
   void applyRequested(const dualcrane::CraneParams& plant, double damping,
                       dualcrane::ShaperType shaper);
   void logLine(const QString& text, bool problem);
+  // The verification step's load swings: the console's settle, as its next motion.
+  void settleRequested();
   void finished(bool identified);  // after the identification (or a refusal) is shown
 
  protected:
@@ -155,6 +165,7 @@ class CalibrationPage : public QWidget {
 
   DriveAdapter* adapter_;
   BackgroundJob* jobs_;  // choosing the test move, then identifying its swing
+  CalibrationVerification* verify_ = nullptr;
   std::optional<Config> case_;
   QStringList case_reasons_;
   Phase phase_ = Phase::Idle;

@@ -161,7 +161,8 @@ class DriveConsole : public QWidget {
   // Start; nothing moves here).
   void chooseCaseMove();
   void chooseMotion(dualcrane::drivers::MotionPurpose purpose, double x1_m);
-  void choosePlan(const dualcrane::drivers::MotionPlan& plan);
+  // `title`: what the Move panel and the run's record call it (empty: its purpose's name).
+  void choosePlan(const dualcrane::drivers::MotionPlan& plan, const QString& title = {});
   // The operator's jog command (JogPanel): -1..1 of the jog speed, 0 = shaped stop.
   void jog(double command);
   // Both trolleys to rest: a shaped stop during a move or a jog (the controller's), then

@@ -20,6 +20,7 @@ struct NextMotion {
   drivers::MotionPurpose purpose = drivers::MotionPurpose::Move;
   double x1_m = 0;                          // go-to and return: trolley 1's target
   std::optional<drivers::MotionPlan> plan;  // settle and calibration
+  QString title;  // a calibration's own ("Verification move (old config)"); empty: the purpose's
   bool isCase() const { return purpose == drivers::MotionPurpose::Move; }
 };
 
