@@ -44,13 +44,9 @@ bool settle_once(const VerifyRequest& v, VerifyOutcome& out) {
   bool still = false;
   req.make_swing_plan = [&](const drv::Snapshot& s, const SwingReadings& rd) {
     const std::array<double, 2> at{s.drives[0].actual_position_m, s.drives[1].actual_position_m};
-    // The swing as plan_settle fits it (the same window), judged first: a load at rest is
-    // not settled (plan_settle refuses one whose swing is within the sensor's noise).
-    CraneParams here = v.identified;
-    here.trolley_spacing = at[1] - at[0];
-    const double period = compute_periods(here).linearized_s;
-    if (estimate_swing(rd.t_s, rd.theta1_deg, period, 1.5 * period).amplitude_deg <
-        drv::kRestSwingDeg) {
+    // Judged first as the studio judges it: a load at rest is not settled.
+    const auto rest = drv::rest_check(v.identified, at, rd.t_s, rd.theta1_deg);
+    if (rest && rest->at_rest) {
       still = true;
       throw InputError("settle", "the load is at rest");
     }

@@ -138,6 +138,11 @@ class TestCalibratePage : public QObject {
     }
     QVERIFY(rv.before.log != rv.after.log);
     QCOMPARE(read_run_entry(rv.before.log).motion, std::string("Verification move (old config)"));
+    // Each run's record names the shaper it ran with: the old config's ZV before the Apply.
+    QCOMPARE(read_run_entry(rv.before.log).shaper, std::string("zv"));
+    QCOMPARE(read_run_entry(rv.before.log).shaper, rv.before.shaper);
+    QCOMPARE(read_run_entry(rv.after.log).shaper, rv.after.shaper);
+    QCOMPARE(read_run_entry(rv.after.log).config->shaper.type, s->editedConfig().shaper.type);
     QVERIFY2(*rv.after.residual_deg < *rv.before.residual_deg,
              qPrintable(QStringLiteral("before %1°, after %2°")
                             .arg(*rv.before.residual_deg)
@@ -150,6 +155,12 @@ class TestCalibratePage : public QObject {
  private slots:
   void findsTheRealRopeAppliesItAndExports() {
     Studio s;
+    QVERIFY(s.waitSettled());
+    // The crane was running ZV, which is sensitive to a wrong period (ZVD would hide a 7 %
+    // error in the verification's before): the calibration's effect is the test's to see.
+    Config zv = s->editedConfig();
+    zv.shaper.type = ShaperType::ZV;
+    s->setConfig(zv);
     QVERIFY(s.waitSettled());
     s->tabs()->setCurrentIndex(kDrivesTab);
     DriveConsole& dc = *s->driveConsole();
@@ -292,8 +303,7 @@ class TestCalibratePage : public QObject {
     QVERIFY(!page.exportRecord(r.log_path, &error));
     QVERIFY(!rec.verification);  // no verification moves ran yet
 
-    // verifyBeforeAndAfter(s): not yet passing (the step's rest check sees the console's live
-    // swing window above 0.03 deg while the settle's fit finds the load still), see the report.
+    verifyBeforeAndAfter(s);
   }
 
   void aDriveWithoutASwingSensorIsRefusedInWords() {

@@ -230,6 +230,10 @@ QString CalibrationPage::plannedTitle() const {
   return verify_->isPlanned() ? verify_->moveTitle() : QString();
 }
 
+std::optional<Config> CalibrationPage::plannedConfig() const {
+  return verify_->isPlanned() ? std::optional<Config>(verify_->moveConfig()) : std::nullopt;
+}
+
 void CalibrationPage::setCaseReadiness(const QStringList& reasons) {
   case_reasons_ = reasons;
   refresh();

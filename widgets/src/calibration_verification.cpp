@@ -37,10 +37,10 @@ CalibrationVerification::CalibrationVerification(DriveAdapter* adapter, QWidget*
   plan_->setFocusPolicy(Qt::TabFocus);
   settle_ = named<QPushButton>(this, QStringLiteral("calibrateVerifySettleButton"));
   settle_->setFocusPolicy(Qt::TabFocus);
-  auto* buttons = new QHBoxLayout;
+  // One above the other: side by side they widened the Drives tab's narrow right column.
+  auto* buttons = new QVBoxLayout;
   buttons->addWidget(plan_);
   buttons->addWidget(settle_);
-  buttons->addStretch(1);
   auto* lay = new QVBoxLayout(this);
   lay->setContentsMargins(6, 4, 6, 4);
   lay->addWidget(intro_);
@@ -85,26 +85,26 @@ void CalibrationVerification::clear() {
   setVisible(false);
 }
 
-// The console's measured swing, once its readings cover a swing period of the plant.
-std::optional<double> CalibrationVerification::restSwing() const {
-  return watched_swing(identified_, live_state(adapter_->snapshot()));
+// The load's rest as the console's settle readings show it, for the identified plant.
+std::optional<RestCheck> CalibrationVerification::restCheck() const {
+  return rest_judge_ ? rest_judge_(identified_) : std::nullopt;
 }
 
 bool CalibrationVerification::canPlan(QString* whyNot) const {
   QString why;
   const Permission p = adapter_->permission(Command::Start);
-  const auto swing = restSwing();
+  const auto rest = restCheck();
   if (!offered_) {
     why = tr("no calibration applied yet");
   } else if (busy()) {
     why = tr("a verification move is planned or running");
   } else if (!p.ok) {
     why = tr("the drives must be armed (%1)").arg(permission_text(p.why));
-  } else if (!swing) {
+  } else if (!rest) {
     why = tr("watching the load's swing for a period first");
-  } else if (*swing >= kRestSwingDeg) {
+  } else if (!rest->at_rest) {
     why = tr("the load swings %1° and rests only below %2°: settle it first")
-              .arg(shown_number(*swing, 2), shown_number(kRestSwingDeg));
+              .arg(shown_number(rest->amplitude_deg, 2), shown_number(kRestSwingDeg));
   }
   if (whyNot) *whyNot = why;
   return why.isEmpty();
@@ -236,12 +236,14 @@ void CalibrationVerification::refresh() {
   if (!offered_) return;
   QString why;
   const bool ok = canPlan(&why);
-  plan_->setText(which_ == 0 && runs_[1] ? tr("Verify again") : tr("Plan %1").arg(moveTitle()));
+  plan_->setText(which_ == 0 && runs_[1] ? tr("Verify again")
+                 : which_ == 0           ? tr("Plan: old config")
+                                         : tr("Plan: calibrated config"));
   plan_->setEnabled(ok);
   plan_->setToolTip(ok ? tr("Plans the move as the console's next motion; Start runs it")
                        : tr("Locked: %1").arg(why));
-  const auto swing = restSwing();
-  const bool swings = swing && *swing >= kRestSwingDeg;
+  const auto rest = restCheck();
+  const bool swings = rest && !rest->at_rest;
   settle_->setVisible(swings && !busy());
   settle_->setEnabled(adapter_->permission(Command::Start).ok);
   QString text = status_;
@@ -254,12 +256,12 @@ void CalibrationVerification::refresh() {
 }
 
 // Before and after side by side: the shaper, the residual swing ± its standard error, the
-// peak, the run log; a move not measured says why.
+// peak (the run logs in the tooltip); a move not measured says why.
 void CalibrationVerification::showRuns() {
   const auto deg = [](const std::optional<double>& v, int digits) {
     return v ? shown_number(*v, digits) + QStringLiteral("°") : QStringLiteral("—");
   };
-  QStringList cells[4];
+  QStringList cells[3], logs;
   for (std::size_t k = 0; k < 2; ++k) {
     const auto& r = runs_[k];
     if (!r) {
@@ -267,26 +269,30 @@ void CalibrationVerification::showRuns() {
                                ? QStringLiteral("—")
                                : tr("not measured: %1").arg(not_measured_[k]);
       cells[0] << none.toHtmlEscaped();
-      for (int row = 1; row < 4; ++row) cells[row] << QString();
+      for (int row = 1; row < 3; ++row) cells[row] << QString();
       continue;
     }
     const ShaperType t = k == 0 ? before_.shaper.type : after_.shaper.type;
     cells[0] << shaper_display_name(t).toHtmlEscaped();
     cells[1] << deg(r->residual_deg, 2) + QStringLiteral(" ± ") + deg(r->residual_sigma_deg, 1);
     cells[2] << deg(r->peak_swing_deg, 3);
-    cells[3] << QFileInfo(QString::fromStdString(r->log)).fileName().toHtmlEscaped();
+    logs << QString::fromStdString(r->log);
   }
-  const QString heads[4] = {tr("Shaper"), tr("Residual swing"), tr("Peak swing"), tr("Run log")};
+  const QString heads[3] = {tr("Shaper"), tr("Residual swing"), tr("Peak swing")};
   QString html = QStringLiteral(
                      "<table cellspacing=\"0\" cellpadding=\"2\"><tr><th></th><th "
                      "align=\"left\">%1</th><th align=\"left\">%2</th></tr>")
                      .arg(tr("Old config"), tr("Calibrated"));
-  for (int row = 0; row < 4; ++row) {
+  for (int row = 0; row < 3; ++row) {
     html += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td><td>%3</td></tr>")
                 .arg(heads[row].toHtmlEscaped(), cells[row][0], cells[row][1]);
   }
   html += QStringLiteral("</table>");
   results_->setText(html);
+  // The logs' paths are long: in the tooltip, the record and the Runs tab, not in the column.
+  results_->setToolTip(logs.isEmpty()
+                           ? QString()
+                           : tr("Run logs:") + QLatin1Char('\n') + logs.join(QLatin1Char('\n')));
   results_->setVisible(runs_[0] || runs_[1] || !not_measured_[0].isEmpty() ||
                        !not_measured_[1].isEmpty());
 }

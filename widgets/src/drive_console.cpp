@@ -46,6 +46,7 @@
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/widgets/background_job.hpp"
 #include "dualcrane/widgets/calibration_page.hpp"
+#include "dualcrane/widgets/calibration_verification.hpp"
 #include "dualcrane/widgets/commissioning_box.hpp"
 #include "dualcrane/widgets/config_files.hpp"
 #include "dualcrane/widgets/driver_text.hpp"
@@ -230,10 +231,14 @@ QLayout* DriveConsole::buildRightColumn() {
   connect(views_, &QTabWidget::currentChanged, this, [this, historyScroll](int tab) {
     if (views_->widget(tab) == historyScroll) history_->setDirectory(adapter_->runLogDirectory());
   });
-  connect(calibrate_, &CalibrationPage::planned, this,
-          [this](const MotionPlan& plan) { choosePlan(plan, calibrate_->plannedTitle()); });
+  connect(calibrate_, &CalibrationPage::planned, this, [this](const MotionPlan& plan) {
+    choosePlan(plan, calibrate_->plannedTitle(), calibrate_->plannedConfig());
+  });
   connect(calibrate_, &CalibrationPage::settleRequested, this,
           [this] { chooseMotion(MotionPurpose::Settle, 0.0); });
+  // Rest as the settle it offers sees it: the same readings, the same fit.
+  calibrate_->verification()->setRestJudge(
+      [this](const CraneParams& crane) { return target_->restCheck(crane); });
   connect(calibrate_, &CalibrationPage::logLine, this, &DriveConsole::appendLog);
   retranslatePlot();
 
@@ -1430,6 +1435,7 @@ void DriveConsole::startMove() {
   running_next_ = !next_.isCase();
   if (next_.purpose == MotionPurpose::Calibration) calibrate_->planStarted();
   noteRunStarted(next_motion_title(next_), verdict_->result);
+  run_config_ = next_.config;
   adapter_->startChecked(*verdict_->checked);
 }
 

@@ -38,11 +38,13 @@ void DriveConsole::chooseMotion(MotionPurpose purpose, double x1_m) {
   setNext(std::move(m));
 }
 
-void DriveConsole::choosePlan(const MotionPlan& plan, const QString& title) {
+void DriveConsole::choosePlan(const MotionPlan& plan, const QString& title,
+                              const std::optional<Config>& config) {
   NextMotion m;
   m.purpose = plan.purpose;
   m.plan = plan;
   m.title = title;
+  m.config = config;
   setNext(std::move(m));
 }
 

@@ -59,23 +59,27 @@ double DriveConsole::holdSeconds() const {
 void DriveConsole::noteRunStarted(const QString& title, std::optional<RunResult> prediction) {
   run_title_ = title;
   run_prediction_ = std::move(prediction);
+  run_config_.reset();
 }
 
 // A result nobody started here is a jog's (the Jog box runs its own): measured only.
 void DriveConsole::showRunResult(const RunSummary& s) {
   const QString title = run_title_ ? *run_title_ : tr("Jog");
   const std::optional<RunResult> predicted = run_title_ ? run_prediction_ : std::nullopt;
+  const std::optional<Config> ran = run_title_ ? run_config_ : std::nullopt;
   run_title_.reset();
   run_prediction_.reset();
+  run_config_.reset();
   if (!s.violations.empty()) return;  // refused: nothing ran
   result_label_->setText(run_result_html(title, predicted, s.measured));
-  writeRunRecord(s, title, predicted);
+  writeRunRecord(s, title, predicted, ran ? ran : config_);
 }
 
 // The run's record beside its log, for the Runs tab: what ran, with which case and shaper, and
 // its result. A record that cannot be written costs the history its line, not the run.
 void DriveConsole::writeRunRecord(const RunSummary& s, const QString& title,
-                                  const std::optional<RunResult>& predicted) {
+                                  const std::optional<RunResult>& predicted,
+                                  const std::optional<Config>& config) {
   if (s.log_path.empty()) return;
   RunHistoryEntry e;
   e.log_path = s.log_path;
@@ -83,9 +87,9 @@ void DriveConsole::writeRunRecord(const RunSummary& s, const QString& title,
       QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")).toStdString();
   e.case_name = case_name_.toStdString();
   e.motion = title.toStdString();
-  if (config_) {
-    e.shaper = to_string(config_->shaper.type);
-    e.config = config_;
+  if (config) {
+    e.shaper = to_string(config->shaper.type);
+    e.config = config;
   }
   if (s.measured) {
     e.measured_residual_deg = s.measured->residual_swing_deg;

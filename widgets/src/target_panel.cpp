@@ -156,6 +156,16 @@ std::optional<SettlePlan> TargetPanel::settlePlan(QString* why) const {
   }
 }
 
+std::optional<drivers::RestCheck> TargetPanel::restCheck(const CraneParams& crane) const {
+  if (!drives_.drives[0].sensor || t_s_.empty()) return std::nullopt;
+  try {
+    return drivers::rest_check(crane, trolleys_stand(*adapter_, drives_, spacing()), t_s_,
+                               theta1_deg_);
+  } catch (const std::exception&) {
+    return std::nullopt;  // no period for this spacing: the plan's own check says why
+  }
+}
+
 double TargetPanel::target() const {
   return target_->value();
 }

@@ -4482,4 +4482,147 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
     </context>
+    <context>
+        <name>dualcrane::CalibrationVerification</name>
+        <message>
+            <source>no calibration applied yet</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>a verification move is planned or running</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the drives must be armed (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>watching the load&apos;s swing for a period first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>the load swings %1° and rests only below %2°: settle it first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Verification move (old config)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Verification move (calibrated config)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 not planned: %2.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Planning the %1…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 not planned: %2</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 planned: %2 m with %3, then held %4 s. Review it in the Move panel and press Start.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibration: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 running; its residual swing is measured over the hold…</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The %1 was not run: another motion was chosen.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>did not complete (%1)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>no residual swing measured over the hold</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1 not measured: %2.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: residual swing %2°.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Verify again</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plans the move as the console&apos;s next motion; Start runs it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Locked: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Next: %1 — %2.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>not measured: %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Residual swing</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Peak swing</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Old config</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Calibrated</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Verification</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Settle the load</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The console&apos;s settle as the next motion (Start runs it): a verification move starts from a load at rest</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>The case&apos;s move with the old config, then the same move with the calibrated one, each from a load at rest and held %1 s so its residual swing is measured: the commissioning record&apos;s before and after.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plan: old config</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Plan: calibrated config</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Run logs:</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
 </TS>

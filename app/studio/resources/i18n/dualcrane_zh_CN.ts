@@ -4851,4 +4851,147 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>调试</translation>
         </message>
     </context>
+    <context>
+        <name>dualcrane::CalibrationVerification</name>
+        <message>
+            <source>no calibration applied yet</source>
+            <translation>尚未应用标定结果</translation>
+        </message>
+        <message>
+            <source>a verification move is planned or running</source>
+            <translation>已规划或正在运行一次验证运动</translation>
+        </message>
+        <message>
+            <source>the drives must be armed (%1)</source>
+            <translation>驱动器必须已使能（%1）</translation>
+        </message>
+        <message>
+            <source>watching the load&apos;s swing for a period first</source>
+            <translation>先观察负载摆动一个周期</translation>
+        </message>
+        <message>
+            <source>the load swings %1° and rests only below %2°: settle it first</source>
+            <translation>负载摆动 %1°，低于 %2° 才算静止：请先消摆</translation>
+        </message>
+        <message>
+            <source>Verification move (old config)</source>
+            <translation>验证运动（原配置）</translation>
+        </message>
+        <message>
+            <source>Verification move (calibrated config)</source>
+            <translation>验证运动（标定后配置）</translation>
+        </message>
+        <message>
+            <source>%1 not planned: %2.</source>
+            <translation>%1 未规划：%2。</translation>
+        </message>
+        <message>
+            <source>Planning the %1…</source>
+            <translation>正在规划%1…</translation>
+        </message>
+        <message>
+            <source>%1 not planned: %2</source>
+            <translation>%1 未规划：%2</translation>
+        </message>
+        <message>
+            <source>%1 planned: %2 m with %3, then held %4 s. Review it in the Move panel and press Start.</source>
+            <translation>%1 已规划：%2 m，使用 %3，之后保持 %4 s。请在运动面板中检查后按“开始”。</translation>
+        </message>
+        <message>
+            <source>Calibration: %1</source>
+            <translation>标定：%1</translation>
+        </message>
+        <message>
+            <source>%1 running; its residual swing is measured over the hold…</source>
+            <translation>%1 运行中；在保持期间测量其残余摆动…</translation>
+        </message>
+        <message>
+            <source>The %1 was not run: another motion was chosen.</source>
+            <translation>%1 未运行：已选择了其他运动。</translation>
+        </message>
+        <message>
+            <source>did not complete (%1)</source>
+            <translation>未完成（%1）</translation>
+        </message>
+        <message>
+            <source>no residual swing measured over the hold</source>
+            <translation>保持期间未测得残余摆动</translation>
+        </message>
+        <message>
+            <source>%1 not measured: %2.</source>
+            <translation>%1 未测得：%2。</translation>
+        </message>
+        <message>
+            <source>%1: residual swing %2°.</source>
+            <translation>%1：残余摆动 %2°。</translation>
+        </message>
+        <message>
+            <source>Verify again</source>
+            <translation>重新验证</translation>
+        </message>
+        <message>
+            <source>Plans the move as the console&apos;s next motion; Start runs it</source>
+            <translation>将该运动规划为控制台的下一个运动；按“开始”运行</translation>
+        </message>
+        <message>
+            <source>Locked: %1</source>
+            <translation>已锁定：%1</translation>
+        </message>
+        <message>
+            <source>Next: %1 — %2.</source>
+            <translation>下一步：%1 — %2。</translation>
+        </message>
+        <message>
+            <source>not measured: %1</source>
+            <translation>未测得：%1</translation>
+        </message>
+        <message>
+            <source>Shaper</source>
+            <translation>整形器</translation>
+        </message>
+        <message>
+            <source>Residual swing</source>
+            <translation>残余摆动</translation>
+        </message>
+        <message>
+            <source>Peak swing</source>
+            <translation>最大摆动</translation>
+        </message>
+        <message>
+            <source>Old config</source>
+            <translation>原配置</translation>
+        </message>
+        <message>
+            <source>Calibrated</source>
+            <translation>标定后</translation>
+        </message>
+        <message>
+            <source>Verification</source>
+            <translation>验证</translation>
+        </message>
+        <message>
+            <source>Settle the load</source>
+            <translation>消除负载摆动</translation>
+        </message>
+        <message>
+            <source>The console&apos;s settle as the next motion (Start runs it): a verification move starts from a load at rest</source>
+            <translation>将控制台的消摆运动设为下一个运动（按“开始”运行）：验证运动须从静止的负载开始</translation>
+        </message>
+        <message>
+            <source>The case&apos;s move with the old config, then the same move with the calibrated one, each from a load at rest and held %1 s so its residual swing is measured: the commissioning record&apos;s before and after.</source>
+            <translation>先用原配置运行工况的运动，再用标定后的配置运行同一运动，每次都从静止的负载开始并保持 %1 s 以测量残余摆动：即调试记录中的“之前”和“之后”。</translation>
+        </message>
+        <message>
+            <source>Plan: old config</source>
+            <translation>规划：原配置</translation>
+        </message>
+        <message>
+            <source>Plan: calibrated config</source>
+            <translation>规划：标定后配置</translation>
+        </message>
+        <message>
+            <source>Run logs:</source>
+            <translation>运行日志：</translation>
+        </message>
+    </context>
 </TS>

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <vector>
 
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drives_config.hpp"
@@ -17,6 +19,20 @@ namespace dualcrane::drivers {
 // A swing below this [deg] is taken as rest: a verification move starts from it, no settle
 // move is made for it.
 inline constexpr double kRestSwingDeg = 0.03;
+
+// The load's swing as a settle move fits it (estimate_swing over 1.5 swing periods of `crane`
+// at the trolleys' spacing `at`, on trolley 1's readings `t_s`, `theta1_deg`), and whether that
+// is rest: below kRestSwingDeg, or within the sensor's noise (under kMeasurableSigmas standard
+// errors), where a settle move would refuse it as nothing to cancel. The one judgement of rest
+// for `calibrate --verify` and the studio's verification step. None while the readings cover
+// less than the window.
+struct RestCheck {
+  double amplitude_deg = 0;
+  bool at_rest = false;
+};
+std::optional<RestCheck> rest_check(const CraneParams& crane, const std::array<double, 2>& at,
+                                    const std::vector<double>& t_s,
+                                    const std::vector<double>& theta1_deg);
 
 // The hold after each verification move [s]: 2 periods of the identified plant, at least 5 s,
 // so the residual's fit refines the period (it needs 1.5).

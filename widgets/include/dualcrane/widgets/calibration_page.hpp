@@ -98,6 +98,8 @@ class CalibrationPage : public QWidget {
   // The planned move's title for the console ("Verification move (old config)"); empty for
   // the test move (the console's own title).
   QString plannedTitle() const;
+  // The config of the verification move planned (the old one, then the calibrated); none else.
+  std::optional<Config> plannedConfig() const;
   QCustomPlot* plot() const { return plot_; }
   QTableWidget* shaperTable() const { return table_; }
   QPushButton* runButton() const { return run_; }

@@ -5,10 +5,12 @@
 #include <QString>
 #include <QVector>
 #include <array>
+#include <functional>
 #include <optional>
 
 #include "dualcrane/commissioning_record.hpp"
 #include "dualcrane/config.hpp"
+#include "dualcrane/drivers/verification.hpp"
 #include "dualcrane/widgets/drive_adapter.hpp"  // MotionPlan and RunSummary as Qt metatypes
 
 class QLabel;
@@ -21,7 +23,8 @@ class BackgroundJob;
 // The Calibrate page's verification step, offered once a calibration was applied (what
 // `dualcrane calibrate --verify` runs, drivers/verification.hpp): the config's move with the
 // old config, then the same-length move with the calibrated one, each from a load at rest
-// (drivers::kRestSwingDeg; above it the step offers the console's settle) and each held so its
+// (drivers::rest_check on the console's readings; swinging, the step offers the console's
+// settle) and each held so its
 // residual swing is measured. Nothing is sent from here: each move is planned off the GUI
 // thread and handed to the console as its next motion (planned()), and the operator runs it
 // with the console's Start. Each run's measured residual, its standard error, its peak and its
@@ -47,9 +50,14 @@ class CalibrationVerification : public QGroupBox {
   const std::array<std::optional<VerificationRun>, 2>& runs() const { return runs_; }
   QString statusText() const { return status_; }
   QString moveTitle() const;  // the next (or planned) move's, as the console titles it
+  const Config& moveConfig() const { return nextConfig(); }  // and the config it is made from
   QPushButton* planButton() const { return plan_; }
   QPushButton* settleButton() const { return settle_; }
   QLabel* resultsLabel() const { return results_; }
+  // How the load's rest is judged: the console's settle readings (TargetPanel::restCheck), so
+  // that a load this step calls swinging is one the console's settle will settle.
+  using RestJudge = std::function<std::optional<drivers::RestCheck>(const CraneParams&)>;
+  void setRestJudge(RestJudge judge) { rest_judge_ = std::move(judge); }
 
  public slots:
   void planNext();
@@ -78,10 +86,11 @@ class CalibrationVerification : public QGroupBox {
   void retranslate();
   void showRuns();
   const Config& nextConfig() const { return which_ == 0 ? before_ : after_; }
-  std::optional<double> restSwing() const;
+  std::optional<drivers::RestCheck> restCheck() const;
 
   DriveAdapter* adapter_;
   BackgroundJob* jobs_;
+  RestJudge rest_judge_;
   bool offered_ = false;
   Config before_, after_;
   CraneParams identified_;

@@ -165,7 +165,8 @@ class DriveConsole : public QWidget {
   void chooseCaseMove();
   void chooseMotion(dualcrane::drivers::MotionPurpose purpose, double x1_m);
   // `title`: what the Move panel and the run's record call it (empty: its purpose's name).
-  void choosePlan(const dualcrane::drivers::MotionPlan& plan, const QString& title = {});
+  void choosePlan(const dualcrane::drivers::MotionPlan& plan, const QString& title = {},
+                  const std::optional<dualcrane::Config>& config = std::nullopt);
   // The operator's jog command (JogPanel): -1..1 of the jog speed, 0 = shaped stop.
   void jog(double command);
   // Both trolleys to rest: a shaped stop during a move or a jog (the controller's), then
@@ -254,8 +255,10 @@ class DriveConsole : public QWidget {
   QWidget* buildResultLines();
   void noteRunStarted(const QString& title, std::optional<RunResult> prediction);
   void showRunResult(const drivers::RunSummary& s);
+  // `config`: what the run was made from (the case, or a verification's own).
   void writeRunRecord(const drivers::RunSummary& s, const QString& title,
-                      const std::optional<RunResult>& predicted);
+                      const std::optional<RunResult>& predicted,
+                      const std::optional<Config>& config);
   double holdSeconds() const;
   void prepareRun(const drivers::MotionPlan& plan, const QVector<double>& t_s,
                   const QVector<double>& theta1_deg);
@@ -340,6 +343,7 @@ class DriveConsole : public QWidget {
   // started here (a jog from the Jog box): the result that comes is a jog's.
   std::optional<QString> run_title_;
   std::optional<RunResult> run_prediction_;
+  std::optional<Config> run_config_;  // the run's own config where it is not the case
   QLabel* controller_label_ = nullptr;
   QLabel* stop_label_ = nullptr;
   QLabel* late_label_ = nullptr;

@@ -21,6 +21,9 @@ struct NextMotion {
   double x1_m = 0;                          // go-to and return: trolley 1's target
   std::optional<drivers::MotionPlan> plan;  // settle and calibration
   QString title;  // a calibration's own ("Verification move (old config)"); empty: the purpose's
+  // The config a calibration's plan was made from where it is not the case (a verification's
+  // old config, after Apply changed the case): the run's record names its shaper and config.
+  std::optional<Config> config;
   bool isCase() const { return purpose == drivers::MotionPurpose::Move; }
 };
 

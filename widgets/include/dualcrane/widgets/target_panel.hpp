@@ -13,6 +13,7 @@
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/motion_plan.hpp"
 #include "dualcrane/drivers/motion_target.hpp"
+#include "dualcrane/drivers/verification.hpp"
 #include "dualcrane/shaper.hpp"
 
 class QLabel;
@@ -56,6 +57,9 @@ class TargetPanel : public QGroupBox {
   std::optional<drivers::SettlePlan> settlePlan(QString* why = nullptr) const;
   // Trolley 1's swing readings kept for the settle fit (controller clock, last 60 s).
   std::size_t readings() const { return t_s_.size(); }
+  // Whether the load rests as the settle's fit of these readings sees it, for `crane`
+  // (drivers::rest_check, the verification moves' rule); none while they are too short.
+  std::optional<drivers::RestCheck> restCheck(const CraneParams& crane) const;
 
   // The target field: committed by Enter or leaving it, refused there with the range when it
   // is outside it (targetIssue()), and never moved by the panel.
