@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "dualcrane/drivers/verification.hpp"
 #include "dualcrane/periods.hpp"
@@ -48,8 +50,45 @@ TEST(Verification, TheHoldIsTwoPeriodsAndAtLeastFiveSeconds) {
   EXPECT_DOUBLE_EQ(verification_hold_s(p), 5.0);
 }
 
-TEST(Verification, RestIsBelowThreeHundredthsOfADegree) {
-  EXPECT_DOUBLE_EQ(kRestSwingDeg, 0.03);
+// Trolley 1's readings of a free swing of `amp_deg` about 11 deg at the crane's own period,
+// 50 Hz for `span_s`, with Gaussian sensor noise of `noise_deg`.
+struct Readings {
+  std::vector<double> t_s, theta_deg;
+};
+Readings swing_readings(const CraneParams& p, double amp_deg, double noise_deg, double span_s) {
+  const double w = 2 * std::acos(-1.0) / compute_periods(p).linearized_s;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, noise_deg);
+  Readings r;
+  for (double t = 0; t <= span_s; t += 0.02) {
+    r.t_s.push_back(100 + t);
+    r.theta_deg.push_back(11 + amp_deg * std::cos(w * t + 0.4) + (noise_deg > 0 ? noise(rng) : 0));
+  }
+  return r;
+}
+
+// Rest as the settle's fit sees it: the swing's amplitude found, rest below kRestSwingDeg or
+// within the sensor's noise, and no verdict before 1.5 periods of readings.
+TEST(Verification, RestIsJudgedByTheSettlesFitOfTheReadings) {
+  const CraneParams p;
+  const std::array<double, 2> at{0.0, p.trolley_spacing};
+  const double period = compute_periods(p).linearized_s;
+  const auto check = [&](double amp, double noise, double span) {
+    const Readings r = swing_readings(p, amp, noise, span);
+    return rest_check(p, at, r.t_s, r.theta_deg);
+  };
+  const auto swinging = check(0.5, 0.0, 2 * period);
+  ASSERT_TRUE(swinging);
+  EXPECT_NEAR(swinging->amplitude_deg, 0.5, 1e-3);
+  EXPECT_FALSE(swinging->at_rest);
+  const auto small = check(0.02, 0.0, 2 * period);
+  ASSERT_TRUE(small);
+  EXPECT_NEAR(small->amplitude_deg, 0.02, 1e-4);
+  EXPECT_TRUE(small->at_rest);
+  // 0.05 deg of swing is a swing on a quiet sensor, and noise under a 0.2 deg sigma one.
+  EXPECT_FALSE(check(0.05, 0.001, 2 * period)->at_rest);
+  EXPECT_TRUE(check(0.05, 0.2, 2 * period)->at_rest);
+  EXPECT_FALSE(check(0.5, 0.0, 1.2 * period).has_value());  // not a window's worth yet
 }
 
 }  // namespace
