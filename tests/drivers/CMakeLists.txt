@@ -48,8 +48,10 @@ gtest_discover_tests(test_drivers_libmodbus DISCOVERY_MODE PRE_TEST PROPERTIES
 
 # The executables as black boxes (exit codes, JSON summary, fault flags); links no library.
 if(TARGET dualcrane AND TARGET dualcrane-drivesim)
-  # One such suite: `name` from the sources after `timeout` (seconds per test).
-  function(dualcrane_cli_suite name timeout)
+  # One such suite: `name` from the sources after `timeout` (seconds per test) and `cost`
+  # (ctest's COST: a fresh build has no timings yet, and the suites of a minute or more per
+  # test start first, so that they do not end the run alone).
+  function(dualcrane_cli_suite name timeout cost)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main
                                           nlohmann_json::nlohmann_json)
@@ -60,16 +62,16 @@ if(TARGET dualcrane AND TARGET dualcrane-drivesim)
     add_dependencies(${name} dualcrane dualcrane-drivesim)
     dualcrane_warnings(${name})
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES
-                         LABELS drivers_realtime TIMEOUT ${timeout})
+                         LABELS drivers_realtime TIMEOUT ${timeout} COST ${cost})
   endfunction()
-  dualcrane_cli_suite(test_drivers_cli 60 test_run_cli.cpp test_jog_cli.cpp test_gate_cli.cpp
+  dualcrane_cli_suite(test_drivers_cli 60 0 test_run_cli.cpp test_jog_cli.cpp test_gate_cli.cpp
                       test_settle_cli.cpp test_profiles_cli.cpp process.cpp)
   # Commissioning end to end (real-time runs of a minute or more each).
-  dualcrane_cli_suite(test_drivers_calibrate 400 test_calibrate_cli.cpp process.cpp)
+  dualcrane_cli_suite(test_drivers_calibrate 400 100 test_calibrate_cli.cpp process.cpp)
   # The commissioning record with its verification moves (one calibration, four motions, in
   # real time: about 100 s); it reads the run logs back with the core.
-  dualcrane_cli_suite(test_drivers_commissioning 300 test_commissioning_cli.cpp process.cpp)
+  dualcrane_cli_suite(test_drivers_commissioning 300 100 test_commissioning_cli.cpp process.cpp)
   target_link_libraries(test_drivers_commissioning PRIVATE dualcrane_core)
   # The converters' lag identified by calibrate (one real-time test move).
-  dualcrane_cli_suite(test_drivers_calibrate_lag 200 test_calibrate_lag.cpp process.cpp)
+  dualcrane_cli_suite(test_drivers_calibrate_lag 200 30 test_calibrate_lag.cpp process.cpp)
 endif()

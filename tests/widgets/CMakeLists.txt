@@ -31,6 +31,14 @@ foreach(src ${WIDGET_TESTS})
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
     LABELS widgets TIMEOUT 300)
 endforeach()
+# The suites of a minute or more start first (a fresh build has no timings for ctest to order
+# by), so that none of them ends the run alone.
+foreach(name test_calibrate_page test_jog_console test_small_screen test_drive_operation
+             test_next_motion)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST 100)
+  endif()
+endforeach()
 
 # The screenshot and language tests run the real program and its compiled catalogues.
 if(TARGET dualcrane-studio)
