@@ -25,6 +25,11 @@ int next_claim_counts() {
 
 ControllerCore::ControllerCore(DrivesConfig cfg)
     : cfg_(std::move(cfg)), claim_counts_(next_claim_counts()) {
+  // Hoist drives the controller would not command must not be taken for driven ones.
+  if (cfg_.hoists)
+    throw InputError(cfg_.path(2) + ".role",
+                     "hoist drives (\"role\": \"hoist\") are not driven by this controller "
+                     "yet: give the ropes as rope_length_sensor on the trolleys instead");
   for (int i = 0; i < 2; ++i) {
     auto& dc = cfg_.drives[static_cast<std::size_t>(i)];
     // Resolve "auto" once so every transport applies the same deadline.

@@ -346,11 +346,24 @@ void read_position_sensor(Obj& d, DriveConfig& c) {
       read_position_like(d, c, "rope_length_sensor", "rope length", kRopeLengthRegister);
 }
 
-DriveConfig read_drive(const json& j, int i) {
+// A hoist drive's "rope_length": { "direction": ±1, "offset_m": X }.
+void read_rope_mapping(Obj& d, RopeMapping& m) {
+  if (!d.has("rope_length")) return;
+  Obj o(d.raw("rope_length"), d.at("rope_length"));
+  o.numbers<RopeMapping>(fields::kRopeMapping, m);
+  o.integer("direction", m.direction, -1, 1);
+  if (m.direction == 0) fail_text(o.at("direction"), "0", "1 or -1");
+  o.finish();
+}
+
+// Drive `i` of the file (its position in "drives"), the `k`-th of its role; `rope` is read for
+// a hoist only ("rope_length" elsewhere is an unknown key).
+DriveConfig read_drive(const json& j, int i, bool hoist, int k, RopeMapping* rope) {
   DriveConfig c;
-  c.name = "trolley" + std::to_string(i + 1);
+  c.name = (hoist ? "hoist" : "trolley") + std::to_string(k + 1);
   c.unit_id = static_cast<std::uint8_t>(i + 1);
   Obj d(j, "drives[" + std::to_string(i) + "]");
+  if (d.has("role")) (void)d.raw("role");  // read by drive_role
   d.string("name", c.name);
   d.string("comment", c.comment);
   if (c.name.empty() || c.name.size() > 64) fail_text(d.at("name"), c.name, "1..64 characters");
@@ -405,8 +418,21 @@ DriveConfig read_drive(const json& j, int i) {
   read_sim(d, c.sim);
   read_sensor(d, c);
   read_hook_load(d, c);
+  if (hoist) read_rope_mapping(d, *rope);
   d.finish();
   return c;
+}
+
+// "role": "trolley" (the default) or "hoist".
+bool drive_role(const json& j, int i) {
+  const std::string at = "drives[" + std::to_string(i) + "].role";
+  if (!j.is_object() || !j.contains("role") || j.at("role").is_null()) return false;
+  const json& v = j.at("role");
+  if (!v.is_string()) throw InputError(at, at + " must be a string");
+  const std::string r = v.get<std::string>();
+  if (r == "hoist") return true;
+  if (r != "trolley") fail_text(at, r, "\"trolley\" or \"hoist\"");
+  return false;
 }
 
 // A table's numbers into `o`; an optional one only when set.
@@ -591,9 +617,23 @@ const char* to_string(Transport t) {
   return "?";
 }
 
-double DrivesConfig::reply_timeout_s(int drive) const {
-  const double ms = drives[static_cast<std::size_t>(drive)].reply_timeout_ms;
+double DrivesConfig::reply_timeout_s(int drive_index) const {
+  const double ms = drive(drive_index).reply_timeout_ms;
   return (ms > 0 ? ms : 0.8 * cycle_period_ms) * 1e-3;
+}
+
+const DriveConfig& DrivesConfig::drive(int i) const {
+  return is_hoist(i) ? hoists.value()[static_cast<std::size_t>(i - 2)].drive
+                     : drives[static_cast<std::size_t>(i)];
+}
+
+DriveConfig& DrivesConfig::drive(int i) {
+  return is_hoist(i) ? hoists.value()[static_cast<std::size_t>(i - 2)].drive
+                     : drives[static_cast<std::size_t>(i)];
+}
+
+std::string DrivesConfig::path(int i) const {
+  return "drives[" + std::to_string(file_index[static_cast<std::size_t>(i)]) + "]";
 }
 
 DrivesConfig parse_drives_config(const std::string& text, const std::string& source_name) {
@@ -609,12 +649,34 @@ DrivesConfig parse_drives_config(const std::string& text, const std::string& sou
   top.integer("missed_reply_cycles", c.missed_reply_cycles, 1, 100);
   if (!top.has("drives")) throw InputError("drives", source_name + ": \"drives\" is required");
   const json& arr = top.raw("drives");
-  if (!arr.is_array() || arr.size() != 2) {
+  if (!arr.is_array() || (arr.size() != 2 && arr.size() != 4)) {
     throw InputError("drives",
-                     "drives must be an array of exactly 2 drives (trolley 1, trolley 2)");
+                     "drives must be an array of exactly 2 drives (trolley 1, trolley 2) or 4 "
+                     "(and each crane's hoist, \"role\": \"hoist\")");
   }
-  for (int i = 0; i < 2; ++i)
-    c.drives[static_cast<std::size_t>(i)] = read_drive(arr[static_cast<std::size_t>(i)], i);
+  std::vector<int> trolleys, hoists;
+  for (int i = 0; i < static_cast<int>(arr.size()); ++i)
+    (drive_role(arr[static_cast<std::size_t>(i)], i) ? hoists : trolleys).push_back(i);
+  const std::size_t hoists_allowed = arr.size() == 4 ? 2 : 0;
+  if (hoists.size() != hoists_allowed) {
+    const int odd = hoists.size() > hoists_allowed ? hoists[hoists_allowed] : trolleys[2];
+    throw InputError("drives[" + std::to_string(odd) + "].role",
+                     "drives must hold exactly 2 trolleys and, with 4 drives, exactly 2 hoists "
+                     "(\"role\": \"hoist\"); this file has " +
+                         std::to_string(trolleys.size()) + " trolley(s) and " +
+                         std::to_string(hoists.size()) + " hoist(s)");
+  }
+  if (!hoists.empty()) c.hoists.emplace();
+  for (int k = 0; k < 2; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    c.file_index[ks] = trolleys[ks];
+    c.drives[ks] =
+        read_drive(arr[static_cast<std::size_t>(trolleys[ks])], trolleys[ks], false, k, nullptr);
+    if (!c.hoists) continue;
+    HoistDrive& h = (*c.hoists)[ks];
+    c.file_index[ks + 2] = hoists[ks];
+    h.drive = read_drive(arr[static_cast<std::size_t>(hoists[ks])], hoists[ks], true, k, &h.rope);
+  }
   top.finish();
   require_valid(c);
   return c;
@@ -631,9 +693,11 @@ std::string to_json_text(const DrivesConfig& c) {
   if (!c.comment.empty()) top["comment"] = c.comment;
   write_numbers<DrivesConfig>(top, fields::kTop, c);
   top["missed_reply_cycles"] = c.missed_reply_cycles;
-  json arr = json::array();
-  for (const auto& d : c.drives) {
+  std::vector<json> slots(static_cast<std::size_t>(c.drive_count()));
+  for (int i = 0; i < c.drive_count(); ++i) {
+    const DriveConfig& d = c.drive(i);
     json o;
+    if (DrivesConfig::is_hoist(i)) o["role"] = "hoist";
     o["name"] = d.name;
     if (!d.comment.empty()) o["comment"] = d.comment;
     o["transport"] = to_string(d.transport);
@@ -688,8 +752,25 @@ std::string to_json_text(const DrivesConfig& c) {
       write_numbers<FaultInjection>(sj["faults"], fields::kFaults, d.sim.faults);
       sj["faults"]["fault_code"] = d.sim.faults.fault_code;
     }
-    arr.push_back(o);
+    if (DrivesConfig::is_hoist(i)) {
+      const RopeMapping& m = (*c.hoists)[static_cast<std::size_t>(i - 2)].rope;
+      json& rj = o["rope_length"];
+      write_numbers<RopeMapping>(rj, fields::kRopeMapping, m);
+      rj["direction"] = m.direction;
+    }
+    // In the file's order (file_index), or in the drives' where that is not a permutation.
+    const auto at = static_cast<std::size_t>(c.file_index[static_cast<std::size_t>(i)]);
+    if (at < slots.size() && slots[at].is_null())
+      slots[at] = std::move(o);
+    else
+      for (json& s : slots)
+        if (s.is_null()) {
+          s = std::move(o);
+          break;
+        }
   }
+  json arr = json::array();
+  for (json& o : slots) arr.push_back(std::move(o));
   top["drives"] = arr;
   return top.dump(2) + "\n";
 }
@@ -715,11 +796,35 @@ DrivesConfig default_sim_config(double spacing_m) {
   return c;
 }
 
+void add_sim_hoists(DrivesConfig& c, std::array<double, 2> ropes_m) {
+  c.hoists.emplace();
+  for (std::size_t k = 0; k < 2; ++k) {
+    HoistDrive& h = (*c.hoists)[k];
+    DriveConfig& d = h.drive;
+    d.name = "hoist" + std::to_string(k + 1);
+    d.transport = Transport::Sim;
+    d.unit_id = static_cast<std::uint8_t>(k + 3);
+    d.limits.travel_min_m = 1.0;
+    d.limits.travel_max_m = 40.0;
+    d.limits.max_speed_m_s = 0.5;
+    d.limits.max_acceleration_m_s2 = 0.5;
+    d.limits.tracking_error_limit_m = 0.05;
+    d.sim.initial_position_m = h.rope.position(ropes_m[k]);
+    d.sim.max_speed_m_s = 1.0;
+    d.sim.max_acceleration_m_s2 = 1.0;
+    d.sim.quick_stop_deceleration_m_s2 = 1.0;
+    c.file_index[k + 2] = static_cast<int>(k + 2);
+  }
+  c.file_index[0] = 0;
+  c.file_index[1] = 1;
+}
+
 double rtu_bus_time_per_cycle_ms(const DrivesConfig& c, int i) {
-  const auto& me = c.drives[static_cast<std::size_t>(i)];
+  const auto& me = c.drive(i);
   if (me.transport != Transport::Rtu) return 0;
   double total_ns = 0;
-  for (const auto& d : c.drives) {
+  for (int k = 0; k < c.drive_count(); ++k) {
+    const DriveConfig& d = c.drive(k);
     if (d.transport != Transport::Rtu || d.serial.device != me.serial.device) continue;
     const auto use = bus_use(d);
     const auto turn =
@@ -779,8 +884,8 @@ void check_reference_word(const DriveConfig& d, const std::string& p,
 void check_drive(const DrivesConfig& c, int i, std::vector<ValidationIssue>& out) {
   const auto range = [&](const std::string& field, double v, const std::string& unit,
                          const std::string& allowed) { add_range(out, field, v, unit, allowed); };
-  const auto& d = c.drives[static_cast<std::size_t>(i)];
-  const std::string p = "drives[" + std::to_string(i) + "]";
+  const auto& d = c.drive(i);
+  const std::string p = c.path(i);
   if (!(d.limits.travel_min_m < d.limits.travel_max_m)) {
     range(p + ".limits.travel_max_m", d.limits.travel_max_m, "m",
           "> travel_min_m = " + number_text(d.limits.travel_min_m, "m"));
@@ -828,22 +933,23 @@ void check_drive(const DrivesConfig& c, int i, std::vector<ValidationIssue>& out
   }
 }
 
-// The two drives against each other: names, one drive commanded twice, a shared RTU line.
-void check_pair(const DrivesConfig& c, std::vector<ValidationIssue>& out) {
-  const auto& a = c.drives[0];
-  const auto& b = c.drives[1];
+// Two drives against each other (every pair of the two or four): names, one drive commanded
+// twice, a shared RTU line. `b` is the later one, which the issue names.
+void check_pair(const DrivesConfig& c, int ia, int ib, std::vector<ValidationIssue>& out) {
+  const auto& a = c.drive(ia);
+  const auto& b = c.drive(ib);
+  const std::string pa = c.path(ia), pb = c.path(ib);
   if (a.name == b.name) {
-    out.push_back(
-        issue("drives[1].name", not_allowed_text("drives[1].name", b.name, "is not allowed",
-                                                 "a name different from drives[0]")));
+    out.push_back(issue(pb + ".name", not_allowed_text(pb + ".name", b.name, "is not allowed",
+                                                       "a name different from " + pa)));
   }
   if (a.transport == b.transport && a.unit_id == b.unit_id &&
       ((a.transport == Transport::Tcp && a.tcp.host == b.tcp.host && a.tcp.port == b.tcp.port) ||
        (a.transport == Transport::Rtu && a.serial.device == b.serial.device))) {
     // Both would command one drive.
-    out.push_back(issue("drives[1].unit_id",
-                        out_of_range_text("drives[1].unit_id", b.unit_id, "",
-                                          "a unit id other than drives[0]'s " +
+    out.push_back(issue(pb + ".unit_id",
+                        out_of_range_text(pb + ".unit_id", b.unit_id, "",
+                                          "a unit id other than " + pa + "'s " +
                                               std::to_string(a.unit_id) + " on the same link")));
   }
   if (a.transport == Transport::Rtu && b.transport == Transport::Rtu &&
@@ -852,14 +958,43 @@ void check_pair(const DrivesConfig& c, std::vector<ValidationIssue>& out) {
        a.serial.format.parity != b.serial.format.parity ||
        a.serial.format.data_bits != b.serial.format.data_bits ||
        a.serial.format.stop_bits != b.serial.format.stop_bits)) {
-    out.push_back(
-        issue("drives[1].baud",
-              out_of_range_text("drives[1].baud", b.serial.format.baud, "",
-                                "the serial format of drives[0] (" +
-                                    std::to_string(a.serial.format.baud) +
-                                    " baud, same parity, data and stop bits), which shares "
-                                    "the RTU device " +
-                                    clipped(b.serial.device))));
+    out.push_back(issue(
+        pb + ".baud", out_of_range_text(pb + ".baud", b.serial.format.baud, "",
+                                        "the serial format of " + pa + " (" +
+                                            std::to_string(a.serial.format.baud) +
+                                            " baud, same parity, data and stop bits), which shares "
+                                            "the RTU device " +
+                                            clipped(b.serial.device))));
+  }
+}
+
+// A hoist drive is its crane's rope length: a rope length sensor on that crane's trolley would
+// be a second one (which of them would the controller believe?), and the trolley's sensors
+// (swing, hook load) belong to the trolley's entry.
+void check_hoists(const DrivesConfig& c, std::vector<ValidationIssue>& out) {
+  if (!c.hoists) return;
+  for (int k = 0; k < 2; ++k) {
+    const DriveConfig& t = c.drive(k);
+    const DriveConfig& h = c.drive(k + 2);
+    const std::string pt = c.path(k), ph = c.path(k + 2);
+    if (t.rope_sensor) {
+      out.push_back(issue(pt + ".rope_length_sensor",
+                          pt +
+                              ".rope_length_sensor is not allowed with a hoist drive for the "
+                              "same crane (" +
+                              ph + ", \"" + h.name +
+                              "\"): its rope length is the hoist's position (" + ph +
+                              ".rope_length); remove one of them"));
+    }
+    for (const auto& [key, given] : {std::pair{"rope_length_sensor", h.rope_sensor.has_value()},
+                                     std::pair{"sensor", h.sensor.has_value()},
+                                     std::pair{"hook_load", h.hook_load.has_value()}}) {
+      if (!given) continue;
+      out.push_back(issue(ph + "." + key, ph + "." + key +
+                                              " is not allowed on a hoist drive: give it on its "
+                                              "crane's trolley, " +
+                                              pt));
+    }
   }
 }
 
@@ -868,8 +1003,10 @@ void check_pair(const DrivesConfig& c, std::vector<ValidationIssue>& out) {
 std::vector<ValidationIssue> cross_check(const DrivesConfig& c) {
   std::vector<ValidationIssue> out;
   check_jog_heartbeat(c, out);
-  for (int i = 0; i < 2; ++i) check_drive(c, i, out);
-  check_pair(c, out);
+  for (int i = 0; i < c.drive_count(); ++i) check_drive(c, i, out);
+  for (int b = 1; b < c.drive_count(); ++b)
+    for (int a = 0; a < b; ++a) check_pair(c, a, b, out);
+  check_hoists(c, out);
   return out;
 }
 
@@ -940,10 +1077,10 @@ void check_rope_sensor(const DriveConfig& d, const std::string& p,
 
 // The tilt is computed from both ropes: without a sensor on each it would never be supervised.
 void check_tilt_source(const DrivesConfig& c, std::vector<ValidationIssue>& out) {
-  if (!c.tilt_limit_deg || (c.drives[0].rope_sensor && c.drives[1].rope_sensor)) return;
+  if (!c.tilt_limit_deg || c.hoists || (c.drives[0].rope_sensor && c.drives[1].rope_sensor)) return;
   out.push_back(issue("tilt_limit_deg",
-                      "tilt_limit_deg needs a rope_length_sensor on both drives: the tilt is "
-                      "computed from the two measured rope lengths"));
+                      "tilt_limit_deg needs a rope_length_sensor on both drives (or hoist "
+                      "drives): the tilt is computed from the two measured rope lengths"));
 }
 
 }  // namespace
@@ -956,9 +1093,17 @@ std::vector<ValidationIssue> validate(const DrivesConfig& c) {
   };
   namespace rg = ranges;
   check_numbers<DrivesConfig>(out, "", fields::kTop, c);
-  for (std::size_t i = 0; i < 2; ++i) {
-    const DriveConfig& d = c.drives[i];
-    const std::string p = "drives[" + std::to_string(i) + "].";
+  for (int i = 0; i < c.drive_count(); ++i) {
+    const DriveConfig& d = c.drive(i);
+    const std::string p = c.path(i) + ".";
+    if (DrivesConfig::is_hoist(i)) {
+      const RopeMapping& m = (*c.hoists)[static_cast<std::size_t>(i - 2)].rope;
+      check_numbers<RopeMapping>(out, p + "rope_length.", fields::kRopeMapping, m);
+      if (m.direction != 1 && m.direction != -1)
+        out.push_back({p + "rope_length.direction", static_cast<double>(m.direction),
+                       out_of_range_text(p + "rope_length.direction", m.direction, "", "1 or -1"),
+                       "", "1 or -1"});
+    }
     check_numbers<DriveConfig>(out, p, fields::kDrive, d);
     if (d.transport == Transport::Rtu)
       check(p + "turnaround_ms", d.serial.turnaround_ms, rg::kTurnaroundMs);

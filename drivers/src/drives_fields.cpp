@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dualcrane/drivers/drives_fields.hpp"
 
+#include <algorithm>
+
 // The rows of the drives file's number tables (drives_fields.hpp says what each column means).
 // A new number of the file is one row here, in the order the reader takes them.
 namespace dualcrane::drivers::fields {
@@ -205,6 +207,14 @@ constexpr NumberField<PositionSensor> kPositionSensorRows[] = {
      .step = 0.01},
 };
 
+// drives[i].rope_length (a hoist drive's): rope = direction * position + offset_m.
+constexpr NumberField<RopeMapping> kRopeMappingRows[] = {
+    {.key = "offset_m",
+     .value = &field_ref<&RopeMapping::offset_m>,
+     .range = &ranges::kPositionOffsetM,
+     .commissioning = true},
+};
+
 // drives[i].sim.faults (fault_code, an integer, is read beside them).
 constexpr NumberField<FaultInjection> kFaultsRows[] = {
     {.key = "fault_at_s",
@@ -233,6 +243,7 @@ const std::span<const NumberField<SimDriveParams>> kSim{kSimRows};
 const std::span<const NumberField<FaultInjection>> kFaults{kFaultsRows};
 const std::span<const NumberField<SpeedDrive>> kSpeed{kSpeedRows};
 const std::span<const NumberField<PositionSensor>> kPositionSensor{kPositionSensorRows};
+const std::span<const NumberField<RopeMapping>> kRopeMapping{kRopeMappingRows};
 
 }  // namespace dualcrane::drivers::fields
 
@@ -256,9 +267,17 @@ std::vector<SettingChange> locked_setting_changes(const DrivesConfig& before,
                                                   const DrivesConfig& after) {
   std::vector<SettingChange> out;
   add_locked_changes(fields::kTop, before, after, "", out);
-  for (std::size_t i = 0; i < before.drives.size(); ++i)
-    add_locked_changes(fields::kLimits, before.drives[i].limits, after.drives[i].limits,
-                       "drives[" + std::to_string(i) + "].limits.", out);
+  const int n = std::min(before.drive_count(), after.drive_count());
+  for (int i = 0; i < n; ++i) {
+    const std::string p = after.path(i) + ".";
+    add_locked_changes(fields::kLimits, before.drive(i).limits, after.drive(i).limits,
+                       p + "limits.", out);
+    if (DrivesConfig::is_hoist(i)) {
+      const auto k = static_cast<std::size_t>(i - 2);
+      add_locked_changes(fields::kRopeMapping, (*before.hoists)[k].rope, (*after.hoists)[k].rope,
+                         p + "rope_length.", out);
+    }
+  }
   return out;
 }
 

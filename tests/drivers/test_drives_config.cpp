@@ -560,3 +560,124 @@ TEST(DrivesConfig, TheConfigReadersByteChecksApply) {
   // Nesting is bounded as a config's is.
   expect_error(R"({ "drives": )" + std::string(100000, '['), "drives", {"more than 64 nested"});
 }
+
+namespace {
+
+// Four simulated drives: the two trolleys, then each crane's hoist (issue 23).
+std::string four_drives(const std::string& hoist1_extra = "",
+                        const std::string& trolley1_extra = "") {
+  return R"({ "drives": [ { "transport": "sim")" + trolley1_extra + R"( }, { "transport": "sim" },
+    { "role": "hoist", "transport": "sim", "limits": { "travel_min_m": 2, "travel_max_m": 14,
+      "max_speed_m_s": 0.5, "max_acceleration_m_s2": 0.4 },
+      "rope_length": { "direction": -1, "offset_m": 12 })" +
+         hoist1_extra + R"( },
+    { "role": "hoist", "transport": "sim" } ] })";
+}
+
+}  // namespace
+
+TEST(DrivesConfigHoists, FourDrivesGiveEachCraneItsHoistWithLimitsAndRopeMapping) {
+  const auto c = parse_drives_config(four_drives());
+  ASSERT_TRUE(c.hoists);
+  EXPECT_EQ(c.drive_count(), 4);
+  EXPECT_EQ(c.drives[0].name, "trolley1");
+  EXPECT_EQ(c.drives[1].name, "trolley2");
+  const HoistDrive& h1 = (*c.hoists)[0];
+  EXPECT_EQ(h1.drive.name, "hoist1");
+  EXPECT_EQ((*c.hoists)[1].drive.name, "hoist2");
+  EXPECT_EQ(h1.drive.unit_id, 3);  // the default unit id is the place in the file, as ever
+  EXPECT_EQ((*c.hoists)[1].drive.unit_id, 4);
+  EXPECT_EQ(h1.drive.limits.travel_min_m, 2);
+  EXPECT_EQ(h1.drive.limits.max_speed_m_s, 0.5);
+  EXPECT_EQ(h1.rope.direction, -1);
+  EXPECT_EQ(h1.rope.offset_m, 12);
+  EXPECT_DOUBLE_EQ(h1.rope.rope(2.0), 10.0);  // rope = direction * position + offset
+  EXPECT_DOUBLE_EQ(h1.rope.position(10.0), 2.0);
+  EXPECT_EQ(&c.drive(2), &h1.drive);
+  EXPECT_EQ(c.path(3), "drives[3]");
+  // Two drives are the trolleys, as before.
+  EXPECT_FALSE(parse_drives_config(kMinimal).hoists);
+}
+
+TEST(DrivesConfigHoists, AnyOrderWithTwoOfEachRoleRoundTripsInItsOrder) {
+  const std::string text = R"({ "drives": [
+    { "role": "hoist", "name": "h1", "transport": "sim" },
+    { "name": "t1", "transport": "sim" },
+    { "role": "hoist", "name": "h2", "transport": "sim",
+      "rope_length": { "direction": 1, "offset_m": 0.5 } },
+    { "role": "trolley", "name": "t2", "transport": "sim" } ] })";
+  const auto c = parse_drives_config(text);
+  EXPECT_EQ(c.drives[0].name, "t1");
+  EXPECT_EQ(c.drives[1].name, "t2");
+  EXPECT_EQ((*c.hoists)[0].drive.name, "h1");
+  EXPECT_EQ((*c.hoists)[1].drive.name, "h2");
+  EXPECT_EQ((*c.hoists)[1].rope.offset_m, 0.5);
+  EXPECT_EQ(c.path(0), "drives[1]");
+  EXPECT_EQ(c.path(2), "drives[0]");
+  const std::string written = to_json_text(c);
+  const auto back = parse_drives_config(written);
+  EXPECT_EQ(to_json_text(back), written);
+  EXPECT_EQ(back.file_index, c.file_index);
+  EXPECT_LT(written.find("\"h1\""), written.find("\"t1\""));  // the file's order kept
+  // Errors name the drive where it stands in the file.
+  expect_error(R"({ "drives": [ { "role": "hoist", "transport": "sim",
+      "limits": { "max_speed_m_s": 30 } }, {}, { "role": "hoist" }, {} ] })",
+               "drives[0].limits.max_speed_m_s", {"30", "0 < value <= 20"});
+  expect_error(R"({ "drives": [ {}, {}, { "role": "hoist" },
+      { "role": "hoist", "limits": { "travel_min_m": 5, "travel_max_m": 1 } } ] })",
+               "drives[3].limits.travel_max_m", {"travel_min_m = 5"});
+  auto bad = c;
+  (*bad.hoists)[1].drive.limits.tracking_error_limit_m = 9;
+  ASSERT_FALSE(validate(bad).empty());
+  EXPECT_EQ(validate(bad).front().field, "drives[2].limits.tracking_error_limit_m");
+}
+
+TEST(DrivesConfigHoists, RolesAndCountsAreChecked) {
+  expect_error(R"({ "drives": [ {}, {}, {} ] })", "drives", {"exactly 2", "or 4"});
+  expect_error(R"({ "drives": [ {}, { "role": "hoist" } ] })", "drives[1].role",
+               {"1 trolley(s) and 1 hoist(s)"});
+  expect_error(R"({ "drives": [ {}, {}, {}, { "role": "hoist" } ] })", "drives[2].role",
+               {"3 trolley(s) and 1 hoist(s)"});
+  expect_error(
+      R"({ "drives": [ {}, { "role": "hoist" }, { "role": "hoist" }, { "role": "hoist" } ] })",
+      "drives[3].role", {"exactly 2 trolleys"});
+  expect_error(R"({ "drives": [ { "role": "winch" }, {} ] })", "drives[0].role",
+               {"\"winch\"", "\"trolley\" or \"hoist\""});
+  // A trolley has no rope mapping; a hoist's direction is a sign.
+  expect_error(with_drive0(R"("rope_length": { "offset_m": 1 })"), "drives[0].rope_length",
+               {"unknown key"});
+  expect_error(R"({ "drives": [ {}, {}, { "role": "hoist", "rope_length": { "direction": 0 } },
+      { "role": "hoist" } ] })",
+               "drives[2].rope_length.direction", {"1 or -1"});
+}
+
+TEST(DrivesConfigHoists, ARopeLengthSensorBesideTheCranesHoistIsRefusedNamingIt) {
+  const std::string sensor =
+      R"(, "rope_length_sensor": { "address": 22, "scale": 1e-6, "offset_m": 0, "direction": 1 })";
+  expect_error(four_drives("", sensor), "drives[0].rope_length_sensor",
+               {"not allowed with a hoist drive", "drives[2]", "hoist1"});
+  // The trolley's sensors are the trolley's.
+  expect_error(four_drives(R"(, "sensor": { "register": 12 })"), "drives[2].sensor",
+               {"not allowed on a hoist drive", "drives[0]"});
+  expect_error(four_drives(R"(, "hook_load": { "address": 16 })"), "drives[2].hook_load",
+               {"not allowed on a hoist drive"});
+  // With hoists the tilt has its two ropes.
+  EXPECT_NO_THROW(parse_drives_config(R"({ "tilt_limit_deg": 5, )" + four_drives().substr(1)));
+}
+
+TEST(DrivesConfigHoists, AHoistOnATrolleysUnitOfOneLinkIsRefused) {
+  expect_error(R"({ "drives": [ { "transport": "tcp", "unit_id": 1 }, { "transport": "tcp" },
+    { "role": "hoist", "transport": "tcp", "unit_id": 1 }, { "role": "hoist", "transport": "tcp" } ] })",
+               "drives[2].unit_id", {"drives[0]'s 1"});
+  expect_error(
+      R"({ "drives": [ {}, {}, { "role": "hoist", "name": "trolley2" }, { "role": "hoist" } ] })",
+      "drives[2].name", {"drives[1]"});
+}
+
+TEST(DrivesConfigHoists, TheHoistsExampleParses) {
+  const auto c = load_drives_config(std::string(DUALCRANE_DRIVES_DIR) + "/drivesim-hoists.json");
+  ASSERT_TRUE(c.hoists);
+  EXPECT_EQ(c.drive(2).unit_id, 3);
+  EXPECT_EQ(c.drive(3).unit_id, 4);
+  EXPECT_FALSE(c.drives[0].rope_sensor);
+}

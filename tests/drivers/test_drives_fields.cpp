@@ -23,15 +23,20 @@ double outside(const NumberRange& r) {
 
 // For each row of `table`, in the object `owner(c)` at JSON path `prefix`: the value written
 // reads back, and one out of range is refused by validate() and by the reader, naming its path.
+// `hoists`: in a config with hoist drives (whose ropes tilt_limit_deg reads), else with rope
+// length sensors on both trolleys.
 template <class Owner, class Get>
-void check_table(std::span<const NumberField<Owner>> table, const std::string& prefix, Get owner) {
+void check_table(std::span<const NumberField<Owner>> table, const std::string& prefix, Get owner,
+                 bool hoists = false) {
   ASSERT_FALSE(table.empty());
   for (const NumberField<Owner>& f : table) {
     const std::string path = prefix + f.key;
     SCOPED_TRACE(path);
     DrivesConfig c = default_sim_config();
+    if (hoists) add_sim_hoists(c);
     // Rope length sensors on both, which tilt_limit_deg needs.
     for (DriveConfig& d : c.drives) {
+      if (hoists) break;
       d.rope_sensor = PositionSensor{};
       d.rope_sensor->field.address = kRopeLengthRegister;
     }
@@ -71,6 +76,38 @@ TEST(DrivesFields, EveryNumberIsWrittenReadAndRangeCheckedUnderItsPath) {
   check_table<FaultInjection>(
       fields::kFaults, "drives[1].sim.faults.",
       [](DrivesConfig& c) -> FaultInjection& { return c.drives[1].sim.faults; });
+}
+
+// A hoist drive's numbers are the same tables' (issue 23), under its place in the file.
+TEST(DrivesFields, AHoistDrivesNumbersAreTheTablesOwnUnderItsPath) {
+  check_table<DrivesConfig>(
+      fields::kTop, "", [](DrivesConfig& c) -> DrivesConfig& { return c; }, true);
+  check_table<DriveConfig>(
+      fields::kDrive, "drives[2].", [](DrivesConfig& c) -> DriveConfig& { return c.drive(2); },
+      true);
+  check_table<DriveLimits>(
+      fields::kLimits, "drives[3].limits.",
+      [](DrivesConfig& c) -> DriveLimits& { return c.drive(3).limits; }, true);
+  check_table<SimDriveParams>(
+      fields::kSim, "drives[2].sim.",
+      [](DrivesConfig& c) -> SimDriveParams& { return c.drive(2).sim; }, true);
+  check_table<RopeMapping>(
+      fields::kRopeMapping, "drives[3].rope_length.",
+      [](DrivesConfig& c) -> RopeMapping& { return (*c.hoists)[1].rope; }, true);
+}
+
+// Commissioning guards the hoists' limits and rope mapping too.
+TEST(DrivesFields, LockedChangesNameAHoistsLimitAndRopeOffset) {
+  DrivesConfig a = default_sim_config();
+  add_sim_hoists(a);
+  DrivesConfig b = a;
+  b.drive(2).limits.max_speed_m_s = 0.3;
+  (*b.hoists)[1].rope.offset_m = 0.25;
+  const auto c = locked_setting_changes(a, b);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].field, "drives[2].limits.max_speed_m_s");
+  EXPECT_EQ(c[1].field, "drives[3].rope_length.offset_m");
+  EXPECT_EQ(c[1].new_value, 0.25);
 }
 
 TEST(DrivesFields, TheDrivesTabShowsTheLimitsAndThePairsOwnWithLabels) {

@@ -151,6 +151,26 @@ struct DriveConfig {
   void scale_speed_words();
 };
 
+// How a hoist drive's position becomes its crane's rope length [m], set at commissioning (the
+// reading against a measured rope): rope = direction * position + offset_m. The drives file's
+// "rope_length": { "direction": 1, "offset_m": 0 } on a hoist drive.
+struct RopeMapping {
+  double offset_m = 0;
+  int direction = 1;  // +1 or -1
+  double rope(double position_m) const { return direction * position_m + offset_m; }
+  double position(double rope_m) const { return direction * (rope_m - offset_m); }
+};
+
+// A crane's hoist as a drive of its own ("role": "hoist" in the drives file): the same
+// transports, profiles, registers and limits as a trolley's drive, its limits read in metres of
+// rope (travel_min_m..travel_max_m is the hook's range as rope length, the upper and lower
+// limit), and the mapping from its position to the rope length. Its swing, hook load and rope
+// length sensors are its crane's trolley's: a hoist drive has none.
+struct HoistDrive {
+  DriveConfig drive;
+  RopeMapping rope;
+};
+
 // The one range of each number of the drives file: the reader, validate() and the studio's
 // Drives tab all take them from here (the tab once accepted 50 m/s that the reader refused).
 struct NumberRange {
@@ -207,9 +227,20 @@ inline constexpr long long kMinUnitId = 1, kMaxUnitId = 247;
 }  // namespace ranges
 inline constexpr double kMaxSwingLimitDeg = ranges::kSwingLimitDeg.hi;
 
+// The drives: two trolleys (`drives`, as ever) and, optionally, each crane's hoist (`hoists`).
+// The hoists sit beside the trolleys rather than in one role-tagged list so that everything
+// that means the trolleys (drives[0], drives[1]: the plan's x1/x2, tracking, spacing, jogs, the
+// studio's two columns) keeps indexing `drives` unchanged; what concerns every drive (connect,
+// arm, stop, supervision, the RTU budget, unit ids) walks drive(i) for i < drive_count(), where
+// 0, 1 are the trolleys and 2, 3 the hoists of crane 1 and 2. In the file the four may come in
+// any order (exactly two of each role; crane i's hoist is the i-th hoist): file_index keeps
+// where each stood, for the JSON paths of messages (path(i)) and the writer's order.
 struct DrivesConfig {
-  std::string comment;                  // free text for the reader of the file ("comment")
-  std::array<DriveConfig, 2> drives;    // [0] = trolley 1 (x1), [1] = trolley 2 (x2)
+  std::string comment;                // free text for the reader of the file ("comment")
+  std::array<DriveConfig, 2> drives;  // [0] = trolley 1 (x1), [1] = trolley 2 (x2)
+  std::optional<std::array<HoistDrive, 2>> hoists;  // [0] = crane 1's (l1), [1] = crane 2's (l2)
+  // drive(i)'s position in the file's "drives" array (trolley 1, trolley 2, hoist 1, hoist 2).
+  std::array<int, 4> file_index{0, 1, 2, 3};
   double cycle_period_ms = 20;          // 5..100
   int missed_reply_cycles = 3;          // N consecutive cycles without a reply stop both
   double spacing_error_limit_m = 0.05;  // |(x2 - x1) - (x2_cmd - x1_cmd)|
@@ -237,6 +268,15 @@ struct DrivesConfig {
 
   double cycle_period_s() const { return cycle_period_ms * 1e-3; }
   double reply_timeout_s(int drive) const;
+
+  // Every drive: 2 (the trolleys) or 4 (and the hoists). drive(i): 0, 1 the trolleys, 2, 3 the
+  // hoists; is_hoist(i) for i >= 2.
+  int drive_count() const { return hoists ? 4 : 2; }
+  static bool is_hoist(int i) { return i >= 2; }
+  const DriveConfig& drive(int i) const;
+  DriveConfig& drive(int i);
+  // "drives[N]" of drive(i) in the file (file_index).
+  std::string path(int i) const;
 };
 
 // Parses and validates the drives file. Throws dualcrane::InputError whose field() is the JSON
@@ -265,6 +305,10 @@ std::string to_json_text(const DrivesConfig& c);
 // Both drives on "sim", trolley 2 starting `spacing_m` ahead of trolley 1: the embedded default
 // for the GUI and the CLI when there is no hardware.
 DrivesConfig default_sim_config(double spacing_m = 6.0);
+// Each crane's hoist as a simulated drive beside `c`'s trolleys (units 3 and 4, after the
+// trolleys in the file), its rope on the identity mapping and starting at `ropes_m`; rope range
+// 1..40 m, 0.5 m/s, 0.5 m/s^2.
+void add_sim_hoists(DrivesConfig& c, std::array<double, 2> ropes_m = {10.0, 10.0});
 
 // Problems that only show once both drives are seen together (e.g. two drives on one RTU bus
 // whose exchanges do not fit in the cycle period). Empty when fine. Each issue's field is a JSON
@@ -277,7 +321,7 @@ std::vector<ValidationIssue> cross_check(const DrivesConfig& c);
 std::vector<ValidationIssue> validate(const DrivesConfig& c);
 void require_valid(const DrivesConfig& c);  // throws InputError for the first issue
 
-// Estimated bus time per cycle for the drives sharing the RTU device of drive `i` (one setpoint
+// Estimated bus time per cycle for the drives sharing the RTU device of drive(i) (one setpoint
 // write, one feedback read and the swing sensor's and hook load's reads, where configured, per
 // drive per cycle). Zero for other transports.
 double rtu_bus_time_per_cycle_ms(const DrivesConfig& c, int i);

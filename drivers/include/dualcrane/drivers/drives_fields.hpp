@@ -85,11 +85,14 @@ extern const std::span<const NumberField<SpeedDrive>> kSpeed;
 // drives[i].position_sensor (beside its register layout and direction).
 extern const std::span<const NumberField<PositionSensor>> kPositionSensor;
 
+// drives[i].rope_length (a hoist drive's, beside its direction).
+extern const std::span<const NumberField<RopeMapping>> kRopeMapping;
+
 }  // namespace fields
 
 // Every number of the tables marked `commissioning` that differs between `before` and `after`,
 // named by its path in the file ("swing_limit_deg", "drives[1].limits.travel_max_m"): the pair's
-// first, then each drive's. No time set.
+// first, then each drive's (the hoists' too, where both have them). No time set.
 std::vector<SettingChange> locked_setting_changes(const DrivesConfig& before,
                                                   const DrivesConfig& after);
 
