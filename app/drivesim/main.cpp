@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// dualcrane-drivesim: two simulated CiA 402 trolley drives, unit ids 1 and 2, behind a Modbus TCP
-// server (and optionally a Modbus RTU slave on a serial device), with fault injection.
+// dualcrane-drivesim: two simulated CiA 402 trolley drives, unit ids 1 and 2 (and with --hoists
+// each crane's hoist, units 3 and 4), behind a Modbus TCP server (and optionally a Modbus RTU
+// slave on a serial device), with fault injection.
 #include <CLI/CLI.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/address.hpp>
@@ -88,6 +89,10 @@ struct Flags {
   std::vector<unsigned> local_control;
   unsigned comm_loss_action = 1;
   double slip_pct = 0;
+  // --hoists: each crane's hoist as a drive of its own, units 3 and 4 (issue 23).
+  bool hoists = false;
+  int hoist_direction = 1;
+  double hoist_offset = 0, hoist_vmax = 1, hoist_amax = 1, hoist_qs = 1;
 };
 
 constexpr const char* kDescription =
@@ -99,8 +104,9 @@ constexpr const char* kDescription =
     "sensor: this trolley's rope angle from the vertical int32 urad (unit 1 theta1, unit 2 "
     "theta2), 14-15 payload tilt theta3 int32 urad, 16-17 this crane's hook load (its rope's "
     "tension) int32 in 0.1 N. A simulated crane (--plant, --set) hangs "
-    "from the trolleys' actual positions. Fault times count from the moment a drive is first "
-    "enabled.";
+    "from the trolleys' actual positions. With --hoists, units 3 and 4 are each crane's hoist "
+    "(its ropes follow their actual positions). Fault times count from the moment a drive is "
+    "first enabled.";
 
 void add_transport_flags(CLI::App& app, Flags& f) {
   app.add_option("--listen", f.listen, "Modbus TCP address HOST:PORT (loopback unless told)")
@@ -209,6 +215,31 @@ void add_drive_flags(CLI::App& app, Flags& f) {
   app.add_flag("--quiet", f.quiet, "Do not print drive state changes or connection events");
 }
 
+// Each crane's hoist as a drive (units 3 and 4, the trolleys' profile and map): the plant's
+// ropes follow their actual positions.
+void add_hoist_flags(CLI::App& app, Flags& f) {
+  auto* hoists =
+      app.add_flag("--hoists", f.hoists,
+                   "Serve each crane's hoist as a drive of its own: unit 3 crane 1's, unit 4 crane "
+                   "2's (the trolleys' profile and register map); the simulated crane's ropes "
+                   "follow their actual positions, rope = direction x position + offset "
+                   "(--hoist-direction, --hoist-offset), starting on the crane's rope lengths. A "
+                   "drives file names them with \"role\": \"hoist\" (drivesim-hoists.json)");
+  app.add_option("--hoist-direction", f.hoist_direction,
+                 "--hoists: the sign of rope length against hoist position")
+      ->capture_default_str()
+      ->check(CLI::IsMember({-1, 1}))
+      ->needs(hoists);
+  ranged(app, "--hoist-offset", f.hoist_offset, "--hoists: the rope length at hoist position 0 [m]",
+         ranges::kPositionOffsetM);
+  ranged(app, "--hoist-max-speed", f.hoist_vmax, "--hoists: the hoists' speed limit [m/s]", 0.01,
+         100.0);
+  ranged(app, "--hoist-max-accel", f.hoist_amax, "--hoists: the hoists' acceleration limit [m/s^2]",
+         0.01, 100.0);
+  ranged(app, "--hoist-quick-stop-decel", f.hoist_qs, "--hoists: quick-stop deceleration [m/s^2]",
+         0.01, 100.0);
+}
+
 // The two drives' parameters from the flags; throws InputError naming a bad fault/stall flag.
 std::array<SimDriveParams, 2> drive_params(const Flags& f) {
   std::array<SimDriveParams, 2> params;
@@ -246,7 +277,7 @@ void load_slip(const CraneParams& crane, std::array<SimDriveParams, 2>& params) 
 
 // The two simulated drives speaking `profile`, as the flags set them up.
 UnitMap make_units(const Flags& f, const DriveProfile& profile,
-                   std::array<SimDriveParams, 2>& params) {
+                   std::array<SimDriveParams, 2>& params, std::array<double, 2> hoist_positions) {
   UnitMap units;
   for (std::size_t i = 0; i < 2; ++i) {
     // A converter's reference word counts percent of its reference speed.
@@ -261,6 +292,23 @@ UnitMap make_units(const Flags& f, const DriveProfile& profile,
     for (unsigned u : f.local_control)
       if (u == i + 1) m->set_local_control(true);
     units[static_cast<std::uint8_t>(i + 1)] = m;
+  }
+  if (f.hoists) {
+    // The hoists: the trolleys' drive model and map, limits of their own, no injected faults.
+    for (std::size_t k = 0; k < 2; ++k) {
+      SimDriveParams hp = params[0];
+      hp.faults = FaultInjection{};
+      hp.max_speed_m_s = f.hoist_vmax;
+      hp.max_acceleration_m_s2 = f.hoist_amax;
+      hp.quick_stop_deceleration_m_s2 = f.hoist_qs;
+      hp.initial_position_m = hoist_positions[k];
+      hp.load_n = hp.rated_load_n = 0;
+      DriveConfig d;
+      d.speed.reference_speed_m_s = f.reference_speed;
+      d.use_profile(profile.id);
+      units[static_cast<std::uint8_t>(k + 3)] =
+          std::make_shared<DriveModel>(hp, d.registers, profile.id);
+    }
   }
   std::cerr << "dualcrane-drivesim: profile " << profile.key << " (" << profile.label << ")\n";
   if (f.slip_pct > 0) {
@@ -306,7 +354,8 @@ std::optional<int> start_servers(asio::io_context& io, const Flags& f, const std
       opt.log = log;
       out.tcp = std::make_unique<ModbusTcpServer>(io, host, port, units, ClockFn{}, std::move(opt));
       std::cerr << "dualcrane-drivesim: Modbus TCP on " << host << ":" << out.tcp->port()
-                << (f.single_master ? " (single master)" : "") << ", unit ids 1 and 2\n";
+                << (f.single_master ? " (single master)" : "") << ", unit ids 1 and 2"
+                << (f.hoists ? ", hoists 3 and 4" : "") << "\n";
     }
     if (!f.rtu_device.empty()) {
       modbus::SerialFormat sf;
@@ -316,7 +365,8 @@ std::optional<int> start_servers(asio::io_context& io, const Flags& f, const std
       sf.stop_bits = f.stop_bits;
       out.rtu = std::make_unique<ModbusRtuServer>(io, f.rtu_device, sf, units, ClockFn{}, log);
       std::cerr << "dualcrane-drivesim: Modbus RTU on " << f.rtu_device << " " << f.baud << " "
-                << f.data_bits << f.parity << f.stop_bits << ", unit ids 1 and 2\n";
+                << f.data_bits << f.parity << f.stop_bits << ", unit ids 1 and 2"
+                << (f.hoists ? ", hoists 3 and 4" : "") << "\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "dualcrane-drivesim: " << e.what() << "\n";
@@ -333,6 +383,7 @@ int main(int argc, char** argv) {
   Flags f;
   add_transport_flags(app, f);
   add_drive_flags(app, f);
+  add_hoist_flags(app, f);
   drivesim::add_plant_flags(app, f.plant);
   try {
     app.parse(argc, argv);
@@ -350,6 +401,11 @@ int main(int argc, char** argv) {
     if (!f.no_tcp) std::tie(host, port) = drivesim::parse_listen(f.listen);
     plant = drivesim::make_sim_plant(f.plant, f.x1, f.x2);
     if (f.slip_pct > 0) load_slip(plant.plant.crane, params);
+    if (f.hoists && !f.plant.hoist_to.empty()) {
+      throw InputError("--hoist-to",
+                       "--hoist-to (hoists someone else runs) and --hoists (hoist "
+                       "drives) are two answers to one rope: give one of them");
+    }
     if (f.no_tcp && f.rtu_device.empty()) {
       throw InputError("--no-tcp", "--no-tcp needs --rtu DEVICE, or there is nothing to serve");
     }
@@ -365,8 +421,24 @@ int main(int argc, char** argv) {
     return 2;
   }
   asio::io_context io;
-  UnitMap units = make_units(f, *profile, params);
-  SimulatedCrane::bind(plant.plant, units[1], units[2]);
+  const RopeMapping rope{f.hoist_offset, f.hoist_direction};
+  const std::array<double, 2> ropes = rope_lengths(plant.plant.crane);
+  UnitMap units =
+      make_units(f, *profile, params, {rope.position(ropes[0]), rope.position(ropes[1])});
+  try {
+    if (f.hoists) {
+      SimulatedCrane::bind(plant.plant, units[1], units[2], {{units[3], units[4]}, {rope, rope}});
+      std::fprintf(stderr,
+                   "dualcrane-drivesim: hoist drives on units 3 and 4 at %.4f m and %.4f m "
+                   "(rope = %+d x position + %.4g m)\n",
+                   rope.position(ropes[0]), rope.position(ropes[1]), rope.direction, rope.offset_m);
+    } else {
+      SimulatedCrane::bind(plant.plant, units[1], units[2]);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "dualcrane-drivesim: " << e.what() << "\n";
+    return 2;
+  }
   std::cerr << "dualcrane-drivesim: " << drivesim::describe_plant(f.plant, plant) << "\n";
   Servers servers;
   if (auto rc = start_servers(io, f, host, port, units, servers)) return *rc;

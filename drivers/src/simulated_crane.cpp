@@ -43,21 +43,50 @@ void require_valid(const SimPlant& p) {
 }
 
 SimulatedCrane::SimulatedCrane(const SimPlant& plant, const std::shared_ptr<DriveModel>& a,
-                               const std::shared_ptr<DriveModel>& b)
-    : plant_(plant), drives_{a, b}, rng_(plant.seed) {}
+                               const std::shared_ptr<DriveModel>& b, const SimHoistDrives* hoists)
+    : plant_(plant), drives_{a, b}, rng_(plant.seed) {
+  if (!hoists) return;
+  n_ = 4;
+  drives_[2] = hoists->models[0];
+  drives_[3] = hoists->models[1];
+  rope_map_ = hoists->rope;
+}
 
 std::shared_ptr<SimulatedCrane> SimulatedCrane::bind(const SimPlant& plant,
                                                      const std::shared_ptr<DriveModel>& trolley1,
                                                      const std::shared_ptr<DriveModel>& trolley2) {
+  return bind_all(plant, trolley1, trolley2, nullptr);
+}
+
+std::shared_ptr<SimulatedCrane> SimulatedCrane::bind(const SimPlant& plant,
+                                                     const std::shared_ptr<DriveModel>& trolley1,
+                                                     const std::shared_ptr<DriveModel>& trolley2,
+                                                     const SimHoistDrives& hoists) {
+  return bind_all(plant, trolley1, trolley2, &hoists);
+}
+
+std::shared_ptr<SimulatedCrane> SimulatedCrane::bind_all(
+    const SimPlant& plant, const std::shared_ptr<DriveModel>& trolley1,
+    const std::shared_ptr<DriveModel>& trolley2, const SimHoistDrives* hoists) {
   require_valid(plant);
-  if (!trolley1 || !trolley2 || trolley1 == trolley2) {
-    throw std::invalid_argument("SimulatedCrane::bind needs two distinct drive models");
+  std::vector<std::shared_ptr<DriveModel>> models{trolley1, trolley2};
+  if (hoists) {
+    if (plant.hoist)
+      throw std::invalid_argument(
+          "SimulatedCrane::bind: hoist drives and hoists someone else runs (plant.hoist) are two "
+          "answers to one rope");
+    models.insert(models.end(), hoists->models.begin(), hoists->models.end());
   }
-  std::shared_ptr<SimulatedCrane> crane(new SimulatedCrane(plant, trolley1, trolley2));
-  const std::array<std::shared_ptr<DriveModel>, 2> models{trolley1, trolley2};
-  for (int i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    bool distinct = models[i] != nullptr;
+    for (std::size_t k = 0; k < i; ++k) distinct = distinct && models[i] != models[k];
+    if (!distinct) throw std::invalid_argument("SimulatedCrane::bind needs distinct drive models");
+  }
+  std::shared_ptr<SimulatedCrane> crane(new SimulatedCrane(plant, trolley1, trolley2, hoists));
+  for (int i = 0; i < static_cast<int>(models.size()); ++i) {
     auto& m = *models[static_cast<std::size_t>(i)];
-    m.set_swing_source([crane, i](double t) { return crane->read_sensors(i, t); });
+    // A hoist drive serves no crane sensors of its own: they are its trolley's.
+    if (i < 2) m.set_swing_source([crane, i](double t) { return crane->read_sensors(i, t); });
     m.set_motion_tap([crane, i](double t, double x, double v) { crane->on_motion(i, t, x, v); });
   }
   return crane;
@@ -88,12 +117,16 @@ void SimulatedCrane::on_motion(int drive, double t, double x, double v) {
   follow_locked();
 }
 
-// The plant starts at rest in its equilibrium once both drives have a time, at the later of
-// their first instants, hanging from where the trolleys are then.
+// The plant starts at rest in its equilibrium once every drive has a time, at the latest of
+// their first instants, hanging from where the trolleys are then (on the ropes the hoist
+// drives give, where there are any).
 void SimulatedCrane::start_locked() {
-  if (pending_[0].empty() || pending_[1].empty()) return;
-  const double t0 = std::max(pending_[0].front().t, pending_[1].front().t);
-  for (std::size_t k = 0; k < 2; ++k) {
+  double t0 = -1e300;
+  for (std::size_t k = 0; k < n_; ++k) {
+    if (pending_[k].empty()) return;
+    t0 = std::max(t0, pending_[k].front().t);
+  }
+  for (std::size_t k = 0; k < n_; ++k) {
     auto& q = pending_[k];
     Sample at = q.front();
     while (!q.empty() && q.front().t <= t0) {
@@ -104,6 +137,8 @@ void SimulatedCrane::start_locked() {
   }
   CraneParams p = plant_.crane;
   p.trolley_spacing = at_plant_[1].x - at_plant_[0].x;
+  if (n_ == 4)
+    set_rope_lengths(p, rope_map_[0].rope(at_plant_[2].x), rope_map_[1].rope(at_plant_[3].x));
   try {
     payload_.emplace(p, t0, at_plant_[0].x, at_plant_[1].x, plant_.options);
     if (plant_.hoist) ropes_ = RopeSchedule::make(p, *plant_.hoist);
@@ -119,10 +154,16 @@ void SimulatedCrane::start_locked() {
 // substep of one drive the other's state is interpolated linearly within its own substep.
 void SimulatedCrane::follow_locked() {
   if (!payload_ || !error_.empty()) return;
-  while (!pending_[0].empty() && !pending_[1].empty()) {
-    const double tg = std::min(pending_[0].front().t, pending_[1].front().t);
-    std::array<Sample, 2> s{};
-    for (std::size_t k = 0; k < 2; ++k) {
+  const auto all_pending = [&] {
+    for (std::size_t k = 0; k < n_; ++k)
+      if (pending_[k].empty()) return false;
+    return true;
+  };
+  while (all_pending()) {
+    double tg = pending_[0].front().t;
+    for (std::size_t k = 1; k < n_; ++k) tg = std::min(tg, pending_[k].front().t);
+    std::array<Sample, 4> s{};
+    for (std::size_t k = 0; k < n_; ++k) {
       auto& q = pending_[k];
       const Sample& next = q.front();
       if (next.t <= tg + kSameInstant_s) {
@@ -135,7 +176,12 @@ void SimulatedCrane::follow_locked() {
       }
     }
     try {
-      if (ropes_) {
+      if (n_ == 4) {
+        const RopeMapping &m1 = rope_map_[0], &m2 = rope_map_[1];
+        payload_->advance(tg, s[0].x, s[0].v, s[1].x, s[1].v,
+                          RopeMotion{m1.rope(s[2].x), m1.direction * s[2].v, m2.rope(s[3].x),
+                                     m2.direction * s[3].v});
+      } else if (ropes_) {
         const RopeKinematics r1 = ropes_->rope(0, tg - t0_), r2 = ropes_->rope(1, tg - t0_);
         payload_->advance(tg, s[0].x, s[0].v, s[1].x, s[1].v,
                           RopeMotion{r1.l, r1.l_dot, r2.l, r2.l_dot});
@@ -145,8 +191,7 @@ void SimulatedCrane::follow_locked() {
     } catch (const std::exception& e) {
       error_ = std::string("the simulated crane cannot follow the trolleys at x1 = ") +
                number_text(s[0].x, "m") + ", x2 = " + number_text(s[1].x, "m") + ": " + e.what();
-      pending_[0].clear();
-      pending_[1].clear();
+      for (auto& q : pending_) q.clear();
       return;
     }
     at_plant_ = s;

@@ -18,7 +18,7 @@ add_executable(test_drivers
   test_plan_hold.cpp test_simulated_crane.cpp test_jog.cpp test_rope_sensors.cpp test_jog_loads.cpp test_server_limits.cpp
   test_calibration.cpp test_replay_run.cpp test_motion_gate.cpp test_support.cpp
   test_joystick.cpp test_drive_profile.cpp test_speed_drives.cpp test_fieldbus_loss.cpp
-  test_two_masters.cpp test_run_result.cpp
+  test_two_masters.cpp test_run_result.cpp test_hoist_drives.cpp
   process.cpp)
 target_link_libraries(test_drivers PRIVATE dualcrane_drivers GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_drivers PRIVATE ${_defs})

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace dualcrane::drivers::test {
@@ -67,6 +68,22 @@ class ModbusProbe {
     d.v_m_s = s32(8);
     d.fault = r[10];
     return d;
+  }
+
+  // FC03 of one int32 at `address` (high word first) times `scale`; nullopt without a reply.
+  std::optional<double> read_s32(std::uint8_t unit, std::uint16_t address, double scale = 1e-6) {
+    std::vector<std::uint8_t> reply;
+    if (!transact(unit,
+                  {0x03, static_cast<std::uint8_t>(address >> 8),
+                   static_cast<std::uint8_t>(address & 0xFF), 0x00, 0x02},
+                  reply) ||
+        reply.size() != 6 || reply[0] != 0x03) {
+      return std::nullopt;
+    }
+    const auto u = static_cast<std::uint32_t>(reply[2]) << 24 |
+                   static_cast<std::uint32_t>(reply[3]) << 16 |
+                   static_cast<std::uint32_t>(reply[4]) << 8 | reply[5];
+    return static_cast<double>(static_cast<std::int32_t>(u)) * scale;
   }
 
   // FC06: 0 when written, else the exception code (-1: no reply).

@@ -170,6 +170,56 @@ TEST(SimulatedCrane, RegistersDecodeToThePlantWithTheBias) {
       << "the move swung the load";
 }
 
+// Hoist drives (issue 23): the plant starts on the ropes their positions give through the
+// mapping, and a rope follows its hoist's actual motion; the trolleys' units serve it at
+// register 22 and the payload tilts as one rope shortens.
+TEST(SimulatedCrane, TheRopesFollowTheHoistDrivesThroughTheirMapping) {
+  auto p = make_pair();
+  SimHoistDrives h;
+  // rope = -position + 12: the hoists start at position 2 for the paper's 10 m ropes.
+  h.rope = {RopeMapping{12.0, -1}, RopeMapping{12.0, -1}};
+  for (std::size_t k = 0; k < 2; ++k) {
+    SimDriveParams sp;
+    sp.initial_position_m = 2.0;
+    sp.max_speed_m_s = 1;
+    sp.max_acceleration_m_s2 = 1;
+    h.models[k] = std::make_shared<DriveModel>(sp);
+  }
+  p.crane = SimulatedCrane::bind(SimPlant{}, p.m[0], p.m[1], h);
+  for (auto& m : p.m) enable(*m, 0);
+  for (auto& m : h.models) enable(*m, 0);
+  const auto rope_register = [](DriveModel& m, double t) {
+    std::vector<std::uint16_t> regs;
+    EXPECT_EQ(m.read_registers(t, kRopeLengthRegister, 2, regs), 0);
+    const RegisterField f{kRopeLengthRegister, 32, true, WordOrder::HighFirst, 1e-6};
+    return regs.size() == 2 ? f.decode(regs.data()) : NAN;
+  };
+  EXPECT_NEAR(rope_register(*p.m[0], 0.01), 10.0, 1e-6);
+  const double tilt0 = p.crane->state(0.01).theta3;
+  // Hoist 1 goes 2 -> 3 m at 0.2 m/s: its rope 10 -> 9 m; hoist 2 holds.
+  double t = 0.01;
+  for (; t < 8.0; t += 0.01) {
+    const double x = std::min(3.0, 2.0 + 0.2 * t);
+    h.models[0]->write_setpoint(t, x, x < 3.0 ? 0.2 : 0.0);
+    h.models[1]->write_setpoint(t, 2.0, 0.0);
+    p.m[0]->write_setpoint(t, 0.0, 0.0);
+    p.m[1]->write_setpoint(t, 6.0, 0.0);
+  }
+  const double x3 = h.models[0]->status(t).position_m;
+  EXPECT_NEAR(x3, 3.0, 1e-3);
+  const PlantState s = p.crane->state(t);
+  EXPECT_NEAR(s.l1, 12.0 - x3, 1e-9);
+  EXPECT_NEAR(s.l2, 10.0, 1e-9);
+  EXPECT_NEAR(rope_register(*p.m[0], t), s.l1, 1e-6);
+  EXPECT_NEAR(rope_register(*p.m[1], t), 10.0, 1e-6);
+  EXPECT_GT(std::fabs(s.theta3 - tilt0), 1e-3) << "unequal ropes tilt the payload";
+  // Hoists someone else runs and hoist drives are one rope twice.
+  SimPlant other;
+  other.hoist = HoistSpec{};
+  auto q = make_pair();
+  EXPECT_THROW(SimulatedCrane::bind(other, q.m[0], q.m[1], h), std::invalid_argument);
+}
+
 TEST(SimulatedCrane, SensorNoiseHasItsSigmaAndTheSeedRepeatsIt) {
   SimPlant plant;
   plant.sensor_noise_deg = 0.05;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "dualcrane/drivers/drive_model.hpp"
+#include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/hoist.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/plant.hpp"
@@ -42,6 +43,13 @@ inline constexpr double kMaxSensorBiasDeg = 45;   // |bias| <= 45 deg
 // Throws InputError("sensor_noise_deg" / "sensor_bias_deg" / "swing_damping" / "crane.<key>").
 void require_valid(const SimPlant& p);
 
+// Each crane's hoist as a drive of its own (issue 23): the rope follows its drive's actual motion,
+// rope i = rope[i].rope(hoist i's position), its rate direction x the hoist's speed.
+struct SimHoistDrives {
+  std::array<std::shared_ptr<DriveModel>, 2> models;  // crane 1's, crane 2's
+  std::array<RopeMapping, 2> rope;
+};
+
 // Thread-safe. Lock order: a drive's lock, then the crane's; the crane never calls a drive
 // while it holds its own lock.
 class SimulatedCrane {
@@ -54,6 +62,13 @@ class SimulatedCrane {
   static std::shared_ptr<SimulatedCrane> bind(const SimPlant& plant,
                                               const std::shared_ptr<DriveModel>& trolley1,
                                               const std::shared_ptr<DriveModel>& trolley2);
+  // The same with each rope on its hoist drive: the plant starts on the ropes the hoists'
+  // positions give (the crane's rope lengths replaced) once all four drives have a time, and
+  // the ropes move as the hoists do. plant.hoist (hoists someone else runs) must be unset.
+  static std::shared_ptr<SimulatedCrane> bind(const SimPlant& plant,
+                                              const std::shared_ptr<DriveModel>& trolley1,
+                                              const std::shared_ptr<DriveModel>& trolley2,
+                                              const SimHoistDrives& hoists);
 
   // The plant at `t`, both drives advanced to `t` first. Throws std::runtime_error when the
   // plant has failed (error()), or has not started (a drive never had a time).
@@ -71,18 +86,25 @@ class SimulatedCrane {
     double t, x, v;
   };
   SimulatedCrane(const SimPlant& plant, const std::shared_ptr<DriveModel>& a,
-                 const std::shared_ptr<DriveModel>& b);
+                 const std::shared_ptr<DriveModel>& b, const SimHoistDrives* hoists);
+  static std::shared_ptr<SimulatedCrane> bind_all(const SimPlant& plant,
+                                                  const std::shared_ptr<DriveModel>& trolley1,
+                                                  const std::shared_ptr<DriveModel>& trolley2,
+                                                  const SimHoistDrives* hoists);
   void advance_drives(double t);
   void on_motion(int drive, double t, double x, double v);
   void start_locked();
   void follow_locked();
 
   const SimPlant plant_;
-  std::array<std::weak_ptr<DriveModel>, 2> drives_;
+  // The trolleys, then (with hoist drives) the hoists: n_ = 2 or 4.
+  std::array<std::weak_ptr<DriveModel>, 4> drives_;
+  std::size_t n_ = 2;
+  std::array<RopeMapping, 2> rope_map_;
   mutable std::mutex mu_;
   // Each drive's substeps the plant has not taken yet, and its state at the plant's time.
-  std::array<std::deque<Sample>, 2> pending_;
-  std::array<Sample, 2> at_plant_{};
+  std::array<std::deque<Sample>, 4> pending_;
+  std::array<Sample, 4> at_plant_{};
   std::optional<PayloadPlant> payload_;
   std::optional<RopeSchedule> ropes_;  // plant_.hoist's, from the plant's start
   double t0_ = 0;                      // the plant's start
