@@ -102,7 +102,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
   Clock::duration period{};
   Clock::time_point next_tick{};
   bool cycling = false;
-  std::array<std::shared_ptr<TrolleyDrive>, 2> drives;
+  std::array<std::shared_ptr<TrolleyDrive>, 4> drives;  // the trolleys, then any hoists
   std::unique_ptr<DriveFactory> factory;
 
   RunLog log;
@@ -272,14 +272,18 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
   }
 
   bool make_drives(std::string& error) {
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < cfg.drive_count(); ++i) {
       auto& r = drives[static_cast<std::size_t>(i)];
       if (r) continue;
-      const auto& dc = cfg.drives[static_cast<std::size_t>(i)];
+      const auto& dc = cfg.drive(i);
       try {
         r = opt.make_drive ? opt.make_drive(i, dc, io) : nullptr;
         if (!r) {
-          if (!factory) factory = std::make_unique<DriveFactory>(io.get_executor(), opt.sim_plant);
+          if (!factory) {
+            factory = std::make_unique<DriveFactory>(io.get_executor(), opt.sim_plant);
+            if (cfg.hoists)
+              factory->set_hoist_ropes({(*cfg.hoists)[0].rope, (*cfg.hoists)[1].rope});
+          }
           r = factory->make(dc, i);
         }
       } catch (const std::exception& e) {

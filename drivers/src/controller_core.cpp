@@ -25,13 +25,9 @@ int next_claim_counts() {
 
 ControllerCore::ControllerCore(DrivesConfig cfg)
     : cfg_(std::move(cfg)), claim_counts_(next_claim_counts()) {
-  // Hoist drives the controller would not command must not be taken for driven ones.
-  if (cfg_.hoists)
-    throw InputError(cfg_.path(2) + ".role",
-                     "hoist drives (\"role\": \"hoist\") are not driven by this controller "
-                     "yet: give the ropes as rope_length_sensor on the trolleys instead");
-  for (int i = 0; i < 2; ++i) {
-    auto& dc = cfg_.drives[static_cast<std::size_t>(i)];
+  n_ = cfg_.drive_count();
+  for (int i = 0; i < n_; ++i) {
+    auto& dc = cfg_.drive(i);
     // Resolve "auto" once so every transport applies the same deadline.
     dc.reply_timeout_ms = cfg_.reply_timeout_s(i) * 1e3;
   }
@@ -96,7 +92,7 @@ DriveRequest& ControllerCore::request(int i, RequestKind kind) {
 void ControllerCore::control(int i, DriveCommand c, bool urgent, bool stop) {
   auto& r = d_[static_cast<std::size_t>(i)];
   if (!r.link_up) return;
-  const std::uint16_t cw = cfg_.drives[static_cast<std::size_t>(i)].drive_profile().word(c);
+  const std::uint16_t cw = cfg_.drive(i).drive_profile().word(c);
   auto& q = request(i, RequestKind::WriteControl);
   q.control_word = cw;
   q.urgent = urgent;
@@ -131,7 +127,7 @@ void ControllerCore::read(int i) {
 }
 
 void ControllerCore::close_links() {
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     request(i, RequestKind::Close);
     r.link_up = false;
@@ -151,7 +147,25 @@ bool ControllerCore::reachable(int i) const {
 }
 
 bool ControllerCore::quick_stop_in_flight() const {
-  return d_[0].qs_pending > 0 || d_[1].qs_pending > 0;
+  for (int i = 0; i < n_; ++i)
+    if (d_[static_cast<std::size_t>(i)].qs_pending > 0) return true;
+  return false;
+}
+
+bool ControllerCore::all_links_up() const {
+  for (int i = 0; i < n_; ++i)
+    if (!d_[static_cast<std::size_t>(i)].link_up) return false;
+  return true;
+}
+
+std::optional<double> ControllerCore::rope_length(int k) const {
+  const auto kk = static_cast<std::size_t>(k);
+  if (cfg_.hoists) {
+    const DriveRt& h = d_[kk + 2];
+    if (!h.have_fb) return std::nullopt;
+    return (*cfg_.hoists)[kk].rope.rope(h.fb.position_m);
+  }
+  return d_[kk].have_fb ? d_[kk].fb.rope_length_m : std::nullopt;
 }
 
 // Why drive `i` cannot be armed now ("" = it can); `answered` is false when it has not yet
@@ -164,7 +178,7 @@ Text ControllerCore::drive_not_ready(int i, bool* answered) const {
     if (answered) *answered = false;
     return Text(texts::kNoFreshReply, {who(i)});
   }
-  if (!cfg_.drives[static_cast<std::size_t>(i)].drive_profile().remote(r.fb.status_word)) {
+  if (!cfg_.drive(i).drive_profile().remote(r.fb.status_word)) {
     return Text(texts::kLocalControl, {who(i), Text::status(r.fb.status_word)});
   }
   if (auto why = comm_loss_not_set(i); !why.empty()) return why;
@@ -187,7 +201,7 @@ Text ControllerCore::not_ready_to_arm() const {
   const auto p = allowed(state_, latch_.latched, Command::Arm);
   if (!p.ok) return Text::permission(p.why);
   if (seq_.phase != Phase::None) return Text(texts::kDisarmOrResetInProgress);
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     if (auto why = drive_not_ready(i, nullptr); !why.empty()) return why;
   }
   return {};
@@ -197,33 +211,12 @@ Snapshot ControllerCore::snapshot() const {
   Snapshot s;
   const LiveState live = live_state();
   s.state = state_;
-  for (std::size_t i = 0; i < 2; ++i) {
-    auto& o = s.drives[i];
-    const auto& r = d_[i];
-    o.name = cfg_.drives[i].name;
-    o.link_up = r.link_up;
-    o.status_word = r.have_fb ? r.fb.status_word : 0;
-    o.state = r.have_fb ? r.fb.state : State::Unknown;
-    o.state_text = r.have_fb ? cia402::describe_status(r.fb.status_word) : "no reply yet";
-    o.fault_code = r.have_fb ? r.fb.fault_code : 0;
-    o.fault_text = cia402::fault_code_name(o.fault_code);
-    o.commanded_position_m = r.cmd_x;
-    o.commanded_velocity_m_s = r.cmd_v;
-    o.actual_position_m = r.fb.position_m;
-    o.actual_velocity_m_s = r.fb.velocity_m_s;
-    o.tracking_error_m = tracking_valid_ ? r.err : 0;
-    o.missed_replies = r.missed;
-    o.setpoint_writes = r.setpoint_writes;
-    if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
-    o.swing = live.swing[i];
-    if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
-    if (r.have_fb) o.rope_length_m = r.fb.rope_length_m;
-    o.ramp_time_s = live.ramp_time_s[i];
-    o.profile = cfg_.drives[i].profile;
-    if (cfg_.drives[i].speed_reference() && enabled()) o.speed_reference_m_s = r.last_reference;
-    if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
-      o.predicted_rest_m = ref_.rest_x[i];
-    }
+  for (int i = 0; i < n_; ++i) {
+    DriveSnapshot o = drive_snapshot(i, live);
+    if (DrivesConfig::is_hoist(i))
+      s.hoists.push_back(std::move(o));
+    else
+      s.drives[static_cast<std::size_t>(i)] = std::move(o);
   }
   s.plan_time_s = figures_.t;
   s.plan_duration_s = plan_ && !figures_.jog ? plan_->duration_s() : 0;
@@ -248,9 +241,48 @@ Snapshot ControllerCore::snapshot() const {
   return s;
 }
 
+// Drive i as the snapshot shows it (a hoist's crane readings are its trolley's).
+DriveSnapshot ControllerCore::drive_snapshot(int i, const LiveState& live) const {
+  DriveSnapshot o;
+  const auto& r = d_[static_cast<std::size_t>(i)];
+  const bool trolley = !DrivesConfig::is_hoist(i);
+  const auto k = static_cast<std::size_t>(trolley ? i : i - 2);
+  o.name = cfg_.drive(i).name;
+  o.link_up = r.link_up;
+  o.status_word = r.have_fb ? r.fb.status_word : 0;
+  o.state = r.have_fb ? r.fb.state : State::Unknown;
+  o.state_text = r.have_fb ? cia402::describe_status(r.fb.status_word) : "no reply yet";
+  o.fault_code = r.have_fb ? r.fb.fault_code : 0;
+  o.fault_text = cia402::fault_code_name(o.fault_code);
+  o.commanded_position_m = r.cmd_x;
+  o.commanded_velocity_m_s = r.cmd_v;
+  o.actual_position_m = r.fb.position_m;
+  o.actual_velocity_m_s = r.fb.velocity_m_s;
+  o.tracking_error_m = tracking_valid_ ? r.err : 0;
+  o.missed_replies = r.missed;
+  o.setpoint_writes = r.setpoint_writes;
+  if (r.theta_meas_rad) o.theta_meas_deg = *r.theta_meas_rad * kDegPerRad;
+  if (r.have_fb) o.hook_load_n = r.fb.hook_load_n;
+  o.rope_length_m = rope_length(static_cast<int>(k));  // a hoist's too: its crane's rope
+  o.profile = cfg_.drive(i).profile;
+  if (cfg_.drive(i).speed_reference() && enabled()) o.speed_reference_m_s = r.last_reference;
+  if (!trolley) {
+    if (r.have_fb) o.ramp_time_s = r.fb.ramp_time_s;
+    return o;
+  }
+  o.swing = live.swing[k];
+  o.ramp_time_s = live.ramp_time_s[k];
+  if (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating) {
+    o.predicted_rest_m = ref_.rest_x[k];
+  }
+  return o;
+}
+
 std::vector<Violation> ControllerCore::violations_for(const CheckedPlan& checked) const {
   auto v = checked.violations();
-  if (d_[0].have_fb && d_[1].have_fb && d_[0].link_up && d_[1].link_up) {
+  bool heard = all_links_up();
+  for (int i = 0; i < n_; ++i) heard = heard && d_[static_cast<std::size_t>(i)].have_fb;
+  if (heard) {
     for (auto& s : check_live(cfg_, checked.plan(), live_state())) v.push_back(s);
   }
   return v;
@@ -284,7 +316,7 @@ LiveState ControllerCore::live_state() const {
     s.position_m[i] = d_[i].fb.position_m;
     s.swing[i] = d_[i].swing.window();
     if (d_[i].have_fb) s.ramp_time_s[i] = d_[i].fb.ramp_time_s;
-    if (d_[i].have_fb) s.rope_length_m[i] = d_[i].fb.rope_length_m;
+    s.rope_length_m[i] = rope_length(static_cast<int>(i));
   }
   return s;
 }
@@ -294,7 +326,7 @@ void ControllerCore::connect(double now, std::uint64_t ticket) {
     return finish(ticket, Command::Connect, false,
                   Text(texts::kCannotConnect, {Text::permission(p.why)}));
   }
-  if (d_[0].link_up && d_[1].link_up) {
+  if (all_links_up()) {
     return finish(ticket, Command::Connect, true, Text(texts::kAlreadyConnected));
   }
   if (connect_ticket_) return finish(ticket, Command::Connect, false, Text(texts::kConnectRunning));
@@ -302,7 +334,7 @@ void ControllerCore::connect(double now, std::uint64_t ticket) {
   connect_errors_.clear();
   connect_remaining_ = 0;
   set_state(now, ControllerState::Connecting);
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     if (r.link_up) continue;
     ++connect_remaining_;
@@ -342,9 +374,9 @@ void ControllerCore::warn_late(double now, double lateness_s) {
   if (lateness_s > period) {
     why = Text(texts::kCycleLate, {ms(lateness_s), number_text(cfg_.cycle_period_ms) + " ms"});
   }
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const auto& r = d_[static_cast<std::size_t>(i)];
-    const double wd = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
+    const double wd = cfg_.drive(i).comm_loss_timeout_ms * 1e-3;
     if (wd > 0 && r.last_write_ok_t >= 0 && now - r.last_write_ok_t > 0.5 * wd) {
       const Text late(texts::kNoSetpointAck, {who(i), ms(now - r.last_write_ok_t), ms(wd)});
       why = why.empty() ? late : Text(texts::kBoth, {why, late});
@@ -369,8 +401,11 @@ void ControllerCore::tick(double now, double scheduled) {
   // jog run's hold at rest).
   if (run_t0()) log_row();
   const double period = cfg_.cycle_period_s();
-  cycle_late_ = lateness > std::max(1e-3, 0.1 * period) || d_[0].read_pending ||
-                d_[1].read_pending || d_[0].writes_pending > 0 || d_[1].writes_pending > 0;
+  cycle_late_ = lateness > std::max(1e-3, 0.1 * period);
+  for (int i = 0; i < n_; ++i) {
+    const DriveRt& r = d_[static_cast<std::size_t>(i)];
+    cycle_late_ = cycle_late_ || r.read_pending || r.writes_pending > 0;
+  }
 
   switch (state_) {
     case ControllerState::Running:  // always a move's (start() begins it with the state)
@@ -454,7 +489,7 @@ void ControllerCore::tick_stopping(double now) {
 void ControllerCore::tick_arming(double now) {
   if (now < seq_.deadline) return step_arming(now);
   seq_.error = Text(texts::kArmTimeout, {number_text(cfg_.arm_timeout_ms) + " ms"});
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const auto& r = d_[static_cast<std::size_t>(i)];
     if (!r.arm_done) {
       seq_.error = Text(
@@ -484,8 +519,8 @@ void ControllerCore::step_sequence(double now) {
 // whole cycle earlier, so another master writing in between is seen, not just one that hits
 // the microseconds between our write and our read.
 void ControllerCore::exchange() {
-  std::array<bool, 2> busy{};
-  for (int i = 0; i < 2; ++i) {
+  std::array<bool, 4> busy{};
+  for (int i = 0; i < n_; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     // Still outstanding from an earlier cycle: send no more behind it (the drive extrapolates).
     busy[static_cast<std::size_t>(i)] = r.read_pending || r.writes_pending > 0;
@@ -498,7 +533,7 @@ void ControllerCore::exchange() {
     read(i);
   }
   if (enabled()) {
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < n_; ++i) {
       auto& r = d_[static_cast<std::size_t>(i)];
       const double v = speed_reference(i);
       r.prev_cmd_v = r.cmd_v;
@@ -516,7 +551,7 @@ void ControllerCore::exchange() {
 // position: the supervised tracking error, times the trim gain, within trim_max_m_s.
 double ControllerCore::speed_reference(int i) const {
   const auto& r = d_[static_cast<std::size_t>(i)];
-  const DriveConfig& dc = cfg_.drives[static_cast<std::size_t>(i)];
+  const DriveConfig& dc = cfg_.drive(i);
   if (!dc.speed_reference()) return r.cmd_v;
   const double accel = (r.cmd_v - r.prev_cmd_v) / cfg_.cycle_period_s();
   const double trim = tracking_valid_ && r.have_fb

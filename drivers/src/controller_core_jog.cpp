@@ -258,7 +258,7 @@ void ControllerCore::jog_at_rest(double now) {
     emit(now, EventKind::Stop, -1,
          Text(converters ? texts::kAtRestLatchedOff1 : texts::kAtRestLatched, {where}));
     for (int i = 0; i < 2; ++i) {
-      const bool converter = cfg_.drives[static_cast<std::size_t>(i)].speed_reference();
+      const bool converter = cfg_.drive(i).speed_reference();
       control(i, converter ? DriveCommand::Shutdown : DriveCommand::QuickStop, true, true);
     }
     stop_deadline_ = now + cfg_.stop_timeout_ms * 1e-3;

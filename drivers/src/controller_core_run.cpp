@@ -169,7 +169,7 @@ void ControllerCore::log_row() {
     if (d_[i].have_fb && d_[i].fb.swing_rad)
       row.theta_meas_deg[i] = *d_[i].fb.swing_rad * kDegPerRad;
     if (d_[i].have_fb) row.hook_load_n[i] = d_[i].fb.hook_load_n;
-    if (d_[i].have_fb) row.rope_length_m[i] = d_[i].fb.rope_length_m;
+    row.rope_length_m[i] = rope_length(static_cast<int>(i));
   }
   // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels).
   const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||

@@ -18,7 +18,7 @@ void ControllerCore::arm(double now, std::uint64_t ticket) {
     return finish(ticket, Command::Arm, false,
                   Text(texts::kNotReadyToArm, {Text(texts::kDisarmOrResetInProgress)}));
   }
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     bool answered = true;
     // Right after connecting the first replies may still be on their way: wait for them
     // (within arm_timeout_ms) rather than refuse.
@@ -53,8 +53,8 @@ void ControllerCore::disarm(double now, std::uint64_t ticket) {
   tracking_valid_ = false;
   // Shutdown (0x06), no quick stop: the trolleys stand still, the drives hold them on their
   // brakes in ready to switch on.
-  for (int i = 0; i < 2; ++i) control(i, DriveCommand::Shutdown);
-  for (int i = 0; i < 2; ++i) read(i);
+  for (int i = 0; i < n_; ++i) control(i, DriveCommand::Shutdown);
+  for (int i = 0; i < n_; ++i) read(i);
   set_state(now, ControllerState::Connected);
 }
 
@@ -68,7 +68,7 @@ void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
     return finish(ticket, Command::FaultReset, false,
                   Text(texts::kCannotReset, {Text(texts::kDisarmInProgress)}));
   }
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     if (!reachable(i)) {
       return finish(ticket, Command::FaultReset, false,
                     Text(texts::kCannotReset, {Text(texts::kResetNeedsBoth, {who(i)})}));
@@ -86,11 +86,12 @@ void ControllerCore::fault_reset(double now, std::uint64_t ticket) {
 void ControllerCore::step_arming(double now) {
   if (!seq_.arm_checked) return write_claim(now);
   if (!seq_.claim_checked) {
-    if (!fresh(0) || !fresh(1)) return;
+    for (int i = 0; i < n_; ++i)
+      if (!fresh(i)) return;
     if (claim_refused(now)) return;
     seq_.claim_checked = true;
   }
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     if (r.arm_done || !fresh(i)) continue;
     switch (r.fb.state) {
@@ -115,29 +116,30 @@ void ControllerCore::step_arming(double now) {
         break;
     }
   }
-  if (!d_[0].arm_done || !d_[1].arm_done) return;
+  for (int i = 0; i < n_; ++i)
+    if (!d_[static_cast<std::size_t>(i)].arm_done) return;
   hold_armed(now);
 }
 
 // The arm's first writes, once both drives answered ready: the watchdog and the claim.
 void ControllerCore::write_claim(double now) {
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     bool answered = true;
     const auto why = drive_not_ready(i, &answered);
     if (!answered) return;                          // the next reply, or the arm timeout
     if (!why.empty()) return refuse_arm(now, why);  // nothing written yet, as arm() would
   }
   seq_.arm_checked = true;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     // The watchdog first, then the target the drive will follow the instant it is enabled:
     // where it stands now. The first state step follows on the next fresh reply.
     auto& q = request(i, RequestKind::WriteCommTimeout);
-    q.timeout_s = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms * 1e-3;
+    q.timeout_s = cfg_.drive(i).comm_loss_timeout_ms * 1e-3;
     ++r.writes_pending;
     // A converter without a target position register is claimed on its speed reference, a
     // few counts that a drive not yet enabled does not follow.
-    const DriveConfig& dc = cfg_.drives[static_cast<std::size_t>(i)];
+    const DriveConfig& dc = cfg_.drive(i);
     const auto& tp = dc.registers.target_position;
     const double counts = static_cast<double>(claim_counts_);
     if (tp || !dc.speed_reference())
@@ -181,7 +183,7 @@ void ControllerCore::refuse_arm(double now, const Text& why) {
 // target register, a reference of that many counts) and reads it back. A master
 // that reads back another's target has written no control word yet and refuses to arm.
 bool ControllerCore::claim_refused(double now) {
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const auto foreign = foreign_target(i);
     if (!foreign) continue;
     const Text why(texts::kClaimedByOther, {who(i), foreign->held_text()});
@@ -198,11 +200,11 @@ void ControllerCore::step_back_out(double now, Phase phase) {
   if (seq_.phase != phase) {
     seq_.phase = phase;
     seq_.deadline = now + kDisableConfirm_s;
-    for (int i = 0; i < 2; ++i) control(i, DriveCommand::Shutdown);
+    for (int i = 0; i < n_; ++i) control(i, DriveCommand::Shutdown);
     return;
   }
   bool confirmed = true;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const auto& r = d_[static_cast<std::size_t>(i)];
     if (!reachable(i)) continue;  // its link loss is reported; its watchdog disables it
     if (!fresh(i)) {
@@ -247,9 +249,11 @@ void ControllerCore::step_back_out(double now, Phase phase) {
 // enabled or move; otherwise the reset is refused, naming the drive, and nothing is written.
 // True when the reset ends here (refused) or must wait for the drives' first replies.
 bool ControllerCore::refuse_reset_while_moving(double now) {
-  if (d_[0].reset_step > 0 || d_[1].reset_step > 0) return false;
-  if (!d_[0].have_fb || !d_[1].have_fb) return true;  // wait (within seq_.deadline)
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i)
+    if (d_[static_cast<std::size_t>(i)].reset_step > 0) return false;
+  for (int i = 0; i < n_; ++i)  // wait (within seq_.deadline)
+    if (!d_[static_cast<std::size_t>(i)].have_fb) return true;
+  for (int i = 0; i < n_; ++i) {
     const auto& fb = d_[static_cast<std::size_t>(i)].fb;
     const bool moving = std::fabs(fb.velocity_m_s) > cfg_.standstill_speed_m_s;
     if (fb.state != State::OperationEnabled && !moving) continue;
@@ -269,7 +273,7 @@ bool ControllerCore::refuse_reset_while_moving(double now) {
 void ControllerCore::step_reset(double now) {
   if (refuse_reset_while_moving(now)) return;
   bool all_confirmed = true;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     auto& r = d_[static_cast<std::size_t>(i)];
     if (!r.link_up) {
       seq_.error = Text(texts::kLinkLostInReset, {who(i)});

@@ -15,10 +15,12 @@ void ControllerCore::trigger_stop(double now, StopReason reason, const Text& why
   if (reason == StopReason::EStop) {
     latch_.set_estop();
   }
-  // Both trolleys, always, whichever one misbehaved: a tandem lift cannot continue on one.
-  const bool any_link = d_[0].link_up || d_[1].link_up;
-  for (int i = 0; i < 2; ++i) control(i, DriveCommand::QuickStop, true);
-  for (int i = 0; i < 2; ++i) read(i);
+  // Every drive, always, whichever one misbehaved: a tandem lift cannot continue on one
+  // trolley, nor on its trolleys with a hoist left running (or on its hoists alone).
+  bool any_link = false;
+  for (int i = 0; i < n_; ++i) any_link = any_link || d_[static_cast<std::size_t>(i)].link_up;
+  for (int i = 0; i < n_; ++i) control(i, DriveCommand::QuickStop, true);
+  for (int i = 0; i < n_; ++i) read(i);
   if (arming_or_enabled(state_)) return stop_latching(now, reason, why, drive);
   stop_not_armed(now, reason, why, drive, any_link);
 }
@@ -117,7 +119,7 @@ void ControllerCore::stop_latching(double now, StopReason reason, const Text& wh
 
 void ControllerCore::check_stopped(double now) {
   if (state_ != ControllerState::Stopping) return;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const auto& r = d_[static_cast<std::size_t>(i)];
     // A drive we cannot hear from is left to its own watchdog; waiting longer helps nobody.
     if (!reachable(i)) continue;
@@ -125,8 +127,7 @@ void ControllerCore::check_stopped(double now) {
     if (!r.have_fb || r.fb_seq < r.qs_seq) return;
     // A drive taken over locally takes no quick stop from us: at standstill it is stopped as far
     // as this controller can make it (its local operator may still run it).
-    const bool ours =
-        cfg_.drives[static_cast<std::size_t>(i)].drive_profile().remote(r.fb.status_word);
+    const bool ours = cfg_.drive(i).drive_profile().remote(r.fb.status_word);
     if ((ours && r.fb.state == State::OperationEnabled) ||
         std::fabs(r.fb.velocity_m_s) > cfg_.standstill_speed_m_s)
       return;
@@ -140,7 +141,7 @@ void ControllerCore::finish_stop(double now, bool timed_out) {
     emit(now, EventKind::Warning, -1,
          Text(texts::kStandstillNotConfirmed, {number_text(cfg_.stop_timeout_ms) + " ms"}));
   }
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     if (!reachable(i)) {
       emit(now, EventKind::Warning, i, Text(texts::kNoStandstillReply, {who(i)}));
     }

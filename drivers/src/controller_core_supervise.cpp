@@ -63,7 +63,7 @@ void ControllerCore::on_connect_reply(double now, int i, const DriveResult& res)
   }
   // A stop latched before (or across) the disconnect still holds.
   set_state(now, latch_.latched ? ControllerState::Stopped : ControllerState::Connected);
-  for (int k = 0; k < 2; ++k) read(k);
+  for (int k = 0; k < n_; ++k) read(k);
   if (connect_ticket_) finish(connect_ticket_, Command::Connect, true, {});
 }
 
@@ -131,7 +131,10 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
     r.swing.add(now, *fb.swing_rad * kDegPerRad);
   }
   const auto* move = std::get_if<MoveRun>(&run_);
-  if (state_ == ControllerState::Running && move && move->started) {
+  if (DrivesConfig::is_hoist(i)) {
+    // A hoist holds where it stood when armed (no hoisting is planned): its setpoint.
+    r.err = fb.position_m - r.cmd_x;
+  } else if (state_ == ControllerState::Running && move && move->started) {
     // Against where the plan is now: on a slow bus the reply comes well after the tick and
     // the trolley has moved on by v * delay meanwhile.
     r.err =
@@ -153,7 +156,7 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
 // reset: it latches, whoever stopped it (another session, the drive itself).
 void ControllerCore::latch_from_drives(double now) {
   if (state_ != ControllerState::Connected && state_ != ControllerState::Stopped) return;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const auto& r = d_[static_cast<std::size_t>(i)];
     if (!r.have_fb || !latched_state(r.fb.state)) continue;
     if (!latch_.latched) {
@@ -175,7 +178,7 @@ void ControllerCore::latch_from_drives(double now) {
 // watched on its speed reference instead, where its process data bring it back.
 std::optional<ControllerCore::Foreign> ControllerCore::foreign_target(int i) const {
   const auto& r = d_[static_cast<std::size_t>(i)];
-  const DriveConfig& dc = cfg_.drives[static_cast<std::size_t>(i)];
+  const DriveConfig& dc = cfg_.drive(i);
   const auto& tp = dc.registers.target_position;
   const bool speed = !tp && dc.speed_reference();
   const std::optional<double>& held = speed ? r.fb.reference_m_s : r.fb.target_position_m;
@@ -204,7 +207,7 @@ std::string ControllerCore::Foreign::nearest_text() const {
 // dying stops the trolley as surely as it does a CiA 402 drive.
 Text ControllerCore::comm_loss_not_set(int i) const {
   const auto k = static_cast<std::size_t>(i);
-  const DriveConfig& dc = cfg_.drives[k];
+  const DriveConfig& dc = cfg_.drive(i);
   const DriveFeedback& fb = d_[k].fb;
   const DriveProfile& p = dc.drive_profile();
   if (!dc.registers.comm_loss_action || !dc.registers.comm_loss_time) return {};
@@ -223,7 +226,7 @@ Text ControllerCore::comm_loss_not_set(int i) const {
   const double t = *fb.comm_loss_time_s;
   if (!(t > 0) || t > limit_s * (1 + 1e-9)) {
     return Text(texts::kCommLossTime, {who(i), p.comm_loss_time_param, number_text(t) + " s",
-                                       std::to_string(i), number_text(dc.comm_loss_timeout_ms)});
+                                       file_index(i), number_text(dc.comm_loss_timeout_ms)});
   }
   return {};
 }
@@ -231,7 +234,7 @@ Text ControllerCore::comm_loss_not_set(int i) const {
 // The watchdog register as read back, in its own counts, against what arming wrote: the drive's
 // only protection should this process die must not be switched off or stretched by anyone else.
 bool ControllerCore::watchdog_changed(int i) const {
-  const auto& dc = cfg_.drives[static_cast<std::size_t>(i)];
+  const auto& dc = cfg_.drive(i);
   const auto& fb = d_[static_cast<std::size_t>(i)].fb;
   if (!fb.comm_timeout_s || !dc.registers.comm_timeout) return false;
   const double scale = dc.registers.comm_timeout->scale;
@@ -274,7 +277,7 @@ void ControllerCore::supervise(double now, int i) {
                              {who(i), hex_word(*fb.control_word), hex_word(*r.control_written)}),
                         i);
   }
-  if (active && !cfg_.drives[static_cast<std::size_t>(i)].drive_profile().remote(fb.status_word)) {
+  if (active && !cfg_.drive(i).drive_profile().remote(fb.status_word)) {
     return trigger_stop(now, StopReason::ForeignMaster,
                         Text(texts::kLocalControl, {who(i), Text::status(fb.status_word)}), i);
   }
@@ -295,22 +298,24 @@ void ControllerCore::supervise(double now, int i) {
         Text(texts::kForeignTarget, {who(i), foreign->held_text(), foreign->nearest_text()}), i);
   }
   if (watchdog_changed(i)) {
-    const double wrote = cfg_.drives[static_cast<std::size_t>(i)].comm_loss_timeout_ms;
+    const double wrote = cfg_.drive(i).comm_loss_timeout_ms;
     return trigger_stop(
         now, StopReason::ForeignMaster,
         Text(texts::kForeignWatchdog, {who(i), ms(*fb.comm_timeout_s), number_text(wrote) + " ms"}),
         i);
   }
-  const double lim = cfg_.drives[static_cast<std::size_t>(i)].limits.tracking_error_limit_m;
+  const double lim = cfg_.drive(i).limits.tracking_error_limit_m;
   if (state_ != ControllerState::Armed)
     figures_.max_track = std::max(figures_.max_track, std::fabs(r.err));
   if (std::fabs(r.err) > lim) {
     return trigger_stop(
         now, StopReason::TrackingError,
         Text(texts::kTrackingError, {who(i), mm(r.err), number_text(fb.position_m) + " m",
-                                     number_text(r.cmd_x) + " m", std::to_string(i), mm(lim)}),
+                                     number_text(r.cmd_x) + " m", file_index(i), mm(lim)}),
         i);
   }
+  // A hoist's readings are its crane's rope (its trolley's swing and load are the trolley's).
+  if (DrivesConfig::is_hoist(i)) return check_rope(now, i - 2);
   check_swing(now, i);
   check_hook_load(now, i);
   check_rope(now, i);
@@ -320,12 +325,12 @@ void ControllerCore::supervise(double now, int i) {
 // runs the hoists) leaves both behind. The stop is the shaped one, as for a hook overload: the
 // trolleys' motion is not what is wrong, and a quick stop would swing the load.
 void ControllerCore::check_rope(double now, int i) {
-  const auto& r = d_[static_cast<std::size_t>(i)];
-  if (!r.fb.rope_length_m || state_ != ControllerState::Running || !move_started() || !plan_ ||
-      !plan_->crane || plan_->purpose == MotionPurpose::Calibration)
+  const std::optional<double> rope = rope_length(i);
+  if (!rope || state_ != ControllerState::Running || !move_started() || !plan_ || !plan_->crane ||
+      plan_->purpose == MotionPurpose::Calibration)
     return;
   const double want = rope_lengths(*plan_->crane)[static_cast<std::size_t>(i)];
-  const double got = *r.fb.rope_length_m;
+  const double got = *rope;
   const double tol = cfg_.rope_length_tolerance_m;
   if (std::fabs(got - want) <= tol) return;
   trigger_stop(now, StopReason::RopeChanged,

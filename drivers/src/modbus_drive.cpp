@@ -330,12 +330,17 @@ TrolleyDrivePtr DriveFactory::make(const DriveConfig& cfg, int index) {
   switch (cfg.transport) {
     case Transport::Sim: {
       auto model = std::make_shared<DriveModel>(cfg.sim, cfg.registers, cfg.profile);
-      if (index == 0 || index == 1) {
-        // Both trolleys of this controller hang one payload: once the second is made, one
-        // crane goes behind the pair.
+      if (index >= 0 && index < (hoist_ropes_ ? 4 : 2)) {
+        // Both trolleys of this controller hang one payload: once the second is made (and,
+        // with hoist drives, both hoists), one crane goes behind them.
         sim_models_[static_cast<std::size_t>(index)] = model;
-        if (sim_models_[0] && sim_models_[1]) {
-          SimulatedCrane::bind(sim_plant_.value_or(SimPlant{}), sim_models_[0], sim_models_[1]);
+        const SimPlant plant = sim_plant_.value_or(SimPlant{});
+        if (!hoist_ropes_ && sim_models_[0] && sim_models_[1]) {
+          SimulatedCrane::bind(plant, sim_models_[0], sim_models_[1]);
+        } else if (hoist_ropes_ && sim_models_[0] && sim_models_[1] && sim_models_[2] &&
+                   sim_models_[3]) {
+          SimulatedCrane::bind(plant, sim_models_[0], sim_models_[1],
+                               {{sim_models_[2], sim_models_[3]}, *hoist_ropes_});
         }
       }
       return std::make_shared<SimulatedDrive>(ex_, cfg, model);

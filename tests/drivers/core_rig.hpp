@@ -24,17 +24,25 @@ class CoreRig {
  public:
   explicit CoreRig(DrivesConfig c)
       : cfg(std::move(c)), core(std::make_unique<ControllerCore>(cfg)) {
-    for (std::size_t i = 0; i < 2; ++i) {
-      models[i] = std::make_shared<DriveModel>(cfg.drives[i].sim, cfg.drives[i].registers,
-                                               cfg.drives[i].profile);
+    for (int i = 0; i < cfg.drive_count(); ++i) {
+      const DriveConfig& d = cfg.drive(i);
+      models[static_cast<std::size_t>(i)] =
+          std::make_shared<DriveModel>(d.sim, d.registers, d.profile);
     }
     next_tick = cfg.cycle_period_s();
   }
 
   // A crane behind both drive models (as DriveFactory puts one behind sim drives); drives with
   // a "sensor" (a "hook_load") in cfg then read its angle (its load) with every feedback read.
+  // With hoist drives in cfg the ropes follow them (SimHoistDrives, the cfg's rope mappings).
   std::shared_ptr<SimulatedCrane> bind_crane(const SimPlant& plant = {}) {
-    crane = SimulatedCrane::bind(plant, models[0], models[1]);
+    if (cfg.hoists) {
+      crane = SimulatedCrane::bind(
+          plant, models[0], models[1],
+          {{models[2], models[3]}, {(*cfg.hoists)[0].rope, (*cfg.hoists)[1].rope}});
+    } else {
+      crane = SimulatedCrane::bind(plant, models[0], models[1]);
+    }
     return crane;
   }
 
@@ -42,7 +50,7 @@ class CoreRig {
   void restart_core() {
     core = std::make_unique<ControllerCore>(cfg);
     inflight.clear();
-    connected = {false, false};
+    connected = {};
   }
 
   // ---- commands (outcome by ticket) ---------------------------------------------------------
@@ -147,14 +155,14 @@ class CoreRig {
 
   DrivesConfig cfg;
   std::unique_ptr<ControllerCore> core;
-  std::array<std::shared_ptr<DriveModel>, 2> models;
+  std::array<std::shared_ptr<DriveModel>, 4> models;  // the trolleys, then any hoists
   std::shared_ptr<SimulatedCrane> crane;
   double now = 0;
   double latency = 0.002;
-  std::array<bool, 2> connected{false, false};
-  std::array<bool, 2> silent{false, false};  // requests time out
-  std::array<bool, 2> refuse_connect{false, false};
-  std::array<double, 2> connect_delay{0, 0};
+  std::array<bool, 4> connected{};
+  std::array<bool, 4> silent{};  // requests time out
+  std::array<bool, 4> refuse_connect{};
+  std::array<double, 4> connect_delay{};
   // A hoist encoder under each crane, run by someone else (drives with a "rope_length_sensor"):
   // the rope length it reads at `now`. Unset: the rope_length register as the model serves it.
   std::array<std::function<double(double now)>, 2> rope_reading;
@@ -206,6 +214,7 @@ class CoreRig {
     sent.push_back(q);
     const auto i = static_cast<std::size_t>(q.drive);
     auto& m = *models[i];
+    const DriveConfig& dc = cfg.drive(q.drive);
     if (q.kind == RequestKind::Close) {
       connected[i] = false;
       // Replies of the closed link arrive as Cancelled, which the core must ignore.
@@ -216,18 +225,18 @@ class CoreRig {
     }
     DriveReply r{q.drive, q.id, {}, {}};
     double due = now + latency;
-    const double timeout = cfg.drives[i].reply_timeout_ms * 1e-3;
+    const double timeout = dc.reply_timeout_ms * 1e-3;
     if (q.kind == RequestKind::Connect) {
       due = now + connect_delay[i];
       if (refuse_connect[i]) {
-        r.result = {DriveErrc::LinkDown, cfg.drives[i].name + ": connection refused"};
+        r.result = {DriveErrc::LinkDown, dc.name + ": connection refused"};
       } else {
         connected[i] = true;
       }
     } else if (!connected[i]) {
       r.result = {DriveErrc::NotConnected, "not connected"};
     } else if (silent[i] || m.link_dropped(now)) {
-      r.result = {DriveErrc::Timeout, cfg.drives[i].name + ": no reply in time"};
+      r.result = {DriveErrc::Timeout, dc.name + ": no reply in time"};
       due = now + (timeout > 0 ? timeout : 0.016);
     } else {
       switch (q.kind) {
@@ -242,38 +251,36 @@ class CoreRig {
           break;
         case RequestKind::Read: {
           r.feedback = model_feedback(m, now);
-          if (cfg.drives[i].sensor) {
+          if (dc.sensor) {
             // As SimulatedDrive reads it: through the model's registers.
-            const auto f = cfg.drives[i].sensor_field();
+            const auto f = dc.sensor_field();
             std::vector<std::uint16_t> regs;
             if (const auto ex = m.read_registers(now, f.address, f.registers(), regs)) {
-              r.result = {DriveErrc::Exception, cfg.drives[i].name + ": swing sensor exception",
-                          ex};
+              r.result = {DriveErrc::Exception, dc.name + ": swing sensor exception", ex};
               r.feedback = {};
             } else {
               r.feedback.swing_rad = f.decode(regs.data());
             }
           }
-          if (cfg.drives[i].hook_load && r.result.ok()) {
-            const auto& f = cfg.drives[i].hook_load->field;
+          if (dc.hook_load && r.result.ok()) {
+            const auto& f = dc.hook_load->field;
             std::vector<std::uint16_t> regs;
             if (const auto ex = m.read_registers(now, f.address, f.registers(), regs)) {
-              r.result = {DriveErrc::Exception, cfg.drives[i].name + ": hook load exception", ex};
+              r.result = {DriveErrc::Exception, dc.name + ": hook load exception", ex};
               r.feedback = {};
             } else {
               r.feedback.hook_load_n = f.decode(regs.data());
             }
           }
-          if (cfg.drives[i].rope_sensor && r.result.ok()) {
+          if (dc.rope_sensor && r.result.ok()) {
             if (rope_reading[i]) {
               r.feedback.rope_length_m = rope_reading[i](now);
             } else {
-              const auto& s = *cfg.drives[i].rope_sensor;
+              const auto& s = *dc.rope_sensor;
               std::vector<std::uint16_t> regs;
               if (const auto ex =
                       m.read_registers(now, s.field.address, s.field.registers(), regs)) {
-                r.result = {DriveErrc::Exception, cfg.drives[i].name + ": rope sensor exception",
-                            ex};
+                r.result = {DriveErrc::Exception, dc.name + ": rope sensor exception", ex};
                 r.feedback = {};
               } else {
                 r.feedback.rope_length_m = s.position(regs.data());

@@ -9,6 +9,8 @@
 #include <regex>
 #include <thread>
 
+#include "core_rig.hpp"
+#include "dualcrane/drivers/run_log.hpp"
 #include "modbus_probe.hpp"
 #include "process.hpp"
 
@@ -16,6 +18,36 @@ namespace dualcrane::drivers {
 namespace {
 
 constexpr int kEventuallyMsHoists = 15000;
+
+using cia402::State;
+using test::CoreRig;
+
+// The simulated pair with each crane's hoist as a drive (units 3 and 4): rope = 12 - position,
+// so the hoists stand at 2 m for the paper's 10 m ropes.
+DrivesConfig hoist_config() {
+  DrivesConfig c = test::sim_config();
+  add_sim_hoists(c);
+  for (HoistDrive& h : *c.hoists) {
+    h.rope = RopeMapping{12.0, -1};
+    h.drive.sim.initial_position_m = h.rope.position(10.0);
+    h.drive.comm_loss_timeout_ms = 500;
+    h.drive.reply_timeout_ms = 10;
+  }
+  return c;
+}
+
+bool quick_stopped(CoreRig& rig, int i) {
+  return rig.status(i).state != State::OperationEnabled &&
+         rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t.has_value();
+}
+
+// Every drive quick-stopped and out of operation, the stop latched: arming is refused until a
+// fault reset.
+void expect_all_four_quick_stopped_and_latched(CoreRig& rig) {
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(quick_stopped(rig, i)) << "drive " << i;
+  EXPECT_TRUE(rig.snapshot().stop_latched);
+  EXPECT_FALSE(rig.wait(rig.arm()).ok);
+}
 
 // Polls `pred` every 20 ms until it holds or `limit_ms` of wall clock pass (a condition, not a
 // timing: a slow machine only takes longer).
@@ -30,6 +62,132 @@ bool eventually(Pred pred, int limit_ms = kEventuallyMsHoists) {
 }
 
 }  // namespace
+
+// Arm enables all four and holds the hoists where they stand, their setpoints written every
+// cycle beside the trolleys'; the ropes are the hoists' positions through the mapping.
+TEST(HoistDrives, ArmEnablesAllFourAndTheHoistsHoldTheRopes) {
+  CoreRig rig(hoist_config());
+  rig.bind_crane();
+  rig.connect_and_arm();
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(rig.status(i).state, State::OperationEnabled) << i;
+  const auto before = rig.count(RequestKind::WriteSetpoint, 2);
+  rig.run_for(0.5);  // 50 cycles of 10 ms
+  for (int i = 0; i < 4; ++i)
+    EXPECT_GE(rig.count(RequestKind::WriteSetpoint, i) - (i == 2 ? before : 0), 45u) << i;
+  const Snapshot s = rig.snapshot();
+  ASSERT_EQ(s.hoists.size(), 2u);
+  EXPECT_EQ(s.hoists[0].name, "hoist1");
+  EXPECT_NEAR(s.hoists[1].commanded_position_m, 2.0, 1e-9);
+  ASSERT_TRUE(s.drives[0].rope_length_m && s.drives[1].rope_length_m);
+  EXPECT_NEAR(*s.drives[0].rope_length_m, 10.0, 1e-6);
+  EXPECT_NEAR(*rig.core->live_state().rope_length_m[1], 10.0, 1e-6);
+  EXPECT_NEAR(rig.crane->state(rig.now).l1, 10.0, 1e-6);
+}
+
+// Arm needs all four: a hoist taken over at its panel refuses it, naming the hoist, and nothing
+// was enabled.
+TEST(HoistDrives, ArmNeedsAllFourDrives) {
+  CoreRig rig(hoist_config());
+  rig.models[3]->set_local_control(true);
+  ASSERT_TRUE(rig.wait(rig.connect()).ok);
+  const auto a = rig.wait(rig.arm());
+  EXPECT_FALSE(a.ok);
+  EXPECT_NE(a.message.find("hoist2"), std::string::npos) << a.message;
+  for (int i = 0; i < 4; ++i) EXPECT_NE(rig.status(i).state, State::OperationEnabled) << i;
+  // A hoist that never answers holds the arm back until its timeout; then all stand down.
+  CoreRig silent(hoist_config());
+  ASSERT_TRUE(silent.wait(silent.connect()).ok);
+  silent.silent[2] = true;
+  const auto b = silent.wait(silent.arm(), 10);
+  EXPECT_FALSE(b.ok);
+  for (int i = 0; i < 4; ++i) EXPECT_NE(silent.status(i).state, State::OperationEnabled) << i;
+}
+
+// A hoist drive's fault during a trolley move stops all four (quick stop) and latches; the run
+// names the hoist.
+TEST(HoistDrives, AHoistFaultDuringATrolleyMoveStopsAllFourAndLatches) {
+  DrivesConfig c = hoist_config();
+  c.drive(2).sim.faults.fault_at_s = 1.5;  // from its first enable
+  CoreRig rig(c);
+  rig.bind_crane();
+  rig.connect_and_arm();
+  const auto s = rig.run(rig.tandem(3.0, 1.0, 0.5));
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(s->completed);
+  EXPECT_EQ(s->stop_reason, StopReason::DriveFault) << s->stop_message;
+  EXPECT_NE(s->stop_message.find("hoist1"), std::string::npos) << s->stop_message;
+  ASSERT_TRUE(rig.run_until([&] { return rig.snapshot().state == ControllerState::Stopped; }, 10));
+  // The trolleys and the other hoist quick-stopped; the faulted hoist stopped by its fault.
+  for (const int i : {0, 1, 3}) EXPECT_TRUE(quick_stopped(rig, i)) << "drive " << i;
+  EXPECT_EQ(rig.status(2).state, State::Fault);
+  EXPECT_TRUE(rig.snapshot().stop_latched);
+  EXPECT_FALSE(rig.wait(rig.arm()).ok);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(rig.status(i).velocity_m_s, 0.0, 1e-3);
+}
+
+// Every stop of a move quick-stops the hoists too: an E-STOP at once, the operator's Stop at
+// the end of its shaped stop, a hoist's silence (link loss) too.
+TEST(HoistDrives, AStopDuringAMoveQuickStopsTheHoistsToo) {
+  {
+    CoreRig rig(hoist_config());
+    rig.bind_crane();
+    rig.connect_and_arm();
+    rig.start(rig.tandem(3.0, 1.0, 0.5));
+    rig.run_for(1.0);
+    rig.stop(StopReason::EStop, "test E-STOP");
+    const auto qs = rig.cfg.drive(2).drive_profile().word(DriveCommand::QuickStop);
+    EXPECT_EQ(rig.count(RequestKind::WriteControl, 2, qs), 1u);
+    EXPECT_EQ(rig.count(RequestKind::WriteControl, 3, qs), 1u);
+    ASSERT_TRUE(
+        rig.run_until([&] { return rig.snapshot().state == ControllerState::Stopped; }, 10));
+    expect_all_four_quick_stopped_and_latched(rig);
+  }
+  {
+    CoreRig rig(hoist_config());
+    rig.bind_crane();
+    rig.connect_and_arm();
+    rig.start(rig.tandem(3.0, 1.0, 0.5));
+    rig.run_for(1.0);
+    rig.stop();  // the operator's: shaped, then a latched quick stop of all four at rest
+    ASSERT_TRUE(
+        rig.run_until([&] { return rig.snapshot().state == ControllerState::Stopped; }, 20));
+    expect_all_four_quick_stopped_and_latched(rig);
+  }
+  {
+    CoreRig rig(hoist_config());
+    rig.bind_crane();
+    rig.connect_and_arm();
+    rig.start(rig.tandem(3.0, 1.0, 0.5));
+    rig.run_for(1.0);
+    rig.silent[3] = true;
+    ASSERT_TRUE(rig.run_until([&] { return !rig.runs.empty(); }, 10));
+    EXPECT_EQ(rig.runs.back().stop_reason, StopReason::ReplyTimeout)
+        << rig.runs.back().stop_message;
+    EXPECT_NE(rig.runs.back().stop_message.find("hoist2"), std::string::npos);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(quick_stopped(rig, i)) << "drive " << i;
+  }
+}
+
+// A fault reset confirms all four; the hoists' ropes are logged as the cranes' (l1/l2_meas_m).
+TEST(HoistDrives, AResetConfirmsAllFourAndTheLogHasTheHoistsRopes) {
+  CoreRig rig(hoist_config());
+  rig.bind_crane();
+  rig.connect_and_arm();
+  const auto s = rig.run(rig.tandem(0.5, 0.5, 0.5));
+  ASSERT_TRUE(s && s->completed) << (s ? s->stop_message : "no outcome");
+  ASSERT_FALSE(rig.rows.empty());
+  ASSERT_TRUE(rig.rows.back().rope_length_m[0]);
+  EXPECT_NEAR(*rig.rows.back().rope_length_m[0], 10.0, 1e-3);
+  rig.stop(StopReason::EStop, "test");
+  ASSERT_TRUE(rig.run_until([&] { return rig.snapshot().state == ControllerState::Stopped; }, 10));
+  const auto reset = rig.wait(rig.fault_reset());
+  EXPECT_TRUE(reset.ok) << reset.message;
+  EXPECT_GE(rig.count(RequestKind::WriteControl, 3,
+                      rig.cfg.drive(3).drive_profile().word(DriveCommand::FaultReset)),
+            1u);
+  EXPECT_TRUE(rig.wait(rig.arm()).ok);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(rig.status(i).state, State::OperationEnabled) << i;
+}
 
 // A client that enables unit 3 (crane 1's hoist) and moves it 1 m changes the rope length the
 // trolleys' units report at register 22, through the mapping (rope = -position + 12).

@@ -160,7 +160,10 @@ struct DriveSnapshot {
 
 struct Snapshot {
   ControllerState state = ControllerState::Disconnected;
-  std::array<DriveSnapshot, 2> drives;
+  std::array<DriveSnapshot, 2> drives;  // the trolleys
+  // With hoist drives (the drives file's "role": "hoist"): crane 1's, crane 2's; else empty.
+  // Their rope_length_m is their crane's rope (direction x position + offset).
+  std::vector<DriveSnapshot> hoists;
   double plan_time_s = 0;  // time into the running plan
   double plan_duration_s = 0;
   double spacing_error_m = 0;       // (x2 - x1) - (x2_cmd - x1_cmd), actual

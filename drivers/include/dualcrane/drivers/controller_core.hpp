@@ -12,7 +12,10 @@
 //
 // States (ControllerState) and what moves between them; every arrow into Stopping sends a
 // quick stop to both drives, and Stopped is left only by a fault reset confirmed by both
-// drives' status words (the latch also survives Disconnected):
+// drives' status words (the latch also survives Disconnected). With hoist drives (the drives
+// file's "role": "hoist") "both" reads "all four" throughout: connect, arm, disarm, reset, every
+// stop and the supervision take the hoists as they take the trolleys (d_, n_), and the hoists
+// hold where they stood when armed:
 //
 //   Disconnected ─connect─▶ Connecting ─both links up─▶ Connected ──arm──▶ Arming
 //        ▲  ▲                   │ stop / link error         ▲  ▲             │ both operation
@@ -328,7 +331,16 @@ class ControllerCore {
   // `why`, with the latched stop's reason and sentence when a stop is latched.
   Text latched_why(const Text& why) const;
   Text who(int i) const { return Text::drive(i, name(i)); }  // drive i, as a text argument
-  const std::string& name(int i) const { return cfg_.drives[static_cast<std::size_t>(i)].name; }
+  const std::string& name(int i) const { return cfg_.drive(i).name; }
+  // Crane k's rope length as measured: its hoist drive's position through the rope mapping,
+  // or its trolley's rope_length_sensor; none without a reading.
+  std::optional<double> rope_length(int k) const;
+  bool all_links_up() const;
+  // Drive i's place in the drives file, as the texts' "drives[N]" name it.
+  std::string file_index(int i) const {
+    return std::to_string(cfg_.file_index[static_cast<std::size_t>(i)]);
+  }
+  DriveSnapshot drive_snapshot(int i, const LiveState& live) const;
 
   void on_connect_reply(double now, int i, const DriveResult& r);
   void on_read(double now, int i, const DriveFeedback& fb);
@@ -398,7 +410,12 @@ class ControllerCore {
   Text travel_problem(const std::array<double, 2>& rest) const;
 
   DrivesConfig cfg_;
-  std::array<DriveRt, 2> d_;
+  // Every drive: [0], [1] the trolleys, [2], [3] the hoists (DrivesConfig::drive(i)); n_ of
+  // them are in use (2, or 4 with hoist drives). What concerns every drive (connect, arm,
+  // disarm, reset, reads, setpoints, every stop, supervision) walks i < n_; what concerns the
+  // trolleys (plan, jog, spacing, swing, hook load) walks the first two.
+  std::array<DriveRt, 4> d_;
+  int n_ = 2;
   ControllerState state_ = ControllerState::Disconnected;
   Sequence seq_;
   std::uint64_t next_id_ = 1;

@@ -62,12 +62,16 @@ class DriveFactory {
   // `index` 0 or 1 (trolley 1 or 2): two simulated drives of one factory get one simulated
   // crane behind them once both are made; -1 makes a drive on its own (no crane: its swing
   // registers answer exception 02).
+  // With hoist drives (index 2 and 3, crane 1's and crane 2's), set first: the crane goes
+  // behind all four once all are made, its ropes on the hoists' positions through `ropes`.
   TrolleyDrivePtr make(const DriveConfig& cfg, int index = -1);
+  void set_hoist_ropes(const std::array<RopeMapping, 2>& ropes) { hoist_ropes_ = ropes; }
 
  private:
   boost::asio::any_io_executor ex_;
   std::optional<SimPlant> sim_plant_;
-  std::array<std::shared_ptr<DriveModel>, 2> sim_models_;
+  std::optional<std::array<RopeMapping, 2>> hoist_ropes_;
+  std::array<std::shared_ptr<DriveModel>, 4> sim_models_;
   std::vector<std::pair<std::string, ModbusLinkPtr>> rtu_links_;
 };
 
