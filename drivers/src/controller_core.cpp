@@ -460,6 +460,11 @@ void ControllerCore::tick_move(double now, double scheduled, MoveRun& m) {
     r.cmd_x = plan_->commanded_position(i, figures_.t);
     r.cmd_v = figures_.t >= plan_->duration_s() ? 0.0 : plan_->commanded_velocity(i, figures_.t);
   }
+  // The hoists' references in the same cycle: each rope's profile as hoist position.
+  for (int k = 0; k + 2 < n_; ++k) {
+    auto& r = d_[static_cast<std::size_t>(k + 2)];
+    std::tie(r.cmd_x, r.cmd_v) = hoist_reference(k, figures_.t);
+  }
   last_tick_ = now;
 }
 

@@ -197,10 +197,24 @@ void ControllerCore::step_jog(double now) {
     r.cmd_v = ref_.rt[i]->velocity();
     ref_.rest_x[i] = ref_.base_x[i] + ref_.rt[i]->rest_position(*ref_.ramp[i], nominal);
   }
+  step_hoists_to_rest(dt);
   // At rest held back by a travel limit, with the key still held, the jog goes on (the
   // operator may reverse); a release or a shaped stop ends it.
   const bool ending = state_ == ControllerState::Decelerating || !jog || jog->cmd == 0;
   if (c == 0 && ending && ref_.rt[0]->at_rest() && ref_.rt[1]->at_rest()) jog_at_rest(now);
+}
+
+// The hoists in a shaped stop (a hoisting move's): each rope's speed down to zero within its
+// hoist's acceleration limit, the position integrated; at rest they hold.
+void ControllerCore::step_hoists_to_rest(double dt) {
+  for (int i = 2; i < n_; ++i) {
+    auto& r = d_[static_cast<std::size_t>(i)];
+    if (r.cmd_v == 0) continue;
+    const double dv = cfg_.drive(i).limits.max_acceleration_m_s2 * dt;
+    const double v = std::fabs(r.cmd_v) <= dv ? 0.0 : r.cmd_v - std::copysign(dv, r.cmd_v);
+    r.cmd_x += 0.5 * (r.cmd_v + v) * dt;
+    r.cmd_v = v;
+  }
 }
 
 // No jog() for jog_heartbeat_ms while the command moves: the jog comes to a shaped stop that

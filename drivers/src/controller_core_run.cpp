@@ -39,8 +39,11 @@ void ControllerCore::start(double now, const CheckedPlan& checked) {
   end_jog_hold(now);
   plan_ = checked.plan();
   begin_run(MoveRun{});
+  // admit() checked the hoisting against the hoist drives (or refused it without them).
+  hoisting_.reset();
+  if (cfg_.hoists && plan_->hoist) hoisting_ = plan_->hoist_ropes();
   // The move's rows, settling included, so that its trace grows in no cycle of the move.
-  const double rows = (plan_->duration_s() + cfg_.settle_timeout_ms * 1e-3) / cfg_.cycle_period_s();
+  const double rows = (move_end_s() + cfg_.settle_timeout_ms * 1e-3) / cfg_.cycle_period_s();
   if (std::isfinite(rows) && rows > 0) {
     const std::size_t n = std::min(kMaxTraceRows, static_cast<std::size_t>(rows) + 16);
     RunTrace& tr = figures_.trace;
@@ -64,16 +67,17 @@ void ControllerCore::begin_run(Run run) {
 // The plan's time is over: the move completes once both trolleys stand at its end, or stops
 // when they have not by settle_timeout_ms.
 void ControllerCore::check_completed(double now, MoveRun& m) {
-  if (figures_.t < plan_->duration_s()) return;
+  if (figures_.t < move_end_s()) return;
   if (!m.done) {
     m.done = true;
     m.settle_deadline = now + cfg_.settle_timeout_ms * 1e-3;
   }
   bool settled = true;
-  for (std::size_t i = 0; i < 2; ++i) {
-    settled = settled && std::fabs(d_[i].fb.velocity_m_s) <= cfg_.standstill_speed_m_s &&
-              std::fabs(d_[i].fb.position_m - d_[i].cmd_x) <=
-                  std::min(cfg_.drives[i].limits.tracking_error_limit_m, 0.005);
+  for (int i = 0; i < n_; ++i) {
+    const DriveRt& r = d_[static_cast<std::size_t>(i)];
+    settled = settled && std::fabs(r.fb.velocity_m_s) <= cfg_.standstill_speed_m_s &&
+              std::fabs(r.fb.position_m - r.cmd_x) <=
+                  std::min(cfg_.drive(i).limits.tracking_error_limit_m, 0.005);
   }
   if (settled) {
     for (auto& r : d_) r.hold_x = r.cmd_x;
@@ -89,6 +93,20 @@ void ControllerCore::check_completed(double now, MoveRun& m) {
     trigger_stop(now, StopReason::SettleTimeout,
                  Text(texts::kSettleTimeout, {number_text(cfg_.settle_timeout_ms) + " ms"}), -1);
   }
+}
+
+double ControllerCore::move_end_s() const {
+  const double plan = plan_ ? plan_->duration_s() : 0.0;
+  return hoisting_ ? std::max(plan, hoisting_->end()) : plan;
+}
+
+std::pair<double, double> ControllerCore::hoist_reference(int k, double t) const {
+  const auto kk = static_cast<std::size_t>(k);
+  const DriveRt& r = d_[kk + 2];
+  if (!hoisting_) return {r.hold_x, 0.0};
+  const RopeMapping& m = (*cfg_.hoists)[kk].rope;
+  const RopeKinematics rope = hoisting_->rope(k, std::min(t, hoisting_->end()));
+  return {m.position(rope.l), t >= hoisting_->end() ? 0.0 : m.direction * rope.l_dot};
 }
 
 void ControllerCore::finish_run(double /*now*/, bool completed) {

@@ -131,9 +131,11 @@ void ControllerCore::on_read(double now, int i, const DriveFeedback& fb) {
     r.swing.add(now, *fb.swing_rad * kDegPerRad);
   }
   const auto* move = std::get_if<MoveRun>(&run_);
-  if (DrivesConfig::is_hoist(i)) {
-    // A hoist holds where it stood when armed (no hoisting is planned): its setpoint.
-    r.err = fb.position_m - r.cmd_x;
+  if (DrivesConfig::is_hoist(i) && state_ == ControllerState::Running && move && move->started) {
+    // Against where its rope's profile is now (where it holds, without one).
+    r.err = fb.position_m - hoist_reference(i - 2, now - move->t0).first;
+  } else if (DrivesConfig::is_hoist(i)) {
+    r.err = fb.position_m - (r.cmd_x + r.cmd_v * std::max(0.0, now - last_tick_));
   } else if (state_ == ControllerState::Running && move && move->started) {
     // Against where the plan is now: on a slow bus the reply comes well after the tick and
     // the trolley has moved on by v * delay meanwhile.
@@ -329,7 +331,10 @@ void ControllerCore::check_rope(double now, int i) {
   if (!rope || state_ != ControllerState::Running || !move_started() || !plan_ || !plan_->crane ||
       plan_->purpose == MotionPurpose::Calibration)
     return;
-  const double want = rope_lengths(*plan_->crane)[static_cast<std::size_t>(i)];
+  // A hoisting move's rope is where its profile is now (its hoist's tracking says the same).
+  const auto* move = std::get_if<MoveRun>(&run_);
+  const double want = hoisting_ ? hoisting_->rope(i, std::min(now - move->t0, hoisting_->end())).l
+                                : rope_lengths(*plan_->crane)[static_cast<std::size_t>(i)];
   const double got = *rope;
   const double tol = cfg_.rope_length_tolerance_m;
   if (std::fabs(got - want) <= tol) return;

@@ -429,7 +429,75 @@ std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& pla
   check_start_spacing(cfg, plan, out);
   check_end_at_rest(cfg, plan, out);
   check_hook_loads(plan, out);
-  if (auto v = check_hoisting(plan)) out.push_back(*v);
+  for (Violation& v : check_hoisting(cfg, plan, opt)) out.push_back(std::move(v));
+  return out;
+}
+
+std::optional<RopeSchedule> MotionPlan::hoist_ropes() const {
+  if (!hoist || !crane) return std::nullopt;
+  return RopeSchedule::make(*crane, *hoist);
+}
+
+std::vector<Violation> check_hoisting(const DrivesConfig& cfg, const MotionPlan& plan,
+                                      const CheckOptions& opt) {
+  std::vector<Violation> out;
+  if (!plan.hoist) return out;
+  if (!cfg.hoists) {
+    if (auto v = check_hoisting(plan)) out.push_back(*v);
+    return out;
+  }
+  if (!plan.crane) {
+    out.push_back(plan_violation(-1,
+                                 "the plan hoists during the move (move.hoist) but carries no "
+                                 "crane: its ropes have no lengths to start from",
+                                 0, 0, ViolationKind::Hoisting));
+    return out;
+  }
+  RopeSchedule ropes;
+  try {
+    ropes = *plan.hoist_ropes();
+  } catch (const std::exception& e) {
+    out.push_back(plan_violation(-1, std::string("the plan's hoisting: ") + e.what(), 0, 0));
+    return out;
+  }
+  // Every sample of the move and its hoisting, each rope's breakpoints on both sides.
+  const double end = std::max(plan.duration_s(), ropes.end());
+  const double step = opt.sample_step_s > 0 ? opt.sample_step_s : 0.001;
+  std::vector<double> times;
+  const auto n = static_cast<std::size_t>(std::ceil(end / step));
+  for (std::size_t k = 0; k <= n; ++k)
+    times.push_back(std::min(end, static_cast<double>(k) * step));
+  for (double b : ropes.breakpoints())
+    for (double t : {b - 1e-7, b, b + 1e-7})
+      if (t >= 0 && t <= end) times.push_back(t);
+  Worst worst;
+  const double tol = opt.tolerance;
+  for (int k = 0; k < 2; ++k) {
+    const int i = k + 2;
+    const DriveLimits& lim = cfg.drive(i).limits;
+    const std::string p = cfg.path(i) + ".limits.";
+    const std::string who = cfg.drive(i).name + " (" + cfg.path(i) + ")";
+    const std::string travel =
+        number_text(lim.travel_min_m) + " <= rope <= " + number_text(lim.travel_max_m) + " m";
+    for (double t : times) {
+      const RopeKinematics r = ropes.rope(k, t);
+      if (r.l > lim.travel_max_m + tol)
+        worst.offer(i, p + "travel_max_m", r.l, lim.travel_max_m, r.l - lim.travel_max_m, t,
+                    "rope length", "m", who, travel);
+      if (r.l < lim.travel_min_m - tol)
+        worst.offer(i, p + "travel_min_m", r.l, lim.travel_min_m, lim.travel_min_m - r.l, t,
+                    "rope length", "m", who, travel);
+      if (std::fabs(r.l_dot) > lim.max_speed_m_s + tol)
+        worst.offer(i, p + "max_speed_m_s", r.l_dot, lim.max_speed_m_s,
+                    std::fabs(r.l_dot) - lim.max_speed_m_s, t, "rope speed", "m/s", who,
+                    "|v| <= " + number_text(lim.max_speed_m_s) + " m/s");
+      if (std::fabs(r.l_ddot) > lim.max_acceleration_m_s2 + tol)
+        worst.offer(i, p + "max_acceleration_m_s2", r.l_ddot, lim.max_acceleration_m_s2,
+                    std::fabs(r.l_ddot) - lim.max_acceleration_m_s2, t, "rope acceleration",
+                    "m/s^2", who, "|a| <= " + number_text(lim.max_acceleration_m_s2) + " m/s^2");
+    }
+  }
+  for (Violation& v : worst.take()) out.push_back(std::move(v));
   return out;
 }
 

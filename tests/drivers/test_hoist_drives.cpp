@@ -3,6 +3,7 @@
 // 4 with the crane's ropes following their actual positions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -187,6 +188,130 @@ TEST(HoistDrives, AResetConfirmsAllFourAndTheLogHasTheHoistsRopes) {
             1u);
   EXPECT_TRUE(rig.wait(rig.arm()).ok);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(rig.status(i).state, State::OperationEnabled) << i;
+}
+
+// A move that hoists (the case's move.hoist) on hoist drives: each cycle writes both trolleys'
+// and both hoists' setpoints, the hoists' following each rope's profile through the mapping,
+// and the ropes end at their targets.
+TEST(HoistDrives, APlannedMoveWithHoistingStreamsAllFourAndTheRopesEndAtTheirTargets) {
+  CoreRig rig(hoist_config());
+  rig.bind_crane();
+  rig.connect_and_arm();
+  MotionPlan plan = rig.tandem(3.0, 1.0, 0.5);
+  HoistSpec h;
+  h.rope_lengths_to = {9.0, 8.5};
+  h.speed = 0.3;
+  h.acceleration = 0.3;
+  h.start = 0.5;
+  plan.hoist = h;
+  const CheckedPlan checked = admit(rig.cfg, plan);
+  ASSERT_TRUE(checked.ok()) << checked.violations().front().message;
+  const RopeSchedule ropes = *plan.hoist_ropes();
+  ASSERT_GT(ropes.end(), 1.0);
+  const std::size_t sent_before = rig.sent.size();
+  const auto s = rig.run(plan);
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->completed) << s->stop_message;
+  EXPECT_GE(s->duration_s, ropes.end());
+  // Per cycle of the move, one setpoint to each of the four (the cycle's writes in order).
+  std::array<std::vector<double>, 4> x;
+  for (std::size_t k = sent_before; k < rig.sent.size(); ++k) {
+    const DriveRequest& q = rig.sent[k];
+    if (q.kind == RequestKind::WriteSetpoint)
+      x[static_cast<std::size_t>(q.drive)].push_back(q.position_m);
+  }
+  const double cycles = s->duration_s / rig.cfg.cycle_period_s();
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_GE(static_cast<double>(x[i].size()), cycles - 2) << "drive " << i;
+    EXPECT_EQ(x[i].size(), x[0].size()) << "drive " << i;
+  }
+  // Hoist 1: rope 10 -> 9 m is position 2 -> 3 m (rope = 12 - position); hoist 2 to 3.5 m.
+  EXPECT_NEAR(x[2].front(), 2.0, 1e-9);
+  EXPECT_NEAR(x[2].back(), 3.0, 1e-9);
+  EXPECT_NEAR(x[3].back(), 3.5, 1e-9);
+  const Snapshot snap = rig.snapshot();
+  ASSERT_TRUE(snap.drives[0].rope_length_m && snap.drives[1].rope_length_m);
+  EXPECT_NEAR(*snap.drives[0].rope_length_m, 9.0, 5e-3);
+  EXPECT_NEAR(*snap.drives[1].rope_length_m, 8.5, 5e-3);
+  EXPECT_NEAR(rig.crane->state(rig.now).l1, 9.0, 5e-3);
+  EXPECT_NEAR(rig.crane->state(rig.now).l2, 8.5, 5e-3);
+  // Armed again, the hoists hold the new ropes.
+  EXPECT_EQ(snap.state, ControllerState::Armed);
+  rig.run_for(0.5);
+  EXPECT_NEAR(rig.snapshot().hoists[0].commanded_position_m, 3.0, 1e-9);
+}
+
+// A hoist profile beyond its hoist drive's speed limit, or its rope beyond the drive's travel,
+// is refused before anything moves, naming the drive's limits; without hoist drives a plan that
+// hoists is refused as before (ViolationKind::Hoisting).
+TEST(HoistDrives, AHoistProfileBeyondItsLimitsIsRefusedBeforeAnythingMoves) {
+  CoreRig rig(hoist_config());
+  rig.bind_crane();
+  rig.connect_and_arm();
+  MotionPlan plan = rig.tandem(3.0, 1.0, 0.5);
+  HoistSpec h;
+  h.rope_lengths_to = {6.0, 0.5};  // hoist 2's rope below its travel_min_m = 1 m
+  h.speed = 0.8;                   // over both hoists' max_speed_m_s = 0.5
+  h.acceleration = 0.4;
+  plan.hoist = h;
+  const auto v = check_plan(rig.cfg, plan);
+  const auto has = [&](const std::string& field, ViolationKind kind, int drive) {
+    return std::any_of(v.begin(), v.end(), [&](const Violation& x) {
+      return x.field == field && x.kind == kind && x.drive == drive;
+    });
+  };
+  EXPECT_TRUE(has("drives[2].limits.max_speed_m_s", ViolationKind::Speed, 2));
+  EXPECT_TRUE(has("drives[3].limits.max_speed_m_s", ViolationKind::Speed, 3));
+  EXPECT_TRUE(has("drives[3].limits.travel_min_m", ViolationKind::Travel, 3));
+  EXPECT_FALSE(has("drives[2].limits.travel_min_m", ViolationKind::Travel, 2));
+  for (const Violation& x : v) {
+    if (x.drive == 2) {
+      EXPECT_NE(x.message.find("hoist1"), std::string::npos) << x.message;
+    }
+  }
+  const auto before = rig.count(RequestKind::WriteSetpoint, 2);
+  const auto s = rig.run(plan, 5);
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(s->completed);
+  EXPECT_FALSE(s->violations.empty());
+  rig.run_for(1.0);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(rig.status(i).position_m, rig.cfg.drive(i).sim.initial_position_m, 1e-9) << i;
+    EXPECT_EQ(rig.status(i).state, State::OperationEnabled) << i;
+  }
+  EXPECT_GT(rig.count(RequestKind::WriteSetpoint, 2), before);  // holding, as armed
+  EXPECT_EQ(rig.snapshot().state, ControllerState::Armed);
+  // Within the limits it is admitted; with no hoist drives, never.
+  h.rope_lengths_to = {9.0, 9.0};
+  h.speed = 0.4;
+  plan.hoist = h;
+  EXPECT_TRUE(check_plan(rig.cfg, plan).empty());
+  const auto none = check_plan(test::sim_config(), plan);
+  ASSERT_FALSE(none.empty());
+  EXPECT_EQ(none.back().kind, ViolationKind::Hoisting);
+}
+
+// The operator's Stop during a hoisting move: the trolleys' shaped stop, the hoists brought to
+// rest within their acceleration limit meanwhile, then the quick stop of all four, latched.
+TEST(HoistDrives, AStopDuringHoistingBringsTheHoistsToRestThenQuickStopsAllFour) {
+  CoreRig rig(hoist_config());
+  rig.bind_crane();
+  rig.connect_and_arm();
+  MotionPlan plan = rig.tandem(3.0, 1.0, 0.5);
+  HoistSpec h;
+  h.rope_lengths_to = {8.0, 8.0};
+  h.speed = 0.4;
+  h.acceleration = 0.4;
+  plan.hoist = h;
+  rig.start(plan);
+  rig.run_for(2.0);  // the ropes at 0.4 m/s
+  EXPECT_GT(std::fabs(rig.status(2).velocity_m_s), 0.3);
+  rig.stop();
+  ASSERT_TRUE(rig.run_until([&] { return rig.snapshot().state == ControllerState::Stopped; }, 20));
+  expect_all_four_quick_stopped_and_latched(rig);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(rig.status(i).velocity_m_s, 0.0, 1e-3) << i;
+  ASSERT_FALSE(rig.runs.empty());
+  EXPECT_EQ(rig.runs.back().stop_reason, StopReason::OperatorStop);
 }
 
 // A client that enables unit 3 (crane 1's hoist) and moves it 1 m changes the rope length the

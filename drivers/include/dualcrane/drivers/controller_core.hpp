@@ -336,6 +336,12 @@ class ControllerCore {
   // or its trolley's rope_length_sensor; none without a reading.
   std::optional<double> rope_length(int k) const;
   bool all_links_up() const;
+  // Hoist k's reference at the move's time t: the plan's rope profile through its mapping
+  // (where it stands held without one).
+  std::pair<double, double> hoist_reference(int k, double t) const;
+  // When the move's last motion ends: the trolleys' plan, or the hoisting if it ends later.
+  double move_end_s() const;
+  void step_hoists_to_rest(double dt);
   // Drive i's place in the drives file, as the texts' "drives[N]" name it.
   std::string file_index(int i) const {
     return std::to_string(cfg_.file_index[static_cast<std::size_t>(i)]);
@@ -433,6 +439,8 @@ class ControllerCore {
 
   // The latest move's plan (a jog without set_crane's crane is supervised against its crane).
   std::optional<MotionPlan> plan_;
+  // Its ropes' profiles when it hoists on hoist drives (plan_->hoist_ropes()); none otherwise.
+  std::optional<RopeSchedule> hoisting_;
   Run run_;
   RunFigures figures_;
   std::uint64_t total_cycles_ = 0;

@@ -46,9 +46,14 @@ struct MotionPlan {
   // refuses a load that swings clearly more by then. 0: checked from a load at rest (or from
   // initial_swing, when that is set).
   double measured_swing_deg = 0;
-  // The case's hoisting during the move (move.hoist): the trolleys' shaping follows ropes that
-  // this controller cannot move (it drives the trolleys only), so check_plan refuses it.
+  // The case's hoisting during the move (move.hoist). Without hoist drives the trolleys'
+  // shaping would follow ropes this controller cannot move, so check_plan refuses it; with
+  // them (DrivesConfig::hoists) each rope's profile (hoist_ropes()) is its hoist's reference,
+  // checked against that drive's limits, and the run lasts until both ropes are done.
   std::optional<HoistSpec> hoist;
+  // The ropes' profiles from crane's lengths (RopeSchedule::make); none without hoist or crane.
+  // Throws what RopeSchedule::make throws.
+  std::optional<RopeSchedule> hoist_ropes() const;
 
   double motion_end_s() const;  // max of both displacements' durations
   double duration_s() const;    // motion_end_s() + hold_s
@@ -80,14 +85,15 @@ enum class ViolationKind {
   State,             // the controller cannot start now (not armed, latched, a run on)
   RopeLength,        // a measured rope differs from the plan's by more than the tolerance
   Tilt,              // the payload's tilt on the measured ropes is beyond tilt_limit_deg
-  Hoisting,          // the plan hoists during the move, and no hoist is driven here
+  Hoisting,          // the plan hoists during the move, and no hoist is driven here (or the
+                     // hoisting has no crane to start from)
 };
 // "travel", "speed", ..., "swinging", "state", "rope_length", "tilt", "hoisting"
 const char* to_string(ViolationKind k);
 
 struct Violation {
   ViolationKind kind = ViolationKind::PlanShape;
-  int drive = -1;       // 0 or 1; -1 for both / the pair
+  int drive = -1;       // 0 or 1 (2, 3 a hoist drive: DrivesConfig::drive); -1 for the pair
   std::string field;    // limit that is exceeded, as a drives-file path:
                         // "drives[0].limits.max_speed_m_s", "spacing_error_limit_m", "plan"
   double value = 0;     // the worst value the plan reaches
@@ -143,8 +149,15 @@ std::optional<double> rest_tilt_rad(const CraneParams& crane, const LiveState& l
 // rope_length_tolerance_m, and the tilt against tilt_limit_deg. Empty without readings.
 std::vector<Violation> check_ropes_now(const DrivesConfig& cfg, const CraneParams& crane,
                                        const LiveState& live);
-// check_plan's refusal of a plan that hoists during the move (plan.hoist set).
+// check_plan's refusal of a plan that hoists during the move (plan.hoist set) without hoist
+// drives.
 std::optional<Violation> check_hoisting(const MotionPlan& plan);
+// check_plan's hoisting part: without hoist drives check_hoisting(plan); with them, each rope's
+// profile against its hoist drive's limits (its travel as rope length, speed, acceleration;
+// fields "drives[N].limits.*" of the hoist's place N in the file, drive = 2 or 3), the worst
+// per limit. Empty when the plan does not hoist or is allowed to.
+std::vector<Violation> check_hoisting(const DrivesConfig& cfg, const MotionPlan& plan,
+                                      const CheckOptions& opt = {});
 // Rope i's swing [deg]: half the peak-to-peak of its readings over the window. A sensor's bias
 // or a model's error in the rest angle shifts both extremes and does not count as swing.
 std::optional<double> swing_amplitude(const LiveState& live, int i);
