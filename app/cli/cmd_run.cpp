@@ -240,7 +240,8 @@ void run_command(const RunArgs& a, Context& ctx) {
     auto plan = target ? drv::plan_to_target(from, *target, c.move, shaper, c.crane)
                        : drv::make_tandem_plan(shaped, a.x1 ? *a.x1 : from[0], spacing, c.crane);
     plan.hold_s = a.hold_s;
-    if (!target) plan.hoist = c.move.hoist;  // the gate refuses it: no hoist is driven here
+    // The gate refuses it unless the drives file has hoist drives, which then hoist with it.
+    if (!target) plan.hoist = c.move.hoist;
     if (!a.return_log.empty()) plan.purpose = drv::MotionPurpose::Return;
     return plan;
   };

@@ -556,7 +556,8 @@ void RunSession::disarm() {
 
 Step RunSession::connect() {
   double connect_ms = 0;
-  for (const auto& d : r_.drives.drives) connect_ms = std::max(connect_ms, d.connect_timeout_ms);
+  for (int i = 0; i < r_.drives.drive_count(); ++i)  // the hoist drives' too
+    connect_ms = std::max(connect_ms, r_.drives.drive(i).connect_timeout_ms);
   std::fprintf(stderr, "dualcrane %s: connecting to %s and %s\n", who_,
                describe_link(r_.drives.drives[0]).c_str(),
                describe_link(r_.drives.drives[1]).c_str());

@@ -23,6 +23,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "cli_suite.hpp"
@@ -304,6 +305,46 @@ TEST(RunCli, CompletesOnTheSimulatorOverTcp) {
   for (std::string line; std::getline(in, line);) ++rows;
   EXPECT_GE(rows, j["cycles"].get<std::size_t>());
   // Clean shutdown on SIGTERM.
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  ::unlink(drives.c_str());
+  ::unlink(log.c_str());
+}
+
+// Issue 23 end to end: dualcrane-drivesim --hoists and drivesim-hoists.json (four drives over
+// TCP); the tandem-hoisting preset's move (10 m, both ropes 10 -> 6 m during it) completes with
+// the hoists driven in the same cycles as the trolleys, and the log's measured ropes (the
+// hoists' positions) end at 6 m.
+TEST(RunCli, AHoistingMoveRunsOnTheSimulatorsHoistDrives) {
+  Background sim({kSim, "--listen", "127.0.0.1:0", "--quiet", "--hoists"}, "unit ids 1 and 2",
+                 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  ASSERT_GT(port, 0) << sim.log();
+  const auto drives = drivesim_drives_file(
+      temp("hoists.json"), port, [](json& d) { outcome_margins(d); }, "drivesim-hoists.json");
+  const auto log = temp("hoists.csv");
+  const auto r = run_process(
+      {kCli, "run", kPresets + "/tandem-hoisting.json", "--drives", drives, "--log", log, "--json"},
+      60000);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = json::parse(r.out);
+  EXPECT_TRUE(j["completed"].get<bool>()) << r.out;
+  std::ifstream in(log);
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::vector<std::string> names, cells;
+  for (std::stringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  for (std::stringstream c(last); std::getline(c, line, ',');) cells.push_back(line);
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name << " in " << header;
+    const auto k = static_cast<std::size_t>(it - names.begin());
+    return k < cells.size() && !cells[k].empty() ? std::stod(cells[k]) : NAN;
+  };
+  EXPECT_NEAR(col("l1_meas_m"), 6.0, 0.01) << last;
+  EXPECT_NEAR(col("l2_meas_m"), 6.0, 0.01) << last;
   EXPECT_EQ(sim.stop(SIGTERM), 0);
   ::unlink(drives.c_str());
   ::unlink(log.c_str());
