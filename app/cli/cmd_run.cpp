@@ -240,7 +240,8 @@ void run_command(const RunArgs& a, Context& ctx) {
     auto plan = target ? drv::plan_to_target(from, *target, c.move, shaper, c.crane)
                        : drv::make_tandem_plan(shaped, a.x1 ? *a.x1 : from[0], spacing, c.crane);
     plan.hold_s = a.hold_s;
-    if (!target) plan.hoist = c.move.hoist;  // the gate refuses it: no hoist is driven here
+    // The gate refuses it unless the drives file has hoist drives, which then hoist with it.
+    if (!target) plan.hoist = c.move.hoist;
     if (!a.return_log.empty()) plan.purpose = drv::MotionPurpose::Return;
     return plan;
   };
@@ -291,6 +292,9 @@ constexpr const char* kShippedDrivesFiles =
     "  drivesim-rope-sensors.json\n"
     "                     drivesim-tcp.json with each crane's hoist encoder read as its rope\n"
     "                     length (the gate and the tilt limit; drivesim --hoist-to L1 L2)\n"
+    "  drivesim-hoists.json\n"
+    "                     drivesim-tcp.json with each crane's hoist as a drive of its own\n"
+    "                     (units 3 and 4, \"role\": \"hoist\"; drivesim --hoists)\n"
     "  drivesim-cia402_pv.json, drivesim-abb_drives.json, drivesim-profidrive_tel1.json\n"
     "                     dualcrane-drivesim --profile P over TCP: speed-reference drives (the\n"
     "                     drivesim flags they need are in each file's \"comment\")\n"
