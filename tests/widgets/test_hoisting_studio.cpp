@@ -6,15 +6,21 @@
 // periods of the crane with fixed ropes, not against the widgets.
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFile>
+#include <QGroupBox>
 #include <QLabel>
+#include <QSignalSpy>
 #include <QtTest>
 #include <cmath>
 
 #include "dualcrane/angles.hpp"
 #include "dualcrane/config.hpp"
+#include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
 #include "dualcrane/widgets/animation_view.hpp"
+#include "dualcrane/widgets/drive_adapter.hpp"
+#include "dualcrane/widgets/drive_console.hpp"
 #include "dualcrane/widgets/field_editor.hpp"
 #include "dualcrane/widgets/hoist_group.hpp"
 #include "dualcrane/widgets/move_panel.hpp"
@@ -206,6 +212,52 @@ class TestHoistingStudio : public QObject {
     QVERIFY(s.waitSettled());
     QVERIFY(!plot->showsHoistPeriods());
     QVERIFY(s->shownPreview()->hoist_periods.empty());
+  }
+
+  // Hoist drives (the drives file's "role": "hoist"): a panel each beside the trolleys', their
+  // rope shown, and the case's move with hoisting admitted and run on all four: the ropes end
+  // where the case's hoist takes them.
+  void theHoistDrivesHaveTheirPanelsAndRunTheHoist() {
+    testing::Studio s;
+    s->setConfig(tandem_hoisting());
+    QVERIFY(s.waitSettled());
+    s->tabs()->setCurrentIndex(testing::kDrivesTab);  // it takes the case's plan when shown
+    DriveConsole& dc = *s->driveConsole();
+    QFile f(QStringLiteral(":/drives/sim-hoists.json"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const auto cfg = drivers::parse_drives_config(f.readAll().toStdString(), "sim-hoists.json");
+    QString error;
+    QVERIFY2(dc.setDrivesConfig(cfg, &error), qPrintable(error));
+    auto* hoist1 = dc.findChild<QGroupBox*>(QStringLiteral("driveBox3"));
+    auto* hoist2 = dc.findChild<QGroupBox*>(QStringLiteral("driveBox4"));
+    QVERIFY(hoist1 && hoist2);
+    QTRY_VERIFY(!hoist1->isHidden() && !hoist2->isHidden());
+    QCOMPARE(hoist2->title(), QStringLiteral("Hoist 2"));
+    auto* state3 = dc.findChild<QLabel*>(QStringLiteral("state3"));
+    auto* detail4 = dc.findChild<QLabel*>(QStringLiteral("detail4"));
+    QCOMPARE(state3->text(), QStringLiteral("Not connected"));
+
+    QVERIFY(testing::connectAndArm(dc));
+    QTRY_COMPARE_WITH_TIMEOUT(state3->text(), QStringLiteral("Operation enabled"),
+                              testing::kDrivesTimeoutMs);
+    QTRY_VERIFY2_WITH_TIMEOUT(detail4->text().contains(QStringLiteral("rope 10.000 m;")),
+                              qPrintable(detail4->text()), testing::kDrivesTimeoutMs);
+    QTRY_VERIFY2_WITH_TIMEOUT(dc.canStart(), qPrintable(dc.readinessText()), 30000);
+    QSignalSpy ended(dc.adapter(), &DriveAdapter::moveFinished);
+    dc.startMove();
+    QVERIFY(ended.wait(60000) || ended.count() > 0);
+    const auto summary = ended.takeFirst().at(0).value<drivers::RunSummary>();
+    QVERIFY2(summary.completed, summary.stop_message.c_str());
+    const drivers::Snapshot snap = dc.adapter()->snapshot();
+    QCOMPARE(snap.hoists.size(), std::size_t{2});
+    for (const drivers::DriveSnapshot& h : snap.hoists) {
+      QVERIFY(h.rope_length_m);
+      QVERIFY2(std::abs(*h.rope_length_m - 6.0) < 0.01,
+               qPrintable(QString::number(*h.rope_length_m)));
+    }
+    QTRY_VERIFY2_WITH_TIMEOUT(detail4->text().contains(QStringLiteral("rope 6.00")),
+                              qPrintable(detail4->text()), testing::kDrivesTimeoutMs);
+    dc.disconnectDrives();
   }
 };
 

@@ -452,10 +452,11 @@ class TestStudioDetails : public QObject {
         offered,
         (QStringList{
             QStringLiteral("drivesim-abb_drives.json"), QStringLiteral("drivesim-cia402_pv.json"),
-            QStringLiteral("drivesim-profidrive_tel1.json"),
+            QStringLiteral("drivesim-hoists.json"), QStringLiteral("drivesim-profidrive_tel1.json"),
             QStringLiteral("drivesim-rope-sensors.json"), QStringLiteral("drivesim-rtu.json"),
             QStringLiteral("drivesim-tcp.json"), QStringLiteral("example-acs880-tcp.json"),
-            QStringLiteral("example-g120-rtu.json"), QStringLiteral("sim.json")}));
+            QStringLiteral("example-g120-rtu.json"), QStringLiteral("sim-hoists.json"),
+            QStringLiteral("sim.json")}));
     QVERIFY(menu->findChild<QAction*>(QStringLiteral("otherDrivesFile")));
     // The dialog starts where the examples are, installed or in the source tree.
     QVERIFY2(QFile::exists(drives_files_folder() + QStringLiteral("/sim.json")),

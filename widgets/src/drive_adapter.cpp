@@ -78,12 +78,15 @@ struct DriveAdapter::Shared {
   QVector<DriveSample> samples;
   std::vector<std::pair<Command, CommandResult>> done;
   std::vector<RunSummary> runs;
-  // The built-in simulated trolleys, kept across controllers while their settings stay.
-  std::array<std::shared_ptr<DriveModel>, 2> models;
-  std::array<std::string, 2> model_cfg;
-  // The crane behind the two models, kept (through their hooks) while both are and the plant
-  // stays; remade when either model or the plant is.
-  std::array<std::weak_ptr<DriveModel>, 2> crane_models;
+  // The built-in simulated drives (drive(i): the trolleys, then any hoists), kept across
+  // controllers while their settings stay.
+  std::array<std::shared_ptr<DriveModel>, 4> models;
+  std::array<std::string, 4> model_cfg;
+  // With simulated hoist drives: how their positions give the ropes (the drives file's).
+  std::optional<std::array<RopeMapping, 2>> hoist_ropes;
+  // The crane behind the models, kept (through their hooks) while they are and the plant
+  // stays; remade when any model or the plant is.
+  std::array<std::weak_ptr<DriveModel>, 4> crane_models;
   SimPlant plant;
   std::string plant_key;                // of `plant`
   std::string crane_plant_key;          // of the plant the current crane was made with
@@ -292,11 +295,23 @@ bool DriveAdapter::ensureController() {
 void DriveAdapter::renewSimRigIfChanged() {
   const std::lock_guard lock(shared_->mu);
   bool same = true, any = false;
-  for (std::size_t i = 0; i < 2; ++i) {
-    if (cfg_.drives[i].transport != Transport::Sim) continue;
+  for (int k = 0; k < cfg_.drive_count(); ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (cfg_.drive(k).transport != Transport::Sim) continue;
     any = any || shared_->models[i];
-    same = same && shared_->models[i] && shared_->model_cfg[i] == model_fingerprint(cfg_.drives[i]);
+    same = same && shared_->models[i] && shared_->model_cfg[i] == model_fingerprint(cfg_.drive(k));
   }
+  std::optional<std::array<RopeMapping, 2>> ropes;
+  if (cfg_.hoists)
+    ropes = std::array<RopeMapping, 2>{(*cfg_.hoists)[0].rope, (*cfg_.hoists)[1].rope};
+  const auto same_rope = [](const RopeMapping& a, const RopeMapping& b) {
+    return a.offset_m == b.offset_m && a.direction == b.direction;
+  };
+  const bool ropes_same = ropes.has_value() == shared_->hoist_ropes.has_value() &&
+                          (!ropes || (same_rope((*ropes)[0], (*shared_->hoist_ropes)[0]) &&
+                                      same_rope((*ropes)[1], (*shared_->hoist_ropes)[1])));
+  same = same && ropes_same;
+  shared_->hoist_ropes = ropes;
   if (!same) {
     shared_->models = {};
     shared_->model_cfg = {};
@@ -318,6 +333,27 @@ void DriveAdapter::renewSimRigIfChanged() {
 
 // The controller thread builds the drives through this hook; it captures only the shared
 // block, never `this`, so nothing on that thread outlives or races this QObject.
+// One crane behind the simulated drives once every one it hangs from has its model: the two
+// trolleys, and with simulated hoist drives both hoists too (the ropes then follow them).
+// Under sh.mu.
+void DriveAdapter::bindSimCrane(Shared& sh) {
+  const auto& m = sh.models;
+  const std::size_t n = sh.hoist_ropes ? 4 : 2;
+  bool changed = sh.crane_plant_key != sh.plant_key;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!m[i]) return;
+    changed = changed || sh.crane_models[i].lock() != m[i];
+  }
+  if (!changed) return;
+  if (sh.hoist_ropes)
+    SimulatedCrane::bind(sh.plant, m[0], m[1], {{m[2], m[3]}, *sh.hoist_ropes});
+  else
+    SimulatedCrane::bind(sh.plant, m[0], m[1]);
+  sh.crane_models = {};
+  for (std::size_t i = 0; i < n; ++i) sh.crane_models[i] = m[i];
+  sh.crane_plant_key = sh.plant_key;
+}
+
 DriveAdapter::DriveMaker DriveAdapter::driveMaker(std::weak_ptr<Shared> weak) {
   return [weak](int index, const DriveConfig& dc,
                 boost::asio::io_context& io) -> std::shared_ptr<TrolleyDrive> {
@@ -333,14 +369,7 @@ DriveAdapter::DriveMaker DriveAdapter::driveMaker(std::weak_ptr<Shared> weak) {
           sh->model_cfg[i] = fp;
         }
         model = sh->models[i];
-        const auto& m = sh->models;
-        if (m[0] && m[1] &&
-            (sh->crane_models[0].lock() != m[0] || sh->crane_models[1].lock() != m[1] ||
-             sh->crane_plant_key != sh->plant_key)) {
-          SimulatedCrane::bind(sh->plant, m[0], m[1]);
-          sh->crane_models = {m[0], m[1]};
-          sh->crane_plant_key = sh->plant_key;
-        }
+        bindSimCrane(*sh);
       }
       return std::make_shared<SimulatedDrive>(io.get_executor(), dc, model);
     }

@@ -516,8 +516,13 @@ QWidget* DriveConsole::buildStatus() {
   cv->addWidget(late_label_);
   cv->addStretch(1);
   lay->addWidget(cbox, 4);
-  for (std::size_t i = 0; i < 2; ++i) {
-    auto* box = group(QT_TR_NOOP("Trolley %1"), QString::number(i + 1));
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    const bool hoist = DrivesConfig::is_hoist(static_cast<int>(i));
+    auto* box = hoist ? group(QT_TR_NOOP("Hoist %1"), QString::number(i - 1))
+                      : group(QT_TR_NOOP("Trolley %1"), QString::number(i + 1));
+    rows_[i].box = box;
+    box->setObjectName(QStringLiteral("driveBox%1").arg(i + 1));
+    box->setVisible(!hoist);  // the hoists with hoist drives only (refreshDrives)
     auto* v = new QVBoxLayout(box);
     v->setSpacing(2);
     rows_[i].state = named<QLabel>(this, QStringLiteral("state%1").arg(i + 1));
@@ -537,7 +542,7 @@ QWidget* DriveConsole::buildStatus() {
     v->addWidget(rows_[i].state);
     v->addWidget(rows_[i].detail);
     v->addStretch(1);
-    lay->addWidget(box, 3);
+    lay->addWidget(box, hoist ? 2 : 3);
   }
   // Above the buttons: were it to grow with a status line, every button would move under the
   // pointer. Its height is what the reserved lines need, fixed.
@@ -1146,15 +1151,24 @@ void DriveConsole::refresh() {
 
 void DriveConsole::refreshDrives(const Snapshot& s) {
   const ControllerState st = s.state;
-  for (std::size_t i = 0; i < 2; ++i) {
-    const DriveSnapshot& d = s.drives[i];
+  const DrivesConfig& shown =
+      st == ControllerState::Disconnected ? base_ : adapter_->drivesConfig();
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
     DriveRow& r = rows_[i];
-    if (st == ControllerState::Disconnected) {
+    const bool hoist = DrivesConfig::is_hoist(static_cast<int>(i));
+    const bool exists = static_cast<int>(i) < shown.drive_count();
+    r.box->setVisible(exists);
+    if (!exists) continue;
+    if (st == ControllerState::Disconnected || (hoist && s.hoists.size() <= i - 2)) {
       r.state->setText(tr("Not connected"));
       r.state->setStyleSheet(theme::text_style(theme::kMuted));
-      r.detail->setText(tr("%1 drive").arg(settings_->transportText(i)));
+      const QString transport =
+          hoist ? DriveSettingsForm::transportName(shown.drive(static_cast<int>(i)).transport)
+                : settings_->transportText(i);
+      r.detail->setText(tr("%1 drive").arg(transport));
       continue;
     }
+    const DriveSnapshot& d = hoist ? s.hoists[i - 2] : s.drives[i];
     QString words = d.link_up ? drive_state_name(d.state) : tr("LINK DOWN");
     if (d.fault_code != 0) words = tr("Fault 0x%1").arg(d.fault_code, 4, 16, QLatin1Char('0'));
     r.state->setText(words);
@@ -1166,13 +1180,25 @@ void DriveConsole::refreshDrives(const Snapshot& s) {
     // The word with its set bits by number (the same in every language; what each means under
     // the drive's profile is in docs/drives.md); before the first reply the drivers' own "no
     // reply yet".
-    lines << (answered ? tr("status word %1, bits %2")
-                             .arg(driver_text(drivers::Text::status(d.status_word)), statusBits(d))
-                       : tr("status word %1").arg(fromStd(d.state_text)));
+    // A hoist's box is narrower: its word without the bits, its rope with its position.
+    lines << (answered && !hoist
+                  ? tr("status word %1, bits %2")
+                        .arg(driver_text(drivers::Text::status(d.status_word)), statusBits(d))
+              : answered
+                  ? tr("status word %1").arg(driver_text(drivers::Text::status(d.status_word)))
+                  : tr("status word %1").arg(fromStd(d.state_text)));
     if (d.fault_code != 0) lines << driver_text(drivers::Text::fault(d.fault_code));
-    lines << tr("actual %1 m, commanded %2 m")
-                 .arg(d.actual_position_m, 0, 'f', 4)
-                 .arg(d.commanded_position_m, 0, 'f', 4);
+    if (hoist) {
+      lines << tr("rope %1 m; hoist at %2 m, commanded %3 m")
+                   .arg(d.rope_length_m ? QString::number(*d.rope_length_m, 'f', 3)
+                                        : QStringLiteral("—"))
+                   .arg(d.actual_position_m, 0, 'f', 3)
+                   .arg(d.commanded_position_m, 0, 'f', 3);
+    } else {
+      lines << tr("actual %1 m, commanded %2 m")
+                   .arg(d.actual_position_m, 0, 'f', 4)
+                   .arg(d.commanded_position_m, 0, 'f', 4);
+    }
     // Against our own setpoints only: before arming there are none to be off from.
     const QString tracking = s.tracking_valid ? tr("%1 mm").arg(d.tracking_error_m * 1e3, 0, 'f', 1)
                                               : QStringLiteral("—");

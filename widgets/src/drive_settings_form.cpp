@@ -312,6 +312,11 @@ void DriveSettingsForm::retranslateLockTips() {
   for (const PairRow& pr : pair_) pr.box->setToolTip(pr.field->commissioning ? tip : QString());
 }
 
+QString DriveSettingsForm::transportName(Transport t) {
+  const int k = t == Transport::Sim ? 0 : t == Transport::Tcp ? 1 : 2;
+  return tr(kTransportNames[k]);
+}
+
 // From the source text, not the combo's item: the console asks while a language switch reaches
 // its widgets one by one, perhaps before this form.
 QString DriveSettingsForm::transportText(std::size_t i) const {

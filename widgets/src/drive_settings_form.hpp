@@ -52,6 +52,8 @@ class DriveSettingsForm : public QGroupBox {
   void setLimitsLocked(bool locked);
   // Trolley i's transport as the form names it ("Simulated (built-in)", "Modbus TCP", …).
   QString transportText(std::size_t i) const;
+  // A transport so named (a hoist drive's, which the form does not show).
+  static QString transportName(drivers::Transport t);
 
  signals:
   // The operator changed a setting. `limit`: a limit (a trolley's or the pair's spacing error

@@ -1331,6 +1331,14 @@
             <source>Each converter&apos;s speed reference, as the controller sends it (dashed), beside the speed it reports (solid)</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Hoist %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>rope %1 m; hoist at %2 m, commanded %3 m</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>

@@ -1376,6 +1376,14 @@
             <source>Each converter&apos;s speed reference, as the controller sends it (dashed), beside the speed it reports (solid)</source>
             <translation>各变频器的速度给定（控制器发送值，虚线）与其反馈速度（实线）对照</translation>
         </message>
+        <message>
+            <source>Hoist %1</source>
+            <translation>起升 %1</translation>
+        </message>
+        <message>
+            <source>rope %1 m; hoist at %2 m, commanded %3 m</source>
+            <translation>绳长 %1 m；起升位置 %2 m，指令 %3 m</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveNames</name>

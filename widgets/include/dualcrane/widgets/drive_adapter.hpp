@@ -162,6 +162,7 @@ class DriveAdapter : public QObject {
   void renewSimRigIfChanged();
   using DriveMaker = decltype(drivers::ControllerOptions::make_drive);
   static DriveMaker driveMaker(std::weak_ptr<Shared> weak);
+  static void bindSimCrane(Shared& sh);
   void carryLatchOver();             // a replaced controller's latch, onto the new one
   void dropController(bool notify);  // notify = emit the Disconnected state
   void deliver();  // on the GUI thread: everything the observer filed since the last call

@@ -190,6 +190,7 @@ class DriveConsole : public QWidget {
 
  private:
   struct DriveRow {
+    QGroupBox* box = nullptr;
     QLabel* state = nullptr;
     QLabel* detail = nullptr;
   };
@@ -316,7 +317,8 @@ class DriveConsole : public QWidget {
   QString late_warning_;           // the controller's latest warning about timing
   QDateTime late_warning_at_;
 
-  std::array<DriveRow, 2> rows_;
+  // drive(i) of the drives file: the trolleys, then the hoists (shown with hoist drives only).
+  std::array<DriveRow, 4> rows_;
   DriveSettingsForm* settings_ = nullptr;  // the Drives box: transports, limits, files
   QGroupBox* sim_box_ = nullptr;
   QSpinBox* fault_code_ = nullptr;
