@@ -516,6 +516,9 @@ LiveState live_state(const Snapshot& s) {
     live.position_m[i] = s.drives[i].actual_position_m;
     live.swing[i] = s.drives[i].swing;
     live.ramp_time_s[i] = s.drives[i].ramp_time_s;
+    // The measured rope (a rope length sensor's or the hoist drive's): check_plan's rope and
+    // tilt checks see what the core's start verdict sees.
+    live.rope_length_m[i] = s.drives[i].rope_length_m;
   }
   return live;
 }
