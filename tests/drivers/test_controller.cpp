@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "controller_rig.hpp"
@@ -128,6 +129,41 @@ TEST(Controller, OperatorStopAndEStopLatch) {
   auto r4 = rig.ctl->fault_reset();
   EXPECT_TRUE(test::get_within(r4, 2s).ok);
   EXPECT_FALSE(rig.ctl->snapshot().estop_latched);
+}
+
+// The verdict shown before Start (check_plan) sees the measured ropes as the start does: a
+// plan made for 8 m ropes while the hoist drives hold them at 10 m is refused for the rope.
+TEST(Controller, CheckPlanSeesTheMeasuredRopes) {
+  auto cfg = test::sim_config();
+  add_sim_hoists(cfg, {10.0, 10.0});
+  DualDriveController ctl(cfg, ControllerOptions{});  // the factory's simulated drives, all four
+  auto c = ctl.connect();
+  ASSERT_TRUE(test::get_within(c, 5s).ok);
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        const Snapshot s = ctl.snapshot();
+        return s.drives[0].rope_length_m && s.drives[1].rope_length_m;
+      },
+      3s));
+  dualcrane::CraneParams crane;
+  const double x1 = cfg.drives[0].sim.initial_position_m;
+  const double D = cfg.drives[1].sim.initial_position_m - x1;
+  crane.trolley_spacing = D;
+  crane.rope_length = 10.0;
+  const CheckedPlan same =
+      ctl.admit(make_tandem_plan(test::trapezoid(0.3, 0.5, 1.0), x1, D, crane));
+  for (const Violation& v : ctl.check_plan(same))
+    EXPECT_NE(v.kind, ViolationKind::RopeLength) << v.message;
+  crane.rope_length = 8.0;
+  const CheckedPlan other =
+      ctl.admit(make_tandem_plan(test::trapezoid(0.3, 0.5, 1.0), x1, D, crane));
+  const auto v = ctl.check_plan(other);
+  const auto rope = std::find_if(
+      v.begin(), v.end(), [](const Violation& x) { return x.kind == ViolationKind::RopeLength; });
+  ASSERT_NE(rope, v.end());
+  EXPECT_NEAR(rope->value, 10.0, 1e-6) << rope->message;
+  auto d = ctl.disconnect();
+  (void)test::get_within(d, 5s);
 }
 
 TEST(Controller, LimitViolationRefusedBeforeAnyWrite) {
