@@ -221,6 +221,19 @@ int report_run(const RunOutcome& o, const std::optional<drv::SettlePlan>& settle
   return s.completed ? kOk : kStoppedByFault;
 }
 
+// The case's move as the trolleys and hoists follow it: shaped by `shaper`; with move.hoist
+// planned as `simulate` plans it (the shaping follows the ropes, each hoist's reference shaped
+// when they change unequally), so the drives run the move that was predicted.
+struct MoveToRun {
+  TrajectoryPtr shaped;
+  std::optional<RopeSchedule> ropes;
+};
+MoveToRun move_to_run(const Config& c, const Shaper& shaper) {
+  if (!c.move.hoist) return {make_shaped(make_trajectory(c.move), shaper), std::nullopt};
+  CaseResult r = run_case(c);
+  return {std::move(r.shaped), std::move(r.ropes)};
+}
+
 void run_command(const RunArgs& a, Context& ctx) {
   ignore_broken_pipes();
   require_different_files("--log", a.log, "--return", a.return_log,
@@ -230,7 +243,7 @@ void run_command(const RunArgs& a, Context& ctx) {
   const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
   double design_period = 0;
   const Shaper shaper = design_for(c, &design_period);
-  const TrajectoryPtr shaped = make_shaped(make_trajectory(c.move), shaper);
+  const MoveToRun mv = move_to_run(c, shaper);
   const double spacing = c.crane.trolley_spacing;
   const bool json = a.config.json;
   const std::optional<double> target = target_x1(a, drives, spacing);
@@ -238,10 +251,13 @@ void run_command(const RunArgs& a, Context& ctx) {
   // The plan from where the trolleys stand (from[0] = x1, from[1] = x2).
   const auto make_plan = [&](const std::array<double, 2>& from) {
     auto plan = target ? drv::plan_to_target(from, *target, c.move, shaper, c.crane)
-                       : drv::make_tandem_plan(shaped, a.x1 ? *a.x1 : from[0], spacing, c.crane);
+                       : drv::make_tandem_plan(mv.shaped, a.x1 ? *a.x1 : from[0], spacing, c.crane);
     plan.hold_s = a.hold_s;
     // The gate refuses it unless the drives file has hoist drives, which then hoist with it.
-    if (!target) plan.hoist = c.move.hoist;
+    if (!target) {
+      plan.hoist = c.move.hoist;
+      plan.ropes = mv.ropes;
+    }
     if (!a.return_log.empty()) plan.purpose = drv::MotionPurpose::Return;
     return plan;
   };

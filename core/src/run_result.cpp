@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "dualcrane/angles.hpp"
+#include "dualcrane/linkage.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/settle.hpp"
 #include "dualcrane/simulation.hpp"
@@ -100,24 +101,35 @@ void RunTrace::clear() {
   theta1_deg.clear();
   for (auto& h : hook_load_n) h.clear();
   speed_m_s.clear();
+  theta1_rest_deg.clear();
 }
 
-void RunTrace::add(double t, double theta1, double hook1, double hook2, double speed) {
+void RunTrace::add(double t, double theta1, double hook1, double hook2, double speed,
+                   double theta1_rest) {
   t_s.push_back(t);
   theta1_deg.push_back(theta1);
   hook_load_n[0].push_back(hook1);
   hook_load_n[1].push_back(hook2);
   speed_m_s.push_back(speed);
+  theta1_rest_deg.push_back(theta1_rest);
 }
 
 RunResult measure_run(const RunTrace& tr, const ResultOptions& opt) {
   RunResult r;
   r.motion_end_s = motion_end(tr, opt.standstill_m_s);
+  // About the first reading (a sensor's bias cancels), the rest angle's move since taken off.
   double first = std::numeric_limits<double>::quiet_NaN();
-  for (const double th : tr.theta1_deg) {
+  double rest0 = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < tr.theta1_deg.size(); ++k) {
+    const double th = tr.theta1_deg[k];
     if (!std::isfinite(th)) continue;
-    if (!std::isfinite(first)) first = th;
-    r.peak_swing_deg = std::max(r.peak_swing_deg.value_or(0.0), std::fabs(th - first));
+    const double rest = k < tr.theta1_rest_deg.size() ? tr.theta1_rest_deg[k] : rest0;
+    if (!std::isfinite(first)) {
+      first = th;
+      rest0 = rest;
+    }
+    const double moved = std::isfinite(rest) && std::isfinite(rest0) ? rest - rest0 : 0.0;
+    r.peak_swing_deg = std::max(r.peak_swing_deg.value_or(0.0), std::fabs(th - first - moved));
   }
   for (int i = 0; i < 2; ++i) {
     const auto ui = static_cast<std::size_t>(i);
@@ -154,6 +166,30 @@ RunResult predict_run(const CraneParams& p, const Trajectory& x1_traj, const Tra
   for (const SimSample& s : sim.samples) {
     tr.add(s.t, s.theta1 * kDegPerRad, s.tension1, s.tension2,
            std::max(std::fabs(s.v1), std::fabs(s.v2)));
+  }
+  ResultOptions o = opt;
+  o.hold_s = hold;
+  o.refine_period = false;
+  return measure_run(tr, o);
+}
+
+RunResult predict_run(const CraneParams& p, const Trajectory& x1_traj, const Trajectory& x2_traj,
+                      const RopeSchedule& ropes, const ResultOptions& opt, double step_s) {
+  const double motion = std::max({x1_traj.duration(), x2_traj.duration(), ropes.end()});
+  const double hold = opt.hold_s > 0 ? opt.hold_s : 2 * opt.period_s;
+  SimOptions so;
+  so.duration = motion + hold + step_s;
+  so.output_step = step_s;
+  const SimResult sim = simulate_hoisting(p, x1_traj, x2_traj, ropes, so);
+  RunTrace tr;
+  for (const SimSample& s : sim.samples) {
+    CraneParams at = p;
+    set_rope_lengths(at, s.l1, s.l2);
+    at.trolley_spacing = s.x2 - s.x1;
+    const double rest = Linkage::equilibrium(at).theta1;
+    const double speed =
+        std::max({std::fabs(s.v1), std::fabs(s.v2), std::fabs(s.l1_dot), std::fabs(s.l2_dot)});
+    tr.add(s.t, s.theta1 * kDegPerRad, s.tension1, s.tension2, speed, rest * kDegPerRad);
   }
   ResultOptions o = opt;
   o.hold_s = hold;

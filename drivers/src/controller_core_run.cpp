@@ -47,7 +47,8 @@ void ControllerCore::start(double now, const CheckedPlan& checked) {
   if (std::isfinite(rows) && rows > 0) {
     const std::size_t n = std::min(kMaxTraceRows, static_cast<std::size_t>(rows) + 16);
     RunTrace& tr = figures_.trace;
-    for (auto* v : {&tr.t_s, &tr.theta1_deg, &tr.hook_load_n[0], &tr.hook_load_n[1], &tr.speed_m_s})
+    for (auto* v : {&tr.t_s, &tr.theta1_deg, &tr.hook_load_n[0], &tr.hook_load_n[1], &tr.speed_m_s,
+                    &tr.theta1_rest_deg})
       v->reserve(n);
   }
   emit(now, EventKind::Info, -1, Text(texts::kMoveStarted, {plan_->describe()}));
@@ -96,8 +97,10 @@ void ControllerCore::check_completed(double now, MoveRun& m) {
 }
 
 double ControllerCore::move_end_s() const {
-  const double plan = plan_ ? plan_->duration_s() : 0.0;
-  return hoisting_ ? std::max(plan, hoisting_->end()) : plan;
+  if (!plan_) return 0.0;
+  // The hold that records the swing left begins once the ropes are done too.
+  const double motion = plan_->motion_end_s();
+  return (hoisting_ ? std::max(motion, hoisting_->end()) : motion) + plan_->hold_s;
 }
 
 std::pair<double, double> ControllerCore::hoist_reference(int k, double t) const {
@@ -153,8 +156,12 @@ void ControllerCore::trace_row(const LogRow& row) {
   const auto val = [](const std::optional<double>& v) {
     return v.value_or(std::numeric_limits<double>::quiet_NaN());
   };
+  // A hoist's speed is its rope's (rope = direction x position + offset).
+  double speed = std::max(std::fabs(row.act_v_m_s[0]), std::fabs(row.act_v_m_s[1]));
+  for (const auto& h : row.hoist)
+    if (h) speed = std::max(speed, std::fabs(h->act_v_m_s));
   tr.add(row.t_s, val(row.theta_meas_deg[0]), val(row.hook_load_n[0]), val(row.hook_load_n[1]),
-         std::max(std::fabs(row.act_v_m_s[0]), std::fabs(row.act_v_m_s[1])));
+         speed, val(row.theta1_rest_deg));
 }
 
 // What the run did, from its trace: the crane that supervised it, at the spacing the trolleys
@@ -164,6 +171,10 @@ std::optional<RunResult> ControllerCore::measured_result() const {
   std::optional<CraneParams> crane = supervised_crane();
   if (!crane) return std::nullopt;
   crane->trolley_spacing = figures_.start_x[1] - figures_.start_x[0];
+  // The residual swings on the ropes the run ended with (a hoist's), at their period.
+  const LiveState live = live_state();
+  if (live.rope_length_m[0] && live.rope_length_m[1])
+    set_rope_lengths(*crane, *live.rope_length_m[0], *live.rope_length_m[1]);
   const double hold = figures_.jog || !plan_ ? 0.0 : plan_->hold_s;
   try {
     return measure_run(figures_.trace, result_options(cfg_, *crane, hold));
@@ -189,6 +200,12 @@ void ControllerCore::log_row() {
     if (d_[i].have_fb) row.hook_load_n[i] = d_[i].fb.hook_load_n;
     row.rope_length_m[i] = rope_length(static_cast<int>(i));
   }
+  for (int k = 0; k + 2 < n_; ++k) {
+    const auto& h = d_[static_cast<std::size_t>(k + 2)];
+    row.hoist[static_cast<std::size_t>(k)] =
+        LogRow::Hoist{h.cmd_x, h.fb.position_m, h.fb.velocity_m_s};
+  }
+  if (const auto rest = rest_now()) row.theta1_rest_deg = rest->theta1 * kDegPerRad;
   // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels).
   const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||
                       std::fabs(d_[1].fb.velocity_m_s) > cfg_.standstill_speed_m_s;

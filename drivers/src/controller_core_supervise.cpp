@@ -400,26 +400,31 @@ void ControllerCore::check_hook_load(double now, int i) {
 }
 
 // The swing is the measured rope angle minus where that rope hangs at rest for the trolleys'
-// actual spacing (the plan's crane; rope 2 leans the other way, theta2_eq = -theta1_eq), so a
-// tandem lift at a wide spacing is not mistaken for a swinging one.
+// actual spacing and the ropes as measured now (rest_now(); rope 2 leans the other way), so
+// neither a tandem lift at a wide spacing nor a hoist moving the rest angle is mistaken for a
+// swinging load, nor hides one.
 void ControllerCore::check_swing(double now, int i) {
   const auto& r = d_[static_cast<std::size_t>(i)];
-  const std::optional<CraneParams>& crane = supervised_crane();
-  if (!cfg_.swing_limit_deg || !r.fb.swing_rad || !crane) return;
+  if (!cfg_.swing_limit_deg || !r.fb.swing_rad) return;
   if (!d_[0].have_fb || !d_[1].have_fb) return;
-  CraneParams p = *crane;
-  p.trolley_spacing = d_[1].fb.position_m - d_[0].fb.position_m;
-  const Angles eq = Linkage::equilibrium(p);
-  const double rest = i == 0 ? eq.theta1 : eq.theta2;
-  if (!std::isfinite(rest)) return;  // no assembly at this spacing: the spacing error says so
+  const auto eq = rest_now();
+  if (!eq) return;  // no crane, or no assembly at this spacing: the spacing error says so
+  const double rest = i == 0 ? eq->theta1 : eq->theta2;
   const double swing = *r.fb.swing_rad - rest;
   const double limit = *cfg_.swing_limit_deg / kDegPerRad;
   if (std::fabs(swing) <= limit) return;
-  trigger_stop(now, StopReason::SwingLimit,
-               Text(texts::kSwingLimit, {who(i), deg(swing), deg(*r.fb.swing_rad), deg(rest),
-                                         number_text(p.trolley_spacing) + " m",
-                                         number_text(*cfg_.swing_limit_deg) + " deg"}),
-               i);
+  trigger_stop(
+      now, StopReason::SwingLimit,
+      Text(texts::kSwingLimit, {who(i), deg(swing), deg(*r.fb.swing_rad), deg(rest),
+                                number_text(d_[1].fb.position_m - d_[0].fb.position_m) + " m",
+                                number_text(*cfg_.swing_limit_deg) + " deg"}),
+      i);
+}
+
+std::optional<Angles> ControllerCore::rest_now() const {
+  const std::optional<CraneParams>& crane = supervised_crane();
+  if (!crane) return std::nullopt;
+  return rest_angles(*crane, live_state());
 }
 
 void ControllerCore::after_both_read(double now) {

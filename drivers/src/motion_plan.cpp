@@ -433,8 +433,33 @@ std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& pla
   return out;
 }
 
+namespace {
+
+// Planned rope profiles (MotionPlan::ropes) that are not the plan's hoisting: from other ropes
+// than its crane's, or to other targets than move.hoist's. Such a plan was put together wrong.
+std::optional<Violation> profiles_mismatch(const MotionPlan& plan, const RopeSchedule& ropes) {
+  const std::array<double, 2> from = rope_lengths(*plan.crane);
+  const std::array<double, 2>& to = plan.hoist->rope_lengths_to;
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (std::fabs(ropes.from()[k] - from[k]) <= 1e-9 && std::fabs(ropes.to()[k] - to[k]) <= 1e-9)
+      continue;
+    return plan_violation(-1,
+                          "the plan's rope profiles go from " + number_text(ropes.from()[0]) +
+                              " m, " + number_text(ropes.from()[1]) + " m to " +
+                              number_text(ropes.to()[0]) + " m, " + number_text(ropes.to()[1]) +
+                              " m, but its crane's ropes are " + number_text(from[0]) + " m, " +
+                              number_text(from[1]) + " m and move.hoist goes to " +
+                              number_text(to[0]) + " m, " + number_text(to[1]) + " m",
+                          0, 0, ViolationKind::Hoisting);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<RopeSchedule> MotionPlan::hoist_ropes() const {
   if (!hoist || !crane) return std::nullopt;
+  if (ropes) return ropes;
   return RopeSchedule::make(*crane, *hoist);
 }
 
@@ -458,6 +483,10 @@ std::vector<Violation> check_hoisting(const DrivesConfig& cfg, const MotionPlan&
     ropes = *plan.hoist_ropes();
   } catch (const std::exception& e) {
     out.push_back(plan_violation(-1, std::string("the plan's hoisting: ") + e.what(), 0, 0));
+    return out;
+  }
+  if (auto v = profiles_mismatch(plan, ropes)) {
+    out.push_back(std::move(*v));
     return out;
   }
   // Every sample of the move and its hoisting, each rope's breakpoints on both sides.

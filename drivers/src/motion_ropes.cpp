@@ -25,18 +25,24 @@ std::string crane_label(const DrivesConfig& cfg, int i) {
 
 }  // namespace
 
-std::optional<double> rest_tilt_rad(const CraneParams& crane, const LiveState& live) {
-  if (!live.rope_length_m[0] || !live.rope_length_m[1]) return std::nullopt;
+std::optional<Angles> rest_angles(const CraneParams& crane, const LiveState& live) {
   CraneParams p = crane;
-  set_rope_lengths(p, *live.rope_length_m[0], *live.rope_length_m[1]);
+  if (live.rope_length_m[0] && live.rope_length_m[1])
+    set_rope_lengths(p, *live.rope_length_m[0], *live.rope_length_m[1]);
   p.trolley_spacing = live.position_m[1] - live.position_m[0];
   try {
-    const double t = Linkage::equilibrium(p).theta3;
-    if (std::isfinite(t)) return t;
+    const Angles a = Linkage::equilibrium(p);
+    if (std::isfinite(a.theta1) && std::isfinite(a.theta2) && std::isfinite(a.theta3)) return a;
   } catch (const std::exception&) {
     // No assembly at these ropes and this spacing: the spacing and start checks say so.
   }
   return std::nullopt;
+}
+
+std::optional<double> rest_tilt_rad(const CraneParams& crane, const LiveState& live) {
+  if (!live.rope_length_m[0] || !live.rope_length_m[1]) return std::nullopt;
+  const auto a = rest_angles(crane, live);
+  return a ? std::optional<double>(a->theta3) : std::nullopt;
 }
 
 std::vector<Violation> check_ropes_now(const DrivesConfig& cfg, const CraneParams& crane,

@@ -63,7 +63,8 @@ RunLog::~RunLog() {
 const char* RunLog::header() {
   return "t_s,cycle,x1_cmd_m,x1_act_m,x2_cmd_m,x2_act_m,v1_cmd_m_s,v1_act_m_s,v2_cmd_m_s,"
          "v2_act_m_s,status1,status2,spacing_error_m,late,events,theta1_meas_deg,theta2_meas_deg,"
-         "hook1_meas_n,hook2_meas_n,v1_ref_m_s,v2_ref_m_s,l1_meas_m,l2_meas_m";
+         "hook1_meas_n,hook2_meas_n,v1_ref_m_s,v2_ref_m_s,l1_meas_m,l2_meas_m,theta1_rest_deg,"
+         "h1_cmd_m,h1_act_m,h1_act_m_s,h2_cmd_m,h2_act_m,h2_act_m_s";
 }
 
 std::string RunLog::path_problem(const std::string& path,
@@ -112,20 +113,26 @@ void RunLog::write(const LogRow& r) {
   char theta[2][32] = {"", ""};
   char hook[2][32] = {"", ""};
   char rope[2][32] = {"", ""};
+  char rest[32] = "";
+  char hoist[2][96] = {",,", ",,"};
   for (std::size_t i = 0; i < 2; ++i) {
     if (r.rope_length_m[i]) std::snprintf(rope[i], sizeof rope[i], "%.6f", *r.rope_length_m[i]);
     if (r.theta_meas_deg[i]) std::snprintf(theta[i], sizeof theta[i], "%.6f", *r.theta_meas_deg[i]);
     if (r.hook_load_n[i]) std::snprintf(hook[i], sizeof hook[i], "%.3f", *r.hook_load_n[i]);
+    if (r.hoist[i])
+      std::snprintf(hoist[i], sizeof hoist[i], "%.6f,%.6f,%.6f", r.hoist[i]->cmd_m,
+                    r.hoist[i]->act_m, r.hoist[i]->act_v_m_s);
   }
+  if (r.theta1_rest_deg) std::snprintf(rest, sizeof rest, "%.6f", *r.theta1_rest_deg);
   const int n = std::fprintf(f_,
                              "%.6f,%llu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,0x%04X,0x%04X,%.6f,"
-                             "%d,\"%s\",%s,%s,%s,%s,%.6f,%.6f,%s,%s\n",
+                             "%d,\"%s\",%s,%s,%s,%s,%.6f,%.6f,%s,%s,%s,%s,%s\n",
                              r.t_s, static_cast<unsigned long long>(r.cycle), r.cmd_m[0],
                              r.act_m[0], r.cmd_m[1], r.act_m[1], r.cmd_v_m_s[0], r.act_v_m_s[0],
                              r.cmd_v_m_s[1], r.act_v_m_s[1], static_cast<unsigned>(r.status[0]),
                              static_cast<unsigned>(r.status[1]), r.spacing_error_m, r.late ? 1 : 0,
                              ev.c_str(), theta[0], theta[1], hook[0], hook[1], r.ref_v_m_s[0],
-                             r.ref_v_m_s[1], rope[0], rope[1]);
+                             r.ref_v_m_s[1], rope[0], rope[1], rest, hoist[0], hoist[1]);
   // Into the kernel every cycle: a crash, an exception or a kill -9 loses nothing written so far.
   if (n < 0 || std::fflush(f_) != 0 || std::ferror(f_)) {
     const int err = errno;

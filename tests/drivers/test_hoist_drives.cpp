@@ -12,6 +12,8 @@
 
 #include "core_rig.hpp"
 #include "dualcrane/drivers/run_log.hpp"
+#include "dualcrane/periods.hpp"
+#include "dualcrane/rope_shaping.hpp"
 #include "modbus_probe.hpp"
 #include "process.hpp"
 
@@ -239,6 +241,134 @@ TEST(HoistDrives, APlannedMoveWithHoistingStreamsAllFourAndTheRopesEndAtTheirTar
   EXPECT_EQ(snap.state, ControllerState::Armed);
   rig.run_for(0.5);
   EXPECT_NEAR(rig.snapshot().hoists[0].commanded_position_m, 3.0, 1e-9);
+}
+
+// The swing the payload keeps after everything stopped: half theta1's peak-to-peak over two
+// periods of the final ropes, sampled every cycle [deg].
+double residual_swing_deg(CoreRig& rig, double period_s) {
+  double lo = 1e9, hi = -1e9;
+  const double end = rig.now + 2 * period_s;
+  while (rig.now < end) {
+    rig.run_for(rig.cfg.cycle_period_s());
+    const double th = rig.crane->state(rig.now).theta1 * 180 / M_PI;
+    lo = std::min(lo, th);
+    hi = std::max(hi, th);
+  }
+  return 0.5 * (hi - lo);
+}
+
+// Unequal hoisting swings the load by itself. The plan made as the case is simulated
+// (plan_hoisting_move: the trolleys' ZVD following the ropes, each hoist's reference shaped too)
+// carries its rope profiles, and the hoist drives follow those, not the plain trapezoids: the
+// hoists' setpoints are the shaped profiles, and the simulated crane hanging from the drives
+// keeps a fraction of the swing the plain profiles leave.
+TEST(HoistDrives, UnequalHoistingStreamsTheShapedRopeProfilesAndLeavesLessSwing) {
+  HoistSpec h;
+  h.rope_lengths_to = {10.0, 8.0};
+  h.speed = 0.4;
+  h.acceleration = 0.4;
+  const auto run = [&](bool shaped_ropes, std::vector<double>* hoist2_x, double* a0) {
+    CoreRig rig(hoist_config());
+    rig.bind_crane();
+    rig.connect_and_arm();
+    MotionPlan plan = rig.tandem(3.0, 1.0, 0.5);
+    const CraneParams crane = *plan.crane;
+    const double period = compute_periods(crane).linearized_s;
+    const Shaper zvd = design_shaper(ShaperType::ZVD, period);
+    const HoistingMove mv =
+        plan_hoisting_move(crane, crane, test::trapezoid(3.0, 1.0, 0.5), zvd, period, h,
+                           RopeScheduleMode::Phase, PeriodModel::Linearized, SimOptions{});
+    EXPECT_TRUE(mv.ropes.unequal());
+    if (a0) *a0 = mv.shaper.impulses.front().amplitude;
+    plan.displacement = {mv.trolleys, mv.trolleys};
+    plan.hoist = h;
+    if (shaped_ropes) plan.ropes = mv.ropes;
+    const CheckedPlan checked = admit(rig.cfg, plan);
+    EXPECT_TRUE(checked.ok()) << checked.violations().front().message;
+    const std::size_t sent_before = rig.sent.size();
+    const auto s = rig.run(plan, 60);
+    EXPECT_TRUE(s && s->completed);
+    for (std::size_t k = sent_before; k < rig.sent.size() && hoist2_x; ++k)
+      if (rig.sent[k].kind == RequestKind::WriteSetpoint && rig.sent[k].drive == 3)
+        hoist2_x->push_back(rig.sent[k].position_m);
+    CraneParams end = crane;
+    set_rope_lengths(end, 10.0, 8.0);
+    return residual_swing_deg(rig, compute_periods(end).linearized_s);
+  };
+  std::vector<double> x;
+  double first_amplitude = 0;
+  const double shaped = run(true, &x, &first_amplitude);
+  const double plain = run(false, nullptr, nullptr);
+  // The shaped rope 2 (10 -> 8 m, hoist position 2 -> 4 m) starts with the shaper's first
+  // impulse alone: until the second (half a period, about 2 s, later) it is the trapezoid
+  // scaled by that impulse's amplitude, so its first 0.5 s lift A0 * a t^2 / 2.
+  ASSERT_GT(first_amplitude, 0.1);
+  ASSERT_LT(first_amplitude, 0.9);
+  const double dt = hoist_config().cycle_period_s();
+  const auto at = [&](double t) { return x.at(static_cast<std::size_t>(t / dt)) - 2.0; };
+  EXPECT_NEAR(at(0.5), first_amplitude * 0.5 * 0.4 * 0.25, 2e-3);
+  EXPECT_NEAR(x.back(), 4.0, 1e-9);
+  EXPECT_GT(plain, 0.3) << "unequal hoisting swings the load by itself";
+  EXPECT_LT(shaped, plain / 20) << "shaped " << shaped << " deg, plain " << plain << " deg";
+}
+
+// Hoisting both ropes 10 -> 6 m at D = 6 m moves where the ropes hang at rest from 11.5 to
+// 19.5 deg, and swings the load very little by itself. The swing supervision (3 deg here)
+// measures from the rest angle of the measured ropes, so the lift completes; the run's peak
+// swing is about that moving rest angle, and its residual is fitted at the 6 m ropes' period.
+TEST(HoistDrives, TheSwingLimitAndThePeakSwingFollowTheRestAngleWhileHoisting) {
+  DrivesConfig c = hoist_config();
+  for (auto& d : c.drives) d.sensor = SwingSensor{};
+  c.swing_limit_deg = 3.0;
+  CoreRig rig(c);
+  rig.bind_crane();
+  rig.connect_and_arm();
+  MotionPlan plan = rig.tandem();
+  plan.displacement = {make_stationary(), make_stationary()};  // the hoists alone move
+  HoistSpec h;
+  h.rope_lengths_to = {6.0, 6.0};
+  h.speed = 0.4;
+  h.acceleration = 0.4;
+  plan.hoist = h;
+  plan.hold_s = 6.0;
+  const auto s = rig.run(plan, 60);
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->completed) << s->stop_message;
+  const double rest10 = std::asin(4.0 / 20.0) * 180 / M_PI,
+               rest6 = std::asin(4.0 / 12.0) * 180 / M_PI;
+  ASSERT_GT(rest6 - rest10, 7.9);
+  EXPECT_NEAR(rig.crane->state(rig.now).theta1 * 180 / M_PI, rest6, 0.5);
+  ASSERT_TRUE(s->measured && s->measured->peak_swing_deg);
+  EXPECT_LT(*s->measured->peak_swing_deg, 1.0);
+  ASSERT_TRUE(s->measured->residual_swing_deg);
+  CraneParams end = *plan.crane;
+  set_rope_lengths(end, 6.0, 6.0);
+  EXPECT_NEAR(s->measured->fitted_period_s, compute_periods(end).linearized_s, 0.1);
+  EXPECT_LT(*s->measured->residual_swing_deg, 1.0);
+}
+
+// Rope profiles planned for other ropes than the plan's crane has (or to other targets than
+// its move.hoist) are refused: the hoists would jump to their first setpoint.
+TEST(HoistDrives, RopeProfilesThatAreNotThePlansHoistingAreRefused) {
+  CoreRig rig(hoist_config());
+  rig.bind_crane();
+  MotionPlan plan = rig.tandem(3.0, 1.0, 0.5);
+  HoistSpec h;
+  h.rope_lengths_to = {9.0, 9.0};
+  plan.hoist = h;
+  CraneParams other = *plan.crane;
+  set_rope_lengths(other, 8.0, 8.0);
+  plan.ropes = RopeSchedule::make(other, h);
+  auto v = check_plan(rig.cfg, plan);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].kind, ViolationKind::Hoisting);
+  EXPECT_NE(v[0].message.find("crane's ropes are 10 m, 10 m"), std::string::npos) << v[0].message;
+  HoistSpec elsewhere = h;
+  elsewhere.rope_lengths_to = {9.0, 8.5};
+  plan.ropes = RopeSchedule::make(*plan.crane, elsewhere);
+  EXPECT_FALSE(check_plan(rig.cfg, plan).empty());
+  plan.ropes = RopeSchedule::make(*plan.crane, h);
+  EXPECT_TRUE(check_plan(rig.cfg, plan).empty());
 }
 
 // A hoist profile beyond its hoist drive's speed limit, or its rope beyond the drive's travel,

@@ -821,8 +821,9 @@ namespace {
 // the two reference cells (the events cell before them may hold commas of its own).
 std::pair<std::string, std::string> theta_cells(const std::string& line) {
   auto end = line.size();
-  // After them: the hook loads, the references sent and the rope lengths.
-  for (int k = 0; k < 6; ++k) end = line.rfind(',', end - 1);
+  // After them: the hook loads, the references sent, the rope lengths, the rest angle and the
+  // hoists' six cells.
+  for (int k = 0; k < 13; ++k) end = line.rfind(',', end - 1);
   const auto b = line.rfind(',', end - 1);
   const auto a = line.rfind(',', b - 1);
   return {line.substr(a + 1, b - a - 1), line.substr(b + 1, end - b - 1)};

@@ -775,12 +775,13 @@ void DriveConsole::settingsEdited() {
 }
 
 void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
-                           const SimMetrics& predicted) {
+                           const SimMetrics& predicted, std::optional<RopeSchedule> ropes) {
   config_ = c;
   calibrate_->setCase(c);
   // Unchecked, the plant is the case's crane: the fields show it.
   if (!plant_differs_->isChecked()) plant_fields_[0]->setValue(c.crane.rope_length);
   shaped_ = std::move(shaped_displacement);
+  ropes_ = c.move.hoist ? std::move(ropes) : std::nullopt;
   predicted_ = predicted;
   // A settle or a test move was planned for the case before: not the one to run now.
   if (next_.plan) {

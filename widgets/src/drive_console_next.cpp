@@ -76,9 +76,11 @@ std::optional<MotionPlan> DriveConsole::nextPlanFromRest(QString* why) const {
     const double spacing = config_->crane.trolley_spacing;
     const auto from = trolleys_stand(*adapter_, base_, spacing);
     // The plan carries the crane: the check holds each crane's hook load to its rating; and the
-    // case's hoisting, which the gate refuses (no hoist is driven here).
+    // case's hoisting as simulated, which the hoist drives follow (without them the gate
+    // refuses it).
     auto plan = make_tandem_plan(shaped_, from[0], spacing, config_->crane);
     plan.hoist = config_->move.hoist;
+    plan.ropes = ropes_;
     return plan;
   }
   if (next_.plan) return next_.plan;

@@ -237,7 +237,8 @@ void MainWindow::updateHiddenTabs() {
   if (drives_dirty_ && current && current->isAncestorOf(drives_)) {
     drives_dirty_ = false;
     drives_->setCaseName(QFileInfo(file_).fileName());
-    drives_->setPlan(shown_->config, shown_->shaped.shaped, shown_->shaped.sim.metrics);
+    drives_->setPlan(shown_->config, shown_->shaped.shaped, shown_->shaped.sim.metrics,
+                     shown_->shaped.ropes);
     const SimResult& sim = shown_->shaped.sim;
     const double eq = sim.equilibrium.theta1;
     drives_->setPredictedSwing(run_times(sim), run_column(sim, [eq](const SimSample& k) {

@@ -3,10 +3,12 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "dualcrane/hoist.hpp"
 #include "dualcrane/hook_loads.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
@@ -22,15 +24,21 @@ struct RunTrace {
   std::vector<double> t_s;
   std::vector<double> theta1_deg;                  // NaN: no reading that cycle
   std::array<std::vector<double>, 2> hook_load_n;  // NaN: no reading (all NaN: no register)
-  std::vector<double> speed_m_s;                   // the faster trolley's |v|
+  // The fastest motion of the row: the faster trolley's |v|, or a rope's |l_dot| when faster.
+  std::vector<double> speed_m_s;
+  // Where rope 1 hangs at rest that row (the ropes and spacing of the row) [deg]; NaN: as at
+  // the first row. A hoist moves it, and that is no swing.
+  std::vector<double> theta1_rest_deg;
   std::size_t rows() const { return t_s.size(); }
   void clear();
   // Appends one row (NaN for a missing reading).
-  void add(double t, double theta1, double hook1, double hook2, double speed);
+  void add(double t, double theta1, double hook1, double hook2, double speed,
+           double theta1_rest = std::numeric_limits<double>::quiet_NaN());
 };
 
 struct RunResult {
-  // max |theta1 - the first reading| over the run [deg]; none without readings.
+  // max |theta1 - the first reading| over the run [deg], less what the rest angle moved since
+  // (RunTrace::theta1_rest_deg); none without readings.
   std::optional<double> peak_swing_deg;
   // The free swing's amplitude fitted to the readings of the hold after the motion ends
   // (estimate_swing, the period refined by the fit when the hold covers 1.5 periods and the
@@ -76,5 +84,10 @@ RunResult measure_run(const RunTrace& trace, const ResultOptions& opt);
 // what simulate throws.
 RunResult predict_run(const CraneParams& p, const Trajectory& x1_traj, const Trajectory& x2_traj,
                       const ResultOptions& opt, const SwingStart& start = {}, double step_s = 0.01);
+// The same for a move that hoists, from rest: the ropes on `ropes` (simulate_hoisting), the
+// motion lasting until the ropes are done too, the peak swing about the rest angle of each
+// instant's ropes. opt.period_s is the swing period on the final ropes.
+RunResult predict_run(const CraneParams& p, const Trajectory& x1_traj, const Trajectory& x2_traj,
+                      const RopeSchedule& ropes, const ResultOptions& opt, double step_s = 0.01);
 
 }  // namespace dualcrane

@@ -339,7 +339,8 @@ class ControllerCore {
   // Hoist k's reference at the move's time t: the plan's rope profile through its mapping
   // (where it stands held without one).
   std::pair<double, double> hoist_reference(int k, double t) const;
-  // When the move's last motion ends: the trolleys' plan, or the hoisting if it ends later.
+  // When the move ends: its last motion (the trolleys' or, ending later, the hoisting's) and then
+  // the plan's hold.
   double move_end_s() const;
   void step_hoists_to_rest(double dt);
   // Drive i's place in the drives file, as the texts' "drives[N]" name it.
@@ -413,6 +414,9 @@ class ControllerCore {
   void build_shapers();
   void build_ramps();
   const std::optional<CraneParams>& supervised_crane() const;
+  // Where the payload hangs at rest now: the supervised crane at the trolleys' actual spacing,
+  // on the measured ropes when both are read (rest_angles); none without a crane.
+  std::optional<Angles> rest_now() const;
   Text travel_problem(const std::array<double, 2>& rest) const;
 
   DrivesConfig cfg_;

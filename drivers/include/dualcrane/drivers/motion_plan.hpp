@@ -9,6 +9,7 @@
 #include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/hoist.hpp"
 #include "dualcrane/hook_loads.hpp"
+#include "dualcrane/linkage.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
 
@@ -51,8 +52,12 @@ struct MotionPlan {
   // them (DrivesConfig::hoists) each rope's profile (hoist_ropes()) is its hoist's reference,
   // checked against that drive's limits, and the run lasts until both ropes are done.
   std::optional<HoistSpec> hoist;
-  // The ropes' profiles from crane's lengths (RopeSchedule::make); none without hoist or crane.
-  // Throws what RopeSchedule::make throws.
+  // The ropes' profiles as planned with the trolleys' shaping (CaseResult::ropes: each hoist's
+  // reference shaped when the ropes change unequally, as that swings the load). None: the
+  // spec's plain profiles. check_plan refuses profiles that do not start from crane's ropes.
+  std::optional<RopeSchedule> ropes;
+  // What the hoists follow: `ropes` when given, else the spec's profiles from crane's lengths
+  // (RopeSchedule::make); none without hoist or crane. Throws what RopeSchedule::make throws.
   std::optional<RopeSchedule> hoist_ropes() const;
 
   double motion_end_s() const;  // max of both displacements' durations
@@ -142,6 +147,10 @@ struct LiveState {
   // Each crane's rope as its rope_length_sensor reads it [m]; none without one.
   std::array<std::optional<double>, 2> rope_length_m;
 };
+// Where the payload hangs at rest now: `crane`'s geometry at the trolleys' spacing, on the
+// measured ropes when both are read (a hoist moves the rest angles: 11.5 deg at 10 m, 19.5 deg
+// at 6 m for the paper's crane at D = 6 m), else on crane's own; none where it cannot assemble.
+std::optional<Angles> rest_angles(const CraneParams& crane, const LiveState& live);
 // The payload's tilt theta3 [rad] at rest on the measured ropes at the trolleys' spacing (the
 // loop closed with `crane`'s geometry); none without both readings or where it cannot assemble.
 std::optional<double> rest_tilt_rad(const CraneParams& crane, const LiveState& live);

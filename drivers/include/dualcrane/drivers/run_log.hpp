@@ -31,6 +31,16 @@ struct LogRow {
   std::array<double, 2> ref_v_m_s{};
   // Measured rope lengths of crane 1, crane 2 [m], an empty cell without a rope_length_sensor.
   std::array<std::optional<double>, 2> rope_length_m{};
+  // Where rope 1 hangs at rest for the measured ropes and the trolleys' spacing [deg] (the
+  // supervised crane's; theta1_meas_deg minus it is the swing the supervision sees); empty
+  // without a crane.
+  std::optional<double> theta1_rest_deg;
+  // Each hoist drive's commanded and actual position and actual speed [m, m/s]; empty cells
+  // without hoist drives.
+  struct Hoist {
+    double cmd_m = 0, act_m = 0, act_v_m_s = 0;
+  };
+  std::array<std::optional<Hoist>, 2> hoist{};
 };
 
 class RunLog {

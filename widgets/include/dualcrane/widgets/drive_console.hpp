@@ -73,8 +73,11 @@ class DriveConsole : public QWidget {
 
   // The plan after a successful preview: x1 = x1_start + traj, x2 = x1_start + D + traj, with
   // x1_start trolley 1's actual position when known; `predicted` is what the preview's
-  // simulation of this move gives (the chosen shaper's run). Re-runs the plan check.
-  void setPlan(const Config& c, TrajectoryPtr shaped_displacement, const SimMetrics& predicted);
+  // simulation of this move gives (the chosen shaper's run); `ropes`, with move.hoist, the
+  // ropes' profiles that simulation hoisted on (CaseResult::ropes), which the hoist drives then
+  // follow. Re-runs the plan check.
+  void setPlan(const Config& c, TrajectoryPtr shaped_displacement, const SimMetrics& predicted,
+               std::optional<RopeSchedule> ropes = std::nullopt);
   // The case's file name (empty: unsaved), written into each run's record for the history.
   void setCaseName(const QString& name) { case_name_ = name; }
   RunHistoryPanel* runHistory() const { return history_; }
@@ -281,6 +284,7 @@ class DriveConsole : public QWidget {
   bool defaults_ = true;        // still the built-in simulated rig, so it follows D
   std::optional<Config> config_;
   TrajectoryPtr shaped_;
+  std::optional<RopeSchedule> ropes_;  // the case's planned rope profiles (with move.hoist)
   std::optional<SimMetrics> predicted_;
   std::vector<drivers::Violation> violations_;
   QStringList load_refusals_;
