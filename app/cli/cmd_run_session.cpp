@@ -424,7 +424,7 @@ void print_swing_and_log(const drv::RunSummary& s) {
   if (s.max_swing_deg) {
     std::printf("measured swing: max %s deg", figure_text(*s.max_swing_deg, 3).c_str());
     if (s.residual_swing_deg) {
-      std::printf(", residual %s deg over the %s s after the trolleys stopped",
+      std::printf(", residual %s deg over the %s s after the motion stopped",
                   figure_text(*s.residual_swing_deg, 3).c_str(),
                   figure_text(s.residual_window_s, 3).c_str());
     }
@@ -558,9 +558,12 @@ Step RunSession::connect() {
   double connect_ms = 0;
   for (int i = 0; i < r_.drives.drive_count(); ++i)  // the hoist drives' too
     connect_ms = std::max(connect_ms, r_.drives.drive(i).connect_timeout_ms);
-  std::fprintf(stderr, "dualcrane %s: connecting to %s and %s\n", who_,
-               describe_link(r_.drives.drives[0]).c_str(),
-               describe_link(r_.drives.drives[1]).c_str());
+  std::string links;
+  for (int i = 0; i < r_.drives.drive_count(); ++i) {
+    const bool last = i + 1 == r_.drives.drive_count();
+    links += (i == 0 ? "" : last ? " and " : ", ") + describe_link(r_.drives.drive(i));
+  }
+  std::fprintf(stderr, "dualcrane %s: connecting to %s\n", who_, links.c_str());
   std::future<drv::CommandResult> connected;
   if (!stops_.unless_stopped([&] { connected = ctl_.connect(); })) {
     return interrupted("before connecting; nothing was sent to the drives");
@@ -640,7 +643,8 @@ Step RunSession::plan() {
 }
 
 Step RunSession::arm() {
-  std::fprintf(stderr, "dualcrane %s: arming both drives\n", who_);
+  std::fprintf(stderr, "dualcrane %s: arming %s\n", who_,
+               r_.drives.hoists ? "all four drives (trolleys and hoists)" : "both drives");
   std::future<drv::CommandResult> armed;
   if (!stops_.unless_stopped([&] { armed = ctl_.arm(); })) {
     settle();

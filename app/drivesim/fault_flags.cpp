@@ -43,13 +43,20 @@ double number(const std::string& flag, const std::string& key, const std::string
   return v;
 }
 
-std::size_t drive_index(const std::string& flag, std::map<std::string, std::string>& kv) {
+// The unit drive=N names, 0-based: 1 and 2 the trolleys, 3 and 4 the hoists with --hoists.
+std::size_t drive_index(const std::string& flag, std::map<std::string, std::string>& kv,
+                        bool hoists) {
+  const std::string allowed = hoists ? "1, 2, 3 or 4" : "1 or 2";
   const auto it = kv.find("drive");
-  if (it == kv.end()) throw InputError(flag, flag + ": drive=1 or drive=2 is required");
-  if (it->second != "1" && it->second != "2") {
-    throw InputError(flag, flag + " drive = " + it->second + " is out of range (allowed: 1 or 2)");
+  if (it == kv.end()) throw InputError(flag, flag + ": drive=" + allowed + " is required");
+  const std::string& d = it->second;
+  const bool hoist = d == "3" || d == "4";
+  if (d != "1" && d != "2" && !(hoist && hoists)) {
+    throw InputError(flag, flag + " drive = " + d + " is out of range (allowed: " + allowed +
+                               (hoist ? "; 3 and 4 are the hoists, served with --hoists" : "") +
+                               ")");
   }
-  const std::size_t i = it->second == "1" ? 0 : 1;
+  const auto i = static_cast<std::size_t>(d[0] - '1');
   kv.erase(it);
   return i;
 }
@@ -72,11 +79,11 @@ void reject_rest(const std::string& flag, const std::map<std::string, std::strin
 
 }  // namespace
 
-void apply_fault_flag(const std::string& value, std::array<drivers::SimDriveParams, 2>& drives) {
-  const std::string flag = "--fault", form = "drive=1|2,at=SECONDS[,code=0xNNNN]";
+void apply_fault_flag(const std::string& value, UnitFaults& faults, bool hoists) {
+  const std::string flag = "--fault", form = "drive=1|2|3|4,at=SECONDS[,code=0xNNNN]";
   auto kv = parse_pairs(flag, value, form);
-  const auto i = drive_index(flag, kv);
-  drives[i].faults.fault_at_s = take_at(flag, kv);
+  const auto i = drive_index(flag, kv, hoists);
+  faults[i].fault_at_s = take_at(flag, kv);
   if (kv.count("code")) {
     long code = -1;
     try {
@@ -89,17 +96,17 @@ void apply_fault_flag(const std::string& value, std::array<drivers::SimDrivePara
       throw InputError(flag, flag + " code = " + kv["code"] +
                                  " is out of range (allowed: 0x0001 <= value <= 0xFFFF)");
     }
-    drives[i].faults.fault_code = static_cast<std::uint16_t>(code);
+    faults[i].fault_code = static_cast<std::uint16_t>(code);
     kv.erase("code");
   }
   reject_rest(flag, kv, form);
 }
 
-void apply_stall_flag(const std::string& value, std::array<drivers::SimDriveParams, 2>& drives) {
-  const std::string flag = "--stall", form = "drive=1|2,at=SECONDS";
+void apply_stall_flag(const std::string& value, UnitFaults& faults, bool hoists) {
+  const std::string flag = "--stall", form = "drive=1|2|3|4,at=SECONDS";
   auto kv = parse_pairs(flag, value, form);
-  const auto i = drive_index(flag, kv);
-  drives[i].faults.stall_at_s = take_at(flag, kv);
+  const auto i = drive_index(flag, kv, hoists);
+  faults[i].stall_at_s = take_at(flag, kv);
   reject_rest(flag, kv, form);
 }
 

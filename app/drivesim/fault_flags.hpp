@@ -11,9 +11,13 @@
 
 namespace dualcrane::drivesim {
 
-// Throws dualcrane::InputError naming the flag, the bad part and what is allowed.
-void apply_fault_flag(const std::string& value, std::array<drivers::SimDriveParams, 2>& drives);
-void apply_stall_flag(const std::string& value, std::array<drivers::SimDriveParams, 2>& drives);
+// Each unit's injected faults: 1 and 2 the trolleys, 3 and 4 the hoists (with --hoists).
+using UnitFaults = std::array<drivers::FaultInjection, 4>;
+
+// Throws dualcrane::InputError naming the flag, the bad part and what is allowed; drive=3 or 4
+// without `hoists` too.
+void apply_fault_flag(const std::string& value, UnitFaults& faults, bool hoists);
+void apply_stall_flag(const std::string& value, UnitFaults& faults, bool hoists);
 
 // "127.0.0.1:1502" -> host, port. Throws InputError("--listen").
 std::pair<std::string, std::uint16_t> parse_listen(const std::string& value);

@@ -185,14 +185,17 @@ void add_profile_flags(CLI::App& app, Flags& f) {
 
 void add_drive_flags(CLI::App& app, Flags& f) {
   app.add_option("--fault", f.faults,
-                 "Inject a drive fault: drive=1|2,at=SECONDS[,code=0xNNNN] (default code 0x2310)");
+                 "Inject a drive fault: drive=1|2,at=SECONDS[,code=0xNNNN] (default code 0x2310); "
+                 "drive=3|4 a hoist's, with --hoists");
   app.add_option("--drop-link-at", f.drop_at,
                  "Both drives go silent and the server drops off the network at SECONDS")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--reply-delay-ms", f.delay_ms, "Delay every reply by MS milliseconds")
       ->check(CLI::Range(0.0, 10000.0));
-  app.add_option("--stall", f.stalls,
-                 "Block a trolley mechanically: drive=1|2,at=SECONDS (no fault raised)");
+  app.add_option(
+      "--stall", f.stalls,
+      "Block a trolley mechanically: drive=1|2,at=SECONDS (no fault raised); drive=3|4 a "
+      "hoist, with --hoists");
   app.add_option("--local-control", f.local_control,
                  "Drive 1|2 taken over at its panel: remote bit clear, the master's words ignored")
       ->check(CLI::Range(1u, 2u));
@@ -240,8 +243,9 @@ void add_hoist_flags(CLI::App& app, Flags& f) {
          0.01, 100.0);
 }
 
-// The two drives' parameters from the flags; throws InputError naming a bad fault/stall flag.
-std::array<SimDriveParams, 2> drive_params(const Flags& f) {
+// The two trolley drives' parameters from the flags, and the hoists' injected faults (`hoist`);
+// throws InputError naming a bad fault/stall flag.
+std::array<SimDriveParams, 2> drive_params(const Flags& f, std::array<FaultInjection, 2>& hoist) {
   std::array<SimDriveParams, 2> params;
   for (std::size_t i = 0; i < 2; ++i) {
     auto& p = params[i];
@@ -259,8 +263,12 @@ std::array<SimDriveParams, 2> drive_params(const Flags& f) {
     p.dead_time_ms = f.dead_ms;
     p.slip_pct = f.slip_pct;
   }
-  for (const auto& s : f.faults) drivesim::apply_fault_flag(s, params);
-  for (const auto& s : f.stalls) drivesim::apply_stall_flag(s, params);
+  drivesim::UnitFaults faults{params[0].faults, params[1].faults};
+  for (const auto& s : f.faults) drivesim::apply_fault_flag(s, faults, f.hoists);
+  for (const auto& s : f.stalls) drivesim::apply_stall_flag(s, faults, f.hoists);
+  params[0].faults = faults[0];
+  params[1].faults = faults[1];
+  hoist = {faults[2], faults[3]};
   return params;
 }
 
@@ -277,7 +285,8 @@ void load_slip(const CraneParams& crane, std::array<SimDriveParams, 2>& params) 
 
 // The two simulated drives speaking `profile`, as the flags set them up.
 UnitMap make_units(const Flags& f, const DriveProfile& profile,
-                   std::array<SimDriveParams, 2>& params, std::array<double, 2> hoist_positions) {
+                   std::array<SimDriveParams, 2>& params, std::array<double, 2> hoist_positions,
+                   const std::array<FaultInjection, 2>& hoist_faults) {
   UnitMap units;
   for (std::size_t i = 0; i < 2; ++i) {
     // A converter's reference word counts percent of its reference speed.
@@ -294,10 +303,10 @@ UnitMap make_units(const Flags& f, const DriveProfile& profile,
     units[static_cast<std::uint8_t>(i + 1)] = m;
   }
   if (f.hoists) {
-    // The hoists: the trolleys' drive model and map, limits of their own, no injected faults.
+    // The hoists: the trolleys' drive model and map, limits and injected faults of their own.
     for (std::size_t k = 0; k < 2; ++k) {
       SimDriveParams hp = params[0];
-      hp.faults = FaultInjection{};
+      hp.faults = hoist_faults[k];
       hp.max_speed_m_s = f.hoist_vmax;
       hp.max_acceleration_m_s2 = f.hoist_amax;
       hp.quick_stop_deceleration_m_s2 = f.hoist_qs;
@@ -393,11 +402,12 @@ int main(int argc, char** argv) {
   }
 
   std::array<SimDriveParams, 2> params;
+  std::array<FaultInjection, 2> hoist_faults;
   drivesim::ChosenPlant plant;
   std::string host;
   std::uint16_t port = 0;
   try {
-    params = drive_params(f);
+    params = drive_params(f, hoist_faults);
     if (!f.no_tcp) std::tie(host, port) = drivesim::parse_listen(f.listen);
     plant = drivesim::make_sim_plant(f.plant, f.x1, f.x2);
     if (f.slip_pct > 0) load_slip(plant.plant.crane, params);
@@ -423,8 +433,8 @@ int main(int argc, char** argv) {
   asio::io_context io;
   const RopeMapping rope{f.hoist_offset, f.hoist_direction};
   const std::array<double, 2> ropes = rope_lengths(plant.plant.crane);
-  UnitMap units =
-      make_units(f, *profile, params, {rope.position(ropes[0]), rope.position(ropes[1])});
+  UnitMap units = make_units(f, *profile, params,
+                             {rope.position(ropes[0]), rope.position(ropes[1])}, hoist_faults);
   try {
     if (f.hoists) {
       SimulatedCrane::bind(plant.plant, units[1], units[2], {{units[3], units[4]}, {rope, rope}});

@@ -205,12 +205,23 @@ void ControllerCore::log_row() {
     row.hoist[static_cast<std::size_t>(k)] =
         LogRow::Hoist{h.cmd_x, h.fb.position_m, h.fb.velocity_m_s};
   }
-  if (const auto rest = rest_now()) row.theta1_rest_deg = rest->theta1 * kDegPerRad;
-  // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels).
-  const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||
-                      std::fabs(d_[1].fb.velocity_m_s) > cfg_.standstill_speed_m_s;
+  const auto rest = rest_now();
+  if (rest) row.theta1_rest_deg = rest->theta1 * kDegPerRad;
+  if (rest && !figures_.rest0) figures_.rest0 = rest;
+  // The swing the run leaves, from the readings (SwingMeter: bias cancels), less what the rest
+  // angles moved since the run began (a hoist's; nothing while the ropes and spacing hold).
+  bool moving = false;
+  for (int i = 0; i < n_; ++i)
+    moving = moving || std::fabs(d_[static_cast<std::size_t>(i)].fb.velocity_m_s) >
+                           cfg_.standstill_speed_m_s;
   for (std::size_t i = 0; i < 2; ++i) {
-    if (row.theta_meas_deg[i]) figures_.swing[i].add(figures_.t, *row.theta_meas_deg[i], moving);
+    if (!row.theta_meas_deg[i]) continue;
+    double moved = 0;
+    if (rest && figures_.rest0)
+      moved = (i == 0 ? rest->theta1 - figures_.rest0->theta1
+                      : rest->theta2 - figures_.rest0->theta2) *
+              kDegPerRad;
+    figures_.swing[i].add(figures_.t, *row.theta_meas_deg[i] - moved, moving);
   }
   trace_row(row);
   row.spacing_error_m = spacing_err_;

@@ -350,6 +350,30 @@ TEST(RunCli, AHoistingMoveRunsOnTheSimulatorsHoistDrives) {
   ::unlink(log.c_str());
 }
 
+// A fault injected into crane 2's hoist drive (unit 4) during the hoisting move stops the run:
+// exit 3, drive_fault, the hoist named; and drive=3|4 needs --hoists.
+TEST(RunCli, AHoistDriveFaultStopsTheHoistingMove) {
+  Background sim({kSim, "--listen", "127.0.0.1:0", "--quiet", "--hoists", "--fault",
+                  "drive=4,at=3.0,code=0x2310"},
+                 "unit ids 1 and 2", 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  ASSERT_GT(port, 0) << sim.log();
+  const auto drives = drivesim_drives_file(
+      temp("hoist-fault.json"), port, [](json& d) { outcome_margins(d); }, "drivesim-hoists.json");
+  const auto r = run_process(
+      {kCli, "run", kPresets + "/tandem-hoisting.json", "--drives", drives, "--json"}, 60000);
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  const auto j = parse_summary(r.out);
+  EXPECT_EQ(j.value("stop_reason", json()), "drive_fault") << r.out;
+  EXPECT_NE(r.err.find("hoist2"), std::string::npos) << r.err;
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  ::unlink(drives.c_str());
+  const auto bad = run_process({kSim, "--stall", "drive=3,at=1"}, 5000);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("served with --hoists"), std::string::npos) << bad.err;
+}
+
 TEST(RunCli, InjectedFaultExitsThreeWithTheReason) {
   auto sim = start_drivesim({"--fault", "drive=2,at=1.0,code=0x2310"});
   ASSERT_TRUE(sim.ok()) << sim.log();

@@ -295,6 +295,7 @@ class ControllerCore {
     std::uint64_t cycles = 0, late_cycles = 0;
     double max_track = 0, max_spacing = 0;
     std::array<SwingMeter, 2> swing{};  // per rope, the run's readings
+    std::optional<Angles> rest0;        // where the ropes hung at rest at the run's first row
     RunTrace trace;                     // per cycle, for the run's measured result
     bool trace_full = false;            // more cycles than kMaxTraceRows
     std::array<double, 2> start_x{};
