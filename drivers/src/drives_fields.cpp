@@ -123,6 +123,9 @@ constexpr NumberField<DriveLimits> kLimitsRows[] = {
     {.key = "jog_speed_m_s",
      .optional = &field_ref<&DriveLimits::jog_speed_m_s>,
      .range = &ranges::kJogSpeedMS,
+     .tab = DriveTabPlace::PerTrolley,
+     .label = "Jog speed [m/s]",
+     .step = 0.05,
      .commissioning = true},
 };
 
@@ -207,11 +210,15 @@ constexpr NumberField<PositionSensor> kPositionSensorRows[] = {
      .step = 0.01},
 };
 
-// drives[i].rope_length (a hoist drive's): rope = direction * position + offset_m.
+// drives[i].rope_length (a hoist drive's): rope = direction * position + offset_m. The tab
+// shows it in each hoist's column.
 constexpr NumberField<RopeMapping> kRopeMappingRows[] = {
     {.key = "offset_m",
      .value = &field_ref<&RopeMapping::offset_m>,
      .range = &ranges::kPositionOffsetM,
+     .tab = DriveTabPlace::PerTrolley,
+     .label = "Rope offset [m]",
+     .step = 0.01,
      .commissioning = true},
 };
 
@@ -274,8 +281,12 @@ std::vector<SettingChange> locked_setting_changes(const DrivesConfig& before,
                        p + "limits.", out);
     if (DrivesConfig::is_hoist(i)) {
       const auto k = static_cast<std::size_t>(i - 2);
-      add_locked_changes(fields::kRopeMapping, (*before.hoists)[k].rope, (*after.hoists)[k].rope,
-                         p + "rope_length.", out);
+      const RopeMapping &a = (*before.hoists)[k].rope, &b = (*after.hoists)[k].rope;
+      add_locked_changes(fields::kRopeMapping, a, b, p + "rope_length.", out);
+      // The sign is the mapping's too (an integer, beside the table): reversed, the hoist
+      // would pay out where the controller means to haul in.
+      if (a.direction != b.direction)
+        out.push_back({p + "rope_length.direction", "", a.direction, b.direction, {}});
     }
   }
   return out;

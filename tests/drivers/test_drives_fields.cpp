@@ -110,6 +110,19 @@ TEST(DrivesFields, LockedChangesNameAHoistsLimitAndRopeOffset) {
   EXPECT_EQ(c[1].new_value, 0.25);
 }
 
+// The rope mapping's sign is commissioning's too, though no row of the number table holds it.
+TEST(DrivesFields, LockedChangesNameAHoistsRopeDirection) {
+  DrivesConfig a = default_sim_config();
+  add_sim_hoists(a);
+  DrivesConfig b = a;
+  (*b.hoists)[0].rope.direction = -1;
+  const auto c = locked_setting_changes(a, b);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].field, "drives[2].rope_length.direction");
+  EXPECT_EQ(c[0].old_value, 1.0);
+  EXPECT_EQ(c[0].new_value, -1.0);
+}
+
 TEST(DrivesFields, TheDrivesTabShowsTheLimitsAndThePairsOwnWithLabels) {
   int per_trolley = 0, pair = 0;
   for (const auto& f : fields::kLimits) {
@@ -124,7 +137,7 @@ TEST(DrivesFields, TheDrivesTabShowsTheLimitsAndThePairsOwnWithLabels) {
       EXPECT_NE(f.label, nullptr) << f.key;
     }
   }
-  EXPECT_EQ(per_trolley, 5);  // travel min/max, speed, acceleration, tracking
+  EXPECT_EQ(per_trolley, 6);  // travel min/max, speed, acceleration, tracking, jog speed
   // spacing error limit, cycle period, swing trip limit, start swing limit, tilt limit
   EXPECT_EQ(pair, 5);
 }

@@ -798,14 +798,23 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
   }
   adapter_->setShaper(shaper_, c.crane);
   target_->setCase(c, shaper_);
+  // Hoist drives turned on on the form hang the simulated ropes where the case has them.
+  const std::array<double, 2> ropes = rope_lengths(c.crane);
+  settings_->setNewHoistRopes(ropes);
   // The built-in rig is set up for the crane's spacing so trolley 2 stands where the plan
-  // expects it; a drives file describes a real rig and is never moved.
+  // expects it, and its hoists, if any, for the case's ropes; a drives file describes a real
+  // rig and is never moved.
   if (defaults_ && adapter_->snapshot().state == ControllerState::Disconnected) {
     DrivesConfig d = drivesConfig();
     const DrivesConfig fresh = default_sim_config(c.crane.trolley_spacing);
     for (std::size_t i = 0; i < 2; ++i) {
       d.drives[i].limits = fresh.drives[i].limits;
       d.drives[i].sim = fresh.drives[i].sim;
+    }
+    for (std::size_t k = 0; d.hoists && k < 2; ++k) {
+      HoistDrive& h = (*d.hoists)[k];
+      if (h.drive.transport == Transport::Sim)
+        h.drive.sim.initial_position_m = h.rope.position(ropes[k]);
     }
     loadIntoUi(d);
   }

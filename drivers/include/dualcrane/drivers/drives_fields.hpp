@@ -15,8 +15,8 @@
 // in drives_config.cpp.)
 namespace dualcrane::drivers {
 
-// Where the studio's Drives tab shows a number: not at all, once in each trolley's column, or
-// once for the pair.
+// Where the studio's Drives tab shows a number: not at all, once in each drive's column (the
+// trolleys' page, and the hoists' for the tables a hoist drive has), or once for the pair.
 enum class DriveTabPlace { None, PerTrolley, Pair };
 
 // A row's way to its number: field_ref<&DriveLimits::max_speed_m_s>. (Functions, not member
@@ -92,7 +92,8 @@ extern const std::span<const NumberField<RopeMapping>> kRopeMapping;
 
 // Every number of the tables marked `commissioning` that differs between `before` and `after`,
 // named by its path in the file ("swing_limit_deg", "drives[1].limits.travel_max_m"): the pair's
-// first, then each drive's (the hoists' too, where both have them). No time set.
+// first, then each drive's (the hoists' too, where both have them, with their rope mapping's
+// direction). No time set.
 std::vector<SettingChange> locked_setting_changes(const DrivesConfig& before,
                                                   const DrivesConfig& after);
 
