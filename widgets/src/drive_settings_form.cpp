@@ -76,6 +76,8 @@ DriveSettingsForm::DriveSettingsForm(QWidget* parent) : QGroupBox(parent) {
   // Two pages, not four columns: the Drives tab's column is too narrow for the hoists beside
   // the trolleys at 1280 x 720.
   pages_ = named<QTabWidget>(this, QStringLiteral("driveSettingsPages"));
+  // No frame and no margins of their own: the pages take no width from the console's column.
+  pages_->setDocumentMode(true);
   pages_->addTab(buildDrivesPage(0), QString());
   pages_->addTab(buildDrivesPage(2), QString());
   grid->addWidget(pages_, row++, 0, 1, 4);
@@ -96,6 +98,7 @@ QWidget* DriveSettingsForm::buildDrivesPage(std::size_t first) {
   const bool hoists = first == 2;
   auto* page = new QWidget(this);
   auto* lay = new QVBoxLayout(page);
+  lay->setContentsMargins(0, lay->contentsMargins().top(), 0, 0);
   auto* columns = new QWidget(page);
   if (hoists) {
     has_hoists_ = named<QCheckBox>(page, QStringLiteral("hoistDrives"));

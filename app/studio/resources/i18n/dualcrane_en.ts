@@ -1712,6 +1712,14 @@
             <source>Tilt limit</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>Jog speed [m/s]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Rope offset [m]</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveSettingsForm</name>
@@ -1781,6 +1789,46 @@
         </message>
         <message>
             <source>off</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Trolleys</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoists</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoist drives (one per crane)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Each crane&apos;s hoist as a drive of its own (&quot;role&quot;: &quot;hoist&quot; in the drives file), the ropes following its position. Turned on here: the built-in simulator&apos;s, at the case&apos;s ropes.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>&lt;b&gt;Hoist %1&lt;/b&gt;</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hoist %1</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>max</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Rope direction</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>as counted</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>reversed</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -1757,6 +1757,14 @@
             <source>Tilt limit</source>
             <translation>倾斜限值</translation>
         </message>
+        <message>
+            <source>Jog speed [m/s]</source>
+            <translation>点动速度 [m/s]</translation>
+        </message>
+        <message>
+            <source>Rope offset [m]</source>
+            <translation>绳长偏移 [m]</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::DriveSettingsForm</name>
@@ -1827,6 +1835,46 @@
         <message>
             <source>off</source>
             <translation>关</translation>
+        </message>
+        <message>
+            <source>Trolleys</source>
+            <translation>小车</translation>
+        </message>
+        <message>
+            <source>Hoists</source>
+            <translation>起升</translation>
+        </message>
+        <message>
+            <source>Hoist drives (one per crane)</source>
+            <translation>起升驱动（每台起重机一个）</translation>
+        </message>
+        <message>
+            <source>Each crane&apos;s hoist as a drive of its own (&quot;role&quot;: &quot;hoist&quot; in the drives file), the ropes following its position. Turned on here: the built-in simulator&apos;s, at the case&apos;s ropes.</source>
+            <translation>每台起重机的起升机构作为独立驱动（驱动文件中的 &quot;role&quot;: &quot;hoist&quot;），绳长随其位置变化。在此开启时：使用内置仿真器的起升驱动，绳长取工况的绳长。</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Hoist %1&lt;/b&gt;</source>
+            <translation>&lt;b&gt;起升 %1&lt;/b&gt;</translation>
+        </message>
+        <message>
+            <source>Hoist %1</source>
+            <translation>起升 %1</translation>
+        </message>
+        <message>
+            <source>max</source>
+            <translation>最大</translation>
+        </message>
+        <message>
+            <source>Rope direction</source>
+            <translation>绳长方向</translation>
+        </message>
+        <message>
+            <source>as counted</source>
+            <translation>按计数方向</translation>
+        </message>
+        <message>
+            <source>reversed</source>
+            <translation>反向</translation>
         </message>
     </context>
     <context>
