@@ -494,9 +494,8 @@ void DriveSettingsForm::retranslate() {
   pages_->setTabText(1, tr("Hoists"));
   has_hoists_->setText(tr("Hoist drives (one per crane)"));
   has_hoists_->setToolTip(
-      tr("Each crane's hoist as a drive of its own (\"role\": \"hoist\" in the drives file), "
-         "the ropes following its position. Turned on here: the built-in simulator's, at the "
-         "case's ropes."));
+      tr("Each crane's hoist as a drive of its own, its rope following its position. Turned on "
+         "here: the built-in simulator's, at the case's ropes."));
   for (std::size_t i = 0; i < kDrives; ++i) {
     TransportRow& r = transports_[i];
     const bool hoist = DrivesConfig::is_hoist(static_cast<int>(i));

@@ -1804,7 +1804,7 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Each crane&apos;s hoist as a drive of its own (&quot;role&quot;: &quot;hoist&quot; in the drives file), the ropes following its position. Turned on here: the built-in simulator&apos;s, at the case&apos;s ropes.</source>
+            <source>Each crane&apos;s hoist as a drive of its own, its rope following its position. Turned on here: the built-in simulator&apos;s, at the case&apos;s ropes.</source>
             <translation type="unfinished" />
         </message>
         <message>

@@ -1849,8 +1849,8 @@
             <translation>起升驱动（每台起重机一个）</translation>
         </message>
         <message>
-            <source>Each crane&apos;s hoist as a drive of its own (&quot;role&quot;: &quot;hoist&quot; in the drives file), the ropes following its position. Turned on here: the built-in simulator&apos;s, at the case&apos;s ropes.</source>
-            <translation>每台起重机的起升机构作为独立驱动（驱动文件中的 &quot;role&quot;: &quot;hoist&quot;），绳长随其位置变化。在此开启时：使用内置仿真器的起升驱动，绳长取工况的绳长。</translation>
+            <source>Each crane&apos;s hoist as a drive of its own, its rope following its position. Turned on here: the built-in simulator&apos;s, at the case&apos;s ropes.</source>
+            <translation>每台起重机的起升机构作为独立驱动，绳长随其位置变化。在此开启时：使用内置仿真器的起升驱动，绳长取工况的绳长。</translation>
         </message>
         <message>
             <source>&lt;b&gt;Hoist %1&lt;/b&gt;</source>
