@@ -460,7 +460,10 @@ void DriveSettingsForm::retranslateLockTips() {
   const auto tip = [&](QWidget* w, bool commissioning) {
     const auto it = issues_.find(w);
     w->setToolTip(it != issues_.end() ? it->second : commissioning ? lockTip : QString());
-    w->setStyleSheet(it != issues_.end() ? tint : QString());
+    // Only when it changes: each new style sheet re-polishes the box, and the console shows
+    // the issues at every recheck.
+    const QString style = it != issues_.end() ? tint : QString();
+    if (w->styleSheet() != style) w->setStyleSheet(style);
   };
   for (const LimitRow& lr : limits_)
     for (QAbstractSpinBox* b : lr.boxes) tip(b, lr.field->commissioning);
