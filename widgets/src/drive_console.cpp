@@ -799,6 +799,11 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
   }
   adapter_->setShaper(shaper_, c.crane);
   target_->setCase(c, shaper_);
+  followCaseOnBuiltInRig(c);
+  recheck();
+}
+
+void DriveConsole::followCaseOnBuiltInRig(const Config& c) {
   // Hoist drives turned on on the form hang the simulated ropes where the case has them.
   const std::array<double, 2> ropes = rope_lengths(c.crane);
   settings_->setNewHoistRopes(ropes);
@@ -819,7 +824,6 @@ void DriveConsole::setPlan(const Config& c, TrajectoryPtr shaped_displacement,
     }
     loadIntoUi(d);
   }
-  recheck();
 }
 
 void DriveConsole::setCaseReadiness(const QStringList& reasons) {

@@ -192,6 +192,9 @@ class DriveConsole : public QWidget {
   void operatingChanged(bool operating);
 
  private:
+  // setPlan's part for the built-in simulated rig: its trolleys at the case's spacing, its
+  // hoists on the case's ropes (a drives file's rig stays as it is).
+  void followCaseOnBuiltInRig(const Config& c);
   struct DriveRow {
     QGroupBox* box = nullptr;
     QLabel* state = nullptr;
