@@ -328,9 +328,11 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     }
   }
 
-  // A jog command; `p` (may be null) gets the outcome of the run it starts or continues.
-  void do_jog(double command, const JogOptions& jopt,
-              const std::shared_ptr<std::promise<RunSummary>>& p) {
+  // A jog command (`jog` gives it to the core: a trolley or a hoist jog, `moves` when it is a
+  // finite, non-zero command); `p` (may be null) gets the outcome of the run it starts or
+  // continues.
+  template <class Jog>
+  void do_jog(bool moves, Jog jog, const std::shared_ptr<std::promise<RunSummary>>& p) {
     const auto refuse = [&](const Text& why) {
       RunSummary refused;
       refused.stop_text = why;
@@ -338,8 +340,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
       if (p) p->set_value(refused);
     };
     // A jog that starts a run opens its log first, as start() does; never over a move's.
-    const bool begins = core.state() == ControllerState::Armed && command != 0 &&
-                        std::isfinite(command) && !core.run_active() &&
+    const bool begins = core.state() == ControllerState::Armed && moves && !core.run_active() &&
                         allowed(core.state(), core.stop_latched(), Command::Jog).ok;
     if (begins && run_promise)
       return refuse(Text(texts::kCannotJog, {Text(texts::kRunStillReporting)}));
@@ -352,7 +353,7 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
         return refuse(why);
       }
     }
-    const Permission ok = core.jog(now(), command, jopt);
+    const Permission ok = jog(now());
     if (p) {
       if (!ok.ok) {
         refuse(Text(texts::kCannotJog, {Text::permission(ok.why)}));
@@ -564,17 +565,43 @@ void DualDriveController::stop(const Text& reason) {
   });
 }
 
+namespace {
+bool jog_moves(std::initializer_list<double> command) {
+  bool moves = false;
+  for (const double c : command) {
+    if (!std::isfinite(c)) return false;
+    moves = moves || c != 0;
+  }
+  return moves;
+}
+}  // namespace
+
 void DualDriveController::jog(double command, const JogOptions& opt) {
   auto impl = impl_;
-  asio::post(impl->io, [impl, command, opt] { impl->do_jog(command, opt, nullptr); });
+  asio::post(impl->io, [impl, command, opt] {
+    impl->do_jog(
+        jog_moves({command}), [&](double t) { return impl->core.jog(t, command, opt); }, nullptr);
+  });
 }
 
 std::future<RunSummary> DualDriveController::start_jog(double command, const JogOptions& opt) {
   auto p = std::make_shared<std::promise<RunSummary>>();
   auto f = p->get_future();
   auto impl = impl_;
-  asio::post(impl->io, [impl, command, opt, p] { impl->do_jog(command, opt, p); });
+  asio::post(impl->io, [impl, command, opt, p] {
+    impl->do_jog(
+        jog_moves({command}), [&](double t) { return impl->core.jog(t, command, opt); }, p);
+  });
   return f;
+}
+
+void DualDriveController::jog_hoists(std::array<double, 2> command, const JogOptions& opt) {
+  auto impl = impl_;
+  asio::post(impl->io, [impl, command, opt] {
+    impl->do_jog(
+        jog_moves({command[0], command[1]}),
+        [&](double t) { return impl->core.jog_hoists(t, command, opt); }, nullptr);
+  });
 }
 
 void DualDriveController::set_shaper(const Shaper& s, const std::optional<CraneParams>& crane) {

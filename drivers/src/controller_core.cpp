@@ -44,6 +44,16 @@ void ControllerCore::build_ramps() {
   if (jog_load_.limited && jog_load_.acceleration_m_s2 > 0)
     accel = std::min(accel, jog_load_.acceleration_m_s2);
   for (auto& r : ref_.ramp) r.emplace(std::min(a.jog_speed(), b.jog_speed()), accel);
+  if (!cfg_.hoists) return;
+  // Each hoist alone on its own limits; both together on the tighter ones (ropes kept equal).
+  const auto& h1 = cfg_.drive(2).limits;
+  const auto& h2 = cfg_.drive(3).limits;
+  for (int k = 0; k < 2; ++k) {
+    const auto& l = cfg_.drive(k + 2).limits;
+    ref_.hoist[static_cast<std::size_t>(k)].ramp.emplace(l.jog_speed(), l.max_acceleration_m_s2);
+  }
+  ref_.hoist_joint.emplace(std::min(h1.jog_speed(), h2.jog_speed()),
+                           std::min(h1.max_acceleration_m_s2, h2.max_acceleration_m_s2));
 }
 
 bool ControllerCore::enabled() const {
@@ -222,7 +232,8 @@ Snapshot ControllerCore::snapshot() const {
   s.plan_duration_s = plan_ && !figures_.jog ? plan_->duration_s() : 0;
   const auto* jog = std::get_if<JogRun>(&run_);
   s.jog_command = state_ == ControllerState::Jogging && jog ? jog->cmd : 0.0;
-  s.jog_at_travel_limit = ref_.limited;
+  if (state_ == ControllerState::Jogging && jog) s.hoist_jog_command = jog->hoist_cmd;
+  s.jog_at_travel_limit = ref_.limited || ref_.hoist_limited;
   s.spacing_error_m = tracking_valid_ ? spacing_err_ : 0;
   s.max_tracking_error_m = figures_.max_track;
   s.max_spacing_error_m = figures_.max_spacing;
@@ -268,6 +279,10 @@ DriveSnapshot ControllerCore::drive_snapshot(int i, const LiveState& live) const
   if (cfg_.drive(i).speed_reference() && enabled()) o.speed_reference_m_s = r.last_reference;
   if (!trolley) {
     if (r.have_fb) o.ramp_time_s = r.fb.ramp_time_s;
+    // A hoist's rest as its position (the rope's through the mapping), as a trolley's is.
+    if (std::holds_alternative<JogRun>(run_) &&
+        (state_ == ControllerState::Jogging || state_ == ControllerState::Decelerating))
+      o.predicted_rest_m = (*cfg_.hoists)[k].rope.position(ref_.hoist[k].rest_l);
     return o;
   }
   o.swing = live.swing[k];

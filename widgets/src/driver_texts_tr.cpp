@@ -72,6 +72,9 @@ namespace {
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "jog command {0} is not a number in -1..1"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts", "jog refused: {0}"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
+                      "no hoist drives to jog: the drives file has no drive with \"role\": "
+                      "\"hoist\""),
+    QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "jog started ({0}, {1} impulses over {2}; at most {3}, {4})"),
     QT_TRANSLATE_NOOP("dualcrane::DriverTexts",
                       "no shaped stop: {0}; quick stop of both trolleys instead"),

@@ -154,7 +154,8 @@ struct DriveSnapshot {
   // This crane's rope length its rope_length_sensor read last [m]; none without one.
   std::optional<double> rope_length_m;
   // Where this trolley's setpoint comes to rest [m] while jogging or decelerating (the shaped
-  // stop's end, or a jog's should its command go to 0 now): exact for the ramp and shaper.
+  // stop's end, or a jog's should its command go to 0 now): exact for the ramp and shaper. A
+  // hoist's in a jog likewise, as its position (rope through the mapping).
   std::optional<double> predicted_rest_m;
 };
 
@@ -184,9 +185,11 @@ struct Snapshot {
   // Empty when arm() would be accepted now; else why not, e.g. "trolley 1: quick stop active
   // (a stop not yet reset)", "trolley 2 is enabled by another master".
   std::string not_ready_to_arm;
-  Text not_ready_text{};             // the same, structured
-  double jog_command = 0;            // the operator's jog command in effect, -1..1
+  Text not_ready_text{};                      // the same, structured
+  double jog_command = 0;                     // the operator's jog command in effect, -1..1
+  std::array<double, 2> hoist_jog_command{};  // per crane's hoist, -1..1, + raises the hook
   bool jog_at_travel_limit = false;  // the jog is held back to stop inside the travel limits
+                                     // (a trolley's, or a hoist's rope range)
   double cycle_lateness_ms = 0;      // how late the latest cycle woke up against its schedule
   std::uint64_t total_cycles = 0;    // since connect, idle polling included
 };
@@ -352,6 +355,14 @@ class DualDriveController {
   // The same, with the run's outcome as a future (for a scripted jog): ready when the run this
   // call starts (or continues) ends, or at once when refused.
   std::future<RunSummary> start_jog(double command, const JogOptions& opt = {});
+  // The operator's hoist jog (with hoist drives): per crane, -1..1 of its hoist's jog speed
+  // (limits.jog_speed_m_s; both on one command: the lower one's), + raising the hook. In the
+  // same jog session as jog() (either may start it), with the same heartbeat (each repeats its
+  // own command), stops and supervision; ramp-limited to each hoist's acceleration limit
+  // (both together: the lower), held back where a rope could not come to rest inside its
+  // hoist's travel limits, and shaped with set_shaper()'s impulses while the ropes change
+  // unequally. Refused (an event) without hoist drives, and as jog() is.
+  void jog_hoists(std::array<double, 2> command, const JogOptions& opt = {});
   // The impulses that shape jogs and operator stops (the crane config's designed shaper);
   // default unshaped (a plain ramp stop). Takes effect from the next jog or stop. With `crane`
   // (the config's, at the spacing the trolleys keep), the swing limit measures a jog's swing

@@ -171,6 +171,11 @@ class ControllerCore {
   // The operator's jog command (DualDriveController::jog); refused in words (and an event)
   // unless allowed(Command::Jog) and the command is finite.
   Permission jog(double now, double command, const JogOptions& opt = {});
+  // The operator's hoist jog (DualDriveController::jog_hoists): per crane, -1..1 of its hoist's
+  // jog speed, + raising the hook (the rope shortens). The same jog session, heartbeat, stops and
+  // supervision as jog() (a jog may move trolleys and hoists at once, each axis repeating its
+  // own command); refused in words as jog() is, and without hoist drives.
+  Permission jog_hoists(double now, std::array<double, 2> command, const JogOptions& opt = {});
   // The impulses for jogs and shaped stops (default unshaped); used from the next jog or stop.
   void set_shaper(const Shaper& s);
   // The crane the jogs move (the run's config, at the trolleys' spacing): while jogging, the
@@ -282,9 +287,15 @@ class ControllerCore {
   // A jog session: from the jog that starts moving until at rest (and opt.hold_s after).
   struct JogRun {
     JogOptions opt;
-    double t0 = 0;                   // that first jog
-    double cmd = 0, last_cmd_t = 0;  // the operator's latest command, and when it came
-    double rest_since = -1;          // at rest since then (Armed, holding for opt.hold_s)
+    double t0 = 0;                      // that first jog
+    double cmd = 0, last_cmd_t = 0;     // the operator's latest trolley command, and when it came
+    std::array<double, 2> hoist_cmd{};  // the latest hoist command per crane (+ raises)
+    double hoist_cmd_t = 0;             // when it came
+    double rest_since = -1;             // at rest since then (Armed, holding for opt.hold_s)
+    void release() {
+      cmd = 0;
+      hoist_cmd = {};
+    }
   };
   using Run = std::variant<NoRun, MoveRun, JogRun>;
   // What the current run reports (snapshot, summary(), log rows); kept when it ends, until
@@ -310,6 +321,23 @@ class ControllerCore {
     double prev_t = 0;               // the latest step
     bool limited = false;            // the jog is held back by a travel limit
     bool stop_latches = false;       // Decelerating ends in a latched quick stop at rest
+    // The hoists' references in a jog, in rope length (their limits' unit). Both hoists on one
+    // command change both ropes alike, which moves only the rest angle: they follow one ramp
+    // (the tighter hoist's limits, so the ropes stay equal), unshaped. Once the commands
+    // differ the ropes change unequally, which tilts and swings the load: from then until
+    // both are at rest each rope follows its own hoist's ramp through a RealtimeShaper (the
+    // trolleys' shaper and phase rate), reset to the speed it had, so nothing jumps.
+    struct Hoist {
+      std::optional<RampLimiter> ramp;  // its own jog speed and acceleration limit
+      std::optional<RealtimeShaper> rt;
+      double base_l = 0;    // shaped: rope = base + shaped position
+      double l = 0, v = 0;  // the reference now: rope length [m] and its rate [m/s]
+      double rest_l = 0;    // where it comes to rest, should its command go to 0 now
+    };
+    std::array<Hoist, 2> hoist;
+    std::optional<RampLimiter> hoist_joint;  // both hoists on one command
+    bool hoist_shaped = false;
+    bool hoist_limited = false;  // the hoist jog is held back by a rope limit
   };
 
   DriveRequest& request(int i, RequestKind kind);
@@ -406,6 +434,17 @@ class ControllerCore {
   void exchange();
   void check_jog_heartbeat(double now);
   double held_at_travel_limit(double now, double c, double dt);
+  enum class JogAxis { Trolleys, Hoists };
+  // jog() and jog_hoists(): one path, `c` the trolleys' command twice or each hoist's.
+  Permission jog_axis(double now, JogAxis axis, std::array<double, 2> c, const JogOptions& opt);
+  // Why this jog command is refused now (empty: it is not).
+  Text jog_refusal(JogAxis axis, const std::array<double, 2>& c) const;
+  void begin_hoist_jog(double now);
+  // One step of the hoists' jog references (JogRun), `rate` the shaper's phase rate.
+  void step_hoist_jog(double now, double dt, double rate);
+  void shape_hoists(double since, double rate);
+  std::array<double, 2> hoists_held_at_rope_limit(double now, std::array<double, 2> u, double dt);
+  bool hoists_at_rest() const;
   void begin_jog(double now, const JogOptions& opt);
   bool begin_shaped_stop(double now, StopReason reason, const Text& why);
   void step_jog(double now);
@@ -414,6 +453,9 @@ class ControllerCore {
   void build_ramps();
   const std::optional<CraneParams>& supervised_crane() const;
   Text travel_problem(const std::array<double, 2>& rest) const;
+  // Why drive i resting at `rest` (a trolley's position, a hoist's rope) would be beyond its
+  // travel limits ("" when within).
+  Text beyond_travel(int i, double rest) const;
 
   DrivesConfig cfg_;
   // Every drive: [0], [1] the trolleys, [2], [3] the hoists (DrivesConfig::drive(i)); n_ of

@@ -83,6 +83,8 @@ enum class ControllerState;
   X(kRestBeyondMax, "{0} would come to rest at {1}, beyond drives[{2}].limits.travel_max_m = {3}") \
   X(kJogNotANumber, "jog command {0} is not a number in -1..1")                                 \
   X(kJogRefused, "jog refused: {0}")                                                            \
+  X(kNoHoistDrives, "no hoist drives to jog: the drives file has no drive with \"role\": "     \
+                    "\"hoist\"")                                                               \
   X(kJogStarted, "jog started ({0}, {1} impulses over {2}; at most {3}, {4})")                  \
   X(kNoShapedStop, "no shaped stop: {0}; quick stop of both trolleys instead")                  \
   X(kShapedStop, "shaped stop of both trolleys ({0}): {1}")                                     \
