@@ -189,9 +189,13 @@ void ControllerCore::log_row() {
     if (d_[i].have_fb) row.hook_load_n[i] = d_[i].fb.hook_load_n;
     row.rope_length_m[i] = rope_length(static_cast<int>(i));
   }
-  // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels).
-  const bool moving = std::fabs(d_[0].fb.velocity_m_s) > cfg_.standstill_speed_m_s ||
-                      std::fabs(d_[1].fb.velocity_m_s) > cfg_.standstill_speed_m_s;
+  // The swing the run leaves, from the readings alone (SwingMeter: no model, bias cancels):
+  // residual only once every drive stands, the hoists too (hoisting moves the rest angle).
+  bool moving = false;
+  for (int i = 0; i < n_; ++i) {
+    const DriveRt& r = d_[static_cast<std::size_t>(i)];
+    moving = moving || std::fabs(r.fb.velocity_m_s) > cfg_.standstill_speed_m_s;
+  }
   for (std::size_t i = 0; i < 2; ++i) {
     if (row.theta_meas_deg[i]) figures_.swing[i].add(figures_.t, *row.theta_meas_deg[i], moving);
   }

@@ -19,6 +19,7 @@ add_executable(test_drivers
   test_calibration.cpp test_replay_run.cpp test_motion_gate.cpp test_support.cpp
   test_joystick.cpp test_drive_profile.cpp test_speed_drives.cpp test_fieldbus_loss.cpp
   test_two_masters.cpp test_run_result.cpp test_verification.cpp test_hoist_drives.cpp
+  test_hoist_jog.cpp
   process.cpp)
 target_link_libraries(test_drivers PRIVATE dualcrane_drivers GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_drivers PRIVATE ${_defs})

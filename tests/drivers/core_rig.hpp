@@ -82,6 +82,11 @@ class CoreRig {
     pump();
     return p;
   }
+  Permission jog_hoists(std::array<double, 2> command, const JogOptions& opt = {}) {
+    const auto p = core->jog_hoists(now, command, opt);
+    pump();
+    return p;
+  }
 
   std::optional<CommandResult> result(std::uint64_t ticket) const {
     const auto it = done.find(ticket);
