@@ -16,6 +16,7 @@
 #include "drive_console_support.hpp"
 #include "dualcrane/config.hpp"
 #include "dualcrane/drivers/drive_model.hpp"
+#include "dualcrane/drivers/drives_config.hpp"
 #include "dualcrane/drivers/simulated_drive.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/scenario.hpp"
@@ -346,6 +347,63 @@ class TestJogConsole : public QObject {
           before, after, before / after);
     QVERIFY2(before >= 5 * after,
              qPrintable(QStringLiteral("%1 deg before, %2 deg after").arg(before).arg(after)));
+  }
+
+  // Hoist drives: the hoist row is shown and Page Up taken; Shift+Page Up jogs crane 1's hook
+  // alone (its hoist moves, crane 2's stays), kept up past the heartbeat, and letting go brings
+  // it to rest with the jog back in Armed. Without hoist drives neither.
+  void pageUpJogsTheHooksOfTheChosenCranes() {
+    DriveConsole dc;
+    JogPanel* j = dc.jogPanel();
+    setPlan(dc, shortMove());
+    dc.show();
+    QVERIFY(!j->hoistsShown());
+    QVERIFY(j->raiseButton()->isHidden());
+    QVERIFY(j->takesKey(j, Qt::Key_Right));
+    QVERIFY(!j->takesKey(j, Qt::Key_PageUp));
+    drivers::DrivesConfig cfg = dc.drivesConfig();
+    drivers::add_sim_hoists(cfg);
+    QString error;
+    QVERIFY2(dc.setDrivesConfig(cfg, &error), qPrintable(error));
+    QVERIFY(j->hoistsShown());
+    QVERIFY(!j->raiseButton()->isHidden());
+    QVERIFY(j->takesKey(j, Qt::Key_PageUp));
+    QVERIFY(connectAndArm(dc));
+    // The ropes as the controller measures them: each hoist's position through its mapping.
+    const auto rope = [&](std::size_t k) {
+      const auto& h = dc.adapter()->snapshot().hoists;
+      return h.size() == 2 && h[k].rope_length_m ? *h[k].rope_length_m : NAN;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(rope(0)) && std::isfinite(rope(1)), kTimeoutMs);
+    const double l1 = rope(0), l2 = rope(1);
+    j->setFraction(0.5);
+    QTest::keyPress(j, Qt::Key_PageUp, Qt::ShiftModifier);
+    QTRY_COMPARE_WITH_TIMEOUT(state(dc), ControllerState::Jogging, kTimeoutMs);
+    QCOMPARE(j->hoistHeld(), 1);
+    QTest::qWait(1200);  // longer than the heartbeat: the panel keeps re-sending
+    QCOMPARE(state(dc), ControllerState::Jogging);
+    const auto c = dc.adapter()->snapshot().hoist_jog_command;
+    QVERIFY2(std::abs(c[0] - 0.5) < 1e-9 && c[1] == 0.0,
+             qPrintable(QStringLiteral("%1, %2").arg(c[0]).arg(c[1])));
+    QVERIFY2(j->statusLabel()->text().contains(QStringLiteral("Raising crane 1's hook")),
+             qPrintable(j->statusLabel()->text()));
+    QTest::keyRelease(j, Qt::Key_PageUp, Qt::ShiftModifier);
+    QCOMPARE(j->hoistHeld(), 0);
+    QVERIFY2(QTest::qWaitFor(
+                 [&] {
+                   const auto& h = dc.adapter()->snapshot().hoists;
+                   return state(dc) == ControllerState::Armed && h.size() == 2 &&
+                          std::abs(h[0].actual_velocity_m_s) < 1e-4;
+                 },
+                 kTimeoutMs),
+             qPrintable(dc.logText()));
+    QVERIFY2(rope(0) < l1 - 0.02, qPrintable(QStringLiteral("%1 -> %2 m").arg(l1).arg(rope(0))));
+    QVERIFY2(std::abs(rope(1) - l2) < 1e-4,
+             qPrintable(QStringLiteral("%1 -> %2 m").arg(l2).arg(rope(1))));
+    const auto& s = dc.adapter()->snapshot();
+    QVERIFY2(!s.stop_latched, s.stop_message.c_str());
+    QVERIFY(s.stop_reason != drivers::StopReason::JogTimeout);
+    dc.disconnectDrives();
   }
 
   void plansCarryTheCrane() {

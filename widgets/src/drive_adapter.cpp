@@ -580,14 +580,14 @@ void DriveAdapter::nameRunLog() {
                false);
 }
 
-void DriveAdapter::jog(double command) {
+bool DriveAdapter::beginJog(bool moves) {
   if (!controller_) {
     emit message(tr("Jog refused: %1").arg(tr("no drives connected")), true);
-    return;
+    return false;
   }
-  if (refuse(Command::Jog) || refuseWhileShaperPending(tr("Jog"))) return;
+  if (refuse(Command::Jog) || refuseWhileShaperPending(tr("Jog"))) return false;
   // A jog from Armed opens a run (and its log), as a move does; the rest only steer it.
-  if (snapshot_.state == ControllerState::Armed && command != 0.0 && !jog_run_) {
+  if (snapshot_.state == ControllerState::Armed && moves && !jog_run_) {
     jog_run_ = true;
     {
       const std::lock_guard lock(shared_->mu);
@@ -595,7 +595,15 @@ void DriveAdapter::jog(double command) {
     }
     nameRunLog();
   }
-  controller_->jog(command);
+  return true;
+}
+
+void DriveAdapter::jog(double command) {
+  if (beginJog(command != 0.0)) controller_->jog(command);
+}
+
+void DriveAdapter::jogHoists(std::array<double, 2> command) {
+  if (beginJog(command[0] != 0.0 || command[1] != 0.0)) controller_->jog_hoists(command);
 }
 
 void DriveAdapter::setShaper(const Shaper& shaper, const std::optional<CraneParams>& crane) {

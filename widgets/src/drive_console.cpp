@@ -166,6 +166,7 @@ QWidget* DriveConsole::buildLeftColumn() {
   jog_ = new JogPanel(adapter_, this);
   leftLay->addWidget(jog_);
   connect(jog_, &JogPanel::jogCommand, this, &DriveConsole::jog);
+  connect(jog_, &JogPanel::hoistJogCommand, this, &DriveConsole::jogHoists);
   connect(jog_, &JogPanel::logLine, this, &DriveConsole::appendLog);
   connect(jog_, &JogPanel::refused, this,
           [this](const QString& why) { appendLog(tr("Jog refused: %1.").arg(why), true); });
@@ -828,6 +829,7 @@ void DriveConsole::recheck() {
                                  ? drivesConfig()
                                  : adapter_->drivesConfig();
   if (target_) target_->setDrives(shown);
+  if (jog_) jog_->setHoists(shown.hoists.has_value());
   speed_traces_->setSpeedDrives(
       {shown.drives[0].speed_reference(), shown.drives[1].speed_reference()});
   if (views_) views_->setTabVisible(1, speed_traces_->shown());
@@ -1540,8 +1542,18 @@ SimPlant DriveConsole::simPlant() const {
 }
 
 void DriveConsole::jog(double command) {
+  jogRunStarts(command != 0.0);
+  adapter_->jog(command);
+}
+
+void DriveConsole::jogHoists(double crane1, double crane2) {
+  jogRunStarts(crane1 != 0.0 || crane2 != 0.0);
+  adapter_->jogHoists({crane1, crane2});
+}
+
+void DriveConsole::jogRunStarts(bool moves) {
   // A jog from Armed is a new run: the live plot starts over, without a prediction.
-  if (command != 0.0 && adapter_->snapshot().state == ControllerState::Armed &&
+  if (moves && adapter_->snapshot().state == ControllerState::Armed &&
       adapter_->permission(Command::Jog).ok) {
     for (int g = 0; g < plot_->graphCount(); ++g) plot_->graph(g)->data()->clear();
     speed_traces_->clear();
@@ -1559,7 +1571,6 @@ void DriveConsole::jog(double command) {
         *adapter_, adapter_->drivesConfig(),
         config_ ? config_->crane.trolley_spacing : base_.drives[1].sim.initial_position_m));
   }
-  adapter_->jog(command);
 }
 
 void DriveConsole::stop() {

@@ -3,6 +3,7 @@
 
 #include <QAbstractSpinBox>
 #include <QApplication>
+#include <QComboBox>
 #include <QEvent>
 #include <QGridLayout>
 #include <QKeyEvent>
@@ -36,6 +37,18 @@ bool isEditor(const QObject* o) {
 
 int direction(int key) {
   return key == Qt::Key_Left ? -1 : key == Qt::Key_Right ? 1 : 0;
+}
+
+// Page Up raises the hooks, Page Down lowers them.
+int hoistDirection(int key) {
+  return key == Qt::Key_PageUp ? 1 : key == Qt::Key_PageDown ? -1 : 0;
+}
+
+// Which hooks a Page Up / Page Down moves: Shift crane 1's, Ctrl crane 2's, else both.
+int hoistCranes(Qt::KeyboardModifiers m) {
+  if (m & Qt::ShiftModifier) return JogPanel::Crane1Hook;
+  if (m & Qt::ControlModifier) return JogPanel::Crane2Hook;
+  return JogPanel::BothHooks;
 }
 
 }  // namespace
@@ -75,6 +88,7 @@ JogPanel::JogPanel(DriveAdapter* adapter, QWidget* parent) : QGroupBox(parent), 
   connect(speed_, &QSlider::valueChanged, this, [this] {
     speed_value_->setText(QStringLiteral("%1 %").arg(speed_->value()));
     if (held_ != 0 || joy_jogging_) send();  // a new speed while held takes effect at once
+    if (hoist_held_ != 0) sendHoists();
   });
   status_ = wrapped_label(this, QStringLiteral("jogStatusLabel"));
   refusal_ = wrapped_label(this, QStringLiteral("jogRefusalLabel"));
@@ -86,6 +100,29 @@ JogPanel::JogPanel(DriveAdapter* adapter, QWidget* parent) : QGroupBox(parent), 
   joy_button_->setCheckable(true);
   joy_button_->setFocusPolicy(Qt::TabFocus);
   joy_ = new JoystickInput(this);
+  hoist_label_ = new QLabel(this);
+  raise_ = named<QPushButton>(this, QStringLiteral("hoistRaiseButton"));
+  raise_->setText(QStringLiteral("▲"));
+  lower_ = named<QPushButton>(this, QStringLiteral("hoistLowerButton"));
+  lower_->setText(QStringLiteral("▼"));
+  for (QPushButton* b : {raise_, lower_}) {
+    b->setFocusPolicy(Qt::NoFocus);  // held, like ◀ / ▶
+    b->setMinimumWidth(56);
+    b->setFont(back_->font());
+  }
+  hoist_cranes_ = named<QComboBox>(this, QStringLiteral("hoistCranesBox"));
+  hoist_cranes_->setFocusPolicy(Qt::NoFocus);
+  hoist_cranes_->addItems({QString(), QString(), QString()});  // texts: retranslate()
+  hoist_keys_ = wrapped_label(this, QStringLiteral("hoistKeysLabel"));
+  connect(raise_, &QPushButton::pressed, this,
+          [this] { pressHoists(1, hoist_cranes_->currentIndex()); });
+  connect(lower_, &QPushButton::pressed, this,
+          [this] { pressHoists(-1, hoist_cranes_->currentIndex()); });
+  for (QPushButton* b : {raise_, lower_}) {
+    connect(b, &QPushButton::released, this, [this] {
+      if (hoist_key_held_ == 0) releaseHoists();
+    });
+  }
   connect(joy_button_, &QPushButton::toggled, this, &JogPanel::setJoystickOpen);
   connect(joy_, &JoystickInput::command, this, [this](double c, bool) { joystickCommand(c); });
   connect(joy_, &JoystickInput::lost, this, &JogPanel::joystickLost);
@@ -97,16 +134,23 @@ JogPanel::JogPanel(DriveAdapter* adapter, QWidget* parent) : QGroupBox(parent), 
   grid->addWidget(speed_, 0, 3);
   grid->addWidget(speed_value_, 0, 4);
   grid->setColumnStretch(3, 1);
-  grid->addWidget(status_, 1, 0, 1, 5);
-  grid->addWidget(refusal_, 2, 0, 1, 5);
+  grid->addWidget(raise_, 1, 0);
+  grid->addWidget(lower_, 1, 1);
+  grid->addWidget(hoist_label_, 1, 2);
+  grid->addWidget(hoist_cranes_, 1, 3, 1, 2);
+  grid->addWidget(hoist_keys_, 2, 0, 1, 5);
+  grid->addWidget(status_, 3, 0, 1, 5);
+  grid->addWidget(refusal_, 4, 0, 1, 5);
   joy_label_ = new QLabel(this);
-  grid->addWidget(joy_label_, 3, 0, 1, 2);
-  grid->addWidget(joy_device_, 3, 2, 1, 2);
-  grid->addWidget(joy_button_, 3, 4);
+  grid->addWidget(joy_label_, 5, 0, 1, 2);
+  grid->addWidget(joy_device_, 5, 2, 1, 2);
+  grid->addWidget(joy_button_, 5, 4);
+  setHoists(false);
 
   heartbeat_.setInterval(resendIntervalMs());
   connect(&heartbeat_, &QTimer::timeout, this, [this] {
     if (held_ != 0 || joy_jogging_) send();
+    if (hoist_held_ != 0) sendHoists();
   });
   connect(adapter_, &DriveAdapter::stateChanged, this, &JogPanel::refresh);
   qApp->installEventFilter(this);
@@ -158,7 +202,7 @@ void JogPanel::release() {
   key_held_ = 0;
   if (held_ == 0) return;
   held_ = 0;
-  heartbeat_.stop();
+  if (hoist_held_ == 0) heartbeat_.stop();
   joy_jogging_ = false;  // the stick goes back to the centre before it jogs again
   // A shaped stop; sent only where it means something (a jog on or starting).
   const ControllerState st = adapter_->snapshot().state;
@@ -168,6 +212,47 @@ void JogPanel::release() {
 
 void JogPanel::send() {
   emit jogCommand(held_ != 0 ? held_ * fraction() : joy_cmd_ * fraction());
+}
+
+void JogPanel::pressHoists(int dir, int cranes) {
+  if (dir == 0 || !hoists_) return;
+  const auto p = adapter_->jogPermission();
+  if (!p.ok) {
+    showRefusal(p.why);
+    refresh();
+    return;
+  }
+  refusal_->clear();
+  hoist_held_ = dir > 0 ? 1 : -1;
+  hoist_which_ = std::clamp(cranes, 0, 2);
+  heartbeat_.setInterval(resendIntervalMs());
+  heartbeat_.start();
+  sendHoists();
+  refresh();
+}
+
+void JogPanel::releaseHoists() {
+  hoist_key_held_ = 0;
+  if (hoist_held_ == 0) return;
+  hoist_held_ = 0;
+  if (held_ == 0 && !joy_jogging_) heartbeat_.stop();
+  const ControllerState st = adapter_->snapshot().state;
+  if (st == ControllerState::Jogging || st == ControllerState::Armed) emit hoistJogCommand(0, 0);
+  refresh();
+}
+
+void JogPanel::sendHoists() {
+  const double c = hoist_held_ * fraction();
+  emit hoistJogCommand(hoist_which_ == Crane2Hook ? 0.0 : c, hoist_which_ == Crane1Hook ? 0.0 : c);
+}
+
+void JogPanel::setHoists(bool shown) {
+  if (!shown) releaseHoists();
+  hoists_ = shown;
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{raise_, lower_, hoist_label_, hoist_cranes_, hoist_keys_})
+    w->setVisible(shown);
+  refresh();
 }
 
 void JogPanel::setJoystickOpen(bool open) {
@@ -199,7 +284,7 @@ void JogPanel::joystickCommand(double command) {
   if (joy_cmd_ == 0.0) {
     if (joy_jogging_) {
       joy_jogging_ = false;
-      heartbeat_.stop();
+      if (hoist_held_ == 0) heartbeat_.stop();
       const ControllerState st = adapter_->snapshot().state;
       if (st == ControllerState::Jogging || st == ControllerState::Armed) emit jogCommand(0.0);
     }
@@ -241,6 +326,17 @@ QString JogPanel::statusText() const {
     if (r1 && r2) {
       parts << tr("Will stop at x1 = %1 m, x2 = %2 m").arg(*r1, 0, 'f', 3).arg(*r2, 0, 'f', 3);
     }
+    const auto& h = s.hoist_jog_command;
+    if (h[0] != 0 || h[1] != 0) {
+      const double c = h[0] != 0 ? h[0] : h[1];
+      const QString hooks = h[0] == 0   ? tr("crane 2's hook")
+                            : h[1] == 0 ? tr("crane 1's hook")
+                                        : tr("both hooks");
+      parts << (c > 0 ? tr("Raising %1 at %2 % of the hoist jog speed")
+                      : tr("Lowering %1 at %2 % of the hoist jog speed"))
+                   .arg(hooks)
+                   .arg(std::fabs(c) * 100, 0, 'f', 0);
+    }
     if (s.jog_at_travel_limit) parts << tr("held at travel limit");
     if (parts.isEmpty())
       parts << tr("Jogging at %1 % of the jog speed").arg(s.jog_command * 100, 0, 'f', 0);
@@ -258,17 +354,25 @@ void JogPanel::refresh() {
   const auto p = adapter_->jogPermission();
   // The jog ended under the operator's hand (a stop, a fault, its heartbeat missed): nothing
   // more is sent until the next press.
-  if ((held_ != 0 || joy_jogging_) && !p.ok) {
+  if ((held_ != 0 || joy_jogging_ || hoist_held_ != 0) && !p.ok) {
     held_ = 0;
     key_held_ = 0;
     joy_jogging_ = false;
+    hoist_held_ = 0;
+    hoist_key_held_ = 0;
     heartbeat_.stop();
   }
   back_->setEnabled(p.ok);
   forward_->setEnabled(p.ok);
+  raise_->setEnabled(p.ok);
+  lower_->setEnabled(p.ok);
   const QString why = p.ok ? QString() : tr("Locked: %1").arg(p.why);
   back_->setToolTip(why.isEmpty() ? tr("Hold to jog both trolleys towards travel min") : why);
   forward_->setToolTip(why.isEmpty() ? tr("Hold to jog both trolleys towards travel max") : why);
+  raise_->setToolTip(why.isEmpty() ? tr("Hold to raise the chosen hooks (the ropes shorten)")
+                                   : why);
+  lower_->setToolTip(why.isEmpty() ? tr("Hold to lower the chosen hooks (the ropes pay out)")
+                                   : why);
   status_->setText(statusText());
   const ControllerState st = adapter_->snapshot().state;
   const bool moving = st == ControllerState::Jogging || st == ControllerState::Decelerating;
@@ -280,7 +384,8 @@ void JogPanel::refresh() {
 }
 
 bool JogPanel::takesKey(QObject* watched, int key) const {
-  if (direction(key) == 0 || !isVisible()) return false;
+  const bool jogKey = direction(key) != 0 || (hoists_ && hoistDirection(key) != 0);
+  if (!jogKey || !isVisible()) return false;
   auto* w = qobject_cast<QWidget*>(watched);
   if (!w || w->window() != window()) return false;
   return !isEditor(w);
@@ -289,27 +394,20 @@ bool JogPanel::takesKey(QObject* watched, int key) const {
 bool JogPanel::eventFilter(QObject* watched, QEvent* e) {
   switch (e->type()) {
     case QEvent::KeyPress:
-    case QEvent::KeyRelease: {
-      auto* k = static_cast<QKeyEvent*>(e);
-      const int dir = direction(k->key());
-      if (e->type() == QEvent::KeyRelease && dir != 0 && k->key() == key_held_) {
-        // The held key let go, wherever the focus went meanwhile.
-        if (!k->isAutoRepeat()) release();
-        return true;
-      }
-      if (!takesKey(watched, k->key())) break;
-      if (e->type() == QEvent::KeyPress && !k->isAutoRepeat() && key_held_ == 0) {
-        key_held_ = k->key();
-        press(dir);
-        if (held_ == 0) key_held_ = 0;  // refused
-      }
-      return true;  // auto-repeats too: the focused widget does not step meanwhile
-    }
+    case QEvent::KeyRelease:
+      if (keyEvent(watched, static_cast<QKeyEvent*>(e))) return true;
+      break;
     case QEvent::WindowDeactivate:
-      if (watched == window()) release();
+      if (watched == window()) {
+        release();
+        releaseHoists();
+      }
       break;
     case QEvent::ApplicationStateChange:
-      if (QGuiApplication::applicationState() != Qt::ApplicationActive) release();
+      if (QGuiApplication::applicationState() != Qt::ApplicationActive) {
+        release();
+        releaseHoists();
+      }
       break;
     default:
       break;
@@ -317,8 +415,33 @@ bool JogPanel::eventFilter(QObject* watched, QEvent* e) {
   return QGroupBox::eventFilter(watched, e);
 }
 
+// A jog key pressed or let go: true when the panel took it. The trolleys' arrows and the
+// hoists' Page Up / Page Down are held independently (both may be held at once).
+bool JogPanel::keyEvent(QObject* watched, QKeyEvent* k) {
+  const bool hoistKey = hoistDirection(k->key()) != 0;
+  int& heldKey = hoistKey ? hoist_key_held_ : key_held_;
+  if (k->type() == QEvent::KeyRelease && heldKey != 0 && k->key() == heldKey) {
+    // The held key let go, wherever the focus went meanwhile.
+    if (!k->isAutoRepeat()) hoistKey ? releaseHoists() : release();
+    return true;
+  }
+  if (!takesKey(watched, k->key())) return false;
+  if (k->type() == QEvent::KeyPress && !k->isAutoRepeat() && heldKey == 0) {
+    heldKey = k->key();
+    if (hoistKey) {
+      pressHoists(hoistDirection(k->key()), hoistCranes(k->modifiers()));
+      if (hoist_held_ == 0) hoist_key_held_ = 0;  // refused
+    } else {
+      press(direction(k->key()));
+      if (held_ == 0) key_held_ = 0;
+    }
+  }
+  return true;  // auto-repeats too: the focused widget does not step meanwhile
+}
+
 void JogPanel::hideEvent(QHideEvent* e) {
   release();
+  releaseHoists();
   QGroupBox::hideEvent(e);
 }
 
@@ -333,6 +456,14 @@ void JogPanel::retranslate() {
   speed_->setToolTip(
       tr("Jog speed, a fraction of the drives' jog speed limit (also the "
          "joystick's full deflection)"));
+  hoist_label_->setText(tr("Hooks of"));
+  hoist_cranes_->setItemText(BothHooks, tr("both cranes"));
+  hoist_cranes_->setItemText(Crane1Hook, tr("crane 1 only"));
+  hoist_cranes_->setItemText(Crane2Hook, tr("crane 2 only"));
+  hoist_cranes_->setToolTip(tr("Which hooks ▲ / ▼ move"));
+  hoist_keys_->setText(
+      tr("Hold ▲ / ▼ or Page Up / Page Down to raise / lower both hooks (Shift: crane 1's "
+         "only, Ctrl: crane 2's only); one hook alone is shaped, as it swings the load."));
   joy_label_->setText(tr("Joystick"));
   joy_device_->setPlaceholderText(tr("/dev/input/eventN (off)"));
   joy_button_->setText(tr("Use joystick"));

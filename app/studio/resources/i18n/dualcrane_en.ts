@@ -2568,6 +2568,10 @@
             <source>Unknown fault</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>no hoist drives to jog: the drives file has no drive with &quot;role&quot;: &quot;hoist&quot;</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::Export</name>
@@ -4630,6 +4634,61 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         </message>
         <message>
             <source>Run logs:</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>dualcrane::JogPanel</name>
+        <message>
+            <source>crane 2&apos;s hook</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>crane 1&apos;s hook</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>both hooks</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Raising %1 at %2 % of the hoist jog speed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Lowering %1 at %2 % of the hoist jog speed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hold to raise the chosen hooks (the ropes shorten)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hold to lower the chosen hooks (the ropes pay out)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hooks of</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>both cranes</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>crane 1 only</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>crane 2 only</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Which hooks ▲ / ▼ move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Hold ▲ / ▼ or Page Up / Page Down to raise / lower both hooks (Shift: crane 1&apos;s only, Ctrl: crane 2&apos;s only); one hook alone is shaped, as it swings the load.</source>
             <translation type="unfinished" />
         </message>
     </context>

@@ -2637,6 +2637,10 @@
             <source>Unknown fault</source>
             <translation>未知故障</translation>
         </message>
+        <message>
+            <source>no hoist drives to jog: the drives file has no drive with &quot;role&quot;: &quot;hoist&quot;</source>
+            <translation>没有可点动的起升驱动器：驱动器文件中没有 &quot;role&quot;: &quot;hoist&quot; 的驱动器</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::Export</name>
@@ -4636,6 +4640,58 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
         <message>
             <source>⚠ Jog refused: %1.</source>
             <translation>⚠ 点动被拒绝：%1。</translation>
+        </message>
+        <message>
+            <source>crane 2&apos;s hook</source>
+            <translation>2 号起重机的吊钩</translation>
+        </message>
+        <message>
+            <source>crane 1&apos;s hook</source>
+            <translation>1 号起重机的吊钩</translation>
+        </message>
+        <message>
+            <source>both hooks</source>
+            <translation>两个吊钩</translation>
+        </message>
+        <message>
+            <source>Raising %1 at %2 % of the hoist jog speed</source>
+            <translation>以起升点动速度的 %2 % 提升%1</translation>
+        </message>
+        <message>
+            <source>Lowering %1 at %2 % of the hoist jog speed</source>
+            <translation>以起升点动速度的 %2 % 下降%1</translation>
+        </message>
+        <message>
+            <source>Hold to raise the chosen hooks (the ropes shorten)</source>
+            <translation>按住提升所选吊钩（钢丝绳缩短）</translation>
+        </message>
+        <message>
+            <source>Hold to lower the chosen hooks (the ropes pay out)</source>
+            <translation>按住下降所选吊钩（钢丝绳放出）</translation>
+        </message>
+        <message>
+            <source>Hooks of</source>
+            <translation>吊钩：</translation>
+        </message>
+        <message>
+            <source>both cranes</source>
+            <translation>两台起重机</translation>
+        </message>
+        <message>
+            <source>crane 1 only</source>
+            <translation>仅 1 号起重机</translation>
+        </message>
+        <message>
+            <source>crane 2 only</source>
+            <translation>仅 2 号起重机</translation>
+        </message>
+        <message>
+            <source>Which hooks ▲ / ▼ move</source>
+            <translation>▲ / ▼ 移动哪些吊钩</translation>
+        </message>
+        <message>
+            <source>Hold ▲ / ▼ or Page Up / Page Down to raise / lower both hooks (Shift: crane 1&apos;s only, Ctrl: crane 2&apos;s only); one hook alone is shaped, as it swings the load.</source>
+            <translation>按住 ▲ / ▼ 或 Page Up / Page Down 提升 / 下降两个吊钩（Shift：仅 1 号起重机，Ctrl：仅 2 号起重机）；单独移动一个吊钩时经过整形，因为这会使负载摆动。</translation>
         </message>
     </context>
     <context>

@@ -125,6 +125,9 @@ class DriveAdapter : public QObject {
   // it starts a jog run (logged like a move), while jogging it is the new command (repeat it
   // within jog_heartbeat_ms), 0 = shaped stop. Refused in words unless the table allows it.
   void jog(double command);
+  // The hoists' jog command per crane, -1..1 of its hoist's jog speed, + raising the hook
+  // (DualDriveController::jog_hoists), in the same jog run as jog(); likewise refused.
+  void jogHoists(std::array<double, 2> command);
   // The impulses for jogs and operator stops, kept for every controller built later, and the
   // crane they move (its rest angle for the
   // swing limit, its rated loads for the jog's acceleration: DualDriveController::set_shaper).
@@ -175,6 +178,9 @@ class DriveAdapter : public QObject {
   // Hands shaper_ and crane_ to the controller, the jog limit computed on jog_limits_.
   void applyShaper();
   bool refuseWhileShaperPending(const QString& what);
+  // jog() and jogHoists(): refused in words (false), or the jog run opened where `moves`
+  // starts one from Armed.
+  bool beginJog(bool moves);
   // Why jogs and starts wait while the jog limit is computed (applyShaper).
   static QString shaperPendingText();
   void sendChecked(drivers::CheckedPlan plan);

@@ -169,6 +169,8 @@ class DriveConsole : public QWidget {
                   const std::optional<dualcrane::Config>& config = std::nullopt);
   // The operator's jog command (JogPanel): -1..1 of the jog speed, 0 = shaped stop.
   void jog(double command);
+  // The hoists' jog command (JogPanel): per crane -1..1, + raising its hook, 0 = shaped stop.
+  void jogHoists(double crane1, double crane2);
   // Both trolleys to rest: a shaped stop during a move or a jog (the controller's), then
   // latched; a quick stop otherwise.
   void stop();
@@ -189,6 +191,8 @@ class DriveConsole : public QWidget {
   void operatingChanged(bool operating);
 
  private:
+  // Before a jog command: one that starts a jog run from Armed starts the live plot over.
+  void jogRunStarts(bool moves);
   struct DriveRow {
     QGroupBox* box = nullptr;
     QLabel* state = nullptr;

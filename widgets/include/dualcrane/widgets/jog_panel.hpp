@@ -7,6 +7,8 @@
 
 #include "dualcrane/drivers/controller.hpp"
 
+class QComboBox;
+class QKeyEvent;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -26,6 +28,9 @@ class JoystickInput;
 // Optionally a joystick (Linux evdev, off by default) jogs proportionally, scaled by the same
 // speed fraction, while its dead-man button is held; letting go of either, or losing the
 // device, is a shaped stop, and after any stop the stick must come back to the centre first.
+// With hoist drives (setHoists) the hooks jog the same way: ▲ / ▼ buttons for the cranes chosen
+// beside them, and Page Up / Page Down (both hooks; with Shift crane 1's only, with Ctrl crane
+// 2's only), at the same speed fraction, re-sent the same way, let go the same way.
 class JogPanel : public QGroupBox {
   Q_OBJECT
 
@@ -37,6 +42,18 @@ class JogPanel : public QGroupBox {
   void press(int direction);
   void release();
   int held() const { return held_; }
+  // +1 raises, -1 lowers the hooks of `cranes` (HoistCranes) at the chosen fraction until
+  // releaseHoists(); refused (and said) as press() is, and without hoist drives.
+  enum HoistCranes { BothHooks = 0, Crane1Hook = 1, Crane2Hook = 2 };
+  void pressHoists(int direction, int cranes);
+  void releaseHoists();
+  int hoistHeld() const { return hoist_held_; }
+  // Whether the drives have hoists: the hoist row is shown, Page Up / Page Down taken.
+  void setHoists(bool shown);
+  bool hoistsShown() const { return hoists_; }
+  QPushButton* raiseButton() const { return raise_; }
+  QPushButton* lowerButton() const { return lower_; }
+  QComboBox* hoistCranesBox() const { return hoist_cranes_; }
   // The chosen fraction of the jog speed, 0.05..1.
   double fraction() const;
   void setFraction(double f);
@@ -60,8 +77,8 @@ class JogPanel : public QGroupBox {
   void joystickLost();
 
   // Whether a key event anywhere in the application is a jog key the panel takes: Left /
-  // Right while the panel is shown in the active window and the focus is not in a text or
-  // number field (where the arrows move the cursor).
+  // Right (and with hoists Page Up / Page Down) while the panel is shown in the active window
+  // and the focus is not in a text or number field (where those keys move the cursor).
   bool takesKey(QObject* watched, int key) const;
 
  public slots:
@@ -70,6 +87,8 @@ class JogPanel : public QGroupBox {
  signals:
   // The command to send now (press, re-send while held, 0 on release).
   void jogCommand(double command);
+  // The hoists' command to send now, per crane -1..1 (+ raises), likewise.
+  void hoistJogCommand(double crane1, double crane2);
   // A press the controller's table refuses, with the reason in words.
   void refused(const QString& why);
   void logLine(const QString& text, bool problem);
@@ -82,6 +101,8 @@ class JogPanel : public QGroupBox {
  private:
   void retranslate();
   void send();
+  void sendHoists();
+  bool keyEvent(QObject* watched, QKeyEvent* k);
   void setJoystickOpen(bool open);
 
   DriveAdapter* adapter_;
@@ -101,6 +122,15 @@ class JogPanel : public QGroupBox {
   JoystickInput* joy_ = nullptr;
   double joy_cmd_ = 0;        // the stick's command, -1..1 (0 without its dead-man)
   bool joy_jogging_ = false;  // the stick's command is being sent (armed, not since stopped)
+  QLabel* hoist_label_ = nullptr;
+  QPushButton* raise_ = nullptr;
+  QPushButton* lower_ = nullptr;
+  QComboBox* hoist_cranes_ = nullptr;
+  QLabel* hoist_keys_ = nullptr;
+  bool hoists_ = false;
+  int hoist_held_ = 0;      // +1 raising, -1 lowering, 0: none
+  int hoist_which_ = 0;     // the HoistCranes of the held command
+  int hoist_key_held_ = 0;  // Page Up / Page Down held now (0: none)
 };
 
 }  // namespace dualcrane
