@@ -36,14 +36,25 @@
 //     │ at rest (no latch) ▼    ▼
 //     └──────────────── Decelerating ◀──operator Stop── Running (a move)
 //                           │ ▲──────operator Stop───── Jogging
-//                           │ at rest, after an operator Stop: quick stop of both, latched
+//                           │ at rest, after an operator Stop: quick stop of all, latched
 //                           └──────────────▶ Stopping ──▶ Stopped
+//
+// jog_hoists(c1, c2) takes jog()'s arrows in the same session: any command ≠ 0 starts or keeps
+// the jog, Jogging ends at rest once every command is 0, and each of the two (the trolleys',
+// the hoists') has its own heartbeat, either one's silence taking the timeout arrow for all.
 //
 // Jog and shaped stop feed a speed reference, ramp-limited to the tighter drive's acceleration
 // limit, through a RealtimeShaper per trolley (the same reference for both in a jog, so the
 // spacing holds; each trolley's own velocity in the stop of a move). A jog reference goes on
 // only where the shaped output can still come to rest inside both trolleys' travel limits;
-// a shaped stop of a move that could not is a quick stop instead.
+// a shaped stop of a move that could not is a quick stop instead. A jog's hoists (jog_hoists,
+// one command per crane) follow a rope reference of their own in the same session: one ramp
+// for both while their commands are equal (the ropes change alike: only the rest angle moves,
+// unshaped), each rope its own ramp through a RealtimeShaper from the moment they differ until
+// both are at rest (unequal ropes tilt and swing the load); held back likewise where a rope
+// could not come to rest inside its hoist's travel limits (its rope range). Every shaper runs
+// at phase_rate(), the swing's phase on the live ropes. A move's shaped stop brings its hoists
+// to rest within their acceleration limits (step_hoists_to_rest).
 //
 // Each cycle (tick) the core asks for, per drive: at most one setpoint write (Armed, Running,
 // Jogging, Decelerating), at most one control-word step (Arming, disarm, fault reset, quick
@@ -59,11 +70,12 @@
 //   Sequence   the control-word sequence under way (Phase: Arming, ArmBackingOut, Disarming,
 //              Resetting), its deadline and error, and the arm's drive and claim checks.
 //   Run        std::variant<NoRun, MoveRun, JogRun>: the move (started and t0 from its first
-//              cycle, settling) or the jog session (command and when it came, options, at rest
-//              since) whose outcome is due. Its RunFigures (clock, cycles, errors, swing meters,
-//              start positions) outlive it for the snapshot and summary() until the next run.
-//   ShapedRef  the ramped, shaped reference of Jogging and Decelerating, and whether that
-//              shaped stop ends latched.
+//              cycle, settling) or the jog session (the trolleys' and the hoists' commands and
+//              when each came, options, at rest since) whose outcome is due. Its RunFigures
+//              (clock, cycles, errors, swing meters, start positions) outlive it for the
+//              snapshot and summary() until the next run.
+//   ShapedRef  the ramped, shaped reference of Jogging and Decelerating (the trolleys', and a
+//              jog's hoists'), and whether that shaped stop ends latched.
 //
 // The run each state holds:
 //
