@@ -401,7 +401,8 @@ void ControllerCore::check_hook_load(double now, int i) {
 
 // The swing is the measured rope angle minus where that rope hangs at rest for the trolleys'
 // actual spacing (the plan's crane; rope 2 leans the other way, theta2_eq = -theta1_eq), so a
-// tandem lift at a wide spacing is not mistaken for a swinging one.
+// tandem lift at a wide spacing is not mistaken for a swinging one; and on the measured ropes
+// where both are read, so hoisting (which moves that rest angle) is not either.
 void ControllerCore::check_swing(double now, int i) {
   const auto& r = d_[static_cast<std::size_t>(i)];
   const std::optional<CraneParams>& crane = supervised_crane();
@@ -409,6 +410,8 @@ void ControllerCore::check_swing(double now, int i) {
   if (!d_[0].have_fb || !d_[1].have_fb) return;
   CraneParams p = *crane;
   p.trolley_spacing = d_[1].fb.position_m - d_[0].fb.position_m;
+  const std::optional<double> l1 = rope_length(0), l2 = rope_length(1);
+  if (l1 && l2 && *l1 > 0 && *l2 > 0) set_rope_lengths(p, *l1, *l2);
   const Angles eq = Linkage::equilibrium(p);
   const double rest = i == 0 ? eq.theta1 : eq.theta2;
   if (!std::isfinite(rest)) return;  // no assembly at this spacing: the spacing error says so

@@ -285,6 +285,24 @@ TEST(HoistJog, AnOperatorStopStopsAllFourLatched) {
   expect_all_four_quick_stopped_and_latched(rig);
 }
 
+// Paying out both ropes 3 m moves the ropes' rest angle by some 2.7 deg (11.5 deg on 10 m
+// ropes, 8.9 deg on 13 m ones, at the 6 m spacing): that is no swing, and a 1.5 deg
+// swing_limit_deg must not stop the jog (the swing is measured from the rest angle on the
+// measured ropes).
+TEST(HoistJog, HoistingMovesTheRestAngleNotTheSwingLimit) {
+  DrivesConfig cfg = hoist_jog_config();
+  cfg.swing_limit_deg = 1.5;
+  CoreRig rig(cfg);
+  arm(rig);
+  const double theta0 = plant(rig).theta1;
+  hold_hoists(rig, {-1, -1}, 15.5);
+  ASSERT_TRUE(rig.run_until([&] { return !rig.runs.empty(); }, 20));
+  EXPECT_TRUE(rig.runs.back().completed) << rig.runs.back().stop_message;
+  EXPECT_EQ(rig.snapshot().state, ControllerState::Armed);
+  EXPECT_GT(plant(rig).l1, 12.9);
+  EXPECT_GT(std::fabs(plant(rig).theta1 - theta0), 0.04) << "the ropes' angle did move";
+}
+
 // tilt_limit_deg during Shift+PgUp: the payload tilts as crane 1's rope shortens alone, and the
 // trip is a quick stop of all four, latched.
 TEST(HoistJog, ATiltTripDuringAOneCraneJogStopsAllFourLatched) {
