@@ -272,8 +272,7 @@ TEST(HoistJog, AnOperatorStopStopsAllFourLatched) {
   EXPECT_EQ(rig.snapshot().state, ControllerState::Decelerating);
   ASSERT_TRUE(
       rig.run_until([&] { return rig.snapshot().state != ControllerState::Decelerating; }, 20));
-  // At rest, the word that ends the stop goes to every drive at once, not to the trolleys
-  // first and the hoists after they are found still enabled.
+  // At rest, the word that ends the stop goes to every drive, once.
   for (int i = 0; i < 4; ++i) {
     const auto qs = rig.cfg.drive(i).drive_profile().word(DriveCommand::QuickStop);
     EXPECT_EQ(rig.count(RequestKind::WriteControl, i, qs), 1u) << "drive " << i;
