@@ -462,8 +462,8 @@ void JogPanel::retranslate() {
   hoist_cranes_->setItemText(Crane2Hook, tr("crane 2 only"));
   hoist_cranes_->setToolTip(tr("Which hooks ▲ / ▼ move"));
   hoist_keys_->setText(
-      tr("Hold ▲ / ▼ or Page Up / Page Down to raise / lower both hooks (Shift: crane 1's "
-         "only, Ctrl: crane 2's only); one hook alone is shaped, as it swings the load."));
+      tr("Hold ▲ / ▼ or PgUp / PgDn to raise / lower both hooks (Shift: crane 1's only, "
+         "Ctrl: crane 2's only); one hook alone is shaped, as it swings the load."));
   joy_label_->setText(tr("Joystick"));
   joy_device_->setPlaceholderText(tr("/dev/input/eventN (off)"));
   joy_button_->setText(tr("Use joystick"));

@@ -4688,7 +4688,7 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Hold ▲ / ▼ or Page Up / Page Down to raise / lower both hooks (Shift: crane 1&apos;s only, Ctrl: crane 2&apos;s only); one hook alone is shaped, as it swings the load.</source>
+            <source>Hold ▲ / ▼ or PgUp / PgDn to raise / lower both hooks (Shift: crane 1&apos;s only, Ctrl: crane 2&apos;s only); one hook alone is shaped, as it swings the load.</source>
             <translation type="unfinished" />
         </message>
     </context>

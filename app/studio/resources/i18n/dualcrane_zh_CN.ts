@@ -2639,7 +2639,7 @@
         </message>
         <message>
             <source>no hoist drives to jog: the drives file has no drive with &quot;role&quot;: &quot;hoist&quot;</source>
-            <translation>没有可点动的起升驱动器：驱动器文件中没有 &quot;role&quot;: &quot;hoist&quot; 的驱动器</translation>
+            <translation>没有可点动的起升驱动器：驱动器文件中没有角色为起升的驱动器</translation>
         </message>
     </context>
     <context>
@@ -4690,8 +4690,8 @@ Esc in this window, F12 anywhere in the application (also in dialogs).</source>
             <translation>▲ / ▼ 移动哪些吊钩</translation>
         </message>
         <message>
-            <source>Hold ▲ / ▼ or Page Up / Page Down to raise / lower both hooks (Shift: crane 1&apos;s only, Ctrl: crane 2&apos;s only); one hook alone is shaped, as it swings the load.</source>
-            <translation>按住 ▲ / ▼ 或 Page Up / Page Down 提升 / 下降两个吊钩（Shift：仅 1 号起重机，Ctrl：仅 2 号起重机）；单独移动一个吊钩时经过整形，因为这会使负载摆动。</translation>
+            <source>Hold ▲ / ▼ or PgUp / PgDn to raise / lower both hooks (Shift: crane 1&apos;s only, Ctrl: crane 2&apos;s only); one hook alone is shaped, as it swings the load.</source>
+            <translation>按住 ▲ / ▼ 或 PgUp / PgDn 提升 / 下降两个吊钩（Shift：仅 1 号起重机，Ctrl：仅 2 号起重机）；单独移动一个吊钩时经过整形，因为这会使负载摆动。</translation>
         </message>
     </context>
     <context>
