@@ -172,6 +172,8 @@ class DriveConsole : public QWidget {
                   const std::optional<dualcrane::Config>& config = std::nullopt);
   // The operator's jog command (JogPanel): -1..1 of the jog speed, 0 = shaped stop.
   void jog(double command);
+  // The hoists' jog command (JogPanel): per crane -1..1, + raising its hook, 0 = shaped stop.
+  void jogHoists(double crane1, double crane2);
   // Both trolleys to rest: a shaped stop during a move or a jog (the controller's), then
   // latched; a quick stop otherwise.
   void stop();
@@ -195,6 +197,8 @@ class DriveConsole : public QWidget {
   // setPlan's part for the built-in simulated rig: its trolleys at the case's spacing, its
   // hoists on the case's ropes (a drives file's rig stays as it is).
   void followCaseOnBuiltInRig(const Config& c);
+  // Before a jog command: one that starts a jog run from Armed starts the live plot over.
+  void jogRunStarts(bool moves);
   struct DriveRow {
     QGroupBox* box = nullptr;
     QLabel* state = nullptr;
