@@ -274,6 +274,9 @@ std::vector<SettingChange> locked_setting_changes(const DrivesConfig& before,
                                                   const DrivesConfig& after) {
   std::vector<SettingChange> out;
   add_locked_changes(fields::kTop, before, after, "", out);
+  // Hoist drives added or removed: the number of drives the controller moves changes.
+  if (before.hoists.has_value() != after.hoists.has_value())
+    out.push_back({"hoists", "", before.hoists ? 2.0 : 0.0, after.hoists ? 2.0 : 0.0, {}});
   const int n = std::min(before.drive_count(), after.drive_count());
   for (int i = 0; i < n; ++i) {
     const std::string p = after.path(i) + ".";

@@ -110,6 +110,21 @@ TEST(DrivesFields, LockedChangesNameAHoistsLimitAndRopeOffset) {
   EXPECT_EQ(c[1].new_value, 0.25);
 }
 
+// Hoist drives added or removed are commissioning's: the drives the controller moves change.
+TEST(DrivesFields, LockedChangesNameHoistDrivesAddedOrRemoved) {
+  const DrivesConfig a = default_sim_config();
+  DrivesConfig b = a;
+  add_sim_hoists(b);
+  const auto added = locked_setting_changes(a, b);
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_EQ(added[0].field, "hoists");
+  EXPECT_EQ(added[0].old_value, 0.0);
+  EXPECT_EQ(added[0].new_value, 2.0);
+  const auto removed = locked_setting_changes(b, a);
+  ASSERT_EQ(removed.size(), 1u);
+  EXPECT_EQ(removed[0].new_value, 0.0);
+}
+
 // The rope mapping's sign is commissioning's too, though no row of the number table holds it.
 TEST(DrivesFields, LockedChangesNameAHoistsRopeDirection) {
   DrivesConfig a = default_sim_config();

@@ -155,6 +155,9 @@ class TestHoistSettings : public QObject {
     QVERIFY(!before.hoists);
     QVERIFY(!hoistsBox(dc)->isChecked());
     QVERIFY(!limit(dc, 0, 2)->isEnabledTo(&dc));  // greyed: what turning them on adds
+    QVERIFY(!hoistsBox(dc)->isEnabledTo(&dc));    // the engineer's step
+    testing::enterCommissioning(dc.commissioning());
+    QVERIFY(hoistsBox(dc)->isEnabledTo(&dc));
     hoistsBox(dc)->setChecked(true);
     DrivesConfig on = dc.drivesConfig();
     QCOMPARE(on.drive_count(), 4);
@@ -166,8 +169,8 @@ class TestHoistSettings : public QObject {
     QCOMPARE(json(dc.drivesConfig()), json(before));
   }
 
-  // Outside commissioning mode the hoists' limits and rope mappings cannot be edited; their
-  // transports can, as the trolleys' can.
+  // Outside commissioning mode the hoists' limits and rope mappings cannot be edited, nor hoist
+  // drives added or removed; their transports can, as the trolleys' can.
   void hoistLimitsAndRopeMappingAreLockedOutsideCommissioning() {
     DriveConsole dc;
     QVERIFY(dc.setDrivesConfig(simHoists()));
@@ -175,8 +178,9 @@ class TestHoistSettings : public QObject {
     QCOMPARE(guarded.size(), 2 * 6 + 4);  // every limit row is commissioning's
     for (QWidget* w : guarded) QVERIFY2(!w->isEnabledTo(&dc), qPrintable(w->objectName()));
     QVERIFY(child<QComboBox>(dc, "transport3")->isEnabledTo(&dc));
-    QVERIFY(hoistsBox(dc)->isEnabledTo(&dc));
+    QVERIFY(!hoistsBox(dc)->isEnabledTo(&dc));  // adding or removing hoist drives too
     testing::enterCommissioning(dc.commissioning());
+    QVERIFY(hoistsBox(dc)->isEnabledTo(&dc));
     QVERIFY(dc.commissioning()->active());
     for (QWidget* w : guarded) QVERIFY2(w->isEnabledTo(&dc), qPrintable(w->objectName()));
   }
@@ -214,8 +218,11 @@ class TestHoistSettings : public QObject {
     testing::setPlan(dc, c);
     auto* box3 = child<QGroupBox>(dc, "driveBox3");
     QVERIFY(box3->isHidden());
+    testing::enterCommissioning(dc.commissioning());
     hoistsBox(dc)->setChecked(true);
     QCOMPARE(dc.drivesConfig().drive_count(), 4);
+    QVERIFY(dc.commissioning()->changes().size() >= 1u);
+    QCOMPARE(dc.commissioning()->changes().back().field, std::string("hoists"));
     QVERIFY(!box3->isHidden() && !child<QGroupBox>(dc, "driveBox4")->isHidden());
 
     dc.connectDrives();

@@ -444,6 +444,8 @@ void DriveSettingsForm::setLimitsLocked(bool locked) {
   lock(ropes_);
   // The sign is the rope mapping's as much as its offset.
   for (QComboBox* c : rope_directions_) c->setEnabled(!locked);
+  // Hoist drives added are drives the controller then moves: the engineer's step too.
+  if (has_hoists_) has_hoists_->setEnabled(!locked);
   for (const PairRow& pr : pair_)
     if (pr.field->commissioning) pr.box->setEnabled(!locked);
   retranslateLockTips();

@@ -92,8 +92,9 @@ extern const std::span<const NumberField<RopeMapping>> kRopeMapping;
 
 // Every number of the tables marked `commissioning` that differs between `before` and `after`,
 // named by its path in the file ("swing_limit_deg", "drives[1].limits.travel_max_m"): the pair's
-// first, then each drive's (the hoists' too, where both have them, with their rope mapping's
-// direction). No time set.
+// first, then hoist drives added or removed ("hoists": 0 -> 2 drives, or 2 -> 0), then each
+// drive's (the hoists' too, where both have them, with their rope mapping's direction). No time
+// set.
 std::vector<SettingChange> locked_setting_changes(const DrivesConfig& before,
                                                   const DrivesConfig& after);
 
