@@ -9,13 +9,10 @@
 
 namespace dualcrane {
 
-HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_traj,
-                                  const Trajectory& x2_traj, double duration_s,
-                                  const SwingStart& start, double step_s) {
-  SimOptions opt;
-  opt.duration = duration_s;
-  opt.output_step = step_s;
-  const SimResult r = simulate_from(p, x1_traj, x2_traj, start.dtheta1, start.theta1_dot, opt);
+namespace {
+
+// Each crane's rope tension of a simulated run, with the crane's limits.
+HookLoadSeries hook_load_series(const CraneParams& p, const SimResult& r) {
   HookLoadSeries s;
   s.rating = p.rating;
   for (int i = 0; i < 2; ++i) s.limit[static_cast<std::size_t>(i)] = hook_load_limit(p.rating, i);
@@ -27,6 +24,27 @@ HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_tra
     s.load[1].push_back(x.tension2);
   }
   return s;
+}
+
+}  // namespace
+
+HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_traj,
+                                  const Trajectory& x2_traj, double duration_s,
+                                  const SwingStart& start, double step_s) {
+  SimOptions opt;
+  opt.duration = duration_s;
+  opt.output_step = step_s;
+  return hook_load_series(p,
+                          simulate_from(p, x1_traj, x2_traj, start.dtheta1, start.theta1_dot, opt));
+}
+
+HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_traj,
+                                  const Trajectory& x2_traj, const RopeSchedule& ropes,
+                                  double duration_s, double step_s) {
+  SimOptions opt;
+  opt.duration = duration_s;
+  opt.output_step = step_s;
+  return hook_load_series(p, simulate_hoisting(p, x1_traj, x2_traj, ropes, opt));
 }
 
 std::optional<double> hook_utilisation(const CraneRating& r, double peak_n, int i) {

@@ -376,13 +376,31 @@ void keep_worst(std::vector<Violation>& all, std::vector<Violation>& out) {
   for (auto& [field, v] : worst) out.push_back(std::move(v));
 }
 
+// The plan's hook loads on its ropes as they hoist, from rest (none without hoisting).
+std::optional<HookLoadSeries> predict_hoisting(const MotionPlan& plan) {
+  const std::optional<RopeSchedule> ropes = plan.hoist_ropes();
+  if (!ropes) return std::nullopt;
+  CraneParams p = *plan.crane;
+  p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
+  CraneParams end = p;
+  set_rope_lengths(end, ropes->to()[0], ropes->to()[1]);
+  const double motion = std::max(plan.motion_end_s(), ropes->end());
+  return predict_hook_loads(
+      p, *plan.displacement[0], *plan.displacement[1], *ropes,
+      std::max(plan.duration_s(), motion + compute_periods(end).linearized_s));
+}
+
 // Each crane's predicted hook load: above zero always, within rated load x derating when rated.
+// A plan that hoists is checked on its ropes as they move too (from rest; the swing it starts
+// with is checked on the ropes it starts on).
 void check_hook_loads(const MotionPlan& plan, std::vector<Violation>& out) {
   if (!plan.crane) return;
   std::vector<Violation> all;
   try {
-    for (const SwingStart& start : check_starts(plan)) {
-      const HookLoadSeries s = predict_from(plan, start);
+    std::vector<HookLoadSeries> series;
+    for (const SwingStart& start : check_starts(plan)) series.push_back(predict_from(plan, start));
+    if (auto h = predict_hoisting(plan)) series.push_back(std::move(*h));
+    for (const HookLoadSeries& s : series) {
       check_slack(s, all);
       if (!plan.crane->rating.rated_loads) continue;
       for (const HookLoadExcess& e : hook_load_excesses(s)) {
@@ -412,6 +430,10 @@ void check_hook_loads(const MotionPlan& plan, std::vector<Violation>& out) {
 }  // namespace
 
 HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan) {
+  const SwingStart& s = plan.initial_swing;
+  if (s.dtheta1 == 0 && s.theta1_dot == 0) {
+    if (auto h = predict_hoisting(plan)) return std::move(*h);
+  }
   return predict_from(plan, plan.initial_swing);
 }
 

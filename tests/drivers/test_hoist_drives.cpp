@@ -264,7 +264,7 @@ double residual_swing_deg(CoreRig& rig, double period_s) {
 // keeps a fraction of the swing the plain profiles leave.
 TEST(HoistDrives, UnequalHoistingStreamsTheShapedRopeProfilesAndLeavesLessSwing) {
   HoistSpec h;
-  h.rope_lengths_to = {10.0, 8.0};
+  h.rope_lengths_to = {9.0, 8.0};
   h.speed = 0.4;
   h.acceleration = 0.4;
   const auto run = [&](bool shaped_ropes, std::vector<double>* hoist2_x, double* a0) {
@@ -292,14 +292,14 @@ TEST(HoistDrives, UnequalHoistingStreamsTheShapedRopeProfilesAndLeavesLessSwing)
       if (rig.sent[k].kind == RequestKind::WriteSetpoint && rig.sent[k].drive == 3)
         hoist2_x->push_back(rig.sent[k].position_m);
     CraneParams end = crane;
-    set_rope_lengths(end, 10.0, 8.0);
+    set_rope_lengths(end, 9.0, 8.0);
     return residual_swing_deg(rig, compute_periods(end).linearized_s);
   };
   std::vector<double> x;
   double first_amplitude = 0;
   const double shaped = run(true, &x, &first_amplitude);
   const double plain = run(false, nullptr, nullptr);
-  // The shaped rope 2 (10 -> 8 m, hoist position 2 -> 4 m) starts with the shaper's first
+  // The shaped rope 2 (10 -> 8 m, hoist position 2 -> 4 m; rope 1 10 -> 9 m) starts with the shaper's first
   // impulse alone: until the second (half a period, about 2 s, later) it is the trapezoid
   // scaled by that impulse's amplitude, so its first 0.5 s lift A0 * a t^2 / 2.
   ASSERT_GT(first_amplitude, 0.1);
@@ -345,6 +345,40 @@ TEST(HoistDrives, TheSwingLimitAndThePeakSwingFollowTheRestAngleWhileHoisting) {
   set_rope_lengths(end, 6.0, 6.0);
   EXPECT_NEAR(s->measured->fitted_period_s, compute_periods(end).linearized_s, 0.1);
   EXPECT_LT(*s->measured->residual_swing_deg, 1.0);
+}
+
+// Unequal ropes split the payload unequally: hoisting crane 2's rope 10 -> 7 m moves load onto
+// one crane. A rating between that crane's static load on the start ropes and on the end ropes
+// passes the plan on fixed ropes and refuses it once the check follows the hoisting.
+TEST(HoistDrives, TheHookLoadCheckFollowsTheRopesAsTheyHoist) {
+  CoreRig rig(hoist_config());
+  rig.bind_crane();
+  MotionPlan plan = rig.tandem(1.0, 0.5, 0.5);
+  const auto still = make_stationary();
+  const auto static_loads = [&](double l2) {
+    CraneParams c = *plan.crane;
+    set_rope_lengths(c, 10.0, l2);
+    const HookLoadSeries s = predict_hook_loads(c, *still, *still, 1.0);
+    return std::array<double, 2>{s.load[0].back(), s.load[1].back()};
+  };
+  const auto before = static_loads(10.0), after = static_loads(7.0);
+  const std::size_t k = after[0] > before[0] ? 0 : 1;  // the crane that takes more
+  ASSERT_GT(after[k], before[k] * 1.02);
+  CraneRating r;
+  r.rated_loads = {1e6, 1e6};
+  (*r.rated_loads)[k] = 0.5 * (before[k] + after[k]) / r.tandem_derating;
+  plan.crane->rating = r;
+  EXPECT_TRUE(check_plan(rig.cfg, plan).empty()) << check_plan(rig.cfg, plan).front().message;
+  HoistSpec h;
+  h.rope_lengths_to = {10.0, 7.0};
+  h.speed = 0.2;
+  h.acceleration = 0.2;
+  plan.hoist = h;
+  const auto v = check_plan(rig.cfg, plan);
+  ASSERT_FALSE(v.empty());
+  EXPECT_EQ(v.front().kind, ViolationKind::HookLoad) << v.front().message;
+  EXPECT_EQ(v.front().drive, static_cast<int>(k));
+  EXPECT_GT(v.front().value, 0.5 * (before[k] + after[k]));
 }
 
 // Rope profiles planned for other ropes than the plan's crane has (or to other targets than

@@ -5,6 +5,7 @@
 #include <QRegularExpression>
 
 #include "drive_names.hpp"
+#include "dualcrane/drivers/drives_config.hpp"
 
 namespace dualcrane {
 
@@ -29,8 +30,11 @@ QString driver_text(const Text& t) {
     case Text::Kind::Plain:
       return QString::fromStdString(t.plain);
     case Text::Kind::Drive:
-      // The studio names the drives by number everywhere (chips, event log, jog); the
-      // configured names stay in the logs.
+      // The studio names the drives by number everywhere (chips, event log, jog): trolleys 1
+      // and 2, then the hoist drives 1 and 2 (drives 2 and 3); the configured names stay in
+      // the logs.
+      if (drivers::DrivesConfig::is_hoist(t.value))
+        return QCoreApplication::translate(kDriverTextsContext, "hoist %1").arg(t.value - 1);
       return QCoreApplication::translate(kDriverTextsContext, "trolley %1").arg(t.value + 1);
     case Text::Kind::Status:
       return status_text(static_cast<std::uint16_t>(t.value));

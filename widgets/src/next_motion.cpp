@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dualcrane/hoist.hpp"
+#include "dualcrane/linkage.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/simulation.hpp"
 #include "dualcrane/widgets/number_text.hpp"
@@ -24,25 +26,51 @@ QString tr(const char* text) {
 
 }  // namespace
 
+namespace {
+
+// The plan simulated to one swing period past its motion (as the hook-load check: that shows
+// the swing it leaves); a plan that hoists, from rest on its ropes as they move.
+SimResult simulate_plan(const MotionPlan& plan) {
+  CraneParams p = *plan.crane;
+  p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
+  SimOptions opt;
+  opt.output_step = 0.02;
+  const SwingStart& s = plan.initial_swing;
+  if (const auto ropes = plan.hoist_ropes(); ropes && s.dtheta1 == 0 && s.theta1_dot == 0) {
+    CraneParams end = p;
+    set_rope_lengths(end, ropes->to()[0], ropes->to()[1]);
+    const double motion = std::max(plan.motion_end_s(), ropes->end());
+    opt.duration = std::max(plan.duration_s(), motion + compute_periods(end).linearized_s);
+    return simulate_hoisting(p, *plan.displacement[0], *plan.displacement[1], *ropes, opt);
+  }
+  opt.duration = std::max(plan.duration_s(), plan.motion_end_s() + compute_periods(p).linearized_s);
+  return simulate_from(p, *plan.displacement[0], *plan.displacement[1], s.dtheta1, s.theta1_dot,
+                       opt);
+}
+
+// theta1 about where rope 1 hangs at rest for each sample's ropes and spacing [deg].
+QVector<double> swing_about_rest(const SimResult& r, const CraneParams& crane) {
+  QVector<double> out;
+  out.reserve(static_cast<qsizetype>(r.samples.size()));
+  for (const SimSample& s : r.samples) {
+    CraneParams at = crane;
+    set_rope_lengths(at, s.l1, s.l2);
+    at.trolley_spacing = s.x2 - s.x1;
+    out.push_back((s.theta1 - Linkage::equilibrium(at).theta1) * kDegPerRad);
+  }
+  return out;
+}
+
+}  // namespace
+
 PlanPrediction predict_plan(const MotionPlan& plan) {
   PlanPrediction out;
   try {
     if (!plan.crane || !plan.displacement[0] || !plan.displacement[1])
       throw std::invalid_argument("the plan has no crane or trajectory");
-    CraneParams p = *plan.crane;
-    p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
-    // As the hook-load check: one swing period past the motion shows the swing it leaves.
-    SimOptions opt;
-    opt.duration =
-        std::max(plan.duration_s(), plan.motion_end_s() + compute_periods(p).linearized_s);
-    opt.output_step = 0.02;
-    const SimResult r =
-        simulate_from(p, *plan.displacement[0], *plan.displacement[1], plan.initial_swing.dtheta1,
-                      plan.initial_swing.theta1_dot, opt);
-    const double eq = r.equilibrium.theta1;
+    const SimResult r = simulate_plan(plan);
     out.t_s = run_times(r);
-    out.theta1_deg =
-        run_column(r, [eq](const SimSample& s) { return (s.theta1 - eq) * kDegPerRad; });
+    out.theta1_deg = swing_about_rest(r, *plan.crane);
     out.load_min_n = {INFINITY, INFINITY};
     out.load_max_n = {-INFINITY, -INFINITY};
     for (const SimSample& s : r.samples) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dualcrane/hoist.hpp"
 #include "dualcrane/params.hpp"
 #include "dualcrane/trajectory.hpp"
 
@@ -36,6 +37,11 @@ struct HookLoadSeries {
 HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_traj,
                                   const Trajectory& x2_traj, double duration_s,
                                   const SwingStart& start = {}, double step_s = 0.01);
+// The same for a move that hoists, from rest: the ropes on `ropes` (simulate_hoisting; unequal
+// ropes split the payload unequally, and a hoist's acceleration loads its rope).
+HookLoadSeries predict_hook_loads(const CraneParams& p, const Trajectory& x1_traj,
+                                  const Trajectory& x2_traj, const RopeSchedule& ropes,
+                                  double duration_s, double step_s = 0.01);
 
 // Crane i's (0 or 1) utilisation: its peak hook load over its limit, peak_n / (rated load x
 // derating), above 1 over the limit; none when unrated. The one rule of the lift plan and the

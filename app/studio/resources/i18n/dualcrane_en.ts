@@ -2620,6 +2620,10 @@
             <source>no hoist drives to jog: the drives file has no drive with &quot;role&quot;: &quot;hoist&quot;</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <source>hoist %1</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>dualcrane::Export</name>

@@ -2689,6 +2689,10 @@
             <source>no hoist drives to jog: the drives file has no drive with &quot;role&quot;: &quot;hoist&quot;</source>
             <translation>没有可点动的起升驱动器：驱动器文件中没有角色为起升的驱动器</translation>
         </message>
+        <message>
+            <source>hoist %1</source>
+            <translation>起升 %1</translation>
+        </message>
     </context>
     <context>
         <name>dualcrane::Export</name>

@@ -125,8 +125,9 @@ std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& pla
 // Also requires each trolley to stand within its tracking limit of the plan's start, so the
 // first setpoint cannot make it jump (actual positions as read from the drives).
 // The hook-load part of check_plan alone (also what a studio plots): each crane's predicted
-// hook load over the plan and one swing period past its motion, from plan.initial_swing. Needs
-// plan.crane and both trajectories. Throws what predict_hook_loads throws.
+// hook load over the plan and one swing period past its motion, from plan.initial_swing; a plan
+// that hoists from rest, on its ropes as they move (hoist_ropes()). Needs plan.crane and both
+// trajectories. Throws what predict_hook_loads throws.
 HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan);
 
 std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& plan,
