@@ -149,6 +149,33 @@ const ParamInfo* find_rating_info(const std::string& key) {
   return find_in(kRatingTable, key);
 }
 
+namespace {
+// Which rated load "rated_loads.<i>" names: 0, 1, or -1 for another key.
+int rated_load_index(const std::string& key) {
+  return key == "rated_loads.0" ? 0 : key == "rated_loads.1" ? 1 : -1;
+}
+}  // namespace
+
+std::optional<double> rating_value(const CraneRating& r, const std::string& key) {
+  if (key == "tandem_derating") return r.tandem_derating;
+  const int i = rated_load_index(key);
+  if (i < 0 || !r.rated_loads) return std::nullopt;
+  return (*r.rated_loads)[static_cast<std::size_t>(i)];
+}
+
+void set_rating_value(CraneRating& r, const std::string& key, double v) {
+  if (key == "tandem_derating") {
+    r.tandem_derating = v;
+    return;
+  }
+  const int i = rated_load_index(key);
+  if (i < 0) throw std::invalid_argument("set_rating_value: no rating key \"" + key + "\"");
+  if (!r.rated_loads)
+    r.rated_loads = {find_rating_info("rated_loads.0")->default_value,
+                     find_rating_info("rated_loads.1")->default_value};
+  (*r.rated_loads)[static_cast<std::size_t>(i)] = v;
+}
+
 std::optional<double> hook_load_limit(const CraneRating& r, int i) {
   if (!r.rated_loads || (i != 0 && i != 1)) return std::nullopt;
   return (*r.rated_loads)[static_cast<std::size_t>(i)] * r.tandem_derating;

@@ -5,22 +5,12 @@
 #include <ctime>
 
 namespace dualcrane {
-namespace {
-
-// A rating's number by its table key; none for an unrated crane's load.
-std::optional<double> rating_number(const CraneRating& r, const std::string& key) {
-  if (key == "tandem_derating") return r.tandem_derating;
-  if (!r.rated_loads) return std::nullopt;
-  return (*r.rated_loads)[key == "rated_loads.0" ? 0 : 1];
-}
-
-}  // namespace
 
 std::vector<SettingChange> rating_changes(const CraneRating& before, const CraneRating& after) {
   std::vector<SettingChange> out;
   for (const ParamInfo& info : crane_rating_table()) {
-    const std::optional<double> a = rating_number(before, info.key);
-    const std::optional<double> b = rating_number(after, info.key);
+    const std::optional<double> a = rating_value(before, info.key);
+    const std::optional<double> b = rating_value(after, info.key);
     if (a != b) out.push_back({"crane." + info.key, info.unit, a, b, {}});
   }
   return out;

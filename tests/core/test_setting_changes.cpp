@@ -3,10 +3,34 @@
 // however many steps a spin box took to make it.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
+#include "dualcrane/params.hpp"
 #include "dualcrane/setting_changes.hpp"
 
 namespace dualcrane {
 namespace {
+
+// Every row of the rating table reads and writes its own number; a load set on an unrated
+// crane rates both (the other at its table default); an unknown key is refused.
+TEST(SettingChanges, EachRatingKeyReadsAndWritesItsNumber) {
+  CraneRating r;
+  EXPECT_EQ(rating_value(r, "tandem_derating"), 0.8);
+  EXPECT_FALSE(rating_value(r, "rated_loads.0"));
+  set_rating_value(r, "rated_loads.1", 7000);
+  ASSERT_TRUE(r.rated_loads);
+  EXPECT_EQ((*r.rated_loads)[1], 7000);
+  EXPECT_EQ((*r.rated_loads)[0], find_rating_info("rated_loads.0")->default_value);
+  double v = 1;
+  for (const ParamInfo& info : crane_rating_table()) {
+    set_rating_value(r, info.key, v);
+    EXPECT_EQ(rating_value(r, info.key), v) << info.key;
+    v += 1;
+  }
+  EXPECT_EQ(r.tandem_derating, 3);  // the table's third row
+  EXPECT_FALSE(rating_value(r, "rated_loads.2"));
+  EXPECT_THROW(set_rating_value(r, "rated_load", 1), std::invalid_argument);
+}
 
 TEST(SettingChanges, RatingChangesNameEachNumberWithItsUnitOldAndNew) {
   CraneRating unrated;

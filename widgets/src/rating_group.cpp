@@ -11,17 +11,10 @@
 
 namespace dualcrane {
 
-namespace {
-constexpr const char* kRatingKeyLoad1 = "rated_loads.0";
-constexpr const char* kRatingKeyLoad2 = "rated_loads.1";
-constexpr const char* kRatingKeyDerating = "tandem_derating";
-}  // namespace
-
 RatingGroup::RatingGroup(const QString& prefix, QWidget* parent)
     : QGroupBox(parent), prefix_(prefix) {
   setObjectName(prefix + QStringLiteral("rating"));
-  loads_ = {find_rating_info(kRatingKeyLoad1)->default_value,
-            find_rating_info(kRatingKeyLoad2)->default_value};
+  set_rating_value(edit_, "rated_loads.0", find_rating_info("rated_loads.0")->default_value);
   auto* form = new QFormLayout(this);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   form->setContentsMargins(6, 4, 6, 4);
@@ -32,11 +25,7 @@ RatingGroup::RatingGroup(const QString& prefix, QWidget* parent)
     auto* e = new FieldEditor(field_spec_from(info, prefix), this);
     const std::string key = info.key;
     connect(e, &FieldEditor::edited, this, [this, key](const QString&, double v) {
-      if (key == kRatingKeyDerating) {
-        derating_ = v;
-      } else {
-        loads_[key == kRatingKeyLoad1 ? 0 : 1] = v;
-      }
+      set_rating_value(edit_, key, v);
       changed();
     });
     e->label()->setWordWrap(true);
@@ -74,27 +63,27 @@ FieldEditor* RatingGroup::editor(const QString& dotted_key) const {
 void RatingGroup::setRating(const CraneRating& r) {
   const QSignalBlocker block(rated_);
   // Unrated, the loads last shown stay, for checking the box again.
-  if (r.rated_loads) loads_ = *r.rated_loads;
-  derating_ = r.tandem_derating;
+  if (r.rated_loads) edit_.rated_loads = r.rated_loads;
+  edit_.tandem_derating = r.tandem_derating;
   rated_->setChecked(r.rated_loads.has_value());
-  editor(prefix_ + kRatingKeyLoad1)->setValue(loads_[0]);
-  editor(prefix_ + kRatingKeyLoad2)->setValue(loads_[1]);
-  editor(prefix_ + kRatingKeyDerating)->setValue(derating_);
+  for (const ParamInfo& info : crane_rating_table())
+    editor(prefix_ + QString::fromStdString(info.key))->setValue(*rating_value(edit_, info.key));
   shown_ = rating();
   updateEnabled();
 }
 
 CraneRating RatingGroup::rating() const {
-  CraneRating r;
-  if (rated_->isChecked()) r.rated_loads = loads_;
-  r.tandem_derating = derating_;
+  CraneRating r = edit_;
+  if (!rated_->isChecked()) r.rated_loads.reset();
   return r;
 }
 
 void RatingGroup::updateEnabled() {
   rated_->setEnabled(!locked_);
   for (FieldEditor* e : editors_) {
-    const bool on = !locked_ && (e->key() == prefix_ + kRatingKeyDerating || rated_->isChecked());
+    // The derating applies whether or not the loads are given; the loads only when rated.
+    const bool load = !rating_value(CraneRating{}, e->key().mid(prefix_.size()).toStdString());
+    const bool on = !locked_ && (!load || rated_->isChecked());
     e->setEnabled(on);
     e->label()->setEnabled(on);
   }

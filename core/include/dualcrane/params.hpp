@@ -131,6 +131,12 @@ ParamInfo rope_param_info(int i);
 // for or identifies them, and rated_loads may be absent). validate() checks them from here.
 const std::vector<ParamInfo>& crane_rating_table();
 const ParamInfo* find_rating_info(const std::string& key);
+// The rating's number under a key of that table; none for an unrated crane's load (or a key the
+// table does not have).
+std::optional<double> rating_value(const CraneRating& r, const std::string& key);
+// Sets it; a rated load set on an unrated crane rates both, the other at its table default.
+// Throws std::invalid_argument for a key the table does not have.
+void set_rating_value(CraneRating& r, const std::string& key, double v);
 // The move's numbers, keys as in the "move" object ("alpha", "distance", ...). A signed entry
 // (min < 0: alpha, distance) must also be non-zero.
 const std::vector<ParamInfo>& move_param_table();

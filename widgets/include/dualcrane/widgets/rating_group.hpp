@@ -50,8 +50,9 @@ class RatingGroup : public QGroupBox {
   QString prefix_;
   QCheckBox* rated_ = nullptr;
   QList<FieldEditor*> editors_;
-  std::array<double, 2> loads_{};
-  double derating_ = CraneRating{}.tandem_derating;
+  // What the editors show: rated loads always set (an unrated crane keeps the last ones shown,
+  // for checking the box again); rating() drops them when the box is unchecked.
+  CraneRating edit_;
   CraneRating shown_;    // as last set or edited: the "before" of the next edit
   bool locked_ = false;  // the studio locks it at start (MainWindow)
 };
