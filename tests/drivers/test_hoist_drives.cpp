@@ -39,6 +39,15 @@ DrivesConfig hoist_config() {
   return c;
 }
 
+// Both ropes from the crane's lengths to `to` [m] at `v` [m/s], `a` [m/s^2], from the start.
+HoistSpec hoisting(std::array<double, 2> to, double v, double a) {
+  HoistSpec h;
+  h.rope_lengths_to = to;
+  h.speed = v;
+  h.acceleration = a;
+  return h;
+}
+
 bool quick_stopped(CoreRig& rig, int i) {
   return rig.status(i).state != State::OperationEnabled &&
          rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t.has_value();
@@ -200,10 +209,7 @@ TEST(HoistDrives, APlannedMoveWithHoistingStreamsAllFourAndTheRopesEndAtTheirTar
   rig.bind_crane();
   rig.connect_and_arm();
   MotionPlan plan = rig.tandem(3.0, 1.0, 0.5);
-  HoistSpec h;
-  h.rope_lengths_to = {9.0, 8.5};
-  h.speed = 0.3;
-  h.acceleration = 0.3;
+  HoistSpec h = hoisting({9.0, 8.5}, 0.3, 0.3);
   h.start = 0.5;
   plan.hoist = h;
   const CheckedPlan checked = admit(rig.cfg, plan);
@@ -263,10 +269,7 @@ double residual_swing_deg(CoreRig& rig, double period_s) {
 // hoists' setpoints are the shaped profiles, and the simulated crane hanging from the drives
 // keeps a fraction of the swing the plain profiles leave.
 TEST(HoistDrives, UnequalHoistingStreamsTheShapedRopeProfilesAndLeavesLessSwing) {
-  HoistSpec h;
-  h.rope_lengths_to = {9.0, 8.0};
-  h.speed = 0.4;
-  h.acceleration = 0.4;
+  HoistSpec h = hoisting({9.0, 8.0}, 0.4, 0.4);
   const auto run = [&](bool shaped_ropes, std::vector<double>* hoist2_x, double* a0) {
     CoreRig rig(hoist_config());
     rig.bind_crane();
@@ -299,9 +302,9 @@ TEST(HoistDrives, UnequalHoistingStreamsTheShapedRopeProfilesAndLeavesLessSwing)
   double first_amplitude = 0;
   const double shaped = run(true, &x, &first_amplitude);
   const double plain = run(false, nullptr, nullptr);
-  // The shaped rope 2 (10 -> 8 m, hoist position 2 -> 4 m; rope 1 10 -> 9 m) starts with the shaper's first
-  // impulse alone: until the second (half a period, about 2 s, later) it is the trapezoid
-  // scaled by that impulse's amplitude, so its first 0.5 s lift A0 * a t^2 / 2.
+  // The shaped rope 2 (10 -> 8 m, hoist position 2 -> 4 m; rope 1 10 -> 9 m) starts with the
+  // shaper's first impulse alone: until the second (half a period, about 2 s, later) it is the
+  // trapezoid scaled by that impulse's amplitude, so its first 0.5 s lift A0 * a t^2 / 2.
   ASSERT_GT(first_amplitude, 0.1);
   ASSERT_LT(first_amplitude, 0.9);
   const double dt = hoist_config().cycle_period_s();
@@ -325,10 +328,7 @@ TEST(HoistDrives, TheSwingLimitAndThePeakSwingFollowTheRestAngleWhileHoisting) {
   rig.connect_and_arm();
   MotionPlan plan = rig.tandem();
   plan.displacement = {make_stationary(), make_stationary()};  // the hoists alone move
-  HoistSpec h;
-  h.rope_lengths_to = {6.0, 6.0};
-  h.speed = 0.4;
-  h.acceleration = 0.4;
+  HoistSpec h = hoisting({6.0, 6.0}, 0.4, 0.4);
   plan.hoist = h;
   plan.hold_s = 6.0;
   const auto s = rig.run(plan, 60);
@@ -369,10 +369,7 @@ TEST(HoistDrives, TheHookLoadCheckFollowsTheRopesAsTheyHoist) {
   (*r.rated_loads)[k] = 0.5 * (before[k] + after[k]) / r.tandem_derating;
   plan.crane->rating = r;
   EXPECT_TRUE(check_plan(rig.cfg, plan).empty()) << check_plan(rig.cfg, plan).front().message;
-  HoistSpec h;
-  h.rope_lengths_to = {10.0, 7.0};
-  h.speed = 0.2;
-  h.acceleration = 0.2;
+  HoistSpec h = hoisting({10.0, 7.0}, 0.2, 0.2);
   plan.hoist = h;
   const auto v = check_plan(rig.cfg, plan);
   ASSERT_FALSE(v.empty());
@@ -462,10 +459,7 @@ TEST(HoistDrives, AStopDuringHoistingBringsTheHoistsToRestThenQuickStopsAllFour)
   rig.bind_crane();
   rig.connect_and_arm();
   MotionPlan plan = rig.tandem(3.0, 1.0, 0.5);
-  HoistSpec h;
-  h.rope_lengths_to = {8.0, 8.0};
-  h.speed = 0.4;
-  h.acceleration = 0.4;
+  HoistSpec h = hoisting({8.0, 8.0}, 0.4, 0.4);
   plan.hoist = h;
   rig.start(plan);
   rig.run_for(2.0);  // the ropes at 0.4 m/s
