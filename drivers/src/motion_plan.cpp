@@ -16,8 +16,10 @@ namespace {
 
 using detail::number_text;
 
+// "trolley2 (drives[1])": the drive's name and its place in the file (a hoist listed first
+// moves the trolleys' places).
 std::string drive_label(const DrivesConfig& cfg, int i) {
-  return cfg.drives[static_cast<std::size_t>(i)].name + " (drives[" + std::to_string(i) + "])";
+  return cfg.drive(i).name + " (" + cfg.path(i) + ")";
 }
 
 std::string fixed(double v, int digits = 3) {
@@ -197,14 +199,15 @@ std::vector<double> sample_times(const MotionPlan& plan, const CheckOptions& opt
 // A converter's own ramp filters the shaped reference: a plan that needs more acceleration
 // than the ramp allows would arrive at the trolley as the ramp, not as the shaped motion.
 // `reported`: the ramp time is the one the drive holds (read on connecting), not the file's.
+// Drive i as DrivesConfig::drive numbers them: a hoist's ramp filters its rope's profile alike.
 void check_ramp(const DrivesConfig& cfg, int i, double a, double t, double tol, Worst& worst,
                 bool reported = false) {
-  const DriveConfig& d = cfg.drives[static_cast<std::size_t>(i)];
+  const DriveConfig& d = cfg.drive(i);
   if (!d.speed_reference() || d.speed.ramp_time_s <= 0) return;
   const double allowed = d.speed.ramp_acceleration();
   if (std::fabs(a) <= allowed + tol) return;
-  worst.offer(i, "drives[" + std::to_string(i) + "].speed.ramp_time_s", a, allowed,
-              std::fabs(a) - allowed, t, "acceleration", "m/s^2", drive_label(cfg, i),
+  worst.offer(i, cfg.path(i) + ".speed.ramp_time_s", a, allowed, std::fabs(a) - allowed, t,
+              "acceleration", "m/s^2", drive_label(cfg, i),
               "|a| <= " + number_text(allowed) + " m/s^2, the converter's ramp of " +
                   number_text(d.speed.ramp_time_s) + " s" +
                   (reported ? " (as the drive reports it; the drives file says less)" : "") +
@@ -218,7 +221,7 @@ bool check_drive(const DrivesConfig& cfg, const MotionPlan& plan, int i,
                  const std::vector<double>& times, double tol, Worst& worst,
                  std::vector<Violation>& out) {
   const auto& lim = cfg.drives[static_cast<std::size_t>(i)].limits;
-  const std::string p = "drives[" + std::to_string(i) + "].limits.";
+  const std::string p = cfg.path(i) + ".limits.";
   const std::string who = drive_label(cfg, i);
   const std::string travel =
       number_text(lim.travel_min_m) + " <= x <= " + number_text(lim.travel_max_m) + " m";
@@ -527,7 +530,7 @@ std::vector<Violation> check_hoisting(const DrivesConfig& cfg, const MotionPlan&
     const int i = k + 2;
     const DriveLimits& lim = cfg.drive(i).limits;
     const std::string p = cfg.path(i) + ".limits.";
-    const std::string who = cfg.drive(i).name + " (" + cfg.path(i) + ")";
+    const std::string who = drive_label(cfg, i);
     const std::string travel =
         number_text(lim.travel_min_m) + " <= rope <= " + number_text(lim.travel_max_m) + " m";
     for (double t : times) {
@@ -542,6 +545,7 @@ std::vector<Violation> check_hoisting(const DrivesConfig& cfg, const MotionPlan&
         worst.offer(i, p + "max_speed_m_s", r.l_dot, lim.max_speed_m_s,
                     std::fabs(r.l_dot) - lim.max_speed_m_s, t, "rope speed", "m/s", who,
                     "|v| <= " + number_text(lim.max_speed_m_s) + " m/s");
+      check_ramp(cfg, i, r.l_ddot, t, tol, worst);
       if (std::fabs(r.l_ddot) > lim.max_acceleration_m_s2 + tol)
         worst.offer(i, p + "max_acceleration_m_s2", r.l_ddot, lim.max_acceleration_m_s2,
                     std::fabs(r.l_ddot) - lim.max_acceleration_m_s2, t, "rope acceleration",
@@ -563,7 +567,7 @@ std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& pl
       Violation v;
       v.kind = ViolationKind::StartOffset;
       v.drive = i;
-      v.field = "drives[" + std::to_string(i) + "].limits.tracking_error_limit_m";
+      v.field = cfg.path(i) + ".limits.tracking_error_limit_m";
       v.value = err;
       v.limit = lim;
       v.message = drive_label(cfg, i) + ": trolley stands at " + fixed(actual_m[k], 4) +

@@ -402,6 +402,30 @@ TEST(HoistDrives, RopeProfilesThatAreNotThePlansHoistingAreRefused) {
   EXPECT_TRUE(check_plan(rig.cfg, plan).empty());
 }
 
+// A hoist that is a converter (speed reference) filters its rope's profile through its own ramp
+// as a trolley's converter does: a rope acceleration beyond reference speed / ramp time is
+// refused at that hoist's speed.ramp_time_s.
+TEST(HoistDrives, AConverterHoistsRampHoldsTheRopesAcceleration) {
+  DrivesConfig c = hoist_config();
+  HoistDrive& h2 = (*c.hoists)[1];
+  h2.drive.speed.reference_speed_m_s = 1.0;
+  h2.drive.use_profile(ProfileId::AbbDrives);
+  h2.drive.speed.ramp_time_s = 5.0;  // 0.2 m/s^2 at most
+  if (!h2.drive.registers.actual_position) h2.drive.position_sensor = PositionSensor{};
+  CoreRig rig(c);
+  rig.bind_crane();
+  MotionPlan plan = rig.tandem(3.0, 1.0, 0.5);
+  plan.hoist = hoisting({9.0, 9.0}, 0.3, 0.4);
+  const auto v = check_plan(rig.cfg, plan);
+  ASSERT_EQ(v.size(), 1u) << v.front().message;
+  EXPECT_EQ(v[0].field, rig.cfg.path(3) + ".speed.ramp_time_s");
+  EXPECT_EQ(v[0].drive, 3);
+  EXPECT_NEAR(std::fabs(v[0].value), 0.4, 1e-9);
+  EXPECT_NEAR(v[0].limit, 0.2, 1e-12);
+  plan.hoist = hoisting({9.0, 9.0}, 0.3, 0.2);
+  EXPECT_TRUE(check_plan(rig.cfg, plan).empty());
+}
+
 // A hoist profile beyond its hoist drive's speed limit, or its rope beyond the drive's travel,
 // is refused before anything moves, naming the drive's limits; without hoist drives a plan that
 // hoists is refused as before (ViolationKind::Hoisting).
