@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// dualcrane jog: a scripted operator jogging both trolleys (tests, training, commissioning).
+// dualcrane jog: a scripted operator jogging both trolleys and, with hoist drives, the hoists
+// (tests, training, commissioning).
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <future>
@@ -31,10 +33,23 @@ struct JogArgs {
   bool unshaped = false;
 };
 
+using HoistCommand = std::array<double, 2>;
+
 struct ScriptRow {
   double t_s = 0;
   double command = 0;
+  HoistCommand hoists{};  // crane 1's, crane 2's; 0 when the row has no hoist columns
+  bool hoist_columns = false;
+  bool releases() const { return command == 0 && hoists == HoistCommand{}; }
 };
+
+struct Script {
+  std::string path;
+  std::vector<ScriptRow> rows;
+  int first_hoist_line = 0;  // the first row with hoist columns; 0: none has them
+};
+
+constexpr const char* kHoistFields[2] = {"hoist1", "hoist2"};
 
 constexpr std::size_t kMaxScriptBytes = 1 << 20;
 constexpr double kMaxScriptSeconds = 3600;
@@ -74,12 +89,83 @@ double number_field(const std::string& path, int line, const std::string& field,
   return v;
 }
 
-// `t_s,command` rows, times from the arm ascending from 0, commands in [-1, 1]; blank lines and
-// `#` comments skipped, an optional `t_s,command` header first.
-std::vector<ScriptRow> read_script(const std::string& path) {
+double command_field(const std::string& path, int line, const std::string& field,
+                     const std::string& text) {
+  const double v = number_field(path, line, field, text);
+  if (v < -1 || v > 1) bad_row(path, line, field, number_text(v), "-1 <= " + field + " <= 1");
+  return v;
+}
+
+std::vector<std::string> split_fields(const std::string& l) {
+  std::vector<std::string> f;
+  std::size_t from = 0;
+  for (auto comma = l.find(','); comma != std::string::npos; comma = l.find(',', from)) {
+    f.push_back(l.substr(from, comma - from));
+    from = comma + 1;
+  }
+  f.push_back(l.substr(from));
+  return f;
+}
+
+// One data line: `t_s,command`, or `t_s,command,hoist1,hoist2` (each hoist's command in
+// [-1, 1] of its jog speed, + raising the hook). Times are checked against the rows before.
+ScriptRow parse_row(const std::string& path, int line, const std::string& l) {
+  const std::vector<std::string> f = split_fields(l);
+  if (f.size() != 2 && f.size() != 4) {
+    throw InputError("--script", path + ":" + std::to_string(line) +
+                                     ": expected two fields t_s,command or four "
+                                     "t_s,command,hoist1,hoist2, got " +
+                                     echo(l));
+  }
+  ScriptRow r;
+  r.t_s = number_field(path, line, "t_s", f[0]);
+  r.command = command_field(path, line, "command", f[1]);
+  for (std::size_t k = 0; k + 2 < f.size(); ++k) {
+    r.hoists[k] = command_field(path, line, kHoistFields[k], f[k + 2]);
+  }
+  r.hoist_columns = f.size() == 4;
+  return r;
+}
+
+bool is_header(const std::string& l) {
+  return l == "t_s,command" || l == "t_s,command,hoist1,hoist2";
+}
+
+// The last row is where the script ends: a command there would be held for no time (or, were
+// it held, until somebody stops the run). The operator writes the release.
+void refuse_held_at_end(const std::string& path, int line, const ScriptRow& last) {
+  const std::array<std::pair<const char*, double>, 3> fields{{{"command", last.command},
+                                                              {kHoistFields[0], last.hoists[0]},
+                                                              {kHoistFields[1], last.hoists[1]}}};
+  for (const auto& [field, value] : fields) {
+    if (value == 0) continue;
+    throw InputError("--script", path + ":" + std::to_string(line) + ": " + field + " = " +
+                                     number_text(value) +
+                                     " on the last row, which ends the script (allowed: 0, the "
+                                     "release; add a row `t_s,0` (`t_s,0,0,0` with hoists) for "
+                                     "when the jog ends)");
+  }
+}
+
+// Hoist columns move hoist drives: against a drives file without any they are refused before
+// anything connects (the controller would refuse every hoist command, the trolleys' run on).
+void check_hoists_driven(const Script& script, const drv::DrivesConfig& drives,
+                         const std::string& drives_path) {
+  if (script.first_hoist_line == 0 || drives.hoists) return;
+  throw InputError("--script", script.path + ":" + std::to_string(script.first_hoist_line) + ": " +
+                                   kHoistFields[0] + "," + kHoistFields[1] +
+                                   " columns, but the drives file " + drives_path +
+                                   " has no hoist drives (allowed: `t_s,command` rows, or a "
+                                   "drives file with \"role\": \"hoist\" drives)");
+}
+
+// `t_s,command[,hoist1,hoist2]` rows, times from the arm ascending from 0, commands in [-1, 1];
+// blank lines and `#` comments skipped, an optional header naming the columns first.
+Script read_script(const std::string& path) {
   const std::string text = read_regular_file(path, kMaxScriptBytes, "--script", "jog script");
   std::istringstream in(text);
-  std::vector<ScriptRow> rows;
+  Script script{path, {}, 0};
+  std::vector<ScriptRow>& rows = script.rows;
   std::string raw;
   int line = 0, last_line = 0;
   bool any_jog = false;
@@ -87,40 +173,24 @@ std::vector<ScriptRow> read_script(const std::string& path) {
     ++line;
     const std::string l = trim(raw);
     if (l.empty() || l.front() == '#') continue;
-    if (rows.empty() && l == "t_s,command") continue;
-    const auto comma = l.find(',');
-    if (comma == std::string::npos || l.find(',', comma + 1) != std::string::npos) {
-      throw InputError("--script", path + ":" + std::to_string(line) +
-                                       ": expected two fields t_s,command, got " + echo(l));
-    }
-    ScriptRow r;
-    r.t_s = number_field(path, line, "t_s", l.substr(0, comma));
-    r.command = number_field(path, line, "command", l.substr(comma + 1));
+    if (rows.empty() && is_header(l)) continue;
+    const ScriptRow r = parse_row(path, line, l);
+    if (script.first_hoist_line == 0 && r.hoist_columns) script.first_hoist_line = line;
     const double after = rows.empty() ? 0.0 : rows.back().t_s;
     if (r.t_s < after || r.t_s > kMaxScriptSeconds) {
       bad_row(path, line, "t_s", number_text(r.t_s),
               (rows.empty() ? std::string(">= 0") : ">= the previous row's " + number_text(after)) +
                   " and <= " + number_text(kMaxScriptSeconds) + " s");
     }
-    if (r.command < -1 || r.command > 1) {
-      bad_row(path, line, "command", number_text(r.command), "-1 <= command <= 1");
-    }
-    any_jog = any_jog || r.command != 0;
+    any_jog = any_jog || !r.releases();
     rows.push_back(r);
     last_line = line;
   }
   if (!any_jog) {
     throw InputError("--script", path + ": no row commands a jog (every command is 0 or none)");
   }
-  // The last row is where the script ends: a command there would be held for no time (or,
-  // were it held, until somebody stops the run). The operator writes the release.
-  if (rows.back().command != 0) {
-    throw InputError("--script", path + ":" + std::to_string(last_line) +
-                                     ": command = " + number_text(rows.back().command) +
-                                     " on the last row, which ends the script (allowed: 0, the "
-                                     "release; add a row `t_s,0` for when the jog ends)");
-  }
-  return rows;
+  refuse_held_at_end(path, last_line, rows.back());
+  return script;
 }
 
 // The run keeps recording at rest for the longest stretch of 0 the script holds (the last
@@ -129,20 +199,20 @@ std::vector<ScriptRow> read_script(const std::string& path) {
 double hold_from(const std::vector<ScriptRow>& rows) {
   double hold = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].command != 0) continue;
+    if (!rows[i].releases()) continue;
     const double until = i + 1 < rows.size() ? rows[i + 1].t_s : rows.back().t_s;
     hold = std::max(hold, until - rows[i].t_s);
   }
   return hold;
 }
 
-// Plays the script on the waiting thread: the command due at each instant, repeated every
-// kRepeat_s while non-zero (the heartbeat of a held key), 0 once the script has ended. The
-// first non-zero row starts the jog run; its outcome is forwarded to the run's future. A press
-// shorter than the interval between calls is still sent once (the release follows at the next
-// call): a script whose jogs all fell between two calls would otherwise never start its run.
-// Nothing is sent once the controller refuses jogs (a fault stop latched, stopping): the run
-// is over, its outcome follows.
+// Plays the script on the waiting thread: the commands due at each instant (the trolleys' and
+// the hoists'), each repeated every kRepeat_s while non-zero (the heartbeat of a held key), 0
+// once the script has ended. The first row that moves starts the jog run; its outcome is
+// forwarded to the run's future. A press shorter than the interval between calls is still sent
+// once (the release follows at the next call): a script whose jogs all fell between two calls
+// would otherwise never start its run. Nothing is sent once the controller refuses jogs (a
+// fault stop latched, stopping): the run is over, its outcome follows.
 class Player {
  public:
   Player(std::vector<ScriptRow> rows, drv::JogOptions opt) : rows_(std::move(rows)), opt_(opt) {}
@@ -157,52 +227,80 @@ class Player {
       return;
     }
     if (stopping) {
-      if (!started_) {
-        // Stopped before the first press: nothing moved, and nothing will.
-        done_ = true;
-        drv::RunSummary s;
-        s.stop_reason = drv::StopReason::OperatorStop;
-        s.stop_message = "stopped before the script's first jog; nothing moved";
-        outcome_.set_value(s);
-      }
+      if (!started_) stopped_before_first_jog();
       return;
     }
-    const bool ended = t > rows_.back().t_s;
-    double c = 0, pressed = 0;
-    for (; next_ < rows_.size() && rows_[next_].t_s <= t; ++next_) {
-      if (rows_[next_].command != 0) pressed = rows_[next_].command;
-    }
-    if (next_ > 0) c = rows_[next_ - 1].command;
-    if (ended) c = 0;
-    if (c == 0) c = pressed;
+    const ScriptRow due = due_at(t);
     if (!started_) {
-      if (c == 0) return;
-      started_ = true;
-      run_ = ctl.start_jog(c, opt_);
+      if (due.releases()) return;
+      start(ctl, due);
     } else if (const auto snap = ctl.snapshot();
                !drv::allowed(snap.state, snap.stop_latched, drv::Command::Jog).ok) {
       return;  // stopped: the run ends without further commands
-    } else if (c != 0 || last_ != 0) {
-      ctl.jog(c);  // the held command again (heartbeat), or its release once
+    } else {
+      send(ctl, due);
     }
-    last_ = c;
+    last_ = due;
   }
 
  private:
+  // Stopped before the first press: nothing moved, and nothing will.
+  void stopped_before_first_jog() {
+    done_ = true;
+    drv::RunSummary s;
+    s.stop_reason = drv::StopReason::OperatorStop;
+    s.stop_message = "stopped before the script's first jog; nothing moved";
+    outcome_.set_value(s);
+  }
+
+  // The commands in effect at `t` (each axis' press that fell between two calls counts once).
+  ScriptRow due_at(double t) {
+    ScriptRow pressed;
+    for (; next_ < rows_.size() && rows_[next_].t_s <= t; ++next_) {
+      if (rows_[next_].command != 0) pressed.command = rows_[next_].command;
+      if (rows_[next_].hoists != HoistCommand{}) pressed.hoists = rows_[next_].hoists;
+    }
+    ScriptRow c;
+    if (next_ > 0 && t <= rows_.back().t_s) c = rows_[next_ - 1];
+    if (c.command == 0) c.command = pressed.command;
+    if (c.hoists == HoistCommand{}) c.hoists = pressed.hoists;
+    return c;
+  }
+
+  // The first commands that move: whichever axis moves starts the run (its future is the
+  // outcome); the other joins it.
+  void start(drv::DualDriveController& ctl, const ScriptRow& c) {
+    started_ = true;
+    if (c.command != 0) {
+      run_ = ctl.start_jog(c.command, opt_);
+      if (c.hoists != HoistCommand{}) ctl.jog_hoists(c.hoists, opt_);
+    } else {
+      run_ = ctl.start_jog_hoists(c.hoists, opt_);
+    }
+  }
+
+  // Each axis repeats its own held command (heartbeat), or sends its release once.
+  void send(drv::DualDriveController& ctl, const ScriptRow& c) {
+    if (c.command != 0 || last_.command != 0) ctl.jog(c.command);
+    if (c.hoists != HoistCommand{} || last_.hoists != HoistCommand{}) ctl.jog_hoists(c.hoists);
+  }
+
   std::vector<ScriptRow> rows_;
   drv::JogOptions opt_;
   std::promise<drv::RunSummary> outcome_;
   std::future<drv::RunSummary> run_;
   std::size_t next_ = 0;  // the first row not yet due
   bool started_ = false, done_ = false;
-  double last_ = 0;
+  ScriptRow last_;  // the commands sent last
 };
 
 void jog_command(const JogArgs& a, Context& ctx) {
   ignore_broken_pipes();
   const Config c = load_with_overrides(a.config);
   const drv::DrivesConfig drives = drv::load_drives_config(a.drives);
-  const std::vector<ScriptRow> rows = read_script(a.script);
+  const Script script = read_script(a.script);
+  check_hoists_driven(script, drives, a.drives);
+  const std::vector<ScriptRow>& rows = script.rows;
   double design_period = 0;
   const Shaper shaper = a.unshaped ? Shaper{} : design_for(c, &design_period);
   const bool json = a.config.json;
@@ -270,17 +368,21 @@ void jog_command(const JogArgs& a, Context& ctx) {
 void add_jog_command(CLI::App& app, Context& ctx) {
   const auto [cmd, a] = add_command(
       app, ctx, "jog",
-      "Jog both trolleys together as a scripted operator would: each command of the script "
-      "(-1..1 of the jog speed) ramp-limited and input-shaped in real time, a release a shaped "
-      "stop. Exit 0 completed, 2 bad input, 3 stopped.",
+      "Jog both trolleys together, and with hoist drives each crane's hoist, as a scripted "
+      "operator would: each command of the script (-1..1 of the jog speed) ramp-limited and "
+      "input-shaped in real time, a release a shaped stop. Exit 0 completed, 2 bad input, 3 "
+      "stopped.",
       jog_command);
   add_config_options(cmd, a->config);
   cmd->add_option("--drives", a->drives, "Drives file (JSON), as for `dualcrane run`")->required();
   cmd->add_option("--script", a->script,
-                  "CSV of `t_s,command` rows: from t_s seconds after arming, the command in "
-                  "[-1, 1] (0 = released); times ascending from 0. The script ends at its last "
-                  "row with a release; the run records the swing at rest for the longest "
-                  "stretch of 0 in the script")
+                  "CSV of `t_s,command[,hoist1,hoist2]` rows: from t_s seconds after arming, "
+                  "the trolleys' command in [-1, 1] (0 = released) and, in the optional hoist "
+                  "columns (the drives file's \"role\": \"hoist\" drives), each crane's hoist "
+                  "command in [-1, 1] of its jog speed (+ raises the hook; equal commands one "
+                  "ramp, unequal ones each shaped); times ascending from 0. The script ends at "
+                  "its last row with every command released; the run records the swing at rest "
+                  "for the longest stretch of all 0 in the script")
       ->required();
   cmd->add_flag("--unshaped", a->unshaped,
                 "Ramp-limited only, no shaper (for comparison with the config's shaper)");

@@ -604,6 +604,19 @@ void DualDriveController::jog_hoists(std::array<double, 2> command, const JogOpt
   });
 }
 
+std::future<RunSummary> DualDriveController::start_jog_hoists(std::array<double, 2> command,
+                                                              const JogOptions& opt) {
+  auto p = std::make_shared<std::promise<RunSummary>>();
+  auto f = p->get_future();
+  auto impl = impl_;
+  asio::post(impl->io, [impl, command, opt, p] {
+    impl->do_jog(
+        jog_moves({command[0], command[1]}),
+        [&](double t) { return impl->core.jog_hoists(t, command, opt); }, p);
+  });
+  return f;
+}
+
 void DualDriveController::set_shaper(const Shaper& s, const std::optional<CraneParams>& crane) {
   auto impl = impl_;
   std::optional<JogLoadLimit> limit;

@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Black-box: `dualcrane jog` on the built-in simulated drives (resources/drives/sim.json) with
-// the config's crane behind them; the script's bad rows are bad input.
+// the config's crane behind them, and the hoists on dualcrane-drivesim --hoists; the script's
+// bad rows are bad input.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cli_suite.hpp"
 
@@ -86,7 +91,16 @@ TEST(JogCli, BadScriptRowsAreBadInputNamingLineFieldAndRange) {
         Case{"0,0.5,1\n", ":1: expected two fields"}, Case{"0,0\n5,0\n", "no row commands a jog"},
         // A command on the last row would be held for no time: the script must release it.
         Case{"0,1\n", ":1: command = 1 on the last row, which ends the script (allowed: 0"},
-        Case{"0,0\n5,1\n", ":2: command = 1 on the last row"}}) {
+        Case{"0,0\n5,1\n", ":2: command = 1 on the last row"},
+        // The hoist columns: the same checks, each naming its column.
+        Case{"0,0,abc,0\n1,0,0,0\n", ":1: hoist1 = \"abc\" is out of range (allowed: a finite"},
+        Case{"0,0,0.5,0\n1,0,0,-1.5\n", ":2: hoist2 = -1.5 is out of range (allowed: -1 <= hoist2"},
+        Case{"0,0,0.5\n", ":1: expected two fields t_s,command or four t_s,command,hoist1,hoist2"},
+        Case{"0,0,0,0\n1,0,0,0\n", "no row commands a jog"},
+        Case{"0,0,0,0.5\n", ":1: hoist2 = 0.5 on the last row, which ends the script"},
+        // A hoist command is a jog (not "no row commands a jog"), but sim.json has no hoists.
+        Case{"t_s,command,hoist1,hoist2\n0,0\n0.5,0,0.5,0\n1,0,0,0\n",
+             ":3: hoist1,hoist2 columns, but the drives file"}}) {
     const Script s("bad.csv", c.text);
     const auto r = run_process({kCli, "jog", kPresets + "/paper-simulation.json", "--drives",
                                 kDrives + "/sim.json", "--script", s.path()},
@@ -120,6 +134,85 @@ TEST(JogCli, APressShorterThanTheHeartbeatStillJogsAndEnds) {
   const json j = jog(s.path(), false, &rc);
   EXPECT_TRUE(j.value("completed", false)) << j.dump();
   EXPECT_GT(j.value("travel_m", 0.0), 0.0) << j.dump();
+}
+
+// A run log row's cells: the events column is quoted and has commas of its own.
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (const char ch : line) {
+    if (ch == '"') {
+      quoted = !quoted;
+    } else if (ch == ',' && !quoted) {
+      cells.emplace_back();
+    } else {
+      cells.back() += ch;
+    }
+  }
+  return cells;
+}
+
+// The run log's column `name` on its first and last rows that have it.
+struct LogColumn {
+  double first = NAN, last = NAN;
+};
+LogColumn log_column(const std::string& path, const std::string& name) {
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  const std::vector<std::string> names = csv_cells(header);
+  const auto it = std::find(names.begin(), names.end(), name);
+  EXPECT_NE(it, names.end()) << name << " in " << header;
+  const auto k = static_cast<std::size_t>(it - names.begin());
+  LogColumn c;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = csv_cells(line);
+    if (k >= cells.size() || cells[k].empty()) continue;
+    const double v = std::stod(cells[k]);
+    if (std::isnan(c.first)) c.first = v;
+    c.last = v;
+  }
+  return c;
+}
+
+// Issue 23: the script's hoist columns on dualcrane-drivesim --hoists (drivesim-hoists.json:
+// each hoist's jog speed its max_speed_m_s 0.5 m/s, 0.5 m/s^2). Both hooks raised at 0.5 for
+// 1 s: 0.25 m/s, reached in 0.5 s, and a linear ramp's time in and out cancel, so each rope
+// shortens by 0.25 m. The press lasts 1 s to within the CLI's 50 ms repetition and the 20 ms
+// cycle (a late release on a loaded machine: some more), so +-0.03 m (120 ms at 0.25 m/s).
+// Then crane 1's hook alone the same way (unshaped, or the ZVD's 6 s on these 10 m ropes
+// would dominate the test's time; the shaped one-hook jog is HoistJog's, in simulated time):
+// its rope 0.25 m shorter again, crane 2's unchanged.
+TEST(JogCli, TheScriptsHoistColumnsJogTheSimulatorsHoists) {
+  Background sim({kSim, "--listen", "127.0.0.1:0", "--quiet", "--hoists"}, "unit ids 1 and 2",
+                 5000);
+  ASSERT_TRUE(sim.ok()) << sim.log();
+  const int port = sim_port(sim.log());
+  ASSERT_GT(port, 0) << sim.log();
+  const std::string drives = drivesim_drives_file(
+      temp_path("jog", "hoists.json"), port, [](json& d) { outcome_margins(d); },
+      "drivesim-hoists.json");
+  const std::string log = temp_path("jog", "hoist-log.csv");
+  const auto run = [&](const std::string& text, bool unshaped) {
+    const Script s("hoist-script.csv", text);
+    std::vector<std::string> argv = {kCli,       "jog",   kPresets + "/tandem-hoisting.json",
+                                     "--drives", drives,  "--script",
+                                     s.path(),   "--log", log,
+                                     "--json"};
+    if (unshaped) argv.push_back("--unshaped");
+    const auto r = run_process(argv, 30000);
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_TRUE(json::parse(r.out.empty() ? "{}" : r.out).value("completed", false)) << r.out;
+    return std::array<LogColumn, 2>{log_column(log, "l1_meas_m"), log_column(log, "l2_meas_m")};
+  };
+  const auto both = run("t_s,command,hoist1,hoist2\n0,0,0.5,0.5\n1,0,0,0\n2,0,0,0\n", false);
+  for (const LogColumn& rope : both) EXPECT_NEAR(rope.first - rope.last, 0.25, 0.03);
+  const auto one = run("0,0,0.5,0\n1,0,0,0\n2,0,0,0\n", true);
+  EXPECT_NEAR(one[0].first - one[0].last, 0.25, 0.03);
+  EXPECT_NEAR(one[1].first - one[1].last, 0.0, 0.001) << "crane 2's hook was not jogged";
+  EXPECT_EQ(sim.stop(SIGTERM), 0);
+  ::unlink(drives.c_str());
+  ::unlink(log.c_str());
 }
 
 }  // namespace

@@ -363,6 +363,9 @@ class DualDriveController {
   // hoist's travel limits, and shaped with set_shaper()'s impulses while the ropes change
   // unequally. Refused (an event) without hoist drives, and as jog() is.
   void jog_hoists(std::array<double, 2> command, const JogOptions& opt = {});
+  // The same, with the run's outcome as a future (a scripted hoist jog, as start_jog()).
+  std::future<RunSummary> start_jog_hoists(std::array<double, 2> command,
+                                           const JogOptions& opt = {});
   // The impulses that shape jogs and operator stops (the crane config's designed shaper);
   // default unshaped (a plain ramp stop). Takes effect from the next jog or stop. With `crane`
   // (the config's, at the spacing the trolleys keep), the swing limit measures a jog's swing
