@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // dualcrane jog: a scripted operator jogging both trolleys and, with hoist drives, the hoists
 // (tests, training, commissioning).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -46,7 +47,8 @@ struct ScriptRow {
 struct Script {
   std::string path;
   std::vector<ScriptRow> rows;
-  int first_hoist_line = 0;  // the first row with hoist columns; 0: none has them
+  int first_hoist_line = 0;     // the first row with hoist columns; 0: none has them
+  HoistCommand first_hoists{};  // that row's hoist commands
 };
 
 constexpr const char* kHoistFields[2] = {"hoist1", "hoist2"};
@@ -110,13 +112,15 @@ std::vector<std::string> split_fields(const std::string& l) {
 // One data line: `t_s,command`, or `t_s,command,hoist1,hoist2` (each hoist's command in
 // [-1, 1] of its jog speed, + raising the hook). Times are checked against the rows before.
 ScriptRow parse_row(const std::string& path, int line, const std::string& l) {
-  const std::vector<std::string> f = split_fields(l);
-  if (f.size() != 2 && f.size() != 4) {
+  // Counted before splitting: a megabyte of commas is refused, not split.
+  const auto commas = std::count(l.begin(), l.end(), ',');
+  if (commas != 1 && commas != 3) {
     throw InputError("--script", path + ":" + std::to_string(line) +
                                      ": expected two fields t_s,command or four "
                                      "t_s,command,hoist1,hoist2, got " +
                                      echo(l));
   }
+  const std::vector<std::string> f = split_fields(l);
   ScriptRow r;
   r.t_s = number_field(path, line, "t_s", f[0]);
   r.command = command_field(path, line, "command", f[1]);
@@ -153,8 +157,10 @@ void check_hoists_driven(const Script& script, const drv::DrivesConfig& drives,
                          const std::string& drives_path) {
   if (script.first_hoist_line == 0 || drives.hoists) return;
   throw InputError("--script", script.path + ":" + std::to_string(script.first_hoist_line) + ": " +
-                                   kHoistFields[0] + "," + kHoistFields[1] +
-                                   " columns, but the drives file " + drives_path +
+                                   kHoistFields[0] + "," + kHoistFields[1] + " = " +
+                                   number_text(script.first_hoists[0]) + "," +
+                                   number_text(script.first_hoists[1]) +
+                                   ": hoist commands, but the drives file " + drives_path +
                                    " has no hoist drives (allowed: `t_s,command` rows, or a "
                                    "drives file with \"role\": \"hoist\" drives)");
 }
@@ -164,7 +170,7 @@ void check_hoists_driven(const Script& script, const drv::DrivesConfig& drives,
 Script read_script(const std::string& path) {
   const std::string text = read_regular_file(path, kMaxScriptBytes, "--script", "jog script");
   std::istringstream in(text);
-  Script script{path, {}, 0};
+  Script script{path, {}, 0, {}};
   std::vector<ScriptRow>& rows = script.rows;
   std::string raw;
   int line = 0, last_line = 0;
@@ -175,7 +181,10 @@ Script read_script(const std::string& path) {
     if (l.empty() || l.front() == '#') continue;
     if (rows.empty() && is_header(l)) continue;
     const ScriptRow r = parse_row(path, line, l);
-    if (script.first_hoist_line == 0 && r.hoist_columns) script.first_hoist_line = line;
+    if (script.first_hoist_line == 0 && r.hoist_columns) {
+      script.first_hoist_line = line;
+      script.first_hoists = r.hoists;
+    }
     const double after = rows.empty() ? 0.0 : rows.back().t_s;
     if (r.t_s < after || r.t_s > kMaxScriptSeconds) {
       bad_row(path, line, "t_s", number_text(r.t_s),
@@ -384,8 +393,10 @@ void add_jog_command(CLI::App& app, Context& ctx) {
                   "its last row with every command released; the run records the swing at rest "
                   "for the longest stretch of all 0 in the script")
       ->required();
-  cmd->add_flag("--unshaped", a->unshaped,
-                "Ramp-limited only, no shaper (for comparison with the config's shaper)");
+  cmd->add_flag(
+      "--unshaped", a->unshaped,
+      "Ramp-limited only, no shaper, the hoists' unequal jog too (for comparison with the "
+      "config's shaper)");
   cmd->add_option("--log", a->log, "Run log CSV, one row per cycle (as for `dualcrane run`)");
   cmd->footer(kStopSignalsHelp);
 }

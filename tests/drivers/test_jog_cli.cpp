@@ -100,7 +100,7 @@ TEST(JogCli, BadScriptRowsAreBadInputNamingLineFieldAndRange) {
         Case{"0,0,0,0.5\n", ":1: hoist2 = 0.5 on the last row, which ends the script"},
         // A hoist command is a jog (not "no row commands a jog"), but sim.json has no hoists.
         Case{"t_s,command,hoist1,hoist2\n0,0\n0.5,0,0.5,0\n1,0,0,0\n",
-             ":3: hoist1,hoist2 columns, but the drives file"}}) {
+             ":3: hoist1,hoist2 = 0.5,0: hoist commands, but the drives file"}}) {
     const Script s("bad.csv", c.text);
     const auto r = run_process({kCli, "jog", kPresets + "/paper-simulation.json", "--drives",
                                 kDrives + "/sim.json", "--script", s.path()},
@@ -152,11 +152,12 @@ std::vector<std::string> csv_cells(const std::string& line) {
   return cells;
 }
 
-// The run log's column `name` on its first and last rows that have it.
+// The run log's column `name`: its first value, its value at t_s = `mid` (the last row up to
+// then) and its last, over the rows that have it.
 struct LogColumn {
-  double first = NAN, last = NAN;
+  double first = NAN, mid = NAN, last = NAN;
 };
-LogColumn log_column(const std::string& path, const std::string& name) {
+LogColumn log_column(const std::string& path, const std::string& name, double mid) {
   std::ifstream in(path);
   std::string header, line;
   std::getline(in, header);
@@ -170,6 +171,7 @@ LogColumn log_column(const std::string& path, const std::string& name) {
     if (k >= cells.size() || cells[k].empty()) continue;
     const double v = std::stod(cells[k]);
     if (std::isnan(c.first)) c.first = v;
+    if (std::stod(cells[0]) <= mid) c.mid = v;
     c.last = v;
   }
   return c;
@@ -178,11 +180,12 @@ LogColumn log_column(const std::string& path, const std::string& name) {
 // Issue 23: the script's hoist columns on dualcrane-drivesim --hoists (drivesim-hoists.json:
 // each hoist's jog speed its max_speed_m_s 0.5 m/s, 0.5 m/s^2). Both hooks raised at 0.5 for
 // 1 s: 0.25 m/s, reached in 0.5 s, and a linear ramp's time in and out cancel, so each rope
-// shortens by 0.25 m. The press lasts 1 s to within the CLI's 50 ms repetition and the 20 ms
-// cycle (a late release on a loaded machine: some more), so +-0.03 m (120 ms at 0.25 m/s).
-// Then crane 1's hook alone the same way (unshaped, or the ZVD's 6 s on these 10 m ropes
-// would dominate the test's time; the shaped one-hook jog is HoistJog's, in simulated time):
-// its rope 0.25 m shorter again, crane 2's unchanged.
+// shortens by 0.25 m, at rest 0.5 s after the release. The press lasts 1 s to within the CLI's
+// 50 ms repetition and the 20 ms cycle (a late release on a loaded machine: some more), so
+// +-0.03 m (120 ms at 0.25 m/s). Then crane 1's hook alone the same way: its rope 0.25 m
+// shorter again, crane 2's unchanged. One run (each costs the CLI's swing period of watching
+// before it moves), unshaped: the ZVD's 4 s on these 10 m ropes would dominate the test's time
+// (the shaped one-hook jog is HoistJog's, in simulated time).
 TEST(JogCli, TheScriptsHoistColumnsJogTheSimulatorsHoists) {
   Background sim({kSim, "--listen", "127.0.0.1:0", "--quiet", "--hoists"}, "unit ids 1 and 2",
                  5000);
@@ -193,23 +196,21 @@ TEST(JogCli, TheScriptsHoistColumnsJogTheSimulatorsHoists) {
       temp_path("jog", "hoists.json"), port, [](json& d) { outcome_margins(d); },
       "drivesim-hoists.json");
   const std::string log = temp_path("jog", "hoist-log.csv");
-  const auto run = [&](const std::string& text, bool unshaped) {
-    const Script s("hoist-script.csv", text);
-    std::vector<std::string> argv = {kCli,       "jog",   kPresets + "/tandem-hoisting.json",
-                                     "--drives", drives,  "--script",
-                                     s.path(),   "--log", log,
-                                     "--json"};
-    if (unshaped) argv.push_back("--unshaped");
-    const auto r = run_process(argv, 30000);
-    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-    EXPECT_TRUE(json::parse(r.out.empty() ? "{}" : r.out).value("completed", false)) << r.out;
-    return std::array<LogColumn, 2>{log_column(log, "l1_meas_m"), log_column(log, "l2_meas_m")};
-  };
-  const auto both = run("t_s,command,hoist1,hoist2\n0,0,0.5,0.5\n1,0,0,0\n2,0,0,0\n", false);
-  for (const LogColumn& rope : both) EXPECT_NEAR(rope.first - rope.last, 0.25, 0.03);
-  const auto one = run("0,0,0.5,0\n1,0,0,0\n2,0,0,0\n", true);
-  EXPECT_NEAR(one[0].first - one[0].last, 0.25, 0.03);
-  EXPECT_NEAR(one[1].first - one[1].last, 0.0, 0.001) << "crane 2's hook was not jogged";
+  const Script s("hoist-script.csv",
+                 "t_s,command,hoist1,hoist2\n0,0,0.5,0.5\n1,0,0,0\n2,0,0.5,0\n3,0,0,0\n4,0,0,0\n");
+  const auto r = run_process({kCli, "jog", kPresets + "/tandem-hoisting.json", "--drives", drives,
+                              "--script", s.path(), "--log", log, "--unshaped", "--json"},
+                             30000);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(json::parse(r.out.empty() ? "{}" : r.out).value("completed", false)) << r.out;
+  // At rest between the presses: 1.5 s after the start, before the second at 2 s.
+  const double between = 1.8;
+  const LogColumn l1 = log_column(log, "l1_meas_m", between);
+  const LogColumn l2 = log_column(log, "l2_meas_m", between);
+  EXPECT_NEAR(l1.first - l1.mid, 0.25, 0.03) << "both hooks raised";
+  EXPECT_NEAR(l2.first - l2.mid, 0.25, 0.03) << "both hooks raised";
+  EXPECT_NEAR(l1.mid - l1.last, 0.25, 0.03) << "crane 1's hook raised alone";
+  EXPECT_NEAR(l2.mid - l2.last, 0.0, 0.001) << "crane 2's hook not jogged";
   EXPECT_EQ(sim.stop(SIGTERM), 0);
   ::unlink(drives.c_str());
   ::unlink(log.c_str());
