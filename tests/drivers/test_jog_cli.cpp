@@ -185,7 +185,8 @@ LogColumn log_column(const std::string& path, const std::string& name, double mi
 // +-0.03 m (120 ms at 0.25 m/s). Then crane 1's hook alone the same way: its rope 0.25 m
 // shorter again, crane 2's unchanged. One run (each costs the CLI's swing period of watching
 // before it moves), unshaped: the ZVD's 4 s on these 10 m ropes would dominate the test's time
-// (the shaped one-hook jog is HoistJog's, in simulated time).
+// (the shaped one-hook jog is HoistJog's, in simulated time). The first row jogs the trolleys
+// too (0.1 of 3 m/s, reached in 0.15 s at 2 m/s^2): 0.3 m, +-0.04 m on the same timing.
 TEST(JogCli, TheScriptsHoistColumnsJogTheSimulatorsHoists) {
   Background sim({kSim, "--listen", "127.0.0.1:0", "--quiet", "--hoists"}, "unit ids 1 and 2",
                  5000);
@@ -196,13 +197,16 @@ TEST(JogCli, TheScriptsHoistColumnsJogTheSimulatorsHoists) {
       temp_path("jog", "hoists.json"), port, [](json& d) { outcome_margins(d); },
       "drivesim-hoists.json");
   const std::string log = temp_path("jog", "hoist-log.csv");
-  const Script s("hoist-script.csv",
-                 "t_s,command,hoist1,hoist2\n0,0,0.5,0.5\n1,0,0,0\n2,0,0.5,0\n3,0,0,0\n4,0,0,0\n");
+  const Script s(
+      "hoist-script.csv",
+      "t_s,command,hoist1,hoist2\n0,0.1,0.5,0.5\n1,0,0,0\n2,0,0.5,0\n3,0,0,0\n4,0,0,0\n");
   const auto r = run_process({kCli, "jog", kPresets + "/tandem-hoisting.json", "--drives", drives,
                               "--script", s.path(), "--log", log, "--unshaped", "--json"},
                              30000);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(json::parse(r.out.empty() ? "{}" : r.out).value("completed", false)) << r.out;
+  const json j = json::parse(r.out.empty() ? "{}" : r.out);
+  EXPECT_TRUE(j.value("completed", false)) << r.out;
+  EXPECT_NEAR(j.value("travel_m", NAN), 0.3, 0.04) << r.out;
   // At rest between the presses: 1.5 s after the start, before the second at 2 s.
   const double between = 1.8;
   const LogColumn l1 = log_column(log, "l1_meas_m", between);
