@@ -14,6 +14,7 @@
 #include "dualcrane/drivers/run_log.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/rope_shaping.hpp"
+#include "hoist_rig.hpp"
 #include "modbus_probe.hpp"
 #include "process.hpp"
 
@@ -25,18 +26,8 @@ constexpr int kEventuallyMsHoists = 15000;
 using cia402::State;
 using test::CoreRig;
 
-// The simulated pair with each crane's hoist as a drive (units 3 and 4): rope = 12 - position,
-// so the hoists stand at 2 m for the paper's 10 m ropes.
 DrivesConfig hoist_config() {
-  DrivesConfig c = test::sim_config();
-  add_sim_hoists(c);
-  for (HoistDrive& h : *c.hoists) {
-    h.rope = RopeMapping{12.0, -1};
-    h.drive.sim.initial_position_m = h.rope.position(10.0);
-    h.drive.comm_loss_timeout_ms = 500;
-    h.drive.reply_timeout_ms = 10;
-  }
-  return c;
+  return test::hoist_rig_config();
 }
 
 // Both ropes from the crane's lengths to `to` [m] at `v` [m/s], `a` [m/s^2], from the start.
@@ -48,18 +39,8 @@ HoistSpec hoisting(std::array<double, 2> to, double v, double a) {
   return h;
 }
 
-bool quick_stopped(CoreRig& rig, int i) {
-  return rig.status(i).state != State::OperationEnabled &&
-         rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t.has_value();
-}
-
-// Every drive quick-stopped and out of operation, the stop latched: arming is refused until a
-// fault reset.
-void expect_all_four_quick_stopped_and_latched(CoreRig& rig) {
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(quick_stopped(rig, i)) << "drive " << i;
-  EXPECT_TRUE(rig.snapshot().stop_latched);
-  EXPECT_FALSE(rig.wait(rig.arm()).ok);
-}
+using test::expect_all_four_quick_stopped_and_latched;
+using test::quick_stopped;
 
 // Polls `pred` every 20 ms until it holds or `limit_ms` of wall clock pass (a condition, not a
 // timing: a slow machine only takes longer).

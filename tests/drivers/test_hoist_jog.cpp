@@ -13,6 +13,7 @@
 #include "core_rig.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/shaper.hpp"
+#include "hoist_rig.hpp"
 
 // A namespace of its own: the suite is built as a unity build beside test_hoist_drives.cpp and
 // test_jog.cpp, whose helpers have the same names.
@@ -27,14 +28,9 @@ constexpr double kHoistAccel = 0.25;    // m/s^2 of rope
 // The simulated pair with swing sensors and each crane's hoist as a drive (rope = 12 - position,
 // so the hoists stand at 2 m for the paper's 10 m ropes), jogged at 0.2 m/s, 0.25 m/s^2.
 DrivesConfig hoist_jog_config() {
-  DrivesConfig c = test::sim_config();
+  DrivesConfig c = test::hoist_rig_config();
   for (auto& d : c.drives) d.sensor = SwingSensor{};
-  add_sim_hoists(c);
   for (HoistDrive& h : *c.hoists) {
-    h.rope = RopeMapping{12.0, -1};
-    h.drive.sim.initial_position_m = h.rope.position(10.0);
-    h.drive.comm_loss_timeout_ms = 500;
-    h.drive.reply_timeout_ms = 10;
     h.drive.limits.jog_speed_m_s = kHoistJogSpeed;
     h.drive.limits.max_acceleration_m_s2 = kHoistAccel;
   }
@@ -76,16 +72,7 @@ PlantState plant(CoreRig& rig) {
   return rig.crane->state(rig.now);
 }
 
-bool quick_stopped(CoreRig& rig, int i) {
-  return rig.status(i).state != State::OperationEnabled &&
-         rig.models[static_cast<std::size_t>(i)]->counters().last_quick_stop_t.has_value();
-}
-
-void expect_all_four_quick_stopped_and_latched(CoreRig& rig) {
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(quick_stopped(rig, i)) << "drive " << i;
-  EXPECT_TRUE(rig.snapshot().stop_latched);
-  EXPECT_FALSE(rig.wait(rig.arm()).ok);
-}
+using test::expect_all_four_quick_stopped_and_latched;
 
 // Each hoist's setpoints from `from` on: speed within its jog speed, speed changes within its
 // acceleration limit (per cycle).

@@ -176,18 +176,24 @@ int JogPanel::resendIntervalMs() const {
   return std::clamp(static_cast<int>(heartbeat / 3.0), 10, 150);
 }
 
-void JogPanel::press(int dir) {
-  if (dir == 0) return;
+// A press of either axis: refused in words unless a jog is allowed now; else the heartbeat
+// that repeats the held command runs.
+bool JogPanel::beginHold() {
   const auto p = adapter_->jogPermission();
   if (!p.ok) {
     showRefusal(p.why);
     refresh();
-    return;
+    return false;
   }
   refusal_->clear();
-  held_ = dir > 0 ? 1 : -1;
   heartbeat_.setInterval(resendIntervalMs());
   heartbeat_.start();
+  return true;
+}
+
+void JogPanel::press(int dir) {
+  if (dir == 0 || !beginHold()) return;
+  held_ = dir > 0 ? 1 : -1;
   send();
   refresh();
 }
@@ -215,18 +221,9 @@ void JogPanel::send() {
 }
 
 void JogPanel::pressHoists(int dir, int cranes) {
-  if (dir == 0 || !hoists_) return;
-  const auto p = adapter_->jogPermission();
-  if (!p.ok) {
-    showRefusal(p.why);
-    refresh();
-    return;
-  }
-  refusal_->clear();
+  if (dir == 0 || !hoists_ || !beginHold()) return;
   hoist_held_ = dir > 0 ? 1 : -1;
   hoist_which_ = std::clamp(cranes, 0, 2);
-  heartbeat_.setInterval(resendIntervalMs());
-  heartbeat_.start();
   sendHoists();
   refresh();
 }

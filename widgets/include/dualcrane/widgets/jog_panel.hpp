@@ -102,6 +102,9 @@ class JogPanel : public QGroupBox {
   void retranslate();
   void send();
   void sendHoists();
+  // Either axis's press: false (and the refusal shown) unless a jog is allowed now; else the
+  // heartbeat runs.
+  bool beginHold();
   bool keyEvent(QObject* watched, QKeyEvent* k);
   void setJoystickOpen(bool open);
 
