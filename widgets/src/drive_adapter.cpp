@@ -304,13 +304,7 @@ void DriveAdapter::renewSimRigIfChanged() {
   std::optional<std::array<RopeMapping, 2>> ropes;
   if (cfg_.hoists)
     ropes = std::array<RopeMapping, 2>{(*cfg_.hoists)[0].rope, (*cfg_.hoists)[1].rope};
-  const auto same_rope = [](const RopeMapping& a, const RopeMapping& b) {
-    return a.offset_m == b.offset_m && a.direction == b.direction;
-  };
-  const bool ropes_same = ropes.has_value() == shared_->hoist_ropes.has_value() &&
-                          (!ropes || (same_rope((*ropes)[0], (*shared_->hoist_ropes)[0]) &&
-                                      same_rope((*ropes)[1], (*shared_->hoist_ropes)[1])));
-  same = same && ropes_same;
+  same = same && ropes == shared_->hoist_ropes;
   shared_->hoist_ropes = ropes;
   if (!same) {
     shared_->models = {};
@@ -419,27 +413,36 @@ void DriveAdapter::setSimPlant(const SimPlant& plant) {
 }
 
 std::shared_ptr<DriveModel> DriveAdapter::simModel(int drive) const {
-  if (drive < 0 || drive > 1) return nullptr;
+  // The hoists' models are in the shared state as the trolleys' are, with hoist drives only.
+  if (drive < 0 || drive >= cfg_.drive_count()) return nullptr;
   const auto i = static_cast<std::size_t>(drive);
-  if (cfg_.drives[i].transport != Transport::Sim) return nullptr;
+  const DriveConfig& dc = cfg_.drive(drive);
+  if (dc.transport != Transport::Sim) return nullptr;
   const std::lock_guard lock(shared_->mu);
-  // A model made for other settings is not the trolley the next connect will talk to.
-  if (shared_->model_cfg[i] != model_fingerprint(cfg_.drives[i])) return nullptr;
+  // A model made for other settings is not the drive the next connect will talk to.
+  if (shared_->model_cfg[i] != model_fingerprint(dc)) return nullptr;
   return shared_->models[i];
 }
+
+namespace {
+// The drive as the studio names it everywhere: trolley 1 or 2, hoist 1 or 2.
+QString sim_drive_name(int drive) {
+  return driver_text(drivers::Text::drive(drive, {}));
+}
+}  // namespace
 
 bool DriveAdapter::injectFault(int drive, std::uint16_t code) {
   auto m = simModel(drive);
   if (!m) {
     emit message(
-        tr("Trolley %1 is not a connected simulated drive: no fault injected.").arg(drive + 1),
+        tr("No fault injected: %1 is not a connected simulated drive.").arg(sim_drive_name(drive)),
         true);
     return false;
   }
   m->inject_fault(sim_clock_now(), code);
-  emit message(tr("Simulator: fault 0x%1 injected on trolley %2.")
+  emit message(tr("Simulator: fault 0x%1 injected on %2.")
                    .arg(code, 4, 16, QLatin1Char('0'))
-                   .arg(drive + 1),
+                   .arg(sim_drive_name(drive)),
                false);
   return true;
 }
@@ -447,20 +450,21 @@ bool DriveAdapter::injectFault(int drive, std::uint16_t code) {
 bool DriveAdapter::dropLink(int drive) {
   return switchOnSimulated(
       drive, &drivers::DriveModel::set_link_dropped,
-      tr("Simulator: trolley %1's link dropped (it stops answering).").arg(drive + 1));
+      tr("Simulator: %1's link dropped (it stops answering).").arg(sim_drive_name(drive)));
 }
 
 bool DriveAdapter::stall(int drive) {
   return switchOnSimulated(
       drive, &drivers::DriveModel::set_stalled,
-      tr("Simulator: trolley %1 stalled (blocked, no fault raised).").arg(drive + 1));
+      tr("Simulator: %1 stalled (blocked, no fault raised).").arg(sim_drive_name(drive)));
 }
 
 bool DriveAdapter::switchOnSimulated(int drive, void (drivers::DriveModel::*set)(bool),
                                      const QString& done) {
   auto m = simModel(drive);
   if (!m) {
-    emit message(tr("Trolley %1 is not a connected simulated drive.").arg(drive + 1), true);
+    emit message(tr("Refused: %1 is not a connected simulated drive.").arg(sim_drive_name(drive)),
+                 true);
     return false;
   }
   ((*m).*set)(true);
@@ -472,7 +476,7 @@ void DriveAdapter::connectDrives() {
   if (refuse(Command::Connect) || !ensureController()) return;
   // A dropped link of a simulated drive is a fault of the session that saw it, not of the
   // trolley: reconnecting picks the wire up again.
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < cfg_.drive_count(); ++i) {
     if (auto m = simModel(i)) m->set_link_dropped(false);
   }
   emit message(tr("Connecting both drives…"), false);

@@ -484,10 +484,17 @@ QWidget* DriveConsole::buildSimFaults() {
                                   QT_TR_NOOP("Stall")};
   for (int a = 0; a < 3; ++a) {
     grid->addWidget(label(actions[a]), a + 1, 0);
-    for (int d = 0; d < 2; ++d) {
-      auto* b = push(QT_TR_NOOP("Trolley %1"), QString::number(d + 1));
+    for (int d = 0; d < 4; ++d) {
+      const bool hoist = DrivesConfig::is_hoist(d);
+      auto* b = hoist ? push(QT_TR_NOOP("Hoist %1"), QString::number(d - 1))
+                      : push(QT_TR_NOOP("Trolley %1"), QString::number(d + 1));
       b->setObjectName(QStringLiteral("sim%1_%2").arg(a).arg(d + 1));
       b->setFocusPolicy(Qt::TabFocus);
+      // The hoists' with hoist drives only (refreshSimFaults), as their panels.
+      if (hoist) {
+        b->setVisible(false);
+        sim_hoist_buttons_.push_back(b);
+      }
       grid->addWidget(b, a + 1, d + 1);
       connect(b, &QPushButton::clicked, this, [this, a, d] {
         a == 0 ? injectFault(d) : a == 1 ? dropLink(d) : stall(d);
@@ -1143,9 +1150,7 @@ void DriveConsole::refresh() {
   settings_->setEnabled(st == ControllerState::Disconnected);
   plant_box_->setEnabled(st == ControllerState::Disconnected);
   settings_lock_->setVisible(st != ControllerState::Disconnected);
-  bool anySim = false;
-  for (int i = 0; i < 2; ++i) anySim = anySim || adapter_->simModel(i);
-  sim_box_->setEnabled(anySim && st != ControllerState::Disconnected);
+  refreshSimFaults(st);
 
   const QString ready = readinessText();
   readiness_label_->setText(ready);
@@ -1163,6 +1168,15 @@ void DriveConsole::refresh() {
     operating_ = op;
     emit operatingChanged(op);
   }
+}
+
+void DriveConsole::refreshSimFaults(ControllerState st) {
+  const DrivesConfig& shown =
+      st == ControllerState::Disconnected ? base_ : adapter_->drivesConfig();
+  for (QPushButton* b : sim_hoist_buttons_) b->setVisible(shown.hoists.has_value());
+  bool anySim = false;
+  for (int i = 0; i < shown.drive_count(); ++i) anySim = anySim || adapter_->simModel(i);
+  sim_box_->setEnabled(anySim && st != ControllerState::Disconnected);
 }
 
 void DriveConsole::refreshDrives(const Snapshot& s) {
@@ -1350,7 +1364,10 @@ void DriveConsole::onEvent(const Event& e) {
                      e.text.args.front().kind == drivers::Text::Kind::Drive &&
                      e.text.args.front().value == e.drive &&
                      std::string_view(e.text.pattern).substr(0, 3) == "{0}";
-  const QString who = e.drive >= 0 && !named ? tr("trolley %1: ").arg(e.drive + 1) : QString();
+  // Named as the studio names drives everywhere, so a hoist's event is not "trolley 3".
+  const QString who = e.drive >= 0 && !named
+                          ? tr("%1: ").arg(driver_text(drivers::Text::drive(e.drive, {})))
+                          : QString();
   appendLog(QStringLiteral("[%1] %2%3").arg(event_kind_name(e.kind), who, what), problem);
 }
 

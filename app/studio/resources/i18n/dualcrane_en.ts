@@ -551,26 +551,6 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <source>Trolley %1 is not a connected simulated drive: no fault injected.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Simulator: fault 0x%1 injected on trolley %2.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Trolley %1 is not a connected simulated drive.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Simulator: trolley %1&apos;s link dropped (it stops answering).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>Simulator: trolley %1 stalled (blocked, no fault raised).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <source>Connecting both drives…</source>
             <translation type="unfinished" />
         </message>
@@ -704,6 +684,26 @@
         </message>
         <message>
             <source>New simulated rig for the new settings: trolley 1 at %1 m, trolley 2 at %2 m.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>No fault injected: %1 is not a connected simulated drive.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Simulator: fault 0x%1 injected on %2.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Simulator: %1&apos;s link dropped (it stops answering).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Simulator: %1 stalled (blocked, no fault raised).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>Refused: %1 is not a connected simulated drive.</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -961,10 +961,6 @@
         </message>
         <message>
             <source>spacing error %1 mm (max %2)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <source>trolley %1: </source>
             <translation type="unfinished" />
         </message>
         <message>
@@ -1337,6 +1333,10 @@
         </message>
         <message>
             <source>rope %1 m; hoist at %2 m, commanded %3 m</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <source>%1: </source>
             <translation type="unfinished" />
         </message>
     </context>

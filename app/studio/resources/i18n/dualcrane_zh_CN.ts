@@ -574,26 +574,6 @@
             <translation>驱动器设置被拒绝：%1</translation>
         </message>
         <message>
-            <source>Trolley %1 is not a connected simulated drive: no fault injected.</source>
-            <translation>小车 %1 不是已连接的仿真驱动器：未注入故障。</translation>
-        </message>
-        <message>
-            <source>Simulator: fault 0x%1 injected on trolley %2.</source>
-            <translation>仿真器：已在小车 %2 上注入故障 0x%1。</translation>
-        </message>
-        <message>
-            <source>Trolley %1 is not a connected simulated drive.</source>
-            <translation>小车 %1 不是已连接的仿真驱动器。</translation>
-        </message>
-        <message>
-            <source>Simulator: trolley %1&apos;s link dropped (it stops answering).</source>
-            <translation>仿真器：小车 %1 的链路已断开（不再应答）。</translation>
-        </message>
-        <message>
-            <source>Simulator: trolley %1 stalled (blocked, no fault raised).</source>
-            <translation>仿真器：小车 %1 已堵转（被卡住，未报故障）。</translation>
-        </message>
-        <message>
             <source>Connecting both drives…</source>
             <translation>正在连接两台驱动器…</translation>
         </message>
@@ -728,6 +708,26 @@
         <message>
             <source>New simulated rig for the new settings: trolley 1 at %1 m, trolley 2 at %2 m.</source>
             <translation>按新设置建立新的仿真设备：小车 1 位于 %1 m，小车 2 位于 %2 m。</translation>
+        </message>
+        <message>
+            <source>No fault injected: %1 is not a connected simulated drive.</source>
+            <translation>未注入故障：%1 不是已连接的仿真驱动器。</translation>
+        </message>
+        <message>
+            <source>Simulator: fault 0x%1 injected on %2.</source>
+            <translation>仿真器：已在 %2 上注入故障 0x%1。</translation>
+        </message>
+        <message>
+            <source>Simulator: %1&apos;s link dropped (it stops answering).</source>
+            <translation>仿真器：%1 的链路已断开（不再应答）。</translation>
+        </message>
+        <message>
+            <source>Simulator: %1 stalled (blocked, no fault raised).</source>
+            <translation>仿真器：%1 已堵转（被卡住，未报故障）。</translation>
+        </message>
+        <message>
+            <source>Refused: %1 is not a connected simulated drive.</source>
+            <translation>已拒绝：%1 不是已连接的仿真驱动器。</translation>
         </message>
     </context>
     <context>
@@ -1007,10 +1007,6 @@
         <message>
             <source>spacing error %1 mm (max %2)</source>
             <translation>间距误差 %1 mm（最大 %2）</translation>
-        </message>
-        <message>
-            <source>trolley %1: </source>
-            <translation>小车 %1：</translation>
         </message>
         <message>
             <source>Connect refused: %1</source>
@@ -1383,6 +1379,10 @@
         <message>
             <source>rope %1 m; hoist at %2 m, commanded %3 m</source>
             <translation>绳长 %1 m；起升位置 %2 m，指令 %3 m</translation>
+        </message>
+        <message>
+            <source>%1: </source>
+            <translation>%1：</translation>
         </message>
     </context>
     <context>

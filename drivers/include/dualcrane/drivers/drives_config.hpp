@@ -159,6 +159,7 @@ struct RopeMapping {
   int direction = 1;  // +1 or -1
   double rope(double position_m) const { return direction * position_m + offset_m; }
   double position(double rope_m) const { return direction * (rope_m - offset_m); }
+  bool operator==(const RopeMapping&) const = default;
 };
 
 // A crane's hoist as a drive of its own ("role": "hoist" in the drives file): the same

@@ -86,8 +86,9 @@ class DriveAdapter : public QObject {
   static QString defaultRunLogDirectory();          // <AppDataLocation>/runs
   QString lastRunLog() const { return last_log_; }  // the latest move's kept log, if any
 
-  // The built-in simulated drives' models (null for a drive on a real transport), for fault
-  // injection in tests and commissioning training. They outlive a disconnect.
+  // The built-in simulated drives' models, drive(i) of the drives file (null for a drive on a
+  // real transport, or a hoist without hoist drives), for fault injection in tests and
+  // commissioning training. They outlive a disconnect.
   std::shared_ptr<drivers::DriveModel> simModel(int drive) const;
   // The crane behind the built-in simulated trolleys (what their swing sensors measure): takes
   // effect at the next connect from Disconnected, when the rig's crane is hung anew from where
@@ -95,6 +96,7 @@ class DriveAdapter : public QObject {
   // drivers::require_valid throws. Default: the paper's crane.
   void setSimPlant(const drivers::SimPlant& plant);
   const drivers::SimPlant& simPlant() const { return plant_; }
+  // On drive(drive)'s simulated model: the trolleys 0 and 1, the hoists 2 and 3.
   bool injectFault(int drive, std::uint16_t code);
   bool dropLink(int drive);
   bool stall(int drive);
@@ -156,7 +158,7 @@ class DriveAdapter : public QObject {
 
  private:
   struct Shared;  // what the controller thread may touch: the inbox and the sim models
-  // dropLink() and stall(): `set`(true) on trolley `drive`'s simulated model, then `done` in the
+  // dropLink() and stall(): `set`(true) on drive(drive)'s simulated model, then `done` in the
   // log; refused (false, said in the log) for a drive that is not a connected simulated one.
   bool switchOnSimulated(int drive, void (drivers::DriveModel::*set)(bool), const QString& done);
   class Observer;

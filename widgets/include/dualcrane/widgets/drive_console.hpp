@@ -182,7 +182,7 @@ class DriveConsole : public QWidget {
   void faultReset();
   // The Fault reset button: asks first when a stop is latched, then faultReset().
   void confirmFaultReset();
-  // Simulator faults (simulated drives only), drive = 0 or 1.
+  // Simulator faults (simulated drives only) on drive(drive): trolleys 0, 1; hoists 2, 3.
   void injectFault(int drive);
   void dropLink(int drive);
   void stall(int drive);
@@ -247,6 +247,8 @@ class DriveConsole : public QWidget {
   void recheck();
   void refresh();
   void refreshDrives(const drivers::Snapshot& s);
+  // The simulator faults: enabled with a simulated drive connected, the hoists' with hoists.
+  void refreshSimFaults(drivers::ControllerState st);
   void refreshController(const drivers::Snapshot& s);
   void showVerdict();
   // The plan check's verdict for `plan` under `cfg`: violations_ from it (plus the live checks)
@@ -332,6 +334,7 @@ class DriveConsole : public QWidget {
   std::array<DriveRow, 4> rows_;
   DriveSettingsForm* settings_ = nullptr;  // the Drives box: transports, limits, files
   QGroupBox* sim_box_ = nullptr;
+  std::vector<QPushButton*> sim_hoist_buttons_;  // the hoists' column of the simulator faults
   QSpinBox* fault_code_ = nullptr;
   QMenu* load_menu_ = nullptr;
   QPushButton* connect_button_ = nullptr;
