@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "dualcrane/linkage.hpp"
 #include "dualcrane/messages.hpp"
 
 namespace dualcrane {
@@ -171,6 +172,10 @@ CraneParams crane_at(const CraneParams& p, const RopeSchedule& ropes, double t) 
   const auto l = ropes.lengths(t);
   set_rope_lengths(q, l[0], l[1]);
   return q;
+}
+
+Angles rest_at(const CraneParams& p, const RopeSchedule& ropes, double t) {
+  return Linkage::equilibrium(crane_at(p, ropes, t));
 }
 
 }  // namespace dualcrane

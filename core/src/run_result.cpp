@@ -7,7 +7,6 @@
 #include <numbers>
 
 #include "dualcrane/angles.hpp"
-#include "dualcrane/linkage.hpp"
 #include "dualcrane/messages.hpp"
 #include "dualcrane/settle.hpp"
 #include "dualcrane/simulation.hpp"
@@ -183,10 +182,7 @@ RunResult predict_run(const CraneParams& p, const Trajectory& x1_traj, const Tra
   const SimResult sim = simulate_hoisting(p, x1_traj, x2_traj, ropes, so);
   RunTrace tr;
   for (const SimSample& s : sim.samples) {
-    CraneParams at = p;
-    set_rope_lengths(at, s.l1, s.l2);
-    at.trolley_spacing = s.x2 - s.x1;
-    const double rest = Linkage::equilibrium(at).theta1;
+    const double rest = rest_at(p, ropes, s.t).theta1;
     const double speed =
         std::max({std::fabs(s.v1), std::fabs(s.v2), std::fabs(s.l1_dot), std::fabs(s.l2_dot)});
     tr.add(s.t, s.theta1 * kDegPerRad, s.tension1, s.tension2, speed, rest * kDegPerRad);

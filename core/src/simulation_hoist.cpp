@@ -166,7 +166,7 @@ class HoistRun {
 
   // The rest configuration of the ropes at t at the starting spacing (as simulate() judges the
   // swing about the rest at its spacing).
-  Angles rest_at(double t) const { return Linkage::equilibrium(crane_at(p_, ropes_, t)); }
+  Angles rest_at(double t) const { return dualcrane::rest_at(p_, ropes_, t); }
 
   double find_move_end() const {
     const double end = std::max({drives_.motion_end(), ropes_.end()});
@@ -296,7 +296,7 @@ SimResult simulate_hoisting(const CraneParams& p, const Trajectory& x1_traj,
   SimResult out;
   hoist_run::HoistRun run(p, x1_traj, x2_traj, ropes, opt, out);
   run.run();
-  out.final_rest = Linkage::equilibrium(crane_at(p, ropes, ropes.end() + 1.0));
+  out.final_rest = rest_at(p, ropes, ropes.end() + 1.0);
   return out;
 }
 

@@ -368,6 +368,16 @@ struct DualDriveController::Impl : std::enable_shared_from_this<DualDriveControl
     flush();
   }
 
+  // Posts a jog to the controller's thread: `jog(core, now)` gives the command to the core; `p`
+  // (may be null) gets the outcome of the run it starts or continues.
+  template <class Jog>
+  void post_jog(bool moves, Jog jog, std::shared_ptr<std::promise<RunSummary>> p) {
+    asio::post(io, [self = shared_from_this(), moves, jog, p] {
+      self->do_jog(
+          moves, [&](double t) { return jog(self->core, t); }, p);
+    });
+  }
+
   void shutdown(std::promise<void>& stopped) {
     {
       std::lock_guard lk(cb_mu);
@@ -574,46 +584,38 @@ bool jog_moves(std::initializer_list<double> command) {
   }
   return moves;
 }
+
 }  // namespace
 
 void DualDriveController::jog(double command, const JogOptions& opt) {
-  auto impl = impl_;
-  asio::post(impl->io, [impl, command, opt] {
-    impl->do_jog(
-        jog_moves({command}), [&](double t) { return impl->core.jog(t, command, opt); }, nullptr);
-  });
+  impl_->post_jog(
+      jog_moves({command}),
+      [command, opt](ControllerCore& c, double t) { return c.jog(t, command, opt); }, nullptr);
 }
 
 std::future<RunSummary> DualDriveController::start_jog(double command, const JogOptions& opt) {
   auto p = std::make_shared<std::promise<RunSummary>>();
-  auto f = p->get_future();
-  auto impl = impl_;
-  asio::post(impl->io, [impl, command, opt, p] {
-    impl->do_jog(
-        jog_moves({command}), [&](double t) { return impl->core.jog(t, command, opt); }, p);
-  });
+  auto f = p->get_future();  // before the controller's thread may set it
+  impl_->post_jog(
+      jog_moves({command}),
+      [command, opt](ControllerCore& c, double t) { return c.jog(t, command, opt); }, p);
   return f;
 }
 
 void DualDriveController::jog_hoists(std::array<double, 2> command, const JogOptions& opt) {
-  auto impl = impl_;
-  asio::post(impl->io, [impl, command, opt] {
-    impl->do_jog(
-        jog_moves({command[0], command[1]}),
-        [&](double t) { return impl->core.jog_hoists(t, command, opt); }, nullptr);
-  });
+  impl_->post_jog(
+      jog_moves({command[0], command[1]}),
+      [command, opt](ControllerCore& c, double t) { return c.jog_hoists(t, command, opt); },
+      nullptr);
 }
 
 std::future<RunSummary> DualDriveController::start_jog_hoists(std::array<double, 2> command,
                                                               const JogOptions& opt) {
   auto p = std::make_shared<std::promise<RunSummary>>();
-  auto f = p->get_future();
-  auto impl = impl_;
-  asio::post(impl->io, [impl, command, opt, p] {
-    impl->do_jog(
-        jog_moves({command[0], command[1]}),
-        [&](double t) { return impl->core.jog_hoists(t, command, opt); }, p);
-  });
+  auto f = p->get_future();  // before the controller's thread may set it
+  impl_->post_jog(
+      jog_moves({command[0], command[1]}),
+      [command, opt](ControllerCore& c, double t) { return c.jog_hoists(t, command, opt); }, p);
   return f;
 }
 

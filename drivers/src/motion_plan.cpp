@@ -341,10 +341,8 @@ HookLoadSeries predict_from(const MotionPlan& plan, const SwingStart& start) {
     throw std::invalid_argument("predict_plan_hook_loads: the plan has no crane or trajectory");
   CraneParams p = *plan.crane;
   p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
-  // The loads swing on after the motion: one period past it shows their largest swing.
-  const double after = compute_periods(p).linearized_s;
   return predict_hook_loads(p, *plan.displacement[0], *plan.displacement[1],
-                            std::max(plan.duration_s(), plan.motion_end_s() + after), start);
+                            prediction_span_s(plan, std::nullopt), start);
 }
 
 // Where the check starts the plan: from initial_swing; or, for a load measured to swing by an
@@ -385,12 +383,8 @@ std::optional<HookLoadSeries> predict_hoisting(const MotionPlan& plan) {
   if (!ropes) return std::nullopt;
   CraneParams p = *plan.crane;
   p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
-  CraneParams end = p;
-  set_rope_lengths(end, ropes->to()[0], ropes->to()[1]);
-  const double motion = std::max(plan.motion_end_s(), ropes->end());
-  return predict_hook_loads(
-      p, *plan.displacement[0], *plan.displacement[1], *ropes,
-      std::max(plan.duration_s(), motion + compute_periods(end).linearized_s));
+  return predict_hook_loads(p, *plan.displacement[0], *plan.displacement[1], *ropes,
+                            prediction_span_s(plan, ropes));
 }
 
 // Each crane's predicted hook load: above zero always, within rated load x derating when rated.
@@ -431,6 +425,17 @@ void check_hook_loads(const MotionPlan& plan, std::vector<Violation>& out) {
 }
 
 }  // namespace
+
+double prediction_span_s(const MotionPlan& plan, const std::optional<RopeSchedule>& ropes) {
+  CraneParams end = *plan.crane;
+  end.trolley_spacing = plan.start_m[1] - plan.start_m[0];
+  double motion = plan.motion_end_s();
+  if (ropes) {
+    end = crane_at(end, *ropes, ropes->end());
+    motion = std::max(motion, ropes->end());
+  }
+  return std::max(plan.duration_s(), motion + compute_periods(end).linearized_s);
+}
 
 HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan) {
   const SwingStart& s = plan.initial_swing;

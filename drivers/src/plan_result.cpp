@@ -20,10 +20,9 @@ std::optional<RunResult> predict_plan_result(const DrivesConfig& cfg, const Moti
   p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
   // A plan that hoists on hoist drives ends on other ropes, which swing at their own period.
   if (const auto ropes = cfg.hoists ? plan.hoist_ropes() : std::nullopt) {
-    CraneParams end = p;
-    set_rope_lengths(end, ropes->to()[0], ropes->to()[1]);
     return predict_run(p, *plan.displacement[0], *plan.displacement[1], *ropes,
-                       result_options(cfg, end, plan.hold_s), cfg.cycle_period_s());
+                       result_options(cfg, crane_at(p, *ropes, ropes->end()), plan.hold_s),
+                       cfg.cycle_period_s());
   }
   return predict_run(p, *plan.displacement[0], *plan.displacement[1],
                      result_options(cfg, p, plan.hold_s), plan.initial_swing, cfg.cycle_period_s());

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "dualcrane/hoist.hpp"
-#include "dualcrane/linkage.hpp"
 #include "dualcrane/periods.hpp"
 #include "dualcrane/simulation.hpp"
 #include "dualcrane/widgets/number_text.hpp"
@@ -28,36 +27,34 @@ QString tr(const char* text) {
 
 namespace {
 
-// The plan simulated to one swing period past its motion (as the hook-load check: that shows
-// the swing it leaves); a plan that hoists, from rest on its ropes as they move.
-SimResult simulate_plan(const MotionPlan& plan) {
+// The plan simulated over prediction_span_s (as the hook-load check: that shows the swing it
+// leaves), and theta1 about where rope 1 hangs at rest [deg]; a plan that hoists from rest on
+// its ropes as they move, about the rest angle of each instant's ropes.
+struct PlanRun {
+  SimResult sim;
+  QVector<double> swing_deg;
+};
+PlanRun simulate_plan(const MotionPlan& plan) {
   CraneParams p = *plan.crane;
   p.trolley_spacing = plan.start_m[1] - plan.start_m[0];
   SimOptions opt;
   opt.output_step = 0.02;
   const SwingStart& s = plan.initial_swing;
+  PlanRun out;
   if (const auto ropes = plan.hoist_ropes(); ropes && s.dtheta1 == 0 && s.theta1_dot == 0) {
-    CraneParams end = p;
-    set_rope_lengths(end, ropes->to()[0], ropes->to()[1]);
-    const double motion = std::max(plan.motion_end_s(), ropes->end());
-    opt.duration = std::max(plan.duration_s(), motion + compute_periods(end).linearized_s);
-    return simulate_hoisting(p, *plan.displacement[0], *plan.displacement[1], *ropes, opt);
+    opt.duration = prediction_span_s(plan, ropes);
+    out.sim = simulate_hoisting(p, *plan.displacement[0], *plan.displacement[1], *ropes, opt);
+    out.swing_deg = run_column(out.sim, [&](const SimSample& x) {
+      return (x.theta1 - rest_at(p, *ropes, x.t).theta1) * kDegPerRad;
+    });
+    return out;
   }
-  opt.duration = std::max(plan.duration_s(), plan.motion_end_s() + compute_periods(p).linearized_s);
-  return simulate_from(p, *plan.displacement[0], *plan.displacement[1], s.dtheta1, s.theta1_dot,
-                       opt);
-}
-
-// theta1 about where rope 1 hangs at rest for each sample's ropes and spacing [deg].
-QVector<double> swing_about_rest(const SimResult& r, const CraneParams& crane) {
-  QVector<double> out;
-  out.reserve(static_cast<qsizetype>(r.samples.size()));
-  for (const SimSample& s : r.samples) {
-    CraneParams at = crane;
-    set_rope_lengths(at, s.l1, s.l2);
-    at.trolley_spacing = s.x2 - s.x1;
-    out.push_back((s.theta1 - Linkage::equilibrium(at).theta1) * kDegPerRad);
-  }
+  opt.duration = prediction_span_s(plan, std::nullopt);
+  out.sim =
+      simulate_from(p, *plan.displacement[0], *plan.displacement[1], s.dtheta1, s.theta1_dot, opt);
+  const double eq = out.sim.equilibrium.theta1;
+  out.swing_deg =
+      run_column(out.sim, [eq](const SimSample& x) { return (x.theta1 - eq) * kDegPerRad; });
   return out;
 }
 
@@ -68,9 +65,10 @@ PlanPrediction predict_plan(const MotionPlan& plan) {
   try {
     if (!plan.crane || !plan.displacement[0] || !plan.displacement[1])
       throw std::invalid_argument("the plan has no crane or trajectory");
-    const SimResult r = simulate_plan(plan);
+    const PlanRun run = simulate_plan(plan);
+    const SimResult& r = run.sim;
     out.t_s = run_times(r);
-    out.theta1_deg = swing_about_rest(r, *plan.crane);
+    out.theta1_deg = run.swing_deg;
     out.load_min_n = {INFINITY, INFINITY};
     out.load_max_n = {-INFINITY, -INFINITY};
     for (const SimSample& s : r.samples) {

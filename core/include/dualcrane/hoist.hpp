@@ -78,6 +78,9 @@ TrajectoryPtr make_delayed(TrajectoryPtr base, double delay);
 
 // The crane with the ropes of `ropes` at time t (rope lengths set; the rest unchanged).
 CraneParams crane_at(const CraneParams& p, const RopeSchedule& ropes, double t);
+// Where the payload hangs at rest on the ropes of time t, at p's spacing: what a swing while
+// hoisting is measured about (the rest angle moves with the ropes, and that is no swing).
+Angles rest_at(const CraneParams& p, const RopeSchedule& ropes, double t);
 
 // The nonlinear simulation of a move with hoisting: the trolleys as simulate() takes them, the
 // ropes on `ropes`. Every output instant is evaluated (MetricSampling does not apply). Metrics:

@@ -129,6 +129,10 @@ std::vector<Violation> check_plan(const DrivesConfig& cfg, const MotionPlan& pla
 // that hoists from rest, on its ropes as they move (hoist_ropes()). Needs plan.crane and both
 // trajectories. Throws what predict_hook_loads throws.
 HookLoadSeries predict_plan_hook_loads(const MotionPlan& plan);
+// How long a prediction of `plan` runs: the plan, and one swing period past its last motion
+// (the trolleys', or the ropes' when `ropes` end later; the period on the ropes it ends on),
+// which shows the swing and the loads the plan leaves. Needs plan.crane.
+double prediction_span_s(const MotionPlan& plan, const std::optional<RopeSchedule>& ropes);
 
 std::vector<Violation> check_start(const DrivesConfig& cfg, const MotionPlan& plan,
                                    const std::array<double, 2>& actual_m);
